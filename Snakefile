@@ -1,0 +1,23 @@
+# replicate: every result of three papers on passivity-based control of flexible
+# manipulators, rebuilt from published parameters. This file is the table of contents.
+from snakemake.utils import validate
+
+
+configfile: "workflow/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/results.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    input:
+        all_targets(),
+    default_target: True

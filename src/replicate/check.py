@@ -1,0 +1,164 @@
+"""Compare a result's summary with the numbers its paper printed (``published.yaml``).
+
+``data/<paper>/published.yaml`` has the form::
+
+    paper: damaren2000
+    entries:
+      - id: table2_mu_star_1          # unique within the paper
+        result: table2                # results/<paper>/<result>/summary.json
+        key: mu_star                  # key under "values"
+        index: 0                      # optional: element of a list value
+        quantity: "mu* (row 1)"
+        value: 0.973                  # as printed, SI unless the unit says otherwise
+        printed: "0.973"              # the digits exactly as printed
+        unit: ""
+        source: "Table 2, row 1"
+        kind: reproduced              # reproduced | calibrated | design input | experimental
+        compare: value                # value (default) | bool | le | ge
+        tolerance: {abs: 0.0005, rel: 0}
+        reason: "printed to three decimals"
+        deviation: "..."              # optional: the written explanation of a known deviation
+
+A row's status is ``reproduced`` (|r - p| <= abs + rel |p|), ``deviation`` (outside the
+tolerance with a written explanation), ``failed`` (outside, unexplained, or the
+computation failed) or ``missing`` (the result has no summary yet). Checking never raises
+for a number outside its tolerance: that is a status (DESIGN.md, Contracts).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+__all__ = ["PublishedError", "load_published", "check_entry", "check_result", "STATUSES", "KINDS"]
+
+STATUSES = ("reproduced", "deviation", "failed", "missing")
+KINDS = ("reproduced", "calibrated", "design input", "experimental")
+COMPARES = ("value", "bool", "le", "ge")
+REQUIRED = ("id", "result", "key", "quantity", "value", "printed", "source", "kind", "tolerance", "reason")
+
+
+class PublishedError(ValueError):
+    """A malformed published.yaml (one-line message naming file and key)."""
+
+
+def load_published(path) -> list[dict]:
+    """Load and validate ``published.yaml``; returns its entries."""
+    import yaml
+
+    from replicate.params import load_yaml
+
+    path = Path(path)
+    doc = load_yaml(path)
+    if not isinstance(doc, dict) or not isinstance(doc.get("entries"), list):
+        raise PublishedError(f"{path}: top level must be a mapping with a list 'entries'")
+    seen = set()
+    for i, e in enumerate(doc["entries"]):
+        where = f"{path}: entries[{i}]"
+        if not isinstance(e, dict):
+            raise PublishedError(f"{where}: must be a mapping")
+        where = f"{path}: entry '{e.get('id', i)}'"
+        for k in REQUIRED:
+            if k not in e:
+                raise PublishedError(f"{where}: missing '{k}'")
+        if e["id"] in seen:
+            raise PublishedError(f"{where}: duplicate id")
+        seen.add(e["id"])
+        if e["kind"] not in KINDS:
+            raise PublishedError(f"{where}: kind {e['kind']!r} not one of {', '.join(KINDS)}")
+        if e.get("compare", "value") not in COMPARES:
+            raise PublishedError(f"{where}: compare {e['compare']!r} not one of {', '.join(COMPARES)}")
+        tol = e["tolerance"]
+        if not isinstance(tol, dict) or set(tol) - {"abs", "rel"} or not all(
+                isinstance(tol.get(k, 0), (int, float)) and tol.get(k, 0) >= 0 for k in ("abs", "rel")):
+            raise PublishedError(f"{where}: tolerance must be {{abs: >=0, rel: >=0}}")
+        if not str(e["reason"]).strip():
+            raise PublishedError(f"{where}: empty 'reason'")
+    del yaml
+    return doc["entries"]
+
+
+def _pick(values: dict, e: dict, summary_path) -> Any:
+    key = e["key"]
+    if key not in values:
+        raise PublishedError(f"{summary_path}: values has no key '{key}' (named by published entry '{e['id']}')")
+    v = values[key]
+    idx = e.get("index")
+    if idx is None:
+        return v
+    for j in ([idx] if isinstance(idx, int) else idx):
+        if not isinstance(v, list) or not -len(v) <= j < len(v):
+            raise PublishedError(f"{summary_path}: values['{key}'] has no index {idx} (published entry '{e['id']}')")
+        v = v[j]
+    return v
+
+
+def _num(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def check_entry(e: dict, reproduced: Any) -> dict:
+    """Compare one published entry with its reproduced value; returns a report row."""
+    p = e["value"]
+    tol = {"abs": float(e["tolerance"].get("abs", 0.0)), "rel": float(e["tolerance"].get("rel", 0.0))}
+    mode = e.get("compare", "value")
+    abs_diff = rel_diff = None
+    if mode == "bool":
+        ok = isinstance(reproduced, bool) and reproduced == p
+    elif p is None:  # printed "infinite": JSON null on both sides
+        ok = reproduced is None
+    elif isinstance(p, list):
+        ok = isinstance(reproduced, list) and len(reproduced) == len(p) and all(
+            _num(r) and _num(q) and abs(r - q) <= tol["abs"] + tol["rel"] * abs(q) for r, q in zip(reproduced, p))
+        if isinstance(reproduced, list) and len(reproduced) == len(p) and all(map(_num, reproduced)):
+            abs_diff = max((abs(r - q) for r, q in zip(reproduced, p)), default=0.0)
+    elif _num(p) and _num(reproduced) and math.isfinite(reproduced):
+        abs_diff = abs(reproduced - p)
+        rel_diff = abs_diff / abs(p) if p != 0 else None
+        bound = tol["abs"] + tol["rel"] * abs(p)
+        if mode == "le":
+            ok = reproduced <= p + bound
+        elif mode == "ge":
+            ok = reproduced >= p - bound
+        else:
+            ok = abs_diff <= bound
+    else:
+        ok = False
+    if ok:
+        status = "reproduced"
+    elif str(e.get("deviation", "")).strip():
+        status = "deviation"
+    else:
+        status = "failed"
+    return {
+        "id": e["id"], "result": e["result"], "quantity": e["quantity"], "source": e["source"],
+        "kind": e["kind"], "published": p, "printed": str(e["printed"]), "reproduced": reproduced,
+        "unit": e.get("unit", ""), "compare": mode, "tolerance": tol, "reason": e["reason"],
+        "deviation": e.get("deviation", ""), "abs_diff": abs_diff, "rel_diff": rel_diff, "status": status,
+    }
+
+
+def check_result(paper: str, result: str, published_path, summary_path) -> list[dict]:
+    """Rows for every published entry of ``paper/result`` against its summary.
+
+    A missing summary gives ``missing`` rows; a summary with ``status: failed`` gives
+    ``failed`` rows carrying its message.
+    """
+    from replicate.io.tables import read_summary
+
+    rows = []
+    ents = [e for e in load_published(published_path) if e["result"] == result]
+    summary_path = Path(summary_path)
+    summary = read_summary(summary_path) if summary_path.is_file() else None
+    for e in ents:
+        if summary is None:
+            row = check_entry(e, None)
+            row.update(status="missing", reproduced=None, abs_diff=None, rel_diff=None)
+        elif summary["status"] == "failed":
+            row = check_entry(e, None)
+            row.update(status="failed", reproduced=None, deviation=f"computation failed: {summary.get('message', '')}")
+        else:
+            row = check_entry(e, _pick(summary["values"], e, summary_path))
+        row["paper"] = paper
+        rows.append(row)
+    return rows

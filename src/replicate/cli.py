@@ -1,0 +1,219 @@
+"""``python -m replicate``: the command line, and the only place that resolves paths.
+
+Subcommands
+-----------
+compute PAPER RESULT     run ``replicate.<paper>.<result>.compute`` and write its summary,
+                         MCAP logs and systems.json under ``results/<paper>/<result>/``
+figure PAPER NAME        draw ``figures/<paper>/<NAME>.{png,pdf}`` from saved results
+check PAPER RESULT       compare the summary with ``data/<paper>/published.yaml``
+validate                 check the config and every parameter file (what the Snakefile does)
+diff A B                 compare two MCAP files, two results trees or two reports
+report                   the replication report (see :mod:`replicate.report`)
+
+Exit codes: 0 success, 1 a difference/failed check where the command gates on it, 2 bad
+input (one line on stderr, no traceback).
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["main", "ROOT"]
+
+ROOT = Path(os.environ.get("REPLICATE_ROOT", Path(__file__).resolve().parents[2]))
+
+
+def _die(msg: str) -> int:
+    print(f"replicate: error: {msg}", file=sys.stderr)
+    return 2
+
+
+def _options(config_path: Path, paper: str, result: str) -> dict:
+    from replicate.validate import load_config
+
+    cfg = load_config(config_path)
+    return dict(cfg.get("options", {}).get(f"{paper}/{result}", {}))
+
+
+def _read_data(paper: str, names) -> dict:
+    data_dir = ROOT / "data" / paper
+    return {name: (data_dir / name).read_text() for name in names if (data_dir / name).is_file()}
+
+
+def cmd_compute(args) -> int:
+    import json
+
+    from replicate import registry
+    from replicate.core.result import ComputeError, Result
+    from replicate.io.mcaplog import write_series
+    from replicate.io.provenance import provenance
+    from replicate.io.tables import jsonable, write_json
+    from replicate.params import ParameterError
+
+    entry = registry.entry(args.paper, args.result)
+    options = _options(Path(args.config), args.paper, args.result)
+    out = Path(args.out) if args.out else ROOT / "results" / args.paper / args.result
+    out.mkdir(parents=True, exist_ok=True)
+    data_dir = ROOT / "data" / args.paper
+    t0 = time.perf_counter()
+    print(f"[{args.paper}/{args.result}] computing ...", file=sys.stderr, flush=True)
+    module = importlib.import_module(entry.module)
+    try:
+        res: Result = module.compute(options, data_dir)
+    except ParameterError:
+        raise
+    except ComputeError as exc:
+        res = Result(values={}, status="failed", message=str(exc))
+    elapsed = time.perf_counter() - t0
+    prov = dict(provenance(str(ROOT)))
+    prov.update(res.provenance)
+    prov["compute_seconds"] = round(elapsed, 3)
+    names = {s.name for s in res.series}
+    if res.status == "ok" and names != set(entry.logs):
+        return _die(f"{args.paper}/{args.result}: compute produced logs {sorted(names)}, registry declares "
+                    f"{sorted(entry.logs)}")
+    params = _read_data(args.paper, entry.data)
+    meta_common = {"provenance": {k: v for k, v in prov.items() if k != "compute_seconds"},
+                   "parameters": params, "config": {"options": options, "paper": args.paper,
+                                                      "result": args.result}}
+    attachments = {"config.yaml": json.dumps(jsonable(options), sort_keys=True).encode()}
+    attachments.update({f"data/{k}": v.encode() for k, v in params.items()})
+    for s in res.series:
+        meta = dict(meta_common, solver=dict(s.solver))
+        write_series(out / f"{s.name}.mcap", s, meta, attachments)
+    if entry.systems:
+        if res.status == "ok" and res.systems is None:
+            return _die(f"{args.paper}/{args.result}: registry declares systems.json but compute returned none")
+        write_json(out / "systems.json", res.systems or {})
+    summary = {"paper": args.paper, "result": args.result, "status": res.status, "message": res.message,
+               "values": dict(res.values), "units": dict(res.units), "provenance": prov}
+    if res.status == "failed":
+        # declared outputs must exist for the DAG to finish; empty logs say "failed" in their metadata
+        from replicate.core.result import Series
+        import numpy as np
+
+        for name in set(entry.logs) - names:
+            write_series(out / f"{name}.mcap", Series(name, np.zeros(0), {}), dict(meta_common, solver={}),
+                         attachments)
+    write_json(out / "summary.json", summary)
+    status = "ok" if res.status == "ok" else f"FAILED: {res.message}"
+    print(f"[{args.paper}/{args.result}] {status} ({elapsed:.2f} s)", file=sys.stderr)
+    return 0
+
+
+def cmd_figure(args) -> int:
+    from replicate import registry
+
+    figs = {f.name: f for p, f in registry.figures((args.paper,))}
+    if args.name not in figs:
+        return _die(f"unknown figure {args.paper}/{args.name} (known: {', '.join(sorted(figs))})")
+    fig = figs[args.name]
+    out_dir = Path(args.out) if args.out else ROOT / "figures" / args.paper
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results = Path(args.results) if args.results else ROOT / "results" / args.paper
+    module = importlib.import_module(f"replicate.{args.paper}.figures.{fig.module}")
+    module.plot(results, out_dir / f"{fig.name}.png", out_dir / f"{fig.name}.pdf")
+    print(f"[{args.paper}] figure {fig.name} written", file=sys.stderr)
+    return 0
+
+
+def cmd_check(args) -> int:
+    from replicate.check import check_result
+    from replicate.io.tables import write_json
+
+    res_dir = ROOT / "results" / args.paper / args.result
+    rows = check_result(args.paper, args.result, ROOT / "data" / args.paper / "published.yaml",
+                        res_dir / "summary.json")
+    out = Path(args.out) if args.out else res_dir / "check.json"
+    write_json(out, {"paper": args.paper, "result": args.result, "rows": rows})
+    counts = {s: sum(r["status"] == s for r in rows) for s in ("reproduced", "deviation", "failed", "missing")}
+    print(f"[{args.paper}/{args.result}] check: " + ", ".join(f"{v} {k}" for k, v in counts.items()),
+          file=sys.stderr)
+    return 0
+
+
+def cmd_validate(args) -> int:
+    from replicate.validate import validate_all
+
+    validate_all(Path(args.config), ROOT)
+    print("config and parameters are valid", file=sys.stderr)
+    return 0
+
+
+def cmd_diff(args) -> int:
+    from replicate.diff import main as diff_main
+
+    return diff_main(args)
+
+
+def cmd_report(args) -> int:
+    try:
+        report = importlib.import_module("replicate.report")
+    except ModuleNotFoundError:
+        return _die("the report is not built yet (replicate.report is missing)")
+    return report.main(args, ROOT)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m replicate", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    default_cfg = str(ROOT / "workflow" / "config.yaml")
+
+    c = sub.add_parser("compute", help="compute one result")
+    c.add_argument("paper")
+    c.add_argument("result")
+    c.add_argument("--config", default=default_cfg)
+    c.add_argument("--out", help="output directory (default results/<paper>/<result>)")
+    c.set_defaults(func=cmd_compute)
+
+    f = sub.add_parser("figure", help="draw one figure from saved results")
+    f.add_argument("paper")
+    f.add_argument("name")
+    f.add_argument("--results", help="results/<paper> directory to read")
+    f.add_argument("--out", help="output directory (default figures/<paper>)")
+    f.set_defaults(func=cmd_figure)
+
+    k = sub.add_parser("check", help="compare a summary with published.yaml")
+    k.add_argument("paper")
+    k.add_argument("result")
+    k.add_argument("--out")
+    k.set_defaults(func=cmd_check)
+
+    v = sub.add_parser("validate", help="validate config and parameter files")
+    v.add_argument("--config", default=default_cfg)
+    v.set_defaults(func=cmd_validate)
+
+    d = sub.add_parser("diff", help="compare two MCAP files, results trees or reports")
+    d.add_argument("a")
+    d.add_argument("b")
+    d.add_argument("--rtol", type=float, default=1e-9)
+    d.add_argument("--atol", type=float, default=1e-12)
+    d.add_argument("--json", action="store_true", help="machine-readable output")
+    d.set_defaults(func=cmd_diff)
+
+    r = sub.add_parser("report", help="the replication report")
+    r.add_argument("--json", action="store_true", help="print report.json rows as JSON")
+    r.add_argument("--check", action="store_true", help="exit 1 if any row is 'failed'")
+    r.add_argument("--build", action="store_true", help="(re)write results/report.{json,md,html}")
+    r.set_defaults(func=cmd_report)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    from replicate.check import PublishedError
+    from replicate.io.mcaplog import LogError
+    from replicate.io.tables import SummaryError
+    from replicate.params import ParameterError
+    from replicate.registry import UnknownResult
+
+    try:
+        return args.func(args)
+    except (ParameterError, PublishedError, SummaryError, LogError, UnknownResult) as exc:
+        return _die(str(exc))
+    except KeyboardInterrupt:
+        return 130

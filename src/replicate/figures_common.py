@@ -1,0 +1,52 @@
+"""Shared figure helpers: a fixed style and byte-deterministic PNG/PDF output.
+
+Figure modules (``replicate.<paper>.figures.<name>``) import only this, numpy and the
+readers in :mod:`replicate.io`: no solver imports, so a plot rule starts fast.
+"""
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+__all__ = ["pyplot", "save"]
+
+STYLE = {
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+    "font.size": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "lines.linewidth": 1.3,
+    "pdf.compression": 9,
+    "svg.hashsalt": "replicate",
+}
+
+
+def pyplot():
+    """matplotlib.pyplot on the Agg backend with the house style."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update(STYLE)
+    return plt
+
+
+def save(fig, png, pdf) -> None:
+    """Save ``fig`` to PNG and PDF without timestamps or version strings, atomically."""
+    from replicate.io.mcaplog import atomic_write_bytes
+
+    for path, fmt, meta in (
+        (png, "png", {"Software": None}),
+        (pdf, "pdf", {"Creator": None, "Producer": None, "CreationDate": None, "ModDate": None}),
+    ):
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, metadata=meta, bbox_inches="tight")
+        atomic_write_bytes(Path(path), buf.getvalue())
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)

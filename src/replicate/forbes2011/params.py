@@ -1,0 +1,6 @@
+"""Parameters of this paper (placeholder until the paper's package lands)."""
+
+
+def validate(data_dir):
+    """Load every parameter file of this paper through its dataclasses (raises ParameterError)."""
+    return None

@@ -1,0 +1,61 @@
+"""JSON summaries of scalar results (DESIGN.md, File formats: ``summary.json``)."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from replicate.io.mcaplog import atomic_write_bytes
+
+__all__ = ["SummaryError", "jsonable", "write_json", "read_summary"]
+
+
+class SummaryError(ValueError):
+    """A malformed or unreadable summary.json."""
+
+
+def jsonable(x: Any) -> Any:
+    """Plain JSON value: numpy to Python, complex to [re, im], non-finite to None."""
+    if isinstance(x, dict):
+        return {str(k): jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return jsonable(x.tolist())
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    if isinstance(x, (int, np.integer)):
+        return int(x)
+    if isinstance(x, (complex, np.complexfloating)):
+        return [jsonable(x.real), jsonable(x.imag)]
+    if isinstance(x, (float, np.floating)):
+        return float(x) if math.isfinite(x) else None
+    return x
+
+
+def write_json(path, obj) -> None:
+    """Write ``obj`` as sorted, indented JSON, atomically."""
+    text = json.dumps(jsonable(obj), indent=2, sort_keys=True, allow_nan=False) + "\n"
+    atomic_write_bytes(Path(path), text.encode())
+
+
+def read_summary(path) -> dict:
+    """Read a ``summary.json`` and check its shape; one-line :class:`SummaryError` if bad."""
+    path = Path(path)
+    try:
+        obj = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise SummaryError(f"{path}: no such file") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise SummaryError(f"{path}: not valid JSON ({exc})") from None
+    if not isinstance(obj, dict):
+        raise SummaryError(f"{path}: top level must be an object")
+    for key, kind in (("paper", str), ("result", str), ("status", str), ("values", dict), ("units", dict)):
+        if not isinstance(obj.get(key), kind):
+            raise SummaryError(f"{path}: key '{key}' missing or not a {kind.__name__}")
+    if obj["status"] not in ("ok", "failed"):
+        raise SummaryError(f"{path}: key 'status' must be 'ok' or 'failed', not {obj['status']!r}")
+    return obj

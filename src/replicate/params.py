@@ -1,0 +1,117 @@
+"""Loading and validating ``data/<paper>/*.yaml`` (published parameters and choices).
+
+Parameter files hold each value with its source::
+
+    J1: {value: 0.508e-3, unit: kg m^2, source: "Table 1 (0.508 g m^2)"}
+
+:func:`load_yaml` rejects duplicate keys and YAML errors with one-line messages;
+:func:`get` reads one value and checks its type and range, naming file and key.
+Each paper's ``params.py`` builds frozen dataclasses from these.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+__all__ = ["ParameterError", "load_yaml", "get", "check_keys", "DATA_ROOT"]
+
+#: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
+DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
+
+
+class ParameterError(ValueError):
+    """Bad parameter or config input: one line naming file, key and problem."""
+
+
+def _loader():
+    import yaml
+
+    class UniqueKeyLoader(yaml.SafeLoader):
+        pass
+
+    def construct_mapping(loader, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = loader.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise ParameterError(f"duplicate key '{key}' (line {key_node.start_mark.line + 1})")
+            seen.add(key)
+        return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
+
+    UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct_mapping)
+    return UniqueKeyLoader
+
+
+def load_yaml(path) -> Any:
+    """Parse a YAML file strictly: duplicate keys, syntax errors and empty files are errors."""
+    import yaml
+
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ParameterError(f"{path}: no such file") from None
+    except UnicodeDecodeError:
+        raise ParameterError(f"{path}: not UTF-8 text") from None
+    if not text.strip():
+        raise ParameterError(f"{path}: file is empty")
+    try:
+        return yaml.load(text, Loader=_loader())  # noqa: S506 (SafeLoader subclass)
+    except ParameterError as exc:
+        raise ParameterError(f"{path}: {exc}") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ParameterError(f"{path}: YAML syntax error{where}: {problem}") from None
+
+
+def check_keys(doc: dict, allowed, path, where: str = "") -> None:
+    """Reject unknown keys."""
+    if not isinstance(doc, dict):
+        raise ParameterError(f"{path}: {where or 'top level'} must be a mapping")
+    unknown = sorted(set(doc) - set(allowed))
+    if unknown:
+        raise ParameterError(f"{path}: unknown key '{where + '.' if where else ''}{unknown[0]}'"
+                             f" (allowed: {', '.join(sorted(allowed))})")
+
+
+def get(doc: dict, key: str, path, *, kind=float, positive=False, nonnegative=False, lo=None, hi=None,
+        unit: str | None = None) -> Any:
+    """One parameter from ``doc[key]`` (a bare value or ``{value:, unit:, source:}``).
+
+    Raises :class:`ParameterError` naming file and key for a missing key, a wrong type,
+    NaN/inf, a value out of range, or a unit that differs from ``unit``.
+    """
+    if not isinstance(doc, dict) or key not in doc:
+        raise ParameterError(f"{path}: missing required key '{key}'")
+    node = doc[key]
+    if isinstance(node, dict):
+        if "value" not in node:
+            raise ParameterError(f"{path}: key '{key}' has no 'value'")
+        if unit is not None and node.get("unit", unit) != unit:
+            raise ParameterError(f"{path}: key '{key}' has unit {node.get('unit')!r}, expected {unit!r}")
+        value = node["value"]
+    else:
+        value = node
+    if kind is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ParameterError(f"{path}: key '{key}' must be a number, got {type(value).__name__} {value!r}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise ParameterError(f"{path}: key '{key}' must be finite, got {value}")
+        if positive and not value > 0:
+            raise ParameterError(f"{path}: key '{key}' must be positive, got {value}")
+        if nonnegative and value < 0:
+            raise ParameterError(f"{path}: key '{key}' must be non-negative, got {value}")
+        if lo is not None and value < lo or hi is not None and value > hi:
+            raise ParameterError(f"{path}: key '{key}' must lie in [{lo}, {hi}], got {value}")
+    elif kind is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ParameterError(f"{path}: key '{key}' must be an integer, got {value!r}")
+        if positive and value <= 0 or lo is not None and value < lo or hi is not None and value > hi:
+            raise ParameterError(f"{path}: key '{key}' out of range, got {value}")
+    elif not isinstance(value, kind):
+        raise ParameterError(f"{path}: key '{key}' must be {kind.__name__}, got {type(value).__name__}")
+    return value

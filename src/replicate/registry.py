@@ -1,0 +1,97 @@
+"""The one list of (paper, result) that the Snakemake DAG expands.
+
+Adding an :class:`Entry` to a paper's ``RESULTS`` (in ``replicate/<paper>/__init__.py``)
+adds its compute, check and figure rules to the DAG. This module imports nothing heavy:
+the Snakefile reads it at DAG-build time.
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+
+__all__ = ["Entry", "Figure", "PAPERS", "entries", "entry", "figures", "UnknownResult"]
+
+PAPERS = ("damaren2000", "forbes2011", "forbes2012")
+
+
+class UnknownResult(KeyError):
+    def __str__(self):  # KeyError quotes its message; a one-line error reads better
+        return str(self.args[0])
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One figure: ``figures/<paper>/<name>.{png,pdf}`` drawn by
+    ``replicate.<paper>.figures.<module>.plot(inputs, out_png, out_pdf)`` from the saved
+    outputs of the results it names (never by recomputing)."""
+
+    name: str
+    module: str
+    results: tuple[str, ...]
+    caption: str = ""
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One result of one paper.
+
+    Parameters
+    ----------
+    paper, result : str
+        ``results/<paper>/<result>/``; ``replicate.<paper>.<result>.compute(config)``.
+    logs : tuple of str
+        MCAP file stems the result writes (each a :class:`~replicate.core.result.Series`).
+    data : tuple of str
+        Files under ``data/<paper>/`` the computation reads (rule inputs).
+    code : tuple of str
+        Modules under ``src/replicate/`` it depends on besides its own, ``core/`` and ``io/``.
+    systems : bool
+        Whether it writes ``systems.json``.
+    figures : tuple of Figure
+    module_name : str
+        Module under ``replicate.<paper>`` holding ``compute``, when it is not named after
+        the result (e.g. the ``model`` result of a paper whose ``model.py`` is the pure
+        dynamics).
+    """
+
+    paper: str
+    result: str
+    logs: tuple[str, ...] = ()
+    data: tuple[str, ...] = ("parameters.yaml",)
+    code: tuple[str, ...] = ()
+    systems: bool = False
+    figures: tuple[Figure, ...] = field(default_factory=tuple)
+    module_name: str = ""
+
+    @property
+    def module(self) -> str:
+        return f"replicate.{self.paper}.{self.module_name or self.result}"
+
+
+def entries(papers=PAPERS) -> list[Entry]:
+    """Every registered result of the given papers, in registry order."""
+    out = []
+    for paper in papers:
+        if paper not in PAPERS:
+            raise UnknownResult(f"unknown paper {paper!r} (known: {', '.join(PAPERS)})")
+        out.extend(importlib.import_module(f"replicate.{paper}").RESULTS)
+    return out
+
+
+def entry(paper: str, result: str) -> Entry:
+    for e in entries((paper,)):
+        if e.result == result:
+            return e
+    known = ", ".join(e.result for e in entries((paper,)))
+    raise UnknownResult(f"unknown result {paper}/{result} (known: {known})")
+
+
+def figures(papers=PAPERS) -> list[tuple[str, Figure]]:
+    """``(paper, Figure)`` for every figure of the given papers (deduplicated by name)."""
+    seen, out = set(), []
+    for e in entries(papers):
+        for f in e.figures:
+            if (e.paper, f.name) not in seen:
+                seen.add((e.paper, f.name))
+                out.append((e.paper, f))
+    return out

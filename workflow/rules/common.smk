@@ -1,0 +1,80 @@
+# Targets from the package registry (src/replicate/registry.py), input lists, and the
+# DAG-build-time validation of config and parameters (bad input stops here, before any job).
+import json
+import os
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(workflow.basedir) / "src"))
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    [str(Path(workflow.basedir) / "src")] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+)
+
+from replicate import registry  # noqa: E402
+from replicate.params import ParameterError  # noqa: E402
+from replicate.validate import validate_all, validate_config  # noqa: E402
+
+PY = sys.executable
+
+try:
+    validate_config(config, "workflow/config.yaml")
+    validate_all("workflow/config.yaml", workflow.basedir)
+except ParameterError as exc:
+    sys.stderr.write(f"replicate: error: {exc}\n")
+    sys.exit(1)
+
+EXCLUDE = set(config.get("exclude", []))
+ENTRIES = [e for e in registry.entries(config["papers"]) if f"{e.paper}/{e.result}" not in EXCLUDE]
+SHARED_CODE = sorted(
+    str(p) for d in ("src/replicate/core", "src/replicate/io") for p in Path(d).glob("*.py")
+) + ["src/replicate/cli.py", "src/replicate/params.py"]
+
+
+def result_dir(e):
+    return f"results/{e.paper}/{e.result}"
+
+
+def result_outputs(e):
+    out = [f"{result_dir(e)}/summary.json"] + [f"{result_dir(e)}/{name}.mcap" for name in e.logs]
+    if e.systems:
+        out.append(f"{result_dir(e)}/systems.json")
+    return out
+
+
+def result_code(e):
+    pkg = Path("src/replicate") / e.paper
+    own = [pkg / f"{e.module_name or e.result}.py", pkg / "params.py", pkg / "model.py"]
+    own += [Path("src/replicate") / c for c in e.code]
+    return sorted({str(p) for p in own if p.is_file()}) + SHARED_CODE
+
+
+def result_data(e):
+    return [f"data/{e.paper}/{name}" for name in e.data]
+
+
+def result_options(e):
+    return json.dumps(config.get("options", {}).get(f"{e.paper}/{e.result}", {}), sort_keys=True)
+
+
+def figure_inputs(paper, fig):
+    by_name = {e.result: e for e in ENTRIES if e.paper == paper}
+    files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r])]
+    return files + [f"src/replicate/{paper}/figures/{fig.module}.py", "src/replicate/figures_common.py"]
+
+
+FIGURES = [(p, f) for p, f in registry.figures(config["papers"])
+           if all(f"{p}/{r}" not in EXCLUDE for r in f.results)]
+
+
+def all_targets():
+    targets = [f"{result_dir(e)}/check.json" for e in ENTRIES]
+    targets += [f"figures/{p}/{f.name}.{ext}" for p, f in FIGURES for ext in ("png", "pdf")]
+    targets += report_targets()
+    return targets
+
+
+def report_targets():
+    return ["results/report.json", "results/report.md", "results/report.html"] if REPORT else []
+
+
+REPORT = Path("src/replicate/report.py").is_file()

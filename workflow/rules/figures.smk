@@ -1,0 +1,19 @@
+# One rule per figure: figures/<paper>/<name>.{png,pdf}, drawn only from saved results,
+# so editing a figure module reruns that figure and nothing else.
+for paper, fig in FIGURES:
+
+    rule:
+        name:
+            f"figure_{paper}_{fig.name}"
+        input:
+            figure_inputs(paper, fig),
+        output:
+            png=f"figures/{paper}/{fig.name}.png",
+            pdf=f"figures/{paper}/{fig.name}.pdf",
+        log:
+            f"results/logs/{paper}/figure_{fig.name}.log",
+        params:
+            paper=paper,
+            name=fig.name,
+        shell:
+            "{PY} -m replicate figure {params.paper} {params.name} > {log} 2>&1"

@@ -1,0 +1,1 @@
+# The replication report (results/report.{json,md,html}); built by replicate.report.

@@ -1,0 +1,35 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: replicate workflow config
+description: What to build (workflow/config.yaml). Physics lives in data/<paper>/*.yaml.
+type: object
+additionalProperties: false
+required: [papers]
+properties:
+  papers:
+    description: Papers to build, in order.
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items:
+      type: string
+      enum: [damaren2000, forbes2011, forbes2012]
+  exclude:
+    description: Results to leave out, as "paper/result".
+    type: array
+    uniqueItems: true
+    items: {type: string, pattern: "^[a-z0-9]+/[a-z0-9_]+$"}
+  options:
+    description: Per-result options passed to compute(), keyed "paper/result".
+    type: object
+    propertyNames: {pattern: "^[a-z0-9]+/[a-z0-9_]+$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        periods: {type: integer, minimum: 1, maximum: 100, description: "trajectory periods to simulate"}
+        seed: {type: integer, minimum: 0, description: "numpy default_rng seed"}
+        n_samples: {type: integer, minimum: 1, maximum: 1000000}
+        n_shards: {type: integer, minimum: 1, maximum: 10000}
+        horizon: {type: number, exclusiveMinimum: 0, description: "simulation horizon [s]"}
+        grid_points: {type: integer, minimum: 10, maximum: 1000000}
+        max_modes: {type: integer, minimum: 1, maximum: 50}
