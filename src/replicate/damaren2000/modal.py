@@ -1,0 +1,68 @@
+"""Result ``model``: natural frequencies, modal data, mu* and the rigid-mode closed-loop
+eigenvalues of the PD law at mu = mu* (Damaren 2000, Sec. 5)."""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.result import Result, Series
+from replicate.damaren2000 import model
+from replicate.damaren2000.params import load
+
+__all__ = ["compute", "rigid_eigenvalues"]
+
+
+def rigid_eigenvalues(M_t: float, Kd: float, Lambda: float) -> np.ndarray:
+    """Roots of M_t s^2 + Kd s + Kd Lambda = 0: the rigid mode (eq. 25) under
+    f = -Kd (rho' + Lambda rho) when mu = mu* makes every vibration mode unobservable."""
+    return np.roots([M_t, Kd, Kd * Lambda])
+
+
+def compute(options, data_dir) -> Result:
+    P = load(data_dir)
+    a, c = P.apparatus, P.controller
+    w, Q = model.modes(a)
+    mu = a.mu_star
+    lam = rigid_eigenvalues(a.M_t, c.Kd, c.Lambda)
+    lam = lam[np.argsort(-lam.imag)]
+    # closed loop of the full (flexible, undamped) model at mu = mu*: the rigid pair is there too
+    Acl = model.pd_closed_loop(a, mu, c.Kd, c.Lambda)
+    ev = np.linalg.eigvals(Acl)
+    rigid_full = ev[np.argsort(np.abs(ev - lam[0]))[:1]]
+    M = model.mass_matrix(a)
+    # step of rho_d = 1 rad under f = -Kd (rho_mu' + Lambda (rho_mu - rho_d)) at mu = mu*
+    from scipy.linalg import expm
+
+    A, B, C = model.state_space(a, mu, friction=False)
+    b = B[:, 0] * c.Kd * c.Lambda
+    x_eq = -np.linalg.solve(Acl, b)
+    t = np.linspace(0.0, 1.0, 501)
+    dt = t[1] - t[0]
+    Phi = expm(Acl * dt)
+    X = np.empty((t.size, 6))
+    x = np.zeros(6)
+    for k in range(t.size):
+        X[k] = x
+        x = x_eq + Phi @ (x - x_eq)
+    y = X @ C.T
+    series = Series("rigid_step", t, {"outputs": {"rho_mu": y[:, 0], "rho_nc": y[:, 1], "rho_co": y[:, 2]}},
+                    units={"rho_mu": "rad", "rho_nc": "rad", "rho_co": "rad"},
+                    solver={"method": "exact matrix exponential", "dt": dt})
+    values = {
+        "mu_star": mu,
+        "natural_frequencies": w.tolist(),
+        "natural_frequencies_hz": (w / (2 * np.pi)).tolist(),
+        "rigid_eigenvalues": [[float(z.real), float(z.imag)] for z in lam],
+        "rigid_eigenvalues_full_model": [[float(z.real), float(z.imag)] for z in rigid_full],
+        "mode_shapes": Q.tolist(),
+        "modal_residues_at_mu_star": model.modal_residues(a, mu).tolist(),
+        "mu_passive_limits": [float(v) if np.isfinite(v) else None for v in model.mu_passive_limits(a)],
+        "mass_matrix": M.tolist(),
+        "mass_matrix_min_eig": float(np.linalg.eigvalsh(M).min()),
+        "M_t": a.M_t,
+    }
+    units = {"mu_star": "", "natural_frequencies": "rad/s", "natural_frequencies_hz": "Hz",
+             "rigid_eigenvalues": "rad/s ([re, im])", "rigid_eigenvalues_full_model": "rad/s ([re, im])",
+             "mode_shapes": "rad (mass-normalized)", "modal_residues_at_mu_star": "1/(kg m^2)",
+             "mu_passive_limits": "(null: never loses passivity)", "mass_matrix": "kg m^2",
+             "mass_matrix_min_eig": "kg m^2", "M_t": "kg m^2"}
+    return Result(values=values, units=units, series=(series,))

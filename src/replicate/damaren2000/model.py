@@ -1,0 +1,162 @@
+"""Pure dynamics of the three-disk torsional apparatus (Damaren 2000, Sec. 5).
+
+Generalized coordinates q = [q_r, q_e1, q_e2] = [theta1, theta2 - theta1, theta3 - theta2],
+input f = motor torque, so that eq. (1) M q'' + K q = B f holds with the matrices of
+eq. (40). Outputs: rho_co = theta1, rho_nc = theta3 = [1 1 1] q, and
+rho_mu = mu rho_nc + (1 - mu) rho_co (eq. 3 with C_r = 1, C_e = [1 1]).
+
+Arrays in, arrays out; no I/O.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.damaren2000.params import Apparatus
+
+__all__ = [
+    "mass_matrix", "stiffness_matrix", "input_matrix", "damping_matrix", "C_r", "C_e",
+    "output_rows", "natural_frequencies", "modes", "modal_residues", "mu_passive_limits",
+    "state_space", "pd_closed_loop", "sampled_pd_closed_loop", "spectral_abscissa",
+]
+
+C_r = np.array([1.0])
+C_e = np.array([1.0, 1.0])
+
+
+def mass_matrix(a: Apparatus) -> np.ndarray:
+    """M of eq. (40) [kg m^2]."""
+    J1, J2, J3 = a.J1, a.J2, a.J3
+    return np.array([[J1 + J2 + J3, J2 + J3, J3], [J2 + J3, J2 + J3, J3], [J3, J3, J3]])
+
+
+def stiffness_matrix(a: Apparatus) -> np.ndarray:
+    """K of eq. (40) [N m/rad]."""
+    return np.diag([0.0, a.k1, a.k2])
+
+
+def input_matrix() -> np.ndarray:
+    """B of eq. (40)."""
+    return np.array([[1.0], [0.0], [0.0]])
+
+
+def output_rows(mu: float) -> dict:
+    """Rows mapping q to rho_co, rho_nc and rho_mu."""
+    co = np.array([1.0, 0.0, 0.0])
+    nc = np.concatenate([C_r, C_e])
+    return {"rho_co": co, "rho_nc": nc, "rho_mu": mu * nc + (1 - mu) * co}
+
+
+def modes(a: Apparatus):
+    """Unconstrained vibration frequencies omega_alpha [rad/s] and mass-normalized mode
+    shapes q_alpha (eq. 4), flexible modes only, ascending."""
+    from scipy.linalg import eigh
+
+    w2, Q = eigh(stiffness_matrix(a), mass_matrix(a))
+    idx = np.argsort(w2)[1:]  # drop the rigid mode (w = 0)
+    Q = Q[:, idx]
+    Q = Q * np.sign(Q[0, :])  # sign convention: q_r,alpha > 0
+    return np.sqrt(np.clip(w2[idx], 0, None)), Q
+
+
+def natural_frequencies(a: Apparatus) -> np.ndarray:
+    """Flexible natural frequencies omega_alpha [rad/s]."""
+    return modes(a)[0]
+
+
+def damping_matrix(a: Apparatus) -> np.ndarray:
+    """Viscous damping: friction b1 on disk 1, b3 on disk 3 (in coordinates q), plus modal
+    damping zeta on the flexible modes [N m s/rad]."""
+    T1 = np.array([1.0, 0.0, 0.0])  # theta1 = T1 q
+    T3 = np.array([1.0, 1.0, 1.0])  # theta3 = T3 q
+    D = a.b1 * np.outer(T1, T1) + a.b3 * np.outer(T3, T3)
+    if a.zeta > 0:
+        w, Q = modes(a)
+        M = mass_matrix(a)
+        # D_modal = M Q diag(2 zeta w) Q^T M (mass-normalized modes)
+        D = D + M @ Q @ np.diag(2 * a.zeta * w) @ Q.T @ M
+    return D
+
+
+def modal_residues(a: Apparatus, mu: float) -> np.ndarray:
+    """c_alpha b_alpha of eqs. (9)-(10) for each flexible mode (SISO)."""
+    _, Q = modes(a)
+    b = C_r @ Q[:1, :]
+    c = b + mu * (C_e @ Q[1:, :])
+    return (c * b).ravel()
+
+
+def mu_passive_limits(a: Apparatus) -> np.ndarray:
+    """For each flexible mode, the mu at which its residue c_alpha b_alpha changes sign:
+    the mode is passive (residue >= 0) for mu below it (inf if it never changes sign)."""
+    _, Q = modes(a)
+    b = (C_r @ Q[:1, :]).ravel()
+    e = (C_e @ Q[1:, :]).ravel()
+    with np.errstate(divide="ignore"):
+        lim = np.where(b * e < 0, -b / e, np.inf)
+    return lim
+
+
+def state_space(a: Apparatus, mu: float, *, friction: bool = True):
+    """x = [q, q'] continuous-time model with input f and outputs [rho_mu, rho_nc, rho_co].
+
+    Returns A, B, C (C rows: rho_mu, rho_nc, rho_co, acting on x)."""
+    M, K, B = mass_matrix(a), stiffness_matrix(a), input_matrix()
+    D = damping_matrix(a) if friction else np.zeros((3, 3))
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((3, 3)), np.eye(3)], [-Minv @ K, -Minv @ D]])
+    Bx = np.vstack([np.zeros((3, 1)), Minv @ B])
+    rows = output_rows(mu)
+    C = np.vstack([np.concatenate([rows[k], np.zeros(3)]) for k in ("rho_mu", "rho_nc", "rho_co")])
+    return A, Bx, C
+
+
+def pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, a_hat: float = 0.0) -> np.ndarray:
+    """Continuous-time closed loop of f = -(Kd + a_hat Lambda) rho_mu' - Kd Lambda rho_mu.
+
+    This is eq. (41) with rho_d = 0 linearized about a constant estimate a_hat (the
+    adaptation term is second order in the state); a_hat = 0 is the PD law of Sec. 5.
+    """
+    A, B, C = state_space(a, mu, friction=False)
+    r = C[0, :3]
+    Kx = np.concatenate([Kd * Lambda * r, (Kd + a_hat * Lambda) * r])
+    return A - B @ Kx[None, :]
+
+
+def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts: float,
+                           a_hat: float = 0.0, delay: int = 0) -> np.ndarray:
+    """Discrete closed loop of the sampled law of Sec. 5: plant under zero-order hold at
+    Ts (exact discretization), rate by simple differencing
+    rho_mu'[k] ~ (rho_mu[k] - rho_mu[k-1]) / Ts, and ``delay`` samples of computation.
+
+    State z[k] = [x[k], rho_mu[k-1], f[k-1], ..., f[k-delay]].
+    """
+    from scipy.linalg import expm
+
+    A, B, C = state_space(a, mu, friction=False)
+    n = A.shape[0]
+    E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * Ts)
+    Ad, Bd = E[:n, :n], E[:n, n:]
+    r = C[0]  # rho_mu = r x
+    kp, kv = Kd * Lambda, Kd + a_hat * Lambda
+    # f_cmd[k] = -kp r x[k] - kv (r x[k] - p[k]) / Ts,  p[k] = rho_mu[k-1]
+    Fx = -(kp + kv / Ts) * r
+    Fp = kv / Ts
+    N = n + 1 + delay
+    Z = np.zeros((N, N))
+    if delay == 0:
+        Z[:n, :n] = Ad + Bd @ Fx[None, :]
+        Z[:n, n] = Bd[:, 0] * Fp
+    else:
+        Z[:n, :n] = Ad
+        Z[:n, n + delay] = Bd[:, 0]  # oldest command acts now
+        Z[n + 1, :n] = Fx
+        Z[n + 1, n] = Fp
+        for j in range(1, delay):
+            Z[n + 1 + j, n + j] = 1.0
+    Z[n, :n] = r  # p[k+1] = rho_mu[k]
+    return Z
+
+
+def spectral_abscissa(A: np.ndarray) -> float:
+    """max Re(eig(A)) (continuous-time stability margin)."""
+    return float(np.max(np.linalg.eigvals(A).real))

@@ -1,0 +1,166 @@
+"""Published parameters of the torsional apparatus (Table 1, Sec. 5, Table 2) as frozen
+dataclasses, loaded from ``data/damaren2000/parameters.yaml``.
+
+Constructors validate: a negative inertia, a zero stiffness or a NaN stops with a
+one-line :class:`~replicate.params.ParameterError` naming file and key.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from replicate.params import ParameterError, check_keys, get, load_yaml
+
+__all__ = ["Apparatus", "Controller", "Trajectory", "Choices", "Params", "load", "validate"]
+
+G_M2 = 1e-3  # g m^2 -> kg m^2
+
+
+@dataclass(frozen=True)
+class Apparatus:
+    """Three disks on two torsional wires.
+
+    J1, J2, J3 : Disk inertias [kg m^2]; k1, k2 : wire stiffnesses [N m/rad];
+    b1, b3 : viscous friction on disks 1 and 3 [N m s/rad]; zeta : modal damping ratio [-].
+    """
+
+    J1: float
+    J2: float
+    J3: float
+    k1: float
+    k2: float
+    b1: float = 0.0
+    b3: float = 0.0
+    zeta: float = 0.0
+
+    def __post_init__(self):
+        for name in ("J1", "J2", "J3", "k1", "k2"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"apparatus: '{name}' must be positive and finite, got {v}")
+        for name in ("b1", "b3", "zeta"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise ParameterError(f"apparatus: '{name}' must be non-negative and finite, got {v}")
+
+    @property
+    def M_nc(self) -> float:
+        """Noncollocated mass M_nc = J3 [kg m^2] (Sec. 5)."""
+        return self.J3
+
+    @property
+    def M_co(self) -> float:
+        """Collocated mass M_co = J1 + J2 [kg m^2] (Sec. 5)."""
+        return self.J1 + self.J2
+
+    @property
+    def M_t(self) -> float:
+        """Total inertia M_t = M_nc + M_co [kg m^2], eq. (17)."""
+        return self.J1 + self.J2 + self.J3
+
+    @property
+    def mu_star(self) -> float:
+        """mu* = M_nc / (M_nc + M_co), eq. (21)."""
+        return self.M_nc / self.M_t
+
+
+@dataclass(frozen=True)
+class Controller:
+    """PD / adaptive law of Sec. 5: Kd [N m s/rad], Lambda [1/s], Ts [s],
+    Gamma [kg m^2 s^2], encoder resolution [counts/rev], computational delay [samples]."""
+
+    Kd: float
+    Lambda: float
+    Ts: float
+    Gamma: float
+    encoder_counts: int
+    delay_samples: int = 0
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Quintic 0 -> amplitude in T, back to 0 in T, period 2T (Sec. 5)."""
+
+    amplitude: float
+    T: float
+
+
+@dataclass(frozen=True)
+class Choices:
+    a_hat_linearization: str
+
+
+@dataclass(frozen=True)
+class Params:
+    apparatus: Apparatus
+    controller: Controller
+    trajectory: Trajectory
+    choices: Choices
+    table2: tuple  # of Apparatus, one per Table 2 row
+
+    def with_inertias(self, J1, J2, J3) -> Apparatus:
+        return replace(self.apparatus, J1=J1, J2=J2, J3=J3)
+
+
+def _section(doc, key, path, allowed):
+    if key not in doc:
+        raise ParameterError(f"{path}: missing required key '{key}'")
+    check_keys(doc[key], allowed, path, key)
+    return doc[key]
+
+
+def load(data_dir) -> Params:
+    """Load and validate ``parameters.yaml`` from ``data_dir``."""
+    path = Path(data_dir) / "parameters.yaml"
+    doc = load_yaml(path)
+    check_keys(doc, ("apparatus", "controller", "trajectory", "choices", "table2_configurations"), path)
+    a = _section(doc, "apparatus", path, ("J1", "J2", "J3", "k1", "k2"))
+    c = _section(doc, "controller", path, ("Kd", "Lambda", "Ts", "Gamma", "encoder_counts"))
+    t = _section(doc, "trajectory", path, ("amplitude", "T"))
+    ch = _section(doc, "choices", path, ("delay_samples", "a_hat_linearization", "friction_b1", "friction_b3",
+                                         "modal_damping"))
+    names = {id(a): "apparatus", id(c): "controller", id(t): "trajectory", id(ch): "choices"}
+
+    def kw(sec, name, **k):
+        return get(sec, name, f"{path}: {names[id(sec)]}", **k)
+
+    inertia = {n: kw(a, n, positive=True, unit="kg m^2") for n in ("J1", "J2", "J3")}
+    stiff = {n: kw(a, n, positive=True, unit="N m/rad") for n in ("k1", "k2")}
+    b1 = kw(ch, "friction_b1", nonnegative=True)
+    b3 = kw(ch, "friction_b3", nonnegative=True)
+    zeta = kw(ch, "modal_damping", lo=0.0, hi=1.0)
+    apparatus = Apparatus(**inertia, **stiff, b1=b1, b3=b3, zeta=zeta)
+    delay = get(ch, "delay_samples", f"{path}: choices", kind=int, lo=0, hi=10)
+    controller = Controller(
+        Kd=kw(c, "Kd", positive=True), Lambda=kw(c, "Lambda", positive=True), Ts=kw(c, "Ts", positive=True),
+        Gamma=kw(c, "Gamma", positive=True),
+        encoder_counts=get(c, "encoder_counts", f"{path}: controller", kind=int, positive=True),
+        delay_samples=delay)
+    trajectory = Trajectory(amplitude=kw(t, "amplitude", positive=True), T=kw(t, "T", positive=True))
+    lin = get(ch, "a_hat_linearization", f"{path}: choices", kind=str)
+    if lin not in ("converged", "zero"):
+        raise ParameterError(f"{path}: key 'choices.a_hat_linearization' must be 'converged' or 'zero', got {lin!r}")
+    rows_doc = doc["table2_configurations"]
+    check_keys(rows_doc, ("source", "unit", "rows"), path, "table2_configurations")
+    rows = rows_doc.get("rows")
+    if not isinstance(rows, list) or not rows:
+        raise ParameterError(f"{path}: key 'table2_configurations.rows' must be a non-empty list")
+    table2 = []
+    for i, row in enumerate(rows):
+        if not (isinstance(row, list) and len(row) == 3 and all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0 for v in row)):
+            raise ParameterError(f"{path}: key 'table2_configurations.rows[{i}]' must be three positive inertias "
+                                 f"[g m^2], got {row!r}")
+        table2.append(Apparatus(row[0] * G_M2, row[1] * G_M2, row[2] * G_M2, stiff["k1"], stiff["k2"]))
+    return Params(apparatus, controller, trajectory, Choices(lin), tuple(table2))
+
+
+def validate(data_dir) -> Params:
+    """What the Snakefile calls at DAG-build time."""
+    try:
+        return load(data_dir)
+    except ParameterError as exc:
+        msg = str(exc)
+        path = str(Path(data_dir) / "parameters.yaml")
+        raise ParameterError(msg if msg.startswith(path) or msg.startswith(str(data_dir)) else f"{path}: {msg}") from None
