@@ -3,6 +3,9 @@
 from snakemake.utils import validate
 
 
+include: "workflow/rules/preflight.smk"
+
+
 configfile: "workflow/config.yaml"
 
 

@@ -20,6 +20,10 @@ __all__ = ["ParameterError", "load_yaml", "get", "check_keys", "DATA_ROOT"]
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
 
 
+#: fields of a ``{value:, unit:, source:}`` parameter node
+NODE_KEYS = frozenset({"value", "unit", "source", "reason", "sensitivity", "printed", "note", "evidence"})
+
+
 class ParameterError(ValueError):
     """Bad parameter or config input: one line naming file, key and problem."""
 
@@ -90,6 +94,10 @@ def get(doc: dict, key: str, path, *, kind=float, positive=False, nonnegative=Fa
     if isinstance(node, dict):
         if "value" not in node:
             raise ParameterError(f"{path}: key '{key}' has no 'value'")
+        extra = sorted(set(map(str, node)) - NODE_KEYS)
+        if extra:  # e.g. a misspelt 'unit' would silently drop the unit check
+            raise ParameterError(f"{path}: key '{key}' has unknown field '{extra[0]}' "
+                                 f"(allowed: {', '.join(sorted(NODE_KEYS))})")
         if unit is not None and node.get("unit", unit) != unit:
             raise ParameterError(f"{path}: key '{key}' has unit {node.get('unit')!r}, expected {unit!r}")
         value = node["value"]

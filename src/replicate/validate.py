@@ -12,18 +12,24 @@ from pathlib import Path
 
 from replicate.params import ParameterError, load_yaml
 
-__all__ = ["load_config", "validate_config", "validate_all", "SCHEMA"]
+__all__ = ["load_config", "validate_config", "validate_all", "validate_params", "validate_workflow", "SCHEMA"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
 
 
-def validate_config(cfg, path, schema_path=SCHEMA) -> dict:
-    """Check a config mapping against the schema; one-line error naming the key."""
+def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> dict:
+    """Check a config mapping against the schema; one-line error naming the key.
+
+    ``partial=True`` checks an overlay (a ``--configfile`` that extends the main config):
+    every key it has must be valid, but required keys may be missing.
+    """
     import jsonschema
 
     from replicate import registry
 
     schema = load_yaml(schema_path)
+    if partial:
+        schema = {k: v for k, v in schema.items() if k != "required"}
     if not isinstance(cfg, dict):
         raise ParameterError(f"{path}: top level must be a mapping, got {type(cfg).__name__}")
     validator = jsonschema.Draft202012Validator(schema)
@@ -45,10 +51,44 @@ def load_config(path) -> dict:
     return validate_config(load_yaml(path), path)
 
 
-def validate_all(config_path, root) -> dict:
-    """Validate the config and every enabled paper's parameters; returns the config."""
-    cfg = load_config(config_path)
+def validate_params(cfg, root) -> None:
+    """Load every enabled paper's parameter files through its dataclasses."""
     for paper in cfg["papers"]:
         params = importlib.import_module(f"replicate.{paper}.params")
         params.validate(Path(root) / "data" / paper)
+
+
+def validate_all(config_path, root) -> dict:
+    """Validate the config and every enabled paper's parameters; returns the config."""
+    cfg = load_config(config_path)
+    validate_params(cfg, root)
+    return cfg
+
+
+def validate_workflow(cfg, config_files, root, overrides=None) -> dict:
+    """What the Snakefile runs at DAG-build time (``workflow/rules/common.smk``).
+
+    Each config file is re-read strictly (duplicate keys, which Snakemake's own loader
+    accepts silently, are errors) and checked on its own, so an error names the file it
+    is in; then the merged ``cfg`` (files plus ``--config``) is checked against the full
+    schema, and every enabled paper's parameters are loaded.
+
+    Parameters
+    ----------
+    cfg : dict
+        Snakemake's merged ``config``.
+    config_files : sequence of path-like
+        ``workflow.configfiles``: the ``--configfile`` overlays and ``workflow/config.yaml``.
+    root : path-like
+        The workflow directory (holds ``data/``).
+    overrides : dict, optional
+        The command line's ``--config key=value`` settings (checked on their own first).
+    """
+    files = [str(f) for f in config_files]
+    for f in files:
+        validate_config(load_yaml(f), f, partial=True)  # relative to the working directory, as Snakemake reads it
+    if overrides:
+        validate_config(dict(overrides), "--config", partial=True)
+    validate_config(cfg, " + ".join(files) if files else "config")
+    validate_params(cfg, root)
     return cfg

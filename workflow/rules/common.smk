@@ -12,13 +12,15 @@ os.environ["PYTHONPATH"] = os.pathsep.join(
 
 from replicate import registry  # noqa: E402
 from replicate.params import ParameterError  # noqa: E402
-from replicate.validate import validate_all, validate_config  # noqa: E402
+from replicate.validate import validate_workflow  # noqa: E402
 
 PY = sys.executable
 
 try:
-    validate_config(config, "workflow/config.yaml")
-    validate_all("workflow/config.yaml", workflow.basedir)
+    # every config file (workflow/config.yaml and --configfile overlays), the merged config,
+    # and every enabled paper's parameters: one line naming file, key and problem
+    validate_workflow(config, workflow.configfiles, os.path.relpath(workflow.basedir),
+                      overrides=workflow.config_settings.config)
 except ParameterError as exc:
     sys.stderr.write(f"replicate: error: {exc}\n")
     sys.exit(1)

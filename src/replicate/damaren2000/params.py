@@ -127,22 +127,23 @@ def load(data_dir) -> Params:
 
     inertia = {n: kw(a, n, positive=True, unit="kg m^2") for n in ("J1", "J2", "J3")}
     stiff = {n: kw(a, n, positive=True, unit="N m/rad") for n in ("k1", "k2")}
-    b1 = kw(ch, "friction_b1", nonnegative=True)
-    b3 = kw(ch, "friction_b3", nonnegative=True)
-    zeta = kw(ch, "modal_damping", lo=0.0, hi=1.0)
+    b1 = kw(ch, "friction_b1", nonnegative=True, unit="N m s/rad")
+    b3 = kw(ch, "friction_b3", nonnegative=True, unit="N m s/rad")
+    zeta = kw(ch, "modal_damping", lo=0.0, hi=1.0, unit="")
     apparatus = Apparatus(**inertia, **stiff, b1=b1, b3=b3, zeta=zeta)
-    delay = get(ch, "delay_samples", f"{path}: choices", kind=int, lo=0, hi=10)
+    delay = get(ch, "delay_samples", f"{path}: choices", kind=int, lo=0, hi=10, unit="samples")
     controller = Controller(
-        Kd=kw(c, "Kd", positive=True), Lambda=kw(c, "Lambda", positive=True), Ts=kw(c, "Ts", positive=True),
-        Gamma=kw(c, "Gamma", positive=True),
-        encoder_counts=get(c, "encoder_counts", f"{path}: controller", kind=int, positive=True),
+        Kd=kw(c, "Kd", positive=True, unit="N m s/rad"), Lambda=kw(c, "Lambda", positive=True, unit="1/s"),
+        Ts=kw(c, "Ts", positive=True, unit="s"), Gamma=kw(c, "Gamma", positive=True, unit="kg m^2 s^2"),
+        encoder_counts=get(c, "encoder_counts", f"{path}: controller", kind=int, positive=True, unit="counts/rev"),
         delay_samples=delay)
-    trajectory = Trajectory(amplitude=kw(t, "amplitude", positive=True), T=kw(t, "T", positive=True))
+    trajectory = Trajectory(amplitude=kw(t, "amplitude", positive=True, unit="rad"), T=kw(t, "T", positive=True, unit="s"))
     lin = get(ch, "a_hat_linearization", f"{path}: choices", kind=str)
     if lin not in ("converged", "zero"):
         raise ParameterError(f"{path}: key 'choices.a_hat_linearization' must be 'converged' or 'zero', got {lin!r}")
-    rows_doc = doc["table2_configurations"]
-    check_keys(rows_doc, ("source", "unit", "rows"), path, "table2_configurations")
+    rows_doc = _section(doc, "table2_configurations", path, ("source", "unit", "rows"))
+    if rows_doc.get("unit") != "g m^2":  # rows are converted from g m^2 below
+        raise ParameterError(f"{path}: key 'table2_configurations.unit' must be 'g m^2', got {rows_doc.get('unit')!r}")
     rows = rows_doc.get("rows")
     if not isinstance(rows, list) or not rows:
         raise ParameterError(f"{path}: key 'table2_configurations.rows' must be a non-empty list")
