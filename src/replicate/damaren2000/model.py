@@ -16,7 +16,8 @@ from replicate.damaren2000.params import Apparatus
 __all__ = [
     "mass_matrix", "stiffness_matrix", "input_matrix", "damping_matrix", "C_r", "C_e",
     "output_rows", "natural_frequencies", "modes", "modal_residues", "mu_passive_limits",
-    "state_space", "pd_closed_loop", "sampled_pd_closed_loop", "spectral_abscissa",
+    "state_space", "pd_closed_loop", "discretize", "sampled_loop_matrix", "sampled_pd_closed_loop",
+    "spectral_abscissa",
 ]
 
 C_r = np.array([1.0])
@@ -63,13 +64,16 @@ def natural_frequencies(a: Apparatus) -> np.ndarray:
     return modes(a)[0]
 
 
-def damping_matrix(a: Apparatus) -> np.ndarray:
-    """Viscous damping: friction b1 on disk 1, b3 on disk 3 (in coordinates q), plus modal
-    damping zeta on the flexible modes [N m s/rad]."""
+def damping_matrix(a: Apparatus, *, friction: bool = True, modal: bool = True) -> np.ndarray:
+    """Viscous damping [N m s/rad]: friction b1 on disk 1 and b3 on disk 3 (in coordinates
+    q), and modal damping zeta on the flexible modes (mass-normalized modes, so the rigid
+    mode is untouched)."""
     T1 = np.array([1.0, 0.0, 0.0])  # theta1 = T1 q
     T3 = np.array([1.0, 1.0, 1.0])  # theta3 = T3 q
-    D = a.b1 * np.outer(T1, T1) + a.b3 * np.outer(T3, T3)
-    if a.zeta > 0:
+    D = np.zeros((3, 3))
+    if friction:
+        D = D + a.b1 * np.outer(T1, T1) + a.b3 * np.outer(T3, T3)
+    if modal and a.zeta > 0:
         w, Q = modes(a)
         M = mass_matrix(a)
         # D_modal = M Q diag(2 zeta w) Q^T M (mass-normalized modes)
@@ -96,12 +100,13 @@ def mu_passive_limits(a: Apparatus) -> np.ndarray:
     return lim
 
 
-def state_space(a: Apparatus, mu: float, *, friction: bool = True):
+def state_space(a: Apparatus, mu: float, *, friction: bool = True, modal: bool = True):
     """x = [q, q'] continuous-time model with input f and outputs [rho_mu, rho_nc, rho_co].
 
+    ``friction`` includes b1, b3; ``modal`` includes the modal damping zeta.
     Returns A, B, C (C rows: rho_mu, rho_nc, rho_co, acting on x)."""
     M, K, B = mass_matrix(a), stiffness_matrix(a), input_matrix()
-    D = damping_matrix(a) if friction else np.zeros((3, 3))
+    D = damping_matrix(a, friction=friction, modal=modal)
     Minv = np.linalg.inv(M)
     A = np.block([[np.zeros((3, 3)), np.eye(3)], [-Minv @ K, -Minv @ D]])
     Bx = np.vstack([np.zeros((3, 1)), Minv @ B])
@@ -110,35 +115,35 @@ def state_space(a: Apparatus, mu: float, *, friction: bool = True):
     return A, Bx, C
 
 
-def pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, a_hat: float = 0.0) -> np.ndarray:
+def pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, a_hat: float = 0.0,
+                   damped: bool = False) -> np.ndarray:
     """Continuous-time closed loop of f = -(Kd + a_hat Lambda) rho_mu' - Kd Lambda rho_mu.
 
     This is eq. (41) with rho_d = 0 linearized about a constant estimate a_hat (the
     adaptation term is second order in the state); a_hat = 0 is the PD law of Sec. 5.
+    ``damped`` includes the modal damping zeta (never the friction).
     """
-    A, B, C = state_space(a, mu, friction=False)
+    A, B, C = state_space(a, mu, friction=False, modal=damped)
     r = C[0, :3]
     Kx = np.concatenate([Kd * Lambda * r, (Kd + a_hat * Lambda) * r])
     return A - B @ Kx[None, :]
 
 
-def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts: float,
-                           a_hat: float = 0.0, delay: int = 0) -> np.ndarray:
-    """Discrete closed loop of the sampled law of Sec. 5: plant under zero-order hold at
-    Ts (exact discretization), rate by simple differencing
-    rho_mu'[k] ~ (rho_mu[k] - rho_mu[k-1]) / Ts, and ``delay`` samples of computation.
-
-    State z[k] = [x[k], rho_mu[k-1], f[k-1], ..., f[k-delay]].
-    """
+def discretize(a: Apparatus, mu: float, Ts: float, *, damped: bool = False, friction: bool = False):
+    """Zero-order-hold discretization of :func:`state_space` at Ts: exact for
+    piecewise-constant torque. Returns Ad, Bd, C. Ad and Bd do not depend on mu."""
     from scipy.linalg import expm
 
-    A, B, C = state_space(a, mu, friction=False)
+    A, B, C = state_space(a, mu, friction=friction, modal=damped)
     n = A.shape[0]
     E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * Ts)
-    Ad, Bd = E[:n, :n], E[:n, n:]
-    r = C[0]  # rho_mu = r x
-    kp, kv = Kd * Lambda, Kd + a_hat * Lambda
-    # f_cmd[k] = -kp r x[k] - kv (r x[k] - p[k]) / Ts,  p[k] = rho_mu[k-1]
+    return E[:n, :n], E[:n, n:], C
+
+
+def sampled_loop_matrix(Ad, Bd, r, kp: float, kv: float, Ts: float, delay: int = 0) -> np.ndarray:
+    """Closed-loop transition matrix of f[k] = -kp rho[k] - kv (rho[k] - rho[k-1]) / Ts with
+    rho = r x, ``delay`` samples of computation, state z = [x, rho[k-1], f[k-1..k-delay]]."""
+    n = Ad.shape[0]
     Fx = -(kp + kv / Ts) * r
     Fp = kv / Ts
     N = n + 1 + delay
@@ -148,13 +153,25 @@ def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts
         Z[:n, n] = Bd[:, 0] * Fp
     else:
         Z[:n, :n] = Ad
-        Z[:n, n + delay] = Bd[:, 0]  # oldest command acts now
+        Z[:n, n + delay] = Bd[:, 0]  # the oldest command acts now
         Z[n + 1, :n] = Fx
         Z[n + 1, n] = Fp
         for j in range(1, delay):
             Z[n + 1 + j, n + j] = 1.0
-    Z[n, :n] = r  # p[k+1] = rho_mu[k]
+    Z[n, :n] = r  # rho[k] becomes rho[k-1]
     return Z
+
+
+def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts: float,
+                           a_hat: float = 0.0, delay: int = 0, damped: bool = False) -> np.ndarray:
+    """Discrete closed loop of the sampled law of Sec. 5: plant under zero-order hold at
+    Ts (exact discretization), rate by simple differencing
+    rho_mu'[k] ~ (rho_mu[k] - rho_mu[k-1]) / Ts, f = -(Kd + a_hat Lambda) rho_mu' - Kd Lambda
+    rho_mu (eq. 41 with rho_d = 0 linearized about a_hat), and ``delay`` samples of
+    computation. ``damped`` includes the modal damping zeta (never the friction).
+    """
+    Ad, Bd, C = discretize(a, mu, Ts, damped=damped)
+    return sampled_loop_matrix(Ad, Bd, C[0], Kd * Lambda, Kd + a_hat * Lambda, Ts, delay)
 
 
 def spectral_abscissa(A: np.ndarray) -> float:

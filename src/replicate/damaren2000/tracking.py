@@ -1,0 +1,151 @@
+"""Sampled-data tracking of the periodic quintic (Damaren 2000, Sec. 5, Figs. 4-6).
+
+The DSP loop of Sec. 5: every Ts the encoders (4000 x 4 counts/rev) are read, rho_mu is
+formed, its rate is the simple difference, and the torque f is held (ZOH) until the next
+sample. Between samples the linear plant (eq. 40, with the friction and modal damping of
+``parameters.yaml``) is propagated exactly by its matrix exponential, so the only
+approximations are the ones the experiment had: sampling, quantization, differencing.
+
+Control laws (``law``):
+
+- ``pd``: f = -Kd s_mu, s_mu = rho~'_mu + Lambda rho~_mu, rho~_mu = rho_mu - rho_d (Sec. 5)
+- ``ff``: f = M_t rho_d'' - Kd s_mu (eq. 30 with Y_mu^T H_sp -> Kd, as in Sec. 5)
+- ``adaptive``: f = W(v_r') a_hat - Kd s_mu, a_hat' = -Gamma W s_mu, W = v_r' (eq. 41 with
+  the sign of eqs. 37 and 39; eq. 41 prints +Gamma, see errata.yaml), v_r = rho_d' -
+  Lambda rho~_mu (eq. 31)
+- ``adaptive2``: W = [v_r', v_r], a_hat = [M_t_hat, D_t_hat] (Sec. 5, after eq. 41)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from replicate.core.result import Series
+from replicate.core.trajectories import periodic_quintic
+from replicate.damaren2000 import model
+from replicate.damaren2000.params import Apparatus, Controller, Trajectory
+
+__all__ = ["simulate", "Run", "LAWS", "steady_peak", "time_constant"]
+
+LAWS = ("pd", "ff", "adaptive", "adaptive2")
+
+
+@dataclass(frozen=True)
+class Run:
+    t: np.ndarray
+    theta: np.ndarray  # (N, 3) true disk angles [rad]
+    rho_d: np.ndarray
+    rho_mu: np.ndarray  # measured (quantized) mu-output [rad]
+    f: np.ndarray  # torque [N m]
+    a_hat: np.ndarray  # (N, n_par) estimates
+
+    @property
+    def tip_error(self):
+        """theta3 - rho_d [rad] (Figs. 4, 6)."""
+        return self.theta[:, 2] - self.rho_d
+
+    @property
+    def rho_mu_error(self):
+        """rho~_mu = rho_mu - rho_d [rad] (Fig. 6)."""
+        return self.rho_mu - self.rho_d
+
+
+def simulate(a: Apparatus, c: Controller, traj: Trajectory, mu: float, law: str, periods: int,
+             *, gamma_sign: float = -1.0, Gamma_D: float | None = None, a_hat0=None,
+             quantize: bool = True) -> Run:
+    """Simulate ``periods`` periods (2T each) of the sampled loop.
+
+    Parameters
+    ----------
+    a, c, traj : apparatus, controller and trajectory parameters
+    mu : float
+        mu of the output rho_mu [-].
+    law : {"pd", "ff", "adaptive", "adaptive2"}
+    gamma_sign : float
+        -1 is eqs. (37)/(39); +1 is eq. (41) as printed (an erratum; diverges).
+    Gamma_D : float
+        Adaptation gain of D_t_hat for ``adaptive2`` [kg m^2 s] (default Gamma [per s]).
+    """
+    if law not in LAWS:
+        raise ValueError(f"unknown law {law!r} (known: {', '.join(LAWS)})")
+    if not 0.0 <= mu <= 1.0:
+        raise ValueError(f"mu must lie in [0, 1], got {mu}")
+    Ts = c.Ts
+    N = int(round(periods * 2 * traj.T / Ts))
+    t = np.arange(N) * Ts
+    rd, rd1, rd2 = periodic_quintic(t, traj.T, traj.amplitude)
+    Ad, Bd, _ = model.discretize(a, mu, Ts, damped=True, friction=True)
+    b = Bd[:, 0]
+    q = 2 * np.pi / c.encoder_counts
+    n_par = 2 if law == "adaptive2" else 1
+    Gam = np.array([c.Gamma, c.Gamma if Gamma_D is None else Gamma_D])[:n_par]
+    ah = np.zeros(n_par) if a_hat0 is None else np.array(a_hat0, dtype=float).reshape(n_par)
+    x = np.zeros(6)
+    theta = np.empty((N, 3))
+    rho = np.empty(N)
+    f_log = np.empty(N)
+    ah_log = np.empty((N, n_par))
+    T1 = np.array([[1.0, 0, 0], [1, 1, 0], [1, 1, 1]])
+    prev = None
+    for k in range(N):
+        th = T1 @ x[:3]
+        th1, th3 = (np.round(th[[0, 2]] / q) * q) if quantize else th[[0, 2]]
+        r = mu * th3 + (1 - mu) * th1
+        r_dot = 0.0 if prev is None else (r - prev) / Ts
+        prev = r
+        e = r - rd[k]
+        e_dot = r_dot - rd1[k]
+        s = e_dot + c.Lambda * e
+        if law == "pd":
+            f = -c.Kd * s
+        elif law == "ff":
+            f = a.M_t * rd2[k] - c.Kd * s
+        else:
+            vr_dot = rd2[k] - c.Lambda * e_dot
+            W = np.array([vr_dot, rd1[k] - c.Lambda * e])[:n_par]
+            f = float(W @ ah) - c.Kd * s
+        theta[k], rho[k], f_log[k], ah_log[k] = th, r, f, ah
+        if law in ("adaptive", "adaptive2"):
+            ah = ah + gamma_sign * Ts * Gam * W * s
+        x = Ad @ x + b * f
+        if not np.all(np.isfinite(x)) or np.max(np.abs(x)) > 1e6:
+            theta[k + 1:], rho[k + 1:], f_log[k + 1:], ah_log[k + 1:] = np.nan, np.nan, np.nan, np.nan
+            break
+    return Run(t, theta, rd, rho, f_log, ah_log)
+
+
+def steady_peak(run: Run, signal: np.ndarray, period: float, last: bool = False) -> float:
+    """Peak |signal| after the first period (``last``: over the last period only) [rad]."""
+    mask = run.t >= (run.t[-1] - period if last else period)
+    v = np.abs(signal[mask])
+    return float(np.max(v)) if np.all(np.isfinite(v)) else None
+
+
+def time_constant(t: np.ndarray, y: np.ndarray, period: float):
+    """Adaptation time constant [s]: first time y reaches (1 - 1/e) of its final value (mean
+    over the last period), starting from y(0) = 0 (Sec. 5: 'average time constant')."""
+    final = float(np.mean(y[t >= t[-1] - period]))
+    hit = np.nonzero(y >= (1 - np.exp(-1)) * final)[0]
+    return float(t[hit[0]]) if hit.size else None, final
+
+
+def series(name: str, run: Run, law: str, mu: float, Ts: float) -> Series:
+    ch = {
+        "trajectory": {"rho_d": run.rho_d},
+        "plant": {"theta1": run.theta[:, 0], "theta2": run.theta[:, 1], "theta3": run.theta[:, 2]},
+        "measured": {"rho_mu": run.rho_mu},
+        "errors": {"tip_error": run.tip_error, "rho_mu_error": run.rho_mu_error},
+        "control": {"f": run.f},
+    }
+    units = {"rho_d": "rad", "theta1": "rad", "theta2": "rad", "theta3": "rad", "rho_mu": "rad",
+             "tip_error": "rad", "rho_mu_error": "rad", "f": "N m"}
+    if law.startswith("adaptive"):
+        ch["estimates"] = {"M_t_hat": run.a_hat[:, 0]}
+        units["M_t_hat"] = "kg m^2"
+        if run.a_hat.shape[1] > 1:
+            ch["estimates"]["D_t_hat"] = run.a_hat[:, 1]
+            units["D_t_hat"] = "N m s/rad"
+    return Series(name, run.t, ch, units, solver={
+        "method": "exact ZOH discretization (matrix exponential) between samples", "Ts": Ts,
+        "law": law, "mu": mu, "rate": "simple differencing", "quantization": "encoder counts"})
