@@ -10,6 +10,7 @@ Each paper's ``params.py`` builds frozen dataclasses from these.
 """
 from __future__ import annotations
 
+import difflib
 import math
 from pathlib import Path
 from typing import Any
@@ -20,8 +21,9 @@ __all__ = ["ParameterError", "load_yaml", "get", "check_keys", "DATA_ROOT"]
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
 
 
-#: fields of a ``{value:, unit:, source:}`` parameter node
-NODE_KEYS = frozenset({"value", "unit", "source", "reason", "sensitivity", "printed", "note", "evidence"})
+#: the fields of a ``{value:, unit:, source:}`` node that :func:`get` reads (others are free text,
+#: but a near-miss of these, e.g. ``unt`` or ``units``, is an error)
+NODE_KEYS = ("value", "unit")
 
 
 class ParameterError(ValueError):
@@ -94,10 +96,10 @@ def get(doc: dict, key: str, path, *, kind=float, positive=False, nonnegative=Fa
     if isinstance(node, dict):
         if "value" not in node:
             raise ParameterError(f"{path}: key '{key}' has no 'value'")
-        extra = sorted(set(map(str, node)) - NODE_KEYS)
-        if extra:  # e.g. a misspelt 'unit' would silently drop the unit check
-            raise ParameterError(f"{path}: key '{key}' has unknown field '{extra[0]}' "
-                                 f"(allowed: {', '.join(sorted(NODE_KEYS))})")
+        for name in sorted(map(str, node)):  # a misspelt 'unit' would silently skip the unit check
+            near = difflib.get_close_matches(name, NODE_KEYS, n=1, cutoff=0.7)
+            if near and near[0] != name:
+                raise ParameterError(f"{path}: key '{key}' has unknown field '{name}' (did you mean '{near[0]}'?)")
         if unit is not None and node.get("unit", unit) != unit:
             raise ParameterError(f"{path}: key '{key}' has unit {node.get('unit')!r}, expected {unit!r}")
         value = node["value"]

@@ -8,11 +8,13 @@ job runs.
 from __future__ import annotations
 
 import importlib
+import math
 from pathlib import Path
 
 from replicate.params import ParameterError, load_yaml
 
-__all__ = ["load_config", "validate_config", "validate_all", "validate_params", "validate_workflow", "SCHEMA"]
+__all__ = ["load_config", "validate_config", "validate_all", "validate_params", "validate_workflow", "preflight",
+           "SCHEMA"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -32,6 +34,7 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
         schema = {k: v for k, v in schema.items() if k != "required"}
     if not isinstance(cfg, dict):
         raise ParameterError(f"{path}: top level must be a mapping, got {type(cfg).__name__}")
+    _finite(cfg, path, "")
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.absolute_path))
     if errors:
@@ -45,6 +48,26 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
         except registry.UnknownResult as exc:
             raise ParameterError(f"{path}: key '{key}': {exc}") from None
     return cfg
+
+
+def _finite(node, path, where) -> None:
+    """NaN and infinity pass JSON Schema's number bounds (inf > 0); reject them anywhere."""
+    if isinstance(node, dict):
+        for k, v in node.items():
+            _finite(v, path, f"{where}.{k}" if where else str(k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            _finite(v, path, f"{where}.{i}")
+    elif isinstance(node, float) and not math.isfinite(node):
+        raise ParameterError(f"{path}: key '{where}': must be finite, got {node}")
+
+
+def preflight(path="workflow/config.yaml") -> None:
+    """What the Snakefile runs before Snakemake reads ``path`` (``workflow/rules/preflight.smk``):
+    strict YAML (syntax, empty file, duplicate keys) and a mapping at the top level."""
+    doc = load_yaml(path)
+    if not isinstance(doc, dict):
+        raise ParameterError(f"{path}: top level must be a mapping, got {type(doc).__name__}")
 
 
 def load_config(path) -> dict:

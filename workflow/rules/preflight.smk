@@ -6,11 +6,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 
-from replicate.params import ParameterError, load_yaml  # noqa: E402
+from replicate.params import ParameterError  # noqa: E402
+from replicate.validate import preflight  # noqa: E402
 
 if Path("workflow/config.yaml").is_file():
     try:
-        load_yaml("workflow/config.yaml")
+        preflight("workflow/config.yaml")
     except ParameterError as exc:
         sys.stderr.write(f"replicate: error: {exc}\n")
         sys.exit(1)
