@@ -1,0 +1,447 @@
+"""Compare two logged runs: MCAP files, results trees, summaries or reports.
+
+``python -m replicate diff A B`` decides the mode from its arguments:
+
+- two MCAP files (any MCAP with JSON messages, not only this project's): every channel
+  and field of the decoded messages, ``log_time`` included;
+- two directories (results trees): every matching ``*.mcap`` and ``summary.json`` below
+  them (figures, reports, logs, check files, provenance and MCAP metadata are ignored); a
+  file present on one side only is a difference;
+- two ``summary.json`` files: ``status`` and every element of ``values``;
+- two ``report.json`` files: rows (keyed by paper and published id) whose status changed
+  or whose reproduced value moved beyond the tolerance, plus rows added or removed.
+
+Two numbers ``a`` and ``b`` agree when ``|a - b| <= atol + rtol * max(|a|, |b|)`` (the
+symmetric form, so ``diff A B`` and ``diff B A`` agree); ``null``/NaN agrees only with
+``null``/NaN. The defaults (``rtol = 1e-9``, ``atol = 1e-12``) flag any real change
+(DESIGN.md, Contracts). Bytes and metadata are never compared.
+
+Exit codes: 0 within tolerance, 1 a difference, 2 bad input (one line on stderr).
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+__all__ = ["DiffError", "diff_logs", "diff_summaries", "diff_reports", "diff_trees", "diff_paths",
+           "format_table", "main"]
+
+#: Directory names a tree walk never enters (outputs that are not results).
+IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
+
+
+class DiffError(ValueError):
+    """Bad input to ``diff`` (missing, truncated or unrecognized file); one line."""
+
+
+# --------------------------------------------------------------------------- numbers
+def _close(a: float, b: float, rtol: float, atol: float) -> bool:
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return abs(a - b) <= atol + rtol * max(abs(a), abs(b))
+
+
+def _field_stats(a, b, t_ns, rtol: float, atol: float) -> dict:
+    """Max abs / rel difference and first divergence of two aligned numeric arrays.
+
+    ``a`` and ``b`` are numpy arrays of equal shape ``(N,)`` or ``(N, k)``; ``t_ns`` the
+    log times [ns] of side A (or None). NaN on both sides is equal; NaN on one side is a
+    divergence with an infinite difference.
+    """
+    import numpy as np
+
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    nan_a, nan_b = np.isnan(a), np.isnan(b)
+    both_nan = nan_a & nan_b
+    one_nan = nan_a ^ nan_b
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = np.abs(a - b)
+        inf_eq = np.isinf(a) & np.isinf(b) & (a == b)
+        d = np.where(both_nan | inf_eq, 0.0, d)
+        d = np.where(one_nan, np.inf, d)
+        scale = np.maximum(np.abs(np.where(nan_a, 0, a)), np.abs(np.where(nan_b, 0, b)))
+        bound = atol + rtol * scale
+        bad = d > bound
+        rel = np.where(d == 0, 0.0, d / np.where(scale > 0, scale, np.inf))
+        rel = np.where(one_nan, np.inf, rel)
+    rows_bad = bad.reshape(bad.shape[0], -1).any(axis=1) if bad.ndim > 1 else bad
+    n_bad = int(rows_bad.sum())
+    first = int(np.argmax(rows_bad)) if n_bad else None
+    out = {
+        "max_abs": float(d.max()) if d.size else 0.0,
+        "max_rel": float(rel.max()) if rel.size else 0.0,
+        "n_diverged": n_bad,
+        "first_index": first,
+        "first_time_s": None,
+    }
+    if first is not None and t_ns is not None and len(t_ns) > first:
+        out["first_time_s"] = float(t_ns[first]) * 1e-9
+    return out
+
+
+def _equal_objects(a, b) -> dict:
+    """Stats for non-numeric (object) fields: exact equality per sample."""
+    bad = [i for i, (x, y) in enumerate(zip(a, b)) if x != y]
+    return {"max_abs": None, "max_rel": None, "n_diverged": len(bad),
+            "first_index": bad[0] if bad else None, "first_time_s": None}
+
+
+def _row(file, channel, field, n_a, n_b, stats, note="") -> dict:
+    equal = stats.get("n_diverged", 0) == 0 and n_a == n_b and not note
+    return dict({"file": file, "channel": channel, "field": field, "n_a": n_a, "n_b": n_b}, **stats,
+                note=note, equal=equal)
+
+
+def _missing_row(file, channel, field, side: str, n_a=0, n_b=0) -> dict:
+    return _row(file, channel, field, n_a, n_b,
+                {"max_abs": None, "max_rel": None, "n_diverged": None, "first_index": None,
+                 "first_time_s": None}, note=f"only in {side}")
+
+
+# --------------------------------------------------------------------------- MCAP
+def _read_log(path: Path):
+    from replicate.io.mcaplog import LogError, read_log
+
+    try:
+        return read_log(path, metadata=False)
+    except LogError as exc:
+        raise DiffError(str(exc)) from None
+
+
+def diff_logs(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None) -> list[dict]:
+    """Field-by-field comparison of two MCAP logs with JSON messages.
+
+    Returns one row per (channel, field), ``log_time`` included: ``max_abs``, ``max_rel``,
+    ``n_diverged`` (samples beyond tolerance), ``first_index`` and ``first_time_s`` (the
+    log time [s] on side A of the first divergent sample), ``equal``.
+    """
+    a, b = Path(a), Path(b)
+    la, lb = _read_log(a), _read_log(b)
+    label = label if label is not None else a.name
+    rows = []
+    for topic in sorted(set(la.channels) | set(lb.channels)):
+        ca, cb = la.channels.get(topic), lb.channels.get(topic)
+        if ca is None or cb is None:
+            side = "B" if ca is None else "A"
+            n = len((ca or cb)["log_time"])
+            rows.append(_missing_row(label, topic, "*", side, n if ca else 0, n if cb else 0))
+            continue
+        t_a = ca["log_time"]
+        for name in sorted(set(ca) | set(cb), key=lambda k: (k != "log_time", k)):
+            fa, fb = ca.get(name), cb.get(name)
+            if fa is None or fb is None:
+                rows.append(_missing_row(label, topic, name, "B" if fa is None else "A",
+                                         len(fa) if fa is not None else 0, len(fb) if fb is not None else 0))
+                continue
+            n_a, n_b = len(fa), len(fb)
+            n = min(n_a, n_b)
+            note = "" if n_a == n_b else f"{n_a} vs {n_b} samples (compared the first {n})"
+            xa, xb = fa[:n], fb[:n]
+            if name == "log_time":
+                xa, xb = xa.astype(float) * 1e-9, xb.astype(float) * 1e-9  # compare in seconds
+            if xa.shape[1:] != xb.shape[1:]:
+                rows.append(_row(label, topic, name, n_a, n_b,
+                                 {"max_abs": None, "max_rel": None, "n_diverged": None, "first_index": None,
+                                  "first_time_s": None}, note=f"shape {xa.shape[1:]} vs {xb.shape[1:]}"))
+                continue
+            if xa.dtype == object or xb.dtype == object:
+                stats = _equal_objects(list(xa), list(xb))
+            else:
+                stats = _field_stats(xa, xb, t_a, rtol, atol)
+            if n_a != n_b and stats["first_index"] is None:
+                longer = t_a if n_a > n_b else cb["log_time"]
+                stats["first_index"] = n
+                stats["first_time_s"] = float(longer[n]) * 1e-9 if n < len(longer) else None
+            rows.append(_row(label, topic, name, n_a, n_b, stats, note))
+    return rows
+
+
+# --------------------------------------------------------------------------- summaries
+def _flatten(x, prefix: str, out: dict) -> None:
+    """``{"k": [[1, 2]]}`` -> ``{"k[0][0]": 1, "k[0][1]": 2}`` (dict keys joined by '.')."""
+    if isinstance(x, dict):
+        for k in sorted(x):
+            _flatten(x[k], f"{prefix}.{k}" if prefix else str(k), out)
+    elif isinstance(x, list):
+        if not x:
+            out[prefix] = []
+        for i, v in enumerate(x):
+            _flatten(v, f"{prefix}[{i}]", out)
+    else:
+        out[prefix] = x
+
+
+def _num(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, atol: float) -> list[dict]:
+    """One row per top-level key of two ``values`` mappings (elements flattened)."""
+    rows = []
+    for key in sorted(set(va) | set(vb)):
+        if key not in va or key not in vb:
+            rows.append(_missing_row(label, channel, key, "B" if key not in va else "A"))
+            continue
+        fa, fb = {}, {}
+        _flatten(va[key], "", fa)
+        _flatten(vb[key], "", fb)
+        stats = {"max_abs": 0.0, "max_rel": 0.0, "n_diverged": 0, "first_index": None, "first_time_s": None}
+        notes = []
+        if set(fa) != set(fb):
+            notes.append(f"shape differs ({len(fa)} vs {len(fb)} elements)")
+        for i, el in enumerate(k for k in fa if k in fb):
+            x, y = fa[el], fb[el]
+            xn = float("nan") if x is None else x
+            yn = float("nan") if y is None else y
+            if _num(xn) and _num(yn):
+                ok = _close(float(xn), float(yn), rtol, atol)
+                if not (math.isnan(xn) and math.isnan(yn)):
+                    d = math.inf if (math.isnan(xn) or math.isnan(yn)) else (
+                        0.0 if xn == yn else abs(xn - yn))
+                    s = max(abs(xn), abs(yn)) if not (math.isnan(xn) or math.isnan(yn)) else 0.0
+                    r = 0.0 if d == 0 else (d / s if s > 0 else math.inf)
+                    stats["max_abs"] = max(stats["max_abs"], d)
+                    stats["max_rel"] = max(stats["max_rel"], r)
+            else:
+                ok = x == y and type(x) is type(y)
+            if not ok:
+                stats["n_diverged"] += 1
+                if stats["first_index"] is None:
+                    stats["first_index"] = i
+                    if el:
+                        notes.append(f"first at {key}{el}")
+        rows.append(_row(label, channel, key, len(fa), len(fb), stats, "; ".join(notes)))
+    return rows
+
+
+def _read_json(path: Path) -> Any:
+    if not path.is_file():
+        raise DiffError(f"{path}: no such file")
+    try:
+        return json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise DiffError(f"{path}: not valid JSON ({str(exc).splitlines()[0]})") from None
+
+
+def _summary(path: Path) -> dict:
+    from replicate.io.tables import SummaryError, read_summary
+
+    try:
+        return read_summary(path)
+    except SummaryError as exc:
+        raise DiffError(str(exc)) from None
+
+
+def diff_summaries(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None) -> list[dict]:
+    """Compare ``status`` and every element of ``values`` of two summaries (never provenance)."""
+    a, b = Path(a), Path(b)
+    sa, sb = _summary(a), _summary(b)
+    label = label if label is not None else a.name
+    rows = []
+    st = {"max_abs": None, "max_rel": None, "n_diverged": int(sa["status"] != sb["status"]),
+          "first_index": None, "first_time_s": None}
+    rows.append(_row(label, "summary", "status", 1, 1, st,
+                     "" if sa["status"] == sb["status"] else f"{sa['status']} vs {sb['status']}"))
+    rows += _compare_values(sa["values"], sb["values"], label, "values", rtol, atol)
+    return rows
+
+
+# --------------------------------------------------------------------------- reports
+def _report(path: Path) -> dict:
+    doc = _read_json(path)
+    if not isinstance(doc, dict) or not isinstance(doc.get("rows"), list) or not all(
+            isinstance(r, dict) and "paper" in r and "status" in r for r in doc["rows"]):
+        raise DiffError(f"{path}: not a report.json (needs 'rows': [{{paper, status, ...}}])")
+    return doc
+
+
+def _row_key(r: dict) -> str:
+    return f"{r['paper']}/{r.get('id') or (r.get('result', '') + ':' + r.get('quantity', ''))}"
+
+
+def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]:
+    """Rows of two ``report.json`` files whose status or reproduced value changed.
+
+    Returns one entry per row present in either report: ``key``, ``status_a``,
+    ``status_b``, ``reproduced_a``, ``reproduced_b``, ``max_abs``, ``max_rel``,
+    ``changed`` (status changed, value moved beyond ``atol``/``rtol``, or the row is on
+    one side only) and ``note``.
+    """
+    ra = {_row_key(r): r for r in _report(Path(a))["rows"]}
+    rb = {_row_key(r): r for r in _report(Path(b))["rows"]}
+    out = []
+    for key in sorted(set(ra) | set(rb)):
+        x, y = ra.get(key), rb.get(key)
+        if x is None or y is None:
+            r = x or y
+            out.append({"key": key, "quantity": r.get("quantity", ""), "status_a": x and x["status"],
+                        "status_b": y and y["status"], "reproduced_a": x and x.get("reproduced"),
+                        "reproduced_b": y and y.get("reproduced"), "max_abs": None, "max_rel": None,
+                        "changed": True, "note": f"only in {'A' if y is None else 'B'}"})
+            continue
+        vrows = _compare_values({"v": x.get("reproduced")}, {"v": y.get("reproduced")}, "", "", rtol, atol)
+        v = vrows[0]
+        notes = []
+        if x["status"] != y["status"]:
+            notes.append(f"status {x['status']} -> {y['status']}")
+        if not v["equal"]:
+            notes.append("value changed beyond tolerance")
+        out.append({"key": key, "quantity": x.get("quantity", ""), "status_a": x["status"],
+                    "status_b": y["status"], "reproduced_a": x.get("reproduced"),
+                    "reproduced_b": y.get("reproduced"), "max_abs": v["max_abs"], "max_rel": v["max_rel"],
+                    "changed": bool(notes), "note": "; ".join(notes)})
+    return out
+
+
+# --------------------------------------------------------------------------- trees
+def _tree_files(root: Path) -> dict[str, str]:
+    """``{relative path: "mcap" | "summary"}`` of the comparable files under ``root``."""
+    found = {}
+    for p in sorted(root.rglob("*")):
+        rel = p.relative_to(root)
+        if any(part in IGNORED_DIRS or part.startswith(".") for part in rel.parts[:-1]):
+            continue
+        if not p.is_file() or p.name.startswith("."):
+            continue
+        if p.suffix == ".mcap":
+            found[rel.as_posix()] = "mcap"
+        elif p.name == "summary.json":
+            found[rel.as_posix()] = "summary"
+    return found
+
+
+def diff_trees(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]:
+    """Compare every matching ``*.mcap`` and ``summary.json`` under two results trees."""
+    a, b = Path(a), Path(b)
+    fa, fb = _tree_files(a), _tree_files(b)
+    if not fa and not fb:
+        raise DiffError(f"{a} and {b}: no *.mcap or summary.json files to compare")
+    rows = []
+    for rel in sorted(set(fa) | set(fb)):
+        if rel not in fa or rel not in fb:
+            rows.append(_missing_row(rel, "*", "*", "B" if rel not in fa else "A"))
+        elif fa[rel] == "mcap":
+            rows += diff_logs(a / rel, b / rel, rtol=rtol, atol=atol, label=rel)
+        else:
+            rows += diff_summaries(a / rel, b / rel, rtol=rtol, atol=atol, label=rel)
+    return rows
+
+
+# --------------------------------------------------------------------------- dispatch
+def _kind(p: Path) -> str:
+    if p.is_dir():
+        return "tree"
+    if not p.exists():
+        raise DiffError(f"{p}: no such file or directory")
+    with open(p, "rb") as fh:
+        head = fh.read(8)
+    if head.startswith(b"\x89MCAP"):
+        return "mcap"
+    if p.suffix == ".mcap":
+        raise DiffError(f"{p}: not an MCAP file (bad magic)")
+    if p.suffix == ".json":
+        doc = _read_json(p)
+        if isinstance(doc, dict) and "rows" in doc:
+            return "report"
+        if isinstance(doc, dict) and "values" in doc:
+            return "summary"
+        raise DiffError(f"{p}: JSON that is neither a summary.json nor a report.json")
+    raise DiffError(f"{p}: not an MCAP file, results tree, summary.json or report.json")
+
+
+def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> dict:
+    """Compare two paths of the same kind; returns the JSON document ``--json`` prints."""
+    if not (rtol >= 0 and atol >= 0):
+        raise DiffError(f"tolerances must be >= 0 (rtol={rtol}, atol={atol})")
+    a, b = Path(a), Path(b)
+    ka, kb = _kind(a), _kind(b)
+    if ka != kb:
+        raise DiffError(f"cannot compare a {ka} ({a}) with a {kb} ({b})")
+    doc = {"mode": ka, "a": str(a), "b": str(b), "rtol": rtol, "atol": atol}
+    if ka == "report":
+        rows = diff_reports(a, b, rtol=rtol, atol=atol)
+        doc.update(rows=rows, equal=not any(r["changed"] for r in rows),
+                   n_compared=len(rows), n_different=sum(r["changed"] for r in rows))
+        return doc
+    fn = {"mcap": diff_logs, "summary": diff_summaries, "tree": diff_trees}[ka]
+    rows = fn(a, b, rtol=rtol, atol=atol)
+    doc.update(rows=rows, equal=all(r["equal"] for r in rows), n_compared=len(rows),
+               n_different=sum(not r["equal"] for r in rows))
+    return doc
+
+
+def _fmt(x, spec=".3g") -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        return "inf" if math.isinf(x) else format(x, spec)
+    if isinstance(x, list):
+        s = json.dumps(x)
+        return s if len(s) <= 40 else s[:37] + "..."
+    return str(x)
+
+
+def _table(header: list[str], body: list[list[str]]) -> str:
+    widths = [max(len(h), *(len(r[i]) for r in body)) if body else len(h) for i, h in enumerate(header)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)),
+             "  ".join("-" * w for w in widths)]
+    lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in body]
+    return "\n".join(line.rstrip() for line in lines)
+
+
+def format_table(doc: dict) -> str:
+    """A readable table of :func:`diff_paths` output, then a one-line verdict."""
+    if doc["mode"] == "report":
+        header = ["row", "status A", "status B", "reproduced A", "reproduced B", "max abs", "max rel", "", "note"]
+        body = [[r["key"], _fmt(r["status_a"]), _fmt(r["status_b"]), _fmt(r["reproduced_a"], ".6g"),
+                 _fmt(r["reproduced_b"], ".6g"), _fmt(r["max_abs"]), _fmt(r["max_rel"]),
+                 "DIFF" if r["changed"] else "ok", r["note"]] for r in doc["rows"]]
+    else:
+        header = ["file", "channel", "field", "n A", "n B", "max abs", "max rel", "first diverges", "", "note"]
+        body = []
+        for r in doc["rows"]:
+            if r["first_time_s"] is not None:
+                first = f"t={r['first_time_s']:.9g} s (#{r['first_index']})"
+            elif r["first_index"] is not None:
+                first = f"#{r['first_index']}"
+            else:
+                first = "-"
+            body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), _fmt(r["max_abs"]),
+                         _fmt(r["max_rel"]), first, "ok" if r["equal"] else "DIFF", r["note"]])
+    verdict = (f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
+               f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
+               f"rtol={doc['rtol']:g} ({doc['mode']} mode)")
+    return _table(header, body) + "\n" + verdict
+
+
+def main(args) -> int:
+    """``python -m replicate diff A B [--rtol R] [--atol A] [--json]``; exit 0/1/2."""
+    try:
+        doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol)
+    except DiffError as exc:
+        print(f"replicate: error: {exc}", file=sys.stderr)
+        return 2
+    if args.json:
+        from replicate.io.tables import jsonable
+
+        print(json.dumps(jsonable(_json_safe(doc)), indent=2, sort_keys=True, allow_nan=False))
+    else:
+        print(format_table(doc))
+    return 0 if doc["equal"] else 1
+
+
+def _json_safe(x):
+    """Infinite differences (NaN on one side) become the string "inf" in JSON."""
+    if isinstance(x, dict):
+        return {k: _json_safe(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_json_safe(v) for v in x]
+    if isinstance(x, float) and math.isinf(x):
+        return "inf"
+    return x

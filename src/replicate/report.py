@@ -1,0 +1,624 @@
+"""The replication report: every published number, reproduced or not, in one place.
+
+Reads, never a hand-kept list:
+
+- the registry (:func:`replicate.registry.entries`): which results and figures exist;
+- ``data/<paper>/published.yaml`` and each ``results/<paper>/<result>/summary.json``,
+  compared by :func:`replicate.check.check_result` (one row per published entry;
+  ``missing`` where the result has no summary yet);
+- ``data/<paper>/errata.yaml`` (a list of ``{id, source, printed, right, evidence}``,
+  optionally ``entries: [published ids]``). A row outside its tolerance whose published
+  entry has ``erratum: <id>``, whose id equals an erratum id, or that an erratum lists
+  under ``entries``, is a ``deviation`` explained by that erratum instead of ``failed``;
+- ``data/<paper>/parameters.yaml``: every mapping with a ``reason`` key is a choice the
+  paper left open; its ``sensitivity`` (``"result: key ..."`` or ``{result, key}``) is
+  looked up in that result's summary and shown where it was measured;
+- ``figures/<paper>/<name>.png``, placed beside the rows of the first result they draw.
+
+Writes ``results/report.json`` (validated against ``workflow/schemas/report.schema.json``),
+``results/report.md`` (figures as relative links) and ``results/report.html`` (one
+self-contained file, figures base64-inlined). ``python -m replicate report`` prints the
+status table; ``--json`` prints the document; ``--check`` exits 1 when any row is
+``failed`` (``deviation`` and ``missing`` do not gate); ``--build`` writes the files.
+Building never fails for a number outside its tolerance (DESIGN.md, Contracts); bad input
+(a malformed published.yaml, errata.yaml or summary, or a key a result does not produce)
+stops it with one line naming file and key.
+"""
+from __future__ import annotations
+
+import base64
+import datetime as _dt
+import html
+import json
+import os
+import platform
+import re
+import sys
+from pathlib import Path
+from typing import Any
+
+__all__ = ["ReportError", "SCHEMA", "collect", "build", "validate", "render_markdown", "render_html",
+           "format_status_table", "load_errata", "load_choices", "main"]
+
+SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "report.schema.json"
+STATUSES = ("reproduced", "deviation", "failed", "missing")
+ERRATUM_KEYS = ("id", "source", "printed", "right", "evidence")
+
+
+class ReportError(ValueError):
+    """Bad input to the report (one line naming file and key)."""
+
+
+# --------------------------------------------------------------------------- inputs
+def load_errata(path) -> list[dict]:
+    """``data/<paper>/errata.yaml``: a list (or ``{errata: [...]}``) of
+    ``{id, source, printed, right, evidence}``; ``[]`` when the file does not exist."""
+    from replicate.params import load_yaml
+
+    path = Path(path)
+    if not path.is_file():
+        return []
+    doc = load_yaml(path)
+    items = doc.get("errata") if isinstance(doc, dict) else doc
+    if not isinstance(items, list):
+        raise ReportError(f"{path}: must be a list of errata (or a mapping with a list 'errata')")
+    seen = set()
+    for i, e in enumerate(items):
+        if not isinstance(e, dict):
+            raise ReportError(f"{path}: errata[{i}] must be a mapping")
+        for k in ERRATUM_KEYS:
+            if k not in e or not str(e[k]).strip():
+                raise ReportError(f"{path}: erratum '{e.get('id', i)}': missing '{k}'")
+        if e["id"] in seen:
+            raise ReportError(f"{path}: erratum '{e['id']}': duplicate id")
+        seen.add(e["id"])
+        ents = e.get("entries", [])
+        if not isinstance(ents, list) or not all(isinstance(x, str) for x in ents):
+            raise ReportError(f"{path}: erratum '{e['id']}': 'entries' must be a list of published ids")
+    return items
+
+
+_SENS = re.compile(r"^\s*([a-z0-9_]+)\s*(?::\s*([A-Za-z0-9_]+))?")
+
+
+def _sensitivity_target(sens) -> tuple[str | None, str | None]:
+    """``"table2: mu_cr_delay1 (...)"`` or ``{result: table2, key: mu_cr_delay1}`` -> (result, key)."""
+    if isinstance(sens, dict):
+        return sens.get("result"), sens.get("key")
+    if isinstance(sens, str):
+        m = _SENS.match(sens)
+        if m:
+            return m.group(1), m.group(2)
+    return None, None
+
+
+def load_choices(path, results_dir: Path | None = None) -> list[dict]:
+    """Every mapping with a ``reason`` key in ``parameters.yaml`` (a choice the paper left
+    open), with its measured sensitivity where ``results_dir/<result>/summary.json`` has it."""
+    from replicate.io.tables import read_summary
+    from replicate.params import load_yaml
+
+    path = Path(path)
+    if not path.is_file():
+        return []
+    doc = load_yaml(path)
+    out: list[dict] = []
+
+    def walk(node, where):
+        if isinstance(node, dict):
+            if "reason" in node:
+                out.append({"path": ".".join(where), "value": node.get("value"), "unit": node.get("unit", ""),
+                            "reason": " ".join(str(node["reason"]).split()),
+                            "sensitivity": node.get("sensitivity"), "measured": None})
+                return
+            for k, v in node.items():
+                walk(v, where + [str(k)])
+        elif isinstance(node, list):
+            for i, v in enumerate(node):
+                walk(v, where + [f"[{i}]"])
+
+    walk(doc, [])
+    for c in out:
+        result, key = _sensitivity_target(c["sensitivity"])
+        if results_dir is None or not result:
+            continue
+        summary = results_dir / result / "summary.json"
+        if not summary.is_file():
+            continue
+        s = read_summary(summary)
+        if key and key in s["values"]:
+            c["measured"] = {"result": result, "key": key, "value": s["values"][key],
+                             "unit": s["units"].get(key, "")}
+    return out
+
+
+def _citation(paper: str) -> str:
+    import importlib
+
+    doc = importlib.import_module(f"replicate.{paper}").__doc__ or ""
+    first = doc.strip().split("\n\n")[0]
+    return " ".join(first.split())
+
+
+def _machine() -> dict:
+    return {"hostname": platform.node(), "system": platform.system(), "release": platform.release(),
+            "machine": platform.machine(), "cpus": os.cpu_count(), "python": platform.python_version()}
+
+
+def _rel(path: Path, root: Path) -> str:
+    try:
+        return path.relative_to(root).as_posix()
+    except ValueError:
+        return str(path)
+
+
+# --------------------------------------------------------------------------- collect
+def collect(root, papers=None) -> dict:
+    """Build the report document (what ``report.json`` holds) from the tree at ``root``.
+
+    Parameters
+    ----------
+    root : path-like
+        Project root with ``data/``, ``results/`` and ``figures/``.
+    papers : sequence of str, optional
+        Papers to include (default: every paper of the registry).
+    """
+    from replicate import registry
+    from replicate.check import check_result, load_published
+    from replicate.io.provenance import provenance
+    from replicate.io.tables import read_summary
+
+    root = Path(root)
+    papers = tuple(papers) if papers is not None else registry.PAPERS
+    prov = dict(provenance(str(root)))
+    prov["date"] = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
+    prov["machine"] = _machine()
+    rows: list[dict] = []
+    paper_docs: dict[str, dict] = {}
+    for paper in papers:
+        data_dir = root / "data" / paper
+        res_dir = root / "results" / paper
+        entries = registry.entries((paper,))
+        registered = [e.result for e in entries]
+        published_path = data_dir / "published.yaml"
+        published = load_published(published_path) if published_path.is_file() else []
+        errata = load_errata(data_dir / "errata.yaml")
+        errata_ids = {e["id"]: e for e in errata}
+        by_erratum = {pid: e for e in errata for pid in e.get("entries", [])}
+        for p in published:
+            if "erratum" in p and p["erratum"] not in errata_ids:
+                raise ReportError(f"{published_path}: entry '{p['id']}': erratum '{p['erratum']}' "
+                                  f"not in {data_dir / 'errata.yaml'}")
+        pub_by_id = {p["id"]: p for p in published}
+        result_order = list(registered) + [r for r in dict.fromkeys(p["result"] for p in published)
+                                           if r not in registered]
+        # figures: beside the rows of the first result they draw
+        figs = []
+        for _, f in registry.figures((paper,)):
+            png = root / "figures" / paper / f"{f.name}.png"
+            section = next((r for r in f.results if r in result_order), f.results[0] if f.results else "")
+            figs.append({"name": f.name, "caption": f.caption, "results": list(f.results), "section": section,
+                         "png": _rel(png, root), "pdf": _rel(png.with_suffix(".pdf"), root),
+                         "exists": png.is_file()})
+        results_doc = {}
+        paper_rows = []
+        for result in result_order:
+            summary = res_dir / result / "summary.json"
+            info = {"registered": result in registered, "summary": _rel(summary, root) if summary.is_file() else None,
+                    "status": None, "message": "", "provenance": None,
+                    "figures": [f["name"] for f in figs if f["section"] == result],
+                    "n_published": sum(p["result"] == result for p in published)}
+            if summary.is_file():
+                s = read_summary(summary)
+                sp = s.get("provenance", {}) or {}
+                info.update(status=s["status"], message=s.get("message", ""),
+                            provenance={k: sp.get(k) for k in ("git_commit", "git_dirty", "lock_sha256",
+                                                               "compute_seconds")})
+            results_doc[result] = info
+            if not info["n_published"]:
+                continue
+            for row in check_result(paper, result, published_path, summary):
+                pe = pub_by_id[row["id"]]
+                err = errata_ids.get(pe.get("erratum")) or errata_ids.get(row["id"]) or by_erratum.get(row["id"])
+                row["erratum"] = err["id"] if err else None
+                if row["status"] == "failed" and err and row["reproduced"] is not None:
+                    row["status"] = "deviation"
+                    row["deviation"] = (f"erratum {err['id']} ({err['source']}): printed {err['printed']}; "
+                                        f"right: {err['right']}")
+                row["registered"] = info["registered"]
+                row["figures"] = [f["name"] for f in figs if result in f["results"]]
+                paper_rows.append(row)
+        counts = {s: sum(r["status"] == s for r in paper_rows) for s in STATUSES}
+        kinds = {}
+        for r in paper_rows:
+            kinds[r["kind"]] = kinds.get(r["kind"], 0) + 1
+        notes = []
+        if not published_path.is_file():
+            notes.append(f"{_rel(published_path, root)} does not exist yet: none of this paper's published "
+                         "numbers are listed.")
+        for r in registered:
+            if not results_doc[r]["n_published"]:
+                notes.append(f"result '{r}' is registered but no published number refers to it.")
+        for r in result_order:
+            if r not in registered:
+                notes.append(f"result '{r}' has published numbers but is not in the registry yet "
+                             "(its rows are missing).")
+        for r, info in results_doc.items():
+            pv = info["provenance"] or {}
+            if pv.get("git_commit") and prov["git_commit"] not in ("unknown", pv["git_commit"]):
+                notes.append(f"result '{r}' was computed at commit {str(pv['git_commit'])[:10]}, not at the "
+                             f"report's commit {prov['git_commit'][:10]}.")
+        paper_docs[paper] = {"citation": _citation(paper), "counts": counts, "kinds": kinds,
+                             "results": results_doc, "figures": figs, "errata": errata,
+                             "choices": load_choices(data_dir / "parameters.yaml", res_dir), "notes": notes}
+        rows += paper_rows
+    counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
+    return {"schema_version": 1, "provenance": prov, "counts": counts, "rows": rows, "papers": paper_docs}
+
+
+def validate(doc: dict, schema_path=SCHEMA) -> None:
+    """Check a report document against ``workflow/schemas/report.schema.json``."""
+    import jsonschema
+
+    schema = json.loads(Path(schema_path).read_text())
+    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(doc), key=lambda e: list(e.absolute_path))
+    if errors:
+        e = errors[0]
+        where = "/".join(str(p) for p in e.absolute_path) or "top level"
+        raise ReportError(f"report.json does not match {schema_path}: at '{where}': {e.message.splitlines()[0][:200]}")
+
+
+# --------------------------------------------------------------------------- formatting
+def _fnum(x: float, digits: int = 6) -> str:
+    return f"{x:.{digits}g}"
+
+
+def fmt_value(x: Any, *, published: bool = False, missing: bool = False, digits: int = 6) -> str:
+    """Compact text for a published or reproduced value (null is infinite when printed)."""
+    if missing:
+        return "—"
+    if x is None:
+        return "∞ (null)" if published else "null"
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, (int, float)):
+        return _fnum(x, digits)
+    if isinstance(x, list):
+        parts = [fmt_value(v, published=published, digits=min(digits, 4)) for v in x[:8]]
+        return "[" + ", ".join(parts) + (", …" if len(x) > 8 else "") + "]"
+    return str(x)
+
+
+def _fdiff(x) -> str:
+    return "—" if x is None else f"{x:.2g}"
+
+
+def _tol(t: dict) -> str:
+    parts = []
+    if t.get("abs"):
+        parts.append(f"±{_fnum(t['abs'], 3)}")
+    if t.get("rel"):
+        parts.append(f"{_fnum(100 * t['rel'], 3)} %")
+    return " + ".join(parts) or "exact"
+
+
+def _cmp_word(row: dict) -> str:
+    return {"le": "≤ ", "ge": "≥ "}.get(row.get("compare", "value"), "")
+
+
+def format_status_table(doc: dict) -> str:
+    """The terminal table: one line per row, then the counts."""
+    header = ["paper", "result", "quantity", "published", "reproduced", "unit", "|diff|", "status"]
+    body = []
+    for r in doc["rows"]:
+        q = r["quantity"] if len(r["quantity"]) <= 48 else r["quantity"][:47] + "…"
+        body.append([r["paper"], r["result"], q, _cmp_word(r) + str(r["printed"]),
+                     fmt_value(r["reproduced"], missing=r["status"] == "missing"), r["unit"],
+                     _fdiff(r["abs_diff"]), r["status"].upper() if r["status"] in ("failed", "missing")
+                     else r["status"]])
+    widths = [max([len(h)] + [len(b[i]) for b in body]) for i, h in enumerate(header)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)), "  ".join("-" * w for w in widths)]
+    lines += ["  ".join(c.ljust(w) for c, w in zip(b, widths)).rstrip() for b in body]
+    c = doc["counts"]
+    lines.append(f"{len(doc['rows'])} published numbers: " + ", ".join(f"{c[s]} {s}" for s in STATUSES))
+    for paper, p in doc["papers"].items():
+        for n in p["notes"]:
+            lines.append(f"note [{paper}]: {n}")
+    return "\n".join(lines)
+
+
+def _md_escape(s: Any) -> str:
+    return str(s).replace("|", "\\|").replace("\n", " ")
+
+
+def _md_table(header, body) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(_md_escape(c) for c in row) + " |" for row in body]
+    return out
+
+
+_BADGE = {"reproduced": "✅ reproduced", "deviation": "⚠️ deviation", "failed": "❌ **failed**",
+          "missing": "⬜ **missing**"}
+
+
+def _prov_lines(prov: dict) -> list[tuple[str, str]]:
+    m = prov.get("machine", {})
+    pk = ", ".join(f"{k} {v}" for k, v in sorted(prov.get("packages", {}).items()))
+    return [("git commit", f"{prov.get('git_commit')}" + (" (dirty: uncommitted changes)" if prov.get("git_dirty")
+                                                            else " (clean)")),
+            ("environment.lock sha256", str(prov.get("lock_sha256"))),
+            ("date (UTC)", str(prov.get("date"))),
+            ("machine", f"{m.get('hostname')} ({m.get('system')} {m.get('release')}, {m.get('machine')}, "
+                        f"{m.get('cpus')} CPUs)"),
+            ("python", str(prov.get("python"))),
+            ("packages", pk)]
+
+
+def _row_cells(i: int, r: dict) -> list[str]:
+    missing = r["status"] == "missing"
+    return [str(i), r["quantity"], r["source"], r["kind"], _cmp_word(r) + str(r["printed"]),
+            fmt_value(r["reproduced"], missing=missing), r["unit"], _tol(r["tolerance"]),
+            _fdiff(r["abs_diff"]), _fdiff(r["rel_diff"])]
+
+
+ROW_HEADER = ["#", "quantity", "source", "kind", "published", "reproduced", "unit", "tolerance", "abs diff",
+              "rel diff", "status"]
+
+
+def _ranges(nums: list[int]) -> str:
+    """[1, 2, 3, 5] -> '#1-3, #5'."""
+    out, start, prev = [], None, None
+    for n in nums + [None]:
+        if start is not None and (n is None or n != prev + 1):
+            out.append(f"#{start}" if start == prev else f"#{start}–{prev}")
+            start = None
+        if n is not None and start is None:
+            start = n
+        prev = n
+    return ", ".join(out)
+
+
+def _notes_for(rows) -> list[tuple[str, str, str]]:
+    """(row numbers, 'tolerance'|'deviation'|'note', text) for the rows' explanations;
+    identical texts are listed once with the numbers of the rows they apply to."""
+    groups: dict[tuple[str, str], list[int]] = {}
+    for i, r in enumerate(rows, 1):
+        groups.setdefault(("tolerance", " ".join(str(r["reason"]).split())), []).append(i)
+        if r["status"] != "reproduced" and str(r.get("deviation", "")).strip():
+            word = "deviation" if r["status"] == "deviation" else "note"
+            groups.setdefault((word, " ".join(str(r["deviation"]).split())), []).append(i)
+    order = {"deviation": 0, "note": 1, "tolerance": 2}
+    items = sorted(groups.items(), key=lambda kv: (order[kv[0][0]], kv[1][0]))
+    return [(_ranges(nums), word, text) for (word, text), nums in items]
+
+
+def render_markdown(doc: dict, out_dir, root) -> str:
+    """``report.md``: GitHub-flavoured Markdown, figures as links relative to ``out_dir``."""
+    out_dir, root = Path(out_dir).resolve(), Path(root).resolve()
+    c = doc["counts"]
+    L = ["# Replication report", "",
+         f"**{len(doc['rows'])} published numbers**: " + ", ".join(f"{c[s]} {s}" for s in STATUSES) + ".",
+         "", "A row is *reproduced* when |reproduced − published| ≤ abs + rel·|published|; *deviation* when it is "
+         "outside that tolerance with a written explanation; *failed* when outside without one (or the "
+         "computation failed); *missing* when the result is not built yet.", ""]
+    L += _md_table(["paper"] + list(STATUSES),
+                   [[p] + [str(d["counts"][s]) for s in STATUSES] for p, d in doc["papers"].items()])
+    for paper, d in doc["papers"].items():
+        L += ["", f"## {paper}", "", f"_{d['citation']}_", ""]
+        L.append(", ".join(f"{d['counts'][s]} {s}" for s in STATUSES)
+                 + (" (kinds: " + ", ".join(f"{n} {k}" for k, n in sorted(d["kinds"].items())) + ")"
+                    if d["kinds"] else "") + ".")
+        for n in d["notes"]:
+            L += ["", f"> Note: {n}"]
+        for result, info in d["results"].items():
+            rows = [r for r in doc["rows"] if r["paper"] == paper and r["result"] == result]
+            figs = [f for f in d["figures"] if f["section"] == result]
+            if not rows and not figs:
+                continue
+            state = ("not built yet" if info["status"] is None else
+                     f"computation **failed**: {info['message']}" if info["status"] == "failed" else "computed")
+            L += ["", f"### {paper} / {result}", "", f"Result `{result}`: {state}."
+                  + (f" Summary: `{info['summary']}`." if info["summary"] else ""), ""]
+            if rows:
+                L += _md_table(ROW_HEADER, [_row_cells(i, r) + [_BADGE[r["status"]]] for i, r in enumerate(rows, 1)])
+                L += [""] + [f"- {q}, {'**' + w + '**' if w != 'tolerance' else w}: {_md_escape(t)}"
+                             for q, w, t in _notes_for(rows)]
+            for f in figs:
+                png = (root / f["png"]).resolve()
+                rel = os.path.relpath(png, out_dir).replace(os.sep, "/")
+                L += [""]
+                if f["exists"]:
+                    L += [f"![{_md_escape(f['caption'] or f['name'])}]({rel})", "",
+                          f"*Figure `{f['name']}`: {f['caption']}* ([PDF]({rel[:-4]}.pdf))"]
+                else:
+                    L += [f"*Figure `{f['name']}` ({f['caption']}) is not built yet: `{f['png']}` is missing.*"]
+        L += ["", f"#### Errata ({paper})", ""]
+        if d["errata"]:
+            L += _md_table(["id", "source", "printed", "right", "evidence"],
+                           [[e["id"], e["source"], e["printed"], e["right"], " ".join(str(e["evidence"]).split())]
+                            for e in d["errata"]])
+        else:
+            L.append("None recorded.")
+        L += ["", f"#### Choices the paper left open ({paper})", ""]
+        if d["choices"]:
+            L += _md_table(["parameter", "value", "reason", "sensitivity", "measured"],
+                           [[ch["path"], f"{fmt_value(ch['value'])} {ch['unit']}".strip(), ch["reason"],
+                             _sens_text(ch["sensitivity"]), _measured_text(ch["measured"])] for ch in d["choices"]])
+        else:
+            L.append("None recorded.")
+    L += ["", "## Provenance", ""]
+    L += _md_table(["", ""], _prov_lines(doc["provenance"]))
+    return "\n".join(L) + "\n"
+
+
+def _sens_text(s) -> str:
+    if s is None:
+        return "—"
+    if isinstance(s, dict):
+        return ", ".join(f"{k}: {v}" for k, v in s.items())
+    return " ".join(str(s).split())
+
+
+def _measured_text(m) -> str:
+    if not m:
+        return "not measured yet"
+    return f"{m['result']}: {m['key']} = {fmt_value(m['value'])} {m['unit']}".strip()
+
+
+# --------------------------------------------------------------------------- HTML
+CSS = """
+:root{--ok:#1a7f37;--dev:#9a6700;--bad:#cf222e;--miss:#57606a;--line:#d0d7de;--bg:#f6f8fa}
+*{box-sizing:border-box}
+body{font:15px/1.5 -apple-system,"Segoe UI",Helvetica,Arial,"DejaVu Sans",sans-serif;color:#1f2328;
+max-width:1200px;margin:0 auto;padding:24px 28px 64px;background:#fff}
+h1{font-size:28px;margin:0 0 8px}h2{font-size:22px;border-bottom:1px solid var(--line);padding-bottom:4px;margin-top:40px}
+h3{font-size:17px;margin-top:28px}h4{font-size:15px;margin:24px 0 8px}
+.cite{font-style:italic;color:#444}
+.scroll{overflow-x:auto;margin:8px 0 12px}
+table{border-collapse:collapse;font-size:13.5px;width:100%}
+th,td{border:1px solid var(--line);padding:4px 8px;text-align:left;vertical-align:top}
+th{background:var(--bg);font-weight:600;white-space:nowrap}
+td.num{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:12.5px;white-space:nowrap}
+tr.failed td{background:#ffebe9}tr.missing td{background:#f6f8fa}tr.deviation td{background:#fff8c5}
+.st{display:inline-block;padding:1px 8px;border-radius:10px;font-size:12px;font-weight:600;color:#fff;white-space:nowrap}
+.st.reproduced{background:var(--ok)}.st.deviation{background:var(--dev)}.st.failed{background:var(--bad)}
+.st.missing{background:var(--miss)}
+.counts{display:flex;gap:10px;flex-wrap:wrap;margin:10px 0}
+.counts span{padding:4px 12px;border-radius:6px;background:var(--bg);border:1px solid var(--line)}
+.note{border-left:4px solid var(--dev);background:#fff8c5;padding:6px 10px;margin:6px 0;font-size:14px}
+ul.expl{font-size:13.5px;margin:4px 0 12px;padding-left:20px}
+figure{margin:16px 0;padding:10px;border:1px solid var(--line);border-radius:6px;background:#fff}
+figure img{max-width:min(100%,900px);height:auto;display:block;margin:0 auto}
+figcaption{font-size:13.5px;color:#444;margin-top:6px}
+.prov td:first-child{white-space:nowrap;font-weight:600}
+nav a{margin-right:14px}
+"""
+
+
+def _e(s: Any) -> str:
+    return html.escape(str(s), quote=True)
+
+
+def _html_table(header, body, classes=None, num_cols=()) -> str:
+    h = "".join(f"<th>{_e(x)}</th>" for x in header)
+    rows = []
+    for i, row in enumerate(body):
+        cls = f' class="{classes[i]}"' if classes else ""
+        cells = "".join(c if isinstance(c, _Raw) else
+                        (f'<td class="num">{_e(c)}</td>' if j in num_cols else f"<td>{_e(c)}</td>")
+                        for j, c in enumerate(row))
+        rows.append(f"<tr{cls}>{cells}</tr>")
+    return f'<div class="scroll"><table><thead><tr>{h}</tr></thead><tbody>{"".join(rows)}</tbody></table></div>'
+
+
+class _Raw(str):
+    """A pre-rendered table cell (``<td>...</td>``)."""
+
+
+def _badge(status: str) -> _Raw:
+    return _Raw(f'<td><span class="st {status}">{status}</span></td>')
+
+
+def render_html(doc: dict, root) -> str:
+    """``report.html``: one self-contained page (inline CSS, figures base64-inlined)."""
+    root = Path(root)
+    c = doc["counts"]
+    P = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+         '<meta name="viewport" content="width=device-width, initial-scale=1">',
+         "<title>Replication report</title>", f"<style>{CSS}</style></head><body>",
+         "<h1>Replication report</h1>",
+         "<nav>" + "".join(f'<a href="#{_e(p)}">{_e(p)}</a>' for p in doc["papers"])
+         + '<a href="#provenance">provenance</a></nav>',
+         '<div class="counts">' + f"<span><b>{len(doc['rows'])}</b> published numbers</span>"
+         + "".join(f'<span><span class="st {s}">{s}</span> {c[s]}</span>' for s in STATUSES) + "</div>",
+         "<p>A row is <i>reproduced</i> when |reproduced − published| ≤ abs + rel·|published|; <i>deviation</i> "
+         "when it is outside that tolerance with a written explanation; <i>failed</i> when outside without one "
+         "(or the computation failed); <i>missing</i> when the result is not built yet.</p>",
+         _html_table(["paper"] + list(STATUSES),
+                     [[p] + [str(d["counts"][s]) for s in STATUSES] for p, d in doc["papers"].items()],
+                     num_cols=(1, 2, 3, 4))]
+    for paper, d in doc["papers"].items():
+        P += [f'<h2 id="{_e(paper)}">{_e(paper)}</h2>', f'<p class="cite">{_e(d["citation"])}</p>',
+              '<div class="counts">' + "".join(f'<span><span class="st {s}">{s}</span> {d["counts"][s]}</span>'
+                                               for s in STATUSES)
+              + "".join(f"<span>kind {_e(k)}: {n}</span>" for k, n in sorted(d["kinds"].items())) + "</div>"]
+        P += [f'<div class="note">Note: {_e(n)}</div>' for n in d["notes"]]
+        for result, info in d["results"].items():
+            rows = [r for r in doc["rows"] if r["paper"] == paper and r["result"] == result]
+            figs = [f for f in d["figures"] if f["section"] == result]
+            if not rows and not figs:
+                continue
+            state = ("not built yet" if info["status"] is None else
+                     f"computation failed: {info['message']}" if info["status"] == "failed" else "computed")
+            P += [f'<h3 id="{_e(paper)}-{_e(result)}">{_e(paper)} / {_e(result)}</h3>',
+                  f"<p>Result <code>{_e(result)}</code>: {_e(state)}."
+                  + (f" Summary: <code>{_e(info['summary'])}</code>." if info["summary"] else "") + "</p>"]
+            if rows:
+                P.append(_html_table(ROW_HEADER, [_row_cells(i, r) + [_badge(r["status"])] for i, r in enumerate(rows, 1)],
+                                     classes=[r["status"] for r in rows], num_cols=(0, 4, 5, 7, 8, 9)))
+                P.append('<ul class="expl">' + "".join(f"<li>{_e(q)}, <b>{_e(w)}</b>: {_e(t)}</li>"
+                                                        for q, w, t in _notes_for(rows)) + "</ul>")
+            for f in figs:
+                cap = f"Figure <code>{_e(f['name'])}</code>: {_e(f['caption'])}"
+                if f["exists"]:
+                    data = base64.b64encode((root / f["png"]).read_bytes()).decode("ascii")
+                    P.append(f'<figure><img alt="{_e(f["caption"] or f["name"])}" '
+                             f'src="data:image/png;base64,{data}"><figcaption>{cap}</figcaption></figure>')
+                else:
+                    P.append(f'<div class="note">{cap}: not built yet (<code>{_e(f["png"])}</code> is '
+                             f"missing).</div>")
+        P.append(f"<h4>Errata ({_e(paper)})</h4>")
+        P.append(_html_table(["id", "source", "printed", "right", "evidence"],
+                             [[e["id"], e["source"], e["printed"], e["right"], " ".join(str(e["evidence"]).split())]
+                              for e in d["errata"]]) if d["errata"] else "<p>None recorded.</p>")
+        P.append(f"<h4>Choices the paper left open ({_e(paper)})</h4>")
+        P.append(_html_table(["parameter", "value", "reason", "sensitivity", "measured"],
+                             [[ch["path"], f"{fmt_value(ch['value'])} {ch['unit']}".strip(), ch["reason"],
+                               _sens_text(ch["sensitivity"]), _measured_text(ch["measured"])]
+                              for ch in d["choices"]]) if d["choices"] else "<p>None recorded.</p>")
+    P += ['<h2 id="provenance">Provenance</h2>',
+          '<div class="prov">' + _html_table(["", ""], _prov_lines(doc["provenance"])) + "</div>",
+          "</body></html>"]
+    return "\n".join(P) + "\n"
+
+
+# --------------------------------------------------------------------------- build / CLI
+def build(root, out_dir=None, papers=None) -> dict:
+    """Collect, validate and write ``report.{json,md,html}`` into ``out_dir`` (default
+    ``<root>/results``); returns the document."""
+    from replicate.io.mcaplog import atomic_write_bytes
+    from replicate.io.tables import write_json
+
+    root = Path(root)
+    out_dir = Path(out_dir) if out_dir is not None else root / "results"
+    doc = collect(root, papers)
+    validate(doc)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_json(out_dir / "report.json", doc)
+    atomic_write_bytes(out_dir / "report.md", render_markdown(doc, out_dir, root).encode())
+    atomic_write_bytes(out_dir / "report.html", render_html(doc, root).encode())
+    return doc
+
+
+def main(args, root) -> int:
+    """``python -m replicate report [--build] [--json] [--check]``."""
+    from replicate.check import PublishedError
+    from replicate.io.tables import SummaryError, jsonable
+    from replicate.params import ParameterError
+
+    try:
+        doc = build(root) if args.build else collect(root)
+    except (ReportError, PublishedError, SummaryError, ParameterError) as exc:
+        print(f"replicate: error: {exc}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(jsonable(doc), indent=2, sort_keys=True, allow_nan=False))
+    else:
+        print(format_status_table(doc))
+        if args.build:
+            print(f"wrote {Path(root) / 'results'}/report.{{json,md,html}}", file=sys.stderr)
+    n_failed = doc["counts"]["failed"]
+    if args.check and n_failed:
+        print(f"replicate: report --check: {n_failed} failed row(s)", file=sys.stderr)
+        return 1
+    return 0
