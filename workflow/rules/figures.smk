@@ -8,12 +8,18 @@ for paper, fig in FIGURES:
         input:
             figure_inputs(paper, fig),
         output:
-            png=f"figures/{paper}/{fig.name}.png",
+            png=report(
+                f"figures/{paper}/{fig.name}.png",
+                caption="../report/figure.rst",
+                category=paper,
+                labels={"figure": fig.name, "results": ", ".join(fig.results)},
+            ),
             pdf=f"figures/{paper}/{fig.name}.pdf",
         log:
             f"results/logs/{paper}/figure_{fig.name}.log",
         params:
             paper=paper,
             name=fig.name,
+            caption=fig.caption,
         shell:
             "{PY} -m replicate figure {params.paper} {params.name} > {log} 2>&1"
