@@ -4,6 +4,6 @@ papers: [damaren2000, forbes2011, forbes2012]
 # "paper/result" entries to leave out of the DAG
 exclude: []
 # per-result options, passed to compute(); each result documents its own
-options: {}
-  # damaren2000/fig4: {periods: 5}
-  # damaren2000/fig6: {periods: 5}
+options:
+  damaren2000/fig4: {periods: 5}
+  damaren2000/fig6: {periods: 5}

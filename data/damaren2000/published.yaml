@@ -203,6 +203,8 @@ entries:
     kind: experimental
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    deviation: >-
+      Row 6 is the only configuration with disk 2 in place (J2 = 1.908 g m^2). The model includes J2 exactly, and reproducing this row alone needs modal damping zeta = 3.9 % (zeta_row_match) against the 1.1 % fitted on rows 1-5: one damping ratio for all configurations is the model's limit here. The paper calls this row its worst case for mu* too.
   - id: table2_mu_cr_7
     result: table2
     key: mu_cr
@@ -215,6 +217,8 @@ entries:
     kind: experimental
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    deviation: >-
+      Predicted 0.490 against 0.462 measured: this row alone needs zeta = 0.46 % (zeta_row_match), a lighter-damped configuration (J3 = 1.9 g m^2: higher first-mode frequency, different wire clamping) than the 1.1 % fitted on rows 1-5.
   - id: table2_mu_cr_8
     result: table2
     key: mu_cr
@@ -239,6 +243,8 @@ entries:
     kind: experimental
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    deviation: >-
+      Predicted 0.255 against 0.277 measured: this row alone needs zeta = 1.8 % (zeta_row_match). Within the plausible damping range, but outside the single-zeta fit by 0.002 beyond the tolerance.
   - id: table2_mu_cr_10
     result: table2
     key: mu_cr
@@ -251,3 +257,154 @@ entries:
     kind: experimental
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+  - id: model_rigid_eig_re
+    result: model
+    key: rigid_eigenvalues
+    index: [0, 0]
+    quantity: "rigid-mode closed-loop eigenvalue, real part (mu = mu*)"
+    value: -15.7
+    printed: "-15.7"
+    unit: rad/s
+    source: "Sec. 5 (eigenvalues of the rigid mode at -15.7 +/- j10.4 rad/s when mu = mu*)"
+    kind: reproduced
+    tolerance: {abs: 0.05, rel: 0}
+    reason: "printed to one decimal: half a unit in the last digit"
+  - id: model_rigid_eig_im
+    result: model
+    key: rigid_eigenvalues
+    index: [0, 1]
+    quantity: "rigid-mode closed-loop eigenvalue, imaginary part (mu = mu*)"
+    value: 10.4
+    printed: "10.4"
+    unit: rad/s
+    source: "Sec. 5"
+    kind: reproduced
+    tolerance: {abs: 0.05, rel: 0}
+    reason: "printed to one decimal: half a unit in the last digit"
+  - id: model_omega1
+    result: model
+    key: natural_frequencies_hz
+    index: 0
+    quantity: "first natural frequency"
+    value: 8.3
+    printed: "8.3"
+    unit: Hz
+    source: "Sec. 5 (calculated natural frequencies omega_1 = 8.3 Hz and omega_2 = 113 Hz)"
+    kind: reproduced
+    tolerance: {abs: 0.083, rel: 0}
+    reason: "printed to two significant figures and 'validated experimentally to within 1 %': 1 % of 8.3 Hz"
+  - id: model_omega2
+    result: model
+    key: natural_frequencies_hz
+    index: 1
+    quantity: "second natural frequency"
+    value: 113
+    printed: "113"
+    unit: Hz
+    source: "Sec. 5 (omega_2 = 113 Hz)"
+    kind: reproduced
+    tolerance: {abs: 1.13, rel: 0}
+    reason: "'validated experimentally to within 1 %': 1 % of 113 Hz"
+    deviation: >-
+      Eq. (40) with the Table 1 values gives 132.2 Hz: the second mode is disk 2 (0.008 g m^2)
+      between the two wires, omega_2^2 ~ (k1 + k2)/J2. 113 Hz needs J2 = 0.011 g m^2 (key
+      J2_for_printed_omega2 of the model summary), e.g. wire clamps not in Table 1. See
+      errata.yaml (omega2_table1). The first mode and mu* are insensitive to it.
+  - id: fig4_pd_peak
+    result: fig4
+    key: tip_error_peak_pd_deg
+    quantity: "PD tracking error theta3 - rho_d, peak after the first period"
+    value: 4.0
+    printed: "on the order of +/- 4 deg"
+    unit: deg
+    source: "Sec. 5, Fig. 4 ('the tracking error is on the order of +/- 4 deg')"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0.5}
+    reason: "an experimental order of magnitude ('on the order of'): within a factor 1.5 either way counts"
+  - id: fig4_ff_better
+    result: fig4
+    key: ff_improves_on_pd
+    compare: bool
+    quantity: "feedforward greatly improves on PD (peak error below half the PD peak)"
+    value: true
+    printed: "the tracking performance is greatly improved"
+    unit: ""
+    source: "Sec. 5, Fig. 4"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "a qualitative claim, checked as a boolean with the threshold stated in the summary units"
+  - id: fig4_adaptive_close
+    result: fig4
+    key: adaptive_close_to_ff
+    compare: bool
+    quantity: "adaptive feedforward nearly as good as the fixed-parameter case"
+    value: true
+    printed: "nearly as good as the fixed parameter case"
+    unit: ""
+    source: "Sec. 5, Fig. 4"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "a qualitative claim, checked as a boolean (adaptive peak below half the PD peak)"
+  - id: fig5_time_constant
+    result: fig5
+    key: adaptation_time_constant
+    quantity: "average adaptation time constant (Gamma = 12.4 g m^2 s^2)"
+    value: 0.63
+    printed: "0.63 s"
+    unit: s
+    source: "Sec. 5, after eq. (41)"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0.3}
+    reason: "experimental, and the paper does not say how it measured an 'average' time constant: 30 %"
+    deviation: >-
+      With the printed Gamma, Kd and trajectory every definition gives 0.2-0.3 s: first reach
+      of 1 - 1/e (0.21 s), least-squares exponential (0.22 s), quasi-static Kd/(Gamma
+      <rho_d''^2>) (0.29 s). 0.63 s would need Gamma ~ 5.7 g m^2 s^2, about half the printed
+      value. The estimate does converge to M_t (a_hat_final_over_Mt).
+  - id: fig5_a_hat_converges
+    result: fig5
+    key: a_hat_final_over_Mt
+    quantity: "a_hat oscillates about the true value M_t"
+    value: 1.0
+    printed: "it oscillates about the true value"
+    unit: ""
+    source: "Sec. 5, Fig. 5"
+    kind: experimental
+    tolerance: {abs: 0.05, rel: 0}
+    reason: "the paper shows a_hat oscillating about M_t; 5 % of M_t is the size of its oscillation in Fig. 5"
+  - id: fig6_tip_within_12deg
+    result: fig6
+    key: tip_error_peak_steady_deg
+    compare: le
+    quantity: "theta3 tracks rho_d within 12 deg in steady state"
+    value: 12.0
+    printed: "within 12 deg"
+    unit: deg
+    source: "Sec. 5, Fig. 6"
+    kind: experimental
+    tolerance: {abs: 0.5, rel: 0}
+    reason: "an upper bound read off an experimental plot: half a degree of reading accuracy"
+  - id: fig6_rho_mu_smaller
+    result: fig6
+    key: rho_mu_error_smaller
+    compare: bool
+    quantity: "the error rho~_mu is considerably smaller than theta3 - rho_d"
+    value: true
+    printed: "considerably smaller"
+    unit: ""
+    source: "Sec. 5, Fig. 6"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "a qualitative claim, checked as a boolean"
+  - id: table2_conservative
+    result: table2
+    key: mu_star_le_mu_cr
+    compare: bool
+    quantity: "mu* <= mu_cr in all cases (the prediction of eq. 21 is conservative)"
+    value: true
+    printed: "mu* <= mu_cr in all cases"
+    unit: ""
+    source: "Sec. 5, discussion of Fig. 7"
+    kind: reproduced
+    tolerance: {abs: 0, rel: 0}
+    reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr"

@@ -42,6 +42,8 @@ def compute(options, data_dir) -> Result:
         "a_hat_final_over_Mt": final / a.M_t,
         "a_hat_oscillation_over_Mt": float((osc.max() - osc.min()) / a.M_t),
         "adaptation_time_constant": tau,
+        "adaptation_time_constant_fit": tracking.time_constant_fit(one.t, one.a_hat[:, 0], period),
+        "adaptation_time_constant_quasistatic": tracking.time_constant_quasistatic(c.Kd, c.Gamma, traj),
         "a_hat_final_over_Mt_2param": final2 / a.M_t,
         "D_t_hat_final_2param": float(np.mean(two.a_hat[last, 1])),
         "D_t_true": a.b1 + a.b3,
@@ -53,7 +55,9 @@ def compute(options, data_dir) -> Result:
         if np.isfinite(printed.a_hat[-1, 0]) else None,
     }
     units = {"M_t": "kg m^2", "a_hat_final_over_Mt": "", "a_hat_oscillation_over_Mt": "peak-to-peak, last period",
-             "adaptation_time_constant": "s", "a_hat_final_over_Mt_2param": "", "D_t_hat_final_2param": "N m s/rad",
+             "adaptation_time_constant": "s (first reach of 1 - 1/e of the final value)",
+             "adaptation_time_constant_fit": "s (least-squares exponential, first two periods)",
+             "adaptation_time_constant_quasistatic": "s (Kd / (Gamma <rho_d''^2>))", "a_hat_final_over_Mt_2param": "", "D_t_hat_final_2param": "N m s/rad",
              "D_t_true": "N m s/rad (b1 + b3)", "a_hat_final_over_Mt_nofriction": "",
              "tip_error_peak_2param": "rad", "tip_error_peak_1param": "rad",
              "printed_sign_tip_error_peak": "rad (null: diverged)", "printed_sign_a_hat_final_over_Mt": "(null: diverged)"}

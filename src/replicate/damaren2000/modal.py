@@ -8,7 +8,10 @@ from replicate.core.result import Result, Series
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import load
 
-__all__ = ["compute", "rigid_eigenvalues"]
+__all__ = ["compute", "rigid_eigenvalues", "OMEGA2_PRINTED_HZ"]
+
+#: Sec. 5 prints omega_2 = 113 Hz; see data/damaren2000/errata.yaml (omega2_table1)
+OMEGA2_PRINTED_HZ = 113.0
 
 
 def rigid_eigenvalues(M_t: float, Kd: float, Lambda: float) -> np.ndarray:
@@ -47,8 +50,15 @@ def compute(options, data_dir) -> Result:
     series = Series("rigid_step", t, {"outputs": {"rho_mu": y[:, 0], "rho_nc": y[:, 1], "rho_co": y[:, 2]}},
                     units={"rho_mu": "rad", "rho_nc": "rad", "rho_co": "rad"},
                     solver={"method": "exact matrix exponential", "dt": dt})
+    from dataclasses import replace
+
+    from scipy.optimize import brentq
+
+    J2_printed = brentq(lambda J2: model.natural_frequencies(replace(a, J2=J2))[1] / (2 * np.pi) - OMEGA2_PRINTED_HZ,
+                        1e-7, 1e-3, xtol=1e-12)
     values = {
         "mu_star": mu,
+        "J2_for_printed_omega2": J2_printed,
         "natural_frequencies": w.tolist(),
         "natural_frequencies_hz": (w / (2 * np.pi)).tolist(),
         "rigid_eigenvalues": [[float(z.real), float(z.imag)] for z in lam],
@@ -60,7 +70,7 @@ def compute(options, data_dir) -> Result:
         "mass_matrix_min_eig": float(np.linalg.eigvalsh(M).min()),
         "M_t": a.M_t,
     }
-    units = {"mu_star": "", "natural_frequencies": "rad/s", "natural_frequencies_hz": "Hz",
+    units = {"mu_star": "", "J2_for_printed_omega2": "kg m^2 (J2 that would give omega_2 = 113 Hz)", "natural_frequencies": "rad/s", "natural_frequencies_hz": "Hz",
              "rigid_eigenvalues": "rad/s ([re, im])", "rigid_eigenvalues_full_model": "rad/s ([re, im])",
              "mode_shapes": "rad (mass-normalized)", "modal_residues_at_mu_star": "1/(kg m^2)",
              "mu_passive_limits": "(null: never loses passivity)", "mass_matrix": "kg m^2",

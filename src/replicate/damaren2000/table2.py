@@ -25,7 +25,7 @@ from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, Controller, load
 
 __all__ = ["compute", "spectral_radius", "stable_intervals", "mu_cr", "calibrate_zeta",
-           "calibrated", "CALIBRATION_ROWS", "ZETA_SENSITIVITY"]
+           "calibrated", "zeta_to_match", "CALIBRATION_ROWS", "ZETA_SENSITIVITY"]
 
 #: rows (0-based) of Table 2 used to calibrate zeta: the nominal disk 3 (J3 = 18.725 g m^2)
 CALIBRATION_ROWS = (0, 1, 2, 3, 4)
@@ -125,6 +125,22 @@ def sweep(rows, c: Controller, zeta: float, *, lin: str = "converged", delay: in
     return out
 
 
+def zeta_to_match(a: Apparatus, c: Controller, mu_cr_measured: float, lin="converged", delay=0):
+    """The modal damping ratio for which this one row's computed mu_cr equals the measured
+    one (None when no zeta in [0.001, 0.1] does): how much damping each row would need."""
+    from scipy.optimize import brentq
+
+    def g(z):
+        m = sweep([a], c, z, lin=lin, delay=delay)[0][1]
+        return (m if m is not None else 0.0) - mu_cr_measured
+
+    lo, hi = 0.001, 0.1
+    glo, ghi = g(lo), g(hi)
+    if glo * ghi > 0:
+        return None
+    return float(brentq(g, lo, hi, xtol=1e-3))
+
+
 def calibrate_zeta(rows, c: Controller, mu_cr_measured, lin="converged", delay=0):
     """Least-squares modal damping ratio over ``CALIBRATION_ROWS`` (bounded scalar search)."""
     from scipy.optimize import minimize_scalar
@@ -159,11 +175,14 @@ def compute(options, data_dir) -> Result:
     sens = {f"{z:g}": [m for _, m in sweep(rows, c, z, lin=P.choices.a_hat_linearization, delay=c.delay_samples)]
             for z in ZETA_SENSITIVITY}
     mu_cr_vals = [m for _, m in main]
+    zeta_match = [zeta_to_match(a, c, m, lin=P.choices.a_hat_linearization, delay=c.delay_samples)
+                  for a, m in zip(rows, measured)]
     pred = [i for i in range(len(rows)) if i not in CALIBRATION_ROWS]
     pred_err = [abs(mu_cr_vals[i] - measured[i]) if mu_cr_vals[i] is not None else None for i in pred]
     values = {
         "mu_star": [a.mu_star for a in rows],
         "mu_cr": mu_cr_vals,
+        "mu_cr_measured": measured,
         "stable_intervals": [iv for iv, _ in main],
         "unstable_intervals": [_unstable(iv) for iv, _ in main],
         "mu_cr_continuous": [m for _, m in cont],
@@ -173,6 +192,7 @@ def compute(options, data_dir) -> Result:
         "mu_cr_delay1": [m for _, m in d1],
         "mu_cr_zeta_sensitivity": sens,
         "zeta_calibrated": zeta,
+        "zeta_row_match": zeta_match,
         "zeta_calibration_rms": rms,
         "calibration_rows": [i + 1 for i in CALIBRATION_ROWS],
         "prediction_rows": [i + 1 for i in pred],
@@ -182,11 +202,13 @@ def compute(options, data_dir) -> Result:
     }
     units = {
         "mu_star": "", "mu_cr": "(null: no stable interval at or below mu*)",
+        "mu_cr_measured": "Table 2 as printed (the calibration input, from published.yaml)",
         "stable_intervals": "[[mu_lo, mu_hi], ...] per row, mu in [0, 1]",
         "unstable_intervals": "[[mu_lo, mu_hi], ...] per row, mu in [0, 1]",
         "mu_cr_continuous": "", "mu_cr_continuous_undamped": "", "mu_passive_limit": "",
         "mu_cr_pd": "", "mu_cr_delay1": "", "mu_cr_zeta_sensitivity": "{zeta: [mu_cr per row]}",
-        "zeta_calibrated": "", "zeta_calibration_rms": "", "calibration_rows": "1-based",
+        "zeta_calibrated": "", "zeta_calibration_rms": "",
+        "zeta_row_match": "zeta that reproduces each row alone (null: none in [0.001, 0.1])", "calibration_rows": "1-based",
         "prediction_rows": "1-based", "prediction_abs_error": "", "mu_star_le_mu_cr": "",
         "J_g_m2": "g m^2",
     }

@@ -26,7 +26,8 @@ from replicate.core.trajectories import periodic_quintic
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, Controller, Trajectory
 
-__all__ = ["simulate", "Run", "LAWS", "steady_peak", "time_constant"]
+__all__ = ["simulate", "Run", "LAWS", "steady_peak", "time_constant", "time_constant_fit",
+           "time_constant_quasistatic", "series"]
 
 LAWS = ("pd", "ff", "adaptive", "adaptive2")
 
@@ -128,6 +129,26 @@ def time_constant(t: np.ndarray, y: np.ndarray, period: float):
     final = float(np.mean(y[t >= t[-1] - period]))
     hit = np.nonzero(y >= (1 - np.exp(-1)) * final)[0]
     return float(t[hit[0]]) if hit.size else None, final
+
+
+def time_constant_fit(t: np.ndarray, y: np.ndarray, period: float) -> float:
+    """Time constant [s] of the least-squares fit y ~ y_f (1 - exp(-t / tau)) over the first
+    two periods, with y_f the mean over the last period (an 'average' time constant)."""
+    from scipy.optimize import minimize_scalar
+
+    final = float(np.mean(y[t >= t[-1] - period]))
+    m = t <= 2 * period
+    res = minimize_scalar(lambda tau: float(np.sum((y[m] - final * (1 - np.exp(-t[m] / tau))) ** 2)),
+                          bounds=(1e-3, 10 * period), method="bounded", options={"xatol": 1e-6})
+    return float(res.x)
+
+
+def time_constant_quasistatic(Kd: float, Gamma: float, traj: Trajectory) -> float:
+    """tau = Kd / (Gamma <rho_d''^2>) [s]: with the rigid error quasi-static,
+    Kd s ~ (a_hat - M_t) rho_d'' so a_hat' ~ -(Gamma/Kd) rho_d''^2 (a_hat - M_t);
+    <(60 x - 180 x^2 + 120 x^3)^2> = 120/7 over a quintic."""
+    mean_acc2 = (traj.amplitude / traj.T**2) ** 2 * 120.0 / 7.0
+    return Kd / (Gamma * mean_acc2)
 
 
 def series(name: str, run: Run, law: str, mu: float, Ts: float) -> Series:

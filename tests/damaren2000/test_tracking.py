@@ -1,0 +1,72 @@
+"""Sampled tracking (Figs. 4-6) and the sign erratum of eq. (41)."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from replicate.core.trajectories import periodic_quintic
+from replicate.damaren2000 import tracking
+from replicate.damaren2000.params import load
+
+
+@pytest.fixture(scope="module")
+def P(damaren_data):
+    return load(damaren_data)
+
+
+@pytest.fixture(scope="module")
+def a(P):
+    return replace(P.apparatus, zeta=0.011)
+
+
+def test_quintic_boundary_conditions():
+    t = np.array([0.0, 1.0, 2.0])
+    p, v, acc = periodic_quintic(t, 1.0, np.pi)
+    assert_allclose(p, [0, np.pi, 0], atol=1e-12)
+    assert_allclose(v, [0, 0, 0], atol=1e-12)
+    assert_allclose(acc, [0, 0, 0], atol=1e-12)
+
+
+def test_quintic_rate_is_derivative():
+    t = np.linspace(0, 4, 40001)
+    p, v, _ = periodic_quintic(t, 1.0, np.pi)
+    assert_allclose(np.gradient(p, t)[1:-1], v[1:-1], atol=2e-3)
+
+
+def test_feedforward_beats_pd(P, a):
+    runs = {law: tracking.simulate(a, P.controller, P.trajectory, 0.96, law, 2) for law in ("pd", "ff")}
+    pk = {k: tracking.steady_peak(r, r.tip_error, 2.0) for k, r in runs.items()}
+    assert pk["ff"] < 0.5 * pk["pd"]
+
+
+def test_adaptive_estimate_converges_to_Mt(P, a):
+    run = tracking.simulate(a, P.controller, P.trajectory, 0.96, "adaptive", 4)
+    _, final = tracking.time_constant(run.t, run.a_hat[:, 0], 2.0)
+    assert_allclose(final / a.M_t, 1.0, atol=0.05)
+
+
+def test_printed_adaptation_sign_diverges(P, a):
+    """Eq. (41) as printed (a_hat' = +Gamma W s) drives the estimate away: erratum."""
+    right = tracking.simulate(a, P.controller, P.trajectory, 0.96, "adaptive", 3)
+    printed = tracking.simulate(a, P.controller, P.trajectory, 0.96, "adaptive", 3, gamma_sign=+1.0)
+    ok = tracking.steady_peak(right, right.tip_error, 2.0)
+    bad = tracking.steady_peak(printed, printed.tip_error, 2.0)
+    assert ok is not None and ok < 0.05
+    assert bad is None or bad > 10 * ok
+
+
+def test_time_constant_of_exponential():
+    t = np.linspace(0, 10, 10001)
+    y = 2.0 * (1 - np.exp(-t / 0.5))
+    tau, final = tracking.time_constant(t, y, 2.0)
+    assert_allclose(final, 2.0, rtol=1e-3)
+    assert_allclose(tau, 0.5, atol=2e-3)
+    assert_allclose(tracking.time_constant_fit(t, y, 2.0), 0.5, atol=1e-3)
+
+
+def test_unknown_law_and_bad_mu(P, a):
+    with pytest.raises(ValueError, match="unknown law"):
+        tracking.simulate(a, P.controller, P.trajectory, 0.5, "bogus", 1)
+    with pytest.raises(ValueError, match="mu"):
+        tracking.simulate(a, P.controller, P.trajectory, 1.5, "pd", 1)
