@@ -100,7 +100,9 @@ def write_series(path, series, metadata: Mapping[str, Mapping[str, Any]], attach
     from mcap.writer import CompressionType, Writer
 
     buf = io.BytesIO()
-    writer = Writer(buf, compression=CompressionType.ZSTD, chunk_size=1 << 20)
+    # data-section CRC on: every record before DataEnd (metadata and attachments included, not
+    # only chunks) is covered, so read_log detects any corruption of what it returns
+    writer = Writer(buf, compression=CompressionType.ZSTD, chunk_size=1 << 20, enable_data_crcs=True)
     writer.start(profile=PROFILE, library=LIBRARY)
     t_ns = [to_ns(t) for t in np.asarray(series.t, dtype=float)]
     for topic in sorted(series.channels):
@@ -142,47 +144,119 @@ class Log:
             raise LogError(f"log has no field {topic}.{name}") from None
 
 
+MAGIC = b"\x89MCAP0\r\n"
+_OP_DATA_END, _OP_FOOTER = 0x0F, 0x02
+
+
+def _data_section_end(data: bytes) -> tuple[int, bool]:
+    """Walk the top-level records (opcode, length) up to DataEnd without decoding them.
+
+    Returns the offset just past DataEnd and whether its data-section CRC was checked
+    (it is 0 when the producer did not compute one). Raises ``ValueError`` for a bad
+    magic, a record that overruns the file (truncation) or a CRC mismatch, before any
+    chunk is decompressed, so a corrupted length field cannot trigger a huge allocation.
+    """
+    import struct
+    import zlib
+
+    if len(data) < len(MAGIC) or data[:len(MAGIC)] != MAGIC:
+        raise ValueError("bad magic (not an MCAP file)")
+    pos, n = len(MAGIC), len(data)
+    while True:
+        if pos + 9 > n:
+            raise ValueError(f"truncated at byte {pos} of {n} (no DataEnd record)")
+        opcode = data[pos]
+        (length,) = struct.unpack_from("<Q", data, pos + 1)
+        end = pos + 9 + length
+        if end > n:
+            raise ValueError(f"record (opcode 0x{opcode:02x}) at byte {pos} runs past the end of the file ({n} bytes)")
+        if opcode == _OP_FOOTER:
+            raise ValueError(f"footer at byte {pos} before any DataEnd record")
+        if opcode == _OP_DATA_END:
+            if length < 4:
+                raise ValueError(f"DataEnd record at byte {pos} is {length} bytes long")
+            (crc,) = struct.unpack_from("<I", data, pos + 9)
+            if crc != 0 and zlib.crc32(data[:pos]) != crc:
+                raise ValueError(f"data section CRC mismatch (stored {crc:#010x}, computed {zlib.crc32(data[:pos]):#010x})")
+            return end, crc != 0
+        pos = end
+
+
 def read_log(path, *, metadata: bool = True) -> Log:
     """Read and decode an MCAP log with JSON messages (any producer, not only ours).
+
+    One pass over the data section in file order. When the file carries a data-section
+    CRC (ours always do) it is checked before anything is decoded, so every returned
+    message, metadata record and attachment is exactly what was written; the summary
+    section is not needed (a damaged summary or footer after an intact data section is
+    recovered). Without that CRC, chunk CRCs are checked and the file must be complete
+    through its footer.
 
     Raises
     ------
     LogError
         One-line message for a missing, truncated, corrupt or non-JSON file.
     """
+    import io
+
     from mcap.exceptions import McapError
-    from mcap.reader import make_reader
+    from mcap.records import Attachment, Channel, DataEnd, Message, Metadata, Schema
+    from mcap.stream_reader import StreamReader
 
     path = Path(path)
     if not path.is_file():
         raise LogError(f"{path}: no such file")
+    raw: dict[str, list] = {}
+    times: dict[str, list] = {}
+    meta, att = {}, {}
     try:
         data = path.read_bytes()
-        import io
-
-        reader = make_reader(io.BytesIO(data), validate_crcs=True)
-        raw: dict[str, list] = {}
-        times: dict[str, list] = {}
-        for schema, channel, message in reader.iter_messages(log_time_order=False):
-            if channel.message_encoding != "json":
-                raise LogError(f"{path}: channel {channel.topic} is {channel.message_encoding!r}, not json")
-            raw.setdefault(channel.topic, []).append(json.loads(message.data))
-            times.setdefault(channel.topic, []).append(message.log_time)
-        meta, att = {}, {}
-        if metadata:
-            for rec in reader.iter_metadata():
-                meta[rec.name] = dict(rec.metadata)
-            for a in reader.iter_attachments():
-                att[a.name] = bytes(a.data)
+        data_end, crc_checked = _data_section_end(data)
+        channels_by_id: dict[int, Channel] = {}
+        schema_ids: set[int] = set()
+        reader = StreamReader(io.BytesIO(data if not crc_checked else data[:data_end]), validate_crcs=True,
+                              record_size_limit=len(data))
+        records = reader.records
+        for rec in records:
+            if isinstance(rec, Schema):
+                schema_ids.add(rec.id)
+            elif isinstance(rec, Channel):
+                if rec.schema_id != 0 and rec.schema_id not in schema_ids:
+                    raise LogError(f"{path}: channel {rec.topic!r} refers to unknown schema {rec.schema_id}")
+                if rec.message_encoding != "json":
+                    raise LogError(f"{path}: channel {rec.topic} is {rec.message_encoding!r}, not json")
+                channels_by_id[rec.id] = rec
+            elif isinstance(rec, Message):
+                channel = channels_by_id.get(rec.channel_id)
+                if channel is None:
+                    raise LogError(f"{path}: message refers to unknown channel {rec.channel_id}")
+                raw.setdefault(channel.topic, []).append(json.loads(rec.data))
+                times.setdefault(channel.topic, []).append(rec.log_time)
+            elif isinstance(rec, Metadata):
+                if metadata:
+                    meta[rec.name] = dict(rec.metadata)
+            elif isinstance(rec, Attachment):
+                if metadata:
+                    att[rec.name] = bytes(rec.data)
+            elif isinstance(rec, DataEnd) and crc_checked:
+                break
     except LogError:
         raise
     except (McapError, ValueError, KeyError, TypeError, EOFError, OSError, IndexError, AttributeError,
-            AssertionError, OverflowError, MemoryError, UnicodeDecodeError) as exc:
+            AssertionError, OverflowError, MemoryError, UnicodeDecodeError, RecursionError) as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {msg[:160]})") from None
     except Exception as exc:  # zstd and struct errors come in many types
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {msg[:160]})") from None
+    try:
+        return Log(channels=_columns(raw, times, path), metadata=meta, attachments=att)
+    except (TypeError, ValueError, OverflowError) as exc:  # only for logs without a CRC: ours are verified
+        raise LogError(f"{path}: messages do not form columns ({type(exc).__name__}: {str(exc)[:160]})") from None
+
+
+def _columns(raw: dict, times: dict, path) -> dict:
+    """``{topic: {"log_time": int64 array, field: float (or object) array}}`` from decoded messages."""
     channels = {}
     for topic, msgs in raw.items():
         if not all(isinstance(m, dict) for m in msgs):
@@ -199,4 +273,4 @@ def read_log(path, *, metadata: bool = True) -> Log:
                 except (TypeError, ValueError):
                     cols[k] = np.asarray(vals, dtype=object)
         channels[topic] = cols
-    return Log(channels=channels, metadata=meta, attachments=att)
+    return channels
