@@ -105,9 +105,22 @@ def _missing_row(file, channel, field, side: str, n_a=0, n_b=0) -> dict:
 
 
 # --------------------------------------------------------------------------- MCAP
+MAGIC = b"\x89MCAP0\r\n"
+
+
 def _read_log(path: Path):
     from replicate.io.mcaplog import LogError, read_log
 
+    path = Path(path)
+    if path.is_file():
+        with open(path, "rb") as fh:
+            head = fh.read(len(MAGIC))
+            fh.seek(max(0, path.stat().st_size - len(MAGIC)))
+            tail = fh.read()
+        if head != MAGIC:
+            raise DiffError(f"{path}: not an MCAP file (bad magic)")
+        if tail != MAGIC or path.stat().st_size < 2 * len(MAGIC):
+            raise DiffError(f"{path}: truncated MCAP file (no closing magic: the write did not finish)")
     try:
         return read_log(path, metadata=False)
     except LogError as exc:
