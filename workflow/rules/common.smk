@@ -5,10 +5,8 @@ import os
 import sys
 from pathlib import Path
 
+# the package runs from src/ (jobs get PYTHONPATH=src in their shell command)
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
-os.environ["PYTHONPATH"] = os.pathsep.join(
-    [str(Path(workflow.basedir) / "src")] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
-)
 
 from replicate import registry  # noqa: E402
 from replicate.params import ParameterError  # noqa: E402
@@ -80,3 +78,15 @@ def report_targets():
 
 
 REPORT = Path("src/replicate/report.py").is_file()
+
+
+# inputs of the replication report (workflow/rules/report.smk)
+REPORT_CODE = ["src/replicate/report.py", "src/replicate/check.py", "workflow/schemas/report.schema.json"]
+
+
+def report_inputs():
+    checks = [f"{result_dir(e)}/check.json" for e in ENTRIES]
+    figures = [f"figures/{p}/{f.name}.png" for p, f in FIGURES]
+    data = [str(p) for paper in registry.PAPERS for name in ("published.yaml", "errata.yaml", "parameters.yaml")
+            for p in [Path("data") / paper / name] if p.is_file()]
+    return {"checks": checks, "figures": figures, "data": data, "code": REPORT_CODE}

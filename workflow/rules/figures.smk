@@ -18,8 +18,9 @@ for paper, fig in FIGURES:
         log:
             f"results/logs/{paper}/figure_{fig.name}.log",
         params:
+            py=PY,
             paper=paper,
             name=fig.name,
             caption=fig.caption,
         shell:
-            "{PY} -m replicate figure {params.paper} {params.name} > {log} 2>&1"
+            "PYTHONPATH=src {params.py} -m replicate figure {params.paper} {params.name} > {log} 2>&1"

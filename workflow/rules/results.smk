@@ -14,11 +14,12 @@ for e in ENTRIES:
         log:
             f"results/logs/{e.paper}/{e.result}.log",
         params:
+            py=PY,
             paper=e.paper,
             result=e.result,
             options=result_options(e),
         shell:
-            "{PY} -m replicate compute {params.paper} {params.result} > {log} 2>&1"
+            "PYTHONPATH=src {params.py} -m replicate compute {params.paper} {params.result} > {log} 2>&1"
 
     rule:
         name:
@@ -32,7 +33,8 @@ for e in ENTRIES:
         log:
             f"results/logs/{e.paper}/{e.result}.check.log",
         params:
+            py=PY,
             paper=e.paper,
             result=e.result,
         shell:
-            "{PY} -m replicate check {params.paper} {params.result} > {log} 2>&1"
+            "PYTHONPATH=src {params.py} -m replicate check {params.paper} {params.result} > {log} 2>&1"
