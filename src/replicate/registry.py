@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 __all__ = ["Entry", "Figure", "PAPERS", "entries", "entry", "figures", "UnknownResult"]
 
-PAPERS = ("damaren2000", "forbes2011", "forbes2012")
+PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness")
 
 
 class UnknownResult(KeyError):
@@ -48,6 +48,9 @@ class Entry:
     systems : bool
         Whether it writes ``systems.json``.
     figures : tuple of Figure
+    needs : tuple of str
+        Results of the same paper whose ``summary.json`` values this one reads (passed to
+        ``compute(options, data_dir, needs)`` as ``{result: values}``; DAG edges).
     module_name : str
         Module under ``replicate.<paper>`` holding ``compute``, when it is not named after
         the result (e.g. the ``model`` result of a paper whose ``model.py`` is the pure
@@ -62,6 +65,7 @@ class Entry:
     systems: bool = False
     figures: tuple[Figure, ...] = field(default_factory=tuple)
     module_name: str = ""
+    needs: tuple[str, ...] = ()
 
     @property
     def module(self) -> str:

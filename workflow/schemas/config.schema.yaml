@@ -12,7 +12,7 @@ properties:
     uniqueItems: true
     items:
       type: string
-      enum: [damaren2000, forbes2011, forbes2012]
+      enum: [damaren2000, forbes2011, forbes2012, robustness]
   exclude:
     description: Results to leave out, as "paper/result".
     type: array

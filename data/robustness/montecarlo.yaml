@@ -1,0 +1,82 @@
+# Robustness Monte Carlo (results/robustness/montecarlo/): for each controller, N sampled
+# plants, the largest real part of the closed-loop poles and the paper's cost.
+#
+# WHAT to sweep lives here (distributions and default sizes); workflow/config.yaml
+# options "robustness/montecarlo" {n_samples, n_shards, seed} override the defaults.
+# Sample i of plant P uses the generator
+#   numpy.random.default_rng(SeedSequence(seed, spawn_key=(crc32(P), i, crc32(parameter))))
+# for each parameter: a seed per sample and parameter, never per shard, so the result is
+# identical for any n_shards and on any machine, every controller of one plant sees the
+# same N plants (paired comparison), and adding a parameter leaves the others' draws alone.
+sweep:
+  n_samples:
+    value: 100
+    reason: >-
+      Default DAG time budget (report + default Monte Carlo <= 10 s, DESIGN.md): 100 plants
+      per controller on linear models take well under a second per controller. The
+      stability probability then has a 95% interval of about +-0.1 at p = 0.5 (Wilson);
+      2000 and more is the cluster use case (workflow/profiles/README.md).
+  n_shards:
+    value: 2
+    reason: "One shard per core of the default 2-core machine."
+  seed:
+    value: 20001217
+    reason: "Any fixed integer; the result is a function of it (and of nothing else random)."
+
+# Distributions of the plant parameters, about the nominal values the adapter reads from
+# data/<paper>/parameters.yaml. Kinds:
+#   lognormal:   nominal * exp(sigma * z), z ~ N(0, 1)        (sigma: relative spread)
+#   uniform_rel: nominal * u,  u ~ U(lo, hi)                   (lo, hi: factors)
+#   uniform:     u ~ U(lo, hi)                                 (absolute, SI)
+# Parameters not listed stay at their nominal values.
+plants:
+  damaren2000:
+    source: "data/damaren2000/parameters.yaml (Table 1 of Damaren 2000)"
+    parameters:
+      J1:
+        {dist: lognormal, sigma: 0.2, unit: kg m^2,
+         reason: "drive-side inertia: the paper moves masses on disk 1 (Table 2), 20% spread"}
+      J2:
+        {dist: lognormal, sigma: 0.2, unit: kg m^2, reason: "middle disk, same spread as J1"}
+      J3:
+        {dist: lognormal, sigma: 0.1, unit: kg m^2,
+         reason: "payload disk (M_nc): 10% spread; mu* = J3/(J1+J2+J3) moves with it (eq. 21)"}
+      k1:
+        {dist: lognormal, sigma: 0.1, unit: N m/rad,
+         reason: "wire stiffness: passivity does not depend on it (Sec. 3), so the PD loop should not care"}
+      k2:
+        {dist: lognormal, sigma: 0.1, unit: N m/rad, reason: "as k1"}
+      zeta:
+        {dist: uniform, lo: 0.0, hi: 0.02, unit: "",
+         reason: "structural damping of the wires is not stated (nominal 0); 0 to 2% critical"}
+
+# Controllers, in the order of the summary and figure. "adapter" is a module
+# replicate.robustness.adapters.<adapter> (see replicate.robustness.adapters for the
+# interface); "settings" are passed to its setup().
+controllers:
+  damaren2000_pd:
+    plant: damaren2000
+    adapter: damaren2000
+    label: "D2000 PD"
+    settings: {law: pd, sampled: false, mu: 0.96}
+    reason: "PD law f = -Kd s_mu of Sec. 5 at mu = 0.96 (Fig. 4), continuous time"
+  damaren2000_pd_sampled:
+    plant: damaren2000
+    adapter: damaren2000
+    label: "D2000 PD (Ts)"
+    settings: {law: pd, sampled: true, mu: 0.96}
+    reason: "the same law as implemented: ZOH at Ts = 3.536 ms, rates by differencing (Sec. 5)"
+  damaren2000_adaptive:
+    plant: damaren2000
+    adapter: damaren2000
+    label: "D2000 adaptive"
+    settings: {law: adaptive, sampled: false, mu: 0.96}
+    reason: >-
+      adaptive law (41) linearized about its converged estimate a_hat = M_t of the sampled
+      plant (the adaptation converges to the true M_t, Sec. 4)
+  damaren2000_adaptive_sampled:
+    plant: damaren2000
+    adapter: damaren2000
+    label: "D2000 adaptive (Ts)"
+    settings: {law: adaptive, sampled: true, mu: 0.96}
+    reason: "as damaren2000_adaptive, sampled at Ts with differenced rates"

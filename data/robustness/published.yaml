@@ -1,0 +1,28 @@
+# The robustness sweep reproduces no printed number; what it can check against the papers
+# is their stability claims for the nominal (unperturbed) plant.
+paper: robustness
+entries:
+  - id: damaren2000_pd_nominal_stable
+    result: montecarlo
+    key: damaren2000_pd_nominal_stable
+    quantity: "PD law at mu = 0.96 < mu* stabilizes the nominal apparatus (continuous time)"
+    value: true
+    printed: "stable (mu < mu* = 0.973)"
+    unit: ""
+    source: "Damaren 2000, Sec. 3 (G(s) passive iff mu < mu*, eq. 21) and Sec. 5 / Fig. 4 (PD at mu = 0.96)"
+    kind: reproduced
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"
+  - id: damaren2000_adaptive_nominal_stable
+    result: montecarlo
+    key: damaren2000_adaptive_nominal_stable
+    quantity: "adaptive law (41), linearized at a_hat = M_t, mu = 0.96, stabilizes the nominal apparatus"
+    value: true
+    printed: "stable for mu < mu_cr"
+    unit: ""
+    source: "Damaren 2000, Sec. 4 (passivity argument of Fig. 2) and Sec. 5 (Fig. 4, Table 2)"
+    kind: reproduced
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"

@@ -1,0 +1,58 @@
+"""``python -m replicate.robustness shard K_INDEX K_COUNT --out FILE``: one shard of the
+Monte Carlo (the ``robustness_shard`` rule). The merge is ``python -m replicate compute
+robustness montecarlo`` with ``$REPLICATE_ROBUSTNESS_SHARDS`` naming the shard files.
+
+Prints the host and the Slurm job id (when run under Slurm) to stderr, i.e. the rule log.
+Exit codes: 0 success, 2 bad input (one line on stderr).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import socket
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["main"]
+
+
+def main(argv=None) -> int:
+    from replicate.cli import ROOT
+    from replicate.core.result import ComputeError
+    from replicate.io.provenance import provenance
+    from replicate.params import ParameterError
+    from replicate.robustness import montecarlo, params
+    from replicate.validate import load_config
+
+    p = argparse.ArgumentParser(prog="python -m replicate.robustness", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("shard", help="evaluate one shard of the Monte Carlo")
+    s.add_argument("index", type=int)
+    s.add_argument("count", type=int)
+    s.add_argument("--out", required=True)
+    s.add_argument("--config", default=str(ROOT / "workflow" / "config.yaml"))
+    args = p.parse_args(argv)
+    job = os.environ.get("SLURM_JOB_ID")
+    host = socket.gethostname()
+    print(f"[robustness/montecarlo] shard {args.index} of {args.count} on {host}"
+          + (f" SLURM_JOB_ID={job}" if job else " (not under Slurm)"), file=sys.stderr, flush=True)
+    t0 = time.perf_counter()
+    try:
+        cfg = load_config(Path(args.config))
+        sweep = params.with_options(params.load(ROOT / "data" / "robustness"),
+                                    dict(cfg.get("options", {}).get("robustness/montecarlo", {})))
+        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count)
+    except (ParameterError, ComputeError) as exc:
+        print(f"replicate: error: {exc}", file=sys.stderr)
+        return 2
+    elapsed = time.perf_counter() - t0
+    prov = dict(provenance(str(ROOT)), host=host, slurm_job_id=job, seconds=round(elapsed, 3))
+    montecarlo.write_shard(args.out, shard, prov)
+    print(f"[robustness/montecarlo] shard {args.index} of {args.count}: {len(shard['rows'])} samples "
+          f"({elapsed:.2f} s)", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

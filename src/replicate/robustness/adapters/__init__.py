@@ -1,0 +1,49 @@
+"""Controllers the robustness Monte Carlo can sweep: one adapter module per paper.
+
+An adapter is a module ``replicate.robustness.adapters.<name>`` with
+
+``PARAMETERS`` : tuple of str
+    Names of the plant parameters it understands (the keys of the dicts below); the
+    distributions of ``data/robustness/montecarlo.yaml`` may perturb any of them.
+``DATA`` : tuple of str
+    Files under ``data/`` that ``setup`` reads (inputs of the shard rules, so editing a
+    paper's parameters reruns the sweep).
+``COST``, ``COST_UNIT`` : str
+    Name and SI unit of the paper's cost it returns (``tip_rms`` [rad], ``J2`` [-], ...).
+``check_settings(settings: dict) -> None``
+    Reject bad ``settings`` (from ``montecarlo.yaml``) with a one-line ParameterError.
+``setup(data_root: Path, settings: dict) -> ctx``
+    Everything that does not depend on the sampled plant, computed once per process (and
+    so once per shard): the nominal parameters from ``data_root/<paper>/``, the
+    controller design (an SPR or H2 synthesis is designed on the *nominal* plant here and
+    then held fixed while the plant varies). Must be deterministic.
+``nominal(ctx) -> dict[str, float]``
+    The nominal plant parameters, SI.
+``evaluate(ctx, plant: dict[str, float]) -> Evaluation``
+    Build the perturbed plant from ``plant`` (nominal values with some replaced by the
+    sampler), close the loop with the fixed controller, and return the largest real
+    part of the closed-loop poles ``alpha`` [1/s] (for a sampled loop ln|z|/Ts of its
+    largest eigenvalue, so both are in 1/s and stable means alpha < 0) and the cost
+    (``None`` if the loop is unstable or the cost undefined).
+
+Each evaluation is a pure function of (ctx, plant): the sweep relies on this to give
+the same result for any number of shards. Adapters import heavy libraries inside their
+functions (DESIGN.md, Startup cost).
+
+Adding a controller of another paper (Forbes 2011 SPR / Ritz designs, Forbes 2012 H2 and
+hybrid) is a new module here plus a ``plants:`` and ``controllers:`` entry in
+``data/robustness/montecarlo.yaml``; nothing in the sweep, the rules or the figure changes.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["Evaluation"]
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """What ``evaluate`` returns: ``alpha`` [1/s] and ``cost`` (unit ``COST_UNIT``, or None)."""
+
+    alpha: float
+    cost: float | None

@@ -1,0 +1,179 @@
+"""The sweep specification of the robustness Monte Carlo, loaded from
+``data/robustness/montecarlo.yaml`` into frozen dataclasses, and the per-result options
+(``robustness/montecarlo`` in ``workflow/config.yaml``) that override its defaults.
+
+A bad file stops with a one-line :class:`~replicate.params.ParameterError` naming file,
+key and problem (called by the Snakefile at DAG-build time through :func:`validate`).
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+
+from replicate.params import ParameterError, check_keys, get, load_yaml
+
+__all__ = ["Distribution", "Plant", "ControllerSpec", "Sweep", "DISTRIBUTIONS", "load", "validate",
+           "with_options", "FILE"]
+
+FILE = "montecarlo.yaml"
+DISTRIBUTIONS = ("lognormal", "uniform_rel", "uniform")
+_DIST_KEYS = {"lognormal": ("sigma",), "uniform_rel": ("lo", "hi"), "uniform": ("lo", "hi")}
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """One perturbed parameter.
+
+    ``lognormal``: nominal * exp(sigma z), z ~ N(0, 1); ``uniform_rel``: nominal * U(lo, hi);
+    ``uniform``: U(lo, hi) in SI units, independent of the nominal value.
+    """
+
+    name: str
+    dist: str
+    sigma: float = 0.0
+    lo: float = 0.0
+    hi: float = 0.0
+    unit: str = ""
+
+
+@dataclass(frozen=True)
+class Plant:
+    name: str
+    parameters: tuple  # of Distribution, sorted by name
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """One swept controller: adapter module ``replicate.robustness.adapters.<adapter>``,
+    its settings (JSON-able mapping, stored as sorted items), the plant it runs on."""
+
+    name: str
+    plant: str
+    adapter: str
+    label: str
+    settings: tuple  # sorted (key, value) pairs
+
+    @property
+    def settings_dict(self) -> dict:
+        return dict(self.settings)
+
+
+@dataclass(frozen=True)
+class Sweep:
+    n_samples: int
+    n_shards: int
+    seed: int
+    plants: tuple  # of Plant
+    controllers: tuple  # of ControllerSpec
+
+    def plant(self, name: str) -> Plant:
+        return {p.name: p for p in self.plants}[name]
+
+    def fingerprint(self) -> str:
+        """Hash of everything that determines the samples (not n_shards): shards from
+        different sweeps are never merged."""
+        doc = asdict(replace(self, n_shards=1))
+        return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _positive_int(doc, key, path, where, hi):
+    return get(doc, key, f"{path}: {where}", kind=int, lo=1, hi=hi)
+
+
+def _distribution(name, node, path, where) -> Distribution:
+    if not isinstance(node, dict) or "dist" not in node:
+        raise ParameterError(f"{path}: key '{where}' must be a mapping with 'dist'")
+    dist = node["dist"]
+    if dist not in DISTRIBUTIONS:
+        raise ParameterError(f"{path}: key '{where}.dist' must be one of {', '.join(DISTRIBUTIONS)}, got {dist!r}")
+    check_keys(node, ("dist", "unit", "reason") + _DIST_KEYS[dist], path, where)
+    if not str(node.get("reason", "")).strip():
+        raise ParameterError(f"{path}: key '{where}' needs a 'reason' (why this distribution)")
+    kw = {k: get(node, k, f"{path}: {where}") for k in _DIST_KEYS[dist]}
+    if dist == "lognormal" and not kw["sigma"] >= 0:
+        raise ParameterError(f"{path}: key '{where}.sigma' must be non-negative, got {kw['sigma']}")
+    if dist != "lognormal" and not kw["lo"] <= kw["hi"]:
+        raise ParameterError(f"{path}: key '{where}': lo must not exceed hi, got [{kw['lo']}, {kw['hi']}]")
+    if dist == "uniform_rel" and not kw["lo"] > 0:
+        raise ParameterError(f"{path}: key '{where}.lo' must be positive (a factor of the nominal value)")
+    return Distribution(name=name, dist=dist, unit=str(node.get("unit", "")), **kw)
+
+
+def _settings(node, path, where) -> tuple:
+    if not isinstance(node, dict):
+        raise ParameterError(f"{path}: key '{where}.settings' must be a mapping")
+    for k, v in node.items():
+        if isinstance(v, float) and not math.isfinite(v) or not isinstance(v, (str, int, float, bool)):
+            raise ParameterError(f"{path}: key '{where}.settings.{k}' must be a finite number, string or bool")
+    return tuple(sorted(node.items()))
+
+
+def load(data_dir) -> Sweep:
+    """Load and validate ``data_dir/montecarlo.yaml``."""
+    import importlib
+
+    path = Path(data_dir) / FILE
+    doc = load_yaml(path)
+    check_keys(doc, ("sweep", "plants", "controllers"), path)
+    for key in ("sweep", "plants", "controllers"):
+        if key not in doc or not isinstance(doc[key], dict) or not doc[key]:
+            raise ParameterError(f"{path}: key '{key}' must be a non-empty mapping")
+    sw = doc["sweep"]
+    check_keys(sw, ("n_samples", "n_shards", "seed"), path, "sweep")
+    n = _positive_int(sw, "n_samples", path, "sweep", 1_000_000)
+    k = _positive_int(sw, "n_shards", path, "sweep", 10_000)
+    seed = get(sw, "seed", f"{path}: sweep", kind=int, lo=0)
+    plants = []
+    for pname, pnode in doc["plants"].items():
+        check_keys(pnode, ("source", "parameters"), path, f"plants.{pname}")
+        params = pnode.get("parameters")
+        if not isinstance(params, dict) or not params:
+            raise ParameterError(f"{path}: key 'plants.{pname}.parameters' must be a non-empty mapping")
+        plants.append(Plant(pname, tuple(_distribution(q, params[q], path, f"plants.{pname}.parameters.{q}")
+                                         for q in sorted(params))))
+    known = {p.name: p for p in plants}
+    ctrls = []
+    for cname, cnode in doc["controllers"].items():
+        where = f"controllers.{cname}"
+        check_keys(cnode, ("plant", "adapter", "label", "settings", "reason"), path, where)
+        for key in ("plant", "adapter", "settings", "reason"):
+            if key not in cnode:
+                raise ParameterError(f"{path}: missing required key '{where}.{key}'")
+        if cnode["plant"] not in known:
+            raise ParameterError(f"{path}: key '{where}.plant': unknown plant {cnode['plant']!r} "
+                                 f"(known: {', '.join(known)})")
+        try:
+            adapter = importlib.import_module(f"replicate.robustness.adapters.{cnode['adapter']}")
+        except ModuleNotFoundError:
+            raise ParameterError(f"{path}: key '{where}.adapter': no adapter module "
+                                 f"replicate.robustness.adapters.{cnode['adapter']}") from None
+        settings = _settings(cnode["settings"], path, where)
+        unknown = sorted(d.name for d in known[cnode["plant"]].parameters if d.name not in adapter.PARAMETERS)
+        if unknown:
+            raise ParameterError(f"{path}: key 'plants.{cnode['plant']}.parameters.{unknown[0]}': adapter "
+                                 f"{cnode['adapter']} has no such parameter (known: {', '.join(adapter.PARAMETERS)})")
+        try:
+            adapter.check_settings(dict(settings))
+        except ParameterError as exc:
+            raise ParameterError(f"{path}: key '{where}.settings': {exc}") from None
+        ctrls.append(ControllerSpec(cname, cnode["plant"], cnode["adapter"], str(cnode.get("label", cname)),
+                                    settings))
+    return Sweep(n, k, seed, plants, tuple(ctrls))
+
+
+def with_options(sweep: Sweep, options: dict) -> Sweep:
+    """The sweep with ``n_samples``, ``n_shards``, ``seed`` from the result's options
+    (``workflow/config.yaml``: ``options: {robustness/montecarlo: {...}}``)."""
+    keys = ("n_samples", "n_shards", "seed")
+    unknown = sorted(set(options) - set(keys))
+    if unknown:
+        raise ParameterError(f"options robustness/montecarlo: unknown key '{unknown[0]}' (allowed: {', '.join(keys)})")
+    return replace(sweep, **{k: int(options[k]) for k in keys if k in options})
+
+
+def validate(data_dir) -> Sweep:
+    """What the Snakefile calls at DAG-build time."""
+    return load(data_dir)
