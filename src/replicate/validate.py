@@ -47,6 +47,13 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
             registry.entry(paper, result)
         except registry.UnknownResult as exc:
             raise ParameterError(f"{path}: key '{key}': {exc}") from None
+    if not partial:  # an excluded result that a kept one reads would be a MissingInputException
+        excluded = set(cfg.get("exclude", []))
+        for e in registry.entries(cfg["papers"]):
+            for need in getattr(e, "needs", ()):
+                if f"{e.paper}/{e.result}" not in excluded and f"{e.paper}/{need}" in excluded:
+                    raise ParameterError(f"{path}: key 'exclude': {e.paper}/{need} is needed by "
+                                         f"{e.paper}/{e.result} (exclude both or neither)")
     return cfg
 
 
