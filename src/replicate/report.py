@@ -236,9 +236,11 @@ def collect(root, papers=None) -> dict:
         if not published_path.is_file():
             notes.append(f"{_rel(published_path, root)} does not exist yet: none of this paper's published "
                          "numbers are listed.")
-        for r in registered:
-            if not results_doc[r]["n_published"]:
-                notes.append(f"result '{r}' is registered but no published number refers to it.")
+        unref = [r for r in registered if not results_doc[r]["n_published"]]
+        if unref:
+            notes.append(f"registered result{'s' if len(unref) > 1 else ''} {', '.join(unref)}: no published "
+                         "number refers to "
+                         f"{'them' if len(unref) > 1 else 'it'} (figures or intermediate results only).")
         for r in result_order:
             if r not in registered:
                 notes.append(f"result '{r}' has published numbers but is not in the registry yet "
@@ -443,7 +445,7 @@ def render_markdown(doc: dict, out_dir, root) -> str:
         if d["choices"]:
             L += _md_table(["parameter", "value", "reason", "sensitivity", "measured"],
                            [[ch["path"], f"{fmt_value(ch['value'])} {ch['unit']}".strip(), ch["reason"],
-                             _sens_text(ch["sensitivity"]), _measured_text(ch["measured"])] for ch in d["choices"]])
+                             _sens_text(ch["sensitivity"]), _measured_text(ch["measured"], ch["sensitivity"])] for ch in d["choices"]])
         else:
             L.append("None recorded.")
     L += ["", "## Provenance", ""]
@@ -459,9 +461,9 @@ def _sens_text(s) -> str:
     return " ".join(str(s).split())
 
 
-def _measured_text(m) -> str:
+def _measured_text(m, sensitivity=None) -> str:
     if not m:
-        return "not measured yet"
+        return "—" if sensitivity is None else "not measured yet"
     return f"{m['result']}: {m['key']} = {fmt_value(m['value'])} {m['unit']}".strip()
 
 
@@ -479,6 +481,7 @@ table{border-collapse:collapse;font-size:13.5px;width:100%}
 th,td{border:1px solid var(--line);padding:4px 8px;text-align:left;vertical-align:top}
 th{background:var(--bg);font-weight:600;white-space:nowrap}
 td.num{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:12.5px;white-space:nowrap}
+td.num.wrap{white-space:normal;min-width:9em}
 tr.failed td{background:#ffebe9}tr.missing td{background:#f6f8fa}tr.deviation td{background:#fff8c5}
 .st{display:inline-block;padding:1px 8px;border-radius:10px;font-size:12px;font-weight:600;color:#fff;white-space:nowrap}
 .st.reproduced{background:var(--ok)}.st.deviation{background:var(--dev)}.st.failed{background:var(--bad)}
@@ -501,14 +504,16 @@ def _e(s: Any) -> str:
 
 def _html_table(header, body, classes=None, num_cols=()) -> str:
     h = "".join(f"<th>{_e(x)}</th>" for x in header)
+    head = f"<thead><tr>{h}</tr></thead>" if any(header) else ""
     rows = []
     for i, row in enumerate(body):
         cls = f' class="{classes[i]}"' if classes else ""
         cells = "".join(c if isinstance(c, _Raw) else
-                        (f'<td class="num">{_e(c)}</td>' if j in num_cols else f"<td>{_e(c)}</td>")
+                        (f'<td class="num{" wrap" if len(c) > 18 else ""}">{_e(c)}</td>' if j in num_cols
+                         else f"<td>{_e(c)}</td>")
                         for j, c in enumerate(row))
         rows.append(f"<tr{cls}>{cells}</tr>")
-    return f'<div class="scroll"><table><thead><tr>{h}</tr></thead><tbody>{"".join(rows)}</tbody></table></div>'
+    return f'<div class="scroll"><table>{head}<tbody>{"".join(rows)}</tbody></table></div>'
 
 
 class _Raw(str):
@@ -574,8 +579,8 @@ def render_html(doc: dict, root) -> str:
         P.append(f"<h4>Choices the paper left open ({_e(paper)})</h4>")
         P.append(_html_table(["parameter", "value", "reason", "sensitivity", "measured"],
                              [[ch["path"], f"{fmt_value(ch['value'])} {ch['unit']}".strip(), ch["reason"],
-                               _sens_text(ch["sensitivity"]), _measured_text(ch["measured"])]
-                              for ch in d["choices"]]) if d["choices"] else "<p>None recorded.</p>")
+                               _sens_text(ch["sensitivity"]), _measured_text(ch["measured"], ch["sensitivity"])]
+                              for ch in d["choices"]], num_cols=(1, 4)) if d["choices"] else "<p>None recorded.</p>")
     P += ['<h2 id="provenance">Provenance</h2>',
           '<div class="prov">' + _html_table(["", ""], _prov_lines(doc["provenance"])) + "</div>",
           "</body></html>"]
