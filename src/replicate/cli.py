@@ -63,7 +63,18 @@ def cmd_compute(args) -> int:
     print(f"[{args.paper}/{args.result}] computing ...", file=sys.stderr, flush=True)
     module = importlib.import_module(entry.module)
     try:
-        res: Result = module.compute(options, data_dir)
+        if entry.needs:
+            from replicate.io.tables import read_summary
+
+            needs = {}
+            for name in entry.needs:
+                dep = read_summary(out.parent / name / "summary.json")
+                if dep["status"] != "ok":
+                    raise ComputeError(f"needed result {args.paper}/{name} failed: {dep.get('message', '')}")
+                needs[name] = dep["values"]
+            res: Result = module.compute(options, data_dir, needs)
+        else:
+            res = module.compute(options, data_dir)
     except ParameterError:
         raise
     except ComputeError as exc:

@@ -67,3 +67,12 @@ def test_stable_intervals_bisection():
     assert_allclose(iv, [[0.3, 0.7]], atol=2e-5)
     assert table2.mu_cr(iv, 0.5) == pytest.approx(0.7, abs=2e-5)
     assert table2.mu_cr(iv, 0.2) is None
+
+
+def test_local_search_agrees_with_interval_map(damaren_data):
+    """mu_cr_local (used for calibration and sensitivity) equals mu_cr of the full map."""
+    P = load(damaren_data)
+    full = table2.sweep(P.table2, P.controller, 0.0115)
+    local = table2.sweep(P.table2, P.controller, 0.0115, intervals=False)
+    for (_, a), (_, b) in zip(full, local):
+        assert a == pytest.approx(b, abs=2e-5)

@@ -49,7 +49,9 @@ def result_code(e):
 
 
 def result_data(e):
-    return [f"data/{e.paper}/{name}" for name in e.data]
+    return [f"data/{e.paper}/{name}" for name in e.data] + [
+        f"results/{e.paper}/{name}/summary.json" for name in e.needs
+    ]
 
 
 def result_options(e):

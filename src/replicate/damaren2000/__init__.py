@@ -7,8 +7,9 @@ PD / feedforward / adaptive tracking of Figs. 4-6 with the stability diagram of 
 """
 from replicate.registry import Entry, Figure
 
-_TRACKING = ("parameters.yaml", "published.yaml")  # zeta is calibrated on Table 2 (table2.calibrated)
-_TRACKING_CODE = ("damaren2000/tracking.py", "damaren2000/table2.py")
+_TRACKING = ("parameters.yaml",)
+_TRACKING_CODE = ("damaren2000/tracking.py",)
+_NEEDS = ("table2",)  # the tracking runs use the modal damping calibrated on Table 2
 
 RESULTS = [
     Entry("damaren2000", "model", module_name="modal", logs=("rigid_step",),
@@ -17,10 +18,13 @@ RESULTS = [
           figures=(Figure("fig7", "fig7", ("table2",), "Fig. 7: stability diagram, mu_cr against mu*"),
                    Figure("table2_sensitivity", "table2_sensitivity", ("table2",),
                           "Table 2: sensitivity of mu_cr to the unstated modal damping"))),
-    Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), data=_TRACKING, code=_TRACKING_CODE,
+    Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), 
+          data=_TRACKING, code=_TRACKING_CODE, needs=_NEEDS,
           figures=(Figure("fig4", "fig4", ("fig4",), "Fig. 4: tracking errors, mu* = 0.973, mu = 0.96"),)),
-    Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"), data=_TRACKING, code=_TRACKING_CODE,
+    Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"), 
+          data=_TRACKING, code=_TRACKING_CODE, needs=_NEEDS,
           figures=(Figure("fig5", "fig5", ("fig5",), "Fig. 5: parameter estimates, mu* = 0.973, mu = 0.96"),)),
-    Entry("damaren2000", "fig6", logs=("adaptive",), data=_TRACKING, code=_TRACKING_CODE,
+    Entry("damaren2000", "fig6", logs=("adaptive",), 
+          data=_TRACKING, code=_TRACKING_CODE, needs=_NEEDS,
           figures=(Figure("fig6", "fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),)),
 ]

@@ -12,17 +12,17 @@ import numpy as np
 from replicate.core.result import Result
 from replicate.damaren2000 import tracking
 from replicate.damaren2000.params import load
-from replicate.damaren2000.table2 import calibrated
 
 __all__ = ["compute", "MU"]
 
 MU = 0.96  # Fig. 4 caption
 
 
-def compute(options, data_dir) -> Result:
+def compute(options, data_dir, needs) -> Result:
+    """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
     P = load(data_dir)
     periods = int(options.get("periods", 5))
-    a = replace(P.apparatus, zeta=calibrated(P, data_dir))
+    a = replace(P.apparatus, zeta=needs["table2"]["zeta_calibrated"])
     c, traj = P.controller, P.trajectory
     period = 2 * traj.T
     runs = {law: tracking.simulate(a, c, traj, MU, law, periods) for law in ("pd", "ff", "adaptive")}

@@ -9,7 +9,6 @@ import numpy as np
 from replicate.core.result import Result
 from replicate.damaren2000 import tracking
 from replicate.damaren2000.params import load
-from replicate.damaren2000.table2 import calibrated
 
 __all__ = ["compute", "MU", "ROW"]
 
@@ -17,10 +16,11 @@ MU = 0.55  # Fig. 6 caption
 ROW = 4  # Table 2 row 5 (0-based): mu* = 0.567
 
 
-def compute(options, data_dir) -> Result:
+def compute(options, data_dir, needs) -> Result:
+    """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
     P = load(data_dir)
     periods = int(options.get("periods", 5))
-    zeta = calibrated(P, data_dir)
+    zeta = needs["table2"]["zeta_calibrated"]
     a = replace(P.table2[ROW], b1=P.apparatus.b1, b3=P.apparatus.b3, zeta=zeta)
     c, traj = P.controller, P.trajectory
     period = 2 * traj.T

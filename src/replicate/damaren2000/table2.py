@@ -25,7 +25,7 @@ from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, Controller, load
 
 __all__ = ["compute", "spectral_radius", "stable_intervals", "mu_cr", "calibrate_zeta",
-           "calibrated", "zeta_to_match", "CALIBRATION_ROWS", "ZETA_SENSITIVITY"]
+           "zeta_to_match", "mu_cr_local", "CALIBRATION_ROWS", "ZETA_SENSITIVITY"]
 
 #: rows (0-based) of Table 2 used to calibrate zeta: the nominal disk 3 (J3 = 18.725 g m^2)
 CALIBRATION_ROWS = (0, 1, 2, 3, 4)
@@ -106,22 +106,46 @@ def _unstable(intervals: list, lo=0.0, hi=1.0) -> list:
     return out
 
 
-def _row(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0, sampled: bool = True):
+def mu_cr_local(margin, mu_star: float, step: float = 0.01):
+    """mu_cr without mapping every interval: from mu* - 2 step, march up in ``step`` until
+    unstable, then bisect. None if mu* - 2 step is unstable (use :func:`stable_intervals`)."""
+    lo = max(0.0, mu_star - 2 * step)
+    if margin(lo) >= 0:
+        return None
+    hi = lo + step
+    while hi < 1.0 and margin(hi) < 0:
+        lo, hi = hi, hi + step
+    if hi >= 1.0:
+        if margin(1.0) < 0:
+            return 1.0
+        hi = 1.0
+    return float(_bisect(margin, lo, hi))
+
+
+def _row(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0, sampled: bool = True,
+         intervals: bool = True):
     if sampled:
         margin = _sampled_margin(a, c, a_hat=a_hat, delay=delay)
     else:
         margin = lambda mu: model.spectral_abscissa(  # noqa: E731
             model.pd_closed_loop(a, mu, c.Kd, c.Lambda, a_hat=a_hat, damped=True)) + 1e-9
+    if not intervals:
+        m = mu_cr_local(margin, a.mu_star)
+        if m is not None:
+            return None, m
     iv = stable_intervals(margin)
     return iv, mu_cr(iv, a.mu_star)
 
 
-def sweep(rows, c: Controller, zeta: float, *, lin: str = "converged", delay: int = 0, sampled=True):
-    """mu_cr and stable intervals for every row at damping zeta."""
+def sweep(rows, c: Controller, zeta: float, *, lin: str = "converged", delay: int = 0, sampled=True,
+          intervals: bool = True):
+    """(stable intervals, mu_cr) for every row at damping zeta; ``intervals=False`` finds
+    mu_cr only (:func:`mu_cr_local`; the intervals are then None)."""
     out = []
     for a in rows:
         a = replace(a, zeta=zeta)
-        out.append(_row(a, c, a_hat=a.M_t if lin == "converged" else 0.0, delay=delay, sampled=sampled))
+        out.append(_row(a, c, a_hat=a.M_t if lin == "converged" else 0.0, delay=delay, sampled=sampled,
+                        intervals=intervals))
     return out
 
 
@@ -131,7 +155,7 @@ def zeta_to_match(a: Apparatus, c: Controller, mu_cr_measured: float, lin="conve
     from scipy.optimize import brentq
 
     def g(z):
-        m = sweep([a], c, z, lin=lin, delay=delay)[0][1]
+        m = sweep([a], c, z, lin=lin, delay=delay, intervals=False)[0][1]
         return (m if m is not None else 0.0) - mu_cr_measured
 
     lo, hi = 0.001, 0.1
@@ -149,7 +173,7 @@ def calibrate_zeta(rows, c: Controller, mu_cr_measured, lin="converged", delay=0
     meas = np.array([mu_cr_measured[i] for i in CALIBRATION_ROWS])
 
     def cost(z):
-        got = [m for _, m in sweep(cal, c, z, lin=lin, delay=delay)]
+        got = [m for _, m in sweep(cal, c, z, lin=lin, delay=delay, intervals=False)]
         return float(np.sum((np.array([np.nan if g is None else g for g in got]) - meas) ** 2)) \
             if None not in got else 1e3
 
@@ -168,11 +192,12 @@ def compute(options, data_dir) -> Result:
     measured = [pub.get(i) for i in range(len(rows))]
     zeta, rms = calibrate_zeta(rows, c, measured, lin=P.choices.a_hat_linearization, delay=c.delay_samples)
     main = sweep(rows, c, zeta, lin=P.choices.a_hat_linearization, delay=c.delay_samples)
-    cont = sweep(rows, c, zeta, lin=P.choices.a_hat_linearization, sampled=False)
-    cont0 = sweep(rows, c, 0.0, lin=P.choices.a_hat_linearization, sampled=False)
-    pd = sweep(rows, c, zeta, lin="zero", delay=c.delay_samples)
-    d1 = sweep(rows, c, zeta, lin=P.choices.a_hat_linearization, delay=c.delay_samples + 1)
-    sens = {f"{z:g}": [m for _, m in sweep(rows, c, z, lin=P.choices.a_hat_linearization, delay=c.delay_samples)]
+    cont = sweep(rows, c, zeta, lin=P.choices.a_hat_linearization, sampled=False, intervals=False)
+    cont0 = sweep(rows, c, 0.0, lin=P.choices.a_hat_linearization, sampled=False, intervals=False)
+    pd = sweep(rows, c, zeta, lin="zero", delay=c.delay_samples, intervals=False)
+    d1 = sweep(rows, c, zeta, lin=P.choices.a_hat_linearization, delay=c.delay_samples + 1, intervals=False)
+    sens = {f"{z:g}": [m for _, m in sweep(rows, c, z, lin=P.choices.a_hat_linearization, delay=c.delay_samples,
+                                           intervals=False)]
             for z in ZETA_SENSITIVITY}
     mu_cr_vals = [m for _, m in main]
     zeta_match = [zeta_to_match(a, c, m, lin=P.choices.a_hat_linearization, delay=c.delay_samples)
@@ -216,14 +241,3 @@ def compute(options, data_dir) -> Result:
             "calibration": f"zeta fitted to Table 2 rows {[i + 1 for i in CALIBRATION_ROWS]} (bounded Brent)"}
     return Result(values=values, units=units, provenance=prov)
 
-
-def calibrated(P, data_dir) -> float:
-    """The modal damping ratio calibrated on Table 2 (rows 1-5): the damping every tracking
-    result (Figs. 4-6) runs with."""
-    from replicate.check import load_published
-
-    pub = {e["index"]: e["value"] for e in load_published(data_dir / "published.yaml")
-           if e["result"] == "table2" and e["key"] == "mu_cr"}
-    zeta, _ = calibrate_zeta(P.table2, P.controller, [pub.get(i) for i in range(len(P.table2))],
-                             lin=P.choices.a_hat_linearization, delay=P.controller.delay_samples)
-    return zeta
