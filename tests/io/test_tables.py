@@ -1,0 +1,31 @@
+"""summary.json writing and reading."""
+import json
+
+import numpy as np
+import pytest
+
+from replicate.io.tables import SummaryError, jsonable, read_summary, write_json
+
+
+def test_jsonable_numpy_complex_nonfinite():
+    out = jsonable({"a": np.float64(1.5), "b": np.arange(2), "c": 1 + 2j, "d": np.inf, "e": np.bool_(True)})
+    assert out == {"a": 1.5, "b": [0, 1], "c": [1.0, 2.0], "d": None, "e": True}
+
+
+def test_write_and_read(tmp_path):
+    s = {"paper": "p", "result": "r", "status": "ok", "message": "", "values": {"x": 1.0}, "units": {"x": "m"}}
+    write_json(tmp_path / "summary.json", s)
+    assert read_summary(tmp_path / "summary.json") == s
+    assert json.loads((tmp_path / "summary.json").read_text()) == s
+
+
+@pytest.mark.parametrize("text,match", [
+    ("{", "not valid JSON"),
+    ("[]", "top level"),
+    ('{"paper": "p", "result": "r", "status": "weird", "values": {}, "units": {}}', "status"),
+    ('{"paper": "p", "result": "r", "status": "ok", "units": {}}', "values"),
+])
+def test_malformed_summary(tmp_path, text, match):
+    (tmp_path / "s.json").write_text(text)
+    with pytest.raises(SummaryError, match=match):
+        read_summary(tmp_path / "s.json")
