@@ -1,6 +1,222 @@
-"""Parameters of this paper (placeholder until the paper's package lands)."""
+"""Parameters of Forbes 2012 (Sec. V) as frozen dataclasses, loaded from
+``data/forbes2012/parameters.yaml``.
+
+Constructors validate: a non-positive omega_c or gamma1, a filter with non-positive
+damping, a negative inertia stops with a one-line :class:`~replicate.params.ParameterError`
+naming the key.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from replicate.forbes2012.model import Beam
+from replicate.params import ParameterError, check_keys, get, load_yaml
+
+__all__ = ["Link", "Loop", "Calibrated", "Hybrid", "H2Weights", "Trajectory", "Testbed", "Params", "load",
+           "validate"]
 
 
-def validate(data_dir):
-    """Load every parameter file of this paper through its dataclasses (raises ParameterError)."""
-    return None
+def _pos(where, **kv):
+    for k, v in kv.items():
+        if not (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0):
+            raise ParameterError(f"{where}: '{k}' must be positive and finite, got {v!r}")
+
+
+@dataclass(frozen=True)
+class Link:
+    """Printed link and hub (Sec. V-A) with handbook steel [SI]."""
+
+    length: float
+    thickness: float
+    height: float
+    youngs_modulus: float
+    density: float
+    payload_mass: float
+    hub_inertia: float
+    n_elements: int = 12
+
+    def __post_init__(self):
+        _pos("link", length=self.length, thickness=self.thickness, height=self.height,
+             youngs_modulus=self.youngs_modulus, density=self.density, payload_mass=self.payload_mass,
+             hub_inertia=self.hub_inertia)
+
+    @property
+    def EI(self) -> float:
+        """Bending stiffness E h t^3 / 12 [N m^2]."""
+        return self.youngs_modulus * self.height * self.thickness**3 / 12.0
+
+    @property
+    def rhoA(self) -> float:
+        """Mass per length [kg/m]."""
+        return self.density * self.height * self.thickness
+
+    def beam(self, EI_factor: float = 1.0, J_p: float = 0.0) -> Beam:
+        return Beam(self.length, self.EI * EI_factor, self.rhoA, self.hub_inertia, self.payload_mass, J_p,
+                    self.n_elements)
+
+
+@dataclass(frozen=True)
+class Loop:
+    """mu-tip output, proportional loop and derivative filter (Sec. V-A, eq. (6))."""
+
+    mu: float
+    Kp: float
+    omega_f: float
+    zeta_f: float
+    n_modes: int = 2
+
+    def __post_init__(self):
+        if not (0.0 <= self.mu <= 1.0):
+            raise ParameterError(f"loop: 'mu' must lie in [0, 1], got {self.mu}")
+        _pos("loop", Kp=self.Kp, omega_f=self.omega_f)
+        if not (math.isfinite(self.zeta_f) and self.zeta_f > 0):
+            raise ParameterError(f"loop: 'zeta_f' (derivative filter damping) must be positive, got {self.zeta_f}")
+
+
+@dataclass(frozen=True)
+class Calibrated:
+    """Fitted and chosen model parameters (see parameters.yaml for each fit)."""
+
+    EI_factor: float
+    payload_rotary_inertia: float
+    modal_damping: float
+    hub_damping: float
+
+    def __post_init__(self):
+        _pos("calibrated", EI_factor=self.EI_factor)
+        for k in ("payload_rotary_inertia", "modal_damping", "hub_damping"):
+            v = getattr(self, k)
+            if not (math.isfinite(v) and v >= 0):
+                raise ParameterError(f"calibrated: '{k}' must be non-negative, got {v}")
+
+
+@dataclass(frozen=True)
+class Hybrid:
+    """Hybrid design inputs (Sec. V-B, V-C) and solver choices."""
+
+    omega_c: float
+    gamma1: float
+    delta_min: float
+    gamma_margin: float
+    omega_o: float
+    filter_order: int
+    omega_o_alternative: float
+    grid_points: int
+    grid_max: float
+    solver: str = "CLARABEL"
+
+    def __post_init__(self):
+        if not (math.isfinite(self.omega_c) and self.omega_c > 0):
+            raise ParameterError(f"hybrid: 'omega_c' must be positive, got {self.omega_c}")
+        if not (math.isfinite(self.gamma1) and self.gamma1 > 0):
+            raise ParameterError(f"hybrid: 'gamma1' must be positive, got {self.gamma1}")
+        _pos("hybrid", delta_min=self.delta_min, omega_o=self.omega_o, omega_o_alternative=self.omega_o_alternative)
+        if not (0 <= self.gamma_margin < 1):
+            raise ParameterError(f"hybrid: 'gamma_margin' must lie in [0, 1), got {self.gamma_margin}")
+        if self.grid_max <= self.omega_c:
+            raise ParameterError(f"hybrid: 'grid_max' must exceed omega_c, got {self.grid_max}")
+
+
+@dataclass(frozen=True)
+class H2Weights:
+    """H2 weights (Sec. V-C): D12, D21 printed; sigma_d, q_p, q_v calibrated."""
+
+    D12: float
+    D21: float
+    sigma_d: float
+    q_p: float
+    q_v: float
+
+    def __post_init__(self):
+        _pos("h2", D12=self.D12, D21=self.D21, sigma_d=self.sigma_d)
+        if self.q_p < 0 or self.q_v < 0 or self.q_p + self.q_v == 0:
+            raise ParameterError(f"h2: 'q_p', 'q_v' must be non-negative and not both zero, got {self.q_p}, {self.q_v}")
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    theta_a: float
+    theta_b: float
+    t_f: float
+    dwell: float
+
+
+@dataclass(frozen=True)
+class Testbed:
+    sample_time: float
+    encoder_counts: int
+    strain_noise: float
+    coulomb_friction: float
+    seed: int
+
+
+@dataclass(frozen=True)
+class Params:
+    link: Link
+    loop: Loop
+    calibrated: Calibrated
+    hybrid: Hybrid
+    h2: H2Weights
+    trajectory: Trajectory
+    testbed: Testbed
+
+    def beam_printed(self) -> Beam:
+        """The link as printed, handbook steel, no payload rotary inertia."""
+        return self.link.beam()
+
+    def beam(self) -> Beam:
+        """The calibrated link every result uses (EI_factor, payload rotary inertia)."""
+        return self.link.beam(self.calibrated.EI_factor, self.calibrated.payload_rotary_inertia)
+
+    def with_hybrid(self, **kw) -> "Params":
+        return replace(self, hybrid=replace(self.hybrid, **kw))
+
+
+SECTIONS = {
+    "link": ("length", "thickness", "height", "youngs_modulus", "density", "payload_mass", "hub_inertia",
+             "n_elements"),
+    "loop": ("mu", "Kp", "omega_f", "zeta_f", "n_modes"),
+    "calibrated": ("EI_factor", "payload_rotary_inertia", "modal_damping", "hub_damping"),
+    "hybrid": ("omega_c", "gamma1", "delta_min", "gamma_margin", "omega_o", "filter_order", "omega_o_alternative",
+               "grid_points", "grid_max", "solver"),
+    "h2": ("D12", "D21", "sigma_d", "q_p", "q_v"),
+    "trajectory": ("theta_a", "theta_b", "t_f", "dwell"),
+    "testbed": ("sample_time", "encoder_counts", "strain_noise", "coulomb_friction", "seed"),
+}
+INTS = {"n_elements", "n_modes", "filter_order", "grid_points", "encoder_counts", "seed"}
+STRS = {"solver"}
+
+
+def load(data_dir) -> Params:
+    """Load and validate ``parameters.yaml`` from ``data_dir``."""
+    path = Path(data_dir) / "parameters.yaml"
+    doc = load_yaml(path)
+    check_keys(doc, tuple(SECTIONS), path)
+    vals = {}
+    for sec, keys in SECTIONS.items():
+        if sec not in doc:
+            raise ParameterError(f"{path}: missing required key '{sec}'")
+        check_keys(doc[sec], keys, path, sec)
+        where = f"{path}: {sec}"
+        d = {}
+        for k in keys:
+            if k in INTS:
+                d[k] = get(doc[sec], k, where, kind=int, lo=0)
+            elif k in STRS:
+                d[k] = get(doc[sec], k, where, kind=str)
+            else:
+                d[k] = get(doc[sec], k, where)
+        vals[sec] = d
+    try:
+        return Params(Link(**vals["link"]), Loop(**vals["loop"]), Calibrated(**vals["calibrated"]),
+                      Hybrid(**vals["hybrid"]), H2Weights(**vals["h2"]), Trajectory(**vals["trajectory"]),
+                      Testbed(**vals["testbed"]))
+    except ParameterError as exc:
+        raise ParameterError(f"{path}: {exc}") from None
+
+
+def validate(data_dir) -> Params:
+    """What the Snakefile calls at DAG-build time."""
+    return load(data_dir)

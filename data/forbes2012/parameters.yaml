@@ -1,0 +1,68 @@
+# Forbes & Damaren 2012 (IEEE TCST 20(3)): the Quanser single-link flexible manipulator.
+# Every value carries its source. "printed" = as printed in the paper; "handbook" = a
+# textbook material constant; "choice" = the paper leaves it open, the reason is given;
+# "calibrated" = fitted (the fit, its targets and its code are named).
+link:
+  length: {value: 0.210, unit: m, source: "Sec. V-A: 210.00 mm long"}
+  thickness: {value: 1.27e-3, unit: m, source: "Sec. V-A: 1.27 mm thick"}
+  height: {value: 76.20e-3, unit: m, source: "Sec. V-A: 76.20 mm high"}
+  youngs_modulus: {value: 2.0e+11, unit: Pa, source: "handbook: carbon steel E = 200 GPa (the paper says 'steel' only)"}
+  density: {value: 7850.0, unit: kg/m^3, source: "handbook: carbon steel 7850 kg/m^3"}
+  payload_mass: {value: 0.6, unit: kg, source: "Sec. V-A: payload mass 0.6 kg"}
+  hub_inertia: {value: 6.4e-2, unit: kg m^2, source: "Sec. V-A: hub inertia (including the gearbox) 6.4e-2 kg m^2"}
+  n_elements: {value: 12, unit: "", source: "choice: Hermite cubic beam elements; 12 give the first two modes to < 1e-6 relative (tests)"}
+loop:
+  mu: {value: 0.6, unit: "", source: "Sec. V-A: mu = 0.6 is used"}
+  Kp: {value: 20.0, unit: N/m, source: "Sec. V-A: K_p = 20 N/m"}
+  omega_f: {value: 45.0, unit: rad/s, source: "Sec. V-A, eq. (6): omega_f = 45 rad/s"}
+  zeta_f: {value: 1.15, unit: "", source: "Sec. V-A, eq. (6): zeta_f = 1.15"}
+  n_modes: {value: 2, unit: "", source: "choice: N_e = 2 flexible modes in eq. (5); Figs. 3-4 show two modes (19.6, 66.0 rad/s)"}
+calibrated:
+  # The printed geometry with handbook steel gives 43.7 and 658 rad/s (model result,
+  # natural_frequencies_printed), far from the quoted 19.5 (Sec. V-A) and 66.0 rad/s (Sec. V-C).
+  # Two physical parameters the paper does not give are fitted so that the computed free
+  # (hub uncontrolled) modes are 19.5 and 66.0 rad/s: an effective bending stiffness
+  # (EI_factor * E I of the printed section: clamp compliance, strain-gauge bonding) and the
+  # payload rotary inertia about its centre (the second-link motor and gearbox).
+  # Fit: replicate.forbes2012.calibration.fit_link (least squares in log frequency, exact to 1e-8).
+  EI_factor: {value: 0.25735965, unit: "", source: "calibrated: free modes fitted to 19.5 rad/s (Sec. V-A) and 66.0 rad/s (Sec. V-C)"}
+  payload_rotary_inertia: {value: 3.75203e-3, unit: kg m^2, source: "calibrated: same fit as EI_factor"}
+  # The paper states no damping. The modal damping is a choice (lightly damped steel link);
+  # the hub viscous damping (motor back-EMF through the gearbox) is fitted so that g1 stops
+  # being positive real at the frequency Fig. 3 shows (8.25 rad/s, Sec. V-B): omega_c is then
+  # calibrated, not reproduced. Fit: replicate.forbes2012.calibration.fit_hub_damping.
+  modal_damping: {value: 0.01, unit: "", source: "choice: 1 % modal damping (not printed); sensitivity 0.005-0.02 in hybrid_parameters"}
+  hub_damping: {value: 0.333214, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s (Sec. V-B, Fig. 3)"}
+hybrid:
+  omega_c: {value: 8.25, unit: rad/s, source: "Sec. V-B: omega_c chosen to be 8.25 rad/s (design input)"}
+  gamma1: {value: 0.85, unit: m/(N s), source: "Sec. V-B: gamma_1 chosen to be 0.85 m/(N s) (design input)"}
+  delta_min: {value: 1.0e-3, unit: N s/m, source: "choice: delta_2 > 0 enforced as Re g2 >= 1e-3 on the grid (strict inequality needs a floor)"}
+  gamma_margin: {value: 0.02, unit: "", source: "choice: gamma_1 gamma_2 <= 1 - 0.02 on the grid; certified < 1 without a grid"}
+  omega_o: {value: 100.0, unit: rad/s, source: "Sec. V-C: fourth-order Butterworth w(s), omega_o = 100 rad/s"}
+  filter_order: {value: 4, unit: "", source: "Sec. V-C: fourth-order lowpass Butterworth"}
+  omega_o_alternative: {value: 30.0, unit: rad/s, source: "Sec. V-E: omega_o = 30 rad/s 'did not perform as well'"}
+  grid_points: {value: 600, unit: "", source: "choice: log grid points per band for the convex program (certified afterwards without a grid)"}
+  grid_max: {value: 1.0e+4, unit: rad/s, source: "choice: top of the finite-gain band grid; |g2| ~ |C B*|/omega beyond (certified to infinity)"}
+  solver: {value: CLARABEL, unit: "", source: "choice: interior-point conic solver shipped with cvxpy 1.9"}
+h2:
+  D12: {value: 0.1, unit: "", source: "Sec. V-C: D12^T D12 = 1e-2"}
+  D21: {value: 0.01, unit: "", source: "Sec. V-C: D21 D21^T = 1e-4"}
+  # B1 = [sigma_d B2, 0] (a force disturbance at the input, unit-intensity sensor noise
+  # through D21 = [0, 0.01]); C1 = [q_p C_rho_mu; q_v C_rho_mu_dot; 0], D12 = [0; 0; 0.1].
+  # Not printed: fitted (Nelder-Mead, replicate.forbes2012.calibration.fit_h2_weights) so the
+  # H2 loop on g1* comes closest to the printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s.
+  sigma_d: {value: 8.15368839, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+  q_p: {value: 6423.09795, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+  q_v: {value: 0.0806074869, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+trajectory:
+  theta_a: {value: -0.7853981633974483, unit: rad, source: "Sec. V-D: theta_a = -pi/4"}
+  theta_b: {value: 0.7853981633974483, unit: rad, source: "Sec. V-D: theta_b = pi/4"}
+  t_f: {value: 2.0, unit: s, source: "Sec. V-D: t_f = 2 s"}
+  dwell: {value: 2.0, unit: s, source: "Sec. V-D: 2 s dwell between maneuvers"}
+testbed:
+  # The paper names these effects (Sec. V-D, E) but gives no numbers: all are choices.
+  sample_time: {value: 1.0e-3, unit: s, source: "choice: 1 kHz, the usual Quanser real-time rate (not printed)"}
+  encoder_counts: {value: 4096, unit: counts/rev, source: "choice: quadrature encoder at the hub (not printed)"}
+  strain_noise: {value: 2.0e-4, unit: m, source: "choice: white strain-gauge noise on the tip deflection, std per sample (not printed)"}
+  coulomb_friction: {value: 0.01, unit: N m, source: "choice: residual (uncompensated) gearbox Coulomb friction, Sec. V-D stiction"}
+  seed: {value: 2012, unit: "", source: "choice: numpy default_rng seed of the sensor noise"}

@@ -1,0 +1,275 @@
+"""Plants, the H2 controller and the hybrid passivity/finite-gain controller (Forbes 2012, Sec. IV-V).
+
+Sign convention everywhere: ``u = -g2(s) y`` (eq. (12)). The hybrid controller keeps
+``A*``, ``B*`` of the H2 controller and optimizes the row ``C`` (Sec. IV) to minimize
+``J(C) = (C - C*) L (C - C*)^T`` subject to ``delta_2 > 0`` below ``omega_c`` and
+``gamma_1 gamma_2 < 1`` above it. Two solvers:
+
+* :func:`hybrid_convex` -- for fixed ``A*, B*`` the frequency response
+  ``g2(jw) = C v(w)``, ``v(w) = (jw I - A*)^-1 B*``, is linear in ``C``: ``Re g2 >= delta`` is a
+  linear constraint and ``|g2| <= gamma`` a second-order cone per frequency, so the problem
+  is a convex SOCP (cvxpy); its solution is certified afterwards without a grid
+  (:mod:`replicate.core.hybrid`).
+* :func:`hybrid_slsqp` -- the paper's route: SQP (SciPy SLSQP) with finite-difference
+  derivatives of the grid values ``delta_2(C)``, ``gamma_2(C)``.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from replicate.core.result import ComputeError
+from replicate.forbes2012.model import StateSpace, filter_ss, plant, series
+
+__all__ = ["Plants", "plants", "h2_generalized_plant", "h2_controller", "butterworth", "augmented",
+           "objective_matrix", "objective", "objective_integral", "HybridDesign", "hybrid_convex",
+           "hybrid_slsqp", "band_grids", "certify", "closed_loop_poles", "controller_ss"]
+
+
+@dataclass(frozen=True)
+class Plants:
+    gp: StateSpace
+    g1star: StateSpace
+    g1: StateSpace
+    out: dict
+
+
+def plants(P, beam=None, modal_damping=None, hub_damping=None) -> Plants:
+    """``g_p``, ``g1* = s g_p`` and ``g1 = f g_p`` (Sec. II-B, V-B) of the calibrated model."""
+    c = P.calibrated
+    d = plant(beam if beam is not None else P.beam(), P.loop.mu, P.loop.Kp,
+              c.modal_damping if modal_damping is None else modal_damping, P.loop.n_modes,
+              c.hub_damping if hub_damping is None else hub_damping)
+    g1 = series(d["gp"], filter_ss(P.loop.omega_f, P.loop.zeta_f))
+    return Plants(d["gp"], d["g1star"], g1, d["out"])
+
+
+def h2_generalized_plant(P, pl: Plants):
+    """Generalized plant of Sec. IV on the nominal plant g1* (Sec. V-C):
+    ``B1 = [sigma_d B2, 0]``, ``D21 = [0, D21]``, ``C1 = [q_p C_rho_mu; q_v C_rho_mu'; 0]``,
+    ``D12 = [0; 0; D12]`` (so ``D12^T C1 = 0``, ``D21 B1^T = 0``)."""
+    from replicate.core.h2 import GeneralizedPlant
+
+    g, w = pl.g1star, P.h2
+    n = g.n
+    B1 = np.hstack([w.sigma_d * g.B, np.zeros((n, 1))])
+    D21 = np.array([[0.0, w.D21]])
+    C1 = np.vstack([w.q_p * pl.out["rho_mu"], w.q_v * pl.out["rho_mu_dot"], np.zeros(n)])
+    D12 = np.array([[0.0], [0.0], [w.D12]])
+    return GeneralizedPlant(g.A, B1, g.B, C1, g.C, D12, D21)
+
+
+def h2_controller(P, pl: Plants) -> StateSpace:
+    """``g2*(s) = C* (sI - A*)^-1 B*`` of eq. (12) (scipy Riccati solutions)."""
+    from replicate.core.h2 import h2_optimal_controller
+
+    try:
+        Ac, Bc, Cc = h2_optimal_controller(h2_generalized_plant(P, pl))
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        raise ComputeError(f"H2 synthesis failed: {exc}") from None
+    if np.max(np.linalg.eigvals(Ac).real) >= 0:
+        raise ComputeError("H2 controller A* is not Hurwitz: the hybrid parameterization needs a stable A*")
+    return StateSpace(Ac, Bc, Cc, np.zeros((1, 1)))
+
+
+def controller_ss(g2star: StateSpace, C) -> StateSpace:
+    """The hybrid controller ``{A*, B*, C, 0}``."""
+    return StateSpace(g2star.A, g2star.B, np.atleast_2d(np.asarray(C, dtype=float)), np.zeros((1, 1)))
+
+
+def butterworth(order: int, omega_o: float) -> StateSpace:
+    """Lowpass Butterworth ``w(s)`` of ``order`` and cutoff ``omega_o`` [rad/s], unit DC gain,
+    as a cascade of second-order (and one first-order) sections."""
+    if order < 1 or not omega_o > 0:
+        raise ComputeError(f"Butterworth filter needs order >= 1 and omega_o > 0, got {order}, {omega_o}")
+    secs = []
+    for k in range(order // 2):
+        th = np.pi * (2 * k + 1) / (2 * order)
+        z = np.sin(th)  # damping ratio of the pole pair
+        secs.append(StateSpace(np.array([[0.0, 1.0], [-omega_o**2, -2 * z * omega_o]]), np.array([[0.0], [1.0]]),
+                               np.array([[omega_o**2, 0.0]]), np.zeros((1, 1))))
+    if order % 2:
+        secs.append(StateSpace(np.array([[-omega_o]]), np.array([[1.0]]), np.array([[omega_o]]), np.zeros((1, 1))))
+    W = secs[0]
+    for s in secs[1:]:
+        W = series(W, s)
+    # series() puts the first section's state first; make it proper with D = 0 (strictly proper)
+    return W
+
+
+def augmented(g2star: StateSpace, W: StateSpace):
+    """``A_bar``, ``B_bar`` of ``G2,w = G2 W`` (Sec. IV): the filter drives the controller."""
+    n, m = g2star.n, W.n
+    Ab = np.block([[g2star.A, g2star.B @ W.C], [np.zeros((m, n)), W.A]])
+    Bb = np.vstack([g2star.B @ W.D, W.B])
+    return Ab, Bb
+
+
+def objective_matrix(g2star: StateSpace, W: StateSpace) -> np.ndarray:
+    """``L``: upper n x n block of ``L_bar`` with ``A_bar L_bar + L_bar A_bar^T = -B_bar B_bar^T``
+    (the controllability Gramian; the printed ``L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T``
+    is an erratum, see errata.yaml)."""
+    from scipy.linalg import solve_continuous_lyapunov
+
+    Ab, Bb = augmented(g2star, W)
+    Lb = solve_continuous_lyapunov(Ab, -Bb @ Bb.T)
+    Lb = 0.5 * (Lb + Lb.T)
+    return Lb[:g2star.n, :g2star.n]
+
+
+def objective_matrix_printed(g2star: StateSpace, W: StateSpace) -> np.ndarray:
+    """The Lyapunov equation as printed in Sec. IV: ``L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T``."""
+    from scipy.linalg import solve_continuous_lyapunov
+
+    Ab, Bb = augmented(g2star, W)
+    Lb = solve_continuous_lyapunov(Ab.T, -Bb @ Bb.T)
+    return 0.5 * (Lb + Lb.T)[:g2star.n, :g2star.n]
+
+
+def objective(C, Cstar, L) -> float:
+    """``J(C) = (C - C*) L (C - C*)^T`` (SISO, C a row)."""
+    d = np.ravel(C) - np.ravel(Cstar)
+    return float(d @ L @ d)
+
+
+def objective_integral(g2star: StateSpace, C, W: StateSpace, n: int = 200001, wmax: float = 1e5) -> float:
+    """``J(C) = (1/2 pi) int |H(jw)|^2 dw`` with ``H = (g2* - g2) W`` by quadrature (the
+    frequency-domain integral the Lyapunov form stands for; used to check it)."""
+    from replicate.forbes2012.model import freqresp
+
+    d = StateSpace(g2star.A, g2star.B, g2star.C - np.atleast_2d(C), np.zeros((1, 1)))
+    w = np.concatenate([np.linspace(0, 10, 20001)[:-1], np.logspace(1, np.log10(wmax), n)])
+    h = np.abs(freqresp(d, w) * freqresp(W, w)) ** 2
+    return float(np.trapezoid(h, w) / np.pi)
+
+
+def band_grids(omega_c: float, points: int, wmax: float):
+    """Grids of the two bands: ``[0, omega_c]`` (linear + log) and ``[omega_c, wmax]`` (log)."""
+    lo = np.unique(np.concatenate([[0.0], np.logspace(-3, np.log10(omega_c), points)]))
+    hi = np.logspace(np.log10(omega_c), np.log10(wmax), points)
+    return lo, hi
+
+
+def _v(g2star: StateSpace, w):
+    """``v(w) = (jw I - A*)^-1 B*`` for each w: shape (len(w), n), so ``g2(jw) = v(w) @ C``."""
+    lam, V = np.linalg.eig(g2star.A)
+    Vi_b = np.linalg.solve(V, g2star.B).ravel()
+    return (V[None, :, :] * (Vi_b / (1j * np.asarray(w)[:, None] - lam[None, :]))[:, None, :]).sum(axis=2)
+
+
+@dataclass(frozen=True)
+class HybridDesign:
+    """A solved hybrid design: row ``C``, objective ``J``, solver name, status, iterations, time."""
+
+    C: np.ndarray
+    J: float
+    solver: str
+    status: str
+    iterations: int | None
+    seconds: float
+
+
+def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
+                  solver="CLARABEL", dc_min=None) -> HybridDesign:
+    """The hybrid design as a convex SOCP (cvxpy): minimize ``||R (C - C*)||^2`` (``L = R^T R``)
+    subject to ``Re g2(jw) >= delta_min`` on the passive band grid and
+    ``|g2(jw)| <= (1 - gamma_margin) / gamma1`` on the finite-gain band grid;
+    optionally ``g2(0) >= dc_min`` (the DC-gain constraint of Sec. V-E).
+
+    Raises ComputeError on a status other than ``optimal`` (infeasible, inaccurate, error).
+    """
+    import cvxpy as cp
+
+    n = g2star.n
+    lo, hi = band_grids(omega_c, points, wmax)
+    Vlo, Vhi = _v(g2star, lo), _v(g2star, hi)
+    ev, U = np.linalg.eigh(0.5 * (L + L.T))
+    scale = float(ev.max())
+    R = (U * np.sqrt(np.clip(ev / scale, 0.0, None))).T  # L / scale = R^T R
+    cs = np.ravel(g2star.C)
+    c = cp.Variable(n)
+    gmax = (1.0 - gamma_margin) / gamma1
+    cons = [Vlo.real @ c >= delta_min,
+            cp.SOC(gmax * np.ones(hi.size), cp.vstack([Vhi.real @ c, Vhi.imag @ c]), axis=0)]
+    if dc_min is not None:
+        v0 = -np.linalg.solve(g2star.A, g2star.B).ravel()
+        dc_min = float(np.ravel(dc_min)[0])
+        cons.append(v0 @ c >= dc_min)
+    prob = cp.Problem(cp.Minimize(cp.sum_squares(R @ (c - cs))), cons)
+    t0 = time.perf_counter()
+    try:
+        prob.solve(solver=solver)
+    except cp.error.SolverError as exc:
+        raise ComputeError(f"hybrid SOCP: solver {solver} failed: {str(exc).splitlines()[0]}") from None
+    dt = time.perf_counter() - t0
+    if prob.status != cp.OPTIMAL or c.value is None:
+        raise ComputeError(f"hybrid SOCP: solver {solver} returned status '{prob.status}'")
+    C = np.asarray(c.value, dtype=float)
+    iters = prob.solver_stats.num_iters if prob.solver_stats is not None else None
+    return HybridDesign(C, objective(C, cs, L), solver, str(prob.status), iters, dt)
+
+
+def hybrid_slsqp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
+                 x0=None, maxiter=500) -> HybridDesign:
+    """The paper's route (Sec. IV): SQP with finite-difference derivatives (SciPy SLSQP) on
+    the grid values ``delta_2(C) = min Re g2``, ``gamma_2(C) = max |g2|``.
+
+    Starts from ``x0`` (default: ``C*`` scaled down until it is feasible is NOT attempted;
+    the default start is ``C*``, as an engineer would). Raises ComputeError if SLSQP fails
+    or ends infeasible."""
+    from scipy.optimize import minimize
+
+    lo, hi = band_grids(omega_c, points, wmax)
+    Vlo, Vhi = _v(g2star, lo), _v(g2star, hi)
+    cs = np.ravel(g2star.C)
+    s = float(np.abs(cs).max())
+    Ls = L * s**2
+    gmax = (1.0 - gamma_margin) / gamma1
+
+    def J(x):
+        d = x - cs / s
+        return float(d @ Ls @ d)
+
+    cons = [{"type": "ineq", "fun": lambda x: np.array([(Vlo.real @ (s * x)).min() - delta_min]) / delta_min},
+            {"type": "ineq", "fun": lambda x: np.array([gmax - np.abs(Vhi @ (s * x)).max()]) / gmax}]
+    x0 = cs / s if x0 is None else np.ravel(x0) / s
+    t0 = time.perf_counter()
+    r = minimize(J, x0, method="SLSQP", constraints=cons, options={"maxiter": maxiter, "ftol": 1e-12})
+    dt = time.perf_counter() - t0
+    C = r.x * s
+    ok = r.success and all(float(cn["fun"](r.x)[0]) >= -1e-6 for cn in cons)
+    if not ok:
+        raise ComputeError(f"hybrid SLSQP: {r.message} (feasible: {ok})")
+    return HybridDesign(C, objective(C, cs, L), "SLSQP (finite differences)", str(r.message), int(r.nit), dt)
+
+
+def certify(g2: StateSpace, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> dict:
+    """Grid-free certificate of the hybrid constraints plus dense-grid values.
+
+    ``delta2_positive``: ``Re g2 > delta_cert`` on ``[0, omega_c]`` (no level crossing);
+    ``gain_ok``: ``|g2| < 1/gamma1`` on ``[omega_c, inf)``; ``stable``: A* Hurwitz (kappa_2 < inf);
+    ``spr``: ``Re g2 > 0`` at every frequency and ``lim w^2 Re g2 > 0`` (SPR, SISO).
+    """
+    from replicate.core import hybrid as hy
+
+    A, B, C, D = g2.A, g2.B, g2.C, g2.D
+    dense = np.logspace(-3, 5, 40001) if dense is None else dense
+    hp = hy.hybrid_parameters(A, B, C, D, omega_c, dense)
+    stable = bool(np.max(np.linalg.eigvals(A).real) < 0)
+    d_ok = hy.certify_real_part_above(A, B, C, D, delta_cert, (0.0, omega_c))
+    g_ok = hy.certify_gain_below(A, B, C, D, 1.0 / gamma1, (omega_c, np.inf))
+    crossings0 = hy.real_part_crossings(A, B, C, D, 0.0)
+    re0 = float((C @ -np.linalg.solve(A, B))[0, 0])
+    hf = float(-(C @ A @ B)[0, 0])  # lim w^2 Re g2(jw) for strictly proper g2
+    spr = bool(stable and crossings0.size == 0 and re0 > 0 and hf > 0)
+    return {"delta2": hp.delta, "kappa2": hp.kappa, "gamma2": hp.gamma, "gamma1_gamma2": gamma1 * hp.gamma,
+            "delta2_certified": bool(d_ok), "gamma_certified": bool(g_ok), "stable": stable, "spr": spr,
+            "re_zero_crossings": crossings0.tolist()}
+
+
+def closed_loop_poles(plant_ss: StateSpace, ctrl: StateSpace) -> np.ndarray:
+    """Poles of the negative-feedback loop ``u = -g2 y`` (both strictly proper)."""
+    A = np.block([[plant_ss.A, -plant_ss.B @ ctrl.C], [ctrl.B @ plant_ss.C, ctrl.A]])
+    return np.linalg.eigvals(A)

@@ -1,0 +1,81 @@
+"""The hybrid passivity/finite-gain controller g2 of Sec. IV-V of
+Forbes 2012 by the exact convex (SOCP) formulation, certified without a grid, and the
+paper's side claims (SPR at all frequencies; a DC-gain constraint is infeasible;
+omega_o = 30 rad/s performs worse). Its values are part of the ``margins`` result
+(one cvxpy process instead of two keeps the DAG inside its time budget)."""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.h2 import closed_loop, h2_norm
+from replicate.core.result import ComputeError
+from replicate.forbes2012 import design as D
+
+__all__ = ["claims", "design_hybrid"]
+
+
+def design_hybrid(P, pl=None, omega_o=None, dc_min=None):
+    """(g2* StateSpace, HybridDesign, L) for the parameters ``P`` (convex route)."""
+    pl = D.plants(P) if pl is None else pl
+    g2s = D.h2_controller(P, pl)
+    h = P.hybrid
+    W = D.butterworth(h.filter_order, h.omega_o if omega_o is None else omega_o)
+    L = D.objective_matrix(g2s, W)
+    des = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=h.gamma_margin,
+                          points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_min)
+    return g2s, des, L, W
+
+
+def claims(P, pl, g2s, des, L, W):
+    """Values, units and certificate of the hybrid design and the paper's side claims."""
+    h = P.hybrid
+    g2 = D.controller_ss(g2s, des.C)
+    cert = D.certify(g2, h.omega_c, h.gamma1)
+    if not (cert["delta2_certified"] and cert["gamma_certified"] and cert["stable"]):
+        raise ComputeError(f"hybrid controller fails its grid-free certificate: {cert}")
+    J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
+    J_int = D.objective_integral(g2s, des.C, W)
+    J_printed = D.objective(des.C, g2s.C, D.objective_matrix_printed(g2s, W))
+    # DC-gain constraint |g2(0)| >= |g2*(0)| (Sec. V-E)
+    dc_star = abs(float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]))
+    try:
+        design_hybrid(P, pl, dc_min=dc_star)
+        dc_infeasible, dc_status = False, "optimal"
+    except ComputeError as exc:
+        dc_infeasible, dc_status = True, str(exc)
+    # omega_o = 30 rad/s (Sec. V-E): closed-loop H2 cost on the nominal generalized plant
+    G = D.h2_generalized_plant(P, pl)
+    _, des30, _, _ = design_hybrid(P, pl, omega_o=h.omega_o_alternative)
+
+    def cost(C):
+        cl = closed_loop(G, g2s.A, g2s.B, np.atleast_2d(C))
+        return h2_norm(cl.A, cl.B, cl.C)
+
+    def mode2_damping(C):
+        p = D.closed_loop_poles(pl.g1star, D.controller_ss(g2s, C))
+        p = p[p.imag > 0]
+        k = int(np.argmin(np.abs(np.abs(p) - 66.0)))
+        return float(-p[k].real / abs(p[k]))
+
+    values = {
+        "J": des.J, "J_zero_controller": J0, "J_relative": des.J / J0,
+        "J_frequency_integral": J_int, "J_printed_lyapunov": J_printed,
+        "C": des.C.tolist(), "delta2": cert["delta2"], "kappa2": cert["kappa2"], "gamma2": cert["gamma2"],
+        "gamma1_gamma2": cert["gamma1_gamma2"], "delta2_certified": cert["delta2_certified"],
+        "gamma_certified": cert["gamma_certified"], "hybrid_is_spr": cert["spr"],
+        "dc_constraint_infeasible": dc_infeasible,
+        "dc_gain": float((g2.C @ -np.linalg.solve(g2.A, g2.B))[0, 0]), "dc_gain_h2": dc_star,
+        "closed_loop_h2_norm": cost(des.C), "closed_loop_h2_norm_omega_o_30": cost(des30.C),
+        "closed_loop_h2_norm_h2": cost(g2s.C),
+        "omega_o_30_worse": bool(cost(des30.C) > cost(des.C)),
+        "mode2_damping": mode2_damping(des.C), "mode2_damping_omega_o_30": mode2_damping(des30.C),
+    }
+    units = {"J": "(N s/m)^2 rad/s (H2 norm squared)", "J_zero_controller": "same as J", "J_relative": "-",
+             "J_frequency_integral": "same as J", "J_printed_lyapunov": "same as J (erratum E1)",
+             "C": "N / state", "delta2": "N s/m", "kappa2": "N s/m", "gamma2": "N s/m", "gamma1_gamma2": "-",
+             "delta2_certified": "bool", "gamma_certified": "bool", "hybrid_is_spr": "bool",
+             "dc_constraint_infeasible": "bool", "dc_gain": "N s/m", "dc_gain_h2": "N s/m",
+             "closed_loop_h2_norm": "- (w -> z, g1*)", "closed_loop_h2_norm_omega_o_30": "-",
+             "closed_loop_h2_norm_h2": "-", "omega_o_30_worse": "bool", "mode2_damping": "-",
+             "mode2_damping_omega_o_30": "-"}
+    return values, units, cert, dc_status

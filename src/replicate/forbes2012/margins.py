@@ -1,0 +1,90 @@
+"""Result ``margins``: gain and phase margins of the four open loops of Sec. V-C of
+Forbes 2012 (H2 and hybrid controllers on g1* and g1): python-control
+``stability_margins``, every crossing on a dense grid, and closed-loop poles."""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.margins import margins_dense
+from replicate.core.result import Result, system_dict
+from replicate.forbes2012 import design as D
+from replicate.forbes2012.hybrid import claims, design_hybrid
+from replicate.forbes2012.model import freqresp
+from replicate.forbes2012.params import load
+
+__all__ = ["compute", "loop_margins"]
+
+GRID = np.logspace(-2, 4, 40001)
+
+
+def _db(x):
+    return None if x is None or not np.isfinite(x) else float(20 * np.log10(x))
+
+
+def loop_margins(plant_ss, ctrl) -> dict:
+    """Dense-grid margins, python-control margins and closed-loop stability of ``u = -g2 y``."""
+    import control
+
+    dense = margins_dense(lambda w: freqresp(plant_ss, w) * freqresp(ctrl, w), GRID)
+    # an FRD of the state-space loop: stability_margins on a ss converts to a transfer
+    # function, which overflows for this 14th-order loop
+    w = np.logspace(-2, 4, 1201)  # FRD margins interpolate splines per evaluation: keep it small
+    Lc = control.frd(freqresp(plant_ss, w) * freqresp(ctrl, w), w)
+    gm, pm, _, wpc, wgc, _ = control.stability_margins(Lc)
+    poles = D.closed_loop_poles(plant_ss, ctrl)
+    return {"dense": dense, "ctrl_gm_db": _db(gm), "ctrl_pm_deg": None if not np.isfinite(pm) else float(pm),
+            "ctrl_wpc": None if not np.isfinite(wpc) else float(wpc),
+            "ctrl_wgc": None if not np.isfinite(wgc) else float(wgc),
+            "stable": bool(np.max(poles.real) < 0), "max_pole_real": float(np.max(poles.real))}
+
+
+def compute(options, data_dir) -> Result:
+    P = load(data_dir)
+    pl = D.plants(P)
+    g2s, des, L, W = design_hybrid(P, pl)
+    g2 = D.controller_ss(g2s, des.C)
+    hv, hu, cert, dc_status = claims(P, pl, g2s, des, L, W)
+    loops = {"h2_g1star": (pl.g1star, g2s), "h2_g1": (pl.g1, g2s),
+             "hybrid_g1star": (pl.g1star, g2), "hybrid_g1": (pl.g1, g2)}
+    values, detail = {}, {}
+    for name, (p, c) in loops.items():
+        m = loop_margins(p, c)
+        d = m["dense"]
+        # |GM| in dB: the distance to instability (Sec. V-C quotes a 'gain decrease of 5.1 dB')
+        values[f"{name}_gm_db"] = None if d["gm_db"] is None else abs(d["gm_db"])
+        values[f"{name}_gm_freq"] = d["gm_freq"]
+        values[f"{name}_gm_direction"] = None if d["gm_db"] is None else ("increase" if d["gm_db"] > 0 else "decrease")
+        values[f"{name}_pm_deg"] = d["pm_deg"]
+        values[f"{name}_pm_freq"] = d["pm_freq"]
+        values[f"{name}_stable"] = m["stable"]
+        detail[name] = {"phase_crossovers": d["phase_crossovers"], "gain_margins_db": d["gain_margins_db"],
+                        "gain_crossovers": d["gain_crossovers"], "phase_margins_deg": d["phase_margins_deg"],
+                        "control_gm_db": m["ctrl_gm_db"], "control_pm_deg": m["ctrl_pm_deg"],
+                        "control_wpc": m["ctrl_wpc"], "control_wgc": m["ctrl_wgc"],
+                        "max_closed_loop_pole_real": m["max_pole_real"]}
+    values["hybrid_is_spr"] = cert["spr"]
+    values["all_crossings"] = detail
+    units = {k: ("dB (|GM|; null: infinite)" if k.endswith("gm_db") else "deg (null: no gain crossover)"
+                 if k.endswith("pm_deg") else "rad/s" if k.endswith("freq") else "bool" if k.endswith(
+                     ("stable", "spr")) else "increase|decrease") for k in values if k != "all_crossings"}
+    units["all_crossings"] = "every crossing (dense grid) and python-control's margins, rad/s, dB, deg"
+    for k, v in hv.items():
+        values.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, v)
+        units.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, hu[k])
+    # python-control frequency response of g1 against the modal evaluation (hybrid_parameters' grid)
+    import control
+
+    wchk = np.logspace(-2, 4, 2001)
+    ref = freqresp(pl.g1, wchk)
+    fr = np.asarray(control.frequency_response(control.ss(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D), wchk).complex).ravel()
+    values["g1_control_freqresp_max_rel_error"] = float(np.max(np.abs(fr - ref) / np.abs(ref)))
+    units["g1_control_freqresp_max_rel_error"] = "- (python-control vs modal evaluation)"
+    systems = {"g1star": system_dict(pl.g1star.A, pl.g1star.B, pl.g1star.C, pl.g1star.D),
+               "g1": system_dict(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D),
+               "h2_controller": system_dict(g2s.A, g2s.B, g2s.C, g2s.D),
+               "hybrid_controller": system_dict(g2.A, g2.B, g2.C, g2.D)}
+    return Result(values=values, units=units, systems=systems,
+                  provenance={"solver": des.solver, "status": des.status, "iterations": des.iterations,
+                              "solve_seconds": round(des.seconds, 4), "dc_constraint_status": dc_status,
+                              "margins": "dense grid 40001 pts + control.stability_margins",
+                              "sign_convention": "u = -g2 y"})

@@ -1,0 +1,68 @@
+"""Result ``model``: natural frequencies of the printed and the calibrated link, modal
+residues of eq. (5) at mu = 0.6, the largest passive mu per mode, and the PR premise of
+g1* (Forbes 2012, Sec. II-A, V-A, V-B)."""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.result import Result, system_dict
+from replicate.forbes2012 import model
+from replicate.forbes2012.design import plants
+from replicate.forbes2012.params import load
+
+__all__ = ["compute", "pr_premise"]
+
+
+def pr_premise(sys, omega) -> dict:
+    """Minimum of Re g(jw) on ``omega`` and where; g is PR on the grid iff it is >= 0 (and stable)."""
+    g = model.freqresp(sys, omega)
+    k = int(np.argmin(g.real))
+    return {"min_re": float(g.real[k]), "omega_min_re": float(omega[k]),
+            "stable": bool(np.max(sys.poles().real) < 0)}
+
+
+def compute(options, data_dir) -> Result:
+    P = load(data_dir)
+    mu, n = P.loop.mu, P.loop.n_modes
+    bp, bc = P.beam_printed(), P.beam()
+    w_printed = model.natural_frequencies(bp, n)
+    w_cal = model.natural_frequencies(bc, n)
+    res_c = model.modal_residues(bc, mu)
+    pl = plants(P)
+    omega = np.logspace(-2, 4, 20001)
+    prem = pr_premise(pl.g1star, omega)
+    # resonances of g1* (with the proportional loop closed): the paper's 19.6 and 66.0 rad/s
+    poles = pl.g1star.poles()
+    wn = np.sort(np.abs(poles[poles.imag > 0]))
+    M, _, Jt, _ = model.fe_matrices(bc)
+    values = {
+        "natural_frequencies_printed": w_printed.tolist(),
+        "natural_frequencies": w_cal.tolist(),
+        "mu_passive_limit": model.mu_passive_limits(bc, n),
+        "mu_passive_limit_printed": model.mu_passive_limits(bp, n),
+        "modal_residues": res_c[:1 + n].tolist(),
+        "modal_residues_printed": model.modal_residues(bp, mu)[:1 + n].tolist(),
+        "g1star_loop_frequencies": wn.tolist(),
+        "g1star_min_re": prem["min_re"],
+        "g1star_min_re_freq": prem["omega_min_re"],
+        "g1star_is_pr": bool(prem["min_re"] >= 0 and prem["stable"]),
+        "g1star_stable": prem["stable"],
+        "all_residues_nonnegative": bool(np.all(res_c[:1 + n] >= 0)),
+        "M_thetatheta": float(M[0, 0]),
+        "rigid_modified_mass": float(M[0, 0] / Jt**2),
+    }
+    units = {
+        "natural_frequencies_printed": "rad/s (free hub, printed geometry, handbook steel)",
+        "natural_frequencies": "rad/s (free hub, calibrated model used by every result)",
+        "mu_passive_limit": "- (per flexible mode; null: passive for every mu)",
+        "mu_passive_limit_printed": "- (printed-geometry model)",
+        "modal_residues": "1/kg (c_alpha b_alpha of eq. (5) at mu; rigid term first)",
+        "modal_residues_printed": "1/kg", "g1star_loop_frequencies": "rad/s (|poles| of g1*, Kp loop closed)",
+        "g1star_min_re": "m/(N s)", "g1star_min_re_freq": "rad/s", "g1star_is_pr": "bool", "g1star_stable": "bool",
+        "all_residues_nonnegative": "bool", "M_thetatheta": "kg m^2", "rigid_modified_mass": "kg (M_thth / J_th^2)",
+    }
+    systems = {"g1star": system_dict(pl.g1star.A, pl.g1star.B, pl.g1star.C, pl.g1star.D),
+               "g1": system_dict(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D),
+               "gp": system_dict(pl.gp.A, pl.gp.B, pl.gp.C, pl.gp.D)}
+    return Result(values=values, units=units, systems=systems,
+                  provenance={"model": "Hermite FE beam, modal truncation", "n_elements": bc.n_elements})

@@ -1,0 +1,156 @@
+"""Result ``tracking``: the +/- pi/4 quintic slews of Sec. V-D of Forbes 2012 (Figs. 7-8,
+Table I) under the hybrid and the H2 controller, simulated on three plants:
+
+* ``ideal``: the calibrated model with exact mu-tip rate (g1*),
+* ``filtered``: the rate from the derivative filter f(s) of eq. (6) (g1),
+* ``testbed``: g1 plus the effects the paper names: 1 kHz sampling (zero-order hold),
+  encoder quantization of theta, white strain-gauge noise on the tip deflection (seeded),
+  residual gearbox Coulomb friction. Table I is compared with this one.
+
+Control: ``tau = J_theta u``, ``u = u_ff - K_p (rho_mu - rho_d) - g2 (y1 - rho_d')`` with the
+rigid feedforward ``u_ff = (M_thth rho_d'' + b_h rho_d' / J_theta) / J_theta^2`` (the
+trajectory is ``rho_d = J_theta theta_d``); ``y1`` is the (filtered) mu-tip rate.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.result import Result, Series
+from replicate.core.trajectories import quintic
+from replicate.forbes2012 import design as D
+from replicate.forbes2012.hybrid import design_hybrid
+from replicate.forbes2012.model import StateSpace, fe_matrices, filter_ss, plant
+from replicate.forbes2012.params import load
+
+__all__ = ["compute", "reference", "simulate", "zoh"]
+
+DIVERGED = 10.0  # |e| [m] beyond which a run is declared diverged and stopped
+
+
+def reference(P, t):
+    """rho_d, rho_d', rho_d'' [m, m/s, m/s^2] and theta_d [rad]: -pi/4 -> pi/4 -> -pi/4."""
+    tr, L = P.trajectory, P.link.length
+    T = tr.t_f + tr.dwell
+    amp = tr.theta_b - tr.theta_a
+    p1, v1, a1 = quintic(t, tr.t_f, amp)
+    p2, v2, a2 = quintic(t - T, tr.t_f, -amp)
+    th = tr.theta_a + p1 + np.where(t >= T, p2, 0.0)
+    v = v1 + np.where(t >= T, v2, 0.0)
+    a = a1 + np.where(t >= T, a2, 0.0)
+    return L * th, L * v, L * a, th
+
+
+def zoh(sys: StateSpace, dt: float):
+    """Exact zero-order-hold discretization (Ad, Bd) by the matrix exponential."""
+    from scipy.linalg import expm
+
+    n, m = sys.A.shape[0], sys.B.shape[1]
+    M = np.zeros((n + m, n + m))
+    M[:n, :n], M[:n, n:] = sys.A, sys.B
+    E = expm(M * dt)
+    return E[:n, :n], E[:n, n:]
+
+
+def simulate(P, ctrl: StateSpace, kind: str, rng=None):
+    """One run; returns (t, channels dict, diverged flag)."""
+    tb, lp, c = P.testbed, P.loop, P.calibrated
+    dt = tb.sample_time
+    T_end = 2 * (P.trajectory.t_f + P.trajectory.dwell)
+    t = np.arange(0.0, T_end + 0.5 * dt, dt)
+    beam = P.beam()
+    pl = plant(beam, lp.mu, 0.0, c.modal_damping, lp.n_modes, c.hub_damping)  # Kp applied in the loop
+    out = pl["out"]
+    A, B = zoh(pl["gp"], dt)
+    F = filter_ss(lp.omega_f, lp.zeta_f)
+    Af, Bf = zoh(F, dt)
+    Ac, Bc = zoh(ctrl, dt)
+    M, _, Jt, _ = fe_matrices(beam)
+    rho_d, rhod_d, rhodd_d, th_d = reference(P, t)
+    u_ff = (M[0, 0] * rhodd_d / Jt + c.hub_damping * rhod_d / Jt) / Jt
+    n = A.shape[0]
+    x = np.zeros(n)
+    # start at rest at theta_a: shift the rigid modal coordinate (mass-normalized theta_0)
+    x[0] = P.trajectory.theta_a / out["theta"][0]
+    rho_mu0 = out["rho_mu"] @ x
+    xf = np.zeros(2)
+    xf[0] = rho_mu0 / lp.omega_f**2  # filter at rest on the constant input rho_mu(0)
+    xc = np.zeros(ctrl.A.shape[0])
+    q = 2 * np.pi / tb.encoder_counts
+    N = t.size
+    rec = {k: np.full(N, np.nan) for k in ("rho", "rho_dot", "rho_d", "rho_d_dot", "e", "e_dot", "u", "theta",
+                                           "y1")}
+    diverged = False
+    k_end = N
+    for k in range(N):
+        theta, rho, rho_mu = out["theta"] @ x, out["rho"] @ x, out["rho_mu"] @ x
+        if kind == "testbed":
+            th_m = np.round(theta / q) * q
+            w_m = (rho - Jt * theta) + tb.strain_noise * rng.standard_normal()
+            rho_mu_m = Jt * th_m + lp.mu * w_m
+        else:
+            rho_mu_m = rho_mu
+        if kind == "ideal":
+            y1 = out["rho_mu_dot"] @ x
+        else:
+            y1 = float((F.C @ xf)[0])
+        e_mu, edot_mu = rho_mu_m - rho_d[k], y1 - rhod_d[k]
+        u = u_ff[k] - lp.Kp * e_mu - float((ctrl.C @ xc)[0])
+        u_fric = 0.0
+        if kind == "testbed" and tb.coulomb_friction > 0:
+            u_fric = -tb.coulomb_friction * np.tanh(float(out["theta_dot"] @ x) / 1e-3) / Jt
+        rec["rho"][k], rec["rho_dot"][k] = rho, out["rho_dot"] @ x
+        rec["theta"][k], rec["u"][k], rec["y1"][k] = theta, u, y1
+        ek = rho - rho_d[k]
+        if not np.isfinite(ek) or abs(ek) > DIVERGED:
+            diverged, k_end = True, k
+            break
+        # advance: controller on the rate error, filter on the measured mu-tip position
+        xc = Ac @ xc + Bc[:, 0] * edot_mu
+        xf = Af @ xf + Bf[:, 0] * rho_mu_m
+        x = A @ x + B[:, 0] * (u + u_fric)
+    sl = slice(0, k_end)
+    rec["rho_d"], rec["rho_d_dot"] = rho_d, rhod_d
+    rec = {k: v[sl] for k, v in rec.items()}
+    rec["e"] = rec["rho"] - rec["rho_d"]
+    rec["e_dot"] = rec["rho_dot"] - rec["rho_d_dot"]
+    return t[sl], rec, diverged
+
+
+def _rms(x):
+    return float(np.sqrt(np.mean(np.square(x))))
+
+
+def compute(options, data_dir) -> Result:
+    P = load(data_dir)
+    pl = D.plants(P)
+    g2s, des, _, _ = design_hybrid(P, pl)
+    ctrls = {"hybrid": D.controller_ss(g2s, des.C), "h2": g2s}
+    values, series = {}, []
+    units_f = {"rho": "m", "rho_dot": "m/s", "rho_d": "m", "rho_d_dot": "m/s", "e": "m", "e_dot": "m/s",
+               "u": "N", "theta": "rad", "y1": "m/s"}
+    for kind in ("ideal", "filtered", "testbed"):
+        for name, ctrl in ctrls.items():
+            rng = np.random.default_rng(P.testbed.seed)
+            t, rec, div = simulate(P, ctrl, kind, rng)
+            suffix = "" if kind == "testbed" else f"_{kind}"
+            values[f"rms_e_{name}{suffix}"] = None if div else _rms(rec["e"])
+            values[f"rms_edot_{name}{suffix}"] = None if div else _rms(rec["e_dot"])
+            values[f"diverged_{name}{suffix}"] = div
+            values[f"t_end_{name}{suffix}"] = float(t[-1]) if t.size else 0.0
+            chans = {"tip": {k: rec[k] for k in ("rho", "rho_dot", "rho_d", "rho_d_dot")},
+                     "error": {"e": rec["e"], "e_dot": rec["e_dot"]},
+                     "control": {"u": rec["u"], "y1": rec["y1"], "theta": rec["theta"]}}
+            series.append(Series(f"{kind}_{name}", t, chans, units=units_f,
+                                 solver={"method": "exact ZOH discretization, fixed step", "dt": P.testbed.sample_time,
+                                         "plant": kind, "controller": name, "seed": P.testbed.seed}))
+    for suffix in ("", "_ideal", "_filtered"):
+        a, b = values[f"rms_e_h2{suffix}"], values[f"rms_e_hybrid{suffix}"]
+        values[f"rms_e_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
+        a, b = values[f"rms_edot_h2{suffix}"], values[f"rms_edot_hybrid{suffix}"]
+        values[f"rms_edot_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
+    units = {k: ("m (null: diverged)" if k.startswith("rms_e_") and "ratio" not in k else
+                 "m/s (null: diverged)" if k.startswith("rms_edot_") and "ratio" not in k else
+                 "- (null: a run diverged)" if "ratio" in k else "bool" if k.startswith("diverged") else "s")
+             for k in values}
+    return Result(values=values, units=units, series=tuple(series),
+                  provenance={"solver": des.solver, "divergence_threshold_m": DIVERGED})
