@@ -45,12 +45,15 @@ if ROBUSTNESS:
         log:
             "results/logs/robustness/montecarlo_shard_{k}_of_{K}.log",
         params:
+            py=PY,
+            blas=BLAS1,
             options=result_options(ROBUSTNESS[0]),
         wildcard_constraints:
             k=r"\d+",
             K=r"\d+",
         shell:
-            "{BLAS1} {PY} -m replicate.robustness shard {wildcards.k} {wildcards.K} --out {output} > {log} 2>&1"
+            "PYTHONPATH=src {params.blas} {params.py} -m replicate.robustness shard {wildcards.k} {wildcards.K}"
+            " --out {output} > {log} 2>&1"
 
     rule robustness_aggregate:
         input:
@@ -61,9 +64,11 @@ if ROBUSTNESS:
         log:
             "results/logs/robustness/montecarlo.log",
         params:
+            py=PY,
+            blas=BLAS1,
             options=result_options(ROBUSTNESS[0]),
         shell:
-            "{BLAS1} REPLICATE_ROBUSTNESS_SHARDS='{input.shards}' {PY} -m replicate compute robustness montecarlo"
-            " > {log} 2>&1"
+            "PYTHONPATH=src {params.blas} REPLICATE_ROBUSTNESS_SHARDS='{input.shards}'"
+            " {params.py} -m replicate compute robustness montecarlo > {log} 2>&1"
 
     ruleorder: robustness_aggregate > compute_robustness_montecarlo

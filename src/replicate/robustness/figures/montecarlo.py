@@ -64,7 +64,7 @@ def plot(results_dir: Path, png, pdf) -> None:
         pos = np.arange(len(shown))[::-1]  # top to bottom in sweep order, as in (a)
         if shown:
             data = [log.field(f"/{c}", "cost")[np.isfinite(log.field(f"/{c}", "cost"))] for c in shown]
-            ax.boxplot(data, positions=pos, vert=False, widths=0.5, flierprops={"markersize": 2})
+            ax.boxplot(data, positions=pos, orientation="horizontal", widths=0.5, flierprops={"markersize": 2})
             for j, c in zip(pos, shown):
                 nom = v.get(f"{c}_nominal_cost")
                 if nom is not None:
