@@ -47,12 +47,17 @@ choices:
     reason: "See friction_b1."
     sensitivity: "fig5"
   modal_damping:
-    value: 0.0
+    value: calibrated
     unit: ""
     reason: >-
-      No structural damping is stated; the wires are taken as undamped (the conservative
-      case for the stability boundary).
-    sensitivity: "table2: mu_cr_damped (zeta = 0.005 in both modes)"
+      No structural damping is stated. Undamped, the sampled loop of Sec. 5 is unstable at
+      every mu for nine of the ten Table 2 rows (the 132 Hz second mode sits next to the
+      141 Hz Nyquist frequency and the differenced rate adds phase lag), so the experiment
+      must have had damping. One modal damping ratio zeta, the same for both modes and all
+      configurations, is fitted by least squares to the measured mu_cr of Table 2 rows 1-5
+      (the nominal disk 3); rows 6-10 are predictions. Figs. 4-6 run with the same zeta.
+      The model result (eigenvalues, frequencies) is undamped.
+    sensitivity: "table2: mu_cr_zeta_sensitivity (zeta = 0, 0.5, 1, 2, 5 %) and zeta_row_match (the zeta each row alone needs)"
 # Table 2: inertia configurations [g m^2] as printed (converted to SI in params.py).
 table2_configurations:
   source: "Table 2"

@@ -110,6 +110,15 @@ def _section(doc, key, path, allowed):
     return doc[key]
 
 
+def _modal_damping(ch, path) -> float:
+    """``choices.modal_damping``: ``calibrated`` (fitted in table2; 0 until then) or a ratio."""
+    node = ch.get("modal_damping")
+    value = node.get("value") if isinstance(node, dict) else node
+    if value == "calibrated":
+        return 0.0
+    return get(ch, "modal_damping", f"{path}: choices", lo=0.0, hi=1.0, unit="")
+
+
 def load(data_dir) -> Params:
     """Load and validate ``parameters.yaml`` from ``data_dir``."""
     path = Path(data_dir) / "parameters.yaml"
@@ -129,7 +138,7 @@ def load(data_dir) -> Params:
     stiff = {n: kw(a, n, positive=True, unit="N m/rad") for n in ("k1", "k2")}
     b1 = kw(ch, "friction_b1", nonnegative=True, unit="N m s/rad")
     b3 = kw(ch, "friction_b3", nonnegative=True, unit="N m s/rad")
-    zeta = kw(ch, "modal_damping", lo=0.0, hi=1.0, unit="")
+    zeta = _modal_damping(ch, path)
     apparatus = Apparatus(**inertia, **stiff, b1=b1, b3=b3, zeta=zeta)
     delay = get(ch, "delay_samples", f"{path}: choices", kind=int, lo=0, hi=10, unit="samples")
     controller = Controller(
