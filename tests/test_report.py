@@ -134,6 +134,14 @@ def test_erratum_by_id_and_entries_list(tmp_path):
     assert rows["fail"]["status"] == "deviation" and rows["fail"]["erratum"] == "E2"
 
 
+def test_published_cache_is_scoped(tree):
+    from replicate import check
+
+    orig = check.load_published
+    report.collect(tree, (PAPER,))
+    assert check.load_published is orig
+
+
 def test_errata_and_choices(tree):
     p = report.collect(tree, (PAPER,))["papers"][PAPER]
     assert [e["id"] for e in p["errata"]] == ["E1"]

@@ -207,7 +207,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_diff)
 
     r = sub.add_parser("report", help="the replication report")
-    r.add_argument("--json", action="store_true", help="print report.json rows as JSON")
+    r.add_argument("--json", action="store_true", help="print the report document (as in report.json) as JSON")
     r.add_argument("--check", action="store_true", help="exit 1 if any row is 'failed'")
     r.add_argument("--build", action="store_true", help="(re)write results/report.{json,md,html}")
     r.set_defaults(func=cmd_report)
