@@ -172,8 +172,9 @@ def test_build_writes_valid_selfcontained_outputs(tree):
         assert f'class="st {s}"' in html
     md = (out / "report.md").read_text()
     assert "](../figures/damaren2000/modes.png)" in md
-    assert "E1" in md and "choices.delay" in md and "sens_key = 0.42 rad" in md
+    assert "E1" in md and "choices.delay" in md and r"sens\_key = 0.42 rad" in md
     assert "**failed**" in md and "**missing**" in md
+    assert r"\<b\>infinite\</b\> margin" in md and "<b>" not in md  # text is escaped, badges are not
 
 
 def test_missing_figure_is_said_not_hidden(tmp_path):

@@ -362,8 +362,18 @@ def format_status_table(doc: dict) -> str:
     return "\n".join(lines)
 
 
+class _Raw(str):
+    """Pre-rendered text: a ``<td>...</td>`` cell in HTML, Markdown that is not escaped."""
+
+
+_MD_SPECIAL = re.compile(r"([\\`*_\[\]<>|])")
+
+
 def _md_escape(s: Any) -> str:
-    return str(s).replace("|", "\\|").replace("\n", " ")
+    """Plain text for a Markdown table cell or paragraph (emphasis and pipes escaped)."""
+    if isinstance(s, _Raw):
+        return str(s)
+    return _MD_SPECIAL.sub(r"\\\1", " ".join(str(s).split()))
 
 
 def _md_table(header, body) -> list[str]:
@@ -372,8 +382,8 @@ def _md_table(header, body) -> list[str]:
     return out
 
 
-_BADGE = {"reproduced": "✅ reproduced", "deviation": "⚠️ deviation", "failed": "❌ **failed**",
-          "missing": "⬜ **missing**"}
+_BADGE = {k: _Raw(v) for k, v in {"reproduced": "✅ reproduced", "deviation": "⚠️ deviation",
+                                   "failed": "❌ **failed**", "missing": "⬜ **missing**"}.items()}
 
 
 def _prov_lines(prov: dict) -> list[tuple[str, str]]:
@@ -439,20 +449,20 @@ def render_markdown(doc: dict, out_dir, root) -> str:
     L += _md_table(["paper"] + list(STATUSES),
                    [[p] + [str(d["counts"][s]) for s in STATUSES] for p, d in doc["papers"].items()])
     for paper, d in doc["papers"].items():
-        L += ["", f"## {paper}", "", f"_{d['citation']}_", ""]
+        L += ["", f"## {paper}", "", f"_{_md_escape(d['citation'])}_", ""]
         L.append(", ".join(f"{d['counts'][s]} {s}" for s in STATUSES)
                  + (" (kinds: " + ", ".join(f"{n} {k}" for k, n in sorted(d["kinds"].items())) + ")"
                     if d["kinds"] else "") + ".")
         for n in d["notes"]:
-            L += ["", f"> Note: {n}"]
+            L += ["", f"> Note: {_md_escape(n)}"]
         for result, info in d["results"].items():
             rows = [r for r in doc["rows"] if r["paper"] == paper and r["result"] == result]
             figs = [f for f in d["figures"] if f["section"] == result]
             if not rows and not figs:
                 continue
-            state = ("not built yet" if info["status"] is None else
-                     f"computation **failed**: {info['message']}" if info["status"] == "failed" else "computed")
-            L += ["", f"### {paper} / {result}", "", f"Result `{result}`: {state}."
+            state = ("not built yet" if info["status"] is None else "computed" if info["status"] == "ok"
+                     else f"computation **failed**: {_md_escape(info['message'])}")
+            L += ["", f"### {_md_escape(paper)} / {_md_escape(result)}", "", f"Result `{result}`: {state}."
                   + (f" Summary: `{info['summary']}`." if info["summary"] else ""), ""]
             if rows:
                 L += _md_table(ROW_HEADER, [_row_cells(i, r) + [_BADGE[r["status"]]] for i, r in enumerate(rows, 1)])
@@ -464,9 +474,9 @@ def render_markdown(doc: dict, out_dir, root) -> str:
                 L += [""]
                 if f["exists"]:
                     L += [f"![{_md_escape(f['caption'] or f['name'])}]({rel})", "",
-                          f"*Figure `{f['name']}`: {f['caption']}* ([PDF]({rel[:-4]}.pdf))"]
+                          f"*Figure `{f['name']}`: {_md_escape(f['caption'])}* ([PDF]({rel[:-4]}.pdf))"]
                 else:
-                    L += [f"*Figure `{f['name']}` ({f['caption']}) is not built yet: `{f['png']}` is missing.*"]
+                    L += [f"*Figure `{f['name']}` ({_md_escape(f['caption'])}) is not built yet: `{f['png']}` is missing.*"]
         L += ["", f"#### Errata ({paper})", ""]
         if d["errata"]:
             L += _md_table(["id", "source", "printed", "right", "evidence"],
@@ -547,10 +557,6 @@ def _html_table(header, body, classes=None, num_cols=()) -> str:
                         for j, c in enumerate(row))
         rows.append(f"<tr{cls}>{cells}</tr>")
     return f'<div class="scroll"><table>{head}<tbody>{"".join(rows)}</tbody></table></div>'
-
-
-class _Raw(str):
-    """A pre-rendered table cell (``<td>...</td>``)."""
 
 
 def _badge(status: str) -> _Raw:
