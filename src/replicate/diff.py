@@ -314,18 +314,21 @@ def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]
 
 # --------------------------------------------------------------------------- trees
 def _tree_files(root: Path) -> dict[str, str]:
-    """``{relative path: "mcap" | "summary"}`` of the comparable files under ``root``."""
+    """``{relative path: "mcap" | "summary"}`` of the comparable files under ``root``
+    (hidden directories and :data:`IGNORED_DIRS` are not entered)."""
+    import os
+
     found = {}
-    for p in sorted(root.rglob("*")):
-        rel = p.relative_to(root)
-        if any(part in IGNORED_DIRS or part.startswith(".") for part in rel.parts[:-1]):
-            continue
-        if not p.is_file() or p.name.startswith("."):
-            continue
-        if p.suffix == ".mcap":
-            found[rel.as_posix()] = "mcap"
-        elif p.name == "summary.json":
-            found[rel.as_posix()] = "summary"
+    for dirpath, dirnames, filenames in os.walk(root):
+        dirnames[:] = sorted(d for d in dirnames if d not in IGNORED_DIRS and not d.startswith("."))
+        for name in sorted(filenames):
+            if name.startswith("."):
+                continue
+            rel = (Path(dirpath) / name).relative_to(root).as_posix()
+            if name.endswith(".mcap"):
+                found[rel] = "mcap"
+            elif name == "summary.json":
+                found[rel] = "summary"
     return found
 
 
