@@ -350,3 +350,16 @@ def test_real_run_perturbed(damaren_model_runs, tmp_path, capsys):
     assert r["first_index"] == k
     np.testing.assert_allclose(r["first_time_s"], t[k], rtol=0, atol=1e-9)
     np.testing.assert_allclose(r["max_abs"], 1e-3, rtol=1e-6, atol=1e-12)
+
+
+def test_long_table_lists_only_differences(tmp_path, capsys):
+    v = {f"k{i:02d}": float(i) for i in range(60)}
+    a = _summary(tmp_path / "a.json", v)
+    b = _summary(tmp_path / "b.json", dict(v, k07=7.5))
+    rc, out, _ = _run([a, b], capsys)
+    assert rc == 1
+    lines = out.splitlines()
+    assert [ln for ln in lines if "DIFF" in ln and "DIFFERENT" not in ln][0].split()[2] == "k07"
+    assert "(60 equal rows not shown; --json lists every row)" in out  # 59 values + status
+    rc, out, _ = _run([a, a], capsys)
+    assert rc == 0 and "k07" not in out and "equal: 0 of 61" in out

@@ -411,8 +411,33 @@ def _table(header: list[str], body: list[list[str]]) -> str:
     return "\n".join(line.rstrip() for line in lines)
 
 
+#: Above this many rows the table lists only the differing ones (``--json`` lists all).
+MAX_TABLE_ROWS = 50
+
+
 def format_table(doc: dict) -> str:
-    """A readable table of :func:`diff_paths` output, then a one-line verdict."""
+    """A readable table of :func:`diff_paths` output, then a one-line verdict.
+
+    Long comparisons (more than :data:`MAX_TABLE_ROWS` rows) list only the rows that
+    differ and say how many equal rows were left out.
+    """
+    key = "changed" if doc["mode"] == "report" else "equal"
+    rows = doc["rows"]
+    hidden = 0
+    if len(rows) > MAX_TABLE_ROWS:
+        keep = [r for r in rows if (r[key] if key == "changed" else not r[key])]
+        hidden = len(rows) - len(keep)
+        doc = dict(doc, rows=keep)
+    lines = [_format_rows(doc)] if doc["rows"] else []
+    if hidden:
+        lines.append(f"({hidden} equal rows not shown; --json lists every row)")
+    lines.append(f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
+                 f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
+                 f"rtol={doc['rtol']:g} ({doc['mode']} mode)")
+    return "\n".join(lines)
+
+
+def _format_rows(doc: dict) -> str:
     if doc["mode"] == "report":
         header = ["row", "status A", "status B", "reproduced A", "reproduced B", "max abs", "max rel", "", "note"]
         body = [[r["key"], _fmt(r["status_a"]), _fmt(r["status_b"]), _fmt(r["reproduced_a"], ".6g"),
@@ -430,10 +455,7 @@ def format_table(doc: dict) -> str:
                 first = "-"
             body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), _fmt(r["max_abs"]),
                          _fmt(r["max_rel"]), first, "ok" if r["equal"] else "DIFF", r["note"]])
-    verdict = (f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
-               f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
-               f"rtol={doc['rtol']:g} ({doc['mode']} mode)")
-    return _table(header, body) + "\n" + verdict
+    return _table(header, body)
 
 
 def main(args) -> int:
