@@ -1,7 +1,34 @@
-"""(citation: see ../shared/papers/README.md)
+"""J. R. Forbes, C. J. Damaren, "Design of optimal strictly positive real controllers using
+numerical optimization for the control of flexible robotic systems", Journal of the
+Franklin Institute 348 (2011) 2191-2215.
 
-Results of this paper registered in the DAG (see replicate.registry).
+Single link (Secs. 2-5): model and PR premise, calibration of the unstated weights,
+Table 2 order evolution (Ritz controllers), third-order (Sec. 5.1), full-order (Sec. 5.3)
+and unconstrained H2 designs, with responses and robustness maps. Two-link results
+(Sec. 6) live in :mod:`replicate.forbes2011.twolink` and are appended to ``RESULTS``.
 """
-from replicate.registry import Entry, Figure  # noqa: F401
+from replicate.registry import Entry, Figure
 
-RESULTS: list = []
+_CODE = ("forbes2011/params.py", "forbes2011/model.py", "forbes2011/controllers.py", "forbes2011/design.py",
+         "forbes2011/analysis.py")
+_DESIGN = _CODE + ("forbes2011/_design_result.py", "forbes2011/table2.py")
+
+RESULTS = [
+    Entry("forbes2011", "model", module_name="model_result", code=_CODE,
+          figures=(Figure("convergence", "convergence", ("model",),
+                          "Natural frequencies and J2 of the printed Table 2 controllers vs number of elastic "
+                          "coordinates"),)),
+    Entry("forbes2011", "calibration", code=_CODE),
+    Entry("forbes2011", "table2", logs=("responses_published", "responses_optimized"), code=_CODE, systems=True,
+          figures=(Figure("order_evolution", "order_evolution", ("table2", "third_order", "full_order", "h2_optimal"),
+                          "J2 vs controller order n: printed, evaluated at printed parameters, re-optimized"),
+                   Figure("responses", "responses", ("table2", "third_order", "full_order", "h2_optimal"),
+                          "Tip responses from [pi/4, 1], nominal and tip mass x1.5 (Figs. 3, 6, 8)"),
+                   Figure("robustness_map", "robustness_map", ("table2", "third_order", "full_order", "h2_optimal"),
+                          "Closed-loop J2 over tip-mass and EI multipliers (white: unstable)"))),
+    Entry("forbes2011", "third_order", logs=("responses",), code=_DESIGN, systems=True),
+    Entry("forbes2011", "full_order", logs=("responses",), code=_DESIGN, systems=True),
+    Entry("forbes2011", "h2_optimal", logs=("responses",), code=_DESIGN, systems=True),
+]
+
+# two-link results (replicate.forbes2011.twolink) are appended below

@@ -1,6 +1,227 @@
-"""Parameters of this paper (placeholder until the paper's package lands)."""
+"""Parameters of the single-link manipulator of Forbes & Damaren 2011 (Table 1, Secs. 3.2
+and 5) and the choices the paper leaves open, as frozen dataclasses loaded from
+``data/forbes2011/parameters.yaml``.
+
+Bad values stop with a one-line :class:`~replicate.params.ParameterError` naming file and key.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from replicate.params import ParameterError, check_keys, get, load_yaml
+
+__all__ = ["Link", "Weights", "Discretization", "OptimizerOptions", "Robustness", "RitzDesign", "Params",
+           "load", "validate", "BASES", "NORMALIZATIONS"]
+
+BASES = ("clamped_tip_mass", "clamped_free")
+NORMALIZATIONS = ("tip_unit", "mass")
 
 
-def validate(data_dir):
-    """Load every parameter file of this paper through its dataclasses (raises ParameterError)."""
-    return None
+@dataclass(frozen=True)
+class Link:
+    """Euler-Bernoulli link on a hub with a tip mass (Table 1).
+
+    L [m], m [kg] (uniform link mass), E [Pa], I [m^4], J_hub [kg m^2], m_tip [kg].
+    """
+
+    L: float
+    m: float
+    E: float
+    I: float  # noqa: E741 (the paper's symbol)
+    J_hub: float
+    m_tip: float
+
+    def __post_init__(self):
+        for k in ("L", "m", "E", "I", "J_hub"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"link: '{k}' must be positive and finite, got {v}")
+        if not (math.isfinite(self.m_tip) and self.m_tip >= 0):
+            raise ParameterError(f"link: 'm_tip' must be non-negative and finite, got {self.m_tip}")
+
+    @property
+    def EI(self) -> float:
+        """Bending stiffness [N m^2]."""
+        return self.E * self.I
+
+    @property
+    def rho(self) -> float:
+        """Linear density [kg/m]."""
+        return self.m / self.L
+
+    def scaled(self, tip_mass: float = 1.0, EI: float = 1.0) -> "Link":
+        """The link with its tip mass and its stiffness multiplied (robustness studies)."""
+        return replace(self, m_tip=self.m_tip * tip_mass, E=self.E * EI)
+
+
+@dataclass(frozen=True)
+class Weights:
+    """Scalars of B1, D21, C1, D12 of eq. (4) (see parameters.yaml 'weights')."""
+
+    sigma_1: float
+    sigma_2: float
+    c_p: float
+    c_v: float
+    r: float
+    sigma_3: float = 0.0
+
+    def __post_init__(self):
+        for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"weights: '{k}' must be positive and finite, got {v}")
+        if not (isinstance(self.sigma_3, (int, float)) and math.isfinite(self.sigma_3) and self.sigma_3 >= 0):
+            raise ParameterError(f"weights: 'sigma_3' must be non-negative and finite, got {self.sigma_3}")
+
+
+@dataclass(frozen=True)
+class Discretization:
+    basis: str = "clamped_tip_mass"
+    n_elastic: int = 2
+    normalization: str = "tip_unit"
+    quadrature_points: int = 200
+
+    def __post_init__(self):
+        if self.basis not in BASES:
+            raise ParameterError(f"choices: 'basis' must be one of {', '.join(BASES)}, got {self.basis!r}")
+        if self.normalization not in NORMALIZATIONS:
+            raise ParameterError(f"choices: 'normalization' must be one of {', '.join(NORMALIZATIONS)}, "
+                                 f"got {self.normalization!r}")
+        if not (isinstance(self.n_elastic, int) and 1 <= self.n_elastic <= 12):
+            raise ParameterError(f"choices: 'n_elastic' must be an integer in 1..12, got {self.n_elastic!r}")
+        if not (isinstance(self.quadrature_points, int) and self.quadrature_points >= 20):
+            raise ParameterError(f"choices: 'quadrature_points' must be an integer >= 20, got {self.quadrature_points!r}")
+
+
+@dataclass(frozen=True)
+class OptimizerOptions:
+    omega_lo: float
+    omega_hi: float
+    per_decade: int
+    spr_margin: float
+    ftol: float
+    maxiter: int
+
+
+@dataclass(frozen=True)
+class Robustness:
+    tip_mass_factor: float
+    map_tip_mass: tuple
+    map_EI: tuple
+    map_points: int
+    t_final: float
+    dt: float
+
+
+@dataclass(frozen=True)
+class RitzDesign:
+    """One printed row of Table 2: order n, J2, Kp, a [1/s], h (n values)."""
+
+    n: int
+    J2: float
+    Kp: float
+    a: float
+    h: tuple
+
+
+@dataclass(frozen=True)
+class Params:
+    link: Link
+    mu: float
+    rho0: float
+    rhodot0: float
+    disc: Discretization
+    premise_damping: float
+    weights: Weights
+    calibration_starts: int
+    calibration_seed: int
+    optimizer: OptimizerOptions
+    robustness: Robustness
+    table2: tuple
+
+
+def _sec(doc, key, path, allowed):
+    if key not in doc:
+        raise ParameterError(f"{path}: missing required key '{key}'")
+    check_keys(doc[key], allowed, path, key)
+    return doc[key]
+
+
+def _range(doc, key, path):
+    node = doc.get(key)
+    v = node.get("value") if isinstance(node, dict) else node
+    if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, (int, float)) and x > 0 for x in v)
+            and v[0] < v[1]):
+        raise ParameterError(f"{path}: key '{key}' must be [lo, hi] with 0 < lo < hi, got {v!r}")
+    return tuple(float(x) for x in v)
+
+
+def load(data_dir) -> Params:
+    """Load and validate ``parameters.yaml`` from ``data_dir``."""
+    path = Path(data_dir) / "parameters.yaml"
+    doc = load_yaml(path)
+    check_keys(doc, ("link", "control", "choices", "weights", "calibration", "optimizer", "robustness", "table2"),
+               path)
+    lk = _sec(doc, "link", path, ("L", "m", "E", "h", "w", "I", "m_hub", "J_hub", "m_tip"))
+    p = f"{path}: link"
+    vals = {k: get(lk, k, p, positive=True) for k in ("L", "m", "E", "h", "w", "I", "J_hub")}
+    m_tip = get(lk, "m_tip", p, nonnegative=True)
+    get(lk, "m_hub", p, nonnegative=True)
+    if abs(vals["h"] * vals["w"] ** 3 / 12 - vals["I"]) > 1e-3 * vals["I"]:
+        raise ParameterError(f"{path}: key 'link.I' = {vals['I']} differs from h w^3/12 = "
+                             f"{vals['h'] * vals['w'] ** 3 / 12}")
+    link = Link(vals["L"], vals["m"], vals["E"], vals["I"], vals["J_hub"], m_tip)
+    c = _sec(doc, "control", path, ("mu", "rho0", "rhodot0"))
+    mu = get(c, "mu", f"{path}: control", lo=0.0, hi=1.0)
+    ch = _sec(doc, "choices", path, ("basis", "n_elastic", "normalization", "quadrature_points", "premise_damping"))
+    pc = f"{path}: choices"
+    disc = Discretization(get(ch, "basis", pc, kind=str), get(ch, "n_elastic", pc, kind=int),
+                          get(ch, "normalization", pc, kind=str), get(ch, "quadrature_points", pc, kind=int))
+    w = _sec(doc, "weights", path, ("sigma_1", "sigma_2", "sigma_3", "c_p", "c_v", "r"))
+    weights = Weights(*(get(w, k, f"{path}: weights", positive=True) for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r")),
+                      sigma_3=get(w, "sigma_3", f"{path}: weights", nonnegative=True))
+    cal = _sec(doc, "calibration", path, ("starts", "seed"))
+    o = _sec(doc, "optimizer", path, ("omega_lo", "omega_hi", "per_decade", "spr_margin", "ftol", "maxiter"))
+    po = f"{path}: optimizer"
+    opt = OptimizerOptions(get(o, "omega_lo", po, positive=True), get(o, "omega_hi", po, positive=True),
+                           get(o, "per_decade", po, kind=int, lo=1, hi=1000), get(o, "spr_margin", po, nonnegative=True),
+                           get(o, "ftol", po, positive=True), get(o, "maxiter", po, kind=int, lo=1, hi=100000))
+    if not opt.omega_lo < opt.omega_hi:
+        raise ParameterError(f"{path}: key 'optimizer.omega_lo' must be below 'omega_hi'")
+    r = _sec(doc, "robustness", path, ("tip_mass_factor", "map_tip_mass", "map_EI", "map_points", "t_final", "dt"))
+    pr = f"{path}: robustness"
+    rob = Robustness(get(r, "tip_mass_factor", pr, positive=True), _range(r, "map_tip_mass", pr),
+                     _range(r, "map_EI", pr), get(r, "map_points", pr, kind=int, lo=2, hi=200),
+                     get(r, "t_final", pr, positive=True), get(r, "dt", pr, positive=True))
+    t2 = _sec(doc, "table2", path, ("source", "rows"))
+    rows = t2.get("rows")
+    if not isinstance(rows, list) or not rows:
+        raise ParameterError(f"{path}: key 'table2.rows' must be a non-empty list")
+    table2 = []
+    for i, row in enumerate(rows):
+        where = f"{path}: key 'table2.rows[{i}]'"
+        if not isinstance(row, dict) or set(row) != {"n", "J2", "Kp", "a", "h"}:
+            raise ParameterError(f"{where} must have keys n, J2, Kp, a, h")
+        h = row["h"]
+        if not (isinstance(h, list) and len(h) == row["n"] and all(isinstance(x, (int, float)) for x in h)):
+            raise ParameterError(f"{where}: 'h' must be a list of n = {row['n']} numbers")
+        if not (row["Kp"] > 0 and row["a"] > 0):
+            raise ParameterError(f"{where}: Kp and a must be positive")
+        table2.append(RitzDesign(int(row["n"]), float(row["J2"]), float(row["Kp"]), float(row["a"]),
+                                 tuple(float(x) for x in h)))
+    return Params(link, mu, get(c, "rho0", f"{path}: control"), get(c, "rhodot0", f"{path}: control"), disc,
+                  get(ch, "premise_damping", pc, lo=0.0, hi=1.0), weights,
+                  get(cal, "starts", f"{path}: calibration", kind=int, lo=1, hi=10000),
+                  get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2))
+
+
+def validate(data_dir) -> Params:
+    """What the Snakefile calls at DAG-build time."""
+    try:
+        return load(data_dir)
+    except ParameterError as exc:
+        msg = str(exc)
+        path = str(Path(data_dir) / "parameters.yaml")
+        raise ParameterError(msg if msg.startswith(path) or msg.startswith(str(data_dir)) else f"{path}: {msg}") from None

@@ -1,0 +1,26 @@
+# Errors in the printed text of Forbes & Damaren 2011 (single-link part and shared sections).
+- id: state_space_form_eq5
+  source: "Sec. 5.3, first paragraph"
+  printed: "the single-link flexible manipulator can be represented in the state-space form of Eq. (5)"
+  right: "the state-space form of Eq. (4)"
+  evidence: "Eq. (5) is the third-order transfer function g(s) of Sec. 5.1; the plant state-space form is Eq. (4) (Sec. 4). Sec. 6.3 cites Eq. (4) for the same statement."
+- id: definition_2_1_reference
+  source: "Sec. 5.1 ('satisfy Definition 2.1') and Sec. 5.2 ('return to Definition 2.1')"
+  printed: "Definition 2.1"
+  right: "Definition 1"
+  evidence: "Section 2 numbers the definitions 1 and 2; there is no Definition 2.1. The frequency-domain conditions used are those of Definition 1."
+- id: marquez_damaren_n1_symbol
+  source: "Sec. 6.1, numerator n_{1,ii}"
+  printed: "n_{1,ii} = (c^2 k_{1,ii} + ...)"
+  right: "n_{1,ii} = (c_{ii}^2 k_{1,ii} + a_{ii} c_{ii} k_{2,ii} + a_{ii}^2 k_{3,ii}) / (a_{ii} b_{ii} c_{ii} - c_{ii}^2)"
+  evidence: "Every other symbol carries the index ii; the SISO formula of Sec. 5.1 has c^2 k_1 with c the controller's own coefficient."
+- id: weak_spr_grid_wording
+  source: "Sec. 5.2"
+  printed: "Re{g(jw)} > 0 will be checked at N logarithmically spaced points within each decade over w in (0, inf)"
+  right: "a finite grid cannot cover (0, inf); an SPR check on a grid does not certify SPR between the points"
+  evidence: "Our re-optimized n = 3..5 controllers on a 20/decade grid had Re g(j 75 rad/s) = -0.011 between grid points (test_grid_only_check_misses_violation); an exchange step adding the violating frequencies is needed."
+- id: haddad_volume
+  source: "Reference [7]"
+  printed: "IEEE Transaction on Automatic Control 30 (4) (1994) 827-831"
+  right: "volume 39 (1994)"
+  evidence: "IEEE TAC volume 30 is 1985; 1994 is volume 39."

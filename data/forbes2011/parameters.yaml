@@ -1,0 +1,97 @@
+# Forbes & Damaren 2011, single-link flexible manipulator (Sec. 3.2, Sec. 5, Table 1).
+# SI units throughout; "source" says where the paper prints it.
+link:
+  L: {value: 1.0, unit: m, source: "Table 1"}
+  m: {value: 1.0, unit: kg, source: "Table 1 (link mass; uniform, rho = m/L)"}
+  E: {value: 70.0e+9, unit: Pa, source: "Table 1"}
+  h: {value: 0.075, unit: m, source: "Table 1 (75 mm)"}
+  w: {value: 0.002, unit: m, source: "Table 1 (2 mm)"}
+  I: {value: 5.0e-11, unit: m^4, source: "Table 1 (I = h w^3/12 = 5e-11 m^4)"}
+  m_hub: {value: 1.0, unit: kg, source: "Table 1 (sits on the joint axis: no effect on the planar rotation)"}
+  J_hub: {value: 3.125e-4, unit: kg m^2, source: "Table 1"}
+  m_tip: {value: 1.5, unit: kg, source: "Table 1 (point mass, no rotary inertia printed)"}
+control:
+  mu: {value: 0.8, unit: "", source: "Sec. 3.2 (mu = 0.8)"}
+  rho0: {value: 0.7853981633974483, unit: m, source: "Sec. 5 (rho_{mu=1}(0) = pi/4 m)"}
+  rhodot0: {value: 1.0, unit: m/s, source: "Sec. 5 (rho_dot_{mu=1}(0) = 1 m/s)"}
+# Choices the paper leaves open, each with its reason.
+choices:
+  basis:
+    value: clamped_tip_mass
+    reason: >-
+      Assumed modes of a clamped (at the hub) Euler-Bernoulli beam carrying the tip mass
+      m_tip (eigenfunctions of 1 + cos(bL)cosh(bL) + alpha bL (cos(bL)sinh(bL) -
+      sin(bL)cosh(bL)) = 0, alpha = m_tip/(rho L)), the standard choice of Damaren's
+      flexible-link models (refs. [2], [19] of the paper); they are exact for the locked
+      joint and converge fastest for a large payload. The alternative 'clamped_free'
+      (no tip mass in the eigenproblem) is available for the convergence study.
+  n_elastic:
+    value: 2
+    unit: ""
+    reason: >-
+      The paper says only that the plant has order six (Sec. 5.2): one joint angle plus
+      two elastic coordinates and their rates. The result 'model' shows the natural
+      frequencies and J2 of the published controllers for n_elastic = 1..6.
+  normalization:
+    value: tip_unit
+    reason: >-
+      phi_i(L) = 1, so each elastic coordinate is a tip deflection [m]. J2 does not depend
+      on it: the calibrated weights act on physical signals (torque disturbance, sensor
+      noise, true tip position and rate, control) and never on the state (a test checks
+      J2 is invariant under mass normalization).
+  quadrature_points: {value: 200, unit: "", reason: "Gauss-Legendre points for the modal integrals (exact to 1e-12)"}
+  premise_damping:
+    value: 0.005
+    unit: ""
+    reason: >-
+      The model is undamped (lossless): Re g(jw) = 0 off the poles. To show the sign of
+      Re g(jw) on a grid (PR premise only), a modal damping ratio 0.005 is added; every
+      design and J2 uses the undamped model as the paper does.
+# The weights B1, C1, D12, D21 of eq. (4): never printed ("a particular set of weights",
+# Sec. 6.3.1). Family: w = [w1 torque disturbance added to tau_1 (Sec. 3.2), w2 rate-sensor
+# noise (y = rho_mu' + sigma_2 w2, Sec. 4), w3 position-sensor noise in the Kp loop
+# (u_tot = -Kp (rho_mu + sigma_3 w3) + u)], z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u]
+# (Sec. 4: z is the true tip position and rate; u is the SPR controller's output).
+# B1 = [sigma_1 M^-1 b, 0, -Kp sigma_3 B2], D21 = [0, sigma_2, 0], C1 = [c_p tip; c_v tip
+# rate; 0], D12 = [0, 0, r]^T: assumptions 3-4 under eq. (4) hold exactly.
+# Why w3: without a position-noise channel nothing in J2 grows with Kp (the position
+# error falls like 1/Kp, the control channel is ~independent of Kp), so every design runs
+# to the Kp bound (J2 -> 1.73 at Kp = 1e4) and the printed Kp ~ 2-3.5 cannot be optimal.
+# J2 is homogeneous of degree one in (sigma) and in (c, r), so sigma_1 = 1 fixes the scale
+# and five scalars remain. They are CALIBRATED by the result 'calibration' (least squares
+# of the relative J2 error at the five printed Table 2 controllers plus 0.1 x the seven
+# stationarity conditions the printed optima must satisfy; log bounds [-7, 3]). The fit
+# puts c_v on its lower bound (the tip-rate weight is not needed). Not a prediction.
+weights:
+  sigma_1: {value: 1.0, unit: "", kind: fixed, reason: "scale of the torque disturbance; the J2 scale sits in c_p, c_v, r"}
+  sigma_2: {value: 0.72806, unit: "", kind: calibrated, reason: "rate-noise intensity (result calibration)"}
+  sigma_3: {value: 0.73651, unit: "", kind: calibrated, reason: "position-noise intensity (result calibration)"}
+  c_p: {value: 3.5540, unit: "", kind: calibrated, reason: "tip position weight (result calibration)"}
+  c_v: {value: 9.1188e-4, unit: "", kind: calibrated, reason: "tip rate weight: on the lower log bound e^-7 of the fit"}
+  r: {value: 9.5483e-3, unit: "", kind: calibrated, reason: "control weight (result calibration)"}
+calibration:
+  starts: {value: 60, unit: "", reason: "multistart log-uniform in [e^-8, e^4] for (c_p, c_v, sigma_2), seed 0"}
+  seed: {value: 0, unit: ""}
+optimizer:
+  omega_lo: {value: 1.0e-2, unit: rad/s, reason: "SPR grid seen by the optimizer (Sec. 5.2: N points per decade): 1e-2 .. 1e5 rad/s"}
+  omega_hi: {value: 1.0e+5, unit: rad/s}
+  per_decade: {value: 20, unit: "", reason: "N = 20 points per decade; verified afterwards on an independent 200/decade grid over 1e-4..1e7"}
+  spr_margin: {value: 1.0, unit: "1/s", reason: "(1 + w^2) Re g(jw) >= margin on the grid: a strict SPR margin large enough for a KYP certificate"}
+  ftol: {value: 1.0e-10, unit: "", reason: "SLSQP tolerance on J2 (paper: 1e-8 convergence tolerance)"}
+  maxiter: {value: 400, unit: ""}
+robustness:
+  tip_mass_factor: {value: 1.5, unit: "", source: "Sec. 5.1 (tip mass increased 1.5 times)"}
+  map_tip_mass: {value: [0.25, 4.0], unit: "", reason: "tip-mass multipliers of the robustness map (log-spaced)"}
+  map_EI: {value: [0.25, 4.0], unit: "", reason: "stiffness (EI) multipliers of the robustness map (log-spaced)"}
+  map_points: {value: 15, unit: "", reason: "15 x 15 grid: the map runs in ~0.5 s per design"}
+  t_final: {value: 12.0, unit: s, reason: "time responses 0..12 s (paper: rest after ~7 s)"}
+  dt: {value: 0.005, unit: s, reason: "exact matrix-exponential stepping"}
+# Table 2: the printed optimal variable-order controllers (Kp [N/m for u = tau/L], a [1/s], h_n).
+table2:
+  source: "Table 2"
+  rows:
+    - {n: 1, J2: 2.9226, Kp: 2.1565, a: 67.5816, h: [147.0903]}
+    - {n: 2, J2: 2.8656, Kp: 3.0366, a: 51.5546, h: [154.7238, -6.8859]}
+    - {n: 3, J2: 2.8497, Kp: 3.1642, a: 57.5076, h: [157.9529, 5.6230, 36.9750]}
+    - {n: 4, J2: 2.8043, Kp: 3.5218, a: 33.1138, h: [124.4998, 69.1437, 64.4481, -5.0075]}
+    - {n: 5, J2: 2.7925, Kp: 3.4857, a: 42.2523, h: [122.7959, 48.5093, 53.7782, 16.5547, 47.2096]}

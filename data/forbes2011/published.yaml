@@ -1,0 +1,875 @@
+# Forbes & Damaren 2011: every number the paper prints, single link and two link.
+paper: forbes2011
+entries:
+- id: plant_order
+  result: model
+  key: plant_order
+  quantity: plant order
+  value: 6
+  printed: six
+  unit: ''
+  source: Sec. 5.2 ('the plant has an order of six')
+  kind: design input
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: the discretization (2 elastic coordinates) is chosen to match
+- id: pr_mu08
+  result: model
+  key: pr_at_mu08
+  quantity: u -> rho_mu' PR at mu = 0.8
+  value: true
+  printed: passive
+  unit: ''
+  source: Sec. 3.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+- id: pr_mu1
+  result: model
+  key: pr_at_mu1
+  quantity: u -> rho' PR at mu = 1
+  value: false
+  printed: not PR
+  unit: ''
+  source: Sec. 3.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+- id: table2_J2_published_params_n1
+  result: table2
+  key: J2_at_published
+  index: 0
+  quantity: J2 of the printed n=1 controller
+  value: 2.9226
+  printed: '2.9226'
+  unit: ''
+  source: Table 2, row 1
+  kind: calibrated
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: used to fit the unstated weights (result calibration); issue target 3 %
+- id: table2_J2_published_params_n2
+  result: table2
+  key: J2_at_published
+  index: 1
+  quantity: J2 of the printed n=2 controller
+  value: 2.8656
+  printed: '2.8656'
+  unit: ''
+  source: Table 2, row 2
+  kind: calibrated
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: used to fit the unstated weights (result calibration); issue target 3 %
+- id: table2_J2_published_params_n3
+  result: table2
+  key: J2_at_published
+  index: 2
+  quantity: J2 of the printed n=3 controller
+  value: 2.8497
+  printed: '2.8497'
+  unit: ''
+  source: Table 2, row 3
+  kind: calibrated
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: used to fit the unstated weights (result calibration); issue target 3 %
+- id: table2_J2_published_params_n4
+  result: table2
+  key: J2_at_published
+  index: 3
+  quantity: J2 of the printed n=4 controller
+  value: 2.8043
+  printed: '2.8043'
+  unit: ''
+  source: Table 2, row 4
+  kind: calibrated
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: used to fit the unstated weights (result calibration); issue target 3 %
+- id: table2_J2_published_params_n5
+  result: table2
+  key: J2_at_published
+  index: 4
+  quantity: J2 of the printed n=5 controller
+  value: 2.7925
+  printed: '2.7925'
+  unit: ''
+  source: Table 2, row 5
+  kind: calibrated
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: used to fit the unstated weights (result calibration); issue target 3 %
+- id: table2_J2_optimized_n1
+  result: table2
+  key: J2_optimized
+  index: 0
+  quantity: re-optimized J2, n=1 (not above printed)
+  value: 2.9226
+  printed: '2.9226'
+  unit: ''
+  source: Table 2, row 1
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: under the same weights a re-optimized design must be at least as good as the printed one
+- id: table2_spr_n1
+  result: table2
+  key: spr_certified
+  index: 0
+  quantity: n=1 optimized controller SPR
+  value: true
+  printed: SPR
+  unit: ''
+  source: Sec. 5.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: frequency sweep on an independent grid and KYP LMI
+- id: table2_J2_optimized_n2
+  result: table2
+  key: J2_optimized
+  index: 1
+  quantity: re-optimized J2, n=2 (not above printed)
+  value: 2.8656
+  printed: '2.8656'
+  unit: ''
+  source: Table 2, row 2
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: under the same weights a re-optimized design must be at least as good as the printed one
+- id: table2_spr_n2
+  result: table2
+  key: spr_certified
+  index: 1
+  quantity: n=2 optimized controller SPR
+  value: true
+  printed: SPR
+  unit: ''
+  source: Sec. 5.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: frequency sweep on an independent grid and KYP LMI
+- id: table2_J2_optimized_n3
+  result: table2
+  key: J2_optimized
+  index: 2
+  quantity: re-optimized J2, n=3 (not above printed)
+  value: 2.8497
+  printed: '2.8497'
+  unit: ''
+  source: Table 2, row 3
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: under the same weights a re-optimized design must be at least as good as the printed one
+- id: table2_spr_n3
+  result: table2
+  key: spr_certified
+  index: 2
+  quantity: n=3 optimized controller SPR
+  value: true
+  printed: SPR
+  unit: ''
+  source: Sec. 5.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: frequency sweep on an independent grid and KYP LMI
+- id: table2_J2_optimized_n4
+  result: table2
+  key: J2_optimized
+  index: 3
+  quantity: re-optimized J2, n=4 (not above printed)
+  value: 2.8043
+  printed: '2.8043'
+  unit: ''
+  source: Table 2, row 4
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: under the same weights a re-optimized design must be at least as good as the printed one
+- id: table2_spr_n4
+  result: table2
+  key: spr_certified
+  index: 3
+  quantity: n=4 optimized controller SPR
+  value: true
+  printed: SPR
+  unit: ''
+  source: Sec. 5.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: frequency sweep on an independent grid and KYP LMI
+- id: table2_J2_optimized_n5
+  result: table2
+  key: J2_optimized
+  index: 4
+  quantity: re-optimized J2, n=5 (not above printed)
+  value: 2.7925
+  printed: '2.7925'
+  unit: ''
+  source: Table 2, row 5
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: under the same weights a re-optimized design must be at least as good as the printed one
+- id: table2_spr_n5
+  result: table2
+  key: spr_certified
+  index: 4
+  quantity: n=5 optimized controller SPR
+  value: true
+  printed: SPR
+  unit: ''
+  source: Sec. 5.2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: frequency sweep on an independent grid and KYP LMI
+- id: table2_Kp_n1
+  result: table2
+  key: Kp_optimized
+  index: 0
+  quantity: Kp, n=1
+  value: 2.1565
+  printed: '2.1565'
+  unit: N/m
+  source: Table 2, row 1
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_a_n1
+  result: table2
+  key: a_optimized
+  index: 0
+  quantity: a, n=1
+  value: 67.5816
+  printed: '67.5816'
+  unit: 1/s
+  source: Table 2, row 1
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h1_n1
+  result: table2
+  key: h_optimized
+  index:
+  - 0
+  - 0
+  quantity: h_1, n=1
+  value: 147.0903
+  printed: '147.0903'
+  unit: ''
+  source: Table 2, row 1
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_Kp_n2
+  result: table2
+  key: Kp_optimized
+  index: 1
+  quantity: Kp, n=2
+  value: 3.0366
+  printed: '3.0366'
+  unit: N/m
+  source: Table 2, row 2
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_a_n2
+  result: table2
+  key: a_optimized
+  index: 1
+  quantity: a, n=2
+  value: 51.5546
+  printed: '51.5546'
+  unit: 1/s
+  source: Table 2, row 2
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h1_n2
+  result: table2
+  key: h_optimized
+  index:
+  - 1
+  - 0
+  quantity: h_1, n=2
+  value: 154.7238
+  printed: '154.7238'
+  unit: ''
+  source: Table 2, row 2
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h2_n2
+  result: table2
+  key: h_optimized
+  index:
+  - 1
+  - 1
+  quantity: h_2, n=2
+  value: -6.8859
+  printed: '-6.8859'
+  unit: ''
+  source: Table 2, row 2
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_Kp_n3
+  result: table2
+  key: Kp_optimized
+  index: 2
+  quantity: Kp, n=3
+  value: 3.1642
+  printed: '3.1642'
+  unit: N/m
+  source: Table 2, row 3
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_a_n3
+  result: table2
+  key: a_optimized
+  index: 2
+  quantity: a, n=3
+  value: 57.5076
+  printed: '57.5076'
+  unit: 1/s
+  source: Table 2, row 3
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h1_n3
+  result: table2
+  key: h_optimized
+  index:
+  - 2
+  - 0
+  quantity: h_1, n=3
+  value: 157.9529
+  printed: '157.9529'
+  unit: ''
+  source: Table 2, row 3
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h2_n3
+  result: table2
+  key: h_optimized
+  index:
+  - 2
+  - 1
+  quantity: h_2, n=3
+  value: 5.623
+  printed: '5.6230'
+  unit: ''
+  source: Table 2, row 3
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h3_n3
+  result: table2
+  key: h_optimized
+  index:
+  - 2
+  - 2
+  quantity: h_3, n=3
+  value: 36.975
+  printed: '36.9750'
+  unit: ''
+  source: Table 2, row 3
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_Kp_n4
+  result: table2
+  key: Kp_optimized
+  index: 3
+  quantity: Kp, n=4
+  value: 3.5218
+  printed: '3.5218'
+  unit: N/m
+  source: Table 2, row 4
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_a_n4
+  result: table2
+  key: a_optimized
+  index: 3
+  quantity: a, n=4
+  value: 33.1138
+  printed: '33.1138'
+  unit: 1/s
+  source: Table 2, row 4
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h1_n4
+  result: table2
+  key: h_optimized
+  index:
+  - 3
+  - 0
+  quantity: h_1, n=4
+  value: 124.4998
+  printed: '124.4998'
+  unit: ''
+  source: Table 2, row 4
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h2_n4
+  result: table2
+  key: h_optimized
+  index:
+  - 3
+  - 1
+  quantity: h_2, n=4
+  value: 69.1437
+  printed: '69.1437'
+  unit: ''
+  source: Table 2, row 4
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h3_n4
+  result: table2
+  key: h_optimized
+  index:
+  - 3
+  - 2
+  quantity: h_3, n=4
+  value: 64.4481
+  printed: '64.4481'
+  unit: ''
+  source: Table 2, row 4
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h4_n4
+  result: table2
+  key: h_optimized
+  index:
+  - 3
+  - 3
+  quantity: h_4, n=4
+  value: -5.0075
+  printed: '-5.0075'
+  unit: ''
+  source: Table 2, row 4
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_Kp_n5
+  result: table2
+  key: Kp_optimized
+  index: 4
+  quantity: Kp, n=5
+  value: 3.4857
+  printed: '3.4857'
+  unit: N/m
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_a_n5
+  result: table2
+  key: a_optimized
+  index: 4
+  quantity: a, n=5
+  value: 42.2523
+  printed: '42.2523'
+  unit: 1/s
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.05
+  reason: optimizer output; 5 % for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h1_n5
+  result: table2
+  key: h_optimized
+  index:
+  - 4
+  - 0
+  quantity: h_1, n=5
+  value: 122.7959
+  printed: '122.7959'
+  unit: ''
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h2_n5
+  result: table2
+  key: h_optimized
+  index:
+  - 4
+  - 1
+  quantity: h_2, n=5
+  value: 48.5093
+  printed: '48.5093'
+  unit: ''
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h3_n5
+  result: table2
+  key: h_optimized
+  index:
+  - 4
+  - 2
+  quantity: h_3, n=5
+  value: 53.7782
+  printed: '53.7782'
+  unit: ''
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h4_n5
+  result: table2
+  key: h_optimized
+  index:
+  - 4
+  - 3
+  quantity: h_4, n=5
+  value: 16.5547
+  printed: '16.5547'
+  unit: ''
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_h5_n5
+  result: table2
+  key: h_optimized
+  index:
+  - 4
+  - 4
+  quantity: h_5, n=5
+  value: 47.2096
+  printed: '47.2096'
+  unit: ''
+  source: Table 2, row 5
+  kind: reproduced
+  tolerance:
+    abs: 1.0
+    rel: 0.05
+  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
+    are evaluated in J2_at_published'
+- id: table2_dc_gain_n5
+  result: table2
+  key: dc_gain_db_optimized
+  index: 4
+  quantity: controller DC gain, n=5
+  value: 10.0
+  printed: approximately 10 dB
+  unit: dB
+  source: Sec. 5.2
+  kind: reproduced
+  tolerance:
+    abs: 3.0
+    rel: 0
+  reason: '''approximately 10 dB'': +-3 dB'
+- id: table2_monotone
+  result: table2
+  key: J2_nonincreasing
+  quantity: J2 does not increase with n
+  value: true
+  printed: decreasing 2.9226 ... 2.7925
+  unit: ''
+  source: Table 2
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: ordering of the designs
+- id: third_order_J2
+  result: third_order
+  key: J2
+  quantity: J2, third-order SPR controller
+  value: 2.8293
+  printed: '2.8293'
+  unit: ''
+  source: Sec. 5.1.1
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: not a calibration input; a re-optimized design may be better than printed (le) within 3 %
+- id: third_order_spr
+  result: third_order
+  key: spr_certified
+  quantity: third-order controller SPR
+  value: true
+  printed: SPR
+  unit: ''
+  source: Sec. 5.1
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+- id: third_order_dc
+  result: third_order
+  key: dc_gain_db
+  quantity: third-order DC gain
+  value: 10.0
+  printed: approximately 10 dB
+  unit: dB
+  source: Sec. 5.2
+  kind: reproduced
+  tolerance:
+    abs: 3.0
+    rel: 0
+  reason: '''approximately 10 dB'': +-3 dB'
+- id: full_order_J2
+  result: full_order
+  key: J2
+  quantity: J2, full-order SPR controller
+  value: 2.8049
+  printed: '2.8049'
+  unit: ''
+  source: Sec. 5.3.1
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: not a calibration input; 3 %
+- id: full_order_spr
+  result: full_order
+  key: spr_certified
+  quantity: full-order controller SPR
+  value: true
+  printed: SPR by construction
+  unit: ''
+  source: Sec. 5.3
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+- id: full_order_dc
+  result: full_order
+  key: dc_gain_db
+  quantity: full-order DC gain
+  value: 10.0
+  printed: approximately 10 dB
+  unit: dB
+  source: Sec. 5.3.1
+  kind: reproduced
+  tolerance:
+    abs: 3.0
+    rel: 0
+  reason: '''approximately 10 dB'': +-3 dB'
+- id: h2_not_spr
+  result: h2_optimal
+  key: is_spr
+  quantity: unconstrained H2 controller is SPR
+  value: false
+  printed: not SPR
+  unit: ''
+  source: Sec. 4
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+- id: h2_lower_bound
+  result: h2_optimal
+  key: J2
+  quantity: H2 optimum below the best SPR design
+  value: 2.7925
+  printed: 2.7925 (best SPR, Table 2)
+  unit: ''
+  source: Sec. 4 / Table 2
+  kind: reproduced
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: lower bound of every SPR design
+- id: twolink_decoupled_J2
+  result: twolink_decoupled
+  key: J2
+  quantity: J2, diagonal-decoupled MIMO SPR controller
+  value: 5538.3361
+  printed: '5538.3361'
+  unit: ''
+  source: Sec. 6.1.1
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: 3 % as for the single link (weights unstated)
+- id: table4_J2
+  result: table4
+  key: J2_optimized
+  quantity: J2, variable-order MIMO, n=1..5
+  value:
+  - 166.287
+  - 143.5452
+  - 136.0341
+  - 105.7945
+  - 99.0982
+  printed: 166.2870 143.5452 136.0341 105.7945 99.0982
+  unit: ''
+  source: Table 4
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: 3 % as for the single link (weights unstated)
+- id: twolink_full_order_J2
+  result: twolink_full_order
+  key: J2
+  quantity: J2, full-order MIMO SPR controller
+  value: 80.9141
+  printed: '80.9141'
+  unit: ''
+  source: Sec. 6.3.1
+  kind: reproduced
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: 3 % as for the single link (weights unstated)

@@ -1,0 +1,63 @@
+# Forbes & Damaren 2011, two-link flexible manipulator (Sec. 3.1, Sec. 6, Table 3).
+# Published values carry their source; every value the paper leaves open is under
+# `choices` with the reason for the choice. SI units throughout.
+table3:
+  L:        {value: 0.5,       unit: m,      source: "Table 3, L1 = L2 = 0.5 m"}
+  m_link:   {value: 0.3375,    unit: kg,     source: "Table 3, m1 = m2 = 0.3375 kg"}
+  E:        {value: 70.0e+9,   unit: Pa,     source: "Table 3, E1 = E2 = 70e9 Pa"}
+  h:        {value: 0.050,     unit: m,      source: "Table 3, link height 50 mm"}
+  w:        {value: 0.004,     unit: m,      source: "Table 3, link base width 4 mm (inconsistent with I and m: errata forbes2011_twolink_table3_width)"}
+  I:        {value: 5.2083e-10, unit: m^4,   source: "Table 3, I1 = I2 = hw^3/12 = 5.2083e-10 m^4"}
+  m_tip1:   {value: 0.5,       unit: kg,     source: "Table 3, link 1 payload mass (motor 2)"}
+  J_tip1:   {value: 5.0e-4,    unit: kg m^2, source: "Table 3, link 1 payload inertia"}
+  m_tip2:   {value: 2.5,       unit: kg,     source: "Table 3, link 2 payload mass"}
+  J_tip2:   {value: 2.5e-3,    unit: kg m^2, source: "Table 3, link 2 payload inertia"}
+manoeuvre:
+  theta_a_deg: {value: [0.0, 0.0],     unit: deg, source: "Sec. 6, theta_a = [0, 0] deg"}
+  theta_b_deg: {value: [-15.0, -30.0], unit: deg, source: "Sec. 6, theta_b = [-15, -30] deg (also the linearization point)"}
+  mu:          {value: 0.8,            unit: "",  source: "Sec. 3.1, mu = 0.8"}
+choices:
+  density:
+    value: 2700.0
+    unit: kg/m^3
+    reason: "aluminium (E = 70 GPa). With h = 50 mm, w = 5 mm, L = 0.5 m it gives m_link = 0.3375 kg exactly, and w = 5 mm gives I = hw^3/12 = 5.2083e-10 m^4 exactly: Table 3's printed width 4 mm is the odd one out (it would give I = 2.667e-10 m^4 and m = 0.27 kg). Only used for the consistency check; the model uses m_link and I as printed."
+  basis:
+    value: clamped_free
+    reason: "cantilever (clamped-free) eigenfunctions of each link, clamped at its hub; the classical assumed-mode basis of Damaren & Sharf (ref. 18). Normalized to unit mean square, int_0^L phi_j^2 dx = L, so q_e is a tip-scale deflection [m] (|phi_j(L)| = 2). J2 does not depend on the normalization because every weight below acts on physical signals (joint torques, tip position/rate, mu-tip rate, u), never on q_e."
+  n_modes:
+    value: [2, 2]
+    reason: "two elastic coordinates per link as in the single-link plant of order six (one rigid + two elastic); the linearized plant has order 12 = 2 x (2 + 4). Sensitivity to 1 and 3 modes per link in result twolink_model."
+  quadrature_points:
+    value: 16
+    reason: "Gauss-Legendre points per link for the mass integrals; exact to 1e-12 for the two-mode basis (checked in tests against 40 points)."
+  J_hub1:
+    value: 3.125e-4
+    unit: kg m^2
+    reason: "not in Table 3; the hub inertia of Table 1 (single-link rig). It is < 1e-3 of the rigid inertia about joint 1, so the results are insensitive to it."
+  J_hub2:
+    value: 0.0
+    unit: kg m^2
+    reason: "the motor-2 rotor is lumped into J_tip1 (Table 3 calls the link-1 payload 'Motor 2')."
+  J_tip1_rotates_with:
+    value: link1_tip
+    reason: "the motor-2 stator is clamped to the tip of link 1, so J_tip1 rotates with theta_1 + phi_1'(L) q_1 (the tip slope of link 1)."
+  link2_base_follows_slope:
+    value: true
+    reason: "link 2 is clamped to the motor-2 rotor, which sits on the deflected tip of link 1: link 2's base frame is rotated by theta_1 + w_1'(L_1) + theta_2 (joint angles are relative, as theta_b = [-15, -30] deg -> tip [0.8365, -0.4830] m shows)."
+  gravity:
+    value: 0.0
+    unit: m/s^2
+    reason: "planar manipulator in the horizontal plane; the paper's equations of motion have no gravity term."
+  tb_minus_ta:
+    value: 4.0
+    unit: s
+    reason: "not printed (Figs. 10, 12, 14 not available in the text copy). 4 s keeps the quintic slew's peak tip speed ~0.14 m/s; sensitivity: config option `horizon` and the benchmark."
+  horizon:
+    value: 6.0
+    unit: s
+    reason: "slew time + 2 s of settling; longer runs are the config option `horizon`."
+  integrator:
+    method: LSODA
+    rtol: 1.0e-6
+    atol: 1.0e-8
+    reason: "stiff-capable (the full-order controller has poles near 1e4 rad/s); tolerances chosen from the benchmark's energy-drift check (unforced undamped drift < 1e-6 relative over 2 s)."

@@ -1,0 +1,146 @@
+"""H2 norms of LTI systems with adjoint (Gramian) gradients, closed loops of a
+generalized plant with a strictly proper controller, and the unconstrained H2 (LQG)
+controller.
+
+Paper-agnostic. The closed loop follows eq. (4) and the block matrices below it in
+Forbes & Damaren 2011 (controller ``u = -G y`` with ``G = {Ac, Bc, Cc}``).
+
+References
+----------
+J. R. Forbes, C. J. Damaren, "Design of optimal strictly positive real controllers using
+numerical optimization for the control of flexible robotic systems", J. Franklin Inst. 348
+(2011) 2191-2215, Sec. 4.
+K. Zhou, J. C. Doyle, K. Glover, Robust and Optimal Control, 1996, Ch. 14 (H2 synthesis).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["GeneralizedPlant", "ClosedLoop", "closed_loop", "h2_norm", "h2_norm_and_gradient",
+           "h2_optimal_controller", "spectral_abscissa", "UnstableError", "STABILITY_MARGIN"]
+
+
+class UnstableError(ValueError):
+    """The closed loop is not Hurwitz: its H2 norm is infinite."""
+
+
+@dataclass(frozen=True)
+class GeneralizedPlant:
+    """Generalized plant of eq. (4) of Forbes 2011.
+
+    ``x' = A x + B1 w + B2 u``, ``z = C1 x + D12 u``, ``y = C2 x + D21 w``.
+    """
+
+    A: np.ndarray
+    B1: np.ndarray
+    B2: np.ndarray
+    C1: np.ndarray
+    C2: np.ndarray
+    D12: np.ndarray
+    D21: np.ndarray
+
+    def as_dict(self) -> dict:
+        return {k: np.atleast_2d(np.asarray(getattr(self, k), dtype=float)).tolist()
+                for k in ("A", "B1", "B2", "C1", "C2", "D12", "D21")}
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    """Closed loop from w to z: ``A_zw, B_zw, C_zw`` (D_zw = 0 for strictly proper G)."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+
+    @property
+    def D(self) -> np.ndarray:
+        return np.zeros((self.C.shape[0], self.B.shape[1]))
+
+
+def closed_loop(P: GeneralizedPlant, Ac, Bc, Cc) -> ClosedLoop:
+    """Closed loop of eq. (4) with ``x_c' = Ac x_c + Bc y``, ``u = -Cc x_c`` (Forbes 2011, Sec. 4).
+
+    Returns ``A_zw = [[A, -B2 Cc], [Bc C2, Ac]]``, ``B_zw = [[B1], [Bc D21]]``,
+    ``C_zw = [C1, -D12 Cc]``.
+    """
+    Ac, Bc, Cc = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (Ac, Bc, Cc))
+    A = np.block([[P.A, -P.B2 @ Cc], [Bc @ P.C2, Ac]])
+    B = np.vstack([P.B1, Bc @ P.D21])
+    C = np.hstack([P.C1, -P.D12 @ Cc])
+    return ClosedLoop(A, B, C)
+
+
+def spectral_abscissa(A) -> float:
+    """max Re(eig(A)) [1/s]."""
+    return float(np.max(np.linalg.eigvals(np.asarray(A, dtype=float)).real))
+
+
+#: a loop whose spectral abscissa is above -STABILITY_MARGIN [1/s] counts as unstable
+#: (a pole at the origin makes the Lyapunov solution meaningless)
+STABILITY_MARGIN = 1e-8
+
+
+def h2_norm(A, B, C) -> float:
+    """H2 norm of ``C (sI - A)^-1 B`` by the observability Gramian:
+    ``J2 = sqrt(tr B^T P B)``, ``P A + A^T P = -C^T C`` (Forbes 2011, Sec. 4).
+
+    Raises :class:`UnstableError` if A is not Hurwitz.
+    """
+    from scipy.linalg import solve_continuous_lyapunov
+
+    if spectral_abscissa(A) >= -STABILITY_MARGIN:
+        raise UnstableError(f"closed loop not Hurwitz (spectral abscissa {spectral_abscissa(A):.3g} 1/s)")
+    P = solve_continuous_lyapunov(A.T, -C.T @ C)
+    return float(np.sqrt(max(np.trace(B.T @ P @ B), 0.0)))
+
+
+def h2_norm_and_gradient(A, B, C):
+    """H2 norm and its gradient with respect to A, B and C (adjoint Lyapunov equations).
+
+    With ``P A + A^T P + C^T C = 0`` (observability) and ``A Y + Y A^T + B B^T = 0``
+    (controllability), ``J^2 = tr B^T P B = tr C Y C^T`` and
+    ``d(J^2)/dA = 2 P Y``, ``d(J^2)/dB = 2 P B``, ``d(J^2)/dC = 2 C Y``.
+
+    Returns
+    -------
+    J : float
+        H2 norm.
+    gA, gB, gC : ndarray
+        dJ/dA, dJ/dB, dJ/dC (same shapes as A, B, C), i.e. ``d(J^2)/d(.) / (2 J)``.
+    """
+    from scipy.linalg import solve_continuous_lyapunov
+
+    if spectral_abscissa(A) >= -STABILITY_MARGIN:
+        raise UnstableError(f"closed loop not Hurwitz (spectral abscissa {spectral_abscissa(A):.3g} 1/s)")
+    P = solve_continuous_lyapunov(A.T, -C.T @ C)
+    Y = solve_continuous_lyapunov(A, -B @ B.T)
+    J2sq = float(np.trace(B.T @ P @ B))
+    J = np.sqrt(max(J2sq, 0.0))
+    s = 1.0 / J if J > 0 else 0.0
+    return J, s * (P @ Y), s * (P @ B), s * (C @ Y)
+
+
+def h2_optimal_controller(P: GeneralizedPlant):
+    """Unconstrained H2-optimal (LQG) controller of eq. (4) under assumptions 1-4 of
+    Forbes 2011 (Sec. 4), in the sign convention ``u = -G y``.
+
+    ``X``: ``A^T X + X A - X B2 (D12^T D12)^-1 B2^T X + C1^T C1 = 0``, ``F = (D12^T D12)^-1 B2^T X``;
+    ``Z``: ``A Z + Z A^T - Z C2^T (D21 D21^T)^-1 C2 Z + B1 B1^T = 0``, ``L = Z C2^T (D21 D21^T)^-1``;
+    ``Ac = A - B2 F - L C2``, ``Bc = L``, ``Cc = F``.
+
+    Returns
+    -------
+    Ac, Bc, Cc : ndarray
+    """
+    from scipy.linalg import solve_continuous_are
+
+    R = P.D12.T @ P.D12
+    V = P.D21 @ P.D21.T
+    X = solve_continuous_are(P.A, P.B2, P.C1.T @ P.C1, R)
+    F = np.linalg.solve(R, P.B2.T @ X)
+    Z = solve_continuous_are(P.A.T, P.C2.T, P.B1 @ P.B1.T, V)
+    Lg = Z @ P.C2.T @ np.linalg.inv(V)
+    Ac = P.A - P.B2 @ F - Lg @ P.C2
+    return Ac, Lg, F

@@ -1,0 +1,24 @@
+"""Shared body of the single-design results (third_order, full_order, h2_optimal)."""
+from __future__ import annotations
+
+from replicate.core.result import Result
+from replicate.forbes2011 import analysis
+
+__all__ = ["design_result"]
+
+
+def design_result(P, M, Kp, Ac, Bc, Cc, extra: dict, *, status="ok", message="", provenance=None,
+                  spr_key="spr_certified") -> Result:
+    """Evaluate one controller (J2, poles, DC gain, SPR certificate, responses, robustness map)."""
+    v, series, sysobj = analysis.evaluate(P, M, Kp, Ac, Bc, Cc)
+    fm, fe, Jmap, sa = analysis.robustness_map(P, Kp, Ac, Bc, Cc)
+    v = dict(v)
+    v[spr_key] = v.pop("spr_certified") if spr_key != "spr_certified" else v["spr_certified"]
+    v.update(extra)
+    v["robustness_map"] = {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
+                           "spectral_abscissa": sa.tolist()}
+    units = {"J2": "", "Kp": "N/m", "slowest_pole": "1/s", "dc_gain_db": "dB",
+             "closed_loop_poles": "1/s [re, im]", "robustness_map": "J2 null where unstable"}
+    return Result(v, units, status=status, message=message,
+                  series=(analysis.to_series("responses", series),), systems=sysobj,
+                  provenance=dict(provenance or {}, kyp_solver=analysis.KYP_SOLVER))

@@ -1,0 +1,145 @@
+"""What every single-link design result reports (Forbes & Damaren 2011, Sec. 5): J2,
+closed-loop poles, controller DC gain, an SPR certificate (independent frequency sweep
+plus KYP LMI), the time response from the Sec. 5 initial condition, the tip-mass x1.5
+perturbation, the robustness map and the ``systems.json`` object.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.h2 import UnstableError, closed_loop, h2_norm, spectral_abscissa
+from replicate.core.passivity import default_grid, kyp_certificate, spr_frequency_check
+from replicate.core.result import Series, system_dict
+from replicate.forbes2011 import model as mdl
+
+__all__ = ["certify", "time_response", "response_metrics", "systems_object", "evaluate", "robustness_map",
+           "VERIFY_GRID", "KYP_SOLVER", "to_series"]
+
+#: independent SPR verification grid [rad/s] (never the optimizer's grid)
+VERIFY_GRID = (1e-4, 1e7, 200)
+KYP_SOLVER = "CLARABEL"
+
+
+def certify(Ac, Bc, Cc, *, solver: str = KYP_SOLVER) -> dict:
+    """SPR certificate: frequency sweep on :data:`VERIFY_GRID` (Definition 1) and KYP
+    feasibility (eqs. (1a)-(1b)) with a named cvxpy solver. ``spr_certified`` needs both."""
+    f = spr_frequency_check(Ac, Bc, Cc, default_grid(*VERIFY_GRID))
+    k = kyp_certificate(Ac, Bc, Cc, solver=solver)
+    return {"hurwitz": f.hurwitz, "min_re_g": f.min_re, "omega_min_re_g": f.omega_min,
+            "lim_w2_re_g": f.high_freq, "spr_frequency": f.is_spr, "kyp_feasible": k.feasible,
+            "kyp_solver": k.solver, "kyp_status": k.status, "spr_certified": bool(f.is_spr and k.feasible)}
+
+
+def time_response(A, x0, t_final, dt, rows: dict) -> tuple[np.ndarray, dict]:
+    """Free response ``x(t) = exp(A t) x0`` by exact stepping; ``rows`` maps names to output rows."""
+    from scipy.linalg import expm
+
+    n = int(round(t_final / dt))
+    t = np.arange(n + 1) * dt
+    Phi = expm(A * dt)
+    X = np.empty((t.size, A.shape[0]))
+    x = np.asarray(x0, dtype=float)
+    for k in range(t.size):
+        X[k] = x
+        x = Phi @ x
+    return t, {name: X @ np.asarray(r, dtype=float).ravel() for name, r in rows.items()}
+
+
+def response_metrics(t, y, band=0.02) -> dict:
+    """Regulation from y(0) to 0: overshoot = max(-y)/|y(0)| [%] (y(0) > 0), settling
+    time [s] = last time |y| exceeds band*|y(0)| (null if not settled in the horizon)."""
+    y0 = abs(y[0])
+    over = float(max(0.0, -np.min(y)) / y0 * 100) if y0 > 0 else 0.0
+    out = np.nonzero(np.abs(y) > band * y0)[0]
+    ts = float(t[out[-1] + 1]) if out.size and out[-1] + 1 < t.size else (0.0 if not out.size else None)
+    return {"overshoot_pct": over, "settling_time": ts}
+
+
+def systems_object(P, Kp: float, Ac, Bc, Cc) -> dict:
+    """``{plant, controller, closed_loop}`` as nested lists (issue: systems.json)."""
+    cl = closed_loop(P, Ac, Bc, Cc)
+    plant = P.as_dict()
+    plant["Kp"] = float(Kp)
+    return {"plant": plant,
+            "controller": {"Ac": np.atleast_2d(Ac).tolist(), "Bc": np.atleast_2d(Bc).tolist(),
+                           "Cc": np.atleast_2d(Cc).tolist(), "sign": "u = -G y"},
+            "closed_loop": system_dict(cl.A, cl.B, cl.C, cl.D)}
+
+
+def evaluate(Pm, M, Kp: float, Ac, Bc, Cc, *, certify_spr: bool = True, ctrl_fn=None) -> tuple[dict, dict, dict]:
+    """Summary numbers, time responses (nominal and tip mass x factor) and systems object.
+
+    ``ctrl_fn(model, Kp) -> (Ac, Bc, Cc)`` rebuilds the controller on a perturbed plant
+    only for designs defined by the plant (none here: controllers are fixed hardware,
+    so the perturbed loops reuse Ac, Bc, Cc).
+    """
+    G = M.plant(Kp)
+    cl = closed_loop(G, Ac, Bc, Cc)
+    try:
+        J = h2_norm(cl.A, cl.B, cl.C)
+    except UnstableError:
+        J = None
+    poles = np.linalg.eigvals(cl.A)
+    poles = poles[np.lexsort((poles.imag, poles.real))]
+    dc = float(-(np.atleast_2d(Cc) @ np.linalg.solve(np.atleast_2d(Ac), np.atleast_2d(Bc)))[0, 0])
+    out = {"J2": J, "Kp": float(Kp), "closed_loop_poles": [[float(z.real), float(z.imag)] for z in poles],
+           "slowest_pole": float(-spectral_abscissa(cl.A)), "dc_gain_db": float(20 * np.log10(abs(dc))),
+           "controller_order": int(np.atleast_2d(Ac).shape[0])}
+    if certify_spr:
+        out.update(certify(Ac, Bc, Cc))
+    R = Pm.robustness
+    series = {}
+    for tag, factor in (("nominal", 1.0), ("tip_mass_x%.2g" % R.tip_mass_factor, R.tip_mass_factor)):
+        link = Pm.link.scaled(tip_mass=factor)
+        Gp = mdl.generalized_plant(link, Pm.disc, Pm.mu, Kp, Pm.weights, basis_link=Pm.link)
+        clp = closed_loop(Gp, Ac, Bc, Cc)
+        A_, _, C2, tip_pos, tip_rate, _ = mdl.plant_state_space(link, Pm.disc, Pm.mu, Kp, basis_link=Pm.link)
+        nc = np.atleast_2d(Ac).shape[0]
+        N = A_.shape[0]
+        x0 = np.concatenate([mdl.initial_state(link, Pm.disc, Pm.rho0, Pm.rhodot0), np.zeros(nc)])
+        rho_mu_row = np.concatenate([C2[0, N // 2:], np.zeros(N // 2)])
+        rows = {"rho": np.concatenate([tip_pos[0], np.zeros(nc)]), "rhodot": np.concatenate([tip_rate[0], np.zeros(nc)]),
+                "rho_mu": np.concatenate([rho_mu_row, np.zeros(nc)]),
+                "u": np.concatenate([-Kp * rho_mu_row, -np.atleast_2d(Cc)[0]])}
+        stable = spectral_abscissa(clp.A) < 0
+        t, y = time_response(clp.A, x0, R.t_final, R.dt, rows)
+        met = response_metrics(t, y["rho"])
+        try:
+            Jp = h2_norm(clp.A, clp.B, clp.C)
+        except UnstableError:
+            Jp = None
+        out[tag] = {"stable": bool(stable), "J2": Jp, "slowest_pole": float(-spectral_abscissa(clp.A)), **met}
+        series[tag] = (t, y)
+    return out, series, systems_object(G, Kp, Ac, Bc, Cc)
+
+
+def robustness_map(Pm, Kp: float, Ac, Bc, Cc):
+    """Closed-loop stability and J2 over the (tip mass, EI) multiplier grid of
+    ``parameters.yaml`` (robustness.map_*); the controller and Kp are kept fixed and the
+    perturbed plant keeps the nominal assumed modes (only M and K change).
+
+    Returns tip-mass factors, EI factors, J2 grid (None where unstable), spectral abscissa grid.
+    """
+    R = Pm.robustness
+    fm = np.logspace(np.log10(R.map_tip_mass[0]), np.log10(R.map_tip_mass[1]), R.map_points)
+    fe = np.logspace(np.log10(R.map_EI[0]), np.log10(R.map_EI[1]), R.map_points)
+    J = np.full((fm.size, fe.size), np.nan)
+    sa = np.zeros_like(J)
+    for i, a in enumerate(fm):
+        for j, b in enumerate(fe):
+            G = mdl.generalized_plant(Pm.link.scaled(a, b), Pm.disc, Pm.mu, Kp, Pm.weights, basis_link=Pm.link)
+            cl = closed_loop(G, Ac, Bc, Cc)
+            sa[i, j] = spectral_abscissa(cl.A)
+            if sa[i, j] < 0:
+                J[i, j] = h2_norm(cl.A, cl.B, cl.C)
+    return fm, fe, J, sa
+
+
+
+def to_series(name: str, responses: dict) -> Series:
+    """One MCAP file: topic per design label, fields rho [m], rhodot [m/s], rho_mu [m], u [N]."""
+    labels = list(responses)
+    t = responses[labels[0]][0]
+    channels = {lab: {k: np.asarray(v) for k, v in responses[lab][1].items()} for lab in labels}
+    return Series(name, t, channels, units={"rho": "m", "rhodot": "m/s", "rho_mu": "m", "u": "N"},
+                  solver={"method": "exact matrix exponential (free response)", "dt": float(t[1] - t[0])})

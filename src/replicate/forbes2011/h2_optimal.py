@@ -1,0 +1,36 @@
+"""Result ``h2_optimal``: the unconstrained H2-optimal (LQG) controller for the same
+weights (Sec. 4 of Forbes & Damaren 2011: "the performance index we have chosen yields a
+traditional H2 controller that is not SPR"). Kp is a design variable here too: J2 of the
+LQG controller is minimized over Kp (bounded scalar search), so J2 is the lower bound of
+every SPR design with the same weights."""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.h2 import closed_loop, h2_norm, h2_optimal_controller
+from replicate.forbes2011._design_result import design_result
+from replicate.forbes2011.model import Model
+from replicate.forbes2011.params import load
+
+__all__ = ["compute", "lqg_J2"]
+
+
+def lqg_J2(M, Kp):
+    G = M.plant(Kp)
+    Ac, Bc, Cc = h2_optimal_controller(G)
+    cl = closed_loop(G, Ac, Bc, Cc)
+    return h2_norm(cl.A, cl.B, cl.C), (Ac, Bc, Cc)
+
+
+def compute(options, data_dir):
+    from scipy.optimize import minimize_scalar
+
+    P = load(data_dir)
+    M = Model(P.link, P.disc, P.mu, P.weights)
+    res = minimize_scalar(lambda lk: lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)), method="bounded",
+                          options={"xatol": 1e-8})
+    Kp = float(np.exp(res.x))
+    J, (Ac, Bc, Cc) = lqg_J2(M, Kp)
+    out = design_result(P, M, Kp, Ac, Bc, Cc, {"converged": bool(res.success)}, spr_key="is_spr",
+                        provenance={"optimizer": "scipy minimize_scalar (bounded) over log Kp", "nfev": int(res.nfev)})
+    return out

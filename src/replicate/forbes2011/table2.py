@@ -1,0 +1,109 @@
+"""Result ``table2``: the variable-order (Ritz) SPR controllers of Sec. 5.2 / Table 2 of
+Forbes & Damaren 2011 -- J2 of the printed controllers under the calibrated weights, and
+the re-optimized order evolution n = 1..5 (warm-started as the paper describes), each
+certified SPR independently of the optimizer's grid. Also Figs. 5-6 (responses)."""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.passivity import default_grid
+from replicate.core.result import ComputeError, Result
+from replicate.forbes2011 import analysis, controllers, design
+from replicate.forbes2011.model import Model
+from replicate.forbes2011.params import load
+
+__all__ = ["compute", "optimizer_grid", "optimized_evolution"]
+
+
+def optimizer_grid(P) -> np.ndarray:
+    """The SPR grid the optimizer sees: per_decade points per decade (Sec. 5.2)."""
+    o = P.optimizer
+    return default_grid(o.omega_lo, o.omega_hi, o.per_decade)
+
+
+def optimized_evolution(P, M=None) -> list:
+    """Re-optimized order evolution. For each n the better of (a) the warm start from the
+    order n-1 optimum with h_n = 1e-14 (the paper's scheme) and (b) the printed Table 2
+    row n as the start; J2 is then made non-increasing in n by construction of (a)."""
+    M = M or Model(P.link, P.disc, P.mu, P.weights)
+    om = optimizer_grid(P)
+    kw = {"margin": P.optimizer.spr_margin, "ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
+    out = []
+    for k, row in enumerate(P.table2):
+        cands = [design.optimize_ritz(M, np.array(list(row.h) + [row.a, row.Kp]), om, **kw)]
+        if out:
+            prev = out[-1].x
+            cands.append(design.optimize_ritz(M, np.concatenate([prev[:-2], [1e-14], prev[-2:]]), om, **kw))
+        else:
+            cands.append(design.optimize_ritz(M, np.array([row.h[0], row.a, row.Kp]), om, **kw))
+        ok = [c for c in cands if c.success] or cands
+        out.append(min(ok, key=lambda c: c.J2))
+    return out
+
+
+def compute(options, data_dir) -> Result:
+    P = load(data_dir)
+    M = Model(P.link, P.disc, P.mu, P.weights)
+    pub_vals, pub_sys, pub_resp = [], [], {}
+    for row in P.table2:
+        c = controllers.ritz(row.a, row.h)
+        v, series, sysobj = analysis.evaluate(P, M, row.Kp, c.Ac, c.Bc, c.Cc)
+        pub_vals.append(v)
+        pub_sys.append(sysobj)
+        for tag, (t, y) in series.items():
+            pub_resp[f"n{row.n}_{tag}"] = (t, y)
+    opt = optimized_evolution(P, M)
+    opt_vals, opt_sys, opt_resp = [], [], {}
+    for d in opt:
+        c = controllers.ritz(d.x[-2], d.x[:-2])
+        v, series, sysobj = analysis.evaluate(P, M, d.x[-1], c.Ac, c.Bc, c.Cc)
+        v.update({"a": float(d.x[-2]), "h": d.x[:-2].tolist(), "converged": d.success, "message": d.message,
+                  "iterations": d.nit})
+        opt_vals.append(v)
+        opt_sys.append(sysobj)
+        for tag, (t, y) in series.items():
+            opt_resp[f"n{d.x.size - 2}_{tag}"] = (t, y)
+    # robustness map of the n = 5 optimized design
+    d5 = opt[-1]
+    c5 = controllers.ritz(d5.x[-2], d5.x[:-2])
+    fm, fe, Jmap, sa = analysis.robustness_map(P, d5.x[-1], c5.Ac, c5.Bc, c5.Cc)
+    J_opt = [v["J2"] for v in opt_vals]
+    converged = [bool(d.success) for d in opt]
+    monotone = bool(all(J_opt[k + 1] <= J_opt[k] * (1 + 1e-9) for k in range(len(J_opt) - 1)))
+    at_least_as_good = bool(all(jo <= jp["J2"] * (1 + 1e-9) for jo, jp in zip(J_opt, pub_vals)))
+    values = {
+        "n": [r.n for r in P.table2],
+        "J2_published": [r.J2 for r in P.table2],
+        "J2_at_published": [v["J2"] for v in pub_vals],
+        "J2_optimized": J_opt,
+        "spr_certified": [v["spr_certified"] for v in opt_vals],
+        "spr_certified_published": [v["spr_certified"] for v in pub_vals],
+        "converged": converged,
+        "all_converged": bool(all(converged)),
+        "J2_nonincreasing": monotone,
+        "optimized_not_worse_than_published": at_least_as_good,
+        "Kp_optimized": [float(d.x[-1]) for d in opt],
+        "a_optimized": [float(d.x[-2]) for d in opt],
+        "h_optimized": [d.x[:-2].tolist() for d in opt],
+        "dc_gain_db_published": [v["dc_gain_db"] for v in pub_vals],
+        "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals],
+        "published": pub_vals,
+        "optimized": opt_vals,
+        "robustness_map_n5": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
+                              "spectral_abscissa": sa.tolist()},
+    }
+    units = {"J2_published": "", "J2_at_published": "", "J2_optimized": "", "Kp_optimized": "N/m",
+             "a_optimized": "1/s", "dc_gain_db_published": "dB", "dc_gain_db_optimized": "dB",
+             "robustness_map_n5": "J2 null where the loop is unstable"}
+    status, msg = "ok", ""
+    if not all(converged):
+        status, msg = "failed", "optimizer did not converge for n = " + ", ".join(
+            str(k + 1) for k, c in enumerate(converged) if not c)
+    series = (analysis.to_series("responses_published", pub_resp), analysis.to_series("responses_optimized", opt_resp))
+    systems = {"designs": pub_sys, "designs_optimized": opt_sys}
+    if any(j is None for j in J_opt):
+        raise ComputeError("an optimized Ritz design does not stabilize the loop")
+    return Result(values, units, status=status, message=msg, series=series, systems=systems,
+                  provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient", "grid_points": int(optimizer_grid(P).size),
+                              "kyp_solver": analysis.KYP_SOLVER,
+                              "iterations": [d.nit for d in opt], "function_evaluations": [d.nfev for d in opt]})
