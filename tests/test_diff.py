@@ -283,6 +283,7 @@ def test_report_mode(tmp_path, capsys):
     np.testing.assert_allclose(rows["p/e1"]["max_abs"], 0.5, rtol=1e-12, atol=0)
     assert rows["p/e2"]["changed"] and rows["p/e2"]["status_a"] == rows["p/e2"]["status_b"]
     assert rows["p/e3"]["note"] == "only in A" and rows["p/e4"]["note"] == "only in B"
+    assert rows["p/e2"]["beyond_row_tolerance"] is None  # the rows carry no tolerance
     assert _run([a, c, "--atol", "1"], capsys)[0] == 1  # status changes are never within tolerance
     d = _report(tmp_path / "d.json", [_rrow(1), _rrow(2, value=[1.0, 2.0 + 1e-6]), _rrow(3)])
     assert _run([a, d, "--atol", "1e-5"], capsys)[0] == 0
@@ -363,3 +364,15 @@ def test_long_table_lists_only_differences(tmp_path, capsys):
     assert "(60 equal rows not shown; --json lists every row)" in out  # 59 values + status
     rc, out, _ = _run([a, a], capsys)
     assert rc == 0 and "k07" not in out and "equal: 0 of 61" in out
+
+
+def test_report_mode_row_tolerance(tmp_path):
+    def row(v):
+        return dict(_rrow(1, value=v), published=1.0, tolerance={"abs": 0.01, "rel": 0.0})
+
+    a = _report(tmp_path / "a.json", [row(1.0)])
+    small = diff.diff_paths(a, _report(tmp_path / "b.json", [row(1.005)]))
+    big = diff.diff_paths(a, _report(tmp_path / "c.json", [row(1.02)]))
+    assert not small["equal"] and small["rows"][0]["beyond_row_tolerance"] is False
+    assert not big["equal"] and big["rows"][0]["beyond_row_tolerance"] is True
+    assert "less than the row's published tolerance" in small["rows"][0]["note"]

@@ -278,13 +278,26 @@ def _row_key(r: dict) -> str:
     return f"{r['paper']}/{r.get('id') or (r.get('result', '') + ':' + r.get('quantity', ''))}"
 
 
+def _beyond_row_tolerance(row: dict, max_abs) -> bool | None:
+    """Whether a change of ``max_abs`` exceeds the row's own tolerance (abs + rel |published|);
+    None when that cannot be said (non-numeric value or no tolerance in the row)."""
+    tol, p = row.get("tolerance"), row.get("published")
+    if not isinstance(tol, dict) or max_abs is None:
+        return None
+    scale = max((abs(q) for q in (p if isinstance(p, list) else [p]) if _num(q)), default=None)
+    if scale is None:
+        return None
+    return max_abs > float(tol.get("abs", 0)) + float(tol.get("rel", 0)) * scale
+
+
 def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]:
     """Rows of two ``report.json`` files whose status or reproduced value changed.
 
     Returns one entry per row present in either report: ``key``, ``status_a``,
     ``status_b``, ``reproduced_a``, ``reproduced_b``, ``max_abs``, ``max_rel``,
     ``changed`` (status changed, value moved beyond ``atol``/``rtol``, or the row is on
-    one side only) and ``note``.
+    one side only), ``beyond_row_tolerance`` (whether the move also exceeds the row's
+    published tolerance; None where that is not defined) and ``note``.
     """
     ra = {_row_key(r): r for r in _report(Path(a))["rows"]}
     rb = {_row_key(r): r for r in _report(Path(b))["rows"]}
@@ -303,11 +316,15 @@ def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]
         notes = []
         if x["status"] != y["status"]:
             notes.append(f"status {x['status']} -> {y['status']}")
+        material = _beyond_row_tolerance(y, v["max_abs"])
         if not v["equal"]:
-            notes.append("value changed beyond tolerance")
+            notes.append("value changed beyond --atol/--rtol" + {
+                True: " and by more than the row's published tolerance",
+                False: " (by less than the row's published tolerance)", None: ""}[material])
         out.append({"key": key, "quantity": x.get("quantity", ""), "status_a": x["status"],
                     "status_b": y["status"], "reproduced_a": x.get("reproduced"),
                     "reproduced_b": y.get("reproduced"), "max_abs": v["max_abs"], "max_rel": v["max_rel"],
+                    "beyond_row_tolerance": material if not v["equal"] else False,
                     "changed": bool(notes), "note": "; ".join(notes)})
     return out
 
