@@ -112,7 +112,7 @@ def test_one_row_per_published_entry_with_statuses(tree):
     assert rows["ghost"]["reproduced"] is None and not rows["ghost"]["registered"]
     assert "modes" in rows["ok"]["figures"]
     notes = " ".join(doc["papers"][PAPER]["notes"])
-    assert "not_built_yet" in notes
+    assert "results not in the registry yet (their rows are missing): not_built_yet." in notes
 
 
 def test_failed_computation_rows_are_failed(tmp_path):

@@ -274,15 +274,19 @@ def _collect(root, papers=None) -> dict:
             notes.append(f"registered result{'s' if len(unref) > 1 else ''} {', '.join(unref)}: no published "
                          "number refers to "
                          f"{'them' if len(unref) > 1 else 'it'} (figures or intermediate results only).")
-        for r in result_order:
-            if r not in registered:
-                notes.append(f"result '{r}' has published numbers but is not in the registry yet "
-                             "(its rows are missing).")
-        for r, info in results_doc.items():
-            pv = info["provenance"] or {}
-            if pv.get("git_commit") and prov["git_commit"] not in ("unknown", pv["git_commit"]):
-                notes.append(f"result '{r}' was computed at commit {str(pv['git_commit'])[:10]}, not at the "
-                             f"report's commit {prov['git_commit'][:10]}.")
+        unreg = [r for r in result_order if r not in registered]
+        if unreg:
+            leftover = [r for r in unreg if results_doc[r]["summary"]]
+            notes.append("published numbers of results not in the registry yet (their rows are missing): "
+                         + ", ".join(unreg) + "."
+                         + (f" Checked against summaries left by an earlier run instead: {', '.join(leftover)}."
+                            if leftover else ""))
+        stale = [f"{r} ({str(info['provenance']['git_commit'])[:10]})" for r, info in results_doc.items()
+                 if (info["provenance"] or {}).get("git_commit")
+                 and prov["git_commit"] not in ("unknown", info["provenance"]["git_commit"])]
+        if stale:
+            notes.append(f"computed at another commit than this report's ({prov['git_commit'][:10]}): "
+                         + ", ".join(stale) + ".")
         paper_docs[paper] = {"citation": _citation(paper), "counts": counts, "kinds": kinds,
                              "results": results_doc, "figures": figs, "errata": errata,
                              "choices": load_choices(data_dir / "parameters.yaml", res_dir), "notes": notes}
