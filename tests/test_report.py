@@ -184,6 +184,12 @@ def test_missing_figure_is_said_not_hidden(tmp_path):
     assert "modes.png` is missing" in (root / "results" / "report.md").read_text()
 
 
+def test_schema_is_a_valid_json_schema():
+    import jsonschema
+
+    jsonschema.Draft202012Validator.check_schema(json.loads(report.SCHEMA.read_text()))
+
+
 def test_schema_rejects_bad_documents(tree):
     doc = json.loads(json.dumps(report.collect(tree, (PAPER,))))
     report.validate(doc)
