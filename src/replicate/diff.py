@@ -3,7 +3,8 @@
 ``python -m replicate diff A B`` decides the mode from its arguments:
 
 - two MCAP files (any MCAP with JSON messages, not only this project's): every channel
-  and field of the decoded messages, ``log_time`` included;
+  and field of the decoded messages, ``log_time`` included, sample by sample in log
+  order; the first divergence is reported as its index and side A's log time [s];
 - two directories (results trees): every matching ``*.mcap`` and ``summary.json`` below
   them (figures, reports, logs, check files, provenance and MCAP metadata are ignored); a
   file present on one side only is a difference;
