@@ -1,0 +1,4 @@
+# infinite horizon
+target: workflow/config.yaml
+content: "papers: [damaren2000]\noptions:\n  damaren2000/model: {horizon: .inf}\n"
+expect: "key 'options.damaren2000/model.horizon': must be finite, got inf"

@@ -1,0 +1,4 @@
+# empty file
+target: workflow/config.yaml
+content: ""
+expect: "file is empty"

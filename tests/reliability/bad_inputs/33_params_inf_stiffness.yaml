@@ -1,0 +1,6 @@
+# infinite stiffness k1
+target: data/damaren2000/parameters.yaml
+edit:
+  - old: "k1: {value: 2.8,"
+    new: "k1: {value: .inf,"
+expect: "apparatus: key 'k1' must be finite, got inf"

@@ -1,0 +1,4 @@
+# trajectory section deleted
+target: data/damaren2000/parameters.yaml
+drop_section: trajectory
+expect: "missing required key 'trajectory'"

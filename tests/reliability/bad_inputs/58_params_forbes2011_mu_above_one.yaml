@@ -1,0 +1,6 @@
+# mu outside [0, 1] (above)
+target: data/forbes2011/parameters.yaml
+edit:
+  - old: "  mu: {value: 0.8,"
+    new: "  mu: {value: 1.2,"
+expect: "control: key 'mu' must lie in [0.0, 1.0], got 1.2"
