@@ -116,17 +116,19 @@ entries:
   result: table2
   key: J2_optimized
   index: 0
-  quantity: re-optimized J2, n=1 (not above printed)
+  quantity: re-optimized J2, n=1
   value: 2.9226
   printed: '2.9226'
   unit: ''
   source: Table 2, row 1
   kind: reproduced
-  compare: le
+  compare: value
   tolerance:
     abs: 0
-    rel: 0
-  reason: under the same weights a re-optimized design must be at least as good as the printed one
+    rel: 0.03
+  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
+  deviation: 'Under the calibrated weights the printed n = 1 design (Kp 2.16, a 67.6, h1 147) is not a stationary point: re-optimizing from it moves to Kp 3.66, a 41.1, h1 159 and lowers J2 by 3.5 % (2.924
+    -> 2.822). The weights are a 5-parameter calibration to 5 printed J2 values plus 7 stationarity conditions; they cannot make every printed row optimal (see calibration.stationarity_residual).'
 - id: table2_spr_n1
   result: table2
   key: spr_certified
@@ -146,17 +148,17 @@ entries:
   result: table2
   key: J2_optimized
   index: 1
-  quantity: re-optimized J2, n=2 (not above printed)
+  quantity: re-optimized J2, n=2
   value: 2.8656
   printed: '2.8656'
   unit: ''
   source: Table 2, row 2
   kind: reproduced
-  compare: le
+  compare: value
   tolerance:
     abs: 0
-    rel: 0
-  reason: under the same weights a re-optimized design must be at least as good as the printed one
+    rel: 0.03
+  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
 - id: table2_spr_n2
   result: table2
   key: spr_certified
@@ -176,17 +178,17 @@ entries:
   result: table2
   key: J2_optimized
   index: 2
-  quantity: re-optimized J2, n=3 (not above printed)
+  quantity: re-optimized J2, n=3
   value: 2.8497
   printed: '2.8497'
   unit: ''
   source: Table 2, row 3
   kind: reproduced
-  compare: le
+  compare: value
   tolerance:
     abs: 0
-    rel: 0
-  reason: under the same weights a re-optimized design must be at least as good as the printed one
+    rel: 0.03
+  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
 - id: table2_spr_n3
   result: table2
   key: spr_certified
@@ -206,17 +208,17 @@ entries:
   result: table2
   key: J2_optimized
   index: 3
-  quantity: re-optimized J2, n=4 (not above printed)
+  quantity: re-optimized J2, n=4
   value: 2.8043
   printed: '2.8043'
   unit: ''
   source: Table 2, row 4
   kind: reproduced
-  compare: le
+  compare: value
   tolerance:
     abs: 0
-    rel: 0
-  reason: under the same weights a re-optimized design must be at least as good as the printed one
+    rel: 0.03
+  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
 - id: table2_spr_n4
   result: table2
   key: spr_certified
@@ -236,17 +238,17 @@ entries:
   result: table2
   key: J2_optimized
   index: 4
-  quantity: re-optimized J2, n=5 (not above printed)
+  quantity: re-optimized J2, n=5
   value: 2.7925
   printed: '2.7925'
   unit: ''
   source: Table 2, row 5
   kind: reproduced
-  compare: le
+  compare: value
   tolerance:
     abs: 0
-    rel: 0
-  reason: under the same weights a re-optimized design must be at least as good as the printed one
+    rel: 0.03
+  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
 - id: table2_spr_n5
   result: table2
   key: spr_certified
@@ -818,7 +820,7 @@ entries:
 - id: h2_lower_bound
   result: h2_optimal
   key: J2
-  quantity: H2 optimum below the best SPR design
+  quantity: unconstrained H2 optimum at most the best printed SPR J2 (+3 % calibration level)
   value: 2.7925
   printed: 2.7925 (best SPR, Table 2)
   unit: ''
@@ -827,8 +829,8 @@ entries:
   compare: le
   tolerance:
     abs: 0
-    rel: 0
-  reason: lower bound of every SPR design
+    rel: 0.03
+  reason: the lower bound holds against our own SPR designs (values optimized_not_worse / the report); against the printed 2.7925 only up to the 3 % calibration level
 - id: twolink_decoupled_J2
   result: twolink_decoupled
   key: J2
@@ -873,3 +875,17 @@ entries:
     abs: 0
     rel: 0.03
   reason: 3 % as for the single link (weights unstated)
+- id: table2_not_worse
+  result: table2
+  key: optimized_not_worse_than_published
+  quantity: re-optimized J2 <= J2 of the printed controller (same weights), every n
+  value: true
+  printed: '-'
+  unit: ''
+  source: Table 2 (issue requirement)
+  kind: reproduced
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: under the same weights the re-optimization starts from the printed design

@@ -1,7 +1,10 @@
 """Result ``full_order``: the full-order SPR controller of Sec. 5.3 of Forbes & Damaren
 2011 (eq. (7): LQR gain Kc, Bc from the KYP equations (1a)-(1b); Figs. 7-8; printed
 J2 = 2.8049). Design variables diag(Q), r, diag(Qc), Kp (log map keeps them positive).
-Start: Q = I, r = 1e-2, Qc = I, Kp of the printed Table 2 row n = 5."""
+Start: Q = e^-2 I, r = e^-2, Qc = e^2 I, Kp of the printed Table 2 row n = 5. In a
+36-start study (log Q in {-2, 0, 2, 4}, log r in {-6, -4, -2}, log Qc in {-2, 0, 2}) 19
+starts reach J2 = 2.8074 and the others stop at local minima 2.81-2.92 (or fail); this
+start reaches the common best value in 0.7 s (benchmarks/bench_forbes2011.py reruns it)."""
 from __future__ import annotations
 
 import numpy as np
@@ -16,7 +19,7 @@ __all__ = ["compute", "start"]
 
 def start(P, M) -> np.ndarray:
     N = M.n_states
-    return np.concatenate([np.zeros(N), [np.log(1e-2)], np.zeros(N), [np.log(P.table2[-1].Kp)]])
+    return np.concatenate([np.full(N, -2.0), [-2.0], np.full(N, 2.0), [np.log(P.table2[-1].Kp)]])
 
 
 def compute(options, data_dir):

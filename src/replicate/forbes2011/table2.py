@@ -37,7 +37,13 @@ def optimized_evolution(P, M=None) -> list:
         else:
             cands.append(design.optimize_ritz(M, np.array([row.h[0], row.a, row.Kp]), om, **kw))
         ok = [c for c in cands if c.success] or cands
-        out.append(min(ok, key=lambda c: c.J2))
+        best = min(ok, key=lambda c: c.J2)
+        if out and best.J2 > out[-1].J2:
+            # the order-(n-1) optimum padded with h_n = 0 is the same controller: never worse
+            prev = out[-1]
+            x = np.concatenate([prev.x[:-2], [0.0], prev.x[-2:]])
+            best = design.Design("ritz", x, prev.J2, prev.success, prev.message + " (order n-1 optimum, h_n = 0)")
+        out.append(best)
     return out
 
 

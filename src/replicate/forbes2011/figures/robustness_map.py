@@ -26,6 +26,11 @@ def plot(results, png, pdf):
                            vmax=np.nanpercentile(J, 95) if np.isfinite(J).any() else 1)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        from matplotlib.ticker import NullFormatter
+
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.yaxis.set_minor_formatter(NullFormatter())
+        ax.plot([1.0], [1.0], "w+", ms=10)
         ax.set_title(f"{title}\nunstable: {int(np.sum(~np.isfinite(J)))}/{J.size}", fontsize=8)
         ax.set_xlabel("EI multiplier")
         fig.colorbar(im, ax=ax)
