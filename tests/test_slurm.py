@@ -51,11 +51,16 @@ def local_slurm(request):
         subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, text=True, timeout=120)
 
 
+def _ignore(directory, names):
+    """Generated and heavy top-level folders, and bytecode anywhere."""
+    top = {".venv", "results", ".snakemake", ".git", "figures"} if Path(directory) == ROOT else set()
+    return [n for n in names if n in top or n == "__pycache__"]
+
+
 def _tree(dst: Path, n_shards: int) -> Path:
     import yaml
 
-    shutil.copytree(ROOT, dst, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__",
-                                                             ".git", "figures"))
+    shutil.copytree(ROOT, dst, ignore=_ignore)
     cfg_path = dst / "workflow" / "config.yaml"
     cfg = yaml.safe_load(cfg_path.read_text())
     cfg["papers"] = ["robustness"]
