@@ -107,7 +107,14 @@ def get(doc: dict, key: str, path, *, kind=float, positive=False, nonnegative=Fa
         value = node
     if kind is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ParameterError(f"{path}: key '{key}' must be a number, got {type(value).__name__} {value!r}")
+            hint = ""
+            if isinstance(value, str):
+                try:
+                    float(value)
+                    hint = " (YAML reads an exponent without a decimal point, e.g. 1e-3, as text: write 1.0e-3)"
+                except ValueError:
+                    pass
+            raise ParameterError(f"{path}: key '{key}' must be a number, got {type(value).__name__} {value!r}{hint}")
         value = float(value)
         if not math.isfinite(value):
             raise ParameterError(f"{path}: key '{key}' must be finite, got {value}")
