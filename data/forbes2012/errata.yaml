@@ -18,12 +18,12 @@
   source: "Sec. II-A and V-B: g(s) / g1*(s) positive real for 0 <= mu < 1 with a large payload; mu = 0.6 used"
   printed: "clearly the ideal plant g1*(s) is positive real"
   right: "on a beam model of the printed apparatus the largest passive mu is 0.31 (printed) / 0.36 and 0.16 (calibrated, modes 1 and 2); at mu = 0.6 the modal residues are negative and g1* is not positive real"
-  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.078 m/(N s); the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with the mode-1 limit"
+  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with the mode-1 limit 0.36. Consequence: the hybrid loop on g1* is not guaranteed and is slightly unstable on the model (margins summary hybrid_g1star_stable)."
 - id: E5
-  source: "Sec. V-B/V-C: gamma1 = 0.85 m/(N s) and the hybrid crossover at 8.16 rad/s vs the printed inertias and Kp"
-  printed: "gamma1 = 0.85 m/(N s); PM 86.9 deg at 8.16 rad/s"
-  right: "with u = tau / J_theta, J_theta = L and the printed inertias, M_thth / J_theta^2 = 2.19 kg and |g1*(j 8.2)| is about 0.06 m/(N s); 0.85 needs about 0.42 kg (a five times smaller rigid inertia, or a different input scaling than eq. (5) states)"
-  evidence: "hybrid_parameters summary gamma1 = 0.066 (0.043-0.122 over the damping sensitivity); model summary rigid_modified_mass"
+  source: "Eq. (5) (u = tau / J_theta) vs Sec. V-B/V-C numbers (gamma1 = 0.85 m/(N s), hybrid crossover at 8.16 rad/s)"
+  printed: "u = J_theta^-1 tau, K_p = 20 N/m on rho_mu"
+  right: "the printed gamma1, omega_c and crossovers are consistent with u = tau (K_p = 20 acting as tau = -K_p rho_mu), not with u = tau / J_theta"
+  evidence: "with u = tau / J_theta the printed inertias give a rigid modified mass of 2.19 kg, a Kp resonance at 3.0 rad/s and, with the hub damping fitted to omega_c = 8.25, gamma1 = 0.066 (13 times below 0.85) and no hybrid gain crossover near 8 rad/s; with u = tau the same fit gives a 6.75 rad/s Kp resonance, gamma1 = 0.78 (0.46-1.41 over the damping sensitivity), |g1*(j 8.16)| = 0.86 and hybrid gain crossovers at 8.14 (g1*) and 8.04 rad/s (g1), matching 8.16 and 8.1 (test_errata.py::test_e5_gamma1_needs_the_torque_input)"
 - id: E6
   source: "Sec. V-E, DC-gain discussion"
   printed: "The controller cannot satisfy |g2(j0)| >= |g2(j0)| >= |g2*(j0)|"

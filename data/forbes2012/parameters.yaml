@@ -17,6 +17,13 @@ loop:
   omega_f: {value: 45.0, unit: rad/s, source: "Sec. V-A, eq. (6): omega_f = 45 rad/s"}
   zeta_f: {value: 1.15, unit: "", source: "Sec. V-A, eq. (6): zeta_f = 1.15"}
   n_modes: {value: 2, unit: "", source: "choice: N_e = 2 flexible modes in eq. (5); Figs. 3-4 show two modes (19.6, 66.0 rad/s)"}
+  # tau = input_lever * u. Eq. (5) defines u = tau / J_theta (input_lever = J_theta = 0.21 m);
+  # with that scaling the printed inertias give |g1| ~ 0.066 m/(N s) beyond omega_c, 13 times
+  # below the printed gamma1 = 0.85, and no hybrid gain crossover near 8.16 rad/s. With u = tau
+  # (input_lever = 1 m, i.e. Kp = 20 acting as tau = -Kp rho_mu) the same fit of the hub damping
+  # to omega_c = 8.25 gives gamma1 = 0.78-0.89 and |g1*(j 8.16)| = 0.86: the printed numbers
+  # were computed this way (errata E5). hybrid_parameters reports both.
+  input_lever: {value: 1.0, unit: m, source: "choice (evidence: errata E5): u = tau; printed eq. (5) has J_theta = 0.21 m"}
 calibrated:
   # The printed geometry with handbook steel gives 43.7 and 658 rad/s (model result,
   # natural_frequencies_printed), far from the quoted 19.5 (Sec. V-A) and 66.0 rad/s (Sec. V-C).
@@ -25,14 +32,14 @@ calibrated:
   # (EI_factor * E I of the printed section: clamp compliance, strain-gauge bonding) and the
   # payload rotary inertia about its centre (the second-link motor and gearbox).
   # Fit: replicate.forbes2012.calibration.fit_link (least squares in log frequency, exact to 1e-8).
-  EI_factor: {value: 0.25735965, unit: "", source: "calibrated: free modes fitted to 19.5 rad/s (Sec. V-A) and 66.0 rad/s (Sec. V-C)"}
-  payload_rotary_inertia: {value: 3.75203e-3, unit: kg m^2, source: "calibrated: same fit as EI_factor"}
+  EI_factor: {value: 0.2573596355, unit: "", source: "calibrated: free modes fitted to 19.5 rad/s (Sec. V-A) and 66.0 rad/s (Sec. V-C)"}
+  payload_rotary_inertia: {value: 3.75202740e-3, unit: kg m^2, source: "calibrated: same fit as EI_factor"}
   # The paper states no damping. The modal damping is a choice (lightly damped steel link);
   # the hub viscous damping (motor back-EMF through the gearbox) is fitted so that g1 stops
   # being positive real at the frequency Fig. 3 shows (8.25 rad/s, Sec. V-B): omega_c is then
   # calibrated, not reproduced. Fit: replicate.forbes2012.calibration.fit_hub_damping.
   modal_damping: {value: 0.01, unit: "", source: "choice: 1 % modal damping (not printed); sensitivity 0.005-0.02 in hybrid_parameters"}
-  hub_damping: {value: 0.333214, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s (Sec. V-B, Fig. 3)"}
+  hub_damping: {value: 0.122950015, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s (Sec. V-B, Fig. 3)"}
 hybrid:
   omega_c: {value: 8.25, unit: rad/s, source: "Sec. V-B: omega_c chosen to be 8.25 rad/s (design input)"}
   gamma1: {value: 0.85, unit: m/(N s), source: "Sec. V-B: gamma_1 chosen to be 0.85 m/(N s) (design input)"}
@@ -51,9 +58,9 @@ h2:
   # through D21 = [0, 0.01]); C1 = [q_p C_rho_mu; q_v C_rho_mu_dot; 0], D12 = [0; 0; 0.1].
   # Not printed: fitted (Nelder-Mead, replicate.forbes2012.calibration.fit_h2_weights) so the
   # H2 loop on g1* comes closest to the printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s.
-  sigma_d: {value: 8.15368839, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
-  q_p: {value: 6423.09795, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
-  q_v: {value: 0.0806074869, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+  sigma_d: {value: 1.64045681, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+  q_p: {value: 1409.93885, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+  q_v: {value: 0.00205092163, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
 trajectory:
   theta_a: {value: -0.7853981633974483, unit: rad, source: "Sec. V-D: theta_a = -pi/4"}
   theta_b: {value: 0.7853981633974483, unit: rad, source: "Sec. V-D: theta_b = pi/4"}

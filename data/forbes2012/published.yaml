@@ -54,8 +54,9 @@ entries:
   kind: reproduced
   tolerance: *id001
   reason: half a unit of the last digit; checks the Kp/hub-damping shift of the calibrated free modes
-  deviation: The calibrated model (free modes fitted to 19.5 rad/s) has its first resonance with the Kp loop and
-    the fitted hub damping at 19.27 rad/s; the paper reads 19.6 approximately off Fig. 3.
+  deviation: The calibrated model (free modes fitted to 19.5 rad/s) has its first resonance with the Kp loop closed
+    at 19.06 rad/s (the torque-input Kp loop, errata E5, adds a 6.75 rad/s rigid resonance that couples with mode
+    1); the paper reads 19.6 approximately off Fig. 3.
 - id: loop_mode2
   result: model
   key: g1star_loop_frequencies
@@ -84,8 +85,8 @@ entries:
   reason: a yes/no claim
   deviation: 'Premise fails on the beam model: the largest passive mu is 0.357 (mode 1) and 0.163 (mode 2) on the
     calibrated model (0.306 for mode 1 on the printed one), so at mu = 0.6 both flexible residues are negative and
-    min Re g1* = -0.078 m/(N s) at 19.2 rad/s. Consequence: the hybrid loop on g1* has a finite gain margin (margins
-    result; errata E4).'
+    min Re g1* = -0.90 m/(N s) at 19.05 rad/s. Consequence: the hybrid controller (SPR) does not give an infinite
+    gain margin on g1*; that loop is even slightly unstable (margins result; errata E4).'
 - id: mu_estimate
   result: model
   key: mu_passive_limit
@@ -127,11 +128,8 @@ entries:
   tolerance:
     abs: 0.0
     rel: 0.1
-  reason: 'an estimate read from a plot: 10 %'
-  deviation: The model gives sup_{w >= omega_c} |g1| = 0.066 m/(N s) (0.043-0.122 over the damping sensitivity),
-    13 times below 0.85. The printed inertias give a rigid modified mass M_thth/J_theta^2 = 2.19 kg, so |g1*(j 8.2)|
-    is about 0.06; 0.85 at 8.2 rad/s (also implied by the hybrid crossover at 8.16 rad/s with gamma2 < 1/0.85) needs
-    about 0.42 kg (errata E5). The design uses 0.85 as printed (design input).
+  reason: 'an estimate read from a plot: 10 %. Depends on the input scaling (u = tau, errata E5: 0.066 with u =
+    tau / J_theta) and on the unstated damping (0.46-1.41 over the sensitivity grid)'
 - id: D12
   result: h2
   key: D12tD12
@@ -185,8 +183,9 @@ entries:
   reason: calibration target of the unprinted H2 weights; half a unit of the last digit
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.27 dB (decrease) at 23.5 rad/s and 53.4 deg at 126 rad/s. The phase crossover is pinned
-    near the first flexible resonance of the model (19.3 rad/s), which sits lower than in the paper.
+    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
+    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
+    in the paper (19.6).
 - id: h2_gm_freq
   result: margins
   key: h2_g1star_gm_freq
@@ -200,8 +199,9 @@ entries:
   reason: calibration target; half a unit of the last digit
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.27 dB (decrease) at 23.5 rad/s and 53.4 deg at 126 rad/s. The phase crossover is pinned
-    near the first flexible resonance of the model (19.3 rad/s), which sits lower than in the paper.
+    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
+    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
+    in the paper (19.6).
 - id: h2_pm
   result: margins
   key: h2_g1star_pm_deg
@@ -215,8 +215,9 @@ entries:
   reason: calibration target; half a unit of the last digit
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.27 dB (decrease) at 23.5 rad/s and 53.4 deg at 126 rad/s. The phase crossover is pinned
-    near the first flexible resonance of the model (19.3 rad/s), which sits lower than in the paper.
+    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
+    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
+    in the paper (19.6).
 - id: h2_pm_freq
   result: margins
   key: h2_g1star_pm_freq
@@ -232,8 +233,9 @@ entries:
   reason: calibration target; half a unit of the last digit
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.27 dB (decrease) at 23.5 rad/s and 53.4 deg at 126 rad/s. The phase crossover is pinned
-    near the first flexible resonance of the model (19.3 rad/s), which sits lower than in the paper.
+    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
+    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
+    in the paper (19.6).
 - id: h2_g1_unstable
   result: margins
   key: h2_g1_stable
@@ -307,8 +309,9 @@ entries:
   tolerance: *id002
   reason: 'yes/no: closed-loop H2 cost on the nominal plant'
   deviation: 'On the model the gamma1 gamma2 < 1 constraint (gamma1 = 0.85 against a plant whose own gain is 0.066)
-    forces a nearly constant controller of gain 1.15 N s/m for both omega_o; the closed-loop H2 costs are 2850.7
-    (100 rad/s) and 2850.5 (30 rad/s): indistinguishable, so the claim cannot be seen here.'
+    forces a nearly constant controller of gain 1.15 N s/m for both omega_o; the closed-loop H2 costs (same weights,
+    rate through f(s)) are 340.0 (100 rad/s) and 339.6 (30 rad/s): indistinguishable, so the claim cannot be seen
+    on the model.'
 - id: hyb_g1star_gm
   result: margins
   key: hybrid_g1star_gm_db
@@ -320,10 +323,11 @@ entries:
   kind: reproduced
   tolerance: *id002
   reason: infinite (null) claimed
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5. Measured 21.4 dB at 19.5 rad/s.
+  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
+    = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
+    there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
+    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
+    Measured 0.21 dB (decrease) at 19.1 rad/s.'
 - id: hyb_g1star_pm
   result: margins
   key: hybrid_g1star_pm_deg
@@ -335,10 +339,10 @@ entries:
   kind: reproduced
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5.
+  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
+    = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
+    there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
+    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.'
 - id: hyb_g1star_pm_freq
   result: margins
   key: hybrid_g1star_pm_freq
@@ -352,10 +356,10 @@ entries:
     abs: 0.005
     rel: 0
   reason: half a unit of the last digit
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5.
+  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
+    = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
+    there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
+    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.'
 - id: hyb_g1_gm
   result: margins
   key: hybrid_g1_gm_db
@@ -367,10 +371,10 @@ entries:
   kind: reproduced
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5. Measured 22.8 dB at 18.5 rad/s.
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
+    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
+    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
 - id: hyb_g1_gm_freq
   result: margins
   key: hybrid_g1_gm_freq
@@ -382,10 +386,10 @@ entries:
   kind: reproduced
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5.
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
+    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
+    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
 - id: hyb_g1_pm
   result: margins
   key: hybrid_g1_pm_deg
@@ -397,10 +401,10 @@ entries:
   kind: reproduced
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5.
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
+    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
+    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
 - id: hyb_g1_pm_freq
   result: margins
   key: hybrid_g1_pm_freq
@@ -412,10 +416,10 @@ entries:
   kind: reproduced
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: The constraint gamma2 < 1/0.85 makes g2 almost a constant 1.15 N s/m; with the model g1* gain about
-    0.06 m/(N s) near 8 rad/s the loop gain never reaches 1, so there is no gain crossover (PM infinite, null) where
-    the paper has one at 8.1-8.16 rad/s; and since g1* is not PR at mu = 0.6 the phase reaches -180 deg at the first
-    flexible mode (finite GM). Both follow from errata E4-E5.
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
+    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
+    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
@@ -429,6 +433,9 @@ entries:
     abs: 0
     rel: 0.5
   reason: 'experiment vs a model with chosen test-bed effects: within 50 % is agreement in magnitude only'
+  deviation: 'The model gives 7.8e-4 m, 3.4 times below the measurement: the test-bed effects are chosen (not measured)
+    and the simulated friction is fully known to the feedforward except a 0.01 N m residual; the measured error
+    includes unmodelled stiction and dynamics (Sec. V-D).'
 - id: rms_edot_hybrid
   result: tracking
   key: rms_edot_hybrid
@@ -440,8 +447,9 @@ entries:
   kind: experimental
   tolerance: *id003
   reason: 'experiment vs model: magnitude only'
-  deviation: 'The model gives 3.9e-3 m/s: the simulated test bed lacks the unmodelled high-frequency dynamics and
-    rate noise of the real strain-gauge/encoder signals that dominate the measured rate error.'
+  deviation: 'The model gives 3.9e-3 m/s: the simulated test bed (chosen noise, quantization, friction: parameters.yaml)
+    lacks the unmodelled dynamics and rate noise of the real strain-gauge/encoder signals that dominate the measured
+    rate error.'
 - id: rms_e_h2
   result: tracking
   key: rms_e_h2
@@ -502,3 +510,210 @@ entries:
   deviation: 'Table I is measured on the test bed, where the H2 loop worked; on the model with the derivative filter
     (filtered and test-bed plants) the H2 loop is unstable, as the paper itself says of g1 g2*, and the run diverges
     (|e| > 10 m before 1 s): the RMS is null (diverged), not tuned away.'
+- id: phase_h2_dip
+  result: margins
+  key: h2_controller_min_phase_deg
+  quantity: phase of g2* near 19.6 rad/s dips below -135 deg
+  value: -135.0
+  printed: below -135 deg
+  unit: deg
+  source: Sec. V-C (Fig. 4 discussion)
+  kind: reproduced
+  compare: le
+  tolerance: *id002
+  reason: 'a bound: min phase over 10-30 rad/s must be <= -135'
+  deviation: 'The calibrated H2 controller has its lowest phase, -39.6 deg, in 10-30 rad/s: the unprinted weights
+    were fitted to the margins, not to the controller shape, and only three weights were free.'
+- id: phase_hybrid_dip
+  result: margins
+  key: hybrid_controller_min_phase_deg
+  quantity: phase of g2 dips to about -65 deg near 19.6 rad/s
+  value: -65.0
+  printed: -65 deg
+  unit: deg
+  source: Sec. V-C
+  kind: reproduced
+  tolerance:
+    abs: 5.0
+    rel: 0
+  reason: 'read off Fig. 4: 5 deg'
+  deviation: On the model the gain constraint (gamma2 < 1/0.85 against an H2 controller of gain 40-160 N s/m) leaves
+    an almost constant hybrid controller (1.15 N s/m, phase within 4.2 deg of zero).
+- id: input_mu
+  result: model
+  key: mu
+  quantity: mu as used
+  value: 0.6
+  printed: '0.6'
+  unit: ''
+  source: Sec. V-A
+  kind: design input
+  tolerance: &id004
+    abs: 0
+    rel: 1.0e-12
+  reason: design input used as printed
+- id: input_Kp
+  result: model
+  key: Kp
+  quantity: Kp as used
+  value: 20.0
+  printed: '20'
+  unit: N/m
+  source: Sec. V-A
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_omega_f
+  result: model
+  key: omega_f
+  quantity: omega_f as used
+  value: 45.0
+  printed: '45'
+  unit: rad/s
+  source: Sec. V-A, eq. (6)
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_zeta_f
+  result: model
+  key: zeta_f
+  quantity: zeta_f as used
+  value: 1.15
+  printed: '1.15'
+  unit: ''
+  source: Sec. V-A, eq. (6)
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_link_length
+  result: model
+  key: link_length
+  quantity: link_length as used
+  value: 0.21
+  printed: 210.00 mm
+  unit: m
+  source: Sec. V-A
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_link_thickness
+  result: model
+  key: link_thickness
+  quantity: link_thickness as used
+  value: 0.00127
+  printed: 1.27 mm
+  unit: m
+  source: Sec. V-A
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_link_height
+  result: model
+  key: link_height
+  quantity: link_height as used
+  value: 0.0762
+  printed: 76.20 mm
+  unit: m
+  source: Sec. V-A
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_payload_mass
+  result: model
+  key: payload_mass
+  quantity: payload_mass as used
+  value: 0.6
+  printed: 0.6 kg
+  unit: kg
+  source: Sec. V-A
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_hub_inertia
+  result: model
+  key: hub_inertia
+  quantity: hub_inertia as used
+  value: 0.064
+  printed: 6.4 x 10^-2 kg m^2
+  unit: kg m^2
+  source: Sec. V-A
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_omega_o
+  result: margins
+  key: omega_o
+  quantity: Butterworth cutoff omega_o
+  value: 100.0
+  printed: 100 rad/s
+  unit: rad/s
+  source: Sec. V-C
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_omega_c
+  result: hybrid_parameters
+  key: omega_c_design
+  quantity: omega_c used in the design
+  value: 8.25
+  printed: '8.25'
+  unit: rad/s
+  source: Sec. V-B
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_gamma1
+  result: hybrid_parameters
+  key: gamma1_design
+  quantity: gamma1 used in the design
+  value: 0.85
+  printed: '0.85'
+  unit: m/(N s)
+  source: Sec. V-B
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_theta_a
+  result: tracking
+  key: theta_a
+  quantity: theta_a of the trajectory
+  value: -0.7853981633974483
+  printed: -pi/4
+  unit: rad
+  source: Sec. V-D
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_theta_b
+  result: tracking
+  key: theta_b
+  quantity: theta_b of the trajectory
+  value: 0.7853981633974483
+  printed: pi/4
+  unit: rad
+  source: Sec. V-D
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_t_f
+  result: tracking
+  key: t_f
+  quantity: t_f of the trajectory
+  value: 2.0
+  printed: 2 s
+  unit: s
+  source: Sec. V-D
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_dwell
+  result: tracking
+  key: dwell
+  quantity: dwell of the trajectory
+  value: 2.0
+  printed: 2 s
+  unit: s
+  source: Sec. V-D
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed

@@ -64,8 +64,8 @@ def real_part_crossings(A, B, C, D, level: float, tol: float = 1e-7) -> np.ndarr
     w = _imag_axis(ss_zeros(Ap, Bp, Cp, Dp), tol)
     # keep true crossings (the pencil can return spurious near-axis zeros for lossless parts)
     if w.size:
-        r = _resp(A, B, C, D, w).real
-        w = w[np.abs(r - level) <= 1e-6 * max(abs(level), np.abs(r).max(), 1e-12)]
+        g = _resp(A, B, C, D, w)
+        w = w[np.abs(g.real - level) <= 1e-6 * np.maximum(max(abs(level), 1e-300), np.abs(g))]
     return w
 
 

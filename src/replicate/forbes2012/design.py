@@ -36,12 +36,16 @@ class Plants:
     out: dict
 
 
-def plants(P, beam=None, modal_damping=None, hub_damping=None) -> Plants:
-    """``g_p``, ``g1* = s g_p`` and ``g1 = f g_p`` (Sec. II-B, V-B) of the calibrated model."""
+def plants(P, beam=None, modal_damping=None, hub_damping=None, input_lever="params") -> Plants:
+    """``g_p``, ``g1* = s g_p`` and ``g1 = f g_p`` (Sec. II-B, V-B) of the calibrated model.
+
+    ``input_lever``: ``tau = input_lever u`` [m]; ``"params"`` takes ``P.loop.input_lever``,
+    None the printed ``J_theta`` of eq. (5)."""
     c = P.calibrated
+    lever = P.loop.input_lever if input_lever == "params" else input_lever
     d = plant(beam if beam is not None else P.beam(), P.loop.mu, P.loop.Kp,
               c.modal_damping if modal_damping is None else modal_damping, P.loop.n_modes,
-              c.hub_damping if hub_damping is None else hub_damping)
+              c.hub_damping if hub_damping is None else hub_damping, lever)
     g1 = series(d["gp"], filter_ss(P.loop.omega_f, P.loop.zeta_f))
     return Plants(d["gp"], d["g1star"], g1, d["out"])
 

@@ -43,13 +43,23 @@ def claims(P, pl, g2s, des, L, W):
         dc_infeasible, dc_status = False, "optimal"
     except ComputeError as exc:
         dc_infeasible, dc_status = True, str(exc)
-    # omega_o = 30 rad/s (Sec. V-E): closed-loop H2 cost on the nominal generalized plant
-    G = D.h2_generalized_plant(P, pl)
+    # omega_o = 30 rad/s (Sec. V-E): closed-loop H2 cost of the same weights with the rate
+    # measured through the derivative filter (plant g1, where the hybrid theorem guarantees
+    # stability; on g1* the hybrid loop need not be stable because g1* is not PR at mu = 0.6)
+    from replicate.core.h2 import GeneralizedPlant
+
+    G0 = D.h2_generalized_plant(P, pl)
+    nf = pl.g1.n - pl.g1star.n
+    G = GeneralizedPlant(pl.g1.A, np.vstack([G0.B1, np.zeros((nf, G0.B1.shape[1]))]), pl.g1.B,
+                         np.hstack([G0.C1, np.zeros((G0.C1.shape[0], nf))]), pl.g1.C, G0.D12, G0.D21)
     _, des30, _, _ = design_hybrid(P, pl, omega_o=h.omega_o_alternative)
 
     def cost(C):
         cl = closed_loop(G, g2s.A, g2s.B, np.atleast_2d(C))
-        return h2_norm(cl.A, cl.B, cl.C)
+        try:
+            return h2_norm(cl.A, cl.B, cl.C)
+        except ValueError:  # UnstableError: this closed loop is unstable
+            return None
 
     def mode2_damping(C):
         p = D.closed_loop_poles(pl.g1star, D.controller_ss(g2s, C))
@@ -67,7 +77,8 @@ def claims(P, pl, g2s, des, L, W):
         "dc_gain": float((g2.C @ -np.linalg.solve(g2.A, g2.B))[0, 0]), "dc_gain_h2": dc_star,
         "closed_loop_h2_norm": cost(des.C), "closed_loop_h2_norm_omega_o_30": cost(des30.C),
         "closed_loop_h2_norm_h2": cost(g2s.C),
-        "omega_o_30_worse": bool(cost(des30.C) > cost(des.C)),
+        "omega_o_30_worse": (None if cost(des30.C) is None or cost(des.C) is None
+                             else bool(cost(des30.C) > cost(des.C))),
         "mode2_damping": mode2_damping(des.C), "mode2_damping_omega_o_30": mode2_damping(des30.C),
     }
     units = {"J": "(N s/m)^2 rad/s (H2 norm squared)", "J_zero_controller": "same as J", "J_relative": "-",
@@ -75,7 +86,8 @@ def claims(P, pl, g2s, des, L, W):
              "C": "N / state", "delta2": "N s/m", "kappa2": "N s/m", "gamma2": "N s/m", "gamma1_gamma2": "-",
              "delta2_certified": "bool", "gamma_certified": "bool", "hybrid_is_spr": "bool",
              "dc_constraint_infeasible": "bool", "dc_gain": "N s/m", "dc_gain_h2": "N s/m",
-             "closed_loop_h2_norm": "- (w -> z, g1*)", "closed_loop_h2_norm_omega_o_30": "-",
-             "closed_loop_h2_norm_h2": "-", "omega_o_30_worse": "bool", "mode2_damping": "-",
+             "closed_loop_h2_norm": "- (w -> z, rate through f(s): plant g1)",
+             "closed_loop_h2_norm_omega_o_30": "- (same, omega_o = 30 rad/s)",
+             "closed_loop_h2_norm_h2": "- (same, H2 controller; null: unstable loop)", "omega_o_30_worse": "bool", "mode2_damping": "-",
              "mode2_damping_omega_o_30": "-"}
     return values, units, cert, dc_status

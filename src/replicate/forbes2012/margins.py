@@ -71,6 +71,13 @@ def compute(options, data_dir) -> Result:
     for k, v in hv.items():
         values.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, v)
         units.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, hu[k])
+    # controller phase near the first mode (Sec. V-C: g2* dips below -135 deg, g2 to -65 deg)
+    wph = np.linspace(10.0, 30.0, 2001)
+    values["h2_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2s, wph))).min())
+    values["hybrid_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2, wph))).min())
+    values["omega_o"] = P.hybrid.omega_o
+    units.update({"h2_controller_min_phase_deg": "deg (min over 10-30 rad/s)",
+                  "hybrid_controller_min_phase_deg": "deg (min over 10-30 rad/s)", "omega_o": "rad/s (design input)"})
     # python-control frequency response of g1 against the modal evaluation (hybrid_parameters' grid)
     import control
 

@@ -50,6 +50,10 @@ def compute(options, data_dir) -> Result:
         "all_residues_nonnegative": bool(np.all(res_c[:1 + n] >= 0)),
         "M_thetatheta": float(M[0, 0]),
         "rigid_modified_mass": float(M[0, 0] / Jt**2),
+        # design inputs as used (echoed so published.yaml can check every printed number)
+        "mu": mu, "Kp": P.loop.Kp, "omega_f": P.loop.omega_f, "zeta_f": P.loop.zeta_f,
+        "link_length": P.link.length, "link_thickness": P.link.thickness, "link_height": P.link.height,
+        "payload_mass": P.link.payload_mass, "hub_inertia": P.link.hub_inertia,
     }
     units = {
         "natural_frequencies_printed": "rad/s (free hub, printed geometry, handbook steel)",
@@ -60,6 +64,8 @@ def compute(options, data_dir) -> Result:
         "modal_residues_printed": "1/kg", "g1star_loop_frequencies": "rad/s (|poles| of g1*, Kp loop closed)",
         "g1star_min_re": "m/(N s)", "g1star_min_re_freq": "rad/s", "g1star_is_pr": "bool", "g1star_stable": "bool",
         "all_residues_nonnegative": "bool", "M_thetatheta": "kg m^2", "rigid_modified_mass": "kg (M_thth / J_th^2)",
+        "mu": "-", "Kp": "N/m", "omega_f": "rad/s", "zeta_f": "-", "link_length": "m", "link_thickness": "m",
+        "link_height": "m", "payload_mass": "kg", "hub_inertia": "kg m^2",
     }
     systems = {"g1star": system_dict(pl.g1star.A, pl.g1star.B, pl.g1star.C, pl.g1star.D),
                "g1": system_dict(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D),

@@ -175,7 +175,8 @@ def mu_passive_limits(beam: Beam, n: int = 2) -> list:
     return out
 
 
-def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping: float = 0.0):
+def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping: float = 0.0,
+          input_lever: float | None = None):
     """Modal state-space model of the manipulator with the proportional loop closed.
 
     Parameters
@@ -187,6 +188,9 @@ def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping:
         Modal damping ratio(s) of the flexible modes [-].
     n_modes : Flexible modes kept (N_e of eq. (5)) [-].
     hub_damping : Viscous damping at the hub [N m s/rad] (``D = b_h e_theta e_theta^T`` in eq. (1)).
+    input_lever : ``tau = input_lever * u`` [m]. None: ``J_theta`` (the modified joint torque
+        ``u = tau / J_theta`` of eq. (5)); 1.0 makes ``u`` numerically the joint torque (the
+        convention the paper's printed gamma1, omega_c and crossovers agree with, errata E5).
 
     Returns
     -------
@@ -201,7 +205,8 @@ def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping:
     Om = omega[:m]
     z = np.zeros(m)
     z[1:] = np.broadcast_to(np.asarray(zeta, dtype=float), (m - 1,))
-    Bm = Phi[0] * Jt  # Phi^T b J_theta (u = tau / J_theta)
+    lever = Jt if input_lever is None else float(input_lever)
+    Bm = Phi[0] * lever  # Phi^T b tau / u
     c_theta = Phi[0]
     c_rho = Jt * Phi[0] + Je @ Phi[1:]
     c_mu = (1 - mu) * Jt * Phi[0] + mu * c_rho

@@ -66,8 +66,10 @@ class Loop:
     omega_f: float
     zeta_f: float
     n_modes: int = 2
+    input_lever: float = 1.0
 
     def __post_init__(self):
+        _pos("loop", input_lever=self.input_lever)
         if not (0.0 <= self.mu <= 1.0):
             raise ParameterError(f"loop: 'mu' must lie in [0, 1], got {self.mu}")
         _pos("loop", Kp=self.Kp, omega_f=self.omega_f)
@@ -177,7 +179,7 @@ class Params:
 SECTIONS = {
     "link": ("length", "thickness", "height", "youngs_modulus", "density", "payload_mass", "hub_inertia",
              "n_elements"),
-    "loop": ("mu", "Kp", "omega_f", "zeta_f", "n_modes"),
+    "loop": ("mu", "Kp", "omega_f", "zeta_f", "n_modes", "input_lever"),
     "calibrated": ("EI_factor", "payload_rotary_inertia", "modal_damping", "hub_damping"),
     "hybrid": ("omega_c", "gamma1", "delta_min", "gamma_margin", "omega_o", "filter_order", "omega_o_alternative",
                "grid_points", "grid_max", "solver"),

@@ -7,8 +7,8 @@ Table I) under the hybrid and the H2 controller, simulated on three plants:
   encoder quantization of theta, white strain-gauge noise on the tip deflection (seeded),
   residual gearbox Coulomb friction. Table I is compared with this one.
 
-Control: ``tau = J_theta u``, ``u = u_ff - K_p (rho_mu - rho_d) - g2 (y1 - rho_d')`` with the
-rigid feedforward ``u_ff = (M_thth rho_d'' + b_h rho_d' / J_theta) / J_theta^2`` (the
+Control: ``tau = l u`` (``l``: the input lever of parameters.yaml), ``u = u_ff - K_p (rho_mu - rho_d) - g2 (y1 - rho_d')`` with the
+rigid feedforward ``u_ff = (M_thth rho_d'' + b_h rho_d') / (J_theta l)`` (the
 trajectory is ``rho_d = J_theta theta_d``); ``y1`` is the (filtered) mu-tip rate.
 """
 from __future__ import annotations
@@ -58,7 +58,7 @@ def simulate(P, ctrl: StateSpace, kind: str, rng=None):
     T_end = 2 * (P.trajectory.t_f + P.trajectory.dwell)
     t = np.arange(0.0, T_end + 0.5 * dt, dt)
     beam = P.beam()
-    pl = plant(beam, lp.mu, 0.0, c.modal_damping, lp.n_modes, c.hub_damping)  # Kp applied in the loop
+    pl = plant(beam, lp.mu, 0.0, c.modal_damping, lp.n_modes, c.hub_damping, lp.input_lever)  # Kp in the loop
     out = pl["out"]
     A, B = zoh(pl["gp"], dt)
     F = filter_ss(lp.omega_f, lp.zeta_f)
@@ -66,7 +66,7 @@ def simulate(P, ctrl: StateSpace, kind: str, rng=None):
     Ac, Bc = zoh(ctrl, dt)
     M, _, Jt, _ = fe_matrices(beam)
     rho_d, rhod_d, rhodd_d, th_d = reference(P, t)
-    u_ff = (M[0, 0] * rhodd_d / Jt + c.hub_damping * rhod_d / Jt) / Jt
+    u_ff = (M[0, 0] * rhodd_d + c.hub_damping * rhod_d) / Jt / lp.input_lever  # rigid tau_ff / lever
     n = A.shape[0]
     x = np.zeros(n)
     # start at rest at theta_a: shift the rigid modal coordinate (mass-normalized theta_0)
@@ -97,7 +97,7 @@ def simulate(P, ctrl: StateSpace, kind: str, rng=None):
         u = u_ff[k] - lp.Kp * e_mu - float((ctrl.C @ xc)[0])
         u_fric = 0.0
         if kind == "testbed" and tb.coulomb_friction > 0:
-            u_fric = -tb.coulomb_friction * np.tanh(float(out["theta_dot"] @ x) / 1e-3) / Jt
+            u_fric = -tb.coulomb_friction * np.tanh(float(out["theta_dot"] @ x) / 1e-3) / lp.input_lever
         rec["rho"][k], rec["rho_dot"][k] = rho, out["rho_dot"] @ x
         rec["theta"][k], rec["u"][k], rec["y1"][k] = theta, u, y1
         ek = rho - rho_d[k]
@@ -143,14 +143,21 @@ def compute(options, data_dir) -> Result:
             series.append(Series(f"{kind}_{name}", t, chans, units=units_f,
                                  solver={"method": "exact ZOH discretization, fixed step", "dt": P.testbed.sample_time,
                                          "plant": kind, "controller": name, "seed": P.testbed.seed}))
+    # continuous-time closed-loop stability of the ideal and filtered loops (u = -g2 y)
+    for kind, pm in (("ideal", pl.g1star), ("filtered", pl.g1)):
+        for name, ctrl in ctrls.items():
+            values[f"max_pole_real_{name}_{kind}"] = float(np.max(D.closed_loop_poles(pm, ctrl).real))
     for suffix in ("", "_ideal", "_filtered"):
         a, b = values[f"rms_e_h2{suffix}"], values[f"rms_e_hybrid{suffix}"]
         values[f"rms_e_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
         a, b = values[f"rms_edot_h2{suffix}"], values[f"rms_edot_hybrid{suffix}"]
         values[f"rms_edot_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
+    tr = P.trajectory
+    values.update({"theta_a": tr.theta_a, "theta_b": tr.theta_b, "t_f": tr.t_f, "dwell": tr.dwell})
     units = {k: ("m (null: diverged)" if k.startswith("rms_e_") and "ratio" not in k else
                  "m/s (null: diverged)" if k.startswith("rms_edot_") and "ratio" not in k else
-                 "- (null: a run diverged)" if "ratio" in k else "bool" if k.startswith("diverged") else "s")
+                 "- (null: a run diverged)" if "ratio" in k else "bool" if k.startswith("diverged") else "rad" if k.startswith("theta") else
+                 "1/s (largest real part of the continuous closed-loop poles)" if k.startswith("max_pole") else "s")
              for k in values}
     return Result(values=values, units=units, series=tuple(series),
                   provenance={"solver": des.solver, "divergence_threshold_m": DIVERGED})

@@ -1,0 +1,28 @@
+from pathlib import Path
+
+import pytest
+
+DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2012"
+
+
+@pytest.fixture(scope="session")
+def data_dir():
+    return DATA
+
+
+@pytest.fixture(scope="session")
+def P():
+    from replicate.forbes2012.params import load
+
+    return load(DATA)
+
+
+@pytest.fixture(scope="session")
+def design(P):
+    """Plants, H2 controller and convex hybrid design of the data (computed once)."""
+    from replicate.forbes2012 import design as D
+    from replicate.forbes2012.hybrid import design_hybrid
+
+    pl = D.plants(P)
+    g2s, des, L, W = design_hybrid(P, pl)
+    return {"pl": pl, "g2s": g2s, "des": des, "L": L, "W": W, "g2": D.controller_ss(g2s, des.C)}

@@ -1,0 +1,85 @@
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from replicate.core.result import ComputeError
+from replicate.forbes2012 import design as D
+from replicate.forbes2012.model import freqresp
+
+
+def test_h2_controller_matches_python_control_lqr_lqe(P, design):
+    control = pytest.importorskip("control")
+    pl, g2s = design["pl"], design["g2s"]
+    G = D.h2_generalized_plant(P, pl)
+    K, _, _ = control.lqr(G.A, G.B2, G.C1.T @ G.C1, G.D12.T @ G.D12)
+    Lk, _, _ = control.lqe(G.A, G.B1, G.C2, np.eye(G.B1.shape[1]), G.D21 @ G.D21.T)
+    assert_allclose(g2s.C, K, rtol=1e-6)
+    assert_allclose(g2s.B, Lk, rtol=1e-6)
+
+
+def test_h2_riccati_cross_check(data_dir):
+    from replicate.forbes2012.h2 import compute
+
+    v = compute({}, data_dir).values
+    assert v["riccati_X_rel_diff"] < 1e-8 and v["riccati_Y_rel_diff"] < 1e-8
+    assert v["controller_stable"] is True
+    assert v["D12tD12"] == pytest.approx(1e-2, rel=1e-12)
+    assert v["D21D21t"] == pytest.approx(1e-4, rel=1e-12)
+
+
+def test_butterworth(P):
+    W = D.butterworth(4, 100.0)
+    assert abs(freqresp(W, [1e-6])[0]) == pytest.approx(1.0, abs=1e-9)
+    assert abs(freqresp(W, [100.0])[0]) == pytest.approx(2**-0.5, abs=1e-9)
+    assert abs(freqresp(W, [1000.0])[0]) == pytest.approx(1e-4, rel=1e-3)  # -80 dB/decade
+
+
+def test_objective_lyapunov_equals_frequency_integral(design):
+    g2s, W, L, des = design["g2s"], design["W"], design["L"], design["des"]
+    for C in (des.C, np.zeros(g2s.n), 0.5 * np.ravel(g2s.C)):
+        J = D.objective(C, g2s.C, L)
+        assert D.objective_integral(g2s, C, W) == pytest.approx(J, rel=1e-5)
+
+
+def test_hybrid_solution_satisfies_constraints_without_grid(P, design):
+    h = P.hybrid
+    cert = D.certify(design["g2"], h.omega_c, h.gamma1)
+    assert cert["delta2_certified"] and cert["gamma_certified"] and cert["stable"]
+    assert cert["gamma1_gamma2"] < 1 and cert["delta2"] > 0
+    # the optimum is not the H2 controller (it violates the gain constraint) and beats C = 0
+    assert design["des"].J < D.objective(np.zeros(design["g2s"].n), design["g2s"].C, design["L"])
+    assert not D.certify(design["g2s"], h.omega_c, h.gamma1)["gamma_certified"]
+
+
+def test_convex_optimum_is_no_worse_than_slsqp(P, design):
+    h = P.hybrid
+    g2s, L = design["g2s"], design["L"]
+    try:
+        s = D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=h.gamma_margin,
+                           points=200, wmax=h.grid_max, x0=design["des"].C * 0.9)
+    except ComputeError:
+        pytest.skip("SLSQP did not converge from this start (see the benchmark)")
+    assert design["des"].J <= s.J * (1 + 1e-6)
+
+
+def test_infeasible_constraint_set_fails_visibly(P, design):
+    h = P.hybrid
+    with pytest.raises(ComputeError, match="infeasible"):
+        # Re g2 >= 10 below omega_c and |g2| <= 1/0.85 above it cannot both hold near omega_c
+        D.hybrid_convex(design["g2s"], design["L"], h.omega_c, h.gamma1, delta_min=10.0,
+                        gamma_margin=h.gamma_margin, points=100, wmax=h.grid_max)
+
+
+def test_dc_gain_constraint_is_infeasible(P, design):
+    g2s = design["g2s"]
+    dc = abs(float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]))
+    h = P.hybrid
+    with pytest.raises(ComputeError, match="infeasible"):
+        D.hybrid_convex(g2s, design["L"], h.omega_c, h.gamma1, delta_min=h.delta_min,
+                        gamma_margin=h.gamma_margin, points=h.grid_points, wmax=h.grid_max, dc_min=dc)
+
+
+def test_hybrid_controller_is_spr(P, design):
+    assert D.certify(design["g2"], P.hybrid.omega_c, P.hybrid.gamma1)["spr"]
+    w = np.logspace(-3, 5, 20001)
+    assert freqresp(design["g2"], w).real.min() > 0

@@ -1,0 +1,100 @@
+"""The registered results run, fill the keys the issue names, and pass their own checks."""
+import math
+import sys
+
+import numpy as np
+import pytest
+
+MARGIN_KEYS = ("h2_g1star_gm_db", "h2_g1star_gm_freq", "h2_g1star_pm_deg", "h2_g1star_pm_freq", "h2_g1_stable",
+               "hybrid_g1star_gm_db", "hybrid_g1star_pm_deg", "hybrid_g1star_pm_freq", "hybrid_g1_gm_db",
+               "hybrid_g1_gm_freq", "hybrid_g1_pm_deg", "hybrid_g1_pm_freq", "hybrid_is_spr")
+
+
+@pytest.fixture(scope="module")
+def margins(data_dir):
+    from replicate.forbes2012.margins import compute
+
+    return compute({}, data_dir)
+
+
+def test_registry_entries():
+    from replicate import registry
+
+    names = [e.result for e in registry.entries(("forbes2012",))]
+    assert names == ["model", "hybrid_parameters", "h2", "margins", "tracking"]
+
+
+def test_hybrid_parameters_keys(data_dir, P):
+    from replicate.forbes2012.hybrid_parameters import compute
+
+    v = compute({}, data_dir).values
+    assert v["omega_c"] == pytest.approx(P.hybrid.omega_c, abs=1e-3)  # calibrated hub damping
+    assert v["gamma1"] > 0 and v["omega_c_check_grid"] == pytest.approx(v["omega_c"], rel=0.01)
+    lo, hi = v["omega_c_range"]
+    assert lo < v["omega_c"] < hi
+
+
+def test_margin_keys_and_systems(margins):
+    v = margins.values
+    for k in MARGIN_KEYS:
+        assert k in v
+    assert set(margins.systems) == {"g1star", "g1", "h2_controller", "hybrid_controller"}
+    assert v["h2_g1_stable"] is False
+    assert v["g1_control_freqresp_max_rel_error"] < 1e-8
+
+
+def test_margins_recomputed_from_systems_json(margins):
+    """Any tool can recompute the margins from systems.json (u = -g2 y): closed-loop poles agree."""
+    S = margins.systems
+
+    def ss(d):
+        return [np.array(d[k]) for k in "ABCD"]
+
+    for p, c, key in (("g1star", "h2_controller", "h2_g1star_stable"), ("g1", "h2_controller", "h2_g1_stable"),
+                      ("g1", "hybrid_controller", "hybrid_g1_stable")):
+        Ap, Bp, Cp, _ = ss(S[p])
+        Ac, Bc, Cc, _ = ss(S[c])
+        A = np.block([[Ap, -Bp @ Cc], [Bc @ Cp, Ac]])
+        assert (np.linalg.eigvals(A).real.max() < 0) == margins.values[key]
+
+
+def test_dense_margins_agree_with_python_control(margins):
+    for name, d in margins.values["all_crossings"].items():
+        if d["control_wpc"] is not None:
+            assert min(abs(np.array(d["phase_crossovers"]) - d["control_wpc"])) < 1e-2 * d["control_wpc"]
+        if d["control_wgc"] is not None:
+            assert min(abs(np.array(d["gain_crossovers"]) - d["control_wgc"])) < 1e-2 * d["control_wgc"]
+
+
+def test_tracking_runs(data_dir):
+    from replicate.forbes2012.tracking import compute
+
+    r = compute({}, data_dir)
+    v = r.values
+    for k in ("rms_e_hybrid", "rms_edot_hybrid", "rms_e_h2", "rms_edot_h2"):
+        assert k in v
+    assert v["rms_e_hybrid"] is not None and math.isfinite(v["rms_e_hybrid"])
+    assert v["diverged_hybrid"] is False and v["diverged_hybrid_filtered"] is False
+    assert v["diverged_h2_ideal"] is False
+    assert len(r.series) == 6
+    # deterministic: a second run gives the same numbers (seeded noise)
+    assert compute({}, data_dir).values == v
+
+
+def test_figure_modules_import_no_solver():
+    import importlib
+
+    before = set(sys.modules)
+    for m in ("fig3", "fig4", "fig5_6", "fig7_8"):
+        importlib.import_module(f"replicate.forbes2012.figures.{m}")
+    new = set(sys.modules) - before
+    assert not {m for m in new if m.split(".")[0] in ("control", "cvxpy") or m.startswith("scipy.signal")}
+
+
+def test_published_yaml_loads_and_covers_issue_keys(data_dir):
+    from replicate.check import load_published
+
+    entries = load_published(data_dir / "published.yaml")
+    keys = {e["key"] for e in entries}
+    for k in MARGIN_KEYS + ("omega_c", "gamma1", "rms_e_hybrid", "rms_edot_hybrid", "rms_e_h2", "rms_edot_h2"):
+        assert k in keys, k
