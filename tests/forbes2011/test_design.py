@@ -1,0 +1,68 @@
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from replicate.core.passivity import default_grid, spr_frequency_check
+from replicate.forbes2011 import controllers, design, table2
+
+
+def _fd(fun, x, rel=1e-4):
+    # J2 carries ~1e-9 relative Lyapunov round-off: a 1e-6 step would amplify it to ~1e-3
+    g = np.zeros_like(x)
+    for i in range(x.size):
+        h = rel * max(1.0, abs(x[i]))
+        e = np.zeros_like(x)
+        e[i] = h
+        g[i] = (fun(x + e)[0] - fun(x - e)[0]) / (2 * h)
+    return g
+
+
+def test_ritz_gradient(M, P):
+    r = P.table2[3]
+    x = np.array(list(r.h) + [r.a, r.Kp])
+    J, g = design.ritz_objective(M, x)
+    assert_allclose(g, _fd(lambda y: design.ritz_objective(M, y), x), rtol=1e-3, atol=1e-7)
+
+
+def test_md_gradient(M):
+    x = np.array([150.0, 6000.0, 40000.0, 1000.0, 5.0e4, 3.0e5, 3.5])
+    J, g = design.md_objective(M, x)
+    assert np.isfinite(J) and J < design.PENALTY
+    assert_allclose(g, _fd(lambda y: design.md_objective(M, y), x, 1e-2), rtol=1e-4, atol=1e-8)
+
+
+def test_full_gradient(M, P):
+    x = np.concatenate([np.full(6, -2.0), [-2.0], np.full(6, 2.0), [np.log(3.5)]])
+    J, g = design.full_objective(M, x)
+    assert_allclose(g, _fd(lambda y: design.full_objective(M, y), x), rtol=1e-3, atol=1e-5)
+
+
+def test_reoptimized_n1_not_worse_and_spr(M, P):
+    r = P.table2[0]
+    om = table2.optimizer_grid(P)
+    d = design.optimize_ritz(M, np.array([r.h[0], r.a, r.Kp]), om, margin=P.optimizer.spr_margin)
+    J_pub = design.j2(M, r.Kp, controllers.ritz(r.a, r.h))
+    assert d.success
+    assert d.J2 <= J_pub
+    c = controllers.ritz(d.x[-2], d.x[:-2])
+    assert spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).is_spr
+
+
+def test_exchange_step_certifies_n3(M, P):
+    r = P.table2[2]
+    om = table2.optimizer_grid(P)
+    d = design.optimize_ritz(M, np.array(list(r.h) + [r.a, r.Kp]), om, margin=P.optimizer.spr_margin)
+    c = controllers.ritz(d.x[-2], d.x[:-2])
+    assert d.success
+    assert spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).is_spr
+
+
+def test_invalid_inputs(M):
+    with pytest.raises(controllers.DesignError, match="empty"):
+        design.optimize_ritz(M, np.array([1.0, 1.0, 1.0]), np.array([]))
+    with pytest.raises(controllers.DesignError, match="1..10"):
+        design.optimize_ritz(M, np.ones(13), np.logspace(0, 1, 3))
+    with pytest.raises(controllers.DesignError, match="k3"):
+        design.optimize_md(M, np.array([3.0, 3.0, 1.0, 1.0, 0.0, -1.0, 1.0]))
+    with pytest.raises(controllers.DesignError, match="Hurwitz"):
+        design.optimize_md(M, np.array([1.0, 1.0, 2.0, 1.0, 0.0, 1.0, 1.0]))
