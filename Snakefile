@@ -9,6 +9,9 @@ include: "workflow/rules/preflight.smk"
 configfile: "workflow/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 
 

@@ -138,16 +138,19 @@ def check_entry(e: dict, reproduced: Any) -> dict:
     }
 
 
-def check_result(paper: str, result: str, published_path, summary_path) -> list[dict]:
+def check_result(paper: str, result: str, published_path, summary_path, entries=None) -> list[dict]:
     """Rows for every published entry of ``paper/result`` against its summary.
 
     A missing summary gives ``missing`` rows; a summary with ``status: failed`` gives
-    ``failed`` rows carrying its message.
+    ``failed`` rows carrying its message. ``entries`` (already loaded from
+    ``published_path``) spares a caller that checks many results re-parsing the file.
     """
     from replicate.io.tables import read_summary
 
     rows = []
-    ents = [e for e in load_published(published_path) if e["result"] == result]
+    if entries is None:
+        entries = load_published(published_path)
+    ents = [e for e in entries if e["result"] == result]
     summary_path = Path(summary_path)
     summary = read_summary(summary_path) if summary_path.is_file() else None
     for e in ents:

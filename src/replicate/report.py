@@ -153,35 +153,6 @@ def _rel(path: Path, root: Path) -> str:
 
 
 # --------------------------------------------------------------------------- collect
-class _PublishedCache:
-    """Load each ``published.yaml`` once while collecting.
-
-    :func:`replicate.check.check_result` loads the file for every result it checks; the
-    report checks every result of every paper, so it parses each file once here and hands
-    :mod:`replicate.check` deep copies (restored on exit).
-    """
-
-    def __enter__(self):
-        import copy
-
-        from replicate import check
-
-        self._check, self._orig, cache = check, check.load_published, {}
-
-        def load(path):
-            key = Path(path).resolve()
-            if key not in cache:
-                cache[key] = self._orig(path)
-            return copy.deepcopy(cache[key])
-
-        check.load_published = load
-        return load
-
-    def __exit__(self, *exc):
-        self._check.load_published = self._orig
-        return False
-
-
 def collect(root, papers=None) -> dict:
     """Build the report document (what ``report.json`` holds) from the tree at ``root``.
 
@@ -192,11 +163,6 @@ def collect(root, papers=None) -> dict:
     papers : sequence of str, optional
         Papers to include (default: every paper of the registry).
     """
-    with _PublishedCache():
-        return _collect(root, papers)
-
-
-def _collect(root, papers=None) -> dict:
     from replicate import check, registry
     from replicate.io.provenance import provenance
     from replicate.io.tables import read_summary
@@ -250,7 +216,7 @@ def _collect(root, papers=None) -> dict:
             results_doc[result] = info
             if not info["n_published"]:
                 continue
-            for row in check.check_result(paper, result, published_path, summary):
+            for row in check.check_result(paper, result, published_path, summary, entries=published):
                 pe = pub_by_id[row["id"]]
                 err = errata_ids.get(pe.get("erratum")) or errata_ids.get(row["id"]) or by_erratum.get(row["id"])
                 row["erratum"] = err["id"] if err else None

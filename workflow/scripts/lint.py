@@ -23,5 +23,10 @@ except (json.JSONDecodeError, AttributeError, KeyError, TypeError):
 bad = [t for t in titles if t.rstrip(".:") != ALLOWED.rstrip(".")]
 print(f"lint: {len(titles)} lints, {len(titles) - len(bad)} of them the allowed conda/container lint")
 if bad:
-    print(out, file=sys.stderr)
+    section = ""
+    for line in out.splitlines():  # print only the sections that hold an unexpected lint
+        if line.startswith("Lints for"):
+            section = line
+        elif line.startswith("    * ") and line.strip()[2:].rstrip(":").rstrip(".") != ALLOWED.rstrip("."):
+            print(f"{section}\n{line}", file=sys.stderr)
     sys.exit("lint: unexpected lints: " + "; ".join(sorted(set(bad))))
