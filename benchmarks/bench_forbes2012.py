@@ -56,14 +56,20 @@ def main():
 
     run("SOCP cvxpy/CLARABEL", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, solver="CLARABEL", **kw))
     run("SOCP cvxpy/SCS", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, solver="SCS", **kw))
-    run("SLSQP-FD from C*", lambda: D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, **kw))
-    run("SLSQP-FD from 0.5 C_socp", lambda: D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, x0=0.5 * des.C, **kw))
+    for wh in (False, True):
+        for mode in ("scalar", "vector"):
+            tag = f"{mode}{'/white' if wh else ''}"
+            run(f"SLSQP-FD {tag} from C*",
+                lambda: D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, constraints=mode, whiten=wh, **kw))
+            run(f"SLSQP-FD {tag} from 0.5 C_socp",
+                lambda: D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, x0=0.5 * des.C, constraints=mode, whiten=wh,
+                                       **kw))
     print(f"cvxpy import: {t_import:.2f} s (paid once per process; not in the times below)")
-    print(f"{'solver':28s} {'time [s]':>9s} {'J':>14s} {'J/J_socp':>12s} {'certified':>9s}  note")
+    print(f"{'solver':36s} {'time [s]':>9s} {'J':>14s} {'J/J_socp':>12s} {'certified':>9s}  note")
     for name, t, J, r, ok, note in rows:
         Js = "-" if J is None else f"{J:.6e}"
         rs = "-" if r is None else f"{r:.9f}"
-        print(f"{name:28s} {t:9.4f} {Js:>14s} {rs:>12s} {str(ok):>9s}  {note}")
+        print(f"{name:36s} {t:9.4f} {Js:>14s} {rs:>12s} {str(ok):>9s}  {note}")
 
 
 if __name__ == "__main__":

@@ -51,15 +51,16 @@ def test_hybrid_solution_satisfies_constraints_without_grid(P, design):
     assert not D.certify(design["g2s"], h.omega_c, h.gamma1)["gamma_certified"]
 
 
-def test_convex_optimum_is_no_worse_than_slsqp(P, design):
+def test_convex_optimum_matches_the_papers_slsqp_route(P, design):
+    """SLSQP with finite differences (per-frequency constraints, whitened objective) reaches
+    the SOCP optimum from above; the SOCP is never worse. The paper's scalar (non-smooth)
+    constraints converge only sometimes: benchmarks/bench_forbes2012.py reports them."""
     h = P.hybrid
     g2s, L = design["g2s"], design["L"]
-    try:
-        s = D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=h.gamma_margin,
-                           points=200, wmax=h.grid_max, x0=design["des"].C * 0.9)
-    except ComputeError:
-        pytest.skip("SLSQP did not converge from this start (see the benchmark)")
-    assert design["des"].J <= s.J * (1 + 1e-6)
+    kw = dict(delta_min=h.delta_min, gamma_margin=h.gamma_margin, points=h.grid_points, wmax=h.grid_max)
+    s = D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, constraints="vector", whiten=True, **kw)
+    assert design["des"].J <= s.J * (1 + 1e-7)
+    assert s.J == pytest.approx(design["des"].J, rel=1e-6)
 
 
 def test_infeasible_constraint_set_fails_visibly(P, design):

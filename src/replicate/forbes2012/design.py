@@ -216,37 +216,63 @@ def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_ma
 
 
 def hybrid_slsqp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
-                 x0=None, maxiter=500) -> HybridDesign:
-    """The paper's route (Sec. IV): SQP with finite-difference derivatives (SciPy SLSQP) on
-    the grid values ``delta_2(C) = min Re g2``, ``gamma_2(C) = max |g2|``.
+                 x0=None, maxiter=1000, constraints="scalar", ftol=1e-10, whiten=False) -> HybridDesign:
+    """The paper's route (Sec. IV): SQP (SciPy SLSQP) with finite-difference derivatives.
 
-    Starts from ``x0`` (default: ``C*`` scaled down until it is feasible is NOT attempted;
-    the default start is ``C*``, as an engineer would). Raises ComputeError if SLSQP fails
-    or ends infeasible."""
+    ``constraints="scalar"``: the paper's three numbers, ``delta_2(C) = min Re g2`` and
+    ``gamma_2(C) = max |g2|`` on the grids (non-smooth in C); ``"vector"``: one constraint
+    per grid frequency (smooth). The objective is ``J(C) / J(0)`` in ``x = C / max|C*|``
+    (``whiten=True``: in ``z`` with ``C = C* + U diag(ev)^-1/2 z``, ``L = U diag(ev) U^T``, so
+    ``J = |z|^2``: L's condition number, ~1e6 here, no longer slows the search);
+    default start ``C*`` (infeasible). Raises ComputeError if SLSQP fails or ends infeasible.
+    """
     from scipy.optimize import minimize
 
     lo, hi = band_grids(omega_c, points, wmax)
     Vlo, Vhi = _v(g2star, lo), _v(g2star, hi)
     cs = np.ravel(g2star.C)
     s = float(np.abs(cs).max())
-    Ls = L * s**2
+    J0 = objective(np.zeros_like(cs), cs, L)
+    Ls = L * s**2 / J0
     gmax = (1.0 - gamma_margin) / gamma1
 
-    def J(x):
-        d = x - cs / s
-        return float(d @ Ls @ d)
+    if whiten:
+        ev, U = np.linalg.eigh(0.5 * (L + L.T))
+        T = U / np.sqrt(np.clip(ev, 1e-300, None))[None, :] * np.sqrt(J0) / s  # x = cs/s + T z
 
-    cons = [{"type": "ineq", "fun": lambda x: np.array([(Vlo.real @ (s * x)).min() - delta_min]) / delta_min},
-            {"type": "ineq", "fun": lambda x: np.array([gmax - np.abs(Vhi @ (s * x)).max()]) / gmax}]
+        def to_x(z):
+            return cs / s + T @ z
+
+        def J(z):
+            return float(z @ z)
+    else:
+        def to_x(x):
+            return x
+
+        def J(x):
+            d = x - cs / s
+            return float(d @ Ls @ d)
+
+    if constraints == "scalar":
+        cons = [{"type": "ineq", "fun": lambda z: np.array([(Vlo.real @ (s * to_x(z))).min() / delta_min - 1.0])},
+                {"type": "ineq", "fun": lambda z: np.array([1.0 - np.abs(Vhi @ (s * to_x(z))).max() / gmax])}]
+    elif constraints == "vector":
+        cons = [{"type": "ineq", "fun": lambda z: (Vlo.real @ (s * to_x(z))) / delta_min - 1.0},
+                {"type": "ineq", "fun": lambda z: 1.0 - np.abs(Vhi @ (s * to_x(z))) ** 2 / gmax**2}]
+    else:
+        raise ComputeError(f"hybrid SLSQP: constraints must be 'scalar' or 'vector', got {constraints!r}")
     x0 = cs / s if x0 is None else np.ravel(x0) / s
+    if whiten:
+        x0 = np.linalg.solve(T, x0 - cs / s)
     t0 = time.perf_counter()
-    r = minimize(J, x0, method="SLSQP", constraints=cons, options={"maxiter": maxiter, "ftol": 1e-12})
+    r = minimize(J, x0, method="SLSQP", constraints=cons, options={"maxiter": maxiter, "ftol": ftol})
     dt = time.perf_counter() - t0
-    C = r.x * s
-    ok = r.success and all(float(cn["fun"](r.x)[0]) >= -1e-6 for cn in cons)
-    if not ok:
-        raise ComputeError(f"hybrid SLSQP: {r.message} (feasible: {ok})")
-    return HybridDesign(C, objective(C, cs, L), "SLSQP (finite differences)", str(r.message), int(r.nit), dt)
+    C = to_x(r.x) * s
+    feasible = all(float(np.min(cn["fun"](r.x))) >= -1e-6 for cn in cons)
+    if not (r.success and feasible):
+        raise ComputeError(f"hybrid SLSQP ({constraints}): {r.message} (feasible: {feasible}, nit {r.nit})")
+    return HybridDesign(C, objective(C, cs, L), f"SLSQP finite differences ({constraints}{', whitened' if whiten else ''})", str(r.message),
+                        int(r.nit), dt)
 
 
 def certify(g2: StateSpace, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> dict:
