@@ -49,6 +49,23 @@ plants:
       zeta:
         {dist: uniform, lo: 0.0, hi: 0.02, unit: "",
          reason: "structural damping of the wires is not stated (nominal 0); 0 to 2% critical"}
+  forbes2012:
+    source: "data/forbes2012/parameters.yaml (Sec. V-A of Forbes 2012, calibrated model)"
+    parameters:
+      EI:
+        {dist: lognormal, sigma: 0.1, unit: N m^2,
+         reason: "bending stiffness is calibrated (EI_factor), not measured: 10% spread"}
+      rhoA: {dist: lognormal, sigma: 0.05, unit: kg/m, reason: "steel strip: dimensions known to ~5%"}
+      J_h: {dist: lognormal, sigma: 0.1, unit: kg m^2, reason: "hub and gearbox inertia, 10%"}
+      m_p: {dist: lognormal, sigma: 0.1, unit: kg, reason: "payload mass, 10% (the papers' robustness case is a payload change)"}
+      J_p: {dist: lognormal, sigma: 0.2, unit: kg m^2, reason: "payload rotary inertia is calibrated: 20%"}
+      modal_damping:
+        {dist: uniform, lo: 0.005, hi: 0.03, unit: "", reason: "chosen 0.01 in parameters.yaml; 0.5% to 3% critical"}
+      hub_damping: {dist: lognormal, sigma: 0.3, unit: N m s/rad, reason: "fitted viscous hub damping: 30%"}
+      omega_f:
+        {dist: lognormal, sigma: 0.1, unit: rad/s,
+         reason: "sensor (derivative) filter bandwidth of eq. (6): the passivity violation the hybrid design accommodates"}
+      zeta_f: {dist: uniform_rel, lo: 0.9, hi: 1.1, unit: "", reason: "filter damping, +-10%"}
 
 # Controllers, in the order of the summary and figure. "adapter" is a module
 # replicate.robustness.adapters.<adapter> (see replicate.robustness.adapters for the
@@ -80,3 +97,27 @@ controllers:
     label: "D2000 adaptive (Ts)"
     settings: {law: adaptive, sampled: true, mu: 0.96}
     reason: "as damaren2000_adaptive, sampled at Ts with differenced rates"
+  forbes2012_h2:
+    plant: forbes2012
+    adapter: forbes2012
+    label: "F2012 H2"
+    settings: {controller: h2, rate: filtered}
+    reason: "H2 controller g2* (Sec. V-C) on the plant with the derivative filter, g1 (Sec. V-E: unstable nominally)"
+  forbes2012_hybrid:
+    plant: forbes2012
+    adapter: forbes2012
+    label: "F2012 hybrid"
+    settings: {controller: hybrid, rate: filtered}
+    reason: "hybrid passivity/finite-gain controller g2 (Sec. IV-V) on g1"
+  forbes2012_h2_ideal:
+    plant: forbes2012
+    adapter: forbes2012
+    label: "F2012 H2 (ideal rate)"
+    settings: {controller: h2, rate: ideal}
+    reason: "g2* on its design plant g1* (exact mu-tip rate)"
+  forbes2012_hybrid_ideal:
+    plant: forbes2012
+    adapter: forbes2012
+    label: "F2012 hybrid (ideal rate)"
+    settings: {controller: hybrid, rate: ideal}
+    reason: "g2 on g1*"

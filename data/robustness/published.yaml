@@ -26,3 +26,27 @@ entries:
     compare: bool
     tolerance: {abs: 0, rel: 0}
     reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"
+  - id: forbes2012_h2_nominal_unstable_filtered
+    result: montecarlo
+    key: forbes2012_h2_nominal_stable
+    quantity: "H2 controller g2* on the plant with the derivative filter, g1: closed loop stable?"
+    value: false
+    printed: "the closed-loop is unstable"
+    unit: ""
+    source: "Forbes 2012, Sec. V-E (g2* controlling g1)"
+    kind: reproduced
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "a yes/no claim about the closed-loop poles of the nominal model"
+  - id: forbes2012_hybrid_nominal_stable_filtered
+    result: montecarlo
+    key: forbes2012_hybrid_nominal_stable
+    quantity: "hybrid controller g2 on g1: closed loop stable?"
+    value: true
+    printed: "the closed-loop system is stable (as we would expect)"
+    unit: ""
+    source: "Forbes 2012, Sec. V-E (g2 controlling g1) and the hybrid theorem of Sec. III"
+    kind: reproduced
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "a yes/no claim about the closed-loop poles of the nominal model"

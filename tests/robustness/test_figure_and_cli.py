@@ -24,7 +24,9 @@ def test_shard_command_writes_rows_and_provenance(tmp_path, capsys, monkeypatch)
     assert shard_main(["shard", "1", "2", "--out", str(out), "--config", str(_config(tmp_path, n_samples=3))]) == 0
     doc = json.loads(out.read_text())
     assert doc["shard"] == 1 and doc["n_shards"] == 2 and doc["provenance"]["slurm_job_id"] == "12345"
-    assert [(r["c"], r["i"]) for r in doc["rows"]] == [(0, 1), (1, 0), (1, 2), (2, 1), (3, 0), (3, 2)]
+    # items per controller: nominal (-1), 0, 1, 2; shard 1 of 2 takes every second item
+    n_ctrl = len({r["c"] for r in doc["rows"]})
+    assert n_ctrl >= 4 and [(r["c"], r["i"]) for r in doc["rows"]] == [(c, i) for c in range(n_ctrl) for i in (0, 2)]
     assert "SLURM_JOB_ID=12345" in capsys.readouterr().err
 
 

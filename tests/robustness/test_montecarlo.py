@@ -25,8 +25,8 @@ def test_identical_for_any_number_of_shards(sweep, root):
     ref = _merged(sweep, root, 1)
     for K in (2, 3, len(mc.items(sweep)) + 2):  # more shards than items: some shards empty
         assert _merged(sweep, root, K) == ref  # bit-identical rows, not merely close
-    v1, _, s1 = mc.summarize(sweep, ref, root / "data")
-    v3, _, s3 = mc.summarize(sweep, _merged(sweep, root, 3), root / "data")
+    v1, _, s1 = mc.summarize(sweep, ref)
+    v3, _, s3 = mc.summarize(sweep, _merged(sweep, root, 3))
     assert v1 == v3
 
 

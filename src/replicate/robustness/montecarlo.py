@@ -61,8 +61,9 @@ def draw(plant: rparams.Plant, nominal: dict, seed: int, i: int) -> dict:
 
 
 def items(sweep: rparams.Sweep) -> list[tuple[int, int]]:
-    """Every (controller index, sample index), in sweep order."""
-    return [(c, i) for c in range(len(sweep.controllers)) for i in range(sweep.n_samples)]
+    """Every (controller index, sample index), in sweep order; sample -1 is the nominal
+    (unperturbed) plant, evaluated by a shard like any sample."""
+    return [(c, i) for c in range(len(sweep.controllers)) for i in range(-1, sweep.n_samples)]
 
 
 def shard_items(sweep: rparams.Sweep, k: int, K: int) -> list[tuple[int, int]]:
@@ -90,7 +91,7 @@ def _row(sweep, adapters, c: int, i: int) -> dict:
     spec = sweep.controllers[c]
     mod, ctx = adapters.get(c)
     nominal = mod.nominal(ctx)
-    plant = draw(sweep.plant(spec.plant), nominal, sweep.seed, i)
+    plant = nominal if i < 0 else draw(sweep.plant(spec.plant), nominal, sweep.seed, i)
     ev = mod.evaluate(ctx, plant)
     return {"c": c, "i": i, "alpha": ev.alpha, "cost": ev.cost, "plant": plant}
 
@@ -150,27 +151,26 @@ def wilson(k: int, n: int) -> tuple[float, float]:
     p, z2 = k / n, _Z95**2
     centre = (p + z2 / (2 * n)) / (1 + z2 / n)
     half = _Z95 * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    return (0.0 if k == 0 else max(0.0, centre - half), 1.0 if k == n else min(1.0, centre + half))
 
 
-def summarize(sweep: rparams.Sweep, rows: list[dict], data_root):
-    """Summary values, units and the ``samples`` Series from merged rows."""
+def summarize(sweep: rparams.Sweep, rows: list[dict]):
+    """Summary values, units and the ``samples`` Series from merged rows (no adapter is
+    set up here: the nominal plant is a row too)."""
     from replicate.core.result import Series
 
-    adapters = _Adapters(sweep, data_root)
     values, units, channels, field_units = {"controllers": [c.name for c in sweep.controllers]}, {}, {}, {}
     units["controllers"] = "names of the swept controllers, in order"
     n = sweep.n_samples
     for c, spec in enumerate(sweep.controllers):
-        mod, ctx = adapters.get(c)
-        mine = rows[c * n:(c + 1) * n]
+        mod = importlib.import_module(f"replicate.robustness.adapters.{spec.adapter}")
+        nom, mine = rows[c * (n + 1)], rows[c * (n + 1) + 1:(c + 1) * (n + 1)]
         alpha = np.array([r["alpha"] for r in mine])
         stable = alpha < 0
         cost = np.array([r["cost"] if r["cost"] is not None else np.nan for r in mine], dtype=float)
         good = cost[stable & np.isfinite(cost)]
         ns = int(stable.sum())
         lo, hi = wilson(ns, n)
-        nom = mod.evaluate(ctx, mod.nominal(ctx))
         p = spec.name
         cu = mod.COST_UNIT
         values.update({
@@ -181,7 +181,8 @@ def summarize(sweep: rparams.Sweep, rows: list[dict], data_root):
             f"{p}_cost_median": float(np.median(good)) if good.size else None,
             f"{p}_cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
             f"{p}_cost_max": float(good.max()) if good.size else None,
-            f"{p}_nominal_alpha": nom.alpha, f"{p}_nominal_cost": nom.cost, f"{p}_nominal_stable": bool(nom.alpha < 0),
+            f"{p}_nominal_alpha": nom["alpha"], f"{p}_nominal_cost": nom["cost"],
+            f"{p}_nominal_stable": bool(nom["alpha"] < 0),
         })
         units.update({f"{p}_n": "samples", f"{p}_n_stable": "samples", f"{p}_p_stable": "",
                       f"{p}_p_stable_lo": "", f"{p}_p_stable_hi": "",
@@ -224,7 +225,7 @@ def compute(options: dict, data_dir: Path):
         rows = merge(sweep, [run_shard(sweep, data_root, 0, 1)])
         how = {"shards": 0}
     sweep_seconds = time.perf_counter() - t0
-    values, units, series = summarize(sweep, rows, data_root)
+    values, units, series = summarize(sweep, rows)
     prov = dict(how, labels={c.name: c.label for c in sweep.controllers}, fingerprint=sweep.fingerprint(), n_samples=sweep.n_samples, seed=sweep.seed,
                 evaluate_seconds=round(sweep_seconds, 3))
     return Result(values=values, units=units, series=(series,), provenance=prov)

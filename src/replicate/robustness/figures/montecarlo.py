@@ -57,9 +57,9 @@ def plot(results_dir: Path, png, pdf) -> None:
     ax.set_xlabel(r"$\alpha = \max\,\mathrm{Re}\,\lambda$ [1/s]")
     ax.set_ylabel("fraction of samples")
     ax.set_title("(b) stability margin (ECDF)", fontsize=9)
-    ax.legend(fontsize=6, loc="lower right")
+    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
 
-    for ax, (unit, members) in zip(axes[2:], groups.items()):
+    for g, (ax, (unit, members)) in enumerate(zip(axes[2:], groups.items())):
         shown = [c for c in members if np.isfinite(log.field(f"/{c}", "cost")).any()]
         pos = np.arange(len(shown))[::-1]  # top to bottom in sweep order, as in (a)
         if shown:
@@ -70,7 +70,13 @@ def plot(results_dir: Path, png, pdf) -> None:
                 if nom is not None:
                     ax.plot([nom], [j], "r|", ms=12, mew=1.5)
             ax.set_yticks(pos, [labels.get(c, c) for c in shown])
+            lo_, hi_ = min(float(d.min()) for d in data), max(float(d.max()) for d in data)
+            if lo_ > 0 and hi_ / lo_ > 10:
+                from matplotlib.ticker import NullFormatter
+
+                ax.set_xscale("log")
+                ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel(unit)
-        ax.set_title("(c) cost over stable samples (| nominal)", fontsize=9)
+        ax.set_title(f"({chr(ord('c') + g)}) cost over stable samples (red: nominal)", fontsize=9)
     fig.tight_layout()
     save(fig, png, pdf)
