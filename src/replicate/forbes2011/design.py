@@ -116,7 +116,7 @@ def _ritz_constraints(x, omega, margin):
     return val, jac
 
 
-def _slsqp(fun_grad, x0, cons, bounds, ftol, maxiter):
+def _slsqp(fun_grad, x0, cons, bounds, ftol, maxiter, callback=None):
     from scipy.optimize import minimize
 
     cache = {}
@@ -129,7 +129,7 @@ def _slsqp(fun_grad, x0, cons, bounds, ftol, maxiter):
         return cache[k]
 
     res = minimize(lambda x: f(x)[0], x0, jac=lambda x: f(x)[1], method="SLSQP", constraints=cons,
-                   bounds=bounds, options={"ftol": ftol, "maxiter": maxiter})
+                   bounds=bounds, options={"ftol": ftol, "maxiter": maxiter}, callback=callback)
     return res
 
 
@@ -141,7 +141,8 @@ def _ritz_violations(x, verify):
     return verify[idx]
 
 
-def optimize_ritz(model, x0, omega, *, margin=1e-6, ftol=1e-10, maxiter=400, verify=None, rounds=6) -> Design:
+def optimize_ritz(model, x0, omega, *, margin=1e-6, ftol=1e-10, maxiter=400, verify=None, rounds=6,
+                  callback=None) -> Design:
     """Minimize J2 over ``x = [h_1..h_n, a, Kp]`` subject to ``(1 + w_k^2) Re g(j w_k) >= margin`` on the
     grid ``omega`` (Sec. 5.2), a > 0 and Kp > 0, by SLSQP with the adjoint gradient.
 
@@ -161,9 +162,17 @@ def optimize_ritz(model, x0, omega, *, margin=1e-6, ftol=1e-10, maxiter=400, ver
     x = x0
     for rnd in range(rounds):
         g_ = grid.copy()
-        cons = [{"type": "ineq", "fun": lambda x, g_=g_: _ritz_constraints(x, g_, margin)[0],
-                 "jac": lambda x, g_=g_: _ritz_constraints(x, g_, margin)[1]}]
-        res = _slsqp(lambda x: ritz_objective(model, x), x, cons, bounds, ftol, maxiter)
+        ccache = {}
+
+        def cval(x, g_=g_, ccache=ccache):
+            k = x.tobytes()
+            if k not in ccache:
+                ccache.clear()
+                ccache[k] = _ritz_constraints(x, g_, margin)
+            return ccache[k]
+
+        cons = [{"type": "ineq", "fun": lambda x: cval(x)[0], "jac": lambda x: cval(x)[1]}]
+        res = _slsqp(lambda x: ritz_objective(model, x), x, cons, bounds, ftol, maxiter, callback)
         nit, nfev, njev = nit + int(res.nit), nfev + int(res.nfev), njev + int(res.njev)
         x = res.x
         bad = _ritz_violations(x, verify)
@@ -256,7 +265,7 @@ def full_objective(model, x):
     return J, g * np.exp(x)
 
 
-def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=8.0) -> Design:
+def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=8.0, callback=None) -> Design:
     """Minimize J2 over the full-order parameterization (Sec. 5.3). The constraints of the
     paper (positive diagonals, r > 0, Kp > 0) hold by the log map; BFGS-B with the
     adjoint gradient, log variables bounded to +-``bound``."""
@@ -267,7 +276,8 @@ def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=8.0) -> Design:
     if x0.size != 2 * N + 2:
         raise DesignError(f"full-order design needs {2 * N + 2} variables, got {x0.size}")
     res = minimize(lambda x: full_objective(model, x), x0, jac=True, method="L-BFGS-B",
-                   bounds=[(-bound, bound)] * x0.size, options={"ftol": ftol, "gtol": 1e-9, "maxiter": maxiter})
+                   bounds=[(-bound, bound)] * x0.size, options={"ftol": ftol, "gtol": 1e-9, "maxiter": maxiter},
+                   callback=callback)
     x = res.x
     Kp, ctrl = full_controller(model, x)
     J = j2(model, Kp, ctrl)
