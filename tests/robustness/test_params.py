@@ -62,3 +62,13 @@ def test_unknown_option_rejected(root):
     sw = params.load(root / "data" / "robustness")
     with pytest.raises(ParameterError, match="unknown key 'periods'"):
         params.with_options(sw, {"periods": 3})
+
+
+def test_workflow_helpers(root, monkeypatch):
+    from replicate.robustness import workflow
+
+    monkeypatch.chdir(root)
+    assert workflow.shard_files({"options": {"robustness/montecarlo": {"n_shards": 3}}}) == [
+        f"results/robustness/montecarlo/shards/{k}_of_3.json" for k in range(3)]
+    assert workflow.n_shards({}) == params.load(root / "data" / "robustness").n_shards
+    assert workflow.data_files() == ["data/damaren2000/parameters.yaml", "data/forbes2012/parameters.yaml"]

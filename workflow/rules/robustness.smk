@@ -5,7 +5,7 @@
 # (figures.smk, results.smk); the registry's single-process compute rule for the same
 # outputs is shadowed by the ruleorder below. Shard files are named with K, so changing K
 # reruns the shards; the merged result is identical for any K (seed per sample).
-from replicate.robustness import params as robustness_params  # noqa: E402
+from replicate.robustness import workflow as robustness_workflow  # noqa: E402
 
 ROBUSTNESS = [e for e in ENTRIES if e.paper == "robustness" and e.result == "montecarlo"]
 # small-matrix linear algebra: one BLAS thread per job (two threads per job on a shared
@@ -14,32 +14,15 @@ ROBUSTNESS = [e for e in ENTRIES if e.paper == "robustness" and e.result == "mon
 BLAS1 = "OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1"
 
 
-def robustness_n_shards():
-    opts = config.get("options", {}).get("robustness/montecarlo", {})
-    return int(opts.get("n_shards", robustness_params.load("data/robustness").n_shards))
-
-
-def robustness_data():
-    """montecarlo.yaml and the parameter files its controllers' adapters read."""
-    import importlib
-
-    sweep = robustness_params.load("data/robustness")
-    mods = sorted({c.adapter for c in sweep.controllers})
-    files = [f"data/{d}" for m in mods for d in importlib.import_module(f"replicate.robustness.adapters.{m}").DATA]
-    return result_data(ROBUSTNESS[0]) + sorted(set(files))
-
-
-def robustness_shards():
-    K = robustness_n_shards()
-    return [f"results/robustness/montecarlo/shards/{k}_of_{K}.json" for k in range(K)]
-
+ROBUSTNESS_SHARDS = robustness_workflow.shard_files(config) if ROBUSTNESS else []
+ROBUSTNESS_DATA = robustness_workflow.data_files() if ROBUSTNESS else []
 
 if ROBUSTNESS:
 
     rule robustness_shard:
         input:
             code=result_code(ROBUSTNESS[0]),
-            data=robustness_data(),
+            data=result_data(ROBUSTNESS[0]) + ROBUSTNESS_DATA,
         output:
             "results/robustness/montecarlo/shards/{k}_of_{K}.json",
         log:
@@ -57,7 +40,7 @@ if ROBUSTNESS:
 
     rule robustness_aggregate:
         input:
-            shards=robustness_shards(),
+            shards=ROBUSTNESS_SHARDS,
             code=result_code(ROBUSTNESS[0]),
         output:
             result_outputs(ROBUSTNESS[0]),

@@ -1,0 +1,29 @@
+"""DAG-build-time helpers of ``workflow/rules/robustness.smk`` (kept here so the rules
+file holds rules only): the shard files for K and the data files the sweep reads."""
+from __future__ import annotations
+
+import importlib
+
+from replicate.robustness import params
+
+__all__ = ["n_shards", "shard_files", "data_files"]
+
+
+def n_shards(config: dict, data_dir="data/robustness") -> int:
+    """K: ``options: {robustness/montecarlo: {n_shards}}`` of the config, else montecarlo.yaml."""
+    opts = config.get("options", {}).get("robustness/montecarlo", {})
+    return int(opts.get("n_shards", params.load(data_dir).n_shards))
+
+
+def shard_files(config: dict, data_dir="data/robustness") -> list[str]:
+    """``results/robustness/montecarlo/shards/<k>_of_<K>.json`` for k < K."""
+    K = n_shards(config, data_dir)
+    return [f"results/robustness/montecarlo/shards/{k}_of_{K}.json" for k in range(K)]
+
+
+def data_files(data_dir="data/robustness") -> list[str]:
+    """Files under ``data/`` that the swept controllers' adapters read (their ``DATA``)."""
+    sweep = params.load(data_dir)
+    mods = sorted({c.adapter for c in sweep.controllers})
+    files = {f"data/{d}" for m in mods for d in importlib.import_module(f"replicate.robustness.adapters.{m}").DATA}
+    return sorted(files)
