@@ -327,7 +327,8 @@ entries:
     = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
     there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
     that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
-    Measured 0.21 dB (decrease) at 19.1 rad/s.'
+    Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for zeta >= 0.02
+    (margins summary max_pole_real_vs_modal_damping). Measured 0.21 dB (decrease) at 19.1 rad/s.'
 - id: hyb_g1star_pm
   result: margins
   key: hybrid_g1star_pm_deg
@@ -342,7 +343,9 @@ entries:
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
     = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
     there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
-    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.'
+    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
+    Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for zeta >= 0.02
+    (margins summary max_pole_real_vs_modal_damping).'
 - id: hyb_g1star_pm_freq
   result: margins
   key: hybrid_g1star_pm_freq
@@ -359,7 +362,9 @@ entries:
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
     = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
     there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
-    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.'
+    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
+    Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for zeta >= 0.02
+    (margins summary max_pole_real_vs_modal_damping).'
 - id: hyb_g1_gm
   result: margins
   key: hybrid_g1_gm_db

@@ -98,3 +98,35 @@ def test_published_yaml_loads_and_covers_issue_keys(data_dir):
     keys = {e["key"] for e in entries}
     for k in MARGIN_KEYS + ("omega_c", "gamma1", "rms_e_hybrid", "rms_edot_hybrid", "rms_e_h2", "rms_edot_h2"):
         assert k in keys, k
+
+
+def test_infeasible_design_fails_the_result_visibly(tmp_path, data_dir):
+    import shutil
+
+    from replicate.core.result import ComputeError
+    from replicate.forbes2012.margins import compute
+
+    shutil.copy(data_dir / "parameters.yaml", tmp_path / "parameters.yaml")
+    p = tmp_path / "parameters.yaml"
+    p.write_text(p.read_text().replace("delta_min: {value: 1.0e-3", "delta_min: {value: 50.0", 1))
+    with pytest.raises(ComputeError, match="infeasible"):
+        compute({}, tmp_path)
+
+
+def test_cli_reports_bad_omega_c_in_one_line(tmp_path, data_dir):
+    import os
+    import shutil
+    import subprocess
+
+    root = tmp_path / "root"
+    (root / "data" / "forbes2012").mkdir(parents=True)
+    shutil.copy(data_dir / "parameters.yaml", root / "data" / "forbes2012" / "parameters.yaml")
+    p = root / "data" / "forbes2012" / "parameters.yaml"
+    p.write_text(p.read_text().replace("omega_c: {value: 8.25", "omega_c: {value: -8.25", 1))
+    env = dict(os.environ, REPLICATE_ROOT=str(root))
+    r = subprocess.run([sys.executable, "-m", "replicate", "compute", "forbes2012", "model", "--config",
+                        str(data_dir.parents[1] / "workflow" / "config.yaml")],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode != 0
+    last = r.stderr.strip().splitlines()[-1]
+    assert "omega_c" in last and "Traceback" not in r.stderr

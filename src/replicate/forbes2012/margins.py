@@ -71,6 +71,20 @@ def compute(options, data_dir) -> Result:
     for k, v in hv.items():
         values.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, v)
         units.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, hu[k])
+    # sensitivity of the loops' stability to the unstated modal damping (each redesigned)
+    from dataclasses import replace
+
+    sens = []
+    for z in (0.005, 0.01, 0.02, 0.05):
+        Pz = replace(P, calibrated=replace(P.calibrated, modal_damping=z))
+        plz = D.plants(Pz)
+        g2sz, desz, _, _ = design_hybrid(Pz, plz)
+        g2z = D.controller_ss(g2sz, desz.C)
+        sens.append([z] + [float(np.max(D.closed_loop_poles(a, b).real))
+                           for a, b in ((plz.g1star, g2z), (plz.g1, g2z), (plz.g1star, g2sz), (plz.g1, g2sz))])
+    values["max_pole_real_vs_modal_damping"] = sens
+    units["max_pole_real_vs_modal_damping"] = ("rows [zeta, hybrid-g1*, hybrid-g1, H2-g1*, H2-g1] largest closed-loop "
+                                               "pole real part 1/s (controllers redesigned for each zeta)")
     # controller phase near the first mode (Sec. V-C: g2* dips below -135 deg, g2 to -65 deg)
     wph = np.linspace(10.0, 30.0, 2001)
     values["h2_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2s, wph))).min())

@@ -17,7 +17,11 @@ def plot(results, png, pdf):
         if tip is None:
             continue
         t = tip["log_time"] * 1e-9
-        axs[0, 0].plot(t, tip["rho"], style, label=run)
+        name = run.split("_", 1)[1]
+        kind = run.split("_", 1)[0]
+        div = v[f"diverged_{name}" + ("" if kind == "testbed" else f"_{kind}")]
+        label = f"{run} (diverged at {t[-1]:.2f} s)" if div else run
+        axs[0, 0].plot(t, tip["rho"], style, label=label)
         axs[1, 0].plot(t, tip["rho_dot"], style, label=run)
         axs[0, 1].plot(err["log_time"] * 1e-9, err["e"], style, label=run)
         axs[1, 1].plot(err["log_time"] * 1e-9, err["e_dot"], style, label=run)
@@ -30,6 +34,8 @@ def plot(results, png, pdf):
     axs[1, 1].set_ylabel("e' [m/s]")
     for a in axs[1]:
         a.set_xlabel("time [s]")
+    axs[0, 0].set_ylim(-0.25, 0.25)
+    axs[1, 0].set_ylim(-0.4, 0.4)
     axs[0, 1].set_ylim(-0.02, 0.02)
     axs[1, 1].set_ylim(-0.1, 0.1)
     axs[0, 0].legend(fontsize=7)
