@@ -70,7 +70,7 @@ weights:
   c_v: {value: 9.1188e-4, unit: "", kind: calibrated, reason: "tip rate weight: on the lower log bound e^-7 of the fit"}
   r: {value: 9.5483e-3, unit: "", kind: calibrated, reason: "control weight (result calibration)"}
 calibration:
-  starts: {value: 60, unit: "", reason: "multistart log-uniform in [e^-8, e^4] for (c_p, c_v, sigma_2), seed 0"}
+  starts: {value: 20, unit: "", reason: "multistart, log-uniform in [e^-6, e^2] for the five log weights, seed 0 (60 starts give the same optimum)"}
   seed: {value: 0, unit: ""}
 optimizer:
   omega_lo: {value: 1.0e-2, unit: rad/s, reason: "SPR grid seen by the optimizer (Sec. 5.2: N points per decade): 1e-2 .. 1e5 rad/s"}

@@ -24,10 +24,15 @@ def certify(Ac, Bc, Cc, *, solver: str = KYP_SOLVER) -> dict:
     """SPR certificate: frequency sweep on :data:`VERIFY_GRID` (Definition 1) and KYP
     feasibility (eqs. (1a)-(1b)) with a named cvxpy solver. ``spr_certified`` needs both."""
     f = spr_frequency_check(Ac, Bc, Cc, default_grid(*VERIFY_GRID))
+    out = {"hurwitz": f.hurwitz, "min_re_g": f.min_re, "omega_min_re_g": f.omega_min,
+           "lim_w2_re_g": f.high_freq, "spr_frequency": f.is_spr}
+    if not f.is_spr and f.min_re < 0:
+        # a frequency with Re g(jw) < 0 already proves "not SPR"; the LMI would only cost time
+        return dict(out, kyp_feasible=False, kyp_solver=solver,
+                    kyp_status=f"not run: Re g(j {f.omega_min:.4g}) = {f.min_re:.3g} < 0", spr_certified=False)
     k = kyp_certificate(Ac, Bc, Cc, solver=solver)
-    return {"hurwitz": f.hurwitz, "min_re_g": f.min_re, "omega_min_re_g": f.omega_min,
-            "lim_w2_re_g": f.high_freq, "spr_frequency": f.is_spr, "kyp_feasible": k.feasible,
-            "kyp_solver": k.solver, "kyp_status": k.status, "spr_certified": bool(f.is_spr and k.feasible)}
+    return dict(out, kyp_feasible=k.feasible, kyp_solver=k.solver, kyp_status=k.status,
+                spr_certified=bool(f.is_spr and k.feasible))
 
 
 def time_response(A, x0, t_final, dt, rows: dict) -> tuple[np.ndarray, dict]:

@@ -213,9 +213,11 @@ def md_objective(model, x):
         return PENALTY, np.zeros_like(x)
 
 
-def optimize_md(model, x0, *, margin=1e-6, ftol=1e-10, maxiter=400) -> Design:
+def optimize_md(model, x0, *, margin=1e-6, rel_margin=1e-2, ftol=1e-10, maxiter=400, callback=None) -> Design:
     """Minimize J2 subject to the Sec. 5.1 constraints (Hurwitz cubic: a, c > 0, ab - c > 0;
-    k1 >= 0, k2 + 2 sqrt(k1 k3) > 0, k3 > 0, Kp > 0) by SLSQP with the adjoint gradient."""
+    k1 >= 0, k2 + 2 sqrt(k1 k3) > 0, k3 > 0, Kp > 0) by SLSQP with the adjoint gradient.
+    The strict inequalities get the relative margin ``rel_margin`` (a design on the
+    boundary is only weakly SPR and has no KYP certificate)."""
     x0 = np.asarray(x0, dtype=float)
     if x0.size != 7:
         raise DesignError(f"third-order design needs 7 variables [a, b, c, k1, k2, k3, Kp], got {x0.size}")
@@ -223,20 +225,33 @@ def optimize_md(model, x0, *, margin=1e-6, ftol=1e-10, maxiter=400) -> Design:
     if msg:
         raise DesignError(msg)
 
+    # relative margins (the variables span many decades): ab - c >= delta ab and
+    # k2 + 2 (1 - delta) sqrt(k1 k3) >= 0, so the optimum stays strictly inside the SPR set
+    delta = rel_margin
+
     def cfun(x):
         a, b, c, k1, k2, k3, Kp = x
-        return np.array([a * b - c - margin, k2 + 2 * np.sqrt(max(k1 * k3, 0.0)) - margin])
+        return np.array([(1 - delta) * a * b - c, k2 + 2 * (1 - delta) * np.sqrt(max(k1 * k3, 0.0))])
 
     def cjac(x):
         a, b, c, k1, k2, k3, Kp = x
         s = np.sqrt(max(k1 * k3, 1e-300))
-        return np.array([[b, a, -1, 0, 0, 0, 0], [0, 0, 0, k3 / s, 1, k1 / s, 0]])
+        q = 1 - delta
+        return np.array([[q * b, q * a, -1, 0, 0, 0, 0], [0, 0, 0, q * k3 / s, 1, q * k1 / s, 0]])
 
     bounds = [(margin, None), (margin, None), (margin, None), (0.0, None), (None, None), (margin, None),
               (1e-4, 1e4)]
-    res = _slsqp(lambda x: md_objective(model, x), x0, [{"type": "ineq", "fun": cfun, "jac": cjac}], bounds,
-                 ftol, maxiter)
-    x = res.x
+    # the variables span ~12 decades (k3 ~ a^3 h): optimize y = x / s with s = |x0|
+    sc = np.where(np.abs(x0) > 0, np.abs(x0), 1.0)
+
+    def fy(y):
+        J, g = md_objective(model, y * sc)
+        return J, g * sc
+
+    cy = [{"type": "ineq", "fun": lambda y: cfun(y * sc), "jac": lambda y: cjac(y * sc) * sc[None, :]}]
+    by = [(None if lo is None else lo / s_, None if hi is None else hi / s_) for (lo, hi), s_ in zip(bounds, sc)]
+    res = _slsqp(fy, x0 / sc, cy, by, ftol, maxiter, callback)
+    x = res.x * sc
     J = j2(model, x[6], marquez_damaren(*x[:6])) if not md_feasible(*x[:6]) else float("inf")
     ok = bool(res.success) and np.isfinite(J) and J < PENALTY
     return Design("md", x, float(J), ok, str(res.message), int(res.nit), int(res.nfev), int(res.njev))
