@@ -24,7 +24,7 @@ from replicate.core.result import ComputeError
 from replicate.forbes2012.model import StateSpace, filter_ss, plant, series
 
 __all__ = ["Plants", "plants", "h2_generalized_plant", "h2_controller", "butterworth", "augmented",
-           "objective_matrix", "objective", "objective_integral", "HybridDesign", "hybrid_convex",
+           "objective_matrix", "objective_matrix_printed", "objective", "objective_integral", "HybridDesign", "hybrid_convex",
            "hybrid_slsqp", "band_grids", "certify", "closed_loop_poles", "controller_ss"]
 
 

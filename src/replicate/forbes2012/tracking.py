@@ -143,6 +143,17 @@ def compute(options, data_dir) -> Result:
             series.append(Series(f"{kind}_{name}", t, chans, units=units_f,
                                  solver={"method": "exact ZOH discretization, fixed step", "dt": P.testbed.sample_time,
                                          "plant": kind, "controller": name, "seed": P.testbed.seed}))
+    # sensitivity of the hybrid test-bed RMS to the chosen (unprinted) test-bed effects
+    from dataclasses import replace
+
+    sens = []
+    for fn, ff in ((0.0, 0.0), (4.0, 1.0), (1.0, 4.0)):
+        Ps = replace(P, testbed=replace(P.testbed, strain_noise=fn * P.testbed.strain_noise,
+                                        coulomb_friction=ff * P.testbed.coulomb_friction))
+        _, rec, div = simulate(Ps, ctrls["hybrid"], "testbed", np.random.default_rng(P.testbed.seed))
+        sens.append([fn * P.testbed.strain_noise, ff * P.testbed.coulomb_friction,
+                     None if div else _rms(rec["e"]), None if div else _rms(rec["e_dot"])])
+    values["testbed_sensitivity_hybrid"] = sens
     # continuous-time closed-loop stability of the ideal and filtered loops (u = -g2 y)
     for kind, pm in (("ideal", pl.g1star), ("filtered", pl.g1)):
         for name, ctrl in ctrls.items():
@@ -159,5 +170,6 @@ def compute(options, data_dir) -> Result:
                  "- (null: a run diverged)" if "ratio" in k else "bool" if k.startswith("diverged") else "rad" if k.startswith("theta") else
                  "1/s (largest real part of the continuous closed-loop poles)" if k.startswith("max_pole") else "s")
              for k in values}
+    units["testbed_sensitivity_hybrid"] = "rows [strain noise m, Coulomb friction N m, rms e m, rms e' m/s] (hybrid)"
     return Result(values=values, units=units, series=tuple(series),
                   provenance={"solver": des.solver, "divergence_threshold_m": DIVERGED})
