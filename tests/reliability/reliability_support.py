@@ -523,3 +523,75 @@ def kill_group(proc) -> None:
 def temp_files(tree: Path, top: str = "results", pattern: str = ".*.tmp") -> list[Path]:
     base = Path(tree) / top
     return sorted(base.rglob(pattern)) if base.exists() else []
+
+
+# ------------------------------------------------------------------ parameter-file fuzz
+_REPLACEMENTS = (None, "text", True, [], {}, -1, 0, float("nan"), float("inf"), -1.0e300, 1.0e300, 0.5,
+                 10**20, "1e-3", [1.0, "x"], {"value": None}, {"value": "1.0"}, {"vaule": 1.0})
+
+
+def _leaves(node, path=()):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield path + (k,)
+            yield from _leaves(v, path + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield path + (i,)
+            yield from _leaves(v, path + (i,))
+
+
+def fuzz_parameters(paper: str, n: int, seed: int, workdir: Path) -> dict:
+    """``n`` seeded mutations of ``data/<paper>/parameters.yaml`` (a value replaced by a
+    wrong type, NaN, inf, an extreme or a misspelt node; a key deleted) through the
+    paper's ``params.validate``. Counts ``accepted`` (may be harmless: a changed source
+    text), ``rejected`` (one-line ParameterError) and ``crash`` (any other exception: a
+    traceback in the Snakefile process), with examples."""
+    import collections
+    import copy
+    import importlib
+    import shutil
+
+    import numpy as np
+    import yaml
+
+    from replicate.params import ParameterError
+
+    src = ROOT / "data" / paper
+    doc = yaml.safe_load((src / "parameters.yaml").read_text())
+    params = importlib.import_module(f"replicate.{paper}.params")
+    leaves = list(_leaves(doc))
+    rng = np.random.default_rng(seed)
+    data_dir = Path(workdir) / paper
+    if data_dir.exists():
+        shutil.rmtree(data_dir)
+    shutil.copytree(src, data_dir)
+    counts, examples = collections.Counter(), collections.defaultdict(list)
+    for _ in range(n):
+        d = copy.deepcopy(doc)
+        where = leaves[int(rng.integers(0, len(leaves)))]
+        parent = d
+        for k in where[:-1]:
+            parent = parent[k]
+        if rng.random() < 0.15 and isinstance(parent, dict):
+            del parent[where[-1]]
+            what = "deleted"
+        else:
+            new = _REPLACEMENTS[int(rng.integers(0, len(_REPLACEMENTS)))]
+            parent[where[-1]] = copy.deepcopy(new)
+            what = repr(new)
+        (data_dir / "parameters.yaml").write_text(yaml.safe_dump(d, sort_keys=False))
+        label = f"{'.'.join(map(str, where))} -> {what}"
+        try:
+            params.validate(data_dir)
+            counts["accepted"] += 1
+        except ParameterError as exc:
+            if "\n" in str(exc) or not str(exc):
+                counts["bad-message"] += 1
+                examples["bad-message"].append(label)
+            else:
+                counts["rejected"] += 1
+        except Exception as exc:  # noqa: BLE001 - what the test counts
+            counts["crash"] += 1
+            examples["crash"].append(f"{label}: {type(exc).__name__}: {str(exc)[:120]}")
+    return {"paper": paper, "n": n, "counts": dict(counts), "examples": {k: v[:5] for k, v in examples.items()}}

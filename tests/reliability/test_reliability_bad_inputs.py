@@ -56,8 +56,19 @@ def test_bad_input_rejected_in_process(case, tmp_path):
     _check_message(case, rs.validate_in_process(tree))
 
 
-#: through the real Snakefile (each start costs ~2 s): every config case, every other parameter case
-DAG_CASES = [c for i, c in enumerate(CASES) if c.target == "workflow/config.yaml" or i % 2 == 0]
+
+
+def _dag_cases():
+    """Through the real Snakefile (each start costs ~2 s): every config case, and every other
+    parameter case of a paper the small DAG builds (it validates only the papers it builds)."""
+    import yaml
+
+    papers = yaml.safe_load(rs.SMALL_CONFIG.read_text())["papers"]
+    return [c for i, c in enumerate(CASES) if c.target == "workflow/config.yaml"
+            or (i % 2 == 0 and c.target.split("/")[1] in papers)]
+
+
+DAG_CASES = _dag_cases()
 
 
 @pytest.mark.slow

@@ -11,7 +11,7 @@ tree (never in the working tree).
   the first finishes untouched.
 """
 import json
-import os
+import shutil
 import subprocess
 
 import pytest
@@ -24,7 +24,11 @@ SLOW_WRITE = {"REPLICATE_FAULT_SLOW_WRITE": "0.6"}
 
 
 def _hooked(tree):
-    return dict(SLOW_WRITE, PYTHONPATH=f"{tree / 'src'}{os.pathsep}{rs.FAULT_HOOK}")
+    """Environment that slows every output write of the jobs (fault_hook/sitecustomize.py,
+    copied into the copy's src/, which every job has on PYTHONPATH; inert without the
+    variable)."""
+    shutil.copy(rs.FAULT_HOOK / "sitecustomize.py", tree / "src" / "sitecustomize.py")
+    return dict(SLOW_WRITE)
 
 
 def _paper_result(ref):
@@ -61,10 +65,16 @@ def test_interrupted_runs_rerun_to_identical_outputs(clean_small_run, tmp_path):
         partial = rs.partial_outputs(tree)
         assert not partial, f"partial files at final paths after the kill '{point}': {partial}"
         kills.append(point)
-        r = rs.run_snakemake(tree, "--dry-run")  # the stale lock of a killed run is reported, not ignored
-        assert r.returncode != 0 and "LockException" in r.stdout + r.stderr, (r.stdout + r.stderr)[-1500:]
+        # a plain rerun is refused, never silently continued: the stale lock of the killed run
+        # (or, checked first, outputs of a killed job already in place: IncompleteFilesException)
+        r = rs.run_snakemake(tree)
+        msg = r.stdout + r.stderr
+        assert r.returncode != 0 and ("LockException" in msg or "IncompleteFilesException" in msg), msg[-1500:]
+        assert "localrule" not in msg and "Traceback" not in msg, msg[-1500:]
         _unlock(tree)
 
+    # After a kill, Snakemake's recovery is `--unlock`, then `--rerun-incomplete` (a job killed
+    # after writing some of its outputs must not be taken as done).
     # 1. during the simulation: its job has started and written nothing yet
     run_and_kill("simulation",
                  lambda: sim_log.is_file() and "computing" in sim_log.read_text()
@@ -72,7 +82,7 @@ def test_interrupted_runs_rerun_to_identical_outputs(clean_small_run, tmp_path):
     # 2. while an MCAP log is being written, another log of the same job already in place
     run_and_kill("mcap-write",
                  lambda: any(p.name.startswith(".") and ".mcap." in p.name for p in rs.temp_files(tree))
-                 and any(p.suffix == ".mcap" for p in sim_dir.glob("*.mcap")), True)
+                 and any(p.suffix == ".mcap" for p in sim_dir.glob("*.mcap")), True, "--rerun-incomplete")
     # Snakemake's incomplete-output handling: a job killed with part of its outputs in
     # place is recognized as incomplete, not taken as done
     r = rs.run_snakemake(tree, "--dry-run")

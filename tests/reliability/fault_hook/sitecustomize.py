@@ -1,7 +1,7 @@
 """Fault injection for the interruption test (never on the path of a normal run).
 
-A child process started with this directory on PYTHONPATH and
-``REPLICATE_FAULT_SLOW_WRITE=<s>`` runs the real
+The DAG tests copy this file into the tree copy's ``src/`` (every job runs with
+``PYTHONPATH=src``). A job started with ``REPLICATE_FAULT_SLOW_WRITE=<s>`` runs the real
 :func:`replicate.io.mcaplog.atomic_write_bytes` (every MCAP log, summary, systems.json and
 figure goes through it), except that writing the temporary file stops for ``<s>`` seconds
 halfway through, so the test can SIGKILL the run while a file is being written.
