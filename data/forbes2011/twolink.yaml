@@ -49,15 +49,42 @@ choices:
     unit: m/s^2
     reason: "planar manipulator in the horizontal plane; the paper's equations of motion have no gravity term."
   tb_minus_ta:
-    value: 4.0
+    value: 2.0
     unit: s
-    reason: "not printed (Figs. 10, 12, 14 not available in the text copy). 4 s keeps the quintic slew's peak tip speed ~0.14 m/s; sensitivity: config option `horizon` and the benchmark."
+    reason: "not printed (Figs. 10, 12, 14 are not in the text copy). 2 s: peak tip speed ~0.3 m/s, and it keeps the default nonlinear runs cheap (the DAG budget); the slew time is a parameter here."
   horizon:
-    value: 6.0
+    value: 3.0
     unit: s
-    reason: "slew time + 2 s of settling; longer runs are the config option `horizon`."
+    reason: "slew + 1 s of settling; longer runs: config option `horizon` [s]."
   integrator:
     method: LSODA
-    rtol: 1.0e-6
-    atol: 1.0e-8
-    reason: "stiff-capable (the full-order controller has poles near 1e4 rad/s); tolerances chosen from the benchmark's energy-drift check (unforced undamped drift < 1e-6 relative over 2 s)."
+    rtol: 1.0e-5
+    atol: 1.0e-7
+    reason: "the closed loop is stiff (undamped free-joint elastic modes near 1.1e3 and 1.6e3 rad/s, controller poles up to ~1e4 rad/s); LSODA switches to BDF and is given the linearized closed-loop Jacobian. Tip positions agree with an rtol = 1e-9 run to < 1e-7 m (tests, benchmark); the benchmark also gives time vs tolerance and the unforced energy drift."
+  n_out:
+    value: 301
+    reason: "logged samples per run (100 Hz over the default 3 s)."
+  spr_grid:
+    per_decade: 10
+    lo: 1.0e-2
+    hi: 1.0e+6
+    unit: rad/s
+    reason: "Sec. 5.2: 'N logarithmically spaced points within each decade'; N = 10 for the optimizer. Certification never reuses it: a 200-per-decade sweep over 1e-4..1e8 rad/s plus the KYP LMI."
+# The paper never prints B1, C1, D12, D21 ("a particular set of weights", Sec. 6.3).
+# Family (designs.Weights): w = [w1; w2], B1 = [sigma_tau M^-1 B_hat, 0], D21 = [0, sigma_n I];
+# z = [q_p rho_tip; q_v rho_tip'; r u], D12 = [0; 0; r I] (assumptions 3-4 of Sec. 4 hold).
+weights:
+  sigma_tau: {value: 11.158, unit: N m, kind: calibrated, reason: "J2 is exactly proportional to a common scale of (sigma_tau, sigma_n), so the scale is the one calibrated number: fitted so that J2 of the printed Table 4 row n = 1 (a, h_1 as printed; the unprinted Z and Kp re-optimized) equals the printed 166.2870. Every other J2 is then a prediction. Computed in result table4 (J2_at_published[0]) and in the tests."}
+  sigma_n: {value: 11.158, unit: m/s, kind: calibrated, reason: "equal to sigma_tau (identity-shaped weights: B1 = [B 0], D21 = [0 I], the textbook H2 choice). A 4-parameter Nelder-Mead search of (scale, sigma_n/sigma_tau, q_v/q_p, r/q_p) against all five Table 4 rows returned to the identity ratios (benchmarks/bench_forbes2011_twolink.py --calibrate)."}
+  q_p: {value: 1.0, unit: 1/m, kind: choice, reason: "identity weight on the true tip position rho_{mu=1} (Sec. 4: z is the actual tip position and rate)"}
+  q_v: {value: 1.0, unit: s/m, kind: choice, reason: "identity weight on the true tip rate"}
+  r: {value: 1.0, unit: 1/N, kind: choice, reason: "identity control weight (D12 = [0; I])"}
+# Table 4 as printed (the design inputs for J2_at_published; Z and Kp are not printed).
+table4:
+  source: "Table 4 (variable-order MIMO SPR controller optimization evolution)"
+  rows:
+    - {n: 1, J2: 166.2870, a: 104.4510, h: [124.5664]}
+    - {n: 2, J2: 143.5452, a: 105.7637, h: [124.4330, 31.9724]}
+    - {n: 3, J2: 136.0341, a: 105.4809, h: [137.5570, 59.7808, 2.1758]}
+    - {n: 4, J2: 105.7945, a: 105.4107, h: [121.6304, 47.2990, 70.6868, 62.5926]}
+    - {n: 5, J2: 99.0982, a: 105.4056, h: [122.2541, 49.1886, 72.1574, 60.6160, 31.1785]}

@@ -1,0 +1,236 @@
+"""Shared machinery of the two-link design results (Forbes & Damaren 2011, Sec. 6):
+setup from ``twolink.yaml``, SPR certification, frequency data for the figures, the
+nonlinear tracking runs (nominal and link-2 payload x0.5 / x1.5) and ``systems.json``.
+"""
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from replicate.core.h2 import closed_loop, spectral_abscissa
+from replicate.core.result import ComputeError, Series
+from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import model as mdl
+from replicate.forbes2011.twolink.params import load
+
+__all__ = ["Setup", "setup", "certify", "frequency_data", "track_all", "systems_entry", "PAYLOAD_SCALES",
+           "ERROR_BAND"]
+
+#: link-2 payload multipliers of the robustness runs (mass and inertia together)
+PAYLOAD_SCALES = (1.0, 1.5, 0.5)
+#: tip error band for the settling time [m]
+ERROR_BAND = 1e-3
+
+
+class Setup:
+    """Parameters, arm, linear model (about theta_b), weights and SPR grid."""
+
+    def __init__(self, data_dir, options=None):
+        from replicate.forbes2011.twolink.params import grid_of
+
+        options = dict(options or {})
+        P = load(data_dir)
+        if "horizon" in options:
+            h = float(options["horizon"])
+            if h < P.choices.tb_minus_ta:
+                raise ComputeError(f"option horizon = {h} s is shorter than the slew ({P.choices.tb_minus_ta} s)")
+            P = P.with_choices(horizon=h)
+        self.P = P
+        self.arm = P.arm()
+        self.lin = mdl.linearize(self.arm, np.array(P.manoeuvre.theta_b), P.manoeuvre.mu)
+        self.W = P.W()
+        self.grid = grid_of(P.choices)
+
+    def plant(self, Kp):
+        return dz.generalized_plant(self.lin, self.W, Kp)
+
+
+def setup(data_dir, options=None) -> Setup:
+    return Setup(data_dir, options)
+
+
+def balanced(Ac, Bc, Cc, tol: float = 1e-10):
+    """Balanced realization (equal, diagonal Gramians; square-root method) of a stable
+    controller, truncated to the Hankel singular values above ``tol`` times the largest (a
+    minimal realization, which the KYP lemma presumes). The KYP LMI is realization-dependent
+    numerically, not in exact arithmetic:
+    the Ritz realization is a Jordan block with entries ~2a, which leaves the LMI badly
+    scaled, so the certificate is computed on this equivalent realization."""
+    from scipy.linalg import solve_continuous_lyapunov, svd
+
+    def factor(W):  # W = L L^T for a PSD Gramian (eigh: tolerates a singular one)
+        ev, V = np.linalg.eigh(0.5 * (W + W.T))
+        return V * np.sqrt(np.clip(ev, 0.0, None))
+
+    Lc = factor(solve_continuous_lyapunov(Ac, -Bc @ Bc.T))
+    Lo = factor(solve_continuous_lyapunov(Ac.T, -Cc.T @ Cc))
+    U, sv, Vt = svd(Lo.T @ Lc)
+    k = int(np.sum(sv > tol * sv[0]))  # drop (numerically) uncontrollable/unobservable states
+    U, sv, Vt = U[:, :k], sv[:k], Vt[:k]
+    Sih = np.diag(sv ** -0.5)
+    T = Lc @ Vt.T @ Sih
+    Ti = Sih @ U.T @ Lo.T
+    return Ti @ Ac @ T, Ti @ Bc, Cc @ T
+
+
+def certify(Ac, Bc, Cc, Pgen=None, *, solver="CLARABEL") -> dict:
+    """SPR certificate of G = Cc (sI - Ac)^-1 Bc: frequency sweep (200 per decade over
+    1e-4..1e8 rad/s, never the optimizer's grid) and the KYP LMI (eqs. 1a-1b) with a named
+    cvxpy solver; plus closed-loop stability on the linear model when ``Pgen`` is given."""
+    from replicate.core.passivity import default_grid, kyp_certificate, spr_frequency_check
+
+    fc = spr_frequency_check(Ac, Bc, Cc, default_grid(1e-4, 1e8, 200))
+    # congruence T^T G T with T = (CB)^-1/2 (SPR-invariant) so that both channels have unit
+    # high-frequency gain: G = g Z with an ill-conditioned Z otherwise leaves the strict LMI a
+    # margin below any solver tolerance
+    Ac0, Bc0, Cc0 = Ac, Bc, Cc
+    CB = Cc @ Bc
+    CBs = 0.5 * (CB + CB.T)
+    scaling = "none"
+    if np.allclose(CB, CB.T, rtol=1e-8, atol=0) and np.linalg.eigvalsh(CBs).min() > 0:
+        ev, V = np.linalg.eigh(CBs)
+        T = V @ np.diag(ev ** -0.5) @ V.T
+        Bc, Cc = Bc @ T, T.T @ Cc
+        scaling = "congruence by (Cc Bc)^-1/2"
+    try:
+        Ab, Bb, Cb = balanced(Ac, Bc, Cc)
+        realization = f"balanced, order {Ab.shape[0]} of {Ac.shape[0]}"
+    except (np.linalg.LinAlgError, ValueError):
+        Ab, Bb, Cb = Ac, Bc, Cc
+        realization = "as designed (balancing failed: not minimal or not stable)"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate": judged a posteriori below
+        ky = kyp_certificate(Ab, Bb, Cb, solver=solver)
+    # a posteriori: a returned P with P > 0, Q = -(PA + A^T P) > 0 and P B = C^T (to 1e-9) is a
+    # certificate whatever the solver's status string says ("optimal_inaccurate" on the
+    # 10th-order Ritz controllers)
+    posteriori = bool(ky.min_eig_P is not None and ky.min_eig_P > 1e-9 and ky.min_eig_Q is not None
+                      and ky.min_eig_Q > 1e-9 and ky.equality_residual is not None and ky.equality_residual < 1e-9)
+    out = {"spr_frequency": bool(fc.is_spr), "min_hermitian_part": fc.min_re, "min_hermitian_omega": fc.omega_min,
+           "high_frequency_limit": fc.high_freq, "controller_hurwitz": bool(fc.hurwitz),
+           "kyp_feasible": bool(ky.feasible or posteriori), "kyp_solver_says_feasible": bool(ky.feasible),
+           "kyp_solver": ky.solver, "kyp_status": ky.status,
+           "kyp_min_eig_P": ky.min_eig_P, "kyp_min_eig_Q": ky.min_eig_Q, "kyp_equality_residual": ky.equality_residual,
+           "kyp_realization": realization,
+           "kyp_scaling": scaling}
+    out["spr_certified"] = bool(fc.is_spr and out["kyp_feasible"])
+    if Pgen is not None:
+        cl = closed_loop(Pgen, Ac0, Bc0, Cc0)
+        out["closed_loop_spectral_abscissa"] = spectral_abscissa(cl.A)
+        out["closed_loop_stable"] = bool(out["closed_loop_spectral_abscissa"] < 0)
+    return out
+
+
+def frequency_data(Ac, Bc, Cc, omega=None) -> dict:
+    """Max singular value and minimum Hermitian part of G(j omega) (Figs. 9, 11, 13)."""
+    from replicate.core.passivity import freqresp, min_hermitian_part
+
+    omega = np.logspace(-2, 6, 161) if omega is None else np.asarray(omega)
+    G = freqresp(Ac, Bc, Cc, None, omega)
+    return {"omega": omega.tolist(), "sigma_max": np.linalg.norm(G, ord=2, axis=(1, 2)).tolist(),
+            "min_hermitian": min_hermitian_part(G).tolist()}
+
+
+def _metrics(sim, t_slew_end) -> dict:
+    e = np.linalg.norm(sim.rho - sim.rho_d, axis=1)
+    late = sim.t >= t_slew_end
+    out_band = np.nonzero(e > ERROR_BAND)[0]
+    settle = float(sim.t[out_band[-1]]) if out_band.size else 0.0
+    return {"peak_error": float(e.max()), "rms_error": float(np.sqrt(np.mean(e**2))),
+            "final_error": float(e[-1]), "peak_error_after_slew": float(e[late].max()) if late.any() else None,
+            "settling_time": settle if out_band.size == 0 or out_band[-1] < e.size - 1 else None,
+            "peak_torque": np.abs(sim.tau).max(axis=0).tolist(),
+            "peak_elastic": float(np.abs(sim.q[:, 2:]).max())}
+
+
+def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_SCALES):
+    """Nonlinear slew theta_a -> theta_b for each link-2 payload scale.
+
+    Returns ``(series, metrics)``: one Series per run (``<stem>`` nominal,
+    ``<stem>_payload150`` / ``<stem>_payload050``) and a dict of tracking summaries keyed by scale.
+    """
+    from replicate.forbes2011.twolink.simulate import Controller, simulate
+
+    P = S.P
+    ch, mv = P.choices, P.manoeuvre
+    ctrl = Controller(np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc))
+    series, metrics = [], {}
+    for sc in scales:
+        arm = S.arm if sc == 1.0 else P.arm(payload_scale=sc)
+        lin = S.lin if sc == 1.0 else mdl.linearize(arm, np.array(mv.theta_b), mv.mu)
+        Pg = dz.generalized_plant(lin, S.W, Kp)
+        cl = closed_loop(Pg, Ac, Bc, Cc)
+        sim = simulate(arm, ctrl, mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta,
+                       horizon=ch.horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol, n_out=ch.n_out, jac=cl.A)
+        if not sim.success:
+            raise ComputeError(f"nonlinear simulation (payload x{sc}) failed: {sim.message}")
+        m = _metrics(sim, ch.tb_minus_ta)
+        m["linear_spectral_abscissa"] = spectral_abscissa(cl.A)
+        m["linear_stable"] = bool(m["linear_spectral_abscissa"] < 0)
+        m["J2_linear"] = dz.j2(Pg, Ac, Bc, Cc)
+        m["nfev"] = sim.nfev
+        name = stem if sc == 1.0 else f"{stem}_payload{int(round(sc * 100)):03d}"
+        n1 = arm.n1
+        channels = {
+            "joints": {"theta": sim.q[:, :2], "theta_d": sim.theta_d, "theta_dot": sim.qd[:, :2]},
+            "tip": {"rho": sim.rho, "rho_d": sim.rho_d, "rho_dot": sim.rho_dot, "rho_d_dot": sim.rho_d_dot,
+                    "rho_mu": sim.rho_mu, "error_norm": np.linalg.norm(sim.rho - sim.rho_d, axis=1)},
+            "elastic": {"q_e1": sim.q[:, 2:2 + n1], "q_e2": sim.q[:, 2 + n1:], "q_e1_dot": sim.qd[:, 2:2 + n1],
+                        "q_e2_dot": sim.qd[:, 2 + n1:]},
+            "torques": {"tau": sim.tau, "tau_ff": sim.tau_ff, "tau_fb": sim.tau - sim.tau_ff},
+            "controller": {"x_c": sim.xc},
+        }
+        units = {"theta": "rad", "theta_d": "rad", "theta_dot": "rad/s", "rho": "m", "rho_d": "m", "rho_dot": "m/s",
+                 "rho_d_dot": "m/s", "rho_mu": "m", "error_norm": "m", "q_e1": "m (unit-mean-square basis)",
+                 "q_e2": "m (unit-mean-square basis)", "q_e1_dot": "m/s", "q_e2_dot": "m/s", "tau": "N m",
+                 "tau_ff": "N m", "tau_fb": "N m", "x_c": "controller state"}
+        series.append(Series(name, sim.t, channels, units,
+                             solver={"method": ch.method, "rtol": ch.rtol, "atol": ch.atol,
+                                     "jacobian": "linearized closed loop about theta_b", "nfev": sim.nfev,
+                                     "payload_scale": sc, "horizon": ch.horizon, "tb_minus_ta": ch.tb_minus_ta}))
+        metrics[f"{sc:g}"] = m
+    return series, metrics
+
+
+def systems_entry(Pgen, Kp, Ac, Bc, Cc) -> dict:
+    """``{plant, controller, closed_loop}`` as plain nested lists (the single-link issue's format)."""
+    cl = closed_loop(Pgen, Ac, Bc, Cc)
+    plant = Pgen.as_dict()
+    plant["Kp"] = np.asarray(Kp, dtype=float).tolist()
+    plant["note"] = ("A is the linearized arm about theta_b with the Kp loop closed: A = A_lin - B2 Kp C_mu_pos; "
+                     "state x = [theta (2), q_e (4), theta' (2), q_e' (4)]; w = [w1 (joint torques), w2 (noise)]; "
+                     "u = J_theta^-T tau; y = rho_mu' + sigma_n w2; z = [q_p rho_tip; q_v rho_tip'; r u]")
+    return {"plant": plant,
+            "controller": {"Ac": np.atleast_2d(Ac).tolist(), "Bc": np.atleast_2d(Bc).tolist(),
+                           "Cc": np.atleast_2d(Cc).tolist(), "convention": "u = -Cc x_c, x_c' = Ac x_c + Bc y"},
+            "closed_loop": {"A": cl.A.tolist(), "B": cl.B.tolist(), "C": cl.C.tolist(), "D": cl.D.tolist()}}
+
+
+def flatten_tracking(metrics: dict) -> dict:
+    """Summary keys from :func:`track_all` metrics (SI)."""
+    out = {}
+    for sc, m in metrics.items():
+        tag = "" if sc == "1" else f"_payload_x{sc}"
+        for k in ("peak_error", "rms_error", "final_error", "settling_time", "peak_torque", "linear_stable",
+                  "J2_linear", "peak_elastic"):
+            out[f"tracking{tag}_{k}"] = m[k]
+    out["tracking_stable_all_payloads"] = bool(all(m["linear_stable"] and m["final_error"] < 10 * ERROR_BAND
+                                                   for m in metrics.values()))
+    return out
+
+
+TRACKING_UNITS = {"peak_error": "m", "rms_error": "m", "final_error": "m",
+                  "settling_time": "s (last exit from the 1 mm band; null: not settled within the horizon)",
+                  "peak_torque": "N m (joint 1, joint 2)", "linear_stable": "", "J2_linear": "",
+                  "peak_elastic": "m"}
+
+
+def tracking_units(metrics: dict) -> dict:
+    out = {}
+    for sc in metrics:
+        tag = "" if sc == "1" else f"_payload_x{sc}"
+        for k, u in TRACKING_UNITS.items():
+            out[f"tracking{tag}_{k}"] = u
+    out["tracking_stable_all_payloads"] = "linearly stable and final tip error < 1 cm for payload x1, x1.5, x0.5"
+    return out

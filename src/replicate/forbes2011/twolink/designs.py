@@ -1,0 +1,434 @@
+"""The three MIMO SPR controller parameterizations of Forbes & Damaren 2011, Sec. 6, the
+generalized plant of eq. (4) for the linearized two-link arm, and their J2.
+
+* 6.1 diagonal-decoupled third-order controllers, eq. (8), with the Marquez-Damaren
+  numerator parameterization (SPR iff the denominators are Hurwitz and
+  ``k1 >= 0, k2 > -2 sqrt(k1 k3), k3 > 0``).
+* 6.2 ``G(s) = g(s) Z``, ``g`` the Ritz expansion of eq. (6), ``Z = Z^T > 0``.
+* 6.3 full-order ``Ac = A - B2 Kc``, ``Kc`` the LQR gain of (Q, R), ``Bc = Pc^-1 Kc^T`` with
+  ``Pc Ac + Ac^T Pc = -Qc`` (eq. 7 and eqs. 1a-1b).
+
+Every controller acts as ``u = -G y`` on the plant pre-wrapped with the proportional loop
+``u = -Kp rho_mu + u_G`` (Sec. 4: "prewrapped with position-based proportional control").
+
+Weights (Sec. 4, assumptions 1-4; the paper never prints them): ``w = [w_1; w_2]`` with
+joint disturbance torques ``sigma_tau w_1`` and sensor noise ``sigma_n w_2`` on
+``y = rho_mu' + sigma_n w_2``; ``z = [q_p rho_tip; q_v rho_tip'; r u]`` (mu = 1, the actual
+tip, Sec. 4). Then ``D12^T C1 = 0`` and ``D21 B1^T = 0`` hold by construction.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop, h2_norm, h2_norm_and_gradient
+
+__all__ = ["Weights", "generalized_plant", "chol2", "sym_from_entries", "ritz_siso", "ritz_mimo", "ritz_re",
+           "third_order_numerator", "third_order_ss", "decoupled_ss", "full_order_ss", "j2",
+           "DesignError"]
+
+
+class DesignError(ValueError):
+    """An invalid controller design (one line naming the problem)."""
+
+
+@dataclass(frozen=True)
+class Weights:
+    """Weights of eq. (4) (see module docstring).
+
+    sigma_tau : joint disturbance torque intensity [N m]
+    sigma_n : mu-tip rate sensor noise intensity [m/s]
+    q_p : tip position weight [1/m]; q_v : tip rate weight [s/m]; r : control weight [1/(N)]
+    """
+
+    sigma_tau: float
+    sigma_n: float
+    q_p: float
+    q_v: float
+    r: float
+
+    def __post_init__(self):
+        for k in ("sigma_tau", "sigma_n", "q_p", "q_v", "r"):
+            v = getattr(self, k)
+            if not (np.isfinite(v) and v > 0):
+                raise DesignError(f"weight '{k}' must be positive and finite, got {v}")
+
+
+def generalized_plant(lin: dict, W: Weights, Kp) -> GeneralizedPlant:
+    """Generalized plant of eq. (4) for the linearized arm with the Kp loop closed.
+
+    ``A = A_lin - B2 Kp C_mu_pos``; ``B1 = [sigma_tau Bw, 0]``; ``B2 = B``;
+    ``C1 = [q_p C_tip_pos; q_v C_tip_rate; 0]``, ``D12 = [0; 0; r I]``;
+    ``C2 = C_mu_rate``, ``D21 = [0, sigma_n I]``.
+    """
+    Kp = np.asarray(Kp, dtype=float)
+    A = lin["A"] - lin["B"] @ Kp @ lin["C_mu_pos"]
+    nx = A.shape[0]
+    B1 = np.hstack([W.sigma_tau * lin["Bw"], np.zeros((nx, 2))])
+    C1 = np.vstack([W.q_p * lin["C_tip_pos"], W.q_v * lin["C_tip_rate"], np.zeros((2, nx))])
+    D12 = np.vstack([np.zeros((4, 2)), W.r * np.eye(2)])
+    D21 = np.hstack([np.zeros((2, 2)), W.sigma_n * np.eye(2)])
+    return GeneralizedPlant(A=A, B1=B1, B2=lin["B"], C1=C1, C2=lin["C_mu_rate"], D12=D12, D21=D21)
+
+
+def chol2(l11, l21, l22) -> np.ndarray:
+    """Symmetric positive-definite 2x2 ``L L^T`` with ``L = [[e^l11, 0], [l21, e^l22]]``."""
+    L = np.array([[np.exp(l11), 0.0], [l21, np.exp(l22)]])
+    return L @ L.T
+
+
+def chol2_inverse(S) -> tuple:
+    """Inverse of :func:`chol2` (raises DesignError unless S is symmetric positive definite)."""
+    S = np.asarray(S, dtype=float)
+    if S.shape != (2, 2) or not np.allclose(S, S.T, rtol=0, atol=1e-12 * max(1.0, np.abs(S).max())):
+        raise DesignError(f"matrix must be symmetric 2x2, got {S.tolist()}")
+    if np.linalg.eigvalsh(S).min() <= 0:
+        raise DesignError(f"matrix must be positive definite, got eigenvalues {np.linalg.eigvalsh(S).tolist()}")
+    L = np.linalg.cholesky(S)
+    return float(np.log(L[0, 0])), float(L[1, 0]), float(np.log(L[1, 1]))
+
+
+def sym_from_entries(k11, k12, k22, name="Kp") -> np.ndarray:
+    """``[[k11, k12], [k12, k22]]``; DesignError unless positive definite."""
+    S = np.array([[k11, k12], [k12, k22]], dtype=float)
+    if not np.all(np.isfinite(S)) or k11 <= 0 or k11 * k22 - k12**2 <= 0:
+        raise DesignError(f"{name} = {S.tolist()} is not positive definite")
+    return S
+
+
+# ---------------------------------------------------------------- 6.2: Ritz g(s) Z
+
+def ritz_siso(a: float, h) -> tuple:
+    """State-space realization of eq. (6), ``g(s) = sum_n h_n (s - a)^(n-1) / (s + a)^n``.
+
+    States ``x_k' = -a x_k + v_{k-1}``, ``v_0 = y``, ``v_k = v_{k-1} - 2 a x_k`` and
+    ``g y = sum h_k v_k`` expressed in the states (``(s - a)/(s + a) = 1 - 2a/(s + a)``).
+
+    Returns ``(Ac, Bc, Cc)`` of order ``len(h)``.
+    """
+    h = np.atleast_1d(np.asarray(h, dtype=float))
+    n = h.size
+    if not (1 <= n <= 10):
+        raise DesignError(f"Ritz order n must be in 1..10, got {n}")
+    if not (np.isfinite(a) and a > 0):
+        raise DesignError(f"Ritz pole a must be positive, got {a}")
+    # v_k = x_1 - 2a (x_2 + ... + x_k) for k >= 1 (1-based), as rows over the states
+    V = np.zeros((n, n))
+    for k in range(n):
+        V[k, 0] = 1.0
+        V[k, 1:k + 1] = -2.0 * a
+    Ac = -a * np.eye(n)
+    Bc = np.zeros((n, 1))
+    Bc[0, 0] = 1.0
+    for k in range(1, n):
+        Ac[k] += V[k - 1]
+    Cc = (h @ V)[None, :]
+    return Ac, Bc, Cc
+
+
+def ritz_re(a: float, h, omega) -> np.ndarray:
+    """Re g(j omega) of eq. (6) at ``omega`` [rad/s] (closed form, linear in h)."""
+    return ritz_re_basis(a, np.atleast_1d(h).size, omega) @ np.atleast_1d(np.asarray(h, dtype=float))
+
+
+def ritz_re_basis(a: float, n: int, omega) -> np.ndarray:
+    """Matrix ``R`` with ``Re g(j omega_i) = R[i] . h`` (the linear SPR constraints of Sec. 5.2)."""
+    s = 1j * np.asarray(omega, dtype=float)
+    allpass = (s - a) / (s + a)  # |allpass| = 1: no overflow at any omega
+    return np.stack([(allpass**k / (s + a)).real for k in range(n)], axis=1)
+
+
+def ritz_mimo(a: float, h, Z) -> tuple:
+    """``G(s) = g(s) Z`` (Sec. 6.2): ``Ac = Ac_g (x) I_2``, ``Bc = Bc_g (x) Z``, ``Cc = Cc_g (x) I_2``."""
+    Ag, Bg, Cg = ritz_siso(a, h)
+    Z = np.asarray(Z, dtype=float)
+    if Z.shape != (2, 2) or np.linalg.eigvalsh(0.5 * (Z + Z.T)).min() <= 0 or not np.allclose(Z, Z.T):
+        raise DesignError(f"Z must be symmetric positive definite, got {Z.tolist()}")
+    I2 = np.eye(2)
+    return np.kron(Ag, I2), np.kron(Bg, Z), np.kron(Cg, I2)
+
+
+# ---------------------------------------------------------------- 6.1: decoupled third order
+
+def third_order_numerator(a, b, c, k1, k2, k3) -> np.ndarray:
+    """Numerator ``[n2, n1, n0]`` of eq. (5) (Marquez-Damaren parameterization, Sec. 5.1).
+
+    ``n2 = (b c k1 + c k2 + a k3) / (a b c - c^2)``, ``n1 = (c^2 k1 + a c k2 + a^2 k3) /
+    (a b c - c^2)``, ``n0 = k3 / c``; then ``Re{N(jw) D(-jw)} = k1 w^4 + k2 w^2 + k3``.
+    Raises DesignError for a non-Hurwitz denominator or k's outside the SPR set.
+    """
+    if not (a > 0 and b > 0 and c > 0 and a * b > c):
+        raise DesignError(f"denominator s^3 + {a:g} s^2 + {b:g} s + {c:g} is not Hurwitz")
+    if not (k1 >= 0 and k3 > 0 and k2 > -2.0 * np.sqrt(k1 * k3)):
+        raise DesignError(f"(k1, k2, k3) = ({k1:g}, {k2:g}, {k3:g}) violate k1 >= 0, k2 > -2 sqrt(k1 k3), k3 > 0")
+    den = a * b * c - c**2
+    return np.array([(b * c * k1 + c * k2 + a * k3) / den, (c**2 * k1 + a * c * k2 + a**2 * k3) / den, k3 / c])
+
+
+def third_order_ss(a, b, c, k1, k2, k3) -> tuple:
+    """Controllable canonical realization of eq. (5)."""
+    n2, n1, n0 = third_order_numerator(a, b, c, k1, k2, k3)
+    Ac = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-c, -b, -a]])
+    Bc = np.array([[0.0], [0.0], [1.0]])
+    Cc = np.array([[n0, n1, n2]])
+    return Ac, Bc, Cc
+
+
+def decoupled_ss(p1, p2) -> tuple:
+    """Block-diagonal eq. (8) from ``p_i = (a, b, c, k1, k2, k3)`` of channel i."""
+    A1, B1, C1 = third_order_ss(*p1)
+    A2, B2, C2 = third_order_ss(*p2)
+    Z3 = np.zeros((3, 3))
+    return (np.block([[A1, Z3], [Z3, A2]]), np.block([[B1, np.zeros((3, 1))], [np.zeros((3, 1)), B2]]),
+            np.block([[C1, np.zeros((1, 3))], [np.zeros((1, 3)), C2]]))
+
+
+# ---------------------------------------------------------------- 6.3: full order (KYP)
+
+def care(A, B, Q, R) -> np.ndarray:
+    """Stabilizing solution X of ``A^T X + X A - X B R^-1 B^T X + Q = 0`` from the ordered
+    Schur form of the Hamiltonian (Laub 1979). Faster than SciPy's generalized-eigenvalue
+    solver on these plants, whose undamped modes make SciPy perturb the pencil (and warn);
+    cross-checked against ``scipy.linalg.solve_continuous_are`` in the tests.
+    """
+    from scipy.linalg import schur
+
+    n = A.shape[0]
+    G = B @ np.linalg.solve(R, B.T)
+    H = np.block([[A, -G], [-Q, -A.T]])
+    T, U, sdim = schur(H, sort="lhp")
+    if sdim != n:
+        raise DesignError(f"Riccati equation has no stabilizing solution ({sdim} stable Hamiltonian eigenvalues of {2 * n})")
+    X = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
+    X = 0.5 * (X + X.T)
+    # one Newton-Kleinman refinement (a Lyapunov solve) removes the Schur vectors' rounding
+    from scipy.linalg import solve_continuous_lyapunov
+
+    K = np.linalg.solve(R, B.T @ X)
+    Acl = A - B @ K
+    X = solve_continuous_lyapunov(Acl.T, -(Q + K.T @ R @ K))
+    return 0.5 * (X + X.T)
+
+
+def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
+    """Full-order SPR controller of eq. (7) (Secs. 5.3, 6.3).
+
+    ``Kc = R^-1 B2^T X`` (LQR, ``A^T X + X A - X B2 R^-1 B2^T X + Q = 0``), ``Ac = A - B2 Kc``,
+    ``Pc Ac + Ac^T Pc = -Qc`` (eq. 1a), ``Bc = Pc^-1 Kc^T`` (eq. 1b), ``Cc = Kc``.
+    """
+    from scipy.linalg import solve_continuous_lyapunov
+
+    q_diag, r_diag, qc_diag = (np.asarray(v, dtype=float) for v in (q_diag, r_diag, qc_diag))
+    for name, v in (("diag(Q)", q_diag), ("diag(R)", r_diag), ("diag(Qc)", qc_diag)):
+        if not np.all(np.isfinite(v)) or np.any(v <= 0):
+            raise DesignError(f"{name} must be positive, got min {v.min():g}")
+    R = np.diag(r_diag)
+    X = care(A, B2, np.diag(q_diag), R)
+    Kc = np.linalg.solve(R, B2.T @ X)
+    Ac = A - B2 @ Kc
+    Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc_diag))
+    Pc = 0.5 * (Pc + Pc.T)
+    Bc = np.linalg.solve(Pc, Kc.T)
+    return Ac, Bc, Kc
+
+
+# ---------------------------------------------------------------- J2
+
+def j2(P: GeneralizedPlant, Ac, Bc, Cc) -> float:
+    """Closed-loop H2 norm ``J2 = sqrt(tr B_zw^T P B_zw)`` (Sec. 4); inf if unstable."""
+    cl = closed_loop(P, Ac, Bc, Cc)
+    try:
+        return h2_norm(cl.A, cl.B, cl.C)
+    except UnstableError:
+        return float("inf")
+
+
+def j2_and_grad_matrices(P: GeneralizedPlant, Ac, Bc, Cc):
+    """J2 and its gradient with respect to the closed-loop matrices (adjoint Lyapunov)."""
+    cl = closed_loop(P, Ac, Bc, Cc)
+    return h2_norm_and_gradient(cl.A, cl.B, cl.C), cl
+
+
+# ---------------------------------------------------------------- optimization parameterizations
+# Each returns build(x) -> (GeneralizedPlant, Ac, Bc, Cc) on an unconstrained x that covers
+# exactly the paper's open feasible set (so SLSQP needs no constraints beyond Sec. 5.2's
+# frequency-domain SPR constraints).
+
+def kp_from_x(x3) -> np.ndarray:
+    """Kp = L L^T from log-Cholesky coordinates (Kp = Kp^T > 0, Sec. 4)."""
+    return chol2(*x3)
+
+
+def z_from_x(x2) -> np.ndarray:
+    """Z = L L^T with det Z = 1 (the normalization of Sec. 6.2's scale redundancy g Z = (c g)(Z / c):
+    the gain lives in h)."""
+    return chol2(x2[0], x2[1], -x2[0])
+
+
+def hurwitz_cubic(x3) -> tuple:
+    """Every Hurwitz ``s^3 + a s^2 + b s + c`` as ``(s + p)(s^2 + beta s + gamma)``, p, beta, gamma > 0."""
+    p, beta, gamma = np.exp(x3)
+    return p + beta, p * beta + gamma, p * gamma
+
+
+def spr_ks(x3) -> tuple:
+    """Every (k1 > 0, k2 > -2 sqrt(k1 k3), k3 > 0): k1 = e^x0, k3 = e^x2, k2 = 2 sqrt(k1 k3)(e^x1 - 1)."""
+    k1, k3 = np.exp(x3[0]), np.exp(x3[2])
+    return k1, 2.0 * np.sqrt(k1 * k3) * (np.exp(x3[1]) - 1.0), k3
+
+
+def decoupled_params(x) -> tuple:
+    """``((a, b, c, k1, k2, k3) for channel 1, same for channel 2, Kp)`` from x (15 entries)."""
+    p1 = hurwitz_cubic(x[0:3]) + spr_ks(x[3:6])
+    p2 = hurwitz_cubic(x[6:9]) + spr_ks(x[9:12])
+    return p1, p2, kp_from_x(x[12:15])
+
+
+def decoupled_build(lin, W):
+    def build(x):
+        p1, p2, Kp = decoupled_params(x)
+        return (generalized_plant(lin, W, Kp),) + decoupled_ss(p1, p2)
+    return build
+
+
+def decoupled_x_from(p1, p2, Kp) -> np.ndarray:
+    """Inverse map (a, b, c, k1, k2, k3) -> x for a starting design (needs a real root of the cubic)."""
+    out = []
+    for a, b, c, k1, k2, k3 in (p1, p2):
+        r = np.roots([1.0, a, b, c])
+        p = float(np.real(r[np.argmin(np.abs(r.imag))]))
+        p = -p
+        beta, gamma = a - p, c / p
+        out += [np.log(p), np.log(beta), np.log(gamma), np.log(k1), np.log(1.0 + k2 / (2.0 * np.sqrt(k1 * k3))),
+                np.log(k3)]
+    return np.array(out + list(chol2_inverse(Kp)))
+
+
+def ks_from_numerator(a, b, c, n2, n1, n0) -> tuple:
+    """(k1, k2, k3) of a given numerator: k1 = a n2 - n1, k2 = b n1 - a n0 - c n2, k3 = c n0."""
+    return a * n2 - n1, b * n1 - a * n0 - c * n2, c * n0
+
+
+def ritz_params(x, n) -> tuple:
+    """``(a, h, Z, Kp)`` from x = [log a, h/H_SCALE (n), Z (2, det Z = 1), Kp (3)]."""
+    return float(np.exp(x[0])), np.asarray(x[1:1 + n]) * H_SCALE, z_from_x(x[1 + n:3 + n]), kp_from_x(x[3 + n:6 + n])
+
+
+#: scale of the Ritz coefficients in the optimizer's coordinates
+H_SCALE = 100.0
+
+
+def ritz_build(lin, W, n):
+    def build(x):
+        a, h, Z, Kp = ritz_params(x, n)
+        return (generalized_plant(lin, W, Kp),) + ritz_mimo(a, h, Z)
+    return build
+
+
+def ritz_fixed_build(lin, W, a, h):
+    """J2 at printed (a, h) (Table 4) over the unprinted Z (3, full: no redundancy once h is fixed) and Kp (3)."""
+    def build(x):
+        return (generalized_plant(lin, W, kp_from_x(x[3:6])),) + ritz_mimo(a, h, chol2(*x[:3]))
+    return build
+
+
+#: strictness margin of the SPR constraint, Re g(j w) >= EPS_SPR a / (w^2 + a^2) [same unit as h]:
+#: keeps condition 3 of Definition 1 (w^2 Re g -> >= EPS_SPR a > 0) and a strict inequality
+EPS_SPR = 1e-3
+
+
+def spr_margin(a, omega, eps=EPS_SPR):
+    w = np.minimum(np.asarray(omega, dtype=float) / a, 1e150)
+    return (eps / a) / (w**2 + 1.0)
+
+
+def ritz_spr_constraint(n, omega, eps=EPS_SPR):
+    """SciPy 'ineq' dict: Re g(j omega_i) - eps a/(omega_i^2 + a^2) >= 0 on the grid (Sec. 5.2),
+    with its Jacobian."""
+    omega = np.asarray(omega, dtype=float)
+    if omega.size == 0:
+        raise DesignError("the SPR frequency grid is empty")
+
+    def g_minus_margin(a, h):
+        return ritz_re_basis(a, n, omega) @ h - spr_margin(a, omega, eps)
+
+    def fun(x):
+        return g_minus_margin(np.exp(x[0]), np.asarray(x[1:1 + n]) * H_SCALE)
+
+    def jac(x):
+        a = np.exp(x[0])
+        h = np.asarray(x[1:1 + n]) * H_SCALE
+        J = np.zeros((omega.size, x.size))
+        J[:, 1:1 + n] = ritz_re_basis(a, n, omega) * H_SCALE
+        da = 1e-7 * a
+        J[:, 0] = (g_minus_margin(a + da, h) - g_minus_margin(a, h)) / da * a
+        return J
+
+    return {"type": "ineq", "fun": fun, "jac": jac}
+
+
+def full_order_params(x, nx) -> tuple:
+    """``(diag Q (nx), diag R (2), diag Qc (nx), Kp)`` from x = log-diagonals and Kp's log-Cholesky."""
+    return (np.exp(x[:nx]), np.exp(x[nx:nx + 2]), np.exp(x[nx + 2:2 * nx + 2]), kp_from_x(x[2 * nx + 2:2 * nx + 5]))
+
+
+def full_order_build(lin, W):
+    nx = lin["A"].shape[0]
+
+    def build(x):
+        q, r, qc, Kp = full_order_params(x, nx)
+        P = generalized_plant(lin, W, Kp)
+        return (P,) + full_order_ss(P.A, P.B2, q, r, qc)
+    return build
+
+
+def full_order_partial_grad(lin, W):
+    """Analytic dJ2/d(log diag Q, log diag R, log diag Qc) of the full-order parameterization by
+    adjoint Lyapunov equations through eqs. (1a)-(1b) and the LQR Riccati equation
+    (Kp's three entries are left to forward differences).
+
+    With the closed-loop gradients G_A, G_B, G_C (core.h2): G_Kc = -B2^T (G_A12 + G_A22)
+    - D12^T G_C2 and G_Bc = G_A21 C2^T + G_B2 D21^T; through Bc = Pc^-1 Kc^T:
+    G_Pc = -sym(Pc^-1 G_Bc Bc^T), G_Kc += G_Bc^T Pc^-1; through Pc Ac + Ac^T Pc = -Qc:
+    Ac L + L Ac^T = G_Pc, dJ/dQc = -L, G_Kc += 2 B2^T Pc L; through Kc = R^-1 B2^T X and the
+    Riccati equation: Ac M + M Ac^T = sym(B2 R^-1 G_Kc), dJ/dQ = -M,
+    dJ/dR = -R^-1 G_Kc Kc^T - Kc M Kc^T (diagonals).
+    """
+    from scipy.linalg import solve_continuous_lyapunov
+
+    nx = lin["A"].shape[0]
+
+    def pg(x, cl, gA, gB, gC):
+        q, r, qc, Kp = full_order_params(x, nx)
+        P = generalized_plant(lin, W, Kp)
+        B2 = P.B2
+        R = np.diag(r)
+        X = care(P.A, B2, np.diag(q), R)
+        Kc = np.linalg.solve(R, B2.T @ X)
+        Ac = P.A - B2 @ Kc
+        Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))
+        Pc = 0.5 * (Pc + Pc.T)
+        Bc = np.linalg.solve(Pc, Kc.T)
+        n = nx
+        GA12, GA21, GA22 = gA[:n, n:], gA[n:, :n], gA[n:, n:]
+        GB2 = gB[n:, :]
+        GC2 = gC[:, n:]
+        G_Kc = -B2.T @ (GA12 + GA22) - P.D12.T @ GC2
+        G_Bc = GA21 @ P.C2.T + GB2 @ P.D21.T
+        Pci = np.linalg.inv(Pc)
+        G_Pc = -Pci @ G_Bc @ Bc.T
+        G_Pc = 0.5 * (G_Pc + G_Pc.T)
+        G_Kc = G_Kc + G_Bc.T @ Pci
+        Lam = solve_continuous_lyapunov(Ac, G_Pc)
+        g_qc = -np.diag(Lam)
+        G_Kc = G_Kc + 2.0 * B2.T @ Pc @ Lam
+        GX = B2 @ np.linalg.solve(R, G_Kc)
+        GX = 0.5 * (GX + GX.T)
+        Mm = solve_continuous_lyapunov(Ac, GX)
+        g_q = -np.diag(Mm)
+        g_r = np.diag(-np.linalg.solve(R, G_Kc @ Kc.T) - Kc @ Mm @ Kc.T)
+        idx = np.arange(2 * nx + 2)
+        return idx, np.concatenate([q * g_q, r * g_r, qc * g_qc])
+
+    return pg

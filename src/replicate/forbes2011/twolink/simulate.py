@@ -1,0 +1,175 @@
+"""Nonlinear tracking of the quintic slew (eq. 3) by feedforward + Kp + SPR feedback
+(Forbes & Damaren 2011, Sec. 3.1), integrated with ``scipy.integrate.solve_ivp``.
+
+Control law (Sec. 3.1)::
+
+    tau    = tau_ff + tau_fb
+    tau_ff = M_thth(theta_d, 0) theta_d'' - f_non,theta(theta_d, 0, theta_d', 0)
+    tau_fb = -J_theta^T [Kp (rho_mu - rho_d) + G (rho_mu' - rho_d')]
+
+with ``rho_mu = mu rho_{mu=1} + (1 - mu) F_r(theta)`` (the approximation of Sec. 3.1),
+``rho_mu' = J_theta theta' + mu J_e q_e'`` (eq. 2), ``rho_d = F_r(theta_d)`` and ``G`` the
+SPR controller ``x_c' = Ac x_c + Bc (rho_mu' - rho_d')``, output ``Cc x_c``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from replicate.forbes2011.twolink import model as mdl
+
+__all__ = ["quintic", "Controller", "simulate", "SimResult", "energy_drift", "rigid_coefficients", "feedforward"]
+
+
+def quintic(t, ta: float, tb: float, theta_a, theta_b):
+    """Desired joint trajectory of eq. (3) and its first two derivatives [rad, rad/s, rad/s^2]."""
+    T = tb - ta
+    s = np.clip((np.asarray(t, dtype=float) - ta) / T, 0.0, 1.0)
+    p = 10 * s**3 - 15 * s**4 + 6 * s**5
+    dp = (30 * s**2 - 60 * s**3 + 30 * s**4) / T
+    ddp = (60 * s - 180 * s**2 + 120 * s**3) / T**2
+    d = np.asarray(theta_b, dtype=float) - np.asarray(theta_a, dtype=float)
+    return np.asarray(theta_a, dtype=float) + np.multiply.outer(p, d), np.multiply.outer(dp, d), np.multiply.outer(ddp, d)
+
+
+@dataclass(frozen=True)
+class Controller:
+    """Kp [N/m] and the SPR controller (Ac, Bc, Cc) in ``u = -Kp rho_mu - Cc x_c``."""
+
+    Kp: np.ndarray
+    Ac: np.ndarray
+    Bc: np.ndarray
+    Cc: np.ndarray
+
+
+@dataclass(frozen=True)
+class SimResult:
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    xc: np.ndarray
+    tau: np.ndarray
+    tau_ff: np.ndarray
+    rho: np.ndarray
+    rho_dot: np.ndarray
+    rho_d: np.ndarray
+    rho_d_dot: np.ndarray
+    rho_mu: np.ndarray
+    theta_d: np.ndarray
+    nfev: int
+    success: bool
+    message: str
+
+
+def _rigid_jacobian(arm, th):
+    t1, t12 = th[0], th[0] + th[1]
+    return np.array([[-arm.L1 * np.sin(t1) - arm.L2 * np.sin(t12), -arm.L2 * np.sin(t12)],
+                     [arm.L1 * np.cos(t1) + arm.L2 * np.cos(t12), arm.L2 * np.cos(t12)]])
+
+
+def rigid_coefficients(arm):
+    """``(alpha, beta, delta)`` of the rigid (q_e = 0) joint inertia
+    ``M_thth = [[alpha + 2 beta cos th2, delta + beta cos th2], [delta + beta cos th2, delta]]``
+    [kg m^2], read off the flexible model's mass matrix at th2 = pi/2 and 0."""
+    q = np.zeros(arm.nq)
+    q[1] = np.pi / 2
+    Mh = mdl.mass_matrix(arm, q)
+    q[1] = 0.0
+    M0 = mdl.mass_matrix(arm, q)
+    return float(Mh[0, 0]), float(0.5 * (M0[0, 0] - Mh[0, 0])), float(Mh[1, 1])
+
+
+def feedforward(coef, thd, thd_dot, thd_ddot):
+    """Rigid inverse dynamics tau_ff = M_thth(theta_d, 0) theta_d'' - f_non,theta (Sec. 3.1) [N m],
+    with ``f_non,theta = beta sin th2 [2 th1' th2' + th2'^2, -th1'^2]``."""
+    al, be, de = coef
+    c2, s2 = np.cos(thd[1]), np.sin(thd[1])
+    M = np.array([[al + 2 * be * c2, de + be * c2], [de + be * c2, de]])
+    f = be * s2 * np.array([2 * thd_dot[0] * thd_dot[1] + thd_dot[1] ** 2, -thd_dot[0] ** 2])
+    return M @ thd_ddot - f
+
+
+def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, tb: float, horizon: float,
+             method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8, n_out: int = 601,
+             feedback: bool = True, jac=None) -> SimResult:
+    """Integrate the closed loop from rest at theta_a (q_e = 0, x_c = 0) over [0, horizon] [s]."""
+    from scipy.integrate import solve_ivp
+
+    nq, nc = arm.nq, ctrl.Ac.shape[0]
+    Kp, Ac, Bc, Cc = (np.asarray(v, dtype=float) for v in (ctrl.Kp, ctrl.Ac, ctrl.Bc, ctrl.Cc))
+
+    fast = mdl.FastDynamics(arm)
+    coef = rigid_coefficients(arm)
+    tha, thb = np.asarray(theta_a, dtype=float), np.asarray(theta_b, dtype=float)
+
+    dth = thb - tha
+    T = tb - ta
+
+    def parts(t, X):
+        q, qd, xc = X[:nq], X[nq:2 * nq], X[2 * nq:]
+        s = min(max((t - ta) / T, 0.0), 1.0)  # scalar eq. (3): quintic() without array overhead
+        thd = tha + (10 * s**3 - 15 * s**4 + 6 * s**5) * dth
+        thd_dot = ((30 * s**2 - 60 * s**3 + 30 * s**4) / T) * dth
+        thd_ddot = ((60 * s - 180 * s**2 + 120 * s**3) / T**2) * dth
+        M, f = fast.mass_and_fnon(q, qd)
+        rho, Jtip = fast.tip_and_jacobian(q)
+        Jt, Je = Jtip[:, :2], Jtip[:, 2:]
+        rho_mu = mu * rho + (1 - mu) * mdl.forward_rigid(arm, q[:2])
+        rho_mu_dot = Jt @ qd[:2] + mu * Je @ qd[2:]
+        rho_d = mdl.forward_rigid(arm, thd)
+        rho_d_dot = _rigid_jacobian(arm, thd) @ thd_dot
+        tau_ff = feedforward(coef, thd, thd_dot, thd_ddot)
+        if feedback:
+            tau_fb = -Jt.T @ (Kp @ (rho_mu - rho_d) + Cc @ xc)
+        else:
+            tau_fb = np.zeros(2)
+        tau = tau_ff + tau_fb
+        y = rho_mu_dot - rho_d_dot
+        return M, f, q, qd, xc, tau, tau_ff, y, rho, Jtip @ qd, rho_d, rho_d_dot, rho_mu, thd
+
+    def rhs(t, X):
+        M, f, q, qd, xc, tau, _, y, *_ = parts(t, X)
+        F = f - arm.K @ q
+        F[:2] += tau
+        qdd = np.linalg.solve(M, F)
+        return np.concatenate([qd, qdd, Ac @ xc + Bc @ y])
+
+    X0 = np.zeros(2 * nq + nc)
+    X0[:2] = theta_a
+    t_eval = np.linspace(0.0, horizon, n_out)
+    if jac is None or method in ("RK45", "RK23", "DOP853"):
+        kw = {}
+    else:
+        J_const = np.asarray(jac, dtype=float)
+        kw = {"jac": lambda t, X: J_const}
+    sol = solve_ivp(rhs, (0.0, horizon), X0, method=method, t_eval=t_eval, rtol=rtol, atol=atol, **kw)
+    n = sol.t.size
+    keys = ("tau", "tau_ff", "rho", "rho_dot", "rho_d", "rho_d_dot", "rho_mu", "theta_d")
+    out = {k: np.zeros((n, 2)) for k in keys}
+    for i in range(n):
+        _, _, _, _, _, tau, tau_ff, _, rho, rho_dot, rho_d, rho_d_dot, rho_mu, thd = parts(sol.t[i], sol.y[:, i])
+        for k, v in zip(keys, (tau, tau_ff, rho, rho_dot, rho_d, rho_d_dot, rho_mu, thd)):
+            out[k][i] = v
+    Y = sol.y.T
+    return SimResult(t=sol.t, q=Y[:, :nq], qd=Y[:, nq:2 * nq], xc=Y[:, 2 * nq:], nfev=int(sol.nfev),
+                     success=bool(sol.success) and n == n_out, message=str(sol.message), **out)
+
+
+def energy_drift(arm, q0, qd0, horizon: float, *, method="LSODA", rtol=1e-6, atol=1e-8, n_out=201):
+    """Unforced, undamped motion from (q0, qd0): time, total energy T + V [J] and nfev."""
+    from scipy.integrate import solve_ivp
+
+    nq = arm.nq
+    fast = mdl.FastDynamics(arm)
+    K = arm.K
+
+    def rhs(t, X):
+        q, qd = X[:nq], X[nq:]
+        M, f = fast.mass_and_fnon(q, qd)
+        return np.concatenate([qd, np.linalg.solve(M, f - K @ q)])
+
+    sol = solve_ivp(rhs, (0.0, horizon), np.concatenate([q0, qd0]), method=method, rtol=rtol, atol=atol,
+                    t_eval=np.linspace(0.0, horizon, n_out))
+    E = np.array([mdl.kinetic_energy(arm, y[:nq], y[nq:]) + mdl.potential_energy(arm, y[:nq]) for y in sol.y.T])
+    return sol.t, E, int(sol.nfev), bool(sol.success)

@@ -1,0 +1,197 @@
+"""Result ``table4``: the variable-order MIMO SPR controllers ``G(s) = g(s) Z`` of
+Forbes & Damaren 2011, Sec. 6.2, n = 1..5 (Table 4), their J2, SPR certificates and the
+nonlinear tracking of the n = 5 design (Fig. 12).
+
+* ``J2_at_published``: J2 of the printed (a, h_n) with the unprinted Z (full, 3 entries: no
+  scale redundancy once h is fixed) and Kp re-optimized (multi-start SLSQP). Row n = 1 is the
+  calibration target of the weight scale (kind: calibrated); rows 2-5 are predictions.
+* ``J2_optimized``: our re-optimization (a, h_1..h_n, Z, Kp) with the frequency-domain SPR
+  constraint Re g(j omega) >= 0 on the grid of ``twolink.yaml``, warm-started n -> n+1 with
+  h_{n+1} = 1e-14 as in Sec. 5.2, and a second start from the printed row; the lower is kept.
+  Normalization of the redundancy g Z = (c g)(Z / c): det Z = 1 (the gain lives in h), so
+  our h_n are comparable with the printed ones only after rescaling the printed h by
+  sqrt(det Z) of their best Z (``h_published_normalized``).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.result import ComputeError, Result
+from replicate.forbes2011.twolink import common
+from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink.optimize import minimize_j2
+
+__all__ = ["compute", "j2_at_published", "reoptimize", "INNER_STARTS"]
+
+#: starting (Z, Kp) of the multi-start over the unprinted Z and Kp: Z = z I, Kp = k I
+INNER_STARTS = ((0.4, 80.0), (0.25, 3000.0), (0.1, 300.0))
+#: dense grid on which the exchange method looks for SPR violations between the optimizer's points
+DENSE = np.logspace(-4, 8, 2401)
+MAX_EXCHANGE = 6
+_BOUNDS6 = [(-12.0, 12.0), (-1e3, 1e3), (-12.0, 12.0)] * 2
+
+
+def j2_at_published(lin, W, a, h, extra_starts=()):
+    """Best J2 over (Z, Kp) for printed (a, h); returns (OptResult, Z, Kp)."""
+    best = None
+    starts = [np.array([np.log(np.sqrt(z)), 0.0, np.log(np.sqrt(z)), np.log(np.sqrt(k)), 0.0, np.log(np.sqrt(k))])
+              for z, k in INNER_STARTS] + [np.asarray(x) for x in extra_starts]
+    for x0 in starts:
+        try:
+            r = minimize_j2(dz.ritz_fixed_build(lin, W, a, h), x0, bounds=_BOUNDS6)
+        except dz.DesignError:
+            continue
+        if r.success and (best is None or r.J2 < best.J2):
+            best = r
+    if best is None:
+        raise ComputeError(f"no start stabilizes the printed Table 4 design n = {len(h)} (a = {a})")
+    return best, dz.chol2(*best.x[:3]), dz.chol2(*best.x[3:6])
+
+
+def _normalized_x(a, h, Z, Kp):
+    """Optimizer coordinates of a design with Z rescaled to det Z = 1."""
+    c = np.sqrt(np.linalg.det(Z))
+    l11, l21, l22 = dz.chol2_inverse(Z / c)
+    return np.concatenate([[np.log(a)], np.asarray(h) * c / dz.H_SCALE, [l11, l21], dz.chol2_inverse(Kp)])
+
+
+def _violations(a, h):
+    """Frequencies where Re g - margin/2 < 0: every local minimum of the dense sweep, refined
+    by a bounded scalar minimization in log omega between its neighbours."""
+    from scipy.optimize import minimize_scalar
+
+    def f(lw):
+        w = np.atleast_1d(10.0 ** np.asarray(lw))
+        return dz.ritz_re(a, h, w) - 0.5 * dz.spr_margin(a, w)
+
+    lw = np.log10(DENSE)
+    fv = f(lw)
+    bad = []
+    for i in range(DENSE.size):
+        lo, hi = max(i - 1, 0), min(i + 1, DENSE.size - 1)
+        if fv[i] <= fv[lo] and fv[i] <= fv[hi]:
+            if lo < i < hi:
+                r = minimize_scalar(lambda x: float(f(x)[0]), bounds=(lw[lo], lw[hi]), method="bounded",
+                                    options={"xatol": 1e-6})
+                x, v = r.x, r.fun
+            else:
+                x, v = lw[i], fv[i]
+            if v < 0:
+                bad.append(10.0 ** x)
+    return np.array(bad)
+
+
+def spr_exchange(build, x0, n, grid):
+    """SLSQP on the SPR grid, then the exchange method: frequencies where the dense sweep finds
+    Re g below the margin are added to the constraint grid and the problem is re-solved from
+    the last point, until none is left (at most MAX_EXCHANGE rounds)."""
+    grid = np.sort(np.asarray(grid, dtype=float))
+    r = None
+    for k in range(MAX_EXCHANGE + 1):
+        r = minimize_j2(build, x0 if r is None else r.x, constraints=[dz.ritz_spr_constraint(n, grid)])
+        a, h, _, _ = dz.ritz_params(r.x, n)
+        bad = _violations(a, h)
+        if bad.size == 0:
+            return r, grid, k
+        grid = np.unique(np.concatenate([grid, bad, bad * 0.99, bad * 1.01]))
+    return r, grid, -1
+
+
+def reoptimize(S, published_designs):
+    """Ritz chain n = 1..5 with the SPR constraint; returns list of dicts per n."""
+    out = []
+    x_prev = None
+    for i, (row, (_, Zp, Kpp)) in enumerate(zip(S.P.table4, published_designs)):
+        n = row["n"]
+        starts = [("published row", _normalized_x(row["a"], row["h"], Zp, Kpp))]
+        if x_prev is not None:
+            starts.insert(0, ("warm start n-1", np.concatenate([x_prev[:n], [1e-14 / dz.H_SCALE], x_prev[n:]])))
+        best, how = None, None
+        for label, x0 in starts:
+            try:
+                r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid)
+            except dz.DesignError:
+                continue
+            a, h, _, _ = dz.ritz_params(r.x, n)
+            feasible = rounds >= 0
+            if r.success and feasible and (best is None or r.J2 < best.J2):
+                best, how = r, label
+        if best is None:
+            raise ComputeError(f"Ritz re-optimization n = {n} did not converge from any start")
+        a, h, Z, Kp = dz.ritz_params(best.x, n)
+        out.append({"n": n, "x": best.x, "a": a, "h": h, "Z": Z, "Kp": Kp, "J2": best.J2, "start": how,
+                    "nit": best.nit, "nfev": best.nfev, "message": best.message})
+        x_prev = best.x
+    return out
+
+
+def compute(options, data_dir) -> Result:
+    S = common.setup(data_dir, options)
+    lin, W = S.lin, S.W
+    # --- J2 at the printed (a, h) ---
+    pub, prev = [], None
+    for row in S.P.table4:
+        r, Z, Kp = j2_at_published(lin, W, row["a"], row["h"], extra_starts=[prev] if prev is not None else ())
+        pub.append((r, Z, Kp))
+        prev = r.x
+    J2_pub = [r.J2 for r, _, _ in pub]
+    printed_spr = [bool(np.min(dz.ritz_re(row["a"], row["h"], np.logspace(-4, 8, 2401))) > 0) for row in S.P.table4]
+    # --- re-optimization ---
+    opt = reoptimize(S, pub)
+    # --- certificates, systems, frequency data ---
+    designs, designs_opt, certs, certs_pub, freq = [], [], [], [], {}
+    for row, (r, Z, Kp) in zip(S.P.table4, pub):
+        Ac, Bc, Cc = dz.ritz_mimo(row["a"], row["h"], Z)
+        Pg = S.plant(Kp)
+        designs.append(common.systems_entry(Pg, Kp, Ac, Bc, Cc))
+        certs_pub.append(common.certify(Ac, Bc, Cc, Pg))
+    for d in opt:
+        Ac, Bc, Cc = dz.ritz_mimo(d["a"], d["h"], d["Z"])
+        Pg = S.plant(d["Kp"])
+        designs_opt.append(common.systems_entry(Pg, d["Kp"], Ac, Bc, Cc))
+        certs.append(common.certify(Ac, Bc, Cc, Pg))
+        fd = common.frequency_data(Ac, Bc, Cc)
+        freq[d["n"]] = fd
+    # --- nonlinear tracking of the n = 5 design ---
+    d5 = opt[-1]
+    Ac, Bc, Cc = dz.ritz_mimo(d5["a"], d5["h"], d5["Z"])
+    series, metrics = common.track_all(S, d5["Kp"], Ac, Bc, Cc)
+    J2_opt = [d["J2"] for d in opt]
+    printed = [row["J2"] for row in S.P.table4]
+    values = {
+        "J2_at_published": J2_pub,
+        "J2_optimized": J2_opt,
+        "J2_printed": printed,
+        "spr_certified": [c["spr_certified"] for c in certs],
+        "spr_certified_at_published": [c["spr_certified"] for c in certs_pub],
+        "printed_g_is_spr": printed_spr,
+        "closed_loop_stable": [c["closed_loop_stable"] for c in certs],
+        "kyp_status": [c["kyp_status"] for c in certs],
+        "min_hermitian_part": [c["min_hermitian_part"] for c in certs],
+        "J2_optimized_nonincreasing": bool(all(b <= a * (1 + 1e-9) for a, b in zip(J2_opt, J2_opt[1:]))),
+        "J2_at_published_decreasing": bool(all(b < a for a, b in zip(J2_pub, J2_pub[1:]))),
+        "J2_optimized_le_at_published": [bool(o <= p * (1 + 1e-9)) for o, p in zip(J2_opt, J2_pub)],
+        "J2_at_published_over_printed": [j / p for j, p in zip(J2_pub, printed)],
+        "a_optimized": [d["a"] for d in opt],
+        "h_optimized": [d["h"].tolist() for d in opt],
+        "Z_optimized": [d["Z"].tolist() for d in opt],
+        "Kp_optimized": [d["Kp"].tolist() for d in opt],
+        "Z_at_published": [Z.tolist() for _, Z, _ in pub],
+        "Kp_at_published": [Kp.tolist() for _, _, Kp in pub],
+        "h_published_normalized": [(np.asarray(row["h"]) * np.sqrt(np.linalg.det(Z))).tolist()
+                                   for row, (_, Z, _) in zip(S.P.table4, pub)],
+        "optimized_start": [d["start"] for d in opt],
+        "frequency": {str(k): v for k, v in freq.items()},
+    }
+    values.update(common.flatten_tracking(metrics))
+    units = {"J2_at_published": "", "J2_optimized": "", "J2_printed": "", "spr_certified": "",
+             "a_optimized": "rad/s", "h_optimized": "(det Z = 1 normalization)", "Kp_optimized": "N/m",
+             "Kp_at_published": "N/m", "Z_optimized": "(det Z = 1)", "Z_at_published": "(printed h)",
+             "h_published_normalized": "printed h_n x sqrt(det Z_at_published)",
+             "frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"}
+    units.update(common.tracking_units(metrics))
+    prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "kyp_solver": certs[0]["kyp_solver"],
+            "nit": [d["nit"] for d in opt], "nfev": [d["nfev"] for d in opt],
+            "messages": [d["message"] for d in opt], "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
+    return Result(values=values, units=units, series=tuple(series),
+                  systems={"designs": designs, "designs_optimized": designs_opt}, provenance=prov)
