@@ -168,7 +168,7 @@ def _kw(P):
 
 def test_forbes2012_slsqp_iteration_limit_is_a_compute_error(forbes2012_design):
     D, P, g2s, L = forbes2012_design
-    with pytest.raises(ComputeError, match="hybrid SLSQP: Iteration limit reached"):
+    with pytest.raises(ComputeError, match="hybrid SLSQP.*Iteration limit reached"):
         D.hybrid_slsqp(g2s, L, P.hybrid.omega_c, P.hybrid.gamma1, maxiter=1, **_kw(P))
 
 
