@@ -51,8 +51,12 @@ def zoh(sys: StateSpace, dt: float):
     return E[:n, :n], E[:n, n:]
 
 
-def simulate(P, ctrl: StateSpace, kind: str, rng=None):
-    """One run; returns (t, channels dict, diverged flag)."""
+def simulate(P, ctrl: StateSpace, kind: str, rng=None, general: bool = False):
+    """One run; returns (t, channels dict, diverged flag).
+
+    ``kind`` is ``"ideal"``, ``"filtered"`` or ``"testbed"``. The first two are linear and are
+    stepped as one discrete closed-loop matrix (``general=False``); the test bed (and any
+    run with ``general=True``) goes sample by sample through the nonlinear loop."""
     tb, lp, c = P.testbed, P.loop, P.calibrated
     dt = tb.sample_time
     T_end = 2 * (P.trajectory.t_f + P.trajectory.dwell)
@@ -79,6 +83,8 @@ def simulate(P, ctrl: StateSpace, kind: str, rng=None):
     N = t.size
     rec = {k: np.full(N, np.nan) for k in ("rho", "rho_dot", "rho_d", "rho_d_dot", "e", "e_dot", "u", "theta",
                                            "y1")}
+    if kind in ("ideal", "filtered") and not general:
+        return _simulate_linear(P, ctrl, kind, t, x, xf, xc, A, B, Af, Bf, Ac, Bc, F, out, u_ff, rho_d, rhod_d)
     diverged = False
     k_end = N
     for k in range(N):
@@ -114,6 +120,45 @@ def simulate(P, ctrl: StateSpace, kind: str, rng=None):
     rec["e"] = rec["rho"] - rec["rho_d"]
     rec["e_dot"] = rec["rho_dot"] - rec["rho_d_dot"]
     return t[sl], rec, diverged
+
+
+def _simulate_linear(P, ctrl, kind, t, x, xf, xc, A, B, Af, Bf, Ac, Bc, F, out, u_ff, rho_d, rhod_d):
+    """The same loop as :func:`simulate` for the linear plants, as ``z+ = Phi z + Gamma r``."""
+    Kp = P.loop.Kp
+    n, nf, m = x.size, xf.size, xc.size
+    cmu = out["rho_mu"]
+    y1row = (np.concatenate([out["rho_mu_dot"], np.zeros(nf + m)]) if kind == "ideal"
+             else np.concatenate([np.zeros(n), F.C[0], np.zeros(m)]))
+    urow = np.concatenate([-Kp * cmu, np.zeros(nf), -ctrl.C[0]])
+    b, bf, bc = B[:, 0], Bf[:, 0], Bc[:, 0]
+    Phi = np.zeros((n + nf + m, n + nf + m))
+    Phi[:n] = np.outer(b, urow)
+    Phi[:n, :n] += A
+    Phi[n:n + nf, :n] = np.outer(bf, cmu)
+    Phi[n:n + nf, n:n + nf] = Af
+    Phi[n + nf:] = np.outer(bc, y1row)
+    Phi[n + nf:, n + nf:] += Ac
+    r0 = u_ff + Kp * rho_d  # enters through b
+    N = t.size
+    Z = np.empty((N, n + nf + m))
+    z = np.concatenate([x, xf, xc])
+    gx = np.zeros(n + nf + m)
+    gc = np.zeros(n + nf + m)
+    gx[:n], gc[n + nf:] = b, bc
+    with np.errstate(over="ignore", invalid="ignore"):
+        for k in range(N):
+            Z[k] = z
+            z = Phi @ z + gx * r0[k] - gc * rhod_d[k]
+        X = Z[:, :n]
+        rec = {"rho": X @ out["rho"], "rho_dot": X @ out["rho_dot"], "theta": X @ out["theta"],
+               "u": Z @ urow + r0, "y1": Z @ y1row, "rho_d": rho_d, "rho_d_dot": rhod_d}
+        e = rec["rho"] - rho_d
+        bad = np.nonzero(~np.isfinite(e) | (np.abs(e) > DIVERGED))[0]
+    k_end = int(bad[0]) if bad.size else N
+    rec = {k: v[:k_end] for k, v in rec.items()}
+    rec["e"] = rec["rho"] - rec["rho_d"]
+    rec["e_dot"] = rec["rho_dot"] - rec["rho_d_dot"]
+    return t[:k_end], rec, bool(bad.size)
 
 
 def _rms(x):
