@@ -106,3 +106,23 @@ def test_bad_inputs_rejected_by_snakefile(clean_small_run, tmp_path):
     # and the restored tree is complete: nothing to do
     r = rs.run_snakemake(tree, "--dry-run")
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stdout[-2000:]
+
+
+def test_excluding_a_needed_result_is_a_config_error():
+    """``exclude`` of a result another kept result reads (``Entry.needs``) is one line at DAG
+    build, not a MissingInputException (discovered from the registry)."""
+    from replicate import registry
+    from replicate.params import ParameterError
+    from replicate.validate import validate_config
+
+    pairs = [(e, n) for e in registry.entries() for n in getattr(e, "needs", ())]
+    if not pairs:
+        pytest.skip("no registered result needs another")
+    e, need = pairs[0]
+    cfg = {"papers": [e.paper], "exclude": [f"{e.paper}/{need}"]}
+    with pytest.raises(ParameterError, match=rf"key 'exclude': {e.paper}/{need} is needed by {e.paper}/{e.result}"):
+        validate_config(cfg, "workflow/config.yaml")
+    cfg["exclude"].append(f"{e.paper}/{e.result}")
+    others = [f"{x.paper}/{x.result}" for x in registry.entries((e.paper,)) if need in getattr(x, "needs", ())]
+    cfg["exclude"] = sorted(set(cfg["exclude"]) | set(others))
+    validate_config(cfg, "workflow/config.yaml")  # excluding both is fine
