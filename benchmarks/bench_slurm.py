@@ -66,7 +66,8 @@ class Tree:
         p = self.path / "workflow" / "config.yaml"
         cfg = yaml.safe_load(p.read_text())
         cfg["papers"] = list(papers)
-        cfg["options"] = {"robustness/montecarlo": {"n_samples": n, "n_shards": k, "seed": 20001217}}
+        cfg["options"] = {"robustness/montecarlo": {"n_samples": n, "n_shards": k, "seed": 20001217,
+                                                    "controllers": CONTROLLERS}}
         p.write_text(yaml.safe_dump(cfg, sort_keys=False))
 
     def run(self, profile: str, targets) -> tuple[float, str]:
@@ -86,6 +87,9 @@ class Tree:
         return [float(m.group(1)) for f in logs for m in [re.search(r"samples \(([\d.]+) s\)", f.read_text())] if m]
 
 
+# the controllers that need no other paper's results (forbes2011 reads its designs from results/)
+CONTROLLERS = ["damaren2000_pd", "damaren2000_pd_sampled", "damaren2000_adaptive", "damaren2000_adaptive_sampled",
+               "forbes2012_h2", "forbes2012_hybrid", "forbes2012_h2_ideal", "forbes2012_hybrid_ideal"]
 SUMMARY = ["results/robustness/montecarlo/summary.json"]
 FULL = SUMMARY + ["results/robustness/montecarlo/check.json", "figures/robustness/montecarlo.png",
                   "figures/robustness/montecarlo.pdf"]

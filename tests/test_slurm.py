@@ -23,6 +23,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "workflow" / "scripts" / "local-slurm.sh"
 N, K = 25, 3
+# every controller that does not need another paper's results (forbes2011 reads its designs)
+CONTROLLERS = ["damaren2000_pd", "damaren2000_pd_sampled", "damaren2000_adaptive", "damaren2000_adaptive_sampled",
+               "forbes2012_h2", "forbes2012_hybrid", "forbes2012_h2_ideal", "forbes2012_hybrid_ideal"]
 
 pytestmark = pytest.mark.slurm
 
@@ -65,7 +68,8 @@ def _tree(dst: Path, n_shards: int) -> Path:
     cfg = yaml.safe_load(cfg_path.read_text())
     cfg["papers"] = ["robustness"]
     cfg["exclude"] = []
-    cfg["options"] = {"robustness/montecarlo": {"n_samples": N, "n_shards": n_shards, "seed": 20001217}}
+    cfg["options"] = {"robustness/montecarlo": {"n_samples": N, "n_shards": n_shards, "seed": 20001217,
+                                                "controllers": CONTROLLERS}}
     cfg_path.write_text(yaml.safe_dump(cfg, sort_keys=False))
     return dst
 

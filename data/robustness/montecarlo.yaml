@@ -49,6 +49,15 @@ plants:
       zeta:
         {dist: uniform, lo: 0.0, hi: 0.02, unit: "",
          reason: "structural damping of the wires is not stated (nominal 0); 0 to 2% critical"}
+  forbes2011:
+    source: "data/forbes2011/parameters.yaml (Table 1 of Forbes 2011, single link)"
+    parameters:
+      m: {dist: lognormal, sigma: 0.05, unit: kg, reason: "link mass, 5%"}
+      E: {dist: lognormal, sigma: 0.1, unit: Pa, reason: "bending stiffness EI through E, 10%"}
+      J_hub: {dist: lognormal, sigma: 0.1, unit: kg m^2, reason: "hub inertia, 10%"}
+      m_tip:
+        {dist: lognormal, sigma: 0.3, unit: kg,
+         reason: "tip mass (payload): the paper's robustness test is 1.5 x m_tip (Sec. 5); 30% spread reaches it at 1.35 sigma"}
   forbes2012:
     source: "data/forbes2012/parameters.yaml (Sec. V-A of Forbes 2012, calibrated model)"
     parameters:
@@ -97,6 +106,24 @@ controllers:
     label: "D2000 adaptive (Ts)"
     settings: {law: adaptive, sampled: true, mu: 0.96}
     reason: "as damaren2000_adaptive, sampled at Ts with differenced rates"
+  forbes2011_third_order:
+    plant: forbes2011
+    adapter: forbes2011
+    label: "F2011 SPR 3rd order"
+    settings: {design: third_order}
+    reason: "third-order optimal SPR controller (Sec. 5.1), as designed by results/forbes2011/third_order"
+  forbes2011_full_order:
+    plant: forbes2011
+    adapter: forbes2011
+    label: "F2011 SPR full order"
+    settings: {design: full_order}
+    reason: "full-order optimal SPR controller (Sec. 5.3), results/forbes2011/full_order"
+  forbes2011_h2_optimal:
+    plant: forbes2011
+    adapter: forbes2011
+    label: "F2011 H2 (LQG)"
+    settings: {design: h2_optimal}
+    reason: "unconstrained H2-optimal controller, the SPR designs' reference (results/forbes2011/h2_optimal)"
   forbes2012_h2:
     plant: forbes2012
     adapter: forbes2012

@@ -18,10 +18,11 @@ def _config(tmp_path, **opts):
     return path
 
 
-def test_shard_command_writes_rows_and_provenance(tmp_path, capsys, monkeypatch):
+def test_shard_command_writes_rows_and_provenance(tmp_path, capsys, monkeypatch, local_controllers):
     monkeypatch.setenv("SLURM_JOB_ID", "12345")
     out = tmp_path / "1_of_2.json"
-    assert shard_main(["shard", "1", "2", "--out", str(out), "--config", str(_config(tmp_path, n_samples=3))]) == 0
+    assert shard_main(["shard", "1", "2", "--out", str(out), "--config",
+                       str(_config(tmp_path, n_samples=3, controllers=local_controllers))]) == 0
     doc = json.loads(out.read_text())
     assert doc["shard"] == 1 and doc["n_shards"] == 2 and doc["provenance"]["slurm_job_id"] == "12345"
     # items per controller: nominal (-1), 0, 1, 2; shard 1 of 2 takes every second item
@@ -37,12 +38,12 @@ def test_shard_command_bad_input_is_one_line(tmp_path, capsys):
     assert err[-1].startswith("replicate: error:") and "0 <= k < K" in err[-1]
 
 
-def test_figure_from_saved_results(tmp_path, root):
+def test_figure_from_saved_results(tmp_path, root, local_controllers):
     from replicate.io.mcaplog import write_series
     from replicate.io.tables import write_json
     from replicate.robustness.figures import montecarlo as fig
 
-    res = mc.compute({"n_samples": 4}, root / "data" / "robustness")
+    res = mc.compute({"n_samples": 4, "controllers": local_controllers}, root / "data" / "robustness")
     out = tmp_path / "robustness" / "montecarlo"
     write_json(out / "summary.json", {"paper": "robustness", "result": "montecarlo", "status": "ok", "message": "",
                                       "values": res.values, "units": res.units, "provenance": res.provenance})

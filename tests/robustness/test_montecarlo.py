@@ -11,8 +11,9 @@ from replicate.robustness import params
 
 
 @pytest.fixture(scope="module")
-def sweep(root):
-    return params.with_options(params.load(root / "data" / "robustness"), {"n_samples": 7, "seed": 11})
+def sweep(root, local_controllers):
+    return params.with_options(params.load(root / "data" / "robustness"),
+                               {"n_samples": 7, "seed": 11, "controllers": local_controllers})
 
 
 def _merged(sweep, root, K):
@@ -84,8 +85,8 @@ def test_wilson_interval():
     np.testing.assert_allclose(mc.wilson(5, 10), (0.23659, 0.76341), atol=1e-4)
 
 
-def test_compute_merges_shard_files(sweep, root, tmp_path, monkeypatch):
-    opts = {"n_samples": 7, "seed": 11}
+def test_compute_merges_shard_files(sweep, root, tmp_path, monkeypatch, local_controllers):
+    opts = {"n_samples": 7, "seed": 11, "controllers": local_controllers}
     files = []
     for k in range(3):
         f = tmp_path / f"{k}_of_3.json"
@@ -112,9 +113,9 @@ def test_compute_merges_shard_files(sweep, root, tmp_path, monkeypatch):
     assert v["damaren2000_pd_nominal_stable"] is True
 
 
-def test_compute_with_a_bad_shard_file_fails_cleanly(root, tmp_path, monkeypatch):
+def test_compute_with_a_bad_shard_file_fails_cleanly(root, tmp_path, monkeypatch, local_controllers):
     bad = tmp_path / "0_of_1.json"
     bad.write_text("{not json")
     monkeypatch.setenv(mc.SHARDS_ENV, str(bad))
     with pytest.raises(ComputeError, match="unreadable"):
-        mc.compute({"n_samples": 2}, root / "data" / "robustness")
+        mc.compute({"n_samples": 2, "controllers": local_controllers}, root / "data" / "robustness")

@@ -71,4 +71,21 @@ def test_workflow_helpers(root, monkeypatch):
     assert workflow.shard_files({"options": {"robustness/montecarlo": {"n_shards": 3}}}) == [
         f"results/robustness/montecarlo/shards/{k}_of_3.json" for k in range(3)]
     assert workflow.n_shards({}) == params.load(root / "data" / "robustness").n_shards
-    assert workflow.data_files() == ["data/damaren2000/parameters.yaml", "data/forbes2012/parameters.yaml"]
+    assert workflow.data_files() == ["data/damaren2000/parameters.yaml", "data/forbes2011/parameters.yaml",
+                                     "data/forbes2012/parameters.yaml"]
+    cfg = {"papers": ["forbes2011", "robustness"]}
+    assert workflow.result_files(cfg) == [f"results/forbes2011/{d}/systems.json"
+                                          for d in ("full_order", "h2_optimal", "third_order")]
+    with pytest.raises(ParameterError, match="'forbes2011' is not in papers"):
+        workflow.result_files({"papers": ["robustness"]})
+    only = {"papers": ["robustness"], "options": {"robustness/montecarlo": {"controllers": ["damaren2000_pd"]}}}
+    assert workflow.result_files(only) == []
+
+
+def test_controllers_option(root):
+    sw = params.load(root / "data" / "robustness")
+    sub = params.with_options(sw, {"controllers": ["forbes2012_hybrid", "damaren2000_pd"]})
+    assert [c.name for c in sub.controllers] == ["damaren2000_pd", "forbes2012_hybrid"]  # yaml order
+    assert sub.fingerprint() != sw.fingerprint()
+    with pytest.raises(ParameterError, match="unknown controller 'lqr'"):
+        params.with_options(sw, {"controllers": ["lqr"]})

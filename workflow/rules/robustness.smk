@@ -16,6 +16,11 @@ BLAS1 = "OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1"
 
 ROBUSTNESS_SHARDS = robustness_workflow.shard_files(config) if ROBUSTNESS else []
 ROBUSTNESS_DATA = robustness_workflow.data_files() if ROBUSTNESS else []
+try:
+    ROBUSTNESS_RESULTS = robustness_workflow.result_files(config) if ROBUSTNESS else []
+except ParameterError as exc:
+    sys.stderr.write(f"replicate: error: {exc}\n")
+    sys.exit(1)
 
 if ROBUSTNESS:
 
@@ -23,6 +28,7 @@ if ROBUSTNESS:
         input:
             code=result_code(ROBUSTNESS[0]),
             data=result_data(ROBUSTNESS[0]) + ROBUSTNESS_DATA,
+            designs=ROBUSTNESS_RESULTS,
         output:
             "results/robustness/montecarlo/shards/{k}_of_{K}.json",
         log:

@@ -30,6 +30,7 @@ properties:
         seed: {type: integer, minimum: 0, description: "numpy default_rng seed"}
         n_samples: {type: integer, minimum: 1, maximum: 1000000}
         n_shards: {type: integer, minimum: 1, maximum: 10000}
+        controllers: {type: array, minItems: 1, uniqueItems: true, items: {type: string}, description: "subset to sweep (robustness/montecarlo)"}
         horizon: {type: number, exclusiveMinimum: 0, description: "simulation horizon [s]"}
         grid_points: {type: integer, minimum: 10, maximum: 1000000}
         max_modes: {type: integer, minimum: 1, maximum: 50}

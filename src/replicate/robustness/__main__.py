@@ -42,7 +42,7 @@ def main(argv=None) -> int:
         cfg = load_config(Path(args.config))
         sweep = params.with_options(params.load(ROOT / "data" / "robustness"),
                                     dict(cfg.get("options", {}).get("robustness/montecarlo", {})))
-        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count)
+        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, ROOT / "results")
     except (ParameterError, ComputeError) as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2

@@ -76,14 +76,15 @@ def shard_items(sweep: rparams.Sweep, k: int, K: int) -> list[tuple[int, int]]:
 class _Adapters:
     """Adapter contexts, set up once per process (a controller design is not per sample)."""
 
-    def __init__(self, sweep, data_root):
+    def __init__(self, sweep, data_root, results_root=None):
         self.sweep, self.root, self._ctx = sweep, Path(data_root), {}
+        self.results = None if results_root is None else Path(results_root)
 
     def get(self, c: int):
         if c not in self._ctx:
             spec = self.sweep.controllers[c]
             mod = importlib.import_module(f"replicate.robustness.adapters.{spec.adapter}")
-            self._ctx[c] = (mod, mod.setup(self.root, spec.settings_dict))
+            self._ctx[c] = (mod, mod.setup(self.root, spec.settings_dict, self.results))
         return self._ctx[c]
 
 
@@ -96,9 +97,10 @@ def _row(sweep, adapters, c: int, i: int) -> dict:
     return {"c": c, "i": i, "alpha": ev.alpha, "cost": ev.cost, "plant": plant}
 
 
-def run_shard(sweep: rparams.Sweep, data_root, k: int, K: int) -> dict:
-    """Evaluate shard ``k`` of ``K``; a JSON-able dict (rows + the sweep's fingerprint)."""
-    adapters = _Adapters(sweep, data_root)
+def run_shard(sweep: rparams.Sweep, data_root, k: int, K: int, results_root=None) -> dict:
+    """Evaluate shard ``k`` of ``K``; a JSON-able dict (rows + the sweep's fingerprint).
+    ``results_root``: the ``results/`` tree adapters read designed controllers from."""
+    adapters = _Adapters(sweep, data_root, results_root)
     rows = [_row(sweep, adapters, c, i) for c, i in shard_items(sweep, k, K)]
     return {"fingerprint": sweep.fingerprint(), "shard": k, "n_shards": K, "rows": rows}
 
@@ -222,7 +224,7 @@ def compute(options: dict, data_dir: Path):
                "slurm_job_ids": sorted({str(s.get("provenance", {}).get("slurm_job_id")) for s in shards
                                         if s.get("provenance", {}).get("slurm_job_id")})}
     else:
-        rows = merge(sweep, [run_shard(sweep, data_root, 0, 1)])
+        rows = merge(sweep, [run_shard(sweep, data_root, 0, 1, results_root=data_root.parent / "results")])
         how = {"shards": 0}
     sweep_seconds = time.perf_counter() - t0
     values, units, series = summarize(sweep, rows)

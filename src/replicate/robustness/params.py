@@ -166,12 +166,22 @@ def load(data_dir) -> Sweep:
 
 def with_options(sweep: Sweep, options: dict) -> Sweep:
     """The sweep with ``n_samples``, ``n_shards``, ``seed`` from the result's options
-    (``workflow/config.yaml``: ``options: {robustness/montecarlo: {...}}``)."""
-    keys = ("n_samples", "n_shards", "seed")
+    (``workflow/config.yaml``: ``options: {robustness/montecarlo: {...}}``), and only the
+    ``controllers`` named there (in montecarlo.yaml order) when that list is given."""
+    keys = ("n_samples", "n_shards", "seed", "controllers")
     unknown = sorted(set(options) - set(keys))
     if unknown:
         raise ParameterError(f"options robustness/montecarlo: unknown key '{unknown[0]}' (allowed: {', '.join(keys)})")
-    return replace(sweep, **{k: int(options[k]) for k in keys if k in options})
+    out = replace(sweep, **{k: int(options[k]) for k in keys[:3] if k in options})
+    if "controllers" in options:
+        names = list(options["controllers"])
+        known = [c.name for c in sweep.controllers]
+        bad = [n for n in names if n not in known]
+        if bad or not names:
+            raise ParameterError(f"options robustness/montecarlo: key 'controllers': unknown controller "
+                                 f"{bad[0] if bad else '(empty list)'!r} (known: {', '.join(known)})")
+        out = replace(out, controllers=tuple(c for c in sweep.controllers if c.name in names))
+    return out
 
 
 def validate(data_dir) -> Sweep:

@@ -6,7 +6,32 @@ import importlib
 
 from replicate.robustness import params
 
-__all__ = ["n_shards", "shard_files", "data_files"]
+__all__ = ["n_shards", "shard_files", "data_files", "result_files", "sweep"]
+
+
+def sweep(config: dict, data_dir="data/robustness") -> params.Sweep:
+    """The sweep as configured (montecarlo.yaml with the config's options)."""
+    return params.with_options(params.load(data_dir),
+                               dict(config.get("options", {}).get("robustness/montecarlo", {})))
+
+
+def result_files(config: dict, data_dir="data/robustness") -> list[str]:
+    """``results/...`` files the swept controllers' adapters read (their ``needs``).
+
+    Raises ParameterError when a needed result's paper is not built (not in ``papers``).
+    """
+    out = set()
+    papers = set(config.get("papers", []))
+    for c in sweep(config, data_dir).controllers:
+        mod = importlib.import_module(f"replicate.robustness.adapters.{c.adapter}")
+        for f in getattr(mod, "needs", lambda s: ())(c.settings_dict):
+            paper = f.split("/", 1)[0]
+            if paper not in papers:
+                raise params.ParameterError(
+                    f"robustness controller {c.name} needs results/{f}, but '{paper}' is not in papers: add it, "
+                    f"or list the controllers to sweep in options robustness/montecarlo: controllers")
+            out.add(f"results/{f}")
+    return sorted(out)
 
 
 def n_shards(config: dict, data_dir="data/robustness") -> int:

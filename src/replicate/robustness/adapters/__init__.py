@@ -12,10 +12,14 @@ An adapter is a module ``replicate.robustness.adapters.<name>`` with
     Name and SI unit of the paper's cost it returns (``tip_rms`` [rad], ``J2`` [-], ...).
 ``check_settings(settings: dict) -> None``
     Reject bad ``settings`` (from ``montecarlo.yaml``) with a one-line ParameterError.
-``setup(data_root: Path, settings: dict) -> ctx``
+``needs(settings: dict) -> tuple of str`` (optional)
+    Result files under ``results/`` that ``setup`` reads, e.g. the designed controller in
+    ``forbes2011/third_order/systems.json`` (inputs of the shard rules: the sweep then
+    tests exactly the controllers the paper's results designed, without re-optimizing).
+``setup(data_root: Path, settings: dict, results_root: Path | None) -> ctx``
     Everything that does not depend on the sampled plant, computed once per process (and
     so once per shard): the nominal parameters from ``data_root/<paper>/``, the
-    controller design (an SPR or H2 synthesis is designed on the *nominal* plant here and
+    controller (designed here on the *nominal* plant, or read from ``results_root``, and
     then held fixed while the plant varies). Must be deterministic.
 ``nominal(ctx) -> dict[str, float]``
     The nominal plant parameters, SI.

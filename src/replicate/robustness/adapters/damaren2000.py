@@ -73,7 +73,7 @@ def check_settings(settings: dict) -> None:
         raise ParameterError(f"'mu' must be a number in (0, 1], got {mu!r}")
 
 
-def setup(data_root, settings: dict) -> Context:
+def setup(data_root, settings: dict, results_root=None) -> Context:
     """Nominal parameters from ``data_root/damaren2000/parameters.yaml``."""
     check_settings(settings)
     p = _load(str(Path(data_root) / "damaren2000"))

@@ -73,7 +73,7 @@ def _design(data_dir: str):
     return P, {"h2": g2s, "hybrid": D.controller_ss(g2s, des.C)}
 
 
-def setup(data_root, settings: dict) -> Context:
+def setup(data_root, settings: dict, results_root=None) -> Context:
     check_settings(settings)
     P, ctrls = _design(str(Path(data_root) / "forbes2012"))
     b, c, lp = P.beam(), P.calibrated, P.loop

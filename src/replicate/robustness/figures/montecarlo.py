@@ -28,7 +28,10 @@ def plot(results_dir: Path, png, pdf) -> None:
     labels = dict(summary.get("provenance", {}).get("labels", {}))
     groups: dict[str, list[str]] = {}
     for c in names:
-        groups.setdefault(units.get(f"{c}_cost_median", "cost").split(";")[0].strip(), []).append(c)
+        # one panel per paper and cost (the paper is the name's prefix): a paper's H2 and
+        # SPR/hybrid designs share an axis, different papers' J2 do not
+        unit = units.get(f"{c}_cost_median", "cost").split(";")[0].strip()
+        groups.setdefault(f"{c.split('_')[0]}: {unit}", []).append(c)
     plt = pyplot()
     ncol = 2 + len(groups)
     fig, axes = plt.subplots(1, ncol, figsize=(3.3 * ncol, 0.45 * len(names) + 2.2), squeeze=False)
@@ -50,9 +53,11 @@ def plot(results_dir: Path, png, pdf) -> None:
     ax.set_title("(a) stability probability", fontsize=9)
 
     ax = axes[1]
-    for c in names:
+    colors = plt.get_cmap("tab10" if len(names) <= 10 else "tab20").colors
+    for i, c in enumerate(names):
         a = np.sort(log.field(f"/{c}", "alpha"))
-        ax.step(a, np.arange(1, a.size + 1) / max(a.size, 1), where="post", label=labels.get(c, c))
+        ax.step(a, np.arange(1, a.size + 1) / max(a.size, 1), where="post", label=labels.get(c, c),
+                color=colors[i % len(colors)])
     ax.axvline(0.0, color="k", lw=0.8, ls="--")
     ax.set_xlabel(r"$\alpha = \max\,\mathrm{Re}\,\lambda$ [1/s]")
     ax.set_ylabel("fraction of samples")
