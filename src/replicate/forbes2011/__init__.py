@@ -32,3 +32,4 @@ RESULTS = [
 ]
 
 # two-link results (replicate.forbes2011.twolink) are appended below
+from replicate.forbes2011.twolink import TWOLINK_RESULTS; RESULTS += TWOLINK_RESULTS  # noqa: E402,E702

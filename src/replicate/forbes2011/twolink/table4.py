@@ -7,7 +7,10 @@ nonlinear tracking of the n = 5 design (Fig. 12).
   calibration target of the weight scale (kind: calibrated); rows 2-5 are predictions.
 * ``J2_optimized``: our re-optimization (a, h_1..h_n, Z, Kp) with the frequency-domain SPR
   constraint Re g(j omega) >= 0 on the grid of ``twolink.yaml``, warm-started n -> n+1 with
-  h_{n+1} = 1e-14 as in Sec. 5.2, and a second start from the printed row; the lower is kept.
+  h_{n+1} = 1e-14 as in Sec. 5.2 (``J2_optimized_chain``: the paper's procedure), and second
+  starts from the printed row n and from the best design of order n - 1; the lowest is kept
+  (``J2_optimized``). The SPR constraint is enforced by the exchange method (grid points
+  added where a dense sweep finds Re g below half the margin).
   Normalization of the redundancy g Z = (c g)(Z / c): det Z = 1 (the gain lives in h), so
   our h_n are comparable with the printed ones only after rescaling the printed h by
   sqrt(det Z) of their best Z (``h_published_normalized``).
@@ -97,32 +100,58 @@ def spr_exchange(build, x0, n, grid):
     return r, grid, -1
 
 
+def _solve(S, n, x0):
+    try:
+        r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid)
+    except dz.DesignError:
+        return None
+    return r if (r.success and rounds >= 0) else None
+
+
+def _pack(r, n, how):
+    a, h, Z, Kp = dz.ritz_params(r.x, n)
+    return {"n": n, "x": r.x, "a": a, "h": h, "Z": Z, "Kp": Kp, "J2": r.J2, "start": how, "nit": r.nit,
+            "nfev": r.nfev, "message": r.message}
+
+
+def _extend(x, n):
+    """Design of order n-1 as a start of order n: h_n = 1e-14 (Sec. 5.2)."""
+    return np.concatenate([x[:n], [1e-14 / dz.H_SCALE], x[n:]])
+
+
 def reoptimize(S, published_designs):
-    """Ritz chain n = 1..5 with the SPR constraint; returns list of dicts per n."""
-    out = []
-    x_prev = None
-    for i, (row, (_, Zp, Kpp)) in enumerate(zip(S.P.table4, published_designs)):
+    """Ritz designs n = 1..5 with the SPR constraint (exchange method).
+
+    Returns ``(chain, best)``: ``chain`` follows the paper's procedure (n = 1 from the printed
+    row 1, then n -> n+1 warm starts with h_{n+1} = 1e-14); ``best`` also tries the printed row
+    n (normalized to det Z = 1) and the warm start from the best design of order n-1, and keeps
+    the lowest J2 (so it is non-increasing in n by construction of the starts).
+    """
+    chain, best = [], []
+    for row, (_, Zp, Kpp) in zip(S.P.table4, published_designs):
         n = row["n"]
-        starts = [("published row", _normalized_x(row["a"], row["h"], Zp, Kpp))]
-        if x_prev is not None:
-            starts.insert(0, ("warm start n-1", np.concatenate([x_prev[:n], [1e-14 / dz.H_SCALE], x_prev[n:]])))
-        best, how = None, None
-        for label, x0 in starts:
-            try:
-                r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid)
-            except dz.DesignError:
-                continue
-            a, h, _, _ = dz.ritz_params(r.x, n)
-            feasible = rounds >= 0
-            if r.success and feasible and (best is None or r.J2 < best.J2):
-                best, how = r, label
-        if best is None:
-            raise ComputeError(f"Ritz re-optimization n = {n} did not converge from any start")
-        a, h, Z, Kp = dz.ritz_params(best.x, n)
-        out.append({"n": n, "x": best.x, "a": a, "h": h, "Z": Z, "Kp": Kp, "J2": best.J2, "start": how,
-                    "nit": best.nit, "nfev": best.nfev, "message": best.message})
-        x_prev = best.x
-    return out
+        x_pub = _normalized_x(row["a"], row["h"], Zp, Kpp)
+        if n == 1:
+            r = _solve(S, n, x_pub)
+            if r is None:
+                raise ComputeError("Ritz re-optimization n = 1 did not converge from the printed row")
+            chain.append(_pack(r, n, "published row"))
+            best.append(chain[-1])
+            continue
+        rc = _solve(S, n, _extend(chain[-1]["x"], n))
+        if rc is None:
+            raise ComputeError(f"Ritz re-optimization n = {n} (warm start) did not converge")
+        chain.append(_pack(rc, n, "warm start n-1 (chain)"))
+        cands = [chain[-1]]
+        rp = _solve(S, n, x_pub)
+        if rp is not None:
+            cands.append(_pack(rp, n, "published row"))
+        if best[-1] is not chain[-2]:
+            rb = _solve(S, n, _extend(best[-1]["x"], n))
+            if rb is not None:
+                cands.append(_pack(rb, n, "warm start n-1 (best)"))
+        best.append(min(cands, key=lambda d: d["J2"]))
+    return chain, best
 
 
 def compute(options, data_dir) -> Result:
@@ -137,7 +166,7 @@ def compute(options, data_dir) -> Result:
     J2_pub = [r.J2 for r, _, _ in pub]
     printed_spr = [bool(np.min(dz.ritz_re(row["a"], row["h"], np.logspace(-4, 8, 2401))) > 0) for row in S.P.table4]
     # --- re-optimization ---
-    opt = reoptimize(S, pub)
+    chain, opt = reoptimize(S, pub)
     # --- certificates, systems, frequency data ---
     designs, designs_opt, certs, certs_pub, freq = [], [], [], [], {}
     for row, (r, Z, Kp) in zip(S.P.table4, pub):
@@ -157,11 +186,14 @@ def compute(options, data_dir) -> Result:
     Ac, Bc, Cc = dz.ritz_mimo(d5["a"], d5["h"], d5["Z"])
     series, metrics = common.track_all(S, d5["Kp"], Ac, Bc, Cc)
     J2_opt = [d["J2"] for d in opt]
+    J2_chain = [d["J2"] for d in chain]
     printed = [row["J2"] for row in S.P.table4]
     values = {
         "J2_at_published": J2_pub,
         "J2_optimized": J2_opt,
         "J2_printed": printed,
+        "J2_optimized_chain": J2_chain,
+        "J2_optimized_chain_nonincreasing": bool(all(b <= a * (1 + 1e-9) for a, b in zip(J2_chain, J2_chain[1:]))),
         "spr_certified": [c["spr_certified"] for c in certs],
         "spr_certified_at_published": [c["spr_certified"] for c in certs_pub],
         "printed_g_is_spr": printed_spr,
