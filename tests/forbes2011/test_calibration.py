@@ -20,3 +20,13 @@ def test_used_weights_within_3_percent(P, M):
     # and the weights written in parameters.yaml are the calibration optimum (rounded to 5 digits)
     W = P.weights
     assert W.c_v < 1e-3 and 1e-3 < W.r < 0.1
+
+
+def test_residual_jacobian(P):
+    H, dH = calibration.channel_norms(P)
+    J = np.array([r.J2 for r in P.table2])
+    lp = np.log([1.3, 0.2, 0.05, 0.7, 0.4])
+    jac = calibration.residuals_jac(lp, H, dH, J, 0.3)
+    fd = np.array([(calibration.residuals(lp + e, H, dH, J, 0.3) - calibration.residuals(lp - e, H, dH, J, 0.3)) / 2e-6
+                   for e in 1e-6 * np.eye(5)]).T
+    assert_allclose(jac, fd, rtol=1e-5, atol=1e-9)

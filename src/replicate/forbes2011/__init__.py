@@ -24,6 +24,8 @@ RESULTS = [
                           "J2 vs controller order n: printed, evaluated at printed parameters, re-optimized"),
                    Figure("responses", "responses", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Tip responses from [pi/4, 1], nominal and tip mass x1.5 (Figs. 3, 6, 8)"),
+                   Figure("bode", "bode", ("table2", "third_order", "full_order", "h2_optimal"),
+                          "Controller frequency responses (Figs. 2, 5, 7)"),
                    Figure("robustness_map", "robustness_map", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Closed-loop J2 over tip-mass and EI multipliers (white: unstable)"))),
     Entry("forbes2011", "third_order", logs=("responses",), code=_DESIGN, systems=True),

@@ -25,7 +25,7 @@ from replicate.forbes2011 import controllers, design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
-__all__ = ["compute", "channel_norms", "fit_weights", "LAMBDA", "NAMES"]
+__all__ = ["compute", "channel_norms", "fit_weights", "residuals", "residuals_jac", "LAMBDA", "NAMES"]
 
 LAMBDA = 0.1
 NAMES = ("c_p", "c_v", "r", "sigma_2", "sigma_3")
@@ -76,29 +76,68 @@ def _p(lp):
     return np.outer(np.array([cp, cv, r]) ** 2, np.array([1.0, s2, s3]) ** 2).ravel()
 
 
+def _stationarity_rows(dH):
+    """Rows of the stationarity conditions: all of row 1 (n = 1), the Kp row of the others."""
+    S = np.vstack([dH[0]] + [d[-1:] for d in dH[1:]])
+    k = np.array([0] * dH[0].shape[0] + list(range(1, len(dH))))
+    return S, k
+
+
 def residuals(lp, H, dH, J_pub, lam=LAMBDA):
-    """Relative J2 errors (5) followed by ``lam`` times the stationarity conditions (7)."""
+    """Relative J2 errors (5) followed by ``lam`` times the stationarity conditions
+    ``d ln J2 / d ln theta`` (7)."""
     p = _p(lp)
     J2sq = H @ p
-    res = list(np.sqrt(J2sq) / J_pub - 1.0)
-    for k in range(len(J_pub)):
-        gk = dH[k] @ p / (2 * J2sq[k])
-        res += list(lam * gk) if k == 0 else [lam * gk[-1]]
-    return np.array(res)
+    S, k = dH if isinstance(dH, tuple) else _stationarity_rows(dH)
+    return np.concatenate([np.sqrt(J2sq) / J_pub - 1.0, lam * (S @ p) / (2 * J2sq[k])])
 
 
-def fit_weights(H, dH, J_pub, starts=60, seed=0, lam=LAMBDA):
-    """Multistart bounded least squares; returns (log weights, residual vector, all costs)."""
+#: dp / d(log weight) = 2 p * _MASK: weights (c_p, c_v, r) scale rows, (sigma_2, sigma_3) columns
+_MASK = np.zeros((9, 5))
+for _i in range(3):
+    _MASK[3 * _i:3 * _i + 3, _i] = 1.0
+    _MASK[3 * _i + 1, 3] = 1.0
+    _MASK[3 * _i + 2, 4] = 1.0
+
+
+def residuals_jac(lp, H, dH, J_pub, lam=LAMBDA):
+    """Jacobian of :func:`residuals` with respect to the log weights (exact)."""
+    p = _p(lp)
+    Jp = 2 * p[:, None] * _MASK
+    J2sq = H @ p
+    dJ2 = H @ Jp
+    S, k = dH if isinstance(dH, tuple) else _stationarity_rows(dH)
+    r1 = (0.5 / (np.sqrt(J2sq) * J_pub))[:, None] * dJ2
+    Sp = S @ p
+    r2 = lam * ((S @ Jp) / (2 * J2sq[k])[:, None] - (Sp / (2 * J2sq[k] ** 2))[:, None] * dJ2[k])
+    return np.vstack([r1, r2])
+
+
+def fit_weights(H, dH, J_pub, starts=60, seed=0, lam=LAMBDA, fixed=None):
+    """Multistart bounded least squares; returns (log weights, residual vector, all costs).
+
+    ``fixed``: ``{index: log value}`` of weights held fixed (e.g. sigma_3 -> -inf family)."""
     from scipy.optimize import least_squares
 
     rng = np.random.default_rng(seed)
     best, costs = None, []
+    free = [i for i in range(5) if not fixed or i not in fixed]
+    dH = dH if isinstance(dH, tuple) else _stationarity_rows(dH)
+
+    def full(z):
+        lp = np.empty(5)
+        lp[free] = z
+        for i, v in (fixed or {}).items():
+            lp[i] = v
+        return lp
+
     for _ in range(starts):
-        r = least_squares(residuals, rng.uniform(-6, 2, 5), args=(H, dH, J_pub, lam), bounds=BOUNDS)
+        r = least_squares(lambda z: residuals(full(z), H, dH, J_pub, lam), rng.uniform(-6, 2, len(free)),
+                          jac=lambda z: residuals_jac(full(z), H, dH, J_pub, lam)[:, free], bounds=BOUNDS)
         costs.append(float(r.cost))
         if best is None or r.cost < best.cost:
             best = r
-    return best.x, best.fun, costs
+    return full(best.x), best.fun, costs
 
 
 def compute(options, data_dir) -> Result:
@@ -124,6 +163,32 @@ def compute(options, data_dir) -> Result:
             mask[:, wj] = 1
         sens[name] = ((H * mask.ravel()) @ p_used / (H @ p_used)).tolist()  # d ln J / d ln w = share of J^2
     stat = residuals(np.log([used[k] for k in NAMES]), H, dH, J_pub, lam=1.0)[5:]
+    # the search: the same fit for other stationarity weights lam, and the family without
+    # position noise (sigma_3 = 0) fitted to the J2 values alone
+    search = []
+    for lam in (0.0, 0.03, 0.1, 0.3, 1.0):
+        lpl, resl, _ = fit_weights(H, dH, J_pub, max(4, P.calibration_starts // 3), P.calibration_seed, lam)
+        full = residuals(lpl, H, dH, J_pub, lam=1.0)
+        search.append({"family": "w1, w2, w3 (position noise)", "lambda": lam,
+                       "weights": dict(zip(NAMES, np.exp(lpl).tolist())),
+                       "max_abs_J2_residual": float(np.max(np.abs(full[:5]))),
+                       "max_abs_stationarity": float(np.max(np.abs(full[5:])))})
+    lp0, _, _ = fit_weights(H, dH, J_pub, max(4, P.calibration_starts // 3), P.calibration_seed, 0.0, fixed={4: -60.0})
+    full0 = residuals(lp0, H, dH, J_pub, lam=1.0)
+    w0 = dict(zip(NAMES, np.exp(lp0).tolist()))
+    w0["sigma_3"] = 0.0
+    # what an SPR design does under those weights: the n = 1 optimum runs to the Kp bound
+    from replicate.forbes2011 import table2 as _t2
+
+    W0 = replace(P.weights, **{k: max(v, 1e-12) if k != "sigma_3" else 0.0 for k, v in w0.items()})
+    r1 = P.table2[0]
+    d0 = design.optimize_ritz(Model(P.link, P.disc, P.mu, W0), np.array([r1.h[0], r1.a, r1.Kp]),
+                              _t2.optimizer_grid(P), margin=P.optimizer.spr_margin, ftol=P.optimizer.ftol,
+                              maxiter=P.optimizer.maxiter)
+    search.append({"family": "w1, w2 only (no position noise)", "lambda": 0.0, "weights": w0,
+                   "max_abs_J2_residual": float(np.max(np.abs(full0[:5]))),
+                   "max_abs_stationarity": float(np.max(np.abs(full0[5:]))),
+                   "n1_reoptimized_Kp": float(d0.x[-1]), "n1_reoptimized_J2": float(d0.J2)})
     if np.max(np.abs(rel)) > 0.03:
         raise ComputeError(f"calibrated weights miss a printed J2 by {100 * np.max(np.abs(rel)):.2f} % (> 3 %)")
     values = {
@@ -138,6 +203,7 @@ def compute(options, data_dir) -> Result:
         "sensitivity_dlnJ2_dlnweight": sens,
         "fit_cost": float(0.5 * np.sum(res ** 2)),
         "lambda": LAMBDA,
+        "search": search,
         "channel_H2_squared": H.tolist(),
     }
     units = {"J2_published": "", "J2_at_published": "", "weights_fitted": "", "weights_used": "",

@@ -74,6 +74,14 @@ def compute(options, data_dir) -> Result:
     c5 = controllers.ritz(d5.x[-2], d5.x[:-2])
     fm, fe, Jmap, sa = analysis.robustness_map(P, d5.x[-1], c5.Ac, c5.Bc, c5.Cc)
     J_opt = [v["J2"] for v in opt_vals]
+    # how flat is J2 between the printed and the re-optimized parameters?
+    flat = []
+    for row, d, vp in zip(P.table2, opt, pub_vals):
+        xp = np.array(list(row.h) + [row.a, row.Kp])
+        seg = [design.ritz_objective(M, xp + s * (d.x - xp))[0] for s in np.linspace(0, 1, 11)]
+        flat.append({"max_rel_parameter_change": float(np.max(np.abs(d.x - xp) / np.maximum(np.abs(xp), 1.0))),
+                     "rel_J2_decrease": float(1 - d.J2 / vp["J2"]),
+                     "max_J2_on_segment": float(np.max(seg))})
     converged = [bool(d.success) for d in opt]
     monotone = bool(all(J_opt[k + 1] <= J_opt[k] * (1 + 1e-9) for k in range(len(J_opt) - 1)))
     at_least_as_good = bool(all(jo <= jp["J2"] * (1 + 1e-9) for jo, jp in zip(J_opt, pub_vals)))
@@ -93,6 +101,7 @@ def compute(options, data_dir) -> Result:
         "h_optimized": [d.x[:-2].tolist() for d in opt],
         "dc_gain_db_published": [v["dc_gain_db"] for v in pub_vals],
         "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals],
+        "flatness": flat,
         "published": pub_vals,
         "optimized": opt_vals,
         "robustness_map_n5": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),

@@ -1,0 +1,77 @@
+"""The registered single-link results: summary keys the report reads, ordering of the
+designs, SPR certificates, robustness (each compute runs once per session)."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2011"
+
+
+@pytest.fixture(scope="module")
+def res():
+    from replicate.forbes2011 import full_order, h2_optimal, model_result, table2, third_order
+
+    return {name: m.compute({}, DATA) for name, m in (("model", model_result), ("table2", table2),
+                                                     ("third_order", third_order), ("full_order", full_order),
+                                                     ("h2_optimal", h2_optimal))}
+
+
+def test_issue_keys(res):
+    t2 = res["table2"].values
+    assert len(t2["J2_at_published"]) == len(t2["J2_optimized"]) == len(t2["spr_certified"]) == 5
+    assert all(isinstance(b, bool) for b in t2["spr_certified"])
+    for name in ("third_order", "full_order"):
+        assert isinstance(res[name].values["spr_certified"], bool)
+        assert np.isfinite(res[name].values["J2"])
+    assert res["h2_optimal"].values["is_spr"] is False
+
+
+def test_premise(res):
+    v = res["model"].values
+    assert v["pr_at_mu08"] is True and v["pr_at_mu1"] is False
+    assert v["plant_order"] == 6
+
+
+def test_order_evolution(res):
+    v = res["table2"].values
+    J = np.array(v["J2_optimized"])
+    assert np.all(np.diff(J) <= 1e-9 * J[:-1])  # never worse with n (up to Lyapunov round-off ~1e-10)
+    assert np.all(J <= np.array(v["J2_at_published"]))  # not worse than printed, same weights
+    assert all(v["spr_certified"]) and all(v["converged"])
+    assert res["table2"].status == "ok"
+
+
+def test_h2_is_lower_bound_and_fragile(res):
+    J_h2 = res["h2_optimal"].values["J2"]
+    best_spr = min(res["table2"].values["J2_optimized"] + [res["third_order"].values["J2"],
+                                                           res["full_order"].values["J2"]])
+    assert J_h2 < best_spr
+    # the practical point: over the (tip mass, EI) grid every SPR design stays stable, H2 does not
+    for name, key in (("table2", "robustness_map_n5"), ("third_order", "robustness_map"),
+                      ("full_order", "robustness_map")):
+        sa = np.array(res[name].values[key]["spectral_abscissa"])
+        assert np.all(sa < 0)
+    assert np.any(np.array(res["h2_optimal"].values["robustness_map"]["spectral_abscissa"]) >= 0)
+
+
+def test_tip_mass_perturbation_stable(res):
+    for name in ("third_order", "full_order"):
+        v = res[name].values
+        assert v["tip_mass_x1.5"]["stable"] and v["nominal"]["stable"]
+    for d in res["table2"].values["optimized"]:
+        assert d["tip_mass_x1.5"]["stable"]
+
+
+def test_dc_gain_about_10_db(res):
+    for name in ("third_order", "full_order"):
+        assert abs(res[name].values["dc_gain_db"] - 10.0) < 3.0
+
+
+def test_series_and_systems(res):
+    r = res["third_order"]
+    (s,) = r.series
+    assert set(s.channels) == {"nominal", "tip_mass_x1.5"}
+    assert abs(s.channels["nominal"]["rho"][0] - np.pi / 4) < 1e-12
+    assert set(r.systems) == {"plant", "controller", "closed_loop"}
+    assert len(res["table2"].systems["designs"]) == 5
