@@ -78,6 +78,8 @@ def test_workflow_helpers(root, monkeypatch):
                                           for d in ("full_order", "h2_optimal", "third_order")]
     with pytest.raises(ParameterError, match="'forbes2011' is not in papers"):
         workflow.result_files({"papers": ["robustness"]})
+    with pytest.raises(ParameterError, match="'forbes2011/full_order' is excluded"):
+        workflow.result_files({"papers": ["forbes2011", "robustness"], "exclude": ["forbes2011/full_order"]})
     only = {"papers": ["robustness"], "options": {"robustness/montecarlo": {"controllers": ["damaren2000_pd"]}}}
     assert workflow.result_files(only) == []
 

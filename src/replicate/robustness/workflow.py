@@ -30,6 +30,11 @@ def result_files(config: dict, data_dir="data/robustness") -> list[str]:
                 raise params.ParameterError(
                     f"robustness controller {c.name} needs results/{f}, but '{paper}' is not in papers: add it, "
                     f"or list the controllers to sweep in options robustness/montecarlo: controllers")
+            result = "/".join(f.split("/")[:2])
+            if result in set(config.get("exclude", [])):
+                raise params.ParameterError(
+                    f"robustness controller {c.name} needs results/{f}, but '{result}' is excluded: include it, "
+                    f"or list the controllers to sweep in options robustness/montecarlo: controllers")
             out.add(f"results/{f}")
     return sorted(out)
 
