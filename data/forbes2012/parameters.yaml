@@ -57,7 +57,8 @@ h2:
   # B1 = [sigma_d B2, 0] (a force disturbance at the input, unit-intensity sensor noise
   # through D21 = [0, 0.01]); C1 = [q_p C_rho_mu; q_v C_rho_mu_dot; 0], D12 = [0; 0; 0.1].
   # Not printed: fitted (Nelder-Mead, replicate.forbes2012.calibration.fit_h2_weights) so the
-  # H2 loop on g1* comes closest to the printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s.
+  # H2 loop on g1* comes closest to the printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s
+  # (fit residual 34.7; penalizing the true tip rho, rho' instead of rho_mu fits worse: 431).
   sigma_d: {value: 1.64045681, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
   q_p: {value: 1409.93885, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
   q_v: {value: 0.00205092163, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}

@@ -452,9 +452,9 @@ entries:
   kind: experimental
   tolerance: *id003
   reason: 'experiment vs model: magnitude only'
-  deviation: 'The model gives 3.9e-3 m/s: the simulated test bed (chosen noise, quantization, friction: parameters.yaml)
-    lacks the unmodelled dynamics and rate noise of the real strain-gauge/encoder signals that dominate the measured
-    rate error.'
+  deviation: 'The model gives 4.7e-3 m/s (4.8 times below): the simulated test bed (chosen noise, quantization,
+    friction: parameters.yaml) lacks the unmodelled dynamics and rate noise of the real strain-gauge/encoder signals
+    that dominate the measured rate error.'
 - id: rms_e_h2
   result: tracking
   key: rms_e_h2

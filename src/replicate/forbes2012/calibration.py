@@ -36,20 +36,32 @@ def fit_link(P, targets=TARGETS["modes"]):
     return float(np.exp(r.x[0])), float(np.exp(r.x[1]))
 
 
-def fit_hub_damping(P, omega_c=TARGETS["omega_c"], bracket=(0.02, 1.0)):
-    """Hub damping [N m s/rad] at which ``g1`` loses positive realness at ``omega_c`` [rad/s]."""
-    from scipy.optimize import brentq
-
+def fit_hub_damping(P, omega_c=TARGETS["omega_c"], bracket=(0.02, 1.0), input_lever="params", points=20001,
+                    xtol=1e-8):
+    """Hub damping [N m s/rad] at which ``g1`` loses positive realness at ``omega_c`` [rad/s]
+    (``input_lever``: as in :func:`replicate.forbes2012.design.plants`). Bisection (omega_c
+    grows with the hub damping; no scipy.optimize import, which costs ~1.5 s in a DAG job)."""
     from replicate.core.hybrid import passivity_loss_frequency
     from replicate.forbes2012.design import plants
 
-    w = np.logspace(-2, 4, 20001)
+    w = np.logspace(-2, 4, points)
 
     def f(bh):
-        g1 = plants(P, hub_damping=bh).g1
+        g1 = plants(P, hub_damping=bh, input_lever=input_lever).g1
         return passivity_loss_frequency(g1.A, g1.B, g1.C, g1.D, w) - omega_c
 
-    return float(brentq(f, *bracket, xtol=1e-10))
+    lo, hi = bracket
+    flo, fhi = f(lo), f(hi)
+    if flo * fhi > 0:
+        raise ValueError(f"fit_hub_damping: omega_c = {omega_c} not bracketed by hub damping {bracket}")
+    while hi - lo > xtol:
+        mid = 0.5 * (lo + hi)
+        fm = f(mid)
+        if fm * flo > 0:
+            lo, flo = mid, fm
+        else:
+            hi = mid
+    return float(0.5 * (lo + hi))
 
 
 def h2_margin_residual(P, sigma_d, q_p, q_v, targets=TARGETS["h2"]):

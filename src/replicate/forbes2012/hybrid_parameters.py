@@ -46,6 +46,11 @@ def compute(options, data_dir) -> Result:
             a, b, _ = omega_c_gamma1(p2.g1, np.logspace(-2, 4, 6001))
             sens.append([z, fb * P.calibrated.hub_damping, a, b])
     sens = np.array(sens)
+    # the printed input scaling u = tau / J_theta (eq. (5)), hub damping refitted to omega_c (errata E5)
+    from replicate.forbes2012.calibration import fit_hub_damping
+
+    bh_printed = fit_hub_damping(P, P.hybrid.omega_c, (0.1, 1.0), input_lever=None, points=4001, xtol=1e-5)
+    _, g1_printed, _ = omega_c_gamma1(plants(P, hub_damping=bh_printed, input_lever=None).g1, np.logspace(-2, 4, 6001))
     values = {
         "omega_c": wc, "gamma1": g1, "gamma1_freq": wg,
         "omega_c_design": P.hybrid.omega_c, "gamma1_design": P.hybrid.gamma1,
@@ -53,6 +58,7 @@ def compute(options, data_dir) -> Result:
         "delta1_at_design_omega_c": hp_pub.delta,
         "omega_c_check_grid": wc_ctrl, "gamma1_check_grid": g1_ctrl,
         "sensitivity": sens.tolist(),
+        "gamma1_printed_input_scaling": g1_printed, "hub_damping_printed_input_scaling": bh_printed,
         "omega_c_range": [float(sens[:, 2].min()), float(sens[:, 2].max())],
         "gamma1_range": [float(sens[:, 3].min()), float(sens[:, 3].max())],
     }
@@ -61,5 +67,7 @@ def compute(options, data_dir) -> Result:
              "omega_c_check_grid": "rad/s (first point of a 4001-point grid with Re g1 < 0, direct solve)",
              "gamma1_check_grid": "m/(N s) (direct solve, 4001 points)",
              "sensitivity": "rows [modal zeta, hub damping N m s/rad, omega_c rad/s, gamma1 m/(N s)]",
-             "omega_c_range": "rad/s", "gamma1_range": "m/(N s)"}
+             "omega_c_range": "rad/s", "gamma1_range": "m/(N s)",
+             "gamma1_printed_input_scaling": "m/(N s) (u = tau / J_theta as in eq. (5), hub damping refitted)",
+             "hub_damping_printed_input_scaling": "N m s/rad"}
     return Result(values=values, units=units, provenance={"grid_points": GRID.size})

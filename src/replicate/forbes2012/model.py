@@ -17,6 +17,7 @@ All functions take arrays/dataclasses and return arrays: no I/O.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -134,6 +135,12 @@ def modes(beam: Beam):
         Mass-normalized eigenvectors ``q_alpha = [theta_alpha, q_e_alpha]`` (columns),
         sign fixed so that ``theta_alpha >= 0``.
     """
+    w, Q = _modes_cached(beam)
+    return w.copy(), Q.copy()
+
+
+@lru_cache(maxsize=16)
+def _modes_cached(beam: Beam):
     from scipy.linalg import eigh
 
     M, K, _, _ = fe_matrices(beam)
