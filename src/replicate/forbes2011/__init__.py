@@ -31,6 +31,7 @@ RESULTS = [
     Entry("forbes2011", "third_order", logs=("responses",), code=_DESIGN, systems=True),
     Entry("forbes2011", "full_order", logs=("responses",), code=_DESIGN, systems=True),
     Entry("forbes2011", "h2_optimal", logs=("responses",), code=_DESIGN, systems=True),
+    Entry("forbes2011", "ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
 ]
 
 # two-link results (replicate.forbes2011.twolink) are appended below

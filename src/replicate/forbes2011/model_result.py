@@ -63,8 +63,8 @@ def compute(options, data_dir) -> Result:
         "natural_frequencies": mdl.natural_frequencies(P.link, P.disc).tolist(),
         "clamped_frequencies": mdl.clamped_frequencies(P.link, P.disc).tolist(),
         "plant_order": 2 * (P.disc.n_elastic + 1),
-        "link": {"L": P.link.L, "m": P.link.m, "E": P.link.E, "I": P.link.I, "J_hub": P.link.J_hub,
-                 "m_tip": P.link.m_tip, "I_from_h_w": P.link.I},
+        "table1": [P.link.L, P.link.m, P.link.E, P.link.I, P.link.J_hub, P.link.m_tip, P.table1_extra["h"],
+                   P.table1_extra["w"], P.table1_extra["m_hub"]],
         "total_inertia": float(mdl.mass_stiffness(P.link, P.disc)[0][0, 0]),
         "convergence": conv,
         "clamped_free_basis": {"natural_frequencies": mdl.natural_frequencies(P.link, alt).tolist(),
@@ -72,5 +72,6 @@ def compute(options, data_dir) -> Result:
         "premise_mu08": pr08, "premise_mu1": pr1,
         "pr_at_mu08": pr08["is_pr"], "pr_at_mu1": pr1["is_pr"],
     }
-    units = {"natural_frequencies": "rad/s", "clamped_frequencies": "rad/s", "total_inertia": "kg m^2"}
+    units = {"table1": "[L m, m kg, E Pa, I m^4, J_hub kg m^2, m_tip kg, h m, w m, m_hub kg]",
+             "natural_frequencies": "rad/s", "clamped_frequencies": "rad/s", "total_inertia": "kg m^2"}
     return Result(values, units, provenance={"kyp_solver": "CLARABEL"})

@@ -140,6 +140,7 @@ class Params:
     optimizer: OptimizerOptions
     robustness: Robustness
     table2: tuple
+    table1_extra: dict = None  # h, w, m_hub [m, m, kg]: printed, not used by the model
 
 
 def _sec(doc, key, path, allowed):
@@ -214,7 +215,8 @@ def load(data_dir) -> Params:
     return Params(link, mu, get(c, "rho0", f"{path}: control"), get(c, "rhodot0", f"{path}: control"), disc,
                   get(ch, "premise_damping", pc, lo=0.0, hi=1.0), weights,
                   get(cal, "starts", f"{path}: calibration", kind=int, lo=1, hi=10000),
-                  get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2))
+                  get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2),
+                  {"h": vals["h"], "w": vals["w"], "m_hub": get(lk, "m_hub", p, nonnegative=True)})
 
 
 def validate(data_dir) -> Params:

@@ -1,0 +1,28 @@
+"""Result ``ordering``: the comparisons between designs that Forbes & Damaren 2011 state
+in words (Secs. 4, 5.2, 5.3 and 7), computed from the saved summaries of ``table2``,
+``third_order``, ``full_order`` and ``h2_optimal`` (no recomputation)."""
+from __future__ import annotations
+
+from replicate.core.result import Result
+
+__all__ = ["compute"]
+
+
+def compute(options, data_dir, needs) -> Result:
+    t2, t3, fo, h2 = (needs[k] for k in ("table2", "third_order", "full_order", "h2_optimal"))
+    ritz = t2["J2_optimized"]
+    spr = ritz + [t3["J2"], fo["J2"]]
+    values = {
+        "J2_ritz": ritz, "J2_third_order": t3["J2"], "J2_full_order": fo["J2"], "J2_h2_optimal": h2["J2"],
+        # Sec. 4: the unconstrained H2 controller is the lower bound, and it is not SPR
+        "h2_below_every_spr_design": bool(h2["J2"] < min(spr)),
+        # Sec. 5.2: "the variable controllers of order four and five yield objective function
+        # values that are reduced more than the controller of Section 5.1"
+        "ritz_n4_n5_below_third_order": bool(max(ritz[3], ritz[4]) < t3["J2"]),
+        # printed J2: full order 2.8049 < third order 2.8293
+        "full_order_below_third_order": bool(fo["J2"] < t3["J2"]),
+        # Sec. 7: "all very close, in the range of J2 = 2.8"
+        "spread_of_spr_designs": float(max(spr) - min(spr)),
+        "all_spr_designs_near_2_8": bool(all(abs(j - 2.8) < 0.15 for j in spr)),
+    }
+    return Result(values, {"spread_of_spr_designs": ""})
