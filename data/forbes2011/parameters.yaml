@@ -46,7 +46,9 @@ choices:
     reason: >-
       The model is undamped (lossless): Re g(jw) = 0 off the poles. To show the sign of
       Re g(jw) on a grid (PR premise only), a modal damping ratio 0.005 is added; every
-      design and J2 uses the undamped model as the paper does.
+      design and J2 uses the undamped model as the paper does. The premise is tested on
+      the plant prewrapped with Kp of Table 2 row 5 (Kp does not alter passivity, Sec. 4);
+      poles/zeros interlacing and the non-strict KYP LMI use the undamped plant.
 # The weights B1, C1, D12, D21 of eq. (4): never printed ("a particular set of weights",
 # Sec. 6.3.1). Family: w = [w1 torque disturbance added to tau_1 (Sec. 3.2), w2 rate-sensor
 # noise (y = rho_mu' + sigma_2 w2, Sec. 4), w3 position-sensor noise in the Kp loop
@@ -75,11 +77,30 @@ calibration:
 optimizer:
   omega_lo: {value: 1.0e-2, unit: rad/s, reason: "SPR grid seen by the optimizer (Sec. 5.2: N points per decade): 1e-2 .. 1e5 rad/s"}
   omega_hi: {value: 1.0e+5, unit: rad/s}
-  per_decade: {value: 20, unit: "", reason: "N = 20 points per decade; verified afterwards on an independent 200/decade grid over 1e-4..1e7"}
-  spr_margin: {value: 1.0, unit: "1/s", reason: "(1 + w^2) Re g(jw) >= margin on the grid: a strict SPR margin large enough for a KYP certificate"}
+  per_decade:
+    value: 20
+    unit: ""
+    reason: >-
+      N = 20 points per decade (Sec. 5.2 leaves N open). A grid alone is not enough: one
+      SLSQP run on it leaves Re g(j 75 rad/s) = -0.011 between points (errata.yaml,
+      weak_spr_grid_wording). After each run Re g is checked on an independent grid
+      (200/decade, 1e-4..1e7 rad/s); the frequencies of negative local minima (and +-2 %)
+      are added and the run repeated from its end point (exchange step, at most 6 rounds;
+      2-3 are used). Every design is then certified again (frequency sweep + KYP LMI).
+  spr_margin:
+    value: 1.0
+    unit: "1/s"
+    reason: >-
+      The constraint is (1 + w^2) Re g(jw) >= margin: the weight makes the high-frequency
+      end tend to condition 3 of Definition 1 (w^2 Re g > 0) instead of to zero. An absolute
+      1e-6 on Re g pinned the design at the top of the grid; 1e-2 left optima so close to the
+      boundary that the KYP LMI had no strict solution. With 1 the SPR margin near 75 rad/s
+      is Re g >= 1.8e-4 and costs < 1e-5 in J2.
   ftol: {value: 1.0e-10, unit: "", reason: "SLSQP tolerance on J2 (paper: 1e-8 convergence tolerance)"}
   maxiter: {value: 400, unit: ""}
 robustness:
+  # Perturbed plants (tip mass x1.5, the map) keep the nominal assumed modes and change only
+  # the physical values in M and K; the controller and Kp are those of the nominal design.
   tip_mass_factor: {value: 1.5, unit: "", source: "Sec. 5.1 (tip mass increased 1.5 times)"}
   map_tip_mass: {value: [0.25, 4.0], unit: "", reason: "tip-mass multipliers of the robustness map (log-spaced)"}
   map_EI: {value: [0.25, 4.0], unit: "", reason: "stiffness (EI) multipliers of the robustness map (log-spaced)"}
