@@ -11,7 +11,7 @@ import numpy as np
 __all__ = ["phase_crossovers", "gain_crossovers", "margins_dense"]
 
 
-def _refine(fun, lo, hi, iters=60):
+def _refine(fun, lo, hi, iters=40):
     flo = fun(lo)
     for _ in range(iters):
         mid = np.sqrt(lo * hi)
