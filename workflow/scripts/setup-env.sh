@@ -12,7 +12,13 @@ if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))'; then
 fi
 lock_hash=$(sha256sum environment.lock | cut -d' ' -f1)
 stamp=.venv/.lock-sha256
+src_path() {
+    # the package runs from src/: a .pth file puts it on the venv's path (no install step)
+    site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+    echo "$PWD/src" > "$site/replicate-src.pth"
+}
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$lock_hash" ] && [ -x .venv/bin/python ]; then
+    src_path
     exit 0
 fi
 echo "setup-env: installing environment.lock into .venv (one time, about a minute)" >&2
@@ -25,4 +31,5 @@ if ! .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-de
 fi
 .venv/bin/python -m pip check >&2
 .venv/bin/python -c "import numpy, scipy, control, cvxpy, mcap, snakemake, matplotlib, yaml, jsonschema, pytest"
+src_path
 echo "$lock_hash" > "$stamp"
