@@ -24,3 +24,13 @@
   printed: "IEEE Transaction on Automatic Control 30 (4) (1994) 827-831"
   right: "volume 39 (1994)"
   evidence: "IEEE TAC volume 30 is 1985; 1994 is volume 39."
+- id: table3_second_moment
+  source: "Table 3 (two-link manipulator)"
+  printed: "h = 50 mm, w = 4 mm, I = h w^3/12 = 5.2083e-10 m^4"
+  right: "h w^3/12 = 0.05 x 0.004^3 / 12 = 2.6667e-10 m^4; 5.2083e-10 m^4 is h w^3/12 with w = 5 mm"
+  evidence: "Arithmetic (test_table3_second_moment). Which of w or I the authors simulated cannot be told from the text; the two-link model (replicate.forbes2011.twolink) must state its choice."
+- id: reference_8_authors
+  source: "Introduction and reference [8]"
+  printed: "Germeol and Gapsik; J.C. Germeol, P.B. Gapsik"
+  right: "J.C. Geromel, P.B. Gapski, Synthesis of positive real H2 controllers, IEEE TAC 42 (7) (1997)"
+  evidence: "Spelling of the authors of the cited IEEE TAC paper (Geromel is the author of the H2/LMI literature the sentence describes)."

@@ -13,7 +13,7 @@ PAPER = (DATA.parents[1] / ".." / "shared" / "papers" / "forbes2011_optimal_spr_
 def test_errata_file():
     errata = load_yaml(DATA / "errata.yaml")
     ids = {e["id"] for e in errata}
-    assert {"state_space_form_eq5", "definition_2_1_reference", "weak_spr_grid_wording"} <= ids
+    assert {"state_space_form_eq5", "definition_2_1_reference", "weak_spr_grid_wording", "table3_second_moment"} <= ids
     for e in errata:
         assert set(e) == {"id", "source", "printed", "right", "evidence"}
 
@@ -36,3 +36,9 @@ def test_eq5_is_a_transfer_function_not_the_plant(M):
     # Eq. (5) is the third-order controller g(s), the plant (order 6) has the form of Eq. (4)
     c = controllers.marquez_damaren(3.0, 3.0, 1.0, 1.0, 0.0, 1.0)
     assert c.Ac.shape == (3, 3) and M.plant(1.0).A.shape == (6, 6)
+
+
+def test_table3_second_moment():
+    h, w, printed = 0.050, 0.004, 5.2083e-10
+    assert abs(h * w ** 3 / 12 - printed) / printed > 0.4  # the printed I is not h w^3 / 12
+    assert abs(h * 0.005 ** 3 / 12 - printed) / printed < 1e-4  # it is with w = 5 mm

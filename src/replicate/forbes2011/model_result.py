@@ -48,7 +48,9 @@ def premise(P, mu: float) -> dict:
 
 def compute(options, data_dir) -> Result:
     P = load(data_dir)
-    conv = {"n_elastic": [], "natural_frequencies": [], "clamped_frequencies": [], "J2_at_published": []}
+    om = default_grid(P.optimizer.omega_lo, P.optimizer.omega_hi, P.optimizer.per_decade)
+    conv = {"n_elastic": [], "natural_frequencies": [], "clamped_frequencies": [], "J2_at_published": [],
+            "J2_reoptimized_n1": [], "Kp_reoptimized_n1": []}
     for ne in range(1, 7):
         d = replace(P.disc, n_elastic=ne)
         M = mdl.Model(P.link, d, P.mu, P.weights)
@@ -56,6 +58,11 @@ def compute(options, data_dir) -> Result:
         conv["natural_frequencies"].append(mdl.natural_frequencies(P.link, d).tolist())
         conv["clamped_frequencies"].append(mdl.clamped_frequencies(P.link, d).tolist())
         conv["J2_at_published"].append([design.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2])
+        r1 = P.table2[0]
+        d1 = design.optimize_ritz(M, np.array([r1.h[0], r1.a, r1.Kp]), om, margin=P.optimizer.spr_margin,
+                                  ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
+        conv["J2_reoptimized_n1"].append(d1.J2)
+        conv["Kp_reoptimized_n1"].append(float(d1.x[-1]))
     alt = replace(P.disc, basis="clamped_free")
     Ma = mdl.Model(P.link, alt, P.mu, P.weights)
     pr08, pr1 = premise(P, P.mu), premise(P, 1.0)

@@ -27,6 +27,8 @@ def plot(results, png, pdf):
     J = np.array(s["J2_at_published"])
     for k in range(J.shape[1]):
         a2.plot(ne, J[:, k], "o-", label=f"Table 2 n={k + 1}")
+    if "J2_reoptimized_n1" in s:
+        a2.plot(ne, s["J2_reoptimized_n1"], "k^--", label="n=1 re-optimized")
     a2.axvline(2, color="k", ls=":", lw=0.8)
     a2.set_xlabel("elastic coordinates (2 = the paper's order-6 plant)")
     a2.set_ylabel("J2 at printed parameters")
