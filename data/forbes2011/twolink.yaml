@@ -58,9 +58,9 @@ choices:
     reason: "slew + 1 s of settling; longer runs: config option `horizon` [s]."
   integrator:
     method: LSODA
-    rtol: 1.0e-5
-    atol: 1.0e-7
-    reason: "the closed loop is stiff (undamped free-joint elastic modes near 1.1e3 and 1.6e3 rad/s, controller poles up to ~1e4 rad/s); LSODA switches to BDF and is given the linearized closed-loop Jacobian. Tip positions agree with an rtol = 1e-9 run to < 1e-7 m (tests, benchmark); the benchmark also gives time vs tolerance and the unforced energy drift."
+    rtol: 1.0e-4
+    atol: 1.0e-6
+    reason: "the closed loop is stiff (undamped free-joint elastic modes near 1.1e3 and 1.6e3 rad/s, controller poles up to ~1e4 rad/s); LSODA switches to BDF and is given the linearized closed-loop Jacobian. Tip positions agree with an rtol = 1e-9 run to ~1e-8 m (benchmark; the test compares with rtol = 1e-7); the tracking metrics are at the mm level; the benchmark also gives time vs tolerance and the unforced energy drift."
   n_out:
     value: 301
     reason: "logged samples per run (100 Hz over the default 3 s)."
@@ -79,6 +79,10 @@ weights:
   q_p: {value: 1.0, unit: 1/m, kind: choice, reason: "identity weight on the true tip position rho_{mu=1} (Sec. 4: z is the actual tip position and rate)"}
   q_v: {value: 1.0, unit: s/m, kind: choice, reason: "identity weight on the true tip rate"}
   r: {value: 1.0, unit: 1/N, kind: choice, reason: "identity control weight (D12 = [0; I])"}
+# J2 printed for the other two designs (reference lines of the figures; the checks read published.yaml)
+printed_J2:
+  decoupled: {value: 5538.3361, source: "Sec. 6.1.1 (and Sec. 7)"}
+  full_order: {value: 80.9141, source: "Sec. 6.3.1 (and Sec. 7)"}
 # Table 4 as printed (the design inputs for J2_at_published; Z and Kp are not printed).
 table4:
   source: "Table 4 (variable-order MIMO SPR controller optimization evolution)"

@@ -36,4 +36,9 @@ TWOLINK_RESULTS = [
                           "Tip tracking error with the link-2 payload x0.5, x1, x1.5 (nonlinear model)"))),
     Entry("forbes2011", "twolink_full_order", logs=_TRACK, data=("twolink.yaml",),
           code=_CODE + ("forbes2011/twolink/full_order.py",), systems=True, module_name="twolink.full_order"),
+    Entry("forbes2011", "twolink_ordering", data=(), code=("forbes2011/twolink/ordering.py",), needs=_DESIGNS,
+          module_name="twolink.ordering"),
+    Entry("forbes2011", "twolink_tracking", data=(), code=("forbes2011/twolink/ordering.py",
+                                                            "forbes2011/twolink/tracking.py"), needs=_DESIGNS,
+          module_name="twolink.tracking"),
 ]

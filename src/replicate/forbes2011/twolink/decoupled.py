@@ -48,6 +48,7 @@ def compute(options, data_dir) -> Result:
     nums = [dz.third_order_numerator(*p).tolist() for p in (p1, p2)]
     values = {
         "J2": r.J2,
+        "J2_printed": S.P.printed_J2["decoupled"],
         "spr_certified": cert["spr_certified"],
         "closed_loop_stable": cert["closed_loop_stable"],
         "kyp_status": cert["kyp_status"],

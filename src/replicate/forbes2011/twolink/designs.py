@@ -339,6 +339,7 @@ EPS_SPR = 1e-3
 
 
 def spr_margin(a, omega, eps=EPS_SPR):
+    a = max(float(a), 1e-300)
     w = np.minimum(np.asarray(omega, dtype=float) / a, 1e150)
     return (eps / a) / (w**2 + 1.0)
 
@@ -431,4 +432,71 @@ def full_order_partial_grad(lin, W):
         idx = np.arange(2 * nx + 2)
         return idx, np.concatenate([q * g_q, r * g_r, qc * g_qc])
 
+    return pg
+
+
+def _blocks(lin, W, Kp, gA, gB, gC):
+    """Gradients of J2 with respect to (Ac, Bc, Cc, Kp) from the closed-loop gradients."""
+    P = generalized_plant(lin, W, Kp)
+    nx = P.A.shape[0]
+    GA11, GA12, GA21, GA22 = gA[:nx, :nx], gA[:nx, nx:], gA[nx:, :nx], gA[nx:, nx:]
+    G_Ac = GA22
+    G_Bc = GA21 @ P.C2.T + gB[nx:, :] @ P.D21.T
+    G_Cc = -P.B2.T @ GA12 - P.D12.T @ gC[:, nx:]
+    G_Kp = -P.B2.T @ GA11 @ lin["C_mu_pos"].T
+    return G_Ac, G_Bc, G_Cc, G_Kp
+
+
+def _chol_dirs(f, x3, step=1e-7):
+    """Forward-difference derivatives of a 2x2 map (cheap: no closed loop involved)."""
+    S0 = f(x3)
+    out = []
+    for j in range(len(x3)):
+        xp = np.array(x3, dtype=float)
+        xp[j] += step
+        out.append((f(xp) - S0) / step)
+    return out
+
+
+def ritz_partial_grad(lin, W, n):
+    """Analytic dJ2/dx for :func:`ritz_build` (x = [log a, h/H_SCALE, Z (2), Kp (3)]):
+    Ac, Cc are linear in a and Cc in h; Bc = e_1 (x) Z; A = A_lin - B2 Kp C_mu_pos."""
+    def pg(x, cl, gA, gB, gC):
+        a, h, Z, Kp = ritz_params(x, n)
+        G_Ac, G_Bc, G_Cc, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
+        I2 = np.eye(2)
+        A0, _, C0 = ritz_siso(a, h)
+        A1, _, C1 = ritz_siso(a + 1.0, h)  # exactly linear in a
+        g = np.zeros(x.size)
+        g[0] = a * (np.sum(G_Ac * np.kron(A1 - A0, I2)) + np.sum(G_Cc * np.kron(C1 - C0, I2)))
+        for k in range(n):
+            e = np.zeros(n)
+            e[k] = 1.0
+            _, _, Ck = ritz_siso(a, e)
+            g[1 + k] = H_SCALE * np.sum(G_Cc * np.kron(Ck, I2))
+        E1 = np.zeros((n, 1))
+        E1[0, 0] = 1.0
+        for j, dZ in enumerate(_chol_dirs(z_from_x, x[1 + n:3 + n])):
+            g[1 + n + j] = np.sum(G_Bc * np.kron(E1, dZ))
+        for j, dK in enumerate(_chol_dirs(kp_from_x, x[3 + n:6 + n])):
+            g[3 + n + j] = np.sum(G_Kp * dK)
+        return np.arange(x.size), g
+    return pg
+
+
+def ritz_fixed_partial_grad(lin, W, a, h):
+    """Analytic dJ2/dx for :func:`ritz_fixed_build` (x = [Z (3), Kp (3)])."""
+    n = len(h)
+
+    def pg(x, cl, gA, gB, gC):
+        Kp = kp_from_x(x[3:6])
+        _, G_Bc, _, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
+        E1 = np.zeros((n, 1))
+        E1[0, 0] = 1.0
+        g = np.zeros(6)
+        for j, dZ in enumerate(_chol_dirs(lambda v: chol2(*v), x[:3])):
+            g[j] = np.sum(G_Bc * np.kron(E1, dZ))
+        for j, dK in enumerate(_chol_dirs(kp_from_x, x[3:6])):
+            g[3 + j] = np.sum(G_Kp * dK)
+        return np.arange(6), g
     return pg

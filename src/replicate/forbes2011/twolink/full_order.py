@@ -44,6 +44,7 @@ def compute(options, data_dir) -> Result:
     series, metrics = common.track_all(S, Kp, Ac, Bc, Cc)
     values = {
         "J2": r.J2,
+        "J2_printed": S.P.printed_J2["full_order"],
         "spr_certified": cert["spr_certified"],
         "closed_loop_stable": cert["closed_loop_stable"],
         "kyp_status": cert["kyp_status"],

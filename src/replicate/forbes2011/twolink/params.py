@@ -85,6 +85,7 @@ class TwoLinkParams:
     choices: Choices
     weights: dict  # name -> float
     table4: tuple  # of dict(n, J2, a, h)
+    printed_J2: dict  # {"decoupled": ..., "full_order": ...}
 
     def arm(self, n_modes=None, payload_scale: float = 1.0):
         """The discretized :class:`~replicate.forbes2011.twolink.model.Arm`."""
@@ -129,7 +130,7 @@ def load(data_dir) -> TwoLinkParams:
     """Load and validate ``twolink.yaml`` from ``data_dir``."""
     path = Path(data_dir) / FILE
     doc = load_yaml(path)
-    check_keys(doc, ("table3", "manoeuvre", "choices", "weights", "table4"), path)
+    check_keys(doc, ("table3", "manoeuvre", "choices", "weights", "printed_J2", "table4"), path)
     t = _sec(doc, "table3", path, ("L", "m_link", "E", "h", "w", "I", "m_tip1", "J_tip1", "m_tip2", "J_tip2"))
     units = {"L": "m", "m_link": "kg", "E": "Pa", "h": "m", "w": "m", "I": "m^4", "m_tip1": "kg", "J_tip1": "kg m^2",
              "m_tip2": "kg", "J_tip2": "kg m^2"}
@@ -200,7 +201,9 @@ def load(data_dir) -> TwoLinkParams:
             raise ParameterError(f"{path}: key 'table4.rows[{i}].h' must be {n} finite numbers, got {h!r}")
         table4.append({"n": n, "J2": get(row, "J2", f"{path}: table4.rows[{i}]", positive=True),
                        "a": get(row, "a", f"{path}: table4.rows[{i}]", positive=True), "h": [float(v) for v in h]})
-    return TwoLinkParams(table3, man, choices, weights, tuple(table4))
+    pj = _sec(doc, "printed_J2", path, ("decoupled", "full_order"))
+    printed = {k: get(pj, k, f"{path}: printed_J2", positive=True) for k in ("decoupled", "full_order")}
+    return TwoLinkParams(table3, man, choices, weights, tuple(table4), printed)
 
 
 def validate(data_dir) -> TwoLinkParams:

@@ -1,0 +1,59 @@
+"""Results ``twolink_ordering`` and ``twolink_tracking``: the comparisons Forbes & Damaren
+2011 state for the two-link designs (Secs. 6.2, 6.3, 7) and the tracking summary of the
+three designs, from the saved summaries of ``twolink_decoupled``, ``table4`` and
+``twolink_full_order`` (no recomputation).
+
+Printed ordering (Sec. 7): full order 80.9141 < g(s) Z n = 5 99.0982 < ... < n = 1 166.2870
+< decoupled 5538.3361, and Table 4 decreases steadily with n. J2 is exactly proportional to
+the one calibrated weight scale, so every ordering below is independent of it; it depends
+only on the weights' shape and on which local optima the optimizers reach.
+"""
+from __future__ import annotations
+
+from replicate.core.result import Result
+
+__all__ = ["compute", "compute_tracking"]
+
+
+def compute(options, data_dir, needs) -> Result:
+    dec, t4, fo = (needs[k] for k in ("twolink_decoupled", "table4", "twolink_full_order"))
+    ritz, chain = t4["J2_optimized"], t4["J2_optimized_chain"]
+    values = {
+        "J2_decoupled": dec["J2"], "J2_ritz": ritz, "J2_ritz_chain": chain, "J2_full_order": fo["J2"],
+        # Sec. 7: the full-order parameterization attains the smallest J2
+        "full_order_below_ritz_n5": bool(fo["J2"] < ritz[4]),
+        "full_order_below_ritz_chain_n5": bool(fo["J2"] < chain[4]),
+        "full_order_below_every_ritz": bool(all(fo["J2"] < r for r in ritz)),
+        # Sec. 7: the decoupled controller is "two orders of magnitude greater"
+        "decoupled_worst": bool(dec["J2"] > max(ritz + [fo["J2"]])),
+        "decoupled_over_full_order": dec["J2"] / fo["J2"],
+        "printed_decoupled_over_full_order": dec["J2_printed"] / fo["J2_printed"],
+        # Table 4: "steadily decreases"
+        "ritz_nonincreasing": bool(t4["J2_optimized_nonincreasing"]),
+        "ritz_chain_nonincreasing": bool(t4["J2_optimized_chain_nonincreasing"]),
+        "printed_ordering_holds": bool(fo["J2"] < ritz[4] and all(b <= a for a, b in zip(ritz, ritz[1:]))
+                                       and ritz[0] < dec["J2"]),
+        "all_spr_certified": bool(dec["spr_certified"] and fo["spr_certified"] and all(t4["spr_certified"])),
+    }
+    return Result(values, {"decoupled_over_full_order": "", "printed_decoupled_over_full_order": ""})
+
+
+def compute_tracking(options, data_dir, needs) -> Result:
+    """Tracking summary (peak, RMS, final error, settling) of the three designs, nominal and
+    link-2 payload x1.5 / x0.5; the MCAP logs stay with the design results."""
+    names = {"twolink_decoupled": "decoupled", "table4": "ritz_n5", "twolink_full_order": "full_order"}
+    values, units = {}, {}
+    for res, tag in names.items():
+        v = needs[res]
+        for k, x in v.items():
+            if k.startswith("tracking"):
+                values[f"{tag}_{k}"] = x
+    values["all_stable_all_payloads"] = bool(all(needs[r]["tracking_stable_all_payloads"] for r in names))
+    for k in values:
+        if k.endswith(("error", "elastic")):
+            units[k] = "m"
+        elif k.endswith("settling_time"):
+            units[k] = "s (null: not inside the 1 mm band at the horizon)"
+        elif k.endswith("peak_torque"):
+            units[k] = "N m"
+    return Result(values, units)
