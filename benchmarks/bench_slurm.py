@@ -36,10 +36,16 @@ def per_sample_costs(n: int = 200) -> dict:
     from replicate.robustness import params
 
     sweep = params.with_options(params.load(ROOT / "data" / "robustness"), {"n_samples": n})
-    adapters = mc._Adapters(sweep, ROOT / "data")
+    from replicate.core.result import ComputeError
+
+    adapters = mc._Adapters(sweep, ROOT / "data", ROOT / "results")
     out = {}
     for c, spec in enumerate(sweep.controllers):
-        adapters.get(c)  # setup outside the timing
+        try:
+            adapters.get(c)  # setup outside the timing
+        except ComputeError as exc:  # a forbes2011 design not built in this tree
+            print(f"per-sample cost: {spec.name} skipped ({exc})")
+            continue
         t = time.perf_counter()
         for i in range(n):
             mc._row(sweep, adapters, c, i)
