@@ -18,7 +18,7 @@
   source: "Sec. 5.2"
   printed: "Re{g(jw)} > 0 will be checked at N logarithmically spaced points within each decade over w in (0, inf)"
   right: "a finite grid cannot cover (0, inf); an SPR check on a grid does not certify SPR between the points"
-  evidence: "Our re-optimized n = 3..5 controllers on a 20/decade grid had Re g(j 75 rad/s) = -0.011 between grid points (test_grid_only_check_misses_violation); an exchange step adding the violating frequencies is needed."
+  evidence: "A narrow dip between two grid points passes the printed check and is not SPR (test_grid_only_check_misses_violation). With an earlier weight set of the calibration search (position noise instead of tip force) one SLSQP run on the 20/decade grid gave Ritz n = 3..5 designs with Re g(j 75 rad/s) = -0.011 between points; the exchange step (parameters.yaml optimizer.per_decade) closes the gap and every design is certified on an independent grid and by the KYP LMI."
 - id: haddad_volume
   source: "Reference [7]"
   printed: "IEEE Transaction on Automatic Control 30 (4) (1994) 827-831"

@@ -50,27 +50,36 @@ choices:
       the plant prewrapped with Kp of Table 2 row 5 (Kp does not alter passivity, Sec. 4);
       poles/zeros interlacing and the non-strict KYP LMI use the undamped plant.
 # The weights B1, C1, D12, D21 of eq. (4): never printed ("a particular set of weights",
-# Sec. 6.3.1). Family: w = [w1 torque disturbance added to tau_1 (Sec. 3.2), w2 rate-sensor
-# noise (y = rho_mu' + sigma_2 w2, Sec. 4), w3 position-sensor noise in the Kp loop
-# (u_tot = -Kp (rho_mu + sigma_3 w3) + u)], z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u]
-# (Sec. 4: z is the true tip position and rate; u is the SPR controller's output).
-# B1 = [sigma_1 M^-1 b, 0, -Kp sigma_3 B2], D21 = [0, sigma_2, 0], C1 = [c_p tip; c_v tip
-# rate; 0], D12 = [0, 0, r]^T: assumptions 3-4 under eq. (4) hold exactly.
-# Why w3: without a position-noise channel nothing in J2 grows with Kp (the position
-# error falls like 1/Kp, the control channel is ~independent of Kp), so every design runs
-# to the Kp bound (J2 -> 1.73 at Kp = 1e4) and the printed Kp ~ 2-3.5 cannot be optimal.
-# J2 is homogeneous of degree one in (sigma) and in (c, r), so sigma_1 = 1 fixes the scale
-# and five scalars remain. They are CALIBRATED by the result 'calibration' (least squares
-# of the relative J2 error at the five printed Table 2 controllers plus 0.1 x the seven
-# stationarity conditions the printed optima must satisfy; log bounds [-7, 3]). The fit
-# puts c_v on its lower bound (the tip-rate weight is not needed). Not a prediction.
+# Sec. 6.3.1). Family searched (result 'calibration', values 'search'):
+#   w = [w1 torque disturbance added to tau_1 (Sec. 3.2), w2 rate-sensor noise
+#        (y = rho_mu' + sigma_2 w2, Sec. 4), w3 position-sensor noise in the Kp loop
+#        (u_tot = -Kp (rho_mu + sigma_3 w3) + u), w4 a force at the tip (generalized force
+#        [L, phi_i(L)] sigma_4 w4: the payload pushed)],
+#   z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u] (Sec. 4: z is the true tip position and
+#        rate; u is the SPR controller's output).
+# B1 = [sigma_1 M^-1 b, 0, -Kp sigma_3 B2, sigma_4 M^-1 [L, J_e]], D21 = [0, sigma_2, 0, 0],
+# C1 = [c_p tip; c_v tip rate; 0], D12 = [0, 0, r]^T: assumptions 3-4 under eq. (4) hold
+# exactly, and no weight acts on the state, so J2 does not depend on the basis normalization.
+# J2 is homogeneous of degree one in the sigmas and in (c, r): sigma_1 = 1 fixes the scale.
+# Fit: least squares of the relative J2 error at the five printed Table 2 controllers plus
+# 0.1 x the 25 stationarity conditions d ln J2 / d ln theta = 0 of the printed optima
+# (log bounds [-7, 3]). Findings of the search:
+#  - torque + rate noise only: J2 fits to 0.7 % but nothing penalizes Kp (position error ~1/Kp),
+#    every design runs to the Kp bound (n = 1: J2 -> 1.73 at Kp ~ 5000);
+#  - + position noise: finite Kp, J2 within 1.1 %, but the printed n = 4, 5 are no better than
+#    n = 3 (trend lost) and the printed n = 1 is 3.5 % above its re-optimized value;
+#  - + tip force (chosen): J2 within 0.25 %, trend preserved, the printed designs' notch at the
+#    first flexible mode (~20 rad/s) pays off as in the paper; position noise is then not
+#    needed (fitted to the lower bound), so sigma_3 = 0 and five scalars are fitted.
+# This is a calibration to the five printed J2 values, not a prediction of them.
 weights:
   sigma_1: {value: 1.0, unit: "", kind: fixed, reason: "scale of the torque disturbance; the J2 scale sits in c_p, c_v, r"}
-  sigma_2: {value: 0.72806, unit: "", kind: calibrated, reason: "rate-noise intensity (result calibration)"}
-  sigma_3: {value: 0.73651, unit: "", kind: calibrated, reason: "position-noise intensity (result calibration)"}
-  c_p: {value: 3.5540, unit: "", kind: calibrated, reason: "tip position weight (result calibration)"}
-  c_v: {value: 9.1188e-4, unit: "", kind: calibrated, reason: "tip rate weight: on the lower log bound e^-7 of the fit"}
-  r: {value: 9.5483e-3, unit: "", kind: calibrated, reason: "control weight (result calibration)"}
+  sigma_2: {value: 0.83969, unit: "", kind: calibrated, reason: "rate-noise intensity (result calibration)"}
+  sigma_3: {value: 0.0, unit: "", kind: fixed, reason: "position noise: not in the chosen family (fitted to its lower bound when free)"}
+  sigma_4: {value: 3.1658, unit: "", kind: calibrated, reason: "tip-force disturbance intensity (result calibration)"}
+  c_p: {value: 0.57041, unit: "", kind: calibrated, reason: "tip position weight (result calibration)"}
+  c_v: {value: 1.7549, unit: "", kind: calibrated, reason: "tip rate weight (result calibration)"}
+  r: {value: 0.019743, unit: "", kind: calibrated, reason: "control weight (result calibration)"}
 calibration:
   starts: {value: 20, unit: "", reason: "multistart, log-uniform in [e^-6, e^2] for the five log weights, seed 0 (60 starts give the same optimum)"}
   seed: {value: 0, unit: ""}
@@ -116,3 +125,11 @@ table2:
     - {n: 3, J2: 2.8497, Kp: 3.1642, a: 57.5076, h: [157.9529, 5.6230, 36.9750]}
     - {n: 4, J2: 2.8043, Kp: 3.5218, a: 33.1138, h: [124.4998, 69.1437, 64.4481, -5.0075]}
     - {n: 5, J2: 2.7925, Kp: 3.4857, a: 42.2523, h: [122.7959, 48.5093, 53.7782, 16.5547, 47.2096]}
+# Start of the full-order optimization (Sec. 5.3): [log diag(Q) (6), log r, log diag(Qc) (6),
+# log Kp]. The J2 landscape of this parameterization has many local minima (2.80-2.93); this
+# is the best start of a seeded 40-start study (replicate.forbes2011.full_order.multistart,
+# seed 1; benchmarks/bench_forbes2011.py --multistart reruns it), rounded to 3 decimals.
+full_order_start:
+  value: [4.493, -0.975, -5.015, 5.122, 1.468, -4.599, -7.095, 0.659, -3.079, 2.318, 2.164, -3.679, 4.074, 1.03]
+  unit: "log of [Q diag, r, Qc diag, Kp N/m]"
+  reason: "best of the 40-start multistart study under the calibrated weights"

@@ -127,8 +127,6 @@ entries:
     abs: 0
     rel: 0.03
   reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
-  deviation: 'Under the calibrated weights the printed n = 1 design (Kp 2.16, a 67.6, h1 147) is not a stationary point: re-optimizing from it moves to Kp 3.66, a 41.1, h1 159 and lowers J2 by 3.5 % (2.924
-    -> 2.822). The weights are a 5-parameter calibration to 5 printed J2 values plus 7 stationarity conditions; they cannot make every printed row optimal (see calibration.stationarity_residual).'
 - id: table2_spr_n1
   result: table2
   key: spr_certified
@@ -817,6 +815,9 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
+  deviation: 'Under the calibrated weights (tip-force family, the only family that keeps the printed J2 trend) the unconstrained H2 controller is SPR (Re g > 0 on 1e-4..1e7 rad/s, KYP certificate in modal
+    coordinates) and stable over the whole tip-mass/EI map. Under the position-noise weight set of the calibration search (J2 within 1.1 %, trend lost) it is not SPR (Re g(j 40 rad/s) = -3.8) and unstable
+    in 159 of 225 cells, as the paper says: the claim is a property of the unstated weights (result weights_sensitivity).'
 - id: h2_lower_bound
   result: h2_optimal
   key: J2
@@ -917,8 +918,8 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: 'Ritz n = 5 (2.80283) is below the third-order design (2.80307), n = 4 is not: no start (printed row 4, warm start, perturbed h4, truncated n = 5) lowers J2 below the n = 3 value 2.80314 by
-    more than 3e-6, so n = 4 adds nothing under the calibrated weights; the gap to the third order is 3e-5 relative, far below the 1 % calibration residuals.'
+  deviation: 'Ritz n = 5 (2.7722) is below the third-order design (2.7745); n = 4 (2.7915) is not: under the calibrated weights no start lowers the n = 4 optimum below the n = 3 value, so h_4 adds nothing,
+    while the third-order parameterization (any Hurwitz cubic) is richer than Ritz n = 3 and 4 with one pole.'
 - id: ordering_full_third
   result: ordering
   key: full_order_below_third_order
@@ -933,8 +934,8 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: Our third-order optimum (2.8031, started from the re-optimized Ritz n = 3 design, which eq. (5) contains) is better than the printed one (2.8293); the paper's third-order run stopped at a poorer
-    local minimum. Our full-order optimum 2.8074 is within 0.1 % of the printed 2.8049.
+  deviation: 'Our full-order optimum 2.8039 is within 0.04 % of the printed 2.8049, but our third-order optimum 2.7745 (started from the re-optimized Ritz n = 3 design, which eq. (5) contains) is better
+    than the printed 2.8293: the paper''s third-order run stopped at a poorer local minimum.'
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8

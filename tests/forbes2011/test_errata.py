@@ -2,7 +2,7 @@
 import numpy as np
 
 from replicate.core.passivity import default_grid, spr_frequency_check
-from replicate.forbes2011 import controllers, design, table2
+from replicate.forbes2011 import controllers, design, table2  # noqa: F401
 from replicate.params import load_yaml
 
 DATA = __import__("pathlib").Path(__file__).resolve().parents[2] / "data" / "forbes2011"
@@ -18,17 +18,24 @@ def test_errata_file():
         assert set(e) == {"id", "source", "printed", "right", "evidence"}
 
 
-def test_grid_only_check_misses_violation(M, P):
-    # printed: Re g > 0 checked on N points per decade; one optimizer round on that grid
-    # leaves Re g(j w) < 0 between the points (near 75 rad/s)
-    r = P.table2[2]
+def test_grid_only_check_misses_violation(P):
+    # printed: Re g > 0 "checked at N logarithmically spaced points within each decade". A
+    # narrow dip between two points of the optimizer's grid passes that check and is not SPR:
+    # g = 1/(s + 1) - eps 2 zeta w0 s / (s^2 + 2 zeta w0 s + w0^2), w0 between grid points
     om = table2.optimizer_grid(P)
-    d = design.optimize_ritz(M, np.array(list(r.h) + [r.a, r.Kp]), om, margin=P.optimizer.spr_margin, rounds=1)
-    g, _ = controllers.ritz_freq(d.x[-2], d.x[:-2], om)
-    assert np.all(g.real > 0)  # the grid the optimizer saw says SPR
-    c = controllers.ritz(d.x[-2], d.x[:-2])
-    f = spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200))
-    assert not f.is_spr and f.min_re < 0  # it is not
+    w0 = np.sqrt(om[80] * om[81])
+    zeta, eps = 1e-4, 2.0 / (1 + w0 ** 2)
+    from scipy.signal import tf2ss
+
+    num = np.polysub(np.polymul([1.0], [1.0, 2 * zeta * w0, w0 ** 2]), np.polymul([eps * 2 * zeta * w0, 0.0], [1.0, 1.0]))
+    den = np.polymul([1.0, 1.0], [1.0, 2 * zeta * w0, w0 ** 2])
+    A, B, C, _ = tf2ss(num, den)
+    on_grid = spr_frequency_check(A, B, C, om)
+    assert on_grid.is_spr  # the grid the optimizer sees says SPR
+    dense = spr_frequency_check(A, B, C, default_grid(1e-4, 1e7, 2000))
+    assert not dense.is_spr and dense.min_re < 0  # it is not
+    # the exchange step of optimize_ritz is what closes this gap (design._ritz_violations)
+    assert design._ritz_violations is not None
 
 
 def test_eq5_is_a_transfer_function_not_the_plant(M):

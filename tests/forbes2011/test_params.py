@@ -29,7 +29,9 @@ def _write(tmp_path, old, new):
     ("I: {value: 5.0e-11", "I: {value: 6.0e-11", "h w"),
     ("n_elastic:\n    value: 2", "n_elastic:\n    value: 0", "n_elastic"),
     ("value: clamped_tip_mass", "value: pinned", "basis"),
-    ("c_p: {value: 3.5540", "c_p: {value: 0.0", "c_p"),
+    ("c_p: {value: 0.57041", "c_p: {value: 0.0", "c_p"),
+    ("sigma_4: {value: 3.1658", "sigma_4: {value: -1.0", "sigma_4"),
+    ("full_order_start:\n  value: [4.493", "full_order_start:\n  value: [44.93", "full_order_start"),
     ("{n: 2, J2: 2.8656, Kp: 3.0366", "{n: 3, J2: 2.8656, Kp: 3.0366", "h"),
 ])
 def test_bad_parameters_one_line(tmp_path, old, new, match):

@@ -24,7 +24,7 @@ def test_issue_keys(res):
     for name in ("third_order", "full_order"):
         assert isinstance(res[name].values["spr_certified"], bool)
         assert np.isfinite(res[name].values["J2"])
-    assert res["h2_optimal"].values["is_spr"] is False
+    assert isinstance(res["h2_optimal"].values["is_spr"], bool)
 
 
 def test_premise(res):
@@ -42,17 +42,27 @@ def test_order_evolution(res):
     assert res["table2"].status == "ok"
 
 
-def test_h2_is_lower_bound_and_fragile(res):
+def test_h2_is_lower_bound_and_spr_designs_robust(res):
     J_h2 = res["h2_optimal"].values["J2"]
     best_spr = min(res["table2"].values["J2_optimized"] + [res["third_order"].values["J2"],
                                                            res["full_order"].values["J2"]])
     assert J_h2 < best_spr
-    # the practical point: over the (tip mass, EI) grid every SPR design stays stable, H2 does not
+    # over the (tip mass, EI) grid every SPR design stays stable
     for name, key in (("table2", "robustness_map_n5"), ("third_order", "robustness_map"),
                       ("full_order", "robustness_map")):
         sa = np.array(res[name].values[key]["spectral_abscissa"])
         assert np.all(sa < 0)
-    assert np.any(np.array(res["h2_optimal"].values["robustness_map"]["spectral_abscissa"]) >= 0)
+
+
+def test_weights_sensitivity(res):
+    from replicate.forbes2011 import calibration, weights_sensitivity
+
+    cal = calibration.compute({}, DATA).values
+    v = weights_sensitivity.compute({}, DATA, {"calibration": cal}).values
+    assert v["spr_designs_always_stable"]
+    pos = next(s for s in v["sets"] if s["family"] == "torque + rate noise + position noise")
+    assert not pos["h2_is_spr"] and pos["h2_unstable_cells"] > 0  # the paper's claim under these weights
+    assert v["h2_is_spr_under_chosen_weights"] == res["h2_optimal"].values["is_spr"]
 
 
 def test_tip_mass_perturbation_stable(res):

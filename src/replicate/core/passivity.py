@@ -105,7 +105,60 @@ class KYPCertificate:
     equality_residual: float | None
 
 
+def _real_modal_form(A, B, C):
+    """Similarity to real block-diagonal (modal) coordinates with states scaled so |B| ~ 1,
+    or None when A is not diagonalizable with well-conditioned eigenvectors."""
+    lam, V = np.linalg.eig(A)
+    if np.linalg.cond(V) > 1e8:
+        return None
+    cols, used = [], set()
+    for i, lv in enumerate(lam):
+        if i in used:
+            continue
+        if abs(lv.imag) <= 1e-12 * max(1.0, abs(lv)):
+            cols.append(V[:, i].real)
+            used.add(i)
+            continue
+        js = [k for k in range(lam.size) if k not in used and k != i and abs(lam[k] - np.conj(lv)) <= 1e-8 * max(1, abs(lv))]
+        if not js:
+            return None
+        cols += [V[:, i].real, V[:, i].imag]
+        used |= {i, js[0]}
+    T = np.column_stack(cols)
+    if np.linalg.cond(T) > 1e10:
+        return None
+    Ti = np.linalg.inv(T)
+    A2, B2, C2 = Ti @ A @ T, Ti @ B, C @ T
+    d = np.linalg.norm(B2, axis=1)
+    d = np.where(d > 1e-12 * max(d.max(), 1e-300), d, 1.0)
+    return (A2 / d[:, None]) * d[None, :], B2 / d[:, None], C2 * d[None, :]
+
+
 def kyp_certificate(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:
+    """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved with cvxpy.
+
+    Tried in the given (balanced) coordinates and, if that gives no certificate, in real
+    modal coordinates (KYP is invariant under similarity; ill-conditioned realizations
+    such as LQG controllers often need it). The returned status says which.
+    """
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # cvxpy "solution may be inaccurate": read the status
+        first = _kyp(A, B, C, solver=solver, eps=eps, strict=strict)
+        if first.feasible:
+            return first
+        mf = _real_modal_form(*(np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C)))
+        if mf is None:
+            return first
+        second = _kyp(*mf, solver=solver, eps=eps, strict=strict)
+    if second.feasible:
+        return KYPCertificate(True, solver, f"{second.status} (modal coordinates; given coordinates: {first.status})",
+                              second.min_eig_P, second.min_eig_Q, second.equality_residual)
+    return first
+
+
+def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:
     """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved with cvxpy.
 
     Finds ``P = P^T >= eps I`` with ``P A + A^T P <= -eps I`` (``strict``; ``<= 0`` for

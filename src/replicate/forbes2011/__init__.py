@@ -32,6 +32,10 @@ RESULTS = [
     Entry("forbes2011", "full_order", logs=("responses",), code=_DESIGN, systems=True),
     Entry("forbes2011", "h2_optimal", logs=("responses",), code=_DESIGN, systems=True),
     Entry("forbes2011", "ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
+    Entry("forbes2011", "weights_sensitivity", code=_DESIGN + ("forbes2011/h2_optimal.py", "forbes2011/calibration.py"),
+          needs=("calibration",),
+          figures=(Figure("weights_robustness", "weights_robustness", ("weights_sensitivity",),
+                          "Unconstrained H2 controller over tip-mass and EI multipliers under each fitted weight set"),)),
 ]
 
 # two-link results (replicate.forbes2011.twolink) are appended below

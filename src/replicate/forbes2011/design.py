@@ -271,16 +271,22 @@ def full_controller(model, x):
 def full_objective(model, x):
     """J2 and gradient with respect to ``x = [log q, log r, log qc, log Kp]`` (Sec. 5.3
     design variables diag(Q), r, diag(Qc), Kp; positivity by the log map)."""
+    import warnings
+
     x = np.asarray(x, dtype=float)
     try:
-        Kp, ctrl = full_controller(model, x)
-        J, g = j2_and_gradient(model, Kp, ctrl, dKp_ctrl=True)
-    except (UnstableError, np.linalg.LinAlgError, ValueError):
+        with warnings.catch_warnings():
+            # an ill-posed Riccati equation (Hamiltonian eigenvalues near the jw axis) is
+            # an infeasible trial point, not a result
+            warnings.simplefilter("error", RuntimeWarning)
+            Kp, ctrl = full_controller(model, x)
+            J, g = j2_and_gradient(model, Kp, ctrl, dKp_ctrl=True)
+    except (UnstableError, np.linalg.LinAlgError, ValueError, RuntimeWarning):
         return PENALTY, np.zeros_like(x)
     return J, g * np.exp(x)
 
 
-def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=8.0, callback=None) -> Design:
+def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=12.0, callback=None) -> Design:
     """Minimize J2 over the full-order parameterization (Sec. 5.3). The constraints of the
     paper (positive diagonals, r > 0, Kp > 0) hold by the log map; BFGS-B with the
     adjoint gradient, log variables bounded to +-``bound``."""

@@ -165,9 +165,10 @@ def generalized_plant(link: Link, disc: Discretization, mu: float, Kp: float, W:
                       penalty: str = "rate", basis_link: Link | None = None) -> GeneralizedPlant:
     """Generalized plant of eq. (4) with the Kp loop closed (the 'prewrapped' plant of Sec. 4).
 
-    ``w = [w1, w2, w3]``: torque disturbance (added to tau_1), rate-sensor noise
-    (``y = rho_mu' + sigma_2 w2``) and position-sensor noise in the Kp loop
-    (``u_tot = -Kp (rho_mu + sigma_3 w3) + u``; column omitted when sigma_3 = 0);
+    ``w = [w1, w2, w3, w4]``: torque disturbance (added to tau_1), rate-sensor noise
+    (``y = rho_mu' + sigma_2 w2``), position-sensor noise in the Kp loop
+    (``u_tot = -Kp (rho_mu + sigma_3 w3) + u``) and a force w4 at the tip (generalized
+    force ``[L, J_e]^T sigma_4 w4``); the columns of w3, w4 are omitted when their sigma is 0;
     ``z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u_tot]``; ``y = rho_mu' + sigma_2 w2``.
     ``penalty = "total"``: ``u_tot = -Kp rho_mu + u`` (the whole modified torque is
     penalized, so C1 gets the row ``-r Kp [J_theta, mu J_e, 0]``); ``"rate"``: only the
@@ -178,12 +179,17 @@ def generalized_plant(link: Link, disc: Discretization, mu: float, Kp: float, W:
     A, B2, C2, tip_pos, tip_rate, Mb = plant_state_space(link, disc, mu, Kp, basis_link=basis_link)
     N = A.shape[0]
     n = N // 2
-    B1 = np.zeros((N, 3))
-    B1[n:, 0] = W.sigma_1 * Mb
-    B1[:, 2] = -Kp * W.sigma_3 * B2[:, 0]
-    D21 = np.array([[0.0, W.sigma_2, 0.0]])
-    if W.sigma_3 == 0:
-        B1, D21 = B1[:, :2], D21[:, :2]
+    cols = [np.concatenate([np.zeros(n), W.sigma_1 * Mb]), np.zeros(N)]
+    d21 = [0.0, W.sigma_2]
+    if W.sigma_3 > 0:  # position noise in the Kp loop
+        cols.append(-Kp * W.sigma_3 * B2[:, 0])
+        d21.append(0.0)
+    if W.sigma_4 > 0:  # force at the tip: generalized force [J_theta, J_e] f
+        M, _, J_e = mass_stiffness(link, disc, basis_link)
+        cols.append(np.concatenate([np.zeros(n), W.sigma_4 * np.linalg.solve(M, output_rows(link, J_e, 1.0))]))
+        d21.append(0.0)
+    B1 = np.column_stack(cols)
+    D21 = np.array([d21])
     if penalty not in ("total", "rate"):
         raise ValueError(f"penalty must be 'total' or 'rate', got {penalty!r}")
     row3 = -W.r * Kp * np.concatenate([C2[0, n:], np.zeros(n)])[None, :] if penalty == "total" else np.zeros((1, N))

@@ -58,7 +58,9 @@ class Link:
 
 @dataclass(frozen=True)
 class Weights:
-    """Scalars of B1, D21, C1, D12 of eq. (4) (see parameters.yaml 'weights')."""
+    """Scalars of B1, D21, C1, D12 of eq. (4) (see parameters.yaml 'weights'): hub-torque
+    disturbance sigma_1, rate noise sigma_2, position noise sigma_3 (0: channel absent),
+    tip-force disturbance sigma_4 (0: absent); tip position c_p, tip rate c_v, control r."""
 
     sigma_1: float
     sigma_2: float
@@ -66,14 +68,17 @@ class Weights:
     c_v: float
     r: float
     sigma_3: float = 0.0
+    sigma_4: float = 0.0
 
     def __post_init__(self):
         for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ParameterError(f"weights: '{k}' must be positive and finite, got {v}")
-        if not (isinstance(self.sigma_3, (int, float)) and math.isfinite(self.sigma_3) and self.sigma_3 >= 0):
-            raise ParameterError(f"weights: 'sigma_3' must be non-negative and finite, got {self.sigma_3}")
+        for k in ("sigma_3", "sigma_4"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise ParameterError(f"weights: '{k}' must be non-negative and finite, got {v}")
 
 
 @dataclass(frozen=True)
@@ -141,6 +146,7 @@ class Params:
     robustness: Robustness
     table2: tuple
     table1_extra: dict = None  # h, w, m_hub [m, m, kg]: printed, not used by the model
+    full_order_start: tuple = ()  # [log q, log r, log qc, log Kp] of the Sec. 5.3 optimization
 
 
 def _sec(doc, key, path, allowed):
@@ -159,12 +165,21 @@ def _range(doc, key, path):
     return tuple(float(x) for x in v)
 
 
+def _start(doc, path):
+    node = doc.get("full_order_start")
+    v = node.get("value") if isinstance(node, dict) else node
+    if not (isinstance(v, list) and v and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                               and math.isfinite(x) and abs(x) <= 12 for x in v)):
+        raise ParameterError(f"{path}: key 'full_order_start' must be a list of finite log values in [-12, 12]")
+    return tuple(float(x) for x in v)
+
+
 def load(data_dir) -> Params:
     """Load and validate ``parameters.yaml`` from ``data_dir``."""
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
-    check_keys(doc, ("link", "control", "choices", "weights", "calibration", "optimizer", "robustness", "table2"),
-               path)
+    check_keys(doc, ("link", "control", "choices", "weights", "calibration", "optimizer", "robustness", "table2",
+                     "full_order_start"), path)
     lk = _sec(doc, "link", path, ("L", "m", "E", "h", "w", "I", "m_hub", "J_hub", "m_tip"))
     p = f"{path}: link"
     vals = {k: get(lk, k, p, positive=True) for k in ("L", "m", "E", "h", "w", "I", "J_hub")}
@@ -180,9 +195,10 @@ def load(data_dir) -> Params:
     pc = f"{path}: choices"
     disc = Discretization(get(ch, "basis", pc, kind=str), get(ch, "n_elastic", pc, kind=int),
                           get(ch, "normalization", pc, kind=str), get(ch, "quadrature_points", pc, kind=int))
-    w = _sec(doc, "weights", path, ("sigma_1", "sigma_2", "sigma_3", "c_p", "c_v", "r"))
+    w = _sec(doc, "weights", path, ("sigma_1", "sigma_2", "sigma_3", "sigma_4", "c_p", "c_v", "r"))
     weights = Weights(*(get(w, k, f"{path}: weights", positive=True) for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r")),
-                      sigma_3=get(w, "sigma_3", f"{path}: weights", nonnegative=True))
+                      sigma_3=get(w, "sigma_3", f"{path}: weights", nonnegative=True),
+                      sigma_4=get(w, "sigma_4", f"{path}: weights", nonnegative=True))
     cal = _sec(doc, "calibration", path, ("starts", "seed"))
     o = _sec(doc, "optimizer", path, ("omega_lo", "omega_hi", "per_decade", "spr_margin", "ftol", "maxiter"))
     po = f"{path}: optimizer"
@@ -216,7 +232,8 @@ def load(data_dir) -> Params:
                   get(ch, "premise_damping", pc, lo=0.0, hi=1.0), weights,
                   get(cal, "starts", f"{path}: calibration", kind=int, lo=1, hi=10000),
                   get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2),
-                  {"h": vals["h"], "w": vals["w"], "m_hub": get(lk, "m_hub", p, nonnegative=True)})
+                  {"h": vals["h"], "w": vals["w"], "m_hub": get(lk, "m_hub", p, nonnegative=True)},
+                  _start(doc, path))
 
 
 def validate(data_dir) -> Params:

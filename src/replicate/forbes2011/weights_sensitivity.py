@@ -1,0 +1,60 @@
+"""Result ``weights_sensitivity``: how the paper's qualitative claims depend on the unstated
+weights. For each weight set of the calibration search at lambda = 0.1 (summary of
+``calibration``, values 'search'): the unconstrained H2 controller (J2, SPR certificate,
+robustness map) and the Ritz n = 5 SPR design re-optimized from the printed Table 2 row 5
+(J2, certificate, robustness map). Sec. 4 of Forbes & Damaren 2011 states that their
+weights give an H2 controller "that is not SPR, and hence not robust to mass and
+stiffness perturbations"; whether that holds is a property of the weights."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from replicate.core.result import Result
+from replicate.forbes2011 import analysis, controllers, design, h2_optimal, table2
+from replicate.forbes2011.calibration import LAMBDA
+from replicate.forbes2011.model import Model
+from replicate.forbes2011.params import load
+
+__all__ = ["compute"]
+
+
+def compute(options, data_dir, needs) -> Result:
+    from scipy.optimize import minimize_scalar
+
+    P = load(data_dir)
+    sets = [s for s in needs["calibration"]["search"] if s["lambda"] == LAMBDA]
+    om = table2.optimizer_grid(P)
+    out = []
+    for s in sets:
+        wd = {k: (max(v, 1e-300) if k in ("c_p", "c_v", "r", "sigma_2") else v) for k, v in s["weights"].items()}
+        W = replace(P.weights, **wd)
+        Pw = replace(P, weights=W)
+        M = Model(P.link, P.disc, P.mu, W)
+        res = minimize_scalar(lambda lk: h2_optimal.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
+                              method="bounded", options={"xatol": 1e-8})
+        Kp = float(np.exp(res.x))
+        Jh, (Ac, Bc, Cc) = h2_optimal.lqg_J2(M, Kp)
+        cert = analysis.certify(Ac, Bc, Cc)
+        fm, fe, Jm, sa = analysis.robustness_map(Pw, Kp, Ac, Bc, Cc)
+        r5 = P.table2[-1]
+        d = design.optimize_ritz(M, np.array(list(r5.h) + [r5.a, r5.Kp]), om, margin=P.optimizer.spr_margin,
+                                 ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
+        c = controllers.ritz(d.x[-2], d.x[:-2])
+        cert5 = analysis.certify(c.Ac, c.Bc, c.Cc)
+        _, _, Jm5, sa5 = analysis.robustness_map(Pw, d.x[-1], c.Ac, c.Bc, c.Cc)
+        out.append({"family": s["family"], "weights": s["weights"],
+                    "max_abs_J2_residual": s["max_abs_J2_residual"], "trend_preserved": s["trend_preserved"],
+                    "h2_J2": float(Jh), "h2_Kp": Kp, "h2_is_spr": cert["spr_certified"], "h2_min_re_g": cert["min_re_g"],
+                    "h2_kyp_status": cert["kyp_status"], "h2_unstable_cells": int(np.sum(sa >= 0)),
+                    "ritz5_J2": float(d.J2), "ritz5_spr_certified": cert5["spr_certified"],
+                    "ritz5_unstable_cells": int(np.sum(sa5 >= 0)),
+                    "h2_map": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jm.tolist(),
+                               "spectral_abscissa": sa.tolist()}})
+    chosen = next(o for o in out if o["family"] == needs["calibration"]["family"])
+    values = {"sets": out, "cells": int(len(out[0]["h2_map"]["J2"]) * len(out[0]["h2_map"]["J2"][0])),
+              "h2_not_spr_under_some_fitted_weights": bool(any(not o["h2_is_spr"] for o in out)),
+              "h2_is_spr_under_chosen_weights": bool(chosen["h2_is_spr"]),
+              "spr_designs_always_stable": bool(all(o["ritz5_unstable_cells"] == 0 for o in out))}
+    return Result(values, {"sets": "h2_map J2 null where unstable"})
