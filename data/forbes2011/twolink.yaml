@@ -49,13 +49,13 @@ choices:
     unit: m/s^2
     reason: "planar manipulator in the horizontal plane; the paper's equations of motion have no gravity term."
   tb_minus_ta:
-    value: 2.0
+    value: 1.5
     unit: s
-    reason: "not printed (Figs. 10, 12, 14 are not in the text copy). 2 s: peak tip speed ~0.3 m/s, and it keeps the default nonlinear runs cheap (the DAG budget); the slew time is a parameter here."
+    reason: "not printed (Figs. 10, 12, 14 are not in the text copy). 1.5 s: peak tip speed ~0.6 m/s; it keeps the nine default nonlinear runs inside the DAG budget (the integrator is stability-limited by the undamped free-joint elastic modes, ~1e4 RHS calls per simulated second)."
   horizon:
-    value: 3.0
+    value: 2.5
     unit: s
-    reason: "slew + 1 s of settling; longer runs: config option `horizon` [s]."
+    reason: "slew + 1 s of settling; longer runs: config option `horizon` [s] (e.g. 6 s shows the slow final convergence of the tip error)."
   integrator:
     method: LSODA
     rtol: 1.0e-4
@@ -63,7 +63,7 @@ choices:
     reason: "the closed loop is stiff (undamped free-joint elastic modes near 1.1e3 and 1.6e3 rad/s, controller poles up to ~1e4 rad/s); LSODA switches to BDF and is given the linearized closed-loop Jacobian. Tip positions agree with an rtol = 1e-9 run to ~1e-8 m (benchmark; the test compares with rtol = 1e-7); the tracking metrics are at the mm level; the benchmark also gives time vs tolerance and the unforced energy drift."
   n_out:
     value: 301
-    reason: "logged samples per run (100 Hz over the default 3 s)."
+    reason: "logged samples per run (120 Hz over the default 2.5 s)."
   spr_grid:
     per_decade: 10
     lo: 1.0e-2

@@ -237,9 +237,11 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
 
 def j2(P: GeneralizedPlant, Ac, Bc, Cc) -> float:
     """Closed-loop H2 norm ``J2 = sqrt(tr B_zw^T P B_zw)`` (Sec. 4); inf if unstable."""
+    from replicate.forbes2011.twolink.optimize import h2_balanced
+
     cl = closed_loop(P, Ac, Bc, Cc)
     try:
-        return h2_norm(cl.A, cl.B, cl.C)
+        return h2_balanced(cl.A, cl.B, cl.C)
     except UnstableError:
         return float("inf")
 
@@ -272,10 +274,18 @@ def hurwitz_cubic(x3) -> tuple:
     return p + beta, p * beta + gamma, p * gamma
 
 
+#: strictness margin of the decoupled design: k2 >= -2 (1 - DELTA_K2) sqrt(k1 k3), so that
+#: min over w of k1 w^4 + k2 w^2 + k3 >= 2 DELTA_K2 sqrt(k1 k3) w*^2 > 0 (the optimum otherwise
+#: sits on the SPR boundary k2 = -2 sqrt(k1 k3), where Re g touches zero and no strict KYP
+#: certificate exists)
+DELTA_K2 = 1e-3
+
+
 def spr_ks(x3) -> tuple:
-    """Every (k1 > 0, k2 > -2 sqrt(k1 k3), k3 > 0): k1 = e^x0, k3 = e^x2, k2 = 2 sqrt(k1 k3)(e^x1 - 1)."""
+    """Every (k1 > 0, k2 > -2 (1 - DELTA_K2) sqrt(k1 k3), k3 > 0): k1 = e^x0, k3 = e^x2,
+    k2 = 2 sqrt(k1 k3)(e^x1 - 1 + DELTA_K2)."""
     k1, k3 = np.exp(x3[0]), np.exp(x3[2])
-    return k1, 2.0 * np.sqrt(k1 * k3) * (np.exp(x3[1]) - 1.0), k3
+    return k1, 2.0 * np.sqrt(k1 * k3) * (np.exp(x3[1]) - 1.0 + DELTA_K2), k3
 
 
 def decoupled_params(x) -> tuple:
@@ -300,8 +310,8 @@ def decoupled_x_from(p1, p2, Kp) -> np.ndarray:
         p = float(np.real(r[np.argmin(np.abs(r.imag))]))
         p = -p
         beta, gamma = a - p, c / p
-        out += [np.log(p), np.log(beta), np.log(gamma), np.log(k1), np.log(1.0 + k2 / (2.0 * np.sqrt(k1 * k3))),
-                np.log(k3)]
+        out += [np.log(p), np.log(beta), np.log(gamma), np.log(k1),
+                np.log(1.0 - DELTA_K2 + k2 / (2.0 * np.sqrt(k1 * k3))), np.log(k3)]
     return np.array(out + list(chol2_inverse(Kp)))
 
 
@@ -429,8 +439,12 @@ def full_order_partial_grad(lin, W):
         Mm = solve_continuous_lyapunov(Ac, GX)
         g_q = -np.diag(Mm)
         g_r = np.diag(-np.linalg.solve(R, G_Kc @ Kc.T) - Kc @ Mm @ Kc.T)
-        idx = np.arange(2 * nx + 2)
-        return idx, np.concatenate([q * g_q, r * g_r, qc * g_qc])
+        # Kp enters A = A_lin - B2 Kp C_mu_pos: directly (closed-loop A11 and the controller's
+        # Ac = A - B2 Kc), through the Lyapunov equation of Pc and through the Riccati equation
+        G_A = gA[:n, :n] + GA22 - 2.0 * Pc @ Lam - 2.0 * X @ Mm
+        G_Kp = -B2.T @ G_A @ lin["C_mu_pos"].T
+        g_kp = [np.sum(G_Kp * dK) for dK in _chol_dirs(kp_from_x, x[2 * nx + 2:2 * nx + 5])]
+        return np.arange(x.size), np.concatenate([q * g_q, r * g_r, qc * g_qc, g_kp])
 
     return pg
 

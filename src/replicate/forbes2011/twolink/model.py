@@ -19,6 +19,7 @@ Everything here is pure numpy: arrays in, arrays out.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -367,50 +368,65 @@ class FastDynamics:
         self.G2 = np.outer(self.g2, self.g2)
         self.M0 = self.M0 + self.E2.T @ self.Mp2 @ self.E2 + np.outer(self.g2, self.c2x @ E2) \
             + np.outer(self.c2x @ E2, self.g2) + self.I2 * self.G2
+        jp1 = np.zeros(nq)
+        jp1[0] = arm.L1
+        jp1[self.i1] = arm.phiL1
+        self.jp1 = jp1
+        self.e0 = np.eye(nq)[0]
+        self.c2E = self.c2 @ E2
+        self.ph2E = arm.phiL2 @ E2
+        self.M0_fast = self.M0 + self.m2tot * np.outer(jp1, jp1)
 
     def mass_and_fnon(self, q, qd):
-        """``(M, f_non)`` at (q, q'): link 2 by its modal integrals (closed form)."""
+        """``(M, f_non)`` at (q, q'): link 2 by its modal integrals (closed form).
+
+        Link 1's tip Jacobian in its own frame is ``Jp = Jp0 - w1(L) e_0 e_0^T`` with the
+        constant ``Jp0`` (row 1: [L1, 0, phi_1(L), 0]); every product with it is expanded so
+        that a call costs a few dozen small numpy operations (the integrator's cost driver).
+        """
         arm = self.arm
         i1, i2 = self.i1, self.i2
         q1, q2 = q[i1], q[i2]
         qd1, qd2 = qd[i1], qd[i2]
-        th1d = qd[0]
-        M = self.M0.copy()
+        th1d = float(qd[0])
         Mq1 = self.Mp1 @ q1
         Mq2 = self.Mp2 @ q2
-        f = np.zeros(arm.nq)
-        f[0] = -2.0 * th1d * (Mq1 @ qd1)
-        f[i1] = th1d**2 * Mq1
-        w1L = arm.phiL1 @ q1
-        wd1L = arm.phiL1 @ qd1
-        Jp = np.zeros((2, arm.nq))
-        Jp[0, 0] = -w1L
-        Jp[1, 0] = arm.L1
-        Jp[1, i1] = arm.phiL1
-        ap = np.array([-th1d**2 * arm.L1 - 2.0 * th1d * wd1L, -th1d**2 * w1L])
-        beta = q[1] + (arm.dphiL1 @ q1 if arm.slope_coupling else 0.0)
-        c, s = np.cos(beta), np.sin(beta)
-        Rb = np.array([[c, -s], [s, c]])
-        Rey = Rb[:, 1]
-        c2q = self.c2 @ q2
-        sig0 = np.array([self.S2, c2q])           # sum m s_k
-        Ssig0 = np.array([-c2q, self.S2])          # S sum m s_k
-        sig = Rb @ Ssig0                           # sum m u_k
-        g2 = self.g2
-        JpT_sig = Jp.T @ sig
-        JpT_Rey = Jp.T @ Rey
-        c2E = self.c2 @ self.E2
-        q2Mq2 = q2 @ Mq2
-        M[0, 0] += q1 @ Mq1
-        M += self.m2tot * (Jp.T @ Jp) + np.outer(JpT_sig, g2) + np.outer(g2, JpT_sig) + q2Mq2 * self.G2 \
-            + np.outer(JpT_Rey, c2E) + np.outer(c2E, JpT_Rey)
-        ad = g2 @ qd
-        c2qd = self.c2 @ qd2
-        sum_a = self.m2tot * ap - ad**2 * (Rb @ sig0) + 2.0 * ad * c2qd * np.array([-Rey[1], Rey[0]])
-        RTap = Rb.T @ ap
-        sum_ua = Ssig0 @ RTap + 2.0 * ad * (qd2 @ Mq2)
-        sum_pa = self.c2 * RTap[1] - ad**2 * Mq2
-        f -= Jp.T @ sum_a + g2 * sum_ua + self.E2.T @ sum_pa
+        w1L = float(arm.phiL1 @ q1)
+        wd1L = float(arm.phiL1 @ qd1)
+        beta = float(q[1] + (arm.dphiL1 @ q1 if arm.slope_coupling else 0.0))
+        c, s = math.cos(beta), math.sin(beta)
+        c2q = float(self.c2 @ q2)
+        S2 = self.S2
+        # sig = R(beta) S [S2, c2q] = R [-c2q, S2]; R e_y = [-s, c]
+        sig0, sig1 = -c * c2q - s * S2, -s * c2q + c * S2
+        jp1 = self.jp1
+        e0 = self.e0
+        JpT_sig = sig1 * jp1 - (w1L * sig0) * e0
+        JpT_Rey = c * jp1 + (w1L * s) * e0
+        AB = np.empty((arm.nq, 4))
+        AB[:, 0] = JpT_sig
+        AB[:, 1] = JpT_Rey
+        AB[:, 2] = self.g2
+        AB[:, 3] = self.c2E
+        ABs = AB[:, :2] @ AB[:, 2:].T
+        M = self.M0_fast + ABs + ABs.T + float(q2 @ Mq2) * self.G2
+        M[0, 0] += float(q1 @ Mq1) + self.m2tot * w1L * w1L
+        # accelerations (velocity products)
+        ap0 = -th1d * th1d * arm.L1 - 2.0 * th1d * wd1L
+        ap1 = -th1d * th1d * w1L
+        ad = float(self.g2 @ qd)
+        c2qd = float(self.c2 @ qd2)
+        # sum_a = m2tot ap - ad^2 R [S2, c2q] + 2 ad c2qd S R e_y, with S R e_y = [-c, -s]
+        Rs0, Rs1 = c * S2 - s * c2q, s * S2 + c * c2q
+        sa0 = self.m2tot * ap0 - ad * ad * Rs0 - 2.0 * ad * c2qd * c
+        sa1 = self.m2tot * ap1 - ad * ad * Rs1 - 2.0 * ad * c2qd * s
+        # R^T ap, S[S2, c2q] = [-c2q, S2]
+        RTap0, RTap1 = c * ap0 + s * ap1, -s * ap0 + c * ap1
+        sum_ua = -c2q * RTap0 + S2 * RTap1 + 2.0 * ad * float(qd2 @ Mq2)
+        f = -(sa1 * jp1 - (w1L * sa0) * e0) - sum_ua * self.g2
+        f[i2] -= self.c2 * RTap1 - ad * ad * Mq2
+        f[0] -= 2.0 * th1d * float(Mq1 @ qd1)
+        f[i1] += th1d * th1d * Mq1
         return M, f
 
     def mass_and_fnon_points(self, q, qd):
@@ -462,25 +478,23 @@ class FastDynamics:
     def tip_and_jacobian(self, q):
         """True tip position in the world frame and its Jacobian (2, nq)."""
         arm = self.arm
-        i1, i2 = self.i1, self.i2
-        q1, q2 = q[i1], q[i2]
-        th1 = q[0]
-        c1, s1 = np.cos(th1), np.sin(th1)
-        R1 = np.array([[c1, -s1], [s1, c1]])
-        w1L = arm.phiL1 @ q1
-        Jp = np.zeros((2, arm.nq))
-        Jp[0, 0] = -w1L
-        Jp[1, 0] = arm.L1
-        Jp[1, i1] = arm.phiL1
-        beta = q[1] + (arm.dphiL1 @ q1 if arm.slope_coupling else 0.0)
-        c, s = np.cos(beta), np.sin(beta)
-        Rb = np.array([[c, -s], [s, c]])
-        s2 = np.array([arm.L2, arm.phiL2 @ q2])
-        Rs2 = Rb @ s2
-        J = Jp + np.outer([-Rs2[1], Rs2[0]], self.g2)
-        J[:, i2] += np.outer(Rb[:, 1], arm.phiL2)
-        r = np.array([arm.L1, w1L]) + Rs2
-        # the joint-1 rotation of the whole arm: world = R1 (link-1 frame); d/dtheta1 adds S r
-        Jw = R1 @ J
-        Jw[:, 0] = R1 @ (_S @ r)
-        return R1 @ r, Jw
+        q1, q2 = q[self.i1], q[self.i2]
+        c1, s1 = math.cos(q[0]), math.sin(q[0])
+        w1L = float(arm.phiL1 @ q1)
+        w2L = float(arm.phiL2 @ q2)
+        beta = float(q[1] + (arm.dphiL1 @ q1 if arm.slope_coupling else 0.0))
+        c, s = math.cos(beta), math.sin(beta)
+        L2 = arm.L2
+        Rs0, Rs1 = c * L2 - s * w2L, s * L2 + c * w2L
+        r0, r1 = arm.L1 + Rs0, w1L + Rs1
+        J = np.empty((2, arm.nq))
+        J[0] = (-Rs1) * self.g2 - s * self.ph2E
+        J[0, 0] -= w1L
+        J[1] = self.jp1 + Rs0 * self.g2 + c * self.ph2E
+        Jw = np.empty_like(J)
+        Jw[0] = c1 * J[0] - s1 * J[1]
+        Jw[1] = s1 * J[0] + c1 * J[1]
+        # d/dtheta_1 of the world position: R1 S r
+        Jw[0, 0] = -c1 * r1 - s1 * r0
+        Jw[1, 0] = -s1 * r1 + c1 * r0
+        return np.array([c1 * r0 - s1 * r1, s1 * r0 + c1 * r1]), Jw

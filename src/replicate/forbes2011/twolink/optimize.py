@@ -16,7 +16,34 @@ import numpy as np
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
 from replicate.forbes2011.twolink.designs import DesignError
 
-__all__ = ["Objective", "OptResult", "minimize_j2"]
+__all__ = ["Objective", "OptResult", "minimize_j2", "h2_balanced", "h2_balanced_and_gradient"]
+
+
+def _balance(A):
+    from scipy.linalg import matrix_balance
+
+    _, T = matrix_balance(A, permute=False)
+    t = np.diag(T).copy()  # powers of two: the similarity is exact
+    return t
+
+
+def h2_balanced_and_gradient(A, B, C):
+    """:func:`replicate.core.h2.h2_norm_and_gradient` on the diagonally balanced realization
+    ``(T^-1 A T, T^-1 B, C T)`` (T from LAPACK's balancing, powers of two), gradients mapped
+    back. The closed loops here mix stiffnesses ~1e6 with elastic coordinates ~1e-3: the
+    unbalanced observability-Gramian formula loses ~0.4 % on them (the controllability and
+    modal formulas, and python-control's norm, agree with the balanced one to 1e-8)."""
+    t = _balance(A)
+    Ab = A * (t[None, :] / t[:, None])
+    J, gAb, gBb, gCb = h2_norm_and_gradient(Ab, B / t[:, None], C * t[None, :])
+    return J, gAb * (t[None, :] / t[:, None]), gBb / t[:, None], gCb * t[None, :]
+
+
+def h2_balanced(A, B, C) -> float:
+    from replicate.core.h2 import h2_norm
+
+    t = _balance(A)
+    return h2_norm(A * (t[None, :] / t[:, None]), B / t[:, None], C * t[None, :])
 
 #: J2 returned where the loop is unstable or the design invalid (finite so SLSQP backtracks)
 BIG = 1e8
@@ -48,7 +75,7 @@ class Objective:
             with warnings.catch_warnings():
                 warnings.simplefilter("error")
                 cl = self._cl(x)
-                J, gA, gB, gC = h2_norm_and_gradient(cl.A, cl.B, cl.C)
+                J, gA, gB, gC = h2_balanced_and_gradient(cl.A, cl.B, cl.C)
             ok = np.isfinite(J) and J > 0 and np.all(np.isfinite(gA))
         except (UnstableError, DesignError, np.linalg.LinAlgError, ValueError, RuntimeWarning):
             ok = False
@@ -107,9 +134,32 @@ def minimize_j2(build, x0, *, constraints=(), bounds=None, ftol=1e-10, maxiter=5
     if not np.isfinite(J0) or J0 >= BIG:
         raise DesignError("the starting design does not stabilize the linearized plant")
     scale = 1.0 / J0
-    res = minimize(lambda x: obj.value(x) * scale, np.asarray(x0, dtype=float), jac=lambda x: obj.grad(x) * scale,
-                   method="SLSQP", constraints=list(constraints), bounds=bounds,
-                   options={"ftol": ftol, "maxiter": maxiter})
+    fun = lambda x: obj.value(x) * scale  # noqa: E731
+    jac = lambda x: obj.grad(x) * scale  # noqa: E731
+    res = minimize(fun, np.asarray(x0, dtype=float), jac=jac, method="SLSQP", constraints=list(constraints),
+                   bounds=bounds, options={"ftol": ftol, "maxiter": maxiter})
+    nit, msg = int(res.nit), str(res.message)
+    if not res.success and obj.value(res.x) < BIG:
+        # SLSQP's QP subproblem can break down (e.g. "rank-deficient ... HFTI") on these badly
+        # scaled problems: restart once from where it stopped; without constraints, finish with
+        # L-BFGS-B (same objective and gradient)
+        if constraints:
+            res = minimize(fun, res.x, jac=jac, method="SLSQP", constraints=list(constraints), bounds=bounds,
+                           options={"ftol": ftol, "maxiter": maxiter})
+            msg += f"; restarted: {res.message}"
+        else:
+            res = minimize(fun, res.x, jac=jac, method="L-BFGS-B", bounds=bounds,
+                           options={"ftol": ftol, "gtol": 1e-9, "maxiter": maxiter})
+            msg += f"; L-BFGS-B: {res.message}"
+        nit += int(res.nit)
     J = obj.value(res.x)
-    return OptResult(x=np.asarray(res.x), J2=float(J), success=bool(res.success) and J < BIG,
-                     message=str(res.message), nit=int(res.nit), nfev=obj.n_eval)
+    ok = bool(res.success)
+    if not ok and J < BIG and not constraints:
+        # a line search stopped by evaluation noise at a stationary point: accept when the
+        # gradient is below 1e-4 J per unit of each (log-scaled) coordinate
+        gmax = float(np.max(np.abs(obj.grad(res.x))))
+        if gmax <= 1e-4 * J:
+            ok = True
+            msg += f"; accepted: stationary (max |dJ/dx| = {gmax:.2e} <= 1e-4 J)"
+    return OptResult(x=np.asarray(res.x), J2=float(J), success=ok and J < BIG,
+                     message=msg, nit=nit, nfev=obj.n_eval)

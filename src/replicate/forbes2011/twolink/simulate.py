@@ -13,6 +13,7 @@ SPR controller ``x_c' = Ac x_c + Bc (rho_mu' - rho_d')``, output ``Cc x_c``.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -105,21 +106,42 @@ def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, t
 
     dth = thb - tha
     T = tb - ta
+    K = arm.K
+
+    L1, L2 = arm.L1, arm.L2
+    al, be, de = coef
+
+    def rigid(th0, th1):
+        """F_r(theta) and its Jacobian (scalar math: this runs once per RHS call)."""
+        c1, s1 = math.cos(th0), math.sin(th0)
+        c12, s12 = math.cos(th0 + th1), math.sin(th0 + th1)
+        F = np.array([L1 * c1 + L2 * c12, L1 * s1 + L2 * s12])
+        J = np.array([[-L1 * s1 - L2 * s12, -L2 * s12], [L1 * c1 + L2 * c12, L2 * c12]])
+        return F, J
 
     def parts(t, X):
         q, qd, xc = X[:nq], X[nq:2 * nq], X[2 * nq:]
         s = min(max((t - ta) / T, 0.0), 1.0)  # scalar eq. (3): quintic() without array overhead
-        thd = tha + (10 * s**3 - 15 * s**4 + 6 * s**5) * dth
-        thd_dot = ((30 * s**2 - 60 * s**3 + 30 * s**4) / T) * dth
-        thd_ddot = ((60 * s - 180 * s**2 + 120 * s**3) / T**2) * dth
+        p = 10 * s**3 - 15 * s**4 + 6 * s**5
+        dp = (30 * s**2 - 60 * s**3 + 30 * s**4) / T
+        ddp = (60 * s - 180 * s**2 + 120 * s**3) / T**2
+        thd = tha + p * dth
+        thd_dot = dp * dth
+        thd_ddot = ddp * dth
         M, f = fast.mass_and_fnon(q, qd)
         rho, Jtip = fast.tip_and_jacobian(q)
         Jt, Je = Jtip[:, :2], Jtip[:, 2:]
-        rho_mu = mu * rho + (1 - mu) * mdl.forward_rigid(arm, q[:2])
-        rho_mu_dot = Jt @ qd[:2] + mu * Je @ qd[2:]
-        rho_d = mdl.forward_rigid(arm, thd)
-        rho_d_dot = _rigid_jacobian(arm, thd) @ thd_dot
-        tau_ff = feedforward(coef, thd, thd_dot, thd_ddot)
+        Fq, _ = rigid(q[0], q[1])
+        rho_mu = mu * rho + (1 - mu) * Fq
+        rho_mu_dot = Jt @ qd[:2] + mu * (Je @ qd[2:])
+        rho_d, Jd = rigid(thd[0], thd[1])
+        rho_d_dot = Jd @ thd_dot
+        # tau_ff = M_thth(theta_d, 0) theta_d'' - f_non,theta (rigid, closed form; see feedforward())
+        c2, s2 = math.cos(thd[1]), math.sin(thd[1])
+        m12 = de + be * c2
+        tau_ff = np.array([(al + 2 * be * c2) * thd_ddot[0] + m12 * thd_ddot[1]
+                           - be * s2 * (2 * thd_dot[0] * thd_dot[1] + thd_dot[1] ** 2),
+                           m12 * thd_ddot[0] + de * thd_ddot[1] + be * s2 * thd_dot[0] ** 2])
         if feedback:
             tau_fb = -Jt.T @ (Kp @ (rho_mu - rho_d) + Cc @ xc)
         else:
@@ -130,10 +152,13 @@ def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, t
 
     def rhs(t, X):
         M, f, q, qd, xc, tau, _, y, *_ = parts(t, X)
-        F = f - arm.K @ q
+        F = f - K @ q
         F[:2] += tau
-        qdd = np.linalg.solve(M, F)
-        return np.concatenate([qd, qdd, Ac @ xc + Bc @ y])
+        out = np.empty_like(X)
+        out[:nq] = qd
+        out[nq:2 * nq] = np.linalg.solve(M, F)
+        out[2 * nq:] = Ac @ xc + Bc @ y
+        return out
 
     X0 = np.zeros(2 * nq + nc)
     X0[:2] = theta_a
