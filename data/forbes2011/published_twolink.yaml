@@ -296,10 +296,10 @@ entries:
     abs: 0
     rel: 0.03
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
-  deviation: 'Our SLSQP optimum of the same parameterization is J2 = 90.4, 61x below the printed 5538.3361 (which is 68x the
-    printed full-order J2; ours is 1.16x). The printed value looks like an early stop (the paper uses a 1e-5 convergence tolerance
-    here, 1e-8 elsewhere) or a poor local optimum: the paper itself calls it a local optimum (Sec. 6.2). Parameters were not
-    printed, so J2 cannot be evaluated at the published design.'
+  deviation: Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed 5538.3361 (which is 68x the
+    printed full-order J2; ours is 1.16x our full-order J2). The printed value looks like an early stop (the paper uses a
+    1e-5 convergence tolerance here, 1e-8 elsewhere) or a poor local optimum, which the paper itself calls it (Sec. 6.2).
+    Parameters are not printed, so J2 cannot be evaluated at the published design.
   unit: ''
   compare: value
 - id: twolink_decoupled_spr
@@ -341,9 +341,9 @@ entries:
   kind: calibrated
   tolerance:
     abs: 0
-    rel: 0.001
-  reason: the one weight scale (sigma_tau = sigma_n) is fitted to this number; the residual is the fit rounding (11.158 to
-    5 digits)
+    rel: 0.005
+  reason: 'the one weight scale (sigma_tau = sigma_n = 11.157) is fitted to this number; 0.5 %: the best (Z, Kp) for the printed
+    (a, h_1) is found by a multi-start search whose optimum moves by ~0.2 % with the starts'
   unit: ''
   compare: value
 - id: table4_J2_at_published_n2
@@ -374,10 +374,9 @@ entries:
     rel: 0.05
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
     is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'rows n = 3..5 are 7 % above and 14 % / 11 % below the printed J2: with Z and Kp unprinted, our search finds,
-    for the printed (a, h) of rows 4 and 5, (Z, Kp) far from any the trend of rows 1-3 suggests (Kp eigenvalues ~3e1 and ~3e4
-    N/m): the J2 landscape over (Z, Kp) is multi-modal, and the printed rows were optimized jointly with their own (unknown)
-    Z and Kp. The trend (steady decrease, the large drop at n = 4) is reproduced.'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
+    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
+    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced.'
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -392,10 +391,9 @@ entries:
     rel: 0.05
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
     is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'rows n = 3..5 are 7 % above and 14 % / 11 % below the printed J2: with Z and Kp unprinted, our search finds,
-    for the printed (a, h) of rows 4 and 5, (Z, Kp) far from any the trend of rows 1-3 suggests (Kp eigenvalues ~3e1 and ~3e4
-    N/m): the J2 landscape over (Z, Kp) is multi-modal, and the printed rows were optimized jointly with their own (unknown)
-    Z and Kp. The trend (steady decrease, the large drop at n = 4) is reproduced.'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
+    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
+    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced.'
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -410,10 +408,9 @@ entries:
     rel: 0.05
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
     is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'rows n = 3..5 are 7 % above and 14 % / 11 % below the printed J2: with Z and Kp unprinted, our search finds,
-    for the printed (a, h) of rows 4 and 5, (Z, Kp) far from any the trend of rows 1-3 suggests (Kp eigenvalues ~3e1 and ~3e4
-    N/m): the J2 landscape over (Z, Kp) is multi-modal, and the printed rows were optimized jointly with their own (unknown)
-    Z and Kp. The trend (steady decrease, the large drop at n = 4) is reproduced.'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
+    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
+    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced.'
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing
@@ -772,6 +769,9 @@ entries:
     have one calibrated number)
   unit: ''
   compare: value
+  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is
+    a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
+    parameterization is a prediction; 5 % was the target).
 - id: twolink_full_order_le
   result: twolink_full_order
   key: J2
@@ -827,10 +827,10 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering; J2 scales with the calibrated scale, so the ordering does not depend on it
-  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4 and 5 reach J2 = 79 and 58, below our full-order
-    optimum (78.2, printed 80.9): the Ritz n >= 4 optimum lies in a basin with a strongly anisotropic Kp (eigenvalues ~60
-    and ~5e4 N/m) that the printed Table 4 (J2 99.1 at n = 5) did not reach, and the full-order SLSQP run from Q = R = Qc
-    = I does not reach it either. The claim rests on local optima of both parameterizations.'
+  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4-5 reach J2 = 60 and 58 (and the warm-start chain
+    of Sec. 5.2 reaches 58 at n = 5), below our full-order optimum (71.9; printed 80.9): that g(s) Z basin has a strongly
+    anisotropic Kp (eigenvalues ~60-150 and ~1e5 N/m) that the printed Table 4 (99.1 at n = 5) did not reach, and the full-order
+    SLSQP run from Q = R = Qc = I does not reach a comparable point. The printed ordering rests on local optima of both parameterizations.'
   unit: ''
 - id: twolink_decoupled_worst
   result: twolink_ordering
@@ -845,8 +845,8 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering
-  deviation: 'Our decoupled optimum (J2 = 90.4) is below the Ritz n = 1..3 designs (118, 118, 95) and only 16 % above the
-    full-order design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
+  deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order
+    design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
   unit: ''
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering

@@ -74,8 +74,8 @@ choices:
 # Family (designs.Weights): w = [w1; w2], B1 = [sigma_tau M^-1 B_hat, 0], D21 = [0, sigma_n I];
 # z = [q_p rho_tip; q_v rho_tip'; r u], D12 = [0; 0; r I] (assumptions 3-4 of Sec. 4 hold).
 weights:
-  sigma_tau: {value: 11.158, unit: N m, kind: calibrated, reason: "J2 is exactly proportional to a common scale of (sigma_tau, sigma_n), so the scale is the one calibrated number: fitted so that J2 of the printed Table 4 row n = 1 (a, h_1 as printed; the unprinted Z and Kp re-optimized) equals the printed 166.2870. Every other J2 is then a prediction. Computed in result table4 (J2_at_published[0]) and in the tests."}
-  sigma_n: {value: 11.158, unit: m/s, kind: calibrated, reason: "equal to sigma_tau (identity-shaped weights: B1 = [B 0], D21 = [0 I], the textbook H2 choice). A 4-parameter Nelder-Mead search of (scale, sigma_n/sigma_tau, q_v/q_p, r/q_p) against all five Table 4 rows returned to the identity ratios (benchmarks/bench_forbes2011_twolink.py --calibrate)."}
+  sigma_tau: {value: 11.157, unit: N m, kind: calibrated, reason: "J2 is exactly proportional to a common scale of (sigma_tau, sigma_n), so the scale is the one calibrated number: fitted so that J2 of the printed Table 4 row n = 1 (a, h_1 as printed; the unprinted Z and Kp re-optimized) equals the printed 166.2870. Every other J2 is then a prediction. Computed in result table4 (J2_at_published[0]) and in the tests."}
+  sigma_n: {value: 11.157, unit: m/s, kind: calibrated, reason: "equal to sigma_tau (identity-shaped weights: B1 = [B 0], D21 = [0 I], the textbook H2 choice). A 4-parameter Nelder-Mead search of (scale, sigma_n/sigma_tau, q_v/q_p, r/q_p) against all five Table 4 rows returned to the identity ratios (benchmarks/bench_forbes2011_twolink.py --calibrate)."}
   q_p: {value: 1.0, unit: 1/m, kind: choice, reason: "identity weight on the true tip position rho_{mu=1} (Sec. 4: z is the actual tip position and rate)"}
   q_v: {value: 1.0, unit: s/m, kind: choice, reason: "identity weight on the true tip rate"}
   r: {value: 1.0, unit: 1/N, kind: choice, reason: "identity control weight (D12 = [0; I])"}

@@ -14,7 +14,7 @@ from replicate.forbes2011.twolink import designs as dz
 from replicate.forbes2011.twolink import model as mdl
 from replicate.forbes2011.twolink.params import load
 
-__all__ = ["Setup", "setup", "certify", "frequency_data", "track_all", "systems_entry", "PAYLOAD_SCALES",
+__all__ = ["closed_loop", "spectral_abscissa", "Setup", "setup", "certify", "frequency_data", "track_all", "systems_entry", "PAYLOAD_SCALES",
            "ERROR_BAND"]
 
 #: link-2 payload multipliers of the robustness runs (mass and inertia together)

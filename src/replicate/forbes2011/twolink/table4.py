@@ -27,7 +27,7 @@ from replicate.forbes2011.twolink.optimize import minimize_j2
 __all__ = ["compute", "j2_at_published", "reoptimize", "INNER_STARTS"]
 
 #: starting (Z, Kp) of the multi-start over the unprinted Z and Kp: Z = z I, Kp = k I
-INNER_STARTS = ((0.4, 80.0), (0.25, 3000.0), (0.1, 300.0))
+INNER_STARTS = ((0.4, 80.0), (0.25, 3000.0))
 #: dense grid on which the exchange method looks for SPR violations between the optimizer's points
 DENSE = np.logspace(-4, 8, 2401)
 MAX_EXCHANGE = 6
@@ -102,13 +102,27 @@ def spr_exchange(build, x0, n, grid, partial_grad=None):
     return r, grid, -1
 
 
-def _solve(S, n, x0):
+def _solve(S, n, x0, fallback_to_start=False):
+    """SLSQP + exchange from x0; None if it fails. With ``fallback_to_start`` (the warm start
+    n-1 -> n, a feasible design), a failed or worse run returns the start itself (J2 of order
+    n - 1: "no improvement"), flagged in its message."""
+    from replicate.forbes2011.twolink.optimize import Objective, OptResult
+
     try:
         r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid,
                                        partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
     except dz.DesignError:
-        return None
-    return r if (r.success and rounds >= 0) else None
+        r, rounds = None, -1
+    ok = r is not None and r.success and rounds >= 0
+    if not fallback_to_start:
+        return r if ok else None
+    J0 = Objective(dz.ritz_build(S.lin, S.W, n)).value(x0)
+    if ok and r.J2 <= J0:
+        return r
+    why = "did not converge" if r is None or not r.success else ("SPR exchange did not settle" if rounds < 0
+                                                                  else "ended above its start")
+    return OptResult(x=np.asarray(x0), J2=float(J0), success=True, nit=0, nfev=0 if r is None else r.nfev,
+                     message=f"no improvement over the order n-1 design (SLSQP {why})")
 
 
 def _pack(r, n, how):
@@ -141,16 +155,14 @@ def reoptimize(S, published_designs):
             chain.append(_pack(r, n, "published row"))
             best.append(chain[-1])
             continue
-        rc = _solve(S, n, _extend(chain[-1]["x"], n))
-        if rc is None:
-            raise ComputeError(f"Ritz re-optimization n = {n} (warm start) did not converge")
+        rc = _solve(S, n, _extend(chain[-1]["x"], n), fallback_to_start=True)
         chain.append(_pack(rc, n, "warm start n-1 (chain)"))
         cands = [chain[-1]]
         rp = _solve(S, n, x_pub)
         if rp is not None:
             cands.append(_pack(rp, n, "published row"))
         if best[-1] is not chain[-2]:
-            rb = _solve(S, n, _extend(best[-1]["x"], n))
+            rb = _solve(S, n, _extend(best[-1]["x"], n), fallback_to_start=True)
             if rb is not None:
                 cands.append(_pack(rb, n, "warm start n-1 (best)"))
         best.append(min(cands, key=lambda d: d["J2"]))
@@ -176,7 +188,12 @@ def compute(options, data_dir) -> Result:
         Ac, Bc, Cc = dz.ritz_mimo(row["a"], row["h"], Z)
         Pg = S.plant(Kp)
         designs.append(common.systems_entry(Pg, Kp, Ac, Bc, Cc))
-        certs_pub.append(common.certify(Ac, Bc, Cc, Pg))
+        # the printed rows: frequency-domain SPR of g (closed form) and loop stability; the KYP
+        # LMI is spent on the designs this result produces
+        fc = dz.ritz_re(row["a"], row["h"], DENSE)
+        certs_pub.append({"spr_certified": bool(fc.min() > 0 and np.linalg.eigvalsh(Z).min() > 0),
+                          "closed_loop_stable": bool(common.spectral_abscissa(
+                              common.closed_loop(Pg, Ac, Bc, Cc).A) < 0)})
     for d in opt:
         Ac, Bc, Cc = dz.ritz_mimo(d["a"], d["h"], d["Z"])
         Pg = S.plant(d["Kp"])
@@ -201,6 +218,7 @@ def compute(options, data_dir) -> Result:
         "h_printed": [row["h"] for row in S.P.table4],
         "spr_certified": [c["spr_certified"] for c in certs],
         "spr_certified_at_published": [c["spr_certified"] for c in certs_pub],
+        "closed_loop_stable_at_published": [c["closed_loop_stable"] for c in certs_pub],
         "printed_g_is_spr": printed_spr,
         "closed_loop_stable": [c["closed_loop_stable"] for c in certs],
         "kyp_status": [c["kyp_status"] for c in certs],
