@@ -11,7 +11,10 @@ Prints, measured in one run:
   - clean DAG wall time of the single-link results (two-link results excluded) on a copy
     of the tree, 2 cores (target <= 20 s).
 
-Usage: python benchmarks/bench_forbes2011.py [--no-dag]
+  - with --multistart: the seeded 40-start study behind parameters.yaml 'full_order_start'
+    (replicate.forbes2011.full_order.multistart), its best J2 values and time.
+
+Usage: python benchmarks/bench_forbes2011.py [--no-dag] [--multistart]
 """
 from __future__ import annotations
 
@@ -83,7 +86,7 @@ def ritz_case(P, M, eps=None):
     return ("Ritz n=5" + ("" if eps is None else f" (FD step {eps:g})"), t_ours, d.J2, d.nit, d.nfev, t_fd, float(res.fun), int(res.nit), nf, bool(res.success), t_hit)
 
 
-def full_case(P, M):
+def full_case(P, M, lbfgs=False):
     from replicate.forbes2011 import design, full_order
 
     x0 = full_order.start(P, M)
@@ -92,10 +95,24 @@ def full_case(P, M):
     t = time.perf_counter()
     d = design.optimize_full(M, x0, ftol=o.ftol, maxiter=o.maxiter, callback=tr)
     t_ours = time.perf_counter() - t
-    bounds = [(-8.0, 8.0)] * x0.size
-    t_fd, res, nf = _fd_slsqp(lambda x: design.full_objective(M, x), x0, [], bounds, o.ftol, o.maxiter)
+    bounds = [(-12.0, 12.0)] * x0.size
+    if lbfgs:
+        from scipy.optimize import minimize
+
+        count = {"n": 0}
+
+        def f(x):
+            count["n"] += 1
+            return design.full_objective(M, x)[0]
+
+        t = time.perf_counter()
+        res = minimize(f, x0, jac="2-point", method="L-BFGS-B", bounds=bounds,
+                       options={"ftol": o.ftol, "gtol": 1e-9, "maxiter": o.maxiter})
+        t_fd, nf = time.perf_counter() - t, count["n"]
+    else:
+        t_fd, res, nf = _fd_slsqp(lambda x: design.full_objective(M, x), x0, [], bounds, o.ftol, o.maxiter)
     t_hit = tr.time_to(lambda x: design.full_objective(M, x)[0], res.fun)
-    return ("full order", t_ours, d.J2, d.nit, d.nfev, t_fd, float(res.fun), int(res.nit), nf, bool(res.success), t_hit)
+    return ("full order" + (" (FD L-BFGS-B)" if lbfgs else ""), t_ours, d.J2, d.nit, d.nfev, t_fd, float(res.fun), int(res.nit), nf, bool(res.success), t_hit)
 
 
 def dag_time():
@@ -126,13 +143,23 @@ def main():
     print("Forbes 2011 single-link benchmark")
     print(f"  {'design':<26} {'ours [s]':>9} {'J2 ours':>10} {'it':>4} {'evals':>5}   "
           f"{'FD-SLSQP [s]':>12} {'J2 FD':>10} {'it':>4} {'evals':>5}  {'ours to J2 FD [s]':>17} {'speed-up':>8}")
-    for case in (ritz_case, lambda P, M: ritz_case(P, M, 1e-3), full_case):
+    for case in (ritz_case, lambda P, M: ritz_case(P, M, 1e-3), full_case, lambda P, M: full_case(P, M, True)):
         name, t1, J1, it1, n1, t2, J2, it2, n2, ok2, th = case(P, M)
-        hit = f"{th:17.3f} {t2 / th:7.1f}x" if th else f"{'never':>17} {'-':>8}"
+        hit = f"{th:17.3f} {t2 / th:7.1f}x" if th is not None and J2 < 1e3 else (
+            f"{'never':>17} {'-':>8}" if th is None else f"{'-':>17} {'-':>8}  (FD run diverged)")
         print(f"  {name:<26} {t1:9.3f} {J1:10.6f} {it1:4d} {n1:5d}   {t2:12.3f} {J2:10.6f} {it2:4d} {n2:5d}  {hit}"
               f"{'' if ok2 else '  (FD run did not converge)'}")
-    print("  speed-up = FD-SLSQP total time / time our optimizer needed to reach the FD run's final J2;"
-          " both start from the same point.")
+    print("  speed-up = FD run total time / time our optimizer needed to reach the FD run's final J2;"
+          " both start from the same point. FD = forward differences of J2 (SciPy default step unless stated).")
+    if "--multistart" in sys.argv:
+        from replicate.forbes2011 import full_order
+
+        t = time.perf_counter()
+        study = full_order.multistart(P, M)
+        dt = time.perf_counter() - t
+        print(f"  full-order multistart (40 starts, seed 1): {dt:.1f} s; best J2 "
+              + ", ".join(f"{j:.4f}" for j, _ in study[:5]))
+        print("  best start: [" + ", ".join(f"{v:.3f}" for v in study[0][1]) + "]")
     if "--no-dag" not in sys.argv:
         print(f"  clean DAG, single link, 2 cores: {dag_time():.1f} s (target <= 20 s)")
 

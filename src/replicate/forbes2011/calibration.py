@@ -152,7 +152,8 @@ def fit_weights(H, dH, J_pub, starts=20, seed=0, lam=LAMBDA, fixed=FAMILIES[FAMI
 
     for _ in range(starts):
         r = least_squares(lambda z: residuals(full(z), H, dH, J_pub, lam), rng.uniform(-6, 2, len(free)),
-                          jac=lambda z: residuals_jac(full(z), H, dH, J_pub, lam)[:, free], bounds=BOUNDS)
+                          jac=lambda z: residuals_jac(full(z), H, dH, J_pub, lam)[:, free], bounds=BOUNDS,
+                          x_scale="jac", max_nfev=400)
         costs.append(float(r.cost))
         if best is None or r.cost < best.cost:
             best = r
@@ -192,9 +193,10 @@ def compute(options, data_dir) -> Result:
     # the search: every family, the stationarity weight lam; what the optimizer does with it
     search = []
     om = _t2.optimizer_grid(P)
-    starts = max(4, P.calibration_starts // 2)
+    starts = max(3, P.calibration_starts // 5)
     for fam, fixed in FAMILIES.items():
-        for lam in ((0.0, 0.03, 0.1, 0.3) if fam == FAMILY else (0.0, LAMBDA)):
+        for lam in ((0.0, 0.03, LAMBDA, 0.3) if fam == FAMILY else (0.0, LAMBDA) if fam == "torque + rate noise"
+                    else (LAMBDA,)):
             lpf, _, _ = fit_weights(H, S, J_pub, starts, P.calibration_seed, lam, fixed)
             full = residuals(lpf, H, S, J_pub, lam=1.0)
             wd = _weights_dict(lpf)

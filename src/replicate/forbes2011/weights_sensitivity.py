@@ -24,7 +24,8 @@ def compute(options, data_dir, needs) -> Result:
     from scipy.optimize import minimize_scalar
 
     P = load(data_dir)
-    sets = [s for s in needs["calibration"]["search"] if s["lambda"] == LAMBDA]
+    # "all four" fits sigma_3 to its lower bound: the same weights as the tip-force family
+    sets = [s for s in needs["calibration"]["search"] if s["lambda"] == LAMBDA and s["family"] != "all four"]
     om = table2.optimizer_grid(P)
     out = []
     for s in sets:
