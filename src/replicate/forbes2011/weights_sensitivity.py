@@ -24,8 +24,10 @@ def compute(options, data_dir, needs) -> Result:
     from scipy.optimize import minimize_scalar
 
     P = load(data_dir)
-    # "all four" fits sigma_3 to its lower bound: the same weights as the tip-force family
-    sets = [s for s in needs["calibration"]["search"] if s["lambda"] == LAMBDA and s["family"] != "all four"]
+    # "all four" fits sigma_3 to its lower bound (the tip-force weights again); "torque + rate
+    # noise" has no Kp penalty (every design runs to the Kp bound, see calibration 'search')
+    sets = [s for s in needs["calibration"]["search"] if s["lambda"] == LAMBDA
+            and s["family"] not in ("all four", "torque + rate noise")]
     om = table2.optimizer_grid(P)
     out = []
     for s in sets:
