@@ -27,7 +27,7 @@ def plot(results, png, pdf):
     if p.is_file():
         for k, obj in enumerate(json.loads(p.read_text())["designs_optimized"]):
             curves.append((f"Ritz n={k + 1}", obj["controller"], "-", 0.6 + 0.1 * k))
-    for name, label in (("third_order", "third order"), ("full_order", "full order"), ("h2_optimal", "H2 (not SPR)")):
+    for name, label in (("third_order", "third order"), ("full_order", "full order"), ("h2_optimal", "unconstrained H2")):
         p = results / name / "systems.json"
         if p.is_file():
             curves.append((label, json.loads(p.read_text())["controller"], "--", 1.2))

@@ -19,10 +19,13 @@ def plot(results, png, pdf):
     ax.plot(n, s["J2_optimized"], "^-", label="re-optimized (this work)")
     for name, style, label, pub in (("third_order", "C3", "third order (Sec. 5.1)", 2.8293),
                                     ("full_order", "C4", "full order (Sec. 5.3)", 2.8049),
-                                    ("h2_optimal", "C5", "unconstrained H2 (not SPR)", None)):
+                                    ("h2_optimal", "C5", "unconstrained H2", None)):
         p = results / name / "summary.json"
         if p.is_file():
-            v = read_summary(p)["values"].get("J2")
+            vals = read_summary(p)["values"]
+            v = vals.get("J2")
+            if "is_spr" in vals:
+                label += " (SPR)" if vals["is_spr"] else " (not SPR)"
             if v is not None:
                 ax.axhline(v, color=style, ls=":", label=f"{label}: {v:.4f}")
         if pub is not None:

@@ -10,7 +10,7 @@ __all__ = ["plot"]
 RUNS = (("table2/responses_optimized.mcap", ("n1_", "n3_", "n5_"), "Ritz n = 1, 3, 5"),
         ("third_order/responses.mcap", ("",), "third order (Sec. 5.1)"),
         ("full_order/responses.mcap", ("",), "full order (Sec. 5.3)"),
-        ("h2_optimal/responses.mcap", ("",), "unconstrained H2 (not SPR)"))
+        ("h2_optimal/responses.mcap", ("",), "unconstrained H2"))
 
 
 def plot(results, png, pdf):

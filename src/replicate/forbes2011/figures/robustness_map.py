@@ -12,14 +12,17 @@ __all__ = ["plot"]
 def plot(results, png, pdf):
     plt = pyplot()
     items = [("table2", "robustness_map_n5", "Ritz n=5 (SPR)"), ("third_order", "robustness_map", "third order (SPR)"),
-             ("full_order", "robustness_map", "full order (SPR)"), ("h2_optimal", "robustness_map", "H2 (not SPR)")]
+             ("full_order", "robustness_map", "full order (SPR)"), ("h2_optimal", "robustness_map", "unconstrained H2")]
     fig, axes = plt.subplots(1, 4, figsize=(13, 3.4), sharey=True)
     for ax, (res, key, title) in zip(axes, items):
         p = results / res / "summary.json"
         if not p.is_file():
             ax.set_title(f"{title}: missing")
             continue
-        m = read_summary(p)["values"][key]
+        vals = read_summary(p)["values"]
+        m = vals[key]
+        if "is_spr" in vals:
+            title += " (SPR)" if vals["is_spr"] else " (not SPR)"
         J = np.array([[np.nan if v is None else v for v in row] for row in m["J2"]], dtype=float)
         fm, fe = np.array(m["tip_mass_factor"]), np.array(m["EI_factor"])
         im = ax.pcolormesh(fe, fm, J, shading="nearest", vmin=np.nanmin(J) if np.isfinite(J).any() else 0,
