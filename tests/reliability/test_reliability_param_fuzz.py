@@ -14,10 +14,7 @@ N = 100
 
 #: known crashes in code this helper does not own, reported to the lead; strict, so the
 #: mark must be removed (and the test then guards the fix) once the bug is fixed
-KNOWN = {
-    "forbes2011": "forbes2011 params: table2 rows compare Kp/a with > before checking they are numbers "
-                  "(TypeError traceback at DAG build for e.g. 'Kp: null')",
-}
+KNOWN: dict = {}  # paper -> reason, for a parameter loader with a known traceback (none now)
 
 
 def _papers():

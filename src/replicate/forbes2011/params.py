@@ -221,11 +221,14 @@ def load(data_dir) -> Params:
         where = f"{path}: key 'table2.rows[{i}]'"
         if not isinstance(row, dict) or set(row) != {"n", "J2", "Kp", "a", "h"}:
             raise ParameterError(f"{where} must have keys n, J2, Kp, a, h")
+        n = get(row, "n", where, kind=int, lo=1, hi=10)
+        get(row, "J2", where, positive=True)
+        get(row, "Kp", where, positive=True)
+        get(row, "a", where, positive=True)
         h = row["h"]
-        if not (isinstance(h, list) and len(h) == row["n"] and all(isinstance(x, (int, float)) for x in h)):
-            raise ParameterError(f"{where}: 'h' must be a list of n = {row['n']} numbers")
-        if not (row["Kp"] > 0 and row["a"] > 0):
-            raise ParameterError(f"{where}: Kp and a must be positive")
+        if not (isinstance(h, list) and len(h) == n and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in h)):
+            raise ParameterError(f"{where}: 'h' must be a list of n = {n} finite numbers")
         table2.append(RitzDesign(int(row["n"]), float(row["J2"]), float(row["Kp"]), float(row["a"]),
                                  tuple(float(x) for x in h)))
     return Params(link, mu, get(c, "rho0", f"{path}: control"), get(c, "rhodot0", f"{path}: control"), disc,
