@@ -58,9 +58,9 @@ choices:
     reason: "slew + 1 s of settling; longer runs: config option `horizon` [s] (e.g. 6 s shows the slow final convergence of the tip error)."
   integrator:
     method: LSODA
-    rtol: 1.0e-4
-    atol: 1.0e-6
-    reason: "the closed loop is stiff (undamped free-joint elastic modes near 1.1e3 and 1.6e3 rad/s, controller poles up to ~1e4 rad/s); LSODA switches to BDF and is given the linearized closed-loop Jacobian. Tip positions agree with an rtol = 1e-9 run to ~1e-8 m (benchmark; the test compares with rtol = 1e-7); the tracking metrics are at the mm level; the benchmark also gives time vs tolerance and the unforced energy drift."
+    rtol: 1.0e-5
+    atol: 1.0e-7
+    reason: "the closed loop is stiff and undamped at high frequency (free-joint elastic modes near 1.1e3 and 1.6e3 rad/s, closed-loop eigenvalues up to ~2.4e3 rad/s): every method is stability-limited (~1e4 RHS calls per simulated second whatever the tolerance, benchmark section 1), so the tolerance is nearly free. LSODA is the fastest (RK45 1.7x, BDF/Radau 3-4x the RHS calls), given the linearized closed-loop Jacobian. At rtol = 1e-5 the tip positions agree with an rtol = 1e-9 run to 1e-7 m and the unforced, undamped energy drifts 8e-4 per second (rtol = 1e-4: 0.5 %/s; 1e-6: 8e-5/s at 1.4x the cost) - the tracking errors are at the mm level."
   n_out:
     value: 301
     reason: "logged samples per run (120 Hz over the default 2.5 s)."

@@ -122,7 +122,7 @@ def compute(options, data_dir) -> Result:
     q0[2:] = 1e-3
     qd0 = np.zeros(arm.nq)
     qd0[:2] = [0.5, -0.5]
-    horizon = 0.2
+    horizon = 0.1
     t, E, nfev, ok = energy_drift(arm, q0, qd0, horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol)
     drift = float((E.max() - E.min()) / E[0])
     series = Series("energy", t, {"energy": {"E": E, "E_rel_drift": (E - E[0]) / E[0]}},

@@ -1,0 +1,188 @@
+"""Benchmark of the Forbes 2011 two-link part (a script, not a test).
+
+Prints, measured in one run:
+  1. integrator choice and tolerance vs time for one nonlinear slew (the cost driver of the
+     DAG): wall time, RHS calls, and the largest tip-position difference from an
+     LSODA rtol = 1e-9 reference;
+  2. energy drift of the unforced, undamped nonlinear arm (1 s) per tolerance: is the
+     tolerance tight enough;
+  3. the full-order optimization with adjoint gradients vs forward differences of the
+     closed-loop matrices (same start): time and final J2;
+  4. (--dag) the clean DAG wall time of the two-link results on a copy of the tree;
+  5. (--calibrate) the 4-parameter Nelder-Mead search of the weight shape (scale,
+     sigma_n/sigma_tau, q_v/q_p, r/q_p) against the five Table 4 rows (slow: minutes).
+
+Usage: python benchmarks/bench_forbes2011_twolink.py [--dag] [--calibrate] [--json out.json]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+DATA = ROOT / "data" / "forbes2011"
+
+
+def design(S):
+    """A representative controller: the re-optimized g(s) Z of order 1 (cheap to get)."""
+    from replicate.forbes2011.twolink import designs as dz
+    from replicate.forbes2011.twolink import table4
+    from replicate.forbes2011.twolink.optimize import minimize_j2
+
+    row = S.P.table4[0]
+    r, Z, Kp = table4.j2_at_published(S.lin, S.W, row["a"], row["h"])
+    x0 = table4._normalized_x(row["a"], row["h"], Z, Kp)
+    r = minimize_j2(dz.ritz_build(S.lin, S.W, 1), x0, constraints=[dz.ritz_spr_constraint(1, S.grid)])
+    a, h, Z, Kp = dz.ritz_params(r.x, 1)
+    return (Kp,) + dz.ritz_mimo(a, h, Z)
+
+
+def bench_integrators(S):
+    from replicate.core.h2 import closed_loop
+    from replicate.forbes2011.twolink.simulate import Controller, simulate
+
+    Kp, Ac, Bc, Cc = design(S)
+    cl = closed_loop(S.plant(Kp), Ac, Bc, Cc)
+    ch, mv = S.P.choices, S.P.manoeuvre
+    kw = dict(mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta, horizon=ch.horizon,
+              n_out=ch.n_out, jac=cl.A)
+    ctrl = Controller(Kp, Ac, Bc, Cc)
+    ref = simulate(S.arm, ctrl, method="LSODA", rtol=1e-9, atol=1e-11, **kw)
+    rows = []
+    for method, rtol in (("LSODA", 1e-3), ("LSODA", 1e-4), ("LSODA", 1e-5), ("LSODA", 1e-6), ("LSODA", 1e-7),
+                         ("RK45", 1e-4), ("RK45", 1e-6), ("DOP853", 1e-6), ("BDF", 1e-4), ("Radau", 1e-4)):
+        t = time.perf_counter()
+        s = simulate(S.arm, ctrl, method=method, rtol=rtol, atol=rtol * 1e-2, **kw)
+        rows.append({"method": method, "rtol": rtol, "seconds": round(time.perf_counter() - t, 3), "nfev": s.nfev,
+                     "max_tip_diff_m": float(np.abs(s.rho - ref.rho).max()), "ok": s.success})
+        print(f"  {method:7s} rtol={rtol:.0e}: {rows[-1]['seconds']:7.2f} s, {s.nfev:7d} RHS, "
+              f"max |rho - rho_ref| = {rows[-1]['max_tip_diff_m']:.2e} m", flush=True)
+    return rows
+
+
+def bench_energy(S):
+    from replicate.forbes2011.twolink.simulate import energy_drift
+
+    arm, mv = S.arm, S.P.manoeuvre
+    q0 = np.zeros(arm.nq)
+    q0[:2] = mv.theta_b
+    q0[2:] = 1e-3
+    qd0 = np.zeros(arm.nq)
+    qd0[:2] = [0.5, -0.5]
+    rows = []
+    for method, rtol in (("LSODA", 1e-4), ("LSODA", 1e-5), ("LSODA", 1e-6), ("LSODA", 1e-8), ("DOP853", 1e-8)):
+        t = time.perf_counter()
+        tt, E, nfev, ok = energy_drift(arm, q0, qd0, 1.0, method=method, rtol=rtol, atol=rtol * 1e-2)
+        rows.append({"method": method, "rtol": rtol, "seconds": round(time.perf_counter() - t, 3), "nfev": nfev,
+                     "relative_drift": float((E.max() - E.min()) / E[0])})
+        print(f"  {method:7s} rtol={rtol:.0e}: drift {rows[-1]['relative_drift']:.2e} over 1 s "
+              f"({rows[-1]['seconds']:.2f} s, {nfev} RHS)", flush=True)
+    return rows
+
+
+def bench_full_order(S):
+    from replicate.forbes2011.twolink import designs as dz
+    from replicate.forbes2011.twolink.optimize import minimize_j2
+
+    nx = S.lin["A"].shape[0]
+    x0 = np.concatenate([np.zeros(2 * nx + 2), dz.chol2_inverse(np.diag([80.0, 120.0]))])
+    bounds = [(-25.0, 25.0)] * (2 * nx + 2) + [(-12.0, 12.0), (-1e3, 1e3), (-12.0, 12.0)]
+    out = {}
+    for label, pg in (("adjoint", dz.full_order_partial_grad(S.lin, S.W)), ("forward differences", None)):
+        t = time.perf_counter()
+        r = minimize_j2(dz.full_order_build(S.lin, S.W), x0, bounds=bounds, maxiter=300, partial_grad=pg)
+        out[label] = {"seconds": round(time.perf_counter() - t, 3), "J2": r.J2, "nit": r.nit, "success": r.success,
+                      "message": r.message}
+        print(f"  {label:20s}: {out[label]['seconds']:7.2f} s, J2 = {r.J2:.4f}, {r.nit} iterations, {r.message}",
+              flush=True)
+    return out
+
+
+def bench_dag():
+    tmp = Path(tempfile.mkdtemp(prefix="bench_twolink_"))
+    try:
+        subprocess.run(["rsync", "-a", "--exclude", ".venv", "--exclude", "results", "--exclude", ".snakemake",
+                        f"{ROOT}/", f"{tmp}/"], check=True)
+        targets = [f"results/forbes2011/{r}/check.json" for r in ("twolink_model", "twolink_decoupled", "table4",
+                                                                  "twolink_full_order", "twolink_ordering",
+                                                                  "twolink_tracking")]
+        targets += [f"figures/forbes2011/twolink_{f}.png" for f in ("order", "frequency", "tracking", "robustness")]
+        t = time.perf_counter()
+        p = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *targets], cwd=tmp,
+                           capture_output=True, text=True, env={"PYTHONPATH": "src", "PATH": "/usr/bin:/bin"})
+        wall = time.perf_counter() - t
+        print(f"  clean DAG (two-link results, checks, figures; 2 cores): {wall:.1f} s (exit {p.returncode})")
+        return {"seconds": round(wall, 2), "returncode": p.returncode}
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def bench_calibrate(S, maxfev=150):
+    """Nelder-Mead over (log scale, log sigma_n/sigma_tau, log q_v/q_p, log r/q_p)."""
+    from scipy.optimize import minimize
+
+    from replicate.forbes2011.twolink import designs as dz
+    from replicate.forbes2011.twolink import table4
+
+    pub = np.array([row["J2"] for row in S.P.table4])
+    s0 = S.W.sigma_tau
+
+    def rows(W):
+        out, prev = [], None
+        for row in S.P.table4:
+            r, _, _ = table4.j2_at_published(S.lin, W, row["a"], row["h"], extra_starts=[prev] if prev is not None else ())
+            out.append(r.J2)
+            prev = r.x
+        return np.array(out)
+
+    def loss(p):
+        s, n, v, r = np.exp(p)
+        J = rows(dz.Weights(s, s * n, 1.0, v, r))
+        res = np.log(J / pub)
+        print("   ", np.round(p, 3).tolist(), np.round(J / pub - 1, 4).tolist(), flush=True)
+        return float(res @ res)
+
+    p0 = np.array([np.log(s0), 0.0, 0.0, 0.0])
+    r = minimize(loss, p0, method="Nelder-Mead",
+                 options={"initial_simplex": np.vstack([p0, p0 + np.diag([0.1, 0.7, 0.7, 0.7])]), "maxfev": maxfev})
+    print(f"  best: {np.round(r.x, 4).tolist()} (identity shape = [log {s0}, 0, 0, 0]), loss {r.fun:.4g}")
+    return {"x": r.x.tolist(), "loss": float(r.fun), "identity_loss": float(loss(p0))}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--dag", action="store_true")
+    ap.add_argument("--calibrate", action="store_true")
+    ap.add_argument("--json")
+    args = ap.parse_args()
+    from replicate.forbes2011.twolink.common import setup
+
+    S = setup(DATA)
+    out = {}
+    print("1. integrator vs tolerance (one nonlinear slew, default horizon):")
+    out["integrators"] = bench_integrators(S)
+    print("2. energy drift, unforced undamped arm, 1 s:")
+    out["energy"] = bench_energy(S)
+    print("3. full-order optimization, adjoint vs forward-difference gradients:")
+    out["full_order"] = bench_full_order(S)
+    if args.dag:
+        print("4. DAG:")
+        out["dag"] = bench_dag()
+    if args.calibrate:
+        print("5. weight-shape calibration search:")
+        out["calibrate"] = bench_calibrate(S)
+    if args.json:
+        Path(args.json).write_text(json.dumps(out, indent=2))
+
+
+if __name__ == "__main__":
+    main()
