@@ -111,44 +111,49 @@ def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, t
     L1, L2 = arm.L1, arm.L2
     al, be, de = coef
 
-    def rigid(th0, th1):
-        """F_r(theta) and its Jacobian (scalar math: this runs once per RHS call)."""
-        c1, s1 = math.cos(th0), math.sin(th0)
-        c12, s12 = math.cos(th0 + th1), math.sin(th0 + th1)
-        F = np.array([L1 * c1 + L2 * c12, L1 * s1 + L2 * s12])
-        J = np.array([[-L1 * s1 - L2 * s12, -L2 * s12], [L1 * c1 + L2 * c12, L2 * c12]])
-        return F, J
+    a0, a1 = float(tha[0]), float(tha[1])
+    d0, d1 = float(dth[0]), float(dth[1])
 
-    def parts(t, X):
-        q, qd, xc = X[:nq], X[nq:2 * nq], X[2 * nq:]
-        s = min(max((t - ta) / T, 0.0), 1.0)  # scalar eq. (3): quintic() without array overhead
+    def desired(t):
+        """theta_d, theta_d', rho_d, rho_d' and tau_ff at t, in scalar arithmetic (eq. 3,
+        F_r, the rigid inverse dynamics of feedforward()): this runs once per RHS call."""
+        s = min(max((t - ta) / T, 0.0), 1.0)
         p = 10 * s**3 - 15 * s**4 + 6 * s**5
         dp = (30 * s**2 - 60 * s**3 + 30 * s**4) / T
         ddp = (60 * s - 180 * s**2 + 120 * s**3) / T**2
-        thd = tha + p * dth
-        thd_dot = dp * dth
-        thd_ddot = ddp * dth
+        t0, t1 = a0 + p * d0, a1 + p * d1
+        w0, w1 = dp * d0, dp * d1
+        z0, z1 = ddp * d0, ddp * d1
+        c1, s1 = math.cos(t0), math.sin(t0)
+        c12, s12 = math.cos(t0 + t1), math.sin(t0 + t1)
+        r_d = (L1 * c1 + L2 * c12, L1 * s1 + L2 * s12)
+        v_d = ((-L1 * s1 - L2 * s12) * w0 - L2 * s12 * w1, (L1 * c1 + L2 * c12) * w0 + L2 * c12 * w1)
+        c2, s2 = math.cos(t1), math.sin(t1)
+        m12 = de + be * c2
+        tff = ((al + 2 * be * c2) * z0 + m12 * z1 - be * s2 * (2 * w0 * w1 + w1 * w1),
+               m12 * z0 + de * z1 + be * s2 * w0 * w0)
+        return (t0, t1), r_d, v_d, tff
+
+    def parts(t, X):
+        q, qd, xc = X[:nq], X[nq:2 * nq], X[2 * nq:]
+        thd, r_d, v_d, tff = desired(t)
         M, f = fast.mass_and_fnon(q, qd)
         rho, Jtip = fast.tip_and_jacobian(q)
-        Jt, Je = Jtip[:, :2], Jtip[:, 2:]
-        Fq, _ = rigid(q[0], q[1])
-        rho_mu = mu * rho + (1 - mu) * Fq
-        rho_mu_dot = Jt @ qd[:2] + mu * (Je @ qd[2:])
-        rho_d, Jd = rigid(thd[0], thd[1])
-        rho_d_dot = Jd @ thd_dot
-        # tau_ff = M_thth(theta_d, 0) theta_d'' - f_non,theta (rigid, closed form; see feedforward())
-        c2, s2 = math.cos(thd[1]), math.sin(thd[1])
-        m12 = de + be * c2
-        tau_ff = np.array([(al + 2 * be * c2) * thd_ddot[0] + m12 * thd_ddot[1]
-                           - be * s2 * (2 * thd_dot[0] * thd_dot[1] + thd_dot[1] ** 2),
-                           m12 * thd_ddot[0] + de * thd_ddot[1] + be * s2 * thd_dot[0] ** 2])
+        Jt = Jtip[:, :2]
+        c1, s1 = math.cos(q[0]), math.sin(q[0])
+        c12, s12 = math.cos(q[0] + q[1]), math.sin(q[0] + q[1])
+        Fq0, Fq1 = L1 * c1 + L2 * c12, L1 * s1 + L2 * s12
+        rho_mu = np.array([mu * rho[0] + (1 - mu) * Fq0, mu * rho[1] + (1 - mu) * Fq1])
+        rho_mu_dot = Jt @ qd[:2] + mu * (Jtip[:, 2:] @ qd[2:])
+        rho_d = np.array(r_d)
+        rho_d_dot = np.array(v_d)
+        tau_ff = np.array(tff)
         if feedback:
-            tau_fb = -Jt.T @ (Kp @ (rho_mu - rho_d) + Cc @ xc)
+            tau = tau_ff - Jt.T @ (Kp @ (rho_mu - rho_d) + Cc @ xc)
         else:
-            tau_fb = np.zeros(2)
-        tau = tau_ff + tau_fb
+            tau = tau_ff
         y = rho_mu_dot - rho_d_dot
-        return M, f, q, qd, xc, tau, tau_ff, y, rho, Jtip @ qd, rho_d, rho_d_dot, rho_mu, thd
+        return M, f, q, qd, xc, tau, tau_ff, y, rho, Jtip, rho_d, rho_d_dot, rho_mu, thd
 
     def rhs(t, X):
         M, f, q, qd, xc, tau, _, y, *_ = parts(t, X)
@@ -173,7 +178,8 @@ def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, t
     keys = ("tau", "tau_ff", "rho", "rho_dot", "rho_d", "rho_d_dot", "rho_mu", "theta_d")
     out = {k: np.zeros((n, 2)) for k in keys}
     for i in range(n):
-        _, _, _, _, _, tau, tau_ff, _, rho, rho_dot, rho_d, rho_d_dot, rho_mu, thd = parts(sol.t[i], sol.y[:, i])
+        _, _, _, qd_i, _, tau, tau_ff, _, rho, Jtip, rho_d, rho_d_dot, rho_mu, thd = parts(sol.t[i], sol.y[:, i])
+        rho_dot = Jtip @ qd_i
         for k, v in zip(keys, (tau, tau_ff, rho, rho_dot, rho_d, rho_d_dot, rho_mu, thd)):
             out[k][i] = v
     Y = sol.y.T
