@@ -98,7 +98,10 @@ start_munge() {
     die "munged did not start (see /var/log/munge/munged.log)"
 }
 
-node_state() { sinfo -h -N -n "$NODE" -o %T 2>/dev/null | head -n1; }
+node_state() {
+    alive "$DIR/slurmctld.pid" || { echo down; return 0; }
+    timeout 5 sinfo -h -N -n "$NODE" -o %T 2>/dev/null | head -n1 || true
+}
 
 start() {
     install_missing
