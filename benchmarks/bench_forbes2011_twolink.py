@@ -10,9 +10,12 @@ Prints, measured in one run:
      closed-loop matrices (same start): time and final J2;
   4. (--dag) the clean DAG wall time of the two-link results on a copy of the tree;
   5. (--calibrate) the 4-parameter Nelder-Mead search of the weight shape (scale,
-     sigma_n/sigma_tau, q_v/q_p, r/q_p) against the five Table 4 rows (slow: minutes).
+     sigma_n/sigma_tau, q_v/q_p, r/q_p) against the five Table 4 rows (slow: minutes);
+  6. (--weights) the orderings and the monotone decrease under other weight shapes, every
+     design re-optimized (slow: ~10 s per shape).
 
-Usage: python benchmarks/bench_forbes2011_twolink.py [--dag] [--calibrate] [--json out.json]
+Usage: python benchmarks/bench_forbes2011_twolink.py [--dag] [--calibrate] [--weights] [--only weights|calibrate]
+       [--json out.json]
 """
 from __future__ import annotations
 
@@ -158,26 +161,73 @@ def bench_calibrate(S, maxfev=150):
     return {"x": r.x.tolist(), "loss": float(r.fun), "identity_loss": float(loss(p0))}
 
 
+def bench_weights(S, shapes=((1.0, 1.0), (0.3, 1.0), (3.0, 1.0), (1.0, 0.3), (1.0, 3.0))):
+    """Ordering and monotonicity under other weight shapes (sigma_n/sigma_tau, r/q_p), each
+    design re-optimized (decoupled, warm-start Ritz chain n = 1..5, full order). J2 is exactly
+    proportional to the common scale, so only the shape can change an ordering."""
+    from dataclasses import replace
+
+    from replicate.forbes2011.twolink import decoupled, full_order, table4
+    from replicate.forbes2011.twolink import designs as dz
+
+    out = []
+    for ratio_n, ratio_r in shapes:
+        W = dz.Weights(S.W.sigma_tau, S.W.sigma_tau * ratio_n, S.W.q_p, S.W.q_v, S.W.r * ratio_r)
+        S2 = replace_setup(S, W)
+        t = time.perf_counter()
+        pub = [table4.j2_at_published(S2.lin, W, row["a"], row["h"]) for row in S2.P.table4]
+        chain, best = table4.reoptimize(S2, pub)
+        Jd = decoupled.optimize(S2).J2
+        Jf = full_order.optimize(S2).J2
+        ritz = [d["J2"] for d in chain]
+        row = {"sigma_n/sigma_tau": ratio_n, "r/q_p": ratio_r, "J2_at_published": [p[0].J2 for p in pub],
+               "ritz_chain": ritz, "ritz_best": [d["J2"] for d in best], "decoupled": Jd, "full_order": Jf,
+               "at_published_decreasing": all(b < a for a, b in zip([p[0].J2 for p in pub], [p[0].J2 for p in pub][1:])),
+               "chain_nonincreasing": all(b <= a * (1 + 1e-3) for a, b in zip(ritz, ritz[1:])),
+               "full_below_chain_n5": Jf < ritz[4], "decoupled_worst": Jd > max(ritz + [Jf]),
+               "seconds": round(time.perf_counter() - t, 1)}
+        out.append(row)
+        print(f"  sigma_n/sigma_tau = {ratio_n:3g}, r = {ratio_r:3g}: at printed {np.round(row['J2_at_published'], 1)}, "
+              f"chain {np.round(ritz, 1)}, decoupled {Jd:.1f}, full {Jf:.1f}; printed-row trend decreasing "
+              f"{row['at_published_decreasing']}, chain non-increasing {row['chain_nonincreasing']}, full < n5 "
+              f"{row['full_below_chain_n5']}, decoupled worst {row['decoupled_worst']} ({row['seconds']} s)", flush=True)
+    return out
+
+
+def replace_setup(S, W):
+    import copy
+
+    S2 = copy.copy(S)
+    S2.W = W
+    return S2
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--dag", action="store_true")
     ap.add_argument("--calibrate", action="store_true")
+    ap.add_argument("--weights", action="store_true", help="ordering under other weight shapes (minutes)")
+    ap.add_argument("--only", choices=("weights", "calibrate"), help="run only this section")
     ap.add_argument("--json")
     args = ap.parse_args()
     from replicate.forbes2011.twolink.common import setup
 
     S = setup(DATA)
     out = {}
-    print("1. integrator vs tolerance (one nonlinear slew, default horizon):")
-    out["integrators"] = bench_integrators(S)
-    print("2. energy drift, unforced undamped arm, 1 s:")
-    out["energy"] = bench_energy(S)
-    print("3. full-order optimization, adjoint vs forward-difference gradients:")
-    out["full_order"] = bench_full_order(S)
+    if not args.only:
+        print("1. integrator vs tolerance (one nonlinear slew, default horizon):")
+        out["integrators"] = bench_integrators(S)
+        print("2. energy drift, unforced undamped arm, 1 s:")
+        out["energy"] = bench_energy(S)
+        print("3. full-order optimization, adjoint vs forward-difference gradients:")
+        out["full_order"] = bench_full_order(S)
+    if args.weights or args.only == "weights":
+        print("6. ordering under other weight shapes:")
+        out["weights"] = bench_weights(S)
     if args.dag:
         print("4. DAG:")
         out["dag"] = bench_dag()
-    if args.calibrate:
+    if args.calibrate or args.only == "calibrate":
         print("5. weight-shape calibration search:")
         out["calibrate"] = bench_calibrate(S)
     if args.json:
