@@ -165,8 +165,6 @@ def bench_weights(S, shapes=((1.0, 1.0), (0.3, 1.0), (3.0, 1.0), (1.0, 0.3), (1.
     """Ordering and monotonicity under other weight shapes (sigma_n/sigma_tau, r/q_p), each
     design re-optimized (decoupled, warm-start Ritz chain n = 1..5, full order). J2 is exactly
     proportional to the common scale, so only the shape can change an ordering."""
-    from dataclasses import replace
-
     from replicate.forbes2011.twolink import decoupled, full_order, table4
     from replicate.forbes2011.twolink import designs as dz
 

@@ -22,11 +22,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop, h2_norm, h2_norm_and_gradient
+from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
 
-__all__ = ["Weights", "generalized_plant", "chol2", "sym_from_entries", "ritz_siso", "ritz_mimo", "ritz_re",
-           "third_order_numerator", "third_order_ss", "decoupled_ss", "full_order_ss", "j2",
-           "DesignError"]
+__all__ = ["Weights", "generalized_plant", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
+           "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss", "care", "full_order_ss",
+           "j2", "DesignError", "kp_from_x", "z_from_x", "hurwitz_cubic", "spr_ks", "decoupled_params", "decoupled_build",
+           "decoupled_x_from", "ks_from_numerator", "ritz_params", "ritz_build", "ritz_fixed_build",
+           "ritz_spr_constraint", "spr_margin", "full_order_params", "full_order_build", "full_order_partial_grad",
+           "ritz_partial_grad", "ritz_fixed_partial_grad", "H_SCALE", "EPS_SPR", "DELTA_K2"]
 
 
 class DesignError(ValueError):
@@ -244,12 +247,6 @@ def j2(P: GeneralizedPlant, Ac, Bc, Cc) -> float:
         return h2_balanced(cl.A, cl.B, cl.C)
     except UnstableError:
         return float("inf")
-
-
-def j2_and_grad_matrices(P: GeneralizedPlant, Ac, Bc, Cc):
-    """J2 and its gradient with respect to the closed-loop matrices (adjoint Lyapunov)."""
-    cl = closed_loop(P, Ac, Bc, Cc)
-    return h2_norm_and_gradient(cl.A, cl.B, cl.C), cl
 
 
 # ---------------------------------------------------------------- optimization parameterizations
