@@ -28,7 +28,7 @@
   source: "Table 3 (two-link manipulator)"
   printed: "h = 50 mm, w = 4 mm, I = h w^3/12 = 5.2083e-10 m^4"
   right: "h w^3/12 = 0.05 x 0.004^3 / 12 = 2.6667e-10 m^4; 5.2083e-10 m^4 is h w^3/12 with w = 5 mm"
-  evidence: "Arithmetic (test_table3_second_moment). Which of w or I the authors simulated cannot be told from the text; the two-link model (replicate.forbes2011.twolink) must state its choice."
+  evidence: "Arithmetic (test_table3_second_moment). The printed link mass agrees with 5 mm too: with aluminium (rho = 2700 kg/m^3, consistent with E = 70 GPa) rho L h w is 0.27 kg for w = 4 mm and the printed 0.3375 kg for 5 mm. The two-link model uses the printed I and m, i.e. w = 5 mm (result twolink_model; tests/forbes2011/twolink/test_twolink_errata.py)."
 - id: reference_8_authors
   source: "Introduction and reference [8]"
   printed: "Germeol and Gapsik; J.C. Germeol, P.B. Gapsik"

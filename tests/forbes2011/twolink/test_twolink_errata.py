@@ -1,4 +1,4 @@
-"""Errata of the two-link part (data/forbes2011/errata_twolink.yaml)."""
+"""Errata of the two-link part (data/forbes2011/errata.yaml)."""
 import pytest
 
 from replicate.params import load_yaml
@@ -20,8 +20,9 @@ def test_table3_width_printed_fails(TP):
     assert rho * t.L * t.h * 0.005 == pytest.approx(t.m_link, rel=1e-9)
 
 
-def test_errata_file_well_formed():
-    doc = load_yaml(DATA / "errata_twolink.yaml")
-    assert {e["id"] for e in doc} == {"forbes2011_twolink_table3_width", "forbes2011_twolink_decoupled_n1_ii"}
+def test_errata_file_lists_the_two_link_errata():
+    doc = load_yaml(DATA / "errata.yaml")
+    ids = {e["id"] for e in doc}
+    assert {"table3_second_moment", "marquez_damaren_n1_symbol"} <= ids  # Table 3 width; Sec. 6.1 c^2
     for e in doc:
-        assert set(e) == {"id", "source", "printed", "right", "evidence"}
+        assert {"id", "source", "printed", "right", "evidence"} <= set(e)

@@ -37,7 +37,7 @@ def test_decoupled_design_spr_and_stable(setup2, dec_design):
     r, Kp, (Ac, Bc, Cc) = dec_design
     cert = common.certify(Ac, Bc, Cc, setup2.plant(Kp))
     assert cert["spr_certified"] and cert["closed_loop_stable"] and cert["kyp_solver"] == "CLARABEL"
-    assert r.J2 < 5538.3361  # far below the printed optimum (see published_twolink.yaml)
+    assert r.J2 < 5538.3361  # far below the printed optimum (see published.yaml, twolink_decoupled)
 
 
 def test_certify_rejects_non_spr():
