@@ -5,13 +5,10 @@ Option ``periods`` (default 5): trajectory periods of 2 s to simulate.
 """
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 
 from replicate.core.result import Result
 from replicate.damaren2000 import tracking
-from replicate.damaren2000.params import load
 
 __all__ = ["compute", "MU"]
 
@@ -20,11 +17,8 @@ MU = 0.96  # Fig. 4 caption
 
 def compute(options, data_dir, needs) -> Result:
     """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
-    P = load(data_dir)
-    periods = int(options.get("periods", 5))
-    a = replace(P.apparatus, zeta=needs["table2"]["zeta_calibrated"])
+    P, a, periods, period = tracking.setup(options, data_dir, needs)
     c, traj = P.controller, P.trajectory
-    period = 2 * traj.T
     runs = {law: tracking.simulate(a, c, traj, MU, law, periods) for law in ("pd", "ff", "adaptive")}
     peak = {law: tracking.steady_peak(r, r.tip_error, period) for law, r in runs.items()}
     rms = {law: float(np.sqrt(np.mean(r.tip_error[r.t >= period] ** 2))) for law, r in runs.items()}

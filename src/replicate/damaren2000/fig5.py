@@ -13,7 +13,6 @@ import numpy as np
 
 from replicate.core.result import Result
 from replicate.damaren2000 import tracking
-from replicate.damaren2000.params import load
 
 __all__ = ["compute", "MU"]
 
@@ -22,11 +21,8 @@ MU = 0.96  # Fig. 5 caption
 
 def compute(options, data_dir, needs) -> Result:
     """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
-    P = load(data_dir)
-    periods = int(options.get("periods", 5))
-    a = replace(P.apparatus, zeta=needs["table2"]["zeta_calibrated"])
+    P, a, periods, period = tracking.setup(options, data_dir, needs)
     c, traj = P.controller, P.trajectory
-    period = 2 * traj.T
     one = tracking.simulate(a, c, traj, MU, "adaptive", periods)
     two = tracking.simulate(a, c, traj, MU, "adaptive2", periods)
     nofric = tracking.simulate(replace(a, b1=0.0, b3=0.0), c, traj, MU, "adaptive", periods)

@@ -2,13 +2,10 @@
 at mu = 0.55 (Damaren 2000, Fig. 6). Option ``periods`` (default 5)."""
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 
 from replicate.core.result import Result
 from replicate.damaren2000 import tracking
-from replicate.damaren2000.params import load
 
 __all__ = ["compute", "MU", "ROW"]
 
@@ -18,12 +15,8 @@ ROW = 4  # Table 2 row 5 (0-based): mu* = 0.567
 
 def compute(options, data_dir, needs) -> Result:
     """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
-    P = load(data_dir)
-    periods = int(options.get("periods", 5))
-    zeta = needs["table2"]["zeta_calibrated"]
-    a = replace(P.table2[ROW], b1=P.apparatus.b1, b3=P.apparatus.b3, zeta=zeta)
+    P, a, periods, period = tracking.setup(options, data_dir, needs, row=ROW)
     c, traj = P.controller, P.trajectory
-    period = 2 * traj.T
     run = tracking.simulate(a, c, traj, MU, "adaptive", periods)
     tip = tracking.steady_peak(run, run.tip_error, period, last=True)
     rho = tracking.steady_peak(run, run.rho_mu_error, period, last=True)
@@ -36,7 +29,7 @@ def compute(options, data_dir, needs) -> Result:
         "rho_mu_error_peak": rho,
         "rho_mu_error_smaller": rho is not None and tip is not None and rho < tip,
         "a_hat_final_over_Mt": final / a.M_t,
-        "zeta": zeta,
+        "zeta": a.zeta,
     }
     units = {"mu": "", "mu_star": "", "tip_error_peak_steady": "rad", "tip_error_peak_steady_deg": "deg",
              "rho_mu_error_peak": "rad", "rho_mu_error_smaller": "", "a_hat_final_over_Mt": "", "zeta": ""}

@@ -27,7 +27,7 @@ from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, Controller, Trajectory
 
 __all__ = ["simulate", "Run", "LAWS", "steady_peak", "time_constant", "time_constant_fit",
-           "time_constant_quasistatic", "series"]
+           "time_constant_quasistatic", "series", "setup"]
 
 LAWS = ("pd", "ff", "adaptive", "adaptive2")
 
@@ -149,6 +149,21 @@ def time_constant_quasistatic(Kd: float, Gamma: float, traj: Trajectory) -> floa
     <(60 x - 180 x^2 + 120 x^3)^2> = 120/7 over a quintic."""
     mean_acc2 = (traj.amplitude / traj.T**2) ** 2 * 120.0 / 7.0
     return Kd / (Gamma * mean_acc2)
+
+
+def setup(options, data_dir, needs, row: int | None = None):
+    """What every tracking result starts from: the parameters, the apparatus (Table 1, or
+    Table 2 row ``row`` with the Table 1 friction) with the modal damping calibrated on
+    Table 2 (``needs['table2']['zeta_calibrated']``), the number of periods (option
+    ``periods``, default 5) and the period 2T [s]. Returns (P, a, periods, period)."""
+    from dataclasses import replace
+
+    from replicate.damaren2000.params import load
+
+    P = load(data_dir)
+    zeta = needs["table2"]["zeta_calibrated"]
+    base = P.apparatus if row is None else replace(P.table2[row], b1=P.apparatus.b1, b3=P.apparatus.b3)
+    return P, replace(base, zeta=zeta), int(options.get("periods", 5)), 2 * P.trajectory.T
 
 
 def series(name: str, run: Run, law: str, mu: float, Ts: float) -> Series:
