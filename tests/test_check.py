@@ -91,3 +91,12 @@ def test_failed_summary_gives_failed_rows(tmp_path):
 def test_every_published_file_loads(root):
     for p in sorted((root / "data").glob("*/published.yaml")):
         assert load_published(p), p
+
+
+def test_exponent_without_decimal_point_named(tmp_path):
+    import yaml
+
+    text = yaml.safe_dump({"paper": "p", "entries": [dict(BASE, value=1.0)]}).replace("value: 1.0", "value: 8e-06")
+    p = _write(tmp_path, text)
+    with pytest.raises(PublishedError, match="decimal point"):
+        load_published(p)

@@ -408,3 +408,102 @@ entries:
     kind: reproduced
     tolerance: {abs: 0, rel: 0}
     reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr"
+  - id: used_J1
+    result: model
+    key: J1
+    quantity: "J1 as used (SI)"
+    value: 0.000508
+    printed: "0.508 g m^2"
+    unit: "kg m^2"
+    source: "Table 1"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_J2
+    result: model
+    key: J2
+    quantity: "J2 as used (SI)"
+    value: 8.0e-06
+    printed: "0.008 g m^2"
+    unit: "kg m^2"
+    source: "Table 1"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_J3
+    result: model
+    key: J3
+    quantity: "J3 as used (SI)"
+    value: 0.018725
+    printed: "18.725 g m^2"
+    unit: "kg m^2"
+    source: "Table 1"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_k1
+    result: model
+    key: k1
+    quantity: "k1 as used (SI)"
+    value: 2.8
+    printed: "2.8 N m/rad"
+    unit: "N m/rad"
+    source: "Table 1"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_k2
+    result: model
+    key: k2
+    quantity: "k2 as used (SI)"
+    value: 2.7
+    printed: "2.7 N m/rad"
+    unit: "N m/rad"
+    source: "Table 1"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_Kd
+    result: model
+    key: Kd
+    quantity: "Kd as used (SI)"
+    value: 0.605
+    printed: "0.605 N m s/rad"
+    unit: "N m s/rad"
+    source: "Sec. 5"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_Lambda
+    result: model
+    key: Lambda
+    quantity: "Lambda as used (SI)"
+    value: 11.3
+    printed: "11.3 s^-1"
+    unit: "1/s"
+    source: "Sec. 5"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_Ts
+    result: model
+    key: Ts
+    quantity: "Ts as used (SI)"
+    value: 0.003536
+    printed: "0.003536 s"
+    unit: "s"
+    source: "Sec. 5"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+  - id: used_Gamma
+    result: model
+    key: Gamma
+    quantity: "Gamma as used (SI)"
+    value: 0.0124
+    printed: "12.4 g m^2 s^2"
+    unit: "kg m^2 s^2"
+    source: "Sec. 5"
+    kind: design input
+    tolerance: {abs: 0, rel: 1.0e-12}
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"

@@ -72,6 +72,14 @@ def load_published(path) -> list[dict]:
         if not isinstance(tol, dict) or set(tol) - {"abs", "rel"} or not all(
                 isinstance(tol.get(k, 0), (int, float)) and tol.get(k, 0) >= 0 for k in ("abs", "rel")):
             raise PublishedError(f"{where}: tolerance must be {{abs: >=0, rel: >=0}}")
+        if isinstance(e["value"], str):
+            try:
+                float(e["value"])
+            except ValueError:
+                pass
+            else:
+                raise PublishedError(f"{where}: value {e['value']!r} is text to YAML; write it with a decimal point "
+                                     f"(e.g. 1.0e-3)")
         if not str(e["reason"]).strip():
             raise PublishedError(f"{where}: empty 'reason'")
     del yaml

@@ -56,7 +56,10 @@ def compute(options, data_dir) -> Result:
 
     J2_printed = brentq(lambda J2: model.natural_frequencies(replace(a, J2=J2))[1] / (2 * np.pi) - OMEGA2_PRINTED_HZ,
                         1e-7, 1e-3, xtol=1e-12)
+    used = {"J1": a.J1, "J2": a.J2, "J3": a.J3, "k1": a.k1, "k2": a.k2, "Kd": c.Kd, "Lambda": c.Lambda,
+            "Ts": c.Ts, "Gamma": c.Gamma}
     values = {
+        **used,
         "mu_star": mu,
         "J2_for_printed_omega2": J2_printed,
         "natural_frequencies": w.tolist(),
@@ -70,7 +73,9 @@ def compute(options, data_dir) -> Result:
         "mass_matrix_min_eig": float(np.linalg.eigvalsh(M).min()),
         "M_t": a.M_t,
     }
-    units = {"mu_star": "", "J2_for_printed_omega2": "kg m^2 (J2 that would give omega_2 = 113 Hz)", "natural_frequencies": "rad/s", "natural_frequencies_hz": "Hz",
+    units = {"J1": "kg m^2", "J2": "kg m^2", "J3": "kg m^2", "k1": "N m/rad", "k2": "N m/rad",
+             "Kd": "N m s/rad", "Lambda": "1/s", "Ts": "s", "Gamma": "kg m^2 s^2",
+             "mu_star": "", "J2_for_printed_omega2": "kg m^2 (J2 that would give omega_2 = 113 Hz)", "natural_frequencies": "rad/s", "natural_frequencies_hz": "Hz",
              "rigid_eigenvalues": "rad/s ([re, im])", "rigid_eigenvalues_full_model": "rad/s ([re, im])",
              "mode_shapes": "rad (mass-normalized)", "modal_residues_at_mu_star": "1/(kg m^2)",
              "mu_passive_limits": "(null: never loses passivity)", "mass_matrix": "kg m^2",
