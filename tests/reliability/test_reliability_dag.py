@@ -140,7 +140,10 @@ def test_second_snakemake_is_refused_by_the_lock(clean_small_run, tmp_path):
     try:
         locked = rs.wait_until(first, lambda: any((tree / ".snakemake" / "locks").glob("*")))
         assert locked, "the first run never took its lock"
-        second = rs.run_snakemake(tree, timeout=120)
+        # --rerun-incomplete: the first run's jobs in flight have outputs marked incomplete, and
+        # without it Snakemake may refuse with IncompleteFilesException before it reaches the
+        # lock (timing-dependent); with it the second run must get as far as the lock
+        second = rs.run_snakemake(tree, "--rerun-incomplete", timeout=120)
         msg = second.stdout + second.stderr
         assert second.returncode != 0
         assert "LockException" in msg and "cannot be locked" in msg, msg[-1500:]

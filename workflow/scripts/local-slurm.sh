@@ -138,6 +138,10 @@ stop() {
     stop_pid slurmd "$DIR/slurmd.pid"
     stop_pid slurmctld "$DIR/slurmctld.pid"
     stop_pid munged /run/munge/munged.pid
+    # start() writes slurm.conf anew. Without a controller, a slurm.conf left behind makes
+    # every `scontrol` wait out its 9 s message timeout, and the Slurm executor plugin calls
+    # scontrol when Snakemake loads it: every snakemake start would pay 9 s.
+    rm -f "$CONF"
 }
 
 case ${1:-} in
