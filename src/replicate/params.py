@@ -15,7 +15,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-__all__ = ["ParameterError", "load_yaml", "get", "check_keys", "DATA_ROOT"]
+__all__ = ["ParameterError", "load_yaml", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT"]
 
 #: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
@@ -139,3 +139,22 @@ def get(doc: dict, key: str, path, *, kind=float, positive=False, nonnegative=Fa
     elif not isinstance(value, kind):
         raise ParameterError(f"{path}: key '{key}' must be {kind.__name__}, got {type(value).__name__}")
     return value
+
+
+def _finite_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def require_positive(where: str, fields: dict, what: str = "") -> None:
+    """Dataclass-constructor check: each ``{name: value}`` is a finite number > 0, else a
+    one-line :class:`ParameterError` ``"<where>: '<name>' must be positive and finite"``."""
+    for k, v in fields.items():
+        if not (_finite_number(v) and v > 0):
+            raise ParameterError(f"{where}: {what}'{k}' must be positive and finite, got {v!r}")
+
+
+def require_nonnegative(where: str, fields: dict, what: str = "") -> None:
+    """As :func:`require_positive`, for values that may be zero."""
+    for k, v in fields.items():
+        if not (_finite_number(v) and v >= 0):
+            raise ParameterError(f"{where}: {what}'{k}' must be non-negative and finite, got {v!r}")

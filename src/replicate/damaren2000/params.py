@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from replicate.params import ParameterError, check_keys, get, load_yaml
+from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
 
 __all__ = ["Apparatus", "Controller", "Trajectory", "Choices", "Params", "load", "validate"]
 
@@ -35,14 +35,8 @@ class Apparatus:
     zeta: float = 0.0
 
     def __post_init__(self):
-        for name in ("J1", "J2", "J3", "k1", "k2"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"apparatus: '{name}' must be positive and finite, got {v}")
-        for name in ("b1", "b3", "zeta"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise ParameterError(f"apparatus: '{name}' must be non-negative and finite, got {v}")
+        require_positive("apparatus", {n: getattr(self, n) for n in ("J1", "J2", "J3", "k1", "k2")})
+        require_nonnegative("apparatus", {n: getattr(self, n) for n in ("b1", "b3", "zeta")})
 
     @property
     def M_nc(self) -> float:

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from replicate.params import ParameterError, check_keys, get, load_yaml
+from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
 
 __all__ = ["Link", "Weights", "Discretization", "OptimizerOptions", "Robustness", "RitzDesign", "Params",
            "load", "validate", "BASES", "NORMALIZATIONS"]
@@ -34,12 +34,8 @@ class Link:
     m_tip: float
 
     def __post_init__(self):
-        for k in ("L", "m", "E", "I", "J_hub"):
-            v = getattr(self, k)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"link: '{k}' must be positive and finite, got {v}")
-        if not (math.isfinite(self.m_tip) and self.m_tip >= 0):
-            raise ParameterError(f"link: 'm_tip' must be non-negative and finite, got {self.m_tip}")
+        require_positive("link", {k: getattr(self, k) for k in ("L", "m", "E", "I", "J_hub")})
+        require_nonnegative("link", {"m_tip": self.m_tip})
 
     @property
     def EI(self) -> float:
@@ -71,14 +67,8 @@ class Weights:
     sigma_4: float = 0.0
 
     def __post_init__(self):
-        for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r"):
-            v = getattr(self, k)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"weights: '{k}' must be positive and finite, got {v}")
-        for k in ("sigma_3", "sigma_4"):
-            v = getattr(self, k)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise ParameterError(f"weights: '{k}' must be non-negative and finite, got {v}")
+        require_positive("weights", {k: getattr(self, k) for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r")})
+        require_nonnegative("weights", {k: getattr(self, k) for k in ("sigma_3", "sigma_4")})
 
 
 @dataclass(frozen=True)

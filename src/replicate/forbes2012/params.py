@@ -12,16 +12,14 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from replicate.forbes2012.model import Beam
-from replicate.params import ParameterError, check_keys, get, load_yaml
+from replicate.params import ParameterError, check_keys, get, load_yaml, require_positive
 
 __all__ = ["Link", "Loop", "Calibrated", "Hybrid", "H2Weights", "Trajectory", "Testbed", "Params", "load",
            "validate"]
 
 
 def _pos(where, **kv):
-    for k, v in kv.items():
-        if not (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0):
-            raise ParameterError(f"{where}: '{k}' must be positive and finite, got {v!r}")
+    require_positive(where, kv)
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from replicate.params import ParameterError, check_keys, get, load_yaml
+from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
 
 __all__ = ["Table3", "Manoeuvre", "Choices", "TwoLinkParams", "load", "validate", "FILE", "WORKSPACE_DEG"]
 
@@ -39,14 +39,8 @@ class Table3:
     J_tip2: float
 
     def __post_init__(self):
-        for k in ("L", "m_link", "E", "h", "w", "I", "m_tip1", "m_tip2"):
-            v = getattr(self, k)
-            if not (math.isfinite(v) and v > 0):
-                raise ParameterError(f"table3: '{k}' must be positive and finite, got {v}")
-        for k in ("J_tip1", "J_tip2"):
-            v = getattr(self, k)
-            if not (math.isfinite(v) and v >= 0):
-                raise ParameterError(f"table3: payload inertia '{k}' must be non-negative, got {v}")
+        require_positive("table3", {k: getattr(self, k) for k in ("L", "m_link", "E", "h", "w", "I", "m_tip1", "m_tip2")})
+        require_nonnegative("table3", {k: getattr(self, k) for k in ("J_tip1", "J_tip2")}, what="payload inertia ")
 
     @property
     def EI(self) -> float:
