@@ -24,19 +24,13 @@ from replicate.core.result import Result
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, Controller, load
 
-__all__ = ["compute", "spectral_radius", "stable_intervals", "mu_cr", "calibrate_zeta",
+__all__ = ["compute", "stable_intervals", "mu_cr", "calibrate_zeta",
            "zeta_to_match", "mu_cr_local", "CALIBRATION_ROWS", "ZETA_SENSITIVITY"]
 
 #: rows (0-based) of Table 2 used to calibrate zeta: the nominal disk 3 (J3 = 18.725 g m^2)
 CALIBRATION_ROWS = (0, 1, 2, 3, 4)
 ZETA_SENSITIVITY = (0.0, 0.005, 0.01, 0.02, 0.05)
 MU_GRID = np.linspace(0.0, 1.0, 101)
-
-
-def spectral_radius(a: Apparatus, c: Controller, mu: float, *, a_hat: float, delay: int = 0) -> float:
-    """Spectral radius of the sampled closed loop with modal damping a.zeta."""
-    Z = model.sampled_pd_closed_loop(a, mu, c.Kd, c.Lambda, c.Ts, a_hat=a_hat, delay=delay, damped=True)
-    return float(np.max(np.abs(np.linalg.eigvals(Z))))
 
 
 def _sampled_margin(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0):

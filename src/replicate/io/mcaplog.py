@@ -207,7 +207,6 @@ def read_log(path, *, metadata: bool = True) -> Log:
     """
     import io
 
-    from mcap.exceptions import McapError
     from mcap.records import Attachment, Channel, DataEnd, Message, Metadata, Schema
     from mcap.stream_reader import StreamReader
 
@@ -250,11 +249,7 @@ def read_log(path, *, metadata: bool = True) -> Log:
                 break
     except LogError:
         raise
-    except (McapError, ValueError, KeyError, TypeError, EOFError, OSError, IndexError, AttributeError,
-            AssertionError, OverflowError, MemoryError, UnicodeDecodeError, RecursionError) as exc:
-        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {msg[:160]})") from None
-    except Exception as exc:  # zstd and struct errors come in many types
+    except Exception as exc:  # McapError, zstd, struct, decode, allocation errors: many types, one message
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {msg[:160]})") from None
     try:
