@@ -8,7 +8,7 @@ entries:
     printed: "0.973"
     unit: ""
     source: "Sec. 5 (mu* = M_nc/(M_nc + M_co) = 0.973)"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_1
@@ -20,7 +20,7 @@ entries:
     printed: "0.973"
     unit: ""
     source: "Table 2, row 1"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_2
@@ -32,7 +32,7 @@ entries:
     printed: "0.886"
     unit: ""
     source: "Table 2, row 2"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_3
@@ -44,7 +44,7 @@ entries:
     printed: "0.750"
     unit: ""
     source: "Table 2, row 3"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_4
@@ -56,7 +56,7 @@ entries:
     printed: "0.673"
     unit: ""
     source: "Table 2, row 4"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_5
@@ -68,7 +68,7 @@ entries:
     printed: "0.567"
     unit: ""
     source: "Table 2, row 5"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_6
@@ -80,7 +80,7 @@ entries:
     printed: "0.470"
     unit: ""
     source: "Table 2, row 6"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_7
@@ -92,7 +92,7 @@ entries:
     printed: "0.440"
     unit: ""
     source: "Table 2, row 7"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_8
@@ -104,7 +104,7 @@ entries:
     printed: "0.329"
     unit: ""
     source: "Table 2, row 8"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_9
@@ -116,7 +116,7 @@ entries:
     printed: "0.211"
     unit: ""
     source: "Table 2, row 9"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_10
@@ -128,7 +128,7 @@ entries:
     printed: "0.098"
     unit: ""
     source: "Table 2, row 10"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_cr_1
@@ -141,6 +141,7 @@ entries:
     unit: ""
     source: "Table 2, row 1"
     kind: calibrated
+    fit: damaren2000/table2
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
   - id: table2_mu_cr_2
@@ -153,6 +154,7 @@ entries:
     unit: ""
     source: "Table 2, row 2"
     kind: calibrated
+    fit: damaren2000/table2
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
   - id: table2_mu_cr_3
@@ -165,6 +167,7 @@ entries:
     unit: ""
     source: "Table 2, row 3"
     kind: calibrated
+    fit: damaren2000/table2
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
   - id: table2_mu_cr_4
@@ -177,6 +180,7 @@ entries:
     unit: ""
     source: "Table 2, row 4"
     kind: calibrated
+    fit: damaren2000/table2
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
   - id: table2_mu_cr_5
@@ -189,6 +193,7 @@ entries:
     unit: ""
     source: "Table 2, row 5"
     kind: calibrated
+    fit: damaren2000/table2
     tolerance: {abs: 0.02, rel: 0}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
   - id: table2_mu_cr_6
@@ -266,7 +271,7 @@ entries:
     printed: "-15.7"
     unit: rad/s
     source: "Sec. 5 (eigenvalues of the rigid mode at -15.7 +/- j10.4 rad/s when mu = mu*)"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.05, rel: 0}
     reason: "printed to one decimal: half a unit in the last digit"
   - id: model_rigid_eig_im
@@ -278,7 +283,7 @@ entries:
     printed: "10.4"
     unit: rad/s
     source: "Sec. 5"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.05, rel: 0}
     reason: "printed to one decimal: half a unit in the last digit"
   - id: model_omega1
@@ -290,7 +295,7 @@ entries:
     printed: "8.3"
     unit: Hz
     source: "Sec. 5 (calculated natural frequencies omega_1 = 8.3 Hz and omega_2 = 113 Hz)"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0.083, rel: 0}
     reason: "printed to two significant figures and 'validated experimentally to within 1 %': 1 % of 8.3 Hz"
   - id: model_omega2
@@ -302,7 +307,7 @@ entries:
     printed: "113"
     unit: Hz
     source: "Sec. 5 (omega_2 = 113 Hz)"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 1.13, rel: 0}
     reason: "'validated experimentally to within 1 %': 1 % of 113 Hz"
     deviation: >-
@@ -405,7 +410,7 @@ entries:
     printed: "mu* <= mu_cr in all cases"
     unit: ""
     source: "Sec. 5, discussion of Fig. 7"
-    kind: reproduced
+    kind: prediction
     tolerance: {abs: 0, rel: 0}
     reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr"
   - id: used_J1

@@ -22,7 +22,7 @@ entries:
   printed: passive
   unit: ''
   source: Sec. 3.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -36,7 +36,7 @@ entries:
   printed: not PR
   unit: ''
   source: Sec. 3.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -52,6 +52,7 @@ entries:
   unit: ''
   source: Table 2, row 1
   kind: calibrated
+  fit: forbes2011/calibration
   tolerance:
     abs: 0
     rel: 0.03
@@ -66,6 +67,7 @@ entries:
   unit: ''
   source: Table 2, row 2
   kind: calibrated
+  fit: forbes2011/calibration
   tolerance:
     abs: 0
     rel: 0.03
@@ -80,6 +82,7 @@ entries:
   unit: ''
   source: Table 2, row 3
   kind: calibrated
+  fit: forbes2011/calibration
   tolerance:
     abs: 0
     rel: 0.03
@@ -94,6 +97,7 @@ entries:
   unit: ''
   source: Table 2, row 4
   kind: calibrated
+  fit: forbes2011/calibration
   tolerance:
     abs: 0
     rel: 0.03
@@ -108,6 +112,7 @@ entries:
   unit: ''
   source: Table 2, row 5
   kind: calibrated
+  fit: forbes2011/calibration
   tolerance:
     abs: 0
     rel: 0.03
@@ -121,7 +126,7 @@ entries:
   printed: '2.9226'
   unit: ''
   source: Table 2, row 1
-  kind: reproduced
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
@@ -136,7 +141,7 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -151,7 +156,7 @@ entries:
   printed: '2.8656'
   unit: ''
   source: Table 2, row 2
-  kind: reproduced
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
@@ -166,7 +171,7 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -181,7 +186,7 @@ entries:
   printed: '2.8497'
   unit: ''
   source: Table 2, row 3
-  kind: reproduced
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
@@ -196,7 +201,7 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -211,7 +216,7 @@ entries:
   printed: '2.8043'
   unit: ''
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
@@ -226,7 +231,7 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -241,7 +246,7 @@ entries:
   printed: '2.7925'
   unit: ''
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
@@ -256,7 +261,7 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -271,7 +276,7 @@ entries:
   printed: '2.1565'
   unit: N/m
   source: Table 2, row 1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -287,7 +292,7 @@ entries:
   printed: '67.5816'
   unit: 1/s
   source: Table 2, row 1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -305,7 +310,7 @@ entries:
   printed: '147.0903'
   unit: ''
   source: Table 2, row 1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -321,7 +326,7 @@ entries:
   printed: '3.0366'
   unit: N/m
   source: Table 2, row 2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -337,7 +342,7 @@ entries:
   printed: '51.5546'
   unit: 1/s
   source: Table 2, row 2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -355,7 +360,7 @@ entries:
   printed: '154.7238'
   unit: ''
   source: Table 2, row 2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -373,7 +378,7 @@ entries:
   printed: '-6.8859'
   unit: ''
   source: Table 2, row 2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -389,7 +394,7 @@ entries:
   printed: '3.1642'
   unit: N/m
   source: Table 2, row 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -405,7 +410,7 @@ entries:
   printed: '57.5076'
   unit: 1/s
   source: Table 2, row 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -423,7 +428,7 @@ entries:
   printed: '157.9529'
   unit: ''
   source: Table 2, row 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -441,7 +446,7 @@ entries:
   printed: '5.6230'
   unit: ''
   source: Table 2, row 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -459,7 +464,7 @@ entries:
   printed: '36.9750'
   unit: ''
   source: Table 2, row 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -475,7 +480,7 @@ entries:
   printed: '3.5218'
   unit: N/m
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -491,7 +496,7 @@ entries:
   printed: '33.1138'
   unit: 1/s
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -509,7 +514,7 @@ entries:
   printed: '124.4998'
   unit: ''
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -527,7 +532,7 @@ entries:
   printed: '69.1437'
   unit: ''
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -545,7 +550,7 @@ entries:
   printed: '64.4481'
   unit: ''
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -563,7 +568,7 @@ entries:
   printed: '-5.0075'
   unit: ''
   source: Table 2, row 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -579,7 +584,7 @@ entries:
   printed: '3.4857'
   unit: N/m
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -595,7 +600,7 @@ entries:
   printed: '42.2523'
   unit: 1/s
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -613,7 +618,7 @@ entries:
   printed: '122.7959'
   unit: ''
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -631,7 +636,7 @@ entries:
   printed: '48.5093'
   unit: ''
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -649,7 +654,7 @@ entries:
   printed: '53.7782'
   unit: ''
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -667,7 +672,7 @@ entries:
   printed: '16.5547'
   unit: ''
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -685,7 +690,7 @@ entries:
   printed: '47.2096'
   unit: ''
   source: Table 2, row 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 1.0
     rel: 0.05
@@ -701,7 +706,7 @@ entries:
   printed: approximately 10 dB
   unit: dB
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 3.0
     rel: 0
@@ -714,7 +719,7 @@ entries:
   printed: decreasing 2.9226 ... 2.7925
   unit: ''
   source: Table 2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -728,7 +733,7 @@ entries:
   printed: '2.8293'
   unit: ''
   source: Sec. 5.1.1
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -742,7 +747,7 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -756,7 +761,7 @@ entries:
   printed: approximately 10 dB
   unit: dB
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 3.0
     rel: 0
@@ -769,7 +774,7 @@ entries:
   printed: '2.8049'
   unit: ''
   source: Sec. 5.3.1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.03
@@ -782,7 +787,7 @@ entries:
   printed: SPR by construction
   unit: ''
   source: Sec. 5.3
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -796,7 +801,7 @@ entries:
   printed: approximately 10 dB
   unit: dB
   source: Sec. 5.3.1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 3.0
     rel: 0
@@ -809,7 +814,7 @@ entries:
   printed: not SPR
   unit: ''
   source: Sec. 4
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -826,7 +831,7 @@ entries:
   printed: 2.7925 (best SPR, Table 2)
   unit: ''
   source: Sec. 4 / Table 2
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -840,7 +845,7 @@ entries:
   printed: '-'
   unit: ''
   source: Table 2 (issue requirement)
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -854,7 +859,7 @@ entries:
   printed: lower bound (Sec. 4)
   unit: ''
   source: Sec. 4
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -868,7 +873,7 @@ entries:
   printed: reduced more than the controller of Section 5.1
   unit: ''
   source: Sec. 5.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -884,7 +889,7 @@ entries:
   printed: 2.8049 < 2.8293
   unit: ''
   source: Secs. 5.1.1, 5.3.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -900,7 +905,7 @@ entries:
   printed: in the range of J2 = 2.8
   unit: ''
   source: Sec. 7
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1197,7 +1202,7 @@ entries:
   printed: 5.2083 x 10^-10
   unit: m^4
   source: Table 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.0001
@@ -1211,7 +1216,7 @@ entries:
   printed: 5.2083 x 10^-10
   unit: m^4
   source: Table 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.0001
@@ -1227,7 +1232,7 @@ entries:
   printed: '0.3375'
   unit: kg
   source: Table 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.0001
@@ -1243,7 +1248,7 @@ entries:
   printed: '[1, 0]^T m'
   unit: m
   source: Sec. 6
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 5.0e-05
     rel: 0
@@ -1259,7 +1264,7 @@ entries:
   printed: '[0.8365, -0.4830]^T m'
   unit: m
   source: Sec. 6
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 5.0e-05
     rel: 0
@@ -1272,7 +1277,7 @@ entries:
   value: true
   printed: not passive
   source: Sec. 3.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1286,7 +1291,7 @@ entries:
   value: true
   printed: passive when 0 <= mu < 1
   source: Sec. 3.1 (from ref. [20])
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1304,7 +1309,7 @@ entries:
   value: 0.0
   printed: passive (mu < 1)
   source: Sec. 3.1
-  kind: reproduced
+  kind: prediction
   compare: ge
   tolerance:
     abs: 0.01
@@ -1318,7 +1323,7 @@ entries:
   value: 5538.3361
   printed: '5538.3361'
   source: Sec. 6.1.1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.03
@@ -1336,7 +1341,7 @@ entries:
   value: true
   printed: SPR by construction
   source: Sec. 6.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1350,7 +1355,7 @@ entries:
   value: true
   printed: '-'
   source: Sec. 6.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1366,6 +1371,7 @@ entries:
   printed: '166.2870'
   source: Table 4, n = 1
   kind: calibrated
+  fit: forbes2011/table4
   tolerance:
     abs: 0
     rel: 0.005
@@ -1381,7 +1387,7 @@ entries:
   value: 143.5452
   printed: '143.5452'
   source: Table 4, n = 2
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -1395,7 +1401,7 @@ entries:
   value: 136.0341
   printed: '136.0341'
   source: Table 4, n = 3
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -1412,7 +1418,7 @@ entries:
   value: 105.7945
   printed: '105.7945'
   source: Table 4, n = 4
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -1429,7 +1435,7 @@ entries:
   value: 99.0982
   printed: '99.0982'
   source: Table 4, n = 5
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -1445,7 +1451,7 @@ entries:
   value: true
   printed: steadily decreases from 166.2870 to 99.0982
   source: Sec. 6.2.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1460,7 +1466,7 @@ entries:
   value: 166.287
   printed: '166.2870'
   source: Table 4, n = 1
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -1475,7 +1481,7 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1490,7 +1496,7 @@ entries:
   value: 143.5452
   printed: '143.5452'
   source: Table 4, n = 2
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -1505,7 +1511,7 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1520,7 +1526,7 @@ entries:
   value: 136.0341
   printed: '136.0341'
   source: Table 4, n = 3
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -1535,7 +1541,7 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1550,7 +1556,7 @@ entries:
   value: 105.7945
   printed: '105.7945'
   source: Table 4, n = 4
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -1565,7 +1571,7 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1580,7 +1586,7 @@ entries:
   value: 99.0982
   printed: '99.0982'
   source: Table 4, n = 5
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -1595,7 +1601,7 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1774,7 +1780,7 @@ entries:
   value: true
   printed: steadily decreases
   source: Sec. 6.2.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1788,7 +1794,7 @@ entries:
   value: 80.9141
   printed: '80.9141'
   source: Sec. 6.3.1
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0
     rel: 0.05
@@ -1806,7 +1812,7 @@ entries:
   value: 80.9141
   printed: '80.9141'
   source: Sec. 6.3.1
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance:
     abs: 0
@@ -1820,7 +1826,7 @@ entries:
   value: true
   printed: SPR by construction (KYP)
   source: Secs. 5.3, 6.3
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1834,7 +1840,7 @@ entries:
   value: true
   printed: '-'
   source: Sec. 6.3
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1848,7 +1854,7 @@ entries:
   value: true
   printed: 80.9141 < 99.0982
   source: Secs. 6.3.1, 7
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1866,7 +1872,7 @@ entries:
   value: true
   printed: 5538.3361 >> 166.2870
   source: Sec. 7
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1882,7 +1888,7 @@ entries:
   value: true
   printed: steadily decreases
   source: Sec. 6.2.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1896,7 +1902,7 @@ entries:
   value: true
   printed: SPR
   source: Sec. 6
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0
@@ -1910,7 +1916,7 @@ entries:
   value: true
   printed: robust to mass perturbations (passivity)
   source: Secs. 1, 4, 5.1
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance:
     abs: 0

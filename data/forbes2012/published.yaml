@@ -11,6 +11,7 @@ entries:
   unit: rad/s
   source: Sec. V-A
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance: &id001
     abs: 0.05
     rel: 0
@@ -25,6 +26,7 @@ entries:
   unit: rad/s
   source: Sec. V-C (Figs. 3-4 discussion)
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance: *id001
   reason: fit target (free modes 19.5 and 66.0 rad/s); half a unit of the last digit
 - id: first_mode_printed
@@ -36,7 +38,7 @@ entries:
   printed: '19.5'
   unit: rad/s
   source: Sec. V-A
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last printed digit
   deviation: The printed link (210 x 1.27 x 76.2 mm steel, E = 200 GPa) with a 0.6 kg point payload and 6.4e-2 kg
@@ -51,7 +53,7 @@ entries:
   printed: '19.6'
   unit: rad/s
   source: Sec. V-C (modes excited at approximately 19.6 and 66.0 rad/s)
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit; checks the Kp/hub-damping shift of the calibrated free modes
   deviation: The calibrated model (free modes fitted to 19.5 rad/s) has its first resonance with the Kp loop closed
@@ -66,7 +68,7 @@ entries:
   printed: '66.0'
   unit: rad/s
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
 - id: g1star_pr
@@ -77,7 +79,7 @@ entries:
   printed: clearly the ideal plant g1*(s) is positive real
   unit: ''
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance: &id002
     abs: 0
@@ -96,7 +98,7 @@ entries:
   printed: approximately 0.4
   unit: ''
   source: Sec. V-A
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0.05
     rel: 0
@@ -111,6 +113,7 @@ entries:
   unit: rad/s
   source: Sec. V-B (from Fig. 3)
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance:
     abs: 0.005
     rel: 0
@@ -124,7 +127,7 @@ entries:
   printed: '0.85'
   unit: m/(N s)
   source: Sec. V-B (estimated from Fig. 3)
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0.0
     rel: 0.1
@@ -164,7 +167,7 @@ entries:
   printed: '(implied by Sec. IV: kappa_2 < inf with A*, B* of the H2 controller)'
   unit: ''
   source: Sec. IV
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance: *id002
   reason: yes/no
@@ -177,6 +180,7 @@ entries:
   unit: dB
   source: Sec. V-C, Fig. 5
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance:
     abs: 0.05
     rel: 0
@@ -195,6 +199,7 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance: *id001
   reason: calibration target; half a unit of the last digit
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
@@ -211,6 +216,7 @@ entries:
   unit: deg
   source: Sec. V-C
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance: *id001
   reason: calibration target; half a unit of the last digit
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
@@ -227,6 +233,7 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: calibrated
+  fit: forbes2012/calibration
   tolerance:
     abs: 0.5
     rel: 0
@@ -244,7 +251,7 @@ entries:
   printed: the closed-loop is unstable
   unit: ''
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance: *id002
   reason: yes/no; checked with closed-loop poles
@@ -256,7 +263,7 @@ entries:
   printed: the optimal hybrid controller is actually SPR over all frequencies
   unit: ''
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance: *id002
   reason: yes/no; grid-free certificate (no Re g2 = 0 crossing, DC and high-frequency limits positive)
@@ -292,7 +299,7 @@ entries:
   printed: no solution was found
   unit: ''
   source: Sec. V-E
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance: *id002
   reason: yes/no (cvxpy status infeasible)
@@ -304,7 +311,7 @@ entries:
   printed: the resultant controller did not perform as well
   unit: ''
   source: Sec. V-E
-  kind: reproduced
+  kind: prediction
   compare: bool
   tolerance: *id002
   reason: 'yes/no: closed-loop H2 cost on the nominal plant'
@@ -320,7 +327,7 @@ entries:
   printed: infinite
   unit: dB
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance: *id002
   reason: infinite (null) claimed
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
@@ -337,7 +344,7 @@ entries:
   printed: '86.9'
   unit: deg
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
@@ -354,7 +361,7 @@ entries:
   printed: '8.16'
   unit: rad/s
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 0.005
     rel: 0
@@ -373,7 +380,7 @@ entries:
   printed: '14.3'
   unit: dB
   source: Sec. V-C, Fig. 6
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
@@ -388,7 +395,7 @@ entries:
   printed: '66.0'
   unit: rad/s
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
@@ -403,7 +410,7 @@ entries:
   printed: '64.3'
   unit: deg
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
@@ -418,7 +425,7 @@ entries:
   printed: '8.1'
   unit: rad/s
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
@@ -523,7 +530,7 @@ entries:
   printed: below -135 deg
   unit: deg
   source: Sec. V-C (Fig. 4 discussion)
-  kind: reproduced
+  kind: prediction
   compare: le
   tolerance: *id002
   reason: 'a bound: min phase over 10-30 rad/s must be <= -135'
@@ -537,7 +544,7 @@ entries:
   printed: -65 deg
   unit: deg
   source: Sec. V-C
-  kind: reproduced
+  kind: prediction
   tolerance:
     abs: 5.0
     rel: 0

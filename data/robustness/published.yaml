@@ -10,7 +10,7 @@ entries:
     printed: "stable (mu < mu* = 0.973)"
     unit: ""
     source: "Damaren 2000, Sec. 3 (G(s) passive iff mu < mu*, eq. 21) and Sec. 5 / Fig. 4 (PD at mu = 0.96)"
-    kind: reproduced
+    kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
     reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"
@@ -22,7 +22,7 @@ entries:
     printed: "stable for mu < mu_cr"
     unit: ""
     source: "Damaren 2000, Sec. 4 (passivity argument of Fig. 2) and Sec. 5 (Fig. 4, Table 2)"
-    kind: reproduced
+    kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
     reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"
@@ -34,7 +34,7 @@ entries:
     printed: "the closed-loop is unstable"
     unit: ""
     source: "Forbes 2012, Sec. V-E (g2* controlling g1)"
-    kind: reproduced
+    kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
     reason: "a yes/no claim about the closed-loop poles of the nominal model"
@@ -46,7 +46,7 @@ entries:
     printed: "the closed-loop system is stable (as we would expect)"
     unit: ""
     source: "Forbes 2012, Sec. V-E (g2 controlling g1) and the hybrid theorem of Sec. III"
-    kind: reproduced
+    kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
     reason: "a yes/no claim about the closed-loop poles of the nominal model"

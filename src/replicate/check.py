@@ -13,7 +13,8 @@
         printed: "0.973"              # the digits exactly as printed
         unit: ""
         source: "Table 2, row 1"
-        kind: reproduced              # reproduced | calibrated | design input | experimental
+        kind: prediction              # prediction | experimental | calibrated | design input | by construction
+        fit: damaren2000/table2       # calibrated only: the result (or module) that fitted this number
         compare: value                # value (default) | bool | le | ge
         tolerance: {abs: 0.0005, rel: 0}
         reason: "printed to three decimals"
@@ -30,10 +31,12 @@ import math
 from pathlib import Path
 from typing import Any
 
-__all__ = ["PublishedError", "load_published", "check_entry", "check_result", "STATUSES", "KINDS"]
+__all__ = ["PublishedError", "load_published", "check_entry", "check_result", "STATUSES", "KINDS", "PREDICTIVE"]
 
 STATUSES = ("reproduced", "deviation", "failed", "missing")
-KINDS = ("reproduced", "calibrated", "design input", "experimental")
+KINDS = ("prediction", "experimental", "calibrated", "design input", "by construction")
+#: the kinds a headline counts: a number predicted by the model, never fitted to or echoed
+PREDICTIVE = ("prediction", "experimental")
 COMPARES = ("value", "bool", "le", "ge")
 REQUIRED = ("id", "result", "key", "quantity", "value", "printed", "source", "kind", "tolerance", "reason")
 
@@ -66,6 +69,10 @@ def load_published(path) -> list[dict]:
         seen.add(e["id"])
         if e["kind"] not in KINDS:
             raise PublishedError(f"{where}: kind {e['kind']!r} not one of {', '.join(KINDS)}")
+        if e["kind"] == "calibrated":
+            _check_fit(e.get("fit"), where)
+        elif "fit" in e:
+            raise PublishedError(f"{where}: 'fit' is for kind calibrated only (kind is {e['kind']!r})")
         if e.get("compare", "value") not in COMPARES:
             raise PublishedError(f"{where}: compare {e['compare']!r} not one of {', '.join(COMPARES)}")
         tol = e["tolerance"]
@@ -84,6 +91,25 @@ def load_published(path) -> list[dict]:
             raise PublishedError(f"{where}: empty 'reason'")
     del yaml
     return doc["entries"]
+
+
+def _check_fit(fit, where) -> None:
+    """``fit`` of a calibrated entry: ``paper/result`` of a registered result, or
+    ``paper/module`` of a fitting module run by hand (``replicate.<paper>.<module>``)."""
+    from replicate import registry
+
+    if not isinstance(fit, str) or not fit.strip():
+        raise PublishedError(f"{where}: kind calibrated needs 'fit': the result that fitted it (e.g. damaren2000/table2)")
+    paper, _, name = fit.partition("/")
+    if paper not in registry.PAPERS or not name:
+        raise PublishedError(f"{where}: fit {fit!r} is not '<paper>/<result>' (papers: {', '.join(registry.PAPERS)})")
+    if name in {e.result for e in registry.entries((paper,))}:
+        return
+    pkg = Path(__file__).resolve().parent / paper
+    if (pkg / f"{name.replace('.', '/')}.py").is_file():
+        return
+    raise PublishedError(f"{where}: fit {fit!r} names neither a result of {paper} nor a module "
+                         f"replicate.{paper}.{name}")
 
 
 def _pick(values: dict, e: dict, summary_path) -> Any:
@@ -140,7 +166,7 @@ def check_entry(e: dict, reproduced: Any) -> dict:
         status = "failed"
     return {
         "id": e["id"], "result": e["result"], "quantity": e["quantity"], "source": e["source"],
-        "kind": e["kind"], "published": p, "printed": str(e["printed"]), "reproduced": reproduced,
+        "kind": e["kind"], "fit": e.get("fit"), "published": p, "printed": str(e["printed"]), "reproduced": reproduced,
         "unit": e.get("unit", ""), "compare": mode, "tolerance": tol, "reason": e["reason"],
         "deviation": e.get("deviation", ""), "abs_diff": abs_diff, "rel_diff": rel_diff, "status": status,
     }

@@ -13,8 +13,8 @@ from pathlib import Path
 
 from replicate.params import ParameterError, load_yaml
 
-__all__ = ["load_config", "validate_config", "validate_all", "validate_params", "validate_workflow", "preflight",
-           "SCHEMA"]
+__all__ = ["load_config", "validate_config", "validate_all", "validate_params", "validate_verdict_files",
+           "validate_workflow", "preflight", "SCHEMA"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -82,10 +82,27 @@ def load_config(path) -> dict:
 
 
 def validate_params(cfg, root) -> None:
-    """Load every enabled paper's parameter files through its dataclasses."""
+    """Load every enabled paper's parameter files through its dataclasses, and its
+    ``published.yaml`` and ``claims.yaml`` (kinds, ``fit``, evidence ids, verdicts)."""
     for paper in cfg["papers"]:
         params = importlib.import_module(f"replicate.{paper}.params")
         params.validate(Path(root) / "data" / paper)
+        validate_verdict_files(Path(root) / "data" / paper)
+
+
+def validate_verdict_files(data_dir) -> None:
+    """``published.yaml`` and ``claims.yaml`` of one paper; a problem is a
+    :class:`~replicate.params.ParameterError` naming file, entry and problem."""
+    from replicate.check import PublishedError, load_published
+    from replicate.claims import ClaimsError, load_claims
+
+    data_dir = Path(data_dir)
+    try:
+        pub = data_dir / "published.yaml"
+        ids = {e["id"] for e in load_published(pub)} if pub.is_file() else set()
+        load_claims(data_dir / "claims.yaml", ids)
+    except (PublishedError, ClaimsError) as exc:
+        raise ParameterError(str(exc)) from None
 
 
 def validate_all(config_path, root) -> dict:
