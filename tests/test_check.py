@@ -3,7 +3,7 @@ import pytest
 
 from replicate.check import PublishedError, check_entry, check_result, load_published
 
-BASE = dict(id="x", result="r", key="k", quantity="q", printed="1.0", source="Table 1", kind="reproduced",
+BASE = dict(id="x", result="r", key="k", quantity="q", printed="1.0", source="Table 1", kind="prediction",
             reason="printed to one decimal", value=1.0, tolerance={"abs": 0.05, "rel": 0.0})
 
 

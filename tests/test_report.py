@@ -26,7 +26,7 @@ FIG = ROOT / "figures" / PAPER / "modes.png"
 
 def _entry(id, key, value, result="model", **kw):
     e = {"id": id, "result": result, "key": key, "quantity": kw.pop("quantity", f"quantity {id}"), "value": value,
-         "printed": str(value), "unit": "", "source": "Table 9", "kind": "reproduced",
+         "printed": str(value), "unit": "", "source": "Table 9", "kind": "prediction",
          "tolerance": {"abs": 0.01, "rel": 0}, "reason": f"reason of {id}"}
     e.update(kw)
     return e
@@ -328,3 +328,150 @@ def test_dag_report_depends_on_checks_and_figures(tmp_path):
     need = {v for v in labels.values() if v.startswith(("check_", "figure_"))}
     assert need and need <= into
     assert not [b for a, b in edges if a == rep and labels[b] != "all"]
+
+
+# ------------------------------------------------------------------ headline, kinds, claims (issue 11)
+KIND_ENTRIES = [
+    _entry("p_ok", "a", 1.0),
+    _entry("p_dev", "b", 1.0, deviation="explained"),
+    _entry("x_ok", "a", 1.0, kind="experimental"),
+    _entry("cal", "a", 1.0, kind="calibrated", fit="damaren2000/table2"),
+    _entry("echo", "a", 1.0, kind="design input"),
+    _entry("echo2", "a", 1.0, kind="design input"),
+    _entry("bc", "flag", True, compare="bool", kind="by construction"),
+    _entry("p_miss", "g", 3.0, result="not_built_yet"),
+]
+CLAIMS = [
+    {"id": "central", "claim": "the bound is conservative", "source": "Sec. 5", "evidence": ["p_ok", "x_ok"],
+     "verdict": "reproduced"},
+    {"id": "choice", "claim": "it depends", "source": "Sec. 6", "evidence": ["p_ok", "p_dev"],
+     "choices": {"as chosen": ["p_ok"], "other reading": ["p_dev"]}, "verdict": "depends"},
+    {"id": "broken", "claim": "the fit tells", "source": "Table 2", "evidence": ["p_dev"], "verdict": "not reproduced"},
+    {"id": "nodata", "claim": "in the lab it worked", "source": "Sec. 7", "untestable": "no number printed",
+     "verdict": "untestable"},
+]
+
+
+def _kind_tree(root, claims=CLAIMS):
+    _tree(root, entries=KIND_ENTRIES)
+    (root / "data" / PAPER / "claims.yaml").write_text(yaml.safe_dump({"paper": PAPER, "claims": claims},
+                                                                       sort_keys=False))
+    return root
+
+
+def test_headline_counts_only_predictions(tmp_path):
+    doc = report.collect(_kind_tree(tmp_path), (PAPER,))
+    h = doc["headline"][PAPER]
+    assert h == {"predictions": 4, "reproduced": 2, "deviation": 1, "failed": 0, "missing": 1, "calibrated": 1,
+                 "design input": 2, "by construction": 1}
+    assert h["reproduced"] + h["deviation"] + h["failed"] + h["missing"] == h["predictions"]
+    assert doc["headline"]["all"] == h
+    # the gate still sees every row, whatever its kind
+    assert doc["counts"] == {"reproduced": 6, "deviation": 1, "failed": 0, "missing": 1}
+    rows = _by_id(doc)
+    assert rows["cal"]["fit"] == "damaren2000/table2" and rows["p_ok"]["fit"] is None
+    report.validate(doc)
+
+
+def test_headline_has_every_registry_paper(tree):
+    doc = report.collect(tree)
+    from replicate import registry
+
+    assert set(doc["headline"]) == {"all", *registry.PAPERS}
+    assert "predictions" in doc["headline"]["robustness"]
+
+
+def test_claims_verdicts_in_report(tmp_path):
+    doc = report.collect(_kind_tree(tmp_path), (PAPER,))
+    got = {c["id"]: c["verdict"] for c in doc["claims"]}
+    assert got == {"central": "reproduced", "choice": "depends", "broken": "not reproduced", "nodata": "untestable"}
+    assert all(c["verdict"] == c["recorded"] for c in doc["claims"])
+    dep = next(c for c in doc["claims"] if c["id"] == "choice")
+    assert dep["evidence"] == ["p_ok", "p_dev"] and dep["choices"] == {"as chosen": ["p_ok"],
+                                                                       "other reading": ["p_dev"]}
+    assert "holds under as chosen; not under other reading" in dep["why"]
+    assert doc["papers"][PAPER]["verdicts"] == {"reproduced": 1, "not reproduced": 1, "depends": 1, "untestable": 1}
+
+
+def test_md_and_html_open_with_headline_then_claims_above_rows(tmp_path):
+    root = _kind_tree(tmp_path)
+    doc = report.build(root, root / "results", (PAPER,))
+    line = ("Damaren 2000: 2 of 4 predictions reproduced, 1 deviation (each explained), 1 missing; 1 number "
+            "calibrated, 2 inputs echoed, 1 by construction. Claims: 1 of 4 reproduced, 1 not reproduced, "
+            "1 depends, 1 untestable.")
+    assert report.headline_lines(doc)[0] == line
+    md = (root / "results" / "report.md").read_text()
+    first = md.split("\n## ")[0]
+    assert report._md_escape(line) in first
+    paper_part = md.split(f"\n## {PAPER}")[1]
+    assert paper_part.index("the bound is conservative") < paper_part.index("quantity p\\_ok")
+    html_text = (root / "results" / "report.html").read_text()
+    assert html_text.index(line.replace("'", "&#x27;")) < html_text.index(f'<h2 id="{PAPER}">')
+    assert html_text.index("the bound is conservative") < html_text.index("quantity p_ok")
+    assert "published numbers</span>" not in html_text  # the old all-kinds badge is gone
+
+
+def test_terminal_filters_and_width(tmp_path, capsys):
+    root = _kind_tree(tmp_path)
+    long = "[" + ", ".join(f"{x:.4f}" for x in range(12)) + "]"
+    entries = KIND_ENTRIES + [_entry("wide", "eig", [-15.7, 10.4], printed=long, tolerance={"abs": 0.05, "rel": 0})]
+    _tree(root, entries=entries)
+    assert report.main(_args(kind=["design input"]), root) == 0
+    out = capsys.readouterr().out
+    assert out.splitlines()[0].startswith("Damaren 2000: ")
+    assert "2 of 9 published numbers shown" in out and "p_ok" not in out
+    assert report.main(_args(status=["deviation"]), root) == 0
+    out = capsys.readouterr().out
+    assert "1 of 9 published numbers shown" in out
+    assert report.main(_args(), root) == 0
+    out = capsys.readouterr().out
+    assert long not in out and max(len(s) for s in out.splitlines() if "wide" in s or "quantity wide" in s) < 200
+    assert report.main(_args(claims=True, status=["depends"]), root) == 0
+    out = capsys.readouterr().out
+    assert "1 of 4 claims shown" in out and "it depends" in out and "the bound" not in out
+    assert report.main(_args(claims=True, paper=["forbes2011"]), root) == 0
+    assert "0 of 4 claims shown" in capsys.readouterr().out
+
+
+def _bad_claim_row(root):
+    _kind_tree(root, claims=[dict(CLAIMS[0], evidence=["p_ok", "nope"])])
+    return "claims.yaml", "'nope'"
+
+
+def _bad_claim_verdict(root):
+    _kind_tree(root, claims=[dict(CLAIMS[0], verdict="maybe")])
+    return "claims.yaml", "'maybe'"
+
+
+def _bad_kind(root):
+    _tree(root, entries=[_entry("k", "a", 1.0, kind="reproduced")])
+    return "published.yaml", "kind 'reproduced'"
+
+
+def _bad_fit(root):
+    _tree(root, entries=[_entry("k", "a", 1.0, kind="calibrated")])
+    return "published.yaml", "needs 'fit'"
+
+
+def _bad_erratum_test(root):
+    _tree(root, errata=[dict(ERRATA[0], test="tests/test_report.py::test_no_such_test")])
+    return "errata.yaml", "test_no_such_test"
+
+
+@pytest.mark.parametrize("make", [_bad_claim_row, _bad_claim_verdict, _bad_kind, _bad_fit, _bad_erratum_test])
+def test_bad_verdict_input_one_line(tmp_path, capsys, make):
+    fname, key = make(tmp_path)
+    rc = report.main(_args(build=True), tmp_path)
+    err = capsys.readouterr().err
+    assert rc == 2 and len(err.strip().splitlines()) == 1
+    assert fname in err and key in err, err
+    assert not (tmp_path / "results" / "report.json").exists()
+
+
+def test_erratum_test_reference_is_checked(tmp_path):
+    ok = dict(ERRATA[0], test="tests/test_report.py::test_erratum_test_reference_is_checked")
+    _tree(tmp_path, errata=[ok])
+    assert report.load_errata(tmp_path / "data" / PAPER / "errata.yaml")[0]["test"] == ok["test"]
+    _tree(tmp_path, errata=[dict(ok, test="test_report.py")])
+    with pytest.raises(report.ReportError, match="is not 'tests/<file>.py::test_<name>'"):
+        report.load_errata(tmp_path / "data" / PAPER / "errata.yaml")

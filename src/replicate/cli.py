@@ -9,6 +9,7 @@ check PAPER RESULT       compare the summary with ``data/<paper>/published.yaml`
 validate                 check the config and every parameter file (what the Snakefile does)
 diff A B                 compare two MCAP files, two results trees or two reports
 report                   the replication report (see :mod:`replicate.report`)
+list                     papers, results and figures: built, missing or stale
 
 Exit codes: 0 success, 1 a difference/failed check where the command gates on it, 2 bad
 input (one line on stderr, no traceback).
@@ -169,54 +170,96 @@ def cmd_report(args) -> int:
     return report.main(args, ROOT)
 
 
+def cmd_list(args) -> int:
+    """Papers, results and figures, each marked built, missing or stale."""
+    from replicate import dag, registry
+
+    papers = args.paper or list(registry.PAPERS)
+    for paper in papers:
+        entries = registry.entries((paper,))
+        print(f"{paper}")
+        for e in entries:
+            st = dag.state(dag.result_outputs(e), dag.result_code(e, ROOT) + dag.result_data(e), ROOT)
+            print(f"  result  {e.result:<22} {st:<8} {dag.result_dir(e)}/")
+        for _, fig in registry.figures((paper,)):
+            st = dag.state(dag.figure_outputs(paper, fig), dag.figure_inputs(paper, fig, entries), ROOT)
+            print(f"  figure  {fig.name:<22} {st:<8} figures/{paper}/{fig.name}.png  ({fig.caption})")
+    return 0
+
+
+def registry_papers() -> tuple[str, ...]:
+    from replicate.registry import PAPERS
+
+    return PAPERS
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m replicate", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True)
     default_cfg = str(ROOT / "workflow" / "config.yaml")
 
     c = sub.add_parser("compute", help="compute one result")
-    c.add_argument("paper")
-    c.add_argument("result")
-    c.add_argument("--config", default=default_cfg)
+    c.add_argument("paper", help="paper id, e.g. damaren2000 (see 'list')")
+    c.add_argument("result", help="result id of that paper, e.g. table2 (see 'list')")
+    c.add_argument("--config", default=default_cfg, help="config file with the result's options "
+                                                          "(default workflow/config.yaml)")
     c.add_argument("--out", help="output directory (default results/<paper>/<result>)")
     c.set_defaults(func=cmd_compute)
 
     f = sub.add_parser("figure", help="draw one figure from saved results")
-    f.add_argument("paper")
-    f.add_argument("name")
-    f.add_argument("--results", help="results/<paper> directory to read")
+    f.add_argument("paper", help="paper id, e.g. damaren2000")
+    f.add_argument("name", help="figure name of that paper, e.g. fig7 (see 'list')")
+    f.add_argument("--results", help="results/<paper> directory to read (default results/<paper>)")
     f.add_argument("--out", help="output directory (default figures/<paper>)")
     f.set_defaults(func=cmd_figure)
 
     k = sub.add_parser("check", help="compare a summary with published.yaml")
-    k.add_argument("paper")
-    k.add_argument("result")
-    k.add_argument("--out")
+    k.add_argument("paper", help="paper id, e.g. damaren2000")
+    k.add_argument("result", help="result id of that paper, e.g. table2")
+    k.add_argument("--out", help="check file to write (default results/<paper>/<result>/check.json)")
     k.set_defaults(func=cmd_check)
 
-    v = sub.add_parser("validate", help="validate config and parameter files")
-    v.add_argument("--config", default=default_cfg)
+    v = sub.add_parser("validate", help="validate config, parameter, published and claims files")
+    v.add_argument("--config", default=default_cfg, help="config file to validate (default workflow/config.yaml)")
     v.set_defaults(func=cmd_validate)
 
     d = sub.add_parser("diff", help="compare two MCAP files, results trees or reports")
-    d.add_argument("a")
-    d.add_argument("b")
-    d.add_argument("--rtol", type=float, default=1e-9)
-    d.add_argument("--atol", type=float, default=1e-12)
+    d.add_argument("a", help="first MCAP file, results tree or report.json")
+    d.add_argument("b", help="second one, of the same type")
+    d.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance on each value (default 1e-9)")
+    d.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance on each value (default 1e-12)")
     d.add_argument("--json", action="store_true", help="machine-readable output")
     d.set_defaults(func=cmd_diff)
 
-    r = sub.add_parser("report", help="the replication report")
+    from replicate.check import KINDS, STATUSES
+    from replicate.claims import VERDICTS
+
+    r = sub.add_parser("report", help="the replication report: headline, claims, every published number")
     r.add_argument("--json", action="store_true", help="print the report document (as in report.json) as JSON")
     r.add_argument("--check", action="store_true", help="exit 1 if any row is 'failed'")
     r.add_argument("--build", action="store_true", help="(re)write results/report.{json,md,html}")
+    r.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
+                   help="show only this paper's rows or claims (repeatable)")
+    r.add_argument("--kind", action="append", choices=KINDS, metavar="K",
+                   help=f"show only rows of this kind (repeatable): {', '.join(KINDS)}")
+    r.add_argument("--status", action="append", choices=STATUSES + VERDICTS[1:], metavar="S",
+                   help=f"show only rows with this status ({', '.join(STATUSES)}), or with --claims only claims "
+                        f"with this verdict ({', '.join(VERDICTS)}) (repeatable)")
+    r.add_argument("--claims", action="store_true", help="show the papers' claims and their verdicts "
+                                                         "instead of the rows")
     r.set_defaults(func=cmd_report)
+
+    ls = sub.add_parser("list", help="papers, results and figures, each marked built, missing or stale")
+    ls.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
+                    help="list only this paper (repeatable)")
+    ls.set_defaults(func=cmd_list)
     return p
 
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     from replicate.check import PublishedError
+    from replicate.claims import ClaimsError
     from replicate.io.mcaplog import LogError
     from replicate.io.tables import SummaryError
     from replicate.params import ParameterError
@@ -224,7 +267,10 @@ def main(argv=None) -> int:
 
     try:
         return args.func(args)
-    except (ParameterError, PublishedError, SummaryError, LogError, UnknownResult) as exc:
+    except (ParameterError, PublishedError, ClaimsError, SummaryError, LogError, UnknownResult) as exc:
         return _die(str(exc))
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # output piped into head: stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0

@@ -9,9 +9,11 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass, field
 
-__all__ = ["Entry", "Figure", "PAPERS", "entries", "entry", "figures", "UnknownResult"]
+__all__ = ["Entry", "Figure", "PAPERS", "PSEUDO_PAPERS", "entries", "entry", "figures", "UnknownResult"]
 
 PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness")
+#: registry entries that are not papers (no printed numbers or claims of their own)
+PSEUDO_PAPERS = ("robustness",)
 
 
 class UnknownResult(KeyError):

@@ -38,10 +38,13 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["ReportError", "SCHEMA", "collect", "build", "validate", "render_markdown", "render_html",
-           "format_status_table", "load_errata", "load_choices", "main"]
+           "format_status_table", "headline_counts", "headline_line", "headline_lines", "load_errata",
+           "load_choices", "main"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "report.schema.json"
-STATUSES = ("reproduced", "deviation", "failed", "missing")
+from replicate.check import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (light: check imports nothing heavy)
+from replicate.claims import VERDICTS  # noqa: E402
+
 ERRATUM_KEYS = ("id", "source", "printed", "right", "evidence")
 
 
@@ -75,7 +78,25 @@ def load_errata(path) -> list[dict]:
         ents = e.get("entries", [])
         if not isinstance(ents, list) or not all(isinstance(x, str) for x in ents):
             raise ReportError(f"{path}: erratum '{e['id']}': 'entries' must be a list of published ids")
+        if "test" in e:
+            _check_erratum_test(e["test"], path, e["id"])
     return items
+
+
+_TEST_REF = re.compile(r"^(tests/[\w/.-]+\.py)::(test_\w+)$")
+
+
+def _check_erratum_test(ref, path: Path, eid: str) -> None:
+    """An erratum's ``test: tests/<...>.py::test_name``: the test that shows the printed form
+    failing must exist in the project's ``tests/``."""
+    m = _TEST_REF.match(str(ref)) if isinstance(ref, str) else None
+    if not m:
+        raise ReportError(f"{path}: erratum '{eid}': test {ref!r} is not 'tests/<file>.py::test_<name>'")
+    test_file = Path(__file__).resolve().parents[2] / m.group(1)  # tests/ beside src/
+    if not test_file.is_file():
+        raise ReportError(f"{path}: erratum '{eid}': test file {m.group(1)} does not exist")
+    if not re.search(rf"^def {m.group(2)}\(", test_file.read_text(), flags=re.M):
+        raise ReportError(f"{path}: erratum '{eid}': {m.group(1)} has no test function {m.group(2)}")
 
 
 _SENS = re.compile(r"^\s*([a-z0-9_]+)\s*(?::\s*([A-Za-z0-9_]+))?")
@@ -164,6 +185,7 @@ def collect(root, papers=None) -> dict:
         Papers to include (default: every paper of the registry).
     """
     from replicate import check, registry
+    from replicate.claims import evaluate, load_claims
     from replicate.io.provenance import provenance
     from replicate.io.tables import read_summary
 
@@ -173,6 +195,7 @@ def collect(root, papers=None) -> dict:
     prov["date"] = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
     prov["machine"] = _machine()
     rows: list[dict] = []
+    claim_docs: list[dict] = []
     paper_docs: dict[str, dict] = {}
     for paper in papers:
         data_dir = root / "data" / paper
@@ -231,7 +254,12 @@ def collect(root, papers=None) -> dict:
         kinds = {}
         for r in paper_rows:
             kinds[r["kind"]] = kinds.get(r["kind"], 0) + 1
-        notes = []
+        claims_path = data_dir / "claims.yaml"
+        paper_claims = evaluate(paper, load_claims(claims_path, set(pub_by_id)), paper_rows)
+        claim_docs += paper_claims
+        notes: list[str] = []
+        if not paper_claims and paper not in registry.PSEUDO_PAPERS:
+            notes.append(f"{_rel(claims_path, root)} does not exist yet: none of this paper's claims is judged.")
         if not published_path.is_file():
             notes.append(f"{_rel(published_path, root)} does not exist yet: none of this paper's published "
                          "numbers are listed.")
@@ -253,12 +281,65 @@ def collect(root, papers=None) -> dict:
         if stale:
             notes.append(f"computed at another commit than this report's ({prov['git_commit'][:10]}): "
                          + ", ".join(stale) + ".")
-        paper_docs[paper] = {"citation": _citation(paper), "counts": counts, "kinds": kinds,
+        paper_docs[paper] = {"citation": _citation(paper), "name": _display_name(paper), "counts": counts,
+                             "headline": headline_counts(paper_rows), "kinds": kinds,
+                             "verdicts": {v: sum(c["verdict"] == v for c in paper_claims) for v in VERDICTS},
                              "results": results_doc, "figures": figs, "errata": errata,
                              "choices": load_choices(data_dir / "parameters.yaml", res_dir), "notes": notes}
         rows += paper_rows
     counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
-    return {"schema_version": 1, "provenance": prov, "counts": counts, "rows": rows, "papers": paper_docs}
+    headline = {"all": headline_counts(rows)}
+    headline.update({p: d["headline"] for p, d in paper_docs.items()})
+    return {"schema_version": 2, "provenance": prov, "headline": headline, "claims": claim_docs, "counts": counts,
+            "rows": rows, "papers": paper_docs}
+
+
+def headline_counts(rows) -> dict:
+    """What a reader may repeat: of the rows of kind ``prediction`` or ``experimental``, how
+    many are reproduced, deviations, failed and missing; the other kinds only counted.
+
+    ``predictions == reproduced + deviation + failed + missing``; a calibrated number, an
+    echoed design input or a check that holds by construction is never a reproduction.
+    """
+    pred = [r for r in rows if r["kind"] in PREDICTIVE]
+    out = {"predictions": len(pred)}
+    out.update({s: sum(r["status"] == s for r in pred) for s in STATUSES})
+    out.update({k: sum(r["kind"] == k for r in rows) for k in KINDS if k not in PREDICTIVE})
+    return out
+
+
+def _display_name(paper: str) -> str:
+    """``damaren2000`` -> ``Damaren 2000``; a pseudo-paper keeps its name, capitalized."""
+    m = re.fullmatch(r"([a-z]+)(\d{4})", paper)
+    return f"{m.group(1).capitalize()} {m.group(2)}" if m else paper.capitalize()
+
+
+def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:
+    """One sentence per paper: "Damaren 2000: A of N predictions reproduced, B deviations
+    (each explained); K numbers calibrated, M inputs echoed"."""
+    s = (f"{name}: {h['reproduced']} of {h['predictions']} predictions reproduced, {h['deviation']} "
+         f"deviation{'' if h['deviation'] == 1 else 's'} (each explained)")
+    extra = [f"{h[k]} {k}" for k in ("failed", "missing") if h[k]]
+    if extra:
+        s += ", " + ", ".join(extra)
+    s += (f"; {h['calibrated']} number{'' if h['calibrated'] == 1 else 's'} calibrated, {h['design input']} "
+          f"input{'' if h['design input'] == 1 else 's'} echoed")
+    if h["by construction"]:
+        s += f", {h['by construction']} by construction"
+    if verdicts and sum(verdicts.values()):
+        n = sum(verdicts.values())
+        s += (f". Claims: {verdicts['reproduced']} of {n} reproduced"
+              + "".join(f", {verdicts[v]} {v}" for v in VERDICTS[1:] if verdicts[v]))
+    return s + "."
+
+
+def headline_lines(doc: dict) -> list[str]:
+    """The headline of ``doc``: one line per paper, then all papers together."""
+    lines = [headline_line(d["name"], d["headline"], d["verdicts"]) for d in doc["papers"].values()]
+    if len(doc["papers"]) > 1:
+        allv = {v: sum(c["verdict"] == v for c in doc["claims"]) for v in VERDICTS}
+        lines.append(headline_line("All papers", doc["headline"]["all"], allv))
+    return lines
 
 
 def validate(doc: dict, schema_path=SCHEMA) -> None:
@@ -311,24 +392,49 @@ def _cmp_word(row: dict) -> str:
     return {"le": "≤ ", "ge": "≥ "}.get(row.get("compare", "value"), "")
 
 
-def format_status_table(doc: dict) -> str:
-    """The terminal table: one line per row, then the counts."""
-    header = ["paper", "result", "quantity", "published", "reproduced", "unit", "|diff|", "status"]
+def _cut(s: str, width: int) -> str:
+    return s if len(s) <= width else s[:width - 1] + "…"
+
+
+def _columns(header, body) -> list[str]:
+    widths = [max([len(h)] + [len(b[i]) for b in body]) for i, h in enumerate(header)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(), "  ".join("-" * w for w in widths)]
+    return lines + ["  ".join(c.ljust(w) for c, w in zip(b, widths)).rstrip() for b in body]
+
+
+#: column widths of the terminal table (the printed digits of a list can run to 70 characters)
+QUANTITY_WIDTH, PUBLISHED_WIDTH, REPRODUCED_WIDTH, CLAIM_WIDTH = 48, 24, 24, 72
+
+
+def format_status_table(doc: dict, *, papers=None, kinds=None, statuses=None, claims: bool = False) -> str:
+    """The terminal view: the headline lines first, then the rows (or, with ``claims``,
+    the claims), filtered by paper, kind and status (row status, or claim verdict)."""
+    lines = headline_lines(doc) + [""]
+    if claims:
+        sel = [c for c in doc["claims"] if (not papers or c["paper"] in papers)
+               and (not statuses or c["verdict"] in statuses)]
+        body = [[c["paper"], c["id"], _cut(c["claim"], CLAIM_WIDTH), _cut(c["source"], 20), c["verdict"].upper()
+                 if c["verdict"] == "not reproduced" else c["verdict"]] for c in sel]
+        lines += _columns(["paper", "claim id", "claim", "source", "verdict"], body)
+        lines.append(f"{len(sel)} of {len(doc['claims'])} claims shown")
+        return "\n".join(lines)
+    sel = [r for r in doc["rows"] if (not papers or r["paper"] in papers) and (not kinds or r["kind"] in kinds)
+           and (not statuses or r["status"] in statuses)]
+    header = ["paper", "result", "quantity", "kind", "published", "reproduced", "unit", "|diff|", "status"]
     body = []
-    for r in doc["rows"]:
-        q = r["quantity"] if len(r["quantity"]) <= 48 else r["quantity"][:47] + "…"
-        body.append([r["paper"], r["result"], q, _cmp_word(r) + str(r["printed"]),
-                     fmt_value(r["reproduced"], missing=r["status"] == "missing"), r["unit"],
+    for r in sel:
+        body.append([r["paper"], r["result"], _cut(r["quantity"], QUANTITY_WIDTH), r["kind"],
+                     _cut(_cmp_word(r) + str(r["printed"]), PUBLISHED_WIDTH),
+                     _cut(fmt_value(r["reproduced"], missing=r["status"] == "missing"), REPRODUCED_WIDTH), r["unit"],
                      _fdiff(r["abs_diff"]), r["status"].upper() if r["status"] in ("failed", "missing")
                      else r["status"]])
-    widths = [max([len(h)] + [len(b[i]) for b in body]) for i, h in enumerate(header)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)), "  ".join("-" * w for w in widths)]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(b, widths)).rstrip() for b in body]
-    c = doc["counts"]
-    lines.append(f"{len(doc['rows'])} published numbers: " + ", ".join(f"{c[s]} {s}" for s in STATUSES))
+    lines += _columns(header, body)
+    c = {s: sum(r["status"] == s for r in sel) for s in STATUSES}
+    lines.append(f"{len(sel)} of {len(doc['rows'])} published numbers shown: "
+                 + ", ".join(f"{c[s]} {s}" for s in STATUSES))
     for paper, p in doc["papers"].items():
-        for n in p["notes"]:
-            lines.append(f"note [{paper}]: {n}")
+        if not papers or paper in papers:
+            lines += [f"note [{paper}]: {n}" for n in p["notes"]]
     return "\n".join(lines)
 
 
@@ -352,6 +458,8 @@ def _md_table(header, body) -> list[str]:
     return out
 
 
+_VERDICT_MD = {k: _Raw(v) for k, v in {"reproduced": "✅ reproduced", "not reproduced": "❌ **not reproduced**",
+                                        "depends": "⚠️ depends", "untestable": "⬜ untestable"}.items()}
 _BADGE = {k: _Raw(v) for k, v in {"reproduced": "✅ reproduced", "deviation": "⚠️ deviation",
                                    "failed": "❌ **failed**", "missing": "⬜ **missing**"}.items()}
 
@@ -374,6 +482,41 @@ def _row_cells(i: int, r: dict) -> list[str]:
     return [str(i), r["quantity"], r["source"], r["kind"], _cmp_word(r) + str(r["printed"]),
             fmt_value(r["reproduced"], missing=missing), r["unit"], _tol(r["tolerance"]),
             _fdiff(r["abs_diff"]), _fdiff(r["rel_diff"])]
+
+
+LEGEND = ("Only rows of kind prediction or experimental count as reproductions. A row is reproduced when "
+          "|reproduced − published| ≤ abs + rel·|published| (or its one-sided / boolean comparison); deviation "
+          "when outside that tolerance with a written explanation; failed when outside without one (or the "
+          "computation failed); missing when the result is not built yet. Calibrated numbers (fitted to), design "
+          "inputs (echoed) and checks that hold by construction are shown with their status but never counted. "
+          "A claim is reproduced when every evidence row is; not reproduced when a deviation no documented choice "
+          "removes is among them; depends when it holds under some documented choices and not others.")
+HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "calibrated",
+                   "design input", "by construction", "claims reproduced", "not reproduced", "depends", "untestable"]
+CLAIM_HEADER = ["#", "claim", "source", "verdict", "evidence"]
+
+
+def _headline_body(doc) -> list[list[str]]:
+    out = []
+    for p, d in doc["papers"].items():
+        h = d["headline"]
+        out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:9]] + [str(d["verdicts"][v]) for v in VERDICTS])
+    return out
+
+
+def _claim_evidence(c: dict) -> str:
+    """The verdict's reason, then the evidence per choice (or the evidence rows)."""
+    parts = [c["why"]]
+    if c["choices"]:
+        parts += [f"{label}: {', '.join(ids)}" for label, ids in c["choices"].items()]
+        common = [x for x in c["evidence"] if not any(x in ids for ids in c["choices"].values())]
+        if common:
+            parts.append(f"every choice: {', '.join(common)}")
+    elif c["evidence"] and not c["why"].startswith("not reproduced"):
+        parts.append("rows: " + ", ".join(c["evidence"]))
+    if c["note"]:
+        parts.append(c["note"])
+    return " · ".join(p for p in parts if p)
 
 
 ROW_HEADER = ["#", "quantity", "source", "kind", "published", "reproduced", "unit", "tolerance", "abs diff",
@@ -410,21 +553,20 @@ def _notes_for(rows) -> list[tuple[str, str, str]]:
 def render_markdown(doc: dict, out_dir, root) -> str:
     """``report.md``: GitHub-flavoured Markdown, figures as links relative to ``out_dir``."""
     out_dir, root = Path(out_dir).resolve(), Path(root).resolve()
-    c = doc["counts"]
-    L = ["# Replication report", "",
-         f"**{len(doc['rows'])} published numbers**: " + ", ".join(f"{c[s]} {s}" for s in STATUSES) + ".",
-         "", "A row is *reproduced* when |reproduced − published| ≤ abs + rel·|published|; *deviation* when it is "
-         "outside that tolerance with a written explanation; *failed* when outside without one (or the "
-         "computation failed); *missing* when the result is not built yet.", ""]
-    L += _md_table(["paper"] + list(STATUSES),
-                   [[p] + [str(d["counts"][s]) for s in STATUSES] for p, d in doc["papers"].items()])
+    L = ["# Replication report", ""]
+    L += [f"- {_md_escape(line)}" for line in headline_lines(doc)]
+    L += ["", _md_escape(LEGEND), ""]
+    L += _md_table(HEADLINE_HEADER, _headline_body(doc))
     for paper, d in doc["papers"].items():
-        L += ["", f"## {paper}", "", f"_{_md_escape(d['citation'])}_", ""]
-        L.append(", ".join(f"{d['counts'][s]} {s}" for s in STATUSES)
-                 + (" (kinds: " + ", ".join(f"{n} {k}" for k, n in sorted(d["kinds"].items())) + ")"
-                    if d["kinds"] else "") + ".")
+        L += ["", f"## {paper}", "", f"_{_md_escape(d['citation'])}_", "",
+              _md_escape(headline_line(d["name"], d["headline"], d["verdicts"]))]
         for n in d["notes"]:
             L += ["", f"> Note: {_md_escape(n)}"]
+        claims = [c for c in doc["claims"] if c["paper"] == paper]
+        if claims:
+            L += ["", f"#### Claims ({paper})", ""]
+            L += _md_table(CLAIM_HEADER, [[str(i), c["claim"], c["source"], _VERDICT_MD[c["verdict"]],
+                                           _claim_evidence(c)] for i, c in enumerate(claims, 1)])
         for result, info in d["results"].items():
             rows = [r for r in doc["rows"] if r["paper"] == paper and r["result"] == result]
             figs = [f for f in d["figures"] if f["section"] == result]
@@ -508,6 +650,9 @@ figure img{max-width:min(100%,900px);height:auto;display:block;margin:0 auto}
 figcaption{font-size:13.5px;color:#444;margin-top:6px}
 .prov td:first-child{white-space:nowrap;font-weight:600}
 nav a{margin-right:14px}
+ul.headline{font-size:16px;margin:12px 0;padding-left:22px}ul.headline li{margin:3px 0}
+p.headline{font-size:15.5px;font-weight:600;margin:6px 0}
+tr.v-not-reproduced td{background:#ffebe9}tr.v-depends td{background:#fff8c5}
 """
 
 
@@ -533,30 +678,40 @@ def _badge(status: str) -> _Raw:
     return _Raw(f'<td><span class="st {status}">{status}</span></td>')
 
 
+def _verdict_badge(v: str) -> _Raw:
+    return _Raw(f'<td><span class="st {_VERDICT_CLASS[v]}">{_e(v)}</span></td>')
+
+
+_VERDICT_CLASS = {"reproduced": "reproduced", "not reproduced": "failed", "depends": "deviation",
+                  "untestable": "missing"}
+
+
 def render_html(doc: dict, root) -> str:
     """``report.html``: one self-contained page (inline CSS, figures base64-inlined)."""
     root = Path(root)
-    c = doc["counts"]
     P = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
          '<meta name="viewport" content="width=device-width, initial-scale=1">',
          "<title>Replication report</title>", f"<style>{CSS}</style></head><body>",
          "<h1>Replication report</h1>",
          "<nav>" + "".join(f'<a href="#{_e(p)}">{_e(p)}</a>' for p in doc["papers"])
          + '<a href="#provenance">provenance</a></nav>',
-         '<div class="counts">' + f"<span><b>{len(doc['rows'])}</b> published numbers</span>"
-         + "".join(f'<span><span class="st {s}">{s}</span> {c[s]}</span>' for s in STATUSES) + "</div>",
-         "<p>A row is <i>reproduced</i> when |reproduced − published| ≤ abs + rel·|published|; <i>deviation</i> "
-         "when it is outside that tolerance with a written explanation; <i>failed</i> when outside without one "
-         "(or the computation failed); <i>missing</i> when the result is not built yet.</p>",
-         _html_table(["paper"] + list(STATUSES),
-                     [[p] + [str(d["counts"][s]) for s in STATUSES] for p, d in doc["papers"].items()],
-                     num_cols=(1, 2, 3, 4))]
+         '<ul class="headline">' + "".join(f"<li>{_e(line)}</li>" for line in headline_lines(doc)) + "</ul>",
+         f"<p>{_e(LEGEND)}</p>",
+         _html_table(HEADLINE_HEADER, _headline_body(doc), num_cols=tuple(range(1, len(HEADLINE_HEADER))))]
     for paper, d in doc["papers"].items():
+        h = d["headline"]
         P += [f'<h2 id="{_e(paper)}">{_e(paper)}</h2>', f'<p class="cite">{_e(d["citation"])}</p>',
-              '<div class="counts">' + "".join(f'<span><span class="st {s}">{s}</span> {d["counts"][s]}</span>'
-                                               for s in STATUSES)
-              + "".join(f"<span>kind {_e(k)}: {n}</span>" for k, n in sorted(d["kinds"].items())) + "</div>"]
+              f'<p class="headline">{_e(headline_line(d["name"], h, d["verdicts"]))}</p>',
+              '<div class="counts">' + f"<span><b>{h['predictions']}</b> predictions</span>"
+              + "".join(f'<span><span class="st {s}">{s}</span> {h[s]}</span>' for s in STATUSES)
+              + "".join(f"<span>{_e(k)}: {h[k]}</span>" for k in KINDS if k not in PREDICTIVE) + "</div>"]
         P += [f'<div class="note">Note: {_e(n)}</div>' for n in d["notes"]]
+        claims = [c for c in doc["claims"] if c["paper"] == paper]
+        if claims:
+            P.append(f'<h3 id="{_e(paper)}-claims">Claims ({_e(paper)})</h3>')
+            P.append(_html_table(CLAIM_HEADER, [[str(i), c["claim"], c["source"], _verdict_badge(c["verdict"]),
+                                                 _claim_evidence(c)] for i, c in enumerate(claims, 1)],
+                                 classes=["v-" + c["verdict"].replace(" ", "-") for c in claims], num_cols=(0,)))
         for result, info in d["results"].items():
             rows = [r for r in doc["rows"] if r["paper"] == paper and r["result"] == result]
             figs = [f for f in d["figures"] if f["section"] == result]
@@ -615,20 +770,22 @@ def build(root, out_dir=None, papers=None) -> dict:
 
 
 def main(args, root) -> int:
-    """``python -m replicate report [--build] [--json] [--check]``."""
+    """``python -m replicate report [--build] [--json] [--check] [--paper P] [--kind K] [--status S] [--claims]``."""
     from replicate.check import PublishedError
+    from replicate.claims import ClaimsError
     from replicate.io.tables import SummaryError, jsonable
     from replicate.params import ParameterError
 
     try:
         doc = build(root) if args.build else collect(root)
-    except (ReportError, PublishedError, SummaryError, ParameterError) as exc:
+    except (ReportError, PublishedError, ClaimsError, SummaryError, ParameterError) as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
     if args.json:
         print(json.dumps(jsonable(doc), indent=2, sort_keys=True, allow_nan=False))
     else:
-        print(format_status_table(doc))
+        print(format_status_table(doc, papers=getattr(args, "paper", None), kinds=getattr(args, "kind", None),
+                                  statuses=getattr(args, "status", None), claims=getattr(args, "claims", False)))
         if args.build:
             print(f"wrote {Path(root) / 'results'}/report.{{json,md,html}}", file=sys.stderr)
     n_failed = doc["counts"]["failed"]

@@ -36,7 +36,7 @@ def _tree(root: Path) -> Path:
     data = root / "data" / paper
     data.mkdir(parents=True)
     base = {"result": "model", "unit": "rad/s", "source": "Table 9, a rather long source description",
-            "kind": "reproduced", "tolerance": {"abs": 0.01, "rel": 0.001}, "reason": "printed to two decimals"}
+            "kind": "prediction", "tolerance": {"abs": 0.01, "rel": 0.001}, "reason": "printed to two decimals"}
     entries = [dict(base, id="a", key="a", quantity="a reproduced number", value=1.0, printed="1.00"),
                dict(base, id="b", key="b", quantity="a deviation", value=1.0, printed="1.00",
                     deviation="explained at length " * 10),

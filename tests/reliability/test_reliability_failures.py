@@ -107,7 +107,7 @@ def forced_result(monkeypatch):
 def _published(tmp_path):
     doc = {"paper": PAPER, "entries": [
         {"id": "forced_x", "result": RESULT, "key": "x", "quantity": "x", "value": 1.0, "printed": "1.0",
-         "unit": "", "source": "test", "kind": "reproduced", "tolerance": {"abs": 1e-6, "rel": 0},
+         "unit": "", "source": "test", "kind": "prediction", "tolerance": {"abs": 1e-6, "rel": 0},
          "reason": "forced failure test"}]}
     p = tmp_path / "published.yaml"
     p.write_text(json.dumps(doc).replace("1e-06", "1.0e-6"))  # PyYAML reads 1e-06 as a string

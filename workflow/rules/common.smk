@@ -25,33 +25,7 @@ except ParameterError as exc:
 
 EXCLUDE = set(config.get("exclude", []))
 ENTRIES = [e for e in registry.entries(config["papers"]) if f"{e.paper}/{e.result}" not in EXCLUDE]
-SHARED_CODE = sorted(
-    str(p) for d in ("src/replicate/core", "src/replicate/io") for p in Path(d).glob("*.py")
-) + ["src/replicate/cli.py", "src/replicate/params.py"]
-
-
-def result_dir(e):
-    return f"results/{e.paper}/{e.result}"
-
-
-def result_outputs(e):
-    out = [f"{result_dir(e)}/summary.json"] + [f"{result_dir(e)}/{name}.mcap" for name in e.logs]
-    if e.systems:
-        out.append(f"{result_dir(e)}/systems.json")
-    return out
-
-
-def result_code(e):
-    pkg = Path("src/replicate") / e.paper
-    own = [pkg / f"{e.module_name or e.result}.py", pkg / "params.py", pkg / "model.py"]
-    own += [Path("src/replicate") / c for c in e.code]
-    return sorted({str(p) for p in own if p.is_file()}) + SHARED_CODE
-
-
-def result_data(e):
-    return [f"data/{e.paper}/{name}" for name in e.data] + [
-        f"results/{e.paper}/{name}/summary.json" for name in e.needs
-    ]
+from replicate.dag import figure_outputs, result_code, result_data, result_dir, result_outputs  # noqa: E402
 
 
 def result_options(e):
@@ -59,9 +33,9 @@ def result_options(e):
 
 
 def figure_inputs(paper, fig):
-    by_name = {e.result: e for e in ENTRIES if e.paper == paper}
-    files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r])]
-    return files + [f"src/replicate/{paper}/figures/{fig.module}.py", "src/replicate/figures_common.py"]
+    from replicate.dag import figure_inputs as inputs
+
+    return inputs(paper, fig, ENTRIES)
 
 
 FIGURES = [(p, f) for p, f in registry.figures(config["papers"])
@@ -70,7 +44,7 @@ FIGURES = [(p, f) for p, f in registry.figures(config["papers"])
 
 def all_targets():
     targets = [f"{result_dir(e)}/check.json" for e in ENTRIES]
-    targets += [f"figures/{p}/{f.name}.{ext}" for p, f in FIGURES for ext in ("png", "pdf")]
+    targets += [out for p, f in FIGURES for out in figure_outputs(p, f)]
     targets += report_targets()
     return targets
 
@@ -83,12 +57,14 @@ REPORT = Path("src/replicate/report.py").is_file()
 
 
 # inputs of the replication report (workflow/rules/report.smk)
-REPORT_CODE = ["src/replicate/report.py", "src/replicate/check.py", "workflow/schemas/report.schema.json"]
+REPORT_CODE = ["src/replicate/report.py", "src/replicate/check.py", "src/replicate/claims.py",
+               "workflow/schemas/report.schema.json"]
 
 
 def report_inputs():
     checks = [f"{result_dir(e)}/check.json" for e in ENTRIES]
     figures = [f"figures/{p}/{f.name}.png" for p, f in FIGURES]
-    data = [str(p) for paper in registry.PAPERS for name in ("published.yaml", "errata.yaml", "parameters.yaml")
+    data = [str(p) for paper in registry.PAPERS
+            for name in ("published.yaml", "claims.yaml", "errata.yaml", "parameters.yaml")
             for p in [Path("data") / paper / name] if p.is_file()]
     return {"checks": checks, "figures": figures, "data": data, "code": REPORT_CODE}

@@ -1,0 +1,76 @@
+"""Inputs and outputs of each rule of the DAG, as paths relative to the project root.
+
+One definition for ``workflow/rules/common.smk`` (the rules' ``input``/``output``) and for
+``python -m replicate list`` (built / missing / stale), so the two never disagree. Imports
+nothing heavy: the Snakefile reads it at DAG-build time.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from replicate.registry import Entry, Figure
+
+__all__ = ["SHARED_CODE", "result_dir", "result_outputs", "result_code", "result_data", "figure_inputs",
+           "figure_outputs", "state"]
+
+_SHARED_DIRS = ("src/replicate/core", "src/replicate/io")
+_SHARED_FILES = ("src/replicate/cli.py", "src/replicate/params.py")
+
+
+def SHARED_CODE(root=".") -> list[str]:
+    """Modules every result imports (``core/``, ``io/``, the CLI and parameter loading)."""
+    root = Path(root)
+    return sorted(p.relative_to(root).as_posix() for d in _SHARED_DIRS for p in (root / d).glob("*.py")) \
+        + list(_SHARED_FILES)
+
+
+def result_dir(e: Entry) -> str:
+    return f"results/{e.paper}/{e.result}"
+
+
+def result_outputs(e: Entry) -> list[str]:
+    out = [f"{result_dir(e)}/summary.json"] + [f"{result_dir(e)}/{name}.mcap" for name in e.logs]
+    if e.systems:
+        out.append(f"{result_dir(e)}/systems.json")
+    return out
+
+
+def result_code(e: Entry, root=".") -> list[str]:
+    """The modules a result's computation reads: its own, its paper's ``params``/``model``,
+    the registry's ``code`` list, and the shared code."""
+    root = Path(root)
+    pkg = Path("src/replicate") / e.paper
+    own = [pkg / f"{e.module_name or e.result}.py", pkg / "params.py", pkg / "model.py"]
+    own += [Path("src/replicate") / c for c in e.code]
+    return sorted({p.as_posix() for p in own if (root / p).is_file()}) + SHARED_CODE(root)
+
+
+def result_data(e: Entry) -> list[str]:
+    return [f"data/{e.paper}/{name}" for name in e.data] + [f"results/{e.paper}/{name}/summary.json"
+                                                            for name in e.needs]
+
+
+def figure_inputs(paper: str, fig: Figure, entries) -> list[str]:
+    """The saved outputs of the results a figure draws, its module and the shared style."""
+    by_name = {e.result: e for e in entries if e.paper == paper}
+    files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r])]
+    return files + [f"src/replicate/{paper}/figures/{fig.module}.py", "src/replicate/figures_common.py"]
+
+
+def figure_outputs(paper: str, fig: Figure) -> list[str]:
+    return [f"figures/{paper}/{fig.name}.{ext}" for ext in ("png", "pdf")]
+
+
+def state(outputs, inputs, root=".") -> str:
+    """``missing`` (an output does not exist), ``stale`` (an input is newer than the oldest
+    output, as Snakemake judges by modification time, or an input is not there) or ``built``."""
+    root = Path(root)
+    outs = [root / o for o in outputs]
+    if not all(o.is_file() for o in outs):
+        return "missing"
+    oldest = min(o.stat().st_mtime for o in outs)
+    for i in inputs:
+        p = root / i
+        if not p.is_file() or p.stat().st_mtime > oldest:
+            return "stale"
+    return "built"

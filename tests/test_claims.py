@@ -1,0 +1,113 @@
+"""Tests of replicate.claims: the claims.yaml format and the verdict computed from row statuses."""
+from __future__ import annotations
+
+import pytest
+import yaml
+
+from replicate.claims import VERDICTS, ClaimsError, evaluate, load_claims, verdict
+
+IDS = {"a", "b", "c", "d"}
+
+
+def _write(tmp_path, claims):
+    p = tmp_path / "claims.yaml"
+    p.write_text(yaml.safe_dump({"paper": "damaren2000", "claims": claims}, sort_keys=False))
+    return p
+
+
+def _claim(**kw):
+    c = {"id": "c1", "claim": "the paper says so", "source": "Sec. 5", "evidence": ["a", "b"]}
+    c.update(kw)
+    return c
+
+
+@pytest.mark.parametrize("statuses, expected", [
+    ({"a": "reproduced", "b": "reproduced"}, "reproduced"),
+    ({"a": "reproduced", "b": "deviation"}, "not reproduced"),
+    ({"a": "failed", "b": "reproduced"}, "not reproduced"),
+    ({"a": "reproduced", "b": "missing"}, "untestable"),
+])
+def test_verdict_without_choices(statuses, expected):
+    v, why = verdict(_claim(), statuses)
+    assert v == expected
+    assert why
+
+
+def test_verdict_with_choices_depends_and_names_them():
+    c = _claim(evidence=["a", "b", "c"], choices={"zero delay (chosen)": ["b"], "one sample of delay": ["c"]})
+    st = {"a": "reproduced", "b": "reproduced", "c": "deviation"}
+    v, why = verdict(c, st)
+    assert v == "depends"
+    assert why == "holds under zero delay (chosen); not under one sample of delay"
+    assert verdict(c, dict(st, c="reproduced"))[0] == "reproduced"
+    assert verdict(c, dict(st, b="deviation"))[0] == "not reproduced"
+    # a common row (under no choice) that fails sinks every choice
+    assert verdict(c, dict(st, a="deviation", c="reproduced"))[0] == "not reproduced"
+
+
+def test_untestable_claim_says_why():
+    c = _claim(evidence=[], untestable="the paper prints no number for it")
+    del c["evidence"]
+    assert verdict(c, {}) == ("untestable", "the paper prints no number for it")
+
+
+def test_evaluate_makes_report_entries():
+    rows = [{"paper": "damaren2000", "id": i, "status": "reproduced"} for i in ("a", "b")]
+    [doc] = evaluate("damaren2000", [_claim(verdict="reproduced", note="  two\n lines ")], rows)
+    assert doc == {"paper": "damaren2000", "id": "c1", "claim": "the paper says so", "source": "Sec. 5",
+                   "verdict": "reproduced", "why": "every evidence row reproduced", "recorded": "reproduced",
+                   "evidence": ["a", "b"], "choices": {}, "note": "two lines"}
+
+
+def test_load_valid_file(tmp_path):
+    claims = load_claims(_write(tmp_path, [_claim(verdict="depends", choices={"x": ["a"], "y": ["b"]})]), IDS)
+    assert [c["id"] for c in claims] == ["c1"]
+    assert load_claims(tmp_path / "nope.yaml") == []
+
+
+@pytest.mark.parametrize("claims, match", [
+    ([_claim(evidence=["a", "zz"])], "claim 'c1': evidence row 'zz' is not an id of published.yaml"),
+    ([_claim(verdict="mostly")], "claim 'c1': verdict 'mostly' not one of reproduced, not reproduced"),
+    ([_claim(), _claim()], "claim 'c1': duplicate id"),
+    ([_claim(claim="")], "claim 'c1': missing 'claim'"),
+    ([_claim(evidnce=["a"])], "claim 'c1': unknown key 'evidnce'"),
+    ([_claim(evidence="a")], "'evidence' must be a flat list of published row ids"),
+    ([_claim(evidence=[["a", "b"]])], "'evidence' must be a flat list of published row ids"),
+    ([_claim(evidence=[])], "no 'evidence'; say why nothing tests it under 'untestable'"),
+    ([_claim(untestable="no data")], "has both 'evidence' and 'untestable'"),
+    ([_claim(choices={"only": ["a"]})], "'choices' needs at least two choices"),
+    ([_claim(choices={"x": ["a"], "y": ["c"]})], "choice 'y' names row 'c', which is not in 'evidence'"),
+    ([_claim(choices={"x": ["a"], "y": []})], "'choices' must map each choice to a non-empty list"),
+    (["just text"], "claims[0] must be a mapping"),
+])
+def test_bad_claims_one_line_naming_file_and_claim(tmp_path, claims, match):
+    p = _write(tmp_path, claims)
+    with pytest.raises(ClaimsError) as exc:
+        load_claims(p, IDS)
+    msg = str(exc.value)
+    assert msg.startswith(f"{p}: ") and "\n" not in msg
+    assert match in msg
+
+
+def test_top_level_must_hold_claims(tmp_path):
+    p = tmp_path / "claims.yaml"
+    p.write_text("- id: x\n")
+    with pytest.raises(ClaimsError, match="top level must be a mapping with a list 'claims'"):
+        load_claims(p)
+
+
+def test_every_paper_claims_file_is_valid_and_central_claims_first():
+    """Each paper of the registry (pseudo-papers aside) has at least four claims naming real rows."""
+    from pathlib import Path
+
+    from replicate import registry
+    from replicate.check import load_published
+
+    root = Path(__file__).resolve().parents[1] / "data"
+    for paper in registry.PAPERS:
+        if paper in registry.PSEUDO_PAPERS:
+            continue
+        ids = {e["id"] for e in load_published(root / paper / "published.yaml")}
+        claims = load_claims(root / paper / "claims.yaml", ids)
+        assert len(claims) >= 4, f"{paper}: {len(claims)} claims"
+        assert all(c.get("verdict") in VERDICTS for c in claims), f"{paper}: every claim records its verdict"
