@@ -126,12 +126,15 @@ entries:
   printed: '2.9226'
   unit: ''
   source: Table 2, row 1
-  kind: prediction
+  kind: calibrated
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n1).
+    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
+    the printed design, not a prediction of the printed number'
+  fit: forbes2011/calibration
 - id: table2_spr_n1
   result: table2
   key: spr_certified
@@ -141,12 +144,13 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: frequency sweep on an independent grid and KYP LMI
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
+    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n2
   result: table2
   key: J2_optimized
@@ -156,12 +160,15 @@ entries:
   printed: '2.8656'
   unit: ''
   source: Table 2, row 2
-  kind: prediction
+  kind: calibrated
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n2).
+    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
+    the printed design, not a prediction of the printed number'
+  fit: forbes2011/calibration
 - id: table2_spr_n2
   result: table2
   key: spr_certified
@@ -171,12 +178,13 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: frequency sweep on an independent grid and KYP LMI
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
+    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n3
   result: table2
   key: J2_optimized
@@ -186,12 +194,15 @@ entries:
   printed: '2.8497'
   unit: ''
   source: Table 2, row 3
-  kind: prediction
+  kind: calibrated
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n3).
+    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
+    the printed design, not a prediction of the printed number'
+  fit: forbes2011/calibration
 - id: table2_spr_n3
   result: table2
   key: spr_certified
@@ -201,12 +212,13 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: frequency sweep on an independent grid and KYP LMI
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
+    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n4
   result: table2
   key: J2_optimized
@@ -216,12 +228,15 @@ entries:
   printed: '2.8043'
   unit: ''
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n4).
+    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
+    the printed design, not a prediction of the printed number'
+  fit: forbes2011/calibration
 - id: table2_spr_n4
   result: table2
   key: spr_certified
@@ -231,12 +246,13 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: frequency sweep on an independent grid and KYP LMI
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
+    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n5
   result: table2
   key: J2_optimized
@@ -246,12 +262,15 @@ entries:
   printed: '2.7925'
   unit: ''
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'not a calibration input: the weights were fitted to J2 at the printed parameters, not to the optima; 3 %'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n5).
+    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
+    the printed design, not a prediction of the printed number'
+  fit: forbes2011/calibration
 - id: table2_spr_n5
   result: table2
   key: spr_certified
@@ -261,12 +280,13 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: frequency sweep on an independent grid and KYP LMI
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
+    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
 - id: table2_Kp_n1
   result: table2
   key: Kp_optimized
@@ -276,13 +296,16 @@ entries:
   printed: '2.1565'
   unit: N/m
   source: Table 2, row 1
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_a_n1
   result: table2
   key: a_optimized
@@ -292,13 +315,16 @@ entries:
   printed: '67.5816'
   unit: 1/s
   source: Table 2, row 1
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h1_n1
   result: table2
   key: h_optimized
@@ -310,13 +336,16 @@ entries:
   printed: '147.0903'
   unit: ''
   source: Table 2, row 1
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_Kp_n2
   result: table2
   key: Kp_optimized
@@ -326,13 +355,16 @@ entries:
   printed: '3.0366'
   unit: N/m
   source: Table 2, row 2
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_a_n2
   result: table2
   key: a_optimized
@@ -342,13 +374,16 @@ entries:
   printed: '51.5546'
   unit: 1/s
   source: Table 2, row 2
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h1_n2
   result: table2
   key: h_optimized
@@ -360,13 +395,16 @@ entries:
   printed: '154.7238'
   unit: ''
   source: Table 2, row 2
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h2_n2
   result: table2
   key: h_optimized
@@ -378,13 +416,16 @@ entries:
   printed: '-6.8859'
   unit: ''
   source: Table 2, row 2
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_Kp_n3
   result: table2
   key: Kp_optimized
@@ -394,13 +435,16 @@ entries:
   printed: '3.1642'
   unit: N/m
   source: Table 2, row 3
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_a_n3
   result: table2
   key: a_optimized
@@ -410,13 +454,16 @@ entries:
   printed: '57.5076'
   unit: 1/s
   source: Table 2, row 3
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h1_n3
   result: table2
   key: h_optimized
@@ -428,13 +475,16 @@ entries:
   printed: '157.9529'
   unit: ''
   source: Table 2, row 3
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h2_n3
   result: table2
   key: h_optimized
@@ -446,13 +496,16 @@ entries:
   printed: '5.6230'
   unit: ''
   source: Table 2, row 3
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h3_n3
   result: table2
   key: h_optimized
@@ -464,13 +517,16 @@ entries:
   printed: '36.9750'
   unit: ''
   source: Table 2, row 3
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_Kp_n4
   result: table2
   key: Kp_optimized
@@ -480,13 +536,16 @@ entries:
   printed: '3.5218'
   unit: N/m
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_a_n4
   result: table2
   key: a_optimized
@@ -496,13 +555,16 @@ entries:
   printed: '33.1138'
   unit: 1/s
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h1_n4
   result: table2
   key: h_optimized
@@ -514,13 +576,16 @@ entries:
   printed: '124.4998'
   unit: ''
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h2_n4
   result: table2
   key: h_optimized
@@ -532,13 +597,16 @@ entries:
   printed: '69.1437'
   unit: ''
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h3_n4
   result: table2
   key: h_optimized
@@ -550,13 +618,16 @@ entries:
   printed: '64.4481'
   unit: ''
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h4_n4
   result: table2
   key: h_optimized
@@ -568,13 +639,16 @@ entries:
   printed: '-5.0075'
   unit: ''
   source: Table 2, row 4
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_Kp_n5
   result: table2
   key: Kp_optimized
@@ -584,13 +658,16 @@ entries:
   printed: '3.4857'
   unit: N/m
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_a_n5
   result: table2
   key: a_optimized
@@ -600,13 +677,16 @@ entries:
   printed: '42.2523'
   unit: 1/s
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.05
-  reason: optimizer output; 5 % for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h1_n5
   result: table2
   key: h_optimized
@@ -618,13 +698,16 @@ entries:
   printed: '122.7959'
   unit: ''
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h2_n5
   result: table2
   key: h_optimized
@@ -636,13 +719,16 @@ entries:
   printed: '48.5093'
   unit: ''
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h3_n5
   result: table2
   key: h_optimized
@@ -654,13 +740,16 @@ entries:
   printed: '53.7782'
   unit: ''
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h4_n5
   result: table2
   key: h_optimized
@@ -672,13 +761,16 @@ entries:
   printed: '16.5547'
   unit: ''
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_h5_n5
   result: table2
   key: h_optimized
@@ -690,13 +782,16 @@ entries:
   printed: '47.2096'
   unit: ''
   source: Table 2, row 5
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: optimizer output; 5 % (1 absolute for near-zero h) for a flat landscape
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated weights lies elsewhere; the printed parameters
-    are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
+    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
+    flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
+    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  fit: forbes2011/calibration
 - id: table2_dc_gain_n5
   result: table2
   key: dc_gain_db_optimized
@@ -719,12 +814,13 @@ entries:
   printed: decreasing 2.9226 ... 2.7925
   unit: ''
   source: Table 2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: ordering of the designs
+  reason: 'by construction: table2.optimized_evolution replaces an order-n result worse than the order-(n-1) optimum by that optimum padded with h_n = 0
+    (the same controller), so J2_optimized is non-increasing by that step; the strict decrease the paper prints is tested in ordering_ritz_strictly_decreasing'
 - id: third_order_J2
   result: third_order
   key: J2
@@ -734,11 +830,12 @@ entries:
   unit: ''
   source: Sec. 5.1.1
   kind: prediction
-  compare: le
+  compare: value
   tolerance:
     abs: 0
     rel: 0.03
-  reason: not a calibration input; a re-optimized design may be better than printed (le) within 3 %
+  reason: 'prediction under the weights fitted to Table 2 (2.8293 not used): two-sided 3 % as the other single-link J2. The start is the re-optimized Ritz
+    n = 3 design, which eq. (5) contains, so our optimum may be lower than the printed one'
 - id: third_order_spr
   result: third_order
   key: spr_certified
@@ -747,12 +844,13 @@ entries:
   printed: SPR
   unit: ''
   source: Sec. 5.1
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: boolean
+  reason: 'by construction: the Marquez-Damaren inequalities of Sec. 5.1 (enforced by the optimizer) are necessary and sufficient for SPR; the certificate
+    (frequency sweep and KYP LMI) checks the implementation'
 - id: third_order_dc
   result: third_order
   key: dc_gain_db
@@ -766,6 +864,48 @@ entries:
     abs: 3.0
     rel: 0
   reason: '''approximately 10 dB'': +-3 dB'
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: third_order_tip_mass_stable
+  result: third_order
+  key: tip_mass_x1.5_stable
+  quantity: third-order design stable with the tip mass x1.5
+  value: true
+  printed: the system is regulated to zero
+  source: Sec. 5.1.1 (Fig. 3)
+  reason: boolean (closed-loop eigenvalues of the perturbed plant)
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: third_order_tip_mass_overshoot
+  result: third_order
+  key: tip_mass_x1.5_overshoot_increases
+  quantity: tip mass x1.5 increases the overshoot of the tip response
+  value: true
+  printed: a slight increase in the amount of overshoot
+  source: Sec. 5.1.1 (Fig. 3)
+  reason: 'the direction only: "slight" is not quantified'
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: third_order_tip_mass_settling
+  result: third_order
+  key: tip_mass_x1.5_settling_increases
+  quantity: tip mass x1.5 increases the 2 % settling time
+  value: true
+  printed: a slight increase in the ... settling time
+  source: Sec. 5.1.1 (Fig. 3)
+  reason: 'the direction only: "slight" is not quantified'
 - id: full_order_J2
   result: full_order
   key: J2
@@ -787,12 +927,13 @@ entries:
   printed: SPR by construction
   unit: ''
   source: Sec. 5.3
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: boolean
+  reason: 'by construction: Bc from the KYP equations (1a)-(1b) with Qc > 0 makes the eq. (7) controller SPR (Sec. 5.3, Definition 2); the certificate (frequency
+    sweep and KYP LMI) checks the implementation'
 - id: full_order_dc
   result: full_order
   key: dc_gain_db
@@ -820,9 +961,10 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: 'Under the calibrated weights (tip-force family, the only family that keeps the printed J2 trend) the unconstrained H2 controller is SPR (Re g > 0 on 1e-4..1e7 rad/s, KYP certificate in modal
-    coordinates) and stable over the whole tip-mass/EI map. Under the position-noise weight set of the calibration search (J2 within 1.1 %, trend lost) it is not SPR (Re g(j 40 rad/s) = -3.8) and unstable
-    in 159 of 225 cells, as the paper says: the claim is a property of the unstated weights (result weights_sensitivity).'
+  deviation: 'Under the chosen weights (tip-force family, the only family of the calibration search that keeps the printed J2 trend) the unconstrained H2
+    controller is SPR (Re g > 0 on 1e-4..1e7 rad/s, KYP certificate in modal coordinates) and stable over the whole tip-mass/EI map (ws_h2_not_robust_tip_force).
+    Under the position-noise weight set (J2 within 1.1 %, trend lost) it is not SPR (Re g(j 40 rad/s) = -3.8) and unstable in 159 of 225 cells, as the paper
+    says: the claim depends on the unstated weights (claim h2_not_spr, result weights_sensitivity).'
 - id: h2_lower_bound
   result: h2_optimal
   key: J2
@@ -831,12 +973,72 @@ entries:
   printed: 2.7925 (best SPR, Table 2)
   unit: ''
   source: Sec. 4 / Table 2
-  kind: prediction
+  kind: by construction
   compare: le
   tolerance:
     abs: 0
     rel: 0.03
-  reason: the lower bound holds against our own SPR designs (values optimized_not_worse / the report); against the printed 2.7925 only up to the 3 % calibration level
+  reason: 'by construction: at each Kp the unconstrained H2 (LQG) controller minimizes J2 over every stabilizing controller and Kp is searched too, so J2_h2
+    is at most J2 of the printed n = 5 controller under the same weights (table2_J2_published_params_n5, fitted to 2.7925 within 3 %). One-sided: the paper
+    prints no H2 J2, only that it is the unconstrained optimum'
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: ws_h2_not_spr_position_noise
+  result: weights_sensitivity
+  key: h2_is_spr_position_noise
+  quantity: unconstrained H2 controller SPR, position-noise weight set
+  value: false
+  printed: not SPR
+  source: Sec. 4
+  reason: the Sec. 4 statement under the alternative weight set of the calibration search (torque + rate noise + position noise, lambda = 0.1)
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: ws_h2_not_robust_position_noise
+  result: weights_sensitivity
+  key: h2_robust_position_noise
+  quantity: unconstrained H2 controller stable on the whole tip-mass/EI map, position-noise weight set
+  value: false
+  printed: not robust to mass and stiffness perturbations
+  source: Sec. 4
+  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: ws_h2_not_robust_tip_force
+  result: weights_sensitivity
+  key: h2_robust_tip_force
+  quantity: unconstrained H2 controller stable on the whole tip-mass/EI map, tip-force (chosen) weight set
+  value: false
+  printed: not robust to mass and stiffness perturbations
+  source: Sec. 4
+  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
+  deviation: Under the chosen (tip-force) weights the unconstrained H2 controller is SPR and stable in every cell of the tip-mass/EI map (weights_sensitivity
+    h2_unstable_cells_tip_force = 0); see h2_not_spr.
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: ws_spr_designs_robust
+  result: weights_sensitivity
+  key: spr_designs_always_stable
+  quantity: Ritz n = 5 SPR design stable on the whole tip-mass/EI map under every fitted weight set
+  value: true
+  printed: robust to mass and stiffness perturbations (SPR)
+  source: Secs. 1, 4
+  reason: the robustness the paper attributes to SPR controllers, on the same map as the H2 controller
 - id: table2_not_worse
   result: table2
   key: optimized_not_worse_than_published
@@ -845,12 +1047,13 @@ entries:
   printed: '-'
   unit: ''
   source: Table 2 (issue requirement)
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: under the same weights the re-optimization starts from the printed design
+  reason: 'by construction: the printed row n is one of the starts of the re-optimization (table2.optimized_evolution) and SLSQP from that feasible start
+    ends no higher; the paper prints nothing here'
 - id: ordering_h2_lowest
   result: ordering
   key: h2_below_every_spr_design
@@ -859,12 +1062,13 @@ entries:
   printed: lower bound (Sec. 4)
   unit: ''
   source: Sec. 4
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: boolean
+  reason: 'by construction: the unconstrained H2 (LQG) controller minimizes J2 over every controller at its Kp (Kp searched), the SPR designs are a constrained
+    subset'
 - id: ordering_ritz45_third
   result: ordering
   key: ritz_n4_n5_below_third_order
@@ -879,8 +1083,9 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: 'Ritz n = 5 (2.7722) is below the third-order design (2.7745); n = 4 (2.7915) is not: under the calibrated weights no start lowers the n = 4 optimum below the n = 3 value, so h_4 adds nothing,
-    while the third-order parameterization (any Hurwitz cubic) is richer than Ritz n = 3 and 4 with one pole.'
+  deviation: 'Ritz n = 5 (2.7722) is below the third-order design (2.7745); n = 4 (2.7915) is not: under the calibrated weights no start lowers the n =
+    4 optimum below the n = 3 value, so h_4 adds nothing, while the third-order parameterization (any Hurwitz cubic) is richer than Ritz n = 3 and 4 with
+    one pole.'
 - id: ordering_full_third
   result: ordering
   key: full_order_below_third_order
@@ -895,8 +1100,8 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: 'Our full-order optimum 2.8039 is within 0.04 % of the printed 2.8049, but our third-order optimum 2.7745 (started from the re-optimized Ritz n = 3 design, which eq. (5) contains) is better
-    than the printed 2.8293: the paper''s third-order run stopped at a poorer local minimum.'
+  deviation: 'Our full-order optimum 2.8039 is within 0.04 % of the printed 2.8049, but our third-order optimum 2.7745 (started from the re-optimized Ritz
+    n = 3 design, which eq. (5) contains) is better than the printed 2.8293: the paper''s third-order run stopped at a poorer local minimum.'
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -911,6 +1116,24 @@ entries:
     abs: 0
     rel: 0
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: ordering_ritz_strictly_decreasing
+  result: ordering
+  key: ritz_strictly_decreasing
+  quantity: re-optimized Ritz J2 strictly decreases with n (each step by more than 1e-6 relative)
+  value: true
+  printed: 2.9226 > 2.8656 > 2.8497 > 2.8043 > 2.7925
+  source: Table 2, Sec. 5.2.1
+  reason: the printed sequence decreases at every order; a step that lowers J2 by less than ordering.STRICT is no decrease (a padded start h_{n+1} = 0 is
+    the order-n optimum itself)
+  deviation: 'Under the chosen weights the re-optimized J2 stalls at n = 2 and n = 4 (J2(2) = J2(1) and J2(4) = J2(3) within 1e-6; orders 3 and 5 do decrease).
+    The stall is structural: at an order-n optimum the start that pads h_{n+1} = 0 is stationary (issue 12: dJ/da = n h_n/(2a) dJ/dh_{n+1}), and no start
+    tried (the printed row, the warm start) lowers it.'
 - id: table1_L
   result: model
   key: table1
@@ -1037,7 +1260,6 @@ entries:
     abs: 0
     rel: 1.0e-12
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
-# ---- two-link part (Sec. 3.1, Table 3, Sec. 6, Table 4); ids prefixed twolink_/table4_ ----
 - id: twolink_table3_L
   result: twolink_model
   key: input_L
@@ -1202,12 +1424,14 @@ entries:
   printed: 5.2083 x 10^-10
   unit: m^4
   source: Table 3
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 0
     rel: 0.0001
-  reason: printed to five significant digits
+  reason: 'calibrated: w = 5 mm is the width that solves h w^3 / 12 = I for the printed I (twolink_model w_from_printed_I); the same width is then tested
+    against the printed link mass (twolink_m_consistent). Printed to five significant digits'
   compare: value
+  fit: forbes2011/twolink_model
 - id: twolink_I_from_printed_w
   result: twolink_model
   key: I_from_printed_w
@@ -1221,8 +1445,8 @@ entries:
     abs: 0
     rel: 0.0001
   reason: the printed formula with the printed width must give the printed I
-  deviation: 'Table 3 is inconsistent: h w^3/12 with w = 4 mm is 2.667e-10 m^4; w = 5 mm gives the printed I and, at rho =
-    2700 kg/m^3, the printed link mass (errata forbes2011_twolink_table3_width). The model uses the printed I and m.'
+  deviation: 'Table 3 is inconsistent: h w^3/12 with w = 4 mm is 2.667e-10 m^4; w = 5 mm gives the printed I and, at rho = 2700 kg/m^3, the printed link
+    mass (errata forbes2011_twolink_table3_width). The model uses the printed I and m.'
   compare: value
 - id: twolink_m_consistent
   result: twolink_model
@@ -1297,10 +1521,10 @@ entries:
     abs: 0
     rel: 0
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
-  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k
-    b_k^T must be symmetric PSD for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-2e-4 with
-    a 10x payload: passivity holds in the large-payload limit of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min,
-    passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k b_k^T must be symmetric PSD
+    for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-2e-4 with a 10x payload: passivity holds in the large-payload limit
+    of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min, passivity_mu08_residue_ratio_min_payload_x10). The SPR designs
+    still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
 - id: twolink_mu08_nearly_passive
   result: twolink_model
@@ -1314,7 +1538,8 @@ entries:
   tolerance:
     abs: 0.01
     rel: 0
-  reason: within 1 % of passive (the large-payload approximation of ref. [20])
+  reason: 'one-sided: passive means every modal residue is PSD, ratio >= 0; the 0.01 allowance reads "passive" as the large-payload approximation of ref.
+    [20] (the exact test is twolink_mu08_passive_kyp)'
   unit: ''
 - id: twolink_decoupled_J2
   result: twolink_decoupled
@@ -1328,10 +1553,9 @@ entries:
     abs: 0
     rel: 0.03
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
-  deviation: Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed 5538.3361 (which is 68x the
-    printed full-order J2; ours is 1.16x our full-order J2). The printed value looks like an early stop (the paper uses a
-    1e-5 convergence tolerance here, 1e-8 elsewhere) or a poor local optimum, which the paper itself calls it (Sec. 6.2).
-    Parameters are not printed, so J2 cannot be evaluated at the published design.
+  deviation: Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed 5538.3361 (which is 68x the printed full-order J2; ours
+    is 1.16x our full-order J2). The printed value looks like an early stop (the paper uses a 1e-5 convergence tolerance here, 1e-8 elsewhere) or a poor
+    local optimum, which the paper itself calls it (Sec. 6.2). Parameters are not printed, so J2 cannot be evaluated at the published design.
   unit: ''
   compare: value
 - id: twolink_decoupled_spr
@@ -1341,12 +1565,13 @@ entries:
   value: true
   printed: SPR by construction
   source: Sec. 6.1
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: Marquez-Damaren parameterization guarantees SPR; certified independently
+  reason: 'by construction: the Marquez-Damaren parameterization of each diagonal entry (Sec. 6.1) is SPR for every admissible parameter; the certificate
+    (sweep and KYP LMI) checks the implementation'
   unit: ''
 - id: twolink_decoupled_stable
   result: twolink_decoupled
@@ -1355,12 +1580,13 @@ entries:
   value: true
   printed: '-'
   source: Sec. 6.1
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: issue requirement
+  reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective returns a penalty otherwise),
+    so a converged design is stable; the paper prints nothing here'
   unit: ''
 - id: table4_J2_n1_calibration
   result: table4
@@ -1375,8 +1601,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.005
-  reason: 'the one weight scale (sigma_tau = sigma_n = 11.157) is fitted to this number; 0.5 %: the best (Z, Kp) for the printed
-    (a, h_1) is found by a multi-start search whose optimum moves by ~0.2 % with the starts'
+  reason: 'the one weight scale (twolink.yaml weights.sigma_tau = sigma_n) is set so that this J2 matches (J2 is exactly proportional to the scale); result
+    table4 computes it. 0.5 %: the best (Z, Kp) for the printed (a, h_1) is found by a multi-start search whose optimum moves by ~0.2 % with the starts'
   unit: ''
   compare: value
 - id: table4_J2_at_published_n2
@@ -1391,8 +1617,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
+    Kp) of a printed row is a multi-modal search'
 - id: table4_J2_at_published_n3
   result: table4
   key: J2_at_published
@@ -1405,11 +1631,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
-    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
-    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced.'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
+    Kp) of a printed row is a multi-modal search'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
+    5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
+    is reproduced.'
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -1422,11 +1648,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
-    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
-    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced.'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
+    Kp) of a printed row is a multi-modal search'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
+    5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
+    is reproduced.'
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -1439,11 +1665,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
-    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
-    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced.'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
+    Kp) of a printed row is a multi-modal search'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
+    5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
+    is reproduced.'
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing
@@ -1466,12 +1692,14 @@ entries:
   value: 166.287
   printed: '166.2870'
   source: Table 4, n = 1
-  kind: prediction
+  kind: by construction
   compare: le
   tolerance:
     abs: 0
     rel: 0
-  reason: under the same weights our optimum must be at least as good as the printed one (the printed row is one of its starts)
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
+    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n1. One-sided: it shows the printed design is a feasible
+    start, not the printed value (calibrated, row table4_J2_n1_calibration)'
   unit: ''
 - id: table4_spr_n1
   result: table4
@@ -1481,12 +1709,13 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, never on the optimizer grid
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
+    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n2
   result: table4
@@ -1496,12 +1725,14 @@ entries:
   value: 143.5452
   printed: '143.5452'
   source: Table 4, n = 2
-  kind: prediction
+  kind: by construction
   compare: le
   tolerance:
     abs: 0
     rel: 0
-  reason: under the same weights our optimum must be at least as good as the printed one (the printed row is one of its starts)
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
+    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n2. One-sided: it shows the printed design is a feasible
+    start, not the printed value'
   unit: ''
 - id: table4_spr_n2
   result: table4
@@ -1511,12 +1742,13 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, never on the optimizer grid
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
+    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n3
   result: table4
@@ -1526,12 +1758,14 @@ entries:
   value: 136.0341
   printed: '136.0341'
   source: Table 4, n = 3
-  kind: prediction
+  kind: by construction
   compare: le
   tolerance:
     abs: 0
     rel: 0
-  reason: under the same weights our optimum must be at least as good as the printed one (the printed row is one of its starts)
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
+    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n3. One-sided: it shows the printed design is a feasible
+    start, not the printed value'
   unit: ''
 - id: table4_spr_n3
   result: table4
@@ -1541,12 +1775,13 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, never on the optimizer grid
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
+    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n4
   result: table4
@@ -1556,12 +1791,14 @@ entries:
   value: 105.7945
   printed: '105.7945'
   source: Table 4, n = 4
-  kind: prediction
+  kind: by construction
   compare: le
   tolerance:
     abs: 0
     rel: 0
-  reason: under the same weights our optimum must be at least as good as the printed one (the printed row is one of its starts)
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
+    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n4. One-sided: it shows the printed design is a feasible
+    start, not the printed value'
   unit: ''
 - id: table4_spr_n4
   result: table4
@@ -1571,12 +1808,13 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, never on the optimizer grid
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
+    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n5
   result: table4
@@ -1586,12 +1824,14 @@ entries:
   value: 99.0982
   printed: '99.0982'
   source: Table 4, n = 5
-  kind: prediction
+  kind: by construction
   compare: le
   tolerance:
     abs: 0
     rel: 0
-  reason: under the same weights our optimum must be at least as good as the printed one (the printed row is one of its starts)
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
+    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n5. One-sided: it shows the printed design is a feasible
+    start, not the printed value'
   unit: ''
 - id: table4_spr_n5
   result: table4
@@ -1601,12 +1841,13 @@ entries:
   value: true
   printed: SPR (constraint)
   source: Sec. 6.2
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, never on the optimizer grid
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
+    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_a_n1
   result: table4
@@ -1780,12 +2021,13 @@ entries:
   value: true
   printed: steadily decreases
   source: Sec. 6.2.1
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: the warm start n -> n+1 contains the order-n optimum
+  reason: 'by construction: table4.reoptimize keeps the lowest J2 of its starts, one of which is the best order-(n-1) design padded with h_n = 1e-14 and
+    returned unchanged when SLSQP ends above it (fallback_to_start); the strict decrease is tested in twolink_ritz_strictly_decreasing'
   unit: ''
 - id: twolink_full_order_J2
   result: twolink_full_order
@@ -1798,13 +2040,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: prediction under the weights calibrated on Table 4 row 1 only; 5 % as for the other predicted two-link J2 (the weights
-    have one calibrated number)
+  reason: prediction under the weights calibrated on Table 4 row 1 only; 5 % as for the other predicted two-link J2 (the weights have one calibrated number)
   unit: ''
   compare: value
-  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is
-    a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
-    parameterization is a prediction; 5 % was the target).
+  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is a local optimum of a 29-variable
+    problem; with the weights calibrated on one Table 4 number the absolute level of a different parameterization is a prediction; 5 % was the target).
 - id: twolink_full_order_le
   result: twolink_full_order
   key: J2
@@ -1817,7 +2057,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'the same parameterization and weights: our optimum should not be worse'
+  reason: one-sided because it asks only whether our search is at least as good as the paper's with the same parameterization and weights; the printed value
+    itself is checked two-sided in twolink_full_order_J2
   unit: ''
 - id: twolink_full_order_spr
   result: twolink_full_order
@@ -1826,12 +2067,12 @@ entries:
   value: true
   printed: SPR by construction (KYP)
   source: Secs. 5.3, 6.3
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: certified independently of the construction
+  reason: 'by construction: Bc from the KYP equations (1a)-(1b) with Qc > 0 (Sec. 6.3); the certificate (sweep and KYP LMI) checks the implementation'
   unit: ''
 - id: twolink_full_order_stable
   result: twolink_full_order
@@ -1840,12 +2081,13 @@ entries:
   value: true
   printed: '-'
   source: Sec. 6.3
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: issue requirement
+  reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective returns a penalty otherwise),
+    so a converged design is stable; the paper prints nothing here'
   unit: ''
 - id: twolink_full_below_ritz5
   result: twolink_ordering
@@ -1860,10 +2102,10 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering; J2 scales with the calibrated scale, so the ordering does not depend on it
-  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4-5 reach J2 = 60 and 58 (and the warm-start chain
-    of Sec. 5.2 reaches 58 at n = 5), below our full-order optimum (71.9; printed 80.9): that g(s) Z basin has a strongly
-    anisotropic Kp (eigenvalues ~60-150 and ~1e5 N/m) that the printed Table 4 (99.1 at n = 5) did not reach, and the full-order
-    SLSQP run from Q = R = Qc = I does not reach a comparable point. The printed ordering rests on local optima of both parameterizations.'
+  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4-5 reach J2 = 60 and 58 (and the warm-start chain of Sec. 5.2 reaches 58 at n
+    = 5), below our full-order optimum (71.9; printed 80.9): that g(s) Z basin has a strongly anisotropic Kp (eigenvalues ~60-150 and ~1e5 N/m) that the
+    printed Table 4 (99.1 at n = 5) did not reach, and the full-order SLSQP run from Q = R = Qc = I does not reach a comparable point. The printed ordering
+    rests on local optima of both parameterizations.'
   unit: ''
 - id: twolink_decoupled_worst
   result: twolink_ordering
@@ -1878,8 +2120,8 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering
-  deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order
-    design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
+  deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order design: the printed 5538
+    is not reproduced (see twolink_decoupled_J2).'
   unit: ''
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering
@@ -1888,13 +2130,43 @@ entries:
   value: true
   printed: steadily decreases
   source: Sec. 6.2.1
+  kind: by construction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'by construction: the same key as table4_nonincreasing (table4.reoptimize keeps the best of starts that include the padded order-(n-1) design)'
+  unit: ''
+- unit: ''
   kind: prediction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: Table 4 trend
-  unit: ''
+  id: twolink_ritz_strictly_decreasing
+  result: twolink_ordering
+  key: ritz_strictly_decreasing
+  quantity: 'g(s) Z: re-optimized J2 (best over starts) strictly decreases with n'
+  value: true
+  printed: steadily decreases from 166.2870 to 99.0982
+  source: Sec. 6.2.1
+  reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  id: twolink_ritz_chain_strictly_decreasing
+  result: twolink_ordering
+  key: ritz_chain_strictly_decreasing
+  quantity: 'g(s) Z: J2 of the warm-start chain (the paper''s procedure) strictly decreases with n'
+  value: true
+  printed: steadily decreases from 166.2870 to 99.0982
+  source: Secs. 5.2.1, 6.2.1
+  reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
+  deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 4 (J2 95.2 at n = 3 and n = 4): the padded start is stationary, as in the single
+    link; the best over starts (the printed row n as a start) does decrease (twolink_ritz_strictly_decreasing).'
 - id: twolink_all_spr
   result: twolink_ordering
   key: all_spr_certified
@@ -1902,12 +2174,13 @@ entries:
   value: true
   printed: SPR
   source: Sec. 6
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: issue requirement
+  reason: 'by construction: the conjunction of twolink_decoupled_spr, table4_spr_n1..5 and twolink_full_order_spr, each guaranteed by its parameterization
+    or constraint'
   unit: ''
 - id: twolink_tracking_stable
   result: twolink_tracking

@@ -15,6 +15,13 @@ def design_result(P, M, Kp, Ac, Bc, Cc, extra: dict, *, status="ok", message="",
     v = dict(v)
     v[spr_key] = v.pop("spr_certified") if spr_key != "spr_certified" else v["spr_certified"]
     v.update(extra)
+    # Sec. 5.1.1 (Fig. 3): with the tip mass x1.5 "the system is regulated to zero, although there is
+    # a slight increase in the amount of overshoot and settling time" (flat keys for published rows)
+    nom, pert = v["nominal"], v["tip_mass_x1.5"]
+    v["tip_mass_x1.5_stable"] = bool(pert["stable"])
+    v["tip_mass_x1.5_overshoot_increases"] = bool(pert["overshoot_pct"] > nom["overshoot_pct"])
+    ts = [float("inf") if d["settling_time"] is None else d["settling_time"] for d in (nom, pert)]  # null: not settled
+    v["tip_mass_x1.5_settling_increases"] = bool(ts[1] > ts[0])
     v["robustness_map"] = {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
                            "spectral_abscissa": sa.tolist()}
     units = {"J2": "", "Kp": "N/m", "slowest_pole": "1/s", "dc_gain_db": "dB",

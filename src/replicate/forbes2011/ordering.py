@@ -5,7 +5,10 @@ from __future__ import annotations
 
 from replicate.core.result import Result
 
-__all__ = ["compute"]
+__all__ = ["compute", "STRICT"]
+
+#: relative decrease of J2 below which a step n -> n+1 counts as "no decrease"
+STRICT = 1e-6
 
 
 def compute(options, data_dir, needs) -> Result:
@@ -16,6 +19,12 @@ def compute(options, data_dir, needs) -> Result:
         "J2_ritz": ritz, "J2_third_order": t3["J2"], "J2_full_order": fo["J2"], "J2_h2_optimal": h2["J2"],
         # Sec. 4: the unconstrained H2 controller is the lower bound, and it is not SPR
         "h2_below_every_spr_design": bool(h2["J2"] < min(spr)),
+        # Table 2: J2 strictly decreases with the Ritz order n (2.9226 > 2.8656 > ... > 2.7925). A step
+        # counts as a decrease when it lowers J2 by more than STRICT (relative): the order-(n+1)
+        # start that pads h_{n+1} = 0 is the order-n optimum itself, so a stalled step is equal
+        # up to optimizer round-off, never lower
+        "ritz_decrease_per_order": [a - b for a, b in zip(ritz, ritz[1:])],
+        "ritz_strictly_decreasing": bool(all(b < a * (1 - STRICT) for a, b in zip(ritz, ritz[1:]))),
         # Sec. 5.2: "the variable controllers of order four and five yield objective function
         # values that are reduced more than the controller of Section 5.1"
         "ritz_n4_n5_below_third_order": bool(max(ritz[3], ritz[4]) < t3["J2"]),
@@ -25,4 +34,4 @@ def compute(options, data_dir, needs) -> Result:
         "spread_of_spr_designs": float(max(spr) - min(spr)),
         "all_spr_designs_near_2_8": bool(all(abs(j - 2.8) < 0.15 for j in spr)),
     }
-    return Result(values, {"spread_of_spr_designs": ""})
+    return Result(values, {"spread_of_spr_designs": "", "ritz_decrease_per_order": "J2(n) - J2(n+1)"})

@@ -17,7 +17,14 @@ from replicate.forbes2011.calibration import LAMBDA
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
-__all__ = ["compute"]
+__all__ = ["compute", "slug"]
+
+
+def slug(family: str) -> str:
+    """Key suffix of a weight family: what it adds to torque + rate noise
+    ("torque + rate noise + tip force" -> "tip_force")."""
+    tail = family.replace("torque + rate noise", "").strip(" +")
+    return (tail or "torque_rate_noise").replace(" + ", "_").replace(" ", "_")
 
 
 def compute(options, data_dir, needs) -> Result:
@@ -60,4 +67,16 @@ def compute(options, data_dir, needs) -> Result:
               "h2_not_spr_under_some_fitted_weights": bool(any(not o["h2_is_spr"] for o in out)),
               "h2_is_spr_under_chosen_weights": bool(chosen["h2_is_spr"]),
               "spr_designs_always_stable": bool(all(o["ritz5_unstable_cells"] == 0 for o in out))}
-    return Result(values, {"sets": "h2_map J2 null where unstable"})
+    # flat per-set keys the published rows and the claims read (check.py indexes lists, not mappings)
+    for o in out:
+        tag = slug(o["family"])
+        values.update({f"h2_is_spr_{tag}": bool(o["h2_is_spr"]),
+                       f"h2_robust_{tag}": bool(o["h2_unstable_cells"] == 0),
+                       f"h2_unstable_cells_{tag}": o["h2_unstable_cells"],
+                       f"ritz5_robust_{tag}": bool(o["ritz5_unstable_cells"] == 0),
+                       f"trend_preserved_{tag}": bool(o["trend_preserved"]),
+                       f"max_abs_J2_residual_{tag}": o["max_abs_J2_residual"]})
+    units = {"sets": "h2_map J2 null where unstable"}
+    units.update({k: "cells of the tip-mass/EI map (of 'cells')" for k in values if k.startswith("h2_unstable_cells_")})
+    units.update({k: "relative, at the printed Table 2 controllers" for k in values if k.startswith("max_abs_J2_res")})
+    return Result(values, units)

@@ -12,7 +12,14 @@ from __future__ import annotations
 
 from replicate.core.result import Result
 
-__all__ = ["compute", "compute_tracking"]
+__all__ = ["compute", "compute_tracking", "STRICT"]
+
+#: relative decrease of J2 below which a step n -> n+1 counts as "no decrease"
+STRICT = 1e-6
+
+
+def _strictly_decreasing(J) -> bool:
+    return bool(all(b < a * (1 - STRICT) for a, b in zip(J, J[1:])))
 
 
 def compute(options, data_dir, needs) -> Result:
@@ -31,6 +38,10 @@ def compute(options, data_dir, needs) -> Result:
         # Table 4: "steadily decreases"
         "ritz_nonincreasing": bool(t4["J2_optimized_nonincreasing"]),
         "ritz_chain_nonincreasing": bool(t4["J2_optimized_chain_nonincreasing"]),
+        # Sec. 6.2.1: "steadily decreases" read strictly: each order lowers J2 by more than STRICT
+        # (non-increasing holds by construction of the warm starts, a strict decrease does not)
+        "ritz_strictly_decreasing": _strictly_decreasing(ritz),
+        "ritz_chain_strictly_decreasing": _strictly_decreasing(chain),
         "printed_ordering_holds": bool(fo["J2"] < ritz[4] and all(b <= a for a, b in zip(ritz, ritz[1:]))
                                        and ritz[0] < dec["J2"]),
         "all_spr_certified": bool(dec["spr_certified"] and fo["spr_certified"] and all(t4["spr_certified"])),
