@@ -3,7 +3,7 @@
   source: "Sec. IV, Lyapunov equation for L_bar"
   printed: "L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T"
   right: "A_bar L_bar + L_bar A_bar^T = -B_bar B_bar^T (controllability Gramian of (A_bar, B_bar))"
-  evidence: "J(C) = (1/2 pi) int |H(jw)|^2 dw equals C_bar L_bar C_bar^T only for the controllability Gramian; with the printed equation J of the designed controller is ~1e-9 instead of 2.189e7 (margins summary: hybrid_J_printed_lyapunov vs hybrid_J_frequency_integral)."
+  evidence: "J(C) = (1/2 pi) int |H(jw)|^2 dw equals C_bar L_bar C_bar^T only for the controllability Gramian; with the printed equation J of the designed controller is 3.6e-12 instead of 9.42e+05 (margins summary: hybrid_J_printed_lyapunov vs hybrid_J_frequency_integral)."
 - id: E2
   source: "Sec. IV, objective J(C)"
   printed: "J(C) = tr (C - C*)^T L (C - C*); SISO: (C - C*)^T L (C - C*) with C in R^{1 x n}"
@@ -17,8 +17,8 @@
 - id: E4
   source: "Sec. II-A and V-B: g(s) / g1*(s) positive real for 0 <= mu < 1 with a large payload; mu = 0.6 used"
   printed: "clearly the ideal plant g1*(s) is positive real"
-  right: "on a beam model of the printed apparatus the largest passive mu is 0.31 (printed) / 0.36 and 0.16 (calibrated, modes 1 and 2); at mu = 0.6 the modal residues are negative and g1* is not positive real"
-  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with the mode-1 limit 0.36. Consequence: the hybrid loop on g1* is not guaranteed and is slightly unstable on the model (margins summary hybrid_g1star_stable)."
+  right: "on a beam model of the printed apparatus the largest passive mu is 0.31 (printed, mode 1 binds) / 0.36 and 0.16 (calibrated, modes 1 and 2: mode 2 binds); at mu = 0.6 the modal residues are negative and g1* is not positive real"
+  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with neither binding limit (0.16 calibrated, 0.31 printed), only with the calibrated mode-1 limit 0.36 (published rows mu_estimate, mu_estimate_printed). Consequence: the hybrid loop on g1* is not guaranteed and is slightly unstable on the model (margins summary hybrid_g1star_stable)."
 - id: E5
   source: "Eq. (5) (u = tau / J_theta) vs Sec. V-B/V-C numbers (gamma1 = 0.85 m/(N s), hybrid crossover at 8.16 rad/s)"
   printed: "u = J_theta^-1 tau, K_p = 20 N/m on rho_mu"

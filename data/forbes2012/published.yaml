@@ -68,9 +68,12 @@ entries:
   printed: '66.0'
   unit: rad/s
   source: Sec. V-C
-  kind: prediction
+  kind: calibrated
+  fit: forbes2012/calibration
   tolerance: *id001
-  reason: half a unit of the last digit
+  reason: 'the printed 66.0 is the second target of calibration.fit_link (applied to the free mode, model
+    natural_frequencies[1]); the Kp loop moves that mode by less than this tolerance, so the agreement echoes the
+    fit and predicts nothing. Half a unit of the last digit'
 - id: g1star_pr
   result: model
   key: g1star_is_pr
@@ -89,21 +92,51 @@ entries:
     calibrated model (0.306 for mode 1 on the printed one), so at mu = 0.6 both flexible residues are negative and
     min Re g1* = -0.90 m/(N s) at 19.05 rad/s. Consequence: the hybrid controller (SPR) does not give an infinite
     gain margin on g1*; that loop is even slightly unstable (margins result; errata E4).'
+- id: g1star_pr_printed
+  result: model
+  key: g1star_is_pr_printed
+  quantity: g1* positive real at mu = 0.6, printed geometry and handbook steel (no link calibration)
+  value: true
+  printed: clearly the ideal plant g1*(s) is positive real
+  unit: ''
+  source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
+  kind: prediction
+  compare: bool
+  tolerance: *id002
+  reason: a yes/no claim; the same premise on the uncalibrated link, to show the link calibration is not what
+    breaks it
+  deviation: 'Without the link calibration the premise fails too: the mode-1 residue is negative above mu = 0.306
+    (mode 2 is passive for every mu), so at mu = 0.6 min Re g1* = -0.69 m/(N s) (errata E4).'
 - id: mu_estimate
   result: model
-  key: mu_passive_limit
-  index: 0
-  quantity: mu bound from the mass ratios of [14] (approximately 0.4)
+  key: mu_passive_limit_binding
+  quantity: mu bound from the mass ratios of [14] (approximately 0.4) against the binding passivity limit
   value: 0.4
   printed: approximately 0.4
   unit: ''
   source: Sec. V-A
   kind: prediction
-  tolerance:
+  tolerance: &id005
     abs: 0.05
     rel: 0
-  reason: 'printed as approximately 0.4: +/- half a unit of the first digit; the model value is the passivity limit
-    of mode 1'
+  reason: 'printed as approximately 0.4: +/- half a unit of the first digit. [14] bounds mu from above; the model
+    value is the largest mu for which every modal residue of eq. (5) is nonnegative (the smallest per-mode limit)'
+  deviation: 'On the calibrated model mode 2 binds at 0.163; mode 1 alone would allow 0.357, which is within the
+    tolerance of 0.4, but g1* is not positive real above the smaller limit. The mu = 0.6 used is above both
+    (errata E4).'
+- id: mu_estimate_printed
+  result: model
+  key: mu_passive_limit_binding_printed
+  quantity: mu bound of [14] (approximately 0.4) against the binding passivity limit, printed geometry
+  value: 0.4
+  printed: approximately 0.4
+  unit: ''
+  source: Sec. V-A
+  kind: prediction
+  tolerance: *id005
+  reason: as mu_estimate, on the uncalibrated link (printed geometry, handbook steel)
+  deviation: On the printed geometry mode 1 binds at 0.306 (mode 2 is passive for every mu); 0.4 is not within
+    the tolerance and the mu = 0.6 used is above the limit (errata E4).
 - id: omega_c
   result: hybrid_parameters
   key: omega_c
@@ -127,12 +160,15 @@ entries:
   printed: '0.85'
   unit: m/(N s)
   source: Sec. V-B (estimated from Fig. 3)
-  kind: prediction
+  kind: calibrated
+  fit: forbes2012/hybrid_parameters
   tolerance:
     abs: 0.0
     rel: 0.1
-  reason: 'an estimate read from a plot: 10 %. Depends on the input scaling (u = tau, errata E5: 0.066 with u =
-    tau / J_theta) and on the unstated damping (0.46-1.41 over the sensitivity grid)'
+  reason: 'an estimate read from a plot: 10 %. Calibrated: of the two input scalings, u = tau (errata E5) was chosen
+    partly because it brings gamma1 near this number (u = tau / J_theta gives 0.066, hybrid_parameters
+    gamma1_printed_input_scaling), and the hub damping is fitted to omega_c. It also depends on the unstated
+    damping: 0.46-1.41 over the sensitivity grid'
 - id: D12
   result: h2
   key: D12tD12
@@ -167,10 +203,11 @@ entries:
   printed: '(implied by Sec. IV: kappa_2 < inf with A*, B* of the H2 controller)'
   unit: ''
   source: Sec. IV
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance: *id002
-  reason: yes/no
+  reason: 'yes/no. Holds by construction: design.h2_controller raises (the result fails) when A* is not Hurwitz,
+    and the weight fit (calibration.h2_margin_residual) scores such weights 1e6, so a built result always has it'
 - id: h2_gm
   result: margins
   key: h2_g1star_gm_db
@@ -188,8 +225,8 @@ entries:
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
     and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
-    in the paper (19.6).
+    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
+    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
 - id: h2_gm_freq
   result: margins
   key: h2_g1star_gm_freq
@@ -205,8 +242,8 @@ entries:
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
     and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
-    in the paper (19.6).
+    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
+    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
 - id: h2_pm
   result: margins
   key: h2_g1star_pm_deg
@@ -222,8 +259,8 @@ entries:
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
     and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
-    in the paper (19.6).
+    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
+    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
 - id: h2_pm_freq
   result: margins
   key: h2_g1star_pm_freq
@@ -241,8 +278,8 @@ entries:
   deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
     H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
     and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover is pinned just above the first flexible resonance of the model (19.06 rad/s), which sits lower than
-    in the paper (19.6).
+    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
+    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
 - id: h2_g1_unstable
   result: margins
   key: h2_g1_stable
@@ -255,6 +292,19 @@ entries:
   compare: bool
   tolerance: *id002
   reason: yes/no; checked with closed-loop poles
+- id: hyb_g1_stable
+  result: margins
+  key: hybrid_g1_stable
+  quantity: 'hybrid controller on g1 (with f(s)): closed loop stable?'
+  value: true
+  printed: the closed-loop system is stable (as we would expect)
+  unit: ''
+  source: Sec. V-C
+  kind: prediction
+  compare: bool
+  tolerance: *id002
+  reason: 'yes/no; checked with closed-loop poles, not with the hybrid theorem that predicts it (the design imposes
+    gamma1 gamma2 < 1 against the printed gamma1 = 0.85, the model g1 has its own gamma1 and omega_c)'
 - id: hyb_spr
   result: margins
   key: hybrid_is_spr
@@ -275,10 +325,12 @@ entries:
   printed: gamma1 gamma2 < 1
   unit: ''
   source: Sec. IV constraints
-  kind: design input
+  kind: by construction
   compare: le
   tolerance: *id002
-  reason: 'constraint of the design: must hold'
+  reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the SOCP
+    (design.hybrid_convex) imposes |g2| <= (1 - gamma_margin) / gamma1 on the grid, and hybrid.claims fails the
+    result unless the grid-free certificate holds'
 - id: hyb_delta
   result: margins
   key: hybrid_delta2
@@ -287,10 +339,12 @@ entries:
   printed: delta2 > 0
   unit: N s/m
   source: Sec. IV constraints
-  kind: design input
+  kind: by construction
   compare: ge
   tolerance: *id002
-  reason: 'constraint of the design: must hold'
+  reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the SOCP
+    imposes Re g2 >= delta_min on the passive-band grid, and hybrid.claims fails the result unless the grid-free
+    certificate holds'
 - id: hyb_dc_infeasible
   result: margins
   key: hybrid_dc_constraint_infeasible
@@ -315,10 +369,10 @@ entries:
   compare: bool
   tolerance: *id002
   reason: 'yes/no: closed-loop H2 cost on the nominal plant'
-  deviation: 'On the model the gamma1 gamma2 < 1 constraint (gamma1 = 0.85 against a plant whose own gain is 0.066)
-    forces a nearly constant controller of gain 1.15 N s/m for both omega_o; the closed-loop H2 costs (same weights,
-    rate through f(s)) are 340.0 (100 rad/s) and 339.6 (30 rad/s): indistinguishable, so the claim cannot be seen
-    on the model.'
+  deviation: 'On the model the gamma1 gamma2 < 1 constraint leaves a nearly constant hybrid controller (DC gain
+    1.15 N s/m against 163 N s/m for g2*; J(C)/J(0) = 0.989) for either omega_o, so the closed-loop H2 costs (same
+    weights, rate through f(s)) are 340.0 (100 rad/s) and 339.6 (30 rad/s): indistinguishable, and the claim
+    cannot be seen on this design.'
 - id: hyb_g1star_gm
   result: margins
   key: hybrid_g1star_gm_db
@@ -331,11 +385,11 @@ entries:
   tolerance: *id002
   reason: infinite (null) claimed
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
-    there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
-    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
-    Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for zeta >= 0.02
-    (margins summary max_pole_real_vs_modal_damping). Measured 0.21 dB (decrease) at 19.1 rad/s.'
+    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.15 N s/m) the loop on g1* crosses
+    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins
+    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase
+    margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
+    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping). Measured 0.21 dB (decrease) at 19.1 rad/s.'
 - id: hyb_g1star_pm
   result: margins
   key: hybrid_g1star_pm_deg
@@ -348,11 +402,11 @@ entries:
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
-    there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
-    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
-    Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for zeta >= 0.02
-    (margins summary max_pole_real_vs_modal_damping).'
+    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.15 N s/m) the loop on g1* crosses
+    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins
+    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase
+    margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
+    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
 - id: hyb_g1star_pm_freq
   result: margins
   key: hybrid_g1star_pm_freq
@@ -367,11 +421,11 @@ entries:
     rel: 0
   reason: half a unit of the last digit
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the hybrid controller (SPR, gain about 1.15 N s/m) the loop on g1* crosses -180 deg
-    there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins are at
-    that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase margin.
-    Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for zeta >= 0.02
-    (margins summary max_pole_real_vs_modal_damping).'
+    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.15 N s/m) the loop on g1* crosses
+    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins
+    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase
+    margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
+    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
 - id: hyb_g1_gm
   result: margins
   key: hybrid_g1_gm_db
@@ -386,7 +440,8 @@ entries:
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
     < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
+    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
+    0.989), so these margins are those of a constant gain on g1.'
 - id: hyb_g1_gm_freq
   result: margins
   key: hybrid_g1_gm_freq
@@ -401,7 +456,8 @@ entries:
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
     < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
+    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
+    0.989), so these margins are those of a constant gain on g1.'
 - id: hyb_g1_pm
   result: margins
   key: hybrid_g1_pm_deg
@@ -416,7 +472,8 @@ entries:
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
     < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
+    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
+    0.989), so these margins are those of a constant gain on g1.'
 - id: hyb_g1_pm_freq
   result: margins
   key: hybrid_g1_pm_freq
@@ -431,7 +488,8 @@ entries:
   deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
     < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive).'
+    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
+    0.989), so these margins are those of a constant gain on g1.'
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
@@ -522,6 +580,60 @@ entries:
   deviation: 'Table I is measured on the test bed, where the H2 loop worked; on the model with the derivative filter
     (filtered and test-bed plants) the H2 loop is unstable, as the paper itself says of g1 g2*, and the run diverges
     (|e| > 10 m before 1 s): the RMS is null (diverged), not tuned away.'
+- id: hybrid_better_e_testbed
+  result: tracking
+  key: rms_e_ratio_h2_hybrid
+  quantity: 'Table I ordering on the simulated test bed: RMS position error H2 / hybrid > 1'
+  value: 1.0
+  printed: the hybrid control outperforms the traditional H2 controller (13.058/2.664 > 1)
+  unit: ''
+  source: Sec. V-D, Table I
+  kind: experimental
+  compare: ge
+  tolerance: *id002
+  reason: one-sided because the paper's claim is the ordering (hybrid outperforms H2), not the size of the ratio
+  deviation: 'On the simulated test bed the H2 loop diverges (|e| > 10 m before 1 s), as the paper itself predicts
+    for g1 g2*; the ratio is null: the ordering holds only in the sense that H2 fails, which is not what Table I
+    measured (both loops worked on the real test bed).'
+- id: hybrid_better_edot_testbed
+  result: tracking
+  key: rms_edot_ratio_h2_hybrid
+  quantity: 'Table I ordering on the simulated test bed: RMS rate error H2 / hybrid > 1'
+  value: 1.0
+  printed: the hybrid controller is a better rate controller (10.7074/2.258 > 1)
+  unit: ''
+  source: Sec. V-D, Table I
+  kind: experimental
+  compare: ge
+  tolerance: *id002
+  reason: one-sided because the paper's claim is the ordering
+  deviation: As hybrid_better_e_testbed; the H2 run diverges and the ratio is null.
+- id: hybrid_better_e_ideal
+  result: tracking
+  key: rms_e_ratio_h2_hybrid_ideal
+  quantity: 'Table I ordering with the ideal rate (plant g1*, both loops stable): RMS position error H2 / hybrid > 1'
+  value: 1.0
+  printed: the hybrid control outperforms the traditional H2 controller (13.058/2.664 > 1)
+  unit: ''
+  source: Sec. V-D, Table I
+  kind: experimental
+  compare: ge
+  tolerance: *id002
+  reason: one-sided because the paper's claim is the ordering
+  deviation: 'With the exact mu-tip rate both loops are stable and the order is reversed: H2 / hybrid = 0.85.'
+- id: hybrid_better_edot_ideal
+  result: tracking
+  key: rms_edot_ratio_h2_hybrid_ideal
+  quantity: 'Table I ordering with the ideal rate (plant g1*): RMS rate error H2 / hybrid > 1'
+  value: 1.0
+  printed: the hybrid controller is a better rate controller (10.7074/2.258 > 1)
+  unit: ''
+  source: Sec. V-D, Table I
+  kind: experimental
+  compare: ge
+  tolerance: *id002
+  reason: one-sided because the paper's claim is the ordering
+  deviation: 'With the exact mu-tip rate the order is reversed: H2 / hybrid = 0.61.'
 - id: phase_h2_dip
   result: margins
   key: h2_controller_min_phase_deg
@@ -549,8 +661,76 @@ entries:
     abs: 5.0
     rel: 0
   reason: 'read off Fig. 4: 5 deg'
-  deviation: On the model the gain constraint (gamma2 < 1/0.85 against an H2 controller of gain 40-160 N s/m) leaves
-    an almost constant hybrid controller (1.15 N s/m, phase within 4.2 deg of zero).
+  deviation: On the model the gain constraint (gamma2 < 1/0.85 against an H2 controller of DC gain 163 N s/m)
+    leaves an almost constant hybrid controller (DC gain 1.15 N s/m, phase within 4.2 deg of zero over 10-30 rad/s).
+- id: hyb_gain_below_h2
+  result: margins
+  key: hybrid_gain_below_h2
+  quantity: '|g2(jw)| < |g2*(jw)| at all frequencies'
+  value: true
+  printed: The gain of the g2(s) is less than the gain of g2*(s) over all frequencies
+  unit: ''
+  source: Sec. V-C (Fig. 4 discussion)
+  kind: prediction
+  compare: bool
+  tolerance: *id002
+  reason: 'yes/no: dense grid 1e-3 to 1e5 rad/s and the limit w -> inf (margins hybrid_over_h2_gain_max)'
+- id: h2_peak_mode1
+  result: margins
+  key: h2_controller_peak_mode1_freq
+  quantity: frequency of the gain increase of g2* near the first mode
+  value: 19.6
+  printed: approximately 19.6 rad/s
+  unit: rad/s
+  source: Sec. V-C (Fig. 4 discussion)
+  kind: prediction
+  tolerance: &id006
+    abs: 0
+    rel: 0.05
+  reason: 'printed as approximately, read against the log-frequency axis of Fig. 4: 5 %. Model value: the largest
+    local maximum of |g2*| in 10-36 rad/s'
+  deviation: 'The calibrated H2 controller peaks at 23.67 rad/s: its lightly damped poles sit near the zeros of
+    g1* (the weights were fitted to the margins only and lie in a corner of their family, issue 13), not at the
+    plant resonance 19.06 rad/s.'
+- id: h2_peak_mode2
+  result: margins
+  key: h2_controller_peak_mode2_freq
+  quantity: frequency of the gain increase of g2* near the second mode
+  value: 66.0
+  printed: approximately 66.0 rad/s
+  unit: rad/s
+  source: Sec. V-C (Fig. 4 discussion)
+  kind: prediction
+  tolerance: *id006
+  reason: 'as h2_peak_mode1; largest local maximum of |g2*| in 36-130 rad/s'
+  deviation: The calibrated H2 controller peaks at 70.71 rad/s, near the second zero pair of g1*, above the plant
+    resonance (65.97 rad/s).
+- id: hyb_peak_mode1
+  result: margins
+  key: hybrid_controller_peak_mode1_freq
+  quantity: frequency of the slight gain increase of g2 near the first mode
+  value: 19.6
+  printed: a slight increase in gain at these two frequencies (19.6 and 66.0 rad/s)
+  unit: rad/s
+  source: Sec. V-C (Fig. 4 discussion)
+  kind: prediction
+  tolerance: *id006
+  reason: 'as h2_peak_mode1; largest local maximum of |g2| in 10-36 rad/s'
+  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (23.57
+    rad/s).
+- id: hyb_peak_mode2
+  result: margins
+  key: hybrid_controller_peak_mode2_freq
+  quantity: frequency of the slight gain increase of g2 near the second mode
+  value: 66.0
+  printed: a slight increase in gain at these two frequencies (19.6 and 66.0 rad/s)
+  unit: rad/s
+  source: Sec. V-C (Fig. 4 discussion)
+  kind: prediction
+  tolerance: *id006
+  reason: 'as h2_peak_mode1; largest local maximum of |g2| in 36-130 rad/s'
+  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (70.85
+    rad/s).
 - id: input_mu
   result: model
   key: mu
@@ -659,6 +839,17 @@ entries:
   value: 100.0
   printed: 100 rad/s
   unit: rad/s
+  source: Sec. V-C
+  kind: design input
+  tolerance: *id004
+  reason: design input used as printed
+- id: input_filter_order
+  result: margins
+  key: filter_order
+  quantity: order of the Butterworth weight w(s)
+  value: 4
+  printed: fourth order lowpass Butterworth
+  unit: ''
   source: Sec. V-C
   kind: design input
   tolerance: *id004

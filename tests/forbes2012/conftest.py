@@ -26,3 +26,21 @@ def design(P):
     pl = D.plants(P)
     g2s, des, L, W = design_hybrid(P, pl)
     return {"pl": pl, "g2s": g2s, "des": des, "L": L, "W": W, "g2": D.controller_ss(g2s, des.C)}
+
+
+@pytest.fixture(scope="session")
+def results():
+    """Every registered result of the paper, computed once in-process: {name: Result}."""
+    from replicate.forbes2012 import h2, hybrid_parameters, margins, modal, tracking
+
+    return {name: mod.compute({}, DATA) for name, mod in (
+        ("model", modal), ("hybrid_parameters", hybrid_parameters), ("h2", h2), ("margins", margins),
+        ("tracking", tracking))}
+
+
+@pytest.fixture(scope="session")
+def values(results):
+    """The results' values as they are written to summary.json (plain JSON types)."""
+    from replicate.io.tables import jsonable
+
+    return {k: jsonable(dict(r.values)) for k, r in results.items()}

@@ -11,10 +11,8 @@ MARGIN_KEYS = ("h2_g1star_gm_db", "h2_g1star_gm_freq", "h2_g1star_pm_deg", "h2_g
 
 
 @pytest.fixture(scope="module")
-def margins(data_dir):
-    from replicate.forbes2012.margins import compute
-
-    return compute({}, data_dir)
+def margins(results):
+    return results["margins"]
 
 
 def test_registry_entries():
@@ -66,10 +64,10 @@ def test_dense_margins_agree_with_python_control(margins):
             assert min(abs(np.array(d["gain_crossovers"]) - d["control_wgc"])) < 1e-2 * d["control_wgc"]
 
 
-def test_tracking_runs(data_dir):
+def test_tracking_runs(data_dir, results):
     from replicate.forbes2012.tracking import compute
 
-    r = compute({}, data_dir)
+    r = results["tracking"]
     v = r.values
     for k in ("rms_e_hybrid", "rms_edot_hybrid", "rms_e_h2", "rms_edot_h2"):
         assert k in v

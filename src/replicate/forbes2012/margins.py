@@ -12,9 +12,39 @@ from replicate.forbes2012.hybrid import claims, design_hybrid
 from replicate.forbes2012.model import freqresp
 from replicate.forbes2012.params import load
 
-__all__ = ["compute", "loop_margins"]
+__all__ = ["compute", "loop_margins", "gain_peak", "controller_shape"]
 
 GRID = np.logspace(-2, 4, 40001)
+# Bands in which Sec. V-C's gain increases of the controllers "at approximately 19.6 and 66.0
+# rad/s" are looked for: split at the geometric mean of the two printed frequencies (~36 rad/s)
+PEAK_BANDS = {"mode1": (10.0, 36.0), "mode2": (36.0, 130.0)}
+
+
+def gain_peak(ctrl, band, points=4001):
+    """Frequency [rad/s] of the largest interior local maximum of ``|ctrl(jw)|`` in ``band``;
+    None when ``|ctrl|`` has no local maximum there (no gain increase)."""
+    w = np.logspace(np.log10(band[0]), np.log10(band[1]), points)
+    g = np.abs(freqresp(ctrl, w))
+    k = np.nonzero((g[1:-1] > g[:-2]) & (g[1:-1] >= g[2:]))[0] + 1
+    return None if k.size == 0 else float(w[k[np.argmax(g[k])]])
+
+
+def controller_shape(g2s, g2) -> dict:
+    """What Sec. V-C reads off Fig. 4: |g2| < |g2*| at all frequencies and the gain peaks of both.
+
+    ``|g2| < |g2*|`` is checked on a dense grid (1e-3 to 1e5 rad/s) and at the two ends: DC
+    (the grid starts there) and w -> inf, where both strictly proper controllers fall as
+    ``|C B*| / w``, so the ratio tends to ``|C B*| / |C* B*|``.
+    """
+    w = np.logspace(-3, 5, 20001)
+    ratio = np.abs(freqresp(g2, w)) / np.abs(freqresp(g2s, w))
+    hf = abs(float((g2.C @ g2.B)[0, 0])) / abs(float((g2s.C @ g2s.B)[0, 0]))
+    out = {"hybrid_over_h2_gain_max": float(max(ratio.max(), hf)), "hybrid_over_h2_gain_hf": hf,
+           "hybrid_gain_below_h2": bool(ratio.max() < 1.0 and hf < 1.0)}
+    for name, c in (("h2", g2s), ("hybrid", g2)):
+        for m, band in PEAK_BANDS.items():
+            out[f"{name}_controller_peak_{m}_freq"] = gain_peak(c, band)
+    return out
 
 
 def _db(x):
@@ -90,6 +120,14 @@ def compute(options, data_dir) -> Result:
     values["h2_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2s, wph))).min())
     values["hybrid_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2, wph))).min())
     values["omega_o"] = P.hybrid.omega_o
+    values["filter_order"] = P.hybrid.filter_order
+    shape = controller_shape(g2s, g2)
+    values.update(shape)
+    units.update({k: "rad/s (largest local max of |g2| in " + "-".join(f"{b:g}" for b in PEAK_BANDS[k.split("_")[-2]])
+                  + " rad/s; null: none)" for k in shape if k.endswith("_freq")})
+    units.update({"hybrid_over_h2_gain_max": "- (max over w of |g2| / |g2*|, w -> inf included)",
+                  "hybrid_over_h2_gain_hf": "- (lim w -> inf |g2| / |g2*|)", "hybrid_gain_below_h2": "bool",
+                  "filter_order": "- (Butterworth w(s), design input)"})
     units.update({"h2_controller_min_phase_deg": "deg (min over 10-30 rad/s)",
                   "hybrid_controller_min_phase_deg": "deg (min over 10-30 rad/s)", "omega_o": "rad/s (design input)"})
     # python-control frequency response of g1 against the modal evaluation (hybrid_parameters' grid)

@@ -10,7 +10,7 @@ from replicate.forbes2012 import model
 from replicate.forbes2012.design import plants
 from replicate.forbes2012.params import load
 
-__all__ = ["compute", "pr_premise"]
+__all__ = ["compute", "pr_premise", "binding_limit"]
 
 
 def pr_premise(sys, omega) -> dict:
@@ -19,6 +19,14 @@ def pr_premise(sys, omega) -> dict:
     k = int(np.argmin(g.real))
     return {"min_re": float(g.real[k]), "omega_min_re": float(omega[k]),
             "stable": bool(np.max(sys.poles().real) < 0)}
+
+
+def binding_limit(limits) -> tuple:
+    """(smallest finite passive mu, its 1-based flexible mode) of :func:`model.mu_passive_limits`;
+    (None, None) when every mode is passive for every mu. The binding limit is the smallest:
+    above it at least one modal residue of eq. (5) is negative and g(s) is not positive real."""
+    finite = [(m, i + 1) for i, m in enumerate(limits) if m is not None]
+    return min(finite) if finite else (None, None)
 
 
 def compute(options, data_dir) -> Result:
@@ -31,6 +39,10 @@ def compute(options, data_dir) -> Result:
     pl = plants(P)
     omega = np.logspace(-2, 4, 20001)
     prem = pr_premise(pl.g1star, omega)
+    # the same premise on the printed geometry with handbook steel (no link calibration)
+    prem_printed = pr_premise(plants(P, beam=bp).g1star, omega)
+    lim_c, lim_p = model.mu_passive_limits(bc, n), model.mu_passive_limits(bp, n)
+    bind_c, bind_p = binding_limit(lim_c), binding_limit(lim_p)
     # resonances of g1* (with the proportional loop closed): the paper's 19.6 and 66.0 rad/s
     poles = pl.g1star.poles()
     wn = np.sort(np.abs(poles[poles.imag > 0]))
@@ -38,8 +50,10 @@ def compute(options, data_dir) -> Result:
     values = {
         "natural_frequencies_printed": w_printed.tolist(),
         "natural_frequencies": w_cal.tolist(),
-        "mu_passive_limit": model.mu_passive_limits(bc, n),
-        "mu_passive_limit_printed": model.mu_passive_limits(bp, n),
+        "mu_passive_limit": lim_c,
+        "mu_passive_limit_printed": lim_p,
+        "mu_passive_limit_binding": bind_c[0], "mu_passive_limit_binding_mode": bind_c[1],
+        "mu_passive_limit_binding_printed": bind_p[0], "mu_passive_limit_binding_mode_printed": bind_p[1],
         "modal_residues": res_c[:1 + n].tolist(),
         "modal_residues_printed": model.modal_residues(bp, mu)[:1 + n].tolist(),
         "g1star_loop_frequencies": wn.tolist(),
@@ -47,6 +61,8 @@ def compute(options, data_dir) -> Result:
         "g1star_min_re_freq": prem["omega_min_re"],
         "g1star_is_pr": bool(prem["min_re"] >= 0 and prem["stable"]),
         "g1star_stable": prem["stable"],
+        "g1star_min_re_printed": prem_printed["min_re"],
+        "g1star_is_pr_printed": bool(prem_printed["min_re"] >= 0 and prem_printed["stable"]),
         "all_residues_nonnegative": bool(np.all(res_c[:1 + n] >= 0)),
         "M_thetatheta": float(M[0, 0]),
         "rigid_modified_mass": float(M[0, 0] / Jt**2),
@@ -60,6 +76,12 @@ def compute(options, data_dir) -> Result:
         "natural_frequencies": "rad/s (free hub, calibrated model used by every result)",
         "mu_passive_limit": "- (per flexible mode; null: passive for every mu)",
         "mu_passive_limit_printed": "- (printed-geometry model)",
+        "mu_passive_limit_binding": "- (smallest finite per-mode limit: g1* is PR only for mu below it)",
+        "mu_passive_limit_binding_mode": "- (1-based flexible mode that binds)",
+        "mu_passive_limit_binding_printed": "- (printed-geometry model)",
+        "mu_passive_limit_binding_mode_printed": "- (printed-geometry model)",
+        "g1star_min_re_printed": "m/(N s) (printed geometry, handbook steel, same loop and damping)",
+        "g1star_is_pr_printed": "bool",
         "modal_residues": "1/kg (c_alpha b_alpha of eq. (5) at mu; rigid term first)",
         "modal_residues_printed": "1/kg", "g1star_loop_frequencies": "rad/s (|poles| of g1*, Kp loop closed)",
         "g1star_min_re": "m/(N s)", "g1star_min_re_freq": "rad/s", "g1star_is_pr": "bool", "g1star_stable": "bool",
