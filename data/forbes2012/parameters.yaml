@@ -23,7 +23,7 @@ loop:
   # (input_lever = 1 m, i.e. Kp = 20 acting as tau = -Kp rho_mu) the same fit of the hub damping
   # to omega_c = 8.25 gives gamma1 = 0.78-0.89 and |g1*(j 8.16)| = 0.86: the printed numbers
   # were computed this way (errata E5). hybrid_parameters reports both.
-  input_lever: {value: 1.0, unit: m, source: "choice (evidence: errata E5): u = tau; printed eq. (5) has J_theta = 0.21 m"}
+  input_lever: {value: 1.0, unit: m, source: "choice (evidence: errata E5): u = tau; printed eq. (5) has J_theta = 0.21 m. Chosen partly to match the printed gamma1, which is therefore calibrated (published.yaml gamma1)"}
 calibrated:
   # The printed geometry with handbook steel gives 43.7 and 658 rad/s (model result,
   # natural_frequencies_printed), far from the quoted 19.5 (Sec. V-A) and 66.0 rad/s (Sec. V-C).
@@ -58,7 +58,9 @@ h2:
   # through D21 = [0, 0.01]); C1 = [q_p C_rho_mu; q_v C_rho_mu_dot; 0], D12 = [0; 0; 0.1].
   # Not printed: fitted (Nelder-Mead, replicate.forbes2012.calibration.fit_h2_weights) so the
   # H2 loop on g1* comes closest to the printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s
-  # (fit residual 34.7; penalizing the true tip rho, rho' instead of rho_mu fits worse: 431).
+  # (fit residual 34.7, checked against the run by tests/forbes2012/test_published.py; penalizing the
+  # true tip rho, rho' instead of rho_mu fitted worse when tried, residual 431: not re-run by any test).
+  # All four printed H2 margins are fit targets (published.yaml: kind calibrated, fit forbes2012/calibration).
   sigma_d: {value: 1.64045681, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
   q_p: {value: 1409.93885, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
   q_v: {value: 0.00205092163, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}

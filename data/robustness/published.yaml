@@ -13,7 +13,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
-    reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"
+    reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane. Kind prediction: the passivity theorem predicts it, the poles are computed independently (robustness adapter); it re-tests the nominal stability claim of Damaren 2000, not a robustness claim"
   - id: damaren2000_adaptive_nominal_stable
     result: montecarlo
     key: damaren2000_adaptive_nominal_stable
@@ -25,7 +25,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
-    reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane"
+    reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane (as the PD row: a re-test of Damaren 2000's nominal claim)"
   - id: forbes2012_h2_nominal_unstable_filtered
     result: montecarlo
     key: forbes2012_h2_nominal_stable
@@ -37,7 +37,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
-    reason: "a yes/no claim about the closed-loop poles of the nominal model"
+    reason: "a yes/no claim about the closed-loop poles of the nominal model; the same claim as forbes2012 h2_g1_unstable (claim hybrid_stabilizes_g1), recomputed through the robustness adapter"
   - id: forbes2012_hybrid_nominal_stable_filtered
     result: montecarlo
     key: forbes2012_hybrid_nominal_stable
@@ -49,4 +49,4 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
-    reason: "a yes/no claim about the closed-loop poles of the nominal model"
+    reason: "a yes/no claim about the closed-loop poles of the nominal model; the same claim as forbes2012 hyb_g1_stable (claim hybrid_stabilizes_g1), recomputed through the robustness adapter"
