@@ -7,7 +7,7 @@ apparatus:
   k1: {value: 2.8, unit: N m/rad, source: "Table 1"}
   k2: {value: 2.7, unit: N m/rad, source: "Table 1"}
 controller:
-  Kd: {value: 0.605, unit: N m s/rad, source: "Sec. 5 (K_d = 0.605 N m s/rad)"}
+  Kd: {value: 0.605, unit: N m s/rad, source: "Sec. 5 prints K_d = 0.605 N m s/rad/s; a gain from s_mu [rad/s] to torque [N m] is in N m s/rad (errata.yaml: kd_units)"}
   Lambda: {value: 11.3, unit: 1/s, source: "Sec. 5 (Lambda = 11.3 s^-1)"}
   Ts: {value: 0.003536, unit: s, source: "Sec. 5 (sampling period)"}
   Gamma: {value: 12.4e-3, unit: kg m^2 s^2, source: "Sec. 5 (Gamma = 12.4 g m^2 s^2)"}
@@ -24,7 +24,7 @@ choices:
     reason: >-
       The paper states only the sampling period and that rates are differenced. The DSP
       computes f[k] from the samples at k and holds it (ZOH) until k+1: no extra delay.
-    sensitivity: "table2: mu_cr_delay1 (one sample of computational delay)"
+    sensitivity: "table2: mu_cr_by_choice (converged_delay1: one sample of computational delay, zeta refitted)"
   a_hat_linearization:
     value: converged
     unit: ""
@@ -32,7 +32,7 @@ choices:
       Table 2 was observed with the adaptive law (41). Its linearization about a regulated
       equilibrium is a PD loop with rate gain Kd + a_hat*Lambda; a_hat is taken at its
       converged value M_t (what the experiment ran with after adaptation).
-    sensitivity: "table2: mu_cr_pd (a_hat = 0, i.e. the plain PD law)"
+    sensitivity: "table2: mu_cr_by_choice (zero_delay0: a_hat = 0, the plain PD law, zeta refitted)"
   friction_b1:
     value: 2.0e-3
     unit: N m s/rad
@@ -40,24 +40,46 @@ choices:
       The paper attributes the oscillation of a_hat (Fig. 5) to drive and support friction
       without a value. Small viscous friction on disk 1 (drive) and disk 3 (support) is
       included in the tracking simulations only (Figs. 4-6), not in the Table 2 boundary.
-    sensitivity: "fig5: a_hat_final_over_Mt with friction off (a_hat_final_over_Mt_nofriction)"
+      Its effect is reported off, as chosen and at five times the chosen value: tracking
+      peaks in fig4 friction_sensitivity, a_hat / M_t and the Fig. 5 claims in fig5
+      friction_sensitivity.
+    sensitivity: "fig5: friction_sensitivity (b1, b3 off, as chosen, 5x; tracking peaks in fig4 friction_sensitivity)"
   friction_b3:
     value: 2.0e-3
     unit: N m s/rad
     reason: "See friction_b1."
-    sensitivity: "fig5"
+    sensitivity: "fig4: friction_sensitivity"
   modal_damping:
     value: calibrated
     unit: ""
     reason: >-
-      No structural damping is stated. Undamped, the sampled loop of Sec. 5 is unstable at
-      every mu for nine of the ten Table 2 rows (the 132 Hz second mode sits next to the
-      141 Hz Nyquist frequency and the differenced rate adds phase lag), so the experiment
-      must have had damping. One modal damping ratio zeta, the same for both modes and all
-      configurations, is fitted by least squares to the measured mu_cr of Table 2 rows 1-5
-      (the nominal disk 3); rows 6-10 are predictions. Figs. 4-6 run with the same zeta.
+      No structural damping is stated. It is needed because of mode 1: undamped, the
+      sampled loop's boundary sits at the passivity limit of the first mode
+      (mu_cr_undamped_delay1 equals mu_passive_limit), below the measured mu_cr of rows 2-5
+      by 0.003 to 0.022, and damping raises it towards them. Undamped with zero delay the
+      loop is also unstable at every mu in nine of the ten rows, but that is a knife-edge of
+      the zero-delay choice, not the reason: the 132 Hz second mode next to the 141 Hz
+      Nyquist frequency, with spectral radius above 1 by less than 1e-3
+      (undamped_radius_excess), removed by a damping ratio below 2e-4
+      (zeta_removing_undamped_instability) and absent with one sample of delay
+      (undamped_radius_excess_delay1). One modal damping ratio zeta, the same for both
+      modes and all configurations, is fitted by least squares to the measured mu_cr of
+      Table 2 rows 1-5 (the nominal disk 3); rows 6-10 are predictions. It is refitted under
+      each combination of a_hat linearization and delay (zeta_by_choice, with the rows that
+      change status in status_changed_rows_by_choice). Figs. 4-6 run with the chosen fit.
       The model result (eigenvalues, frequencies) is undamped.
-    sensitivity: "table2: mu_cr_zeta_sensitivity (zeta = 0, 0.5, 1, 2, 5 %) and zeta_row_match (the zeta each row alone needs)"
+    sensitivity: "table2: mu_cr_zeta_sensitivity (zeta = 0, 0.5, 1, 2, 5 %), zeta_row_match (the zeta each row alone needs) and zeta_by_choice"
+  torque_loop:
+    value: ideal
+    unit: ""
+    reason: >-
+      Sec. 5: the motor torque is controlled by a high-gain PI current loop of 500 Hz
+      bandwidth. The model applies the commanded f exactly (no current-loop state). 500 Hz
+      is 3.5 times the 141 Hz Nyquist frequency and 60 times the 8.4 Hz first mode whose
+      passivity sets mu_cr; a first-order 500 Hz loop lags 1 deg at 8.4 Hz, against the
+      5 deg half-sample lag of the zero-order hold the model does include. At the 132 Hz
+      second mode it lags 15 deg, which acts only on the knife-edge that the damping removes.
+    sensitivity: "table2: mu_cr_current_loop (a first-order 500 Hz torque loop, chosen zeta)"
 # Table 2: inertia configurations [g m^2] as printed (converted to SI in params.py).
 table2_configurations:
   source: "Table 2"

@@ -142,8 +142,8 @@ entries:
     source: "Table 2, row 1"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_2
     result: table2
     key: mu_cr
@@ -155,8 +155,8 @@ entries:
     source: "Table 2, row 2"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_3
     result: table2
     key: mu_cr
@@ -168,8 +168,8 @@ entries:
     source: "Table 2, row 3"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_4
     result: table2
     key: mu_cr
@@ -181,8 +181,8 @@ entries:
     source: "Table 2, row 4"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_5
     result: table2
     key: mu_cr
@@ -194,8 +194,8 @@ entries:
     source: "Table 2, row 5"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity)"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_6
     result: table2
     key: mu_cr
@@ -206,10 +206,10 @@ entries:
     unit: ""
     source: "Table 2, row 6"
     kind: experimental
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
     deviation: >-
-      Row 6 is the only configuration with disk 2 in place (J2 = 1.908 g m^2). The model includes J2 exactly, and reproducing this row alone needs modal damping zeta = 3.9 % (zeta_row_match) against the 1.1 % fitted on rows 1-5: one damping ratio for all configurations is the model's limit here. The paper calls this row its worst case for mu* too.
+      Predicted 0.516 against 0.563 measured. Row 6 is the only configuration with disk 2 in place (J2 = 1.908 g m^2). The model includes J2 exactly, and reproducing this row alone needs modal damping zeta = 3.9 % (zeta_row_match) against the 1.1 % fitted on rows 1-5: one damping ratio for all configurations is the model's limit here. Outside the tolerance under every a_hat / delay choice (status_by_choice). The paper calls this row its worst case for mu* too.
   - id: table2_mu_cr_7
     result: table2
     key: mu_cr
@@ -220,10 +220,10 @@ entries:
     unit: ""
     source: "Table 2, row 7"
     kind: experimental
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
     deviation: >-
-      Predicted 0.490 against 0.462 measured: this row alone needs zeta = 0.46 % (zeta_row_match), a lighter-damped configuration (J3 = 1.9 g m^2: higher first-mode frequency, different wire clamping) than the 1.1 % fitted on rows 1-5.
+      Predicted 0.490 against 0.462 measured: this row alone needs zeta = 0.47 % (zeta_row_match), a lighter-damped configuration (J3 = 1.9 g m^2: higher first-mode frequency, different wire clamping) than the 1.1 % fitted on rows 1-5. Outside the tolerance under every a_hat / delay choice (status_by_choice).
   - id: table2_mu_cr_8
     result: table2
     key: mu_cr
@@ -234,8 +234,8 @@ entries:
     unit: ""
     source: "Table 2, row 8"
     kind: experimental
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
   - id: table2_mu_cr_9
     result: table2
     key: mu_cr
@@ -246,10 +246,10 @@ entries:
     unit: ""
     source: "Table 2, row 9"
     kind: experimental
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
     deviation: >-
-      Predicted 0.255 against 0.277 measured: this row alone needs zeta = 1.8 % (zeta_row_match). Within the plausible damping range, but outside the single-zeta fit by 0.002 beyond the tolerance.
+      Predicted 0.255 against 0.277 measured: this row alone needs zeta = 1.8 % (zeta_row_match), against the 1.1 % fitted on rows 1-5. With the plain PD linearization (a_hat = 0, zeta refitted to 1.8 %) the row is predicted 0.269, within the tolerance (status_changed_rows_by_choice: zero_delay0, zero_delay1).
   - id: table2_mu_cr_10
     result: table2
     key: mu_cr
@@ -260,8 +260,8 @@ entries:
     unit: ""
     source: "Table 2, row 10"
     kind: experimental
-    tolerance: {abs: 0.02, rel: 0}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only; tolerance 0.02: the spread of mu_cr over the plausible damping range 0.5-2 % (see mu_cr_zeta_sensitivity), larger than the 0.001 print resolution and the unknown mu step of the experiment"
+    tolerance: {abs: 0.012, rel: 0}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
   - id: model_rigid_eig_re
     result: model
     key: rigid_eigenvalues
@@ -325,7 +325,7 @@ entries:
     source: "Sec. 5, Fig. 4 ('the tracking error is on the order of +/- 4 deg')"
     kind: experimental
     tolerance: {abs: 0, rel: 0.5}
-    reason: "an experimental order of magnitude ('on the order of'): within a factor 1.5 either way counts"
+    reason: "an experimental order of magnitude ('on the order of'): within 50 % of 4 deg (2 to 6 deg) counts"
   - id: fig4_ff_better
     result: fig4
     key: ff_improves_on_pd
@@ -342,14 +342,14 @@ entries:
     result: fig4
     key: adaptive_close_to_ff
     compare: bool
-    quantity: "adaptive feedforward nearly as good as the fixed-parameter case"
+    quantity: "adaptive feedforward (a_hat(0) = 0) nearly as good as the fixed-parameter feedforward"
     value: true
     printed: "nearly as good as the fixed parameter case"
     unit: ""
     source: "Sec. 5, Fig. 4"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
-    reason: "a qualitative claim, checked as a boolean (adaptive peak below half the PD peak)"
+    reason: "the paper compares adaptive with the fixed-parameter (feedforward) case, so that is the test: 'nearly as good' read, before the result was computed, as a peak tip error after the first period at most 1.5 times the feedforward peak (fig4: adaptive_over_ff, NEARLY_AS_GOOD)"
   - id: fig5_time_constant
     result: fig5
     key: adaptation_time_constant
@@ -388,7 +388,7 @@ entries:
     source: "Sec. 5, Fig. 6"
     kind: experimental
     tolerance: {abs: 0.5, rel: 0}
-    reason: "an upper bound read off an experimental plot: half a degree of reading accuracy"
+    reason: "one-sided because the paper states a bound ('tracks rho_d to within 12 deg'), not a value: the steady peak must not exceed it; half a degree of reading accuracy on the printed bound"
   - id: fig6_rho_mu_smaller
     result: fig6
     key: rho_mu_error_smaller
@@ -401,18 +401,176 @@ entries:
     kind: experimental
     tolerance: {abs: 0, rel: 0}
     reason: "a qualitative claim, checked as a boolean"
+  - id: table2_conservative_measured
+    result: table2
+    key: mu_star_le_mu_cr_measured
+    compare: bool
+    quantity: "computed mu* (to the printed three decimals) <= measured mu_cr in all ten rows"
+    value: true
+    printed: "mu* <= mu_cr in all cases"
+    unit: ""
+    source: "Sec. 5, discussion of Fig. 7"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the paper's statement is about the measured mu_cr: the computed mu* of eq. (21) against the mu_cr Table 2 prints, every row (row 1 is equality at three decimals, as printed)"
   - id: table2_conservative
     result: table2
     key: mu_star_le_mu_cr
     compare: bool
-    quantity: "mu* <= mu_cr in all cases (the prediction of eq. 21 is conservative)"
+    quantity: "the sampled-data model's mu_cr >= mu* in all ten rows (the prediction of eq. 21 is conservative for the model too)"
     value: true
     printed: "mu* <= mu_cr in all cases"
     unit: ""
     source: "Sec. 5, discussion of Fig. 7"
     kind: prediction
     tolerance: {abs: 0, rel: 0}
-    reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr"
+    reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr. zeta is fitted to the mu_cr values of rows 1-5, not to this inequality, and neither the sampling nor the fit guarantees it; it holds under every a_hat / delay choice (mu_star_le_mu_cr_by_choice)"
+  - id: table2_mu_cr_lower_1
+    result: table2
+    key: mu_cr_lower
+    index: 0
+    quantity: "lower end of the stable mu interval containing mu*, row 1 (null: stable for every mu < mu_cr)"
+    value: null
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the paper's statement for every row, tested in the row where the model disagrees (rows 2-10 are stable down to mu = 0 under the chosen configuration; tests/damaren2000/test_table2.py): the lower end must be null"
+    deviation: >-
+      Row 1 (J1 = 0.508 g m^2, the smallest collocated inertia) is stable only for mu in
+      [0.662, 0.974]: below 0.662 the collocated rate loop is unstable, at about 98 Hz with
+      spectral radius 1.71 at mu = 0. No documented choice removes it: the lower end is 0.662,
+      0.866, 0.545, 0.821 for a_hat = M_t or 0 and zero or one sample of delay
+      (mu_cr_lower_by_choice), 0.708 with a 500 Hz torque loop (mu_cr_lower_current_loop), and
+      it stays above 0.6 for damping up to 20 %. Table 2 prints only mu_cr, so whether the
+      experiment ran row 1 at low mu is not known.
+  - id: table2_mu_cr_lower_1_delay1
+    result: table2
+    key: mu_cr_lower_converged_delay1
+    index: 0
+    quantity: "row 1 lower end of the stable interval, one sample of delay (zeta refitted)"
+    value: null
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the statement under the alternative delay choice (parameters.yaml delay_samples)"
+    deviation: "Unstable below 0.866 with one sample of delay: see table2_mu_cr_lower_1."
+  - id: table2_mu_cr_lower_1_pd
+    result: table2
+    key: mu_cr_lower_zero_delay0
+    index: 0
+    quantity: "row 1 lower end of the stable interval, a_hat = 0 (plain PD; zeta refitted)"
+    value: null
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the statement under the alternative linearization (parameters.yaml a_hat_linearization)"
+    deviation: "Unstable below 0.545 with a_hat = 0: see table2_mu_cr_lower_1."
+  - id: table2_mu_cr_lower_1_pd_delay1
+    result: table2
+    key: mu_cr_lower_zero_delay1
+    index: 0
+    quantity: "row 1 lower end of the stable interval, a_hat = 0 and one sample of delay (zeta refitted)"
+    value: null
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the statement under both alternative choices"
+    deviation: "Unstable below 0.821 with a_hat = 0 and one sample of delay: see table2_mu_cr_lower_1."
+  - id: table2_disk2_worst_case
+    result: table2
+    key: passivity_gap_worst_row
+    quantity: "the Table 2 row where the exact passivity limit departs most from the first-order mu* (1-based)"
+    value: 6
+    printed: "The worst case occurs for mu* = 0.470 which corresponds to including disk 2 ... delta M_re = [J2 0] which was neglected"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: prediction
+    tolerance: {abs: 0, rel: 0}
+    reason: "the paper's explanation of its worst row: the first-order theory (eq. 21) neglects delta M_re = [J2 0], so the row with disk 2 (row 6) must be where the exact limit (eqs. 9-10 with the full M) departs most from mu*; an index, no tolerance"
+  - id: fig5_two_param_improves
+    result: fig5
+    key: two_param_improves_estimate
+    compare: bool
+    quantity: "W = [v_r', v_r] improves the estimate of M_t (rms of M_t_hat/M_t - 1 over the last period smaller)"
+    value: true
+    printed: "the estimate M_t improves to that given in Fig. 5"
+    unit: ""
+    source: "Sec. 5, after eq. (41), Fig. 5"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "'improves' read, before the result was computed, as a smaller rms departure of M_t_hat from M_t over the last period (bias and oscillation together), friction as chosen"
+  - id: fig5_two_param_improves_nofriction
+    result: fig5
+    key: two_param_improves_estimate_nofriction
+    compare: bool
+    quantity: "the same with the friction b1, b3 off"
+    value: true
+    printed: "the estimate M_t improves to that given in Fig. 5"
+    unit: ""
+    source: "Sec. 5, after eq. (41), Fig. 5"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the claim under the alternative friction choice b1 = b3 = 0 (parameters.yaml friction_b1)"
+    deviation: >-
+      Without friction there is nothing for the damping parameter D_t to absorb, and the
+      two-parameter estimate is no better than the one-parameter one (fig5
+      friction_sensitivity.off): the claim needs friction in the plant, as the paper's
+      explanation of it says.
+  - id: fig5_two_param_improves_friction5x
+    result: fig5
+    key: two_param_improves_estimate_friction5x
+    compare: bool
+    quantity: "the same with five times the chosen friction"
+    value: true
+    printed: "the estimate M_t improves to that given in Fig. 5"
+    unit: ""
+    source: "Sec. 5, after eq. (41), Fig. 5"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the claim under the alternative friction 5 b1, 5 b3"
+  - id: fig5_two_param_tracking
+    result: fig5
+    key: tip_error_2param_over_1param
+    quantity: "peak tip error after the first period, two-parameter over one-parameter regressor"
+    value: 1.0
+    printed: "The tracking error in Fig. 4 showed little change"
+    unit: ""
+    source: "Sec. 5, after eq. (41)"
+    kind: experimental
+    tolerance: {abs: 0.25, rel: 0}
+    reason: "'little change' read, before the result was computed, as a peak tip error within 25 % of the one-parameter peak, either way"
+  - id: fig5_friction_oscillation
+    result: fig5
+    key: a_hat_oscillation_from_friction
+    compare: bool
+    quantity: "a_hat oscillates on account of friction: with b1 = b3 = 0 its peak-to-peak oscillation is below half of that with friction as chosen"
+    value: true
+    printed: "it oscillates about the true value on account of unmodeled effects such as drive and support joint friction"
+    unit: ""
+    source: "Sec. 5, Fig. 5"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the paper's attribution, tested in the model by removing the friction; 'on account of' read as: most of the oscillation goes with it (share left below one half, fig5 FRICTION_SHARE), decided before the result was computed"
+  - id: fig5_friction_oscillation_5x
+    result: fig5
+    key: a_hat_oscillation_from_friction_5x
+    compare: bool
+    quantity: "the same against five times the chosen friction"
+    value: true
+    printed: "it oscillates about the true value on account of unmodeled effects such as drive and support joint friction"
+    unit: ""
+    source: "Sec. 5, Fig. 5"
+    kind: experimental
+    tolerance: {abs: 0, rel: 0}
+    reason: "the attribution under the alternative friction 5 b1, 5 b3"
   - id: used_J1
     result: model
     key: J1
@@ -473,7 +631,7 @@ entries:
     key: Kd
     quantity: "Kd as used (SI)"
     value: 0.605
-    printed: "0.605 N m s/rad"
+    printed: "0.605 N m s/rad/s"
     unit: "N m s/rad"
     source: "Sec. 5"
     kind: design input

@@ -129,12 +129,23 @@ def pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, a_hat: flo
     return A - B @ Kx[None, :]
 
 
-def discretize(a: Apparatus, mu: float, Ts: float, *, damped: bool = False, friction: bool = False):
+def discretize(a: Apparatus, mu: float, Ts: float, *, damped: bool = False, friction: bool = False,
+               current_loop_hz: float | None = None):
     """Zero-order-hold discretization of :func:`state_space` at Ts: exact for
-    piecewise-constant torque. Returns Ad, Bd, C. Ad and Bd do not depend on mu."""
+    piecewise-constant torque. Returns Ad, Bd, C. Ad and Bd do not depend on mu.
+
+    ``current_loop_hz``: the torque reaches the plant through a first-order lag of that
+    bandwidth [Hz] (the PI current loop of Sec. 5), one more state after x = [q, q'];
+    None applies the commanded torque exactly (the ideal torque loop of parameters.yaml).
+    """
     from scipy.linalg import expm
 
     A, B, C = state_space(a, mu, friction=friction, modal=damped)
+    if current_loop_hz is not None:
+        wc = 2 * np.pi * current_loop_hz
+        A = np.block([[A, B], [np.zeros((1, A.shape[0])), -wc * np.ones((1, 1))]])
+        B = np.vstack([np.zeros((A.shape[0] - 1, 1)), [[wc]]])
+        C = np.hstack([C, np.zeros((C.shape[0], 1))])
     n = A.shape[0]
     E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * Ts)
     return E[:n, :n], E[:n, n:], C

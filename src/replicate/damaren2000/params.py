@@ -122,7 +122,7 @@ def load(data_dir) -> Params:
     c = _section(doc, "controller", path, ("Kd", "Lambda", "Ts", "Gamma", "encoder_counts"))
     t = _section(doc, "trajectory", path, ("amplitude", "T"))
     ch = _section(doc, "choices", path, ("delay_samples", "a_hat_linearization", "friction_b1", "friction_b3",
-                                         "modal_damping"))
+                                         "modal_damping", "torque_loop"))
     names = {id(a): "apparatus", id(c): "controller", id(t): "trajectory", id(ch): "choices"}
 
     def kw(sec, name, **k):
@@ -144,6 +144,10 @@ def load(data_dir) -> Params:
     lin = get(ch, "a_hat_linearization", f"{path}: choices", kind=str)
     if lin not in ("converged", "zero"):
         raise ParameterError(f"{path}: key 'choices.a_hat_linearization' must be 'converged' or 'zero', got {lin!r}")
+    loop = get(ch, "torque_loop", f"{path}: choices", kind=str)
+    if loop != "ideal":  # the only torque loop the model implements
+        raise ParameterError(f"{path}: key 'choices.torque_loop' must be 'ideal' (f is the commanded torque), "
+                             f"got {loop!r}")
     rows_doc = _section(doc, "table2_configurations", path, ("source", "unit", "rows"))
     if rows_doc.get("unit") != "g m^2":  # rows are converted from g m^2 below
         raise ParameterError(f"{path}: key 'table2_configurations.unit' must be 'g m^2', got {rows_doc.get('unit')!r}")

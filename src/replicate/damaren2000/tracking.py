@@ -54,7 +54,7 @@ class Run:
 
 def simulate(a: Apparatus, c: Controller, traj: Trajectory, mu: float, law: str, periods: int,
              *, gamma_sign: float = -1.0, Gamma_D: float | None = None, a_hat0=None,
-             quantize: bool = True) -> Run:
+             quantize: bool = True, s_rate: str = "error") -> Run:
     """Simulate ``periods`` periods (2T each) of the sampled loop.
 
     Parameters
@@ -67,52 +67,60 @@ def simulate(a: Apparatus, c: Controller, traj: Trajectory, mu: float, law: str,
         -1 is eqs. (37)/(39); +1 is eq. (41) as printed (an erratum; diverges).
     Gamma_D : float
         Adaptation gain of D_t_hat for ``adaptive2`` [kg m^2 s] (default Gamma [per s]).
+    s_rate : {"error", "output"}
+        Rate in the filtered error s_mu: "error" is s_mu = rho~_mu' + Lambda rho~_mu (eq. 39);
+        "output" is Sec. 5 as printed, s_mu = rho_mu' + Lambda rho~_mu (an erratum for
+        tracking; the two agree when rho_d = 0).
     """
     if law not in LAWS:
         raise ValueError(f"unknown law {law!r} (known: {', '.join(LAWS)})")
     if not 0.0 <= mu <= 1.0:
         raise ValueError(f"mu must lie in [0, 1], got {mu}")
+    if s_rate not in ("error", "output"):
+        raise ValueError(f"s_rate must be 'error' or 'output', got {s_rate!r}")
     Ts = c.Ts
     N = int(round(periods * 2 * traj.T / Ts))
     t = np.arange(N) * Ts
     rd, rd1, rd2 = periodic_quintic(t, traj.T, traj.amplitude)
+    rd_l, rd1_l, rd2_l = rd.tolist(), rd1.tolist(), rd2.tolist()
     Ad, Bd, _ = model.discretize(a, mu, Ts, damped=True, friction=True)
     b = Bd[:, 0]
     q = 2 * np.pi / c.encoder_counts
     n_par = 2 if law == "adaptive2" else 1
-    Gam = np.array([c.Gamma, c.Gamma if Gamma_D is None else Gamma_D])[:n_par]
-    ah = np.zeros(n_par) if a_hat0 is None else np.array(a_hat0, dtype=float).reshape(n_par)
+    Gam = [c.Gamma, c.Gamma if Gamma_D is None else Gamma_D][:n_par]
+    ah = [0.0] * n_par if a_hat0 is None else [float(v) for v in np.ravel(a_hat0)][:n_par]
+    Kd, Lam, Mt, gs = c.Kd, c.Lambda, a.M_t, gamma_sign * Ts
     x = np.zeros(6)
-    theta = np.empty((N, 3))
-    rho = np.empty(N)
-    f_log = np.empty(N)
-    ah_log = np.empty((N, n_par))
-    T1 = np.array([[1.0, 0, 0], [1, 1, 0], [1, 1, 1]])
+    X = np.full((N, 6), np.nan)
+    rho = np.full(N, np.nan)
+    f_log = np.full(N, np.nan)
+    ah_log = np.full((N, n_par), np.nan)
     prev = None
     for k in range(N):
-        th = T1 @ x[:3]
-        th1, th3 = (np.round(th[[0, 2]] / q) * q) if quantize else th[[0, 2]]
+        x0, x1, x2 = x[0], x[1], x[2]
+        th1, th3 = float(x0), float(x0 + x1 + x2)
+        if quantize:
+            th1, th3 = round(th1 / q) * q, round(th3 / q) * q
         r = mu * th3 + (1 - mu) * th1
         r_dot = 0.0 if prev is None else (r - prev) / Ts
         prev = r
-        e = r - rd[k]
-        e_dot = r_dot - rd1[k]
-        s = e_dot + c.Lambda * e
+        e = r - rd_l[k]
+        e_dot = r_dot - rd1_l[k]
+        s = (e_dot if s_rate == "error" else r_dot) + Lam * e
         if law == "pd":
-            f = -c.Kd * s
+            f = -Kd * s
         elif law == "ff":
-            f = a.M_t * rd2[k] - c.Kd * s
+            f = Mt * rd2_l[k] - Kd * s
         else:
-            vr_dot = rd2[k] - c.Lambda * e_dot
-            W = np.array([vr_dot, rd1[k] - c.Lambda * e])[:n_par]
-            f = float(W @ ah) - c.Kd * s
-        theta[k], rho[k], f_log[k], ah_log[k] = th, r, f, ah
-        if law in ("adaptive", "adaptive2"):
-            ah = ah + gamma_sign * Ts * Gam * W * s
+            W = (rd2_l[k] - Lam * e_dot, rd1_l[k] - Lam * e)[:n_par]
+            f = sum(w * h for w, h in zip(W, ah)) - Kd * s
+        X[k], rho[k], f_log[k], ah_log[k] = x, r, f, ah
+        if n_par and law in ("adaptive", "adaptive2"):
+            ah = [h + gs * g * w * s for h, g, w in zip(ah, Gam, W)]
         x = Ad @ x + b * f
-        if not np.all(np.isfinite(x)) or np.max(np.abs(x)) > 1e6:
-            theta[k + 1:], rho[k + 1:], f_log[k + 1:], ah_log[k + 1:] = np.nan, np.nan, np.nan, np.nan
+        if not np.max(np.abs(x)) <= 1e6:
             break
+    theta = X[:, :3] @ np.array([[1.0, 0, 0], [1, 1, 0], [1, 1, 1]]).T
     return Run(t, theta, rd, rho, f_log, ah_log)
 
 
