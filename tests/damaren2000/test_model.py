@@ -64,13 +64,6 @@ def test_rigid_pair_is_in_full_closed_loop(P):
     assert np.min(np.abs(ev - lam[0])) < 1e-3 * abs(lam[0])
 
 
-def test_first_frequency_matches_and_second_does_not(P):
-    """8.3 Hz is reproduced; the printed 113 Hz does not follow from Table 1 (erratum)."""
-    f = model.natural_frequencies(P.apparatus) / (2 * np.pi)
-    assert abs(f[0] - 8.3) < 0.083
-    assert abs(f[1] - 113) > 10  # the printed value fails: 132.2 Hz
-
-
 def test_negative_inertia_rejected():
     with pytest.raises(ParameterError, match="J1"):
         Apparatus(J1=-1e-3, J2=1e-5, J3=1e-2, k1=2.8, k2=2.7)

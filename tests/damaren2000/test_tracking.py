@@ -1,4 +1,4 @@
-"""Sampled tracking (Figs. 4-6) and the sign erratum of eq. (41)."""
+"""Sampled tracking (Figs. 4-6); the errata of the tracking laws are in test_errata.py."""
 from dataclasses import replace
 
 import numpy as np
@@ -44,16 +44,6 @@ def test_adaptive_estimate_converges_to_Mt(P, a):
     run = tracking.simulate(a, P.controller, P.trajectory, 0.96, "adaptive", 4)
     _, final = tracking.time_constant(run.t, run.a_hat[:, 0], 2.0)
     assert_allclose(final / a.M_t, 1.0, atol=0.05)
-
-
-def test_printed_adaptation_sign_diverges(P, a):
-    """Eq. (41) as printed (a_hat' = +Gamma W s) drives the estimate away: erratum."""
-    right = tracking.simulate(a, P.controller, P.trajectory, 0.96, "adaptive", 3)
-    printed = tracking.simulate(a, P.controller, P.trajectory, 0.96, "adaptive", 3, gamma_sign=+1.0)
-    ok = tracking.steady_peak(right, right.tip_error, 2.0)
-    bad = tracking.steady_peak(printed, printed.tip_error, 2.0)
-    assert ok is not None and ok < 0.05
-    assert bad is None or bad > 10 * ok
 
 
 def test_time_constant_of_exponential():
