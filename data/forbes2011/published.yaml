@@ -562,8 +562,6 @@ entries:
   reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
     the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
     flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h1_n4
   result: table2
@@ -583,8 +581,6 @@ entries:
   reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
     the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
     flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h2_n4
   result: table2
@@ -625,8 +621,6 @@ entries:
   reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
     the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
     flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h4_n4
   result: table2
@@ -1100,7 +1094,7 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: 'Our full-order optimum 2.8039 is within 0.04 % of the printed 2.8049, but our third-order optimum 2.7745 (started from the re-optimized Ritz
+  deviation: 'Our full-order optimum 2.8039 is within 0.035 % of the printed 2.8049, but our third-order optimum 2.7745 (started from the re-optimized Ritz
     n = 3 design, which eq. (5) contains) is better than the printed 2.8293: the paper''s third-order run stopped at a poorer local minimum.'
 - id: ordering_near_2_8
   result: ordering
@@ -1635,7 +1629,7 @@ entries:
     Kp) of a printed row is a multi-modal search'
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
     5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
-    is reproduced.'
+    is reproduced (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -1650,9 +1644,6 @@ entries:
     rel: 0.05
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
     Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
-    5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
-    is reproduced.'
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -1667,9 +1658,6 @@ entries:
     rel: 0.05
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
     Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
-    5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
-    is reproduced.'
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing

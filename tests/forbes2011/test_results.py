@@ -1,20 +1,12 @@
 """The registered single-link results: summary keys the report reads, ordering of the
 designs, SPR certificates, robustness (each compute runs once per session)."""
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2011"
-
 
 @pytest.fixture(scope="module")
-def res():
-    from replicate.forbes2011 import full_order, h2_optimal, model_result, table2, third_order
-
-    return {name: m.compute({}, DATA) for name, m in (("model", model_result), ("table2", table2),
-                                                     ("third_order", third_order), ("full_order", full_order),
-                                                     ("h2_optimal", h2_optimal))}
+def res(single_results):
+    return single_results  # computed once per session (conftest), shared with test_published
 
 
 def test_issue_keys(res):
@@ -55,10 +47,7 @@ def test_h2_is_lower_bound_and_spr_designs_robust(res):
 
 
 def test_weights_sensitivity(res):
-    from replicate.forbes2011 import calibration, weights_sensitivity
-
-    cal = calibration.compute({}, DATA).values
-    v = weights_sensitivity.compute({}, DATA, {"calibration": cal}).values
+    v = res["weights_sensitivity"].values
     assert v["spr_designs_always_stable"]
     pos = next(s for s in v["sets"] if s["family"] == "torque + rate noise + position noise")
     assert not pos["h2_is_spr"] and pos["h2_unstable_cells"] > 0  # the paper's claim under these weights

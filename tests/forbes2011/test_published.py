@@ -1,0 +1,169 @@
+"""Every number of data/forbes2011/published.yaml against a fresh in-process computation,
+the verdict of every claim of data/forbes2011/claims.yaml from those statuses, and the
+numbers the rows' texts quote against the run.
+
+A number outside its tolerance with a written deviation is a strict xfail carrying that
+reason (visible with -ra); without one it fails. Two-link rows and claims need the two-link
+designs (about 90 s): they are marked slow.
+"""
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from replicate.check import check_entry, load_published
+from replicate.claims import load_claims, verdict
+from replicate.io.tables import jsonable
+
+DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2011"
+ENTRIES = load_published(DATA / "published.yaml")
+BY_ID = {e["id"]: e for e in ENTRIES}
+CLAIMS = load_claims(DATA / "claims.yaml", set(BY_ID))
+TWOLINK_RESULTS = ("twolink_model", "twolink_decoupled", "table4", "twolink_full_order", "twolink_ordering",
+                   "twolink_tracking")
+
+
+def _twolink(e) -> bool:
+    return e["result"] in TWOLINK_RESULTS
+
+
+@pytest.fixture(scope="module")
+def values(request):
+    """``{result: summary values}`` of the single-link results, plus the two-link ones when a
+    slow test asks for them."""
+    out = {k: jsonable(dict(r.values)) for k, r in request.getfixturevalue("single_results").items()}
+    return out
+
+
+@pytest.fixture(scope="module")
+def values2(values, twolink_results):
+    return dict(values, **{k: jsonable(dict(r.values)) for k, r in twolink_results.items()})
+
+
+def _pick(v, e):
+    v = v[e["key"]]
+    idx = e.get("index")
+    for j in [] if idx is None else ([idx] if isinstance(idx, int) else idx):
+        v = v[j]
+    return v
+
+
+def _status(e, vals) -> str:
+    return check_entry(e, _pick(vals[e["result"]], e))["status"]
+
+
+def _param(e):
+    marks = [pytest.mark.slow] if _twolink(e) else []
+    if str(e.get("deviation", "")).strip():
+        marks.append(pytest.mark.xfail(strict=True, reason=f"known deviation: {' '.join(e['deviation'].split())[:200]}"))
+    return pytest.param(e, marks=marks, id=e["id"])
+
+
+@pytest.mark.parametrize("e", [_param(e) for e in ENTRIES])
+def test_published_number(request, e):
+    vals = request.getfixturevalue("values2" if _twolink(e) else "values")
+    row = check_entry(e, _pick(vals[e["result"]], e))
+    assert row["status"] == "reproduced", (e["id"], row["reproduced"], e["value"], e["tolerance"])
+
+
+def _claim_param(c):
+    two = any(_twolink(BY_ID[x]) for x in c.get("evidence", []))
+    return pytest.param(c, marks=[pytest.mark.slow] if two else [], id=c["id"])
+
+
+@pytest.mark.parametrize("c", [_claim_param(c) for c in CLAIMS])
+def test_claim_verdict(request, c):
+    """The verdict computed from the in-process statuses equals the one recorded in claims.yaml."""
+    two = any(_twolink(BY_ID[x]) for x in c.get("evidence", []))
+    vals = request.getfixturevalue("values2" if two else "values")
+    status = {x: _status(BY_ID[x], vals) for x in c.get("evidence", [])}
+    got, why = verdict(c, status)
+    assert got == c["verdict"], (c["id"], got, why)
+
+
+def test_claims_cover_the_issue():
+    """At least four claims, each central claim of issue 11 present, and every evidence row
+    predicted (never a design input, a calibrated or a by-construction row)."""
+    ids = [c["id"] for c in CLAIMS]
+    assert len(ids) >= 4 and ids[0] == "h2_not_spr"
+    assert {"ritz_order_decreases", "full_order_beats_third_order", "twolink_ordering", "tip_mass_robust"} <= set(ids)
+    for c in CLAIMS:
+        for x in c.get("evidence", []):
+            assert BY_ID[x]["kind"] in ("prediction", "experimental"), (c["id"], x, BY_ID[x]["kind"])
+
+
+def test_calibrated_rows_name_their_fit():
+    """The fit of every calibrated row is the module that fits it: the Table 2 weights in
+    calibration (which reads the printed J2 and design variables), the two-link scale in table4."""
+    from replicate.forbes2011 import calibration
+
+    assert calibration.LAMBDA > 0  # the printed Kp, a, h enter the fit through the stationarity term
+    for e in ENTRIES:
+        if e["kind"] != "calibrated":
+            continue
+        expect = {"table2": "forbes2011/calibration", "table4": "forbes2011/table4",
+                  "twolink_model": "forbes2011/twolink_model"}[e["result"]]
+        assert e["fit"] == expect, e["id"]
+
+
+def _text(i):
+    e = BY_ID[i]
+    return " ".join((str(e.get("deviation", "")) + " " + str(e["reason"])).split())
+
+
+def _quotes(i, fmt, x):
+    s = fmt.format(x)
+    assert s in _text(i), (i, s, x)
+
+
+def test_single_link_texts_quote_the_run(values):
+    """The numbers written in the single-link rows' texts are the current run's."""
+    from replicate.forbes2011.ordering import STRICT
+
+    o, ws = values["ordering"], values["weights_sensitivity"]
+    ritz = o["J2_ritz"]
+    # ordering_ritz_strictly_decreasing: stalls at n = 2 and 4, decreases at 3 and 5
+    d = np.array(o["ritz_decrease_per_order"]) / np.array(ritz[:-1])
+    assert np.all(np.abs(d[[0, 2]]) < STRICT) and np.all(d[[1, 3]] > STRICT)
+    assert f"within {STRICT:.0e}".replace("e-0", "e-") in _text("ordering_ritz_strictly_decreasing")
+    _quotes("ordering_ritz45_third", "n = 5 ({:.4f})", ritz[4])
+    _quotes("ordering_ritz45_third", "third-order design ({:.4f})", o["J2_third_order"])
+    _quotes("ordering_ritz45_third", "n = 4 ({:.4f})", ritz[3])
+    _quotes("ordering_full_third", "full-order optimum {:.4f}", o["J2_full_order"])
+    _quotes("ordering_full_third", "third-order optimum {:.4f}", o["J2_third_order"])
+    _quotes("ordering_full_third", "within {:.3f} %", 100 * abs(o["J2_full_order"] / 2.8049 - 1))
+    pos = next(s for s in ws["sets"] if s["family"] == "torque + rate noise + position noise")
+    _quotes("h2_not_spr", "J2 within {:.1f} %", 100 * ws["max_abs_J2_residual_position_noise"])
+    _quotes("h2_not_spr", "Re g(j {:.0f} rad/s)", float(re.search(r"j ([\d.]+)", pos["h2_kyp_status"]).group(1)))
+    _quotes("h2_not_spr", "= {:.1f})", pos["h2_min_re_g"])
+    _quotes("h2_not_spr", "unstable in {} of", ws["h2_unstable_cells_position_noise"])
+    _quotes("h2_not_spr", "of {} cells", ws["cells"])
+    _quotes("ws_h2_not_robust_tip_force", "h2_unstable_cells_tip_force = {}", ws["h2_unstable_cells_tip_force"])
+    assert ws["trend_preserved_tip_force"] and not ws["trend_preserved_position_noise"]  # the choices' labels
+
+
+@pytest.mark.slow
+def test_twolink_texts_quote_the_run(values2):
+    """The numbers written in the two-link rows' texts are the current run's."""
+    t4, o = values2["table4"], values2["twolink_ordering"]
+    dec, full = o["J2_decoupled"], o["J2_full_order"]
+    _quotes("twolink_decoupled_J2", "J2 = {:.1f}", dec)
+    _quotes("twolink_decoupled_J2", "{:.0f}x below", 5538.3361 / dec)
+    _quotes("twolink_decoupled_J2", "{:.0f}x the printed full-order", 5538.3361 / 80.9141)
+    _quotes("twolink_decoupled_J2", "ours is {:.2f}x", dec / full)
+    _quotes("twolink_full_order_J2", "J2 = {:.1f}", full)
+    _quotes("twolink_full_order_J2", "{:.0f} % below", 100 * (1 - full / 80.9141))
+    _quotes("twolink_full_below_ritz5", "J2 = {:.0f} and", o["J2_ritz"][3])
+    _quotes("twolink_full_below_ritz5", "and {:.0f} (and", o["J2_ritz"][4])
+    _quotes("twolink_full_below_ritz5", "reaches {:.0f} at n = 5", o["J2_ritz_chain"][4])
+    _quotes("twolink_full_below_ritz5", "optimum ({:.1f};", full)
+    _quotes("twolink_decoupled_worst", "(J2 = {:.1f})", dec)
+    assert "({:.0f}, {:.0f}, {:.0f})".format(*o["J2_ritz"][:3]) in _text("twolink_decoupled_worst")
+    _quotes("twolink_decoupled_worst", "and {:.0f} % above", 100 * (dec / full - 1))
+    r = t4["J2_at_published_over_printed"]
+    _quotes("table4_J2_at_published_n3", "row 3 comes out {:.0f} %", 100 * (r[2] - 1))
+    assert max(abs(r[k] - 1) for k in (1, 3, 4)) < 0.04
+    chain = o["J2_ritz_chain"]
+    assert abs(chain[3] / chain[2] - 1) < 1e-6
+    _quotes("twolink_ritz_chain_strictly_decreasing", "J2 {:.1f} at n = 3", chain[2])
