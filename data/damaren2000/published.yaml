@@ -11,6 +11,18 @@ entries:
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
     reason: "printed to three decimals: half a unit in the last digit"
+  - id: passivity_limit_nominal
+    result: model
+    key: mu_passive_limits
+    index: 0
+    quantity: "exact passivity limit of G(s) (eqs. 9-10, full M of eq. 40), Table 1: the mu where mode 1's residue changes sign"
+    value: 0.973
+    printed: "0.973"
+    unit: ""
+    source: "Sec. 3, eq. (21) (G(s) is passive if and only if mu < mu*), with mu* = 0.973 of Sec. 5"
+    kind: prediction
+    tolerance: {abs: 0.0005, rel: 0}
+    reason: "eq. (21) is first-order perturbation theory; the exact limit of the model, computed from the modal residues without eq. (21), must equal the printed mu* to its three decimals (half a unit in the last digit)"
   - id: table2_mu_star_1
     result: table2
     key: mu_star
@@ -636,7 +648,7 @@ entries:
     source: "Sec. 5"
     kind: design input
     tolerance: {abs: 0, rel: 1.0e-12}
-    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
+    reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI (the printed units N m s/rad/s are an erratum, errata.yaml kd_units)"
   - id: used_Lambda
     result: model
     key: Lambda

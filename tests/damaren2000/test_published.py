@@ -1,13 +1,16 @@
-"""Every number of data/damaren2000/published.yaml against a fresh in-process computation.
+"""Every number of data/damaren2000/published.yaml against a fresh in-process computation,
+and every claim of claims.yaml: its verdict computed from those rows equals the recorded one.
 
 A number outside its tolerance with a written deviation is a strict xfail carrying that
 reason (visible with -ra in every test run); without one it fails.
 """
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from replicate.check import check_entry, load_published
+from replicate.claims import load_claims, verdict
 from replicate.damaren2000 import fig4, fig5, fig6, modal, table2
 from replicate.io.tables import jsonable
 
@@ -43,3 +46,143 @@ def _param(e):
 def test_published_number(values, e):
     row = check_entry(e, _pick(values[e["result"]], e))
     assert row["status"] == "reproduced", (e["id"], row["reproduced"], e["value"], e["tolerance"])
+
+
+CLAIMS = load_claims(DATA / "claims.yaml", {e["id"] for e in ENTRIES})
+
+
+@pytest.fixture(scope="module")
+def statuses(values):
+    """Every row's status, computed in-process (a row outside tolerance with a written
+    deviation is 'deviation', as in the report)."""
+    return {e["id"]: check_entry(e, _pick(values[e["result"]], e))["status"] for e in ENTRIES}
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=[c["id"] for c in CLAIMS])
+def test_claim_verdict(statuses, claim):
+    got, why = verdict(claim, statuses)
+    assert got == claim["verdict"], (claim["id"], why)
+
+
+def test_claims_cover_the_central_statements():
+    ids = [c["id"] for c in CLAIMS]
+    assert len(ids) >= 4
+    for need in ("mu_star_conservative", "stable_below_mu_cr", "adaptive_nearly_as_good",
+                 "two_param_improves_estimate", "two_param_tracking_little_change", "a_hat_oscillation_friction"):
+        assert need in ids
+
+
+def test_mu_cr_tolerance_is_the_residual_rule(values):
+    """published.yaml's mu_cr tolerance is the rule its reason states, applied to the fit
+    as it is now: twice the post-fit residual sd, rounded up to 0.001."""
+    t2 = values["table2"]
+    for e in ENTRIES:
+        if e["result"] == "table2" and e["key"] == "mu_cr":
+            assert e["tolerance"] == {"abs": t2["mu_cr_tolerance"], "rel": 0}, e["id"]
+
+
+def _text(path, *keys):
+    from replicate.params import load_yaml
+
+    node = load_yaml(path)
+    for k in keys:
+        node = node[k] if not isinstance(node, list) else next(e for e in node if e.get("id") == k)
+    return " ".join(str(node).split())
+
+
+def _entry(eid):
+    return next(e for e in ENTRIES if e["id"] == eid)
+
+
+def test_damping_reason_numbers_are_the_run(values):
+    """The numbers of parameters.yaml choices.modal_damping, from the run."""
+    t2 = values["table2"]
+    text = _text(DATA / "parameters.yaml", "choices", "modal_damping", "reason")
+    gap = [m - u for m, u in zip(t2["mu_cr_measured"][1:5], t2["mu_cr_undamped_delay1"][1:5])]
+    assert f"by {min(gap):.3f} to {max(gap):.3f}" in text
+    for u, p in zip(t2["mu_cr_undamped_delay1"], t2["mu_passive_limit"]):
+        assert abs(u - p) < 1e-4
+    assert len(t2["undamped_unstable_every_mu_rows"]) == 9 and "nine of the ten rows" in text
+    unstable = [i for i, x in enumerate(t2["undamped_radius_excess"]) if x > 0]
+    assert len(unstable) == 9
+    assert all(round(t2["undamped_unstable_hz"][i]) == 132 for i in unstable) and "132 Hz" in text
+    assert round(1 / (2 * values["model"]["Ts"])) == 141 and "141 Hz" in text
+    assert max(t2["undamped_radius_excess"]) < 1e-3 and "less than 1e-3" in text
+    assert max(t2["zeta_removing_undamped_instability"]) < 2e-4 and "below 2e-4" in text
+    assert max(t2["undamped_radius_excess_delay1"]) < 0
+
+
+def test_torque_loop_reason_numbers_are_the_run(values):
+    import math
+
+    m, t2 = values["model"], values["table2"]
+    f1, f2 = m["natural_frequencies_hz"]
+    nyq = 1 / (2 * m["Ts"])
+    text = _text(DATA / "parameters.yaml", "choices", "torque_loop", "reason")
+    assert f"{500 / nyq:.1f} times the {nyq:.0f} Hz" in text
+    assert f"{round(500 / f1, -1):.0f} times the {f1:.1f} Hz" in text
+    assert f"lags {math.degrees(math.atan(f1 / 500)):.0f} deg" in text
+    assert f"the {math.degrees(2 * math.pi * f1 * m['Ts'] / 2):.0f} deg half-sample lag" in text
+    assert f"{f2:.0f} Hz second mode it lags {math.degrees(math.atan(f2 / 500)):.0f} deg" in text
+    assert max(abs(a - b) for a, b in zip(t2["mu_cr_current_loop"], t2["mu_cr"])) < 1e-3
+
+
+def test_mu_cr_deviation_numbers_are_the_run(values):
+    t2 = values["table2"]
+    z = t2["zeta_calibrated"] * 100
+    for row, zm in ((6, "3.9"), (7, "0.47"), (9, "1.8")):
+        text = _text(DATA / "published.yaml", "entries", f"table2_mu_cr_{row}", "deviation")
+        assert f"{t2['mu_cr'][row - 1]:.3f} against {t2['mu_cr_measured'][row - 1]:.3f} measured" in text, row
+        assert f"zeta = {zm} %" in text and round(t2["zeta_row_match"][row - 1] * 100, len(zm) - 2) == float(zm)
+        assert f"{z:.1f} % fitted" in text
+    text = _text(DATA / "published.yaml", "entries", "table2_mu_cr_9", "deviation")
+    assert f"refitted to {t2['zeta_by_choice']['zero_delay0'] * 100:.1f} %" in text
+    assert f"predicted {t2['mu_cr_by_choice']['zero_delay0'][8]:.3f}" in text
+    assert t2["status_changed_rows_by_choice"] == {"converged_delay0": [], "converged_delay1": [],
+                                                   "zero_delay0": [9], "zero_delay1": [9]}
+    for row in (6, 7):  # outside under every choice, as their texts say
+        assert all(v[row - 1] == "outside tolerance" for v in t2["status_by_choice"].values())
+
+
+def test_mu_cr_lower_deviation_numbers_are_the_run(values):
+    """Row 1's low-mu instability, as its deviation text states it."""
+    from dataclasses import replace
+
+    from replicate.damaren2000 import model, table2
+    from replicate.damaren2000.params import load
+
+    t2 = values["table2"]
+    text = _text(DATA / "published.yaml", "entries", "table2_mu_cr_lower_1", "deviation")
+    iv = t2["stable_intervals"][0]
+    assert len(iv) == 1 and f"[{iv[0][0]:.3f}, {iv[0][1]:.3f}]" in text
+    lows = [t2["mu_cr_lower_by_choice"][k][0] for k in ("converged_delay0", "converged_delay1", "zero_delay0",
+                                                        "zero_delay1")]
+    assert ", ".join(f"{x:.3f}" for x in lows) in text
+    assert f"{t2['mu_cr_lower_current_loop'][0]:.3f} with a 500 Hz" in text
+    assert all(x is None for x in t2["mu_cr_lower"][1:])  # rows 2-10 stable down to 0 (the reason says so)
+    for eid, k in (("table2_mu_cr_lower_1_delay1", "converged_delay1"), ("table2_mu_cr_lower_1_pd", "zero_delay0"),
+                   ("table2_mu_cr_lower_1_pd_delay1", "zero_delay1")):
+        assert f"below {t2['mu_cr_lower_by_choice'][k][0]:.3f}" in _text(DATA / "published.yaml", "entries", eid,
+                                                                         "deviation")
+    P = load(DATA)
+    a, c = replace(P.table2[0], zeta=t2["zeta_calibrated"]), P.controller
+    Ad, Bd, _ = model.discretize(a, 0.0, c.Ts, damped=True)
+    r = np.concatenate([model.output_rows(0.0)["rho_mu"], np.zeros(3)])
+    ev = np.linalg.eigvals(model.sampled_loop_matrix(Ad, Bd, r, c.Kd * c.Lambda, c.Kd + a.M_t * c.Lambda, c.Ts))
+    k = int(np.argmax(np.abs(ev)))
+    hz = abs(np.angle(ev[k])) / (2 * np.pi * c.Ts)
+    assert f"about {hz:.0f} Hz with spectral radius {abs(ev[k]):.2f} at mu = 0" in text
+    for zeta in (0.05, 0.2):  # "stays above 0.6 for damping up to 20 %"
+        (ivz, _), = table2.sweep(P.table2[:1], c, zeta)
+        assert table2.mu_cr_lower(ivz, a.mu_star) > 0.6 and "above 0.6 for damping up to 20 %" in text
+
+
+def test_tracking_texts_are_the_run(values):
+    f4, f5 = values["fig4"], values["fig5"]
+    ev = _text(DATA / "errata.yaml", "sec5_s_mu_rate", "evidence")
+    assert f"about {round(f4['tip_error_peak_pd_printed_s_deg'], -1):.0f} deg" in ev
+    dev = _text(DATA / "published.yaml", "entries", "fig5_time_constant", "deviation")
+    for key in ("adaptation_time_constant", "adaptation_time_constant_fit", "adaptation_time_constant_quasistatic"):
+        assert f"({f5[key]:.2f} s)" in dev, key
+    gamma_063 = values["model"]["Gamma"] * f5["adaptation_time_constant_quasistatic"] / 0.63 * 1e3
+    assert f"Gamma ~ {gamma_063:.1f} g m^2 s^2" in dev

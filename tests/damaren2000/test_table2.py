@@ -46,12 +46,47 @@ def test_conservative(result):
     assert np.all(np.array(result.values["mu_cr"]) >= np.array(result.values["mu_star"]) - 1e-9)
 
 
-def test_undamped_sampled_loop_unstable(damaren_data):
-    """Without damping the sampled loop is unstable at every mu for the nominal row: the
-    reason the modal damping must be chosen (and is calibrated)."""
+def test_undamped_zero_delay_is_a_knife_edge(damaren_data):
+    """Undamped with zero delay the nominal row has no stable mu, but only just: one sample
+    of delay, or a damping ratio of 2e-4, gives it a stable interval (not the reason for the
+    damping; that is mode 1, test_undamped_boundary_is_mode1_passivity_limit)."""
     P = load(damaren_data)
     (iv, m), = table2.sweep(P.table2[:1], P.controller, 0.0)
     assert iv == [] and m is None
+    (iv1, m1), = table2.sweep(P.table2[:1], P.controller, 0.0, delay=1)
+    assert m1 is not None
+    (ivz, mz), = table2.sweep(P.table2[:1], P.controller, 2e-4)
+    assert mz is not None
+
+
+def test_undamped_boundary_is_mode1_passivity_limit(result):
+    """With the knife-edge removed (one sample of delay) the undamped boundary is the mode-1
+    passivity limit, below the measured mu_cr of rows 2-5: why damping is needed."""
+    v = result.values
+    assert_allclose(v["mu_cr_undamped_delay1"], v["mu_passive_limit"], atol=1e-4)
+    assert all(u < m for u, m in zip(v["mu_cr_undamped_delay1"][1:5], v["mu_cr_measured"][1:5]))
+
+
+def test_mu_cr_lower():
+    assert table2.mu_cr_lower([[0.0, 0.5]], 0.4) is None
+    assert table2.mu_cr_lower([[0.1, 0.2], [0.3, 0.9]], 0.5) == 0.3
+    assert table2.mu_cr_lower([], 0.5) is None
+
+
+def test_tolerance_from_residuals():
+    sd, tol = table2.tolerance_from_residuals([0.003, -0.003, 0.003, -0.003, 0.0])
+    assert_allclose(sd, 0.003, rtol=1e-12)  # sqrt(4 * 9e-6 / 4)
+    assert tol == pytest.approx(0.006)
+    assert table2.tolerance_from_residuals([0.0031, 0.0031])[1] == pytest.approx(0.009)  # 2 x 0.00438 -> up
+
+
+def test_choices_refit_each_and_report_statuses(result):
+    v = result.values
+    assert set(v["zeta_by_choice"]) == set(table2.CHOICES)
+    assert v["zeta_by_choice"][v["choice_chosen"]] == v["zeta_calibrated"]
+    assert v["mu_cr_by_choice"][v["choice_chosen"]] == v["mu_cr"]
+    assert v["status_changed_rows_by_choice"][v["choice_chosen"]] == []
+    assert all(len(x) == 10 for x in v["status_by_choice"].values())
 
 
 def test_continuous_undamped_boundary_is_passivity_limit(result):
