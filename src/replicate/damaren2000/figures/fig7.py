@@ -1,5 +1,6 @@
-"""Fig. 7 of Damaren 2000: the stability diagram, mu against mu*: Table 2 (experiment),
-the sampled-data model, the continuous-time boundary and the line mu = mu* (eq. 21)."""
+"""Fig. 7 of Damaren 2000: the stability diagram, mu against mu*: Table 2 (experiment), the
+stable intervals of mu of the sampled-data model for every row (not only their upper end
+mu_cr), the continuous-time boundary and the line mu = mu* (eq. 21)."""
 from __future__ import annotations
 
 import numpy as np
@@ -13,23 +14,36 @@ def plot(results, png, pdf):
     s = read_summary(results / "table2" / "summary.json")["values"]
     pub = s["mu_cr_measured"]
     ms = np.array(s["mu_star"])
-    fig, ax = plt.subplots(figsize=(5, 4.5))
+    fig, ax = plt.subplots(figsize=(5.4, 4.8))
     x = np.linspace(0, 1, 2)
-    ax.fill_between(x, 0, x, color="tab:green", alpha=0.08)
-    ax.fill_between(x, x, 1, color="tab:red", alpha=0.06)
+    ax.fill_between(x, 0, x, color="tab:green", alpha=0.06)
+    ax.fill_between(x, x, 1, color="tab:red", alpha=0.05)
     ax.plot(x, x, "k-", lw=1, label=r"$\mu = \mu^\star$ (eq. 21)")
-    ax.plot(ms, [pub[i] for i in range(len(ms))], "ko", mfc="none", label=r"$\mu_{cr}$ measured (Table 2)")
-    ax.plot(ms, s["mu_cr"], "x", color="tab:blue", label=r"$\mu_{cr}$ sampled-data model")
+    w = 0.006
+    for i, m in enumerate(ms):
+        for k, (lo, hi) in enumerate(s["stable_intervals"][i]):
+            ax.fill_between([m - w, m + w], lo, hi, color="tab:blue", alpha=0.35, lw=0,
+                            label="stable $\\mu$, sampled-data model" if i == 0 and k == 0 else None)
+        for k, (lo, hi) in enumerate(s["unstable_intervals"][i]):
+            ax.plot([m, m], [lo, hi], color="tab:red", lw=1.0, alpha=0.5,
+                    label="unstable $\\mu$, sampled-data model" if i == 0 and k == 0 else None)
+    lower = s["mu_cr_lower"]
+    for i, lo in enumerate(lower):
+        if lo is not None:
+            ax.annotate(f"row {i + 1}: unstable below {lo:.2f}", (ms[i], lo), fontsize=6, xytext=(-100, -45),
+                        textcoords="offset points", arrowprops={"arrowstyle": "-", "lw": 0.5})
+    ax.plot(ms, [pub[i] for i in range(len(ms))], "ko", mfc="none", ms=5, label=r"$\mu_{cr}$ measured (Table 2)")
+    ax.plot(ms, s["mu_cr"], "_", color="tab:blue", ms=9, mew=1.5, label=r"$\mu_{cr}$ sampled-data model")
     ax.plot(ms, s["mu_cr_continuous"], "+", color="tab:orange", label=r"$\mu_{cr}$ continuous time")
     for i in s["calibration_rows"]:
-        ax.annotate("cal", (ms[i - 1], s["mu_cr"][i - 1]), fontsize=6, xytext=(3, -8), textcoords="offset points")
-    ax.text(0.65, 0.3, "stable", color="tab:green")
-    ax.text(0.15, 0.75, "unstable", color="tab:red")
+        ax.annotate("cal", (ms[i - 1], s["mu_cr"][i - 1]), fontsize=6, xytext=(4, 2), textcoords="offset points")
+    ax.text(0.72, 0.3, "stable", color="tab:green")
+    ax.text(0.55, 0.93, "unstable", color="tab:red")
     ax.set_xlabel(r"$\mu^\star$")
     ax.set_ylabel(r"$\mu$")
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_aspect("equal")
-    ax.set_title(f"Stability regions (zeta = {s['zeta_calibrated']:.4f}, calibrated)")
-    ax.legend(loc="upper left", fontsize=7)
+    ax.set_title(f"Stability regions (zeta = {s['zeta_calibrated']:.4f}, calibrated on rows 1-5)", fontsize=9)
+    ax.legend(loc="upper left", fontsize=6)
     save(fig, png, pdf)

@@ -21,6 +21,6 @@ def plot(results, png, pdf):
     ax.plot(ms, v, "k*", ms=8, label=f"calibrated zeta = {s['zeta_calibrated']:.4f}")
     ax.set_xlabel(r"$\mu^\star$")
     ax.set_ylabel(r"$\mu_{cr} - \mu^\star$")
-    ax.set_title("mu_cr vs modal damping (zeta = 0: unstable at every mu but row 6)")
+    ax.set_title("mu_cr vs modal damping (zeta = 0, zero delay: a knife-edge, no stable mu but row 6)", fontsize=9)
     ax.legend(fontsize=7)
     save(fig, png, pdf)
