@@ -1516,7 +1516,7 @@ entries:
     rel: 0
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
   deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k b_k^T must be symmetric PSD
-    for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-2e-4 with a 10x payload: passivity holds in the large-payload limit
+    for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit
     of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min, passivity_mu08_residue_ratio_min_payload_x10). The SPR designs
     still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''

@@ -112,6 +112,11 @@ def _text(i):
     return " ".join((str(e.get("deviation", "")) + " " + str(e["reason"])).split())
 
 
+def _sci(x, digits):
+    """``-3.4e-3`` as the texts write it (no exponent padding)."""
+    return f"{x:.{digits}e}".replace("e-0", "e-").replace("e+0", "e+")
+
+
 def _quotes(i, fmt, x):
     s = fmt.format(x)
     assert s in _text(i), (i, s, x)
@@ -126,7 +131,7 @@ def test_single_link_texts_quote_the_run(values):
     # ordering_ritz_strictly_decreasing: stalls at n = 2 and 4, decreases at 3 and 5
     d = np.array(o["ritz_decrease_per_order"]) / np.array(ritz[:-1])
     assert np.all(np.abs(d[[0, 2]]) < STRICT) and np.all(d[[1, 3]] > STRICT)
-    assert f"within {STRICT:.0e}".replace("e-0", "e-") in _text("ordering_ritz_strictly_decreasing")
+    _quotes("ordering_ritz_strictly_decreasing", "within {}", _sci(STRICT, 0))
     _quotes("ordering_ritz45_third", "n = 5 ({:.4f})", ritz[4])
     _quotes("ordering_ritz45_third", "third-order design ({:.4f})", o["J2_third_order"])
     _quotes("ordering_ritz45_third", "n = 4 ({:.4f})", ritz[3])
@@ -161,6 +166,9 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_decoupled_worst", "(J2 = {:.1f})", dec)
     assert "({:.0f}, {:.0f}, {:.0f})".format(*o["J2_ritz"][:3]) in _text("twolink_decoupled_worst")
     _quotes("twolink_decoupled_worst", "and {:.0f} % above", 100 * (dec / full - 1))
+    m = values2["twolink_model"]
+    _quotes("twolink_mu08_passive_kyp", "ratio {} (", _sci(m["passivity_mu08_residue_ratio_min"], 1))
+    _quotes("twolink_mu08_passive_kyp", "({} with a 10x", _sci(m["passivity_mu08_residue_ratio_min_payload_x10"], 0))
     r = t4["J2_at_published_over_printed"]
     _quotes("table4_J2_at_published_n3", "row 3 comes out {:.0f} %", 100 * (r[2] - 1))
     assert max(abs(r[k] - 1) for k in (1, 3, 4)) < 0.04
