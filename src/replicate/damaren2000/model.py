@@ -147,7 +147,11 @@ def discretize(a: Apparatus, mu: float, Ts: float, *, damped: bool = False, fric
         B = np.vstack([np.zeros((A.shape[0] - 1, 1)), [[wc]]])
         C = np.hstack([C, np.zeros((C.shape[0], 1))])
     n = A.shape[0]
-    E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * Ts)
+    G = np.block([[A, B], [np.zeros((1, n + 1))]]) * Ts
+    # entries below eps of the largest are the roundoff of exact zeros (the modal damping of the
+    # rigid mode): flushed, since expm's squaring turns them into subnormals (30x slower)
+    G[np.abs(G) < np.finfo(float).eps * np.abs(G).max()] = 0.0
+    E = expm(G)
     return E[:n, :n], E[:n, n:], C
 
 

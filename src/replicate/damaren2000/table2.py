@@ -58,11 +58,18 @@ def _sampled_margin(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0
     nc, co = rows["rho_nc"], rows["rho_co"]
     kp, kv = c.Kd * c.Lambda, c.Kd + a_hat * c.Lambda
 
-    def margin(mu):
-        r = np.concatenate([mu * nc + (1 - mu) * co, np.zeros(Ad.shape[0] - 3)])
-        Z = model.sampled_loop_matrix(Ad, Bd, r, kp, kv, c.Ts, delay)
-        return float(np.max(np.abs(np.linalg.eigvals(Z)))) - 1.0
+    pad = np.zeros(Ad.shape[0] - 3)
 
+    def loop(mu):
+        return model.sampled_loop_matrix(Ad, Bd, np.concatenate([mu * nc + (1 - mu) * co, pad]), kp, kv, c.Ts, delay)
+
+    def margin(mu):
+        return float(np.max(np.abs(np.linalg.eigvals(loop(mu))))) - 1.0
+
+    def many(mus):  # the same for a grid, in one stacked eigenvalue call
+        return np.max(np.abs(np.linalg.eigvals(np.stack([loop(mu) for mu in mus]))), axis=1) - 1.0
+
+    margin.many = many
     return margin
 
 
@@ -80,8 +87,9 @@ def _bisect(f, lo, hi, tol=1e-5):
 
 def stable_intervals(margin, grid=MU_GRID) -> list:
     """Intervals of mu in [grid[0], grid[-1]] where ``margin(mu) < 0`` (stable), with ends
-    refined by bisection to 1e-5."""
-    m = np.array([margin(x) for x in grid])
+    refined by bisection to 1e-5. A ``margin.many(grid)`` (vectorized) is used when present."""
+    many = getattr(margin, "many", None)
+    m = np.asarray(many(grid)) if many is not None else np.array([margin(x) for x in grid])
     st = m < 0
     out, i = [], 0
     while i < len(grid):
