@@ -1,12 +1,18 @@
-"""Forbes 2012 hybrid design: the paper's route (SLSQP with finite differences on grid
-values of delta_2 and gamma_2) against the exact convex SOCP (cvxpy), side by side.
+"""Forbes 2012 hybrid design, every route side by side: the exact SDP of the generalized KYP
+lemma (the DAG's design, ``hybrid_design_method: gkyp``), the gridded SOCP with and without
+its back-off, and the paper's route (SLSQP with finite differences on grid values of delta_2
+and gamma_2).
 
     PYTHONPATH=src .venv/bin/python benchmarks/bench_forbes2012.py [--repeat 3]
 
-Prints, for each solver, the wall time (best of --repeat), the objective J, J relative to
-the convex optimum, and whether the result passes the grid-free certificate. The SLSQP
-start is C* (the H2 controller, infeasible) and 0.5 C_convex (feasible), as an engineer
-might try; both are reported. Times include only the solve (imports excluded, noted).
+Prints, for each solver, the wall time (best of --repeat), the objective J, J/J(0) (the
+key ``hybrid_J_relative`` of the margins result is the GKYP row), J relative to the GKYP
+optimum, gamma1 gamma2 and min Re g2 on a dense grid (200001 points per band), and whether
+the result passes the grid-free certificate (:func:`replicate.forbes2012.design.certify`).
+The demonstration the issue asks for: the SOCP without back-off violates the true constraint
+between its grid points (gamma1 gamma2 > 1, certificate False), the GKYP design satisfies it
+on the dense check and with the certificate. The SLSQP start is C* (the H2 controller,
+infeasible) and 0.5 C_gkyp (feasible). Times include only the solve (imports excluded).
 """
 from __future__ import annotations
 
@@ -33,7 +39,12 @@ def main():
     P = load(DATA_ROOT / "forbes2012")
     h = P.hybrid
     pl = D.plants(P)
-    g2s, des, L, W = design_hybrid(P, pl)
+    g2s, des, L, W = design_hybrid(P, pl, method="gkyp")
+    J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
+    lo = np.linspace(0.0, h.omega_c, 200001)
+    hi = np.logspace(np.log10(h.omega_c), 6, 200001)
+    from replicate.forbes2012.model import freqresp
+
     kw = dict(delta_min=h.delta_min, gamma_margin=h.gamma_margin, points=h.grid_points, wmax=h.grid_max)
     rows = []
 
@@ -48,14 +59,26 @@ def main():
                 out = None
             best = min(best, time.perf_counter() - t)
         if out is None:
-            rows.append((name, best, None, None, False, err))
+            rows.append((name, best, None, None, None, None, None, False, err))
             return
-        cert = D.certify(D.controller_ss(g2s, out.C), h.omega_c, h.gamma1)
+        g2 = D.controller_ss(g2s, out.C)
+        cert = D.certify(g2, h.omega_c, h.gamma1)
         ok = cert["delta2_certified"] and cert["gamma_certified"]
-        rows.append((name, best, out.J, out.J / des.J, ok, f"iterations {out.iterations}"))
+        dense_g = h.gamma1 * float(np.abs(freqresp(g2, hi)).max())
+        dense_re = float(freqresp(g2, lo).real.min())
+        rows.append((name, best, out.J, out.J / J0, out.J / des.J, dense_g, dense_re, ok,
+                     f"iterations {out.iterations}"))
 
-    run("SOCP cvxpy/CLARABEL", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, solver="CLARABEL", **kw))
-    run("SOCP cvxpy/SCS", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, solver="SCS", **kw))
+    run("GKYP SDP cvxpy/CLARABEL (DAG)", lambda: D.hybrid_gkyp(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min,
+                                                               solver="CLARABEL", eps=h.lmi_eps))
+    run("GKYP SDP cvxpy/SCS", lambda: D.hybrid_gkyp(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, solver="SCS",
+                                                    eps=h.lmi_eps))
+    run(f"SOCP CLARABEL, back-off {h.gamma_margin:g}", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1,
+                                                                              solver="CLARABEL", **kw))
+    run("SOCP CLARABEL, no back-off", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, solver="CLARABEL",
+                                                              **dict(kw, gamma_margin=0.0)))
+    run(f"SOCP SCS, back-off {h.gamma_margin:g}", lambda: D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, solver="SCS",
+                                                                         **kw))
     for wh in (False, True):
         for mode in ("scalar", "vector"):
             tag = f"{mode}{'/white' if wh else ''}"
@@ -65,11 +88,15 @@ def main():
                 lambda: D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, x0=0.5 * des.C, constraints=mode, whiten=wh,
                                        **kw))
     print(f"cvxpy import: {t_import:.2f} s (paid once per process; not in the times below)")
-    print(f"{'solver':36s} {'time [s]':>9s} {'J':>14s} {'J/J_socp':>12s} {'certified':>9s}  note")
-    for name, t, J, r, ok, note in rows:
-        Js = "-" if J is None else f"{J:.6e}"
-        rs = "-" if r is None else f"{r:.9f}"
-        print(f"{name:36s} {t:9.4f} {Js:>14s} {rs:>12s} {str(ok):>9s}  {note}")
+    print(f"{'solver':36s} {'time [s]':>9s} {'J':>14s} {'J/J(0)':>9s} {'J/J_gkyp':>12s} {'g1 g2 dense':>12s} "
+          f"{'minRe dense':>11s} {'certified':>9s}  note")
+
+    def f(x, fmt):
+        return "-" if x is None else format(x, fmt)
+
+    for name, t, J, r0, r, dg, dre, ok, note in rows:
+        print(f"{name:36s} {t:9.4f} {f(J, '.6e'):>14s} {f(r0, '.6f'):>9s} {f(r, '.9f'):>12s} {f(dg, '.6f'):>12s} "
+              f"{f(dre, '.4f'):>11s} {str(ok):>9s}  {note}")
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ claims:
     source: "Sec. V-C (and the hybrid theorem of Sec. III)"
     evidence: [h2_g1_unstable, hyb_g1_stable]
     note: "Both closed loops are checked by their poles. The hybrid loop's stability is what the hybrid theorem
-      predicts on the model (gamma1(model) gamma2 = 0.90 < 1, omega_c calibrated to 8.25 rad/s), so that half
+      predicts on the model (gamma1(model) gamma2 = 0.92 < 1, omega_c calibrated to 8.25 rad/s), so that half
       checks theorem and code together; the H2 half rests on the H2 weights, which are calibrated (to the H2
       margins) and sit in a corner of their family (issue 13). The robustness pseudo-paper re-tests both on the
       nominal plant (forbes2012_h2_nominal_unstable_filtered, forbes2012_hybrid_nominal_stable_filtered)."
@@ -35,9 +35,9 @@ claims:
     evidence: [hyb_g1star_gm, hyb_g1star_pm, hyb_g1star_pm_freq]
     note: "Two causes, one of which no weighting removes: g1* is not positive real at mu = 0.6 (claim
       g1star_positive_real), so an SPR controller need not give an infinite gain margin; and the current hybrid
-      design is degenerate (nearly a constant, DC gain 1.15 N s/m, J(C)/J(0) = 0.989: the H2 weights sit in a
+      design is degenerate (nearly a constant, DC gain 1.17 N s/m, J(C)/J(0) = 0.989: the H2 weights sit in a
       corner, issue 13), so the printed phase margin is not approached. The paper's crossover exists (|L| = 1 at
-      8.14 rad/s with 114 deg) but the smallest margin is at mode 1, where the loop is slightly unstable."
+      8.18 rad/s with 113 deg) but the smallest margin is at mode 1, where the loop is slightly unstable."
     verdict: not reproduced
   - id: hybrid_margins_g1
     claim: "The gain margin is 14.3 dB (66.0 rad/s) while the phase margin is 64.3 deg (8.1 rad/s). These margins
@@ -45,8 +45,8 @@ claims:
     source: "Sec. V-C, Fig. 6"
     evidence: [hyb_g1_gm, hyb_g1_gm_freq, hyb_g1_pm, hyb_g1_pm_freq]
     note: "A consequence of the degenerate hybrid design (J(C)/J(0) = 0.989): the margins are those of a nearly
-      constant gain on g1. The gain crossover agrees (8.04 rad/s against 8.1), the phase margin does not (92.6
-      deg), and the smallest gain margin (3.25 dB) sits at mode 1, which is not passive on the model."
+      constant gain on g1. The gain crossover agrees (8.08 rad/s against 8.1), the phase margin does not (91.9
+      deg), and the smallest gain margin (3.07 dB) sits at mode 1, which is not passive on the model."
     verdict: not reproduced
   - id: hybrid_outperforms_h2
     claim: "The rms error is shown in Table I; the hybrid control outperforms the traditional H2 controller ... The
@@ -58,7 +58,7 @@ claims:
       "ideal mu-tip rate (g1*)": [hybrid_better_e_ideal, hybrid_better_edot_ideal]
     note: "On the simulated test bed the H2 loop diverges, as the paper's own analysis of g1 g2* says it should,
       while on the real test bed it worked: Table I cannot be re-enacted there. Where both loops are stable
-      (ideal rate) the ordering is reversed (H2 / hybrid RMS 0.85 in position, 0.61 in rate), a consequence of
+      (ideal rate) the ordering is reversed (H2 / hybrid RMS 0.84 in position, 0.60 in rate), a consequence of
       the degenerate hybrid design (issue 13)."
     verdict: not reproduced
   - id: hybrid_spr
@@ -78,7 +78,7 @@ claims:
     source: "Sec. V-C, Fig. 4"
     evidence: [hyb_gain_below_h2, h2_peak_mode1, h2_peak_mode2, hyb_peak_mode1, hyb_peak_mode2, phase_h2_dip,
                phase_hybrid_dip]
-    note: "|g2| < |g2*| holds trivially (the hybrid gain is at most 0.0126 of the H2 gain). The H2 controller's
+    note: "|g2| < |g2*| holds trivially (the hybrid gain is at most 0.0129 of the H2 gain). The H2 controller's
       gain peaks sit near the zeros of g1*, not at its resonances, and its phase does not dip below -135 deg:
       the H2 weights were fitted to the margins only (issue 13). The hybrid controller is nearly constant, so
       its phase stays within 4.2 deg of zero."
@@ -97,7 +97,7 @@ claims:
     claim: "the resultant controller did not perform as well (omega_o = 30 rad/s instead of 100 rad/s)"
     source: "Sec. V-E"
     evidence: [hyb_omega_o_30]
-    note: "Both designs are nearly the same constant gain on the model (closed-loop H2 costs 340.0 and 339.6),
+    note: "Both designs are nearly the same constant gain on the model (closed-loop H2 costs 340.1 and 339.6),
       so the claim cannot be seen on the current, degenerate design."
     verdict: not reproduced
   - id: mu_estimate

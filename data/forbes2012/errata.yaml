@@ -23,7 +23,7 @@
   source: "Eq. (5) (u = tau / J_theta) vs Sec. V-B/V-C numbers (gamma1 = 0.85 m/(N s), hybrid crossover at 8.16 rad/s)"
   printed: "u = J_theta^-1 tau, K_p = 20 N/m on rho_mu"
   right: "the printed gamma1, omega_c and crossovers are consistent with u = tau (K_p = 20 acting as tau = -K_p rho_mu), not with u = tau / J_theta"
-  evidence: "with u = tau / J_theta the printed inertias give a rigid modified mass of 2.19 kg, a Kp resonance at 3.0 rad/s and, with the hub damping fitted to omega_c = 8.25, gamma1 = 0.066 (13 times below 0.85) and no hybrid gain crossover near 8 rad/s; with u = tau the same fit gives a 6.75 rad/s Kp resonance, gamma1 = 0.78 (0.46-1.41 over the damping sensitivity), |g1*(j 8.16)| = 0.86 and hybrid gain crossovers at 8.14 (g1*) and 8.04 rad/s (g1), matching 8.16 and 8.1 (test_errata.py::test_e5_gamma1_needs_the_torque_input)"
+  evidence: "with u = tau / J_theta the printed inertias give a rigid modified mass of 2.19 kg, a Kp resonance at 3.0 rad/s and, with the hub damping fitted to omega_c = 8.25, gamma1 = 0.066 (13 times below 0.85) and no hybrid gain crossover near 8 rad/s; with u = tau the same fit gives a 6.75 rad/s Kp resonance, gamma1 = 0.78 (0.46-1.41 over the damping sensitivity), |g1*(j 8.16)| = 0.86 and hybrid gain crossovers at 8.18 (g1*) and 8.08 rad/s (g1), matching 8.16 and 8.1 (test_errata.py::test_e5_gamma1_needs_the_torque_input)"
 - id: E6
   source: "Sec. V-E, DC-gain discussion"
   printed: "The controller cannot satisfy |g2(j0)| >= |g2(j0)| >= |g2*(j0)|"

@@ -43,14 +43,20 @@ calibrated:
 hybrid:
   omega_c: {value: 8.25, unit: rad/s, source: "Sec. V-B: omega_c chosen to be 8.25 rad/s (design input)"}
   gamma1: {value: 0.85, unit: m/(N s), source: "Sec. V-B: gamma_1 chosen to be 0.85 m/(N s) (design input)"}
-  delta_min: {value: 1.0e-3, unit: N s/m, source: "choice: delta_2 > 0 enforced as Re g2 >= 1e-3 on the grid (strict inequality needs a floor)"}
-  gamma_margin: {value: 0.02, unit: "", source: "choice: gamma_1 gamma_2 <= 1 - 0.02 on the grid; certified < 1 without a grid"}
+  # The design (design_method gkyp) imposes both band constraints exactly, as LMIs of the
+  # generalized KYP lemma (replicate.core.gkyp; one SDP in cvxpy): no grid, no back-off.
+  # gamma_margin, grid_points and grid_max belong to the gridded SOCP (design_method socp),
+  # which benchmarks/bench_forbes2012.py runs for comparison only.
+  delta_min: {value: 1.0e-3, unit: N s/m, source: "choice: delta_2 > 0 enforced as Re g2 >= 1e-3 on |w| <= omega_c (a strict inequality needs a floor); active only if the optimum would touch 0"}
+  gamma_margin: {value: 0.02, unit: "", source: "choice (SOCP only): gamma_1 gamma_2 <= 1 - 0.02 on the grid, the back-off the grid needs (benchmark: without it the grid solution violates the true constraint); the GKYP design uses 0"}
   omega_o: {value: 100.0, unit: rad/s, source: "Sec. V-C: fourth-order Butterworth w(s), omega_o = 100 rad/s"}
   filter_order: {value: 4, unit: "", source: "Sec. V-C: fourth-order lowpass Butterworth"}
   omega_o_alternative: {value: 30.0, unit: rad/s, source: "Sec. V-E: omega_o = 30 rad/s 'did not perform as well'"}
-  grid_points: {value: 600, unit: "", source: "choice: log grid points per band for the convex program (certified afterwards without a grid)"}
-  grid_max: {value: 1.0e+4, unit: rad/s, source: "choice: top of the finite-gain band grid; |g2| ~ |C B*|/omega beyond (certified to infinity)"}
-  solver: {value: CLARABEL, unit: "", source: "choice: interior-point conic solver shipped with cvxpy 1.9"}
+  grid_points: {value: 600, unit: "", source: "choice (SOCP only): log grid points per band for the gridded convex program"}
+  grid_max: {value: 1.0e+4, unit: rad/s, source: "choice (SOCP only): top of the finite-gain band grid"}
+  solver: {value: CLARABEL, unit: "", source: "choice: interior-point conic solver shipped with cvxpy 1.9 (SDP and SOCP)"}
+  design_method: {value: gkyp, unit: "", source: "choice: the generalized KYP lemma (Iwasaki and Hara 2005; the paper's ref. [21] and closing remarks ask for an LMI formulation) makes the hybrid design one exact SDP, linear in C because A*, B* are fixed"}
+  lmi_eps: {value: 1.0e-9, unit: "", source: "choice: both LMIs imposed as <= -1e-9 I in the SDP's normalized units (frequency / omega_c, gain / (1/gamma1)), so rounding cannot turn <= into a violated strict inequality; the grid-free certificate checks the result"}
 h2:
   D12: {value: 0.1, unit: "", source: "Sec. V-C: D12^T D12 = 1e-2"}
   D21: {value: 0.01, unit: "", source: "Sec. V-C: D21 D21^T = 1e-4"}

@@ -328,8 +328,8 @@ entries:
   kind: by construction
   compare: le
   tolerance: *id002
-  reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the SOCP
-    (design.hybrid_convex) imposes |g2| <= (1 - gamma_margin) / gamma1 on the grid, and hybrid.claims fails the
+  reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the GKYP SDP
+    (design.hybrid_gkyp) imposes |g2| <= 1/gamma1 for every |w| >= omega_c as an LMI, and hybrid.claims fails the
     result unless the grid-free certificate holds'
 - id: hyb_delta
   result: margins
@@ -342,9 +342,9 @@ entries:
   kind: by construction
   compare: ge
   tolerance: *id002
-  reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the SOCP
-    imposes Re g2 >= delta_min on the passive-band grid, and hybrid.claims fails the result unless the grid-free
-    certificate holds'
+  reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the GKYP SDP
+    imposes Re g2 >= delta_min for every |w| <= omega_c as an LMI, and hybrid.claims fails the result unless the
+    grid-free certificate holds'
 - id: hyb_dc_infeasible
   result: margins
   key: hybrid_dc_constraint_infeasible
@@ -370,8 +370,8 @@ entries:
   tolerance: *id002
   reason: 'yes/no: closed-loop H2 cost on the nominal plant'
   deviation: 'On the model the gamma1 gamma2 < 1 constraint leaves a nearly constant hybrid controller (DC gain
-    1.15 N s/m against 163 N s/m for g2*; J(C)/J(0) = 0.989) for either omega_o, so the closed-loop H2 costs (same
-    weights, rate through f(s)) are 340.0 (100 rad/s) and 339.6 (30 rad/s): indistinguishable, and the claim
+    1.17 N s/m against 163 N s/m for g2*; J(C)/J(0) = 0.989) for either omega_o, so the closed-loop H2 costs (same
+    weights, rate through f(s)) are 340.1 (100 rad/s) and 339.6 (30 rad/s): indistinguishable, and the claim
     cannot be seen on this design.'
 - id: hyb_g1star_gm
   result: margins
@@ -385,11 +385,11 @@ entries:
   tolerance: *id002
   reason: infinite (null) claimed
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.15 N s/m) the loop on g1* crosses
-    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins
-    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase
+    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.17 N s/m) the loop on g1* crosses
+    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.022 1/s); the smallest margins
+    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
     margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
-    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping). Measured 0.21 dB (decrease) at 19.1 rad/s.'
+    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping). Measured 0.38 dB (decrease) at 19.1 rad/s.'
 - id: hyb_g1star_pm
   result: margins
   key: hybrid_g1star_pm_deg
@@ -402,9 +402,9 @@ entries:
   tolerance: *id001
   reason: half a unit of the last digit
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.15 N s/m) the loop on g1* crosses
-    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins
-    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase
+    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.17 N s/m) the loop on g1* crosses
+    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.022 1/s); the smallest margins
+    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
     margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
     zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
 - id: hyb_g1star_pm_freq
@@ -421,9 +421,9 @@ entries:
     rel: 0
   reason: half a unit of the last digit
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.15 N s/m) the loop on g1* crosses
-    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.012 1/s); the smallest margins
-    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.14 rad/s, there with 114 deg of phase
+    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.17 N s/m) the loop on g1* crosses
+    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.022 1/s); the smallest margins
+    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
     margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
     zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
 - id: hyb_g1_gm
@@ -437,8 +437,8 @@ entries:
   kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
-    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.92
+    < 1), its gain crossover is at 8.08 rad/s (paper 8.1) with 91.9 deg; the smallest gain margin is 3.07 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
     chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
     0.989), so these margins are those of a constant gain on g1.'
@@ -453,8 +453,8 @@ entries:
   kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
-    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.92
+    < 1), its gain crossover is at 8.08 rad/s (paper 8.1) with 91.9 deg; the smallest gain margin is 3.07 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
     chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
     0.989), so these margins are those of a constant gain on g1.'
@@ -469,8 +469,8 @@ entries:
   kind: prediction
   tolerance: *id001
   reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
-    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
+  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.92
+    < 1), its gain crossover is at 8.08 rad/s (paper 8.1) with 91.9 deg; the smallest gain margin is 3.07 dB at
     the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
     chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
     0.989), so these margins are those of a constant gain on g1.'
@@ -484,12 +484,9 @@ entries:
   source: Sec. V-C
   kind: prediction
   tolerance: *id001
-  reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.90
-    < 1), its gain crossover is at 8.04 rad/s (paper 8.1) with 92.6 deg; the smallest gain margin is 3.25 dB at
-    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
-    0.989), so these margins are those of a constant gain on g1.'
+  reason: 'half a unit of the last digit. Reproduced, but the hybrid controller is nearly a constant (J(C)/J(0) =
+    0.989), so this is the crossover of a constant gain on g1: it tests the plant model (Kp loop, calibrated hub
+    damping) more than the hybrid design'
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
@@ -503,7 +500,7 @@ entries:
     abs: 0
     rel: 0.5
   reason: 'experiment vs a model with chosen test-bed effects: within 50 % is agreement in magnitude only'
-  deviation: 'The model gives 7.8e-4 m, 3.4 times below the measurement: the test-bed effects are chosen (not measured)
+  deviation: 'The model gives 8.0e-4 m, 3.3 times below the measurement: the test-bed effects are chosen (not measured)
     and the simulated friction is fully known to the feedforward except a 0.01 N m residual; the measured error
     includes unmodelled stiction and dynamics (Sec. V-D).'
 - id: rms_edot_hybrid
@@ -620,7 +617,7 @@ entries:
   compare: ge
   tolerance: *id002
   reason: one-sided because the paper's claim is the ordering
-  deviation: 'With the exact mu-tip rate both loops are stable and the order is reversed: H2 / hybrid = 0.85.'
+  deviation: 'With the exact mu-tip rate both loops are stable and the order is reversed: H2 / hybrid = 0.84.'
 - id: hybrid_better_edot_ideal
   result: tracking
   key: rms_edot_ratio_h2_hybrid_ideal
@@ -633,7 +630,7 @@ entries:
   compare: ge
   tolerance: *id002
   reason: one-sided because the paper's claim is the ordering
-  deviation: 'With the exact mu-tip rate the order is reversed: H2 / hybrid = 0.61.'
+  deviation: 'With the exact mu-tip rate the order is reversed: H2 / hybrid = 0.60.'
 - id: phase_h2_dip
   result: margins
   key: h2_controller_min_phase_deg
@@ -662,7 +659,7 @@ entries:
     rel: 0
   reason: 'read off Fig. 4: 5 deg'
   deviation: On the model the gain constraint (gamma2 < 1/0.85 against an H2 controller of DC gain 163 N s/m)
-    leaves an almost constant hybrid controller (DC gain 1.15 N s/m, phase within 4.2 deg of zero over 10-30 rad/s).
+    leaves an almost constant hybrid controller (DC gain 1.17 N s/m, phase within 4.2 deg of zero over 10-30 rad/s).
 - id: hyb_gain_below_h2
   result: margins
   key: hybrid_gain_below_h2
@@ -716,8 +713,9 @@ entries:
   kind: prediction
   tolerance: *id006
   reason: 'as h2_peak_mode1; largest local maximum of |g2| in 10-36 rad/s'
-  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (23.57
-    rad/s).
+  deviation: 'The hybrid controller keeps A* of g2* but is nearly a constant (J(C)/J(0) = 0.989): the largest local
+    maximum of |g2| in 10-36 rad/s is a ripple at 34.43 rad/s, not a gain increase at the mode; g2* itself peaks at
+    23.67 rad/s, near the zeros of g1*.'
 - id: hyb_peak_mode2
   result: margins
   key: hybrid_controller_peak_mode2_freq
@@ -729,7 +727,7 @@ entries:
   kind: prediction
   tolerance: *id006
   reason: 'as h2_peak_mode1; largest local maximum of |g2| in 36-130 rad/s'
-  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (70.85
+  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (70.89
     rad/s).
 - id: input_mu
   result: model

@@ -51,16 +51,49 @@ def test_hybrid_solution_satisfies_constraints_without_grid(P, design):
     assert not D.certify(design["g2s"], h.omega_c, h.gamma1)["gamma_certified"]
 
 
-def test_convex_optimum_matches_the_papers_slsqp_route(P, design):
+def test_socp_optimum_matches_the_papers_slsqp_route(P, design):
     """SLSQP with finite differences (per-frequency constraints, whitened objective) reaches
-    the SOCP optimum from above; the SOCP is never worse. The paper's scalar (non-smooth)
+    the gridded SOCP's optimum on the same grid from above. The paper's scalar (non-smooth)
     constraints converge only sometimes: benchmarks/bench_forbes2012.py reports them."""
     h = P.hybrid
     g2s, L = design["g2s"], design["L"]
     kw = dict(delta_min=h.delta_min, gamma_margin=h.gamma_margin, points=h.grid_points, wmax=h.grid_max)
+    socp = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, **kw)
     s = D.hybrid_slsqp(g2s, L, h.omega_c, h.gamma1, constraints="vector", whiten=True, **kw)
-    assert design["des"].J <= s.J * (1 + 1e-7)
-    assert s.J == pytest.approx(design["des"].J, rel=1e-6)
+    assert socp.J <= s.J * (1 + 1e-7)
+    assert s.J == pytest.approx(socp.J, rel=1e-6)
+
+
+def test_gkyp_design_against_a_dense_sweep_and_the_gridded_socp(P, design):
+    """The design the DAG uses (one SDP, generalized KYP lemma) holds on a dense sweep and by
+    the grid-free certificate; the gridded SOCP without back-off violates the true constraint
+    between its grid points, so it is a relaxation (J below the exact optimum), and with its
+    2 % back-off it is feasible but worse."""
+    h = P.hybrid
+    g2s, L, des = design["g2s"], design["L"], design["des"]
+    assert h.design_method == "gkyp" and des.solver.startswith("GKYP")
+    lo, hi = np.linspace(0.0, h.omega_c, 200001), np.logspace(np.log10(h.omega_c), 6, 200001)
+    g2 = design["g2"]
+    assert h.gamma1 * np.abs(freqresp(g2, hi)).max() <= 1.0
+    assert freqresp(g2, lo).real.min() >= h.delta_min
+    kw = dict(delta_min=h.delta_min, points=h.grid_points, wmax=h.grid_max)
+    socp0 = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, gamma_margin=0.0, **kw)
+    socp = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, gamma_margin=h.gamma_margin, **kw)
+    g0 = D.controller_ss(g2s, socp0.C)
+    assert h.gamma1 * np.abs(freqresp(g0, hi)).max() > 1.0
+    assert not D.certify(g0, h.omega_c, h.gamma1)["gamma_certified"]
+    assert socp0.J <= des.J <= socp.J
+    assert des.J == pytest.approx(socp0.J, rel=1e-4)  # the grid relaxation converges to the exact optimum
+
+
+def test_gkyp_infeasible_and_dc_constraint_fail_visibly(P, design):
+    h = P.hybrid
+    g2s = design["g2s"]
+    with pytest.raises(ComputeError, match="GKYP SDP.*infeasible"):
+        D.hybrid_gkyp(g2s, design["L"], h.omega_c, h.gamma1, delta_min=10.0)
+    dc = abs(float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]))
+    with pytest.raises(ComputeError, match="GKYP SDP.*infeasible"):
+        D.hybrid_gkyp(g2s, design["L"], h.omega_c, h.gamma1, delta_min=h.delta_min, dc_min=dc)
 
 
 def test_infeasible_constraint_set_fails_visibly(P, design):

@@ -5,7 +5,8 @@ Technology 20(3) (2012) 652-662, doi:10.1109/TCST.2011.2122307.
 The Quanser single-link flexible manipulator with the mu-tip rate output (mu = 0.6), a
 proportional loop and a derivative filter: the hybrid parameters omega_c, gamma1 of
 Sec. V-B, the H2 controller and the hybrid passivity/finite-gain controller of Sec. IV-V
-(SOCP via cvxpy; the paper's SLSQP in benchmarks/bench_forbes2012.py), the margins of
+(one SDP by the generalized KYP lemma via cvxpy; the gridded SOCP and the paper's SLSQP in
+benchmarks/bench_forbes2012.py), the margins of
 Figs. 5-6 and the tracking runs of Figs. 7-8 / Table I.
 """
 from replicate.registry import Entry, Figure

@@ -3,19 +3,24 @@
 Sign convention everywhere: ``u = -g2(s) y`` (eq. (12)). The hybrid controller keeps
 ``A*``, ``B*`` of the H2 controller and optimizes the row ``C`` (Sec. IV) to minimize
 ``J(C) = (C - C*) L (C - C*)^T`` subject to ``delta_2 > 0`` below ``omega_c`` and
-``gamma_1 gamma_2 < 1`` above it. Two solvers:
+``gamma_1 gamma_2 < 1`` above it. Three solvers:
 
-* :func:`hybrid_convex` -- for fixed ``A*, B*`` the frequency response
+* :func:`hybrid_gkyp` -- the design the results use: for fixed ``A*``, ``B*`` both band
+  constraints are LMIs linear in ``C`` by the generalized KYP lemma
+  (:mod:`replicate.core.gkyp`), so the design is one SDP (cvxpy), exact and optimal.
+* :func:`hybrid_convex` -- the gridded version (benchmark only): the frequency response
   ``g2(jw) = C v(w)``, ``v(w) = (jw I - A*)^-1 B*``, is linear in ``C``: ``Re g2 >= delta`` is a
-  linear constraint and ``|g2| <= gamma`` a second-order cone per frequency, so the problem
-  is a convex SOCP (cvxpy); its solution is certified afterwards without a grid
-  (:mod:`replicate.core.hybrid`).
+  linear constraint and ``|g2| <= gamma`` a second-order cone per grid frequency, an SOCP
+  that needs a back-off to hold between grid points.
 * :func:`hybrid_slsqp` -- the paper's route: SQP (SciPy SLSQP) with finite-difference
   derivatives of the grid values ``delta_2(C)``, ``gamma_2(C)``.
+
+Every design is certified afterwards without a grid (:mod:`replicate.core.hybrid`).
 """
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,7 +29,7 @@ from replicate.core.result import ComputeError
 from replicate.forbes2012.model import StateSpace, filter_ss, plant, series
 
 __all__ = ["Plants", "plants", "h2_generalized_plant", "h2_controller", "butterworth", "augmented",
-           "objective_matrix", "objective_matrix_printed", "objective", "objective_integral", "HybridDesign", "hybrid_convex",
+           "objective_matrix", "objective_matrix_printed", "objective", "objective_integral", "HybridDesign", "hybrid_convex", "hybrid_gkyp",
            "hybrid_slsqp", "band_grids", "certify", "closed_loop_poles", "controller_ss"]
 
 
@@ -213,6 +218,58 @@ def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_ma
     C = np.asarray(c.value, dtype=float)
     iters = prob.solver_stats.num_iters if prob.solver_stats is not None else None
     return HybridDesign(C, objective(C, cs, L), solver, str(prob.status), iters, dt)
+
+
+def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin=0.0, solver="CLARABEL",
+                dc_min=None, eps=1e-9) -> HybridDesign:
+    """The hybrid design as one SDP by the generalized KYP lemma (:mod:`replicate.core.gkyp`).
+
+    Minimize ``J(C) = (C - C*) L (C - C*)^T`` subject to ``Re g2(jw) >= delta_min`` for
+    ``|w| <= omega_c`` (delta_2 > 0) and ``|g2(jw)| <= (1 - gamma_margin) / gamma1`` for
+    ``|w| >= omega_c`` (gamma1 gamma2 < 1), both as LMIs linear in ``C`` because ``A*, B*`` are
+    fixed: exact, no frequency grid. Optionally ``g2(0) >= dc_min`` (Sec. V-E).
+
+    Numerics: frequency scaled by ``omega_c`` and states by the Cholesky factor of the
+    controllability Gramian (:func:`replicate.core.gkyp.normalize`), the output by the gain bound;
+    ``eps`` makes both LMIs strict (``<= -eps I`` in those units). Raises ComputeError on any
+    solver status other than ``optimal`` (infeasible, inaccurate, error), with the status.
+    """
+    import cvxpy as cp
+
+    from replicate.core import gkyp
+
+    n = g2star.n
+    At, Bt, T = gkyp.normalize(g2star.A, g2star.B, omega_c)
+    cs_t = (np.atleast_2d(g2star.C) @ T).ravel()
+    gmax = (1.0 - gamma_margin) / gamma1
+    s = gmax  # output scale: the SDP sees the gain bound |g2~| <= 1
+    Ti = np.linalg.inv(T)
+    Lt = Ti @ L @ Ti.T * s**2  # J = (c~ - c~*) Lt (c~ - c~*)^T with c = s c~ T^-1
+    J0 = float(cs_t @ Lt @ cs_t) / s**2
+    ev, U = np.linalg.eigh(0.5 * (Lt + Lt.T) / J0)
+    R = (U * np.sqrt(np.clip(ev, 0.0, None))).T
+    c = cp.Variable(n)
+    cons_re, _ = gkyp.real_part_lmi(At, Bt, c, 0.0, delta_min / s, 1.0, eps=eps)
+    cons_g, _ = gkyp.gain_lmi(At, Bt, c, 0.0, (gmax / s) ** 2, 1.0, eps=eps)
+    cons = cons_re + cons_g
+    if dc_min is not None:
+        v0 = -np.linalg.solve(At, Bt).ravel()  # g2(0) = c~ (-A~^-1 B~) s
+        cons.append(v0 @ c >= float(np.ravel(dc_min)[0]) / s)
+    prob = cp.Problem(cp.Minimize(cp.sum_squares(R @ (c - cs_t / s))), cons)
+    t0 = time.perf_counter()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate": the status check below
+            prob.solve(solver=solver)
+    except cp.error.SolverError as exc:
+        raise ComputeError(f"hybrid GKYP SDP: solver {solver} failed: {str(exc).splitlines()[0]}") from None
+    dt = time.perf_counter() - t0
+    if prob.status != cp.OPTIMAL or c.value is None:
+        raise ComputeError(f"hybrid GKYP SDP: solver {solver} returned status '{prob.status}'")
+    C = s * np.asarray(c.value, dtype=float) @ Ti
+    iters = prob.solver_stats.num_iters if prob.solver_stats is not None else None
+    return HybridDesign(C, objective(C, np.ravel(g2star.C), L), f"GKYP SDP cvxpy/{solver}", str(prob.status), iters,
+                        dt)
 
 
 def hybrid_slsqp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,

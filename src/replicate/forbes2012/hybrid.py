@@ -1,5 +1,5 @@
 """The hybrid passivity/finite-gain controller g2 of Sec. IV-V of
-Forbes 2012 by the exact convex (SOCP) formulation, certified without a grid, and the
+Forbes 2012 by the exact convex formulation (one SDP, generalized KYP lemma), certified without a grid, and the
 paper's side claims (SPR at all frequencies; a DC-gain constraint is infeasible;
 omega_o = 30 rad/s performs worse). Its values are part of the ``margins`` result
 (one cvxpy process instead of two keeps the DAG inside its time budget)."""
@@ -14,15 +14,20 @@ from replicate.forbes2012 import design as D
 __all__ = ["claims", "design_hybrid"]
 
 
-def design_hybrid(P, pl=None, omega_o=None, dc_min=None):
-    """(g2* StateSpace, HybridDesign, L) for the parameters ``P`` (convex route)."""
+def design_hybrid(P, pl=None, omega_o=None, dc_min=None, method=None):
+    """(g2* StateSpace, HybridDesign, L, W) for the parameters ``P``: ``method`` (default
+    ``P.hybrid.design_method``) ``"gkyp"`` is the exact SDP, ``"socp"`` the gridded SOCP."""
     pl = D.plants(P) if pl is None else pl
     g2s = D.h2_controller(P, pl)
     h = P.hybrid
     W = D.butterworth(h.filter_order, h.omega_o if omega_o is None else omega_o)
     L = D.objective_matrix(g2s, W)
-    des = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=h.gamma_margin,
-                          points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_min)
+    if (h.design_method if method is None else method) == "gkyp":
+        des = D.hybrid_gkyp(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, solver=h.solver, dc_min=dc_min,
+                            eps=h.lmi_eps)
+    else:
+        des = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=h.gamma_margin,
+                              points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_min)
     return g2s, des, L, W
 
 
@@ -67,7 +72,12 @@ def claims(P, pl, g2s, des, L, W):
         k = int(np.argmin(np.abs(np.abs(p) - 66.0)))
         return float(-p[k].real / abs(p[k]))
 
+    from replicate.core import gkyp
+
+    lmi_delta = gkyp.band_real_part_min(g2.A, g2.B, g2.C, 0.0, h.omega_c, solver=h.solver)
+    lmi_gamma = gkyp.band_gain_max(g2.A, g2.B, g2.C, 0.0, h.omega_c, solver=h.solver)
     values = {
+        "design_method": h.design_method, "delta2_gkyp": lmi_delta.value, "gamma2_gkyp": lmi_gamma.value,
         "J": des.J, "J_zero_controller": J0, "J_relative": des.J / J0,
         "J_frequency_integral": J_int, "J_printed_lyapunov": J_printed,
         "C": des.C.tolist(), "delta2": cert["delta2"], "kappa2": cert["kappa2"], "gamma2": cert["gamma2"],
@@ -81,7 +91,10 @@ def claims(P, pl, g2s, des, L, W):
                              else bool(cost(des30.C) > cost(des.C))),
         "mode2_damping": mode2_damping(des.C), "mode2_damping_omega_o_30": mode2_damping(des30.C),
     }
-    units = {"J": "(N s/m)^2 rad/s (H2 norm squared)", "J_zero_controller": "same as J", "J_relative": "-",
+    units = {"design_method": "gkyp: one SDP, generalized KYP lemma (exact); socp: gridded SOCP with back-off",
+             "delta2_gkyp": f"N s/m (inf Re g2 on |w| <= omega_c by an analysis SDP, status {lmi_delta.status})",
+             "gamma2_gkyp": f"N s/m (sup |g2| on |w| >= omega_c by an analysis SDP, status {lmi_gamma.status})",
+             "J": "(N s/m)^2 rad/s (H2 norm squared)", "J_zero_controller": "same as J", "J_relative": "-",
              "J_frequency_integral": "same as J", "J_printed_lyapunov": "same as J (erratum E1)",
              "C": "N / state", "delta2": "N s/m", "kappa2": "N s/m", "gamma2": "N s/m", "gamma1_gamma2": "-",
              "delta2_certified": "bool", "gamma_certified": "bool", "hybrid_is_spr": "bool",

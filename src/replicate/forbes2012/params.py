@@ -92,6 +92,11 @@ class Calibrated:
                 raise ParameterError(f"calibrated: '{k}' must be non-negative, got {v}")
 
 
+DESIGN_METHODS = ("gkyp", "socp")
+"""``gkyp``: one SDP by the generalized KYP lemma (exact); ``socp``: the gridded SOCP with a
+back-off (kept for the benchmark's comparison)."""
+
+
 @dataclass(frozen=True)
 class Hybrid:
     """Hybrid design inputs (Sec. V-B, V-C) and solver choices."""
@@ -106,6 +111,8 @@ class Hybrid:
     grid_points: int
     grid_max: float
     solver: str = "CLARABEL"
+    design_method: str = "gkyp"
+    lmi_eps: float = 1e-9
 
     def __post_init__(self):
         if not (math.isfinite(self.omega_c) and self.omega_c > 0):
@@ -117,6 +124,10 @@ class Hybrid:
             raise ParameterError(f"hybrid: 'gamma_margin' must lie in [0, 1), got {self.gamma_margin}")
         if self.grid_max <= self.omega_c:
             raise ParameterError(f"hybrid: 'grid_max' must exceed omega_c, got {self.grid_max}")
+        if self.design_method not in DESIGN_METHODS:
+            raise ParameterError(f"hybrid: 'design_method' must be one of {DESIGN_METHODS}, got {self.design_method!r}")
+        if not (math.isfinite(self.lmi_eps) and self.lmi_eps >= 0):
+            raise ParameterError(f"hybrid: 'lmi_eps' must be a non-negative number, got {self.lmi_eps}")
 
 
 @dataclass(frozen=True)
@@ -180,13 +191,13 @@ SECTIONS = {
     "loop": ("mu", "Kp", "omega_f", "zeta_f", "n_modes", "input_lever"),
     "calibrated": ("EI_factor", "payload_rotary_inertia", "modal_damping", "hub_damping"),
     "hybrid": ("omega_c", "gamma1", "delta_min", "gamma_margin", "omega_o", "filter_order", "omega_o_alternative",
-               "grid_points", "grid_max", "solver"),
+               "grid_points", "grid_max", "solver", "design_method", "lmi_eps"),
     "h2": ("D12", "D21", "sigma_d", "q_p", "q_v"),
     "trajectory": ("theta_a", "theta_b", "t_f", "dwell"),
     "testbed": ("sample_time", "encoder_counts", "strain_noise", "coulomb_friction", "seed"),
 }
 INTS = {"n_elements", "n_modes", "filter_order", "grid_points", "encoder_counts", "seed"}
-STRS = {"solver"}
+STRS = {"solver", "design_method"}
 
 
 def load(data_dir) -> Params:

@@ -12,7 +12,7 @@ def plot(results, png, pdf):
     S = load_systems(results / "margins" / "systems.json")
     w = np.logspace(-1, 3.5, 1500)
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
-    for name, lab in (("h2_controller", "g2* (H2)"), ("hybrid_controller", "g2 (hybrid, SOCP)")):
+    for name, lab in (("h2_controller", "g2* (H2)"), ("hybrid_controller", "g2 (hybrid, GKYP SDP)")):
         g = response(S[name], w)
         a1.semilogx(w, 20 * np.log10(np.abs(g)), label=lab)
         a2.semilogx(w, np.degrees(np.angle(g)), label=lab)
