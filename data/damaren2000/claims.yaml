@@ -97,8 +97,10 @@ claims:
       "friction b1 = b3 = 2e-3 N m s/rad (chosen)": [fig5_friction_oscillation]
       "friction 5x": [fig5_friction_oscillation_5x]
     note: >-
-      Removing the friction removes most of the oscillation at either friction level; a
-      smaller oscillation remains without it (fig5: friction_sensitivity.off).
+      Removing the friction removes most of the oscillation at either friction level, but
+      the friction is not printed: at the chosen value 40 % of the oscillation remains
+      without it (fig5: friction_sensitivity.chosen.oscillation_share_without_friction), so
+      a much smaller friction would not carry the attribution.
     verdict: reproduced
   - id: adaptation_time_constant
     claim: "was implemented with Gamma = 12.4 g m^2 s^2, which yields an average time constant for the adaptation of 0.63 s."

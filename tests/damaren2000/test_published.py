@@ -186,3 +186,9 @@ def test_tracking_texts_are_the_run(values):
         assert f"({f5[key]:.2f} s)" in dev, key
     gamma_063 = values["model"]["Gamma"] * f5["adaptation_time_constant_quasistatic"] / 0.63 * 1e3
     assert f"Gamma ~ {gamma_063:.1f} g m^2 s^2" in dev
+
+
+def test_claim_notes_numbers_are_the_run(values):
+    share = values["fig5"]["friction_sensitivity"]["chosen"]["oscillation_share_without_friction"]
+    note = _text(DATA / "claims.yaml", "claims", "a_hat_oscillation_friction", "note")
+    assert f"{share * 100:.0f} % of the oscillation remains" in note

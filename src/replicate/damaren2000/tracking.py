@@ -8,7 +8,8 @@ approximations are the ones the experiment had: sampling, quantization, differen
 
 Control laws (``law``):
 
-- ``pd``: f = -Kd s_mu, s_mu = rho~'_mu + Lambda rho~_mu, rho~_mu = rho_mu - rho_d (Sec. 5)
+- ``pd``: f = -Kd s_mu, s_mu = rho~'_mu + Lambda rho~_mu, rho~_mu = rho_mu - rho_d (Sec. 5,
+  which prints rho_mu' for rho~'_mu: ``s_rate='output'``, errata.yaml sec5_s_mu_rate)
 - ``ff``: f = M_t rho_d'' - Kd s_mu (eq. 30 with Y_mu^T H_sp -> Kd, as in Sec. 5)
 - ``adaptive``: f = W(v_r') a_hat - Kd s_mu, a_hat' = -Gamma W s_mu, W = v_r' (eq. 41 with
   the sign of eqs. 37 and 39; eq. 41 prints +Gamma, see errata.yaml), v_r = rho_d' -
