@@ -52,7 +52,7 @@ def test_untestable_claim_says_why():
 
 
 def test_evaluate_makes_report_entries():
-    rows = [{"paper": "damaren2000", "id": i, "status": "reproduced"} for i in ("a", "b")]
+    rows = [{"paper": "damaren2000", "id": i, "status": "reproduced", "kind": "prediction"} for i in ("a", "b")]
     [doc] = evaluate("damaren2000", [_claim(verdict="reproduced", note="  two\n lines ")], rows)
     assert doc == {"paper": "damaren2000", "id": "c1", "claim": "the paper says so", "source": "Sec. 5",
                    "verdict": "reproduced", "why": "every evidence row reproduced", "recorded": "reproduced",
@@ -111,3 +111,11 @@ def test_every_paper_claims_file_is_valid_and_central_claims_first():
         claims = load_claims(root / paper / "claims.yaml", ids)
         assert len(claims) >= 4, f"{paper}: {len(claims)} claims"
         assert all(c.get("verdict") in VERDICTS for c in claims), f"{paper}: every claim records its verdict"
+
+
+def test_claim_with_only_unpredicted_evidence_is_untestable():
+    st = {"a": "reproduced", "b": "reproduced"}
+    v, why = verdict(_claim(), st, {"a": "calibrated", "b": "by construction"})
+    assert v == "untestable" and "nothing predicts it" in why and "calibrated" in why
+    assert verdict(_claim(), st, {"a": "calibrated", "b": "prediction"})[0] == "reproduced"
+    assert verdict(_claim(), st, {"a": "design input", "b": "experimental"})[0] == "reproduced"

@@ -25,8 +25,10 @@ change of verdict is noticed:
   removes it;
 - ``depends``: with ``choices``, the rows of some choices are all reproduced and those of
   others are not (rows in ``evidence`` under no choice are common to every choice);
-- ``untestable``: no evidence (``untestable`` says why), or an evidence row is missing
-  (its result is not built).
+- ``untestable``: no evidence (``untestable`` says why), an evidence row is missing (its
+  result is not built), or no evidence row is a ``prediction`` or ``experimental`` one
+  (a claim tested only by calibrated numbers, echoed inputs or checks that hold by
+  construction is not tested).
 """
 from __future__ import annotations
 
@@ -107,7 +109,7 @@ def _all_reproduced(ids, status) -> bool:
     return all(status[x] == "reproduced" for x in ids)
 
 
-def verdict(claim: dict, status: dict) -> tuple[str, str]:
+def verdict(claim: dict, status: dict, kinds: dict | None = None) -> tuple[str, str]:
     """The verdict on one claim from its evidence rows' statuses; returns (verdict, why).
 
     Parameters
@@ -116,13 +118,22 @@ def verdict(claim: dict, status: dict) -> tuple[str, str]:
         One entry of :func:`load_claims`.
     status : dict
         ``{row id: status}`` of the paper's report rows.
+    kinds : dict, optional
+        ``{row id: kind}``. A claim whose evidence holds no ``prediction`` or
+        ``experimental`` row (only numbers fitted to, echoed, or guaranteed by the method)
+        is ``untestable``: nothing predicts it.
     """
+    from replicate.check import PREDICTIVE
+
     evidence = claim.get("evidence", [])
     if not evidence:
         return "untestable", " ".join(str(claim.get("untestable", "")).split())
     missing = [x for x in evidence if status.get(x, "missing") == "missing"]
     if missing:
         return "untestable", f"evidence not built yet: {', '.join(missing)}"
+    if kinds is not None and not any(kinds.get(x) in PREDICTIVE for x in evidence):
+        return "untestable", ("no evidence row is a prediction (only "
+                              + ", ".join(sorted({str(kinds.get(x)) for x in evidence})) + "): nothing predicts it")
     choices = claim.get("choices", {})
     if not choices:
         bad = [x for x in evidence if status[x] != "reproduced"]
@@ -144,9 +155,10 @@ def verdict(claim: dict, status: dict) -> tuple[str, str]:
 def evaluate(paper: str, claims: list[dict], rows: list[dict]) -> list[dict]:
     """Report entries (``report.json`` ``claims``) for one paper's claims against its rows."""
     status = {r["id"]: r["status"] for r in rows if r["paper"] == paper}
+    kinds = {r["id"]: r["kind"] for r in rows if r["paper"] == paper}
     out = []
     for c in claims:
-        v, why = verdict(c, status)
+        v, why = verdict(c, status, kinds)
         note = " ".join(str(c.get("note", "")).split())
         out.append({"paper": paper, "id": c["id"], "claim": " ".join(str(c["claim"]).split()),
                     "source": str(c["source"]), "verdict": v, "why": why,

@@ -60,7 +60,7 @@ def statuses(values):
 
 @pytest.mark.parametrize("claim", CLAIMS, ids=[c["id"] for c in CLAIMS])
 def test_claim_verdict(statuses, claim):
-    got, why = verdict(claim, statuses)
+    got, why = verdict(claim, statuses, {e["id"]: e["kind"] for e in ENTRIES})
     assert got == claim["verdict"], (claim["id"], why)
 
 

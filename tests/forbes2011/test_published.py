@@ -78,7 +78,7 @@ def test_claim_verdict(request, c):
     two = any(_twolink(BY_ID[x]) for x in c.get("evidence", []))
     vals = request.getfixturevalue("values2" if two else "values")
     status = {x: _status(BY_ID[x], vals) for x in c.get("evidence", [])}
-    got, why = verdict(c, status)
+    got, why = verdict(c, status, {x: BY_ID[x]["kind"] for x in c.get("evidence", [])})
     assert got == c["verdict"], (c["id"], got, why)
 
 

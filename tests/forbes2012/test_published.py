@@ -50,7 +50,7 @@ def status(values):
 
 @pytest.mark.parametrize("claim", CLAIMS, ids=[c["id"] for c in CLAIMS])
 def test_claim_verdict_is_the_recorded_one(status, claim):
-    v, why = verdict(claim, status)
+    v, why = verdict(claim, status, {e["id"]: e["kind"] for e in ENTRIES})
     assert v == claim["verdict"], f"{claim['id']}: computed {v!r} ({why}), recorded {claim['verdict']!r}"
 
 
@@ -148,6 +148,7 @@ def computed(values, P):
         "ratio_e_ideal": tr["rms_e_ratio_h2_hybrid_ideal"], "ratio_edot_ideal": tr["rms_edot_ratio_h2_hybrid_ideal"],
         "J_printed": mg["hybrid_J_printed_lyapunov"], "J_int": mg["hybrid_J_frequency_integral"],
         "hg1_wgc_e5": mg["hybrid_g1_pm_freq"],
+        "sweep_n": mg["weight_sweep_designs"], "sweep_gm_max": mg["hybrid_g1star_gm_db_max_over_weights"],
     }
     c.update(_e5(P))
     return c
@@ -197,6 +198,11 @@ QUOTES = [
     ("published", "hyb_peak_mode2", [("70.89", "hyb_peak2", "{:.2f}")]),
     ("published", "hybrid_better_e_ideal", [("0.84", "ratio_e_ideal", "{:.2f}")]),
     ("published", "hybrid_better_edot_ideal", [("0.60", "ratio_edot_ideal", "{:.2f}")]),
+    ("published", "hyb_g1star_gm_any_weight", [("9 weight sets", "sweep_n", "{:d} weight sets"),
+                                               ("9.22 dB", "sweep_gm_max", "{:.2f} dB")]),
+    ("published", "hyb_g1_gm_mode2_any_weight", [("9 weight sets", "sweep_n", "{:d} weight sets")]),
+    ("claims", "hybrid_gm_infinite_g1star", [("9 weight sets", "sweep_n", "{:d} weight sets"),
+                                             ("9.22 dB", "sweep_gm_max", "{:.2f} dB")]),
     ("claims", "hybrid_stabilizes_g1", [("0.92", "g1g2", "{:.2f}"), ("8.25", "omega_c", "{:.2f}")]),
     ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}")]),
     ("claims", "hybrid_margins_g1star", [("1.17", "dc_hybrid", "{:.2f}"), ("0.989", "J_rel", "{:.3f}"),
@@ -210,6 +216,7 @@ QUOTES = [
     ("claims", "omega_o_30_worse", [("340.1", "cost100", "{:.1f}"), ("339.6", "cost30", "{:.1f}")]),
     ("claims", "mu_estimate", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
                                ("0.357", "lim1", "{:.3f}")]),
+    ("errata", "E9", [("19.06 rad/s", "loop1", "{:.2f} rad/s")]),
     ("errata", "E1", [("3.6e-12", "J_printed", "{:.1e}"), ("9.42e+05", "J_int", "{:.2e}")]),
     ("errata", "E3", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
                       ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3")]),
@@ -248,6 +255,10 @@ def test_quoted_numbers_are_the_runs(computed, where, id_, quotes):
 def test_quoted_stability_statements_are_the_runs(values):
     """Texts that state a sign or a threshold rather than a number."""
     mg, tr = values["margins"], values["tracking"]
+    ok = [r for r in mg["weight_sweep"] if r[3] is not None]
+    assert len(ok) == len(mg["weight_sweep"])  # every design of the sweep solved
+    assert all(r[6] < 36.0 and r[6] <= mg["all_crossings"]["hybrid_g1"]["phase_crossovers"][-1] for r in ok)
+    assert "sits below 36 rad/s" in _text("published", "hyb_g1_gm_mode2_any_weight")
     sens = {row[0]: row[1] for row in mg["max_pole_real_vs_modal_damping"]}  # zeta -> hybrid-g1* pole
     assert sens[0.005] > 0 and sens[0.01] > 0 and sens[0.02] < 0 and sens[0.05] < 0
     assert "unstable for zeta <= 0.01, stable for zeta >= 0.02" in _text("published", "hyb_g1star_pm")
