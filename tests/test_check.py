@@ -100,3 +100,14 @@ def test_exponent_without_decimal_point_named(tmp_path):
     p = _write(tmp_path, text)
     with pytest.raises(PublishedError, match="decimal point"):
         load_published(p)
+
+
+def test_index_steps_into_mappings_and_lists(tmp_path):
+    from replicate.check import _pick
+
+    values = {"k": {"zero_delay0": [0.1, 0.2], "converged_delay1": [0.3, 0.4]}}
+    assert _pick(values, {"id": "x", "key": "k", "index": ["converged_delay1", 1]}, "s.json") == 0.4
+    assert _pick(values, {"id": "x", "key": "k", "index": "zero_delay0"}, "s.json") == [0.1, 0.2]
+    for bad in (["nope", 0], ["zero_delay0", 5], [0]):
+        with pytest.raises(PublishedError, match=r"s.json: values\['k'\] has no index"):
+            _pick(values, {"id": "x", "key": "k", "index": bad}, "s.json")

@@ -7,7 +7,8 @@
       - id: table2_mu_star_1          # unique within the paper
         result: table2                # results/<paper>/<result>/summary.json
         key: mu_star                  # key under "values"
-        index: 0                      # optional: element of a list value
+        index: 0                      # optional: element of a list value (a string: key of a mapping;
+                                      # a list: one step per level, e.g. ["converged_delay1", 0])
         quantity: "mu* (row 1)"
         value: 0.973                  # as printed, SI unless the unit says otherwise
         printed: "0.973"              # the digits exactly as printed
@@ -120,8 +121,11 @@ def _pick(values: dict, e: dict, summary_path) -> Any:
     idx = e.get("index")
     if idx is None:
         return v
-    for j in ([idx] if isinstance(idx, int) else idx):
-        if not isinstance(v, list) or not -len(v) <= j < len(v):
+    for j in ([idx] if isinstance(idx, (int, str)) else idx):
+        if isinstance(j, str) and isinstance(v, dict) and j in v:
+            v = v[j]
+            continue
+        if isinstance(j, bool) or not isinstance(j, int) or not isinstance(v, list) or not -len(v) <= j < len(v):
             raise PublishedError(f"{summary_path}: values['{key}'] has no index {idx} (published entry '{e['id']}')")
         v = v[j]
     return v
