@@ -327,9 +327,7 @@ def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:
     if h["by construction"]:
         s += f", {h['by construction']} by construction"
     if verdicts and sum(verdicts.values()):
-        n = sum(verdicts.values())
-        s += (f". Claims: {verdicts['reproduced']} of {n} reproduced"
-              + "".join(f", {verdicts[v]} {v}" for v in VERDICTS[1:] if verdicts[v]))
+        s += f". Claims: {_verdict_tally(verdicts)}"
     return s + "."
 
 
@@ -492,7 +490,7 @@ LEGEND = ("Only rows of kind prediction or experimental count as reproductions. 
           "A claim is reproduced when every evidence row is; not reproduced when a deviation no documented choice "
           "removes is among them; depends when it holds under some documented choices and not others.")
 HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "calibrated",
-                   "design input", "by construction", "claims reproduced", "not reproduced", "depends", "untestable"]
+                   "design input", "by construction", "claims"]
 CLAIM_HEADER = ["#", "claim", "source", "verdict", "evidence"]
 
 
@@ -500,8 +498,17 @@ def _headline_body(doc) -> list[list[str]]:
     out = []
     for p, d in doc["papers"].items():
         h = d["headline"]
-        out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:9]] + [str(d["verdicts"][v]) for v in VERDICTS])
+        out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:9]] + [_verdict_tally(d["verdicts"])])
     return out
+
+
+def _verdict_tally(verdicts: dict) -> str:
+    """``{"reproduced": 10, "not reproduced": 3, ...}`` -> "10 of 14 reproduced, 3 not reproduced"."""
+    n = sum(verdicts.values())
+    if not n:
+        return "none"
+    return f"{verdicts['reproduced']} of {n} reproduced" + "".join(f", {verdicts[v]} {v}" for v in VERDICTS[1:]
+                                                                 if verdicts[v])
 
 
 def _claim_evidence(c: dict) -> str:
@@ -697,7 +704,7 @@ def render_html(doc: dict, root) -> str:
          + '<a href="#provenance">provenance</a></nav>',
          '<ul class="headline">' + "".join(f"<li>{_e(line)}</li>" for line in headline_lines(doc)) + "</ul>",
          f"<p>{_e(LEGEND)}</p>",
-         _html_table(HEADLINE_HEADER, _headline_body(doc), num_cols=tuple(range(1, len(HEADLINE_HEADER))))]
+         _html_table(HEADLINE_HEADER, _headline_body(doc), num_cols=tuple(range(1, len(HEADLINE_HEADER) - 1)))]
     for paper, d in doc["papers"].items():
         h = d["headline"]
         P += [f'<h2 id="{_e(paper)}">{_e(paper)}</h2>', f'<p class="cite">{_e(d["citation"])}</p>',
