@@ -454,8 +454,8 @@ def _bad_fit(root):
 
 
 def _bad_erratum_test(root):
-    _tree(root, errata=[dict(ERRATA[0], test="tests/test_report.py::test_no_such_test")])
-    return "errata.yaml", "test_no_such_test"
+    _tree(root, errata=[dict(ERRATA[0], test="test_report.py::test_erratum")])
+    return "errata.yaml", "is not 'tests/<file>.py::test_<name>'"
 
 
 @pytest.mark.parametrize("make", [_bad_claim_row, _bad_claim_verdict, _bad_kind, _bad_fit, _bad_erratum_test])
@@ -475,3 +475,7 @@ def test_erratum_test_reference_is_checked(tmp_path):
     _tree(tmp_path, errata=[dict(ok, test="test_report.py")])
     with pytest.raises(report.ReportError, match="is not 'tests/<file>.py::test_<name>'"):
         report.load_errata(tmp_path / "data" / PAPER / "errata.yaml")
+    assert report.erratum_test_problem(ok["test"], ROOT) is None
+    assert report.erratum_test_problem("tests/test_report.py::test_no_such_test", ROOT) == \
+        "tests/test_report.py has no test function test_no_such_test"
+    assert report.erratum_test_problem("tests/nope.py::test_x", ROOT) == "test file tests/nope.py does not exist"

@@ -87,16 +87,23 @@ _TEST_REF = re.compile(r"^(tests/[\w/.-]+\.py)::(test_\w+)$")
 
 
 def _check_erratum_test(ref, path: Path, eid: str) -> None:
-    """An erratum's ``test: tests/<...>.py::test_name``: the test that shows the printed form
-    failing must exist in the project's ``tests/``."""
-    m = _TEST_REF.match(str(ref)) if isinstance(ref, str) else None
-    if not m:
+    """An erratum's ``test: tests/<...>.py::test_name`` (the test that shows the printed form
+    failing) has that form; that the test exists is checked by ``tests/test_errata_refs.py``
+    (a tree without ``tests/`` still builds)."""
+    if not (isinstance(ref, str) and _TEST_REF.match(ref)):
         raise ReportError(f"{path}: erratum '{eid}': test {ref!r} is not 'tests/<file>.py::test_<name>'")
-    test_file = Path(__file__).resolve().parents[2] / m.group(1)  # tests/ beside src/
+
+
+def erratum_test_problem(ref: str, root) -> str | None:
+    """Why ``tests/<file>.py::test_<name>`` does not name a test function under ``root``
+    (``None`` when it does)."""
+    m = _TEST_REF.match(ref)
+    test_file = Path(root) / m.group(1)
     if not test_file.is_file():
-        raise ReportError(f"{path}: erratum '{eid}': test file {m.group(1)} does not exist")
+        return f"test file {m.group(1)} does not exist"
     if not re.search(rf"^def {m.group(2)}\(", test_file.read_text(), flags=re.M):
-        raise ReportError(f"{path}: erratum '{eid}': {m.group(1)} has no test function {m.group(2)}")
+        return f"{m.group(1)} has no test function {m.group(2)}"
+    return None
 
 
 _SENS = re.compile(r"^\s*([a-z0-9_]+)\s*(?::\s*([A-Za-z0-9_]+))?")
