@@ -28,6 +28,17 @@ claims:
       the deviation that survives any weighting: because of it the hybrid loop on g1* has a finite gain margin
       and g1's smallest gain margin sits at mode 1."
     verdict: not reproduced
+  - id: hybrid_gm_infinite_g1star
+    claim: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust;
+      the gain margin is infinite"
+    source: "Sec. V-C, Fig. 5 (premise: g1*(s) positive real, Sec. V-B)"
+    evidence: [g1star_pr, g1star_pr_printed, hyb_g1star_gm_any_weight, hyb_g1_gm_mode2_any_weight]
+    note: "The deviation that survives any weighting. The premise fails on the plant itself (g1* is not positive
+      real at mu = 0.6 under either link model), and g1* depends on no controller weight; over the 9 weight sets
+      of the sweep (the chosen H2 weights and each corner of x 0.1 .. x 10) every hybrid design has a finite gain
+      margin on g1* (largest 9.22 dB) and puts the smallest gain margin on g1 at or below mode 1, never at the
+      printed 66.0 rad/s."
+    verdict: not reproduced
   - id: hybrid_margins_g1star
     claim: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust;
       the gain margin is infinite, while the phase margin is 86.9 deg (at 8.16 rad/s)"
@@ -89,7 +100,8 @@ claims:
       with the constraint gamma1 gamma2 < 1, and as such the optimization procedure could not converge"
     source: "Sec. V-E"
     evidence: [hyb_dc_infeasible]
-    note: "Reproduced with a convex program (infeasibility is a solver certificate, not a failure to converge);
+    note: "Reproduced with a certificate, not a failure to converge: the exact SDP ends with status infeasible
+      (were it not to certify, the gridded SOCP without back-off, a relaxation of it, would have to be infeasible);
       with an H2 DC gain of 163 N s/m against a gain bound of 1/0.85 beyond omega_c it follows from the
       degenerate H2 design as much as from the paper's argument."
     verdict: reproduced

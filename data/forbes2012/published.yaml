@@ -426,6 +426,40 @@ entries:
     are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
     margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
     zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
+- id: hyb_g1star_gm_any_weight
+  result: margins
+  key: hybrid_g1star_gm_infinite_any_weight
+  quantity: 'some H2 weighting gives the hybrid loop on g1* an infinite gain margin (weight sweep: the chosen
+    sigma_d, q_p, q_v and each corner of x 0.1 .. x 10 around them, each redesigned)'
+  value: true
+  printed: the gain margin is infinite
+  unit: ''
+  source: Sec. V-C, Fig. 5
+  kind: prediction
+  compare: bool
+  tolerance: *id002
+  reason: 'yes/no: dense-grid phase crossovers of g1* g2 for every design of the sweep (margins weight_sweep). A
+    sweep is evidence, not a proof, that no weight changes the outcome; the cause below is weight-free'
+  deviation: 'Every one of the 9 weight sets gives a finite gain margin on g1* (the largest 9.22 dB): the cause is
+    the plant, which no weight enters. g1* is not positive real at mu = 0.6 (rows g1star_pr, g1star_pr_printed;
+    errata E4), so near its first mode the loop g1* g2 reaches the negative real axis whatever C the design picks.'
+- id: hyb_g1_gm_mode2_any_weight
+  result: margins
+  key: hybrid_g1_min_gm_at_mode2_any_weight
+  quantity: 'some H2 weighting puts the smallest gain margin of the hybrid loop on g1 at the second mode (36-130
+    rad/s), as printed (14.3 dB at 66.0 rad/s); same sweep'
+  value: true
+  printed: The gain margin is 14.3 dB (66.0 rad/s)
+  unit: ''
+  source: Sec. V-C, Fig. 6
+  kind: prediction
+  compare: bool
+  tolerance: *id002
+  reason: 'yes/no: frequency of the smallest |GM| of g1 g2 (dense grid) for every design of the sweep, against
+    the mode-2 band of the controller-shape rows'
+  deviation: 'For every one of the 9 weight sets the smallest gain margin of the hybrid loop on g1 sits below 36
+    rad/s, at or below the first mode, which is not passive on the model at mu = 0.6 (errata E4); the printed
+    mode-2 gain margin is never the binding one.'
 - id: hyb_g1_gm
   result: margins
   key: hybrid_g1_gm_db

@@ -87,13 +87,19 @@ def test_gkyp_design_against_a_dense_sweep_and_the_gridded_socp(P, design):
 
 
 def test_gkyp_infeasible_and_dc_constraint_fail_visibly(P, design):
+    """An infeasible SDP never gives a number: a ComputeError carrying the solver's status and
+    every retry (Clarabel often ends these SDPs with a numerical failure rather than a
+    certificate; hybrid.claims then certifies infeasibility by the gridded relaxation)."""
     h = P.hybrid
     g2s = design["g2s"]
-    with pytest.raises(ComputeError, match="GKYP SDP.*infeasible"):
+    with pytest.raises(ComputeError, match=r"GKYP SDP: solver CLARABEL returned status '(infeasible|None)"):
         D.hybrid_gkyp(g2s, design["L"], h.omega_c, h.gamma1, delta_min=10.0)
     dc = abs(float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]))
     with pytest.raises(ComputeError, match="GKYP SDP.*infeasible"):
         D.hybrid_gkyp(g2s, design["L"], h.omega_c, h.gamma1, delta_min=h.delta_min, dc_min=dc)
+    with pytest.raises(ComputeError, match="SOCP.*status 'infeasible'"):
+        D.hybrid_convex(g2s, design["L"], h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=0.0,
+                        points=h.grid_points, wmax=h.grid_max, dc_min=dc)
 
 
 def test_infeasible_constraint_set_fails_visibly(P, design):

@@ -1,4 +1,6 @@
 """Each erratum of data/forbes2012/errata.yaml: the printed version fails, the right one holds."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -9,7 +11,7 @@ from replicate.params import load_yaml
 
 def test_errata_file_lists_e1_to_e6(data_dir):
     ids = [e["id"] for e in load_yaml(data_dir / "errata.yaml")]
-    assert ids == ["E1", "E2", "E3", "E4", "E5", "E6"]
+    assert ids == ["E1", "E2", "E3", "E4", "E5", "E6", "E7", "E8", "E9"]
 
 
 def test_e1_printed_lyapunov_equation_does_not_give_the_objective(design):
@@ -58,3 +60,55 @@ def test_e5_gamma1_needs_the_torque_input(P):
     _, g_used, _ = omega_c_gamma1(D.plants(P).g1, w)
     assert g_printed < 0.2 * 0.85
     assert g_used == pytest.approx(0.85, rel=0.15)
+
+
+PAPER = Path(__file__).resolve().parents[3] / "shared" / "papers" / "forbes2012_hybrid_passivity.txt"
+
+
+def test_e6_the_constraint_is_the_one_stated_before():
+    """The garbled chain and the constraint stated two sentences earlier, in the text we hold
+    (skipped where the paper text is not beside the checkout)."""
+    if not PAPER.is_file():
+        pytest.skip(f"paper text not found: {PAPER}")
+    t = PAPER.read_text()
+    assert r"|g_2(j0)| \geq |g_2(j0)| \geq |g_2(j0)|" in t  # printed (as extracted)
+    assert r"$|g_2(j0)| \ge |g_2^{\star}(j0)|$" in t  # the constraint as stated
+    # the same paragraph renders g_2 as q_2 (OCR): the garbling may be the extraction's
+    par = t[t.index("It is unfortunate that the optimal hybrid controller"):]
+    par = par[:par.index("Picking different")]
+    assert par.count("q_2") == 6
+
+
+def test_e7_printed_output_is_not_the_rate_of_rho_mu(P):
+    """rho_mu' of the model is d/dt of eq. (4)'s rho_mu; the printed J_theta theta + mu J_e q_e' is not."""
+    d = model.plant(P.beam(), P.loop.mu, P.loop.Kp, P.calibrated.modal_damping, P.loop.n_modes,
+                    P.calibrated.hub_damping, P.loop.input_lever)
+    A, out = d["gp"].A, d["out"]
+    Jt = P.link.length
+    x = np.random.default_rng(0).normal(size=A.shape[0])
+    rate = out["rho_mu"] @ (A @ x)  # d rho_mu / dt along the unforced dynamics
+    assert out["rho_mu_dot"] @ x == pytest.approx(rate, rel=1e-12)
+    printed = Jt * (out["theta"] @ x) + P.loop.mu * ((out["rho_dot"] - Jt * out["theta_dot"]) @ x)
+    assert abs(printed - rate) > 0.1 * abs(rate)
+
+
+def test_e8_epsilon_bar_is_delta_bar_over_kappa_squared(P, design):
+    """Re g >= delta on the passive band implies Re g >= delta-bar + (delta-bar / kappa^2) |g|^2
+    with delta-bar = delta / 2 and kappa = sup |g| there (the step of Sec. III-B, with kappa)."""
+    from replicate.forbes2012.model import freqresp
+
+    w = np.linspace(0.0, P.hybrid.omega_c, 20001)
+    g = freqresp(design["g2"], w)
+    delta, kappa = g.real.min(), np.abs(g).max()
+    dbar = delta / 2
+    assert delta > 0
+    assert np.all(g.real >= dbar + dbar / kappa**2 * np.abs(g) ** 2 - 1e-12)
+
+
+def test_e9_kp_loop_lowers_the_first_mode(P):
+    """19.5 is fitted as the free mode; with the Kp loop closed the model's resonance falls
+    below it, so 'free 19.5, loop-closed 19.6' is not what the model gives."""
+    free = model.natural_frequencies(P.beam(), 1)[0]
+    loop = np.sort(np.abs(D.plants(P).g1star.poles()))[2]  # rigid pair first, then mode 1
+    assert free == pytest.approx(19.5, abs=1e-4)
+    assert loop < free and abs(loop - 19.6) > 0.05

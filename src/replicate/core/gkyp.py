@@ -131,20 +131,31 @@ def _solve(prob, solver, what, allow_inaccurate=False):
     return str(prob.status)
 
 
-def normalize(A, B, omega):
+def normalize(A, B, omega, C=None):
     """Frequency scaling ``s = omega s~`` and a state similarity ``x = T z`` for the SDP's numerics.
 
     Returns ``(A~, B~, T)`` with ``A~ = T^-1 A T / omega``, ``B~ = T^-1 B / omega``: then
     ``g(j w) = C T (j (w/omega) I - A~)^-1 B~``, so a band edge ``w_c`` becomes ``w_c / omega`` and
-    the row ``C`` becomes ``C T``. ``T`` is the Cholesky factor of the controllability Gramian of
-    ``(A~, B~)`` before the similarity (so that Gramian becomes the identity).
+    the row ``C`` becomes ``C T``. With ``C`` (a reference row, e.g. the H2 controller's) ``T``
+    is the balancing transformation of ``(A/omega, B/omega, C)`` (both Gramians equal and
+    diagonal); without it, the Cholesky factor of the controllability Gramian (which it makes
+    the identity). Balancing matters when A has widely spread poles (1e3 : 1 here).
     """
-    from scipy.linalg import cholesky, solve_continuous_lyapunov
+    from scipy.linalg import cholesky, solve_continuous_lyapunov, svd
 
     As, Bs = A / omega, B / omega
     W = solve_continuous_lyapunov(As, -Bs @ Bs.T)
-    T = cholesky(0.5 * (W + W.T), lower=True)  # W = T T^T; x = T z
-    Ti = np.linalg.inv(T)
+    Lc = cholesky(0.5 * (W + W.T), lower=True)  # W = Lc Lc^T
+    if C is None:
+        T = Lc
+        Ti = np.linalg.inv(T)
+    else:
+        C = np.reshape(np.asarray(C, dtype=float), (1, A.shape[0]))
+        Wo = solve_continuous_lyapunov(As.T, -C.T @ C)
+        Lo = cholesky(0.5 * (Wo + Wo.T), lower=True)
+        U, sv, Vt = svd(Lo.T @ Lc)
+        T = Lc @ Vt.T @ np.diag(sv**-0.5)
+        Ti = np.diag(sv**-0.5) @ U.T @ Lo.T
     return Ti @ As @ T, Ti @ Bs, T
 
 
@@ -163,7 +174,7 @@ def band_real_part_min(A, B, C, D, omega_l, solver="CLARABEL") -> BandBound:
 
     A, B = _ab(A, B)
     C = np.reshape(np.asarray(C, dtype=float), (1, A.shape[0]))
-    A, B, T = normalize(A, B, omega_l)
+    A, B, T = normalize(A, B, omega_l, C)
     d = float(np.ravel(D)[0]) if D is not None else 0.0
     s = _output_scale(A, B, C @ T, d)
     delta = cp.Variable()
@@ -179,7 +190,7 @@ def band_gain_max(A, B, C, D, omega_h, solver="CLARABEL") -> BandBound:
 
     A, B = _ab(A, B)
     C = np.reshape(np.asarray(C, dtype=float), (1, A.shape[0]))
-    A, B, T = normalize(A, B, omega_h)
+    A, B, T = normalize(A, B, omega_h, C)
     d = float(np.ravel(D)[0]) if D is not None else 0.0
     s = _output_scale(A, B, C @ T, d)
     g2 = cp.Variable(nonneg=True)

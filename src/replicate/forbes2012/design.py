@@ -220,6 +220,11 @@ def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_ma
     return HybridDesign(C, objective(C, cs, L), solver, str(prob.status), iters, dt)
 
 
+GKYP_RETRIES = ({}, {"equilibrate_enable": False}, {"static_regularization_constant": 1e-7})
+"""Clarabel settings tried in turn when the SDP ends ``optimal_inaccurate`` (lightly damped
+controller poles make the KYP multipliers large); the one that solved is named in ``solver``."""
+
+
 def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin=0.0, solver="CLARABEL",
                 dc_min=None, eps=1e-9) -> HybridDesign:
     """The hybrid design as one SDP by the generalized KYP lemma (:mod:`replicate.core.gkyp`).
@@ -229,8 +234,8 @@ def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_marg
     ``|w| >= omega_c`` (gamma1 gamma2 < 1), both as LMIs linear in ``C`` because ``A*, B*`` are
     fixed: exact, no frequency grid. Optionally ``g2(0) >= dc_min`` (Sec. V-E).
 
-    Numerics: frequency scaled by ``omega_c`` and states by the Cholesky factor of the
-    controllability Gramian (:func:`replicate.core.gkyp.normalize`), the output by the gain bound;
+    Numerics: frequency scaled by ``omega_c``, states balanced on ``(A*, B*, C*)``
+    (:func:`replicate.core.gkyp.normalize`), the output scaled by the gain bound;
     ``eps`` makes both LMIs strict (``<= -eps I`` in those units). Raises ComputeError on any
     solver status other than ``optimal`` (infeasible, inaccurate, error), with the status.
     """
@@ -239,7 +244,7 @@ def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_marg
     from replicate.core import gkyp
 
     n = g2star.n
-    At, Bt, T = gkyp.normalize(g2star.A, g2star.B, omega_c)
+    At, Bt, T = gkyp.normalize(g2star.A, g2star.B, omega_c, g2star.C)
     cs_t = (np.atleast_2d(g2star.C) @ T).ravel()
     gmax = (1.0 - gamma_margin) / gamma1
     s = gmax  # output scale: the SDP sees the gain bound |g2~| <= 1
@@ -257,15 +262,25 @@ def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_marg
         cons.append(v0 @ c >= float(np.ravel(dc_min)[0]) / s)
     prob = cp.Problem(cp.Minimize(cp.sum_squares(R @ (c - cs_t / s))), cons)
     t0 = time.perf_counter()
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate": the status check below
-            prob.solve(solver=solver)
-    except cp.error.SolverError as exc:
-        raise ComputeError(f"hybrid GKYP SDP: solver {solver} failed: {str(exc).splitlines()[0]}") from None
+    tried = []
+    for opts in GKYP_RETRIES if solver == "CLARABEL" else ({},):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate": the status check below
+                prob.solve(solver=solver, **opts)
+        except cp.error.SolverError as exc:
+            tried.append(f"{opts or 'defaults'}: {str(exc).splitlines()[0]}")
+            continue
+        if prob.status == cp.OPTIMAL and c.value is not None:
+            break
+        tried.append(f"{opts or 'defaults'}: status '{prob.status}'")
+        if prob.status in (cp.INFEASIBLE, cp.UNBOUNDED):
+            break
     dt = time.perf_counter() - t0
     if prob.status != cp.OPTIMAL or c.value is None:
-        raise ComputeError(f"hybrid GKYP SDP: solver {solver} returned status '{prob.status}'")
+        raise ComputeError(f"hybrid GKYP SDP: solver {solver} returned status '{prob.status}' ({'; '.join(tried)})")
+    if tried:
+        solver = f"{solver} {opts}"
     C = s * np.asarray(c.value, dtype=float) @ Ti
     iters = prob.solver_stats.num_iters if prob.solver_stats is not None else None
     return HybridDesign(C, objective(C, np.ravel(g2star.C), L), f"GKYP SDP cvxpy/{solver}", str(prob.status), iters,

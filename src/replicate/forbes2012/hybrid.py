@@ -43,11 +43,27 @@ def claims(P, pl, g2s, des, L, W):
     J_printed = D.objective(des.C, g2s.C, D.objective_matrix_printed(g2s, W))
     # DC-gain constraint |g2(0)| >= |g2*(0)| (Sec. V-E)
     dc_star = abs(float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]))
+    # Infeasibility needs a certificate, not a failed solve: an 'infeasible' status of the exact
+    # SDP, or else infeasibility of the gridded SOCP without back-off, which is a relaxation of
+    # it (fewer constraints), so its infeasibility proves the exact problem's. A solve that
+    # fails for any other reason fails the result.
     try:
         design_hybrid(P, pl, dc_min=dc_star)
         dc_infeasible, dc_status = False, "optimal"
     except ComputeError as exc:
-        dc_infeasible, dc_status = True, str(exc)
+        if "status 'infeasible'" in str(exc):
+            dc_infeasible, dc_status = True, str(exc)
+        else:
+            try:
+                D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=0.0,
+                                points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_star)
+            except ComputeError as exc2:
+                if "status 'infeasible'" not in str(exc2):
+                    raise ComputeError(f"DC-gain constraint: SDP {exc}; relaxation {exc2}") from None
+                dc_infeasible = True
+                dc_status = f"exact SDP did not certify ({str(exc).split(' (')[0]}); gridded relaxation: {exc2}"
+            else:
+                raise ComputeError(f"DC-gain constraint: SDP {exc}; its gridded relaxation is feasible") from None
     # omega_o = 30 rad/s (Sec. V-E): closed-loop H2 cost of the same weights with the rate
     # measured through the derivative filter (plant g1, where the hybrid theorem guarantees
     # stability; on g1* the hybrid loop need not be stable because g1* is not PR at mu = 0.6)

@@ -12,12 +12,62 @@ from replicate.forbes2012.hybrid import claims, design_hybrid
 from replicate.forbes2012.model import freqresp
 from replicate.forbes2012.params import load
 
-__all__ = ["compute", "loop_margins", "gain_peak", "controller_shape"]
+__all__ = ["compute", "loop_margins", "gain_peak", "controller_shape", "weight_sweep", "WEIGHT_FACTORS", "loop_response"]
 
 GRID = np.logspace(-2, 4, 40001)
 # Bands in which Sec. V-C's gain increases of the controllers "at approximately 19.6 and 66.0
 # rad/s" are looked for: split at the geometric mean of the two printed frequencies (~36 rad/s)
 PEAK_BANDS = {"mode1": (10.0, 36.0), "mode2": (36.0, 130.0)}
+# H2 weight sets of the sweep behind "the deviation that survives any weighting": the chosen
+# (sigma_d, q_p, q_v) and each corner of the box x 1/10 .. x 10 around it
+WEIGHT_FACTORS = ((1.0, 1.0, 1.0),) + tuple((a, b, c) for a in (0.1, 10.0) for b in (0.1, 10.0) for c in (0.1, 10.0))
+SWEEP_GRID = np.logspace(-1, 3, 8001)
+
+
+def loop_response(plant_ss, ctrl):
+    """``w -> plant(jw) ctrl(jw)`` with both eigen-decompositions done once (the margin
+    search evaluates the loop at single frequencies many times)."""
+    def modal(sys):
+        lam, V = np.linalg.eig(sys.A)
+        return lam, (sys.C @ V).ravel() * np.linalg.solve(V, sys.B).ravel(), sys.D[0, 0]
+
+    (l1, r1, d1), (l2, r2, d2) = modal(plant_ss), modal(ctrl)
+
+    def L(w):
+        jw = 1j * np.atleast_1d(np.asarray(w, dtype=float))[:, None]
+        return ((r1 / (jw - l1)).sum(axis=1) + d1) * ((r2 / (jw - l2)).sum(axis=1) + d2)
+
+    return L
+
+
+def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
+    """For each H2 weight set ``(sigma_d, q_p, q_v) * factor``: redesign g2* and the hybrid g2
+    and return rows ``[sigma_d, q_p, q_v, J(C)/J(0), |GM| of the hybrid loop on g1* [dB] (None:
+    infinite), its frequency, the frequency of the smallest |GM| of the hybrid loop on g1,
+    hybrid-g1 stable]``; a weight set whose synthesis or design fails gives None entries and
+    its message (``[..., message]`` as last element)."""
+    from dataclasses import replace
+
+    from replicate.core.result import ComputeError
+
+    rows = []
+    for f in factors:
+        w = P.h2
+        Pw = replace(P, h2=replace(w, sigma_d=w.sigma_d * f[0], q_p=w.q_p * f[1], q_v=w.q_v * f[2]))
+        base = [Pw.h2.sigma_d, Pw.h2.q_p, Pw.h2.q_v]
+        try:
+            g2s, des, L, _ = design_hybrid(Pw, pl)
+        except ComputeError as exc:
+            rows.append(base + [None] * 5 + [str(exc)])
+            continue
+        g2 = D.controller_ss(g2s, des.C)
+        ms = margins_dense(loop_response(pl.g1star, g2), SWEEP_GRID)
+        mg = margins_dense(loop_response(pl.g1, g2), SWEEP_GRID)
+        J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
+        stable = bool(np.max(D.closed_loop_poles(pl.g1, g2).real) < 0)
+        rows.append(base + [des.J / J0, None if ms["gm_db"] is None else abs(ms["gm_db"]), ms["gm_freq"],
+                            mg["gm_freq"], stable, ""])
+    return rows
 
 
 def gain_peak(ctrl, band, points=4001):
@@ -55,7 +105,7 @@ def loop_margins(plant_ss, ctrl) -> dict:
     """Dense-grid margins, python-control margins and closed-loop stability of ``u = -g2 y``."""
     import control
 
-    dense = margins_dense(lambda w: freqresp(plant_ss, w) * freqresp(ctrl, w), GRID)
+    dense = margins_dense(loop_response(plant_ss, ctrl), GRID)
     # an FRD of the state-space loop: stability_margins on a ss converts to a transfer
     # function, which overflows for this 14th-order loop
     w = np.logspace(-2, 4, 1201)  # FRD margins interpolate splines per evaluation: keep it small
@@ -113,6 +163,23 @@ def compute(options, data_dir) -> Result:
         sens.append([z] + [float(np.max(D.closed_loop_poles(a, b).real))
                            for a, b in ((plz.g1star, g2z), (plz.g1, g2z), (plz.g1star, g2sz), (plz.g1, g2sz))])
     values["max_pole_real_vs_modal_damping"] = sens
+    # the deviation that survives any weighting (issue 13 item 4): g1* is not PR at mu = 0.6,
+    # whatever the H2 weights; its consequences on the hybrid loops, over a weight sweep
+    sweep = weight_sweep(P, pl)
+    ok = [r for r in sweep if r[3] is not None]
+    values["weight_sweep"] = sweep
+    values["weight_sweep_designs"] = len(ok)
+    values["hybrid_g1star_gm_infinite_any_weight"] = bool(any(r[4] is None for r in ok))
+    m2 = PEAK_BANDS["mode2"]
+    values["hybrid_g1_min_gm_at_mode2_any_weight"] = bool(any(r[6] is not None and m2[0] <= r[6] <= m2[1] for r in ok))
+    values["hybrid_g1star_gm_db_max_over_weights"] = max((r[4] for r in ok if r[4] is not None), default=None)
+    units.update({"weight_sweep": ("rows [sigma_d, q_p 1/m, q_v s/m, J(C)/J(0), |GM| hybrid-g1* dB (null: infinite), "
+                                   "its freq rad/s, freq of smallest |GM| hybrid-g1 rad/s, hybrid-g1 stable, "
+                                   "message] for the chosen weights and each corner of x 0.1 .. x 10"),
+                  "weight_sweep_designs": "- (weight sets whose H2 and hybrid designs succeeded)",
+                  "hybrid_g1star_gm_infinite_any_weight": "bool (some weight set gives an infinite GM on g1*)",
+                  "hybrid_g1_min_gm_at_mode2_any_weight": "bool (some weight set puts the smallest |GM| on g1 in 36-130 rad/s)",
+                  "hybrid_g1star_gm_db_max_over_weights": "dB (largest finite |GM| on g1* over the sweep)"})
     units["max_pole_real_vs_modal_damping"] = ("rows [zeta, hybrid-g1*, hybrid-g1, H2-g1*, H2-g1] largest closed-loop "
                                                "pole real part 1/s (controllers redesigned for each zeta)")
     # controller phase near the first mode (Sec. V-C: g2* dips below -135 deg, g2 to -65 deg)
