@@ -70,6 +70,19 @@ h2:
   sigma_d: {value: 1.64045681, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
   q_p: {value: 1409.93885, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
   q_v: {value: 0.00205092163, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+scaling:
+  # Two input scalings (errata E5, a hypothesis): u = tau (input lever 1 m; the printed gamma1, omega_c and
+  # crossovers fit it) and u = tau / J_theta (eq. (5) as printed; the printed units fit it). Every margin
+  # and tracking number is reported under both (margins, tracking: *_by_scaling); the flat keys hold the
+  # primary. Criterion for the primary, written before the weight fit was run: the scaling under which
+  # more of the printed controller features can be matched, i.e. more of the FIT_TARGETS of
+  # replicate.forbes2012.weight_fit within one scale unit (|residual| <= 1) at that scaling's fitted
+  # weights; a tie keeps u = tau (the numbers the paper reports were evidently computed with it, E5).
+  primary: {value: tau, unit: "", source: "choice by the criterion above (weight_fit.yaml holds the count per scaling)"}
+  other_hub_damping: {value: 0.333214483, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s under the other scaling (calibration.fit_hub_damping, input_lever J_theta)"}
+  other_sigma_d: {value: 1.64045681, unit: "", source: "not fitted yet under the other scaling: the primary's weights"}
+  other_q_p: {value: 1409.93885, unit: 1/m, source: "not fitted yet under the other scaling: the primary's weights"}
+  other_q_v: {value: 0.00205092163, unit: s/m, source: "not fitted yet under the other scaling: the primary's weights"}
 trajectory:
   theta_a: {value: -0.7853981633974483, unit: rad, source: "Sec. V-D: theta_a = -pi/4"}
   theta_b: {value: 0.7853981633974483, unit: rad, source: "Sec. V-D: theta_b = pi/4"}

@@ -14,8 +14,8 @@ from pathlib import Path
 from replicate.forbes2012.model import Beam
 from replicate.params import ParameterError, check_keys, get, load_yaml, require_positive
 
-__all__ = ["Link", "Loop", "Calibrated", "Hybrid", "H2Weights", "Trajectory", "Testbed", "Params", "load",
-           "validate"]
+__all__ = ["Link", "Loop", "Calibrated", "Hybrid", "H2Weights", "Trajectory", "Testbed", "Scaling", "SCALINGS",
+           "Params", "load", "validate"]
 
 
 def _pos(where, **kv):
@@ -146,6 +146,35 @@ class H2Weights:
             raise ParameterError(f"h2: 'q_p', 'q_v' must be non-negative and not both zero, got {self.q_p}, {self.q_v}")
 
 
+SCALINGS = ("tau", "tau_over_J_theta")
+"""Input scalings (errata E5): ``u = tau`` (input lever 1 m) or ``u = tau / J_theta`` as in eq. (5)."""
+
+
+@dataclass(frozen=True)
+class Scaling:
+    """The primary input scaling and what the other one needs: its calibrated hub damping
+    (omega_c fitted to 8.25 rad/s under it) and its H2 weights (fitted under it)."""
+
+    primary: str
+    other_hub_damping: float
+    other_sigma_d: float
+    other_q_p: float
+    other_q_v: float
+
+    def __post_init__(self):
+        if self.primary not in SCALINGS:
+            raise ParameterError(f"scaling: 'primary' must be one of {SCALINGS}, got {self.primary!r}")
+        _pos("scaling", other_hub_damping=self.other_hub_damping, other_sigma_d=self.other_sigma_d)
+        for k in ("other_q_p", "other_q_v"):
+            v = getattr(self, k)
+            if not (math.isfinite(v) and v >= 0):
+                raise ParameterError(f"scaling: '{k}' must be non-negative, got {v}")
+
+    @property
+    def other(self) -> str:
+        return SCALINGS[1 - SCALINGS.index(self.primary)]
+
+
 @dataclass(frozen=True)
 class Trajectory:
     theta_a: float
@@ -172,6 +201,24 @@ class Params:
     h2: H2Weights
     trajectory: Trajectory
     testbed: Testbed
+    scaling: Scaling
+
+    def input_lever_of(self, scaling: str) -> float:
+        """``tau = lever u`` [m] of an input scaling: 1 for u = tau, J_theta (the link length) for u = tau / J_theta."""
+        if scaling not in SCALINGS:
+            raise ParameterError(f"unknown input scaling {scaling!r} (one of {SCALINGS})")
+        return 1.0 if scaling == "tau" else self.link.length
+
+    def for_scaling(self, scaling: str) -> "Params":
+        """These parameters under ``scaling``: the primary returns ``self``; the other swaps in its
+        input lever, hub damping and H2 weights (parameters.yaml ``scaling``)."""
+        lever = self.input_lever_of(scaling)
+        if scaling == self.scaling.primary:
+            return self
+        sc = self.scaling
+        return replace(self, loop=replace(self.loop, input_lever=lever),
+                       calibrated=replace(self.calibrated, hub_damping=sc.other_hub_damping),
+                       h2=replace(self.h2, sigma_d=sc.other_sigma_d, q_p=sc.other_q_p, q_v=sc.other_q_v))
 
     def beam_printed(self) -> Beam:
         """The link as printed, handbook steel, no payload rotary inertia."""
@@ -195,9 +242,10 @@ SECTIONS = {
     "h2": ("D12", "D21", "sigma_d", "q_p", "q_v"),
     "trajectory": ("theta_a", "theta_b", "t_f", "dwell"),
     "testbed": ("sample_time", "encoder_counts", "strain_noise", "coulomb_friction", "seed"),
+    "scaling": ("primary", "other_hub_damping", "other_sigma_d", "other_q_p", "other_q_v"),
 }
 INTS = {"n_elements", "n_modes", "filter_order", "grid_points", "encoder_counts", "seed"}
-STRS = {"solver", "design_method"}
+STRS = {"solver", "design_method", "primary"}
 
 
 def load(data_dir) -> Params:
@@ -221,11 +269,16 @@ def load(data_dir) -> Params:
                 d[k] = get(doc[sec], k, where)
         vals[sec] = d
     try:
-        return Params(Link(**vals["link"]), Loop(**vals["loop"]), Calibrated(**vals["calibrated"]),
+        P = Params(Link(**vals["link"]), Loop(**vals["loop"]), Calibrated(**vals["calibrated"]),
                       Hybrid(**vals["hybrid"]), H2Weights(**vals["h2"]), Trajectory(**vals["trajectory"]),
-                      Testbed(**vals["testbed"]))
+                      Testbed(**vals["testbed"]), Scaling(**vals["scaling"]))
     except ParameterError as exc:
         raise ParameterError(f"{path}: {exc}") from None
+    lever = P.input_lever_of(P.scaling.primary)
+    if abs(P.loop.input_lever - lever) > 1e-12 * lever:
+        raise ParameterError(f"{path}: loop: 'input_lever' {P.loop.input_lever} does not match the primary scaling "
+                             f"'{P.scaling.primary}' (lever {lever})")
+    return P
 
 
 def validate(data_dir) -> Params:
