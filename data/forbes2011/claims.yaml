@@ -7,17 +7,18 @@ claims:
     claim: "the performance index we have chosen yields a traditional H2 controller that is not SPR, and hence
       not robust to mass and stiffness perturbations"
     source: "Sec. 4"
-    evidence: [h2_not_spr, ws_h2_not_robust_tip_force, ws_h2_not_spr_position_noise, ws_h2_not_robust_position_noise]
+    evidence: [h2_not_spr, ws_h2_not_spr_position_noise, ws_h2_not_robust_position_noise, ws_h2_not_spr_tip_force,
+               ws_h2_not_robust_tip_force]
     choices:
-      "tip-force weights (chosen: fits the five printed J2 and keeps their decreasing trend)":
-        [h2_not_spr, ws_h2_not_robust_tip_force]
-      "position-noise weights (the paper's channels only; fits the printed J2 less closely and loses the trend)":
-        [ws_h2_not_spr_position_noise, ws_h2_not_robust_position_noise]
-    note: "The weights B1, C1, D12, D21 are not printed. Under the chosen family (it adds a tip-force disturbance
-      the paper does not have) the unconstrained H2 controller is SPR and robust, so the paper's motivation for
-      the constrained design is lost; under the position-noise set of the calibration search it is not SPR and
-      is unstable over part of the tip-mass/EI map, as printed. Result weights_sensitivity; issue 12 compares
-      the families as the calibration's primary choice."
+      "torque + rate noise + position noise (primary: the only family meeting the criterion of parameters.yaml)":
+        [h2_not_spr, ws_h2_not_spr_position_noise, ws_h2_not_robust_position_noise]
+      "torque + rate noise + tip force (fits the printed J2 closest; the tip force is not in the paper)":
+        [ws_h2_not_spr_tip_force, ws_h2_not_robust_tip_force]
+    note: "The weights B1, C1, D12, D21 are not printed. Under the primary family (the paper's channels, chosen by
+      the criterion written before the fit) the unconstrained H2 optimum is not SPR and is unstable over part of
+      the tip-mass/EI map, as printed; under the tip-force family it is SPR and robust, and the paper's motivation
+      for the constrained design is lost. The paper-literal family (torque + rate noise) has no Kp penalty and no
+      finite optimum (calibration families)."
     verdict: depends
 
   - id: ritz_order_decreases
@@ -26,10 +27,11 @@ claims:
       fifth order controller" (Table 2: J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925 for n = 1..5); "the
       controller gradually morphs from a simple low pass filter to a more complicated and better controller"
     source: "Sec. 5.2.1, Table 2"
-    evidence: [ordering_ritz_strictly_decreasing]
-    note: "Re-optimized under the fitted weights the sequence stalls at n = 2 and n = 4: the warm start that pads
-      h_{n+1} = 0 is a stationary point of the order-(n+1) problem (structural; issue 12). Non-increasing holds
-      only by construction (table2_monotone)."
+    evidence: [ordering_ritz_strictly_decreasing, family_ritz_strictly_decreasing_rate_noise,
+               family_ritz_strictly_decreasing_position_noise, family_ritz_strictly_decreasing_tip_force]
+    note: "Re-optimized under every family the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
+      a stationary point of the order-(n+1) problem (dJ/da = n h_n/(2a) dJ/dh_{n+1}; structural, issue 12).
+      Non-increasing holds only by construction (table2_monotone)."
     verdict: not reproduced
 
   - id: full_order_beats_third_order
@@ -37,20 +39,29 @@ claims:
       "showing (through numerical studies) that richer controller parameterizations are more effective at
       minimizing the closed-loop H2-norm" (single link: full order J2 = 2.8049 against third order 2.8293)
     source: "Secs. 5.1.1, 5.3.1, 7"
-    evidence: [ordering_full_third]
-    note: "Our full-order optimum is close to the printed one, but our third-order optimum (started from the
-      re-optimized Ritz n = 3 design, which eq. (5) contains) is lower still: the full-order search ends in a
-      poorer local minimum (issue 12: start it from the embedded lower-order designs)."
-    verdict: not reproduced
+    evidence: [ordering_full_third, family_full_below_third_rate_noise, family_full_below_third_position_noise,
+               family_full_below_third_tip_force]
+    note: "The full-order search runs over every full-order SPR controller from the embedded lower-order designs
+      (and the eq. (7) optimum), so full <= third holds by construction (ordering_full_le_third); it is strictly
+      lower under every family. The eq. (7) parameterization alone, from its stored start, ends higher
+      (full_order J2_eq7)."
+    verdict: reproduced
 
   - id: ritz45_beat_third_order
     claim: "the variable controllers of order four and five yield objective function values that are reduced
       more than the controller of Section 5.1. Again, this indicates that having a richer controller
       parameterization is better"
     source: "Sec. 5.2.1"
-    evidence: [ordering_ritz45_third]
-    note: "n = 5 is below the third-order design, n = 4 is not (it equals n = 3, see ritz_order_decreases)."
-    verdict: not reproduced
+    evidence: [ordering_ritz45_third, family_ritz45_below_third_position_noise, family_ritz45_below_third_rate_noise,
+               family_ritz45_below_third_tip_force]
+    choices:
+      "torque + rate noise + position noise (primary)": [ordering_ritz45_third, family_ritz45_below_third_position_noise]
+      "torque + rate noise + tip force": [family_ritz45_below_third_tip_force]
+      "torque + rate noise (no Kp penalty, gains not finite)": [family_ritz45_below_third_rate_noise]
+    note: "n = 4 equals n = 3 (Ritz stall) and stays above the third-order design under the primary and the
+      tip-force families; only without a Kp penalty, where every design runs towards the Kp bound and J2 is flat,
+      are n = 4 and 5 below it."
+    verdict: depends
 
   - id: twolink_ordering
     claim: "The controller parameterization that led to the lowest value of the objective function was the
@@ -82,10 +93,17 @@ claims:
       J2 = 2.8. This tells us that the three controller parameterizations are almost all equal with respect
       to finding the global optimum for an SPR controller"
     source: "Sec. 7"
-    evidence: [ordering_near_2_8, third_order_J2, full_order_J2]
-    note: "The J2 level is set by the weights fitted to Table 2, so 'near 2.8' is close to guaranteed; the
-      third- and full-order J2 (not fitted) are predictions within 3 %."
-    verdict: reproduced
+    evidence: [ordering_near_2_8, third_order_J2, full_order_J2, family_near_2_8_position_noise,
+               family_near_2_8_tip_force, family_near_2_8_rate_noise]
+    choices:
+      "torque + rate noise + position noise (primary)": [ordering_near_2_8, third_order_J2, full_order_J2,
+                                                         family_near_2_8_position_noise]
+      "torque + rate noise + tip force": [family_near_2_8_tip_force]
+      "torque + rate noise (no Kp penalty, gains not finite)": [family_near_2_8_rate_noise]
+    note: "The J2 level is set by the weights fitted to Table 2, so 'near 2.8' is close to guaranteed for a family
+      with finite gains; the third- and full-order J2 (not fitted) are predictions within 3 % under the primary.
+      Without a Kp penalty the re-optimized designs fall far below 2.8."
+    verdict: depends
 
   - id: tip_mass_robust
     claim: "In Fig. 3 we also show the system response when the tip mass has been increased 1.5 times ...

@@ -49,37 +49,56 @@ choices:
       design and J2 uses the undamped model as the paper does. The premise is tested on
       the plant prewrapped with Kp of Table 2 row 5 (Kp does not alter passivity, Sec. 4);
       poles/zeros interlacing and the non-strict KYP LMI use the undamped plant.
-# The weights B1, C1, D12, D21 of eq. (4): never printed ("a particular set of weights",
-# Sec. 6.3.1). Family searched (result 'calibration', values 'search'):
-#   w = [w1 torque disturbance added to tau_1 (Sec. 3.2), w2 rate-sensor noise
-#        (y = rho_mu' + sigma_2 w2, Sec. 4), w3 position-sensor noise in the Kp loop
-#        (u_tot = -Kp (rho_mu + sigma_3 w3) + u), w4 a force at the tip (generalized force
-#        [L, phi_i(L)] sigma_4 w4: the payload pushed)],
-#   z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u] (Sec. 4: z is the true tip position and
-#        rate; u is the SPR controller's output).
-# B1 = [sigma_1 M^-1 b, 0, -Kp sigma_3 B2, sigma_4 M^-1 [L, J_e]], D21 = [0, sigma_2, 0, 0],
-# C1 = [c_p tip; c_v tip rate; 0], D12 = [0, 0, r]^T: assumptions 3-4 under eq. (4) hold
-# exactly, and no weight acts on the state, so J2 does not depend on the basis normalization.
-# J2 is homogeneous of degree one in the sigmas and in (c, r): sigma_1 = 1 fixes the scale.
-# Fit: least squares of the relative J2 error at the five printed Table 2 controllers plus
-# 0.1 x the 25 stationarity conditions d ln J2 / d ln theta = 0 of the printed optima
-# (log bounds [-7, 3]). Findings of the search:
-#  - torque + rate noise only: J2 fits to 0.7 % but nothing penalizes Kp (position error ~1/Kp),
-#    every design runs to the Kp bound (n = 1: J2 -> 1.73 at Kp ~ 5000);
-#  - + position noise: finite Kp, J2 within 1.1 %, but the printed n = 4, 5 are no better than
-#    n = 3 (trend lost) and the printed n = 1 is 3.5 % above its re-optimized value;
-#  - + tip force (chosen): J2 within 0.25 %, trend preserved, the printed designs' notch at the
-#    first flexible mode (~20 rad/s) pays off as in the paper; position noise is then not
-#    needed (fitted to the lower bound), so sigma_3 = 0 and five scalars are fitted.
-# This is a calibration to the five printed J2 values, not a prediction of them.
-weights:
-  sigma_1: {value: 1.0, unit: "", kind: fixed, reason: "scale of the torque disturbance; the J2 scale sits in c_p, c_v, r"}
-  sigma_2: {value: 0.83969, unit: "", kind: calibrated, reason: "rate-noise intensity (result calibration)"}
-  sigma_3: {value: 0.0, unit: "", kind: fixed, reason: "position noise: not in the chosen family (fitted to its lower bound when free)"}
-  sigma_4: {value: 3.1658, unit: "", kind: calibrated, reason: "tip-force disturbance intensity (result calibration)"}
-  c_p: {value: 0.57041, unit: "", kind: calibrated, reason: "tip position weight (result calibration)"}
-  c_v: {value: 1.7549, unit: "", kind: calibrated, reason: "tip rate weight (result calibration)"}
-  r: {value: 0.019743, unit: "", kind: calibrated, reason: "control weight (result calibration)"}
+# The weights B1, C1, D12, D21 of eq. (4) are never printed ("a particular set of weights",
+# Sec. 6.3.1). The result 'calibration' fits each family below to the five printed Table 2
+# J2 (least squares of the relative J2 error plus 0.1 x the 25 stationarity conditions
+# d ln J2 / d ln theta = 0 of the printed optima, log bounds [-7, 3]) and reports them side
+# by side (values 'families'). Channels of the model (model.generalized_plant):
+#   torque         w1, hub-torque disturbance added to tau_1 (Sec. 3.2, eq. (3)), sigma_1 = 1 (scale)
+#   rate_noise     w2, rate-sensor noise, y = rho_mu' + sigma_2 w2 (Sec. 4)
+#   position_noise noise on the position the prewrapped Kp loop measures,
+#                  u_tot = -Kp (rho_mu + sigma_3 w3) + u (sensor noise, Sec. 4 "noisy system measurements")
+#   tip_force      a force at the tip, generalized force [L, phi_i(L)] sigma_4 w4 (NOT in the paper)
+# z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u] in every family (Sec. 4: true tip position and
+# rate; u the SPR controller's output), D12^T C1 = 0 and B1 D21^T = 0 (assumptions 3-4), no
+# weight on the state, so J2 does not depend on the basis normalization. J2 is homogeneous
+# of degree one in the sigmas and in (c, r): sigma_1 = 1 fixes the scale.
+families:
+  criterion: >-
+    Written before the fit (issue 12). The primary family is the one that (1) uses only the
+    paper's disturbance and noise channels (torque, rate_noise, position_noise: the hub torque
+    disturbance w1 and sensor noise on the measured signals; not tip_force), (2) matches the
+    five printed Table 2 J2 within 3 % at the printed controllers, and keeps the paper's
+    testable qualitative statements: (3) the unconstrained H2 optimum is not SPR (Sec. 4),
+    (4) the SPR constraint is active at the optimum of at least one of the Table 2 n = 1..5
+    and third-order designs (the constrained design differs from the unconstrained one), and
+    (5) finite gains (every optimized Kp [N/m] and a [1/s], and the Kp of the unconstrained
+    H2 optimum, an order of magnitude below the optimizers' bound 1e4, i.e. below 1e3).
+    If several meet all five, the one with the smallest J2 error; if none, the one that gives
+    up the fewest, and the statement given up is a deviation.
+  primary:
+    value: torque + rate noise + position noise
+    reason: >-
+      the only family meeting all five points of the criterion (calibration values
+      'families' .. 'meets_criterion'; a test checks that the primary is the criterion's choice)
+  sets:
+    torque + rate noise:
+      channels: [torque, rate_noise]
+      reason: >-
+        the paper's two channels w = [w1; w2] literally; nothing penalizes Kp (the position
+        error falls like 1/Kp), so every design runs to the Kp bound
+      weights: {sigma_1: 1.0, sigma_2: 0.40521, c_p: 3.6112, c_v: 3.4787, r: 9.1188e-4}
+    torque + rate noise + position noise:
+      channels: [torque, rate_noise, position_noise]
+      reason: >-
+        adds the noise of the position sensor the Kp loop uses, which penalizes Kp (primary)
+      weights: {sigma_1: 1.0, sigma_2: 0.72795, sigma_3: 0.72370, c_p: 3.5754, c_v: 9.1188e-4, r: 0.011448}
+    torque + rate noise + tip force:
+      channels: [torque, rate_noise, tip_force]
+      reason: >-
+        the family chosen before issue 12: fits the printed J2 within 0.25 % and keeps their
+        decreasing trend, but the tip force is not in the paper and carries about half of J2^2
+      weights: {sigma_1: 1.0, sigma_2: 0.83969, sigma_4: 3.1658, c_p: 0.57041, c_v: 1.7549, r: 0.019743}
 calibration:
   starts: {value: 20, unit: "", reason: "multistart, log-uniform in [e^-6, e^2] for the five log weights, seed 0 (60 starts give the same optimum)"}
   seed: {value: 0, unit: ""}

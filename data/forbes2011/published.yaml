@@ -56,7 +56,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: used to fit the unstated weights (result calibration); issue target 3 %
+  reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
+    at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n2
   result: table2
   key: J2_at_published
@@ -71,7 +72,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: used to fit the unstated weights (result calibration); issue target 3 %
+  reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
+    at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n3
   result: table2
   key: J2_at_published
@@ -86,7 +88,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: used to fit the unstated weights (result calibration); issue target 3 %
+  reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
+    at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n4
   result: table2
   key: J2_at_published
@@ -101,7 +104,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: used to fit the unstated weights (result calibration); issue target 3 %
+  reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
+    at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n5
   result: table2
   key: J2_at_published
@@ -116,7 +120,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: used to fit the unstated weights (result calibration); issue target 3 %
+  reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
+    at the printed controllers, issue target 3 %
 - id: table2_J2_optimized_n1
   result: table2
   key: J2_optimized
@@ -131,10 +136,13 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n1).
-    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
-    the printed design, not a prediction of the printed number'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
+    table2_J2_published_params_n1). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
+    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
   fit: forbes2011/calibration
+  deviation: 'Under the primary weight family the re-optimized n = 1 design lies more than 3 % below the printed J2 (a flat
+    valley: the printed row is not the optimum of the fitted J2; calibration stationarity). Under the tip-force family it
+    is within 3 % (calibration families .. J2 .. table2).'
 - id: table2_spr_n1
   result: table2
   key: spr_certified
@@ -149,8 +157,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
-    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
+    step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
+    KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n2
   result: table2
   key: J2_optimized
@@ -165,9 +174,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n2).
-    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
-    the printed design, not a prediction of the printed number'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
+    table2_J2_published_params_n2). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
+    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
   fit: forbes2011/calibration
 - id: table2_spr_n2
   result: table2
@@ -183,8 +192,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
-    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
+    step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
+    KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n3
   result: table2
   key: J2_optimized
@@ -199,9 +209,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n3).
-    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
-    the printed design, not a prediction of the printed number'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
+    table2_J2_published_params_n3). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
+    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
   fit: forbes2011/calibration
 - id: table2_spr_n3
   result: table2
@@ -217,8 +227,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
-    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
+    step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
+    KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n4
   result: table2
   key: J2_optimized
@@ -233,9 +244,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n4).
-    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
-    the printed design, not a prediction of the printed number'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
+    table2_J2_published_params_n4). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
+    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
   fit: forbes2011/calibration
 - id: table2_spr_n4
   result: table2
@@ -251,8 +262,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
-    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
+    step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
+    KYP LMI) checks the implementation, not a prediction'
 - id: table2_J2_optimized_n5
   result: table2
   key: J2_optimized
@@ -267,9 +279,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row table2_J2_published_params_n5).
-    The re-optimized J2 can only lie below that fitted value (the printed row is one of the starts), so agreement within 3 % measures how flat J2 is around
-    the printed design, not a prediction of the printed number'
+  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
+    table2_J2_published_params_n5). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
+    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
   fit: forbes2011/calibration
 - id: table2_spr_n5
   result: table2
@@ -285,8 +297,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange step adding every violation a
-    dense sweep finds, makes the design SPR; the certificate (independent frequency grid and KYP LMI) checks the implementation, not a prediction'
+  reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
+    step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
+    KYP LMI) checks the implementation, not a prediction'
 - id: table2_Kp_n1
   result: table2
   key: Kp_optimized
@@ -300,11 +313,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_a_n1
   result: table2
@@ -319,11 +332,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h1_n1
   result: table2
@@ -340,11 +353,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_Kp_n2
   result: table2
@@ -359,11 +372,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_a_n2
   result: table2
@@ -378,11 +391,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h1_n2
   result: table2
@@ -399,11 +412,9 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
   fit: forbes2011/calibration
 - id: table2_h2_n2
   result: table2
@@ -420,11 +431,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_Kp_n3
   result: table2
@@ -439,11 +450,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_a_n3
   result: table2
@@ -458,11 +469,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h1_n3
   result: table2
@@ -479,11 +490,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h2_n3
   result: table2
@@ -500,11 +511,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h3_n3
   result: table2
@@ -521,11 +532,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_Kp_n4
   result: table2
@@ -540,11 +551,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_a_n4
   result: table2
@@ -559,10 +570,12 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
   fit: forbes2011/calibration
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
 - id: table2_h1_n4
   result: table2
   key: h_optimized
@@ -578,10 +591,12 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
   fit: forbes2011/calibration
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
 - id: table2_h2_n4
   result: table2
   key: h_optimized
@@ -597,11 +612,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h3_n4
   result: table2
@@ -618,10 +633,12 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
   fit: forbes2011/calibration
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
 - id: table2_h4_n4
   result: table2
   key: h_optimized
@@ -637,11 +654,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_Kp_n5
   result: table2
@@ -656,11 +673,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_a_n5
   result: table2
@@ -675,11 +692,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h1_n5
   result: table2
@@ -696,11 +713,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h2_n5
   result: table2
@@ -717,11 +734,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h3_n5
   result: table2
@@ -738,11 +755,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h4_n5
   result: table2
@@ -759,11 +776,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_h5_n5
   result: table2
@@ -780,11 +797,11 @@ entries:
   tolerance:
     abs: 1.0
     rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at
-    the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with it, 5 % for a
-    flat landscape (1 absolute for near-zero h)'
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized optimum under the calibrated
-    weights lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
+    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
+    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
+    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
 - id: table2_dc_gain_n5
   result: table2
@@ -813,8 +830,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: table2.optimized_evolution replaces an order-n result worse than the order-(n-1) optimum by that optimum padded with h_n = 0
-    (the same controller), so J2_optimized is non-increasing by that step; the strict decrease the paper prints is tested in ordering_ritz_strictly_decreasing'
+  reason: 'by construction: table2.optimized_evolution replaces an order-n result worse than the order-(n-1) optimum by that
+    optimum padded with h_n = 0 (the same controller), so J2_optimized is non-increasing by that step; the strict decrease
+    the paper prints is tested in ordering_ritz_strictly_decreasing'
 - id: third_order_J2
   result: third_order
   key: J2
@@ -828,8 +846,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'prediction under the weights fitted to Table 2 (2.8293 not used): two-sided 3 % as the other single-link J2. The start is the re-optimized Ritz
-    n = 3 design, which eq. (5) contains, so our optimum may be lower than the printed one'
+  reason: 'prediction under the primary weights fitted to Table 2 (2.8293 not used): two-sided 3 % as the other single-link
+    J2. The start is the re-optimized Ritz n = 3 design, which eq. (5) contains, so our optimum may be lower than the printed
+    one'
 - id: third_order_spr
   result: third_order
   key: spr_certified
@@ -843,8 +862,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Marquez-Damaren inequalities of Sec. 5.1 (enforced by the optimizer) are necessary and sufficient for SPR; the certificate
-    (frequency sweep and KYP LMI) checks the implementation'
+  reason: 'by construction: the Marquez-Damaren inequalities of Sec. 5.1 (enforced by the optimizer) are necessary and sufficient
+    for SPR; the certificate (frequency sweep and KYP LMI) checks the implementation'
 - id: third_order_dc
   result: third_order
   key: dc_gain_db
@@ -912,7 +931,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: not a calibration input; 3 %
+  reason: prediction under the primary family (2.8049 not used in the fit); 3 %. The design is the best of the search over
+    all full-order SPR controllers from the embedded lower-order designs and the eq. (7) optimum (full_order winning_start;
+    the eq. (7) optimum alone is J2_eq7)
 - id: full_order_spr
   result: full_order
   key: spr_certified
@@ -926,8 +947,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: Bc from the KYP equations (1a)-(1b) with Qc > 0 makes the eq. (7) controller SPR (Sec. 5.3, Definition 2); the certificate (frequency
-    sweep and KYP LMI) checks the implementation'
+  reason: 'by construction: in KYP coordinates Ac + Ac^T = -2 L L^T and Cc = Bc^T (embedding.py), the KYP equations (1a)-(1b)
+    with Pc = I; the certificate (frequency sweep and KYP LMI) checks the implementation'
 - id: full_order_dc
   result: full_order
   key: dc_gain_db
@@ -954,11 +975,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: boolean
-  deviation: 'Under the chosen weights (tip-force family, the only family of the calibration search that keeps the printed J2 trend) the unconstrained H2
-    controller is SPR (Re g > 0 on 1e-4..1e7 rad/s, KYP certificate in modal coordinates) and stable over the whole tip-mass/EI map (ws_h2_not_robust_tip_force).
-    Under the position-noise weight set (J2 within 1.1 %, trend lost) it is not SPR (Re g(j 40 rad/s) = -3.8) and unstable in 159 of 225 cells, as the paper
-    says: the claim depends on the unstated weights (claim h2_not_spr, result weights_sensitivity).'
+  reason: boolean, under the primary weight family (torque + rate noise + position noise, chosen by the criterion of parameters.yaml
+    'families'); under the tip-force family the H2 optimum is SPR (ws_h2_not_spr_tip_force, claim h2_not_spr)
 - id: h2_lower_bound
   result: h2_optimal
   key: J2
@@ -972,13 +990,13 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
-  reason: 'by construction: at each Kp the unconstrained H2 (LQG) controller minimizes J2 over every stabilizing controller and Kp is searched too, so J2_h2
-    is at most J2 of the printed n = 5 controller under the same weights (table2_J2_published_params_n5, fitted to 2.7925 within 3 %). One-sided: the paper
-    prints no H2 J2, only that it is the unconstrained optimum'
+  reason: 'by construction: at each Kp the unconstrained H2 (LQG) controller minimizes J2 over every stabilizing controller
+    and Kp is searched too, so J2_h2 is at most J2 of the printed n = 5 controller under the same weights (table2_J2_published_params_n5,
+    fitted to 2.7925 within 3 %). One-sided: the paper prints no H2 J2, only that it is the unconstrained optimum'
 - unit: ''
   kind: prediction
   compare: bool
-  tolerance:
+  tolerance: &id001
     abs: 0
     rel: 0
   id: ws_h2_not_spr_position_noise
@@ -988,7 +1006,21 @@ entries:
   value: false
   printed: not SPR
   source: Sec. 4
-  reason: the Sec. 4 statement under the alternative weight set of the calibration search (torque + rate noise + position noise, lambda = 0.1)
+  reason: the Sec. 4 statement under the position-noise family (the primary; weights_sensitivity)
+- unit: ''
+  kind: prediction
+  compare: bool
+  tolerance: *id001
+  id: ws_h2_not_spr_tip_force
+  result: weights_sensitivity
+  key: h2_is_spr_tip_force
+  quantity: unconstrained H2 optimum SPR (tip-force family)
+  value: false
+  printed: not SPR
+  source: Sec. 4
+  reason: the Sec. 4 statement under the tip-force family (the family chosen before issue 12)
+  deviation: Under the tip-force family the unconstrained H2 optimum is SPR (KYP certificate), so the paper's motivation for
+    the constrained design is lost under it (claim h2_not_spr).
 - unit: ''
   kind: prediction
   compare: bool
@@ -1017,8 +1049,8 @@ entries:
   printed: not robust to mass and stiffness perturbations
   source: Sec. 4
   reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
-  deviation: Under the chosen (tip-force) weights the unconstrained H2 controller is SPR and stable in every cell of the tip-mass/EI map (weights_sensitivity
-    h2_unstable_cells_tip_force = 0); see h2_not_spr.
+  deviation: Under the tip-force family the unconstrained H2 controller is SPR and stable in every cell of the tip-mass/EI
+    map (weights_sensitivity h2_unstable_cells_tip_force = 0); see ws_h2_not_spr_tip_force.
 - unit: ''
   kind: prediction
   compare: bool
@@ -1046,8 +1078,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row n is one of the starts of the re-optimization (table2.optimized_evolution) and SLSQP from that feasible start
-    ends no higher; the paper prints nothing here'
+  reason: 'by construction: the printed row n is one of the starts of the re-optimization (table2.optimized_evolution) and
+    SLSQP from that feasible start ends no higher; the paper prints nothing here'
 - id: ordering_h2_lowest
   result: ordering
   key: h2_below_every_spr_design
@@ -1061,8 +1093,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the unconstrained H2 (LQG) controller minimizes J2 over every controller at its Kp (Kp searched), the SPR designs are a constrained
-    subset'
+  reason: 'by construction: the unconstrained H2 (LQG) controller minimizes J2 over every controller at its Kp (Kp searched),
+    the SPR designs are a constrained subset'
 - id: ordering_ritz45_third
   result: ordering
   key: ritz_n4_n5_below_third_order
@@ -1077,9 +1109,8 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
-  deviation: 'Ritz n = 5 (2.7722) is below the third-order design (2.7745); n = 4 (2.7915) is not: under the calibrated weights no start lowers the n =
-    4 optimum below the n = 3 value, so h_4 adds nothing, while the third-order parameterization (any Hurwitz cubic) is richer than Ritz n = 3 and 4 with
-    one pole.'
+  deviation: 'Under the primary family the Ritz n = 4 optimum equals the n = 3 one (the padded start h_4 = 0 is stationary:
+    table2 docstring) and stays above the third-order design (ordering J2_ritz, J2_third_order); n = 5 is below it.'
 - id: ordering_full_third
   result: ordering
   key: full_order_below_third_order
@@ -1093,9 +1124,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: boolean
-  deviation: 'Our full-order optimum 2.8039 is within 0.035 % of the printed 2.8049, but our third-order optimum 2.7745 (started from the re-optimized Ritz
-    n = 3 design, which eq. (5) contains) is better than the printed 2.8293: the paper''s third-order run stopped at a poorer local minimum.'
+  reason: strict '<'. 'full <= third' holds by construction (the full-order search starts from the embedded third-order design,
+    row ordering_full_le_third); that the richer full-order set is strictly better is the claim, and is what this row tests
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -1123,11 +1153,11 @@ entries:
   value: true
   printed: 2.9226 > 2.8656 > 2.8497 > 2.8043 > 2.7925
   source: Table 2, Sec. 5.2.1
-  reason: the printed sequence decreases at every order; a step that lowers J2 by less than ordering.STRICT is no decrease (a padded start h_{n+1} = 0 is
-    the order-n optimum itself)
-  deviation: 'Under the chosen weights the re-optimized J2 stalls at n = 2 and n = 4 (J2(2) = J2(1) and J2(4) = J2(3) within 1e-6; orders 3 and 5 do decrease).
-    The stall is structural: at an order-n optimum the start that pads h_{n+1} = 0 is stationary (issue 12: dJ/da = n h_n/(2a) dJ/dh_{n+1}), and no start
-    tried (the printed row, the warm start) lowers it.'
+  reason: the printed sequence decreases at every order; a step that lowers J2 by less than ordering.STRICT is no decrease
+    (a padded start h_{n+1} = 0 is the order-n optimum itself)
+  deviation: 'Under the primary family the re-optimized J2 stalls at n = 4 (J2(4) = J2(3)) and almost at n = 2 (ordering ritz_decrease_per_order).
+    The stall is structural: at an order-n optimum the start that pads h_{n+1} = 0 is stationary (dJ/da = n h_n/(2a) dJ/dh_{n+1},
+    table2 docstring and tests/forbes2011/test_ritz_stall.py).'
 - id: table1_L
   result: model
   key: table1
@@ -1422,8 +1452,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.0001
-  reason: 'calibrated: w = 5 mm is the width that solves h w^3 / 12 = I for the printed I (twolink_model w_from_printed_I); the same width is then tested
-    against the printed link mass (twolink_m_consistent). Printed to five significant digits'
+  reason: 'calibrated: w = 5 mm is the width that solves h w^3 / 12 = I for the printed I (twolink_model w_from_printed_I);
+    the same width is then tested against the printed link mass (twolink_m_consistent). Printed to five significant digits'
   compare: value
   fit: forbes2011/twolink_model
 - id: twolink_I_from_printed_w
@@ -1439,8 +1469,8 @@ entries:
     abs: 0
     rel: 0.0001
   reason: the printed formula with the printed width must give the printed I
-  deviation: 'Table 3 is inconsistent: h w^3/12 with w = 4 mm is 2.667e-10 m^4; w = 5 mm gives the printed I and, at rho = 2700 kg/m^3, the printed link
-    mass (errata forbes2011_twolink_table3_width). The model uses the printed I and m.'
+  deviation: 'Table 3 is inconsistent: h w^3/12 with w = 4 mm is 2.667e-10 m^4; w = 5 mm gives the printed I and, at rho =
+    2700 kg/m^3, the printed link mass (errata forbes2011_twolink_table3_width). The model uses the printed I and m.'
   compare: value
 - id: twolink_m_consistent
   result: twolink_model
@@ -1515,10 +1545,10 @@ entries:
     abs: 0
     rel: 0
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
-  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k b_k^T must be symmetric PSD
-    for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit
-    of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min, passivity_mu08_residue_ratio_min_payload_x10). The SPR designs
-    still stabilize the nonlinear arm (twolink_tracking).'
+  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k
+    b_k^T must be symmetric PSD for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with
+    a 10x payload: passivity holds in the large-payload limit of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min,
+    passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
 - id: twolink_mu08_nearly_passive
   result: twolink_model
@@ -1532,8 +1562,8 @@ entries:
   tolerance:
     abs: 0.01
     rel: 0
-  reason: 'one-sided: passive means every modal residue is PSD, ratio >= 0; the 0.01 allowance reads "passive" as the large-payload approximation of ref.
-    [20] (the exact test is twolink_mu08_passive_kyp)'
+  reason: 'one-sided: passive means every modal residue is PSD, ratio >= 0; the 0.01 allowance reads "passive" as the large-payload
+    approximation of ref. [20] (the exact test is twolink_mu08_passive_kyp)'
   unit: ''
 - id: twolink_decoupled_J2
   result: twolink_decoupled
@@ -1547,9 +1577,10 @@ entries:
     abs: 0
     rel: 0.03
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
-  deviation: Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed 5538.3361 (which is 68x the printed full-order J2; ours
-    is 1.16x our full-order J2). The printed value looks like an early stop (the paper uses a 1e-5 convergence tolerance here, 1e-8 elsewhere) or a poor
-    local optimum, which the paper itself calls it (Sec. 6.2). Parameters are not printed, so J2 cannot be evaluated at the published design.
+  deviation: Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed 5538.3361 (which is 68x the
+    printed full-order J2; ours is 1.16x our full-order J2). The printed value looks like an early stop (the paper uses a
+    1e-5 convergence tolerance here, 1e-8 elsewhere) or a poor local optimum, which the paper itself calls it (Sec. 6.2).
+    Parameters are not printed, so J2 cannot be evaluated at the published design.
   unit: ''
   compare: value
 - id: twolink_decoupled_spr
@@ -1564,8 +1595,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Marquez-Damaren parameterization of each diagonal entry (Sec. 6.1) is SPR for every admissible parameter; the certificate
-    (sweep and KYP LMI) checks the implementation'
+  reason: 'by construction: the Marquez-Damaren parameterization of each diagonal entry (Sec. 6.1) is SPR for every admissible
+    parameter; the certificate (sweep and KYP LMI) checks the implementation'
   unit: ''
 - id: twolink_decoupled_stable
   result: twolink_decoupled
@@ -1579,8 +1610,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective returns a penalty otherwise),
-    so a converged design is stable; the paper prints nothing here'
+  reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective
+    returns a penalty otherwise), so a converged design is stable; the paper prints nothing here'
   unit: ''
 - id: table4_J2_n1_calibration
   result: table4
@@ -1595,8 +1626,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0.005
-  reason: 'the one weight scale (twolink.yaml weights.sigma_tau = sigma_n) is set so that this J2 matches (J2 is exactly proportional to the scale); result
-    table4 computes it. 0.5 %: the best (Z, Kp) for the printed (a, h_1) is found by a multi-start search whose optimum moves by ~0.2 % with the starts'
+  reason: 'the one weight scale (twolink.yaml weights.sigma_tau = sigma_n) is set so that this J2 matches (J2 is exactly proportional
+    to the scale); result table4 computes it. 0.5 %: the best (Z, Kp) for the printed (a, h_1) is found by a multi-start search
+    whose optimum moves by ~0.2 % with the starts'
   unit: ''
   compare: value
 - id: table4_J2_at_published_n2
@@ -1611,8 +1643,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
-    Kp) of a printed row is a multi-modal search'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
+    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
 - id: table4_J2_at_published_n3
   result: table4
   key: J2_at_published
@@ -1625,11 +1657,11 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
-    Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above the printed J2 (rows 2, 4,
-    5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4 N/m). The trend (steady decrease, the large drop at n = 4)
-    is reproduced (table4_at_published_decreasing).'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
+    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
+    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
+    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -1642,8 +1674,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
-    Kp) of a printed row is a multi-modal search'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
+    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -1656,8 +1688,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp is printed) because the best (Z,
-    Kp) of a printed row is a multi-modal search'
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
+    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing
@@ -1685,9 +1717,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
-    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n1. One-sided: it shows the printed design is a feasible
-    start, not the printed value (calibrated, row table4_J2_n1_calibration)'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
+    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n1. One-sided:
+    it shows the printed design is a feasible start, not the printed value (calibrated, row table4_J2_n1_calibration)'
   unit: ''
 - id: table4_spr_n1
   result: table4
@@ -1702,8 +1734,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
-    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
+    dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
+    rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n2
   result: table4
@@ -1718,9 +1751,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
-    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n2. One-sided: it shows the printed design is a feasible
-    start, not the printed value'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
+    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n2. One-sided:
+    it shows the printed design is a feasible start, not the printed value'
   unit: ''
 - id: table4_spr_n2
   result: table4
@@ -1735,8 +1768,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
-    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
+    dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
+    rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n3
   result: table4
@@ -1751,9 +1785,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
-    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n3. One-sided: it shows the printed design is a feasible
-    start, not the printed value'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
+    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n3. One-sided:
+    it shows the printed design is a feasible start, not the printed value'
   unit: ''
 - id: table4_spr_n3
   result: table4
@@ -1768,8 +1802,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
-    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
+    dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
+    rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n4
   result: table4
@@ -1784,9 +1819,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
-    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n4. One-sided: it shows the printed design is a feasible
-    start, not the printed value'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
+    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n4. One-sided:
+    it shows the printed design is a feasible start, not the printed value'
   unit: ''
 - id: table4_spr_n4
   result: table4
@@ -1801,8 +1836,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
-    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
+    dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
+    rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_J2_optimized_n5
   result: table4
@@ -1817,9 +1853,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize, so J2_optimized
-    <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n5. One-sided: it shows the printed design is a feasible
-    start, not the printed value'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
+    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n5. One-sided:
+    it shows the printed design is a feasible start, not the printed value'
   unit: ''
 - id: table4_spr_n5
   result: table4
@@ -1834,8 +1870,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a dense sweep is added and the
-    problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8 rad/s and by the KYP LMI, which checks the implementation'
+  reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
+    dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
+    rad/s and by the KYP LMI, which checks the implementation'
   unit: ''
 - id: table4_a_n1
   result: table4
@@ -2014,8 +2051,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: table4.reoptimize keeps the lowest J2 of its starts, one of which is the best order-(n-1) design padded with h_n = 1e-14 and
-    returned unchanged when SLSQP ends above it (fallback_to_start); the strict decrease is tested in twolink_ritz_strictly_decreasing'
+  reason: 'by construction: table4.reoptimize keeps the lowest J2 of its starts, one of which is the best order-(n-1) design
+    padded with h_n = 1e-14 and returned unchanged when SLSQP ends above it (fallback_to_start); the strict decrease is tested
+    in twolink_ritz_strictly_decreasing'
   unit: ''
 - id: twolink_full_order_J2
   result: twolink_full_order
@@ -2028,11 +2066,13 @@ entries:
   tolerance:
     abs: 0
     rel: 0.05
-  reason: prediction under the weights calibrated on Table 4 row 1 only; 5 % as for the other predicted two-link J2 (the weights have one calibrated number)
+  reason: prediction under the weights calibrated on Table 4 row 1 only; 5 % as for the other predicted two-link J2 (the weights
+    have one calibrated number)
   unit: ''
   compare: value
-  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is a local optimum of a 29-variable
-    problem; with the weights calibrated on one Table 4 number the absolute level of a different parameterization is a prediction; 5 % was the target).
+  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is
+    a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
+    parameterization is a prediction; 5 % was the target).
 - id: twolink_full_order_le
   result: twolink_full_order
   key: J2
@@ -2045,8 +2085,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: one-sided because it asks only whether our search is at least as good as the paper's with the same parameterization and weights; the printed value
-    itself is checked two-sided in twolink_full_order_J2
+  reason: one-sided because it asks only whether our search is at least as good as the paper's with the same parameterization
+    and weights; the printed value itself is checked two-sided in twolink_full_order_J2
   unit: ''
 - id: twolink_full_order_spr
   result: twolink_full_order
@@ -2060,7 +2100,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: Bc from the KYP equations (1a)-(1b) with Qc > 0 (Sec. 6.3); the certificate (sweep and KYP LMI) checks the implementation'
+  reason: 'by construction: Bc from the KYP equations (1a)-(1b) with Qc > 0 (Sec. 6.3); the certificate (sweep and KYP LMI)
+    checks the implementation'
   unit: ''
 - id: twolink_full_order_stable
   result: twolink_full_order
@@ -2074,8 +2115,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective returns a penalty otherwise),
-    so a converged design is stable; the paper prints nothing here'
+  reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective
+    returns a penalty otherwise), so a converged design is stable; the paper prints nothing here'
   unit: ''
 - id: twolink_full_below_ritz5
   result: twolink_ordering
@@ -2090,10 +2131,10 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering; J2 scales with the calibrated scale, so the ordering does not depend on it
-  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4-5 reach J2 = 60 and 58 (and the warm-start chain of Sec. 5.2 reaches 58 at n
-    = 5), below our full-order optimum (71.9; printed 80.9): that g(s) Z basin has a strongly anisotropic Kp (eigenvalues ~60-150 and ~1e5 N/m) that the
-    printed Table 4 (99.1 at n = 5) did not reach, and the full-order SLSQP run from Q = R = Qc = I does not reach a comparable point. The printed ordering
-    rests on local optima of both parameterizations.'
+  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4-5 reach J2 = 60 and 58 (and the warm-start chain
+    of Sec. 5.2 reaches 58 at n = 5), below our full-order optimum (71.9; printed 80.9): that g(s) Z basin has a strongly
+    anisotropic Kp (eigenvalues ~60-150 and ~1e5 N/m) that the printed Table 4 (99.1 at n = 5) did not reach, and the full-order
+    SLSQP run from Q = R = Qc = I does not reach a comparable point. The printed ordering rests on local optima of both parameterizations.'
   unit: ''
 - id: twolink_decoupled_worst
   result: twolink_ordering
@@ -2108,8 +2149,8 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering
-  deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order design: the printed 5538
-    is not reproduced (see twolink_decoupled_J2).'
+  deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order
+    design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
   unit: ''
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering
@@ -2123,7 +2164,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the same key as table4_nonincreasing (table4.reoptimize keeps the best of starts that include the padded order-(n-1) design)'
+  reason: 'by construction: the same key as table4_nonincreasing (table4.reoptimize keeps the best of starts that include
+    the padded order-(n-1) design)'
   unit: ''
 - unit: ''
   kind: prediction
@@ -2153,8 +2195,8 @@ entries:
   printed: steadily decreases from 166.2870 to 99.0982
   source: Secs. 5.2.1, 6.2.1
   reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
-  deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 4 (J2 95.2 at n = 3 and n = 4): the padded start is stationary, as in the single
-    link; the best over starts (the printed row n as a start) does decrease (twolink_ritz_strictly_decreasing).'
+  deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 4 (J2 95.2 at n = 3 and n = 4): the padded start
+    is stationary, as in the single link; the best over starts (the printed row n as a start) does decrease (twolink_ritz_strictly_decreasing).'
 - id: twolink_all_spr
   result: twolink_ordering
   key: all_spr_certified
@@ -2167,8 +2209,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the conjunction of twolink_decoupled_spr, table4_spr_n1..5 and twolink_full_order_spr, each guaranteed by its parameterization
-    or constraint'
+  reason: 'by construction: the conjunction of twolink_decoupled_spr, table4_spr_n1..5 and twolink_full_order_spr, each guaranteed
+    by its parameterization or constraint'
   unit: ''
 - id: twolink_tracking_stable
   result: twolink_tracking
@@ -2184,3 +2226,252 @@ entries:
     rel: 0
   reason: the robustness claim of the paper, on the nonlinear model
   unit: ''
+- id: ordering_full_le_third
+  result: ordering
+  key: full_order_le_third_order
+  quantity: full order J2 <= third order J2 (primary)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1
+  kind: by construction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'by construction: the embedded third-order design is a start of the full-order search (families.full_order_search),
+    and L-BFGS-B returns a point no worse than its start'
+- id: full_order_le_third_every_family
+  result: full_order
+  key: le_third_order_every_family
+  quantity: full order J2 <= third order J2 under every family
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1
+  kind: by construction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'by construction: as ordering_full_le_third, for every family of calibration'
+- id: calibration_primary_is_criterion
+  result: calibration
+  key: primary_is_criterion_choice
+  quantity: the primary family is the one the written criterion picks
+  value: true
+  printed: 'true'
+  unit: ''
+  source: parameters.yaml families.criterion
+  kind: by construction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'by construction of the choice: calibration.criterion_choice applies parameters.yaml ''families.criterion'' to the
+    families'' summaries; the row checks that the declared primary is that choice'
+- id: calibration_primary_meets_criterion
+  result: calibration
+  key: primary_meets_criterion
+  quantity: the primary family meets all five points of the criterion
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 4, 5 (issue 12 criterion)
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: the qualitative statements (H2 optimum not SPR, SPR constraint active, finite gains) are computed, not fitted; only
+    the 3 % J2 match is the fit's
+- id: family_full_below_third_rate_noise
+  result: calibration
+  key: full_below_third_by_family
+  index: 0
+  quantity: full order J2 < third order J2 (torque + rate noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: strict '<' ('<=' holds by construction of the full-order search)
+- id: family_ritz_strictly_decreasing_rate_noise
+  result: calibration
+  key: ritz_strictly_decreasing_by_family
+  index: 0
+  quantity: Ritz J2 strictly decreasing in n = 1..5 (torque + rate noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 5.2.1, Table 2
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
+    n under this family (calibration families .. J2 .. table2).'
+- id: family_ritz45_below_third_rate_noise
+  result: calibration
+  key: ritz45_below_third_by_family
+  index: 0
+  quantity: Ritz n = 4 and 5 below the third-order design (torque + rate noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 5.2.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+- id: family_near_2_8_rate_noise
+  result: calibration
+  key: near_2_8_by_family
+  index: 0
+  quantity: every SPR design |J2 - 2.8| < 0.15 (torque + rate noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+  deviation: 'Without a Kp penalty every design of this family runs to Kp of order 1e3-1e4 N/m and J2 falls well below 2.8
+    (calibration families .. J2): the printed level holds only at the printed controllers.'
+- id: family_full_below_third_position_noise
+  result: calibration
+  key: full_below_third_by_family
+  index: 1
+  quantity: full order J2 < third order J2 (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: strict '<' ('<=' holds by construction of the full-order search)
+- id: family_ritz_strictly_decreasing_position_noise
+  result: calibration
+  key: ritz_strictly_decreasing_by_family
+  index: 1
+  quantity: Ritz J2 strictly decreasing in n = 1..5 (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 5.2.1, Table 2
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
+    n under this family (calibration families .. J2 .. table2).'
+- id: family_ritz45_below_third_position_noise
+  result: calibration
+  key: ritz45_below_third_by_family
+  index: 1
+  quantity: Ritz n = 4 and 5 below the third-order design (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 5.2.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+  deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
+- id: family_near_2_8_position_noise
+  result: calibration
+  key: near_2_8_by_family
+  index: 1
+  quantity: every SPR design |J2 - 2.8| < 0.15 (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+- id: family_full_below_third_tip_force
+  result: calibration
+  key: full_below_third_by_family
+  index: 2
+  quantity: full order J2 < third order J2 (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: strict '<' ('<=' holds by construction of the full-order search)
+- id: family_ritz_strictly_decreasing_tip_force
+  result: calibration
+  key: ritz_strictly_decreasing_by_family
+  index: 2
+  quantity: Ritz J2 strictly decreasing in n = 1..5 (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 5.2.1, Table 2
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
+    n under this family (calibration families .. J2 .. table2).'
+- id: family_ritz45_below_third_tip_force
+  result: calibration
+  key: ritz45_below_third_by_family
+  index: 2
+  quantity: Ritz n = 4 and 5 below the third-order design (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 5.2.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean
+  deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
+- id: family_near_2_8_tip_force
+  result: calibration
+  key: near_2_8_by_family
+  index: 2
+  quantity: every SPR design |J2 - 2.8| < 0.15 (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'

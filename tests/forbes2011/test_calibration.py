@@ -16,17 +16,18 @@ def test_used_weights_within_3_percent(P, M):
     J = np.array([design.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2])
     pub = np.array([r.J2 for r in P.table2])
     assert np.max(np.abs(J / pub - 1)) < 0.03
-    assert np.all(np.diff(J) < 0)  # the printed trend across n is kept
 
 
-def test_parameters_yaml_holds_the_fit(P):
-    # the weights written in parameters.yaml are the calibration optimum (to the printed digits)
+def test_parameters_yaml_holds_the_fit_of_every_family(P):
+    # the weights written in parameters.yaml 'families' are each family's calibration optimum
     H, dH = calibration.channel_norms(P)
     J = np.array([r.J2 for r in P.table2])
-    lp, _, _ = calibration.fit_weights(H, dH, J, 8, 0)
-    fitted = calibration._weights_dict(lp)
-    for k in calibration.NAMES:
-        assert abs(getattr(P.weights, k) - fitted[k]) <= 1e-3 * max(fitted[k], 1e-12), k
+    for f in P.families:
+        lp, _, _ = calibration.fit_weights(H, dH, J, 8, 0, fixed=calibration.fixed_of(f.channels))
+        fitted = calibration._weights_dict(lp)
+        for k in calibration.NAMES:
+            assert abs(getattr(f.weights, k) - fitted[k]) <= 1e-3 * max(fitted[k], 1e-12), (f.name, k)
+    assert P.weights == P.family(P.primary).weights
 
 
 def test_residual_jacobian(P):

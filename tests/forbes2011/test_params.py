@@ -29,8 +29,8 @@ def _write(tmp_path, old, new):
     ("I: {value: 5.0e-11", "I: {value: 6.0e-11", "h w"),
     ("n_elastic:\n    value: 2", "n_elastic:\n    value: 0", "n_elastic"),
     ("value: clamped_tip_mass", "value: pinned", "basis"),
-    ("c_p: {value: 0.57041", "c_p: {value: 0.0", "c_p"),
-    ("sigma_4: {value: 3.1658", "sigma_4: {value: -1.0", "sigma_4"),
+    ("c_p: 3.5754", "c_p: 0.0", "c_p"),
+    ("sigma_3: 0.72370", "sigma_3: -1.0", "sigma_3"),
     ("full_order_start:\n  value: [4.493", "full_order_start:\n  value: [44.93", "full_order_start"),
     ("{n: 2, J2: 2.8656, Kp: 3.0366", "{n: 3, J2: 2.8656, Kp: 3.0366", "h"),
 ])

@@ -1,9 +1,11 @@
 """Result ``calibration``: the unstated weights B1, C1, D12, D21 of eq. (4) (Forbes &
-Damaren 2011, Sec. 4: "a particular set of weights") fitted to the printed Table 2.
+Damaren 2011, Sec. 4: "a particular set of weights") fitted to the printed Table 2, for
+every weight family of ``data/forbes2011/parameters.yaml`` ('families') side by side, and
+every single-link design under each family (:func:`replicate.forbes2011.families.design_set`).
 
-Family (see ``data/forbes2011/parameters.yaml``, 'weights'): w = [hub-torque disturbance
-sigma_1 (= 1, fixes the scale), rate noise sigma_2, position noise sigma_3 in the Kp loop,
-force at the tip sigma_4], z = [c_p rho_{mu=1}, c_v rho_{mu=1}', r u]. Every channel pair
+Channels: w = [hub-torque disturbance sigma_1 (= 1, fixes the scale), rate noise sigma_2,
+position noise sigma_3 in the Kp loop, force at the tip sigma_4], z = [c_p rho_{mu=1},
+c_v rho_{mu=1}', r u]; a family is a subset of the w channels. Every channel pair
 (z_i, w_j) is a separate SISO H2 norm, so ``J2^2 = sum_ij z_i^2 w_j^2 H_ij`` with
 ``H_ij`` computed once per printed controller (with its adjoint gradient ``dH_ij``): the
 fit is algebra.
@@ -12,9 +14,10 @@ Fit: least squares over the log weights of a family (some weights fixed to zero)
 [-7, 3] of (i) the relative error of J2 at the five printed controllers and (ii),
 weighted by ``lam``, the stationarity conditions d ln J2 / d ln theta = 0 of the printed
 optima in every design variable (h_n, a, Kp of each row; the printed controllers have
-Re g(jw) > 0 everywhere with margin, so no SPR constraint is active at them). The search
-over families and ``lam`` is recorded in the summary ('search'). This is a calibration,
-not a prediction.
+Re g(jw) > 0 everywhere with margin, so no SPR constraint is active at them). The primary
+family is chosen by the criterion written in parameters.yaml ('families.criterion')
+before the fit; the summary says which families meet it ('criterion_choice'). The fitted
+numbers are a calibration, not a prediction.
 """
 from __future__ import annotations
 
@@ -36,15 +39,21 @@ NAMES = ("c_p", "c_v", "r", "sigma_2", "sigma_3", "sigma_4")
 BOUNDS = (-7.0, 3.0)
 #: log value standing for "channel absent" (exp(-60)^2 ~ 1e-52)
 OFF = -60.0
-#: families searched: name -> indices of NAMES fixed to OFF
-FAMILIES = {
-    "torque + rate noise": (4, 5),
-    "torque + rate noise + position noise": (5,),
-    "torque + rate noise + tip force": (4,),
-    "all four": (),
-}
-#: the family used (parameters.yaml 'weights')
-FAMILY = "torque + rate noise + tip force"
+#: index in NAMES of the intensity of each optional channel
+_CHANNEL_INDEX = {"position_noise": 4, "tip_force": 5}
+#: relative J2 error at the printed controllers the primary must meet (criterion point 2)
+J2_TOL = 0.03
+
+
+def fixed_of(channels) -> tuple:
+    """Indices of :data:`NAMES` held at :data:`OFF` for a family with these channels."""
+    return tuple(i for c, i in _CHANNEL_INDEX.items() if c not in channels)
+
+
+#: the families searched before issue 12 (weights_sensitivity); kept for the default argument
+FAMILIES = {"torque + rate noise": (4, 5), "torque + rate noise + position noise": (5,),
+            "torque + rate noise + tip force": (4,)}
+FAMILY = "torque + rate noise + position noise"
 _NW = 4  # w channels: torque, rate noise, position noise, tip force
 
 
@@ -135,7 +144,7 @@ def residuals_jac(lp, H, dH, J_pub, lam=LAMBDA):
     return np.vstack([r1, r2])
 
 
-def fit_weights(H, dH, J_pub, starts=20, seed=0, lam=LAMBDA, fixed=FAMILIES[FAMILY]):
+def fit_weights(H, dH, J_pub, starts=20, seed=0, lam=LAMBDA, fixed=(5,)):
     """Multistart bounded least squares over the free log weights (``fixed`` indices of
     :data:`NAMES` held at :data:`OFF`); returns (log weights, residual vector, all costs)."""
     from scipy.optimize import least_squares
@@ -165,20 +174,63 @@ def _weights_dict(lp):
     return {k: (0.0 if lp[i] <= OFF else v) for i, (k, v) in enumerate(w.items())}
 
 
+def meets(f: dict) -> dict:
+    """The five points of parameters.yaml 'families.criterion' for one family's summary."""
+    from replicate.forbes2011.params import PAPER_CHANNELS
+
+    return {"paper_channels": bool(all(c in PAPER_CHANNELS for c in f["channels"])),
+            "J2_within_3pct": bool(f["max_rel_err"] <= J2_TOL),
+            "h2_optimum_not_spr": not f["h2_optimum_spr"], "spr_active": bool(f["spr_active"]),
+            "finite_gains": bool(f["finite_gains"])}
+
+
+def criterion_choice(fams: dict) -> str:
+    """The family the criterion picks: all five points, else the fewest given up; ties by J2 error."""
+    return min(fams, key=lambda k: (-sum(fams[k]["meets_criterion"].values()), fams[k]["max_rel_err"]))
+
+
 def compute(options, data_dir) -> Result:
-    from replicate.forbes2011 import table2 as _t2
+    from replicate.forbes2011 import families as fam_mod
+    from replicate.forbes2011.ordering import STRICT
 
     P = load(data_dir)
     J_pub = np.array([d.J2 for d in P.table2])
     H, dH = channel_norms(P)
     S = _stationarity_rows(dH)
-    lp, res, costs = fit_weights(H, dH, J_pub, P.calibration_starts, P.calibration_seed)
-    fitted = _weights_dict(lp)
-    used = {k: getattr(P.weights, k) for k in NAMES}
+    Sm, k = S
+    fams, costs_all = {}, {}
+    for f in P.families:
+        fixed = fixed_of(f.channels)
+        lp, res, costs = fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed)
+        fitted = _weights_dict(lp)
+        used = {k_: getattr(f.weights, k_) for k_ in NAMES}
+        p_used = weight_vector(f.weights)
+        J_used = np.sqrt(H @ p_used)
+        rel = J_used / J_pub - 1.0
+        stat = (Sm @ p_used) / (2 * (H @ p_used)[k])
+        d = fam_mod.design_set(P, f.weights)
+        entry = {"channels": list(f.channels), "weights": used, "weights_fitted": fitted,
+                 "weights_match_fit": bool(all(abs(used[n] - fitted[n]) <= 1e-3 * max(abs(fitted[n]), 1e-12)
+                                               for n in NAMES)),
+                 "J2_at_published": J_used.tolist(), "relative_residual": rel.tolist(),
+                 "max_rel_err": float(np.max(np.abs(rel))), "trend_preserved": bool(np.all(np.diff(J_used) < 0)),
+                 "h2_optimum_spr": d["h2_is_spr"], "spr_active": d["spr_active"],
+                 "stationarity_residual_max": float(np.max(np.abs(stat))),
+                 "stationarity_residual": [stat[k == i].tolist() for i in range(len(J_pub))],
+                 "finite_gains": d["finite_gains"], "fit_cost": float(0.5 * np.sum(res ** 2)),
+                 "designs": d,
+                 "J2": {"table2": d["ritz_J2"], "third_order": d["third_order_J2"], "full_order": d["full_order_J2"],
+                        "h2_optimal": d["h2_J2"]}}
+        entry["meets_criterion"] = meets(entry)
+        fams[f.name] = entry
+        costs_all[f.name] = sorted(costs)[:5]
+    prim = fams[P.primary]
+    if prim["max_rel_err"] > J2_TOL:
+        raise ComputeError(f"primary family {P.primary!r} misses a printed J2 by {100 * prim['max_rel_err']:.2f} % "
+                           f"(> 3 %)")
+    choice = criterion_choice(fams)
+    # sensitivity d ln J2 / d ln weight at each printed controller (primary) = share of J2^2
     p_used = weight_vector(P.weights)
-    J_used = np.sqrt(H @ p_used)
-    rel = J_used / J_pub - 1.0
-    # sensitivity d ln J2 / d ln weight at each printed controller (weights used) = share of J2^2
     sens = {}
     for name, zi, wj in (("c_p", 0, None), ("c_v", 1, None), ("r", 2, None), ("sigma_2", None, 1),
                          ("sigma_3", None, 2), ("sigma_4", None, 3)):
@@ -188,56 +240,53 @@ def compute(options, data_dir) -> Result:
         else:
             mask[:, wj] = 1
         sens[name] = ((H * mask.ravel()) @ p_used / (H @ p_used)).tolist()
-    Sm, k = S
-    stat = (Sm @ p_used) / (2 * (H @ p_used)[k])
-    # the search: every family, the stationarity weight lam; what the optimizer does with it
-    search = []
-    om = _t2.optimizer_grid(P)
-    starts = max(3, P.calibration_starts // 5)
-    for fam, fixed in FAMILIES.items():
-        for lam in ((0.0, 0.03, LAMBDA, 0.3) if fam == FAMILY else (0.0, LAMBDA) if fam == "torque + rate noise"
-                    else (LAMBDA,)):
-            lpf, _, _ = fit_weights(H, S, J_pub, starts, P.calibration_seed, lam, fixed)
-            full = residuals(lpf, H, S, J_pub, lam=1.0)
-            wd = _weights_dict(lpf)
-            entry = {"family": fam, "lambda": lam, "weights": wd,
-                     "max_abs_J2_residual": float(np.max(np.abs(full[:5]))),
-                     "trend_preserved": bool(np.all(np.diff(np.sqrt(H @ _p(lpf))) < 0)),
-                     "max_abs_stationarity": float(np.max(np.abs(full[5:])))}
-            if lam == LAMBDA or (fam == "torque + rate noise" and lam == 0.0):
-                # re-optimize the n = 1 design from the printed row under these weights
-                W = replace(P.weights, **{k: max(v, 1e-300) if k in ("c_p", "c_v", "r", "sigma_2") else v
-                                          for k, v in wd.items()})
-                r1 = P.table2[0]
-                d1 = design.optimize_ritz(Model(P.link, P.disc, P.mu, W), np.array([r1.h[0], r1.a, r1.Kp]), om,
-                                          margin=P.optimizer.spr_margin, ftol=P.optimizer.ftol,
-                                          maxiter=P.optimizer.maxiter)
-                entry.update({"n1_reoptimized_J2": float(d1.J2), "n1_reoptimized_Kp": float(d1.x[-1])})
-            search.append(entry)
-    if np.max(np.abs(rel)) > 0.03:
-        raise ComputeError(f"calibrated weights miss a printed J2 by {100 * np.max(np.abs(rel)):.2f} % (> 3 %)")
+    names = list(fams)
     values = {
-        "family": FAMILY,
-        "weights_fitted": fitted,
-        "weights_used": used,
-        "weights_used_match_fit": bool(all(abs(used[k] - fitted[k]) <= 1e-3 * max(abs(fitted[k]), 1e-12)
-                                           for k in NAMES)),
+        "families": fams,
+        "primary": P.primary,
+        "criterion_choice": choice,
+        "primary_is_criterion_choice": bool(choice == P.primary),
+        "primary_meets_criterion": bool(all(prim["meets_criterion"].values())),
+        "family": P.primary,
+        "weights_used": prim["weights"],
+        "weights_fitted": prim["weights_fitted"],
+        "weights_used_match_fit": prim["weights_match_fit"],
+        "every_family_matches_fit": bool(all(f["weights_match_fit"] for f in fams.values())),
         "J2_published": J_pub.tolist(),
-        "J2_at_published": J_used.tolist(),
-        "relative_residual": rel.tolist(),
-        "max_abs_relative_residual": float(np.max(np.abs(rel))),
-        "trend_preserved": bool(np.all(np.diff(J_used) < 0)),
-        "stationarity_residual": [stat[k == i].tolist() for i in range(len(J_pub))],
+        "J2_at_published": prim["J2_at_published"],
+        "relative_residual": prim["relative_residual"],
+        "max_abs_relative_residual": prim["max_rel_err"],
+        "trend_preserved": prim["trend_preserved"],
+        "stationarity_residual": prim["stationarity_residual"],
         "sensitivity_dlnJ2_dlnweight": sens,
-        "fit_cost": float(0.5 * np.sum(res ** 2)),
         "lambda": LAMBDA,
-        "search": search,
         "channel_H2_squared": H.tolist(),
+        # flat per-family keys (published rows index lists, not mappings): order of 'family_names'
+        "family_names": names,
+        "max_rel_err_by_family": [fams[n]["max_rel_err"] for n in names],
+        "h2_optimum_spr_by_family": [fams[n]["h2_optimum_spr"] for n in names],
+        "spr_active_by_family": [fams[n]["spr_active"] for n in names],
+        "finite_gains_by_family": [fams[n]["finite_gains"] for n in names],
+        "full_order_le_third_order_by_family": [bool(fams[n]["J2"]["full_order"] <= fams[n]["J2"]["third_order"])
+                                                for n in names],
+        # the paper's orderings under each family (the same tests as result 'ordering', which
+        # reads the primary's design results)
+        "full_below_third_by_family": [bool(fams[n]["J2"]["full_order"] < fams[n]["J2"]["third_order"]) for n in names],
+        "ritz_strictly_decreasing_by_family": [bool(all(b < a * (1 - STRICT) for a, b in
+                                                        zip(fams[n]["J2"]["table2"], fams[n]["J2"]["table2"][1:])))
+                                               for n in names],
+        "ritz45_below_third_by_family": [bool(max(fams[n]["J2"]["table2"][3:5]) < fams[n]["J2"]["third_order"])
+                                         for n in names],
+        "near_2_8_by_family": [bool(all(abs(j - 2.8) < 0.15 for j in fams[n]["J2"]["table2"]
+                                        + [fams[n]["J2"]["third_order"], fams[n]["J2"]["full_order"]]))
+                               for n in names],
     }
     units = {"J2_published": "", "J2_at_published": "", "weights_fitted": "", "weights_used": "",
              "relative_residual": "", "sensitivity_dlnJ2_dlnweight": "d ln J2 / d ln weight",
              "stationarity_residual": "d ln J2 / d ln theta per printed row, theta = [h_1..h_n, a, Kp]",
              "channel_H2_squared": "rows: Table 2 n; columns 4 i + j: z_i (tip pos, tip rate, u) x w_j "
-                                   "(torque, rate noise, position noise, tip force)"}
+                                   "(torque, rate noise, position noise, tip force)",
+             "families": "designs: Ritz x = [h, a 1/s, Kp N/m], third order x = [a, b, c, k1, k2, k3, Kp], "
+                         "full order x = embedding.unpack; gains Kp N/m, a 1/s"}
     return Result(values, units, provenance={"starts": P.calibration_starts, "seed": P.calibration_seed,
-                                             "costs_sorted": sorted(costs)[:5], "solver": "scipy least_squares (trf)"})
+                                             "costs_sorted": costs_all, "solver": "scipy least_squares (trf)"})

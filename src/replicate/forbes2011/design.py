@@ -204,12 +204,18 @@ def order_evolution(model, start, omega, n_max=5, **kw) -> list[Design]:
 
 def md_objective(model, x):
     """J2 and gradient for ``x = [a, b, c, k1, k2, k3, Kp]`` (Sec. 5.1 design variables)."""
+    import warnings
+
     x = np.asarray(x, dtype=float)
     if md_feasible(*x[:6]) or x[6] <= 0:
         return PENALTY, np.zeros_like(x)
     try:
-        return j2_and_gradient(model, x[6], marquez_damaren(*x[:6]))
-    except UnstableError:
+        with warnings.catch_warnings():
+            # a Lyapunov equation with eigenvalue pairs summing to ~0 (a nearly unstable
+            # trial loop) is an infeasible trial point, not a result
+            warnings.simplefilter("error", RuntimeWarning)
+            return j2_and_gradient(model, x[6], marquez_damaren(*x[:6]))
+    except (UnstableError, RuntimeWarning):
         return PENALTY, np.zeros_like(x)
 
 
@@ -252,7 +258,8 @@ def optimize_md(model, x0, *, margin=1e-6, rel_margin=1e-2, ftol=1e-10, maxiter=
     by = [(None if lo is None else lo / s_, None if hi is None else hi / s_) for (lo, hi), s_ in zip(bounds, sc)]
     res = _slsqp(fy, x0 / sc, cy, by, ftol, maxiter, callback)
     x = res.x * sc
-    J = j2(model, x[6], marquez_damaren(*x[:6])) if not md_feasible(*x[:6]) else float("inf")
+    J = md_objective(model, x)[0]
+    J = float("inf") if J >= PENALTY else J
     ok = bool(res.success) and np.isfinite(J) and J < PENALTY
     return Design("md", x, float(J), ok, str(res.message), int(res.nit), int(res.nfev), int(res.njev))
 

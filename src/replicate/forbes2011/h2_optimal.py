@@ -22,7 +22,9 @@ def lqg_J2(M, Kp):
     return h2_norm(cl.A, cl.B, cl.C), (Ac, Bc, Cc)
 
 
-def compute(options, data_dir):
+def compute(options, data_dir, needs):
+    from replicate.forbes2011 import table2
+
     from scipy.optimize import minimize_scalar
 
     P = load(data_dir)
@@ -31,6 +33,8 @@ def compute(options, data_dir):
                           options={"xatol": 1e-8})
     Kp = float(np.exp(res.x))
     J, (Ac, Bc, Cc) = lqg_J2(M, Kp)
-    out = design_result(P, M, Kp, Ac, Bc, Cc, {"converged": bool(res.success)}, spr_key="is_spr",
+    out = design_result(P, M, Kp, Ac, Bc, Cc, {"converged": bool(res.success), "J2_by_family": table2.by_family(needs, "h2_optimal"),
+                         "is_spr_by_family": {k: f["h2_optimum_spr"] for k, f in needs["calibration"]["families"].items()},
+                         "family": P.primary}, spr_key="is_spr",
                         provenance={"optimizer": "scipy minimize_scalar (bounded) over log Kp", "nfev": int(res.nfev)})
     return out

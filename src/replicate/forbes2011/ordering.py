@@ -28,8 +28,10 @@ def compute(options, data_dir, needs) -> Result:
         # Sec. 5.2: "the variable controllers of order four and five yield objective function
         # values that are reduced more than the controller of Section 5.1"
         "ritz_n4_n5_below_third_order": bool(max(ritz[3], ritz[4]) < t3["J2"]),
-        # printed J2: full order 2.8049 < third order 2.8293
+        # printed J2: full order 2.8049 < third order 2.8293. "<=" holds by construction (the
+        # full-order search starts from the embedded third-order design); "<" is the claim
         "full_order_below_third_order": bool(fo["J2"] < t3["J2"]),
+        "full_order_le_third_order": bool(fo["J2"] <= t3["J2"] * (1 + 1e-12)),
         # Sec. 7: "all very close, in the range of J2 = 2.8"
         "spread_of_spr_designs": float(max(spr) - min(spr)),
         "all_spr_designs_near_2_8": bool(all(abs(j - 2.8) < 0.15 for j in spr)),

@@ -12,11 +12,15 @@ from pathlib import Path
 
 from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
 
-__all__ = ["Link", "Weights", "Discretization", "OptimizerOptions", "Robustness", "RitzDesign", "Params",
-           "load", "validate", "BASES", "NORMALIZATIONS"]
+__all__ = ["Link", "Weights", "Discretization", "OptimizerOptions", "Robustness", "RitzDesign", "Family", "Params",
+           "load", "validate", "BASES", "NORMALIZATIONS", "CHANNELS", "PAPER_CHANNELS"]
 
 BASES = ("clamped_tip_mass", "clamped_free")
 NORMALIZATIONS = ("tip_unit", "mass")
+#: disturbance/noise channels of the model (model.generalized_plant) and their intensity
+CHANNELS = {"torque": "sigma_1", "rate_noise": "sigma_2", "position_noise": "sigma_3", "tip_force": "sigma_4"}
+#: the channels of the paper (Sec. 4: hub torque disturbance w1, sensor noise w2 on the measurements)
+PAPER_CHANNELS = ("torque", "rate_noise", "position_noise")
 
 
 @dataclass(frozen=True)
@@ -122,6 +126,15 @@ class RitzDesign:
 
 
 @dataclass(frozen=True)
+class Family:
+    """A weight family (parameters.yaml 'families.sets'): its channels and fitted weights."""
+
+    name: str
+    channels: tuple
+    weights: Weights
+
+
+@dataclass(frozen=True)
 class Params:
     link: Link
     mu: float
@@ -137,6 +150,15 @@ class Params:
     table2: tuple
     table1_extra: dict = None  # h, w, m_hub [m, m, kg]: printed, not used by the model
     full_order_start: tuple = ()  # [log q, log r, log qc, log Kp] of the Sec. 5.3 optimization
+    families: tuple = ()  # Family, in file order
+    primary: str = ""  # name of the primary family (its weights are ``weights``)
+
+    def family(self, name: str) -> Family:
+        """The family called ``name``."""
+        for f in self.families:
+            if f.name == name:
+                return f
+        raise KeyError(name)
 
 
 def _sec(doc, key, path, allowed):
@@ -164,11 +186,53 @@ def _start(doc, path):
     return tuple(float(x) for x in v)
 
 
+def _families(doc, path):
+    """'families': criterion, primary, sets {name: {channels, reason, weights}}."""
+    fam = _sec(doc, "families", path, ("criterion", "primary", "sets"))
+    p = f"{path}: families"
+    if not isinstance(fam.get("criterion"), str) or not fam["criterion"].strip():
+        raise ParameterError(f"{p}: key 'criterion' must be a non-empty text (the primary's criterion)")
+    sets = fam.get("sets")
+    if not isinstance(sets, dict) or len(sets) < 2:
+        raise ParameterError(f"{p}: key 'sets' must map at least two family names to their channels and weights")
+    out = []
+    for name, node in sets.items():
+        q = f"{p}.sets.{name}"
+        if not isinstance(node, dict):
+            raise ParameterError(f"{q}: must be a mapping with channels, reason, weights")
+        check_keys(node, ("channels", "reason", "weights"), path, f"families.sets.{name}")
+        ch = node.get("channels")
+        if not (isinstance(ch, list) and ch and all(isinstance(c, str) for c in ch)):
+            raise ParameterError(f"{q}: key 'channels' must be a non-empty list of channel names")
+        bad = [c for c in ch if c not in CHANNELS]
+        if bad:
+            raise ParameterError(f"{q}: key 'channels' names {bad[0]!r}, not a channel of the model "
+                                 f"({', '.join(CHANNELS)})")
+        if "torque" not in ch or "rate_noise" not in ch:
+            raise ParameterError(f"{q}: key 'channels' must contain torque and rate_noise (sigma_1, sigma_2 > 0)")
+        w = node.get("weights")
+        allowed = ("c_p", "c_v", "r") + tuple(CHANNELS[c] for c in ch)
+        if not isinstance(w, dict):
+            raise ParameterError(f"{q}: key 'weights' must be a mapping")
+        extra = [k for k in w if k not in allowed]
+        if extra:
+            raise ParameterError(f"{q}: key 'weights.{extra[0]}' is not a weight of this family's channels "
+                                 f"({', '.join(allowed)})")
+        vals = {k: get(w, k, f"{q}: weights", positive=True) for k in allowed}
+        out.append(Family(str(name), tuple(ch), Weights(vals["sigma_1"], vals["sigma_2"], vals["c_p"], vals["c_v"],
+                                                        vals["r"], sigma_3=vals.get("sigma_3", 0.0),
+                                                        sigma_4=vals.get("sigma_4", 0.0))))
+    prim = get(fam, "primary", p, kind=str)
+    if prim not in sets:
+        raise ParameterError(f"{p}: key 'primary' names {prim!r}, not a family of 'sets' ({', '.join(sets)})")
+    return tuple(out), prim
+
+
 def load(data_dir) -> Params:
     """Load and validate ``parameters.yaml`` from ``data_dir``."""
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
-    check_keys(doc, ("link", "control", "choices", "weights", "calibration", "optimizer", "robustness", "table2",
+    check_keys(doc, ("link", "control", "choices", "families", "calibration", "optimizer", "robustness", "table2",
                      "full_order_start"), path)
     lk = _sec(doc, "link", path, ("L", "m", "E", "h", "w", "I", "m_hub", "J_hub", "m_tip"))
     p = f"{path}: link"
@@ -185,10 +249,8 @@ def load(data_dir) -> Params:
     pc = f"{path}: choices"
     disc = Discretization(get(ch, "basis", pc, kind=str), get(ch, "n_elastic", pc, kind=int),
                           get(ch, "normalization", pc, kind=str), get(ch, "quadrature_points", pc, kind=int))
-    w = _sec(doc, "weights", path, ("sigma_1", "sigma_2", "sigma_3", "sigma_4", "c_p", "c_v", "r"))
-    weights = Weights(*(get(w, k, f"{path}: weights", positive=True) for k in ("sigma_1", "sigma_2", "c_p", "c_v", "r")),
-                      sigma_3=get(w, "sigma_3", f"{path}: weights", nonnegative=True),
-                      sigma_4=get(w, "sigma_4", f"{path}: weights", nonnegative=True))
+    families, primary = _families(doc, path)
+    weights = next(f.weights for f in families if f.name == primary)
     cal = _sec(doc, "calibration", path, ("starts", "seed"))
     o = _sec(doc, "optimizer", path, ("omega_lo", "omega_hi", "per_decade", "spr_margin", "ftol", "maxiter"))
     po = f"{path}: optimizer"
@@ -226,7 +288,7 @@ def load(data_dir) -> Params:
                   get(cal, "starts", f"{path}: calibration", kind=int, lo=1, hi=10000),
                   get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2),
                   {"h": vals["h"], "w": vals["w"], "m_hub": get(lk, "m_hub", p, nonnegative=True)},
-                  _start(doc, path))
+                  _start(doc, path), families, primary)
 
 
 def validate(data_dir) -> Params:

@@ -1,7 +1,21 @@
 """Result ``table2``: the variable-order (Ritz) SPR controllers of Sec. 5.2 / Table 2 of
-Forbes & Damaren 2011 -- J2 of the printed controllers under the calibrated weights, and
-the re-optimized order evolution n = 1..5 (warm-started as the paper describes), each
-certified SPR independently of the optimizer's grid. Also Figs. 5-6 (responses)."""
+Forbes & Damaren 2011 -- J2 of the printed controllers under the primary weight family,
+and the re-optimized order evolution n = 1..5 (warm-started as the paper describes; run
+for every family in ``calibration`` by :func:`optimized_evolution`), each certified SPR
+independently of the optimizer's grid; ``J2_by_family`` gives the evolution under every
+family. Also Figs. 5-6 (responses).
+
+The Ritz stall (issue 12, a finding). With ``phi_k = (s - a)^(k-1) / (s + a)^k`` the basis
+of eq. (6) obeys ``d phi_k / da = [-(k-1) phi_{k-1} - phi_k + k phi_{k+1}] / (2a)``, so
+``dJ/da = (1/2a) sum_k h_k [-(k-1) dJ/dh_{k-1} - dJ/dh_k + k dJ/dh_{k+1}]``. At a stationary
+point of order n (dJ/dh_k = 0 for k <= n and dJ/da = 0), padded with h_{n+1} = 0, this
+reads ``dJ/da = n h_n/(2a) dJ/dh_{n+1}``: so dJ/dh_{n+1} = 0 and the paper's warm start is
+exactly stationary for order n + 1. A gradient method started there stays at the order-n
+optimum; the strict decreases of Table 2 at every n are not what the scheme produces, and
+the printed designs are not KKT points of the fitted J2 (tests/forbes2011/test_ritz_stall.py
+checks both identities). ``J2_optimized`` is the best over the printed-row start and the
+warm start, hence non-increasing by construction (row table2_monotone).
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -47,9 +61,26 @@ def optimized_evolution(P, M=None) -> list:
     return out
 
 
-def compute(options, data_dir) -> Result:
+def designs_from(fam: dict) -> list:
+    """The Ritz designs of one family's ``calibration`` summary entry as :class:`design.Design`."""
+    d = fam["designs"]
+    return [design.Design("ritz", np.asarray(x, dtype=float), J, ok, msg, it, nf)
+            for x, J, ok, msg, it, nf in zip(d["ritz_x"], d["ritz_J2"], d["ritz_converged"], d["ritz_messages"],
+                                             d["ritz_iterations"], d["ritz_nfev"])]
+
+
+def by_family(needs, key):
+    """``{family: headline J2}`` of one design from the ``calibration`` summary."""
+    return {name: f["J2"][key] for name, f in needs["calibration"]["families"].items()}
+
+
+def compute(options, data_dir, needs) -> Result:
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)
+    cal = needs["calibration"]
+    if cal["primary"] != P.primary:
+        raise ComputeError(f"calibration was computed for primary {cal['primary']!r}, parameters.yaml names "
+                           f"{P.primary!r}: rebuild calibration")
     pub_vals, pub_sys, pub_resp = [], [], {}
     for row in P.table2:
         c = controllers.ritz(row.a, row.h)
@@ -58,7 +89,8 @@ def compute(options, data_dir) -> Result:
         pub_sys.append(sysobj)
         for tag, (t, y) in series.items():
             pub_resp[f"n{row.n}_{tag}"] = (t, y)
-    opt = optimized_evolution(P, M)
+    # optimized under every family in 'calibration' (families.design_set); evaluated here
+    opt = designs_from(cal["families"][P.primary])
     opt_vals, opt_sys, opt_resp = [], [], {}
     for d in opt:
         c = controllers.ritz(d.x[-2], d.x[:-2])
@@ -90,6 +122,8 @@ def compute(options, data_dir) -> Result:
         "J2_published": [r.J2 for r in P.table2],
         "J2_at_published": [v["J2"] for v in pub_vals],
         "J2_optimized": J_opt,
+        "J2_by_family": by_family(needs, "table2"),
+        "family": P.primary,
         "spr_certified": [v["spr_certified"] for v in opt_vals],
         "spr_certified_published": [v["spr_certified"] for v in pub_vals],
         "converged": converged,

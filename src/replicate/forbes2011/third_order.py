@@ -1,7 +1,9 @@
 """Result ``third_order``: the third-order SPR controller of Sec. 5.1 of Forbes & Damaren
 2011 (eq. (5), Marquez-Damaren numerator, Figs. 2-3; printed J2 = 2.8293, no parameters).
 
-Start: the Ritz n = 3 controller re-optimized from the printed Table 2 row 3, written as eq. (5) (denominator (s + a)^3,
+Optimized for every weight family in ``calibration`` (:func:`replicate.forbes2011.families.design_set`);
+this result evaluates the primary family's design. Start: the re-optimized Ritz n = 3 design (best of the
+printed row 3 and the warm start from n = 2), written as eq. (5) (denominator (s + a)^3,
 k1, k2, k3 from its numerator by inverting the linear map of Sec. 5.1), which satisfies
 the constraints because it is SPR (Marquez & Damaren's conditions are necessary and
 sufficient)."""
@@ -32,22 +34,23 @@ def md_from_ritz3(a, h):
     return np.array([A3, B3, C3, *k])
 
 
-def compute(options, data_dir):
+def compute(options, data_dir, needs):
+    from replicate.forbes2011.families import md_spr_slack
+
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)
-    r = P.table2[2]
-    om = table2.optimizer_grid(P)
-    r3 = design.optimize_ritz(M, np.array(list(r.h) + [r.a, r.Kp]), om, margin=P.optimizer.spr_margin,
-                              ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
-    x0 = np.concatenate([md_from_ritz3(r3.x[-2], r3.x[:-2]), [r3.x[-1]]])
-    J_start = r3.J2
-    if controllers.md_feasible(*x0[:6]):
-        raise ComputeError("Ritz n = 3 start violates the Sec. 5.1 constraints: " + controllers.md_feasible(*x0[:6]))
-    d = design.optimize_md(M, x0, ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
-    c = controllers.marquez_damaren(*d.x[:6])
-    extra = {"a": d.x[0], "b": d.x[1], "c": d.x[2], "k1": d.x[3], "k2": d.x[4], "k3": d.x[5],
-             "numerator": list(controllers.md_numerator(*d.x[:6])), "converged": d.success,
-             "J2_start": float(J_start), "optimizer_message": d.message}
-    return design_result(P, M, d.x[6], c.Ac, c.Bc, c.Cc, extra, status="ok" if d.success else "failed",
-                         message="" if d.success else f"SLSQP did not converge: {d.message}",
-                         provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient", "iterations": d.nit})
+    fam = needs["calibration"]["families"][P.primary]["designs"]
+    x = np.asarray(fam["third_order_x"], dtype=float)  # optimized in calibration (families.design_set)
+    if controllers.md_feasible(*x[:6]):
+        raise ComputeError("third-order design violates the Sec. 5.1 constraints: " + controllers.md_feasible(*x[:6]))
+    ok = bool(fam["third_order_converged"])
+    c = controllers.marquez_damaren(*x[:6])
+    extra = {"a": x[0], "b": x[1], "c": x[2], "k1": x[3], "k2": x[4], "k3": x[5],
+             "numerator": list(controllers.md_numerator(*x[:6])), "converged": ok,
+             "J2_start": fam["third_order_J2_start"], "optimizer_message": fam["third_order_message"],
+             "spr_slack": md_spr_slack(x), "J2_by_family": table2.by_family(needs, "third_order"),
+             "family": P.primary}
+    return design_result(P, M, x[6], c.Ac, c.Bc, c.Cc, extra, status="ok" if ok else "failed",
+                         message="" if ok else f"SLSQP did not converge: {fam['third_order_message']}",
+                         provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient (in calibration)",
+                                     "iterations": fam["third_order_iterations"]})

@@ -1,8 +1,7 @@
 """Result ``weights_sensitivity``: how the paper's qualitative claims depend on the unstated
-weights. For each weight set of the calibration search at lambda = 0.1 (summary of
-``calibration``, values 'search'): the unconstrained H2 controller (J2, SPR certificate,
-robustness map) and the Ritz n = 5 SPR design re-optimized from the printed Table 2 row 5
-(J2, certificate, robustness map). Sec. 4 of Forbes & Damaren 2011 states that their
+weights. For each weight family of ``calibration`` with finite gains (values 'families'):
+the unconstrained H2 controller (J2, SPR certificate, robustness map) and the Table 2
+n = 5 SPR design re-optimized under that family (J2, certificate, robustness map). Sec. 4 of Forbes & Damaren 2011 states that their
 weights give an H2 controller "that is not SPR, and hence not robust to mass and
 stiffness perturbations"; whether that holds is a property of the weights."""
 from __future__ import annotations
@@ -12,8 +11,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.result import Result
-from replicate.forbes2011 import analysis, controllers, design, h2_optimal, table2
-from replicate.forbes2011.calibration import LAMBDA
+from replicate.forbes2011 import analysis, controllers, design, h2_optimal
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -31,15 +29,13 @@ def compute(options, data_dir, needs) -> Result:
     from scipy.optimize import minimize_scalar
 
     P = load(data_dir)
-    # "all four" fits sigma_3 to its lower bound (the tip-force weights again); "torque + rate
-    # noise" has no Kp penalty (every design runs to the Kp bound, see calibration 'search')
-    sets = [s for s in needs["calibration"]["search"] if s["lambda"] == LAMBDA
-            and s["family"] not in ("all four", "torque + rate noise")]
-    om = table2.optimizer_grid(P)
+    # families with finite gains ("torque + rate noise" has no Kp penalty: every design runs
+    # towards the Kp bound, calibration 'families')
+    sets = [dict(f, family=name, max_abs_J2_residual=f["max_rel_err"])
+            for name, f in needs["calibration"]["families"].items() if f["finite_gains"]]
     out = []
     for s in sets:
-        wd = {k: (max(v, 1e-300) if k in ("c_p", "c_v", "r", "sigma_2") else v) for k, v in s["weights"].items()}
-        W = replace(P.weights, **wd)
+        W = replace(P.weights, **s["weights"])
         Pw = replace(P, weights=W)
         M = Model(P.link, P.disc, P.mu, W)
         res = minimize_scalar(lambda lk: h2_optimal.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
@@ -48,9 +44,8 @@ def compute(options, data_dir, needs) -> Result:
         Jh, (Ac, Bc, Cc) = h2_optimal.lqg_J2(M, Kp)
         cert = analysis.certify(Ac, Bc, Cc)
         fm, fe, Jm, sa = analysis.robustness_map(Pw, Kp, Ac, Bc, Cc)
-        r5 = P.table2[-1]
-        d = design.optimize_ritz(M, np.array(list(r5.h) + [r5.a, r5.Kp]), om, margin=P.optimizer.spr_margin,
-                                 ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
+        x5 = np.asarray(s["designs"]["ritz_x"][-1], dtype=float)  # Table 2 n = 5 re-optimized (calibration)
+        d = design.Design("ritz", x5, s["designs"]["ritz_J2"][-1], True, "")
         c = controllers.ritz(d.x[-2], d.x[:-2])
         cert5 = analysis.certify(c.Ac, c.Bc, c.Cc)
         _, _, Jm5, sa5 = analysis.robustness_map(Pw, d.x[-1], c.Ac, c.Bc, c.Cc)
@@ -62,7 +57,7 @@ def compute(options, data_dir, needs) -> Result:
                     "ritz5_unstable_cells": int(np.sum(sa5 >= 0)),
                     "h2_map": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jm.tolist(),
                                "spectral_abscissa": sa.tolist()}})
-    chosen = next(o for o in out if o["family"] == needs["calibration"]["family"])
+    chosen = next(o for o in out if o["family"] == needs["calibration"]["primary"])
     values = {"sets": out, "cells": int(len(out[0]["h2_map"]["J2"]) * len(out[0]["h2_map"]["J2"][0])),
               "h2_not_spr_under_some_fitted_weights": bool(any(not o["h2_is_spr"] for o in out)),
               "h2_is_spr_under_chosen_weights": bool(chosen["h2_is_spr"]),

@@ -1,0 +1,161 @@
+"""Full-order SPR search that contains every lower-order design (issue 12, item 2).
+
+Every strictly positive real controller of order ``n_c`` has, in the coordinates where the
+KYP matrix is the identity (``x~ = Pc^(1/2) x``, eqs. (1a)-(1b) with ``Pc = I``), the form
+
+    Ac = U - U^T - L L^T,    Bc = b,    Cc = b^T,
+
+``U`` strictly upper triangular, ``L`` lower triangular: then ``Ac + Ac^T = -2 L L^T``
+(``-Qc``) and ``Pc Bc = Cc^T``, so ``g(s) = b^T (sI - Ac)^-1 b`` is SPR whenever ``L`` is
+nonsingular and ``b != 0``, with no constraint left for the optimizer. The controllers of
+eq. (7) (Sec. 5.3) are a subset of this set, and so is every lower-order SPR controller
+padded with ``n_c - n`` decoupled states (``b = 0`` there, ``L = sqrt(alpha) I``): the
+padded controller has the same transfer function, hence the same J2. Starting a descent
+method from those embeddings makes ``J2(full order) <= J2(lower order)`` hold by
+construction.
+
+Design variables ``x = [U (n_c (n_c - 1) / 2), L (n_c (n_c + 1) / 2), b (n_c), log Kp]``.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
+from replicate.forbes2011.controllers import DesignError
+
+__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "embed", "optimize", "kyp_matrix"]
+
+PENALTY = 1e6
+
+
+def _idx(n):
+    return np.triu_indices(n, 1), np.tril_indices(n)
+
+
+def unpack(x, n):
+    """``(Ac, Bc, Cc, Kp)`` of the design vector ``x`` for order ``n``."""
+    x = np.asarray(x, dtype=float)
+    iu, il = _idx(n)
+    nu, nl = len(iu[0]), len(il[0])
+    if x.size != nu + nl + n + 1:
+        raise DesignError(f"order-{n} SPR design needs {nu + nl + n + 1} variables, got {x.size}")
+    U = np.zeros((n, n))
+    U[iu] = x[:nu]
+    L = np.zeros((n, n))
+    L[il] = x[nu:nu + nl]
+    b = x[nu + nl:nu + nl + n][:, None]
+    return U - U.T - L @ L.T, b, b.T.copy(), float(np.exp(x[-1]))
+
+
+def pack(Ac, b, Kp):
+    """Inverse of :func:`unpack` for ``Ac`` with ``Ac + Ac^T < 0`` (KYP coordinates)."""
+    n = Ac.shape[0]
+    iu, il = _idx(n)
+    S = 0.5 * (Ac - Ac.T)
+    Q = -0.5 * (Ac + Ac.T)
+    L = np.linalg.cholesky(0.5 * (Q + Q.T))
+    return np.concatenate([S[iu], L[il], np.ravel(b), [np.log(Kp)]])
+
+
+def objective(model, x, n):
+    """J2 and its exact gradient with respect to ``x`` (PENALTY, 0 for an unstable loop)."""
+    x = np.asarray(x, dtype=float)
+    Ac, Bc, Cc, Kp = unpack(x, n)
+    P = model.plant(Kp)
+    cl = closed_loop(P, Ac, Bc, Cc)
+    try:
+        J, gA, gB, gC = h2_norm_and_gradient(cl.A, cl.B, cl.C)
+    except UnstableError:
+        return PENALTY, np.zeros_like(x)
+    N = P.A.shape[0]
+    G_A = gA[N:, N:]
+    G_B = gA[N:, :N] @ P.C2.T + gB[N:] @ P.D21.T
+    G_C = -P.B2.T @ gA[:N, N:] - P.D12.T @ gC[:, N:]
+    iu, il = _idx(n)
+    Lm = np.zeros((n, n))
+    nu = len(iu[0])
+    Lm[il] = x[nu:nu + len(il[0])]
+    gU = (G_A - G_A.T)[iu]
+    gL = (-(G_A + G_A.T) @ Lm)[il]
+    gb = G_B[:, 0] + G_C[0, :]
+    gKp = np.sum(gA[:N, :N] * model.dA_dKp)
+    dC1 = getattr(model, "dC1_dKp", None)
+    if dC1 is not None:
+        gKp += np.sum(gC[:, :N] * dC1)
+    dB1 = getattr(model, "dB1_dKp", None)
+    if dB1 is not None:
+        gKp += np.sum(gB[:N] * dB1)
+    return J, np.concatenate([gU, gL, gb, [gKp * Kp]])
+
+
+def kyp_matrix(Ac, Bc, Cc, *, solver="CLARABEL"):
+    """A KYP matrix ``Pc > 0`` with ``Pc Ac + Ac^T Pc < 0`` and ``Pc Bc = Cc^T`` exactly
+    (SISO; the LMI's solution, then the equality restored by a symmetric rank-2 update)."""
+    import cvxpy as cp
+
+    Ac, Bc, Cc = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (Ac, Bc, Cc))
+    n = Ac.shape[0]
+    s = np.linalg.norm(Ac, 2)
+    P = cp.Variable((n, n), symmetric=True)
+    t = cp.Variable()
+    cons = [P >> t * np.eye(n), (P @ Ac + Ac.T @ P) / s << -t * np.eye(n), P @ Bc == Cc.T, t <= 1]
+    cp.Problem(cp.Maximize(t), cons).solve(solver=solver)
+    if P.value is None:
+        raise DesignError("no KYP matrix: the controller is not SPR")
+    Pv = 0.5 * (P.value + P.value.T)
+    E = Cc.T - Pv @ Bc
+    bb = (Bc.T @ Bc).item()
+    Pv = Pv + (E @ Bc.T + Bc @ E.T) / bb - (Bc.T @ E).item() * (Bc @ Bc.T) / bb ** 2
+    if np.min(np.linalg.eigvalsh(Pv)) <= 0 or np.max(np.linalg.eigvalsh(Pv @ Ac + Ac.T @ Pv)) >= 0:
+        raise DesignError("KYP matrix lost definiteness in the equality update")
+    return Pv
+
+
+def to_kyp_coordinates(Ac, Bc, Cc, Pc=None):
+    """``(Ac~, b~)`` with ``Cc~ = b~^T``: the similarity ``T = Pc^(1/2)``, after a diagonal
+    balancing of ``Ac`` and ``||Bc|| = ||Cc||`` (the third-order realization spans ~12
+    decades; neither changes the transfer function)."""
+    from scipy.linalg import matrix_balance, sqrtm
+
+    Ac, Bc, Cc = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (Ac, Bc, Cc))
+    if Pc is None:
+        _, D = matrix_balance(Ac, permute=False)
+        Di = np.linalg.inv(D)
+        Ac, Bc, Cc = Di @ Ac @ D, Di @ Bc, Cc @ D
+        beta = np.sqrt(np.linalg.norm(Cc) / np.linalg.norm(Bc))
+        Bc, Cc = Bc * beta, Cc / beta
+        Pc = kyp_matrix(Ac, Bc, Cc)
+    T = np.real(sqrtm(0.5 * (Pc + Pc.T)))
+    Ti = np.linalg.inv(T)
+    return T @ Ac @ Ti, T @ Bc
+
+
+def embed(Ac, Bc, Cc, Kp, n, *, alpha=None, Pc=None):
+    """Design vector of order ``n`` equal to the lower-order SPR controller (Ac, Bc, Cc)
+    padded with ``n - n_0`` decoupled states ``x' = -alpha x`` (no input, no output)."""
+    A0, b0 = to_kyp_coordinates(Ac, Bc, Cc, Pc)
+    n0 = A0.shape[0]
+    if n0 > n:
+        raise DesignError(f"cannot embed an order-{n0} controller in order {n}")
+    alpha = float(np.max(np.abs(np.linalg.eigvals(A0)))) if alpha is None else alpha
+    A = np.zeros((n, n))
+    A[:n0, :n0] = A0
+    A[n0:, n0:] = -alpha * np.eye(n - n0)
+    b = np.zeros((n, 1))
+    b[:n0] = b0
+    return pack(A, b, Kp)
+
+
+def optimize(model, x0, n, *, ftol=1e-12, maxiter=2000, Kp_bounds=(1e-4, 1e4)):
+    """L-BFGS-B from ``x0`` (Kp [N/m] within ``Kp_bounds``, the bounds of the other
+    optimizers); returns ``(x, J2, scipy result)``; never worse than the start."""
+    from scipy.optimize import minimize
+
+    x0 = np.asarray(x0, dtype=float)
+    J0 = objective(model, x0, n)[0]
+    bounds = [(None, None)] * (x0.size - 1) + [tuple(np.log(Kp_bounds))]
+    res = minimize(lambda x: objective(model, x, n), x0, jac=True, method="L-BFGS-B", bounds=bounds,
+                   options={"ftol": ftol, "gtol": 1e-10, "maxiter": maxiter})
+    if res.fun <= J0:
+        return res.x, float(res.fun), res
+    return np.asarray(x0, dtype=float), float(J0), res

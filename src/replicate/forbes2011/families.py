@@ -1,0 +1,139 @@
+"""Every single-link design of Forbes & Damaren 2011 under one weight family (issue 12):
+the Table 2 order evolution (Sec. 5.2), the third-order design (Sec. 5.1), the full-order
+design (Sec. 5.3, eq. (7), and the search over all full-order SPR controllers started from
+the embedded lower-order designs, :mod:`replicate.forbes2011.embedding`) and the
+unconstrained H2 optimum (Sec. 4), with the qualitative statements the primary family's
+criterion tests (parameters.yaml 'families.criterion'): H2 optimum SPR or not, SPR
+constraint active or not, gains finite or not.
+
+The result ``calibration`` runs :func:`design_set` for every family; the design results
+(table2, third_order, full_order, h2_optimal) evaluate the primary family's designs.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from replicate.forbes2011 import analysis, controllers, design, embedding
+from replicate.forbes2011.model import Model
+
+__all__ = ["design_set", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search"]
+
+#: the SPR margin binds when its slack is at most this (issue 12)
+ACTIVE = 1e-6
+#: bound of Kp [N/m] and a [1/s] in the optimizers (design.optimize_ritz, optimize_md)
+BOUND = 1e4
+#: gains are "finite" when every optimized Kp [N/m] and a [1/s] stays below this (a tenth
+#: of the optimizers' bound BOUND; the unconstrained H2 search over Kp stops at 1e3)
+FINITE = 0.1 * BOUND
+
+
+def ritz_spr_slack(x, margin, omega=None) -> float:
+    """min over the verification grid of ``(1 + w^2) Re g(jw) - margin`` (negative between
+    the optimizer's grid points counts as binding)."""
+    omega = np.logspace(-4, 7, 2201) if omega is None else omega
+    val, _ = design._ritz_constraints(np.asarray(x, dtype=float), omega, margin)
+    return float(np.min(val))
+
+
+def md_spr_slack(x, rel_margin=1e-2) -> float:
+    """Smallest relative slack of the Sec. 5.1 SPR constraints at ``x = [a, b, c, k1, k2, k3, Kp]``:
+    ``((1 - d) a b - c) / (a b)`` and ``(k2 + 2 (1 - d) sqrt(k1 k3)) / (|k2| + 2 sqrt(k1 k3))``."""
+    a, b, c, k1, k2, k3, _ = x
+    q = 1 - rel_margin
+    s = 2 * np.sqrt(max(k1 * k3, 0.0))
+    return float(min((q * a * b - c) / (a * b), (k2 + q * s) / max(abs(k2) + s, 1e-300)))
+
+
+def full_order_search(P, M, starts: dict):
+    """Minimize J2 over all full-order SPR controllers (:mod:`embedding`) from each start
+    ``{label: (Ac, Bc, Cc, Kp)}`` (SPR controllers of order <= plant order); returns
+    ``(best label, best (x, J2), {label: {"J2_start", "J2"}})``."""
+    N = M.n_states
+    out, best = {}, None
+    for label, (Ac, Bc, Cc, Kp, *Pc) in starts.items():
+        try:
+            x0 = embedding.embed(Ac, Bc, Cc, Kp, N, Pc=Pc[0] if Pc else None)
+        except controllers.DesignError as exc:
+            out[label] = {"J2_start": None, "J2": None, "error": str(exc)}
+            continue
+        J0 = embedding.objective(M, x0, N)[0]
+        x, J, _ = embedding.optimize(M, x0, N, maxiter=P.optimizer.maxiter * 5)
+        out[label] = {"J2_start": float(J0), "J2": float(J)}
+        if best is None or J < best[1][1]:
+            best = (label, (x, J))
+    return best[0], best[1], out
+
+
+def design_set(P, W, *, full_order_eq7=True) -> dict:
+    """All single-link designs under the weights ``W``; plain numbers and vectors."""
+    from scipy.optimize import minimize_scalar
+
+    from replicate.forbes2011 import h2_optimal, table2, third_order
+
+    Pw = replace(P, weights=W)
+    M = Model(P.link, P.disc, P.mu, W)
+    margin = P.optimizer.spr_margin
+    kw = {"ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
+    ev = table2.optimized_evolution(Pw, M)
+    r3 = ev[2] if len(ev) >= 3 else None
+    x0 = np.concatenate([third_order.md_from_ritz3(r3.x[-2], r3.x[:-2]), [r3.x[-1]]])
+    md = design.optimize_md(M, x0, **kw)
+    res = minimize_scalar(lambda lk: h2_optimal.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
+                          method="bounded", options={"xatol": 1e-8})
+    Kh = float(np.exp(res.x))
+    Jh, (Ah, Bh, Ch) = h2_optimal.lqg_J2(M, Kh)
+    h2_cert = analysis.certify(Ah, Bh, Ch)
+    # full order: eq. (7) from the stored start, then the search over all full-order SPR
+    # controllers from every embedded lower-order design and the eq. (7) optimum
+    starts = {}
+    eq7 = None
+    if full_order_eq7:
+        from replicate.forbes2011 import full_order
+
+        from scipy.linalg import solve_continuous_lyapunov
+
+        eq7 = design.optimize_full(M, full_order.start(P, M), **kw)
+        Kp7, c7 = design.full_controller(M, eq7.x)
+        N = M.n_states
+        # the KYP matrix of eq. (7) itself: Pc Ac + Ac^T Pc = -Qc, Pc Bc = Kc^T (exact)
+        Pc7 = solve_continuous_lyapunov(c7.Ac.T, -np.diag(np.exp(eq7.x[N + 1:2 * N + 1])))
+        starts["eq7"] = (c7.Ac, c7.Bc, c7.Cc, Kp7, 0.5 * (Pc7 + Pc7.T))
+    c3 = controllers.marquez_damaren(*md.x[:6])
+    starts["third_order"] = (c3.Ac, c3.Bc, c3.Cc, md.x[6])
+    for d in ev:
+        n = d.x.size - 2
+        h = d.x[:-2]
+        k = int(np.max(np.nonzero(h)[0])) + 1 if np.any(h != 0) else 1  # trailing h_n = 0: same controller
+        c = controllers.ritz(d.x[-2], h[:k])
+        starts[f"ritz_n{n}"] = (c.Ac, c.Bc, c.Cc, d.x[-1])
+    win, (xf, Jf), per_start = full_order_search(P, M, starts)
+    # J2 of the third-order design on the balanced realization (the companion form of eq. (5)
+    # spans ~12 decades and its Lyapunov solution can lose every digit far from the optimum)
+    J3 = per_start["third_order"]["J2_start"] or float(md.J2)
+    ritz_slack = [ritz_spr_slack(d.x, margin) for d in ev]
+    md_slack = md_spr_slack(md.x)
+    Acf, Bcf, Ccf, Kpf = embedding.unpack(xf, M.n_states)
+    gains = {"ritz_Kp": [float(d.x[-1]) for d in ev], "ritz_a": [float(d.x[-2]) for d in ev],
+             "third_order_Kp": float(md.x[6]), "full_order_Kp": float(Kpf), "h2_Kp": Kh}
+    flat = gains["ritz_Kp"] + gains["ritz_a"] + [gains["third_order_Kp"], gains["full_order_Kp"], Kh]
+    return {
+        "ritz_x": [d.x.tolist() for d in ev], "ritz_J2": [float(d.J2) for d in ev],
+        "ritz_converged": [bool(d.success) for d in ev], "ritz_messages": [d.message for d in ev],
+        "ritz_iterations": [int(d.nit) for d in ev], "ritz_nfev": [int(d.nfev) for d in ev],
+        "third_order_x": md.x.tolist(), "third_order_J2": float(J3), "third_order_converged": bool(md.success),
+        "third_order_message": md.message, "third_order_iterations": int(md.nit),
+        "third_order_J2_start": float(r3.J2),
+        "full_order_x": xf.tolist(), "full_order_J2": float(Jf), "full_order_winning_start": win,
+        "full_order_starts": per_start,
+        "full_order_eq7_x": None if eq7 is None else eq7.x.tolist(),
+        "full_order_eq7_J2": None if eq7 is None else float(eq7.J2),
+        "full_order_eq7_converged": None if eq7 is None else bool(eq7.success),
+        "h2_J2": float(Jh), "h2_Kp": Kh, "h2_min_re_g": h2_cert["min_re_g"], "h2_is_spr": bool(h2_cert["spr_certified"]),
+        "ritz_spr_slack": ritz_slack, "third_order_spr_slack": md_slack,
+        "spr_active_by_design": {**{f"table2_n{k + 1}": bool(s <= ACTIVE) for k, s in enumerate(ritz_slack)},
+                                 "third_order": bool(md_slack <= ACTIVE), "full_order": False},
+        "spr_active": bool(min(ritz_slack + [md_slack]) <= ACTIVE),
+        "gains": gains, "finite_gains": bool(max(flat) < 0.99 * FINITE),
+    }

@@ -1,0 +1,115 @@
+"""Weight families side by side (issue 12, item 1): the criterion's choice, the summary keys,
+the full-order search containing the lower-order designs (item 2), and bad input."""
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from replicate.params import ParameterError
+
+DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2011"
+KEYS = {"channels", "weights", "J2_at_published", "max_rel_err", "h2_optimum_spr", "spr_active",
+        "stationarity_residual_max"}
+
+
+@pytest.fixture(scope="module")
+def cal(single_results):
+    from replicate.io.tables import jsonable
+
+    return jsonable(dict(single_results["calibration"].values))
+
+
+def test_family_summary_keys(cal, P):
+    assert len(cal["families"]) >= 2 and cal["primary"] in cal["families"]
+    for name, f in cal["families"].items():
+        assert KEYS <= set(f), name
+        assert len(f["J2_at_published"]) == 5
+        assert f["weights_match_fit"], name
+        assert set(f["channels"]) == set(P.family(name).channels)
+
+
+def test_primary_is_the_criterion_choice(cal):
+    """The primary meets all five points; the tip-force family gives up the paper's channels and
+    the non-SPR H2 optimum; the paper-literal family gives up finite gains."""
+    assert cal["criterion_choice"] == cal["primary"]
+    m = {k: f["meets_criterion"] for k, f in cal["families"].items()}
+    assert all(m[cal["primary"]].values())
+    tip = m["torque + rate noise + tip force"]
+    assert not tip["paper_channels"] and not tip["h2_optimum_not_spr"]
+    assert not m["torque + rate noise"]["finite_gains"]
+
+
+def test_full_order_not_worse_than_any_embedded_design(cal):
+    for name, f in cal["families"].items():
+        J = f["J2"]
+        assert J["full_order"] <= J["third_order"] * (1 + 1e-12), name
+        st = f["designs"]["full_order_starts"]
+        # exact against each embedded start as the search evaluates it; against the Ritz J2 on
+        # its own realization up to round-off (2e-6 relative for the family whose Kp runs to ~7e3)
+        assert J["full_order"] <= min(s["J2_start"] for s in st.values() if s["J2_start"] is not None)
+        assert J["full_order"] <= min(J["table2"]) * (1 + 1e-5), name
+        assert f["designs"]["full_order_winning_start"] in st
+        assert min(s["J2"] for s in st.values() if s["J2"] is not None) == pytest.approx(J["full_order"], rel=1e-12)
+
+
+def test_design_results_carry_j2_by_family(single_results, cal):
+    for r, key in (("table2", "table2"), ("third_order", "third_order"), ("full_order", "full_order"),
+                   ("h2_optimal", "h2_optimal")):
+        v = single_results[r].values
+        assert set(v["J2_by_family"]) == set(cal["families"])
+    v = single_results["table2"].values
+    assert v["J2_by_family"][cal["primary"]] == pytest.approx(v["J2_optimized"], rel=1e-9)
+    assert single_results["full_order"].values["J2"] == pytest.approx(
+        cal["families"][cal["primary"]]["J2"]["full_order"], rel=1e-8)
+
+
+def test_embedding_keeps_the_transfer_function(P, M):
+    from replicate.forbes2011 import controllers, design, embedding
+
+    r = P.table2[2]
+    c = controllers.ritz(r.a, r.h)
+    x = embedding.embed(c.Ac, c.Bc, c.Cc, r.Kp, M.n_states)
+    assert embedding.objective(M, x, M.n_states)[0] == pytest.approx(design.j2(M, r.Kp, c), rel=1e-9)
+    Ac, Bc, Cc, Kp = embedding.unpack(x, M.n_states)
+    assert np.max(np.linalg.eigvalsh(Ac + Ac.T)) < 0 and np.allclose(Cc, Bc.T)
+
+
+def test_embedding_gradient(P, M):
+    from replicate.forbes2011 import controllers, embedding
+
+    r = P.table2[1]
+    c = controllers.ritz(r.a, r.h)
+    n = M.n_states
+    x = embedding.embed(c.Ac, c.Bc, c.Cc, r.Kp, n)
+    J, g = embedding.objective(M, x, n)
+    d = np.random.default_rng(0).standard_normal(x.size)
+    h = 1e-4
+    fd = (embedding.objective(M, x + h * d, n)[0] - embedding.objective(M, x - h * d, n)[0]) / (2 * h)
+    assert fd == pytest.approx(g @ d, rel=1e-4)
+
+
+def _broken(tmp_path, edit):
+    d = tmp_path / "forbes2011"
+    shutil.copytree(DATA, d)
+    p = d / "parameters.yaml"
+    p.write_text(edit(p.read_text()))
+    return d
+
+
+@pytest.mark.parametrize("edit, msg", [
+    (lambda s: s.replace("channels: [torque, rate_noise, tip_force]", "channels: [torque, rate_noise, wind]"),
+     "'wind', not a channel of the model"),
+    (lambda s: s.replace("value: torque + rate noise + position noise", "value: nothing"),
+     "key 'primary' names 'nothing'"),
+    (lambda s: s.replace("sigma_2: 0.40521", "sigma_2: -0.40521"), "sigma_2"),
+    (lambda s: s.replace("sigma_2: 0.40521", "sigma_2: .nan"), "sigma_2"),
+])
+def test_bad_family_input(tmp_path, edit, msg):
+    from replicate.forbes2011.params import load
+
+    d = _broken(tmp_path, edit)
+    with pytest.raises(ParameterError) as exc:
+        load(d)
+    text = str(exc.value)
+    assert msg in text and "parameters.yaml" in text and "\n" not in text
