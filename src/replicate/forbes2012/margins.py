@@ -40,6 +40,41 @@ def loop_response(plant_ss, ctrl):
     return L
 
 
+BY_SCALING = ("h2_g1star_gm_db", "h2_g1star_gm_freq", "h2_g1star_pm_deg", "h2_g1star_pm_freq", "h2_g1_stable",
+              "hybrid_g1star_gm_db", "hybrid_g1star_gm_freq", "hybrid_g1star_pm_deg", "hybrid_g1star_pm_freq",
+              "hybrid_g1star_stable", "hybrid_g1_gm_db", "hybrid_g1_gm_freq", "hybrid_g1_pm_deg", "hybrid_g1_pm_freq",
+              "hybrid_g1_stable", "hybrid_J_relative", "hybrid_gamma1_gamma2", "hybrid_is_spr",
+              "h2_controller_min_phase_deg", "hybrid_controller_min_phase_deg", "h2_controller_peak_mode1_freq",
+              "h2_controller_peak_mode2_freq", "hybrid_controller_peak_mode1_freq",
+              "hybrid_controller_peak_mode2_freq", "hybrid_gain_below_h2")
+
+
+def scaling_values(P) -> dict:
+    """The margins, stability and controller-shape numbers of ``BY_SCALING`` for parameters ``P``
+    (one input scaling: ``P.for_scaling(...)``), controllers redesigned for it."""
+    pl = D.plants(P)
+    g2s, des, L, _ = design_hybrid(P, pl)
+    g2 = D.controller_ss(g2s, des.C)
+    v = {}
+    for name, (p, c) in {"h2_g1star": (pl.g1star, g2s), "h2_g1": (pl.g1, g2s), "hybrid_g1star": (pl.g1star, g2),
+                         "hybrid_g1": (pl.g1, g2)}.items():
+        d = margins_dense(loop_response(p, c), GRID)
+        v[f"{name}_gm_db"] = None if d["gm_db"] is None else abs(d["gm_db"])
+        v[f"{name}_gm_freq"] = d["gm_freq"]
+        v[f"{name}_pm_deg"] = d["pm_deg"]
+        v[f"{name}_pm_freq"] = d["pm_freq"]
+        v[f"{name}_stable"] = bool(np.max(D.closed_loop_poles(p, c).real) < 0)
+    v["hybrid_J_relative"] = des.J / D.objective(np.zeros(g2s.n), g2s.C, L)
+    cert = D.certify(g2, P.hybrid.omega_c, P.hybrid.gamma1)
+    v["hybrid_gamma1_gamma2"] = cert["gamma1_gamma2"]
+    v["hybrid_is_spr"] = cert["spr"]
+    wph = np.linspace(10.0, 30.0, 2001)
+    v["h2_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2s, wph))).min())
+    v["hybrid_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2, wph))).min())
+    v.update(controller_shape(g2s, g2))
+    return {k: v[k] for k in BY_SCALING}
+
+
 def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
     """For each H2 weight set ``(sigma_d, q_p, q_v) * factor``: redesign g2* and the hybrid g2
     and return rows ``[sigma_d, q_p, q_v, J(C)/J(0), |GM| of the hybrid loop on g1* [dB] (None:
@@ -163,6 +198,26 @@ def compute(options, data_dir) -> Result:
         sens.append([z] + [float(np.max(D.closed_loop_poles(a, b).real))
                            for a, b in ((plz.g1star, g2z), (plz.g1, g2z), (plz.g1star, g2sz), (plz.g1, g2sz))])
     values["max_pole_real_vs_modal_damping"] = sens
+    # every margin and shape number under both input scalings (errata E5: a hypothesis)
+    by = {sc: scaling_values(P.for_scaling(sc)) for sc in (P.scaling.primary, P.scaling.other)}
+    for k in BY_SCALING:
+        values[f"{k}_by_scaling"] = {sc: by[sc][k] for sc in by}
+        units[f"{k}_by_scaling"] = f"{{scaling: value}}, u = tau ('tau') and u = tau / J_theta ('tau_over_J_theta'); {units.get(k, '')}"
+    values["primary_scaling"] = P.scaling.primary
+    units["primary_scaling"] = "tau | tau_over_J_theta (parameters.yaml scaling.primary and its criterion)"
+    # the unstated modal damping with the controllers held fixed (issue 13, item 2 of what is wrong)
+    spread = []
+    for z in (0.008, 0.01, 0.012):
+        plz = D.plants(P, modal_damping=z)
+        row = [z]
+        for p, c in ((plz.g1star, g2s), (plz.g1star, g2), (plz.g1, g2)):
+            d = margins_dense(loop_response(p, c), GRID)
+            row += [None if d["gm_db"] is None else abs(d["gm_db"]), d["gm_freq"], d["pm_deg"]]
+        spread.append(row)
+    values["margins_vs_modal_damping_fixed_controllers"] = spread
+    units["margins_vs_modal_damping_fixed_controllers"] = (
+        "rows [zeta, then |GM| dB, its freq rad/s, PM deg for H2-g1*, hybrid-g1*, hybrid-g1], controllers of the "
+        "chosen zeta held fixed")
     # the deviation that survives any weighting (issue 13 item 4): g1* is not PR at mu = 0.6,
     # whatever the H2 weights; its consequences on the hybrid loops, over a weight sweep
     sweep = weight_sweep(P, pl)

@@ -165,6 +165,29 @@ def _rms(x):
     return float(np.sqrt(np.mean(np.square(x))))
 
 
+BY_SCALING = tuple(f"rms_{q}_{c}{s}" for s in ("", "_ideal", "_filtered") for c in ("hybrid", "h2") for q in ("e", "edot")) + \
+    tuple(f"rms_{q}_ratio_h2_hybrid{s}" for s in ("", "_ideal", "_filtered") for q in ("e", "edot"))
+
+
+def rms_values(P) -> dict:
+    """The RMS errors and H2/hybrid ratios of ``BY_SCALING`` for parameters ``P`` (one input
+    scaling), controllers redesigned for it, no logs."""
+    pl = D.plants(P)
+    g2s, des, _, _ = design_hybrid(P, pl)
+    ctrls = {"hybrid": D.controller_ss(g2s, des.C), "h2": g2s}
+    v = {}
+    for kind in ("ideal", "filtered", "testbed"):
+        suffix = "" if kind == "testbed" else f"_{kind}"
+        for name, ctrl in ctrls.items():
+            _, rec, div = simulate(P, ctrl, kind, np.random.default_rng(P.testbed.seed))
+            v[f"rms_e_{name}{suffix}"] = None if div else _rms(rec["e"])
+            v[f"rms_edot_{name}{suffix}"] = None if div else _rms(rec["e_dot"])
+        for q in ("e", "edot"):
+            a, b = v[f"rms_{q}_h2{suffix}"], v[f"rms_{q}_hybrid{suffix}"]
+            v[f"rms_{q}_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
+    return {k: v[k] for k in BY_SCALING}
+
+
 def compute(options, data_dir) -> Result:
     P = load(data_dir)
     pl = D.plants(P)
@@ -208,6 +231,10 @@ def compute(options, data_dir) -> Result:
         values[f"rms_e_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
         a, b = values[f"rms_edot_h2{suffix}"], values[f"rms_edot_hybrid{suffix}"]
         values[f"rms_edot_ratio_h2_hybrid{suffix}"] = None if a is None or b is None else a / b
+    # every tracking number under both input scalings (errata E5: a hypothesis)
+    other = rms_values(P.for_scaling(P.scaling.other))
+    for k in BY_SCALING:
+        values[f"{k}_by_scaling"] = {P.scaling.primary: values[k], P.scaling.other: other[k]}
     tr = P.trajectory
     values.update({"theta_a": tr.theta_a, "theta_b": tr.theta_b, "t_f": tr.t_f, "dwell": tr.dwell})
     units = {k: ("m (null: diverged)" if k.startswith("rms_e_") and "ratio" not in k else
@@ -215,6 +242,8 @@ def compute(options, data_dir) -> Result:
                  "- (null: a run diverged)" if "ratio" in k else "bool" if k.startswith("diverged") else "rad" if k.startswith("theta") else
                  "1/s (largest real part of the continuous closed-loop poles)" if k.startswith("max_pole") else "s")
              for k in values}
+    for k in BY_SCALING:
+        units[f"{k}_by_scaling"] = "{scaling: value} (tau: u = tau; tau_over_J_theta: u = tau / J_theta); " + units[k]
     units["testbed_sensitivity_hybrid"] = "rows [strain noise m, Coulomb friction N m, rms e m, rms e' m/s] (hybrid)"
     return Result(values=values, units=units, series=tuple(series),
                   provenance={"solver": des.solver, "divergence_threshold_m": DIVERGED})
