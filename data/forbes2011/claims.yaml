@@ -27,10 +27,11 @@ claims:
       fifth order controller" (Table 2: J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925 for n = 1..5); "the
       controller gradually morphs from a simple low pass filter to a more complicated and better controller"
     source: "Sec. 5.2.1, Table 2"
-    evidence: [ordering_ritz_strictly_decreasing, family_ritz_strictly_decreasing_rate_noise,
+    evidence: [ordering_ritz_strictly_decreasing, table2_escape_strictly_decreasing, family_ritz_strictly_decreasing_rate_noise,
                family_ritz_strictly_decreasing_position_noise, family_ritz_strictly_decreasing_tip_force]
     note: "Re-optimized under every family the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
       a stationary point of the order-(n+1) problem (dJ/da = n h_n/(2a) dJ/dh_{n+1}; structural, issue 12).
+      Starts off the padded point (h_{n+1} and a perturbed jointly, table2 J2_escape) do not escape it either.
       Non-increasing holds only by construction (table2_monotone)."
     verdict: not reproduced
 

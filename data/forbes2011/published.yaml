@@ -833,6 +833,24 @@ entries:
   reason: 'by construction: table2.optimized_evolution replaces an order-n result worse than the order-(n-1) optimum by that
     optimum padded with h_n = 0 (the same controller), so J2_optimized is non-increasing by that step; the strict decrease
     the paper prints is tested in ordering_ritz_strictly_decreasing'
+- id: table2_escape_strictly_decreasing
+  result: table2
+  key: strictly_decreasing_with_escape
+  quantity: J2 strictly decreasing in n when the escape starts (h_{n+1}, a perturbed jointly) are added
+  value: true
+  printed: 2.9226 > 2.8656 > 2.8497 > 2.8043 > 2.7925
+  unit: ''
+  source: Table 2, Sec. 5.2.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'the printed sequence decreases at every order; can any start reach that? table2.ESCAPE: h_{n+1} = +-0.3 h_n with
+    a x 0.8 or 1.25 from the order-n optimum (J2_escape, escape_lowers); a step below 1e-6 relative is no decrease'
+  deviation: 'No escape start lowers any order''s J2 by more than 1e-6 relative (table2 escape_lowers): the stall is not a
+    start artefact of the paper''s padded warm start alone, so the printed strict decrease is not reachable under the primary
+    family.'
 - id: third_order_J2
   result: third_order
   key: J2

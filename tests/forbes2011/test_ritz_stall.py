@@ -45,3 +45,17 @@ def test_padded_start_is_stationary(single_results, P, M):
     _, g_pub = design.ritz_objective(M, np.array(list(r4.h) + [r4.a, r4.Kp]))
     scale = np.abs(x4) + 1.0
     assert abs(g[3] * scale[3]) < 1e-3 * np.max(np.abs(g_pub * (np.abs(np.array(list(r4.h) + [r4.a, r4.Kp])) + 1)))
+
+
+def test_escape_starts_leave_the_padded_point(P, single_results):
+    """The escape starts differ from the stationary padded start in h_{n+1} and a, and J2_escape is
+    reported separately from J2_optimized (which stays the best of the paper's starts)."""
+    from replicate.forbes2011 import table2
+
+    v = single_results["table2"].values
+    x1 = np.asarray(v["h_optimized"][0] + [v["a_optimized"][0], v["Kp_optimized"][0]])
+    for x0 in table2.escape_starts(x1):
+        assert x0.size == 4 and x0[1] != 0 and x0[2] != x1[1]
+    assert v["J2_escape"][0] is None and len(v["J2_escape"]) == 5
+    for j, e, low in zip(v["J2_optimized"][1:], v["J2_escape"][1:], v["escape_lowers"][1:]):
+        assert low == (e is not None and e < j * (1 - 1e-6))

@@ -26,7 +26,34 @@ from replicate.forbes2011 import analysis, controllers, design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
-__all__ = ["compute", "optimizer_grid", "optimized_evolution"]
+__all__ = ["compute", "optimizer_grid", "optimized_evolution", "escape_starts", "ESCAPE"]
+
+#: escape starts from the padded order-n optimum: (h_{n+1} / h_n, a factor) (issue 12, item 3)
+ESCAPE = ((0.3, 0.8), (0.3, 1.25), (-0.3, 0.8), (-0.3, 1.25))
+
+
+def escape_starts(x_prev) -> list:
+    """Order-(n+1) starts off the stationary padded point: h_{n+1} and a perturbed jointly."""
+    h, a, Kp = x_prev[:-2], x_prev[-2], x_prev[-1]
+    return [np.concatenate([h, [r * h[-1]], [a * f, Kp]]) for r, f in ESCAPE]
+
+
+def escape(P, M, opt) -> list:
+    """Best J2 of the :data:`ESCAPE` starts at each order n >= 2 (None for n = 1)."""
+    om = optimizer_grid(P)
+    kw = {"margin": P.optimizer.spr_margin, "ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
+    out = [None]
+    for prev in opt[:-1]:
+        runs = []
+        for x0 in escape_starts(prev.x):
+            try:
+                d = design.optimize_ritz(M, x0, om, **kw)
+            except controllers.DesignError:
+                continue
+            if d.success and d.J2 < design.PENALTY:
+                runs.append(float(d.J2))
+        out.append(min(runs) if runs else None)
+    return out
 
 
 def optimizer_grid(P) -> np.ndarray:
@@ -114,6 +141,10 @@ def compute(options, data_dir, needs) -> Result:
         flat.append({"max_rel_parameter_change": float(np.max(np.abs(d.x - xp) / np.maximum(np.abs(xp), 1.0))),
                      "rel_J2_decrease": float(1 - d.J2 / vp["J2"]),
                      "max_J2_on_segment": float(np.max(seg))})
+    # the Ritz stall: do starts off the padded point escape it? (J2_optimized keeps the best of the
+    # paper's starts; the escapes are reported separately)
+    J_esc = escape(P, M, opt)
+    best = [J_opt[0]] + [min(j, e) if e is not None else j for j, e in zip(J_opt[1:], J_esc[1:])]
     converged = [bool(d.success) for d in opt]
     monotone = bool(all(J_opt[k + 1] <= J_opt[k] * (1 + 1e-9) for k in range(len(J_opt) - 1)))
     at_least_as_good = bool(all(jo <= jp["J2"] * (1 + 1e-9) for jo, jp in zip(J_opt, pub_vals)))
@@ -136,6 +167,10 @@ def compute(options, data_dir, needs) -> Result:
         "dc_gain_db_published": [v["dc_gain_db"] for v in pub_vals],
         "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals],
         "flatness": flat,
+        "J2_escape": J_esc,
+        "escape_lowers": [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
+        "J2_best_with_escape": best,
+        "strictly_decreasing_with_escape": bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),
         "published": pub_vals,
         "optimized": opt_vals,
         "robustness_map_n5": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
