@@ -3,7 +3,7 @@
   source: "Sec. IV, Lyapunov equation for L_bar"
   printed: "L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T"
   right: "A_bar L_bar + L_bar A_bar^T = -B_bar B_bar^T (controllability Gramian of (A_bar, B_bar))"
-  evidence: "J(C) = (1/2 pi) int |H(jw)|^2 dw equals C_bar L_bar C_bar^T only for the controllability Gramian; with the printed equation J of the designed controller is 3.6e-12 instead of 9.42e+05 (margins summary: hybrid_J_printed_lyapunov vs hybrid_J_frequency_integral)."
+  evidence: "J(C) = (1/2 pi) int |H(jw)|^2 dw equals C_bar L_bar C_bar^T only for the controllability Gramian; with the printed equation J of the designed controller is -1.3e-13 instead of 2.36e+06 (margins summary: hybrid_J_printed_lyapunov vs hybrid_J_frequency_integral)."
   test: tests/forbes2012/test_errata.py::test_e1_printed_lyapunov_equation_does_not_give_the_objective
 - id: E2
   source: "Sec. IV, objective J(C)"
@@ -26,8 +26,8 @@
 - id: E5
   source: "Eq. (5) (u = tau / J_theta) vs Sec. V-B/V-C numbers (gamma1 = 0.85 m/(N s), hybrid crossover at 8.16 rad/s)"
   printed: "u = J_theta^-1 tau, K_p = 20 N/m on rho_mu"
-  right: "a hypothesis, not an established erratum: the printed gamma1, omega_c and crossovers are consistent with u = tau (K_p = 20 acting as tau = -K_p rho_mu), while the printed units are consistent with u = tau / J_theta as eq. (5) states; the project uses u = tau (parameters.yaml loop.input_lever)"
-  evidence: "For u = tau: with u = tau / J_theta the printed inertias give a rigid modified mass of 2.19 kg, a Kp resonance at 3.0 rad/s and, with the hub damping fitted to omega_c = 8.25, gamma1 = 0.066 (13 times below 0.85) and no hybrid gain crossover near 8 rad/s; with u = tau the same fit gives a 6.75 rad/s Kp resonance, gamma1 = 0.78 (0.46-1.41 over the damping sensitivity), |g1*(j 8.16)| = 0.86 and hybrid gain crossovers at 8.18 (g1*) and 8.08 rad/s (g1), matching 8.16 and 8.1. Against: eq. (5) defines u = J_theta^-1 tau in so many words, and the units the paper prints fit it: u = tau / J_theta is a force [N], so K_p rho_mu in N/m times m and gamma1 = |y/u| in m/(N s) are consistent, while with u = tau [N m] gamma1 would carry m/(N m s). The test shows that the printed scaling misses gamma1, not which scaling the authors ran."
+  right: "a hypothesis, not an established erratum: the printed gamma1, omega_c and crossovers are consistent with u = tau (K_p = 20 acting as tau = -K_p rho_mu), while the printed units are consistent with u = tau / J_theta as eq. (5) states; every margin and tracking number is reported under both (margins, tracking: *_by_scaling). By the criterion written before the weight fit (parameters.yaml scaling) the two tie, and u = tau stays primary"
+  evidence: "For u = tau: with u = tau / J_theta the printed inertias give a rigid modified mass of 2.19 kg, a Kp resonance at 3.0 rad/s and, with the hub damping fitted to omega_c = 8.25, gamma1 = 0.066 (13 times below 0.85) and no hybrid gain crossover near 8 rad/s; with u = tau the same fit gives a 6.75 rad/s Kp resonance, gamma1 = 0.78 (0.46-1.41 over the damping sensitivity), |g1*(j 8.16)| = 0.86 and hybrid gain crossovers at 8.19 (g1*) and 8.10 rad/s (g1), matching 8.16 and 8.1. Against: eq. (5) defines u = J_theta^-1 tau in so many words, and the units the paper prints fit it: u = tau / J_theta is a force [N], so K_p rho_mu in N/m times m and gamma1 = |y/u| in m/(N s) are consistent, while with u = tau [N m] gamma1 would carry m/(N m s). With its own fitted weights, u = tau / J_theta leaves the hybrid loops on g1 and g1* without any gain crossover (margins hybrid_g1_pm_deg_by_scaling is null), so the printed 8.1 and 8.16 rad/s crossovers cannot appear under it. The test shows that the printed scaling misses gamma1, not which scaling the authors ran."
   test: tests/forbes2012/test_errata.py::test_e5_gamma1_needs_the_torque_input
 - id: E6
   source: "Sec. V-E, DC-gain discussion"

@@ -62,14 +62,18 @@ h2:
   D21: {value: 0.01, unit: "", source: "Sec. V-C: D21 D21^T = 1e-4"}
   # B1 = [sigma_d B2, 0] (a force disturbance at the input, unit-intensity sensor noise
   # through D21 = [0, 0.01]); C1 = [q_p C_rho_mu; q_v C_rho_mu_dot; 0], D12 = [0; 0; 0.1].
-  # Not printed: fitted (Nelder-Mead, replicate.forbes2012.calibration.fit_h2_weights) so the
-  # H2 loop on g1* comes closest to the printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s
-  # (fit residual 34.7, checked against the run by tests/forbes2012/test_published.py; penalizing the
-  # true tip rho, rho' instead of rho_mu fitted worse when tried, residual 431: not re-run by any test).
-  # All four printed H2 margins are fit targets (published.yaml: kind calibrated, fit forbes2012/calibration).
-  sigma_d: {value: 1.64045681, unit: "", source: "calibrated: H2 margins on g1* (Sec. V-C)"}
-  q_p: {value: 1409.93885, unit: 1/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
-  q_v: {value: 0.00205092163, unit: s/m, source: "calibrated: H2 margins on g1* (Sec. V-C)"}
+  # Not printed: fitted by replicate.forbes2012.weight_fit (run by hand, outside the DAG; Nelder-Mead
+  # in log weights from four starts, an H2 synthesis and a GKYP SDP per evaluation) to everything
+  # the paper prints about its controllers: the four H2 margins on g1*, the gain peaks of g2* and g2
+  # near 19.6 and 66.0 rad/s, the phase dips of g2* (below -135 deg) and g2 (-65 deg), the roll-off
+  # of g2 and the hybrid phase margin on g1 (64.3 deg at 8.1 rad/s). Objective, residual of every
+  # target and the spread of each prediction: data/forbes2012/weight_fit.yaml; local optimum:
+  # tests/forbes2012/test_weight_fit.py. Kept out of the fit (predictions): the hybrid margins on g1*,
+  # the hybrid gain margin on g1, Table I. The earlier fit to the four H2 margins alone
+  # (calibration.fit_h2_weights) sat in a corner (q_p / q_v ~ 1e6) with a degenerate hybrid design.
+  sigma_d: {value: 9.99454602, unit: "", source: "calibrated: weight_fit (u = tau), objective 222.8"}
+  q_p: {value: 426.995453, unit: 1/m, source: "calibrated: weight_fit (u = tau)"}
+  q_v: {value: 4.03756103, unit: s/m, source: "calibrated: weight_fit (u = tau)"}
 scaling:
   # Two input scalings (errata E5, a hypothesis): u = tau (input lever 1 m; the printed gamma1, omega_c and
   # crossovers fit it) and u = tau / J_theta (eq. (5) as printed; the printed units fit it). Every margin
@@ -78,11 +82,14 @@ scaling:
   # more of the printed controller features can be matched, i.e. more of the FIT_TARGETS of
   # replicate.forbes2012.weight_fit within one scale unit (|residual| <= 1) at that scaling's fitted
   # weights; a tie keeps u = tau (the numbers the paper reports were evidently computed with it, E5).
-  primary: {value: tau, unit: "", source: "choice by the criterion above (weight_fit.yaml holds the count per scaling)"}
+  # Outcome (weight_fit.yaml): 2 of 13 targets within one scale unit under either scaling (u = tau: the
+  # roll-off and the hybrid crossover on g1; u = tau / J_theta: the roll-off and the hybrid phase dip),
+  # a tie: u = tau stays primary. Under u = tau / J_theta the hybrid loops have no gain crossover at all.
+  primary: {value: tau, unit: "", source: "choice by the criterion above: a tie (2 of 13 targets each), which keeps u = tau"}
   other_hub_damping: {value: 0.333214483, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s under the other scaling (calibration.fit_hub_damping, input_lever J_theta)"}
-  other_sigma_d: {value: 1.64045681, unit: "", source: "not fitted yet under the other scaling: the primary's weights"}
-  other_q_p: {value: 1409.93885, unit: 1/m, source: "not fitted yet under the other scaling: the primary's weights"}
-  other_q_v: {value: 0.00205092163, unit: s/m, source: "not fitted yet under the other scaling: the primary's weights"}
+  other_sigma_d: {value: 107.635585, unit: "", source: "calibrated: weight_fit (u = tau / J_theta), objective 212.7"}
+  other_q_p: {value: 2233.89622, unit: 1/m, source: "calibrated: weight_fit (u = tau / J_theta)"}
+  other_q_v: {value: 6.07558126, unit: s/m, source: "calibrated: weight_fit (u = tau / J_theta)"}
 trajectory:
   theta_a: {value: -0.7853981633974483, unit: rad, source: "Sec. V-D: theta_a = -pi/4"}
   theta_b: {value: 0.7853981633974483, unit: rad, source: "Sec. V-D: theta_b = pi/4"}

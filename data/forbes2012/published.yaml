@@ -217,16 +217,18 @@ entries:
   unit: dB
   source: Sec. V-C, Fig. 5
   kind: calibrated
-  fit: forbes2012/calibration
+  fit: forbes2012/weight_fit
   tolerance:
     abs: 0.05
     rel: 0
-  reason: calibration target of the unprinted H2 weights; half a unit of the last digit
-  deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
-    H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
-    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
+  reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
+    the last digit
+  deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
+    margins together with every printed controller feature, and the margins give way: 7.81 dB (decrease) at 24.0 rad/s
+    and 62.5 deg at 121 rad/s. The phase crossover sits where the controller''s lightly damped poles nearly cancel
+    the zeros of g1*, above the first flexible resonance of the model (19.06 rad/s). With the controllers held fixed
+    the gain margin moves from 6.24 to 8.78 dB as the unstated modal damping goes from 0.8 % to 1.2 % (margins_vs_modal_damping_fixed_controllers):
+    the 5.1 dB target is fragile.'
 - id: h2_gm_freq
   result: margins
   key: h2_g1star_gm_freq
@@ -236,14 +238,16 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: calibrated
-  fit: forbes2012/calibration
+  fit: forbes2012/weight_fit
   tolerance: *id001
-  reason: calibration target; half a unit of the last digit
-  deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
-    H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
-    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
+  reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
+    the last digit
+  deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
+    margins together with every printed controller feature, and the margins give way: 7.81 dB (decrease) at 24.0 rad/s
+    and 62.5 deg at 121 rad/s. The phase crossover sits where the controller''s lightly damped poles nearly cancel
+    the zeros of g1*, above the first flexible resonance of the model (19.06 rad/s). With the controllers held fixed
+    the gain margin moves from 6.24 to 8.78 dB as the unstated modal damping goes from 0.8 % to 1.2 % (margins_vs_modal_damping_fixed_controllers):
+    the 5.1 dB target is fragile.'
 - id: h2_pm
   result: margins
   key: h2_g1star_pm_deg
@@ -253,14 +257,16 @@ entries:
   unit: deg
   source: Sec. V-C
   kind: calibrated
-  fit: forbes2012/calibration
+  fit: forbes2012/weight_fit
   tolerance: *id001
-  reason: calibration target; half a unit of the last digit
-  deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
-    H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
-    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
+  reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
+    the last digit
+  deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
+    margins together with every printed controller feature, and the margins give way: 7.81 dB (decrease) at 24.0 rad/s
+    and 62.5 deg at 121 rad/s. The phase crossover sits where the controller''s lightly damped poles nearly cancel
+    the zeros of g1*, above the first flexible resonance of the model (19.06 rad/s). With the controllers held fixed
+    the gain margin moves from 6.24 to 8.78 dB as the unstated modal damping goes from 0.8 % to 1.2 % (margins_vs_modal_damping_fixed_controllers):
+    the 5.1 dB target is fragile.'
 - id: h2_pm_freq
   result: margins
   key: h2_g1star_pm_freq
@@ -270,16 +276,18 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: calibrated
-  fit: forbes2012/calibration
+  fit: forbes2012/weight_fit
   tolerance:
     abs: 0.5
     rel: 0
-  reason: calibration target; half a unit of the last digit
-  deviation: B1, C1 are not printed; three weights (sigma_d, q_p, q_v) were fitted (Nelder-Mead) to the four printed
-    H2 margins together; the best fit in this physically meaningful family (input-force disturbance, mu-tip position
-    and rate penalties) is 7.06 dB (decrease) at 23.6 rad/s and 52.7 deg at 128 rad/s (fit residual 34.7). The phase
-    crossover sits where the controller's lightly damped poles nearly cancel the zeros of g1*, above the first
-    flexible resonance of the model (19.06 rad/s), which itself sits lower than in the paper (19.6).
+  reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
+    the last digit
+  deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
+    margins together with every printed controller feature, and the margins give way: 7.81 dB (decrease) at 24.0 rad/s
+    and 62.5 deg at 121 rad/s. The phase crossover sits where the controller''s lightly damped poles nearly cancel
+    the zeros of g1*, above the first flexible resonance of the model (19.06 rad/s). With the controllers held fixed
+    the gain margin moves from 6.24 to 8.78 dB as the unstated modal damping goes from 0.8 % to 1.2 % (margins_vs_modal_damping_fixed_controllers):
+    the 5.1 dB target is fragile.'
 - id: h2_g1_unstable
   result: margins
   key: h2_g1_stable
@@ -368,11 +376,8 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
-  reason: 'yes/no: closed-loop H2 cost on the nominal plant'
-  deviation: 'On the model the gamma1 gamma2 < 1 constraint leaves a nearly constant hybrid controller (DC gain
-    1.17 N s/m against 163 N s/m for g2*; J(C)/J(0) = 0.989) for either omega_o, so the closed-loop H2 costs (same
-    weights, rate through f(s)) are 340.1 (100 rad/s) and 339.6 (30 rad/s): indistinguishable, and the claim
-    cannot be seen on this design.'
+  reason: 'yes/no: closed-loop H2 cost (same weights, rate through f(s), plant g1): 628.1 with omega_o = 100 rad/s
+    against 731.0 with omega_o = 30 rad/s'
 - id: hyb_g1star_gm
   result: margins
   key: hybrid_g1star_gm_db
@@ -384,12 +389,10 @@ entries:
   kind: prediction
   tolerance: *id002
   reason: infinite (null) claimed
-  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.17 N s/m) the loop on g1* crosses
-    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.022 1/s); the smallest margins
-    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
-    margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
-    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping). Measured 0.38 dB (decrease) at 19.1 rad/s.'
+  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1* =
+    -0.90 m/(N s), and the loop g1* g2 crosses -180 deg there, so the gain margin is finite: 2.57 dB (decrease) at
+    18.9 rad/s. The loop is stable (largest closed-loop pole real part -0.138 1/s) and has the paper''s gain crossover
+    (8.19 rad/s). No weight of the family gives an infinite margin (row hyb_g1star_gm_any_weight).'
 - id: hyb_g1star_pm
   result: margins
   key: hybrid_g1star_pm_deg
@@ -400,13 +403,10 @@ entries:
   source: Sec. V-C
   kind: prediction
   tolerance: *id001
-  reason: half a unit of the last digit
-  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.17 N s/m) the loop on g1* crosses
-    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.022 1/s); the smallest margins
-    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
-    margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
-    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
+  reason: half a unit of the last digit; a prediction (the weights were fitted without the hybrid margins on g1*)
+  deviation: '81.9 deg at 8.19 rad/s, 4.96 deg below the printed 86.9: within the 5 deg the weight fit aimed at, outside
+    the printing tolerance. Over the weights whose objective is within 10 % of the optimum it ranges 79.4-87.5 deg
+    (weight_fit.yaml prediction_spread).'
 - id: hyb_g1star_pm_freq
   result: margins
   key: hybrid_g1star_pm_freq
@@ -419,13 +419,10 @@ entries:
   tolerance:
     abs: 0.005
     rel: 0
-  reason: half a unit of the last digit
-  deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1*
-    = -0.90 m/(N s), so with the nearly constant hybrid controller (DC gain 1.17 N s/m) the loop on g1* crosses
-    -180 deg there and is slightly unstable (largest closed-loop pole real part +0.022 1/s); the smallest margins
-    are at that mode. The loop also has the paper crossover: |L| = 1 at 8.18 rad/s, there with 113 deg of phase
-    margin. Stability of this loop hinges on the unstated modal damping: unstable for zeta <= 0.01, stable for
-    zeta >= 0.02 (margins summary max_pole_real_vs_modal_damping).'
+  reason: half a unit of the last digit; a prediction
+  deviation: The gain crossover is at 8.19 rad/s against the printed 8.16; over the weights within 10 % of the fit's
+    optimum 8.188-8.190 rad/s, so the 0.03 rad/s is the model's (plant, Kp loop, calibrated hub damping), not the
+    weights'.
 - id: hyb_g1star_gm_any_weight
   result: margins
   key: hybrid_g1star_gm_infinite_any_weight
@@ -440,9 +437,10 @@ entries:
   tolerance: *id002
   reason: 'yes/no: dense-grid phase crossovers of g1* g2 for every design of the sweep (margins weight_sweep). A
     sweep is evidence, not a proof, that no weight changes the outcome; the cause below is weight-free'
-  deviation: 'Every one of the 9 weight sets gives a finite gain margin on g1* (the largest 9.22 dB): the cause is
-    the plant, which no weight enters. g1* is not positive real at mu = 0.6 (rows g1star_pr, g1star_pr_printed;
-    errata E4), so near its first mode the loop g1* g2 reaches the negative real axis whatever C the design picks.'
+  deviation: 'Every one of the 8 weight sets whose design solved (of 9; one SDP failed, its solver message is in weight_sweep)
+    gives a finite gain margin on g1* (the largest 14.83 dB): the cause is the plant, which no weight enters. g1*
+    is not positive real at mu = 0.6 (rows g1star_pr, g1star_pr_printed; errata E4), so near its first mode the loop
+    g1* g2 reaches the negative real axis whatever C the design picks.'
 - id: hyb_g1_gm_mode2_any_weight
   result: margins
   key: hybrid_g1_min_gm_at_mode2_any_weight
@@ -457,9 +455,9 @@ entries:
   tolerance: *id002
   reason: 'yes/no: frequency of the smallest |GM| of g1 g2 (dense grid) for every design of the sweep, against
     the mode-2 band of the controller-shape rows'
-  deviation: 'For every one of the 9 weight sets the smallest gain margin of the hybrid loop on g1 sits below 36
-    rad/s, at or below the first mode, which is not passive on the model at mu = 0.6 (errata E4); the printed
-    mode-2 gain margin is never the binding one.'
+  deviation: Every one of the 8 weight sets whose design solved (of 9; one SDP failed, its solver message is in weight_sweep)
+    puts the smallest gain margin of the hybrid loop on g1 below 36 rad/s, at or below the first mode, which is not
+    passive on the model at mu = 0.6 (errata E4); the printed mode-2 gain margin is never the binding one.
 - id: hyb_g1_gm
   result: margins
   key: hybrid_g1_gm_db
@@ -470,12 +468,11 @@ entries:
   source: Sec. V-C, Fig. 6
   kind: prediction
   tolerance: *id001
-  reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.92
-    < 1), its gain crossover is at 8.08 rad/s (paper 8.1) with 91.9 deg; the smallest gain margin is 3.07 dB at
-    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
-    0.989), so these margins are those of a constant gain on g1.'
+  reason: half a unit of the last digit; a prediction (kept out of the weight fit)
+  deviation: 'The smallest gain margin of the hybrid loop on g1 is 8.92 dB at 18.1 rad/s, at the first flexible mode,
+    which is not passive on the model at mu = 0.6 (errata E4); the printed 14.3 dB is at 66.0 rad/s, the second mode.
+    No weight of the family moves the smallest margin to the second mode (row hyb_g1_gm_mode2_any_weight), which is
+    why it was kept out of the fit: a prediction.'
 - id: hyb_g1_gm_freq
   result: margins
   key: hybrid_g1_gm_freq
@@ -486,12 +483,11 @@ entries:
   source: Sec. V-C
   kind: prediction
   tolerance: *id001
-  reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.92
-    < 1), its gain crossover is at 8.08 rad/s (paper 8.1) with 91.9 deg; the smallest gain margin is 3.07 dB at
-    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
-    0.989), so these margins are those of a constant gain on g1.'
+  reason: half a unit of the last digit; a prediction (kept out of the weight fit)
+  deviation: 'The smallest gain margin of the hybrid loop on g1 is 8.92 dB at 18.1 rad/s, at the first flexible mode,
+    which is not passive on the model at mu = 0.6 (errata E4); the printed 14.3 dB is at 66.0 rad/s, the second mode.
+    No weight of the family moves the smallest margin to the second mode (row hyb_g1_gm_mode2_any_weight), which is
+    why it was kept out of the fit: a prediction.'
 - id: hyb_g1_pm
   result: margins
   key: hybrid_g1_pm_deg
@@ -500,14 +496,13 @@ entries:
   printed: '64.3'
   unit: deg
   source: Sec. V-C
-  kind: prediction
+  kind: calibrated
   tolerance: *id001
-  reason: half a unit of the last digit
-  deviation: 'The hybrid loop on g1 is stable (the hybrid theorem holds on the model: gamma1(model) gamma2 = 0.92
-    < 1), its gain crossover is at 8.08 rad/s (paper 8.1) with 91.9 deg; the smallest gain margin is 3.07 dB at
-    the first flexible mode (18.6 rad/s), where the model g1 has a larger resonant gain than the paper (modal damping
-    chosen 1 %, not printed; errata E4 makes that mode non-passive). The controller is nearly constant (J(C)/J(0) =
-    0.989), so these margins are those of a constant gain on g1.'
+  reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
+  deviation: 'Fitted with the other controller features: 60.1 deg at 8.10 rad/s, 4.2 deg below the printed 64.3 (within
+    the 5 deg the weight fit aimed at); the fit trades it against the H2 margins and the controller shape (weight_fit.yaml
+    residuals).'
+  fit: forbes2012/weight_fit
 - id: hyb_g1_pm_freq
   result: margins
   key: hybrid_g1_pm_freq
@@ -516,11 +511,10 @@ entries:
   printed: '8.1'
   unit: rad/s
   source: Sec. V-C
-  kind: prediction
+  kind: calibrated
   tolerance: *id001
-  reason: 'half a unit of the last digit. Reproduced, but the hybrid controller is nearly a constant (J(C)/J(0) =
-    0.989), so this is the crossover of a constant gain on g1: it tests the plant model (Kp loop, calibrated hub
-    damping) more than the hybrid design'
+  reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
+  fit: forbes2012/weight_fit
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
@@ -534,7 +528,7 @@ entries:
     abs: 0
     rel: 0.5
   reason: 'experiment vs a model with chosen test-bed effects: within 50 % is agreement in magnitude only'
-  deviation: 'The model gives 8.0e-4 m, 3.3 times below the measurement: the test-bed effects are chosen (not measured)
+  deviation: 'The model gives 12.1e-4 m, 2.2 times below the measurement: the test-bed effects are chosen (not measured)
     and the simulated friction is fully known to the feedforward except a 0.01 N m residual; the measured error
     includes unmodelled stiction and dynamics (Sec. V-D).'
 - id: rms_edot_hybrid
@@ -548,7 +542,7 @@ entries:
   kind: experimental
   tolerance: *id003
   reason: 'experiment vs model: magnitude only'
-  deviation: 'The model gives 4.7e-3 m/s (4.8 times below): the simulated test bed (chosen noise, quantization,
+  deviation: 'The model gives 5.3e-3 m/s (4.2 times below): the simulated test bed (chosen noise, quantization,
     friction: parameters.yaml) lacks the unmodelled dynamics and rate noise of the real strain-gauge/encoder signals
     that dominate the measured rate error.'
 - id: rms_e_h2
@@ -651,7 +645,7 @@ entries:
   compare: ge
   tolerance: *id002
   reason: one-sided because the paper's claim is the ordering
-  deviation: 'With the exact mu-tip rate both loops are stable and the order is reversed: H2 / hybrid = 0.84.'
+  deviation: 'With the exact mu-tip rate both loops are stable and the order is reversed: H2 / hybrid = 0.91.'
 - id: hybrid_better_edot_ideal
   result: tracking
   key: rms_edot_ratio_h2_hybrid_ideal
@@ -664,7 +658,7 @@ entries:
   compare: ge
   tolerance: *id002
   reason: one-sided because the paper's claim is the ordering
-  deviation: 'With the exact mu-tip rate the order is reversed: H2 / hybrid = 0.60.'
+  deviation: 'With the exact mu-tip rate the order is reversed: H2 / hybrid = 0.77.'
 - id: phase_h2_dip
   result: margins
   key: h2_controller_min_phase_deg
@@ -673,12 +667,14 @@ entries:
   printed: below -135 deg
   unit: deg
   source: Sec. V-C (Fig. 4 discussion)
-  kind: prediction
+  kind: calibrated
   compare: le
   tolerance: *id002
-  reason: 'a bound: min phase over 10-30 rad/s must be <= -135'
-  deviation: 'The calibrated H2 controller has its lowest phase, -39.6 deg, in 10-30 rad/s: the unprinted weights
-    were fitted to the margins, not to the controller shape, and only three weights were free.'
+  reason: 'a bound: min phase over 10-30 rad/s must be <= -135; a fit target (weight_fit, one-sided)'
+  deviation: 'A feature no weight of the family matches: at the fitted weights the lowest phase of g2* in 10-30 rad/s
+    is -64.9 deg, and the lowest over the weight sweep (x 0.1 .. x 10 around them) is -72.4 deg, far from below -135
+    deg.'
+  fit: forbes2012/weight_fit
 - id: phase_hybrid_dip
   result: margins
   key: hybrid_controller_min_phase_deg
@@ -687,13 +683,30 @@ entries:
   printed: -65 deg
   unit: deg
   source: Sec. V-C
-  kind: prediction
+  kind: calibrated
   tolerance:
     abs: 5.0
     rel: 0
-  reason: 'read off Fig. 4: 5 deg'
-  deviation: On the model the gain constraint (gamma2 < 1/0.85 against an H2 controller of DC gain 163 N s/m)
-    leaves an almost constant hybrid controller (DC gain 1.17 N s/m, phase within 4.2 deg of zero over 10-30 rad/s).
+  reason: 'read off Fig. 4: 5 deg; a fit target (weight_fit)'
+  deviation: 'Fitted: at the fitted weights the hybrid controller''s phase dips to -31.3 deg in 10-30 rad/s (printed
+    -65 deg); it follows g2*''s own dip (-64.9 deg), which no weight of the family makes much deeper (row phase_h2_dip).'
+  fit: forbes2012/weight_fit
+- id: hyb_rolloff
+  result: margins
+  key: hybrid_rolloff
+  quantity: roll-off of the hybrid controller above omega_c, |g2(j 10 omega_c)| / |g2(0)|
+  value: 0.5
+  printed: above omega_c ... the controller rolls-off
+  unit: ''
+  source: Sec. V-D
+  kind: calibrated
+  fit: forbes2012/weight_fit
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'one-sided because the paper states a roll-off, not its size; the bound (at most half the DC gain a decade above
+    omega_c) is the weight fit''s reading of it, a fit target'
 - id: hyb_gain_below_h2
   result: margins
   key: hybrid_gain_below_h2
@@ -714,15 +727,16 @@ entries:
   printed: approximately 19.6 rad/s
   unit: rad/s
   source: Sec. V-C (Fig. 4 discussion)
-  kind: prediction
+  kind: calibrated
   tolerance: &id006
     abs: 0
     rel: 0.05
   reason: 'printed as approximately, read against the log-frequency axis of Fig. 4: 5 %. Model value: the largest
     local maximum of |g2*| in 10-36 rad/s'
-  deviation: 'The calibrated H2 controller peaks at 23.67 rad/s: its lightly damped poles sit near the zeros of
-    g1* (the weights were fitted to the margins only and lie in a corner of their family, issue 13), not at the
-    plant resonance 19.06 rad/s.'
+  deviation: 'A feature no weight of the family matches: g2* peaks at 23.71 rad/s at the fitted weights, between 23.67
+    and 23.89 rad/s over the weight sweep: its lightly damped poles sit near the zeros of g1*, not at the plant resonance
+    19.06 rad/s.'
+  fit: forbes2012/weight_fit
 - id: h2_peak_mode2
   result: margins
   key: h2_controller_peak_mode2_freq
@@ -731,11 +745,11 @@ entries:
   printed: approximately 66.0 rad/s
   unit: rad/s
   source: Sec. V-C (Fig. 4 discussion)
-  kind: prediction
+  kind: calibrated
   tolerance: *id006
-  reason: 'as h2_peak_mode1; largest local maximum of |g2*| in 36-130 rad/s'
-  deviation: The calibrated H2 controller peaks at 70.71 rad/s, near the second zero pair of g1*, above the plant
-    resonance (65.97 rad/s).
+  reason: as h2_peak_mode1; largest local maximum of |g2*| in 36-130 rad/s; a fit target (weight_fit)
+  deviation: g2* peaks at 70.55 rad/s, near the second zero pair of g1*, above the plant resonance (65.97 rad/s).
+  fit: forbes2012/weight_fit
 - id: hyb_peak_mode1
   result: margins
   key: hybrid_controller_peak_mode1_freq
@@ -744,12 +758,12 @@ entries:
   printed: a slight increase in gain at these two frequencies (19.6 and 66.0 rad/s)
   unit: rad/s
   source: Sec. V-C (Fig. 4 discussion)
-  kind: prediction
+  kind: calibrated
   tolerance: *id006
-  reason: 'as h2_peak_mode1; largest local maximum of |g2| in 10-36 rad/s'
-  deviation: 'The hybrid controller keeps A* of g2* but is nearly a constant (J(C)/J(0) = 0.989): the largest local
-    maximum of |g2| in 10-36 rad/s is a ripple at 34.43 rad/s, not a gain increase at the mode; g2* itself peaks at
-    23.67 rad/s, near the zeros of g1*.'
+  reason: as h2_peak_mode1; largest local maximum of |g2| in 10-36 rad/s; a fit target (weight_fit)
+  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (23.74
+    rad/s against 23.71).
+  fit: forbes2012/weight_fit
 - id: hyb_peak_mode2
   result: margins
   key: hybrid_controller_peak_mode2_freq
@@ -758,11 +772,12 @@ entries:
   printed: a slight increase in gain at these two frequencies (19.6 and 66.0 rad/s)
   unit: rad/s
   source: Sec. V-C (Fig. 4 discussion)
-  kind: prediction
+  kind: calibrated
   tolerance: *id006
-  reason: 'as h2_peak_mode1; largest local maximum of |g2| in 36-130 rad/s'
-  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (70.89
+  reason: as h2_peak_mode1; largest local maximum of |g2| in 36-130 rad/s; a fit target (weight_fit)
+  deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (70.66
     rad/s).
+  fit: forbes2012/weight_fit
 - id: input_mu
   result: model
   key: mu

@@ -1,4 +1,5 @@
-"""The calibrated values in parameters.yaml are what their fits give (fits in calibration.py)."""
+"""The calibrated link and hub damping in parameters.yaml are what their fits give (calibration.py);
+the H2 weights are checked against their fit in test_weight_fit.py."""
 import pytest
 
 from replicate.forbes2012 import calibration
@@ -12,11 +13,3 @@ def test_link_fit_reproduces_stored_values(P):
 
 def test_hub_damping_fit_reproduces_stored_value(P):
     assert calibration.fit_hub_damping(P) == pytest.approx(P.calibrated.hub_damping, rel=1e-6)
-
-
-def test_stored_h2_weights_are_a_local_fit(P):
-    h = P.h2
-    r0 = calibration.h2_margin_residual(P, h.sigma_d, h.q_p, h.q_v)
-    for f in (0.8, 1.25):
-        assert calibration.h2_margin_residual(P, h.sigma_d * f, h.q_p, h.q_v) > r0
-        assert calibration.h2_margin_residual(P, h.sigma_d, h.q_p * f, h.q_v) > r0

@@ -21,6 +21,7 @@ ENTRIES = load_published(DATA / "published.yaml")
 BY_ID = {e["id"]: e for e in ENTRIES}
 CLAIMS = load_claims(DATA / "claims.yaml", set(BY_ID))
 ERRATA = {e["id"]: e for e in load_yaml(DATA / "errata.yaml")}
+FIT = load_yaml(DATA / "weight_fit.yaml")  # written by replicate.forbes2012.weight_fit (its optimum: test_weight_fit)
 
 
 def _pick(v, e):
@@ -75,12 +76,21 @@ def test_kinds_reviewed():
             assert "by construction" in e["reason"].lower(), e["id"]
 
 
-def test_h2_weights_fitted_to_all_four_printed_margins():
-    """The `fit` of the H2 margins: calibration.fit_h2_weights uses exactly these four numbers."""
+def test_calibrated_rows_are_the_fits_targets():
+    """The `fit` of each calibrated row names the code whose targets are exactly these numbers:
+    weight_fit.FIT_TARGETS (the H2 weights) and calibration.TARGETS (link, hub damping). Every
+    fit target has its calibrated row, and the hybrid margins on g1* stay predictions."""
     from replicate.forbes2012.calibration import TARGETS
+    from replicate.forbes2012.weight_fit import FIT_TARGETS, PREDICTIONS
 
-    printed = [BY_ID[k]["value"] for k in ("h2_gm", "h2_gm_freq", "h2_pm", "h2_pm_freq")]
-    assert list(TARGETS["h2"]) == printed
+    wf = {e["key"]: e for e in ENTRIES if e.get("fit") == "forbes2012/weight_fit"}
+    assert set(wf) == set(FIT_TARGETS)
+    for k, (v, kind, _) in FIT_TARGETS.items():
+        assert wf[k]["kind"] == "calibrated" and wf[k]["value"] == v, k
+        assert (wf[k].get("compare") == "le") == (kind == "le"), k
+    for e in ENTRIES:
+        if e["key"] in PREDICTIONS and e["result"] == "margins":
+            assert e["kind"] == "prediction", e["id"]
     assert list(TARGETS["modes"]) == [BY_ID["first_mode_calibrated"]["value"], BY_ID["loop_mode2"]["value"]]
     assert TARGETS["omega_c"] == BY_ID["omega_c"]["value"]
 
@@ -109,8 +119,6 @@ def _e5(P):
 @pytest.fixture(scope="module")
 def computed(values, P):
     """Everything a text quotes, as the run computes it."""
-    from replicate.forbes2012.calibration import h2_margin_residual
-
     m, hp, mg, tr = values["model"], values["hybrid_parameters"], values["margins"], values["tracking"]
     hs = mg["all_crossings"]["hybrid_g1star"]
     k = _near(hs["gain_crossovers"], 8.16)
@@ -130,7 +138,6 @@ def computed(values, P):
         "omega_c": hp["omega_c"],
         "h2_gm": mg["h2_g1star_gm_db"], "h2_gm_freq": mg["h2_g1star_gm_freq"], "h2_pm": mg["h2_g1star_pm_deg"],
         "h2_pm_freq": mg["h2_g1star_pm_freq"],
-        "h2_residual": h2_margin_residual(P, P.h2.sigma_d, P.h2.q_p, P.h2.q_v),
         "dc_hybrid": mg["hybrid_dc_gain"], "dc_h2": mg["hybrid_dc_gain_h2"], "J_rel": mg["hybrid_J_relative"],
         "cost100": mg["hybrid_closed_loop_h2_norm"], "cost30": mg["hybrid_closed_loop_h2_norm_omega_o_30"],
         "hs_pole": hs["max_closed_loop_pole_real"], "hs_wgc": hs["gain_crossovers"][k],
@@ -149,20 +156,28 @@ def computed(values, P):
         "J_printed": mg["hybrid_J_printed_lyapunov"], "J_int": mg["hybrid_J_frequency_integral"],
         "hg1_wgc_e5": mg["hybrid_g1_pm_freq"],
         "sweep_n": mg["weight_sweep_designs"], "sweep_gm_max": mg["hybrid_g1star_gm_db_max_over_weights"],
+        "sweep_sets": mg["weight_sweep_sets"], "h2_phase_sweep": mg["h2_controller_min_phase_deg_min_over_weights"],
+        "peak1_sweep_lo": mg["h2_controller_peak_mode1_freq_range_over_weights"][0],
+        "peak1_sweep_hi": mg["h2_controller_peak_mode1_freq_range_over_weights"][1],
+        "gm_z08": mg["margins_vs_modal_damping_fixed_controllers"][0][1],
+        "gm_z12": mg["margins_vs_modal_damping_fixed_controllers"][2][1],
+        "hs_pm": mg["hybrid_g1star_pm_deg"], "hs_pm_short": 86.9 - mg["hybrid_g1star_pm_deg"],
+        "hs_wgc_off": mg["hybrid_g1star_pm_freq"] - 8.16, "hg_pm_short": 64.3 - mg["hybrid_g1_pm_deg"],
+        "spread_pm_lo": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_deg"][0],
+        "spread_pm_hi": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_deg"][1],
+        "spread_wgc_lo": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_freq"][0],
+        "spread_wgc_hi": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_freq"][1],
+        "mode2_100": mg["hybrid_mode2_damping"], "mode2_30": mg["hybrid_mode2_damping_omega_o_30"],
     }
     c.update(_e5(P))
     return c
 
 
-H2_MARGIN_TEXT = ("7.06 dB", "h2_gm", "{:.2f} dB"), ("23.6 rad/s", "h2_gm_freq", "{:.1f} rad/s"), \
-    ("52.7 deg", "h2_pm", "{:.1f} deg"), ("128 rad/s", "h2_pm_freq", "{:.0f} rad/s"), \
-    ("residual 34.7", "h2_residual", "residual {:.1f}"), ("19.06", "loop1", "{:.2f}")
-HYB_G1STAR = (("-0.90", "min_re", "{:.2f}"), ("1.17 N s/m", "dc_hybrid", "{:.2f} N s/m"),
-              ("+0.022", "hs_pole", "{:+.3f}"), ("8.18 rad/s", "hs_wgc", "{:.2f} rad/s"),
-              ("113 deg", "hs_pm_at_wgc", "{:.0f} deg"))
-HYB_G1 = (("0.92", "g1g2", "{:.2f}"), ("8.08", "hg_wgc", "{:.2f}"), ("91.9", "hg_pm", "{:.1f}"),
-          ("3.07 dB", "hg_gm", "{:.2f} dB"), ("18.6 rad/s", "hg_gm_freq", "{:.1f} rad/s"),
-          ("1 %", "modal_damping_pct", "{:.0f} %"), ("0.989", "J_rel", "{:.3f}"))
+H2_MARGIN_TEXT = (("7.81 dB", "h2_gm", "{:.2f} dB"), ("24.0 rad/s", "h2_gm_freq", "{:.1f} rad/s"),
+                  ("62.5 deg", "h2_pm", "{:.1f} deg"), ("121 rad/s", "h2_pm_freq", "{:.0f} rad/s"),
+                  ("19.06", "loop1", "{:.2f}"), ("from 6.24", "gm_z08", "from {:.2f}"), ("to 8.78", "gm_z12", "to {:.2f}"))
+GM1 = (("8.92 dB", "hg_gm", "{:.2f} dB"), ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s"))
+SWEEP = (("8 weight sets", "sweep_n", "{:d} weight sets"), ("of 9;", "sweep_sets", "of {:d};"))
 # (where, id, [(quoted text, computed key, format)]): `where` is published, claims or errata
 QUOTES = [
     ("published", "first_mode_printed", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
@@ -178,46 +193,56 @@ QUOTES = [
     ("published", "gamma1", [("0.066", "gamma1_printed_scaling", "{:.3f}"), ("0.46", "gamma1_lo", "{:.2f}"),
                              ("1.41", "gamma1_hi", "{:.2f}")]),
     *[("published", k, list(H2_MARGIN_TEXT)) for k in ("h2_gm", "h2_gm_freq", "h2_pm", "h2_pm_freq")],
-    ("published", "hyb_omega_o_30", [("1.17", "dc_hybrid", "{:.2f}"), ("163", "dc_h2", "{:.0f}"),
-                                     ("0.989", "J_rel", "{:.3f}"), ("340.1", "cost100", "{:.1f}"),
-                                     ("339.6", "cost30", "{:.1f}")]),
-    *[("published", k, list(HYB_G1STAR)) for k in ("hyb_g1star_gm", "hyb_g1star_pm", "hyb_g1star_pm_freq")],
-    ("published", "hyb_g1star_gm", [("0.38 dB", "hs_gm", "{:.2f} dB"), ("19.1 rad/s", "hs_gm_freq", "{:.1f} rad/s")]),
-    *[("published", k, list(HYB_G1)) for k in ("hyb_g1_gm", "hyb_g1_gm_freq", "hyb_g1_pm")],
-    ("published", "hyb_g1_pm_freq", [("0.989", "J_rel", "{:.3f}")]),
-    ("published", "rms_e_hybrid", [("8.0e-4", "rms_e_e4", "{:.1f}e-4"), ("3.3 times", "rms_e_times", "{:.1f} times")]),
-    ("published", "rms_edot_hybrid", [("4.7e-3", "rms_edot_e3", "{:.1f}e-3"),
-                                      ("4.8 times", "rms_edot_times", "{:.1f} times")]),
-    ("published", "phase_h2_dip", [("-39.6", "h2_phase", "{:.1f}")]),
-    ("published", "phase_hybrid_dip", [("163", "dc_h2", "{:.0f}"), ("1.17", "dc_hybrid", "{:.2f}"),
-                                       ("4.2 deg", "hyb_phase", "{:.1f} deg")]),
-    ("published", "h2_peak_mode1", [("23.67", "h2_peak1", "{:.2f}"), ("19.06", "loop1", "{:.2f}")]),
-    ("published", "h2_peak_mode2", [("70.71", "h2_peak2", "{:.2f}"), ("65.97", "loop2", "{:.2f}")]),
-    ("published", "hyb_peak_mode1", [("34.43", "hyb_peak1", "{:.2f}"), ("0.989", "J_rel", "{:.3f}"),
-                                     ("23.67", "h2_peak1", "{:.2f}")]),
-    ("published", "hyb_peak_mode2", [("70.89", "hyb_peak2", "{:.2f}")]),
-    ("published", "hybrid_better_e_ideal", [("0.84", "ratio_e_ideal", "{:.2f}")]),
-    ("published", "hybrid_better_edot_ideal", [("0.60", "ratio_edot_ideal", "{:.2f}")]),
-    ("published", "hyb_g1star_gm_any_weight", [("9 weight sets", "sweep_n", "{:d} weight sets"),
-                                               ("9.22 dB", "sweep_gm_max", "{:.2f} dB")]),
-    ("published", "hyb_g1_gm_mode2_any_weight", [("9 weight sets", "sweep_n", "{:d} weight sets")]),
-    ("claims", "hybrid_gm_infinite_g1star", [("9 weight sets", "sweep_n", "{:d} weight sets"),
-                                             ("9.22 dB", "sweep_gm_max", "{:.2f} dB")]),
+    ("published", "hyb_omega_o_30", [("628.1", "cost100", "{:.1f}"), ("731.0", "cost30", "{:.1f}")]),
+    ("published", "hyb_g1star_gm", [("-0.90", "min_re", "{:.2f}"), ("2.57 dB", "hs_gm", "{:.2f} dB"),
+                                    ("18.9 rad/s", "hs_gm_freq", "{:.1f} rad/s"), ("-0.138", "hs_pole", "{:+.3f}"),
+                                    ("(8.19 rad/s)", "hs_wgc", "({:.2f} rad/s)")]),
+    ("published", "hyb_g1star_pm", [("81.9 deg", "hs_pm", "{:.1f} deg"), ("at 8.19", "hs_wgc", "at {:.2f}"),
+                                    ("4.96 deg", "hs_pm_short", "{:.2f} deg"),
+                                    ("79.4-", "spread_pm_lo", "{:.1f}-"), ("-87.5 deg", "spread_pm_hi", "-{:.1f} deg")]),
+    ("published", "hyb_g1star_pm_freq", [("at 8.19", "hs_wgc", "at {:.2f}"), ("8.188-", "spread_wgc_lo", "{:.3f}-"),
+                                         ("-8.190", "spread_wgc_hi", "-{:.3f}"), ("0.03 rad/s", "hs_wgc_off", "{:.2f} rad/s")]),
+    *[("published", k, list(GM1)) for k in ("hyb_g1_gm", "hyb_g1_gm_freq")],
+    ("published", "hyb_g1_pm", [("60.1 deg", "hg_pm", "{:.1f} deg"), ("at 8.10", "hg_wgc", "at {:.2f}"),
+                                ("4.2 deg below", "hg_pm_short", "{:.1f} deg below")]),
+    ("published", "rms_e_hybrid", [("12.1e-4", "rms_e_e4", "{:.1f}e-4"), ("2.2 times", "rms_e_times", "{:.1f} times")]),
+    ("published", "rms_edot_hybrid", [("5.3e-3", "rms_edot_e3", "{:.1f}e-3"),
+                                      ("4.2 times", "rms_edot_times", "{:.1f} times")]),
+    ("published", "phase_h2_dip", [("-64.9", "h2_phase", "{:.1f}"), ("-72.4", "h2_phase_sweep", "{:.1f}")]),
+    ("published", "phase_hybrid_dip", [("dips to -31.3 deg", "hyb_phase", "dips to -{:.1f} deg"),
+                                       ("(-64.9 deg)", "h2_phase", "({:.1f} deg)")]),
+    ("published", "h2_peak_mode1", [("23.71", "h2_peak1", "{:.2f}"), ("19.06", "loop1", "{:.2f}"),
+                                    ("between 23.67", "peak1_sweep_lo", "between {:.2f}"),
+                                    ("and 23.89", "peak1_sweep_hi", "and {:.2f}")]),
+    ("published", "h2_peak_mode2", [("70.55", "h2_peak2", "{:.2f}"), ("65.97", "loop2", "{:.2f}")]),
+    ("published", "hyb_peak_mode1", [("23.74", "hyb_peak1", "{:.2f}"), ("against 23.71", "h2_peak1", "against {:.2f}")]),
+    ("published", "hyb_peak_mode2", [("70.66", "hyb_peak2", "{:.2f}")]),
+    ("published", "hyb_g1star_gm_any_weight", [*SWEEP, ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
+    ("published", "hyb_g1_gm_mode2_any_weight", list(SWEEP)),
+    ("published", "hybrid_better_e_ideal", [("0.91", "ratio_e_ideal", "{:.2f}")]),
+    ("published", "hybrid_better_edot_ideal", [("0.77", "ratio_edot_ideal", "{:.2f}")]),
     ("claims", "hybrid_stabilizes_g1", [("0.92", "g1g2", "{:.2f}"), ("8.25", "omega_c", "{:.2f}")]),
     ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}")]),
-    ("claims", "hybrid_margins_g1star", [("1.17", "dc_hybrid", "{:.2f}"), ("0.989", "J_rel", "{:.3f}"),
-                                         ("8.18", "hs_wgc", "{:.2f}"), ("113 deg", "hs_pm_at_wgc", "{:.0f} deg")]),
-    ("claims", "hybrid_margins_g1", [("0.989", "J_rel", "{:.3f}"), ("8.08", "hg_wgc", "{:.2f}"),
-                                     ("91.9", "hg_pm", "{:.1f}"), ("3.07 dB", "hg_gm", "{:.2f} dB")]),
-    ("claims", "hybrid_outperforms_h2", [("0.84", "ratio_e_ideal", "{:.2f}"), ("0.60", "ratio_edot_ideal", "{:.2f}")]),
-    ("claims", "hybrid_spr", [("0.989", "J_rel", "{:.3f}")]),
-    ("claims", "controller_shape", [("0.0129", "gain_ratio", "{:.4f}"), ("4.2 deg", "hyb_phase", "{:.1f} deg")]),
-    ("claims", "dc_constraint_infeasible", [("163 N s/m", "dc_h2", "{:.0f} N s/m")]),
-    ("claims", "omega_o_30_worse", [("340.1", "cost100", "{:.1f}"), ("339.6", "cost30", "{:.1f}")]),
+    ("claims", "hybrid_gm_infinite_g1star", [("8 weight sets", "sweep_n", "{:d} weight sets"),
+                                             ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
+    ("claims", "hybrid_margins_g1star", [("4.96 deg", "hs_pm_short", "{:.2f} deg"), ("81.9 deg", "hs_pm", "{:.1f} deg"),
+                                         ("at 8.19", "hs_wgc", "at {:.2f}"), ("2.57 dB", "hs_gm", "{:.2f} dB"),
+                                         ("18.9 rad/s", "hs_gm_freq", "{:.1f} rad/s")]),
+    ("claims", "hybrid_margins_g1", [("60.1 deg", "hg_pm", "{:.1f} deg"), ("8.10 rad/s", "hg_wgc", "{:.2f} rad/s"),
+                                     ("8.92 dB", "hg_gm", "{:.2f} dB"), ("(18.1 rad/s)", "hg_gm_freq", "({:.1f} rad/s)")]),
+    ("claims", "hybrid_outperforms_h2", [("0.91", "ratio_e_ideal", "{:.2f}"), ("0.77", "ratio_edot_ideal", "{:.2f}"),
+                                         ("2.33", "dc_hybrid", "{:.2f}"), ("994 N s/m", "dc_h2", "{:.0f} N s/m")]),
+    ("claims", "controller_shape", [("0.0093", "gain_ratio", "{:.4f}"), ("(23.71", "h2_peak1", "({:.2f}"),
+                                    ("70.55 rad/s", "h2_peak2", "{:.2f} rad/s"), ("-64.9 deg", "h2_phase", "{:.1f} deg"),
+                                    ("-72.4 deg", "h2_phase_sweep", "{:.1f} deg"),
+                                    ("dips to -31.3 deg", "hyb_phase", "dips to -{:.1f} deg")]),
+    ("claims", "dc_constraint_infeasible", [("994 N s/m", "dc_h2", "{:.0f} N s/m")]),
+    ("claims", "omega_o_30_worse", [("628.1", "cost100", "{:.1f}"), ("731.0", "cost30", "{:.1f}"),
+                                    ("(0.0094", "mode2_100", "({:.4f}"), ("and 0.0098)", "mode2_30", "and {:.4f})")]),
     ("claims", "mu_estimate", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
                                ("0.357", "lim1", "{:.3f}")]),
     ("errata", "E9", [("19.06 rad/s", "loop1", "{:.2f} rad/s")]),
-    ("errata", "E1", [("3.6e-12", "J_printed", "{:.1e}"), ("9.42e+05", "J_int", "{:.2e}")]),
+    ("errata", "E1", [("-1.3e-13", "J_printed", "{:.1e}"), ("2.36e+06", "J_int", "{:.2e}")]),
     ("errata", "E3", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
                       ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3")]),
     ("errata", "E4", [("0.31 (printed", "lim_printed", "{:.2f} (printed"), ("0.36 and 0.16", "lim1", "{:.2f} and"),
@@ -227,7 +252,7 @@ QUOTES = [
                       ("0.066", "gamma1_printed_scaling", "{:.3f}"), ("13 times", "gamma1_ratio", "{:.0f} times"),
                       ("6.75 rad/s", "loop_rigid", "{:.2f} rad/s"), ("gamma1 = 0.78", "gamma1", "gamma1 = {:.2f}"),
                       ("0.46-1.41", "gamma1_lo", "{:.2f}-"), ("| = 0.86", "g1star_at_8_16", "| = {:.2f}"),
-                      ("8.18 (g1*)", "hs_wgc", "{:.2f} (g1*)"), ("8.08 rad/s (g1)", "hg1_wgc_e5", "{:.2f} rad/s (g1)")]),
+                      ("8.19 (g1*)", "hs_wgc", "{:.2f} (g1*)"), ("8.10 rad/s (g1)", "hg1_wgc_e5", "{:.2f} rad/s (g1)")]),
 ]
 
 
@@ -256,12 +281,14 @@ def test_quoted_stability_statements_are_the_runs(values):
     """Texts that state a sign or a threshold rather than a number."""
     mg, tr = values["margins"], values["tracking"]
     ok = [r for r in mg["weight_sweep"] if r[3] is not None]
-    assert len(ok) == len(mg["weight_sweep"])  # every design of the sweep solved
-    assert all(r[6] < 36.0 and r[6] <= mg["all_crossings"]["hybrid_g1"]["phase_crossovers"][-1] for r in ok)
-    assert "sits below 36 rad/s" in _text("published", "hyb_g1_gm_mode2_any_weight")
-    sens = {row[0]: row[1] for row in mg["max_pole_real_vs_modal_damping"]}  # zeta -> hybrid-g1* pole
-    assert sens[0.005] > 0 and sens[0.01] > 0 and sens[0.02] < 0 and sens[0.05] < 0
-    assert "unstable for zeta <= 0.01, stable for zeta >= 0.02" in _text("published", "hyb_g1star_pm")
+    assert all(r[-1] for r in mg["weight_sweep"] if r[3] is None)  # a failed design carries its solver message
+    assert all(r[6] < 36.0 for r in ok)
+    assert "below 36 rad/s" in _text("published", "hyb_g1_gm_mode2_any_weight")
+    assert "one SDP failed" in _text("published", "hyb_g1_gm_mode2_any_weight")
+    assert len(mg["weight_sweep"]) - len(ok) == 1
+    assert mg["hybrid_g1star_stable"] and "The loop is stable" in _text("published", "hyb_g1star_gm")
+    other = mg["hybrid_g1_pm_deg_by_scaling"]["tau_over_J_theta"], mg["hybrid_g1star_pm_deg_by_scaling"]["tau_over_J_theta"]
+    assert other == (None, None) and "without any gain crossover" in _text("errata", "E5")
     from replicate.forbes2012.tracking import DIVERGED
 
     assert DIVERGED == 10.0 and tr["diverged_h2"] and tr["t_end_h2"] < 1.0

@@ -107,7 +107,8 @@ def test_infeasible_design_fails_the_result_visibly(tmp_path, data_dir):
     shutil.copy(data_dir / "parameters.yaml", tmp_path / "parameters.yaml")
     p = tmp_path / "parameters.yaml"
     p.write_text(p.read_text().replace("delta_min: {value: 1.0e-3", "delta_min: {value: 50.0", 1))
-    with pytest.raises(ComputeError, match="infeasible"):
+    # the SDP is infeasible; Clarabel either certifies it or fails numerically: either way no number
+    with pytest.raises(ComputeError, match=r"GKYP SDP: solver CLARABEL returned status '(infeasible|None)"):
         compute({}, tmp_path)
 
 

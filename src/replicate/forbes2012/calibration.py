@@ -6,8 +6,11 @@ the DAG; run by hand with ``python -m replicate.forbes2012.calibration`` and che
   free (hub uncontrolled) modes are 19.5 rad/s (Sec. V-A) and 66.0 rad/s (Sec. V-C).
 * :func:`fit_hub_damping` -- hub viscous damping so ``g1`` stops being positive real at
   8.25 rad/s (Sec. V-B, Fig. 3).
-* :func:`fit_h2_weights` -- ``sigma_d, q_p, q_v`` so the H2 loop on g1* comes closest to the
-  printed 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s (Sec. V-C).
+* :func:`fit_h2_weights` -- the earlier fit of ``sigma_d, q_p, q_v`` to the four H2 margins
+  alone (5.1 dB at 25.0 rad/s, 49.6 deg at 131 rad/s, Sec. V-C); it lands in a corner of the
+  family (q_p / q_v ~ 1e6) with a degenerate hybrid design. Kept for comparison only: the
+  stored weights come from :mod:`replicate.forbes2012.weight_fit`, which fits every printed
+  controller feature.
 """
 from __future__ import annotations
 

@@ -79,7 +79,7 @@ def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
     """For each H2 weight set ``(sigma_d, q_p, q_v) * factor``: redesign g2* and the hybrid g2
     and return rows ``[sigma_d, q_p, q_v, J(C)/J(0), |GM| of the hybrid loop on g1* [dB] (None:
     infinite), its frequency, the frequency of the smallest |GM| of the hybrid loop on g1,
-    hybrid-g1 stable]``; a weight set whose synthesis or design fails gives None entries and
+    hybrid-g1 stable, min phase of g2* over 10-30 rad/s [deg], gain peak of g2* in 10-36 rad/s, ""]``; a weight set whose synthesis or design fails gives None entries and
     its message (``[..., message]`` as last element)."""
     from dataclasses import replace
 
@@ -93,15 +93,17 @@ def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
         try:
             g2s, des, L, _ = design_hybrid(Pw, pl)
         except ComputeError as exc:
-            rows.append(base + [None] * 5 + [str(exc)])
+            rows.append(base + [None] * 7 + [str(exc)])
             continue
         g2 = D.controller_ss(g2s, des.C)
         ms = margins_dense(loop_response(pl.g1star, g2), SWEEP_GRID)
         mg = margins_dense(loop_response(pl.g1, g2), SWEEP_GRID)
         J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
         stable = bool(np.max(D.closed_loop_poles(pl.g1, g2).real) < 0)
+        wph = np.linspace(10.0, 30.0, 401)
         rows.append(base + [des.J / J0, None if ms["gm_db"] is None else abs(ms["gm_db"]), ms["gm_freq"],
-                            mg["gm_freq"], stable, ""])
+                            mg["gm_freq"], stable, float(np.degrees(np.angle(freqresp(g2s, wph))).min()),
+                            gain_peak(g2s, PEAK_BANDS["mode1"]), ""])
     return rows
 
 
@@ -228,9 +230,20 @@ def compute(options, data_dir) -> Result:
     m2 = PEAK_BANDS["mode2"]
     values["hybrid_g1_min_gm_at_mode2_any_weight"] = bool(any(r[6] is not None and m2[0] <= r[6] <= m2[1] for r in ok))
     values["hybrid_g1star_gm_db_max_over_weights"] = max((r[4] for r in ok if r[4] is not None), default=None)
+    values["weight_sweep_sets"] = len(sweep)
+    values["h2_controller_min_phase_deg_min_over_weights"] = min(r[8] for r in ok) if ok else None
+    pk = [r[9] for r in ok if r[9] is not None]
+    values["h2_controller_peak_mode1_freq_range_over_weights"] = [min(pk), max(pk)] if pk else None
+    g = np.abs(freqresp(g2, [0.0, 10 * P.hybrid.omega_c]))
+    values["hybrid_rolloff"] = float(g[1] / g[0])
     units.update({"weight_sweep": ("rows [sigma_d, q_p 1/m, q_v s/m, J(C)/J(0), |GM| hybrid-g1* dB (null: infinite), "
                                    "its freq rad/s, freq of smallest |GM| hybrid-g1 rad/s, hybrid-g1 stable, "
-                                   "message] for the chosen weights and each corner of x 0.1 .. x 10"),
+                                   "min phase g2* 10-30 rad/s deg, peak of |g2*| 10-36 rad/s, message] for the chosen "
+                                   "weights and each corner of x 0.1 .. x 10"),
+                  "weight_sweep_sets": "- (weight sets tried)",
+                  "h2_controller_min_phase_deg_min_over_weights": "deg (lowest g2* phase in 10-30 rad/s over the sweep)",
+                  "h2_controller_peak_mode1_freq_range_over_weights": "rad/s ([min, max] of the g2* peak over the sweep)",
+                  "hybrid_rolloff": "- (|g2(j 10 omega_c)| / |g2(0)|)",
                   "weight_sweep_designs": "- (weight sets whose H2 and hybrid designs succeeded)",
                   "hybrid_g1star_gm_infinite_any_weight": "bool (some weight set gives an infinite GM on g1*)",
                   "hybrid_g1_min_gm_at_mode2_any_weight": "bool (some weight set puts the smallest |GM| on g1 in 36-130 rad/s)",

@@ -79,7 +79,12 @@ def features(P, pl, weights) -> dict:
     from replicate.forbes2012.margins import controller_shape, loop_response
     from replicate.forbes2012.model import freqresp
 
+    from replicate.params import ParameterError
+
     sd, qp, qv = (float(x) for x in weights)
+    if not (np.isfinite([sd, qp, qv]).all() and sd > 0 and qp >= 0 and qv >= 0):
+        raise ParameterError(f"weight_fit: weights (sigma_d, q_p, q_v) must be finite, sigma_d > 0, q >= 0; "
+                             f"got {weights}")
     Pw = replace(P, h2=replace(P.h2, sigma_d=sd, q_p=qp, q_v=qv))
     g2s, des, L, _ = design_hybrid(Pw, pl)
     g2 = D.controller_ss(g2s, des.C)
@@ -106,7 +111,9 @@ def residuals(f) -> dict:
     """Scaled residual of each fit target (``MISSING`` when the feature is absent)."""
     r = {}
     for k, (v, kind, s) in FIT_TARGETS.items():
-        x = f.get(k)
+        if k not in f:
+            raise KeyError(f"weight_fit: fit target '{k}' is not a feature (features: {', '.join(sorted(f))})")
+        x = f[k]
         if x is None:
             r[k] = MISSING
         elif kind == "lin":
@@ -122,9 +129,14 @@ def objective(P, pl, weights, cache=None) -> float:
     """Sum of squared scaled residuals; a failed design costs ``MISSING^2`` per target."""
     from replicate.core.result import ComputeError
 
+    w = np.asarray(weights, dtype=float)
+    if not (np.isfinite(w).all() and w[0] > 0 and (w[1:] >= 0).all()):
+        from replicate.params import ParameterError
+
+        raise ParameterError(f"weight_fit: weights (sigma_d, q_p, q_v) must be finite, sigma_d > 0, q >= 0; got {weights}")
     try:
         f = features(P, pl, weights)
-    except (ComputeError, np.linalg.LinAlgError, ValueError):
+    except (ComputeError, np.linalg.LinAlgError):
         return MISSING**2 * len(FIT_TARGETS)
     if cache is not None:
         cache.append((list(map(float, weights)), f))
