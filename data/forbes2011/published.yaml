@@ -1568,21 +1568,6 @@ entries:
     a 10x payload: passivity holds in the large-payload limit of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min,
     passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
-- id: twolink_mu08_nearly_passive
-  result: twolink_model
-  key: passivity_mu08_residue_ratio_min
-  quantity: 'worst modal residue eigenvalue ratio, mu = 0.8 (0: exactly passive)'
-  value: 0.0
-  printed: passive (mu < 1)
-  source: Sec. 3.1
-  kind: prediction
-  compare: ge
-  tolerance:
-    abs: 0.01
-    rel: 0
-  reason: 'one-sided: passive means every modal residue is PSD, ratio >= 0; the 0.01 allowance reads "passive" as the large-payload
-    approximation of ref. [20] (the exact test is twolink_mu08_passive_kyp)'
-  unit: ''
 - id: twolink_decoupled_J2
   result: twolink_decoupled
   key: J2
@@ -1595,12 +1580,29 @@ entries:
     abs: 0
     rel: 0.03
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
-  deviation: Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed 5538.3361 (which is 68x the
-    printed full-order J2; ours is 1.16x our full-order J2). The printed value looks like an early stop (the paper uses a
-    1e-5 convergence tolerance here, 1e-8 elsewhere) or a poor local optimum, which the paper itself calls it (Sec. 6.2).
-    Parameters are not printed, so J2 cannot be evaluated at the published design.
+  deviation: 'Not reproduced, cause unknown. Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed
+    5538.3361; reaching 5538 would need a far poorer design. Conventions (twolink_decoupled J2_conventions, twolink_ordering
+    convention_ratio_spread): Table 4 and the full-order J2 follow J2 itself (printed/computed within a factor 1.21 over those
+    six designs, against 2.59 for J2 squared); the printed 5538.3361 = 74.42^2, and our J2 squared is 1.25x the printed value,
+    but reading it as J2 squared puts the decoupled design (74.4) below the printed full-order 80.9, against Sec. 7''s ordering.
+    The ''early stop'' explanation given before has no support and is withdrawn.'
   unit: ''
   compare: value
+- id: twolink_decoupled_J2_squared
+  result: twolink_decoupled
+  key: J2_squared
+  quantity: J2 squared of the decoupled design (the J2-squared reading of the printed number)
+  value: 5538.3361
+  printed: '5538.3361'
+  unit: ''
+  source: Sec. 6.1.1, Sec. 7
+  kind: prediction
+  tolerance:
+    abs: 0
+    rel: 0.03
+  reason: 'issue 12 hypothesis: the paper may print J2 squared here (5538.3361 = 74.42^2); 3 % as for every predicted J2'
+  deviation: Our J2 squared is 25 % above the printed number (J2 83.2 against sqrt(5538.3361) = 74.4), and the J2-squared
+    reading contradicts the printed ordering (twolink_decoupled_J2).
 - id: twolink_decoupled_spr
   result: twolink_decoupled
   key: spr_certified
@@ -1660,9 +1662,12 @@ entries:
   kind: prediction
   tolerance:
     abs: 0
-    rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
+    rel: 0.03
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
+    12: the 5 % used before had no reason other than the result)'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: rows 2-4 come out more
+    than 3 % from the printed J2 (row 3: 7 % above; rows 1 and 5 within 1 %), and for rows 4-5 the best Kp is far from rows
+    1-3. The trend (steady decrease) holds (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n3
   result: table4
   key: J2_at_published
@@ -1674,12 +1679,12 @@ entries:
   kind: prediction
   tolerance:
     abs: 0
-    rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: row 3 comes out 7 % above
-    the printed J2 (rows 2, 4, 5 within 4 %), and for rows 4-5 the best Kp is far from rows 1-3 (eigenvalues ~30 and ~3e4
-    N/m). The trend (steady decrease, the large drop at n = 4) is reproduced (table4_at_published_decreasing).'
+    rel: 0.03
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
+    12: the 5 % used before had no reason other than the result)'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: rows 2-4 come out more
+    than 3 % from the printed J2 (row 3: 7 % above; rows 1 and 5 within 1 %), and for rows 4-5 the best Kp is far from rows
+    1-3. The trend (steady decrease) holds (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -1691,9 +1696,12 @@ entries:
   kind: prediction
   tolerance:
     abs: 0
-    rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
+    rel: 0.03
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
+    12: the 5 % used before had no reason other than the result)'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: rows 2-4 come out more
+    than 3 % from the printed J2 (row 3: 7 % above; rows 1 and 5 within 1 %), and for rows 4-5 the best Kp is far from rows
+    1-3. The trend (steady decrease) holds (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -1705,9 +1713,9 @@ entries:
   kind: prediction
   tolerance:
     abs: 0
-    rel: 0.05
-  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 5 % (single link: 3 %, where Kp
-    is printed) because the best (Z, Kp) of a printed row is a multi-modal search'
+    rel: 0.03
+  reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
+    12: the 5 % used before had no reason other than the result)'
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing
@@ -2083,29 +2091,13 @@ entries:
   kind: prediction
   tolerance:
     abs: 0
-    rel: 0.05
-  reason: prediction under the weights calibrated on Table 4 row 1 only; 5 % as for the other predicted two-link J2 (the weights
-    have one calibrated number)
+    rel: 0.03
+  reason: prediction under the weights calibrated on Table 4 row 1 only; 3 % as for the single link
   unit: ''
   compare: value
   deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is
     a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
     parameterization is a prediction; 5 % was the target).
-- id: twolink_full_order_le
-  result: twolink_full_order
-  key: J2
-  quantity: full-order J2 at most the printed value
-  value: 80.9141
-  printed: '80.9141'
-  source: Sec. 6.3.1
-  kind: prediction
-  compare: le
-  tolerance:
-    abs: 0
-    rel: 0
-  reason: one-sided because it asks only whether our search is at least as good as the paper's with the same parameterization
-    and weights; the printed value itself is checked two-sided in twolink_full_order_J2
-  unit: ''
 - id: twolink_full_order_spr
   result: twolink_full_order
   key: spr_certified

@@ -149,8 +149,15 @@ def test_twolink_texts_quote_the_run(values2):
     dec, full = o["J2_decoupled"], o["J2_full_order"]
     _quotes("twolink_decoupled_J2", "J2 = {:.1f}", dec)
     _quotes("twolink_decoupled_J2", "{:.0f}x below", 5538.3361 / dec)
-    _quotes("twolink_decoupled_J2", "{:.0f}x the printed full-order", 5538.3361 / 80.9141)
-    _quotes("twolink_decoupled_J2", "ours is {:.2f}x", dec / full)
+    sp = o["convention_ratio_spread_without_decoupled"]
+    _quotes("twolink_decoupled_J2", "within a factor {:.2f} over", sp["J2"])
+    _quotes("twolink_decoupled_J2", "against {:.2f} for J2 squared", sp["J2_squared"])
+    _quotes("twolink_decoupled_J2", "= {:.2f}^2", 5538.3361 ** 0.5)
+    _quotes("twolink_decoupled_J2", "is {:.2f}x the printed", dec ** 2 / 5538.3361)
+    _quotes("twolink_decoupled_J2", "design ({:.1f}) below", 5538.3361 ** 0.5)
+    assert o["mixed_convention_contradicts_ordering"]
+    _quotes("twolink_decoupled_J2_squared", "{:.0f} % above", 100 * (dec ** 2 / 5538.3361 - 1))
+    _quotes("twolink_decoupled_J2_squared", "(J2 {:.1f} against", dec)
     _quotes("twolink_full_order_J2", "J2 = {:.1f}", full)
     _quotes("twolink_full_order_J2", "{:.0f} % below", 100 * (1 - full / 80.9141))
     _quotes("twolink_full_below_ritz5", "J2 = {:.0f} and", o["J2_ritz"][3])
@@ -164,8 +171,8 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_mu08_passive_kyp", "ratio {} (", _sci(m["passivity_mu08_residue_ratio_min"], 1))
     _quotes("twolink_mu08_passive_kyp", "({} with a 10x", _sci(m["passivity_mu08_residue_ratio_min_payload_x10"], 0))
     r = t4["J2_at_published_over_printed"]
-    _quotes("table4_J2_at_published_n3", "row 3 comes out {:.0f} %", 100 * (r[2] - 1))
-    assert max(abs(r[k] - 1) for k in (1, 3, 4)) < 0.04
+    _quotes("table4_J2_at_published_n3", "row 3: {:.0f} % above", 100 * (r[2] - 1))
+    assert min(abs(r[k] - 1) for k in (1, 2, 3)) > 0.03 and max(abs(r[k] - 1) for k in (0, 4)) < 0.01
     chain = o["J2_ritz_chain"]
     assert abs(chain[3] / chain[2] - 1) < 1e-6
     _quotes("twolink_ritz_chain_strictly_decreasing", "J2 {:.1f} at n = 3", chain[2])

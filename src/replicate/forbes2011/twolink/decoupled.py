@@ -49,6 +49,12 @@ def compute(options, data_dir) -> Result:
     values = {
         "J2": r.J2,
         "J2_printed": S.P.printed_J2["decoupled"],
+        # issue 12: which convention could the printed 5538.3361 follow? (J2 squared: 74.42^2)
+        "J2_conventions": {"J2": float(r.J2), "J2_squared": float(r.J2) ** 2},
+        "printed_over_conventions": {"J2": S.P.printed_J2["decoupled"] / float(r.J2),
+                                     "J2_squared": S.P.printed_J2["decoupled"] / float(r.J2) ** 2},
+        "sqrt_printed": float(np.sqrt(S.P.printed_J2["decoupled"])),
+        "J2_squared": float(r.J2) ** 2,
         "spr_certified": cert["spr_certified"],
         "closed_loop_stable": cert["closed_loop_stable"],
         "kyp_status": cert["kyp_status"],

@@ -46,7 +46,37 @@ def compute(options, data_dir, needs) -> Result:
                                        and ritz[0] < dec["J2"]),
         "all_spr_certified": bool(dec["spr_certified"] and fo["spr_certified"] and all(t4["spr_certified"])),
     }
-    return Result(values, {"decoupled_over_full_order": "", "printed_decoupled_over_full_order": ""})
+    values.update(conventions(dec, t4, fo))
+    return Result(values, {"decoupled_over_full_order": "", "printed_decoupled_over_full_order": "",
+                           "J2_conventions_by_design": "printed, J2 and J2 squared of each printed design (Table 4: "
+                                                       "at the printed a, h_n; others: our optimum)",
+                           "convention_ratio_spread": "max/min over the printed designs of printed / value"})
+
+
+def conventions(dec, t4, fo) -> dict:
+    """Issue 12: is a printed two-link J2 the norm or its square? J2 is proportional to the one
+    calibrated scale, so a convention is consistent when ``printed / value`` is the same for
+    every printed design (value = J2 for "J2", J2^2 for "J2_squared"; "mixed": the decoupled
+    printed as J2^2, the others as J2). Table 4 uses J2 at the printed (a, h_n); the decoupled
+    and full-order designs print no parameters, so our optimum stands in (a lower bound of what
+    the paper's design gives under our weights, if both searches found the global optimum)."""
+    rows = [(f"table4_n{k + 1}", p, j) for k, (p, j) in enumerate(zip(t4["J2_printed"], t4["J2_at_published"]))]
+    rows += [("decoupled", dec["J2_printed"], dec["J2"]), ("full_order", fo["J2_printed"], fo["J2"])]
+    by = {name: {"printed": p, "J2": j, "J2_squared": j * j} for name, p, j in rows}
+
+    def spread(ratios):
+        return float(max(ratios) / min(ratios))
+
+    r_j = [p / j for _, p, j in rows]
+    r_sq = [p / (j * j) for _, p, j in rows]
+    r_mix = [p / (j * j) if n == "decoupled" else p / j for n, p, j in rows]
+    # under "mixed" with the Table 4 scale, the decoupled design would print sqrt(5538.3361) = 74.4:
+    # below the printed full-order 80.9, against Sec. 7's ordering
+    return {"J2_conventions_by_design": by,
+            "convention_ratio_spread": {"J2": spread(r_j), "J2_squared": spread(r_sq), "mixed": spread(r_mix)},
+            "convention_ratio_spread_without_decoupled": {"J2": spread(r_j[:5] + r_j[6:]),
+                                                          "J2_squared": spread(r_sq[:5] + r_sq[6:])},
+            "mixed_convention_contradicts_ordering": bool(dec["J2_printed"] ** 0.5 < fo["J2_printed"])}
 
 
 def compute_tracking(options, data_dir, needs) -> Result:
