@@ -38,7 +38,7 @@ calibrated:
   # the hub viscous damping (motor back-EMF through the gearbox) is fitted so that g1 stops
   # being positive real at the frequency Fig. 3 shows (8.25 rad/s, Sec. V-B): omega_c is then
   # calibrated, not reproduced. Fit: replicate.forbes2012.calibration.fit_hub_damping.
-  modal_damping: {value: 0.01, unit: "", source: "choice: 1 % modal damping (not printed); sensitivity 0.005-0.02 in hybrid_parameters"}
+  modal_damping: {value: 0.01, unit: "", source: "choice: 1 % modal damping (not printed); not fitted: its spread is reported instead (hybrid_parameters sensitivity 0.005-0.02; margins margins_vs_modal_damping_fixed_controllers 0.8-1.2 % with the controllers held fixed, max_pole_real_vs_modal_damping 0.5-5 % redesigned)"}
   hub_damping: {value: 0.122950015, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s (Sec. V-B, Fig. 3)"}
 hybrid:
   omega_c: {value: 8.25, unit: rad/s, source: "Sec. V-B: omega_c chosen to be 8.25 rad/s (design input)"}
@@ -48,7 +48,7 @@ hybrid:
   # gamma_margin, grid_points and grid_max belong to the gridded SOCP (design_method socp),
   # which benchmarks/bench_forbes2012.py runs for comparison only.
   delta_min: {value: 1.0e-3, unit: N s/m, source: "choice: delta_2 > 0 enforced as Re g2 >= 1e-3 on |w| <= omega_c (a strict inequality needs a floor); active only if the optimum would touch 0"}
-  gamma_margin: {value: 0.02, unit: "", source: "choice (SOCP only): gamma_1 gamma_2 <= 1 - 0.02 on the grid, the back-off the grid needs (benchmark: without it the grid solution violates the true constraint); the GKYP design uses 0"}
+  gamma_margin: {value: 0.02, unit: "", source: "choice (SOCP only): gamma_1 gamma_2 <= 1 - 0.02 on the grid (benchmark: without it the grid solution violates the true constraint between grid points, and with the fitted weights it does even with it); the GKYP design needs none"}
   omega_o: {value: 100.0, unit: rad/s, source: "Sec. V-C: fourth-order Butterworth w(s), omega_o = 100 rad/s"}
   filter_order: {value: 4, unit: "", source: "Sec. V-C: fourth-order lowpass Butterworth"}
   omega_o_alternative: {value: 30.0, unit: rad/s, source: "Sec. V-E: omega_o = 30 rad/s 'did not perform as well'"}

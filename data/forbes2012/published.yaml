@@ -206,8 +206,9 @@ entries:
   kind: by construction
   compare: bool
   tolerance: *id002
-  reason: 'yes/no. Holds by construction: design.h2_controller raises (the result fails) when A* is not Hurwitz,
-    and the weight fit (calibration.h2_margin_residual) scores such weights 1e6, so a built result always has it'
+  reason: 'yes/no. Holds by construction: design.h2_controller raises (the result fails) when A* is not Hurwitz, and
+    the weight fit (weight_fit.objective) scores a failed synthesis or design at its maximum, so a built result always
+    has it'
 - id: h2_gm
   result: margins
   key: h2_g1star_gm_db
@@ -364,7 +365,8 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
-  reason: yes/no (cvxpy status infeasible)
+  reason: 'yes/no: the exact SDP''s status infeasible (or, were the solver not to certify it, infeasibility of the
+    gridded SOCP without back-off, a relaxation of it)'
 - id: hyb_omega_o_30
   result: margins
   key: hybrid_omega_o_30_worse

@@ -38,7 +38,18 @@ def test_margin_keys_and_systems(margins):
         assert k in v
     assert set(margins.systems) == {"g1star", "g1", "h2_controller", "hybrid_controller"}
     assert v["h2_g1_stable"] is False
-    assert v["g1_control_freqresp_max_rel_error"] < 1e-8
+
+
+def test_g1_frequency_response_agrees_with_python_control(margins):
+    """python-control's frequency response of g1 against the modal evaluation the results use."""
+    control = pytest.importorskip("control")
+    from replicate.forbes2012.model import StateSpace, freqresp
+
+    A, B, C, D = (np.array(margins.systems["g1"][k]) for k in "ABCD")
+    w = np.logspace(-2, 4, 2001)
+    ref = freqresp(StateSpace(A, B, C, D), w)
+    fr = np.asarray(control.frequency_response(control.ss(A, B, C, D), w).complex).ravel()
+    assert np.max(np.abs(fr - ref) / np.abs(ref)) < 1e-8
 
 
 def test_margins_recomputed_from_systems_json(margins):
@@ -57,11 +68,23 @@ def test_margins_recomputed_from_systems_json(margins):
 
 
 def test_dense_margins_agree_with_python_control(margins):
-    for name, d in margins.values["all_crossings"].items():
-        if d["control_wpc"] is not None:
-            assert min(abs(np.array(d["phase_crossovers"]) - d["control_wpc"])) < 1e-2 * d["control_wpc"]
-        if d["control_wgc"] is not None:
-            assert min(abs(np.array(d["gain_crossovers"]) - d["control_wgc"])) < 1e-2 * d["control_wgc"]
+    """python-control's stability_margins (on an FRD of each loop: a transfer function of this
+    14th-order loop overflows) finds crossings that the dense search lists too."""
+    control = pytest.importorskip("control")
+    from replicate.forbes2012.model import StateSpace, freqresp
+
+    S = margins.systems
+    ss = {k: StateSpace(*(np.array(S[k][m]) for m in "ABCD")) for k in S}
+    w = np.logspace(-2, 4, 1201)
+    loops = {"h2_g1star": ("g1star", "h2_controller"), "h2_g1": ("g1", "h2_controller"),
+             "hybrid_g1star": ("g1star", "hybrid_controller"), "hybrid_g1": ("g1", "hybrid_controller")}
+    for name, (p, c) in loops.items():
+        d = margins.values["all_crossings"][name]
+        _, _, _, wpc, wgc, _ = control.stability_margins(control.frd(freqresp(ss[p], w) * freqresp(ss[c], w), w))
+        if np.isfinite(wpc):
+            assert min(abs(np.array(d["phase_crossovers"]) - wpc)) < 1e-2 * wpc, name
+        if np.isfinite(wgc):
+            assert min(abs(np.array(d["gain_crossovers"]) - wgc)) < 1e-2 * wgc, name
 
 
 def test_tracking_runs(data_dir, results):

@@ -1,6 +1,7 @@
 """Result ``margins``: gain and phase margins of the four open loops of Sec. V-C of
-Forbes 2012 (H2 and hybrid controllers on g1* and g1): python-control
-``stability_margins``, every crossing on a dense grid, and closed-loop poles."""
+Forbes 2012 (H2 and hybrid controllers on g1* and g1): every crossing on a dense grid and
+closed-loop poles (python-control's ``stability_margins`` cross-checks them in the tests),
+under both input scalings, with the H2 weight sweep and the modal-damping spread."""
 from __future__ import annotations
 
 import numpy as np
@@ -134,25 +135,13 @@ def controller_shape(g2s, g2) -> dict:
     return out
 
 
-def _db(x):
-    return None if x is None or not np.isfinite(x) else float(20 * np.log10(x))
-
-
 def loop_margins(plant_ss, ctrl) -> dict:
-    """Dense-grid margins, python-control margins and closed-loop stability of ``u = -g2 y``."""
-    import control
-
+    """Dense-grid margins (every crossing) and closed-loop stability of ``u = -g2 y``
+    (python-control's ``stability_margins`` cross-checks them in tests/forbes2012/test_results.py:
+    its import alone costs ~2 s, too much for a DAG job)."""
     dense = margins_dense(loop_response(plant_ss, ctrl), GRID)
-    # an FRD of the state-space loop: stability_margins on a ss converts to a transfer
-    # function, which overflows for this 14th-order loop
-    w = np.logspace(-2, 4, 1201)  # FRD margins interpolate splines per evaluation: keep it small
-    Lc = control.frd(freqresp(plant_ss, w) * freqresp(ctrl, w), w)
-    gm, pm, _, wpc, wgc, _ = control.stability_margins(Lc)
     poles = D.closed_loop_poles(plant_ss, ctrl)
-    return {"dense": dense, "ctrl_gm_db": _db(gm), "ctrl_pm_deg": None if not np.isfinite(pm) else float(pm),
-            "ctrl_wpc": None if not np.isfinite(wpc) else float(wpc),
-            "ctrl_wgc": None if not np.isfinite(wgc) else float(wgc),
-            "stable": bool(np.max(poles.real) < 0), "max_pole_real": float(np.max(poles.real))}
+    return {"dense": dense, "stable": bool(np.max(poles.real) < 0), "max_pole_real": float(np.max(poles.real))}
 
 
 def compute(options, data_dir) -> Result:
@@ -176,15 +165,13 @@ def compute(options, data_dir) -> Result:
         values[f"{name}_stable"] = m["stable"]
         detail[name] = {"phase_crossovers": d["phase_crossovers"], "gain_margins_db": d["gain_margins_db"],
                         "gain_crossovers": d["gain_crossovers"], "phase_margins_deg": d["phase_margins_deg"],
-                        "control_gm_db": m["ctrl_gm_db"], "control_pm_deg": m["ctrl_pm_deg"],
-                        "control_wpc": m["ctrl_wpc"], "control_wgc": m["ctrl_wgc"],
                         "max_closed_loop_pole_real": m["max_pole_real"]}
     values["hybrid_is_spr"] = cert["spr"]
     values["all_crossings"] = detail
     units = {k: ("dB (|GM|; null: infinite)" if k.endswith("gm_db") else "deg (null: no gain crossover)"
                  if k.endswith("pm_deg") else "rad/s" if k.endswith("freq") else "bool" if k.endswith(
                      ("stable", "spr")) else "increase|decrease") for k in values if k != "all_crossings"}
-    units["all_crossings"] = "every crossing (dense grid) and python-control's margins, rad/s, dB, deg"
+    units["all_crossings"] = "every crossing (dense grid), rad/s, dB, deg, and the largest closed-loop pole real part 1/s"
     for k, v in hv.items():
         values.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, v)
         units.setdefault(f"hybrid_{k}" if not k.startswith("hybrid_") else k, hu[k])
@@ -265,14 +252,6 @@ def compute(options, data_dir) -> Result:
                   "filter_order": "- (Butterworth w(s), design input)"})
     units.update({"h2_controller_min_phase_deg": "deg (min over 10-30 rad/s)",
                   "hybrid_controller_min_phase_deg": "deg (min over 10-30 rad/s)", "omega_o": "rad/s (design input)"})
-    # python-control frequency response of g1 against the modal evaluation (hybrid_parameters' grid)
-    import control
-
-    wchk = np.logspace(-2, 4, 2001)
-    ref = freqresp(pl.g1, wchk)
-    fr = np.asarray(control.frequency_response(control.ss(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D), wchk).complex).ravel()
-    values["g1_control_freqresp_max_rel_error"] = float(np.max(np.abs(fr - ref) / np.abs(ref)))
-    units["g1_control_freqresp_max_rel_error"] = "- (python-control vs modal evaluation)"
     systems = {"g1star": system_dict(pl.g1star.A, pl.g1star.B, pl.g1star.C, pl.g1star.D),
                "g1": system_dict(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D),
                "h2_controller": system_dict(g2s.A, g2s.B, g2s.C, g2s.D),
@@ -280,5 +259,5 @@ def compute(options, data_dir) -> Result:
     return Result(values=values, units=units, systems=systems,
                   provenance={"solver": des.solver, "status": des.status, "iterations": des.iterations,
                               "solve_seconds": round(des.seconds, 4), "dc_constraint_status": dc_status,
-                              "margins": "dense grid 40001 pts + control.stability_margins",
+                              "margins": "dense grid 40001 pts (python-control cross-check in the tests)",
                               "sign_convention": "u = -g2 y"})
