@@ -83,3 +83,14 @@ def test_real_part_lmi_feasible_iff_the_bound_holds(shift):
     An, Bn, T = gkyp.normalize(A, B, wc)
     cons, _ = gkyp.real_part_lmi(An, Bn, C @ T / scale, D / scale, (re + shift * scale) / scale, 1.0)
     assert _feasible(cons) is (shift < 0)
+
+
+def test_bad_input_is_a_compute_error():
+    from replicate.core.result import ComputeError
+
+    A = np.array([[0.0, 1.0], [-4.0, 0.1]])  # unstable
+    B, C = np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]])
+    with pytest.raises(ComputeError, match="not Hurwitz"):
+        gkyp.band_gain_max(A, B, C, 0.0, 1.0)
+    with pytest.raises(ComputeError, match="positive frequency"):
+        gkyp.band_real_part_min(-A, B, C, 0.0, -1.0)

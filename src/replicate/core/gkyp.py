@@ -36,11 +36,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core.result import ComputeError
+
 __all__ = ["real_part_lmi", "gain_lmi", "band_real_part_min", "band_gain_max", "normalize", "BandBound", "GKYPError"]
 
 
-class GKYPError(RuntimeError):
-    """An SDP of this module did not solve (status other than optimal); carries the status."""
+class GKYPError(ComputeError):
+    """An SDP of this module did not solve (status other than optimal); carries the status (a
+    compute error: the result that hit it writes a ``failed`` summary with this message)."""
 
 
 def _ab(A, B):
@@ -143,6 +146,10 @@ def normalize(A, B, omega, C=None):
     """
     from scipy.linalg import cholesky, solve_continuous_lyapunov, svd
 
+    if not (np.isfinite(omega) and omega > 0):
+        raise GKYPError(f"GKYP: band edge must be a positive frequency, got {omega}")
+    if np.max(np.linalg.eigvals(A).real) >= 0:
+        raise GKYPError("GKYP: A is not Hurwitz (the lemma is used here for stable systems only)")
     As, Bs = A / omega, B / omega
     W = solve_continuous_lyapunov(As, -Bs @ Bs.T)
     Lc = cholesky(0.5 * (W + W.T), lower=True)  # W = Lc Lc^T
