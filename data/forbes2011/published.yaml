@@ -817,6 +817,51 @@ entries:
     abs: 3.0
     rel: 0
   reason: '''approximately 10 dB'': +-3 dB'
+- id: table2_rolloff_n5
+  result: table2
+  key: rolloff_frequency_optimized
+  index: 4
+  quantity: roll-off frequency of the re-optimized Ritz n = 5 controller
+  value: 100.0
+  printed: rolls off after 100 rad/s
+  unit: rad/s
+  source: Sec. 5.3.1 (Fig. 5)
+  kind: prediction
+  tolerance:
+    abs: 200.0
+    rel: 0
+  reason: '''each controller rolls off after 100 rad/s'': the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency,
+    1e-2..1e6 rad/s, 100 points per decade) within 200 rad/s of 100 rad/s'
+- id: table2_fig6_settling
+  result: table2
+  key: settling_decreasing_published
+  quantity: settling time of the printed Table 2 controllers decreases with n
+  value: true
+  printed: Fig. 6
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'Fig. 6 (read from the figure as described in issue 12): the settling time of the printed controllers'' responses
+    from [pi/4, 1] falls with n; strictly, n = 1..5'
+- id: table2_fig6_overshoot
+  result: table2
+  key: overshoot_decreasing_published
+  quantity: overshoot of the printed Table 2 controllers decreases with n
+  value: true
+  printed: Fig. 6
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'Fig. 6 (read from the figure as described in issue 12): the overshoot of the printed controllers'' responses from
+    [pi/4, 1] falls with n; strictly, n = 1..5'
 - id: table2_monotone
   result: table2
   key: J2_nonincreasing
@@ -895,6 +940,35 @@ entries:
     abs: 3.0
     rel: 0
   reason: '''approximately 10 dB'': +-3 dB'
+- id: third_order_rolloff
+  result: third_order
+  key: rolloff_frequency
+  quantity: roll-off frequency of the third-order controller
+  value: 100.0
+  printed: rolls off after 100 rad/s
+  unit: rad/s
+  source: Sec. 5.3.1 (Figs. 2, 5, 7)
+  kind: prediction
+  tolerance:
+    abs: 200.0
+    rel: 0
+  reason: '''each controller rolls off after 100 rad/s'': the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency,
+    1e-2..1e6 rad/s, 100 points per decade) within 200 rad/s of 100 rad/s'
+- id: third_order_at_rest_7s
+  result: third_order
+  key: settling_time_nominal
+  quantity: time to rest of the third-order loop from [pi/4, 1]
+  value: 7.0
+  printed: comes to rest after approximately 7 s
+  unit: s
+  source: Sec. 5.1.1 (Fig. 3)
+  kind: prediction
+  tolerance:
+    abs: 1.5
+    rel: 0
+  reason: '''approximately 7 s'': settling of the tip position into the 2 % band (analysis.response_metrics), +-1.5 s'
+  deviation: Our third-order design (J2 1 % below the printed one) settles into the 2 % band in 3.7 s; the paper does not
+    define 'at rest', and its design is not printed (Sec. 5.1), so the printed response cannot be evaluated.
 - unit: ''
   kind: prediction
   compare: bool
@@ -980,6 +1054,20 @@ entries:
     abs: 3.0
     rel: 0
   reason: '''approximately 10 dB'': +-3 dB'
+- id: full_order_rolloff
+  result: full_order
+  key: rolloff_frequency
+  quantity: roll-off frequency of the full-order controller
+  value: 100.0
+  printed: rolls off after 100 rad/s
+  unit: rad/s
+  source: Sec. 5.3.1 (Fig. 7)
+  kind: prediction
+  tolerance:
+    abs: 200.0
+    rel: 0
+  reason: '''each controller rolls off after 100 rad/s'': the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency,
+    1e-2..1e6 rad/s, 100 points per decade) within 200 rad/s of 100 rad/s'
 - id: h2_not_spr
   result: h2_optimal
   key: is_spr
@@ -1603,6 +1691,22 @@ entries:
   reason: 'issue 12 hypothesis: the paper may print J2 squared here (5538.3361 = 74.42^2); 3 % as for every predicted J2'
   deviation: Our J2 squared is 25 % above the printed number (J2 83.2 against sqrt(5538.3361) = 74.4), and the J2-squared
     reading contradicts the printed ordering (twolink_decoupled_J2).
+- id: twolink_decoupled_damping_4
+  result: twolink_ordering
+  key: decoupled_damping_corner
+  quantity: frequency where the decoupled controller adds damping
+  value: 4.0
+  printed: adds damping at approximately 4 rad/s
+  unit: rad/s
+  source: Sec. 6.1.1 (Fig. 9)
+  kind: prediction
+  tolerance:
+    abs: 0
+    rel: 0.5
+  reason: '''approximately 4 rad/s'' (factor 1.5 either side, rel 0.5): the corner of the minimum Hermitian part of G(jw)
+    (where it falls to half its low-frequency value). The reading was fixed after both readings were computed: the Hermitian
+    part is largest at the bottom of the grid (decoupled_hermitian_peak_frequency = 1e-2 rad/s), so its peak cannot be what
+    the text means'
 - id: twolink_decoupled_spr
   result: twolink_decoupled
   key: spr_certified
@@ -2098,6 +2202,38 @@ entries:
   deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is
     a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
     parameterization is a prediction; 5 % was the target).
+- id: twolink_full_order_rolloff_1e4
+  result: twolink_ordering
+  key: full_order_rolloff_frequency
+  quantity: roll-off frequency of the two-link full-order controller
+  value: 10000.0
+  printed: begins to roll off above 10^4 rad/s
+  unit: rad/s
+  source: Sec. 6.3.1 (Fig. 13)
+  kind: prediction
+  compare: ge
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'one-sided: the paper says only that the roll-off begins above 1e4 rad/s; sigma_max of G(jw) non-increasing above
+    the returned frequency (twolink_ordering rolloff_frequency)'
+  deviation: 'Our full-order controller rolls off from 1.1e3 rad/s, and before the g(s) Z n = 5 design (2.2e3 rad/s): under
+    our weights the three designs differ from the printed ones (twolink_full_order_J2, twolink_decoupled_J2).'
+- id: twolink_full_order_rolls_off_last
+  result: twolink_ordering
+  key: full_order_rolls_off_last
+  quantity: the full-order controller rolls off at a higher frequency than the other two
+  value: true
+  printed: unlike both the diagonal-decoupled and variable-order SPR controllers
+  unit: ''
+  source: Sec. 6.3.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: boolean (roll-off frequencies of twolink_ordering rolloff_frequency)
+  deviation: The g(s) Z n = 5 design rolls off later (2.2e3 rad/s) than our full-order design (1.1e3 rad/s).
 - id: twolink_full_order_spr
   result: twolink_full_order
   key: spr_certified
@@ -2162,6 +2298,21 @@ entries:
   deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order
     design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
   unit: ''
+- id: twolink_two_orders_of_magnitude
+  result: twolink_ordering
+  key: decoupled_over_full_order
+  quantity: J2 decoupled / J2 full order
+  value: 100.0
+  printed: two orders of magnitude greater
+  unit: ''
+  source: Sec. 7
+  kind: prediction
+  tolerance:
+    abs: 0
+    rel: 0.5
+  reason: '''two orders of magnitude'' read as a ratio within a factor 2 of 100 (rel 0.5: 50..150); the printed numbers give
+    68 (errata two_orders_of_magnitude)'
+  deviation: Our decoupled design is 1.16x our full-order J2, not about 100x (twolink_decoupled_J2).
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering
   key: ritz_nonincreasing

@@ -1,4 +1,6 @@
 """Each erratum of data/forbes2011/errata.yaml with a test that the printed version fails."""
+import re
+
 import numpy as np
 
 from replicate.core.passivity import default_grid, spr_frequency_check
@@ -11,11 +13,32 @@ PAPER = (DATA.parents[1] / ".." / "shared" / "papers" / "forbes2011_optimal_spr_
 
 
 def test_errata_file():
-    errata = load_yaml(DATA / "errata.yaml")
+    doc = load_yaml(DATA / "errata.yaml")
+    errata = doc["errata"]
     ids = {e["id"] for e in errata}
-    assert {"state_space_form_eq5", "definition_2_1_reference", "weak_spr_grid_wording", "table3_second_moment"} <= ids
+    assert {"state_space_form_eq5", "definition_2_1_reference", "definition_2_2_reference", "two_orders_of_magnitude",
+            "table3_second_moment"} <= ids
     for e in errata:
-        assert set(e) == {"id", "source", "printed", "right", "evidence"}
+        assert {"id", "source", "printed", "right", "evidence"} <= set(e) <= {"id", "source", "printed", "right",
+                                                                               "evidence", "test"}
+    # the grid wording is a methodological remark, not an erratum (issue 12)
+    assert [n["id"] for n in doc["notes"]] == ["weak_spr_grid_wording"] and "weak_spr_grid_wording" not in ids
+
+
+def test_definition_numbers():
+    # printed: "Definition 2.1" (Secs. 5.1, 5.2) and "Definition 2.2" (Sec. 5.3); Sec. 2 has Definitions 1 and 2
+    text = PAPER.read_text()
+    assert "Definition 2.2" in text and "Definition 2.1" in text
+    sec2 = text[:text.index("Definition 2.1")]  # Secs. 1-4: where the definitions are stated
+    stated = set(re.findall(r"Definition (\d+(?:\.\d+)?)", sec2))
+    assert stated == {"1", "2"}  # no Definition 2.1 or 2.2 is ever stated
+
+
+def test_two_orders_of_magnitude():
+    # printed: the decoupled J2 is "two orders of magnitude greater" than both other designs
+    dec, ritz5, full = 5538.3361, 99.0982, 80.9141
+    assert 55 < dec / ritz5 < 57 and 68 < dec / full < 69  # 1.7-1.8 orders, not 2
+    assert np.log10(dec / ritz5) < 1.75 and np.log10(dec / full) < 1.85
 
 
 def test_grid_only_check_misses_violation(P):

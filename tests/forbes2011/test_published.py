@@ -137,6 +137,10 @@ def test_single_link_texts_quote_the_run(values):
     assert ritz[0] / 2.9226 < 0.97
     assert abs(cal["families"]["torque + rate noise + tip force"]["J2"]["table2"][0] / 2.9226 - 1) < 0.03
     _quotes("ws_h2_not_robust_tip_force", "h2_unstable_cells_tip_force = {}", ws["h2_unstable_cells_tip_force"])
+    # third_order_at_rest_7s
+    t3 = values["third_order"]
+    _quotes("third_order_at_rest_7s", "band in {:.1f} s", t3["settling_time_nominal"])
+    _quotes("third_order_at_rest_7s", "(J2 {:.0f} % below", 100 * (1 - t3["J2"] / 2.8293))
     # family_near_2_8_rate_noise: Kp of order 1e3-1e4
     g = cal["families"]["torque + rate noise"]["designs"]["gains"]
     assert all(1e3 <= k < 1e4 for k in g["ritz_Kp"] + [g["third_order_Kp"], g["full_order_Kp"]])
@@ -167,6 +171,12 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_decoupled_worst", "(J2 = {:.1f})", dec)
     assert "({:.0f}, {:.0f}, {:.0f})".format(*o["J2_ritz"][:3]) in _text("twolink_decoupled_worst")
     _quotes("twolink_decoupled_worst", "and {:.0f} % above", 100 * (dec / full - 1))
+    ro = o["rolloff_frequency"]
+    e3 = lambda x: f"{x:.1e}".replace("e+0", "e")  # noqa: E731  (1.1e3 as the texts write it)
+    for i in ("twolink_full_order_rolloff_1e4", "twolink_full_order_rolls_off_last"):
+        _quotes(i, "({} rad/s)", e3(ro["ritz_n5"]))
+        assert e3(ro["full_order"]) + " rad/s" in _text(i)
+    _quotes("twolink_two_orders_of_magnitude", "is {:.2f}x our", o["decoupled_over_full_order"])
     m = values2["twolink_model"]
     _quotes("twolink_mu08_passive_kyp", "ratio {} (", _sci(m["passivity_mu08_residue_ratio_min"], 1))
     _quotes("twolink_mu08_passive_kyp", "({} with a 10x", _sci(m["passivity_mu08_residue_ratio_min_payload_x10"], 0))

@@ -148,3 +148,15 @@ def to_series(name: str, responses: dict) -> Series:
     channels = {lab: {k: np.asarray(v) for k, v in responses[lab][1].items()} for lab in labels}
     return Series(name, t, channels, units={"rho": "m", "rhodot": "m/s", "rho_mu": "m", "u": "N"},
                   solver={"method": "exact matrix exponential (free response)", "dt": float(t[1] - t[0])})
+
+
+def rolloff_frequency(Ac, Bc, Cc, omega=None) -> float:
+    """Lowest frequency [rad/s] above which the controller gain |g(jw)| (max singular value)
+    is non-increasing on ``omega`` (default 1e-2..1e6 rad/s, 100 points per decade): where
+    the roll-off of Secs. 5.1.1 and 5.3.1 ("rolls off after 100 rad/s") begins."""
+    from replicate.core.passivity import freqresp
+
+    omega = np.logspace(-2, 6, 801) if omega is None else np.asarray(omega, dtype=float)
+    G = np.linalg.norm(freqresp(Ac, Bc, Cc, None, omega), ord=2, axis=(1, 2))
+    up = np.nonzero(np.diff(G) > 1e-12 * G[:-1])[0]
+    return float(omega[up[-1] + 1]) if up.size else float(omega[0])

@@ -168,6 +168,16 @@ def compute(options, data_dir, needs) -> Result:
         "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals],
         "flatness": flat,
         "J2_escape": J_esc,
+        # Fig. 6 (printed controllers): less overshoot and shorter settling as n grows
+        "overshoot_published": [v["nominal"]["overshoot_pct"] for v in pub_vals],
+        "settling_published": [v["nominal"]["settling_time"] for v in pub_vals],
+        "overshoot_decreasing_published": bool(all(b < a for a, b in zip(
+            [v["nominal"]["overshoot_pct"] for v in pub_vals], [v["nominal"]["overshoot_pct"] for v in pub_vals][1:]))),
+        "settling_decreasing_published": bool(all(
+            a is not None and b is not None and b < a for a, b in zip(
+                [v["nominal"]["settling_time"] for v in pub_vals], [v["nominal"]["settling_time"] for v in pub_vals][1:]))),
+        "rolloff_frequency_optimized": [analysis.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
+            controllers.ritz(d.x[-2], d.x[:-2]))) for d in opt],
         "escape_lowers": [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
         "J2_best_with_escape": best,
         "strictly_decreasing_with_escape": bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),

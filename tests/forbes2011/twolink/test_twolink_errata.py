@@ -21,8 +21,8 @@ def test_table3_width_printed_fails(TP):
 
 
 def test_errata_file_lists_the_two_link_errata():
-    doc = load_yaml(DATA / "errata.yaml")
+    doc = load_yaml(DATA / "errata.yaml")["errata"]
     ids = {e["id"] for e in doc}
-    assert {"table3_second_moment", "marquez_damaren_n1_symbol"} <= ids  # Table 3 width; Sec. 6.1 c^2
+    assert {"table3_second_moment", "marquez_damaren_n1_symbol", "two_orders_of_magnitude"} <= ids
     for e in doc:
         assert {"id", "source", "printed", "right", "evidence"} <= set(e)

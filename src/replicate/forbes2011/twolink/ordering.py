@@ -47,10 +47,39 @@ def compute(options, data_dir, needs) -> Result:
         "all_spr_certified": bool(dec["spr_certified"] and fo["spr_certified"] and all(t4["spr_certified"])),
     }
     values.update(conventions(dec, t4, fo))
+    values.update(frequency_features(dec, t4, fo))
     return Result(values, {"decoupled_over_full_order": "", "printed_decoupled_over_full_order": "",
                            "J2_conventions_by_design": "printed, J2 and J2 squared of each printed design (Table 4: "
                                                        "at the printed a, h_n; others: our optimum)",
                            "convention_ratio_spread": "max/min over the printed designs of printed / value"})
+
+
+def _rolloff(f) -> float:
+    """Lowest frequency [rad/s] above which sigma_max of G(j omega) is non-increasing."""
+    import numpy as np
+
+    s = np.asarray(f["sigma_max"])
+    up = np.nonzero(np.diff(s) > 1e-12 * s[:-1])[0]
+    return float(f["omega"][up[-1] + 1]) if up.size else float(f["omega"][0])
+
+
+def frequency_features(dec, t4, fo) -> dict:
+    """Sec. 6.1.1: the decoupled controller "adds damping at approximately 4 rad/s", read as the
+    corner of its minimum Hermitian part (the frequency where it falls to half its value at the
+    bottom of the grid; its maximum sits at that bottom, 1e-2 rad/s). Sec. 6.3.1: the full-order
+    controller "begins to roll off above 10^4 rad/s, unlike both" other designs (roll-off
+    frequency as :func:`_rolloff`). From the designs' saved frequency data (20 points/decade)."""
+    import numpy as np
+
+    f = dec["frequency"]
+    h = np.asarray(f["min_hermitian"])
+    corner = float(f["omega"][int(np.argmax(h < 0.5 * h[0]))])
+    f5 = t4["frequency"][str(len(t4["J2_optimized"]))]
+    r = {"decoupled": _rolloff(dec["frequency"]), "ritz_n5": _rolloff(f5), "full_order": _rolloff(fo["frequency"])}
+    return {"decoupled_damping_corner": corner,
+            "decoupled_hermitian_peak_frequency": float(f["omega"][int(np.argmax(h))]),
+            "rolloff_frequency": r, "full_order_rolloff_frequency": r["full_order"],
+            "full_order_rolls_off_last": bool(r["full_order"] > max(r["decoupled"], r["ritz_n5"]))}
 
 
 def conventions(dec, t4, fo) -> dict:
