@@ -34,8 +34,8 @@ claims:
     source: "Sec. V-C, Fig. 5 (premise: g1*(s) positive real, Sec. V-B)"
     evidence: [g1star_pr, g1star_pr_printed, hyb_g1star_gm_any_weight, hyb_g1_gm_mode2_any_weight]
     note: The deviation that survives any weighting. The premise fails on the plant itself (g1* is not positive real
-      at mu = 0.6 under either link model), and g1* depends on no controller weight; over the 8 weight sets of the sweep
-      whose design solved (the fitted H2 weights and the corners of x 0.1 .. x 10 around them) every hybrid design has
+      at mu = 0.6 under either link model), and g1* depends on no controller weight; over the 9 weight sets of the sweep
+      (the fitted H2 weights and the corners of x 0.1 .. x 10 around them) every hybrid design has
       a finite gain margin on g1* (largest 14.83 dB) and puts the smallest gain margin on g1 at or below mode 1, never
       at the printed 66.0 rad/s.
     verdict: not reproduced

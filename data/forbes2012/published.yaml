@@ -439,8 +439,7 @@ entries:
   tolerance: *id002
   reason: 'yes/no: dense-grid phase crossovers of g1* g2 for every design of the sweep (margins weight_sweep). A
     sweep is evidence, not a proof, that no weight changes the outcome; the cause below is weight-free'
-  deviation: 'Every one of the 8 weight sets whose design solved (of 9; one SDP failed, its solver message is in weight_sweep)
-    gives a finite gain margin on g1* (the largest 14.83 dB): the cause is the plant, which no weight enters. g1*
+  deviation: 'Every one of the 9 weight sets gives a finite gain margin on g1* (the largest 14.83 dB): the cause is the plant, which no weight enters. g1*
     is not positive real at mu = 0.6 (rows g1star_pr, g1star_pr_printed; errata E4), so near its first mode the loop
     g1* g2 reaches the negative real axis whatever C the design picks.'
 - id: hyb_g1_gm_mode2_any_weight
@@ -457,8 +456,7 @@ entries:
   tolerance: *id002
   reason: 'yes/no: frequency of the smallest |GM| of g1 g2 (dense grid) for every design of the sweep, against
     the mode-2 band of the controller-shape rows'
-  deviation: Every one of the 8 weight sets whose design solved (of 9; one SDP failed, its solver message is in weight_sweep)
-    puts the smallest gain margin of the hybrid loop on g1 below 36 rad/s, at or below the first mode, which is not
+  deviation: Every one of the 9 weight sets puts the smallest gain margin of the hybrid loop on g1 below 36 rad/s, at or below the first mode, which is not
     passive on the model at mu = 0.6 (errata E4); the printed mode-2 gain margin is never the binding one.
 - id: hyb_g1_gm
   result: margins
@@ -735,7 +733,7 @@ entries:
     rel: 0.05
   reason: 'printed as approximately, read against the log-frequency axis of Fig. 4: 5 %. Model value: the largest
     local maximum of |g2*| in 10-36 rad/s'
-  deviation: 'A feature no weight of the family matches: g2* peaks at 23.71 rad/s at the fitted weights, between 23.67
+  deviation: 'A feature no weight of the family matches: g2* peaks at 23.71 rad/s at the fitted weights, between 23.66
     and 23.89 rad/s over the weight sweep: its lightly damped poles sit near the zeros of g1*, not at the plant resonance
     19.06 rad/s.'
   fit: forbes2012/weight_fit

@@ -177,7 +177,7 @@ H2_MARGIN_TEXT = (("7.81 dB", "h2_gm", "{:.2f} dB"), ("24.0 rad/s", "h2_gm_freq"
                   ("62.5 deg", "h2_pm", "{:.1f} deg"), ("121 rad/s", "h2_pm_freq", "{:.0f} rad/s"),
                   ("19.06", "loop1", "{:.2f}"), ("from 6.24", "gm_z08", "from {:.2f}"), ("to 8.78", "gm_z12", "to {:.2f}"))
 GM1 = (("8.92 dB", "hg_gm", "{:.2f} dB"), ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s"))
-SWEEP = (("8 weight sets", "sweep_n", "{:d} weight sets"), ("of 9;", "sweep_sets", "of {:d};"))
+SWEEP = (("9 weight sets", "sweep_n", "{:d} weight sets"),)
 # (where, id, [(quoted text, computed key, format)]): `where` is published, claims or errata
 QUOTES = [
     ("published", "first_mode_printed", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
@@ -212,7 +212,7 @@ QUOTES = [
     ("published", "phase_hybrid_dip", [("dips to -31.3 deg", "hyb_phase", "dips to -{:.1f} deg"),
                                        ("(-64.9 deg)", "h2_phase", "({:.1f} deg)")]),
     ("published", "h2_peak_mode1", [("23.71", "h2_peak1", "{:.2f}"), ("19.06", "loop1", "{:.2f}"),
-                                    ("between 23.67", "peak1_sweep_lo", "between {:.2f}"),
+                                    ("between 23.66", "peak1_sweep_lo", "between {:.2f}"),
                                     ("and 23.89", "peak1_sweep_hi", "and {:.2f}")]),
     ("published", "h2_peak_mode2", [("70.55", "h2_peak2", "{:.2f}"), ("65.97", "loop2", "{:.2f}")]),
     ("published", "hyb_peak_mode1", [("23.74", "hyb_peak1", "{:.2f}"), ("against 23.71", "h2_peak1", "against {:.2f}")]),
@@ -223,7 +223,7 @@ QUOTES = [
     ("published", "hybrid_better_edot_ideal", [("0.77", "ratio_edot_ideal", "{:.2f}")]),
     ("claims", "hybrid_stabilizes_g1", [("0.92", "g1g2", "{:.2f}"), ("8.25", "omega_c", "{:.2f}")]),
     ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}")]),
-    ("claims", "hybrid_gm_infinite_g1star", [("8 weight sets", "sweep_n", "{:d} weight sets"),
+    ("claims", "hybrid_gm_infinite_g1star", [("9 weight sets", "sweep_n", "{:d} weight sets"),
                                              ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
     ("claims", "hybrid_margins_g1star", [("4.96 deg", "hs_pm_short", "{:.2f} deg"), ("81.9 deg", "hs_pm", "{:.1f} deg"),
                                          ("at 8.19", "hs_wgc", "at {:.2f}"), ("2.57 dB", "hs_gm", "{:.2f} dB"),
@@ -281,11 +281,9 @@ def test_quoted_stability_statements_are_the_runs(values):
     """Texts that state a sign or a threshold rather than a number."""
     mg, tr = values["margins"], values["tracking"]
     ok = [r for r in mg["weight_sweep"] if r[3] is not None]
-    assert all(r[-1] for r in mg["weight_sweep"] if r[3] is None)  # a failed design carries its solver message
+    assert len(ok) == len(mg["weight_sweep"]) == mg["weight_sweep_sets"]  # every design of the sweep solved
     assert all(r[6] < 36.0 for r in ok)
     assert "below 36 rad/s" in _text("published", "hyb_g1_gm_mode2_any_weight")
-    assert "one SDP failed" in _text("published", "hyb_g1_gm_mode2_any_weight")
-    assert len(mg["weight_sweep"]) - len(ok) == 1
     assert mg["hybrid_g1star_stable"] and "The loop is stable" in _text("published", "hyb_g1star_gm")
     other = mg["hybrid_g1_pm_deg_by_scaling"]["tau_over_J_theta"], mg["hybrid_g1star_pm_deg_by_scaling"]["tau_over_J_theta"]
     assert other == (None, None) and "without any gain crossover" in _text("errata", "E5")

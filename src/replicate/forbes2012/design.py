@@ -220,7 +220,7 @@ def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_ma
     return HybridDesign(C, objective(C, cs, L), solver, str(prob.status), iters, dt)
 
 
-GKYP_RETRIES = ({}, {"equilibrate_enable": False}, {"static_regularization_constant": 1e-7})
+GKYP_RETRIES = ({}, {"static_regularization_constant": 1e-7}, {"equilibrate_enable": False})
 """Clarabel settings tried in turn when the SDP ends ``optimal_inaccurate`` (lightly damped
 controller poles make the KYP multipliers large); the one that solved is named in ``solver``."""
 
