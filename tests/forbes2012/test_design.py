@@ -123,3 +123,23 @@ def test_hybrid_controller_is_spr(P, design):
     assert D.certify(design["g2"], P.hybrid.omega_c, P.hybrid.gamma1)["spr"]
     w = np.logspace(-3, 5, 20001)
     assert freqresp(design["g2"], w).real.min() > 0
+
+
+def test_dc_infeasibility_falls_back_on_the_gridded_relaxation(P, design, monkeypatch):
+    """When the exact SDP does not certify infeasibility (a numerical failure), hybrid.claims
+    certifies it by the gridded SOCP without back-off, a relaxation; it never counts a failed
+    solve as infeasible."""
+    from replicate.forbes2012 import hybrid as H
+
+    real = D.hybrid_gkyp
+
+    def flaky(*a, dc_min=None, **kw):
+        if dc_min is not None:
+            raise ComputeError("hybrid GKYP SDP: solver CLARABEL returned status 'None' (numerical failure)")
+        return real(*a, **kw)
+
+    monkeypatch.setattr(D, "hybrid_gkyp", flaky)
+    d = design
+    values, _, _, status = H.claims(P, d["pl"], d["g2s"], d["des"], d["L"], d["W"])
+    assert values["dc_constraint_infeasible"] is True
+    assert "gridded relaxation" in status and "status 'infeasible'" in status
