@@ -11,7 +11,8 @@ optimum, gamma1 gamma2 and min Re g2 on a dense grid (200001 points per band), a
 the result passes the grid-free certificate (:func:`replicate.forbes2012.design.certify`).
 The demonstration the issue asks for: the SOCP without back-off violates the true constraint
 between its grid points (gamma1 gamma2 > 1, certificate False), the GKYP design satisfies it
-on the dense check and with the certificate. The SLSQP start is C* (the H2 controller,
+on the dense check and with the certificate. With the fitted H2 weights (lightly damped
+controller poles) the gridded SOCP violates it even with its 2 % back-off. The SLSQP start is C* (the H2 controller,
 infeasible) and 0.5 C_gkyp (feasible). Times include only the solve (imports excluded).
 """
 from __future__ import annotations

@@ -45,8 +45,8 @@ hybrid:
   gamma1: {value: 0.85, unit: m/(N s), source: "Sec. V-B: gamma_1 chosen to be 0.85 m/(N s) (design input)"}
   # The design (design_method gkyp) imposes both band constraints exactly, as LMIs of the
   # generalized KYP lemma (replicate.core.gkyp; one SDP in cvxpy): no grid, no back-off.
-  # gamma_margin, grid_points and grid_max belong to the gridded SOCP (design_method socp),
-  # which benchmarks/bench_forbes2012.py runs for comparison only.
+  # gamma_margin, grid_points and grid_max belong to the gridded SOCP, which benchmarks/bench_forbes2012.py
+  # runs for comparison and hybrid.claims uses only as a relaxation (an infeasibility certificate).
   delta_min: {value: 1.0e-3, unit: N s/m, source: "choice: delta_2 > 0 enforced as Re g2 >= 1e-3 on |w| <= omega_c (a strict inequality needs a floor); active only if the optimum would touch 0"}
   gamma_margin: {value: 0.02, unit: "", source: "choice (SOCP only): gamma_1 gamma_2 <= 1 - 0.02 on the grid (benchmark: without it the grid solution violates the true constraint between grid points, and with the fitted weights it does even with it); the GKYP design needs none"}
   omega_o: {value: 100.0, unit: rad/s, source: "Sec. V-C: fourth-order Butterworth w(s), omega_o = 100 rad/s"}

@@ -15,8 +15,9 @@ __all__ = ["claims", "design_hybrid"]
 
 
 def design_hybrid(P, pl=None, omega_o=None, dc_min=None, method=None):
-    """(g2* StateSpace, HybridDesign, L, W) for the parameters ``P``: ``method`` (default
-    ``P.hybrid.design_method``) ``"gkyp"`` is the exact SDP, ``"socp"`` the gridded SOCP."""
+    """(g2* StateSpace, HybridDesign, L, W) for the parameters ``P``. ``method``: default
+    ``P.hybrid.design_method`` (always ``"gkyp"``, the exact SDP); ``"socp"`` gives the gridded
+    SOCP, for the benchmark's comparison only."""
     pl = D.plants(P) if pl is None else pl
     g2s = D.h2_controller(P, pl)
     h = P.hybrid
@@ -107,7 +108,7 @@ def claims(P, pl, g2s, des, L, W):
                              else bool(cost(des30.C) > cost(des.C))),
         "mode2_damping": mode2_damping(des.C), "mode2_damping_omega_o_30": mode2_damping(des30.C),
     }
-    units = {"design_method": "gkyp: one SDP, generalized KYP lemma (exact); socp: gridded SOCP with back-off",
+    units = {"design_method": "gkyp: one SDP, generalized KYP lemma (exact, no grid)",
              "delta2_gkyp": f"N s/m (inf Re g2 on |w| <= omega_c by an analysis SDP, status {lmi_delta.status})",
              "gamma2_gkyp": f"N s/m (sup |g2| on |w| >= omega_c by an analysis SDP, status {lmi_gamma.status})",
              "J": "(N s/m)^2 rad/s (H2 norm squared)", "J_zero_controller": "same as J", "J_relative": "-",

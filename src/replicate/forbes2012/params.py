@@ -92,9 +92,9 @@ class Calibrated:
                 raise ParameterError(f"calibrated: '{k}' must be non-negative, got {v}")
 
 
-DESIGN_METHODS = ("gkyp", "socp")
-"""``gkyp``: one SDP by the generalized KYP lemma (exact); ``socp``: the gridded SOCP with a
-back-off (kept for the benchmark's comparison)."""
+DESIGN_METHODS = ("gkyp",)
+"""``gkyp``: one SDP by the generalized KYP lemma (exact). The gridded SOCP is not a design
+method of the results: benchmarks/bench_forbes2012.py runs it for comparison."""
 
 
 @dataclass(frozen=True)
