@@ -71,6 +71,8 @@ def test_parameters_carry_the_stored_fit_and_the_criterion_count(P, data_dir):
         r = F.residuals(F.features(Ps, D.plants(Ps), w))
         counts[sc] = sum(abs(x) <= 1.0 for x in r.values())
         assert fit[sc]["objective"] == pytest.approx(sum(x * x for x in r.values()), rel=1e-6)
+        src = "weight_fit (u = tau), objective" if sc == "tau" else "weight_fit (u = tau / J_theta), objective"
+        assert f"{src} {fit[sc]['objective']:.4g}" in text
     n = len(F.FIT_TARGETS)
     assert f"{counts['tau']} of {n} targets within one scale unit under either scaling" in text
     assert counts["tau"] == counts["tau_over_J_theta"] and P.scaling.primary == "tau"  # a tie keeps u = tau

@@ -184,11 +184,13 @@ if __name__ == "__main__":  # pragma: no cover - run by hand
     from replicate.params import DATA_ROOT
 
     P = load(DATA_ROOT / "forbes2012")
-    out = {}
-    for sc in sys.argv[1:] or SCALINGS:
+    path = DATA_ROOT / "forbes2012" / "weight_fit.yaml"
+    out = yaml.safe_load(path.read_text()) if path.is_file() else {}
+    for sc in sys.argv[1:] or SCALINGS:  # one scaling per run is fine: the file keeps the others
         out[sc] = fit(P, sc)
         print(sc, out[sc]["objective"], out[sc]["sigma_d"], out[sc]["q_p"], out[sc]["q_v"], flush=True)
-    path = DATA_ROOT / "forbes2012" / f"weight_fit{'_' + '_'.join(sys.argv[1:]) if sys.argv[1:] else ''}.yaml"
-    path.write_text("# written by python -m replicate.forbes2012.weight_fit (objective: FIT_TARGETS there)\n"
-                    + yaml.safe_dump(out, sort_keys=False))
+    path.write_text("# written by PYTHONPATH=src .venv/bin/python -m replicate.forbes2012.weight_fit (one scaling per run; "
+                    "objective:\n# FIT_TARGETS there, sum of squared scaled residuals). Copied into parameters.yaml: "
+                    "h2 (primary) and scaling.other_*.\n" + yaml.safe_dump({k: out[k] for k in SCALINGS if k in out},
+                                                                           sort_keys=False))
     print("wrote", path)
