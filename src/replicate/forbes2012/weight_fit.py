@@ -29,7 +29,7 @@ from dataclasses import replace
 import numpy as np
 
 __all__ = ["FIT_TARGETS", "SCALINGS", "SPREAD_TOLERANCE", "params_for_scaling", "features", "residuals",
-           "objective", "fit"]
+           "objective", "fit", "START"]
 
 # name: (printed value, kind, scale). kind "lin": (x - v) / scale; "log": log(x / v) / scale;
 # "le": max(0, x - v) / scale (a one-sided printed bound). A feature the design does not have
@@ -57,6 +57,9 @@ PREDICTIONS = ("hybrid_g1star_pm_deg", "hybrid_g1star_pm_freq", "hybrid_g1star_g
 MISSING = 5.0
 SPREAD_TOLERANCE = 0.10  # relative: evaluated weights with objective <= (1 + 0.10) x the optimum
 SCALINGS = ("tau", "tau_over_J_theta")
+# first start of the search, for every scaling: the earlier fit to the four H2 margins alone
+# (calibration.fit_h2_weights); fixed here so that a rerun reproduces weight_fit.yaml
+START = (1.64045681, 1409.93885, 0.00205092163)
 GRID = np.logspace(-1, 3.5, 6001)
 
 
@@ -151,7 +154,7 @@ def fit(P, scaling, starts=None, maxiter=120):
 
     Ps = params_for_scaling(P, scaling)
     pl = D.plants(Ps)
-    w0 = np.array([Ps.h2.sigma_d, Ps.h2.q_p, Ps.h2.q_v])
+    w0 = np.array(START)
     starts = starts or [w0, w0 * [1.0, 0.01, 100.0], w0 * [0.1, 0.1, 1000.0], np.array([1.0, 100.0, 10.0])]
     seen = []
     best = None
