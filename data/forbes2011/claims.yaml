@@ -31,7 +31,7 @@ claims:
                family_ritz_strictly_decreasing_position_noise, family_ritz_strictly_decreasing_tip_force]
     note: "Re-optimized under every family the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
       a stationary point of the order-(n+1) problem (dJ/da = n h_n/(2a) dJ/dh_{n+1}; structural, issue 12).
-      Starts off the padded point (h_{n+1} and a perturbed jointly, table2 J2_escape) do not escape it either.
+      Starts off the padded point (h_{n+1} and a perturbed jointly, ritz_escape J2_escape) do not escape it either.
       Non-increasing holds only by construction (table2_monotone)."
     verdict: not reproduced
 

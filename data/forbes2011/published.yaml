@@ -879,7 +879,7 @@ entries:
     optimum padded with h_n = 0 (the same controller), so J2_optimized is non-increasing by that step; the strict decrease
     the paper prints is tested in ordering_ritz_strictly_decreasing'
 - id: table2_escape_strictly_decreasing
-  result: table2
+  result: ritz_escape
   key: strictly_decreasing_with_escape
   quantity: J2 strictly decreasing in n when the escape starts (h_{n+1}, a perturbed jointly) are added
   value: true
@@ -892,8 +892,8 @@ entries:
     abs: 0
     rel: 0
   reason: 'the printed sequence decreases at every order; can any start reach that? table2.ESCAPE: h_{n+1} = +-0.3 h_n with
-    a x 0.8 or 1.25 from the order-n optimum (J2_escape, escape_lowers); a step below 1e-6 relative is no decrease'
-  deviation: 'No escape start lowers any order''s J2 by more than 1e-6 relative (table2 escape_lowers): the stall is not a
+    a x 0.8 or 1.25 from the order-n optimum (ritz_escape J2_escape, escape_lowers); a step below 1e-6 relative is no decrease'
+  deviation: 'No escape start lowers any order''s J2 by more than 1e-6 relative (ritz_escape escape_lowers): the stall is not a
     start artefact of the paper''s padded warm start alone, so the printed strict decrease is not reachable under the primary
     family.'
 - id: third_order_J2

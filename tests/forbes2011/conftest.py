@@ -37,7 +37,7 @@ def _compute(names, data=DATA):
     return out
 
 
-SINGLE = ("model", "calibration", "table2", "third_order", "full_order", "h2_optimal", "ordering",
+SINGLE = ("model", "calibration", "table2", "third_order", "full_order", "h2_optimal", "ritz_escape", "ordering",
           "weights_sensitivity")
 TWOLINK = ("twolink_model", "twolink_decoupled", "table4", "twolink_full_order", "twolink_ordering",
            "twolink_tracking")

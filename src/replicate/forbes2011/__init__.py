@@ -34,6 +34,7 @@ RESULTS = [
     Entry("forbes2011", "third_order", logs=("responses",), code=_DESIGN, systems=True, needs=("calibration",)),
     Entry("forbes2011", "full_order", logs=("responses",), code=_DESIGN, systems=True, needs=("calibration",)),
     Entry("forbes2011", "h2_optimal", logs=("responses",), code=_DESIGN, systems=True, needs=("calibration",)),
+    Entry("forbes2011", "ritz_escape", code=_DESIGN + ("forbes2011/ritz_escape.py",), needs=("calibration",)),
     Entry("forbes2011", "ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
     Entry("forbes2011", "weights_sensitivity", code=_DESIGN + ("forbes2011/h2_optimal.py", "forbes2011/calibration.py"),
           needs=("calibration",),

@@ -190,7 +190,6 @@ def criterion_choice(fams: dict) -> str:
 
 
 def compute(options, data_dir) -> Result:
-    from replicate.forbes2011 import families as fam_mod
     from replicate.forbes2011.ordering import STRICT
 
     P = load(data_dir)
@@ -199,6 +198,9 @@ def compute(options, data_dir) -> Result:
     S = _stationarity_rows(dH)
     Sm, k = S
     fams, costs_all = {}, {}
+    from replicate.forbes2011 import families as fam_mod
+
+    designs = {f.name: fam_mod.design_set(P, f.weights) for f in P.families}
     for f in P.families:
         fixed = fixed_of(f.channels)
         lp, res, costs = fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed)
@@ -208,7 +210,7 @@ def compute(options, data_dir) -> Result:
         J_used = np.sqrt(H @ p_used)
         rel = J_used / J_pub - 1.0
         stat = (Sm @ p_used) / (2 * (H @ p_used)[k])
-        d = fam_mod.design_set(P, f.weights)
+        d = designs[f.name]
         entry = {"channels": list(f.channels), "weights": used, "weights_fitted": fitted,
                  "weights_match_fit": bool(all(abs(used[n] - fitted[n]) <= 1e-3 * max(abs(fitted[n]), 1e-12)
                                                for n in NAMES)),

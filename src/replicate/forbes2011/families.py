@@ -59,7 +59,7 @@ def full_order_search(P, M, starts: dict):
             out[label] = {"J2_start": None, "J2": None, "error": str(exc)}
             continue
         J0 = embedding.objective(M, x0, N)[0]
-        x, J, _ = embedding.optimize(M, x0, N, maxiter=P.optimizer.maxiter * 5)
+        x, J, _ = embedding.optimize(M, x0, N, ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter * 5)
         out[label] = {"J2_start": float(J0), "J2": float(J)}
         if best is None or J < best[1][1]:
             best = (label, (x, J))
@@ -102,9 +102,11 @@ def design_set(P, W, *, full_order_eq7=True) -> dict:
         starts["eq7"] = (c7.Ac, c7.Bc, c7.Cc, Kp7, 0.5 * (Pc7 + Pc7.T))
     c3 = controllers.marquez_damaren(*md.x[:6])
     starts["third_order"] = (c3.Ac, c3.Bc, c3.Cc, md.x[6])
-    for d in ev:
+    for k, d in enumerate(ev):
         n = d.x.size - 2
         h = d.x[:-2]
+        if k and abs(d.J2 - ev[k - 1].J2) <= 1e-7 * d.J2:
+            continue  # a stalled order: the same controller as order n - 1 (Ritz stall), same start
         k = int(np.max(np.nonzero(h)[0])) + 1 if np.any(h != 0) else 1  # trailing h_n = 0: same controller
         c = controllers.ritz(d.x[-2], h[:k])
         starts[f"ritz_n{n}"] = (c.Ac, c.Bc, c.Cc, d.x[-1])

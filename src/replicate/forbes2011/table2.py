@@ -141,10 +141,6 @@ def compute(options, data_dir, needs) -> Result:
         flat.append({"max_rel_parameter_change": float(np.max(np.abs(d.x - xp) / np.maximum(np.abs(xp), 1.0))),
                      "rel_J2_decrease": float(1 - d.J2 / vp["J2"]),
                      "max_J2_on_segment": float(np.max(seg))})
-    # the Ritz stall: do starts off the padded point escape it? (J2_optimized keeps the best of the
-    # paper's starts; the escapes are reported separately)
-    J_esc = escape(P, M, opt)
-    best = [J_opt[0]] + [min(j, e) if e is not None else j for j, e in zip(J_opt[1:], J_esc[1:])]
     converged = [bool(d.success) for d in opt]
     monotone = bool(all(J_opt[k + 1] <= J_opt[k] * (1 + 1e-9) for k in range(len(J_opt) - 1)))
     at_least_as_good = bool(all(jo <= jp["J2"] * (1 + 1e-9) for jo, jp in zip(J_opt, pub_vals)))
@@ -167,7 +163,6 @@ def compute(options, data_dir, needs) -> Result:
         "dc_gain_db_published": [v["dc_gain_db"] for v in pub_vals],
         "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals],
         "flatness": flat,
-        "J2_escape": J_esc,
         # Fig. 6 (printed controllers): less overshoot and shorter settling as n grows
         "overshoot_published": [v["nominal"]["overshoot_pct"] for v in pub_vals],
         "settling_published": [v["nominal"]["settling_time"] for v in pub_vals],
@@ -178,9 +173,6 @@ def compute(options, data_dir, needs) -> Result:
                 [v["nominal"]["settling_time"] for v in pub_vals], [v["nominal"]["settling_time"] for v in pub_vals][1:]))),
         "rolloff_frequency_optimized": [analysis.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
             controllers.ritz(d.x[-2], d.x[:-2]))) for d in opt],
-        "escape_lowers": [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
-        "J2_best_with_escape": best,
-        "strictly_decreasing_with_escape": bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),
         "published": pub_vals,
         "optimized": opt_vals,
         "robustness_map_n5": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
@@ -201,3 +193,22 @@ def compute(options, data_dir, needs) -> Result:
                   provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient", "grid_points": int(optimizer_grid(P).size),
                               "kyp_solver": analysis.KYP_SOLVER,
                               "iterations": [d.nit for d in opt], "function_evaluations": [d.nfev for d in opt]})
+
+
+def compute_escape(options, data_dir, needs) -> Result:
+    """Result ``ritz_escape``: the Ritz stall (module docstring) -- do starts off the padded
+    point escape it? For each order n >= 2 the best J2 of the :data:`ESCAPE` starts from the
+    primary family's order-(n-1) optimum (``J2_escape``), reported apart from ``table2``
+    ``J2_optimized`` (the best of the paper's starts, which stays non-increasing)."""
+    P = load(data_dir)
+    M = Model(P.link, P.disc, P.mu, P.weights)
+    opt = designs_from(needs["calibration"]["families"][P.primary])
+    J_opt = [float(d.J2) for d in opt]
+    J_esc = escape(P, M, opt)
+    best = [J_opt[0]] + [min(j, e) if e is not None else j for j, e in zip(J_opt[1:], J_esc[1:])]
+    values = {"J2_optimized": J_opt, "J2_escape": J_esc,
+              "escape_lowers": [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
+              "J2_best_with_escape": best,
+              "strictly_decreasing_with_escape": bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),
+              "escape_starts": [list(map(float, e)) for e in ESCAPE], "family": P.primary}
+    return Result(values, {"escape_starts": "(h_{n+1} / h_n, a factor)"})
