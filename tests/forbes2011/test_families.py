@@ -113,3 +113,16 @@ def test_bad_family_input(tmp_path, edit, msg):
         load(d)
     text = str(exc.value)
     assert msg in text and "parameters.yaml" in text and "\n" not in text
+
+
+def test_design_sets_do_not_depend_on_workers(P):
+    """The forked per-family computation gives the serial numbers (two families, to keep it quick)."""
+    from dataclasses import replace
+
+    from replicate.forbes2011 import calibration
+
+    P1 = replace(P, families=P.families[:2])
+    a = calibration._design_sets(P1, 1)
+    b = calibration._design_sets(P1, 2)
+    for k in a:
+        assert a[k]["full_order_J2"] == b[k]["full_order_J2"] and a[k]["ritz_J2"] == b[k]["ritz_J2"]

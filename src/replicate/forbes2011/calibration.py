@@ -21,6 +21,7 @@ numbers are a calibration, not a prediction.
 """
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 
 import numpy as np
@@ -189,6 +190,30 @@ def criterion_choice(fams: dict) -> str:
     return min(fams, key=lambda k: (-sum(fams[k]["meets_criterion"].values()), fams[k]["max_rel_err"]))
 
 
+_POOL_P = None
+
+
+def _design_set_of(name):
+    from replicate.forbes2011 import families as fam_mod
+
+    return name, fam_mod.design_set(_POOL_P, _POOL_P.family(name).weights)
+
+
+def _design_sets(P, workers: int) -> dict:
+    """:func:`families.design_set` of every family, in ``workers`` forked processes (option
+    'workers', default 2: the DAG's critical path runs through this result). Each family is
+    computed independently, so the numbers do not depend on ``workers`` (tested)."""
+    global _POOL_P
+    _POOL_P = P
+    names = [f.name for f in P.families]
+    if workers <= 1:
+        return dict(map(_design_set_of, names))
+    import multiprocessing as mp
+
+    with mp.get_context("fork").Pool(min(workers, len(names))) as pool:
+        return dict(pool.map(_design_set_of, names))
+
+
 def compute(options, data_dir) -> Result:
     from replicate.forbes2011.ordering import STRICT
 
@@ -198,9 +223,7 @@ def compute(options, data_dir) -> Result:
     S = _stationarity_rows(dH)
     Sm, k = S
     fams, costs_all = {}, {}
-    from replicate.forbes2011 import families as fam_mod
-
-    designs = {f.name: fam_mod.design_set(P, f.weights) for f in P.families}
+    designs = _design_sets(P, int(options.get("workers", min(2, os.cpu_count() or 1))))
     for f in P.families:
         fixed = fixed_of(f.channels)
         lp, res, costs = fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed)
