@@ -1,0 +1,179 @@
+"""Result ``forbes2011_spr_h2``: the full-order SPR-constrained H2 problem of Forbes &
+Damaren 2011, Sec. 5.3 (same plant, primary weight family), by a sequence of LMIs
+(:mod:`replicate.synthesis.lmi`), from a cold start and warm-started from the best NLP
+design of the forbes2011 results.
+
+Cold start (no NLP design, no printed parameter): ``Kp`` of the unconstrained H2 (LQG)
+optimum (a bounded scalar search over log Kp, as ``forbes2011/h2_optimal``) and a
+bank of ``n`` first-order lags ``b_i^2 / (s + omega_i)``, ``omega_i`` log-spaced from
+1 rad/s to the plant's highest natural frequency (x 1.05), ``b_i^2`` proportional to
+``omega_i`` with the LQG controller's DC gain: SPR with ``Pc = I`` by construction.
+"""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from replicate.core.result import ComputeError, Result
+
+__all__ = ["compute", "make_loop", "cold_start", "warm_start", "certify", "nlp_designs", "GOAL_REL"]
+
+#: the issue's goal: cold start within 0.5 % of the best NLP design (or better)
+GOAL_REL = 5e-3
+
+
+def _model(f2011_data):
+    from replicate.forbes2011.model import Model
+    from replicate.forbes2011.params import load
+
+    P = load(Path(f2011_data))
+    return P, Model(P.link, P.disc, P.mu, P.weights)
+
+
+def make_loop(M, Kp_ref):
+    """:class:`AffineLoop` of the full-order problem, plant in real modal coordinates of
+    ``A(Kp_ref)`` (a rescaling: J2 and the SPR set do not change)."""
+    from replicate.synthesis.lmi import AffineLoop
+
+    w, V = np.linalg.eig(M.plant(Kp_ref).A)
+    idx = [i for i in range(w.size) if w[i].imag > 0]
+    if 2 * len(idx) != w.size:
+        raise ComputeError("plant has real open-loop poles: the modal rescaling expects lightly damped pairs")
+    T = np.hstack([np.column_stack([V[:, i].real, V[:, i].imag]) for i in idx])
+    return AffineLoop(M.plant(1.0), M.dA_dKp, M.dB1_dKp, M.dC1_dKp, M.n_states, T), T
+
+
+def lower_bound(M):
+    """Unconstrained H2 optimum over Kp: (J2, Kp, (Ac, Bc, Cc))."""
+    from scipy.optimize import minimize_scalar
+
+    from replicate.forbes2011.h2_optimal import lqg_J2
+
+    res = minimize_scalar(lambda lk: lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
+                          method="bounded", options={"xatol": 1e-8})
+    Kp = float(np.exp(res.x))
+    J, K = lqg_J2(M, Kp)
+    return J, Kp, K
+
+
+def cold_start(loop, M, Kp, K_h2):
+    Ah, Bh, Ch = K_h2
+    n = loop.n
+    w_max = float(np.abs(np.linalg.eigvals(M.plant(Kp).A)).max())
+    om = np.logspace(0.0, np.log10(1.05 * w_max), n)
+    dc = float((Ch @ np.linalg.solve(-Ah, Bh)).item())
+    if dc <= 0:
+        raise ComputeError(f"LQG controller DC gain {dc:.3g} is not positive: no lag bank matches it")
+    return loop.pack(-np.diag(om), np.sqrt(om * dc / n), Kp)
+
+
+def warm_start(loop, ctrl, Kp):
+    """Design vector of a stored SPR controller ``{Ac, Bc, Cc}`` in KYP coordinates."""
+    from replicate.forbes2011.embedding import to_kyp_coordinates
+
+    A, b = to_kyp_coordinates(ctrl["Ac"], ctrl["Bc"], ctrl["Cc"])
+    return loop.pack(A, b, Kp)
+
+
+def certify(loop, v, solver="CLARABEL") -> dict:
+    """Re-verify an iterate: ``Ac + Ac^T < 0`` (the built-in certificate ``Pc = I``), an
+    independent KYP solve (:func:`replicate.core.passivity.kyp_certificate`) and a
+    Hurwitz closed loop."""
+    from replicate.core.passivity import kyp_certificate
+
+    Ac, Bc, Cc, Kp = loop.unpack(v)
+    built_in = float(np.linalg.eigvalsh(Ac + Ac.T).max())
+    kyp = kyp_certificate(Ac, Bc, Cc, solver=solver)
+    A, _, _ = loop.matrices(v)
+    abscissa = float(np.linalg.eigvals(A).real.max())
+    ok = bool(built_in < 0 and kyp.feasible and abscissa < 0 and Kp > 0 and np.linalg.norm(Bc) > 0)
+    return {"certified": ok, "max_eig_Ac_sym": built_in, "kyp_status": kyp.status, "closed_loop_abscissa": abscissa}
+
+
+def nlp_designs(results_dir) -> dict:
+    """J2 of every SPR design of the forbes2011 results (primary family) and the printed
+    Ritz designs evaluated under the same weights."""
+    r = Path(results_dir)
+
+    def read(name):
+        p = r / name / "summary.json"
+        if not p.is_file():
+            raise ComputeError(f"{p}: missing (build forbes2011/{name} first)")
+        s = json.loads(p.read_text())
+        if s["status"] != "ok":
+            raise ComputeError(f"forbes2011/{name} failed: {s.get('message', '')}")
+        return s["values"]
+
+    full, third, t2 = read("full_order"), read("third_order"), read("table2")
+    nlp = {"full_order": full["J2"], "third_order": third["J2"]}
+    nlp.update({f"ritz_n{n}": J for n, J in zip(t2["n"], t2["J2_optimized"])})
+    paper = {f"ritz_n{n}": J for n, J in zip(t2["n"], t2["J2_at_published"])}
+    systems = json.loads((r / "full_order" / "systems.json").read_text())
+    return {"nlp": nlp, "paper": paper, "full_order_controller": systems["controller"],
+            "full_order_Kp": full["Kp"]}
+
+
+def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
+    from replicate.synthesis.lmi import synthesize
+
+    root = Path(data_dir).resolve().parents[1]
+    f2011_data = Path(f2011_data or root / "data" / "forbes2011")
+    f2011_results = Path(f2011_results or root / "results" / "forbes2011")
+    solver = options.get("solver", "CLARABEL")
+    max_iter = int(options.get("max_iter", 40))
+    P, M = _model(f2011_data)
+    ext = nlp_designs(f2011_results)
+    t0 = time.perf_counter()
+    Jb, Kp_b, K_h2 = lower_bound(M)
+    loop, _ = make_loop(M, Kp_b)
+
+    def cert(v):
+        return certify(loop, v, solver)["certified"]
+
+    v_cold = cold_start(loop, M, Kp_b, K_h2)
+    t1 = time.perf_counter()
+    cold = synthesize(loop, v_cold, max_iter=max_iter, solver=solver, certify=cert)
+    t2 = time.perf_counter()
+    v_warm = warm_start(loop, ext["full_order_controller"], ext["full_order_Kp"])
+    warm = synthesize(loop, v_warm, max_iter=max_iter, solver=solver, certify=cert)
+    t3 = time.perf_counter()
+    c_cold, c_warm = certify(loop, cold.v, solver), certify(loop, warm.v, solver)
+    if not c_cold["certified"]:
+        raise ComputeError(f"cold-start result fails re-verification: {c_cold}")
+    J_nlp = min(ext["nlp"].values())
+    Jc, Jw = cold.J2_history[-1], warm.J2_history[-1]
+    values = {
+        "J2_certified": Jc, "J2_certified_warm": Jw,
+        "certified": bool(c_cold["certified"] and c_warm["certified"]),
+        "J2_lower_bound": Jb, "J2_best_nlp": J_nlp,
+        "best_nlp_design": min(ext["nlp"], key=ext["nlp"].get),
+        "J2_paper_best": min(ext["paper"].values()),
+        "iterations": cold.iterations, "J2_history": cold.J2_history,
+        "iterations_warm": warm.iterations, "J2_history_warm": warm.J2_history,
+        "J2_cold_start": cold.J2_history[0],
+        "cold_within_goal": bool(Jc <= J_nlp * (1 + GOAL_REL)),
+        "cold_gap_to_best_nlp_rel": (Jc - J_nlp) / J_nlp,
+        "gap_to_bound_rel": (Jc - Jb) / Jb,
+        "warm_le_best_nlp": bool(Jw <= ext["nlp"]["full_order"]),
+        "nonincreasing": bool(all(b <= a for a, b in zip(cold.J2_history, cold.J2_history[1:]))
+                              and all(b <= a for a, b in zip(warm.J2_history, warm.J2_history[1:]))),
+        "Kp": loop.unpack(cold.v)[3], "Kp_warm": loop.unpack(warm.v)[3],
+        "twolink_J2_certified": None, "twolink_J2_best_nlp": None,
+    }
+    Ac, Bc, Cc, Kp = loop.unpack(cold.v)
+    status_counts = {}
+    for s in cold.steps + warm.steps:
+        status_counts[s.status] = status_counts.get(s.status, 0) + 1
+    prov = {"solver": solver, "sdp_status_counts": status_counts,
+            "rescaling": "plant in real modal coordinates of A(Kp of the H2 optimum); each LMI after the "
+                         "congruence X = T T^T (T = X^(1/2)); variables equilibrated to unit-norm LMI columns",
+            "seconds": {"lower_bound": round(t1 - t0, 3), "cold": round(t2 - t1, 3), "warm": round(t3 - t2, 3),
+                        "sdp_cold": round(cold.sdp_seconds, 3), "sdp_warm": round(warm.sdp_seconds, 3)},
+            "certificate_cold": c_cold, "certificate_warm": c_warm, "family": P.primary}
+    systems = {"controller_cold": {"A": Ac.tolist(), "B": Bc.tolist(), "C": Cc.tolist(), "D": [[0.0]], "Kp": Kp}}
+    units = {k: "1" for k in ("J2_certified", "J2_certified_warm", "J2_lower_bound", "J2_best_nlp", "J2_paper_best")}
+    units.update({"Kp": "N/m", "Kp_warm": "N/m"})
+    return Result(values=values, units=units, provenance=prov, systems=systems)

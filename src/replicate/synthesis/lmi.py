@@ -1,0 +1,266 @@
+"""Sequential-LMI synthesis of full-order SPR controllers that minimize J2 (issue 15).
+
+The controller ``g(s) = b^T (sI - Ac)^-1 b`` is written in the coordinates where its
+KYP matrix is the identity (eqs. (1a)-(1b) of Forbes & Damaren 2011 with ``Pc = I``), so
+the SPR set is the convex set ``Ac + Ac^T <= -eps I`` (``Cc = b^T``); the proportional
+prewrap ``Kp`` [N/m] enters the generalized plant affinely (eq. (4)). With the design
+vector ``v = [vec(Ac), b, Kp]`` the closed loop ``(A(v), B(v), C(v))`` of
+:func:`replicate.core.h2.closed_loop` is affine in ``v``.
+
+Two LMI steps, both majorize-minimize (MM) steps of ``J2^2`` over that convex SPR set:
+
+* primal (controllability) step: ``X`` fixed at the controllability Gramian of the
+  current iterate shifted by ``sigma/2`` (``sigma = 2 tau alpha``, ``alpha`` the loop's
+  stability margin [1/s]), so the current iterate is strictly feasible with slack
+  ``sigma X``; minimize ``tr C(v) X C(v)^T`` subject to
+  ``A(v) X + X A(v)^T + B(v) B(v)^T <= 0`` (Schur complement), which bounds the new
+  Gramian by ``X``;
+* dual (observability) step: the same on ``(A^T, C^T, B^T)``.
+
+Each LMI is posed after the congruence ``X = T T^T`` (``T = X^(1/2)``), so its data are
+O(1) whatever the Gramian's conditioning (the rescaling is recorded in the provenance).
+Every candidate is re-evaluated exactly: J2 by a Lyapunov equation, the closed loop
+Hurwitz, the SPR certificate; a candidate is accepted only if J2 does not increase, so
+the sequence ``J2_history`` is non-increasing by construction.
+"""
+from __future__ import annotations
+
+import time
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from replicate.core.result import ComputeError
+
+__all__ = ["AffineLoop", "StepReport", "SynthesisResult", "synthesize", "lmi_residuals", "TAUS", "RESIDUAL_TOL"]
+
+#: Lyapunov margins tried per iteration (relative to ||B B^T||); the best candidate wins
+TAUS = (1e-1, 1e-2, 1e-3)
+#: an 'optimal' SDP whose LMIs are violated by more than this (relative) at the returned
+#: point counts as inaccurate
+RESIDUAL_TOL = 1e-6
+
+
+class AffineLoop:
+    """Closed loop ``(A(v), B(v), C(v))`` of a generalized plant affine in ``Kp``.
+
+    Parameters
+    ----------
+    P1 : GeneralizedPlant
+        Plant prewrapped with ``Kp = 1`` [N/m].
+    dA, dB1, dC1 : ndarray
+        Derivatives of ``A``, ``B1``, ``C1`` with respect to ``Kp``.
+    n : int
+        Controller order.
+    T : ndarray, optional
+        Plant state similarity (rescaling; J2 is invariant).
+    """
+
+    def __init__(self, P1, dA, dB1, dC1, n, T=None):
+        N = P1.A.shape[0]
+        T = np.eye(N) if T is None else np.asarray(T, dtype=float)
+        Ti = np.linalg.inv(T)
+        self.A0, self.dA = Ti @ P1.A @ T, Ti @ dA @ T
+        self.B10, self.dB1, self.B2 = Ti @ P1.B1, Ti @ dB1, Ti @ P1.B2
+        self.C1, self.dC1, self.C2 = P1.C1 @ T, dC1 @ T, P1.C2 @ T
+        self.D12, self.D21 = P1.D12, P1.D21
+        if self.B2.shape[1] != 1 or self.C2.shape[0] != 1:
+            raise ComputeError("the SISO synthesis needs one control input and one measurement")
+        self.N, self.n, self.T = N, n, T
+        self.nv = n * n + n + 1
+        z = np.zeros(self.nv)
+        self.Az, self.Bz, self.Cz = self.matrices(z)
+        eye = np.eye(self.nv)
+        self.EA = np.stack([(self.matrices(e)[0] - self.Az).ravel() for e in eye], 1)
+        self.EB = np.stack([(self.matrices(e)[1] - self.Bz).ravel() for e in eye], 1)
+        self.EC = np.stack([(self.matrices(e)[2] - self.Cz).ravel() for e in eye], 1)
+
+    def unpack(self, v):
+        """``(Ac, Bc, Cc, Kp)`` of the design vector."""
+        n = self.n
+        Ac = np.asarray(v[:n * n], dtype=float).reshape(n, n)
+        b = np.asarray(v[n * n:n * n + n], dtype=float).reshape(n, 1)
+        return Ac, b, b.T.copy(), float(v[-1])
+
+    def pack(self, Ac, b, Kp):
+        return np.concatenate([np.ravel(Ac), np.ravel(b), [Kp]])
+
+    def matrices(self, v):
+        Ac, b, Cc, Kp = self.unpack(v)
+        d = Kp - 1.0
+        A = np.block([[self.A0 + d * self.dA, -self.B2 @ Cc], [b @ self.C2, Ac]])
+        B = np.vstack([self.B10 + d * self.dB1, b @ self.D21])
+        C = np.hstack([self.C1 + d * self.dC1, -self.D12 @ Cc])
+        return A, B, C
+
+    def J2(self, v) -> float:
+        """Exact J2 (H2 norm by the observability Gramian); inf for a non-Hurwitz loop."""
+        from replicate.core.h2 import UnstableError, h2_norm
+
+        A, B, C = self.matrices(v)
+        try:
+            return h2_norm(A, B, C)
+        except UnstableError:
+            return float("inf")
+
+
+@dataclass
+class StepReport:
+    kind: str
+    tau: float
+    status: str
+    J2: float | None
+    residual: float | None
+
+
+@dataclass
+class SynthesisResult:
+    v: np.ndarray
+    J2_history: list
+    iterations: int
+    steps: list = field(default_factory=list)
+    seconds: float = 0.0
+    sdp_seconds: float = 0.0
+
+
+def _maps(Tl, Tr, E, shape):
+    r, c = shape
+    return np.stack([(Tl @ E[:, j].reshape(r, c) @ Tr).ravel() for j in range(E.shape[1])], 1)
+
+
+def _transpose_map(E, r, c):
+    """Columns vec(M) (r x c, C order) -> vec(M^T)."""
+    return E.reshape(r, c, -1).transpose(1, 0, 2).reshape(r * c, -1)
+
+
+class _Step:
+    """One parametrized (DPP) LMI step: compiled once, data refreshed per iterate."""
+
+    def __init__(self, loop: AffineLoop, dual: bool, solver: str, eps: float):
+        import cvxpy as cp
+
+        self.loop, self.dual, self.solver = loop, dual, solver
+        nx = loop.N + loop.n
+        nw, nz = loop.Bz.shape[1], loop.Cz.shape[0]
+        if dual:
+            nw, nz = nz, nw
+            self.E = (_transpose_map(loop.EA, nx, nx), _transpose_map(loop.EC, nz, nx),
+                      _transpose_map(loop.EB, nx, nw))
+            self.Z = (loop.Az.T, loop.Cz.T, loop.Bz.T)
+        else:
+            self.E = (loop.EA, loop.EB, loop.EC)
+            self.Z = (loop.Az, loop.Bz, loop.Cz)
+        nv, n = loop.nv, loop.n
+        self.u = cp.Variable(nv)
+        self.D = cp.Parameter(nv, nonneg=True)
+        self.v = cp.multiply(self.D, self.u)
+        self.MA, self.a0 = cp.Parameter((nx * nx, nv)), cp.Parameter(nx * nx)
+        self.MB, self.b0 = cp.Parameter((nx * nw, nv)), cp.Parameter(nx * nw)
+        self.MC, self.c0 = cp.Parameter((nz * nx, nv)), cp.Parameter(nz * nx)
+        At = cp.reshape(self.MA @ self.u + self.a0, (nx, nx), order="C")
+        Bt = cp.reshape(self.MB @ self.u + self.b0, (nx, nw), order="C")
+        Ct = cp.reshape(self.MC @ self.u + self.c0, (nz, nx), order="C")
+        L = cp.bmat([[-(At + At.T), Bt], [Bt.T, np.eye(nw)]])
+        Ac = cp.reshape(self.v[:n * n], (n, n), order="C")
+        S = Ac + Ac.T
+        self.L, self.S, self.eps = L, S, eps
+        self.prob = cp.Problem(cp.Minimize(cp.sum_squares(Ct)),
+                               [0.5 * (L + L.T) >> 0, 0.5 * (S + S.T) << -eps * np.eye(n), self.v[-1] >= 1e-3])
+        self.nx = nx
+
+    def solve(self, v, tau):
+        """Candidate design vector (or None), status, relative LMI residual, SDP seconds."""
+        import cvxpy as cp
+        from scipy.linalg import solve_continuous_lyapunov
+
+        A, B, C = self.loop.matrices(v)
+        if self.dual:
+            A, B, C = A.T, C.T, B.T
+        # margin proportional to X: (A + sigma/2 I) X + X (A + sigma/2 I)^T + B B^T = 0 with
+        # sigma = tau * 2 * (stability margin), so the current iterate has slack sigma X
+        # (sigma I after the congruence)
+        alpha = -float(np.linalg.eigvals(A).real.max())
+        sigma = tau * 2.0 * alpha
+        # (+ 1e-9 ||B B^T|| I: uncontrollable controller states would leave X singular)
+        Q = B @ B.T
+        X = solve_continuous_lyapunov(A + 0.5 * sigma * np.eye(self.nx), -(Q + 1e-9 * np.linalg.norm(Q, 2) * np.eye(self.nx)))
+        ev, U = np.linalg.eigh(0.5 * (X + X.T))
+        if ev.min() <= 0:
+            return None, "Lyapunov solution not positive definite", None, 0.0
+        T, Ti = (U * np.sqrt(ev)) @ U.T, (U / np.sqrt(ev)) @ U.T
+        EA, EB, EC = self.E
+        Az, Bz, Cz = self.Z
+        self.MA.value, self.a0.value = _maps(Ti, T, EA, Az.shape), (Ti @ Az @ T).ravel()
+        self.MB.value, self.b0.value = _maps(Ti, np.eye(Bz.shape[1]), EB, Bz.shape), (Ti @ Bz).ravel()
+        self.MC.value, self.c0.value = _maps(np.eye(Cz.shape[0]), T, EC, Cz.shape), (Cz @ T).ravel()
+        # variable equilibration: v = D u with the columns of the scaled LMI data of unit norm
+        col = np.sqrt(np.sum(self.MA.value ** 2, 0) + np.sum(self.MB.value ** 2, 0))
+        D = 1.0 / np.where(col > 0, col, 1.0)
+        self.D.value = D
+        self.MA.value, self.MB.value, self.MC.value = self.MA.value * D, self.MB.value * D, self.MC.value * D
+        t0 = time.perf_counter()
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)  # read the status instead
+                self.prob.solve(solver=self.solver)
+        except cp.error.SolverError as exc:
+            return None, f"solver error: {str(exc).splitlines()[0]}", None, time.perf_counter() - t0
+        dt = time.perf_counter() - t0
+        if self.prob.status != "optimal" or self.u.value is None:
+            return None, str(self.prob.status), None, dt
+        res = lmi_residuals(self.L.value, self.S.value, self.eps)
+        if res > RESIDUAL_TOL:
+            return None, f"inaccurate: LMI residual {res:.2e} > {RESIDUAL_TOL:g}", res, dt
+        return np.array(self.D.value * self.u.value, dtype=float), "optimal", res, dt
+
+
+def lmi_residuals(L, S, eps) -> float:
+    """Largest relative violation of ``L >= 0`` and ``S <= -eps I`` at a returned point."""
+    L = 0.5 * (L + L.T)
+    S = 0.5 * (S + S.T)
+    rL = max(0.0, -float(np.linalg.eigvalsh(L).min())) / max(1.0, float(np.abs(L).max()))
+    rS = max(0.0, float(np.linalg.eigvalsh(S).max()) + eps) / max(1.0, float(np.abs(S).max()))
+    return max(rL, rS)
+
+
+def synthesize(loop: AffineLoop, v0, *, max_iter=30, solver="CLARABEL", eps=1e-9, taus=TAUS, rtol=1e-7,
+               time_budget=None, certify=None) -> SynthesisResult:
+    """MM sequence from ``v0`` (an SPR design in KYP coordinates).
+
+    Stops after ``max_iter`` iterations, when an iteration lowers J2 by less than ``rtol``
+    (relative), or when ``time_budget`` [s] is spent. ``certify(v) -> bool`` re-verifies
+    each accepted candidate (a candidate that fails it is rejected). Raises
+    :class:`ComputeError` when every SDP of the first iteration fails (the solver's message).
+    """
+    t_start = time.perf_counter()
+    v = np.asarray(v0, dtype=float)
+    J = loop.J2(v)
+    if not np.isfinite(J):
+        raise ComputeError("the start does not stabilize the closed loop")
+    steps = [_Step(loop, False, solver, eps), _Step(loop, True, solver, eps)]
+    hist, reports, sdp = [J], [], 0.0
+    it = 0
+    for it in range(1, max_iter + 1):
+        best = None
+        for tau in taus:
+            for st in steps:
+                vn, status, res, dt = st.solve(v, tau)
+                sdp += dt
+                Jn = loop.J2(vn) if vn is not None else None
+                reports.append(StepReport("dual" if st.dual else "primal", tau, status, Jn, res))
+                if vn is not None and np.isfinite(Jn) and (best is None or Jn < best[0]):
+                    best = (Jn, vn)
+        if best is None and it == 1:
+            msgs = sorted({r.status for r in reports})
+            raise ComputeError(f"every SDP of the first iteration failed ({solver}): {'; '.join(msgs)}")
+        improved = best is not None and best[0] <= J and (certify is None or certify(best[1]))
+        if improved:
+            dJ = J - best[0]
+            v, J = best[1], best[0]
+        hist.append(J)
+        if not improved or dJ <= rtol * J:
+            break
+        if time_budget is not None and time.perf_counter() - t_start > time_budget:
+            break
+    return SynthesisResult(v, hist, it, reports, time.perf_counter() - t_start, sdp)
