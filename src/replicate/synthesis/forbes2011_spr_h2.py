@@ -151,6 +151,7 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
         "J2_lower_bound": Jb, "J2_best_nlp": J_nlp,
         "best_nlp_design": min(ext["nlp"], key=ext["nlp"].get),
         "J2_paper_best": min(ext["paper"].values()),
+        "J2_nlp_designs": dict(ext["nlp"]), "J2_paper_designs": dict(ext["paper"]),
         "iterations": cold.iterations, "J2_history": cold.J2_history,
         "iterations_warm": warm.iterations, "J2_history_warm": warm.J2_history,
         "J2_cold_start": cold.J2_history[0],
