@@ -143,6 +143,9 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
     c_cold, c_warm = certify(loop, cold.v, solver), certify(loop, warm.v, solver)
     if not c_cold["certified"]:
         raise ComputeError(f"cold-start result fails re-verification: {c_cold}")
+    from replicate.synthesis.crosscheck import crosscheck
+
+    x_cold, x_warm = crosscheck(loop, cold.v), crosscheck(loop, warm.v)
     J_nlp = min(ext["nlp"].values())
     Jc, Jw = cold.J2_history[-1], warm.J2_history[-1]
     values = {
@@ -162,6 +165,8 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
         "nonincreasing": bool(all(b <= a for a, b in zip(cold.J2_history, cold.J2_history[1:]))
                               and all(b <= a for a, b in zip(warm.J2_history, warm.J2_history[1:]))),
         "Kp": loop.unpack(cold.v)[3], "Kp_warm": loop.unpack(warm.v)[3],
+        "crosscheck_passed": bool(x_cold["passed"] and x_warm["passed"]),
+        "J2_impulse": x_cold["J2_impulse"], "min_re_g": x_cold["min_re_g"],
         "twolink_J2_certified": None, "twolink_J2_best_nlp": None,
     }
     Ac, Bc, Cc, Kp = loop.unpack(cold.v)

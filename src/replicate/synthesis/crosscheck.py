@@ -1,0 +1,52 @@
+"""Cross-check tier of the synthesis (issue 15, item 2): each certificate re-verified
+independently of the LMIs that produced it.
+
+* a dense frequency sweep of the controller's Hermitian part (SPR conditions 1-3 of
+  Forbes 2011, :func:`replicate.core.passivity.spr_frequency_check`);
+* the closed-loop poles (Hurwitz);
+* J2 by the Lyapunov equation and by a time-domain integral of the impulse response
+  ``J2^2 = int_0^inf ||C e^(A t) B||_F^2 dt`` (exact step propagation by the matrix
+  exponential, trapezoidal quadrature on a grid out to 40 / stability margin).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from replicate.core.passivity import default_grid, spr_frequency_check
+
+__all__ = ["crosscheck", "impulse_J2"]
+
+
+def impulse_J2(A, B, C, n_steps=40000) -> float:
+    """J2 by the time-domain impulse-response integral (inf for a non-Hurwitz A)."""
+    from scipy.linalg import expm
+
+    alpha = -float(np.linalg.eigvals(A).real.max())
+    if alpha <= 0:
+        return float("inf")
+    t_end = 40.0 / alpha
+    dt = t_end / n_steps
+    Phi = expm(A * dt)
+    X = B.copy()
+    f = [float(np.sum((C @ X) ** 2))]
+    for _ in range(n_steps):
+        X = Phi @ X
+        f.append(float(np.sum((C @ X) ** 2)))
+    f = np.asarray(f)
+    return float(np.sqrt(dt * (f.sum() - 0.5 * (f[0] + f[-1]))))
+
+
+def crosscheck(loop, v, *, rtol_J2=1e-3) -> dict:
+    """Independent checks of design ``v`` of :class:`replicate.synthesis.lmi.AffineLoop`."""
+    Ac, Bc, Cc, Kp = loop.unpack(v)
+    fc = spr_frequency_check(Ac, Bc, Cc, default_grid())
+    A, B, C = loop.matrices(v)
+    poles = np.linalg.eigvals(A)
+    hurwitz = bool(poles.real.max() < 0)
+    J_lyap = loop.J2(v)
+    J_imp = impulse_J2(A, B, C)
+    agree = bool(np.isfinite(J_lyap) and np.isfinite(J_imp) and abs(J_imp - J_lyap) <= rtol_J2 * J_lyap)
+    return {"spr_frequency": bool(fc.is_spr), "min_re_g": fc.min_re, "omega_min_re_g": fc.omega_min,
+            "closed_loop_hurwitz": hurwitz, "closed_loop_abscissa": float(poles.real.max()),
+            "J2_lyapunov": J_lyap, "J2_impulse": J_imp, "J2_agree": agree,
+            "passed": bool(fc.is_spr and hurwitz and agree)}
