@@ -71,6 +71,12 @@ choices:
     unit: rad/s
     reason: "Sec. 5.2: 'N logarithmically spaced points within each decade'; N = 10 for the optimizer. Certification never reuses it: a 200-per-decade sweep over 1e-4..1e8 rad/s plus the KYP LMI."
 # The paper never prints B1, C1, D12, D21 ("a particular set of weights", Sec. 6.3).
+# Issue 12: the single-link primary family adds noise on the position the Kp loop measures,
+# which penalizes Kp. Its two-link version (identity-shaped, sigma_p = sigma_n, all sigmas
+# times option 'weight_scale' refitted on Table 4 row 1) runs outside the default DAG with the
+# option weights_family: position_noise of table4, twolink_decoupled, twolink_full_order
+# (common.Setup); the default below stays the torque + noise family until every two-link row
+# has been re-evaluated under it (the lead's note lists its numbers).
 # Family (designs.Weights): w = [w1; w2], B1 = [sigma_tau M^-1 B_hat, 0], D21 = [0, sigma_n I];
 # z = [q_p rho_tip; q_v rho_tip'; r u], D12 = [0; 0; r I] (assumptions 3-4 of Sec. 4 hold).
 weights:

@@ -43,6 +43,8 @@ class Weights:
     sigma_tau : joint disturbance torque intensity [N m]
     sigma_n : mu-tip rate sensor noise intensity [m/s]
     q_p : tip position weight [1/m]; q_v : tip rate weight [s/m]; r : control weight [1/(N)]
+    sigma_p : noise on the mu-tip position the Kp loop measures [m] (0: channel absent; the
+        single-link primary family's Kp penalty, option 'weights_family: position_noise')
     """
 
     sigma_tau: float
@@ -50,12 +52,15 @@ class Weights:
     q_p: float
     q_v: float
     r: float
+    sigma_p: float = 0.0
 
     def __post_init__(self):
         for k in ("sigma_tau", "sigma_n", "q_p", "q_v", "r"):
             v = getattr(self, k)
             if not (np.isfinite(v) and v > 0):
                 raise DesignError(f"weight '{k}' must be positive and finite, got {v}")
+        if not (np.isfinite(self.sigma_p) and self.sigma_p >= 0):
+            raise DesignError(f"weight 'sigma_p' must be non-negative and finite, got {self.sigma_p}")
 
 
 def generalized_plant(lin: dict, W: Weights, Kp) -> GeneralizedPlant:
@@ -69,9 +74,12 @@ def generalized_plant(lin: dict, W: Weights, Kp) -> GeneralizedPlant:
     A = lin["A"] - lin["B"] @ Kp @ lin["C_mu_pos"]
     nx = A.shape[0]
     B1 = np.hstack([W.sigma_tau * lin["Bw"], np.zeros((nx, 2))])
+    D21 = np.hstack([np.zeros((2, 2)), W.sigma_n * np.eye(2)])
+    if W.sigma_p > 0:  # u_tot = -Kp (rho_mu + sigma_p w3) + u_G
+        B1 = np.hstack([B1, -W.sigma_p * lin["B"] @ Kp])
+        D21 = np.hstack([D21, np.zeros((2, 2))])
     C1 = np.vstack([W.q_p * lin["C_tip_pos"], W.q_v * lin["C_tip_rate"], np.zeros((2, nx))])
     D12 = np.vstack([np.zeros((4, 2)), W.r * np.eye(2)])
-    D21 = np.hstack([np.zeros((2, 2)), W.sigma_n * np.eye(2)])
     return GeneralizedPlant(A=A, B1=B1, B2=lin["B"], C1=C1, C2=lin["C_mu_rate"], D12=D12, D21=D21)
 
 
@@ -440,6 +448,8 @@ def full_order_partial_grad(lin, W):
         # Ac = A - B2 Kc), through the Lyapunov equation of Pc and through the Riccati equation
         G_A = gA[:n, :n] + GA22 - 2.0 * Pc @ Lam - 2.0 * X @ Mm
         G_Kp = -B2.T @ G_A @ lin["C_mu_pos"].T
+        if W.sigma_p > 0:  # B1's position-noise block -sigma_p B2 Kp
+            G_Kp = G_Kp - W.sigma_p * B2.T @ gB[:n, 4:6]
         g_kp = [np.sum(G_Kp * dK) for dK in _chol_dirs(kp_from_x, x[2 * nx + 2:2 * nx + 5])]
         return np.arange(x.size), np.concatenate([q * g_q, r * g_r, qc * g_qc, g_kp])
 
@@ -455,6 +465,8 @@ def _blocks(lin, W, Kp, gA, gB, gC):
     G_Bc = GA21 @ P.C2.T + gB[nx:, :] @ P.D21.T
     G_Cc = -P.B2.T @ GA12 - P.D12.T @ gC[:, nx:]
     G_Kp = -P.B2.T @ GA11 @ lin["C_mu_pos"].T
+    if W.sigma_p > 0:  # B1's position-noise block -sigma_p B2 Kp
+        G_Kp = G_Kp - W.sigma_p * P.B2.T @ gB[:nx, 4:6]
     return G_Ac, G_Bc, G_Cc, G_Kp
 
 
