@@ -6,7 +6,7 @@ import pytest
 
 from replicate.core.result import ComputeError
 from replicate.synthesis import forbes2011_spr_h2 as mod
-from replicate.synthesis.lmi import lmi_residuals, synthesize
+from replicate.synthesis.lmi import J2_and_gradient, lmi_residuals, synthesize, synthesize_qn
 
 
 @pytest.fixture(scope="module")
@@ -43,6 +43,26 @@ def test_iterations_decrease_and_stay_certified(setup):
     assert h[-1] >= Jb
     assert mod.certify(loop, res.v)["certified"]
     np.testing.assert_allclose(loop.J2(res.v), h[-1], rtol=1e-12)
+
+
+def test_quasi_newton_steps_decrease_and_stay_spr(setup):
+    M, loop, Jb, Kp, v0 = setup
+    res = synthesize_qn(loop, v0, max_iter=15)
+    h = res.J2_history
+    assert len(h) > 5
+    assert all(b <= a for a, b in zip(h, h[1:]))
+    assert Jb <= h[-1] < h[0]
+    Ac = loop.unpack(res.v)[0]
+    assert np.linalg.eigvalsh(Ac + Ac.T).max() < 0
+    assert mod.certify(loop, res.v)["certified"]
+
+
+def test_gradient_matches_finite_differences(setup):
+    M, loop, Jb, Kp, v0 = setup
+    J, g = J2_and_gradient(loop, v0)
+    e = np.random.default_rng(0).standard_normal(loop.nv) * 1e-4 * np.maximum(np.abs(v0), 1.0)
+    fd = 0.5 * (loop.J2(v0 + e) - loop.J2(v0 - e))
+    np.testing.assert_allclose(g @ e, fd, rtol=1e-4)
 
 
 def test_wrong_controller_fails_certification(setup):
@@ -99,7 +119,8 @@ def test_summary_if_built(root):
     for k in ("J2_certified", "J2_certified_warm", "certified", "J2_lower_bound", "J2_best_nlp", "J2_paper_best",
               "iterations", "J2_history", "twolink_J2_certified", "twolink_J2_best_nlp"):
         assert k in v
-    assert v["certified"] and v["nonincreasing"]
+    assert v["certified"] and v["nonincreasing"] and v["crosscheck_passed"]
+    assert v["cold_within_goal"] == (v["J2_certified"] <= v["J2_best_nlp"] * (1 + mod.GOAL_REL))
     assert v["J2_lower_bound"] <= v["J2_certified"] <= v["J2_history"][0]
     assert v["J2_certified_warm"] <= v["J2_best_nlp"] * (1 + 1e-12) or v["best_nlp_design"] != "full_order"
     assert v["twolink_J2_certified"] is None and v["twolink_J2_best_nlp"] is None

@@ -6,7 +6,7 @@ independently of the LMIs that produced it.
 * the closed-loop poles (Hurwitz);
 * J2 by the Lyapunov equation and by a time-domain integral of the impulse response
   ``J2^2 = int_0^inf ||C e^(A t) B||_F^2 dt`` (exact step propagation by the matrix
-  exponential, trapezoidal quadrature on a grid out to 40 / stability margin).
+  exponential, composite Simpson quadrature on a geometric grid out to 40 / stability margin).
 """
 from __future__ import annotations
 
@@ -17,26 +17,34 @@ from replicate.core.passivity import default_grid, spr_frequency_check
 __all__ = ["crosscheck", "impulse_J2"]
 
 
-def impulse_J2(A, B, C, n_steps=40000) -> float:
-    """J2 by the time-domain impulse-response integral (inf for a non-Hurwitz A)."""
+def impulse_J2(A, B, C, steps_per_segment=2000) -> float:
+    """J2 by the time-domain impulse-response integral (inf for a non-Hurwitz A):
+    composite Simpson on segments of ``steps_per_segment`` steps whose step doubles from
+    ``0.05 / max |eig A|`` until ``40 / (stability margin)``; the response is propagated
+    exactly by ``expm(A dt)``."""
     from scipy.linalg import expm
 
-    alpha = -float(np.linalg.eigvals(A).real.max())
+    lam = np.linalg.eigvals(A)
+    alpha = -float(lam.real.max())
     if alpha <= 0:
         return float("inf")
-    t_end = 40.0 / alpha
-    dt = t_end / n_steps
-    Phi = expm(A * dt)
-    X = B.copy()
-    f = [float(np.sum((C @ X) ** 2))]
-    for _ in range(n_steps):
-        X = Phi @ X
-        f.append(float(np.sum((C @ X) ** 2)))
-    f = np.asarray(f)
-    return float(np.sqrt(dt * (f.sum() - 0.5 * (f[0] + f[-1]))))
+    t_end, dt = 40.0 / alpha, 0.05 / float(np.abs(lam).max())
+    m = steps_per_segment + steps_per_segment % 2
+    X, t, total = B.copy(), 0.0, 0.0
+    while t < t_end:
+        Phi = expm(A * dt)
+        f = [float(np.sum((C @ X) ** 2))]
+        for _ in range(m):
+            X = Phi @ X
+            f.append(float(np.sum((C @ X) ** 2)))
+        f = np.asarray(f)
+        total += dt / 3.0 * (f[0] + f[-1] + 4.0 * f[1:-1:2].sum() + 2.0 * f[2:-1:2].sum())
+        t += m * dt
+        dt *= 2.0
+    return float(np.sqrt(total))
 
 
-def crosscheck(loop, v, *, rtol_J2=1e-3) -> dict:
+def crosscheck(loop, v, *, rtol_J2=1e-6) -> dict:
     """Independent checks of design ``v`` of :class:`replicate.synthesis.lmi.AffineLoop`."""
     Ac, Bc, Cc, Kp = loop.unpack(v)
     fc = spr_frequency_check(Ac, Bc, Cc, default_grid())

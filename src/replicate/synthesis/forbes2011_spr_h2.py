@@ -8,6 +8,18 @@ optimum (a bounded scalar search over log Kp, as ``forbes2011/h2_optimal``) and 
 bank of ``n`` first-order lags ``b_i^2 / (s + omega_i)``, ``omega_i`` log-spaced from
 1 rad/s to the plant's highest natural frequency (x 1.05), ``b_i^2`` proportional to
 ``omega_i`` with the LQG controller's DC gain: SPR with ``Pc = I`` by construction.
+
+Each run (cold and warm) is two phases of LMI problems, every accepted iterate SPR with
+the explicit certificate ``Pc = I`` (``max eig(Ac + Ac^T) < 0`` checked in numpy) and
+J2 exact (Lyapunov), J2 non-increasing by acceptance: ``mm_iterations`` (option,
+default 2) majorize-minimize steps (fixed closed-loop Gramians, :func:`synthesize`),
+which move the cold start into a better basin, then up to ``qn_iterations`` (default
+250) quasi-Newton LMI steps (:func:`synthesize_qn`). The final designs are re-verified
+by an independent KYP solve (``certified``) and the cross-check tier
+(:mod:`replicate.synthesis.crosscheck`). An SDP that is not ``optimal`` or whose LMI
+residual exceeds :data:`replicate.synthesis.lmi.RESIDUAL_TOL` is never used (its status
+is counted in ``provenance.sdp_status_counts``); when every SDP of the first iteration
+fails the result is ``failed`` with the solver's message.
 """
 from __future__ import annotations
 
@@ -117,29 +129,40 @@ def nlp_designs(results_dir) -> dict:
 
 
 def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
-    from replicate.synthesis.lmi import synthesize
+    from replicate.synthesis.lmi import synthesize, synthesize_qn
 
     root = Path(data_dir).resolve().parents[1]
     f2011_data = Path(f2011_data or root / "data" / "forbes2011")
     f2011_results = Path(f2011_results or root / "results" / "forbes2011")
     solver = options.get("solver", "CLARABEL")
-    max_iter = int(options.get("max_iter", 40))
+    mm_iter = int(options.get("mm_iterations", 2))
+    qn_iter = int(options.get("qn_iterations", 250))
     P, M = _model(f2011_data)
     ext = nlp_designs(f2011_results)
     t0 = time.perf_counter()
     Jb, Kp_b, K_h2 = lower_bound(M)
     loop, _ = make_loop(M, Kp_b)
 
-    def cert(v):
-        return certify(loop, v, solver)["certified"]
+    def fast_cert(v):
+        # the explicit certificate Pc = I (Pc Bc = Cc^T holds by the parametrization):
+        # max eig(Ac + Ac^T) < 0, checked in numpy at every accepted iterate
+        Ac = loop.unpack(v)[0]
+        return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
+
+    def run(v0):
+        mm = synthesize(loop, v0, max_iter=mm_iter, solver=solver, certify=fast_cert)
+        qn = synthesize_qn(loop, mm.v, max_iter=qn_iter, solver=solver, certify=fast_cert)
+        return mm, qn
 
     v_cold = cold_start(loop, M, Kp_b, K_h2)
     t1 = time.perf_counter()
-    cold = synthesize(loop, v_cold, max_iter=max_iter, solver=solver, certify=cert)
+    cold_mm, cold = run(v_cold)
     t2 = time.perf_counter()
     v_warm = warm_start(loop, ext["full_order_controller"], ext["full_order_Kp"])
-    warm = synthesize(loop, v_warm, max_iter=max_iter, solver=solver, certify=cert)
+    warm_mm, warm = run(v_warm)
     t3 = time.perf_counter()
+    hist_cold = cold_mm.J2_history + cold.J2_history[1:]
+    hist_warm = warm_mm.J2_history + warm.J2_history[1:]
     c_cold, c_warm = certify(loop, cold.v, solver), certify(loop, warm.v, solver)
     if not c_cold["certified"]:
         raise ComputeError(f"cold-start result fails re-verification: {c_cold}")
@@ -147,7 +170,7 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
 
     x_cold, x_warm = crosscheck(loop, cold.v), crosscheck(loop, warm.v)
     J_nlp = min(ext["nlp"].values())
-    Jc, Jw = cold.J2_history[-1], warm.J2_history[-1]
+    Jc, Jw = hist_cold[-1], hist_warm[-1]
     values = {
         "J2_certified": Jc, "J2_certified_warm": Jw,
         "certified": bool(c_cold["certified"] and c_warm["certified"]),
@@ -155,15 +178,16 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
         "best_nlp_design": min(ext["nlp"], key=ext["nlp"].get),
         "J2_paper_best": min(ext["paper"].values()),
         "J2_nlp_designs": dict(ext["nlp"]), "J2_paper_designs": dict(ext["paper"]),
-        "iterations": cold.iterations, "J2_history": cold.J2_history,
-        "iterations_warm": warm.iterations, "J2_history_warm": warm.J2_history,
-        "J2_cold_start": cold.J2_history[0],
+        "iterations": len(hist_cold) - 1, "J2_history": hist_cold,
+        "iterations_warm": len(hist_warm) - 1, "J2_history_warm": hist_warm,
+        "iterations_mm": len(cold_mm.J2_history) - 1, "iterations_mm_warm": len(warm_mm.J2_history) - 1,
+        "J2_cold_start": hist_cold[0], "J2_warm_start": hist_warm[0],
         "cold_within_goal": bool(Jc <= J_nlp * (1 + GOAL_REL)),
         "cold_gap_to_best_nlp_rel": (Jc - J_nlp) / J_nlp,
         "gap_to_bound_rel": (Jc - Jb) / Jb,
         "warm_le_best_nlp": bool(Jw <= ext["nlp"]["full_order"]),
-        "nonincreasing": bool(all(b <= a for a, b in zip(cold.J2_history, cold.J2_history[1:]))
-                              and all(b <= a for a, b in zip(warm.J2_history, warm.J2_history[1:]))),
+        "nonincreasing": bool(all(b <= a for a, b in zip(hist_cold, hist_cold[1:]))
+                              and all(b <= a for a, b in zip(hist_warm, hist_warm[1:]))),
         "Kp": loop.unpack(cold.v)[3], "Kp_warm": loop.unpack(warm.v)[3],
         "crosscheck_passed": bool(x_cold["passed"] and x_warm["passed"]),
         "J2_impulse": x_cold["J2_impulse"], "min_re_g": x_cold["min_re_g"],
@@ -171,13 +195,15 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
     }
     Ac, Bc, Cc, Kp = loop.unpack(cold.v)
     status_counts = {}
-    for s in cold.steps + warm.steps:
+    for s in cold_mm.steps + cold.steps + warm_mm.steps + warm.steps:
         status_counts[s.status] = status_counts.get(s.status, 0) + 1
     prov = {"solver": solver, "sdp_status_counts": status_counts,
             "rescaling": "plant in real modal coordinates of A(Kp of the H2 optimum); each LMI after the "
                          "congruence X = T T^T (T = X^(1/2)); variables equilibrated to unit-norm LMI columns",
             "seconds": {"lower_bound": round(t1 - t0, 3), "cold": round(t2 - t1, 3), "warm": round(t3 - t2, 3),
-                        "sdp_cold": round(cold.sdp_seconds, 3), "sdp_warm": round(warm.sdp_seconds, 3)},
+                        "sdp_cold": round(cold_mm.sdp_seconds + cold.sdp_seconds, 3),
+                        "sdp_warm": round(warm_mm.sdp_seconds + warm.sdp_seconds, 3)},
+            "options": {"mm_iterations": mm_iter, "qn_iterations": qn_iter, "solver": solver},
             "certificate_cold": c_cold, "certificate_warm": c_warm, "family": P.primary}
     systems = {"controller_cold": {"A": Ac.tolist(), "B": Bc.tolist(), "C": Cc.tolist(), "D": [[0.0]], "Kp": Kp}}
     units = {k: "1" for k in ("J2_certified", "J2_certified_warm", "J2_lower_bound", "J2_best_nlp", "J2_paper_best")}

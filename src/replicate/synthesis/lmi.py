@@ -22,6 +22,12 @@ O(1) whatever the Gramian's conditioning (the rescaling is recorded in the prove
 Every candidate is re-evaluated exactly: J2 by a Lyapunov equation, the closed loop
 Hurwitz, the SPR certificate; a candidate is accepted only if J2 does not increase, so
 the sequence ``J2_history`` is non-increasing by construction.
+
+The MM steps stall (a known property of fixed-Lyapunov alternation) well above a local
+minimum; :func:`synthesize_qn` continues with quasi-Newton LMI steps: a BFGS model of J2
+(exact adjoint gradient) minimized over the same convex SPR set within a trust region,
+then an Armijo backtracking on the exact J2 along the segment, which stays in the
+convex SPR set.
 """
 from __future__ import annotations
 
@@ -33,7 +39,8 @@ import numpy as np
 
 from replicate.core.result import ComputeError
 
-__all__ = ["AffineLoop", "StepReport", "SynthesisResult", "synthesize", "lmi_residuals", "TAUS", "RESIDUAL_TOL"]
+__all__ = ["AffineLoop", "StepReport", "SynthesisResult", "synthesize", "synthesize_qn", "J2_and_gradient",
+           "lmi_residuals", "TAUS", "RESIDUAL_TOL"]
 
 #: Lyapunov margins tried per iteration (relative to ||B B^T||); the best candidate wins
 TAUS = (1e-1, 1e-2, 1e-3)
@@ -260,6 +267,118 @@ def synthesize(loop: AffineLoop, v0, *, max_iter=30, solver="CLARABEL", eps=1e-9
             v, J = best[1], best[0]
         hist.append(J)
         if not improved or dJ <= rtol * J:
+            break
+        if time_budget is not None and time.perf_counter() - t_start > time_budget:
+            break
+    return SynthesisResult(v, hist, it, reports, time.perf_counter() - t_start, sdp)
+
+
+def J2_and_gradient(loop: AffineLoop, v):
+    """Exact J2 and dJ2/dv (adjoint Lyapunov equations, chained through the affine maps);
+    ``(inf, None)`` for a non-Hurwitz loop."""
+    from replicate.core.h2 import UnstableError, h2_norm_and_gradient
+
+    A, B, C = loop.matrices(v)
+    try:
+        J, gA, gB, gC = h2_norm_and_gradient(A, B, C)
+    except UnstableError:
+        return float("inf"), None
+    return J, loop.EA.T @ gA.ravel() + loop.EB.T @ gB.ravel() + loop.EC.T @ gC.ravel()
+
+
+class _QPStep:
+    """Quasi-Newton LMI step: ``min g^T d + 1/2 ||R d||^2`` over the SPR set
+    ``(Ac + dAc) + (Ac + dAc)^T <= -eps I``, ``Kp + dKp >= Kp_min``, ``|d_i| <= Delta s_i``
+    (a trust region in the scaled variables ``d / s``)."""
+
+    def __init__(self, loop: AffineLoop, solver: str, eps: float):
+        import cvxpy as cp
+
+        n, nv = loop.n, loop.nv
+        self.solver = solver
+        self.d = cp.Variable(nv)
+        self.v0 = cp.Parameter(nv)
+        self.g = cp.Parameter(nv)
+        self.R = cp.Parameter((nv, nv))
+        self.box = cp.Parameter(nv, nonneg=True)
+        vn = self.v0 + self.d
+        Ac = cp.reshape(vn[:n * n], (n, n), order="C")
+        S = Ac + Ac.T
+        self.S, self.eps = S, eps
+        self.prob = cp.Problem(cp.Minimize(self.g @ self.d + 0.5 * cp.sum_squares(self.R @ self.d)),
+                               [0.5 * (S + S.T) << -eps * np.eye(n), vn[-1] >= 1e-3, cp.abs(self.d) <= self.box])
+
+    def solve(self, v, g, H, box):
+        import cvxpy as cp
+
+        self.v0.value, self.g.value, self.box.value = v, g, box
+        w, U = np.linalg.eigh(0.5 * (H + H.T))
+        self.R.value = (U * np.sqrt(np.clip(w, 0.0, None))).T
+        t0 = time.perf_counter()
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                self.prob.solve(solver=self.solver)
+        except cp.error.SolverError as exc:
+            return None, f"solver error: {str(exc).splitlines()[0]}", None, time.perf_counter() - t0
+        dt = time.perf_counter() - t0
+        if self.prob.status != "optimal" or self.d.value is None:
+            return None, str(self.prob.status), None, dt
+        S = self.S.value
+        res = max(0.0, float(np.linalg.eigvalsh(0.5 * (S + S.T)).max()) + self.eps) / max(1.0, float(np.abs(S).max()))
+        if res > RESIDUAL_TOL:
+            return None, f"inaccurate: LMI residual {res:.2e} > {RESIDUAL_TOL:g}", res, dt
+        return np.array(self.d.value, dtype=float), "optimal", res, dt
+
+
+def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=1e-9, rtol=1e-9, delta=0.5,
+                  certify=None, time_budget=None) -> SynthesisResult:
+    """Sequential LMI (quasi-Newton) descent from ``v0``: each iteration solves the convex
+    :class:`_QPStep` (BFGS model of J2, the exact SPR LMI, a trust region), then
+    backtracks along the step until the exact J2 decreases (Armijo); the segment stays in
+    the convex SPR set, so every iterate is SPR, and ``certify`` re-verifies it.
+    Stops when an accepted step lowers J2 by less than ``rtol`` (relative) three times in
+    a row, when no step decreases J2, or after ``max_iter`` iterations."""
+    t_start = time.perf_counter()
+    v = np.asarray(v0, dtype=float)
+    J, g = J2_and_gradient(loop, v)
+    if not np.isfinite(J):
+        raise ComputeError("the start does not stabilize the closed loop")
+    s = np.maximum(np.abs(v), 1e-3 * max(1.0, float(np.abs(v).max())))
+    H = np.diag(1.0 / s ** 2) * max(1.0, float(np.abs(g * s).max()))
+    qp = _QPStep(loop, solver, eps)
+    hist, reports, sdp, small, it = [J], [], 0.0, 0, 0
+    for it in range(1, max_iter + 1):
+        d, status, res, dt = qp.solve(v, g, H, delta * s)
+        sdp += dt
+        reports.append(StepReport("quasi-newton", delta, status, None, res))
+        if d is None:
+            if it == 1:
+                raise ComputeError(f"the first quasi-Newton SDP failed ({solver}): {status}")
+            break
+        slope = float(g @ d)
+        if slope >= 0:
+            break
+        t, accepted = 1.0, False
+        for _ in range(30):
+            vn = v + t * d
+            Jn, gn = J2_and_gradient(loop, vn)
+            if np.isfinite(Jn) and Jn <= J + 1e-4 * t * slope and (certify is None or certify(vn)):
+                accepted = True
+                break
+            t *= 0.5
+        reports[-1].J2 = Jn if accepted else None
+        if not accepted:
+            break
+        sv, yv = vn - v, gn - g
+        if sv @ yv > 1e-12 * np.linalg.norm(sv) * np.linalg.norm(yv):
+            Hs = H @ sv
+            H = H - np.outer(Hs, Hs) / (sv @ Hs) + np.outer(yv, yv) / (sv @ yv)
+        dJ = J - Jn
+        v, J, g = vn, Jn, gn
+        hist.append(J)
+        small = small + 1 if dJ <= rtol * J else 0
+        if small >= 3:
             break
         if time_budget is not None and time.perf_counter() - t_start > time_budget:
             break

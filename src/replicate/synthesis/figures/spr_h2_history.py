@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 __all__ = ["plot"]
 
 
@@ -17,19 +19,26 @@ def plot(results_dir: Path, png, pdf) -> None:
 
     v = read_summary(Path(results_dir) / "forbes2011_spr_h2" / "summary.json")["values"]
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    hc, hw = v["J2_history"], v["J2_history_warm"]
-    ax.plot(range(len(hc)), hc, "o-", color="C0", label="sequential LMI, cold start")
-    ax.plot(range(len(hw)), hw, "s-", color="C1", label="sequential LMI, warm start (best NLP)")
-    ax.axhline(v["J2_lower_bound"], color="k", lw=1.2, label="unconstrained H2 bound")
-    for i, (name, J) in enumerate(sorted(v["J2_nlp_designs"].items())):
-        ax.axhline(J, color="C2", lw=0.8, ls="--", label="forbes2011 NLP designs" if i == 0 else None)
-    for i, (name, J) in enumerate(sorted(v["J2_paper_designs"].items())):
-        ax.axhline(J, color="C3", lw=0.8, ls=":", label="printed Ritz designs (these weights)" if i == 0 else None)
-    ax.set_xlabel("iteration")
-    ax.set_ylabel("J2")
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10.0, 4.0))
+    hc, hw = np.asarray(v["J2_history"]), np.asarray(v["J2_history_warm"])
     lo = v["J2_lower_bound"]
+    for a, f in ((ax, lambda h: h), (ax2, lambda h: (h - lo) / lo)):
+        a.plot(np.arange(1, hc.size + 1), f(hc), "-", marker="o", ms=2.5, color="C0",
+               label="sequential LMI, cold start")
+        a.plot(np.arange(1, hw.size + 1), f(hw), "-", marker="s", ms=2.5, color="C1",
+               label="sequential LMI, warm start (best NLP design)")
+        for i, J in enumerate(sorted(v["J2_nlp_designs"].values())):
+            a.axhline(f(J), color="C2", lw=0.8, ls="--", label="forbes2011 NLP designs" if i == 0 else None)
+        for i, J in enumerate(sorted(v["J2_paper_designs"].values())):
+            a.axhline(f(J), color="C3", lw=0.8, ls=":",
+                      label="printed Ritz designs (these weights)" if i == 0 else None)
+        a.set_xscale("log")
+        a.set_xlabel("iteration + 1")
+    ax.axhline(lo, color="k", lw=1.2, label="unconstrained H2 bound")
+    ax.set_ylabel("J2")
     ax.set_ylim(lo - 0.005, max(hc[0], max(v["J2_paper_designs"].values())) + 0.005)
     ax.legend(fontsize=7, loc="upper right")
+    ax2.set_yscale("log")
+    ax2.set_ylabel("(J2 - H2 bound) / H2 bound")
     fig.tight_layout()
     save(fig, png, pdf)
