@@ -1,28 +1,43 @@
 """Benchmark of the sequential-LMI SPR-constrained H2 synthesis (issue 15, item 3 and
-"Measure"): per cvxpy solver, the cold-start run's final J2, iterations, SDP status
-counts, the largest LMI residual of the accepted steps and the time; plus the NLP route
-(forbes2011 full_order's L-BFGS-B search) J2 for comparison from the stored results.
+"Measure").
 
-    .venv/bin/python benchmarks/bench_synthesis.py [--solvers CLARABEL SCS] [--max-iter 40]
+1. Solver survey: per cvxpy solver that installs from the lock (CLARABEL, SCS; the lock's
+   OSQP, HiGHS and SCIPY take no semidefinite cones and are listed as such), the cold-start
+   run (2 MM steps + up to 250 quasi-Newton LMI steps, as the default result): final J2, gap
+   to the best NLP design, iterations, SDP statuses, the largest relative LMI residual of
+   the SDPs used, the time, and whether the problem needed rescaling (always: the plant in
+   real modal coordinates, each MM LMI after the congruence X = T T^T and with equilibrated
+   variables; without it Clarabel reports NumericalError / infeasible at the first
+   iterates, see the MM docstring).
+2. The NLP route from the same cold start in the same run: forbes2011's L-BFGS-B search
+   over all full-order SPR controllers (embedding.optimize), time and J2, against the time
+   the LMI route needs to reach equal or better J2.
+3. The gap between the H2 bound and the certified J2.
 
-Timings are printed (never written to a summary's values)."""
+    .venv/bin/python benchmarks/bench_synthesis.py [--solvers CLARABEL SCS]
+
+Timings are printed, never written to a summary's values."""
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--solvers", nargs="+", default=["CLARABEL", "SCS"])
-    ap.add_argument("--max-iter", type=int, default=40)
+    ap.add_argument("--solvers", nargs="+", default=["CLARABEL", "SCS", "OSQP"])
+    ap.add_argument("--qn-iterations", type=int, default=250)
     args = ap.parse_args()
+    import cvxpy as cp
+
+    from replicate.forbes2011 import embedding
     from replicate.synthesis import forbes2011_spr_h2 as mod
-    from replicate.synthesis.lmi import synthesize
+    from replicate.synthesis.lmi import synthesize, synthesize_qn
 
     P, M = mod._model(ROOT / "data" / "forbes2011")
     Jb, Kp, K = mod.lower_bound(M)
@@ -30,25 +45,63 @@ def main():
     v0 = mod.cold_start(loop, M, Kp, K)
     ext = mod.nlp_designs(ROOT / "results" / "forbes2011")
     J_nlp = min(ext["nlp"].values())
-    print(f"H2 bound {Jb:.6f}; best NLP {J_nlp:.6f}; cold start {loop.J2(v0):.6f}")
-    print("| solver | final J2 | gap to NLP | iterations | SDP statuses | max residual (accepted) | seconds |")
-    print("|---|---|---|---|---|---|---|")
+    print(f"installed cvxpy solvers: {cp.installed_solvers()}")
+    print(f"H2 bound {Jb:.6f}; best NLP design (forbes2011 results) {J_nlp:.6f}; cold start {loop.J2(v0):.6f}\n")
+
+    def fast_cert(v):
+        Ac = loop.unpack(v)[0]
+        return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
+
+    print("| solver | status | final J2 | gap to best NLP | gap to H2 bound | iterations | SDP statuses | "
+          "max LMI residual | seconds | rescaled |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    runs = {}
     for solver in args.solvers:
         t0 = time.perf_counter()
         try:
-            r = synthesize(loop, v0, max_iter=args.max_iter, solver=solver,
-                           certify=lambda v: mod.certify(loop, v)["certified"])
+            mm = synthesize(loop, v0, max_iter=2, solver=solver, certify=fast_cert)
+            t_mm = time.perf_counter()
+            qn = synthesize_qn(loop, mm.v, max_iter=args.qn_iterations, solver=solver, certify=fast_cert)
         except Exception as exc:  # noqa: BLE001 - a survey row, not a result
-            print(f"| {solver} | failed: {str(exc)[:80]} | | | | | {time.perf_counter() - t0:.2f} |")
+            print(f"| {solver} | failed: {str(exc).splitlines()[0][:90]} | | | | | | | "
+                  f"{time.perf_counter() - t0:.2f} | yes |")
             continue
+        dt = time.perf_counter() - t0
         counts = {}
-        for s in r.steps:
+        for s in mm.steps + qn.steps:
             key = s.status.split(":")[0]
             counts[key] = counts.get(key, 0) + 1
-        res = max((s.residual for s in r.steps if s.residual is not None and s.status == "optimal"), default=None)
-        J = r.J2_history[-1]
-        print(f"| {solver} | {J:.6f} | {(J - J_nlp) / J_nlp:+.3%} | {r.iterations} | {json.dumps(counts)} | "
-              f"{res if res is None else f'{res:.1e}'} | {time.perf_counter() - t0:.2f} |")
+        res = max((s.residual for s in mm.steps + qn.steps if s.residual is not None and s.status == "optimal"),
+                  default=0.0)
+        J = qn.J2_history[-1]
+        cert = mod.certify(loop, qn.v, solver="CLARABEL")["certified"]
+        runs[solver] = (mm, qn, t_mm - t0, dt)
+        print(f"| {solver} | ok, certified={cert} | {J:.6f} | {(J - J_nlp) / J_nlp:+.3%} | {(J - Jb) / Jb:+.3%} | "
+              f"{mm.iterations}+{qn.iterations} | {counts} | {res:.1e} | {dt:.2f} | yes |")
+
+    print("\nNLP route from the same cold start (forbes2011 embedding.optimize, L-BFGS-B, adjoint gradient):")
+    Ac, b, _, Kp0 = loop.unpack(v0)
+    x0 = embedding.pack(Ac, b, Kp0)
+    t0 = time.perf_counter()
+    x, J_bfgs, r = embedding.optimize(M, x0, M.n_states)
+    t_nlp = time.perf_counter() - t0
+    print(f"  J2 = {J_bfgs:.6f} in {t_nlp:.2f} s ({r.nit} iterations, {r.message})")
+    if "CLARABEL" in runs:
+        mm, qn, t_mm, dt = runs["CLARABEL"]
+        hist = mm.J2_history + qn.J2_history[1:]
+        reach = next((i for i, J in enumerate(hist) if J <= J_bfgs), None)
+        if reach is None:
+            print(f"  the LMI route (CLARABEL) does not reach the NLP route's J2 ({hist[-1]:.6f} > {J_bfgs:.6f})")
+        else:
+            frac = reach / max(len(hist) - 1, 1)
+            print(f"  the LMI route (CLARABEL) reaches it at iteration {reach} of {len(hist) - 1} "
+                  f"(~{frac * dt:.2f} s of {dt:.2f} s, pro rata)")
+    t0 = time.perf_counter()
+    vw = mod.warm_start(loop, ext["full_order_controller"], ext["full_order_Kp"])
+    mmw = synthesize(loop, vw, max_iter=2, certify=fast_cert)
+    qnw = synthesize_qn(loop, mmw.v, max_iter=args.qn_iterations, certify=fast_cert)
+    print(f"\nwarm start from forbes2011 full_order: {qnw.J2_history[0] if mmw.iterations == 0 else mmw.J2_history[0]:.6f}"
+          f" -> {qnw.J2_history[-1]:.6f} in {time.perf_counter() - t0:.2f} s")
 
 
 if __name__ == "__main__":
