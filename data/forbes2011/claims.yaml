@@ -70,10 +70,11 @@ claims:
       diagonal-decoupled controller, and J2 = 99.0982 for the variable-order controller"
     source: "Sec. 7"
     evidence: [twolink_full_below_ritz5, twolink_decoupled_worst]
-    note: "Under the two-link weights (identity-shaped torque + noise, one scale fitted to Table 4 row 1) the
-      re-optimized g(s) Z designs of order 4-5 are below our full-order optimum, and our decoupled optimum is
-      below the g(s) Z designs of order 1-3: neither printed ordering holds; the printed decoupled J2 is far
-      from ours (twolink_decoupled_J2)."
+    note: "Under the two-link weights (identity-shaped torque, rate noise and Kp-loop position noise as the single-link
+      primary family, one scale fitted to Table 4 row 1) the full-order optimum is below the g(s) Z designs, as
+      printed, but our decoupled optimum is below every g(s) Z design and only 7 % above the full order; the printed
+      decoupled J2 is far from ours (twolink_decoupled_J2, cause unknown). Under the torque + noise weights used
+      before issue 12 (no Kp penalty) neither ordering held."
     verdict: not reproduced
 
   - id: table4_decreases
@@ -85,9 +86,11 @@ claims:
     choices:
       "best over starts (the printed row n and the warm starts; table4 J2_optimized)": [twolink_ritz_strictly_decreasing]
       "the paper's warm-start chain n -> n+1 only (J2_optimized_chain)": [twolink_ritz_chain_strictly_decreasing]
-    note: "J2 of the printed rows (Z, Kp re-optimized) decreases under either choice. The re-optimization
-      decreases strictly only when the printed row is also a start; the paper's chain alone stalls at n = 4."
-    verdict: depends
+    note: "Under the position-noise weights J2 of the printed rows (Z, Kp re-optimized) rises from row 2 to row 3, and
+      the re-optimization stalls at n = 2 and n = 4 under either choice of starts (the padded start is stationary,
+      as in the single link). Under the torque + noise weights used before issue 12 the best over starts did
+      decrease strictly."
+    verdict: not reproduced
 
   - id: spr_designs_near_2_8
     claim: "The closed-loop H2-norm using the optimized SPR controllers was all very close, in the range of

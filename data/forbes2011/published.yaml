@@ -893,9 +893,9 @@ entries:
     rel: 0
   reason: 'the printed sequence decreases at every order; can any start reach that? table2.ESCAPE: h_{n+1} = +-0.3 h_n with
     a x 0.8 or 1.25 from the order-n optimum (ritz_escape J2_escape, escape_lowers); a step below 1e-6 relative is no decrease'
-  deviation: 'No escape start lowers any order''s J2 by more than 1e-6 relative (ritz_escape escape_lowers): the stall is not a
-    start artefact of the paper''s padded warm start alone, so the printed strict decrease is not reachable under the primary
-    family.'
+  deviation: 'No escape start lowers any order''s J2 by more than 1e-6 relative (ritz_escape escape_lowers): the stall is
+    not a start artefact of the paper''s padded warm start alone, so the printed strict decrease is not reachable under the
+    primary family.'
 - id: third_order_J2
   result: third_order
   key: J2
@@ -1668,10 +1668,10 @@ entries:
     abs: 0
     rel: 0.03
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
-  deviation: 'Not reproduced, cause unknown. Our SLSQP optimum of the same parameterization is J2 = 83.2, 67x below the printed
+  deviation: 'Not reproduced, cause unknown. Our SLSQP optimum of the same parameterization is J2 = 81.9, 68x below the printed
     5538.3361; reaching 5538 would need a far poorer design. Conventions (twolink_decoupled J2_conventions, twolink_ordering
-    convention_ratio_spread): Table 4 and the full-order J2 follow J2 itself (printed/computed within a factor 1.21 over those
-    six designs, against 2.59 for J2 squared); the printed 5538.3361 = 74.42^2, and our J2 squared is 1.25x the printed value,
+    convention_ratio_spread): Table 4 and the full-order J2 follow J2 itself (printed/computed within a factor 1.41 over those
+    six designs, against 2.60 for J2 squared); the printed 5538.3361 = 74.42^2, and our J2 squared is 1.21x the printed value,
     but reading it as J2 squared puts the decoupled design (74.4) below the printed full-order 80.9, against Sec. 7''s ordering.
     The ''early stop'' explanation given before has no support and is withdrawn.'
   unit: ''
@@ -1689,7 +1689,7 @@ entries:
     abs: 0
     rel: 0.03
   reason: 'issue 12 hypothesis: the paper may print J2 squared here (5538.3361 = 74.42^2); 3 % as for every predicted J2'
-  deviation: Our J2 squared is 25 % above the printed number (J2 83.2 against sqrt(5538.3361) = 74.4), and the J2-squared
+  deviation: Our J2 squared is 21 % above the printed number (J2 81.9 against sqrt(5538.3361) = 74.4), and the J2-squared
     reading contradicts the printed ordering (twolink_decoupled_J2).
 - id: twolink_decoupled_damping_4
   result: twolink_ordering
@@ -1707,6 +1707,8 @@ entries:
     (where it falls to half its low-frequency value). The reading was fixed after both readings were computed: the Hermitian
     part is largest at the bottom of the grid (decoupled_hermitian_peak_frequency = 1e-2 rad/s), so its peak cannot be what
     the text means'
+  deviation: The Hermitian part of our decoupled design falls to half at 1.8 rad/s, outside a factor 1.5 of 4 rad/s; our decoupled
+    design is not the printed one (twolink_decoupled_J2).
 - id: twolink_decoupled_spr
   result: twolink_decoupled
   key: spr_certified
@@ -1769,9 +1771,9 @@ entries:
     rel: 0.03
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: rows 2-4 come out more
-    than 3 % from the printed J2 (row 3: 7 % above; rows 1 and 5 within 1 %), and for rows 4-5 the best Kp is far from rows
-    1-3. The trend (steady decrease) holds (table4_at_published_decreasing).'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
+    finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
+    calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n3
   result: table4
   key: J2_at_published
@@ -1786,9 +1788,9 @@ entries:
     rel: 0.03
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: rows 2-4 come out more
-    than 3 % from the printed J2 (row 3: 7 % above; rows 1 and 5 within 1 %), and for rows 4-5 the best Kp is far from rows
-    1-3. The trend (steady decrease) holds (table4_at_published_decreasing).'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
+    finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
+    calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -1803,9 +1805,9 @@ entries:
     rel: 0.03
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
-  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a multi-modal search: rows 2-4 come out more
-    than 3 % from the printed J2 (row 3: 7 % above; rows 1 and 5 within 1 %), and for rows 4-5 the best Kp is far from rows
-    1-3. The trend (steady decrease) holds (table4_at_published_decreasing).'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
+    finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
+    calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -1820,6 +1822,9 @@ entries:
     rel: 0.03
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
+  deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
+    finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
+    calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing
@@ -1834,22 +1839,24 @@ entries:
     rel: 0
   reason: the trend of Table 4, evaluated under our weights
   unit: ''
+  deviation: 'J2 at the printed rows rises from row 2 to row 3 (table4 J2_at_published): the steady decrease of Table 4 is
+    not kept at the printed (a, h_n) under the position-noise weights.'
 - id: table4_J2_optimized_n1
   result: table4
-  key: J2_optimized
+  key: J2_optimized_le_at_published
   index: 0
-  quantity: J2 re-optimized, n = 1, at most the printed value
-  value: 166.287
-  printed: '166.2870'
+  quantity: J2 re-optimized <= J2 at the printed row (n = 1)
+  value: true
+  printed: '166.287'
   source: Table 4, n = 1
   kind: by construction
-  compare: le
+  compare: bool
   tolerance:
     abs: 0
     rel: 0
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n1. One-sided:
-    it shows the printed design is a feasible start, not the printed value (calibrated, row table4_J2_n1_calibration)'
+    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
+    it now checks only the construction'
   unit: ''
 - id: table4_spr_n1
   result: table4
@@ -1870,20 +1877,20 @@ entries:
   unit: ''
 - id: table4_J2_optimized_n2
   result: table4
-  key: J2_optimized
+  key: J2_optimized_le_at_published
   index: 1
-  quantity: J2 re-optimized, n = 2, at most the printed value
-  value: 143.5452
+  quantity: J2 re-optimized <= J2 at the printed row (n = 2)
+  value: true
   printed: '143.5452'
   source: Table 4, n = 2
   kind: by construction
-  compare: le
+  compare: bool
   tolerance:
     abs: 0
     rel: 0
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n2. One-sided:
-    it shows the printed design is a feasible start, not the printed value'
+    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
+    it now checks only the construction'
   unit: ''
 - id: table4_spr_n2
   result: table4
@@ -1904,20 +1911,20 @@ entries:
   unit: ''
 - id: table4_J2_optimized_n3
   result: table4
-  key: J2_optimized
+  key: J2_optimized_le_at_published
   index: 2
-  quantity: J2 re-optimized, n = 3, at most the printed value
-  value: 136.0341
+  quantity: J2 re-optimized <= J2 at the printed row (n = 3)
+  value: true
   printed: '136.0341'
   source: Table 4, n = 3
   kind: by construction
-  compare: le
+  compare: bool
   tolerance:
     abs: 0
     rel: 0
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n3. One-sided:
-    it shows the printed design is a feasible start, not the printed value'
+    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
+    it now checks only the construction'
   unit: ''
 - id: table4_spr_n3
   result: table4
@@ -1938,20 +1945,20 @@ entries:
   unit: ''
 - id: table4_J2_optimized_n4
   result: table4
-  key: J2_optimized
+  key: J2_optimized_le_at_published
   index: 3
-  quantity: J2 re-optimized, n = 4, at most the printed value
-  value: 105.7945
+  quantity: J2 re-optimized <= J2 at the printed row (n = 4)
+  value: true
   printed: '105.7945'
   source: Table 4, n = 4
   kind: by construction
-  compare: le
+  compare: bool
   tolerance:
     abs: 0
     rel: 0
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n4. One-sided:
-    it shows the printed design is a feasible start, not the printed value'
+    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
+    it now checks only the construction'
   unit: ''
 - id: table4_spr_n4
   result: table4
@@ -1972,20 +1979,20 @@ entries:
   unit: ''
 - id: table4_J2_optimized_n5
   result: table4
-  key: J2_optimized
+  key: J2_optimized_le_at_published
   index: 4
-  quantity: J2 re-optimized, n = 5, at most the printed value
-  value: 99.0982
+  quantity: J2 re-optimized <= J2 at the printed row (n = 5)
+  value: true
   printed: '99.0982'
   source: Table 4, n = 5
   kind: by construction
-  compare: le
+  compare: bool
   tolerance:
     abs: 0
     rel: 0
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published, which is the printed value up to the gap of row table4_J2_at_published_n5. One-sided:
-    it shows the printed design is a feasible start, not the printed value'
+    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
+    it now checks only the construction'
   unit: ''
 - id: table4_spr_n5
   result: table4
@@ -2199,9 +2206,9 @@ entries:
   reason: prediction under the weights calibrated on Table 4 row 1 only; 3 % as for the single link
   unit: ''
   compare: value
-  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 71.9, 11 % below the printed 80.9141 (the printed design is
+  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 76.5, 5 % below the printed 80.9141 (the printed design is
     a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
-    parameterization is a prediction; 5 % was the target).
+    parameterization is a prediction).
 - id: twolink_full_order_rolloff_1e4
   result: twolink_ordering
   key: full_order_rolloff_frequency
@@ -2217,8 +2224,8 @@ entries:
     rel: 0
   reason: 'one-sided: the paper says only that the roll-off begins above 1e4 rad/s; sigma_max of G(jw) non-increasing above
     the returned frequency (twolink_ordering rolloff_frequency)'
-  deviation: 'Our full-order controller rolls off from 1.1e3 rad/s, and before the g(s) Z n = 5 design (2.2e3 rad/s): under
-    our weights the three designs differ from the printed ones (twolink_full_order_J2, twolink_decoupled_J2).'
+  deviation: 'Our full-order controller rolls off from 1.8e3 rad/s (the g(s) Z n = 5 design from 1.3e3 rad/s): later than
+    the others, as printed, but not above 1e4 rad/s.'
 - id: twolink_full_order_rolls_off_last
   result: twolink_ordering
   key: full_order_rolls_off_last
@@ -2233,7 +2240,6 @@ entries:
     abs: 0
     rel: 0
   reason: boolean (roll-off frequencies of twolink_ordering rolloff_frequency)
-  deviation: The g(s) Z n = 5 design rolls off later (2.2e3 rad/s) than our full-order design (1.1e3 rad/s).
 - id: twolink_full_order_spr
   result: twolink_full_order
   key: spr_certified
@@ -2276,11 +2282,8 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: the printed ordering; J2 scales with the calibrated scale, so the ordering does not depend on it
-  deviation: 'Under our weights the re-optimized g(s) Z designs of order 4-5 reach J2 = 60 and 58 (and the warm-start chain
-    of Sec. 5.2 reaches 58 at n = 5), below our full-order optimum (71.9; printed 80.9): that g(s) Z basin has a strongly
-    anisotropic Kp (eigenvalues ~60-150 and ~1e5 N/m) that the printed Table 4 (99.1 at n = 5) did not reach, and the full-order
-    SLSQP run from Q = R = Qc = I does not reach a comparable point. The printed ordering rests on local optima of both parameterizations.'
+  reason: the printed ordering; J2 scales with the calibrated scale, so the ordering does not depend on it (under the torque
+    + noise weights used before issue 12, without a Kp penalty, it did not hold)
   unit: ''
 - id: twolink_decoupled_worst
   result: twolink_ordering
@@ -2295,7 +2298,7 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering
-  deviation: 'Our decoupled optimum (J2 = 83.2) is below the g(s) Z designs n = 1..3 (119, 118, 95) and 16 % above our full-order
+  deviation: 'Our decoupled optimum (J2 = 81.9) is below every g(s) Z design (140, 140, 112, 112, 96) and 7 % above our full-order
     design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
   unit: ''
 - id: twolink_two_orders_of_magnitude
@@ -2312,7 +2315,7 @@ entries:
     rel: 0.5
   reason: '''two orders of magnitude'' read as a ratio within a factor 2 of 100 (rel 0.5: 50..150); the printed numbers give
     68 (errata two_orders_of_magnitude)'
-  deviation: Our decoupled design is 1.16x our full-order J2, not about 100x (twolink_decoupled_J2).
+  deviation: Our decoupled design is 1.07x our full-order J2, not about 100x (twolink_decoupled_J2).
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering
   key: ritz_nonincreasing
@@ -2342,6 +2345,8 @@ entries:
   printed: steadily decreases from 166.2870 to 99.0982
   source: Sec. 6.2.1
   reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
+  deviation: 'The best over starts stalls too: J2 139.6 at n = 1 and 2 and 111.6 at n = 3 and 4 (table4 J2_optimized): the
+    padded start is stationary, and the printed row n as a start does not escape it under these weights.'
 - unit: ''
   kind: prediction
   compare: bool
@@ -2356,8 +2361,8 @@ entries:
   printed: steadily decreases from 166.2870 to 99.0982
   source: Secs. 5.2.1, 6.2.1
   reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
-  deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 4 (J2 95.2 at n = 3 and n = 4): the padded start
-    is stationary, as in the single link; the best over starts (the printed row n as a start) does decrease (twolink_ritz_strictly_decreasing).'
+  deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 2 and n = 4 (J2 111.6 at n = 3 and n = 4): the
+    padded start is stationary, as in the single link.'
 - id: twolink_all_spr
   result: twolink_ordering
   key: all_spr_certified

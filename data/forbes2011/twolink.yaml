@@ -71,17 +71,16 @@ choices:
     unit: rad/s
     reason: "Sec. 5.2: 'N logarithmically spaced points within each decade'; N = 10 for the optimizer. Certification never reuses it: a 200-per-decade sweep over 1e-4..1e8 rad/s plus the KYP LMI."
 # The paper never prints B1, C1, D12, D21 ("a particular set of weights", Sec. 6.3).
-# Issue 12: the single-link primary family adds noise on the position the Kp loop measures,
-# which penalizes Kp. Its two-link version (identity-shaped, sigma_p = sigma_n, all sigmas
-# times option 'weight_scale' refitted on Table 4 row 1) runs outside the default DAG with the
-# option weights_family: position_noise of table4, twolink_decoupled, twolink_full_order
-# (common.Setup); the default below stays the torque + noise family until every two-link row
-# has been re-evaluated under it (the lead's note lists its numbers).
-# Family (designs.Weights): w = [w1; w2], B1 = [sigma_tau M^-1 B_hat, 0], D21 = [0, sigma_n I];
+# Issue 12: as the single-link primary family, noise on the position the Kp loop measures
+# (sigma_p) penalizes Kp; without it (the family used before, option weights_family:
+# torque_noise with weight_scale, benchmarks/bench_forbes2011_twolink_family.py) Kp ran to
+# ~1e5 N/m. Identity-shaped as before: sigma_tau = sigma_n = sigma_p, one scale.
+# Family (designs.Weights): w = [w1; w2; w3], B1 = [sigma_tau M^-1 B_hat, 0, -sigma_p B Kp], D21 = [0, sigma_n I, 0];
 # z = [q_p rho_tip; q_v rho_tip'; r u], D12 = [0; 0; r I] (assumptions 3-4 of Sec. 4 hold).
 weights:
-  sigma_tau: {value: 11.157, unit: N m, kind: calibrated, reason: "J2 is exactly proportional to a common scale of (sigma_tau, sigma_n), so the scale is the one calibrated number: fitted so that J2 of the printed Table 4 row n = 1 (a, h_1 as printed; the unprinted Z and Kp re-optimized) equals the printed 166.2870. Every other J2 is then a prediction. Computed in result table4 (J2_at_published[0]) and in the tests."}
-  sigma_n: {value: 11.157, unit: m/s, kind: calibrated, reason: "equal to sigma_tau (identity-shaped weights: B1 = [B 0], D21 = [0 I], the textbook H2 choice). A 4-parameter Nelder-Mead search of (scale, sigma_n/sigma_tau, q_v/q_p, r/q_p) against all five Table 4 rows (benchmarks/bench_forbes2011_twolink.py --only calibrate) ends at (11.53, 1.09, 1.07, 1.21): within 21 % of the identity shape, lowering the worst row residual from 7.2 % to 4.0 %. Four parameters for five numbers whose inner (Z, Kp) search scatters by up to 17 % between evaluations would be a fit to noise, so the identity shape is kept and only the scale is calibrated. Ordering under other shapes: benchmark --weights (the chain's monotone decrease holds for all five shapes tried; full < g Z n = 5 and 'decoupled worst' hold for two of five)."}
+  sigma_tau: {value: 9.5635, unit: N m, kind: calibrated, reason: "J2 is exactly proportional to a common scale of (sigma_tau, sigma_n, sigma_p), so the scale is the one calibrated number: fitted so that J2 of the printed Table 4 row n = 1 (a, h_1 as printed; the unprinted Z and Kp re-optimized) equals the printed 166.2870 (a run at 11.157 gave 193.993; 11.157 x 166.2870 / 193.993). Every other J2 is then a prediction. Computed in result table4 (J2_at_published[0]) and in the tests."}
+  sigma_n: {value: 9.5635, unit: m/s, kind: calibrated, reason: "equal to sigma_tau (identity-shaped weights: B1 = [B 0 -B Kp], D21 = [0 I 0], the textbook H2 choice plus the Kp-loop sensor noise)."}
+  sigma_p: {value: 9.5635, unit: m, kind: calibrated, reason: "position noise in the Kp loop, equal to sigma_n as in the single-link primary family (sigma_3 = 0.7237 against sigma_2 = 0.7280): the penalty that keeps Kp finite (issue 12)."}
   q_p: {value: 1.0, unit: 1/m, kind: choice, reason: "identity weight on the true tip position rho_{mu=1} (Sec. 4: z is the actual tip position and rate)"}
   q_v: {value: 1.0, unit: s/m, kind: choice, reason: "identity weight on the true tip rate"}
   r: {value: 1.0, unit: 1/N, kind: choice, reason: "identity control weight (D12 = [0; I])"}

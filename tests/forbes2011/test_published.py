@@ -164,25 +164,30 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_decoupled_J2_squared", "(J2 {:.1f} against", dec)
     _quotes("twolink_full_order_J2", "J2 = {:.1f}", full)
     _quotes("twolink_full_order_J2", "{:.0f} % below", 100 * (1 - full / 80.9141))
-    _quotes("twolink_full_below_ritz5", "J2 = {:.0f} and", o["J2_ritz"][3])
-    _quotes("twolink_full_below_ritz5", "and {:.0f} (and", o["J2_ritz"][4])
-    _quotes("twolink_full_below_ritz5", "reaches {:.0f} at n = 5", o["J2_ritz_chain"][4])
-    _quotes("twolink_full_below_ritz5", "optimum ({:.1f};", full)
+    assert full < o["J2_ritz"][4]  # twolink_full_below_ritz5 (reproduced now)
     _quotes("twolink_decoupled_worst", "(J2 = {:.1f})", dec)
-    assert "({:.0f}, {:.0f}, {:.0f})".format(*o["J2_ritz"][:3]) in _text("twolink_decoupled_worst")
+    assert "({:.0f}, {:.0f}, {:.0f}, {:.0f}, {:.0f})".format(*o["J2_ritz"]) in _text("twolink_decoupled_worst")
+    assert dec < min(o["J2_ritz"])
     _quotes("twolink_decoupled_worst", "and {:.0f} % above", 100 * (dec / full - 1))
     ro = o["rolloff_frequency"]
     e3 = lambda x: f"{x:.1e}".replace("e+0", "e")  # noqa: E731  (1.1e3 as the texts write it)
-    for i in ("twolink_full_order_rolloff_1e4", "twolink_full_order_rolls_off_last"):
-        _quotes(i, "({} rad/s)", e3(ro["ritz_n5"]))
-        assert e3(ro["full_order"]) + " rad/s" in _text(i)
+    _quotes("twolink_full_order_rolloff_1e4", "design from {} rad/s)", e3(ro["ritz_n5"]))
+    _quotes("twolink_full_order_rolloff_1e4", "from {} rad/s (", e3(ro["full_order"]))
+    assert o["full_order_rolls_off_last"]
     _quotes("twolink_two_orders_of_magnitude", "is {:.2f}x our", o["decoupled_over_full_order"])
     m = values2["twolink_model"]
     _quotes("twolink_mu08_passive_kyp", "ratio {} (", _sci(m["passivity_mu08_residue_ratio_min"], 1))
     _quotes("twolink_mu08_passive_kyp", "({} with a 10x", _sci(m["passivity_mu08_residue_ratio_min_payload_x10"], 0))
     r = t4["J2_at_published_over_printed"]
     _quotes("table4_J2_at_published_n3", "row 3: {:.0f} % above", 100 * (r[2] - 1))
-    assert min(abs(r[k] - 1) for k in (1, 2, 3)) > 0.03 and max(abs(r[k] - 1) for k in (0, 4)) < 0.01
+    assert min(r[k] - 1 for k in (1, 2, 3, 4)) > 0.03 and abs(r[0] - 1) < 0.01
+    assert t4["J2_at_published"][2] > t4["J2_at_published"][1]  # table4_at_published_decreasing
+    assert max(max(np.linalg.eigvalsh(np.array(k))) for k in t4["Kp_at_published"]) < 4.0
     chain = o["J2_ritz_chain"]
     assert abs(chain[3] / chain[2] - 1) < 1e-6
     _quotes("twolink_ritz_chain_strictly_decreasing", "J2 {:.1f} at n = 3", chain[2])
+    ritz = o["J2_ritz"]
+    assert abs(ritz[1] / ritz[0] - 1) < 1e-5 and abs(ritz[3] / ritz[2] - 1) < 1e-5
+    _quotes("twolink_ritz_strictly_decreasing", "J2 {:.1f} at n = 1 and 2", ritz[0])
+    _quotes("twolink_ritz_strictly_decreasing", "and {:.1f} at n = 3 and 4", ritz[2])
+    _quotes("twolink_decoupled_damping_4", "at {:.1f} rad/s", o["decoupled_damping_corner"])

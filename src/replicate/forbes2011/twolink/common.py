@@ -40,17 +40,22 @@ class Setup:
         self.arm = P.arm()
         self.lin = mdl.linearize(self.arm, np.array(P.manoeuvre.theta_b), P.manoeuvre.mu)
         self.W = P.W()
-        fam = options.get("weights_family", "torque + rate noise")
-        if fam == "position_noise":
-            # issue 12: the single-link primary family's Kp penalty, identity-shaped (sigma_p = sigma_n),
-            # all sigmas times option 'weight_scale' (J2 is proportional to it; refit on Table 4 row 1)
+        fam = options.get("weights_family", "position_noise")
+        if fam == "torque_noise":
+            # issue 12: the family used before (no Kp penalty): sigma_p = 0, all sigmas times option
+            # 'weight_scale' (J2 is proportional to it; 1 / 0.857179 restores its Table 4 row 1 fit)
+            from dataclasses import replace
+
+            k = float(options.get("weight_scale", 1.0))
+            self.W = replace(self.W, sigma_tau=k * self.W.sigma_tau, sigma_n=k * self.W.sigma_n, sigma_p=0.0)
+        elif fam == "position_noise":
             from dataclasses import replace
 
             k = float(options.get("weight_scale", 1.0))
             self.W = replace(self.W, sigma_tau=k * self.W.sigma_tau, sigma_n=k * self.W.sigma_n,
-                             sigma_p=k * self.W.sigma_n)
-        elif fam != "torque + rate noise":
-            raise ComputeError(f"option weights_family must be 'torque + rate noise' or 'position_noise', got {fam!r}")
+                             sigma_p=k * self.W.sigma_p)
+        else:
+            raise ComputeError(f"option weights_family must be 'position_noise' or 'torque_noise', got {fam!r}")
         self.grid = grid_of(P.choices)
 
     def plant(self, Kp):

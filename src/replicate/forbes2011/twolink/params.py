@@ -179,8 +179,10 @@ def load(data_dir) -> TwoLinkParams:
     if choices.horizon < choices.tb_minus_ta:
         raise ParameterError(f"{path}: key 'choices.horizon' ({choices.horizon} s) is shorter than the slew "
                              f"tb_minus_ta ({choices.tb_minus_ta} s)")
-    w = _sec(doc, "weights", path, ("sigma_tau", "sigma_n", "q_p", "q_v", "r"))
+    w = _sec(doc, "weights", path, ("sigma_tau", "sigma_n", "sigma_p", "q_p", "q_v", "r"))
     weights = {k: get(w, k, f"{path}: weights", positive=True) for k in ("sigma_tau", "sigma_n", "q_p", "q_v", "r")}
+    if "sigma_p" in w:
+        weights["sigma_p"] = get(w, "sigma_p", f"{path}: weights", nonnegative=True)
     t4 = _sec(doc, "table4", path, ("source", "rows"))
     rows = t4.get("rows")
     if not isinstance(rows, list) or len(rows) != 5:
