@@ -38,6 +38,11 @@ def test_kp_gradient_includes_the_noise_block(S):
         assert g[k] == pytest.approx(fd, rel=3e-3)
 
 
+def test_previous_family_option():
+    S0 = common.setup(DATA, {"weights_family": "torque_noise"})
+    assert S0.W.sigma_p == 0.0 and S0.plant(np.eye(2)).B1.shape[1] == 4
+
+
 def test_bad_family_option():
     with pytest.raises(ComputeError, match="option weights_family"):
         common.setup(DATA, {"weights_family": "wind"})
