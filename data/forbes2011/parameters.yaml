@@ -122,8 +122,8 @@ optimizer:
       The constraint is (1 + w^2) Re g(jw) >= margin: the weight makes the high-frequency
       end tend to condition 3 of Definition 1 (w^2 Re g > 0) instead of to zero. An absolute
       1e-6 on Re g pinned the design at the top of the grid; 1e-2 left optima so close to the
-      boundary that the KYP LMI had no strict solution. With 1 the SPR margin near 75 rad/s
-      is Re g >= 1.8e-4 and costs < 1e-5 in J2.
+      boundary that the KYP LMI had no strict solution (both under the weights used before
+      issue 12). Every design is certified afterwards (frequency sweep + KYP LMI).
   ftol: {value: 1.0e-10, unit: "", reason: "SLSQP tolerance on J2 (paper: 1e-8 convergence tolerance)"}
   maxiter: {value: 400, unit: ""}
 robustness:
@@ -144,11 +144,14 @@ table2:
     - {n: 3, J2: 2.8497, Kp: 3.1642, a: 57.5076, h: [157.9529, 5.6230, 36.9750]}
     - {n: 4, J2: 2.8043, Kp: 3.5218, a: 33.1138, h: [124.4998, 69.1437, 64.4481, -5.0075]}
     - {n: 5, J2: 2.7925, Kp: 3.4857, a: 42.2523, h: [122.7959, 48.5093, 53.7782, 16.5547, 47.2096]}
-# Start of the full-order optimization (Sec. 5.3): [log diag(Q) (6), log r, log diag(Qc) (6),
-# log Kp]. The J2 landscape of this parameterization has many local minima (2.80-2.93); this
-# is the best start of a seeded 40-start study (replicate.forbes2011.full_order.multistart,
-# seed 1; benchmarks/bench_forbes2011.py --multistart reruns it), rounded to 3 decimals.
+# Start of the eq. (7) full-order optimization (Sec. 5.3): [log diag(Q) (6), log r, log
+# diag(Qc) (6), log Kp]. The J2 landscape of this parameterization has many local minima; this
+# is the best start of a seeded 40-start study under the tip-force weights (the family used
+# before issue 12; replicate.forbes2011.full_order.multistart, seed 1; benchmarks/
+# bench_forbes2011.py --multistart reruns it), rounded to 3 decimals. Under every family the
+# eq. (7) optimum from it is one start of the search over all full-order SPR controllers
+# (full_order winning_start says which start wins).
 full_order_start:
   value: [4.493, -0.975, -5.015, 5.122, 1.468, -4.599, -7.095, 0.659, -3.079, 2.318, 2.164, -3.679, 4.074, 1.03]
   unit: "log of [Q diag, r, Qc diag, Kp N/m]"
-  reason: "best of the 40-start multistart study under the calibrated weights"
+  reason: "best of the 40-start multistart study under the tip-force weights (see the comment above)"
