@@ -34,3 +34,5 @@ properties:
         horizon: {type: number, exclusiveMinimum: 0, description: "simulation horizon [s]"}
         grid_points: {type: integer, minimum: 10, maximum: 1000000}
         max_modes: {type: integer, minimum: 1, maximum: 50}
+        weights_family: {enum: [position_noise, torque_noise], description: "forbes2011 two-link weight family (default position_noise; torque_noise is the earlier choice)"}
+        weight_scale: {type: number, exclusiveMinimum: 0, description: "forbes2011 two-link: multiplier of the family's weights (J2 scales with it)"}
