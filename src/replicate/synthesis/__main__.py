@@ -18,12 +18,13 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m replicate.synthesis")
     ap.add_argument("--out", default=str(ROOT / "results" / "synthesis" / "forbes2011_spr_h2"))
     ap.add_argument("--solver", default="CLARABEL")
+    ap.add_argument("--twolink", action="store_true", help="add the two-link MIMO case (about a minute)")
     args = ap.parse_args(argv)
     from replicate.synthesis import forbes2011_spr_h2 as mod
 
     t0 = time.perf_counter()
     try:
-        res = mod.compute({"solver": args.solver}, ROOT / "data" / "synthesis")
+        res = mod.compute({"solver": args.solver, "twolink": args.twolink}, ROOT / "data" / "synthesis")
         summary = {"paper": "synthesis", "result": "forbes2011_spr_h2", "status": res.status, "message": res.message,
                    "values": dict(res.values), "units": dict(res.units), "provenance": dict(res.provenance)}
     except ComputeError as exc:

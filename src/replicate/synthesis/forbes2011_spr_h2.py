@@ -14,7 +14,9 @@ the explicit certificate ``Pc = I`` (``max eig(Ac + Ac^T) < 0`` checked in numpy
 J2 exact (Lyapunov), J2 non-increasing by acceptance: ``mm_iterations`` (option,
 default 2) majorize-minimize steps (fixed closed-loop Gramians, :func:`synthesize`),
 which move the cold start into a better basin, then up to ``qn_iterations`` (default
-250) quasi-Newton LMI steps (:func:`synthesize_qn`). The final designs are re-verified
+250) quasi-Newton LMI steps (:func:`synthesize_qn`). Option ``twolink: true`` adds the
+two-link MIMO case (:mod:`replicate.synthesis.twolink`, about a minute; the
+``twolink_*`` values are null without it). The final designs are re-verified
 by an independent KYP solve (``certified``) and the cross-check tier
 (:mod:`replicate.synthesis.crosscheck`). An SDP that is not ``optimal`` or whose LMI
 residual exceeds :data:`replicate.synthesis.lmi.RESIDUAL_TOL` is never used (its status
@@ -45,16 +47,21 @@ def _model(f2011_data):
     return P, Model(P.link, P.disc, P.mu, P.weights)
 
 
+def modal_transform(A):
+    """Real modal coordinates of a plant whose poles are lightly damped pairs."""
+    w, V = np.linalg.eig(A)
+    idx = [i for i in range(w.size) if w[i].imag > 0]
+    if 2 * len(idx) != w.size:
+        raise ComputeError("plant has real open-loop poles: the modal rescaling expects lightly damped pairs")
+    return np.hstack([np.column_stack([V[:, i].real, V[:, i].imag]) for i in idx])
+
+
 def make_loop(M, Kp_ref):
     """:class:`AffineLoop` of the full-order problem, plant in real modal coordinates of
     ``A(Kp_ref)`` (a rescaling: J2 and the SPR set do not change)."""
     from replicate.synthesis.lmi import AffineLoop
 
-    w, V = np.linalg.eig(M.plant(Kp_ref).A)
-    idx = [i for i in range(w.size) if w[i].imag > 0]
-    if 2 * len(idx) != w.size:
-        raise ComputeError("plant has real open-loop poles: the modal rescaling expects lightly damped pairs")
-    T = np.hstack([np.column_stack([V[:, i].real, V[:, i].imag]) for i in idx])
+    T = modal_transform(M.plant(Kp_ref).A)
     return AffineLoop(M.plant(1.0), M.dA_dKp, M.dB1_dKp, M.dC1_dKp, M.n_states, T), T
 
 
@@ -101,7 +108,8 @@ def certify(loop, v, solver="CLARABEL") -> dict:
     kyp = kyp_certificate(Ac, Bc, Cc, solver=solver)
     A, _, _ = loop.matrices(v)
     abscissa = float(np.linalg.eigvals(A).real.max())
-    ok = bool(built_in < 0 and kyp.feasible and abscissa < 0 and Kp > 0 and np.linalg.norm(Bc) > 0)
+    kp_pos = bool(np.min(np.linalg.eigvalsh(np.atleast_2d(Kp))) > 0)
+    ok = bool(built_in < 0 and kyp.feasible and abscissa < 0 and kp_pos and np.linalg.norm(Bc) > 0)
     return {"certified": ok, "max_eig_Ac_sym": built_in, "kyp_status": kyp.status, "closed_loop_abscissa": abscissa}
 
 
@@ -193,6 +201,15 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
         "J2_impulse": x_cold["J2_impulse"], "min_re_g": x_cold["min_re_g"],
         "twolink_J2_certified": None, "twolink_J2_best_nlp": None,
     }
+    if options.get("twolink", False):
+        from replicate.synthesis import twolink
+
+        t4 = time.perf_counter()
+        values.update(twolink.run(f2011_data, f2011_results, solver=solver, mm_iter=mm_iter,
+                                  qn_iter=int(options.get("twolink_qn_iterations", 250))))
+        t_twolink = round(time.perf_counter() - t4, 3)
+    else:
+        t_twolink = None
     Ac, Bc, Cc, Kp = loop.unpack(cold.v)
     status_counts = {}
     for s in cold_mm.steps + cold.steps + warm_mm.steps + warm.steps:
@@ -202,8 +219,10 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
                          "congruence X = T T^T (T = X^(1/2)); variables equilibrated to unit-norm LMI columns",
             "seconds": {"lower_bound": round(t1 - t0, 3), "cold": round(t2 - t1, 3), "warm": round(t3 - t2, 3),
                         "sdp_cold": round(cold_mm.sdp_seconds + cold.sdp_seconds, 3),
-                        "sdp_warm": round(warm_mm.sdp_seconds + warm.sdp_seconds, 3)},
-            "options": {"mm_iterations": mm_iter, "qn_iterations": qn_iter, "solver": solver},
+                        "sdp_warm": round(warm_mm.sdp_seconds + warm.sdp_seconds, 3),
+                        "twolink": t_twolink},
+            "options": {"mm_iterations": mm_iter, "qn_iterations": qn_iter, "solver": solver,
+                        "twolink": bool(options.get("twolink", False))},
             "certificate_cold": c_cold, "certificate_warm": c_warm, "family": P.primary}
     systems = {"controller_cold": {"A": Ac.tolist(), "B": Bc.tolist(), "C": Cc.tolist(), "D": [[0.0]], "Kp": Kp}}
     units = {k: "1" for k in ("J2_certified", "J2_certified_warm", "J2_lower_bound", "J2_best_nlp", "J2_paper_best")}

@@ -50,32 +50,42 @@ RESIDUAL_TOL = 1e-6
 
 
 class AffineLoop:
-    """Closed loop ``(A(v), B(v), C(v))`` of a generalized plant affine in ``Kp``.
+    """Closed loop ``(A(v), B(v), C(v))`` of a generalized plant affine in its
+    proportional prewrap (scalar ``Kp`` [N/m] for one link, the entries
+    ``(k11, k12, k22)`` of a symmetric 2 x 2 ``Kp`` for two links).
 
     Parameters
     ----------
     P1 : GeneralizedPlant
-        Plant prewrapped with ``Kp = 1`` [N/m].
+        Plant prewrapped with ``Kp = 1`` [N/m] (SISO).
     dA, dB1, dC1 : ndarray
         Derivatives of ``A``, ``B1``, ``C1`` with respect to ``Kp``.
     n : int
         Controller order.
     T : ndarray, optional
         Plant state similarity (rescaling; J2 is invariant).
+
+    See :meth:`from_family` for the general (MIMO) form.
     """
 
-    def __init__(self, P1, dA, dB1, dC1, n, T=None):
+    def __init__(self, P1, dA, dB1, dC1, n, T=None, *, k_ref=(1.0,), dirs=None, kp_matrix=False):
         N = P1.A.shape[0]
         T = np.eye(N) if T is None else np.asarray(T, dtype=float)
         Ti = np.linalg.inv(T)
-        self.A0, self.dA = Ti @ P1.A @ T, Ti @ dA @ T
-        self.B10, self.dB1, self.B2 = Ti @ P1.B1, Ti @ dB1, Ti @ P1.B2
-        self.C1, self.dC1, self.C2 = P1.C1 @ T, dC1 @ T, P1.C2 @ T
+        dirs = [(dA, dB1, dC1)] if dirs is None else dirs
+        self.A0, self.B10, self.B2 = Ti @ P1.A @ T, Ti @ P1.B1, Ti @ P1.B2
+        self.C1, self.C2 = P1.C1 @ T, P1.C2 @ T
+        self.dirs = [(Ti @ a @ T, Ti @ b, c @ T) for a, b, c in dirs]
         self.D12, self.D21 = P1.D12, P1.D21
-        if self.B2.shape[1] != 1 or self.C2.shape[0] != 1:
-            raise ComputeError("the SISO synthesis needs one control input and one measurement")
+        self.m = self.B2.shape[1]
+        if self.C2.shape[0] != self.m:
+            raise ComputeError(f"the SPR synthesis needs a square plant, got {self.m} inputs and "
+                               f"{self.C2.shape[0]} measurements")
+        self.k_ref = np.asarray(k_ref, dtype=float)
+        self.nk = len(self.dirs)
+        self.kp_matrix = bool(kp_matrix)
         self.N, self.n, self.T = N, n, T
-        self.nv = n * n + n + 1
+        self.nv = n * n + n * self.m + self.nk
         z = np.zeros(self.nv)
         self.Az, self.Bz, self.Cz = self.matrices(z)
         eye = np.eye(self.nv)
@@ -83,22 +93,62 @@ class AffineLoop:
         self.EB = np.stack([(self.matrices(e)[1] - self.Bz).ravel() for e in eye], 1)
         self.EC = np.stack([(self.matrices(e)[2] - self.Cz).ravel() for e in eye], 1)
 
+    @classmethod
+    def from_symmetric_kp(cls, plant, Kp_ref, n, T=None):
+        """Two-link form: ``plant(Kp)`` affine in a symmetric 2 x 2 ``Kp`` (checked)."""
+        Kp_ref = np.asarray(Kp_ref, dtype=float)
+        basis = [np.array([[1.0, 0.0], [0.0, 0.0]]), np.array([[0.0, 1.0], [1.0, 0.0]]),
+                 np.array([[0.0, 0.0], [0.0, 1.0]])]
+        P0 = plant(Kp_ref)
+        dirs = []
+        for E in basis:
+            Pe = plant(Kp_ref + E)
+            dirs.append((Pe.A - P0.A, Pe.B1 - P0.B1, Pe.C1 - P0.C1))
+        Pt = plant(Kp_ref + 0.5 * basis[0] - 0.25 * basis[1])
+        dA = 0.5 * dirs[0][0] - 0.25 * dirs[1][0]
+        if not np.allclose(Pt.A - P0.A, dA, rtol=1e-9, atol=1e-9 * np.abs(P0.A).max()):
+            raise ComputeError("the plant is not affine in Kp")
+        k_ref = (Kp_ref[0, 0], Kp_ref[0, 1], Kp_ref[1, 1])
+        return cls(P0, None, None, None, n, T, k_ref=k_ref, dirs=dirs, kp_matrix=True)
+
     def unpack(self, v):
-        """``(Ac, Bc, Cc, Kp)`` of the design vector."""
-        n = self.n
-        Ac = np.asarray(v[:n * n], dtype=float).reshape(n, n)
-        b = np.asarray(v[n * n:n * n + n], dtype=float).reshape(n, 1)
-        return Ac, b, b.T.copy(), float(v[-1])
+        """``(Ac, Bc, Cc, Kp)`` of the design vector (``Cc = Bc^T``; ``Kp`` a float, or a
+        2 x 2 matrix for the two-link form)."""
+        n, m = self.n, self.m
+        v = np.asarray(v, dtype=float)
+        Ac = v[:n * n].reshape(n, n)
+        b = v[n * n:n * n + n * m].reshape(n, m)
+        k = v[n * n + n * m:]
+        Kp = np.array([[k[0], k[1]], [k[1], k[2]]]) if self.kp_matrix else float(k[0])
+        return Ac, b, b.T.copy(), Kp
 
     def pack(self, Ac, b, Kp):
-        return np.concatenate([np.ravel(Ac), np.ravel(b), [Kp]])
+        if self.kp_matrix:
+            Kp = np.asarray(Kp, dtype=float)
+            k = [Kp[0, 0], 0.5 * (Kp[0, 1] + Kp[1, 0]), Kp[1, 1]]
+        else:
+            k = [float(Kp)]
+        return np.concatenate([np.ravel(Ac), np.ravel(b), k])
+
+    def k_constraints(self, vexpr, kmin=1e-3):
+        """cvxpy constraints keeping the prewrap positive (definite)."""
+        import cvxpy as cp
+
+        k = vexpr[self.n * self.n + self.n * self.m:]
+        if self.kp_matrix:
+            K = cp.bmat([[k[0], k[1]], [k[1], k[2]]])
+            return [0.5 * (K + K.T) >> kmin * np.eye(2)]
+        return [k[0] >= kmin]
 
     def matrices(self, v):
-        Ac, b, Cc, Kp = self.unpack(v)
-        d = Kp - 1.0
-        A = np.block([[self.A0 + d * self.dA, -self.B2 @ Cc], [b @ self.C2, Ac]])
-        B = np.vstack([self.B10 + d * self.dB1, b @ self.D21])
-        C = np.hstack([self.C1 + d * self.dC1, -self.D12 @ Cc])
+        Ac, b, Cc, _ = self.unpack(v)
+        k = np.asarray(v[self.n * self.n + self.n * self.m:], dtype=float) - self.k_ref
+        Ap, B1, C1 = self.A0.copy(), self.B10.copy(), self.C1.copy()
+        for ki, (a, bb, c) in zip(k, self.dirs):
+            Ap, B1, C1 = Ap + ki * a, B1 + ki * bb, C1 + ki * c
+        A = np.block([[Ap, -self.B2 @ Cc], [b @ self.C2, Ac]])
+        B = np.vstack([B1, b @ self.D21])
+        C = np.hstack([C1, -self.D12 @ Cc])
         return A, B, C
 
     def J2(self, v) -> float:
@@ -173,7 +223,8 @@ class _Step:
         S = Ac + Ac.T
         self.L, self.S, self.eps = L, S, eps
         self.prob = cp.Problem(cp.Minimize(cp.sum_squares(Ct)),
-                               [0.5 * (L + L.T) >> 0, 0.5 * (S + S.T) << -eps * np.eye(n), self.v[-1] >= 1e-3])
+                               [0.5 * (L + L.T) >> 0, 0.5 * (S + S.T) << -eps * np.eye(n)]
+                               + loop.k_constraints(self.v))
         self.nx = nx
 
     def solve(self, v, tau):
@@ -306,7 +357,8 @@ class _QPStep:
         S = Ac + Ac.T
         self.S, self.eps = S, eps
         self.prob = cp.Problem(cp.Minimize(self.g @ self.d + 0.5 * cp.sum_squares(self.R @ self.d)),
-                               [0.5 * (S + S.T) << -eps * np.eye(n), vn[-1] >= 1e-3, cp.abs(self.d) <= self.box])
+                               [0.5 * (S + S.T) << -eps * np.eye(n), cp.abs(self.d) <= self.box]
+                               + loop.k_constraints(vn))
 
     def solve(self, v, g, H, box):
         import cvxpy as cp
