@@ -14,7 +14,7 @@
    the LMI route needs to reach equal or better J2.
 3. The gap between the H2 bound and the certified J2.
 
-    .venv/bin/python benchmarks/bench_synthesis.py [--solvers CLARABEL SCS]
+    .venv/bin/python benchmarks/bench_synthesis.py [--solvers CLARABEL SCS] [--twolink]
 
 Timings are printed, never written to a summary's values."""
 from __future__ import annotations
@@ -32,6 +32,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--solvers", nargs="+", default=["CLARABEL", "SCS", "OSQP"])
     ap.add_argument("--qn-iterations", type=int, default=250)
+    ap.add_argument("--twolink", action="store_true", help="also the two-link MIMO case (minutes)")
     args = ap.parse_args()
     import cvxpy as cp
 
@@ -102,6 +103,15 @@ def main():
     qnw = synthesize_qn(loop, mmw.v, max_iter=args.qn_iterations, certify=fast_cert)
     print(f"\nwarm start from forbes2011 full_order: {qnw.J2_history[0] if mmw.iterations == 0 else mmw.J2_history[0]:.6f}"
           f" -> {qnw.J2_history[-1]:.6f} in {time.perf_counter() - t0:.2f} s")
+    if args.twolink:
+        from replicate.synthesis import twolink
+
+        t0 = time.perf_counter()
+        r = twolink.run(ROOT / "data" / "forbes2011", ROOT / "results" / "forbes2011", qn_iter=args.qn_iterations)
+        print(f"\ntwo-link MIMO (CLARABEL): cold {r['twolink_J2_cold_start']:.4f} -> {r['twolink_J2_certified']:.4f} "
+              f"(certified={r['twolink_certified']}, {r['twolink_iterations']} iterations) in "
+              f"{time.perf_counter() - t0:.1f} s; best NLP {r['twolink_J2_best_nlp']:.4f} "
+              f"({r['twolink_J2_nlp_designs']}); H2 bound {r['twolink_J2_lower_bound']:.4f}")
 
 
 if __name__ == "__main__":

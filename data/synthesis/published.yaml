@@ -1,0 +1,65 @@
+# Synthesis is not a paper: it reproduces no printed number. These rows test the goals of
+# issue 15 against the run (data/synthesis is read once the result is registered; until
+# then tests/synthesis/test_published.py checks them against the hand-run summary).
+paper: synthesis
+entries:
+  - id: certified
+    result: forbes2011_spr_h2
+    key: certified
+    quantity: "cold- and warm-start designs are SPR with a KYP certificate re-verified by an independent KYP solve"
+    value: true
+    printed: "(issue 15: every iterate an SPR controller with a KYP certificate)"
+    unit: ""
+    source: "issue 15, item 1"
+    kind: by construction
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "every iterate lies in the convex set Ac + Ac^T <= -eps I with Cc = Bc^T (the KYP equations (1a)-(1b) of Forbes 2011 with Pc = I), imposed as an LMI in every step and checked in numpy before a step is accepted; the row checks the independent cvxpy KYP solve on the final designs"
+  - id: nonincreasing
+    result: forbes2011_spr_h2
+    key: nonincreasing
+    quantity: "J2 never increases over the iterations (cold and warm)"
+    value: true
+    printed: "(issue 15: a cost that never increases)"
+    unit: ""
+    source: "issue 15, item 1"
+    kind: by construction
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "a candidate is accepted only if its exact (Lyapunov) J2 is not larger than the current one (the MM step's bound and the quasi-Newton step's Armijo backtracking)"
+  - id: cold_within_goal
+    result: forbes2011_spr_h2
+    key: cold_within_goal
+    quantity: "cold start reaches the best NLP design's J2 within 0.5 % (or beats it)"
+    value: true
+    printed: "(issue 15 goal)"
+    unit: ""
+    source: "issue 15, item 1 (Goal)"
+    kind: prediction
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "the cold start uses no NLP design and no printed parameter (the LQG optimum's Kp and a lag bank built from the plant's frequencies); the comparison is with the best SPR design of the forbes2011 results under the primary weights"
+  - id: crosscheck_passed
+    result: forbes2011_spr_h2
+    key: crosscheck_passed
+    quantity: "the final designs pass the cross-check tier (SPR on a dense frequency sweep, Hurwitz closed loop, J2 by Lyapunov = J2 by the impulse-response integral to 1e-6)"
+    value: true
+    printed: "(issue 15, item 2)"
+    unit: ""
+    source: "issue 15, item 2"
+    kind: prediction
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "checks independent of the LMIs: frequency response, eigenvalues and a time-domain integral"
+  - id: warm_le_best_nlp
+    result: forbes2011_spr_h2
+    key: warm_le_best_nlp
+    quantity: "warm start from the forbes2011 full-order design ends at or below its J2"
+    value: true
+    printed: "(issue 15: the warm start can only improve it)"
+    unit: ""
+    source: "issue 15, item 1"
+    kind: by construction
+    compare: bool
+    tolerance: {abs: 0, rel: 0}
+    reason: "the warm start is the full-order design itself (in KYP coordinates) and J2 never increases"
