@@ -389,39 +389,49 @@ def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=
     :class:`_QPStep` (BFGS model of J2, the exact SPR LMI, a trust region), then
     backtracks along the step until the exact J2 decreases (Armijo); the segment stays in
     the convex SPR set, so every iterate is SPR, and ``certify`` re-verifies it.
-    Stops when an accepted step lowers J2 by less than ``rtol`` (relative) three times in
-    a row, when no step decreases J2, or after ``max_iter`` iterations."""
+    A failed or inaccurate SDP, or a step without descent, restarts the model (fresh
+    diagonal scaling); the run stops after three such in a row, when an accepted step
+    lowers J2 by less than ``rtol`` (relative) three times in a row, or after
+    ``max_iter`` iterations."""
     t_start = time.perf_counter()
     v = np.asarray(v0, dtype=float)
     J, g = J2_and_gradient(loop, v)
     if not np.isfinite(J):
         raise ComputeError("the start does not stabilize the closed loop")
-    s = np.maximum(np.abs(v), 1e-3 * max(1.0, float(np.abs(v).max())))
-    H = np.diag(1.0 / s ** 2) * max(1.0, float(np.abs(g * s).max()))
+    def fresh_model(v, g):
+        s = np.maximum(np.abs(v), 1e-3 * max(1.0, float(np.abs(v).max())))
+        return s, np.diag(1.0 / s ** 2) * max(1.0, float(np.abs(g * s).max()))
+
+    s, H = fresh_model(v, g)
     qp = _QPStep(loop, solver, eps)
-    hist, reports, sdp, small, it = [J], [], 0.0, 0, 0
+    hist, reports, sdp, small, it, fails = [J], [], 0.0, 0, 0, 0
     for it in range(1, max_iter + 1):
         d, status, res, dt = qp.solve(v, g, H, delta * s)
         sdp += dt
         reports.append(StepReport("quasi-newton", delta, status, None, res))
-        if d is None:
-            if it == 1:
-                raise ComputeError(f"the first quasi-Newton SDP failed ({solver}): {status}")
-            break
-        slope = float(g @ d)
-        if slope >= 0:
-            break
-        t, accepted = 1.0, False
-        for _ in range(30):
-            vn = v + t * d
-            Jn, gn = J2_and_gradient(loop, vn)
-            if np.isfinite(Jn) and Jn <= J + 1e-4 * t * slope and (certify is None or certify(vn)):
-                accepted = True
-                break
-            t *= 0.5
+        accepted = False
+        if d is None and it == 1:
+            raise ComputeError(f"the first quasi-Newton SDP failed ({solver}): {status}")
+        if d is not None and float(g @ d) < 0:
+            slope = float(g @ d)
+            t = 1.0
+            for _ in range(30):
+                vn = v + t * d
+                Jn, gn = J2_and_gradient(loop, vn)
+                if np.isfinite(Jn) and Jn <= J + 1e-4 * t * slope and (certify is None or certify(vn)):
+                    accepted = True
+                    break
+                t *= 0.5
         reports[-1].J2 = Jn if accepted else None
         if not accepted:
-            break
+            # a failed/inaccurate SDP or no descent: restart the model (fresh scaling, the
+            # BFGS memory dropped); three in a row end the run
+            fails += 1
+            if fails >= 3:
+                break
+            s, H = fresh_model(v, g)
+            continue
+        fails = 0
         sv, yv = vn - v, gn - g
         if sv @ yv > 1e-12 * np.linalg.norm(sv) * np.linalg.norm(yv):
             Hs = H @ sv
