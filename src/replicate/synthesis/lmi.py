@@ -338,16 +338,20 @@ def J2_and_gradient(loop: AffineLoop, v):
 
 
 class _QPStep:
-    """Quasi-Newton LMI step: ``min g^T d + 1/2 ||R d||^2`` over the SPR set
-    ``(Ac + dAc) + (Ac + dAc)^T <= -eps I``, ``Kp + dKp >= Kp_min``, ``|d_i| <= Delta s_i``
-    (a trust region in the scaled variables ``d / s``)."""
+    """Quasi-Newton LMI step: ``min g^T d + 1/2 d^T H d`` over the SPR set
+    ``(Ac + dAc) + (Ac + dAc)^T <= -eps I``, ``Kp + dKp`` positive (definite),
+    ``|d_i| <= Delta s_i``, posed in the scaled step ``u = d / s`` (``s``: the variables'
+    magnitudes), so its data are O(1)."""
 
     def __init__(self, loop: AffineLoop, solver: str, eps: float):
         import cvxpy as cp
 
         n, nv = loop.n, loop.nv
         self.solver = solver
-        self.d = cp.Variable(nv)
+        # scaled step d = s * u (s: the variables' magnitudes), so the QP's data are O(1)
+        self.u = cp.Variable(nv)
+        self.sc = cp.Parameter(nv, nonneg=True)
+        self.d = cp.multiply(self.sc, self.u)
         self.v0 = cp.Parameter(nv)
         self.g = cp.Parameter(nv)
         self.R = cp.Parameter((nv, nv))
@@ -356,15 +360,17 @@ class _QPStep:
         Ac = cp.reshape(vn[:n * n], (n, n), order="C")
         S = Ac + Ac.T
         self.S, self.eps = S, eps
-        self.prob = cp.Problem(cp.Minimize(self.g @ self.d + 0.5 * cp.sum_squares(self.R @ self.d)),
-                               [0.5 * (S + S.T) << -eps * np.eye(n), cp.abs(self.d) <= self.box]
+        self.prob = cp.Problem(cp.Minimize(self.g @ self.u + 0.5 * cp.sum_squares(self.R @ self.u)),
+                               [0.5 * (S + S.T) << -eps * np.eye(n), cp.abs(self.u) <= self.box]
                                + loop.k_constraints(vn))
 
-    def solve(self, v, g, H, box):
+    def solve(self, v, g, H, scale, delta):
         import cvxpy as cp
 
-        self.v0.value, self.g.value, self.box.value = v, g, box
-        w, U = np.linalg.eigh(0.5 * (H + H.T))
+        Hs = (H * scale[:, None]) * scale[None, :]
+        w, U = np.linalg.eigh(0.5 * (Hs + Hs.T))
+        self.v0.value, self.g.value, self.sc.value = v, g * scale, scale
+        self.box.value = np.full(v.size, float(delta))
         self.R.value = (U * np.sqrt(np.clip(w, 0.0, None))).T
         t0 = time.perf_counter()
         try:
@@ -374,13 +380,13 @@ class _QPStep:
         except cp.error.SolverError as exc:
             return None, f"solver error: {str(exc).splitlines()[0]}", None, time.perf_counter() - t0
         dt = time.perf_counter() - t0
-        if self.prob.status != "optimal" or self.d.value is None:
+        if self.prob.status != "optimal" or self.u.value is None:
             return None, str(self.prob.status), None, dt
         S = self.S.value
         res = max(0.0, float(np.linalg.eigvalsh(0.5 * (S + S.T)).max()) + self.eps) / max(1.0, float(np.abs(S).max()))
         if res > RESIDUAL_TOL:
             return None, f"inaccurate: LMI residual {res:.2e} > {RESIDUAL_TOL:g}", res, dt
-        return np.array(self.d.value, dtype=float), "optimal", res, dt
+        return np.array(self.sc.value * self.u.value, dtype=float), "optimal", res, dt
 
 
 def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=1e-9, rtol=1e-9, delta=0.5,
@@ -406,7 +412,7 @@ def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=
     qp = _QPStep(loop, solver, eps)
     hist, reports, sdp, small, it, fails = [J], [], 0.0, 0, 0, 0
     for it in range(1, max_iter + 1):
-        d, status, res, dt = qp.solve(v, g, H, delta * s)
+        d, status, res, dt = qp.solve(v, g, H, s, delta)
         sdp += dt
         reports.append(StepReport("quasi-newton", delta, status, None, res))
         accepted = False
