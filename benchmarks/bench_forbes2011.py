@@ -9,12 +9,14 @@ Prints, measured in one run:
     design of Sec. 5.3 (start of replicate.forbes2011.full_order). Time, final J2,
     iterations, J2 evaluations.
   - clean DAG wall time of the single-link results (two-link results excluded) on a copy
-    of the tree, 2 cores (target <= 20 s).
+    of the tree, 2 cores (target <= 20 s); with --old REV also on a copy of git revision
+    REV, the two alternated in the same run (--repeat K rounds), with the per-result
+    compute_seconds of the last round; --dag-only skips the optimizer comparison.
 
   - with --multistart: the seeded 40-start study behind parameters.yaml 'full_order_start'
     (replicate.forbes2011.full_order.multistart), its best J2 values and time.
 
-Usage: python benchmarks/bench_forbes2011.py [--no-dag] [--multistart]
+Usage: python benchmarks/bench_forbes2011.py [--no-dag | --dag-only [--old REV] [--repeat K]] [--multistart]
 """
 from __future__ import annotations
 
@@ -115,29 +117,91 @@ def full_case(P, M, lbfgs=False):
     return ("full order" + (" (FD L-BFGS-B)" if lbfgs else ""), t_ours, d.J2, d.nit, d.nfev, t_fd, float(res.fun), int(res.nit), nf, bool(res.success), t_hit)
 
 
-def dag_time():
+def _copy_tree(rev=None) -> Path:
+    """A clean copy of the working tree (``rev`` None) or of git revision ``rev``."""
+    tmp = Path(tempfile.mkdtemp(prefix="bench-forbes2011-")) / "tree"
+    if rev is None:
+        shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
+    else:
+        tmp.mkdir()
+        arc = subprocess.run(["git", "archive", rev], cwd=ROOT, capture_output=True, check=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(tmp)], input=arc, check=True)
+        (tmp / ".venv").symlink_to(ROOT / ".venv")
+    return tmp
+
+
+def dag_time(rev=None, keep=False):
+    """Wall time [s] of the clean single-link DAG on a copy (working tree or ``rev``), 2
+    cores; with ``keep`` also ``{result: compute_seconds}``, the copy's path (caller removes)
+    and the CPU time [s] of every process of the run (robust to other load on the machine)."""
+    import json
+
     from replicate.registry import entries
 
     single = [e.result for e in entries(("forbes2011",)) if e.module.startswith("replicate.forbes2011.twolink")]
     exclude = "[" + ",".join(f'"forbes2011/{r}"' for r in single) + "]"
-    tmp = Path(tempfile.mkdtemp(prefix="bench-forbes2011-")) / "tree"
+    tmp = _copy_tree(rev)
     try:
-        shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
         cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "-q", "--config", 'papers=["forbes2011"]',
                f"exclude={exclude}"]
+        import resource
+
+        c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t = time.perf_counter()
         p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"benchmark: snakemake failed:\n{p.stderr[-2000:]}")
-        return time.perf_counter() - t
+        dt = time.perf_counter() - t
+        c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
+        if not keep:
+            return dt
+        secs = {}
+        for f in sorted((tmp / "results" / "forbes2011").glob("*/summary.json")):
+            secs[f.parent.name] = json.loads(f.read_text())["provenance"].get("compute_seconds")
+        return dt, secs, tmp, cpu
     finally:
-        shutil.rmtree(tmp.parent, ignore_errors=True)
+        if not keep:
+            shutil.rmtree(tmp.parent, ignore_errors=True)
+
+
+def dag_compare(old, repeat=1):
+    """Old (git revision) and new (working tree) DAG alternated in one run; prints each round,
+    the compute_seconds per result of the last round and the results diff (0 fields expected)."""
+    rows = []
+    for k in range(repeat):
+        to, so, po, co = dag_time(old, keep=True)
+        tn, sn, pn, cn = dag_time(None, keep=True)
+        print(f"  round {k + 1}: DAG old ({old}) {to:.1f} s wall / {co:.1f} s CPU, new (working tree) {tn:.1f} s "
+              f"wall / {cn:.1f} s CPU; load average {__import__('os').getloadavg()[0]:.1f}")
+        rows.append((to, tn))
+        if k < repeat - 1:
+            shutil.rmtree(po.parent, ignore_errors=True)
+            shutil.rmtree(pn.parent, ignore_errors=True)
+    print(f"  {'result':<22} {'old [s]':>8} {'new [s]':>8}")
+    for r in sorted(set(so) | set(sn)):
+        print(f"  {r:<22} {so.get(r) or float('nan'):8.2f} {sn.get(r) or float('nan'):8.2f}")
+    d = subprocess.run([sys.executable, "-m", "replicate", "diff", str(po / "results"), str(pn / "results")],
+                       cwd=ROOT, capture_output=True, text=True, env={**__import__("os").environ, "PYTHONPATH": str(ROOT / "src")})
+    print("  diff old vs new results: " + (d.stdout.strip().splitlines() or ["(no output)"])[-1])
+    shutil.rmtree(po.parent, ignore_errors=True)
+    shutil.rmtree(pn.parent, ignore_errors=True)
+    print(f"  mean: old {np.mean([r[0] for r in rows]):.1f} s, new {np.mean([r[1] for r in rows]):.1f} s "
+          f"(target <= 20 s)")
 
 
 def main():
     from replicate.forbes2011.model import Model
     from replicate.forbes2011.params import load
 
+    if "--dag-only" in sys.argv:
+        print("Forbes 2011 single-link DAG, 2 cores")
+        if "--old" in sys.argv:
+            k = int(sys.argv[sys.argv.index("--repeat") + 1]) if "--repeat" in sys.argv else 1
+            dag_compare(sys.argv[sys.argv.index("--old") + 1], k)
+        else:
+            print(f"  clean DAG, single link, 2 cores: {dag_time():.1f} s (target <= 20 s)")
+        return
     P = load(ROOT / "data" / "forbes2011")
     M = Model(P.link, P.disc, P.mu, P.weights)
     print("Forbes 2011 single-link benchmark")

@@ -116,7 +116,8 @@ def test_bad_family_input(tmp_path, edit, msg):
 
 
 def test_design_sets_do_not_depend_on_workers(P):
-    """The forked per-family computation gives the serial numbers (two families, to keep it quick)."""
+    """The forked tasks (a family's main part, its eq. (7) part, its weight fit) give the
+    serial numbers, whatever process runs them (two families, to keep it quick)."""
     from dataclasses import replace
 
     from replicate.forbes2011 import calibration
@@ -124,5 +125,9 @@ def test_design_sets_do_not_depend_on_workers(P):
     P1 = replace(P, families=P.families[:2])
     a = calibration._design_sets(P1, 1)
     b = calibration._design_sets(P1, 2)
+    assert set(a) == set(b) == {f.name for f in P1.families}
     for k in a:
         assert a[k]["full_order_J2"] == b[k]["full_order_J2"] and a[k]["ritz_J2"] == b[k]["ritz_J2"]
+        assert a[k]["full_order_x"] == b[k]["full_order_x"] and a[k]["third_order_x"] == b[k]["third_order_x"]
+        assert a[k]["full_order_starts"] == b[k]["full_order_starts"]
+        assert a[k]["full_order_winning_start"] == b[k]["full_order_winning_start"]

@@ -18,6 +18,12 @@ Re g(jw) > 0 everywhere with margin, so no SPR constraint is active at them). Th
 family is chosen by the criterion written in parameters.yaml ('families.criterion')
 before the fit; the summary says which families meet it ('criterion_choice'). The fitted
 numbers are a calibration, not a prediction.
+
+Cost: the designs dominate. Each family's designs are two independent tasks
+(:func:`families.main_part`, :func:`families.eq7_part`) and its fit a third; the nine tasks
+run longest first in two forked workers (:func:`_parallel`), so both cores stay busy until
+the end (one family per worker left one core idle while the other finished, and the fits
+ran serially after them).
 """
 from __future__ import annotations
 
@@ -190,28 +196,66 @@ def criterion_choice(fams: dict) -> str:
     return min(fams, key=lambda k: (-sum(fams[k]["meets_criterion"].values()), fams[k]["max_rel_err"]))
 
 
-_POOL_P = None
+#: what the forked workers of :func:`_parallel` read (set before the fork)
+_POOL = {}
 
 
-def _design_set_of(name):
+def _task(task):
+    """One independent piece of the calibration: a family's :func:`families.main_part`
+    ('main'), its :func:`families.eq7_part` ('eq7') or its weight fit ('fit')."""
     from replicate.forbes2011 import families as fam_mod
 
-    return name, fam_mod.design_set(_POOL_P, _POOL_P.family(name).weights)
+    kind, name = task
+    P = _POOL["P"]
+    f = P.family(name)
+    if kind == "main":
+        return task, fam_mod.main_part(P, f.weights)
+    if kind == "eq7":
+        return task, fam_mod.eq7_part(P, f.weights)
+    H, S, J_pub = _POOL["fit_inputs"]
+    return task, fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
 
 
-def _design_sets(P, workers: int) -> dict:
-    """:func:`families.design_set` of every family, in ``workers`` forked processes (option
-    'workers', default 2: the DAG's critical path runs through this result). Each family is
-    computed independently, so the numbers do not depend on ``workers`` (tested)."""
-    global _POOL_P
-    _POOL_P = P
+#: order the tasks are handed to the workers (longest first, as measured on the default
+#: data: a family's 'main' 4-8 s, 'eq7' 2-5 s, 'fit' ~0.8 s); the numbers do not depend on it
+_ORDER = ("main", "eq7", "fit")
+
+
+def _parallel(P, fit_inputs, workers: int) -> dict:
+    """Every :func:`_task` of every family, in ``workers`` forked processes (option 'workers',
+    default 2) or serially; ``{(kind, family): result}``. Each task is a pure function of
+    ``P`` and the fit inputs, so the numbers do not depend on ``workers`` or on the order
+    (tested). Call it after numpy's BLAS has run (``channel_norms``): importing cvxpy (which
+    the tasks do, for the KYP LMIs; it loads SCS's own OpenBLAS) before numpy's first BLAS
+    call changes the optimizers' round-off and so the designs."""
+    _POOL.update(P=P, fit_inputs=fit_inputs)
     names = [f.name for f in P.families]
-    if workers <= 1:
-        return dict(map(_design_set_of, names))
-    import multiprocessing as mp
+    tasks = [(kind, n) for kind in _ORDER for n in reversed(names)]
+    try:
+        if workers <= 1:
+            return dict(map(_task, tasks))
+        import multiprocessing as mp
 
-    with mp.get_context("fork").Pool(min(workers, len(names))) as pool:
-        return dict(pool.map(_design_set_of, names))
+        with mp.get_context("fork").Pool(min(workers, len(tasks))) as pool:
+            return dict(pool.imap_unordered(_task, tasks, chunksize=1))
+    finally:
+        _POOL.clear()
+
+
+def _design_sets(P, workers: int, fit_inputs=None) -> dict:
+    """:func:`families.design_set` of every family (via :func:`_parallel`); with
+    ``fit_inputs`` also ``{family: fit_weights(...)}`` as second value."""
+    from replicate.forbes2011 import families as fam_mod
+
+    if fit_inputs is None:
+        H, dH = channel_norms(P)
+        fit_inputs = (H, _stationarity_rows(dH), np.array([d.J2 for d in P.table2]))
+        out = _parallel(P, fit_inputs, workers)
+        return {f.name: fam_mod.assemble(P, f.weights, out[("main", f.name)], out[("eq7", f.name)])
+                for f in P.families}
+    out = _parallel(P, fit_inputs, workers)
+    return ({f.name: fam_mod.assemble(P, f.weights, out[("main", f.name)], out[("eq7", f.name)]) for f in P.families},
+            {f.name: out[("fit", f.name)] for f in P.families})
 
 
 def compute(options, data_dir) -> Result:
@@ -223,10 +267,9 @@ def compute(options, data_dir) -> Result:
     S = _stationarity_rows(dH)
     Sm, k = S
     fams, costs_all = {}, {}
-    designs = _design_sets(P, int(options.get("workers", min(2, os.cpu_count() or 1))))
+    designs, fits = _design_sets(P, int(options.get("workers", min(2, os.cpu_count() or 1))), (H, S, J_pub))
     for f in P.families:
-        fixed = fixed_of(f.channels)
-        lp, res, costs = fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed)
+        lp, res, costs = fits[f.name]
         fitted = _weights_dict(lp)
         used = {k_: getattr(f.weights, k_) for k_ in NAMES}
         p_used = weight_vector(f.weights)

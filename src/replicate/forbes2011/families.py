@@ -18,7 +18,7 @@ import numpy as np
 from replicate.forbes2011 import analysis, controllers, design, embedding
 from replicate.forbes2011.model import Model
 
-__all__ = ["design_set", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search"]
+__all__ = ["design_set", "main_part", "eq7_part", "assemble", "search_one", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search"]
 
 #: the SPR margin binds when its slack is at most this (issue 12)
 ACTIVE = 1e-6
@@ -46,35 +46,71 @@ def md_spr_slack(x, rel_margin=1e-2) -> float:
     return float(min((q * a * b - c) / (a * b), (k2 + q * s) / max(abs(k2) + s, 1e-300)))
 
 
-def full_order_search(P, M, starts: dict):
-    """Minimize J2 over all full-order SPR controllers (:mod:`embedding`) from each start
-    ``{label: (Ac, Bc, Cc, Kp)}`` (SPR controllers of order <= plant order); returns
-    ``(best label, best (x, J2), {label: {"J2_start", "J2"}})``."""
+def search_one(P, M, start):
+    """:func:`full_order_search` from one start ``(Ac, Bc, Cc, Kp[, Pc])``: ``(x, J2, entry)``,
+    ``x`` None when the start cannot be embedded."""
     N = M.n_states
+    Ac, Bc, Cc, Kp, *Pc = start
+    try:
+        x0 = embedding.embed(Ac, Bc, Cc, Kp, N, Pc=Pc[0] if Pc else None)
+    except controllers.DesignError as exc:
+        return None, None, {"J2_start": None, "J2": None, "error": str(exc)}
+    J0 = embedding.objective(M, x0, N)[0]
+    x, J, _ = embedding.optimize(M, x0, N, ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter * 5)
+    return x, J, {"J2_start": float(J0), "J2": float(J)}
+
+
+def _best_of(runs: dict):
+    """``(best label, (x, J2), {label: entry})`` of :func:`search_one` runs in start order
+    (the first of equal J2 wins)."""
     out, best = {}, None
-    for label, (Ac, Bc, Cc, Kp, *Pc) in starts.items():
-        try:
-            x0 = embedding.embed(Ac, Bc, Cc, Kp, N, Pc=Pc[0] if Pc else None)
-        except controllers.DesignError as exc:
-            out[label] = {"J2_start": None, "J2": None, "error": str(exc)}
-            continue
-        J0 = embedding.objective(M, x0, N)[0]
-        x, J, _ = embedding.optimize(M, x0, N, ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter * 5)
-        out[label] = {"J2_start": float(J0), "J2": float(J)}
-        if best is None or J < best[1][1]:
+    for label, (x, J, entry) in runs.items():
+        out[label] = entry
+        if x is not None and (best is None or J < best[1][1]):
             best = (label, (x, J))
     return best[0], best[1], out
 
 
+def full_order_search(P, M, starts: dict):
+    """Minimize J2 over all full-order SPR controllers (:mod:`embedding`) from each start
+    ``{label: (Ac, Bc, Cc, Kp)}`` (SPR controllers of order <= plant order); returns
+    ``(best label, best (x, J2), {label: {"J2_start", "J2"}})``."""
+    return _best_of({label: search_one(P, M, st) for label, st in starts.items()})
+
+
+def eq7_part(P, W) -> dict:
+    """The eq. (7) design of Sec. 5.3 from the stored start and the full-order search from it
+    (independent of the other designs of :func:`design_set`, so it can run in parallel)."""
+    from scipy.linalg import solve_continuous_lyapunov
+
+    from replicate.forbes2011 import full_order
+
+    M = Model(P.link, P.disc, P.mu, W)
+    kw = {"ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
+    eq7 = design.optimize_full(M, full_order.start(P, M), **kw)
+    Kp7, c7 = design.full_controller(M, eq7.x)
+    N = M.n_states
+    # the KYP matrix of eq. (7) itself: Pc Ac + Ac^T Pc = -Qc, Pc Bc = Kc^T (exact)
+    Pc7 = solve_continuous_lyapunov(c7.Ac.T, -np.diag(np.exp(eq7.x[N + 1:2 * N + 1])))
+    run = search_one(P, M, (c7.Ac, c7.Bc, c7.Cc, Kp7, 0.5 * (Pc7 + Pc7.T)))
+    return {"eq7": eq7, "run": run}
+
+
 def design_set(P, W, *, full_order_eq7=True) -> dict:
-    """All single-link designs under the weights ``W``; plain numbers and vectors."""
+    """All single-link designs under the weights ``W``; plain numbers and vectors
+    (:func:`main_part` and :func:`eq7_part`, which are independent, then :func:`assemble`)."""
+    return assemble(P, W, main_part(P, W), eq7_part(P, W) if full_order_eq7 else None)
+
+
+def main_part(P, W) -> dict:
+    """The designs of :func:`design_set` other than eq. (7): Table 2 evolution, third order,
+    H2 optimum, and the full-order searches from the embedded third-order and Ritz designs."""
     from scipy.optimize import minimize_scalar
 
     from replicate.forbes2011 import h2_optimal, table2, third_order
 
     Pw = replace(P, weights=W)
     M = Model(P.link, P.disc, P.mu, W)
-    margin = P.optimizer.spr_margin
     kw = {"ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
     ev = table2.optimized_evolution(Pw, M)
     r3 = ev[2] if len(ev) >= 3 else None
@@ -85,21 +121,7 @@ def design_set(P, W, *, full_order_eq7=True) -> dict:
     Kh = float(np.exp(res.x))
     Jh, (Ah, Bh, Ch) = h2_optimal.lqg_J2(M, Kh)
     h2_cert = analysis.certify(Ah, Bh, Ch)
-    # full order: eq. (7) from the stored start, then the search over all full-order SPR
-    # controllers from every embedded lower-order design and the eq. (7) optimum
     starts = {}
-    eq7 = None
-    if full_order_eq7:
-        from replicate.forbes2011 import full_order
-
-        from scipy.linalg import solve_continuous_lyapunov
-
-        eq7 = design.optimize_full(M, full_order.start(P, M), **kw)
-        Kp7, c7 = design.full_controller(M, eq7.x)
-        N = M.n_states
-        # the KYP matrix of eq. (7) itself: Pc Ac + Ac^T Pc = -Qc, Pc Bc = Kc^T (exact)
-        Pc7 = solve_continuous_lyapunov(c7.Ac.T, -np.diag(np.exp(eq7.x[N + 1:2 * N + 1])))
-        starts["eq7"] = (c7.Ac, c7.Bc, c7.Cc, Kp7, 0.5 * (Pc7 + Pc7.T))
     c3 = controllers.marquez_damaren(*md.x[:6])
     starts["third_order"] = (c3.Ac, c3.Bc, c3.Cc, md.x[6])
     for k, d in enumerate(ev):
@@ -110,7 +132,22 @@ def design_set(P, W, *, full_order_eq7=True) -> dict:
         k = int(np.max(np.nonzero(h)[0])) + 1 if np.any(h != 0) else 1  # trailing h_n = 0: same controller
         c = controllers.ritz(d.x[-2], h[:k])
         starts[f"ritz_n{n}"] = (c.Ac, c.Bc, c.Cc, d.x[-1])
-    win, (xf, Jf), per_start = full_order_search(P, M, starts)
+    runs = {label: search_one(P, M, st) for label, st in starts.items()}
+    return {"ev": ev, "r3": r3, "md": md, "Kh": Kh, "Jh": Jh, "h2_cert": h2_cert, "runs": runs}
+
+
+def assemble(P, W, main: dict, eq7) -> dict:
+    """The :func:`design_set` summary from :func:`main_part` and :func:`eq7_part` (None: no
+    eq. (7) design); the full-order search's starts in the order eq7, third_order, ritz_n*."""
+    M = Model(P.link, P.disc, P.mu, W)
+    margin = P.optimizer.spr_margin
+    ev, r3, md, Kh, Jh, h2_cert = (main[k] for k in ("ev", "r3", "md", "Kh", "Jh", "h2_cert"))
+    runs = {}
+    if eq7 is not None:
+        runs["eq7"] = eq7["run"]
+        eq7 = eq7["eq7"]
+    runs.update(main["runs"])
+    win, (xf, Jf), per_start = _best_of(runs)
     # J2 of the third-order design on the balanced realization (the companion form of eq. (5)
     # spans ~12 decades and its Lyapunov solution can lose every digit far from the optimum)
     J3 = per_start["third_order"]["J2_start"] or float(md.J2)
