@@ -1,0 +1,72 @@
+"""KYP matrices of the g(s) Z controllers from the spectral factor (twolink/kyp.py): the
+re-optimized Table 4 designs of orders 3 and 5 (on the SPR boundary, where the LMI solver
+cannot resolve the margin) are certified exactly, without changing the controller."""
+import numpy as np
+import pytest
+
+from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import kyp
+
+# (a [1/s], h) of the re-optimized Table 4 designs n = 3, 5 (position-noise family), rounded:
+# inputs of the certificate, not checked results
+DESIGNS = [(724.67858, [70.498885, -25.05827, 43.487175]),
+           (312.86336, [36.364523, -11.949102, 17.987453, -11.181826, 20.636984])]
+Z = np.array([[0.8, 0.1], [0.1, 1.3]])
+
+
+@pytest.mark.parametrize("a, h", DESIGNS)
+def test_spectral_kyp_certifies_the_boundary_designs(a, h):
+    om = np.logspace(-4, 8, 2001)
+    assert np.min(dz.ritz_re(a, h, om) * (1 + (om / a) ** 2)) < 1e-3 * np.max(np.abs(h)) / a  # near the boundary
+    Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, Z)
+    assert np.min(np.linalg.eigvalsh(Pc)) > 0
+    assert np.max(np.linalg.eigvalsh(Pc @ Ac + Ac.T @ Pc)) < 0
+    np.testing.assert_allclose(Pc @ Bc, Cc.T, rtol=0, atol=1e-12 * np.abs(Cc).max())
+    # the same transfer function as ritz_mimo (g(s) Z)
+    A2, B2, C2 = dz.ritz_mimo(a, h, Z)
+    for s in (1j * a, 10j * a, 0.1 * a):
+        G1 = Cc @ np.linalg.solve(s * np.eye(Ac.shape[0]) - Ac, Bc)
+        G2 = C2 @ np.linalg.solve(s * np.eye(A2.shape[0]) - A2, B2)
+        np.testing.assert_allclose(G1, G2, rtol=1e-10)
+
+
+def test_spectral_kyp_rejects_a_non_spr_controller():
+    a, h = 300.0, [1.0, -3.0]  # Re g < 0 at high frequency
+    Ag, Bg, Cg = dz.ritz_siso(a, h)
+    with pytest.raises(dz.DesignError, match="positive real"):
+        kyp.spectral_kyp(Ag, Bg, Cg, 1e-6 * a)
+
+
+def test_spectral_kyp_rejects_a_stalled_order():
+    """h_n = 0: the order-n realization has a pole-zero cancellation, P is singular."""
+    a, h = 724.67858, [70.498885, -25.05827, 43.487175, 0.0]
+    Ag, Bg, Cg = dz.ritz_siso(a, h)
+    with pytest.raises(dz.DesignError):
+        kyp.spectral_kyp(Ag, Bg, Cg, 1e-6 * a)
+
+
+def test_embedding_keeps_J2_and_gradient(setup2):
+    """The n = 5 design embedded in the full-order KYP coordinates (order 12) has the same J2,
+    and the analytic gradient of the parameterization matches finite differences."""
+    from replicate.forbes2011.twolink.optimize import Objective
+
+    a, h = DESIGNS[1]
+    Zs, Kp = np.array([[1.2, 0.2], [0.2, 0.9]]), np.array([[2.0, 0.1], [0.1, 1.5]])
+    nx = setup2.lin["A"].shape[0]
+    Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, Zs)
+    x = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
+    J_direct = dz.j2(setup2.plant(Kp), *dz.ritz_mimo(a, h, Zs))
+    obj = Objective(kyp.build(setup2.lin, setup2.W, nx), partial_grad=kyp.partial_grad(setup2.lin, setup2.W, nx))
+    J, g = obj.value_and_grad(x)
+    # same transfer function; the similarity T = Pc^(1/2) has cond(T) ~ 1e3 (lambda_min/lambda_max
+    # of Pc ~ 1e-6 for this design), so the two realizations agree to round-off (4e-8 measured)
+    assert np.isfinite(J_direct) and J == pytest.approx(J_direct, rel=1e-6)
+    # the scaled steepest-descent direction (entries of x up to ~1e3; a strong signal against
+    # J2's round-off) and a relative step 1e-5
+    sc = np.maximum(1.0, np.abs(x))
+    d = g * sc ** 2
+    d *= np.max(np.abs(d / sc)) ** -1
+    step = 1e-5
+    fd = (Objective(kyp.build(setup2.lin, setup2.W, nx)).value(x + step * d)
+          - Objective(kyp.build(setup2.lin, setup2.W, nx)).value(x - step * d)) / (2 * step)
+    assert g @ d == pytest.approx(fd, rel=1e-3)
