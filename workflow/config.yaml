@@ -1,6 +1,6 @@
 # WHAT to build: which papers and results, horizons, seeds. No physics here
 # (published parameters and open choices live in data/<paper>/parameters.yaml).
-papers: [damaren2000, forbes2011, forbes2012, robustness]
+papers: [damaren2000, forbes2011, forbes2012, robustness, synthesis]
 # "paper/result" entries to leave out of the DAG
 exclude: []
 # per-result options, passed to compute(); each result documents its own

@@ -46,8 +46,10 @@ def result_code(e: Entry, root=".") -> list[str]:
 
 
 def result_data(e: Entry) -> list[str]:
+    """Data files, the summaries of the same paper's results it needs, and the files of
+    other papers it reads (``Entry.inputs``)."""
     return [f"data/{e.paper}/{name}" for name in e.data] + [f"results/{e.paper}/{name}/summary.json"
-                                                            for name in e.needs]
+                                                            for name in e.needs] + list(e.inputs)
 
 
 def figure_inputs(paper: str, fig: Figure, entries) -> list[str]:

@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 
 __all__ = ["Entry", "Figure", "PAPERS", "PSEUDO_PAPERS", "entries", "entry", "figures", "UnknownResult"]
 
-PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness")
+PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness", "synthesis")
 #: registry entries that are not papers (no printed numbers or claims of their own)
-PSEUDO_PAPERS = ("robustness",)
+PSEUDO_PAPERS = ("robustness", "synthesis")
 
 
 class UnknownResult(KeyError):
@@ -53,6 +53,10 @@ class Entry:
     needs : tuple of str
         Results of the same paper whose ``summary.json`` values this one reads (passed to
         ``compute(options, data_dir, needs)`` as ``{result: values}``; DAG edges).
+    inputs : tuple of str
+        Files of other papers this result reads, relative to the project root
+        (``results/<paper>/<result>/summary.json``, ``data/<paper>/parameters.yaml``): rule
+        inputs, so the DAG orders it after the results it reads (edges across papers).
     module_name : str
         Module under ``replicate.<paper>`` holding ``compute``, when it is not named after
         the result (e.g. the ``model`` result of a paper whose ``model.py`` is the pure
@@ -68,6 +72,7 @@ class Entry:
     figures: tuple[Figure, ...] = field(default_factory=tuple)
     module_name: str = ""
     needs: tuple[str, ...] = ()
+    inputs: tuple[str, ...] = ()
 
     @property
     def module(self) -> str:

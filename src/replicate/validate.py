@@ -50,10 +50,21 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
     if not partial:  # an excluded result that a kept one reads would be a MissingInputException
         excluded = set(cfg.get("exclude", []))
         for e in registry.entries(cfg["papers"]):
+            if f"{e.paper}/{e.result}" in excluded:
+                continue
             for need in getattr(e, "needs", ()):
-                if f"{e.paper}/{e.result}" not in excluded and f"{e.paper}/{need}" in excluded:
+                if f"{e.paper}/{need}" in excluded:
                     raise ParameterError(f"{path}: key 'exclude': {e.paper}/{need} is needed by "
                                          f"{e.paper}/{e.result} (exclude both or neither)")
+            for inp in getattr(e, "inputs", ()):
+                parts = inp.split("/")
+                if parts[0] != "results":
+                    continue
+                other = f"{parts[1]}/{parts[2]}"
+                if parts[1] not in cfg["papers"] or other in excluded:
+                    raise ParameterError(f"{path}: key '{'exclude' if other in excluded else 'papers'}': "
+                                         f"{e.paper}/{e.result} reads {other} (build it, or exclude "
+                                         f"{e.paper}/{e.result} too)")
     return cfg
 
 

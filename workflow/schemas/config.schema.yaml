@@ -12,7 +12,7 @@ properties:
     uniqueItems: true
     items:
       type: string
-      enum: [damaren2000, forbes2011, forbes2012, robustness]
+      enum: [damaren2000, forbes2011, forbes2012, robustness, synthesis]
   exclude:
     description: Results to leave out, as "paper/result".
     type: array
@@ -36,3 +36,8 @@ properties:
         max_modes: {type: integer, minimum: 1, maximum: 50}
         weights_family: {enum: [position_noise, torque_noise], description: "forbes2011 two-link weight family (default position_noise; torque_noise is the earlier choice)"}
         weight_scale: {type: number, exclusiveMinimum: 0, description: "forbes2011 two-link: multiplier of the family's weights (J2 scales with it)"}
+        solver: {enum: [CLARABEL, SCS], description: "synthesis: cvxpy solver of the LMI steps"}
+        mm_iterations: {type: integer, minimum: 0, maximum: 1000, description: "synthesis: majorize-minimize LMI steps"}
+        qn_iterations: {type: integer, minimum: 0, maximum: 10000, description: "synthesis: quasi-Newton LMI steps"}
+        twolink: {type: boolean, description: "synthesis: also the two-link MIMO case (about a minute)"}
+        twolink_qn_iterations: {type: integer, minimum: 0, maximum: 10000, description: "synthesis: quasi-Newton steps of the two-link case"}

@@ -1,9 +1,10 @@
-"""``python -m replicate.synthesis [--out DIR]``: compute ``forbes2011_spr_h2`` by hand
-(the result is not in the registry yet) and write its summary and systems."""
+"""``python -m replicate.synthesis [--out DIR] [--solver S] [--twolink]``: compute
+``forbes2011_spr_h2`` outside the DAG (e.g. with the two-link case or another solver) and
+write its summary and systems; the DAG runs it as ``python -m replicate compute synthesis
+forbes2011_spr_h2``."""
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -13,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[3]
 
 def main(argv=None) -> int:
     from replicate.core.result import ComputeError
-    from replicate.io.tables import jsonable
+    from replicate.io.tables import write_json
 
     ap = argparse.ArgumentParser(prog="python -m replicate.synthesis")
     ap.add_argument("--out", default=str(ROOT / "results" / "synthesis" / "forbes2011_spr_h2"))
@@ -34,9 +35,9 @@ def main(argv=None) -> int:
     summary["provenance"]["compute_seconds"] = round(time.perf_counter() - t0, 3)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").write_text(json.dumps(jsonable(summary), indent=1, sort_keys=True) + "\n")
+    write_json(out / "summary.json", summary)
     if res is not None and res.systems:
-        (out / "systems.json").write_text(json.dumps(jsonable(res.systems), indent=1, sort_keys=True) + "\n")
+        write_json(out / "systems.json", res.systems)
     print(f"[synthesis/forbes2011_spr_h2] {summary['status']} {summary['message']} "
           f"({summary['provenance']['compute_seconds']} s)", file=sys.stderr)
     return 0
