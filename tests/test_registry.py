@@ -50,3 +50,15 @@ def test_registry_imports_nothing_heavy(root):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                          env=env).stdout.strip()
     assert out == ""
+
+
+def test_priorities_count_every_result_behind_a_result():
+    """A result that others read (needs, or inputs across papers) starts first in the DAG."""
+    from replicate import dag, registry
+
+    pr = dag.priorities(registry.entries())
+    assert set(pr) == {f"{e.paper}/{e.result}" for e in registry.entries()}
+    readers_of_calibration = [e for e in registry.entries() if "calibration" in e.needs and e.paper == "forbes2011"]
+    assert pr["forbes2011/calibration"] >= len(readers_of_calibration) + 1  # + synthesis, through full_order
+    assert pr["forbes2011/full_order"] >= 2  # ordering (needs) and synthesis (inputs)
+    assert pr["synthesis/forbes2011_spr_h2"] == 0 and pr["forbes2011/ordering"] == 0

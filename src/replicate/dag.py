@@ -11,7 +11,7 @@ from pathlib import Path
 from replicate.registry import Entry, Figure
 
 __all__ = ["SHARED_CODE", "result_dir", "result_outputs", "result_code", "result_data", "figure_inputs",
-           "figure_outputs", "state"]
+           "figure_outputs", "state", "priorities"]
 
 _SHARED_DIRS = ("src/replicate/core", "src/replicate/io")
 _SHARED_FILES = ("src/replicate/cli.py", "src/replicate/params.py")
@@ -76,3 +76,27 @@ def state(outputs, inputs, root=".") -> str:
         if not p.is_file() or p.stat().st_mtime > oldest:
             return "stale"
     return "built"
+
+
+def priorities(entries) -> dict[str, int]:
+    """Scheduling priority of each compute rule (``"paper/result"``): the number of results
+    that read it, directly or through others (``needs`` and ``inputs``). Snakemake starts the
+    results that gate the most work first, so the long chains (Forbes 2011 calibration and
+    the design results behind it, the two-link designs behind the ordering) do not wait
+    behind leaves."""
+    ids = {f"{e.paper}/{e.result}" for e in entries}
+    readers: dict[str, set[str]] = {i: set() for i in ids}
+    for e in entries:
+        me = f"{e.paper}/{e.result}"
+        deps = {f"{e.paper}/{n}" for n in e.needs}
+        deps |= {"/".join(i.split("/")[1:3]) for i in e.inputs if i.startswith("results/")}
+        for d in deps & ids:
+            readers[d].add(me)
+
+    def closure(i, seen):
+        for r in readers[i] - seen:
+            seen.add(r)
+            closure(r, seen)
+        return seen
+
+    return {i: len(closure(i, set())) for i in sorted(ids)}

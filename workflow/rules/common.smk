@@ -25,7 +25,9 @@ except ParameterError as exc:
 
 EXCLUDE = set(config.get("exclude", []))
 ENTRIES = [e for e in registry.entries(config["papers"]) if f"{e.paper}/{e.result}" not in EXCLUDE]
-from replicate.dag import figure_outputs, result_code, result_data, result_dir, result_outputs  # noqa: E402
+from replicate.dag import figure_outputs, priorities, result_code, result_data, result_dir, result_outputs  # noqa: E402
+
+PRIORITY = priorities(ENTRIES)
 
 
 def result_options(e):

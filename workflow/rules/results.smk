@@ -13,6 +13,7 @@ for e in ENTRIES:
             result_outputs(e),
         log:
             f"results/logs/{e.paper}/{e.result}.log",
+        priority: PRIORITY[f"{e.paper}/{e.result}"]
         params:
             py=PY,
             paper=e.paper,
