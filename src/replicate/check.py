@@ -32,7 +32,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-__all__ = ["PublishedError", "load_published", "check_entry", "check_result", "STATUSES", "KINDS", "PREDICTIVE"]
+__all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "STATUSES", "KINDS", "PREDICTIVE"]
 
 STATUSES = ("reproduced", "deviation", "failed", "missing")
 KINDS = ("prediction", "experimental", "calibrated", "design input", "by construction")
@@ -111,6 +111,12 @@ def _check_fit(fit, where) -> None:
         return
     raise PublishedError(f"{where}: fit {fit!r} names neither a result of {paper} nor a module "
                          f"replicate.{paper}.{name}")
+
+
+def pick(values: dict, e: dict, summary_path="values") -> Any:
+    """The value a published entry names: ``values[key]``, then one step per ``index``
+    (an integer into a list, a string into a mapping)."""
+    return _pick(values, e, summary_path)
 
 
 def _pick(values: dict, e: dict, summary_path) -> Any:

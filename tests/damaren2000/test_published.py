@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from replicate.check import check_entry, load_published
+from replicate.check import check_entry, load_published, pick
 from replicate.claims import load_claims, verdict
 from replicate.damaren2000 import fig4, fig5, fig6, modal, table2
 from replicate.io.tables import jsonable
@@ -29,11 +29,7 @@ def values():
 
 
 def _pick(v, e):
-    v = v[e["key"]]
-    idx = e.get("index")
-    for j in [] if idx is None else ([idx] if isinstance(idx, int) else idx):
-        v = v[j]
-    return v
+    return pick(v, e)  # one implementation: replicate.check (integer and mapping-key indices)
 
 
 def _param(e):
