@@ -62,3 +62,49 @@ def test_priorities_count_every_result_behind_a_result():
     assert pr["forbes2011/calibration"] >= len(readers_of_calibration) + 1  # + synthesis, through full_order
     assert pr["forbes2011/full_order"] >= 2  # ordering (needs) and synthesis (inputs)
     assert pr["synthesis/forbes2011_spr_h2"] == 0 and pr["forbes2011/ordering"] == 0
+
+
+def test_code_inputs_hold_every_module_a_result_imports():
+    """dag.result_code covers the static import graph (in-function imports included), so an
+    edit to any module a result may load reruns it (e.g. forbes2011/embedding.py, imported
+    inside full_order's search)."""
+    import ast
+    from pathlib import Path
+
+    from replicate import dag, registry
+
+    root = Path(__file__).resolve().parents[1]
+
+    def mentioned(path):
+        out = set()
+        for n in ast.walk(ast.parse(path.read_text())):
+            if isinstance(n, ast.ImportFrom) and n.module and n.module.startswith("replicate") and not n.level:
+                out |= {n.module} | {f"{n.module}.{a.name}" for a in n.names}
+        return {p for m in out if (p := dag._module_file(m, root)) is not None}
+
+    for e in registry.entries():
+        code = set(dag.result_code(e, root))
+        own = dag._module_file(e.module, root)
+        assert own.as_posix() in code
+        for p in mentioned(root / own):
+            assert p.as_posix() in code, (e.paper, e.result, p)
+    full = set(dag.result_code(registry.entry("forbes2011", "full_order"), root))
+    assert "src/replicate/forbes2011/embedding.py" in full
+    assert not any("forbes20" in p for p in dag.result_code(registry.entry("damaren2000", "fig4"), root))
+
+
+def test_import_closure_follows_relative_and_in_function_imports(tmp_path):
+    from replicate import dag
+
+    pkg = tmp_path / "src" / "replicate" / "toy"
+    pkg.mkdir(parents=True)
+    (tmp_path / "src" / "replicate" / "__init__.py").write_text("")
+    (pkg / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("def f():\n    from . import b\n    from replicate.toy.c import thing\n")
+    (pkg / "b.py").write_text("import replicate.toy.d\n")
+    (pkg / "c.py").write_text("thing = 1\n")
+    (pkg / "d.py").write_text("")
+    (pkg / "unused.py").write_text("")
+    files = dag.import_closure("replicate.toy.a", tmp_path)
+    assert files == {f"src/replicate/{p}" for p in ("__init__.py", "toy/__init__.py", "toy/a.py", "toy/b.py",
+                                                     "toy/c.py", "toy/d.py")}

@@ -6,12 +6,13 @@ nothing heavy: the Snakefile reads it at DAG-build time.
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from replicate.registry import Entry, Figure
 
-__all__ = ["SHARED_CODE", "result_dir", "result_outputs", "result_code", "result_data", "figure_inputs",
-           "figure_outputs", "state", "priorities"]
+__all__ = ["SHARED_CODE", "result_dir", "result_outputs", "result_code", "import_closure", "result_data",
+           "figure_inputs", "figure_outputs", "state", "priorities"]
 
 _SHARED_DIRS = ("src/replicate/core", "src/replicate/io")
 _SHARED_FILES = ("src/replicate/cli.py", "src/replicate/params.py")
@@ -37,12 +38,83 @@ def result_outputs(e: Entry) -> list[str]:
 
 def result_code(e: Entry, root=".") -> list[str]:
     """The modules a result's computation reads: its own, its paper's ``params``/``model``,
-    the registry's ``code`` list, and the shared code."""
+    the registry's ``code`` list, every project module its module imports (directly or
+    through others, in-function imports included: :func:`import_closure`), and the shared
+    code."""
     root = Path(root)
     pkg = Path("src/replicate") / e.paper
     own = [pkg / f"{e.module_name or e.result}.py", pkg / "params.py", pkg / "model.py"]
     own += [Path("src/replicate") / c for c in e.code]
-    return sorted({p.as_posix() for p in own if (root / p).is_file()}) + SHARED_CODE(root)
+    files = {p.as_posix() for p in own if (root / p).is_file()} | import_closure(e.module, root)
+    shared = SHARED_CODE(root)
+    return sorted(files - set(shared)) + shared
+
+
+def _module_file(name: str, root: Path) -> Path | None:
+    """``replicate.a.b`` -> ``src/replicate/a/b.py`` or ``.../b/__init__.py`` (None if neither)."""
+    base = Path("src") / name.replace(".", "/")
+    for p in (base.with_suffix(".py"), base / "__init__.py"):
+        if (root / p).is_file():
+            return p
+    return None
+
+
+_PARSED: dict[tuple[str, float], frozenset[str]] = {}
+
+
+_FROM = re.compile(r"^[ \t]*from[ \t]+(\.*[\w.]*)[ \t]+import[ \t]+(\([^)]*\)|[^\n#]+)", re.M)
+_IMPORT = re.compile(r"^[ \t]*import[ \t]+([^\n#]+)", re.M)
+
+
+def _imports(path: Path, name: str, root: Path) -> frozenset[str]:
+    """Project modules one file imports anywhere in it (module level or inside functions).
+
+    A line scan, not a parse (ten times faster at DAG-build time): an import statement's
+    text inside a docstring counts too, which only over-approximates."""
+    full = root / path
+    key = (str(full), full.stat().st_mtime)
+    if key not in _PARSED:
+        text = full.read_text()
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        out = set()
+        for m in _IMPORT.finditer(text):
+            out.update(a.split()[0] for a in m.group(1).split(",") if a.strip())
+        for m in _FROM.finditer(text):
+            mod = m.group(1)
+            level = len(mod) - len(mod.lstrip("."))
+            if level:
+                parts = package.split(".")
+                rest = mod.lstrip(".")
+                mod = ".".join(parts[:len(parts) - level + 1] + ([rest] if rest else []))
+            out.add(mod)
+            names = m.group(2).strip("() \t\n").replace("\n", " ").split(",")
+            out.update(f"{mod}.{a.split()[0]}" for a in names if a.strip())  # "from pkg import module"
+        _PARSED[key] = frozenset(m for m in out if m == "replicate" or m.startswith("replicate."))
+    return _PARSED[key]
+
+
+def import_closure(module: str, root=".") -> set[str]:
+    """Every project file that importing ``module`` and running it may load: the module, its
+    parent packages' ``__init__`` files and, transitively, every ``replicate`` module any of
+    them imports, inside functions too (a static over-approximation: an edit to any of them
+    reruns the result, never leaves it stale)."""
+    root = Path(root)
+    seen: set[str] = set()
+    files: set[str] = set()
+    todo = [module]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        parts = name.split(".")
+        todo += [".".join(parts[:i]) for i in range(1, len(parts))]
+        path = _module_file(name, root)
+        if path is None:
+            continue
+        files.add(path.as_posix())
+        todo += _imports(path, name, root)
+    return files
 
 
 def result_data(e: Entry) -> list[str]:
