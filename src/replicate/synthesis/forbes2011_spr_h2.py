@@ -113,19 +113,25 @@ def certify(loop, v, solver="CLARABEL") -> dict:
     return {"certified": ok, "max_eig_Ac_sym": built_in, "kyp_status": kyp.status, "closed_loop_abscissa": abscissa}
 
 
+def read_values(results_dir, name) -> dict:
+    """``values`` of ``<results_dir>/<name>/summary.json`` (a forbes2011 result); a missing
+    or failed result is a :class:`ComputeError` naming it."""
+    p = Path(results_dir) / name / "summary.json"
+    if not p.is_file():
+        raise ComputeError(f"{p}: missing (build forbes2011/{name} first)")
+    s = json.loads(p.read_text())
+    if s["status"] != "ok":
+        raise ComputeError(f"forbes2011/{name} failed: {s.get('message', '')}")
+    return s["values"]
+
+
 def nlp_designs(results_dir) -> dict:
     """J2 of every SPR design of the forbes2011 results (primary family) and the printed
     Ritz designs evaluated under the same weights."""
     r = Path(results_dir)
 
     def read(name):
-        p = r / name / "summary.json"
-        if not p.is_file():
-            raise ComputeError(f"{p}: missing (build forbes2011/{name} first)")
-        s = json.loads(p.read_text())
-        if s["status"] != "ok":
-            raise ComputeError(f"forbes2011/{name} failed: {s.get('message', '')}")
-        return s["values"]
+        return read_values(r, name)
 
     full, third, t2 = read("full_order"), read("third_order"), read("table2")
     nlp = {"full_order": full["J2"], "third_order": third["J2"]}

@@ -13,7 +13,6 @@ matched to the diagonal of the LQG controller's DC gain.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -67,14 +66,10 @@ def cold_start(loop, S, Kp, K):
 def best_nlp(results_dir) -> dict:
     r = Path(results_dir)
     out = {}
+    from replicate.synthesis.forbes2011_spr_h2 import read_values
+
     for name, key in (("twolink_full_order", "J2"), ("twolink_decoupled", "J2"), ("table4", "J2_optimized")):
-        p = r / name / "summary.json"
-        if not p.is_file():
-            raise ComputeError(f"{p}: missing (build forbes2011/{name} first)")
-        s = json.loads(p.read_text())
-        if s["status"] != "ok":
-            raise ComputeError(f"forbes2011/{name} failed: {s.get('message', '')}")
-        J = s["values"][key]
+        J = read_values(r, name)[key]
         out[name] = float(min(J)) if isinstance(J, list) else float(J)
     return out
 
