@@ -14,7 +14,8 @@ Prints, measured in one run:
   6. (--weights) the orderings and the monotone decrease under other weight shapes, every
      design re-optimized (slow: ~10 s per shape).
 
-Usage: python benchmarks/bench_forbes2011_twolink.py [--dag] [--calibrate] [--weights] [--only weights|calibrate]
+Usage: python benchmarks/bench_forbes2011_twolink.py [--dag [--old REV] [--repeat K]] [--calibrate] [--weights]
+       [--only weights|calibrate|dag]
        [--json out.json]
 """
 from __future__ import annotations
@@ -110,23 +111,33 @@ def bench_full_order(S):
     return out
 
 
-def bench_dag():
-    tmp = Path(tempfile.mkdtemp(prefix="bench_twolink_"))
+def bench_dag(rev=None):
+    """Clean two-link DAG wall time [s] on a copy of the working tree (``rev`` None) or of git
+    revision ``rev`` (2 cores)."""
+    tmp = Path(tempfile.mkdtemp(prefix="bench_twolink_")) / "tree"
     try:
-        subprocess.run(["rsync", "-a", "--exclude", ".venv", "--exclude", "results", "--exclude", ".snakemake",
-                        f"{ROOT}/", f"{tmp}/"], check=True)
+        if rev is None:
+            shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
+        else:
+            tmp.mkdir()
+            arc = subprocess.run(["git", "archive", rev], cwd=ROOT, capture_output=True, check=True).stdout
+            subprocess.run(["tar", "-x", "-C", str(tmp)], input=arc, check=True)
         targets = [f"results/forbes2011/{r}/check.json" for r in ("twolink_model", "twolink_decoupled", "table4",
                                                                   "twolink_full_order", "twolink_ordering",
                                                                   "twolink_tracking")]
         targets += [f"figures/forbes2011/twolink_{f}.png" for f in ("order", "frequency", "tracking", "robustness")]
         t = time.perf_counter()
         p = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *targets], cwd=tmp,
-                           capture_output=True, text=True, env={"PYTHONPATH": "src", "PATH": "/usr/bin:/bin"})
+                           capture_output=True, text=True,
+                           env={"PYTHONPATH": "src", "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin"})
         wall = time.perf_counter() - t
-        print(f"  clean DAG (two-link results, checks, figures; 2 cores): {wall:.1f} s (exit {p.returncode})")
-        return {"seconds": round(wall, 2), "returncode": p.returncode}
+        print(f"  clean DAG (two-link results, checks, figures; 2 cores; {rev or 'working tree'}): {wall:.1f} s "
+              f"(exit {p.returncode})", flush=True)
+        if p.returncode:
+            print(p.stderr[-2000:])
+        return {"seconds": round(wall, 2), "returncode": p.returncode, "rev": rev}
     finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        shutil.rmtree(tmp.parent, ignore_errors=True)
 
 
 def bench_calibrate(S, maxfev=150):
@@ -205,7 +216,9 @@ def main():
     ap.add_argument("--dag", action="store_true")
     ap.add_argument("--calibrate", action="store_true")
     ap.add_argument("--weights", action="store_true", help="ordering under other weight shapes (minutes)")
-    ap.add_argument("--only", choices=("weights", "calibrate"), help="run only this section")
+    ap.add_argument("--only", choices=("weights", "calibrate", "dag"), help="run only this section")
+    ap.add_argument("--old", metavar="REV", help="with --dag: also time git revision REV, alternating, for a ratio")
+    ap.add_argument("--repeat", type=int, default=1, help="with --dag: rounds (default 1)")
     ap.add_argument("--json")
     args = ap.parse_args()
     from replicate.forbes2011.twolink.common import setup
@@ -222,9 +235,17 @@ def main():
     if args.weights or args.only == "weights":
         print("6. ordering under other weight shapes:")
         out["weights"] = bench_weights(S)
-    if args.dag:
+    if args.dag or args.only == "dag":
         print("4. DAG:")
-        out["dag"] = bench_dag()
+        rounds = []
+        for _ in range(args.repeat):  # alternating, so load drifts hit both sides alike
+            rounds.append({"new": bench_dag()})
+            if args.old:
+                rounds[-1]["old"] = bench_dag(args.old)
+        out["dag"] = rounds
+        if args.old:
+            new, old = (min(r[k]["seconds"] for r in rounds) for k in ("new", "old"))
+            print(f"  best of {args.repeat}: working tree {new:.1f} s, {args.old} {old:.1f} s, ratio {new / old:.2f}")
     if args.calibrate or args.only == "calibrate":
         print("5. weight-shape calibration search:")
         out["calibrate"] = bench_calibrate(S)

@@ -1,5 +1,6 @@
 """Two-link full-order search from the embedded lower-order designs (issue 12, item 2; a
-script, not a test, and not yet a registered result).
+script, not a test). The result ``twolink_full_order`` runs three of these starts (eq. 7, the
+decoupled design, the best embeddable Table 4 order); this script runs every one.
 
 Reads the two-link results of the DAG (results/forbes2011/{table4, twolink_decoupled,
 twolink_full_order}/summary.json: run the DAG or `python -m replicate compute` first), embeds
@@ -27,43 +28,17 @@ sys.path.insert(0, str(ROOT / "src"))
 
 
 def starts(S, res):
-    from scipy.linalg import block_diag, solve_continuous_lyapunov
+    from replicate.forbes2011.twolink import full_order
 
-    from replicate.forbes2011.twolink import designs as dz
-    from replicate.forbes2011.twolink import kyp
-
-    out = {}
     v = res["twolink_full_order"]
-    Kp = np.array(v["Kp"])
-    Pg = S.plant(Kp)
-    Ac, Bc, Cc = dz.full_order_ss(Pg.A, Pg.B2, np.array(v["diag_Q"]), np.array(v["diag_R"]), np.array(v["diag_Qc"]))
-    Pc = solve_continuous_lyapunov(Ac.T, -np.diag(v["diag_Qc"]))
-    out["eq7"] = (v["J2"], Ac, Bc, Cc, 0.5 * (Pc + Pc.T), Kp)
-    v = res["twolink_decoupled"]
-    p1, p2 = ([c[k] for k in ("a", "b", "c", "k1", "k2", "k3")] for c in v["channel_parameters"])
-    Ac, Bc, Cc = dz.decoupled_ss(p1, p2)
-    Ps = []
-    for p in (p1, p2):
-        A, B, C = dz.third_order_ss(*p)
-        Ps.append(kyp.spectral_kyp(A, B, C, 1e-6 * np.min(np.abs(np.linalg.eigvals(A).real))))
-    out["decoupled"] = (v["J2"], Ac, Bc, Cc, block_diag(*Ps), np.array(v["Kp"]))
-    v = res["table4"]
-    for n, (a, h, Z, Kp, J) in enumerate(zip(v["a_optimized"], v["h_optimized"], v["Z_optimized"], v["Kp_optimized"],
-                                             v["J2_optimized"]), start=1):
-        try:
-            Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, np.array(Z))
-        except dz.DesignError as exc:
-            out[f"table4_n{n}"] = (J, None, str(exc))
-            continue
-        out[f"table4_n{n}"] = (J, Ac, Bc, Cc, Pc, np.array(Kp))
+    x7 = full_order.optimize(S).x  # the eq. (7) optimum (stage 1 of the result)
+    out = {"eq7": (v["J2_eq7"],) + full_order.eq7_start(S, x7)}
+    out.update(full_order.lower_order_starts(res["twolink_decoupled"], res["table4"]))
     return out
 
 
 def main():
-    from scipy.optimize import minimize
-
-    from replicate.forbes2011.twolink import common, kyp
-    from replicate.forbes2011.twolink.optimize import Objective
+    from replicate.forbes2011.twolink import common, full_order
 
     maxiter = int(sys.argv[sys.argv.index("--maxiter") + 1]) if "--maxiter" in sys.argv else 1500
     S = common.setup(ROOT / "data" / "forbes2011")
@@ -79,14 +54,9 @@ def main():
             print(f"  {label:<12} {st[0]:11.4f}   not embedded: {st[2]}")
             continue
         J, Ac, Bc, Cc, Pc, Kp = st
-        x0 = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
-        obj = Objective(kyp.build(S.lin, S.W, nx), partial_grad=kyp.partial_grad(S.lin, S.W, nx))
-        J0 = obj.value(x0)
         t = time.perf_counter()
-        r = minimize(obj.value_and_grad, x0, jac=True, method="L-BFGS-B",
-                     options={"ftol": 1e-12, "gtol": 1e-10, "maxiter": maxiter})
-        Js = min(float(r.fun), J0)
-        print(f"  {label:<12} {J:11.4f} {J0:11.4f} {Js:11.4f} {r.nit:5d} {time.perf_counter() - t:8.1f}")
+        J0, Js, _, nit = full_order.search(S, Ac, Bc, Cc, Pc, Kp, dict(full_order.SEARCH, maxiter=maxiter))
+        print(f"  {label:<12} {J:11.4f} {J0:11.4f} {Js:11.4f} {nit:5d} {time.perf_counter() - t:8.1f}")
         if best is None or Js < best[1]:
             best = (label, Js)
     print(f"  winning start: {best[0]} (J2 {best[1]:.4f})")

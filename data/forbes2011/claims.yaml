@@ -69,10 +69,12 @@ claims:
       full-order formulation (Section 6.3) ... J2 = 80.9141, as compared to J2 = 5538.3361 for the
       diagonal-decoupled controller, and J2 = 99.0982 for the variable-order controller"
     source: "Sec. 7"
-    evidence: [twolink_full_below_ritz5, twolink_decoupled_worst]
+    evidence: [twolink_eq7_below_ritz5, twolink_decoupled_worst]
     note: "Under the two-link weights (identity-shaped torque, rate noise and Kp-loop position noise as the single-link
       primary family, one scale fitted to Table 4 row 1) the full-order optimum is below the g(s) Z designs, as
-      printed, but our decoupled optimum is below every g(s) Z design and only 7 % above the full order; the printed
+      printed (the eq. (7) optimum by search, the evidence; the search over every full-order SPR controller by
+      construction, twolink_full_below_ritz5), but our
+      decoupled optimum is below every g(s) Z design and only 18 % above the full order; the printed
       decoupled J2 is far from ours (twolink_decoupled_J2, cause unknown). Under the torque + noise weights used
       before issue 12 (no Kp penalty) neither ordering held."
     verdict: not reproduced

@@ -75,7 +75,12 @@ families:
     (5) finite gains (every optimized Kp [N/m] and a [1/s], and the Kp of the unconstrained
     H2 optimum, an order of magnitude below the optimizers' bound 1e4, i.e. below 1e3).
     If several meet all five, the one with the smallest J2 error; if none, the one that gives
-    up the fewest, and the statement given up is a deviation.
+    up the fewest, and the statement given up is a deviation. Points (1)-(4) were written before the fit; the
+    threshold of point (5) was fixed after exploratory fits had shown gains near the bound, so
+    it is not pre-registered. The choice does not depend on it: the criterion picks the same
+    family at every threshold from 1e2 to 1e4 and with point (5) dropped (calibration
+    'criterion_choice_by_gain_threshold', tested), because the torque + rate noise family also
+    fails (4) and the tip-force family fails (1) and (3).
   primary:
     value: torque + rate noise + position noise
     reason: >-

@@ -1670,8 +1670,8 @@ entries:
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
   deviation: 'Not reproduced, cause unknown. Our SLSQP optimum of the same parameterization is J2 = 81.9, 68x below the printed
     5538.3361; reaching 5538 would need a far poorer design. Conventions (twolink_decoupled J2_conventions, twolink_ordering
-    convention_ratio_spread): Table 4 and the full-order J2 follow J2 itself (printed/computed within a factor 1.41 over those
-    six designs, against 2.60 for J2 squared); the printed 5538.3361 = 74.42^2, and our J2 squared is 1.21x the printed value,
+    convention_ratio_spread): Table 4 and the full-order J2 follow J2 itself (printed/computed within a factor 1.55 over those
+    six designs, against 3.17 for J2 squared); the printed 5538.3361 = 74.42^2, and our J2 squared is 1.21x the printed value,
     but reading it as J2 squared puts the decoupled design (74.4) below the printed full-order 80.9, against Sec. 7''s ordering.
     The ''early stop'' explanation given before has no support and is withdrawn.'
   unit: ''
@@ -2206,9 +2206,11 @@ entries:
   reason: prediction under the weights calibrated on Table 4 row 1 only; 3 % as for the single link
   unit: ''
   compare: value
-  deviation: Our full-order optimum from Q = R = Qc = I is J2 = 76.5, 5 % below the printed 80.9141 (the printed design is
-    a local optimum of a 29-variable problem; with the weights calibrated on one Table 4 number the absolute level of a different
-    parameterization is a prediction).
+  deviation: 'Our full-order optimum is J2 = 69.3, 14 % below the printed 80.9141: the best of three searches over every
+    full-order SPR controller (KYP coordinates, twolink_full_order starts) from the eq. (7) optimum (J2_eq7 = 76.5 from Q =
+    R = Qc = I, 5 % below the printed), the decoupled design and Table 4 n = 5; the eq. (7) start wins. The printed design is
+    a local optimum of the 29-variable eq. (7) problem, and with the weights calibrated on one Table 4 number the absolute
+    level of another parameterization is a prediction.'
 - id: twolink_full_order_rolloff_1e4
   result: twolink_ordering
   key: full_order_rolloff_frequency
@@ -2252,8 +2254,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: Bc from the KYP equations (1a)-(1b) with Qc > 0 (Sec. 6.3); the certificate (sweep and KYP LMI)
-    checks the implementation'
+  reason: 'by construction: the design is in KYP coordinates with the KYP matrix the identity (Ac + Ac^T = -2 L L^T, Bc
+    = Cc^T; twolink/kyp.py), as the eq. (7) stage is by eqs. (1a)-(1b) with Qc > 0 (Sec. 6.3); the certificate (sweep and
+    KYP LMI) checks the implementation'
   unit: ''
 - id: twolink_full_order_stable
   result: twolink_full_order
@@ -2277,13 +2280,30 @@ entries:
   value: true
   printed: 80.9141 < 99.0982
   source: Secs. 6.3.1, 7
+  kind: by construction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'by construction (issue 12): the full-order search starts from the embedded best Table 4 order, so J2 <= the n =
+    5 J2 whatever the weights (strictly below here: the search improves on the start); the paper''s parameterization alone
+    is the prediction twolink_eq7_below_ritz5'
+  unit: ''
+- id: twolink_eq7_below_ritz5
+  result: twolink_ordering
+  key: eq7_below_ritz_n5
+  quantity: full order, eq. (7) parameterization as printed, below g(s) Z at n = 5 (6.2)
+  value: true
+  printed: 80.9141 < 99.0982
+  source: Secs. 6.3.1, 7
   kind: prediction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
-  reason: the printed ordering; J2 scales with the calibrated scale, so the ordering does not depend on it (under the torque
-    + noise weights used before issue 12, without a Kp penalty, it did not hold)
+  reason: the printed ordering for the paper's own full-order parameterization (twolink_full_order J2_eq7, the SQP optimum
+    from Q = R = Qc = I); J2 scales with the calibrated scale, so the ordering does not depend on it (under the torque + noise
+    weights used before issue 12, without a Kp penalty, it did not hold)
   unit: ''
 - id: twolink_decoupled_worst
   result: twolink_ordering
@@ -2298,7 +2318,7 @@ entries:
     abs: 0
     rel: 0
   reason: the printed ordering
-  deviation: 'Our decoupled optimum (J2 = 81.9) is below every g(s) Z design (140, 140, 112, 112, 96) and 7 % above our full-order
+  deviation: 'Our decoupled optimum (J2 = 81.9) is below every g(s) Z design (140, 140, 112, 112, 96) and 18 % above our full-order
     design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
   unit: ''
 - id: twolink_two_orders_of_magnitude
@@ -2315,7 +2335,7 @@ entries:
     rel: 0.5
   reason: '''two orders of magnitude'' read as a ratio within a factor 2 of 100 (rel 0.5: 50..150); the printed numbers give
     68 (errata two_orders_of_magnitude)'
-  deviation: Our decoupled design is 1.07x our full-order J2, not about 100x (twolink_decoupled_J2).
+  deviation: Our decoupled design is 1.18x our full-order J2, not about 100x (twolink_decoupled_J2).
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering
   key: ritz_nonincreasing

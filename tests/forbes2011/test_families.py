@@ -40,6 +40,21 @@ def test_primary_is_the_criterion_choice(cal):
     assert not m["torque + rate noise"]["finite_gains"]
 
 
+def test_choice_does_not_depend_on_the_gain_threshold(cal):
+    """Point (5)'s threshold (1e3) was set after exploratory fits (parameters.yaml says so):
+    the criterion picks the same family at every threshold from 1e2 up to dropping point (5),
+    and the primary's largest gain is below the lowest threshold tried."""
+    from replicate.forbes2011.calibration import GAIN_THRESHOLDS
+
+    by = cal["criterion_choice_by_gain_threshold"]
+    assert set(by) == {f"{t:g}" for t in GAIN_THRESHOLDS} and "inf" in by
+    assert set(by.values()) == {cal["primary"]}
+    assert cal["max_gain_by_family"][cal["primary"]] < min(GAIN_THRESHOLDS)
+    # without point (5) the paper-literal family still fails (4), the tip-force one (1) and (3)
+    m = {k: f["meets_criterion"] for k, f in cal["families"].items()}
+    assert not m["torque + rate noise"]["spr_active"]
+
+
 def test_full_order_not_worse_than_any_embedded_design(cal):
     for name, f in cal["families"].items():
         J = f["J2"]

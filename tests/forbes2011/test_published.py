@@ -160,6 +160,9 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_decoupled_J2_squared", "(J2 {:.1f} against", dec)
     _quotes("twolink_full_order_J2", "J2 = {:.1f}", full)
     _quotes("twolink_full_order_J2", "{:.0f} % below", 100 * (1 - full / 80.9141))
+    _quotes("twolink_full_order_J2", "J2_eq7 = {:.1f}", o["J2_full_order_eq7"])
+    _quotes("twolink_full_order_J2", "R = Qc = I, {:.0f} % below", 100 * (1 - o["J2_full_order_eq7"] / 80.9141))
+    assert values2["twolink_full_order"]["winning_start"] == "eq7"  # "the eq. (7) start wins"
     assert full < o["J2_ritz"][4]  # twolink_full_below_ritz5 (reproduced now)
     _quotes("twolink_decoupled_worst", "(J2 = {:.1f})", dec)
     assert "({:.0f}, {:.0f}, {:.0f}, {:.0f}, {:.0f})".format(*o["J2_ritz"]) in _text("twolink_decoupled_worst")

@@ -35,6 +35,7 @@ properties:
         grid_points: {type: integer, minimum: 10, maximum: 1000000}
         max_modes: {type: integer, minimum: 1, maximum: 50}
         weights_family: {enum: [position_noise, torque_noise], description: "forbes2011 two-link weight family (default position_noise; torque_noise is the earlier choice)"}
+        workers: {type: integer, minimum: 1, maximum: 64, description: "forbes2011 calibration and two-link designs: forked worker processes (default 2; results do not depend on it)"}
         weight_scale: {type: number, exclusiveMinimum: 0, description: "forbes2011 two-link: multiplier of the family's weights (J2 scales with it)"}
         solver: {enum: [CLARABEL, SCS], description: "synthesis: cvxpy solver of the LMI steps"}
         mm_iterations: {type: integer, minimum: 0, maximum: 1000, description: "synthesis: majorize-minimize LMI steps"}

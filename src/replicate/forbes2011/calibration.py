@@ -191,29 +191,47 @@ def meets(f: dict) -> dict:
             "finite_gains": bool(f["finite_gains"])}
 
 
+#: thresholds [N/m, 1/s] of point (5) ("finite gains") for its sensitivity (issue 12: the
+#: threshold 1e3 was set after exploratory fits, so the choice is shown not to depend on it)
+GAIN_THRESHOLDS = (1e2, 3e2, 1e3, 3e3, 1e4, float("inf"))
+
+
+def max_gain(designs: dict) -> float:
+    """Largest optimized Kp [N/m] or a [1/s] of a family's designs (point 5 of the criterion)."""
+    g = designs["gains"]
+    return float(max(list(g["ritz_Kp"]) + list(g["ritz_a"]) + [g["third_order_Kp"], g["full_order_Kp"], g["h2_Kp"]]))
+
+
+def choice_by_gain_threshold(fams: dict, thresholds=GAIN_THRESHOLDS) -> dict:
+    """:func:`criterion_choice` with point (5) read at each threshold (``"inf"``: point 5
+    dropped, every gain counts as finite)."""
+    out = {}
+    for t in thresholds:
+        alt = {k: dict(f, meets_criterion=dict(f["meets_criterion"], finite_gains=bool(max_gain(f["designs"]) < t)))
+               for k, f in fams.items()}
+        out[f"{t:g}"] = criterion_choice(alt)
+    return out
+
+
 def criterion_choice(fams: dict) -> str:
     """The family the criterion picks: all five points, else the fewest given up; ties by J2 error."""
     return min(fams, key=lambda k: (-sum(fams[k]["meets_criterion"].values()), fams[k]["max_rel_err"]))
 
 
-#: what the forked workers of :func:`_parallel` read (set before the fork)
-_POOL = {}
-
-
-def _task(task):
+def _task(ctx, task):
     """One independent piece of the calibration: a family's :func:`families.main_part`
-    ('main'), its :func:`families.eq7_part` ('eq7') or its weight fit ('fit')."""
+    ('main'), its :func:`families.eq7_part` ('eq7') or its weight fit ('fit'); ``ctx`` is
+    ``(P, fit_inputs)``."""
     from replicate.forbes2011 import families as fam_mod
 
+    P, (H, S, J_pub) = ctx
     kind, name = task
-    P = _POOL["P"]
     f = P.family(name)
     if kind == "main":
-        return task, fam_mod.main_part(P, f.weights)
+        return fam_mod.main_part(P, f.weights)
     if kind == "eq7":
-        return task, fam_mod.eq7_part(P, f.weights)
-    H, S, J_pub = _POOL["fit_inputs"]
-    return task, fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
+        return fam_mod.eq7_part(P, f.weights)
+    return fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
 
 
 #: order the tasks are handed to the workers (longest first, as measured on the default
@@ -223,23 +241,17 @@ _ORDER = ("main", "eq7", "fit")
 
 def _parallel(P, fit_inputs, workers: int) -> dict:
     """Every :func:`_task` of every family, in ``workers`` forked processes (option 'workers',
-    default 2) or serially; ``{(kind, family): result}``. Each task is a pure function of
-    ``P`` and the fit inputs, so the numbers do not depend on ``workers`` or on the order
-    (tested). Call it after numpy's BLAS has run (``channel_norms``): importing cvxpy (which
-    the tasks do, for the KYP LMIs; it loads SCS's own OpenBLAS) before numpy's first BLAS
-    call changes the optimizers' round-off and so the designs."""
-    _POOL.update(P=P, fit_inputs=fit_inputs)
+    default 2; :func:`replicate.core.parallel.forked_map`) or serially; ``{(kind, family):
+    result}``. Each task is a pure function of ``P`` and the fit inputs, so the numbers do not
+    depend on ``workers`` or on the order (tested). Call it after numpy's BLAS has run
+    (``channel_norms``): importing cvxpy (which the tasks do, for the KYP LMIs; it loads SCS's
+    own OpenBLAS) before numpy's first BLAS call changes the optimizers' round-off and so the
+    designs."""
+    from replicate.core.parallel import forked_map
+
     names = [f.name for f in P.families]
     tasks = [(kind, n) for kind in _ORDER for n in reversed(names)]
-    try:
-        if workers <= 1:
-            return dict(map(_task, tasks))
-        import multiprocessing as mp
-
-        with mp.get_context("fork").Pool(min(workers, len(tasks))) as pool:
-            return dict(pool.imap_unordered(_task, tasks, chunksize=1))
-    finally:
-        _POOL.clear()
+    return dict(zip(tasks, forked_map(_task, tasks, workers, (P, fit_inputs))))
 
 
 def _design_sets(P, workers: int, fit_inputs=None) -> dict:
@@ -314,6 +326,8 @@ def compute(options, data_dir) -> Result:
         "primary": P.primary,
         "criterion_choice": choice,
         "primary_is_criterion_choice": bool(choice == P.primary),
+        "max_gain_by_family": {n: max_gain(f["designs"]) for n, f in fams.items()},
+        "criterion_choice_by_gain_threshold": choice_by_gain_threshold(fams),
         "primary_meets_criterion": bool(all(prim["meets_criterion"].values())),
         "family": P.primary,
         "weights_used": prim["weights"],

@@ -70,3 +70,21 @@ def test_embedding_keeps_J2_and_gradient(setup2):
     fd = (Objective(kyp.build(setup2.lin, setup2.W, nx)).value(x + step * d)
           - Objective(kyp.build(setup2.lin, setup2.W, nx)).value(x - step * d)) / (2 * step)
     assert g @ d == pytest.approx(fd, rel=1e-3)
+
+
+@pytest.mark.slow
+def test_full_order_at_most_every_lower_order(twolink_results):
+    """Issue 12, item 2: the full-order search runs from the embedded lower-order designs, so
+    its J2 is <= the decoupled, every Table 4 order and the eq. (7) stage; each embedding keeps
+    its design's J2 (same G(s), round-off of the realization) and the winner is one of them."""
+    v = twolink_results["twolink_full_order"].values
+    dec, t4 = twolink_results["twolink_decoupled"].values, twolink_results["table4"].values
+    assert v["J2_le_every_lower_order"] and v["J2_le_eq7"]
+    assert v["J2"] <= min([dec["J2"], v["J2_eq7"]] + list(t4["J2_optimized"])) * (1 + 1e-9)
+    assert set(v["starts"]) >= {"eq7", "decoupled"} and v["winning_start"] in v["starts"]
+    assert any(k.startswith("table4_n") for k in v["starts"])
+    for s in v["starts"].values():
+        assert s["J2_start"] == pytest.approx(s["J2_design"], rel=1e-6)
+        assert s["J2_search"] <= s["J2_start"]
+    assert v["J2"] == min(s["J2_search"] for s in v["starts"].values())
+    assert v["spr_certified"] and v["closed_loop_stable"]

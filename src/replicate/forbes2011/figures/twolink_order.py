@@ -16,18 +16,20 @@ def plot(results, png, pdf):
     dec = read_summary(results / "twolink_decoupled" / "summary.json")["values"]
     full = read_summary(results / "twolink_full_order" / "summary.json")["values"]
     n = np.arange(1, 6)
-    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
     ax.plot(n, t4["J2_printed"], "ks-", label="Table 4 printed")
     ax.plot(n, t4["J2_at_published"], "o--", label="at printed (a, h_n), Z and Kp re-optimized")
     ax.plot(n, t4["J2_optimized_chain"], "^-", label="re-optimized, warm-start chain (Sec. 5.2)")
     ax.plot(n, t4["J2_optimized"], "v-", label="re-optimized, best start")
-    for v, style, lab in ((full["J2"], "C3-", "full order (6.3), ours"), (full["J2_printed"], "C3:", "full order printed"),
+    for v, style, lab in ((full["J2"], "C3-", f"full order, every SPR controller (start: {full['winning_start']})"),
+                          (full["J2_eq7"], "C3--", "full order, eq. (7) as printed (6.3), ours"),
+                          (full["J2_printed"], "C3:", "full order printed"),
                           (dec["J2"], "C4-", "decoupled (6.1), ours")):
-        ax.axhline(v, color=style[:2], ls=style[2:], lw=1, label=f"{lab}: {v:.1f}")
-    ax.text(1.05, ax.get_ylim()[1] * 0.97, f"decoupled printed: {dec['J2_printed']:.0f} (off scale)", va="top", fontsize=8)
+        ax.axhline(v, color=style[:2], ls=style[2:] or "-", lw=1, label=f"{lab}: {v:.1f}")
+    ax.plot([], [], " ", label=f"decoupled printed: {dec['J2_printed']:.0f} (off scale)")
     ax.set_xticks(n)
     ax.set_xlabel("Ritz order n")
     ax.set_ylabel("closed-loop H2 norm J2")
     ax.set_title("Two-link MIMO SPR designs (J2 weights: one calibrated scale, Table 4 row 1)")
-    ax.legend(fontsize=7, loc="upper right")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     save(fig, png, pdf)

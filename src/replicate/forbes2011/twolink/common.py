@@ -9,6 +9,7 @@ import warnings
 import numpy as np
 
 from replicate.core.h2 import closed_loop, spectral_abscissa
+from replicate.core.parallel import default_workers, forked_map
 from replicate.core.result import ComputeError, Series
 from replicate.forbes2011.twolink import designs as dz
 from replicate.forbes2011.twolink import model as mdl
@@ -57,6 +58,11 @@ class Setup:
         else:
             raise ComputeError(f"option weights_family must be 'position_noise' or 'torque_noise', got {fam!r}")
         self.grid = grid_of(P.choices)
+        #: forked worker processes of the independent slews (track_all) and design searches
+        try:
+            self.workers = default_workers(options)
+        except ValueError as exc:
+            raise ComputeError(str(exc)) from None
 
     def plant(self, Kp):
         return dz.generalized_plant(self.lin, self.W, Kp)
@@ -160,32 +166,47 @@ def _metrics(sim, t_slew_end) -> dict:
             "peak_elastic": float(np.abs(sim.q[:, 2:]).max())}
 
 
-def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_SCALES):
-    """Nonlinear slew theta_a -> theta_b for each link-2 payload scale.
+def _track_one(args, sc):
+    """One nonlinear slew of :func:`track_all` at link-2 payload scale ``sc``: ``(sc, sim, metrics)``."""
+    from replicate.forbes2011.twolink.simulate import simulate
 
-    Returns ``(series, metrics)``: one Series per run (``<stem>`` nominal,
-    ``<stem>_payload150`` / ``<stem>_payload050``) and a dict of tracking summaries keyed by scale.
-    """
-    from replicate.forbes2011.twolink.simulate import Controller, simulate
-
+    S, Kp, Ac, Bc, Cc, ctrl = args
     P = S.P
     ch, mv = P.choices, P.manoeuvre
+    arm = S.arm if sc == 1.0 else P.arm(payload_scale=sc)
+    lin = S.lin if sc == 1.0 else mdl.linearize(arm, np.array(mv.theta_b), mv.mu)
+    Pg = dz.generalized_plant(lin, S.W, Kp)
+    cl = closed_loop(Pg, Ac, Bc, Cc)
+    sim = simulate(arm, ctrl, mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta,
+                   horizon=ch.horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol, n_out=ch.n_out, jac=cl.A)
+    if not sim.success:
+        raise ComputeError(f"nonlinear simulation (payload x{sc}) failed: {sim.message}")
+    m = _metrics(sim, ch.tb_minus_ta)
+    m["linear_spectral_abscissa"] = spectral_abscissa(cl.A)
+    m["linear_stable"] = bool(m["linear_spectral_abscissa"] < 0)
+    m["J2_linear"] = dz.j2(Pg, Ac, Bc, Cc)
+    m["nfev"] = sim.nfev
+    return sc, sim, m
+
+
+def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_SCALES, workers: int | None = None):
+    """Nonlinear slew theta_a -> theta_b for each link-2 payload scale.
+
+    The slews are independent and cost ~3 s each (the integrator, stability-limited), so they
+    run in ``workers`` forked processes (default ``S.workers``: option 'workers', else 2);
+    each slew is a pure function of its inputs, so the results do not depend on ``workers``
+    (tested). Returns ``(series, metrics)``: one Series per run (``<stem>`` nominal,
+    ``<stem>_payload150`` / ``<stem>_payload050``) and a dict of tracking summaries keyed by scale.
+    """
+    from replicate.forbes2011.twolink.simulate import Controller
+
+    ch = S.P.choices
     ctrl = Controller(np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc))
+    args = (S, np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc), ctrl)
+    runs = forked_map(_track_one, scales, S.workers if workers is None else workers, args)
     series, metrics = [], {}
-    for sc in scales:
-        arm = S.arm if sc == 1.0 else P.arm(payload_scale=sc)
-        lin = S.lin if sc == 1.0 else mdl.linearize(arm, np.array(mv.theta_b), mv.mu)
-        Pg = dz.generalized_plant(lin, S.W, Kp)
-        cl = closed_loop(Pg, Ac, Bc, Cc)
-        sim = simulate(arm, ctrl, mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta,
-                       horizon=ch.horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol, n_out=ch.n_out, jac=cl.A)
-        if not sim.success:
-            raise ComputeError(f"nonlinear simulation (payload x{sc}) failed: {sim.message}")
-        m = _metrics(sim, ch.tb_minus_ta)
-        m["linear_spectral_abscissa"] = spectral_abscissa(cl.A)
-        m["linear_stable"] = bool(m["linear_spectral_abscissa"] < 0)
-        m["J2_linear"] = dz.j2(Pg, Ac, Bc, Cc)
-        m["nfev"] = sim.nfev
+    for sc, sim, m in runs:
+        arm = S.arm if sc == 1.0 else S.P.arm(payload_scale=sc)
         name = stem if sc == 1.0 else f"{stem}_payload{int(round(sc * 100)):03d}"
         n1 = arm.n1
         channels = {

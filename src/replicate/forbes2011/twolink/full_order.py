@@ -2,23 +2,41 @@
 2011, Sec. 6.3 (eq. 7 with the KYP construction of Sec. 5.3; printed J2 = 80.9141), its SPR
 certificates and the nonlinear tracking (Fig. 14).
 
-Design variables as printed: diag(Q) (12), diag(R) (2), diag(Qc) (12), Kp (3), optimized in
-log coordinates (all positive) with Kp's log-Cholesky factor (Kp = Kp^T > 0). Start:
-Q = I, R = I, Qc = I and Kp = diag(80, 120) N/m (the same Kp start as Sec. 6.1's).
-``Kc`` from the LQR Riccati equation of the Kp-wrapped plant, ``Ac = A - B2 Kc``,
-``Pc Ac + Ac^T Pc = -Qc``, ``Bc = Pc^-1 Kc^T``: SPR by construction (eqs. 1a-1b), certified
-independently below.
+Two stages (issue 12, item 2: the full order is at least as good as every lower-order design,
+by construction):
+
+1. **Eq. (7), as printed** (``J2_eq7``). Design variables diag(Q) (12), diag(R) (2),
+   diag(Qc) (12), Kp (3), optimized in log coordinates (all positive) with Kp's log-Cholesky
+   factor (Kp = Kp^T > 0). Start: Q = I, R = I, Qc = I and Kp = diag(80, 120) N/m (the same
+   Kp start as Sec. 6.1's). ``Kc`` from the LQR Riccati equation of the Kp-wrapped plant,
+   ``Ac = A - B2 Kc``, ``Pc Ac + Ac^T Pc = -Qc``, ``Bc = Pc^-1 Kc^T``: SPR by construction
+   (eqs. 1a-1b). Eq. (7) does not contain the lower-order designs (its Ac is tied to the
+   plant's LQR loop), so its optimum can lie above them.
+2. **Every full-order SPR controller** (``J2``, the design this result reports and tracks):
+   KYP coordinates with the KYP matrix the identity, ``Ac = U - U^T - L L^T``, ``Bc = b``,
+   ``Cc = b^T`` (:mod:`replicate.forbes2011.twolink.kyp`), which contain the eq. (7) optimum
+   and, padded with decoupled states, the decoupled design (order 6) and every Table 4
+   g(s) Z design (order 2n) with their KYP certificates. L-BFGS-B with the analytic gradient
+   from the eq. (7) optimum, the decoupled design and the best embeddable Table 4 order (the
+   stalled orders have no definite certificate and the same J2 as order n - 1). The search
+   keeps the best point it visits, so ``J2`` <= each start's J2 <= every lower-order J2 (the
+   decoupled and each Table 4 order): by construction. ``winning_start`` says which start won;
+   the other Table 4 orders as starts: ``benchmarks/bench_forbes2011_twolink_embedded.py``.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from replicate.core.parallel import forked_map
 from replicate.core.result import ComputeError, Result
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
 from replicate.forbes2011.twolink.optimize import minimize_j2
 
-__all__ = ["compute", "optimize"]
+__all__ = ["compute", "optimize", "eq7_start", "lower_order_starts", "search"]
+
+#: L-BFGS-B settings of the stage-2 search
+SEARCH = {"ftol": 1e-12, "gtol": 1e-10, "maxiter": 1500}
 
 
 def optimize(S, maxiter=300):
@@ -33,34 +51,139 @@ def optimize(S, maxiter=300):
     return r
 
 
-def compute(options, data_dir) -> Result:
-    S = common.setup(data_dir, options)
-    r = optimize(S)
+def eq7_start(S, x):
+    """``(Ac, Bc, Cc, Pc, Kp)`` of the eq. (7) design ``x`` with its exact KYP matrix
+    ``Pc`` (``Pc Ac + Ac^T Pc = -Qc``, ``Pc Bc = Cc^T``)."""
+    from scipy.linalg import solve_continuous_lyapunov
+
     nx = S.lin["A"].shape[0]
-    q, rr, qc, Kp = dz.full_order_params(r.x, nx)
+    q, rr, qc, Kp = dz.full_order_params(x, nx)
     Pg = S.plant(Kp)
     Ac, Bc, Cc = dz.full_order_ss(Pg.A, Pg.B2, q, rr, qc)
+    Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))
+    return Ac, Bc, Cc, 0.5 * (Pc + Pc.T), Kp
+
+
+def lower_order_starts(dec, t4, orders=None) -> dict:
+    """``{label: (J2 of the design, Ac, Bc, Cc, Pc, Kp)}`` of the lower-order designs from the
+    saved summaries of ``twolink_decoupled`` (``dec``) and ``table4`` (``t4``), each with a
+    strict KYP matrix (:mod:`~replicate.forbes2011.twolink.kyp`); ``orders``: the Table 4
+    orders to embed (default: all). A stalled order is ``(J2, None, reason)``."""
+    from scipy.linalg import block_diag
+
+    from replicate.forbes2011.twolink import kyp
+
+    out = {}
+    p1, p2 = ([c[k] for k in ("a", "b", "c", "k1", "k2", "k3")] for c in dec["channel_parameters"])
+    Ac, Bc, Cc = dz.decoupled_ss(p1, p2)
+    Ps = []
+    for p in (p1, p2):
+        A, B, C = dz.third_order_ss(*p)
+        Ps.append(kyp.spectral_kyp(A, B, C, kyp.DELTA_REL * np.min(np.abs(np.linalg.eigvals(A).real))))
+    out["decoupled"] = (dec["J2"], Ac, Bc, Cc, block_diag(*Ps), np.array(dec["Kp"]))
+    rows = zip(t4["a_optimized"], t4["h_optimized"], t4["Z_optimized"], t4["Kp_optimized"], t4["J2_optimized"])
+    for n, (a, h, Z, Kp, J) in enumerate(rows, start=1):
+        if orders is not None and n not in orders:
+            continue
+        try:
+            Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, np.array(Z))
+        except dz.DesignError as exc:
+            out[f"table4_n{n}"] = (J, None, str(exc))
+            continue
+        out[f"table4_n{n}"] = (J, Ac, Bc, Cc, Pc, np.array(Kp))
+    return out
+
+
+def search(S, Ac, Bc, Cc, Pc, Kp, options=SEARCH):
+    """Stage 2 from one embedded start: ``(J2 of the start, best J2, best x, iterations)``;
+    the best point visited, never above the start."""
+    from scipy.optimize import minimize
+
+    from replicate.forbes2011.twolink import kyp
+    from replicate.forbes2011.twolink.optimize import Objective
+
+    nx = S.lin["A"].shape[0]
+    x0 = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
+    obj = Objective(kyp.build(S.lin, S.W, nx), partial_grad=kyp.partial_grad(S.lin, S.W, nx))
+    J0 = obj.value(x0)
+    r = minimize(obj.value_and_grad, x0, jac=True, method="L-BFGS-B", options=dict(options))
+    if np.isfinite(r.fun) and r.fun < J0:
+        return J0, float(r.fun), np.asarray(r.x), int(r.nit)
+    return J0, J0, x0, int(r.nit)
+
+
+def _search_start(S, item):
+    """:func:`search` from one ``(label, (J2, Ac, Bc, Cc, Pc, Kp))`` of ``starts`` (forked_map)."""
+    return search(S, *item[1][1:])
+
+
+def _best_table4_order(t4, starts) -> int | None:
+    ok = [n for n in range(1, len(t4["J2_optimized"]) + 1) if starts.get(f"table4_n{n}", (0, None))[1] is not None]
+    return min(ok, key=lambda n: t4["J2_optimized"][n - 1]) if ok else None
+
+
+def compute(options, data_dir, needs) -> Result:
+    from replicate.forbes2011.twolink import kyp
+
+    S = common.setup(data_dir, options)
+    dec, t4 = needs["twolink_decoupled"], needs["table4"]
+    r = optimize(S)
+    nx = S.lin["A"].shape[0]
+    q, rr, qc, Kp7 = dz.full_order_params(r.x, nx)
+    Ac7, Bc7, Cc7 = dz.full_order_ss(S.plant(Kp7).A, S.plant(Kp7).B2, q, rr, qc)
+    # stage 2: the eq. (7) optimum, the decoupled design and the best embeddable Table 4 order
+    cand = lower_order_starts(dec, t4)
+    n_best = _best_table4_order(t4, cand)
+    starts = {"eq7": (r.J2,) + eq7_start(S, r.x), "decoupled": cand["decoupled"]}
+    if n_best is not None:
+        starts[f"table4_n{n_best}"] = cand[f"table4_n{n_best}"]
+    runs, best = {}, None
+    # the searches are independent: forked workers (option 'workers'), the same numbers for any count
+    found = forked_map(_search_start, list(starts.items()), S.workers, S)
+    for (label, st), (J0, Js, xs, nit) in zip(starts.items(), found):
+        runs[label] = {"J2_design": float(st[0]), "J2_start": float(J0), "J2_search": Js, "iterations": nit}
+        if best is None or Js < best[1]:
+            best = (label, Js, xs)
+    label, J2, xb = best
+    Ac, Bc, Cc, Kp = kyp.unpack(xb, nx)
+    Pg = S.plant(Kp)
     cert = common.certify(Ac, Bc, Cc, Pg)
+    lower = {"decoupled": dec["J2"], **{f"table4_n{n}": J for n, J in enumerate(t4["J2_optimized"], start=1)}}
     series, metrics = common.track_all(S, Kp, Ac, Bc, Cc)
     values = {
-        "J2": r.J2,
+        "J2": J2,
         "J2_printed": S.P.printed_J2["full_order"],
+        "J2_eq7": r.J2,
+        "winning_start": label,
+        "starts": runs,
+        "J2_lower_order": lower,
+        # 1e-9 relative: the embedded start reproduces the design's J2 up to the realization's round-off
+        "J2_le_every_lower_order": bool(all(J2 <= J * (1 + 1e-9) for J in lower.values())),
+        "J2_le_eq7": bool(J2 <= r.J2 * (1 + 1e-9)),
         "spr_certified": cert["spr_certified"],
         "closed_loop_stable": cert["closed_loop_stable"],
         "kyp_status": cert["kyp_status"],
         "min_hermitian_part": cert["min_hermitian_part"],
         "high_frequency_limit": cert["high_frequency_limit"],
-        "diag_Q": q.tolist(), "diag_R": rr.tolist(), "diag_Qc": qc.tolist(), "Kp": Kp.tolist(),
+        "Kp": Kp.tolist(),
+        "eq7_diag_Q": q.tolist(), "eq7_diag_R": rr.tolist(), "eq7_diag_Qc": qc.tolist(), "eq7_Kp": Kp7.tolist(),
         "controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac)).max()),
+        "eq7_controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac7)).max()),
         "frequency": common.frequency_data(Ac, Bc, Cc),
+        "eq7_frequency": common.frequency_data(Ac7, Bc7, Cc7),
     }
     values.update(common.flatten_tracking(metrics))
-    units = {"J2": "", "Kp": "N/m", "diag_Q": "(state weights, x = [q, q'])", "diag_R": "", "diag_Qc": "",
-             "controller_poles_max_abs": "rad/s",
-             "frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"}
+    units = {"J2": "", "J2_eq7": "", "Kp": "N/m", "eq7_Kp": "N/m", "eq7_diag_Q": "(state weights, x = [q, q'])",
+             "eq7_diag_R": "", "eq7_diag_Qc": "", "controller_poles_max_abs": "rad/s",
+             "eq7_controller_poles_max_abs": "rad/s",
+             "starts": "J2 of the design, of its embedding (same G(s)) and after the search, L-BFGS-B iterations",
+             "frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]",
+             "eq7_frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"}
     units.update(common.tracking_units(metrics))
-    prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients (Riccati/Lyapunov maps by forward differences)",
-            "nit": r.nit, "nfev": r.nfev, "message": r.message, "kyp_solver": cert["kyp_solver"],
-            "kyp_realization": cert["kyp_realization"], "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
+    prov = {"optimizer": "eq. (7): scipy SLSQP, adjoint J2 gradients (Riccati/Lyapunov maps by forward differences); "
+                         "KYP coordinates: scipy L-BFGS-B, analytic J2 gradient",
+            "eq7_nit": r.nit, "eq7_nfev": r.nfev, "eq7_message": r.message, "search_options": dict(SEARCH),
+            "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
+            "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
     return Result(values=values, units=units, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
                   provenance=prov)

@@ -29,6 +29,8 @@ def compute(options, data_dir, needs) -> Result:
         "J2_decoupled": dec["J2"], "J2_ritz": ritz, "J2_ritz_chain": chain, "J2_full_order": fo["J2"],
         # Sec. 7: the full-order parameterization attains the smallest J2
         "full_order_below_ritz_n5": bool(fo["J2"] < ritz[4]),
+        # the same for the paper's eq. (7) parameterization alone (stage 1 of twolink_full_order)
+        "eq7_below_ritz_n5": bool(fo["J2_eq7"] < ritz[4]), "J2_full_order_eq7": fo["J2_eq7"],
         "full_order_below_ritz_chain_n5": bool(fo["J2"] < chain[4]),
         "full_order_below_every_ritz": bool(all(fo["J2"] < r for r in ritz)),
         # Sec. 7: the decoupled controller is "two orders of magnitude greater"
