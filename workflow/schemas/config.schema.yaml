@@ -40,5 +40,6 @@ properties:
         solver: {enum: [CLARABEL, SCS], description: "synthesis: cvxpy solver of the LMI steps"}
         mm_iterations: {type: integer, minimum: 0, maximum: 1000, description: "synthesis: majorize-minimize LMI steps"}
         qn_iterations: {type: integer, minimum: 0, maximum: 10000, description: "synthesis: quasi-Newton LMI steps"}
+        solver_survey: {type: boolean, description: "synthesis: also run the cvxpy solver survey (about 30 s; outside the default DAG)"}
         twolink: {type: boolean, description: "synthesis: also the two-link MIMO case (about a minute)"}
         twolink_qn_iterations: {type: integer, minimum: 0, maximum: 10000, description: "synthesis: quasi-Newton steps of the two-link case"}
