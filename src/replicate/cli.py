@@ -33,11 +33,45 @@ def _die(msg: str) -> int:
     return 2
 
 
-def _options(config_path: Path, paper: str, result: str) -> dict:
-    from replicate.validate import load_config
+def _options(config_path: Path, paper: str, result: str, given: str | None = None) -> dict:
+    """The result's own options: ``given`` (a JSON object, what the DAG's rule holds: the
+    merged ``--configfile``/``--config`` options of this result) checked against the config
+    schema, else the ``options`` entry of ``config_path``."""
+    from replicate.params import ParameterError
+    from replicate.validate import load_config, validate_options
 
+    if given is not None:
+        import json
+
+        try:
+            opts = json.loads(given)
+        except json.JSONDecodeError as exc:
+            raise ParameterError(f"--options: not JSON ({exc.msg} at character {exc.pos})") from None
+        return validate_options(opts, f"{paper}/{result}", "--options")
     cfg = load_config(config_path)
     return dict(cfg.get("options", {}).get(f"{paper}/{result}", {}))
+
+
+#: project modules ``python -m replicate --help`` loads; any other one a job loads is a code input
+_CLI_MODULES = frozenset({"replicate", "replicate.__main__", "replicate.cli"})
+
+
+def _modules_loaded() -> list[str]:
+    """Project source files this process has loaded beyond :data:`_CLI_MODULES`, relative to
+    the project root (``src/replicate/...py``): what a compute job's rule inputs must contain
+    (``provenance.modules_loaded``; tests/test_dag_code_inputs.py compares it with the DAG)."""
+    out = set()
+    src = (ROOT / "src").resolve()
+    for name, mod in list(sys.modules.items()):
+        if not (name == "replicate" or name.startswith("replicate.")) or name in _CLI_MODULES:
+            continue
+        f = getattr(mod, "__file__", None)
+        if f:
+            try:
+                out.add("src/" + Path(f).resolve().relative_to(src).as_posix())
+            except ValueError:
+                continue
+    return sorted(out)
 
 
 def _read_data(paper: str, names) -> dict:
@@ -56,7 +90,7 @@ def cmd_compute(args) -> int:
     from replicate.params import ParameterError
 
     entry = registry.entry(args.paper, args.result)
-    options = _options(Path(args.config), args.paper, args.result)
+    options = _options(Path(args.config), args.paper, args.result, args.options)
     out = Path(args.out) if args.out else ROOT / "results" / args.paper / args.result
     out.mkdir(parents=True, exist_ok=True)
     data_dir = ROOT / "data" / args.paper
@@ -84,6 +118,8 @@ def cmd_compute(args) -> int:
     prov = dict(provenance(str(ROOT)))
     prov.update(res.provenance)
     prov["compute_seconds"] = round(elapsed, 3)
+    prov["options"] = dict(options)
+    prov["modules_loaded"] = _modules_loaded()
     names = {s.name for s in res.series}
     if res.status == "ok" and names != set(entry.logs):
         return _die(f"{args.paper}/{args.result}: compute produced logs {sorted(names)}, registry declares "
@@ -204,6 +240,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--config", default=default_cfg, help="config file with the result's options "
                                                           "(default workflow/config.yaml)")
     c.add_argument("--out", help="output directory (default results/<paper>/<result>)")
+    c.add_argument("--options", metavar="JSON", help="the result's options as a JSON object (what the DAG passes: "
+                                                     "the merged --configfile/--config options); overrides --config")
     c.set_defaults(func=cmd_compute)
 
     f = sub.add_parser("figure", help="draw one figure from saved results")

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from replicate.params import ParameterError, load_yaml
 
-__all__ = ["load_config", "validate_config", "validate_all", "validate_params", "validate_verdict_files",
+__all__ = ["load_config", "validate_config", "validate_options", "coerce_overrides", "validate_all", "validate_params", "validate_verdict_files",
            "validate_workflow", "preflight", "SCHEMA"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
@@ -66,6 +66,48 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
                                          f"{e.paper}/{e.result} reads {other} (build it, or exclude "
                                          f"{e.paper}/{e.result} too)")
     return cfg
+
+
+def validate_options(opts, key: str, path) -> dict:
+    """One result's options (``key`` = ``"paper/result"``) against the config schema, as the
+    DAG hands them to its job; returns them as a dict. Loads only that result's paper."""
+    if not isinstance(opts, dict):
+        raise ParameterError(f"{path}: options of {key} must be a mapping, got {type(opts).__name__}")
+    validate_config({"options": {key: opts}}, path, partial=True)
+    return dict(opts)
+
+
+#: JSON Schema types that Snakemake's ``--config`` delivers as strings below the top level
+#: (its YAML BaseLoader), and how to read them back
+_COERCE = {"integer": int, "number": float,
+           "boolean": lambda s: {"true": True, "false": False}[s.strip().lower()]}
+
+
+def coerce_overrides(overrides, cfg, schema_path=SCHEMA) -> None:
+    """Snakemake's ``--config`` convention: ``--config 'options={"damaren2000/fig4":
+    {"periods": 2}}'`` parses nested values with YAML's BaseLoader, so ``2`` arrives as the
+    string ``"2"``. Read each option value back as the type the config schema gives it
+    (integer, number, boolean), in ``overrides`` and in the merged ``cfg`` (in place), so the
+    rules' params and the jobs see typed values. A string that does not parse is left as is
+    (the schema then names it)."""
+    if not isinstance(overrides, dict) or not isinstance(overrides.get("options"), dict):
+        return
+    props = load_yaml(schema_path)["properties"]["options"]["additionalProperties"]["properties"]
+    for key, opts in overrides["options"].items():
+        if not isinstance(opts, dict):
+            continue
+        for name, val in list(opts.items()):
+            conv = _COERCE.get(props.get(name, {}).get("type"))
+            if conv is None or not isinstance(val, str):
+                continue
+            try:
+                typed = conv(val)
+            except (ValueError, KeyError):
+                continue
+            opts[name] = typed
+            merged = cfg.get("options", {}).get(key) if isinstance(cfg, dict) else None
+            if isinstance(merged, dict) and name in merged:
+                merged[name] = typed
 
 
 def _finite(node, path, where) -> None:
@@ -145,6 +187,7 @@ def validate_workflow(cfg, config_files, root, overrides=None) -> dict:
         The command line's ``--config key=value`` settings (checked on their own first).
     """
     files = [str(f) for f in config_files]
+    coerce_overrides(overrides, cfg)
     for f in files:
         validate_config(load_yaml(f), f, partial=True)  # relative to the working directory, as Snakemake reads it
     if overrides:

@@ -20,7 +20,8 @@ for e in ENTRIES:
             result=e.result,
             options=result_options(e),
         shell:
-            "PYTHONPATH=src {params.py} -m replicate compute {params.paper} {params.result} > {log} 2>&1"
+            "PYTHONPATH=src {params.py} -m replicate compute {params.paper} {params.result} --options {params.options:q}"
+            " > {log} 2>&1"
 
     rule:
         name:

@@ -42,7 +42,7 @@ if ROBUSTNESS:
             K=r"\d+",
         shell:
             "PYTHONPATH=src {params.blas} {params.py} -m replicate.robustness shard {wildcards.k} {wildcards.K}"
-            " --out {output} > {log} 2>&1"
+            " --out {output} --options {params.options:q} > {log} 2>&1"
 
     rule robustness_aggregate:
         input:
@@ -58,6 +58,6 @@ if ROBUSTNESS:
             options=result_options(ROBUSTNESS[0]),
         shell:
             "PYTHONPATH=src {params.blas} REPLICATE_ROBUSTNESS_SHARDS='{input.shards}'"
-            " {params.py} -m replicate compute robustness montecarlo > {log} 2>&1"
+            " {params.py} -m replicate compute robustness montecarlo --options {params.options:q} > {log} 2>&1"
 
     ruleorder: robustness_aggregate > compute_robustness_montecarlo

@@ -26,7 +26,7 @@ properties:
       type: object
       additionalProperties: false
       properties:
-        periods: {type: integer, minimum: 1, maximum: 100, description: "trajectory periods to simulate"}
+        periods: {type: integer, minimum: 2, maximum: 100, description: "damaren2000 tracking: trajectory periods of 2T to simulate (>= 2: the steady state is read after the first)"}
         seed: {type: integer, minimum: 0, description: "numpy default_rng seed"}
         n_samples: {type: integer, minimum: 1, maximum: 1000000}
         n_shards: {type: integer, minimum: 1, maximum: 10000}

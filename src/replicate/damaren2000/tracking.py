@@ -168,11 +168,16 @@ def setup(options, data_dir, needs, row: int | None = None):
     from dataclasses import replace
 
     from replicate.damaren2000.params import load
+    from replicate.params import ParameterError
 
+    periods = int(options.get("periods", 5))
+    if periods < 2:  # the steady-state figures are taken after the first period (steady_peak)
+        raise ParameterError(f"option periods = {periods}: the tracking results measure after the first period, "
+                             "so they need at least 2")
     P = load(data_dir)
     zeta = needs["table2"]["zeta_calibrated"]
     base = P.apparatus if row is None else replace(P.table2[row], b1=P.apparatus.b1, b3=P.apparatus.b3)
-    return P, replace(base, zeta=zeta), int(options.get("periods", 5)), 2 * P.trajectory.T
+    return P, replace(base, zeta=zeta), periods, 2 * P.trajectory.T
 
 
 def series(name: str, run: Run, law: str, mu: float, Ts: float) -> Series:

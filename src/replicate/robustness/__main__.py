@@ -23,7 +23,6 @@ def main(argv=None) -> int:
     from replicate.io.provenance import provenance
     from replicate.params import ParameterError
     from replicate.robustness import montecarlo, params
-    from replicate.validate import load_config
 
     p = argparse.ArgumentParser(prog="python -m replicate.robustness", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -31,7 +30,10 @@ def main(argv=None) -> int:
     s.add_argument("index", type=int)
     s.add_argument("count", type=int)
     s.add_argument("--out", required=True)
-    s.add_argument("--config", default=str(ROOT / "workflow" / "config.yaml"))
+    s.add_argument("--config", default=str(ROOT / "workflow" / "config.yaml"),
+                   help="config file with the options (default workflow/config.yaml)")
+    s.add_argument("--options", metavar="JSON", help="robustness/montecarlo's options as a JSON object (what the "
+                                                     "DAG passes); overrides --config")
     args = p.parse_args(argv)
     job = os.environ.get("SLURM_JOB_ID")
     host = socket.gethostname()
@@ -39,15 +41,19 @@ def main(argv=None) -> int:
           + (f" SLURM_JOB_ID={job}" if job else " (not under Slurm)"), file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     try:
-        cfg = load_config(Path(args.config))
+        from replicate.cli import _options
+
         sweep = params.with_options(params.load(ROOT / "data" / "robustness"),
-                                    dict(cfg.get("options", {}).get("robustness/montecarlo", {})))
+                                    _options(Path(args.config), "robustness", "montecarlo", args.options))
         shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, ROOT / "results")
     except (ParameterError, ComputeError) as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
     elapsed = time.perf_counter() - t0
-    prov = dict(provenance(str(ROOT)), host=host, slurm_job_id=job, seconds=round(elapsed, 3))
+    from replicate.cli import _modules_loaded
+
+    prov = dict(provenance(str(ROOT)), host=host, slurm_job_id=job, seconds=round(elapsed, 3),
+                modules_loaded=_modules_loaded())
     montecarlo.write_shard(args.out, shard, prov)
     print(f"[robustness/montecarlo] shard {args.index} of {args.count}: {len(shard['rows'])} samples "
           f"({elapsed:.2f} s)", file=sys.stderr)
