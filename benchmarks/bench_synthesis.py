@@ -1,25 +1,31 @@
 """Benchmark of the sequential-LMI SPR-constrained H2 synthesis (issue 15, item 3 and
 "Measure").
 
-1. Solver survey: per cvxpy solver that installs from the lock (CLARABEL, SCS; the lock's
-   OSQP, HiGHS and SCIPY take no semidefinite cones and are listed as such), the cold-start
-   run (2 MM steps + up to 250 quasi-Newton LMI steps, as the default result): final J2, gap
-   to the best NLP design, iterations, SDP statuses, the largest relative LMI residual of
-   the SDPs used, the time, and whether the problem needed rescaling (always: the plant in
-   real modal coordinates, each MM LMI after the congruence X = T T^T and with equilibrated
-   variables; without it Clarabel reports NumericalError / infeasible at the first
-   iterates, see the MM docstring).
+1. Solver survey (:func:`replicate.synthesis.survey.solver_survey`, the function the
+   option ``solver_survey: true`` of ``synthesis/forbes2011_spr_h2`` calls): per cvxpy
+   solver installed from the lock (default: all; OSQP, HiGHS and SCIPY take no
+   semidefinite cone and fail at the first SDP), the cold-start run (2 MM steps + up to
+   250 quasi-Newton LMI steps, as the default result): status, final J2, certified, gap to
+   the best NLP design and to the H2 bound, iterations, SDP statuses, the largest relative
+   LMI residual of the SDPs used, whether rescaling was needed (the first SDP posed at
+   each rung, none to modal coordinates + congruence + equilibration) and the time.
+   ``--write`` writes the table to ``data/synthesis/solver_survey.json`` (committed, with
+   the commit, date, machine and the cvxpy/solver versions), which the report's synthesis
+   section renders as a benchmark table.
 2. The NLP route from the same cold start in the same run: forbes2011's L-BFGS-B search
    over all full-order SPR controllers (embedding.optimize), time and J2, against the time
    the LMI route needs to reach equal or better J2.
 3. The gap between the H2 bound and the certified J2.
 
-    .venv/bin/python benchmarks/bench_synthesis.py [--solvers CLARABEL SCS] [--twolink]
+    .venv/bin/python benchmarks/bench_synthesis.py [--solvers CLARABEL SCS] [--write] [--twolink]
 
-Timings are printed, never written to a summary's values."""
+Timings are printed (and written to the benchmark table), never to a summary's values."""
 from __future__ import annotations
 
 import argparse
+import datetime as _dt
+import os
+import platform
 import time
 from pathlib import Path
 
@@ -28,17 +34,44 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def survey_document(sv, Jb, J_nlp) -> dict:
+    """The committed table: the survey rows with their times, and where they were measured."""
+    from importlib import metadata
+
+    from replicate.io.provenance import provenance
+
+    prov = provenance(str(ROOT))
+    versions = {}
+    for name in ("cvxpy", "clarabel", "scs", "osqp", "highspy", "scipy", "numpy"):
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    rows = [dict(r, seconds=sv["seconds"][r["solver"]]) for r in sv["rows"]]
+    return {"what": "benchmark table (benchmarks/bench_synthesis.py --write), not a DAG result: the cold-start "
+                    "run of synthesis/forbes2011_spr_h2 with each cvxpy solver",
+            "git_commit": prov["git_commit"], "git_dirty": prov["git_dirty"],
+            "date": _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat(),
+            "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "machine": platform.machine(),
+                        "python": platform.python_version()},
+            "versions": versions, "options": sv["options"], "verifier": sv["verifier"], "scalings": sv["scalings"],
+            "J2_cold_start": sv["J2_cold_start"], "J2_lower_bound": Jb, "J2_best_nlp": J_nlp, "rows": rows}
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--solvers", nargs="+", default=["CLARABEL", "SCS", "OSQP"])
+    ap.add_argument("--solvers", nargs="+", default=None, help="default: every installed cvxpy solver")
     ap.add_argument("--qn-iterations", type=int, default=250)
+    ap.add_argument("--write", action="store_true", help="write the survey to data/synthesis/solver_survey.json")
     ap.add_argument("--twolink", action="store_true", help="also the two-link MIMO case (minutes)")
     args = ap.parse_args()
     import cvxpy as cp
 
     from replicate.forbes2011 import embedding
+    from replicate.io.tables import write_json
     from replicate.synthesis import forbes2011_spr_h2 as mod
     from replicate.synthesis.lmi import synthesize, synthesize_qn
+    from replicate.synthesis.survey import SURVEY_FILE, load_survey, solver_survey
 
     P, M = mod._model(ROOT / "data" / "forbes2011")
     Jb, Kp, K = mod.lower_bound(M)
@@ -53,32 +86,26 @@ def main():
         Ac = loop.unpack(v)[0]
         return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
 
-    print("| solver | status | final J2 | gap to best NLP | gap to H2 bound | iterations | SDP statuses | "
-          "max LMI residual | seconds | rescaled |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    runs = {}
-    for solver in args.solvers:
-        t0 = time.perf_counter()
-        try:
-            mm = synthesize(loop, v0, max_iter=2, solver=solver, certify=fast_cert)
-            t_mm = time.perf_counter()
-            qn = synthesize_qn(loop, mm.v, max_iter=args.qn_iterations, solver=solver, certify=fast_cert)
-        except Exception as exc:  # noqa: BLE001 - a survey row, not a result
-            print(f"| {solver} | failed: {str(exc).splitlines()[0][:90]} | | | | | | | "
-                  f"{time.perf_counter() - t0:.2f} | yes |")
+    sv = solver_survey(M, Kp, K, solvers=args.solvers, qn_iter=args.qn_iterations)
+    print("| solver | status | final J2 | certified | gap to best NLP | gap to H2 bound | iterations | SDP statuses | "
+          "max LMI residual | rescaling needed | seconds |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in sv["rows"]:
+        dt = sv["seconds"][r["solver"]]
+        resc = "?" if r["rescaling_needed"] is None else f"{'yes' if r['rescaling_needed'] else 'no'} ({r['scaling_needed']})"
+        if r["status"] == "failed" and r["J2"] is None:
+            print(f"| {r['solver']} | failed: {r['message'][:90]} | | | | | | | | {resc} | {dt:.2f} |")
             continue
-        dt = time.perf_counter() - t0
-        counts = {}
-        for s in mm.steps + qn.steps:
-            key = s.status.split(":")[0]
-            counts[key] = counts.get(key, 0) + 1
-        res = max((s.residual for s in mm.steps + qn.steps if s.residual is not None and s.status == "optimal"),
-                  default=0.0)
-        J = qn.J2_history[-1]
-        cert = mod.certify(loop, qn.v, solver="CLARABEL")["certified"]
-        runs[solver] = (mm, qn, t_mm - t0, dt)
-        print(f"| {solver} | ok, certified={cert} | {J:.6f} | {(J - J_nlp) / J_nlp:+.3%} | {(J - Jb) / Jb:+.3%} | "
-              f"{mm.iterations}+{qn.iterations} | {counts} | {res:.1e} | {dt:.2f} | yes |")
+        J = r["J2"]
+        res = "—" if r["max_lmi_residual"] is None else f"{r['max_lmi_residual']:.1e}"
+        print(f"| {r['solver']} | {r['status']} | {J:.6f} | {r['certified']} | {(J - J_nlp) / J_nlp:+.3%} | "
+              f"{(J - Jb) / Jb:+.3%} | {r['iterations']} | {r['sdp_status_counts']} | {res} | {resc} | {dt:.2f} |")
+    if args.write:
+        out = ROOT / SURVEY_FILE
+        write_json(out, survey_document(sv, Jb, J_nlp))
+        load_survey(out)
+        print(f"\nwrote {out}")
+    runs = {s: (sv["histories"][s], sv["seconds"][s]) for s in sv["seconds"] if sv["histories"][s] is not None}
 
     print("\nNLP route from the same cold start (forbes2011 embedding.optimize, L-BFGS-B, adjoint gradient):")
     Ac, b, _, Kp0 = loop.unpack(v0)
@@ -88,8 +115,7 @@ def main():
     t_nlp = time.perf_counter() - t0
     print(f"  J2 = {J_bfgs:.6f} in {t_nlp:.2f} s ({r.nit} iterations, {r.message})")
     if "CLARABEL" in runs:
-        mm, qn, t_mm, dt = runs["CLARABEL"]
-        hist = mm.J2_history + qn.J2_history[1:]
+        hist, dt = runs["CLARABEL"]
         reach = next((i for i, J in enumerate(hist) if J <= J_bfgs), None)
         if reach is None:
             print(f"  the LMI route (CLARABEL) does not reach the NLP route's J2 ({hist[-1]:.6f} > {J_bfgs:.6f})")

@@ -13,7 +13,10 @@ Reads, never a hand-kept list:
 - ``data/<paper>/parameters.yaml``: every mapping with a ``reason`` key is a choice the
   paper left open; its ``sensitivity`` (``"result: key ..."`` or ``{result, key}``) is
   looked up in that result's summary and shown where it was measured;
-- ``figures/<paper>/<name>.png``, placed beside the rows of the first result they draw.
+- ``figures/<paper>/<name>.png``, placed beside the rows of the first result they draw;
+- ``data/synthesis/solver_survey.json`` (:data:`replicate.synthesis.survey.SURVEY_FILE`): the cvxpy solver survey
+  written by ``benchmarks/bench_synthesis.py --write``, rendered in the synthesis section
+  as a benchmark table (not a DAG result; "no solver survey recorded" when absent).
 
 Writes ``results/report.json`` (validated against ``workflow/schemas/report.schema.json``),
 ``results/report.md`` (figures as relative links) and ``results/report.html`` (one
@@ -39,7 +42,7 @@ from typing import Any
 
 __all__ = ["ReportError", "SCHEMA", "collect", "build", "validate", "render_markdown", "render_html",
            "format_status_table", "headline_counts", "headline_line", "headline_lines", "load_errata",
-           "load_choices", "main"]
+           "load_choices", "solver_survey_section", "main"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "report.schema.json"
 from replicate.check import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (light: check imports nothing heavy)
@@ -564,6 +567,67 @@ def _notes_for(rows) -> list[tuple[str, str, str]]:
     return [(_ranges(nums), word, text) for (word, text), nums in items]
 
 
+# --------------------------------------------------------------------------- solver survey
+#: the paper whose section shows the solver survey (:data:`replicate.synthesis.survey.SURVEY_FILE`)
+SURVEY_PAPER = "synthesis"
+SURVEY_HEADER = ["solver", "status", "J2", "certified", "max LMI residual", "iterations", "SDP statuses",
+                 "rescaling needed", "seconds"]
+
+
+def solver_survey_section(root) -> dict:
+    """What the synthesis section shows of the benchmark's solver survey: ``{"line": text,
+    "header": [...], "body": [[cells]], "failed": [row is failed]}`` (``body`` empty and
+    the line "No solver survey recorded ..." when the file is absent). A failed row shows
+    ``failed: <message>`` and never a certificate."""
+    from replicate.synthesis.survey import SURVEY_FILE, SurveyError, load_survey
+
+    path = Path(root) / SURVEY_FILE
+    try:
+        doc = load_survey(path)
+    except SurveyError as exc:
+        raise ReportError(str(exc)) from None
+    if doc is None:
+        return {"line": f"No solver survey recorded ({SURVEY_FILE} is absent; "
+                        "benchmarks/bench_synthesis.py --write records one).",
+                "header": SURVEY_HEADER, "body": [], "failed": []}
+    m, v = doc["machine"], doc["versions"]
+    opts = doc["options"]
+    line = (f"Benchmark table, not a DAG result: {SURVEY_FILE}, written by benchmarks/bench_synthesis.py --write "
+            f"at commit {str(doc['git_commit'])[:10]}{' (dirty)' if doc.get('git_dirty') else ''} on {doc['date']}; "
+            f"machine: {m.get('cpus')} CPUs, {m.get('platform')}; "
+            + ", ".join(f"{k} {val}" for k, val in sorted(v.items()))
+            + f". The cold-start run of synthesis/forbes2011_spr_h2 ({opts.get('mm_iterations')} MM + up to "
+            f"{opts.get('qn_iterations')} quasi-Newton LMI steps) with each solver"
+            + (f", from J2 = {fmt_value(doc['J2_cold_start'])}" if doc.get("J2_cold_start") is not None else "")
+            + (f" (H2 bound {fmt_value(doc['J2_lower_bound'])}" if doc.get("J2_lower_bound") is not None else "")
+            + (f", best NLP design {fmt_value(doc['J2_best_nlp'])})" if doc.get("J2_best_nlp") is not None
+               else ")" if doc.get("J2_lower_bound") is not None else "")
+            + f"; certified: the final design re-verified by an independent KYP solve ({doc.get('verifier', '?')}); "
+            "rescaling needed: the first SDP posed without rescaling, and the first rung of the rescaling that "
+            "solves it.")
+    body, failed = [], []
+    for r in doc["rows"]:
+        bad = r["status"] != "ok"
+        if r["rescaling_needed"] is None:
+            resc = "—"
+        else:
+            resc = f"{'yes' if r['rescaling_needed'] else 'no'} ({r['scaling_needed']})"
+        counts = r["sdp_status_counts"] or {}
+        body.append([
+            str(r["solver"]),
+            f"failed: {' '.join(str(r['message']).split())}" if bad else "ok",
+            "—" if r["J2"] is None else fmt_value(r["J2"]),
+            "—" if bad else ("yes" if r["certified"] else "no"),
+            "—" if r["max_lmi_residual"] is None else f"{r['max_lmi_residual']:.1e}",
+            "—" if r["iterations"] is None else str(r["iterations"]),
+            ", ".join(f"{k}: {n}" for k, n in counts.items()) or "—",
+            resc,
+            "—" if r["seconds"] is None else f"{r['seconds']:.2f}",
+        ])
+        failed.append(bad)
+    return {"line": line, "header": SURVEY_HEADER, "body": body, "failed": failed}
+
+
 def render_markdown(doc: dict, out_dir, root) -> str:
     """``report.md``: GitHub-flavoured Markdown, figures as links relative to ``out_dir``."""
     out_dir, root = Path(out_dir).resolve(), Path(root).resolve()
@@ -603,6 +667,11 @@ def render_markdown(doc: dict, out_dir, root) -> str:
                           f"*Figure `{f['name']}`: {_md_escape(f['caption'])}* ([PDF]({rel[:-4]}.pdf))"]
                 else:
                     L += [f"*Figure `{f['name']}` ({_md_escape(f['caption'])}) is not built yet: `{f['png']}` is missing.*"]
+        if paper == SURVEY_PAPER:
+            sv = solver_survey_section(root)
+            L += ["", f"#### Solver survey ({paper})", "", _md_escape(sv["line"])]
+            if sv["body"]:
+                L += [""] + _md_table(sv["header"], sv["body"])
         L += ["", f"#### Errata ({paper})", ""]
         if d["errata"]:
             L += _md_table(["id", "source", "printed", "right", "evidence"],
@@ -750,6 +819,12 @@ def render_html(doc: dict, root) -> str:
                 else:
                     P.append(f'<div class="note">{cap}: not built yet (<code>{_e(f["png"])}</code> is '
                              f"missing).</div>")
+        if paper == SURVEY_PAPER:
+            sv = solver_survey_section(root)
+            P += [f'<h4 id="{_e(paper)}-solver-survey">Solver survey ({_e(paper)})</h4>', f"<p>{_e(sv['line'])}</p>"]
+            if sv["body"]:
+                P.append(_html_table(sv["header"], sv["body"], classes=["failed" if f else "" for f in sv["failed"]],
+                                     num_cols=(2, 4, 5, 8)))
         P.append(f"<h4>Errata ({_e(paper)})</h4>")
         P.append(_html_table(["id", "source", "printed", "right", "evidence"],
                              [[e["id"], e["source"], e["printed"], e["right"], " ".join(str(e["evidence"]).split())]

@@ -16,7 +16,10 @@ default 2) majorize-minimize steps (fixed closed-loop Gramians, :func:`synthesiz
 which move the cold start into a better basin, then up to ``qn_iterations`` (default
 250) quasi-Newton LMI steps (:func:`synthesize_qn`). Option ``twolink: true`` adds the
 two-link MIMO case (:mod:`replicate.synthesis.twolink`, about a minute; the
-``twolink_*`` values are null without it). The final designs are re-verified
+``twolink_*`` values are null without it). Option ``solver_survey: true`` adds the
+cvxpy solver survey (:func:`replicate.synthesis.survey.solver_survey`: value
+``solver_survey``, one row per installed solver; its times per solver in
+``provenance.seconds.solver_survey``; absent without it). The final designs are re-verified
 by an independent KYP solve (``certified``) and the cross-check tier
 (:mod:`replicate.synthesis.crosscheck`). An SDP that is not ``optimal`` or whose LMI
 residual exceeds :data:`replicate.synthesis.lmi.RESIDUAL_TOL` is never used (its status
@@ -216,6 +219,14 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
         t_twolink = round(time.perf_counter() - t4, 3)
     else:
         t_twolink = None
+    survey_seconds = None
+    if options.get("solver_survey", False):
+        from replicate.synthesis.survey import solver_survey
+
+        sv = solver_survey(M, Kp_b, K_h2, mm_iter=mm_iter, qn_iter=qn_iter)
+        values["solver_survey"] = sv["rows"]
+        values["solver_survey_J2_cold_start"] = sv["J2_cold_start"]
+        survey_seconds = sv["seconds"]
     Ac, Bc, Cc, Kp = loop.unpack(cold.v)
     status_counts = {}
     for s in cold_mm.steps + cold.steps + warm_mm.steps + warm.steps:
@@ -226,9 +237,10 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
             "seconds": {"lower_bound": round(t1 - t0, 3), "cold": round(t2 - t1, 3), "warm": round(t3 - t2, 3),
                         "sdp_cold": round(cold_mm.sdp_seconds + cold.sdp_seconds, 3),
                         "sdp_warm": round(warm_mm.sdp_seconds + warm.sdp_seconds, 3),
-                        "twolink": t_twolink},
+                        "twolink": t_twolink, "solver_survey": survey_seconds},
             "options": {"mm_iterations": mm_iter, "qn_iterations": qn_iter, "solver": solver,
-                        "twolink": bool(options.get("twolink", False))},
+                        "twolink": bool(options.get("twolink", False)),
+                        "solver_survey": bool(options.get("solver_survey", False))},
             "certificate_cold": c_cold, "certificate_warm": c_warm, "family": P.primary}
     systems = {"controller_cold": {"A": Ac.tolist(), "B": Bc.tolist(), "C": Cc.tolist(), "D": [[0.0]], "Kp": Kp}}
     units = {k: "1" for k in ("J2_certified", "J2_certified_warm", "J2_lower_bound", "J2_best_nlp", "J2_paper_best")}

@@ -194,10 +194,14 @@ def _transpose_map(E, r, c):
 class _Step:
     """One parametrized (DPP) LMI step: compiled once, data refreshed per iterate."""
 
-    def __init__(self, loop: AffineLoop, dual: bool, solver: str, eps: float):
+    def __init__(self, loop: AffineLoop, dual: bool, solver: str, eps: float, *, congruence=True,
+                 equilibrate=True):
         import cvxpy as cp
 
         self.loop, self.dual, self.solver = loop, dual, solver
+        # the rescalings (both on by default; off only to measure whether they are needed,
+        # :mod:`replicate.synthesis.survey`)
+        self.congruence, self.equilibrate = bool(congruence), bool(equilibrate)
         nx = loop.N + loop.n
         nw, nz = loop.Bz.shape[1], loop.Cz.shape[0]
         if dual:
@@ -249,12 +253,18 @@ class _Step:
         T, Ti = (U * np.sqrt(ev)) @ U.T, (U / np.sqrt(ev)) @ U.T
         EA, EB, EC = self.E
         Az, Bz, Cz = self.Z
-        self.MA.value, self.a0.value = _maps(Ti, T, EA, Az.shape), (Ti @ Az @ T).ravel()
-        self.MB.value, self.b0.value = _maps(Ti, np.eye(Bz.shape[1]), EB, Bz.shape), (Ti @ Bz).ravel()
+        if self.congruence:
+            self.MA.value, self.a0.value = _maps(Ti, T, EA, Az.shape), (Ti @ Az @ T).ravel()
+            self.MB.value, self.b0.value = _maps(Ti, np.eye(Bz.shape[1]), EB, Bz.shape), (Ti @ Bz).ravel()
+        else:
+            # the same LMI without the congruence: [[-(A X + X A^T), B], [B^T, I]] >= 0
+            Xs = 0.5 * (X + X.T)
+            self.MA.value, self.a0.value = _maps(np.eye(self.nx), Xs, EA, Az.shape), (Az @ Xs).ravel()
+            self.MB.value, self.b0.value = EB.copy(), Bz.ravel()
         self.MC.value, self.c0.value = _maps(np.eye(Cz.shape[0]), T, EC, Cz.shape), (Cz @ T).ravel()
         # variable equilibration: v = D u with the columns of the scaled LMI data of unit norm
         col = np.sqrt(np.sum(self.MA.value ** 2, 0) + np.sum(self.MB.value ** 2, 0))
-        D = 1.0 / np.where(col > 0, col, 1.0)
+        D = 1.0 / np.where(col > 0, col, 1.0) if self.equilibrate else np.ones(col.size)
         self.D.value = D
         self.MA.value, self.MB.value, self.MC.value = self.MA.value * D, self.MB.value * D, self.MC.value * D
         t0 = time.perf_counter()
