@@ -616,7 +616,7 @@ def solver_survey_section(root) -> dict:
         body.append([
             str(r["solver"]),
             f"failed: {' '.join(str(r['message']).split())}" if bad else "ok",
-            "—" if r["J2"] is None else fmt_value(r["J2"]),
+            "—" if r["J2"] is None else f"{r['J2']:.6f}",
             "—" if bad else ("yes" if r["certified"] else "no"),
             "—" if r["max_lmi_residual"] is None else f"{r['max_lmi_residual']:.1e}",
             "—" if r["iterations"] is None else str(r["iterations"]),
