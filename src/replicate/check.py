@@ -34,10 +34,8 @@ from typing import Any
 
 __all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "STATUSES", "KINDS", "PREDICTIVE"]
 
-STATUSES = ("reproduced", "deviation", "failed", "missing")
-KINDS = ("prediction", "experimental", "calibrated", "design input", "by construction")
-#: the kinds a headline counts: a number predicted by the model, never fitted to or echoed
-PREDICTIVE = ("prediction", "experimental")
+from replicate.vocabulary import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (defined once, re-exported)
+
 COMPARES = ("value", "bool", "le", "ge")
 REQUIRED = ("id", "result", "key", "quantity", "value", "printed", "source", "kind", "tolerance", "reason")
 

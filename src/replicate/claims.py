@@ -36,7 +36,7 @@ from pathlib import Path
 
 __all__ = ["ClaimsError", "VERDICTS", "load_claims", "verdict", "evaluate"]
 
-VERDICTS = ("reproduced", "not reproduced", "depends", "untestable")
+from replicate.vocabulary import VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
 KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict")
 

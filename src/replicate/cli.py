@@ -38,7 +38,7 @@ def _options(config_path: Path, paper: str, result: str, given: str | None = Non
     merged ``--configfile``/``--config`` options of this result) checked against the config
     schema, else the ``options`` entry of ``config_path``."""
     from replicate.params import ParameterError
-    from replicate.validate import load_config, validate_options
+    from replicate.config import load_config, validate_options
 
     if given is not None:
         import json
@@ -52,18 +52,15 @@ def _options(config_path: Path, paper: str, result: str, given: str | None = Non
     return dict(cfg.get("options", {}).get(f"{paper}/{result}", {}))
 
 
-#: project modules ``python -m replicate --help`` loads; any other one a job loads is a code input
-_CLI_MODULES = frozenset({"replicate", "replicate.__main__", "replicate.cli"})
-
-
 def _modules_loaded() -> list[str]:
-    """Project source files this process has loaded beyond :data:`_CLI_MODULES`, relative to
-    the project root (``src/replicate/...py``): what a compute job's rule inputs must contain
-    (``provenance.modules_loaded``; tests/test_dag_code_inputs.py compares it with the DAG)."""
+    """Project source files this process has loaded, relative to the project root
+    (``src/replicate/...py``), the entry point (``__main__``, ``cli``) included: what a job's
+    rule inputs must contain (``provenance.modules_loaded``; tests/test_dag_code_inputs.py
+    compares it with the DAG's code inputs)."""
     out = set()
     src = (ROOT / "src").resolve()
     for name, mod in list(sys.modules.items()):
-        if not (name == "replicate" or name.startswith("replicate.")) or name in _CLI_MODULES:
+        if not (name in ("replicate", "__main__") or name.startswith("replicate.")):
             continue
         f = getattr(mod, "__file__", None)
         if f:
@@ -269,8 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--json", action="store_true", help="machine-readable output")
     d.set_defaults(func=cmd_diff)
 
-    from replicate.check import KINDS, STATUSES
-    from replicate.claims import VERDICTS
+    from replicate.vocabulary import KINDS, STATUSES, VERDICTS
 
     r = sub.add_parser("report", help="the replication report: headline, claims, every published number")
     r.add_argument("--json", action="store_true", help="print the report document (as in report.json) as JSON")
@@ -294,8 +290,9 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
+def _input_errors() -> tuple:
+    """The bad-input exceptions (exit 2, one line), imported only when something was raised,
+    so a job loads none of the check, claims or report code it does not use."""
     from replicate.check import PublishedError
     from replicate.claims import ClaimsError
     from replicate.io.mcaplog import LogError
@@ -303,12 +300,19 @@ def main(argv=None) -> int:
     from replicate.params import ParameterError
     from replicate.registry import UnknownResult
 
+    return ParameterError, PublishedError, ClaimsError, SummaryError, LogError, UnknownResult
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ParameterError, PublishedError, ClaimsError, SummaryError, LogError, UnknownResult) as exc:
-        return _die(str(exc))
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:  # output piped into head: stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    except Exception as exc:  # noqa: BLE001  (bad input: one line, exit 2; anything else: the traceback)
+        if isinstance(exc, _input_errors()):
+            return _die(str(exc))
+        raise

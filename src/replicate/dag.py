@@ -11,18 +11,26 @@ from pathlib import Path
 
 from replicate.registry import Entry, Figure
 
-__all__ = ["SHARED_CODE", "result_dir", "result_outputs", "result_code", "import_closure", "result_data",
-           "figure_inputs", "figure_outputs", "state", "priorities"]
+__all__ = ["SHARED_CODE", "COMPUTE_PATH", "CHECK_PATH", "FIGURE_PATH", "result_dir", "result_outputs", "result_code",
+           "import_closure", "closure_of", "check_code", "report_code", "result_data", "figure_inputs",
+           "figure_outputs", "state", "priorities"]
 
-_SHARED_DIRS = ("src/replicate/core", "src/replicate/io")
-_SHARED_FILES = ("src/replicate/cli.py", "src/replicate/params.py")
+#: the entry point every job runs through (``python -m replicate ...``): loaded by every job
+_ENTRY_FILES = ("src/replicate/__init__.py", "src/replicate/__main__.py", "src/replicate/cli.py")
+#: what ``cli.cmd_compute`` (with ``_options`` and ``_modules_loaded``) imports besides the
+#: result's module; tests/test_dag_code_inputs.py checks it against cli.py's source
+COMPUTE_PATH = ("replicate.registry", "replicate.config", "replicate.core.result", "replicate.io.mcaplog",
+                "replicate.io.provenance", "replicate.io.tables", "replicate.params")
+#: what ``cli.cmd_check`` imports
+CHECK_PATH = ("replicate.check", "replicate.io.tables")
+#: what ``cli.cmd_figure`` imports besides the figure's module
+FIGURE_PATH = ("replicate.registry",)
 
 
 def SHARED_CODE(root=".") -> list[str]:
-    """Modules every result imports (``core/``, ``io/``, the CLI and parameter loading)."""
-    root = Path(root)
-    return sorted(p.relative_to(root).as_posix() for d in _SHARED_DIRS for p in (root / d).glob("*.py")) \
-        + list(_SHARED_FILES)
+    """Files every compute job loads whatever its result: the entry point and the closure
+    of :data:`COMPUTE_PATH` (the registry, config reading, result and log writing)."""
+    return sorted(set(_ENTRY_FILES) | closure_of(COMPUTE_PATH, root))
 
 
 def result_dir(e: Entry) -> str:
@@ -37,17 +45,21 @@ def result_outputs(e: Entry) -> list[str]:
 
 
 def result_code(e: Entry, root=".") -> list[str]:
-    """The modules a result's computation reads: its own, its paper's ``params``/``model``,
-    the registry's ``code`` list, every project module its module imports (directly or
-    through others, in-function imports included: :func:`import_closure`), and the shared
-    code."""
-    root = Path(root)
-    pkg = Path("src/replicate") / e.paper
-    own = [pkg / f"{e.module_name or e.result}.py", pkg / "params.py", pkg / "model.py"]
-    own += [Path("src/replicate") / c for c in e.code]
-    files = {p.as_posix() for p in own if (root / p).is_file()} | import_closure(e.module, root)
-    shared = SHARED_CODE(root)
-    return sorted(files - set(shared)) + shared
+    """The project files a result's compute job loads: the entry point, the compute path
+    (:func:`SHARED_CODE`) and the import closure of the result's module
+    (:func:`import_closure`: its packages' ``__init__`` files and every project module it
+    imports, directly or through others, in-function imports included). Derived from the
+    source, never listed by hand; each job records what it really loaded
+    (``provenance.modules_loaded``), which must be a subset (tests/test_dag_code_inputs.py)."""
+    return sorted(set(SHARED_CODE(root)) | import_closure(e.module, root))
+
+
+def closure_of(modules, root=".") -> set[str]:
+    """Union of :func:`import_closure` over ``modules``."""
+    out: set[str] = set()
+    for m in modules:
+        out |= import_closure(m, root)
+    return out
 
 
 def _module_file(name: str, root: Path) -> Path | None:
@@ -99,6 +111,10 @@ def import_closure(module: str, root=".") -> set[str]:
     them imports, inside functions too (a static over-approximation: an edit to any of them
     reruns the result, never leaves it stale)."""
     root = Path(root)
+    key = (module, str(root.resolve()))
+    hit = _CLOSURES.get(key)
+    if hit is not None and all(_mtime(root / f) == t for f, t in hit.items()):
+        return set(hit)  # no file of the closure changed (a new import changes its file's mtime)
     seen: set[str] = set()
     files: set[str] = set()
     todo = [module]
@@ -114,7 +130,19 @@ def import_closure(module: str, root=".") -> set[str]:
             continue
         files.add(path.as_posix())
         todo += _imports(path, name, root)
+    _CLOSURES[key] = {f: _mtime(root / f) for f in files}
     return files
+
+
+#: memo of import_closure, validated by the modification times of the files it names
+_CLOSURES: dict[tuple[str, str], dict[str, float]] = {}
+
+
+def _mtime(p: Path) -> float:
+    try:
+        return p.stat().st_mtime_ns
+    except FileNotFoundError:
+        return -1.0
 
 
 def result_data(e: Entry) -> list[str]:
@@ -124,11 +152,24 @@ def result_data(e: Entry) -> list[str]:
                                                             for name in e.needs] + list(e.inputs)
 
 
-def figure_inputs(paper: str, fig: Figure, entries) -> list[str]:
-    """The saved outputs of the results a figure draws, its module and the shared style."""
+def figure_inputs(paper: str, fig: Figure, entries, root=".") -> list[str]:
+    """The saved outputs of the results a figure draws, and the files its job loads: the
+    entry point, :data:`FIGURE_PATH` and the import closure of its module (the shared style
+    ``figures_common`` among them)."""
     by_name = {e.result: e for e in entries if e.paper == paper}
     files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r])]
-    return files + [f"src/replicate/{paper}/figures/{fig.module}.py", "src/replicate/figures_common.py"]
+    code = set(_ENTRY_FILES) | closure_of(FIGURE_PATH + (f"replicate.{paper}.figures.{fig.module}",), root)
+    return files + sorted(code)
+
+
+def check_code(root=".") -> list[str]:
+    """The project files a check job loads (``python -m replicate check``)."""
+    return sorted(set(_ENTRY_FILES) | closure_of(CHECK_PATH, root))
+
+
+def report_code(root=".") -> list[str]:
+    """The project files the report job loads (``python -m replicate report --build``)."""
+    return sorted(set(_ENTRY_FILES) | import_closure("replicate.report", root))
 
 
 def figure_outputs(paper: str, fig: Figure) -> list[str]:

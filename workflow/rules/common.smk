@@ -25,7 +25,7 @@ except ParameterError as exc:
 
 EXCLUDE = set(config.get("exclude", []))
 ENTRIES = [e for e in registry.entries(config["papers"]) if f"{e.paper}/{e.result}" not in EXCLUDE]
-from replicate.dag import figure_outputs, priorities, result_code, result_data, result_dir, result_outputs  # noqa: E402
+from replicate.dag import check_code, figure_outputs, priorities, report_code, result_code, result_data, result_dir, result_outputs  # noqa: E402
 
 PRIORITY = priorities(ENTRIES)
 
@@ -58,9 +58,9 @@ def report_targets():
 REPORT = Path("src/replicate/report.py").is_file()
 
 
-# inputs of the replication report (workflow/rules/report.smk)
-REPORT_CODE = ["src/replicate/report.py", "src/replicate/check.py", "src/replicate/claims.py",
-               "workflow/schemas/report.schema.json"]
+# inputs of the replication report (workflow/rules/report.smk): the files its job loads
+REPORT_CODE = report_code() + ["workflow/schemas/report.schema.json"]
+CHECK_CODE = check_code()
 
 
 def report_inputs():

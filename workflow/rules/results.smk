@@ -29,7 +29,7 @@ for e in ENTRIES:
         input:
             summary=f"{result_dir(e)}/summary.json",
             published=f"data/{e.paper}/published.yaml",
-            code="src/replicate/check.py",
+            code=CHECK_CODE,
         output:
             f"{result_dir(e)}/check.json",
         log:

@@ -5,6 +5,7 @@
 # (figures.smk, results.smk); the registry's single-process compute rule for the same
 # outputs is shadowed by the ruleorder below. Shard files are named with K, so changing K
 # reruns the shards; the merged result is identical for any K (seed per sample).
+from replicate.dag import import_closure  # noqa: E402
 from replicate.robustness import workflow as robustness_workflow  # noqa: E402
 
 ROBUSTNESS = [e for e in ENTRIES if e.paper == "robustness" and e.result == "montecarlo"]
@@ -26,7 +27,8 @@ if ROBUSTNESS:
 
     rule robustness_shard:
         input:
-            code=result_code(ROBUSTNESS[0]),
+            # the shard entry point (python -m replicate.robustness) and what it loads
+            code=sorted(set(result_code(ROBUSTNESS[0])) | import_closure("replicate.robustness.__main__")),
             data=result_data(ROBUSTNESS[0]) + ROBUSTNESS_DATA,
             designs=ROBUSTNESS_RESULTS,
         output:

@@ -1,0 +1,125 @@
+"""The workflow config (``workflow/config.yaml``, ``--configfile`` overlays, ``--config``)
+against its JSON Schema, and one result's options as a job receives them.
+
+What a compute job needs to read its options, and nothing more: it imports no paper other
+than the one whose result names an option, and none of the report, check or claims code
+(those are :mod:`replicate.validate`'s, at DAG-build time). Each problem is one line naming
+the file, the key and what is wrong (:class:`~replicate.params.ParameterError`).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from replicate.params import ParameterError, load_yaml
+
+__all__ = ["SCHEMA", "load_config", "validate_config", "validate_options", "coerce_overrides"]
+
+SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> dict:
+    """Check a config mapping against the schema; one-line error naming the key.
+
+    ``partial=True`` checks an overlay (a ``--configfile`` that extends the main config):
+    every key it has must be valid, but required keys may be missing.
+    """
+    import jsonschema
+
+    from replicate import registry
+
+    schema = load_yaml(schema_path)
+    if partial:
+        schema = {k: v for k, v in schema.items() if k != "required"}
+    if not isinstance(cfg, dict):
+        raise ParameterError(f"{path}: top level must be a mapping, got {type(cfg).__name__}")
+    _finite(cfg, path, "")
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.absolute_path))
+    if errors:
+        err = errors[0]
+        where = ".".join(str(p) for p in err.absolute_path) or "top level"
+        raise ParameterError(f"{path}: key '{where}': {err.message.splitlines()[0][:200]}")
+    for key in list(cfg.get("options", {})) + list(cfg.get("exclude", [])):
+        paper, _, result = key.partition("/")
+        try:
+            registry.entry(paper, result)
+        except registry.UnknownResult as exc:
+            raise ParameterError(f"{path}: key '{key}': {exc}") from None
+    if not partial:  # an excluded result that a kept one reads would be a MissingInputException
+        excluded = set(cfg.get("exclude", []))
+        for e in registry.entries(cfg["papers"]):
+            if f"{e.paper}/{e.result}" in excluded:
+                continue
+            for need in getattr(e, "needs", ()):
+                if f"{e.paper}/{need}" in excluded:
+                    raise ParameterError(f"{path}: key 'exclude': {e.paper}/{need} is needed by "
+                                         f"{e.paper}/{e.result} (exclude both or neither)")
+            for inp in getattr(e, "inputs", ()):
+                parts = inp.split("/")
+                if parts[0] != "results":
+                    continue
+                other = f"{parts[1]}/{parts[2]}"
+                if parts[1] not in cfg["papers"] or other in excluded:
+                    raise ParameterError(f"{path}: key '{'exclude' if other in excluded else 'papers'}': "
+                                         f"{e.paper}/{e.result} reads {other} (build it, or exclude "
+                                         f"{e.paper}/{e.result} too)")
+    return cfg
+
+
+def validate_options(opts, key: str, path) -> dict:
+    """One result's options (``key`` = ``"paper/result"``) against the config schema, as the
+    DAG hands them to its job; returns them as a dict. Loads only that result's paper."""
+    if not isinstance(opts, dict):
+        raise ParameterError(f"{path}: options of {key} must be a mapping, got {type(opts).__name__}")
+    validate_config({"options": {key: opts}}, path, partial=True)
+    return dict(opts)
+
+
+#: JSON Schema types that Snakemake's ``--config`` delivers as strings below the top level
+#: (its YAML BaseLoader), and how to read them back
+_COERCE = {"integer": int, "number": float,
+           "boolean": lambda s: {"true": True, "false": False}[s.strip().lower()]}
+
+
+def coerce_overrides(overrides, cfg, schema_path=SCHEMA) -> None:
+    """Snakemake's ``--config`` convention: ``--config 'options={"damaren2000/fig4":
+    {"periods": 2}}'`` parses nested values with YAML's BaseLoader, so ``2`` arrives as the
+    string ``"2"``. Read each option value back as the type the config schema gives it
+    (integer, number, boolean), in ``overrides`` and in the merged ``cfg`` (in place), so the
+    rules' params and the jobs see typed values. A string that does not parse is left as is
+    (the schema then names it)."""
+    if not isinstance(overrides, dict) or not isinstance(overrides.get("options"), dict):
+        return
+    props = load_yaml(schema_path)["properties"]["options"]["additionalProperties"]["properties"]
+    for key, opts in overrides["options"].items():
+        if not isinstance(opts, dict):
+            continue
+        for name, val in list(opts.items()):
+            conv = _COERCE.get(props.get(name, {}).get("type"))
+            if conv is None or not isinstance(val, str):
+                continue
+            try:
+                typed = conv(val)
+            except (ValueError, KeyError):
+                continue
+            opts[name] = typed
+            merged = cfg.get("options", {}).get(key) if isinstance(cfg, dict) else None
+            if isinstance(merged, dict) and name in merged:
+                merged[name] = typed
+
+
+def _finite(node, path, where) -> None:
+    """NaN and infinity pass JSON Schema's number bounds (inf > 0); reject them anywhere."""
+    if isinstance(node, dict):
+        for k, v in node.items():
+            _finite(v, path, f"{where}.{k}" if where else str(k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            _finite(v, path, f"{where}.{i}")
+    elif isinstance(node, float) and not math.isfinite(node):
+        raise ParameterError(f"{path}: key '{where}': must be finite, got {node}")
+
+
+def load_config(path) -> dict:
+    return validate_config(load_yaml(path), path)

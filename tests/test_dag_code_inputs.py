@@ -1,0 +1,152 @@
+"""Issue 14, item 1: the code inputs Snakemake sees are what the jobs really load.
+
+Each compute job records the project files it loaded (``provenance.modules_loaded``, from
+``sys.modules`` at the end of the job: the truth). The DAG's code inputs of that rule
+(``dag.result_code``, a static walk of the import graph at DAG-build time) must contain every
+one of them, or an edit to that file would leave the result stale. The static walk may also
+name files a job does not load under the default options; each such file is listed below
+with the reason, so a new over-approximation (an edit that would rerun a result that does
+not use the file) fails a test too.
+
+The records come from the DAG's own run (results/ built by ``snakemake``; CI builds it
+before the tests), so this costs no computation.
+"""
+import ast
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from replicate import dag, registry
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "results"
+
+#: files the static walk names but the job does not load under the default options, per
+#: result: each an import inside a branch the defaults do not take (documented, not hidden)
+OPTION_DEPENDENT = {
+    # option twolink: true (the MIMO case), option solver_survey: true, the cross-check tier's
+    # own imports when the certificate is re-verified with other tools
+    "synthesis/forbes2011_spr_h2": {
+        "src/replicate/synthesis/twolink.py", "src/replicate/synthesis/survey.py",
+        "src/replicate/forbes2011/twolink/common.py", "src/replicate/forbes2011/twolink/simulate.py",
+        "src/replicate/forbes2011/twolink/designs.py", "src/replicate/forbes2011/twolink/model.py",
+        "src/replicate/forbes2011/twolink/params.py", "src/replicate/core/parallel.py",
+    },
+}
+
+
+def _built():
+    out = []
+    for e in registry.entries():
+        p = RESULTS / e.paper / e.result / "summary.json"
+        if p.is_file():
+            prov = json.loads(p.read_text()).get("provenance", {})
+            if "modules_loaded" in prov:
+                out.append((e, set(prov["modules_loaded"])))
+    return out
+
+
+BUILT = _built()
+
+
+@pytest.mark.skipif(not BUILT, reason="no results with provenance.modules_loaded (run snakemake first)")
+@pytest.mark.parametrize("e,loaded", BUILT, ids=[f"{e.paper}/{e.result}" for e, _ in BUILT])
+def test_every_loaded_file_is_a_code_input(e, loaded):
+    code = set(dag.result_code(e, ROOT))
+    missing = sorted(loaded - code)
+    assert not missing, f"{e.paper}/{e.result} loads {missing}, which are not inputs of its rule"
+
+
+def test_robustness_shards_record_what_they_load():
+    shards = sorted((RESULTS / "robustness" / "montecarlo" / "shards").glob("*.json"))
+    if not shards:
+        pytest.skip("no robustness shards built")
+    from replicate.dag import import_closure
+
+    e = registry.entry("robustness", "montecarlo")
+    code = set(dag.result_code(e, ROOT)) | import_closure("replicate.robustness.__main__", ROOT)
+    records = [(s, json.loads(s.read_text())["provenance"].get("modules_loaded")) for s in shards]
+    if not all(r is not None for _, r in records):
+        pytest.skip("shards built before provenance.modules_loaded existed")
+    for s, rec in records:
+        loaded = set(rec)
+        assert loaded <= code, (s.name, sorted(loaded - code))
+
+
+def test_compute_path_is_what_cmd_compute_imports():
+    """dag.COMPUTE_PATH / CHECK_PATH / FIGURE_PATH are the project modules the cli functions
+    import (read from cli.py's source), so a new import there cannot be forgotten."""
+    tree = ast.parse((ROOT / "src/replicate/cli.py").read_text())
+    funcs = {f.name: f for f in tree.body if isinstance(f, ast.FunctionDef)}
+
+    def imports(*names):
+        out = set()
+        for n in names:
+            for node in ast.walk(funcs[n]):
+                if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("replicate"):
+                    for a in node.names:  # "from replicate import registry" names a module
+                        sub = f"{node.module}.{a.name}"
+                        out.add(sub if dag._module_file(sub, ROOT) else node.module)
+        return out
+
+    assert imports("cmd_compute", "_options") == set(dag.COMPUTE_PATH)
+    assert imports("cmd_check") == set(dag.CHECK_PATH)
+    assert imports("cmd_figure") == set(dag.FIGURE_PATH)
+
+
+@pytest.mark.skipif(not BUILT, reason="no results with provenance.modules_loaded (run snakemake first)")
+def test_static_walk_names_only_what_jobs_load():
+    """The over-approximation, result by result: every code input a job does not load is
+    an option-dependent import listed in OPTION_DEPENDENT."""
+    extra = {}
+    for e, loaded in BUILT:
+        key = f"{e.paper}/{e.result}"
+        x = set(dag.result_code(e, ROOT)) - loaded - OPTION_DEPENDENT.get(key, set())
+        if x:
+            extra[key] = sorted(x)
+    assert not extra, extra
+
+
+def _loaders():
+    """{file: rules whose job loaded it}, from the records (compute jobs and robustness shards)."""
+    out = {}
+    for e, loaded in BUILT:
+        rule = "robustness_aggregate" if (e.paper, e.result) == ("robustness", "montecarlo") \
+            else f"compute_{e.paper}_{e.result}"
+        for f in loaded:
+            out.setdefault(f, set()).add(rule)
+    for s in (RESULTS / "robustness" / "montecarlo" / "shards").glob("*.json"):
+        for f in json.loads(s.read_text())["provenance"].get("modules_loaded", []):
+            out.setdefault(f, set()).add("robustness_shard")
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not BUILT, reason="no results with provenance.modules_loaded (run snakemake first)")
+@pytest.mark.parametrize("module", ["src/replicate/forbes2011/embedding.py", "src/replicate/core/gkyp.py",
+                                    "src/replicate/damaren2000/tracking.py", "src/replicate/forbes2012/hybrid.py"])
+def test_an_edit_reruns_exactly_the_results_that_load_it(tmp_path, module):
+    """On a copy of the built tree (mtimes kept), touching one module makes ``snakemake -n``
+    plan exactly the jobs whose records loaded it (plus their checks, figures and the
+    report, which follow from the DAG)."""
+    import shutil
+
+    sys.path.insert(0, str(ROOT / "tests" / "reliability"))
+    from reliability_support import copy_tree, env
+
+    tree = copy_tree(tmp_path / "t")
+    shutil.copytree(RESULTS, tree / "results", copy_function=shutil.copy2)
+    (tree / module).touch()
+    e = env()
+    e["PYTHONPATH"] = str(tree / "src")
+    r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2"], cwd=tree, capture_output=True,
+                       text=True, env=e, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    jobs = {ln.split()[0] for ln in r.stdout.splitlines()
+            if ln.split() and ln.split()[0].startswith(("compute_", "robustness_shard", "robustness_aggregate"))}
+    expect = _loaders().get(module, set())
+    assert jobs == expect, (module, "planned but not loaded:", sorted(jobs - expect),
+                            "loaded but not planned:", sorted(expect - jobs))
