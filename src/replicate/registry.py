@@ -40,13 +40,13 @@ class Entry:
     Parameters
     ----------
     paper, result : str
-        ``results/<paper>/<result>/``; ``replicate.<paper>.<result>.compute(config)``.
+        ``results/<paper>/<result>/``; ``replicate.<paper>.<result>.compute(options, data_dir[, needs])``.
+        Its code inputs are not listed: the DAG derives them from the import graph
+        (:func:`replicate.dag.result_code`).
     logs : tuple of str
         MCAP file stems the result writes (each a :class:`~replicate.core.result.Series`).
     data : tuple of str
         Files under ``data/<paper>/`` the computation reads (rule inputs).
-    code : tuple of str
-        Modules under ``src/replicate/`` it depends on besides its own, ``core/`` and ``io/``.
     systems : bool
         Whether it writes ``systems.json``.
     figures : tuple of Figure
@@ -67,7 +67,6 @@ class Entry:
     result: str
     logs: tuple[str, ...] = ()
     data: tuple[str, ...] = ("parameters.yaml",)
-    code: tuple[str, ...] = ()
     systems: bool = False
     figures: tuple[Figure, ...] = field(default_factory=tuple)
     module_name: str = ""

@@ -8,7 +8,6 @@ PD / feedforward / adaptive tracking of Figs. 4-6 with the stability diagram of 
 from replicate.registry import Entry, Figure
 
 _TRACKING = ("parameters.yaml",)
-_TRACKING_CODE = ("damaren2000/tracking.py",)
 _NEEDS = ("table2",)  # the tracking runs use the modal damping calibrated on Table 2
 
 RESULTS = [
@@ -19,12 +18,12 @@ RESULTS = [
                    Figure("table2_sensitivity", "table2_sensitivity", ("table2",),
                           "Table 2: sensitivity of mu_cr to the unstated modal damping"))),
     Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), 
-          data=_TRACKING, code=_TRACKING_CODE, needs=_NEEDS,
+          data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig4", "fig4", ("fig4",), "Fig. 4: tracking errors, mu* = 0.973, mu = 0.96"),)),
     Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"), 
-          data=_TRACKING, code=_TRACKING_CODE, needs=_NEEDS,
+          data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig5", "fig5", ("fig5",), "Fig. 5: parameter estimates, mu* = 0.973, mu = 0.96"),)),
     Entry("damaren2000", "fig6", logs=("adaptive",), 
-          data=_TRACKING, code=_TRACKING_CODE, needs=_NEEDS,
+          data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig6", "fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),)),
 ]

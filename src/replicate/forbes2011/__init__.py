@@ -9,19 +9,12 @@ and unconstrained H2 designs, with responses and robustness maps. Two-link resul
 """
 from replicate.registry import Entry, Figure
 
-_CODE = ("forbes2011/params.py", "forbes2011/model.py", "forbes2011/controllers.py", "forbes2011/design.py",
-         "forbes2011/analysis.py")
-_DESIGN = _CODE + ("forbes2011/_design_result.py", "forbes2011/table2.py")
-
 RESULTS = [
-    Entry("forbes2011", "model", module_name="model_result", code=_CODE,
-          figures=(Figure("convergence", "convergence", ("model",),
+    Entry("forbes2011", "model", module_name="model_result", figures=(Figure("convergence", "convergence", ("model",),
                           "Natural frequencies and J2 of the printed Table 2 controllers vs number of elastic "
                           "coordinates"),)),
-    Entry("forbes2011", "calibration", code=_DESIGN + ("forbes2011/families.py", "forbes2011/embedding.py",
-                                                        "forbes2011/third_order.py", "forbes2011/full_order.py",
-                                                        "forbes2011/h2_optimal.py")),
-    Entry("forbes2011", "table2", logs=("responses_published", "responses_optimized"), code=_CODE, systems=True,
+    Entry("forbes2011", "calibration"),
+    Entry("forbes2011", "table2", logs=("responses_published", "responses_optimized"), systems=True,
           needs=("calibration",),
           figures=(Figure("order_evolution", "order_evolution", ("table2", "third_order", "full_order", "h2_optimal"),
                           "J2 vs controller order n: printed, evaluated at printed parameters, re-optimized"),
@@ -31,13 +24,12 @@ RESULTS = [
                           "Controller frequency responses (Figs. 2, 5, 7)"),
                    Figure("robustness_map", "robustness_map", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Closed-loop J2 over tip-mass and EI multipliers (white: unstable)"))),
-    Entry("forbes2011", "third_order", logs=("responses",), code=_DESIGN, systems=True, needs=("calibration",)),
-    Entry("forbes2011", "full_order", logs=("responses",), code=_DESIGN, systems=True, needs=("calibration",)),
-    Entry("forbes2011", "h2_optimal", logs=("responses",), code=_DESIGN, systems=True, needs=("calibration",)),
-    Entry("forbes2011", "ritz_escape", code=_DESIGN + ("forbes2011/ritz_escape.py",), needs=("calibration",)),
+    Entry("forbes2011", "third_order", logs=("responses",), systems=True, needs=("calibration",)),
+    Entry("forbes2011", "full_order", logs=("responses",), systems=True, needs=("calibration",)),
+    Entry("forbes2011", "h2_optimal", logs=("responses",), systems=True, needs=("calibration",)),
+    Entry("forbes2011", "ritz_escape", needs=("calibration",)),
     Entry("forbes2011", "ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
-    Entry("forbes2011", "weights_sensitivity", code=_DESIGN + ("forbes2011/h2_optimal.py", "forbes2011/calibration.py"),
-          needs=("calibration",),
+    Entry("forbes2011", "weights_sensitivity", needs=("calibration",),
           figures=(Figure("weights_robustness", "weights_robustness", ("weights_sensitivity",),
                           "Unconstrained H2 controller over tip-mass and EI multipliers under each fitted weight set"),)),
 ]

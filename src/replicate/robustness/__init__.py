@@ -11,12 +11,6 @@ from replicate.registry import Entry, Figure
 
 RESULTS = [
     Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
-          code=("robustness/params.py", "robustness/__main__.py", "robustness/workflow.py",
-                "robustness/adapters/__init__.py",
-                "robustness/adapters/damaren2000.py", "robustness/adapters/forbes2011.py",
-                "robustness/adapters/forbes2012.py", "forbes2011/params.py", "forbes2011/model.py",
-                "damaren2000/params.py", "damaren2000/model.py", "forbes2012/params.py", "forbes2012/model.py",
-                "forbes2012/design.py", "forbes2012/hybrid.py", "core/h2.py", "core/hybrid.py"),
           figures=(Figure("montecarlo", "montecarlo", ("montecarlo",),
                           "Stability probability and cost distribution per controller over sampled plants"),)),
 ]

@@ -16,8 +16,6 @@ _F2011 = ("results/forbes2011/full_order/summary.json", "results/forbes2011/full
 
 RESULTS = [
     Entry("synthesis", "forbes2011_spr_h2", data=(), systems=True, inputs=_F2011,
-          code=("synthesis/lmi.py", "synthesis/crosscheck.py", "synthesis/twolink.py", "forbes2011/model.py",
-                "forbes2011/params.py", "forbes2011/embedding.py", "forbes2011/h2_optimal.py"),
           figures=(Figure("spr_h2_history", "spr_h2_history", ("forbes2011_spr_h2",),
                           "Sequential-LMI SPR-H2 synthesis: J2 per iteration, cold and warm, against the H2 bound "
                           "and the NLP and printed designs"),)),

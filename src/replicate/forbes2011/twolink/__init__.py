@@ -12,18 +12,16 @@ from replicate.registry import Entry, Figure
 
 __all__ = ["TWOLINK_RESULTS"]
 
-_CODE = tuple(f"forbes2011/twolink/{m}.py" for m in ("__init__", "params", "model", "designs", "optimize",
-                                                      "simulate", "common"))
 _TRACK = ("tracking", "tracking_payload150", "tracking_payload050")
 _DESIGNS = ("twolink_decoupled", "table4", "twolink_full_order")
 
 TWOLINK_RESULTS = [
     Entry("forbes2011", "twolink_model", logs=("energy",), data=("twolink.yaml",),
-          code=_CODE + ("forbes2011/twolink/model_result.py",), module_name="twolink.model_result"),
+          module_name="twolink.model_result"),
     Entry("forbes2011", "twolink_decoupled", logs=_TRACK, data=("twolink.yaml",),
-          code=_CODE + ("forbes2011/twolink/decoupled.py",), systems=True, module_name="twolink.decoupled"),
+          systems=True, module_name="twolink.decoupled"),
     Entry("forbes2011", "table4", logs=_TRACK, data=("twolink.yaml",),
-          code=_CODE + ("forbes2011/twolink/table4.py",), systems=True, module_name="twolink.table4",
+          systems=True, module_name="twolink.table4",
           figures=(Figure("twolink_order", "twolink_order", ("table4", "twolink_decoupled", "twolink_full_order"),
                           "J2 of the two-link designs: Table 4 printed, at the printed (a, h_n), re-optimized; "
                           "decoupled and full-order designs (Sec. 6)"),
@@ -35,11 +33,10 @@ TWOLINK_RESULTS = [
                    Figure("twolink_robustness", "twolink_robustness", _DESIGNS,
                           "Tip tracking error with the link-2 payload x0.5, x1, x1.5 (nonlinear model)"))),
     Entry("forbes2011", "twolink_full_order", logs=_TRACK, data=("twolink.yaml",),
-          code=_CODE + ("forbes2011/twolink/full_order.py", "forbes2011/twolink/kyp.py"), systems=True,
+          systems=True,
           needs=("twolink_decoupled", "table4"), module_name="twolink.full_order"),
-    Entry("forbes2011", "twolink_ordering", data=(), code=("forbes2011/twolink/ordering.py",), needs=_DESIGNS,
+    Entry("forbes2011", "twolink_ordering", data=(), needs=_DESIGNS,
           module_name="twolink.ordering"),
-    Entry("forbes2011", "twolink_tracking", data=(), code=("forbes2011/twolink/ordering.py",
-                                                            "forbes2011/twolink/tracking.py"), needs=_DESIGNS,
+    Entry("forbes2011", "twolink_tracking", data=(), needs=_DESIGNS,
           module_name="twolink.tracking"),
 ]
