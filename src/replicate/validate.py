@@ -30,8 +30,9 @@ def validate_params(cfg, root) -> None:
     """Load every enabled paper's parameter files through its dataclasses, and its
     ``published.yaml`` and ``claims.yaml`` (kinds, ``fit``, evidence ids, verdicts)."""
     for paper in cfg["papers"]:
-        params = importlib.import_module(f"replicate.{paper}.params")
-        params.validate(Path(root) / "data" / paper)
+        pkg = importlib.import_module(f"replicate.{paper}")
+        for name in getattr(pkg, "PARAMETER_MODULES", ("params",)):
+            importlib.import_module(f"replicate.{paper}.{name}").validate(Path(root) / "data" / paper)
         validate_verdict_files(Path(root) / "data" / paper)
 
 

@@ -9,6 +9,9 @@ and unconstrained H2 designs, with responses and robustness maps. Two-link resul
 """
 from replicate.registry import Entry, Figure
 
+#: modules whose ``validate(data_dir)`` checks this paper's parameter files at DAG-build time
+PARAMETER_MODULES = ("params", "twolink.params")
+
 RESULTS = [
     Entry("forbes2011", "model", module_name="model_result", figures=(Figure("convergence", "convergence", ("model",),
                           "Natural frequencies and J2 of the printed Table 2 controllers vs number of elastic "

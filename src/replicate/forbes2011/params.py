@@ -292,15 +292,14 @@ def load(data_dir) -> Params:
 
 
 def validate(data_dir) -> Params:
-    """What the Snakefile calls at DAG-build time: the single-link ``parameters.yaml``, then
-    the two-link ``twolink.yaml`` (:func:`replicate.forbes2011.twolink.params.validate`)."""
-    from replicate.forbes2011.twolink import params as twolink_params
-
+    """What the Snakefile calls at DAG-build time for the single-link ``parameters.yaml`` (the
+    two-link ``twolink.yaml`` is :func:`replicate.forbes2011.twolink.params.validate`; both are
+    named in the package's ``PARAMETER_MODULES``, so a single-link job never loads the two-link
+    code)."""
     try:
         params = load(data_dir)
     except ParameterError as exc:
         msg = str(exc)
         path = str(Path(data_dir) / "parameters.yaml")
         raise ParameterError(msg if msg.startswith(path) or msg.startswith(str(data_dir)) else f"{path}: {msg}") from None
-    twolink_params.validate(data_dir)
     return params
