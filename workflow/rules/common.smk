@@ -69,4 +69,6 @@ def report_inputs():
     data = [str(p) for paper in registry.PAPERS
             for name in ("published.yaml", "claims.yaml", "errata.yaml", "parameters.yaml")
             for p in [Path("data") / paper / name] if p.is_file()]
+    # the benchmark's solver table the report renders (benchmarks/bench_synthesis.py --write)
+    data += [p for p in ["data/synthesis/solver_survey.json"] if Path(p).is_file()]
     return {"checks": checks, "figures": figures, "data": data, "code": REPORT_CODE}
