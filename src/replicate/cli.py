@@ -54,15 +54,17 @@ def _options(config_path: Path, paper: str, result: str, given: str | None = Non
 
 def _modules_loaded() -> list[str]:
     """Project source files this process has loaded, relative to the project root
-    (``src/replicate/...py``), the entry point (``__main__``, ``cli``) included: what a job's
+    (``src/replicate/...py``), the entry point (``__main__``, ``cli``) and what its forked
+    workers loaded (:data:`replicate.core.parallel.WORKER_MODULES`) included: what a job's
     rule inputs must contain (``provenance.modules_loaded``; tests/test_dag_code_inputs.py
     compares it with the DAG's code inputs)."""
     out = set()
     src = (ROOT / "src").resolve()
-    for name, mod in list(sys.modules.items()):
-        if not (name in ("replicate", "__main__") or name.startswith("replicate.")):
-            continue
-        f = getattr(mod, "__file__", None)
+    files = [getattr(mod, "__file__", None) for name, mod in list(sys.modules.items())
+             if name in ("replicate", "__main__") or name.startswith("replicate.")]
+    workers = sys.modules.get("replicate.core.parallel")  # what forked workers loaded (forked_map)
+    files += list(getattr(workers, "WORKER_MODULES", {}).values())
+    for f in files:
         if f:
             try:
                 out.add("src/" + Path(f).resolve().relative_to(src).as_posix())

@@ -14,9 +14,19 @@ from __future__ import annotations
 
 import os
 
-__all__ = ["forked_map", "default_workers"]
+__all__ = ["forked_map", "default_workers", "WORKER_MODULES"]
 
 _CONTEXT: dict = {}
+#: project modules (name -> file) the forked workers of this process loaded: the job's own
+#: record of what it loaded (``provenance.modules_loaded``) includes them
+WORKER_MODULES: dict[str, str] = {}
+
+
+def _project_modules() -> dict[str, str]:
+    import sys
+
+    return {n: f for n, m in list(sys.modules.items())
+            if (n == "replicate" or n.startswith("replicate.")) and (f := getattr(m, "__file__", None))}
 
 
 def default_workers(options=None) -> int:
@@ -29,7 +39,7 @@ def default_workers(options=None) -> int:
 
 def _call(item):
     func, context = _CONTEXT["job"]
-    return func(context, item)
+    return func(context, item), _project_modules()
 
 
 def forked_map(func, items, workers: int, context=None) -> list:
@@ -45,6 +55,9 @@ def forked_map(func, items, workers: int, context=None) -> list:
     _CONTEXT["job"] = (func, context)
     try:
         with mp.get_context("fork").Pool(n) as pool:
-            return pool.map(_call, items, chunksize=1)
+            out = pool.map(_call, items, chunksize=1)
     finally:
         _CONTEXT.clear()
+    for _, mods in out:
+        WORKER_MODULES.update(mods)
+    return [r for r, _ in out]

@@ -18,11 +18,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from replicate.core.h2 import UnstableError, closed_loop, h2_norm, h2_norm_and_gradient
+from replicate.core.h2 import UnstableError, closed_loop, h2_norm, h2_norm_and_gradient, h2_optimal_controller
 from replicate.forbes2011.controllers import (Controller, DesignError, full_order, marquez_damaren, md_feasible,
                                               ritz, ritz_freq)
 
-__all__ = ["Design", "j2", "j2_and_gradient", "ritz_objective", "md_objective", "full_objective",
+__all__ = ["lqg_J2", "ritz_spr_slack", "md_spr_slack", "Design", "j2", "j2_and_gradient", "ritz_objective", "md_objective", "full_objective",
            "optimize_ritz", "optimize_md", "optimize_full", "order_evolution", "PENALTY"]
 
 #: J2 returned for an unstable trial point (SLSQP then backtracks)
@@ -311,3 +311,29 @@ def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=12.0, callback=No
     J = j2(model, Kp, ctrl)
     ok = bool(res.success) and np.isfinite(J)
     return Design("full", x, float(J), ok, str(res.message), int(res.nit), int(res.nfev), int(res.nfev))
+
+
+def lqg_J2(M, Kp):
+    """J2 and ``(Ac, Bc, Cc)`` of the unconstrained H2-optimal (LQG) controller of the plant
+    with the Kp loop closed (Sec. 4; result ``h2_optimal``)."""
+    G = M.plant(Kp)
+    Ac, Bc, Cc = h2_optimal_controller(G)
+    cl = closed_loop(G, Ac, Bc, Cc)
+    return h2_norm(cl.A, cl.B, cl.C), (Ac, Bc, Cc)
+
+
+def ritz_spr_slack(x, margin, omega=None) -> float:
+    """min over the verification grid of ``(1 + w^2) Re g(jw) - margin`` (negative between
+    the optimizer's grid points counts as binding)."""
+    omega = np.logspace(-4, 7, 2201) if omega is None else omega
+    val, _ = _ritz_constraints(np.asarray(x, dtype=float), omega, margin)
+    return float(np.min(val))
+
+
+def md_spr_slack(x, rel_margin=1e-2) -> float:
+    """Smallest relative slack of the Sec. 5.1 SPR constraints at ``x = [a, b, c, k1, k2, k3, Kp]``:
+    ``((1 - d) a b - c) / (a b)`` and ``(k2 + 2 (1 - d) sqrt(k1 k3)) / (|k2| + 2 sqrt(k1 k3))``."""
+    a, b, c, k1, k2, k3, _ = x
+    q = 1 - rel_margin
+    s = 2 * np.sqrt(max(k1 * k3, 0.0))
+    return float(min((q * a * b - c) / (a * b), (k2 + q * s) / max(abs(k2) + s, 1e-300)))

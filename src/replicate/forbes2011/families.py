@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.forbes2011 import analysis, controllers, design, embedding
+from replicate.forbes2011.design import md_spr_slack, ritz_spr_slack  # noqa: F401  (re-exported)
 from replicate.forbes2011.model import Model
 
 __all__ = ["design_set", "main_part", "eq7_part", "assemble", "search_one", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search"]
@@ -27,23 +28,6 @@ BOUND = 1e4
 #: gains are "finite" when every optimized Kp [N/m] and a [1/s] stays below this (a tenth
 #: of the optimizers' bound BOUND; the unconstrained H2 search over Kp stops at 1e3)
 FINITE = 0.1 * BOUND
-
-
-def ritz_spr_slack(x, margin, omega=None) -> float:
-    """min over the verification grid of ``(1 + w^2) Re g(jw) - margin`` (negative between
-    the optimizer's grid points counts as binding)."""
-    omega = np.logspace(-4, 7, 2201) if omega is None else omega
-    val, _ = design._ritz_constraints(np.asarray(x, dtype=float), omega, margin)
-    return float(np.min(val))
-
-
-def md_spr_slack(x, rel_margin=1e-2) -> float:
-    """Smallest relative slack of the Sec. 5.1 SPR constraints at ``x = [a, b, c, k1, k2, k3, Kp]``:
-    ``((1 - d) a b - c) / (a b)`` and ``(k2 + 2 (1 - d) sqrt(k1 k3)) / (|k2| + 2 sqrt(k1 k3))``."""
-    a, b, c, k1, k2, k3, _ = x
-    q = 1 - rel_margin
-    s = 2 * np.sqrt(max(k1 * k3, 0.0))
-    return float(min((q * a * b - c) / (a * b), (k2 + q * s) / max(abs(k2) + s, 1e-300)))
 
 
 def search_one(P, M, start):
@@ -107,7 +91,7 @@ def main_part(P, W) -> dict:
     H2 optimum, and the full-order searches from the embedded third-order and Ritz designs."""
     from scipy.optimize import minimize_scalar
 
-    from replicate.forbes2011 import h2_optimal, table2, third_order
+    from replicate.forbes2011 import table2, third_order
 
     Pw = replace(P, weights=W)
     M = Model(P.link, P.disc, P.mu, W)
@@ -116,10 +100,10 @@ def main_part(P, W) -> dict:
     r3 = ev[2] if len(ev) >= 3 else None
     x0 = np.concatenate([third_order.md_from_ritz3(r3.x[-2], r3.x[:-2]), [r3.x[-1]]])
     md = design.optimize_md(M, x0, **kw)
-    res = minimize_scalar(lambda lk: h2_optimal.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
+    res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
                           method="bounded", options={"xatol": 1e-8})
     Kh = float(np.exp(res.x))
-    Jh, (Ah, Bh, Ch) = h2_optimal.lqg_J2(M, Kh)
+    Jh, (Ah, Bh, Ch) = design.lqg_J2(M, Kh)
     h2_cert = analysis.certify(Ah, Bh, Ch)
     starts = {}
     c3 = controllers.marquez_damaren(*md.x[:6])

@@ -7,19 +7,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.h2 import closed_loop, h2_norm, h2_optimal_controller
+from replicate.forbes2011.design import lqg_J2  # noqa: F401  (re-exported; defined with the other J2 maps)
 from replicate.forbes2011._design_result import design_result
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
 __all__ = ["compute", "lqg_J2"]
-
-
-def lqg_J2(M, Kp):
-    G = M.plant(Kp)
-    Ac, Bc, Cc = h2_optimal_controller(G)
-    cl = closed_loop(G, Ac, Bc, Cc)
-    return h2_norm(cl.A, cl.B, cl.C), (Ac, Bc, Cc)
 
 
 def compute(options, data_dir, needs):

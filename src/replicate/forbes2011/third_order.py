@@ -35,7 +35,7 @@ def md_from_ritz3(a, h):
 
 
 def compute(options, data_dir, needs):
-    from replicate.forbes2011.families import md_spr_slack
+    from replicate.forbes2011.design import md_spr_slack
 
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)

@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.result import Result
-from replicate.forbes2011 import analysis, controllers, design, h2_optimal
+from replicate.forbes2011 import analysis, controllers, design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -38,10 +38,10 @@ def compute(options, data_dir, needs) -> Result:
         W = replace(P.weights, **s["weights"])
         Pw = replace(P, weights=W)
         M = Model(P.link, P.disc, P.mu, W)
-        res = minimize_scalar(lambda lk: h2_optimal.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
+        res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
                               method="bounded", options={"xatol": 1e-8})
         Kp = float(np.exp(res.x))
-        Jh, (Ac, Bc, Cc) = h2_optimal.lqg_J2(M, Kp)
+        Jh, (Ac, Bc, Cc) = design.lqg_J2(M, Kp)
         cert = analysis.certify(Ac, Bc, Cc)
         fm, fe, Jm, sa = analysis.robustness_map(Pw, Kp, Ac, Bc, Cc)
         x5 = np.asarray(s["designs"]["ritz_x"][-1], dtype=float)  # Table 2 n = 5 re-optimized (calibration)
