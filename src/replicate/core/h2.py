@@ -1,6 +1,7 @@
-"""H2 norms of LTI systems with adjoint (Gramian) gradients, closed loops of a
-generalized plant with a strictly proper controller, and the unconstrained H2 (LQG)
-controller.
+"""H2 norms of LTI systems with adjoint (Gramian) gradients (plain and on the diagonally
+balanced realization), closed loops of a generalized plant with a strictly proper
+controller, the algebraic Riccati equation (one function, three solvers), LQR and the
+unconstrained H2 (LQG) controller.
 
 Paper-agnostic. The closed loop follows eq. (4) and the block matrices below it in
 Forbes & Damaren 2011 (controller ``u = -G y`` with ``G = {Ac, Bc, Cc}``).
@@ -11,6 +12,7 @@ J. R. Forbes, C. J. Damaren, "Design of optimal strictly positive real controlle
 numerical optimization for the control of flexible robotic systems", J. Franklin Inst. 348
 (2011) 2191-2215, Sec. 4.
 K. Zhou, J. C. Doyle, K. Glover, Robust and Optimal Control, 1996, Ch. 14 (H2 synthesis).
+A. J. Laub, "A Schur method for solving algebraic Riccati equations", IEEE TAC 24 (1979) 913-921.
 """
 from __future__ import annotations
 
@@ -18,12 +20,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["GeneralizedPlant", "ClosedLoop", "closed_loop", "h2_norm", "h2_norm_and_gradient",
-           "h2_optimal_controller", "spectral_abscissa", "UnstableError", "STABILITY_MARGIN"]
+from replicate.core.lti import diagonal_balance, spectral_abscissa
+
+__all__ = ["GeneralizedPlant", "ClosedLoop", "closed_loop", "h2_norm", "h2_norm_and_gradient", "h2_balanced",
+           "h2_balanced_and_gradient", "care", "lqr", "h2_riccati", "h2_optimal_controller", "spectral_abscissa",
+           "UnstableError", "RiccatiError", "STABILITY_MARGIN", "CARE_METHODS"]
 
 
 class UnstableError(ValueError):
     """The closed loop is not Hurwitz: its H2 norm is infinite."""
+
+
+class RiccatiError(ValueError):
+    """The algebraic Riccati equation has no stabilizing solution (one line naming why)."""
 
 
 @dataclass(frozen=True)
@@ -72,11 +81,6 @@ def closed_loop(P: GeneralizedPlant, Ac, Bc, Cc) -> ClosedLoop:
     return ClosedLoop(A, B, C)
 
 
-def spectral_abscissa(A) -> float:
-    """max Re(eig(A)) [1/s]."""
-    return float(np.max(np.linalg.eigvals(np.asarray(A, dtype=float)).real))
-
-
 #: a loop whose spectral abscissa is above -STABILITY_MARGIN [1/s] counts as unstable
 #: (a pole at the origin makes the Lyapunov solution meaningless)
 STABILITY_MARGIN = 1e-8
@@ -122,7 +126,123 @@ def h2_norm_and_gradient(A, B, C):
     return J, s * (P @ Y), s * (P @ B), s * (C @ Y)
 
 
-def h2_optimal_controller(P: GeneralizedPlant):
+def h2_balanced_and_gradient(A, B, C):
+    """:func:`h2_norm_and_gradient` on the diagonally balanced realization
+    ``(T^-1 A T, T^-1 B, C T)`` (:func:`replicate.core.lti.diagonal_balance`: T from LAPACK's
+    balancing, powers of two, so the similarity is exact), gradients mapped back.
+
+    Loops that mix stiffnesses ~1e6 with elastic coordinates ~1e-3 (the two-link arm of
+    Forbes 2011, Sec. 6) lose ~0.4 % in the unbalanced observability-Gramian formula; the
+    controllability and modal formulas, and python-control's norm, agree with the balanced
+    one to 1e-8.
+    """
+    t = diagonal_balance(A)
+    Ab = A * (t[None, :] / t[:, None])
+    J, gAb, gBb, gCb = h2_norm_and_gradient(Ab, B / t[:, None], C * t[None, :])
+    return J, gAb * (t[None, :] / t[:, None]), gBb / t[:, None], gCb * t[None, :]
+
+
+def h2_balanced(A, B, C) -> float:
+    """:func:`h2_norm` on the diagonally balanced realization (see :func:`h2_balanced_and_gradient`)."""
+    t = diagonal_balance(A)
+    return h2_norm(A * (t[None, :] / t[:, None]), B / t[:, None], C * t[None, :])
+
+
+#: solvers of :func:`care`
+CARE_METHODS = ("scipy", "schur", "eig")
+
+
+def care(A, B, Q, R, *, method: str = "scipy") -> np.ndarray:
+    """Stabilizing solution X of the algebraic Riccati equation
+    ``A^T X + X A - X B R^-1 B^T X + Q = 0``.
+
+    Parameters
+    ----------
+    A, B, Q, R : array_like
+        Shapes (n, n), (n, m), (n, n), (m, m); Q = Q^T >= 0, R = R^T > 0.
+    method : {"scipy", "schur", "eig"}
+        ``"scipy"``: ``scipy.linalg.solve_continuous_are`` (generalized Schur form of the
+        extended pencil). ``"schur"``: ordered real Schur form of the Hamiltonian
+        ``H = [[A, -B R^-1 B^T], [-Q, -A^T]]`` (Laub 1979) and one Newton-Kleinman step (a
+        Lyapunov solve) that removes the Schur vectors' rounding; faster than SciPy's on
+        plants with undamped modes, where SciPy perturbs the pencil and warns.
+        ``"eig"``: the stable eigenvectors of H (numpy ``eig``; an independent check of the
+        other two).
+
+    Returns
+    -------
+    X : ndarray, shape (n, n), symmetric
+
+    Raises
+    ------
+    RiccatiError
+        H has eigenvalues on the imaginary axis (no stabilizing solution).
+
+    References
+    ----------
+    A. J. Laub, "A Schur method for solving algebraic Riccati equations", IEEE TAC 24 (1979) 913-921.
+    """
+    if method == "scipy":
+        from scipy.linalg import solve_continuous_are
+
+        return solve_continuous_are(A, B, Q, R)
+    if method not in CARE_METHODS:
+        raise ValueError(f"care method must be one of {', '.join(CARE_METHODS)}, got {method!r}")
+    n = A.shape[0]
+    if method == "eig":
+        H = np.block([[A, -B @ np.linalg.solve(R, B.T)], [-Q, -A.T]])
+        lam, V = np.linalg.eig(H)
+        S = V[:, lam.real < 0]
+        if S.shape[1] != n:
+            raise RiccatiError("Hamiltonian has eigenvalues on the imaginary axis")
+        X = np.real(S[n:] @ np.linalg.inv(S[:n]))
+        return 0.5 * (X + X.T)
+    from scipy.linalg import schur, solve_continuous_lyapunov
+
+    G = B @ np.linalg.solve(R, B.T)
+    H = np.block([[A, -G], [-Q, -A.T]])
+    T, U, sdim = schur(H, sort="lhp")
+    if sdim != n:
+        raise RiccatiError(f"Riccati equation has no stabilizing solution ({sdim} stable Hamiltonian eigenvalues of {2 * n})")
+    X = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
+    X = 0.5 * (X + X.T)
+    K = np.linalg.solve(R, B.T @ X)
+    Acl = A - B @ K
+    X = solve_continuous_lyapunov(Acl.T, -(Q + K.T @ R @ K))
+    return 0.5 * (X + X.T)
+
+
+def lqr(A, B, Q, R, *, method: str = "scipy"):
+    """LQR gain ``K = R^-1 B^T X`` (``u = -K x``) with X from :func:`care`.
+
+    Returns
+    -------
+    K : ndarray, shape (m, n)
+    X : ndarray, shape (n, n)
+    """
+    X = care(A, B, Q, R, method=method)
+    return np.linalg.solve(R, B.T @ X), X
+
+
+def h2_riccati(P: GeneralizedPlant, *, method: str = "scipy"):
+    """The two Riccati solutions of the H2 problem of eq. (4) (Forbes 2011, Sec. 4;
+    Zhou-Doyle-Glover Thm. 14.7):
+
+    ``X``: ``A^T X + X A - X B2 (D12^T D12)^-1 B2^T X + C1^T C1 = 0`` (control),
+    ``Z``: ``A Z + Z A^T - Z C2^T (D21 D21^T)^-1 C2 Z + B1 B1^T = 0`` (filter).
+
+    Returns
+    -------
+    X, Z : ndarray
+    """
+    R = P.D12.T @ P.D12
+    V = P.D21 @ P.D21.T
+    X = care(P.A, P.B2, P.C1.T @ P.C1, R, method=method)
+    Z = care(P.A.T, P.C2.T, P.B1 @ P.B1.T, V, method=method)
+    return X, Z
+
+
+def h2_optimal_controller(P: GeneralizedPlant, *, method: str = "scipy"):
     """Unconstrained H2-optimal (LQG) controller of eq. (4) under assumptions 1-4 of
     Forbes 2011 (Sec. 4), in the sign convention ``u = -G y``.
 
@@ -130,17 +250,16 @@ def h2_optimal_controller(P: GeneralizedPlant):
     ``Z``: ``A Z + Z A^T - Z C2^T (D21 D21^T)^-1 C2 Z + B1 B1^T = 0``, ``L = Z C2^T (D21 D21^T)^-1``;
     ``Ac = A - B2 F - L C2``, ``Bc = L``, ``Cc = F``.
 
+    The Riccati solutions come from :func:`h2_riccati` (``method`` as in :func:`care`).
+
     Returns
     -------
     Ac, Bc, Cc : ndarray
     """
-    from scipy.linalg import solve_continuous_are
-
     R = P.D12.T @ P.D12
     V = P.D21 @ P.D21.T
-    X = solve_continuous_are(P.A, P.B2, P.C1.T @ P.C1, R)
+    X, Z = h2_riccati(P, method=method)
     F = np.linalg.solve(R, P.B2.T @ X)
-    Z = solve_continuous_are(P.A.T, P.C2.T, P.B1 @ P.B1.T, V)
     Lg = Z @ P.C2.T @ np.linalg.inv(V)
     Ac = P.A - P.B2 @ F - Lg @ P.C2
     return Ac, Lg, F

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core.lti import freqresp
+
 __all__ = ["ss_zeros", "real_part_crossings", "gain_crossings", "passivity_loss_frequency",
            "HybridParameters", "hybrid_parameters", "certify_real_part_above", "certify_gain_below"]
 
@@ -28,8 +30,8 @@ def _abcd(A, B, C, D):
 
 
 def _resp(A, B, C, D, w):
-    n = A.shape[0]
-    return np.array([(C @ np.linalg.solve(1j * x * np.eye(n) - A, B) + D)[0, 0] for x in np.atleast_1d(w)])
+    """g(jw) by a linear solve per frequency (exact at isolated points)."""
+    return freqresp(A, B, C, D, w, method="solve")[:, 0, 0]
 
 
 def ss_zeros(A, B, C, D) -> np.ndarray:
@@ -109,9 +111,8 @@ def passivity_loss_frequency(A, B, C, D, omega) -> float | None:
 
 
 def _fast(A, B, C, D, omega):
-    lam, V = np.linalg.eig(A)
-    cb = (C @ V).ravel() * np.linalg.solve(V, B).ravel()
-    return (cb[None, :] / (1j * omega[:, None] - lam[None, :])).sum(axis=1) + D[0, 0]
+    """g(jw) on a dense grid by the modal residue sum (one eigendecomposition)."""
+    return freqresp(A, B, C, D, omega, method="eig")[:, 0, 0]
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from replicate.core.lti import freqresp, spectral_abscissa
+
 __all__ = ["freqresp", "min_hermitian_part", "spr_frequency_check", "SPRFrequencyCheck", "kyp_certificate",
            "KYPCertificate", "default_grid"]
 
@@ -20,27 +22,6 @@ def default_grid(lo: float = 1e-4, hi: float = 1e6, per_decade: int = 200) -> np
         raise ValueError(f"frequency grid needs 0 < lo < hi and per_decade >= 1, got {lo}, {hi}, {per_decade}")
     n = int(round(np.log10(hi / lo) * per_decade)) + 1
     return np.logspace(np.log10(lo), np.log10(hi), n)
-
-
-def freqresp(A, B, C, D, omega) -> np.ndarray:
-    """``G(j omega) = C (j omega I - A)^-1 B + D`` for each omega; shape (len(omega), p, m).
-
-    Uses an eigendecomposition of A when it is diagonalizable and well conditioned,
-    otherwise a linear solve per frequency.
-    """
-    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
-    D = np.zeros((C.shape[0], B.shape[1])) if D is None else np.atleast_2d(np.asarray(D, dtype=float))
-    omega = np.asarray(omega, dtype=float)
-    if omega.size == 0:
-        raise ValueError("frequency grid is empty")
-    lam, V = np.linalg.eig(A)
-    if np.linalg.cond(V) < 1e8:
-        Bt = np.linalg.solve(V, B)
-        Ct = C @ V
-        s = 1j * omega[:, None] - lam[None, :]
-        return np.einsum("pk,wk,km->wpm", Ct, 1.0 / s, Bt) + D[None]
-    n = A.shape[0]
-    return np.array([C @ np.linalg.solve(1j * w * np.eye(n) - A, B) + D for w in omega])
 
 
 def min_hermitian_part(G) -> np.ndarray:
@@ -82,7 +63,7 @@ def spr_frequency_check(A, B, C, omega, *, tol: float = 0.0) -> SPRFrequencyChec
     omega = np.asarray(omega, dtype=float)
     if omega.size == 0:
         raise ValueError("frequency grid is empty")
-    hurwitz = bool(np.max(np.linalg.eigvals(A).real) < 0)
+    hurwitz = bool(spectral_abscissa(A) < 0)
     G = freqresp(A, B, C, None, omega)
     mh = min_hermitian_part(G)
     k = int(np.argmin(mh))

@@ -4,39 +4,24 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.h2 import closed_loop, h2_norm
+from replicate.core.h2 import closed_loop, h2_norm, h2_riccati
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012.design import h2_controller, h2_generalized_plant, plants
 from replicate.forbes2012.params import load
 
-__all__ = ["compute", "care_hamiltonian"]
-
-
-def care_hamiltonian(A, B, Q, R) -> np.ndarray:
-    """Stabilizing solution of ``A^T X + X A - X B R^-1 B^T X + Q = 0`` from the stable
-    invariant subspace of the Hamiltonian (numpy eig; independent of scipy's solver)."""
-    n = A.shape[0]
-    H = np.block([[A, -B @ np.linalg.solve(R, B.T)], [-Q, -A.T]])
-    lam, V = np.linalg.eig(H)
-    S = V[:, lam.real < 0]
-    if S.shape[1] != n:
-        raise ValueError("Hamiltonian has eigenvalues on the imaginary axis")
-    X = np.real(S[n:] @ np.linalg.inv(S[:n]))
-    return 0.5 * (X + X.T)
+__all__ = ["compute"]
 
 
 def compute(options, data_dir) -> Result:
-    from scipy.linalg import solve_continuous_are
-
+    """The H2 controller g2* of eq. (12) and its Riccati solutions (SciPy's solver, checked
+    against the stable Hamiltonian eigenvectors, :func:`replicate.core.h2.care`)."""
     P = load(data_dir)
     pl = plants(P)
     G = h2_generalized_plant(P, pl)
     g2s = h2_controller(P, pl)
     R, V = G.D12.T @ G.D12, G.D21 @ G.D21.T
-    X = solve_continuous_are(G.A, G.B2, G.C1.T @ G.C1, R)
-    Y = solve_continuous_are(G.A.T, G.C2.T, G.B1 @ G.B1.T, V)
-    Xh = care_hamiltonian(G.A, G.B2, G.C1.T @ G.C1, R)
-    Yh = care_hamiltonian(G.A.T, G.C2.T, G.B1 @ G.B1.T, V)
+    X, Y = h2_riccati(G)
+    Xh, Yh = h2_riccati(G, method="eig")
     cl = closed_loop(G, g2s.A, g2s.B, g2s.C)
     values = {
         "D12tD12": float(R[0, 0]), "D21D21t": float(V[0, 0]),
@@ -55,4 +40,4 @@ def compute(options, data_dir) -> Result:
     return Result(values=values, units=units,
                   systems={"h2_controller": system_dict(g2s.A, g2s.B, g2s.C, g2s.D),
                            "generalized_plant": G.as_dict()},
-                  provenance={"riccati": "scipy.linalg.solve_continuous_are; check: Hamiltonian eig"})
+                  provenance={"riccati": "core.h2.care: scipy.linalg.solve_continuous_are; check: Hamiltonian eig"})

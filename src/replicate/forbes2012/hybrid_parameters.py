@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core import hybrid as hy
+from replicate.core.lti import freqresp
 from replicate.core.result import ComputeError, Result
 from replicate.forbes2012.design import plants
 from replicate.forbes2012.params import load
@@ -32,8 +33,7 @@ def compute(options, data_dir) -> Result:
     # the python-control frequency response of g1 is compared in the margins result (one
     # control import per DAG) and in tests/forbes2012/test_hybrid_parameters.py
     w = np.logspace(-2, 4, 4001)
-    n = pl.g1.n
-    resp = np.array([(pl.g1.C @ np.linalg.solve(1j * x * np.eye(n) - pl.g1.A, pl.g1.B))[0, 0] for x in w])
+    resp = freqresp(pl.g1.A, pl.g1.B, pl.g1.C, None, w, method="solve")[:, 0, 0]
     wc_ctrl = float(w[np.nonzero(resp.real < 0)[0][0]])
     g1_ctrl = float(np.abs(resp[w >= P.hybrid.omega_c]).max())
     # published design inputs evaluated on the model

@@ -21,6 +21,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from replicate.core import lti
+
 __all__ = ["Beam", "StateSpace", "fe_matrices", "modes", "modal_residues", "mu_passive_limits",
            "plant", "filter_ss", "series", "freqresp", "natural_frequencies"]
 
@@ -247,13 +249,7 @@ def series(first: StateSpace, second: StateSpace) -> StateSpace:
 
 
 def freqresp(sys: StateSpace, omega) -> np.ndarray:
-    """SISO frequency response ``C (j omega I - A)^-1 B + D`` [complex] on ``omega`` [rad/s]."""
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    n = sys.n
-    # diagonalize once when possible (fast on dense grids), else solve per frequency
-    w, V = np.linalg.eig(sys.A)
-    if np.linalg.cond(V) < 1e8:
-        cb = (sys.C @ V).ravel() * np.linalg.solve(V, sys.B).ravel()
-        return (cb[None, :] / (1j * omega[:, None] - w[None, :])).sum(axis=1) + sys.D[0, 0]
-    I = np.eye(n)
-    return np.array([(sys.C @ np.linalg.solve(1j * x * I - sys.A, sys.B))[0, 0] for x in omega]) + sys.D[0, 0]
+    """SISO frequency response ``C (j omega I - A)^-1 B + D`` [complex] on ``omega`` [rad/s]
+    (:func:`replicate.core.lti.freqresp`, modal sum when the eigenvectors are well
+    conditioned, else a solve per frequency)."""
+    return lti.freqresp(sys.A, sys.B, sys.C, sys.D, omega)[:, 0, 0]

@@ -1,21 +1,22 @@
 """Controller frequency responses (Figs. 2, 5, 7 of Forbes & Damaren 2011): gain, phase
 and Re g(jw) of the re-optimized Ritz n = 1..5, third-order, full-order and H2
-controllers, evaluated from the saved ``systems.json`` (numpy only)."""
+controllers, evaluated from the saved ``systems.json`` (numpy only, :func:`replicate.core.lti.freqresp`)."""
 from __future__ import annotations
 
 import json
 
 import numpy as np
 
+from replicate.core.lti import freqresp
 from replicate.figures_common import pyplot, save
 
 __all__ = ["plot"]
 
 
 def _g(ctrl, w):
+    """g(jw) of a saved SISO controller (a solve per frequency)."""
     Ac, Bc, Cc = (np.array(ctrl[k], dtype=float) for k in ("Ac", "Bc", "Cc"))
-    n = Ac.shape[0]
-    return np.array([(Cc @ np.linalg.solve(1j * x * np.eye(n) - Ac, Bc))[0, 0] for x in w])
+    return freqresp(Ac, Bc, Cc, None, w, method="solve")[:, 0, 0]
 
 
 def plot(results, png, pdf):

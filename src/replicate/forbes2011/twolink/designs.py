@@ -22,10 +22,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core import h2
 from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
 
 __all__ = ["Weights", "generalized_plant", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
-           "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss", "care", "full_order_ss",
+           "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss", "care", "lqr",
+           "full_order_ss",
            "j2", "DesignError", "kp_from_x", "z_from_x", "hurwitz_cubic", "spr_ks", "decoupled_params", "decoupled_build",
            "decoupled_x_from", "ks_from_numerator", "ritz_params", "ritz_build", "ritz_fixed_build",
            "ritz_spr_constraint", "spr_margin", "full_order_params", "full_order_build", "full_order_partial_grad",
@@ -198,28 +200,21 @@ def decoupled_ss(p1, p2) -> tuple:
 # ---------------------------------------------------------------- 6.3: full order (KYP)
 
 def care(A, B, Q, R) -> np.ndarray:
-    """Stabilizing solution X of ``A^T X + X A - X B R^-1 B^T X + Q = 0`` from the ordered
-    Schur form of the Hamiltonian (Laub 1979). Faster than SciPy's generalized-eigenvalue
-    solver on these plants, whose undamped modes make SciPy perturb the pencil (and warn);
-    cross-checked against ``scipy.linalg.solve_continuous_are`` in the tests.
-    """
-    from scipy.linalg import schur
+    """Stabilizing solution X of ``A^T X + X A - X B R^-1 B^T X + Q = 0``:
+    :func:`replicate.core.h2.care` with the ordered-Schur solver (Laub 1979, one
+    Newton-Kleinman refinement), which these plants need: their undamped modes make SciPy's
+    generalized-eigenvalue solver perturb the pencil (and warn). Raises DesignError when
+    there is no stabilizing solution."""
+    try:
+        return h2.care(A, B, Q, R, method="schur")
+    except h2.RiccatiError as exc:
+        raise DesignError(str(exc)) from None
 
-    n = A.shape[0]
-    G = B @ np.linalg.solve(R, B.T)
-    H = np.block([[A, -G], [-Q, -A.T]])
-    T, U, sdim = schur(H, sort="lhp")
-    if sdim != n:
-        raise DesignError(f"Riccati equation has no stabilizing solution ({sdim} stable Hamiltonian eigenvalues of {2 * n})")
-    X = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
-    X = 0.5 * (X + X.T)
-    # one Newton-Kleinman refinement (a Lyapunov solve) removes the Schur vectors' rounding
-    from scipy.linalg import solve_continuous_lyapunov
 
-    K = np.linalg.solve(R, B.T @ X)
-    Acl = A - B @ K
-    X = solve_continuous_lyapunov(Acl.T, -(Q + K.T @ R @ K))
-    return 0.5 * (X + X.T)
+def lqr(A, B, Q, R):
+    """LQR gain ``Kc = R^-1 B^T X`` and X by :func:`care` (Sec. 5.3, eq. 7)."""
+    X = care(A, B, Q, R)
+    return np.linalg.solve(R, B.T @ X), X
 
 
 def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
@@ -234,9 +229,7 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
     for name, v in (("diag(Q)", q_diag), ("diag(R)", r_diag), ("diag(Qc)", qc_diag)):
         if not np.all(np.isfinite(v)) or np.any(v <= 0):
             raise DesignError(f"{name} must be positive, got min {v.min():g}")
-    R = np.diag(r_diag)
-    X = care(A, B2, np.diag(q_diag), R)
-    Kc = np.linalg.solve(R, B2.T @ X)
+    Kc, _ = lqr(A, B2, np.diag(q_diag), np.diag(r_diag))
     Ac = A - B2 @ Kc
     Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc_diag))
     Pc = 0.5 * (Pc + Pc.T)
@@ -248,11 +241,9 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
 
 def j2(P: GeneralizedPlant, Ac, Bc, Cc) -> float:
     """Closed-loop H2 norm ``J2 = sqrt(tr B_zw^T P B_zw)`` (Sec. 4); inf if unstable."""
-    from replicate.forbes2011.twolink.optimize import h2_balanced
-
     cl = closed_loop(P, Ac, Bc, Cc)
     try:
-        return h2_balanced(cl.A, cl.B, cl.C)
+        return h2.h2_balanced(cl.A, cl.B, cl.C)
     except UnstableError:
         return float("inf")
 
@@ -420,8 +411,7 @@ def full_order_partial_grad(lin, W):
         P = generalized_plant(lin, W, Kp)
         B2 = P.B2
         R = np.diag(r)
-        X = care(P.A, B2, np.diag(q), R)
-        Kc = np.linalg.solve(R, B2.T @ X)
+        Kc, X = lqr(P.A, B2, np.diag(q), R)
         Ac = P.A - B2 @ Kc
         Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))
         Pc = 0.5 * (Pc + Pc.T)

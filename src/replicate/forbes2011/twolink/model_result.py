@@ -47,20 +47,14 @@ def residue_asymmetry(lin, mu):
     return w, np.array(ratios)
 
 
-def _free_freqresp(lin, C, omega):
-    """G(j omega) of the free plant (double pole at 0) by a linear solve per frequency."""
-    A, B = lin["A"], lin["B"]
-    n = A.shape[0]
-    return np.array([C @ np.linalg.solve(1j * w * np.eye(n) - A, B) for w in omega])
-
-
 def _hermitian_sweep(lin, Kp, mu_rate_C, omega):
     """min eig (G + G^H)/2 / max singular value of G over omega for the Kp-wrapped plant."""
-    from replicate.core.passivity import freqresp
+    from replicate.core.lti import freqresp
 
     A = lin["A"] - lin["B"] @ Kp @ lin["C_mu_pos"]
-    # the undamped plant, evaluated off its poles (the grid is generic)
-    G = freqresp(A, lin["B"], mu_rate_C, None, omega) if np.any(Kp) else _free_freqresp(lin, mu_rate_C, omega)
+    # the undamped plant, evaluated off its poles (the grid is generic); the free plant
+    # (double pole at 0, defective A) by a linear solve per frequency
+    G = freqresp(A, lin["B"], mu_rate_C, None, omega, method="auto" if np.any(Kp) else "solve")
     H = 0.5 * (G + np.conj(np.swapaxes(G, 1, 2)))
     mh = np.linalg.eigvalsh(H)[:, 0]
     sv = np.linalg.norm(G, ord=2, axis=(1, 2))

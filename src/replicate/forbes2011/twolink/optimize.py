@@ -13,37 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
+# h2_balanced(_and_gradient) live in core.h2 (every paper's loops); importable from here too
+from replicate.core.h2 import UnstableError, closed_loop, h2_balanced, h2_balanced_and_gradient
 from replicate.forbes2011.twolink.designs import DesignError
 
 __all__ = ["Objective", "OptResult", "minimize_j2", "h2_balanced", "h2_balanced_and_gradient"]
 
-
-def _balance(A):
-    from scipy.linalg import matrix_balance
-
-    _, T = matrix_balance(A, permute=False)
-    t = np.diag(T).copy()  # powers of two: the similarity is exact
-    return t
-
-
-def h2_balanced_and_gradient(A, B, C):
-    """:func:`replicate.core.h2.h2_norm_and_gradient` on the diagonally balanced realization
-    ``(T^-1 A T, T^-1 B, C T)`` (T from LAPACK's balancing, powers of two), gradients mapped
-    back. The closed loops here mix stiffnesses ~1e6 with elastic coordinates ~1e-3: the
-    unbalanced observability-Gramian formula loses ~0.4 % on them (the controllability and
-    modal formulas, and python-control's norm, agree with the balanced one to 1e-8)."""
-    t = _balance(A)
-    Ab = A * (t[None, :] / t[:, None])
-    J, gAb, gBb, gCb = h2_norm_and_gradient(Ab, B / t[:, None], C * t[None, :])
-    return J, gAb * (t[None, :] / t[:, None]), gBb / t[:, None], gCb * t[None, :]
-
-
-def h2_balanced(A, B, C) -> float:
-    from replicate.core.h2 import h2_norm
-
-    t = _balance(A)
-    return h2_norm(A * (t[None, :] / t[:, None]), B / t[:, None], C * t[None, :])
 
 #: J2 returned where the loop is unstable or the design invalid (finite so SLSQP backtracks)
 BIG = 1e8

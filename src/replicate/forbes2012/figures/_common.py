@@ -1,10 +1,12 @@
 """Helpers for the Forbes 2012 figures: load saved systems and evaluate their frequency
-response with numpy (plotting a saved system, no solver imports)."""
+response with :func:`replicate.core.lti.freqresp` (numpy only: no solver imports)."""
 from __future__ import annotations
 
 import json
 
 import numpy as np
+
+from replicate.core.lti import freqresp
 
 __all__ = ["load_systems", "response"]
 
@@ -15,12 +17,7 @@ def load_systems(path) -> dict:
 
 
 def response(sysd: dict, w) -> np.ndarray:
-    """``C (jw I - A)^-1 B + D`` of a saved SISO system on ``w`` [rad/s]."""
+    """``C (jw I - A)^-1 B + D`` of a saved SISO system on ``w`` [rad/s]
+    (:func:`replicate.core.lti.freqresp`)."""
     A, B, C, D = (np.array(sysd[k], dtype=float) for k in "ABCD")
-    w = np.asarray(w, dtype=float)
-    lam, V = np.linalg.eig(A)
-    if np.linalg.cond(V) < 1e8:  # modal sum: one eigendecomposition for the whole grid
-        cb = (C @ V).ravel() * np.linalg.solve(V, B).ravel()
-        return (cb[None, :] / (1j * w[:, None] - lam[None, :])).sum(axis=1) + D[0, 0]
-    n = A.shape[0]
-    return np.array([(C @ np.linalg.solve(1j * x * np.eye(n) - A, B))[0, 0] for x in w]) + D[0, 0]
+    return freqresp(A, B, C, D, w)[:, 0, 0]
