@@ -15,9 +15,13 @@ def _J2_from_object(obj):
     import control
     from scipy.linalg import solve_continuous_lyapunov
 
-    pl, c = obj["plant"], obj["controller"]
-    A, B1, B2, C1, C2, D12, D21 = (np.array(pl[k]) for k in ("A", "B1", "B2", "C1", "C2", "D12", "D21"))
-    Ac, Bc, Cc = (np.array(c[k]) for k in ("Ac", "Bc", "Cc"))
+    from replicate.io.systems import matrices, split_plant
+
+    pl = split_plant(obj["plant"])
+    A, B1, B2, C1, C2, D12, D21 = pl.A, pl.B1, pl.B2, pl.C1, pl.C2, pl.D12, pl.D21
+    assert not pl.D11.any() and not pl.D22.any()
+    Ac, Bc, Cc, Dc = matrices(obj["controller"])
+    assert not Dc.any()
     Acl = np.block([[A, -B2 @ Cc], [Bc @ C2, Ac]])
     Bcl = np.vstack([B1, Bc @ D21])
     Ccl = np.hstack([C1, -D12 @ Cc])

@@ -13,7 +13,8 @@ def test_jsonable_numpy_complex_nonfinite():
 
 
 def test_write_and_read(tmp_path):
-    s = {"paper": "p", "result": "r", "status": "ok", "message": "", "values": {"x": 1.0}, "units": {"x": "m"}}
+    s = {"paper": "p", "result": "r", "status": "ok", "message": "", "values": {"x": 1.0}, "units": {"x": "m"},
+         "provenance": {}}
     write_json(tmp_path / "summary.json", s)
     assert read_summary(tmp_path / "summary.json") == s
     assert json.loads((tmp_path / "summary.json").read_text()) == s
@@ -22,8 +23,9 @@ def test_write_and_read(tmp_path):
 @pytest.mark.parametrize("text,match", [
     ("{", "not valid JSON"),
     ("[]", "top level"),
-    ('{"paper": "p", "result": "r", "status": "weird", "values": {}, "units": {}}', "status"),
-    ('{"paper": "p", "result": "r", "status": "ok", "units": {}}', "values"),
+    ('{"paper": "p", "result": "r", "status": "weird", "message": "", "values": {}, "units": {}, "provenance": {}}',
+     "status"),
+    ('{"paper": "p", "result": "r", "status": "ok", "message": "", "units": {}, "provenance": {}}', "values"),
 ])
 def test_malformed_summary(tmp_path, text, match):
     (tmp_path / "s.json").write_text(text)

@@ -11,6 +11,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from replicate.io.systems import system
+
 __all__ = ["Series", "Result", "ComputeError", "system_dict"]
 
 
@@ -77,7 +79,9 @@ class Result:
     series : tuple of Series
         Time series to log (one MCAP file each).
     systems : mapping or None
-        Named linear systems for ``systems.json`` (plain nested lists).
+        Named linear systems for ``systems.json``, each ``{A, B, C, D}`` (plain nested lists,
+        built with :mod:`replicate.io.systems`; format and loop convention:
+        ``workflow/schemas/systems.schema.json``), or lists / groups of them.
     provenance : mapping
         Solver names, iteration counts, timings: anything that may differ between runs
         without the result differing.
@@ -93,5 +97,6 @@ class Result:
 
 
 def system_dict(A, B, C, D) -> dict:
-    """A state-space system as plain nested lists ``{"A", "B", "C", "D"}``."""
-    return {k: np.atleast_2d(np.asarray(v, dtype=float)).tolist() for k, v in zip("ABCD", (A, B, C, D))}
+    """A state-space system as plain nested lists ``{"A", "B", "C", "D"}``
+    (:func:`replicate.io.systems.system`, the one format of ``systems.json``)."""
+    return system(A, B, C, D)

@@ -61,13 +61,14 @@ def response_metrics(t, y, band=0.02) -> dict:
 
 
 def systems_object(P, Kp: float, Ac, Bc, Cc) -> dict:
-    """``{plant, controller, closed_loop}`` as nested lists (issue: systems.json)."""
+    """``{plant, controller, closed_loop}``, each ``{A, B, C, D}`` (``systems.schema.json``):
+    the generalized plant of eq. (4) with the Kp loop closed (``parameters.Kp`` [N/m]), the
+    controller ``u = -G y`` and the closed loop w -> z."""
+    from replicate.io.systems import controller, generalized_plant
+
     cl = closed_loop(P, Ac, Bc, Cc)
-    plant = P.as_dict()
-    plant["Kp"] = float(Kp)
-    return {"plant": plant,
-            "controller": {"Ac": np.atleast_2d(Ac).tolist(), "Bc": np.atleast_2d(Bc).tolist(),
-                           "Cc": np.atleast_2d(Cc).tolist(), "sign": "u = -G y"},
+    return {"plant": generalized_plant(P, parameters={"Kp": float(Kp)}),
+            "controller": controller(Ac, Bc, Cc),
             "closed_loop": system_dict(cl.A, cl.B, cl.C, cl.D)}
 
 

@@ -8,6 +8,7 @@ from replicate.core.h2 import closed_loop, h2_norm, h2_riccati
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012.design import h2_controller, h2_generalized_plant, plants
 from replicate.forbes2012.params import load
+from replicate.io.systems import generalized_plant
 
 __all__ = ["compute"]
 
@@ -39,5 +40,5 @@ def compute(options, data_dir) -> Result:
              "closed_loop_h2_norm": "- (w -> z on g1*)"}
     return Result(values=values, units=units,
                   systems={"h2_controller": system_dict(g2s.A, g2s.B, g2s.C, g2s.D),
-                           "generalized_plant": G.as_dict()},
+                           "generalized_plant": generalized_plant(G)},
                   provenance={"riccati": "core.h2.care: scipy.linalg.solve_continuous_are; check: Hamiltonian eig"})

@@ -1,4 +1,8 @@
-"""JSON summaries of scalar results (DESIGN.md, File formats: ``summary.json``)."""
+"""JSON files of results: ``summary.json``, ``systems.json``, ``check.json`` (DESIGN.md, File formats).
+
+:func:`write_json` is the one writer of these files; it validates each against its schema
+(:mod:`replicate.io.schemas`, chosen by the file name) before anything is written.
+"""
 from __future__ import annotations
 
 import json
@@ -8,13 +12,11 @@ from typing import Any
 
 import numpy as np
 
+from replicate.io import schemas
 from replicate.io.mcaplog import atomic_write_bytes
+from replicate.io.schemas import SummaryError
 
 __all__ = ["SummaryError", "jsonable", "write_json", "read_summary"]
-
-
-class SummaryError(ValueError):
-    """A malformed or unreadable summary.json."""
 
 
 def jsonable(x: Any) -> Any:
@@ -36,14 +38,38 @@ def jsonable(x: Any) -> Any:
     return x
 
 
-def write_json(path, obj) -> None:
-    """Write ``obj`` as sorted, indented JSON, atomically."""
-    text = json.dumps(jsonable(obj), indent=2, sort_keys=True, allow_nan=False) + "\n"
+def write_json(path, obj, *, schema: str | None = "auto") -> None:
+    """Write ``obj`` as sorted, indented JSON, atomically, after validating it.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    obj : mapping
+        The document (numpy values are converted by :func:`jsonable`).
+    schema : str or None
+        Schema kind to validate against (``workflow/schemas/<schema>.schema.json``);
+        ``"auto"`` (default) takes it from the file name (``summary.json``, ``systems.json``,
+        ``check.json``; other names are not validated), None skips validation.
+
+    Raises
+    ------
+    replicate.io.schemas.SchemaError
+        The document does not match its schema (one line naming file and key); nothing is
+        written.
+    """
+    doc = jsonable(obj)
+    if schema is not None:
+        kind = schemas.kind_of(path) if schema == "auto" else schema
+        if kind is not None:
+            schemas.validate(kind, doc, path)
+    text = json.dumps(doc, indent=2, sort_keys=True, allow_nan=False) + "\n"
     atomic_write_bytes(Path(path), text.encode())
 
 
 def read_summary(path) -> dict:
-    """Read a ``summary.json`` and check its shape; one-line :class:`SummaryError` if bad."""
+    """Read a ``summary.json`` and check the keys its readers use; one-line
+    :class:`SummaryError` if bad (the full schema is checked when it is written)."""
     path = Path(path)
     try:
         obj = json.loads(path.read_text())

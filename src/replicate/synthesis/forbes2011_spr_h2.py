@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from replicate.core.result import ComputeError, Result
+from replicate.io.systems import controller, read_systems
 
 __all__ = ["compute", "make_loop", "cold_start", "warm_start", "certify", "nlp_designs", "GOAL_REL"]
 
@@ -93,10 +94,11 @@ def cold_start(loop, M, Kp, K_h2):
 
 
 def warm_start(loop, ctrl, Kp):
-    """Design vector of a stored SPR controller ``{Ac, Bc, Cc}`` in KYP coordinates."""
+    """Design vector of a stored SPR controller (a ``systems.json`` entry ``{A, B, C, D}``,
+    D = 0) in KYP coordinates."""
     from replicate.forbes2011.embedding import to_kyp_coordinates
 
-    A, b = to_kyp_coordinates(ctrl["Ac"], ctrl["Bc"], ctrl["Cc"])
+    A, b = to_kyp_coordinates(ctrl["A"], ctrl["B"], ctrl["C"])
     return loop.pack(A, b, Kp)
 
 
@@ -140,7 +142,7 @@ def nlp_designs(results_dir) -> dict:
     nlp = {"full_order": full["J2"], "third_order": third["J2"]}
     nlp.update({f"ritz_n{n}": J for n, J in zip(t2["n"], t2["J2_optimized"])})
     paper = {f"ritz_n{n}": J for n, J in zip(t2["n"], t2["J2_at_published"])}
-    systems = json.loads((r / "full_order" / "systems.json").read_text())
+    systems = read_systems(r / "full_order" / "systems.json")
     return {"nlp": nlp, "paper": paper, "full_order_controller": systems["controller"],
             "full_order_Kp": full["Kp"]}
 
@@ -242,7 +244,7 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
                         "twolink": bool(options.get("twolink", False)),
                         "solver_survey": bool(options.get("solver_survey", False))},
             "certificate_cold": c_cold, "certificate_warm": c_warm, "family": P.primary}
-    systems = {"controller_cold": {"A": Ac.tolist(), "B": Bc.tolist(), "C": Cc.tolist(), "D": [[0.0]], "Kp": Kp}}
+    systems = {"controller_cold": controller(Ac, Bc, Cc, parameters={"Kp": Kp})}
     units = {k: "1" for k in ("J2_certified", "J2_certified_warm", "J2_lower_bound", "J2_best_nlp", "J2_paper_best")}
     units.update({"Kp": "N/m", "Kp_warm": "N/m"})
     return Result(values=values, units=units, provenance=prov, systems=systems)

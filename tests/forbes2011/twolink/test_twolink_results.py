@@ -27,9 +27,11 @@ def test_systems_json_reload_recomputes_J2(setup2, dec_design):
     Wc = solve_continuous_lyapunov(cl["A"], -cl["B"] @ cl["B"].T)
     assert_allclose(np.sqrt(np.trace(cl["C"] @ Wc @ cl["C"].T)), r.J2, rtol=1e-7)
     # and the closed loop is rebuilt from the plant and controller blocks of the same file
-    p, c = doc["plant"], doc["controller"]
-    A = np.block([[np.array(p["A"]), -np.array(p["B2"]) @ np.array(c["Cc"])],
-                  [np.array(c["Bc"]) @ np.array(p["C2"]), np.array(c["Ac"])]])
+    from replicate.io.systems import matrices, split_plant
+
+    p = split_plant(doc["plant"])
+    Ac, Bc, Cc, _ = matrices(doc["controller"])
+    A = np.block([[p.A, -p.B2 @ Cc], [Bc @ p.C2, Ac]])
     assert_allclose(A, cl["A"], rtol=1e-14, atol=0)
 
 

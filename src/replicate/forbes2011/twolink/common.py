@@ -231,17 +231,18 @@ def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_S
 
 
 def systems_entry(Pgen, Kp, Ac, Bc, Cc) -> dict:
-    """``{plant, controller, closed_loop}`` as plain nested lists (the single-link issue's format)."""
+    """``{plant, controller, closed_loop}``, each ``{A, B, C, D}`` (``systems.schema.json``, the
+    single-link format): the generalized plant with the Kp loop closed (``parameters.Kp``
+    [N/m], 2 x 2), the controller ``u = -G y`` and the closed loop w -> z."""
+    from replicate.io.systems import controller, generalized_plant, system
+
     cl = closed_loop(Pgen, Ac, Bc, Cc)
-    plant = Pgen.as_dict()
-    plant["Kp"] = np.asarray(Kp, dtype=float).tolist()
-    plant["note"] = ("A is the linearized arm about theta_b with the Kp loop closed: A = A_lin - B2 Kp C_mu_pos; "
-                     "state x = [theta (2), q_e (4), theta' (2), q_e' (4)]; w = [w1 (joint torques), w2 (noise)]; "
-                     "u = J_theta^-T tau; y = rho_mu' + sigma_n w2; z = [q_p rho_tip; q_v rho_tip'; r u]")
-    return {"plant": plant,
-            "controller": {"Ac": np.atleast_2d(Ac).tolist(), "Bc": np.atleast_2d(Bc).tolist(),
-                           "Cc": np.atleast_2d(Cc).tolist(), "convention": "u = -Cc x_c, x_c' = Ac x_c + Bc y"},
-            "closed_loop": {"A": cl.A.tolist(), "B": cl.B.tolist(), "C": cl.C.tolist(), "D": cl.D.tolist()}}
+    note = ("A is the linearized arm about theta_b with the Kp loop closed: A = A_lin - B2 Kp C_mu_pos; "
+            "state x = [theta (2), q_e (4), theta' (2), q_e' (4)]; w = [w1 (joint torques), w2 (noise)]; "
+            "u = J_theta^-T tau; y = rho_mu' + sigma_n w2; z = [q_p rho_tip; q_v rho_tip'; r u]")
+    return {"plant": generalized_plant(Pgen, parameters={"Kp": np.asarray(Kp, dtype=float)}, description=note),
+            "controller": controller(Ac, Bc, Cc),
+            "closed_loop": system(cl.A, cl.B, cl.C, cl.D)}
 
 
 def flatten_tracking(metrics: dict) -> dict:

@@ -2,8 +2,6 @@
 response with :func:`replicate.core.lti.freqresp` (numpy only: no solver imports)."""
 from __future__ import annotations
 
-import json
-
 import numpy as np
 
 from replicate.core.lti import freqresp
@@ -12,8 +10,10 @@ __all__ = ["load_systems", "response"]
 
 
 def load_systems(path) -> dict:
-    with open(path) as fh:
-        return json.load(fh)
+    """A saved ``systems.json``, validated (:func:`replicate.io.systems.read_systems`)."""
+    from replicate.io.systems import read_systems
+
+    return read_systems(path)
 
 
 def response(sysd: dict, w) -> np.ndarray:

@@ -1,9 +1,9 @@
 """Forbes 2011 single-link controllers for the robustness sweep: the third-order SPR
 controller (Sec. 5.1), the full-order SPR controller (Sec. 5.3) and the unconstrained H2
 (LQG) controller, exactly as the paper's results designed them: read from
-``results/forbes2011/<design>/systems.json`` (controller Ac, Bc, Cc and the proportional
-gain Kp), so the sweep never re-runs an optimization and always tests the controllers
-the replication reports.
+``results/forbes2011/<design>/systems.json`` (the controller ``{A, B, C, D}``, D = 0, and
+the proportional gain ``parameters.Kp`` of the plant), so the sweep never re-runs an
+optimization and always tests the controllers the replication reports.
 
 Plant: the Euler-Bernoulli link on a hub with a tip mass (Table 1,
 :func:`replicate.forbes2011.model.generalized_plant` with the Kp loop closed, the generalized
@@ -17,7 +17,6 @@ eq. (4) (:func:`replicate.core.h2.h2_norm`), None when unstable.
 from __future__ import annotations
 
 import functools
-import json
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -75,14 +74,17 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     if results_root is None:
         raise ComputeError("forbes2011 controllers are read from results/forbes2011/*/systems.json: "
                            "no results directory given")
+    from replicate.io.systems import matrices, read_systems
+
     path = Path(results_root) / needs(settings)[0]
     try:
-        doc = json.loads(path.read_text())
-        c = doc["controller"]
-        Ac, Bc, Cc = (np.atleast_2d(np.asarray(c[k], dtype=float)) for k in ("Ac", "Bc", "Cc"))
-        Kp = float(doc["plant"]["Kp"])
+        doc = read_systems(path)
+        Ac, Bc, Cc, Dc = matrices(doc["controller"])
+        Kp = float(doc["plant"]["parameters"]["Kp"])
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise ComputeError(f"{path}: no usable controller ({type(exc).__name__}: {exc})") from None
+    if np.any(Dc != 0):
+        raise ComputeError(f"{path}: controller.D is not zero (the loop of eq. (4) takes a strictly proper controller)")
     return Context(P=_load(str(Path(data_root) / "forbes2011")), Kp=Kp, Ac=Ac, Bc=Bc, Cc=Cc)
 
 
