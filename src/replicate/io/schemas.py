@@ -22,7 +22,8 @@ import json
 from pathlib import Path
 from typing import Any
 
-__all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "UNITS_INCOMPLETE", "kind_of", "validator", "validate"]
+__all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "UNITS_INCOMPLETE", "kind_of", "load_json", "validator",
+           "validate"]
 
 SCHEMA_DIR = Path(__file__).resolve().parents[3] / "workflow" / "schemas"
 
@@ -42,6 +43,17 @@ class SummaryError(ValueError):
 
 class SchemaError(SummaryError):
     """A document that does not match its schema (one line: file, key, problem)."""
+
+
+def load_json(path):
+    """The JSON document in ``path``; one-line :class:`SummaryError` if it is missing or not JSON."""
+    path = Path(path)
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise SummaryError(f"{path}: no such file") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise SummaryError(f"{path}: not valid JSON ({exc})") from None
 
 
 def kind_of(path) -> str | None:

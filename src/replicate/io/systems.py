@@ -17,14 +17,12 @@ outputs: {z, y}}``, the block order always ``w, u`` and ``z, y``.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
 
-from replicate.io.schemas import SchemaError, validate
+from replicate.io.schemas import load_json, validate
 
 __all__ = ["system", "controller", "generalized_plant", "matrices", "PlantBlocks", "split_plant", "read_systems"]
 
@@ -124,13 +122,7 @@ def split_plant(entry: Mapping) -> PlantBlocks:
 
 def read_systems(path) -> dict:
     """Load a ``systems.json`` and validate it; one-line
-    :class:`replicate.io.schemas.SchemaError` (a ``SummaryError``) if it is malformed."""
-    path = Path(path)
-    try:
-        doc = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise SchemaError(f"{path}: no such file") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise SchemaError(f"{path}: not valid JSON ({exc})") from None
+    :class:`replicate.io.schemas.SummaryError` if it is missing, not JSON or malformed."""
+    doc = load_json(path)
     validate("systems", doc, path)
     return doc

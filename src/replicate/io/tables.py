@@ -14,7 +14,7 @@ import numpy as np
 
 from replicate.io import schemas
 from replicate.io.mcaplog import atomic_write_bytes
-from replicate.io.schemas import SummaryError
+from replicate.io.schemas import SummaryError, load_json
 
 __all__ = ["SummaryError", "jsonable", "write_json", "read_summary"]
 
@@ -71,12 +71,7 @@ def read_summary(path) -> dict:
     """Read a ``summary.json`` and check the keys its readers use; one-line
     :class:`SummaryError` if bad (the full schema is checked when it is written)."""
     path = Path(path)
-    try:
-        obj = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise SummaryError(f"{path}: no such file") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise SummaryError(f"{path}: not valid JSON ({exc})") from None
+    obj = load_json(path)
     if not isinstance(obj, dict):
         raise SummaryError(f"{path}: top level must be an object")
     for key, kind in (("paper", str), ("result", str), ("status", str), ("values", dict), ("units", dict)):
