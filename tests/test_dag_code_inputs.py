@@ -38,6 +38,22 @@ OPTION_DEPENDENT = {
 }
 
 
+#: the Monte Carlo's aggregate job (its summary's record) merges the shards and reads only the
+#: adapters' constants; the adapters' functions, which load the papers' models, run in the
+#: shards. Aggregate and shards share one code-input list, so an edit to a model reruns the
+#: shards (which load it: test_robustness_shards_record_what_they_load) and, through them, the
+#: aggregate, which would rerun anyway. Files the static walk adds for the aggregate are
+#: accepted when a shard loads them.
+SHARD_LOADED = "robustness/montecarlo"
+
+
+def _shard_loaded() -> set:
+    out = set()
+    for s in (RESULTS / "robustness" / "montecarlo" / "shards").glob("*.json"):
+        out |= set(json.loads(s.read_text())["provenance"].get("modules_loaded", []))
+    return out
+
+
 def _built():
     out = []
     for e in registry.entries():
@@ -93,6 +109,8 @@ def test_compute_path_is_what_cmd_compute_imports():
         return out
 
     assert imports("cmd_compute", "_options") == set(dag.COMPUTE_PATH)
+    entry = {f"src/{m.replace('.', '/')}.py" for m in imports("build_parser")}
+    assert entry <= set(dag._ENTRY_FILES)  # the parser runs in every job
     assert imports("cmd_check") == set(dag.CHECK_PATH)
     assert imports("cmd_figure") == set(dag.FIGURE_PATH)
 
@@ -105,6 +123,8 @@ def test_static_walk_names_only_what_jobs_load():
     for e, loaded in BUILT:
         key = f"{e.paper}/{e.result}"
         x = set(dag.result_code(e, ROOT)) - loaded - OPTION_DEPENDENT.get(key, set())
+        if key == SHARD_LOADED:
+            x -= _shard_loaded()
         if x:
             extra[key] = sorted(x)
     assert not extra, extra
@@ -124,14 +144,59 @@ def _loaders():
     return out
 
 
+def _job_stats(stdout: str) -> set:
+    """Rule names of the 'Job stats' table of ``snakemake -n``."""
+    lines, out, inside = stdout.splitlines(), set(), False
+    for ln in lines:
+        if ln.startswith("Job stats"):
+            inside = True
+            continue
+        if inside:
+            parts = ln.split()
+            if not parts or parts[0] == "total":
+                if out:
+                    break
+                continue
+            if len(parts) == 2 and parts[1].isdigit():
+                out.add(parts[0])
+    return out
+
+
+def _downstream(jobs: set) -> set:
+    """``jobs`` and every compute job that reads their outputs, transitively (``needs``,
+    ``inputs``; the Monte Carlo's shards read the swept designs, its aggregate the shards)."""
+    from replicate.config import load_config
+    from replicate.robustness import workflow as rw
+
+    rule = {f"{e.paper}/{e.result}": f"compute_{e.paper}_{e.result}" for e in registry.entries()}
+    rule["robustness/montecarlo"] = "robustness_aggregate"
+    reads = {}
+    for e in registry.entries():
+        me = rule[f"{e.paper}/{e.result}"]
+        deps = {f"{e.paper}/{n}" for n in e.needs} | {"/".join(i.split("/")[1:3]) for i in e.inputs
+                                                      if i.startswith("results/")}
+        for d in deps:
+            reads.setdefault(rule[d], set()).add(me)
+    for f in rw.result_files(load_config(ROOT / "workflow" / "config.yaml")):
+        reads.setdefault(rule["/".join(f.split("/")[1:3])], set()).add("robustness_shard")
+    reads.setdefault("robustness_shard", set()).add("robustness_aggregate")
+    out, todo = set(), list(jobs)
+    while todo:
+        j = todo.pop()
+        if j not in out:
+            out.add(j)
+            todo += reads.get(j, ())
+    return out
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(not BUILT, reason="no results with provenance.modules_loaded (run snakemake first)")
 @pytest.mark.parametrize("module", ["src/replicate/forbes2011/embedding.py", "src/replicate/core/gkyp.py",
                                     "src/replicate/damaren2000/tracking.py", "src/replicate/forbes2012/hybrid.py"])
 def test_an_edit_reruns_exactly_the_results_that_load_it(tmp_path, module):
     """On a copy of the built tree (mtimes kept), touching one module makes ``snakemake -n``
-    plan exactly the jobs whose records loaded it (plus their checks, figures and the
-    report, which follow from the DAG)."""
+    plan exactly the jobs whose records loaded it and the jobs that read their outputs
+    (plus checks, figures and the report, which follow from the DAG)."""
     import shutil
 
     sys.path.insert(0, str(ROOT / "tests" / "reliability"))
@@ -145,8 +210,7 @@ def test_an_edit_reruns_exactly_the_results_that_load_it(tmp_path, module):
     r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2"], cwd=tree, capture_output=True,
                        text=True, env=e, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
-    jobs = {ln.split()[0] for ln in r.stdout.splitlines()
-            if ln.split() and ln.split()[0].startswith(("compute_", "robustness_shard", "robustness_aggregate"))}
-    expect = _loaders().get(module, set())
+    jobs = {j for j in _job_stats(r.stdout) if j.startswith(("compute_", "robustness_"))}
+    expect = _downstream(_loaders().get(module, set()))
     assert jobs == expect, (module, "planned but not loaded:", sorted(jobs - expect),
                             "loaded but not planned:", sorted(expect - jobs))

@@ -213,7 +213,7 @@ def test_truncated_file_no_traceback_subprocess(tmp_path):
 # ------------------------------------------------------------------ summaries, trees
 def _summary(path, values, status="ok", prov=None):
     write_json(path, {"paper": "p", "result": "r", "status": status, "message": "", "values": values,
-                      "units": {}, "provenance": prov or {"compute_seconds": 1.0}})
+                      "units": {k: "" for k in values}, "provenance": prov or {"compute_seconds": 1.0}})
     return path
 
 
@@ -243,7 +243,7 @@ def test_tree_mode_ignores_figures_reports_logs(tmp_path, capsys):
         (tmp_path / side / "report.json").write_text(json.dumps({"rows": [], "side": side}))
         (tmp_path / side / "logs").mkdir()
         (tmp_path / side / "logs" / "x.mcap").write_bytes(side.encode())  # ignored (not even read)
-        write_json(r / "check.json", {"side": side})
+        write_json(r / "check.json", {"side": side}, schema=None)  # not a check file: the diff must skip it
     rc, out, _ = _run([tmp_path / "A", tmp_path / "B"], capsys)
     assert rc == 0, out
     assert "paper/res/run.mcap" in out and "paper/res/summary.json" in out and "report.json" not in out

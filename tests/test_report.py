@@ -69,7 +69,8 @@ def _tree(root: Path, entries=ENTRIES, values=VALUES, errata=ERRATA, status="ok"
     res.mkdir(parents=True, exist_ok=True)
     write_json(res / "summary.json", {"paper": PAPER, "result": "model", "status": status,
                                       "message": "solver diverged" if status == "failed" else "",
-                                      "values": values if status == "ok" else {}, "units": {"sens_key": "rad"},
+                                      "values": values if status == "ok" else {},
+                                      "units": {k: "rad" if k == "sens_key" else "" for k in values},
                                       "provenance": {"git_commit": "abc", "git_dirty": False}})
     if figure:
         (root / "figures" / PAPER).mkdir(parents=True, exist_ok=True)

@@ -52,7 +52,7 @@ def _tree(root: Path) -> Path:
     res.mkdir(parents=True)
     write_json(res / "summary.json", {"paper": paper, "result": "model", "status": "ok", "message": "",
                                       "values": {"a": 1.001, "b": 2.0, "c": 3.0, "d": [1.0 + 1e-7 * i for i in range(12)]},
-                                      "units": {}, "provenance": {}})
+                                      "units": {"a": "m", "b": "", "c": "", "d": "rad"}, "provenance": {}})
     (root / "figures" / paper).mkdir(parents=True)
     shutil.copy(ROOT / "figures" / paper / "modes.png", root / "figures" / paper / "modes.png")
     return root

@@ -142,7 +142,7 @@ def test_nonfinite_value_never_checks_as_reproduced(tmp_path):
     for bad in (float("nan"), float("inf")):
         p = tmp_path / "summary.json"
         write_json(p, {"paper": PAPER, "result": RESULT, "status": "ok", "message": "", "values": {"x": bad},
-                       "units": {"x": ""}})
+                       "units": {"x": ""}, "provenance": {}})
         assert json.loads(p.read_text())["values"]["x"] is None
         rows = check_result(PAPER, RESULT, _published(tmp_path), p)
         assert [r["status"] for r in rows] == ["failed"]

@@ -18,6 +18,8 @@ from dataclasses import replace
 
 import numpy as np
 
+from replicate.core.hybrid import passivity_loss_frequency
+from replicate.core.margins import margins_dense
 from replicate.forbes2012 import model
 
 __all__ = ["fit_link", "fit_hub_damping", "fit_h2_weights", "h2_margin_residual", "TARGETS"]
@@ -44,7 +46,6 @@ def fit_hub_damping(P, omega_c=TARGETS["omega_c"], bracket=(0.02, 1.0), input_le
     """Hub damping [N m s/rad] at which ``g1`` loses positive realness at ``omega_c`` [rad/s]
     (``input_lever``: as in :func:`replicate.forbes2012.design.plants`). Bisection (omega_c
     grows with the hub damping; no scipy.optimize import, which costs ~1.5 s in a DAG job)."""
-    from replicate.core.hybrid import passivity_loss_frequency
     from replicate.forbes2012.design import plants
 
     w = np.logspace(-2, 4, points)
@@ -69,7 +70,6 @@ def fit_hub_damping(P, omega_c=TARGETS["omega_c"], bracket=(0.02, 1.0), input_le
 
 def h2_margin_residual(P, sigma_d, q_p, q_v, targets=TARGETS["h2"]):
     """Weighted squared distance of the H2 loop's margins on g1* to the printed ones."""
-    from replicate.core.margins import margins_dense
     from replicate.forbes2012 import design as D
 
     P2 = replace(P, h2=replace(P.h2, sigma_d=sigma_d, q_p=q_p, q_v=q_v))

@@ -25,6 +25,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core import gkyp
+from replicate.core import hybrid as hy
+from replicate.core.h2 import GeneralizedPlant, h2_optimal_controller
 from replicate.core.result import ComputeError
 from replicate.forbes2012.model import StateSpace, filter_ss, plant, series
 
@@ -59,7 +62,6 @@ def h2_generalized_plant(P, pl: Plants):
     """Generalized plant of Sec. IV on the nominal plant g1* (Sec. V-C):
     ``B1 = [sigma_d B2, 0]``, ``D21 = [0, D21]``, ``C1 = [q_p C_rho_mu; q_v C_rho_mu'; 0]``,
     ``D12 = [0; 0; D12]`` (so ``D12^T C1 = 0``, ``D21 B1^T = 0``)."""
-    from replicate.core.h2 import GeneralizedPlant
 
     g, w = pl.g1star, P.h2
     n = g.n
@@ -72,7 +74,6 @@ def h2_generalized_plant(P, pl: Plants):
 
 def h2_controller(P, pl: Plants) -> StateSpace:
     """``g2*(s) = C* (sI - A*)^-1 B*`` of eq. (12) (scipy Riccati solutions)."""
-    from replicate.core.h2 import h2_optimal_controller
 
     try:
         Ac, Bc, Cc = h2_optimal_controller(h2_generalized_plant(P, pl))
@@ -241,7 +242,6 @@ def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_marg
     """
     import cvxpy as cp
 
-    from replicate.core import gkyp
 
     n = g2star.n
     At, Bt, T = gkyp.normalize(g2star.A, g2star.B, omega_c, g2star.C)
@@ -354,7 +354,6 @@ def certify(g2: StateSpace, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> d
     ``gain_ok``: ``|g2| < 1/gamma1`` on ``[omega_c, inf)``; ``stable``: A* Hurwitz (kappa_2 < inf);
     ``spr``: ``Re g2 > 0`` at every frequency and ``lim w^2 Re g2 > 0`` (SPR, SISO).
     """
-    from replicate.core import hybrid as hy
 
     A, B, C, D = g2.A, g2.B, g2.C, g2.D
     dense = np.logspace(-3, 5, 40001) if dense is None else dense

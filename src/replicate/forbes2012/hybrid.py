@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.h2 import closed_loop, h2_norm
+from replicate.core import gkyp
+from replicate.core.h2 import GeneralizedPlant, closed_loop, h2_norm
 from replicate.core.result import ComputeError
 from replicate.forbes2012 import design as D
 
@@ -68,7 +69,6 @@ def claims(P, pl, g2s, des, L, W):
     # omega_o = 30 rad/s (Sec. V-E): closed-loop H2 cost of the same weights with the rate
     # measured through the derivative filter (plant g1, where the hybrid theorem guarantees
     # stability; on g1* the hybrid loop need not be stable because g1* is not PR at mu = 0.6)
-    from replicate.core.h2 import GeneralizedPlant
 
     G0 = D.h2_generalized_plant(P, pl)
     nf = pl.g1.n - pl.g1star.n
@@ -89,7 +89,6 @@ def claims(P, pl, g2s, des, L, W):
         k = int(np.argmin(np.abs(np.abs(p) - 66.0)))
         return float(-p[k].real / abs(p[k]))
 
-    from replicate.core import gkyp
 
     lmi_delta = gkyp.band_real_part_min(g2.A, g2.B, g2.C, 0.0, h.omega_c, solver=h.solver)
     lmi_gamma = gkyp.band_gain_max(g2.A, g2.B, g2.C, 0.0, h.omega_c, solver=h.solver)

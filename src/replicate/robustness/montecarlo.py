@@ -18,7 +18,6 @@ sampled plant parameters.
 """
 from __future__ import annotations
 
-import importlib
 import json
 import math
 import os
@@ -29,6 +28,7 @@ import numpy as np
 
 from replicate.params import ParameterError
 from replicate.robustness import params as rparams
+from replicate.robustness.adapters import adapter
 
 __all__ = ["SHARDS_ENV", "draw", "items", "shard_items", "run_shard", "write_shard", "read_shards", "merge",
            "summarize", "compute", "wilson"]
@@ -83,7 +83,7 @@ class _Adapters:
     def get(self, c: int):
         if c not in self._ctx:
             spec = self.sweep.controllers[c]
-            mod = importlib.import_module(f"replicate.robustness.adapters.{spec.adapter}")
+            mod = adapter(spec.adapter)
             self._ctx[c] = (mod, mod.setup(self.root, spec.settings_dict, self.results))
         return self._ctx[c]
 
@@ -165,7 +165,7 @@ def summarize(sweep: rparams.Sweep, rows: list[dict]):
     units["controllers"] = "names of the swept controllers, in order"
     n = sweep.n_samples
     for c, spec in enumerate(sweep.controllers):
-        mod = importlib.import_module(f"replicate.robustness.adapters.{spec.adapter}")
+        mod = adapter(spec.adapter)
         nom, mine = rows[c * (n + 1)], rows[c * (n + 1) + 1:(c + 1) * (n + 1)]
         alpha = np.array([r["alpha"] for r in mine])
         stable = alpha < 0

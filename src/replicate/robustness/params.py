@@ -113,8 +113,6 @@ def _settings(node, path, where) -> tuple:
 
 def load(data_dir) -> Sweep:
     """Load and validate ``data_dir/montecarlo.yaml``."""
-    import importlib
-
     path = Path(data_dir) / FILE
     doc = load_yaml(path)
     check_keys(doc, ("sweep", "plants", "controllers"), path)
@@ -145,11 +143,13 @@ def load(data_dir) -> Sweep:
         if cnode["plant"] not in known:
             raise ParameterError(f"{path}: key '{where}.plant': unknown plant {cnode['plant']!r} "
                                  f"(known: {', '.join(known)})")
-        try:
-            adapter = importlib.import_module(f"replicate.robustness.adapters.{cnode['adapter']}")
-        except ModuleNotFoundError:
+        from replicate.robustness.adapters import NAMES
+        from replicate.robustness.adapters import adapter as adapter_module
+
+        if cnode["adapter"] not in NAMES:
             raise ParameterError(f"{path}: key '{where}.adapter': no adapter module "
-                                 f"replicate.robustness.adapters.{cnode['adapter']}") from None
+                                 f"replicate.robustness.adapters.{cnode['adapter']} (known: {', '.join(NAMES)})")
+        adapter = adapter_module(cnode["adapter"])
         settings = _settings(cnode["settings"], path, where)
         unknown = sorted(d.name for d in known[cnode["plant"]].parameters if d.name not in adapter.PARAMETERS)
         if unknown:

@@ -2,9 +2,9 @@
 file holds rules only): the shard files for K and the data files the sweep reads."""
 from __future__ import annotations
 
-import importlib
 
 from replicate.robustness import params
+from replicate.robustness.adapters import adapter
 
 __all__ = ["n_shards", "shard_files", "data_files", "result_files", "sweep"]
 
@@ -23,7 +23,7 @@ def result_files(config: dict, data_dir="data/robustness") -> list[str]:
     out = set()
     papers = set(config.get("papers", []))
     for c in sweep(config, data_dir).controllers:
-        mod = importlib.import_module(f"replicate.robustness.adapters.{c.adapter}")
+        mod = adapter(c.adapter)
         for f in getattr(mod, "needs", lambda s: ())(c.settings_dict):
             paper = f.split("/", 1)[0]
             if paper not in papers:
@@ -55,5 +55,5 @@ def data_files(data_dir="data/robustness") -> list[str]:
     """Files under ``data/`` that the swept controllers' adapters read (their ``DATA``)."""
     sweep = params.load(data_dir)
     mods = sorted({c.adapter for c in sweep.controllers})
-    files = {f"data/{d}" for m in mods for d in importlib.import_module(f"replicate.robustness.adapters.{m}").DATA}
+    files = {f"data/{d}" for m in mods for d in adapter(m).DATA}
     return sorted(files)

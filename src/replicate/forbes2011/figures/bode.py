@@ -15,7 +15,7 @@ __all__ = ["plot"]
 
 def _g(ctrl, w):
     """g(jw) of a saved SISO controller (a solve per frequency)."""
-    Ac, Bc, Cc = (np.array(ctrl[k], dtype=float) for k in ("Ac", "Bc", "Cc"))
+    Ac, Bc, Cc = (np.array(ctrl[k], dtype=float) for k in ("A", "B", "C"))  # a systems.json controller, D = 0
     return freqresp(Ac, Bc, Cc, None, w, method="solve")[:, 0, 0]
 
 

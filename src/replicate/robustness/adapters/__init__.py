@@ -42,7 +42,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Evaluation"]
+__all__ = ["Evaluation", "NAMES", "adapter"]
+
+#: the adapter modules (``controllers.<c>.adapter`` in montecarlo.yaml names one)
+NAMES = ("damaren2000", "forbes2011", "forbes2012")
+
+
+def adapter(name: str):
+    """The adapter module ``name`` (one of :data:`NAMES`). Imported by a plain import
+    statement, not by a computed module name, so the DAG's import walk sees every adapter as
+    a code input of the Monte Carlo (an edit to one reruns it); KeyError for another name."""
+    from replicate.robustness.adapters import damaren2000, forbes2011, forbes2012
+
+    return {"damaren2000": damaren2000, "forbes2011": forbes2011, "forbes2012": forbes2012}[name]
 
 
 @dataclass(frozen=True)
