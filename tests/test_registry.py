@@ -108,3 +108,21 @@ def test_import_closure_follows_relative_and_in_function_imports(tmp_path):
     files = dag.import_closure("replicate.toy.a", tmp_path)
     assert files == {f"src/replicate/{p}" for p in ("__init__.py", "toy/__init__.py", "toy/a.py", "toy/b.py",
                                                      "toy/c.py", "toy/d.py")}
+
+
+def test_every_paper_declares_its_citation_and_the_config_lists_the_registry_papers():
+    """Issue 14: the citation is declared (CITATION), not parsed from a docstring; the config
+    schema's paper list is the registry's (filled in by the validator, not written twice)."""
+    import importlib
+
+    from replicate import registry
+    from replicate.config import SCHEMA, validate_config
+    from replicate.params import ParameterError, load_yaml
+
+    for p in registry.PAPERS:
+        c = importlib.import_module(f"replicate.{p}").CITATION
+        assert isinstance(c, str) and len(c) > 20 and "\n" not in c, p
+    assert "enum" not in load_yaml(SCHEMA)["properties"]["papers"]["items"]
+    validate_config({"papers": list(registry.PAPERS)}, "cfg")
+    with pytest.raises(ParameterError, match="papers.0"):
+        validate_config({"papers": ["nosuchpaper"]}, "cfg")

@@ -29,6 +29,8 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
     from replicate import registry
 
     schema = load_yaml(schema_path)
+    # the papers a config may name are the registry's (one list: replicate.registry.PAPERS)
+    schema["properties"]["papers"]["items"]["enum"] = list(registry.PAPERS)
     if partial:
         schema = {k: v for k, v in schema.items() if k != "required"}
     if not isinstance(cfg, dict):

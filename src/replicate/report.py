@@ -164,11 +164,10 @@ def load_choices(path, results_dir: Path | None = None) -> list[dict]:
 
 
 def _citation(paper: str) -> str:
+    """The paper package's declared ``CITATION`` (every registry paper has one; tested)."""
     import importlib
 
-    doc = importlib.import_module(f"replicate.{paper}").__doc__ or ""
-    first = doc.strip().split("\n\n")[0]
-    return " ".join(first.split())
+    return importlib.import_module(f"replicate.{paper}").CITATION
 
 
 def _machine() -> dict:

@@ -12,7 +12,7 @@ properties:
     uniqueItems: true
     items:
       type: string
-      enum: [damaren2000, forbes2011, forbes2012, robustness, synthesis]
+      description: "one of replicate.registry.PAPERS (the validator fills the enum in from the registry)"
   exclude:
     description: Results to leave out, as "paper/result".
     type: array

@@ -7,6 +7,12 @@ PD / feedforward / adaptive tracking of Figs. 4-6 with the stability diagram of 
 """
 from replicate.registry import Entry, Figure
 
+#: the publication this package replicates, as the report cites it (declared, not parsed from the docstring)
+CITATION = (
+    'C. J. Damaren, "Passivity and Noncollocation in the Control of Flexible Multibody Systems", '
+    'ASME Journal of Dynamic Systems, Measurement, and Control 122 (2000) 11-17.'
+)
+
 _TRACKING = ("parameters.yaml",)
 _NEEDS = ("table2",)  # the tracking runs use the modal damping calibrated on Table 2
 

@@ -5,9 +5,17 @@ Franklin Institute 348 (2011) 2191-2215.
 Single link (Secs. 2-5): model and PR premise, calibration of the unstated weights,
 Table 2 order evolution (Ritz controllers), third-order (Sec. 5.1), full-order (Sec. 5.3)
 and unconstrained H2 designs, with responses and robustness maps. Two-link results
-(Sec. 6) live in :mod:`replicate.forbes2011.twolink` and are appended to ``RESULTS``.
+(Sec. 6) live in :mod:`replicate.forbes2011.twolink` and are part of ``RESULTS``.
 """
+from replicate.forbes2011.twolink import TWOLINK_RESULTS
 from replicate.registry import Entry, Figure
+
+#: the publication this package replicates, as the report cites it (declared, not parsed from the docstring)
+CITATION = (
+    'J. R. Forbes, C. J. Damaren, "Design of optimal strictly positive real controllers using '
+    'numerical optimization for the control of flexible robotic systems", Journal of the Franklin '
+    'Institute 348 (2011) 2191-2215.'
+)
 
 #: modules whose ``validate(data_dir)`` checks this paper's parameter files at DAG-build time
 PARAMETER_MODULES = ("params", "twolink.params")
@@ -35,7 +43,6 @@ RESULTS = [
     Entry("forbes2011", "weights_sensitivity", needs=("calibration",),
           figures=(Figure("weights_robustness", "weights_robustness", ("weights_sensitivity",),
                           "Unconstrained H2 controller over tip-mass and EI multipliers under each fitted weight set"),)),
+    # the two-link results (Sec. 6), declared in replicate.forbes2011.twolink
+    *TWOLINK_RESULTS,
 ]
-
-# two-link results (replicate.forbes2011.twolink) are appended below
-from replicate.forbes2011.twolink import TWOLINK_RESULTS; RESULTS += TWOLINK_RESULTS  # noqa: E402,E702

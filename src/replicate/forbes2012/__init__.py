@@ -11,6 +11,13 @@ Figs. 5-6 and the tracking runs of Figs. 7-8 / Table I.
 """
 from replicate.registry import Entry, Figure
 
+#: the publication this package replicates, as the report cites it (declared, not parsed from the docstring)
+CITATION = (
+    'J. R. Forbes and C. J. Damaren, "Single-Link Flexible Manipulator Control Accommodating '
+    'Passivity Violations: Theory and Experiments", IEEE Transactions on Control Systems '
+    'Technology 20(3) (2012) 652-662, doi:10.1109/TCST.2011.2122307.'
+)
+
 RESULTS = [
     Entry("forbes2012", "model", module_name="modal", systems=True,
           figures=(Figure("fig3", "fig3", ("model", "hybrid_parameters"),

@@ -9,6 +9,12 @@ cost; it runs sharded (``workflow/rules/robustness.smk``), locally or on a clust
 """
 from replicate.registry import Entry, Figure
 
+#: the publication this package replicates, as the report cites it (declared, not parsed from the docstring)
+CITATION = (
+    "Robustness Monte Carlo across the papers' controllers (a pseudo-paper of the registry: no "
+    'publication).'
+)
+
 RESULTS = [
     Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
           figures=(Figure("montecarlo", "montecarlo", ("montecarlo",),

@@ -10,6 +10,12 @@ option ``twolink: true`` (about a minute; null in the default summary).
 """
 from replicate.registry import Entry, Figure
 
+#: the publication this package replicates, as the report cites it (declared, not parsed from the docstring)
+CITATION = (
+    'SPR-constrained H2 synthesis by sequential LMIs, certified at every iterate, from a cold '
+    'start (a pseudo-paper of the registry: no publication).'
+)
+
 _F2011 = ("results/forbes2011/full_order/summary.json", "results/forbes2011/full_order/systems.json",
           "results/forbes2011/third_order/summary.json", "results/forbes2011/table2/summary.json",
           "data/forbes2011/parameters.yaml")
