@@ -23,7 +23,7 @@ import numpy as np
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
 from replicate.forbes2011.controllers import DesignError
 
-__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "embed", "optimize", "kyp_matrix"]
+__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "pad", "embed", "optimize", "kyp_matrix"]
 
 PENALTY = 1e6
 
@@ -130,10 +130,11 @@ def to_kyp_coordinates(Ac, Bc, Cc, Pc=None):
     return T @ Ac @ Ti, T @ Bc
 
 
-def embed(Ac, Bc, Cc, Kp, n, *, alpha=None, Pc=None):
-    """Design vector of order ``n`` equal to the lower-order SPR controller (Ac, Bc, Cc)
-    padded with ``n - n_0`` decoupled states ``x' = -alpha x`` (no input, no output)."""
-    A0, b0 = to_kyp_coordinates(Ac, Bc, Cc, Pc)
+def pad(A0, b0, n, alpha=None):
+    """``(A, b)`` of order ``n``: the controller ``(A0, b0, b0^T)`` in KYP coordinates plus
+    ``n - n_0`` decoupled states ``x' = -alpha x`` (no input, no output; default ``alpha``:
+    the largest |eigenvalue| of A0), so the transfer function is unchanged. SISO and MIMO
+    (``b0`` with one column per input); also used by the two-link embedding."""
     n0 = A0.shape[0]
     if n0 > n:
         raise DesignError(f"cannot embed an order-{n0} controller in order {n}")
@@ -141,8 +142,15 @@ def embed(Ac, Bc, Cc, Kp, n, *, alpha=None, Pc=None):
     A = np.zeros((n, n))
     A[:n0, :n0] = A0
     A[n0:, n0:] = -alpha * np.eye(n - n0)
-    b = np.zeros((n, 1))
+    b = np.zeros((n, b0.shape[1]))
     b[:n0] = b0
+    return A, b
+
+
+def embed(Ac, Bc, Cc, Kp, n, *, alpha=None, Pc=None):
+    """Design vector of order ``n`` equal to the lower-order SPR controller (Ac, Bc, Cc)
+    padded with ``n - n_0`` decoupled states ``x' = -alpha x`` (no input, no output)."""
+    A, b = pad(*to_kyp_coordinates(Ac, Bc, Cc, Pc), n, alpha)
     return pack(A, b, Kp)
 
 

@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.polynomial import polynomial as Pl
 
+from replicate.forbes2011.embedding import _idx
 from replicate.forbes2011.twolink.designs import DesignError, ritz_siso
 
 __all__ = ["spectral_kyp", "ritz_mimo_kyp", "embed", "unpack", "build", "partial_grad", "DELTA_REL", "COND_MIN"]
@@ -99,10 +100,6 @@ def ritz_mimo_kyp(a: float, h, Z, delta_rel: float = DELTA_REL) -> tuple:
 # Ac = U - U^T - L L^T, Bc = b (n x 2), Cc = b^T (single-link: embedding.py); a lower-order
 # design with KYP matrix Pc, padded with decoupled states x' = -alpha x, has the same G(s).
 
-def _idx(n):
-    return np.triu_indices(n, 1), np.tril_indices(n)
-
-
 def unpack(x, n) -> tuple:
     """``(Ac, Bc, Cc, Kp)`` of ``x = [U (n(n-1)/2), L (n(n+1)/2), b (2n, row-major), Kp log-Cholesky (3)]``."""
     from replicate.forbes2011.twolink.designs import kp_from_x
@@ -124,22 +121,12 @@ def embed(Ac, Bc, Cc, Pc, Kp, n, alpha=None) -> np.ndarray:
     """Design vector of order ``n`` with the transfer function of ``(Ac, Bc, Cc)`` (KYP matrix
     ``Pc``: ``Pc Bc = Cc^T``) padded with ``n - n_0`` states ``x' = -alpha x`` (default: the
     largest |eigenvalue| of Ac), and ``Kp`` [N/m]."""
-    from scipy.linalg import sqrtm
-
+    from replicate.forbes2011.embedding import pad, to_kyp_coordinates
     from replicate.forbes2011.twolink.designs import chol2_inverse
 
-    T = np.real(sqrtm(0.5 * (Pc + Pc.T)))
-    Ti = np.linalg.inv(T)
-    A0, b0 = T @ Ac @ Ti, T @ Bc
-    n0 = A0.shape[0]
-    if n0 > n:
-        raise DesignError(f"cannot embed an order-{n0} controller in order {n}")
-    alpha = float(np.max(np.abs(np.linalg.eigvals(A0)))) if alpha is None else alpha
-    A = np.zeros((n, n))
-    A[:n0, :n0] = A0
-    A[n0:, n0:] = -alpha * np.eye(n - n0)
-    b = np.zeros((n, 2))
-    b[:n0] = b0
+    if np.shape(Ac)[0] > n:  # this package's DesignError, before the shared padding raises its own
+        raise DesignError(f"cannot embed an order-{np.shape(Ac)[0]} controller in order {n}")
+    A, b = pad(*to_kyp_coordinates(Ac, Bc, Cc, Pc), n, alpha)
     iu, il = _idx(n)
     Q = -0.5 * (A + A.T)
     L = np.linalg.cholesky(0.5 * (Q + Q.T))
