@@ -233,7 +233,6 @@ class _Step:
 
     def solve(self, v, tau):
         """Candidate design vector (or None), status, relative LMI residual, SDP seconds."""
-        import cvxpy as cp
         from scipy.linalg import solve_continuous_lyapunov
 
         A, B, C = self.loop.matrices(v)
@@ -267,29 +266,48 @@ class _Step:
         D = 1.0 / np.where(col > 0, col, 1.0) if self.equilibrate else np.ones(col.size)
         self.D.value = D
         self.MA.value, self.MB.value, self.MC.value = self.MA.value * D, self.MB.value * D, self.MC.value * D
-        t0 = time.perf_counter()
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", UserWarning)  # read the status instead
-                self.prob.solve(solver=self.solver)
-        except cp.error.SolverError as exc:
-            return None, f"solver error: {str(exc).splitlines()[0]}", None, time.perf_counter() - t0
-        dt = time.perf_counter() - t0
-        if self.prob.status != "optimal" or self.u.value is None:
-            return None, str(self.prob.status), None, dt
-        res = lmi_residuals(self.L.value, self.S.value, self.eps)
-        if res > RESIDUAL_TOL:
-            return None, f"inaccurate: LMI residual {res:.2e} > {RESIDUAL_TOL:g}", res, dt
-        return np.array(self.D.value * self.u.value, dtype=float), "optimal", res, dt
+        msg, res, dt = _solve_checked(self.prob, self.solver, self.u,
+                                      lambda: lmi_residuals(self.L.value, self.S.value, self.eps))
+        if msg != "optimal":
+            return None, msg, res, dt
+        return np.array(self.D.value * self.u.value, dtype=float), msg, res, dt
+
+
+def _solve_checked(prob, solver, u, residual):
+    """Solve one SDP step: ``(message, residual, seconds)``. The message is ``"optimal"`` only
+    when the solver says so, the variable ``u`` has a value and ``residual()`` (the largest
+    relative LMI violation at the returned point) is within :data:`RESIDUAL_TOL`; otherwise
+    it is the solver's error, its status, or "inaccurate: ..." (one implementation for the
+    MM and the quasi-Newton steps)."""
+    import cvxpy as cp
+
+    t0 = time.perf_counter()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # read the status instead
+            prob.solve(solver=solver)
+    except cp.error.SolverError as exc:
+        return f"solver error: {str(exc).splitlines()[0]}", None, time.perf_counter() - t0
+    dt = time.perf_counter() - t0
+    if prob.status != "optimal" or u.value is None:
+        return str(prob.status), None, dt
+    res = residual()
+    if res > RESIDUAL_TOL:
+        return f"inaccurate: LMI residual {res:.2e} > {RESIDUAL_TOL:g}", res, dt
+    return "optimal", res, dt
+
+
+def _nsd_violation(S, eps) -> float:
+    """Relative violation of ``S <= -eps I`` (S symmetrized)."""
+    S = 0.5 * (S + S.T)
+    return max(0.0, float(np.linalg.eigvalsh(S).max()) + eps) / max(1.0, float(np.abs(S).max()))
 
 
 def lmi_residuals(L, S, eps) -> float:
     """Largest relative violation of ``L >= 0`` and ``S <= -eps I`` at a returned point."""
     L = 0.5 * (L + L.T)
-    S = 0.5 * (S + S.T)
     rL = max(0.0, -float(np.linalg.eigvalsh(L).min())) / max(1.0, float(np.abs(L).max()))
-    rS = max(0.0, float(np.linalg.eigvalsh(S).max()) + eps) / max(1.0, float(np.abs(S).max()))
-    return max(rL, rS)
+    return max(rL, _nsd_violation(S, eps))
 
 
 def synthesize(loop: AffineLoop, v0, *, max_iter=30, solver="CLARABEL", eps=1e-9, taus=TAUS, rtol=1e-7,
@@ -375,28 +393,15 @@ class _QPStep:
                                + loop.k_constraints(vn))
 
     def solve(self, v, g, H, scale, delta):
-        import cvxpy as cp
-
         Hs = (H * scale[:, None]) * scale[None, :]
         w, U = np.linalg.eigh(0.5 * (Hs + Hs.T))
         self.v0.value, self.g.value, self.sc.value = v, g * scale, scale
         self.box.value = np.full(v.size, float(delta))
         self.R.value = (U * np.sqrt(np.clip(w, 0.0, None))).T
-        t0 = time.perf_counter()
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", UserWarning)
-                self.prob.solve(solver=self.solver)
-        except cp.error.SolverError as exc:
-            return None, f"solver error: {str(exc).splitlines()[0]}", None, time.perf_counter() - t0
-        dt = time.perf_counter() - t0
-        if self.prob.status != "optimal" or self.u.value is None:
-            return None, str(self.prob.status), None, dt
-        S = self.S.value
-        res = max(0.0, float(np.linalg.eigvalsh(0.5 * (S + S.T)).max()) + self.eps) / max(1.0, float(np.abs(S).max()))
-        if res > RESIDUAL_TOL:
-            return None, f"inaccurate: LMI residual {res:.2e} > {RESIDUAL_TOL:g}", res, dt
-        return np.array(self.sc.value * self.u.value, dtype=float), "optimal", res, dt
+        msg, res, dt = _solve_checked(self.prob, self.solver, self.u, lambda: _nsd_violation(self.S.value, self.eps))
+        if msg != "optimal":
+            return None, msg, res, dt
+        return np.array(self.sc.value * self.u.value, dtype=float), msg, res, dt
 
 
 def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=1e-9, rtol=1e-9, delta=0.5,
