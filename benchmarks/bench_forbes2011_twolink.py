@@ -25,7 +25,6 @@ import json
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -114,14 +113,10 @@ def bench_full_order(S):
 def bench_dag(rev=None):
     """Clean two-link DAG wall time [s] on a copy of the working tree (``rev`` None) or of git
     revision ``rev`` (2 cores)."""
-    tmp = Path(tempfile.mkdtemp(prefix="bench_twolink_")) / "tree"
+    from bench_forbes2011 import _copy_tree  # one copy of "a clean tree of the working copy or of rev"
+
+    tmp = _copy_tree(rev)
     try:
-        if rev is None:
-            shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
-        else:
-            tmp.mkdir()
-            arc = subprocess.run(["git", "archive", rev], cwd=ROOT, capture_output=True, check=True).stdout
-            subprocess.run(["tar", "-x", "-C", str(tmp)], input=arc, check=True)
         targets = [f"results/forbes2011/{r}/check.json" for r in ("twolink_model", "twolink_decoupled", "table4",
                                                                   "twolink_full_order", "twolink_ordering",
                                                                   "twolink_tracking")]
