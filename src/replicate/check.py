@@ -34,13 +34,14 @@ from typing import Any
 
 __all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "STATUSES", "KINDS", "PREDICTIVE"]
 
+from replicate.errors import InputError
 from replicate.vocabulary import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (defined once, re-exported)
 
 COMPARES = ("value", "bool", "le", "ge")
 REQUIRED = ("id", "result", "key", "quantity", "value", "printed", "source", "kind", "tolerance", "reason")
 
 
-class PublishedError(ValueError):
+class PublishedError(InputError):
     """A malformed published.yaml (one-line message naming file and key)."""
 
 

@@ -36,12 +36,13 @@ from pathlib import Path
 
 __all__ = ["ClaimsError", "VERDICTS", "load_claims", "verdict", "evaluate"]
 
+from replicate.errors import InputError
 from replicate.vocabulary import VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
 KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict")
 
 
-class ClaimsError(ValueError):
+class ClaimsError(InputError):
     """A malformed claims.yaml (one line naming file, claim and problem)."""
 
 

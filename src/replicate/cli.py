@@ -86,7 +86,6 @@ def cmd_compute(args) -> int:
     from replicate.io.mcaplog import write_series
     from replicate.io.provenance import provenance
     from replicate.io.tables import jsonable, write_json
-    from replicate.params import ParameterError
 
     entry = registry.entry(args.paper, args.result)
     options = _options(Path(args.config), args.paper, args.result, args.options)
@@ -109,9 +108,7 @@ def cmd_compute(args) -> int:
             res: Result = module.compute(options, data_dir, needs)
         else:
             res = module.compute(options, data_dir)
-    except ParameterError:
-        raise
-    except ComputeError as exc:
+    except ComputeError as exc:  # bad input (InputError) propagates: exit 2, one line
         res = Result(values={}, status="failed", message=str(exc))
     elapsed = time.perf_counter() - t0
     prov = dict(provenance(str(ROOT)))
@@ -293,16 +290,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _input_errors() -> tuple:
-    """The bad-input exceptions (exit 2, one line), imported only when something was raised,
-    so a job loads none of the check, claims or report code it does not use."""
-    from replicate.check import PublishedError
-    from replicate.claims import ClaimsError
-    from replicate.io.mcaplog import LogError
-    from replicate.io.tables import SummaryError
-    from replicate.params import ParameterError
-    from replicate.registry import UnknownResult
+    """The bad-input exceptions (exit 2, one line): :class:`replicate.errors.InputError` and
+    its subclasses (``ParameterError``, ``PublishedError``, ``ClaimsError``, ``SummaryError``,
+    ``LogError``, ``UnknownResult``, ...), imported only when something was raised."""
+    from replicate.errors import InputError
 
-    return ParameterError, PublishedError, ClaimsError, SummaryError, LogError, UnknownResult
+    return (InputError,)
 
 
 def main(argv=None) -> int:

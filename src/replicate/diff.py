@@ -27,6 +27,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from replicate.errors import InputError
+
 __all__ = ["DiffError", "diff_logs", "diff_summaries", "diff_reports", "diff_trees", "diff_paths",
            "format_table", "main"]
 
@@ -34,7 +36,7 @@ __all__ = ["DiffError", "diff_logs", "diff_summaries", "diff_reports", "diff_tre
 IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
 
 
-class DiffError(ValueError):
+class DiffError(InputError):
     """Bad input to ``diff`` (missing, truncated or unrecognized file); one line."""
 
 

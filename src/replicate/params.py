@@ -15,6 +15,8 @@ import math
 from pathlib import Path
 from typing import Any
 
+from replicate.errors import InputError
+
 __all__ = ["ParameterError", "load_yaml", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT"]
 
 #: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
@@ -26,7 +28,7 @@ DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
 NODE_KEYS = ("value", "unit")
 
 
-class ParameterError(ValueError):
+class ParameterError(InputError):
     """Bad parameter or config input: one line naming file, key and problem."""
 
 

@@ -9,6 +9,8 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass, field
 
+from replicate.errors import InputError
+
 __all__ = ["Entry", "Figure", "PAPERS", "PSEUDO_PAPERS", "entries", "entry", "figures", "UnknownResult"]
 
 PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness", "synthesis")
@@ -16,7 +18,7 @@ PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness", "synthesis")
 PSEUDO_PAPERS = ("robustness", "synthesis")
 
 
-class UnknownResult(KeyError):
+class UnknownResult(InputError, KeyError):
     def __str__(self):  # KeyError quotes its message; a one-line error reads better
         return str(self.args[0])
 

@@ -45,13 +45,14 @@ __all__ = ["ReportError", "SCHEMA", "collect", "build", "validate", "render_mark
            "load_choices", "solver_survey_section", "main"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "report.schema.json"
+from replicate.errors import InputError
 from replicate.check import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (light: check imports nothing heavy)
 from replicate.claims import VERDICTS  # noqa: E402
 
 ERRATUM_KEYS = ("id", "source", "printed", "right", "evidence")
 
 
-class ReportError(ValueError):
+class ReportError(InputError):
     """Bad input to the report (one line naming file and key)."""
 
 
@@ -859,14 +860,11 @@ def build(root, out_dir=None, papers=None) -> dict:
 
 def main(args, root) -> int:
     """``python -m replicate report [--build] [--json] [--check] [--paper P] [--kind K] [--status S] [--claims]``."""
-    from replicate.check import PublishedError
-    from replicate.claims import ClaimsError
-    from replicate.io.tables import SummaryError, jsonable
-    from replicate.params import ParameterError
+    from replicate.io.tables import jsonable
 
     try:
         doc = build(root) if args.build else collect(root)
-    except (ReportError, PublishedError, ClaimsError, SummaryError, ParameterError) as exc:
+    except InputError as exc:  # ReportError, PublishedError, ClaimsError, SummaryError, ParameterError
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
     if args.json:

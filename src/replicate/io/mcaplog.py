@@ -20,6 +20,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from replicate.errors import InputError
+
 __all__ = ["LIBRARY", "LogError", "Log", "write_series", "read_log", "to_ns", "atomic_write_bytes"]
 
 #: Fixed writer library string: no version, so two runs give identical bytes of records.
@@ -27,7 +29,7 @@ LIBRARY = "replicate-mcaplog"
 PROFILE = ""
 
 
-class LogError(ValueError):
+class LogError(InputError):
     """A log that cannot be read (missing, truncated, corrupt, not JSON)."""
 
 

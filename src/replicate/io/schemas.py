@@ -22,6 +22,8 @@ import json
 from pathlib import Path
 from typing import Any
 
+from replicate.errors import InputError
+
 __all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "UNITS_INCOMPLETE", "kind_of", "load_json", "validator",
            "validate"]
 
@@ -37,7 +39,7 @@ KINDS = {"summary.json": "summary", "systems.json": "systems", "check.json": "ch
 UNITS_INCOMPLETE = frozenset({"forbes2011", "synthesis"})
 
 
-class SummaryError(ValueError):
+class SummaryError(InputError):
     """A malformed or unreadable results file (summary.json, systems.json, check.json); one line."""
 
 

@@ -38,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
+from replicate.errors import InputError
 from replicate.core.result import ComputeError
 
 __all__ = ["solver_survey", "load_survey", "SurveyError", "SCALINGS", "VERIFIER", "ROW_KEYS", "SURVEY_FILE"]
@@ -59,7 +60,7 @@ ROW_KEYS = ("solver", "status", "message", "J2", "certified", "max_lmi_residual"
 SURVEY_FILE = "data/synthesis/solver_survey.json"
 
 
-class SurveyError(ValueError):
+class SurveyError(InputError):
     """A malformed survey file (one line: file, key, problem)."""
 
 
