@@ -60,3 +60,25 @@ def test_unknown_law_and_bad_mu(P, a):
         tracking.simulate(a, P.controller, P.trajectory, 0.5, "bogus", 1)
     with pytest.raises(ValueError, match="mu"):
         tracking.simulate(a, P.controller, P.trajectory, 1.5, "pd", 1)
+
+
+def test_setup_is_a_frozen_record_of_named_fields(damaren_data):
+    """tracking.setup returns a Setup (not a tuple): Table 1 (or a Table 2 row with the Table 1
+    friction) with the calibrated zeta, the periods option and the period 2T."""
+    import dataclasses
+
+    from replicate.params import ParameterError
+
+    P = load(damaren_data)
+    st = tracking.setup({"periods": 3}, damaren_data, {"table2": {"zeta_calibrated": 0.0123}})
+    assert isinstance(st, tracking.Setup) and not isinstance(st, tuple)
+    assert [f.name for f in dataclasses.fields(st)] == ["params", "apparatus", "periods", "period"]
+    assert st.params == P and st.apparatus == replace(P.apparatus, zeta=0.0123)
+    assert st.periods == 3 and st.period == 2 * P.trajectory.T
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        st.periods = 4
+    row = tracking.setup({}, damaren_data, {"table2": {"zeta_calibrated": 0.01}}, row=1)
+    assert row.periods == 5
+    assert row.apparatus == replace(P.table2[1], b1=P.apparatus.b1, b3=P.apparatus.b3, zeta=0.01)
+    with pytest.raises(ParameterError, match="option periods = 1"):
+        tracking.setup({"periods": 1}, damaren_data, {"table2": {"zeta_calibrated": 0.01}})

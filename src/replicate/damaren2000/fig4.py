@@ -32,7 +32,8 @@ LAWS = ("pd", "ff", "adaptive")
 
 def compute(options, data_dir, needs) -> Result:
     """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
-    P, a, periods, period = tracking.setup(options, data_dir, needs)
+    st = tracking.setup(options, data_dir, needs)
+    P, a, periods, period = st.params, st.apparatus, st.periods, st.period
     c, traj = P.controller, P.trajectory
     runs = {law: tracking.simulate(a, c, traj, MU, law, periods) for law in LAWS}
     peak = {law: tracking.steady_peak(r, r.tip_error, period) for law, r in runs.items()}

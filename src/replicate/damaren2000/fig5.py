@@ -47,7 +47,8 @@ def _estimate_stats(run, M_t, period):
 
 def compute(options, data_dir, needs) -> Result:
     """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
-    P, a, periods, period = tracking.setup(options, data_dir, needs)
+    st = tracking.setup(options, data_dir, needs)
+    P, a, periods, period = st.params, st.apparatus, st.periods, st.period
     c, traj = P.controller, P.trajectory
     one = tracking.simulate(a, c, traj, MU, "adaptive", periods)
     two = tracking.simulate(a, c, traj, MU, "adaptive2", periods)

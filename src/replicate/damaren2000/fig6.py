@@ -15,7 +15,8 @@ ROW = 4  # Table 2 row 5 (0-based): mu* = 0.567
 
 def compute(options, data_dir, needs) -> Result:
     """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
-    P, a, periods, period = tracking.setup(options, data_dir, needs, row=ROW)
+    st = tracking.setup(options, data_dir, needs, row=ROW)
+    P, a, periods, period = st.params, st.apparatus, st.periods, st.period
     c, traj = P.controller, P.trajectory
     run = tracking.simulate(a, c, traj, MU, "adaptive", periods)
     tip = tracking.steady_peak(run, run.tip_error, period, last=True)

@@ -25,10 +25,10 @@ import numpy as np
 from replicate.core.result import Series
 from replicate.core.trajectories import periodic_quintic
 from replicate.damaren2000 import model
-from replicate.damaren2000.params import Apparatus, Controller, Trajectory
+from replicate.damaren2000.params import Apparatus, Controller, Params, Trajectory
 
 __all__ = ["simulate", "Run", "LAWS", "steady_peak", "time_constant", "time_constant_fit",
-           "time_constant_quasistatic", "series", "setup"]
+           "time_constant_quasistatic", "series", "setup", "Setup"]
 
 LAWS = ("pd", "ff", "adaptive", "adaptive2")
 
@@ -160,11 +160,53 @@ def time_constant_quasistatic(Kd: float, Gamma: float, traj: Trajectory) -> floa
     return Kd / (Gamma * mean_acc2)
 
 
-def setup(options, data_dir, needs, row: int | None = None):
-    """What every tracking result starts from: the parameters, the apparatus (Table 1, or
-    Table 2 row ``row`` with the Table 1 friction) with the modal damping calibrated on
-    Table 2 (``needs['table2']['zeta_calibrated']``), the number of periods (option
-    ``periods``, default 5) and the period 2T [s]. Returns (P, a, periods, period)."""
+@dataclass(frozen=True)
+class Setup:
+    """What every tracking result (Figs. 4-6) starts from; returned by :func:`setup`.
+
+    Attributes
+    ----------
+    params : Params
+        Everything ``parameters.yaml`` holds (controller, trajectory, Table 2 rows, ...).
+    apparatus : Apparatus
+        The simulated apparatus: Table 1 (or one Table 2 row with the Table 1 friction b1,
+        b3) with the modal damping zeta [-] calibrated on Table 2.
+    periods : int
+        Trajectory periods to simulate (option ``periods``) [-], at least 2.
+    period : float
+        The trajectory period 2T [s].
+    """
+
+    params: Params
+    apparatus: Apparatus
+    periods: int
+    period: float
+
+
+def setup(options, data_dir, needs, row: int | None = None) -> Setup:
+    """The :class:`Setup` of a tracking result.
+
+    Parameters
+    ----------
+    options : dict
+        The result's options: ``periods`` (default 5, at least 2).
+    data_dir : path
+        ``data/damaren2000``.
+    needs : dict
+        Summary values of the results it reads: ``needs['table2']['zeta_calibrated']`` [-].
+    row : int, optional
+        Table 2 row to simulate instead of Table 1 (with the Table 1 friction).
+
+    Returns
+    -------
+    Setup
+        Parameters, apparatus, number of periods and the period 2T [s].
+
+    Raises
+    ------
+    ParameterError
+        If ``periods`` is below 2.
+    """
     from dataclasses import replace
 
     from replicate.damaren2000.params import load
@@ -177,7 +219,7 @@ def setup(options, data_dir, needs, row: int | None = None):
     P = load(data_dir)
     zeta = needs["table2"]["zeta_calibrated"]
     base = P.apparatus if row is None else replace(P.table2[row], b1=P.apparatus.b1, b3=P.apparatus.b3)
-    return P, replace(base, zeta=zeta), periods, 2 * P.trajectory.T
+    return Setup(params=P, apparatus=replace(base, zeta=zeta), periods=periods, period=2 * P.trajectory.T)
 
 
 def series(name: str, run: Run, law: str, mu: float, Ts: float) -> Series:
