@@ -120,7 +120,8 @@ def bench_dag(rev=None):
         targets = [f"results/forbes2011/{r}/check.json" for r in ("twolink_model", "twolink_decoupled", "table4",
                                                                   "twolink_full_order", "twolink_ordering",
                                                                   "twolink_tracking")]
-        targets += [f"figures/forbes2011/twolink_{f}.png" for f in ("order", "frequency", "tracking", "robustness")]
+        targets += [f"figures/forbes2011/{f}.png"
+                    for f in ("table4_order", "fig9_11_13", "fig10_12_14", "twolink_robustness")]
         t = time.perf_counter()
         p = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *targets], cwd=tmp,
                            capture_output=True, text=True,

@@ -26,13 +26,21 @@ class UnknownResult(InputError, KeyError):
 @dataclass(frozen=True)
 class Figure:
     """One figure: ``figures/<paper>/<name>.{png,pdf}`` drawn by
-    ``replicate.<paper>.figures.<module>.plot(inputs, out_png, out_pdf)`` from the saved
-    outputs of the results it names (never by recomputing)."""
+    ``replicate.<paper>.figures.<name>.plot(inputs, out_png, out_pdf)`` from the saved
+    outputs of the results it names (never by recomputing).
+
+    Names follow one scheme in every paper: a figure that redraws printed figures or a printed
+    table is named after them (``fig4``, ``fig5_6``, ``fig2_5_7``, ``table2_order``), a figure
+    of this replication's own is named for what it shows (``modes``, ``robustness_map``)."""
 
     name: str
-    module: str
     results: tuple[str, ...]
     caption: str = ""
+
+    @property
+    def module(self) -> str:
+        """The module under ``replicate.<paper>.figures`` that draws it (named like the figure)."""
+        return self.name
 
 
 @dataclass(frozen=True)

@@ -21,19 +21,19 @@ CITATION = (
 PARAMETER_MODULES = ("params", "twolink.params")
 
 RESULTS = [
-    Entry("forbes2011", "model", module_name="model_result", figures=(Figure("convergence", "convergence", ("model",),
+    Entry("forbes2011", "model", module_name="model_result", figures=(Figure("convergence", ("model",),
                           "Natural frequencies and J2 of the printed Table 2 controllers vs number of elastic "
                           "coordinates"),)),
     Entry("forbes2011", "calibration"),
     Entry("forbes2011", "table2", logs=("responses_published", "responses_optimized"), systems=True,
           needs=("calibration",),
-          figures=(Figure("order_evolution", "order_evolution", ("table2", "third_order", "full_order", "h2_optimal"),
+          figures=(Figure("table2_order", ("table2", "third_order", "full_order", "h2_optimal"),
                           "J2 vs controller order n: printed, evaluated at printed parameters, re-optimized"),
-                   Figure("responses", "responses", ("table2", "third_order", "full_order", "h2_optimal"),
+                   Figure("fig3_6_8", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Tip responses from [pi/4, 1], nominal and tip mass x1.5 (Figs. 3, 6, 8)"),
-                   Figure("bode", "bode", ("table2", "third_order", "full_order", "h2_optimal"),
+                   Figure("fig2_5_7", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Controller frequency responses (Figs. 2, 5, 7)"),
-                   Figure("robustness_map", "robustness_map", ("table2", "third_order", "full_order", "h2_optimal"),
+                   Figure("robustness_map", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Closed-loop J2 over tip-mass and EI multipliers (white: unstable)"))),
     Entry("forbes2011", "third_order", logs=("responses",), systems=True, needs=("calibration",)),
     Entry("forbes2011", "full_order", logs=("responses",), systems=True, needs=("calibration",)),
@@ -41,7 +41,7 @@ RESULTS = [
     Entry("forbes2011", "ritz_escape", needs=("calibration",)),
     Entry("forbes2011", "ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
     Entry("forbes2011", "weights_sensitivity", needs=("calibration",),
-          figures=(Figure("weights_robustness", "weights_robustness", ("weights_sensitivity",),
+          figures=(Figure("weights_robustness", ("weights_sensitivity",),
                           "Unconstrained H2 controller over tip-mass and EI multipliers under each fitted weight set"),)),
     # the two-link results (Sec. 6), declared in replicate.forbes2011.twolink
     *TWOLINK_RESULTS,

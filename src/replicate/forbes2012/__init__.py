@@ -20,14 +20,14 @@ CITATION = (
 
 RESULTS = [
     Entry("forbes2012", "model", module_name="modal", systems=True,
-          figures=(Figure("fig3", "fig3", ("model", "hybrid_parameters"),
+          figures=(Figure("fig3", ("model", "hybrid_parameters"),
                           "Frequency response of the ideal g1* and the filtered g1 (paper Fig. 3)"),)),
     Entry("forbes2012", "hybrid_parameters", ),
     Entry("forbes2012", "h2", systems=True),
     Entry("forbes2012", "margins", systems=True,
-          figures=(Figure("fig4", "fig4", ("margins",), "H2 and hybrid controllers (paper Fig. 4)"),
-                   Figure("fig5_6", "fig5_6", ("margins",),
+          figures=(Figure("fig4", ("margins",), "H2 and hybrid controllers (paper Fig. 4)"),
+                   Figure("fig5_6", ("margins",),
                           "Open loops g1* g2*, g1* g2 (Fig. 5) and g1 g2 (Fig. 6): Bode and Nyquist"))),
     Entry("forbes2012", "tracking", logs=tuple(f"{p}_{c}" for p in ("ideal", "filtered", "testbed") for c in ("hybrid", "h2")),
-          figures=(Figure("fig7_8", "fig7_8", ("tracking",), "Tip position, rate and errors (paper Figs. 7-8)"),)),
+          figures=(Figure("fig7_8", ("tracking",), "Tip position, rate and errors (paper Figs. 7-8)"),)),
 ]

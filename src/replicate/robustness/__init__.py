@@ -17,6 +17,6 @@ CITATION = (
 
 RESULTS = [
     Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
-          figures=(Figure("montecarlo", "montecarlo", ("montecarlo",),
+          figures=(Figure("montecarlo", ("montecarlo",),
                           "Stability probability and cost distribution per controller over sampled plants"),)),
 ]

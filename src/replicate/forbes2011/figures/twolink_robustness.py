@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.figures_common import pyplot, save
-from replicate.forbes2011.figures.twolink_tracking import DESIGNS
+from replicate.forbes2011.figures.fig10_12_14 import DESIGNS
 from replicate.io.mcaplog import read_log
 
 __all__ = ["plot"]
