@@ -4,6 +4,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
+from replicate.core.h2 import closed_loop, h2_norm, h2_optimal_controller
 from replicate.core.passivity import default_grid, freqresp, spr_frequency_check
 from replicate.forbes2011.controllers import (DesignError, full_order, marquez_damaren, md_feasible, ritz,
                                               ritz_freq)
@@ -98,3 +99,14 @@ def test_full_order_invalid(M):
     G = M.plant(3.0)
     with pytest.raises(DesignError, match="positive"):
         full_order(G.A, G.B2, -np.ones(6), 1.0, np.ones(6))
+
+
+def test_lqg_beats_any_controller(M, P):
+    G = M.plant(3.5)
+    Ac, Bc, Cc = h2_optimal_controller(G)
+    cl = closed_loop(G, Ac, Bc, Cc)
+    J_opt = h2_norm(cl.A, cl.B, cl.C)
+    r = P.table2[-1]
+    c = ritz(r.a, r.h)
+    cl2 = closed_loop(G, c.Ac, c.Bc, c.Cc)
+    assert J_opt < h2_norm(cl2.A, cl2.B, cl2.C)

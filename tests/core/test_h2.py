@@ -3,7 +3,6 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm, h2_norm_and_gradient, h2_optimal_controller
-from replicate.forbes2011 import controllers
 
 
 def _random_stable(rng, n=5, m=2, p=3):
@@ -50,14 +49,3 @@ def test_gradient_matches_finite_differences():
 def test_unstable_raises():
     with pytest.raises(UnstableError, match="not Hurwitz"):
         h2_norm(np.array([[0.1]]), np.ones((1, 1)), np.ones((1, 1)))
-
-
-def test_lqg_beats_any_controller(M, P):
-    G = M.plant(3.5)
-    Ac, Bc, Cc = h2_optimal_controller(G)
-    cl = closed_loop(G, Ac, Bc, Cc)
-    J_opt = h2_norm(cl.A, cl.B, cl.C)
-    r = P.table2[-1]
-    c = controllers.ritz(r.a, r.h)
-    cl2 = closed_loop(G, c.Ac, c.Bc, c.Cc)
-    assert J_opt < h2_norm(cl2.A, cl2.B, cl2.C)
