@@ -32,12 +32,21 @@ def test_hybrid_parameters_keys(data_dir, P):
     assert lo < v["omega_c"] < hi
 
 
-def test_margin_keys_and_systems(margins):
+def test_margins_and_systems(margins):
+    """Sec. V: the H2 controller destabilizes g1 (noncollocated), the hybrid controller
+    stabilizes it and is SPR below omega_c with gamma1 gamma2 < 1 above; its margins on g1*
+    and g1 are finite and positive; the four systems are written."""
     v = margins.values
     for k in MARGIN_KEYS:
         assert k in v
+    assert v["h2_g1_stable"] is False and v["hybrid_g1_stable"] is True
+    assert v["hybrid_delta2"] > 0 and 0 < v["hybrid_gamma1_gamma2"] < 1
+    for k in ("h2_g1star_gm_db", "hybrid_g1star_gm_db", "hybrid_g1_gm_db"):
+        assert 0 < v[k] < 40, k
+    for k in ("h2_g1star_pm_deg", "hybrid_g1star_pm_deg", "hybrid_g1_pm_deg"):
+        assert 0 < v[k] <= 180, k
+    assert v["hybrid_dc_gain"] > 0  # not the zero controller (issue 13: no degenerate constant)
     assert set(margins.systems) == {"g1star", "g1", "h2_controller", "hybrid_controller"}
-    assert v["h2_g1_stable"] is False
 
 
 def test_g1_frequency_response_agrees_with_python_control(margins):
@@ -94,7 +103,10 @@ def test_tracking_runs(data_dir, results):
     v = r.values
     for k in ("rms_e_hybrid", "rms_edot_hybrid", "rms_e_h2", "rms_edot_h2"):
         assert k in v
-    assert v["rms_e_hybrid"] is not None and math.isfinite(v["rms_e_hybrid"])
+    # Table I: the hybrid controller tracks the noncollocated tip; the H2 controller on the
+    # filtered rate diverges (None), with the ideal rate it tracks; errors of the order of mrad
+    assert v["rms_e_hybrid"] is not None and 1e-4 < v["rms_e_hybrid"] < 1e-2
+    assert v["rms_e_h2"] is None and v["rms_e_h2_ideal"] is not None and v["rms_e_h2_ideal"] < 1e-2
     assert v["diverged_hybrid"] is False and v["diverged_hybrid_filtered"] is False
     assert v["diverged_h2_ideal"] is False
     assert len(r.series) == 6
