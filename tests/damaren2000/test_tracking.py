@@ -6,7 +6,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.core.trajectories import periodic_quintic
-from replicate.damaren2000 import tracking
+from replicate.damaren2000 import model, tracking
 from replicate.damaren2000.params import load
 
 
@@ -82,3 +82,33 @@ def test_setup_is_a_frozen_record_of_named_fields(damaren_data):
     assert row.apparatus == replace(P.table2[1], b1=P.apparatus.b1, b3=P.apparatus.b3, zeta=0.01)
     with pytest.raises(ParameterError, match="option periods = 1"):
         tracking.setup({"periods": 1}, damaren_data, {"table2": {"zeta_calibrated": 0.01}})
+
+
+@pytest.mark.parametrize("delay", [0, 1])
+def test_sampled_tracking_loop_is_the_sampled_pd_law(P, a, delay):
+    """model.sampled_tracking_loop (the robustness adapter's loop) iterated from rest gives the
+    tip error of the sampled PD law tracking the quintic: tracking.simulate (no quantization,
+    no friction) for delay 0, and the same law with its command held one sample for delay 1."""
+    af = replace(a, b1=0.0, b3=0.0)
+    c = replace(P.controller, delay_samples=delay)
+    mu, periods = 0.96, 2
+    Z, G, cz = model.sampled_tracking_loop(af, mu, c.Kd, c.Lambda, c.Ts, 0.0, delay, damped=True)
+    run = tracking.simulate(af, c, P.trajectory, mu, "pd", periods, quantize=False)
+    R = np.column_stack(periodic_quintic(run.t, P.trajectory.T, P.trajectory.amplitude))
+    z, tip = np.zeros(Z.shape[0]), np.empty(run.t.size)
+    for k in range(run.t.size):
+        tip[k] = cz @ z
+        z = Z @ z + G @ R[k]
+    if delay == 0:
+        expected = run.theta[:, 2]
+    else:  # the same law, its torque applied one sample late
+        Ad, Bd, C = model.discretize(af, mu, c.Ts, damped=True)
+        x, prev, f_old, expected = np.zeros(6), 0.0, 0.0, np.empty(run.t.size)
+        for k in range(run.t.size):
+            expected[k] = C[1] @ x
+            rho = C[0] @ x
+            s = ((rho - prev) / c.Ts - R[k, 1]) + c.Lambda * (rho - R[k, 0])
+            prev, f = rho, -c.Kd * s
+            x, f_old = Ad @ x + Bd[:, 0] * f_old, f
+    assert_allclose(tip, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+    assert np.abs(tip - R[:, 0]).max() > 1e-3  # a nontrivial tracking error is compared

@@ -1,45 +1,83 @@
-"""Damaren 2000 closed loops of the sweep, cross-checked against replicate.damaren2000.model
-and against straightforward simulations."""
+"""Damaren 2000 closed loops of the sweep: the adapter evaluates the paper's own model
+(replicate.damaren2000.model) of the perturbed apparatus, and its costs agree with
+straightforward simulations."""
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from replicate.core.trajectories import periodic_quintic
 from replicate.damaren2000 import model
+from replicate.damaren2000 import params as dparams
 from replicate.robustness.adapters import damaren2000 as ad
+
+LOOPS = [("pd", False), ("adaptive", False), ("pd", True), ("adaptive", True)]
 
 
 def _ctx(root, law="pd", sampled=False, mu=0.96):
     return ad.setup(Path(root) / "data", {"law": law, "sampled": sampled, "mu": mu})
 
 
-@pytest.mark.parametrize("law", ["pd", "adaptive"])
-def test_continuous_loop_matches_model(root, law):
-    ctx = _ctx(root, law)
-    a = ad.apparatus(dict(ctx.nominal, zeta=0.0))
-    A_cl, _, _ = ad.continuous_loop(ctx, a)
-    a_hat = a.M_t if law == "adaptive" else 0.0
-    ref = model.pd_closed_loop(a, ctx.mu, ctx.Kd, ctx.Lambda, a_hat)
-    np.testing.assert_allclose(A_cl, ref, rtol=1e-12, atol=1e-9)
+@pytest.mark.parametrize("law, sampled", LOOPS)
+def test_nominal_plant_is_the_paper_model(root, monkeypatch, law, sampled):
+    """The nominal sample is Table 1 of parameters.yaml, and its loop is built by the paper's
+    model functions themselves (a spy on them sees the call), not by a copy in the adapter."""
+    P = dparams.load(Path(root) / "data" / "damaren2000")
+    name = "sampled_tracking_loop" if sampled else "tracking_loop"
+    real, calls = getattr(model, name), []
+
+    def spy(*args, **kw):
+        calls.append(args)
+        return real(*args, **kw)
+
+    monkeypatch.setattr(model, name, spy)
+    ctx = _ctx(root, law, sampled)
+    assert ctx.apparatus == P.apparatus and ctx.controller == P.controller and ctx.trajectory == P.trajectory
+    assert ad.nominal(ctx) == {k: getattr(P.apparatus, k) for k in ad.PARAMETERS}
+    ad.evaluate(ctx, ad.nominal(ctx))
+    assert len(calls) == 1 and calls[0][0] == P.apparatus and calls[0][1] == 0.96
 
 
-@pytest.mark.parametrize("law", ["pd", "adaptive"])
-def test_sampled_loop_matches_model(root, law):
-    ctx = _ctx(root, law, sampled=True)
-    a = ad.apparatus(dict(ctx.nominal, zeta=0.0))
-    Z, _, _ = ad.sampled_loop(ctx, a)
+@pytest.mark.parametrize("law, sampled", LOOPS)
+def test_nominal_alpha_is_the_paper_models_closed_loop(root, law, sampled):
+    """Value: alpha of the nominal sample is, to the bit, the spectral abscissa of the paper's
+    regulation loops (model.pd_closed_loop / sampled_pd_closed_loop, eq. 41 with rho_d = 0).
+    Undamped (nominal zeta = 0) the continuous loops are stable at mu = 0.96 < mu*, the sampled
+    ones are not: sampling and the delay destabilize the undamped modes (Table 2's zeta)."""
+    ctx = _ctx(root, law, sampled)
+    a, c = ctx.apparatus, ctx.controller
     a_hat = a.M_t if law == "adaptive" else 0.0
-    ref = model.sampled_pd_closed_loop(a, ctx.mu, ctx.Kd, ctx.Lambda, ctx.Ts, a_hat, ctx.delay)
-    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(Z)), np.sort_complex(np.linalg.eigvals(ref)),
-                               rtol=1e-9, atol=1e-9)
+    if sampled:
+        Z = model.sampled_pd_closed_loop(a, 0.96, c.Kd, c.Lambda, c.Ts, a_hat, c.delay_samples, damped=True)
+        ref = float(np.max(np.log(np.abs(np.linalg.eigvals(Z))))) / c.Ts
+    else:
+        ref = model.spectral_abscissa(model.pd_closed_loop(a, 0.96, c.Kd, c.Lambda, a_hat, damped=True))
+    ev = ad.evaluate(ctx, ad.nominal(ctx))
+    assert ev.alpha == ref
+    assert (ev.alpha < 0) is (not sampled)
+    assert (ev.cost is None) is sampled and (sampled or ev.cost > 0)
+
+
+def test_sampled_parameters_reach_the_model(root):
+    """A sampled J3 moves mu* = J3 / M_t (eq. 21) across mu = 0.96: the undamped continuous PD
+    loop is stable for mu < mu* and unstable above (Sec. 3), so the perturbation reaches the plant."""
+    ctx = _ctx(root, "pd")
+    nom = dict(ad.nominal(ctx), zeta=0.0)
+    a = ctx.apparatus
+    J3_at = lambda m: m * (a.J1 + a.J2) / (1 - m)  # noqa: E731  (the J3 giving mu* = m)
+    for mu_star, stable in ((0.95, False), (0.97, True)):
+        plant = dict(nom, J3=J3_at(mu_star))
+        assert ad.apparatus(ctx, plant).mu_star == pytest.approx(mu_star)
+        assert (ad.evaluate(ctx, plant).alpha < 0) is stable
 
 
 def test_nominal_stability_and_mu_star_boundary(root):
     """Continuous PD: stable at mu = 0.96 < mu* = 0.973, unstable at mu = 0.99 > mu* (Sec. 3)."""
     for mu, stable in ((0.96, True), (0.99, False)):
         ctx = _ctx(root, "pd", mu=mu)
-        assert (ad.evaluate(ctx, ctx.nominal).alpha < 0) is stable
+        assert (ad.evaluate(ctx, ad.nominal(ctx)).alpha < 0) is stable
 
 
 def test_tip_rms_continuous_against_fine_simulation(root):
@@ -48,16 +86,16 @@ def test_tip_rms_continuous_against_fine_simulation(root):
     from scipy.linalg import expm
 
     ctx = _ctx(root, "adaptive")
-    a = ad.apparatus(dict(ctx.nominal, zeta=0.01))
-    A, G, c = ad.continuous_loop(ctx, a)
-    exact = ad.tip_rms_continuous(A, G, c, ctx.T, ctx.amplitude)
+    tr = ctx.trajectory
+    A, G, c = ad.loop(ctx, ad.apparatus(ctx, dict(ad.nominal(ctx), zeta=0.01)))
+    exact = ad.tip_rms_continuous(A, G, c, tr.T, tr.amplitude)
     h = 1e-4
     n = A.shape[0]
     E = expm(np.block([[A, np.eye(n)], [np.zeros((n, 2 * n))]]) * h)
     Ad, Bd = E[:n, :n], E[:n, n:]
-    t = np.arange(int(round(2 * ctx.T / h))) * h
-    R = np.column_stack(ad.quintic_reference(t + h / 2, ctx.T, ctx.amplitude)) @ G.T @ Bd.T
-    rho = ad.quintic_reference(t, ctx.T, ctx.amplitude)[0]
+    t = np.arange(int(round(2 * tr.T / h))) * h
+    R = np.column_stack(periodic_quintic(t + h / 2, tr.T, tr.amplitude)) @ G.T @ Bd.T
+    rho = periodic_quintic(t, tr.T, tr.amplitude)[0]
     x = np.zeros(n)
     e2 = np.empty(t.size)
     for k in range(t.size):
@@ -67,36 +105,38 @@ def test_tip_rms_continuous_against_fine_simulation(root):
 
 
 def test_tip_rms_sampled_against_explicit_control_law(root):
-    """The closed-loop matrix form vs a simulation that forms f[k] from measured outputs."""
+    """The closed-loop matrix form vs a simulation that forms f[k] from measured outputs, on a
+    plant built here from the matrices of eq. (40)."""
     from scipy.linalg import expm
 
-    from dataclasses import replace
-
-    ctx = replace(_ctx(root, "adaptive", sampled=True), delay=0)
-    a = ad.apparatus(dict(ctx.nominal, zeta=0.01))
-    Z, G, c = ad.sampled_loop(ctx, a)
-    fast = ad.tip_rms_sampled(Z, G, c, ctx.Ts, ctx.T, ctx.amplitude)
+    ctx = _ctx(root, "adaptive", sampled=True)
+    ctx = replace(ctx, controller=replace(ctx.controller, delay_samples=0))
+    cn, tr = ctx.controller, ctx.trajectory
+    a = ad.apparatus(ctx, dict(ad.nominal(ctx), zeta=0.01))
+    Z, G, c = ad.loop(ctx, a)
+    fast = ad.tip_rms_sampled(Z, G, c, cn.Ts, tr.T, tr.amplitude)
     M, K = model.mass_matrix(a), model.stiffness_matrix(a)
     Minv = np.linalg.inv(M)
-    A = np.block([[np.zeros((3, 3)), np.eye(3)], [-Minv @ K, -Minv @ model.damping_matrix(a)]])
+    A = np.block([[np.zeros((3, 3)), np.eye(3)],
+                  [-Minv @ K, -Minv @ model.damping_matrix(a, friction=False)]])
     B = np.vstack([np.zeros((3, 1)), Minv @ model.input_matrix()])
     rows = model.output_rows(ctx.mu)
     n = A.shape[0]
-    E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * ctx.Ts)
+    E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * cn.Ts)
     Ad, Bd = E[:n, :n], E[:n, n:]
     r = np.concatenate([rows["rho_mu"], np.zeros(3)])
     nc = np.concatenate([rows["rho_nc"], np.zeros(3)])
     a_hat = a.M_t
-    N = int(math.ceil(2 * ctx.T / ctx.Ts - 1e-9))
-    rd, vd, ad_ = ad.quintic_reference(np.arange(N) * ctx.Ts, ctx.T, ctx.amplitude)
+    N = int(math.ceil(2 * tr.T / cn.Ts - 1e-9))
+    rd, vd, ad_ = periodic_quintic(np.arange(N) * cn.Ts, tr.T, tr.amplitude)
     x = np.zeros(n)
     prev = 0.0
     err = []
     for k in range(N):
         rho = r @ x
-        rate = (rho - prev) / ctx.Ts
-        s = (rate - vd[k]) + ctx.Lambda * (rho - rd[k])
-        f = a_hat * (ad_[k] - ctx.Lambda * (rate - vd[k])) - ctx.Kd * s
+        rate = (rho - prev) / cn.Ts
+        s = (rate - vd[k]) + cn.Lambda * (rho - rd[k])
+        f = a_hat * (ad_[k] - cn.Lambda * (rate - vd[k])) - cn.Kd * s
         err.append(nc @ x - rd[k])
         prev = rho
         x = Ad @ x + Bd[:, 0] * f
@@ -105,7 +145,7 @@ def test_tip_rms_sampled_against_explicit_control_law(root):
 
 def test_unstable_sample_has_no_cost(root):
     ctx = _ctx(root, "pd", mu=0.99)
-    ev = ad.evaluate(ctx, ctx.nominal)
+    ev = ad.evaluate(ctx, ad.nominal(ctx))
     assert ev.alpha > 0 and ev.cost is None
 
 
@@ -116,3 +156,12 @@ def test_settings_checked(root):
         ad.check_settings({"law": "pd", "sampled": False, "mu": 0.9, "gain": 1})
     with pytest.raises(ParameterError, match="'sampled' must be"):
         ad.check_settings({"law": "pd", "sampled": 1, "mu": 0.9})
+
+
+def test_bad_sample_is_a_one_line_parameter_error(root):
+    """A non-physical sampled inertia stops in the Apparatus constructor, naming the key."""
+    from replicate.params import ParameterError
+
+    ctx = _ctx(root)
+    with pytest.raises(ParameterError, match="J2"):
+        ad.evaluate(ctx, dict(ad.nominal(ctx), J2=-1.0))

@@ -16,8 +16,8 @@ from replicate.damaren2000.params import Apparatus
 __all__ = [
     "mass_matrix", "stiffness_matrix", "input_matrix", "damping_matrix", "C_r", "C_e",
     "output_rows", "natural_frequencies", "modes", "modal_residues", "mu_passive_limits",
-    "state_space", "pd_closed_loop", "discretize", "sampled_loop_matrix", "sampled_pd_closed_loop",
-    "spectral_abscissa",
+    "state_space", "pd_gains", "tracking_loop", "pd_closed_loop", "discretize", "sampled_loop_matrix",
+    "sampled_reference_input", "sampled_tracking_loop", "sampled_pd_closed_loop", "spectral_abscissa",
 ]
 
 C_r = np.array([1.0])
@@ -115,18 +115,81 @@ def state_space(a: Apparatus, mu: float, *, friction: bool = True, modal: bool =
     return A, Bx, C
 
 
+def pd_gains(Kd: float, Lambda: float, a_hat: float = 0.0):
+    """Gains of eq. (41) linearized about a constant estimate a_hat (the adaptation term is
+    second order in the error), written out on rho_mu and on the reference:
+
+        f = a_hat (rho_d'' - Lambda rho~_mu') - Kd (rho~_mu' + Lambda rho~_mu)
+          = -kv rho_mu' - kp rho_mu + g . [rho_d, rho_d', rho_d'']
+
+    with rho~_mu = rho_mu - rho_d; a_hat = 0 is the PD law of Sec. 5.
+
+    Parameters
+    ----------
+    Kd : float
+        Derivative gain [N m s/rad].
+    Lambda : float
+        Filter gain of s_mu [1/s].
+    a_hat : float
+        Constant estimate of M_t [kg m^2].
+
+    Returns
+    -------
+    kp : float
+        Kd Lambda [N m/rad].
+    kv : float
+        Kd + a_hat Lambda [N m s/rad].
+    g : numpy.ndarray
+        (3,) reference gains [kp, kv, a_hat] on [rho_d, rho_d', rho_d''].
+    """
+    kp, kv = Kd * Lambda, Kd + a_hat * Lambda
+    return kp, kv, np.array([kp, kv, a_hat])
+
+
+def tracking_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, a_hat: float = 0.0,
+                  damped: bool = False):
+    """Continuous-time closed loop of :func:`pd_gains`' law tracking rho_d.
+
+    x' = A_cl x + G [rho_d, rho_d', rho_d''], theta3 = rho_nc = c_nc x, on x = [q, q'] of
+    :func:`state_space` (no friction; ``damped`` includes the modal damping zeta).
+
+    Parameters
+    ----------
+    a : Apparatus
+        The apparatus (b1, b3 are not used).
+    mu : float
+        mu of the output rho_mu [-].
+    Kd, Lambda, a_hat : float
+        As in :func:`pd_gains` [N m s/rad], [1/s], [kg m^2].
+    damped : bool
+        Include the modal damping zeta.
+
+    Returns
+    -------
+    A_cl : numpy.ndarray
+        (6, 6) closed-loop matrix [1/s].
+    G : numpy.ndarray
+        (6, 3) reference input matrix.
+    c_nc : numpy.ndarray
+        (6,) row of the tip angle theta3 on x.
+    """
+    A, B, C = state_space(a, mu, friction=False, modal=damped)
+    kp, kv, g = pd_gains(Kd, Lambda, a_hat)
+    r = C[0, :3]
+    A_cl = A - B @ np.concatenate([kp * r, kv * r])[None, :]
+    return A_cl, B @ g[None, :], C[1]
+
+
 def pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, a_hat: float = 0.0,
                    damped: bool = False) -> np.ndarray:
     """Continuous-time closed loop of f = -(Kd + a_hat Lambda) rho_mu' - Kd Lambda rho_mu.
 
     This is eq. (41) with rho_d = 0 linearized about a constant estimate a_hat (the
     adaptation term is second order in the state); a_hat = 0 is the PD law of Sec. 5.
-    ``damped`` includes the modal damping zeta (never the friction).
+    ``damped`` includes the modal damping zeta (never the friction). The A_cl of
+    :func:`tracking_loop`.
     """
-    A, B, C = state_space(a, mu, friction=False, modal=damped)
-    r = C[0, :3]
-    Kx = np.concatenate([Kd * Lambda * r, (Kd + a_hat * Lambda) * r])
-    return A - B @ Kx[None, :]
+    return tracking_loop(a, mu, Kd, Lambda, a_hat, damped)[0]
 
 
 def discretize(a: Apparatus, mu: float, Ts: float, *, damped: bool = False, friction: bool = False,
@@ -177,16 +240,84 @@ def sampled_loop_matrix(Ad, Bd, r, kp: float, kv: float, Ts: float, delay: int =
     return Z
 
 
+def sampled_reference_input(Bd, g, delay: int = 0) -> np.ndarray:
+    """Input matrix G of the reference in z[k+1] = Z z[k] + G R[k] for the state z of
+    :func:`sampled_loop_matrix`, when the command is f[k] = (feedback) + g . R[k].
+
+    Parameters
+    ----------
+    Bd : numpy.ndarray
+        (n, 1) ZOH input matrix of the plant.
+    g : numpy.ndarray
+        (m,) gains on the reference R[k] (:func:`pd_gains`: [kp, kv, a_hat]).
+    delay : int
+        Samples of computation [-]: with a delay the command enters the first delay state.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n + 1 + delay, m) G.
+    """
+    n = Bd.shape[0]
+    G = np.zeros((n + 1 + delay, g.size))
+    if delay == 0:
+        G[:n] = Bd @ g[None, :]
+    else:
+        G[n + 1] = g
+    return G
+
+
+def sampled_tracking_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts: float,
+                          a_hat: float = 0.0, delay: int = 0, damped: bool = False):
+    """Discrete closed loop of the sampled law of Sec. 5 tracking rho_d.
+
+    Plant under zero-order hold at Ts (:func:`discretize`, no friction), rate by simple
+    differencing rho_mu'[k] ~ (rho_mu[k] - rho_mu[k-1]) / Ts, the law of :func:`pd_gains`
+    and ``delay`` samples of computation (:func:`sampled_loop_matrix`):
+    z[k+1] = Z z[k] + G R[k], R[k] = [rho_d, rho_d', rho_d''](k Ts), theta3[k] = c z[k].
+
+    Parameters
+    ----------
+    a : Apparatus
+        The apparatus (b1, b3 are not used).
+    mu : float
+        mu of the output rho_mu [-].
+    Kd, Lambda, a_hat : float
+        As in :func:`pd_gains` [N m s/rad], [1/s], [kg m^2].
+    Ts : float
+        Sample period [s].
+    delay : int
+        Samples of computation [-].
+    damped : bool
+        Include the modal damping zeta.
+
+    Returns
+    -------
+    Z : numpy.ndarray
+        (7 + delay, 7 + delay) transition matrix.
+    G : numpy.ndarray
+        (7 + delay, 3) reference input matrix (:func:`sampled_reference_input`).
+    c : numpy.ndarray
+        (7 + delay,) row of the tip angle theta3 on z.
+    """
+    Ad, Bd, C = discretize(a, mu, Ts, damped=damped)
+    kp, kv, g = pd_gains(Kd, Lambda, a_hat)
+    Z = sampled_loop_matrix(Ad, Bd, C[0], kp, kv, Ts, delay)
+    c = np.zeros(Z.shape[0])
+    c[:C.shape[1]] = C[1]
+    return Z, sampled_reference_input(Bd, g, delay), c
+
+
 def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts: float,
                            a_hat: float = 0.0, delay: int = 0, damped: bool = False) -> np.ndarray:
     """Discrete closed loop of the sampled law of Sec. 5: plant under zero-order hold at
     Ts (exact discretization), rate by simple differencing
     rho_mu'[k] ~ (rho_mu[k] - rho_mu[k-1]) / Ts, f = -(Kd + a_hat Lambda) rho_mu' - Kd Lambda
     rho_mu (eq. 41 with rho_d = 0 linearized about a_hat), and ``delay`` samples of
-    computation. ``damped`` includes the modal damping zeta (never the friction).
+    computation. ``damped`` includes the modal damping zeta (never the friction). The Z of
+    :func:`sampled_tracking_loop`.
     """
-    Ad, Bd, C = discretize(a, mu, Ts, damped=damped)
-    return sampled_loop_matrix(Ad, Bd, C[0], Kd * Lambda, Kd + a_hat * Lambda, Ts, delay)
+    return sampled_tracking_loop(a, mu, Kd, Lambda, Ts, a_hat, delay, damped)[0]
 
 
 def spectral_abscissa(A: np.ndarray) -> float:

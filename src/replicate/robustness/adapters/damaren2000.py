@@ -18,22 +18,32 @@ experiment did (Sec. 5), with the computational delay of ``parameters.yaml``.
 Cost ``tip_rms`` [rad]: the RMS of the tip tracking error theta3 - rho_d over one period
 0 <= t < 2T of the maneuver from rest (continuous: the exact integral, through the
 quintic's exosystem and Van Loan's formula; sampled: the samples k Ts).
+
+The plant, the law and the trajectory are the paper's own, not copies: the closed loops are
+:func:`replicate.damaren2000.model.tracking_loop` and
+:func:`~replicate.damaren2000.model.sampled_tracking_loop` of the perturbed
+:class:`~replicate.damaren2000.params.Apparatus` (:func:`apparatus`), and rho_d is
+:func:`replicate.core.trajectories.periodic_quintic`, the reference of
+:mod:`replicate.damaren2000.tracking`. What is the adapter's own is the cost.
 """
 from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from replicate.params import ParameterError
 from replicate.robustness.adapters import Evaluation
 
+if TYPE_CHECKING:
+    from replicate.damaren2000.params import Apparatus, Controller, Trajectory
+
 __all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "Context", "check_settings", "setup", "nominal", "apparatus",
-           "continuous_loop", "sampled_loop", "tip_rms_continuous", "tip_rms_sampled", "evaluate",
-           "quintic_reference"]
+           "loop", "tip_rms_continuous", "tip_rms_sampled", "evaluate"]
 
 PARAMETERS = ("J1", "J2", "J3", "k1", "k2", "zeta")
 DATA = ("damaren2000/parameters.yaml",)
@@ -44,19 +54,30 @@ _SETTINGS = {"law": ("pd", "adaptive"), "sampled": (True, False)}
 
 @dataclass(frozen=True)
 class Context:
-    """Nominal plant and the fixed controller: gains Kd [N m s/rad], Lambda [1/s], Ts [s],
-    delay [samples], mu [-], maneuver amplitude [rad] and half-period T [s]."""
+    """The nominal plant and the fixed controller of one swept loop.
 
-    nominal: dict
+    Attributes
+    ----------
+    apparatus : Apparatus
+        Nominal apparatus of ``parameters.yaml`` (Table 1); a sample replaces its
+        :data:`PARAMETERS` (:func:`apparatus`). Its friction b1, b3 is not in the loop.
+    controller : Controller
+        Kd [N m s/rad], Lambda [1/s], Ts [s] and the computational delay [samples].
+    trajectory : Trajectory
+        Quintic amplitude [rad] and half-period T [s].
+    law : {"pd", "adaptive"}
+    sampled : bool
+        Sampled at Ts (ZOH, differenced rate) or continuous.
+    mu : float
+        mu of the controlled output rho_mu [-].
+    """
+
+    apparatus: Apparatus
+    controller: Controller
+    trajectory: Trajectory
     law: str
     sampled: bool
     mu: float
-    Kd: float
-    Lambda: float
-    Ts: float
-    delay: int
-    amplitude: float
-    T: float
 
 
 def check_settings(settings: dict) -> None:
@@ -77,11 +98,8 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     """Nominal parameters from ``data_root/damaren2000/parameters.yaml``."""
     check_settings(settings)
     p = _load(str(Path(data_root) / "damaren2000"))
-    a, c = p.apparatus, p.controller
-    nominal = {"J1": a.J1, "J2": a.J2, "J3": a.J3, "k1": a.k1, "k2": a.k2, "zeta": a.zeta}
-    return Context(nominal=nominal, law=settings["law"], sampled=settings["sampled"], mu=float(settings["mu"]),
-                   Kd=c.Kd, Lambda=c.Lambda, Ts=c.Ts, delay=c.delay_samples, amplitude=p.trajectory.amplitude,
-                   T=p.trajectory.T)
+    return Context(apparatus=p.apparatus, controller=p.controller, trajectory=p.trajectory, law=settings["law"],
+                   sampled=settings["sampled"], mu=float(settings["mu"]))
 
 
 @functools.lru_cache(maxsize=4)
@@ -92,98 +110,31 @@ def _load(data_dir: str):
 
 
 def nominal(ctx: Context) -> dict:
-    return dict(ctx.nominal)
+    """The nominal :data:`PARAMETERS`: J1, J2, J3 [kg m^2], k1, k2 [N m/rad], zeta [-]."""
+    return {k: getattr(ctx.apparatus, k) for k in PARAMETERS}
 
 
-def apparatus(plant: dict):
-    """The :class:`~replicate.damaren2000.params.Apparatus` of a parameter dict (no friction)."""
-    from replicate.damaren2000.params import Apparatus
-
-    return Apparatus(J1=plant["J1"], J2=plant["J2"], J3=plant["J3"], k1=plant["k1"], k2=plant["k2"],
-                     b1=0.0, b3=0.0, zeta=plant["zeta"])
+def apparatus(ctx: Context, plant: dict) -> Apparatus:
+    """The nominal :class:`~replicate.damaren2000.params.Apparatus` with the sampled
+    :data:`PARAMETERS` of ``plant`` (validated by its constructor)."""
+    return replace(ctx.apparatus, **{k: plant[k] for k in PARAMETERS})
 
 
-def _plant(a):
-    """x = [q, q'] model of eq. (40) with modal damping: A, B (input f)."""
-    from replicate.damaren2000 import model
+def loop(ctx: Context, a: Apparatus):
+    """The paper model's closed loop of apparatus ``a`` under the fixed controller.
 
-    M, K, B = model.mass_matrix(a), model.stiffness_matrix(a), model.input_matrix()
-    D = model.damping_matrix(a)  # b1 = b3 = 0: modal damping only
-    Minv = np.linalg.inv(M)
-    A = np.block([[np.zeros((3, 3)), np.eye(3)], [-Minv @ K, -Minv @ D]])
-    return A, np.vstack([np.zeros((3, 1)), Minv @ B])
-
-
-def _gains(ctx: Context, a):
-    """kp = Kd Lambda, kv = Kd + a_hat Lambda, and g on [rho_d, rho_d', rho_d'']."""
-    a_hat = a.M_t if ctx.law == "adaptive" else 0.0
-    kp, kv = ctx.Kd * ctx.Lambda, ctx.Kd + a_hat * ctx.Lambda
-    return kp, kv, np.array([kp, kv, a_hat])
-
-
-def _rows(mu: float):
-    from replicate.damaren2000 import model
-
-    rows = model.output_rows(mu)
-    return rows["rho_mu"], rows["rho_nc"]
-
-
-def continuous_loop(ctx: Context, a):
-    """Closed loop x' = A_cl x + G [rho_d, rho_d', rho_d'']; returns A_cl, G and the tip
-    row c_nc (theta3 = c_nc x)."""
-    A, B = _plant(a)
-    r, nc = _rows(ctx.mu)
-    kp, kv, g = _gains(ctx, a)
-    A_cl = A - B @ np.concatenate([kp * r, kv * r])[None, :]
-    return A_cl, B @ g[None, :], np.concatenate([nc, np.zeros(3)])
-
-
-def sampled_loop(ctx: Context, a):
-    """Sampled closed loop z[k+1] = Z z[k] + G R[k], R[k] = [rho_d, rho_d', rho_d''](k Ts):
-    ZOH plant at Ts, rho_mu'[k] ~ (rho_mu[k] - rho_mu[k-1]) / Ts, ``delay`` samples.
-
-    State z = [x, rho_mu[k-1], f[k-1], ..., f[k-delay]]; returns Z, G and the tip row on z.
+    Continuous: (A_cl, G, c_nc) of :func:`replicate.damaren2000.model.tracking_loop`;
+    sampled: (Z, G, c) of :func:`replicate.damaren2000.model.sampled_tracking_loop` with the
+    computational delay of ``parameters.yaml``. a_hat = 0 (PD) or the sampled plant's M_t
+    (the estimate law (41) converges to).
     """
-    from scipy.linalg import expm
+    from replicate.damaren2000 import model
 
-    A, B = _plant(a)
-    n = A.shape[0]
-    E = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * ctx.Ts)
-    Ad, Bd = E[:n, :n], E[:n, n:]
-    r, nc = _rows(ctx.mu)
-    r = np.concatenate([r, np.zeros(3)])
-    kp, kv, g = _gains(ctx, a)
-    Fx, Fp = -(kp + kv / ctx.Ts) * r, kv / ctx.Ts  # f_cmd = Fx x + Fp p + g R
-    d = ctx.delay
-    N = n + 1 + d
-    Z, G = np.zeros((N, N)), np.zeros((N, 3))
-    if d == 0:
-        Z[:n, :n] = Ad + Bd @ Fx[None, :]
-        Z[:n, n] = Bd[:, 0] * Fp
-        G[:n] = Bd @ g[None, :]
-    else:
-        Z[:n, :n] = Ad
-        Z[:n, n + d] = Bd[:, 0]  # the oldest command acts now
-        Z[n + 1, :n], Z[n + 1, n] = Fx, Fp
-        G[n + 1] = g
-        for j in range(1, d):
-            Z[n + 1 + j, n + j] = 1.0
-    Z[n, :n] = r  # p[k+1] = rho_mu[k]
-    c = np.zeros(N)
-    c[:3] = nc
-    return Z, G, c
-
-
-def quintic_reference(t, T: float, amplitude: float):
-    """rho_d, rho_d', rho_d'' of Sec. 5: quintic 0 -> amplitude in T, back in T, period 2T."""
-    t = np.asarray(t, dtype=float)
-    ph = np.mod(t, 2 * T)
-    up = ph < T
-    tau = np.where(up, ph, ph - T) / T
-    p = amplitude * (10 * tau**3 - 15 * tau**4 + 6 * tau**5)
-    v = amplitude / T * (30 * tau**2 - 60 * tau**3 + 30 * tau**4)
-    acc = amplitude / T**2 * (60 * tau - 180 * tau**2 + 120 * tau**3)
-    return np.where(up, p, amplitude - p), np.where(up, v, -v), np.where(up, acc, -acc)
+    c = ctx.controller
+    a_hat = a.M_t if ctx.law == "adaptive" else 0.0
+    if ctx.sampled:
+        return model.sampled_tracking_loop(a, ctx.mu, c.Kd, c.Lambda, c.Ts, a_hat, c.delay_samples, damped=True)
+    return model.tracking_loop(a, ctx.mu, c.Kd, c.Lambda, a_hat, damped=True)
 
 
 def _gramian(F, Q, T: float):
@@ -233,8 +184,10 @@ def tip_rms_continuous(A_cl, G, c_nc, T: float, amplitude: float) -> float:
 
 def tip_rms_sampled(Z, G, c, Ts: float, T: float, amplitude: float) -> float:
     """RMS of theta3 - rho_d over the samples k Ts in [0, 2T) from rest [rad]."""
+    from replicate.core.trajectories import periodic_quintic
+
     k = np.arange(int(math.ceil(2 * T / Ts - 1e-9)))
-    R = np.column_stack(quintic_reference(k * Ts, T, amplitude))
+    R = np.column_stack(periodic_quintic(k * Ts, T, amplitude))
     GR = R @ G.T
     z = np.zeros(Z.shape[0])
     tip = np.empty(k.size)
@@ -247,14 +200,14 @@ def tip_rms_sampled(Z, G, c, Ts: float, T: float, amplitude: float) -> float:
 
 def evaluate(ctx: Context, plant: dict) -> Evaluation:
     """alpha [1/s] and tip_rms [rad] (None when unstable) of one sampled plant."""
-    a = apparatus(plant)
+    Z, G, c = loop(ctx, apparatus(ctx, plant))
+    tr = ctx.trajectory
     if ctx.sampled:
-        Z, G, c = sampled_loop(ctx, a)
+        Ts = ctx.controller.Ts
         with np.errstate(divide="ignore"):
-            alpha = float(np.max(np.log(np.abs(np.linalg.eigvals(Z))))) / ctx.Ts
-        cost = tip_rms_sampled(Z, G, c, ctx.Ts, ctx.T, ctx.amplitude) if alpha < 0 else None
+            alpha = float(np.max(np.log(np.abs(np.linalg.eigvals(Z))))) / Ts
+        cost = tip_rms_sampled(Z, G, c, Ts, tr.T, tr.amplitude) if alpha < 0 else None
     else:
-        A_cl, G, c = continuous_loop(ctx, a)
-        alpha = float(np.max(np.linalg.eigvals(A_cl).real))
-        cost = tip_rms_continuous(A_cl, G, c, ctx.T, ctx.amplitude) if alpha < 0 else None
+        alpha = float(np.max(np.linalg.eigvals(Z).real))
+        cost = tip_rms_continuous(Z, G, c, tr.T, tr.amplitude) if alpha < 0 else None
     return Evaluation(alpha=alpha, cost=cost)
