@@ -1,0 +1,346 @@
+"""``python -m replicate new PAPER``: the skeleton of a new paper, from templates.
+
+:func:`new_paper` writes, from ``src/replicate/templates/paper/``,
+
+* ``src/replicate/<paper>/``: ``__init__.py`` (``CITATION``, ``RESULTS`` with their figures),
+  ``params.py`` (frozen dataclasses loaded from ``parameters.yaml``), ``model.py`` (pure
+  dynamics), one example result ``example.py`` and its figure ``figures/example.py``;
+* ``data/<paper>/``: ``parameters.yaml``, ``published.yaml`` (one row checking the example),
+  ``claims.yaml``;
+* ``tests/<paper>/``: ``test_published.py`` (driven by ``published.yaml`` and ``claims.yaml``,
+  like Damaren's) and ``test_model.py``;
+
+and registers the paper: its name goes into the registry's paper list (the ``PAPERS`` tuple
+of ``src/replicate/papers.py``, or of ``src/replicate/registry.py`` while the list lives
+there) and into ``papers`` of ``workflow/config.yaml``, after the last paper that is not a
+pseudo-paper. The result passes ``replicate validate``, ``compute``, ``check`` and its tests
+at once; every number in it is a placeholder for the paper's own (marked ``TEMPLATE``).
+
+Bad input (a name that is not a lowercase ``<firstauthor><year>`` identifier, a paper the
+registry has, a directory or module already there, a paper list it cannot edit) is one
+line (:class:`ScaffoldError`, exit 2) and nothing is written: the files are rendered into a
+temporary directory under the root first and moved into place at the end, and a failure
+while moving puts everything back.
+"""
+from __future__ import annotations
+
+import argparse
+import ast
+import keyword
+import os
+import re
+import shutil
+import tempfile
+from pathlib import Path
+
+from replicate.errors import InputError
+
+__all__ = ["ScaffoldError", "TEMPLATES", "NAME_PATTERN", "new_paper", "check_name", "render", "registered_papers",
+           "main_new", "cmd_new"]
+
+#: the templates: ``<part>/<path>.tmpl`` -> ``TARGETS[part]/<path>``
+TEMPLATES = Path(__file__).resolve().parent / "templates" / "paper"
+#: where each part of the template tree goes, relative to the project root
+TARGETS = {"package": "src/replicate/{paper}", "data": "data/{paper}", "tests": "tests/{paper}"}
+#: a paper id: lowercase letters then digits or letters, as the config schema's "paper/result"
+#: keys allow (``^[a-z0-9]+/...``), e.g. ``smith2024``
+NAME_PATTERN = re.compile(r"[a-z][a-z0-9]*")
+#: files that may hold the registry's ``PAPERS`` tuple, in the order they are looked at
+PAPER_LISTS = ("src/replicate/papers.py", "src/replicate/registry.py")
+CONFIG = "workflow/config.yaml"
+_PLACEHOLDER = re.compile(r"\{\{(\w+)\}\}")
+
+
+class ScaffoldError(InputError):
+    """A paper that cannot be created (one line naming the name or file and the problem)."""
+
+
+def check_name(name: str, root) -> None:
+    """Refuse ``name`` unless it is a new paper id for the tree at ``root``.
+
+    Raises
+    ------
+    ScaffoldError
+        ``name`` is not ``[a-z][a-z0-9]*`` or is a Python keyword, the registry already has
+        it, or ``src/replicate/<name>`` (package or module), ``data/<name>`` or
+        ``tests/<name>`` exists.
+    """
+    root = Path(root)
+    if not (isinstance(name, str) and NAME_PATTERN.fullmatch(name)) or keyword.iskeyword(name):
+        raise ScaffoldError(f"paper name {name!r}: must be a Python identifier of lowercase letters and digits, "
+                            f"starting with a letter (<firstauthor><year>, e.g. smith2024)")
+    papers, _ = registered_papers(root)
+    if name in papers:
+        raise ScaffoldError(f"paper name {name!r}: the registry already has this paper")
+    for rel in (*(t.format(paper=name) for t in TARGETS.values()), f"src/replicate/{name}.py"):
+        if (root / rel).exists():
+            raise ScaffoldError(f"paper name {name!r}: {root / rel} already exists")
+
+
+def registered_papers(root) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """``(PAPERS, PSEUDO_PAPERS)`` of the tree at ``root``, read from its source (not imported:
+    ``root`` need not be the tree this module runs from)."""
+    path, tree = _paper_list(Path(root))
+    return _tuple(tree, "PAPERS", path)[0], _tuple(tree, "PSEUDO_PAPERS", path, required=False)[0]
+
+
+def _paper_list(root: Path):
+    for rel in PAPER_LISTS:
+        path = root / rel
+        if path.is_file():
+            tree = ast.parse(path.read_text(), str(path))
+            if _assignment(tree, "PAPERS") is not None:
+                return path, tree
+    raise ScaffoldError(f"{root}: no PAPERS tuple in {' or '.join(PAPER_LISTS)}")
+
+
+def _assignment(tree, name):
+    """The top-level ``name = ...`` (or ``name: type = ...``) of a module, else None."""
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and [getattr(t, "id", None) for t in node.targets] == [name]:
+            return node
+        if isinstance(node, ast.AnnAssign) and getattr(node.target, "id", None) == name and node.value is not None:
+            return node
+    return None
+
+
+def _tuple(tree, name, path, required=True):
+    """``(values, node)`` of a top-level ``name = ("a", "b", ...)``."""
+    node = _assignment(tree, name)
+    if node is None and not required:
+        return (), None
+    if node is None or not isinstance(node.value, ast.Tuple) or not all(
+            isinstance(e, ast.Constant) and isinstance(e.value, str) for e in node.value.elts):
+        raise ScaffoldError(f"{path}: key '{name}' must be a tuple of string literals to add a paper to it")
+    return tuple(e.value for e in node.value.elts), node.value
+
+
+def _insert_at(papers, pseudo) -> int:
+    """Where a new paper goes in a paper list: after the last one that is not a pseudo-paper."""
+    return max((i + 1 for i, p in enumerate(papers) if p not in pseudo), default=0)
+
+
+def _add_to_paper_list(root: Path, name: str) -> tuple[Path, str]:
+    """``(path, new text)`` of the paper-list file with ``name`` inserted after the last
+    paper that is not a pseudo-paper (a line of its own when the tuple has one paper a line)."""
+    path, tree = _paper_list(root)
+    papers, node = _tuple(tree, "PAPERS", path)
+    pseudo = _tuple(tree, "PSEUDO_PAPERS", path, required=False)[0]
+    at = _insert_at(papers, pseudo)
+    if not papers:
+        raise ScaffoldError(f"{path}: key 'PAPERS' is empty; add the first paper to it by hand")
+    lines = path.read_text().splitlines(keepends=True)
+    if at:  # after the last paper
+        elt = node.elts[at - 1]
+        line = lines[elt.end_lineno - 1]
+        head, rest = line[:elt.end_col_offset], line[elt.end_col_offset:]
+        if line[:elt.col_offset].strip() == "" and rest.strip() in ("", ","):  # one paper a line
+            lines.insert(elt.end_lineno, f'{line[:elt.col_offset]}"{name}",\n')
+        else:
+            lines[elt.end_lineno - 1] = f'{head}, "{name}"{rest}'
+    else:  # only pseudo-papers so far: before the first
+        elt = node.elts[0]
+        line = lines[elt.lineno - 1]
+        lines[elt.lineno - 1] = f'{line[:elt.col_offset]}"{name}", {line[elt.col_offset:]}'
+    text = "".join(lines)
+    if _tuple(ast.parse(text), "PAPERS", path)[0] != papers[:at] + (name,) + papers[at:]:
+        raise ScaffoldError(f"{path}: key 'PAPERS': could not add {name!r} (unexpected layout); add it by hand")
+    return path, text
+
+
+def _add_to_config(root: Path, name: str, pseudo) -> tuple[Path, str] | None:
+    """``(path, new text)`` of ``workflow/config.yaml`` with ``name`` in ``papers`` (flow list
+    on one line, or a block list), or None when the tree has no config."""
+    from replicate.params import load_yaml
+
+    path = root / CONFIG
+    if not path.is_file():
+        return None
+    doc = load_yaml(path)
+    papers = doc.get("papers") if isinstance(doc, dict) else None
+    if not isinstance(papers, list):
+        raise ScaffoldError(f"{path}: key 'papers' must be a list to add {name!r} to it")
+    at = _insert_at(papers, pseudo)
+    want = papers[:at] + [name] + papers[at:]
+    lines = path.read_text().splitlines(keepends=True)
+    for i, line in enumerate(lines):
+        flow = re.fullmatch(r"papers:[ \t]*\[([^\]#]*)\][ \t]*(#.*)?\n?", line)
+        if flow:
+            comment = f"  {flow.group(2)}" if flow.group(2) else ""
+            lines[i] = f"papers: [{', '.join(want)}]{comment}\n"
+            break
+        if re.fullmatch(r"papers:[ \t]*(#.*)?\n?", line):
+            items = []
+            for j in range(i + 1, len(lines)):
+                if re.match(r"[ \t]*-[ \t]", lines[j]):
+                    items.append(j)
+                elif lines[j].strip() and not lines[j].lstrip().startswith("#"):
+                    break
+            if len(items) == len(papers) and papers:
+                ref = items[at - 1] if at else items[0]
+                indent = re.match(r"[ \t]*-[ \t]*", lines[ref]).group(0)
+                lines.insert(ref + 1 if at else ref, f"{indent}{name}\n")
+                break
+    text = "".join(lines)
+    import yaml
+
+    if (yaml.safe_load(text) or {}).get("papers") != want:
+        raise ScaffoldError(f"{path}: key 'papers': could not add {name!r} (not a one-line [..] list or a block "
+                            f"list of one paper a line); add it by hand")
+    return path, text
+
+
+def _display(name: str) -> str:
+    """``smith2024`` -> ``Smith 2024`` (as the report names papers)."""
+    m = re.fullmatch(r"([a-z]+)(\d{4})", name)
+    return f"{m.group(1).capitalize()} {m.group(2)}" if m else name.capitalize()
+
+
+def _literal(text: str, indent: str = "    ", width: int = 88) -> str:
+    """A Python string expression for ``text``: one literal, or a parenthesized run of
+    literals of at most ``width`` characters each (implicit concatenation)."""
+    words = re.findall(r"\S+\s*", text)
+    chunks, cur = [], ""
+    for w in words:
+        if cur and len(cur) + len(w) > width:
+            chunks.append(cur)
+            cur = ""
+        cur += w
+    chunks.append(cur)
+    if len(chunks) == 1:
+        return f"({chunks[0]!r})"
+    return "(\n" + "".join(f"{indent}{c!r}\n" for c in chunks) + ")"
+
+
+def render(text: str, fields: dict, where: str = "template") -> str:
+    """Replace each ``{{key}}`` of ``text`` with ``fields[key]``; an unknown key is an error."""
+    def sub(m):
+        if m.group(1) not in fields:
+            raise KeyError(f"{where}: unknown placeholder {m.group(0)}")
+        return str(fields[m.group(1)])
+
+    return _PLACEHOLDER.sub(sub, text)
+
+
+def _fields(name: str, citation: str | None) -> dict:
+    display = _display(name)
+    if citation is None:
+        citation = (f"TEMPLATE: the full reference of {display} (authors, title, journal, volume, year, pages); "
+                    f"written by 'python -m replicate new {name}'.")
+    citation = " ".join(str(citation).split())
+    if not citation:
+        raise ScaffoldError("--citation: empty (give the full reference, or leave the option out for a placeholder)")
+    return {"paper": name, "display": display, "citation_literal": _literal(citation),
+            "command": f"python -m replicate new {name}"}
+
+
+def _render_tree(dst: Path, fields: dict) -> list[Path]:
+    """Render every template into ``dst/<part>/...``; returns the files written."""
+    from replicate.io.mcaplog import atomic_write_bytes
+
+    out = []
+    for src in sorted(TEMPLATES.rglob("*.tmpl")):
+        rel = src.relative_to(TEMPLATES)
+        target = dst / rel.with_suffix("")
+        atomic_write_bytes(target, render(src.read_text(), fields, str(rel)).encode())
+        out.append(target)
+    return out
+
+
+def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
+    """Write the skeleton of paper ``name`` into the project tree at ``root`` and register it.
+
+    Parameters
+    ----------
+    name : str
+        Paper id, ``<firstauthor><year>`` (lowercase letters and digits), e.g. ``smith2024``.
+    root : path-like
+        Project root (holds ``src/``, ``data/``, ``tests/``, ``workflow/config.yaml``).
+    citation : str, optional
+        The full reference, declared as the package's ``CITATION`` (the report cites it).
+        Default: a ``TEMPLATE`` placeholder to replace.
+
+    Returns
+    -------
+    list of Path
+        Every file written or edited, relative to ``root``.
+
+    Raises
+    ------
+    ScaffoldError
+        Bad name or a paper list it cannot edit (see :func:`check_name`); nothing is written.
+    """
+    root = Path(root).resolve()
+    check_name(name, root)
+    fields = _fields(name, citation)
+    edits = [_add_to_paper_list(root, name)]
+    cfg = _add_to_config(root, name, registered_papers(root)[1])
+    if cfg is not None:
+        edits.append(cfg)
+    from replicate.io.mcaplog import atomic_write_bytes
+
+    tmp = Path(tempfile.mkdtemp(prefix=f".replicate-new-{name}-", dir=root))
+    moved: list[Path] = []
+    before = {path: path.read_bytes() for path, _ in edits}
+    try:
+        files = _render_tree(tmp, fields)
+        for part, target in TARGETS.items():
+            dst = root / target.format(paper=name)
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(tmp / part, dst)
+            moved.append(dst)
+        for path, text in edits:
+            atomic_write_bytes(path, text.encode())
+    except BaseException:  # put everything back, then re-raise
+        for dst in moved:
+            shutil.rmtree(dst, ignore_errors=True)
+        for path, data in before.items():
+            if path.read_bytes() != data:
+                atomic_write_bytes(path, data)
+        raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    written = [Path(TARGETS[f.relative_to(tmp).parts[0]].format(paper=name), *f.relative_to(tmp).parts[1:])
+               for f in files]
+    return written + [path.relative_to(root) for path, _ in edits]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m replicate new", description=(
+        "Start a paper: its package (params, model, an example result and figure), its data files "
+        "(parameters, published numbers, claims) and a test, from templates; the paper is added to the "
+        "registry and to workflow/config.yaml. The result passes 'replicate validate', compute, check and its "
+        "tests at once; replace every TEMPLATE placeholder with the paper's own."))
+    p.add_argument("paper", help="paper id <firstauthor><year>, lowercase letters and digits (e.g. smith2024)")
+    p.add_argument("--citation", help="the full reference, declared as CITATION (default: a placeholder)")
+    return p
+
+
+def cmd_new(args, root) -> int:
+    """Run ``new`` for parsed ``args`` (``paper``, ``citation``) in the tree at ``root``."""
+    import sys
+
+    written = new_paper(args.paper, root, citation=args.citation)
+    for rel in written:
+        print(rel.as_posix())
+    print(f"paper {args.paper} created: now 'python -m replicate validate', "
+          f"'python -m replicate compute {args.paper} example', 'python -m replicate check {args.paper} example', "
+          f"'pytest tests/{args.paper}'", file=sys.stderr)
+    return 0
+
+
+def main_new(argv=None, root=None) -> int:
+    """``python -m replicate new ARGV...`` (``root``: the project root, default :data:`replicate.cli.ROOT`)."""
+    if root is None:
+        from replicate.cli import ROOT as root
+    return cmd_new(build_parser().parse_args(argv), root)
+
+
+if __name__ == "__main__":  # python -m replicate.scaffold PAPER: the same, with cli's one-line errors
+    import sys
+
+    try:
+        sys.exit(main_new(sys.argv[1:]))
+    except InputError as exc:
+        print(f"replicate: error: {exc}", file=sys.stderr)
+        sys.exit(2)

@@ -1,0 +1,234 @@
+"""``python -m replicate new PAPER`` (replicate.scaffold, issue 14 "A recipe for the fourth paper").
+
+Fast tests render the templates into a small tree (the registry's paper list and the config
+only) and check the refusals (one line, exit 2, nothing written), the edits of the paper
+list and the config in each layout, and the roll-back of a failed move. The slow test
+creates a paper in a copy of the whole tree and runs what a user runs next there:
+``validate``, ``compute``, ``check``, ``figure``, ``snakemake -n`` and the generated tests.
+"""
+import argparse
+import ast
+import os
+import re
+import runpy
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from replicate import scaffold
+from replicate.scaffold import ScaffoldError, new_paper
+
+ROOT = Path(__file__).resolve().parents[1]
+PY = sys.executable
+
+#: the registry's paper list as it stands in registry.py today (one line) and as a file of its
+#: own with one paper a line (src/replicate/papers.py, the proposed home)
+ONE_LINE = ('"""registry"""\nPAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness", "synthesis")\n'
+            'PSEUDO_PAPERS = ("robustness", "synthesis")\n')
+ONE_A_LINE = ('"""papers"""\n\nPAPERS = (\n    "damaren2000",\n    "forbes2011",\n    "forbes2012",\n'
+              '    "robustness",\n    "synthesis",\n)\nPSEUDO_PAPERS = ("robustness", "synthesis")\n')
+FLOW = "# what to build\npapers: [damaren2000, forbes2011, forbes2012, robustness, synthesis]\nexclude: []\n"
+BLOCK = ("papers:\n  - damaren2000\n  - forbes2011\n  # the third\n  - forbes2012\n  - robustness\n  - synthesis\n"
+         "exclude: []\n")
+WANT = ["damaren2000", "forbes2011", "forbes2012", "demo2026", "robustness", "synthesis"]
+
+
+def _tree(tmp_path, papers=ONE_LINE, where="src/replicate/registry.py", config=FLOW) -> Path:
+    root = tmp_path / "tree"
+    for rel, text in ((where, papers), ("workflow/config.yaml", config)):
+        (root / rel).parent.mkdir(parents=True, exist_ok=True)
+        (root / rel).write_text(text)
+    (root / "src/replicate/check.py").write_text("")
+    for d in ("data/damaren2000", "tests/core"):
+        (root / d).mkdir(parents=True)
+    return root
+
+
+def _snapshot(root: Path) -> dict:
+    return {p.relative_to(root).as_posix(): (p.read_bytes() if p.is_file() else None) for p in sorted(root.rglob("*"))}
+
+
+def _papers(root: Path, rel="src/replicate/registry.py") -> list:
+    return list(runpy.run_path(str(root / rel))["PAPERS"])
+
+
+@pytest.mark.parametrize("papers,where", [
+    (ONE_LINE, "src/replicate/registry.py"), (ONE_A_LINE, "src/replicate/papers.py"),
+    (ONE_A_LINE.replace("PAPERS = (", "PAPERS: tuple[str, ...] = ("), "src/replicate/papers.py"),
+], ids=["registry", "papers.py", "annotated"])
+@pytest.mark.parametrize("config", [FLOW, BLOCK], ids=["flow", "block"])
+def test_new_writes_the_skeleton_and_registers_the_paper(tmp_path, papers, where, config):
+    root = _tree(tmp_path, papers, where, config)
+    written = new_paper("demo2026", root, citation='A. Author, "A \'quoted\' title", J. Things 1 (2026) 1-10.')
+    names = {p.as_posix() for p in written}
+    for rel in ("src/replicate/demo2026/__init__.py", "src/replicate/demo2026/params.py",
+                "src/replicate/demo2026/model.py", "src/replicate/demo2026/example.py",
+                "src/replicate/demo2026/figures/__init__.py", "src/replicate/demo2026/figures/example.py",
+                "data/demo2026/parameters.yaml", "data/demo2026/published.yaml", "data/demo2026/claims.yaml",
+                "tests/demo2026/test_published.py", "tests/demo2026/test_model.py", where, "workflow/config.yaml"):
+        assert rel in names and (root / rel).is_file(), rel
+    assert len(names) == len(written) == 13
+    for rel in names:
+        text = (root / rel).read_text()
+        assert not re.search(r"\{\{\w+\}\}", text), rel
+        if rel.endswith(".py"):
+            ast.parse(text, rel)
+        else:
+            yaml.safe_load(text)
+    assert _papers(root, where) == WANT
+    if where.endswith("papers.py"):  # one paper a line stays one paper a line
+        assert '    "forbes2012",\n    "demo2026",\n    "robustness",' in (root / where).read_text()
+    cfg = (root / "workflow/config.yaml").read_text()
+    assert yaml.safe_load(cfg)["papers"] == WANT and "exclude: []" in cfg
+    assert ("# what to build" in cfg) if config == FLOW else ("# the third" in cfg)
+    init = ast.parse((root / "src/replicate/demo2026/__init__.py").read_text())
+    cit = next(n for n in init.body if isinstance(n, ast.Assign) and n.targets[0].id == "CITATION")
+    assert ast.literal_eval(cit.value) == 'A. Author, "A \'quoted\' title", J. Things 1 (2026) 1-10.'
+    assert not [p for p in root.iterdir() if p.name.startswith(".replicate-new")]  # no temporary left
+
+
+def test_long_citation_is_wrapped_and_whitespace_normalized(tmp_path):
+    root = _tree(tmp_path)
+    text = "An Author and Another Author, \"" + "A rather long title " * 8 + "\",\n   Journal 3 (2026) 1-2."
+    new_paper("demo2026", root, citation=text)
+    src = (root / "src/replicate/demo2026/__init__.py").read_text()
+    init = ast.parse(src)
+    cit = next(n for n in init.body if isinstance(n, ast.Assign) and n.targets[0].id == "CITATION")
+    assert ast.literal_eval(cit.value) == " ".join(text.split())
+    assert max(len(line) for line in src.splitlines()) <= 110
+
+
+@pytest.mark.parametrize("name,why", [
+    ("Demo2026", "lowercase"), ("2026demo", "lowercase"), ("demo_2026", "lowercase"), ("demo-2026", "lowercase"),
+    ("", "lowercase"), ("class", "lowercase"),
+    ("damaren2000", "already has this paper"), ("synthesis", "already has this paper"),
+    ("check", "check.py already exists"), ("core", "tests/core already exists"),
+])
+def test_bad_names_are_refused_and_nothing_is_written(tmp_path, name, why):
+    root = _tree(tmp_path)
+    (root / "data/damaren2000").rmdir()  # "damaren2000" is refused as a registered paper, not as a directory
+    before = _snapshot(root)
+    with pytest.raises(ScaffoldError, match=why) as exc:
+        new_paper(name, root)
+    assert "\n" not in str(exc.value)
+    assert _snapshot(root) == before
+
+
+def test_an_existing_data_directory_is_refused(tmp_path):
+    root = _tree(tmp_path)
+    (root / "data/demo2026").mkdir()
+    before = _snapshot(root)
+    with pytest.raises(ScaffoldError, match="data/demo2026 already exists"):
+        new_paper("demo2026", root)
+    assert _snapshot(root) == before
+
+
+@pytest.mark.parametrize("papers,config,match", [
+    ('PAPERS = tuple(["a"])\n', FLOW, "must be a tuple of string literals"),
+    ("X = 1\n", FLOW, "no PAPERS tuple"),
+    (ONE_LINE, "papers: damaren2000\n", "key 'papers' must be a list"),
+    (ONE_LINE, "papers: [damaren2000,\n  forbes2011]\n", "could not add 'demo2026'"),
+])
+def test_a_paper_list_it_cannot_edit_is_refused(tmp_path, papers, config, match):
+    root = _tree(tmp_path, papers, config=config)
+    before = _snapshot(root)
+    with pytest.raises(ScaffoldError, match=match):
+        new_paper("demo2026", root)
+    assert _snapshot(root) == before
+
+
+def test_a_failed_move_puts_everything_back(tmp_path, monkeypatch):
+    root = _tree(tmp_path)
+    before = _snapshot(root)
+    moved = []
+    real = os.replace
+
+    def replace(src, dst):  # the package moves into place, then moving the data fails
+        if Path(dst) == root / "data/demo2026":
+            raise OSError("disk full")
+        if Path(dst) == root / "src/replicate/demo2026":
+            moved.append(dst)
+        return real(src, dst)
+
+    monkeypatch.setattr(scaffold.os, "replace", replace)
+    with pytest.raises(OSError, match="disk full"):
+        new_paper("demo2026", root)
+    assert moved and _snapshot(root) == before
+
+
+def test_render_refuses_an_unknown_placeholder():
+    assert scaffold.render("a {{paper}} b", {"paper": "x"}) == "a x b"
+    with pytest.raises(KeyError, match=r"t.tmpl: unknown placeholder \{\{nope\}\}"):
+        scaffold.render("{{nope}}", {"paper": "x"}, "t.tmpl")
+
+
+def test_cli_refusal_is_one_line_and_exit_2(tmp_path):
+    root = _tree(tmp_path)
+    before = _snapshot(root)
+    env = dict(_env(ROOT), REPLICATE_ROOT=str(root))
+    r = subprocess.run([PY, "-m", "replicate.scaffold", "Bad2026"], capture_output=True, text=True, env=env,
+                       timeout=60)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert r.stderr.startswith("replicate: error: paper name 'Bad2026': must be a Python identifier")
+    assert _snapshot(root) == before
+
+
+# ----------------------------------------------------------------------------- end to end
+def _env(tree: Path) -> dict:
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "REPLICATE_ROOT")}
+    env["PYTHONPATH"] = str(tree / "src")
+    return env
+
+
+def _copy(dst: Path) -> Path:
+    """What a user's checkout holds that ``new``, the DAG and the generated tests read."""
+    dst.mkdir()
+    ignore = shutil.ignore_patterns("__pycache__", ".snakemake")
+    for rel in ("src", "data", "workflow"):
+        shutil.copytree(ROOT / rel, dst / rel, ignore=ignore)
+    for rel in ("Snakefile", "pyproject.toml", "tests/conftest.py"):
+        (dst / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / rel, dst / rel)
+    return dst
+
+
+def _new_command() -> list:
+    """``python -m replicate new`` once cli.py has the subcommand, until then the module itself."""
+    from replicate.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return ["-m", "replicate", "new"] if "new" in sub.choices else ["-m", "replicate.scaffold"]
+
+
+@pytest.mark.slow
+def test_a_new_paper_passes_validate_compute_check_and_its_tests(tmp_path):
+    tree = _copy(tmp_path / "t")
+    env = _env(tree)
+
+    def run(*args, ok=True):
+        r = subprocess.run([PY, *args], cwd=tree, capture_output=True, text=True, env=env, timeout=300)
+        assert (r.returncode == 0) == ok, (args, r.returncode, r.stdout[-2000:], r.stderr[-2000:])
+        return r
+
+    run(*_new_command(), "demo2026")
+    r = run(*_new_command(), "demo2026", ok=False)  # a second time: refused, one line, nothing changed
+    assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "already" in r.stderr
+    run("-m", "replicate", "validate")
+    r = run("-m", "snakemake", "-n", "--cores", "1", "results/demo2026/example/check.json",
+            "figures/demo2026/example.png")
+    assert all(f"{rule}_demo2026_example" in r.stdout for rule in ("compute", "check", "figure")), r.stdout[-2000:]
+    run("-m", "replicate", "compute", "demo2026", "example")
+    run("-m", "replicate", "check", "demo2026", "example")
+    check = yaml.safe_load((tree / "results/demo2026/example/check.json").read_text())
+    assert [(row["id"], row["status"]) for row in check["rows"]] == [("example_omega_n", "reproduced")]
+    summary = yaml.safe_load((tree / "results/demo2026/example/summary.json").read_text())
+    assert summary["status"] == "ok" and summary["units"]["omega_n"] == "rad/s"
+    assert abs(summary["values"]["omega_n"] - 20.0) < 1e-12  # sqrt(k/J) of the template's parameters
+    run("-m", "replicate", "figure", "demo2026", "example")
+    assert (tree / "figures/demo2026/example.png").stat().st_size > 0
+    r = run("-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/demo2026")
+    assert " passed" in r.stdout and "failed" not in r.stdout and "error" not in r.stdout.lower()
