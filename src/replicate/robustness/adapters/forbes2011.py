@@ -74,6 +74,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     if results_root is None:
         raise ComputeError("forbes2011 controllers are read from results/forbes2011/*/systems.json: "
                            "no results directory given")
+    from replicate.io.schemas import SummaryError
     from replicate.io.systems import matrices, read_systems
 
     path = Path(results_root) / needs(settings)[0]
@@ -81,7 +82,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
         doc = read_systems(path)
         Ac, Bc, Cc, Dc = matrices(doc["controller"])
         Kp = float(doc["plant"]["parameters"]["Kp"])
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+    except (OSError, SummaryError, ValueError, KeyError, TypeError) as exc:  # a missing or malformed design
         raise ComputeError(f"{path}: no usable controller ({type(exc).__name__}: {exc})") from None
     if np.any(Dc != 0):
         raise ComputeError(f"{path}: controller.D is not zero (the loop of eq. (4) takes a strictly proper controller)")
