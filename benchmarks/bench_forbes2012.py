@@ -40,7 +40,8 @@ def main():
     P = load(DATA_ROOT / "forbes2012")
     h = P.hybrid
     pl = D.plants(P)
-    g2s, des, L, W = design_hybrid(P, pl, method="gkyp")
+    syn = design_hybrid(P, pl, method="gkyp")
+    g2s, des, L = syn.g2star, syn.design, syn.L
     J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
     lo = np.linspace(0.0, h.omega_c, 200001)
     hi = np.logspace(np.log10(h.omega_c), 6, 200001)

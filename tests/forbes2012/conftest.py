@@ -24,8 +24,9 @@ def design(P):
     from replicate.forbes2012.hybrid import design_hybrid
 
     pl = D.plants(P)
-    g2s, des, L, W = design_hybrid(P, pl)
-    return {"pl": pl, "g2s": g2s, "des": des, "L": L, "W": W, "g2": D.controller_ss(g2s, des.C)}
+    syn = design_hybrid(P, pl)
+    return {"pl": pl, "syn": syn, "g2s": syn.g2star, "des": syn.design, "L": syn.L, "W": syn.W,
+            "g2": D.controller_ss(syn.g2star, syn.design.C)}
 
 
 @pytest.fixture(scope="session")

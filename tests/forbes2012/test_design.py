@@ -140,6 +140,25 @@ def test_dc_infeasibility_falls_back_on_the_gridded_relaxation(P, design, monkey
 
     monkeypatch.setattr(D, "hybrid_gkyp", flaky)
     d = design
-    values, _, _, status = H.claims(P, d["pl"], d["g2s"], d["des"], d["L"], d["W"])
-    assert values["dc_constraint_infeasible"] is True
-    assert "gridded relaxation" in status and "status 'infeasible'" in status
+    hc = H.claims(P, d["pl"], d["syn"])
+    assert hc.values["dc_constraint_infeasible"] is True
+    assert "gridded relaxation" in hc.dc_status and "status 'infeasible'" in hc.dc_status
+
+
+def test_design_hybrid_returns_named_fields(P, design):
+    """design_hybrid returns a frozen HybridSynthesis (not a tuple): g2*, the design, L, W and
+    the hybrid controller g2 = {A*, B*, C, 0}; claims takes it whole."""
+    import dataclasses
+
+    from replicate.forbes2012 import hybrid as H
+
+    syn = design["syn"]
+    assert isinstance(syn, H.HybridSynthesis) and not isinstance(syn, tuple)
+    assert [f.name for f in dataclasses.fields(syn)] == ["g2star", "design", "L", "W"]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        syn.L = None
+    assert syn.L.shape == (syn.g2star.n, syn.g2star.n) and syn.W.n == P.hybrid.filter_order
+    g2 = syn.g2
+    assert np.array_equal(g2.A, syn.g2star.A) and np.array_equal(g2.B, syn.g2star.B)
+    assert np.array_equal(g2.C, np.atleast_2d(syn.design.C)) and not np.array_equal(g2.C, syn.g2star.C)
+    assert syn.design.J == pytest.approx(D.objective(syn.design.C, syn.g2star.C, syn.L), rel=1e-6)

@@ -157,8 +157,8 @@ def forbes2012_design():
     if not hasattr(H, "design_hybrid") or not hasattr(D, "hybrid_slsqp"):
         pytest.skip("Forbes 2012 hybrid design API not present")
     P = params.load(Path(registry.__file__).resolve().parents[2] / "data" / "forbes2012")
-    g2s, des, L, W = H.design_hybrid(P)
-    return D, P, g2s, L
+    syn = H.design_hybrid(P)
+    return D, P, syn.g2star, syn.L
 
 
 def _kw(P):

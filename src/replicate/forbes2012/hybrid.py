@@ -5,20 +5,93 @@ omega_o = 30 rad/s performs worse). Its values are part of the ``margins`` resul
 (one cvxpy process instead of two keeps the DAG inside its time budget)."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from replicate.core import gkyp
 from replicate.core.h2 import GeneralizedPlant, closed_loop, h2_norm
 from replicate.core.result import ComputeError
 from replicate.forbes2012 import design as D
+from replicate.forbes2012.model import StateSpace
 
-__all__ = ["claims", "design_hybrid"]
+__all__ = ["HybridSynthesis", "HybridClaims", "claims", "design_hybrid"]
 
 
-def design_hybrid(P, pl=None, omega_o=None, dc_min=None, method=None):
-    """(g2* StateSpace, HybridDesign, L, W) for the parameters ``P``. ``method``: default
-    ``P.hybrid.design_method`` (always ``"gkyp"``, the exact SDP); ``"socp"`` gives the gridded
-    SOCP, for the benchmark's comparison only."""
+@dataclass(frozen=True)
+class HybridSynthesis:
+    """The hybrid controller g2 of Sec. IV and what it was designed from (:func:`design_hybrid`).
+
+    Attributes
+    ----------
+    g2star : StateSpace
+        The H2 controller g2* = {A*, B*, C*, 0} whose A*, B* the hybrid controller keeps.
+    design : HybridDesign
+        The solved design: the row C [N / state], the objective J, solver and status.
+    L : numpy.ndarray
+        (n, n) objective matrix of J(C) = (C - C*) L (C - C*)^T.
+    W : StateSpace
+        The Butterworth weight of the objective (order ``filter_order``, cutoff omega_o).
+    """
+
+    g2star: StateSpace
+    design: D.HybridDesign
+    L: np.ndarray
+    W: StateSpace
+
+    @property
+    def g2(self) -> StateSpace:
+        """The hybrid controller g2 = {A*, B*, C, 0}."""
+        return D.controller_ss(self.g2star, self.design.C)
+
+
+@dataclass(frozen=True)
+class HybridClaims:
+    """What :func:`claims` returns.
+
+    Attributes
+    ----------
+    values, units : dict
+        Summary values of the hybrid design and the side claims, and their units (same keys).
+    certificate : dict
+        The grid-free certificate of g2 (:func:`replicate.forbes2012.design.certify`).
+    dc_status : str
+        How the DC-gain constraint ended: ``"optimal"`` or the solver's infeasibility message.
+    """
+
+    values: dict
+    units: dict
+    certificate: dict
+    dc_status: str
+
+
+def design_hybrid(P, pl=None, omega_o=None, dc_min=None, method=None) -> HybridSynthesis:
+    """The H2 controller g2* and the hybrid design on it for the parameters ``P``.
+
+    Parameters
+    ----------
+    P : Params
+        Forbes 2012 parameters (``P.hybrid``: omega_c [rad/s], gamma1 [m/(N s)], ...).
+    pl : Plants, optional
+        The plants of ``P`` (default ``design.plants(P)``).
+    omega_o : float, optional
+        Cutoff of the objective's weight [rad/s] (default ``P.hybrid.omega_o``).
+    dc_min : float, optional
+        Lower bound on |g2(0)| [N s/m] (the DC-gain constraint of Sec. V-E).
+    method : {"gkyp", "socp"}, optional
+        Default ``P.hybrid.design_method`` (always ``"gkyp"``, the exact SDP); ``"socp"`` gives
+        the gridded SOCP, for the benchmark's comparison only.
+
+    Returns
+    -------
+    HybridSynthesis
+        g2*, the design, the objective matrix L and the weight W.
+
+    Raises
+    ------
+    ComputeError
+        If the H2 synthesis or the design's solver fails (infeasible included).
+    """
     pl = D.plants(P) if pl is None else pl
     g2s = D.h2_controller(P, pl)
     h = P.hybrid
@@ -30,13 +103,15 @@ def design_hybrid(P, pl=None, omega_o=None, dc_min=None, method=None):
     else:
         des = D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=h.gamma_margin,
                               points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_min)
-    return g2s, des, L, W
+    return HybridSynthesis(g2star=g2s, design=des, L=L, W=W)
 
 
-def claims(P, pl, g2s, des, L, W):
-    """Values, units and certificate of the hybrid design and the paper's side claims."""
+def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
+    """Values, units and certificate of the hybrid design ``syn`` (:func:`design_hybrid` of
+    ``P`` on the plants ``pl``) and the paper's side claims."""
     h = P.hybrid
-    g2 = D.controller_ss(g2s, des.C)
+    g2s, des, L, W = syn.g2star, syn.design, syn.L, syn.W
+    g2 = syn.g2
     cert = D.certify(g2, h.omega_c, h.gamma1)
     if not (cert["delta2_certified"] and cert["gamma_certified"] and cert["stable"]):
         raise ComputeError(f"hybrid controller fails its grid-free certificate: {cert}")
@@ -74,7 +149,7 @@ def claims(P, pl, g2s, des, L, W):
     nf = pl.g1.n - pl.g1star.n
     G = GeneralizedPlant(pl.g1.A, np.vstack([G0.B1, np.zeros((nf, G0.B1.shape[1]))]), pl.g1.B,
                          np.hstack([G0.C1, np.zeros((G0.C1.shape[0], nf))]), pl.g1.C, G0.D12, G0.D21)
-    _, des30, _, _ = design_hybrid(P, pl, omega_o=h.omega_o_alternative)
+    des30 = design_hybrid(P, pl, omega_o=h.omega_o_alternative).design
 
     def cost(C):
         cl = closed_loop(G, g2s.A, g2s.B, np.atleast_2d(C))
@@ -119,4 +194,4 @@ def claims(P, pl, g2s, des, L, W):
              "closed_loop_h2_norm_omega_o_30": "- (same, omega_o = 30 rad/s)",
              "closed_loop_h2_norm_h2": "- (same, H2 controller; null: unstable loop)", "omega_o_30_worse": "bool", "mode2_damping": "-",
              "mode2_damping_omega_o_30": "-"}
-    return values, units, cert, dc_status
+    return HybridClaims(values=values, units=units, certificate=cert, dc_status=dc_status)

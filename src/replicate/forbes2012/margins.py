@@ -54,7 +54,8 @@ def scaling_values(P) -> dict:
     """The margins, stability and controller-shape numbers of ``BY_SCALING`` for parameters ``P``
     (one input scaling: ``P.for_scaling(...)``), controllers redesigned for it."""
     pl = D.plants(P)
-    g2s, des, L, _ = design_hybrid(P, pl)
+    syn = design_hybrid(P, pl)
+    g2s, des, L = syn.g2star, syn.design, syn.L
     g2 = D.controller_ss(g2s, des.C)
     v = {}
     for name, (p, c) in {"h2_g1star": (pl.g1star, g2s), "h2_g1": (pl.g1, g2s), "hybrid_g1star": (pl.g1star, g2),
@@ -92,7 +93,8 @@ def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
         Pw = replace(P, h2=replace(w, sigma_d=w.sigma_d * f[0], q_p=w.q_p * f[1], q_v=w.q_v * f[2]))
         base = [Pw.h2.sigma_d, Pw.h2.q_p, Pw.h2.q_v]
         try:
-            g2s, des, L, _ = design_hybrid(Pw, pl)
+            syn = design_hybrid(Pw, pl)
+            g2s, des, L = syn.g2star, syn.design, syn.L
         except ComputeError as exc:
             rows.append(base + [None] * 7 + [str(exc)])
             continue
@@ -147,9 +149,11 @@ def loop_margins(plant_ss, ctrl) -> dict:
 def compute(options, data_dir) -> Result:
     P = load(data_dir)
     pl = D.plants(P)
-    g2s, des, L, W = design_hybrid(P, pl)
+    syn = design_hybrid(P, pl)
+    g2s, des = syn.g2star, syn.design
     g2 = D.controller_ss(g2s, des.C)
-    hv, hu, cert, dc_status = claims(P, pl, g2s, des, L, W)
+    hc = claims(P, pl, syn)
+    hv, hu, cert, dc_status = hc.values, hc.units, hc.certificate, hc.dc_status
     loops = {"h2_g1star": (pl.g1star, g2s), "h2_g1": (pl.g1, g2s),
              "hybrid_g1star": (pl.g1star, g2), "hybrid_g1": (pl.g1, g2)}
     values, detail = {}, {}
@@ -182,7 +186,8 @@ def compute(options, data_dir) -> Result:
     for z in (0.005, 0.01, 0.02, 0.05):
         Pz = replace(P, calibrated=replace(P.calibrated, modal_damping=z))
         plz = D.plants(Pz)
-        g2sz, desz, _, _ = design_hybrid(Pz, plz)
+        synz = design_hybrid(Pz, plz)
+        g2sz, desz = synz.g2star, synz.design
         g2z = D.controller_ss(g2sz, desz.C)
         sens.append([z] + [float(np.max(D.closed_loop_poles(a, b).real))
                            for a, b in ((plz.g1star, g2z), (plz.g1, g2z), (plz.g1star, g2sz), (plz.g1, g2sz))])

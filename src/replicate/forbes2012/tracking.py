@@ -173,7 +173,8 @@ def rms_values(P) -> dict:
     """The RMS errors and H2/hybrid ratios of ``BY_SCALING`` for parameters ``P`` (one input
     scaling), controllers redesigned for it, no logs."""
     pl = D.plants(P)
-    g2s, des, _, _ = design_hybrid(P, pl)
+    syn = design_hybrid(P, pl)
+    g2s, des = syn.g2star, syn.design
     ctrls = {"hybrid": D.controller_ss(g2s, des.C), "h2": g2s}
     v = {}
     for kind in ("ideal", "filtered", "testbed"):
@@ -191,7 +192,8 @@ def rms_values(P) -> dict:
 def compute(options, data_dir) -> Result:
     P = load(data_dir)
     pl = D.plants(P)
-    g2s, des, _, _ = design_hybrid(P, pl)
+    syn = design_hybrid(P, pl)
+    g2s, des = syn.g2star, syn.design
     ctrls = {"hybrid": D.controller_ss(g2s, des.C), "h2": g2s}
     values, series = {}, []
     units_f = {"rho": "m", "rho_dot": "m/s", "rho_d": "m", "rho_d_dot": "m/s", "e": "m", "e_dot": "m/s",

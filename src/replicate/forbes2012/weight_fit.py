@@ -89,7 +89,8 @@ def features(P, pl, weights) -> dict:
         raise ParameterError(f"weight_fit: weights (sigma_d, q_p, q_v) must be finite, sigma_d > 0, q >= 0; "
                              f"got {weights}")
     Pw = replace(P, h2=replace(P.h2, sigma_d=sd, q_p=qp, q_v=qv))
-    g2s, des, L, _ = design_hybrid(Pw, pl)
+    syn = design_hybrid(Pw, pl)
+    g2s, des, L = syn.g2star, syn.design, syn.L
     g2 = D.controller_ss(g2s, des.C)
     f = {}
     for name, (p, c) in {"h2_g1star": (pl.g1star, g2s), "hybrid_g1": (pl.g1, g2),

@@ -69,8 +69,8 @@ def _design(data_dir: str):
     from replicate.forbes2012.params import load
 
     P = load(Path(data_dir))
-    g2s, des, _, _ = design_hybrid(P, D.plants(P))
-    return P, {"h2": g2s, "hybrid": D.controller_ss(g2s, des.C)}
+    syn = design_hybrid(P, D.plants(P))
+    return P, {"h2": syn.g2star, "hybrid": syn.g2}
 
 
 def setup(data_root, settings: dict, results_root=None) -> Context:
