@@ -10,6 +10,7 @@ validate                 check the config and every parameter file (what the Sna
 diff A B                 compare two MCAP files, two results trees or two reports
 report                   the replication report (see :mod:`replicate.report`)
 list                     papers, results and figures: built, missing or stale
+new PAPER                start a paper from templates (package, data files, tests)
 
 Exit codes: 0 success, 1 a difference/failed check where the command gates on it, 2 bad
 input (one line on stderr, no traceback).
@@ -202,6 +203,14 @@ def cmd_report(args) -> int:
     return report.main(args, ROOT)
 
 
+def cmd_new(args) -> int:
+    """``python -m replicate new PAPER [--citation TEXT]`` (:mod:`replicate.scaffold`, imported
+    only here: it is no job's code input)."""
+    from replicate.scaffold import main_new
+
+    return main_new(args.argv, ROOT)
+
+
 def cmd_list(args) -> int:
     """Papers, results and figures, each marked built, missing or stale."""
     from replicate import dag, registry
@@ -286,6 +295,10 @@ def build_parser() -> argparse.ArgumentParser:
     ls.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
                     help="list only this paper (repeatable)")
     ls.set_defaults(func=cmd_list)
+    n = sub.add_parser("new", add_help=False, prefix_chars="+",  # replicate.scaffold parses the rest (new -h)
+                       help="start a paper: package skeleton, data files and a test, from templates")
+    n.add_argument("argv", nargs="*", help="PAPER [--citation TEXT]")
+    n.set_defaults(func=cmd_new)
     return p
 
 
