@@ -278,18 +278,12 @@ def sampled_tracking_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts:
 
     Parameters
     ----------
-    a : Apparatus
-        The apparatus (b1, b3 are not used).
-    mu : float
-        mu of the output rho_mu [-].
-    Kd, Lambda, a_hat : float
-        As in :func:`pd_gains` [N m s/rad], [1/s], [kg m^2].
+    a, mu, Kd, Lambda, a_hat, damped
+        As in :func:`tracking_loop`.
     Ts : float
         Sample period [s].
     delay : int
         Samples of computation [-].
-    damped : bool
-        Include the modal damping zeta.
 
     Returns
     -------
