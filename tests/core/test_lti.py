@@ -149,3 +149,48 @@ def test_old_names_still_importable():
     assert passivity.freqresp is lti.freqresp
     assert optimize.h2_balanced is h2.h2_balanced
     assert optimize.h2_balanced_and_gradient is h2.h2_balanced_and_gradient
+
+
+@pytest.mark.parametrize("method", ["auto", "eig", "solve"])
+def test_frequency_response_object_is_freqresp_prepared_once(method):
+    A, B, C, D = _random_ss(8, n=6, p=2, m=2)
+    w = np.logspace(-2, 3, 51)
+    G = lti.FrequencyResponse(A, B, C, D, method=method)
+    assert G.method == ("solve" if method == "solve" else "eig")
+    # the same arithmetic as one freqresp call, on the grid and point by point
+    assert_allclose(G(w), lti.freqresp(A, B, C, D, w, method=method), rtol=0, atol=0)
+    assert_allclose(np.concatenate([G(x) for x in w[::10]]), G(w[::10]), rtol=0, atol=0)
+    with pytest.raises(ValueError, match="empty"):
+        G([])
+    with pytest.raises(ValueError, match="method"):
+        lti.FrequencyResponse(A, B, C, D, method="qz")
+
+
+def test_evalfr_off_the_axis():
+    # g(s) = 1 / (s + 2): G(s) at any complex point, and at s = j w the solve path of freqresp
+    A, B, C = np.array([[-2.0]]), np.array([[1.0]]), np.array([[1.0]])
+    s = np.array([1.0 + 1.0j, -1.0 + 3.0j, 0.5])
+    assert_allclose(lti.evalfr(A, B, C, None, s)[:, 0, 0], 1.0 / (s + 2.0), rtol=1e-14, atol=0)
+    A, B, C, D = _random_ss(9, n=5, p=2, m=3)
+    w = np.array([0.3, 2.0, 40.0])
+    assert_allclose(lti.evalfr(A, B, C, D, 1j * w), lti.freqresp(A, B, C, D, w, method="solve"), rtol=0, atol=0)
+
+
+def test_balanced_realization_equal_diagonal_gramians_and_truncation():
+    from scipy.linalg import solve_continuous_lyapunov
+
+    A, B, C, _ = _random_ss(10, n=6, p=2, m=2)
+    Ab, Bb, Cb = lti.balanced_realization(A, B, C)
+    assert Ab.shape == (6, 6)
+    Wc = solve_continuous_lyapunov(Ab, -Bb @ Bb.T)
+    Wo = solve_continuous_lyapunov(Ab.T, -Cb.T @ Cb)
+    assert_allclose(Wc, Wo, rtol=0, atol=1e-9 * np.abs(Wc).max())
+    assert_allclose(Wc, np.diag(np.diag(Wc)), rtol=0, atol=1e-9 * np.abs(Wc).max())
+    w = np.logspace(-2, 2, 41)
+    assert_allclose(lti.freqresp(Ab, Bb, Cb, None, w), lti.freqresp(A, B, C, None, w), rtol=1e-9, atol=0)
+    # an uncontrollable state (a decoupled mode the input does not reach) is dropped
+    A2 = np.block([[A, np.zeros((6, 1))], [np.zeros((1, 6)), -np.ones((1, 1))]])
+    B2, C2 = np.vstack([B, np.zeros((1, 2))]), np.hstack([C, np.ones((2, 1))])
+    Ak, Bk, Ck = lti.balanced_realization(A2, B2, C2)
+    assert Ak.shape == (6, 6)
+    assert_allclose(lti.freqresp(Ak, Bk, Ck, None, w), lti.freqresp(A2, B2, C2, None, w), rtol=1e-8, atol=0)

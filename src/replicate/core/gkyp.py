@@ -36,6 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core.lti import freqresp
 from replicate.core.result import ComputeError
 
 __all__ = ["real_part_lmi", "gain_lmi", "band_real_part_min", "band_gain_max", "normalize", "BandBound", "GKYPError"]
@@ -169,9 +170,7 @@ def normalize(A, B, omega, C=None):
 def _output_scale(A, B, C, d):
     """Peak of |g| on a coarse grid (normalized frequency), so the SDP sees a gain of order one."""
     w = np.concatenate([[0.0], np.logspace(-3, 3, 121)])
-    lam, V = np.linalg.eig(A)
-    cb = (C @ V).ravel() * np.linalg.solve(V, B).ravel()
-    g = (cb[None, :] / (1j * w[:, None] - lam[None, :])).sum(axis=1) + d
+    g = freqresp(A, B, C, d, w)
     return float(max(np.abs(g).max(), 1e-300))
 
 

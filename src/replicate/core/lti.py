@@ -1,5 +1,5 @@
-"""Linear time-invariant systems: the one frequency response, the spectral abscissa and the
-diagonal (similarity) balancing used by every paper.
+"""Linear time-invariant systems: the one frequency response, the spectral abscissa, the
+diagonal (similarity) balancing and the balanced realization used by every paper.
 
 Paper-agnostic and numpy-only at import time (figure modules evaluate saved systems with
 :func:`freqresp`); scipy is imported inside the functions that need it.
@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["freqresp", "spectral_abscissa", "diagonal_balance", "EIG_COND_MAX"]
+__all__ = ["freqresp", "FrequencyResponse", "evalfr", "spectral_abscissa", "diagonal_balance",
+           "balanced_realization", "EIG_COND_MAX"]
 
 #: the modal (eigenvector) path of :func:`freqresp` is used when cond(V) is below this
 EIG_COND_MAX = 1e8
@@ -36,8 +37,9 @@ def _matrices(A, B, C, D):
     return A, B, C, D
 
 
-def freqresp(A, B, C, D, omega, *, method: str = "auto") -> np.ndarray:
-    """Frequency response ``G(j omega) = C (j omega I - A)^-1 B + D``.
+class FrequencyResponse:
+    """``G(j omega) = C (j omega I - A)^-1 B + D`` of one system, prepared once for many
+    evaluations (the margin searches call it at single frequencies many times).
 
     Parameters
     ----------
@@ -46,35 +48,68 @@ def freqresp(A, B, C, D, omega, *, method: str = "auto") -> np.ndarray:
         1-D ``C`` a row (SISO).
     D : array_like or None
         Feedthrough, shape (p, m); None means zero.
-    omega : array_like
-        Frequencies [rad/s] (a scalar is one frequency).
     method : {"auto", "eig", "solve"}
-        ``"eig"``: one eigendecomposition ``A = V diag(lambda) V^-1`` for the whole grid and
+        ``"eig"``: one eigendecomposition ``A = V diag(lambda) V^-1`` (done here, once) and
         the modal sum ``G = sum_k (C V)[:, k] (V^-1 B)[k, :] / (j omega - lambda_k) + D``
         (fast on dense grids; exact to ~cond(V) eps).
         ``"solve"``: one linear solve ``(j omega I - A) X = B`` per frequency (any A, also
         defective ones such as a double pole at the origin). ``"auto"`` takes ``"eig"``
         when cond(V) < :data:`EIG_COND_MAX`, else ``"solve"``.
 
+    Calling the object with frequencies ``omega`` [rad/s] (a scalar is one frequency)
+    returns ``G``, complex, shape (len(omega), p, m).
+    """
+
+    def __init__(self, A, B, C, D=None, *, method: str = "auto"):
+        if method not in ("auto", "eig", "solve"):
+            raise ValueError(f"freqresp method must be 'auto', 'eig' or 'solve', got {method!r}")
+        self.A, self.B, self.C, self.D = _matrices(A, B, C, D)
+        self.modal = None
+        if method != "solve":
+            lam, V = np.linalg.eig(self.A)
+            if method == "eig" or np.linalg.cond(V) < EIG_COND_MAX:
+                self.modal = (lam, self.C @ V, np.linalg.solve(V, self.B))
+        #: the method used: "eig" or "solve"
+        self.method = "solve" if self.modal is None else "eig"
+
+    def __call__(self, omega) -> np.ndarray:
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        if omega.size == 0:
+            raise ValueError("frequency grid is empty")
+        if self.modal is not None:
+            lam, Ct, Bt = self.modal
+            s = 1j * omega[:, None] - lam[None, :]
+            return np.einsum("pk,wk,km->wpm", Ct, 1.0 / s, Bt) + self.D[None]
+        return evalfr(self.A, self.B, self.C, self.D, 1j * omega)
+
+
+def freqresp(A, B, C, D, omega, *, method: str = "auto") -> np.ndarray:
+    """Frequency response ``G(j omega) = C (j omega I - A)^-1 B + D`` on ``omega`` [rad/s].
+
+    One call of :class:`FrequencyResponse` (which documents ``A, B, C, D`` and ``method``).
+
     Returns
     -------
     G : ndarray, complex, shape (len(omega), p, m)
     """
-    A, B, C, D = _matrices(A, B, C, D)
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     if omega.size == 0:
         raise ValueError("frequency grid is empty")
-    if method not in ("auto", "eig", "solve"):
-        raise ValueError(f"freqresp method must be 'auto', 'eig' or 'solve', got {method!r}")
-    if method != "solve":
-        lam, V = np.linalg.eig(A)
-        if method == "eig" or np.linalg.cond(V) < EIG_COND_MAX:
-            Ct = C @ V
-            Bt = np.linalg.solve(V, B)
-            s = 1j * omega[:, None] - lam[None, :]
-            return np.einsum("pk,wk,km->wpm", Ct, 1.0 / s, Bt) + D[None]
+    return FrequencyResponse(A, B, C, D, method=method)(omega)
+
+
+def evalfr(A, B, C, D, s) -> np.ndarray:
+    """Transfer matrix ``G(s) = C (s I - A)^-1 B + D`` at complex points ``s`` by one linear
+    solve per point (also off the imaginary axis).
+
+    Returns
+    -------
+    G : ndarray, complex, shape (len(s), p, m)
+    """
+    A, B, C, D = _matrices(A, B, C, D)
+    s = np.atleast_1d(np.asarray(s, dtype=complex))
     n = A.shape[0]
-    return np.array([C @ np.linalg.solve(1j * w * np.eye(n) - A, B) + D for w in omega])
+    return np.array([C @ np.linalg.solve(z * np.eye(n) - A, B) + D for z in s])
 
 
 def spectral_abscissa(A) -> float:
@@ -91,3 +126,47 @@ def diagonal_balance(A) -> np.ndarray:
     _, T = matrix_balance(np.asarray(A, dtype=float), permute=False)
     return np.diag(T).copy()
 
+
+
+def balanced_realization(A, B, C, tol: float = 1e-10):
+    """Balanced realization (equal, diagonal Gramians; square-root method) of a stable
+    system, truncated to the Hankel singular values above ``tol`` times the largest: a
+    minimal realization of the same transfer matrix.
+
+    Parameters
+    ----------
+    A, B, C : ndarray
+        Shapes (n, n), (n, m), (p, n); A Hurwitz.
+    tol : float
+        Relative Hankel-singular-value threshold [-]: states below it are (numerically)
+        uncontrollable or unobservable and dropped.
+
+    Returns
+    -------
+    Ab, Bb, Cb : ndarray
+        ``(T^-1 A T, T^-1 B, C T)`` of order k <= n.
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError, ValueError
+        Not stable (the Lyapunov solves or the SVD fail).
+
+    References
+    ----------
+    Zhou, Doyle, Glover (1996), Sec. 7.1 (balanced realizations).
+    """
+    from scipy.linalg import solve_continuous_lyapunov, svd
+
+    def factor(W):  # W = L L^T for a PSD Gramian (eigh: tolerates a singular one)
+        ev, V = np.linalg.eigh(0.5 * (W + W.T))
+        return V * np.sqrt(np.clip(ev, 0.0, None))
+
+    Lc = factor(solve_continuous_lyapunov(A, -B @ B.T))
+    Lo = factor(solve_continuous_lyapunov(A.T, -C.T @ C))
+    U, sv, Vt = svd(Lo.T @ Lc)
+    k = int(np.sum(sv > tol * sv[0]))  # drop (numerically) uncontrollable/unobservable states
+    U, sv, Vt = U[:, :k], sv[:k], Vt[:k]
+    Sih = np.diag(sv ** -0.5)
+    T = Lc @ Vt.T @ Sih
+    Ti = Sih @ U.T @ Lo.T
+    return Ti @ A @ T, Ti @ B, C @ T

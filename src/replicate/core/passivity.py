@@ -1,6 +1,8 @@
 """Positive-real (PR) and strictly-positive-real (SPR) tests for SISO and square MIMO
-LTI systems: frequency sweeps (Definitions 1-2 of Forbes 2011) and a KYP certificate
-(eqs. (1a)-(1b) of Forbes 2011) as an LMI feasibility problem solved with cvxpy.
+LTI systems: the one SPR certificate of every paper (:func:`certify_spr`: frequency sweep
+of Definitions 1-2 of Forbes 2011, optionally grid-free for SISO and with the KYP LMI) and
+the KYP certificate (eqs. (1a)-(1b) of Forbes 2011) as an LMI feasibility problem solved
+with cvxpy.
 
 Paper-agnostic; heavy imports (cvxpy) happen inside the functions.
 """
@@ -10,10 +12,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from replicate.core.lti import freqresp, spectral_abscissa
+from replicate.core.hybrid import real_part_crossings
+from replicate.core.lti import balanced_realization, freqresp, spectral_abscissa
 
-__all__ = ["freqresp", "min_hermitian_part", "spr_frequency_check", "SPRFrequencyCheck", "kyp_certificate",
-           "KYPCertificate", "default_grid"]
+__all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "KYPCertificate",
+           "default_grid", "spr_frequency_check", "SPRFrequencyCheck", "freqresp", "A_POSTERIORI_TOL"]
 
 
 def default_grid(lo: float = 1e-4, hi: float = 1e6, per_decade: int = 200) -> np.ndarray:
@@ -32,14 +35,198 @@ def min_hermitian_part(G) -> np.ndarray:
 
 
 @dataclass(frozen=True)
+class SPRCertificate:
+    """Result of :func:`certify_spr`: the SPR conditions of Definitions 1-2 of Forbes 2011
+    for a strictly proper square ``G(s) = C (sI - A)^-1 B`` (SISO is the 1 x 1 case) and,
+    when asked for, the KYP LMI (eqs. (1a)-(1b)).
+
+    Attributes
+    ----------
+    spr : bool
+        The verdict: ``frequency_spr``, and ``kyp_feasible`` when the LMI was asked for.
+    pr : bool
+        Conditions 1 and 2 with ``>= -tol`` on the grid (positive real).
+    frequency_spr : bool
+        Conditions 1-3: ``hurwitz``, Hermitian part above ``tol`` (on the grid, or without a
+        grid when ``exact``) and ``high_frequency_limit > 0``.
+    hurwitz : bool
+        All poles in the open left half plane (condition 1).
+    spectral_abscissa : float
+        ``max Re eig(A)`` [1/s].
+    min_hermitian_part : float
+        ``min_omega lambda_min((G(j omega) + G(j omega)^H) / 2)`` over the grid (condition 2;
+        ``min Re g`` for SISO) [units of G].
+    omega_min : float
+        Grid frequency where that minimum occurs [rad/s].
+    high_frequency_limit : float
+        ``lim omega^2 lambda_min((G + G^H)/2) = lambda_min(-(CAB + (CAB)^T)/2)`` (condition 3,
+        strictly proper G) [units of G rad^2/s^2].
+    grid : tuple
+        ``(omega_lo, omega_hi, points)`` of the frequency grid [rad/s, rad/s, -].
+    exact : bool
+        Condition 2 decided without the grid (SISO): no frequency where ``Re g(j w) = tol``
+        and ``Re g(0) > tol``.
+    re_crossings : tuple of float
+        With ``exact``: the frequencies [rad/s] where ``Re g(j w) = tol``; () otherwise.
+    kyp : KYPCertificate or None
+        The LMI solve (None: not asked for, or not run because the grid already disproved SPR).
+    kyp_feasible : bool or None
+        The LMI accepted (see ``kyp_accept`` of :func:`certify_spr`); None: not asked for.
+    kyp_solver, kyp_status : str or None
+        The cvxpy solver and its status, or why the LMI was not run.
+    kyp_realization, kyp_scaling : str or None
+        The coordinates the LMI was solved in (``kyp_coordinates`` of :func:`certify_spr`).
+    """
+
+    spr: bool
+    pr: bool
+    frequency_spr: bool
+    hurwitz: bool
+    spectral_abscissa: float
+    min_hermitian_part: float
+    omega_min: float
+    high_frequency_limit: float
+    grid: tuple
+    exact: bool = False
+    re_crossings: tuple = ()
+    kyp: "KYPCertificate | None" = field(default=None, repr=False)
+    kyp_feasible: bool | None = None
+    kyp_solver: str | None = None
+    kyp_status: str | None = None
+    kyp_realization: str | None = None
+    kyp_scaling: str | None = None
+
+
+#: a posteriori acceptance of a returned KYP matrix (``kyp_accept="a_posteriori"``): P > 0,
+#: Q = -(PA + A^T P) > 0 (minimum eigenvalues above this) and ||P B - C^T|| / ||C|| below it
+A_POSTERIORI_TOL = 1e-9
+
+
+def certify_spr(A, B, C, omega, *, D=None, tol: float = 0.0, exact: bool = False, kyp: bool = False,
+                kyp_solver: str = "CLARABEL", kyp_skip_if_disproved: bool = False,
+                kyp_coordinates: str = "given", kyp_accept: str = "solver") -> SPRCertificate:
+    """SPR certificate of a strictly proper, square ``G(s) = C (sI - A)^-1 B`` (Definitions
+    1-2 of Forbes 2011; SISO is the 1 x 1 case): a frequency sweep and, optionally, the KYP LMI.
+
+    Condition 3 uses the expansion ``G(j w) = CB/(j w) - CAB/w^2 + ...``, so
+    ``lim w^2 (G + G^H)/2 = -(CAB + (CAB)^T)/2``.
+
+    Parameters
+    ----------
+    A, B, C : array_like
+        State-space matrices, shapes (n, n), (n, m), (m, n).
+    omega : array_like
+        Frequency grid [rad/s] of the sweep (never an optimizer's own grid).
+    D : array_like or None
+        Must be None or zero: only strictly proper systems are tested.
+    tol : float
+        Margin required of the Hermitian part for ``frequency_spr`` (and ``-tol`` for ``pr``).
+    exact : bool
+        SISO only: decide condition 2 without the grid, from the imaginary-axis zeros of
+        ``g(s) + g(-s) - 2 tol`` (:func:`replicate.core.hybrid.real_part_crossings`) and
+        ``Re g(0) > tol``; the grid minimum is still reported.
+    kyp : bool
+        Also solve the KYP LMI (:func:`kyp_certificate`); ``spr`` then needs it too.
+    kyp_solver : str
+        cvxpy solver of the LMI.
+    kyp_skip_if_disproved : bool
+        Do not solve the LMI when the grid already found a negative Hermitian part (a
+        frequency with ``lambda_min < 0`` proves "not SPR"; the LMI would only cost time).
+    kyp_coordinates : {"given", "balanced"}
+        ``"balanced"``: the LMI is numerically realization-dependent, so solve it on
+        ``T^T G T`` with ``T = (CB)^-1/2`` when ``CB`` is symmetric positive definite (an
+        SPR-invariant congruence giving every channel unit high-frequency gain) in a balanced,
+        truncated realization (:func:`replicate.core.lti.balanced_realization`; the given one
+        if balancing fails). The two-link controllers need both: ``G = g Z`` with an
+        ill-conditioned ``Z`` and the Jordan-block Ritz realization leave the strict LMI a
+        margin below any solver tolerance otherwise.
+    kyp_accept : {"solver", "a_posteriori"}
+        ``"solver"``: ``kyp_feasible`` is :attr:`KYPCertificate.feasible`. ``"a_posteriori"``:
+        also accept a returned P with ``P > 0``, ``Q > 0`` and ``P B = C^T`` to
+        :data:`A_POSTERIORI_TOL`, whatever the solver's status string says (Clarabel's
+        ``optimal_inaccurate`` on the 10th-order two-link Ritz controllers).
+
+    Returns
+    -------
+    SPRCertificate
+    """
+    if kyp_coordinates not in ("given", "balanced"):
+        raise ValueError(f"kyp_coordinates must be 'given' or 'balanced', got {kyp_coordinates!r}")
+    if kyp_accept not in ("solver", "a_posteriori"):
+        raise ValueError(f"kyp_accept must be 'solver' or 'a_posteriori', got {kyp_accept!r}")
+    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
+    if D is not None and np.any(np.asarray(D, dtype=float) != 0):
+        raise ValueError("certify_spr tests strictly proper systems only (D = 0)")
+    omega = np.asarray(omega, dtype=float)
+    if omega.size == 0:
+        raise ValueError("frequency grid is empty")
+    abscissa = spectral_abscissa(A)
+    hurwitz = bool(abscissa < 0)
+    mh = min_hermitian_part(freqresp(A, B, C, None, omega))
+    k = int(np.argmin(mh))
+    CAB = C @ A @ B
+    hf = float(np.min(np.linalg.eigvalsh(-0.5 * (CAB + CAB.T))))
+    pr = bool(hurwitz and mh[k] >= -tol)
+    crossings = ()
+    if exact:
+        if C.shape[0] != 1 or B.shape[1] != 1:
+            raise ValueError(f"certify_spr: exact=True is for SISO systems, got {C.shape[0]} x {B.shape[1]}")
+        w = real_part_crossings(A, B, C, None, tol)
+        re0 = float((C @ -np.linalg.solve(A, B))[0, 0])
+        crossings = tuple(float(x) for x in w)
+        freq_spr = bool(hurwitz and w.size == 0 and re0 > tol and hf > 0)
+    else:
+        freq_spr = bool(hurwitz and mh[k] > tol and hf > 0)
+    cert = dict(spr=freq_spr, pr=pr, frequency_spr=freq_spr, hurwitz=hurwitz, spectral_abscissa=abscissa,
+                min_hermitian_part=float(mh[k]), omega_min=float(omega[k]), high_frequency_limit=hf,
+                grid=(float(omega.min()), float(omega.max()), int(omega.size)), exact=bool(exact),
+                re_crossings=crossings)
+    if not kyp:
+        return SPRCertificate(**cert)
+    if kyp_skip_if_disproved and not freq_spr and mh[k] < 0:
+        what = "Re g" if C.shape[0] == 1 else "lambda_min He G"
+        return SPRCertificate(**dict(cert, spr=False, kyp_feasible=False, kyp_solver=kyp_solver,
+                                     kyp_status=f"not run: {what}(j {omega[k]:.4g}) = {mh[k]:.3g} < 0"))
+    realization = scaling = "given"
+    Ak, Bk, Ck = A, B, C
+    if kyp_coordinates == "balanced":
+        scaling = "none"
+        CB = C @ B
+        CBs = 0.5 * (CB + CB.T)
+        if np.allclose(CB, CB.T, rtol=1e-8, atol=0) and np.linalg.eigvalsh(CBs).min() > 0:
+            ev, V = np.linalg.eigh(CBs)
+            T = V @ np.diag(ev ** -0.5) @ V.T
+            Bk, Ck = B @ T, T.T @ C
+            scaling = "congruence by (Cc Bc)^-1/2"
+        try:
+            Ab, Bb, Cb = balanced_realization(A, Bk, Ck)
+            realization = f"balanced, order {Ab.shape[0]} of {A.shape[0]}"
+        except (np.linalg.LinAlgError, ValueError):
+            Ab, Bb, Cb = A, Bk, Ck
+            realization = "as designed (balancing failed: not minimal or not stable)"
+        Ak, Bk, Ck = Ab, Bb, Cb
+    ky = kyp_certificate(Ak, Bk, Ck, solver=kyp_solver)
+    accepted = bool(ky.feasible)
+    if kyp_accept == "a_posteriori":
+        t = A_POSTERIORI_TOL
+        accepted = bool(accepted or (ky.min_eig_P is not None and ky.min_eig_P > t and ky.min_eig_Q is not None
+                                     and ky.min_eig_Q > t and ky.equality_residual is not None
+                                     and ky.equality_residual < t))
+    return SPRCertificate(**dict(cert, spr=bool(freq_spr and accepted), kyp=ky, kyp_feasible=accepted,
+                                 kyp_solver=ky.solver, kyp_status=ky.status, kyp_realization=realization,
+                                 kyp_scaling=scaling))
+
+
+@dataclass(frozen=True)
 class SPRFrequencyCheck:
-    """Result of :func:`spr_frequency_check`.
+    """Legacy view of :class:`SPRCertificate` (the frequency sweep only) returned by
+    :func:`spr_frequency_check`; new code calls :func:`certify_spr`.
 
     hurwitz : all poles in the open left half plane (condition 1)
-    min_re : min over the grid of the minimum Hermitian part (condition 2)
+    min_re : ``SPRCertificate.min_hermitian_part``
     omega_min : frequency [rad/s] where it occurs
-    high_freq : lim omega^2 Re G(j omega) = -(C A B + (C A B)^T)/2 min eigenvalue (condition 3)
-    is_spr : all three hold (strictly), is_pr : conditions 1 and 2 with >= 0
+    high_freq : ``SPRCertificate.high_frequency_limit`` (condition 3)
+    is_spr : ``SPRCertificate.frequency_spr``, is_pr : ``SPRCertificate.pr``
     """
 
     hurwitz: bool
@@ -52,25 +239,11 @@ class SPRFrequencyCheck:
 
 
 def spr_frequency_check(A, B, C, omega, *, tol: float = 0.0) -> SPRFrequencyCheck:
-    """SPR test of Definition 1/2 of Forbes 2011 for a strictly proper ``C (sI - A)^-1 B``
-    on the frequency grid ``omega`` [rad/s].
-
-    Condition 3 uses the expansion ``G(j w) = CB/(j w) - CAB/w^2 + ...``, so
-    ``lim w^2 (G + G^H)/2 = -(CAB + (CAB)^T)/2``. ``tol`` is the margin required of
-    the minimum Hermitian part for ``is_spr``.
-    """
-    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
-    omega = np.asarray(omega, dtype=float)
-    if omega.size == 0:
-        raise ValueError("frequency grid is empty")
-    hurwitz = bool(spectral_abscissa(A) < 0)
-    G = freqresp(A, B, C, None, omega)
-    mh = min_hermitian_part(G)
-    k = int(np.argmin(mh))
-    CAB = C @ A @ B
-    hf = float(np.min(np.linalg.eigvalsh(-0.5 * (CAB + CAB.T))))
-    return SPRFrequencyCheck(hurwitz, float(mh[k]), float(omega[k]), hf,
-                             bool(hurwitz and mh[k] > tol and hf > 0), bool(hurwitz and mh[k] >= -tol))
+    """The frequency sweep of :func:`certify_spr` under its legacy field names (for callers
+    not yet moved to :class:`SPRCertificate`)."""
+    c = certify_spr(A, B, C, omega, tol=tol)
+    return SPRFrequencyCheck(c.hurwitz, c.min_hermitian_part, c.omega_min, c.high_frequency_limit, c.frequency_spr,
+                             c.pr)
 
 
 @dataclass(frozen=True)

@@ -7,8 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core import passivity
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm, spectral_abscissa
-from replicate.core.passivity import default_grid, kyp_certificate, spr_frequency_check
+from replicate.core.lti import freqresp
 from replicate.core.result import Series, system_dict
 from replicate.forbes2011 import model as mdl
 
@@ -21,18 +22,17 @@ KYP_SOLVER = "CLARABEL"
 
 
 def certify(Ac, Bc, Cc, *, solver: str = KYP_SOLVER) -> dict:
-    """SPR certificate: frequency sweep on :data:`VERIFY_GRID` (Definition 1) and KYP
-    feasibility (eqs. (1a)-(1b)) with a named cvxpy solver. ``spr_certified`` needs both."""
-    f = spr_frequency_check(Ac, Bc, Cc, default_grid(*VERIFY_GRID))
-    out = {"hurwitz": f.hurwitz, "min_re_g": f.min_re, "omega_min_re_g": f.omega_min,
-           "lim_w2_re_g": f.high_freq, "spr_frequency": f.is_spr}
-    if not f.is_spr and f.min_re < 0:
-        # a frequency with Re g(jw) < 0 already proves "not SPR"; the LMI would only cost time
-        return dict(out, kyp_feasible=False, kyp_solver=solver,
-                    kyp_status=f"not run: Re g(j {f.omega_min:.4g}) = {f.min_re:.3g} < 0", spr_certified=False)
-    k = kyp_certificate(Ac, Bc, Cc, solver=solver)
-    return dict(out, kyp_feasible=k.feasible, kyp_solver=k.solver, kyp_status=k.status,
-                spr_certified=bool(f.is_spr and k.feasible))
+    """SPR certificate (:func:`replicate.core.passivity.certify_spr`): frequency sweep on
+    :data:`VERIFY_GRID` (Definition 1) and KYP feasibility (eqs. (1a)-(1b)) with a named
+    cvxpy solver, skipped when the sweep already found ``Re g(jw) < 0``. ``spr_certified``
+    needs both. Keys: ``min_re_g`` = ``min_hermitian_part``, ``omega_min_re_g`` =
+    ``omega_min``, ``lim_w2_re_g`` = ``high_frequency_limit``, ``spr_frequency`` =
+    ``frequency_spr``, ``spr_certified`` = ``spr``."""
+    c = passivity.certify_spr(Ac, Bc, Cc, passivity.default_grid(*VERIFY_GRID), kyp=True, kyp_solver=solver,
+                              kyp_skip_if_disproved=True)
+    return {"hurwitz": c.hurwitz, "min_re_g": c.min_hermitian_part, "omega_min_re_g": c.omega_min,
+            "lim_w2_re_g": c.high_frequency_limit, "spr_frequency": c.frequency_spr, "kyp_feasible": c.kyp_feasible,
+            "kyp_solver": c.kyp_solver, "kyp_status": c.kyp_status, "spr_certified": c.spr}
 
 
 def time_response(A, x0, t_final, dt, rows: dict) -> tuple[np.ndarray, dict]:
@@ -155,8 +155,6 @@ def rolloff_frequency(Ac, Bc, Cc, omega=None) -> float:
     """Lowest frequency [rad/s] above which the controller gain |g(jw)| (max singular value)
     is non-increasing on ``omega`` (default 1e-2..1e6 rad/s, 100 points per decade): where
     the roll-off of Secs. 5.1.1 and 5.3.1 ("rolls off after 100 rad/s") begins."""
-    from replicate.core.passivity import freqresp
-
     omega = np.logspace(-2, 6, 801) if omega is None else np.asarray(omega, dtype=float)
     G = np.linalg.norm(freqresp(Ac, Bc, Cc, None, omega), ord=2, axis=(1, 2))
     up = np.nonzero(np.diff(G) > 1e-12 * G[:-1])[0]

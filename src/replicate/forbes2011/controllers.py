@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core.h2 import care
+
 __all__ = ["DesignError", "Controller", "ritz", "ritz_freq", "marquez_damaren", "md_numerator",
            "md_feasible", "full_order", "MAX_ORDER"]
 
@@ -172,7 +174,7 @@ def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
     r : float, positive
         LQR control weight.
     """
-    from scipy.linalg import solve_continuous_are, solve_continuous_lyapunov
+    from scipy.linalg import solve_continuous_lyapunov
 
     q = np.asarray(q, dtype=float)
     qc = np.asarray(qc, dtype=float)
@@ -181,7 +183,7 @@ def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
         raise DesignError(f"diag(Q) and diag(Qc) must have {N} entries")
     if not (np.all(q > 0) and np.all(qc > 0) and r > 0):
         raise DesignError("diag(Q), r and diag(Qc) must be positive (Sec. 5.3 constraints)")
-    X = solve_continuous_are(A, B2, np.diag(q), np.array([[r]]))
+    X = care(A, B2, np.diag(q), np.array([[r]]))  # LQR Riccati equation (core.h2, SciPy's solver)
     Kc = B2.T @ X / r
     Ac = A - B2 @ Kc
     Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))

@@ -28,6 +28,8 @@ import numpy as np
 from replicate.core import gkyp
 from replicate.core import hybrid as hy
 from replicate.core.h2 import GeneralizedPlant, h2_optimal_controller
+from replicate.core.lti import freqresp
+from replicate.core.passivity import certify_spr
 from replicate.core.result import ComputeError
 from replicate.forbes2012.model import StateSpace, filter_ss, plant, series
 
@@ -147,11 +149,9 @@ def objective(C, Cstar, L) -> float:
 def objective_integral(g2star: StateSpace, C, W: StateSpace, n: int = 200001, wmax: float = 1e5) -> float:
     """``J(C) = (1/2 pi) int |H(jw)|^2 dw`` with ``H = (g2* - g2) W`` by quadrature (the
     frequency-domain integral the Lyapunov form stands for; used to check it)."""
-    from replicate.forbes2012.model import freqresp
-
     d = StateSpace(g2star.A, g2star.B, g2star.C - np.atleast_2d(C), np.zeros((1, 1)))
     w = np.concatenate([np.linspace(0, 10, 20001)[:-1], np.logspace(1, np.log10(wmax), n)])
-    h = np.abs(freqresp(d, w) * freqresp(W, w)) ** 2
+    h = np.abs(freqresp(d.A, d.B, d.C, d.D, w)[:, 0, 0] * freqresp(W.A, W.B, W.C, W.D, w)[:, 0, 0]) ** 2
     return float(np.trapezoid(h, w) / np.pi)
 
 
@@ -163,10 +163,9 @@ def band_grids(omega_c: float, points: int, wmax: float):
 
 
 def _v(g2star: StateSpace, w):
-    """``v(w) = (jw I - A*)^-1 B*`` for each w: shape (len(w), n), so ``g2(jw) = v(w) @ C``."""
-    lam, V = np.linalg.eig(g2star.A)
-    Vi_b = np.linalg.solve(V, g2star.B).ravel()
-    return (V[None, :, :] * (Vi_b / (1j * np.asarray(w)[:, None] - lam[None, :]))[:, None, :]).sum(axis=2)
+    """``v(w) = (jw I - A*)^-1 B*`` for each w: shape (len(w), n), so ``g2(jw) = v(w) @ C``
+    (:func:`replicate.core.lti.freqresp` with output matrix I)."""
+    return freqresp(g2star.A, g2star.B, np.eye(g2star.n), None, w)[:, :, 0]
 
 
 @dataclass(frozen=True)
@@ -352,22 +351,20 @@ def certify(g2: StateSpace, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> d
 
     ``delta2_positive``: ``Re g2 > delta_cert`` on ``[0, omega_c]`` (no level crossing);
     ``gain_ok``: ``|g2| < 1/gamma1`` on ``[omega_c, inf)``; ``stable``: A* Hurwitz (kappa_2 < inf);
-    ``spr``: ``Re g2 > 0`` at every frequency and ``lim w^2 Re g2 > 0`` (SPR, SISO).
+    ``spr``: ``Re g2 > 0`` at every frequency and ``lim w^2 Re g2 > 0`` (SPR, SISO; the grid-free
+    :func:`replicate.core.passivity.certify_spr` with ``exact=True``).
     """
 
     A, B, C, D = g2.A, g2.B, g2.C, g2.D
     dense = np.logspace(-3, 5, 40001) if dense is None else dense
     hp = hy.hybrid_parameters(A, B, C, D, omega_c, dense)
-    stable = bool(np.max(np.linalg.eigvals(A).real) < 0)
     d_ok = hy.certify_real_part_above(A, B, C, D, delta_cert, (0.0, omega_c))
     g_ok = hy.certify_gain_below(A, B, C, D, 1.0 / gamma1, (omega_c, np.inf))
-    crossings0 = hy.real_part_crossings(A, B, C, D, 0.0)
-    re0 = float((C @ -np.linalg.solve(A, B))[0, 0])
-    hf = float(-(C @ A @ B)[0, 0])  # lim w^2 Re g2(jw) for strictly proper g2
-    spr = bool(stable and crossings0.size == 0 and re0 > 0 and hf > 0)
+    # SPR without a grid: Hurwitz, no w with Re g2(jw) = 0, Re g2(0) > 0, lim w^2 Re g2 = -C A B > 0
+    sc = certify_spr(A, B, C, dense, D=D, exact=True)
     return {"delta2": hp.delta, "kappa2": hp.kappa, "gamma2": hp.gamma, "gamma1_gamma2": gamma1 * hp.gamma,
-            "delta2_certified": bool(d_ok), "gamma_certified": bool(g_ok), "stable": stable, "spr": spr,
-            "re_zero_crossings": crossings0.tolist()}
+            "delta2_certified": bool(d_ok), "gamma_certified": bool(g_ok), "stable": sc.hurwitz, "spr": sc.spr,
+            "re_zero_crossings": list(sc.re_crossings)}
 
 
 def closed_loop_poles(plant_ss: StateSpace, ctrl: StateSpace) -> np.ndarray:

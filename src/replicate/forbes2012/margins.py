@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core.lti import FrequencyResponse
 from replicate.core.margins import margins_dense
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012 import design as D
@@ -26,17 +27,14 @@ SWEEP_GRID = np.logspace(-1, 3, 8001)
 
 
 def loop_response(plant_ss, ctrl):
-    """``w -> plant(jw) ctrl(jw)`` with both eigen-decompositions done once (the margin
-    search evaluates the loop at single frequencies many times)."""
-    def modal(sys):
-        lam, V = np.linalg.eig(sys.A)
-        return lam, (sys.C @ V).ravel() * np.linalg.solve(V, sys.B).ravel(), sys.D[0, 0]
-
-    (l1, r1, d1), (l2, r2, d2) = modal(plant_ss), modal(ctrl)
+    """``w -> plant(jw) ctrl(jw)`` with both eigen-decompositions done once
+    (:class:`replicate.core.lti.FrequencyResponse`; the margin search evaluates the loop at
+    single frequencies many times)."""
+    gp = FrequencyResponse(plant_ss.A, plant_ss.B, plant_ss.C, plant_ss.D)
+    gc = FrequencyResponse(ctrl.A, ctrl.B, ctrl.C, ctrl.D)
 
     def L(w):
-        jw = 1j * np.atleast_1d(np.asarray(w, dtype=float))[:, None]
-        return ((r1 / (jw - l1)).sum(axis=1) + d1) * ((r2 / (jw - l2)).sum(axis=1) + d2)
+        return gp(w)[:, 0, 0] * gc(w)[:, 0, 0]
 
     return L
 

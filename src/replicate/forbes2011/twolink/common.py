@@ -4,8 +4,6 @@ nonlinear tracking runs (nominal and link-2 payload x0.5 / x1.5) and ``systems.j
 """
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 
 from replicate.core.h2 import closed_loop, spectral_abscissa
@@ -72,73 +70,32 @@ def setup(data_dir, options=None) -> Setup:
     return Setup(data_dir, options)
 
 
-def balanced(Ac, Bc, Cc, tol: float = 1e-10):
-    """Balanced realization (equal, diagonal Gramians; square-root method) of a stable
-    controller, truncated to the Hankel singular values above ``tol`` times the largest (a
-    minimal realization, which the KYP lemma presumes). The KYP LMI is realization-dependent
-    numerically, not in exact arithmetic:
-    the Ritz realization is a Jordan block with entries ~2a, which leaves the LMI badly
-    scaled, so the certificate is computed on this equivalent realization."""
-    from scipy.linalg import solve_continuous_lyapunov, svd
-
-    def factor(W):  # W = L L^T for a PSD Gramian (eigh: tolerates a singular one)
-        ev, V = np.linalg.eigh(0.5 * (W + W.T))
-        return V * np.sqrt(np.clip(ev, 0.0, None))
-
-    Lc = factor(solve_continuous_lyapunov(Ac, -Bc @ Bc.T))
-    Lo = factor(solve_continuous_lyapunov(Ac.T, -Cc.T @ Cc))
-    U, sv, Vt = svd(Lo.T @ Lc)
-    k = int(np.sum(sv > tol * sv[0]))  # drop (numerically) uncontrollable/unobservable states
-    U, sv, Vt = U[:, :k], sv[:k], Vt[:k]
-    Sih = np.diag(sv ** -0.5)
-    T = Lc @ Vt.T @ Sih
-    Ti = Sih @ U.T @ Lo.T
-    return Ti @ Ac @ T, Ti @ Bc, Cc @ T
-
-
 def certify(Ac, Bc, Cc, Pgen=None, *, solver="CLARABEL") -> dict:
-    """SPR certificate of G = Cc (sI - Ac)^-1 Bc: frequency sweep (200 per decade over
-    1e-4..1e8 rad/s, never the optimizer's grid) and the KYP LMI (eqs. 1a-1b) with a named
-    cvxpy solver; plus closed-loop stability on the linear model when ``Pgen`` is given."""
-    from replicate.core.passivity import default_grid, kyp_certificate, spr_frequency_check
+    """SPR certificate of G = Cc (sI - Ac)^-1 Bc (:func:`replicate.core.passivity.certify_spr`):
+    frequency sweep (200 per decade over 1e-4..1e8 rad/s, never the optimizer's grid) and the
+    KYP LMI (eqs. 1a-1b) with a named cvxpy solver, in the congruence-scaled balanced
+    coordinates (``kyp_coordinates="balanced"``) and accepted a posteriori (a returned P with
+    P > 0, Q > 0 and P B = C^T to 1e-9 is a certificate whatever the solver's status string
+    says: "optimal_inaccurate" on the 10th-order Ritz controllers); plus closed-loop
+    stability on the linear model when ``Pgen`` is given. Keys: ``spr_frequency`` =
+    ``frequency_spr``, ``high_frequency_limit``, ``controller_hurwitz`` = ``hurwitz``,
+    ``kyp_feasible`` (accepted), ``kyp_solver_says_feasible`` (the solver's verdict),
+    ``spr_certified`` = ``spr``."""
+    from replicate.core.passivity import certify_spr, default_grid
 
-    fc = spr_frequency_check(Ac, Bc, Cc, default_grid(1e-4, 1e8, 200))
-    # congruence T^T G T with T = (CB)^-1/2 (SPR-invariant) so that both channels have unit
-    # high-frequency gain: G = g Z with an ill-conditioned Z otherwise leaves the strict LMI a
-    # margin below any solver tolerance
-    Ac0, Bc0, Cc0 = Ac, Bc, Cc
-    CB = Cc @ Bc
-    CBs = 0.5 * (CB + CB.T)
-    scaling = "none"
-    if np.allclose(CB, CB.T, rtol=1e-8, atol=0) and np.linalg.eigvalsh(CBs).min() > 0:
-        ev, V = np.linalg.eigh(CBs)
-        T = V @ np.diag(ev ** -0.5) @ V.T
-        Bc, Cc = Bc @ T, T.T @ Cc
-        scaling = "congruence by (Cc Bc)^-1/2"
-    try:
-        Ab, Bb, Cb = balanced(Ac, Bc, Cc)
-        realization = f"balanced, order {Ab.shape[0]} of {Ac.shape[0]}"
-    except (np.linalg.LinAlgError, ValueError):
-        Ab, Bb, Cb = Ac, Bc, Cc
-        realization = "as designed (balancing failed: not minimal or not stable)"
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate": judged a posteriori below
-        ky = kyp_certificate(Ab, Bb, Cb, solver=solver)
-    # a posteriori: a returned P with P > 0, Q = -(PA + A^T P) > 0 and P B = C^T (to 1e-9) is a
-    # certificate whatever the solver's status string says ("optimal_inaccurate" on the
-    # 10th-order Ritz controllers)
-    posteriori = bool(ky.min_eig_P is not None and ky.min_eig_P > 1e-9 and ky.min_eig_Q is not None
-                      and ky.min_eig_Q > 1e-9 and ky.equality_residual is not None and ky.equality_residual < 1e-9)
-    out = {"spr_frequency": bool(fc.is_spr), "min_hermitian_part": fc.min_re, "min_hermitian_omega": fc.omega_min,
-           "high_frequency_limit": fc.high_freq, "controller_hurwitz": bool(fc.hurwitz),
-           "kyp_feasible": bool(ky.feasible or posteriori), "kyp_solver_says_feasible": bool(ky.feasible),
+    c = certify_spr(Ac, Bc, Cc, default_grid(1e-4, 1e8, 200), kyp=True, kyp_solver=solver,
+                    kyp_coordinates="balanced", kyp_accept="a_posteriori")
+    ky = c.kyp
+    out = {"spr_frequency": c.frequency_spr, "min_hermitian_part": c.min_hermitian_part,
+           "min_hermitian_omega": c.omega_min, "high_frequency_limit": c.high_frequency_limit,
+           "controller_hurwitz": c.hurwitz, "kyp_feasible": c.kyp_feasible, "kyp_solver_says_feasible": bool(ky.feasible),
            "kyp_solver": ky.solver, "kyp_status": ky.status,
            "kyp_min_eig_P": ky.min_eig_P, "kyp_min_eig_Q": ky.min_eig_Q, "kyp_equality_residual": ky.equality_residual,
-           "kyp_realization": realization,
-           "kyp_scaling": scaling}
-    out["spr_certified"] = bool(fc.is_spr and out["kyp_feasible"])
+           "kyp_realization": c.kyp_realization,
+           "kyp_scaling": c.kyp_scaling}
+    out["spr_certified"] = c.spr
     if Pgen is not None:
-        cl = closed_loop(Pgen, Ac0, Bc0, Cc0)
+        cl = closed_loop(Pgen, Ac, Bc, Cc)
         out["closed_loop_spectral_abscissa"] = spectral_abscissa(cl.A)
         out["closed_loop_stable"] = bool(out["closed_loop_spectral_abscissa"] < 0)
     return out
@@ -146,7 +103,8 @@ def certify(Ac, Bc, Cc, Pgen=None, *, solver="CLARABEL") -> dict:
 
 def frequency_data(Ac, Bc, Cc, omega=None) -> dict:
     """Max singular value and minimum Hermitian part of G(j omega) (Figs. 9, 11, 13)."""
-    from replicate.core.passivity import freqresp, min_hermitian_part
+    from replicate.core.lti import freqresp
+    from replicate.core.passivity import min_hermitian_part
 
     omega = np.logspace(-2, 6, 161) if omega is None else np.asarray(omega)
     G = freqresp(Ac, Bc, Cc, None, omega)

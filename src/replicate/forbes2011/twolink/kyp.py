@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.polynomial import polynomial as Pl
 
+from replicate.core.lti import evalfr
 from replicate.forbes2011.embedding import _idx
 from replicate.forbes2011.twolink.designs import DesignError, ritz_siso
 
@@ -54,7 +55,7 @@ def spectral_kyp(Ac, Bc, Cc, delta: float) -> np.ndarray:
     d = np.real(np.poly(lam))[::-1]  # ascending coefficients
     # numerator of g(s - delta) (degree n - 1) by least squares on a circle of radius max |lam|
     sk = np.max(np.abs(lam)) * np.exp(1j * np.linspace(0.3, 2 * np.pi - 0.3, 2 * n))
-    X = np.array([np.linalg.solve(s * np.eye(n) - Ad, b).ravel() for s in sk])
+    X = evalfr(Ad, b, np.eye(n), None, sk)[:, :, 0]  # (s I - Ad)^-1 b at each s
     gk = X @ c.ravel()
     num = np.linalg.lstsq(np.vander(sk, n, increasing=True), gk * Pl.polyval(sk, d), rcond=None)[0].real
     flip = (-1.0) ** np.arange(n + 1)
