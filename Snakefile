@@ -24,6 +24,9 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/robustness.smk"
 
 
+save_scan_cache()  # the import scans of this build, for the next one (replicate.dag.SCAN_CACHE)
+
+
 rule all:
     input:
         all_targets(),

@@ -37,9 +37,10 @@ def _die(msg: str) -> int:
 def _options(config_path: Path, paper: str, result: str, given: str | None = None) -> dict:
     """The result's own options: ``given`` (a JSON object, what the DAG's rule holds: the
     merged ``--configfile``/``--config`` options of this result) checked against the config
-    schema, else the ``options`` entry of ``config_path``."""
-    from replicate.params import ParameterError
-    from replicate.config import load_config, validate_options
+    schema, else the ``options`` entry of ``config_path`` (checked the same way: only this
+    result's options, so the job loads only its own paper's package)."""
+    from replicate.config import validate_options
+    from replicate.params import ParameterError, load_yaml
 
     if given is not None:
         import json
@@ -49,8 +50,11 @@ def _options(config_path: Path, paper: str, result: str, given: str | None = Non
         except json.JSONDecodeError as exc:
             raise ParameterError(f"--options: not JSON ({exc.msg} at character {exc.pos})") from None
         return validate_options(opts, f"{paper}/{result}", "--options")
-    cfg = load_config(config_path)
-    return dict(cfg.get("options", {}).get(f"{paper}/{result}", {}))
+    doc = load_yaml(config_path)
+    options = doc.get("options") if isinstance(doc, dict) else None
+    if options is not None and not isinstance(options, dict):
+        raise ParameterError(f"{config_path}: key 'options' must be a mapping, got {type(options).__name__}")
+    return validate_options((options or {}).get(f"{paper}/{result}", {}), f"{paper}/{result}", config_path)
 
 
 def _modules_loaded() -> list[str]:
@@ -192,7 +196,7 @@ def cmd_validate(args) -> int:
 def cmd_diff(args) -> int:
     from replicate.diff import main as diff_main
 
-    return diff_main(args)
+    return diff_main(args, ROOT)
 
 
 def cmd_report(args) -> int:
@@ -272,6 +276,10 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance on each value (default 1e-9)")
     d.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance on each value (default 1e-12)")
     d.add_argument("--json", action="store_true", help="machine-readable output")
+    d.add_argument("--html", metavar="OUT", help="also write one self-contained HTML page of the diff to OUT "
+                                                 "(verdicts, rows, summary values, time-series overlays, provenance)")
+    d.add_argument("--max-channels", type=int, default=6, metavar="N",
+                   help="--html: draw at most N changed channels per MCAP file, largest difference first (default 6)")
     d.set_defaults(func=cmd_diff)
 
     from replicate.vocabulary import KINDS, STATUSES, VERDICTS

@@ -13,7 +13,7 @@ from replicate.registry import Entry, Figure
 
 __all__ = ["SHARED_CODE", "COMPUTE_PATH", "CHECK_PATH", "FIGURE_PATH", "result_dir", "result_outputs", "result_code",
            "import_closure", "closure_of", "check_code", "report_code", "result_data", "figure_inputs",
-           "figure_outputs", "state", "priorities"]
+           "figure_outputs", "state", "priorities", "save_scan_cache"]
 
 #: the entry point every job runs through (``python -m replicate ...``): loaded by every job
 _ENTRY_FILES = ("src/replicate/__init__.py", "src/replicate/__main__.py", "src/replicate/cli.py",
@@ -74,6 +74,66 @@ def _module_file(name: str, root: Path) -> Path | None:
 
 _PARSED: dict[tuple[str, float], frozenset[str]] = {}
 
+#: the line scans of earlier DAG builds, by file and modification time (:func:`save_scan_cache`)
+SCAN_CACHE = Path(".snakemake") / "replicate" / "imports.json"
+_SCAN_LOADED: set[str] = set()
+_SCAN_DIRTY = False
+
+
+def _load_scan_cache(root: Path) -> None:
+    """Fill :data:`_PARSED` from ``<root>/.snakemake/replicate/imports.json`` once per root;
+    an entry counts only for the file's current modification time and size (a stale or
+    unreadable cache is ignored, never trusted)."""
+    import json
+
+    key = str(root.resolve())
+    if key in _SCAN_LOADED:
+        return
+    _SCAN_LOADED.add(key)
+    try:
+        doc = json.loads((root / SCAN_CACHE).read_text())
+    except (OSError, ValueError):
+        return
+    if not isinstance(doc, dict):
+        return
+    for rel, rec in doc.items():
+        try:
+            mtime, size, mods = rec
+            st = (root / rel).stat()
+        except (OSError, ValueError, TypeError):
+            continue
+        if st.st_mtime_ns == mtime and st.st_size == size:
+            _PARSED[(str(root / rel), st.st_mtime)] = frozenset(mods)
+
+
+def save_scan_cache(root=".") -> None:
+    """Write the line scans of this build to ``<root>/.snakemake/replicate/imports.json``
+    (atomic; only when a file was scanned anew). The Snakefile calls it after the rules."""
+    import json
+    import os
+
+    from replicate.io.atomic import atomic_write_bytes
+
+    global _SCAN_DIRTY
+    if not _SCAN_DIRTY:
+        return
+    root = Path(root)
+    out = {}
+    for (full, _), mods in _PARSED.items():
+        f = Path(full)
+        try:
+            rel = Path(os.path.relpath(f, root))
+            st = f.stat()
+        except (OSError, ValueError):
+            continue
+        out[rel.as_posix()] = [st.st_mtime_ns, st.st_size, sorted(mods)]
+    path = root / SCAN_CACHE
+    try:
+        atomic_write_bytes(path, json.dumps(out, sort_keys=True).encode())
+    except OSError:
+        return  # a read-only tree scans every time
+    _SCAN_DIRTY = False
+
 
 _FROM = re.compile(r"^[ \t]*from[ \t]+(\.*[\w.]*)[ \t]+import[ \t]+(\([^)]*\)|[^\n#]+)", re.M)
 _IMPORT = re.compile(r"^[ \t]*import[ \t]+([^\n#]+)", re.M)
@@ -83,10 +143,14 @@ def _imports(path: Path, name: str, root: Path) -> frozenset[str]:
     """Project modules one file imports anywhere in it (module level or inside functions).
 
     A line scan, not a parse (ten times faster at DAG-build time): an import statement's
-    text inside a docstring counts too, which only over-approximates."""
+    text inside a docstring counts too, which only over-approximates. Scans persist across
+    DAG builds (:data:`SCAN_CACHE`), keyed by the file's modification time and size."""
+    global _SCAN_DIRTY
+    _load_scan_cache(root)
     full = root / path
     key = (str(full), full.stat().st_mtime)
     if key not in _PARSED:
+        _SCAN_DIRTY = True
         text = full.read_text()
         package = name if path.name == "__init__.py" else name.rpartition(".")[0]
         out = set()

@@ -38,7 +38,7 @@ def pyplot():
 
 def save(fig, png, pdf) -> None:
     """Save ``fig`` to PNG and PDF without timestamps or version strings, atomically."""
-    from replicate.io.mcaplog import atomic_write_bytes
+    from replicate.io.atomic import atomic_write_bytes
 
     for path, fmt, meta in (
         (png, "png", {"Software": None}),

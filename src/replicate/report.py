@@ -844,7 +844,7 @@ def render_html(doc: dict, root) -> str:
 def build(root, out_dir=None, papers=None) -> dict:
     """Collect, validate and write ``report.{json,md,html}`` into ``out_dir`` (default
     ``<root>/results``); returns the document."""
-    from replicate.io.mcaplog import atomic_write_bytes
+    from replicate.io.atomic import atomic_write_bytes
     from replicate.io.tables import write_json
 
     root = Path(root)

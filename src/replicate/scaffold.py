@@ -236,7 +236,7 @@ def _fields(name: str, citation: str | None) -> dict:
 
 def _render_tree(dst: Path, fields: dict) -> list[Path]:
     """Render every template into ``dst/<part>/...``; returns the files written."""
-    from replicate.io.mcaplog import atomic_write_bytes
+    from replicate.io.atomic import atomic_write_bytes
 
     out = []
     for src in sorted(TEMPLATES.rglob("*.tmpl")):
@@ -277,7 +277,7 @@ def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
     cfg = _add_to_config(root, name, registered_papers(root)[1])
     if cfg is not None:
         edits.append(cfg)
-    from replicate.io.mcaplog import atomic_write_bytes
+    from replicate.io.atomic import atomic_write_bytes
 
     tmp = Path(tempfile.mkdtemp(prefix=f".replicate-new-{name}-", dir=root))
     moved: list[Path] = []

@@ -26,14 +26,58 @@ def preflight(path="workflow/config.yaml") -> None:
         raise ParameterError(f"{path}: top level must be a mapping, got {type(doc).__name__}")
 
 
-def validate_params(cfg, root) -> None:
+#: where the DAG build records the inputs of its last successful parameter validation
+STAMP = Path(".snakemake") / "replicate" / "validated.json"
+
+
+def _stamp_key(cfg, root) -> str:
+    """A digest of everything :func:`validate_params` reads: the enabled papers, the bytes of
+    every file under their ``data/<paper>/`` and, by modification time and size, every
+    project module (the validating code). Equal digests: the same files, the same verdict."""
+    import hashlib
+    import json
+
+    root = Path(root)
+    h = hashlib.sha256(json.dumps(list(cfg["papers"])).encode())
+    for paper in cfg["papers"]:
+        for f in sorted((root / "data" / paper).rglob("*")):
+            if f.is_file():
+                h.update(f"{f.relative_to(root)}\0".encode())
+                h.update(f.read_bytes())
+    for f in sorted((root / "src" / "replicate").rglob("*.py")):
+        st = f.stat()
+        h.update(f"{f.relative_to(root)} {st.st_mtime_ns} {st.st_size}\0".encode())
+    return h.hexdigest()
+
+
+def validate_params(cfg, root, *, stamp: bool = False) -> None:
     """Load every enabled paper's parameter files through its dataclasses, and its
-    ``published.yaml`` and ``claims.yaml`` (kinds, ``fit``, evidence ids, verdicts)."""
+    ``published.yaml`` and ``claims.yaml`` (kinds, ``fit``, evidence ids, verdicts).
+
+    With ``stamp`` (the DAG build), a validation whose inputs (:func:`_stamp_key`) equal
+    those of the last successful one, recorded in ``<root>/.snakemake/replicate/validated.json``,
+    is skipped: a no-op ``snakemake -n`` parses no YAML. Any change to a data file or a module
+    validates again; a failure records nothing."""
+    key = _stamp_key(cfg, root) if stamp else None
+    path = Path(root) / STAMP
+    if key is not None:
+        try:
+            if path.read_text() == key:
+                return
+        except OSError:
+            pass
     for paper in cfg["papers"]:
         pkg = importlib.import_module(f"replicate.{paper}")
         for name in getattr(pkg, "PARAMETER_MODULES", ("params",)):
             importlib.import_module(f"replicate.{paper}.{name}").validate(Path(root) / "data" / paper)
         validate_verdict_files(Path(root) / "data" / paper)
+    if key is not None:
+        from replicate.io.atomic import atomic_write_bytes
+
+        try:
+            atomic_write_bytes(path, key.encode())  # a killed build leaves the old stamp or none
+        except OSError:
+            pass  # a read-only tree validates every time
 
 
 def validate_verdict_files(data_dir) -> None:
@@ -86,5 +130,5 @@ def validate_workflow(cfg, config_files, root, overrides=None) -> dict:
     if overrides:
         validate_config(dict(overrides), "--config", partial=True)
     validate_config(cfg, " + ".join(files) if files else "config")
-    validate_params(cfg, root)
+    validate_params(cfg, root, stamp=True)
     return cfg

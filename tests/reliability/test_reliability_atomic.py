@@ -1,7 +1,7 @@
 """Issue 6, part 2 (the unit level): no partially written file at a final output path.
 
 Every output (MCAP logs, summaries, systems.json, check files, figures, the report) goes
-through :func:`replicate.io.mcaplog.atomic_write_bytes`: a temporary name in the same
+through :func:`replicate.io.atomic.atomic_write_bytes`: a temporary name in the same
 directory, fsync, then rename. The DAG-level kill test is in ``test_reliability_dag.py``.
 """
 import os
@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 
 from replicate.core.result import Series
-from replicate.io import mcaplog
-from replicate.io.mcaplog import atomic_write_bytes, read_log, write_series
+from replicate.io import atomic, mcaplog
+from replicate.io.atomic import atomic_write_bytes
+from replicate.io.mcaplog import read_log, write_series
 
 SRC = Path(mcaplog.__file__).resolve().parents[1]
 
@@ -55,7 +56,7 @@ def test_interrupted_write_leaves_the_final_path_untouched(where, tmp_path, monk
         fake.fsync = lambda fd: (_ for _ in ()).throw(_Killed())
     else:
         fake.replace = lambda a, b: (_ for _ in ()).throw(_Killed())
-    monkeypatch.setattr(mcaplog, "os", fake)
+    monkeypatch.setattr(atomic, "os", fake)
     with pytest.raises(_Killed):
         atomic_write_bytes(path, b'{"new": 2, "padding": "' + b"x" * 10000 + b'"}\n')
     monkeypatch.undo()
@@ -99,9 +100,9 @@ def test_every_output_goes_through_atomic_write():
             if not WRITE.search(code):
                 continue
             rel = p.relative_to(SRC).as_posix()
-            if rel == "io/mcaplog.py" and "os.fdopen(fd" in code:  # atomic_write_bytes itself
+            if rel == "io/atomic.py" and "os.fdopen(fd" in code:  # atomic_write_bytes itself
                 continue
             if "savefig(buf" in code:
                 continue
             offenders.append(f"{rel}:{i}: {line.strip()}")
-    assert not offenders, "direct file writes (use replicate.io.mcaplog.atomic_write_bytes):\n" + "\n".join(offenders)
+    assert not offenders, "direct file writes (use replicate.io.atomic.atomic_write_bytes):\n" + "\n".join(offenders)

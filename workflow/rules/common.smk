@@ -25,7 +25,7 @@ except ParameterError as exc:
 
 EXCLUDE = set(config.get("exclude", []))
 ENTRIES = [e for e in registry.entries(config["papers"]) if f"{e.paper}/{e.result}" not in EXCLUDE]
-from replicate.dag import check_code, figure_outputs, priorities, report_code, result_code, result_data, result_dir, result_outputs  # noqa: E402
+from replicate.dag import check_code, figure_outputs, priorities, report_code, result_code, result_data, result_dir, result_outputs, save_scan_cache  # noqa: E402
 
 PRIORITY = priorities(ENTRIES)
 

@@ -193,7 +193,7 @@ if __name__ == "__main__":  # pragma: no cover - run by hand
     for sc in sys.argv[1:] or SCALINGS:  # one scaling per run is fine: the file keeps the others
         out[sc] = fit(P, sc)
         print(sc, out[sc]["objective"], out[sc]["sigma_d"], out[sc]["q_p"], out[sc]["q_v"], flush=True)
-    from replicate.io.mcaplog import atomic_write_bytes
+    from replicate.io.atomic import atomic_write_bytes
 
     text = ("# written by PYTHONPATH=src .venv/bin/python -m replicate.forbes2012.weight_fit (one scaling per run; "
             "objective:\n# FIT_TARGETS there, sum of squared scaled residuals). Copied into parameters.yaml: "

@@ -9,11 +9,8 @@ renamed, so a final path never holds a half-written log.
 """
 from __future__ import annotations
 
-import glob
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
@@ -21,6 +18,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from replicate.errors import InputError
+from replicate.io.atomic import atomic_write_bytes  # noqa: F401  (one writer; re-exported)
 
 __all__ = ["LIBRARY", "LogError", "Log", "write_series", "read_log", "to_ns", "atomic_write_bytes"]
 
@@ -67,30 +65,6 @@ def _schema(topic: str, fields: Mapping[str, np.ndarray], units: Mapping[str, st
         "required": sorted(props),
     }
     return json.dumps(schema, sort_keys=True).encode()
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` via a temporary file in the same directory + rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    # a run killed mid-write leaves its temporary file behind (never the final path): each
-    # output has one writer in the DAG, so leftovers of this path are stale
-    for stale in path.parent.glob(f".{glob.escape(path.name)}.*.tmp"):
-        stale.unlink(missing_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.fchmod(fd, 0o666 & ~mask)  # mkstemp makes 0600; outputs get the usual permissions
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def write_series(path, series, metadata: Mapping[str, Mapping[str, Any]], attachments: Mapping[str, bytes] = ()):

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from replicate.io import schemas
-from replicate.io.mcaplog import atomic_write_bytes
+from replicate.io.atomic import atomic_write_bytes
 from replicate.io.schemas import SummaryError, load_json
 
 __all__ = ["SummaryError", "jsonable", "write_json", "read_summary"]

@@ -2,7 +2,7 @@
 
 The DAG tests copy this file into the tree copy's ``src/`` (every job runs with
 ``PYTHONPATH=src``). A job started with ``REPLICATE_FAULT_SLOW_WRITE=<s>`` runs the real
-:func:`replicate.io.mcaplog.atomic_write_bytes` (every MCAP log, summary, systems.json and
+:func:`replicate.io.atomic.atomic_write_bytes` (every MCAP log, summary, systems.json and
 figure goes through it), except that writing the temporary file stops for ``<s>`` seconds
 halfway through, so the test can SIGKILL the run while a file is being written.
 """
@@ -35,7 +35,7 @@ class _SlowFile:
 
 
 class _OsProxy:
-    """``os`` as seen by replicate.io.mcaplog: the same, but ``fdopen`` files write slowly."""
+    """``os`` as seen by replicate.io.atomic: the same, but ``fdopen`` files write slowly."""
 
     def __getattr__(self, name):
         return getattr(os, name)
@@ -46,6 +46,6 @@ class _OsProxy:
 
 
 if _DELAY > 0:
-    import replicate.io.mcaplog as _mcaplog
+    import replicate.io.atomic as _atomic
 
-    _mcaplog.os = _OsProxy()
+    _atomic.os = _OsProxy()
