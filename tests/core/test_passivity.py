@@ -94,7 +94,13 @@ def test_mimo_spr_and_not_spr():
     assert not n.spr and not n.pr and n.hurwitz
     assert n.min_hermitian_part == pytest.approx(-9.0 / 16.0, rel=1e-3)
     assert n.omega_min == pytest.approx(np.sqrt(7.0) / 3.0, rel=0.03)
-    assert n.high_frequency_limit == pytest.approx(-0.5, rel=1e-12)
+    assert n.high_frequency_limit == -np.inf  # CB = N is not symmetric: condition 3 fails
+    # symmetric CB, indefinite: G = [[1, 2], [2, 1]] / (s + 1) (eigenvalues 3 and -1 times 1/(s + 1))
+    s = certify_spr(-np.eye(2), np.eye(2), np.array([[1.0, 2.0], [2.0, 1.0]]), GRID)
+    assert not s.spr and s.high_frequency_limit == pytest.approx(-1.0, rel=1e-12)
+    assert s.min_hermitian_part == pytest.approx(-1.0 / (1.0 + 1e-6), rel=1e-9)  # at the lowest frequency
+    with pytest.raises(ValueError, match="square"):
+        certify_spr(-np.eye(2), np.eye(2), np.ones((1, 2)), GRID)
     with pytest.raises(ValueError, match="SISO"):
         certify_spr(A, B, C, GRID, exact=True)
 

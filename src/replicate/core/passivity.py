@@ -60,7 +60,8 @@ class SPRCertificate:
         Grid frequency where that minimum occurs [rad/s].
     high_frequency_limit : float
         ``lim omega^2 lambda_min((G + G^H)/2) = lambda_min(-(CAB + (CAB)^T)/2)`` (condition 3,
-        strictly proper G) [units of G rad^2/s^2].
+        strictly proper G) [units of G rad^2/s^2]; -inf when ``CB`` is not symmetric (then
+        ``(G + G^H)/2 ~ (CB - (CB)^T) / (2 j omega)`` is indefinite at high frequency).
     grid : tuple
         ``(omega_lo, omega_hi, points)`` of the frequency grid [rad/s, rad/s, -].
     exact : bool
@@ -89,7 +90,7 @@ class SPRCertificate:
     grid: tuple
     exact: bool = False
     re_crossings: tuple = ()
-    kyp: "KYPCertificate | None" = field(default=None, repr=False)
+    kyp: KYPCertificate | None = field(default=None, repr=False)
     kyp_feasible: bool | None = None
     kyp_solver: str | None = None
     kyp_status: str | None = None
@@ -155,6 +156,8 @@ def certify_spr(A, B, C, omega, *, D=None, tol: float = 0.0, exact: bool = False
     if kyp_accept not in ("solver", "a_posteriori"):
         raise ValueError(f"kyp_accept must be 'solver' or 'a_posteriori', got {kyp_accept!r}")
     A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
+    if C.shape[0] != B.shape[1]:
+        raise ValueError(f"certify_spr needs a square transfer matrix, got {C.shape[0]} x {B.shape[1]}")
     if D is not None and np.any(np.asarray(D, dtype=float) != 0):
         raise ValueError("certify_spr tests strictly proper systems only (D = 0)")
     omega = np.asarray(omega, dtype=float)
@@ -164,8 +167,10 @@ def certify_spr(A, B, C, omega, *, D=None, tol: float = 0.0, exact: bool = False
     hurwitz = bool(abscissa < 0)
     mh = min_hermitian_part(freqresp(A, B, C, None, omega))
     k = int(np.argmin(mh))
-    CAB = C @ A @ B
+    CAB, CB = C @ A @ B, C @ B
     hf = float(np.min(np.linalg.eigvalsh(-0.5 * (CAB + CAB.T))))
+    if not np.allclose(CB, CB.T, rtol=1e-8, atol=0):
+        hf = -np.inf  # He G(jw) ~ (CB - (CB)^T) / (2 j w): w^2 He G grows without bound, indefinite
     pr = bool(hurwitz and mh[k] >= -tol)
     crossings = ()
     if exact:

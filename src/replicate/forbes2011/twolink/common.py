@@ -88,7 +88,8 @@ def certify(Ac, Bc, Cc, Pgen=None, *, solver="CLARABEL") -> dict:
     ky = c.kyp
     out = {"spr_frequency": c.frequency_spr, "min_hermitian_part": c.min_hermitian_part,
            "min_hermitian_omega": c.omega_min, "high_frequency_limit": c.high_frequency_limit,
-           "controller_hurwitz": c.hurwitz, "kyp_feasible": c.kyp_feasible, "kyp_solver_says_feasible": bool(ky.feasible),
+           "controller_hurwitz": c.hurwitz, "kyp_feasible": c.kyp_feasible,
+           "kyp_solver_says_feasible": bool(ky.feasible),
            "kyp_solver": ky.solver, "kyp_status": ky.status,
            "kyp_min_eig_P": ky.min_eig_P, "kyp_min_eig_Q": ky.min_eig_Q, "kyp_equality_residual": ky.equality_residual,
            "kyp_realization": c.kyp_realization,
