@@ -48,21 +48,92 @@ def test_every_results_file_validates(name):
         schemas.validate(schemas.kind_of(path), json.loads(path.read_text()), path)
 
 
-def test_units_incomplete_lists_exactly_the_papers_missing_units():
-    """UNITS_INCOMPLETE is the debt list of papers whose summaries miss units: a paper that
-    became complete must leave it, and no other paper may miss a unit."""
-    missing, failed, built = {}, set(), set()
+def test_every_produced_summary_has_a_unit_for_every_value():
+    """No paper is exempt from the unit check: every key of every built summary has a unit."""
+    missing = {}
     for path in _results_files("summary.json"):
         doc = json.loads(path.read_text())
-        built.add(doc["paper"])
-        if doc["status"] != "ok":
-            failed.add(doc["paper"])
         keys = [k for k in doc["values"] if k not in doc["units"]]
         if keys:
-            missing.setdefault(doc["paper"], []).extend(keys)
-    assert set(missing) <= schemas.UNITS_INCOMPLETE, missing
-    # a paper whose results all ran and carry every unit has paid its debt: remove it from the list
-    assert schemas.UNITS_INCOMPLETE & (built - failed) <= set(missing), (built - failed) - set(missing)
+            missing[f"{doc['paper']}/{doc['result']}"] = keys
+    assert missing == {}, missing
+    assert not hasattr(schemas, "UNITS_INCOMPLETE")
+
+
+# ---------------------------------------------------------------- units by construction
+
+
+def test_values_builder_stores_value_and_unit_together():
+    from replicate.core.result import Result, Values
+
+    v = Values()
+    assert v.add("omega", 12.5, "rad/s") == 12.5
+    v.update({"J2": 2.8, "J2_printed": 2.8049}, "")
+    v.update({"Kp": 3.0, "a": 40.0}, {"Kp": "N/m", "a": "1/s", "unused": "m"})
+    assert v["omega"] == 12.5 and "J2" in v and len(v) == 5 and list(v) == ["omega", "J2", "J2_printed", "Kp", "a"]
+    other = Values()
+    other.add("flag", True, "bool (a description)")
+    v.extend(other)
+    r = Result(v, status="ok")
+    assert r.values == {"omega": 12.5, "J2": 2.8, "J2_printed": 2.8049, "Kp": 3.0, "a": 40.0, "flag": True}
+    assert r.units == {"omega": "rad/s", "J2": "", "J2_printed": "", "Kp": "N/m", "a": "1/s",
+                       "flag": "bool (a description)"}
+    assert type(r.values) is dict and type(r.units) is dict
+
+
+def test_values_builder_refuses_a_key_twice_a_non_string_unit_and_a_mapping_without_the_key():
+    from replicate.core.result import MissingUnitError, Values
+
+    v = Values()
+    v.add("J2", 1.0, "")
+    with pytest.raises(KeyError, match="'J2' added twice"):
+        v.add("J2", 2.0, "")
+    with pytest.raises(TypeError, match="unit of values key 'x' is None, not a string"):
+        v.add("x", 1.0, None)
+    with pytest.raises(MissingUnitError, match="values key 'y' has no unit"):
+        v.update({"y": 1.0}, {"z": "m"})
+    assert list(v) == ["J2"]
+
+
+def _compute_missing_a_unit():
+    from replicate.core.result import Result
+
+    return Result({"J2": 1.0, "omega": 2.0, "flag": True}, {"J2": ""})
+
+
+def test_result_without_a_unit_is_refused_naming_the_caller_and_the_keys():
+    from replicate.core.result import MissingUnitError
+
+    with pytest.raises(MissingUnitError) as exc:
+        _compute_missing_a_unit()
+    msg = str(exc.value)
+    assert "\n" not in msg
+    assert "Result values without a unit: omega, flag" in msg
+    assert "_compute_missing_a_unit" in msg  # the function that built it (a result module's compute in use)
+
+
+def test_result_names_the_result_module_that_built_it():
+    """The error names the outermost ``replicate.<paper>`` frame: the compute(), not a shared helper."""
+    import types
+
+    from replicate.core.result import MissingUnitError, Result
+
+    mod = types.ModuleType("replicate.forbes2011._units_probe")
+    exec("def helper(R):\n    return R({'x': 1.0})\n"
+         "def compute(options, data_dir, R):\n    return helper(R)\n", mod.__dict__)
+    with pytest.raises(MissingUnitError, match=r"^replicate\.forbes2011\._units_probe\.compute: .*: x "):
+        mod.compute({}, None, Result)
+
+
+def test_result_takes_units_from_the_builder_or_the_dict_not_both():
+    from replicate.core.result import Result, Values
+
+    v = Values()
+    v.add("J2", 1.0, "")
+    with pytest.raises(TypeError, match="not both"):
+        Result(v, {"J2": ""})
+    assert Result({"J2": 1.0}, {"J2": ""}).units == {"J2": ""}
+    assert Result({}, status="failed", message="solver failed").values == {}  # cli's failed summary
 
 
 # ---------------------------------------------------------------- summaries

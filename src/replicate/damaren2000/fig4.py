@@ -31,7 +31,25 @@ LAWS = ("pd", "ff", "adaptive")
 
 
 def compute(options, data_dir, needs) -> Result:
-    """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
+    """PD, PD + feedforward and adaptive tracking at mu = 0.96 (Fig. 4).
+
+    Parameters
+    ----------
+    options : dict
+        ``periods`` (default 5, at least 2): trajectory periods of 2 s to simulate
+        (:func:`replicate.damaren2000.tracking.setup`).
+    data_dir : Path
+        ``data/damaren2000/``: ``parameters.yaml`` (apparatus, controller, trajectory).
+    needs : dict
+        ``{"table2": values}``: ``zeta_calibrated``, the modal damping calibrated on Table 2.
+
+    Returns
+    -------
+    Result
+        Peak and rms tip errors [rad] of the three laws after the first period, the
+        Fig. 4 comparisons (booleans), the friction sensitivity and the printed-s_mu PD run;
+        logs ``pd``, ``ff``, ``adaptive``.
+    """
     st = tracking.setup(options, data_dir, needs)
     P, a, periods, period = st.params, st.apparatus, st.periods, st.period
     c, traj = P.controller, P.trajectory

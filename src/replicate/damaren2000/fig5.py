@@ -46,7 +46,26 @@ def _estimate_stats(run, M_t, period):
 
 
 def compute(options, data_dir, needs) -> Result:
-    """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
+    """The estimate a_hat(t) of M_t under the adaptive law (41) at mu = 0.96, one and
+    two parameters (Fig. 5 and the claims after eq. 41).
+
+    Parameters
+    ----------
+    options : dict
+        ``periods`` (default 5, at least 2): trajectory periods of 2 s to simulate
+        (:func:`replicate.damaren2000.tracking.setup`).
+    data_dir : Path
+        ``data/damaren2000/``: ``parameters.yaml`` (apparatus, controller, trajectory).
+    needs : dict
+        ``{"table2": values}``: ``zeta_calibrated``, the modal damping calibrated on Table 2.
+
+    Returns
+    -------
+    Result
+        Final estimates over M_t [-], adaptation time constants [s], the oscillation of
+        a_hat, the one- vs two-parameter comparisons and the friction sensitivity; logs
+        ``adaptive``, ``adaptive2``, ``printed_sign``.
+    """
     st = tracking.setup(options, data_dir, needs)
     P, a, periods, period = st.params, st.apparatus, st.periods, st.period
     c, traj = P.controller, P.trajectory

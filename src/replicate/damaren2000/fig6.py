@@ -14,7 +14,23 @@ ROW = 4  # Table 2 row 5 (0-based): mu* = 0.567
 
 
 def compute(options, data_dir, needs) -> Result:
-    """``needs['table2']['zeta_calibrated']``: the modal damping calibrated on Table 2."""
+    """Adaptive tracking of Table 2 row 5 (mu* = 0.567) at mu = 0.55 (Fig. 6).
+
+    Parameters
+    ----------
+    options : dict
+        ``periods`` (default 5, at least 2): trajectory periods of 2 s to simulate
+        (:func:`replicate.damaren2000.tracking.setup`).
+    data_dir : Path
+        ``data/damaren2000/``: ``parameters.yaml`` (apparatus, controller, trajectory).
+    needs : dict
+        ``{"table2": values}``: ``zeta_calibrated``, the modal damping calibrated on Table 2.
+
+    Returns
+    -------
+    Result
+        Steady peak tip and rho_mu errors [rad], the final a_hat / M_t [-]; log ``adaptive``.
+    """
     st = tracking.setup(options, data_dir, needs, row=ROW)
     P, a, periods, period = st.params, st.apparatus, st.periods, st.period
     c, traj = P.controller, P.trajectory

@@ -21,6 +21,23 @@ def rigid_eigenvalues(M_t: float, Kd: float, Lambda: float) -> np.ndarray:
 
 
 def compute(options, data_dir) -> Result:
+    """Natural frequencies, modal data, mu* and the rigid-mode eigenvalues of the PD
+    law at mu = mu* (Damaren 2000, Sec. 5).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/damaren2000/``: ``parameters.yaml`` (Table 1 apparatus, controller gains).
+
+    Returns
+    -------
+    Result
+        Inertias [kg m^2], stiffnesses [N m/rad], gains, natural frequencies [rad/s, Hz],
+        mode shapes, modal residues at mu*, the per-mode passivity limits of mu, the rigid
+        closed-loop eigenvalues [rad/s] (rigid and full model); log ``rigid_step``.
+    """
     P = load(data_dir)
     a, c = P.apparatus, P.controller
     w, Q = model.modes(a)

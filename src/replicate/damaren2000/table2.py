@@ -253,6 +253,24 @@ def _status(e: dict, value) -> str:
 
 
 def compute(options, data_dir) -> Result:
+    """mu* and the sampled-data stability boundary mu_cr of the ten Table 2 rows,
+    with the damping ratio zeta calibrated on rows 1-5 (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/damaren2000/``: ``parameters.yaml`` (Table 2 inertias, controller, the open
+        choices) and ``published.yaml`` (the printed mu_cr, the calibration input).
+
+    Returns
+    -------
+    Result
+        mu* and mu_cr per row (computed, measured, under each open choice and each zeta),
+        the stable intervals, the calibrated zeta and its residuals, the undamped and
+        zero-delay diagnostics.
+    """
     from replicate.check import load_published
 
     P = load(data_dir)

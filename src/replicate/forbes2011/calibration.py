@@ -32,7 +32,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result
+from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011 import controllers, design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
@@ -271,6 +271,26 @@ def _design_sets(P, workers: int, fit_inputs=None) -> dict:
 
 
 def compute(options, data_dir) -> Result:
+    """Fit the unstated weights of eq. (4) to the printed Table 2 for every weight
+    family, and optimize every single-link design under each family (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        ``workers`` (default ``min(2, cpu count)``): forked worker processes of the designs
+        and fits (the numbers do not depend on it).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+
+    Returns
+    -------
+    Result
+        ``families`` (per family: weights, fit residuals, the criterion's five points, the
+        designs), the primary family and the criterion's choice, the primary's fit
+        (J2 at the printed controllers, residuals, sensitivities) and the per-family flags
+        the published rows read.
+    """
     from replicate.forbes2011.ordering import STRICT
 
     P = load(data_dir)
@@ -321,54 +341,60 @@ def compute(options, data_dir) -> Result:
             mask[:, wj] = 1
         sens[name] = ((H * mask.ravel()) @ p_used / (H @ p_used)).tolist()
     names = list(fams)
-    values = {
-        "families": fams,
-        "primary": P.primary,
-        "criterion_choice": choice,
-        "primary_is_criterion_choice": bool(choice == P.primary),
-        "max_gain_by_family": {n: max_gain(f["designs"]) for n, f in fams.items()},
-        "criterion_choice_by_gain_threshold": choice_by_gain_threshold(fams),
-        "primary_meets_criterion": bool(all(prim["meets_criterion"].values())),
-        "family": P.primary,
-        "weights_used": prim["weights"],
-        "weights_fitted": prim["weights_fitted"],
-        "weights_used_match_fit": prim["weights_match_fit"],
-        "every_family_matches_fit": bool(all(f["weights_match_fit"] for f in fams.values())),
-        "J2_published": J_pub.tolist(),
-        "J2_at_published": prim["J2_at_published"],
-        "relative_residual": prim["relative_residual"],
-        "max_abs_relative_residual": prim["max_rel_err"],
-        "trend_preserved": prim["trend_preserved"],
-        "stationarity_residual": prim["stationarity_residual"],
-        "sensitivity_dlnJ2_dlnweight": sens,
-        "lambda": LAMBDA,
-        "channel_H2_squared": H.tolist(),
-        # flat per-family keys (published rows index lists, not mappings): order of 'family_names'
-        "family_names": names,
-        "max_rel_err_by_family": [fams[n]["max_rel_err"] for n in names],
-        "h2_optimum_spr_by_family": [fams[n]["h2_optimum_spr"] for n in names],
-        "spr_active_by_family": [fams[n]["spr_active"] for n in names],
-        "finite_gains_by_family": [fams[n]["finite_gains"] for n in names],
-        "full_order_le_third_order_by_family": [bool(fams[n]["J2"]["full_order"] <= fams[n]["J2"]["third_order"])
-                                                for n in names],
-        # the paper's orderings under each family (the same tests as result 'ordering', which
-        # reads the primary's design results)
-        "full_below_third_by_family": [bool(fams[n]["J2"]["full_order"] < fams[n]["J2"]["third_order"]) for n in names],
-        "ritz_strictly_decreasing_by_family": [bool(all(b < a * (1 - STRICT) for a, b in
-                                                        zip(fams[n]["J2"]["table2"], fams[n]["J2"]["table2"][1:])))
-                                               for n in names],
-        "ritz45_below_third_by_family": [bool(max(fams[n]["J2"]["table2"][3:5]) < fams[n]["J2"]["third_order"])
-                                         for n in names],
-        "near_2_8_by_family": [bool(all(abs(j - 2.8) < 0.15 for j in fams[n]["J2"]["table2"]
-                                        + [fams[n]["J2"]["third_order"], fams[n]["J2"]["full_order"]]))
-                               for n in names],
-    }
-    units = {"J2_published": "", "J2_at_published": "", "weights_fitted": "", "weights_used": "",
-             "relative_residual": "", "sensitivity_dlnJ2_dlnweight": "d ln J2 / d ln weight",
-             "stationarity_residual": "d ln J2 / d ln theta per printed row, theta = [h_1..h_n, a, Kp]",
-             "channel_H2_squared": "rows: Table 2 n; columns 4 i + j: z_i (tip pos, tip rate, u) x w_j "
-                                   "(torque, rate noise, position noise, tip force)",
-             "families": "designs: Ritz x = [h, a 1/s, Kp N/m], third order x = [a, b, c, k1, k2, k3, Kp], "
-                         "full order x = embedding.unpack; gains Kp N/m, a 1/s"}
-    return Result(values, units, provenance={"starts": P.calibration_starts, "seed": P.calibration_seed,
+    fam_unit = "weight family (parameters.yaml primary)"
+    v = Values()
+    v.add("families", fams, "{family: {channels, weights, weights_fitted, fit residuals [-] and flags, "
+                            "meets_criterion (the five points), J2 {design: J2 [-]}, designs}}; designs: Ritz x = [h N/m, a 1/s, Kp N/m], third order "
+                            "x = [a, b, c, k1, k2, k3, Kp], full order x = embedding.unpack; gains Kp N/m, a 1/s")
+    v.add("primary", P.primary, fam_unit)
+    v.add("criterion_choice", choice, "family the criterion picks (parameters.yaml families.criterion)")
+    v.add("primary_is_criterion_choice", bool(choice == P.primary), "bool")
+    v.add("max_gain_by_family", {n: max_gain(f["designs"]) for n, f in fams.items()},
+          "{family: largest optimized Kp [N/m] or a [1/s]}")
+    v.add("criterion_choice_by_gain_threshold", choice_by_gain_threshold(fams),
+          "{threshold of criterion point (5) [N/m, 1/s] (inf: point dropped): family chosen}")
+    v.add("primary_meets_criterion", bool(all(prim["meets_criterion"].values())), "bool (all five points)")
+    v.add("family", P.primary, fam_unit)
+    v.update({"weights_used": prim["weights"], "weights_fitted": prim["weights_fitted"]}, "")
+    v.add("weights_used_match_fit", prim["weights_match_fit"],
+          "bool (the primary's parameters.yaml weights equal its fit within 1e-3 relative)")
+    v.add("every_family_matches_fit", bool(all(f["weights_match_fit"] for f in fams.values())),
+          "bool (the same for every family)")
+    v.update({"J2_published": J_pub.tolist(), "J2_at_published": prim["J2_at_published"],
+              "relative_residual": prim["relative_residual"]}, "")
+    v.add("max_abs_relative_residual", prim["max_rel_err"], "(max |J2 / J2 printed - 1| over Table 2, primary)")
+    v.add("trend_preserved", prim["trend_preserved"],
+          "bool (J2 at the printed controllers strictly decreasing in n, primary)")
+    v.add("stationarity_residual", prim["stationarity_residual"],
+          "d ln J2 / d ln theta per printed row, theta = [h_1..h_n, a, Kp]")
+    v.add("sensitivity_dlnJ2_dlnweight", sens, "d ln J2 / d ln weight")
+    v.add("lambda", LAMBDA, "(weight of the stationarity residuals in the fit)")
+    v.add("channel_H2_squared", H.tolist(), "rows: Table 2 n; columns 4 i + j: z_i (tip pos, tip rate, u) x w_j "
+                                            "(torque, rate noise, position noise, tip force)")
+    # flat per-family keys (published rows index lists, not mappings): order of 'family_names'
+    v.add("family_names", names, "weight families, in the order of the *_by_family lists")
+    v.add("max_rel_err_by_family", [fams[n]["max_rel_err"] for n in names],
+          "per family: max |J2 / J2 printed - 1| over Table 2")
+    v.add("h2_optimum_spr_by_family", [fams[n]["h2_optimum_spr"] for n in names],
+          "bool per family (the unconstrained H2 optimum is SPR)")
+    v.add("spr_active_by_family", [fams[n]["spr_active"] for n in names],
+          "bool per family (the SPR margin binds at a Table 2 or third-order optimum, families.ACTIVE)")
+    v.add("finite_gains_by_family", [fams[n]["finite_gains"] for n in names],
+          "bool per family (every gain below families.FINITE)")
+    v.add("full_order_le_third_order_by_family", [bool(fams[n]["J2"]["full_order"] <= fams[n]["J2"]["third_order"])
+                                                  for n in names], "bool per family (J2 full order <= third order)")
+    # the paper's orderings under each family (the same tests as result 'ordering', which
+    # reads the primary's design results)
+    v.add("full_below_third_by_family", [bool(fams[n]["J2"]["full_order"] < fams[n]["J2"]["third_order"])
+                                         for n in names], "bool per family (J2 full order < third order)")
+    v.add("ritz_strictly_decreasing_by_family", [bool(all(b < a * (1 - STRICT) for a, b in
+                                                          zip(fams[n]["J2"]["table2"], fams[n]["J2"]["table2"][1:])))
+                                                 for n in names],
+          "bool per family (Ritz J2 strictly decreasing in n, ordering.STRICT)")
+    v.add("ritz45_below_third_by_family", [bool(max(fams[n]["J2"]["table2"][3:5]) < fams[n]["J2"]["third_order"])
+                                           for n in names], "bool per family (J2 Ritz n = 4 and 5 < third order)")
+    v.add("near_2_8_by_family", [bool(all(abs(j - 2.8) < 0.15 for j in fams[n]["J2"]["table2"]
+                                          + [fams[n]["J2"]["third_order"], fams[n]["J2"]["full_order"]]))
+                                 for n in names], "bool per family (every SPR design's J2 within 0.15 of 2.8)")
+    return Result(v, provenance={"starts": P.calibration_starts, "seed": P.calibration_seed,
                                              "costs_sorted": costs_all, "solver": "scipy least_squares (trf)"})

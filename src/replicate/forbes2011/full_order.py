@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import ComputeError
+from replicate.core.result import ComputeError, Values
 from replicate.forbes2011 import design
 from replicate.forbes2011._design_result import design_result
 from replicate.forbes2011.model import Model
@@ -45,6 +45,27 @@ def multistart(P, M, n=40, seed=1):
 
 
 def compute(options, data_dir, needs):
+    """The full-order SPR controller of Sec. 5.3 (module docstring), optimized in
+    ``calibration`` under the primary family, evaluated here.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+    needs : dict
+        ``{"calibration": values}``: the fitted weight families and every family's designs
+        (``families``, ``primary``).
+
+    Returns
+    -------
+    Result
+        J2 [-] of the search over all full-order SPR controllers and of eq. (7), the winning
+        start, the SPR certificate, responses, roll-off frequency and robustness map; log
+        ``responses``; ``systems.json``.
+    """
     from replicate.forbes2011 import embedding, table2
 
     P = load(data_dir)
@@ -55,16 +76,25 @@ def compute(options, data_dir, needs):
     Ac, Bc, Cc, Kp = embedding.unpack(fam["full_order_x"], N)
     J3 = {k: f["J2"]["third_order"] for k, f in cal.items()}
     Jf = {k: f["J2"]["full_order"] for k, f in cal.items()}
-    extra = {"converged": True, "winning_start": fam["full_order_winning_start"], "starts": fam["full_order_starts"],
-             "J2_eq7": fam["full_order_eq7_J2"], "eq7_converged": fam["full_order_eq7_converged"],
-             "eq7_x": fam["full_order_eq7_x"],
-             "J2_by_family": table2.by_family(needs, "full_order"),
-             "J2_eq7_by_family": {k: f["designs"]["full_order_eq7_J2"] for k, f in cal.items()},
-             "winning_start_by_family": {k: f["designs"]["full_order_winning_start"] for k, f in cal.items()},
-             "le_third_order_every_family": bool(all(Jf[k] <= J3[k] * (1 + 1e-12) for k in cal)),
-             "le_every_ritz_every_family": bool(all(Jf[k] <= min(f["J2"]["table2"]) * (1 + 1e-12)
-                                                    for k, f in cal.items())),
-             "family": P.primary}
+    extra = Values()
+    extra.add("converged", True, "bool (true: the best of the searches run in calibration)")
+    extra.add("winning_start", fam["full_order_winning_start"], "label of the start whose search won")
+    extra.add("starts", fam["full_order_starts"],
+              "{start: {J2_start [-] (its embedding), J2 [-] (after the search)}} (null, error: not embeddable)")
+    extra.add("J2_eq7", fam["full_order_eq7_J2"], "")
+    extra.add("eq7_converged", fam["full_order_eq7_converged"], "bool (L-BFGS-B of the eq. (7) design converged)")
+    extra.add("eq7_x", fam["full_order_eq7_x"], "[ln diag(Q) (N), ln r, ln diag(Qc) (N), ln(Kp [N/m])] of eq. (7)")
+    extra.add("J2_by_family", table2.by_family(needs, "full_order"), "{weight family: J2 [-]}")
+    extra.add("J2_eq7_by_family", {k: f["designs"]["full_order_eq7_J2"] for k, f in cal.items()},
+              "{weight family: J2 [-] of the eq. (7) design}")
+    extra.add("winning_start_by_family", {k: f["designs"]["full_order_winning_start"] for k, f in cal.items()},
+              "{weight family: label of the winning start}")
+    extra.add("le_third_order_every_family", bool(all(Jf[k] <= J3[k] * (1 + 1e-12) for k in cal)),
+              "bool (J2 full order <= third order under every family)")
+    extra.add("le_every_ritz_every_family", bool(all(Jf[k] <= min(f["J2"]["table2"]) * (1 + 1e-12)
+                                                     for k, f in cal.items())),
+              "bool (J2 full order <= every Ritz J2 under every family)")
+    extra.add("family", P.primary, "weight family (parameters.yaml primary)")
     return design_result(P, M, Kp, Ac, Bc, Cc, extra,
                          provenance={"optimizer": "scipy L-BFGS-B with adjoint J2 gradient over all full-order SPR "
                                                   "controllers (embedding.py), in calibration"})

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.passivity import default_grid, kyp_certificate, spr_frequency_check
-from replicate.core.result import Result
+from replicate.core.result import Result, Values
 from replicate.forbes2011 import controllers, design
 from replicate.forbes2011 import model as mdl
 from replicate.forbes2011.params import load
@@ -47,6 +47,24 @@ def premise(P, mu: float) -> dict:
 
 
 def compute(options, data_dir) -> Result:
+    """Natural frequencies, their convergence with the number of elastic coordinates
+    and the PR premise of Sec. 3.2 (u -> rho_mu' PR at mu = 0.8, not at mu = 1).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+
+    Returns
+    -------
+    Result
+        Natural and clamped frequencies [rad/s], Table 1, the convergence study (J2 of the
+        printed Table 2 controllers per number of modes), the clamped-free basis and the
+        premise at mu = 0.8 and 1.
+    """
     P = load(data_dir)
     om = default_grid(P.optimizer.omega_lo, P.optimizer.omega_hi, P.optimizer.per_decade)
     conv = {"n_elastic": [], "natural_frequencies": [], "clamped_frequencies": [], "J2_at_published": [],
@@ -66,19 +84,25 @@ def compute(options, data_dir) -> Result:
     alt = replace(P.disc, basis="clamped_free")
     Ma = mdl.Model(P.link, alt, P.mu, P.weights)
     pr08, pr1 = premise(P, P.mu), premise(P, 1.0)
-    values = {
-        "natural_frequencies": mdl.natural_frequencies(P.link, P.disc).tolist(),
-        "clamped_frequencies": mdl.clamped_frequencies(P.link, P.disc).tolist(),
-        "plant_order": 2 * (P.disc.n_elastic + 1),
-        "table1": [P.link.L, P.link.m, P.link.E, P.link.I, P.link.J_hub, P.link.m_tip, P.table1_extra["h"],
-                   P.table1_extra["w"], P.table1_extra["m_hub"]],
-        "total_inertia": float(mdl.mass_stiffness(P.link, P.disc)[0][0, 0]),
-        "convergence": conv,
-        "clamped_free_basis": {"natural_frequencies": mdl.natural_frequencies(P.link, alt).tolist(),
-                               "J2_at_published": [design.j2(Ma, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2]},
-        "premise_mu08": pr08, "premise_mu1": pr1,
-        "pr_at_mu08": pr08["is_pr"], "pr_at_mu1": pr1["is_pr"],
-    }
-    units = {"table1": "[L m, m kg, E Pa, I m^4, J_hub kg m^2, m_tip kg, h m, w m, m_hub kg]",
-             "natural_frequencies": "rad/s", "clamped_frequencies": "rad/s", "total_inertia": "kg m^2"}
-    return Result(values, units, provenance={"kyp_solver": "CLARABEL"})
+    premise_unit = ("u -> rho_mu' with the Kp loop closed: {mu [-], pole_frequencies [rad/s], zero_frequencies "
+                    "[rad/s], zeros_off_axis [1/s] (max |Re z|), gain_positive, interlacing, min_re_g_damped "
+                    "[m/(N s)], omega_min_re_g_damped [rad/s], kyp_pr_feasible, kyp_status, kyp_solver, is_pr}")
+    v = Values()
+    v.update({"natural_frequencies": mdl.natural_frequencies(P.link, P.disc).tolist(),
+              "clamped_frequencies": mdl.clamped_frequencies(P.link, P.disc).tolist()}, "rad/s")
+    v.add("plant_order", 2 * (P.disc.n_elastic + 1), "states")
+    v.add("table1", [P.link.L, P.link.m, P.link.E, P.link.I, P.link.J_hub, P.link.m_tip, P.table1_extra["h"],
+                     P.table1_extra["w"], P.table1_extra["m_hub"]],
+          "[L m, m kg, E Pa, I m^4, J_hub kg m^2, m_tip kg, h m, w m, m_hub kg]")
+    v.add("total_inertia", float(mdl.mass_stiffness(P.link, P.disc)[0][0, 0]), "kg m^2")
+    v.add("convergence", conv, "{n_elastic, natural_frequencies [rad/s], clamped_frequencies [rad/s], J2_at_published "
+                               "[-] (per Table 2 row), J2_reoptimized_n1 [-], Kp_reoptimized_n1 [N/m]}, each a list "
+                               "over n_elastic = 1..6")
+    v.add("clamped_free_basis", {"natural_frequencies": mdl.natural_frequencies(P.link, alt).tolist(),
+                                 "J2_at_published": [design.j2(Ma, r.Kp, controllers.ritz(r.a, r.h))
+                                                     for r in P.table2]},
+          "clamped-free assumed modes: {natural_frequencies [rad/s], J2_at_published [-] per Table 2 row}")
+    v.update({"premise_mu08": pr08, "premise_mu1": pr1}, premise_unit)
+    v.add("pr_at_mu08", pr08["is_pr"], "bool (u -> rho_mu' PR at mu = 0.8: premise_mu08.is_pr)")
+    v.add("pr_at_mu1", pr1["is_pr"], "bool (u -> rho_mu' PR at mu = 1: premise_mu1.is_pr)")
+    return Result(v, provenance={"kyp_solver": "CLARABEL"})

@@ -3,7 +3,7 @@ in words (Secs. 4, 5.2, 5.3 and 7), computed from the saved summaries of ``table
 ``third_order``, ``full_order`` and ``h2_optimal`` (no recomputation)."""
 from __future__ import annotations
 
-from replicate.core.result import Result
+from replicate.core.result import Result, Values
 
 __all__ = ["compute", "STRICT"]
 
@@ -12,28 +12,48 @@ STRICT = 1e-6
 
 
 def compute(options, data_dir, needs) -> Result:
+    """The orderings of J2 the paper states in words, from the saved designs.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        Unused (nothing is read from ``data/forbes2011/``).
+    needs : dict
+        ``values`` of ``table2`` (``J2_optimized``), ``third_order``, ``full_order`` and
+        ``h2_optimal`` (``J2``).
+
+    Returns
+    -------
+    Result
+        The J2 of each design [-] and the comparisons of Secs. 4, 5.2, 5.3 and 7 (booleans).
+    """
     t2, t3, fo, h2 = (needs[k] for k in ("table2", "third_order", "full_order", "h2_optimal"))
     ritz = t2["J2_optimized"]
     spr = ritz + [t3["J2"], fo["J2"]]
-    values = {
-        "J2_ritz": ritz, "J2_third_order": t3["J2"], "J2_full_order": fo["J2"], "J2_h2_optimal": h2["J2"],
-        # Sec. 4: the unconstrained H2 controller is the lower bound, and it is not SPR
-        "h2_below_every_spr_design": bool(h2["J2"] < min(spr)),
-        # Table 2: J2 strictly decreases with the Ritz order n (2.9226 > 2.8656 > ... > 2.7925). A step
-        # counts as a decrease when it lowers J2 by more than STRICT (relative): the order-(n+1)
-        # start that pads h_{n+1} = 0 is the order-n optimum itself, so a stalled step is equal
-        # up to optimizer round-off, never lower
-        "ritz_decrease_per_order": [a - b for a, b in zip(ritz, ritz[1:])],
-        "ritz_strictly_decreasing": bool(all(b < a * (1 - STRICT) for a, b in zip(ritz, ritz[1:]))),
-        # Sec. 5.2: "the variable controllers of order four and five yield objective function
-        # values that are reduced more than the controller of Section 5.1"
-        "ritz_n4_n5_below_third_order": bool(max(ritz[3], ritz[4]) < t3["J2"]),
-        # printed J2: full order 2.8049 < third order 2.8293. "<=" holds by construction (the
-        # full-order search starts from the embedded third-order design); "<" is the claim
-        "full_order_below_third_order": bool(fo["J2"] < t3["J2"]),
-        "full_order_le_third_order": bool(fo["J2"] <= t3["J2"] * (1 + 1e-12)),
-        # Sec. 7: "all very close, in the range of J2 = 2.8"
-        "spread_of_spr_designs": float(max(spr) - min(spr)),
-        "all_spr_designs_near_2_8": bool(all(abs(j - 2.8) < 0.15 for j in spr)),
-    }
-    return Result(values, {"spread_of_spr_designs": "", "ritz_decrease_per_order": "J2(n) - J2(n+1)"})
+    v = Values()
+    v.update({"J2_ritz": ritz, "J2_third_order": t3["J2"], "J2_full_order": fo["J2"], "J2_h2_optimal": h2["J2"]}, "")
+    # Sec. 4: the unconstrained H2 controller is the lower bound, and it is not SPR
+    v.add("h2_below_every_spr_design", bool(h2["J2"] < min(spr)), "bool (J2 H2 optimal < every SPR design)")
+    # Table 2: J2 strictly decreases with the Ritz order n (2.9226 > 2.8656 > ... > 2.7925). A step
+    # counts as a decrease when it lowers J2 by more than STRICT (relative): the order-(n+1)
+    # start that pads h_{n+1} = 0 is the order-n optimum itself, so a stalled step is equal
+    # up to optimizer round-off, never lower
+    v.add("ritz_decrease_per_order", [a - b for a, b in zip(ritz, ritz[1:])], "J2(n) - J2(n+1)")
+    v.add("ritz_strictly_decreasing", bool(all(b < a * (1 - STRICT) for a, b in zip(ritz, ritz[1:]))),
+          "bool (every step n -> n + 1 lowers the Ritz J2 by more than STRICT, relative)")
+    # Sec. 5.2: "the variable controllers of order four and five yield objective function
+    # values that are reduced more than the controller of Section 5.1"
+    v.add("ritz_n4_n5_below_third_order", bool(max(ritz[3], ritz[4]) < t3["J2"]),
+          "bool (J2 Ritz n = 4 and n = 5 < third order)")
+    # printed J2: full order 2.8049 < third order 2.8293. "<=" holds by construction (the
+    # full-order search starts from the embedded third-order design); "<" is the claim
+    v.add("full_order_below_third_order", bool(fo["J2"] < t3["J2"]), "bool (J2 full order < third order)")
+    v.add("full_order_le_third_order", bool(fo["J2"] <= t3["J2"] * (1 + 1e-12)),
+          "bool (J2 full order <= third order, by construction)")
+    # Sec. 7: "all very close, in the range of J2 = 2.8"
+    v.add("spread_of_spr_designs", float(max(spr) - min(spr)), "")
+    v.add("all_spr_designs_near_2_8", bool(all(abs(j - 2.8) < 0.15 for j in spr)),
+          "bool (every SPR design's J2 within 0.15 of 2.8)")
+    return Result(v)

@@ -21,7 +21,8 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.passivity import default_grid
-from replicate.core.result import ComputeError, Result
+from replicate.core.result import ComputeError, Result, Values
+from replicate.forbes2011._design_result import EVALUATION_UNIT, ROBUSTNESS_MAP_UNIT
 from replicate.forbes2011 import analysis, controllers, design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
@@ -102,6 +103,34 @@ def by_family(needs, key):
 
 
 def compute(options, data_dir, needs) -> Result:
+    """The Ritz controllers of Sec. 5.2 / Table 2: J2 at the printed rows and the
+    re-optimized order evolution n = 1..5 under the primary family, each SPR-certified.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+    needs : dict
+        ``{"calibration": values}``: the fitted weight families and every family's designs
+        (``families``, ``primary``).
+
+    Returns
+    -------
+    Result
+        J2 printed, at the printed parameters and re-optimized per n [-], gains, the SPR
+        certificates, responses (overshoot, settling), roll-off frequencies and the robustness
+        map of n = 5; logs ``responses_published``, ``responses_optimized``; ``systems.json``.
+        ``failed`` when an optimization did not converge.
+
+    Raises
+    ------
+    ComputeError
+        ``calibration`` was computed for another primary family, or an optimized design
+        does not stabilize the loop.
+    """
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)
     cal = needs["calibration"]
@@ -144,43 +173,44 @@ def compute(options, data_dir, needs) -> Result:
     converged = [bool(d.success) for d in opt]
     monotone = bool(all(J_opt[k + 1] <= J_opt[k] * (1 + 1e-9) for k in range(len(J_opt) - 1)))
     at_least_as_good = bool(all(jo <= jp["J2"] * (1 + 1e-9) for jo, jp in zip(J_opt, pub_vals)))
-    values = {
-        "n": [r.n for r in P.table2],
-        "J2_published": [r.J2 for r in P.table2],
-        "J2_at_published": [v["J2"] for v in pub_vals],
-        "J2_optimized": J_opt,
-        "J2_by_family": by_family(needs, "table2"),
-        "family": P.primary,
-        "spr_certified": [v["spr_certified"] for v in opt_vals],
-        "spr_certified_published": [v["spr_certified"] for v in pub_vals],
-        "converged": converged,
-        "all_converged": bool(all(converged)),
-        "J2_nonincreasing": monotone,
-        "optimized_not_worse_than_published": at_least_as_good,
-        "Kp_optimized": [float(d.x[-1]) for d in opt],
-        "a_optimized": [float(d.x[-2]) for d in opt],
-        "h_optimized": [d.x[:-2].tolist() for d in opt],
-        "dc_gain_db_published": [v["dc_gain_db"] for v in pub_vals],
-        "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals],
-        "flatness": flat,
-        # Fig. 6 (printed controllers): less overshoot and shorter settling as n grows
-        "overshoot_published": [v["nominal"]["overshoot_pct"] for v in pub_vals],
-        "settling_published": [v["nominal"]["settling_time"] for v in pub_vals],
-        "overshoot_decreasing_published": bool(all(b < a for a, b in zip(
-            [v["nominal"]["overshoot_pct"] for v in pub_vals], [v["nominal"]["overshoot_pct"] for v in pub_vals][1:]))),
-        "settling_decreasing_published": bool(all(
-            a is not None and b is not None and b < a for a, b in zip(
-                [v["nominal"]["settling_time"] for v in pub_vals], [v["nominal"]["settling_time"] for v in pub_vals][1:]))),
-        "rolloff_frequency_optimized": [analysis.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
-            controllers.ritz(d.x[-2], d.x[:-2]))) for d in opt],
-        "published": pub_vals,
-        "optimized": opt_vals,
-        "robustness_map_n5": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
-                              "spectral_abscissa": sa.tolist()},
-    }
-    units = {"J2_published": "", "J2_at_published": "", "J2_optimized": "", "Kp_optimized": "N/m",
-             "a_optimized": "1/s", "dc_gain_db_published": "dB", "dc_gain_db_optimized": "dB",
-             "robustness_map_n5": "J2 null where the loop is unstable"}
+    pub_over = [v["nominal"]["overshoot_pct"] for v in pub_vals]
+    pub_ts = [v["nominal"]["settling_time"] for v in pub_vals]
+    out = Values()
+    out.add("n", [r.n for r in P.table2], "controller order n of each row")
+    out.update({"J2_published": [r.J2 for r in P.table2], "J2_at_published": [v["J2"] for v in pub_vals],
+              "J2_optimized": J_opt}, "")
+    out.add("J2_by_family", by_family(needs, "table2"), "{weight family: [J2 per n] [-]}")
+    out.add("family", P.primary, "weight family (parameters.yaml primary)")
+    out.add("spr_certified", [v["spr_certified"] for v in opt_vals], "bool per n (optimized design SPR-certified)")
+    out.add("spr_certified_published", [v["spr_certified"] for v in pub_vals],
+          "bool per n (printed design SPR-certified)")
+    out.add("converged", converged, "bool per n (optimizer converged)")
+    out.add("all_converged", bool(all(converged)), "bool")
+    out.add("J2_nonincreasing", monotone, "bool (optimized J2 non-increasing in n, within 1e-9 relative)")
+    out.add("optimized_not_worse_than_published", at_least_as_good,
+          "bool (optimized J2 <= J2 at the printed parameters for every n, within 1e-9 relative)")
+    out.add("Kp_optimized", [float(d.x[-1]) for d in opt], "N/m")
+    out.add("a_optimized", [float(d.x[-2]) for d in opt], "1/s")
+    out.add("h_optimized", [d.x[:-2].tolist() for d in opt], "[h_1 .. h_n] per n, N/m")
+    out.update({"dc_gain_db_published": [v["dc_gain_db"] for v in pub_vals],
+              "dc_gain_db_optimized": [v["dc_gain_db"] for v in opt_vals]}, "dB")
+    out.add("flatness", flat, "per n: {max_rel_parameter_change [-], rel_J2_decrease [-], max_J2_on_segment [-] "
+                            "(J2 on the segment from the printed to the optimized parameters)}")
+    # Fig. 6 (printed controllers): less overshoot and shorter settling as n grows
+    out.add("overshoot_published", pub_over, "% per n (nominal response)")
+    out.add("settling_published", pub_ts, "s per n (nominal response, 2 % band; null: not settled)")
+    out.add("overshoot_decreasing_published", bool(all(b < a for a, b in zip(pub_over, pub_over[1:]))),
+          "bool (overshoot of the printed designs strictly decreasing in n)")
+    out.add("settling_decreasing_published", bool(all(a is not None and b is not None and b < a
+                                                    for a, b in zip(pub_ts, pub_ts[1:]))),
+          "bool (settling time of the printed designs strictly decreasing in n)")
+    out.add("rolloff_frequency_optimized", [analysis.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
+        controllers.ritz(d.x[-2], d.x[:-2]))) for d in opt], "rad/s")
+    out.add("published", pub_vals, "per n: " + EVALUATION_UNIT)
+    out.add("optimized", opt_vals, "per n: " + EVALUATION_UNIT + " and a [1/s], h [N/m], converged, message, "
+                                 "iterations of the optimizer")
+    out.add("robustness_map_n5", {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jmap.tolist(),
+                                "spectral_abscissa": sa.tolist()}, "n = 5 optimized design: " + ROBUSTNESS_MAP_UNIT)
     status, msg = "ok", ""
     if not all(converged):
         status, msg = "failed", "optimizer did not converge for n = " + ", ".join(
@@ -189,7 +219,7 @@ def compute(options, data_dir, needs) -> Result:
     systems = {"designs": pub_sys, "designs_optimized": opt_sys}
     if any(j is None for j in J_opt):
         raise ComputeError("an optimized Ritz design does not stabilize the loop")
-    return Result(values, units, status=status, message=msg, series=series, systems=systems,
+    return Result(out, status=status, message=msg, series=series, systems=systems,
                   provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient", "grid_points": int(optimizer_grid(P).size),
                               "kyp_solver": analysis.KYP_SOLVER,
                               "iterations": [d.nit for d in opt], "function_evaluations": [d.nfev for d in opt]})
@@ -199,16 +229,39 @@ def compute_escape(options, data_dir, needs) -> Result:
     """Result ``ritz_escape``: the Ritz stall (module docstring) -- do starts off the padded
     point escape it? For each order n >= 2 the best J2 of the :data:`ESCAPE` starts from the
     primary family's order-(n-1) optimum (``J2_escape``), reported apart from ``table2``
-    ``J2_optimized`` (the best of the paper's starts, which stays non-increasing)."""
+    ``J2_optimized`` (the best of the paper's starts, which stays non-increasing).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+    needs : dict
+        ``{"calibration": values}``: the fitted weight families and every family's designs
+        (``families``, ``primary``).
+
+    Returns
+    -------
+    Result
+        ``J2_optimized``, ``J2_escape``, ``J2_best_with_escape`` per n [-] and whether the
+        escape starts lower J2.
+    """
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)
     opt = designs_from(needs["calibration"]["families"][P.primary])
     J_opt = [float(d.J2) for d in opt]
     J_esc = escape(P, M, opt)
     best = [J_opt[0]] + [min(j, e) if e is not None else j for j, e in zip(J_opt[1:], J_esc[1:])]
-    values = {"J2_optimized": J_opt, "J2_escape": J_esc,
-              "escape_lowers": [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
-              "J2_best_with_escape": best,
-              "strictly_decreasing_with_escape": bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),
-              "escape_starts": [list(map(float, e)) for e in ESCAPE], "family": P.primary}
-    return Result(values, {"escape_starts": "(h_{n+1} / h_n, a factor)"})
+    v = Values()
+    v.add("J2_optimized", J_opt, "")
+    v.add("J2_escape", J_esc, "(best of the escape starts per n; null: n = 1 or none converged)")
+    v.add("escape_lowers", [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
+          "bool per n (an escape start lowers J2 by more than 1e-6 relative; null: n = 1)")
+    v.add("J2_best_with_escape", best, "(min of J2_optimized and J2_escape)")
+    v.add("strictly_decreasing_with_escape", bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),
+          "bool (J2_best_with_escape strictly decreasing in n, by more than 1e-6 relative)")
+    v.add("escape_starts", [list(map(float, e)) for e in ESCAPE], "(h_{n+1} / h_n, a factor)")
+    v.add("family", P.primary, "weight family (parameters.yaml primary)")
+    return Result(v)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import ComputeError
+from replicate.core.result import ComputeError, Values
 from replicate.forbes2011 import controllers, design, table2
 from replicate.forbes2011._design_result import design_result
 from replicate.forbes2011.model import Model
@@ -35,6 +35,32 @@ def md_from_ritz3(a, h):
 
 
 def compute(options, data_dir, needs):
+    """The third-order SPR controller of Sec. 5.1 (eq. (5)), optimized in
+    ``calibration`` under the primary family, evaluated here.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+    needs : dict
+        ``{"calibration": values}``: the fitted weight families and every family's designs
+        (``families``, ``primary``).
+
+    Returns
+    -------
+    Result
+        J2 [-], a, b, c, k1..k3 and the numerator of eq. (5), the SPR certificate, responses
+        (nominal, tip mass x1.5), roll-off frequency and robustness map; log ``responses``;
+        ``systems.json``. ``failed`` when SLSQP did not converge.
+
+    Raises
+    ------
+    ComputeError
+        The stored design violates the Sec. 5.1 constraints.
+    """
     from replicate.forbes2011.design import md_spr_slack
 
     P = load(data_dir)
@@ -45,11 +71,17 @@ def compute(options, data_dir, needs):
         raise ComputeError("third-order design violates the Sec. 5.1 constraints: " + controllers.md_feasible(*x[:6]))
     ok = bool(fam["third_order_converged"])
     c = controllers.marquez_damaren(*x[:6])
-    extra = {"a": x[0], "b": x[1], "c": x[2], "k1": x[3], "k2": x[4], "k3": x[5],
-             "numerator": list(controllers.md_numerator(*x[:6])), "converged": ok,
-             "J2_start": fam["third_order_J2_start"], "optimizer_message": fam["third_order_message"],
-             "spr_slack": md_spr_slack(x), "J2_by_family": table2.by_family(needs, "third_order"),
-             "family": P.primary}
+    # eq. (5): g(s) = (n2 s^2 + n1 s + n0) / (s^3 + a s^2 + b s + c), g: y [m/s] -> u [N]
+    extra = Values()
+    extra.update({"a": x[0], "b": x[1], "c": x[2]}, {"a": "1/s", "b": "1/s^2", "c": "1/s^3"})
+    extra.update({"k1": x[3], "k2": x[4], "k3": x[5]}, {"k1": "N/(m s)", "k2": "N/(m s^3)", "k3": "N/(m s^5)"})
+    extra.add("numerator", list(controllers.md_numerator(*x[:6])), "[n2 N/m, n1 N/(m s), n0 N/(m s^2)]")
+    extra.add("converged", ok, "bool (SLSQP converged)")
+    extra.add("J2_start", fam["third_order_J2_start"], "")
+    extra.add("optimizer_message", fam["third_order_message"], "SLSQP message")
+    extra.add("spr_slack", md_spr_slack(x), "smallest relative slack of the Sec. 5.1 constraints (design.md_spr_slack)")
+    extra.add("J2_by_family", table2.by_family(needs, "third_order"), "{weight family: J2 [-]}")
+    extra.add("family", P.primary, "weight family (parameters.yaml primary)")
     return design_result(P, M, x[6], c.Ac, c.Bc, c.Cc, extra, status="ok" if ok else "failed",
                          message="" if ok else f"SLSQP did not converge: {fam['third_order_message']}",
                          provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient (in calibration)",

@@ -10,7 +10,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.result import Result
+from replicate.core.result import Result, Values
+from replicate.forbes2011._design_result import ROBUSTNESS_MAP_UNIT
 from replicate.forbes2011 import analysis, controllers, design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
@@ -26,6 +27,26 @@ def slug(family: str) -> str:
 
 
 def compute(options, data_dir, needs) -> Result:
+    """The paper's qualitative claims under each fitted weight family with finite gains
+    (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2011/``: ``parameters.yaml`` (link, discretization, weight families,
+        Table 2, optimizer settings).
+    needs : dict
+        ``{"calibration": values}``: the fitted weight families and every family's designs
+        (``families``, ``primary``).
+
+    Returns
+    -------
+    Result
+        Per family (``sets``): the H2 controller (J2, Kp, SPR certificate, robustness map)
+        and the Table 2 n = 5 design (J2, certificate, unstable cells); flat per-family flags.
+    """
     from scipy.optimize import minimize_scalar
 
     P = load(data_dir)
@@ -58,20 +79,27 @@ def compute(options, data_dir, needs) -> Result:
                     "h2_map": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "J2": Jm.tolist(),
                                "spectral_abscissa": sa.tolist()}})
     chosen = next(o for o in out if o["family"] == needs["calibration"]["primary"])
-    values = {"sets": out, "cells": int(len(out[0]["h2_map"]["J2"]) * len(out[0]["h2_map"]["J2"][0])),
-              "h2_not_spr_under_some_fitted_weights": bool(any(not o["h2_is_spr"] for o in out)),
-              "h2_is_spr_under_chosen_weights": bool(chosen["h2_is_spr"]),
-              "spr_designs_always_stable": bool(all(o["ritz5_unstable_cells"] == 0 for o in out))}
+    v = Values()
+    v.add("sets", out, "per weight family with finite gains: {family, weights, max_abs_J2_residual [-], "
+                       "trend_preserved, h2_J2 [-], h2_Kp [N/m], h2_is_spr, h2_min_re_g [N s/m], h2_kyp_status, "
+                       "h2_unstable_cells, ritz5_J2 [-], ritz5_spr_certified, ritz5_unstable_cells, h2_map "
+                       + ROBUSTNESS_MAP_UNIT + "}")
+    v.add("cells", int(len(out[0]["h2_map"]["J2"]) * len(out[0]["h2_map"]["J2"][0])),
+          "cells of the tip-mass/EI robustness map")
+    v.add("h2_not_spr_under_some_fitted_weights", bool(any(not o["h2_is_spr"] for o in out)),
+          "bool (the H2 controller is not SPR under at least one family)")
+    v.add("h2_is_spr_under_chosen_weights", bool(chosen["h2_is_spr"]), "bool (the H2 controller is SPR, primary)")
+    v.add("spr_designs_always_stable", bool(all(o["ritz5_unstable_cells"] == 0 for o in out)),
+          "bool (the Ritz n = 5 design stable in every cell under every family)")
     # flat per-set keys the published rows and the claims read (check.py indexes lists, not mappings)
     for o in out:
         tag = slug(o["family"])
-        values.update({f"h2_is_spr_{tag}": bool(o["h2_is_spr"]),
-                       f"h2_robust_{tag}": bool(o["h2_unstable_cells"] == 0),
-                       f"h2_unstable_cells_{tag}": o["h2_unstable_cells"],
-                       f"ritz5_robust_{tag}": bool(o["ritz5_unstable_cells"] == 0),
-                       f"trend_preserved_{tag}": bool(o["trend_preserved"]),
-                       f"max_abs_J2_residual_{tag}": o["max_abs_J2_residual"]})
-    units = {"sets": "h2_map J2 null where unstable"}
-    units.update({k: "cells of the tip-mass/EI map (of 'cells')" for k in values if k.startswith("h2_unstable_cells_")})
-    units.update({k: "relative, at the printed Table 2 controllers" for k in values if k.startswith("max_abs_J2_res")})
-    return Result(values, units)
+        v.add(f"h2_is_spr_{tag}", bool(o["h2_is_spr"]), "bool (the H2 controller is SPR)")
+        v.add(f"h2_robust_{tag}", bool(o["h2_unstable_cells"] == 0), "bool (the H2 controller stable in every cell)")
+        v.add(f"h2_unstable_cells_{tag}", o["h2_unstable_cells"], "cells of the tip-mass/EI map (of 'cells')")
+        v.add(f"ritz5_robust_{tag}", bool(o["ritz5_unstable_cells"] == 0),
+              "bool (the Ritz n = 5 design stable in every cell)")
+        v.add(f"trend_preserved_{tag}", bool(o["trend_preserved"]),
+              "bool (J2 at the printed controllers strictly decreasing in n)")
+        v.add(f"max_abs_J2_residual_{tag}", o["max_abs_J2_residual"], "relative, at the printed Table 2 controllers")
+    return Result(v)

@@ -14,8 +14,23 @@ __all__ = ["compute"]
 
 
 def compute(options, data_dir) -> Result:
-    """The H2 controller g2* of eq. (12) and its Riccati solutions (SciPy's solver, checked
-    against the stable Hamiltonian eigenvectors, :func:`replicate.core.h2.care`)."""
+    """The H2 controller g2* of eq. (12) and its Riccati solutions (SciPy's solver,
+    checked against the stable Hamiltonian eigenvectors, :func:`replicate.core.h2.care`).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2012/``: ``parameters.yaml`` (beam, loop, H2 weights, hybrid design,
+        testbed).
+
+    Returns
+    -------
+    Result
+        The gains Kc, Ke, controller poles [rad/s], DC gain [N s/m], the Riccati cross-check
+        and the closed-loop H2 norm; ``systems.json`` (g2*, the generalized plant).
+    """
     P = load(data_dir)
     pl = plants(P)
     G = h2_generalized_plant(P, pl)

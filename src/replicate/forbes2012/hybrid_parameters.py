@@ -26,6 +26,22 @@ def omega_c_gamma1(g1, omega=GRID):
 
 
 def compute(options, data_dir) -> Result:
+    """omega_c and gamma1 of g1 (Secs. III-B, V-B) on a dense grid, cross-checked by
+    a per-frequency solve, and their sensitivity to the unstated damping.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2012/``: ``parameters.yaml`` (beam, loop, H2 weights, hybrid design,
+        testbed).
+
+    Returns
+    -------
+    Result
+        omega_c [rad/s], gamma1 and the published design inputs evaluated on the model.
+    """
     P = load(data_dir)
     pl = plants(P)
     wc, g1, wg = omega_c_gamma1(pl.g1)

@@ -145,6 +145,24 @@ def loop_margins(plant_ss, ctrl) -> dict:
 
 
 def compute(options, data_dir) -> Result:
+    """Gain and phase margins of the four open loops of Sec. V-C (H2 and hybrid
+    controllers on g1* and g1), the hybrid design's claims, the H2 weight sweep and the
+    modal-damping spread (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2012/``: ``parameters.yaml`` (beam, loop, H2 weights, hybrid design,
+        testbed).
+
+    Returns
+    -------
+    Result
+        Per loop: every crossing, margins [dB, deg] and their frequencies [rad/s], closed-loop
+        poles; under both input scalings; ``systems.json`` (g1*, g1, the H2 and hybrid controllers).
+    """
     P = load(data_dir)
     pl = D.plants(P)
     syn = design_hybrid(P, pl)

@@ -30,6 +30,25 @@ def binding_limit(limits) -> tuple:
 
 
 def compute(options, data_dir) -> Result:
+    """Natural frequencies of the printed and the calibrated link, modal residues of
+    eq. (5) at mu, the largest passive mu per mode and the PR premise of g1* (Secs. II-A,
+    V-A, V-B).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2012/``: ``parameters.yaml`` (beam, loop, H2 weights, hybrid design,
+        testbed).
+
+    Returns
+    -------
+    Result
+        Geometry [m, kg, kg m^2], natural frequencies [rad/s], modal residues [1/kg], the
+        passivity limits of mu and the PR premise of g1* (printed and calibrated model);
+        ``systems.json`` (g1*, g1, gp).
+    """
     P = load(data_dir)
     mu, n = P.loop.mu, P.loop.n_modes
     bp, bc = P.beam_printed(), P.beam()

@@ -190,6 +190,23 @@ def rms_values(P) -> dict:
 
 
 def compute(options, data_dir) -> Result:
+    """The +/- pi/4 quintic slews of Sec. V-D (Figs. 7-8, Table I) under the hybrid
+    and the H2 controller on the ideal, filtered and testbed plants (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        ``data/forbes2012/``: ``parameters.yaml`` (beam, loop, H2 weights, hybrid design,
+        testbed).
+
+    Returns
+    -------
+    Result
+        rms tip error [m] and rate error [m/s] per controller and plant (null: diverged),
+        their ratios, the testbed sensitivity; logs ``<plant>_<controller>``.
+    """
     P = load(data_dir)
     pl = D.plants(P)
     syn = design_hybrid(P, pl)

@@ -8,7 +8,8 @@ compiled once per process.
 
 Beyond what JSON Schema can say, the checks here also require that
 
-* summary: every key of ``values`` has a unit in ``units``;
+* summary: every key of ``values`` has a unit in ``units`` (a :class:`replicate.core.result.Result`
+  already refuses a value without one when it is built);
 * systems: ``A`` is n x n, ``B`` n x m, ``C`` p x n, ``D`` p x m (rows of equal length),
   and a generalized plant's partition adds up (``w + u`` = columns of ``B``, ``z + y`` =
   rows of ``C``).
@@ -24,20 +25,12 @@ from typing import Any
 
 from replicate.errors import InputError
 
-__all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "UNITS_INCOMPLETE", "kind_of", "load_json", "validator",
-           "validate"]
+__all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "kind_of", "load_json", "validator", "validate"]
 
 SCHEMA_DIR = Path(__file__).resolve().parents[3] / "workflow" / "schemas"
 
 #: file name -> schema kind (``workflow/schemas/<kind>.schema.json``)
 KINDS = {"summary.json": "summary", "systems.json": "systems", "check.json": "check"}
-
-#: papers whose results still write ``values`` keys without a unit (issue 14, "Summaries carry
-#: their units by construction", not done yet): for these the unit check is skipped. The test
-#: ``tests/test_schemas.py`` fails when a paper here has become complete (remove it) or one
-#: outside it misses a unit.
-UNITS_INCOMPLETE = frozenset({"forbes2011", "synthesis"})
-
 
 class SummaryError(InputError):
     """A malformed or unreadable results file (summary.json, systems.json, check.json); one line."""
@@ -108,8 +101,6 @@ def validate(kind: str, doc: Any, path="<document>") -> None:
 
 
 def _check_summary(doc: dict, path) -> None:
-    if doc["paper"] in UNITS_INCOMPLETE:
-        return
     for key in doc["values"]:
         if key not in doc["units"]:
             raise SchemaError(f"{path}: at 'values.{key}': no unit (add units['{key}']; '' or '-' for a pure number)")

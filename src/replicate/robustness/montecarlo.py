@@ -208,7 +208,24 @@ def summarize(sweep: rparams.Sweep, rows: list[dict]):
 
 def compute(options: dict, data_dir: Path):
     """The sweep: merge the shard files named by ``$REPLICATE_ROBUSTNESS_SHARDS`` (the
-    aggregate rule), or run every sample here when it is unset."""
+    aggregate rule), or run every sample here when it is unset.
+
+    Parameters
+    ----------
+    options : dict
+        ``n_samples``, ``n_shards``, ``seed`` (override ``montecarlo.yaml``) and
+        ``controllers`` (a subset of the swept controllers)
+        (:func:`replicate.robustness.params.with_options`).
+    data_dir : Path
+        ``data/robustness/``: ``montecarlo.yaml`` (controllers, parameter distributions);
+        the controllers' own papers' data and results are read from beside it.
+
+    Returns
+    -------
+    Result
+        Per controller the stability fraction with its Wilson interval, alpha [1/s] and
+        cost statistics, the nominal plant's values (module docstring); log ``samples``.
+    """
     import time
 
     from replicate.core.result import Result

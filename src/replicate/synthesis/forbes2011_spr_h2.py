@@ -34,13 +34,19 @@ from pathlib import Path
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result
+from replicate.core.result import ComputeError, Result, Values
 from replicate.io.systems import controller, read_systems
 
 __all__ = ["compute", "make_loop", "cold_start", "warm_start", "certify", "nlp_designs", "GOAL_REL"]
 
 #: the issue's goal: cold start within 0.5 % of the best NLP design (or better)
 GOAL_REL = 5e-3
+#: units of the values of the two-link case (option ``twolink``; :func:`replicate.synthesis.twolink.run`)
+TWOLINK_UNITS = {"twolink_J2_certified": "(null: option twolink off)", "twolink_certified": "bool (re-verified)",
+                 "twolink_J2_best_nlp": "(lowest J2 of the forbes2011 two-link designs; null: option twolink off)",
+                 "twolink_J2_nlp_designs": "{forbes2011 result: J2 [-]}", "twolink_J2_lower_bound": "",
+                 "twolink_J2_history": "(J2 per accepted iterate)", "twolink_iterations": "LMI steps",
+                 "twolink_J2_cold_start": ""}
 
 
 def _model(f2011_data):
@@ -148,6 +154,38 @@ def nlp_designs(results_dir) -> dict:
 
 
 def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
+    """The full-order SPR-constrained H2 problem by LMIs, cold and warm started
+    (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        ``solver`` (cvxpy solver of the LMI steps, default ``CLARABEL``),
+        ``mm_iterations`` (default 2), ``qn_iterations`` (default 250), ``twolink``
+        (default false: also the two-link MIMO case), ``twolink_qn_iterations`` (default
+        250), ``solver_survey`` (default false: also the cvxpy solver survey).
+    data_dir : Path
+        ``data/synthesis/``; the forbes2011 inputs are found from it (project root
+        ``data_dir/../..``) unless given.
+    f2011_data : Path, optional
+        ``data/forbes2011/`` (``parameters.yaml``: plant and primary weights).
+    f2011_results : Path, optional
+        ``results/forbes2011/``: ``full_order`` (summary, ``systems.json``: the warm start),
+        ``third_order`` and ``table2`` summaries (the NLP designs compared with).
+
+    Returns
+    -------
+    Result
+        J2 [-] of the certified cold and warm designs, the lower bound and the NLP designs,
+        iteration counts and J2 histories, the re-verification and the cross-check;
+        ``systems.json`` (the cold design).
+
+    Raises
+    ------
+    ComputeError
+        A forbes2011 input is missing or failed, every SDP of the first iteration failed,
+        or the cold design fails re-verification.
+    """
     from replicate.synthesis.lmi import synthesize, synthesize_qn
 
     root = Path(data_dir).resolve().parents[1]
@@ -190,44 +228,53 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
     x_cold, x_warm = crosscheck(loop, cold.v), crosscheck(loop, warm.v)
     J_nlp = min(ext["nlp"].values())
     Jc, Jw = hist_cold[-1], hist_warm[-1]
-    values = {
-        "J2_certified": Jc, "J2_certified_warm": Jw,
-        "certified": bool(c_cold["certified"] and c_warm["certified"]),
-        "J2_lower_bound": Jb, "J2_best_nlp": J_nlp,
-        "best_nlp_design": min(ext["nlp"], key=ext["nlp"].get),
-        "J2_paper_best": min(ext["paper"].values()),
-        "J2_nlp_designs": dict(ext["nlp"]), "J2_paper_designs": dict(ext["paper"]),
-        "iterations": len(hist_cold) - 1, "J2_history": hist_cold,
-        "iterations_warm": len(hist_warm) - 1, "J2_history_warm": hist_warm,
-        "iterations_mm": len(cold_mm.J2_history) - 1, "iterations_mm_warm": len(warm_mm.J2_history) - 1,
-        "J2_cold_start": hist_cold[0], "J2_warm_start": hist_warm[0],
-        "cold_within_goal": bool(Jc <= J_nlp * (1 + GOAL_REL)),
-        "cold_gap_to_best_nlp_rel": (Jc - J_nlp) / J_nlp,
-        "gap_to_bound_rel": (Jc - Jb) / Jb,
-        "warm_le_best_nlp": bool(Jw <= ext["nlp"]["full_order"]),
-        "nonincreasing": bool(all(b <= a for a, b in zip(hist_cold, hist_cold[1:]))
-                              and all(b <= a for a, b in zip(hist_warm, hist_warm[1:]))),
-        "Kp": loop.unpack(cold.v)[3], "Kp_warm": loop.unpack(warm.v)[3],
-        "crosscheck_passed": bool(x_cold["passed"] and x_warm["passed"]),
-        "J2_impulse": x_cold["J2_impulse"], "min_re_g": x_cold["min_re_g"],
-        "twolink_J2_certified": None, "twolink_J2_best_nlp": None,
-    }
+    v = Values()
+    v.update({"J2_certified": Jc, "J2_certified_warm": Jw}, "")
+    v.add("certified", bool(c_cold["certified"] and c_warm["certified"]),
+          "bool (cold and warm designs re-verified: Ac + Ac^T < 0, independent KYP solve, Hurwitz loop, Kp > 0)")
+    v.update({"J2_lower_bound": Jb, "J2_best_nlp": J_nlp}, "")
+    v.add("best_nlp_design", min(ext["nlp"], key=ext["nlp"].get), "forbes2011 design with the lowest J2")
+    v.add("J2_paper_best", min(ext["paper"].values()), "")
+    v.add("J2_nlp_designs", dict(ext["nlp"]), "{forbes2011 design: J2 [-]}")
+    v.add("J2_paper_designs", dict(ext["paper"]), "{printed Ritz design: J2 [-] under the same weights}")
+    v.add("iterations", len(hist_cold) - 1, "LMI steps (cold start, majorize-minimize + quasi-Newton)")
+    v.add("J2_history", hist_cold, "(J2 per accepted iterate, cold start)")
+    v.add("iterations_warm", len(hist_warm) - 1, "LMI steps (warm start)")
+    v.add("J2_history_warm", hist_warm, "(J2 per accepted iterate, warm start)")
+    v.add("iterations_mm", len(cold_mm.J2_history) - 1, "majorize-minimize LMI steps (cold start)")
+    v.add("iterations_mm_warm", len(warm_mm.J2_history) - 1, "majorize-minimize LMI steps (warm start)")
+    v.update({"J2_cold_start": hist_cold[0], "J2_warm_start": hist_warm[0]}, "")
+    v.add("cold_within_goal", bool(Jc <= J_nlp * (1 + GOAL_REL)), "bool (J2_certified <= J2_best_nlp (1 + GOAL_REL))")
+    v.add("cold_gap_to_best_nlp_rel", (Jc - J_nlp) / J_nlp, "(J2_certified - J2_best_nlp) / J2_best_nlp")
+    v.add("gap_to_bound_rel", (Jc - Jb) / Jb, "(J2_certified - J2_lower_bound) / J2_lower_bound")
+    v.add("warm_le_best_nlp", bool(Jw <= ext["nlp"]["full_order"]),
+          "bool (J2_certified_warm <= J2 of the forbes2011 full-order design)")
+    v.add("nonincreasing", bool(all(b <= a for a, b in zip(hist_cold, hist_cold[1:]))
+                                and all(b <= a for a, b in zip(hist_warm, hist_warm[1:]))),
+          "bool (J2_history and J2_history_warm non-increasing)")
+    v.update({"Kp": loop.unpack(cold.v)[3], "Kp_warm": loop.unpack(warm.v)[3]}, "N/m")
+    v.add("crosscheck_passed", bool(x_cold["passed"] and x_warm["passed"]),
+          "bool (crosscheck of both designs: frequency sweep SPR, Hurwitz loop, J2 impulse = Lyapunov)")
+    v.add("J2_impulse", x_cold["J2_impulse"], "(J2 of the cold design by the impulse-response integral)")
+    v.add("min_re_g", x_cold["min_re_g"], "N s/m (min of Re g(j omega), cold design, crosscheck sweep)")
     if options.get("twolink", False):
         from replicate.synthesis import twolink
 
         t4 = time.perf_counter()
-        values.update(twolink.run(f2011_data, f2011_results, solver=solver, mm_iter=mm_iter,
-                                  qn_iter=int(options.get("twolink_qn_iterations", 250))))
+        v.update(twolink.run(f2011_data, f2011_results, solver=solver, mm_iter=mm_iter,
+                             qn_iter=int(options.get("twolink_qn_iterations", 250))), TWOLINK_UNITS)
         t_twolink = round(time.perf_counter() - t4, 3)
     else:
+        v.update({"twolink_J2_certified": None, "twolink_J2_best_nlp": None}, TWOLINK_UNITS)
         t_twolink = None
     survey_seconds = None
     if options.get("solver_survey", False):
-        from replicate.synthesis.survey import solver_survey
+        from replicate.synthesis.survey import ROW_KEYS, solver_survey
 
         sv = solver_survey(M, Kp_b, K_h2, mm_iter=mm_iter, qn_iter=qn_iter)
-        values["solver_survey"] = sv["rows"]
-        values["solver_survey_J2_cold_start"] = sv["J2_cold_start"]
+        v.add("solver_survey", sv["rows"], "per installed cvxpy solver: {" + ", ".join(ROW_KEYS) + "} "
+                                           "(J2 [-]; see survey.solver_survey)")
+        v.add("solver_survey_J2_cold_start", sv["J2_cold_start"], "")
         survey_seconds = sv["seconds"]
     Ac, Bc, Cc, Kp = loop.unpack(cold.v)
     status_counts = {}
@@ -245,6 +292,4 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
                         "solver_survey": bool(options.get("solver_survey", False))},
             "certificate_cold": c_cold, "certificate_warm": c_warm, "family": P.primary}
     systems = {"controller_cold": controller(Ac, Bc, Cc, parameters={"Kp": Kp})}
-    units = {k: "1" for k in ("J2_certified", "J2_certified_warm", "J2_lower_bound", "J2_best_nlp", "J2_paper_best")}
-    units.update({"Kp": "N/m", "Kp_warm": "N/m"})
-    return Result(values=values, units=units, provenance=prov, systems=systems)
+    return Result(v, provenance=prov, systems=systems)

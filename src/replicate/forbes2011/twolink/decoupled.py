@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result
+from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
 from replicate.forbes2011.twolink.optimize import minimize_j2
@@ -38,6 +38,31 @@ def optimize(S):
 
 
 def compute(options, data_dir) -> Result:
+    """The decoupled third-order SPR design of eq. (8), Sec. 6.1 (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
+        default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
+        processes of the independent slews and searches; the numbers do not depend on it).
+    data_dir : Path
+        ``data/forbes2011/``: ``twolink.yaml`` (Table 3 arm, manoeuvre, weights, choices).
+
+    Returns
+    -------
+    Result
+        J2 [-] (and the J2 / J2 squared convention test against the printed 5538.3361), the
+        SPR certificate, the channel parameters, Kp [N/m], frequency data and the tracking
+        metrics (nominal, link-2 payload x1.5, x0.5); logs ``tracking``,
+        ``tracking_payload150``, ``tracking_payload050`` (nonlinear slews); ``systems.json``.
+
+    Raises
+    ------
+    ComputeError
+        The optimization did not converge, or an option is invalid.
+    """
     S = common.setup(data_dir, options)
     r = optimize(S)
     p1, p2, Kp = dz.decoupled_params(r.x)
@@ -46,32 +71,29 @@ def compute(options, data_dir) -> Result:
     cert = common.certify(Ac, Bc, Cc, Pg)
     series, metrics = common.track_all(S, Kp, Ac, Bc, Cc)
     nums = [dz.third_order_numerator(*p).tolist() for p in (p1, p2)]
-    values = {
-        "J2": r.J2,
-        "J2_printed": S.P.printed_J2["decoupled"],
-        # issue 12: which convention could the printed 5538.3361 follow? (J2 squared: 74.42^2)
-        "J2_conventions": {"J2": float(r.J2), "J2_squared": float(r.J2) ** 2},
-        "printed_over_conventions": {"J2": S.P.printed_J2["decoupled"] / float(r.J2),
-                                     "J2_squared": S.P.printed_J2["decoupled"] / float(r.J2) ** 2},
-        "sqrt_printed": float(np.sqrt(S.P.printed_J2["decoupled"])),
-        "J2_squared": float(r.J2) ** 2,
-        "spr_certified": cert["spr_certified"],
-        "closed_loop_stable": cert["closed_loop_stable"],
-        "kyp_status": cert["kyp_status"],
-        "min_hermitian_part": cert["min_hermitian_part"],
-        "high_frequency_limit": cert["high_frequency_limit"],
-        "channel_parameters": [dict(zip(("a", "b", "c", "k1", "k2", "k3"), map(float, p))) for p in (p1, p2)],
-        "numerators": nums,
-        "Kp": Kp.tolist(),
-        "frequency": common.frequency_data(Ac, Bc, Cc),
-    }
-    values.update(common.flatten_tracking(metrics))
-    units = {"J2": "", "Kp": "N/m", "numerators": "[n2, n1, n0] of eq. (5) per channel",
-             "channel_parameters": "a [rad/s], b [rad^2/s^2], c [rad^3/s^3], k1..k3 (Marquez-Damaren)",
-             "frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"}
-    units.update(common.tracking_units(metrics))
+    printed = S.P.printed_J2["decoupled"]
+    v = Values()
+    v.update({"J2": r.J2, "J2_printed": printed}, "")
+    # issue 12: which convention could the printed 5538.3361 follow? (J2 squared: 74.42^2)
+    v.add("J2_conventions", {"J2": float(r.J2), "J2_squared": float(r.J2) ** 2}, "{J2 [-], J2_squared [-]}")
+    v.add("printed_over_conventions", {"J2": printed / float(r.J2), "J2_squared": printed / float(r.J2) ** 2},
+          "{J2, J2_squared}: printed / that convention [-]")
+    v.add("sqrt_printed", float(np.sqrt(printed)), "")
+    v.add("J2_squared", float(r.J2) ** 2, "")
+    v.add("spr_certified", cert["spr_certified"], "bool (frequency sweep and KYP LMI, common.certify)")
+    v.add("closed_loop_stable", cert["closed_loop_stable"], "bool (linear closed loop Hurwitz)")
+    v.add("kyp_status", cert["kyp_status"], "KYP LMI solver status")
+    v.add("min_hermitian_part", cert["min_hermitian_part"], "N s/m (min over omega of min eig (G + G^H)/2)")
+    v.add("high_frequency_limit", cert["high_frequency_limit"], "N/(m s) (lim omega^2 of the min Hermitian part)")
+    v.add("channel_parameters", [dict(zip(("a", "b", "c", "k1", "k2", "k3"), map(float, p))) for p in (p1, p2)],
+          "a [rad/s], b [rad^2/s^2], c [rad^3/s^3], k1..k3 (Marquez-Damaren)")
+    v.add("numerators", nums, "[n2, n1, n0] of eq. (5) per channel")
+    v.add("Kp", Kp.tolist(), "N/m")
+    v.add("frequency", common.frequency_data(Ac, Bc, Cc),
+          "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]")
+    v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
     prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "nit": r.nit, "nfev": r.nfev, "message": r.message,
             "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
             "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
-    return Result(values=values, units=units, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
+    return Result(v, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
                   provenance=prov)

@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.parallel import forked_map
-from replicate.core.result import ComputeError, Result
+from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
 from replicate.forbes2011.twolink.optimize import minimize_j2
@@ -123,6 +123,30 @@ def _best_table4_order(t4, starts) -> int | None:
 
 
 def compute(options, data_dir, needs) -> Result:
+    """The full-order SPR design of Sec. 6.3: eq. (7), then the search over full-order
+    SPR controllers from it, the decoupled and the best Table 4 design.
+
+    Parameters
+    ----------
+    options : dict
+        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
+        default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
+        processes of the independent slews and searches; the numbers do not depend on it).
+    data_dir : Path
+        ``data/forbes2011/``: ``twolink.yaml`` (Table 3 arm, manoeuvre, weights, choices).
+    needs : dict
+        ``values`` of ``twolink_decoupled`` and ``table4`` (their designs as search starts,
+        their J2 for the comparisons).
+
+    Returns
+    -------
+    Result
+        J2 [-] of the design and of eq. (7), the starts, the comparisons with the lower-order
+        designs, the SPR certificate, Kp [N/m], the eq. (7) weights, frequency data and the
+        tracking metrics; logs ``tracking``,
+        ``tracking_payload150``, ``tracking_payload050`` (nonlinear slews); ``systems.json``.
+    """
     from replicate.forbes2011.twolink import kyp
 
     S = common.setup(data_dir, options)
@@ -150,40 +174,34 @@ def compute(options, data_dir, needs) -> Result:
     cert = common.certify(Ac, Bc, Cc, Pg)
     lower = {"decoupled": dec["J2"], **{f"table4_n{n}": J for n, J in enumerate(t4["J2_optimized"], start=1)}}
     series, metrics = common.track_all(S, Kp, Ac, Bc, Cc)
-    values = {
-        "J2": J2,
-        "J2_printed": S.P.printed_J2["full_order"],
-        "J2_eq7": r.J2,
-        "winning_start": label,
-        "starts": runs,
-        "J2_lower_order": lower,
-        # 1e-9 relative: the embedded start reproduces the design's J2 up to the realization's round-off
-        "J2_le_every_lower_order": bool(all(J2 <= J * (1 + 1e-9) for J in lower.values())),
-        "J2_le_eq7": bool(J2 <= r.J2 * (1 + 1e-9)),
-        "spr_certified": cert["spr_certified"],
-        "closed_loop_stable": cert["closed_loop_stable"],
-        "kyp_status": cert["kyp_status"],
-        "min_hermitian_part": cert["min_hermitian_part"],
-        "high_frequency_limit": cert["high_frequency_limit"],
-        "Kp": Kp.tolist(),
-        "eq7_diag_Q": q.tolist(), "eq7_diag_R": rr.tolist(), "eq7_diag_Qc": qc.tolist(), "eq7_Kp": Kp7.tolist(),
-        "controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac)).max()),
-        "eq7_controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac7)).max()),
-        "frequency": common.frequency_data(Ac, Bc, Cc),
-        "eq7_frequency": common.frequency_data(Ac7, Bc7, Cc7),
-    }
-    values.update(common.flatten_tracking(metrics))
-    units = {"J2": "", "J2_eq7": "", "Kp": "N/m", "eq7_Kp": "N/m", "eq7_diag_Q": "(state weights, x = [q, q'])",
-             "eq7_diag_R": "", "eq7_diag_Qc": "", "controller_poles_max_abs": "rad/s",
-             "eq7_controller_poles_max_abs": "rad/s",
-             "starts": "J2 of the design, of its embedding (same G(s)) and after the search, L-BFGS-B iterations",
-             "frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]",
-             "eq7_frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"}
-    units.update(common.tracking_units(metrics))
+    freq_unit = "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"
+    v = Values()
+    v.update({"J2": J2, "J2_printed": S.P.printed_J2["full_order"], "J2_eq7": r.J2}, "")
+    v.add("winning_start", label, "label of the start whose search won")
+    v.add("starts", runs, "J2 of the design, of its embedding (same G(s)) and after the search, L-BFGS-B iterations")
+    v.add("J2_lower_order", lower, "{design: J2 [-]} (decoupled, table4_n1..n5 optimized)")
+    # 1e-9 relative: the embedded start reproduces the design's J2 up to the realization's round-off
+    v.add("J2_le_every_lower_order", bool(all(J2 <= J * (1 + 1e-9) for J in lower.values())),
+          "bool (J2 <= every J2_lower_order, within 1e-9 relative)")
+    v.add("J2_le_eq7", bool(J2 <= r.J2 * (1 + 1e-9)), "bool (J2 <= J2_eq7, within 1e-9 relative)")
+    v.add("spr_certified", cert["spr_certified"], "bool (frequency sweep and KYP LMI, common.certify)")
+    v.add("closed_loop_stable", cert["closed_loop_stable"], "bool (linear closed loop Hurwitz)")
+    v.add("kyp_status", cert["kyp_status"], "KYP LMI solver status")
+    v.add("min_hermitian_part", cert["min_hermitian_part"], "N s/m (min over omega of min eig (G + G^H)/2)")
+    v.add("high_frequency_limit", cert["high_frequency_limit"], "N/(m s) (lim omega^2 of the min Hermitian part)")
+    v.add("Kp", Kp.tolist(), "N/m")
+    v.add("eq7_diag_Q", q.tolist(), "(state weights, x = [q, q'])")
+    v.update({"eq7_diag_R": rr.tolist(), "eq7_diag_Qc": qc.tolist()}, "")
+    v.add("eq7_Kp", Kp7.tolist(), "N/m")
+    v.update({"controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac)).max()),
+              "eq7_controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac7)).max())}, "rad/s")
+    v.update({"frequency": common.frequency_data(Ac, Bc, Cc), "eq7_frequency": common.frequency_data(Ac7, Bc7, Cc7)},
+             freq_unit)
+    v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
     prov = {"optimizer": "eq. (7): scipy SLSQP, adjoint J2 gradients (Riccati/Lyapunov maps by forward differences); "
                          "KYP coordinates: scipy L-BFGS-B, analytic J2 gradient",
             "eq7_nit": r.nit, "eq7_nfev": r.nfev, "eq7_message": r.message, "search_options": dict(SEARCH),
             "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
             "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
-    return Result(values=values, units=units, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
+    return Result(v, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
                   provenance=prov)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import Result, Series
+from replicate.core.result import Result, Series, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import model as mdl
 
@@ -62,6 +62,26 @@ def _hermitian_sweep(lin, Kp, mu_rate_C, omega):
 
 
 def compute(options, data_dir) -> Result:
+    """The two-link arm (Sec. 3.1, Table 3) checked against itself and the paper's
+    premises (module docstring).
+
+    Parameters
+    ----------
+    options : dict
+        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
+        default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
+        processes of the independent slews and searches; the numbers do not depend on it).
+    data_dir : Path
+        ``data/forbes2011/``: ``twolink.yaml`` (Table 3 arm, manoeuvre, weights, choices).
+
+    Returns
+    -------
+    Result
+        Table 3 consistency, tip positions [m], natural frequencies [rad/s] and their
+        convergence, the mass matrix and Jacobians at theta_b, the passivity of u -> rho_mu'
+        at mu = 0.8 and 1, the energy drift of the unforced model; log ``energy``.
+    """
     from replicate.core.passivity import kyp_certificate
 
     S = common.setup(data_dir, options)
@@ -123,39 +143,47 @@ def compute(options, data_dir) -> Result:
                     units={"E": "J", "E_rel_drift": ""},
                     solver={"method": ch.method, "rtol": ch.rtol, "atol": ch.atol, "nfev": nfev})
     p08, p1 = out_pass[f"{mv.mu:g}"], out_pass["1"]
-    values = {
-        "I_printed": t3.I, "I_from_printed_w": I_w4, "I_from_w_5mm": I_w5, "w_from_printed_I": w_from_I,
-        "m_link_printed": t3.m_link, "m_from_printed_w": m_w4, "m_from_w_5mm": m_w5,
-        "table3_consistent_as_printed": bool(abs(I_w4 - t3.I) / t3.I < 1e-3 and abs(m_w4 - t3.m_link) / t3.m_link < 1e-3),
-        "table3_consistent_w_5mm": bool(abs(I_w5 - t3.I) / t3.I < 1e-3 and abs(m_w5 - t3.m_link) / t3.m_link < 1e-3),
-        "EI": t3.EI,
-        **{f"input_{k}": getattr(t3, k) for k in ("L", "m_link", "E", "h", "w", "I", "m_tip1", "J_tip1", "m_tip2",
-                                                  "J_tip2")},
-        "input_theta_b_deg": [float(np.degrees(v)) for v in mv.theta_b],
-        "tip_theta_a": tip_a.tolist(), "tip_theta_b": tip_b.tolist(),
-        "natural_frequencies_free": w_free[2:].tolist(),
-        "natural_frequencies_by_modes": conv,
-        "mass_matrix_theta_b": lin["M"].tolist(),
-        "mass_matrix_min_eig": float(np.linalg.eigvalsh(lin["M"]).min()),
-        "J_theta_b": lin["J_theta"].tolist(), "J_e_b": lin["J_e"].tolist(),
-        "passivity_mu08_residue_ratio_min": p08["residue_ratio_min"],
-        "passivity_mu1_residue_ratio_min": p1["residue_ratio_min"],
-        "passivity_mu08_hermitian_min": p08["hermitian_over_gain_min"],
-        "passivity_mu1_hermitian_min": p1["hermitian_over_gain_min"],
-        "passivity_mu08_kyp_pr": p08["kyp_pr_feasible"], "passivity_mu1_kyp_pr": p1["kyp_pr_feasible"],
-        "passivity": out_pass,
-        "mu08_nearly_passive": bool(p08["residue_ratio_min"] > -0.01 and p08["hermitian_over_gain_min"] > -0.01),
-        "mu1_not_passive": bool(p1["residue_ratio_min"] < -0.1),
-        "passivity_mu08_residue_ratio_min_payload_x10": float(np.min(residue_asymmetry(
-            mdl.linearize(P.arm(payload_scale=10.0), np.array(mv.theta_b), mv.mu), mv.mu)[1])),
-        "energy_relative_drift": drift,
-        "energy_drift_horizon": horizon,
-    }
-    units = {"I_printed": "m^4", "I_from_printed_w": "m^4", "I_from_w_5mm": "m^4", "w_from_printed_I": "m",
-             "m_link_printed": "kg", "m_from_printed_w": "kg", "m_from_w_5mm": "kg", "EI": "N m^2",
-             "tip_theta_a": "m", "tip_theta_b": "m", "natural_frequencies_free": "rad/s (joints free, Kp = 0)",
-             "natural_frequencies_by_modes": "rad/s, elastic modes, joints free / clamped, per modes-per-link",
-             "mass_matrix_theta_b": "kg m^2, kg m, kg", "passivity": "dimensionless ratios (see docstring)",
-             "energy_relative_drift": "(max - min)/E0 over the horizon", "energy_drift_horizon": "s"}
+    v = Values()
+    v.update({"I_printed": t3.I, "I_from_printed_w": I_w4, "I_from_w_5mm": I_w5}, "m^4")
+    v.add("w_from_printed_I", w_from_I, "m")
+    v.update({"m_link_printed": t3.m_link, "m_from_printed_w": m_w4, "m_from_w_5mm": m_w5}, "kg")
+    v.add("table3_consistent_as_printed",
+          bool(abs(I_w4 - t3.I) / t3.I < 1e-3 and abs(m_w4 - t3.m_link) / t3.m_link < 1e-3),
+          "bool (I = h w^3 / 12 and m = rho L h w within 0.1 % at the printed w)")
+    v.add("table3_consistent_w_5mm", bool(abs(I_w5 - t3.I) / t3.I < 1e-3 and abs(m_w5 - t3.m_link) / t3.m_link < 1e-3),
+          "bool (the same with w = 5 mm)")
+    v.add("EI", t3.EI, "N m^2")
+    for k, unit in (("L", "m"), ("m_link", "kg"), ("E", "Pa"), ("h", "m"), ("w", "m"), ("I", "m^4"), ("m_tip1", "kg"),
+                    ("J_tip1", "kg m^2"), ("m_tip2", "kg"), ("J_tip2", "kg m^2")):
+        v.add(f"input_{k}", getattr(t3, k), unit)
+    v.add("input_theta_b_deg", [float(np.degrees(x)) for x in mv.theta_b], "deg")
+    v.update({"tip_theta_a": tip_a.tolist(), "tip_theta_b": tip_b.tolist()}, "m")
+    v.add("natural_frequencies_free", w_free[2:].tolist(), "rad/s (joints free, Kp = 0)")
+    v.add("natural_frequencies_by_modes", conv, "rad/s, elastic modes, joints free / clamped, per modes-per-link")
+    v.add("mass_matrix_theta_b", lin["M"].tolist(), "kg m^2, kg m, kg")
+    v.add("mass_matrix_min_eig", float(np.linalg.eigvalsh(lin["M"]).min()),
+          "(smallest eigenvalue of mass_matrix_theta_b, blocks in kg m^2, kg m, kg)")
+    v.add("J_theta_b", lin["J_theta"].tolist(), "m/rad (tip velocity per joint rate at theta_b)")
+    v.add("J_e_b", lin["J_e"].tolist(), "m/m (tip velocity per elastic rate at theta_b; phi normalized to L)")
+    ratio = "(min over modes of min / max eigenvalue of R_k + R_k^T)"
+    herm = "(min over omega of min eig (G + G^H)/2 / sigma_max(G), joints free)"
+    kyp = "bool (non-strict KYP LMI feasible on the Kp-wrapped plant)"
+    v.update({"passivity_mu08_residue_ratio_min": p08["residue_ratio_min"],
+              "passivity_mu1_residue_ratio_min": p1["residue_ratio_min"]}, ratio)
+    v.update({"passivity_mu08_hermitian_min": p08["hermitian_over_gain_min"],
+              "passivity_mu1_hermitian_min": p1["hermitian_over_gain_min"]}, herm)
+    v.update({"passivity_mu08_kyp_pr": p08["kyp_pr_feasible"], "passivity_mu1_kyp_pr": p1["kyp_pr_feasible"]}, kyp)
+    v.add("passivity", out_pass, "{mu: {residue_ratio_min [-], residue_ratios [-] per mode, hermitian_over_gain_min "
+                                 "[-], hermitian_over_gain_min_omega [rad/s], kyp_pr_feasible, kyp_status}} "
+                                 "(ratios: see docstring)")
+    v.add("mu08_nearly_passive",
+          bool(p08["residue_ratio_min"] > -0.01 and p08["hermitian_over_gain_min"] > -0.01),
+          "bool (residue and Hermitian ratios > -0.01 at mu = 0.8)")
+    v.add("mu1_not_passive", bool(p1["residue_ratio_min"] < -0.1), "bool (residue ratio < -0.1 at mu = 1)")
+    v.add("passivity_mu08_residue_ratio_min_payload_x10", float(np.min(residue_asymmetry(
+        mdl.linearize(P.arm(payload_scale=10.0), np.array(mv.theta_b), mv.mu), mv.mu)[1])),
+          ratio[:-1] + ", link-2 payload x10)")
+    v.add("energy_relative_drift", drift, "(max - min)/E0 over the horizon")
+    v.add("energy_drift_horizon", horizon, "s")
     prov = {"kyp_solver": "CLARABEL", "energy_nfev": nfev, "energy_ok": ok}
-    return Result(values=values, units=units, series=(series,), provenance=prov)
+    return Result(v, series=(series,), provenance=prov)

@@ -10,7 +10,7 @@ only on the weights' shape and on which local optima the optimizers reach.
 """
 from __future__ import annotations
 
-from replicate.core.result import Result
+from replicate.core.result import Result, Values
 
 __all__ = ["compute", "compute_tracking", "STRICT"]
 
@@ -23,37 +23,57 @@ def _strictly_decreasing(J) -> bool:
 
 
 def compute(options, data_dir, needs) -> Result:
+    """The orderings of the two-link J2 the paper states (Secs. 6.2, 6.3, 7), from the saved designs.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        Unused (nothing is read from ``data/forbes2011/``).
+    needs : dict
+        ``values`` of ``twolink_decoupled``, ``table4`` and ``twolink_full_order`` (their J2,
+        printed J2, SPR certificates and frequency data).
+
+    Returns
+    -------
+    Result
+        J2 of each design [-], the printed and computed orderings (booleans), the J2 / J2
+        squared convention test of issue 12 and the frequency features of Secs. 6.1.1, 6.3.1.
+    """
     dec, t4, fo = (needs[k] for k in ("twolink_decoupled", "table4", "twolink_full_order"))
     ritz, chain = t4["J2_optimized"], t4["J2_optimized_chain"]
-    values = {
-        "J2_decoupled": dec["J2"], "J2_ritz": ritz, "J2_ritz_chain": chain, "J2_full_order": fo["J2"],
-        # Sec. 7: the full-order parameterization attains the smallest J2
-        "full_order_below_ritz_n5": bool(fo["J2"] < ritz[4]),
-        # the same for the paper's eq. (7) parameterization alone (stage 1 of twolink_full_order)
-        "eq7_below_ritz_n5": bool(fo["J2_eq7"] < ritz[4]), "J2_full_order_eq7": fo["J2_eq7"],
-        "full_order_below_ritz_chain_n5": bool(fo["J2"] < chain[4]),
-        "full_order_below_every_ritz": bool(all(fo["J2"] < r for r in ritz)),
-        # Sec. 7: the decoupled controller is "two orders of magnitude greater"
-        "decoupled_worst": bool(dec["J2"] > max(ritz + [fo["J2"]])),
-        "decoupled_over_full_order": dec["J2"] / fo["J2"],
-        "printed_decoupled_over_full_order": dec["J2_printed"] / fo["J2_printed"],
-        # Table 4: "steadily decreases"
-        "ritz_nonincreasing": bool(t4["J2_optimized_nonincreasing"]),
-        "ritz_chain_nonincreasing": bool(t4["J2_optimized_chain_nonincreasing"]),
-        # Sec. 6.2.1: "steadily decreases" read strictly: each order lowers J2 by more than STRICT
-        # (non-increasing holds by construction of the warm starts, a strict decrease does not)
-        "ritz_strictly_decreasing": _strictly_decreasing(ritz),
-        "ritz_chain_strictly_decreasing": _strictly_decreasing(chain),
-        "printed_ordering_holds": bool(fo["J2"] < ritz[4] and all(b <= a for a, b in zip(ritz, ritz[1:]))
-                                       and ritz[0] < dec["J2"]),
-        "all_spr_certified": bool(dec["spr_certified"] and fo["spr_certified"] and all(t4["spr_certified"])),
-    }
-    values.update(conventions(dec, t4, fo))
-    values.update(frequency_features(dec, t4, fo))
-    return Result(values, {"decoupled_over_full_order": "", "printed_decoupled_over_full_order": "",
-                           "J2_conventions_by_design": "printed, J2 and J2 squared of each printed design (Table 4: "
-                                                       "at the printed a, h_n; others: our optimum)",
-                           "convention_ratio_spread": "max/min over the printed designs of printed / value"})
+    v = Values()
+    v.update({"J2_decoupled": dec["J2"], "J2_ritz": ritz, "J2_ritz_chain": chain, "J2_full_order": fo["J2"]}, "")
+    # Sec. 7: the full-order parameterization attains the smallest J2
+    v.add("full_order_below_ritz_n5", bool(fo["J2"] < ritz[4]), "bool (J2 full order < Table 4 n = 5)")
+    # the same for the paper's eq. (7) parameterization alone (stage 1 of twolink_full_order)
+    v.add("eq7_below_ritz_n5", bool(fo["J2_eq7"] < ritz[4]), "bool (J2 of the eq. (7) design < Table 4 n = 5)")
+    v.add("J2_full_order_eq7", fo["J2_eq7"], "")
+    v.add("full_order_below_ritz_chain_n5", bool(fo["J2"] < chain[4]), "bool (J2 full order < chain n = 5)")
+    v.add("full_order_below_every_ritz", bool(all(fo["J2"] < r for r in ritz)),
+          "bool (J2 full order < every Table 4 order)")
+    # Sec. 7: the decoupled controller is "two orders of magnitude greater"
+    v.add("decoupled_worst", bool(dec["J2"] > max(ritz + [fo["J2"]])), "bool (J2 decoupled > every other design)")
+    v.add("decoupled_over_full_order", dec["J2"] / fo["J2"], "")
+    v.add("printed_decoupled_over_full_order", dec["J2_printed"] / fo["J2_printed"], "")
+    # Table 4: "steadily decreases"
+    v.add("ritz_nonincreasing", bool(t4["J2_optimized_nonincreasing"]), "bool (table4 J2_optimized_nonincreasing)")
+    v.add("ritz_chain_nonincreasing", bool(t4["J2_optimized_chain_nonincreasing"]),
+          "bool (table4 J2_optimized_chain_nonincreasing)")
+    # Sec. 6.2.1: "steadily decreases" read strictly: each order lowers J2 by more than STRICT
+    # (non-increasing holds by construction of the warm starts, a strict decrease does not)
+    v.add("ritz_strictly_decreasing", _strictly_decreasing(ritz),
+          "bool (every order n -> n + 1 lowers J2 by more than STRICT, relative)")
+    v.add("ritz_chain_strictly_decreasing", _strictly_decreasing(chain), "bool (the same for the chain)")
+    v.add("printed_ordering_holds", bool(fo["J2"] < ritz[4] and all(b <= a for a, b in zip(ritz, ritz[1:]))
+                                         and ritz[0] < dec["J2"]),
+          "bool (Sec. 7: full order < n = 5 <= ... <= n = 1 < decoupled)")
+    v.add("all_spr_certified", bool(dec["spr_certified"] and fo["spr_certified"] and all(t4["spr_certified"])),
+          "bool (every design SPR-certified)")
+    v.extend(conventions(dec, t4, fo))
+    v.extend(frequency_features(dec, t4, fo))
+    return Result(v)
 
 
 def _rolloff(f) -> float:
@@ -65,7 +85,7 @@ def _rolloff(f) -> float:
     return float(f["omega"][up[-1] + 1]) if up.size else float(f["omega"][0])
 
 
-def frequency_features(dec, t4, fo) -> dict:
+def frequency_features(dec, t4, fo) -> Values:
     """Sec. 6.1.1: the decoupled controller "adds damping at approximately 4 rad/s", read as the
     corner of its minimum Hermitian part (the frequency where it falls to half its value at the
     bottom of the grid; its maximum sits at that bottom, 1e-2 rad/s). Sec. 6.3.1: the full-order
@@ -78,13 +98,17 @@ def frequency_features(dec, t4, fo) -> dict:
     corner = float(f["omega"][int(np.argmax(h < 0.5 * h[0]))])
     f5 = t4["frequency"][str(len(t4["J2_optimized"]))]
     r = {"decoupled": _rolloff(dec["frequency"]), "ritz_n5": _rolloff(f5), "full_order": _rolloff(fo["frequency"])}
-    return {"decoupled_damping_corner": corner,
-            "decoupled_hermitian_peak_frequency": float(f["omega"][int(np.argmax(h))]),
-            "rolloff_frequency": r, "full_order_rolloff_frequency": r["full_order"],
-            "full_order_rolls_off_last": bool(r["full_order"] > max(r["decoupled"], r["ritz_n5"]))}
+    v = Values()
+    v.add("decoupled_damping_corner", corner, "rad/s")
+    v.add("decoupled_hermitian_peak_frequency", float(f["omega"][int(np.argmax(h))]), "rad/s")
+    v.add("rolloff_frequency", r, "{design: rad/s}")
+    v.add("full_order_rolloff_frequency", r["full_order"], "rad/s")
+    v.add("full_order_rolls_off_last", bool(r["full_order"] > max(r["decoupled"], r["ritz_n5"])),
+          "bool (the full-order roll-off frequency above the other two)")
+    return v
 
 
-def conventions(dec, t4, fo) -> dict:
+def conventions(dec, t4, fo) -> Values:
     """Issue 12: is a printed two-link J2 the norm or its square? J2 is proportional to the one
     calibrated scale, so a convention is consistent when ``printed / value`` is the same for
     every printed design (value = J2 for "J2", J2^2 for "J2_squared"; "mixed": the decoupled
@@ -103,29 +127,60 @@ def conventions(dec, t4, fo) -> dict:
     r_mix = [p / (j * j) if n == "decoupled" else p / j for n, p, j in rows]
     # under "mixed" with the Table 4 scale, the decoupled design would print sqrt(5538.3361) = 74.4:
     # below the printed full-order 80.9, against Sec. 7's ordering
-    return {"J2_conventions_by_design": by,
-            "convention_ratio_spread": {"J2": spread(r_j), "J2_squared": spread(r_sq), "mixed": spread(r_mix)},
-            "convention_ratio_spread_without_decoupled": {"J2": spread(r_j[:5] + r_j[6:]),
-                                                          "J2_squared": spread(r_sq[:5] + r_sq[6:])},
-            "mixed_convention_contradicts_ordering": bool(dec["J2_printed"] ** 0.5 < fo["J2_printed"])}
+    v = Values()
+    v.add("J2_conventions_by_design", by, "printed, J2 and J2 squared of each printed design (Table 4: at the printed "
+                                          "a, h_n; others: our optimum)")
+    v.add("convention_ratio_spread", {"J2": spread(r_j), "J2_squared": spread(r_sq), "mixed": spread(r_mix)},
+          "max/min over the printed designs of printed / value")
+    v.add("convention_ratio_spread_without_decoupled", {"J2": spread(r_j[:5] + r_j[6:]),
+                                                        "J2_squared": spread(r_sq[:5] + r_sq[6:])},
+          "the same without the decoupled design")
+    v.add("mixed_convention_contradicts_ordering", bool(dec["J2_printed"] ** 0.5 < fo["J2_printed"]),
+          "bool (sqrt of the printed decoupled J2 < printed full-order J2)")
+    return v
+
+
+#: unit of a tracking key of the design results by its ending (twolink.common.TRACKING_UNITS)
+TRACKING_UNITS = (("error", "m"), ("elastic", "m"),
+                  ("settling_time", "s (null: not inside the 1 mm band at the horizon)"),
+                  ("peak_torque", "N m (joint 1, joint 2)"), ("J2_linear", ""),
+                  ("linear_stable", "bool (linearized closed loop Hurwitz)"),
+                  ("stable_all_payloads", "bool (payload x1, x1.5, x0.5: linearized closed loop Hurwitz and the "
+                                          "nonlinear tip error at the horizon below its peak)"))
+
+
+def _tracking_unit(key: str) -> str:
+    for end, unit in TRACKING_UNITS:
+        if key.endswith(end):
+            return unit
+    raise KeyError(f"no unit for the tracking key {key!r} (add its ending to TRACKING_UNITS)")
 
 
 def compute_tracking(options, data_dir, needs) -> Result:
     """Tracking summary (peak, RMS, final error, settling) of the three designs, nominal and
-    link-2 payload x1.5 / x0.5; the MCAP logs stay with the design results."""
+    link-2 payload x1.5 / x0.5; the MCAP logs stay with the design results.
+
+    Parameters
+    ----------
+    options : dict
+        Unused (the result has no options).
+    data_dir : Path
+        Unused.
+    needs : dict
+        ``values`` of ``twolink_decoupled``, ``table4`` and ``twolink_full_order``: their
+        ``tracking*`` keys, renamed ``<design>_tracking*`` (design: decoupled, ritz_n5, full_order).
+
+    Returns
+    -------
+    Result
+        The tracking metrics of the three designs and ``all_stable_all_payloads``.
+    """
     names = {"twolink_decoupled": "decoupled", "table4": "ritz_n5", "twolink_full_order": "full_order"}
-    values, units = {}, {}
+    v = Values()
     for res, tag in names.items():
-        v = needs[res]
-        for k, x in v.items():
+        for k, x in needs[res].items():
             if k.startswith("tracking"):
-                values[f"{tag}_{k}"] = x
-    values["all_stable_all_payloads"] = bool(all(needs[r]["tracking_stable_all_payloads"] for r in names))
-    for k in values:
-        if k.endswith(("error", "elastic")):
-            units[k] = "m"
-        elif k.endswith("settling_time"):
-            units[k] = "s (null: not inside the 1 mm band at the horizon)"
-        elif k.endswith("peak_torque"):
-            units[k] = "N m"
-    return Result(values, units)
+                v.add(f"{tag}_{k}", x, _tracking_unit(k))
+    v.add("all_stable_all_payloads", bool(all(needs[r]["tracking_stable_all_payloads"] for r in names)),
+          "bool (every design's tracking_stable_all_payloads)")
+    return Result(v)

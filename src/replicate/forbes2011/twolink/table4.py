@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result
+from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
 from replicate.forbes2011.twolink.optimize import minimize_j2
@@ -170,6 +170,31 @@ def reoptimize(S, published_designs):
 
 
 def compute(options, data_dir) -> Result:
+    """The g(s) Z Ritz designs of Table 4 (Sec. 6.2): J2 at the printed (a, h_n) and
+    the re-optimization n = 1..5 with the SPR constraint, and the tracking of n = 5.
+
+    Parameters
+    ----------
+    options : dict
+        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
+        default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
+        processes of the independent slews and searches; the numbers do not depend on it).
+    data_dir : Path
+        ``data/forbes2011/``: ``twolink.yaml`` (Table 3 arm, manoeuvre, weights, choices).
+
+    Returns
+    -------
+    Result
+        J2 printed, at the printed designs and re-optimized per n [-], the designs (a, h, Z,
+        Kp), SPR certificates, frequency data and the tracking metrics of n = 5; logs ``tracking``,
+        ``tracking_payload150``, ``tracking_payload050`` (nonlinear slews); ``systems.json``.
+
+    Raises
+    ------
+    ComputeError
+        The n = 1 re-optimization did not converge from the printed row, or an option is invalid.
+    """
     S = common.setup(data_dir, options)
     lin, W = S.lin, S.W
     # --- J2 at the printed (a, h) ---
@@ -208,47 +233,45 @@ def compute(options, data_dir) -> Result:
     J2_opt = [d["J2"] for d in opt]
     J2_chain = [d["J2"] for d in chain]
     printed = [row["J2"] for row in S.P.table4]
-    values = {
-        "J2_at_published": J2_pub,
-        "J2_optimized": J2_opt,
-        "J2_printed": printed,
-        "J2_optimized_chain": J2_chain,
-        "J2_optimized_chain_nonincreasing": bool(all(b <= a * (1 + 1e-3) for a, b in zip(J2_chain, J2_chain[1:]))),
-        "a_printed": [row["a"] for row in S.P.table4],
-        "h_printed": [row["h"] for row in S.P.table4],
-        "spr_certified": [c["spr_certified"] for c in certs],
-        "spr_certified_at_published": [c["spr_certified"] for c in certs_pub],
-        "closed_loop_stable_at_published": [c["closed_loop_stable"] for c in certs_pub],
-        "printed_g_is_spr": printed_spr,
-        "closed_loop_stable": [c["closed_loop_stable"] for c in certs],
-        "kyp_status": [c["kyp_status"] for c in certs],
-        "min_hermitian_part": [c["min_hermitian_part"] for c in certs],
-        "J2_optimized_nonincreasing": bool(all(b <= a * (1 + 1e-9) for a, b in zip(J2_opt, J2_opt[1:]))),
-        "J2_at_published_decreasing": bool(all(b < a for a, b in zip(J2_pub, J2_pub[1:]))),
-        "J2_optimized_le_at_published": [bool(o <= p * (1 + 1e-9)) for o, p in zip(J2_opt, J2_pub)],
-        "J2_at_published_over_printed": [j / p for j, p in zip(J2_pub, printed)],
-        "a_optimized": [d["a"] for d in opt],
-        "h_optimized": [d["h"].tolist() for d in opt],
-        "Z_optimized": [d["Z"].tolist() for d in opt],
-        "Kp_optimized": [d["Kp"].tolist() for d in opt],
-        "Z_at_published": [Z.tolist() for _, Z, _ in pub],
-        "Kp_at_published": [Kp.tolist() for _, _, Kp in pub],
-        "h_published_normalized": [(np.asarray(row["h"]) * np.sqrt(np.linalg.det(Z))).tolist()
-                                   for row, (_, Z, _) in zip(S.P.table4, pub)],
-        "optimized_start": [d["start"] for d in opt],
-        "frequency": {str(k): v for k, v in freq.items()},
-    }
-    values.update(common.flatten_tracking(metrics))
-    units = {"J2_optimized_chain_nonincreasing": "(within 0.1 %: a new h_n may add nothing)",
-             "a_printed": "rad/s (design input, Table 4)", "h_printed": "(design input, Table 4)",
-             "J2_at_published": "", "J2_optimized": "", "J2_printed": "", "spr_certified": "",
-             "a_optimized": "rad/s", "h_optimized": "(det Z = 1 normalization)", "Kp_optimized": "N/m",
-             "Kp_at_published": "N/m", "Z_optimized": "(det Z = 1)", "Z_at_published": "(printed h)",
-             "h_published_normalized": "printed h_n x sqrt(det Z_at_published)",
-             "frequency": "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"}
-    units.update(common.tracking_units(metrics))
+    v = Values()
+    v.update({"J2_at_published": J2_pub, "J2_optimized": J2_opt, "J2_printed": printed}, "")
+    v.add("J2_optimized_chain", J2_chain, "(the paper's warm-start chain n -> n + 1)")
+    v.add("J2_optimized_chain_nonincreasing", bool(all(b <= a * (1 + 1e-3) for a, b in zip(J2_chain, J2_chain[1:]))),
+          "(within 0.1 %: a new h_n may add nothing)")
+    v.add("a_printed", [row["a"] for row in S.P.table4], "rad/s (design input, Table 4)")
+    v.add("h_printed", [row["h"] for row in S.P.table4], "(design input, Table 4)")
+    v.add("spr_certified", [c["spr_certified"] for c in certs], "")
+    v.add("spr_certified_at_published", [c["spr_certified"] for c in certs_pub],
+          "bool per n (printed g SPR on a dense grid and Z_at_published > 0)")
+    v.add("closed_loop_stable_at_published", [c["closed_loop_stable"] for c in certs_pub],
+          "bool per n (linear closed loop Hurwitz at the printed design)")
+    v.add("printed_g_is_spr", printed_spr, "bool per n (Re g(j omega) > 0 of the printed (a, h) on 1e-4..1e8 rad/s)")
+    v.add("closed_loop_stable", [c["closed_loop_stable"] for c in certs], "bool per n (linear closed loop Hurwitz)")
+    v.add("kyp_status", [c["kyp_status"] for c in certs], "KYP LMI solver status per n")
+    v.add("min_hermitian_part", [c["min_hermitian_part"] for c in certs],
+          "N s/m per n (min over omega of min eig (G + G^H)/2)")
+    v.add("J2_optimized_nonincreasing", bool(all(b <= a * (1 + 1e-9) for a, b in zip(J2_opt, J2_opt[1:]))),
+          "bool (within 1e-9 relative)")
+    v.add("J2_at_published_decreasing", bool(all(b < a for a, b in zip(J2_pub, J2_pub[1:]))),
+          "bool (J2 at the printed designs strictly decreasing in n)")
+    v.add("J2_optimized_le_at_published", [bool(o <= p * (1 + 1e-9)) for o, p in zip(J2_opt, J2_pub)],
+          "bool per n (optimized J2 <= J2 at the printed design, within 1e-9 relative)")
+    v.add("J2_at_published_over_printed", [j / p for j, p in zip(J2_pub, printed)], "")
+    v.add("a_optimized", [d["a"] for d in opt], "rad/s")
+    v.add("h_optimized", [d["h"].tolist() for d in opt], "(det Z = 1 normalization)")
+    v.add("Z_optimized", [d["Z"].tolist() for d in opt], "(det Z = 1)")
+    v.add("Kp_optimized", [d["Kp"].tolist() for d in opt], "N/m")
+    v.add("Z_at_published", [Z.tolist() for _, Z, _ in pub], "(printed h)")
+    v.add("Kp_at_published", [Kp.tolist() for _, _, Kp in pub], "N/m")
+    v.add("h_published_normalized", [(np.asarray(row["h"]) * np.sqrt(np.linalg.det(Z))).tolist()
+                                     for row, (_, Z, _) in zip(S.P.table4, pub)],
+          "printed h_n x sqrt(det Z_at_published)")
+    v.add("optimized_start", [d["start"] for d in opt], "per n: the start that won (reoptimize)")
+    v.add("frequency", {str(k): f for k, f in freq.items()},
+          "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]")
+    v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
     prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "kyp_solver": certs[0]["kyp_solver"],
             "nit": [d["nit"] for d in opt], "nfev": [d["nfev"] for d in opt],
             "messages": [d["message"] for d in opt], "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
-    return Result(values=values, units=units, series=tuple(series),
+    return Result(v, series=tuple(series),
                   systems={"designs": designs, "designs_optimized": designs_opt}, provenance=prov)
