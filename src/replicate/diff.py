@@ -17,6 +17,11 @@ symmetric form, so ``diff A B`` and ``diff B A`` agree); ``null``/NaN agrees onl
 ``null``/NaN. The defaults (``rtol = 1e-9``, ``atol = 1e-12``) flag any real change
 (DESIGN.md, Contracts). Bytes and metadata are never compared.
 
+``--html OUT.html`` (:mod:`replicate.diff_html`) also writes one self-contained page of the
+same comparison (verdict and status changes, summary values, overlays of the changed time
+series, provenance), from the same single read of each file; the terminal output and the
+exit code do not change.
+
 Exit codes: 0 within tolerance, 1 a difference, 2 bad input (one line on stderr).
 """
 from __future__ import annotations
@@ -30,7 +35,7 @@ from typing import Any
 from replicate.errors import InputError
 
 __all__ = ["DiffError", "diff_logs", "diff_summaries", "diff_reports", "diff_trees", "diff_paths",
-           "format_table", "main"]
+           "compare_report_rows", "format_table", "print_doc", "main"]
 
 #: Directory names a tree walk never enters (outputs that are not results).
 IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
@@ -111,7 +116,7 @@ def _missing_row(file, channel, field, side: str, n_a=0, n_b=0) -> dict:
 MAGIC = b"\x89MCAP0\r\n"
 
 
-def _read_log(path: Path):
+def _read_log(path: Path, metadata: bool = False):
     from replicate.io.mcaplog import LogError, read_log
 
     path = Path(path)
@@ -125,7 +130,7 @@ def _read_log(path: Path):
         if tail != MAGIC or path.stat().st_size < 2 * len(MAGIC):
             raise DiffError(f"{path}: truncated MCAP file (no closing magic: the write did not finish)")
     try:
-        return read_log(path, metadata=False)
+        return read_log(path, metadata=metadata)
     except LogError as exc:
         raise DiffError(str(exc)) from None
 
@@ -138,8 +143,11 @@ def diff_logs(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | Non
     log time [s] on side A of the first divergent sample), ``equal``.
     """
     a, b = Path(a), Path(b)
-    la, lb = _read_log(a), _read_log(b)
-    label = label if label is not None else a.name
+    return _compare_logs(_read_log(a), _read_log(b), label if label is not None else a.name, rtol, atol)
+
+
+def _compare_logs(la, lb, label: str, rtol: float, atol: float) -> list[dict]:
+    """The rows of :func:`diff_logs` for two decoded logs (:class:`replicate.io.mcaplog.Log`)."""
     rows = []
     for topic in sorted(set(la.channels) | set(lb.channels)):
         ca, cb = la.channels.get(topic), lb.channels.get(topic)
@@ -257,8 +265,11 @@ def _summary(path: Path) -> dict:
 def diff_summaries(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None) -> list[dict]:
     """Compare ``status`` and every element of ``values`` of two summaries (never provenance)."""
     a, b = Path(a), Path(b)
-    sa, sb = _summary(a), _summary(b)
-    label = label if label is not None else a.name
+    return _compare_summaries(_summary(a), _summary(b), label if label is not None else a.name, rtol, atol)
+
+
+def _compare_summaries(sa: dict, sb: dict, label: str, rtol: float, atol: float) -> list[dict]:
+    """The rows of :func:`diff_summaries` for two loaded summaries."""
     rows = []
     st = {"max_abs": None, "max_rel": None, "n_diverged": int(sa["status"] != sb["status"]),
           "first_index": None, "first_time_s": None}
@@ -302,8 +313,15 @@ def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]
     one side only), ``beyond_row_tolerance`` (whether the move also exceeds the row's
     published tolerance; None where that is not defined) and ``note``.
     """
-    ra = {_row_key(r): r for r in _report(Path(a))["rows"]}
-    rb = {_row_key(r): r for r in _report(Path(b))["rows"]}
+    return compare_report_rows(_report(Path(a))["rows"], _report(Path(b))["rows"], rtol=rtol, atol=atol)
+
+
+def compare_report_rows(rows_a: list[dict], rows_b: list[dict], *, rtol: float = 1e-9,
+                        atol: float = 1e-12) -> list[dict]:
+    """The entries of :func:`diff_reports` for two lists of report rows (``report.json``
+    ``rows``, or :func:`replicate.report.collect` ``rows``)."""
+    ra = {_row_key(r): r for r in rows_a}
+    rb = {_row_key(r): r for r in rows_b}
     out = []
     for key in sorted(set(ra) | set(rb)):
         x, y = ra.get(key), rb.get(key)
@@ -354,7 +372,29 @@ def _tree_files(root: Path) -> dict[str, str]:
 
 def diff_trees(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]:
     """Compare every matching ``*.mcap`` and ``summary.json`` under two results trees."""
-    a, b = Path(a), Path(b)
+    return _diff_trees(Path(a), Path(b), rtol, atol)
+
+
+def _read_pair(read, a: Path, b: Path, rel: str, errors: list | None):
+    """``read(a), read(b)``; with ``errors`` (a list), an unreadable side is appended to it as
+    ``{"file", "side", "message"}`` and ``None`` returned instead of raising."""
+    out = []
+    for side, path in (("A", a), ("B", b)):
+        try:
+            out.append(read(path))
+        except DiffError as exc:
+            if errors is None:
+                raise
+            errors.append({"file": rel, "side": side, "message": str(exc)})
+            out.append(None)
+    return None if None in out else tuple(out)
+
+
+def _diff_trees(a: Path, b: Path, rtol: float, atol: float, *, visit=None, errors: list | None = None,
+                metadata: bool = False) -> list[dict]:
+    """:func:`diff_trees`, reading each file once: ``visit(rel, kind, obj_a, obj_b, rows)``
+    (when given) sees the decoded pair (``Log`` or summary dict) and its rows; ``errors``
+    collects unreadable files instead of raising (see :func:`_read_pair`)."""
     fa, fb = _tree_files(a), _tree_files(b)
     if not fa and not fb:
         raise DiffError(f"{a} and {b}: no *.mcap or summary.json files to compare")
@@ -362,10 +402,17 @@ def diff_trees(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]:
     for rel in sorted(set(fa) | set(fb)):
         if rel not in fa or rel not in fb:
             rows.append(_missing_row(rel, "*", "*", "B" if rel not in fa else "A"))
-        elif fa[rel] == "mcap":
-            rows += diff_logs(a / rel, b / rel, rtol=rtol, atol=atol, label=rel)
-        else:
-            rows += diff_summaries(a / rel, b / rel, rtol=rtol, atol=atol, label=rel)
+            continue
+        kind = fa[rel]
+        read = (lambda p: _read_log(p, metadata)) if kind == "mcap" else _summary
+        pair = _read_pair(read, a / rel, b / rel, rel, errors)
+        if pair is None:
+            continue
+        compare = _compare_logs if kind == "mcap" else _compare_summaries
+        file_rows = compare(*pair, rel, rtol, atol)
+        if visit is not None:
+            visit(rel, kind, *pair, file_rows)
+        rows += file_rows
     return rows
 
 
@@ -393,6 +440,13 @@ def _kind(p: Path) -> str:
 
 def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> dict:
     """Compare two paths of the same kind; returns the JSON document ``--json`` prints."""
+    return _diff_paths(a, b, rtol, atol)
+
+
+def _diff_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | None = None,
+                metadata: bool = False) -> dict:
+    """:func:`diff_paths` with the hooks of :func:`_diff_trees` in every mode (``visit``
+    sees the pair of decoded logs, summaries or report documents)."""
     if not (rtol >= 0 and atol >= 0):
         raise DiffError(f"tolerances must be >= 0 (rtol={rtol}, atol={atol})")
     a, b = Path(a), Path(b)
@@ -401,12 +455,22 @@ def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> dict:
         raise DiffError(f"cannot compare a {ka} ({a}) with a {kb} ({b})")
     doc = {"mode": ka, "a": str(a), "b": str(b), "rtol": rtol, "atol": atol}
     if ka == "report":
-        rows = diff_reports(a, b, rtol=rtol, atol=atol)
+        ra, rb = _report(a), _report(b)
+        rows = compare_report_rows(ra["rows"], rb["rows"], rtol=rtol, atol=atol)
+        if visit is not None:
+            visit(a.name, "report", ra, rb, rows)
         doc.update(rows=rows, equal=not any(r["changed"] for r in rows),
                    n_compared=len(rows), n_different=sum(r["changed"] for r in rows))
         return doc
-    fn = {"mcap": diff_logs, "summary": diff_summaries, "tree": diff_trees}[ka]
-    rows = fn(a, b, rtol=rtol, atol=atol)
+    if ka == "tree":
+        rows = _diff_trees(a, b, rtol, atol, visit=visit, errors=errors, metadata=metadata)
+    else:
+        read = (lambda p: _read_log(p, metadata)) if ka == "mcap" else _summary
+        pair = _read_pair(read, a, b, a.name, errors)
+        compare = _compare_logs if ka == "mcap" else _compare_summaries
+        rows = [] if pair is None else compare(*pair, a.name, rtol, atol)
+        if visit is not None and pair is not None:
+            visit(a.name, ka, *pair, rows)
     doc.update(rows=rows, equal=all(r["equal"] for r in rows), n_compared=len(rows),
                n_different=sum(not r["equal"] for r in rows))
     return doc
@@ -478,14 +542,26 @@ def _format_rows(doc: dict) -> str:
     return _table(header, body)
 
 
-def main(args) -> int:
-    """``python -m replicate diff A B [--rtol R] [--atol A] [--json]``; exit 0/1/2."""
+def main(args, root=None) -> int:
+    """``python -m replicate diff A B [--rtol R] [--atol A] [--json] [--html OUT [--max-channels N]]``;
+    exit 0/1/2. ``--html`` (:mod:`replicate.diff_html`, which reads ``root``'s ``data/`` for
+    the report rows of a tree without a current ``report.json``) adds the page and changes
+    nothing else."""
+    if getattr(args, "html", None):
+        from replicate.diff_html import main as html_main
+
+        return html_main(args, root)
     try:
         doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol)
     except DiffError as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
-    if args.json:
+    return print_doc(doc, args.json)
+
+
+def print_doc(doc: dict, as_json: bool) -> int:
+    """Print :func:`diff_paths` output (the table, or ``--json``); returns the exit code (0 or 1)."""
+    if as_json:
         from replicate.io.tables import jsonable
 
         print(json.dumps(jsonable(_json_safe(doc)), indent=2, sort_keys=True, allow_nan=False))
