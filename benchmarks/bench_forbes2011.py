@@ -10,13 +10,17 @@ Prints, measured in one run:
     iterations, J2 evaluations.
   - clean DAG wall time of the single-link results (two-link results excluded) on a copy
     of the tree, 2 cores (target <= 20 s); with --old REV also on a copy of git revision
-    REV, the two alternated in the same run (--repeat K rounds), with the per-result
-    compute_seconds of the last round; --dag-only skips the optimizer comparison.
+    REV, the two alternated in the same run (--repeat K rounds), with the per-job timeline
+    (start-end from the run's start, compute_seconds) of the last round and CPU-s of every
+    process; with --overlay P1,P2,.. the new side is REV plus those working-tree files (a
+    change timed against its base while others edit the rest of the tree); --dag-only skips
+    the optimizer comparison.
 
   - with --multistart: the seeded 40-start study behind parameters.yaml 'full_order_start'
     (replicate.forbes2011.full_order.multistart), its best J2 values and time.
 
-Usage: python benchmarks/bench_forbes2011.py [--no-dag | --dag-only [--old REV] [--repeat K]] [--multistart]
+Usage: python benchmarks/bench_forbes2011.py [--no-dag | --dag-only [--old REV [--overlay P1,P2]] [--repeat K]]
+       [--multistart]
 """
 from __future__ import annotations
 
@@ -117,8 +121,10 @@ def full_case(P, M, lbfgs=False):
     return ("full order" + (" (FD L-BFGS-B)" if lbfgs else ""), t_ours, d.J2, d.nit, d.nfev, t_fd, float(res.fun), int(res.nit), nf, bool(res.success), t_hit)
 
 
-def _copy_tree(rev=None) -> Path:
-    """A clean copy of the working tree (``rev`` None) or of git revision ``rev``."""
+def _copy_tree(rev=None, overlay=()) -> Path:
+    """A clean copy of the working tree (``rev`` None) or of git revision ``rev``; with
+    ``overlay`` (paths relative to the root) those working-tree files are copied over the
+    revision: a change timed against its base while others edit the rest of the tree."""
     tmp = Path(tempfile.mkdtemp(prefix="bench-forbes2011-")) / "tree"
     if rev is None:
         shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
@@ -127,67 +133,126 @@ def _copy_tree(rev=None) -> Path:
         arc = subprocess.run(["git", "archive", rev], cwd=ROOT, capture_output=True, check=True).stdout
         subprocess.run(["tar", "-x", "-C", str(tmp)], input=arc, check=True)
         (tmp / ".venv").symlink_to(ROOT / ".venv")
+        for rel in overlay:
+            (tmp / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / rel, tmp / rel)
     return tmp
 
 
-def dag_time(rev=None, keep=False):
-    """Wall time [s] of the clean single-link DAG on a copy (working tree or ``rev``), 2
-    cores; with ``keep`` also ``{result: compute_seconds}``, the copy's path (caller removes)
-    and the CPU time [s] of every process of the run (robust to other load on the machine)."""
-    import json
+def run_dag(tmp: Path, args) -> dict:
+    """Run ``snakemake --cores 2 ARGS`` in the copy ``tmp``.
 
+    Returns ``{"wall", "cpu", "jobs"}``: wall time [s], CPU time [s] of every process of the
+    run (user + system; robust to other load on the machine) and, per job (its log file under
+    results/logs/), ``(start, end, compute_seconds)``: start = the log's birth time, end = its
+    last write, both [s] from the start of the run; compute_seconds from the summary
+    (None for figures and checks).
+    """
+    import json
+    import os
+    import resource
+
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args, "--quiet", "progress"]
+    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": "src"})
+    wall = time.time() - t0
+    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        sys.exit(f"benchmark: snakemake failed in {tmp}:\n{p.stderr[-2000:]}")
+    jobs = {}
+    for log in sorted((tmp / "results" / "logs").rglob("*.log")):
+        born, mod = subprocess.run(["stat", "-c", "%.9W %.9Y", str(log)], capture_output=True, text=True,
+                                   check=True).stdout.split()
+        name = str(log.relative_to(tmp / "results" / "logs"))[:-4]
+        summ = tmp / "results" / (name + "/summary.json")
+        secs = json.loads(summ.read_text())["provenance"].get("compute_seconds") if summ.is_file() else None
+        jobs[name] = (float(born) - t0, float(mod) - t0, secs)
+    return {"wall": wall, "cpu": (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime), "jobs": jobs}
+
+
+def print_jobs(runs: dict) -> None:
+    """Per-job table of several :func:`run_dag` results side by side (``{label: run}``):
+    start-end [s] from the run's start and compute_seconds, checks folded into one line."""
+    labels = list(runs)
+    names = sorted({j for r in runs.values() for j in r["jobs"] if not j.endswith(".check")},
+                   key=lambda j: min(r["jobs"][j][0] for r in runs.values() if j in r["jobs"]))
+    print("  " + f"{'job':<36}" + "".join(f" {lab[:24]:>24}" for lab in labels))
+    for j in names:
+        cells = []
+        for lab in labels:
+            v = runs[lab]["jobs"].get(j)
+            cells.append(f" {'-':>24}" if v is None else
+                         f" {v[0]:6.1f}-{v[1]:5.1f} s" + (f" ({v[2]:5.2f})" if v[2] is not None else " " * 8))
+        print(f"  {j:<36}" + "".join(cells))
+    checks = {lab: [v for j, v in r["jobs"].items() if j.endswith(".check")] for lab, r in runs.items()}
+    print(f"  {'checks (count, sum of spans)':<36}" + "".join(
+        f" {len(c):>10d} {sum(e - s for s, e, _ in c):10.1f} s" for c in checks.values()))
+    print("  " + f"{'wall / CPU (all processes)':<36}" + "".join(
+        f" {r['wall']:9.1f} s {r['cpu']:9.1f} s" for r in runs.values()))
+
+
+def _single_link_args() -> list[str]:
     from replicate.registry import entries
 
-    single = [e.result for e in entries(("forbes2011",)) if e.module.startswith("replicate.forbes2011.twolink")]
-    exclude = "[" + ",".join(f'"forbes2011/{r}"' for r in single) + "]"
-    tmp = _copy_tree(rev)
-    try:
-        cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "-q", "--config", 'papers=["forbes2011"]',
-               f"exclude={exclude}"]
-        import resource
+    two = [e.result for e in entries(("forbes2011",)) if e.module.startswith("replicate.forbes2011.twolink")]
+    return ["--config", 'papers=["forbes2011"]', "exclude=[" + ",".join(f'"forbes2011/{r}"' for r in two) + "]"]
 
-        c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t = time.perf_counter()
-        p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
-        if p.returncode != 0:
-            sys.exit(f"benchmark: snakemake failed:\n{p.stderr[-2000:]}")
-        dt = time.perf_counter() - t
-        c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpu = (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
+
+def dag_time(rev=None, keep=False, overlay=()):
+    """Wall time [s] of the clean single-link DAG on a copy (working tree, ``rev``, or ``rev``
+    with the working-tree ``overlay`` files), 2 cores; with ``keep`` also ``{result:
+    compute_seconds}``, the copy's path (caller removes), the CPU time [s] of every process
+    of the run and the :func:`run_dag` record."""
+    tmp = _copy_tree(rev, overlay)
+    try:
+        run = run_dag(tmp, _single_link_args())
         if not keep:
-            return dt
-        secs = {}
-        for f in sorted((tmp / "results" / "forbes2011").glob("*/summary.json")):
-            secs[f.parent.name] = json.loads(f.read_text())["provenance"].get("compute_seconds")
-        return dt, secs, tmp, cpu
+            return run["wall"]
+        secs = {j.split("/", 1)[1]: v[2] for j, v in run["jobs"].items() if v[2] is not None}
+        return run["wall"], secs, tmp, run["cpu"], run
     finally:
         if not keep:
             shutil.rmtree(tmp.parent, ignore_errors=True)
 
 
-def dag_compare(old, repeat=1):
-    """Old (git revision) and new (working tree) DAG alternated in one run; prints each round,
-    the compute_seconds per result of the last round and the results diff (0 fields expected)."""
+def results_diff(a: Path, b: Path) -> str:
+    """Last line of ``replicate diff A B`` (run from this tree)."""
+    import os
+
+    d = subprocess.run([sys.executable, "-m", "replicate", "diff", str(a), str(b)], cwd=ROOT, capture_output=True,
+                       text=True, env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
+    return (d.stdout.strip().splitlines() or [d.stderr.strip()[-300:] or "(no output)"])[-1]
+
+
+def dag_compare(old, repeat=1, overlay=()):
+    """Old (git revision) and new (working tree, or ``old`` + ``overlay``) DAG alternated in one
+    run; prints each round, the per-job timeline of the last round and the results diff
+    (0 fields expected)."""
+    import os
+
     rows = []
+    label_new = "working tree" if not overlay else f"{old} + {len(overlay)} files"
     for k in range(repeat):
-        to, so, po, co = dag_time(old, keep=True)
-        tn, sn, pn, cn = dag_time(None, keep=True)
-        print(f"  round {k + 1}: DAG old ({old}) {to:.1f} s wall / {co:.1f} s CPU, new (working tree) {tn:.1f} s "
-              f"wall / {cn:.1f} s CPU; load average {__import__('os').getloadavg()[0]:.1f}")
-        rows.append((to, tn))
+        to, so, po, co, ro = dag_time(old, keep=True)
+        tn, sn, pn, cn, rn = dag_time(old if overlay else None, keep=True, overlay=overlay)
+        print(f"  round {k + 1}: DAG old ({old}) {to:.1f} s wall / {co:.1f} s CPU, new ({label_new}) {tn:.1f} s "
+              f"wall / {cn:.1f} s CPU; load average {os.getloadavg()[0]:.1f}", flush=True)
+        rows.append((to, tn, co, cn))
         if k < repeat - 1:
             shutil.rmtree(po.parent, ignore_errors=True)
             shutil.rmtree(pn.parent, ignore_errors=True)
-    print(f"  {'result':<22} {'old [s]':>8} {'new [s]':>8}")
-    for r in sorted(set(so) | set(sn)):
-        print(f"  {r:<22} {so.get(r) or float('nan'):8.2f} {sn.get(r) or float('nan'):8.2f}")
-    d = subprocess.run([sys.executable, "-m", "replicate", "diff", str(po / "results"), str(pn / "results")],
-                       cwd=ROOT, capture_output=True, text=True, env={**__import__("os").environ, "PYTHONPATH": str(ROOT / "src")})
-    print("  diff old vs new results: " + (d.stdout.strip().splitlines() or ["(no output)"])[-1])
+    print_jobs({f"old {old}": ro, "new": rn})
+    print("  diff old vs new results: " + results_diff(po / "results", pn / "results"))
     shutil.rmtree(po.parent, ignore_errors=True)
     shutil.rmtree(pn.parent, ignore_errors=True)
-    print(f"  mean: old {np.mean([r[0] for r in rows]):.1f} s, new {np.mean([r[1] for r in rows]):.1f} s "
-          f"(target <= 20 s)")
+    print(f"  mean: old {np.mean([r[0] for r in rows]):.1f} s wall / {np.mean([r[2] for r in rows]):.1f} s CPU, "
+          f"new {np.mean([r[1] for r in rows]):.1f} s wall / {np.mean([r[3] for r in rows]):.1f} s CPU (target <= 20 s)")
+
+
+def _arg(name, default=None):
+    return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
 
 
 def main():
@@ -197,8 +262,8 @@ def main():
     if "--dag-only" in sys.argv:
         print("Forbes 2011 single-link DAG, 2 cores")
         if "--old" in sys.argv:
-            k = int(sys.argv[sys.argv.index("--repeat") + 1]) if "--repeat" in sys.argv else 1
-            dag_compare(sys.argv[sys.argv.index("--old") + 1], k)
+            overlay = [p for p in (_arg("--overlay") or "").split(",") if p]
+            dag_compare(_arg("--old"), int(_arg("--repeat", 1)), overlay)
         else:
             print(f"  clean DAG, single link, 2 cores: {dag_time():.1f} s (target <= 20 s)")
         return

@@ -8,13 +8,15 @@ Prints, measured in one run:
      tolerance tight enough;
   3. the full-order optimization with adjoint gradients vs forward differences of the
      closed-loop matrices (same start): time and final J2;
-  4. (--dag) the clean DAG wall time of the two-link results on a copy of the tree;
+  4. (--dag) the clean DAG of the two-link results on a copy of the tree: wall and CPU time
+     and the per-job timeline; with --old REV also a copy of revision REV, alternated, and
+     the results diff (--overlay: the new side is REV plus the named working-tree files);
   5. (--calibrate) the 4-parameter Nelder-Mead search of the weight shape (scale,
      sigma_n/sigma_tau, q_v/q_p, r/q_p) against the five Table 4 rows (slow: minutes);
   6. (--weights) the orderings and the monotone decrease under other weight shapes, every
      design re-optimized (slow: ~10 s per shape).
 
-Usage: python benchmarks/bench_forbes2011_twolink.py [--dag [--old REV] [--repeat K]] [--calibrate] [--weights]
+Usage: python benchmarks/bench_forbes2011_twolink.py [--dag [--old REV [--overlay P1,P2]] [--repeat K]] [--calibrate] [--weights]
        [--only weights|calibrate|dag]
        [--json out.json]
 """
@@ -110,30 +112,43 @@ def bench_full_order(S):
     return out
 
 
-def bench_dag(rev=None):
-    """Clean two-link DAG wall time [s] on a copy of the working tree (``rev`` None) or of git
-    revision ``rev`` (2 cores)."""
-    from bench_forbes2011 import _copy_tree  # one copy of "a clean tree of the working copy or of rev"
+_TARGETS = """
+from replicate.registry import entries, figures
+two = {e.result for e in entries(("forbes2011",)) if e.module.startswith("replicate.forbes2011.twolink")}
+print(" ".join([f"results/forbes2011/{r}/check.json" for r in sorted(two)]
+               + [f"figures/forbes2011/{f.name}.png" for _, f in figures(("forbes2011",)) if set(f.results) <= two]))
+"""
 
-    tmp = _copy_tree(rev)
+
+def dag_targets(tree: Path) -> list[str]:
+    """The two-link DAG of the copy ``tree``, read from its own registry: every two-link
+    result's check and every figure drawn from two-link results only."""
+    out = subprocess.run([sys.executable, "-c", _TARGETS], cwd=tree, capture_output=True, text=True, check=True,
+                         env={"PYTHONPATH": "src", "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin"})
+    return out.stdout.split()
+
+
+def bench_dag(rev=None, overlay=(), keep=False):
+    """Clean two-link DAG on a copy of the working tree (``rev`` None), of git revision ``rev``,
+    or of ``rev`` with the working-tree ``overlay`` files (2 cores): wall and CPU time [s] and
+    the per-job timeline (:func:`bench_forbes2011.run_dag`); ``keep``: also the copy (caller
+    removes its parent)."""
+    from bench_forbes2011 import _copy_tree, run_dag  # one copy of "a clean tree", one DAG timer
+
+    tmp = _copy_tree(rev, overlay)
     try:
-        targets = [f"results/forbes2011/{r}/check.json" for r in ("twolink_model", "twolink_decoupled", "table4",
-                                                                  "twolink_full_order", "twolink_ordering",
-                                                                  "twolink_tracking")]
-        targets += [f"figures/forbes2011/{f}.png"
-                    for f in ("table4_order", "fig9_11_13", "fig10_12_14", "twolink_robustness")]
-        t = time.perf_counter()
-        p = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *targets], cwd=tmp,
-                           capture_output=True, text=True,
-                           env={"PYTHONPATH": "src", "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin"})
-        wall = time.perf_counter() - t
-        print(f"  clean DAG (two-link results, checks, figures; 2 cores; {rev or 'working tree'}): {wall:.1f} s "
-              f"(exit {p.returncode})", flush=True)
-        if p.returncode:
-            print(p.stderr[-2000:])
-        return {"seconds": round(wall, 2), "returncode": p.returncode, "rev": rev}
+        run = run_dag(tmp, dag_targets(tmp))
+        label = rev or "working tree"
+        if overlay:
+            label += f" + {len(overlay)} files"
+        print(f"  clean DAG (two-link results, checks, figures; 2 cores; {label}): {run['wall']:.1f} s wall, "
+              f"{run['cpu']:.1f} s CPU", flush=True)
+        out = {"seconds": round(run["wall"], 2), "cpu_seconds": round(run["cpu"], 2), "rev": rev,
+               "overlay": list(overlay), "jobs": run["jobs"]}
+        return (out, tmp) if keep else out
     finally:
-        shutil.rmtree(tmp.parent, ignore_errors=True)
+        if not keep:
+            shutil.rmtree(tmp.parent, ignore_errors=True)
 
 
 def bench_calibrate(S, maxfev=150):
@@ -214,12 +229,14 @@ def main():
     ap.add_argument("--weights", action="store_true", help="ordering under other weight shapes (minutes)")
     ap.add_argument("--only", choices=("weights", "calibrate", "dag"), help="run only this section")
     ap.add_argument("--old", metavar="REV", help="with --dag: also time git revision REV, alternating, for a ratio")
+    ap.add_argument("--overlay", metavar="P1,P2", help="with --dag --old REV: the new side is REV plus these "
+                    "working-tree files (a change timed against its base while others edit the tree)")
     ap.add_argument("--repeat", type=int, default=1, help="with --dag: rounds (default 1)")
     ap.add_argument("--json")
     args = ap.parse_args()
     from replicate.forbes2011.twolink.common import setup
 
-    S = setup(DATA)
+    S = setup(DATA) if args.only != "dag" else None  # the DAG section needs no setup here
     out = {}
     if not args.only:
         print("1. integrator vs tolerance (one nonlinear slew, default horizon):")
@@ -232,16 +249,35 @@ def main():
         print("6. ordering under other weight shapes:")
         out["weights"] = bench_weights(S)
     if args.dag or args.only == "dag":
+        from bench_forbes2011 import print_jobs, results_diff
+
         print("4. DAG:")
-        rounds = []
-        for _ in range(args.repeat):  # alternating, so load drifts hit both sides alike
-            rounds.append({"new": bench_dag()})
+        overlay = [p for p in (args.overlay or "").split(",") if p]
+        if overlay and not args.old:
+            ap.error("--overlay needs --old REV (the base the files are laid over)")
+        rounds, trees = [], []
+        for k in range(args.repeat):  # alternating, so load drifts hit both sides alike
+            last = k == args.repeat - 1
+            r = {}
             if args.old:
-                rounds[-1]["old"] = bench_dag(args.old)
-        out["dag"] = rounds
+                r["old"], t_old = bench_dag(args.old, keep=True)
+                trees.append(t_old)
+            r["new"], t_new = bench_dag(args.old if overlay else None, overlay, keep=True)
+            trees.append(t_new)
+            rounds.append(r)
+            if not last:
+                for t in trees:
+                    shutil.rmtree(t.parent, ignore_errors=True)
+                trees = []
+        last = rounds[-1]
+        print_jobs({k: {"wall": v["seconds"], "cpu": v["cpu_seconds"], "jobs": v["jobs"]} for k, v in last.items()})
         if args.old:
+            print("  diff old vs new results: " + results_diff(trees[0] / "results", trees[1] / "results"))
             new, old = (min(r[k]["seconds"] for r in rounds) for k in ("new", "old"))
-            print(f"  best of {args.repeat}: working tree {new:.1f} s, {args.old} {old:.1f} s, ratio {new / old:.2f}")
+            print(f"  best of {args.repeat}: new {new:.1f} s, {args.old} {old:.1f} s, ratio {new / old:.2f}")
+        for t in trees:
+            shutil.rmtree(t.parent, ignore_errors=True)
+        out["dag"] = rounds
     if args.calibrate or args.only == "calibrate":
         print("5. weight-shape calibration search:")
         out["calibrate"] = bench_calibrate(S)

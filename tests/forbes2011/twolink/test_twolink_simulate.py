@@ -51,3 +51,32 @@ def test_closed_loop_tolerance_independent(setup2, TP):
     # the tip starts at [1, 0] and moves toward theta_b (a 0.3 s slew excites the links: error ~0.1 m)
     assert_allclose(a.rho[0], [1.0, 0.0], atol=1e-12)
     assert a.rho[-1, 1] < -0.4
+
+
+def test_closed_loop_rhs_matches_reference(arm, TP):
+    """The integrator's right-hand side (scalar arithmetic around FastDynamics.terms) against
+    the control law of Sec. 3.1 written with the reference model functions."""
+    rng = np.random.default_rng(5)
+    Kp = np.array([[300.0, 20.0], [20.0, 500.0]])
+    Ac, Bc, Cc = dz.ritz_mimo(500.0, [50.0, 3.0], np.array([[1.0, 0.2], [0.2, 0.8]]))
+    mv, mu, ta, tb = TP.manoeuvre, 0.8, 0.1, 1.6
+    ctrl = sm.Controller(Kp, Ac, Bc, Cc)
+    coef = sm.rigid_coefficients(arm)
+    for feedback in (True, False):
+        rhs, _ = sm.closed_loop_rhs(arm, ctrl, mu=mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=ta, tb=tb,
+                                    feedback=feedback)
+        for t in (0.05, 0.7, 1.2, 2.0):
+            nq = arm.nq
+            q, qd = np.r_[-0.1, -0.3, rng.normal(size=nq - 2) * 1e-3], rng.normal(size=nq) * 0.2
+            xc = rng.normal(size=Ac.shape[0]) * 1e-2
+            thd, thd_dot, thd_ddot = sm.quintic(t, ta, tb, mv.theta_a, mv.theta_b)
+            rho_d, rho_d_dot = mdl.forward_rigid(arm, thd), sm._rigid_jacobian(arm, thd) @ thd_dot
+            Jt, Je = mdl.jacobians(arm, q)
+            rho_mu = mu * mdl.tip(arm, q) + (1 - mu) * mdl.forward_rigid(arm, q[:2])
+            tau = sm.feedforward(coef, thd, thd_dot, thd_ddot)
+            if feedback:
+                tau = tau - Jt.T @ (Kp @ (rho_mu - rho_d) + Cc @ xc)
+            y = Jt @ qd[:2] + mu * Je @ qd[2:] - rho_d_dot
+            ref = np.concatenate([qd, mdl.dynamics(arm, q, qd, tau), Ac @ xc + Bc @ y])
+            got = rhs(t, np.concatenate([q, qd, xc]))
+            assert_allclose(got, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from operator import mul
 
 import numpy as np
 
@@ -376,6 +377,96 @@ class FastDynamics:
         self.c2E = self.c2 @ E2
         self.ph2E = arm.phiL2 @ E2
         self.M0_fast = self.M0 + self.m2tot * np.outer(jp1, jp1)
+        self._build_terms()
+
+    def _build_terms(self):
+        """Constants of :meth:`terms`: M(q) and f_non(q, q') - K q as linear combinations of
+        constant matrices and vectors whose coefficients are scalar functions of a few linear
+        functionals of (q, q') (every product with link 1's tip Jacobian expanded)."""
+        arm, nq, i1, i2 = self.arm, self.arm.nq, self.i1, self.i2
+        n1, n2 = arm.n1, arm.n2
+        jp1, e0, g2, c2E = self.jp1, self.e0, self.g2, self.c2E
+        # M = M0_fast + sig1 sym(jp1 g2^T) - w1L sig0 sym(e0 g2^T) + c sym(jp1 c2E^T)
+        #     + w1L s sym(e0 c2E^T) + (q2.Mp2 q2) g2 g2^T + (q1.Mp1 q1 + m2tot w1L^2) e0 e0^T
+        def sym(a, b):
+            o = np.outer(a, b)
+            return o + o.T
+
+        self._M_basis = np.stack([self.M0_fast, sym(jp1, g2), sym(e0, g2), sym(jp1, c2E), sym(e0, c2E), self.G2,
+                                  np.outer(e0, e0)]).reshape(7, nq * nq)
+        # f_non - K q = a jp1 + b e0 - c g2 - d c2E + th1'^2 Mp1 q1 (on i1) + a_d^2 Mp2 q2 (on i2) - K q
+        eye = np.eye(nq)
+        self._F_basis = np.vstack([jp1, e0, g2, c2E, eye[i1], eye[i2], -arm.K])
+        # linear functionals of x = [q, q']: w1(L), phi_1'(L) q1, c2.q2, w2(L), Mp1 q1, Mp2 q2 and
+        # the same four of q'
+        L = np.zeros((8 + n1 + n2, 2 * nq))
+        for off, r0 in ((0, 0), (nq, 4 + n1 + n2)):
+            L[r0, off + 2:off + 2 + n1] = arm.phiL1
+            L[r0 + 1, off + 2:off + 2 + n1] = arm.dphiL1 if arm.slope_coupling else 0.0
+            L[r0 + 2, off + 2 + n1:off + nq] = self.c2
+            L[r0 + 3, off + 2 + n1:off + nq] = arm.phiL2
+        L[4:4 + n1, 2:2 + n1] = self.Mp1
+        L[4 + n1:4 + n1 + n2, 2 + n1:nq] = self.Mp2
+        self._L = L
+
+    def terms(self, x, mu: float):
+        """Everything the tracking loop needs from the arm at the state ``x = [q, q']``.
+
+        Returns ``(M, F, rho, r_F, J_theta, rho_mu_dot)``: M(q) [kg m^2, kg m, kg], ``F =
+        f_non(q, q') - K q`` (a new array: the caller adds ``B_hat tau``), the true tip
+        position rho_{mu=1} and the rigid forward kinematics F_r(theta) [m] (pairs of floats),
+        the tip Jacobian J_theta as ``(J00, J01, J10, J11)`` and ``rho_mu' = J_theta theta' +
+        mu J_e q_e'`` (eq. 2) [m/s] (a pair). The same quantities as :meth:`mass_and_fnon`,
+        :meth:`tip_and_jacobian` and :func:`forward_rigid` (tests: 1e-12), in scalar
+        arithmetic around three small matrix products: the integrator's cost driver.
+        """
+        arm = self.arm
+        n1, n2, nq = arm.n1, arm.n2, arm.nq
+        v = (self._L @ x).tolist()
+        xl = x.tolist()
+        q1, q2 = xl[2:2 + n1], xl[2 + n1:nq]
+        qd1, qd2 = xl[nq + 2:nq + 2 + n1], xl[nq + 2 + n1:]
+        w1L, sl1, c2q, w2L = v[0], v[1], v[2], v[3]
+        Mq1, Mq2 = v[4:4 + n1], v[4 + n1:4 + n1 + n2]
+        k = 4 + n1 + n2
+        wd1L, sld1, c2qd, wd2L = v[k], v[k + 1], v[k + 2], v[k + 3]
+        th1, th2, th1d, th2d = xl[0], xl[1], xl[nq], xl[nq + 1]
+        qMq1, qMq2 = sum(map(mul, q1, Mq1)), sum(map(mul, q2, Mq2))
+        qdMq1, qdMq2 = sum(map(mul, qd1, Mq1)), sum(map(mul, qd2, Mq2))
+        beta = th2 + sl1
+        c, s = math.cos(beta), math.sin(beta)
+        S2, m2 = self.S2, self.m2tot
+        sig0, sig1 = -c * c2q - s * S2, -s * c2q + c * S2
+        M = (np.dot((1.0, sig1, -w1L * sig0, c, w1L * s, qMq2, qMq1 + m2 * w1L * w1L), self._M_basis)
+             .reshape(nq, nq))
+        L1, L2 = arm.L1, arm.L2
+        ap0 = -th1d * th1d * L1 - 2.0 * th1d * wd1L
+        ap1 = -th1d * th1d * w1L
+        ad = th1d + th2d + sld1
+        Rs0, Rs1 = c * S2 - s * c2q, s * S2 + c * c2q
+        sa0 = m2 * ap0 - ad * ad * Rs0 - 2.0 * ad * c2qd * c
+        sa1 = m2 * ap1 - ad * ad * Rs1 - 2.0 * ad * c2qd * s
+        RTap0, RTap1 = c * ap0 + s * ap1, -s * ap0 + c * ap1
+        sum_ua = -c2q * RTap0 + S2 * RTap1 + 2.0 * ad * qdMq2
+        t1, a2 = th1d * th1d, ad * ad
+        F = np.dot([-sa1, w1L * sa0 - 2.0 * th1d * qdMq1, -sum_ua, -RTap1] + [t1 * m for m in Mq1]
+                   + [a2 * m for m in Mq2] + xl[:nq], self._F_basis)
+        # tip (world frame) and its Jacobian columns for theta
+        c1, s1 = math.cos(th1), math.sin(th1)
+        T0, T1 = c * L2 - s * w2L, s * L2 + c * w2L
+        r0, r1 = L1 + T0, w1L + T1
+        rho = (c1 * r0 - s1 * r1, s1 * r0 + c1 * r1)
+        c12, s12 = math.cos(th1 + th2), math.sin(th1 + th2)
+        r_F = (L1 * c1 + L2 * c12, L1 * s1 + L2 * s12)
+        J00, J10 = -c1 * r1 - s1 * r0, -s1 * r1 + c1 * r0
+        J01, J11 = -c1 * T1 - s1 * T0, -s1 * T1 + c1 * T0
+        # rho_mu' = J_theta theta' + mu J_e q_e': the link-1-frame rows on [0, theta_2', mu q_e']
+        gv = th2d + mu * sld1
+        pv = mu * wd2L
+        A0 = -T1 * gv - s * pv
+        A1 = mu * wd1L + T0 * gv + c * pv
+        rmd = (c1 * A0 - s1 * A1 + J00 * th1d, s1 * A0 + c1 * A1 + J10 * th1d)
+        return M, F, rho, r_F, (J00, J01, J10, J11), rmd
 
     def mass_and_fnon(self, q, qd):
         """``(M, f_non)`` at (q, q'): link 2 by its modal integrals (closed form).

@@ -1,5 +1,6 @@
 """Nonlinear tracking of the quintic slew (eq. 3) by feedforward + Kp + SPR feedback
-(Forbes & Damaren 2011, Sec. 3.1), integrated with ``scipy.integrate.solve_ivp``.
+(Forbes & Damaren 2011, Sec. 3.1), integrated by LSODA (``scipy.integrate.odeint``, the
+default) or a ``scipy.integrate.solve_ivp`` method.
 
 Control law (Sec. 3.1)::
 
@@ -20,7 +21,8 @@ import numpy as np
 
 from replicate.forbes2011.twolink import model as mdl
 
-__all__ = ["quintic", "Controller", "simulate", "SimResult", "energy_drift", "rigid_coefficients", "feedforward"]
+__all__ = ["quintic", "Controller", "simulate", "closed_loop_rhs", "SimResult", "energy_drift", "rigid_coefficients",
+           "feedforward"]
 
 
 def quintic(t, ta: float, tb: float, theta_a, theta_b):
@@ -91,32 +93,42 @@ def feedforward(coef, thd, thd_dot, thd_ddot):
     return M @ thd_ddot - f
 
 
-def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, tb: float, horizon: float,
-             method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8, n_out: int = 601,
-             feedback: bool = True, jac=None) -> SimResult:
-    """Integrate the closed loop from rest at theta_a (q_e = 0, x_c = 0) over [0, horizon] [s]."""
-    from scipy.integrate import solve_ivp
+def closed_loop_rhs(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, tb: float,
+                    feedback: bool = True):
+    """The closed loop of the module docstring as ``(rhs, parts)``.
 
-    nq, nc = arm.nq, ctrl.Ac.shape[0]
+    ``rhs(t, X)`` is X' for the state ``X = [q, q', x_c]``: ``q'' = M^-1 (f_non - K q + B_hat
+    tau)``, ``x_c' = Ac x_c + Bc (rho_mu' - rho_d')``. ``parts(t, X)`` returns ``(M, F, tau,
+    tau_ff, y, CAx, rho, rho_mu, rho_mu', rho_d, rho_d', theta_d)`` with ``F = f_non - K q +
+    B_hat tau`` [N m, N], ``y = rho_mu' - rho_d'`` [m/s] and ``CAx = [Cc x_c; Ac x_c]``
+    (pairs of floats for the 2-vectors).
+
+    The integrator calls ``rhs`` ~1e4 times per simulated second (twolink.yaml 'integrator'),
+    so it is written for the per-call cost: the arm through :meth:`FastDynamics.terms` (three
+    small matrix products), everything else in scalar arithmetic, the mass matrix solved by
+    LAPACK's Cholesky ``dposv`` (M is symmetric positive definite). Tests check it against
+    :func:`model.dynamics`, :func:`model.tip` and :func:`feedforward`.
+    """
+    from scipy.linalg.lapack import dposv
+
+    nq = arm.nq
     Kp, Ac, Bc, Cc = (np.asarray(v, dtype=float) for v in (ctrl.Kp, ctrl.Ac, ctrl.Bc, ctrl.Cc))
+    CcAc = np.vstack([Cc, Ac])  # one product gives Cc x_c (the feedback) and Ac x_c
+    (k00, k01), (k10, k11) = Kp.tolist()
 
-    fast = mdl.FastDynamics(arm)
-    coef = rigid_coefficients(arm)
+    terms = mdl.FastDynamics(arm).terms
+    al, be, de = rigid_coefficients(arm)
     tha, thb = np.asarray(theta_a, dtype=float), np.asarray(theta_b, dtype=float)
-
     dth = thb - tha
     T = tb - ta
-    K = arm.K
-
     L1, L2 = arm.L1, arm.L2
-    al, be, de = coef
-
     a0, a1 = float(tha[0]), float(tha[1])
     d0, d1 = float(dth[0]), float(dth[1])
+    n2q = 2 * nq
 
     def desired(t):
         """theta_d, theta_d', rho_d, rho_d' and tau_ff at t, in scalar arithmetic (eq. 3,
-        F_r, the rigid inverse dynamics of feedforward()): this runs once per RHS call."""
+        F_r, the rigid inverse dynamics of feedforward())."""
         s = min(max((t - ta) / T, 0.0), 1.0)
         p = 10 * s**3 - 15 * s**4 + 6 * s**5
         dp = (30 * s**2 - 60 * s**3 + 30 * s**4) / T
@@ -135,36 +147,44 @@ def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, t
         return (t0, t1), r_d, v_d, tff
 
     def parts(t, X):
-        q, qd, xc = X[:nq], X[nq:2 * nq], X[2 * nq:]
         thd, r_d, v_d, tff = desired(t)
-        M, f = fast.mass_and_fnon(q, qd)
-        rho, Jtip = fast.tip_and_jacobian(q)
-        Jt = Jtip[:, :2]
-        c1, s1 = math.cos(q[0]), math.sin(q[0])
-        c12, s12 = math.cos(q[0] + q[1]), math.sin(q[0] + q[1])
-        Fq0, Fq1 = L1 * c1 + L2 * c12, L1 * s1 + L2 * s12
-        rho_mu = np.array([mu * rho[0] + (1 - mu) * Fq0, mu * rho[1] + (1 - mu) * Fq1])
-        rho_mu_dot = Jt @ qd[:2] + mu * (Jtip[:, 2:] @ qd[2:])
-        rho_d = np.array(r_d)
-        rho_d_dot = np.array(v_d)
-        tau_ff = np.array(tff)
+        M, F, rho, r_F, (J00, J01, J10, J11), rmd = terms(X[:n2q], mu)
+        rm = (mu * rho[0] + (1 - mu) * r_F[0], mu * rho[1] + (1 - mu) * r_F[1])
+        CAx = CcAc @ X[n2q:]
         if feedback:
-            tau = tau_ff - Jt.T @ (Kp @ (rho_mu - rho_d) + Cc @ xc)
+            # tau_fb = -J_theta^T [Kp (rho_mu - rho_d) + Cc x_c]
+            e0, e1 = rm[0] - r_d[0], rm[1] - r_d[1]
+            u0 = k00 * e0 + k01 * e1 + float(CAx[0])
+            u1 = k10 * e0 + k11 * e1 + float(CAx[1])
+            tau = (tff[0] - (J00 * u0 + J10 * u1), tff[1] - (J01 * u0 + J11 * u1))
         else:
-            tau = tau_ff
-        y = rho_mu_dot - rho_d_dot
-        return M, f, q, qd, xc, tau, tau_ff, y, rho, Jtip, rho_d, rho_d_dot, rho_mu, thd
+            tau = tff
+        F[0] += tau[0]
+        F[1] += tau[1]
+        y = (rmd[0] - v_d[0], rmd[1] - v_d[1])
+        return M, F, tau, tff, y, CAx, rho, rm, rmd, r_d, v_d, thd
 
     def rhs(t, X):
-        M, f, q, qd, xc, tau, _, y, *_ = parts(t, X)
-        F = f - K @ q
-        F[:2] += tau
-        out = np.empty_like(X)
-        out[:nq] = qd
-        out[nq:2 * nq] = np.linalg.solve(M, F)
-        out[2 * nq:] = Ac @ xc + Bc @ y
-        return out
+        M, F, _, _, y, CAx, *_ = parts(t, X)
+        _, qdd, info = dposv(M, F)
+        if info:
+            qdd = np.linalg.solve(M, F)  # not positive definite: LU, or LinAlgError with the reason
+        return np.concatenate((X[nq:n2q], qdd, CAx[2:] + Bc @ y))
 
+    return rhs, parts
+
+
+def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, tb: float, horizon: float,
+             method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8, n_out: int = 601,
+             feedback: bool = True, jac=None) -> SimResult:
+    """Integrate the closed loop (:func:`closed_loop_rhs`) from rest at theta_a (q_e = 0,
+    x_c = 0) over [0, horizon] [s]; ``jac``: a constant Jacobian for the implicit methods."""
+    from scipy.integrate import solve_ivp
+
+    nq, nc = arm.nq, ctrl.Ac.shape[0]
+    n2q = 2 * nq
+    rhs, parts = closed_loop_rhs(arm, ctrl, mu=mu, theta_a=theta_a, theta_b=theta_b, ta=ta, tb=tb,
+                                 feedback=feedback)
     X0 = np.zeros(2 * nq + nc)
     X0[:2] = theta_a
     t_eval = np.linspace(0.0, horizon, n_out)
@@ -180,9 +200,11 @@ def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, t
     n = sol.t.size
     keys = ("tau", "tau_ff", "rho", "rho_dot", "rho_d", "rho_d_dot", "rho_mu", "theta_d")
     out = {k: np.zeros((n, 2)) for k in keys}
+    fast = mdl.FastDynamics(arm)
     for i in range(n):
-        _, _, _, qd_i, _, tau, tau_ff, _, rho, Jtip, rho_d, rho_d_dot, rho_mu, thd = parts(sol.t[i], sol.y[:, i])
-        rho_dot = Jtip @ qd_i
+        X = sol.y[:, i]
+        _, _, tau, tau_ff, _, _, rho, rho_mu, _, rho_d, rho_d_dot, thd = parts(sol.t[i], X)
+        rho_dot = fast.tip_and_jacobian(X[:nq])[1] @ X[nq:n2q]
         for k, v in zip(keys, (tau, tau_ff, rho, rho_dot, rho_d, rho_d_dot, rho_mu, thd)):
             out[k][i] = v
     Y = sol.y.T
@@ -200,16 +222,12 @@ def _lsoda(rhs, X0, t_eval, rtol, atol, jac):
 
     from scipy.integrate import odeint
 
-    nfev = [0]
-
-    def f(X, t):
-        nfev[0] += 1
-        return rhs(t, X)
-
-    dfun = None if jac is None else (lambda X, t: jac(t, X))
-    Y, info = odeint(f, X0, t_eval, Dfun=dfun, rtol=rtol, atol=atol, full_output=True, mxstep=10 ** 6)
+    # tfirst: odeint calls rhs(t, X) itself (no wrapper per call); it counts the calls (nfe)
+    Y, info = odeint(rhs, X0, t_eval, Dfun=jac, rtol=rtol, atol=atol, full_output=True, mxstep=10 ** 6,
+                     tfirst=True)
     ok = info["message"].startswith("Integration successful")
-    return SimpleNamespace(t=np.asarray(t_eval), y=Y.T, nfev=nfev[0], success=ok, message=str(info["message"]))
+    nfev = int(np.max(info["nfe"])) if len(info["nfe"]) else 0
+    return SimpleNamespace(t=np.asarray(t_eval), y=Y.T, nfev=nfev, success=ok, message=str(info["message"]))
 
 
 def energy_drift(arm, q0, qd0, horizon: float, *, method="LSODA", rtol=1e-6, atol=1e-8, n_out=201):
