@@ -95,7 +95,8 @@ def _components(y):
     return [(f"[{j}]", y[:, j]) for j in range(min(y.shape[1], MAX_COMPONENTS))]
 
 
-def draw_channel(channel: str, ca: dict | None, cb: dict | None, fields: list[str], title: str = "") -> bytes:
+def draw_channel(channel: str, ca: dict | None, cb: dict | None, fields: list[str], title: str = "",
+                 max_fields: int | None = None) -> bytes:
     """PNG of one channel: per field, A (solid) and B (dashed) against log_time [s], B - A below.
 
     Parameters
@@ -106,9 +107,11 @@ def draw_channel(channel: str, ca: dict | None, cb: dict | None, fields: list[st
         Decoded columns of the channel on side A and B (``{"log_time": int64 [ns], field:
         array}``); None when the channel exists on one side only (that side alone is drawn).
     fields : list of str
-        Fields to draw, in order (at most :data:`MAX_FIELDS` are drawn).
+        Fields to draw, in order.
     title : str, optional
         Figure title (default: the channel name).
+    max_fields : int, optional
+        How many of ``fields`` are drawn (default :data:`MAX_FIELDS`).
 
     Returns
     -------
@@ -119,7 +122,7 @@ def draw_channel(channel: str, ca: dict | None, cb: dict | None, fields: list[st
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
 
-    fields = list(fields)[:MAX_FIELDS]
+    fields = list(fields)[:MAX_FIELDS if max_fields is None else max_fields]
     n = max(len(fields), 1)
     ncols = 1 if n == 1 else 2
     nrows = math.ceil(n / ncols)
@@ -290,14 +293,20 @@ def _tree_report(tree: Path, root, papers: tuple) -> tuple[dict | None, str]:
     from replicate import report
     from replicate.errors import InputError
 
+    doc: dict = {"rows": [], "claims": []}
+    failed = []
     with tempfile.TemporaryDirectory(prefix="replicate-diff-") as tmp:  # never next to the inputs
         (Path(tmp) / "data").symlink_to(Path(root).resolve() / "data")
         (Path(tmp) / "results").symlink_to(tree.resolve())
-        try:
-            doc = report.collect(tmp, papers)
-        except InputError as exc:
-            return None, f"{why}; rows could not be computed: {exc}"
-    return doc, f"computed from its summaries and {Path(root) / 'data'} ({why})"
+        for paper in papers:  # one paper's bad input leaves the others' rows
+            try:
+                d = report.collect(tmp, (paper,))
+            except InputError as exc:
+                failed.append(f"{paper}: rows could not be computed: {exc}")
+                continue
+            doc["rows"] += d["rows"]
+            doc["claims"] += d["claims"]
+    return doc, f"computed from its summaries and {Path(root) / 'data'} ({why})" + "".join(f"; {f}" for f in failed)
 
 
 def _report_sides(doc: dict, vis: _Visitor, root) -> dict | None:
