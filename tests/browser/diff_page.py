@@ -102,8 +102,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default=str(ROOT / "results" / "diff-screenshot.png"), help="screenshot PNG")
     args = ap.parse_args(argv)
     shot = _shot()
-    chromium = shot.find_chromium()
-    if chromium is None:
+    if shot.find_chromium() is None:
         print("SKIPPED: Chromium is not installed (run: bash tests/browser/install-chromium.sh)")
         return 0
     with tempfile.TemporaryDirectory(prefix="replicate-diff-page-") as tmp:
@@ -113,17 +112,8 @@ def main(argv=None) -> int:
         if r.returncode not in (0, 1) or not html.is_file():
             print(f"PROBLEM: diff --html exited {r.returncode}: {r.stderr.strip()[-500:]}")
             return 1
-        measured = shot.probe(html, chromium)
-        height = max(900, min(int(measured["scrollHeight"]), 16000))
-        png = shot.screenshot(html, args.out, chromium, height=height)
-        problems = shot.check(measured, html.read_text())
-        print(f"{html.name} ({html.stat().st_size // 1024} KB): {len(measured['images'])} figures, "
-              f"{len(measured['tables'])} tables, page {measured['scrollWidth']}x{measured['scrollHeight']} px, "
-              f"smallest text {measured['minFontPx']} px")
-    print(f"screenshot: {png}")
-    for p in problems:
-        print(f"PROBLEM: {p}")
-    return 1 if problems else 0
+        print(f"diff --html: {html.stat().st_size // 1024} KB")
+        return shot.main([str(html), "--out", args.out])  # the report's probe, checks and screenshot
 
 
 if __name__ == "__main__":
