@@ -9,14 +9,19 @@ def res(single_results):
     return single_results  # computed once per session (conftest), shared with test_published
 
 
-def test_issue_keys(res):
+def test_designs_spr_and_h2_not(res):
+    """The paper's premise under the primary weights: every constrained design (Table 2
+    n = 1..5, Secs. 5.1 and 5.3) carries an SPR certificate, the unconstrained H2 optimum
+    does not (Sec. 4: H2-optimal is not SPR, hence the constrained design), and the SPR
+    designs' J2 lie within 5 % of the printed 2.80-2.92 range (published.yaml checks each
+    row at its own tolerance)."""
     t2 = res["table2"].values
-    assert len(t2["J2_at_published"]) == len(t2["J2_optimized"]) == len(t2["spr_certified"]) == 5
-    assert all(isinstance(b, bool) for b in t2["spr_certified"])
+    assert t2["spr_certified"] == [True] * 5
     for name in ("third_order", "full_order"):
-        assert isinstance(res[name].values["spr_certified"], bool)
-        assert np.isfinite(res[name].values["J2"])
-    assert isinstance(res["h2_optimal"].values["is_spr"], bool)
+        assert res[name].values["spr_certified"] is True
+        assert 0.95 * 2.8049 < res[name].values["J2"] < 1.05 * 2.8293
+    assert res["h2_optimal"].values["is_spr"] is False
+    assert all(0.95 * 2.80 < J < 1.05 * 2.92 for J in t2["J2_optimized"])
 
 
 def test_premise(res):
