@@ -32,7 +32,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 
 def per_sample_costs(n: int = 200) -> dict:
-    from replicate.robustness import montecarlo as mc
+    from replicate.robustness.results import montecarlo as mc
     from replicate.robustness import params
 
     sweep = params.with_options(params.load(ROOT / "data" / "robustness"), {"n_samples": n})

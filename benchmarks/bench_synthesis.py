@@ -69,7 +69,7 @@ def main():
 
     from replicate.forbes2011 import embedding
     from replicate.io.tables import write_json
-    from replicate.synthesis import forbes2011_spr_h2 as mod
+    from replicate.synthesis.results import forbes2011_spr_h2 as mod
     from replicate.synthesis.lmi import synthesize, synthesize_qn
     from replicate.synthesis.survey import SURVEY_FILE, load_survey, solver_survey
 

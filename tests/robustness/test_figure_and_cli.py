@@ -4,7 +4,7 @@ import json
 import pytest
 
 from replicate.cli import ROOT
-from replicate.robustness import montecarlo as mc
+from replicate.robustness.results import montecarlo as mc
 from replicate.robustness.__main__ import main as shard_main
 
 

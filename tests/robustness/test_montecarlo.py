@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from replicate.core.result import ComputeError
-from replicate.robustness import montecarlo as mc
+from replicate.robustness.results import montecarlo as mc
 from replicate.robustness import params
 
 

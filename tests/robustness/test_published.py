@@ -12,7 +12,7 @@ import pytest
 
 from replicate.check import check_entry, load_published, pick
 from replicate.io.tables import jsonable
-from replicate.robustness import montecarlo as mc
+from replicate.robustness.results import montecarlo as mc
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "robustness"
 ENTRIES = load_published(DATA / "published.yaml")

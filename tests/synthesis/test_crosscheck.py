@@ -3,7 +3,7 @@ deliberately wrong controllers fail each."""
 import numpy as np
 import pytest
 
-from replicate.synthesis import forbes2011_spr_h2 as mod
+from replicate.synthesis.results import forbes2011_spr_h2 as mod
 from replicate.synthesis.crosscheck import crosscheck
 
 

@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from replicate.synthesis import forbes2011_spr_h2 as mod
+from replicate.synthesis.results import forbes2011_spr_h2 as mod
 from replicate.synthesis import survey
 
 

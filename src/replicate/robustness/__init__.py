@@ -16,7 +16,7 @@ CITATION = (
 )
 
 RESULTS = [
-    Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
+    Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",), module_name="results.montecarlo",
           figures=(Figure("montecarlo", ("montecarlo",),
                           "Stability probability and cost distribution per controller over sampled plants"),)),
 ]

@@ -22,7 +22,8 @@ def main(argv=None) -> int:
     from replicate.core.result import ComputeError
     from replicate.io.provenance import provenance
     from replicate.params import ParameterError
-    from replicate.robustness import montecarlo, params
+    from replicate.robustness import params
+    from replicate.robustness.results import montecarlo
 
     p = argparse.ArgumentParser(prog="python -m replicate.robustness", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True)

@@ -21,7 +21,7 @@ def main(argv=None) -> int:
     ap.add_argument("--solver", default="CLARABEL")
     ap.add_argument("--twolink", action="store_true", help="add the two-link MIMO case (about a minute)")
     args = ap.parse_args(argv)
-    from replicate.synthesis import forbes2011_spr_h2 as mod
+    from replicate.synthesis.results import forbes2011_spr_h2 as mod
 
     t0 = time.perf_counter()
     try:

@@ -5,14 +5,14 @@
 
 Per cvxpy solver (default: every solver installed from the lock), the cold-start run of
 the result (``mm_iterations`` majorize-minimize LMI steps, then up to ``qn_iterations``
-quasi-Newton LMI steps, as :func:`replicate.synthesis.forbes2011_spr_h2.compute`), with
+quasi-Newton LMI steps, as :func:`replicate.synthesis.results.forbes2011_spr_h2.compute`), with
 the solver used for every SDP:
 
 * ``status`` ``ok`` or ``failed`` and the solver's ``message`` (a solver that takes no
   semidefinite cone fails at the first SDP with cvxpy's message; a run whose final design
   fails re-verification is ``failed`` too, never certified);
 * ``J2`` reached [1] and ``certified`` (the final design re-verified by
-  :func:`replicate.synthesis.forbes2011_spr_h2.certify`: ``Ac + Ac^T < 0``, an
+  :func:`replicate.synthesis.results.forbes2011_spr_h2.certify`: ``Ac + Ac^T < 0``, an
   independent KYP solve by :data:`VERIFIER`, a Hurwitz closed loop);
 * ``max_lmi_residual``: the largest relative LMI violation at the returned point of the
   SDPs whose solutions were used (status ``optimal``; :func:`replicate.synthesis.lmi.lmi_residuals`);
@@ -66,7 +66,7 @@ class SurveyError(InputError):
 
 def _scaling_probe(M, Kp, v0, solver) -> dict:
     """Status of the first SDP of the run at each rung of :data:`SCALINGS`."""
-    from replicate.synthesis.forbes2011_spr_h2 import make_loop
+    from replicate.synthesis.results.forbes2011_spr_h2 import make_loop
     from replicate.synthesis.lmi import TAUS, AffineLoop, _Step
 
     modal, _ = make_loop(M, Kp)
@@ -81,7 +81,7 @@ def _scaling_probe(M, Kp, v0, solver) -> dict:
 
 
 def _run_one(M, Kp, loop, v0, solver, mm_iter, qn_iter) -> tuple[dict, float]:
-    from replicate.synthesis.forbes2011_spr_h2 import certify
+    from replicate.synthesis.results.forbes2011_spr_h2 import certify
     from replicate.synthesis.lmi import synthesize, synthesize_qn
 
     def fast_cert(v):
@@ -149,7 +149,7 @@ def solver_survey(M, Kp, K_h2, *, solvers=None, mm_iter=2, qn_iter=250) -> dict:
     """
     import cvxpy as cp
 
-    from replicate.synthesis.forbes2011_spr_h2 import cold_start, make_loop
+    from replicate.synthesis.results.forbes2011_spr_h2 import cold_start, make_loop
 
     solvers = list(cp.installed_solvers() if solvers is None else solvers)
     loop, _ = make_loop(M, Kp)
