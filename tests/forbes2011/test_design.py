@@ -57,6 +57,33 @@ def test_exchange_step_certifies_n3(M, P):
     assert spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).is_spr
 
 
+def test_single_and_two_link_call_paths_agree(M, P):
+    """Ritz n = 1 (Sec. 5.2) by the single-link path (design.optimize_ritz: exact adjoint gradient,
+    exchange method) and by the two-link path (j2opt.minimize_j2: balanced norm, forward
+    differences of the closed-loop matrices, J2 scaled by the start's) under the same SPR
+    constraint on the same grid: one optimum."""
+    from replicate.core import j2opt
+
+    r = P.table2[0]
+    om, margin = table2.optimizer_grid(P), P.optimizer.spr_margin
+    x0 = np.array([r.h[0], r.a, r.Kp])
+    single = design.optimize_ritz(M, x0, om, margin=margin)
+
+    def build(x):
+        c = controllers.ritz(x[-2], x[:-2])
+        return M.plant(x[-1]), c.Ac, c.Bc, c.Cc
+
+    spr = j2opt.cache_last(lambda x: design._ritz_constraints(x, om, margin))
+    two = j2opt.minimize_j2(build, x0, constraints=[{"type": "ineq", "fun": lambda x: spr(x)[0],
+                                                     "jac": lambda x: spr(x)[1]}],
+                            bounds=[(None, None), (1e-3, 1e4), (1e-4, 1e4)])
+    assert single.success and two.success
+    assert single.J2 < 0.999 * design.j2(M, r.Kp, controllers.ritz(r.a, r.h))  # both moved off the start
+    assert two.J2 == pytest.approx(single.J2, rel=1e-6)
+    assert_allclose(two.x, single.x, rtol=1e-3)
+    assert single.n_iter > 0 and single.n_eval >= single.n_iter  # the counts of the framework's result
+
+
 def test_invalid_inputs(M):
     with pytest.raises(controllers.DesignError, match="empty"):
         design.optimize_ritz(M, np.array([1.0, 1.0, 1.0]), np.array([]))

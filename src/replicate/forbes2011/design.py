@@ -1,5 +1,7 @@
 """J2 of eq. (4) with exact (adjoint) gradients for the three SISO parameterizations of
-Forbes & Damaren 2011, Sec. 5, and the SQP optimizers of Secs. 5.1-5.3.
+Forbes & Damaren 2011, Sec. 5, and their optimizers (Secs. 5.1-5.3) on the project's one J2
+optimizer framework, :mod:`replicate.core.j2opt` (objective with cache and failure value,
+SLSQP / L-BFGS-B driver, exchange method, :class:`~replicate.core.j2opt.OptResult`).
 
 The objective is ``J2 = sqrt(tr B_zw^T P B_zw)``, ``P A_zw + A_zw^T P = -C_zw^T C_zw``
 (Sec. 4). Its gradient comes from one extra (controllability) Lyapunov equation
@@ -10,40 +12,30 @@ differences.
 Public functions (stable; :mod:`replicate.forbes2011.twolink` may import them):
 :func:`j2`, :func:`j2_and_gradient`, :func:`ritz_objective`, :func:`md_objective`,
 :func:`full_objective`, :func:`optimize_ritz`, :func:`optimize_md`, :func:`optimize_full`,
-:func:`order_evolution`, :class:`Design`.
+:func:`order_evolution`; their results are :class:`~replicate.core.j2opt.OptResult`
+``(x, J2, n_iter, n_eval, success, message)``, ``x`` the design variables as printed
+(h..., a, Kp / a, b, c, k1, k2, k3, Kp / log q, log r, log qc, log Kp).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import replace
+from functools import partial
 
 import numpy as np
 
+from replicate.core import j2opt
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm, h2_norm_and_gradient, h2_optimal_controller
+from replicate.core.j2opt import Infeasible, OptResult, infeasible_on
 from replicate.forbes2011.controllers import (Controller, DesignError, full_order, marquez_damaren, md_feasible,
                                               ritz, ritz_freq)
 
-__all__ = ["lqg_J2", "ritz_spr_slack", "md_spr_slack", "Design", "j2", "j2_and_gradient", "ritz_objective", "md_objective", "full_objective",
-           "optimize_ritz", "optimize_md", "optimize_full", "order_evolution", "PENALTY"]
+__all__ = ["lqg_J2", "ritz_spr_slack", "md_spr_slack", "OptResult", "j2", "j2_and_gradient", "ritz_objective",
+           "md_objective", "full_objective", "optimize_ritz", "optimize_md", "optimize_full", "order_evolution",
+           "PENALTY"]
 
-#: J2 returned for an unstable trial point (SLSQP then backtracks)
+#: failure value of the single-link objectives: J2 at an infeasible trial point (SLSQP then
+#: backtracks; the value every single-link optimum was computed with)
 PENALTY = 1e6
-
-
-@dataclass(frozen=True)
-class Design:
-    """An optimized design: kind ('ritz' | 'md' | 'full'), parameter vector x (the
-    design variables as printed: h..., a, Kp / a, b, c, k1, k2, k3, Kp / log q, log r,
-    log qc, log Kp), J2, and the optimizer's report."""
-
-    kind: str
-    x: np.ndarray
-    J2: float
-    success: bool
-    message: str
-    nit: int = 0
-    nfev: int = 0
-    njev: int = 0
-    extra: dict = field(default_factory=dict)
 
 
 def j2(model, Kp: float, ctrl: Controller) -> float:
@@ -91,16 +83,20 @@ def j2_and_gradient(model, Kp: float, ctrl: Controller, dKp_ctrl: bool = False):
 
 # ---------------------------------------------------------------- Ritz (Sec. 5.2)
 
-def ritz_objective(model, x):
-    """J2 and gradient for ``x = [h_1..h_n, a, Kp]`` (Sec. 5.2 design variables)."""
-    x = np.asarray(x, dtype=float)
+def _ritz_j2(model, x):
+    """:func:`ritz_objective`'s ``fun_grad`` (:class:`~replicate.core.j2opt.Infeasible` unless a, Kp > 0 and the
+    loop is stable)."""
     h, a, Kp = x[:-2], x[-2], x[-1]
     if a <= 0 or Kp <= 0:
-        return PENALTY, np.zeros_like(x)
-    try:
+        raise Infeasible("a and Kp must be positive")
+    with infeasible_on(UnstableError):
         return j2_and_gradient(model, Kp, ritz(a, h))
-    except UnstableError:
-        return PENALTY, np.zeros_like(x)
+
+
+def ritz_objective(model, x):
+    """J2 and gradient for ``x = [h_1..h_n, a, Kp]`` (Sec. 5.2 design variables; PENALTY, 0
+    at an infeasible point)."""
+    return j2opt.evaluate(partial(_ritz_j2, model), x, PENALTY)
 
 
 def _ritz_constraints(x, omega, margin):
@@ -116,23 +112,6 @@ def _ritz_constraints(x, omega, margin):
     return val, jac
 
 
-def _slsqp(fun_grad, x0, cons, bounds, ftol, maxiter, callback=None):
-    from scipy.optimize import minimize
-
-    cache = {}
-
-    def f(x):
-        k = x.tobytes()
-        if k not in cache:
-            cache.clear()
-            cache[k] = fun_grad(x)
-        return cache[k]
-
-    res = minimize(lambda x: f(x)[0], x0, jac=lambda x: f(x)[1], method="SLSQP", constraints=cons,
-                   bounds=bounds, options={"ftol": ftol, "maxiter": maxiter}, callback=callback)
-    return res
-
-
 def _ritz_violations(x, verify):
     """Frequencies of the local minima of Re g on the verification grid where Re g <= 0."""
     g, _ = ritz_freq(x[-2], x[:-2], verify)
@@ -142,9 +121,11 @@ def _ritz_violations(x, verify):
 
 
 def optimize_ritz(model, x0, omega, *, margin=1e-6, ftol=1e-10, maxiter=400, verify=None, rounds=6,
-                  callback=None) -> Design:
+                  callback=None) -> OptResult:
     """Minimize J2 over ``x = [h_1..h_n, a, Kp]`` subject to ``(1 + w_k^2) Re g(j w_k) >= margin`` on the
-    grid ``omega`` (Sec. 5.2), a > 0 and Kp > 0, by SLSQP with the adjoint gradient.
+    grid ``omega`` (Sec. 5.2), a > 0 and Kp > 0, by SLSQP with the adjoint gradient; the
+    exchange method (:func:`~replicate.core.j2opt.exchange`, at most ``rounds`` solves) adds
+    the frequencies where ``Re g <= 0`` on the ``verify`` grid. J2 of the result: :func:`j2`.
 
     The start must be SPR on the grid (the paper's warm start: the order-(n-1) optimum
     with h_n = 1e-14 is).
@@ -157,38 +138,27 @@ def optimize_ritz(model, x0, omega, *, margin=1e-6, ftol=1e-10, maxiter=400, ver
     ritz(x0[-2], x0[:-2])  # validates order and a
     verify = np.logspace(-4, 7, 2201) if verify is None else np.asarray(verify, dtype=float)
     bounds = [(None, None)] * n + [(1e-3, 1e4), (1e-4, 1e4)]
-    grid = np.sort(omega)
-    nit = nfev = njev = 0
-    x = x0
-    for rnd in range(rounds):
-        g_ = grid.copy()
-        ccache = {}
 
-        def cval(x, g_=g_, ccache=ccache):
-            k = x.tobytes()
-            if k not in ccache:
-                ccache.clear()
-                ccache[k] = _ritz_constraints(x, g_, margin)
-            return ccache[k]
+    def solve(x, grid):
+        c = j2opt.cache_last(lambda x: _ritz_constraints(x, grid, margin))
+        cons = [{"type": "ineq", "fun": lambda x: c(x)[0], "jac": lambda x: c(x)[1]}]
+        return j2opt.minimize(j2opt.Objective(partial(_ritz_j2, model), failure=PENALTY), x, constraints=cons,
+                              bounds=bounds, ftol=ftol, maxiter=maxiter, callback=callback)
 
-        cons = [{"type": "ineq", "fun": lambda x: cval(x)[0], "jac": lambda x: cval(x)[1]}]
-        res = _slsqp(lambda x: ritz_objective(model, x), x, cons, bounds, ftol, maxiter, callback)
-        nit, nfev, njev = nit + int(res.nit), nfev + int(res.nfev), njev + int(res.njev)
-        x = res.x
-        bad = _ritz_violations(x, verify)
-        if bad.size == 0:
-            break
-        # exchange step: add the violating frequencies (and neighbours) to the grid, resolve
-        grid = np.unique(np.concatenate([grid, bad, bad * 0.98, bad * 1.02]))
+    runs, grid, bad = j2opt.exchange(solve, lambda x: _ritz_violations(x, verify), x0, omega, rounds=rounds,
+                                     neighbours=(0.98, 1.02))
+    last = runs[-1]
+    x = last.x
     J = j2(model, x[-1], ritz(x[-2], x[:-2]))
-    ok = bool(res.success) and np.isfinite(J) and J < PENALTY and bad.size == 0
-    msg = str(res.message) + (f" (exchange rounds: {rnd + 1}, grid {grid.size} points)")
+    ok = last.success and np.isfinite(J) and J < PENALTY and bad.size == 0
+    msg = last.message + f" (exchange rounds: {len(runs)}, grid {grid.size} points)"
     if bad.size:
         msg += f"; Re g <= 0 remains near {bad[0]:.4g} rad/s"
-    return Design("ritz", x, float(J), ok, msg, nit, nfev, njev, {"grid": grid.size})
+    return OptResult(x=x, J2=float(J), n_iter=sum(r.n_iter for r in runs), n_eval=sum(r.n_eval for r in runs),
+                     success=bool(ok), message=msg)
 
 
-def order_evolution(model, start, omega, n_max=5, **kw) -> list[Design]:
+def order_evolution(model, start, omega, n_max=5, **kw) -> list[OptResult]:
     """Sec. 5.2: optimize n = 1, then warm-start order n + 1 from the order-n optimum with
     h_(n+1) = 1e-14. ``start`` = [h_1, a, Kp] for n = 1."""
     out = []
@@ -202,24 +172,23 @@ def order_evolution(model, start, omega, n_max=5, **kw) -> list[Design]:
 
 # ---------------------------------------------------------------- third order (Sec. 5.1)
 
-def md_objective(model, x):
-    """J2 and gradient for ``x = [a, b, c, k1, k2, k3, Kp]`` (Sec. 5.1 design variables)."""
-    import warnings
-
-    x = np.asarray(x, dtype=float)
+def _md_j2(model, x):
+    """:func:`md_objective`'s ``fun_grad``."""
     if md_feasible(*x[:6]) or x[6] <= 0:
-        return PENALTY, np.zeros_like(x)
-    try:
-        with warnings.catch_warnings():
-            # a Lyapunov equation with eigenvalue pairs summing to ~0 (a nearly unstable
-            # trial loop) is an infeasible trial point, not a result
-            warnings.simplefilter("error", RuntimeWarning)
-            return j2_and_gradient(model, x[6], marquez_damaren(*x[:6]))
-    except (UnstableError, RuntimeWarning):
-        return PENALTY, np.zeros_like(x)
+        raise Infeasible("outside the Sec. 5.1 SPR set")
+    # a Lyapunov equation with eigenvalue pairs summing to ~0 (a nearly unstable trial loop)
+    # is an infeasible trial point, not a result
+    with infeasible_on(UnstableError, RuntimeWarning, warnings_as_errors=RuntimeWarning):
+        return j2_and_gradient(model, x[6], marquez_damaren(*x[:6]))
 
 
-def optimize_md(model, x0, *, margin=1e-6, rel_margin=1e-2, ftol=1e-10, maxiter=400, callback=None) -> Design:
+def md_objective(model, x):
+    """J2 and gradient for ``x = [a, b, c, k1, k2, k3, Kp]`` (Sec. 5.1 design variables;
+    PENALTY, 0 at an infeasible point)."""
+    return j2opt.evaluate(partial(_md_j2, model), x, PENALTY)
+
+
+def optimize_md(model, x0, *, margin=1e-6, rel_margin=1e-2, ftol=1e-10, maxiter=400, callback=None) -> OptResult:
     """Minimize J2 subject to the Sec. 5.1 constraints (Hurwitz cubic: a, c > 0, ab - c > 0;
     k1 >= 0, k2 + 2 sqrt(k1 k3) > 0, k3 > 0, Kp > 0) by SLSQP with the adjoint gradient.
     The strict inequalities get the relative margin ``rel_margin`` (a design on the
@@ -251,17 +220,14 @@ def optimize_md(model, x0, *, margin=1e-6, rel_margin=1e-2, ftol=1e-10, maxiter=
     sc = np.where(np.abs(x0) > 0, np.abs(x0), 1.0)
 
     def fy(y):
-        J, g = md_objective(model, y * sc)
+        J, g = _md_j2(model, y * sc)
         return J, g * sc
 
     cy = [{"type": "ineq", "fun": lambda y: cfun(y * sc), "jac": lambda y: cjac(y * sc) * sc[None, :]}]
     by = [(None if lo is None else lo / s_, None if hi is None else hi / s_) for (lo, hi), s_ in zip(bounds, sc)]
-    res = _slsqp(fy, x0 / sc, cy, by, ftol, maxiter, callback)
-    x = res.x * sc
-    J = md_objective(model, x)[0]
-    J = float("inf") if J >= PENALTY else J
-    ok = bool(res.success) and np.isfinite(J) and J < PENALTY
-    return Design("md", x, float(J), ok, str(res.message), int(res.nit), int(res.nfev), int(res.njev))
+    r = j2opt.minimize(j2opt.Objective(fy, failure=PENALTY), x0 / sc, constraints=cy, bounds=by, ftol=ftol,
+                       maxiter=maxiter, callback=callback)
+    return replace(r, x=r.x * sc, J2=float("inf") if r.J2 >= PENALTY else r.J2)
 
 
 # ---------------------------------------------------------------- full order (Sec. 5.3)
@@ -275,42 +241,37 @@ def full_controller(model, x):
     return Kp, full_order(P.A, P.B2, v[:N], v[N], v[N + 1:2 * N + 1], model.dA_dKp)
 
 
-def full_objective(model, x):
-    """J2 and gradient with respect to ``x = [log q, log r, log qc, log Kp]`` (Sec. 5.3
-    design variables diag(Q), r, diag(Qc), Kp; positivity by the log map)."""
-    import warnings
-
-    x = np.asarray(x, dtype=float)
-    try:
-        with warnings.catch_warnings():
-            # an ill-posed Riccati equation (Hamiltonian eigenvalues near the jw axis) is
-            # an infeasible trial point, not a result
-            warnings.simplefilter("error", RuntimeWarning)
-            Kp, ctrl = full_controller(model, x)
-            J, g = j2_and_gradient(model, Kp, ctrl, dKp_ctrl=True)
-    except (UnstableError, np.linalg.LinAlgError, ValueError, RuntimeWarning):
-        return PENALTY, np.zeros_like(x)
+def _full_j2(model, x):
+    """:func:`full_objective`'s ``fun_grad``."""
+    # an ill-posed Riccati equation (Hamiltonian eigenvalues near the jw axis) is an
+    # infeasible trial point, not a result
+    with infeasible_on(UnstableError, np.linalg.LinAlgError, ValueError, RuntimeWarning,
+                       warnings_as_errors=RuntimeWarning):
+        Kp, ctrl = full_controller(model, x)
+        J, g = j2_and_gradient(model, Kp, ctrl, dKp_ctrl=True)
     return J, g * np.exp(x)
 
 
-def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=12.0, callback=None) -> Design:
-    """Minimize J2 over the full-order parameterization (Sec. 5.3). The constraints of the
-    paper (positive diagonals, r > 0, Kp > 0) hold by the log map; BFGS-B with the
-    adjoint gradient, log variables bounded to +-``bound``."""
-    from scipy.optimize import minimize
+def full_objective(model, x):
+    """J2 and gradient with respect to ``x = [log q, log r, log qc, log Kp]`` (Sec. 5.3
+    design variables diag(Q), r, diag(Qc), Kp; positivity by the log map; PENALTY, 0 at an
+    infeasible point)."""
+    return j2opt.evaluate(partial(_full_j2, model), x, PENALTY)
 
+
+def optimize_full(model, x0, *, ftol=1e-10, maxiter=400, bound=12.0, callback=None) -> OptResult:
+    """Minimize J2 over the full-order parameterization (Sec. 5.3). The constraints of the
+    paper (positive diagonals, r > 0, Kp > 0) hold by the log map; L-BFGS-B with the
+    adjoint gradient, log variables bounded to +-``bound``. J2 of the result: :func:`j2`."""
     x0 = np.asarray(x0, dtype=float)
     N = model.n_states
     if x0.size != 2 * N + 2:
         raise DesignError(f"full-order design needs {2 * N + 2} variables, got {x0.size}")
-    res = minimize(lambda x: full_objective(model, x), x0, jac=True, method="L-BFGS-B",
-                   bounds=[(-bound, bound)] * x0.size, options={"ftol": ftol, "gtol": 1e-9, "maxiter": maxiter},
-                   callback=callback)
-    x = res.x
-    Kp, ctrl = full_controller(model, x)
+    r = j2opt.minimize(j2opt.Objective(partial(_full_j2, model), failure=PENALTY), x0, method="L-BFGS-B",
+                       bounds=[(-bound, bound)] * x0.size, ftol=ftol, gtol=1e-9, maxiter=maxiter, callback=callback)
+    Kp, ctrl = full_controller(model, r.x)
     J = j2(model, Kp, ctrl)
-    ok = bool(res.success) and np.isfinite(J)
-    return Design("full", x, float(J), ok, str(res.message), int(res.nit), int(res.nfev), int(res.nfev))
+    return replace(r, J2=float(J), success=bool(r.success and np.isfinite(J)))
 
 
 def lqg_J2(M, Kp):

@@ -18,13 +18,17 @@ Design variables ``x = [U (n_c (n_c - 1) / 2), L (n_c (n_c + 1) / 2), b (n_c), l
 """
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
+from replicate.core import j2opt
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
 from replicate.forbes2011.controllers import DesignError
 
 __all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "pad", "embed", "optimize", "kyp_matrix"]
 
+#: failure value of :func:`objective` (the single-link designs' value, design.PENALTY)
 PENALTY = 1e6
 
 
@@ -59,14 +63,17 @@ def pack(Ac, b, Kp):
 
 def objective(model, x, n):
     """J2 and its exact gradient with respect to ``x`` (PENALTY, 0 for an unstable loop)."""
-    x = np.asarray(x, dtype=float)
+    return j2opt.evaluate(partial(_j2, model, n), x, PENALTY)
+
+
+def _j2(model, n, x):
+    """:func:`objective`'s ``fun_grad`` (a malformed ``x`` raises DesignError: an error, not
+    an infeasible point)."""
     Ac, Bc, Cc, Kp = unpack(x, n)
     P = model.plant(Kp)
     cl = closed_loop(P, Ac, Bc, Cc)
-    try:
+    with j2opt.infeasible_on(UnstableError):
         J, gA, gB, gC = h2_norm_and_gradient(cl.A, cl.B, cl.C)
-    except UnstableError:
-        return PENALTY, np.zeros_like(x)
     N = P.A.shape[0]
     G_A = gA[N:, N:]
     G_B = gA[N:, :N] @ P.C2.T + gB[N:] @ P.D21.T
@@ -156,14 +163,11 @@ def embed(Ac, Bc, Cc, Kp, n, *, alpha=None, Pc=None):
 
 def optimize(model, x0, n, *, ftol=1e-12, maxiter=2000, Kp_bounds=(1e-4, 1e4)):
     """L-BFGS-B from ``x0`` (Kp [N/m] within ``Kp_bounds``, the bounds of the other
-    optimizers); returns ``(x, J2, scipy result)``; never worse than the start."""
-    from scipy.optimize import minimize
-
+    optimizers); returns ``(x, J2, OptResult)``; never worse than the start
+    (:func:`replicate.core.j2opt.minimize`, ``keep_best="start"``)."""
     x0 = np.asarray(x0, dtype=float)
-    J0 = objective(model, x0, n)[0]
     bounds = [(None, None)] * (x0.size - 1) + [tuple(np.log(Kp_bounds))]
-    res = minimize(lambda x: objective(model, x, n), x0, jac=True, method="L-BFGS-B", bounds=bounds,
-                   options={"ftol": ftol, "gtol": 1e-10, "maxiter": maxiter})
-    if res.fun <= J0:
-        return res.x, float(res.fun), res
-    return np.asarray(x0, dtype=float), float(J0), res
+    obj = j2opt.Objective(partial(_j2, model, n), failure=PENALTY)
+    r = j2opt.minimize(obj, x0, method="L-BFGS-B", bounds=bounds, ftol=ftol, gtol=1e-10, maxiter=maxiter,
+                       keep_best="start")
+    return r.x, r.J2, r

@@ -84,15 +84,16 @@ def optimized_evolution(P, M=None) -> list:
             # the order-(n-1) optimum padded with h_n = 0 is the same controller: never worse
             prev = out[-1]
             x = np.concatenate([prev.x[:-2], [0.0], prev.x[-2:]])
-            best = design.Design("ritz", x, prev.J2, prev.success, prev.message + " (order n-1 optimum, h_n = 0)")
+            best = design.OptResult(x=x, J2=prev.J2, n_iter=0, n_eval=0, success=prev.success,
+                                    message=prev.message + " (order n-1 optimum, h_n = 0)")
         out.append(best)
     return out
 
 
 def designs_from(fam: dict) -> list:
-    """The Ritz designs of one family's ``calibration`` summary entry as :class:`design.Design`."""
+    """The Ritz designs of one family's ``calibration`` summary entry as :class:`design.OptResult`."""
     d = fam["designs"]
-    return [design.Design("ritz", np.asarray(x, dtype=float), J, ok, msg, it, nf)
+    return [design.OptResult(x=np.asarray(x, dtype=float), J2=J, n_iter=it, n_eval=nf, success=ok, message=msg)
             for x, J, ok, msg, it, nf in zip(d["ritz_x"], d["ritz_J2"], d["ritz_converged"], d["ritz_messages"],
                                              d["ritz_iterations"], d["ritz_nfev"])]
 

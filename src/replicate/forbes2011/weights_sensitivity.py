@@ -66,7 +66,7 @@ def compute(options, data_dir, needs) -> Result:
         cert = analysis.certify(Ac, Bc, Cc)
         fm, fe, Jm, sa = analysis.robustness_map(Pw, Kp, Ac, Bc, Cc)
         x5 = np.asarray(s["designs"]["ritz_x"][-1], dtype=float)  # Table 2 n = 5 re-optimized (calibration)
-        d = design.Design("ritz", x5, s["designs"]["ritz_J2"][-1], True, "")
+        d = design.OptResult(x=x5, J2=s["designs"]["ritz_J2"][-1], n_iter=0, n_eval=0, success=True, message="")
         c = controllers.ritz(d.x[-2], d.x[:-2])
         cert5 = analysis.certify(c.Ac, c.Bc, c.Cc)
         _, _, Jm5, sa5 = analysis.robustness_map(Pw, d.x[-1], c.Ac, c.Bc, c.Cc)

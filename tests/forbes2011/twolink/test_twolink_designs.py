@@ -3,7 +3,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.forbes2011.twolink import designs as dz
-from replicate.forbes2011.twolink.optimize import Objective
+from replicate.core.j2opt import closed_loop_objective
 
 
 def _freq(A, B, C, w):
@@ -109,12 +109,14 @@ def _central(obj, x, h=1e-4):
 def test_ritz_analytic_gradient(setup2):
     S, n = setup2, 3
     x = np.concatenate([[np.log(300.0)], [0.5, 0.2, 0.1], [0.1, 0.2], dz.chol2_inverse(np.array([[300.0, 20], [20, 500]]))])
-    obj = Objective(dz.ritz_build(S.lin, S.W, n), partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
+    obj = closed_loop_objective(dz.ritz_build(S.lin, S.W, n), partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
     g = obj.grad(x)
     # central differences of J (h = 1e-4) carry ~1e-4 relative truncation/rounding error
-    assert_allclose(g, _central(Objective(dz.ritz_build(S.lin, S.W, n)), x), rtol=0, atol=1e-3 * np.abs(g).max())
+    assert_allclose(g, _central(closed_loop_objective(dz.ritz_build(S.lin, S.W, n)), x), rtol=0,
+                    atol=1e-3 * np.abs(g).max())
     # and the analytic gradient equals the adjoint + forward-difference-of-matrices one
-    assert_allclose(g, Objective(dz.ritz_build(S.lin, S.W, n)).grad(x), rtol=0, atol=1e-5 * np.abs(g).max())
+    assert_allclose(g, closed_loop_objective(dz.ritz_build(S.lin, S.W, n)).grad(x), rtol=0,
+                    atol=1e-5 * np.abs(g).max())
 
 
 def test_full_order_analytic_gradient(setup2):
@@ -122,8 +124,8 @@ def test_full_order_analytic_gradient(setup2):
     nx = S.lin["A"].shape[0]
     x = np.concatenate([np.zeros(2 * nx + 2), dz.chol2_inverse(np.diag([80.0, 120.0]))])
     build = dz.full_order_build(S.lin, S.W)
-    g = Objective(build, partial_grad=dz.full_order_partial_grad(S.lin, S.W)).grad(x)
-    gfd = _central(Objective(build), x, h=1e-3)
+    g = closed_loop_objective(build, partial_grad=dz.full_order_partial_grad(S.lin, S.W)).grad(x)
+    gfd = _central(closed_loop_objective(build), x, h=1e-3)
     # J is evaluated through two Riccati/Lyapunov solves of a lightly damped loop: central
     # differences are good to ~1e-3 of the largest component
     assert_allclose(g, gfd, rtol=0, atol=2e-3 * np.abs(gfd).max())

@@ -48,7 +48,7 @@ def test_spectral_kyp_rejects_a_stalled_order():
 def test_embedding_keeps_J2_and_gradient(setup2):
     """The n = 5 design embedded in the full-order KYP coordinates (order 12) has the same J2,
     and the analytic gradient of the parameterization matches finite differences."""
-    from replicate.forbes2011.twolink.optimize import Objective
+    from replicate.core.j2opt import closed_loop_objective
 
     a, h = DESIGNS[1]
     Zs, Kp = np.array([[1.2, 0.2], [0.2, 0.9]]), np.array([[2.0, 0.1], [0.1, 1.5]])
@@ -56,7 +56,8 @@ def test_embedding_keeps_J2_and_gradient(setup2):
     Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, Zs)
     x = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
     J_direct = dz.j2(setup2.plant(Kp), *dz.ritz_mimo(a, h, Zs))
-    obj = Objective(kyp.build(setup2.lin, setup2.W, nx), partial_grad=kyp.partial_grad(setup2.lin, setup2.W, nx))
+    obj = closed_loop_objective(kyp.build(setup2.lin, setup2.W, nx),
+                                partial_grad=kyp.partial_grad(setup2.lin, setup2.W, nx))
     J, g = obj.value_and_grad(x)
     # same transfer function; the similarity T = Pc^(1/2) has cond(T) ~ 1e3 (lambda_min/lambda_max
     # of Pc ~ 1e-6 for this design), so the two realizations agree to round-off (4e-8 measured)
@@ -67,8 +68,8 @@ def test_embedding_keeps_J2_and_gradient(setup2):
     d = g * sc ** 2
     d *= np.max(np.abs(d / sc)) ** -1
     step = 1e-5
-    fd = (Objective(kyp.build(setup2.lin, setup2.W, nx)).value(x + step * d)
-          - Objective(kyp.build(setup2.lin, setup2.W, nx)).value(x - step * d)) / (2 * step)
+    fd = (closed_loop_objective(kyp.build(setup2.lin, setup2.W, nx)).value(x + step * d)
+          - closed_loop_objective(kyp.build(setup2.lin, setup2.W, nx)).value(x - step * d)) / (2 * step)
     assert g @ d == pytest.approx(fd, rel=1e-3)
 
 

@@ -14,10 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core.j2opt import minimize_j2
 from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
-from replicate.forbes2011.twolink.optimize import minimize_j2
 
 __all__ = ["compute", "start_channel", "optimize"]
 
@@ -92,7 +92,7 @@ def compute(options, data_dir) -> Result:
     v.add("frequency", common.frequency_data(Ac, Bc, Cc),
           "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]")
     v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
-    prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "nit": r.nit, "nfev": r.nfev, "message": r.message,
+    prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "nit": r.n_iter, "nfev": r.n_eval, "message": r.message,
             "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
             "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
     return Result(v, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),

@@ -19,7 +19,7 @@ by construction):
    g(s) Z design (order 2n) with their KYP certificates. L-BFGS-B with the analytic gradient
    from the eq. (7) optimum, the decoupled design and the best embeddable Table 4 order (the
    stalled orders have no definite certificate and the same J2 as order n - 1). The search
-   keeps the best point it visits, so ``J2`` <= each start's J2 <= every lower-order J2 (the
+   never ends above its start, so ``J2`` <= each start's J2 <= every lower-order J2 (the
    decoupled and each Table 4 order): by construction. ``winning_start`` says which start won;
    the other Table 4 orders as starts: ``benchmarks/bench_forbes2011_twolink_embedded.py``.
 """
@@ -27,11 +27,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core import j2opt
+from replicate.core.j2opt import minimize_j2
 from replicate.core.parallel import forked_map
 from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
-from replicate.forbes2011.twolink.optimize import minimize_j2
 
 __all__ = ["compute", "optimize", "eq7_start", "lower_order_starts", "search"]
 
@@ -96,20 +97,16 @@ def lower_order_starts(dec, t4, orders=None) -> dict:
 
 def search(S, Ac, Bc, Cc, Pc, Kp, options=SEARCH):
     """Stage 2 from one embedded start: ``(J2 of the start, best J2, best x, iterations)``;
-    the best point visited, never above the start."""
-    from scipy.optimize import minimize
-
+    the best of the start and the end point, never above the start
+    (:func:`replicate.core.j2opt.minimize`, ``keep_best="start"``)."""
     from replicate.forbes2011.twolink import kyp
-    from replicate.forbes2011.twolink.optimize import Objective
 
     nx = S.lin["A"].shape[0]
     x0 = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
-    obj = Objective(kyp.build(S.lin, S.W, nx), partial_grad=kyp.partial_grad(S.lin, S.W, nx))
+    obj = j2opt.closed_loop_objective(kyp.build(S.lin, S.W, nx), partial_grad=kyp.partial_grad(S.lin, S.W, nx))
     J0 = obj.value(x0)
-    r = minimize(obj.value_and_grad, x0, jac=True, method="L-BFGS-B", options=dict(options))
-    if np.isfinite(r.fun) and r.fun < J0:
-        return J0, float(r.fun), np.asarray(r.x), int(r.nit)
-    return J0, J0, x0, int(r.nit)
+    r = j2opt.minimize(obj, x0, method="L-BFGS-B", keep_best="start", **options)
+    return J0, r.J2, r.x, r.n_iter
 
 
 def _search_start(S, item):
@@ -200,7 +197,7 @@ def compute(options, data_dir, needs) -> Result:
     v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
     prov = {"optimizer": "eq. (7): scipy SLSQP, adjoint J2 gradients (Riccati/Lyapunov maps by forward differences); "
                          "KYP coordinates: scipy L-BFGS-B, analytic J2 gradient",
-            "eq7_nit": r.nit, "eq7_nfev": r.nfev, "eq7_message": r.message, "search_options": dict(SEARCH),
+            "eq7_nit": r.n_iter, "eq7_nfev": r.n_eval, "eq7_message": r.message, "search_options": dict(SEARCH),
             "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
             "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
     return Result(v, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),

@@ -135,7 +135,8 @@ def embed(Ac, Bc, Cc, Pc, Kp, n, alpha=None) -> np.ndarray:
 
 
 def build(lin, W, n):
-    """``build(x) -> (GeneralizedPlant, Ac, Bc, Cc)`` of :func:`unpack` (optimize.Objective)."""
+    """``build(x) -> (GeneralizedPlant, Ac, Bc, Cc)`` of :func:`unpack`
+    (:func:`replicate.core.j2opt.closed_loop_j2`)."""
     from replicate.forbes2011.twolink.designs import generalized_plant
 
     def b_(x):

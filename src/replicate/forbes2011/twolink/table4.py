@@ -19,10 +19,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core import j2opt
+from replicate.core.j2opt import InfeasibleStart, OptResult, minimize_j2
 from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import common
 from replicate.forbes2011.twolink import designs as dz
-from replicate.forbes2011.twolink.optimize import minimize_j2
 
 __all__ = ["compute", "j2_at_published", "reoptimize", "INNER_STARTS"]
 
@@ -43,7 +44,7 @@ def j2_at_published(lin, W, a, h, extra_starts=()):
         try:
             r = minimize_j2(dz.ritz_fixed_build(lin, W, a, h), x0, bounds=_BOUNDS6,
                             partial_grad=dz.ritz_fixed_partial_grad(lin, W, a, h))
-        except dz.DesignError:
+        except (dz.DesignError, InfeasibleStart):
             continue
         if r.success and (best is None or r.J2 < best.J2):
             best = r
@@ -86,49 +87,41 @@ def _violations(a, h):
 
 
 def spr_exchange(build, x0, n, grid, partial_grad=None):
-    """SLSQP on the SPR grid, then the exchange method: frequencies where the dense sweep finds
-    Re g below the margin are added to the constraint grid and the problem is re-solved from
-    the last point, until none is left (at most MAX_EXCHANGE rounds)."""
-    grid = np.sort(np.asarray(grid, dtype=float))
-    r = None
-    for k in range(MAX_EXCHANGE + 1):
-        r = minimize_j2(build, x0 if r is None else r.x, constraints=[dz.ritz_spr_constraint(n, grid)],
-                        partial_grad=partial_grad)
-        a, h, _, _ = dz.ritz_params(r.x, n)
-        bad = _violations(a, h)
-        if bad.size == 0:
-            return r, grid, k
-        grid = np.unique(np.concatenate([grid, bad, bad * 0.99, bad * 1.01]))
-    return r, grid, -1
+    """SLSQP on the SPR grid, then the exchange method (:func:`replicate.core.j2opt.exchange`):
+    frequencies where the dense sweep finds Re g below the margin are added to the constraint
+    grid and the problem is re-solved from the last point, until none is left (at most
+    MAX_EXCHANGE further rounds). Returns ``(result, grid, exchange rounds or -1)``."""
+    runs, grid, bad = j2opt.exchange(
+        lambda x, g: minimize_j2(build, x, constraints=[dz.ritz_spr_constraint(n, g)], partial_grad=partial_grad),
+        lambda x: _violations(*dz.ritz_params(x, n)[:2]), x0, grid, rounds=MAX_EXCHANGE + 1)
+    return runs[-1], grid, len(runs) - 1 if bad.size == 0 else -1
 
 
 def _solve(S, n, x0, fallback_to_start=False):
     """SLSQP + exchange from x0; None if it fails. With ``fallback_to_start`` (the warm start
     n-1 -> n, a feasible design), a failed or worse run returns the start itself (J2 of order
     n - 1: "no improvement"), flagged in its message."""
-    from replicate.forbes2011.twolink.optimize import Objective, OptResult
-
     try:
         r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid,
                                        partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
-    except dz.DesignError:
+    except (dz.DesignError, InfeasibleStart):
         r, rounds = None, -1
     ok = r is not None and r.success and rounds >= 0
     if not fallback_to_start:
         return r if ok else None
-    J0 = Objective(dz.ritz_build(S.lin, S.W, n)).value(x0)
+    J0 = j2opt.closed_loop_objective(dz.ritz_build(S.lin, S.W, n)).value(x0)
     if ok and r.J2 <= J0:
         return r
     why = "did not converge" if r is None or not r.success else ("SPR exchange did not settle" if rounds < 0
                                                                   else "ended above its start")
-    return OptResult(x=np.asarray(x0), J2=float(J0), success=True, nit=0, nfev=0 if r is None else r.nfev,
+    return OptResult(x=np.asarray(x0), J2=float(J0), n_iter=0, n_eval=0 if r is None else r.n_eval, success=True,
                      message=f"no improvement over the order n-1 design (SLSQP {why})")
 
 
 def _pack(r, n, how):
     a, h, Z, Kp = dz.ritz_params(r.x, n)
-    return {"n": n, "x": r.x, "a": a, "h": h, "Z": Z, "Kp": Kp, "J2": r.J2, "start": how, "nit": r.nit,
-            "nfev": r.nfev, "message": r.message}
+    return {"n": n, "x": r.x, "a": a, "h": h, "Z": Z, "Kp": Kp, "J2": r.J2, "start": how, "nit": r.n_iter,
+            "nfev": r.n_eval, "message": r.message}
 
 
 def _extend(x, n):
