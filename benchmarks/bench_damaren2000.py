@@ -5,7 +5,7 @@ Prints, measured in one run on a copy of the tree:
   - no-op `snakemake -n` time
   - rebuild time after a figure-only change (touching one figure module)
   - the Table 2 mu_cr sweep: spectral radius of the sampled loop (grid + bisection, the
-    method of replicate.damaren2000.table2) against a straightforward alternative
+    method of replicate.damaren2000.results.table2) against a straightforward alternative
     (bisection on mu with a time simulation of the sampled loop deciding stability),
     side by side, as a ratio.
 
@@ -81,7 +81,7 @@ def simulated_mu_cr(a, c, mu_star, steps=4000, lo=0.0, hi=1.0, tol=1e-3):
 
 
 def sweep_times():
-    from replicate.damaren2000 import table2
+    from replicate.damaren2000.results import table2
     from replicate.damaren2000.params import load
 
     P = load(ROOT / "data" / "damaren2000")

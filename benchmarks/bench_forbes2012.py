@@ -33,7 +33,7 @@ def main():
     t_import = time.perf_counter() - t0
     from replicate.core.result import ComputeError
     from replicate.forbes2012 import design as D
-    from replicate.forbes2012.hybrid import design_hybrid
+    from replicate.forbes2012.hybrid_design import design_hybrid
     from replicate.forbes2012.params import load
     from replicate.params import DATA_ROOT
 

@@ -192,7 +192,7 @@ def _downstream(jobs: set) -> set:
 @pytest.mark.slow
 @pytest.mark.skipif(not BUILT, reason="no results with provenance.modules_loaded (run snakemake first)")
 @pytest.mark.parametrize("module", ["src/replicate/forbes2011/embedding.py", "src/replicate/core/gkyp.py",
-                                    "src/replicate/damaren2000/tracking.py", "src/replicate/forbes2012/hybrid.py"])
+                                    "src/replicate/damaren2000/tracking.py", "src/replicate/forbes2012/hybrid_design.py"])
 def test_an_edit_reruns_exactly_the_results_that_load_it(tmp_path, module):
     """On a copy of the built tree (mtimes kept), touching one module makes ``snakemake -n``
     plan exactly the jobs whose records loaded it and the jobs that read their outputs

@@ -85,7 +85,9 @@ class Entry:
 
     @property
     def module(self) -> str:
-        return f"replicate.{self.paper}.{self.module_name or self.result}"
+        if self.module_name:  # transitional: forbes2011's result modules move to results/ next
+            return f"replicate.{self.paper}.{self.module_name}"
+        return f"replicate.{self.paper}.results.{self.result}"
 
 
 def entries(papers=PAPERS) -> list[Entry]:

@@ -144,11 +144,8 @@ def test_h2_balanced_agrees_with_h2_norm_and_its_gradient():
 
 def test_old_names_still_importable():
     from replicate.core import passivity
-    from replicate.forbes2011.twolink import optimize
 
     assert passivity.freqresp is lti.freqresp
-    assert optimize.h2_balanced is h2.h2_balanced
-    assert optimize.h2_balanced_and_gradient is h2.h2_balanced_and_gradient
 
 
 @pytest.mark.parametrize("method", ["auto", "eig", "solve"])

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.damaren2000 import model, modal
+from replicate.damaren2000 import model
+from replicate.damaren2000.results import model as modal
 from replicate.damaren2000.params import Apparatus, load
 from replicate.params import ParameterError
 

@@ -11,7 +11,7 @@ import pytest
 
 from replicate.check import check_entry, load_published, pick
 from replicate.claims import load_claims, verdict
-from replicate.damaren2000 import fig4, fig5, fig6, modal, table2
+from replicate.damaren2000.results import fig4, fig5, fig6, model as modal, table2
 from replicate.io.tables import jsonable
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "damaren2000"
@@ -144,7 +144,8 @@ def test_mu_cr_lower_deviation_numbers_are_the_run(values):
     """Row 1's low-mu instability, as its deviation text states it."""
     from dataclasses import replace
 
-    from replicate.damaren2000 import model, table2
+    from replicate.damaren2000 import model
+    from replicate.damaren2000.results import table2
     from replicate.damaren2000.params import load
 
     t2 = values["table2"]

@@ -1,7 +1,7 @@
 """The Fig. 4-6 results compute end to end from a Table 2 calibration (Entry.needs)."""
 import pytest
 
-from replicate.damaren2000 import fig4, fig5, fig6
+from replicate.damaren2000.results import fig4, fig5, fig6
 
 NEEDS = {"table2": {"zeta_calibrated": 0.0115}}
 

@@ -4,7 +4,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.check import check_entry, load_published
-from replicate.damaren2000 import table2
+from replicate.damaren2000.results import table2
 from replicate.damaren2000.params import load
 
 

@@ -21,7 +21,7 @@ def P():
 def design(P):
     """Plants, H2 controller and convex hybrid design of the data (computed once)."""
     from replicate.forbes2012 import design as D
-    from replicate.forbes2012.hybrid import design_hybrid
+    from replicate.forbes2012.hybrid_design import design_hybrid
 
     pl = D.plants(P)
     syn = design_hybrid(P, pl)
@@ -32,7 +32,7 @@ def design(P):
 @pytest.fixture(scope="session")
 def results():
     """Every registered result of the paper, computed once in-process: {name: Result}."""
-    from replicate.forbes2012 import h2, hybrid_parameters, margins, modal, tracking
+    from replicate.forbes2012.results import h2, hybrid_parameters, margins, model as modal, tracking
 
     return {name: mod.compute({}, DATA) for name, mod in (
         ("model", modal), ("hybrid_parameters", hybrid_parameters), ("h2", h2), ("margins", margins),

@@ -18,7 +18,7 @@ def test_h2_controller_matches_python_control_lqr_lqe(P, design):
 
 
 def test_h2_riccati_cross_check(data_dir):
-    from replicate.forbes2012.h2 import compute
+    from replicate.forbes2012.results.h2 import compute
 
     v = compute({}, data_dir).values
     assert v["riccati_X_rel_diff"] < 1e-8 and v["riccati_Y_rel_diff"] < 1e-8
@@ -129,7 +129,7 @@ def test_dc_infeasibility_falls_back_on_the_gridded_relaxation(P, design, monkey
     """When the exact SDP does not certify infeasibility (a numerical failure), hybrid.claims
     certifies it by the gridded SOCP without back-off, a relaxation; it never counts a failed
     solve as infeasible."""
-    from replicate.forbes2012 import hybrid as H
+    from replicate.forbes2012 import hybrid_design as H
 
     real = D.hybrid_gkyp
 
@@ -150,7 +150,7 @@ def test_design_hybrid_returns_named_fields(P, design):
     the hybrid controller g2 = {A*, B*, C, 0}; claims takes it whole."""
     import dataclasses
 
-    from replicate.forbes2012 import hybrid as H
+    from replicate.forbes2012 import hybrid_design as H
 
     syn = design["syn"]
     assert isinstance(syn, H.HybridSynthesis) and not isinstance(syn, tuple)

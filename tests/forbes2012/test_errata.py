@@ -44,7 +44,7 @@ def test_e4_mu_0_6_is_not_passive(P):
 
 
 def test_e5_gamma1_needs_the_torque_input(P):
-    from replicate.forbes2012.hybrid_parameters import omega_c_gamma1
+    from replicate.forbes2012.results.hybrid_parameters import omega_c_gamma1
 
     w = np.logspace(-2, 4, 6001)
     # printed u = tau / J_theta: gamma1 an order of magnitude below 0.85 (hub damping refitted)

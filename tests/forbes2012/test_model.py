@@ -58,7 +58,7 @@ def test_freqresp_matches_direct_solve(P):
 
 
 def test_model_result(P, data_dir):
-    from replicate.forbes2012.modal import compute
+    from replicate.forbes2012.results.model import compute
 
     v = compute({}, data_dir).values
     assert_allclose(v["natural_frequencies"], [19.5, 66.0], rtol=1e-6)

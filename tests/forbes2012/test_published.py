@@ -283,7 +283,7 @@ def test_quoted_stability_statements_are_the_runs(values):
     assert mg["hybrid_g1star_stable"] and "The loop is stable" in _text("published", "hyb_g1star_gm")
     other = mg["hybrid_g1_pm_deg_by_scaling"]["tau_over_J_theta"], mg["hybrid_g1star_pm_deg_by_scaling"]["tau_over_J_theta"]
     assert other == (None, None) and "without any gain crossover" in _text("errata", "E5")
-    from replicate.forbes2012.tracking import DIVERGED
+    from replicate.forbes2012.results.tracking import DIVERGED
 
     assert DIVERGED == 10.0 and tr["diverged_h2"] and tr["t_end_h2"] < 1.0
     assert "|e| > 10 m before 1 s" in _text("published", "hybrid_better_e_testbed")

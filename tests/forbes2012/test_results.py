@@ -23,7 +23,7 @@ def test_registry_entries():
 
 
 def test_hybrid_parameters_keys(data_dir, P):
-    from replicate.forbes2012.hybrid_parameters import compute
+    from replicate.forbes2012.results.hybrid_parameters import compute
 
     v = compute({}, data_dir).values
     assert v["omega_c"] == pytest.approx(P.hybrid.omega_c, abs=1e-3)  # calibrated hub damping
@@ -97,7 +97,7 @@ def test_dense_margins_agree_with_python_control(margins):
 
 
 def test_tracking_runs(data_dir, results):
-    from replicate.forbes2012.tracking import compute
+    from replicate.forbes2012.results.tracking import compute
 
     r = results["tracking"]
     v = r.values
@@ -137,7 +137,7 @@ def test_infeasible_design_fails_the_result_visibly(tmp_path, data_dir):
     import shutil
 
     from replicate.core.result import ComputeError
-    from replicate.forbes2012.margins import compute
+    from replicate.forbes2012.results.margins import compute
 
     shutil.copy(data_dir / "parameters.yaml", tmp_path / "parameters.yaml")
     p = tmp_path / "parameters.yaml"

@@ -8,7 +8,7 @@ from replicate.params import ParameterError
 def test_flat_keys_are_the_primary_scaling(values, P, result, module):
     import importlib
 
-    keys = importlib.import_module(f"replicate.forbes2012.{module}").BY_SCALING
+    keys = importlib.import_module(f"replicate.forbes2012.results.{module}").BY_SCALING
     v = values[result]
     for k in keys:
         by = v[f"{k}_by_scaling"]

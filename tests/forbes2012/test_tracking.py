@@ -3,7 +3,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.forbes2012 import design as D
-from replicate.forbes2012.tracking import reference, simulate
+from replicate.forbes2012.results.tracking import reference, simulate
 
 
 @pytest.mark.parametrize("kind", ["ideal", "filtered"])

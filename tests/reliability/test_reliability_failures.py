@@ -152,7 +152,7 @@ def test_nonfinite_value_never_checks_as_reproduced(tmp_path):
 @pytest.fixture(scope="module")
 def forbes2012_design():
     D = pytest.importorskip("replicate.forbes2012.design")
-    H = pytest.importorskip("replicate.forbes2012.hybrid")
+    H = pytest.importorskip("replicate.forbes2012.hybrid_design")
     params = pytest.importorskip("replicate.forbes2012.params")
     if not hasattr(H, "design_hybrid") or not hasattr(D, "hybrid_slsqp"):
         pytest.skip("Forbes 2012 hybrid design API not present")

@@ -17,19 +17,19 @@ _TRACKING = ("parameters.yaml",)
 _NEEDS = ("table2",)  # the tracking runs use the modal damping calibrated on Table 2
 
 RESULTS = [
-    Entry("damaren2000", "model", module_name="modal", logs=("rigid_step",),
+    Entry("damaren2000", "model", logs=("rigid_step",),
           figures=(Figure("modes", ("model",), "Mode shapes (eq. 40, Table 1) and the PD step at mu = mu*"),)),
     Entry("damaren2000", "table2", data=("parameters.yaml", "published.yaml"),
           figures=(Figure("fig7", ("table2",), "Fig. 7: stability diagram, mu_cr against mu*"),
                    Figure("table2_sensitivity", ("table2",),
                           "Table 2: sensitivity of mu_cr to the unstated modal damping"))),
-    Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), 
+    Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"),
           data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig4", ("fig4",), "Fig. 4: tracking errors, mu* = 0.973, mu = 0.96"),)),
-    Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"), 
+    Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"),
           data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig5", ("fig5",), "Fig. 5: parameter estimates, mu* = 0.973, mu = 0.96"),)),
-    Entry("damaren2000", "fig6", logs=("adaptive",), 
+    Entry("damaren2000", "fig6", logs=("adaptive",),
           data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),)),
 ]

@@ -19,10 +19,10 @@ CITATION = (
 )
 
 RESULTS = [
-    Entry("forbes2012", "model", module_name="modal", systems=True,
+    Entry("forbes2012", "model", systems=True,
           figures=(Figure("fig3", ("model", "hybrid_parameters"),
                           "Frequency response of the ideal g1* and the filtered g1 (paper Fig. 3)"),)),
-    Entry("forbes2012", "hybrid_parameters", ),
+    Entry("forbes2012", "hybrid_parameters"),
     Entry("forbes2012", "h2", systems=True),
     Entry("forbes2012", "margins", systems=True,
           figures=(Figure("fig4", ("margins",), "H2 and hybrid controllers (paper Fig. 4)"),

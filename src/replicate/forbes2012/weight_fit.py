@@ -78,8 +78,8 @@ def features(P, pl, weights) -> dict:
     Raises ComputeError when the H2 synthesis or the hybrid SDP fails."""
     from replicate.core.margins import margins_dense
     from replicate.forbes2012 import design as D
-    from replicate.forbes2012.hybrid import design_hybrid
-    from replicate.forbes2012.margins import controller_shape, loop_response
+    from replicate.forbes2012.hybrid_design import design_hybrid
+    from replicate.forbes2012.results.margins import controller_shape, loop_response
     from replicate.forbes2012.model import freqresp
 
     from replicate.params import ParameterError

@@ -16,7 +16,7 @@ CITATION = (
 )
 
 RESULTS = [
-    Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",), module_name="results.montecarlo",
+    Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
           figures=(Figure("montecarlo", ("montecarlo",),
                           "Stability probability and cost distribution per controller over sampled plants"),)),
 ]

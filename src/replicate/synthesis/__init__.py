@@ -21,7 +21,7 @@ _F2011 = ("results/forbes2011/full_order/summary.json", "results/forbes2011/full
           "data/forbes2011/parameters.yaml")
 
 RESULTS = [
-    Entry("synthesis", "forbes2011_spr_h2", data=(), systems=True, inputs=_F2011, module_name="results.forbes2011_spr_h2",
+    Entry("synthesis", "forbes2011_spr_h2", data=(), systems=True, inputs=_F2011,
           figures=(Figure("spr_h2_history", ("forbes2011_spr_h2",),
                           "Sequential-LMI SPR-H2 synthesis: J2 per iteration, cold and warm, against the H2 bound "
                           "and the NLP and printed designs"),)),

@@ -1,6 +1,6 @@
 """Forbes 2012 controllers for the robustness sweep: the H2 controller g2* and the hybrid
 passivity/finite-gain controller g2 (Sec. IV-V), designed once on the nominal calibrated
-model (:mod:`replicate.forbes2012.design`, :func:`replicate.forbes2012.hybrid.design_hybrid`)
+model (:mod:`replicate.forbes2012.design`, :func:`replicate.forbes2012.hybrid_design.design_hybrid`)
 and held fixed while the plant varies.
 
 Plant: the Quanser flexible link (:func:`replicate.forbes2012.model.plant`) with the
@@ -14,7 +14,7 @@ payload mass m_p [kg] and rotary inertia J_p [kg m^2], modal damping [-], hub da
 Loop ``u = -g2 y1`` (eq. (12)); alpha from :func:`replicate.forbes2012.design.closed_loop_poles`.
 Cost ``J2`` [-]: the closed-loop H2 norm w -> z with the weights of Sec. V-C
 (:func:`replicate.forbes2012.design.h2_generalized_plant`; for the filtered rate extended
-by the filter states as in :func:`replicate.forbes2012.hybrid.claims`), on the perturbed
+by the filter states as in :func:`replicate.forbes2012.hybrid_design.claims`), on the perturbed
 plant. Sec. V-E: g2* on the filtered plant g1 is unstable, g2 stable.
 """
 from __future__ import annotations
@@ -65,7 +65,7 @@ def check_settings(settings: dict) -> None:
 def _design(data_dir: str):
     """(P, {"h2": g2*, "hybrid": g2}) on the nominal plant, once per process."""
     from replicate.forbes2012 import design as D
-    from replicate.forbes2012.hybrid import design_hybrid
+    from replicate.forbes2012.hybrid_design import design_hybrid
     from replicate.forbes2012.params import load
 
     P = load(Path(data_dir))

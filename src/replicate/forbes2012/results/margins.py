@@ -10,7 +10,7 @@ from replicate.core.lti import FrequencyResponse
 from replicate.core.margins import margins_dense
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012 import design as D
-from replicate.forbes2012.hybrid import claims, design_hybrid
+from replicate.forbes2012.hybrid_design import claims, design_hybrid
 from replicate.forbes2012.model import freqresp
 from replicate.forbes2012.params import load
 

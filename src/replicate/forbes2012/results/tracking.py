@@ -18,7 +18,7 @@ import numpy as np
 from replicate.core.result import Result, Series
 from replicate.core.trajectories import quintic
 from replicate.forbes2012 import design as D
-from replicate.forbes2012.hybrid import design_hybrid
+from replicate.forbes2012.hybrid_design import design_hybrid
 from replicate.forbes2012.model import StateSpace, fe_matrices, filter_ss, plant
 from replicate.forbes2012.params import load
 
