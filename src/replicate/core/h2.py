@@ -21,17 +21,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from replicate.core.lti import diagonal_balance, spectral_abscissa
+from replicate.errors import ComputeError
 
 __all__ = ["GeneralizedPlant", "ClosedLoop", "closed_loop", "h2_norm", "h2_norm_and_gradient", "h2_balanced",
            "h2_balanced_and_gradient", "care", "lqr", "h2_riccati", "h2_optimal_controller", "spectral_abscissa",
            "UnstableError", "RiccatiError", "STABILITY_MARGIN", "CARE_METHODS"]
 
 
-class UnstableError(ValueError):
+class UnstableError(ComputeError):
     """The closed loop is not Hurwitz: its H2 norm is infinite."""
 
 
-class RiccatiError(ValueError):
+class RiccatiError(ComputeError):
     """The algebraic Riccati equation has no stabilizing solution (one line naming why)."""
 
 

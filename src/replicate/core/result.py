@@ -26,16 +26,12 @@ from typing import Any, Iterator, Mapping
 
 import numpy as np
 
+from replicate.errors import ComputeError  # noqa: F401  (re-exported: results raise it from here)
 from replicate.io.systems import system
 
 __all__ = ["Series", "Values", "Result", "MissingUnitError", "ComputeError", "system_dict"]
 
 
-class ComputeError(RuntimeError):
-    """A computation that failed (solver status, non-convergence, unstable loop).
-
-    ``cli compute`` turns it into a summary with ``status: failed`` and its message.
-    """
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ respect to the design variables (for the adjoint gradient of J2 in
 - :func:`full_order` (eq. (7), Sec. 5.3): ``Ac = A - B2 Kc``, ``Kc = r^-1 B2^T X`` (LQR),
   ``Bc = Pc^-1 Kc^T`` with ``Pc Ac + Ac^T Pc = -Qc`` (KYP, eqs. (1a)-(1b)).
 
-Invalid designs raise :class:`DesignError` (a one-line ``ValueError``).
+Invalid designs raise :class:`~replicate.errors.DesignError` (one line; a ``ComputeError``).
 """
 from __future__ import annotations
 
@@ -18,15 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from replicate.core.h2 import care
+from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
 
 __all__ = ["DesignError", "Controller", "ritz", "ritz_freq", "marquez_damaren", "md_numerator",
            "md_feasible", "full_order", "MAX_ORDER"]
 
 MAX_ORDER = 10
-
-
-class DesignError(ValueError):
-    """An invalid controller design (one line naming the problem)."""
 
 
 @dataclass(frozen=True)

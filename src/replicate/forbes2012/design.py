@@ -79,7 +79,7 @@ def h2_controller(P, pl: Plants) -> StateSpace:
 
     try:
         Ac, Bc, Cc = h2_optimal_controller(h2_generalized_plant(P, pl))
-    except (ValueError, np.linalg.LinAlgError) as exc:
+    except (ComputeError, ValueError, np.linalg.LinAlgError) as exc:  # RiccatiError, or SciPy's own
         raise ComputeError(f"H2 synthesis failed: {exc}") from None
     if np.max(np.linalg.eigvals(Ac).real) >= 0:
         raise ComputeError("H2 controller A* is not Hurwitz: the hybrid parameterization needs a stable A*")

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from replicate.core import gkyp
-from replicate.core.h2 import GeneralizedPlant, closed_loop, h2_norm
+from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop, h2_norm
 from replicate.core.result import ComputeError
 from replicate.forbes2012 import design as D
 from replicate.forbes2012.model import StateSpace
@@ -155,7 +155,7 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
         cl = closed_loop(G, g2s.A, g2s.B, np.atleast_2d(C))
         try:
             return h2_norm(cl.A, cl.B, cl.C)
-        except ValueError:  # UnstableError: this closed loop is unstable
+        except UnstableError:  # this closed loop is unstable
             return None
 
     def mode2_damping(C):

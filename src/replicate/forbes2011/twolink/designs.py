@@ -24,6 +24,7 @@ import numpy as np
 
 from replicate.core import h2
 from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
+from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
 
 __all__ = ["Weights", "generalized_plant", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
            "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss", "care", "lqr",
@@ -32,10 +33,6 @@ __all__ = ["Weights", "generalized_plant", "chol2", "chol2_inverse", "sym_from_e
            "decoupled_x_from", "ks_from_numerator", "ritz_params", "ritz_build", "ritz_fixed_build",
            "ritz_spr_constraint", "spr_margin", "full_order_params", "full_order_build", "full_order_partial_grad",
            "ritz_partial_grad", "ritz_fixed_partial_grad", "H_SCALE", "EPS_SPR", "DELTA_K2"]
-
-
-class DesignError(ValueError):
-    """An invalid controller design (one line naming the problem)."""
 
 
 @dataclass(frozen=True)
