@@ -6,8 +6,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from replicate.core.passivity import (SPRCertificate, certify_spr, default_grid, kyp_certificate,
-                                      spr_frequency_check)
+from replicate.core.passivity import SPRCertificate, certify_spr, default_grid, kyp_certificate
 
 GRID = default_grid(1e-3, 1e3, 50)
 
@@ -135,18 +134,12 @@ def test_certificate_is_one_frozen_dataclass():
                      "kyp_status", "kyp_realization", "kyp_scaling"}
     with pytest.raises(dataclasses.FrozenInstanceError):
         c.spr = False
-    # the legacy sweep view reads the same numbers
-    f = spr_frequency_check(A, B, C, GRID)
-    assert (f.hurwitz, f.min_re, f.omega_min, f.high_freq, f.is_spr, f.is_pr) == (
-        c.hurwitz, c.min_hermitian_part, c.omega_min, c.high_frequency_limit, c.frequency_spr, c.pr)
 
 
 def test_bad_input():
     A, B, C = _tf([1.0], [1.0, 1.0])
     with pytest.raises(ValueError, match="empty"):
         certify_spr(A, B, C, np.array([]))
-    with pytest.raises(ValueError, match="empty"):
-        spr_frequency_check(A, B, C, np.array([]))
     with pytest.raises(ValueError, match="strictly proper"):
         certify_spr(A, B, C, GRID, D=[[0.5]])
     assert certify_spr(A, B, C, GRID, D=np.zeros((1, 1))).spr

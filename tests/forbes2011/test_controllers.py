@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from replicate.core.h2 import closed_loop, h2_norm, h2_optimal_controller
-from replicate.core.passivity import default_grid, freqresp, spr_frequency_check
+from replicate.core.passivity import certify_spr, default_grid, freqresp
 from replicate.forbes2011.controllers import (DesignError, full_order, marquez_damaren, md_feasible, ritz,
                                               ritz_freq)
 
@@ -64,8 +64,8 @@ def test_md_constraints_give_spr(p1, p2, p3, k1, t, k3):
     k2 = -2 * np.sqrt(k1 * k3) * 0.99 + t
     assert md_feasible(a, b, c, k1, k2, k3) == ""
     ctrl = marquez_damaren(a, b, c, k1, k2, k3)
-    f = spr_frequency_check(ctrl.Ac, ctrl.Bc, ctrl.Cc, default_grid(1e-3, 1e4, 60))
-    assert f.min_re > -1e-12 * max(1.0, abs(ctrl.Cc).max())
+    f = certify_spr(ctrl.Ac, ctrl.Bc, ctrl.Cc, default_grid(1e-3, 1e4, 60))
+    assert f.min_hermitian_part > -1e-12 * max(1.0, abs(ctrl.Cc).max())
 
 
 def test_md_derivatives():
@@ -83,8 +83,8 @@ def test_full_order_is_spr_and_derivatives(M):
     N = G.A.shape[0]
     q, r, qc = np.ones(N), 0.1, np.ones(N)
     c = full_order(G.A, G.B2, q, r, qc, M.dA_dKp)
-    f = spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-3, 1e5, 50))
-    assert f.is_spr
+    f = certify_spr(c.Ac, c.Bc, c.Cc, default_grid(1e-3, 1e5, 50))
+    assert f.frequency_spr
     # derivative with respect to r and to qc_1 by central differences
     h = 1e-4  # the ARE/Lyapunov round-off (~1e-10) would swamp a smaller step
     fd_r = (full_order(G.A, G.B2, q, r + h, qc).Bc - full_order(G.A, G.B2, q, r - h, qc).Bc) / (2 * h)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.core.passivity import default_grid, spr_frequency_check
+from replicate.core.passivity import certify_spr, default_grid
 from replicate.forbes2011 import controllers, design, table2
 
 
@@ -45,7 +45,7 @@ def test_reoptimized_n1_not_worse_and_spr(M, P):
     assert d.success
     assert d.J2 <= J_pub
     c = controllers.ritz(d.x[-2], d.x[:-2])
-    assert spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).is_spr
+    assert certify_spr(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).frequency_spr
 
 
 def test_exchange_step_certifies_n3(M, P):
@@ -54,7 +54,7 @@ def test_exchange_step_certifies_n3(M, P):
     d = design.optimize_ritz(M, np.array(list(r.h) + [r.a, r.Kp]), om, margin=P.optimizer.spr_margin)
     c = controllers.ritz(d.x[-2], d.x[:-2])
     assert d.success
-    assert spr_frequency_check(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).is_spr
+    assert certify_spr(c.Ac, c.Bc, c.Cc, default_grid(1e-4, 1e7, 200)).frequency_spr
 
 
 def test_single_and_two_link_call_paths_agree(M, P):

@@ -3,7 +3,7 @@ import re
 
 import numpy as np
 
-from replicate.core.passivity import default_grid, spr_frequency_check
+from replicate.core.passivity import certify_spr, default_grid
 from replicate.forbes2011 import controllers, design, table2  # noqa: F401
 from replicate.params import load_yaml
 
@@ -53,10 +53,10 @@ def test_grid_only_check_misses_violation(P):
     num = np.polysub(np.polymul([1.0], [1.0, 2 * zeta * w0, w0 ** 2]), np.polymul([eps * 2 * zeta * w0, 0.0], [1.0, 1.0]))
     den = np.polymul([1.0, 1.0], [1.0, 2 * zeta * w0, w0 ** 2])
     A, B, C, _ = tf2ss(num, den)
-    on_grid = spr_frequency_check(A, B, C, om)
-    assert on_grid.is_spr  # the grid the optimizer sees says SPR
-    dense = spr_frequency_check(A, B, C, default_grid(1e-4, 1e7, 2000))
-    assert not dense.is_spr and dense.min_re < 0  # it is not
+    on_grid = certify_spr(A, B, C, om)
+    assert on_grid.frequency_spr  # the grid the optimizer sees says SPR
+    dense = certify_spr(A, B, C, default_grid(1e-4, 1e7, 2000))
+    assert not dense.frequency_spr and dense.min_hermitian_part < 0  # it is not
     # the exchange step of optimize_ritz is what closes this gap (design._ritz_violations)
     assert design._ritz_violations is not None
 

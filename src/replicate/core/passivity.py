@@ -16,7 +16,7 @@ from replicate.core.hybrid import real_part_crossings
 from replicate.core.lti import balanced_realization, freqresp, spectral_abscissa
 
 __all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "KYPCertificate",
-           "default_grid", "spr_frequency_check", "SPRFrequencyCheck", "freqresp", "A_POSTERIORI_TOL"]
+           "default_grid", "freqresp", "A_POSTERIORI_TOL"]
 
 
 def default_grid(lo: float = 1e-4, hi: float = 1e6, per_decade: int = 200) -> np.ndarray:
@@ -220,35 +220,6 @@ def certify_spr(A, B, C, omega, *, D=None, tol: float = 0.0, exact: bool = False
     return SPRCertificate(**dict(cert, spr=bool(freq_spr and accepted), kyp=ky, kyp_feasible=accepted,
                                  kyp_solver=ky.solver, kyp_status=ky.status, kyp_realization=realization,
                                  kyp_scaling=scaling))
-
-
-@dataclass(frozen=True)
-class SPRFrequencyCheck:
-    """Legacy view of :class:`SPRCertificate` (the frequency sweep only) returned by
-    :func:`spr_frequency_check`; new code calls :func:`certify_spr`.
-
-    hurwitz : all poles in the open left half plane (condition 1)
-    min_re : ``SPRCertificate.min_hermitian_part``
-    omega_min : frequency [rad/s] where it occurs
-    high_freq : ``SPRCertificate.high_frequency_limit`` (condition 3)
-    is_spr : ``SPRCertificate.frequency_spr``, is_pr : ``SPRCertificate.pr``
-    """
-
-    hurwitz: bool
-    min_re: float
-    omega_min: float
-    high_freq: float
-    is_spr: bool
-    is_pr: bool
-    grid: tuple = field(default=(), repr=False)
-
-
-def spr_frequency_check(A, B, C, omega, *, tol: float = 0.0) -> SPRFrequencyCheck:
-    """The frequency sweep of :func:`certify_spr` under its legacy field names (for callers
-    not yet moved to :class:`SPRCertificate`)."""
-    c = certify_spr(A, B, C, omega, tol=tol)
-    return SPRFrequencyCheck(c.hurwitz, c.min_hermitian_part, c.omega_min, c.high_frequency_limit, c.frequency_spr,
-                             c.pr)
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.passivity import default_grid, kyp_certificate, spr_frequency_check
+from replicate.core.passivity import certify_spr, default_grid, kyp_certificate
 from replicate.core.result import Result, Values
 from replicate.forbes2011 import controllers, design
 from replicate.forbes2011 import model as mdl
@@ -37,13 +37,13 @@ def premise(P, mu: float) -> dict:
     seq = sorted([(w, "p") for w in poles] + [(w, "z") for w in zeros])
     interlace = zr < 1e-6 and all(seq[i][1] != seq[i + 1][1] for i in range(len(seq) - 1))
     Ad, Bd, Cd, *_ = mdl.plant_state_space(P.link, P.disc, mu, Kp, zeta=P.premise_damping)
-    f = spr_frequency_check(Ad, Bd, Cd, default_grid(1e-2, 1e4, 400))
+    f = certify_spr(Ad, Bd, Cd, default_grid(1e-2, 1e4, 400))
     kyp = kyp_certificate(A, B, C, strict=False)
     return {"mu": mu, "pole_frequencies": poles.tolist(), "zero_frequencies": zeros.tolist(),
             "zeros_off_axis": float(zr), "gain_positive": bool(k > 0), "interlacing": bool(interlace),
-            "min_re_g_damped": f.min_re, "omega_min_re_g_damped": f.omega_min,
+            "min_re_g_damped": f.min_hermitian_part, "omega_min_re_g_damped": f.omega_min,
             "kyp_pr_feasible": kyp.feasible, "kyp_status": kyp.status, "kyp_solver": kyp.solver,
-            "is_pr": bool(interlace and k > 0 and f.min_re >= -1e-9 and kyp.feasible)}
+            "is_pr": bool(interlace and k > 0 and f.min_hermitian_part >= -1e-9 and kyp.feasible)}
 
 
 def compute(options, data_dir) -> Result:

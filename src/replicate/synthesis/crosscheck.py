@@ -2,7 +2,7 @@
 independently of the LMIs that produced it.
 
 * a dense frequency sweep of the controller's Hermitian part (SPR conditions 1-3 of
-  Forbes 2011, :func:`replicate.core.passivity.spr_frequency_check`);
+  Forbes 2011, :func:`replicate.core.passivity.certify_spr`);
 * the closed-loop poles (Hurwitz);
 * J2 by the Lyapunov equation and by a time-domain integral of the impulse response
   ``J2^2 = int_0^inf ||C e^(A t) B||_F^2 dt`` (exact step propagation by the matrix
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.passivity import default_grid, spr_frequency_check
+from replicate.core.passivity import certify_spr, default_grid
 
 __all__ = ["crosscheck", "impulse_J2"]
 
@@ -47,14 +47,14 @@ def impulse_J2(A, B, C, steps_per_segment=2000) -> float:
 def crosscheck(loop, v, *, rtol_J2=1e-6) -> dict:
     """Independent checks of design ``v`` of :class:`replicate.synthesis.lmi.AffineLoop`."""
     Ac, Bc, Cc, Kp = loop.unpack(v)
-    fc = spr_frequency_check(Ac, Bc, Cc, default_grid())
+    fc = certify_spr(Ac, Bc, Cc, default_grid())
     A, B, C = loop.matrices(v)
     poles = np.linalg.eigvals(A)
     hurwitz = bool(poles.real.max() < 0)
     J_lyap = loop.J2(v)
     J_imp = impulse_J2(A, B, C)
     agree = bool(np.isfinite(J_lyap) and np.isfinite(J_imp) and abs(J_imp - J_lyap) <= rtol_J2 * J_lyap)
-    return {"spr_frequency": bool(fc.is_spr), "min_re_g": fc.min_re, "omega_min_re_g": fc.omega_min,
+    return {"spr_frequency": bool(fc.frequency_spr), "min_re_g": fc.min_hermitian_part, "omega_min_re_g": fc.omega_min,
             "closed_loop_hurwitz": hurwitz, "closed_loop_abscissa": float(poles.real.max()),
             "J2_lyapunov": J_lyap, "J2_impulse": J_imp, "J2_agree": agree,
-            "passed": bool(fc.is_spr and hurwitz and agree)}
+            "passed": bool(fc.frequency_spr and hurwitz and agree)}
