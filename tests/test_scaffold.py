@@ -66,12 +66,13 @@ def test_new_writes_the_skeleton_and_registers_the_paper(tmp_path, papers, where
     written = new_paper("demo2026", root, citation='A. Author, "A \'quoted\' title", J. Things 1 (2026) 1-10.')
     names = {p.as_posix() for p in written}
     for rel in ("src/replicate/demo2026/__init__.py", "src/replicate/demo2026/params.py",
-                "src/replicate/demo2026/model.py", "src/replicate/demo2026/example.py",
+                "src/replicate/demo2026/model.py", "src/replicate/demo2026/results/__init__.py",
+                "src/replicate/demo2026/results/example.py",
                 "src/replicate/demo2026/figures/__init__.py", "src/replicate/demo2026/figures/example.py",
                 "data/demo2026/parameters.yaml", "data/demo2026/published.yaml", "data/demo2026/claims.yaml",
                 "tests/demo2026/test_published.py", "tests/demo2026/test_model.py", where, "workflow/config.yaml"):
         assert rel in names and (root / rel).is_file(), rel
-    assert len(names) == len(written) == 13
+    assert len(names) == len(written) == 14
     for rel in names:
         text = (root / rel).read_text()
         assert not re.search(r"\{\{\w+\}\}", text), rel

@@ -4,7 +4,7 @@
 
 * ``src/replicate/<paper>/``: ``__init__.py`` (``CITATION``, ``RESULTS`` with their figures),
   ``params.py`` (frozen dataclasses loaded from ``parameters.yaml``), ``model.py`` (pure
-  dynamics), one example result ``example.py`` and its figure ``figures/example.py``;
+  dynamics), one example result ``results/example.py`` and its figure ``figures/example.py``;
 * ``data/<paper>/``: ``parameters.yaml``, ``published.yaml`` (one row checking the example),
   ``claims.yaml``;
 * ``tests/<paper>/``: ``test_published.py`` (driven by ``published.yaml`` and ``claims.yaml``,
