@@ -23,7 +23,7 @@ RESULTS = [
           figures=(Figure("fig7", ("table2",), "Fig. 7: stability diagram, mu_cr against mu*"),
                    Figure("table2_sensitivity", ("table2",),
                           "Table 2: sensitivity of mu_cr to the unstated modal damping"))),
-    Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"),
+    Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), systems=True,
           data=_TRACKING, needs=_NEEDS,
           figures=(Figure("fig4", ("fig4",), "Fig. 4: tracking errors, mu* = 0.973, mu = 0.96"),)),
     Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"),

@@ -10,6 +10,11 @@ laws with the unstated friction b1, b3 off and at five times the chosen value, a
 prints it (errata.yaml, sec5_s_mu_rate).
 
 Option ``periods`` (default 5): trajectory periods of 2 s to simulate.
+
+``systems.json`` (:func:`systems`): the four control laws of Sec. 5 at mu = 0.96, PD and
+adaptive (law (41) linearized about its converged estimate a_hat = M_t), continuous and
+sampled, each closed around the Table 1 apparatus (no friction, no modal damping); the
+robustness Monte Carlo reads its Damaren 2000 controllers from it.
 """
 from __future__ import annotations
 
@@ -20,7 +25,7 @@ import numpy as np
 from replicate.core.result import Result
 from replicate.damaren2000 import tracking
 
-__all__ = ["compute", "MU", "NEARLY_AS_GOOD", "FRICTION_SCALES"]
+__all__ = ["compute", "systems", "sampled_controller", "MU", "NEARLY_AS_GOOD", "FRICTION_SCALES", "SYSTEM_LAWS"]
 
 MU = 0.96  # Fig. 4 caption
 #: "nearly as good as the fixed parameter case": adaptive peak <= 1.5 x feedforward peak
@@ -28,6 +33,70 @@ NEARLY_AS_GOOD = 1.5
 #: friction b1, b3 (not printed) scaled by these factors for the sensitivity
 FRICTION_SCALES = {"off": 0.0, "chosen": 1.0, "5x": 5.0}
 LAWS = ("pd", "ff", "adaptive")
+#: the laws of systems.json: a_hat = 0 (PD) or the converged estimate M_t (adaptive), continuous or sampled
+SYSTEM_LAWS = ("pd", "pd_sampled", "adaptive", "adaptive_sampled")
+
+
+def sampled_controller(kp: float, kv: float, Ts: float, delay: int = 0) -> dict:
+    """The sampled law f[k] = -kp rho_mu[k] - kv (rho_mu[k] - rho_mu[k-1]) / Ts of Sec. 5,
+    applied ``delay`` samples later, as a discrete controller ``{A, B, C, D}`` from y = rho_mu
+    [rad] to u = f [N m] in the negative-feedback convention u = -(C x + D y).
+
+    State ``x[k] = [rho_mu[k-1], v[k-1], ..., v[k-delay]]`` (v: the computed commands);
+    the closed loop around the zero-order-hold plant is
+    :func:`replicate.damaren2000.model.sampled_loop_matrix`.
+    """
+    from replicate.io.systems import controller
+
+    n = 1 + delay
+    A, B, C, D = np.zeros((n, n)), np.zeros((n, 1)), np.zeros((1, n)), np.zeros((1, 1))
+    B[0, 0] = 1.0  # rho_mu[k] becomes rho_mu[k-1]
+    if delay == 0:
+        C[0, 0], D[0, 0] = -kv / Ts, kp + kv / Ts
+    else:
+        A[1, 0], B[1, 0] = kv / Ts, -(kp + kv / Ts)  # v[k]
+        for j in range(2, n):
+            A[j, j - 1] = 1.0
+        C[0, n - 1] = -1.0  # u[k] = v[k - delay]
+    state = "rho_mu[k-1]" + (f", v[k-1] .. v[k-{delay}]" if delay else "")
+    return controller(A, B, C, D, parameters={"Ts": Ts, "delay_samples": delay, "kp": kp, "kv": kv},
+                      description=f"discrete (Ts = {Ts} s): y = rho_mu [rad] -> u = f [N m], x = [{state}]")
+
+
+def systems(P) -> dict:
+    """``systems.json``: each law of :data:`SYSTEM_LAWS` at mu = :data:`MU` on the Table 1
+    apparatus ``P.apparatus`` (no friction; modal damping as in ``P``).
+
+    Every law is ``{closed_loop}`` (sampled: ``{controller, closed_loop}``): the tracking loop
+    x' = A x + B [rho_d, rho_d', rho_d''], theta3 = C x of
+    :func:`replicate.damaren2000.model.tracking_loop` (sampled: z[k+1] = A z[k] + B R[k] of
+    :func:`~replicate.damaren2000.model.sampled_tracking_loop`), with the law's numbers in
+    ``parameters``: mu [-], Kd [N m s/rad], Lambda [1/s], a_hat [kg m^2] (and Ts [s],
+    delay_samples). The continuous laws are static gains on [rho_mu, rho_mu'] (no state), so
+    they have no controller entry of their own.
+    """
+    from replicate.damaren2000 import model
+    from replicate.io.systems import system
+
+    a, c = P.apparatus, P.controller
+    out = {}
+    for name in SYSTEM_LAWS:
+        a_hat = a.M_t if name.startswith("adaptive") else 0.0
+        pars = {"mu": MU, "Kd": c.Kd, "Lambda": c.Lambda, "a_hat": a_hat}
+        if name.endswith("_sampled"):
+            Z, G, row = model.sampled_tracking_loop(a, MU, c.Kd, c.Lambda, c.Ts, a_hat, c.delay_samples, damped=True)
+            kp, kv, _ = model.pd_gains(c.Kd, c.Lambda, a_hat)
+            out[name] = {"controller": sampled_controller(kp, kv, c.Ts, c.delay_samples),
+                         "closed_loop": system(Z, G, row[None, :], parameters=dict(pars, Ts=c.Ts,
+                                                                                     delay_samples=c.delay_samples),
+                                               description="z[k+1] = A z[k] + B [rho_d, rho_d', rho_d''](k Ts), "
+                                                           "theta3[k] = C z[k]")}
+        else:
+            A, G, row = model.tracking_loop(a, MU, c.Kd, c.Lambda, a_hat, damped=True)
+            out[name] = {"closed_loop": system(A, G, row[None, :], parameters=pars,
+                                               description="x' = A x + B [rho_d, rho_d', rho_d''], theta3 = C x, "
+                                                           "x = [q, q'] of eq. (40)")}
+    return out
 
 
 def compute(options, data_dir, needs) -> Result:
@@ -48,7 +117,7 @@ def compute(options, data_dir, needs) -> Result:
     Result
         Peak and rms tip errors [rad] of the three laws after the first period, the
         Fig. 4 comparisons (booleans), the friction sensitivity and the printed-s_mu PD run;
-        logs ``pd``, ``ff``, ``adaptive``.
+        logs ``pd``, ``ff``, ``adaptive``; ``systems.json`` (:func:`systems`).
     """
     st = tracking.setup(options, data_dir, needs)
     P, a, periods, period = st.params, st.apparatus, st.periods, st.period
@@ -103,4 +172,4 @@ def compute(options, data_dir, needs) -> Result:
                                                      "(null: diverged)",
                   "periods": ""})
     series = tuple(tracking.series(law, r, law, MU, c.Ts) for law, r in runs.items())
-    return Result(values=values, units=units, series=series)
+    return Result(values=values, units=units, series=series, systems=systems(P))
