@@ -6,7 +6,7 @@ Prints, measured in one run:
     against SciPy SLSQP with finite differences of J2 (and of the SPR constraints), for
     the Ritz n = 5 design (start: printed Table 2 row 5, the optimizer's 20/decade grid,
     one round, no exchange step, so both solve the same problem) and for the full-order
-    design of Sec. 5.3 (start of replicate.forbes2011.full_order). Time, final J2,
+    design of Sec. 5.3 (start of replicate.forbes2011.results.full_order). Time, final J2,
     iterations, J2 evaluations.
   - clean DAG wall time of the single-link results (two-link results excluded) on a copy
     of the tree, 2 cores (target <= 20 s); with --old REV also on a copy of git revision
@@ -17,7 +17,7 @@ Prints, measured in one run:
     the optimizer comparison.
 
   - with --multistart: the seeded 40-start study behind parameters.yaml 'full_order_start'
-    (replicate.forbes2011.full_order.multistart), its best J2 values and time.
+    (replicate.forbes2011.results.full_order.multistart), its best J2 values and time.
 
 Usage: python benchmarks/bench_forbes2011.py [--no-dag | --dag-only [--old REV [--overlay P1,P2]] [--repeat K]]
        [--multistart]
@@ -75,7 +75,8 @@ def _fd_slsqp(fun, x0, cons, bounds, ftol, maxiter, eps=None):
 
 
 def ritz_case(P, M, eps=None):
-    from replicate.forbes2011 import design, table2
+    from replicate.forbes2011 import optimize as design
+    from replicate.forbes2011.results import table2
 
     r = P.table2[-1]
     x0 = np.array(list(r.h) + [r.a, r.Kp])
@@ -93,7 +94,8 @@ def ritz_case(P, M, eps=None):
 
 
 def full_case(P, M, lbfgs=False):
-    from replicate.forbes2011 import design, full_order
+    from replicate.forbes2011 import optimize as design
+    from replicate.forbes2011.results import full_order
 
     x0 = full_order.start(P, M)
     o = P.optimizer
@@ -281,7 +283,7 @@ def main():
     print("  speed-up = FD run total time / time our optimizer needed to reach the FD run's final J2;"
           " both start from the same point. FD = forward differences of J2 (SciPy default step unless stated).")
     if "--multistart" in sys.argv:
-        from replicate.forbes2011 import full_order
+        from replicate.forbes2011.results import full_order
 
         t = time.perf_counter()
         study = full_order.multistart(P, M)

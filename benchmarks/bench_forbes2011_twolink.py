@@ -39,8 +39,8 @@ DATA = ROOT / "data" / "forbes2011"
 
 def design(S):
     """A representative controller: the re-optimized g(s) Z of order 1 (cheap to get)."""
-    from replicate.forbes2011.twolink import designs as dz
-    from replicate.forbes2011.twolink import table4
+    from replicate.forbes2011.twolink import controllers as dz
+    from replicate.forbes2011.results import table4
     from replicate.forbes2011.twolink.optimize import minimize_j2
 
     row = S.P.table4[0]
@@ -95,7 +95,7 @@ def bench_energy(S):
 
 
 def bench_full_order(S):
-    from replicate.forbes2011.twolink import designs as dz
+    from replicate.forbes2011.twolink import controllers as dz
     from replicate.forbes2011.twolink.optimize import minimize_j2
 
     nx = S.lin["A"].shape[0]
@@ -155,8 +155,8 @@ def bench_calibrate(S, maxfev=150):
     """Nelder-Mead over (log scale, log sigma_n/sigma_tau, log q_v/q_p, log r/q_p)."""
     from scipy.optimize import minimize
 
-    from replicate.forbes2011.twolink import designs as dz
-    from replicate.forbes2011.twolink import table4
+    from replicate.forbes2011.twolink import controllers as dz
+    from replicate.forbes2011.results import table4
 
     pub = np.array([row["J2"] for row in S.P.table4])
     s0 = S.W.sigma_tau
@@ -187,8 +187,8 @@ def bench_weights(S, shapes=((1.0, 1.0), (0.3, 1.0), (3.0, 1.0), (1.0, 0.3), (1.
     """Ordering and monotonicity under other weight shapes (sigma_n/sigma_tau, r/q_p), each
     design re-optimized (decoupled, warm-start Ritz chain n = 1..5, full order). J2 is exactly
     proportional to the common scale, so only the shape can change an ordering."""
-    from replicate.forbes2011.twolink import decoupled, full_order, table4
-    from replicate.forbes2011.twolink import designs as dz
+    from replicate.forbes2011.results import twolink_decoupled, twolink_full_order, table4
+    from replicate.forbes2011.twolink import controllers as dz
 
     out = []
     for ratio_n, ratio_r in shapes:
@@ -197,8 +197,8 @@ def bench_weights(S, shapes=((1.0, 1.0), (0.3, 1.0), (3.0, 1.0), (1.0, 0.3), (1.
         t = time.perf_counter()
         pub = [table4.j2_at_published(S2.lin, W, row["a"], row["h"]) for row in S2.P.table4]
         chain, best = table4.reoptimize(S2, pub)
-        Jd = decoupled.optimize(S2).J2
-        Jf = full_order.optimize(S2).J2
+        Jd = twolink_decoupled.optimize(S2).J2
+        Jf = twolink_full_order.optimize(S2).J2
         ritz = [d["J2"] for d in chain]
         row = {"sigma_n/sigma_tau": ratio_n, "r/q_p": ratio_r, "J2_at_published": [p[0].J2 for p in pub],
                "ritz_chain": ritz, "ritz_best": [d["J2"] for d in best], "decoupled": Jd, "full_order": Jf,
@@ -234,7 +234,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=1, help="with --dag: rounds (default 1)")
     ap.add_argument("--json")
     args = ap.parse_args()
-    from replicate.forbes2011.twolink.common import setup
+    from replicate.forbes2011.twolink.evaluation import setup
 
     S = setup(DATA) if args.only != "dag" else None  # the DAG section needs no setup here
     out = {}

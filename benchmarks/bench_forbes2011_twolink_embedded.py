@@ -28,7 +28,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 
 def starts(S, res):
-    from replicate.forbes2011.twolink import full_order
+    from replicate.forbes2011.results import twolink_full_order as full_order
 
     v = res["twolink_full_order"]
     x7 = full_order.optimize(S).x  # the eq. (7) optimum (stage 1 of the result)
@@ -38,10 +38,11 @@ def starts(S, res):
 
 
 def main():
-    from replicate.forbes2011.twolink import common, full_order
+    from replicate.forbes2011.twolink import evaluation
+    from replicate.forbes2011.results import twolink_full_order as full_order
 
     maxiter = int(sys.argv[sys.argv.index("--maxiter") + 1]) if "--maxiter" in sys.argv else 1500
-    S = common.setup(ROOT / "data" / "forbes2011")
+    S = evaluation.setup(ROOT / "data" / "forbes2011")
     res = {r: json.loads((ROOT / "results" / "forbes2011" / r / "summary.json").read_text())["values"]
            for r in ("table4", "twolink_decoupled", "twolink_full_order")}
     nx = S.lin["A"].shape[0]

@@ -8,7 +8,7 @@ the printed row 1, and SCALE = 166.2870 / J1 refits it (torque_noise: 1.16662). 
 """
 import json, sys, time
 from replicate.io.tables import jsonable
-from replicate.forbes2011.twolink import table4, decoupled, full_order, ordering
+from replicate.forbes2011.results import table4, twolink_decoupled as decoupled, twolink_full_order as full_order, twolink_ordering as ordering
 opts = {"weights_family": sys.argv[1], "weight_scale": float(sys.argv[2])}
 out = {}
 for name, mod in (("table4", table4), ("twolink_decoupled", decoupled), ("twolink_full_order", full_order)):

@@ -31,8 +31,8 @@ OPTION_DEPENDENT = {
     # own imports when the certificate is re-verified with other tools
     "synthesis/forbes2011_spr_h2": {
         "src/replicate/synthesis/twolink.py", "src/replicate/synthesis/survey.py",
-        "src/replicate/forbes2011/twolink/common.py", "src/replicate/forbes2011/twolink/simulate.py",
-        "src/replicate/forbes2011/twolink/designs.py", "src/replicate/forbes2011/twolink/model.py",
+        "src/replicate/forbes2011/twolink/evaluation.py", "src/replicate/forbes2011/twolink/simulate.py",
+        "src/replicate/forbes2011/twolink/controllers.py", "src/replicate/forbes2011/twolink/model.py",
         "src/replicate/forbes2011/twolink/params.py", "src/replicate/core/parallel.py",
     },
 }

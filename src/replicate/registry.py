@@ -50,7 +50,7 @@ class Entry:
     Parameters
     ----------
     paper, result : str
-        ``results/<paper>/<result>/``; ``replicate.<paper>.<result>.compute(options, data_dir[, needs])``.
+        ``results/<paper>/<result>/``; ``replicate.<paper>.results.<result>.compute(options, data_dir[, needs])``.
         Its code inputs are not listed: the DAG derives them from the import graph
         (:func:`replicate.dag.result_code`).
     logs : tuple of str
@@ -67,10 +67,6 @@ class Entry:
         Files of other papers this result reads, relative to the project root
         (``results/<paper>/<result>/summary.json``, ``data/<paper>/parameters.yaml``): rule
         inputs, so the DAG orders it after the results it reads (edges across papers).
-    module_name : str
-        Module under ``replicate.<paper>`` holding ``compute``, when it is not named after
-        the result (e.g. the ``model`` result of a paper whose ``model.py`` is the pure
-        dynamics).
     """
 
     paper: str
@@ -79,14 +75,13 @@ class Entry:
     data: tuple[str, ...] = ("parameters.yaml",)
     systems: bool = False
     figures: tuple[Figure, ...] = field(default_factory=tuple)
-    module_name: str = ""
     needs: tuple[str, ...] = ()
     inputs: tuple[str, ...] = ()
 
     @property
     def module(self) -> str:
-        if self.module_name:  # transitional: forbes2011's result modules move to results/ next
-            return f"replicate.{self.paper}.{self.module_name}"
+        """``replicate.<paper>.results.<result>``: every result module is named like its result
+        (the dynamics live in ``<paper>/model.py``, so the ``model`` result is ``results/model.py``)."""
         return f"replicate.{self.paper}.results.{self.result}"
 
 

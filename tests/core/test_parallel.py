@@ -43,14 +43,15 @@ def test_default_workers():
 def test_twolink_slews_do_not_depend_on_workers():
     from pathlib import Path
 
-    from replicate.forbes2011.twolink import common, decoupled
-    from replicate.forbes2011.twolink import designs as dz
+    from replicate.forbes2011.twolink import evaluation
+    from replicate.forbes2011.results import twolink_decoupled
+    from replicate.forbes2011.twolink import controllers as dz
 
-    S = common.setup(Path(__file__).resolve().parents[2] / "data" / "forbes2011")
-    p1, p2, Kp = dz.decoupled_params(decoupled.optimize(S).x)
+    S = evaluation.setup(Path(__file__).resolve().parents[2] / "data" / "forbes2011")
+    p1, p2, Kp = dz.decoupled_params(twolink_decoupled.optimize(S).x)
     Ac, Bc, Cc = dz.decoupled_ss(p1, p2)
-    s1, m1 = common.track_all(S, Kp, Ac, Bc, Cc, scales=(1.0, 1.5), workers=1)
-    s2, m2 = common.track_all(S, Kp, Ac, Bc, Cc, scales=(1.0, 1.5), workers=2)
+    s1, m1 = evaluation.track_all(S, Kp, Ac, Bc, Cc, scales=(1.0, 1.5), workers=1)
+    s2, m2 = evaluation.track_all(S, Kp, Ac, Bc, Cc, scales=(1.0, 1.5), workers=2)
     assert m1 == m2
     for a, b in zip(s1, s2):
         assert a.name == b.name and np.array_equal(a.t, b.t)

@@ -1,19 +1,21 @@
 import numpy as np
 from numpy.testing import assert_allclose
 
-from replicate.forbes2011 import calibration, controllers, design
+from replicate.forbes2011 import controllers
+from replicate.forbes2011.results import calibration
+from replicate.forbes2011 import optimize
 
 
 def test_channel_decomposition_matches_direct_J2(P, M):
     rows = P.table2[:2]
     H, dH = calibration.channel_norms(P, rows)
     p = calibration.weight_vector(P.weights)
-    direct = [design.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in rows]
+    direct = [optimize.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in rows]
     assert_allclose(np.sqrt(H @ p), direct, rtol=1e-8)  # Lyapunov round-off ~1e-9
 
 
 def test_used_weights_within_3_percent(P, M):
-    J = np.array([design.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2])
+    J = np.array([optimize.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2])
     pub = np.array([r.J2 for r in P.table2])
     assert np.max(np.abs(J / pub - 1)) < 0.03
 

@@ -4,7 +4,9 @@ import re
 import numpy as np
 
 from replicate.core.passivity import certify_spr, default_grid
-from replicate.forbes2011 import controllers, design, table2  # noqa: F401
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import optimize
+from replicate.forbes2011.results import table2  # noqa: F401
 from replicate.params import load_yaml
 
 DATA = __import__("pathlib").Path(__file__).resolve().parents[2] / "data" / "forbes2011"
@@ -57,8 +59,8 @@ def test_grid_only_check_misses_violation(P):
     assert on_grid.frequency_spr  # the grid the optimizer sees says SPR
     dense = certify_spr(A, B, C, default_grid(1e-4, 1e7, 2000))
     assert not dense.frequency_spr and dense.min_hermitian_part < 0  # it is not
-    # the exchange step of optimize_ritz is what closes this gap (design._ritz_violations)
-    assert design._ritz_violations is not None
+    # the exchange step of optimize_ritz is what closes this gap (optimize._ritz_violations)
+    assert optimize._ritz_violations is not None
 
 
 def test_eq5_is_a_transfer_function_not_the_plant(M):

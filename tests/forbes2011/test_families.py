@@ -44,7 +44,7 @@ def test_choice_does_not_depend_on_the_gain_threshold(cal):
     """Point (5)'s threshold (1e3) was set after exploratory fits (parameters.yaml says so):
     the criterion picks the same family at every threshold from 1e2 up to dropping point (5),
     and the primary's largest gain is below the lowest threshold tried."""
-    from replicate.forbes2011.calibration import GAIN_THRESHOLDS
+    from replicate.forbes2011.results.calibration import GAIN_THRESHOLDS
 
     by = cal["criterion_choice_by_gain_threshold"]
     assert set(by) == {f"{t:g}" for t in GAIN_THRESHOLDS} and "inf" in by
@@ -80,12 +80,13 @@ def test_design_results_carry_j2_by_family(single_results, cal):
 
 
 def test_embedding_keeps_the_transfer_function(P, M):
-    from replicate.forbes2011 import controllers, design, embedding
+    from replicate.forbes2011 import controllers, embedding
+    from replicate.forbes2011 import optimize
 
     r = P.table2[2]
     c = controllers.ritz(r.a, r.h)
     x = embedding.embed(c.Ac, c.Bc, c.Cc, r.Kp, M.n_states)
-    assert embedding.objective(M, x, M.n_states)[0] == pytest.approx(design.j2(M, r.Kp, c), rel=1e-9)
+    assert embedding.objective(M, x, M.n_states)[0] == pytest.approx(optimize.j2(M, r.Kp, c), rel=1e-9)
     Ac, Bc, Cc, Kp = embedding.unpack(x, M.n_states)
     assert np.max(np.linalg.eigvalsh(Ac + Ac.T)) < 0 and np.allclose(Cc, Bc.T)
 
@@ -135,7 +136,7 @@ def test_design_sets_do_not_depend_on_workers(P):
     serial numbers, whatever process runs them (two families, to keep it quick)."""
     from dataclasses import replace
 
-    from replicate.forbes2011 import calibration
+    from replicate.forbes2011.results import calibration
 
     P1 = replace(P, families=P.families[:2])
     a = calibration._design_sets(P1, 1)

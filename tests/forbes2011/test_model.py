@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.forbes2011 import controllers, design
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import optimize
 from replicate.forbes2011 import model as mdl
 
 
@@ -36,7 +37,7 @@ def test_J2_independent_of_normalization(P):
     # the weights act on physical signals only, so the basis scaling must not change J2
     r = P.table2[2]
     c = controllers.ritz(r.a, r.h)
-    J = [design.j2(mdl.Model(P.link, replace(P.disc, normalization=nz), P.mu, P.weights), r.Kp, c)
+    J = [optimize.j2(mdl.Model(P.link, replace(P.disc, normalization=nz), P.mu, P.weights), r.Kp, c)
          for nz in ("tip_unit", "mass")]
     assert_allclose(J[0], J[1], rtol=1e-9)  # Lyapunov round-off (1.2e-10 with the position-noise column)
 

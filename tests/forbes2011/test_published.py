@@ -92,7 +92,7 @@ def test_claims_cover_the_issue():
 def test_calibrated_rows_name_their_fit():
     """The fit of every calibrated row is the module that fits it: the Table 2 weights in
     calibration (which reads the printed J2 and design variables), the two-link scale in table4."""
-    from replicate.forbes2011 import calibration
+    from replicate.forbes2011.results import calibration
 
     assert calibration.LAMBDA > 0  # the printed Kp, a, h enter the fit through the stationarity term
     for e in ENTRIES:
@@ -120,7 +120,7 @@ def _quotes(i, fmt, x):
 
 def test_single_link_texts_quote_the_run(values):
     """What the single-link rows' texts state about the run holds in the current run."""
-    from replicate.forbes2011.ordering import STRICT
+    from replicate.forbes2011.results.ordering import STRICT
 
     o, ws, cal = values["ordering"], values["weights_sensitivity"], values["calibration"]
     ritz = o["J2_ritz"]

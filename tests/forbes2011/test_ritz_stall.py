@@ -3,7 +3,8 @@ the padded start h_{n+1} = 0 at an order-n optimum (table2 docstring)."""
 import numpy as np
 import pytest
 
-from replicate.forbes2011 import controllers, design
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import optimize
 
 
 def test_basis_derivative_identity():
@@ -24,7 +25,7 @@ def test_j2_derivative_identity(P, M):
     dJ/da = n h_n/(2a) dJ/dh_{n+1} = 0 forces dJ/dh_{n+1} = 0: the padded start is stationary."""
     r = P.table2[2]
     x = np.array(list(r.h) + [0.0, r.a, r.Kp])
-    J, g = design.ritz_objective(M, x)
+    J, g = optimize.ritz_objective(M, x)
     h, a = x[:-2], x[-2]
     gh = g[:-2]
     n1 = h.size
@@ -40,9 +41,9 @@ def test_padded_start_is_stationary(single_results, P, M):
     x3 = np.asarray(single_results["table2"].values["h_optimized"][2] + [single_results["table2"].values["a_optimized"][2],
                     single_results["table2"].values["Kp_optimized"][2]])
     x4 = np.concatenate([x3[:-2], [0.0], x3[-2:]])
-    _, g = design.ritz_objective(M, x4)
+    _, g = optimize.ritz_objective(M, x4)
     r4 = P.table2[3]
-    _, g_pub = design.ritz_objective(M, np.array(list(r4.h) + [r4.a, r4.Kp]))
+    _, g_pub = optimize.ritz_objective(M, np.array(list(r4.h) + [r4.a, r4.Kp]))
     scale = np.abs(x4) + 1.0
     assert abs(g[3] * scale[3]) < 1e-3 * np.max(np.abs(g_pub * (np.abs(np.array(list(r4.h) + [r4.a, r4.Kp])) + 1)))
 
@@ -50,7 +51,7 @@ def test_padded_start_is_stationary(single_results, P, M):
 def test_escape_starts_leave_the_padded_point(P, single_results):
     """The escape starts differ from the stationary padded start in h_{n+1} and a, and J2_escape is
     reported separately from J2_optimized (which stays the best of the paper's starts)."""
-    from replicate.forbes2011 import table2
+    from replicate.forbes2011.results import table2
 
     v = single_results["table2"].values
     x1 = np.asarray(v["h_optimized"][0] + [v["a_optimized"][0], v["Kp_optimized"][0]])

@@ -4,7 +4,8 @@ import json
 import numpy as np
 from numpy.testing import assert_allclose
 
-from replicate.forbes2011 import analysis, controllers
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import evaluation
 
 DATA = __import__("pathlib").Path(__file__).resolve().parents[2] / "data" / "forbes2011"
 
@@ -39,10 +40,10 @@ def _J2_from_object(obj):
 def test_roundtrip_printed_design(P, M):
     r = P.table2[4]
     c = controllers.ritz(r.a, r.h)
-    obj = json.loads(json.dumps(analysis.systems_object(M.plant(r.Kp), r.Kp, c.Ac, c.Bc, c.Cc)))
-    from replicate.forbes2011 import design
+    obj = json.loads(json.dumps(evaluation.systems_object(M.plant(r.Kp), r.Kp, c.Ac, c.Bc, c.Cc)))
+    from replicate.forbes2011 import optimize
 
-    assert_allclose(_J2_from_object(obj), design.j2(M, r.Kp, c), rtol=1e-7)
+    assert_allclose(_J2_from_object(obj), optimize.j2(M, r.Kp, c), rtol=1e-7)
 
 
 def test_written_systems_files():

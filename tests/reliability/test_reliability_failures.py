@@ -82,7 +82,7 @@ FAILURES = {
 @pytest.fixture
 def forced_result(monkeypatch):
     """Register ``damaren2000/forced_failure`` (one MCAP log) whose compute runs ``which``."""
-    entry = registry.Entry(PAPER, RESULT, logs=("run",), data=(), module_name="_forced_failure_test")
+    entry = registry.Entry(PAPER, RESULT, logs=("run",), data=())  # a module only in sys.modules
     real = registry.entries
     monkeypatch.setattr(registry, "entries",
                         lambda papers=registry.PAPERS: real(papers) + ([entry] if PAPER in papers else []))

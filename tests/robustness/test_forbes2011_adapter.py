@@ -1,5 +1,5 @@
 """Forbes 2011 controllers of the sweep, read from a systems.json in the format of
-replicate.forbes2011.analysis.systems_object (here: an LQG design made by the test)."""
+replicate.forbes2011.evaluation.systems_object (here: an LQG design made by the test)."""
 import json
 from pathlib import Path
 
@@ -13,8 +13,8 @@ from replicate.robustness.adapters import forbes2011 as ad
 @pytest.fixture(scope="module")
 def results(tmp_path_factory, root):
     """results/forbes2011/h2_optimal/systems.json with the LQG controller at Kp = 4 N/m."""
-    from replicate.forbes2011.analysis import systems_object
-    from replicate.forbes2011.h2_optimal import lqg_J2
+    from replicate.forbes2011.evaluation import systems_object
+    from replicate.forbes2011.results.h2_optimal import lqg_J2
     from replicate.forbes2011.model import Model
     from replicate.forbes2011.params import load
 

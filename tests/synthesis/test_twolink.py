@@ -10,9 +10,9 @@ from replicate.synthesis.lmi import AffineLoop, synthesize_qn
 
 @pytest.fixture(scope="module")
 def setup(root):
-    from replicate.forbes2011.twolink import common
+    from replicate.forbes2011.twolink import evaluation
 
-    S = common.setup(root / "data" / "forbes2011")
+    S = evaluation.setup(root / "data" / "forbes2011")
     Kp = np.array([[80.0, 5.0], [5.0, 120.0]])
     A = S.plant(Kp).A
     loop = AffineLoop.from_symmetric_kp(S.plant, Kp, A.shape[0], modal_transform(A))

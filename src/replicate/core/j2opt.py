@@ -4,7 +4,7 @@ quadratic programming"; here SciPy SLSQP or L-BFGS-B with adjoint gradients).
 
 Every controller design of the project that minimizes J2 runs through this module: the
 single-link designs (Sec. 5.1 third order, Sec. 5.2 Ritz, Sec. 5.3 full order and the search
-over every full-order SPR controller: :mod:`replicate.forbes2011.design`,
+over every full-order SPR controller: :mod:`replicate.forbes2011.optimize`,
 :mod:`replicate.forbes2011.embedding`) and the two-link designs (Sec. 6: the callers of
 :func:`minimize_j2` in :mod:`replicate.forbes2011.twolink`).
 

@@ -8,7 +8,7 @@ and ``func(context, item)`` reads it there. Only the items and results are pickl
 
 ``fork`` rather than ``spawn``: the workers inherit the imported modules and numpy's BLAS
 state, so a worker computes bit for bit what the parent would (importing cvxpy before numpy's
-first BLAS call changes round-off; see :mod:`replicate.forbes2011.calibration`).
+first BLAS call changes round-off; see :mod:`replicate.forbes2011.results.calibration`).
 """
 from __future__ import annotations
 

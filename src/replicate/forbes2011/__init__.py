@@ -21,11 +21,11 @@ CITATION = (
 PARAMETER_MODULES = ("params", "twolink.params")
 
 RESULTS = [
-    Entry("forbes2011", "model", module_name="model_result", figures=(Figure("convergence", ("model",),
+    Entry("forbes2011", "model", figures=(Figure("convergence", ("model",),
                           "Natural frequencies and J2 of the printed Table 2 controllers vs number of elastic "
                           "coordinates"),)),
-    Entry("forbes2011", "calibration", module_name="calibration"),
-    Entry("forbes2011", "table2", module_name="table2", logs=("responses_published", "responses_optimized"), systems=True,
+    Entry("forbes2011", "calibration"),
+    Entry("forbes2011", "table2", logs=("responses_published", "responses_optimized"), systems=True,
           needs=("calibration",),
           figures=(Figure("table2_order", ("table2", "third_order", "full_order", "h2_optimal"),
                           "J2 vs controller order n: printed, evaluated at printed parameters, re-optimized"),
@@ -35,12 +35,12 @@ RESULTS = [
                           "Controller frequency responses (Figs. 2, 5, 7)"),
                    Figure("robustness_map", ("table2", "third_order", "full_order", "h2_optimal"),
                           "Closed-loop J2 over tip-mass and EI multipliers (white: unstable)"))),
-    Entry("forbes2011", "third_order", module_name="third_order", logs=("responses",), systems=True, needs=("calibration",)),
-    Entry("forbes2011", "full_order", module_name="full_order", logs=("responses",), systems=True, needs=("calibration",)),
-    Entry("forbes2011", "h2_optimal", module_name="h2_optimal", logs=("responses",), systems=True, needs=("calibration",)),
-    Entry("forbes2011", "ritz_escape", module_name="ritz_escape", needs=("calibration",)),
-    Entry("forbes2011", "ordering", module_name="ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
-    Entry("forbes2011", "weights_sensitivity", module_name="weights_sensitivity", needs=("calibration",),
+    Entry("forbes2011", "third_order", logs=("responses",), systems=True, needs=("calibration",)),
+    Entry("forbes2011", "full_order", logs=("responses",), systems=True, needs=("calibration",)),
+    Entry("forbes2011", "h2_optimal", logs=("responses",), systems=True, needs=("calibration",)),
+    Entry("forbes2011", "ritz_escape", needs=("calibration",)),
+    Entry("forbes2011", "ordering", data=(), needs=("table2", "third_order", "full_order", "h2_optimal")),
+    Entry("forbes2011", "weights_sensitivity", needs=("calibration",),
           figures=(Figure("weights_robustness", ("weights_sensitivity",),
                           "Unconstrained H2 controller over tip-mass and EI multipliers under each fitted weight set"),)),
     # the two-link results (Sec. 6), declared in replicate.forbes2011.twolink

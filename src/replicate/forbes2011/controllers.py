@@ -1,7 +1,7 @@
 """The three SISO SPR controller parameterizations of Forbes & Damaren 2011, Sec. 5, each
 returning the controller ``{Ac, Bc, Cc}`` (``u = -G y``) and its exact derivatives with
 respect to the design variables (for the adjoint gradient of J2 in
-:mod:`replicate.forbes2011.design`).
+:mod:`replicate.forbes2011.optimize`).
 
 - :func:`ritz` (eq. (6), Sec. 5.2): ``g(s) = sum_n h_n (s - a)^(n-1) / (s + a)^n``.
 - :func:`marquez_damaren` (eq. (5), Sec. 5.1): third order with the numerator of

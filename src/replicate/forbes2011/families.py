@@ -15,8 +15,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.forbes2011 import analysis, controllers, design, embedding
-from replicate.forbes2011.design import md_spr_slack, ritz_spr_slack  # noqa: F401  (re-exported)
+from replicate.forbes2011 import controllers, embedding
+from replicate.forbes2011 import evaluation, optimize as design
+from replicate.forbes2011.optimize import md_spr_slack, ritz_spr_slack  # noqa: F401  (re-exported)
 from replicate.forbes2011.model import Model
 
 __all__ = ["design_set", "main_part", "eq7_part", "assemble", "search_one", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search"]
@@ -67,7 +68,7 @@ def eq7_part(P, W) -> dict:
     (independent of the other designs of :func:`design_set`, so it can run in parallel)."""
     from scipy.linalg import solve_continuous_lyapunov
 
-    from replicate.forbes2011 import full_order
+    from replicate.forbes2011.results import full_order
 
     M = Model(P.link, P.disc, P.mu, W)
     kw = {"ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
@@ -91,7 +92,7 @@ def main_part(P, W) -> dict:
     H2 optimum, and the full-order searches from the embedded third-order and Ritz designs."""
     from scipy.optimize import minimize_scalar
 
-    from replicate.forbes2011 import table2, third_order
+    from replicate.forbes2011.results import table2, third_order
 
     Pw = replace(P, weights=W)
     M = Model(P.link, P.disc, P.mu, W)
@@ -104,7 +105,7 @@ def main_part(P, W) -> dict:
                           method="bounded", options={"xatol": 1e-8})
     Kh = float(np.exp(res.x))
     Jh, (Ah, Bh, Ch) = design.lqg_J2(M, Kh)
-    h2_cert = analysis.certify(Ah, Bh, Ch)
+    h2_cert = evaluation.certify(Ah, Bh, Ch)
     starts = {}
     c3 = controllers.marquez_damaren(*md.x[:6])
     starts["third_order"] = (c3.Ac, c3.Bc, c3.Cc, md.x[6])

@@ -75,11 +75,11 @@ def best_nlp(results_dir) -> dict:
 
 
 def run(f2011_data, f2011_results, *, solver="CLARABEL", mm_iter=2, qn_iter=250) -> dict:
-    from replicate.forbes2011.twolink import common
+    from replicate.forbes2011.twolink import evaluation
     from replicate.synthesis.results.forbes2011_spr_h2 import certify
     from replicate.synthesis.lmi import AffineLoop, synthesize, synthesize_qn
 
-    S = common.setup(Path(f2011_data))
+    S = evaluation.setup(Path(f2011_data))
     nlp = best_nlp(f2011_results)
     Jb, Kp, K = lower_bound(S)
     from replicate.synthesis.results.forbes2011_spr_h2 import modal_transform

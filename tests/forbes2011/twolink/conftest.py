@@ -15,7 +15,7 @@ def TP():
 
 @pytest.fixture(scope="session")
 def setup2():
-    from replicate.forbes2011.twolink.common import setup
+    from replicate.forbes2011.twolink.evaluation import setup
 
     return setup(DATA)
 

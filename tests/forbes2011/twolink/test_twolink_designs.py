@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import controllers as dz
 from replicate.core.j2opt import closed_loop_objective
 
 

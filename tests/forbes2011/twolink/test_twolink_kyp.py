@@ -4,7 +4,7 @@ cannot resolve the margin) are certified exactly, without changing the controlle
 import numpy as np
 import pytest
 
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import controllers as dz
 from replicate.forbes2011.twolink import kyp
 
 # (a [1/s], h) of the re-optimized Table 4 designs n = 3, 5 (position-noise family), rounded:

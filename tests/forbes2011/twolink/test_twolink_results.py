@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.forbes2011.twolink import common, decoupled
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import evaluation
+from replicate.forbes2011.results import twolink_decoupled as decoupled
+from replicate.forbes2011.twolink import controllers as dz
 from replicate.io.tables import jsonable
 
 
@@ -22,7 +23,7 @@ def test_systems_json_reload_recomputes_J2(setup2, dec_design):
     from scipy.linalg import solve_continuous_lyapunov
 
     r, Kp, (Ac, Bc, Cc) = dec_design
-    doc = json.loads(json.dumps(jsonable(common.systems_entry(setup2.plant(Kp), Kp, Ac, Bc, Cc))))
+    doc = json.loads(json.dumps(jsonable(evaluation.systems_entry(setup2.plant(Kp), Kp, Ac, Bc, Cc))))
     cl = {k: np.array(v) for k, v in doc["closed_loop"].items()}
     Wc = solve_continuous_lyapunov(cl["A"], -cl["B"] @ cl["B"].T)
     assert_allclose(np.sqrt(np.trace(cl["C"] @ Wc @ cl["C"].T)), r.J2, rtol=1e-7)
@@ -37,7 +38,7 @@ def test_systems_json_reload_recomputes_J2(setup2, dec_design):
 
 def test_decoupled_design_spr_and_stable(setup2, dec_design):
     r, Kp, (Ac, Bc, Cc) = dec_design
-    cert = common.certify(Ac, Bc, Cc, setup2.plant(Kp))
+    cert = evaluation.certify(Ac, Bc, Cc, setup2.plant(Kp))
     assert cert["spr_certified"] and cert["closed_loop_stable"] and cert["kyp_solver"] == "CLARABEL"
     assert r.J2 < 5538.3361  # far below the printed optimum (see published.yaml, twolink_decoupled)
 
@@ -47,16 +48,16 @@ def test_certify_rejects_non_spr():
     Ac = np.array([[0.0, 1.0], [-2.0, -3.0]])
     Bc = np.array([[0.0], [1.0]])
     Cc = np.array([[-1.0, 1.0]])
-    cert = common.certify(Ac, Bc, Cc)
+    cert = evaluation.certify(Ac, Bc, Cc)
     assert not cert["spr_frequency"] and not cert["spr_certified"]
 
 
 def test_model_result(tmp_path):
     from pathlib import Path
 
-    from replicate.forbes2011.twolink import model_result
+    from replicate.forbes2011.results import twolink_model
 
-    v = model_result.compute({}, Path(__file__).resolve().parents[3] / "data" / "forbes2011").values
+    v = twolink_model.compute({}, Path(__file__).resolve().parents[3] / "data" / "forbes2011").values
     assert_allclose(v["tip_theta_b"], [0.8365, -0.4830], atol=5e-5)
     assert v["table3_consistent_w_5mm"] and not v["table3_consistent_as_printed"]
     assert v["mu1_not_passive"]

@@ -2,7 +2,7 @@ import numpy as np
 from numpy.testing import assert_allclose
 
 from replicate.core.h2 import closed_loop
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import controllers as dz
 from replicate.forbes2011.twolink import model as mdl
 from replicate.forbes2011.twolink import simulate as sm
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from replicate.core.result import ComputeError
-from replicate.forbes2011.twolink import common
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import evaluation
+from replicate.forbes2011.twolink import controllers as dz
 from replicate.core.j2opt import closed_loop_objective
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "forbes2011"
@@ -15,7 +15,7 @@ DATA = Path(__file__).resolve().parents[3] / "data" / "forbes2011"
 
 @pytest.fixture(scope="module")
 def S():
-    return common.setup(DATA, {"weights_family": "position_noise", "weight_scale": 0.5})
+    return evaluation.setup(DATA, {"weights_family": "position_noise", "weight_scale": 0.5})
 
 
 def test_position_noise_block(S):
@@ -23,7 +23,7 @@ def test_position_noise_block(S):
     P = S.plant(Kp)
     assert S.W.sigma_p == S.W.sigma_n and P.B1.shape[1] == 6 and P.D21.shape[1] == 6
     assert np.allclose(P.B1[:, 4:6], -S.W.sigma_p * S.lin["B"] @ Kp)
-    assert S.W.sigma_tau == pytest.approx(0.5 * common.setup(DATA).W.sigma_tau)
+    assert S.W.sigma_tau == pytest.approx(0.5 * evaluation.setup(DATA).W.sigma_tau)
 
 
 def test_kp_gradient_includes_the_noise_block(S):
@@ -40,10 +40,10 @@ def test_kp_gradient_includes_the_noise_block(S):
 
 
 def test_previous_family_option():
-    S0 = common.setup(DATA, {"weights_family": "torque_noise"})
+    S0 = evaluation.setup(DATA, {"weights_family": "torque_noise"})
     assert S0.W.sigma_p == 0.0 and S0.plant(np.eye(2)).B1.shape[1] == 4
 
 
 def test_bad_family_option():
     with pytest.raises(ComputeError, match="option weights_family"):
-        common.setup(DATA, {"weights_family": "wind"})
+        evaluation.setup(DATA, {"weights_family": "wind"})

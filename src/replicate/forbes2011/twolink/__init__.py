@@ -16,12 +16,11 @@ _TRACK = ("tracking", "tracking_payload150", "tracking_payload050")
 _DESIGNS = ("twolink_decoupled", "table4", "twolink_full_order")
 
 TWOLINK_RESULTS = [
-    Entry("forbes2011", "twolink_model", logs=("energy",), data=("twolink.yaml",),
-          module_name="twolink.model_result"),
+    Entry("forbes2011", "twolink_model", logs=("energy",), data=("twolink.yaml",)),
     Entry("forbes2011", "twolink_decoupled", logs=_TRACK, data=("twolink.yaml",),
-          systems=True, module_name="twolink.decoupled"),
+          systems=True),
     Entry("forbes2011", "table4", logs=_TRACK, data=("twolink.yaml",),
-          systems=True, module_name="twolink.table4",
+          systems=True,
           figures=(Figure("table4_order", ("table4", "twolink_decoupled", "twolink_full_order"),
                           "J2 of the two-link designs: Table 4 printed, at the printed (a, h_n), re-optimized; "
                           "decoupled and full-order designs (Sec. 6)"),
@@ -34,9 +33,7 @@ TWOLINK_RESULTS = [
                           "Tip tracking error with the link-2 payload x0.5, x1, x1.5 (nonlinear model)"))),
     Entry("forbes2011", "twolink_full_order", logs=_TRACK, data=("twolink.yaml",),
           systems=True,
-          needs=("twolink_decoupled", "table4"), module_name="twolink.full_order"),
-    Entry("forbes2011", "twolink_ordering", data=(), needs=_DESIGNS,
-          module_name="twolink.ordering"),
-    Entry("forbes2011", "twolink_tracking", data=(), needs=_DESIGNS,
-          module_name="twolink.tracking"),
+          needs=("twolink_decoupled", "table4")),
+    Entry("forbes2011", "twolink_ordering", data=(), needs=_DESIGNS),
+    Entry("forbes2011", "twolink_tracking", data=(), needs=_DESIGNS),
 ]

@@ -27,7 +27,7 @@ from numpy.polynomial import polynomial as Pl
 
 from replicate.core.lti import evalfr
 from replicate.forbes2011.embedding import _idx
-from replicate.forbes2011.twolink.designs import DesignError, ritz_siso
+from replicate.forbes2011.twolink.controllers import DesignError, ritz_siso
 
 __all__ = ["spectral_kyp", "ritz_mimo_kyp", "embed", "unpack", "build", "partial_grad", "DELTA_REL", "COND_MIN"]
 
@@ -103,7 +103,7 @@ def ritz_mimo_kyp(a: float, h, Z, delta_rel: float = DELTA_REL) -> tuple:
 
 def unpack(x, n) -> tuple:
     """``(Ac, Bc, Cc, Kp)`` of ``x = [U (n(n-1)/2), L (n(n+1)/2), b (2n, row-major), Kp log-Cholesky (3)]``."""
-    from replicate.forbes2011.twolink.designs import kp_from_x
+    from replicate.forbes2011.twolink.controllers import kp_from_x
 
     x = np.asarray(x, dtype=float)
     iu, il = _idx(n)
@@ -123,7 +123,7 @@ def embed(Ac, Bc, Cc, Pc, Kp, n, alpha=None) -> np.ndarray:
     ``Pc``: ``Pc Bc = Cc^T``) padded with ``n - n_0`` states ``x' = -alpha x`` (default: the
     largest |eigenvalue| of Ac), and ``Kp`` [N/m]."""
     from replicate.forbes2011.embedding import pad, to_kyp_coordinates
-    from replicate.forbes2011.twolink.designs import chol2_inverse
+    from replicate.forbes2011.twolink.controllers import chol2_inverse
 
     if np.shape(Ac)[0] > n:  # this package's DesignError, before the shared padding raises its own
         raise DesignError(f"cannot embed an order-{np.shape(Ac)[0]} controller in order {n}")
@@ -137,7 +137,7 @@ def embed(Ac, Bc, Cc, Pc, Kp, n, alpha=None) -> np.ndarray:
 def build(lin, W, n):
     """``build(x) -> (GeneralizedPlant, Ac, Bc, Cc)`` of :func:`unpack`
     (:func:`replicate.core.j2opt.closed_loop_j2`)."""
-    from replicate.forbes2011.twolink.designs import generalized_plant
+    from replicate.forbes2011.twolink.controllers import generalized_plant
 
     def b_(x):
         Ac, Bc, Cc, Kp = unpack(x, n)
@@ -148,7 +148,7 @@ def build(lin, W, n):
 def partial_grad(lin, W, n):
     """Analytic dJ2/dx of :func:`build`: dJ/dU = (G_A - G_A^T)[iu], dJ/dL = (-(G_A + G_A^T) L)[il],
     dJ/db = G_B + G_C^T, Kp through its Cholesky factor."""
-    from replicate.forbes2011.twolink.designs import _blocks, _chol_dirs, kp_from_x
+    from replicate.forbes2011.twolink.controllers import _blocks, _chol_dirs, kp_from_x
 
     iu, il = _idx(n)
     nu, nl = len(iu[0]), len(il[0])

@@ -79,7 +79,7 @@ def lower_bound(M):
     """Unconstrained H2 optimum over Kp: (J2, Kp, (Ac, Bc, Cc))."""
     from scipy.optimize import minimize_scalar
 
-    from replicate.forbes2011.design import lqg_J2
+    from replicate.forbes2011.optimize import lqg_J2
 
     res = minimize_scalar(lambda lk: lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
                           method="bounded", options={"xatol": 1e-8})

@@ -17,8 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.result import ComputeError, Values
-from replicate.forbes2011 import design
-from replicate.forbes2011._design_result import design_result
+from replicate.forbes2011 import optimize
+from replicate.forbes2011.evaluation import design_result
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -40,7 +40,7 @@ def multistart(P, M, n=40, seed=1):
     out = []
     for _ in range(n):
         x0 = np.concatenate([rng.uniform(-6, 6, N), [rng.uniform(-8, 0)], rng.uniform(-4, 6, N), [np.log(2.8)]])
-        out.append((design.optimize_full(M, x0).J2, x0))
+        out.append((optimize.optimize_full(M, x0).J2, x0))
     return sorted(out, key=lambda t: t[0])
 
 
@@ -66,7 +66,8 @@ def compute(options, data_dir, needs):
         start, the SPR certificate, responses, roll-off frequency and robustness map; log
         ``responses``; ``systems.json``.
     """
-    from replicate.forbes2011 import embedding, table2
+    from replicate.forbes2011 import embedding
+    from replicate.forbes2011.results import table2
 
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)

@@ -8,8 +8,8 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.result import Values
-from replicate.forbes2011.design import lqg_J2  # noqa: F401  (re-exported; defined with the other J2 maps)
-from replicate.forbes2011._design_result import design_result
+from replicate.forbes2011.optimize import lqg_J2  # noqa: F401  (re-exported; defined with the other J2 maps)
+from replicate.forbes2011.evaluation import design_result
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -37,7 +37,7 @@ def compute(options, data_dir, needs):
         J2 [-], Kp [N/m], ``is_spr`` (its SPR certificate), responses, roll-off frequency and
         robustness map, J2 and SPR-ness under every family; log ``responses``; ``systems.json``.
     """
-    from replicate.forbes2011 import table2
+    from replicate.forbes2011.results import table2
 
     from scipy.optimize import minimize_scalar
 

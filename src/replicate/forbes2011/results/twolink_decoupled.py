@@ -16,8 +16,8 @@ import numpy as np
 
 from replicate.core.j2opt import minimize_j2
 from replicate.core.result import ComputeError, Result, Values
-from replicate.forbes2011.twolink import common
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import evaluation
+from replicate.forbes2011.twolink import controllers as dz
 
 __all__ = ["compute", "start_channel", "optimize"]
 
@@ -43,7 +43,7 @@ def compute(options, data_dir) -> Result:
     Parameters
     ----------
     options : dict
-        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        Read by :class:`replicate.forbes2011.twolink.evaluation.Setup`: ``horizon`` [s] (the
         simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
         default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
         processes of the independent slews and searches; the numbers do not depend on it).
@@ -63,13 +63,13 @@ def compute(options, data_dir) -> Result:
     ComputeError
         The optimization did not converge, or an option is invalid.
     """
-    S = common.setup(data_dir, options)
+    S = evaluation.setup(data_dir, options)
     r = optimize(S)
     p1, p2, Kp = dz.decoupled_params(r.x)
     Ac, Bc, Cc = dz.decoupled_ss(p1, p2)
     Pg = S.plant(Kp)
-    cert = common.certify(Ac, Bc, Cc, Pg)
-    series, metrics = common.track_all(S, Kp, Ac, Bc, Cc)
+    cert = evaluation.certify(Ac, Bc, Cc, Pg)
+    series, metrics = evaluation.track_all(S, Kp, Ac, Bc, Cc)
     nums = [dz.third_order_numerator(*p).tolist() for p in (p1, p2)]
     printed = S.P.printed_J2["decoupled"]
     v = Values()
@@ -80,7 +80,7 @@ def compute(options, data_dir) -> Result:
           "{J2, J2_squared}: printed / that convention [-]")
     v.add("sqrt_printed", float(np.sqrt(printed)), "")
     v.add("J2_squared", float(r.J2) ** 2, "")
-    v.add("spr_certified", cert["spr_certified"], "bool (frequency sweep and KYP LMI, common.certify)")
+    v.add("spr_certified", cert["spr_certified"], "bool (frequency sweep and KYP LMI, evaluation.certify)")
     v.add("closed_loop_stable", cert["closed_loop_stable"], "bool (linear closed loop Hurwitz)")
     v.add("kyp_status", cert["kyp_status"], "KYP LMI solver status")
     v.add("min_hermitian_part", cert["min_hermitian_part"], "N s/m (min over omega of min eig (G + G^H)/2)")
@@ -89,11 +89,11 @@ def compute(options, data_dir) -> Result:
           "a [rad/s], b [rad^2/s^2], c [rad^3/s^3], k1..k3 (Marquez-Damaren)")
     v.add("numerators", nums, "[n2, n1, n0] of eq. (5) per channel")
     v.add("Kp", Kp.tolist(), "N/m")
-    v.add("frequency", common.frequency_data(Ac, Bc, Cc),
+    v.add("frequency", evaluation.frequency_data(Ac, Bc, Cc),
           "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]")
-    v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
+    v.update(evaluation.flatten_tracking(metrics), evaluation.tracking_units(metrics))
     prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "nit": r.n_iter, "nfev": r.n_eval, "message": r.message,
             "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
             "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
-    return Result(v, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
+    return Result(v, series=tuple(series), systems=evaluation.systems_entry(Pg, Kp, Ac, Bc, Cc),
                   provenance=prov)

@@ -22,8 +22,9 @@ import numpy as np
 
 from replicate.core.passivity import default_grid
 from replicate.core.result import ComputeError, Result, Values
-from replicate.forbes2011._design_result import EVALUATION_UNIT, ROBUSTNESS_MAP_UNIT
-from replicate.forbes2011 import analysis, controllers, design
+from replicate.forbes2011.evaluation import EVALUATION_UNIT, ROBUSTNESS_MAP_UNIT
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import evaluation, optimize
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -48,10 +49,10 @@ def escape(P, M, opt) -> list:
         runs = []
         for x0 in escape_starts(prev.x):
             try:
-                d = design.optimize_ritz(M, x0, om, **kw)
+                d = optimize.optimize_ritz(M, x0, om, **kw)
             except controllers.DesignError:
                 continue
-            if d.success and d.J2 < design.PENALTY:
+            if d.success and d.J2 < optimize.PENALTY:
                 runs.append(float(d.J2))
         out.append(min(runs) if runs else None)
     return out
@@ -72,28 +73,28 @@ def optimized_evolution(P, M=None) -> list:
     kw = {"margin": P.optimizer.spr_margin, "ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
     out = []
     for k, row in enumerate(P.table2):
-        cands = [design.optimize_ritz(M, np.array(list(row.h) + [row.a, row.Kp]), om, **kw)]
+        cands = [optimize.optimize_ritz(M, np.array(list(row.h) + [row.a, row.Kp]), om, **kw)]
         if out:
             prev = out[-1].x
-            cands.append(design.optimize_ritz(M, np.concatenate([prev[:-2], [1e-14], prev[-2:]]), om, **kw))
+            cands.append(optimize.optimize_ritz(M, np.concatenate([prev[:-2], [1e-14], prev[-2:]]), om, **kw))
         else:
-            cands.append(design.optimize_ritz(M, np.array([row.h[0], row.a, row.Kp]), om, **kw))
+            cands.append(optimize.optimize_ritz(M, np.array([row.h[0], row.a, row.Kp]), om, **kw))
         ok = [c for c in cands if c.success] or cands
         best = min(ok, key=lambda c: c.J2)
         if out and best.J2 > out[-1].J2:
             # the order-(n-1) optimum padded with h_n = 0 is the same controller: never worse
             prev = out[-1]
             x = np.concatenate([prev.x[:-2], [0.0], prev.x[-2:]])
-            best = design.OptResult(x=x, J2=prev.J2, n_iter=0, n_eval=0, success=prev.success,
+            best = optimize.OptResult(x=x, J2=prev.J2, n_iter=0, n_eval=0, success=prev.success,
                                     message=prev.message + " (order n-1 optimum, h_n = 0)")
         out.append(best)
     return out
 
 
 def designs_from(fam: dict) -> list:
-    """The Ritz designs of one family's ``calibration`` summary entry as :class:`design.OptResult`."""
+    """The Ritz designs of one family's ``calibration`` summary entry as :class:`optimize.OptResult`."""
     d = fam["designs"]
-    return [design.OptResult(x=np.asarray(x, dtype=float), J2=J, n_iter=it, n_eval=nf, success=ok, message=msg)
+    return [optimize.OptResult(x=np.asarray(x, dtype=float), J2=J, n_iter=it, n_eval=nf, success=ok, message=msg)
             for x, J, ok, msg, it, nf in zip(d["ritz_x"], d["ritz_J2"], d["ritz_converged"], d["ritz_messages"],
                                              d["ritz_iterations"], d["ritz_nfev"])]
 
@@ -141,7 +142,7 @@ def compute(options, data_dir, needs) -> Result:
     pub_vals, pub_sys, pub_resp = [], [], {}
     for row in P.table2:
         c = controllers.ritz(row.a, row.h)
-        v, series, sysobj = analysis.evaluate(P, M, row.Kp, c.Ac, c.Bc, c.Cc)
+        v, series, sysobj = evaluation.evaluate(P, M, row.Kp, c.Ac, c.Bc, c.Cc)
         pub_vals.append(v)
         pub_sys.append(sysobj)
         for tag, (t, y) in series.items():
@@ -151,7 +152,7 @@ def compute(options, data_dir, needs) -> Result:
     opt_vals, opt_sys, opt_resp = [], [], {}
     for d in opt:
         c = controllers.ritz(d.x[-2], d.x[:-2])
-        v, series, sysobj = analysis.evaluate(P, M, d.x[-1], c.Ac, c.Bc, c.Cc)
+        v, series, sysobj = evaluation.evaluate(P, M, d.x[-1], c.Ac, c.Bc, c.Cc)
         v.update({"a": float(d.x[-2]), "h": d.x[:-2].tolist(), "converged": d.success, "message": d.message,
                   "iterations": d.nit})
         opt_vals.append(v)
@@ -161,13 +162,13 @@ def compute(options, data_dir, needs) -> Result:
     # robustness map of the n = 5 optimized design
     d5 = opt[-1]
     c5 = controllers.ritz(d5.x[-2], d5.x[:-2])
-    fm, fe, Jmap, sa = analysis.robustness_map(P, d5.x[-1], c5.Ac, c5.Bc, c5.Cc)
+    fm, fe, Jmap, sa = evaluation.robustness_map(P, d5.x[-1], c5.Ac, c5.Bc, c5.Cc)
     J_opt = [v["J2"] for v in opt_vals]
     # how flat is J2 between the printed and the re-optimized parameters?
     flat = []
     for row, d, vp in zip(P.table2, opt, pub_vals):
         xp = np.array(list(row.h) + [row.a, row.Kp])
-        seg = [design.ritz_objective(M, xp + s * (d.x - xp))[0] for s in np.linspace(0, 1, 11)]
+        seg = [optimize.ritz_objective(M, xp + s * (d.x - xp))[0] for s in np.linspace(0, 1, 11)]
         flat.append({"max_rel_parameter_change": float(np.max(np.abs(d.x - xp) / np.maximum(np.abs(xp), 1.0))),
                      "rel_J2_decrease": float(1 - d.J2 / vp["J2"]),
                      "max_J2_on_segment": float(np.max(seg))})
@@ -205,7 +206,7 @@ def compute(options, data_dir, needs) -> Result:
     out.add("settling_decreasing_published", bool(all(a is not None and b is not None and b < a
                                                     for a, b in zip(pub_ts, pub_ts[1:]))),
           "bool (settling time of the printed designs strictly decreasing in n)")
-    out.add("rolloff_frequency_optimized", [analysis.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
+    out.add("rolloff_frequency_optimized", [evaluation.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
         controllers.ritz(d.x[-2], d.x[:-2]))) for d in opt], "rad/s")
     out.add("published", pub_vals, "per n: " + EVALUATION_UNIT)
     out.add("optimized", opt_vals, "per n: " + EVALUATION_UNIT + " and a [1/s], h [N/m], converged, message, "
@@ -216,13 +217,13 @@ def compute(options, data_dir, needs) -> Result:
     if not all(converged):
         status, msg = "failed", "optimizer did not converge for n = " + ", ".join(
             str(k + 1) for k, c in enumerate(converged) if not c)
-    series = (analysis.to_series("responses_published", pub_resp), analysis.to_series("responses_optimized", opt_resp))
+    series = (evaluation.to_series("responses_published", pub_resp), evaluation.to_series("responses_optimized", opt_resp))
     systems = {"designs": pub_sys, "designs_optimized": opt_sys}
     if any(j is None for j in J_opt):
         raise ComputeError("an optimized Ritz design does not stabilize the loop")
     return Result(out, status=status, message=msg, series=series, systems=systems,
                   provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient", "grid_points": int(optimizer_grid(P).size),
-                              "kyp_solver": analysis.KYP_SOLVER,
+                              "kyp_solver": evaluation.KYP_SOLVER,
                               "iterations": [d.nit for d in opt], "function_evaluations": [d.nfev for d in opt]})
 
 

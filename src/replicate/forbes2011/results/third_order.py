@@ -12,8 +12,10 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.result import ComputeError, Values
-from replicate.forbes2011 import controllers, design, table2
-from replicate.forbes2011._design_result import design_result
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import optimize
+from replicate.forbes2011.results import table2
+from replicate.forbes2011.evaluation import design_result
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -61,7 +63,7 @@ def compute(options, data_dir, needs):
     ComputeError
         The stored design violates the Sec. 5.1 constraints.
     """
-    from replicate.forbes2011.design import md_spr_slack
+    from replicate.forbes2011.optimize import md_spr_slack
 
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)
@@ -79,7 +81,7 @@ def compute(options, data_dir, needs):
     extra.add("converged", ok, "bool (SLSQP converged)")
     extra.add("J2_start", fam["third_order_J2_start"], "")
     extra.add("optimizer_message", fam["third_order_message"], "SLSQP message")
-    extra.add("spr_slack", md_spr_slack(x), "smallest relative slack of the Sec. 5.1 constraints (design.md_spr_slack)")
+    extra.add("spr_slack", md_spr_slack(x), "smallest relative slack of the Sec. 5.1 constraints (optimize.md_spr_slack)")
     extra.add("J2_by_family", table2.by_family(needs, "third_order"), "{weight family: J2 [-]}")
     extra.add("family", P.primary, "weight family (parameters.yaml primary)")
     return design_result(P, M, x[6], c.Ac, c.Bc, c.Cc, extra, status="ok" if ok else "failed",

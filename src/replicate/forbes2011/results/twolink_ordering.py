@@ -140,7 +140,7 @@ def conventions(dec, t4, fo) -> Values:
     return v
 
 
-#: unit of a tracking key of the design results by its ending (twolink.common.TRACKING_UNITS)
+#: unit of a tracking key of the design results by its ending (twolink.evaluation.TRACKING_UNITS)
 TRACKING_UNITS = (("error", "m"), ("elastic", "m"),
                   ("settling_time", "s (null: not inside the 1 mm band at the horizon)"),
                   ("peak_torque", "N m (joint 1, joint 2)"), ("J2_linear", ""),

@@ -33,7 +33,8 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.result import ComputeError, Result, Values
-from replicate.forbes2011 import controllers, design
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import optimize as design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -295,7 +296,7 @@ def compute(options, data_dir) -> Result:
         (J2 at the printed controllers, residuals, sensitivities) and the per-family flags
         the published rows read.
     """
-    from replicate.forbes2011.ordering import STRICT
+    from replicate.forbes2011.results.ordering import STRICT
 
     P = load(data_dir)
     J_pub = np.array([d.J2 for d in P.table2])

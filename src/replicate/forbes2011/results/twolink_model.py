@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.result import Result, Series, Values
-from replicate.forbes2011.twolink import common
+from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import model as mdl
 
 __all__ = ["compute", "residue_asymmetry", "modes"]
@@ -68,7 +68,7 @@ def compute(options, data_dir) -> Result:
     Parameters
     ----------
     options : dict
-        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        Read by :class:`replicate.forbes2011.twolink.evaluation.Setup`: ``horizon`` [s] (the
         simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
         default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
         processes of the independent slews and searches; the numbers do not depend on it).
@@ -84,7 +84,7 @@ def compute(options, data_dir) -> Result:
     """
     from replicate.core.passivity import kyp_certificate
 
-    S = common.setup(data_dir, options)
+    S = evaluation.setup(data_dir, options)
     P, arm, lin = S.P, S.arm, S.lin
     t3, ch, mv = P.table3, P.choices, P.manoeuvre
     # --- Table 3 consistency ---

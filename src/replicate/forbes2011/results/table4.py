@@ -22,8 +22,8 @@ import numpy as np
 from replicate.core import j2opt
 from replicate.core.j2opt import InfeasibleStart, OptResult, minimize_j2
 from replicate.core.result import ComputeError, Result, Values
-from replicate.forbes2011.twolink import common
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import evaluation
+from replicate.forbes2011.twolink import controllers as dz
 
 __all__ = ["compute", "j2_at_published", "reoptimize", "INNER_STARTS"]
 
@@ -169,7 +169,7 @@ def compute(options, data_dir) -> Result:
     Parameters
     ----------
     options : dict
-        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        Read by :class:`replicate.forbes2011.twolink.evaluation.Setup`: ``horizon`` [s] (the
         simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
         default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
         processes of the independent slews and searches; the numbers do not depend on it).
@@ -188,7 +188,7 @@ def compute(options, data_dir) -> Result:
     ComputeError
         The n = 1 re-optimization did not converge from the printed row, or an option is invalid.
     """
-    S = common.setup(data_dir, options)
+    S = evaluation.setup(data_dir, options)
     lin, W = S.lin, S.W
     # --- J2 at the printed (a, h) ---
     pub, prev = [], None
@@ -205,24 +205,24 @@ def compute(options, data_dir) -> Result:
     for row, (r, Z, Kp) in zip(S.P.table4, pub):
         Ac, Bc, Cc = dz.ritz_mimo(row["a"], row["h"], Z)
         Pg = S.plant(Kp)
-        designs.append(common.systems_entry(Pg, Kp, Ac, Bc, Cc))
+        designs.append(evaluation.systems_entry(Pg, Kp, Ac, Bc, Cc))
         # the printed rows: frequency-domain SPR of g (closed form) and loop stability; the KYP
         # LMI is spent on the designs this result produces
         fc = dz.ritz_re(row["a"], row["h"], DENSE)
         certs_pub.append({"spr_certified": bool(fc.min() > 0 and np.linalg.eigvalsh(Z).min() > 0),
-                          "closed_loop_stable": bool(common.spectral_abscissa(
-                              common.closed_loop(Pg, Ac, Bc, Cc).A) < 0)})
+                          "closed_loop_stable": bool(evaluation.spectral_abscissa(
+                              evaluation.closed_loop(Pg, Ac, Bc, Cc).A) < 0)})
     for d in opt:
         Ac, Bc, Cc = dz.ritz_mimo(d["a"], d["h"], d["Z"])
         Pg = S.plant(d["Kp"])
-        designs_opt.append(common.systems_entry(Pg, d["Kp"], Ac, Bc, Cc))
-        certs.append(common.certify(Ac, Bc, Cc, Pg))
-        fd = common.frequency_data(Ac, Bc, Cc)
+        designs_opt.append(evaluation.systems_entry(Pg, d["Kp"], Ac, Bc, Cc))
+        certs.append(evaluation.certify(Ac, Bc, Cc, Pg))
+        fd = evaluation.frequency_data(Ac, Bc, Cc)
         freq[d["n"]] = fd
     # --- nonlinear tracking of the n = 5 design ---
     d5 = opt[-1]
     Ac, Bc, Cc = dz.ritz_mimo(d5["a"], d5["h"], d5["Z"])
-    series, metrics = common.track_all(S, d5["Kp"], Ac, Bc, Cc)
+    series, metrics = evaluation.track_all(S, d5["Kp"], Ac, Bc, Cc)
     J2_opt = [d["J2"] for d in opt]
     J2_chain = [d["J2"] for d in chain]
     printed = [row["J2"] for row in S.P.table4]
@@ -262,7 +262,7 @@ def compute(options, data_dir) -> Result:
     v.add("optimized_start", [d["start"] for d in opt], "per n: the start that won (reoptimize)")
     v.add("frequency", {str(k): f for k, f in freq.items()},
           "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]")
-    v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
+    v.update(evaluation.flatten_tracking(metrics), evaluation.tracking_units(metrics))
     prov = {"optimizer": "scipy SLSQP, adjoint J2 gradients", "kyp_solver": certs[0]["kyp_solver"],
             "nit": [d["nit"] for d in opt], "nfev": [d["nfev"] for d in opt],
             "messages": [d["message"] for d in opt], "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}

@@ -11,8 +11,9 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.result import Result, Values
-from replicate.forbes2011._design_result import ROBUSTNESS_MAP_UNIT
-from replicate.forbes2011 import analysis, controllers, design
+from replicate.forbes2011.evaluation import ROBUSTNESS_MAP_UNIT
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import evaluation, optimize as design
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -63,13 +64,13 @@ def compute(options, data_dir, needs) -> Result:
                               method="bounded", options={"xatol": 1e-8})
         Kp = float(np.exp(res.x))
         Jh, (Ac, Bc, Cc) = design.lqg_J2(M, Kp)
-        cert = analysis.certify(Ac, Bc, Cc)
-        fm, fe, Jm, sa = analysis.robustness_map(Pw, Kp, Ac, Bc, Cc)
+        cert = evaluation.certify(Ac, Bc, Cc)
+        fm, fe, Jm, sa = evaluation.robustness_map(Pw, Kp, Ac, Bc, Cc)
         x5 = np.asarray(s["designs"]["ritz_x"][-1], dtype=float)  # Table 2 n = 5 re-optimized (calibration)
         d = design.OptResult(x=x5, J2=s["designs"]["ritz_J2"][-1], n_iter=0, n_eval=0, success=True, message="")
         c = controllers.ritz(d.x[-2], d.x[:-2])
-        cert5 = analysis.certify(c.Ac, c.Bc, c.Cc)
-        _, _, Jm5, sa5 = analysis.robustness_map(Pw, d.x[-1], c.Ac, c.Bc, c.Cc)
+        cert5 = evaluation.certify(c.Ac, c.Bc, c.Cc)
+        _, _, Jm5, sa5 = evaluation.robustness_map(Pw, d.x[-1], c.Ac, c.Bc, c.Cc)
         out.append({"family": s["family"], "weights": s["weights"],
                     "max_abs_J2_residual": s["max_abs_J2_residual"], "trend_preserved": s["trend_preserved"],
                     "h2_J2": float(Jh), "h2_Kp": Kp, "h2_is_spr": cert["spr_certified"], "h2_min_re_g": cert["min_re_g"],

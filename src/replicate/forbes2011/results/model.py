@@ -10,7 +10,8 @@ import numpy as np
 
 from replicate.core.passivity import certify_spr, default_grid, kyp_certificate
 from replicate.core.result import Result, Values
-from replicate.forbes2011 import controllers, design
+from replicate.forbes2011 import controllers
+from replicate.forbes2011 import optimize
 from replicate.forbes2011 import model as mdl
 from replicate.forbes2011.params import load
 
@@ -75,9 +76,9 @@ def compute(options, data_dir) -> Result:
         conv["n_elastic"].append(ne)
         conv["natural_frequencies"].append(mdl.natural_frequencies(P.link, d).tolist())
         conv["clamped_frequencies"].append(mdl.clamped_frequencies(P.link, d).tolist())
-        conv["J2_at_published"].append([design.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2])
+        conv["J2_at_published"].append([optimize.j2(M, r.Kp, controllers.ritz(r.a, r.h)) for r in P.table2])
         r1 = P.table2[0]
-        d1 = design.optimize_ritz(M, np.array([r1.h[0], r1.a, r1.Kp]), om, margin=P.optimizer.spr_margin,
+        d1 = optimize.optimize_ritz(M, np.array([r1.h[0], r1.a, r1.Kp]), om, margin=P.optimizer.spr_margin,
                                   ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
         conv["J2_reoptimized_n1"].append(d1.J2)
         conv["Kp_reoptimized_n1"].append(float(d1.x[-1]))
@@ -99,7 +100,7 @@ def compute(options, data_dir) -> Result:
                                "[-] (per Table 2 row), J2_reoptimized_n1 [-], Kp_reoptimized_n1 [N/m]}, each a list "
                                "over n_elastic = 1..6")
     v.add("clamped_free_basis", {"natural_frequencies": mdl.natural_frequencies(P.link, alt).tolist(),
-                                 "J2_at_published": [design.j2(Ma, r.Kp, controllers.ritz(r.a, r.h))
+                                 "J2_at_published": [optimize.j2(Ma, r.Kp, controllers.ritz(r.a, r.h))
                                                      for r in P.table2]},
           "clamped-free assumed modes: {natural_frequencies [rad/s], J2_at_published [-] per Table 2 row}")
     v.update({"premise_mu08": pr08, "premise_mu1": pr1}, premise_unit)

@@ -31,8 +31,8 @@ from replicate.core import j2opt
 from replicate.core.j2opt import minimize_j2
 from replicate.core.parallel import forked_map
 from replicate.core.result import ComputeError, Result, Values
-from replicate.forbes2011.twolink import common
-from replicate.forbes2011.twolink import designs as dz
+from replicate.forbes2011.twolink import evaluation
+from replicate.forbes2011.twolink import controllers as dz
 
 __all__ = ["compute", "optimize", "eq7_start", "lower_order_starts", "search"]
 
@@ -126,7 +126,7 @@ def compute(options, data_dir, needs) -> Result:
     Parameters
     ----------
     options : dict
-        Read by :class:`replicate.forbes2011.twolink.common.Setup`: ``horizon`` [s] (the
+        Read by :class:`replicate.forbes2011.twolink.evaluation.Setup`: ``horizon`` [s] (the
         simulation horizon, at least the slew), ``weights_family`` (``position_noise``,
         default, or ``torque_noise``), ``weight_scale`` (default 1), ``workers`` (forked
         processes of the independent slews and searches; the numbers do not depend on it).
@@ -146,7 +146,7 @@ def compute(options, data_dir, needs) -> Result:
     """
     from replicate.forbes2011.twolink import kyp
 
-    S = common.setup(data_dir, options)
+    S = evaluation.setup(data_dir, options)
     dec, t4 = needs["twolink_decoupled"], needs["table4"]
     r = optimize(S)
     nx = S.lin["A"].shape[0]
@@ -168,9 +168,9 @@ def compute(options, data_dir, needs) -> Result:
     label, J2, xb = best
     Ac, Bc, Cc, Kp = kyp.unpack(xb, nx)
     Pg = S.plant(Kp)
-    cert = common.certify(Ac, Bc, Cc, Pg)
+    cert = evaluation.certify(Ac, Bc, Cc, Pg)
     lower = {"decoupled": dec["J2"], **{f"table4_n{n}": J for n, J in enumerate(t4["J2_optimized"], start=1)}}
-    series, metrics = common.track_all(S, Kp, Ac, Bc, Cc)
+    series, metrics = evaluation.track_all(S, Kp, Ac, Bc, Cc)
     freq_unit = "omega [rad/s], sigma_max and min Hermitian part of G(j omega) [N s/m]"
     v = Values()
     v.update({"J2": J2, "J2_printed": S.P.printed_J2["full_order"], "J2_eq7": r.J2}, "")
@@ -181,7 +181,7 @@ def compute(options, data_dir, needs) -> Result:
     v.add("J2_le_every_lower_order", bool(all(J2 <= J * (1 + 1e-9) for J in lower.values())),
           "bool (J2 <= every J2_lower_order, within 1e-9 relative)")
     v.add("J2_le_eq7", bool(J2 <= r.J2 * (1 + 1e-9)), "bool (J2 <= J2_eq7, within 1e-9 relative)")
-    v.add("spr_certified", cert["spr_certified"], "bool (frequency sweep and KYP LMI, common.certify)")
+    v.add("spr_certified", cert["spr_certified"], "bool (frequency sweep and KYP LMI, evaluation.certify)")
     v.add("closed_loop_stable", cert["closed_loop_stable"], "bool (linear closed loop Hurwitz)")
     v.add("kyp_status", cert["kyp_status"], "KYP LMI solver status")
     v.add("min_hermitian_part", cert["min_hermitian_part"], "N s/m (min over omega of min eig (G + G^H)/2)")
@@ -192,13 +192,13 @@ def compute(options, data_dir, needs) -> Result:
     v.add("eq7_Kp", Kp7.tolist(), "N/m")
     v.update({"controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac)).max()),
               "eq7_controller_poles_max_abs": float(np.abs(np.linalg.eigvals(Ac7)).max())}, "rad/s")
-    v.update({"frequency": common.frequency_data(Ac, Bc, Cc), "eq7_frequency": common.frequency_data(Ac7, Bc7, Cc7)},
+    v.update({"frequency": evaluation.frequency_data(Ac, Bc, Cc), "eq7_frequency": evaluation.frequency_data(Ac7, Bc7, Cc7)},
              freq_unit)
-    v.update(common.flatten_tracking(metrics), common.tracking_units(metrics))
+    v.update(evaluation.flatten_tracking(metrics), evaluation.tracking_units(metrics))
     prov = {"optimizer": "eq. (7): scipy SLSQP, adjoint J2 gradients (Riccati/Lyapunov maps by forward differences); "
                          "KYP coordinates: scipy L-BFGS-B, analytic J2 gradient",
             "eq7_nit": r.n_iter, "eq7_nfev": r.n_eval, "eq7_message": r.message, "search_options": dict(SEARCH),
             "kyp_solver": cert["kyp_solver"], "kyp_realization": cert["kyp_realization"],
             "tracking_nfev": {k: m["nfev"] for k, m in metrics.items()}}
-    return Result(v, series=tuple(series), systems=common.systems_entry(Pg, Kp, Ac, Bc, Cc),
+    return Result(v, series=tuple(series), systems=evaluation.systems_entry(Pg, Kp, Ac, Bc, Cc),
                   provenance=prov)

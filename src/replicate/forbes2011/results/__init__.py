@@ -1,0 +1,2 @@
+"""The result modules of ``forbes2011``: one per registry result, named like it
+(``replicate.forbes2011.results.<result>.compute``)."""
