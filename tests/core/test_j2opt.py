@@ -120,3 +120,15 @@ def test_exchange_adds_violations_until_none_is_left():
     assert len(runs) == 2 and bad.size == 0
     assert runs[-1].x[0] == pytest.approx(0.98)  # the neighbour below the violation binds
     np.testing.assert_array_equal(grid, [0.98, 1.0, 1.02, 2.0])
+
+
+def test_reported_j2_is_j2_of_the_returned_point():
+    """J2 is evaluated at the returned x under every rule, never taken from the solver's report
+    (after an abnormal L-BFGS-B stop SciPy's fun is the last trial's value, not J2(x))."""
+    def fg(x):
+        return (1.0 - x[0], np.array([-1.0])) if x[0] <= 1 else (0.5, np.array([0.0]))
+
+    for rule in (None, "start", "visited"):
+        obj = j2opt.Objective(fg)
+        res = j2opt.minimize(obj, [0.0], method="L-BFGS-B", keep_best=rule)
+        assert res.J2 == fg(res.x)[0], rule

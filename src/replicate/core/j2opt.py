@@ -290,21 +290,19 @@ def minimize(objective: Objective, x0, *, method: str = "SLSQP", constraints=(),
         line search stopped by evaluation noise at a stationary point).
     keep_best : {None, "start", "visited"}
         The "keep the best point visited" rule. ``"start"``: the points are the start and the
-        end point, whose J2 is the value the solver reports there (SciPy's ``fun``); the start
-        is returned unless that value is at or below J2(x0) (a run can end above its start:
-        SLSQP after a failed line search, a failure value, NaN). With constraints the start
-        must be feasible. ``"visited"``: every point the objective evaluated, line-search
+        end point, each with J2 evaluated at it; the start is returned unless J2 of the end
+        point is at or below J2(x0) (a run can end above its start: SLSQP after a failed line
+        search, a failure value, NaN). With constraints the start must be feasible. ``"visited"``: every point the objective evaluated, line-search
         trials included (not with ``constraints``: SLSQP's trials may violate them; bounds
         hold at every point L-BFGS-B evaluates).
 
     Notes
     -----
-    After an abnormal L-BFGS-B stop (a failed line search) SciPy's ``fun`` is the last
-    trial's value while ``x`` is the last iterate, so with ``keep_best="start"`` the result's
-    J2 can differ from J2(x) (by 2e-7 relative at most on the project's searches) and the start
-    can be kept although the iterate lies below it. The project's searches were computed with
-    this rule and keep it, so their numbers stand; J2(x) instead would lower the single-link
-    full-order J2 under the weights "torque + rate noise" from 2.2934802 to 2.2934327.
+    The returned ``J2`` is always J2 of the returned ``x``. After an abnormal L-BFGS-B stop (a
+    failed line search) SciPy's ``fun`` is the last trial's value while ``x`` is the last
+    iterate; an earlier version compared and reported that value, off by up to 2e-7 relative on
+    the project's searches, and kept the start of the single-link full-order search under the
+    weights "torque + rate noise" although the iterate lay below it (2.2934327 < 2.2934802).
 
     Returns
     -------
@@ -356,13 +354,9 @@ def minimize(objective: Objective, x0, *, method: str = "SLSQP", constraints=(),
         if gmax <= stationary * J:
             ok = True
             msg += f"; accepted: stationary (max |dJ/dx| = {gmax:.2e} <= {_short(stationary)} J)"
-    if keep_best == "start":
-        J_end = float(res.fun) / scale  # the solver's own value at its end (see the docstring)
-        if J_end <= J0:
-            J = J_end
-        else:
-            x, J = x0, J0
-            msg += "; the start kept (the end point is above it)"
+    if keep_best == "start" and not J <= J0:  # J = J2(x), evaluated here: never the solver's report
+        x, J = x0, J0
+        msg += "; the start kept (the end point is above it)"
     elif keep_best == "visited" and objective.best_J < J:
         x, J = objective.best_x.copy(), objective.best_J
         msg += "; the best point visited kept (below the end point)"
