@@ -1,6 +1,7 @@
 """The JSON Schemas of workflow/schemas/ and the write-time validation of every results file
 (issue 14, "One format per file, checked"): summary.json, systems.json, check.json."""
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -308,3 +309,40 @@ def test_check_row_missing_a_field_is_refused(tmp_path):
 
 def test_validators_are_compiled_once():
     assert schemas.validator("summary") is schemas.validator("summary")
+
+
+# --- parameter files (workflow/schemas/parameters.schema.json) ---------------------------
+
+def test_every_committed_parameter_file_matches_its_part():
+    from replicate.io.schemas import parameter_files, validate_parameters
+    from replicate.params import load_yaml
+    from replicate.registry import PAPERS
+
+    root = Path(__file__).resolve().parents[1]
+    seen = []
+    for paper in PAPERS:
+        for rel in parameter_files(paper):
+            validate_parameters(load_yaml(root / "data" / rel), rel)
+            seen.append(rel)
+    # every YAML parameter file under data/ has a part (published, claims and errata have their own checks)
+    on_disk = {p.relative_to(root / "data").as_posix() for p in (root / "data").glob("*/*.yaml")
+               if p.name not in ("published.yaml", "claims.yaml", "errata.yaml")}
+    assert on_disk == set(seen)
+
+
+@pytest.mark.parametrize("edit,message", [
+    (lambda d: d["link"].__setitem__("Lx", d["link"].pop("L")), "at 'link': missing key 'L'"),
+    (lambda d: d.__setitem__("extra", {}), "unknown key 'extra'"),
+    (lambda d: d["link"]["m"].pop("source"), "at 'link.m': a parameter needs 'source'"),
+    (lambda d: d["link"]["m"].pop("value"), "at 'link.m'"),
+])
+def test_a_malformed_parameter_file_is_one_line(edit, message):
+    from replicate.io.schemas import SchemaError, validate_parameters
+    from replicate.params import load_yaml
+
+    root = Path(__file__).resolve().parents[1]
+    doc = load_yaml(root / "data" / "forbes2011" / "parameters.yaml")
+    edit(doc)
+    with pytest.raises(SchemaError, match=re.escape(message)) as exc:
+        validate_parameters(doc, "forbes2011/parameters.yaml")
+    assert "\n" not in str(exc.value) and "data/forbes2011/parameters.yaml" in str(exc.value)

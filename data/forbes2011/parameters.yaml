@@ -106,10 +106,10 @@ families:
       weights: {sigma_1: 1.0, sigma_2: 0.83969, sigma_4: 3.1658, c_p: 0.57041, c_v: 1.7549, r: 0.019743}
 calibration:
   starts: {value: 20, unit: "", reason: "multistart, log-uniform in [e^-6, e^2] for the five log weights, seed 0 (60 starts give the same optimum)"}
-  seed: {value: 0, unit: ""}
+  seed: {value: 0, unit: "", reason: "seed of the multistart above (the weight fit is deterministic given it)"}
 optimizer:
   omega_lo: {value: 1.0e-2, unit: rad/s, reason: "SPR grid seen by the optimizer (Sec. 5.2: N points per decade): 1e-2 .. 1e5 rad/s"}
-  omega_hi: {value: 1.0e+5, unit: rad/s}
+  omega_hi: {value: 1.0e+5, unit: rad/s, reason: "upper end of the SPR grid seen by the optimizer (see omega_lo)"}
   per_decade:
     value: 20
     unit: ""
@@ -130,7 +130,7 @@ optimizer:
       boundary that the KYP LMI had no strict solution (both under the weights used before
       issue 12). Every design is certified afterwards (frequency sweep + KYP LMI).
   ftol: {value: 1.0e-10, unit: "", reason: "SLSQP tolerance on J2 (paper: 1e-8 convergence tolerance)"}
-  maxiter: {value: 400, unit: ""}
+  maxiter: {value: 400, unit: "", reason: "iteration limit of each SLSQP search (the paper gives only its convergence tolerance, 1e-8)"}
 robustness:
   # Perturbed plants (tip mass x1.5, the map) keep the nominal assumed modes and change only
   # the physical values in M and K; the controller and Kp are those of the nominal design.

@@ -66,10 +66,19 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
                 return
         except OSError:
             pass
+    from replicate.io.schemas import SchemaError, parameter_files, validate_parameters
+
     for paper in cfg["papers"]:
         pkg = importlib.import_module(f"replicate.{paper}")
-        for name in getattr(pkg, "PARAMETER_MODULES", ("params",)):
+        for name in getattr(pkg, "PARAMETER_MODULES", ("params",)):  # values, units, ranges (best messages)
             importlib.import_module(f"replicate.{paper}.{name}").validate(Path(root) / "data" / paper)
+        for rel in parameter_files(paper):  # then the shape (workflow/schemas/parameters.schema.json)
+            path = Path(root) / "data" / rel
+            if path.is_file():
+                try:
+                    validate_parameters(load_yaml(path), rel, path)
+                except SchemaError as exc:
+                    raise ParameterError(str(exc)) from None
         validate_verdict_files(Path(root) / "data" / paper)
     if key is not None:
         from replicate.io.atomic import atomic_write_bytes

@@ -25,7 +25,7 @@ from typing import Any
 
 from replicate.errors import InputError
 
-__all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "kind_of", "load_json", "validator", "validate"]
+__all__ = ["SummaryError", "SchemaError", "SCHEMA_DIR", "KINDS", "kind_of", "load_json", "validator", "validate", "validate_parameters", "parameter_files"]
 
 SCHEMA_DIR = Path(__file__).resolve().parents[3] / "workflow" / "schemas"
 
@@ -63,6 +63,53 @@ def validator(kind: str):
 
     path = SCHEMA_DIR / f"{kind}.schema.json"
     return jsonschema.Draft202012Validator(json.loads(path.read_text()))
+
+
+@functools.lru_cache(maxsize=None)
+def _parameters_parts() -> tuple[dict, dict]:
+    """``(schema, {file: part})`` of ``parameters.schema.json`` (its ``x-files`` map)."""
+    schema = json.loads((SCHEMA_DIR / "parameters.schema.json").read_text())
+    return schema, dict(schema["x-files"])
+
+
+def parameter_files(paper: str) -> list[str]:
+    """The files under ``data/<paper>/`` that ``parameters.schema.json`` has a part for."""
+    return [f for f in _parameters_parts()[1] if f.split("/", 1)[0] == paper]
+
+
+@functools.lru_cache(maxsize=None)
+def _parameters_validator(part: str):
+    import jsonschema
+
+    schema, _ = _parameters_parts()
+    return jsonschema.Draft202012Validator({**schema, "$ref": f"#/$defs/{part}"})
+
+
+def validate_parameters(doc: Any, rel: str, path=None) -> None:
+    """Raise :class:`SchemaError` unless ``doc`` (a parsed ``data/<rel>``, e.g.
+    ``forbes2011/twolink.yaml``) matches its part of ``parameters.schema.json``: one line
+    naming the file, the key and the problem (an unknown or missing section or parameter, a
+    parameter without ``value`` or without ``source``/``reason``)."""
+    from jsonschema.exceptions import best_match
+
+    part = _parameters_parts()[1].get(rel)
+    if part is None:
+        raise SchemaError(f"{path or rel}: parameters.schema.json has no part for data/{rel}")
+    err = best_match(_parameters_validator(part).iter_errors(doc))
+    if err is None:
+        return
+    msg = err.message
+    if err.validator == "required" and isinstance(err.instance, dict):
+        missing = [k for k in err.validator_value if k not in err.instance]
+        msg = "missing key" + ("s " if len(missing) > 1 else " ") + ", ".join(f"'{k}'" for k in missing)
+    elif err.validator == "additionalProperties" and isinstance(err.instance, dict):
+        known = set(err.schema.get("properties", {}))
+        extra = sorted(k for k in err.instance if k not in known)
+        msg = f"unknown key '{extra[0]}'" + (f" (allowed: {', '.join(sorted(known))})" if known else "")
+    elif err.validator == "anyOf" and isinstance(err.instance, dict) and "value" in err.instance:
+        msg = "a parameter needs 'source' (where the paper prints it) or 'reason' (why this value)"
+    raise SchemaError(f"{path or 'data/' + rel}: does not match parameters.schema.json at "
+                      f"'{_where(err.absolute_path)}': {_short(msg)}")
 
 
 def _where(parts) -> str:
