@@ -26,6 +26,18 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 
+
+_SKIP = shutil.ignore_patterns(".venv", ".snakemake", "__pycache__")
+
+
+def _ignore(folder, names):
+    """Skip the venv, Snakemake state, caches and the top-level ``results/`` (not the result
+    modules in ``src/replicate/<paper>/results/``)."""
+    skip = set(_SKIP(folder, names))
+    if Path(folder).resolve() == ROOT.resolve():
+        skip |= {"results"} & set(names)
+    return skip
+
 def run(cmd, cwd):
     t = time.perf_counter()
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
@@ -37,7 +49,7 @@ def run(cmd, cwd):
 def dag_times():
     tmp = Path(tempfile.mkdtemp(prefix="bench-damaren-")) / "tree"
     try:
-        shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
+        shutil.copytree(ROOT, tmp, ignore=_ignore)
         sm = [sys.executable, "-m", "snakemake", "--cores", "2", "-q", "--config", 'papers=["damaren2000"]']
         clean = run(sm, tmp)
         noop = run(sm + ["-n"], tmp)

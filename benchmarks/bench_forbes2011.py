@@ -54,6 +54,18 @@ class _Trace:
         return None
 
 
+
+_SKIP = shutil.ignore_patterns(".venv", ".snakemake", "__pycache__")
+
+
+def _ignore(folder, names):
+    """Skip the venv, Snakemake state, caches and the top-level ``results/`` (not the result
+    modules in ``src/replicate/<paper>/results/``)."""
+    skip = set(_SKIP(folder, names))
+    if Path(folder).resolve() == ROOT.resolve():
+        skip |= {"results"} & set(names)
+    return skip
+
 def _fd_slsqp(fun, x0, cons, bounds, ftol, maxiter, eps=None):
     """SciPy SLSQP with forward differences: default step ("2-point", ~1.5e-8 relative) or
     an absolute step ``eps``."""
@@ -129,7 +141,7 @@ def _copy_tree(rev=None, overlay=()) -> Path:
     revision: a change timed against its base while others edit the rest of the tree."""
     tmp = Path(tempfile.mkdtemp(prefix="bench-forbes2011-")) / "tree"
     if rev is None:
-        shutil.copytree(ROOT, tmp, ignore=shutil.ignore_patterns(".venv", "results", ".snakemake", "__pycache__"))
+        shutil.copytree(ROOT, tmp, ignore=_ignore)
     else:
         tmp.mkdir()
         arc = subprocess.run(["git", "archive", rev], cwd=ROOT, capture_output=True, check=True).stdout
@@ -196,9 +208,9 @@ def print_jobs(runs: dict) -> None:
 
 
 def _single_link_args() -> list[str]:
-    from replicate.registry import entries
+    from replicate.forbes2011.twolink import TWOLINK_RESULTS
 
-    two = [e.result for e in entries(("forbes2011",)) if e.module.startswith("replicate.forbes2011.twolink")]
+    two = [e.result for e in TWOLINK_RESULTS]
     return ["--config", 'papers=["forbes2011"]', "exclude=[" + ",".join(f'"forbes2011/{r}"' for r in two) + "]"]
 
 

@@ -59,10 +59,10 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
     is skipped: a no-op ``snakemake -n`` parses no YAML. Any change to a data file or a module
     validates again; a failure records nothing."""
     key = _stamp_key(cfg, root) if stamp else None
-    path = Path(root) / STAMP
+    stamp_file = Path(root) / STAMP
     if key is not None:
         try:
-            if path.read_text() == key:
+            if stamp_file.read_text() == key:
                 return
         except OSError:
             pass
@@ -73,10 +73,10 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
         for name in getattr(pkg, "PARAMETER_MODULES", ("params",)):  # values, units, ranges (best messages)
             importlib.import_module(f"replicate.{paper}.{name}").validate(Path(root) / "data" / paper)
         for rel in parameter_files(paper):  # then the shape (workflow/schemas/parameters.schema.json)
-            path = Path(root) / "data" / rel
-            if path.is_file():
+            data_file = Path(root) / "data" / rel
+            if data_file.is_file():
                 try:
-                    validate_parameters(load_yaml(path), rel, path)
+                    validate_parameters(load_yaml(data_file), rel, data_file)
                 except SchemaError as exc:
                     raise ParameterError(str(exc)) from None
         validate_verdict_files(Path(root) / "data" / paper)
@@ -84,7 +84,7 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
         from replicate.io.atomic import atomic_write_bytes
 
         try:
-            atomic_write_bytes(path, key.encode())  # a killed build leaves the old stamp or none
+            atomic_write_bytes(stamp_file, key.encode())  # a killed build leaves the old stamp or none
         except OSError:
             pass  # a read-only tree validates every time
 

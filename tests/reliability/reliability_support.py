@@ -116,7 +116,9 @@ def validate_in_process(root: Path) -> str | None:
 
 
 # ------------------------------------------------------------------ trees and DAG runs
-EXCLUDE = {".venv", "results", ".snakemake", ".git", ".pytest_cache", "__pycache__", ".ci"}
+EXCLUDE = {".venv", ".snakemake", ".git", ".pytest_cache", "__pycache__", ".ci"}
+#: excluded at the top of the tree only (``src/replicate/<paper>/results/`` is source code)
+EXCLUDE_TOP = {"results"}
 
 
 def copy_tree(dst: Path, src: Path = ROOT, keep_figures: bool = True) -> Path:
@@ -126,7 +128,7 @@ def copy_tree(dst: Path, src: Path = ROOT, keep_figures: bool = True) -> Path:
 
     def keep(info: tarfile.TarInfo):
         parts = Path(info.name).parts
-        if any(p in EXCLUDE for p in parts):
+        if any(p in EXCLUDE for p in parts) or parts[:1] and parts[0] in EXCLUDE_TOP:
             return None
         if not keep_figures and parts[:1] == ("figures",):
             return None
@@ -135,7 +137,7 @@ def copy_tree(dst: Path, src: Path = ROOT, keep_figures: bool = True) -> Path:
     buf = io.BytesIO()
     with tarfile.open(fileobj=buf, mode="w") as tar:
         for child in sorted(src.iterdir()):
-            if child.name not in EXCLUDE:
+            if child.name not in EXCLUDE | EXCLUDE_TOP:
                 tar.add(child, arcname=child.name, filter=keep)
     buf.seek(0)
     with tarfile.open(fileobj=buf, mode="r") as tar:
