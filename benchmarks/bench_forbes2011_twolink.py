@@ -41,7 +41,7 @@ def design(S):
     """A representative controller: the re-optimized g(s) Z of order 1 (cheap to get)."""
     from replicate.forbes2011.twolink import controllers as dz
     from replicate.forbes2011.results import table4
-    from replicate.forbes2011.twolink.optimize import minimize_j2
+    from replicate.core.j2opt import minimize_j2
 
     row = S.P.table4[0]
     r, Z, Kp = table4.j2_at_published(S.lin, S.W, row["a"], row["h"])
@@ -96,7 +96,7 @@ def bench_energy(S):
 
 def bench_full_order(S):
     from replicate.forbes2011.twolink import controllers as dz
-    from replicate.forbes2011.twolink.optimize import minimize_j2
+    from replicate.core.j2opt import minimize_j2
 
     nx = S.lin["A"].shape[0]
     x0 = np.concatenate([np.zeros(2 * nx + 2), dz.chol2_inverse(np.diag([80.0, 120.0]))])
@@ -113,8 +113,9 @@ def bench_full_order(S):
 
 
 _TARGETS = """
-from replicate.registry import entries, figures
-two = {e.result for e in entries(("forbes2011",)) if e.module.startswith("replicate.forbes2011.twolink")}
+from replicate.forbes2011.twolink import TWOLINK_RESULTS
+from replicate.registry import figures
+two = {e.result for e in TWOLINK_RESULTS}
 print(" ".join([f"results/forbes2011/{r}/check.json" for r in sorted(two)]
                + [f"figures/forbes2011/{f.name}.png" for _, f in figures(("forbes2011",)) if set(f.results) <= two]))
 """
