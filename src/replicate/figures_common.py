@@ -8,7 +8,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-__all__ = ["pyplot", "save"]
+__all__ = ["pyplot", "save", "siso_response"]
 
 STYLE = {
     "figure.dpi": 100,
@@ -50,3 +50,14 @@ def save(fig, png, pdf) -> None:
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def siso_response(sysd: dict, w):
+    """``C (jw I - A)^-1 B + D`` of a saved SISO system (``{A, B, C, D}`` of ``systems.json``)
+    on ``w`` [rad/s] (:func:`replicate.core.lti.freqresp`; numpy only)."""
+    import numpy as np
+
+    from replicate.core.lti import freqresp
+
+    A, B, C, D = (np.array(sysd[k], dtype=float) for k in "ABCD")
+    return freqresp(A, B, C, D, w)[:, 0, 0]

@@ -3,19 +3,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import pyplot, save
-from replicate.forbes2012.figures._common import load_systems, response
+from replicate.figures_common import pyplot, save, siso_response
+from replicate.io.systems import read_systems
 from replicate.io.tables import read_summary
 
 
 def plot(results, png, pdf):
     plt = pyplot()
-    S = load_systems(results / "model" / "systems.json")
+    S = read_systems(results / "model" / "systems.json")
     hp = read_summary(results / "hybrid_parameters" / "summary.json")["values"]
     w = np.logspace(-1, 3, 1500)
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
     for name, lab in (("g1star", "g1* (ideal, s)"), ("g1", "g1 (derivative filter f)")):
-        g = response(S[name], w)
+        g = siso_response(S[name], w)
         a1.semilogx(w, 20 * np.log10(np.abs(g)), label=lab)
         a2.semilogx(w, np.degrees(np.unwrap(np.angle(g))), label=lab)
     for a in (a1, a2):

@@ -3,17 +3,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import pyplot, save
-from replicate.forbes2012.figures._common import load_systems, response
+from replicate.figures_common import pyplot, save, siso_response
+from replicate.io.systems import read_systems
 
 
 def plot(results, png, pdf):
     plt = pyplot()
-    S = load_systems(results / "margins" / "systems.json")
+    S = read_systems(results / "margins" / "systems.json")
     w = np.logspace(-1, 3.5, 1500)
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
     for name, lab in (("h2_controller", "g2* (H2)"), ("hybrid_controller", "g2 (hybrid, GKYP SDP)")):
-        g = response(S[name], w)
+        g = siso_response(S[name], w)
         a1.semilogx(w, 20 * np.log10(np.abs(g)), label=lab)
         a2.semilogx(w, np.degrees(np.angle(g)), label=lab)
     a1.set_ylabel("magnitude [dB re 1 N s/m]")

@@ -4,21 +4,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import pyplot, save
-from replicate.forbes2012.figures._common import load_systems, response
+from replicate.figures_common import pyplot, save, siso_response
+from replicate.io.systems import read_systems
 from replicate.io.tables import read_summary
 
 
 def plot(results, png, pdf):
     plt = pyplot()
-    S = load_systems(results / "margins" / "systems.json")
+    S = read_systems(results / "margins" / "systems.json")
     v = read_summary(results / "margins" / "summary.json")["values"]
     w = np.logspace(-1, 3.5, 2500)
     fig, axs = plt.subplots(2, 2, figsize=(10, 6))
     loops = (("g1star", "h2_controller", "g1* g2* (Fig. 5)"), ("g1star", "hybrid_controller", "g1* g2 (Fig. 5)"),
              ("g1", "hybrid_controller", "g1 g2 (Fig. 6)"), ("g1", "h2_controller", "g1 g2* (unstable loop)"))
     for p, c, lab in loops:
-        L = response(S[p], w) * response(S[c], w)
+        L = siso_response(S[p], w) * siso_response(S[c], w)
         ls = ":" if c == "h2_controller" and p == "g1" else "-"
         axs[0, 0].semilogx(w, 20 * np.log10(np.abs(L)), ls, label=lab)
         axs[1, 0].semilogx(w, np.degrees(np.unwrap(np.angle(L))), ls, label=lab)
