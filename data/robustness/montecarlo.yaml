@@ -58,6 +58,17 @@ plants:
       m_tip:
         {dist: lognormal, sigma: 0.3, unit: kg,
          reason: "tip mass (payload): the paper's robustness test is 1.5 x m_tip (Sec. 5); 30% spread reaches it at 1.35 sigma"}
+  forbes2011_twolink:
+    source: "data/forbes2011/twolink.yaml (Table 3 of Forbes 2011, the two-link arm linearized about theta_b)"
+    parameters:
+      m_link: {dist: lognormal, sigma: 0.05, unit: kg, reason: "link mass (both links, as Table 3 prints one value), 5% as the single link"}
+      E: {dist: lognormal, sigma: 0.1, unit: Pa, reason: "Young's modulus (EI of both links), 10% as the single link"}
+      m_tip1: {dist: lognormal, sigma: 0.1, unit: kg, reason: "link-1 payload (motor 2), 10%"}
+      J_tip1: {dist: lognormal, sigma: 0.1, unit: kg m^2, reason: "link-1 payload inertia (motor 2), 10%"}
+      m_tip2:
+        {dist: lognormal, sigma: 0.3, unit: kg,
+         reason: "link-2 payload: the paper's robustness runs scale it by 0.5 and 1.5 (Sec. 6); 30% spread reaches 1.5 at 1.35 sigma, as the single link's tip mass"}
+      J_tip2: {dist: lognormal, sigma: 0.3, unit: kg m^2, reason: "link-2 payload inertia, drawn independently of its mass, 30%"}
   forbes2012:
     source: "data/forbes2012/parameters.yaml (Sec. V-A of Forbes 2012, calibrated model)"
     parameters:
@@ -78,73 +89,98 @@ plants:
 
 # Controllers, in the order of the summary and figure. "adapter" is a module
 # replicate.robustness.adapters.<adapter> (see replicate.robustness.adapters for the
-# interface); "settings" are passed to its setup().
+# interface); "settings" are passed to its setup(). Every controller is read from the
+# systems.json of the result that designed (or defined) it, never redesigned here.
 controllers:
   damaren2000_pd:
     plant: damaren2000
     adapter: damaren2000
-    label: "D2000 PD"
-    settings: {law: pd, sampled: false, mu: 0.96}
-    reason: "PD law f = -Kd s_mu of Sec. 5 at mu = 0.96 (Fig. 4), continuous time"
+    label: "PD"
+    settings: {law: pd, sampled: false}
+    reason: "PD law f = -Kd s_mu of Sec. 5 at mu = 0.96 (Fig. 4), continuous time (results/damaren2000/fig4/systems.json)"
   damaren2000_pd_sampled:
     plant: damaren2000
     adapter: damaren2000
-    label: "D2000 PD (Ts)"
-    settings: {law: pd, sampled: true, mu: 0.96}
+    label: "PD (Ts)"
+    settings: {law: pd, sampled: true}
     reason: "the same law as implemented: ZOH at Ts = 3.536 ms, rates by differencing (Sec. 5)"
   damaren2000_adaptive:
     plant: damaren2000
     adapter: damaren2000
-    label: "D2000 adaptive"
-    settings: {law: adaptive, sampled: false, mu: 0.96}
+    label: "adaptive"
+    settings: {law: adaptive, sampled: false}
     reason: >-
       adaptive law (41) linearized about its converged estimate a_hat = M_t of the sampled
       plant (the adaptation converges to the true M_t, Sec. 4)
   damaren2000_adaptive_sampled:
     plant: damaren2000
     adapter: damaren2000
-    label: "D2000 adaptive (Ts)"
-    settings: {law: adaptive, sampled: true, mu: 0.96}
+    label: "adaptive (Ts)"
+    settings: {law: adaptive, sampled: true}
     reason: "as damaren2000_adaptive, sampled at Ts with differenced rates"
   forbes2011_third_order:
     plant: forbes2011
     adapter: forbes2011
-    label: "F2011 SPR 3rd order"
+    label: "SPR 3rd order"
     settings: {design: third_order}
     reason: "third-order optimal SPR controller (Sec. 5.1), as designed by results/forbes2011/third_order"
+  forbes2011_ritz_n5:
+    plant: forbes2011
+    adapter: forbes2011
+    label: "SPR Ritz n = 5"
+    settings: {design: table2, n: 5}
+    reason: "the fifth-order Ritz SPR controller of Table 2 (Sec. 5.2), the printed row as results/forbes2011/table2 evaluates it"
   forbes2011_full_order:
     plant: forbes2011
     adapter: forbes2011
-    label: "F2011 SPR full order"
+    label: "SPR full order"
     settings: {design: full_order}
     reason: "full-order optimal SPR controller (Sec. 5.3), results/forbes2011/full_order"
   forbes2011_h2_optimal:
     plant: forbes2011
     adapter: forbes2011
-    label: "F2011 H2 (LQG)"
+    label: "H2 (LQG)"
     settings: {design: h2_optimal}
     reason: "unconstrained H2-optimal controller, the SPR designs' reference (results/forbes2011/h2_optimal)"
+  forbes2011_twolink_decoupled:
+    plant: forbes2011_twolink
+    adapter: forbes2011_twolink
+    label: "2-link SPR decoupled"
+    settings: {design: twolink_decoupled}
+    reason: "decoupled third-order SPR controllers of Sec. 6.1, results/forbes2011/twolink_decoupled"
+  forbes2011_twolink_ritz_n5:
+    plant: forbes2011_twolink
+    adapter: forbes2011_twolink
+    label: "2-link SPR Ritz n = 5"
+    settings: {design: table4, n: 5}
+    reason: "the fifth-order MIMO Ritz SPR controller of Table 4 (Sec. 6.2), the printed row as results/forbes2011/table4 evaluates it"
+  forbes2011_twolink_full_order:
+    plant: forbes2011_twolink
+    adapter: forbes2011_twolink
+    label: "2-link SPR full order"
+    settings: {design: twolink_full_order}
+    reason: "full-order SPR controller of Sec. 6.3, results/forbes2011/twolink_full_order"
   forbes2012_h2:
     plant: forbes2012
     adapter: forbes2012
-    label: "F2012 H2"
+    label: "H2"
     settings: {controller: h2, rate: filtered}
-    reason: "H2 controller g2* (Sec. V-C) on the plant with the derivative filter, g1 (Sec. V-E: unstable nominally)"
+    reason: "H2 controller g2* (Sec. V-C) on the plant with the derivative filter, g1 (Sec. V-E: unstable nominally); results/forbes2012/margins"
   forbes2012_hybrid:
     plant: forbes2012
     adapter: forbes2012
-    label: "F2012 hybrid"
+    label: "hybrid"
     settings: {controller: hybrid, rate: filtered}
     reason: "hybrid passivity/finite-gain controller g2 (Sec. IV-V) on g1"
   forbes2012_h2_ideal:
     plant: forbes2012
     adapter: forbes2012
-    label: "F2012 H2 (ideal rate)"
+    label: "H2 (ideal rate)"
     settings: {controller: h2, rate: ideal}
     reason: "g2* on its design plant g1* (exact mu-tip rate)"
   forbes2012_hybrid_ideal:
     plant: forbes2012
     adapter: forbes2012
-    label: "F2012 hybrid (ideal rate)"
+    label: "hybrid (ideal rate)"
     settings: {controller: hybrid, rate: ideal}
     reason: "g2 on g1*"

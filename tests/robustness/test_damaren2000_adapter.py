@@ -1,6 +1,7 @@
-"""Damaren 2000 closed loops of the sweep: the adapter evaluates the paper's own model
-(replicate.damaren2000.model) of the perturbed apparatus, and its costs agree with
-straightforward simulations."""
+"""Damaren 2000 closed loops of the sweep: the laws come from fig4's systems.json, the
+adapter evaluates the paper's own model (replicate.damaren2000.model) of the perturbed
+apparatus, and its costs agree with straightforward simulations."""
+import json
 import math
 from dataclasses import replace
 from pathlib import Path
@@ -16,12 +17,36 @@ from replicate.robustness.adapters import damaren2000 as ad
 LOOPS = [("pd", False), ("adaptive", False), ("pd", True), ("adaptive", True)]
 
 
-def _ctx(root, law="pd", sampled=False, mu=0.96):
-    return ad.setup(Path(root) / "data", {"law": law, "sampled": sampled, "mu": mu})
+@pytest.fixture(scope="module")
+def designs(tmp_path_factory, root):
+    """results/damaren2000/fig4/systems.json, and one written at mu = 0.99 > mu*."""
+    from replicate.damaren2000.results import fig4
+
+    P = dparams.load(Path(root) / "data" / "damaren2000")
+    out = {}
+    for mu in (0.96, 0.99):
+        r = tmp_path_factory.mktemp("results")
+        f = r / "damaren2000" / "fig4" / "systems.json"
+        f.parent.mkdir(parents=True)
+        old, fig4.MU = fig4.MU, mu
+        try:
+            f.write_text(json.dumps(fig4.systems(P)))
+        finally:
+            fig4.MU = old
+        out[mu] = r
+    return out
+
+
+@pytest.fixture(scope="module")
+def make_ctx(designs, root):
+    def make(law="pd", sampled=False, mu=0.96):
+        return ad.setup(Path(root) / "data", {"law": law, "sampled": sampled}, designs[mu])
+
+    return make
 
 
 @pytest.mark.parametrize("law, sampled", LOOPS)
-def test_nominal_plant_is_the_paper_model(root, monkeypatch, law, sampled):
+def test_nominal_plant_is_the_paper_model(root, monkeypatch, law, sampled, make_ctx):
     """The nominal sample is Table 1 of parameters.yaml, and its loop is built by the paper's
     model functions themselves (a spy on them sees the call), not by a copy in the adapter."""
     P = dparams.load(Path(root) / "data" / "damaren2000")
@@ -33,21 +58,25 @@ def test_nominal_plant_is_the_paper_model(root, monkeypatch, law, sampled):
         return real(*args, **kw)
 
     monkeypatch.setattr(model, name, spy)
-    ctx = _ctx(root, law, sampled)
-    assert ctx.apparatus == P.apparatus and ctx.controller == P.controller and ctx.trajectory == P.trajectory
+    ctx = make_ctx(law, sampled)
+    calls.clear()  # setup checks the stored loop against the model's
+    c = P.controller
+    assert ctx.apparatus == P.apparatus and ctx.trajectory == P.trajectory
+    assert (ctx.gains.Kd, ctx.gains.Lambda, ctx.gains.mu) == (c.Kd, c.Lambda, 0.96)
+    assert not sampled or (ctx.gains.Ts, ctx.gains.delay_samples) == (c.Ts, c.delay_samples)
     assert ad.nominal(ctx) == {k: getattr(P.apparatus, k) for k in ad.PARAMETERS}
     ad.evaluate(ctx, ad.nominal(ctx))
     assert len(calls) == 1 and calls[0][0] == P.apparatus and calls[0][1] == 0.96
 
 
 @pytest.mark.parametrize("law, sampled", LOOPS)
-def test_nominal_alpha_is_the_paper_models_closed_loop(root, law, sampled):
+def test_nominal_alpha_is_the_paper_models_closed_loop(root, law, sampled, make_ctx):
     """Value: alpha of the nominal sample is, to the bit, the spectral abscissa of the paper's
     regulation loops (model.pd_closed_loop / sampled_pd_closed_loop, eq. 41 with rho_d = 0).
     Undamped (nominal zeta = 0) the continuous loops are stable at mu = 0.96 < mu*, the sampled
     ones are not: sampling and the delay destabilize the undamped modes (Table 2's zeta)."""
-    ctx = _ctx(root, law, sampled)
-    a, c = ctx.apparatus, ctx.controller
+    ctx = make_ctx(law, sampled)
+    a, c = ctx.apparatus, dparams.load(Path(root) / "data" / "damaren2000").controller
     a_hat = a.M_t if law == "adaptive" else 0.0
     if sampled:
         Z = model.sampled_pd_closed_loop(a, 0.96, c.Kd, c.Lambda, c.Ts, a_hat, c.delay_samples, damped=True)
@@ -60,10 +89,10 @@ def test_nominal_alpha_is_the_paper_models_closed_loop(root, law, sampled):
     assert (ev.cost is None) is sampled and (sampled or ev.cost > 0)
 
 
-def test_sampled_parameters_reach_the_model(root):
+def test_sampled_parameters_reach_the_model(root, make_ctx):
     """A sampled J3 moves mu* = J3 / M_t (eq. 21) across mu = 0.96: the undamped continuous PD
     loop is stable for mu < mu* and unstable above (Sec. 3), so the perturbation reaches the plant."""
-    ctx = _ctx(root, "pd")
+    ctx = make_ctx("pd")
     nom = dict(ad.nominal(ctx), zeta=0.0)
     a = ctx.apparatus
     J3_at = lambda m: m * (a.J1 + a.J2) / (1 - m)  # noqa: E731  (the J3 giving mu* = m)
@@ -73,19 +102,19 @@ def test_sampled_parameters_reach_the_model(root):
         assert (ad.evaluate(ctx, plant).alpha < 0) is stable
 
 
-def test_nominal_stability_and_mu_star_boundary(root):
+def test_nominal_stability_and_mu_star_boundary(root, make_ctx):
     """Continuous PD: stable at mu = 0.96 < mu* = 0.973, unstable at mu = 0.99 > mu* (Sec. 3)."""
     for mu, stable in ((0.96, True), (0.99, False)):
-        ctx = _ctx(root, "pd", mu=mu)
+        ctx = make_ctx("pd", mu=mu)
         assert (ad.evaluate(ctx, ad.nominal(ctx)).alpha < 0) is stable
 
 
-def test_tip_rms_continuous_against_fine_simulation(root):
+def test_tip_rms_continuous_against_fine_simulation(root, make_ctx):
     """Exact integral (exosystem + Van Loan doubling) vs an exact-discretization simulation
     on a 1e-4 s grid with the reference held at mid-step (second-order accurate)."""
     from scipy.linalg import expm
 
-    ctx = _ctx(root, "adaptive")
+    ctx = make_ctx("adaptive")
     tr = ctx.trajectory
     A, G, c = ad.loop(ctx, ad.apparatus(ctx, dict(ad.nominal(ctx), zeta=0.01)))
     exact = ad.tip_rms_continuous(A, G, c, tr.T, tr.amplitude)
@@ -104,14 +133,14 @@ def test_tip_rms_continuous_against_fine_simulation(root):
     np.testing.assert_allclose(exact, math.sqrt(np.mean(e2)), rtol=2e-3)
 
 
-def test_tip_rms_sampled_against_explicit_control_law(root):
+def test_tip_rms_sampled_against_explicit_control_law(root, make_ctx):
     """The closed-loop matrix form vs a simulation that forms f[k] from measured outputs, on a
     plant built here from the matrices of eq. (40)."""
     from scipy.linalg import expm
 
-    ctx = _ctx(root, "adaptive", sampled=True)
-    ctx = replace(ctx, controller=replace(ctx.controller, delay_samples=0))
-    cn, tr = ctx.controller, ctx.trajectory
+    ctx = make_ctx("adaptive", sampled=True)
+    ctx = replace(ctx, gains=replace(ctx.gains, delay_samples=0))
+    cn, tr = ctx.gains, ctx.trajectory
     a = ad.apparatus(ctx, dict(ad.nominal(ctx), zeta=0.01))
     Z, G, c = ad.loop(ctx, a)
     fast = ad.tip_rms_sampled(Z, G, c, cn.Ts, tr.T, tr.amplitude)
@@ -143,8 +172,8 @@ def test_tip_rms_sampled_against_explicit_control_law(root):
     np.testing.assert_allclose(fast, math.sqrt(np.mean(np.square(err))), rtol=1e-9)
 
 
-def test_unstable_sample_has_no_cost(root):
-    ctx = _ctx(root, "pd", mu=0.99)
+def test_unstable_sample_has_no_cost(root, make_ctx):
+    ctx = make_ctx("pd", mu=0.99)
     ev = ad.evaluate(ctx, ad.nominal(ctx))
     assert ev.alpha > 0 and ev.cost is None
 
@@ -152,16 +181,69 @@ def test_unstable_sample_has_no_cost(root):
 def test_settings_checked(root):
     from replicate.params import ParameterError
 
-    with pytest.raises(ParameterError, match="unknown key 'gain'"):
-        ad.check_settings({"law": "pd", "sampled": False, "mu": 0.9, "gain": 1})
+    with pytest.raises(ParameterError, match="unknown key 'mu'"):
+        ad.check_settings({"law": "pd", "sampled": False, "mu": 0.9})
     with pytest.raises(ParameterError, match="'sampled' must be"):
-        ad.check_settings({"law": "pd", "sampled": 1, "mu": 0.9})
+        ad.check_settings({"law": "pd", "sampled": 1})
 
 
-def test_bad_sample_is_a_one_line_parameter_error(root):
+@pytest.mark.parametrize("law, sampled", LOOPS)
+def test_stacked_loops_are_the_models(root, law, sampled, make_ctx):
+    """loop_stack of three perturbed samples against loop_matrices (the paper's model) of each."""
+    ctx = make_ctx(law, sampled)
+    nom = ad.nominal(ctx)
+    P = {k: np.array([v, 1.1 * v if k != "zeta" else 0.01, 0.9 * v if k != "zeta" else 0.0]) for k, v in nom.items()}
+    Z, G, c = ad.loop_stack(ctx, ad.plant_batch(ctx, P))
+    for j in range(3):
+        Zr, Gr, cr = ad.loop_matrices(ctx, {k: float(v[j]) for k, v in P.items()})
+        np.testing.assert_allclose(Z[j], Zr, rtol=0, atol=1e-10 * np.abs(Zr).max())
+        np.testing.assert_allclose(G[j], Gr, rtol=0, atol=1e-10 * np.abs(Gr).max())
+        np.testing.assert_array_equal(c, cr)
+
+
+def test_sampled_controller_entry_closes_to_the_loop(root):
+    """fig4's discrete controller {A, B, C, D} around the ZOH plant gives the model's Z (u = -K y)."""
+    from replicate.damaren2000.results import fig4
+    from replicate.io.systems import matrices
+
+    P = dparams.load(Path(root) / "data" / "damaren2000")
+    a, c = P.apparatus, P.controller
+    for delay in (0, 2):
+        kp, kv, _ = model.pd_gains(c.Kd, c.Lambda, 0.0)
+        Ak, Bk, Ck, Dk = matrices(fig4.sampled_controller(kp, kv, c.Ts, delay))
+        Ad, Bd, C = model.discretize(a, 0.96, c.Ts)
+        r = C[:1]
+        n, m = Ad.shape[0], Ak.shape[0]
+        # x[k+1] = Ad x - Bd (Ck xc + Dk r x), xc[k+1] = Ak xc + Bk r x
+        Zk = np.block([[Ad - Bd @ Dk @ r, -Bd @ Ck], [Bk @ r, Ak]])
+        Z = model.sampled_loop_matrix(Ad, Bd, C[0], kp, kv, c.Ts, delay)
+        np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(Zk)), np.sort_complex(np.linalg.eigvals(Z)),
+                                   rtol=1e-9, atol=1e-12)
+        assert Zk.shape == Z.shape == (n + m, n + m)
+
+
+def test_stale_or_malformed_design_is_a_compute_error(root, designs, tmp_path):
+    from replicate.core.result import ComputeError
+
+    f = tmp_path / "damaren2000" / "fig4" / "systems.json"
+    f.parent.mkdir(parents=True)
+    doc = json.loads((designs[0.96] / "damaren2000" / "fig4" / "systems.json").read_text())
+    doc["pd"]["closed_loop"]["parameters"]["Kd"] = 0.7  # not the law the stored loop was built with
+    f.write_text(json.dumps(doc))
+    with pytest.raises(ComputeError, match="stale"):
+        ad.setup(Path(root) / "data", {"law": "pd", "sampled": False}, tmp_path)
+    del doc["pd"]["closed_loop"]["parameters"]["Lambda"]
+    f.write_text(json.dumps(doc))
+    with pytest.raises(ComputeError, match=r"pd\.closed_loop\.parameters\.Lambda"):
+        ad.setup(Path(root) / "data", {"law": "pd", "sampled": False}, tmp_path)
+    with pytest.raises(ComputeError, match="no usable controller"):
+        ad.setup(Path(root) / "data", {"law": "pd", "sampled": False}, tmp_path / "nothing")
+
+
+def test_bad_sample_is_a_one_line_parameter_error(root, make_ctx):
     """A non-physical sampled inertia stops in the Apparatus constructor, naming the key."""
     from replicate.params import ParameterError
 
-    ctx = _ctx(root)
+    ctx = make_ctx()
     with pytest.raises(ParameterError, match="J2"):
         ad.evaluate(ctx, dict(ad.nominal(ctx), J2=-1.0))

@@ -2,8 +2,9 @@
 Damaren's test_published.py): the nominal-stability claims of Damaren 2000 and Forbes 2012
 that the Monte Carlo re-tests on the unperturbed plant.
 
-The rows name controllers whose adapters need no other result (the fixture
-``local_controllers`` of tests/robustness/conftest.py), so the sweep runs here with a few samples; the nominal keys do not depend on N.
+The rows name controllers whose fixture design is the paper's own (``local_controllers`` of
+tests/robustness/conftest.py: Damaren 2000's laws, Forbes 2012's H2 and hybrid controllers),
+so the sweep runs here with a few samples; the nominal keys do not depend on N.
 A row outside its tolerance with a written deviation is a strict xfail; without one it fails.
 """
 from pathlib import Path
@@ -19,8 +20,9 @@ ENTRIES = load_published(DATA / "published.yaml")
 
 
 @pytest.fixture(scope="module")
-def values(local_controllers):
-    return jsonable(dict(mc.compute({"n_samples": 4, "controllers": local_controllers}, DATA).values))
+def values(tree, local_controllers):
+    return jsonable(dict(mc.compute({"n_samples": 4, "controllers": local_controllers},
+                                    tree / "data" / "robustness").values))
 
 
 def _param(e):
@@ -30,7 +32,7 @@ def _param(e):
 
 
 def test_every_row_names_a_local_controller(local_controllers):
-    # a row about a controller outside LOCAL could not be computed here: it would need results/
+    # a row about another controller would test the fixture's stand-in design, not the paper's
     assert ENTRIES, "data/robustness/published.yaml has no rows"
     for e in ENTRIES:
         assert e["result"] == "montecarlo", e["id"]

@@ -35,6 +35,8 @@ def main(argv=None) -> int:
                    help="config file with the options (default workflow/config.yaml)")
     s.add_argument("--options", metavar="JSON", help="robustness/montecarlo's options as a JSON object (what the "
                                                      "DAG passes); overrides --config")
+    s.add_argument("--results", default=str(ROOT / "results"),
+                   help="the results/ tree the controllers' systems.json are read from (default results/)")
     args = p.parse_args(argv)
     job = os.environ.get("SLURM_JOB_ID")
     host = socket.gethostname()
@@ -46,7 +48,7 @@ def main(argv=None) -> int:
 
         sweep = params.with_options(params.load(ROOT / "data" / "robustness"),
                                     _options(Path(args.config), "robustness", "montecarlo", args.options))
-        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, ROOT / "results")
+        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, Path(args.results))
     except (ParameterError, ComputeError) as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
@@ -56,8 +58,8 @@ def main(argv=None) -> int:
     prov = dict(provenance(str(ROOT)), host=host, slurm_job_id=job, seconds=round(elapsed, 3),
                 modules_loaded=_modules_loaded())
     montecarlo.write_shard(args.out, shard, prov)
-    print(f"[robustness/montecarlo] shard {args.index} of {args.count}: {len(shard['rows'])} samples "
-          f"({elapsed:.2f} s)", file=sys.stderr)
+    print(f"[robustness/montecarlo] shard {args.index} of {args.count}: {len(shard['samples'])} samples x "
+          f"{len(shard['controllers'])} controllers ({elapsed:.2f} s)", file=sys.stderr)
     return 0
 
 

@@ -15,26 +15,51 @@ def sweep(config: dict, data_dir="data/robustness") -> params.Sweep:
                                dict(config.get("options", {}).get("robustness/montecarlo", {})))
 
 
-def result_files(config: dict, data_dir="data/robustness") -> list[str]:
-    """``results/...`` files the swept controllers' adapters read (their ``needs``).
+def result_files(config: dict, data_dir="data/robustness", results_dir="results") -> list[str]:
+    """``results/...`` files the swept controllers' adapters read (their ``needs``): the
+    systems.json of the results that designed them.
 
-    Raises ParameterError when a needed result's paper is not built (not in ``papers``).
+    A needed result this DAG builds (its paper in ``papers``, not excluded) must be declared
+    with a systems.json in the registry; one it does not build must exist already (it is then
+    an input like a data file: a sweep of designs built elsewhere). Every needed file that
+    exists is checked for what the adapter reads (its ``check_systems``), so a stale,
+    truncated or hand-edited design stops the build. Each problem is a one-line
+    ParameterError naming the file, before any job runs.
     """
+    import json
+    from pathlib import Path
+
+    from replicate import registry
+
     out = set()
-    papers = set(config.get("papers", []))
+    papers, exclude = set(config.get("papers", [])), set(config.get("exclude", []))
     for c in sweep(config, data_dir).controllers:
         mod = adapter(c.adapter)
-        for f in getattr(mod, "needs", lambda s: ())(c.settings_dict):
-            paper = f.split("/", 1)[0]
-            if paper not in papers:
+        for f in mod.needs(c.settings_dict):
+            paper, result = f.split("/")[:2]
+            path = Path(results_dir) / f
+            built = paper in papers and f"{paper}/{result}" not in exclude
+            if built and (not f.endswith("/systems.json") or not registry.entry(paper, result).systems):
                 raise params.ParameterError(
-                    f"robustness controller {c.name} needs results/{f}, but '{paper}' is not in papers: add it, "
-                    f"or list the controllers to sweep in options robustness/montecarlo: controllers")
-            result = "/".join(f.split("/")[:2])
-            if result in set(config.get("exclude", [])):
+                    f"robustness controller {c.name} needs results/{f}, which no result writes (registry entry "
+                    f"{paper}/{result} declares no systems.json)")
+            if not built and not path.is_file():
+                why = f"'{paper}' is not in papers" if paper not in papers else f"'{paper}/{result}' is excluded"
                 raise params.ParameterError(
-                    f"robustness controller {c.name} needs results/{f}, but '{result}' is excluded: include it, "
-                    f"or list the controllers to sweep in options robustness/montecarlo: controllers")
+                    f"robustness controller {c.name} needs results/{f}, but {why} and the file does not exist: "
+                    f"build it, or list the controllers to sweep in options robustness/montecarlo: controllers")
+            if path.is_file():
+                try:
+                    doc = json.loads(path.read_text())
+                except (OSError, ValueError) as exc:  # JSONDecodeError is a ValueError
+                    raise params.ParameterError(f"{path}: unreadable ({type(exc).__name__}: {str(exc)[:120]}; "
+                                                f"robustness controller {c.name}; rebuild {paper}/{result})") from None
+                try:
+                    mod.check_systems(doc, c.settings_dict)
+                except (params.ParameterError, TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
+                    msg = str(exc) if isinstance(exc, params.ParameterError) else f"malformed ({type(exc).__name__})"
+                    raise params.ParameterError(f"{path}: {msg} (robustness controller {c.name}; rebuild "
+                                                f"{paper}/{result})") from None
             out.add(f"results/{f}")
     return sorted(out)
 

@@ -1,9 +1,11 @@
-"""Forbes 2011 single-link controllers for the robustness sweep: the third-order SPR
-controller (Sec. 5.1), the full-order SPR controller (Sec. 5.3) and the unconstrained H2
-(LQG) controller, exactly as the paper's results designed them: read from
+"""Forbes 2011 single-link controllers for the robustness sweep: every SPR design -- the
+third-order controller (Sec. 5.1), a Ritz controller of Table 2 (Sec. 5.2), the full-order
+controller (Sec. 5.3) -- and the unconstrained H2 (LQG) controller, under the primary
+weights, exactly as the paper's results designed them: read from
 ``results/forbes2011/<design>/systems.json`` (the controller ``{A, B, C, D}``, D = 0, and
-the proportional gain ``parameters.Kp`` of the plant), so the sweep never re-runs an
-optimization and always tests the controllers the replication reports.
+the proportional gain ``parameters.Kp`` of the plant; for ``table2`` the printed row
+``n`` of ``designs``), so the sweep never re-runs an optimization and always tests the
+controllers the replication reports.
 
 Plant: the Euler-Bernoulli link on a hub with a tip mass (Table 1,
 :func:`replicate.forbes2011.model.generalized_plant` with the Kp loop closed, the generalized
@@ -12,7 +14,12 @@ J_hub [kg m^2] and tip mass m_tip [kg]. As in the paper's robustness map, the pe
 plant keeps the nominal assumed modes (only M and K change).
 
 Loop ``u = -G y`` (Forbes 2011, Sec. 4); cost ``J2`` [-]: the closed-loop H2 norm of
-eq. (4) (:func:`replicate.core.h2.h2_norm`), None when unstable.
+eq. (4) (the modal :func:`replicate.robustness.batch.h2_norm`: the loops mix stiffness
+~1e4 with coordinates ~1e-3, where the unbalanced Gramian formula errs by up to 2e-7),
+None when unstable. :func:`evaluate` builds one sample with the paper's model;
+:func:`evaluate_batch` stacks the plant affine in m, E, J_hub, m_tip in the form
+:func:`replicate.robustness.batch.lift` fits to
+:func:`~replicate.forbes2011.model.generalized_plant` itself.
 """
 from __future__ import annotations
 
@@ -23,41 +30,87 @@ from pathlib import Path
 import numpy as np
 
 from replicate.params import ParameterError
-from replicate.robustness.adapters import Evaluation
+from replicate.robustness.adapters import Batch, Evaluation, read_design
 
-__all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "DESIGNS", "Context", "check_settings", "needs", "setup",
-           "nominal", "evaluate"]
+__all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "DESIGNS", "Context", "check_settings", "needs",
+           "check_systems", "setup", "nominal", "loop_matrices", "evaluate", "plant_key", "plant_batch",
+           "loop_stack", "evaluate_batch"]
 
 PARAMETERS = ("m", "E", "J_hub", "m_tip")
 DATA = ("forbes2011/parameters.yaml",)
 COST = "J2"
 COST_UNIT = "-"
-DESIGNS = ("third_order", "full_order", "h2_optimal")
+DESIGNS = ("third_order", "full_order", "h2_optimal", "table2")
+#: printed Table 2 rows (orders n of the Ritz controller, eq. (6))
+TABLE2_ORDERS = (1, 2, 3, 4, 5)
 
 
 @dataclass(frozen=True)
 class Context:
-    """Nominal parameters ``P`` (forbes2011.params.Params), Kp [N/m] and the controller."""
+    """``data_dir`` of parameters.yaml (``P``: forbes2011.params.Params), Kp [N/m] and the controller."""
 
-    P: object
+    data_dir: str
     Kp: float
     Ac: np.ndarray
     Bc: np.ndarray
     Cc: np.ndarray
 
+    @property
+    def P(self):
+        return _load(self.data_dir)
+
 
 def check_settings(settings: dict) -> None:
-    """``design`` in {third_order, full_order, h2_optimal}."""
+    """``design`` in {third_order, full_order, h2_optimal, table2}; ``n`` (1..5) with table2 only."""
+    allowed = ("design", "n") if settings.get("design") == "table2" else ("design",)
     for key in settings:
-        if key != "design":
-            raise ParameterError(f"unknown key '{key}' (allowed: design)")
+        if key not in allowed:
+            raise ParameterError(f"unknown key '{key}' (allowed: {', '.join(allowed)})")
     if settings.get("design") not in DESIGNS:
         raise ParameterError(f"'design' must be one of {DESIGNS}, got {settings.get('design')!r}")
+    if settings["design"] == "table2" and (type(settings.get("n")) is not int or settings["n"] not in TABLE2_ORDERS):
+        raise ParameterError(f"'n' must be one of {TABLE2_ORDERS} for design table2, got {settings.get('n')!r}")
 
 
 def needs(settings: dict) -> tuple:
     """Result files (under ``results/``) that :func:`setup` reads."""
     return (f"forbes2011/{settings['design']}/systems.json",)
+
+
+def _design_entry(doc, settings: dict):
+    """``(key, {plant, controller, ...})`` of the design in a systems.json document."""
+    if settings["design"] == "table2":
+        n = settings["n"]
+        designs = doc.get("designs") if isinstance(doc, dict) else None
+        if not isinstance(designs, list) or len(designs) < n:
+            raise ParameterError(f"key 'designs' must list the printed Table 2 rows 1..{n}")
+        return f"designs[{n - 1}]", designs[n - 1]
+    return "", doc
+
+
+def check_systems(doc, settings: dict):
+    """``(Kp, Ac, Bc, Cc, plant entry)`` of the design, or a one-line ParameterError naming the key."""
+    from replicate.io.systems import matrices
+
+    where, node = _design_entry(doc, settings)
+    pre = f"{where}." if where else ""
+    if not isinstance(node, dict) or not isinstance(node.get("controller"), dict) \
+            or not isinstance(node.get("plant"), dict):
+        raise ParameterError(f"key '{pre}controller' or '{pre}plant' missing")
+    try:
+        Ac, Bc, Cc, Dc = matrices(node["controller"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ParameterError(f"key '{pre}controller' is not a system ({type(exc).__name__}: {exc})") from None
+    nc = Ac.shape[0]
+    if Ac.shape != (nc, nc) or Bc.shape != (nc, 1) or Cc.shape != (1, nc) or Dc.shape != (1, 1):
+        raise ParameterError(f"key '{pre}controller' must be SISO with A n x n, B n x 1, C 1 x n, D 1 x 1")
+    if np.any(Dc != 0):
+        raise ParameterError(f"key '{pre}controller.D' is not zero (the loop of eq. (4) takes a strictly proper "
+                             f"controller)")
+    Kp = node["plant"].get("parameters", {}).get("Kp") if isinstance(node["plant"].get("parameters"), dict) else None
+    if isinstance(Kp, bool) or not isinstance(Kp, (int, float)) or not Kp > 0:
+        raise ParameterError(f"key '{pre}plant.parameters.Kp' must be a positive number, got {Kp!r}")
+    return float(Kp), Ac, Bc, Cc, node["plant"]
 
 
 @functools.lru_cache(maxsize=2)
@@ -67,46 +120,99 @@ def _load(data_dir: str):
     return load(Path(data_dir))
 
 
+def _plant(P, Kp: float, plant: dict):
+    from replicate.forbes2011 import model as mdl
+
+    link = replace(P.link, **{k: plant[k] for k in PARAMETERS})
+    return mdl.generalized_plant(link, P.disc, P.mu, Kp, P.weights, basis_link=P.link)
+
+
 def setup(data_root, settings: dict, results_root=None) -> Context:
+    """The design from ``results_root/forbes2011/<design>/systems.json``; its stored plant
+    must be the nominal plant of ``data_root/forbes2011/parameters.yaml`` (else stale)."""
     from replicate.core.result import ComputeError
 
     check_settings(settings)
-    if results_root is None:
-        raise ComputeError("forbes2011 controllers are read from results/forbes2011/*/systems.json: "
-                           "no results directory given")
-    from replicate.io.schemas import SummaryError
-    from replicate.io.systems import matrices, read_systems
-
-    path = Path(results_root) / needs(settings)[0]
+    doc, path = read_design(results_root, needs(settings)[0])
     try:
-        doc = read_systems(path)
-        Ac, Bc, Cc, Dc = matrices(doc["controller"])
-        Kp = float(doc["plant"]["parameters"]["Kp"])
-    except (OSError, SummaryError, ValueError, KeyError, TypeError) as exc:  # a missing or malformed design
-        raise ComputeError(f"{path}: no usable controller ({type(exc).__name__}: {exc})") from None
-    if np.any(Dc != 0):
-        raise ComputeError(f"{path}: controller.D is not zero (the loop of eq. (4) takes a strictly proper controller)")
-    return Context(P=_load(str(Path(data_root) / "forbes2011")), Kp=Kp, Ac=Ac, Bc=Bc, Cc=Cc)
+        Kp, Ac, Bc, Cc, stored = check_systems(doc, settings)
+    except (ParameterError, TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
+        raise ComputeError(f"{path}: {exc if isinstance(exc, ParameterError) else type(exc).__name__}") from None
+    ctx = Context(data_dir=str(Path(data_root) / "forbes2011"), Kp=Kp, Ac=Ac, Bc=Bc, Cc=Cc)
+    A = _plant(ctx.P, Kp, nominal(ctx)).A
+    if np.shape(stored.get("A")) != A.shape or not np.allclose(stored["A"], A, rtol=1e-9, atol=1e-9 * np.abs(A).max()):
+        raise ComputeError(f"{path}: the stored plant is not the nominal plant of data/forbes2011/parameters.yaml "
+                           f"at its Kp (stale: rebuild results/forbes2011/{settings['design']})")
+    return ctx
 
 
 def nominal(ctx: Context) -> dict:
+    """m [kg], E [Pa], J_hub [kg m^2], m_tip [kg] of Table 1."""
     k = ctx.P.link
-    return {"m": k.m, "E": k.E, "J_hub": k.J_hub, "m_tip": k.m_tip}
+    return {q: getattr(k, q) for q in PARAMETERS}
+
+
+def loop_matrices(ctx: Context, plant: dict):
+    """(A, B, C) of the closed loop w -> z of one sample, through the paper's model."""
+    from replicate.core.h2 import closed_loop
+
+    cl = closed_loop(_plant(ctx.P, ctx.Kp, plant), ctx.Ac, ctx.Bc, ctx.Cc)
+    return cl.A, cl.B, cl.C
 
 
 def evaluate(ctx: Context, plant: dict) -> Evaluation:
     """alpha [1/s] of the closed loop of eq. (4) and its H2 norm J2 (None when unstable)."""
-    from replicate.core.h2 import UnstableError, closed_loop, h2_norm
-    from replicate.forbes2011 import model as mdl
+    from replicate.robustness.batch import h2_norm_one
 
-    P = ctx.P
-    link = replace(P.link, m=plant["m"], E=plant["E"], J_hub=plant["J_hub"], m_tip=plant["m_tip"])
-    G = mdl.generalized_plant(link, P.disc, P.mu, ctx.Kp, P.weights, basis_link=P.link)
-    cl = closed_loop(G, ctx.Ac, ctx.Bc, ctx.Cc)
-    alpha = float(np.max(np.linalg.eigvals(cl.A).real))
-    if not alpha < 0:
-        return Evaluation(alpha=alpha, cost=None)
-    try:
-        return Evaluation(alpha=alpha, cost=h2_norm(cl.A, cl.B, cl.C))
-    except UnstableError:  # within STABILITY_MARGIN of the axis
-        return Evaluation(alpha=alpha, cost=None)
+    A, B, C = loop_matrices(ctx, plant)
+    alpha = float(np.max(np.linalg.eigvals(A).real))
+    return Evaluation(alpha=alpha, cost=h2_norm_one(A, B, C, alpha) if alpha < 0 else None)
+
+
+# ----- the batched path -------------------------------------------------------------
+
+
+def plant_key(ctx: Context):
+    """Designs with the same Kp share the stacked plants."""
+    return ("forbes2011", ctx.data_dir, ctx.Kp)
+
+
+@functools.lru_cache(maxsize=16)
+def _fit(data_dir: str, Kp: float):
+    """eq. (4)'s generalized plant, lifted by M (:func:`replicate.robustness.batch.lift`), as
+    affine functions of m, E, J_hub, m_tip (the paper's model at the nominal point and one
+    point per parameter)."""
+    from replicate.forbes2011 import model as mdl
+    from replicate.robustness.batch import affine, lift
+
+    P = _load(data_dir)
+
+    def mats(p):
+        G = _plant(P, Kp, p)
+        M = mdl.mass_stiffness(replace(P.link, **p), P.disc, P.link)[0]
+        return lift(M, {k: getattr(G, k) for k in ("A", "B1", "B2", "C1", "C2", "D12", "D21")})
+
+    p0 = {q: getattr(P.link, q) for q in PARAMETERS}
+    return affine(mats, p0, PARAMETERS, "forbes2011 generalized_plant")
+
+
+def plant_batch(ctx: Context, P: dict) -> dict:
+    """The stacked generalized plants ``{A, B1, B2, C1, C2, D12, D21}`` of the samples."""
+    from replicate.robustness.batch import unlift
+
+    return unlift(_fit(ctx.data_dir, ctx.Kp)(P))
+
+
+def loop_stack(ctx: Context, pb: dict):
+    """(A, B, C) of the stacked closed loops w -> z (:func:`loop_matrices` of each sample)."""
+    from replicate.robustness.batch import closed_loop
+
+    return closed_loop(pb, ctx.Ac, ctx.Bc, ctx.Cc)
+
+
+def evaluate_batch(ctx: Context, pb: dict, P: dict) -> Batch:
+    """alpha [1/s] and J2 [-] (NaN when not Hurwitz) of the stacked loops."""
+    from replicate.robustness.batch import h2_norm
+
+    alpha, cost = h2_norm(*loop_stack(ctx, pb))
+    return Batch(alpha=alpha, cost=cost)

@@ -1,8 +1,18 @@
-"""Figure ``montecarlo``: per controller, the probability of closed-loop stability over the
-sampled plants (95% Wilson interval), the distribution of the stability margin alpha
-(largest real part of the closed-loop poles, ECDF; stable left of 0), and the
-distribution of the paper's cost over the stable samples (one panel per cost and unit,
-so that, e.g., the H2 and SPR/hybrid designs of one paper share an axis).
+"""Figure ``montecarlo``: the robustness Monte Carlo grouped by paper (one row per plant:
+Damaren 2000, Forbes 2011 single link, Forbes 2011 two link, Forbes 2012), three panels
+per row:
+
+(a) the probability of closed-loop stability over the sampled plants with its 95% Wilson
+    interval, per controller;
+(b) the distribution of the stability margin alpha (largest real part of the closed-loop
+    poles [1/s]; stable left of 0) over the samples, per controller;
+(c) the distribution of the paper's cost over the stable samples, per controller (log
+    scale when it spans more than a decade), the nominal plant's cost marked.
+
+Box plots (median, quartiles, whiskers at the 0.5 and 99.5 percentiles, no single points)
+instead of overlaid ECDFs: a row holds at most four controllers, each on its own line,
+labelled once on the left. One legend, below the panels, inside the figure (the test
+checks that it lies within the figure and that no two panels overlap).
 
 Reads only ``results/robustness/montecarlo/{summary.json, samples.mcap}``.
 """
@@ -12,76 +22,126 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["plot"]
+__all__ = ["plot", "draw", "GROUP_TITLES", "WHISKERS"]
+
+#: row titles of the plants of data/robustness/montecarlo.yaml (another plant: its name)
+GROUP_TITLES = {"damaren2000": "Damaren 2000: three-disk apparatus (Sec. 5)",
+                "forbes2011": "Forbes & Damaren 2011: single link (Sec. 5)",
+                "forbes2011_twolink": "Forbes & Damaren 2011: two-link arm, linearized (Sec. 6)",
+                "forbes2012": "Forbes & Damaren 2012: Quanser link (Sec. V)"}
+#: box-plot whiskers [percentiles]
+WHISKERS = (0.5, 99.5)
+
+
+def _groups(summary) -> dict:
+    """``{plant: [controllers]}`` in sweep order (provenance.groups; else the name's paper prefix)."""
+    names = list(summary["values"].get("controllers", []))
+    plant_of = dict(summary.get("provenance", {}).get("groups", {}))
+    out: dict[str, list[str]] = {}
+    for c in names:
+        out.setdefault(plant_of.get(c, c.split("_")[0]), []).append(c)
+    return out
+
+
+def _box(ax, data, pos, color="0.55"):
+    ax.boxplot(data, positions=pos, orientation="horizontal", widths=0.55, whis=WHISKERS, showfliers=False,
+               patch_artist=True, manage_ticks=False, boxprops={"facecolor": "0.9", "edgecolor": color},
+               medianprops={"color": "k", "linewidth": 1.2}, whiskerprops={"color": color},
+               capprops={"color": color})
+
+
+def draw(summary: dict, log):
+    """The figure (matplotlib Figure) from a summary dict and a decoded ``samples`` log."""
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import FixedLocator, FuncFormatter, LogLocator, MaxNLocator, NullFormatter
+
+    plain = FuncFormatter(lambda x, _: f"{x:g}")
+
+    from replicate.figures_common import pyplot
+
+    v, units = summary["values"], summary["units"]
+    labels = dict(summary.get("provenance", {}).get("labels", {}))
+    groups = _groups(summary)
+    plt = pyplot()
+    heights = [len(cs) + 1.6 for cs in groups.values()]
+    fig = plt.figure(figsize=(7.4, 0.36 * sum(heights) + 0.6), layout="constrained")
+    rows = fig.subfigures(len(groups), 1, height_ratios=heights, squeeze=False)[:, 0]
+    for sub, (plant, cs) in zip(rows, groups.items()):
+        y = np.arange(len(cs))[::-1].astype(float)  # top to bottom in sweep order
+        axp, axa, axc = sub.subplots(1, 3, sharey=True, width_ratios=(1.0, 1.05, 1.05))
+        sub.suptitle(GROUP_TITLES.get(plant, plant), x=0.01, ha="left", fontsize=8.5, fontweight="bold")
+        # (a) P(stable) and its Wilson interval
+        p = np.array([v[f"{c}_p_stable"] for c in cs])
+        lo = np.array([v[f"{c}_p_stable_lo"] for c in cs])
+        hi = np.array([v[f"{c}_p_stable_hi"] for c in cs])
+        axp.barh(y, p, color="0.8", height=0.55)
+        axp.errorbar(p, y, xerr=[p - lo, hi - p], fmt="none", ecolor="k", capsize=2.5, lw=0.9)
+        for yi, pi in zip(y, p):
+            axp.text(0.03, yi, f"{pi:.3f}", va="center", ha="left", fontsize=7)
+        axp.set_xlim(0, 1.05)
+        axp.set_xticks([0, 0.5, 1])
+        # (b) alpha over all samples
+        alphas = [np.asarray(log.field(f"/{c}", "alpha"), dtype=float) for c in cs]
+        _box(axa, alphas, y)
+        axa.axvline(0.0, color="tab:red", lw=0.8, ls="--")
+        spread = max(float(np.abs(a).max()) for a in alphas)
+        typical = float(np.median([abs(np.median(a)) for a in alphas]))
+        if typical > 0 and spread / typical > 20:  # one loop far off: keep the others readable
+            axa.set_xscale("symlog", linthresh=typical)
+            lim = axa.get_xlim()
+            decades = [s * 10.0**k for k in range(-3, 4) for s in (-1, 1)] + [0.0]
+            axa.xaxis.set_major_locator(FixedLocator(sorted(t for t in decades if lim[0] <= t <= lim[1]
+                                                            and (t == 0 or abs(t) >= 3 * typical))))
+            axa.xaxis.set_major_formatter(plain)
+            axa.xaxis.set_minor_formatter(NullFormatter())
+        # (c) cost over the stable samples; the nominal plant's cost marked
+        costs = [np.asarray(log.field(f"/{c}", "cost"), dtype=float) for c in cs]
+        costs = [x[np.isfinite(x)] for x in costs]
+        shown = [(yi, x) for yi, x in zip(y, costs) if x.size]
+        if shown:
+            _box(axc, [x for _, x in shown], [yi for yi, _ in shown])
+        for yi, c, x in zip(y, cs, costs):
+            nom = v.get(f"{c}_nominal_cost")
+            if nom is not None:
+                axc.plot([nom], [yi], marker="|", color="tab:red", ms=11, mew=1.8, ls="none")
+            if not x.size:
+                axc.text(0.5, yi, "no stable sample", transform=axc.get_yaxis_transform(), ha="center",
+                         va="center", fontsize=7, color="0.35")
+        data = np.concatenate([x for _, x in shown]) if shown else np.array([])
+        if data.size and data.min() > 0 and data.max() / data.min() > 10:
+            axc.set_xscale("log")
+            axc.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 3.0)))
+            axc.xaxis.set_major_formatter(plain)
+            axc.xaxis.set_minor_formatter(NullFormatter())
+        unit = units.get(f"{cs[0]}_cost_median", "cost").split(";")[0].strip()
+        axp.set_yticks(y, [labels.get(c, c) for c in cs], fontsize=8)
+        axp.set_ylim(-0.7, len(cs) - 0.3)
+        for ax in (axa, axc):
+            ax.tick_params(axis="y", left=False, labelleft=False)
+            ax.tick_params(axis="x", labelsize=7.5)
+            if ax.get_xscale() == "linear":
+                ax.xaxis.set_major_locator(MaxNLocator(nbins=5))
+        axp.tick_params(axis="x", labelsize=7.5)
+        axp.set_xlabel("P(stable), 95 % interval", fontsize=7.5)
+        axa.set_xlabel(r"$\alpha = \max\,\mathrm{Re}\,\lambda$ [1/s] (stable < 0)", fontsize=7.5)
+        axc.set_xlabel(f"{unit}, stable samples", fontsize=7.5)
+    handles = [Line2D([], [], marker="|", color="tab:red", ms=9, mew=1.8, ls="none", label="nominal plant"),
+               Line2D([], [], color="k", lw=1.2, label="median"),
+               Line2D([], [], color="0.55", lw=1.0, label=f"box: quartiles, whiskers {WHISKERS[0]:g}-{WHISKERS[1]:g} %"),
+               Line2D([], [], color="tab:red", lw=0.8, ls="--", label="stability limit")]
+    n = summary["values"].get(f"{next(iter(groups.values()))[0]}_n") if groups else None
+    handles.append(Line2D([], [], ls="none", label=f"N = {n} plants per controller"))
+    fig.legend(handles=handles, loc="outside lower center", ncols=5, fontsize=7, frameon=False, handlelength=1.4,
+               columnspacing=1.2)
+    return fig
 
 
 def plot(results_dir: Path, png, pdf) -> None:
-    from replicate.figures_common import pyplot, save
+    """Draw the figure from ``results_dir/montecarlo/`` and save it (PNG and PDF)."""
+    from replicate.figures_common import save
     from replicate.io.mcaplog import read_log
     from replicate.io.tables import read_summary
 
     res = Path(results_dir) / "montecarlo"
-    summary = read_summary(res / "summary.json")
-    log = read_log(res / "samples.mcap", metadata=False)
-    v, units = summary["values"], summary["units"]
-    names = list(v.get("controllers", []))
-    labels = dict(summary.get("provenance", {}).get("labels", {}))
-    groups: dict[str, list[str]] = {}
-    for c in names:
-        # one panel per paper and cost (the paper is the name's prefix): a paper's H2 and
-        # SPR/hybrid designs share an axis, different papers' J2 do not
-        unit = units.get(f"{c}_cost_median", "cost").split(";")[0].strip()
-        groups.setdefault(f"{c.split('_')[0]}: {unit}", []).append(c)
-    plt = pyplot()
-    ncol = 2 + len(groups)
-    fig, axes = plt.subplots(1, ncol, figsize=(3.3 * ncol, 0.45 * len(names) + 2.2), squeeze=False)
-    axes = axes[0]
-    y = np.arange(len(names))[::-1]
-    lab = [labels.get(c, c) for c in names]
-
-    ax = axes[0]
-    p = np.array([v[f"{c}_p_stable"] for c in names])
-    lo = np.array([v[f"{c}_p_stable_lo"] for c in names])
-    hi = np.array([v[f"{c}_p_stable_hi"] for c in names])
-    ax.barh(y, p, color="0.75", height=0.6)
-    ax.errorbar(p, y, xerr=[p - lo, hi - p], fmt="none", ecolor="k", capsize=3, lw=1)
-    for yi, pi, c in zip(y, p, names):
-        ax.text(0.02, yi, f"{pi:.2f} (n={v[f'{c}_n']})", va="center", fontsize=7)
-    ax.set_yticks(y, lab)
-    ax.set_xlim(0, 1.0)
-    ax.set_xlabel("P(stable)")
-    ax.set_title("(a) stability probability", fontsize=9)
-
-    ax = axes[1]
-    colors = plt.get_cmap("tab10" if len(names) <= 10 else "tab20").colors
-    for i, c in enumerate(names):
-        a = np.sort(log.field(f"/{c}", "alpha"))
-        ax.step(a, np.arange(1, a.size + 1) / max(a.size, 1), where="post", label=labels.get(c, c),
-                color=colors[i % len(colors)])
-    ax.axvline(0.0, color="k", lw=0.8, ls="--")
-    ax.set_xlabel(r"$\alpha = \max\,\mathrm{Re}\,\lambda$ [1/s]")
-    ax.set_ylabel("fraction of samples")
-    ax.set_title("(b) stability margin (ECDF)", fontsize=9)
-    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
-
-    for g, (ax, (unit, members)) in enumerate(zip(axes[2:], groups.items())):
-        shown = [c for c in members if np.isfinite(log.field(f"/{c}", "cost")).any()]
-        pos = np.arange(len(shown))[::-1]  # top to bottom in sweep order, as in (a)
-        if shown:
-            data = [log.field(f"/{c}", "cost")[np.isfinite(log.field(f"/{c}", "cost"))] for c in shown]
-            ax.boxplot(data, positions=pos, orientation="horizontal", widths=0.5, flierprops={"markersize": 2})
-            for j, c in zip(pos, shown):
-                nom = v.get(f"{c}_nominal_cost")
-                if nom is not None:
-                    ax.plot([nom], [j], "r|", ms=12, mew=1.5)
-            ax.set_yticks(pos, [labels.get(c, c) for c in shown])
-            lo_, hi_ = min(float(d.min()) for d in data), max(float(d.max()) for d in data)
-            if lo_ > 0 and hi_ / lo_ > 10:
-                from matplotlib.ticker import NullFormatter
-
-                ax.set_xscale("log")
-                ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.set_xlabel(unit)
-        ax.set_title(f"({chr(ord('c') + g)}) cost over stable samples (red: nominal)", fontsize=9)
-    fig.tight_layout()
+    fig = draw(read_summary(res / "summary.json"), read_log(res / "samples.mcap", metadata=False))
     save(fig, png, pdf)

@@ -3,25 +3,33 @@ part of the closed-loop poles (``alpha`` [1/s], stable iff < 0) and the paper's 
 
 The samples are cut into K shards (``robustness_shard`` rules, one job each, on a
 cluster through the Slurm profile) and merged by ``compute`` (the ``robustness_aggregate``
-rule). Work item j = (controller c, sample i) in sweep order goes to shard j mod K; the
-plant of sample i is drawn from a generator seeded by (seed, plant, i, parameter) alone
-(see :func:`draw`), so the merged rows, the summary and the log are identical for any K
-and on any machine. ``compute`` without shard files runs every item in-process (K = 1).
+rule). Sample i (i = -1: the nominal plant) goes to shard (i + 1) mod K, for every
+controller; the plant of sample i is drawn from generators seeded by (seed, plant, i,
+parameter) alone (:mod:`replicate.robustness.sampling`), and each sample is evaluated on
+its own inside its stack (:mod:`replicate.robustness.batch`), so the merged columns, the
+summary and the log are identical for any K and on any machine. ``compute`` without shard
+files evaluates every sample in-process (K = 1).
+
+A shard evaluates in stacks of at most :data:`CHUNK` samples: per plant, the sampled
+parameters as arrays and the stacked perturbed plants (shared by the controllers of that
+plant), then per controller the stacked closed loops, one ``numpy.linalg.eigvals`` call and
+the batched cost (adapters' ``evaluate_batch``). :func:`evaluate_reference` is the
+per-sample loop through the papers' models (adapters' ``evaluate``), kept to test and
+time the batched path against.
 
 Summary values, per controller ``<c>``: ``<c>_n``, ``<c>_n_stable``, ``<c>_p_stable``
 with its 95% Wilson interval ``<c>_p_stable_lo``/``_hi``; ``<c>_alpha_{min,median,max}``
 [1/s]; over the stable samples ``<c>_cost_{median,p95,max}`` (null if none is stable);
 the unperturbed plant's ``<c>_nominal_{alpha,cost,stable}``; and ``controllers`` (the
-sweep order). The ``samples`` log has one topic per controller, one message per sample
-(``log_time`` = sample index in seconds) with ``alpha``, ``cost``, ``stable`` and the
-sampled plant parameters.
+sweep order). The ``samples`` log (``log_time`` = sample index in seconds) has one topic
+``/<c>`` per controller, one message per sample with ``alpha``, ``cost`` and ``stable``,
+and one topic ``/plants/<plant>`` per plant with the sampled parameters ``plant_<q>``.
 """
 from __future__ import annotations
 
 import json
 import math
 import os
-import zlib
 from pathlib import Path
 
 import numpy as np
@@ -29,52 +37,30 @@ import numpy as np
 from replicate.params import ParameterError
 from replicate.robustness import params as rparams
 from replicate.robustness.adapters import adapter
+from replicate.robustness.sampling import draw, draws
 
-__all__ = ["SHARDS_ENV", "draw", "items", "shard_items", "run_shard", "write_shard", "read_shards", "merge",
-           "summarize", "compute", "wilson"]
+__all__ = ["SHARDS_ENV", "CHUNK", "draw", "draws", "shard_samples", "Sweeper", "evaluate", "evaluate_reference",
+           "run_shard", "write_shard", "read_shards", "merge", "summarize", "compute", "wilson"]
 
 #: Space-separated shard files for ``compute`` to merge (set by the aggregate rule).
 SHARDS_ENV = "REPLICATE_ROBUSTNESS_SHARDS"
+#: the largest stack of samples evaluated at once (memory: a two-link full-order stack of
+#: 2048 complex 24 x 24 eigenvector matrices is 19 MB)
+CHUNK = 2048
 _Z95 = 1.959963984540054
 
 
-def _key(name: str) -> int:
-    return zlib.crc32(name.encode())
-
-
-def draw(plant: rparams.Plant, nominal: dict, seed: int, i: int) -> dict:
-    """Sample ``i`` of ``plant``: the nominal parameters with each distributed one redrawn.
-
-    Parameter q uses ``default_rng(SeedSequence(seed, spawn_key=(crc32(plant), i,
-    crc32(q))))``: a seed per sample and parameter (never per shard or per batch).
-    """
-    out = dict(nominal)
-    for d in plant.parameters:
-        rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(_key(plant.name), i, _key(d.name))))
-        if d.dist == "lognormal":
-            out[d.name] = float(nominal[d.name] * math.exp(d.sigma * float(rng.standard_normal())))
-        elif d.dist == "uniform_rel":
-            out[d.name] = float(nominal[d.name] * rng.uniform(d.lo, d.hi))
-        else:
-            out[d.name] = float(rng.uniform(d.lo, d.hi))
-    return out
-
-
-def items(sweep: rparams.Sweep) -> list[tuple[int, int]]:
-    """Every (controller index, sample index), in sweep order; sample -1 is the nominal
-    (unperturbed) plant, evaluated by a shard like any sample."""
-    return [(c, i) for c in range(len(sweep.controllers)) for i in range(-1, sweep.n_samples)]
-
-
-def shard_items(sweep: rparams.Sweep, k: int, K: int) -> list[tuple[int, int]]:
-    """Items of shard ``k`` of ``K``: item j goes to shard j mod K (balances controllers)."""
+def shard_samples(sweep: rparams.Sweep, k: int, K: int) -> np.ndarray:
+    """Sample indices of shard ``k`` of ``K``: i in -1 .. N-1 with (i + 1) mod K = k (every
+    controller; the nominal plant, i = -1, is shard 0's)."""
     if not (isinstance(K, int) and K >= 1 and isinstance(k, int) and 0 <= k < K):
         raise ParameterError(f"shard {k} of {K}: need 0 <= k < K")
-    return items(sweep)[k::K]
+    return np.arange(-1 + k, sweep.n_samples, K, dtype=np.int64)
 
 
-class _Adapters:
-    """Adapter contexts, set up once per process (a controller design is not per sample)."""
+class Sweeper:
+    """Adapter contexts, set up once per process (a controller design is not per sample),
+    and the nominal parameters of each plant (every controller of a plant must agree)."""
 
     def __init__(self, sweep, data_root, results_root=None):
         self.sweep, self.root, self._ctx = sweep, Path(data_root), {}
@@ -87,26 +73,85 @@ class _Adapters:
             self._ctx[c] = (mod, mod.setup(self.root, spec.settings_dict, self.results))
         return self._ctx[c]
 
+    def nominals(self) -> dict:
+        """``{plant: nominal parameters}`` (ComputeError if two controllers of a plant disagree)."""
+        from replicate.core.result import ComputeError
 
-def _row(sweep, adapters, c: int, i: int) -> dict:
-    spec = sweep.controllers[c]
-    mod, ctx = adapters.get(c)
-    nominal = mod.nominal(ctx)
-    plant = nominal if i < 0 else draw(sweep.plant(spec.plant), nominal, sweep.seed, i)
-    ev = mod.evaluate(ctx, plant)
-    return {"c": c, "i": i, "alpha": ev.alpha, "cost": ev.cost, "plant": plant}
+        out = {}
+        for c, spec in enumerate(self.sweep.controllers):
+            mod, ctx = self.get(c)
+            nom = mod.nominal(ctx)
+            if out.setdefault(spec.plant, nom) != nom:
+                raise ComputeError(f"controllers of plant {spec.plant} disagree on its nominal parameters")
+        return out
+
+
+def _columns(sweep, samples, nominals) -> dict:
+    return {p.name: draws(p, nominals[p.name], sweep.seed, samples) for p in sweep.plants if p.name in nominals}
+
+
+def evaluate(sweep: rparams.Sweep, sweeper: Sweeper, samples, chunk: int = CHUNK) -> dict:
+    """The batched evaluation of ``samples`` (indices, -1 the nominal) for every controller.
+
+    Returns ``{"samples": [...], "plants": {plant: {q: [...]}}, "controllers": {c: {"alpha",
+    "cost"}}}`` as arrays (cost NaN where the loop is unstable)."""
+    samples = np.asarray(samples, dtype=np.int64)
+    nominals = sweeper.nominals()
+    plants = _columns(sweep, samples, nominals)
+    out = {c.name: {"alpha": np.empty(samples.size), "cost": np.empty(samples.size)} for c in sweep.controllers}
+    for s in range(0, samples.size, chunk):
+        sl = slice(s, min(s + chunk, samples.size))
+        shared = {}
+        for c, spec in enumerate(sweep.controllers):
+            mod, ctx = sweeper.get(c)
+            P = {q: v[sl] for q, v in plants[spec.plant].items()}
+            key = (spec.adapter, mod.plant_key(ctx))
+            if key not in shared:
+                shared[key] = mod.plant_batch(ctx, P)
+            b = mod.evaluate_batch(ctx, shared[key], P)
+            out[spec.name]["alpha"][sl], out[spec.name]["cost"][sl] = b.alpha, b.cost
+    return {"samples": samples, "plants": plants, "controllers": out}
+
+
+def evaluate_reference(sweep: rparams.Sweep, sweeper: Sweeper, samples) -> dict:
+    """:func:`evaluate` one sample at a time through the papers' models (adapters'
+    ``evaluate``): the reference the batched path is tested and timed against."""
+    samples = np.asarray(samples, dtype=np.int64)
+    nominals = sweeper.nominals()
+    plants = _columns(sweep, samples, nominals)
+    out = {}
+    for c, spec in enumerate(sweep.controllers):
+        mod, ctx = sweeper.get(c)
+        cols = plants[spec.plant]
+        ev = [mod.evaluate(ctx, {q: float(v[j]) for q, v in cols.items()}) for j in range(samples.size)]
+        out[spec.name] = {"alpha": np.array([e.alpha for e in ev]),
+                          "cost": np.array([np.nan if e.cost is None else e.cost for e in ev])}
+    return {"samples": samples, "plants": plants, "controllers": out}
+
+
+def _jsonable(cols: dict) -> dict:
+    def f(a):
+        return [None if not math.isfinite(x) else x for x in np.asarray(a, dtype=float).tolist()]
+
+    return {"samples": np.asarray(cols["samples"]).tolist(),
+            "plants": {p: {q: f(v) for q, v in d.items()} for p, d in cols["plants"].items()},
+            "controllers": {c: {k: f(v) for k, v in d.items()} for c, d in cols["controllers"].items()}}
 
 
 def run_shard(sweep: rparams.Sweep, data_root, k: int, K: int, results_root=None) -> dict:
-    """Evaluate shard ``k`` of ``K``; a JSON-able dict (rows + the sweep's fingerprint).
-    ``results_root``: the ``results/`` tree adapters read designed controllers from."""
-    adapters = _Adapters(sweep, data_root, results_root)
-    rows = [_row(sweep, adapters, c, i) for c, i in shard_items(sweep, k, K)]
-    return {"fingerprint": sweep.fingerprint(), "shard": k, "n_shards": K, "rows": rows}
+    """Evaluate shard ``k`` of ``K``; a JSON-able dict (columns + the sweep's fingerprint).
+    ``results_root``: the ``results/`` tree adapters read the controllers from."""
+    from replicate.core.result import ComputeError
+
+    cols = evaluate(sweep, Sweeper(sweep, data_root, results_root), shard_samples(sweep, k, K))
+    for c, d in cols["controllers"].items():
+        if not np.all(np.isfinite(d["alpha"])):
+            raise ComputeError(f"controller {c}: non-finite alpha")
+    return dict(_jsonable(cols), fingerprint=sweep.fingerprint(), shard=k, n_shards=K)
 
 
 def write_shard(path, shard: dict, provenance: dict) -> None:
-    """Shard file: rows as JSON (floats round-trip exactly), provenance beside them."""
+    """Shard file: columns as JSON (floats round-trip exactly; null = NaN), provenance beside them."""
     from replicate.io.tables import write_json
 
     write_json(path, dict(shard, provenance=provenance))
@@ -124,26 +169,41 @@ def read_shards(paths) -> list[dict]:
     return out
 
 
-def merge(sweep: rparams.Sweep, shards: list[dict]) -> list[dict]:
-    """Rows of all shards in sweep order; every item exactly once, same sweep, or ComputeError."""
+def merge(sweep: rparams.Sweep, shards: list[dict]) -> dict:
+    """The shards' columns in sample order -1 .. N-1: every sample exactly once, same sweep,
+    same controllers and plants, or ComputeError."""
     from replicate.core.result import ComputeError
 
     fp = sweep.fingerprint()
-    rows = {}
+    names = [c.name for c in sweep.controllers]
+    plants = sorted({c.plant for c in sweep.controllers})
+    seen = {}
     for s in shards:
         if s.get("fingerprint") != fp:
             raise ComputeError(f"shard {s.get('shard')} of {s.get('n_shards')} was computed for another sweep "
                                f"(fingerprint {s.get('fingerprint')}, config gives {fp}); rerun the shards")
-        for r in s["rows"]:
-            key = (r["c"], r["i"])
-            if key in rows:
-                raise ComputeError(f"sample {key} appears in two shards")
-            rows[key] = r
-    want = items(sweep)
-    missing = [k for k in want if k not in rows]
-    if missing or len(rows) != len(want):
-        raise ComputeError(f"shards cover {len(rows)} of {len(want)} samples (first missing: {missing[:1]})")
-    return [rows[k] for k in want]
+        try:
+            if sorted(s["controllers"]) != sorted(names) or sorted(s["plants"]) != plants:
+                raise ComputeError(f"shard {s.get('shard')}: controllers or plants differ from the sweep's")
+            for j, i in enumerate(s["samples"]):
+                if i in seen:
+                    raise ComputeError(f"sample {i} appears in two shards")
+                seen[i] = (s, j)
+        except (KeyError, TypeError) as exc:
+            raise ComputeError(f"shard {s.get('shard')}: malformed ({type(exc).__name__}: {exc})") from None
+    want = range(-1, sweep.n_samples)
+    missing = [i for i in want if i not in seen]
+    if missing or len(seen) != sweep.n_samples + 1:
+        raise ComputeError(f"shards cover {len(seen)} of {sweep.n_samples + 1} samples (first missing: {missing[:1]})")
+
+    def col(get):
+        return np.array([np.nan if (v := get(*seen[i])) is None else v for i in want], dtype=float)
+
+    return {"samples": np.arange(-1, sweep.n_samples),
+            "plants": {p: {q: col(lambda s, j, p=p, q=q: s["plants"][p][q][j]) for q in shards[0]["plants"][p]}
+                       for p in plants},
+            "controllers": {c: {k: col(lambda s, j, c=c, k=k: s["controllers"][c][k][j]) for k in ("alpha", "cost")}
+                            for c in names}}
 
 
 def wilson(k: int, n: int) -> tuple[float, float]:
@@ -156,54 +216,48 @@ def wilson(k: int, n: int) -> tuple[float, float]:
     return (0.0 if k == 0 else max(0.0, centre - half), 1.0 if k == n else min(1.0, centre + half))
 
 
-def summarize(sweep: rparams.Sweep, rows: list[dict]):
-    """Summary values, units and the ``samples`` Series from merged rows (no adapter is
-    set up here: the nominal plant is a row too)."""
-    from replicate.core.result import Series
+def summarize(sweep: rparams.Sweep, cols: dict):
+    """Summary values, units and the ``samples`` Series from merged columns (no adapter is
+    set up here: the nominal plant is sample -1)."""
+    from replicate.core.result import Series, Values
 
-    values, units, channels, field_units = {"controllers": [c.name for c in sweep.controllers]}, {}, {}, {}
-    units["controllers"] = "names of the swept controllers, in order"
+    v = Values()
+    v.add("controllers", [c.name for c in sweep.controllers], "names of the swept controllers, in order")
     n = sweep.n_samples
-    for c, spec in enumerate(sweep.controllers):
+    channels, field_units = {}, {"alpha": "1/s", "stable": "1 if alpha < 0"}
+    for spec in sweep.controllers:
         mod = adapter(spec.adapter)
-        nom, mine = rows[c * (n + 1)], rows[c * (n + 1) + 1:(c + 1) * (n + 1)]
-        alpha = np.array([r["alpha"] for r in mine])
+        d = cols["controllers"][spec.name]
+        alpha, cost = d["alpha"][1:], d["cost"][1:]
+        nom_alpha, nom_cost = float(d["alpha"][0]), d["cost"][0]
         stable = alpha < 0
-        cost = np.array([r["cost"] if r["cost"] is not None else np.nan for r in mine], dtype=float)
         good = cost[stable & np.isfinite(cost)]
         ns = int(stable.sum())
         lo, hi = wilson(ns, n)
-        p = spec.name
-        cu = mod.COST_UNIT
-        values.update({
-            f"{p}_n": n, f"{p}_n_stable": ns, f"{p}_p_stable": ns / n, f"{p}_p_stable_lo": lo,
-            f"{p}_p_stable_hi": hi,
-            f"{p}_alpha_min": float(alpha.min()), f"{p}_alpha_median": float(np.median(alpha)),
-            f"{p}_alpha_max": float(alpha.max()),
-            f"{p}_cost_median": float(np.median(good)) if good.size else None,
-            f"{p}_cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
-            f"{p}_cost_max": float(good.max()) if good.size else None,
-            f"{p}_nominal_alpha": nom["alpha"], f"{p}_nominal_cost": nom["cost"],
-            f"{p}_nominal_stable": bool(nom["alpha"] < 0),
-        })
-        units.update({f"{p}_n": "samples", f"{p}_n_stable": "samples", f"{p}_p_stable": "",
-                      f"{p}_p_stable_lo": "", f"{p}_p_stable_hi": "",
-                      **{f"{p}_alpha_{q}": "1/s" for q in ("min", "median", "max")},
-                      **{f"{p}_cost_{q}": f"{mod.COST} [{cu}]; over the stable samples, null if none"
-                         for q in ("median", "p95", "max")},
-                      f"{p}_nominal_alpha": "1/s", f"{p}_nominal_cost": f"{mod.COST} [{cu}]; null if unstable",
-                      f"{p}_nominal_stable": "bool"})
-        fields = {"alpha": alpha, "cost": cost, "stable": stable.astype(float)}
-        for q in sorted(mine[0]["plant"]) if mine else ():
-            fields[f"plant_{q}"] = np.array([r["plant"][q] for r in mine], dtype=float)
-        channels[f"/{p}"] = fields
-        field_units.update({"alpha": "1/s", "cost": f"{cu} (NaN/null if unstable)", "stable": "1 if alpha < 0"})
-        for d in sweep.plant(spec.plant).parameters:
-            field_units[f"plant_{d.name}"] = d.unit
+        p, cu = spec.name, mod.COST_UNIT
+        over = f"{mod.COST} [{cu}]; over the stable samples, null if none"
+        v.add(f"{p}_n", n, "samples")
+        v.add(f"{p}_n_stable", ns, "samples")
+        v.update({f"{p}_p_stable": ns / n, f"{p}_p_stable_lo": lo, f"{p}_p_stable_hi": hi}, "")
+        v.update({f"{p}_alpha_min": float(alpha.min()), f"{p}_alpha_median": float(np.median(alpha)),
+                  f"{p}_alpha_max": float(alpha.max())}, "1/s")
+        v.update({f"{p}_cost_median": float(np.median(good)) if good.size else None,
+                  f"{p}_cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
+                  f"{p}_cost_max": float(good.max()) if good.size else None}, over)
+        v.add(f"{p}_nominal_alpha", nom_alpha, "1/s")
+        v.add(f"{p}_nominal_cost", float(nom_cost) if np.isfinite(nom_cost) else None,
+              f"{mod.COST} [{cu}]; null if unstable")
+        v.add(f"{p}_nominal_stable", bool(nom_alpha < 0), "bool")
+        channels[f"/{p}"] = {"alpha": alpha, "cost": cost, "stable": stable.astype(float)}
+        field_units["cost"] = f"{cu} (NaN/null if unstable)"
+    for plant in sweep.plants:
+        if plant.name in cols["plants"]:
+            channels[f"/plants/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
+            field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
     series = Series("samples", np.arange(n, dtype=float), channels, units=field_units,
-                    solver={"method": "eigenvalues of the closed-loop matrix; costs per adapter docstring",
+                    solver={"method": "eigenvalues of the stacked closed-loop matrices; costs per adapter docstring",
                             "seed": sweep.seed, "n_samples": n})
-    return values, units, series
+    return v, series
 
 
 def compute(options: dict, data_dir: Path):
@@ -236,15 +290,16 @@ def compute(options: dict, data_dir: Path):
     files = os.environ.get(SHARDS_ENV, "").split()
     if files:
         shards = read_shards(files)
-        rows = merge(sweep, shards)
+        cols = merge(sweep, shards)
         how = {"shards": len(files), "shard_hosts": sorted({s.get("provenance", {}).get("host", "?") for s in shards}),
                "slurm_job_ids": sorted({str(s.get("provenance", {}).get("slurm_job_id")) for s in shards
                                         if s.get("provenance", {}).get("slurm_job_id")})}
     else:
-        rows = merge(sweep, [run_shard(sweep, data_root, 0, 1, results_root=data_root.parent / "results")])
+        cols = merge(sweep, [run_shard(sweep, data_root, 0, 1, results_root=data_root.parent / "results")])
         how = {"shards": 0}
     sweep_seconds = time.perf_counter() - t0
-    values, units, series = summarize(sweep, rows)
-    prov = dict(how, labels={c.name: c.label for c in sweep.controllers}, fingerprint=sweep.fingerprint(), n_samples=sweep.n_samples, seed=sweep.seed,
-                evaluate_seconds=round(sweep_seconds, 3))
-    return Result(values=values, units=units, series=(series,), provenance=prov)
+    values, series = summarize(sweep, cols)
+    prov = dict(how, labels={c.name: c.label for c in sweep.controllers},
+                groups={c.name: c.plant for c in sweep.controllers}, fingerprint=sweep.fingerprint(),
+                n_samples=sweep.n_samples, seed=sweep.seed, evaluate_seconds=round(sweep_seconds, 3))
+    return Result(values=values, series=(series,), provenance=prov)
