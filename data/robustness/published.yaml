@@ -1,5 +1,14 @@
 # The robustness sweep reproduces no printed number; what it can check against the papers
-# is their stability claims for the nominal (unperturbed) plant.
+# is their stability claims for the nominal (unperturbed) plant, and their robustness
+# claims over the sampled plants (data/robustness/claims.yaml).
+#
+# Criterion of the robustness rows, fixed from the papers' wording (not fitted to a run):
+#   "stays stable over the sampled plants": the lower end of the 95% Wilson interval of
+#     P(stable) is at least 0.95 (at the default N = 100 every sampled plant must be stable;
+#     at N = 20000 a design may lose up to ~4.7 % of the plants);
+#   "is not robust": at least 1 % of the sampled plants are unstable (P(stable) <= 0.99).
+# The distributions are those of montecarlo.yaml (each with its reason); the rows test the
+# controllers the papers' results designed (their systems.json).
 paper: robustness
 entries:
   - id: damaren2000_pd_nominal_stable
@@ -50,3 +59,128 @@ entries:
     compare: bool
     tolerance: {abs: 0, rel: 0}
     reason: "a yes/no claim about the closed-loop poles of the nominal model; the same claim as forbes2012 hyb_g1_stable (claim hybrid_stabilizes_g1), recomputed through the robustness adapter"
+  - id: forbes2011_third_order_robust
+    result: montecarlo
+    key: forbes2011_third_order_p_stable_lo
+    quantity: "third-order SPR controller (Sec. 5.1): lower 95% bound of P(stable) over the sampled single-link plants"
+    value: 0.95
+    printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
+    unit: ""
+    source: "Forbes 2011, Secs. 1 and 5.1.1 (SPR controllers and the passivity theorem)"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+  - id: forbes2011_ritz_n5_robust
+    result: montecarlo
+    key: forbes2011_ritz_n5_p_stable_lo
+    quantity: "fifth-order Ritz SPR controller (Table 2): lower 95% bound of P(stable) over the sampled single-link plants"
+    value: 0.95
+    printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
+    unit: ""
+    source: "Forbes 2011, Secs. 1 and 5.2"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+  - id: forbes2011_full_order_robust
+    result: montecarlo
+    key: forbes2011_full_order_p_stable_lo
+    quantity: "full-order SPR controller (Sec. 5.3): lower 95% bound of P(stable) over the sampled single-link plants"
+    value: 0.95
+    printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
+    unit: ""
+    source: "Forbes 2011, Secs. 1 and 5.3"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+  - id: forbes2011_h2_not_robust
+    result: montecarlo
+    key: forbes2011_h2_optimal_p_stable
+    quantity: "unconstrained H2 (LQG) controller: P(stable) over the sampled single-link plants"
+    value: 0.99
+    printed: "a traditional H2 controller that is not SPR, and hence not robust to mass and stiffness perturbations"
+    unit: ""
+    source: "Forbes 2011, Sec. 4"
+    kind: prediction
+    compare: le
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: not robust = at least 1 % of the sampled plants unstable"
+  - id: forbes2011_twolink_decoupled_robust
+    result: montecarlo
+    key: forbes2011_twolink_decoupled_p_stable_lo
+    quantity: "two-link decoupled SPR controllers (Sec. 6.1): lower 95% bound of P(stable) over the sampled arms (linearized)"
+    value: 0.95
+    printed: "the robust stability of nonlinear flexible robotic manipulators is assured via the passivity theorem when the controllers employed are SPR"
+    unit: ""
+    source: "Forbes 2011, Secs. 1 and 6"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
+  - id: forbes2011_twolink_ritz_n5_robust
+    result: montecarlo
+    key: forbes2011_twolink_ritz_n5_p_stable_lo
+    quantity: "two-link fifth-order Ritz SPR controller (Table 4): lower 95% bound of P(stable) over the sampled arms (linearized)"
+    value: 0.95
+    printed: "the robust stability of nonlinear flexible robotic manipulators is assured via the passivity theorem when the controllers employed are SPR"
+    unit: ""
+    source: "Forbes 2011, Secs. 1 and 6.2"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
+  - id: forbes2011_twolink_full_order_robust
+    result: montecarlo
+    key: forbes2011_twolink_full_order_p_stable_lo
+    quantity: "two-link full-order SPR controller (Sec. 6.3): lower 95% bound of P(stable) over the sampled arms (linearized)"
+    value: 0.95
+    printed: "the robust stability of nonlinear flexible robotic manipulators is assured via the passivity theorem when the controllers employed are SPR"
+    unit: ""
+    source: "Forbes 2011, Secs. 1 and 6.3"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
+  - id: forbes2012_hybrid_robust_filtered
+    result: montecarlo
+    key: forbes2012_hybrid_p_stable_lo
+    quantity: "hybrid controller g2 on g1 (derivative filter): lower 95% bound of P(stable) over the sampled links"
+    value: 0.95
+    printed: "the closed-loop system is stable (as we would expect)"
+    unit: ""
+    source: "Forbes 2012, Sec. III (hybrid passivity/finite-gain theorem) and Sec. V-E"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+  - id: forbes2012_h2_not_robust_filtered
+    result: montecarlo
+    key: forbes2012_h2_p_stable
+    quantity: "H2 controller g2* on g1 (derivative filter): P(stable) over the sampled links"
+    value: 0.99
+    printed: "when the H2 controller g2*(s) is used to control g1(s), the closed-loop is unstable"
+    unit: ""
+    source: "Forbes 2012, Sec. V-E"
+    kind: prediction
+    compare: le
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: not robust = at least 1 % of the sampled plants unstable"
+  - id: forbes2012_hybrid_robust_ideal
+    result: montecarlo
+    key: forbes2012_hybrid_ideal_p_stable_lo
+    quantity: "hybrid controller g2 on g1* (ideal rate): lower 95% bound of P(stable) over the sampled links"
+    value: 0.95
+    printed: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust"
+    unit: ""
+    source: "Forbes 2012, Sec. V-C (premise: g1* positive real, Sec. V-B)"
+    kind: prediction
+    compare: ge
+    tolerance: {abs: 0, rel: 0}
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+    deviation: >-
+      The premise fails on the model: g1* is not positive real at mu = 0.6 (forbes2012 claim
+      g1star_positive_real, errata E4), so the hybrid theorem does not cover the loop g2 / g1*
+      and some sampled links destabilize it; g2 on g1, where the theorem applies, stays stable
+      (forbes2012_hybrid_robust_filtered).
