@@ -1,10 +1,12 @@
 """The Slurm profile against a real one-node Slurm (workflow/scripts/local-slurm.sh).
 
-Runs the robustness Monte Carlo through ``snakemake --profile workflow/profiles/slurm``
-with K = 3 shards in a copy of the tree, checks that the shard jobs really ran under
-Slurm (their job ids are in the rule logs, and slurmctld knows them as COMPLETED), then
-runs the same sweep locally with K = 1 and compares the outputs with
-``python -m replicate diff``: identical.
+Runs the robustness Monte Carlo (every controller, the designs of
+tests/robustness/conftest.py written into the copy's results/, ``papers: [robustness]``)
+through ``snakemake --profile workflow/profiles/slurm`` with K = 3 shards in a copy of the
+tree, checks that the shard jobs really ran under Slurm (their job ids are in the rule logs,
+and slurmctld knows them as COMPLETED; the aggregate is a local rule), then runs the same
+sweep locally with K = 1 and compares the outputs with ``python -m replicate diff``:
+identical.
 
 Needs root (apt-get installs slurmctld slurmd slurm-client munge when missing) and about a
 minute, mostly the executor plugin's status polling. Runs when selected
@@ -23,9 +25,16 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "workflow" / "scripts" / "local-slurm.sh"
 N, K = 25, 3
-# every controller that does not need another paper's results (forbes2011 reads its designs)
-CONTROLLERS = ["damaren2000_pd", "damaren2000_pd_sampled", "damaren2000_adaptive", "damaren2000_adaptive_sampled",
-               "forbes2012_h2", "forbes2012_hybrid", "forbes2012_h2_ideal", "forbes2012_hybrid_ideal"]
+
+
+def _write_designs(results: Path) -> None:
+    """A systems.json per controller (tests/robustness/conftest.py's stand-ins)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("robustness_conftest", ROOT / "tests" / "robustness" / "conftest.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.write_designs(results, ROOT / "data")
 
 pytestmark = pytest.mark.slurm
 
@@ -66,11 +75,11 @@ def _tree(dst: Path, n_shards: int) -> Path:
     shutil.copytree(ROOT, dst, ignore=_ignore)
     cfg_path = dst / "workflow" / "config.yaml"
     cfg = yaml.safe_load(cfg_path.read_text())
-    cfg["papers"] = ["robustness"]
+    cfg["papers"] = ["robustness"]  # the designs are inputs (built elsewhere: _write_designs)
     cfg["exclude"] = []
-    cfg["options"] = {"robustness/montecarlo": {"n_samples": N, "n_shards": n_shards, "seed": 20001217,
-                                                "controllers": CONTROLLERS}}
+    cfg["options"] = {"robustness/montecarlo": {"n_samples": N, "n_shards": n_shards, "seed": 20001217}}
     cfg_path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    _write_designs(dst / "results")
     return dst
 
 
@@ -88,7 +97,7 @@ def test_sweep_through_slurm_equals_local_run(local_slurm, tmp_path):
     p = _snakemake(slurm_tree, "slurm", timeout=900)
     out = p.stdout + p.stderr
     submitted = set(re.findall(r"submitted with SLURM jobid (\d+)", out))
-    assert len(submitted) == K + 1, out[-3000:]  # K shards and the aggregate
+    assert len(submitted) == K, out[-3000:]  # K shards; the aggregate is a local rule
 
     # each shard ran inside a Slurm job: its rule log names the job, slurmctld knows it
     ids = []

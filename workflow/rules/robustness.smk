@@ -5,6 +5,9 @@
 # (figures.smk, results.smk); the registry's single-process compute rule for the same
 # outputs is shadowed by the ruleorder below. Shard files are named with K, so changing K
 # reruns the shards; the merged result is identical for any K (seed per sample).
+# The aggregate is a local rule: merging the shard files and writing the log is seconds of
+# I/O (about 40 s at N = 100000), and as a cluster job it would cost a second scheduling
+# wave (workflow/profiles/README.md: the status polling of the Slurm plugin).
 from replicate.dag import import_closure  # noqa: E402
 from replicate.robustness import workflow as robustness_workflow  # noqa: E402
 
@@ -63,3 +66,5 @@ if ROBUSTNESS:
             " {params.py} -m replicate compute robustness montecarlo --options {params.options:q} > {log} 2>&1"
 
     ruleorder: robustness_aggregate > compute_robustness_montecarlo
+
+    localrules: robustness_aggregate

@@ -34,5 +34,5 @@ set-resources:
 # (default 300 s) after it ends; the plugin silently returns to sacct when MinJobAge is
 # under 3 x the first status delay below, so keep MinJobAge at its default.
 slurm-status-command: squeue
-slurm-init-seconds-before-status-checks: 2
+slurm-init-seconds-before-status-checks: 1
 slurm-keep-successful-logs: true  # the Slurm log of each job stays in .snakemake/slurm_logs
