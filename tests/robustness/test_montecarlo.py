@@ -99,15 +99,16 @@ def test_compute_merges_shard_files(sweep, tree, tmp_path, monkeypatch, all_cont
             np.testing.assert_array_equal(s_m.channels[topic][key], arr)
     v = local.values
     assert v["controllers"] == [c.name for c in sweep.controllers] == all_controllers
-    assert {f"/plants/{p}" for p in ("damaren2000", "forbes2011", "forbes2011_twolink", "forbes2012")} \
-        <= set(s_l.channels)
+    plant = {c.name: c.plant for c in sweep.controllers}
+    assert set(s_l.channels) == {f"/{p}" for p in plant.values()}  # a topic per plant
     for c in v["controllers"]:
+        ch = s_l.channels[f"/{plant[c]}"]
         assert v[f"{c}_n"] == 7 and 0 <= v[f"{c}_p_stable_lo"] <= v[f"{c}_p_stable"] <= v[f"{c}_p_stable_hi"] <= 1
         assert v[f"{c}_alpha_min"] <= v[f"{c}_alpha_median"] <= v[f"{c}_alpha_max"]
-        stable = s_l.channels[f"/{c}"]["stable"] == 1
-        assert v[f"{c}_n_stable"] == int(stable.sum())
-        assert np.all(np.isnan(s_l.channels[f"/{c}"]["cost"][~stable]))
-        assert np.all(np.isfinite(s_l.channels[f"/{c}"]["cost"][stable]))
+        stable = ch[f"{c}_stable"] == 1
+        assert v[f"{c}_n_stable"] == int(stable.sum()) and np.array_equal(stable, ch[f"{c}_alpha"] < 0)
+        assert np.all(np.isnan(ch[f"{c}_cost"][~stable]))
+        assert np.all(np.isfinite(ch[f"{c}_cost"][stable]))
     assert v["damaren2000_pd_nominal_stable"] is True
 
 

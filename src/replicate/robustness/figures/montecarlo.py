@@ -76,12 +76,12 @@ def draw(summary: dict, log):
         hi = np.array([v[f"{c}_p_stable_hi"] for c in cs])
         axp.barh(y, p, color="0.8", height=0.55)
         axp.errorbar(p, y, xerr=[p - lo, hi - p], fmt="none", ecolor="k", capsize=2.5, lw=0.9)
-        for yi, pi in zip(y, p):
-            axp.text(0.03, yi, f"{pi:.3f}", va="center", ha="left", fontsize=7)
+        for yi, pi, hii in zip(y, p, hi):
+            axp.text(0.03 if pi >= 0.25 else hii + 0.03, yi, f"{pi:.3f}", va="center", ha="left", fontsize=7)
         axp.set_xlim(0, 1.05)
         axp.set_xticks([0, 0.5, 1])
         # (b) alpha over all samples
-        alphas = [np.asarray(log.field(f"/{c}", "alpha"), dtype=float) for c in cs]
+        alphas = [np.asarray(log.field(f"/{plant}", f"{c}_alpha"), dtype=float) for c in cs]
         _box(axa, alphas, y)
         axa.axvline(0.0, color="tab:red", lw=0.8, ls="--")
         spread = max(float(np.abs(a).max()) for a in alphas)
@@ -95,7 +95,7 @@ def draw(summary: dict, log):
             axa.xaxis.set_major_formatter(plain)
             axa.xaxis.set_minor_formatter(NullFormatter())
         # (c) cost over the stable samples; the nominal plant's cost marked
-        costs = [np.asarray(log.field(f"/{c}", "cost"), dtype=float) for c in cs]
+        costs = [np.asarray(log.field(f"/{plant}", f"{c}_cost"), dtype=float) for c in cs]
         costs = [x[np.isfinite(x)] for x in costs]
         shown = [(yi, x) for yi, x in zip(y, costs) if x.size]
         if shown:

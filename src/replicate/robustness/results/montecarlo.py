@@ -22,8 +22,10 @@ with its 95% Wilson interval ``<c>_p_stable_lo``/``_hi``; ``<c>_alpha_{min,media
 [1/s]; over the stable samples ``<c>_cost_{median,p95,max}`` (null if none is stable);
 the unperturbed plant's ``<c>_nominal_{alpha,cost,stable}``; and ``controllers`` (the
 sweep order). The ``samples`` log (``log_time`` = sample index in seconds) has one topic
-``/<c>`` per controller, one message per sample with ``alpha``, ``cost`` and ``stable``,
-and one topic ``/plants/<plant>`` per plant with the sampled parameters ``plant_<q>``.
+``/<plant>`` per plant, one message per sample with the sampled parameters ``plant_<q>``
+and, for every controller ``<c>`` of that plant, ``<c>_alpha``, ``<c>_cost`` (null when
+unstable) and ``<c>_stable`` (a topic per plant rather than per controller: a quarter of
+the messages, which is most of the time of writing the log at large N).
 """
 from __future__ import annotations
 
@@ -224,7 +226,11 @@ def summarize(sweep: rparams.Sweep, cols: dict):
     v = Values()
     v.add("controllers", [c.name for c in sweep.controllers], "names of the swept controllers, in order")
     n = sweep.n_samples
-    channels, field_units = {}, {"alpha": "1/s", "stable": "1 if alpha < 0"}
+    channels, field_units = {}, {}
+    for plant in sweep.plants:
+        if plant.name in cols["plants"]:
+            channels[f"/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
+            field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
     for spec in sweep.controllers:
         mod = adapter(spec.adapter)
         d = cols["controllers"][spec.name]
@@ -248,12 +254,9 @@ def summarize(sweep: rparams.Sweep, cols: dict):
         v.add(f"{p}_nominal_cost", float(nom_cost) if np.isfinite(nom_cost) else None,
               f"{mod.COST} [{cu}]; null if unstable")
         v.add(f"{p}_nominal_stable", bool(nom_alpha < 0), "bool")
-        channels[f"/{p}"] = {"alpha": alpha, "cost": cost, "stable": stable.astype(float)}
-        field_units["cost"] = f"{cu} (NaN/null if unstable)"
-    for plant in sweep.plants:
-        if plant.name in cols["plants"]:
-            channels[f"/plants/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
-            field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
+        channels[f"/{spec.plant}"].update({f"{p}_alpha": alpha, f"{p}_cost": cost, f"{p}_stable": stable.astype(float)})
+        field_units.update({f"{p}_alpha": "1/s", f"{p}_cost": f"{mod.COST} [{cu}] (NaN/null if unstable)",
+                            f"{p}_stable": "1 if alpha < 0"})
     series = Series("samples", np.arange(n, dtype=float), channels, units=field_units,
                     solver={"method": "eigenvalues of the stacked closed-loop matrices; costs per adapter docstring",
                             "seed": sweep.seed, "n_samples": n})
