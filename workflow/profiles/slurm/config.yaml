@@ -18,15 +18,15 @@ default-resources:
   mem_mb: 1000
   cpus_per_task: 1
 
-# Per-rule resources where a rule needs more. A Monte Carlo shard holds N*C/K samples
-# (C controllers); at ~3 ms per sample, 10 min covers 200000 samples per shard.
+# Per-rule resources where a rule needs more. A Monte Carlo shard evaluates N/K samples of
+# every controller: ~1.7 ms per sample of all 15 (batched), so 30 min covers ~10^6 samples.
 set-resources:
   robustness_shard:
     runtime: 30
     mem_mb: 1000
-  robustness_aggregate:
+  robustness_aggregate:         # a local rule (robustness.smk): on the host running Snakemake
     runtime: 20
-    mem_mb: 4000                # all rows of the sweep in memory: ~1 kB per sample
+    mem_mb: 4000                # every sample's columns in memory: a few hundred bytes each
 
 # Plugin options.
 # squeue, not sacct: without an accounting database (the local Slurm, many small
@@ -35,4 +35,7 @@ set-resources:
 # under 3 x the first status delay below, so keep MinJobAge at its default.
 slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 1
+# ^ the first status check 1 s after the previous one; the plugin adds 10 s after every
+# check that finds nothing finished, so checks follow a submission at ~0.5, 11.5, 32.5,
+# 63.5, 104.5 s: a short job is seen ~11.5 s after submission (README: what a wave costs)
 slurm-keep-successful-logs: true  # the Slurm log of each job stays in .snakemake/slurm_logs
