@@ -129,32 +129,56 @@ def _extend(x, n):
     return np.concatenate([x[:n], [1e-14 / dz.H_SCALE], x[n:]])
 
 
+def _chain(S, published_designs) -> list:
+    """The paper's procedure: n = 1 from the printed row 1, then n -> n+1 warm starts with
+    h_{n+1} = 1e-14 (each order from the one before: sequential)."""
+    chain = []
+    for row, (_, Zp, Kpp) in zip(S.P.table4, published_designs):
+        n = row["n"]
+        if n == 1:
+            r = _solve(S, n, _normalized_x(row["a"], row["h"], Zp, Kpp))
+            if r is None:
+                raise ComputeError("Ritz re-optimization n = 1 did not converge from the printed row")
+            chain.append(_pack(r, n, "published row"))
+        else:
+            rc = _solve(S, n, _extend(chain[-1]["x"], n), fallback_to_start=True)
+            chain.append(_pack(rc, n, "warm start n-1 (chain)"))
+    return chain
+
+
+def _reopt_task(ctx, item):
+    """One independent piece of :func:`reoptimize` (forked_map): the chain, or the start from
+    printed row ``k`` (None if it fails)."""
+    S, published_designs = ctx
+    if item == "chain":
+        return _chain(S, published_designs)
+    row, (_, Zp, Kpp) = S.P.table4[item], published_designs[item]
+    rp = _solve(S, row["n"], _normalized_x(row["a"], row["h"], Zp, Kpp))
+    return None if rp is None else _pack(rp, row["n"], "published row")
+
+
 def reoptimize(S, published_designs):
     """Ritz designs n = 1..5 with the SPR constraint (exchange method).
 
     Returns ``(chain, best)``: ``chain`` follows the paper's procedure (n = 1 from the printed
     row 1, then n -> n+1 warm starts with h_{n+1} = 1e-14); ``best`` also tries the printed row
     n (normalized to det Z = 1) and the warm start from the best design of order n-1, and keeps
-    the lowest J2 (so it is non-increasing in n by construction of the starts).
+    the lowest J2 (so it is non-increasing in n by construction of the starts). The chain and
+    the printed-row starts are independent: forked workers (``S.workers``), the same numbers.
     """
-    chain, best = [], []
-    for row, (_, Zp, Kpp) in zip(S.P.table4, published_designs):
-        n = row["n"]
-        x_pub = _normalized_x(row["a"], row["h"], Zp, Kpp)
-        if n == 1:
-            r = _solve(S, n, x_pub)
-            if r is None:
-                raise ComputeError("Ritz re-optimization n = 1 did not converge from the printed row")
-            chain.append(_pack(r, n, "published row"))
-            best.append(chain[-1])
-            continue
-        rc = _solve(S, n, _extend(chain[-1]["x"], n), fallback_to_start=True)
-        chain.append(_pack(rc, n, "warm start n-1 (chain)"))
-        cands = [chain[-1]]
-        rp = _solve(S, n, x_pub)
-        if rp is not None:
-            cands.append(_pack(rp, n, "published row"))
-        if best[-1] is not chain[-2]:
+    from replicate.core.parallel import forked_map
+
+    rows = S.P.table4
+    items = ["chain"] + list(range(1, len(rows)))
+    out = forked_map(_reopt_task, items, S.workers, (S, published_designs))
+    chain, pubs = out[0], [None] + out[1:]
+    best = [chain[0]]
+    for k in range(1, len(rows)):
+        n = rows[k]["n"]
+        cands = [chain[k]]
+        if pubs[k] is not None:
+            cands.append(pubs[k])
+        if best[-1] is not chain[k - 1]:
             rb = _solve(S, n, _extend(best[-1]["x"], n), fallback_to_start=True)
             if rb is not None:
                 cands.append(_pack(rb, n, "warm start n-1 (best)"))

@@ -109,9 +109,15 @@ def search(S, Ac, Bc, Cc, Pc, Kp, options=SEARCH):
     return J0, r.J2, r.x, r.n_iter
 
 
-def _search_start(S, item):
-    """:func:`search` from one ``(label, (J2, Ac, Bc, Cc, Pc, Kp))`` of ``starts`` (forked_map)."""
-    return search(S, *item[1][1:])
+def _stage_task(ctx, label):
+    """One independent piece of :func:`compute` (forked_map): ``"eq7"``, stage 1 and the
+    search from its optimum (``(OptResult, search)``); else the search from the lower-order
+    design ``label`` of ``cand``."""
+    S, cand = ctx
+    if label == "eq7":
+        r = optimize(S)
+        return r, search(S, *eq7_start(S, r.x))
+    return search(S, *cand[label][1:])
 
 
 def _best_table4_order(t4, starts) -> int | None:
@@ -148,21 +154,22 @@ def compute(options, data_dir, needs) -> Result:
 
     S = evaluation.setup(data_dir, options)
     dec, t4 = needs["twolink_decoupled"], needs["table4"]
-    r = optimize(S)
     nx = S.lin["A"].shape[0]
-    q, rr, qc, Kp7 = dz.full_order_params(r.x, nx)
-    Ac7, Bc7, Cc7 = dz.full_order_ss(S.plant(Kp7).A, S.plant(Kp7).B2, q, rr, qc)
     # stage 2: the eq. (7) optimum, the decoupled design and the best embeddable Table 4 order
     cand = lower_order_starts(dec, t4)
     n_best = _best_table4_order(t4, cand)
-    starts = {"eq7": (r.J2,) + eq7_start(S, r.x), "decoupled": cand["decoupled"]}
-    if n_best is not None:
-        starts[f"table4_n{n_best}"] = cand[f"table4_n{n_best}"]
+    labels = ["eq7", "decoupled"] + ([f"table4_n{n_best}"] if n_best is not None else [])
+    # independent tasks in forked workers (option 'workers'; the same numbers for any count):
+    # stage 1 and the search from its optimum, and the searches from the lower-order designs
+    found = forked_map(_stage_task, labels, S.workers, (S, cand))
+    r = found[0][0]
+    q, rr, qc, Kp7 = dz.full_order_params(r.x, nx)
+    Ac7, Bc7, Cc7 = dz.full_order_ss(S.plant(Kp7).A, S.plant(Kp7).B2, q, rr, qc)
+    found[0] = found[0][1]
     runs, best = {}, None
-    # the searches are independent: forked workers (option 'workers'), the same numbers for any count
-    found = forked_map(_search_start, list(starts.items()), S.workers, S)
-    for (label, st), (J0, Js, xs, nit) in zip(starts.items(), found):
-        runs[label] = {"J2_design": float(st[0]), "J2_start": float(J0), "J2_search": Js, "iterations": nit}
+    for label, (J0, Js, xs, nit) in zip(labels, found):
+        J_design = r.J2 if label == "eq7" else cand[label][0]
+        runs[label] = {"J2_design": float(J_design), "J2_start": float(J0), "J2_search": Js, "iterations": nit}
         if best is None or Js < best[1]:
             best = (label, Js, xs)
     label, J2, xb = best
