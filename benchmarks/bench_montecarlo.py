@@ -9,8 +9,9 @@ Prints, in one run:
      the batched path, core.h2.h2_balanced and the unbalanced core.h2.h2_norm against the
      Gramian refined in extended precision (``batch.h2_refined``);
   3. the sweep through ``snakemake --cores 2`` (default profile), summary only, for each N of
-     ``--sizes`` (K = 2), in a copy of the tree that sweeps the designs of this checkout's
-     results/ (``papers: [robustness]``: the designs are inputs, nothing upstream reruns);
+     ``--sizes`` (K = 2, given in an overlay through ``--configfile``), in a copy of the tree
+     that sweeps the designs of this checkout's results/ (``papers: [robustness]``: the
+     designs are inputs, nothing upstream reruns);
   4. the same at the largest N through the local one-node Slurm (``--profile
      workflow/profiles/slurm``), with each Slurm job's submit, start and end times and
      when Snakemake saw it finish (the status-polling delay), unless ``--no-slurm``.
@@ -152,26 +153,32 @@ class Tree:
             shutil.copy2(ROOT / f, dst)
 
     def configure(self, n: int, k: int):
+        """The sweep's size in an overlay passed with --configfile (as the README says to)."""
         import yaml
 
         p = self.path / "workflow" / "config.yaml"
         cfg = yaml.safe_load(p.read_text())
         cfg["papers"] = ["robustness"]
-        cfg["options"] = {"robustness/montecarlo": {"n_samples": n, "n_shards": k, "seed": 20001217}}
         p.write_text(yaml.safe_dump(cfg, sort_keys=False))
+        (self.path / "sweep.yaml").write_text(yaml.safe_dump(
+            {"options": {"robustness/montecarlo": {"n_samples": n, "n_shards": k, "seed": 20001217}}}))
 
     def run(self, profile: str, targets) -> tuple[float, str]:
         shutil.rmtree(self.path / "results" / "robustness", ignore_errors=True)
         shutil.rmtree(self.path / "results" / "logs", ignore_errors=True)
         shutil.rmtree(self.path / ".snakemake", ignore_errors=True)
         env = dict(os.environ, PYTHONPATH=str(self.path / "src"))
-        cmd = [sys.executable, "-m", "snakemake", *targets, "--profile", f"workflow/profiles/{profile}"]
+        cmd = [sys.executable, "-m", "snakemake", *targets, "--profile", f"workflow/profiles/{profile}",
+               "--configfile", "workflow/config.yaml", "sweep.yaml"]
         t = time.perf_counter()
         p = subprocess.run(cmd, cwd=self.path, env=env, capture_output=True, text=True, timeout=7200)
         wall = time.perf_counter() - t
         if p.returncode != 0:
             sys.exit(f"benchmark: {' '.join(cmd)} failed:\n{p.stderr[-3000:]}")
         return wall, p.stdout + p.stderr
+
+    def summary(self) -> dict:
+        return json.loads((self.path / SUMMARY).read_text())
 
     def log_seconds(self) -> dict:
         """Shard compute seconds (their logs) and the aggregate's evaluate + write time."""
@@ -244,6 +251,8 @@ def main(argv=None) -> int:
         for n in args.sizes:
             tree.configure(n, args.shards)
             wall, _ = tree.run("default", [SUMMARY])
+            got = tree.summary()["provenance"]
+            assert got["n_samples"] == n and got["shards"] == args.shards, got  # the overlay reached the sweep
             row = dict(N=n, K=args.shards, wall_s=wall, **tree.log_seconds())
             res["local"].append(row)
             print(f"3. local  N={n:6d} K={args.shards}: {wall:7.2f} s wall (shards {row['shards_s']} s, "
