@@ -196,6 +196,16 @@ def slurm_running() -> bool:
         "idle", "mixed", "allocated")
 
 
+def start_slurm() -> bool:
+    """Start the local one-node Slurm unless it runs; True when this call started it."""
+    if slurm_running():
+        return False
+    p = subprocess.run(["bash", str(SCRIPT), "start"], capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"benchmark: local-slurm.sh start failed:\n{p.stderr[-2000:]}")
+    return True
+
+
 def _stamp(s: str) -> float:
     return datetime.fromisoformat(s).timestamp()
 
@@ -258,11 +268,7 @@ def main(argv=None) -> int:
             print(f"3. local  N={n:6d} K={args.shards}: {wall:7.2f} s wall (shards {row['shards_s']} s, "
                   f"aggregate {row['aggregate_s']} s)", flush=True)
         if not args.no_slurm:
-            if not slurm_running():
-                p = subprocess.run(["bash", str(SCRIPT), "start"], capture_output=True, text=True)
-                if p.returncode != 0:
-                    sys.exit(f"benchmark: local-slurm.sh start failed:\n{p.stderr[-2000:]}")
-                started = True
+            started = start_slurm()
             n = max(args.sizes)
             tree.configure(n, args.shards)
             wall, out = tree.run("slurm", [SUMMARY])

@@ -35,7 +35,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 
 sys.path.insert(0, str(ROOT / "benchmarks"))
-from bench_montecarlo import Tree  # noqa: E402
+from bench_montecarlo import Tree, start_slurm  # noqa: E402
 
 SUMMARY = ["results/robustness/montecarlo/summary.json"]
 FULL = SUMMARY + ["results/robustness/montecarlo/check.json", "figures/robustness/montecarlo.png",
@@ -44,13 +44,6 @@ FULL = SUMMARY + ["results/robustness/montecarlo/check.json", "figures/robustnes
 
 def shard_seconds(tree) -> list[float]:
     return tree.log_seconds()["shards_s"]
-
-
-def slurm_running() -> bool:
-    if not shutil.which("sinfo"):
-        return False
-    return subprocess.run(["bash", str(SCRIPT), "status"], capture_output=True, text=True).stdout.strip() in (
-        "idle", "mixed", "allocated")
 
 
 def empty_job_latency(n: int = 5) -> float:
@@ -98,11 +91,7 @@ def main(argv=None) -> int:
                       f"max {max(sh):.2f} s)")
 
         if not args.no_slurm:
-            if not slurm_running():
-                p = subprocess.run(["bash", str(SCRIPT), "start"], capture_output=True, text=True)
-                if p.returncode != 0:
-                    sys.exit(f"benchmark: local-slurm.sh start failed:\n{p.stderr[-2000:]}")
-                started = True
+            started = start_slurm()
             res["empty_job_latency_s"] = empty_job_latency()
             print(f"empty Slurm job, sbatch -> done: {res['empty_job_latency_s']:.2f} s (median of 5)")
             res["slurm"] = []

@@ -45,7 +45,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from replicate.params import ParameterError
-from replicate.robustness.adapters import Batch, Evaluation, read_design
+from replicate.robustness.adapters import Batch, Evaluation, read_checked
 
 if TYPE_CHECKING:
     from replicate.damaren2000.params import Apparatus, Trajectory
@@ -169,11 +169,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     from replicate.core.result import ComputeError
 
     check_settings(settings)
-    doc, path = read_design(results_root, needs(settings)[0])
-    try:
-        law = check_systems(doc, settings)
-    except (ParameterError, TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
-        raise ComputeError(f"{path}: {exc if isinstance(exc, ParameterError) else type(exc).__name__}") from None
+    doc, path, law = read_checked(results_root, needs(settings)[0], check_systems, settings)
     p = _load(str(Path(data_root) / "damaren2000"))
     ctx = Context(apparatus=p.apparatus, trajectory=p.trajectory, law=settings["law"], sampled=settings["sampled"],
                   gains=law)

@@ -30,7 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from replicate.params import ParameterError
-from replicate.robustness.adapters import Batch, Evaluation, read_design
+from replicate.robustness import adapters as _a
+from replicate.robustness.adapters import Batch, Evaluation
 
 __all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "DESIGNS", "Context", "check_settings", "needs",
            "check_systems", "setup", "nominal", "loop_matrices", "evaluate", "plant_key", "plant_batch",
@@ -62,14 +63,7 @@ class Context:
 
 def check_settings(settings: dict) -> None:
     """``design`` in {third_order, full_order, h2_optimal, table2}; ``n`` (1..5) with table2 only."""
-    allowed = ("design", "n") if settings.get("design") == "table2" else ("design",)
-    for key in settings:
-        if key not in allowed:
-            raise ParameterError(f"unknown key '{key}' (allowed: {', '.join(allowed)})")
-    if settings.get("design") not in DESIGNS:
-        raise ParameterError(f"'design' must be one of {DESIGNS}, got {settings.get('design')!r}")
-    if settings["design"] == "table2" and (type(settings.get("n")) is not int or settings["n"] not in TABLE2_ORDERS):
-        raise ParameterError(f"'n' must be one of {TABLE2_ORDERS} for design table2, got {settings.get('n')!r}")
+    _a.check_design_settings(settings, DESIGNS, "table2", TABLE2_ORDERS)
 
 
 def needs(settings: dict) -> tuple:
@@ -77,37 +71,12 @@ def needs(settings: dict) -> tuple:
     return (f"forbes2011/{settings['design']}/systems.json",)
 
 
-def _design_entry(doc, settings: dict):
-    """``(key, {plant, controller, ...})`` of the design in a systems.json document."""
-    if settings["design"] == "table2":
-        n = settings["n"]
-        designs = doc.get("designs") if isinstance(doc, dict) else None
-        if not isinstance(designs, list) or len(designs) < n:
-            raise ParameterError(f"key 'designs' must list the printed Table 2 rows 1..{n}")
-        return f"designs[{n - 1}]", designs[n - 1]
-    return "", doc
-
-
 def check_systems(doc, settings: dict):
     """``(Kp, Ac, Bc, Cc, plant entry)`` of the design, or a one-line ParameterError naming the key."""
-    from replicate.io.systems import matrices
-
-    where, node = _design_entry(doc, settings)
-    pre = f"{where}." if where else ""
-    if not isinstance(node, dict) or not isinstance(node.get("controller"), dict) \
-            or not isinstance(node.get("plant"), dict):
-        raise ParameterError(f"key '{pre}controller' or '{pre}plant' missing")
-    try:
-        Ac, Bc, Cc, Dc = matrices(node["controller"])
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ParameterError(f"key '{pre}controller' is not a system ({type(exc).__name__}: {exc})") from None
-    nc = Ac.shape[0]
-    if Ac.shape != (nc, nc) or Bc.shape != (nc, 1) or Cc.shape != (1, nc) or Dc.shape != (1, 1):
-        raise ParameterError(f"key '{pre}controller' must be SISO with A n x n, B n x 1, C 1 x n, D 1 x 1")
-    if np.any(Dc != 0):
-        raise ParameterError(f"key '{pre}controller.D' is not zero (the loop of eq. (4) takes a strictly proper "
-                             f"controller)")
-    Kp = node["plant"].get("parameters", {}).get("Kp") if isinstance(node["plant"].get("parameters"), dict) else None
+    pre, node = _a.design_entry(doc, settings, "table2", "Table 2")
+    Ac, Bc, Cc = _a.strictly_proper(node["controller"], pre, 1)
+    pars = node["plant"].get("parameters")
+    Kp = pars.get("Kp") if isinstance(pars, dict) else None
     if isinstance(Kp, bool) or not isinstance(Kp, (int, float)) or not Kp > 0:
         raise ParameterError(f"key '{pre}plant.parameters.Kp' must be a positive number, got {Kp!r}")
     return float(Kp), Ac, Bc, Cc, node["plant"]
@@ -133,11 +102,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     from replicate.core.result import ComputeError
 
     check_settings(settings)
-    doc, path = read_design(results_root, needs(settings)[0])
-    try:
-        Kp, Ac, Bc, Cc, stored = check_systems(doc, settings)
-    except (ParameterError, TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
-        raise ComputeError(f"{path}: {exc if isinstance(exc, ParameterError) else type(exc).__name__}") from None
+    _, path, (Kp, Ac, Bc, Cc, stored) = _a.read_checked(results_root, needs(settings)[0], check_systems, settings)
     ctx = Context(data_dir=str(Path(data_root) / "forbes2011"), Kp=Kp, Ac=Ac, Bc=Bc, Cc=Cc)
     A = _plant(ctx.P, Kp, nominal(ctx)).A
     if np.shape(stored.get("A")) != A.shape or not np.allclose(stored["A"], A, rtol=1e-9, atol=1e-9 * np.abs(A).max()):
@@ -162,11 +127,7 @@ def loop_matrices(ctx: Context, plant: dict):
 
 def evaluate(ctx: Context, plant: dict) -> Evaluation:
     """alpha [1/s] of the closed loop of eq. (4) and its H2 norm J2 (None when unstable)."""
-    from replicate.robustness.batch import h2_norm_one
-
-    A, B, C = loop_matrices(ctx, plant)
-    alpha = float(np.max(np.linalg.eigvals(A).real))
-    return Evaluation(alpha=alpha, cost=h2_norm_one(A, B, C, alpha) if alpha < 0 else None)
+    return _a.h2_evaluate(*loop_matrices(ctx, plant))
 
 
 # ----- the batched path -------------------------------------------------------------
@@ -205,14 +166,9 @@ def plant_batch(ctx: Context, P: dict) -> dict:
 
 def loop_stack(ctx: Context, pb: dict):
     """(A, B, C) of the stacked closed loops w -> z (:func:`loop_matrices` of each sample)."""
-    from replicate.robustness.batch import closed_loop
-
-    return closed_loop(pb, ctx.Ac, ctx.Bc, ctx.Cc)
+    return _a.h2_loop_stack(ctx, pb)
 
 
 def evaluate_batch(ctx: Context, pb: dict, P: dict) -> Batch:
     """alpha [1/s] and J2 [-] (NaN when not Hurwitz) of the stacked loops."""
-    from replicate.robustness.batch import h2_norm
-
-    alpha, cost = h2_norm(*loop_stack(ctx, pb))
-    return Batch(alpha=alpha, cost=cost)
+    return _a.h2_evaluate_batch(loop_stack(ctx, pb))

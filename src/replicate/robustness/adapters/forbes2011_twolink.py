@@ -27,7 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from replicate.params import ParameterError
-from replicate.robustness.adapters import Batch, Evaluation, read_design
+from replicate.robustness import adapters as _a
+from replicate.robustness.adapters import Batch, Evaluation
 
 __all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "DESIGNS", "Context", "check_settings", "needs",
            "check_systems", "setup", "nominal", "loop_matrices", "evaluate", "plant_key", "plant_batch",
@@ -59,14 +60,7 @@ class Context:
 
 def check_settings(settings: dict) -> None:
     """``design`` in {twolink_decoupled, twolink_full_order, table4}; ``n`` (1..5) with table4 only."""
-    allowed = ("design", "n") if settings.get("design") == "table4" else ("design",)
-    for key in settings:
-        if key not in allowed:
-            raise ParameterError(f"unknown key '{key}' (allowed: {', '.join(allowed)})")
-    if settings.get("design") not in DESIGNS:
-        raise ParameterError(f"'design' must be one of {DESIGNS}, got {settings.get('design')!r}")
-    if settings["design"] == "table4" and (type(settings.get("n")) is not int or settings["n"] not in TABLE4_ORDERS):
-        raise ParameterError(f"'n' must be one of {TABLE4_ORDERS} for design table4, got {settings.get('n')!r}")
+    _a.check_design_settings(settings, DESIGNS, "table4", TABLE4_ORDERS)
 
 
 def needs(settings: dict) -> tuple:
@@ -76,28 +70,8 @@ def needs(settings: dict) -> tuple:
 
 def check_systems(doc, settings: dict):
     """``(Kp, Ac, Bc, Cc, plant entry)`` of the design, or a one-line ParameterError naming the key."""
-    from replicate.io.systems import matrices
-
-    pre = ""
-    node = doc
-    if settings["design"] == "table4":
-        n = settings["n"]
-        designs = doc.get("designs") if isinstance(doc, dict) else None
-        if not isinstance(designs, list) or len(designs) < n:
-            raise ParameterError(f"key 'designs' must list the printed Table 4 rows 1..{n}")
-        pre, node = f"designs[{n - 1}].", designs[n - 1]
-    if not isinstance(node, dict) or not isinstance(node.get("controller"), dict) \
-            or not isinstance(node.get("plant"), dict):
-        raise ParameterError(f"key '{pre}controller' or '{pre}plant' missing")
-    try:
-        Ac, Bc, Cc, Dc = matrices(node["controller"])
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ParameterError(f"key '{pre}controller' is not a system ({type(exc).__name__}: {exc})") from None
-    nc = Ac.shape[0]
-    if Ac.shape != (nc, nc) or Bc.shape != (nc, 2) or Cc.shape != (2, nc) or Dc.shape != (2, 2):
-        raise ParameterError(f"key '{pre}controller' must map 2 inputs to 2 outputs (A n x n, B n x 2, C 2 x n)")
-    if np.any(Dc != 0):
-        raise ParameterError(f"key '{pre}controller.D' is not zero (strictly proper controllers, Sec. 4)")
+    pre, node = _a.design_entry(doc, settings, "table4", "Table 4")
+    Ac, Bc, Cc = _a.strictly_proper(node["controller"], pre, 2)
     pars = node["plant"].get("parameters")
     Kp = np.asarray(pars.get("Kp") if isinstance(pars, dict) else None, dtype=object)
     if Kp.shape != (2, 2) or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in Kp.ravel()):
@@ -128,11 +102,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     from replicate.io.systems import split_plant
 
     check_settings(settings)
-    doc, path = read_design(results_root, needs(settings)[0])
-    try:
-        Kp, Ac, Bc, Cc, stored = check_systems(doc, settings)
-    except (ParameterError, TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
-        raise ComputeError(f"{path}: {exc if isinstance(exc, ParameterError) else type(exc).__name__}") from None
+    _, path, (Kp, Ac, Bc, Cc, stored) = _a.read_checked(results_root, needs(settings)[0], check_systems, settings)
     ctx = Context(data_dir=str(Path(data_root) / "forbes2011"), Kp=Kp, Ac=Ac, Bc=Bc, Cc=Cc)
     G = _plant(ctx.P, Kp, nominal(ctx))[0]
     try:
@@ -163,12 +133,8 @@ def loop_matrices(ctx: Context, plant: dict):
 
 
 def evaluate(ctx: Context, plant: dict) -> Evaluation:
-    """alpha [1/s] of the closed loop of eq. (4) and its H2 norm J2 (None when unstable)."""
-    from replicate.robustness.batch import h2_norm_one
-
-    A, B, C = loop_matrices(ctx, plant)
-    alpha = float(np.max(np.linalg.eigvals(A).real))
-    return Evaluation(alpha=alpha, cost=h2_norm_one(A, B, C, alpha) if alpha < 0 else None)
+    """alpha [1/s] of the linearized closed loop and its H2 norm J2 (None when unstable)."""
+    return _a.h2_evaluate(*loop_matrices(ctx, plant))
 
 
 # ----- the batched path -------------------------------------------------------------
@@ -204,14 +170,9 @@ def plant_batch(ctx: Context, P: dict) -> dict:
 
 def loop_stack(ctx: Context, pb: dict):
     """(A, B, C) of the stacked closed loops w -> z (:func:`loop_matrices` of each sample)."""
-    from replicate.robustness.batch import closed_loop
-
-    return closed_loop(pb, ctx.Ac, ctx.Bc, ctx.Cc)
+    return _a.h2_loop_stack(ctx, pb)
 
 
 def evaluate_batch(ctx: Context, pb: dict, P: dict) -> Batch:
     """alpha [1/s] and J2 [-] (NaN when not Hurwitz) of the stacked loops."""
-    from replicate.robustness.batch import h2_norm
-
-    alpha, cost = h2_norm(*loop_stack(ctx, pb))
-    return Batch(alpha=alpha, cost=cost)
+    return _a.h2_evaluate_batch(loop_stack(ctx, pb))

@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from replicate.params import ParameterError
-from replicate.robustness.adapters import Batch, Evaluation, read_design
+from replicate.robustness.adapters import Batch, Evaluation, read_checked
 
 __all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "Context", "check_settings", "needs", "check_systems", "setup",
            "nominal", "plants", "loop_matrices", "evaluate", "plant_key", "plant_batch", "loop_stack", "evaluate_batch"]
@@ -115,11 +115,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     from replicate.io.systems import matrices
 
     check_settings(settings)
-    doc, path = read_design(results_root, needs(settings)[0])
-    try:
-        ctrl = check_systems(doc, settings)
-    except (ParameterError, TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
-        raise ComputeError(f"{path}: {exc if isinstance(exc, ParameterError) else type(exc).__name__}") from None
+    doc, path, ctrl = read_checked(results_root, needs(settings)[0], check_systems, settings)
     ctx = Context(data_dir=str(Path(data_root) / "forbes2012"), controller=settings["controller"],
                   rate=settings["rate"], ctrl=ctrl)
     _, pl = plants(ctx, nominal(ctx))
@@ -277,7 +273,6 @@ def loop_stack(ctx: Context, pb: dict):
 
 def evaluate_batch(ctx: Context, pb: dict, P: dict) -> Batch:
     """alpha [1/s] and J2 [-] (NaN when not Hurwitz) of the stacked loops."""
-    from replicate.robustness.batch import h2_norm
+    from replicate.robustness.adapters import h2_evaluate_batch
 
-    alpha, cost = h2_norm(*loop_stack(ctx, pb))
-    return Batch(alpha=alpha, cost=cost)
+    return h2_evaluate_batch(loop_stack(ctx, pb))
