@@ -29,7 +29,7 @@ _spec.loader.exec_module(diff_page)
 pytestmark = pytest.mark.slow
 
 TARGETS = ("results/damaren2000/model/summary.json", "results/robustness/montecarlo/summary.json")
-#: the controllers data/robustness/published.yaml names (no other paper's results are needed)
+#: the controllers data/robustness/published.yaml names (the sweep reads damaren2000/fig4 and forbes2012/margins systems.json, which the targets build)
 CONTROLLERS = ["damaren2000_pd", "damaren2000_adaptive", "forbes2012_h2", "forbes2012_hybrid"]
 SEED_BEFORE, SEED_AFTER = 20001217, 7
 
