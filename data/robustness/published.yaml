@@ -2,7 +2,9 @@
 # is their stability claims for the nominal (unperturbed) plant, and their robustness
 # claims over the sampled plants (data/robustness/claims.yaml).
 #
-# Criterion of the robustness rows, fixed from the papers' wording (not fitted to a run):
+# Criterion of the robustness rows, read from the papers' wording. It was written down after a
+# development run (N = 300) had been looked at, not before any number was seen; the "H2 does not"
+# rows depend on the 1 % threshold (forbes2011_h2_optimal: 2 of 100 plants unstable at the default N):
 #   "stays stable over the sampled plants": the lower end of the 95% Wilson interval of
 #     P(stable) is at least 0.95 (at the default N = 100 every sampled plant must be stable;
 #     at N = 20000 a design may lose up to ~4.7 % of the plants);
