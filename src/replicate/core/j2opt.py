@@ -60,8 +60,8 @@ FAILURE = 1e8
 FD_STEP = 1e-7
 #: what marks an infeasible trial point of :func:`closed_loop_j2`: an unstable loop, a singular
 #: or ill-posed linear-algebra problem (SciPy's Riccati and Lyapunov solvers raise ValueError and
-#: LinAlgError there, and warn first), an invalid design (the paper packages' DesignError is a
-#: ValueError today; :class:`replicate.errors.DesignError` is the base they move to)
+#: LinAlgError there, and warn first), an invalid design (:class:`replicate.errors.DesignError`,
+#: which both papers' parameterizations raise)
 TRIAL_ERRORS = (UnstableError, DesignError, np.linalg.LinAlgError, ValueError, RuntimeWarning)
 #: gtol of the L-BFGS-B finish of :func:`minimize` (``restart`` without constraints)
 _FINISH_GTOL = 1e-9

@@ -151,7 +151,7 @@ def _track_one(args, sc):
 def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_SCALES, workers: int | None = None):
     """Nonlinear slew theta_a -> theta_b for each link-2 payload scale.
 
-    The slews are independent and cost ~3 s each (the integrator, stability-limited), so they
+    The slews are independent and cost ~0.65 s each (the integrator, stability-limited), so they
     run in ``workers`` forked processes (default ``S.workers``: option 'workers', else 2);
     each slew is a pure function of its inputs, so the results do not depend on ``workers``
     (tested). Returns ``(series, metrics)``: one Series per run (``<stem>`` nominal,
