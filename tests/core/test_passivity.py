@@ -145,3 +145,47 @@ def test_bad_input():
     assert certify_spr(A, B, C, GRID, D=np.zeros((1, 1))).spr
     with pytest.raises(ValueError, match="grid"):
         default_grid(10.0, 1.0)
+
+
+def _lmi_cases():
+    """Random KYP LMIs (seeded): SISO and 2x2, strict and not, dense and sparse A, C = B^T
+    (feasible) and unrelated C (mostly infeasible)."""
+    rng = np.random.default_rng(3)
+    for trial in range(24):
+        n, p = int(rng.integers(1, 9)), int(rng.integers(1, 3))
+        A = rng.standard_normal((n, n)) - rng.uniform(0, 4) * np.eye(n)
+        if trial % 3 == 0:
+            A[rng.random((n, n)) < 0.5] = 0.0
+            A -= np.eye(n)
+        B = rng.standard_normal((n, p))
+        C = B.T.copy() if trial % 2 else rng.standard_normal((p, n))
+        yield A, B, C, trial % 4 != 1
+
+
+def test_direct_clarabel_lmi_is_cvxpys_problem_bit_for_bit():
+    # kyp_lmi builds Clarabel's conic data itself (no cvxpy import in a job); it must be the
+    # problem cvxpy builds, term for term: same status, and P and t equal to the last bit
+    from replicate.core.passivity import _kyp_lmi_cvxpy, kyp_lmi
+
+    statuses = set()
+    for A, B, C, strict in _lmi_cases():
+        s1, P1, t1 = kyp_lmi(A, B, C, strict=strict)
+        s2, P2, t2 = _kyp_lmi_cvxpy(A, B, C, strict, "CLARABEL")
+        statuses.add(s1)
+        if s2.startswith("solver error"):
+            assert s1.startswith("solver error: Clarabel stopped with ") and P1 is None
+            continue
+        assert s1 == s2
+        assert (P1 is None) == (P2 is None)
+        if P1 is not None:
+            assert np.array_equal(P1, P2) and t1 == t2
+    assert {"optimal", "infeasible"} <= statuses  # both outcomes were exercised
+
+
+def test_kyp_lmi_other_solvers_go_through_cvxpy():
+    from replicate.core.passivity import kyp_lmi
+
+    A, B, C = _tf([1.0], [1.0, 1.0])
+    status, P, t = kyp_lmi(A, B, C, solver="SCS")
+    assert status in ("optimal", "optimal_inaccurate") and P[0, 0] > 0 and t > 0
+    assert kyp_certificate(A, B, C, solver="SCS").solver == "SCS"

@@ -1,10 +1,10 @@
 """Positive-real (PR) and strictly-positive-real (SPR) tests for SISO and square MIMO
 LTI systems: the one SPR certificate of every paper (:func:`certify_spr`: frequency sweep
 of Definitions 1-2 of Forbes 2011, optionally grid-free for SISO and with the KYP LMI) and
-the KYP certificate (eqs. (1a)-(1b) of Forbes 2011) as an LMI feasibility problem solved
-with cvxpy.
+the KYP certificate (eqs. (1a)-(1b) of Forbes 2011) as an LMI feasibility problem
+(:func:`kyp_lmi`: Clarabel called directly, or any cvxpy solver).
 
-Paper-agnostic; heavy imports (cvxpy) happen inside the functions.
+Paper-agnostic; heavy imports (clarabel, cvxpy) happen inside the functions.
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import numpy as np
 from replicate.core.hybrid import real_part_crossings
 from replicate.core.lti import balanced_realization, freqresp, spectral_abscissa
 
-__all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "KYPCertificate",
+__all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "kyp_lmi", "KYPCertificate",
            "default_grid", "freqresp", "A_POSTERIORI_TOL"]
 
 
@@ -265,23 +265,19 @@ def _real_modal_form(A, B, C):
 
 
 def kyp_certificate(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:
-    """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved with cvxpy.
+    """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved by :func:`kyp_lmi`.
 
     Tried in the given (balanced) coordinates and, if that gives no certificate, in real
     modal coordinates (KYP is invariant under similarity; ill-conditioned realizations
     such as LQG controllers often need it). The returned status says which.
     """
-    import warnings
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)  # cvxpy "solution may be inaccurate": read the status
-        first = _kyp(A, B, C, solver=solver, eps=eps, strict=strict)
-        if first.feasible:
-            return first
-        mf = _real_modal_form(*(np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C)))
-        if mf is None:
-            return first
-        second = _kyp(*mf, solver=solver, eps=eps, strict=strict)
+    first = _kyp(A, B, C, solver=solver, eps=eps, strict=strict)
+    if first.feasible:
+        return first
+    mf = _real_modal_form(*(np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C)))
+    if mf is None:
+        return first
+    second = _kyp(*mf, solver=solver, eps=eps, strict=strict)
     if second.feasible:
         return KYPCertificate(True, solver, f"{second.status} (modal coordinates; given coordinates: {first.status})",
                               second.min_eig_P, second.min_eig_Q, second.equality_residual)
@@ -289,27 +285,24 @@ def kyp_certificate(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, str
 
 
 def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:
-    """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved with cvxpy.
+    """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved by :func:`kyp_lmi`.
 
     Finds ``P = P^T >= eps I`` with ``P A + A^T P <= -eps I`` (``strict``; ``<= 0`` for
     the PR test of a lossless plant) and ``P B = C^T``. The problem is scaled by
     ``P -> P / ||C||`` so ``eps`` is relative. Feasible means the solver returned
     ``optimal`` and the returned P passes the constraints to 1e-6 (relative)
-    after the fact; the status string is the solver's.
+    after the fact; the status string is the solver's (cvxpy's names).
 
     Parameters
     ----------
     A, B, C : array_like
         Minimal realization of a strictly proper, square transfer matrix.
     solver : str
-        A cvxpy solver name (e.g. "CLARABEL", "SCS").
+        "CLARABEL" (called directly) or another cvxpy solver name (e.g. "SCS").
     """
-    import cvxpy as cp
-
     from scipy.linalg import matrix_balance
 
     A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
-    n = A.shape[0]
     # similarity balancing (the KYP conditions are invariant: P -> T^T P T); then scale
     # the input so ||B|| = ||C||, which only rescales P
     _, T = matrix_balance(A, permute=False)
@@ -319,25 +312,11 @@ def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool =
     scale = max(np.linalg.norm(C), 1e-300)
     Cs = C / scale
     # balance A's scale so eps is meaningful for fast and slow systems alike
-    P = cp.Variable((n, n), symmetric=True)
-    t = cp.Variable()
     Anorm = max(np.linalg.norm(A, 2), 1e-300)
-    lyap = P @ A + A.T @ P
-    cons = [P >> t * np.eye(n), P @ B == Cs.T]
-    if strict:
-        cons.append(lyap / Anorm << -t * np.eye(n))
-    else:
-        cons.append(lyap << 0)
-    cons.append(t <= 1.0)
-    prob = cp.Problem(cp.Maximize(t), cons)
-    try:
-        prob.solve(solver=solver)
-    except cp.error.SolverError as exc:
-        return KYPCertificate(False, solver, f"solver error: {str(exc).splitlines()[0]}", None, None, None)
-    status = str(prob.status)
-    if P.value is None:
+    status, Pv, t = kyp_lmi(A, B, Cs, strict=strict, solver=solver)
+    if Pv is None:
         return KYPCertificate(False, solver, status, None, None, None)
-    Pv = 0.5 * (P.value + P.value.T)
+    Pv = 0.5 * (Pv + Pv.T)
     Q = -(Pv @ A + A.T @ Pv) / Anorm
     eP = float(np.min(np.linalg.eigvalsh(Pv)))
     eQ = float(np.min(np.linalg.eigvalsh(Q)))
@@ -345,5 +324,113 @@ def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool =
     ok = status == "optimal" and res < 1e-6 and eP > 0 and (eQ > 0 if strict else eQ > -1e-9)
     # require a margin the solver tolerance cannot fake
     if strict:
-        ok = ok and t.value is not None and t.value > eps
+        ok = ok and t is not None and t > eps
     return KYPCertificate(bool(ok), solver, status, eP, eQ, res)
+
+
+#: Clarabel's statuses under cvxpy's names (the certificates' status strings, whichever
+#: path solved the LMI); a status not listed is a solver error
+_CLARABEL_STATUS = {"Solved": "optimal", "AlmostSolved": "optimal_inaccurate", "PrimalInfeasible": "infeasible",
+                    "DualInfeasible": "unbounded", "AlmostPrimalInfeasible": "infeasible_inaccurate",
+                    "AlmostDualInfeasible": "unbounded_inaccurate", "MaxIterations": "user_limit",
+                    "MaxTime": "user_limit"}
+#: statuses that come with a (possibly inaccurate) solution, as cvxpy's SOLUTION_PRESENT
+_SOLUTION_PRESENT = ("optimal", "optimal_inaccurate", "user_limit")
+
+
+def kyp_lmi(A, B, C, *, strict: bool = True, solver: str = "CLARABEL") -> tuple:
+    """The KYP LMI of eqs. (1a)-(1b) (Forbes 2011) as a semidefinite program:
+
+        maximize t  subject to  P >= t I,  -(P A + A^T P) / ||A||_2 >= t I  (``strict``;
+        P A + A^T P <= 0 otherwise),  P B = C^T,  t <= 1,
+
+    over symmetric P. Returns ``(status, P, t)``: cvxpy's status name, and P (n x n) and t
+    when the solver returned a solution (``None, None`` otherwise).
+
+    ``solver="CLARABEL"`` builds the conic problem ``A x + s = b, s in K`` itself and calls
+    Clarabel directly: the same data, term for term, as cvxpy 1.9 gives Clarabel for this
+    problem (x = [t, lower triangle of P by columns]; zero cone P B = C^T by columns,
+    t <= 1, then the two PSD cones in Clarabel's scaled upper-triangle order), so the
+    solution is bit-identical to ``cvxpy.Problem.solve(solver="CLARABEL")``
+    (tests/core/test_passivity.py checks it) without cvxpy's ~0.6 s import in every job.
+    Any other name is a cvxpy solver, used through cvxpy.
+    """
+    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
+    if solver != "CLARABEL":
+        return _kyp_lmi_cvxpy(A, B, C, strict, solver)
+    import clarabel
+    from scipy import sparse
+
+    n, p = B.shape
+    Anorm = max(np.linalg.norm(A, 2), 1e-300)
+    lower = [(i, j) for j in range(n) for i in range(j, n)]       # cvxpy's variables of P
+    upper = [(i, j) for j in range(n) for i in range(j + 1)]      # Clarabel's svec order
+    ui, uj = (np.array(v, dtype=int) for v in zip(*upper))
+    diag = ui == uj
+    scl = np.where(diag, 1.0, np.sqrt(2.0))
+    m = len(upper)
+    nx = 1 + len(lower)
+    zero = np.zeros((n * p, nx))
+    psd1 = np.zeros((m, nx))
+    psd2 = np.zeros((m, nx))
+    psd1[diag, 0] = 1.0
+    if strict:
+        psd2[diag, 0] = 1.0
+    inv = 1.0 / Anorm
+    for k, (a, b) in enumerate(lower):
+        E = np.zeros((n, n))
+        E[a, b] = E[b, a] = 1.0
+        zero[:, 1 + k] = (E @ B).ravel(order="F")
+        psd1[:, 1 + k] = -E[ui, uj] * scl
+        L = (E @ A + A.T @ E)[ui, uj]
+        psd2[:, 1 + k] = (L * inv) * scl if strict else L * scl
+    Amat = sparse.csc_matrix(np.vstack([zero, np.eye(1, nx), psd1, psd2]))
+    bvec = np.concatenate([C.T.ravel(order="F"), [1.0], np.zeros(2 * m)])
+    q = np.zeros(nx)
+    q[0] = -1.0
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    cones = [clarabel.ZeroConeT(n * p), clarabel.NonnegativeConeT(1), clarabel.PSDTriangleConeT(n),
+             clarabel.PSDTriangleConeT(n)]
+    sol = clarabel.DefaultSolver(sparse.csc_matrix((nx, nx)), q, Amat, bvec, cones, settings).solve()
+    name = str(sol.status)
+    status = _CLARABEL_STATUS.get(name)
+    if status is None:
+        return f"solver error: Clarabel stopped with {name}", None, None
+    if status not in _SOLUTION_PRESENT:
+        return status, None, None
+    x = np.asarray(sol.x, dtype=float)
+    P = np.zeros((n, n))
+    li, lj = (np.array(v, dtype=int) for v in zip(*lower))
+    P[li, lj] = x[1:]
+    P[lj, li] = x[1:]
+    return status, P, float(x[0])
+
+
+def _kyp_lmi_cvxpy(A, B, C, strict: bool, solver: str) -> tuple:
+    """:func:`kyp_lmi` through cvxpy (any installed cvxpy solver)."""
+    import warnings
+
+    import cvxpy as cp
+
+    n = A.shape[0]
+    Anorm = max(np.linalg.norm(A, 2), 1e-300)
+    P = cp.Variable((n, n), symmetric=True)
+    t = cp.Variable()
+    lyap = P @ A + A.T @ P
+    cons = [P >> t * np.eye(n), P @ B == C.T]
+    if strict:
+        cons.append(lyap / Anorm << -t * np.eye(n))
+    else:
+        cons.append(lyap << 0)
+    cons.append(t <= 1.0)
+    prob = cp.Problem(cp.Maximize(t), cons)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # "solution may be inaccurate": read the status
+            prob.solve(solver=solver)
+    except cp.error.SolverError as exc:
+        return f"solver error: {str(exc).splitlines()[0]}", None, None
+    if P.value is None:
+        return str(prob.status), None, None
+    return str(prob.status), np.array(P.value, dtype=float), None if t.value is None else float(t.value)

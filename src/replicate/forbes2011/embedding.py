@@ -97,19 +97,15 @@ def _j2(model, n, x):
 
 def kyp_matrix(Ac, Bc, Cc, *, solver="CLARABEL"):
     """A KYP matrix ``Pc > 0`` with ``Pc Ac + Ac^T Pc < 0`` and ``Pc Bc = Cc^T`` exactly
-    (SISO; the LMI's solution, then the equality restored by a symmetric rank-2 update)."""
-    import cvxpy as cp
+    (SISO; the LMI's solution (:func:`replicate.core.passivity.kyp_lmi`), then the equality
+    restored by a symmetric rank-2 update)."""
+    from replicate.core.passivity import kyp_lmi
 
     Ac, Bc, Cc = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (Ac, Bc, Cc))
-    n = Ac.shape[0]
-    s = np.linalg.norm(Ac, 2)
-    P = cp.Variable((n, n), symmetric=True)
-    t = cp.Variable()
-    cons = [P >> t * np.eye(n), (P @ Ac + Ac.T @ P) / s << -t * np.eye(n), P @ Bc == Cc.T, t <= 1]
-    cp.Problem(cp.Maximize(t), cons).solve(solver=solver)
-    if P.value is None:
+    _, Pv, _ = kyp_lmi(Ac, Bc, Cc, strict=True, solver=solver)
+    if Pv is None:
         raise DesignError("no KYP matrix: the controller is not SPR")
-    Pv = 0.5 * (P.value + P.value.T)
+    Pv = 0.5 * (Pv + Pv.T)
     E = Cc.T - Pv @ Bc
     bb = (Bc.T @ Bc).item()
     Pv = Pv + (E @ Bc.T + Bc @ E.T) / bb - (Bc.T @ E).item() * (Bc @ Bc.T) / bb ** 2

@@ -244,13 +244,10 @@ def _parallel(P, fit_inputs, workers: int) -> dict:
     """Every :func:`_task` of every family, in ``workers`` forked processes (option 'workers',
     default 2; :func:`replicate.core.parallel.forked_map`) or serially; ``{(kind, family):
     result}``. Each task is a pure function of ``P`` and the fit inputs, so the numbers do not
-    depend on ``workers`` or on the order (tested). Call it after numpy's BLAS has run
-    (``channel_norms``): importing cvxpy (which the tasks do, for the KYP LMIs; it loads SCS's
-    own OpenBLAS) before numpy's first BLAS call changes the optimizers' round-off and so the
-    designs. So cvxpy is imported here, after that call and before the fork: every worker
-    inherits it instead of importing it on its first certificate (the same state in each
-    process as before; ~0.6 CPU-s and up to 1.5 s at the start of each worker)."""
-    import cvxpy  # noqa: F401  (preloaded for the forked workers: see above)
+    depend on ``workers`` or on the order (tested). Clarabel (the tasks' KYP LMIs,
+    :func:`replicate.core.passivity.kyp_lmi`) is imported here, before the fork: every worker
+    inherits it instead of importing it on its first certificate."""
+    import clarabel  # noqa: F401  (preloaded for the forked workers: see above)
 
     from replicate.core.parallel import forked_map
 
