@@ -31,3 +31,18 @@ def test_malformed_summary(tmp_path, text, match):
     (tmp_path / "s.json").write_text(text)
     with pytest.raises(SummaryError, match=match):
         read_summary(tmp_path / "s.json")
+
+
+def test_a_check_job_does_not_import_numpy(tmp_path):
+    # the check rule runs 15+ times per DAG: its process needs no numpy (~0.1 s each), and
+    # jsonable still converts plain values (inf to null, complex to [re, im], keys to str)
+    import subprocess
+    import sys
+
+    from pathlib import Path
+
+    code = ("import sys, json; import replicate.cli, replicate.check; from replicate.io.tables import jsonable; "
+            "print(json.dumps(jsonable({1: (float('inf'), 2j, True, [3])}))); print('numpy' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env={"PYTHONPATH": str(Path(__file__).resolve().parents[2] / "src")}).stdout.split("\n")
+    assert out[0] == '{"1": [null, [0.0, 2.0], true, [3]]}' and out[1] == "False"

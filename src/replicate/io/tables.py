@@ -7,10 +7,9 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from replicate.io import schemas
 from replicate.io.atomic import atomic_write_bytes
@@ -20,22 +19,35 @@ __all__ = ["SummaryError", "jsonable", "write_json", "read_summary"]
 
 
 def jsonable(x: Any) -> Any:
-    """Plain JSON value: numpy to Python, complex to [re, im], non-finite to None."""
-    if isinstance(x, dict):
-        return {str(k): jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [jsonable(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return jsonable(x.tolist())
-    if isinstance(x, (bool, np.bool_)):
-        return bool(x)
-    if isinstance(x, (int, np.integer)):
-        return int(x)
-    if isinstance(x, (complex, np.complexfloating)):
-        return [jsonable(x.real), jsonable(x.imag)]
-    if isinstance(x, (float, np.floating)):
-        return float(x) if math.isfinite(x) else None
-    return x
+    """Plain JSON value: numpy to Python, complex to [re, im], non-finite to None.
+
+    numpy is not imported for this: a process that never imported it (a check job) holds
+    no numpy values, so only the Python types are tested then."""
+    np = sys.modules.get("numpy")
+    if np is None:
+        arrays, bools, ints, complexes, floats = (), (bool,), (int,), (complex,), (float,)
+    else:
+        arrays, bools, ints = (np.ndarray,), (bool, np.bool_), (int, np.integer)
+        complexes, floats = (complex, np.complexfloating), (float, np.floating)
+
+    def plain(v):
+        if isinstance(v, dict):
+            return {str(k): plain(w) for k, w in v.items()}
+        if isinstance(v, (list, tuple)):
+            return [plain(w) for w in v]
+        if arrays and isinstance(v, arrays):
+            return plain(v.tolist())
+        if isinstance(v, bools):
+            return bool(v)
+        if isinstance(v, ints):
+            return int(v)
+        if isinstance(v, complexes):
+            return [plain(v.real), plain(v.imag)]
+        if isinstance(v, floats):
+            return float(v) if math.isfinite(v) else None
+        return v
+
+    return plain(x)
 
 
 def write_json(path, obj, *, schema: str | None = "auto") -> None:
