@@ -36,16 +36,38 @@ def pyplot():
     return plt
 
 
+def tight_bbox(fig):
+    """The bounding box [in] ``savefig(bbox_inches="tight")`` gives the PNG (Agg at
+    ``savefig.dpi``, padded by ``savefig.pad_inches``), from one layout pass without
+    rendering. ``None`` for a figure with a layout engine (its saving lays it out)."""
+    import matplotlib.pyplot as plt
+
+    if fig.get_layout_engine() is not None:
+        return None
+    dpi = fig.dpi
+    fig.set_dpi(plt.rcParams["savefig.dpi"])
+    try:
+        fig.draw_without_rendering()
+        return fig.get_tightbbox().padded(plt.rcParams["savefig.pad_inches"])
+    finally:
+        fig.set_dpi(dpi)
+
+
 def save(fig, png, pdf) -> None:
-    """Save ``fig`` to PNG and PDF without timestamps or version strings, atomically."""
+    """Save ``fig`` to PNG and PDF without timestamps or version strings, atomically.
+
+    Both formats are cropped to one tight box (:func:`tight_bbox`): one layout pass for the
+    two files instead of one per file (``bbox_inches="tight"`` lays the figure out again
+    for each format; ~0.3 s of a figure job)."""
     from replicate.io.atomic import atomic_write_bytes
 
+    bbox = tight_bbox(fig) or "tight"
     for path, fmt, meta in (
         (png, "png", {"Software": None}),
         (pdf, "pdf", {"Creator": None, "Producer": None, "CreationDate": None, "ModDate": None}),
     ):
         buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, metadata=meta, bbox_inches="tight")
+        fig.savefig(buf, format=fmt, metadata=meta, bbox_inches=bbox)
         atomic_write_bytes(Path(path), buf.getvalue())
     import matplotlib.pyplot as plt
 
