@@ -191,3 +191,37 @@ def test_balanced_realization_equal_diagonal_gramians_and_truncation():
     Ak, Bk, Ck = lti.balanced_realization(A2, B2, C2)
     assert Ak.shape == (6, 6)
     assert_allclose(lti.freqresp(Ak, Bk, Ck, None, w), lti.freqresp(A2, B2, C2, None, w), rtol=1e-8, atol=0)
+
+
+def test_lyap_is_scipys_solver_bit_for_bit():
+    # core.lti.lyap makes SciPy's LAPACK calls without its per-call overhead: the result must
+    # be SciPy's to the last bit (the designs' J2 gradients rest on it), for C- and
+    # F-ordered, transposed (non-contiguous) and ill-conditioned A
+    from scipy.linalg import solve_continuous_lyapunov
+
+    from replicate.core.lti import lyap
+
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 5, 9, 16, 31):
+        for k in range(6):
+            A = rng.standard_normal((n, n)) - (1 + 3 * rng.random()) * np.eye(n)
+            if k == 1:
+                A = np.asfortranarray(A)
+            if k == 2:
+                A = A * np.logspace(-6, 6, n)[None, :]
+            Q = rng.standard_normal((n, n))
+            Q = -(Q @ Q.T)
+            for a in (A, A.T):
+                assert np.array_equal(lyap(a, Q), solve_continuous_lyapunov(a, Q))
+
+
+def test_lyap_bad_input_as_scipy():
+    from replicate.core.lti import lyap
+
+    with pytest.raises(ValueError):
+        lyap(np.array([[np.nan]]), np.array([[1.0]]))
+    with pytest.raises(ValueError):
+        lyap(np.eye(2), np.eye(3))
+    # integer and complex input go to SciPy itself
+    assert np.allclose(lyap(-np.eye(2, dtype=int), -2 * np.eye(2, dtype=int)), np.eye(2))
+    assert np.allclose(lyap(-np.eye(2) + 0j, -2 * np.eye(2) + 0j), np.eye(2))

@@ -145,21 +145,23 @@ def normalize(A, B, omega, C=None):
     diagonal); without it, the Cholesky factor of the controllability Gramian (which it makes
     the identity). Balancing matters when A has widely spread poles (1e3 : 1 here).
     """
-    from scipy.linalg import cholesky, solve_continuous_lyapunov, svd
+    from scipy.linalg import cholesky, svd
+
+    from replicate.core.lti import lyap
 
     if not (np.isfinite(omega) and omega > 0):
         raise GKYPError(f"GKYP: band edge must be a positive frequency, got {omega}")
     if np.max(np.linalg.eigvals(A).real) >= 0:
         raise GKYPError("GKYP: A is not Hurwitz (the lemma is used here for stable systems only)")
     As, Bs = A / omega, B / omega
-    W = solve_continuous_lyapunov(As, -Bs @ Bs.T)
+    W = lyap(As, -Bs @ Bs.T)
     Lc = cholesky(0.5 * (W + W.T), lower=True)  # W = Lc Lc^T
     if C is None:
         T = Lc
         Ti = np.linalg.inv(T)
     else:
         C = np.reshape(np.asarray(C, dtype=float), (1, A.shape[0]))
-        Wo = solve_continuous_lyapunov(As.T, -C.T @ C)
+        Wo = lyap(As.T, -C.T @ C)
         Lo = cholesky(0.5 * (Wo + Wo.T), lower=True)
         U, sv, Vt = svd(Lo.T @ Lc)
         T = Lc @ Vt.T @ np.diag(sv**-0.5)

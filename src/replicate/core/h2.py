@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from replicate.core.lti import diagonal_balance, spectral_abscissa
+from replicate.core.lti import diagonal_balance, lyap, spectral_abscissa
 from replicate.errors import ComputeError
 
 __all__ = ["GeneralizedPlant", "ClosedLoop", "closed_loop", "h2_norm", "h2_norm_and_gradient", "h2_balanced",
@@ -93,11 +93,9 @@ def h2_norm(A, B, C) -> float:
 
     Raises :class:`UnstableError` if A is not Hurwitz.
     """
-    from scipy.linalg import solve_continuous_lyapunov
-
     if spectral_abscissa(A) >= -STABILITY_MARGIN:
         raise UnstableError(f"closed loop not Hurwitz (spectral abscissa {spectral_abscissa(A):.3g} 1/s)")
-    P = solve_continuous_lyapunov(A.T, -C.T @ C)
+    P = lyap(A.T, -C.T @ C)
     return float(np.sqrt(max(np.trace(B.T @ P @ B), 0.0)))
 
 
@@ -115,12 +113,10 @@ def h2_norm_and_gradient(A, B, C):
     gA, gB, gC : ndarray
         dJ/dA, dJ/dB, dJ/dC (same shapes as A, B, C), i.e. ``d(J^2)/d(.) / (2 J)``.
     """
-    from scipy.linalg import solve_continuous_lyapunov
-
     if spectral_abscissa(A) >= -STABILITY_MARGIN:
         raise UnstableError(f"closed loop not Hurwitz (spectral abscissa {spectral_abscissa(A):.3g} 1/s)")
-    P = solve_continuous_lyapunov(A.T, -C.T @ C)
-    Y = solve_continuous_lyapunov(A, -B @ B.T)
+    P = lyap(A.T, -C.T @ C)
+    Y = lyap(A, -B @ B.T)
     J2sq = float(np.trace(B.T @ P @ B))
     J = np.sqrt(max(J2sq, 0.0))
     s = 1.0 / J if J > 0 else 0.0
@@ -198,7 +194,7 @@ def care(A, B, Q, R, *, method: str = "scipy") -> np.ndarray:
             raise RiccatiError("Hamiltonian has eigenvalues on the imaginary axis")
         X = np.real(S[n:] @ np.linalg.inv(S[:n]))
         return 0.5 * (X + X.T)
-    from scipy.linalg import schur, solve_continuous_lyapunov
+    from scipy.linalg import schur
 
     G = B @ np.linalg.solve(R, B.T)
     H = np.block([[A, -G], [-Q, -A.T]])
@@ -209,7 +205,7 @@ def care(A, B, Q, R, *, method: str = "scipy") -> np.ndarray:
     X = 0.5 * (X + X.T)
     K = np.linalg.solve(R, B.T @ X)
     Acl = A - B @ K
-    X = solve_continuous_lyapunov(Acl.T, -(Q + K.T @ R @ K))
+    X = lyap(Acl.T, -(Q + K.T @ R @ K))
     return 0.5 * (X + X.T)
 
 

@@ -1,5 +1,6 @@
 """Linear time-invariant systems: the one frequency response, the spectral abscissa, the
-diagonal (similarity) balancing and the balanced realization used by every paper.
+Lyapunov solver, the diagonal (similarity) balancing and the balanced realization used by
+every paper.
 
 Paper-agnostic and numpy-only at import time (figure modules evaluate saved systems with
 :func:`freqresp`); scipy is imported inside the functions that need it.
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["freqresp", "FrequencyResponse", "evalfr", "spectral_abscissa", "diagonal_balance",
+__all__ = ["freqresp", "FrequencyResponse", "evalfr", "spectral_abscissa", "lyap", "diagonal_balance",
            "balanced_realization", "EIG_COND_MAX"]
 
 #: the modal (eigenvector) path of :func:`freqresp` is used when cond(V) is below this
@@ -117,6 +118,63 @@ def spectral_abscissa(A) -> float:
     return float(np.max(np.linalg.eigvals(np.asarray(A, dtype=float)).real))
 
 
+#: LAPACK routines and workspace sizes of :func:`lyap` (per order n), looked up once
+_LYAP_LAPACK: dict = {}
+_LYAP_LWORK: dict = {}
+
+
+def _no_sort(x, y=None):
+    return None
+
+
+def lyap(A, Q) -> np.ndarray:
+    """The solution X of ``A X + X A^T = Q`` (real, square).
+
+    The same LAPACK calls on the same operands as ``scipy.linalg.solve_continuous_lyapunov``
+    (Schur form of A by ``dgees`` with the optimal workspace, ``F = U^T Q U``, ``dtrsyl``,
+    ``X = U Y U^T``), so the result is bit-identical to it (tests/core/test_lti.py), without
+    its per-call validation, LAPACK lookup and workspace query: the J2 gradients of the
+    optimizers solve tens of thousands of small Lyapunov equations per job (~40-70 us saved
+    of 80-250 us each at n = 6-20). Non-float64, empty or non-square input, and a Schur
+    failure, go to SciPy itself; non-finite input raises ``ValueError`` as SciPy's does.
+    """
+    a, q = np.asarray(A), np.asarray(Q)
+    if (a.dtype != np.float64 or q.dtype != np.float64 or a.ndim != 2 or a.shape[0] != a.shape[1]
+            or a.shape != q.shape or a.size == 0):
+        from scipy.linalg import solve_continuous_lyapunov
+
+        return solve_continuous_lyapunov(a, q)
+    if not (np.isfinite(a).all() and np.isfinite(q).all()):
+        raise ValueError("array must not contain infs or NaNs")
+    if not _LYAP_LAPACK:
+        from scipy.linalg import get_lapack_funcs
+
+        _LYAP_LAPACK["gees"], _LYAP_LAPACK["trsyl"] = get_lapack_funcs(("gees", "trsyl"), (a,))
+    gees, trsyl = _LYAP_LAPACK["gees"], _LYAP_LAPACK["trsyl"]
+    n = a.shape[0]
+    lwork = _LYAP_LWORK.get(n)
+    if lwork is None:
+        lwork = _LYAP_LWORK[n] = gees(_no_sort, a, lwork=-1)[-2][0].real.astype(np.int_)
+    res = gees(_no_sort, a, lwork=lwork, overwrite_a=False, sort_t=0)
+    if res[-1] != 0:
+        from scipy.linalg import solve_continuous_lyapunov
+
+        return solve_continuous_lyapunov(a, q)  # SciPy's own message for the failure
+    r, u = res[0], res[-3]
+    # the expressions of SciPy's solver, so the BLAS calls see the same operands and layouts
+    f = u.conj().T.dot(q.dot(u))
+    y, scale, info = trsyl(r, r, f, tranb="T")
+    if info < 0:
+        raise ValueError(f"?TRSYL exited with the internal error \"illegal value in argument number {-info}.\"")
+    if info == 1:
+        import warnings
+
+        warnings.warn('Input "a" has an eigenvalue pair whose sum is very close to or exactly zero. The '
+                      "solution is obtained via perturbing the coefficients.", RuntimeWarning, stacklevel=2)
+    y *= scale
+    return u.dot(y).dot(u.conj().T)
+
+
 def diagonal_balance(A) -> np.ndarray:
     """Diagonal ``t`` of LAPACK's balancing similarity ``T = diag(t)`` of A (no permutation):
     ``T^-1 A T`` has rows and columns of comparable norm. The entries are powers of two, so
@@ -155,14 +213,14 @@ def balanced_realization(A, B, C, tol: float = 1e-10):
     ----------
     Zhou, Doyle, Glover (1996), Sec. 7.1 (balanced realizations).
     """
-    from scipy.linalg import solve_continuous_lyapunov, svd
+    from scipy.linalg import svd
 
     def factor(W):  # W = L L^T for a PSD Gramian (eigh: tolerates a singular one)
         ev, V = np.linalg.eigh(0.5 * (W + W.T))
         return V * np.sqrt(np.clip(ev, 0.0, None))
 
-    Lc = factor(solve_continuous_lyapunov(A, -B @ B.T))
-    Lo = factor(solve_continuous_lyapunov(A.T, -C.T @ C))
+    Lc = factor(lyap(A, -B @ B.T))
+    Lo = factor(lyap(A.T, -C.T @ C))
     U, sv, Vt = svd(Lo.T @ Lc)
     k = int(np.sum(sv > tol * sv[0]))  # drop (numerically) uncontrollable/unobservable states
     U, sv, Vt = U[:, :k], sv[:k], Vt[:k]

@@ -171,7 +171,7 @@ def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
     r : float, positive
         LQR control weight.
     """
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     q = np.asarray(q, dtype=float)
     qc = np.asarray(qc, dtype=float)
@@ -183,7 +183,7 @@ def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
     X = care(A, B2, np.diag(q), np.array([[r]]))  # LQR Riccati equation (core.h2, SciPy's solver)
     Kc = B2.T @ X / r
     Ac = A - B2 @ Kc
-    Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))
+    Pc = lyap(Ac.T, -np.diag(qc))
     Pinv = np.linalg.inv(Pc)
     Bc = Pinv @ Kc.T
     p = 2 * N + 1 + (dA_dKp is not None)
@@ -205,13 +205,13 @@ def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
             dAi = dA_dKp
         if i < N + 1 or i == 2 * N + 1:
             rhs = dAi.T @ X + X @ dAi + dQ + (dr / r ** 2) * (X @ B2 @ B2.T @ X)
-            dX = solve_continuous_lyapunov(Ac.T, -rhs)
+            dX = lyap(Ac.T, -rhs)
             dK = -dr / r ** 2 * (B2.T @ X) + B2.T @ dX / r
         else:
             dK = np.zeros_like(Kc)
         dA_c = dAi - B2 @ dK
         rhs2 = Pc @ dA_c + dA_c.T @ Pc + dQc
-        dP = solve_continuous_lyapunov(Ac.T, -rhs2)
+        dP = lyap(Ac.T, -rhs2)
         dAc[i] = dA_c
         dBc[i] = -Pinv @ dP @ Bc + Pinv @ dK.T
         dCc[i] = dK

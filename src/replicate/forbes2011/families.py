@@ -66,7 +66,7 @@ def full_order_search(P, M, starts: dict):
 def eq7_part(P, W) -> dict:
     """The eq. (7) design of Sec. 5.3 from the stored start and the full-order search from it
     (independent of the other designs of :func:`design_set`, so it can run in parallel)."""
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     from replicate.forbes2011.results import full_order
 
@@ -76,7 +76,7 @@ def eq7_part(P, W) -> dict:
     Kp7, c7 = design.full_controller(M, eq7.x)
     N = M.n_states
     # the KYP matrix of eq. (7) itself: Pc Ac + Ac^T Pc = -Qc, Pc Bc = Kc^T (exact)
-    Pc7 = solve_continuous_lyapunov(c7.Ac.T, -np.diag(np.exp(eq7.x[N + 1:2 * N + 1])))
+    Pc7 = lyap(c7.Ac.T, -np.diag(np.exp(eq7.x[N + 1:2 * N + 1])))
     run = search_one(P, M, (c7.Ac, c7.Bc, c7.Cc, Kp7, 0.5 * (Pc7 + Pc7.T)))
     return {"eq7": eq7, "run": run}
 

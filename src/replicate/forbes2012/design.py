@@ -123,20 +123,20 @@ def objective_matrix(g2star: StateSpace, W: StateSpace) -> np.ndarray:
     """``L``: upper n x n block of ``L_bar`` with ``A_bar L_bar + L_bar A_bar^T = -B_bar B_bar^T``
     (the controllability Gramian; the printed ``L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T``
     is an erratum, see errata.yaml)."""
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     Ab, Bb = augmented(g2star, W)
-    Lb = solve_continuous_lyapunov(Ab, -Bb @ Bb.T)
+    Lb = lyap(Ab, -Bb @ Bb.T)
     Lb = 0.5 * (Lb + Lb.T)
     return Lb[:g2star.n, :g2star.n]
 
 
 def objective_matrix_printed(g2star: StateSpace, W: StateSpace) -> np.ndarray:
     """The Lyapunov equation as printed in Sec. IV: ``L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T``."""
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     Ab, Bb = augmented(g2star, W)
-    Lb = solve_continuous_lyapunov(Ab.T, -Bb @ Bb.T)
+    Lb = lyap(Ab.T, -Bb @ Bb.T)
     return 0.5 * (Lb + Lb.T)[:g2star.n, :g2star.n]
 
 

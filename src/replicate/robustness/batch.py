@@ -174,7 +174,7 @@ def h2_refined(A, B, C, corrections: int = 4) -> float:
     the diagonally balanced realization, then ``corrections`` times ``P += dP`` with
     ``A^T dP + dP A = -R`` and the residual ``R = A^T P + P A + C^T C`` formed in
     ``numpy.longdouble`` (64-bit mantissa on x86)."""
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     from replicate.core.lti import diagonal_balance
 
@@ -183,11 +183,11 @@ def h2_refined(A, B, C, corrections: int = 4) -> float:
     A, B, C = A * (t[None, :] / t[:, None]), B / t[:, None], C * t[None, :]
     L = np.longdouble
     Q = C.T @ C
-    PL = solve_continuous_lyapunov(A.T, -Q).astype(L)
+    PL = lyap(A.T, -Q).astype(L)
     AL, QL = A.astype(L), C.astype(L).T @ C.astype(L)
     for _ in range(corrections):
         R = AL.T @ PL + PL @ AL + QL
-        PL = PL + solve_continuous_lyapunov(A.T, -R.astype(float)).astype(L)
+        PL = PL + lyap(A.T, -R.astype(float)).astype(L)
     BL = B.astype(L)
     return float(np.sqrt(np.trace(BL.T @ PL @ BL)))
 

@@ -233,7 +233,7 @@ class _Step:
 
     def solve(self, v, tau):
         """Candidate design vector (or None), status, relative LMI residual, SDP seconds."""
-        from scipy.linalg import solve_continuous_lyapunov
+        from replicate.core.lti import lyap
 
         A, B, C = self.loop.matrices(v)
         if self.dual:
@@ -245,7 +245,7 @@ class _Step:
         sigma = tau * 2.0 * alpha
         # (+ 1e-9 ||B B^T|| I: uncontrollable controller states would leave X singular)
         Q = B @ B.T
-        X = solve_continuous_lyapunov(A + 0.5 * sigma * np.eye(self.nx), -(Q + 1e-9 * np.linalg.norm(Q, 2) * np.eye(self.nx)))
+        X = lyap(A + 0.5 * sigma * np.eye(self.nx), -(Q + 1e-9 * np.linalg.norm(Q, 2) * np.eye(self.nx)))
         ev, U = np.linalg.eigh(0.5 * (X + X.T))
         if ev.min() <= 0:
             return None, "Lyapunov solution not positive definite", None, 0.0

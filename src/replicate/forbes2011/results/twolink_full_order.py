@@ -55,13 +55,13 @@ def optimize(S, maxiter=300):
 def eq7_start(S, x):
     """``(Ac, Bc, Cc, Pc, Kp)`` of the eq. (7) design ``x`` with its exact KYP matrix
     ``Pc`` (``Pc Ac + Ac^T Pc = -Qc``, ``Pc Bc = Cc^T``)."""
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     nx = S.lin["A"].shape[0]
     q, rr, qc, Kp = dz.full_order_params(x, nx)
     Pg = S.plant(Kp)
     Ac, Bc, Cc = dz.full_order_ss(Pg.A, Pg.B2, q, rr, qc)
-    Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))
+    Pc = lyap(Ac.T, -np.diag(qc))
     return Ac, Bc, Cc, 0.5 * (Pc + Pc.T), Kp
 
 

@@ -220,7 +220,7 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
     ``Kc = R^-1 B2^T X`` (LQR, ``A^T X + X A - X B2 R^-1 B2^T X + Q = 0``), ``Ac = A - B2 Kc``,
     ``Pc Ac + Ac^T Pc = -Qc`` (eq. 1a), ``Bc = Pc^-1 Kc^T`` (eq. 1b), ``Cc = Kc``.
     """
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     q_diag, r_diag, qc_diag = (np.asarray(v, dtype=float) for v in (q_diag, r_diag, qc_diag))
     for name, v in (("diag(Q)", q_diag), ("diag(R)", r_diag), ("diag(Qc)", qc_diag)):
@@ -228,7 +228,7 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
             raise DesignError(f"{name} must be positive, got min {v.min():g}")
     Kc, _ = lqr(A, B2, np.diag(q_diag), np.diag(r_diag))
     Ac = A - B2 @ Kc
-    Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc_diag))
+    Pc = lyap(Ac.T, -np.diag(qc_diag))
     Pc = 0.5 * (Pc + Pc.T)
     Bc = np.linalg.solve(Pc, Kc.T)
     return Ac, Bc, Kc
@@ -399,7 +399,7 @@ def full_order_partial_grad(lin, W):
     Riccati equation: Ac M + M Ac^T = sym(B2 R^-1 G_Kc), dJ/dQ = -M,
     dJ/dR = -R^-1 G_Kc Kc^T - Kc M Kc^T (diagonals).
     """
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     nx = lin["A"].shape[0]
 
@@ -410,7 +410,7 @@ def full_order_partial_grad(lin, W):
         R = np.diag(r)
         Kc, X = lqr(P.A, B2, np.diag(q), R)
         Ac = P.A - B2 @ Kc
-        Pc = solve_continuous_lyapunov(Ac.T, -np.diag(qc))
+        Pc = lyap(Ac.T, -np.diag(qc))
         Pc = 0.5 * (Pc + Pc.T)
         Bc = np.linalg.solve(Pc, Kc.T)
         n = nx
@@ -423,12 +423,12 @@ def full_order_partial_grad(lin, W):
         G_Pc = -Pci @ G_Bc @ Bc.T
         G_Pc = 0.5 * (G_Pc + G_Pc.T)
         G_Kc = G_Kc + G_Bc.T @ Pci
-        Lam = solve_continuous_lyapunov(Ac, G_Pc)
+        Lam = lyap(Ac, G_Pc)
         g_qc = -np.diag(Lam)
         G_Kc = G_Kc + 2.0 * B2.T @ Pc @ Lam
         GX = B2 @ np.linalg.solve(R, G_Kc)
         GX = 0.5 * (GX + GX.T)
-        Mm = solve_continuous_lyapunov(Ac, GX)
+        Mm = lyap(Ac, GX)
         g_q = -np.diag(Mm)
         g_r = np.diag(-np.linalg.solve(R, G_Kc @ Kc.T) - Kc @ Mm @ Kc.T)
         # Kp enters A = A_lin - B2 Kp C_mu_pos: directly (closed-loop A11 and the controller's

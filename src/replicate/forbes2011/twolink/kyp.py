@@ -42,7 +42,7 @@ def spectral_kyp(Ac, Bc, Cc, delta: float) -> np.ndarray:
     controller with no feedthrough from the spectral factor of ``g(s - delta) + g(-s - delta)``
     (module docstring); ``delta`` [1/s] > 0. DesignError when ``g(s - delta)`` is not PR or
     ``P`` is not definite."""
-    from scipy.linalg import solve_continuous_lyapunov
+    from replicate.core.lti import lyap
 
     A = np.asarray(Ac, dtype=float)
     b = np.asarray(Bc, dtype=float).reshape(-1, 1)
@@ -70,7 +70,7 @@ def spectral_kyp(Ac, Bc, Cc, delta: float) -> np.ndarray:
     m = np.sqrt(kappa) * np.real(Pl.polyfromroots(lhp))
     wk = Pl.polyval(sk, m) / Pl.polyval(sk, d)
     L = np.linalg.lstsq(np.vstack([X.real, X.imag]), np.concatenate([wk.real, wk.imag]), rcond=None)[0][None, :]
-    P = solve_continuous_lyapunov(Ad.T, -L.T @ L)
+    P = lyap(Ad.T, -L.T @ L)
     P = 0.5 * (P + P.T)
     # restore P b = c^T exactly (symmetric rank-2 update, as embedding.kyp_matrix)
     E = c.T - P @ b
