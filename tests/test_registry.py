@@ -53,7 +53,7 @@ def test_registry_imports_nothing_heavy(root):
 
 
 def test_priorities_count_every_result_behind_a_result():
-    """A result that others read (needs, or inputs across papers) starts first in the DAG."""
+    """A result that others read (needs, inputs across papers, figures) starts first in the DAG."""
     from replicate import dag, registry
 
     pr = dag.priorities(registry.entries())
@@ -61,7 +61,9 @@ def test_priorities_count_every_result_behind_a_result():
     readers_of_calibration = [e for e in registry.entries() if "calibration" in e.needs and e.paper == "forbes2011"]
     assert pr["forbes2011/calibration"] >= len(readers_of_calibration) + 1  # + synthesis, through full_order
     assert pr["forbes2011/full_order"] >= 2  # ordering (needs) and synthesis (inputs)
-    assert pr["synthesis/forbes2011_spr_h2"] == 0 and pr["forbes2011/ordering"] == 0
+    assert pr["forbes2011/ordering"] == 0 and pr["forbes2011/ritz_escape"] == 0  # leaves
+    # a figure behind a result counts: weights_sensitivity (its figure) goes before the leaves
+    assert pr["forbes2011/weights_sensitivity"] == 1 and pr["synthesis/forbes2011_spr_h2"] == 1
 
 
 def test_code_inputs_hold_every_module_a_result_imports():

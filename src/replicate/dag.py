@@ -258,10 +258,11 @@ def state(outputs, inputs, root=".") -> str:
 
 def priorities(entries) -> dict[str, int]:
     """Scheduling priority of each compute rule (``"paper/result"``): the number of results
-    that read it, directly or through others (``needs`` and ``inputs``). Snakemake starts the
-    results that gate the most work first, so the long chains (Forbes 2011 calibration and
-    the design results behind it, the two-link designs behind the ordering) do not wait
-    behind leaves."""
+    and figures that read it, directly or through others (``needs``, ``inputs`` and the
+    figures' results). Snakemake starts the results that gate the most work first, so the
+    long chains (Forbes 2011 calibration and the design results behind it, the two-link
+    designs behind the ordering) do not wait behind leaves, and a result with a figure
+    behind it (Forbes 2011 weights_sensitivity) does not wait behind the other figures."""
     ids = {f"{e.paper}/{e.result}" for e in entries}
     readers: dict[str, set[str]] = {i: set() for i in ids}
     for e in entries:
@@ -270,6 +271,10 @@ def priorities(entries) -> dict[str, int]:
         deps |= {"/".join(i.split("/")[1:3]) for i in e.inputs if i.startswith("results/")}
         for d in deps & ids:
             readers[d].add(me)
+        for fig in e.figures:
+            readers.setdefault(f"figure {e.paper}/{fig.name}", set())
+            for d in {f"{e.paper}/{r}" for r in fig.results} & ids:
+                readers[d].add(f"figure {e.paper}/{fig.name}")
 
     def closure(i, seen):
         for r in readers[i] - seen:
