@@ -365,3 +365,213 @@ def test_results_read_as_mcap_reads_them(root):
     for p in files:
         _assert_same_log(read_log(p), _reference_log(p))
         assert read_log(p, metadata=False).metadata == {}
+
+
+# ------------------------------------------------------------------ the column writer against the old one
+# write_series encodes each field's column of JSON at once and joins the columns per message;
+# these tests hold it to the writer it replaced (old_write_series, kept here): a json.dumps per
+# message of its _clean values, byte for byte, file for file; and every log under results/,
+# re-written from its own content, to its stored bytes.
+
+def old_write_series(path, series, metadata, attachments=(), chunk_size=1 << 20):
+    """write_series before issue 12 (the reference; benchmarks/bench_mcaplog.py times it):
+    mcap's Writer, one ``json.dumps(sort_keys=True)`` of the ``_clean`` values per message."""
+    import io
+    from pathlib import Path
+
+    from mcap.writer import CompressionType, Writer
+
+    from replicate.io.mcaplog import LIBRARY, PROFILE, _clean, _schema, atomic_write_bytes
+
+    buf = io.BytesIO()
+    writer = Writer(buf, compression=CompressionType.ZSTD, chunk_size=chunk_size, enable_data_crcs=True)
+    writer.start(profile=PROFILE, library=LIBRARY)
+    t_ns = [to_ns(t) for t in np.asarray(series.t, dtype=float)]
+    for topic in sorted(series.channels):
+        fields = series.channels[topic]
+        keys = sorted(fields)
+        sid = writer.register_schema(name=topic, encoding="jsonschema", data=_schema(topic, fields, series.units))
+        cid = writer.register_channel(topic=topic, message_encoding="json", schema_id=sid)
+        cols = {k: np.asarray(fields[k]).tolist() for k in keys}
+        for i, ns in enumerate(t_ns):
+            msg = {k: _clean(cols[k][i]) for k in keys}
+            writer.add_message(cid, log_time=ns, publish_time=ns, sequence=i,
+                               data=json.dumps(msg, sort_keys=True, allow_nan=False).encode())
+    for name in sorted(metadata):
+        rec = metadata[name]
+        writer.add_metadata(name, {k: v if isinstance(v, str) else json.dumps(v, sort_keys=True, default=str)
+                                   for k, v in sorted(rec.items())})
+    for name in sorted(attachments):
+        writer.add_attachment(create_time=0, log_time=0, name=name, media_type="application/yaml",
+                              data=attachments[name])
+    writer.finish()
+    atomic_write_bytes(Path(path), buf.getvalue())
+
+
+SPECIAL = [-0.0, 0.0, 1e-320, 5e-324, 2.2250738585072014e-308, 1e300, 1.7976931348623157e308, np.nan, np.inf,
+           -np.inf, 3.0, -7.0, 1e16, 1e22, 0.1, 1 / 3, -1e-5, 123456789012345678.0, 2.0 ** 53 + 2]
+
+
+def _adversarial_columns(n=len(SPECIAL)):
+    """Fields of every kind write_series may be given, ``n`` samples each."""
+    f = np.resize(np.array(SPECIAL), n)
+    ints = np.resize(np.array([0, -1, 7, 2 ** 63 - 1, -2 ** 63], dtype=np.int64), n)
+    obj = np.empty(n, dtype=object)
+    pool = [np.float64(np.nan), np.float32(0.1), np.int32(-3), np.uint64(2 ** 64 - 1), np.bool_(True), False,
+            1.5, 2, -0.0, np.inf, "1.5", [1.0, np.nan], (np.int8(1), np.bool_(False)), np.array([2.5, -np.inf])]
+    for i in range(n):
+        obj[i] = pool[i % len(pool)]
+    with np.errstate(over="ignore"):
+        f32, f16 = f.astype(np.float32), f.astype(np.float16)  # 1e300 -> inf
+    return {
+        "f64": f, "f32": f32, "f16": f16, "ld": f.astype(np.longdouble),
+        "i64": ints, "u64": np.resize(np.array([0, 2 ** 64 - 1], dtype=np.uint64), n), "i8": ints.astype(np.int8),
+        "b": np.resize(np.array([True, False, False]), n), "obj": obj,
+        "ints_as_floats": np.arange(n, dtype=float) - 3, "list_ints": list(range(n)), "list_floats": f.tolist(),
+        "f2d": np.c_[f, f[::-1], -f], "f2d_one": f[:, None], "f2d_none": np.zeros((n, 0)),
+        "i2d": np.c_[ints, ints], "b2d": np.c_[np.resize([True, False], n), np.ones(n, bool)],
+        "f3d": np.stack([np.c_[f, f], np.c_[-f, f]], axis=1), "f2d_f32": np.c_[f32, f32],
+        "noncontig": np.c_[f, -f, f][:, ::2], "fortran": np.asfortranarray(np.c_[f, -f]),
+    }
+
+
+@pytest.mark.parametrize("name", sorted(_adversarial_columns()))
+def test_json_column_is_json_dumps_of_clean(name):
+    from replicate.io.mcaplog import _clean, _json_column
+
+    arr = np.asarray(_adversarial_columns()[name])
+    want = [json.dumps(_clean(v), allow_nan=False) for v in arr.tolist()]
+    assert _json_column(arr) == want
+
+
+def test_messages_are_json_dumps_of_clean():
+    """Keys that need escaping or contain %, a channel without fields, every field kind."""
+    from replicate.io.mcaplog import _clean, _json_messages
+
+    odd_keys = {"%s": np.arange(19.0), 'q"u\\o%te': np.ones(19), "Größe μ": np.zeros(19), "": np.full(19, np.nan),
+                "%%d": np.zeros(19, int)}
+    fields = dict(_adversarial_columns(), **odd_keys)
+    cols = {k: np.asarray(v).tolist() for k, v in fields.items()}
+    want = [json.dumps({k: _clean(cols[k][i]) for k in sorted(fields)}, sort_keys=True, allow_nan=False).encode()
+            for i in range(19)]
+    assert _json_messages("t", fields, 19) == want
+    assert _json_messages("t", {}, 3) == [b"{}"] * 3
+    with pytest.raises(ValueError, match="t.x has 2 samples, t has 3"):
+        _json_messages("t", {"x": np.zeros(2)}, 3)
+
+
+def test_random_columns_are_json_dumps_of_clean():
+    from replicate.io.mcaplog import _clean, _json_column
+
+    rng = np.random.default_rng(12)
+    special = np.array(SPECIAL)
+    for _ in range(300):
+        shape = (int(rng.integers(0, 30)),) + ((int(rng.integers(0, 4)),) if rng.random() < 0.4 else ())
+        x = rng.standard_normal(shape) * 10.0 ** rng.integers(-310, 300, size=shape)
+        mask = rng.random(shape) < 0.2
+        x[mask] = rng.choice(special, size=int(mask.sum()))
+        dtype = rng.choice(["f8", "f4", "f2", "i8", "u2", "?"])
+        with np.errstate(all="ignore"):
+            arr = x.astype(dtype) if dtype[0] == "f" else np.nan_to_num(x, posinf=9, neginf=-9).astype(dtype)
+        assert _json_column(arr) == [json.dumps(_clean(v), allow_nan=False) for v in arr.tolist()], (shape, dtype)
+
+
+def _synthetic(n, topics=3, seed=0):
+    """A series like the results' (float fields per topic, a 2-D field, non-finite values) plus
+    the odd fields (ints, bools, objects, a topic without fields)."""
+    rng = np.random.default_rng(seed)
+    t = np.cumsum(rng.random(n)) * 1e-3
+    channels = {}
+    for j in range(topics):
+        x = rng.standard_normal((n, 4)) * 10.0 ** rng.integers(-5, 5, size=(n, 4))
+        x[rng.random((n, 4)) < 0.01] = np.nan
+        x[rng.random((n, 4)) < 0.005] = -np.inf
+        channels[f"topic{j}"] = {"rho": x[:, 0], "rhodot": x[:, 1], "u": x[:, 2], "w": x[:, 2:], "k": np.arange(n)}
+    cols = _adversarial_columns(n)
+    channels["odd"] = {k: cols[k] for k in ("b", "obj", "i2d", "f2d_none", "ld", "f16")}
+    channels["empty"] = {}
+    return Series("syn", t, channels, units={"rho": "rad", "u": "N m"}, solver={"method": "syn"})
+
+
+def _chunk_count(path) -> int:
+    from mcap.reader import make_reader
+
+    with open(path, "rb") as fh:
+        return len(make_reader(fh).get_summary().chunk_indexes)
+
+
+META = {"provenance": {"git_commit": "abc", "dirty": False}, "parameters": {"k": 1.5, "s": "x"}, "solver": {}}
+
+
+@pytest.mark.parametrize("n, chunk_size", [(0, 1 << 20), (1, 1 << 20), (300, 1 << 20), (300, 3000), (500, 64)])
+def test_same_bytes_as_old_writer(tmp_path, monkeypatch, n, chunk_size):
+    """One chunk, many chunks (a small chunk size for both writers), a chunk per message, no samples."""
+    from replicate.io import mcaplog
+
+    monkeypatch.setattr(mcaplog, "CHUNK_SIZE", chunk_size)
+    s = _synthetic(n)
+    write_series(tmp_path / "new.mcap", s, META, {"config.yaml": b"a: 1\n", "data/x.yaml": b"b: 2\n"})
+    old_write_series(tmp_path / "old.mcap", s, META, {"config.yaml": b"a: 1\n", "data/x.yaml": b"b: 2\n"},
+                     chunk_size=chunk_size)
+    new, old = (tmp_path / "new.mcap").read_bytes(), (tmp_path / "old.mcap").read_bytes()
+    assert new == old
+    if n > 1:
+        chunks = _chunk_count(tmp_path / "old.mcap")
+        assert chunks == 1 if chunk_size == 1 << 20 else chunks > 10
+
+
+def test_same_bytes_as_old_writer_past_the_default_chunk_size(tmp_path):
+    """Over 1 MB of messages: several chunks at the real chunk size; no channels at all."""
+    s = _synthetic(5000, topics=2, seed=3)
+    write_series(tmp_path / "new.mcap", s, META)
+    old_write_series(tmp_path / "old.mcap", s, META)
+    new = (tmp_path / "new.mcap").read_bytes()
+    assert new == (tmp_path / "old.mcap").read_bytes() and _chunk_count(tmp_path / "new.mcap") >= 3
+    empty = Series("e", np.zeros(0), {})
+    write_series(tmp_path / "e1.mcap", empty, META)
+    old_write_series(tmp_path / "e2.mcap", empty, META)
+    assert (tmp_path / "e1.mcap").read_bytes() == (tmp_path / "e2.mcap").read_bytes()
+
+
+@pytest.mark.parametrize("bad", [np.array([1 + 2j, 3j]), np.array(["1.5", "x"]), np.array([{"a": 1}, None])])
+def test_unencodable_fields_fail_as_before(tmp_path, bad):
+    s = Series("bad", np.arange(2.0), {"c": {"x": bad}})
+    with pytest.raises((TypeError, ValueError)) as old:
+        old_write_series(tmp_path / "old.mcap", s, {})
+    with pytest.raises(type(old.value)):
+        write_series(tmp_path / "new.mcap", s, {})
+    assert not list(tmp_path.iterdir())
+
+
+def _rebuilt_series(path):
+    """The Series, metadata and attachments a log of write_series was written from, recovered
+    from the log: JSON floats are exact reprs, null was non-finite, metadata values are the
+    strings stored, units are the schemas' descriptions and t is log_time (exact in [ns])."""
+    from pathlib import Path
+
+    from mcap.reader import make_reader
+
+    log = read_log(path)
+    with open(path, "rb") as fh:
+        schemas = make_reader(fh).get_summary().schemas.values()
+    units = {k: p["description"] for s in schemas for k, p in json.loads(s.data)["properties"].items()}
+    channels, t = {}, np.zeros(0)
+    for topic, cols in log.channels.items():
+        cols = dict(cols)
+        t = cols.pop("log_time") / 1e9
+        channels[topic] = cols
+    return Series(Path(path).stem, t, channels, units=units), log.metadata, log.attachments
+
+
+@pytest.mark.slow
+def test_results_rewritten_byte_for_byte(root, tmp_path):
+    """Every log under results/ (written by the writer of its day), re-written by write_series
+    from its own content: the same bytes."""
+    files = [p for p in sorted((root / "results").rglob("*.mcap")) if not p.name.startswith(".")]
+    if not files:
+        pytest.skip("no results/ logs (run the DAG first)")
+    for p in files:
+        series, meta, att = _rebuilt_series(p)
+        assert all(np.array_equal(c["log_time"], [to_ns(t) for t in series.t]) for c in read_log(p).channels.values())
+        write_series(tmp_path / "a.mcap", series, meta, att)
+        assert (tmp_path / "a.mcap").read_bytes() == p.read_bytes(), p

@@ -72,8 +72,73 @@ def _schema(topic: str, fields: Mapping[str, np.ndarray], units: Mapping[str, st
     return json.dumps(schema, sort_keys=True).encode()
 
 
+#: Uncompressed bytes of records after which mcap's Writer closes a chunk.
+CHUNK_SIZE = 1 << 20
+
+
+def _json_column(arr: np.ndarray) -> list[str]:
+    """JSON text of each sample of one field: ``json.dumps(_clean(v), allow_nan=False)``.
+
+    Float, int and bool fields of one or two dimensions are encoded a column at a time,
+    the way json does it (``float.__repr__``, ``int.__repr__``, ``null`` for a non-finite
+    float, ``true``/``false``, a row ``[a, b]``); any other field goes through
+    :func:`_clean` and ``json.dumps`` value by value.
+
+    Parameters
+    ----------
+    arr : ndarray, shape (N,) or (N, k)
+
+    Returns
+    -------
+    list of str
+        ``N`` JSON texts.
+    """
+    kind = arr.dtype.kind
+    if arr.ndim not in (1, 2) or not (kind in "biu" or (kind == "f" and arr.dtype.itemsize <= 8)):
+        dumps = json.dumps
+        return [dumps(_clean(v), allow_nan=False) for v in arr.tolist()]
+    flat = arr.reshape(-1)
+    vals = flat.tolist()  # Python floats / ints / bools, as _clean would make them
+    if kind == "f":
+        text = list(map(float.__repr__, vals))
+        for i in np.flatnonzero(~np.isfinite(flat)).tolist():
+            text[i] = "null"
+    elif kind == "b":
+        text = ["true" if v else "false" for v in vals]
+    else:
+        text = list(map(int.__repr__, vals))
+    if arr.ndim == 1:
+        return text
+    n, k = arr.shape
+    if k == 0:
+        return ["[]"] * n
+    row, it = "[" + ", ".join(["%s"] * k) + "]", iter(text)
+    return [row % r for r in zip(*[it] * k)]
+
+
+def _json_messages(topic: str, fields: Mapping[str, Any], n: int) -> list[bytes]:
+    """The ``n`` messages of one channel: ``json.dumps({k: _clean(fields[k][i])}, sort_keys=True,
+    allow_nan=False).encode()`` for each sample ``i``, built from one encoded column per field
+    and one format string (keys sorted, ``", "`` and ``": "`` separators, as json writes them)."""
+    keys = sorted(fields)
+    if not keys:
+        return [b"{}"] * n
+    cols = [_json_column(np.asarray(fields[k])) for k in keys]
+    for k, col in zip(keys, cols):
+        if len(col) != n:
+            raise ValueError(f"series channel {topic}.{k} has {len(col)} samples, t has {n}")
+    # a key's text as json writes it in an object (escapes, non-str keys), % doubled for the format
+    fmt = "{" + ", ".join(json.dumps({k: 0})[1:-4].replace("%", "%%") + ": %s" for k in keys) + "}"
+    return [(fmt % r).encode() for r in zip(*cols)]
+
+
 def write_series(path, series, metadata: Mapping[str, Mapping[str, Any]], attachments: Mapping[str, bytes] = ()):
     """Write one :class:`~replicate.core.result.Series` to an MCAP file, atomically.
+
+    mcap's ``Writer`` lays out the file (header, schemas, channels, zstd chunks, indexes,
+    summary, CRCs); each message is ``json.dumps(msg, sort_keys=True, allow_nan=False)`` of
+    the sample's ``_clean`` values, built column by column (:func:`_json_messages`). Two runs
+    on the same input give identical bytes.
 
     Parameters
     ----------
@@ -84,26 +149,21 @@ def write_series(path, series, metadata: Mapping[str, Mapping[str, Any]], attach
     attachments : mapping
         ``{name: bytes}`` (e.g. the config used), stored with ``create_time = 0``.
     """
-    import io
-
     from mcap.writer import CompressionType, Writer
 
     buf = io.BytesIO()
     # data-section CRC on: every record before DataEnd (metadata and attachments included, not
     # only chunks) is covered, so read_log detects any corruption of what it returns
-    writer = Writer(buf, compression=CompressionType.ZSTD, chunk_size=1 << 20, enable_data_crcs=True)
+    writer = Writer(buf, compression=CompressionType.ZSTD, chunk_size=CHUNK_SIZE, enable_data_crcs=True)
     writer.start(profile=PROFILE, library=LIBRARY)
     t_ns = [to_ns(t) for t in np.asarray(series.t, dtype=float)]
+    add = writer.add_message
     for topic in sorted(series.channels):
         fields = series.channels[topic]
-        keys = sorted(fields)
         sid = writer.register_schema(name=topic, encoding="jsonschema", data=_schema(topic, fields, series.units))
         cid = writer.register_channel(topic=topic, message_encoding="json", schema_id=sid)
-        cols = {k: np.asarray(fields[k]).tolist() for k in keys}
-        for i, ns in enumerate(t_ns):
-            msg = {k: _clean(cols[k][i]) for k in keys}
-            writer.add_message(cid, log_time=ns, publish_time=ns, sequence=i,
-                               data=json.dumps(msg, sort_keys=True, allow_nan=False).encode())
+        for i, (ns, data) in enumerate(zip(t_ns, _json_messages(topic, fields, len(t_ns)))):
+            add(cid, ns, data, ns, i)  # (channel_id, log_time, data, publish_time, sequence)
     for name in sorted(metadata):
         rec = metadata[name]
         writer.add_metadata(name, {k: v if isinstance(v, str) else json.dumps(v, sort_keys=True, default=str)
