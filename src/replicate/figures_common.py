@@ -37,7 +37,7 @@ def pyplot():
 
 
 def tight_bbox(fig):
-    """The bounding box [in] ``savefig(bbox_inches="tight")`` gives the PNG (Agg at
+    """The bounding box [in] that ``bbox_inches="tight"`` gives the PNG (Agg at
     ``savefig.dpi``, padded by ``savefig.pad_inches``), from one layout pass without
     rendering. ``None`` for a figure with a layout engine (its saving lays it out)."""
     import matplotlib.pyplot as plt
