@@ -89,3 +89,13 @@ def test_full_order_at_most_every_lower_order(twolink_results):
         assert s["J2_search"] <= s["J2_start"]
     assert v["J2"] == min(s["J2_search"] for s in v["starts"].values())
     assert v["spr_certified"] and v["closed_loop_stable"]
+
+
+def test_kron_is_numpys_bit_for_bit():
+    from replicate.forbes2011.twolink.controllers import kron
+
+    rng = np.random.default_rng(5)
+    for shapes in (((3, 3), (2, 2)), ((1, 4), (2, 2)), ((4, 1), (2, 3)), ((2, 5), (1, 1))):
+        A, B = rng.standard_normal(shapes[0]) * 1e3, rng.standard_normal(shapes[1]) / 7
+        assert np.array_equal(kron(A, B), np.kron(A, B)) and kron(A, B).shape == np.kron(A, B).shape
+    assert np.array_equal(kron(np.arange(3.0), np.ones(2)), np.kron(np.arange(3.0), np.ones(2)))  # 1-D: numpy's

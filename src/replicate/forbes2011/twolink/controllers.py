@@ -26,7 +26,7 @@ from replicate.core import h2
 from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
 from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
 
-__all__ = ["Weights", "generalized_plant", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
+__all__ = ["Weights", "generalized_plant", "kron", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
            "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss", "care", "lqr",
            "full_order_ss",
            "j2", "DesignError", "kp_from_x", "z_from_x", "hurwitz_cubic", "spr_ks", "decoupled_params", "decoupled_build",
@@ -80,6 +80,17 @@ def generalized_plant(lin: dict, W: Weights, Kp) -> GeneralizedPlant:
     C1 = np.vstack([W.q_p * lin["C_tip_pos"], W.q_v * lin["C_tip_rate"], np.zeros((2, nx))])
     D12 = np.vstack([np.zeros((4, 2)), W.r * np.eye(2)])
     return GeneralizedPlant(A=A, B1=B1, B2=lin["B"], C1=C1, C2=lin["C_mu_rate"], D12=D12, D21=D21)
+
+
+def kron(A, B) -> np.ndarray:
+    """``A (x) B`` of two 2-D arrays: ``numpy.kron``'s products (each entry one product
+    ``a_ij b_kl``, so bit-identical to it) without its generic-ndim overhead (~60 us a call;
+    the two-link J2 gradients form ~20 000 per job)."""
+    A, B = np.asarray(A), np.asarray(B)
+    if A.ndim != 2 or B.ndim != 2:
+        return np.kron(A, B)
+    (m, n), (p, q) = A.shape, B.shape
+    return (A[:, None, :, None] * B[None, :, None, :]).reshape(m * p, n * q)
 
 
 def chol2(l11, l21, l22) -> np.ndarray:
@@ -156,7 +167,7 @@ def ritz_mimo(a: float, h, Z) -> tuple:
     if Z.shape != (2, 2) or np.linalg.eigvalsh(0.5 * (Z + Z.T)).min() <= 0 or not np.allclose(Z, Z.T):
         raise DesignError(f"Z must be symmetric positive definite, got {Z.tolist()}")
     I2 = np.eye(2)
-    return np.kron(Ag, I2), np.kron(Bg, Z), np.kron(Cg, I2)
+    return kron(Ag, I2), kron(Bg, Z), kron(Cg, I2)
 
 
 # ---------------------------------------------------------------- 6.1: decoupled third order
@@ -478,16 +489,16 @@ def ritz_partial_grad(lin, W, n):
         A0, _, C0 = ritz_siso(a, h)
         A1, _, C1 = ritz_siso(a + 1.0, h)  # exactly linear in a
         g = np.zeros(x.size)
-        g[0] = a * (np.sum(G_Ac * np.kron(A1 - A0, I2)) + np.sum(G_Cc * np.kron(C1 - C0, I2)))
+        g[0] = a * (np.sum(G_Ac * kron(A1 - A0, I2)) + np.sum(G_Cc * kron(C1 - C0, I2)))
         for k in range(n):
             e = np.zeros(n)
             e[k] = 1.0
             _, _, Ck = ritz_siso(a, e)
-            g[1 + k] = H_SCALE * np.sum(G_Cc * np.kron(Ck, I2))
+            g[1 + k] = H_SCALE * np.sum(G_Cc * kron(Ck, I2))
         E1 = np.zeros((n, 1))
         E1[0, 0] = 1.0
         for j, dZ in enumerate(_chol_dirs(z_from_x, x[1 + n:3 + n])):
-            g[1 + n + j] = np.sum(G_Bc * np.kron(E1, dZ))
+            g[1 + n + j] = np.sum(G_Bc * kron(E1, dZ))
         for j, dK in enumerate(_chol_dirs(kp_from_x, x[3 + n:6 + n])):
             g[3 + n + j] = np.sum(G_Kp * dK)
         return np.arange(x.size), g
@@ -505,7 +516,7 @@ def ritz_fixed_partial_grad(lin, W, a, h):
         E1[0, 0] = 1.0
         g = np.zeros(6)
         for j, dZ in enumerate(_chol_dirs(lambda v: chol2(*v), x[:3])):
-            g[j] = np.sum(G_Bc * np.kron(E1, dZ))
+            g[j] = np.sum(G_Bc * kron(E1, dZ))
         for j, dK in enumerate(_chol_dirs(kp_from_x, x[3:6])):
             g[3 + j] = np.sum(G_Kp * dK)
         return np.arange(6), g

@@ -27,7 +27,7 @@ from numpy.polynomial import polynomial as Pl
 
 from replicate.core.lti import evalfr
 from replicate.forbes2011.embedding import _idx
-from replicate.forbes2011.twolink.controllers import DesignError, ritz_siso
+from replicate.forbes2011.twolink.controllers import DesignError, kron, ritz_siso
 
 __all__ = ["spectral_kyp", "ritz_mimo_kyp", "embed", "unpack", "build", "partial_grad", "DELTA_REL", "COND_MIN"]
 
@@ -93,7 +93,7 @@ def ritz_mimo_kyp(a: float, h, Z, delta_rel: float = DELTA_REL) -> tuple:
     P = spectral_kyp(Ag, Bg, Cg, delta_rel * a)
     Zh = np.real(sqrtm(0.5 * (np.asarray(Z, dtype=float) + np.asarray(Z, dtype=float).T)))
     I2 = np.eye(2)
-    return np.kron(Ag, I2), np.kron(Bg, Zh), np.kron(Cg, Zh), np.kron(P, I2)
+    return kron(Ag, I2), kron(Bg, Zh), kron(Cg, Zh), kron(P, I2)
 
 
 # ---------------------------------------------------------------- full-order KYP coordinates
