@@ -56,11 +56,15 @@ class Setup:
         else:
             raise ComputeError(f"option weights_family must be 'position_noise' or 'torque_noise', got {fam!r}")
         self.grid = grid_of(P.choices)
-        #: forked worker processes of the independent slews (track_all) and design searches
+        #: forked worker processes of the independent design searches (option 'workers',
+        #: else min(2, cores)) and of the slews (:func:`track_all`: option 'workers', else one
+        #: per payload scale: three slews of equal cost on two cores end together after 1.5
+        #: slew times, two workers need 2)
         try:
             self.workers = default_workers(options)
         except ValueError as exc:
             raise ComputeError(str(exc)) from None
+        self.slew_workers = self.workers if "workers" in options else len(PAYLOAD_SCALES)
 
     def plant(self, Kp):
         return dz.generalized_plant(self.lin, self.W, Kp)
@@ -152,7 +156,8 @@ def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_S
     """Nonlinear slew theta_a -> theta_b for each link-2 payload scale.
 
     The slews are independent and cost ~0.65 s each (the integrator, stability-limited), so they
-    run in ``workers`` forked processes (default ``S.workers``: option 'workers', else 2);
+    run in ``workers`` forked processes (default ``S.slew_workers``: option 'workers', else one
+    per scale);
     each slew is a pure function of its inputs, so the results do not depend on ``workers``
     (tested). Returns ``(series, metrics)``: one Series per run (``<stem>`` nominal,
     ``<stem>_payload150`` / ``<stem>_payload050``) and a dict of tracking summaries keyed by scale.
@@ -162,7 +167,7 @@ def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_S
     ch = S.P.choices
     ctrl = Controller(np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc))
     args = (S, np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc), ctrl)
-    runs = forked_map(_track_one, scales, S.workers if workers is None else workers, args)
+    runs = forked_map(_track_one, scales, S.slew_workers if workers is None else workers, args)
     series, metrics = [], {}
     for sc, sim, m in runs:
         arm = S.arm if sc == 1.0 else S.P.arm(payload_scale=sc)
