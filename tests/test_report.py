@@ -215,7 +215,7 @@ def test_cli_table_json_and_check(tree, capsys):
     assert "FAILED" in out and "MISSING" in out and "10 published numbers" in out
     assert report.main(_args(check=True), tree) == 1
     err = capsys.readouterr().err
-    assert "1 failed" in err
+    assert err == "replicate: report --check: FAILED: 1 row (prediction): damaren2000/fail\n"
     assert report.main(_args(json=True), tree) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["counts"]["failed"] == 1
@@ -364,8 +364,10 @@ def test_headline_counts_only_predictions(tmp_path):
     doc = report.collect(_kind_tree(tmp_path), (PAPER,))
     h = doc["headline"][PAPER]
     assert h == {"predictions": 4, "reproduced": 2, "deviation": 1, "failed": 0, "missing": 1, "calibrated": 1,
-                 "design input": 2, "by construction": 1}
-    assert h["reproduced"] + h["deviation"] + h["failed"] + h["missing"] == h["predictions"]
+                 "design input": 2, "by construction": 1,
+                 "failed_by_kind": {"prediction": 0, "experimental": 0, "calibrated": 0, "design input": 0,
+                                    "by construction": 0}}
+    assert h["reproduced"] + h["deviation"] + h["failed"] + h["missing"] == h["predictions"]  # no row failed
     assert doc["headline"]["all"] == h
     # the gate still sees every row, whatever its kind
     assert doc["counts"] == {"reproduced": 6, "deviation": 1, "failed": 0, "missing": 1}
@@ -480,3 +482,199 @@ def test_erratum_test_reference_is_checked(tmp_path):
     assert report.erratum_test_problem("tests/test_report.py::test_no_such_test", ROOT) == \
         "tests/test_report.py has no test function test_no_such_test"
     assert report.erratum_test_problem("tests/nope.py::test_x", ROOT) == "test file tests/nope.py does not exist"
+
+
+# ------------------------------------------------------------------ every failure counts and shows (issue 23)
+FAIL_ENTRIES = [
+    _entry("p_ok", "a", 1.0),
+    _entry("bc_a", "flag", False, compare="bool", kind="by construction"),
+    _entry("cal", "c", 1.0, kind="calibrated", fit="damaren2000/table2"),
+    _entry("p_fail", "c", 1.0),
+    _entry("bc_b", "c", 1.0, kind="by construction"),
+    _entry("echo", "c", 1.0, kind="design input"),
+    _entry("p_miss", "g", 3.0, result="not_built_yet"),
+]
+SYNTHESIS_ENTRY = _entry("certified", "certified", True, result="forbes2011_spr_h2", compare="bool",
+                         kind="by construction", tolerance={"abs": 0, "rel": 0})
+FAIL_LINE = ("FAILED: 6 rows (3 by construction, 1 prediction, 1 calibrated, 1 design input): damaren2000/bc_a, "
+             "damaren2000/cal, damaren2000/p_fail, damaren2000/bc_b, damaren2000/echo, synthesis/certified")
+
+
+def _fail_tree(root, synthesis_certified=False):
+    """FAIL_ENTRIES in damaren2000 (five failed rows of four kinds) and a failed
+    by-construction row of the pseudo-paper synthesis (``certified`` false)."""
+    _tree(root, entries=FAIL_ENTRIES)
+    data = root / "data" / "synthesis"
+    data.mkdir(parents=True, exist_ok=True)
+    (data / "published.yaml").write_text(yaml.safe_dump({"paper": "synthesis", "entries": [SYNTHESIS_ENTRY]},
+                                                        sort_keys=False))
+    res = root / "results" / "synthesis" / "forbes2011_spr_h2"
+    res.mkdir(parents=True, exist_ok=True)
+    write_json(res / "summary.json", {"paper": "synthesis", "result": "forbes2011_spr_h2", "status": "ok",
+                                      "message": "", "values": {"certified": synthesis_certified},
+                                      "units": {"certified": ""}, "provenance": {}})
+    return root
+
+
+def test_failed_counts_every_kind(tmp_path):
+    doc = report.collect(_fail_tree(tmp_path), (PAPER, "synthesis"))
+    h = doc["headline"][PAPER]
+    assert h["failed"] == 5
+    assert h["failed_by_kind"] == {"prediction": 1, "experimental": 0, "calibrated": 1, "design input": 1,
+                                   "by construction": 2}
+    # the other keys keep their meaning: prediction and experimental rows by status, other kinds counted
+    assert {k: h[k] for k in ("predictions", "reproduced", "deviation", "missing", "calibrated", "design input",
+                              "by construction")} == {"predictions": 3, "reproduced": 1, "deviation": 0,
+                                                      "missing": 1, "calibrated": 1, "design input": 1,
+                                                      "by construction": 2}
+    assert h["predictions"] == (h["reproduced"] + h["deviation"] + h["missing"] + h["failed_by_kind"]["prediction"]
+                                + h["failed_by_kind"]["experimental"])
+    syn = doc["headline"]["synthesis"]
+    assert syn["failed"] == 1 and syn["failed_by_kind"]["by construction"] == 1 and syn["predictions"] == 0
+    a = doc["headline"]["all"]
+    assert a["failed"] == 6 == doc["counts"]["failed"] == sum(a["failed_by_kind"].values())
+    assert a["failed_by_kind"] == {"prediction": 1, "experimental": 0, "calibrated": 1, "design input": 1,
+                                   "by construction": 3}
+    report.validate(json.loads(json.dumps(doc)))
+    bad = json.loads(json.dumps(doc))
+    bad["headline"]["all"]["failed_by_kind"]["reproduced"] = 1  # not a kind
+    with pytest.raises(report.ReportError, match="headline/all/failed_by_kind"):
+        report.validate(bad)
+    del bad["headline"]["all"]["failed_by_kind"]
+    with pytest.raises(report.ReportError, match="failed_by_kind"):
+        report.validate(bad)
+    # the per-paper sentence says so too, kinds tallied as on the failure line
+    assert "; 5 rows failed (2 by construction, 1 prediction, 1 calibrated, 1 design input); 1 number calibrated" \
+        in report.headline_line(doc["papers"][PAPER]["name"], h)
+    assert "; 1 row failed (by construction); " in report.headline_line("Synthesis", syn)
+
+
+def test_failure_line_wording():
+    def doc(*rows):
+        return {"rows": [{"paper": p, "id": i, "kind": k, "status": s} for p, i, k, s in rows]}
+
+    ok = ("damaren2000", "a", "prediction", "reproduced")
+    assert report.failure_line(doc()) is None
+    assert report.failure_line(doc(ok, ("damaren2000", "b", "prediction", "deviation"),
+                                   ("damaren2000", "c", "prediction", "missing"))) is None
+    assert report.failure_line(doc(ok, ("synthesis", "certified", "by construction", "failed"))) == \
+        "FAILED: 1 row (by construction): synthesis/certified"
+    assert report.failure_line(doc(("forbes2011", "t4", "by construction", "failed"),
+                                   ("forbes2011", "p", "prediction", "failed"),
+                                   ("forbes2011", "rz", "by construction", "failed"),
+                                   ("synthesis", "certified", "by construction", "failed"))) == \
+        "FAILED: 4 rows (3 by construction, 1 prediction): forbes2011/t4, forbes2011/p, forbes2011/rz, synthesis/certified"
+    # equal counts: in the order of the kinds (vocabulary.KINDS)
+    assert report.failure_line(doc(("x", "a", "design input", "failed"), ("x", "b", "experimental", "failed"))) == \
+        "FAILED: 2 rows (1 experimental, 1 design input): x/a, x/b"
+
+
+def test_first_line_of_every_view_names_the_failures(tmp_path, capsys):
+    root = _fail_tree(tmp_path)
+    doc = report.build(root, root / "results", (PAPER, "synthesis"))
+    assert report.failure_line(doc) == FAIL_LINE
+    md = (root / "results" / "report.md").read_text()
+    assert md.splitlines()[0] == FAIL_LINE  # as itself in the raw file (no escaped underscores here)
+    assert md.splitlines()[1:3] == ["", "# Replication report"]
+    html_text = (root / "results" / "report.html").read_text()
+    body = html_text.split("<body>", 1)[1]
+    assert body.lstrip().startswith(f'<p class="failure" role="alert">{FAIL_LINE}</p>')  # before the title
+    assert re.search(r"p\.failure\{color:var\(--bad\)", html_text) and "--bad:#cf222e" in html_text  # red
+    assert report.main(_args(), root) == 0
+    out = capsys.readouterr().out
+    assert out.splitlines()[0] == FAIL_LINE
+    assert out.splitlines()[1].startswith("Damaren 2000: ")
+    # filters narrow the table, never the failure line
+    assert report.main(_args(paper=["forbes2011"], status=["reproduced"]), root) == 0
+    assert capsys.readouterr().out.splitlines()[0] == FAIL_LINE
+    assert report.main(_args(claims=True), root) == 0
+    assert capsys.readouterr().out.splitlines()[0] == FAIL_LINE
+    # the gate says the same line
+    assert report.main(_args(check=True), root) == 1
+    assert capsys.readouterr().err.strip() == f"replicate: report --check: {FAIL_LINE}"
+
+
+def test_markdown_failure_line_escapes_what_markdown_would_read(tmp_path):
+    doc = {"rows": [{"paper": "p", "id": "a_b", "kind": "prediction", "status": "failed"},
+                    {"paper": "p", "id": "_lead*", "kind": "prediction", "status": "failed"}],
+           "papers": {}, "claims": [], "headline": {"all": {}}, "provenance": {}}
+    first = report.render_markdown(doc, tmp_path, tmp_path).splitlines()[0]
+    assert first == r"FAILED: 2 rows (prediction): p/a_b, p/\_lead\*"
+
+
+def test_no_failure_line_when_nothing_failed(tmp_path, capsys):
+    root = _fail_tree(tmp_path, synthesis_certified=True)
+    _tree(root, entries=[e for e in FAIL_ENTRIES if e["id"] in ("p_ok", "p_miss")])
+    doc = report.build(root, root / "results", (PAPER, "synthesis"))
+    assert report.failure_line(doc) is None and doc["headline"]["all"]["failed"] == 0
+    assert set(doc["headline"]["all"]["failed_by_kind"].values()) == {0}
+    assert (root / "results" / "report.md").read_text().startswith("# Replication report\n")
+    html_text = (root / "results" / "report.html").read_text()
+    assert html_text.split("<body>", 1)[1].startswith("\n<h1>Replication report</h1>")
+    assert "FAILED" not in html_text
+    assert report.main(_args(check=True), root) == 0
+    out, err = capsys.readouterr()
+    assert out.splitlines()[0].startswith("Damaren 2000: ") and "FAILED" not in out + err
+
+
+def test_announce_failures_prints_the_line_and_tolerates_a_bad_report(tmp_path, capsys):
+    root = _fail_tree(tmp_path)
+    report.build(root, root / "results", (PAPER, "synthesis"))
+    path = root / "results" / "report.json"
+    assert report.announce_failures(path) == FAIL_LINE
+    assert capsys.readouterr() == ("", FAIL_LINE + "\n")  # stderr, beside Snakemake's log
+    for text in (None, "", "{not json", "[]", '{"rows": 5}', '{"rows": [{"status": "failed"}]}', '"rows"'):
+        if text is None:
+            path.unlink()
+        else:
+            path.write_text(text)
+        assert report.announce_failures(path) is None, text
+        assert capsys.readouterr() == ("", ""), text
+    assert report.announce_failures(tmp_path / "no" / "such" / "dir") is None
+    path.write_bytes(b"\xff\xfe")  # not UTF-8
+    assert report.announce_failures(path) is None
+    assert report.announce_failures(root / "results") is None  # a directory
+    assert capsys.readouterr() == ("", "")
+
+
+def test_snakemake_onsuccess_hook_announces_the_report():
+    """The hook in report.smk calls announce_failures on the report the rule writes."""
+    rule = (ROOT / "workflow" / "rules" / "report.smk").read_text()
+    hook = rule[rule.index("onsuccess:"):]
+    assert 'announce_failures("results/report.json")' in hook
+    assert 'json="results/report.json"' in rule
+
+
+@pytest.mark.slow
+def test_snakemake_run_ends_with_the_failure_line(tmp_path):
+    """In a copy of the workflow: a run that ends names the failed rows of results/report.json
+    and exits 0; a dry run, and a run whose report is absent or garbled, print nothing."""
+    for name in ("Snakefile", "environment.lock"):
+        if (ROOT / name).is_file():
+            shutil.copy(ROOT / name, tmp_path / name)
+    for d in ("workflow", "src", "data"):
+        shutil.copytree(ROOT / d, tmp_path / d, ignore=shutil.ignore_patterns("__pycache__", ".snakemake"))
+    rep = tmp_path / "results" / "report.json"
+    rep.parent.mkdir()
+    rows = [{"paper": "synthesis", "id": "certified", "kind": "by construction", "status": "failed"}]
+    snakemake = Path(sys.executable).with_name("snakemake")
+    line = "FAILED: 1 row (by construction): synthesis/certified"
+
+    def run(*extra):
+        cmd = [str(snakemake), "results/damaren2000/model/summary.json", "--cores", "1", "--config",
+               "papers=[damaren2000]", "--forcerun", "compute_damaren2000_model", *extra]  # one job, no report
+        p = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, env=ENV, timeout=300)
+        assert p.returncode == 0, p.stderr[-2000:]
+        return p.stdout + p.stderr
+
+    rep.write_text(json.dumps({"rows": rows}))
+    assert line not in run("-n")
+    out = run()
+    assert line in out.splitlines() and "Traceback" not in out
+    assert json.loads(rep.read_text()) == {"rows": rows}  # the report the hook read is the one written here
+    for text in (None, "{garbled"):
+        rep.unlink(missing_ok=True)
+        if text is not None:
+            rep.write_text(text)
+        out = run()
+        assert "FAILED" not in out and "Traceback" not in out

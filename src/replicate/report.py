@@ -23,6 +23,9 @@ Writes ``results/report.json`` (validated against ``workflow/schemas/report.sche
 self-contained file, figures base64-inlined). ``python -m replicate report`` prints the
 status table; ``--json`` prints the document; ``--check`` exits 1 when any row is
 ``failed`` (``deviation`` and ``missing`` do not gate); ``--build`` writes the files.
+A failed row of any kind is counted in the headline's ``failed`` (and ``failed_by_kind``)
+and named on the first line of every view by :func:`failure_line`, which the Snakefile's
+``onsuccess`` hook prints too (:func:`announce_failures`).
 Building never fails for a number outside its tolerance (DESIGN.md, Contracts); bad input
 (a malformed published.yaml, errata.yaml or summary, or a key a result does not produce)
 stops it with one line naming file and key.
@@ -41,7 +44,8 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["ReportError", "SCHEMA", "collect", "build", "validate", "render_markdown", "render_html",
-           "format_status_table", "headline_counts", "headline_line", "headline_lines", "load_errata",
+           "format_status_table", "headline_counts", "headline_line", "headline_lines", "failure_line",
+           "announce_failures", "load_errata",
            "load_choices", "solver_survey_section", "main"]
 
 SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "report.schema.json"
@@ -306,16 +310,69 @@ def collect(root, papers=None) -> dict:
 
 def headline_counts(rows) -> dict:
     """What a reader may repeat: of the rows of kind ``prediction`` or ``experimental``, how
-    many are reproduced, deviations, failed and missing; the other kinds only counted.
+    many are reproduced, deviations and missing; the failed rows of every kind; the other
+    kinds only counted.
 
-    ``predictions == reproduced + deviation + failed + missing``; a calibrated number, an
-    echoed design input or a check that holds by construction is never a reproduction.
+    ``failed`` counts the failed rows whatever their kind and ``failed_by_kind`` splits them
+    (``{kind: count}``, every kind of :data:`~replicate.vocabulary.KINDS`), so
+    ``predictions == reproduced + deviation + missing + failed_by_kind[prediction] +
+    failed_by_kind[experimental]``; a calibrated number, an echoed design input or a check
+    that holds by construction is never a reproduction, but its failure always counts.
     """
     pred = [r for r in rows if r["kind"] in PREDICTIVE]
+    failed = [r for r in rows if r["status"] == "failed"]
     out = {"predictions": len(pred)}
     out.update({s: sum(r["status"] == s for r in pred) for s in STATUSES})
+    out["failed"] = len(failed)
     out.update({k: sum(r["kind"] == k for r in rows) for k in KINDS if k not in PREDICTIVE})
+    out["failed_by_kind"] = {k: sum(r["kind"] == k for r in failed) for k in KINDS}
     return out
+
+
+def _kind_tally(by_kind: dict) -> str:
+    """``{"by construction": 3}`` -> "by construction"; several kinds -> "3 by construction,
+    1 prediction" (most first, then in the order of :data:`~replicate.vocabulary.KINDS`)."""
+    kinds = sorted((k for k, n in by_kind.items() if n),
+                   key=lambda k: (-by_kind[k], KINDS.index(k) if k in KINDS else len(KINDS), k))
+    return kinds[0] if len(kinds) == 1 else ", ".join(f"{by_kind[k]} {k}" for k in kinds)
+
+
+def failure_line(doc: dict) -> str | None:
+    """The first line of every view when a row failed, ``None`` when none did.
+
+    "FAILED: 3 rows (by construction): forbes2011/table4_nonincreasing, ..." names every
+    failed row of ``doc["rows"]`` (any kind, pseudo-papers included) as ``<paper>/<id>`` in
+    the report's order, its kinds tallied as in :func:`_kind_tally`. The terminal table,
+    report.md, report.html, ``report --check`` and the Snakefile's ``onsuccess`` hook
+    (:func:`announce_failures`) all print this line.
+    """
+    failed = [r for r in doc["rows"] if r["status"] == "failed"]
+    if not failed:
+        return None
+    by_kind: dict[str, int] = {}
+    for r in failed:
+        by_kind[r["kind"]] = by_kind.get(r["kind"], 0) + 1
+    n = len(failed)
+    return (f"FAILED: {n} row{'' if n == 1 else 's'} ({_kind_tally(by_kind)}): "
+            + ", ".join(f"{r['paper']}/{r['id']}" for r in failed))
+
+
+def announce_failures(path, stream=None) -> str | None:
+    """The Snakefile's ``onsuccess`` hook: print :func:`failure_line` of the report at
+    ``path`` (``results/report.json``) to ``stream`` (default stderr, beside Snakemake's own
+    log) and return it.
+
+    Never raises and prints nothing when the report is absent (a dry run, a partial target),
+    unreadable or not a report document: the hook must not fail a run whose jobs all
+    finished; ``report --check`` is the gate.
+    """
+    try:
+        line = failure_line(json.loads(Path(path).read_text()))
+        if line:
+            print(line, file=stream if stream is not None else sys.stderr, flush=True)
+        return line
+    except Exception:  # noqa: BLE001  (a garbled or half-written report says nothing here)
+        return None
 
 
 def _display_name(paper: str) -> str:
@@ -326,12 +383,14 @@ def _display_name(paper: str) -> str:
 
 def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:
     """One sentence per paper: "Damaren 2000: A of N predictions reproduced, B deviations
-    (each explained); K numbers calibrated, M inputs echoed"."""
+    (each explained); K numbers calibrated, M inputs echoed", with "; F rows failed (kinds)"
+    before the calibrated numbers when rows of any kind failed."""
     s = (f"{name}: {h['reproduced']} of {h['predictions']} predictions reproduced, {h['deviation']} "
          f"deviation{'' if h['deviation'] == 1 else 's'} (each explained)")
-    extra = [f"{h[k]} {k}" for k in ("failed", "missing") if h[k]]
-    if extra:
-        s += ", " + ", ".join(extra)
+    if h["missing"]:
+        s += f", {h['missing']} missing"
+    if h["failed"]:  # every kind (headline_counts)
+        s += f"; {h['failed']} row{'' if h['failed'] == 1 else 's'} failed ({_kind_tally(h['failed_by_kind'])})"
     s += (f"; {h['calibrated']} number{'' if h['calibrated'] == 1 else 's'} calibrated, {h['design input']} "
           f"input{'' if h['design input'] == 1 else 's'} echoed")
     if h["by construction"]:
@@ -415,9 +474,12 @@ QUANTITY_WIDTH, PUBLISHED_WIDTH, REPRODUCED_WIDTH, CLAIM_WIDTH = 48, 24, 24, 72
 
 
 def format_status_table(doc: dict, *, papers=None, kinds=None, statuses=None, claims: bool = False) -> str:
-    """The terminal view: the headline lines first, then the rows (or, with ``claims``,
-    the claims), filtered by paper, kind and status (row status, or claim verdict)."""
-    lines = headline_lines(doc) + [""]
+    """The terminal view: the failure line (:func:`failure_line`, when a row failed) and the
+    headline lines first, then the rows (or, with ``claims``, the claims), filtered by paper,
+    kind and status (row status, or claim verdict); the failure line names every failed row
+    whatever the filters."""
+    failure = failure_line(doc)
+    lines = ([failure] if failure else []) + headline_lines(doc) + [""]
     if claims:
         sel = [c for c in doc["claims"] if (not papers or c["paper"] in papers)
                and (not statuses or c["verdict"] in statuses)]
@@ -460,6 +522,13 @@ def _md_escape(s: Any) -> str:
     return _MD_SPECIAL.sub(r"\\\1", " ".join(str(s).split()))
 
 
+def _md_line(s: str) -> str:
+    """A paragraph of plain text that reads as itself in the raw file too: escaped like
+    :func:`_md_escape`, but an underscore inside a word (``table4_nonincreasing``) is left
+    as it is (CommonMark never reads it as emphasis)."""
+    return re.sub(r"(?<=[A-Za-z0-9])\\_(?=[A-Za-z0-9])", "_", _md_escape(s))
+
+
 def _md_table(header, body) -> list[str]:
     out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
     out += ["| " + " | ".join(_md_escape(c) for c in row) + " |" for row in body]
@@ -496,7 +565,8 @@ LEGEND = ("Only rows of kind prediction or experimental count as reproductions. 
           "|reproduced − published| ≤ abs + rel·|published| (or its one-sided / boolean comparison); deviation "
           "when outside that tolerance with a written explanation; failed when outside without one (or the "
           "computation failed); missing when the result is not built yet. Calibrated numbers (fitted to), design "
-          "inputs (echoed) and checks that hold by construction are shown with their status but never counted. "
+          "inputs (echoed) and checks that hold by construction are shown with their status but never counted as "
+          "reproductions; a failed row of any kind counts as failed and is named on the first line. "
           "A claim is reproduced when every evidence row is; not reproduced when a deviation no documented choice "
           "removes is among them; depends when it holds under some documented choices and not others.")
 HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "calibrated",
@@ -631,7 +701,8 @@ def solver_survey_section(root) -> dict:
 def render_markdown(doc: dict, out_dir, root) -> str:
     """``report.md``: GitHub-flavoured Markdown, figures as links relative to ``out_dir``."""
     out_dir, root = Path(out_dir).resolve(), Path(root).resolve()
-    L = ["# Replication report", ""]
+    failure = failure_line(doc)
+    L = ([_md_line(failure), ""] if failure else []) + ["# Replication report", ""]
     L += [f"- {_md_escape(line)}" for line in headline_lines(doc)]
     L += ["", _md_escape(LEGEND), ""]
     L += _md_table(HEADLINE_HEADER, _headline_body(doc))
@@ -735,6 +806,7 @@ figcaption{font-size:13.5px;color:#444;margin-top:6px}
 nav a{margin-right:14px}
 ul.headline{font-size:16px;margin:12px 0;padding-left:22px}ul.headline li{margin:3px 0}
 p.headline{font-size:15.5px;font-weight:600;margin:6px 0}
+p.failure{color:var(--bad);font-size:16px;font-weight:700;margin:0 0 12px;overflow-wrap:anywhere}
 tr.v-not-reproduced td{background:#ffebe9}tr.v-depends td{background:#fff8c5}
 """
 
@@ -774,13 +846,16 @@ def render_html(doc: dict, root) -> str:
     root = Path(root)
     P = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
          '<meta name="viewport" content="width=device-width, initial-scale=1">',
-         "<title>Replication report</title>", f"<style>{CSS}</style></head><body>",
-         "<h1>Replication report</h1>",
-         "<nav>" + "".join(f'<a href="#{_e(p)}">{_e(p)}</a>' for p in doc["papers"])
-         + '<a href="#provenance">provenance</a></nav>',
-         '<ul class="headline">' + "".join(f"<li>{_e(line)}</li>" for line in headline_lines(doc)) + "</ul>",
-         f"<p>{_e(LEGEND)}</p>",
-         _html_table(HEADLINE_HEADER, _headline_body(doc), num_cols=tuple(range(1, len(HEADLINE_HEADER) - 1)))]
+         "<title>Replication report</title>", f"<style>{CSS}</style></head><body>"]
+    failure = failure_line(doc)
+    if failure:
+        P.append(f'<p class="failure" role="alert">{_e(failure)}</p>')
+    P += ["<h1>Replication report</h1>",
+          "<nav>" + "".join(f'<a href="#{_e(p)}">{_e(p)}</a>' for p in doc["papers"])
+          + '<a href="#provenance">provenance</a></nav>',
+          '<ul class="headline">' + "".join(f"<li>{_e(line)}</li>" for line in headline_lines(doc)) + "</ul>",
+          f"<p>{_e(LEGEND)}</p>",
+          _html_table(HEADLINE_HEADER, _headline_body(doc), num_cols=tuple(range(1, len(HEADLINE_HEADER) - 1)))]
     for paper, d in doc["papers"].items():
         h = d["headline"]
         P += [f'<h2 id="{_e(paper)}">{_e(paper)}</h2>', f'<p class="cite">{_e(d["citation"])}</p>',
@@ -874,8 +949,8 @@ def main(args, root) -> int:
                                   statuses=getattr(args, "status", None), claims=getattr(args, "claims", False)))
         if args.build:
             print(f"wrote {Path(root) / 'results'}/report.{{json,md,html}}", file=sys.stderr)
-    n_failed = doc["counts"]["failed"]
-    if args.check and n_failed:
-        print(f"replicate: report --check: {n_failed} failed row(s)", file=sys.stderr)
+    failure = failure_line(doc)
+    if args.check and failure:
+        print(f"replicate: report --check: {failure}", file=sys.stderr)
         return 1
     return 0

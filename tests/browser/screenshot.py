@@ -49,8 +49,14 @@ window.addEventListener('load', function () {
   Array.prototype.forEach.call(document.querySelectorAll('td, th, p, li, figcaption'), function (el) {
     var f = parseFloat(getComputedStyle(el).fontSize); if (f < minFont) { minFont = f; }
   });
+  var el = document.body.firstElementChild, first = null;
+  if (el) {
+    var fr = el.getBoundingClientRect(), cs = getComputedStyle(el);
+    first = {tag: el.tagName.toLowerCase(), text: el.textContent, color: cs.color, top: fr.top, height: fr.height,
+             visible: cs.display !== 'none' && cs.visibility !== 'hidden' && fr.height > 0};
+  }
   var out = {scrollWidth: de.scrollWidth, clientWidth: de.clientWidth, scrollHeight: de.scrollHeight,
-             images: imgs, tables: tables, minFontPx: minFont, title: document.title};
+             images: imgs, tables: tables, minFontPx: minFont, title: document.title, first: first};
   var pre = document.createElement('pre'); pre.id = '__probe';
   pre.textContent = JSON.stringify(out); document.body.appendChild(pre);
 });

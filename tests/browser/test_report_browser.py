@@ -69,6 +69,11 @@ def test_report_reads_well_in_chromium(tmp_path):
     shutil.rmtree(root / "figures")
     measured = shot.probe(alone)
     assert shot.check(measured, alone.read_text()) == []
+    # the failed row is named first on the page, in red, above the title (issue 23)
+    first = measured["first"]
+    assert first["tag"] == "p" and first["visible"] and first["top"] < 60
+    assert first["text"] == "FAILED: 1 row (prediction): damaren2000/c"
+    assert first["color"] == "rgb(207, 34, 46)"  # --bad, the colour of a failed badge
     assert len(measured["images"]) == 1 and measured["images"][0]["naturalWidth"] > 500
     assert measured["tables"]
     out_dir = Path(os.environ.get("REPORT_SCREENSHOT_DIR", tmp_path))
