@@ -376,3 +376,100 @@ def test_report_mode_row_tolerance(tmp_path):
     assert not small["equal"] and small["rows"][0]["beyond_row_tolerance"] is False
     assert not big["equal"] and big["rows"][0]["beyond_row_tolerance"] is True
     assert "less than the row's published tolerance" in small["rows"][0]["note"]
+
+
+# ------------------------------------------------------------------ numerics note
+def _numerics(arch="Haswell", *, env=None, found=("X86_V3", "X86_V4")):
+    return {"libraries": [{"user_api": "blas", "internal_api": "openblas", "prefix": "libscipy_openblas",
+                           "version": "0.3.31", "architecture": arch, "threading_layer": "pthreads", "num_threads": 1}],
+            "numpy_simd": {"baseline": ["X86_V2"], "found": list(found), "not_found": []},
+            "env": {"OPENBLAS_NUM_THREADS": "1"} if env is None else env, "threadpoolctl": "3.8.0"}
+
+
+NOTE = ("note: numerics differ: A OpenBLAS 0.3.31 Haswell (1 thread), B OpenBLAS 0.3.31 SkylakeX (1 thread); "
+        "values may differ at round-off")
+
+
+def test_numerics_note_in_summary_mode_exit_code_unchanged(tmp_path, capsys):
+    v = {"a": 1.0}
+    a = _summary(tmp_path / "a.json", v, prov={"numerics": _numerics("Haswell")})
+    b = _summary(tmp_path / "b.json", v, prov={"numerics": _numerics("SkylakeX")})
+    rc, out, _ = _run([a, b], capsys)
+    assert rc == 0
+    assert out.splitlines()[-2] == NOTE and out.splitlines()[-1].startswith("equal: ")  # just above the verdict
+    c = _summary(tmp_path / "c.json", {"a": 2.0}, prov={"numerics": _numerics("SkylakeX")})
+    rc, out, _ = _run([a, c], capsys)
+    assert rc == 1 and NOTE in out.splitlines()
+    rc, out, _ = _run([a, b, "--json"], capsys)
+    assert rc == 0 and json.loads(out)["numerics_note"] == NOTE
+    # equal numerics, or none recorded on either side: no note
+    other_tpc = dict(_numerics("Haswell"), threadpoolctl="3.7.0")  # threadpoolctl's version is no numerics
+    same = _summary(tmp_path / "same.json", v, prov={"numerics": other_tpc})
+    old_a, old_b = _summary(tmp_path / "old_a.json", v), _summary(tmp_path / "old_b.json", v)
+    for x, y in ((a, same), (old_a, old_b)):
+        rc, out, _ = _run([x, y], capsys)
+        assert rc == 0 and "note:" not in out
+        assert diff.diff_paths(x, y)["numerics_note"] is None
+
+
+def test_numerics_note_names_what_differs(tmp_path):
+    def note(na, nb):
+        a = _summary(tmp_path / "a.json", {"a": 1.0}, prov={"numerics": na} if na else None)
+        b = _summary(tmp_path / "b.json", {"a": 1.0}, prov={"numerics": nb} if nb else None)
+        return diff.diff_paths(a, b)["numerics_note"]
+
+    assert note(_numerics(env={"OPENBLAS_CORETYPE": "Haswell"}), _numerics(env={})) == (
+        "note: numerics differ: A OpenBLAS 0.3.31 Haswell (1 thread) / OPENBLAS_CORETYPE=Haswell, "
+        "B OpenBLAS 0.3.31 Haswell (1 thread) / OPENBLAS_CORETYPE unset; values may differ at round-off")
+    assert note(_numerics(), _numerics(found=("X86_V3",))) == (
+        "note: numerics differ: A OpenBLAS 0.3.31 Haswell (1 thread) / SIMD X86_V3+X86_V4, "
+        "B OpenBLAS 0.3.31 Haswell (1 thread) / SIMD X86_V3; values may differ at round-off")
+    assert note(None, _numerics()) == ("note: numerics differ: A not recorded, B OpenBLAS 0.3.31 Haswell (1 thread); "
+                                       "values may differ at round-off")
+
+
+def test_numerics_note_in_tree_mode(tmp_path, capsys):
+    for side, arch in (("A", "Haswell"), ("B", "SkylakeX")):
+        _summary(tmp_path / side / "p" / "r" / "summary.json", {"a": 1.0}, prov={"numerics": _numerics(arch)})
+        _summary(tmp_path / side / "p" / "s" / "summary.json", {"a": 1.0}, prov={"numerics": _numerics()})
+        _write(tmp_path / side / "p" / "r" / "run.mcap", _series())
+    rc, out, _ = _run([tmp_path / "A", tmp_path / "B"], capsys)
+    assert rc == 0
+    assert NOTE.replace("differ:", "differ in 1 of 2 files:") in out.splitlines()
+    _summary(tmp_path / "B" / "p" / "r" / "summary.json", {"a": 1.0}, prov={"numerics": _numerics()})
+    rc, out, _ = _run([tmp_path / "A", tmp_path / "B"], capsys)
+    assert rc == 0 and "note:" not in out
+
+
+def test_numerics_note_in_mcap_mode_from_the_provenance_metadata(tmp_path, capsys):
+    a = _write(tmp_path / "a.mcap", _series(), meta={"provenance": {"git_commit": "x", "numerics": _numerics()}})
+    b = _write(tmp_path / "b.mcap", _series(), meta={"provenance": {"git_commit": "x",
+                                                                    "numerics": _numerics("SkylakeX")}})
+    rc, out, _ = _run([a, b], capsys)
+    assert rc == 0 and NOTE in out.splitlines()
+    c = _write(tmp_path / "c.mcap", _series(bump=(3, 0.1)), meta={"provenance": {"numerics": _numerics()}})
+    rc, out, _ = _run([a, c], capsys)
+    assert rc == 1 and "note:" not in out
+
+
+def test_numerics_note_in_the_html_provenance_section(tmp_path, capsys):
+    a = _summary(tmp_path / "a.json", {"a": 1.0}, prov={"numerics": _numerics()})
+    b = _summary(tmp_path / "b.json", {"a": 2.0}, prov={"numerics": _numerics("SkylakeX")})
+    page = tmp_path / "d.html"
+    rc, out, _ = _run([a, b, "--html", page], capsys)
+    assert rc == 1 and NOTE in out.splitlines()
+    prov = page.read_text().split('<h2 id="provenance"', 1)[1]
+    assert NOTE in prov
+    assert "A: OpenBLAS 0.3.31 Haswell (1 thread)<br>B: OpenBLAS 0.3.31 SkylakeX (1 thread)" in prov
+
+
+def test_real_runs_same_numerics_no_note(damaren_model_runs, capsys):
+    """Two runs on this machine record the same numerics: no note, in tree and MCAP mode."""
+    a, b = damaren_model_runs / "A", damaren_model_runs / "B"
+    s = json.loads((a / "damaren2000" / "model" / "summary.json").read_text())
+    assert s["provenance"]["numerics"]["libraries"]
+    rc, out, _ = _run([a, b], capsys)
+    assert rc == 0 and "note:" not in out
+    (mcap,) = (a / "damaren2000" / "model").glob("*.mcap")
+    rc, out, _ = _run([mcap, b / "damaren2000" / "model" / mcap.name], capsys)
+    assert rc == 0 and "note:" not in out

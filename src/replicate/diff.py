@@ -22,6 +22,13 @@ same comparison (verdict and status changes, summary values, overlays of the cha
 series, provenance), from the same single read of each file; the terminal output and the
 exit code do not change.
 
+When the numerical environments of the two sides differ (``provenance.numerics`` of the
+summaries in tree and summary mode, of the logs' ``provenance`` metadata in MCAP mode, of the
+reports in report mode: BLAS library, kernel and threads, NumPy's CPU features, the
+``OPENBLAS_*``/``NPY_*`` variables), one line before the verdict says so (``note: numerics
+differ: A ..., B ...; values may differ at round-off``; ``--json``: ``numerics_note``). It
+never changes the exit code.
+
 Exit codes: 0 within tolerance, 1 a difference, 2 bad input (one line on stderr).
 """
 from __future__ import annotations
@@ -35,7 +42,7 @@ from typing import Any
 from replicate.errors import InputError
 
 __all__ = ["DiffError", "diff_logs", "diff_summaries", "diff_reports", "diff_trees", "diff_paths",
-           "compare_report_rows", "format_table", "print_doc", "main"]
+           "compare_report_rows", "numerics_note", "format_table", "print_doc", "main"]
 
 #: Directory names a tree walk never enters (outputs that are not results).
 IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
@@ -416,6 +423,60 @@ def _diff_trees(a: Path, b: Path, rtol: float, atol: float, *, visit=None, error
     return rows
 
 
+# --------------------------------------------------------------------------- numerics
+#: Keys of ``provenance.numerics`` that decide whether two sides computed alike.
+NUMERICS_KEYS = ("libraries", "numpy_simd", "env")
+
+
+def _numerics_of(kind: str, x) -> dict | None:
+    """``provenance.numerics`` of a decoded summary, report or MCAP log (None: not recorded)."""
+    if kind == "mcap":
+        n = ((getattr(x, "metadata", None) or {}).get("provenance") or {}).get("numerics")
+        if isinstance(n, str):
+            try:
+                n = json.loads(n)
+            except ValueError:
+                return None
+    else:
+        n = ((x or {}).get("provenance") or {}).get("numerics") if isinstance(x, dict) else None
+    return n if isinstance(n, dict) else None
+
+
+def _numerics_core(n: dict | None):
+    return None if n is None else {k: n.get(k) for k in NUMERICS_KEYS}
+
+
+def _label_options(a: dict | None, b: dict | None) -> dict:
+    """What :func:`replicate.io.provenance.numerics_label` should add to tell ``a`` from ``b``:
+    NumPy's CPU features when they differ, the variables that differ."""
+    if not (a and b):
+        return {}
+    ea, eb = a.get("env") or {}, b.get("env") or {}
+    return {"simd": a.get("numpy_simd") != b.get("numpy_simd"),
+            "env": sorted(k for k in set(ea) | set(eb) if ea.get(k) != eb.get(k))}
+
+
+def numerics_note(pairs: list[tuple[str, dict | None, dict | None]], *, count: bool = False) -> str | None:
+    """The one-line note on two sides' numerics, or None when they agree.
+
+    ``pairs`` holds ``(file, numerics A, numerics B)`` (None: not recorded); pairs with
+    nothing recorded on either side are left out. The first pair that differs is described
+    (its libraries; NumPy's CPU features and the variables too when those differ); ``count``
+    adds how many of the pairs differ (tree mode).
+    """
+    from replicate.io.provenance import numerics_label
+
+    known = [(rel, a, b) for rel, a, b in pairs if a is not None or b is not None]
+    differ = [(rel, a, b) for rel, a, b in known if _numerics_core(a) != _numerics_core(b)]
+    if not differ:
+        return None
+    _, a, b = differ[0]
+    opts = _label_options(a, b)
+    where = f" in {len(differ)} of {len(known)} files" if count else ""
+    return (f"note: numerics differ{where}: A {numerics_label(a, **opts)}, B {numerics_label(b, **opts)}; "
+            "values may differ at round-off")
+
+
 # --------------------------------------------------------------------------- dispatch
 def _kind(p: Path) -> str:
     if p.is_dir():
@@ -454,25 +515,35 @@ def _diff_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | No
     if ka != kb:
         raise DiffError(f"cannot compare a {ka} ({a}) with a {kb} ({b})")
     doc = {"mode": ka, "a": str(a), "b": str(b), "rtol": rtol, "atol": atol}
+    numerics: list = []  # (file, numerics A, numerics B): the summaries' in a tree, else the inputs'
+
+    def seen(rel, kind, xa, xb, rows):
+        if ka != "tree" or kind == "summary":  # a tree's logs carry their summary's numerics
+            numerics.append((rel, _numerics_of(kind, xa), _numerics_of(kind, xb)))
+        if visit is not None:
+            visit(rel, kind, xa, xb, rows)
+
     if ka == "report":
         ra, rb = _report(a), _report(b)
         rows = compare_report_rows(ra["rows"], rb["rows"], rtol=rtol, atol=atol)
-        if visit is not None:
-            visit(a.name, "report", ra, rb, rows)
+        seen(a.name, "report", ra, rb, rows)
         doc.update(rows=rows, equal=not any(r["changed"] for r in rows),
-                   n_compared=len(rows), n_different=sum(r["changed"] for r in rows))
+                   n_compared=len(rows), n_different=sum(r["changed"] for r in rows),
+                   numerics_note=numerics_note(numerics))
         return doc
     if ka == "tree":
-        rows = _diff_trees(a, b, rtol, atol, visit=visit, errors=errors, metadata=metadata)
+        rows = _diff_trees(a, b, rtol, atol, visit=seen, errors=errors, metadata=metadata)
     else:
-        read = (lambda p: _read_log(p, metadata)) if ka == "mcap" else _summary
+        # an MCAP pair is read with its metadata: the numerics are in its provenance record
+        read = (lambda p: _read_log(p, True)) if ka == "mcap" else _summary
         pair = _read_pair(read, a, b, a.name, errors)
         compare = _compare_logs if ka == "mcap" else _compare_summaries
         rows = [] if pair is None else compare(*pair, a.name, rtol, atol)
-        if visit is not None and pair is not None:
-            visit(a.name, ka, *pair, rows)
+        if pair is not None:
+            seen(a.name, ka, *pair, rows)
     doc.update(rows=rows, equal=all(r["equal"] for r in rows), n_compared=len(rows),
-               n_different=sum(not r["equal"] for r in rows))
+               n_different=sum(not r["equal"] for r in rows),
+               numerics_note=numerics_note(numerics, count=ka == "tree"))
     return doc
 
 
@@ -500,7 +571,8 @@ MAX_TABLE_ROWS = 50
 
 
 def format_table(doc: dict) -> str:
-    """A readable table of :func:`diff_paths` output, then a one-line verdict.
+    """A readable table of :func:`diff_paths` output, then the numerics note (when the two
+    sides' numerics differ) and a one-line verdict.
 
     Long comparisons (more than :data:`MAX_TABLE_ROWS` rows) list only the rows that
     differ and say how many equal rows were left out.
@@ -515,6 +587,8 @@ def format_table(doc: dict) -> str:
     lines = [_format_rows(doc)] if doc["rows"] else []
     if hidden:
         lines.append(f"({hidden} equal rows not shown; --json lists every row)")
+    if doc.get("numerics_note"):
+        lines.append(doc["numerics_note"])
     lines.append(f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
                  f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
                  f"rtol={doc['rtol']:g} ({doc['mode']} mode)")

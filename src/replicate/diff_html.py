@@ -251,7 +251,7 @@ class _Visitor:
 
 
 def _log_provenance(log) -> dict:
-    """``{git_commit, git_dirty, lock_sha256, options}`` of an MCAP log's metadata records."""
+    """``{git_commit, git_dirty, lock_sha256, options, numerics}`` of an MCAP log's metadata records."""
     def load(x):
         try:
             return json.loads(x)
@@ -261,12 +261,12 @@ def _log_provenance(log) -> dict:
     p = {k: load(v) for k, v in (log.metadata.get("provenance") or {}).items()}
     cfg = {k: load(v) for k, v in (log.metadata.get("config") or {}).items()}
     return {"git_commit": p.get("git_commit"), "git_dirty": p.get("git_dirty"), "lock_sha256": p.get("lock_sha256"),
-            "options": cfg.get("options", p.get("options"))}
+            "options": cfg.get("options", p.get("options")), "numerics": diff._numerics_of("mcap", log)}
 
 
 def _summary_provenance(s: dict) -> dict:
     p = s.get("provenance") or {}
-    return {k: p.get(k) for k in ("git_commit", "git_dirty", "lock_sha256", "options")}
+    return {k: p.get(k) for k in ("git_commit", "git_dirty", "lock_sha256", "options", "numerics")}
 
 
 # --------------------------------------------------------------------------- report rows
@@ -392,8 +392,9 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     changes = _row_changes(sides, rtol, atol) if sides else {"claims": [], "status": [], "beyond": [], "within": []}
     if doc["mode"] == "report":
         ra, rb = vis.reports
-        prov = [("report.json", {k: ra.get("provenance", {}).get(k) for k in ("git_commit", "git_dirty", "lock_sha256")},
-                 {k: rb.get("provenance", {}).get(k) for k in ("git_commit", "git_dirty", "lock_sha256")})]
+        keys = ("git_commit", "git_dirty", "lock_sha256", "numerics")
+        prov = [("report.json", {k: ra.get("provenance", {}).get(k) for k in keys},
+                 {k: rb.get("provenance", {}).get(k) for k in keys})]
     elif doc["mode"] == "mcap":
         prov = [(rel, pa, pb) for rel, (pa, pb) in vis.log_prov.items()]
     else:
@@ -524,23 +525,33 @@ def _short(x, n: int = 12) -> str:
 
 
 def _prov_section(page: dict) -> list[str]:
+    from replicate.io.provenance import numerics_label
     from replicate.report import _Raw, _e, _html_table
 
+    note = page["doc"].get("numerics_note")
+    P = [f'<p class="flag" id="numerics-note">{_e(note)}</p>'] if note else []
     if not page["provenance"]:
-        return ["<p>No provenance recorded on either side.</p>"]
-    keys = (("git_commit", 12), ("git_dirty", 8), ("lock_sha256", 12), ("options", 400))
+        return P + ["<p>No provenance recorded on either side.</p>"]
+    keys = (("git_commit", 12), ("git_dirty", 8), ("lock_sha256", 12), ("options", 400), ("numerics", 0))
     body, n_diff = [], 0
     for label, pa, pb in page["provenance"]:
         row = [label]
         for k, n in keys:
-            x, y = _short(pa.get(k), n), _short(pb.get(k), n)
-            row.append(_Raw(f'<td class="code">{_e(x)}</td>' if x == y else
+            if k == "numerics":  # the kernel in a few words; changed when any part differs
+                na, nb = pa.get(k), pb.get(k)
+                same = diff._numerics_core(na) == diff._numerics_core(nb)
+                opts = {} if same else diff._label_options(na, nb)
+                x, y = numerics_label(na, **opts), numerics_label(nb, **opts)
+            else:
+                x, y = _short(pa.get(k), n), _short(pb.get(k), n)
+                same = x == y
+            row.append(_Raw(f'<td class="code">{_e(x)}</td>' if same else
                             f'<td class="code chg">A: {_e(x)}<br>B: {_e(y)}</td>'))
         n_diff += any('class="code chg"' in c for c in row[1:])
         body.append(row)
     head = ["result" if page["doc"]["mode"] == "tree" else "file", "git commit", "dirty", "environment.lock sha256",
-            "options"]
-    return [f"<p>{n_diff} of {len(body)} differ between A and B (highlighted).</p>", _html_table(head, body)]
+            "options", "numerics"]
+    return P + [f"<p>{n_diff} of {len(body)} differ between A and B (highlighted).</p>", _html_table(head, body)]
 
 
 def render(page: dict) -> str:
