@@ -130,7 +130,7 @@ optimizer:
       boundary that the KYP LMI had no strict solution (both under the weights used before
       issue 12). Every design is certified afterwards (frequency sweep + KYP LMI).
   ftol: {value: 1.0e-10, unit: "", reason: "SLSQP tolerance on J2 (paper: 1e-8 convergence tolerance)"}
-  maxiter: {value: 400, unit: "", reason: "iteration limit of each SLSQP search (the paper gives only its convergence tolerance, 1e-8)"}
+  maxiter: {value: 400, unit: "", reason: "iteration limit of each Ritz SLSQP search (the paper gives only its convergence tolerance, 1e-8); the third-order and full-order searches get 5 x this (families.main_part, search_one): the third-order search from the n = 3 Ritz design needs ~540 iterations in a flat valley"}
 robustness:
   # Perturbed plants (tip mass x1.5, the map) keep the nominal assumed modes and change only
   # the physical values in M and K; the controller and Kp are those of the nominal design.

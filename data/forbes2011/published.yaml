@@ -875,9 +875,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: table2.optimized_evolution replaces an order-n result worse than the order-(n-1) optimum by that
-    optimum padded with h_n = 0 (the same controller), so J2_optimized is non-increasing by that step; the strict decrease
-    the paper prints is tested in ordering_ritz_strictly_decreasing'
+  reason: 'by construction: at every order n the order-(n-1) design padded with h_n = 0 (the same controller, its J2 carried
+    over, never evaluated again) is a reference candidate of table2.optimized_evolution (core.decide.select), so J2_optimized
+    is non-increasing exactly, on any machine; the strict decrease the paper prints is tested in ordering_ritz_strictly_decreasing'
 - id: table2_escape_strictly_decreasing
   result: ritz_escape
   key: strictly_decreasing_with_escape
@@ -892,8 +892,8 @@ entries:
     abs: 0
     rel: 0
   reason: 'the printed sequence decreases at every order; can any start reach that? table2.ESCAPE: h_{n+1} = +-0.3 h_n with
-    a x 0.8 or 1.25 from the order-n optimum (ritz_escape J2_escape, escape_lowers); a step below 1e-6 relative is no decrease'
-  deviation: 'No escape start lowers any order''s J2 by more than 1e-6 relative (ritz_escape escape_lowers): the stall is
+    a x 0.8 or 1.25 from the order-n optimum (ritz_escape J2_escape, escape_lowers); a step below core.decide.J2_BAND = 1e-4 relative (the searches'' resolution) is no decrease'
+  deviation: 'No escape start lowers any order''s J2 by more than J2_BAND = 1e-4 relative (ritz_escape escape_lowers): the stall is
     not a start artefact of the paper''s padded warm start alone, so the printed strict decrease is not reachable under the
     primary family.'
 - id: third_order_J2
@@ -1184,8 +1184,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row n is one of the starts of the re-optimization (table2.optimized_evolution) and
-    SLSQP from that feasible start ends no higher; the paper prints nothing here'
+  reason: 'by construction: the printed row n is a start of the re-optimization (table2.optimized_evolution) and, when it
+    meets the SPR constraint, a reference candidate itself (its J2 carried over), so the result is never above it, exactly;
+    the paper prints nothing here'
 - id: ordering_h2_lowest
   result: ordering
   key: h2_below_every_spr_design
@@ -1255,13 +1256,13 @@ entries:
   id: ordering_ritz_strictly_decreasing
   result: ordering
   key: ritz_strictly_decreasing
-  quantity: re-optimized Ritz J2 strictly decreases with n (each step by more than 1e-6 relative)
+  quantity: re-optimized Ritz J2 strictly decreases with n (each step by more than J2_BAND = 1e-4 relative)
   value: true
   printed: 2.9226 > 2.8656 > 2.8497 > 2.8043 > 2.7925
   source: Table 2, Sec. 5.2.1
   reason: the printed sequence decreases at every order; a step that lowers J2 by less than ordering.STRICT is no decrease
     (a padded start h_{n+1} = 0 is the order-n optimum itself)
-  deviation: 'Under the primary family the re-optimized J2 stalls at n = 4 (J2(4) = J2(3)) and almost at n = 2 (ordering ritz_decrease_per_order).
+  deviation: 'Under the primary family the re-optimized J2 stalls at n = 2 and n = 4: no search lowers J2 beyond the band, so the order-(n-1) design is kept, J2(2) = J2(1) and J2(4) = J2(3) exactly (table2 no_improvement, ordering ritz_decrease_per_order).
     The stall is structural: at an order-n optimum the start that pads h_{n+1} = 0 is stationary (dJ/da = n h_n/(2a) dJ/dh_{n+1},
     table2 docstring and tests/forbes2011/test_ritz_stall.py).'
 - id: table1_L
@@ -1854,9 +1855,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
-    it now checks only the construction'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
+    and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
+    exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
   unit: ''
 - id: table4_spr_n1
   result: table4
@@ -1888,9 +1889,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
-    it now checks only the construction'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
+    and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
+    exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
   unit: ''
 - id: table4_spr_n2
   result: table4
@@ -1922,9 +1923,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
-    it now checks only the construction'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
+    and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
+    exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
   unit: ''
 - id: table4_spr_n3
   result: table4
@@ -1956,9 +1957,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
-    it now checks only the construction'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
+    and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
+    exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
   unit: ''
 - id: table4_spr_n4
   result: table4
@@ -1990,9 +1991,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is one of the starts of table4.reoptimize,
-    so J2_optimized <= J2_at_published; compared with the printed number this row counted it a second time (issue 12), so
-    it now checks only the construction'
+  reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
+    and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
+    exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
   unit: ''
 - id: table4_spr_n5
   result: table4
@@ -2188,9 +2189,9 @@ entries:
   tolerance:
     abs: 0
     rel: 0
-  reason: 'by construction: table4.reoptimize keeps the lowest J2 of its starts, one of which is the best order-(n-1) design
-    padded with h_n = 1e-14 and returned unchanged when SLSQP ends above it (fallback_to_start); the strict decrease is tested
-    in twolink_ritz_strictly_decreasing'
+  reason: 'by construction: at every order n the best order-(n-1) design padded with h_n = 0 (the same controller, its J2
+    carried over, never evaluated again) is a reference candidate of table4.reoptimize (core.decide.select), so J2_optimized
+    is non-increasing exactly, on any machine; the strict decrease is tested in twolink_ritz_strictly_decreasing'
   unit: ''
 - id: twolink_full_order_J2
   result: twolink_full_order
@@ -2207,10 +2208,11 @@ entries:
   unit: ''
   compare: value
   deviation: 'Our full-order optimum is J2 = 69.3, 14 % below the printed 80.9141: the best of three searches over every
-    full-order SPR controller (KYP coordinates, twolink_full_order starts) from the eq. (7) optimum (J2_eq7 = 76.5 from Q =
-    R = Qc = I, 5 % below the printed), the decoupled design and Table 4 n = 5; the eq. (7) start wins. The printed design is
-    a local optimum of the 29-variable eq. (7) problem, and with the weights calibrated on one Table 4 number the absolute
-    level of another parameterization is a prediction.'
+    full-order SPR controller (KYP coordinates, twolink_full_order starts) from the eq. (7) optimum (J2_eq7 in 75.8-76.6
+    from Q = R = Qc = I, 5-6 % below the printed: the eq. (7) search stops at different points of a flat valley as round-off
+    moves its path), the decoupled design and Table 4 n = 5; the eq. (7) start wins. The printed design is a local optimum
+    of the 29-variable eq. (7) problem, and with the weights calibrated on one Table 4 number the absolute level of another
+    parameterization is a prediction.'
 - id: twolink_full_order_rolloff_1e4
   result: twolink_ordering
   key: full_order_rolloff_frequency
@@ -2364,7 +2366,7 @@ entries:
   value: true
   printed: steadily decreases from 166.2870 to 99.0982
   source: Sec. 6.2.1
-  reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
+  reason: each step lowers J2 by more than J2_BAND = 1e-4 relative (twolink_ordering.STRICT = core.decide.J2_BAND, the searches' resolution)
   deviation: 'The best over starts stalls too: J2 139.6 at n = 1 and 2 and 111.6 at n = 3 and 4 (table4 J2_optimized): the
     padded start is stationary, and the printed row n as a start does not escape it under these weights.'
 - unit: ''
@@ -2380,7 +2382,7 @@ entries:
   value: true
   printed: steadily decreases from 166.2870 to 99.0982
   source: Secs. 5.2.1, 6.2.1
-  reason: each step lowers J2 by more than 1e-6 relative (twolink ordering.STRICT)
+  reason: each step lowers J2 by more than J2_BAND = 1e-4 relative (twolink_ordering.STRICT = core.decide.J2_BAND, the searches' resolution)
   deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 2 and n = 4 (J2 111.6 at n = 3 and n = 4): the
     padded start is stationary, as in the single link.'
 - id: twolink_all_spr

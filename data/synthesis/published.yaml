@@ -14,7 +14,7 @@ entries:
     kind: by construction
     compare: bool
     tolerance: {abs: 0, rel: 0}
-    reason: "every iterate lies in the convex set Ac + Ac^T <= -eps I with Cc = Bc^T (the KYP equations (1a)-(1b) of Forbes 2011 with Pc = I), imposed as an LMI in every step and checked in numpy before a step is accepted; the row checks the independent cvxpy KYP solve on the final designs"
+    reason: "every iterate lies in the convex set Ac + Ac^T <= -eps I with Cc = Bc^T (the KYP equations (1a)-(1b) of Forbes 2011 with Pc = I), imposed as an LMI in every step and checked in numpy before a step is accepted; the row checks an independent KYP solve (Clarabel) on the final designs: it proves SPR when the returned P passes P > 0, -(P Ac + Ac^T P) > 0 and P Bc = Cc^T in numpy and its margin t exceeds 1 % of the margin the design's own certificate Pc = I attains in the same normalization (core.passivity.kyp_margin; the SDP maximizes t, so its optimum is never below that), at least 64 n eps (synthesis KYP_MARGIN_FRACTION, KYP_ROUNDOFF_FLOOR; an absolute 1e-9 decided on the design's scale and failed on one BLAS kernel, issue 23)"
   - id: nonincreasing
     result: forbes2011_spr_h2
     key: nonincreasing

@@ -56,16 +56,24 @@ def test_choice_does_not_depend_on_the_gain_threshold(cal):
 
 
 def test_full_order_not_worse_than_any_embedded_design(cal):
+    from replicate.core.decide import J2_BAND
+
     for name, f in cal["families"].items():
         J = f["J2"]
-        assert J["full_order"] <= J["third_order"] * (1 + 1e-12), name
+        assert J["full_order"] <= J["third_order"], name  # exact: the embedded design is a reference
         st = f["designs"]["full_order_starts"]
         # exact against each embedded start as the search evaluates it; against the Ritz J2 on
         # its own realization up to round-off (2e-6 relative for the family whose Kp runs to ~7e3)
         assert J["full_order"] <= min(s["J2_start"] for s in st.values() if s["J2_start"] is not None)
         assert J["full_order"] <= min(J["table2"]) * (1 + 1e-5), name
-        assert f["designs"]["full_order_winning_start"] in st
-        assert min(s["J2"] for s in st.values() if s["J2"] is not None) == pytest.approx(J["full_order"], rel=1e-12)
+        win = f["designs"]["full_order_winning_start"]
+        assert win.removesuffix(" (start)") in st
+        # core.decide.select: within J2_BAND of the lowest run, the first start in order wins
+        runs = {k: s["J2"] for k, s in st.items() if s["J2"] is not None}
+        low = min(runs.values())
+        assert J["full_order"] <= low * (1 + J2_BAND), name
+        first = next(k for k, j in runs.items() if j <= low * (1 + J2_BAND))
+        assert win == first and runs[win] == J["full_order"], name
 
 
 def test_design_results_carry_j2_by_family(single_results, cal):

@@ -59,5 +59,7 @@ def test_escape_starts_leave_the_padded_point(P, single_results):
         assert x0.size == 4 and x0[1] != 0 and x0[2] != x1[1]
     v = single_results["ritz_escape"].values
     assert v["J2_escape"][0] is None and len(v["J2_escape"]) == 5
+    from replicate.core.decide import J2_BAND
+
     for j, e, low in zip(v["J2_optimized"][1:], v["J2_escape"][1:], v["escape_lowers"][1:]):
-        assert low == (e is not None and e < j * (1 - 1e-6))
+        assert low == (e is not None and e < j - J2_BAND * j)

@@ -16,7 +16,7 @@ from replicate.core.hybrid import real_part_crossings
 from replicate.core.lti import balanced_realization, freqresp, spectral_abscissa
 
 __all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "kyp_lmi", "KYPCertificate",
-           "default_grid", "freqresp", "A_POSTERIORI_TOL"]
+           "default_grid", "freqresp", "A_POSTERIORI_TOL", "kyp_margin"]
 
 
 def default_grid(lo: float = 1e-4, hi: float = 1e6, per_decade: int = 200) -> np.ndarray:
@@ -284,6 +284,39 @@ def kyp_certificate(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, str
     return first
 
 
+def _kyp_normalize(A, B, C):
+    """The coordinates :func:`_kyp` solves the LMI in: similarity balancing ``T`` (the KYP
+    conditions are invariant: P -> T^T P T), the input scaled so ||B|| = ||C|| (factor r,
+    which only rescales P) and C divided by its norm s. Returns ``(A', B', C', T, r s)``: a
+    certificate P of the given coordinates (P B = C^T) is ``T^T P T / (r s)`` there."""
+    from scipy.linalg import matrix_balance
+
+    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
+    _, T = matrix_balance(A, permute=False)
+    Ti = np.linalg.inv(T)
+    A, B, C = Ti @ A @ T, Ti @ B, C @ T
+    r = np.linalg.norm(C) / max(np.linalg.norm(B), 1e-300)
+    scale = max(np.linalg.norm(C), 1e-300)
+    return A, B * r, C / scale, T, r * scale
+
+
+def kyp_margin(A, B, C, P) -> float:
+    """The margin ``t`` a given KYP certificate ``P`` (P = P^T > 0, P B = C^T, in the given
+    coordinates) attains in the normalized LMI that :func:`kyp_certificate` maximizes:
+    ``min(1, lambda_min(P'), lambda_min(-(P' A' + A'^T P')) / ||A'||_2)`` with ``P'`` the
+    certificate in :func:`_kyp_normalize`'s coordinates. The LMI's optimum is never below it.
+
+    Used to set an independent KYP check's threshold relative to the margin a design was
+    built with (a design certified by ``Pc = I`` with ``Ac + Ac^T <= -eps I``), instead of an
+    absolute number that a design's scale can put on either side (issue 23).
+    """
+    An, _, _, T, rs = _kyp_normalize(A, B, C)
+    Pn = T.T @ np.asarray(P, dtype=float) @ T / rs
+    Pn = 0.5 * (Pn + Pn.T)
+    Q = -(Pn @ An + An.T @ Pn) / max(np.linalg.norm(An, 2), 1e-300)
+    return float(min(1.0, np.linalg.eigvalsh(Pn).min(), np.linalg.eigvalsh(0.5 * (Q + Q.T)).min()))
+
+
 def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:
     """KYP lemma as an LMI (eqs. (1a)-(1b) of Forbes 2011), solved by :func:`kyp_lmi`.
 
@@ -300,17 +333,7 @@ def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool =
     solver : str
         "CLARABEL" (called directly) or another cvxpy solver name (e.g. "SCS").
     """
-    from scipy.linalg import matrix_balance
-
-    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
-    # similarity balancing (the KYP conditions are invariant: P -> T^T P T); then scale
-    # the input so ||B|| = ||C||, which only rescales P
-    _, T = matrix_balance(A, permute=False)
-    Ti = np.linalg.inv(T)
-    A, B, C = Ti @ A @ T, Ti @ B, C @ T
-    B = B * (np.linalg.norm(C) / max(np.linalg.norm(B), 1e-300))
-    scale = max(np.linalg.norm(C), 1e-300)
-    Cs = C / scale
+    A, B, Cs, _, _ = _kyp_normalize(A, B, C)
     # balance A's scale so eps is meaningful for fast and slow systems alike
     Anorm = max(np.linalg.norm(A, 2), 1e-300)
     status, Pv, t = kyp_lmi(A, B, Cs, strict=strict, solver=solver)

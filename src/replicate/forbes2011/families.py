@@ -42,18 +42,27 @@ def search_one(P, M, start):
         return None, None, {"J2_start": None, "J2": None, "error": str(exc)}
     J0 = embedding.objective(M, x0, N)[0]
     x, J, _ = embedding.optimize(M, x0, N, ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter * 5)
-    return x, J, {"J2_start": float(J0), "J2": float(J)}
+    return x, J, {"J2_start": float(J0), "J2": float(J), "x0": x0}
 
 
 def _best_of(runs: dict):
-    """``(best label, (x, J2), {label: entry})`` of :func:`search_one` runs in start order
-    (the first of equal J2 wins)."""
-    out, best = {}, None
+    """``(best label, (x, J2), {label: entry})`` of :func:`search_one` runs, chosen by
+    :func:`replicate.core.decide.select`: within the band the first run in start order wins,
+    and the winner is never above any start's own J2 (``J2_start``, the embedded design,
+    carried over). Each start is also a candidate after the runs (label ``<start> (start)``),
+    so a winner always exists; full order <= every embedded design then holds exactly."""
+    from replicate.core.decide import Candidate, select
+
+    out, cands, starts = {}, [], []
     for label, (x, J, entry) in runs.items():
+        entry = dict(entry)
+        x0 = entry.pop("x0", None)
         out[label] = entry
-        if x is not None and (best is None or J < best[1][1]):
-            best = (label, (x, J))
-    return best[0], best[1], out
+        if x is not None:
+            cands.append(Candidate(label, J, x))
+            starts.append(Candidate(f"{label} (start)", entry["J2_start"], x0, reference=True))
+    win = select(cands + starts)
+    return win.label, (win.payload, win.J2), out
 
 
 def full_order_search(P, M, starts: dict):
@@ -100,7 +109,10 @@ def main_part(P, W) -> dict:
     ev = table2.optimized_evolution(Pw, M)
     r3 = ev[2] if len(ev) >= 3 else None
     x0 = np.concatenate([third_order.md_from_ritz3(r3.x[-2], r3.x[:-2]), [r3.x[-1]]])
-    md = design.optimize_md(M, x0, **kw)
+    # the third-order search gets five times the Ritz searches' iteration limit, as the
+    # full-order search does: from the n = 3 Ritz design it needs ~540 SLSQP iterations in
+    # a flat valley, and a limit of 400 stopped it on one BLAS kernel and not the other
+    md = design.optimize_md(M, x0, ftol=P.optimizer.ftol, maxiter=5 * P.optimizer.maxiter)
     res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
                           method="bounded", options={"xatol": 1e-8})
     Kh = float(np.exp(res.x))
@@ -112,8 +124,8 @@ def main_part(P, W) -> dict:
     for k, d in enumerate(ev):
         n = d.x.size - 2
         h = d.x[:-2]
-        if k and abs(d.J2 - ev[k - 1].J2) <= 1e-7 * d.J2:
-            continue  # a stalled order: the same controller as order n - 1 (Ritz stall), same start
+        if k and ev.starts[k] == table2.PADDED:
+            continue  # no improvement at order n: the order n - 1 controller itself, same start
         k = int(np.max(np.nonzero(h)[0])) + 1 if np.any(h != 0) else 1  # trailing h_n = 0: same controller
         c = controllers.ritz(d.x[-2], h[:k])
         starts[f"ritz_n{n}"] = (c.Ac, c.Bc, c.Cc, d.x[-1])
@@ -124,6 +136,8 @@ def main_part(P, W) -> dict:
 def assemble(P, W, main: dict, eq7) -> dict:
     """The :func:`design_set` summary from :func:`main_part` and :func:`eq7_part` (None: no
     eq. (7) design); the full-order search's starts in the order eq7, third_order, ritz_n*."""
+    from replicate.forbes2011.results import table2
+
     M = Model(P.link, P.disc, P.mu, W)
     margin = P.optimizer.spr_margin
     ev, r3, md, Kh, Jh, h2_cert = (main[k] for k in ("ev", "r3", "md", "Kh", "Jh", "h2_cert"))
@@ -146,6 +160,8 @@ def assemble(P, W, main: dict, eq7) -> dict:
         "ritz_x": [d.x.tolist() for d in ev], "ritz_J2": [float(d.J2) for d in ev],
         "ritz_converged": [bool(d.success) for d in ev], "ritz_messages": [d.message for d in ev],
         "ritz_iterations": [int(d.nit) for d in ev], "ritz_nfev": [int(d.nfev) for d in ev],
+        "ritz_starts": list(ev.starts), "ritz_J2_printed_reference": list(ev.printed_J2),
+        "ritz_no_improvement": [k > 0 and st == table2.PADDED for k, st in enumerate(ev.starts)],
         "third_order_x": md.x.tolist(), "third_order_J2": float(J3), "third_order_converged": bool(md.success),
         "third_order_message": md.message, "third_order_iterations": int(md.nit),
         "third_order_J2_start": float(r3.J2),

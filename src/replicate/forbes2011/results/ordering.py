@@ -3,12 +3,15 @@ in words (Secs. 4, 5.2, 5.3 and 7), computed from the saved summaries of ``table
 ``third_order``, ``full_order`` and ``h2_optimal`` (no recomputation)."""
 from __future__ import annotations
 
+from replicate.core.decide import J2_BAND
 from replicate.core.result import Result, Values
 
 __all__ = ["compute", "STRICT"]
 
-#: relative decrease of J2 below which a step n -> n+1 counts as "no decrease"
-STRICT = 1e-6
+#: relative decrease of J2 below which a step n -> n+1 counts as "no decrease": the band of
+#: core.decide (the searches' resolution; an order that lowers J2 by less is the padded
+#: order-(n-1) design itself, with the same J2 exactly)
+STRICT = J2_BAND
 
 
 def compute(options, data_dir, needs) -> Result:
@@ -39,7 +42,7 @@ def compute(options, data_dir, needs) -> Result:
     # Table 2: J2 strictly decreases with the Ritz order n (2.9226 > 2.8656 > ... > 2.7925). A step
     # counts as a decrease when it lowers J2 by more than STRICT (relative): the order-(n+1)
     # start that pads h_{n+1} = 0 is the order-n optimum itself, so a stalled step is equal
-    # up to optimizer round-off, never lower
+    # exactly (its J2 carried over)
     v.add("ritz_decrease_per_order", [a - b for a, b in zip(ritz, ritz[1:])], "J2(n) - J2(n+1)")
     v.add("ritz_strictly_decreasing", bool(all(b < a * (1 - STRICT) for a, b in zip(ritz, ritz[1:]))),
           "bool (every step n -> n + 1 lowers the Ritz J2 by more than STRICT, relative)")
@@ -50,8 +53,9 @@ def compute(options, data_dir, needs) -> Result:
     # printed J2: full order 2.8049 < third order 2.8293. "<=" holds by construction (the
     # full-order search starts from the embedded third-order design); "<" is the claim
     v.add("full_order_below_third_order", bool(fo["J2"] < t3["J2"]), "bool (J2 full order < third order)")
-    v.add("full_order_le_third_order", bool(fo["J2"] <= t3["J2"] * (1 + 1e-12)),
-          "bool (J2 full order <= third order, by construction)")
+    v.add("full_order_le_third_order", bool(fo["J2"] <= t3["J2"]),
+          "bool (J2 full order <= third order, exactly: the embedded third-order design is a reference of the "
+          "full-order search's selection, families._best_of)")
     # Sec. 7: "all very close, in the range of J2 = 2.8"
     v.add("spread_of_spr_designs", float(max(spr) - min(spr)), "")
     v.add("all_spr_designs_near_2_8", bool(all(abs(j - 2.8) < 0.15 for j in spr)),

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core.decide import J2_BAND, improves, nonincreasing
 from replicate.core.passivity import default_grid
 from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.evaluation import EVALUATION_UNIT, ROBUSTNESS_MAP_UNIT
@@ -64,39 +65,85 @@ def optimizer_grid(P) -> np.ndarray:
     return default_grid(o.omega_lo, o.omega_hi, o.per_decade)
 
 
+#: message suffix of an order whose search did not lower J2 beyond the band (core.decide)
+NO_IMPROVEMENT = "no improvement at order n: the order-(n-1) design, h_n = 0"
+#: label of the padded order-(n-1) candidate of :func:`optimized_evolution`
+PADDED = "order n-1 design (h_n = 0)"
+#: message of the printed row kept as the design (no search lowered J2 beyond the band)
+PRINTED_KEPT = "the printed row n: no search lowered J2 beyond the band"
+
+
 def optimized_evolution(P, M=None) -> list:
-    """Re-optimized order evolution. For each n the better of (a) the warm start from the
-    order n-1 optimum with h_n = 1e-14 (the paper's scheme) and (b) the printed Table 2
-    row n as the start; J2 is then made non-increasing in n by construction of (a)."""
+    """Re-optimized order evolution n = 1..5, each order chosen by
+    :func:`replicate.core.decide.select` (band :data:`~replicate.core.decide.J2_BAND`) among,
+    in this tie-break order:
+
+    1. the order-(n-1) result padded with h_n = 0 (n >= 2): the same controller, its J2
+       carried over, never evaluated again (a reference: the winner is never above it);
+    2. SLSQP from the warm start h_n = 1e-14 (the paper's scheme, Sec. 5.2; n = 1: from
+       the printed row);
+    3. SLSQP from the printed Table 2 row n (n >= 2);
+    4. the printed row n itself, when it satisfies the optimizer's SPR constraint (a
+       reference: the result is never worse than the printed controller).
+
+    So J2 is non-increasing in n and never above the printed row exactly, on any machine.
+    Each result's message says which candidate won (:data:`NO_IMPROVEMENT`,
+    :data:`PRINTED_KEPT`); ``starts`` (same order as the result) names the winners.
+    """
+    from replicate.core.decide import Candidate, select
+
     M = M or Model(P.link, P.disc, P.mu, P.weights)
     om = optimizer_grid(P)
     kw = {"margin": P.optimizer.spr_margin, "ftol": P.optimizer.ftol, "maxiter": P.optimizer.maxiter}
-    out = []
-    for k, row in enumerate(P.table2):
-        cands = [optimize.optimize_ritz(M, np.array(list(row.h) + [row.a, row.Kp]), om, **kw)]
+    out = Evolution()
+    for row in P.table2:
+        xp = np.array(list(row.h) + [row.a, row.Kp])
+        cands, runs = [], []
         if out:
-            prev = out[-1].x
-            cands.append(optimize.optimize_ritz(M, np.concatenate([prev[:-2], [1e-14], prev[-2:]]), om, **kw))
-        else:
-            cands.append(optimize.optimize_ritz(M, np.array([row.h[0], row.a, row.Kp]), om, **kw))
-        ok = [c for c in cands if c.success] or cands
-        best = min(ok, key=lambda c: c.J2)
-        if out and best.J2 > out[-1].J2:
-            # the order-(n-1) optimum padded with h_n = 0 is the same controller: never worse
             prev = out[-1]
             x = np.concatenate([prev.x[:-2], [0.0], prev.x[-2:]])
-            best = optimize.OptResult(x=x, J2=prev.J2, n_iter=0, n_eval=0, success=prev.success,
-                                    message=prev.message + " (order n-1 optimum, h_n = 0)")
-        out.append(best)
+            msg = NO_IMPROVEMENT if NO_IMPROVEMENT in prev.message else f"{prev.message}; {NO_IMPROVEMENT}"
+            cands.append(Candidate(PADDED, prev.J2, optimize.OptResult(
+                x=x, J2=prev.J2, n_iter=0, n_eval=0, success=prev.success, message=msg), reference=True))
+            runs.append(("warm start n-1 (h_n = 1e-14)", np.concatenate([prev.x[:-2], [1e-14], prev.x[-2:]])))
+        runs.append(("printed row n", xp))
+        failed = []
+        for label, x0 in runs:
+            r = optimize.optimize_ritz(M, x0, om, **kw)
+            (cands if r.success else failed).append(Candidate(label, r.J2, r))
+        Jp = None
+        if optimize.ritz_spr_slack(xp, P.optimizer.spr_margin) >= 0:
+            Jp = float(optimize.j2(M, row.Kp, controllers.ritz(row.a, row.h)))
+            cands.append(Candidate("printed row n (kept)", Jp, optimize.OptResult(
+                x=xp, J2=Jp, n_iter=0, n_eval=0, success=True, message=PRINTED_KEPT), reference=True))
+        if not cands:  # nothing feasible: report the failed search (the summary's status says so)
+            cands = failed
+        win = select(cands)
+        out.append(win.payload)
+        out.starts.append(win.label)
+        out.printed_J2.append(Jp)
     return out
+
+
+class Evolution(list):
+    """The designs of :func:`optimized_evolution` (a list of OptResult, n = 1..5) with
+    ``starts``: the label of the candidate that won at each order."""
+
+    def __init__(self, *a):
+        super().__init__(*a)
+        self.starts = []
+        self.printed_J2 = []
 
 
 def designs_from(fam: dict) -> list:
     """The Ritz designs of one family's ``calibration`` summary entry as :class:`optimize.OptResult`."""
     d = fam["designs"]
-    return [optimize.OptResult(x=np.asarray(x, dtype=float), J2=J, n_iter=it, n_eval=nf, success=ok, message=msg)
+    out = Evolution(optimize.OptResult(x=np.asarray(x, dtype=float), J2=J, n_iter=it, n_eval=nf, success=ok, message=msg)
             for x, J, ok, msg, it, nf in zip(d["ritz_x"], d["ritz_J2"], d["ritz_converged"], d["ritz_messages"],
-                                             d["ritz_iterations"], d["ritz_nfev"])]
+                                             d["ritz_iterations"], d["ritz_nfev"]))
+    out.starts = list(d.get("ritz_starts") or [""] * len(out))
+    out.printed_J2 = list(d.get("ritz_J2_printed_reference") or [None] * len(out))
+    return out
 
 
 def by_family(needs, key):
@@ -163,7 +210,9 @@ def compute(options, data_dir, needs) -> Result:
     d5 = opt[-1]
     c5 = controllers.ritz(d5.x[-2], d5.x[:-2])
     fm, fe, Jmap, sa = evaluation.robustness_map(P, d5.x[-1], c5.Ac, c5.Bc, c5.Cc)
-    J_opt = [v["J2"] for v in opt_vals]
+    # J2 of each reported design as its search (or the carried order-(n-1) / printed design)
+    # returned it: never evaluated again, so the construction holds exactly (core.decide)
+    J_opt = [float(d.J2) for d in opt]
     # how flat is J2 between the printed and the re-optimized parameters?
     flat = []
     for row, d, vp in zip(P.table2, opt, pub_vals):
@@ -173,8 +222,12 @@ def compute(options, data_dir, needs) -> Result:
                      "rel_J2_decrease": float(1 - d.J2 / vp["J2"]),
                      "max_J2_on_segment": float(np.max(seg))})
     converged = [bool(d.success) for d in opt]
-    monotone = bool(all(J_opt[k + 1] <= J_opt[k] * (1 + 1e-9) for k in range(len(J_opt) - 1)))
-    at_least_as_good = bool(all(jo <= jp["J2"] * (1 + 1e-9) for jo, jp in zip(J_opt, pub_vals)))
+    monotone = nonincreasing(J_opt)
+    # the printed row is a reference candidate of optimized_evolution when it meets the SPR
+    # constraint: J2_optimized <= its J2 exactly; an infeasible printed row is compared with
+    # J2_at_published (evaluation.evaluate) as it is
+    J_pub_ref = [vp["J2"] if j is None else j for j, vp in zip(opt.printed_J2, pub_vals)]
+    at_least_as_good = bool(all(jo <= jp for jo, jp in zip(J_opt, J_pub_ref)))
     pub_over = [v["nominal"]["overshoot_pct"] for v in pub_vals]
     pub_ts = [v["nominal"]["settling_time"] for v in pub_vals]
     out = Values()
@@ -188,9 +241,13 @@ def compute(options, data_dir, needs) -> Result:
           "bool per n (printed design SPR-certified)")
     out.add("converged", converged, "bool per n (optimizer converged)")
     out.add("all_converged", bool(all(converged)), "bool")
-    out.add("J2_nonincreasing", monotone, "bool (optimized J2 non-increasing in n, within 1e-9 relative)")
+    out.add("J2_nonincreasing", monotone, "bool (optimized J2 non-increasing in n, exactly: the order-(n-1) design "
+                                          "is a candidate at order n, its J2 carried over)")
     out.add("optimized_not_worse_than_published", at_least_as_good,
-          "bool (optimized J2 <= J2 at the printed parameters for every n, within 1e-9 relative)")
+            "bool (optimized J2 <= J2 of the printed row for every n, exactly: the printed row is a candidate)")
+    out.add("optimized_start", list(opt.starts), "per n: the candidate of optimized_evolution that won (core.decide)")
+    out.add("no_improvement", [k > 0 and st == PADDED for k, st in enumerate(opt.starts)],
+            "bool per n (no search lowered J2 beyond core.decide.J2_BAND: the order-(n-1) design, h_n = 0)")
     out.add("Kp_optimized", [float(d.x[-1]) for d in opt], "N/m")
     out.add("a_optimized", [float(d.x[-2]) for d in opt], "1/s")
     out.add("h_optimized", [d.x[:-2].tolist() for d in opt], "[h_1 .. h_n] per n, N/m")
@@ -219,7 +276,7 @@ def compute(options, data_dir, needs) -> Result:
             str(k + 1) for k, c in enumerate(converged) if not c)
     series = (evaluation.to_series("responses_published", pub_resp), evaluation.to_series("responses_optimized", opt_resp))
     systems = {"designs": pub_sys, "designs_optimized": opt_sys}
-    if any(j is None for j in J_opt):
+    if any(v["J2"] is None for v in opt_vals):
         raise ComputeError("an optimized Ritz design does not stabilize the loop")
     return Result(out, status=status, message=msg, series=series, systems=systems,
                   provenance={"optimizer": "scipy SLSQP with adjoint J2 gradient", "grid_points": int(optimizer_grid(P).size),
@@ -255,15 +312,18 @@ def compute_escape(options, data_dir, needs) -> Result:
     opt = designs_from(needs["calibration"]["families"][P.primary])
     J_opt = [float(d.J2) for d in opt]
     J_esc = escape(P, M, opt)
-    best = [J_opt[0]] + [min(j, e) if e is not None else j for j, e in zip(J_opt[1:], J_esc[1:])]
+    # decisions at the band of core.decide (J2_BAND): an escape counts only when it lowers
+    # J2 beyond the searches' resolution; within it the table2 design is kept (tie-break)
+    lowers = [None] + [improves(e, j) for j, e in zip(J_opt[1:], J_esc[1:])]
+    best = [J_opt[0]] + [e if low else j for j, e, low in zip(J_opt[1:], J_esc[1:], lowers[1:])]
     v = Values()
     v.add("J2_optimized", J_opt, "")
     v.add("J2_escape", J_esc, "(best of the escape starts per n; null: n = 1 or none converged)")
-    v.add("escape_lowers", [None] + [bool(e is not None and e < j * (1 - 1e-6)) for j, e in zip(J_opt[1:], J_esc[1:])],
-          "bool per n (an escape start lowers J2 by more than 1e-6 relative; null: n = 1)")
-    v.add("J2_best_with_escape", best, "(min of J2_optimized and J2_escape)")
-    v.add("strictly_decreasing_with_escape", bool(all(b < a * (1 - 1e-6) for a, b in zip(best, best[1:]))),
-          "bool (J2_best_with_escape strictly decreasing in n, by more than 1e-6 relative)")
+    v.add("escape_lowers", lowers, f"bool per n (an escape start lowers J2 by more than core.decide.J2_BAND = "
+                                   f"{J2_BAND:g} relative; null: n = 1)")
+    v.add("J2_best_with_escape", best, "(J2_escape where it lowers J2 beyond the band, else J2_optimized)")
+    v.add("strictly_decreasing_with_escape", bool(all(improves(b, a) for a, b in zip(best, best[1:]))),
+          f"bool (J2_best_with_escape strictly decreasing in n, by more than J2_BAND = {J2_BAND:g} relative)")
     v.add("escape_starts", [list(map(float, e)) for e in ESCAPE], "(h_{n+1} / h_n, a factor)")
     v.add("family", P.primary, "weight family (parameters.yaml primary)")
     return Result(v)

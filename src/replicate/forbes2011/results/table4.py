@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core import j2opt
+from replicate.core.decide import Candidate, nonincreasing, select
 from replicate.core.j2opt import InfeasibleStart, OptResult, minimize_j2
 from replicate.core.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import evaluation
@@ -37,19 +38,20 @@ _BOUNDS6 = [(-12.0, 12.0), (-1e3, 1e3), (-12.0, 12.0)] * 2
 
 def j2_at_published(lin, W, a, h, extra_starts=()):
     """Best J2 over (Z, Kp) for printed (a, h); returns (OptResult, Z, Kp)."""
-    best = None
+    cands = []
     starts = [np.array([np.log(np.sqrt(z)), 0.0, np.log(np.sqrt(z)), np.log(np.sqrt(k)), 0.0, np.log(np.sqrt(k))])
               for z, k in INNER_STARTS] + [np.asarray(x) for x in extra_starts]
-    for x0 in starts:
+    for i, x0 in enumerate(starts):
         try:
             r = minimize_j2(dz.ritz_fixed_build(lin, W, a, h), x0, bounds=_BOUNDS6,
                             partial_grad=dz.ritz_fixed_partial_grad(lin, W, a, h))
         except (dz.DesignError, InfeasibleStart):
             continue
-        if r.success and (best is None or r.J2 < best.J2):
-            best = r
-    if best is None:
+        if r.success:
+            cands.append(Candidate(f"start {i}", r.J2, r))
+    if not cands:
         raise ComputeError(f"no start stabilizes the printed Table 4 design n = {len(h)} (a = {a})")
+    best = select(cands).payload  # within core.decide.J2_BAND the first start (INNER_STARTS, then extra) wins
     return best, dz.chol2(*best.x[:3]), dz.chol2(*best.x[3:6])
 
 
@@ -97,25 +99,15 @@ def spr_exchange(build, x0, n, grid, partial_grad=None):
     return runs[-1], grid, len(runs) - 1 if bad.size == 0 else -1
 
 
-def _solve(S, n, x0, fallback_to_start=False):
-    """SLSQP + exchange from x0; None if it fails. With ``fallback_to_start`` (the warm start
-    n-1 -> n, a feasible design), a failed or worse run returns the start itself (J2 of order
-    n - 1: "no improvement"), flagged in its message."""
+def _solve(S, n, x0):
+    """SLSQP + exchange from x0; None if it fails (no convergence, or the SPR exchange did
+    not settle)."""
     try:
         r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid,
                                        partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
     except (dz.DesignError, InfeasibleStart):
-        r, rounds = None, -1
-    ok = r is not None and r.success and rounds >= 0
-    if not fallback_to_start:
-        return r if ok else None
-    J0 = j2opt.closed_loop_objective(dz.ritz_build(S.lin, S.W, n)).value(x0)
-    if ok and r.J2 <= J0:
-        return r
-    why = "did not converge" if r is None or not r.success else ("SPR exchange did not settle" if rounds < 0
-                                                                  else "ended above its start")
-    return OptResult(x=np.asarray(x0), J2=float(J0), n_iter=0, n_eval=0 if r is None else r.n_eval, success=True,
-                     message=f"no improvement over the order n-1 design (SLSQP {why})")
+        return None
+    return r if r.success and rounds >= 0 else None
 
 
 def _pack(r, n, how):
@@ -129,9 +121,31 @@ def _extend(x, n):
     return np.concatenate([x[:n], [1e-14 / dz.H_SCALE], x[n:]])
 
 
+#: label (``start``) of an order whose searches did not lower J2 beyond the band of
+#: :mod:`replicate.core.decide`: the order-(n-1) design with h_n = 0, its J2 carried over
+PADDED = "no improvement at order n: the order-(n-1) design, h_n = 0"
+#: label of the printed row kept as the design (no search lowered J2 beyond the band)
+PRINTED_KEPT = "printed row (kept: no search lowered J2 beyond the band)"
+
+
+def _padded(d, n):
+    """Candidate: the order-(n-1) design ``d`` as order n with h_n = 0 exactly (the same
+    controller), its J2 carried over, never evaluated again; a reference of
+    :func:`replicate.core.decide.select` (the winner is never above it)."""
+    x = np.concatenate([d["x"][:n], [0.0], d["x"][n:]])
+    r = OptResult(x=x, J2=d["J2"], n_iter=0, n_eval=0, success=True, message=PADDED)
+    return Candidate(PADDED, d["J2"], _pack(r, n, PADDED), reference=True)
+
+
+def _run_candidate(S, n, x0, how):
+    r = _solve(S, n, x0)
+    return None if r is None else Candidate(how, r.J2, _pack(r, n, how))
+
+
 def _chain(S, published_designs) -> list:
     """The paper's procedure: n = 1 from the printed row 1, then n -> n+1 warm starts with
-    h_{n+1} = 1e-14 (each order from the one before: sequential)."""
+    h_{n+1} = 1e-14 (each order from the one before: sequential); at each order the padded
+    order-(n-1) design is a candidate too (:func:`_padded`), so the chain never rises."""
     chain = []
     for row, (_, Zp, Kpp) in zip(S.P.table4, published_designs):
         n = row["n"]
@@ -141,8 +155,8 @@ def _chain(S, published_designs) -> list:
                 raise ComputeError("Ritz re-optimization n = 1 did not converge from the printed row")
             chain.append(_pack(r, n, "published row"))
         else:
-            rc = _solve(S, n, _extend(chain[-1]["x"], n), fallback_to_start=True)
-            chain.append(_pack(rc, n, "warm start n-1 (chain)"))
+            cands = [_padded(chain[-1], n), _run_candidate(S, n, _extend(chain[-1]["x"], n), "warm start n-1 (chain)")]
+            chain.append(select([c for c in cands if c is not None]).payload)
     return chain
 
 
@@ -157,14 +171,31 @@ def _reopt_task(ctx, item):
     return None if rp is None else _pack(rp, row["n"], "published row")
 
 
+def _printed(row, pub):
+    """Candidate: the printed row itself (a, h_n with its best Z and Kp, normalized to
+    det Z = 1: the same controller), J2 = ``J2_at_published`` carried over; a reference. None
+    when the printed g violates the SPR margin the searches enforce (a dense-sweep violation,
+    :func:`_violations`): it is then no admissible outcome of the re-optimization."""
+    r, Z, Kp = pub
+    if _violations(row["a"], np.asarray(row["h"], dtype=float)).size:
+        return None
+    x = _normalized_x(row["a"], row["h"], Z, Kp)
+    d = _pack(OptResult(x=x, J2=r.J2, n_iter=0, n_eval=0, success=True, message=PRINTED_KEPT), row["n"], PRINTED_KEPT)
+    return Candidate(PRINTED_KEPT, r.J2, d, reference=True)
+
+
 def reoptimize(S, published_designs):
     """Ritz designs n = 1..5 with the SPR constraint (exchange method).
 
     Returns ``(chain, best)``: ``chain`` follows the paper's procedure (n = 1 from the printed
-    row 1, then n -> n+1 warm starts with h_{n+1} = 1e-14); ``best`` also tries the printed row
-    n (normalized to det Z = 1) and the warm start from the best design of order n-1, and keeps
-    the lowest J2 (so it is non-increasing in n by construction of the starts). The chain and
-    the printed-row starts are independent: forked workers (``S.workers``), the same numbers.
+    row 1, then n -> n+1 warm starts with h_{n+1} = 1e-14; :func:`_chain`); ``best`` is chosen
+    at each n by :func:`replicate.core.decide.select` among, in this tie-break order: the best
+    design of order n - 1 padded with h_n = 0 (:func:`_padded`, n >= 2), the chain's design,
+    SLSQP from the printed row n (normalized to det Z = 1), SLSQP warm-started from the best
+    design of order n - 1 (when it is not the chain's), and the printed row itself
+    (:func:`_printed`). The padded design and the printed row are references, so ``best`` is
+    non-increasing in n and never above J2 at the printed row, exactly. The chain and the
+    printed-row starts are independent: forked workers (``S.workers``), the same numbers.
     """
     from replicate.core.parallel import forked_map
 
@@ -172,17 +203,17 @@ def reoptimize(S, published_designs):
     items = ["chain"] + list(range(1, len(rows)))
     out = forked_map(_reopt_task, items, S.workers, (S, published_designs))
     chain, pubs = out[0], [None] + out[1:]
-    best = [chain[0]]
+    printed = [_printed(row, pub) for row, pub in zip(rows, published_designs)]
+    best = [select([c for c in (Candidate("chain", chain[0]["J2"], chain[0]), printed[0]) if c is not None]).payload]
     for k in range(1, len(rows)):
         n = rows[k]["n"]
-        cands = [chain[k]]
+        cands = [_padded(best[-1], n), Candidate(chain[k]["start"], chain[k]["J2"], chain[k])]
         if pubs[k] is not None:
-            cands.append(pubs[k])
-        if best[-1] is not chain[k - 1]:
-            rb = _solve(S, n, _extend(best[-1]["x"], n), fallback_to_start=True)
-            if rb is not None:
-                cands.append(_pack(rb, n, "warm start n-1 (best)"))
-        best.append(min(cands, key=lambda d: d["J2"]))
+            cands.append(Candidate("published row", pubs[k]["J2"], pubs[k]))
+        if not np.array_equal(best[-1]["x"], chain[k - 1]["x"]):  # else: the chain's own run, identical
+            cands.append(_run_candidate(S, n, _extend(best[-1]["x"], n), "warm start n-1 (best)"))
+        cands.append(printed[k])
+        best.append(select([c for c in cands if c is not None]).payload)
     return chain, best
 
 
@@ -253,8 +284,8 @@ def compute(options, data_dir) -> Result:
     v = Values()
     v.update({"J2_at_published": J2_pub, "J2_optimized": J2_opt, "J2_printed": printed}, "")
     v.add("J2_optimized_chain", J2_chain, "(the paper's warm-start chain n -> n + 1)")
-    v.add("J2_optimized_chain_nonincreasing", bool(all(b <= a * (1 + 1e-3) for a, b in zip(J2_chain, J2_chain[1:]))),
-          "(within 0.1 %: a new h_n may add nothing)")
+    v.add("J2_optimized_chain_nonincreasing", nonincreasing(J2_chain),
+          "bool (exactly: the padded order-(n-1) design is a candidate at each order, its J2 carried over)")
     v.add("a_printed", [row["a"] for row in S.P.table4], "rad/s (design input, Table 4)")
     v.add("h_printed", [row["h"] for row in S.P.table4], "(design input, Table 4)")
     v.add("spr_certified", [c["spr_certified"] for c in certs], "")
@@ -267,12 +298,13 @@ def compute(options, data_dir) -> Result:
     v.add("kyp_status", [c["kyp_status"] for c in certs], "KYP LMI solver status per n")
     v.add("min_hermitian_part", [c["min_hermitian_part"] for c in certs],
           "N s/m per n (min over omega of min eig (G + G^H)/2)")
-    v.add("J2_optimized_nonincreasing", bool(all(b <= a * (1 + 1e-9) for a, b in zip(J2_opt, J2_opt[1:]))),
-          "bool (within 1e-9 relative)")
+    v.add("J2_optimized_nonincreasing", nonincreasing(J2_opt),
+          "bool (exactly: the padded best order-(n-1) design is a candidate at each order, its J2 carried over)")
     v.add("J2_at_published_decreasing", bool(all(b < a for a, b in zip(J2_pub, J2_pub[1:]))),
           "bool (J2 at the printed designs strictly decreasing in n)")
-    v.add("J2_optimized_le_at_published", [bool(o <= p * (1 + 1e-9)) for o, p in zip(J2_opt, J2_pub)],
-          "bool per n (optimized J2 <= J2 at the printed design, within 1e-9 relative)")
+    v.add("J2_optimized_le_at_published", [bool(o <= p) for o, p in zip(J2_opt, J2_pub)],
+          "bool per n (optimized J2 <= J2 at the printed design, exactly: the printed row is a candidate when it "
+          "meets the SPR margin)")
     v.add("J2_at_published_over_printed", [j / p for j, p in zip(J2_pub, printed)], "")
     v.add("a_optimized", [d["a"] for d in opt], "rad/s")
     v.add("h_optimized", [d["h"].tolist() for d in opt], "(det Z = 1 normalization)")

@@ -10,12 +10,15 @@ only on the weights' shape and on which local optima the optimizers reach.
 """
 from __future__ import annotations
 
+from replicate.core.decide import J2_BAND
 from replicate.core.result import Result, Values
 
 __all__ = ["compute", "compute_tracking", "STRICT"]
 
-#: relative decrease of J2 below which a step n -> n+1 counts as "no decrease"
-STRICT = 1e-6
+#: relative decrease of J2 below which a step n -> n+1 counts as "no decrease": the band of
+#: core.decide (the searches' resolution; an order that lowers J2 by less is the padded
+#: order-(n-1) design itself, with the same J2 exactly)
+STRICT = J2_BAND
 
 
 def _strictly_decreasing(J) -> bool:
