@@ -189,3 +189,32 @@ def test_kyp_lmi_other_solvers_go_through_cvxpy():
     status, P, t = kyp_lmi(A, B, C, solver="SCS")
     assert status in ("optimal", "optimal_inaccurate") and P[0, 0] > 0 and t > 0
     assert kyp_certificate(A, B, C, solver="SCS").solver == "SCS"
+
+
+def test_kyp_margin_of_the_identity_certificate_and_kyp_check():
+    """kyp_margin: the margin a given certificate attains in kyp_certificate's normalization
+    (the LMI's optimum is never below it); kyp_check confirms a well-separated design and
+    says 'unresolved', not 'contradicted', when the margin is below the solver's resolution."""
+    from replicate.core.passivity import KYP_RESOLUTION, kyp_check, kyp_lmi, kyp_margin, _kyp_normalize
+
+    rng = np.random.default_rng(3)
+    n = 4
+    L = rng.standard_normal((n, n))
+    K = rng.standard_normal((n, n))
+    A = (K - K.T) - (L @ L.T + 0.5 * np.eye(n))  # A + A^T = -2 (L L^T + I/2) < 0: P = I certifies it
+    B = rng.standard_normal((n, 1))
+    C = B.T  # P = I: P B = C^T
+    t0 = kyp_margin(A, B, C, np.eye(n))
+    assert 0 < t0 <= 1
+    An, Bn, Cs, _, _ = _kyp_normalize(A, B, C)
+    _, _, t = kyp_lmi(An, Bn, Cs)
+    assert t >= t0 - KYP_RESOLUTION  # the SDP maximizes t: never below the identity's margin
+    assert kyp_check(A, B, C, np.eye(n)).verdict == "confirmed"
+    # the same system pushed to a margin far below the solver's resolution: A -> A + (1 - d) S / 2
+    S = -(A + A.T)
+    A2 = A + 0.5 * (1 - 1e-9) * S  # A2 + A2^T = -1e-9 S
+    chk = kyp_check(A2, B, C, np.eye(n))
+    assert chk.t_design < KYP_RESOLUTION and chk.verdict in ("confirmed", "unresolved")
+    # a system that is not PR is contradicted
+    chk = kyp_check(A, B, -C, np.eye(n))
+    assert chk.verdict == "contradicted"

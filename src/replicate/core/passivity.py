@@ -16,7 +16,8 @@ from replicate.core.hybrid import real_part_crossings
 from replicate.core.lti import balanced_realization, freqresp, spectral_abscissa
 
 __all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "kyp_lmi", "KYPCertificate",
-           "default_grid", "freqresp", "A_POSTERIORI_TOL", "kyp_margin"]
+           "default_grid", "freqresp", "A_POSTERIORI_TOL", "kyp_margin", "kyp_check", "KYPCheck",
+           "KYP_RESOLUTION", "KYP_MARGIN_FRACTION"]
 
 
 def default_grid(lo: float = 1e-4, hi: float = 1e6, per_decade: int = 200) -> np.ndarray:
@@ -315,6 +316,60 @@ def kyp_margin(A, B, C, P) -> float:
     Pn = 0.5 * (Pn + Pn.T)
     Q = -(Pn @ An + An.T @ Pn) / max(np.linalg.norm(An, 2), 1e-300)
     return float(min(1.0, np.linalg.eigvalsh(Pn).min(), np.linalg.eigvalsh(0.5 * (Q + Q.T)).min()))
+
+
+#: absolute resolution of the margin t that :func:`kyp_lmi` returns in the normalized LMI
+#: (P of unit scale, t <= 1): Clarabel's default feasibility and gap tolerances, 1e-8
+KYP_RESOLUTION = 1e-8
+#: an independent solve confirms a design's certificate when it attains this fraction of
+#: the design's own margin (the LMI maximizes t, so its optimum is never below that margin)
+KYP_MARGIN_FRACTION = 1e-2
+
+
+@dataclass(frozen=True)
+class KYPCheck:
+    """Result of :func:`kyp_check`: ``verdict`` is ``"confirmed"`` (the independent solve
+    finds a certificate with margin ``t`` above :data:`KYP_MARGIN_FRACTION` of the design's
+    own, ``t_design``, verified in numpy), ``"unresolved"`` (the design's margin is below the
+    solver's resolution :data:`KYP_RESOLUTION`: the solve returns P > 0, P B = C^T and
+    ``t > -KYP_RESOLUTION``, consistent with the design's certificate but unable to resolve
+    its margin) or ``"contradicted"`` (anything else)."""
+
+    verdict: str
+    status: str
+    t: float | None
+    t_design: float
+    threshold: float
+    min_eig_P: float | None
+    min_eig_Q: float | None
+    equality_residual: float | None
+
+
+def kyp_check(A, B, C, P_design, *, solver: str = "CLARABEL") -> KYPCheck:
+    """Check a design's own KYP certificate ``P_design`` (P B = C^T, P A + A^T P < 0) by an
+    independent solve of the KYP LMI (:func:`kyp_lmi`, in :func:`_kyp_normalize`'s
+    coordinates), with a threshold relative to the margin the design was built with
+    (:func:`kyp_margin`), never an absolute number that the design's scale puts on either
+    side (issue 23). See :class:`KYPCheck` for the verdicts.
+    """
+    An, Bn, Cs, _, _ = _kyp_normalize(A, B, C)
+    t_design = kyp_margin(A, B, C, P_design)
+    threshold = KYP_MARGIN_FRACTION * t_design
+    status, Pv, t = kyp_lmi(An, Bn, Cs, strict=True, solver=solver)
+    if Pv is None:
+        return KYPCheck("contradicted", status, None, t_design, threshold, None, None, None)
+    Pv = 0.5 * (Pv + Pv.T)
+    Q = -(Pv @ An + An.T @ Pv) / max(np.linalg.norm(An, 2), 1e-300)
+    eP, eQ = float(np.linalg.eigvalsh(Pv).min()), float(np.linalg.eigvalsh(0.5 * (Q + Q.T)).min())
+    res = float(np.linalg.norm(Pv @ Bn - Cs.T) / max(np.linalg.norm(Cs), 1e-300))
+    base = status == "optimal" and res < 1e-6 and eP > 0 and t is not None
+    if base and t > threshold and eQ > 0:
+        verdict = "confirmed"
+    elif base and threshold < KYP_RESOLUTION and t > -KYP_RESOLUTION:
+        verdict = "unresolved"
+    else:
+        verdict = "contradicted"
+    return KYPCheck(verdict, status, t, t_design, threshold, eP, eQ, res)
 
 
 def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:

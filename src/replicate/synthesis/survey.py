@@ -116,8 +116,8 @@ def _run_one(M, Kp, loop, v0, solver, mm_iter, qn_iter) -> tuple[dict, float]:
         row["status"] = "ok"
     else:
         row.update(status="failed", message=f"final design fails re-verification ({VERIFIER}): "
-                                            f"max eig(Ac + Ac^T) {cert['max_eig_Ac_sym']:.3g}, KYP "
-                                            f"{cert['kyp_status']}, closed-loop abscissa "
+                                            f"max eig(Ac + Ac^T) {cert['max_eig_Ac_sym']:.3g}, KYP check "
+                                            f"{cert['kyp_check']} ({cert['kyp_status']}), closed-loop abscissa "
                                             f"{cert['closed_loop_abscissa']:.3g}")
     return row, time.perf_counter() - t0, hist
 

@@ -108,37 +108,37 @@ def warm_start(loop, ctrl, Kp):
     return loop.pack(A, b, Kp)
 
 
-#: the independent KYP solve must attain at least this fraction of the margin that the
-#: design's own certificate Pc = I has in the LMI's normalization (core.passivity.kyp_margin;
-#: the LMI maximizes that margin, so its optimum is never below it). An absolute threshold
-#: (1e-9) decided on the design's scale: the warm design's margin is ~3e-10 in that
-#: normalization and the solve's t fell on either side of 1e-9 with the BLAS kernel (issue 23)
-KYP_MARGIN_FRACTION = 1e-2
-#: floor of that threshold, per state: the round-off bound of the a posteriori eigenvalues
-#: of a unit-scale P and Q (eigvalsh is backward stable: |error| <~ n eps ||.||), times 64
-KYP_ROUNDOFF_FLOOR = 64 * np.finfo(float).eps
+#: the built-in certificate Pc = I counts when max eig(Ac + Ac^T) is below minus this
+#: bound times n ||Ac + Ac^T||_2: eigvalsh is backward stable (error <~ n eps ||.||), x 64
+ROUNDOFF = 64 * np.finfo(float).eps
 
 
 def certify(loop, v, solver="CLARABEL") -> dict:
-    """Re-verify an iterate: ``Ac + Ac^T < 0`` (the built-in certificate ``Pc = I``), an
-    independent KYP solve (:func:`replicate.core.passivity.kyp_certificate`) that must
-    attain :data:`KYP_MARGIN_FRACTION` of the built-in certificate's margin (at least
-    :data:`KYP_ROUNDOFF_FLOOR` per state), and a Hurwitz closed loop."""
-    from replicate.core.passivity import kyp_certificate, kyp_margin
+    """Re-verify an iterate: the built-in certificate ``Pc = I`` (``Ac + Ac^T < 0`` beyond
+    its round-off bound :data:`ROUNDOFF`; ``Pc Bc = Cc^T`` holds by the parametrization), a
+    Hurwitz closed loop, ``Kp > 0``, and an independent KYP solve that must not contradict
+    it (:func:`replicate.core.passivity.kyp_check`: threshold relative to the margin that
+    ``Pc = I`` has in the solve's normalization, not an absolute 1e-9, which the warm
+    design's margin, ~2e-11 there, put on either side with the BLAS kernel; issue 23).
+
+    ``kyp_check`` is "confirmed" when the solve resolves the margin, "unresolved" when the
+    design's margin lies below the solver's resolution (the SDP is then consistent with the
+    certificate, and the proof is the built-in certificate, exact in numpy)."""
+    from replicate.core.passivity import kyp_check
 
     Ac, Bc, Cc, Kp = loop.unpack(v)
-    built_in = float(np.linalg.eigvalsh(Ac + Ac.T).max())
-    t_design = kyp_margin(Ac, Bc, Cc, np.eye(Ac.shape[0])) if built_in < 0 else 0.0
-    threshold = max(KYP_MARGIN_FRACTION * t_design, KYP_ROUNDOFF_FLOOR * Ac.shape[0])
-    kyp = kyp_certificate(Ac, Bc, Cc, solver=solver, eps=threshold) if t_design > 0 else None
+    S = Ac + Ac.T
+    built_in = float(np.linalg.eigvalsh(S).max())
+    bound = float(ROUNDOFF * Ac.shape[0] * np.linalg.norm(S, 2))
+    chk = kyp_check(Ac, Bc, Cc, np.eye(Ac.shape[0]), solver=solver)
     A, _, _ = loop.matrices(v)
     abscissa = float(np.linalg.eigvals(A).real.max())
     kp_pos = bool(np.min(np.linalg.eigvalsh(np.atleast_2d(Kp))) > 0)
-    ok = bool(built_in < 0 and kyp is not None and kyp.feasible and abscissa < 0 and kp_pos
+    ok = bool(built_in < -bound and chk.verdict != "contradicted" and abscissa < 0 and kp_pos
               and np.linalg.norm(Bc) > 0)
-    return {"certified": ok, "max_eig_Ac_sym": built_in, "kyp_status": None if kyp is None else kyp.status,
-            "kyp_margin_design": t_design, "kyp_threshold": threshold,
-            "closed_loop_abscissa": abscissa}
+    return {"certified": ok, "max_eig_Ac_sym": built_in, "roundoff_bound": bound, "kyp_check": chk.verdict,
+            "kyp_status": chk.status, "kyp_t": chk.t, "kyp_margin_design": chk.t_design,
+            "kyp_threshold": chk.threshold, "closed_loop_abscissa": abscissa}
 
 
 def read_values(results_dir, name) -> dict:
