@@ -8,6 +8,8 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):  # b
 import pytest  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+#: the papers' texts: beside the checkout where CI runs (``../shared/papers/``), absent in a user's clone
+PAPERS = ROOT.parent / "shared" / "papers"
 
 
 @pytest.fixture(scope="session")
@@ -18,3 +20,16 @@ def root() -> Path:
 @pytest.fixture(scope="session")
 def damaren_data() -> Path:
     return ROOT / "data" / "damaren2000"
+
+
+@pytest.fixture(scope="session")
+def paper_text():
+    """``paper_text(name)``: the text of ``PAPERS / name``; the test skips (one line, the path)
+    where it is absent, as in any clone without ``../shared`` beside it. Every test that reads a
+    file outside the repository goes through here."""
+    def read(name: str) -> str:
+        path = PAPERS / name
+        if not path.is_file():
+            pytest.skip(f"paper text not beside the checkout: {path}")
+        return path.read_text()
+    return read

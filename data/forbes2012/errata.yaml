@@ -3,7 +3,7 @@
   source: "Sec. IV, Lyapunov equation for L_bar"
   printed: "L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T"
   right: "A_bar L_bar + L_bar A_bar^T = -B_bar B_bar^T (controllability Gramian of (A_bar, B_bar))"
-  evidence: "J(C) = (1/2 pi) int |H(jw)|^2 dw equals C_bar L_bar C_bar^T only for the controllability Gramian; with the printed equation J of the designed controller is -1.3e-13 instead of 2.36e+06 (margins summary: hybrid_J_printed_lyapunov vs hybrid_J_frequency_integral)."
+  evidence: "J(C) = (1/2 pi) int |H(jw)|^2 dw equals C_bar L_bar C_bar^T only for the controllability Gramian; with the printed equation the controller block of L_bar is zero (W has no feedthrough, so B_bar^T sees only the filter states, which the controller states do not drive), and J of the designed controller is 0 up to round-off, |J| < 1e-12 of the 2.36e+06 the integral gives (margins summary: hybrid_J_printed_lyapunov vs hybrid_J_frequency_integral)."
   test: tests/forbes2012/test_errata.py::test_e1_printed_lyapunov_equation_does_not_give_the_objective
 - id: E2
   source: "Sec. IV, objective J(C)"

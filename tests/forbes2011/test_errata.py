@@ -11,8 +11,6 @@ from replicate.params import load_yaml
 
 DATA = __import__("pathlib").Path(__file__).resolve().parents[2] / "data" / "forbes2011"
 
-PAPER = (DATA.parents[1] / ".." / "shared" / "papers" / "forbes2011_optimal_spr_controllers.txt")
-
 
 def test_errata_file():
     doc = load_yaml(DATA / "errata.yaml")
@@ -27,9 +25,10 @@ def test_errata_file():
     assert [n["id"] for n in doc["notes"]] == ["weak_spr_grid_wording"] and "weak_spr_grid_wording" not in ids
 
 
-def test_definition_numbers():
+def test_definition_numbers(paper_text):
     # printed: "Definition 2.1" (Secs. 5.1, 5.2) and "Definition 2.2" (Sec. 5.3); Sec. 2 has Definitions 1 and 2
-    text = PAPER.read_text()
+    # (skipped where the paper text is not beside the checkout)
+    text = paper_text("forbes2011_optimal_spr_controllers.txt")
     assert "Definition 2.2" in text and "Definition 2.1" in text
     sec2 = text[:text.index("Definition 2.1")]  # Secs. 1-4: where the definitions are stated
     stated = set(re.findall(r"Definition (\d+(?:\.\d+)?)", sec2))

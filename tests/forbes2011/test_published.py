@@ -160,8 +160,13 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_decoupled_J2_squared", "(J2 {:.1f} against", dec)
     _quotes("twolink_full_order_J2", "J2 = {:.1f}", full)
     _quotes("twolink_full_order_J2", "{:.0f} % below", 100 * (1 - full / 80.9141))
-    _quotes("twolink_full_order_J2", "J2_eq7 = {:.1f}", o["J2_full_order_eq7"])
-    _quotes("twolink_full_order_J2", "R = Qc = I, {:.0f} % below", 100 * (1 - o["J2_full_order_eq7"] / 80.9141))
+    # J2_eq7 is determined only to ~1 %: SLSQP on eq. (7) (ftol 1e-10, a stopping test on the step in J2, no bound
+    # on the distance to a minimizer) stops at different points of a flat valley as round-off moves its path; from
+    # starts perturbed by 1e-12 it ended at 75.81-75.82 or 76.54-76.56 (20 starts under each of the Haswell and
+    # SkylakeX kernels), so the text quotes that range, and the run must fall in it at its quoted digits (+-0.05)
+    eq7 = o["J2_full_order_eq7"]
+    assert "J2_eq7 in 75.8-76.6 from Q = R = Qc = I, 5-6 % below the printed" in _text("twolink_full_order_J2")
+    assert 75.75 <= eq7 < 76.65 and 4.5 <= 100 * (1 - eq7 / 80.9141) < 6.5, eq7
     assert values2["twolink_full_order"]["winning_start"] == "eq7"  # "the eq. (7) start wins"
     assert full < o["J2_ritz"][4]  # twolink_full_below_ritz5 (reproduced now)
     _quotes("twolink_decoupled_worst", "(J2 = {:.1f})", dec)

@@ -1,6 +1,4 @@
 """Each erratum of data/forbes2012/errata.yaml: the printed version fails, the right one holds."""
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -62,15 +60,10 @@ def test_e5_gamma1_needs_the_torque_input(P):
     assert g_used == pytest.approx(0.85, rel=0.15)
 
 
-PAPER = Path(__file__).resolve().parents[3] / "shared" / "papers" / "forbes2012_hybrid_passivity.txt"
-
-
-def test_e6_the_constraint_is_the_one_stated_before():
+def test_e6_the_constraint_is_the_one_stated_before(paper_text):
     """The garbled chain and the constraint stated two sentences earlier, in the text we hold
     (skipped where the paper text is not beside the checkout)."""
-    if not PAPER.is_file():
-        pytest.skip(f"paper text not found: {PAPER}")
-    t = PAPER.read_text()
+    t = paper_text("forbes2012_hybrid_passivity.txt")
     assert r"|g_2(j0)| \geq |g_2(j0)| \geq |g_2(j0)|" in t  # printed (as extracted)
     assert r"$|g_2(j0)| \ge |g_2^{\star}(j0)|$" in t  # the constraint as stated
     # the same paragraph renders g_2 as q_2 (OCR): the garbling may be the extraction's

@@ -238,7 +238,7 @@ QUOTES = [
     ("claims", "mu_estimate", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
                                ("0.357", "lim1", "{:.3f}")]),
     ("errata", "E9", [("19.06 rad/s", "loop1", "{:.2f} rad/s")]),
-    ("errata", "E1", [("-1.3e-13", "J_printed", "{:.1e}"), ("2.36e+06", "J_int", "{:.2e}")]),
+    ("errata", "E1", [("2.36e+06", "J_int", "{:.2e}")]),  # J_printed: a bound (test_quoted_stability_statements)
     ("errata", "E3", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
                       ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3")]),
     ("errata", "E4", [("0.31 (printed", "lim_printed", "{:.2f} (printed"), ("0.36 and 0.16", "lim1", "{:.2f} and"),
@@ -288,3 +288,11 @@ def test_quoted_stability_statements_are_the_runs(values):
     assert DIVERGED == 10.0 and tr["diverged_h2"] and tr["t_end_h2"] < 1.0
     assert "|e| > 10 m before 1 s" in _text("published", "hybrid_better_e_testbed")
     assert mg["hybrid_g1_stable"] and not mg["h2_g1_stable"]
+    # E1: with the printed Lyapunov equation J is 0 exactly (the controller states are unobservable from
+    # B_bar^T = [0, W.B^T]: W.D = 0), so the run's J_printed is a round-off residue (-7e-14 under Haswell,
+    # -1.3e-13 under SkylakeX: 5e-20 J_int) and the text states a bound, not its digits. The bound: the quadratic
+    # form of an L_bar block of the right one's scale carries round-off u |d|^T |L| |d| = 2.6e-9 (1e-15 J_int, d =
+    # C - C*), so below 1e-12 J_int J is zero at every digit the computation determines, and the residue is 7
+    # orders of magnitude inside
+    assert "|J| < 1e-12 of the 2.36e+06" in _text("errata", "E1")
+    assert abs(mg["hybrid_J_printed_lyapunov"]) < 1e-12 * mg["hybrid_J_frequency_integral"]

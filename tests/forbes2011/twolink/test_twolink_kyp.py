@@ -45,9 +45,21 @@ def test_spectral_kyp_rejects_a_stalled_order():
         kyp.spectral_kyp(Ag, Bg, Cg, 1e-6 * a)
 
 
+def _lyapunov_condition(A) -> float:
+    """kappa_L = 2 ||A|| ||H|| (A^T H + H A = -I) of the diagonally balanced A: the relative condition of
+    its Lyapunov equation (Hewer & Kenney, SIAM J. Control Optim. 26 (1988) 321-344), so u kappa_L bounds
+    the relative error of a J2 from one Lyapunov solve there (core.h2.h2_balanced)."""
+    from replicate.core.lti import diagonal_balance, lyap
+
+    t = diagonal_balance(A)
+    Ab = A * (t[None, :] / t[:, None])
+    return 2 * np.linalg.norm(Ab, 2) * np.linalg.norm(lyap(Ab.T, -np.eye(len(Ab))), 2)
+
+
 def test_embedding_keeps_J2_and_gradient(setup2):
     """The n = 5 design embedded in the full-order KYP coordinates (order 12) has the same J2,
     and the analytic gradient of the parameterization matches finite differences."""
+    from replicate.core.h2 import closed_loop
     from replicate.core.j2opt import closed_loop_objective
 
     a, h = DESIGNS[1]
@@ -56,21 +68,29 @@ def test_embedding_keeps_J2_and_gradient(setup2):
     Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, Zs)
     x = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
     J_direct = dz.j2(setup2.plant(Kp), *dz.ritz_mimo(a, h, Zs))
-    obj = closed_loop_objective(kyp.build(setup2.lin, setup2.W, nx),
-                                partial_grad=kyp.partial_grad(setup2.lin, setup2.W, nx))
+    build = kyp.build(setup2.lin, setup2.W, nx)
+    obj = closed_loop_objective(build, partial_grad=kyp.partial_grad(setup2.lin, setup2.W, nx))
     J, g = obj.value_and_grad(x)
-    # same transfer function; the similarity T = Pc^(1/2) has cond(T) ~ 1e3 (lambda_min/lambda_max
-    # of Pc ~ 1e-6 for this design), so the two realizations agree to round-off (4e-8 measured)
-    assert np.isfinite(J_direct) and J == pytest.approx(J_direct, rel=1e-6)
-    # the scaled steepest-descent direction (entries of x up to ~1e3; a strong signal against
-    # J2's round-off) and a relative step 1e-5
+    # Each J2 is a balanced H2 norm from one Lyapunov solve, accurate to eps = u kappa_L (relative): kappa_L
+    # ~ 2e10 on these 24-state loops (stiffnesses ~1e4 beside coordinates ~1e-3), eps ~ 2e-6. The two
+    # realizations of the same G(s) agree to the sum of their eps (4e-8 measured)
+    u = np.finfo(float).eps / 2
+    eps = u * _lyapunov_condition(closed_loop(*build(x)).A)
+    eps_direct = u * _lyapunov_condition(closed_loop(setup2.plant(Kp), *dz.ritz_mimo(a, h, Zs)).A)
+    assert np.isfinite(J_direct) and J == pytest.approx(J_direct, rel=eps + eps_direct)
+    # the scaled steepest-descent direction (entries of x up to ~1e3) and a central difference of relative
+    # step 2e-3. Its error relative to g @ d: round-off 2 eps J / (2 step) = 4e-4 (the step must be large: at
+    # 1e-5 this bound is 8e-2, and the measured noise of J2 alone, 2.5e-8 relative, moved the quotient by
+    # 1e-3), plus the truncation step^2 |J'''| / 6, 1.3e-3 at step 1e-2 and quadratic in the step (1.2e-4 at
+    # 3e-3): 5e-5 at 2e-3
     sc = np.maximum(1.0, np.abs(x))
     d = g * sc ** 2
     d *= np.max(np.abs(d / sc)) ** -1
-    step = 1e-5
-    fd = (closed_loop_objective(kyp.build(setup2.lin, setup2.W, nx)).value(x + step * d)
-          - closed_loop_objective(kyp.build(setup2.lin, setup2.W, nx)).value(x - step * d)) / (2 * step)
-    assert g @ d == pytest.approx(fd, rel=1e-3)
+    step = 2e-3
+    value = closed_loop_objective(build).value
+    fd = (value(x + step * d) - value(x - step * d)) / (2 * step)
+    tol = eps * J / (step * abs(g @ d)) + 5e-5
+    assert tol < 1e-3 and g @ d == pytest.approx(fd, rel=tol)
 
 
 @pytest.mark.slow
