@@ -124,9 +124,10 @@ def test_single_link_texts_quote_the_run(values):
 
     o, ws, cal = values["ordering"], values["weights_sensitivity"], values["calibration"]
     ritz = o["J2_ritz"]
-    # ordering_ritz_strictly_decreasing: stalls at n = 4 and almost at n = 2
+    # ordering_ritz_strictly_decreasing: stalls at n = 2 and n = 4 (the order-(n-1) design kept:
+    # equal exactly), and the other steps lower J2 by more than STRICT
     d = np.array(o["ritz_decrease_per_order"]) / np.array(ritz[:-1])
-    assert abs(d[2]) < STRICT and abs(d[0]) < 1e-5
+    assert d[0] == 0 and d[2] == 0 and d[1] > STRICT and d[3] > STRICT
     # ordering_ritz45_third: n = 4 above the third-order design, n = 5 below
     assert ritz[3] > o["J2_third_order"] > ritz[4]
     # table2_J2_optimized_n1: > 3 % below the printed J2 under the primary, within 3 % under tip force
