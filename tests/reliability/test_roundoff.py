@@ -12,7 +12,8 @@ and requires, between the unperturbed copy and each perturbed one:
 * every decision in :data:`DECISIONS` identical (the winning candidate of each warm-start
   chain and full-order search, the "no improvement" flags, the escape test, the strict
   decreases and the exact non-increasing / not-worse / certified constructions);
-* every published row's status identical (``report.json`` rows);
+* every published row's status identical (``report.json`` rows; not the 'design input'
+  rows, which echo the perturbed inputs themselves at zero tolerance);
 * every claim's verdict identical.
 
 Numbers themselves may move at round-off level; only what is decided from them is compared.
@@ -118,7 +119,9 @@ def test_decisions_unchanged(builds, sign):
 @pytest.mark.parametrize("sign", [1, -1])
 def test_row_statuses_unchanged(builds, sign):
     def statuses(b):
-        return {(r["paper"], r["id"]): r["status"] for r in b["report"]["rows"]}
+        # 'design input' rows echo the inputs at zero tolerance: the perturbed E and payload
+        # masses are meant to differ from the printed values, so those rows are left out
+        return {(r["paper"], r["id"]): r["status"] for r in b["report"]["rows"] if r["kind"] != "design input"}
 
     base, other = statuses(builds[0]), statuses(builds[sign])
     assert base.keys() == other.keys()
