@@ -33,3 +33,15 @@ def paper_text():
             pytest.skip(f"paper text not beside the checkout: {path}")
         return path.read_text()
     return read
+
+
+@pytest.fixture(scope="session")
+def require_built():
+    """``require_built(paper, *results)``: skip (one line) unless each
+    ``results/<paper>/<result>/summary.json`` exists: the DAG's outputs, absent in a fresh clone
+    until ``snakemake`` has run (README, command 2 runs the tests without it)."""
+    def need(paper: str, *results: str) -> None:
+        for r in results:
+            if not (ROOT / "results" / paper / r / "summary.json").is_file():
+                pytest.skip(f"results/{paper}/{r} not built (run snakemake first)")
+    return need

@@ -123,8 +123,9 @@ def test_failed_row_never_certified_in_table(tmp_path):
 
 
 @pytest.mark.slow
-def test_option_solver_survey(root):
+def test_option_solver_survey(root, require_built):
     """Option solver_survey: rows in values (no times), times in provenance."""
+    require_built("forbes2011", "full_order", "third_order", "table2")  # the NLP designs it compares with
     res = mod.compute({"solver_survey": True, "mm_iterations": 1, "qn_iterations": 2}, root / "data" / "synthesis")
     rows = res.values["solver_survey"]
     assert {r["solver"] for r in rows} >= {"CLARABEL", "SCS"}

@@ -55,7 +55,8 @@ def test_qn_steps_decrease(setup):
 
 
 @pytest.mark.slow
-def test_run(root):
+def test_run(root, require_built):
+    require_built("forbes2011", "twolink_full_order", "twolink_decoupled", "table4")  # twolink.best_nlp reads them
     r = twolink.run(root / "data" / "forbes2011", root / "results" / "forbes2011", qn_iter=30)
     assert r["twolink_certified"]
     assert r["twolink_J2_lower_bound"] <= r["twolink_J2_certified"] < r["twolink_J2_cold_start"]
