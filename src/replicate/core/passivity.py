@@ -329,11 +329,12 @@ KYP_MARGIN_FRACTION = 1e-2
 @dataclass(frozen=True)
 class KYPCheck:
     """Result of :func:`kyp_check`: ``verdict`` is ``"confirmed"`` (the independent solve
-    finds a certificate with margin ``t`` above :data:`KYP_MARGIN_FRACTION` of the design's
-    own, ``t_design``, verified in numpy), ``"unresolved"`` (the design's margin is below the
-    solver's resolution :data:`KYP_RESOLUTION`: the solve returns P > 0, P B = C^T and
-    ``t > -KYP_RESOLUTION``, consistent with the design's certificate but unable to resolve
-    its margin) or ``"contradicted"`` (anything else)."""
+    returns a P whose margin ``t = min(lambda_min P, lambda_min Q)``, computed in numpy, is
+    above :data:`KYP_MARGIN_FRACTION` of the design's own margin ``t_design``, with P B = C^T
+    to 1e-6), ``"unresolved"`` (the design's margin is below the solver's resolution
+    :data:`KYP_RESOLUTION`: the returned P > 0 satisfies P B = C^T and ``t > -KYP_RESOLUTION``,
+    consistent with the design's certificate but unable to resolve its margin) or
+    ``"contradicted"`` (anything else, no solution included)."""
 
     verdict: str
     status: str
@@ -362,14 +363,17 @@ def kyp_check(A, B, C, P_design, *, solver: str = "CLARABEL") -> KYPCheck:
     Q = -(Pv @ An + An.T @ Pv) / max(np.linalg.norm(An, 2), 1e-300)
     eP, eQ = float(np.linalg.eigvalsh(Pv).min()), float(np.linalg.eigvalsh(0.5 * (Q + Q.T)).min())
     res = float(np.linalg.norm(Pv @ Bn - Cs.T) / max(np.linalg.norm(Cs), 1e-300))
-    base = status == "optimal" and res < 1e-6 and eP > 0 and t is not None
-    if base and t > threshold and eQ > 0:
+    # the returned P is verified in numpy, whatever the solver's status string says (Clarabel
+    # reports 'optimal_inaccurate' for P that pass every check with margins 1e3 x the threshold)
+    t_np = min(eP, eQ)  # the margin t of the returned P itself
+    base = status in _SOLUTION_PRESENT and res < 1e-6 and eP > 0
+    if base and t_np > threshold:
         verdict = "confirmed"
-    elif base and threshold < KYP_RESOLUTION and t > -KYP_RESOLUTION:
+    elif base and threshold < KYP_RESOLUTION and t_np > -KYP_RESOLUTION:
         verdict = "unresolved"
     else:
         verdict = "contradicted"
-    return KYPCheck(verdict, status, t, t_design, threshold, eP, eQ, res)
+    return KYPCheck(verdict, status, t_np, t_design, threshold, eP, eQ, res)
 
 
 def _kyp(A, B, C, *, solver: str = "CLARABEL", eps: float = 1e-9, strict: bool = True) -> KYPCertificate:

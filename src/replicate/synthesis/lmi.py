@@ -424,15 +424,17 @@ def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=
         return s, np.diag(1.0 / s ** 2) * max(1.0, float(np.abs(g * s).max()))
 
     s, H = fresh_model(v, g)
+    fresh, box = True, delta  # the model is the fresh one; the trust region of the next SDP
     qp = _QPStep(loop, solver, eps)
     hist, reports, sdp, small, it, fails = [J], [], 0.0, 0, 0, 0
     for it in range(1, max_iter + 1):
-        d, status, res, dt = qp.solve(v, g, H, s, delta)
+        d, status, res, dt = qp.solve(v, g, H, s, box)
         sdp += dt
-        reports.append(StepReport("quasi-newton", delta, status, None, res))
+        reports.append(StepReport("quasi-newton", box, status, None, res))
         accepted = False
-        if d is None and it == 1:
-            raise ComputeError(f"the first quasi-Newton SDP failed ({solver}): {status}")
+        if d is None and len(hist) == 1 and fails >= 2:
+            raise ComputeError(f"the first quasi-Newton SDP failed ({solver}) three times, the trust region "
+                               f"halved each time: {status}")
         if d is not None and float(g @ d) < 0:
             slope = float(g @ d)
             t = 1.0
@@ -446,13 +448,18 @@ def synthesize_qn(loop: AffineLoop, v0, *, max_iter=200, solver="CLARABEL", eps=
         reports[-1].J2 = Jn if accepted else None
         if not accepted:
             # a failed/inaccurate SDP or no descent: restart the model (fresh scaling, the
-            # BFGS memory dropped); three in a row end the run
+            # BFGS memory dropped), or, when the model already is the fresh one (the same SDP
+            # would fail again, e.g. the first iteration), halve the trust region; three in
+            # a row end the run (before any accepted step: a ComputeError above)
             fails += 1
             if fails >= 3:
                 break
+            if fresh:
+                box *= 0.5
             s, H = fresh_model(v, g)
+            fresh = True
             continue
-        fails = 0
+        fails, fresh, box = 0, False, delta
         sv, yv = vn - v, gn - g
         if sv @ yv > 1e-12 * np.linalg.norm(sv) * np.linalg.norm(yv):
             Hs = H @ sv
