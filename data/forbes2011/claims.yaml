@@ -40,12 +40,13 @@ claims:
       "showing (through numerical studies) that richer controller parameterizations are more effective at
       minimizing the closed-loop H2-norm" (single link: full order J2 = 2.8049 against third order 2.8293)
     source: "Secs. 5.1.1, 5.3.1, 7"
-    evidence: [ordering_full_third, family_full_below_third_rate_noise, family_full_below_third_position_noise,
-               family_full_below_third_tip_force]
+    evidence: [ordering_full_third, family_full_below_third_position_noise, family_full_below_third_tip_force]
     note: "The full-order search runs over every full-order SPR controller from the embedded lower-order designs
       (and the eq. (7) optimum), so full <= third holds by construction (ordering_full_le_third); it is strictly
-      lower under every family. The eq. (7) parameterization alone, from its stored start, ends higher
-      (full_order J2_eq7)."
+      lower under the primary and the tip-force families. Under 'torque + rate noise' (no Kp penalty) the ordering
+      is not determined (family_full_below_third_rate_noise: every design runs to the Kp bound, the searches are
+      path-dependent and the difference is ~1e-5), so that row is not evidence. The eq. (7) parameterization
+      alone, from its stored start, ends higher (full_order J2_eq7)."
     verdict: reproduced
 
   - id: ritz45_beat_third_order
@@ -53,16 +54,16 @@ claims:
       more than the controller of Section 5.1. Again, this indicates that having a richer controller
       parameterization is better"
     source: "Sec. 5.2.1"
-    evidence: [ordering_ritz45_third, family_ritz45_below_third_position_noise, family_ritz45_below_third_rate_noise,
-               family_ritz45_below_third_tip_force]
+    evidence: [ordering_ritz45_third, family_ritz45_below_third_position_noise, family_ritz45_below_third_tip_force]
     choices:
       "torque + rate noise + position noise (primary)": [ordering_ritz45_third, family_ritz45_below_third_position_noise]
       "torque + rate noise + tip force": [family_ritz45_below_third_tip_force]
-      "torque + rate noise (no Kp penalty, gains not finite)": [family_ritz45_below_third_rate_noise]
     note: "n = 4 equals n = 3 (Ritz stall) and stays above the third-order design under the primary and the
-      tip-force families; only without a Kp penalty, where every design runs towards the Kp bound and J2 is flat,
-      are n = 4 and 5 below it."
-    verdict: depends
+      tip-force families. Without a Kp penalty ('torque + rate noise') every design runs towards the Kp bound,
+      the searches are path-dependent and n = 4, 5 and the third-order design differ by ~1e-5: not determined
+      (family_ritz45_below_third_rate_noise), so that family is no admissible choice for this claim (it was the
+      only one under which the claim held: verdict 'depends' until issue 23's perturbation test showed it flips)."
+    verdict: not reproduced
 
   - id: twolink_ordering
     claim: "The controller parameterization that led to the lowest value of the objective function was the

@@ -2488,6 +2488,10 @@ entries:
     abs: 0
     rel: 0
   reason: strict '<' ('<=' holds by construction of the full-order search)
+  deviation: 'Not determined under this family (calibration full_below_third_by_family is null): without a Kp penalty every design runs
+    to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
+    (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
+    tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
 - id: family_ritz_strictly_decreasing_rate_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2520,6 +2524,10 @@ entries:
     abs: 0
     rel: 0
   reason: boolean
+  deviation: 'Not determined under this family (calibration ritz45_below_third_by_family is null): without a Kp penalty every design runs
+    to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
+    (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
+    tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
 - id: family_near_2_8_rate_noise
   result: calibration
   key: near_2_8_by_family

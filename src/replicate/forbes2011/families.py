@@ -96,6 +96,36 @@ def design_set(P, W, *, full_order_eq7=True) -> dict:
     return assemble(P, W, main_part(P, W), eq7_part(P, W) if full_order_eq7 else None)
 
 
+def _embedded_J2(M, md_x) -> float:
+    """J2 of the eq. (5) controller ``md_x = [a, b, c, k1, k2, k3, Kp]`` on the embedded
+    (balanced KYP) realization, as the full-order search evaluates its starts: the companion
+    form of eq. (5) spans ~12 decades and its Lyapunov solution can lose every digit."""
+    c = controllers.marquez_damaren(*md_x[:6])
+    try:
+        x = embedding.embed(c.Ac, c.Bc, c.Cc, md_x[6], M.n_states)
+    except controllers.DesignError:
+        return float("inf")
+    return float(embedding.objective(M, x, M.n_states)[0])
+
+
+def _third_order_not_worse(M, md, x0, r3):
+    """The third-order design: the search's result or its start, the Ritz n = 3 design in
+    eq. (5) coordinates (the same controller), whichever :func:`replicate.core.decide.select`
+    picks (the start is a reference), both evaluated by :func:`_embedded_J2`. The eq. (5)
+    family contains the Ritz n = 3 design, so its optimum is never worse. Under the weights
+    'torque + rate noise' (a ~ 1e3) the search's own J2 can lose every digit and stop at a
+    design 1.5 % worse than its start (one path of the perturbation test)."""
+    from replicate.core.decide import Candidate, select
+
+    cands = [Candidate("search", _embedded_J2(M, md.x), md),
+             Candidate("Ritz n = 3 design", _embedded_J2(M, x0), None, reference=True)]
+    win = select(cands)
+    if win.payload is not None:
+        return md
+    return replace(md, x=np.asarray(x0, dtype=float), J2=float(r3.J2),
+                   message=f"{md.message}; no improvement over the Ritz n = 3 design (kept)")
+
+
 def main_part(P, W) -> dict:
     """The designs of :func:`design_set` other than eq. (7): Table 2 evolution, third order,
     H2 optimum, and the full-order searches from the embedded third-order and Ritz designs."""
@@ -113,6 +143,7 @@ def main_part(P, W) -> dict:
     # full-order search does: from the n = 3 Ritz design it needs ~540 SLSQP iterations in
     # a flat valley, and a limit of 400 stopped it on one BLAS kernel and not the other
     md = design.optimize_md(M, x0, ftol=P.optimizer.ftol, maxiter=5 * P.optimizer.maxiter)
+    md = _third_order_not_worse(M, md, x0, r3)
     res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
                           method="bounded", options={"xatol": 1e-8})
     Kh = float(np.exp(res.x))

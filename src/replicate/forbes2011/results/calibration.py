@@ -387,14 +387,24 @@ def compute(options, data_dir) -> Result:
                                                   for n in names], "bool per family (J2 full order <= third order)")
     # the paper's orderings under each family (the same tests as result 'ordering', which
     # reads the primary's design results)
-    v.add("full_below_third_by_family", [bool(fams[n]["J2"]["full_order"] < fams[n]["J2"]["third_order"])
-                                         for n in names], "bool per family (J2 full order < third order)")
+    # under a family whose gains run to the optimizers' bound (finite_gains false: no Kp
+    # penalty, Kp -> 1e4 N/m) the optima are the bound's and path-dependent (the Ritz n = 1
+    # search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths
+    # of tests/reliability/test_roundoff.py), while these orderings differ by ~1e-5: not
+    # determined there (null)
+    def determined(n, flag):
+        return bool(flag) if fams[n]["finite_gains"] else None
+
+    v.add("full_below_third_by_family", [determined(n, fams[n]["J2"]["full_order"] < fams[n]["J2"]["third_order"])
+                                         for n in names],
+          "bool per family (J2 full order < third order; null: gains not finite, not determined)")
     v.add("ritz_strictly_decreasing_by_family", [bool(all(b < a * (1 - STRICT) for a, b in
                                                           zip(fams[n]["J2"]["table2"], fams[n]["J2"]["table2"][1:])))
                                                  for n in names],
           "bool per family (Ritz J2 strictly decreasing in n, ordering.STRICT)")
-    v.add("ritz45_below_third_by_family", [bool(max(fams[n]["J2"]["table2"][3:5]) < fams[n]["J2"]["third_order"])
-                                           for n in names], "bool per family (J2 Ritz n = 4 and 5 < third order)")
+    v.add("ritz45_below_third_by_family", [determined(n, max(fams[n]["J2"]["table2"][3:5]) < fams[n]["J2"]["third_order"])
+                                           for n in names],
+          "bool per family (J2 Ritz n = 4 and 5 < third order; null: gains not finite, not determined)")
     v.add("near_2_8_by_family", [bool(all(abs(j - 2.8) < 0.15 for j in fams[n]["J2"]["table2"]
                                           + [fams[n]["J2"]["third_order"], fams[n]["J2"]["full_order"]]))
                                  for n in names], "bool per family (every SPR design's J2 within 0.15 of 2.8)")
