@@ -14,12 +14,13 @@ the DAG; run by hand with ``python -m replicate.forbes2012.calibration`` and che
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import replace
 
 import numpy as np
 
 from replicate.core.hybrid import passivity_loss_frequency
-from replicate.core.margins import margins_dense
+from replicate.core.margins import MarginGridWarning, margins_dense
 from replicate.forbes2012 import model
 
 __all__ = ["fit_link", "fit_hub_damping", "fit_h2_weights", "h2_margin_residual", "TARGETS"]
@@ -79,7 +80,12 @@ def h2_margin_residual(P, sigma_d, q_p, q_v, targets=TARGETS["h2"]):
     except Exception:  # noqa: BLE001 (a failed synthesis is a bad point for the search)
         return 1e6
     w = np.logspace(-1, 4, 6000)
-    m = margins_dense(lambda x: model.freqresp(pl.g1star, x) * model.freqresp(g2s, x), w)
+    with warnings.catch_warnings():
+        # the H2 loop's low-frequency gain crossover (~0.02 rad/s, PM ~ -90 deg: |L| rises from
+        # the rate loop's zero at DC) lies below this grid; the printed margins are the ones
+        # near 25 and 131 rad/s, so the residual reads the grid's (a number for the search, no summary)
+        warnings.simplefilter("ignore", MarginGridWarning)
+        m = margins_dense(lambda x: model.freqresp(pl.g1star, x) * model.freqresp(g2s, x), w)
     if m["gm_db"] is None or m["pm_deg"] is None:
         return 1e6
     gm, wg, pm, wp = targets

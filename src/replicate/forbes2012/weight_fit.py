@@ -74,9 +74,13 @@ def _db(x):
 
 
 def features(P, pl, weights) -> dict:
-    """Every fitted feature and prediction for H2 weights ``(sigma_d, q_p, q_v)`` on plants ``pl``.
+    """Every fitted feature and prediction for H2 weights ``(sigma_d, q_p, q_v)`` on plants ``pl``,
+    and ``margin_grid_warnings``: the MarginGridWarning messages of the margin searches (a
+    crossing outside ``GRID``, not in the features; ``'loop: message'``).
     Raises ComputeError when the H2 synthesis or the hybrid SDP fails."""
-    from replicate.core.margins import margins_dense
+    import warnings
+
+    from replicate.core.margins import MarginGridWarning, margins_dense
     from replicate.forbes2012 import design as D
     from replicate.forbes2012.hybrid_design import design_hybrid
     from replicate.forbes2012.results.margins import controller_shape, loop_response
@@ -92,10 +96,13 @@ def features(P, pl, weights) -> dict:
     syn = design_hybrid(Pw, pl)
     g2s, des, L = syn.g2star, syn.design, syn.L
     g2 = D.controller_ss(g2s, des.C)
-    f = {}
+    f, grid_notes = {}, []
     for name, (p, c) in {"h2_g1star": (pl.g1star, g2s), "hybrid_g1": (pl.g1, g2),
                          "hybrid_g1star": (pl.g1star, g2)}.items():
-        m = margins_dense(loop_response(p, c), GRID)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", MarginGridWarning)  # recorded from m["outside_grid"]
+            m = margins_dense(loop_response(p, c), GRID)
+        grid_notes.extend(f"{name}: {msg}" for msg in m["outside_grid"])
         f[f"{name}_gm_db"] = None if m["gm_db"] is None else abs(m["gm_db"])
         f[f"{name}_gm_freq"] = m["gm_freq"]
         f[f"{name}_pm_deg"] = m["pm_deg"]
@@ -108,6 +115,7 @@ def features(P, pl, weights) -> dict:
     g = np.abs(freqresp(g2, [0.0, 10 * P.hybrid.omega_c]))
     f["hybrid_rolloff"] = float(g[1] / g[0])
     f["hybrid_J_relative"] = des.J / D.objective(np.zeros(g2s.n), g2s.C, L)
+    f["margin_grid_warnings"] = grid_notes
     return f
 
 
@@ -175,7 +183,9 @@ def fit(P, scaling, starts=None, maxiter=120):
     return {"scaling": scaling, "sigma_d": float(w[0]), "q_p": float(w[1]), "q_v": float(w[2]),
             "objective": J, "evaluations": len(seen), "near_optimum_points": len(near),
             "residuals": {k: float(v) for k, v in res.items()},
-            "features": {k: (None if v is None else float(v)) for k, v in f.items()},
+            "features": {k: (None if v is None else float(v)) for k, v in f.items()
+                         if k != "margin_grid_warnings"},
+            "margin_grid_warnings": f["margin_grid_warnings"],
             "prediction_spread": spread}
 
 

@@ -4,10 +4,12 @@ closed-loop poles (python-control's ``stability_margins`` cross-checks them in t
 under both input scalings, with the H2 weight sweep and the modal-damping spread."""
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from replicate.core.lti import FrequencyResponse
-from replicate.core.margins import margins_dense
+from replicate.core.margins import MarginGridWarning, margins_dense
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012 import design as D
 from replicate.forbes2012.hybrid_design import claims, design_hybrid
@@ -39,6 +41,18 @@ def loop_response(plant_ss, ctrl):
     return L
 
 
+def _dense(L, grid, where, notes):
+    """:func:`margins_dense` with its :class:`MarginGridWarning` (a crossing outside ``grid``)
+    caught and each message appended to ``notes`` as ``"where: message"`` (the summary's
+    ``margin_grid_warnings``); the margins stay those of the grid."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", MarginGridWarning)  # recorded from d["outside_grid"]
+        d = margins_dense(L, grid)
+    if notes is not None:
+        notes.extend(f"{where}: {m}" for m in d["outside_grid"])
+    return d
+
+
 BY_SCALING = ("h2_g1star_gm_db", "h2_g1star_gm_freq", "h2_g1star_pm_deg", "h2_g1star_pm_freq", "h2_g1_stable",
               "hybrid_g1star_gm_db", "hybrid_g1star_gm_freq", "hybrid_g1star_pm_deg", "hybrid_g1star_pm_freq",
               "hybrid_g1star_stable", "hybrid_g1_gm_db", "hybrid_g1_gm_freq", "hybrid_g1_pm_deg", "hybrid_g1_pm_freq",
@@ -48,9 +62,10 @@ BY_SCALING = ("h2_g1star_gm_db", "h2_g1star_gm_freq", "h2_g1star_pm_deg", "h2_g1
               "hybrid_controller_peak_mode2_freq", "hybrid_gain_below_h2")
 
 
-def scaling_values(P) -> dict:
+def scaling_values(P, notes=None, where="") -> dict:
     """The margins, stability and controller-shape numbers of ``BY_SCALING`` for parameters ``P``
-    (one input scaling: ``P.for_scaling(...)``), controllers redesigned for it."""
+    (one input scaling: ``P.for_scaling(...)``), controllers redesigned for it; crossings
+    outside the grid are appended to the list ``notes`` (:func:`_dense`), labelled ``where``."""
     pl = D.plants(P)
     syn = design_hybrid(P, pl)
     g2s, des, L = syn.g2star, syn.design, syn.L
@@ -58,7 +73,7 @@ def scaling_values(P) -> dict:
     v = {}
     for name, (p, c) in {"h2_g1star": (pl.g1star, g2s), "h2_g1": (pl.g1, g2s), "hybrid_g1star": (pl.g1star, g2),
                          "hybrid_g1": (pl.g1, g2)}.items():
-        d = margins_dense(loop_response(p, c), GRID)
+        d = _dense(loop_response(p, c), GRID, f"{where} {name}".strip(), notes)
         v[f"{name}_gm_db"] = None if d["gm_db"] is None else abs(d["gm_db"])
         v[f"{name}_gm_freq"] = d["gm_freq"]
         v[f"{name}_pm_deg"] = d["pm_deg"]
@@ -75,12 +90,13 @@ def scaling_values(P) -> dict:
     return {k: v[k] for k in BY_SCALING}
 
 
-def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
+def weight_sweep(P, pl, factors=WEIGHT_FACTORS, notes=None):
     """For each H2 weight set ``(sigma_d, q_p, q_v) * factor``: redesign g2* and the hybrid g2
     and return rows ``[sigma_d, q_p, q_v, J(C)/J(0), |GM| of the hybrid loop on g1* [dB] (None:
     infinite), its frequency, the frequency of the smallest |GM| of the hybrid loop on g1,
     hybrid-g1 stable, min phase of g2* over 10-30 rad/s [deg], gain peak of g2* in 10-36 rad/s, ""]``; a weight set whose synthesis or design fails gives None entries and
-    its message (``[..., message]`` as last element)."""
+    its message (``[..., message]`` as last element). Crossings outside the grid are appended
+    to the list ``notes`` (:func:`_dense`)."""
     from dataclasses import replace
 
     from replicate.core.result import ComputeError
@@ -97,8 +113,8 @@ def weight_sweep(P, pl, factors=WEIGHT_FACTORS):
             rows.append(base + [None] * 7 + [str(exc)])
             continue
         g2 = D.controller_ss(g2s, des.C)
-        ms = margins_dense(loop_response(pl.g1star, g2), SWEEP_GRID)
-        mg = margins_dense(loop_response(pl.g1, g2), SWEEP_GRID)
+        ms = _dense(loop_response(pl.g1star, g2), SWEEP_GRID, f"weight_sweep {list(f)} hybrid_g1star", notes)
+        mg = _dense(loop_response(pl.g1, g2), SWEEP_GRID, f"weight_sweep {list(f)} hybrid_g1", notes)
         J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
         stable = bool(np.max(D.closed_loop_poles(pl.g1, g2).real) < 0)
         wph = np.linspace(10.0, 30.0, 401)
@@ -138,8 +154,9 @@ def controller_shape(g2s, g2) -> dict:
 def loop_margins(plant_ss, ctrl) -> dict:
     """Dense-grid margins (every crossing) and closed-loop stability of ``u = -g2 y``
     (python-control's ``stability_margins`` cross-checks them in tests/forbes2012/test_results.py:
-    its import alone costs ~2 s, too much for a DAG job)."""
-    dense = margins_dense(loop_response(plant_ss, ctrl), GRID)
+    its import alone costs ~2 s, too much for a DAG job). A crossing outside the grid is in
+    ``dense["outside_grid"]`` (its MarginGridWarning caught)."""
+    dense = _dense(loop_response(plant_ss, ctrl), GRID, "", None)
     poles = D.closed_loop_poles(plant_ss, ctrl)
     return {"dense": dense, "stable": bool(np.max(poles.real) < 0), "max_pole_real": float(np.max(poles.real))}
 
@@ -172,10 +189,11 @@ def compute(options, data_dir) -> Result:
     hv, hu, cert, dc_status = hc.values, hc.units, hc.certificate, hc.dc_status
     loops = {"h2_g1star": (pl.g1star, g2s), "h2_g1": (pl.g1, g2s),
              "hybrid_g1star": (pl.g1star, g2), "hybrid_g1": (pl.g1, g2)}
-    values, detail = {}, {}
+    values, detail, grid_notes = {}, {}, []
     for name, (p, c) in loops.items():
         m = loop_margins(p, c)
         d = m["dense"]
+        grid_notes.extend(f"{name}: {msg}" for msg in d["outside_grid"])
         # |GM| in dB: the distance to instability (Sec. V-C quotes a 'gain decrease of 5.1 dB')
         values[f"{name}_gm_db"] = None if d["gm_db"] is None else abs(d["gm_db"])
         values[f"{name}_gm_freq"] = d["gm_freq"]
@@ -209,7 +227,7 @@ def compute(options, data_dir) -> Result:
                            for a, b in ((plz.g1star, g2z), (plz.g1, g2z), (plz.g1star, g2sz), (plz.g1, g2sz))])
     values["max_pole_real_vs_modal_damping"] = sens
     # every margin and shape number under both input scalings (errata E5: a hypothesis)
-    by = {sc: scaling_values(P.for_scaling(sc)) for sc in (P.scaling.primary, P.scaling.other)}
+    by = {sc: scaling_values(P.for_scaling(sc), grid_notes, f"by_scaling {sc}") for sc in (P.scaling.primary, P.scaling.other)}
     for k in BY_SCALING:
         values[f"{k}_by_scaling"] = {sc: by[sc][k] for sc in by}
         units[f"{k}_by_scaling"] = f"{{scaling: value}}, u = tau ('tau') and u = tau / J_theta ('tau_over_J_theta'); {units.get(k, '')}"
@@ -221,7 +239,7 @@ def compute(options, data_dir) -> Result:
         plz = D.plants(P, modal_damping=z)
         row = [z]
         for p, c in ((plz.g1star, g2s), (plz.g1star, g2), (plz.g1, g2)):
-            d = margins_dense(loop_response(p, c), GRID)
+            d = _dense(loop_response(p, c), GRID, f"modal_damping {z} fixed controllers", grid_notes)
             row += [None if d["gm_db"] is None else abs(d["gm_db"]), d["gm_freq"], d["pm_deg"]]
         spread.append(row)
     values["margins_vs_modal_damping_fixed_controllers"] = spread
@@ -230,7 +248,7 @@ def compute(options, data_dir) -> Result:
         "chosen zeta held fixed")
     # the deviation that survives any weighting (issue 13 item 4): g1* is not PR at mu = 0.6,
     # whatever the H2 weights; its consequences on the hybrid loops, over a weight sweep
-    sweep = weight_sweep(P, pl)
+    sweep = weight_sweep(P, pl, notes=grid_notes)
     ok = [r for r in sweep if r[3] is not None]
     values["weight_sweep"] = sweep
     values["weight_sweep_designs"] = len(ok)
@@ -262,6 +280,9 @@ def compute(options, data_dir) -> Result:
     wph = np.linspace(10.0, 30.0, 2001)
     values["h2_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2s, wph))).min())
     values["hybrid_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2, wph))).min())
+    values["margin_grid_warnings"] = grid_notes
+    units["margin_grid_warnings"] = ("every MarginGridWarning of the margin searches, 'loop: message' (a crossing "
+                                     "outside the frequency grid, not in the margins reported)")
     values["omega_o"] = P.hybrid.omega_o
     values["filter_order"] = P.hybrid.filter_order
     shape = controller_shape(g2s, g2)
