@@ -5,6 +5,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from numpy.testing import assert_allclose
 
 from replicate.core.passivity import SPRCertificate, certify_spr, default_grid, kyp_certificate
 
@@ -218,3 +219,186 @@ def test_kyp_margin_of_the_identity_certificate_and_kyp_check():
     # a system that is not PR is contradicted
     chk = kyp_check(A, B, -C, np.eye(n))
     assert chk.verdict == "contradicted"
+
+
+# ------------------------------------------------------------------ ispassive, passivity_index
+from replicate.core.passivity import (PASSIVITY_TOL, PassivityCertificate, PassivityError,  # noqa: E402
+                                      _dissipation_lmi, _lmi_matrix, is_passive, ispassive, passivity_index)
+
+
+def _lmi_max_eig(A, B, C, D, P, discrete):
+    """lambda_max of the dissipation LMI (rho = nu = 0) at P in the given coordinates."""
+    M0, basis, lower, _, _ = _dissipation_lmi(*(np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C, D)),
+                                              discrete, 0.0, 0.0)
+    return float(np.linalg.eigvalsh(_lmi_matrix(M0, basis, lower, P)).max())
+
+
+@pytest.mark.parametrize("d", [1e-3, 0.0, -1e-3])
+def test_ispassive_first_order_with_feedthrough(d):
+    # g = 1/(s + 1) + d: Re g = 1/(1 + w^2) + d, infimum d (w -> inf): passive iff d >= 0; the
+    # margin is the input-feedforward slack min Re g = d in the normalized G = g / max(1, |d|)
+    c = ispassive([[-1.0]], [[1.0]], [[1.0]], [[d]])
+    assert c.passive is (d >= 0) and bool(c) is c.passive
+    assert c.margin_kind == "input-feedforward" and c.method == "continuous-time LMI" and not c.discrete
+    assert_allclose(c.margin, d, rtol=1e-6, atol=1e-9)
+    if d >= 0:
+        assert _lmi_max_eig([[-1.0]], [[1.0]], [[1.0]], [[d]], c.P, False) <= 1e-8
+
+
+@pytest.mark.parametrize("num, den, passive", [
+    ([1.0], [1.0, 0.0], True),            # 1/s: a pole at the origin, lossless
+    ([-1.0], [1.0, 0.0], False),          # -1/s: negative residue
+    ([1.0], [1.0, 0.0, 0.0], False),      # 1/s^2: a double pole on the axis
+    ([1.0, 0.0], [1.0, 0.0, 1.0], True),  # s/(s^2 + 1): lossless, poles at +-j
+    ([1.0], [1.0, 0.0, 1.0], False),      # 1/(s^2 + 1): Re g changes sign at w = 1
+    ([1.0], [1.0, -2.0], False),          # 1/(s - 2): unstable
+])
+def test_ispassive_poles_on_the_imaginary_axis(num, den, passive):
+    from scipy.signal import tf2ss
+
+    A, B, C, D = tf2ss(num, den)
+    c = ispassive(A, B, C, D)
+    assert c.passive is passive
+    grid = np.logspace(-2, 2, 40)  # not through w = 1, the poles of s/(s^2 + 1)
+    if len(den) > 1 and den[-1] == 0.0 or passive and den == [1.0, 0.0, 1.0]:
+        assert not certify_spr(A, B, C, grid).spr  # not SPR: A is not Hurwitz
+
+
+def test_ispassive_hidden_modes_as_python_control():
+    # P >= 0, not P > 0 (python-control's LMI): an unstable state that neither the input nor the
+    # output sees does not make g = 1/(s + 1) non-passive; one the input drives into the output does
+    A, B, C = np.diag([1.0, -1.0]), np.array([[0.0], [1.0]]), np.array([[0.0, 1.0]])
+    assert ispassive(A, B, C).passive
+    assert not ispassive(np.array([[1.0, 0.0], [1.0, -1.0]]), np.array([[1.0], [0.0]]), C).passive
+
+
+def test_ispassive_mimo_feedthrough():
+    A, B, C = -np.diag([1.0, 2.0]), np.eye(2), np.diag([1.0, 2.0])
+    assert ispassive(A, B, C, [[0.0, 1.0], [-1.0, 0.0]]).passive     # skew D: lossless feedthrough
+    assert not ispassive(A, B, C, [[0.0, 1.0], [0.0, 0.0]]).passive  # He D indefinite
+    assert ispassive(A, B, C, np.eye(2)).margin == pytest.approx(1.0, rel=1e-6)  # He G > 1 -> 1 (w -> inf)
+
+
+def test_ispassive_indices_arguments_and_passivity_index():
+    # g = 1/(s + 1) + 1: Re g = 1 + 1/(1 + w^2) >= 1 (w -> inf): IFP index 1;
+    # g = 1/(s + 1): Re(1/g) = 1: OFP index 1
+    A, B, C = [[-1.0]], [[1.0]], [[1.0]]
+    assert ispassive(A, B, C, [[1.0]], ifp_index=0.999).passive
+    assert not ispassive(A, B, C, [[1.0]], ifp_index=1.001).passive
+    assert_allclose(passivity_index(A, B, C, [[1.0]], kind="ifp"), 1.0, rtol=1e-8)
+    assert_allclose(passivity_index(A, B, C, kind="ofp"), 1.0, rtol=1e-8)
+    assert ispassive(A, B, C, ofp_index=0.999).passive and not ispassive(A, B, C, ofp_index=1.001).passive
+    c = ispassive(A, B, C, ofp_index=0.5)
+    assert c.ofp_index == 0.5 and c.ifp_index == 0.0
+    with pytest.raises(ValueError, match="kind"):
+        passivity_index(A, B, C, kind="both")
+    with pytest.raises(PassivityError, match="no finite index"):
+        passivity_index(A, [[0.0]], [[0.0]], kind="ofp")  # G = 0: every rho works
+
+
+def test_ispassive_resolves_small_violations():
+    # the indices' test of python-control perturbs by 1e-6; core resolves 1e-7 of the normalized G
+    A, B, C = [[-1.0]], [[1.0]], [[1.0]]
+    for d in (1e-6, 3e-7):
+        assert ispassive(A, B, C, [[d]]).passive and not ispassive(A, B, C, [[-d]]).passive
+    assert PASSIVITY_TOL == 1e-7
+
+
+@pytest.mark.parametrize("d, passive", [(0.7, True), (2.0 / 3.0 + 1e-5, True), (0.6, False)])
+def test_ispassive_discrete_closed_form(d, passive):
+    # g(z) = 1/(z - 0.5) + d: Re g(e^jt) = (cos t - 0.5)/(1.25 - cos t) + d, minimum -2/3 + d at t = pi
+    A, B, C, D = [[0.5]], [[1.0]], [[1.0]], [[d]]
+    for dt in (True, 0.1):
+        c = ispassive(A, B, C, D, dt=dt)
+        assert c.passive is passive and c.discrete
+        assert c.method.startswith("discrete-time LMI, solved as the congruent continuous-time LMI")
+        if passive:
+            assert _lmi_max_eig(A, B, C, D, c.P, True) <= 1e-8  # the same P certifies the z-domain LMI
+    assert_allclose(passivity_index(A, B, C, D, kind="ifp", dt=True), d - 2.0 / 3.0, rtol=1e-7, atol=1e-9)
+
+
+def test_ispassive_discrete_ofp_index_matches_the_unit_circle():
+    # ofp index of a stable, passive g(z): min Re(1/g) on the unit circle (python-control's sampled case)
+    from scipy.optimize import minimize_scalar
+    from scipy.signal import cont2discrete, tf2ss
+
+    A, B, C, D = tf2ss([1, 1, 5, 0.1], [1, 2, 3, 4])
+    Ad, Bd, Cd, Dd, _ = cont2discrete((A, B, C, D), 0.1, method="zoh")
+
+    def re_inv(t):
+        g = Cd @ np.linalg.solve(np.exp(1j * t) * np.eye(3) - Ad, Bd) + Dd
+        return float((1.0 / g[0, 0]).real)
+
+    ts = np.linspace(0.0, np.pi, 4001)
+    k = int(np.argmin([re_inv(t) for t in ts]))
+    ref = minimize_scalar(re_inv, bounds=(ts[max(k - 1, 0)], ts[min(k + 1, ts.size - 1)]), method="bounded",
+                          options={"xatol": 1e-12}).fun
+    assert_allclose(passivity_index(Ad, Bd, Cd, Dd, kind="ofp", dt=0.1), ref, rtol=1e-8)
+
+
+def test_ispassive_pole_at_minus_one_uses_the_discrete_lmi():
+    # g(z) = 1/(z + 1) + d: A + I singular (no Cayley transform); the residue condition at z = -1
+    # fails (g((1 + s)/(1 - s)) = (1 - s)/2 + d), so it is not passive for any d
+    c = ispassive([[-1.0]], [[1.0]], [[1.0]], [[0.5]], dt=True)
+    assert not c.passive and c.method == "discrete-time LMI"
+
+
+def test_ispassive_static_gain():
+    c = ispassive(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((2, 0)), [[1.0, 2.0], [-2.0, 1.0]])
+    assert c.passive and c.status == "static" and c.margin == pytest.approx(1.0 / np.sqrt(5.0), rel=1e-12)
+    assert not ispassive([], [], [], [[-1.0]]).passive
+
+
+def test_ispassive_input_coercion_and_errors():
+    # nested lists, a 1-D B (column) and C (row), scalars: as python-control's ss
+    A = [[0.0, 1.0], [-2.0, -2.0]]
+    ref = ispassive(np.array(A), np.array([[0.0], [1.0]]), np.array([[-1.0, 2.0]]), np.array([[1.5]]))
+    c = ispassive(A, [0, 1], [-1, 2], 1.5)
+    assert c.passive is ref.passive is True and is_passive is ispassive
+    assert_allclose(c.margin, ref.margin, rtol=0, atol=0)
+    for args, match in [((A, [[0.0], [1.0], [2.0]], [-1, 2], 1.5), "B must have 2 rows"),
+                        ((A, [0, 1], [[-1, 2, 3]], 1.5), "C must have 2 columns"),
+                        ((A, [0, 1], [-1, 2], [[1.5, 0.0]]), "D must have shape"),
+                        (([[0.0, 1.0]], [0, 1], [-1, 2], 1.5), "A must be square"),
+                        ((A, [0, 1], [[-1, 2], [0, 1]], [[1.5], [1.0]]), "as many inputs as outputs"),
+                        ((A, [0, np.nan], [-1, 2], 1.5), "B has entries that are not finite"),
+                        ((A, [0, 1], [-1, 2], "x"), "D is not a real matrix")]:
+        with pytest.raises(ValueError, match=match):
+            ispassive(*args)
+    for dt in (-0.1, np.nan, "fast"):
+        with pytest.raises(ValueError, match="dt must be"):
+            ispassive(A, [0, 1], [-1, 2], 1.5, dt=dt)
+    assert not ispassive(A, [0, 1], [-1, 2], 1.5, dt=0).discrete and ispassive(A, [0, 1], [-1, 2], 1.5, dt=1).discrete
+
+
+def test_passivity_certificate_is_a_frozen_dataclass():
+    c = ispassive([[-1.0]], [[1.0]], [[1.0]])
+    assert isinstance(c, PassivityCertificate)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        c.passive = False
+
+
+def test_ispassive_agrees_with_the_frequency_response():
+    # stable random systems, continuous and discrete, shifted to a known minimum of the Hermitian
+    # part (+-1e-3 of their scale, on a dense grid): the verdict is the sign of the shift
+    from replicate.core.lti import freqresp
+
+    rng = np.random.default_rng(5)
+    for trial in range(16):
+        n, m, disc = int(rng.integers(1, 6)), int(rng.integers(1, 3)), trial % 2 == 1
+        A = rng.standard_normal((n, n))
+        if disc:
+            A /= np.max(np.abs(np.linalg.eigvals(A))) * rng.uniform(1.05, 1.5)
+            z = np.exp(1j * np.linspace(0.0, np.pi, 4001))
+        else:
+            A -= (np.max(np.linalg.eigvals(A).real) + rng.uniform(0.05, 1.0)) * np.eye(n)
+        B, C, D0 = rng.standard_normal((n, m)), rng.standard_normal((m, n)), rng.standard_normal((m, m))
+        if disc:
+            G0 = np.array([C @ np.linalg.solve(zz * np.eye(n) - A, B) + D0 for zz in z])
+        else:
+            G0 = freqresp(A, B, C, D0, np.concatenate([[0.0], np.logspace(-4, 4, 8001)]))
+        lmin = np.linalg.eigvalsh(0.5 * (G0 + np.conj(np.swapaxes(G0, 1, 2))))[:, 0].min()
+        scale = max(np.linalg.norm(D0, 2), np.linalg.norm(B, 2) * np.linalg.norm(C, 2))
+        for off in (1e-3, -1e-3):
+            c = ispassive(A, B, C, D0 + (off * scale - lmin) * np.eye(m), dt=True if disc else None)
+            assert c.passive is (off > 0), (trial, off, c)

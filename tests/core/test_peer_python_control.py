@@ -6,7 +6,11 @@ The case tables are copied (tables, not test code) from python-control's test fi
 
 * margins (``peer_cases_margin.py``, from ``control/tests/margin_test.py``):
   :func:`replicate.core.margins.margins_dense` against ``control.stability_margins`` /
-  ``control.margin`` / ``control.phase_crossover_frequencies``.
+  ``control.margin`` / ``control.phase_crossover_frequencies``;
+* passivity and sysnorm (``peer_cases_passivity.py``, from ``control/tests/passivity_test.py``
+  and ``sysnorm_test.py``): :func:`replicate.core.passivity.ispassive` and ``passivity_index``
+  against ``control.passivity`` (which needs cvxopt; without it the verdicts its tests assert),
+  :func:`replicate.core.h2.h2_norm` against ``control.system_norm(sys, p=2)``.
 
 Adding a topic: put its tables in ``peer_cases_<topic>.py`` (importing nothing heavy), load
 them with :func:`load_cases`, and write a section with one parametrized test per table that
@@ -425,3 +429,205 @@ def test_margin_case_count():
          + len(M.ZMORE_STABILITY_MARGINS) + len(M.ZMORE_UNTESTED))
     assert n >= 30, n
     assert M.PYTHON_CONTROL_VERSION == control.__version__  # the tables are of the pinned version
+
+
+# ========================================================================== passivity, sysnorm
+from replicate.core.h2 import UnstableError, h2_norm  # noqa: E402
+from replicate.core.passivity import (PASSIVITY_TOL, certify_spr, default_grid, ispassive,  # noqa: E402
+                                      passivity_index)
+
+PZ = load_cases("passivity")
+#: python-control's passivity functions need cvxopt, which environment.lock does not pin;
+#: without it the peer answer is the verdict python-control's own test asserts (t_pc: nan)
+HAVE_CVXOPT = importlib.util.find_spec("cvxopt") is not None
+
+VERDICT = Tol(0.0, 0.0, "a verdict: 1 passive (or raises), 0 not")
+#: python-control's indices come from cvxopt at its default accuracy (relative gap 1e-7), core's
+#: from Clarabel at 1e-10; measured <= 1.5e-7 relative (the sampled case's ofp index, where core
+#: is within 1e-9 of the unit-circle minimum of Re 1/G and python-control 4e-8 above it)
+INDEX = Tol(1e-6, 1e-8, "cvxopt at its default accuracy against Clarabel at 1e-10")
+#: the same Gramian formula on both sides (python-control: controllability Gramian by
+#: scipy's solve_continuous/discrete_lyapunov; core: observability Gramian); measured <= 4e-16
+H2_SAME = Tol(1e-12, 0.0, "the same H2 formula, the other Gramian")
+#: sysnorm_test.py's np.allclose (rtol 1e-5, atol 1e-8) against MATLAB's printed value
+#: (Gd1: 1.1e-8 relative, MATLAB's sampled system)
+H2_MATLAB = Tol(1e-5, 1e-8, "sysnorm_test.py's np.allclose against MATLAB's value")
+
+#: where core deliberately differs from python-control here, with the reason; each is checked
+#: to still hold by test_passivity_sysnorm_differences_hold
+DIFFERENCES["passive"] = {
+    "SPR is not passivity": "certify_spr is the strict SPR certificate of Forbes 2011 (Definitions 1-2): a "
+                            "Hurwitz A and D = 0 (D != 0 raises); python-control's ispassive is "
+                            "core.passivity.ispassive (poles on the imaginary axis, D != 0). edge_0_B_C_D and "
+                            "edge_all_zero are passive and not SPR (A = 0 is not Hurwitz)",
+    "discrete time through the Cayley transform": "core solves the discrete-time LMI as the congruent "
+                                                  "continuous-time LMI of its Cayley transform (same P); "
+                                                  "python-control solves it directly. Same verdicts; the "
+                                                  "sampled case's ofp index is within 1e-8 of min Re 1/G on the "
+                                                  "unit circle in core (tests/core/test_passivity.py), 1.5e-7 "
+                                                  "above it in python-control (cvxopt)",
+    "verdict tolerance": "core decides on the LMI's input-feedforward margin, passive when >= -1e-7 (normalized "
+                         "G; PASSIVITY_TOL); python-control on cvxopt's status (x not None). A violation of "
+                         "1e-6 (the indices' test) is resolved by both",
+    "solve_passivity_LMI(sys) without rho and nu": "ControlArgument there; core has no such call "
+                                                   "(passivity_index needs kind='ifp' or 'ofp'): not run",
+    "cvxopt": "not in environment.lock: without it python-control's ispassive raises ModuleNotFoundError, and "
+              "the peer answer is the verdict its test asserts",
+}
+DIFFERENCES["sysnorm"] = {
+    "unstable": "h2_norm raises UnstableError for an unstable A, or a pole within 1e-8 of the stability "
+                "boundary (the paper callers treat an unstable loop as an infeasible design); python-control "
+                "returns inf with a warning. h2_norm(..., unstable='inf') returns inf (the rows use it)",
+    "feedthrough": "continuous time with D != 0: both inf; python-control also warns, core does not (the value "
+                   "is exact, not uncertain)",
+    "L-infinity norm": "core has no L-infinity norm (no paper needs one): sysnorm_test.py's eight p='inf' "
+                       "values are listed in LINF_NOT_RUN, not run",
+}
+
+
+def _peer_system(recipe, sample):
+    """python-control's system of a table recipe, and its (A, B, C, D, dt) for core (dt None in
+    continuous time): both sides get the same matrices."""
+    kind, args = recipe
+    sys = control.ss(*args) if kind == "ss" else control.tf(*args)
+    if sample is not None:
+        Ts, method = sample
+        sys = control.sample_system(sys, Ts, **({} if method is None else {"method": method}))
+    s = control.ss(sys)
+    return sys, (s.A, s.B, s.C, s.D, s.dt if s.isdtime() else None)
+
+
+def _pc_passive(sys, expected):
+    """python-control's ispassive(sys) and its time, or the table's verdict (and nan) without cvxopt."""
+    if not HAVE_CVXOPT:
+        return bool(expected), math.nan
+    return timed(lambda: bool(control.passivity.ispassive(sys)))
+
+
+@pytest.mark.parametrize("entry", PZ.ISPASSIVE, ids=[e[0] for e in PZ.ISPASSIVE])
+def test_passivity_ispassive(entry):
+    """ispassive on every system of passivity_test.py that asserts a verdict."""
+    name, recipe, sample, expected = entry
+    sys, (A, B, C, D, dt) = _peer_system(recipe, sample)
+    cert, tc = timed(lambda: ispassive(A, B, C, D, dt=dt))
+    peer, tp = _pc_passive(sys, expected)
+    compare("passive", name, {"passive": float(cert.passive)}, {"passive": float(peer)}, VERDICT, tc, tp)
+    assert cert.passive is expected  # and the verdict the file asserts
+
+
+@pytest.mark.parametrize("entry", PZ.INDICES, ids=[e[0] for e in PZ.INDICES])
+def test_passivity_indices(entry):
+    """test_passivity_indices_ctime / _dtime: the IFP and OFP indices, and the four verdicts the
+    file asserts at the index and delta beyond it."""
+    name, recipe, sample, delta = entry
+    sys, (A, B, C, D, dt) = _peer_system(recipe, sample)
+
+    def verdicts(nu, rho, passive):
+        systems = [control.parallel(sys, -nu), control.feedback(sys, rho, sign=1),
+                   control.parallel(sys, -nu - delta), control.feedback(sys, rho + delta, sign=1)]
+        return [float(passive(control.ss(s))) for s in systems]
+
+    def core():
+        nu, rho = passivity_index(A, B, C, D, kind="ifp", dt=dt), passivity_index(A, B, C, D, kind="ofp", dt=dt)
+        return {"ifp": nu, "ofp": rho,
+                "verdicts": verdicts(nu, rho, lambda s: ispassive(s.A, s.B, s.C, s.D, dt=dt).passive)}
+
+    def peer():
+        nu, rho = control.passivity.get_input_ff_index(sys), control.passivity.get_output_fb_index(sys)
+        return {"ifp": nu, "ofp": rho, "verdicts": verdicts(nu, rho, control.passivity.ispassive)}
+
+    c, tc = timed(core)
+    p, tp = timed(peer) if HAVE_CVXOPT else ({"verdicts": [1.0, 1.0, 0.0, 0.0]}, math.nan)
+    compare("passive", name, c, p, INDEX, tc, tp)
+    assert c["verdicts"] == [1.0, 1.0, 0.0, 0.0]
+
+
+def test_passivity_non_square():
+    """test_system_dimension: two outputs, one input is refused (ControlDimension there,
+    ValueError naming the shapes here)."""
+    sys, (A, B, C, D, dt) = _peer_system(PZ.NON_SQUARE, None)
+
+    def raises(fn, exc):
+        try:
+            fn()
+        except exc:
+            return 1.0
+        return 0.0
+
+    c, tc = timed(lambda: raises(lambda: ispassive(A, B, C, D), ValueError))
+    p, tp = (timed(lambda: raises(lambda: control.passivity.ispassive(sys), control.ControlDimension))
+             if HAVE_CVXOPT else (1.0, math.nan))  # without cvxopt it raises ModuleNotFoundError first
+    compare("passive", "system_dimension", {"raises": c}, {"raises": p}, VERDICT, tc, tp)
+
+
+def _pc_h2(sys, warning):
+    """control.system_norm(sys, p=2, method='scipy'), inside pytest.warns when the table names
+    python-control's warning (warnings are errors in the tests)."""
+    if warning is None:
+        return control.system_norm(sys, p=2, method="scipy")
+    with pytest.warns(UserWarning, match=warning):
+        return control.system_norm(sys, p=2, method="scipy")
+
+
+@pytest.mark.parametrize("entry", PZ.H2, ids=[e[0] for e in PZ.H2])
+def test_sysnorm_h2(entry):
+    """sysnorm_test.py's H2 norms: core's h2_norm (unstable='inf') against system_norm(p=2), and
+    against the file's MATLAB value at the file's tolerance."""
+    name, recipe, sample, value, warning = entry
+    sys, (A, B, C, D, dt) = _peer_system(recipe, sample)
+    c, tc = timed(lambda: h2_norm(A, B, C, D, dt=dt, unstable="inf"))
+    p, tp = timed(lambda: _pc_h2(sys, warning))
+    compare("sysnorm", name, {"h2": c}, {"h2": p}, H2_SAME, tc, tp)
+    assert_allclose(c, value, rtol=H2_MATLAB.rtol, atol=H2_MATLAB.atol)
+
+
+@pytest.mark.parametrize("entry", PZ.H2_FEEDTHROUGH, ids=[e[0] for e in PZ.H2_FEEDTHROUGH])
+def test_sysnorm_h2_feedthrough(entry):
+    """Issue 25: the H2 norm with D != 0 (inf in continuous time; D contributes in discrete)."""
+    name, recipe, sample, warning = entry
+    sys, (A, B, C, D, dt) = _peer_system(recipe, sample)
+    c, tc = timed(lambda: h2_norm(A, B, C, D, dt=dt))
+    p, tp = timed(lambda: _pc_h2(sys, warning))
+    compare("sysnorm", name, {"h2": c}, {"h2": p}, H2_SAME, tc, tp)
+    assert math.isinf(c) is (dt is None)
+
+
+def test_passivity_sysnorm_differences_hold():
+    """The deliberate differences of DIFFERENCES['passive'] and DIFFERENCES['sysnorm'] are still
+    differences."""
+    grid = default_grid(1e-3, 1e3, 20)
+    cases = {e[0]: e for e in PZ.ISPASSIVE}
+    # SPR is not passivity: passive, and not SPR (A = 0 is not Hurwitz); D != 0 is refused
+    for name in ("edge_0_B_C_D", "edge_all_zero"):
+        _, (A, B, C, D, _) = _peer_system(cases[name][1], None)
+        assert ispassive(A, B, C, D).passive
+        if np.any(D != 0):
+            with pytest.raises(ValueError, match="strictly proper"):
+                certify_spr(A, B, C, grid, D=D)
+        else:
+            assert not certify_spr(A, B, C, grid, D=D).spr
+    # discrete time through the Cayley transform; the verdict's tolerance
+    _, (A, B, C, D, dt) = _peer_system(cases["dtime_bilinear"][1], cases["dtime_bilinear"][2])
+    assert ispassive(A, B, C, D, dt=dt).method.startswith("discrete-time LMI, solved as the congruent")
+    assert PASSIVITY_TOL == 1e-7
+    # unstable: core raises by default, python-control returns inf (with its warning)
+    h2 = {e[0]: e for e in PZ.H2}
+    for name in ("G2_unstable", "Gd2_unstable", "G3_imag_poles", "Gd3_unit_circle"):
+        sys, (A, B, C, D, dt) = _peer_system(h2[name][1], h2[name][2])
+        with pytest.raises(UnstableError):
+            h2_norm(A, B, C, D, dt=dt)
+        assert math.isinf(_pc_h2(sys, h2[name][4]))
+    # feedthrough: python-control warns, core returns inf without a warning (warnings are errors)
+    fd = PZ.H2_FEEDTHROUGH[0]
+    _, (A, B, C, D, dt) = _peer_system(fd[1], fd[2])
+    assert h2_norm(A, B, C, D, dt=dt) == math.inf
+    # the L-infinity values are of the H2 table's systems
+    assert [c[0] for c in PZ.LINF_NOT_RUN] == [c[0] for c in PZ.H2]
+
+
+def test_passivity_sysnorm_case_count():
+    """Issue 25 wants at least 30 cases over margins, passivity and sysnorm; these two tables
+    give this many rows of the printed table."""
+    n = len(PZ.ISPASSIVE) + len(PZ.INDICES) + 1 + len(PZ.H2) + len(PZ.H2_FEEDTHROUGH)
+    assert n >= 12, n
+    assert PZ.PYTHON_CONTROL_VERSION == control.__version__  # the tables are of the pinned version

@@ -16,6 +16,7 @@ A. J. Laub, "A Schur method for solving algebraic Riccati equations", IEEE TAC 2
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,7 +26,7 @@ from replicate.errors import ComputeError
 
 __all__ = ["GeneralizedPlant", "ClosedLoop", "closed_loop", "h2_norm", "h2_norm_and_gradient", "h2_balanced",
            "h2_balanced_and_gradient", "care", "lqr", "h2_riccati", "h2_optimal_controller", "spectral_abscissa",
-           "UnstableError", "RiccatiError", "STABILITY_MARGIN", "CARE_METHODS"]
+           "UnstableError", "RiccatiError", "STABILITY_MARGIN", "CARE_METHODS", "H2_UNSTABLE"]
 
 
 class UnstableError(ComputeError):
@@ -87,16 +88,135 @@ def closed_loop(P: GeneralizedPlant, Ac, Bc, Cc) -> ClosedLoop:
 STABILITY_MARGIN = 1e-8
 
 
-def h2_norm(A, B, C) -> float:
-    """H2 norm of ``C (sI - A)^-1 B`` by the observability Gramian:
-    ``J2 = sqrt(tr B^T P B)``, ``P A + A^T P = -C^T C`` (Forbes 2011, Sec. 4).
+#: values of ``unstable`` in :func:`h2_norm`
+H2_UNSTABLE = ("raise", "inf")
 
-    Raises :class:`UnstableError` if A is not Hurwitz.
+
+def _h2_matrices(A, B, C, D, who: str):
+    """``A, B, C`` (and D; None kept) as float64 2-D arrays. Arrays of that kind pass through as
+    the same objects, so the paper computations' operands are unchanged; nested lists, other
+    dtypes, a 1-D B (a column) or C (a row) of length n are coerced. Shapes are checked with the
+    matrix named; non-finite entries are left to the eigenvalue solver (numpy's LinAlgError, a
+    ValueError), as before D existed."""
+    def arr(x, name):
+        if type(x) is np.ndarray and x.dtype == np.float64 and x.ndim == 2:
+            return x
+        try:
+            a = np.asarray(x, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{who}: {name} is not a real matrix ({exc})") from None
+        if a.ndim > 2:
+            raise ValueError(f"{who}: {name} must be 2-dimensional, got shape {a.shape}")
+        return a
+
+    A = arr(A, "A")
+    A = A if A.ndim == 2 else np.atleast_2d(A)
+    n = A.shape[0]
+    if A.shape[1] != n or n == 0:
+        raise ValueError(f"{who}: A must be square and non-empty, got shape {A.shape}")
+    B, C = arr(B, "B"), arr(C, "C")
+    if B.ndim != 2:
+        B = B.reshape(n, 1) if B.ndim == 1 and B.size == n else np.atleast_2d(B)
+    if C.ndim != 2:
+        C = C.reshape(1, n) if C.ndim == 1 and C.size == n else np.atleast_2d(C)
+    if B.shape[0] != n:
+        raise ValueError(f"{who}: B must have {n} rows (the order of A), got shape {B.shape}")
+    if C.shape[1] != n:
+        raise ValueError(f"{who}: C must have {n} columns (the order of A), got shape {C.shape}")
+    if D is not None:
+        D = arr(D, "D")
+        D = np.zeros((C.shape[0], B.shape[1])) if D.ndim == 0 and D == 0 else np.atleast_2d(D)
+        if D.shape != (C.shape[0], B.shape[1]):
+            raise ValueError(f"{who}: D must have shape {(C.shape[0], B.shape[1])} (outputs of C x inputs of B), "
+                             f"got {D.shape}")
+    return A, B, C, D
+
+
+def h2_norm(A, B, C, D=None, *, dt=None, unstable: str = "raise") -> float:
+    """H2 norm of ``G = C (sI - A)^-1 B + D`` by the observability Gramian (Forbes 2011, Sec. 4),
+    or of ``G(z)`` in discrete time, with python-control's ``system_norm(sys, p=2)`` conventions.
+
+    Continuous time (``dt`` None or 0): ``||G||_2 = sqrt(tr B^T Wo B)``,
+    ``Wo A + A^T Wo = -C^T C``, when A is Hurwitz and D = 0; with D != 0 the norm is infinite
+    (``G(j w) -> D``: the integral of ``|G|^2`` diverges) and ``math.inf`` is returned, as
+    python-control does (it also warns; the value is exact here, so no warning).
+
+    Discrete time (``dt`` True or > 0): ``||G||_2 = sqrt(tr (B^T Wo B + D^T D))``,
+    ``A^T Wo A - Wo = -C^T C`` (D contributes), when A is Schur stable; the sampling period does
+    not scale it (python-control and MATLAB alike).
+
+    Parameters
+    ----------
+    A, B, C : array_like
+        Shapes (n, n), (n, m), (p, n), n >= 1 (nested lists; a 1-D B is a column, a 1-D C a row).
+    D : array_like or None
+        Feedthrough (p, m); None or 0 is zero. Without D the computation is the one of the
+        paper results (bit-identical to before D existed).
+    dt : None, 0, True or float
+        Timebase as python-control's: None or 0 continuous, True or a period > 0 [s] discrete.
+    unstable : {"raise", "inf"}
+        An unstable A, or one with a pole within :data:`STABILITY_MARGIN` of the stability
+        boundary (``max Re lambda >= -STABILITY_MARGIN`` [1/s], ``max |lambda| >=
+        1 - STABILITY_MARGIN``): ``"raise"`` (default, what every caller in the papers relies
+        on: an unstable loop is an infeasible design, never a number) raises
+        :class:`UnstableError`; ``"inf"`` returns ``math.inf`` (python-control's value, which it
+        gives with a warning). The test is on A's eigenvalues, so an unstable mode that G does
+        not see counts (python-control's ``poles()`` are A's eigenvalues too).
+
+    Returns
+    -------
+    float
+        ``||G||_2`` [units of G sqrt(rad/s)], or ``math.inf``.
+
+    Raises
+    ------
+    UnstableError
+        A not stable and ``unstable="raise"``.
+    ValueError
+        Malformed input (the matrix named), a bad ``dt`` or ``unstable``.
+
+    References
+    ----------
+    K. Zhou, J. C. Doyle, K. Glover, Robust and Optimal Control, 1996, Sec. 4.4 (H2 norm by
+    Gramians) and Ch. 21 (discrete time). python-control 0.10, ``control.system_norm``.
     """
+    if unstable not in H2_UNSTABLE:
+        raise ValueError(f"h2_norm: unstable must be 'raise' or 'inf', got {unstable!r}")
+    A, B, C, D = _h2_matrices(A, B, C, D, "h2_norm")
+    if _discrete_time(dt):
+        radius = float(np.max(np.abs(np.linalg.eigvals(A))))
+        if radius >= 1.0 - STABILITY_MARGIN:
+            if unstable == "inf":
+                return math.inf
+            raise UnstableError(f"discrete-time system not Schur stable (spectral radius {radius:.3g})")
+        from scipy.linalg import solve_discrete_lyapunov
+
+        Wo = solve_discrete_lyapunov(A.T, C.T @ C)
+        J2 = np.trace(B.T @ Wo @ B) + (0.0 if D is None else np.trace(D.T @ D))
+        return float(np.sqrt(max(J2, 0.0)))
     if spectral_abscissa(A) >= -STABILITY_MARGIN:
+        if unstable == "inf":
+            return math.inf
         raise UnstableError(f"closed loop not Hurwitz (spectral abscissa {spectral_abscissa(A):.3g} 1/s)")
+    if D is not None and np.any(D != 0):
+        return math.inf
     P = lyap(A.T, -C.T @ C)
     return float(np.sqrt(max(np.trace(B.T @ P @ B), 0.0)))
+
+
+def _discrete_time(dt) -> bool:
+    """python-control's timebase: None or 0 continuous; True or a period dt > 0 discrete."""
+    if dt is None or dt is False or (not isinstance(dt, bool) and np.isscalar(dt) and dt == 0):
+        return False
+    if dt is True:
+        return True
+    try:
+        v = float(dt)
+    except (TypeError, ValueError):
+        v = np.nan
+    if not (np.isfinite(v) and v > 0):
+        raise ValueError(f"h2_norm: dt must be None, 0, True or a sampling period > 0 [s], got {dt!r}")
+    return True
 
 
 def h2_norm_and_gradient(A, B, C):

@@ -14,10 +14,12 @@ import numpy as np
 
 from replicate.core.hybrid import real_part_crossings
 from replicate.core.lti import balanced_realization, freqresp, spectral_abscissa
+from replicate.errors import ComputeError
 
 __all__ = ["certify_spr", "SPRCertificate", "min_hermitian_part", "kyp_certificate", "kyp_lmi", "KYPCertificate",
            "default_grid", "freqresp", "A_POSTERIORI_TOL", "kyp_margin", "kyp_check", "KYPCheck",
-           "KYP_RESOLUTION", "KYP_MARGIN_FRACTION"]
+           "KYP_RESOLUTION", "KYP_MARGIN_FRACTION", "ispassive", "is_passive", "passivity_index",
+           "PassivityCertificate", "PassivityError", "PASSIVITY_TOL", "PASSIVITY_SOLVER_TOL", "CAYLEY_COND_MAX"]
 
 
 def default_grid(lo: float = 1e-4, hi: float = 1e6, per_decade: int = 200) -> np.ndarray:
@@ -120,7 +122,8 @@ def certify_spr(A, B, C, omega, *, D=None, tol: float = 0.0, exact: bool = False
     omega : array_like
         Frequency grid [rad/s] of the sweep (never an optimizer's own grid).
     D : array_like or None
-        Must be None or zero: only strictly proper systems are tested.
+        Must be None or zero: only strictly proper systems are tested (the non-strict
+        passivity of a system with D != 0, or poles on the imaginary axis, is :func:`ispassive`).
     tol : float
         Margin required of the Hermitian part for ``frequency_spr`` (and ``-tol`` for ``pr``).
     exact : bool
@@ -156,11 +159,12 @@ def certify_spr(A, B, C, omega, *, D=None, tol: float = 0.0, exact: bool = False
         raise ValueError(f"kyp_coordinates must be 'given' or 'balanced', got {kyp_coordinates!r}")
     if kyp_accept not in ("solver", "a_posteriori"):
         raise ValueError(f"kyp_accept must be 'solver' or 'a_posteriori', got {kyp_accept!r}")
-    A, B, C = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C))
+    A, B, C, _ = _ss_matrices(A, B, C, None, "certify_spr")
     if C.shape[0] != B.shape[1]:
         raise ValueError(f"certify_spr needs a square transfer matrix, got {C.shape[0]} x {B.shape[1]}")
     if D is not None and np.any(np.asarray(D, dtype=float) != 0):
-        raise ValueError("certify_spr tests strictly proper systems only (D = 0)")
+        raise ValueError("certify_spr tests strictly proper systems only (D = 0; SPR of Forbes 2011, Definitions "
+                         "1-2); ispassive takes D != 0 and poles on the imaginary axis")
     omega = np.asarray(omega, dtype=float)
     if omega.size == 0:
         raise ValueError("frequency grid is empty")
@@ -516,3 +520,490 @@ def _kyp_lmi_cvxpy(A, B, C, strict: bool, solver: str) -> tuple:
     if P.value is None:
         return str(prob.status), None, None
     return str(prob.status), np.array(P.value, dtype=float), None if t.value is None else float(t.value)
+
+
+# ---------------------------------------------------------------------------------------------
+# Passivity with a feedthrough, poles on the stability boundary and in discrete time: the
+# dissipation LMI of python-control's ``ispassive`` (McCourt & Antsaklis 2013)
+# ---------------------------------------------------------------------------------------------
+
+#: default ``tol`` of :func:`ispassive`: passive when the LMI's margin ``t`` (in the coordinates
+#: of :func:`_passivity_normalize`, where A, B, C, D and P are of unit scale) is at least
+#: ``-PASSIVITY_TOL``. With Clarabel run to :data:`PASSIVITY_SOLVER_TOL`, a passive system on the
+#: boundary (D = 0, or a pole on the imaginary axis: the optimal margin is exactly 0) returns
+#: ``|t|`` below 1e-10 on python-control's cases, and a supply-rate violation of 1e-8 (its
+#: indices' test takes 1e-6) gives ``t`` below -2e-9 (tests/core/test_passivity.py).
+PASSIVITY_TOL = 1e-7
+#: Clarabel's feasibility and gap tolerances in the passivity SDPs (its default is 1e-8)
+PASSIVITY_SOLVER_TOL = 1e-10
+#: a discrete-time system is solved through the Cayley transform when cond(A + I) is below this
+#: (a pole at or near z = -1 makes it singular; the discrete-time LMI is solved directly then)
+CAYLEY_COND_MAX = 1e8
+
+
+class PassivityError(ComputeError):
+    """A passivity SDP returned no solution (a solver error, or an index without a finite
+    optimum): neither "passive" nor "not passive" was shown."""
+
+
+def _ss_matrices(A, B, C, D, who: str):
+    """``A, B, C, D`` as float64 2-D arrays, coerced as python-control's ``ss`` does (a 1-D ``B``
+    of length n is a column, a 1-D ``C`` of length n a row, a scalar is 1 x 1, ``D`` None or a
+    scalar 0 is the zero matrix, an empty A is a system without states), with the shapes and
+    finiteness checked and the matrix named in every error."""
+    def arr(x, name):
+        try:
+            a = np.asarray(x, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{who}: {name} is not a real matrix ({exc})") from None
+        if a.ndim > 2:
+            raise ValueError(f"{who}: {name} must be 2-dimensional, got shape {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{who}: {name} has entries that are not finite")
+        return a
+
+    A = arr(A, "A")
+    A = np.zeros((0, 0)) if A.size == 0 else np.atleast_2d(A)
+    if A.shape[0] != A.shape[1]:
+        raise ValueError(f"{who}: A must be square, got shape {A.shape}")
+    n = A.shape[0]
+    B, C = arr(B, "B"), arr(C, "C")
+    B = B.reshape(n, 1) if B.ndim == 1 and B.size == n and n > 0 else np.atleast_2d(B)
+    C = C.reshape(1, n) if C.ndim == 1 and C.size == n and n > 0 else np.atleast_2d(C)
+    D = None if D is None else arr(D, "D")
+    if D is None or (D.ndim == 0 and D == 0.0):
+        if n == 0:
+            raise ValueError(f"{who}: a system without states needs D")
+        D = np.zeros((C.shape[0], B.shape[1]))
+    D = np.atleast_2d(D)
+    if n == 0:
+        B, C = np.zeros((0, D.shape[1])), np.zeros((D.shape[0], 0))
+    if B.shape[0] != n:
+        raise ValueError(f"{who}: B must have {n} rows (the order of A), got shape {B.shape}")
+    if C.shape[1] != n:
+        raise ValueError(f"{who}: C must have {n} columns (the order of A), got shape {C.shape}")
+    if D.shape != (C.shape[0], B.shape[1]):
+        raise ValueError(f"{who}: D must have shape {(C.shape[0], B.shape[1])} (outputs of C x inputs of B), "
+                         f"got {D.shape}")
+    return A, B, C, D
+
+
+def _discrete(dt, who: str) -> bool:
+    """python-control's timebase: None or 0 continuous; True or a period dt > 0 discrete."""
+    if dt is None or dt is False or (not isinstance(dt, bool) and np.isscalar(dt) and dt == 0):
+        return False
+    if dt is True:
+        return True
+    try:
+        v = float(dt)
+    except (TypeError, ValueError):
+        v = np.nan
+    if not (np.isfinite(v) and v > 0):
+        raise ValueError(f"{who}: dt must be None, 0, True or a sampling period > 0 [s], got {dt!r}")
+    return True
+
+
+def _cayley(A, B, C, D):
+    """The continuous-time system of a discrete-time one under ``z = (1 + s) / (1 - s)``:
+    ``Ac = (A + I)^-1 (A - I)``, ``Bc = sqrt 2 (A + I)^-1 B``, ``Cc = sqrt 2 C (A + I)^-1``,
+    ``Dc = D - C (A + I)^-1 B``; None when cond(A + I) > :data:`CAYLEY_COND_MAX`.
+
+    With ``x+ = A x + B u``, ``xi = (x + x+) / sqrt 2`` and the same u,
+    ``x+^T P x+ - x^T P x = 2 xi^T P (Ac xi + Bc u)`` and ``y = Cc xi + Dc u``, and
+    ``(x, u) -> (xi, u)`` is invertible: the discrete-time dissipation LMI at P is congruent to
+    the continuous-time one at the same P (same feasibility, same storage).
+    """
+    n = A.shape[0]
+    E = A + np.eye(n)
+    if np.linalg.cond(E) > CAYLEY_COND_MAX:
+        return None
+    Ei = np.linalg.inv(E)
+    return Ei @ (A - np.eye(n)), np.sqrt(2.0) * Ei @ B, np.sqrt(2.0) * C @ Ei, D - C @ Ei @ B
+
+
+def _passivity_normalize(A, B, C, D, discrete: bool, w0_rule: str = "norm"):
+    """The coordinates the passivity SDPs are solved in: similarity balancing ``T`` (LAPACK,
+    powers of two), in continuous time the frequency scaling ``s -> w0 s`` with ``w0`` the
+    2-norm of the balanced A (passivity is invariant under it), ``G -> G / gamma`` with
+    ``gamma = max(||B|| ||C||, ||D||)`` and the input matrix scaled by r so ``||B'|| = ||C'||``.
+
+    Returns ``(A', B', C', D', gamma, alpha, T)``: the dissipation LMI of the given system at
+    ``P = alpha T^-T P' T^-1`` is ``gamma S M'(P') S``, ``S = diag(r I, I)`` (a congruence),
+    where ``M'`` is the LMI of the normalized system with ``rho' = rho gamma``, ``nu' = nu / gamma``.
+    """
+    n = A.shape[0]
+    t = np.ones(n)
+    if n:
+        from scipy.linalg import matrix_balance
+
+        _, T = matrix_balance(A, permute=False)
+        t = np.diag(T).copy()
+        A, B, C = A * (t[None, :] / t[:, None]), B / t[:, None], C * t[None, :]
+    w0 = 1.0
+    if n and not discrete:
+        w0 = float(np.linalg.norm(A, 2) if w0_rule == "norm" else np.max(np.abs(np.linalg.eigvals(A)))) or 1.0
+        A, B = A / w0, B / w0
+    nb, nc, nd = (float(np.linalg.norm(M, 2)) if M.size else 0.0 for M in (B, C, D))
+    gamma = max(nb * nc, nd) or 1.0
+    r = float(np.sqrt(nc / (gamma * nb))) if nb > 0 and nc > 0 else 1.0
+    return A, B * r, C / (gamma * r), D / gamma, gamma, gamma * r * r / w0, t
+
+
+def _dissipation_lmi(A, B, C, D, discrete: bool, rho: float, nu: float):
+    """The dissipation LMI ``M(P) = M0 + sum_k P_k M_k <= 0`` of the supply rate
+    ``w = (1 + rho nu) y^T u - rho |y|^2 - nu |u|^2`` with ``V = x^T P x`` (python-control's
+    ``solve_passivity_LMI`` with ``rho = ofp_index``, ``nu = ifp_index``, its P halved):
+
+    continuous ``[[A^T P + P A + 2 rho C^T C, P B - (1 + rho nu) C^T + 2 rho C^T D],
+    [., 2 rho D^T D - (1 + rho nu)(D + D^T) + 2 nu I]]``; discrete ``A^T P + P A`` becomes
+    ``A^T P A - P``, ``P B`` becomes ``A^T P B`` and ``B^T P B`` is added to the lower right.
+
+    Returns ``M0``, the basis ``[M_k]`` over the lower triangle of P by columns and that list
+    of ``(i, j)``, and ``dM/d rho``, ``dM/d nu`` at ``rho = nu = 0`` (for the index SDPs).
+    """
+    n, m = B.shape
+    k = 1.0 + rho * nu
+    off0 = -k * C.T + 2 * rho * C.T @ D
+    M0 = np.block([[2 * rho * C.T @ C, off0], [off0.T, 2 * rho * D.T @ D - k * (D + D.T) + 2 * nu * np.eye(m)]])
+    M_rho = np.block([[2 * C.T @ C, 2 * C.T @ D], [2 * D.T @ C, 2 * D.T @ D]])
+    M_nu = np.block([[np.zeros((n, n)), np.zeros((n, m))], [np.zeros((m, n)), 2 * np.eye(m)]])
+    lower = [(i, j) for j in range(n) for i in range(j, n)]
+    basis = []
+    for (a, b) in lower:
+        E = _sym_unit(n, a, b)
+        if discrete:
+            tl, off, br = A.T @ E @ A - E, A.T @ E @ B, B.T @ E @ B
+        else:
+            tl, off, br = A.T @ E + E @ A, E @ B, np.zeros((m, m))
+        basis.append(np.block([[tl, off], [off.T, br]]))
+    return 0.5 * (M0 + M0.T), basis, lower, M_rho, M_nu
+
+
+def _lmi_matrix(M0, basis, lower, P) -> np.ndarray:
+    """``M0 + sum_k P_k M_k`` at a symmetric P."""
+    M = M0.copy()
+    for Mk, (a, b) in zip(basis, lower):
+        M += P[a, b] * Mk
+    return M
+
+
+def _sym_unit(n: int, a: int, b: int) -> np.ndarray:
+    """The symmetric n x n matrix with ones at (a, b) and (b, a), zeros elsewhere."""
+    E = np.zeros((n, n))
+    E[a, b] = E[b, a] = 1.0
+    return E
+
+
+def _solve_lmis(c, psd, nonneg):
+    """Minimize ``c^T x`` subject to ``F0 + sum_k x_k F_k >= 0`` for each ``(F0, [F_k])`` of
+    ``psd`` and ``g^T x <= h`` for each ``(g, h)`` of ``nonneg``, by Clarabel called directly
+    (PSD-triangle cones: upper triangle by columns, off-diagonals times sqrt 2) to
+    :data:`PASSIVITY_SOLVER_TOL`. Returns ``(status, x)``: cvxpy's status name, x None without
+    a solution."""
+    import clarabel
+    from scipy import sparse
+
+    rows, b, cones = [], [], []
+    for F0, Fs in psd:
+        k = F0.shape[0]
+        ui, uj = (np.array(v, dtype=int) for v in zip(*[(i, j) for j in range(k) for i in range(j + 1)]))
+        scl = np.where(ui == uj, 1.0, np.sqrt(2.0))
+        rows.append(np.column_stack([-F[ui, uj] * scl for F in Fs]))
+        b.append(F0[ui, uj] * scl)
+        cones.append(clarabel.PSDTriangleConeT(k))
+    if nonneg:
+        rows.append(np.vstack([g for g, _ in nonneg]))
+        b.append(np.array([h for _, h in nonneg], dtype=float))
+        cones.append(clarabel.NonnegativeConeT(len(nonneg)))
+    nx = c.size
+    data = (sparse.csc_matrix((nx, nx)), np.asarray(c, dtype=float), sparse.csc_matrix(np.vstack(rows)),
+            np.concatenate(b), cones)
+    note = ""
+    for tol in (PASSIVITY_SOLVER_TOL, None):  # None: Clarabel's defaults, after a solver error at the tight ones
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        if tol is not None:
+            settings.tol_feas = settings.tol_gap_abs = settings.tol_gap_rel = tol
+        sol = clarabel.DefaultSolver(*data, settings).solve()
+        status = _CLARABEL_STATUS.get(str(sol.status))
+        if status is not None:
+            break
+        note = f" (Clarabel's default tolerances: {sol.status} at {PASSIVITY_SOLVER_TOL:g})"
+    if status is None:
+        return f"solver error: Clarabel stopped with {sol.status}", None
+    if status not in _SOLUTION_PRESENT:
+        return status + note, None
+    return status + note, np.asarray(sol.x, dtype=float)
+
+
+def _passivity_problem(A, B, C, D, dt, who: str):
+    """Validated input ``(A, B, C, D, discrete)`` and the coordinates to try, in order: a list
+    of ``(A', B', C', D', gamma, alpha, t, solve_discrete, method)`` (:func:`_passivity_normalize`
+    of the system, or of its Cayley transform, :func:`_cayley`). Continuous time: the frequency
+    scaled by ||A||, then by the spectral radius; discrete time: the Cayley transform (both
+    scalings), then the discrete-time LMI itself. A later entry is tried when the SDP in an
+    earlier one returns no solution (Clarabel's InsufficientProgress on a few non-normal A)."""
+    A, B, C, D = _ss_matrices(A, B, C, D, who)
+    if B.shape[1] != C.shape[0]:
+        raise ValueError(f"{who}: passivity needs as many inputs as outputs, got {C.shape[0]} outputs x "
+                         f"{B.shape[1]} inputs")
+    if B.shape[1] == 0:
+        raise ValueError(f"{who}: the system has no inputs")
+    discrete = _discrete(dt, who)
+    if A.shape[0] == 0:
+        forms = [((A, B, C, D), discrete, "static gain: eigenvalues of the constant LMI")]
+    elif not discrete:
+        forms = [((A, B, C, D), False, "continuous-time LMI")]
+    else:
+        cay = _cayley(A, B, C, D)
+        forms = [] if cay is None else [(cay, False, "discrete-time LMI, solved as the congruent continuous-time "
+                                                     "LMI of its Cayley transform")]
+        forms.append(((A, B, C, D), True, "discrete-time LMI"))
+    tries = []
+    for sysm, solve_discrete, method in forms:
+        for rule in ("norm",) if solve_discrete or A.shape[0] == 0 else ("norm", "radius"):
+            tries.append((*_passivity_normalize(*sysm, solve_discrete, rule), solve_discrete,
+                          method if rule == "norm" else f"{method} (frequency scaled by the spectral radius)"))
+    return A, B, C, D, discrete, tries
+
+
+def _p_basis(n: int, lower) -> list:
+    """The PSD constraint ``P >= 0`` over ``x = [z, lower triangle of P]``."""
+    return [np.zeros((n, n))] + [_sym_unit(n, a, b) for (a, b) in lower]
+
+
+def _unpack_P(x, n: int, lower) -> np.ndarray:
+    Pn = np.zeros((n, n))
+    li, lj = (np.array(v, dtype=int) for v in zip(*lower))
+    Pn[li, lj] = x[1:]
+    Pn[lj, li] = x[1:]
+    return Pn
+
+
+@dataclass(frozen=True)
+class PassivityCertificate:
+    """Result of :func:`ispassive`; true in a boolean context when ``passive``.
+
+    Attributes
+    ----------
+    passive : bool
+        There is ``P = P^T >= 0`` with ``M(P) <= 0`` (the LMI of :func:`ispassive`), to ``tol``:
+        ``margin >= -tol``, ``min_eig_P >= -tol`` and ``residual <= tol``.
+    margin : float
+        ``margin_kind == "input-feedforward"``: the largest t with ``M'(P') + t W <= 0``,
+        ``W = diag(0, 2 I)``, i.e. the supply rate can lose ``t |u|^2`` more: for a minimal
+        stable G, ``min_w lambda_min He G'(j w)`` of the normalized ``G' = G / gamma``
+        (:func:`_passivity_normalize`) less the requested indices' share; > 0 strictly input
+        passive, 0 on the boundary (D = 0, a pole on the imaginary axis or the unit circle),
+        < 0 not passive, -inf when no t makes the LMI feasible (Clarabel's infeasibility
+        certificate: an unstable or wrongly signed mode). ``"uniform"``: the largest t with
+        ``M'(P') <= -t I`` (t <= 1), used only when the first SDP returned no solution in any
+        coordinates, and only to show "not passive" (t < -tol) [-].
+    margin_kind : {"input-feedforward", "uniform"}
+    tol : float
+        The tolerance of the verdict [-].
+    discrete : bool
+        Discrete time (``dt`` True or > 0).
+    ofp_index, ifp_index : float
+        The indices ``rho``, ``nu`` of the supply rate [-].
+    method : str
+        Which LMI was solved (continuous; discrete through the Cayley transform or directly;
+        a static gain by eigenvalues) and in which frequency scaling.
+    status : str
+        Clarabel's status (cvxpy's names), with the failures of coordinates tried before, or
+        ``"static"`` (no SDP).
+    P : ndarray or None
+        The storage ``V = x^T P x`` in the given coordinates (twice python-control's P; the
+        certificate of :func:`kyp_certificate`'s convention ``P B = C^T`` when D = 0), (n, n).
+    min_eig_P : float or None
+        ``lambda_min P'`` in the normalized coordinates [-].
+    residual : float or None
+        ``lambda_max(M'(P') + margin W)`` at the returned P', in numpy: how far the solver's
+        point is from satisfying its own LMI [-].
+    """
+
+    passive: bool
+    margin: float
+    margin_kind: str
+    tol: float
+    discrete: bool
+    ofp_index: float
+    ifp_index: float
+    method: str
+    status: str
+    P: np.ndarray | None = field(default=None, repr=False)
+    min_eig_P: float | None = None
+    residual: float | None = None
+
+    def __bool__(self) -> bool:
+        return bool(self.passive)
+
+
+def ispassive(A, B, C, D=None, *, dt=None, ofp_index: float = 0.0, ifp_index: float = 0.0,
+              tol: float = PASSIVITY_TOL) -> PassivityCertificate:
+    """Passivity of ``G = C (sI - A)^-1 B + D`` (``z`` for ``dt`` True or > 0) as python-control's
+    ``ispassive`` defines it: a storage ``V = x^T P x``, ``P = P^T >= 0``, with ``dV/dt <= w``
+    (``V(x[k+1]) - V(x[k]) <= w`` in discrete time) for the supply rate
+    ``w = (1 + rho nu) y^T u - rho |y|^2 - nu |u|^2`` (``rho = ofp_index``, ``nu = ifp_index``;
+    both 0: ``w = y^T u``), i.e. the LMI ``M(P) <= 0``, for rho = nu = 0
+
+    continuous: ``[[A^T P + P A, P B - C^T], [B^T P - C, -(D + D^T)]] <= 0``,
+
+    discrete: ``[[A^T P A - P, A^T P B - C^T], [B^T P A - C, B^T P B - (D + D^T)]] <= 0``
+
+    (:func:`_dissipation_lmi` has the general form). Unlike :func:`certify_spr` this is the
+    non-strict property, as in python-control: D != 0, poles on the imaginary axis (on the unit
+    circle) and states that neither the input nor the output sees are allowed (``P >= 0``, not
+    ``P > 0``).
+
+    The SDP maximizes an input-feedforward slack t with ``M'(P') + t diag(0, 2 I) <= 0`` in
+    the coordinates of :func:`_passivity_normalize` (unit scale), by Clarabel called directly
+    (no cvxpy or cvxopt import): t is a frequency-domain margin (``He G' >= t`` for a minimal
+    stable G), so the tolerance means the same on fast and slow, continuous and discrete
+    systems. A discrete-time system is solved as the continuous-time LMI of its Cayley
+    transform (:func:`_cayley`: a congruence, same P); the direct discrete-time LMI ends 1e-6
+    off (or without a solution) on python-control's sampled index case, with poles near z = 1.
+    Coordinates are tried in turn when an SDP returns no solution
+    (:func:`_passivity_problem`). The verdict is checked on the returned P in numpy.
+
+    Parameters
+    ----------
+    A, B, C : array_like
+        State-space matrices, shapes (n, n), (n, m), (m, n): a square transfer matrix (a 1-D B
+        or C of length n is the SISO column or row; nested lists are fine). An empty A is a
+        static gain D.
+    D : array_like or None
+        Feedthrough, (m, m); None or 0 is zero.
+    dt : None, 0, True or float
+        Timebase as python-control's: None or 0 continuous, True or a sampling period > 0 [s]
+        discrete (passivity does not depend on the period's value).
+    ofp_index, ifp_index : float
+        The output-feedback and input-feedforward passivity indices the supply rate asks for [-]
+        (python-control's arguments of those names).
+    tol : float
+        Tolerance of the verdict on the normalized margin [-]; default :data:`PASSIVITY_TOL`.
+
+    Returns
+    -------
+    PassivityCertificate
+
+    Raises
+    ------
+    ValueError
+        Malformed input (the matrix is named), a non-square transfer matrix or a bad ``dt``.
+    PassivityError
+        The SDP returned no solution.
+
+    References
+    ----------
+    M. J. McCourt, P. J. Antsaklis, "Demonstrating passivity and dissipativity using
+    computational methods", ISIS Technical Report ISIS-2013-008, University of Notre Dame, 2013.
+    N. Kottenstette, P. J. Antsaklis, "Relationships between positive real, passive dissipative,
+    & positive systems", ACC 2010, eq. (36).
+    python-control 0.10, ``control.passivity.ispassive`` and ``solve_passivity_LMI``.
+    """
+    A, B, C, D, discrete, tries = _passivity_problem(A, B, C, D, dt, "ispassive")
+    rho, nu = float(ofp_index), float(ifp_index)
+    n, m = B.shape
+    common = dict(tol=float(tol), discrete=discrete, ofp_index=rho, ifp_index=nu)
+    W = np.zeros((n + m, n + m))
+    W[n:, n:] = 2.0 * np.eye(m)  # the extra supply -t |u|^2: t is an input-feedforward slack
+    failed = []
+    for An, Bn, Cn, Dn, gamma, alpha, t, solve_discrete, method in tries:
+        M0, basis, lower, _, _ = _dissipation_lmi(An, Bn, Cn, Dn, solve_discrete, rho * gamma, nu / gamma)
+        if n == 0:
+            margin = float(-np.linalg.eigvalsh(M0).max()) / 2.0
+            return PassivityCertificate(passive=bool(margin >= -tol), margin=margin, margin_kind="input-feedforward",
+                                        method=method, status="static", P=np.zeros((0, 0)), residual=0.0, **common)
+        c = np.zeros(1 + len(lower))
+        c[0] = -1.0
+        status, x = _solve_lmis(c, [(np.zeros((n, n)), _p_basis(n, lower)), (-M0, [-W] + [-Mk for Mk in basis])], [])
+        if status == "infeasible":  # Clarabel's certificate: no slack makes the LMI feasible
+            return PassivityCertificate(passive=False, margin=-np.inf, margin_kind="input-feedforward", method=method,
+                                        status=status, **common)
+        if x is None:
+            failed.append(status)
+            continue
+        Pn = _unpack_P(x, n, lower)
+        margin = float(x[0])
+        residual = float(np.linalg.eigvalsh(_lmi_matrix(M0, basis, lower, Pn) + margin * W).max())
+        eP = float(np.linalg.eigvalsh(Pn).min())
+        P = alpha * Pn / np.outer(t, t)
+        if failed:
+            status = f"{status} (after {'; '.join(failed)} in the coordinates tried before)"
+        return PassivityCertificate(passive=bool(margin >= -tol and eP >= -tol and residual <= tol), margin=margin,
+                                    margin_kind="input-feedforward", method=method, status=status,
+                                    P=0.5 * (P + P.T), min_eig_P=eP, residual=residual, **common)
+    # no coordinates gave the slack SDP a solution: the uniform margin M'(P') <= -t I has a
+    # strictly feasible set for every system, and a clearly negative one shows "not passive"
+    An, Bn, Cn, Dn, gamma, alpha, t, solve_discrete, method = tries[0]
+    M0, basis, lower, _, _ = _dissipation_lmi(An, Bn, Cn, Dn, solve_discrete, rho * gamma, nu / gamma)
+    c = np.zeros(1 + len(lower))
+    c[0] = -1.0
+    status, x = _solve_lmis(c, [(np.zeros((n, n)), _p_basis(n, lower)),
+                                (-M0, [-np.eye(n + m)] + [-Mk for Mk in basis])], [(np.eye(1, c.size).ravel(), 1.0)])
+    if x is None or x[0] >= -tol:
+        raise PassivityError(f"ispassive: the SDP returned no solution ({'; '.join(failed)}); the uniform margin: "
+                             f"{status}{'' if x is None else f', t = {x[0]:.3g}'}")
+    Pn = _unpack_P(x, n, lower)
+    residual = float(np.linalg.eigvalsh(_lmi_matrix(M0, basis, lower, Pn) + x[0] * np.eye(n + m)).max())
+    return PassivityCertificate(passive=False, margin=float(x[0]), margin_kind="uniform", method=method,
+                                status=f"{status} (input-feedforward slack: {'; '.join(failed)})",
+                                P=alpha * Pn / np.outer(t, t), min_eig_P=float(np.linalg.eigvalsh(Pn).min()),
+                                residual=residual, **common)
+
+
+#: python-control's :func:`ispassive` under its PEP 8 name (the same function)
+is_passive = ispassive
+
+
+def passivity_index(A, B, C, D=None, *, kind: str, dt=None) -> float:
+    """The largest passivity index of ``G = C (sI - A)^-1 B + D`` (or ``z``) for which
+    :func:`ispassive` holds with the other index 0: python-control's ``get_input_ff_index``
+    (``kind="ifp"``: the largest ``nu`` with ``G - nu I`` passive) and ``get_output_fb_index``
+    (``kind="ofp"``: the largest ``rho`` with ``G`` in positive feedback with ``rho I`` passive).
+
+    One SDP (maximize the index subject to ``M(P) <= 0``, ``P >= 0``; :func:`_dissipation_lmi`),
+    in the coordinates of :func:`ispassive`.
+
+    Parameters
+    ----------
+    A, B, C, D, dt
+        As in :func:`ispassive`.
+    kind : {"ifp", "ofp"}
+        Input-feedforward or output-feedback index.
+
+    Returns
+    -------
+    index : float
+        [-]; negative when G itself is not passive.
+
+    Raises
+    ------
+    PassivityError
+        No finite optimum (e.g. "ofp" of G = 0: every rho works) or no solution.
+
+    References
+    ----------
+    python-control 0.10, ``control.passivity.get_input_ff_index`` and ``get_output_fb_index``.
+    """
+    if kind not in ("ifp", "ofp"):
+        raise ValueError(f"passivity_index: kind must be 'ifp' or 'ofp', got {kind!r}")
+    A, B, C, D, _, tries = _passivity_problem(A, B, C, D, dt, "passivity_index")
+    n = A.shape[0]
+    failed = []
+    for An, Bn, Cn, Dn, gamma, _, _, solve_discrete, _ in tries:
+        M0, basis, lower, M_rho, M_nu = _dissipation_lmi(An, Bn, Cn, Dn, solve_discrete, 0.0, 0.0)
+        c = np.zeros(1 + len(lower))
+        c[0] = -1.0
+        psd = [(-M0, [-(M_nu if kind == "ifp" else M_rho)] + [-Mk for Mk in basis])]
+        if n:
+            psd.insert(0, (np.zeros((n, n)), _p_basis(n, lower)))
+        status, x = _solve_lmis(c, psd, [])
+        if x is not None:
+            return float(x[0] * gamma if kind == "ifp" else x[0] / gamma)
+        failed.append(status)
+        if status.startswith(("infeasible", "unbounded")):
+            break
+    why = ": no finite index" if failed[-1].startswith("unbounded") else ""
+    raise PassivityError(f"passivity_index ({kind}): the SDP returned no solution ({'; '.join(failed)}{why})")
