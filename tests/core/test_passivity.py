@@ -402,3 +402,21 @@ def test_ispassive_agrees_with_the_frequency_response():
         for off in (1e-3, -1e-3):
             c = ispassive(A, B, C, D0 + (off * scale - lmin) * np.eye(m), dt=True if disc else None)
             assert c.passive is (off > 0), (trial, off, c)
+
+
+def test_ispassive_when_the_slack_sdp_has_no_solution(monkeypatch):
+    # every coordinate's slack SDP without a solution: the uniform margin shows "not passive"
+    # when clearly negative, and anything else is a PassivityError (never a silent verdict)
+    import replicate.core.passivity as pm
+
+    real = pm._solve_lmis
+
+    def no_slack(c, psd, nonneg):
+        return ("solver error: Clarabel stopped with InsufficientProgress", None) if not nonneg else real(c, psd, nonneg)
+
+    monkeypatch.setattr(pm, "_solve_lmis", no_slack)
+    c = pm.ispassive([[-1.0]], [[1.0]], [[-1.0]])  # -1/(s + 1)
+    assert not c.passive and c.margin_kind == "uniform" and c.margin < -PASSIVITY_TOL
+    assert "InsufficientProgress" in c.status
+    with pytest.raises(PassivityError, match="no solution"):
+        pm.ispassive([[-1.0]], [[1.0]], [[1.0]])  # 1/(s + 1): the uniform margin cannot decide
