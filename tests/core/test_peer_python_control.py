@@ -9,7 +9,7 @@ The case tables are copied (tables, not test code) from python-control's test fi
   ``control.margin`` / ``control.phase_crossover_frequencies``;
 * passivity and sysnorm (``peer_cases_passivity.py``, from ``control/tests/passivity_test.py``
   and ``sysnorm_test.py``): :func:`replicate.core.passivity.ispassive` and ``passivity_index``
-  against ``control.passivity`` (which needs cvxopt; without it the verdicts its tests assert),
+  against ``control.passivity`` (with cvxopt, pinned in environment.lock for it),
   :func:`replicate.core.h2.h2_norm` against ``control.system_norm(sys, p=2)``.
 
 Adding a topic: put its tables in ``peer_cases_<topic>.py`` (importing nothing heavy), load
@@ -437,9 +437,15 @@ from replicate.core.passivity import (PASSIVITY_TOL, certify_spr, default_grid, 
                                       passivity_index)
 
 PZ = load_cases("passivity")
-#: python-control's passivity functions need cvxopt, which environment.lock does not pin;
-#: without it the peer answer is the verdict python-control's own test asserts (t_pc: nan)
+#: python-control's passivity functions need cvxopt; environment.lock pins it for this suite,
+#: so the peer answer is python-control's own, live (without it: the verdict python-control's
+#: test asserts, t_pc nan, and test_cvxopt_is_locked fails)
 HAVE_CVXOPT = importlib.util.find_spec("cvxopt") is not None
+
+
+def test_cvxopt_is_locked():
+    """The passivity rows compare with python-control running, not with its asserted verdicts."""
+    assert HAVE_CVXOPT, "cvxopt (environment.lock) is not installed: bash workflow/scripts/setup-env.sh"
 
 VERDICT = Tol(0.0, 0.0, "a verdict: 1 passive (or raises), 0 not")
 #: python-control's indices come from cvxopt at its default accuracy (relative gap 1e-7), core's
@@ -471,8 +477,6 @@ DIFFERENCES["passive"] = {
                          "1e-6 (the indices' test) is resolved by both",
     "solve_passivity_LMI(sys) without rho and nu": "ControlArgument there; core has no such call "
                                                    "(passivity_index needs kind='ifp' or 'ofp'): not run",
-    "cvxopt": "not in environment.lock: without it python-control's ispassive raises ModuleNotFoundError, and "
-              "the peer answer is the verdict its test asserts",
 }
 DIFFERENCES["sysnorm"] = {
     "unstable": "h2_norm raises UnstableError for an unstable A, or a pole within 1e-8 of the stability "
