@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from replicate.core.lti import freqresp
+from replicate.core.lti import System, freqresp, zeros
 
 __all__ = ["ss_zeros", "real_part_crossings", "gain_crossings", "passivity_loss_frequency",
            "HybridParameters", "hybrid_parameters", "certify_real_part_above", "certify_gain_below"]
@@ -35,17 +35,9 @@ def _resp(A, B, C, D, w):
 
 
 def ss_zeros(A, B, C, D) -> np.ndarray:
-    """Finite transmission zeros of a SISO system: generalized eigenvalues of
-    ``[[A, B], [C, D]] - s [[I, 0], [0, 0]]`` (scipy.linalg.eigvals)."""
-    from scipy.linalg import eigvals
-
-    A, B, C, D = _abcd(A, B, C, D)
-    n = A.shape[0]
-    M = np.block([[A, B], [C, D]])
-    N = np.zeros((n + 1, n + 1))
-    N[:n, :n] = np.eye(n)
-    z = eigvals(M, N)
-    return z[np.isfinite(z)]
+    """Finite transmission zeros of ``(A, B, C, D)`` (:func:`replicate.core.lti.zeros`: for a
+    SISO system the finite generalized eigenvalues of ``[[A, B], [C, D]] - s [[I, 0], [0, 0]]``)."""
+    return zeros(System(A, B, C, D))
 
 
 def _imag_axis(z, tol):

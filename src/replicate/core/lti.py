@@ -1,41 +1,168 @@
-"""Linear time-invariant systems: the one frequency response, the spectral abscissa, the
-Lyapunov solver, the diagonal (similarity) balancing and the balanced realization used by
-every paper.
+"""Linear time-invariant systems: the one LTI type (:class:`System`), the one frequency
+response, poles, transmission zeros, the DC gain, the spectral abscissa, the Lyapunov solver,
+the diagonal (similarity) balancing and the balanced realization used by every paper.
 
 Paper-agnostic and numpy-only at import time (figure modules evaluate saved systems with
-:func:`freqresp`); scipy is imported inside the functions that need it.
+:func:`freqresp`); scipy is imported inside the functions that need it, python-control only
+inside :meth:`System.from_control` and :meth:`System.to_control`.
 
 References
 ----------
 K. Zhou, J. C. Doyle, K. Glover, Robust and Optimal Control, 1996, Ch. 3 (state-space
 transfer matrices).
+A. Emami-Naeini, P. Van Dooren, "Computation of zeros of linear multivariable systems",
+Automatica 18 (1982) 415-430 (transmission zeros of non-square systems).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-__all__ = ["freqresp", "FrequencyResponse", "evalfr", "spectral_abscissa", "lyap", "diagonal_balance",
-           "balanced_realization", "EIG_COND_MAX"]
+__all__ = ["System", "freqresp", "FrequencyResponse", "evalfr", "poles", "zeros", "dcgain", "spectral_abscissa",
+           "lyap", "diagonal_balance", "balanced_realization", "EIG_COND_MAX"]
 
 #: the modal (eigenvector) path of :func:`freqresp` is used when cond(V) is below this
 EIG_COND_MAX = 1e8
 
 
+def _ssmatrix(data, name: str, column: bool = False) -> np.ndarray:
+    """``data`` as a real, finite 2-D float array (a copy), python-control's ``_ssmatrix``
+    rules: a scalar is 1 x 1, a 1-D array a row (``column``: a column), an empty one 0 x 0."""
+    try:
+        arr = np.array(data)  # a copy
+        real = arr.dtype.kind != "c"
+        arr = arr.astype(float, copy=False) if real else arr
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"state-space matrix {name} is not a numeric array: {exc}") from None
+    if not real:
+        raise ValueError(f"state-space matrix {name} must be real, got complex entries")
+    if arr.ndim > 2:
+        raise ValueError(f"state-space matrix {name} must be 2-dimensional, got shape {arr.shape}")
+    if arr.shape in ((0,), (1, 0)):
+        arr = arr.reshape(0, 0)
+    elif arr.ndim < 2:
+        arr = arr.reshape((-1, 1) if column else (1, -1))
+    if not np.isfinite(arr).all():
+        raise ValueError(f"state-space matrix {name} has non-finite entries (NaN or inf)")
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class System:
+    """A linear time-invariant system, the one LTI type of the project::
+
+        x' = A x + B u      (discrete time: x[k+1] = A x[k] + B u[k])
+        y  = C x + D u
+
+    Parameters
+    ----------
+    A, B, C : array_like
+        State, input and output matrices, shapes (n, n), (n, m), (p, n). Coerced as
+        python-control's ``StateSpace`` does (``control/statesp.py``, ``_ssmatrix``): nested
+        lists, scalars (1 x 1) and 1-D arrays. A 1-D ``B`` is a column when its length is n
+        (one input), else a row (n = 1 and one input per entry: ``B = [1, 2]`` with a 1 x 1 A
+        has two inputs); a 1-D ``C`` is a row when its length is n, else a column.
+    D : array_like, optional
+        Feedthrough, shape (p, m); omitted (None) or a scalar 0: zeros. A 1-D ``D`` is a row.
+    dt : float, True or None
+        None (or 0): continuous time; a positive number: discrete time with that sampling
+        period [s]; True: discrete time, period unspecified (as in python-control).
+
+    Raises
+    ------
+    ValueError
+        Naming the matrix: not numeric, complex, more than 2-D, not finite, or shapes that do
+        not fit together (A square, B with n rows, C with n columns, D p x m); or a bad ``dt``.
+
+    Notes
+    -----
+    The matrices are stored as read-only float64 copies, so a System is immutable. It is not
+    ``control.StateSpace`` itself because ``import control`` costs ~2 s, in every job that
+    touches a system (DESIGN.md, "Startup cost is real": thirty rules spend a minute
+    importing); python-control is imported only by :meth:`from_control` and
+    :meth:`to_control`. Systems compare by identity (``==`` on arrays is elementwise).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray | None = None
+    dt: float | bool | None = None
+
+    def __post_init__(self):
+        A = _ssmatrix(self.A, "A")
+        n = A.shape[0]
+        if A.shape[1] != n:
+            raise ValueError(f"state-space matrix A must be square, got shape {A.shape}")
+        B = _ssmatrix(self.B, "B", column=np.ndim(self.B) == 1 and len(self.B) == n)
+        C = _ssmatrix(self.C, "C", column=not (np.ndim(self.C) == 1 and len(self.C) == n))
+        if self.D is None or (np.ndim(self.D) == 0 and self.D == 0):
+            D = np.zeros((C.shape[0], B.shape[1]))
+        else:
+            D = _ssmatrix(self.D, "D")
+        if n == 0 and D.size:  # a static gain: no states (python-control's rule)
+            B = B if B.size else np.zeros((0, D.shape[1]))
+            C = C if C.size else np.zeros((D.shape[0], 0))
+        if B.shape[0] != n:
+            raise ValueError(f"state-space matrix B has {B.shape[0]} rows, expected {n} (the order of A); "
+                             f"shapes A {A.shape}, B {B.shape}")
+        if C.shape[1] != n:
+            raise ValueError(f"state-space matrix C has {C.shape[1]} columns, expected {n} (the order of A); "
+                             f"shapes A {A.shape}, C {C.shape}")
+        if D.shape != (C.shape[0], B.shape[1]):
+            raise ValueError(f"state-space matrix D has shape {D.shape}, expected {(C.shape[0], B.shape[1])} "
+                             f"(outputs of C, inputs of B)")
+        dt = self.dt
+        if dt is not None and dt is not True:
+            number = isinstance(dt, (int, float, np.integer, np.floating)) and not isinstance(dt, bool)
+            if not (number and np.isfinite(dt) and dt >= 0):
+                raise ValueError(f"dt must be None (continuous time), True or a sampling period > 0 [s], got {dt!r}")
+            dt = float(dt) or None
+        for name, M in zip("ABCD", (A, B, C, D)):
+            M.setflags(write=False)
+            object.__setattr__(self, name, M)
+        object.__setattr__(self, "dt", dt)
+
+    @property
+    def n_states(self) -> int:
+        """Order n (rows of A)."""
+        return self.A.shape[0]
+
+    @property
+    def n_inputs(self) -> int:
+        """Inputs m (columns of B)."""
+        return self.B.shape[1]
+
+    @property
+    def n_outputs(self) -> int:
+        """Outputs p (rows of C)."""
+        return self.C.shape[0]
+
+    @property
+    def is_discrete(self) -> bool:
+        """True for a discrete-time system (``dt`` set)."""
+        return self.dt is not None
+
+    @classmethod
+    def from_control(cls, sys) -> "System":
+        """The System of a python-control system (a ``StateSpace``, or anything ``control.ss``
+        converts, e.g. a ``TransferFunction``); its ``dt`` 0 (or None) is continuous time."""
+        import control
+
+        ss = sys if isinstance(sys, control.StateSpace) else control.ss(sys)
+        return cls(ss.A, ss.B, ss.C, ss.D, dt=ss.dt or None)
+
+    def to_control(self):
+        """This system as a ``control.StateSpace`` (``dt`` 0 when continuous)."""
+        import control
+
+        return control.StateSpace(self.A, self.B, self.C, self.D, 0 if self.dt is None else self.dt)
+
+
 def _matrices(A, B, C, D):
-    A = np.atleast_2d(np.asarray(A, dtype=float))
-    n = A.shape[0]
-    B = np.asarray(B, dtype=float)
-    B = B.reshape(n, 1) if B.ndim < 2 else B
-    C = np.asarray(C, dtype=float)
-    C = C.reshape(1, n) if C.ndim < 2 else C
-    if D is None:
-        D = np.zeros((C.shape[0], B.shape[1]))
-    else:
-        D = np.asarray(D, dtype=float)
-        D = D.reshape(C.shape[0], B.shape[1]) if D.size == C.shape[0] * B.shape[1] else np.atleast_2d(D)
-    if A.shape != (n, n) or B.shape[0] != n or C.shape[1] != n or D.shape != (C.shape[0], B.shape[1]):
-        raise ValueError(f"inconsistent state-space shapes: A {A.shape}, B {B.shape}, C {C.shape}, D {D.shape}")
-    return A, B, C, D
+    s = System(A, B, C, D)
+    return s.A, s.B, s.C, s.D
 
 
 class FrequencyResponse:
@@ -116,6 +243,99 @@ def evalfr(A, B, C, D, s) -> np.ndarray:
 def spectral_abscissa(A) -> float:
     """``max Re(eig(A))`` [1/s]: A is Hurwitz iff it is negative."""
     return float(np.max(np.linalg.eigvals(np.asarray(A, dtype=float)).real))
+
+
+def poles(sys: System) -> np.ndarray:
+    """Poles of ``sys``: the eigenvalues of A (complex; empty for a static gain)."""
+    return np.linalg.eigvals(sys.A).astype(complex) if sys.n_states else np.array([], dtype=complex)
+
+
+def _rosenbrock(A, B, C, D):
+    """``(L, M)`` of the Rosenbrock pencil ``L - s M = [[A - s I, B], [C, D]]``."""
+    n = A.shape[0]
+    L = np.block([[A, B], [C, D]])
+    M = np.zeros(L.shape)
+    M[:n, :n] = np.eye(n)
+    return L, M
+
+
+def _reduce(A, B, C, D, tol: float):
+    """A system with the finite zeros of ``(A, B, C, D)`` and D of full row rank (Emami-Naeini
+    & Van Dooren 1982, Sec. 3). Each pass compresses the rows of D (``U^T D = [D1; 0]``); the
+    rows ``C2`` that D leaves at zero, compressed to their rank rho (``C2 [V1 V2] = [0, C22]``),
+    fix rho states: eliminating them leaves ``A11 = V1^T A V1``, ``B1 = V1^T B``, outputs
+    ``[V2^T A V1; C1 V1]`` with feedthrough ``[V2^T B; D1]``."""
+    from scipy.linalg import svd
+
+    while True:
+        n, p = A.shape[0], C.shape[0]
+        U, s, _ = svd(D) if D.size else (np.eye(p), np.zeros(0), None)
+        sigma = int(np.sum(s > tol))
+        if sigma == p:
+            return A, B, C, D
+        C1, D1, C2 = U[:, :sigma].T @ C, U[:, :sigma].T @ D, U[:, sigma:].T @ C
+        _, s2, Vt = svd(C2) if C2.size else (None, np.zeros(0), np.eye(n))
+        rho = int(np.sum(s2 > tol))
+        if rho == 0:  # the rows D leaves at zero are zero in C too: they carry no zero
+            return A, B, C1, D1
+        V1, V2 = Vt[rho:].T, Vt[:rho].T
+        A, B, C, D = V1.T @ A @ V1, V1.T @ B, np.vstack([V2.T @ A @ V1, C1 @ V1]), np.vstack([V2.T @ B, D1])
+
+
+def zeros(sys: System) -> np.ndarray:
+    """Finite transmission (invariant) zeros of ``sys``, SISO or MIMO, square or not.
+
+    Square (m = p): the finite generalized eigenvalues of the Rosenbrock pencil
+    ``[[A, B], [C, D]] - s [[I, 0], [0, 0]]`` by ``scipy.linalg.eigvals``, python-control's
+    ``StateSpace.zeros()`` without Slycot (its infinite eigenvalues dropped; NaN ones too,
+    which python-control keeps). Non-square, or MIMO square with a singular pencil (normal
+    rank below n + m, e.g. two equal outputs; checked at one point ``s0`` off the axes): the pencil
+    is first reduced to a square regular one with the same finite zeros, as SLICOT's AB08ND
+    (python-control's path with Slycot) does: :func:`_reduce` on the system and on its dual
+    (Emami-Naeini & Van Dooren 1982), ranks decided at ``max(n + p, n + m) eps ||[A B; C D]||_F``.
+
+    Returns
+    -------
+    z : ndarray, complex
+        In the order the eigenvalue solver returns them; empty for a static gain.
+    """
+    if not sys.n_states:
+        return np.array([], dtype=complex)
+    from scipy.linalg import eigvals
+
+    A, B, C, D = sys.A, sys.B, sys.C, sys.D
+    n, m, p = sys.n_states, sys.n_inputs, sys.n_outputs
+    L, M = _rosenbrock(A, B, C, D)
+    s0 = (0.6 + 0.8j) * max(1.0, np.abs(A).max())  # generically not a zero
+    if m != p or (m > 1 and np.linalg.matrix_rank(L - s0 * M) < n + m):
+        tol = max(n + p, n + m) * np.finfo(float).eps * np.linalg.norm(L)
+        A, B, C, D = _reduce(A, B, C, D, tol)
+        At, Ct, Bt, Dt = _reduce(A.T, C.T, B.T, D.T, tol)  # the dual: D of full column rank too
+        A, B, C, D = At.T, Bt.T, Ct.T, Dt.T
+        if A.shape[0] == 0 or D.shape[0] != D.shape[1]:
+            return np.array([], dtype=complex)
+        L, M = _rosenbrock(A, B, C, D)
+    z = eigvals(L, M)
+    return z[np.isfinite(z)].astype(complex)
+
+
+def dcgain(sys: System) -> np.ndarray:
+    """Zero-frequency gain ``G(0) = C (-A)^-1 B + D`` (discrete time: ``G(1) = C (I - A)^-1 B
+    + D``), shape (p, m).
+
+    When ``s = 0`` (``z = 1``) is a pole, i.e. the system has an integrator, every entry is
+    ``+inf``, as python-control's ``dcgain`` gives: for the whole matrix (also the entries the
+    integrator does not reach) and whatever the sign of the residue (``g = -1/s`` too). One
+    difference: python-control gives NaN where that pole is also an (exactly computed)
+    transmission zero, i.e. a non-minimal realization whose integrator the input or output does
+    not reach; here that is ``inf`` as well. Otherwise the gain is finite, by one LU solve as
+    python-control's (which solves in complex arithmetic: the two agree to round-off).
+    """
+    s0 = 1.0 if sys.is_discrete else 0.0
+    try:
+        return sys.C @ np.linalg.solve(s0 * np.eye(sys.n_states) - sys.A, sys.B) + sys.D
+    except np.linalg.LinAlgError:  # exactly singular: a pole at s0
+        return np.full((sys.n_outputs, sys.n_inputs), np.inf)
 
 
 #: LAPACK routines and workspace sizes of :func:`lyap` (per order n), looked up once
