@@ -1,10 +1,13 @@
-"""The one format of ``systems.json``: every linear system is ``{A, B, C, D}``.
+"""The one format of ``systems.json``: every linear system is ``{A, B, C, D}``, and what this
+module reads and writes is a :class:`replicate.core.lti.System`.
 
-Writers build entries with :func:`system`, :func:`controller` and :func:`generalized_plant`;
-readers take them apart with :func:`matrices` and :func:`split_plant` (never by hand), and
-load a file with :func:`read_systems` (validated against
-``workflow/schemas/systems.schema.json``, where the loop convention is stated once:
-a controller ``K`` enters in negative feedback, ``u = -K y``).
+Writers build entries with :func:`system`, :func:`controller` and :func:`generalized_plant`
+(from a System or its matrices, coerced and validated by System); readers take them apart
+with :func:`read_system`, :func:`matrices` and :func:`split_plant` (never by hand), and load
+a file with :func:`read_systems` (validated against ``workflow/schemas/systems.schema.json``,
+where the loop convention is stated once: a controller ``K`` enters in negative feedback,
+``u = -K y``). The format has no field for the time base: a discrete-time System is written
+with its sampling period as ``parameters.Ts`` [s] and read back as ``dt``.
 
 A generalized plant (eq. (4) of Forbes & Damaren 2011)::
 
@@ -22,32 +25,43 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from replicate.core.lti import System
 from replicate.io.schemas import load_json, validate
 
-__all__ = ["system", "controller", "generalized_plant", "matrices", "PlantBlocks", "split_plant", "read_systems"]
+__all__ = ["system", "controller", "generalized_plant", "read_system", "matrices", "PlantBlocks", "split_plant",
+           "read_systems"]
 
 
 def _mat(x) -> np.ndarray:
     return np.atleast_2d(np.asarray(x, dtype=float))
 
 
-def system(A, B, C, D=None, *, parameters: Mapping[str, Any] | None = None, description: str | None = None) -> dict:
+def system(A, B=None, C=None, D=None, *, parameters: Mapping[str, Any] | None = None,
+           description: str | None = None) -> dict:
     """A state-space system ``x' = A x + B u``, ``y = C x + D u`` as plain nested lists.
 
     Parameters
     ----------
-    A, B, C : array_like
-        State, input and output matrices (n x n, n x m, p x n).
+    A : System or array_like
+        The system, or its state matrix (n x n) with ``B, C, D`` beside it.
+    B, C : array_like
+        Input and output matrices (n x m, p x n), when ``A`` is a matrix.
     D : array_like, optional
         Feedthrough (p x m); zeros when omitted.
     parameters : mapping, optional
-        Numbers that define the system beside its matrices (e.g. ``{"Kp": ...}`` [N/m]).
+        Numbers that define the system beside its matrices (e.g. ``{"Kp": ...}`` [N/m]); a
+        discrete-time System adds its sampling period ``Ts`` [s] (or must agree with it).
     description : str, optional
         States, inputs and outputs in words.
     """
-    A, B, C = _mat(A), _mat(B), _mat(C)
-    D = np.zeros((C.shape[0], B.shape[1])) if D is None else _mat(D)
-    out = {k: v.tolist() for k, v in zip("ABCD", (A, B, C, D))}
+    sys = A if isinstance(A, System) else System(A, B, C, D)
+    out = {k: getattr(sys, k).tolist() for k in "ABCD"}
+    if sys.is_discrete:
+        if sys.dt is True:
+            raise ValueError("systems.json: a discrete-time system needs its sampling period (dt = True has none)")
+        parameters = dict(parameters or {})
+        if float(parameters.setdefault("Ts", sys.dt)) != sys.dt:
+            raise ValueError(f"systems.json: parameters Ts = {parameters['Ts']} is not the system's dt = {sys.dt}")
     if parameters is not None:
         out["parameters"] = {k: (float(v) if np.ndim(v) == 0 else np.asarray(v, dtype=float).tolist())
                              for k, v in parameters.items()}
@@ -56,9 +70,10 @@ def system(A, B, C, D=None, *, parameters: Mapping[str, Any] | None = None, desc
     return out
 
 
-def controller(Ac, Bc, Cc, Dc=None, **kwargs) -> dict:
+def controller(Ac, Bc=None, Cc=None, Dc=None, **kwargs) -> dict:
     """A controller ``x_c' = Ac x_c + Bc y``, ``u = -(Cc x_c + Dc y)`` as ``{A, B, C, D}``
-    (negative feedback, the convention of ``systems.schema.json``; ``Dc`` = 0 when omitted)."""
+    (negative feedback, the convention of ``systems.schema.json``; ``Dc`` = 0 when omitted;
+    ``Ac`` may be the controller's System)."""
     return system(Ac, Bc, Cc, Dc, **kwargs)
 
 
@@ -86,9 +101,15 @@ def generalized_plant(P, *, parameters: Mapping[str, Any] | None = None, descrip
     return out
 
 
+def read_system(entry: Mapping) -> System:
+    """The System of a ``systems.json`` entry (discrete time when ``parameters`` has ``Ts``)."""
+    return System(entry["A"], entry["B"], entry["C"], entry["D"], dt=entry.get("parameters", {}).get("Ts"))
+
+
 def matrices(entry: Mapping) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``(A, B, C, D)`` of a ``systems.json`` entry as float arrays."""
-    return tuple(_mat(entry[k]) for k in "ABCD")
+    """``(A, B, C, D)`` of a ``systems.json`` entry as (read-only) float arrays (:func:`read_system`)."""
+    sys = read_system(entry)
+    return sys.A, sys.B, sys.C, sys.D
 
 
 @dataclass(frozen=True)
