@@ -42,7 +42,7 @@ def main():
     pl = D.plants(P)
     syn = design_hybrid(P, pl, method="gkyp")
     g2s, des, L = syn.g2star, syn.design, syn.L
-    J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
+    J0 = D.objective(np.zeros(g2s.n_states), g2s.C, L)
     lo = np.linspace(0.0, h.omega_c, 200001)
     hi = np.logspace(np.log10(h.omega_c), 6, 200001)
     from replicate.forbes2012.model import freqresp

@@ -36,7 +36,7 @@ def test_butterworth(P):
 
 def test_objective_lyapunov_equals_frequency_integral(design):
     g2s, W, L, des = design["g2s"], design["W"], design["L"], design["des"]
-    for C in (des.C, np.zeros(g2s.n), 0.5 * np.ravel(g2s.C)):
+    for C in (des.C, np.zeros(g2s.n_states), 0.5 * np.ravel(g2s.C)):
         J = D.objective(C, g2s.C, L)
         assert D.objective_integral(g2s, C, W) == pytest.approx(J, rel=1e-5)
 
@@ -47,7 +47,7 @@ def test_hybrid_solution_satisfies_constraints_without_grid(P, design):
     assert cert["delta2_certified"] and cert["gamma_certified"] and cert["stable"]
     assert cert["gamma1_gamma2"] < 1 and cert["delta2"] > 0
     # the optimum is not the H2 controller (it violates the gain constraint) and beats C = 0
-    assert design["des"].J < D.objective(np.zeros(design["g2s"].n), design["g2s"].C, design["L"])
+    assert design["des"].J < D.objective(np.zeros(design["g2s"].n_states), design["g2s"].C, design["L"])
     assert not D.certify(design["g2s"], h.omega_c, h.gamma1)["gamma_certified"]
 
 
@@ -157,7 +157,7 @@ def test_design_hybrid_returns_named_fields(P, design):
     assert [f.name for f in dataclasses.fields(syn)] == ["g2star", "design", "L", "W"]
     with pytest.raises(dataclasses.FrozenInstanceError):
         syn.L = None
-    assert syn.L.shape == (syn.g2star.n, syn.g2star.n) and syn.W.n == P.hybrid.filter_order
+    assert syn.L.shape == (syn.g2star.n_states, syn.g2star.n_states) and syn.W.n_states == P.hybrid.filter_order
     g2 = syn.g2
     assert np.array_equal(g2.A, syn.g2star.A) and np.array_equal(g2.B, syn.g2star.B)
     assert np.array_equal(g2.C, np.atleast_2d(syn.design.C)) and not np.array_equal(g2.C, syn.g2star.C)

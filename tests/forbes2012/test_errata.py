@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from replicate.core.lti import poles
 from replicate.forbes2012 import design as D
 from replicate.forbes2012 import model
 from replicate.params import load_yaml
@@ -102,6 +103,6 @@ def test_e9_kp_loop_lowers_the_first_mode(P):
     """19.5 is fitted as the free mode; with the Kp loop closed the model's resonance falls
     below it, so 'free 19.5, loop-closed 19.6' is not what the model gives."""
     free = model.natural_frequencies(P.beam(), 1)[0]
-    loop = np.sort(np.abs(D.plants(P).g1star.poles()))[2]  # rigid pair first, then mode 1
+    loop = np.sort(np.abs(poles(D.plants(P).g1star)))[2]  # rigid pair first, then mode 1
     assert free == pytest.approx(19.5, abs=1e-4)
     assert loop < free and abs(loop - 19.6) > 0.05

@@ -53,7 +53,7 @@ def test_freqresp_matches_direct_solve(P):
 
     g = plants(P).g1
     w = np.array([0.3, 8.25, 19.3, 66.0, 500.0])
-    direct = [(g.C @ np.linalg.solve(1j * x * np.eye(g.n) - g.A, g.B))[0, 0] for x in w]
+    direct = [(g.C @ np.linalg.solve(1j * x * np.eye(g.n_states) - g.A, g.B))[0, 0] for x in w]
     assert_allclose(model.freqresp(g, w), direct, rtol=1e-9)
 
 

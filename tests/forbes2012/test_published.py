@@ -102,10 +102,11 @@ def _near(xs, target):
 
 def _e5(P):
     """Numbers of erratum E5 not in any summary: the printed scaling u = tau / J_theta."""
+    from replicate.core.lti import poles
     from replicate.forbes2012 import design as D
 
     v = {}
-    v["kp_resonance_printed"] = float(np.sort(np.abs(D.plants(P, input_lever=None).g1star.poles()))[0])
+    v["kp_resonance_printed"] = float(np.sort(np.abs(poles(D.plants(P, input_lever=None).g1star)))[0])
     from replicate.forbes2012.model import freqresp
 
     v["g1star_at_8_16"] = float(abs(freqresp(D.plants(P).g1star, [8.16])[0]))

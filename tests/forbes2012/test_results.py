@@ -52,11 +52,12 @@ def test_margins_and_systems(margins):
 def test_g1_frequency_response_agrees_with_python_control(margins):
     """python-control's frequency response of g1 against the modal evaluation the results use."""
     control = pytest.importorskip("control")
-    from replicate.forbes2012.model import StateSpace, freqresp
+    from replicate.core.lti import System
+    from replicate.forbes2012.model import freqresp
 
     A, B, C, D = (np.array(margins.systems["g1"][k]) for k in "ABCD")
     w = np.logspace(-2, 4, 2001)
-    ref = freqresp(StateSpace(A, B, C, D), w)
+    ref = freqresp(System(A, B, C, D), w)
     fr = np.asarray(control.frequency_response(control.ss(A, B, C, D), w).complex).ravel()
     assert np.max(np.abs(fr - ref) / np.abs(ref)) < 1e-8
 
@@ -80,10 +81,11 @@ def test_dense_margins_agree_with_python_control(margins):
     """python-control's stability_margins (on an FRD of each loop: a transfer function of this
     14th-order loop overflows) finds crossings that the dense search lists too."""
     control = pytest.importorskip("control")
-    from replicate.forbes2012.model import StateSpace, freqresp
+    from replicate.core.lti import System
+    from replicate.forbes2012.model import freqresp
 
     S = margins.systems
-    ss = {k: StateSpace(*(np.array(S[k][m]) for m in "ABCD")) for k in S}
+    ss = {k: System(*(np.array(S[k][m]) for m in "ABCD")) for k in S}
     w = np.logspace(-2, 4, 1201)
     loops = {"h2_g1star": ("g1star", "h2_controller"), "h2_g1": ("g1", "h2_controller"),
              "hybrid_g1star": ("g1star", "hybrid_controller"), "hybrid_g1": ("g1", "hybrid_controller")}

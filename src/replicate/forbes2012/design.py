@@ -28,10 +28,10 @@ import numpy as np
 from replicate.core import gkyp
 from replicate.core import hybrid as hy
 from replicate.core.h2 import GeneralizedPlant, h2_optimal_controller
-from replicate.core.lti import freqresp
+from replicate.core.lti import System, freqresp
 from replicate.core.passivity import certify_spr
 from replicate.core.result import ComputeError
-from replicate.forbes2012.model import StateSpace, filter_ss, plant, series
+from replicate.forbes2012.model import filter_ss, plant, series
 
 __all__ = ["Plants", "plants", "h2_generalized_plant", "h2_controller", "butterworth", "augmented",
            "objective_matrix", "objective_matrix_printed", "objective", "objective_integral", "HybridDesign", "hybrid_convex", "hybrid_gkyp",
@@ -40,9 +40,9 @@ __all__ = ["Plants", "plants", "h2_generalized_plant", "h2_controller", "butterw
 
 @dataclass(frozen=True)
 class Plants:
-    gp: StateSpace
-    g1star: StateSpace
-    g1: StateSpace
+    gp: System
+    g1star: System
+    g1: System
     out: dict
 
 
@@ -66,7 +66,7 @@ def h2_generalized_plant(P, pl: Plants):
     ``D12 = [0; 0; D12]`` (so ``D12^T C1 = 0``, ``D21 B1^T = 0``)."""
 
     g, w = pl.g1star, P.h2
-    n = g.n
+    n = g.n_states
     B1 = np.hstack([w.sigma_d * g.B, np.zeros((n, 1))])
     D21 = np.array([[0.0, w.D21]])
     C1 = np.vstack([w.q_p * pl.out["rho_mu"], w.q_v * pl.out["rho_mu_dot"], np.zeros(n)])
@@ -74,7 +74,7 @@ def h2_generalized_plant(P, pl: Plants):
     return GeneralizedPlant(g.A, B1, g.B, C1, g.C, D12, D21)
 
 
-def h2_controller(P, pl: Plants) -> StateSpace:
+def h2_controller(P, pl: Plants) -> System:
     """``g2*(s) = C* (sI - A*)^-1 B*`` of eq. (12) (scipy Riccati solutions)."""
 
     try:
@@ -83,15 +83,15 @@ def h2_controller(P, pl: Plants) -> StateSpace:
         raise ComputeError(f"H2 synthesis failed: {exc}") from None
     if np.max(np.linalg.eigvals(Ac).real) >= 0:
         raise ComputeError("H2 controller A* is not Hurwitz: the hybrid parameterization needs a stable A*")
-    return StateSpace(Ac, Bc, Cc, np.zeros((1, 1)))
+    return System(Ac, Bc, Cc)
 
 
-def controller_ss(g2star: StateSpace, C) -> StateSpace:
+def controller_ss(g2star: System, C) -> System:
     """The hybrid controller ``{A*, B*, C, 0}``."""
-    return StateSpace(g2star.A, g2star.B, np.atleast_2d(np.asarray(C, dtype=float)), np.zeros((1, 1)))
+    return System(g2star.A, g2star.B, np.atleast_2d(np.asarray(C, dtype=float)))
 
 
-def butterworth(order: int, omega_o: float) -> StateSpace:
+def butterworth(order: int, omega_o: float) -> System:
     """Lowpass Butterworth ``w(s)`` of ``order`` and cutoff ``omega_o`` [rad/s], unit DC gain,
     as a cascade of second-order (and one first-order) sections."""
     if order < 1 or not omega_o > 0:
@@ -100,10 +100,10 @@ def butterworth(order: int, omega_o: float) -> StateSpace:
     for k in range(order // 2):
         th = np.pi * (2 * k + 1) / (2 * order)
         z = np.sin(th)  # damping ratio of the pole pair
-        secs.append(StateSpace(np.array([[0.0, 1.0], [-omega_o**2, -2 * z * omega_o]]), np.array([[0.0], [1.0]]),
-                               np.array([[omega_o**2, 0.0]]), np.zeros((1, 1))))
+        secs.append(System(np.array([[0.0, 1.0], [-omega_o**2, -2 * z * omega_o]]), np.array([[0.0], [1.0]]),
+                           np.array([[omega_o**2, 0.0]])))
     if order % 2:
-        secs.append(StateSpace(np.array([[-omega_o]]), np.array([[1.0]]), np.array([[omega_o]]), np.zeros((1, 1))))
+        secs.append(System(np.array([[-omega_o]]), np.array([[1.0]]), np.array([[omega_o]])))
     W = secs[0]
     for s in secs[1:]:
         W = series(W, s)
@@ -111,15 +111,15 @@ def butterworth(order: int, omega_o: float) -> StateSpace:
     return W
 
 
-def augmented(g2star: StateSpace, W: StateSpace):
+def augmented(g2star: System, W: System):
     """``A_bar``, ``B_bar`` of ``G2,w = G2 W`` (Sec. IV): the filter drives the controller."""
-    n, m = g2star.n, W.n
+    n, m = g2star.n_states, W.n_states
     Ab = np.block([[g2star.A, g2star.B @ W.C], [np.zeros((m, n)), W.A]])
     Bb = np.vstack([g2star.B @ W.D, W.B])
     return Ab, Bb
 
 
-def objective_matrix(g2star: StateSpace, W: StateSpace) -> np.ndarray:
+def objective_matrix(g2star: System, W: System) -> np.ndarray:
     """``L``: upper n x n block of ``L_bar`` with ``A_bar L_bar + L_bar A_bar^T = -B_bar B_bar^T``
     (the controllability Gramian; the printed ``L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T``
     is an erratum, see errata.yaml)."""
@@ -128,16 +128,16 @@ def objective_matrix(g2star: StateSpace, W: StateSpace) -> np.ndarray:
     Ab, Bb = augmented(g2star, W)
     Lb = lyap(Ab, -Bb @ Bb.T)
     Lb = 0.5 * (Lb + Lb.T)
-    return Lb[:g2star.n, :g2star.n]
+    return Lb[:g2star.n_states, :g2star.n_states]
 
 
-def objective_matrix_printed(g2star: StateSpace, W: StateSpace) -> np.ndarray:
+def objective_matrix_printed(g2star: System, W: System) -> np.ndarray:
     """The Lyapunov equation as printed in Sec. IV: ``L_bar A_bar + A_bar^T L_bar = -B_bar B_bar^T``."""
     from replicate.core.lti import lyap
 
     Ab, Bb = augmented(g2star, W)
     Lb = lyap(Ab.T, -Bb @ Bb.T)
-    return 0.5 * (Lb + Lb.T)[:g2star.n, :g2star.n]
+    return 0.5 * (Lb + Lb.T)[:g2star.n_states, :g2star.n_states]
 
 
 def objective(C, Cstar, L) -> float:
@@ -146,10 +146,10 @@ def objective(C, Cstar, L) -> float:
     return float(d @ L @ d)
 
 
-def objective_integral(g2star: StateSpace, C, W: StateSpace, n: int = 200001, wmax: float = 1e5) -> float:
+def objective_integral(g2star: System, C, W: System, n: int = 200001, wmax: float = 1e5) -> float:
     """``J(C) = (1/2 pi) int |H(jw)|^2 dw`` with ``H = (g2* - g2) W`` by quadrature (the
     frequency-domain integral the Lyapunov form stands for; used to check it)."""
-    d = StateSpace(g2star.A, g2star.B, g2star.C - np.atleast_2d(C), np.zeros((1, 1)))
+    d = System(g2star.A, g2star.B, g2star.C - np.atleast_2d(C))
     w = np.concatenate([np.linspace(0, 10, 20001)[:-1], np.logspace(1, np.log10(wmax), n)])
     h = np.abs(freqresp(d.A, d.B, d.C, d.D, w)[:, 0, 0] * freqresp(W.A, W.B, W.C, W.D, w)[:, 0, 0]) ** 2
     return float(np.trapezoid(h, w) / np.pi)
@@ -162,10 +162,10 @@ def band_grids(omega_c: float, points: int, wmax: float):
     return lo, hi
 
 
-def _v(g2star: StateSpace, w):
+def _v(g2star: System, w):
     """``v(w) = (jw I - A*)^-1 B*`` for each w: shape (len(w), n), so ``g2(jw) = v(w) @ C``
     (:func:`replicate.core.lti.freqresp` with output matrix I)."""
-    return freqresp(g2star.A, g2star.B, np.eye(g2star.n), None, w)[:, :, 0]
+    return freqresp(g2star.A, g2star.B, np.eye(g2star.n_states), None, w)[:, :, 0]
 
 
 @dataclass(frozen=True)
@@ -180,7 +180,7 @@ class HybridDesign:
     seconds: float
 
 
-def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
+def hybrid_convex(g2star: System, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
                   solver="CLARABEL", dc_min=None) -> HybridDesign:
     """The hybrid design as a convex SOCP (cvxpy): minimize ``||R (C - C*)||^2`` (``L = R^T R``)
     subject to ``Re g2(jw) >= delta_min`` on the passive band grid and
@@ -191,7 +191,7 @@ def hybrid_convex(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_ma
     """
     import cvxpy as cp
 
-    n = g2star.n
+    n = g2star.n_states
     lo, hi = band_grids(omega_c, points, wmax)
     Vlo, Vhi = _v(g2star, lo), _v(g2star, hi)
     ev, U = np.linalg.eigh(0.5 * (L + L.T))
@@ -225,7 +225,7 @@ GKYP_RETRIES = ({}, {"static_regularization_constant": 1e-7}, {"equilibrate_enab
 controller poles make the KYP multipliers large); the one that solved is named in ``solver``."""
 
 
-def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin=0.0, solver="CLARABEL",
+def hybrid_gkyp(g2star: System, L, omega_c, gamma1, *, delta_min, gamma_margin=0.0, solver="CLARABEL",
                 dc_min=None, eps=1e-9) -> HybridDesign:
     """The hybrid design as one SDP by the generalized KYP lemma (:mod:`replicate.core.gkyp`).
 
@@ -242,7 +242,7 @@ def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_marg
     import cvxpy as cp
 
 
-    n = g2star.n
+    n = g2star.n_states
     At, Bt, T = gkyp.normalize(g2star.A, g2star.B, omega_c, g2star.C)
     cs_t = (np.atleast_2d(g2star.C) @ T).ravel()
     gmax = (1.0 - gamma_margin) / gamma1
@@ -286,7 +286,7 @@ def hybrid_gkyp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_marg
                         dt)
 
 
-def hybrid_slsqp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
+def hybrid_slsqp(g2star: System, L, omega_c, gamma1, *, delta_min, gamma_margin, points, wmax,
                  x0=None, maxiter=1000, constraints="scalar", ftol=1e-10, whiten=False) -> HybridDesign:
     """The paper's route (Sec. IV): SQP (SciPy SLSQP) with finite-difference derivatives.
 
@@ -346,7 +346,7 @@ def hybrid_slsqp(g2star: StateSpace, L, omega_c, gamma1, *, delta_min, gamma_mar
                         int(r.nit), dt)
 
 
-def certify(g2: StateSpace, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> dict:
+def certify(g2: System, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> dict:
     """Grid-free certificate of the hybrid constraints plus dense-grid values.
 
     ``delta2_positive``: ``Re g2 > delta_cert`` on ``[0, omega_c]`` (no level crossing);
@@ -367,7 +367,7 @@ def certify(g2: StateSpace, omega_c, gamma1, *, delta_cert=0.0, dense=None) -> d
             "re_zero_crossings": list(sc.re_crossings)}
 
 
-def closed_loop_poles(plant_ss: StateSpace, ctrl: StateSpace) -> np.ndarray:
+def closed_loop_poles(plant_ss: System, ctrl: System) -> np.ndarray:
     """Poles of the negative-feedback loop ``u = -g2 y`` (both strictly proper)."""
     A = np.block([[plant_ss.A, -plant_ss.B @ ctrl.C], [ctrl.B @ plant_ss.C, ctrl.A]])
     return np.linalg.eigvals(A)

@@ -11,9 +11,9 @@ import numpy as np
 
 from replicate.core import gkyp
 from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop, h2_norm
+from replicate.core.lti import System, dcgain
 from replicate.core.result import ComputeError
 from replicate.forbes2012 import design as D
-from replicate.forbes2012.model import StateSpace
 
 __all__ = ["HybridSynthesis", "HybridClaims", "claims", "design_hybrid"]
 
@@ -24,23 +24,23 @@ class HybridSynthesis:
 
     Attributes
     ----------
-    g2star : StateSpace
+    g2star : System
         The H2 controller g2* = {A*, B*, C*, 0} whose A*, B* the hybrid controller keeps.
     design : HybridDesign
         The solved design: the row C [N / state], the objective J, solver and status.
     L : numpy.ndarray
         (n, n) objective matrix of J(C) = (C - C*) L (C - C*)^T.
-    W : StateSpace
+    W : System
         The Butterworth weight of the objective (order ``filter_order``, cutoff omega_o).
     """
 
-    g2star: StateSpace
+    g2star: System
     design: D.HybridDesign
     L: np.ndarray
-    W: StateSpace
+    W: System
 
     @property
-    def g2(self) -> StateSpace:
+    def g2(self) -> System:
         """The hybrid controller g2 = {A*, B*, C, 0}."""
         return D.controller_ss(self.g2star, self.design.C)
 
@@ -115,11 +115,11 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
     cert = D.certify(g2, h.omega_c, h.gamma1)
     if not (cert["delta2_certified"] and cert["gamma_certified"] and cert["stable"]):
         raise ComputeError(f"hybrid controller fails its grid-free certificate: {cert}")
-    J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
+    J0 = D.objective(np.zeros(g2s.n_states), g2s.C, L)
     J_int = D.objective_integral(g2s, des.C, W)
     J_printed = D.objective(des.C, g2s.C, D.objective_matrix_printed(g2s, W))
     # DC-gain constraint |g2(0)| >= |g2*(0)| (Sec. V-E)
-    dc_star = abs(float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]))
+    dc_star = abs(float(dcgain(g2s)[0, 0]))
     # Infeasibility needs a certificate, not a failed solve: an 'infeasible' status of the exact
     # SDP, or else infeasibility of the gridded SOCP without back-off, which is a relaxation of
     # it (fewer constraints), so its infeasibility proves the exact problem's. A solve that
@@ -146,7 +146,7 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
     # stability; on g1* the hybrid loop need not be stable because g1* is not PR at mu = 0.6)
 
     G0 = D.h2_generalized_plant(P, pl)
-    nf = pl.g1.n - pl.g1star.n
+    nf = pl.g1.n_states - pl.g1star.n_states
     G = GeneralizedPlant(pl.g1.A, np.vstack([G0.B1, np.zeros((nf, G0.B1.shape[1]))]), pl.g1.B,
                          np.hstack([G0.C1, np.zeros((G0.C1.shape[0], nf))]), pl.g1.C, G0.D12, G0.D21)
     des30 = design_hybrid(P, pl, omega_o=h.omega_o_alternative).design
@@ -175,7 +175,7 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
         "gamma1_gamma2": cert["gamma1_gamma2"], "delta2_certified": cert["delta2_certified"],
         "gamma_certified": cert["gamma_certified"], "hybrid_is_spr": cert["spr"],
         "dc_constraint_infeasible": dc_infeasible,
-        "dc_gain": float((g2.C @ -np.linalg.solve(g2.A, g2.B))[0, 0]), "dc_gain_h2": dc_star,
+        "dc_gain": float(dcgain(g2)[0, 0]), "dc_gain_h2": dc_star,
         "closed_loop_h2_norm": cost(des.C), "closed_loop_h2_norm_omega_o_30": cost(des30.C),
         "closed_loop_h2_norm_h2": cost(g2s.C),
         "omega_o_30_worse": (None if cost(des30.C) is None or cost(des.C) is None

@@ -22,8 +22,9 @@ from functools import lru_cache
 import numpy as np
 
 from replicate.core import lti
+from replicate.core.lti import System
 
-__all__ = ["Beam", "StateSpace", "fe_matrices", "modes", "modal_residues", "mu_passive_limits",
+__all__ = ["Beam", "fe_matrices", "modes", "modal_residues", "mu_passive_limits",
            "plant", "filter_ss", "series", "freqresp", "natural_frequencies"]
 
 
@@ -45,23 +46,6 @@ class Beam:
     m_p: float
     J_p: float = 0.0
     n_elements: int = 12
-
-
-@dataclass(frozen=True)
-class StateSpace:
-    """A plain state-space system ``x' = A x + B u, y = C x + D u``."""
-
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: np.ndarray
-
-    @property
-    def n(self) -> int:
-        return self.A.shape[0]
-
-    def poles(self) -> np.ndarray:
-        return np.linalg.eigvals(self.A)
 
 
 def fe_matrices(beam: Beam):
@@ -203,7 +187,7 @@ def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping:
 
     Returns
     -------
-    dict with StateSpace ``gp`` (v -> rho_mu [m/N]), ``g1star`` (v -> rho_mu' [m/(N s)]) and
+    dict with Systems (:class:`replicate.core.lti.System`) ``gp`` (v -> rho_mu [m/N]), ``g1star`` (v -> rho_mu' [m/(N s)]) and
     ``out`` : output matrices on the same state for ``theta``, ``rho`` (tip), ``rho_mu`` and their rates.
     State ``x = [eta, eta']`` of the rigid + ``n_modes`` flexible modal coordinates.
     """
@@ -227,28 +211,28 @@ def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping:
     out = {"theta": np.concatenate([c_theta, Z]), "theta_dot": np.concatenate([Z, c_theta]),
            "rho": np.concatenate([c_rho, Z]), "rho_dot": np.concatenate([Z, c_rho]),
            "rho_mu": np.concatenate([c_mu, Z]), "rho_mu_dot": np.concatenate([Z, c_mu])}
-    gp = StateSpace(A, B, out["rho_mu"][None, :], np.zeros((1, 1)))
-    g1star = StateSpace(A, B, out["rho_mu_dot"][None, :], np.zeros((1, 1)))
+    gp = System(A, B, out["rho_mu"][None, :])
+    g1star = System(A, B, out["rho_mu_dot"][None, :])
     return {"gp": gp, "g1star": g1star, "out": out}
 
 
-def filter_ss(omega_f: float, zeta_f: float) -> StateSpace:
+def filter_ss(omega_f: float, zeta_f: float) -> System:
     """Derivative filter ``f(s) = s omega_f^2 / (s^2 + 2 zeta_f omega_f s + omega_f^2)``, eq. (6)."""
     A = np.array([[0.0, 1.0], [-omega_f**2, -2 * zeta_f * omega_f]])
-    return StateSpace(A, np.array([[0.0], [1.0]]), np.array([[0.0, omega_f**2]]), np.zeros((1, 1)))
+    return System(A, np.array([[0.0], [1.0]]), np.array([[0.0, omega_f**2]]))
 
 
-def series(first: StateSpace, second: StateSpace) -> StateSpace:
+def series(first: System, second: System) -> System:
     """``second(s) first(s)``: the output of ``first`` drives ``second`` (states [first, second])."""
-    n1, n2 = first.n, second.n
+    n1, n2 = first.n_states, second.n_states
     A = np.block([[first.A, np.zeros((n1, n2))], [second.B @ first.C, second.A]])
     B = np.vstack([first.B, second.B @ first.D])
     C = np.hstack([second.D @ first.C, second.C])
     D = second.D @ first.D
-    return StateSpace(A, B, C, D)
+    return System(A, B, C, D)
 
 
-def freqresp(sys: StateSpace, omega) -> np.ndarray:
+def freqresp(sys: System, omega) -> np.ndarray:
     """SISO frequency response ``C (j omega I - A)^-1 B + D`` [complex] on ``omega`` [rad/s]
     (:func:`replicate.core.lti.freqresp`, modal sum when the eigenvectors are well
     conditioned, else a solve per frequency)."""

@@ -114,7 +114,7 @@ def features(P, pl, weights) -> dict:
     f["hybrid_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2, wph))).min())
     g = np.abs(freqresp(g2, [0.0, 10 * P.hybrid.omega_c]))
     f["hybrid_rolloff"] = float(g[1] / g[0])
-    f["hybrid_J_relative"] = des.J / D.objective(np.zeros(g2s.n), g2s.C, L)
+    f["hybrid_J_relative"] = des.J / D.objective(np.zeros(g2s.n_states), g2s.C, L)
     f["margin_grid_warnings"] = grid_notes
     return f
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.h2 import closed_loop, h2_norm, h2_riccati
+from replicate.core.lti import dcgain, poles
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012.design import h2_controller, h2_generalized_plant, plants
 from replicate.forbes2012.params import load
@@ -42,9 +43,9 @@ def compute(options, data_dir) -> Result:
     values = {
         "D12tD12": float(R[0, 0]), "D21D21t": float(V[0, 0]),
         "Kc": np.ravel(g2s.C).tolist(), "Ke": np.ravel(g2s.B).tolist(),
-        "controller_poles": [[float(z.real), float(z.imag)] for z in np.sort_complex(g2s.poles())],
-        "controller_stable": bool(np.max(g2s.poles().real) < 0),
-        "dc_gain": float((g2s.C @ -np.linalg.solve(g2s.A, g2s.B))[0, 0]),
+        "controller_poles": [[float(z.real), float(z.imag)] for z in np.sort_complex(poles(g2s))],
+        "controller_stable": bool(np.max(poles(g2s).real) < 0),
+        "dc_gain": float(dcgain(g2s)[0, 0]),
         "riccati_X_rel_diff": float(np.linalg.norm(X - Xh) / np.linalg.norm(X)),
         "riccati_Y_rel_diff": float(np.linalg.norm(Y - Yh) / np.linalg.norm(Y)),
         "closed_loop_h2_norm": h2_norm(cl.A, cl.B, cl.C),

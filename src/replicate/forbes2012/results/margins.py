@@ -79,7 +79,7 @@ def scaling_values(P, notes=None, where="") -> dict:
         v[f"{name}_pm_deg"] = d["pm_deg"]
         v[f"{name}_pm_freq"] = d["pm_freq"]
         v[f"{name}_stable"] = bool(np.max(D.closed_loop_poles(p, c).real) < 0)
-    v["hybrid_J_relative"] = des.J / D.objective(np.zeros(g2s.n), g2s.C, L)
+    v["hybrid_J_relative"] = des.J / D.objective(np.zeros(g2s.n_states), g2s.C, L)
     cert = D.certify(g2, P.hybrid.omega_c, P.hybrid.gamma1)
     v["hybrid_gamma1_gamma2"] = cert["gamma1_gamma2"]
     v["hybrid_is_spr"] = cert["spr"]
@@ -115,7 +115,7 @@ def weight_sweep(P, pl, factors=WEIGHT_FACTORS, notes=None):
         g2 = D.controller_ss(g2s, des.C)
         ms = _dense(loop_response(pl.g1star, g2), SWEEP_GRID, f"weight_sweep {list(f)} hybrid_g1star", notes)
         mg = _dense(loop_response(pl.g1, g2), SWEEP_GRID, f"weight_sweep {list(f)} hybrid_g1", notes)
-        J0 = D.objective(np.zeros(g2s.n), g2s.C, L)
+        J0 = D.objective(np.zeros(g2s.n_states), g2s.C, L)
         stable = bool(np.max(D.closed_loop_poles(pl.g1, g2).real) < 0)
         wph = np.linspace(10.0, 30.0, 401)
         rows.append(base + [des.J / J0, None if ms["gm_db"] is None else abs(ms["gm_db"]), ms["gm_freq"],

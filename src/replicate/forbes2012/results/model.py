@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core.lti import poles
 from replicate.core.result import Result, system_dict
 from replicate.forbes2012 import model
 from replicate.forbes2012.design import plants
@@ -18,7 +19,7 @@ def pr_premise(sys, omega) -> dict:
     g = model.freqresp(sys, omega)
     k = int(np.argmin(g.real))
     return {"min_re": float(g.real[k]), "omega_min_re": float(omega[k]),
-            "stable": bool(np.max(sys.poles().real) < 0)}
+            "stable": bool(np.max(poles(sys).real) < 0)}
 
 
 def binding_limit(limits) -> tuple:
@@ -63,8 +64,8 @@ def compute(options, data_dir) -> Result:
     lim_c, lim_p = model.mu_passive_limits(bc, n), model.mu_passive_limits(bp, n)
     bind_c, bind_p = binding_limit(lim_c), binding_limit(lim_p)
     # resonances of g1* (with the proportional loop closed): the paper's 19.6 and 66.0 rad/s
-    poles = pl.g1star.poles()
-    wn = np.sort(np.abs(poles[poles.imag > 0]))
+    poles_g1star = poles(pl.g1star)
+    wn = np.sort(np.abs(poles_g1star[poles_g1star.imag > 0]))
     M, _, Jt, _ = model.fe_matrices(bc)
     values = {
         "natural_frequencies_printed": w_printed.tolist(),

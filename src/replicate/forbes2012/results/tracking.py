@@ -15,11 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from replicate.core.lti import System
 from replicate.core.result import Result, Series
 from replicate.core.trajectories import quintic
 from replicate.forbes2012 import design as D
 from replicate.forbes2012.hybrid_design import design_hybrid
-from replicate.forbes2012.model import StateSpace, fe_matrices, filter_ss, plant
+from replicate.forbes2012.model import fe_matrices, filter_ss, plant
 from replicate.forbes2012.params import load
 
 __all__ = ["compute", "reference", "simulate", "zoh"]
@@ -40,7 +41,7 @@ def reference(P, t):
     return L * th, L * v, L * a, th
 
 
-def zoh(sys: StateSpace, dt: float):
+def zoh(sys: System, dt: float):
     """Exact zero-order-hold discretization (Ad, Bd) by the matrix exponential."""
     from scipy.linalg import expm
 
@@ -51,7 +52,7 @@ def zoh(sys: StateSpace, dt: float):
     return E[:n, :n], E[:n, n:]
 
 
-def simulate(P, ctrl: StateSpace, kind: str, rng=None, general: bool = False):
+def simulate(P, ctrl: System, kind: str, rng=None, general: bool = False):
     """One run; returns (t, channels dict, diverged flag).
 
     ``kind`` is ``"ideal"``, ``"filtered"`` or ``"testbed"``. The first two are linear and are

@@ -52,7 +52,7 @@ RATES = ("filtered", "ideal")
 
 @dataclass(frozen=True)
 class Context:
-    """``data_dir`` of parameters.yaml (``P``: forbes2012.params.Params) and the fixed controller (StateSpace)."""
+    """``data_dir`` of parameters.yaml (``P``: forbes2012.params.Params) and the fixed controller (System)."""
 
     data_dir: str
     controller: str
@@ -81,15 +81,15 @@ def needs(settings: dict) -> tuple:
 
 
 def check_systems(doc, settings: dict):
-    """The controller (StateSpace) of ``settings`` in ``margins/systems.json``, or a one-line
+    """The controller (:class:`~replicate.core.lti.System`) of ``settings`` in ``margins/systems.json``, or a one-line
     ParameterError naming the key."""
-    from replicate.forbes2012.model import StateSpace
-    from replicate.io.systems import matrices
+    from replicate.io.systems import read_system
 
     key = CONTROLLERS[settings["controller"]]
     node = doc.get(key) if isinstance(doc, dict) else None
     try:
-        A, B, C, D = matrices(node)
+        sys = read_system(node)
+        A, B, C, D = sys.A, sys.B, sys.C, sys.D
     except (KeyError, TypeError, ValueError) as exc:
         raise ParameterError(f"key '{key}' missing or not a system ({type(exc).__name__}: {exc})") from None
     n = A.shape[0]
@@ -98,7 +98,7 @@ def check_systems(doc, settings: dict):
     for k in ("g1", "g1star"):
         if not isinstance(doc.get(k), dict):
             raise ParameterError(f"key '{k}' missing (the nominal plants the controllers were designed on)")
-    return StateSpace(A, B, C, D)
+    return sys
 
 
 @functools.lru_cache(maxsize=2)
@@ -152,7 +152,7 @@ def _generalized(P, pl, rate: str):
 
     G = D.h2_generalized_plant(P, pl)
     if rate == "filtered":
-        nf = pl.g1.n - pl.g1star.n
+        nf = pl.g1.n_states - pl.g1star.n_states
         G = GeneralizedPlant(pl.g1.A, np.vstack([G.B1, np.zeros((nf, G.B1.shape[1]))]), pl.g1.B,
                              np.hstack([G.C1, np.zeros((G.C1.shape[0], nf))]), pl.g1.C, G.D12, G.D21)
     return G
