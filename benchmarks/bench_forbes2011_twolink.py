@@ -53,20 +53,21 @@ def design(S):
 
 def bench_integrators(S):
     from replicate.core.h2 import closed_loop
-    from replicate.forbes2011.twolink.simulate import Controller, simulate
+    from replicate.core.lti import System
+    from replicate.forbes2011.twolink.simulate import simulate
 
     Kp, Ac, Bc, Cc = design(S)
     cl = closed_loop(S.plant(Kp), Ac, Bc, Cc)
     ch, mv = S.P.choices, S.P.manoeuvre
     kw = dict(mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta, horizon=ch.horizon,
               n_out=ch.n_out, jac=cl.A)
-    ctrl = Controller(Kp, Ac, Bc, Cc)
-    ref = simulate(S.arm, ctrl, method="LSODA", rtol=1e-9, atol=1e-11, **kw)
+    G = System(Ac, Bc, Cc)
+    ref = simulate(S.arm, Kp, G, method="LSODA", rtol=1e-9, atol=1e-11, **kw)
     rows = []
     for method, rtol in (("LSODA", 1e-3), ("LSODA", 1e-4), ("LSODA", 1e-5), ("LSODA", 1e-6), ("LSODA", 1e-7),
                          ("RK45", 1e-4), ("RK45", 1e-6), ("DOP853", 1e-6), ("BDF", 1e-4), ("Radau", 1e-4)):
         t = time.perf_counter()
-        s = simulate(S.arm, ctrl, method=method, rtol=rtol, atol=rtol * 1e-2, **kw)
+        s = simulate(S.arm, Kp, G, method=method, rtol=rtol, atol=rtol * 1e-2, **kw)
         rows.append({"method": method, "rtol": rtol, "seconds": round(time.perf_counter() - t, 3), "nfev": s.nfev,
                      "max_tip_diff_m": float(np.abs(s.rho - ref.rho).max()), "ok": s.success})
         print(f"  {method:7s} rtol={rtol:.0e}: {rows[-1]['seconds']:7.2f} s, {s.nfev:7d} RHS, "

@@ -1,7 +1,7 @@
 """The three SISO SPR controller parameterizations of Forbes & Damaren 2011, Sec. 5, each
-returning the controller ``{Ac, Bc, Cc}`` (``u = -G y``) and its exact derivatives with
-respect to the design variables (for the adjoint gradient of J2 in
-:mod:`replicate.forbes2011.optimize`).
+returning the controller ``G = {Ac, Bc, Cc}`` (``u = -G y``, a :class:`~replicate.core.lti.System`)
+and its exact derivatives with respect to the design variables (for the adjoint gradient of
+J2 in :mod:`replicate.forbes2011.optimize`).
 
 - :func:`ritz` (eq. (6), Sec. 5.2): ``g(s) = sum_n h_n (s - a)^(n-1) / (s + a)^n``.
 - :func:`marquez_damaren` (eq. (5), Sec. 5.1): third order with the numerator of
@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from replicate.core.h2 import care
+from replicate.core.lti import System
 from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
 
 __all__ = ["DesignError", "Controller", "ritz", "ritz_freq", "marquez_damaren", "md_numerator",
@@ -28,19 +29,32 @@ MAX_ORDER = 10
 
 @dataclass(frozen=True)
 class Controller:
-    """Controller state space and derivatives.
+    """A controller ``G = {Ac, Bc, Cc}`` (strictly proper) and its derivatives.
 
-    Ac, Bc, Cc : ndarray
+    G : System
+        The controller ``x_c' = Ac x_c + Bc y``, ``u = -Cc x_c``; ``Ac``, ``Bc``, ``Cc`` are
+        its matrices.
     dAc, dBc, dCc : ndarray, shape (p, ...) or None
-        Derivatives with respect to the p controller parameters (Kp excluded).
+        Derivatives of ``Ac``, ``Bc``, ``Cc`` with respect to the p controller parameters (Kp
+        excluded).
     """
 
-    Ac: np.ndarray
-    Bc: np.ndarray
-    Cc: np.ndarray
+    G: System
     dAc: np.ndarray | None = None
     dBc: np.ndarray | None = None
     dCc: np.ndarray | None = None
+
+    @property
+    def Ac(self) -> np.ndarray:
+        return self.G.A
+
+    @property
+    def Bc(self) -> np.ndarray:
+        return self.G.B
+
+    @property
+    def Cc(self) -> np.ndarray:
+        return self.G.C
 
 
 def _ritz_A1(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -84,7 +98,7 @@ def ritz(a: float, h) -> Controller:
     dC = np.zeros((p, 1, n))
     for k in range(n):
         dC[k, 0, k] = 1.0
-    return Controller(a * A1, B, h[None, :], dA, dB, dC)
+    return Controller(System(a * A1, B, h[None, :]), dA, dB, dC)
 
 
 def ritz_freq(a: float, h, omega):
@@ -155,7 +169,7 @@ def marquez_damaren(a, b, c, k1, k2, k3, *, check: bool = True) -> Controller:
         xc[i] += 1j * hstep
         m2, m1, m0 = md_numerator(*xc)
         dC[i, 0] = np.array([m0, m1, m2]).imag / hstep
-    return Controller(Ac, Bc, Cc, dA, np.zeros((6, 3, 1)), dC)
+    return Controller(System(Ac, Bc, Cc), dA, np.zeros((6, 3, 1)), dC)
 
 
 def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
@@ -215,4 +229,4 @@ def full_order(A, B2, q, r, qc, dA_dKp=None) -> Controller:
         dAc[i] = dA_c
         dBc[i] = -Pinv @ dP @ Bc + Pinv @ dK.T
         dCc[i] = dK
-    return Controller(Ac, Bc, Kc, dAc, dBc, dCc)
+    return Controller(System(Ac, Bc, Kc), dAc, dBc, dCc)

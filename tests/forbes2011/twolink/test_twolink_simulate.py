@@ -2,6 +2,7 @@ import numpy as np
 from numpy.testing import assert_allclose
 
 from replicate.core.h2 import closed_loop
+from replicate.core.lti import System
 from replicate.forbes2011.twolink import controllers as dz
 from replicate.forbes2011.twolink import model as mdl
 from replicate.forbes2011.twolink import simulate as sm
@@ -43,8 +44,8 @@ def test_closed_loop_tolerance_independent(setup2, TP):
     cl = closed_loop(S.plant(Kp), Ac, Bc, Cc)
     kw = dict(mu=0.8, theta_a=TP.manoeuvre.theta_a, theta_b=TP.manoeuvre.theta_b, ta=0.0, tb=0.3, horizon=0.3,
               n_out=31, jac=cl.A)
-    a = sm.simulate(S.arm, sm.Controller(Kp, Ac, Bc, Cc), rtol=1e-4, atol=1e-6, **kw)
-    b = sm.simulate(S.arm, sm.Controller(Kp, Ac, Bc, Cc), rtol=1e-7, atol=1e-9, **kw)
+    a = sm.simulate(S.arm, Kp, System(Ac, Bc, Cc), rtol=1e-4, atol=1e-6, **kw)
+    b = sm.simulate(S.arm, Kp, System(Ac, Bc, Cc), rtol=1e-7, atol=1e-9, **kw)
     assert a.success and b.success
     # a 0.3 s slew (much faster than the default): the rtol = 1e-4 run is within 0.05 mm
     assert_allclose(a.rho, b.rho, rtol=0, atol=5e-5)
@@ -60,10 +61,10 @@ def test_closed_loop_rhs_matches_reference(arm, TP):
     Kp = np.array([[300.0, 20.0], [20.0, 500.0]])
     Ac, Bc, Cc = dz.ritz_mimo(500.0, [50.0, 3.0], np.array([[1.0, 0.2], [0.2, 0.8]]))
     mv, mu, ta, tb = TP.manoeuvre, 0.8, 0.1, 1.6
-    ctrl = sm.Controller(Kp, Ac, Bc, Cc)
+    G = System(Ac, Bc, Cc)
     coef = sm.rigid_coefficients(arm)
     for feedback in (True, False):
-        rhs, _ = sm.closed_loop_rhs(arm, ctrl, mu=mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=ta, tb=tb,
+        rhs, _ = sm.closed_loop_rhs(arm, Kp, G, mu=mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=ta, tb=tb,
                                     feedback=feedback)
         for t in (0.05, 0.7, 1.2, 2.0):
             nq = arm.nq

@@ -133,14 +133,14 @@ def _track_one(args, sc):
     """One nonlinear slew of :func:`track_all` at link-2 payload scale ``sc``: ``(sc, sim, metrics)``."""
     from replicate.forbes2011.twolink.simulate import simulate
 
-    S, Kp, Ac, Bc, Cc, ctrl = args
+    S, Kp, Ac, Bc, Cc, G = args
     P = S.P
     ch, mv = P.choices, P.manoeuvre
     arm = S.arm if sc == 1.0 else P.arm(payload_scale=sc)
     lin = S.lin if sc == 1.0 else mdl.linearize(arm, np.array(mv.theta_b), mv.mu)
     Pg = dz.generalized_plant(lin, S.W, Kp)
     cl = closed_loop(Pg, Ac, Bc, Cc)
-    sim = simulate(arm, ctrl, mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta,
+    sim = simulate(arm, Kp, G, mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta,
                    horizon=ch.horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol, n_out=ch.n_out, jac=cl.A)
     if not sim.success:
         raise ComputeError(f"nonlinear simulation (payload x{sc}) failed: {sim.message}")
@@ -162,11 +162,10 @@ def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_S
     (tested). Returns ``(series, metrics)``: one Series per run (``<stem>`` nominal,
     ``<stem>_payload150`` / ``<stem>_payload050``) and a dict of tracking summaries keyed by scale.
     """
-    from replicate.forbes2011.twolink.simulate import Controller
+    from replicate.core.lti import System
 
     ch = S.P.choices
-    ctrl = Controller(np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc))
-    args = (S, np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc), ctrl)
+    args = (S, np.asarray(Kp), np.asarray(Ac), np.asarray(Bc), np.asarray(Cc), System(Ac, Bc, Cc))
     runs = forked_map(_track_one, scales, S.slew_workers if workers is None else workers, args)
     series, metrics = [], {}
     for sc, sim, m in runs:

@@ -9,8 +9,9 @@ Control law (Sec. 3.1)::
     tau_fb = -J_theta^T [Kp (rho_mu - rho_d) + G (rho_mu' - rho_d')]
 
 with ``rho_mu = mu rho_{mu=1} + (1 - mu) F_r(theta)`` (the approximation of Sec. 3.1),
-``rho_mu' = J_theta theta' + mu J_e q_e'`` (eq. 2), ``rho_d = F_r(theta_d)`` and ``G`` the
-SPR controller ``x_c' = Ac x_c + Bc (rho_mu' - rho_d')``, output ``Cc x_c``.
+``rho_mu' = J_theta theta' + mu J_e q_e'`` (eq. 2), ``rho_d = F_r(theta_d)``, ``Kp`` [N/m]
+(2 x 2) and ``G`` the SPR controller ``x_c' = Ac x_c + Bc (rho_mu' - rho_d')``, output
+``Cc x_c`` (a :class:`~replicate.core.lti.System` ``{Ac, Bc, Cc}``).
 """
 from __future__ import annotations
 
@@ -19,9 +20,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from replicate.core.lti import System
 from replicate.forbes2011.twolink import model as mdl
 
-__all__ = ["quintic", "Controller", "simulate", "closed_loop_rhs", "SimResult", "energy_drift", "rigid_coefficients",
+__all__ = ["quintic", "simulate", "closed_loop_rhs", "SimResult", "energy_drift", "rigid_coefficients",
            "feedforward"]
 
 
@@ -34,16 +36,6 @@ def quintic(t, ta: float, tb: float, theta_a, theta_b):
     ddp = (60 * s - 180 * s**2 + 120 * s**3) / T**2
     d = np.asarray(theta_b, dtype=float) - np.asarray(theta_a, dtype=float)
     return np.asarray(theta_a, dtype=float) + np.multiply.outer(p, d), np.multiply.outer(dp, d), np.multiply.outer(ddp, d)
-
-
-@dataclass(frozen=True)
-class Controller:
-    """Kp [N/m] and the SPR controller (Ac, Bc, Cc) in ``u = -Kp rho_mu - Cc x_c``."""
-
-    Kp: np.ndarray
-    Ac: np.ndarray
-    Bc: np.ndarray
-    Cc: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -93,7 +85,7 @@ def feedforward(coef, thd, thd_dot, thd_ddot):
     return M @ thd_ddot - f
 
 
-def closed_loop_rhs(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, tb: float,
+def closed_loop_rhs(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: float, tb: float,
                     feedback: bool = True):
     """The closed loop of the module docstring as ``(rhs, parts)``.
 
@@ -112,7 +104,7 @@ def closed_loop_rhs(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: f
     from scipy.linalg.lapack import dposv
 
     nq = arm.nq
-    Kp, Ac, Bc, Cc = (np.asarray(v, dtype=float) for v in (ctrl.Kp, ctrl.Ac, ctrl.Bc, ctrl.Cc))
+    Kp, Ac, Bc, Cc = np.asarray(Kp, dtype=float), G.A, G.B, G.C
     CcAc = np.vstack([Cc, Ac])  # one product gives Cc x_c (the feedback) and Ac x_c
     (k00, k01), (k10, k11) = Kp.tolist()
 
@@ -174,16 +166,16 @@ def closed_loop_rhs(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: f
     return rhs, parts
 
 
-def simulate(arm, ctrl: Controller, *, mu: float, theta_a, theta_b, ta: float, tb: float, horizon: float,
+def simulate(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: float, tb: float, horizon: float,
              method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8, n_out: int = 601,
              feedback: bool = True, jac=None) -> SimResult:
     """Integrate the closed loop (:func:`closed_loop_rhs`) from rest at theta_a (q_e = 0,
     x_c = 0) over [0, horizon] [s]; ``jac``: a constant Jacobian for the implicit methods."""
     from scipy.integrate import solve_ivp
 
-    nq, nc = arm.nq, ctrl.Ac.shape[0]
+    nq, nc = arm.nq, G.n_states
     n2q = 2 * nq
-    rhs, parts = closed_loop_rhs(arm, ctrl, mu=mu, theta_a=theta_a, theta_b=theta_b, ta=ta, tb=tb,
+    rhs, parts = closed_loop_rhs(arm, Kp, G, mu=mu, theta_a=theta_a, theta_b=theta_b, ta=ta, tb=tb,
                                  feedback=feedback)
     X0 = np.zeros(2 * nq + nc)
     X0[:2] = theta_a
