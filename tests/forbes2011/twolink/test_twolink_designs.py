@@ -68,14 +68,12 @@ def test_invalid_designs_one_line(call, words):
     assert words in str(exc.value) and "\n" not in str(exc.value)
 
 
-def test_care_matches_scipy():
-    from scipy.linalg import solve_continuous_are
-
-    rng = np.random.default_rng(0)
-    A = rng.normal(size=(6, 6)) - 2 * np.eye(6)
-    B = rng.normal(size=(6, 2))
-    Q, R = np.diag(rng.uniform(0.5, 2, 6)), np.diag([1.0, 3.0])
-    assert_allclose(dz.care(A, B, Q, R), solve_continuous_are(A, B, Q, R), rtol=1e-9, atol=1e-12)
+def test_full_order_without_stabilizing_riccati_solution_is_a_design_error():
+    # core.h2.lqr (ordered Schur) finds no stabilizing solution for two unreachable integrators
+    # (every Hamiltonian eigenvalue at 0): a DesignError (the optimizers treat it as an
+    # infeasible point), not core.h2's RiccatiError
+    with pytest.raises(dz.DesignError, match="no stabilizing solution"):
+        dz.full_order_ss(np.zeros((2, 2)), np.zeros((2, 1)), np.ones(2), np.ones(1), np.ones(2))
 
 
 def test_full_order_is_kyp_by_construction(setup2):

@@ -27,7 +27,7 @@ from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
 from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
 
 __all__ = ["Weights", "generalized_plant", "kron", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
-           "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss", "care", "lqr",
+           "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss",
            "full_order_ss",
            "j2", "DesignError", "kp_from_x", "z_from_x", "hurwitz_cubic", "spr_ks", "decoupled_params", "decoupled_build",
            "decoupled_x_from", "ks_from_numerator", "ritz_params", "ritz_build", "ritz_fixed_build",
@@ -207,29 +207,15 @@ def decoupled_ss(p1, p2) -> tuple:
 
 # ---------------------------------------------------------------- 6.3: full order (KYP)
 
-def care(A, B, Q, R) -> np.ndarray:
-    """Stabilizing solution X of ``A^T X + X A - X B R^-1 B^T X + Q = 0``:
-    :func:`replicate.core.h2.care` with the ordered-Schur solver (Laub 1979, one
-    Newton-Kleinman refinement), which these plants need: their undamped modes make SciPy's
-    generalized-eigenvalue solver perturb the pencil (and warn). Raises DesignError when
-    there is no stabilizing solution."""
-    try:
-        return h2.care(A, B, Q, R, method="schur")
-    except h2.RiccatiError as exc:
-        raise DesignError(str(exc)) from None
-
-
-def lqr(A, B, Q, R):
-    """LQR gain ``Kc = R^-1 B^T X`` and X by :func:`care` (Sec. 5.3, eq. 7)."""
-    X = care(A, B, Q, R)
-    return np.linalg.solve(R, B.T @ X), X
-
-
 def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
     """Full-order SPR controller of eq. (7) (Secs. 5.3, 6.3).
 
     ``Kc = R^-1 B2^T X`` (LQR, ``A^T X + X A - X B2 R^-1 B2^T X + Q = 0``), ``Ac = A - B2 Kc``,
-    ``Pc Ac + Ac^T Pc = -Qc`` (eq. 1a), ``Bc = Pc^-1 Kc^T`` (eq. 1b), ``Cc = Kc``.
+    ``Pc Ac + Ac^T Pc = -Qc`` (eq. 1a), ``Bc = Pc^-1 Kc^T`` (eq. 1b), ``Cc = Kc``. The LQR is
+    :func:`replicate.core.h2.lqr` with the ordered-Schur Riccati solver (Laub 1979, one
+    Newton-Kleinman refinement), which these plants need: their undamped modes make SciPy's
+    generalized-eigenvalue solver perturb the pencil (and warn). DesignError when there is no
+    stabilizing solution.
     """
     from replicate.core.lti import lyap
 
@@ -237,7 +223,10 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
     for name, v in (("diag(Q)", q_diag), ("diag(R)", r_diag), ("diag(Qc)", qc_diag)):
         if not np.all(np.isfinite(v)) or np.any(v <= 0):
             raise DesignError(f"{name} must be positive, got min {v.min():g}")
-    Kc, _ = lqr(A, B2, np.diag(q_diag), np.diag(r_diag))
+    try:
+        Kc, _ = h2.lqr(A, B2, np.diag(q_diag), np.diag(r_diag), method="schur")
+    except h2.RiccatiError as exc:
+        raise DesignError(str(exc)) from None
     Ac = A - B2 @ Kc
     Pc = lyap(Ac.T, -np.diag(qc_diag))
     Pc = 0.5 * (Pc + Pc.T)
@@ -419,7 +408,7 @@ def full_order_partial_grad(lin, W):
         P = generalized_plant(lin, W, Kp)
         B2 = P.B2
         R = np.diag(r)
-        Kc, X = lqr(P.A, B2, np.diag(q), R)
+        Kc, X = h2.lqr(P.A, B2, np.diag(q), R, method="schur")  # solved already by full_order_ss at this x
         Ac = P.A - B2 @ Kc
         Pc = lyap(Ac.T, -np.diag(qc))
         Pc = 0.5 * (Pc + Pc.T)
