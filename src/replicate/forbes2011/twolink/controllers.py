@@ -25,6 +25,7 @@ import numpy as np
 from replicate.core import h2
 from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
 from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
+from replicate.forbes2011.controllers import ritz
 
 __all__ = ["Weights", "generalized_plant", "kron", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
            "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss",
@@ -121,31 +122,12 @@ def sym_from_entries(k11, k12, k22, name="Kp") -> np.ndarray:
 # ---------------------------------------------------------------- 6.2: Ritz g(s) Z
 
 def ritz_siso(a: float, h) -> tuple:
-    """State-space realization of eq. (6), ``g(s) = sum_n h_n (s - a)^(n-1) / (s + a)^n``.
-
-    States ``x_k' = -a x_k + v_{k-1}``, ``v_0 = y``, ``v_k = v_{k-1} - 2 a x_k`` and
-    ``g y = sum h_k v_k`` expressed in the states (``(s - a)/(s + a) = 1 - 2a/(s + a)``).
-
-    Returns ``(Ac, Bc, Cc)`` of order ``len(h)``.
-    """
-    h = np.atleast_1d(np.asarray(h, dtype=float))
-    n = h.size
-    if not (1 <= n <= 10):
-        raise DesignError(f"Ritz order n must be in 1..10, got {n}")
-    if not (np.isfinite(a) and a > 0):
-        raise DesignError(f"Ritz pole a must be positive, got {a}")
-    # v_k = x_1 - 2a (x_2 + ... + x_k) for k >= 1 (1-based), as rows over the states
-    V = np.zeros((n, n))
-    for k in range(n):
-        V[k, 0] = 1.0
-        V[k, 1:k + 1] = -2.0 * a
-    Ac = -a * np.eye(n)
-    Bc = np.zeros((n, 1))
-    Bc[0, 0] = 1.0
-    for k in range(1, n):
-        Ac[k] += V[k - 1]
-    Cc = (h @ V)[None, :]
-    return Ac, Bc, Cc
+    """``(Ac, Bc, Cc)`` of ``g(s) = sum_n h_n (s - a)^(n-1) / (s + a)^n``, eq. (6): the
+    cascade realization of :func:`replicate.forbes2011.controllers.ritz` (order ``len(h)``,
+    ``Ac = a A1`` linear in ``a``, ``Bc = [1 .. 1]^T``, ``Cc = h``; DesignError for an order
+    outside 1..10, ``a <= 0`` or a non-finite ``h``)."""
+    G = ritz(a, h).G
+    return G.A, G.B, G.C
 
 
 def ritz_re(a: float, h, omega) -> np.ndarray:
@@ -470,24 +452,20 @@ def _chol_dirs(f, x3, step=1e-7):
 
 def ritz_partial_grad(lin, W, n):
     """Analytic dJ2/dx for :func:`ritz_build` (x = [log a, h/H_SCALE, Z (2), Kp (3)]):
-    Ac, Cc are linear in a and Cc in h; Bc = e_1 (x) Z; A = A_lin - B2 Kp C_mu_pos."""
+    Ac_g, Bc_g, Cc_g of eq. (6) and their derivatives with respect to ``[h_1..h_n, a]``
+    (:func:`replicate.forbes2011.controllers.ritz`), ``Ac = Ac_g (x) I_2``, ``Bc = Bc_g (x) Z``,
+    ``Cc = Cc_g (x) I_2``; A = A_lin - B2 Kp C_mu_pos."""
     def pg(x, cl, gA, gB, gC):
         a, h, Z, Kp = ritz_params(x, n)
         G_Ac, G_Bc, G_Cc, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
         I2 = np.eye(2)
-        A0, _, C0 = ritz_siso(a, h)
-        A1, _, C1 = ritz_siso(a + 1.0, h)  # exactly linear in a
+        c = ritz(a, h)
         g = np.zeros(x.size)
-        g[0] = a * (np.sum(G_Ac * kron(A1 - A0, I2)) + np.sum(G_Cc * kron(C1 - C0, I2)))
+        g[0] = a * (np.sum(G_Ac * kron(c.dAc[n], I2)) + np.sum(G_Cc * kron(c.dCc[n], I2)))
         for k in range(n):
-            e = np.zeros(n)
-            e[k] = 1.0
-            _, _, Ck = ritz_siso(a, e)
-            g[1 + k] = H_SCALE * np.sum(G_Cc * kron(Ck, I2))
-        E1 = np.zeros((n, 1))
-        E1[0, 0] = 1.0
+            g[1 + k] = H_SCALE * np.sum(G_Cc * kron(c.dCc[k], I2))
         for j, dZ in enumerate(_chol_dirs(z_from_x, x[1 + n:3 + n])):
-            g[1 + n + j] = np.sum(G_Bc * kron(E1, dZ))
+            g[1 + n + j] = np.sum(G_Bc * kron(c.Bc, dZ))
         for j, dK in enumerate(_chol_dirs(kp_from_x, x[3 + n:6 + n])):
             g[3 + n + j] = np.sum(G_Kp * dK)
         return np.arange(x.size), g
@@ -495,17 +473,15 @@ def ritz_partial_grad(lin, W, n):
 
 
 def ritz_fixed_partial_grad(lin, W, a, h):
-    """Analytic dJ2/dx for :func:`ritz_fixed_build` (x = [Z (3), Kp (3)])."""
-    n = len(h)
+    """Analytic dJ2/dx for :func:`ritz_fixed_build` (x = [Z (3), Kp (3)]): ``Bc = Bc_g (x) Z``."""
+    _, Bg, _ = ritz_siso(a, h)
 
     def pg(x, cl, gA, gB, gC):
         Kp = kp_from_x(x[3:6])
         _, G_Bc, _, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
-        E1 = np.zeros((n, 1))
-        E1[0, 0] = 1.0
         g = np.zeros(6)
         for j, dZ in enumerate(_chol_dirs(lambda v: chol2(*v), x[:3])):
-            g[j] = np.sum(G_Bc * kron(E1, dZ))
+            g[j] = np.sum(G_Bc * kron(Bg, dZ))
         for j, dK in enumerate(_chol_dirs(kp_from_x, x[3:6])):
             g[3 + j] = np.sum(G_Kp * dK)
         return np.arange(6), g
