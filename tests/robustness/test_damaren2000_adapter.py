@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from replicate.core.lti import spectral_abscissa
 from replicate.core.trajectories import periodic_quintic
 from replicate.damaren2000 import model
 from replicate.damaren2000 import params as dparams
@@ -82,7 +83,7 @@ def test_nominal_alpha_is_the_paper_models_closed_loop(root, law, sampled, make_
         Z = model.sampled_pd_closed_loop(a, 0.96, c.Kd, c.Lambda, c.Ts, a_hat, c.delay_samples, damped=True)
         ref = float(np.max(np.log(np.abs(np.linalg.eigvals(Z))))) / c.Ts
     else:
-        ref = model.spectral_abscissa(model.pd_closed_loop(a, 0.96, c.Kd, c.Lambda, a_hat, damped=True))
+        ref = spectral_abscissa(model.pd_closed_loop(a, 0.96, c.Kd, c.Lambda, a_hat, damped=True))
     ev = ad.evaluate(ctx, ad.nominal(ctx))
     assert ev.alpha == ref
     assert (ev.alpha < 0) is (not sampled)

@@ -17,7 +17,7 @@ __all__ = [
     "mass_matrix", "stiffness_matrix", "input_matrix", "damping_matrix", "C_r", "C_e",
     "output_rows", "natural_frequencies", "modes", "modal_residues", "mu_passive_limits",
     "state_space", "pd_gains", "tracking_loop", "pd_closed_loop", "discretize", "sampled_loop_matrix",
-    "sampled_reference_input", "sampled_tracking_loop", "sampled_pd_closed_loop", "spectral_abscissa",
+    "sampled_reference_input", "sampled_tracking_loop", "sampled_pd_closed_loop",
 ]
 
 C_r = np.array([1.0])
@@ -312,8 +312,3 @@ def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts
     :func:`sampled_tracking_loop`.
     """
     return sampled_tracking_loop(a, mu, Kd, Lambda, Ts, a_hat, delay, damped)[0]
-
-
-def spectral_abscissa(A: np.ndarray) -> float:
-    """max Re(eig(A)) (continuous-time stability margin)."""
-    return float(np.max(np.linalg.eigvals(A).real))

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
 
-__all__ = ["Apparatus", "Controller", "Trajectory", "Choices", "Params", "load", "validate"]
+__all__ = ["Apparatus", "ControlLaw", "Trajectory", "Choices", "Params", "load", "validate"]
 
 G_M2 = 1e-3  # g m^2 -> kg m^2
 
@@ -60,9 +60,13 @@ class Apparatus:
 
 
 @dataclass(frozen=True)
-class Controller:
+class ControlLaw:
     """PD / adaptive law of Sec. 5: Kd [N m s/rad], Lambda [1/s], Ts [s],
-    Gamma [kg m^2 s^2], encoder resolution [counts/rev], computational delay [samples]."""
+    Gamma [kg m^2 s^2], encoder resolution [counts/rev], computational delay [samples].
+
+    The law's numbers, not an LTI system: its linearized loops are
+    :class:`replicate.core.lti.System` values built by :mod:`replicate.damaren2000.model`
+    (the sampled controller: :func:`replicate.damaren2000.results.fig4.sampled_controller`)."""
 
     Kd: float
     Lambda: float
@@ -88,7 +92,7 @@ class Choices:
 @dataclass(frozen=True)
 class Params:
     apparatus: Apparatus
-    controller: Controller
+    controller: ControlLaw
     trajectory: Trajectory
     choices: Choices
     table2: tuple  # of Apparatus, one per Table 2 row
@@ -135,7 +139,7 @@ def load(data_dir) -> Params:
     zeta = _modal_damping(ch, path)
     apparatus = Apparatus(**inertia, **stiff, b1=b1, b3=b3, zeta=zeta)
     delay = get(ch, "delay_samples", f"{path}: choices", kind=int, lo=0, hi=10, unit="samples")
-    controller = Controller(
+    controller = ControlLaw(
         Kd=kw(c, "Kd", positive=True, unit="N m s/rad"), Lambda=kw(c, "Lambda", positive=True, unit="1/s"),
         Ts=kw(c, "Ts", positive=True, unit="s"), Gamma=kw(c, "Gamma", positive=True, unit="kg m^2 s^2"),
         encoder_counts=get(c, "encoder_counts", f"{path}: controller", kind=int, positive=True, unit="counts/rev"),

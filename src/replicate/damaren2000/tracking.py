@@ -25,7 +25,7 @@ import numpy as np
 from replicate.core.result import Series
 from replicate.core.trajectories import periodic_quintic
 from replicate.damaren2000 import model
-from replicate.damaren2000.params import Apparatus, Controller, Params, Trajectory
+from replicate.damaren2000.params import Apparatus, ControlLaw, Params, Trajectory
 
 __all__ = ["simulate", "Run", "LAWS", "steady_peak", "time_constant", "time_constant_fit",
            "time_constant_quasistatic", "series", "setup", "Setup"]
@@ -53,7 +53,7 @@ class Run:
         return self.rho_mu - self.rho_d
 
 
-def simulate(a: Apparatus, c: Controller, traj: Trajectory, mu: float, law: str, periods: int,
+def simulate(a: Apparatus, c: ControlLaw, traj: Trajectory, mu: float, law: str, periods: int,
              *, gamma_sign: float = -1.0, Gamma_D: float | None = None, a_hat0=None,
              quantize: bool = True, s_rate: str = "error") -> Run:
     """Simulate ``periods`` periods (2T each) of the sampled loop.

@@ -39,13 +39,15 @@ SYSTEM_LAWS = ("pd", "pd_sampled", "adaptive", "adaptive_sampled")
 
 def sampled_controller(kp: float, kv: float, Ts: float, delay: int = 0) -> dict:
     """The sampled law f[k] = -kp rho_mu[k] - kv (rho_mu[k] - rho_mu[k-1]) / Ts of Sec. 5,
-    applied ``delay`` samples later, as a discrete controller ``{A, B, C, D}`` from y = rho_mu
-    [rad] to u = f [N m] in the negative-feedback convention u = -(C x + D y).
+    applied ``delay`` samples later, as a discrete controller ``{A, B, C, D}`` (a System with
+    ``dt = Ts``) from y = rho_mu [rad] to u = f [N m] in the negative-feedback convention
+    u = -(C x + D y).
 
     State ``x[k] = [rho_mu[k-1], v[k-1], ..., v[k-delay]]`` (v: the computed commands);
     the closed loop around the zero-order-hold plant is
     :func:`replicate.damaren2000.model.sampled_loop_matrix`.
     """
+    from replicate.core.lti import System
     from replicate.io.systems import controller
 
     n = 1 + delay
@@ -59,7 +61,8 @@ def sampled_controller(kp: float, kv: float, Ts: float, delay: int = 0) -> dict:
             A[j, j - 1] = 1.0
         C[0, n - 1] = -1.0  # u[k] = v[k - delay]
     state = "rho_mu[k-1]" + (f", v[k-1] .. v[k-{delay}]" if delay else "")
-    return controller(A, B, C, D, parameters={"Ts": Ts, "delay_samples": delay, "kp": kp, "kv": kv},
+    return controller(System(A, B, C, D, dt=Ts), parameters={"Ts": Ts, "delay_samples": delay, "kp": kp,
+                                                             "kv": kv},
                       description=f"discrete (Ts = {Ts} s): y = rho_mu [rad] -> u = f [N m], x = [{state}]")
 
 

@@ -28,9 +28,10 @@ from dataclasses import replace
 
 import numpy as np
 
+from replicate.core.lti import spectral_abscissa
 from replicate.core.result import Result
 from replicate.damaren2000 import model
-from replicate.damaren2000.params import Apparatus, Controller, load
+from replicate.damaren2000.params import Apparatus, ControlLaw, load
 
 __all__ = ["compute", "stable_intervals", "mu_cr", "mu_cr_lower", "calibrate_zeta", "tolerance_from_residuals",
            "undamped_knife_edge", "zeta_to_match", "mu_cr_local", "CALIBRATION_ROWS", "ZETA_SENSITIVITY",
@@ -50,7 +51,7 @@ KNIFE_EDGE_MU = 0.95
 CURRENT_LOOP_HZ = 500.0
 
 
-def _sampled_margin(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0,
+def _sampled_margin(a: Apparatus, c: ControlLaw, *, a_hat: float, delay: int = 0,
                     current_loop_hz: float | None = None):
     """mu -> spectral radius - 1, with the (mu-independent) discretization done once."""
     Ad, Bd, _ = model.discretize(a, 0.0, c.Ts, damped=True, current_loop_hz=current_loop_hz)
@@ -135,7 +136,7 @@ def tolerance_from_residuals(residuals, n_fitted: int = 1, resolution: float = 1
     return sd, float(np.ceil(round(2 * sd / resolution, 6)) * resolution)
 
 
-def undamped_knife_edge(a: Apparatus, c: Controller, *, a_hat: float, fraction: float = KNIFE_EDGE_MU):
+def undamped_knife_edge(a: Apparatus, c: ControlLaw, *, a_hat: float, fraction: float = KNIFE_EDGE_MU):
     """The undamped sampled loop at mu = fraction mu*: (spectral radius - 1 with zero delay,
     frequency of that eigenvalue [Hz], the smallest zeta that makes it stable (0 when it
     is), spectral radius - 1 with one sample of delay)."""
@@ -183,12 +184,12 @@ def mu_cr_local(margin, mu_star: float, step: float = 0.01):
     return float(_bisect(margin, lo, hi))
 
 
-def _row(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0, sampled: bool = True,
+def _row(a: Apparatus, c: ControlLaw, *, a_hat: float, delay: int = 0, sampled: bool = True,
          intervals: bool = True, current_loop_hz: float | None = None):
     if sampled:
         margin = _sampled_margin(a, c, a_hat=a_hat, delay=delay, current_loop_hz=current_loop_hz)
     else:
-        margin = lambda mu: model.spectral_abscissa(  # noqa: E731
+        margin = lambda mu: spectral_abscissa(  # noqa: E731
             model.pd_closed_loop(a, mu, c.Kd, c.Lambda, a_hat=a_hat, damped=True)) + 1e-9
     if not intervals:
         m = mu_cr_local(margin, a.mu_star)
@@ -198,7 +199,7 @@ def _row(a: Apparatus, c: Controller, *, a_hat: float, delay: int = 0, sampled: 
     return iv, mu_cr(iv, a.mu_star)
 
 
-def sweep(rows, c: Controller, zeta: float, *, lin: str = "converged", delay: int = 0, sampled=True,
+def sweep(rows, c: ControlLaw, zeta: float, *, lin: str = "converged", delay: int = 0, sampled=True,
           intervals: bool = True, current_loop_hz: float | None = None):
     """(stable intervals, mu_cr) for every row at damping zeta; ``intervals=False`` finds
     mu_cr only (:func:`mu_cr_local`; the intervals are then None). ``current_loop_hz``: a
@@ -211,7 +212,7 @@ def sweep(rows, c: Controller, zeta: float, *, lin: str = "converged", delay: in
     return out
 
 
-def zeta_to_match(a: Apparatus, c: Controller, mu_cr_measured: float, lin="converged", delay=0):
+def zeta_to_match(a: Apparatus, c: ControlLaw, mu_cr_measured: float, lin="converged", delay=0):
     """The modal damping ratio for which this one row's computed mu_cr equals the measured
     one (None when no zeta in [0.001, 0.1] does): how much damping each row would need."""
     from scipy.optimize import brentq
@@ -227,7 +228,7 @@ def zeta_to_match(a: Apparatus, c: Controller, mu_cr_measured: float, lin="conve
     return float(brentq(g, lo, hi, xtol=1e-3))
 
 
-def calibrate_zeta(rows, c: Controller, mu_cr_measured, lin="converged", delay=0):
+def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0):
     """Least-squares modal damping ratio over ``CALIBRATION_ROWS`` (bounded scalar search)."""
     from scipy.optimize import minimize_scalar
 
