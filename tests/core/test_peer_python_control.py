@@ -28,6 +28,7 @@ from __future__ import annotations
 import importlib.util
 import math
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -147,8 +148,8 @@ def _peer_table(request):
 
 
 # ==================================================================================== margins
-from replicate.core.lti import FrequencyResponse  # noqa: E402
-from replicate.core.margins import margins_dense  # noqa: E402
+from replicate.core.lti import FrequencyResponse, System  # noqa: E402
+from replicate.core.margins import MarginGridWarning, loop_response, margins_dense  # noqa: E402
 
 M = load_cases("margin")
 S = control.TransferFunction.s
@@ -178,9 +179,6 @@ DIFFERENCES["margin"] = {
                                       "there (|L| = 0 meets no line); the smallest margins agree",
     "PM at arg L = 0": "core wraps 180 + arg L to (-180, 180] (its documented definition): +180 deg where "
                        "python-control's remainder(arg, 360) - 180 gives -180; no table case has it",
-    "discrete time": "margins_dense takes L(j omega) of a continuous-time loop; margins on the unit circle are "
-                     "issue 25 item 2 (test_stability_margins_discrete and the dt = 0.1 case of "
-                     "test_phase_crossover_frequencies are listed, not run)",
     "disk margins": "core has no disk margin (test_siso_disk_margin, test_mimo_disk_margin: not run)",
     "frd_sm_at_ends": "a stability-margin case (sm only): not a core quantity",
     "positive real-axis crossings": "phase_crossover_frequencies lists every real-axis crossing; core's phase "
@@ -404,6 +402,64 @@ def test_margin_zmore_state_space(entry):
         assert_allclose(core[k], ref[k], rtol=1e-7, atol=1e-9, equal_nan=True, err_msg=f"{name}: {k}")
 
 
+#: margins on the unit circle: python-control finds them from polynomial roots (its tables
+#: flag 'poly_is_inaccurate'), core on a dense grid up to pi/dt with bisection; both against
+#: the printed reference at the table's rtol, and against each other at that rtol
+def _discrete(cnum, cden, dt):
+    sysd = control.TransferFunction(cnum, cden).sample(dt)
+    G = System.from_control(control.ss(sysd))
+    grid = np.logspace(-4, np.log10(np.pi / dt), 20001)
+    return sysd, G, grid
+
+
+@pytest.mark.parametrize("entry", M.DISCRETE, ids=[f"dt{c[2]:g}_{i}" for i, c in enumerate(M.DISCRETE)])
+def test_margin_discrete(entry):
+    """test_stability_margins_discrete: a continuous loop sampled (zero-order hold) at dt."""
+    cnum, cden, dt, ref, rtol, poly_is_inaccurate = entry
+    sysd, G, grid = _discrete(cnum, cden, dt)
+    d, tc = timed(lambda: margins_dense(loop_response(G), grid, dt=dt))
+
+    def peer():
+        with warnings.catch_warnings():  # python-control says it falls back to its 'frd' method
+            if poly_is_inaccurate:
+                warnings.filterwarnings("ignore", message="stability_margins: Falling back to 'frd'",
+                                        category=UserWarning)
+            return control.stability_margins(sysd)
+
+    live, tp = timed(peer)
+    core = _core_single(d)
+    tol = Tol(rtol, 0.0, "the table's rtol (python-control's root finding on the unit circle)")
+    for name, val in (("printed", ref), ("live", live)):
+        peer = {"gm": float(val[0]), "pm": float(val[1]), "wpc": float(val[3]), "wgc": float(val[4])}
+        compare("margin", f"discrete dt={dt:g} vs {name}", core, peer, tol, tc, tp)
+
+
+def test_margin_phase_crossover_discrete():
+    """The dt = 0.1 case of test_phase_crossover_frequencies: the crossover on the unit circle."""
+    (num, den, dt), om_ref, gain_ref = next(c for c in M.PHASE_CROSSOVER if len(c[0]) == 3)
+    G = System.from_control(control.ss(control.tf(num, den, dt)))
+    d, tc = timed(lambda: margins_dense(loop_response(G), np.logspace(-3, np.log10(np.pi / dt), 20001), dt=dt))
+    (om, gain), tp = timed(lambda: control.phase_crossover_frequencies(control.tf(num, den, dt)))
+    neg = [(w, g) for w, g in zip(om, gain) if g < 0]  # core's phase crossovers: the negative real axis
+    core = {"w180": d["phase_crossovers"], "gain": [-10 ** (-g / 20) for g in d["gain_margins_db"]]}
+    peer = {"w180": [w for w, _ in neg], "gain": [g for _, g in neg]}
+    compare("margin", "phase_crossover dt=0.1", core, peer, Tol(0.0, 1.5e-3, "the test's atol"), tc, tp)
+    assert_allclose(core["w180"], [om_ref[0]], atol=1.5e-3)
+
+
+def test_margin_discrete_grid_checks():
+    """A grid above the Nyquist frequency is refused; a grid that stops short of it is probed
+    up to pi/dt only (a crossing between the grid's end and pi/dt warns)."""
+    cnum, cden, dt = M.DISCRETE[1][:3]
+    _, G, _ = _discrete(cnum, cden, dt)
+    with pytest.raises(ValueError, match="Nyquist"):
+        margins_dense(loop_response(G), np.logspace(-3, np.log10(2 * np.pi / dt), 100), dt=dt)
+    full = margins_dense(loop_response(G), np.logspace(-3, np.log10(np.pi / dt), 4001), dt=dt)
+    with pytest.warns(MarginGridWarning, match="above the grid's last frequency"):
+        short = margins_dense(loop_response(G), np.logspace(-3, np.log10(0.5 * full["gm_freq"]), 2001), dt=dt)
+    assert short["gm_db"] is None and full["gm_db"] is not None
+
+
 def test_margin_differences_hold():
     """The deliberate differences of DIFFERENCES are still differences (a fixed one would be
     listed for nothing)."""
@@ -426,7 +482,7 @@ def test_margin_case_count():
     """Issue 25 asks for at least 30 cases over margins, passivity and sysnorm; the margin
     tables alone give this many (each a row of the printed table)."""
     n = (2 * len(M.TSYS) + len(CONTINUOUS_PHASE_CROSSOVER) + 1 + 1 + len(FRD_INDEXING) + len(ZMORE)
-         + len(M.ZMORE_STABILITY_MARGINS) + len(M.ZMORE_UNTESTED))
+         + len(M.ZMORE_STABILITY_MARGINS) + len(M.ZMORE_UNTESTED) + len(M.DISCRETE) + 1)
     assert n >= 30, n
     assert M.PYTHON_CONTROL_VERSION == control.__version__  # the tables are of the pinned version
 

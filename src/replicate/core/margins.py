@@ -16,6 +16,10 @@ the grid) so the two can be cross-checked. The conventions are python-control's
   whatever the direction in which ``|L|`` grows (python-control's ``type2``: infinite gain
   margin, where MATLAB reports 0).
 
+Discrete-time loops are evaluated on the unit circle, ``L(exp(j omega dt))`` for
+``0 <= omega <= pi / dt`` (:func:`loop_response`, ``margins_dense(..., dt=dt)``), with the
+same conventions; python-control's ``test_stability_margins_discrete`` cases run against it.
+
 The grid is where crossings are *located*. A crossing the grid cannot see (below its first
 positive frequency, or above its last one) is looked for by evaluating ``L`` over
 :data:`PROBE_DECADES` decades beyond each end and, above that, from the asymptotic slope of
@@ -36,7 +40,7 @@ import warnings
 
 import numpy as np
 
-__all__ = ["MarginGridWarning", "phase_crossovers", "gain_crossovers", "margins_dense", "PROBE_DECADES",
+__all__ = ["MarginGridWarning", "phase_crossovers", "gain_crossovers", "margins_dense", "loop_response", "PROBE_DECADES",
            "PROBE_POINTS_PER_DECADE", "DC_ZERO_REL", "DC_REAL_REL", "ASYMPTOTE_SLOPE_MIN", "PROBE_RESOLUTION"]
 
 #: decades beyond each end of the grid over which ``L`` is evaluated for crossings outside it
@@ -176,21 +180,25 @@ def _dc_value(L):
     return v if np.isfinite(v) else None
 
 
-def _probe(L, w_end, direction):
+def _probe(L, w_end, direction, w_max=None):
     """``L`` at :data:`PROBE_POINTS_PER_DECADE` points per decade over :data:`PROBE_DECADES`
     decades beyond ``w_end`` (``direction`` +1 above, -1 below), ascending, ``w_end``
-    included; non-finite values dropped."""
+    included, never above ``w_max`` (a discrete loop's Nyquist frequency, which is then the
+    last point); non-finite values dropped."""
     n = PROBE_DECADES * PROBE_POINTS_PER_DECADE
     k = np.arange(1, n + 1) if direction > 0 else np.arange(-n, 0)
     w = np.sort(np.append(w_end * 10.0 ** (k / PROBE_POINTS_PER_DECADE), w_end))
+    if w_max is not None:
+        w = np.unique(np.append(w[w < w_max], w_max))
     v = np.asarray(L(w))
     keep = np.isfinite(v)
     return w[keep], v[keep]
 
 
-def _outside(L, w, v, dc):
+def _outside(L, w, v, dc, w_max=None):
     """Messages for the crossings of ``L`` outside the positive grid ``w`` (values ``v``);
-    ``dc`` is ``L(0)`` (None: a pole; 0: a zero)."""
+    ``dc`` is ``L(0)`` (None: a pole; 0: a zero); ``w_max``: the Nyquist frequency of a
+    discrete loop (nothing lies above it, and no asymptote is extrapolated)."""
     msgs = []
 
     def fmt(x):
@@ -198,7 +206,9 @@ def _outside(L, w, v, dc):
 
     with np.errstate(all="ignore"):
         for direction, end, side in ((-1, w[0], "below"), (1, w[-1], "above")):
-            wp, vp = _probe(L, end, direction)
+            if direction > 0 and w_max is not None and end >= w_max:
+                continue  # the grid reaches the Nyquist frequency: nothing above it
+            wp, vp = _probe(L, end, direction, w_max if direction > 0 else None)
             pc, gc = _scan(L, wp, vp, PROBE_RESOLUTION)
             pc, gc = pc[pc != end], gc[gc != end]  # a crossing on the end point is the grid's
             for x in pc:
@@ -216,7 +226,7 @@ def _outside(L, w, v, dc):
                     msgs.append(f"gain crossover between 0 and {fmt(wp[0])} rad/s (|L| = "
                                 f"{'inf' if dc is None else fmt(abs(dc))} at 0, {fmt(abs(vp[0]))} at "
                                 f"{fmt(wp[0])} rad/s), below the grid's first positive frequency {fmt(end)} rad/s")
-            elif m.size >= 2:
+            elif m.size >= 2 and w_max is None:
                 slope = (m[-1] - m[-2]) / np.log(wp[-1] / wp[-2])
                 if abs(slope) >= ASYMPTOTE_SLOPE_MIN and np.sign(m[-1]) * np.sign(slope) < 0:
                     at = wp[-1] * np.exp(-m[-1] / slope)
@@ -232,19 +242,54 @@ def _pm_deg(v):
     return np.where(a > 0, a - 180.0, a + 180.0)
 
 
-def margins_dense(L, omega) -> dict:
+def loop_response(sys):
+    """``L(omega)`` of a SISO :class:`replicate.core.lti.System` for :func:`margins_dense`:
+    ``G(j omega)`` in continuous time, ``G(exp(j omega dt))`` on the unit circle in discrete
+    time (``dt`` its sampling period [s]); pass ``dt=sys.dt`` to :func:`margins_dense` then."""
+    from replicate.core.lti import System, evalfr
+
+    if not isinstance(sys, System):
+        raise TypeError(f"loop_response needs a core.lti.System, got {type(sys).__name__}")
+    if sys.n_inputs != 1 or sys.n_outputs != 1:
+        raise ValueError(f"loop_response: margins are for SISO loops, got {sys.n_outputs} x {sys.n_inputs}")
+    if sys.is_discrete and (sys.dt is True or not sys.dt > 0):
+        raise ValueError("loop_response: a discrete loop needs its sampling period dt [s] for frequencies in rad/s")
+
+    def L(omega):
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        pts = np.exp(1j * w * sys.dt) if sys.is_discrete else 1j * w
+        with np.errstate(all="ignore"):
+            try:
+                return evalfr(sys.A, sys.B, sys.C, sys.D, pts)[:, 0, 0]
+            except np.linalg.LinAlgError:  # a pole on the axis / circle at one of the points
+                return np.array([evalfr(sys.A, sys.B, sys.C, sys.D, [p])[0, 0, 0] if _regular(sys, p) else np.inf
+                                 for p in pts])
+    return L
+
+
+def _regular(sys, p) -> bool:
+    return bool(np.linalg.cond(p * np.eye(sys.n_states) - sys.A) < 1e15) if sys.n_states else True
+
+
+def margins_dense(L, omega, *, dt=None) -> dict:
     """Every phase and gain crossover with its margin (conventions in the module docstring).
 
     Parameters
     ----------
     L : callable
-        ``L(omega)`` returns the complex loop response ``L(j omega)`` on an array of
-        frequencies [rad/s]; it must accept any frequency >= 0 (``omega = 0`` and the probes
-        beyond the grid's ends included; a pole at 0 may return inf or nan, or raise
-        ``LinAlgError``).
+        ``L(omega)`` returns the complex loop response on an array of frequencies [rad/s]:
+        ``L(j omega)`` of a continuous loop, ``L(exp(j omega dt))`` on the unit circle of a
+        discrete one (:func:`loop_response` builds it from a :class:`replicate.core.lti.System`);
+        it must accept any frequency >= 0 (``omega = 0`` and the probes beyond the grid's ends
+        included; a pole at 0 may return inf or nan, or raise ``LinAlgError``).
     omega : array_like
         Strictly increasing grid [rad/s], >= 0, with at least two positive points; the
         crossings are located on it (bisection between grid points, exact on grid points).
+        Discrete time: at most the Nyquist frequency ``pi / dt``.
+    dt : float, optional
+        Sampling period [s] of a discrete loop (None: continuous). The frequencies then end
+        at ``pi / dt`` (the unit circle's upper half): the probe above the grid stops there,
+        and no asymptote is extrapolated.
 
     Returns
     -------
@@ -263,6 +308,14 @@ def margins_dense(L, omega) -> dict:
         Once per crossing found outside the grid (module docstring).
     """
     w = _positive_grid(omega)
+    w_max = None
+    if dt is not None:
+        if not (np.isfinite(dt) and dt > 0):
+            raise ValueError(f"margins: dt must be a positive sampling period [s], got {dt!r}")
+        w_max = np.pi / dt
+        if w[-1] > w_max * (1 + 1e-12):
+            raise ValueError(f"margins: omega reaches {w[-1]:.6g} rad/s, above the Nyquist frequency pi/dt = "
+                             f"{w_max:.6g} rad/s of the discrete loop")
     v = np.asarray(L(w))
     wpc, wgc = _scan(L, w, v)
     gms = -20 * np.log10(np.abs(L(wpc))) if wpc.size else np.array([])
@@ -273,7 +326,7 @@ def margins_dense(L, omega) -> dict:
     if dc is not None and dc.real < 0 and abs(dc.imag) <= DC_REAL_REL * abs(dc):
         wpc = np.insert(wpc, 0, 0.0)
         gms = np.insert(gms, 0, -20 * np.log10(abs(dc)))
-    msgs = _outside(L, w, v, dc)
+    msgs = _outside(L, w, v, dc, w_max)
     for msg in msgs:
         warnings.warn(f"margins_dense: {msg} (not in the result: extend the grid)", MarginGridWarning, stacklevel=2)
     out = {"phase_crossovers": wpc.tolist(), "gain_margins_db": gms.tolist(),
