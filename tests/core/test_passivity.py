@@ -356,13 +356,13 @@ def test_ispassive_input_coercion_and_errors():
     c = ispassive(A, [0, 1], [-1, 2], 1.5)
     assert c.passive is ref.passive is True and is_passive is ispassive
     assert_allclose(c.margin, ref.margin, rtol=0, atol=0)
-    for args, match in [((A, [[0.0], [1.0], [2.0]], [-1, 2], 1.5), "B must have 2 rows"),
-                        ((A, [0, 1], [[-1, 2, 3]], 1.5), "C must have 2 columns"),
-                        ((A, [0, 1], [-1, 2], [[1.5, 0.0]]), "D must have shape"),
-                        (([[0.0, 1.0]], [0, 1], [-1, 2], 1.5), "A must be square"),
+    for args, match in [((A, [[0.0], [1.0], [2.0]], [-1, 2], 1.5), "matrix B has 3 rows, expected 2"),
+                        ((A, [0, 1], [[-1, 2, 3]], 1.5), "matrix C has 3 columns, expected 2"),
+                        ((A, [0, 1], [-1, 2], [[1.5, 0.0]]), "matrix D has shape"),
+                        (([[0.0, 1.0]], [0, 1], [-1, 2], 1.5), "matrix A must be square"),
                         ((A, [0, 1], [[-1, 2], [0, 1]], [[1.5], [1.0]]), "as many inputs as outputs"),
-                        ((A, [0, np.nan], [-1, 2], 1.5), "B has entries that are not finite"),
-                        ((A, [0, 1], [-1, 2], "x"), "D is not a real matrix")]:
+                        ((A, [0, np.nan], [-1, 2], 1.5), "matrix B has non-finite entries"),
+                        ((A, [0, 1], [-1, 2], "x"), "matrix D is not a numeric array")]:
         with pytest.raises(ValueError, match=match):
             ispassive(*args)
     for dt in (-0.1, np.nan, "fast"):

@@ -205,18 +205,13 @@ def h2_norm(A, B, C, D=None, *, dt=None, unstable: str = "raise") -> float:
 
 
 def _discrete_time(dt) -> bool:
-    """python-control's timebase: None or 0 continuous; True or a period dt > 0 discrete."""
-    if dt is None or dt is False or (not isinstance(dt, bool) and np.isscalar(dt) and dt == 0):
-        return False
-    if dt is True:
-        return True
+    """Discrete time? (:func:`replicate.core.lti.timebase`, named in the error)."""
+    from replicate.core.lti import timebase
+
     try:
-        v = float(dt)
-    except (TypeError, ValueError):
-        v = np.nan
-    if not (np.isfinite(v) and v > 0):
-        raise ValueError(f"h2_norm: dt must be None, 0, True or a sampling period > 0 [s], got {dt!r}")
-    return True
+        return timebase(dt) is not None
+    except ValueError as exc:
+        raise ValueError(f"h2_norm: {exc}") from None
 
 
 def h2_norm_and_gradient(A, B, C):

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["System", "freqresp", "FrequencyResponse", "evalfr", "poles", "zeros", "dcgain", "spectral_abscissa",
+__all__ = ["System", "timebase", "freqresp", "FrequencyResponse", "evalfr", "poles", "zeros", "dcgain", "spectral_abscissa",
            "lyap", "diagonal_balance", "balanced_realization", "EIG_COND_MAX"]
 
 #: the modal (eigenvector) path of :func:`freqresp` is used when cond(V) is below this
@@ -46,6 +46,20 @@ def _ssmatrix(data, name: str, column: bool = False) -> np.ndarray:
     if not np.isfinite(arr).all():
         raise ValueError(f"state-space matrix {name} has non-finite entries (NaN or inf)")
     return arr
+
+
+def timebase(dt):
+    """python-control's time base of ``dt``, the one rule of the core: ``None`` (continuous
+    time) for None or 0; ``True`` (discrete, period unspecified); or the sampling period [s] as
+    a float > 0. Anything else (False included) is a ValueError."""
+    if dt is None:
+        return None
+    if dt is True:
+        return True
+    number = isinstance(dt, (int, float, np.integer, np.floating)) and not isinstance(dt, bool)
+    if not (number and np.isfinite(dt) and dt >= 0):
+        raise ValueError(f"dt must be None (continuous time), True or a sampling period > 0 [s], got {dt!r}")
+    return float(dt) or None
 
 
 @dataclass(frozen=True, eq=False)
@@ -113,12 +127,7 @@ class System:
         if D.shape != (C.shape[0], B.shape[1]):
             raise ValueError(f"state-space matrix D has shape {D.shape}, expected {(C.shape[0], B.shape[1])} "
                              f"(outputs of C, inputs of B)")
-        dt = self.dt
-        if dt is not None and dt is not True:
-            number = isinstance(dt, (int, float, np.integer, np.floating)) and not isinstance(dt, bool)
-            if not (number and np.isfinite(dt) and dt >= 0):
-                raise ValueError(f"dt must be None (continuous time), True or a sampling period > 0 [s], got {dt!r}")
-            dt = float(dt) or None
+        dt = timebase(self.dt)
         for name, M in zip("ABCD", (A, B, C, D)):
             M.setflags(write=False)
             object.__setattr__(self, name, M)

@@ -547,60 +547,28 @@ class PassivityError(ComputeError):
 
 
 def _ss_matrices(A, B, C, D, who: str):
-    """``A, B, C, D`` as float64 2-D arrays, coerced as python-control's ``ss`` does (a 1-D ``B``
-    of length n is a column, a 1-D ``C`` of length n a row, a scalar is 1 x 1, ``D`` None or a
-    scalar 0 is the zero matrix, an empty A is a system without states), with the shapes and
-    finiteness checked and the matrix named in every error."""
-    def arr(x, name):
-        try:
-            a = np.asarray(x, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise ValueError(f"{who}: {name} is not a real matrix ({exc})") from None
-        if a.ndim > 2:
-            raise ValueError(f"{who}: {name} must be 2-dimensional, got shape {a.shape}")
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"{who}: {name} has entries that are not finite")
-        return a
+    """``A, B, C, D`` as float64 2-D arrays, coerced and checked by
+    :class:`replicate.core.lti.System` (python-control's rules; the matrix named in every
+    error, prefixed by ``who``)."""
+    from replicate.core.lti import System
 
-    A = arr(A, "A")
-    A = np.zeros((0, 0)) if A.size == 0 else np.atleast_2d(A)
-    if A.shape[0] != A.shape[1]:
-        raise ValueError(f"{who}: A must be square, got shape {A.shape}")
-    n = A.shape[0]
-    B, C = arr(B, "B"), arr(C, "C")
-    B = B.reshape(n, 1) if B.ndim == 1 and B.size == n and n > 0 else np.atleast_2d(B)
-    C = C.reshape(1, n) if C.ndim == 1 and C.size == n and n > 0 else np.atleast_2d(C)
-    D = None if D is None else arr(D, "D")
-    if D is None or (D.ndim == 0 and D == 0.0):
-        if n == 0:
-            raise ValueError(f"{who}: a system without states needs D")
-        D = np.zeros((C.shape[0], B.shape[1]))
-    D = np.atleast_2d(D)
-    if n == 0:
-        B, C = np.zeros((0, D.shape[1])), np.zeros((D.shape[0], 0))
-    if B.shape[0] != n:
-        raise ValueError(f"{who}: B must have {n} rows (the order of A), got shape {B.shape}")
-    if C.shape[1] != n:
-        raise ValueError(f"{who}: C must have {n} columns (the order of A), got shape {C.shape}")
-    if D.shape != (C.shape[0], B.shape[1]):
-        raise ValueError(f"{who}: D must have shape {(C.shape[0], B.shape[1])} (outputs of C x inputs of B), "
-                         f"got {D.shape}")
-    return A, B, C, D
+    if D is None and np.size(A) == 0:
+        raise ValueError(f"{who}: a system without states needs D")
+    try:
+        s = System(A, B, C, D)
+    except ValueError as exc:
+        raise ValueError(f"{who}: {exc}") from None
+    return (np.array(s.A), np.array(s.B), np.array(s.C), np.array(s.D))
 
 
 def _discrete(dt, who: str) -> bool:
-    """python-control's timebase: None or 0 continuous; True or a period dt > 0 discrete."""
-    if dt is None or dt is False or (not isinstance(dt, bool) and np.isscalar(dt) and dt == 0):
-        return False
-    if dt is True:
-        return True
+    """Discrete time? (:func:`replicate.core.lti.timebase`, named in the error)."""
+    from replicate.core.lti import timebase
+
     try:
-        v = float(dt)
-    except (TypeError, ValueError):
-        v = np.nan
-    if not (np.isfinite(v) and v > 0):
-        raise ValueError(f"{who}: dt must be None, 0, True or a sampling period > 0 [s], got {dt!r}")
-    return True
+        return timebase(dt) is not None
+    except ValueError as exc:
+        raise ValueError(f"{who}: {exc}") from None
 
 
 def _cayley(A, B, C, D):
