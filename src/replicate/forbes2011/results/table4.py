@@ -32,7 +32,11 @@ __all__ = ["compute", "j2_at_published", "reoptimize", "INNER_STARTS"]
 INNER_STARTS = ((0.4, 80.0), (0.25, 3000.0))
 #: dense grid on which the exchange method looks for SPR violations between the optimizer's points
 DENSE = np.logspace(-4, 8, 2401)
-MAX_EXCHANGE = 6
+#: further exchange rounds before a run counts as failed ("the SPR exchange did not settle"):
+#: the rounds a run needs depend on its path (n = 4 needed 5 and n = 5 needed 8 on one
+#: +1e-12 path of tests/reliability/test_roundoff.py, where 6 failed the chain's n = 5 and
+#: flipped the winner); a run that settles earlier is unchanged by the larger budget
+MAX_EXCHANGE = 20
 _BOUNDS6 = [(-12.0, 12.0), (-1e3, 1e3), (-12.0, 12.0)] * 2
 
 
