@@ -57,7 +57,13 @@ def pack(Ac, b, Kp):
     iu, il = _idx(n)
     S = 0.5 * (Ac - Ac.T)
     Q = -0.5 * (Ac + Ac.T)
-    L = np.linalg.cholesky(0.5 * (Q + Q.T))
+    try:
+        L = np.linalg.cholesky(0.5 * (Q + Q.T))
+    except np.linalg.LinAlgError:
+        # -(Ac + Ac^T) not positive definite to round-off: the KYP coordinates of a design on the
+        # SPR boundary (seen with NumPy's AVX-512 dispatch disabled): that start cannot be embedded
+        lam = float(np.linalg.eigvalsh(0.5 * (Q + Q.T)).min())
+        raise DesignError(f"KYP coordinates need -(Ac + Ac^T) > 0, its smallest eigenvalue is {lam:.3g}") from None
     return np.concatenate([S[iu], L[il], np.ravel(b), [np.log(Kp)]])
 
 
