@@ -155,3 +155,16 @@ def test_design_sets_do_not_depend_on_workers(P):
         assert a[k]["full_order_x"] == b[k]["full_order_x"] and a[k]["third_order_x"] == b[k]["third_order_x"]
         assert a[k]["full_order_starts"] == b[k]["full_order_starts"]
         assert a[k]["full_order_winning_start"] == b[k]["full_order_winning_start"]
+
+
+def test_pack_refuses_a_design_on_the_spr_boundary():
+    """KYP coordinates need -(Ac + Ac^T) > 0: a design on the boundary (an eigenvalue -1e-8, as
+    the eq. (7) start of 'torque + rate noise' with NumPy's AVX-512 dispatch disabled) is a
+    DesignError naming the eigenvalue, which search_one turns into a skipped start."""
+    from replicate.forbes2011 import controllers, embedding
+
+    Ac = np.array([[-1.0, 2.0], [-2.0, 1e-8]])  # Ac + Ac^T = diag(-2, 2e-8)
+    with pytest.raises(controllers.DesignError, match="smallest eigenvalue is -1e-08"):
+        embedding.pack(Ac, np.ones((2, 1)), 3.0)
+    x = embedding.pack(np.array([[-1.0, 2.0], [-2.0, -0.5]]), np.ones((2, 1)), 3.0)
+    assert np.all(np.isfinite(x))
