@@ -275,6 +275,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("b", help="second one, of the same type")
     d.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance on each value (default 1e-9)")
     d.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance on each value (default 1e-12)")
+    d.add_argument("--tolerances", metavar="FILE", help="declared tolerances per field (e.g. "
+                   "workflow/diff-tolerances.yaml); also compares the trees' report.json statuses and verdicts")
     d.add_argument("--json", action="store_true", help="machine-readable output")
     d.add_argument("--html", metavar="OUT", help="also write one self-contained HTML page of the diff to OUT "
                                                  "(verdicts, rows, summary values, time-series overlays, provenance)")

@@ -29,20 +29,48 @@ reports in report mode: BLAS library, kernel and threads, NumPy's CPU features, 
 differ: A ..., B ...; values may differ at round-off``; ``--json``: ``numerics_note``). It
 never changes the exit code.
 
+``--tolerances FILE`` (:func:`load_tolerances`; ``workflow/diff-tolerances.yaml``, schema
+``workflow/schemas/diff-tolerances.schema.json``) declares tolerances per field: rules
+``{key, rtol, atol, reason}`` whose key globs match the field keys below. The first rule that
+matches a numeric element is its rule, and the element is equal when it is within that rule's
+tolerances or within ``--rtol``/``--atol`` (a rule only widens); an element no rule matches
+keeps ``--rtol``/``--atol``. A field key is ``<file>:<field path>`` with ``<file>`` the last
+three components of the file's path on side A (``<paper>/<result>/<name>`` in a results tree):
+
+- a summary value, element by element: ``forbes2011/table2/summary.json:values.h_optimized[2][0]``
+  (``[i]`` a list index, ``.name`` a mapping key: ``values.starts.eq7.J2``);
+- an MCAP field, the whole column: ``forbes2011/table2/responses_optimized.mcap:n5_nominal.u``
+  (``<topic>.<field>``, the topic verbatim, e.g. ``/forbes2011.forbes2011_full_order_alpha``).
+
+In a key glob ``*`` matches any run of characters (``/``, ``.``, ``[`` and ``]`` included) and
+``?`` one character; every other character is literal. Never toleranced: strings, booleans,
+``null``/NaN against a number, integers on both sides (counts), shapes and lengths, a
+summary's ``status``, ``log_time`` (an MCAP reader decodes booleans as 0/1: a rule on such a
+field would treat it as a number), and in tree mode the trees' ``report.json``, whose row
+statuses and claim verdicts ``--tolerances`` also compares, exactly. The table says how many
+fields were within a declared tolerance and by which rule (``--json``: each row's
+``tolerance_rules`` and ``absorbed``, the document's ``tolerances``). Without ``--tolerances``
+the comparison is unchanged; two ``report.json`` files take no tolerances file.
+
 Exit codes: 0 within tolerance, 1 a difference, 2 bad input (one line on stderr).
 """
 from __future__ import annotations
 
+import functools
 import json
 import math
+import os
+import re
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from replicate.errors import InputError
 
-__all__ = ["DiffError", "diff_logs", "diff_summaries", "diff_reports", "diff_trees", "diff_paths",
-           "compare_report_rows", "numerics_note", "format_table", "print_doc", "main"]
+__all__ = ["DiffError", "Rule", "Tolerances", "load_tolerances", "glob_regex", "diff_logs", "diff_summaries",
+           "diff_reports", "diff_trees", "diff_paths", "compare_report_rows", "numerics_note", "format_table",
+           "print_doc", "main"]
 
 #: Directory names a tree walk never enters (outputs that are not results).
 IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
@@ -50,6 +78,185 @@ IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
 
 class DiffError(InputError):
     """Bad input to ``diff`` (missing, truncated or unrecognized file); one line."""
+
+
+# --------------------------------------------------------------------------- tolerances file
+#: JSON Schema of a ``--tolerances`` file
+TOLERANCES_SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "diff-tolerances.schema.json"
+
+
+def glob_regex(pattern: str) -> re.Pattern:
+    """The regular expression of a key glob: ``*`` any run of characters (separators and
+    brackets included), ``?`` one character, every other character literal."""
+    return re.compile("".join(".*" if c == "*" else "." if c == "?" else re.escape(c) for c in pattern) + r"\Z",
+                      re.S)
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One rule of a tolerances file.
+
+    Attributes
+    ----------
+    index : int
+        Position in the file's ``rules`` (from 0), as messages and ``--json`` name it.
+    key : str
+        Glob over field keys (``<paper>/<result>/<file>:<field path>``).
+    rtol : float
+        Relative tolerance [-] of the symmetric test ``|a - b| <= atol + rtol max(|a|, |b|)``.
+    atol : float
+        Absolute tolerance [unit of the field].
+    reason : str
+        Why the field may differ by that much.
+    """
+
+    index: int
+    key: str
+    rtol: float
+    atol: float
+    reason: str
+    pattern: re.Pattern = field(repr=False, compare=False)
+
+
+@dataclass
+class Tolerances:
+    """The rules of a tolerances file (:func:`load_tolerances`); :meth:`match` gives the first
+    rule whose key glob matches a field key."""
+
+    path: str
+    rules: tuple[Rule, ...]
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def match(self, key: str) -> Rule | None:
+        """The first rule whose glob matches ``key`` (None: the command-line tolerances apply)."""
+        try:
+            return self._cache[key]
+        except KeyError:
+            rule = self._cache[key] = next((r for r in self.rules if r.pattern.match(key)), None)
+            return rule
+
+
+@functools.lru_cache(maxsize=1)
+def _tolerances_validator():
+    import jsonschema
+
+    return jsonschema.Draft202012Validator(json.loads(TOLERANCES_SCHEMA.read_text()))
+
+
+def _schema_problem(doc) -> str | None:
+    """The first problem of ``doc`` against the tolerances schema, as ``where: what`` (None: valid).
+    Of several, the one in the earliest rule is named."""
+    from jsonschema.exceptions import best_match
+
+    errors = list(_tolerances_validator().iter_errors(doc))
+    if not errors:
+        return None
+
+    def rule_of(e):
+        p = list(e.absolute_path)
+        return p[1] if len(p) >= 2 and p[0] == "rules" and isinstance(p[1], int) else -1
+
+    first = min(map(rule_of, errors))
+    err = best_match(e for e in errors if rule_of(e) == first)
+    path = list(err.absolute_path)
+    if first >= 0:
+        key = doc["rules"][first].get("key") if isinstance(doc["rules"][first], dict) else None
+        where = f"rule {first}" + (f" ({key})" if isinstance(key, str) else "")
+        name = ".".join(map(str, path[2:]))
+    else:
+        where, name = "top level", ".".join(map(str, path))
+    inst = err.instance
+    if err.validator == "required" and isinstance(inst, dict):
+        missing = [k for k in err.validator_value if k not in inst]
+        what = "missing key" + ("s " if len(missing) > 1 else " ") + ", ".join(f"'{k}'" for k in missing)
+    elif err.validator == "additionalProperties" and isinstance(inst, dict):
+        known = sorted(err.schema.get("properties", {}))
+        extra = sorted(k for k in inst if k not in known)
+        what = f"unknown key '{extra[0]}' (allowed: {', '.join(known)})"
+    elif err.validator == "type" and not path:
+        what = f"needs a mapping {{rules: [{{key, rtol, atol, reason}}, ...]}}, not a {type(inst).__name__}"
+    elif err.validator == "type" and isinstance(inst, str) and _parses_as_float(inst):
+        what = f"{name} is the text '{inst}', not a number (YAML reads 1e-5 as text: write 1.0e-5)"
+    elif err.validator == "pattern" and name == "key":
+        what = (f"key '{inst}' is not '<paper>/<result>/<file>:<field path>' with <file> summary.json or "
+                "<name>.mcap (a glob: * any characters, ? one)")
+    elif err.validator == "minLength" and name == "reason":
+        what = "reason too short: say why (round-off level and its measured size, or the flat-valley coordinate)"
+    else:
+        what = (f"{name}: " if name else "") + " ".join(err.message.split())[:200]
+    return f"{where}: {what}"
+
+
+def _parses_as_float(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def load_tolerances(path) -> Tolerances:
+    """Read and check a ``--tolerances`` file (``workflow/diff-tolerances.yaml``).
+
+    Parameters
+    ----------
+    path : path-like
+        YAML file ``{rules: [{key, rtol, atol, reason}, ...]}``, checked against
+        ``workflow/schemas/diff-tolerances.schema.json``.
+
+    Returns
+    -------
+    Tolerances
+        Its rules in file order (the first matching rule wins).
+
+    Raises
+    ------
+    DiffError
+        One line naming the file, the rule (its index from 0 and key) and the problem: a YAML
+        error, a missing or unknown key, a negative or non-finite tolerance, a number written
+        as text, a key that is not ``<file>:<field path>``, a summary key outside ``values``,
+        a key that repeats an earlier rule's (it could never apply).
+    """
+    from replicate.params import ParameterError, load_yaml
+
+    path = Path(path)
+    try:
+        doc = load_yaml(path)
+    except ParameterError as exc:
+        raise DiffError(str(exc)) from None
+    problem = _schema_problem(doc)
+    if problem is not None:
+        raise DiffError(f"{path}: {problem}")
+    rules, seen = [], {}
+    for i, r in enumerate(doc["rules"]):
+        where = f"{path}: rule {i} ({r['key']})"
+        for k in ("rtol", "atol"):
+            if not math.isfinite(r[k]):
+                raise DiffError(f"{where}: {k} must be finite, got {r[k]}")
+        file_part, _, field_part = r["key"].partition(":")
+        if file_part.endswith("summary.json") and not field_part.startswith("values"):
+            raise DiffError(f"{where}: a summary.json key addresses 'values...' (a summary's status is never "
+                            "toleranced)")
+        if r["key"] in seen:
+            raise DiffError(f"{where}: repeats the key of rule {seen[r['key']]} (the first matching rule wins: "
+                            "this one would never apply)")
+        seen[r["key"]] = i
+        rules.append(Rule(i, r["key"], float(r["rtol"]), float(r["atol"]), r["reason"], glob_regex(r["key"])))
+    return Tolerances(str(path), tuple(rules))
+
+
+def _key_file(root, rel: str = "") -> str:
+    """The ``<file>`` part of a field key: the last three components of side A's path
+    (``<paper>/<result>/<name>`` for a file of a results tree)."""
+    p = Path(os.path.abspath(root))
+    if rel:
+        p = p / rel
+    return "/".join(p.parts[1:][-3:])
+
+
+def _element_path(key: str, el: str) -> str:
+    """``values.<key>`` followed by a flattened element (``[0][1]`` or ``a.b``)."""
+    return f"values.{key}" + (el if not el or el.startswith("[") else f".{el}")
 
 
 # --------------------------------------------------------------------------- numbers
@@ -61,12 +268,13 @@ def _close(a: float, b: float, rtol: float, atol: float) -> bool:
     return abs(a - b) <= atol + rtol * max(abs(a), abs(b))
 
 
-def _field_stats(a, b, t_ns, rtol: float, atol: float) -> dict:
+def _field_stats(a, b, t_ns, rtol: float, atol: float, widen: tuple[float, float] | None = None) -> dict:
     """Max abs / rel difference and first divergence of two aligned numeric arrays.
 
     ``a`` and ``b`` are numpy arrays of equal shape ``(N,)`` or ``(N, k)``; ``t_ns`` the
     log times [ns] of side A (or None). NaN on both sides is equal; NaN on one side is a
-    divergence with an infinite difference.
+    divergence with an infinite difference. ``widen`` (a rule's ``(rtol, atol)``) also lets
+    pass a sample within it.
     """
     import numpy as np
 
@@ -82,6 +290,8 @@ def _field_stats(a, b, t_ns, rtol: float, atol: float) -> dict:
         d = np.where(one_nan, np.inf, d)
         scale = np.maximum(np.abs(np.where(nan_a, 0, a)), np.abs(np.where(nan_b, 0, b)))
         bound = atol + rtol * scale
+        if widen is not None:
+            bound = np.maximum(bound, widen[1] + widen[0] * scale)
         bad = d > bound
         rel = np.where(d == 0, 0.0, d / np.where(scale > 0, scale, np.inf))
         rel = np.where(one_nan, np.inf, rel)
@@ -142,19 +352,35 @@ def _read_log(path: Path, metadata: bool = False):
         raise DiffError(str(exc)) from None
 
 
-def diff_logs(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None) -> list[dict]:
+def diff_logs(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None,
+              tolerances: Tolerances | None = None) -> list[dict]:
     """Field-by-field comparison of two MCAP logs with JSON messages.
 
     Returns one row per (channel, field), ``log_time`` included: ``max_abs``, ``max_rel``,
     ``n_diverged`` (samples beyond tolerance), ``first_index`` and ``first_time_s`` (the
-    log time [s] on side A of the first divergent sample), ``equal``.
+    log time [s] on side A of the first divergent sample), ``equal``. With ``tolerances``
+    (:func:`load_tolerances`) a numeric field matched by a rule is compared with that rule's
+    ``rtol``/``atol``, and each row also has ``tolerance_rules`` and ``absorbed`` (see
+    :func:`diff_paths`).
     """
     a, b = Path(a), Path(b)
-    return _compare_logs(_read_log(a), _read_log(b), label if label is not None else a.name, rtol, atol)
+    return _compare_logs(_read_log(a), _read_log(b), label if label is not None else a.name, rtol, atol,
+                         tolerances, _key_file(a))
 
 
-def _compare_logs(la, lb, label: str, rtol: float, atol: float) -> list[dict]:
-    """The rows of :func:`diff_logs` for two decoded logs (:class:`replicate.io.mcaplog.Log`)."""
+def _tolerance_fields(rules: dict, equal: bool) -> dict:
+    """``tolerance_rules`` (``[{rule, key, absorbed}]``: the rules that decided an element that
+    differs, with how many elements or samples each let pass that ``--rtol``/``--atol`` would
+    not) and ``absorbed`` (equal only thanks to a rule) of one row."""
+    used = [{"rule": r.index, "key": r.key, "absorbed": n}
+            for r, n in sorted(rules.items(), key=lambda kv: kv[0].index)]
+    return {"tolerance_rules": used, "absorbed": equal and any(u["absorbed"] for u in used)}
+
+
+def _compare_logs(la, lb, label: str, rtol: float, atol: float, tol: Tolerances | None = None,
+                  prefix: str = "") -> list[dict]:
+    """The rows of :func:`diff_logs` for two decoded logs (:class:`replicate.io.mcaplog.Log`);
+    ``tol`` the rules of a tolerances file, ``prefix`` the ``<file>`` part of the field keys."""
     rows = []
     for topic in sorted(set(la.channels) | set(lb.channels)):
         ca, cb = la.channels.get(topic), lb.channels.get(topic)
@@ -181,15 +407,27 @@ def _compare_logs(la, lb, label: str, rtol: float, atol: float) -> list[dict]:
                                  {"max_abs": None, "max_rel": None, "n_diverged": None, "first_index": None,
                                   "first_time_s": None}, note=f"shape {xa.shape[1:]} vs {xb.shape[1:]}"))
                 continue
+            used = {}
             if xa.dtype == object or xb.dtype == object:
                 stats = _equal_objects(list(xa), list(xb))
             else:
                 stats = _field_stats(xa, xb, t_a, rtol, atol)
+                rule = tol.match(f"{prefix}:{topic}.{name}") if tol is not None and name != "log_time" else None
+                if rule is not None and stats["max_abs"] != 0:  # log_time (the time base) is never toleranced
+                    n_default = stats["n_diverged"]
+                    stats = _field_stats(xa, xb, t_a, rtol, atol, widen=(rule.rtol, rule.atol))
+                    used[rule] = max(0, n_default - stats["n_diverged"])
             if n_a != n_b and stats["first_index"] is None:
                 longer = t_a if n_a > n_b else cb["log_time"]
                 stats["first_index"] = n
                 stats["first_time_s"] = float(longer[n]) * 1e-9 if n < len(longer) else None
             rows.append(_row(label, topic, name, n_a, n_b, stats, note))
+            if tol is not None:
+                rows[-1].update(_tolerance_fields(used, rows[-1]["equal"]))
+    if tol is not None:
+        for r in rows:
+            r.setdefault("tolerance_rules", [])
+            r.setdefault("absorbed", False)
     return rows
 
 
@@ -212,13 +450,18 @@ def _num(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
-def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, atol: float) -> list[dict]:
-    """One row per top-level key of two ``values`` mappings (elements flattened)."""
+def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, atol: float,
+                    tol: Tolerances | None = None, prefix: str = "") -> list[dict]:
+    """One row per top-level key of two ``values`` mappings (elements flattened); ``tol`` the
+    rules of a tolerances file, ``prefix`` the ``<file>`` part of the field keys."""
     rows = []
     for key in sorted(set(va) | set(vb)):
         if key not in va or key not in vb:
             rows.append(_missing_row(label, channel, key, "B" if key not in va else "A"))
+            if tol is not None:
+                rows[-1].update(tolerance_rules=[], absorbed=False)
             continue
+        used: dict = {}
         fa, fb = {}, {}
         _flatten(va[key], "", fa)
         _flatten(vb[key], "", fb)
@@ -232,6 +475,14 @@ def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, a
             yn = float("nan") if y is None else y
             if _num(xn) and _num(yn):
                 ok = _close(float(xn), float(yn), rtol, atol)
+                # a rule decides a float that differs; a count (int on both sides) and null never
+                rule = (tol.match(f"{prefix}:{_element_path(key, el)}")
+                        if tol is not None and x != y and x is not None and y is not None
+                        and not (isinstance(x, int) and isinstance(y, int)) else None)
+                if rule is not None:  # a rule widens: what --rtol/--atol let pass stays equal
+                    within = ok or _close(float(xn), float(yn), rule.rtol, rule.atol)
+                    used[rule] = used.get(rule, 0) + int(within and not ok)
+                    ok = within
                 if not (math.isnan(xn) and math.isnan(yn)):
                     d = math.inf if (math.isnan(xn) or math.isnan(yn)) else (
                         0.0 if xn == yn else abs(xn - yn))
@@ -248,6 +499,8 @@ def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, a
                     if el:
                         notes.append(f"first at {key}{el}")
         rows.append(_row(label, channel, key, len(fa), len(fb), stats, "; ".join(notes)))
+        if tol is not None:
+            rows[-1].update(_tolerance_fields(used, rows[-1]["equal"]))
     return rows
 
 
@@ -269,20 +522,26 @@ def _summary(path: Path) -> dict:
         raise DiffError(str(exc)) from None
 
 
-def diff_summaries(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None) -> list[dict]:
-    """Compare ``status`` and every element of ``values`` of two summaries (never provenance)."""
+def diff_summaries(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, label: str | None = None,
+                   tolerances: Tolerances | None = None) -> list[dict]:
+    """Compare ``status`` and every element of ``values`` of two summaries (never provenance);
+    ``tolerances`` as in :func:`diff_logs` (never for ``status``)."""
     a, b = Path(a), Path(b)
-    return _compare_summaries(_summary(a), _summary(b), label if label is not None else a.name, rtol, atol)
+    return _compare_summaries(_summary(a), _summary(b), label if label is not None else a.name, rtol, atol,
+                              tolerances, _key_file(a))
 
 
-def _compare_summaries(sa: dict, sb: dict, label: str, rtol: float, atol: float) -> list[dict]:
+def _compare_summaries(sa: dict, sb: dict, label: str, rtol: float, atol: float, tol: Tolerances | None = None,
+                       prefix: str = "") -> list[dict]:
     """The rows of :func:`diff_summaries` for two loaded summaries."""
     rows = []
     st = {"max_abs": None, "max_rel": None, "n_diverged": int(sa["status"] != sb["status"]),
           "first_index": None, "first_time_s": None}
     rows.append(_row(label, "summary", "status", 1, 1, st,
                      "" if sa["status"] == sb["status"] else f"{sa['status']} vs {sb['status']}"))
-    rows += _compare_values(sa["values"], sb["values"], label, "values", rtol, atol)
+    if tol is not None:
+        rows[-1].update(tolerance_rules=[], absorbed=False)
+    rows += _compare_values(sa["values"], sb["values"], label, "values", rtol, atol, tol, prefix)
     return rows
 
 
@@ -377,9 +636,11 @@ def _tree_files(root: Path) -> dict[str, str]:
     return found
 
 
-def diff_trees(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]:
-    """Compare every matching ``*.mcap`` and ``summary.json`` under two results trees."""
-    return _diff_trees(Path(a), Path(b), rtol, atol)
+def diff_trees(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, tolerances: Tolerances | None = None) -> list[dict]:
+    """Compare every matching ``*.mcap`` and ``summary.json`` under two results trees; with
+    ``tolerances`` also the row statuses and claim verdicts of their ``report.json``
+    (:func:`diff_paths`)."""
+    return _diff_trees(Path(a), Path(b), rtol, atol, tol=tolerances)
 
 
 def _read_pair(read, a: Path, b: Path, rel: str, errors: list | None):
@@ -397,18 +658,62 @@ def _read_pair(read, a: Path, b: Path, rel: str, errors: list | None):
     return None if None in out else tuple(out)
 
 
+def _claims(doc: dict, path: Path) -> list[dict]:
+    claims = doc.get("claims", [])
+    if not isinstance(claims, list) or not all(isinstance(c, dict) and {"paper", "id", "verdict"} <= set(c)
+                                               for c in claims):
+        raise DiffError(f"{path}: not a report.json (its 'claims' need paper, id and verdict)")
+    return claims
+
+
+#: The file name of a tree's report (compared by status and verdict with ``--tolerances``).
+REPORT = "report.json"
+
+
+def _compare_statuses(a: Path, b: Path, errors: list | None = None) -> list[dict]:
+    """Rows of the row statuses and claim verdicts of two trees' ``report.json``: one row
+    ``report.json / rows / status`` and one ``report.json / claims / verdict``, each different
+    when any row or claim changed or is on one side only (never toleranced). A report on one
+    side only is a difference; none on either side gives no rows."""
+    pa, pb = a / REPORT, b / REPORT
+    if not pa.is_file() and not pb.is_file():
+        return []
+    if not pa.is_file() or not pb.is_file():
+        return [dict(_missing_row(REPORT, "*", "*", "B" if not pa.is_file() else "A"), tolerance_rules=[],
+                     absorbed=False)]
+    pair = _read_pair(_report, pa, pb, REPORT, errors)
+    if pair is None:
+        return []
+    ra, rb = pair
+    out = []
+    for channel, attr, xs, ys, keyf in (
+            ("rows", "status", ra["rows"], rb["rows"], _row_key),
+            ("claims", "verdict", _claims(ra, pa), _claims(rb, pb), lambda c: f"{c['paper']}/{c['id']}")):
+        va, vb = {keyf(x): x.get(attr) for x in xs}, {keyf(y): y.get(attr) for y in ys}
+        bad = [f"{k}: {va[k]} -> {vb[k]}" for k in sorted(set(va) & set(vb)) if va[k] != vb[k]]
+        bad += [f"{k}: only in {'A' if k in va else 'B'}" for k in sorted(set(va) ^ set(vb))]
+        note = "; ".join(bad[:3]) + (f"; and {len(bad) - 3} more" if len(bad) > 3 else "")
+        stats = {"max_abs": None, "max_rel": None, "n_diverged": len(bad), "first_index": None, "first_time_s": None}
+        out.append(dict(_row(REPORT, channel, attr, len(va), len(vb), stats, note), tolerance_rules=[],
+                        absorbed=False))
+    return out
+
+
 def _diff_trees(a: Path, b: Path, rtol: float, atol: float, *, visit=None, errors: list | None = None,
-                metadata: bool = False) -> list[dict]:
+                metadata: bool = False, tol: Tolerances | None = None) -> list[dict]:
     """:func:`diff_trees`, reading each file once: ``visit(rel, kind, obj_a, obj_b, rows)``
     (when given) sees the decoded pair (``Log`` or summary dict) and its rows; ``errors``
-    collects unreadable files instead of raising (see :func:`_read_pair`)."""
+    collects unreadable files instead of raising (see :func:`_read_pair`); ``tol`` the rules
+    of a tolerances file (then the reports' statuses and verdicts are compared too)."""
     fa, fb = _tree_files(a), _tree_files(b)
     if not fa and not fb:
         raise DiffError(f"{a} and {b}: no *.mcap or summary.json files to compare")
-    rows = []
+    rows = [] if tol is None else _compare_statuses(a, b, errors)
     for rel in sorted(set(fa) | set(fb)):
         if rel not in fa or rel not in fb:
             rows.append(_missing_row(rel, "*", "*", "B" if rel not in fa else "A"))
+            if tol is not None:
+                rows[-1].update(tolerance_rules=[], absorbed=False)
             continue
         kind = fa[rel]
         read = (lambda p: _read_log(p, metadata)) if kind == "mcap" else _summary
@@ -416,7 +721,8 @@ def _diff_trees(a: Path, b: Path, rtol: float, atol: float, *, visit=None, error
         if pair is None:
             continue
         compare = _compare_logs if kind == "mcap" else _compare_summaries
-        file_rows = compare(*pair, rel, rtol, atol)
+        file_rows = compare(*pair, rel, rtol, atol) if tol is None else compare(*pair, rel, rtol, atol, tol,
+                                                                                  _key_file(a, rel))
         if visit is not None:
             visit(rel, kind, *pair, file_rows)
         rows += file_rows
@@ -499,21 +805,53 @@ def _kind(p: Path) -> str:
     raise DiffError(f"{p}: not an MCAP file, results tree, summary.json or report.json")
 
 
-def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> dict:
-    """Compare two paths of the same kind; returns the JSON document ``--json`` prints."""
-    return _diff_paths(a, b, rtol, atol)
+def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, tolerances=None) -> dict:
+    """Compare two paths of the same kind; returns the JSON document ``--json`` prints.
+
+    Parameters
+    ----------
+    a, b : path-like
+        Two MCAP files, results trees, ``summary.json`` or ``report.json`` files.
+    rtol, atol : float
+        Tolerances [-], [unit of each value] of every field no rule decides.
+    tolerances : path-like or Tolerances, optional
+        A tolerances file (:func:`load_tolerances`). Its rules decide the numeric fields they
+        match; in tree mode the row statuses and claim verdicts of both ``report.json`` are
+        compared too. Each row then carries ``tolerance_rules`` (``[{rule, key, absorbed}]``)
+        and ``absorbed`` (equal only thanks to a rule), and the document ``tolerances``:
+        ``file``, ``n_rules``, ``n_absorbed`` (fields within a declared tolerance), ``by_rule``
+        (``[{rule, key, rtol, atol, fields, elements}]``: absorbed fields and elements or
+        samples per rule) and ``report`` (what was compared of the reports).
+
+    Returns
+    -------
+    dict
+        ``mode``, ``a``, ``b``, ``rtol``, ``atol``, ``rows``, ``equal``, ``n_compared``,
+        ``n_different``, ``numerics_note`` (and ``tolerances``).
+
+    Raises
+    ------
+    DiffError
+        Bad input (one line); ``tolerances`` with two ``report.json`` files.
+    """
+    return _diff_paths(a, b, rtol, atol, tol=tolerances)
 
 
 def _diff_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | None = None,
-                metadata: bool = False) -> dict:
+                metadata: bool = False, tol=None) -> dict:
     """:func:`diff_paths` with the hooks of :func:`_diff_trees` in every mode (``visit``
     sees the pair of decoded logs, summaries or report documents)."""
     if not (rtol >= 0 and atol >= 0):
         raise DiffError(f"tolerances must be >= 0 (rtol={rtol}, atol={atol})")
+    if tol is not None and not isinstance(tol, Tolerances):
+        tol = load_tolerances(tol)
     a, b = Path(a), Path(b)
     ka, kb = _kind(a), _kind(b)
     if ka != kb:
         raise DiffError(f"cannot compare a {ka} ({a}) with a {kb} ({b})")
+    if ka == "report" and tol is not None:
+        raise DiffError(f"--tolerances {tol.path}: two report.json files are compared by status and by each row's "
+                        "published tolerance; declared tolerances apply to results trees, summaries and MCAP logs")
     doc = {"mode": ka, "a": str(a), "b": str(b), "rtol": rtol, "atol": atol}
     numerics: list = []  # (file, numerics A, numerics B): the summaries' in a tree, else the inputs'
 
@@ -532,19 +870,42 @@ def _diff_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | No
                    numerics_note=numerics_note(numerics))
         return doc
     if ka == "tree":
-        rows = _diff_trees(a, b, rtol, atol, visit=seen, errors=errors, metadata=metadata)
+        rows = _diff_trees(a, b, rtol, atol, visit=seen, errors=errors, metadata=metadata, tol=tol)
     else:
         # an MCAP pair is read with its metadata: the numerics are in its provenance record
         read = (lambda p: _read_log(p, True)) if ka == "mcap" else _summary
         pair = _read_pair(read, a, b, a.name, errors)
         compare = _compare_logs if ka == "mcap" else _compare_summaries
-        rows = [] if pair is None else compare(*pair, a.name, rtol, atol)
+        extra = () if tol is None else (tol, _key_file(a))
+        rows = [] if pair is None else compare(*pair, a.name, rtol, atol, *extra)
         if pair is not None:
             seen(a.name, ka, *pair, rows)
     doc.update(rows=rows, equal=all(r["equal"] for r in rows), n_compared=len(rows),
                n_different=sum(not r["equal"] for r in rows),
                numerics_note=numerics_note(numerics, count=ka == "tree"))
+    if tol is not None:
+        doc["tolerances"] = _tolerance_summary(tol, rows, a, b, ka)
     return doc
+
+
+def _tolerance_summary(tol: Tolerances, rows: list[dict], a: Path, b: Path, mode: str) -> dict:
+    """The document's ``tolerances`` entry (:func:`diff_paths`)."""
+    by = {r.index: {"rule": r.index, "key": r.key, "rtol": r.rtol, "atol": r.atol, "fields": 0, "elements": 0}
+          for r in tol.rules}
+    for row in rows:
+        for u in row.get("tolerance_rules", []):
+            by[u["rule"]]["elements"] += u["absorbed"]
+            by[u["rule"]]["fields"] += int(row["absorbed"] and u["absorbed"] > 0)
+    if mode != "tree":
+        report = "not compared (no report.json in summary or MCAP mode)"
+    elif any(r["file"] == REPORT for r in rows):
+        st = {r["channel"]: r for r in rows if r["file"] == REPORT}
+        report = (f"compared exactly: {st['rows']['n_a']} row statuses and {st['claims']['n_a']} claim verdicts"
+                  if "rows" in st else "report.json on one side only")
+    else:
+        report = f"not compared: no {REPORT} in {a} or {b}"
+    return {"file": tol.path, "n_rules": len(tol.rules), "n_absorbed": sum(r.get("absorbed", False) for r in rows),
+            "by_rule": list(by.values()), "report": report}
 
 
 def _fmt(x, spec=".3g") -> str:
@@ -587,12 +948,34 @@ def format_table(doc: dict) -> str:
     lines = [_format_rows(doc)] if doc["rows"] else []
     if hidden:
         lines.append(f"({hidden} equal rows not shown; --json lists every row)")
+    tol = doc.get("tolerances")
+    if tol is not None:
+        lines += _format_tolerances(tol, doc["n_compared"])
     if doc.get("numerics_note"):
         lines.append(doc["numerics_note"])
     lines.append(f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
                  f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
-                 f"rtol={doc['rtol']:g} ({doc['mode']} mode)")
+                 f"rtol={doc['rtol']:g}{' or their declared tolerance' if tol is not None else ''} "
+                 f"({doc['mode']} mode)")
     return "\n".join(lines)
+
+
+def _format_tolerances(tol: dict, n: int) -> list[str]:
+    """The lines on a tolerances file: how many fields were within a declared tolerance,
+    then each rule that let a field or element pass (its index, tolerances, count, key)."""
+    used = [r for r in tol["by_rule"] if r["fields"] or r["elements"]]
+    lines = [f"within a declared tolerance ({tol['file']}, {tol['n_rules']} rules): {tol['n_absorbed']} of {n} "
+             f"fields, by {len(used)} rule{'s' if len(used) != 1 else ''}" + (":" if used else "")]
+    if used:
+        body = [[f"rule {r['rule']}", f"rtol={r['rtol']:g}", f"atol={r['atol']:g}",
+                 f"{r['fields']} field{'s' if r['fields'] != 1 else ''}",
+                 f"({r['elements']} elements)" if r["elements"] != r["fields"] else "", r["key"]] for r in used]
+        widths = [max(len(row[i]) for row in body) for i in range(len(body[0]))]
+        lines += ["  " + "  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in body]
+    if len(used) > 1:
+        lines.append("  (a field within several rules counts under each; elements: values or samples let pass)")
+    lines.append(f"report.json: {tol['report']}")
+    return lines
 
 
 def _format_rows(doc: dict) -> str:
@@ -611,22 +994,26 @@ def _format_rows(doc: dict) -> str:
                 first = f"#{r['first_index']}"
             else:
                 first = "-"
+            verdict = "ok" if r["equal"] else "DIFF"
+            if r.get("absorbed"):  # equal within the rules named
+                verdict = "rule " + ",".join(str(u["rule"]) for u in r["tolerance_rules"] if u["absorbed"])
             body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), _fmt(r["max_abs"]),
-                         _fmt(r["max_rel"]), first, "ok" if r["equal"] else "DIFF", r["note"]])
+                         _fmt(r["max_rel"]), first, verdict, r["note"]])
     return _table(header, body)
 
 
 def main(args, root=None) -> int:
-    """``python -m replicate diff A B [--rtol R] [--atol A] [--json] [--html OUT [--max-channels N]]``;
-    exit 0/1/2. ``--html`` (:mod:`replicate.diff_html`, which reads ``root``'s ``data/`` for
-    the report rows of a tree without a current ``report.json``) adds the page and changes
-    nothing else."""
+    """``python -m replicate diff A B [--rtol R] [--atol A] [--tolerances FILE] [--json]
+    [--html OUT [--max-channels N]]``; exit 0/1/2. ``--html`` (:mod:`replicate.diff_html`,
+    which reads ``root``'s ``data/`` for the report rows of a tree without a current
+    ``report.json``) adds the page and changes nothing else."""
     if getattr(args, "html", None):
         from replicate.diff_html import main as html_main
 
         return html_main(args, root)
     try:
-        doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol)
+        tol = load_tolerances(args.tolerances) if getattr(args, "tolerances", None) else None
+        doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol, tolerances=tol)
     except DiffError as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2

@@ -356,7 +356,7 @@ def _row_changes(sides: dict, rtol: float, atol: float) -> dict:
 
 # --------------------------------------------------------------------------- collect
 def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int = DEFAULT_MAX_CHANNELS,
-            root=None) -> dict:
+            root=None, tolerances=None) -> dict:
     """Everything the page shows, from one pass over the inputs.
 
     Parameters
@@ -370,6 +370,9 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     root : path-like, optional
         Project root whose ``data/`` checks a tree's summaries when it has no current
         ``report.json`` (``cli`` passes its ``ROOT``); without it such a tree shows no rows.
+    tolerances : path-like or replicate.diff.Tolerances, optional
+        A ``--tolerances`` file (:func:`replicate.diff.load_tolerances`): the fields it declares
+        are compared within their rule's tolerance, as in the terminal's table.
 
     Returns
     -------
@@ -387,7 +390,7 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     t0 = time.perf_counter()
     vis = _Visitor(max_channels)
     errors: list[dict] = []
-    doc = diff._diff_paths(a, b, rtol, atol, visit=vis, errors=errors, metadata=True)
+    doc = diff._diff_paths(a, b, rtol, atol, visit=vis, errors=errors, metadata=True, tol=tolerances)
     sides = _report_sides(doc, vis, root)
     changes = _row_changes(sides, rtol, atol) if sides else {"claims": [], "status": [], "beyond": [], "within": []}
     if doc["mode"] == "report":
@@ -566,11 +569,16 @@ def render(page: dict) -> str:
          f"<title>{_e(title)}</title>", f"<style>{CSS}{EXTRA_CSS}</style></head><body>",
          "<h1>Diff of two runs</h1>",
          f"<p>A: <code>{_e(doc['a'])}</code><br>B: <code>{_e(doc['b'])}</code></p>"]
+    tol = doc.get("tolerances")
+    if tol is not None:  # where the declared tolerances come from, and what they let pass
+        P.append(f'<p class="src">Declared tolerances: <code>{_e(tol["file"])}</code> ({tol["n_rules"]} rules): '
+                 f'{tol["n_absorbed"]} of {doc["n_compared"]} fields within them; report.json {_e(tol["report"])}.</p>')
     identical = doc["equal"] and not errors and not any(ch.values())
     if identical:
         P += [f'<p class="same">A and B are identical: {doc["n_compared"]} '
               f'{"rows" if doc["mode"] == "report" else "fields"} compared ({doc["mode"]} mode, atol={doc["atol"]:g}, '
-              f'rtol={doc["rtol"]:g}).</p>', "</body></html>"]
+              f'rtol={doc["rtol"]:g}{", and the declared tolerances" if tol is not None else ""}).</p>',
+              "</body></html>"]
         return "\n".join(P) + "\n"
     counts = [f"{len(ch['claims'])} claim{'s' if len(ch['claims']) != 1 else ''} changed verdict",
               f"{len(ch['status'])} row{'s' if len(ch['status']) != 1 else ''} changed status",
@@ -655,7 +663,8 @@ def main(args, root=None) -> int:
         for p in (args.a, args.b):
             if Path(p).exists() and Path(p).resolve() == out.resolve():
                 raise DiffError(f"{out}: --html would overwrite the input {p}")
-        page = collect(args.a, args.b, rtol=args.rtol, atol=args.atol, max_channels=n, root=root)
+        tol = diff.load_tolerances(args.tolerances) if getattr(args, "tolerances", None) else None
+        page = collect(args.a, args.b, rtol=args.rtol, atol=args.atol, max_channels=n, root=root, tolerances=tol)
         write(out, render(page))
     except DiffError as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
