@@ -155,7 +155,7 @@ def main_part(P, W) -> dict:
     for k, d in enumerate(ev):
         n = d.x.size - 2
         h = d.x[:-2]
-        if k and ev.starts[k] == table2.PADDED:
+        if ev.no_improvement[k]:
             continue  # no improvement at order n: the order n - 1 controller itself, same start
         k = int(np.max(np.nonzero(h)[0])) + 1 if np.any(h != 0) else 1  # trailing h_n = 0: same controller
         c = controllers.ritz(d.x[-2], h[:k])
@@ -167,8 +167,6 @@ def main_part(P, W) -> dict:
 def assemble(P, W, main: dict, eq7) -> dict:
     """The :func:`design_set` summary from :func:`main_part` and :func:`eq7_part` (None: no
     eq. (7) design); the full-order search's starts in the order eq7, third_order, ritz_n*."""
-    from replicate.forbes2011.results import table2
-
     M = Model(P.link, P.disc, P.mu, W)
     margin = P.optimizer.spr_margin
     ev, r3, md, Kh, Jh, h2_cert = (main[k] for k in ("ev", "r3", "md", "Kh", "Jh", "h2_cert"))
@@ -192,7 +190,7 @@ def assemble(P, W, main: dict, eq7) -> dict:
         "ritz_converged": [bool(d.success) for d in ev], "ritz_messages": [d.message for d in ev],
         "ritz_iterations": [int(d.nit) for d in ev], "ritz_nfev": [int(d.nfev) for d in ev],
         "ritz_starts": list(ev.starts), "ritz_J2_printed_reference": list(ev.printed_J2),
-        "ritz_no_improvement": [k > 0 and st == table2.PADDED for k, st in enumerate(ev.starts)],
+        "ritz_no_improvement": ev.no_improvement,
         "third_order_x": md.x.tolist(), "third_order_J2": float(J3), "third_order_converged": bool(md.success),
         "third_order_message": md.message, "third_order_iterations": int(md.nit),
         "third_order_J2_start": float(r3.J2),

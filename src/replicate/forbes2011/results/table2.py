@@ -134,6 +134,11 @@ class Evolution(list):
         self.starts = []
         self.printed_J2 = []
 
+    @property
+    def no_improvement(self) -> list:
+        """Per order: the order-(n-1) design won (no search lowered J2 beyond the band)."""
+        return [k > 0 and st == PADDED for k, st in enumerate(self.starts)]
+
 
 def designs_from(fam: dict) -> list:
     """The Ritz designs of one family's ``calibration`` summary entry as :class:`optimize.OptResult`."""
@@ -246,7 +251,7 @@ def compute(options, data_dir, needs) -> Result:
     out.add("optimized_not_worse_than_published", at_least_as_good,
             "bool (optimized J2 <= J2 of the printed row for every n, exactly: the printed row is a candidate)")
     out.add("optimized_start", list(opt.starts), "per n: the candidate of optimized_evolution that won (core.decide)")
-    out.add("no_improvement", [k > 0 and st == PADDED for k, st in enumerate(opt.starts)],
+    out.add("no_improvement", opt.no_improvement,
             "bool per n (no search lowered J2 beyond core.decide.J2_BAND: the order-(n-1) design, h_n = 0)")
     out.add("Kp_optimized", [float(d.x[-1]) for d in opt], "N/m")
     out.add("a_optimized", [float(d.x[-2]) for d in opt], "1/s")
