@@ -166,7 +166,7 @@ def cmd_figure(args) -> int:
     results = Path(args.results) if args.results else ROOT / "results" / args.paper
     module = importlib.import_module(f"replicate.{args.paper}.figures.{fig.module}")
     module.plot(results, out_dir / f"{fig.name}.png", out_dir / f"{fig.name}.pdf")
-    print(f"[{args.paper}] figure {fig.name} written", file=sys.stderr)
+    print(f"[{args.paper}] figure {fig.name} done", file=sys.stderr)
     return 0
 
 

@@ -224,7 +224,8 @@ def figure_inputs(paper: str, fig: Figure, entries, root=".") -> list[str]:
     by_name = {e.result: e for e in entries if e.paper == paper}
     files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r])]
     code = set(_ENTRY_FILES) | closure_of(FIGURE_PATH + (f"replicate.{paper}.figures.{fig.module}",), root)
-    return files + sorted(code)
+    precision = [FIGURE_PRECISION] if (Path(root) / FIGURE_PRECISION).is_file() else []
+    return files + sorted(code) + precision
 
 
 def check_code(root=".") -> list[str]:
@@ -237,8 +238,14 @@ def report_code(root=".") -> list[str]:
     return sorted(set(_ENTRY_FILES) | import_closure("replicate.report", root))
 
 
+#: the declared precision of the marks a method leaves undetermined (figures_common.save)
+FIGURE_PRECISION = "workflow/figure-precision.yaml"
+
+
 def figure_outputs(paper: str, fig: Figure) -> list[str]:
-    return [f"figures/{paper}/{fig.name}.{ext}" for ext in ("png", "pdf")]
+    """The PNG, the PDF and the marks record of a figure (:func:`replicate.figures_common.save`
+    rewrites them only when what the figure draws has changed)."""
+    return [f"figures/{paper}/{fig.name}.{ext}" for ext in ("png", "pdf", "marks.json.gz")]
 
 
 def state(outputs, inputs, root=".") -> str:

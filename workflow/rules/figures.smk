@@ -1,5 +1,8 @@
 # One rule per figure: figures/<paper>/<name>.{png,pdf}, drawn only from saved results,
-# so editing a figure module reruns that figure and nothing else.
+# so editing a figure module reruns that figure and nothing else. The outputs are update():
+# Snakemake does not delete them before the job, because the job compares what it draws with
+# the marks record of the committed files and leaves files that draw the same within the
+# declared precision byte for byte as they are (replicate.figures_common.save).
 for paper, fig in FIGURES:
 
     rule:
@@ -9,12 +12,13 @@ for paper, fig in FIGURES:
             figure_inputs(paper, fig),
         output:
             png=report(
-                f"figures/{paper}/{fig.name}.png",
+                update(f"figures/{paper}/{fig.name}.png"),
                 caption="../report/figure.rst",
                 category=paper,
                 labels={"figure": fig.name, "results": ", ".join(fig.results)},
             ),
-            pdf=f"figures/{paper}/{fig.name}.pdf",
+            pdf=update(f"figures/{paper}/{fig.name}.pdf"),
+            marks=update(f"figures/{paper}/{fig.name}.marks.json.gz"),
         log:
             f"results/logs/{paper}/figure_{fig.name}.log",
         params:

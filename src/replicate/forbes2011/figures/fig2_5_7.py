@@ -8,7 +8,7 @@ import json
 import numpy as np
 
 from replicate.core.lti import freqresp
-from replicate.figures_common import pyplot, save
+from replicate.figures_common import VALLEY, pyplot, save
 
 __all__ = ["plot"]
 
@@ -34,9 +34,10 @@ def plot(results, png, pdf):
             curves.append((label, json.loads(p.read_text())["controller"], "--", 1.2))
     for k, (label, ctrl, ls, lw) in enumerate(curves):
         g = _g(ctrl, w)
-        a1.semilogx(w, 20 * np.log10(np.abs(g)), ls, lw=lw, label=label, color=f"C{k}")
-        a2.semilogx(w, np.degrees(np.angle(g)), ls, lw=lw, color=f"C{k}")
-        a3.semilogx(w, g.real, ls, lw=lw, color=f"C{k}")
+        # every curve is a searched optimum: one member of a flat valley (workflow/figure-precision.yaml)
+        a1.semilogx(w, 20 * np.log10(np.abs(g)), ls, lw=lw, label=label, color=f"C{k}", gid=VALLEY)
+        a2.semilogx(w, np.degrees(np.angle(g)), ls, lw=lw, color=f"C{k}", gid=VALLEY)
+        a3.semilogx(w, g.real, ls, lw=lw, color=f"C{k}", gid=VALLEY)
     a1.set_ylabel("|g(jw)| [dB]")
     a2.set_ylabel("phase [deg]")
     a3.set_ylabel("Re g(jw)")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import pyplot, save
+from replicate.figures_common import VALLEY, pyplot, save
 from replicate.io.tables import read_summary
 
 __all__ = ["plot"]
@@ -22,8 +22,9 @@ def plot(results, png, pdf):
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6.4, 5.6), sharex=True)
     for lab, f, c, lw in curves:
         w = np.asarray(f["omega"])
-        a1.loglog(w, f["sigma_max"], color=c, lw=lw, label=lab)
-        a2.semilogx(w, f["min_hermitian"], color=c, lw=lw)
+        # searched optima: one member of a flat valley each (workflow/figure-precision.yaml)
+        a1.loglog(w, f["sigma_max"], color=c, lw=lw, label=lab, gid=VALLEY)
+        a2.semilogx(w, f["min_hermitian"], color=c, lw=lw, gid=VALLEY)
     a1.set_ylabel("max singular value of G(jw) [N s/m]")
     a1.legend(fontsize=7, ncol=2)
     a2.set_yscale("symlog", linthresh=1e-6)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import pyplot, save
+from replicate.figures_common import VALLEY, pyplot, save
 from replicate.io.tables import read_summary
 
 __all__ = ["plot"]
@@ -36,6 +36,9 @@ def plot(results, png, pdf):
         ax.plot([1.0], [1.0], "w+", ms=10)
         ax.set_title(f"{title}\nunstable: {int(np.sum(~np.isfinite(J)))}/{J.size}", fontsize=8)
         ax.set_xlabel("EI multiplier")
-        fig.colorbar(im, ax=ax)
+        # the off-nominal costs of a searched optimum, one member of a flat valley, and the
+        # colour scale they set (workflow/figure-precision.yaml)
+        ax.set_gid(VALLEY)
+        fig.colorbar(im, ax=ax).ax.set_gid(VALLEY)
     axes[0].set_ylabel("tip mass multiplier")
     save(fig, png, pdf)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import pyplot, save
+from replicate.figures_common import VALLEY, pyplot, save
 from replicate.io.tables import read_summary
 
 __all__ = ["plot"]
@@ -29,6 +29,8 @@ def plot(results, png, pdf):
         ax.set_title(f"{s['family']}\nH2 {'SPR' if s['h2_is_spr'] else 'not SPR'}, unstable "
                      f"{s['h2_unstable_cells']}/{J.size}; Ritz n=5: {s['ritz5_unstable_cells']}", fontsize=7)
         ax.set_xlabel("EI multiplier")
-        fig.colorbar(im, ax=ax)
+        # off-nominal costs of searched optima (flat valleys; workflow/figure-precision.yaml)
+        ax.set_gid(VALLEY)
+        fig.colorbar(im, ax=ax).ax.set_gid(VALLEY)
     axes[0, 0].set_ylabel("tip mass multiplier")
     save(fig, png, pdf)

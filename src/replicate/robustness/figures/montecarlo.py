@@ -57,7 +57,7 @@ def draw(summary: dict, log):
 
     plain = FuncFormatter(lambda x, _: f"{x:g}")
 
-    from replicate.figures_common import pyplot
+    from replicate.figures_common import VALLEY, pyplot
 
     v, units = summary["values"], summary["units"]
     labels = dict(summary.get("provenance", {}).get("labels", {}))
@@ -69,6 +69,9 @@ def draw(summary: dict, log):
     for sub, (plant, cs) in zip(rows, groups.items()):
         y = np.arange(len(cs))[::-1].astype(float)  # top to bottom in sweep order
         axp, axa, axc = sub.subplots(1, 3, sharey=True, width_ratios=(1.0, 1.05, 1.05))
+        if plant.startswith("forbes2011"):  # searched optima: one member of a flat valley each
+            for ax in (axp, axa, axc):
+                ax.set_gid(VALLEY)
         sub.suptitle(GROUP_TITLES.get(plant, plant), x=0.01, ha="left", fontsize=8.5, fontweight="bold")
         # (a) P(stable) and its Wilson interval
         p = np.array([v[f"{c}_p_stable"] for c in cs])

@@ -14,7 +14,7 @@ __all__ = ["plot"]
 
 
 def plot(results_dir: Path, png, pdf) -> None:
-    from replicate.figures_common import pyplot, save
+    from replicate.figures_common import VALLEY, pyplot, save
     from replicate.io.tables import read_summary
 
     v = read_summary(Path(results_dir) / "forbes2011_spr_h2" / "summary.json")["values"]
@@ -22,7 +22,12 @@ def plot(results_dir: Path, png, pdf) -> None:
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10.0, 4.0))
     hc, hw = np.asarray(v["J2_history"]), np.asarray(v["J2_history_warm"])
     lo = v["J2_lower_bound"]
+    # the iterations of a path through a flat valley: their number is not determined, their
+    # start and end are (workflow/figure-precision.yaml); the x range is fixed by the decade
+    top = 10.0 ** np.ceil(np.log10(max(hc.size, hw.size, 1) + 1))
     for a, f in ((ax, lambda h: h), (ax2, lambda h: (h - lo) / lo)):
+        a.set_gid(VALLEY)
+        a.set_xlim(1, top)
         a.plot(np.arange(1, hc.size + 1), f(hc), "-", marker="o", ms=2.5, color="C0",
                label="sequential LMI, cold start")
         a.plot(np.arange(1, hw.size + 1), f(hw), "-", marker="s", ms=2.5, color="C1",
