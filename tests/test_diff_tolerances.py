@@ -102,6 +102,23 @@ def _tolerances(path: Path, rules=None) -> Path:
     return path
 
 
+def test_an_undetermined_field_is_not_compared_but_a_status_still_is(tmp_path, capsys):
+    a = _tree(tmp_path / "A", dict(VALUES, iterations=30, history=[1.0, 0.5, 0.25]))
+    b = _tree(tmp_path / "B", dict(VALUES, iterations=20, history=[1.0, 0.4]))
+    rules = [{"key": "paperx/resy/summary.json:values.iterations", "rtol": 0.0, "atol": 0.0, "undetermined": True,
+              "reason": "the optimizer's iteration count: its path"},
+             {"key": "paperx/resy/summary.json:values.history*", "rtol": 0.0, "atol": 0.0, "undetermined": True,
+              "reason": "J2 per iteration: the path and its length"}]
+    tol = _tolerances(tmp_path / "tol.yaml", rules)
+    assert _run([a, b], capsys)[0] == 1
+    assert _run([a, b, "--tolerances", tol], capsys)[0] == 0
+    c = _tree(tmp_path / "C", dict(VALUES, iterations=20, history=[1.0, 0.4]), verdict="not reproduced")
+    assert _run([a, c, "--tolerances", tol], capsys)[0] == 1
+    bad = _tolerances(tmp_path / "bad.yaml", [dict(rules[0], atol=1.0)])
+    rc, _, err = _run([a, b, "--tolerances", bad], capsys)
+    assert rc == 2 and "an undetermined rule compares nothing" in err
+
+
 @pytest.fixture()
 def trees(tmp_path):
     a = _tree(tmp_path / "A")
@@ -282,7 +299,8 @@ def test_committed_file_validates_against_its_schema():
     tol = diff.load_tolerances(COMMITTED)
     assert len(tol.rules) == len(doc["rules"]) > 0
     assert doc["safety_factor"] >= 1 and doc["measured_on"]
-    assert all("measured" in r for r in doc["rules"])  # every number a reason cites is checked below
+    # every number a reason cites is checked below; an undetermined rule compares nothing
+    assert all("measured" in r or (r.get("undetermined") and r["rtol"] == r["atol"] == 0) for r in doc["rules"])
 
 
 def test_committed_rules_are_tight_and_none_covers_a_whole_result():
@@ -291,6 +309,9 @@ def test_committed_rules_are_tight_and_none_covers_a_whole_result():
     for i, r in enumerate(doc["rules"]):
         _, _, field = r["key"].partition(":")
         assert not re.fullmatch(r"(values)?[*.]*", field), (i, r["key"])  # a whole file's numbers
+        if r.get("undetermined"):  # a path or a valley member's property, named by its key
+            assert re.search(r"iterations|nfev|messages?|spr_active|J2_history", r["key"]), (i, r["key"])
+            continue
         assert r["rtol"] == 0 or r["atol"] == 0, (i, "one of rtol, atol: the other is the command line's")
         m = r["measured"]
         for name, spread in (("rtol", m["rel"]), ("atol", m["abs"])):
@@ -324,20 +345,18 @@ def _kernel_trees():
     return a, b
 
 
-def test_kernel_builds_differ_beyond_the_file_only_in_counts_and_messages(capsys):
+def test_kernel_builds_differ_only_in_what_the_file_declares_undetermined(capsys):
     a, b = _kernel_trees()
     rc, out, err = _run([a, b, "--tolerances", COMMITTED, "--json"], capsys)
     doc = json.loads(out)
-    differ = {(r["file"], r["field"]): r["note"] for r in doc["rows"] if not r["equal"]}
-    assert set(differ) == set(UNDETERMINED), differ
-    assert rc == 1
+    assert rc == 0, {(r["file"], r["field"]): r["note"] for r in doc["rows"] if not r["equal"]}
     report = {r["channel"]: r for r in doc["rows"] if r["file"] == "report.json"}
     assert report["rows"]["equal"] and report["claims"]["equal"] and report["rows"]["n_a"] > 0
-    assert all(r["equal"] for r in doc["rows"] if r["channel"] == "summary")  # every summary's status
-    # every number of a still-different row is within its rule: what remains is counts, text and lengths
-    for r in doc["rows"]:
-        if not r["equal"]:
-            assert re.search(r"iterations|nfev|message|spr_active|shape differs", r["note"]) or r["max_abs"] >= 1, r
+    # the fields only the undetermined rules let pass are the ones issue 24 measured
+    undetermined = {r.key for r in diff.load_tolerances(COMMITTED).rules if r.undetermined}
+    absorbed = {(r["file"], r["field"]) for r in doc["rows"]
+                if any(t.get("key") in undetermined for t in r.get("tolerance_rules", []) if isinstance(t, dict))}
+    assert absorbed <= set(UNDETERMINED), absorbed
 
 
 def _measure(a: Path, b: Path, tol: diff.Tolerances) -> dict:
@@ -403,6 +422,8 @@ def test_kernel_builds_reproduce_every_measured_spread_and_tolerance():
     got = _measure(a, b, diff.load_tolerances(COMMITTED))
     wrong = []
     for i, r in enumerate(doc["rules"]):
+        if r.get("undetermined"):  # compares nothing, measures nothing
+            continue
         rel, ab = got[i]
         m = r["measured"]
         tol = r["rtol"] if r["rtol"] else r["atol"]

@@ -34,6 +34,55 @@
 measured_on: "commit 68d8606 (src, data and workflow as 3220624), built twice on one machine, one thread: OpenBLAS 0.3.30 Haswell kernel (OPENBLAS_CORETYPE=Haswell OPENBLAS_L2_SIZE=512, the environment's) against SkylakeX (both variables unset)"
 safety_factor: 10
 rules:
+  # What the method does not determine (undetermined: true; not compared at all): an optimizer's
+  # path, or a property of the one member of a flat valley the search returned. Added after the
+  # kernel builds of issue 24 differed in exactly these fields (env kernel vs OPENBLAS unset vs
+  # NumPy AVX-512 off, commit 8f3abed); statuses and verdicts are still compared exactly.
+  - key: "forbes2011/calibration/summary.json:values.families.*.designs.*iterations*"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "SLSQP / L-BFGS-B iteration counts of each family's searches: the paths through flat valleys separate after ~300 evaluations (95 vs 104, 536 vs 155 between kernels)"
+  - key: "forbes2011/calibration/summary.json:values.families.*.designs.*nfev*"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "objective evaluation counts of each family's searches: path, as the iteration counts"
+  - key: "forbes2011/calibration/summary.json:values.families.*.designs.*messages*"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "optimizer messages, which name the exchange rounds and grid size the path took (3 rounds / 147 points vs 2 / 144)"
+  - key: "forbes2011/calibration/summary.json:values.families.*.designs.spr_active_by_design.table2_n5"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "whether the SPR constraint is active (slack <= families.ACTIVE = 1e-6) at the Ritz n = 5 member of the valley the search returned: +7.9e-6 on one kernel, on the boundary on another; the family's spr_active, which decides rows, holds through n = 3 on every kernel"
+  - key: "forbes2011/table2/summary.json:values.optimized[*].iterations"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "SLSQP iterations of the Table 2 re-optimization: path (116 vs 90 at n = 3)"
+  - key: "forbes2011/table2/summary.json:values.optimized[*].message"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "SLSQP messages of the Table 2 re-optimization, which name the exchange rounds the path took"
+  - key: "forbes2011/twolink_full_order/summary.json:values.starts.*.iterations"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "L-BFGS-B iterations of the two-link full-order search from each start: path (563 vs 644)"
+  - key: "synthesis/forbes2011_spr_h2/summary.json:values.iterations*"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "sequential-LMI iteration counts (cold, warm): the path through a flat valley (30 vs 20 warm iterations)"
+  - key: "synthesis/forbes2011_spr_h2/summary.json:values.J2_history_warm*"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "J2 per iteration of the warm-started sequential-LMI run, and so the history's length (31 vs 21): the path; its end is compared by its own rules (the cold history keeps its measured rule)"
   # damaren2000/fig?
   - key: "damaren2000/fig?/*.mcap:errors.tip_error"
     rtol: 0.0

@@ -116,6 +116,11 @@ class Rule:
     atol: float
     reason: str
     pattern: re.Pattern = field(repr=False, compare=False)
+    undetermined: bool = False
+    """An ``undetermined: true`` rule: the fields record what the method does not determine,
+    an optimizer's path (iteration and evaluation counts, its messages, a history and its
+    length) or a property of the one member of a flat valley the search returned; they are
+    not compared at all (values, counts, texts or lengths). Statuses and verdicts still are."""
 
 
 @dataclass
@@ -241,7 +246,10 @@ def load_tolerances(path) -> Tolerances:
             raise DiffError(f"{where}: repeats the key of rule {seen[r['key']]} (the first matching rule wins: "
                             "this one would never apply)")
         seen[r["key"]] = i
-        rules.append(Rule(i, r["key"], float(r["rtol"]), float(r["atol"]), r["reason"], glob_regex(r["key"])))
+        if r.get("undetermined") and (r["rtol"] or r["atol"]):
+            raise DiffError(f"{where}: an undetermined rule compares nothing, so its rtol and atol are 0")
+        rules.append(Rule(i, r["key"], float(r["rtol"]), float(r["atol"]), r["reason"], glob_regex(r["key"]),
+                          bool(r.get("undetermined", False))))
     return Tolerances(str(path), tuple(rules))
 
 
@@ -467,10 +475,22 @@ def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, a
         _flatten(vb[key], "", fb)
         stats = {"max_abs": 0.0, "max_rel": 0.0, "n_diverged": 0, "first_index": None, "first_time_s": None}
         notes = []
-        if set(fa) != set(fb):
+
+        def undetermined(el):
+            r = tol.match(f"{prefix}:{_element_path(key, el)}") if tol is not None else None
+            return r if r is not None and r.undetermined else None
+
+        extra = set(fa) ^ set(fb)
+        undetermined_only = bool(extra) and all(undetermined(el) is not None for el in extra)
+        if extra and not undetermined_only:
             notes.append(f"shape differs ({len(fa)} vs {len(fb)} elements)")
+        for el in extra if undetermined_only else ():
+            used[undetermined(el)] = used.get(undetermined(el), 0) + 1
         for i, el in enumerate(k for k in fa if k in fb):
             x, y = fa[el], fb[el]
+            if (x != y or type(x) is not type(y)) and undetermined(el) is not None:
+                used[undetermined(el)] = used.get(undetermined(el), 0) + 1  # not determined: not compared
+                continue
             xn = float("nan") if x is None else x
             yn = float("nan") if y is None else y
             if _num(xn) and _num(yn):
@@ -499,6 +519,8 @@ def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, a
                     if el:
                         notes.append(f"first at {key}{el}")
         rows.append(_row(label, channel, key, len(fa), len(fb), stats, "; ".join(notes)))
+        if undetermined_only and stats["n_diverged"] == 0 and not notes:
+            rows[-1]["equal"] = True  # lengths differ only in what is declared undetermined
         if tol is not None:
             rows[-1].update(_tolerance_fields(used, rows[-1]["equal"]))
     return rows
