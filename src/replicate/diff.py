@@ -485,11 +485,13 @@ def _compare_values(va: dict, vb: dict, label: str, channel: str, rtol: float, a
         if extra and not undetermined_only:
             notes.append(f"shape differs ({len(fa)} vs {len(fb)} elements)")
         for el in extra if undetermined_only else ():
-            used[undetermined(el)] = used.get(undetermined(el), 0) + 1
+            rule = undetermined(el)
+            used[rule] = used.get(rule, 0) + 1
         for i, el in enumerate(k for k in fa if k in fb):
             x, y = fa[el], fb[el]
-            if (x != y or type(x) is not type(y)) and undetermined(el) is not None:
-                used[undetermined(el)] = used.get(undetermined(el), 0) + 1  # not determined: not compared
+            rule = undetermined(el) if x != y or type(x) is not type(y) else None
+            if rule is not None:  # not determined: not compared
+                used[rule] = used.get(rule, 0) + 1
                 continue
             xn = float("nan") if x is None else x
             yn = float("nan") if y is None else y

@@ -61,8 +61,8 @@ def save(fig, png, pdf, *, force: bool = False) -> str:
     the committed files already draw it (the figure rule above): returns ``"kept: ..."`` or
     ``"written: ..."`` with the reason, for the job's log. ``force`` writes in any case.
 
-    Both formats are cropped to one tight box (:func:`tight_bbox`): one layout pass for the
-    two files instead of one per file (``bbox_inches="tight"`` lays the figure out again
+    Both formats are cropped to one tight box (:func:`tight_bbox`'s, from the layout pass
+    that also gives the marks): one layout pass for the two files instead of one per file (``bbox_inches="tight"`` lays the figure out again
     for each format; ~0.3 s of a figure job)."""
     import os
 
@@ -71,8 +71,7 @@ def save(fig, png, pdf, *, force: bool = False) -> str:
     from replicate.io.atomic import atomic_write_bytes
 
     png, pdf = Path(png), Path(pdf)
-    box = tight_bbox(fig)
-    rec = marks(fig, box)
+    box, rec = _box_and_marks(fig)
     mpath = marks_path(png)
     old = None if force else read_marks(mpath)
     if old is None:
@@ -147,11 +146,17 @@ def _rgba(c):
     return a.reshape(-1, 4) if a.size % 4 == 0 and a.size else np.zeros((0, 4))
 
 
-def marks(fig, bbox=None) -> dict:
+def marks(fig) -> dict:
     """The marks of ``fig`` (see above), laid out at ``savefig.dpi``: a JSON-able dict with
-    the figure size, the crop box and one entry per visible artist in drawing-tree order,
-    each ``{"k": kind, "p": [exact properties], "xy": [[px, py], ...], "c": [[r, g, b, a], ...]}``.
-    ``bbox`` is the crop box [in] that :func:`save` uses (``None``: the whole canvas)."""
+    the figure size, the crop box (:func:`tight_bbox`'s) and one entry per visible artist in
+    drawing-tree order, each ``{"k": kind, "p": [exact properties], "xy": [[px, py], ...],
+    "c": [[r, g, b, a], ...]}`` and ``"g"``: its gid or its nearest parent's, if any."""
+    return _box_and_marks(fig)[1]
+
+
+def _box_and_marks(fig):
+    """``(tight box [in] or None, marks)`` from one layout pass at ``savefig.dpi``: the box
+    :func:`tight_bbox` gives, and the marks inside it."""
     import matplotlib
     import matplotlib.pyplot as plt
     import numpy as np
@@ -166,8 +171,10 @@ def marks(fig, bbox=None) -> dict:
     fig.set_dpi(dpi)
     try:
         fig.draw_without_rendering()
+        bbox = None if fig.get_layout_engine() is not None else \
+            fig.get_tightbbox().padded(plt.rcParams["savefig.pad_inches"])
         x0, y0 = (0.0, 0.0) if bbox is None else (bbox.x0 * dpi, bbox.y0 * dpi)
-        out, drawn = [], []
+        out = []
 
         canvas = fig.bbox
 
@@ -182,9 +189,11 @@ def marks(fig, bbox=None) -> dict:
                 a = np.clip(a, (box.x0 - 1, box.y0 - 1), (box.x1 + 1, box.y1 + 1)) - (x0, y0)
             return np.round(a, 2).tolist()
 
-        def _add(mark):
+        def _add(mark, gid):
+            mark["c"] = np.round(np.asarray(mark["c"], dtype=float).reshape(-1, 4), 5).tolist()
+            if gid:
+                mark["g"] = str(gid)
             out.append(mark)
-            drawn.append(gid)
 
         def walk(artist, gid):  # findobj's order, each artist with its own gid or its parent's
             for c in artist.get_children():
@@ -195,8 +204,6 @@ def marks(fig, bbox=None) -> dict:
                 yield from walk(c, g)
 
         for a, gid in walk(fig, None):
-            if not a.get_visible():
-                continue
             if isinstance(a, Line2D):
                 xy = a.get_transform().transform(a.get_xydata()) if len(a.get_xydata()) else []
                 props = [a.get_linestyle(), str(a.get_marker()), round(a.get_linewidth(), 6),
@@ -204,7 +211,7 @@ def marks(fig, bbox=None) -> dict:
                 cols = [matplotlib.colors.to_rgba(a.get_color(), a.get_alpha()),
                         matplotlib.colors.to_rgba(a.get_markerfacecolor(), a.get_alpha()),
                         matplotlib.colors.to_rgba(a.get_markeredgecolor(), a.get_alpha())]
-                _add({"k": "line", "p": props, "xy": px(xy, a), "c": _rgba(cols)})
+                _add({"k": "line", "p": props, "xy": px(xy, a), "c": _rgba(cols)}, gid)
             elif isinstance(a, Text):
                 s = a.get_text()
                 if not s:
@@ -213,7 +220,7 @@ def marks(fig, bbox=None) -> dict:
                 props = [s, round(float(a.get_fontsize()), 6), round(float(a.get_rotation()), 6),
                          a.get_horizontalalignment(), a.get_verticalalignment()]
                 _add({"k": "text", "p": props, "xy": px(xy),
-                            "c": _rgba(matplotlib.colors.to_rgba(a.get_color(), a.get_alpha()))})
+                      "c": _rgba(matplotlib.colors.to_rgba(a.get_color(), a.get_alpha()))}, gid)
             elif isinstance(a, Collection):
                 if hasattr(a, "update_scalarmappable"):
                     a.update_scalarmappable()
@@ -227,29 +234,25 @@ def marks(fig, bbox=None) -> dict:
                          if hasattr(a, "get_sizes") else [],
                          np.round(np.asarray(a.get_linewidths(), float), 6).tolist()]
                 cols = np.concatenate([_rgba(a.get_facecolor()), _rgba(a.get_edgecolor())])
-                _add({"k": "collection", "p": props, "xy": px(xy, a), "c": cols})
+                _add({"k": "collection", "p": props, "xy": px(xy, a), "c": cols}, gid)
             elif isinstance(a, Patch):
                 path = a.get_path()
                 xy = a.get_transform().transform(path.vertices) if len(path.vertices) else []
                 props = [type(a).__name__, round(float(a.get_linewidth()), 6), str(a.get_linestyle()),
                          str(a.get_hatch())]
                 cols = [a.get_facecolor(), a.get_edgecolor()]
-                _add({"k": "patch", "p": props, "xy": px(xy, a), "c": _rgba(cols)})
+                _add({"k": "patch", "p": props, "xy": px(xy, a), "c": _rgba(cols)}, gid)
             elif isinstance(a, AxesImage):
                 x_0, x_1, y_0, y_1 = a.get_extent()
                 xy = a.get_transform().transform([[x_0, y_0], [x_1, y_1]])
                 arr = a.get_array()
                 cols = a.to_rgba(arr, norm=True) if arr is not None else np.zeros((0, 4))
                 props = [a.get_interpolation() or "", list(np.shape(arr))[:2]]
-                _add({"k": "image", "p": props, "xy": px(xy, a), "c": _rgba(cols)})
-        for m, gid in zip(out, drawn):
-            m["c"] = np.round(np.asarray(m["c"], dtype=float).reshape(-1, 4), 5).tolist()
-            if gid:
-                m["g"] = str(gid)
+                _add({"k": "image", "p": props, "xy": px(xy, a), "c": _rgba(cols)}, gid)
         size = [round(float(v) * dpi, 3) for v in fig.get_size_inches()]
         box = [] if bbox is None else [round(float(v) * dpi, 3) for v in (bbox.x0, bbox.y0, bbox.x1, bbox.y1)]
-        return {"version": MARKS_VERSION, "matplotlib": matplotlib.__version__, "dpi": dpi,
-                "px_tol": PX_TOL, "color_tol": COLOR_TOL, "size_px": size, "box_px": box, "marks": out}
+        return bbox, {"version": MARKS_VERSION, "matplotlib": matplotlib.__version__, "dpi": dpi,
+                      "px_tol": PX_TOL, "color_tol": COLOR_TOL, "size_px": size, "box_px": box, "marks": out}
     finally:
         fig.set_dpi(old_dpi)
 

@@ -39,11 +39,12 @@ def main(argv) -> int:
             what = {"rows": "row status", "claims": "claim verdict", "summary": "summary status"}[r["channel"]]
             problems.append(f"{what} differs: {r['file']} {r['field']} {r.get('note', '')}".rstrip())
     status = subprocess.run(["git", "-C", str(b), "status", "--porcelain", "--", "figures"], capture_output=True,
-                            text=True, check=True).stdout.split("\n")
-    problems += [f"committed figure changed by the second build: {line[3:]}" for line in status if line.strip()]
+                            text=True, check=True).stdout
+    changed = [line[3:] for line in status.splitlines() if line.strip()]
+    problems += [f"committed figure changed by the second build: {f}" for f in changed]
     beyond = [r for r in rows if not r["equal"] and r not in decided]
     print(f"cross-check: {len(decided)} statuses and verdicts compared exactly, {sum(not r['equal'] for r in decided)} differ; "
-          f"{len(status) - status.count('')} figure files changed; {len(beyond)} of {len(rows)} fields beyond their "
+          f"{len(changed)} figure files changed; {len(beyond)} of {len(rows)} fields beyond their "
           "declared tolerance (listed, not failed):")
     for r in beyond:
         print(f"  {r['file']} {r['channel']} {r['field']}: max rel {r.get('max_rel')} {r.get('note', '')}".rstrip())
