@@ -160,3 +160,57 @@ full_order_start:
   value: [4.493, -0.975, -5.015, 5.122, 1.468, -4.599, -7.095, 0.659, -3.079, 2.318, 2.164, -3.679, 4.074, 1.03]
   unit: "log of [Q diag, r, Qc diag, Kp N/m]"
   reason: "best of the 40-start multistart study under the tip-force weights (see the comment above)"
+# The design spread (issue 24, item 2). Written and committed before any of these searches
+# was run, so nothing below was chosen by looking at their result. Every searched optimum
+# here sits in a flat valley: the kernel matrix (benchmarks/bench_kernels.py) finds equal J2
+# and different controllers under two BLAS kernels, so J2 does not pin the controller down,
+# and what a controller does off-nominal need not be pinned down either. For each design in
+# 'designs' the result 'design_spread' re-runs that design's own search (same optimizer,
+# settings, grid and bounds) from 'members' starts: the reported optimum x with each
+# coordinate multiplied by exp(sigma z_k), z_k ~ N(0, I) from
+# numpy.random.default_rng(SeedSequence(seed, spawn_key=(crc32(design), k))). A search that
+# ends with J2 within 'band' (relative) of the reported J2 joins the set; the reported design
+# is member 0, carried over, never re-searched. The robustness map and the Monte Carlo then
+# report design_spread: [lo, hi] over the set, per cell and per statistic.
+design_spread:
+  designs:
+    value: [table2_n5, third_order, full_order]
+    reason: >-
+      The searched single-link optima the robustness map and the Monte Carlo show: the
+      re-optimized Ritz n = 5 design (Table 2, Sec. 5.2), the third-order design (Sec. 5.1)
+      and the full-order search (Sec. 5.3). The unconstrained H2 optimum is unique (an LQG
+      controller for a given Kp) and the printed Table 2 rows are not searched.
+  members:
+    value: 6
+    unit: ""
+    reason: >-
+      Searches per design besides the reported one: with the reported design, a set of 7.
+      A 15 x 15 map takes ~0.5 s per controller, so 3 designs x 6 members add ~10 s of
+      single-core time to the DAG (two workers).
+  sigma:
+    value: 0.01
+    unit: ""
+    reason: >-
+      1 % relative perturbation of every coordinate: large against the spread between BLAS
+      kernels (1e-3 relative on Table 2, up to 181 % on full-order coordinates in the flat
+      gauge directions), small against the basin (the searches return near the optimum).
+  band:
+    value: 1.0e-5
+    unit: ""
+    reason: >-
+      Relative J2 band of the set (issue 24's example): ten times below core.decide.J2_BAND
+      (1e-4), so every member would be "the same optimum" for every decision the project
+      makes, and above the largest J2 spread of one search between kernels (Table 2 n = 2:
+      1.4e-5 relative is the one exception; it is not a member here).
+  seed:
+    value: 24
+    unit: ""
+    reason: "Any fixed integer: the set is a function of it (the issue that asked for the spread)."
+  claim_design:
+    value: worst
+    reason: >-
+      The paper's robustness claim (Secs. 1, 5.1.1, 5.3: an SPR controller keeps the loop
+      stable under mass and stiffness errors, by the passivity theorem) is about every SPR
+      controller, not about one member of a valley the paper's own search could land
+      anywhere in. So it is tested on the worst member of the set: per cell of the map,
+      per statistic of the Monte Carlo (the lower end of P(stable) and of its 95 % bound).

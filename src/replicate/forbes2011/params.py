@@ -115,6 +115,24 @@ class Robustness:
 
 
 @dataclass(frozen=True)
+class DesignSpread:
+    """parameters.yaml 'design_spread' (issue 24): which searched designs get a set of
+    near-optimal members, how many, the start perturbation, the J2 band and the seed."""
+
+    designs: tuple
+    members: int
+    sigma: float
+    band: float
+    seed: int
+    claim_design: str
+
+
+#: the designs a design spread can be computed for, and the claim_design readings
+SPREAD_DESIGNS = ("table2_n5", "third_order", "full_order")
+CLAIM_DESIGNS = ("worst", "reported")
+
+
+@dataclass(frozen=True)
 class RitzDesign:
     """One printed row of Table 2: order n, J2, Kp, a [1/s], h (n values)."""
 
@@ -152,6 +170,7 @@ class Params:
     full_order_start: tuple = ()  # [log q, log r, log qc, log Kp] of the Sec. 5.3 optimization
     families: tuple = ()  # Family, in file order
     primary: str = ""  # name of the primary family (its weights are ``weights``)
+    design_spread: DesignSpread = None
 
     def family(self, name: str) -> Family:
         """The family called ``name``."""
@@ -184,6 +203,22 @@ def _start(doc, path):
                                                and math.isfinite(x) and abs(x) <= 12 for x in v)):
         raise ParameterError(f"{path}: key 'full_order_start' must be a list of finite log values in [-12, 12]")
     return tuple(float(x) for x in v)
+
+
+def _design_spread(doc, path) -> DesignSpread:
+    d = _sec(doc, "design_spread", path, ("designs", "members", "sigma", "band", "seed", "claim_design"))
+    p = f"{path}: design_spread"
+    node = d.get("designs")
+    v = node.get("value") if isinstance(node, dict) else node
+    if not (isinstance(v, list) and v and all(x in SPREAD_DESIGNS for x in v) and len(set(v)) == len(v)):
+        raise ParameterError(f"{path}: key 'design_spread.designs' must be a list of distinct designs from "
+                             f"{', '.join(SPREAD_DESIGNS)}, got {v!r}")
+    claim = get(d, "claim_design", p, kind=str)
+    if claim not in CLAIM_DESIGNS:
+        raise ParameterError(f"{path}: key 'design_spread.claim_design' must be one of {', '.join(CLAIM_DESIGNS)}, "
+                             f"got {claim!r}")
+    return DesignSpread(tuple(v), get(d, "members", p, kind=int, lo=1, hi=100), get(d, "sigma", p, positive=True),
+                        get(d, "band", p, positive=True), get(d, "seed", p, kind=int, lo=0), claim)
 
 
 def _families(doc, path):
@@ -233,7 +268,7 @@ def load(data_dir) -> Params:
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
     check_keys(doc, ("link", "control", "choices", "families", "calibration", "optimizer", "robustness", "table2",
-                     "full_order_start"), path)
+                     "full_order_start", "design_spread"), path)
     lk = _sec(doc, "link", path, ("L", "m", "E", "h", "w", "I", "m_hub", "J_hub", "m_tip"))
     p = f"{path}: link"
     vals = {k: get(lk, k, p, positive=True) for k in ("L", "m", "E", "h", "w", "I", "J_hub")}
@@ -288,7 +323,7 @@ def load(data_dir) -> Params:
                   get(cal, "starts", f"{path}: calibration", kind=int, lo=1, hi=10000),
                   get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2),
                   {"h": vals["h"], "w": vals["w"], "m_hub": get(lk, "m_hub", p, nonnegative=True)},
-                  _start(doc, path), families, primary)
+                  _start(doc, path), families, primary, _design_spread(doc, path))
 
 
 def validate(data_dir) -> Params:
