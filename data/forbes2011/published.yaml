@@ -2671,3 +2671,48 @@ entries:
     abs: 0
     rel: 0
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+- id: spread_table2_n5_map_stable
+  result: design_spread
+  key: table2_n5
+  index: [robustness_map, unstable_cells_any]
+  quantity: cells of the tip-mass/EI map unstable for some member of the near-optimal set of the re-optimized Ritz n = 5 design (Sec. 5.2)
+  value: 0
+  printed: robust to mass and stiffness perturbations (SPR)
+  unit: cells
+  source: Secs. 1, 4 (SPR controllers and the passivity theorem)
+  kind: prediction
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'
+- id: spread_third_order_map_stable
+  result: design_spread
+  key: third_order
+  index: [robustness_map, unstable_cells_any]
+  quantity: cells of the tip-mass/EI map unstable for some member of the near-optimal set of the third-order design (Sec. 5.1)
+  value: 0
+  printed: robust to mass and stiffness perturbations (SPR)
+  unit: cells
+  source: Secs. 1, 4 (SPR controllers and the passivity theorem)
+  kind: prediction
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'
+- id: spread_full_order_map_stable
+  result: design_spread
+  key: full_order
+  index: [robustness_map, unstable_cells_any]
+  quantity: cells of the tip-mass/EI map unstable for some member of the near-optimal set of the full-order design (Sec. 5.3)
+  value: 0
+  printed: robust to mass and stiffness perturbations (SPR)
+  unit: cells
+  source: Secs. 1, 4 (SPR controllers and the passivity theorem)
+  kind: prediction
+  compare: le
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'

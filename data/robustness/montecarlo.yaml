@@ -8,6 +8,11 @@
 # for each parameter: a seed per sample and parameter, never per shard, so the result is
 # identical for any n_shards and on any machine, every controller of one plant sees the
 # same N plants (paired comparison), and adding a parameter leaves the others' draws alone.
+#
+# A controller with 'design_spread: true' is a searched optimum in a flat valley: every
+# member of its near-optimal set (results/forbes2011/design_spread; data/forbes2011/
+# parameters.yaml design_spread) is evaluated on the same N plants too, and the summary gives
+# <controller>_design_spread: {statistic: [lo, hi]} over the set (issue 24).
 sweep:
   n_samples:
     value: 100
@@ -122,6 +127,7 @@ controllers:
     plant: forbes2011
     adapter: forbes2011
     label: "SPR 3rd order"
+    design_spread: true
     settings: {design: third_order}
     reason: "third-order optimal SPR controller (Sec. 5.1), as designed by results/forbes2011/third_order"
   forbes2011_ritz_n5:
@@ -134,6 +140,7 @@ controllers:
     plant: forbes2011
     adapter: forbes2011
     label: "SPR full order"
+    design_spread: true
     settings: {design: full_order}
     reason: "full-order optimal SPR controller (Sec. 5.3), results/forbes2011/full_order"
   forbes2011_h2_optimal:

@@ -63,8 +63,9 @@ entries:
     reason: "a yes/no claim about the closed-loop poles of the nominal model; the same claim as forbes2012 hyb_g1_stable (claim hybrid_stabilizes_g1), recomputed through the robustness adapter"
   - id: forbes2011_third_order_robust
     result: montecarlo
-    key: forbes2011_third_order_p_stable_lo
-    quantity: "third-order SPR controller (Sec. 5.1): lower 95% bound of P(stable) over the sampled single-link plants"
+    key: forbes2011_third_order_design_spread
+    index: [p_stable_lo, 0]
+    quantity: "third-order SPR controller (Sec. 5.1), worst member of its near-optimal set: lower 95% bound of P(stable) over the sampled single-link plants"
     value: 0.95
     printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
     unit: ""
@@ -72,7 +73,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95; on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
   - id: forbes2011_ritz_n5_robust
     result: montecarlo
     key: forbes2011_ritz_n5_p_stable_lo
@@ -87,8 +88,9 @@ entries:
     reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
   - id: forbes2011_full_order_robust
     result: montecarlo
-    key: forbes2011_full_order_p_stable_lo
-    quantity: "full-order SPR controller (Sec. 5.3): lower 95% bound of P(stable) over the sampled single-link plants"
+    key: forbes2011_full_order_design_spread
+    index: [p_stable_lo, 0]
+    quantity: "full-order SPR controller (Sec. 5.3), worst member of its near-optimal set: lower 95% bound of P(stable) over the sampled single-link plants"
     value: 0.95
     printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
     unit: ""
@@ -96,7 +98,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95; on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
   - id: forbes2011_h2_not_robust
     result: montecarlo
     key: forbes2011_h2_optimal_p_stable

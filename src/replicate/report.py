@@ -238,6 +238,7 @@ def collect(root, papers=None) -> dict:
                          "exists": png.is_file()})
         results_doc = {}
         paper_rows = []
+        result_notes = []  # a result's own one-sentence finding (summary value 'report_note')
         for result in result_order:
             summary = res_dir / result / "summary.json"
             info = {"registered": result in registered, "summary": _rel(summary, root) if summary.is_file() else None,
@@ -247,6 +248,8 @@ def collect(root, papers=None) -> dict:
             if summary.is_file():
                 s = read_summary(summary)
                 sp = s.get("provenance", {}) or {}
+                if isinstance(note := (s.get("values") or {}).get("report_note"), str) and note.strip():
+                    result_notes.append(f"{result}: {note.strip()}")
                 info.update(status=s["status"], message=s.get("message", ""),
                             provenance={k: sp.get(k) for k in ("git_commit", "git_dirty", "lock_sha256",
                                                                "compute_seconds")})
@@ -277,6 +280,7 @@ def collect(root, papers=None) -> dict:
         if not published_path.is_file():
             notes.append(f"{_rel(published_path, root)} does not exist yet: none of this paper's published "
                          "numbers are listed.")
+        notes += result_notes
         unref = [r for r in registered if not results_doc[r]["n_published"]]
         if unref:
             notes.append(f"registered result{'s' if len(unref) > 1 else ''} {', '.join(unref)}: no published "

@@ -38,7 +38,7 @@ def _compute(names, data=DATA):
 
 
 SINGLE = ("model", "calibration", "table2", "third_order", "full_order", "h2_optimal", "ritz_escape", "ordering",
-          "weights_sensitivity")
+          "weights_sensitivity", "design_spread")
 TWOLINK = ("twolink_model", "twolink_decoupled", "table4", "twolink_full_order", "twolink_ordering",
            "twolink_tracking")
 

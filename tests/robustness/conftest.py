@@ -68,6 +68,11 @@ def write_designs(results: Path, data: Path) -> None:
     for name, Kp in (("third_order", 5.0), ("full_order", 3.0), ("h2_optimal", 4.0)):
         _write(results, f"forbes2011/{name}/systems.json", lqg(Kp))
     _write(results, "forbes2011/table2/systems.json", {"designs": [lqg(k) for k in (2.0, 2.5, 3.0, 3.5, 4.5)]})
+    # the near-optimal sets (design_spread): member 0 the design above, then nearby stand-ins
+    K = P.design_spread.members
+    _write(results, "forbes2011/design_spread/systems.json",
+           {d: [lqg(Kp * (1 + 0.01 * k)) for k in range(K + 1)]
+            for d, Kp in (("table2_n5", 4.5), ("third_order", 5.0), ("full_order", 3.0))})
 
     T = load_t(data / "forbes2011")
     lin = tlm.linearize(T.arm(), np.array(T.manoeuvre.theta_b), T.manoeuvre.mu)

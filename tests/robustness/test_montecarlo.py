@@ -98,7 +98,7 @@ def test_compute_merges_shard_files(sweep, tree, tmp_path, monkeypatch, all_cont
         for key, arr in s_l.channels[topic].items():
             np.testing.assert_array_equal(s_m.channels[topic][key], arr)
     v = local.values
-    assert v["controllers"] == [c.name for c in sweep.controllers] == all_controllers
+    assert v["controllers"] == [c.name for c in sweep.swept] == all_controllers
     plant = {c.name: c.plant for c in sweep.controllers}
     assert set(s_l.channels) == {f"/{p}" for p in plant.values()}  # a topic per plant
     for c in v["controllers"]:

@@ -13,6 +13,9 @@ def spec_dir(tmp_path, root):
     d = tmp_path / "robustness"
     d.mkdir()
     shutil.copy(root / "data" / "robustness" / "montecarlo.yaml", d / "montecarlo.yaml")
+    # the near-optimal sets' sizes come from the single link's parameters (design_spread)
+    (tmp_path / "forbes2011").mkdir()
+    shutil.copy(root / "data" / "forbes2011" / "parameters.yaml", tmp_path / "forbes2011" / "parameters.yaml")
     return d
 
 
@@ -81,8 +84,8 @@ def test_workflow_helpers(root, monkeypatch, tmp_path):
     empty = tmp_path / "results"  # no design built yet: nothing to check but the registry
     assert workflow.result_files({"papers": papers}, results_dir=empty) == sorted(
         ["results/damaren2000/fig4/systems.json", "results/forbes2012/margins/systems.json"]
-        + [f"results/forbes2011/{d}/systems.json" for d in ("full_order", "h2_optimal", "table2", "table4",
-                                                               "third_order", "twolink_decoupled",
+        + [f"results/forbes2011/{d}/systems.json" for d in ("design_spread", "full_order", "h2_optimal", "table2",
+                                                               "table4", "third_order", "twolink_decoupled",
                                                                "twolink_full_order")])
     with pytest.raises(ParameterError, match="'forbes2011' is not in papers and the file does not exist"):
         workflow.result_files({"papers": ["damaren2000", "forbes2012", "robustness"]}, results_dir=empty)
@@ -99,7 +102,7 @@ def test_designs_built_elsewhere_are_inputs(root, tree, monkeypatch):
 
     monkeypatch.chdir(root)
     files = workflow.result_files({"papers": ["robustness"]}, results_dir=tree / "results")
-    assert len(files) == 9 and "results/damaren2000/fig4/systems.json" in files
+    assert len(files) == 10 and "results/damaren2000/fig4/systems.json" in files
 
 
 def _fig4(tree, tmp_path):

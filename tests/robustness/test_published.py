@@ -39,7 +39,7 @@ def built():
     """This checkout's sweep of every controller, if it has one (the DAG has run)."""
     from replicate.robustness import params
 
-    want = [c.name for c in params.load(DATA).controllers]
+    want = [c.name for c in params.load(DATA).swept]
     if not BUILT.is_file():
         pytest.skip("results/robustness/montecarlo not built")
     doc = json.loads(BUILT.read_text())
@@ -57,7 +57,7 @@ def _param(e):
 def test_rows_name_swept_controllers():
     from replicate.robustness import params
 
-    names = [c.name for c in params.load(DATA).controllers]
+    names = [c.name for c in params.load(DATA).swept]
     assert ENTRIES, "data/robustness/published.yaml has no rows"
     for e in ENTRIES:
         assert e["result"] == "montecarlo", e["id"]

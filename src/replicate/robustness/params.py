@@ -55,6 +55,10 @@ class ControllerSpec:
     adapter: str
     label: str
     settings: tuple  # sorted (key, value) pairs
+    #: the controller whose near-optimal set this one belongs to (``design_spread: true`` in
+    #: montecarlo.yaml, issue 24); "" for a controller of the sweep itself. Members are
+    #: evaluated like any controller and summarized only as their parent's design_spread.
+    member_of: str = ""
 
     @property
     def settings_dict(self) -> dict:
@@ -68,6 +72,11 @@ class Sweep:
     seed: int
     plants: tuple  # of Plant
     controllers: tuple  # of ControllerSpec
+
+    @property
+    def swept(self) -> tuple:
+        """The controllers of montecarlo.yaml, without the members of their near-optimal sets."""
+        return tuple(c for c in self.controllers if not c.member_of)
 
     def plant(self, name: str) -> Plant:
         return {p.name: p for p in self.plants}[name]
@@ -136,7 +145,7 @@ def load(data_dir) -> Sweep:
     ctrls = []
     for cname, cnode in doc["controllers"].items():
         where = f"controllers.{cname}"
-        check_keys(cnode, ("plant", "adapter", "label", "settings", "reason"), path, where)
+        check_keys(cnode, ("plant", "adapter", "label", "settings", "reason", "design_spread"), path, where)
         for key in ("plant", "adapter", "settings", "reason"):
             if key not in cnode:
                 raise ParameterError(f"{path}: missing required key '{where}.{key}'")
@@ -159,9 +168,31 @@ def load(data_dir) -> Sweep:
             adapter.check_settings(dict(settings))
         except ParameterError as exc:
             raise ParameterError(f"{path}: key '{where}.settings': {exc}") from None
-        ctrls.append(ControllerSpec(cname, cnode["plant"], cnode["adapter"], str(cnode.get("label", cname)),
-                                    settings))
+        label = str(cnode.get("label", cname))
+        ctrls.append(ControllerSpec(cname, cnode["plant"], cnode["adapter"], label, settings))
+        ctrls += _members(cname, cnode, adapter, label, Path(data_dir).parent, path, where)
     return Sweep(n, k, seed, plants, tuple(ctrls))
+
+
+def _members(cname, cnode, adapter, label, data_root, path, where) -> list:
+    """The members of the controller's near-optimal set (``design_spread: true``), named
+    ``<controller>__m<k>``: the adapter's ``spread_members``."""
+    flag = cnode.get("design_spread", False)
+    if not isinstance(flag, bool):
+        raise ParameterError(f"{path}: key '{where}.design_spread' must be true or false, got {flag!r}")
+    if not flag:
+        return []
+    fn = getattr(adapter, "spread_members", None)
+    if fn is None:
+        raise ParameterError(f"{path}: key '{where}.design_spread': adapter {cnode['adapter']} has no design spread")
+    try:
+        members = fn(data_root, dict(cnode["settings"]))
+        for m in members:
+            adapter.check_settings(m)
+    except ParameterError as exc:
+        raise ParameterError(f"{path}: key '{where}.design_spread': {exc}") from None
+    return [ControllerSpec(f"{cname}__m{k}", cnode["plant"], cnode["adapter"], f"{label} (member {k})",
+                           tuple(sorted(m.items())), member_of=cname) for k, m in enumerate(members)]
 
 
 def with_options(sweep: Sweep, options: dict) -> Sweep:
@@ -175,12 +206,13 @@ def with_options(sweep: Sweep, options: dict) -> Sweep:
     out = replace(sweep, **{k: int(options[k]) for k in keys[:3] if k in options})
     if "controllers" in options:
         names = list(options["controllers"])
-        known = [c.name for c in sweep.controllers]
+        known = [c.name for c in sweep.controllers if not c.member_of]
         bad = [n for n in names if n not in known]
         if bad or not names:
             raise ParameterError(f"options robustness/montecarlo: key 'controllers': unknown controller "
                                  f"{bad[0] if bad else '(empty list)'!r} (known: {', '.join(known)})")
-        out = replace(out, controllers=tuple(c for c in sweep.controllers if c.name in names))
+        out = replace(out, controllers=tuple(c for c in sweep.controllers
+                                             if c.name in names or c.member_of in names))
     return out
 
 

@@ -1,4 +1,12 @@
-"""Robustness map: J2 of each design over tip-mass and EI multipliers (blank = unstable)."""
+"""Robustness map: J2 of each design over tip-mass and EI multipliers (blank = unstable).
+
+Top row: J2 per cell. For a searched design with a near-optimal set (results/forbes2011/
+design_spread; parameters.yaml design_spread.claim_design) the cell shows the set's worst
+member (the largest J2; blank when any member is unstable), the member the paper's
+robustness claim is tested on; otherwise the reported design. Bottom row: the width of
+the set's spread per cell, (hi - lo) / lo in percent: what J2 at the nominal plant does not
+pin down off-nominal.
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -6,39 +14,82 @@ import numpy as np
 from replicate.figures_common import VALLEY, pyplot, save
 from replicate.io.tables import read_summary
 
-__all__ = ["plot"]
+__all__ = ["plot", "ITEMS"]
+
+#: (result, summary key, title, design_spread design or None)
+ITEMS = (("table2", "robustness_map_n5", "Ritz n=5 (SPR)", "table2_n5"),
+         ("third_order", "robustness_map", "third order (SPR)", "third_order"),
+         ("full_order", "robustness_map", "full order (SPR)", "full_order"),
+         ("h2_optimal", "robustness_map", "unconstrained H2", None))
+
+
+def _grid(rows, pick):
+    return np.array([[np.nan if (x := pick(c)) is None else x for c in row] for row in rows], dtype=float)
+
+
+def _log_axes(ax):
+    from matplotlib.ticker import NullFormatter
+
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    ax.plot([1.0], [1.0], "w+", ms=10)
 
 
 def plot(results, png, pdf):
     plt = pyplot()
-    items = [("table2", "robustness_map_n5", "Ritz n=5 (SPR)"), ("third_order", "robustness_map", "third order (SPR)"),
-             ("full_order", "robustness_map", "full order (SPR)"), ("h2_optimal", "robustness_map", "unconstrained H2")]
-    fig, axes = plt.subplots(1, 4, figsize=(13, 3.4), sharey=True)
-    for ax, (res, key, title) in zip(axes, items):
+    sp_path = results / "design_spread" / "summary.json"
+    spread = read_summary(sp_path)["values"] if sp_path.is_file() else {}
+    worst = spread.get("claim_design", "worst") == "worst"
+    fig, axes = plt.subplots(2, 4, figsize=(13, 6.4), sharey=True, height_ratios=(1, 1))
+    for k, (res, key, title, sd) in enumerate(ITEMS):
+        ax, axw = axes[0, k], axes[1, k]
         p = results / res / "summary.json"
         if not p.is_file():
             ax.set_title(f"{title}: missing")
+            axw.set_visible(False)
             continue
         vals = read_summary(p)["values"]
         m = vals[key]
         if "is_spr" in vals:
             title += " (SPR)" if vals["is_spr"] else " (not SPR)"
-        J = np.array([[np.nan if v is None else v for v in row] for row in m["J2"]], dtype=float)
         fm, fe = np.array(m["tip_mass_factor"]), np.array(m["EI_factor"])
+        J = np.array([[np.nan if v is None else v for v in row] for row in m["J2"]], dtype=float)
+        cells = spread.get(sd, {}).get("robustness_map", {}).get("design_spread") if sd else None
+        if cells is not None:
+            n = spread[sd]["n_in_band"]
+            lo, hi = _grid(cells, lambda c: c[0]), _grid(cells, lambda c: c[1])
+            if worst:
+                J = hi
+                title += f"\nworst of {n} near-optimal designs"
         im = ax.pcolormesh(fe, fm, J, shading="nearest", vmin=np.nanmin(J) if np.isfinite(J).any() else 0,
                            vmax=np.nanpercentile(J, 95) if np.isfinite(J).any() else 1)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        from matplotlib.ticker import NullFormatter
-
-        ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.yaxis.set_minor_formatter(NullFormatter())
-        ax.plot([1.0], [1.0], "w+", ms=10)
+        _log_axes(ax)
         ax.set_title(f"{title}\nunstable: {int(np.sum(~np.isfinite(J)))}/{J.size}", fontsize=8)
-        ax.set_xlabel("EI multiplier")
         # the off-nominal costs of a searched optimum, one member of a flat valley, and the
         # colour scale they set (workflow/figure-precision.yaml)
         ax.set_gid(VALLEY)
         fig.colorbar(im, ax=ax).ax.set_gid(VALLEY)
-    axes[0].set_ylabel("tip mass multiplier")
+        if cells is None:
+            axw.text(0.5, 0.5, "a unique optimum:\nno near-optimal set" if sd is None else "no design spread",
+                     ha="center", va="center", transform=axw.transAxes, fontsize=8, color="0.35")
+            axw.axis("off")
+            continue
+        width = 100 * (hi - lo) / lo
+        imw = axw.pcolormesh(fe, fm, width, shading="nearest", cmap="magma", vmin=0,
+                             vmax=max(float(np.nanmax(width)), 1e-6) if np.isfinite(width).any() else 1)
+        _log_axes(axw)
+        axw.set_title(f"J2 spread over the set [%]\nlargest: {np.nanmax(width):.2g} %", fontsize=8)
+        axw.set_xlabel("EI multiplier")
+        axw.set_gid(VALLEY)
+        fig.colorbar(imw, ax=axw).ax.set_gid(VALLEY)
+    axes[0, 0].set_ylabel("tip mass multiplier")
+    axes[1, 0].set_ylabel("tip mass multiplier")
+    if spread:
+        fig.text(0.5, 0.005, f"Set: the reported design and every re-search from a perturbed start that ends with J2 "
+                 f"within {spread['band']:g} (relative) of it (results/forbes2011/design_spread). Bottom: "
+                 f"(hi - lo) / lo of J2 over the set, per cell.", ha="center", va="bottom", fontsize=7.5,
+                 color="0.3")
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
     save(fig, png, pdf)

@@ -35,7 +35,7 @@ from replicate.robustness.adapters import Batch, Evaluation
 
 __all__ = ["PARAMETERS", "DATA", "COST", "COST_UNIT", "DESIGNS", "Context", "check_settings", "needs",
            "check_systems", "setup", "nominal", "loop_matrices", "evaluate", "plant_key", "plant_batch",
-           "loop_stack", "evaluate_batch"]
+           "loop_stack", "evaluate_batch", "spread_members", "SPREAD"]
 
 PARAMETERS = ("m", "E", "J_hub", "m_tip")
 DATA = ("forbes2011/parameters.yaml",)
@@ -44,6 +44,11 @@ COST_UNIT = "-"
 DESIGNS = ("third_order", "full_order", "h2_optimal", "table2")
 #: printed Table 2 rows (orders n of the Ritz controller, eq. (6))
 TABLE2_ORDERS = (1, 2, 3, 4, 5)
+#: a member of a design's near-optimal set (results/forbes2011/design_spread, issue 24):
+#: settings ``{design: design_spread, of: <design>, member: k}``, k = 0 the reported design
+SPREAD = "design_spread"
+#: the sweep designs that have a set, and the design_spread name of each
+SPREAD_OF = {"third_order": "third_order", "full_order": "full_order"}
 
 
 @dataclass(frozen=True)
@@ -62,8 +67,32 @@ class Context:
 
 
 def check_settings(settings: dict) -> None:
-    """``design`` in {third_order, full_order, h2_optimal, table2}; ``n`` (1..5) with table2 only."""
+    """``design`` in {third_order, full_order, h2_optimal, table2}; ``n`` (1..5) with table2 only;
+    or a set member ``{design: design_spread, of: third_order | full_order, member: k >= 0}``."""
+    if settings.get("design") == SPREAD:
+        for key in settings:
+            if key not in ("design", "of", "member"):
+                raise ParameterError(f"unknown key '{key}' (allowed: design, of, member)")
+        if settings.get("of") not in SPREAD_OF:
+            raise ParameterError(f"'of' must be one of {tuple(SPREAD_OF)}, got {settings.get('of')!r}")
+        k = settings.get("member")
+        if type(k) is not int or k < 0:
+            raise ParameterError(f"'member' must be a non-negative integer, got {k!r}")
+        return
     _a.check_design_settings(settings, DESIGNS, "table2", TABLE2_ORDERS)
+
+
+def spread_members(data_root, settings: dict) -> list[dict]:
+    """Settings of every member of the design's near-optimal set (``montecarlo.yaml``
+    ``design_spread: true``): slots 0..members of data/forbes2011/parameters.yaml
+    ``design_spread``; ParameterError when the design has none."""
+    design = settings.get("design")
+    P = _load(str(Path(data_root) / "forbes2011"))
+    if design not in SPREAD_OF or SPREAD_OF[design] not in P.design_spread.designs:
+        have = [d for d, s in SPREAD_OF.items() if s in P.design_spread.designs]
+        raise ParameterError(f"design {design!r} has no design spread (data/forbes2011/parameters.yaml "
+                             f"design_spread.designs; sweep designs with one: {', '.join(have) or 'none'})")
+    return [{"design": SPREAD, "of": SPREAD_OF[design], "member": k} for k in range(P.design_spread.members + 1)]
 
 
 def needs(settings: dict) -> tuple:
@@ -73,7 +102,17 @@ def needs(settings: dict) -> tuple:
 
 def check_systems(doc, settings: dict):
     """``(Kp, Ac, Bc, Cc, plant entry)`` of the design, or a one-line ParameterError naming the key."""
-    pre, node = _a.design_entry(doc, settings, "table2", "Table 2")
+    if settings["design"] == SPREAD:
+        of, k = settings["of"], settings["member"]
+        slots = doc.get(of) if isinstance(doc, dict) else None
+        if not isinstance(slots, list) or len(slots) <= k:
+            raise ParameterError(f"key '{of}' must list the set's members 0..{k}")
+        pre, node = f"{of}[{k}].", slots[k]
+        if not isinstance(node, dict) or not isinstance(node.get("controller"), dict) \
+                or not isinstance(node.get("plant"), dict):
+            raise ParameterError(f"key '{pre}controller' or '{pre}plant' missing")
+    else:
+        pre, node = _a.design_entry(doc, settings, "table2", "Table 2")
     Ac, Bc, Cc = _a.strictly_proper(node["controller"], pre, 1)
     pars = node["plant"].get("parameters")
     Kp = pars.get("Kp") if isinstance(pars, dict) else None

@@ -9,6 +9,9 @@ per row:
 (c) the distribution of the paper's cost over the stable samples, per controller (log
     scale when it spans more than a decade), the nominal plant's cost marked.
 
+A controller with a near-optimal set (``<c>_design_spread``, issue 24) gets a blue bar above
+its row: the set's [lo, hi] of P(stable) in (a) and of the median cost in (c).
+
 Box plots (median, quartiles, whiskers at the 0.5 and 99.5 percentiles, no single points)
 instead of overlaid ECDFs: a row holds at most four controllers, each on its own line,
 labelled once on the left. One legend, below the panels, inside the figure (the test
@@ -41,6 +44,20 @@ def _groups(summary) -> dict:
     for c in names:
         out.setdefault(plant_of.get(c, c.split("_")[0]), []).append(c)
     return out
+
+
+#: colour of a near-optimal set's [lo, hi] (``<controller>_design_spread``)
+SPREAD_COLOR = "tab:blue"
+
+
+def _spread_bar(ax, lohi, y):
+    """A design spread [lo, hi] as a thick bar just above row ``y`` (at least 2 pt long, so a
+    spread of zero still shows where it is)."""
+    lo, hi = lohi
+    if lo is None or hi is None:
+        return
+    ax.plot([lo, hi], [y + 0.36, y + 0.36], color=SPREAD_COLOR, lw=3.0, solid_capstyle="butt")
+    ax.plot([0.5 * (lo + hi)], [y + 0.36], marker="|", color=SPREAD_COLOR, ms=5, mew=2.0, ls="none")
 
 
 def _box(ax, data, pos, color="0.55"):
@@ -83,6 +100,9 @@ def draw(summary: dict, log):
             axp.text(0.03 if pi >= 0.25 else hii + 0.03, yi, f"{pi:.3f}", va="center", ha="left", fontsize=7)
         axp.set_xlim(0, 1.05)
         axp.set_xticks([0, 0.5, 1])
+        for yi, c in zip(y, cs):  # the near-optimal set's spread of P(stable) (issue 24)
+            if (ds := v.get(f"{c}_design_spread")) is not None:
+                _spread_bar(axp, ds["p_stable"], yi)
         # (b) alpha over all samples
         alphas = [np.asarray(log.field(f"/{plant}", f"{c}_alpha"), dtype=float) for c in cs]
         _box(axa, alphas, y)
@@ -104,6 +124,8 @@ def draw(summary: dict, log):
         if shown:
             _box(axc, [x for _, x in shown], [yi for yi, _ in shown])
         for yi, c, x in zip(y, cs, costs):
+            if (ds := v.get(f"{c}_design_spread")) is not None and None not in ds["cost_median"]:
+                _spread_bar(axc, ds["cost_median"], yi)
             nom = v.get(f"{c}_nominal_cost")
             if nom is not None:
                 axc.plot([nom], [yi], marker="|", color="tab:red", ms=11, mew=1.8, ls="none")
@@ -132,9 +154,12 @@ def draw(summary: dict, log):
                Line2D([], [], color="k", lw=1.2, label="median"),
                Line2D([], [], color="0.55", lw=1.0, label=f"box: quartiles, whiskers {WHISKERS[0]:g}-{WHISKERS[1]:g} %"),
                Line2D([], [], color="tab:red", lw=0.8, ls="--", label="stability limit")]
+    if any(k.endswith("_design_spread") for k in v):
+        handles.append(Line2D([], [], color=SPREAD_COLOR, lw=3.0, solid_capstyle="butt",
+                              label="near-optimal set: P(stable), median cost"))
     n = summary["values"].get(f"{next(iter(groups.values()))[0]}_n") if groups else None
     handles.append(Line2D([], [], ls="none", label=f"N = {n} plants per controller"))
-    fig.legend(handles=handles, loc="outside lower center", ncols=5, fontsize=7, frameon=False, handlelength=1.4,
+    fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=7, frameon=False, handlelength=1.4,
                columnspacing=1.2)
     return fig
 

@@ -21,7 +21,10 @@ Summary values, per controller ``<c>``: ``<c>_n``, ``<c>_n_stable``, ``<c>_p_sta
 with its 95% Wilson interval ``<c>_p_stable_lo``/``_hi``; ``<c>_alpha_{min,median,max}``
 [1/s]; over the stable samples ``<c>_cost_{median,p95,max}`` (null if none is stable);
 the unperturbed plant's ``<c>_nominal_{alpha,cost,stable}``; and ``controllers`` (the
-sweep order). The ``samples`` log (``log_time`` = sample index in seconds) has one topic
+sweep order). A controller with ``design_spread: true`` (a searched optimum in a flat
+valley, issue 24) also has ``<c>_design_spread``: ``{statistic: [lo, hi]}`` over the
+members of its near-optimal set (:data:`SPREAD_STATISTICS`; each member a controller
+``<c>__m<k>`` of the sweep, evaluated on the same plants, summarized only there). The ``samples`` log (``log_time`` = sample index in seconds) has one topic
 ``/<plant>`` per plant, one message per sample with the sampled parameters ``plant_<q>``
 and, for every controller ``<c>`` of that plant, ``<c>_alpha``, ``<c>_cost`` (null when
 unstable) and ``<c>_stable`` (a topic per plant rather than per controller: a quarter of
@@ -42,7 +45,8 @@ from replicate.robustness.adapters import adapter
 from replicate.robustness.sampling import draw, draws
 
 __all__ = ["SHARDS_ENV", "CHUNK", "draw", "draws", "shard_samples", "Sweeper", "evaluate", "evaluate_reference",
-           "run_shard", "write_shard", "read_shards", "merge", "summarize", "compute", "wilson"]
+           "run_shard", "write_shard", "read_shards", "merge", "summarize", "compute", "wilson", "design_spread",
+           "SPREAD_STATISTICS"]
 
 #: Space-separated shard files for ``compute`` to merge (set by the aggregate rule).
 SHARDS_ENV = "REPLICATE_ROBUSTNESS_SHARDS"
@@ -218,42 +222,78 @@ def wilson(k: int, n: int) -> tuple[float, float]:
     return (0.0 if k == 0 else max(0.0, centre - half), 1.0 if k == n else min(1.0, centre + half))
 
 
+#: the statistics a design spread reports (:func:`design_spread`)
+SPREAD_STATISTICS = ("p_stable", "p_stable_lo", "p_stable_hi", "alpha_min", "alpha_median", "alpha_max",
+                     "cost_median", "cost_p95", "cost_max", "nominal_cost")
+
+
+def _statistics(d: dict, n: int) -> dict:
+    """One controller's statistics from its merged columns (sample -1: the nominal plant)."""
+    alpha, cost = d["alpha"][1:], d["cost"][1:]
+    stable = alpha < 0
+    good = cost[stable & np.isfinite(cost)]
+    ns = int(stable.sum())
+    lo, hi = wilson(ns, n)
+    nom_cost = d["cost"][0]
+    return {"n_stable": ns, "p_stable": ns / n, "p_stable_lo": lo, "p_stable_hi": hi,
+            "alpha_min": float(alpha.min()), "alpha_median": float(np.median(alpha)), "alpha_max": float(alpha.max()),
+            "cost_median": float(np.median(good)) if good.size else None,
+            "cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
+            "cost_max": float(good.max()) if good.size else None,
+            "nominal_alpha": float(d["alpha"][0]),
+            "nominal_cost": float(nom_cost) if np.isfinite(nom_cost) else None,
+            "nominal_stable": bool(d["alpha"][0] < 0)}
+
+
+def design_spread(stats: list) -> dict:
+    """``{statistic: [lo, hi]}`` over the members' :func:`_statistics` (issue 24); a statistic
+    that is null for some member is ``[null, null]``."""
+    out = {}
+    for k in SPREAD_STATISTICS:
+        vals = [s[k] for s in stats]
+        out[k] = [None, None] if any(x is None for x in vals) else [float(min(vals)), float(max(vals))]
+    return out
+
+
 def summarize(sweep: rparams.Sweep, cols: dict):
     """Summary values, units and the ``samples`` Series from merged columns (no adapter is
     set up here: the nominal plant is sample -1)."""
     from replicate.core.result import Series, Values
 
     v = Values()
-    v.add("controllers", [c.name for c in sweep.controllers], "names of the swept controllers, in order")
+    v.add("controllers", [c.name for c in sweep.swept],
+          "names of the swept controllers, in order")
     n = sweep.n_samples
     channels, field_units = {}, {}
     for plant in sweep.plants:
         if plant.name in cols["plants"]:
             channels[f"/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
             field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
+    stats = {spec.name: _statistics(cols["controllers"][spec.name], n) for spec in sweep.controllers}
     for spec in sweep.controllers:
+        if spec.member_of:
+            continue
         mod = adapter(spec.adapter)
         d = cols["controllers"][spec.name]
         alpha, cost = d["alpha"][1:], d["cost"][1:]
-        nom_alpha, nom_cost = float(d["alpha"][0]), d["cost"][0]
         stable = alpha < 0
-        good = cost[stable & np.isfinite(cost)]
-        ns = int(stable.sum())
-        lo, hi = wilson(ns, n)
+        st = stats[spec.name]
         p, cu = spec.name, mod.COST_UNIT
         over = f"{mod.COST} [{cu}]; over the stable samples, null if none"
         v.add(f"{p}_n", n, "samples")
-        v.add(f"{p}_n_stable", ns, "samples")
-        v.update({f"{p}_p_stable": ns / n, f"{p}_p_stable_lo": lo, f"{p}_p_stable_hi": hi}, "")
-        v.update({f"{p}_alpha_min": float(alpha.min()), f"{p}_alpha_median": float(np.median(alpha)),
-                  f"{p}_alpha_max": float(alpha.max())}, "1/s")
-        v.update({f"{p}_cost_median": float(np.median(good)) if good.size else None,
-                  f"{p}_cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
-                  f"{p}_cost_max": float(good.max()) if good.size else None}, over)
-        v.add(f"{p}_nominal_alpha", nom_alpha, "1/s")
-        v.add(f"{p}_nominal_cost", float(nom_cost) if np.isfinite(nom_cost) else None,
-              f"{mod.COST} [{cu}]; null if unstable")
-        v.add(f"{p}_nominal_stable", bool(nom_alpha < 0), "bool")
+        v.add(f"{p}_n_stable", st["n_stable"], "samples")
+        v.update({f"{p}_{k}": st[k] for k in ("p_stable", "p_stable_lo", "p_stable_hi")}, "")
+        v.update({f"{p}_{k}": st[k] for k in ("alpha_min", "alpha_median", "alpha_max")}, "1/s")
+        v.update({f"{p}_{k}": st[k] for k in ("cost_median", "cost_p95", "cost_max")}, over)
+        v.add(f"{p}_nominal_alpha", st["nominal_alpha"], "1/s")
+        v.add(f"{p}_nominal_cost", st["nominal_cost"], f"{mod.COST} [{cu}]; null if unstable")
+        v.add(f"{p}_nominal_stable", st["nominal_stable"], "bool")
+        members = [c.name for c in sweep.controllers if c.member_of == p]
+        if members:
+            v.add(f"{p}_design_spread", design_spread([stats[m] for m in members]),
+                  f"{{statistic: [lo, hi] over the {len(members)} members of the near-optimal set (member 0: this "
+                  f"design; results/forbes2011/design_spread): p_stable, p_stable_lo, p_stable_hi [-], alpha_* "
+                  f"[1/s], cost_* and nominal_cost [{mod.COST} {cu}]; null: undefined for some member}}")
         channels[f"/{spec.plant}"].update({f"{p}_alpha": alpha, f"{p}_cost": cost, f"{p}_stable": stable.astype(float)})
         field_units.update({f"{p}_alpha": "1/s", f"{p}_cost": f"{mod.COST} [{cu}] (NaN/null if unstable)",
                             f"{p}_stable": "1 if alpha < 0"})
@@ -302,7 +342,7 @@ def compute(options: dict, data_dir: Path):
         how = {"shards": 0}
     sweep_seconds = time.perf_counter() - t0
     values, series = summarize(sweep, cols)
-    prov = dict(how, labels={c.name: c.label for c in sweep.controllers},
-                groups={c.name: c.plant for c in sweep.controllers}, fingerprint=sweep.fingerprint(),
+    prov = dict(how, labels={c.name: c.label for c in sweep.swept}, groups={c.name: c.plant for c in sweep.swept},
+                fingerprint=sweep.fingerprint(),
                 n_samples=sweep.n_samples, seed=sweep.seed, evaluate_seconds=round(sweep_seconds, 3))
     return Result(values=values, series=(series,), provenance=prov)
