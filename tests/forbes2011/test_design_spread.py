@@ -56,7 +56,7 @@ def test_membership_is_the_band(res):
         e = res.values[d]
         J0 = e["slots"][0]["J2"]
         for s in e["slots"][1:]:
-            inside = s["converged"] and s["J2"] is not None and abs(s["J2"] - J0) <= band * J0
+            inside = s["J2"] is not None and abs(s["J2"] - J0) <= band * J0 and ds.in_family(d, s["x"])
             assert s["in_band"] == inside, (d, s)
             if not s["in_band"]:  # the slot repeats member 0, so [lo, hi] is unchanged
                 assert res.systems[d][s["slot"]] == res.systems[d][0]
@@ -86,3 +86,27 @@ def test_report_note_is_computed(res):
     note = res.values["report_note"]
     worst = max(v["robustness_map_worst_cell"] for v in res.values["determined"].values())
     assert f"{100 * worst:.2g} %" in note and "1e-05" in note
+
+
+def test_members_are_stationary_or_held_by_the_spr_constraint(res, M, P):
+    """The unconstrained full-order search ends below the stated gradient tolerance (band /
+    sigma) in every member; the constrained searches end on their SPR constraint (Table 2:
+    the grid condition within 1e-4 of its margin; Sec. 5.1: the k2 condition's relative
+    slack within 1e-4), which is what holds their gradient away from zero."""
+    from replicate.forbes2011 import optimize
+    from replicate.forbes2011.results import table2
+
+    tol = res.values["stationarity_tol"]
+    assert tol == res.values["band"] / 0.01
+    for d in res.values["designs"]:
+        e = res.values[d]
+        xs = [np.array(s["x"]) for s in e["slots"] if s["in_band"]]
+        for x, g in zip(xs, e["relative_gradient"]):
+            assert g == pytest.approx(ds.relative_gradient(M, d, x), rel=1e-9)
+        if d == "full_order":
+            assert not e["constrained"] and e["stationary"] and max(e["relative_gradient"]) <= tol
+        elif d == "table2_n5":  # on the optimizer's grid, to SLSQP's feasibility tolerance
+            om = table2.optimizer_grid(P)
+            assert all(-1e-5 <= optimize.ritz_spr_slack(x, P.optimizer.spr_margin, om) <= 1e-4 for x in xs)
+        else:
+            assert all(-1e-9 <= optimize.md_spr_slack(x) <= 1e-4 for x in xs)

@@ -16,6 +16,10 @@ from replicate.io.tables import read_summary
 
 __all__ = ["plot", "ITEMS"]
 
+#: top of the spread row's (fixed, logarithmic) colour scale [%]: from the set's J2 band at
+#: the nominal plant to 1 %, so the scale does not move with the set (a wider cell saturates;
+#: the panel title prints the largest)
+SPREAD_TOP_PCT = 1.0
 #: (result, summary key, title, design_spread design or None)
 ITEMS = (("table2", "robustness_map_n5", "Ritz n=5 (SPR)", "table2_n5"),
          ("third_order", "robustness_map", "third order (SPR)", "third_order"),
@@ -76,9 +80,12 @@ def plot(results, png, pdf):
                      ha="center", va="center", transform=axw.transAxes, fontsize=8, color="0.35")
             axw.axis("off")
             continue
+        from matplotlib.colors import LogNorm
+
         width = 100 * (hi - lo) / lo
-        imw = axw.pcolormesh(fe, fm, width, shading="nearest", cmap="magma", vmin=0,
-                             vmax=max(float(np.nanmax(width)), 1e-6) if np.isfinite(width).any() else 1)
+        b = 100 * spread["band"]  # a fixed scale, from the band (the set at the nominal plant) up
+        imw = axw.pcolormesh(fe, fm, np.clip(width, b, None), shading="nearest", cmap="magma",
+                             norm=LogNorm(vmin=b, vmax=SPREAD_TOP_PCT))
         _log_axes(axw)
         axw.set_title(f"J2 spread over the set [%]\nlargest: {np.nanmax(width):.2g} %", fontsize=8)
         axw.set_xlabel("EI multiplier")
@@ -89,7 +96,8 @@ def plot(results, png, pdf):
     if spread:
         fig.text(0.5, 0.005, f"Set: the reported design and every re-search from a perturbed start that ends with J2 "
                  f"within {spread['band']:g} (relative) of it (results/forbes2011/design_spread). Bottom: "
-                 f"(hi - lo) / lo of J2 over the set, per cell.", ha="center", va="bottom", fontsize=7.5,
+                 f"(hi - lo) / lo of J2 over the set, per cell, on a fixed scale from the band to "
+                 f"{SPREAD_TOP_PCT:g} %.", ha="center", va="bottom", fontsize=7.5,
                  color="0.3")
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     save(fig, png, pdf)

@@ -10,8 +10,8 @@ For each design of parameters.yaml ``design_spread.designs`` this result re-runs
 design's own search (same optimizer, settings, SPR grid and bounds as in ``calibration``)
 from ``members`` starts: the reported optimum x with every coordinate multiplied by
 exp(sigma z_k), z_k ~ N(0, I) from ``default_rng(SeedSequence(seed, spawn_key=(crc32(design),
-k)))``. A search joins the set when it succeeds and its J2 lies within ``band`` (relative) of
-the reported J2; the reported design is member 0, carried over, never searched again. The
+k)))``. A search joins the set when it ends at a design of its family (:func:`in_family`) with
+J2 within ``band`` (relative) of the reported J2; the reported design is member 0, carried over, never searched again. The
 criterion was committed before any of these searches ran (git history of parameters.yaml).
 
 Then, over the set: ``design_spread: [lo, hi]`` of J2 in every cell of the robustness map
@@ -95,6 +95,46 @@ def search(P, M, design: str, x0) -> tuple[np.ndarray, float, bool, str]:
         return np.asarray(x0, dtype=float), float("inf"), False, f"start rejected: {exc}"
 
 
+#: which designs' searches are unconstrained (the full-order embedding: SPR by construction);
+#: the others stop on an SPR constraint (Table 2: the frequency grid; Sec. 5.1: k2 + 2 sqrt(k1 k3))
+UNCONSTRAINED = ("full_order",)
+
+
+def relative_gradient(M, design: str, x) -> float:
+    """max_i |x_i dJ2/dx_i| / J2 at ``x``: the first-order change of J2 (relative) for a 1 (unit
+    relative) step of any one coordinate. A member whose value is at most band / sigma cannot
+    be improved beyond the band by a step of the starts' size in any one coordinate, so it is
+    stationary to the set's own resolution (the stated tolerance, :func:`stationarity_tol`).
+    For a design on an active SPR constraint it is the constraint's pull, not a residual."""
+    if design == "table2_n5":
+        J, g = optimize.ritz_objective(M, x)
+    elif design == "third_order":
+        J, g = optimize.md_objective(M, x)
+    else:
+        J, g = embedding.objective(M, x, M.n_states)
+    return float(np.max(np.abs(np.asarray(x) * g)) / J)
+
+
+def stationarity_tol(spec) -> float:
+    """The gradient tolerance of a member of an unconstrained search: band / sigma."""
+    return spec.band / spec.sigma
+
+
+def in_family(design: str, x) -> bool:
+    """Whether the search's end is a design of its family (an SPR controller of that
+    parameterization): Table 2, (1 + w^2) Re g(jw) > 0 on the verification grid; Sec. 5.1, the
+    constraints of :func:`replicate.forbes2011.controllers.md_feasible` and Kp > 0; the
+    full-order embedding, always (SPR by construction). Membership of the set asks for this
+    and for J2 within the band, not for the optimizer's own success flag: L-BFGS-B can stop
+    'ABNORMAL' (a line search lost in round-off) at the bottom of a flat valley."""
+    x = np.asarray(x, dtype=float)
+    if design == "table2_n5":
+        return bool(x[-2] > 0 and x[-1] > 0 and optimize.ritz_spr_slack(x, 0.0) > 0)
+    if design == "third_order":
+        return bool(not controllers.md_feasible(*x[:6]) and x[6] > 0)
+    return True
+
+
 def _task(ctx, item):
     P, M = ctx
     design, k, x0 = item
@@ -169,19 +209,24 @@ def compute(options, data_dir, needs):
     v.add("band", spec.band, "relative J2 band of the set")
     v.add("claim_design", spec.claim_design, "which member the paper's robustness claim is tested on")
     v.add("members", spec.members, "searched slots per design (member 0, the reported design, besides)")
+    v.add("stationarity_tol", stationarity_tol(spec),
+          "relative gradient tolerance band / sigma (relative_gradient): what a member of an unconstrained search "
+          "must meet")
     members, systems, determined = {}, {}, {}
     for d in spec.designs:
         x_r, J_r = rep[d]
         slots = [{"slot": 0, "start": "reported design (carried over)", "J2": J_r, "in_band": True,
-                  "below_band": False, "converged": True, "message": "member 0"}]
+                  "below_band": False, "converged": True, "message": "member 0", "x": x_r.tolist()}]
         xs = [x_r]
         for k in range(1, spec.members + 1):
             x, J, ok, msg = runs[(d, k)]
             rel = (J - J_r) / J_r if np.isfinite(J) else float("inf")
-            inb = bool(ok and abs(rel) <= spec.band)
+            inb = bool(np.isfinite(J) and abs(rel) <= spec.band and in_family(d, x))
             slots.append({"slot": k, "start": f"perturbed, seed ({spec.seed}, crc32({d}), {k})",
                           "J2": float(J) if np.isfinite(J) else None, "in_band": inb,
-                          "below_band": bool(ok and rel < -spec.band), "converged": ok, "message": msg})
+                          "below_band": bool(np.isfinite(J) and rel < -spec.band and in_family(d, x)),
+                          "converged": ok, "message": msg,
+                          "x": np.asarray(x, dtype=float).tolist()})
             xs.append(x if inb else x_r)  # out of band or failed: the slot repeats member 0
         members[d] = (slots, xs)
     # the robustness maps of every distinct member, in parallel
@@ -197,6 +242,7 @@ def compute(options, data_dir, needs):
         Js = [next(it) for _ in inset]
         ctrls = [controller_of(d, x, N) for x in inset]
         J2s = [s["J2"] for s in slots if s["in_band"]]
+        grads = [relative_gradient(M, d, x) for x in inset]
         Kps = [c[3] for c in ctrls]
         roll = [evaluation.rolloff_frequency(*c[:3]) for c in ctrls]
         gains = np.array([20 * np.log10(np.abs(freqresp(*c[:3], None, GAIN_GRID)[:, 0, 0])) for c in ctrls])
@@ -207,6 +253,8 @@ def compute(options, data_dir, needs):
         entry = {
             "slots": slots, "n_in_band": len(inset), "n_below_band": sum(s["below_band"] for s in slots),
             "J2_spread": spread(J2s), "Kp_spread": spread(Kps), "rolloff_spread": spread(roll),
+            "relative_gradient": grads, "constrained": d not in UNCONSTRAINED,
+            "stationary": bool(max(grads) <= stationarity_tol(spec)),
             "gain_db_spread": {"omega": GAIN_GRID.tolist(), "lo": gains.min(axis=0).tolist(),
                                "hi": gains.max(axis=0).tolist()},
             "robustness_map": {"tip_mass_factor": fm.tolist(), "EI_factor": fe.tolist(), "design_spread": cells,
@@ -215,7 +263,11 @@ def compute(options, data_dir, needs):
                                "unstable_cells_worst_member": int(max(unstable))},
         }
         v.add(d, entry, "{slots: [{slot, start, J2 [-] (null: failed), in_band, below_band (J2 below the band: a "
-                        "better optimum), converged, message}], n_in_band, n_below_band, J2_spread [-], Kp_spread "
+                        "better optimum), converged (the optimizer's own flag), message, x (the search's end: the design's own coordinates, one member "
+                        "of the valley)}], n_in_band, n_below_band, relative_gradient [-] (per "
+                        "member in the set, max_i |x_i dJ2/dx_i| / J2), constrained (bool: the search stops on an SPR "
+                        "constraint), stationary (bool: every member's relative_gradient <= stationarity_tol), "
+                        "J2_spread [-], Kp_spread "
                         "[N/m], rolloff_spread [rad/s], gain_db_spread {omega [rad/s], lo, hi [dB]}, robustness_map "
                         "{tip_mass_factor, EI_factor, design_spread [[lo, hi] J2 [-] per cell; null = unstable for "
                         "some member (hi) or every member (lo)], unstable_cells_spread, J2_max_spread, "
