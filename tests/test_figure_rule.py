@@ -176,12 +176,13 @@ def test_the_repositorys_precision_file_names_real_figures_that_set_the_gid():
         assert key in figs, key
         paper = key.split("/")[0]
         code = (src / paper / "figures" / f"{figs[key].module}.py").read_text()
-        assert "VALLEY" in code, key
         for gid, tol in load_precision(key).items():
+            assert gid.upper() in code, (key, gid)  # the module sets the gid it declares
             for env, m in ent[gid]["measured"].items():
                 m = m if isinstance(m, dict) else {"px": m}
                 assert all(v <= tol[k] for k, v in m.items()), (key, env)
     for key, f in figs.items():
         paper = key.split("/")[0]
-        if "VALLEY" in (src / paper / "figures" / f"{f.module}.py").read_text():
+        code = (src / paper / "figures" / f"{f.module}.py").read_text()
+        if "VALLEY" in code:
             assert key in doc["figures"], f"{key} sets gid valley but declares no precision"

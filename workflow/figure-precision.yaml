@@ -11,7 +11,8 @@
 #
 # This file declares a coarser precision for marks with gid "valley" (set by the figure
 # modules: the curves, maps and statistics of a searched optimum, which is one member of a
-# flat valley of equal J2 - issue 24's measurement; and what is computed from it). Every other
+# flat valley of equal J2 - issue 24's measurement; and what is computed from it) and gid
+# "spread" (the range over a near-optimal set of such members, a sample statistic). Every other
 # mark of these figures, and every mark of every other figure, keeps 0.5 px and 0.5/255.
 #
 # Criterion (chosen after the measurement, so it is a declared tolerance, not a test): declared = 3 x the largest change
@@ -40,6 +41,12 @@ figures:
       colour: 0.1
       reason: "J2 over the (EI, tip mass) grid of the Ritz n = 5, third-order, full-order and H2 optima, and the colour scales (min to 95th percentile) and colour-bar ticks they set: designs of equal nominal J2 differ off nominal (issue 24 item 2)"
       measured: {unset: {px: 1.49, colour: 0.021}, npy-noavx512: {px: 2.03, colour: 0.0314}}
+    spread:
+      px: 0.5
+      colour: 1
+      text_rtol: 0.7
+      reason: "the bottom row, (hi - lo) / lo of J2 per cell over the near-optimal set of each searched optimum (results/forbes2011/design_spread), and the largest value its titles print: the range of 6 or 7 members of a flat valley is a sample statistic, and each kernel's searches land on other members, so a cell's width moves by up to a decade where it is near the band (colour 0.34 on the fixed log scale) and the largest by 21 %. Its geometry, scale, ticks and every other text are held to the default; its colours are not held (colour 1), its printed largest value to 70 %. Measured at commit fd4b343 (the spread row is newer than measured_on): each environment's results drawn with this file's code"
+      measured: {unset: {px: 0.0, colour: 0.336, text_rtol: 0.21}, npy-noavx512: {px: 0.0, colour: 0.28, text_rtol: 0.21}}
   forbes2011/weights_robustness:
     valley:
       px: 0.5

@@ -10,7 +10,7 @@ import io
 import re
 from pathlib import Path
 
-__all__ = ["COLOR_TOL", "PRECISION_FILE", "VALLEY", "PX_TOL", "compare_marks", "load_precision", "marks", "marks_path", "pyplot",
+__all__ = ["COLOR_TOL", "PRECISION_FILE", "VALLEY", "SPREAD", "PX_TOL", "compare_marks", "load_precision", "marks", "marks_path", "pyplot",
            "read_marks", "save", "siso_response"]
 
 STYLE = {
@@ -338,6 +338,9 @@ def _same_props(a: dict, b: dict, tol: dict | None) -> bool:
 #: gid of the marks that draw a searched optimum (one member of a flat valley) or what is
 #: computed from it; their precision is declared in :data:`PRECISION_FILE`
 VALLEY = "valley"
+#: gid of the marks that draw a near-optimal set's spread (results/forbes2011/design_spread:
+#: the range over a few members of a flat valley, a sample statistic); precision declared there too
+SPREAD = "spread"
 
 PRECISION_FILE = Path(__file__).resolve().parents[2] / "workflow" / "figure-precision.yaml"
 """The declared precision of marks that draw what the method does not determine (the

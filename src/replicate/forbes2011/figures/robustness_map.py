@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.figures_common import VALLEY, pyplot, save
+from replicate.figures_common import SPREAD, VALLEY, pyplot, save
 from replicate.io.tables import read_summary
 
 __all__ = ["plot", "ITEMS"]
@@ -89,8 +89,9 @@ def plot(results, png, pdf):
         _log_axes(axw)
         axw.set_title(f"J2 spread over the set [%]\nlargest: {np.nanmax(width):.2g} %", fontsize=8)
         axw.set_xlabel("EI multiplier")
-        axw.set_gid(VALLEY)
-        fig.colorbar(imw, ax=axw).ax.set_gid(VALLEY)
+        # the range over a few members of a flat valley: a sample statistic (figure-precision.yaml)
+        axw.set_gid(SPREAD)
+        fig.colorbar(imw, ax=axw).ax.set_gid(SPREAD)
     axes[0, 0].set_ylabel("tip mass multiplier")
     axes[1, 0].set_ylabel("tip mass multiplier")
     if spread:

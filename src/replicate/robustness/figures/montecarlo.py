@@ -56,8 +56,10 @@ def _spread_bar(ax, lohi, y):
     lo, hi = lohi
     if lo is None or hi is None:
         return
-    ax.plot([lo, hi], [y + 0.36, y + 0.36], color=SPREAD_COLOR, lw=3.0, solid_capstyle="butt")
-    ax.plot([0.5 * (lo + hi)], [y + 0.36], marker="|", color=SPREAD_COLOR, ms=5, mew=2.0, ls="none")
+    from replicate.figures_common import SPREAD
+
+    ax.plot([lo, hi], [y + 0.36, y + 0.36], color=SPREAD_COLOR, lw=3.0, solid_capstyle="butt", gid=SPREAD)
+    ax.plot([0.5 * (lo + hi)], [y + 0.36], marker="|", color=SPREAD_COLOR, ms=5, mew=2.0, ls="none", gid=SPREAD)
 
 
 def _box(ax, data, pos, color="0.55"):
