@@ -5,7 +5,7 @@ tolerance, a changed status or verdict, a count, a string or a boolean fails wha
 say; a malformed tolerances file is one line on stderr (exit 2). The committed file validates
 against its schema, no rule covers a whole result, and where the two OpenBLAS-kernel builds it
 was measured on exist (``REPLICATE_KERNEL_TREES="A:B"``, default
-``/tmp/h25/results:/tmp/s25/results``) every rule's ``measured`` spread and tolerance is
+``/tmp/k4/env/results:/tmp/k4/unset/results``) every rule's ``measured`` spread and tolerance is
 recomputed from them.
 """
 from __future__ import annotations
@@ -28,7 +28,7 @@ from replicate.io.tables import write_json
 ROOT = Path(__file__).resolve().parents[1]
 COMMITTED = ROOT / "workflow" / "diff-tolerances.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "diff-tolerances.schema.json"
-KERNEL_TREES = os.environ.get("REPLICATE_KERNEL_TREES", "/tmp/h25/results:/tmp/s25/results")
+KERNEL_TREES = os.environ.get("REPLICATE_KERNEL_TREES", "/tmp/k4/env/results:/tmp/k4/unset/results")
 
 #: the default --rtol / --atol of ``replicate diff``
 RTOL, ATOL = 1e-9, 1e-12
@@ -310,7 +310,8 @@ def test_committed_rules_are_tight_and_none_covers_a_whole_result():
         _, _, field = r["key"].partition(":")
         assert not re.fullmatch(r"(values)?[*.]*", field), (i, r["key"])  # a whole file's numbers
         if r.get("undetermined"):  # a path or a valley member's property, named by its key
-            assert re.search(r"iterations|nfev|messages?|spr_active|J2_history", r["key"]), (i, r["key"])
+            assert re.search(r"iterations|nfev|messages?|spr_active|J2_history|design_spread/.*(slots|report_note)",
+                             r["key"]), (i, r["key"])
             continue
         assert r["rtol"] == 0 or r["atol"] == 0, (i, "one of rtol, atol: the other is the command line's")
         m = r["measured"]
@@ -334,6 +335,10 @@ UNDETERMINED = {
     ("forbes2011/twolink_full_order/summary.json", "starts"): "iterations of the three full-order searches",
     ("synthesis/forbes2011_spr_h2/summary.json", "iterations_warm"): "the warm-started search's iteration count",
     ("synthesis/forbes2011_spr_h2/summary.json", "J2_history_warm"): "its J2 history, one entry per iteration",
+    ("forbes2011/design_spread/summary.json", "table2_n5"): "the ends of the Ritz n = 5 set's searches (slots)",
+    ("forbes2011/design_spread/summary.json", "third_order"): "the ends of the third-order set's searches (slots)",
+    ("forbes2011/design_spread/summary.json", "full_order"): "the ends of the full-order set's searches (slots)",
+    ("forbes2011/design_spread/summary.json", "report_note"): "the sentence that prints the set's largest spread",
 }
 
 

@@ -31,13 +31,23 @@
 # tests/test_diff_tolerances.py checks the file against the schema and, where the two builds exist,
 # recomputes every `measured` and the tolerance from it.
 
-measured_on: "commit 68d8606 (src, data and workflow as 3220624), built twice on one machine, one thread: OpenBLAS 0.3.30 Haswell kernel (OPENBLAS_CORETYPE=Haswell OPENBLAS_L2_SIZE=512, the environment's) against SkylakeX (both variables unset)"
+measured_on: "commit 68d8606 (src, data and workflow as 3220624), built twice on one machine, one thread: OpenBLAS 0.3.30 Haswell kernel (OPENBLAS_CORETYPE=Haswell OPENBLAS_L2_SIZE=512, the environment's) against SkylakeX (both variables unset); re-measured at commit fd4b343 (the design-spread rules added, every earlier rule reproduced within 5 %)"
 safety_factor: 10
 rules:
   # What the method does not determine (undetermined: true; not compared at all): an optimizer's
   # path, or a property of the one member of a flat valley the search returned. Added after the
   # kernel builds of issue 24 differed in exactly these fields (env kernel vs OPENBLAS unset vs
   # NumPy AVX-512 off, commit 8f3abed); statuses and verdicts are still compared exactly.
+  - key: "forbes2011/design_spread/summary.json:values.*.slots*"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "the ends of the near-optimal set's searches (J2, coordinates x, the optimizer's flag and message per slot): each search runs down a flat valley from a perturbed start, and where it stops is what the result exists to sample; what the set determines is compared below (its spreads), and the counts n_in_band, n_below_band and the unstable cells exactly"
+  - key: "forbes2011/design_spread/summary.json:values.report_note"
+    rtol: 0.0
+    atol: 0.0
+    undetermined: true
+    reason: "the report's sentence on the design spread, which prints the set's largest map spread and its ratio to the band (a sample statistic, compared as a number in values.determined)"
   - key: "forbes2011/calibration/summary.json:values.families.*.designs.*iterations*"
     rtol: 0.0
     atol: 0.0
@@ -906,6 +916,67 @@ rules:
     atol: 0.0
     measured: {rel: 1.5e-8, abs: 2.5e-11}
     reason: "Round-off level: the testbed sensitivity table. The two kernels differ by 1.5e-08 relative (2.5e-11 absolute); rtol = 10x."
+  # forbes2011/design_spread and the Monte Carlo over its sets (issue 24, item 2)
+  - key: "forbes2011/design_spread/summary.json:values.table2_n5.J2_spread*"
+    rtol: 1.1e-5
+    atol: 0.0
+    measured: {rel: 1.1e-6, abs: 3.0e-6}
+    reason: "J2 at the end of a search: the lowest and highest J2 of the re-optimized Ritz n = 5 design's near-optimal set (members within the 1e-5 band). The two kernels differ by 1.1e-06 relative (3e-06 absolute); rtol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.table2_n5.relative_gradient*"
+    rtol: 0.0
+    atol: 0.0019
+    measured: {rel: 0.075, abs: 0.00019}
+    reason: "Flat valley: the relative gradient max |x_i dJ2/dx_i| / J2 of each member of the re-optimized Ritz n = 5 design's set: a property of where each search stopped in the valley. The two kernels differ by 0.075 relative (0.00019 absolute); atol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.table2_n5.*"
+    rtol: 0.14
+    atol: 0.0
+    measured: {rel: 0.014, abs: 0.16}
+    reason: "Flat valley: the re-optimized Ritz n = 5 design's near-optimal set's spreads (Kp, roll-off, gain on GAIN_GRID, J2 per map cell, the map's largest J2): the range over 6 or 7 members of a flat valley, a sample statistic of where the searches stopped. The two kernels differ by 0.014 relative (0.16 absolute); rtol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.third_order.J2_spread*"
+    rtol: 2.6e-7
+    atol: 0.0
+    measured: {rel: 2.6e-8, abs: 7.2e-8}
+    reason: "J2 at the end of a search: the lowest and highest J2 of the third-order design's near-optimal set (members within the 1e-5 band). The two kernels differ by 2.6e-08 relative (7.2e-08 absolute); rtol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.third_order.relative_gradient*"
+    rtol: 0.0
+    atol: 0.00033000000000000005
+    measured: {rel: 0.015, abs: 3.3e-5}
+    reason: "Flat valley: the relative gradient max |x_i dJ2/dx_i| / J2 of each member of the third-order design's set: a property of where each search stopped in the valley. The two kernels differ by 0.015 relative (3.3e-05 absolute); atol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.third_order.*"
+    rtol: 0.068
+    atol: 0.0
+    measured: {rel: 0.0068, abs: 0.08}
+    reason: "Flat valley: the third-order design's near-optimal set's spreads (Kp, roll-off, gain on GAIN_GRID, J2 per map cell, the map's largest J2): the range over 6 or 7 members of a flat valley, a sample statistic of where the searches stopped. The two kernels differ by 0.0068 relative (0.08 absolute); rtol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.full_order.J2_spread*"
+    rtol: 1.6e-5
+    atol: 0.0
+    measured: {rel: 1.5e-6, abs: 4.3e-6}
+    reason: "J2 at the end of a search: the lowest and highest J2 of the full-order design's near-optimal set (members within the 1e-5 band). The two kernels differ by 1.5e-06 relative (4.3e-06 absolute); rtol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.full_order.relative_gradient*"
+    rtol: 0.0
+    atol: 0.00038
+    measured: {rel: 0.88, abs: 3.7e-5}
+    reason: "Flat valley: the relative gradient max |x_i dJ2/dx_i| / J2 of each member of the full-order design's set: a property of where each search stopped in the valley. The two kernels differ by 0.88 relative (3.7e-05 absolute); atol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.full_order.*"
+    rtol: 0.17
+    atol: 0.0
+    measured: {rel: 0.017, abs: 0.25}
+    reason: "Flat valley: the full-order design's near-optimal set's spreads (Kp, roll-off, gain on GAIN_GRID, J2 per map cell, the map's largest J2): the range over 6 or 7 members of a flat valley, a sample statistic of where the searches stopped. The two kernels differ by 0.017 relative (0.25 absolute); rtol = 10x."
+  - key: "forbes2011/design_spread/summary.json:values.determined*"
+    rtol: 0.0
+    atol: 0.93
+    measured: {rel: 0.83, abs: 0.093}
+    reason: "Flat valley: the relative spreads of the sets (a range over 6 or 7 members divided by its level): a sample statistic, of its own size between kernels. The two kernels differ by 0.83 relative (0.093 absolute); atol = 10x."
+  - key: "robustness/montecarlo/summary.json:values.forbes2011_full_order_design_spread*"
+    rtol: 0.036000000000000004
+    atol: 0.0
+    measured: {rel: 0.0036, abs: 0.0057}
+    reason: "Flat valley: the Monte Carlo statistics' [lo, hi] over the single-link full-order design's near-optimal set (results/forbes2011/design_spread), set by where the members' searches stopped, on the same sampled plants. The two kernels differ by 0.0036 relative (0.0057 absolute); rtol = 10x."
+  - key: "robustness/montecarlo/summary.json:values.forbes2011_third_order_design_spread*"
+    rtol: 0.023
+    atol: 0.0
+    measured: {rel: 0.0023, abs: 0.004}
+    reason: "Flat valley: the Monte Carlo statistics' [lo, hi] over the single-link third-order design's near-optimal set (results/forbes2011/design_spread), set by where the members' searches stopped, on the same sampled plants. The two kernels differ by 0.0023 relative (0.004 absolute); rtol = 10x."
   # robustness/montecarlo
   - key: "robustness/montecarlo/summary.json:values.forbes2012_*"
     rtol: 2.2e-7
