@@ -53,11 +53,13 @@ environment's alone. Against the reference tree (``--ref``, default the first on
    element beyond 1e-9 relative, its default, or a changed text), the elements beyond 1e-9
    and beyond 10 %, and the changes of ``status``; with ``--mcap`` also the largest
    ``max_rel`` of the MCAP fields, from ``python -m replicate diff A B --json``.
-3. The committed figure files (``git ls-tree HEAD figures``, png and pdf) byte-identical to
-   each tree's rebuilt ones, out of the total; PNGs that differ in bytes are also compared
-   pixel by pixel. A built tree starts without the committed figure files, so a figure whose
-   job did not run is ``missing``; in a reused tree a figure older than its oldest summary
-   is ``not rebuilt``. Neither counts as identical.
+3. The committed figure files (``git ls-tree HEAD figures``: png, pdf and the marks records)
+   byte-identical after each tree's build, out of the total, as the README's command 1 leaves
+   them: under the figure rule (:func:`replicate.figures_common.save`) a figure job keeps a
+   committed file whose marks did not move beyond their precision and renews its mtime, and
+   rewrites it otherwise. A built tree starts with the committed files, as a clone does; a
+   file older than the tree's oldest summary is ``not rebuilt`` (its job did not run), and
+   does not count as identical. PNGs that differ in bytes are also compared pixel by pixel.
 
 A job that fails does not stop the build (``--keep-going``): it is named with the last line
 of its log, and what depends on it is missing from the tables.
@@ -186,9 +188,8 @@ def build(label: str, dest: Path, rev: str) -> dict:
     dest.mkdir(parents=True, exist_ok=True)
     tar = subprocess.run(["git", "archive", rev], cwd=ROOT, capture_output=True, check=True).stdout
     subprocess.run(["tar", "-x", "-C", str(dest)], input=tar, check=True)
-    for f in (dest / "figures").glob("*/*"):  # every figure must be rebuilt to count (a failed job's stays missing)
-        if f.suffix in (".png", ".pdf"):
-            f.unlink()
+    # the committed figure files stay, as in a clone: the figure rule keeps or rewrites them, and a
+    # file whose job did not run is older than every summary ('not rebuilt', item3)
     digest = source_digest(dest)
     env = environ(ENVIRONMENTS[label][1])
     env["PYTHONPATH"] = str(dest / "src")
@@ -533,7 +534,7 @@ def committed_figures() -> dict:
     figs = {}
     for line in out.splitlines():
         meta, path = line.split("\t", 1)
-        if re.fullmatch(r"figures/[^/]+/[^/]+\.(png|pdf)", path):
+        if re.fullmatch(r"figures/[^/]+/[^/]+\.(png|pdf|marks\.json\.gz)", path):
             figs[path] = meta.split()[2]
     return figs
 
@@ -574,10 +575,12 @@ def item3(tree: Path, figs: dict) -> dict:
             (ma, pa), (mb, pb) = _pixels(old), _pixels(data)
             png_pixel_same += ma == mb and pa.shape == pb.shape and bool((pa == pb).all())
     png = [p for p in figs if p.endswith(".png")]
+    pdf = [p for p in figs if p.endswith(".pdf")]
     return {"total": len(figs), "identical": len(same),
             "png_total": len(png), "png_identical": sum(p.endswith(".png") for p in same),
             "png_pixel_identical_bytes_differ": png_pixel_same,
-            "pdf_total": len(figs) - len(png), "pdf_identical": sum(p.endswith(".pdf") for p in same),
+            "pdf_total": len(pdf), "pdf_identical": sum(p.endswith(".pdf") for p in same),
+            "marks_total": len(figs) - len(png) - len(pdf), "marks_identical": sum(p.endswith(".gz") for p in same),
             "differ": differ, "missing": missing, "not_rebuilt": stale}
 
 
@@ -686,11 +689,12 @@ def markdown(doc: dict) -> str:
                     t["elements_beyond_10pct"], t["non_numeric_changed"], t["status_changed"]])
     out.append("\n\n" + _table(["vs", "results changed", "fields differ", "fields > 10 %", "elements > 1e-9",
                                  "elements > 10 %", "texts changed", "status changed"], tot))
-    out.append("\n\n## Committed figure files byte-identical to the rebuilt ones\n")
-    out.append(_table(["tree", "identical / total", "PNG identical", "PDF identical",
+    out.append("\n\n## Committed figure files byte-identical after the build (the figure rule)\n")
+    out.append(_table(["tree", "identical / total", "PNG identical", "PDF identical", "marks identical",
                        "PNG bytes differ, pixels equal", "missing / not rebuilt", "differ"],
                       [[lab, f"{f['identical']} / {f['total']}", f"{f['png_identical']} / {f['png_total']}",
-                        f"{f['pdf_identical']} / {f['pdf_total']}", f["png_pixel_identical_bytes_differ"],
+                        f"{f['pdf_identical']} / {f['pdf_total']}",
+                        f"{f.get('marks_identical', 0)} / {f.get('marks_total', 0)}", f["png_pixel_identical_bytes_differ"],
                         f"{len(f['missing'])} / {len(f['not_rebuilt'])}", ", ".join(p.removeprefix("figures/") for p in f["differ"]) or "-"]
                        for lab, f in doc["figures"].items()]))
     return "\n".join(out) + "\n"
