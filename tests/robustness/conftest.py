@@ -115,3 +115,17 @@ def local_controllers():
 @pytest.fixture(scope="session")
 def all_controllers():
     return list(ALL)
+
+
+@pytest.fixture()
+def spec_dir(tmp_path, root):
+    """A copy of data/robustness/montecarlo.yaml to edit, with the single link's parameters
+    beside it (the near-optimal sets' sizes come from their design_spread)."""
+    import shutil
+
+    d = tmp_path / "robustness"
+    d.mkdir()
+    shutil.copy(root / "data" / "robustness" / "montecarlo.yaml", d / "montecarlo.yaml")
+    (tmp_path / "forbes2011").mkdir()
+    shutil.copy(root / "data" / "forbes2011" / "parameters.yaml", tmp_path / "forbes2011" / "parameters.yaml")
+    return d

@@ -1,8 +1,6 @@
 """The Monte Carlo over a near-optimal set (issue 24): ``design_spread: true`` in
 montecarlo.yaml evaluates every member of the controller's set (results/forbes2011/
 design_spread) on the same plants, and the summary gives ``<controller>_design_spread``."""
-import shutil
-
 import pytest
 import yaml
 
@@ -29,16 +27,6 @@ def test_members_are_expanded_and_hidden(root):
         params.with_options(sw, {"controllers": ["forbes2011_full_order__m0"]})
 
 
-@pytest.fixture()
-def spec(tmp_path, root):
-    d = tmp_path / "robustness"
-    d.mkdir()
-    shutil.copy(root / "data" / "robustness" / "montecarlo.yaml", d / "montecarlo.yaml")
-    (tmp_path / "forbes2011").mkdir()
-    shutil.copy(root / "data" / "forbes2011" / "parameters.yaml", tmp_path / "forbes2011" / "parameters.yaml")
-    return d
-
-
 def _edit(d, fn):
     doc = yaml.safe_load((d / "montecarlo.yaml").read_text())
     fn(doc)
@@ -53,10 +41,10 @@ def _edit(d, fn):
     (lambda d: d["controllers"]["forbes2012_h2"].update(design_spread=True),
      "adapter forbes2012 has no design spread"),
 ])
-def test_bad_design_spread_is_one_line_error(spec, edit, match):
-    _edit(spec, edit)
+def test_bad_design_spread_is_one_line_error(spec_dir, edit, match):
+    _edit(spec_dir, edit)
     with pytest.raises(ParameterError, match=match) as exc:
-        params.load(spec)
+        params.load(spec_dir)
     assert "\n" not in str(exc.value)
 
 

@@ -1,22 +1,10 @@
-"""The sweep specification: data/robustness/montecarlo.yaml and the per-result options."""
-import shutil
-
+"""The sweep specification: data/robustness/montecarlo.yaml and the per-result options
+(``spec_dir``: a copy to edit, conftest.py)."""
 import pytest
 import yaml
 
 from replicate.params import ParameterError
 from replicate.robustness import params
-
-
-@pytest.fixture()
-def spec_dir(tmp_path, root):
-    d = tmp_path / "robustness"
-    d.mkdir()
-    shutil.copy(root / "data" / "robustness" / "montecarlo.yaml", d / "montecarlo.yaml")
-    # the near-optimal sets' sizes come from the single link's parameters (design_spread)
-    (tmp_path / "forbes2011").mkdir()
-    shutil.copy(root / "data" / "forbes2011" / "parameters.yaml", tmp_path / "forbes2011" / "parameters.yaml")
-    return d
 
 
 def _edit(d, fn):
