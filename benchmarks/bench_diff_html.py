@@ -32,7 +32,7 @@ def write_pair(dst: Path) -> tuple[Path, Path]:
     B's fields are A's scaled by 1 + 1e-3 k (field k) and shifted after the 500th sample."""
     import numpy as np
 
-    from replicate.core.result import Series
+    from replicate.runtime.result import Series
     from replicate.io.mcaplog import write_series
 
     t = np.arange(N_MESSAGES) * 1e-3

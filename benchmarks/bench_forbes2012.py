@@ -31,7 +31,7 @@ def main():
     import cvxpy  # noqa: F401
 
     t_import = time.perf_counter() - t0
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.forbes2012 import design as D
     from replicate.forbes2012.hybrid_design import design_hybrid
     from replicate.forbes2012.params import load

@@ -92,7 +92,7 @@ def old_read_log(path, metadata: bool = False):
 
 
 def small_series():
-    from replicate.core.result import Series
+    from replicate.runtime.result import Series
 
     t = np.arange(200) * 1e-2
     return Series("bench", t, {"plant": {"x": np.sin(t), "v": np.cos(t)}, "ctrl": {"u": -t, "w": np.c_[t, 2 * t]}},
@@ -102,7 +102,7 @@ def small_series():
 def table2_series():
     """Shaped like results/forbes2011/table2's logs: 10 topics x 2401 samples of 4 float fields
     (decaying responses: values of every magnitude, full-length reprs)."""
-    from replicate.core.result import Series
+    from replicate.runtime.result import Series
 
     rng = np.random.default_rng(0)
     t = np.arange(2401) * 5e-3

@@ -33,7 +33,7 @@ OPTION_DEPENDENT = {
         "src/replicate/synthesis/twolink.py", "src/replicate/synthesis/survey.py",
         "src/replicate/forbes2011/twolink/evaluation.py", "src/replicate/forbes2011/twolink/simulate.py",
         "src/replicate/forbes2011/twolink/controllers.py", "src/replicate/forbes2011/twolink/model.py",
-        "src/replicate/forbes2011/twolink/params.py", "src/replicate/core/parallel.py",
+        "src/replicate/forbes2011/twolink/params.py", "src/replicate/runtime/parallel.py",
     },
 }
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from replicate import cli, diff
-from replicate.core.result import Series
+from replicate.runtime.result import Series
 from replicate.io.mcaplog import write_series
 from replicate.io.tables import write_json
 

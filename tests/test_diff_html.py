@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from replicate import cli, diff, diff_html, report
-from replicate.core.result import Series
+from replicate.runtime.result import Series
 from replicate.io.mcaplog import write_series
 from replicate.io.tables import read_summary, write_json
 

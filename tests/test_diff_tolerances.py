@@ -21,7 +21,7 @@ import pytest
 import yaml
 
 from replicate import cli, diff
-from replicate.core.result import Series
+from replicate.runtime.result import Series
 from replicate.io.mcaplog import write_series
 from replicate.io.tables import write_json
 

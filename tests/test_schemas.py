@@ -65,7 +65,7 @@ def test_every_produced_summary_has_a_unit_for_every_value():
 
 
 def test_values_builder_stores_value_and_unit_together():
-    from replicate.core.result import Result, Values
+    from replicate.runtime.result import Result, Values
 
     v = Values()
     assert v.add("omega", 12.5, "rad/s") == 12.5
@@ -83,7 +83,7 @@ def test_values_builder_stores_value_and_unit_together():
 
 
 def test_values_builder_refuses_a_key_twice_a_non_string_unit_and_a_mapping_without_the_key():
-    from replicate.core.result import MissingUnitError, Values
+    from replicate.runtime.result import MissingUnitError, Values
 
     v = Values()
     v.add("J2", 1.0, "")
@@ -97,13 +97,13 @@ def test_values_builder_refuses_a_key_twice_a_non_string_unit_and_a_mapping_with
 
 
 def _compute_missing_a_unit():
-    from replicate.core.result import Result
+    from replicate.runtime.result import Result
 
     return Result({"J2": 1.0, "omega": 2.0, "flag": True}, {"J2": ""})
 
 
 def test_result_without_a_unit_is_refused_naming_the_caller_and_the_keys():
-    from replicate.core.result import MissingUnitError
+    from replicate.runtime.result import MissingUnitError
 
     with pytest.raises(MissingUnitError) as exc:
         _compute_missing_a_unit()
@@ -117,7 +117,7 @@ def test_result_names_the_result_module_that_built_it():
     """The error names the outermost ``replicate.<paper>`` frame: the compute(), not a shared helper."""
     import types
 
-    from replicate.core.result import MissingUnitError, Result
+    from replicate.runtime.result import MissingUnitError, Result
 
     mod = types.ModuleType("replicate.forbes2011._units_probe")
     exec("def helper(R):\n    return R({'x': 1.0})\n"
@@ -127,7 +127,7 @@ def test_result_names_the_result_module_that_built_it():
 
 
 def test_result_takes_units_from_the_builder_or_the_dict_not_both():
-    from replicate.core.result import Result, Values
+    from replicate.runtime.result import Result, Values
 
     v = Values()
     v.add("J2", 1.0, "")

@@ -60,14 +60,14 @@ def _options(config_path: Path, paper: str, result: str, given: str | None = Non
 def _modules_loaded() -> list[str]:
     """Project source files this process has loaded, relative to the project root
     (``src/replicate/...py``), the entry point (``__main__``, ``cli``) and what its forked
-    workers loaded (:data:`replicate.core.parallel.WORKER_MODULES`) included: what a job's
+    workers loaded (:data:`replicate.runtime.parallel.WORKER_MODULES`) included: what a job's
     rule inputs must contain (``provenance.modules_loaded``; tests/test_dag_code_inputs.py
     compares it with the DAG's code inputs)."""
     out = set()
     src = (ROOT / "src").resolve()
     files = [getattr(mod, "__file__", None) for name, mod in list(sys.modules.items())
              if name in ("replicate", "__main__") or name.startswith("replicate.")]
-    workers = sys.modules.get("replicate.core.parallel")  # what forked workers loaded (forked_map)
+    workers = sys.modules.get("replicate.runtime.parallel")  # what forked workers loaded (forked_map)
     files += list(getattr(workers, "WORKER_MODULES", {}).values())
     for f in files:
         if f:
@@ -87,7 +87,7 @@ def cmd_compute(args) -> int:
     import json
 
     from replicate import registry
-    from replicate.core.result import ComputeError, Result
+    from replicate.runtime.result import ComputeError, Result
     from replicate.io.mcaplog import write_series
     from replicate.io.provenance import provenance
     from replicate.io.tables import jsonable, write_json
@@ -142,7 +142,7 @@ def cmd_compute(args) -> int:
                "values": dict(res.values), "units": dict(res.units), "provenance": prov}
     if res.status == "failed":
         # declared outputs must exist for the DAG to finish; empty logs say "failed" in their metadata
-        from replicate.core.result import Series
+        from replicate.runtime.result import Series
         import numpy as np
 
         for name in set(entry.logs) - names:

@@ -20,7 +20,7 @@ _ENTRY_FILES = ("src/replicate/__init__.py", "src/replicate/__main__.py", "src/r
                 "src/replicate/vocabulary.py")  # the parser's choices (cli.build_parser)
 #: what ``cli.cmd_compute`` (with ``_options`` and ``_modules_loaded``) imports besides the
 #: result's module; tests/test_dag_code_inputs.py checks it against cli.py's source
-COMPUTE_PATH = ("replicate.registry", "replicate.config", "replicate.core.result", "replicate.io.mcaplog",
+COMPUTE_PATH = ("replicate.registry", "replicate.config", "replicate.runtime.result", "replicate.io.mcaplog",
                 "replicate.io.provenance", "replicate.io.tables", "replicate.params")
 #: what ``cli.cmd_check`` imports
 CHECK_PATH = ("replicate.check", "replicate.io.tables")

@@ -54,7 +54,7 @@ class Entry:
         Its code inputs are not listed: the DAG derives them from the import graph
         (:func:`replicate.dag.result_code`).
     logs : tuple of str
-        MCAP file stems the result writes (each a :class:`~replicate.core.result.Series`).
+        MCAP file stems the result writes (each a :class:`~replicate.runtime.result.Series`).
     data : tuple of str
         Files under ``data/<paper>/`` the computation reads (rule inputs).
     systems : bool

@@ -58,7 +58,7 @@ def _compute(out: Path, root: Path | None = None) -> None:
 def _series(n: int, scale: float):
     import numpy as np
 
-    from replicate.core.result import Series
+    from replicate.runtime.result import Series
 
     t = np.linspace(0.0, 2.0, n)
     return Series("lengths", t, {"state": {"x": scale * np.sin(3 * t), "q": np.column_stack([t, scale * t ** 2])}},

@@ -86,7 +86,7 @@ def test_real_part_lmi_feasible_iff_the_bound_holds(shift):
 
 
 def test_bad_input_is_a_compute_error():
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     A = np.array([[0.0, 1.0], [-4.0, 0.1]])  # unstable
     B, C = np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]])

@@ -1,10 +1,10 @@
-"""replicate.core.parallel.forked_map: the numbers do not depend on the number of workers."""
+"""replicate.runtime.parallel.forked_map: the numbers do not depend on the number of workers."""
 import os
 
 import numpy as np
 import pytest
 
-from replicate.core.parallel import default_workers, forked_map
+from replicate.runtime.parallel import default_workers, forked_map
 
 
 def _eig(ctx, seed):

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.forbes2012 import design as D
 from replicate.forbes2012.model import freqresp
 

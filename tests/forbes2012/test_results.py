@@ -138,7 +138,7 @@ def test_published_yaml_loads_and_covers_issue_keys(data_dir):
 def test_infeasible_design_fails_the_result_visibly(tmp_path, data_dir):
     import shutil
 
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.forbes2012.results.margins import compute
 
     shutil.copy(data_dir / "parameters.yaml", tmp_path / "parameters.yaml")

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.core.result import Series
+from replicate.runtime.result import Series
 from replicate.io.mcaplog import LIBRARY, LogError, read_log, to_ns, write_series
 
 

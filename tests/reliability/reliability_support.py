@@ -343,7 +343,7 @@ def fuzz_seeds(workdir: Path) -> list[Path]:
     import numpy as np
 
     from replicate import cli, registry
-    from replicate.core.result import Series
+    from replicate.runtime.result import Series
     from replicate.io.mcaplog import write_series
 
     workdir = Path(workdir)

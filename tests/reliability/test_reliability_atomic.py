@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from replicate.core.result import Series
+from replicate.runtime.result import Series
 from replicate.io import atomic, mcaplog
 from replicate.io.atomic import atomic_write_bytes
 from replicate.io.mcaplog import read_log, write_series

@@ -21,7 +21,7 @@ import pytest
 
 from replicate import cli, registry
 from replicate.check import check_result
-from replicate.core.result import ComputeError, Result, Series
+from replicate.runtime.result import ComputeError, Result, Series
 from replicate.io.mcaplog import read_log
 
 PAPER, RESULT = "damaren2000", "forced_failure"

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.robustness import batch
 
 

@@ -224,7 +224,7 @@ def test_sampled_controller_entry_closes_to_the_loop(root):
 
 
 def test_stale_or_malformed_design_is_a_compute_error(root, designs, tmp_path):
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     f = tmp_path / "damaren2000" / "fig4" / "systems.json"
     f.parent.mkdir(parents=True)

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.robustness.adapters import forbes2011 as ad
 from replicate.robustness.adapters import forbes2011_twolink as ad2
 

@@ -79,7 +79,7 @@ def test_settings_checked():
 
 
 def test_stale_design_is_a_compute_error(root, tree, tmp_path):
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     doc = json.loads((tree / "results" / "forbes2012" / "margins" / "systems.json").read_text())
     doc["g1"]["A"][0][0] += 1.0

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.robustness import params
 from replicate.robustness.results import montecarlo as mc
 

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.synthesis.results import forbes2011_spr_h2 as mod
 from replicate.synthesis.lmi import J2_and_gradient, lmi_residuals, synthesize, synthesize_qn
 

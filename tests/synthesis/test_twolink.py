@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.synthesis import twolink
 from replicate.synthesis.results.forbes2011_spr_h2 import certify, modal_transform
 from replicate.synthesis.lmi import AffineLoop, synthesize_qn

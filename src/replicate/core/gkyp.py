@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from replicate.core.lti import freqresp
-from replicate.core.result import ComputeError
+from replicate.errors import ComputeError
 
 __all__ = ["real_part_lmi", "gain_lmi", "band_real_part_min", "band_gain_max", "normalize", "BandBound", "GKYPError"]
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from replicate.core.result import Series
+from replicate.runtime.result import Series
 from replicate.core.trajectories import periodic_quintic
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, ControlLaw, Params, Trajectory

@@ -24,9 +24,9 @@ import numpy as np
 
 from replicate.core import j2opt
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
-from replicate.forbes2011.controllers import DesignError
+from replicate.forbes2011.controllers import DesignError, marquez_damaren
 
-__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "pad", "embed", "optimize", "kyp_matrix"]
+__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "pad", "embed", "optimize", "kyp_matrix", "embedded_J2"]
 
 #: failure value of :func:`objective` (the single-link designs' value, design.PENALTY)
 PENALTY = 1e6
@@ -173,3 +173,15 @@ def optimize(model, x0, n, *, ftol=1e-12, maxiter=2000, Kp_bounds=(1e-4, 1e4)):
     r = j2opt.minimize(obj, x0, method="L-BFGS-B", bounds=bounds, ftol=ftol, gtol=1e-10, maxiter=maxiter,
                        keep_best="start")
     return r.x, r.J2, r
+
+
+def embedded_J2(M, md_x) -> float:
+    """J2 of the eq. (5) controller ``md_x = [a, b, c, k1, k2, k3, Kp]`` on the embedded
+    (balanced KYP) realization, as the full-order search evaluates its starts: the companion
+    form of eq. (5) spans ~12 decades and its Lyapunov solution can lose every digit."""
+    c = marquez_damaren(*md_x[:6])
+    try:
+        x = embed(c.Ac, c.Bc, c.Cc, md_x[6], M.n_states)
+    except DesignError:
+        return float("inf")
+    return float(objective(M, x, M.n_states)[0])

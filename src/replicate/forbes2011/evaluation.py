@@ -10,7 +10,7 @@ import numpy as np
 from replicate.core import passivity
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm, spectral_abscissa
 from replicate.core.lti import freqresp
-from replicate.core.result import Result, Series, Values, system_dict
+from replicate.runtime.result import Result, Series, Values, system_dict
 from replicate.forbes2011 import model as mdl
 
 __all__ = ["certify", "time_response", "response_metrics", "systems_object", "evaluate", "robustness_map",

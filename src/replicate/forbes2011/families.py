@@ -96,29 +96,17 @@ def design_set(P, W, *, full_order_eq7=True) -> dict:
     return assemble(P, W, main_part(P, W), eq7_part(P, W) if full_order_eq7 else None)
 
 
-def _embedded_J2(M, md_x) -> float:
-    """J2 of the eq. (5) controller ``md_x = [a, b, c, k1, k2, k3, Kp]`` on the embedded
-    (balanced KYP) realization, as the full-order search evaluates its starts: the companion
-    form of eq. (5) spans ~12 decades and its Lyapunov solution can lose every digit."""
-    c = controllers.marquez_damaren(*md_x[:6])
-    try:
-        x = embedding.embed(c.Ac, c.Bc, c.Cc, md_x[6], M.n_states)
-    except controllers.DesignError:
-        return float("inf")
-    return float(embedding.objective(M, x, M.n_states)[0])
-
-
 def _third_order_not_worse(M, md, x0, r3):
     """The third-order design: the search's result or its start, the Ritz n = 3 design in
     eq. (5) coordinates (the same controller), whichever :func:`replicate.core.decide.select`
-    picks (the start is a reference), both evaluated by :func:`_embedded_J2`. The eq. (5)
+    picks (the start is a reference), both evaluated by :func:`replicate.forbes2011.embedding.embedded_J2`. The eq. (5)
     family contains the Ritz n = 3 design, so its optimum is never worse. Under the weights
     'torque + rate noise' (a ~ 1e3) the search's own J2 can lose every digit and stop at a
     design 1.5 % worse than its start (one path of the perturbation test)."""
     from replicate.core.decide import Candidate, select
 
-    cands = [Candidate("search", _embedded_J2(M, md.x), md),
-             Candidate("Ritz n = 3 design", _embedded_J2(M, x0), None, reference=True)]
+    cands = [Candidate("search", embedding.embedded_J2(M, md.x), md),
+             Candidate("Ritz n = 3 design", embedding.embedded_J2(M, x0), None, reference=True)]
     win = select(cands)
     if win.payload is not None:
         return md

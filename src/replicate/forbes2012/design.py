@@ -30,7 +30,7 @@ from replicate.core import hybrid as hy
 from replicate.core.h2 import GeneralizedPlant, h2_optimal_controller
 from replicate.core.lti import System, freqresp
 from replicate.core.passivity import certify_spr
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.forbes2012.model import filter_ss, plant, series
 
 __all__ = ["Plants", "plants", "h2_generalized_plant", "h2_controller", "butterworth", "augmented",

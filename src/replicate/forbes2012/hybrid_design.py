@@ -12,7 +12,7 @@ import numpy as np
 from replicate.core import gkyp
 from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop, h2_norm
 from replicate.core.lti import System, dcgain
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.forbes2012 import design as D
 
 __all__ = ["HybridSynthesis", "HybridClaims", "claims", "design_hybrid"]

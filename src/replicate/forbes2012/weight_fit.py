@@ -139,7 +139,7 @@ def residuals(f) -> dict:
 
 def objective(P, pl, weights, cache=None) -> float:
     """Sum of squared scaled residuals; a failed design costs ``MISSING^2`` per target."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     w = np.asarray(weights, dtype=float)
     if not (np.isfinite(w).all() and w[0] > 0 and (w[1:] >= 0).all()):

@@ -133,7 +133,7 @@ def _json_messages(topic: str, fields: Mapping[str, Any], n: int) -> list[bytes]
 
 
 def write_series(path, series, metadata: Mapping[str, Mapping[str, Any]], attachments: Mapping[str, bytes] = ()):
-    """Write one :class:`~replicate.core.result.Series` to an MCAP file, atomically.
+    """Write one :class:`~replicate.runtime.result.Series` to an MCAP file, atomically.
 
     mcap's ``Writer`` lays out the file (header, schemas, channels, zstd chunks, indexes,
     summary, CRCs); each message is ``json.dumps(msg, sort_keys=True, allow_nan=False)`` of

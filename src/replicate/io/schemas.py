@@ -8,7 +8,7 @@ compiled once per process.
 
 Beyond what JSON Schema can say, the checks here also require that
 
-* summary: every key of ``values`` has a unit in ``units`` (a :class:`replicate.core.result.Result`
+* summary: every key of ``values`` has a unit in ``units`` (a :class:`replicate.runtime.result.Result`
   already refuses a value without one when it is built);
 * systems: ``A`` is n x n, ``B`` n x m, ``C`` p x n, ``D`` p x m (rows of equal length),
   and a generalized plant's partition adds up (``w + u`` = columns of ``B``, ``z + y`` =

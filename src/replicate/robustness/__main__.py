@@ -19,7 +19,7 @@ __all__ = ["main"]
 
 def main(argv=None) -> int:
     from replicate.cli import ROOT
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.io.provenance import provenance
     from replicate.params import ParameterError
     from replicate.robustness import params

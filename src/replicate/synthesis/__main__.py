@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[3]
 
 
 def main(argv=None) -> int:
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.io.tables import write_json
 
     ap = argparse.ArgumentParser(prog="python -m replicate.synthesis")

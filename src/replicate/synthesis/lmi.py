@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 
 __all__ = ["AffineLoop", "StepReport", "SynthesisResult", "synthesize", "synthesize_qn", "J2_and_gradient",
            "lmi_residuals", "TAUS", "RESIDUAL_TOL"]

@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from replicate.errors import InputError
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 
 __all__ = ["solver_survey", "load_survey", "SurveyError", "SCALINGS", "VERIFIER", "ROW_KEYS", "SURVEY_FILE"]
 

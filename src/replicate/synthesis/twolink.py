@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 
 __all__ = ["run", "lower_bound", "cold_start", "best_nlp"]
 

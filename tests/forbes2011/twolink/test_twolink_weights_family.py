@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from replicate.core.result import ComputeError
+from replicate.runtime.result import ComputeError
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
 from replicate.core.j2opt import closed_loop_objective

@@ -22,7 +22,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.result import Result
+from replicate.runtime.result import Result
 from replicate.damaren2000 import tracking
 
 __all__ = ["compute", "systems", "sampled_controller", "MU", "NEARLY_AS_GOOD", "FRICTION_SCALES", "SYSTEM_LAWS"]

@@ -26,7 +26,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.result import Result
+from replicate.runtime.result import Result
 from replicate.damaren2000 import tracking
 
 __all__ = ["compute", "MU", "FRICTION_SCALES", "FRICTION_SHARE"]

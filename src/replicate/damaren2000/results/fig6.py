@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import Result
+from replicate.runtime.result import Result
 from replicate.damaren2000 import tracking
 
 __all__ = ["compute", "MU", "ROW"]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import Result, Series
+from replicate.runtime.result import Result, Series
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import load
 

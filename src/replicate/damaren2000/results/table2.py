@@ -29,7 +29,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.lti import spectral_abscissa
-from replicate.core.result import Result
+from replicate.runtime.result import Result
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, ControlLaw, load
 

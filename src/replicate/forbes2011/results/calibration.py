@@ -32,7 +32,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011 import controllers
 from replicate.forbes2011 import optimize as design
 from replicate.forbes2011.model import Model
@@ -242,14 +242,14 @@ _ORDER = ("main", "eq7", "fit")
 
 def _parallel(P, fit_inputs, workers: int) -> dict:
     """Every :func:`_task` of every family, in ``workers`` forked processes (option 'workers',
-    default 2; :func:`replicate.core.parallel.forked_map`) or serially; ``{(kind, family):
+    default 2; :func:`replicate.runtime.parallel.forked_map`) or serially; ``{(kind, family):
     result}``. Each task is a pure function of ``P`` and the fit inputs, so the numbers do not
     depend on ``workers`` or on the order (tested). Clarabel (the tasks' KYP LMIs,
     :func:`replicate.core.passivity.kyp_lmi`) is imported here, before the fork: every worker
     inherits it instead of importing it on its first certificate."""
     import clarabel  # noqa: F401  (preloaded for the forked workers: see above)
 
-    from replicate.core.parallel import forked_map
+    from replicate.runtime.parallel import forked_map
 
     names = [f.name for f in P.families]
     tasks = [(kind, n) for kind in _ORDER for n in reversed(names)]

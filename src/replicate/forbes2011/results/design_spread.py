@@ -29,7 +29,7 @@ import zlib
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011 import controllers, embedding, evaluation, optimize
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
@@ -76,8 +76,7 @@ def controller_of(design: str, x, N: int):
 def search(P, M, design: str, x0) -> tuple[np.ndarray, float, bool, str]:
     """The design's own search from ``x0`` (as in :mod:`replicate.forbes2011.families`):
     ``(x, J2, success, message)``; J2 as the design set reports it (the third-order J2 on the
-    embedded realization, :func:`replicate.forbes2011.families._embedded_J2`)."""
-    from replicate.forbes2011 import families
+    embedded realization, :func:`replicate.forbes2011.embedding.embedded_J2`)."""
     from replicate.forbes2011.results import table2
 
     o = P.optimizer
@@ -88,7 +87,7 @@ def search(P, M, design: str, x0) -> tuple[np.ndarray, float, bool, str]:
             return r.x, float(r.J2), bool(r.success), r.message
         if design == "third_order":
             r = optimize.optimize_md(M, x0, ftol=o.ftol, maxiter=5 * o.maxiter)
-            return r.x, families._embedded_J2(M, r.x), bool(r.success), r.message
+            return r.x, embedding.embedded_J2(M, r.x), bool(r.success), r.message
         x, J, r = embedding.optimize(M, x0, M.n_states, ftol=o.ftol, maxiter=o.maxiter * 5)
         return x, float(J), bool(r.success), r.message
     except controllers.DesignError as exc:
@@ -189,7 +188,7 @@ def compute(options, data_dir, needs):
         roll-off [rad/s] and gain [dB] spreads, the robustness map's ``design_spread`` per
         cell; ``determined`` (relative spreads); ``systems.json`` with every slot's controller.
     """
-    from replicate.core.parallel import default_workers, forked_map
+    from replicate.runtime.parallel import default_workers, forked_map
     from replicate.core.lti import freqresp
 
     P = load(data_dir)

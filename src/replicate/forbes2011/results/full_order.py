@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Values
+from replicate.runtime.result import ComputeError, Values
 from replicate.forbes2011 import optimize
 from replicate.forbes2011.evaluation import design_result
 from replicate.forbes2011.model import Model

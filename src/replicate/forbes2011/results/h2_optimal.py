@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import Values
+from replicate.runtime.result import Values
 from replicate.forbes2011.optimize import lqg_J2  # noqa: F401  (re-exported; defined with the other J2 maps)
 from replicate.forbes2011.evaluation import design_result
 from replicate.forbes2011.model import Model

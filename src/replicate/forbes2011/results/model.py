@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.core.passivity import certify_spr, default_grid, kyp_certificate
-from replicate.core.result import Result, Values
+from replicate.runtime.result import Result, Values
 from replicate.forbes2011 import controllers
 from replicate.forbes2011 import optimize
 from replicate.forbes2011 import model as mdl

@@ -4,7 +4,7 @@ in words (Secs. 4, 5.2, 5.3 and 7), computed from the saved summaries of ``table
 from __future__ import annotations
 
 from replicate.core.decide import J2_BAND
-from replicate.core.result import Result, Values
+from replicate.runtime.result import Result, Values
 
 __all__ = ["compute", "STRICT"]
 

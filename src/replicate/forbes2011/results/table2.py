@@ -22,7 +22,7 @@ import numpy as np
 
 from replicate.core.decide import J2_BAND, improves, nonincreasing
 from replicate.core.passivity import default_grid
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.evaluation import EVALUATION_UNIT, ROBUSTNESS_MAP_UNIT
 from replicate.forbes2011 import controllers
 from replicate.forbes2011 import evaluation, optimize

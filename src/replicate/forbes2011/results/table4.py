@@ -22,7 +22,7 @@ import numpy as np
 from replicate.core import j2opt
 from replicate.core.decide import Candidate, nonincreasing, select
 from replicate.core.j2opt import InfeasibleStart, OptResult, minimize_j2
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
 
@@ -201,7 +201,7 @@ def reoptimize(S, published_designs):
     non-increasing in n and never above J2 at the printed row, exactly. The chain and the
     printed-row starts are independent: forked workers (``S.workers``), the same numbers.
     """
-    from replicate.core.parallel import forked_map
+    from replicate.runtime.parallel import forked_map
 
     rows = S.P.table4
     items = ["chain"] + list(range(1, len(rows)))

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Values
+from replicate.runtime.result import ComputeError, Values
 from replicate.forbes2011 import controllers
 from replicate.forbes2011 import optimize
 from replicate.forbes2011.results import table2

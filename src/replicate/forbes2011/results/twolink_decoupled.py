@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.j2opt import minimize_j2
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
 

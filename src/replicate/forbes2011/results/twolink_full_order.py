@@ -29,8 +29,8 @@ import numpy as np
 
 from replicate.core import j2opt
 from replicate.core.j2opt import minimize_j2
-from replicate.core.parallel import forked_map
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.parallel import forked_map
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
 

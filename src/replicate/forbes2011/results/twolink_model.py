@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from replicate.core.result import Result, Series, Values
+from replicate.runtime.result import Result, Series, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import model as mdl
 

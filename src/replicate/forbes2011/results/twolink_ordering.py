@@ -11,7 +11,7 @@ only on the weights' shape and on which local optima the optimizers reach.
 from __future__ import annotations
 
 from replicate.core.decide import J2_BAND
-from replicate.core.result import Result, Values
+from replicate.runtime.result import Result, Values
 
 __all__ = ["compute", "compute_tracking", "STRICT"]
 

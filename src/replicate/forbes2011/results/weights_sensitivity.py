@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from replicate.core.result import Result, Values
+from replicate.runtime.result import Result, Values
 from replicate.forbes2011.evaluation import ROBUSTNESS_MAP_UNIT
 from replicate.forbes2011 import controllers
 from replicate.forbes2011 import evaluation, optimize as design

@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.h2 import closed_loop, spectral_abscissa
-from replicate.core.parallel import default_workers, forked_map
-from replicate.core.result import ComputeError, Series
+from replicate.runtime.parallel import default_workers, forked_map
+from replicate.runtime.result import ComputeError, Series
 from replicate.forbes2011.twolink import controllers as dz
 from replicate.forbes2011.twolink import model as mdl
 from replicate.forbes2011.twolink.params import load

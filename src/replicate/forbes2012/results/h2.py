@@ -6,7 +6,7 @@ import numpy as np
 
 from replicate.core.h2 import closed_loop, h2_norm, h2_riccati
 from replicate.core.lti import dcgain, poles
-from replicate.core.result import Result, system_dict
+from replicate.runtime.result import Result, system_dict
 from replicate.forbes2012.design import h2_controller, h2_generalized_plant, plants
 from replicate.forbes2012.params import load
 from replicate.io.systems import generalized_plant

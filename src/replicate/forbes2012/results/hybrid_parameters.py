@@ -7,7 +7,7 @@ import numpy as np
 
 from replicate.core import hybrid as hy
 from replicate.core.lti import freqresp
-from replicate.core.result import ComputeError, Result
+from replicate.runtime.result import ComputeError, Result
 from replicate.forbes2012.design import plants
 from replicate.forbes2012.params import load
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from replicate.core.lti import FrequencyResponse
 from replicate.core.margins import MarginGridWarning, margins_dense
-from replicate.core.result import Result, system_dict
+from replicate.runtime.result import Result, system_dict
 from replicate.forbes2012 import design as D
 from replicate.forbes2012.hybrid_design import claims, design_hybrid
 from replicate.forbes2012.model import freqresp
@@ -99,7 +99,7 @@ def weight_sweep(P, pl, factors=WEIGHT_FACTORS, notes=None):
     to the list ``notes`` (:func:`_dense`)."""
     from dataclasses import replace
 
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     rows = []
     for f in factors:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.lti import poles
-from replicate.core.result import Result, system_dict
+from replicate.runtime.result import Result, system_dict
 from replicate.forbes2012 import model
 from replicate.forbes2012.design import plants
 from replicate.forbes2012.params import load

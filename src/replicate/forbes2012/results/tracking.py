@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.lti import System
-from replicate.core.result import Result, Series
+from replicate.runtime.result import Result, Series
 from replicate.core.trajectories import quintic
 from replicate.forbes2012 import design as D
 from replicate.forbes2012.hybrid_design import design_hybrid

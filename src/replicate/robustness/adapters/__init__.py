@@ -90,7 +90,7 @@ class Batch:
 def read_design(results_root, relpath: str):
     """``(doc, path)`` of ``results_root/relpath`` (a systems.json, schema-validated); a
     missing, unreadable or malformed file is a ComputeError naming it."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.errors import InputError
     from replicate.io.systems import read_systems
 
@@ -106,7 +106,7 @@ def read_design(results_root, relpath: str):
 def read_checked(results_root, relpath: str, check, settings: dict):
     """``(doc, path, check(doc, settings))``: :func:`read_design` and the adapter's
     ``check_systems``; what the check rejects is a ComputeError naming the file."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.params import ParameterError
 
     doc, path = read_design(results_root, relpath)

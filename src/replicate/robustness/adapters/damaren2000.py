@@ -166,7 +166,7 @@ def setup(data_root, settings: dict, results_root=None) -> Context:
     """Nominal parameters from ``data_root/damaren2000/parameters.yaml``, the law from
     ``results_root/damaren2000/fig4/systems.json``; its stored closed loop must be the one
     the paper's model builds for the nominal apparatus (else the file is stale)."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     check_settings(settings)
     doc, path, law = read_checked(results_root, needs(settings)[0], check_systems, settings)

@@ -138,7 +138,7 @@ def _plant(P, Kp: float, plant: dict):
 def setup(data_root, settings: dict, results_root=None) -> Context:
     """The design from ``results_root/forbes2011/<design>/systems.json``; its stored plant
     must be the nominal plant of ``data_root/forbes2011/parameters.yaml`` (else stale)."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     check_settings(settings)
     _, path, (Kp, Ac, Bc, Cc, stored) = _a.read_checked(results_root, needs(settings)[0], check_systems, settings)

@@ -98,7 +98,7 @@ def _plant(P, Kp, plant: dict):
 def setup(data_root, settings: dict, results_root=None) -> Context:
     """The design from ``results_root/forbes2011/<design>/systems.json``; its stored plant
     must be the nominal linearized plant of ``data_root/forbes2011/twolink.yaml`` (else stale)."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.io.systems import split_plant
 
     check_settings(settings)

@@ -111,7 +111,7 @@ def _load(data_dir: str):
 def setup(data_root, settings: dict, results_root=None) -> Context:
     """The controller from ``results_root/forbes2012/margins/systems.json``; its stored g1 and
     g1* must be the nominal plants of ``data_root/forbes2012/parameters.yaml`` (else stale)."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
     from replicate.io.systems import matrices
 
     check_settings(settings)

@@ -81,7 +81,7 @@ class Sweeper:
 
     def nominals(self) -> dict:
         """``{plant: nominal parameters}`` (ComputeError if two controllers of a plant disagree)."""
-        from replicate.core.result import ComputeError
+        from replicate.runtime.result import ComputeError
 
         out = {}
         for c, spec in enumerate(self.sweep.controllers):
@@ -147,7 +147,7 @@ def _jsonable(cols: dict) -> dict:
 def run_shard(sweep: rparams.Sweep, data_root, k: int, K: int, results_root=None) -> dict:
     """Evaluate shard ``k`` of ``K``; a JSON-able dict (columns + the sweep's fingerprint).
     ``results_root``: the ``results/`` tree adapters read the controllers from."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     cols = evaluate(sweep, Sweeper(sweep, data_root, results_root), shard_samples(sweep, k, K))
     for c, d in cols["controllers"].items():
@@ -164,7 +164,7 @@ def write_shard(path, shard: dict, provenance: dict) -> None:
 
 
 def read_shards(paths) -> list[dict]:
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     out = []
     for p in paths:
@@ -178,7 +178,7 @@ def read_shards(paths) -> list[dict]:
 def merge(sweep: rparams.Sweep, shards: list[dict]) -> dict:
     """The shards' columns in sample order -1 .. N-1: every sample exactly once, same sweep,
     same controllers and plants, or ComputeError."""
-    from replicate.core.result import ComputeError
+    from replicate.runtime.result import ComputeError
 
     fp = sweep.fingerprint()
     names = [c.name for c in sweep.controllers]
@@ -258,7 +258,7 @@ def design_spread(stats: list) -> dict:
 def summarize(sweep: rparams.Sweep, cols: dict):
     """Summary values, units and the ``samples`` Series from merged columns (no adapter is
     set up here: the nominal plant is sample -1)."""
-    from replicate.core.result import Series, Values
+    from replicate.runtime.result import Series, Values
 
     v = Values()
     v.add("controllers", [c.name for c in sweep.swept],
@@ -325,7 +325,7 @@ def compute(options: dict, data_dir: Path):
     """
     import time
 
-    from replicate.core.result import Result
+    from replicate.runtime.result import Result
 
     sweep = rparams.with_options(rparams.load(data_dir), options)
     data_root = Path(data_dir).parent

@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from replicate.core.result import ComputeError, Result, Values
+from replicate.runtime.result import ComputeError, Result, Values
 from replicate.io.systems import controller, read_systems
 
 __all__ = ["compute", "make_loop", "cold_start", "warm_start", "certify", "nlp_designs", "GOAL_REL"]
