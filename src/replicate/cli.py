@@ -26,7 +26,7 @@ from pathlib import Path
 
 __all__ = ["main", "ROOT"]
 
-ROOT = Path(os.environ.get("REPLICATE_ROOT", Path(__file__).resolve().parents[2]))
+from replicate.project import ROOT  # noqa: E402  (re-exported: the project root)
 
 
 def _die(msg: str) -> int:

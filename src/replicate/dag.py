@@ -17,6 +17,7 @@ __all__ = ["SHARED_CODE", "COMPUTE_PATH", "CHECK_PATH", "FIGURE_PATH", "result_d
 
 #: the entry point every job runs through (``python -m replicate ...``): loaded by every job
 _ENTRY_FILES = ("src/replicate/__init__.py", "src/replicate/__main__.py", "src/replicate/cli.py",
+                "src/replicate/project.py",  # ROOT
                 "src/replicate/vocabulary.py")  # the parser's choices (cli.build_parser)
 #: what ``cli.cmd_compute`` (with ``_options`` and ``_modules_loaded``) imports besides the
 #: result's module; tests/test_dag_code_inputs.py checks it against cli.py's source

@@ -330,9 +330,9 @@ def cmd_new(args, root) -> int:
 
 
 def main_new(argv=None, root=None) -> int:
-    """``python -m replicate new ARGV...`` (``root``: the project root, default :data:`replicate.cli.ROOT`)."""
+    """``python -m replicate new ARGV...`` (``root``: the project root, default :data:`replicate.project.ROOT`)."""
     if root is None:
-        from replicate.cli import ROOT as root
+        from replicate.project import ROOT as root
     return cmd_new(build_parser().parse_args(argv), root)
 
 

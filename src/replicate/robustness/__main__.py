@@ -18,7 +18,7 @@ __all__ = ["main"]
 
 
 def main(argv=None) -> int:
-    from replicate.cli import ROOT
+    from replicate.project import ROOT
     from replicate.runtime.result import ComputeError
     from replicate.io.provenance import provenance
     from replicate.params import ParameterError
