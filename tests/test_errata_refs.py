@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from replicate import registry
-from replicate.report import erratum_test_problem, load_errata
+from replicate.paperdata import erratum_test_problem, load_errata
 
 ROOT = Path(__file__).resolve().parents[1]
 ERRATA = [(p, e) for p in registry.PAPERS for e in load_errata(ROOT / "data" / p / "errata.yaml")]

@@ -405,7 +405,7 @@ def test_md_and_html_open_with_headline_then_claims_above_rows(tmp_path):
     assert report.headline_lines(doc)[0] == line
     md = (root / "results" / "report.md").read_text()
     first = md.split("\n## ")[0]
-    assert report._md_escape(line) in first
+    assert report.kit.md_escape(line) in first
     paper_part = md.split(f"\n## {PAPER}")[1]
     assert paper_part.index("the bound is conservative") < paper_part.index("quantity p\\_ok")
     html_text = (root / "results" / "report.html").read_text()

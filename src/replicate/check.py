@@ -32,7 +32,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-__all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "STATUSES", "KINDS", "PREDICTIVE"]
+__all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "apply_errata", "STATUSES", "KINDS",
+           "PREDICTIVE"]
 
 from replicate.errors import InputError
 from replicate.vocabulary import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (defined once, re-exported)
@@ -208,3 +209,16 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
         row["paper"] = paper
         rows.append(row)
     return rows
+
+
+def apply_errata(row: dict, erratum: dict | None) -> dict:
+    """The errata rule: a row outside its tolerance (``failed`` with a computed value) that an
+    erratum explains (:meth:`replicate.paperdata.PaperData.erratum_of`) is a ``deviation``
+    whose explanation is the erratum (printed, right, source); ``row["erratum"]`` names it
+    (None when no erratum explains the row). Returns the row, changed in place."""
+    row["erratum"] = erratum["id"] if erratum else None
+    if row["status"] == "failed" and erratum and row["reproduced"] is not None:
+        row["status"] = "deviation"
+        row["deviation"] = (f"erratum {erratum['id']} ({erratum['source']}): printed {erratum['printed']}; "
+                            f"right: {erratum['right']}")
+    return row

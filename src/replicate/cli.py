@@ -194,6 +194,10 @@ def cmd_validate(args) -> int:
 
 
 def cmd_diff(args) -> int:
+    if getattr(args, "html", None):  # the page (replicate.diff_html), which also prints the diff
+        from replicate.diff_html import main as html_main
+
+        return html_main(args, ROOT)
     from replicate.diff import main as diff_main
 
     return diff_main(args, ROOT)

@@ -69,7 +69,8 @@ from typing import Any
 from replicate.errors import InputError
 
 __all__ = ["DiffError", "Rule", "Tolerances", "load_tolerances", "glob_regex", "diff_logs", "diff_summaries",
-           "diff_reports", "diff_trees", "diff_paths", "compare_report_rows", "numerics_note", "format_table",
+           "diff_reports", "diff_trees", "diff_paths", "walk_paths", "compare_report_rows", "row_changes", "row_key",
+           "read_report", "numerics_of", "numerics_core", "label_options", "fmt", "numerics_note", "format_table",
            "print_doc", "main"]
 
 #: Directory names a tree walk never enters (outputs that are not results).
@@ -570,7 +571,7 @@ def _compare_summaries(sa: dict, sb: dict, label: str, rtol: float, atol: float,
 
 
 # --------------------------------------------------------------------------- reports
-def _report(path: Path) -> dict:
+def read_report(path: Path) -> dict:
     doc = _read_json(path)
     if not isinstance(doc, dict) or not isinstance(doc.get("rows"), list) or not all(
             isinstance(r, dict) and "paper" in r and "status" in r for r in doc["rows"]):
@@ -578,7 +579,7 @@ def _report(path: Path) -> dict:
     return doc
 
 
-def _row_key(r: dict) -> str:
+def row_key(r: dict) -> str:
     return f"{r['paper']}/{r.get('id') or (r.get('result', '') + ':' + r.get('quantity', ''))}"
 
 
@@ -603,15 +604,48 @@ def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]
     one side only), ``beyond_row_tolerance`` (whether the move also exceeds the row's
     published tolerance; None where that is not defined) and ``note``.
     """
-    return compare_report_rows(_report(Path(a))["rows"], _report(Path(b))["rows"], rtol=rtol, atol=atol)
+    return compare_report_rows(read_report(Path(a))["rows"], read_report(Path(b))["rows"], rtol=rtol, atol=atol)
+
+
+def row_changes(sides: dict, rtol: float, atol: float) -> dict:
+    """The row and verdict changes between two sides' report rows and claims (``sides``:
+    ``{"A": {"rows", "claims"}, "B": ...}``): ``{"status": rows whose status changed,
+    "beyond": rows changed beyond their published tolerance, "within": changed within it
+    (each largest relative change first), "claims": claims whose verdict changed, with the
+    moved rows among their evidence}``. What ``diff --html`` shows first."""
+    rows_a, rows_b = sides["A"].get("rows", []), sides["B"].get("rows", [])
+    entries = compare_report_rows(rows_a, rows_b, rtol=rtol, atol=atol)
+    ref = {row_key(r): r for r in rows_a}
+    ref.update({row_key(r): r for r in rows_b})
+    status, beyond, within = [], [], []
+    for e in entries:
+        e = dict(e, row=ref[e["key"]])
+        if e["status_a"] != e["status_b"]:
+            status.append(e)
+        elif e["changed"]:
+            (within if e.get("beyond_row_tolerance") is False else beyond).append(e)
+    moved = {e["key"]: e for e in status + beyond + within}
+    for group in (beyond, within):
+        group.sort(key=lambda e: (-(e["max_rel"] if e["max_rel"] is not None else math.inf), e["key"]))
+    ca = {f"{c['paper']}/{c['id']}": c for c in sides["A"].get("claims", [])}
+    cb = {f"{c['paper']}/{c['id']}": c for c in sides["B"].get("claims", [])}
+    claims = []
+    for key in sorted(set(ca) | set(cb)):
+        x, y = ca.get(key), cb.get(key)
+        if (x or {}).get("verdict") != (y or {}).get("verdict"):
+            c = y or x
+            ev = [moved[f"{c['paper']}/{r}"] for r in c.get("evidence", []) if f"{c['paper']}/{r}" in moved]
+            claims.append({"key": key, "claim": c, "verdict_a": x and x["verdict"], "verdict_b": y and y["verdict"],
+                           "why_a": (x or {}).get("why", ""), "why_b": (y or {}).get("why", ""), "evidence": ev})
+    return {"claims": claims, "status": status, "beyond": beyond, "within": within}
 
 
 def compare_report_rows(rows_a: list[dict], rows_b: list[dict], *, rtol: float = 1e-9,
                         atol: float = 1e-12) -> list[dict]:
     """The entries of :func:`diff_reports` for two lists of report rows (``report.json``
     ``rows``, or :func:`replicate.report.collect` ``rows``)."""
-    ra = {_row_key(r): r for r in rows_a}
-    rb = {_row_key(r): r for r in rows_b}
+    ra = {row_key(r): r for r in rows_a}
+    rb = {row_key(r): r for r in rows_b}
     out = []
     for key in sorted(set(ra) | set(rb)):
         x, y = ra.get(key), rb.get(key)
@@ -705,13 +739,13 @@ def _compare_statuses(a: Path, b: Path, errors: list | None = None) -> list[dict
     if not pa.is_file() or not pb.is_file():
         return [dict(_missing_row(REPORT, "*", "*", "B" if not pa.is_file() else "A"), tolerance_rules=[],
                      absorbed=False)]
-    pair = _read_pair(_report, pa, pb, REPORT, errors)
+    pair = _read_pair(read_report, pa, pb, REPORT, errors)
     if pair is None:
         return []
     ra, rb = pair
     out = []
     for channel, attr, xs, ys, keyf in (
-            ("rows", "status", ra["rows"], rb["rows"], _row_key),
+            ("rows", "status", ra["rows"], rb["rows"], row_key),
             ("claims", "verdict", _claims(ra, pa), _claims(rb, pb), lambda c: f"{c['paper']}/{c['id']}")):
         va, vb = {keyf(x): x.get(attr) for x in xs}, {keyf(y): y.get(attr) for y in ys}
         bad = [f"{k}: {va[k]} -> {vb[k]}" for k in sorted(set(va) & set(vb)) if va[k] != vb[k]]
@@ -758,7 +792,7 @@ def _diff_trees(a: Path, b: Path, rtol: float, atol: float, *, visit=None, error
 NUMERICS_KEYS = ("libraries", "numpy_simd", "env")
 
 
-def _numerics_of(kind: str, x) -> dict | None:
+def numerics_of(kind: str, x) -> dict | None:
     """``provenance.numerics`` of a decoded summary, report or MCAP log (None: not recorded)."""
     if kind == "mcap":
         n = ((getattr(x, "metadata", None) or {}).get("provenance") or {}).get("numerics")
@@ -772,11 +806,11 @@ def _numerics_of(kind: str, x) -> dict | None:
     return n if isinstance(n, dict) else None
 
 
-def _numerics_core(n: dict | None):
+def numerics_core(n: dict | None):
     return None if n is None else {k: n.get(k) for k in NUMERICS_KEYS}
 
 
-def _label_options(a: dict | None, b: dict | None) -> dict:
+def label_options(a: dict | None, b: dict | None) -> dict:
     """What :func:`replicate.io.provenance.numerics_label` should add to tell ``a`` from ``b``:
     NumPy's CPU features when they differ, the variables that differ."""
     if not (a and b):
@@ -797,11 +831,11 @@ def numerics_note(pairs: list[tuple[str, dict | None, dict | None]], *, count: b
     from replicate.io.provenance import numerics_label
 
     known = [(rel, a, b) for rel, a, b in pairs if a is not None or b is not None]
-    differ = [(rel, a, b) for rel, a, b in known if _numerics_core(a) != _numerics_core(b)]
+    differ = [(rel, a, b) for rel, a, b in known if numerics_core(a) != numerics_core(b)]
     if not differ:
         return None
     _, a, b = differ[0]
-    opts = _label_options(a, b)
+    opts = label_options(a, b)
     where = f" in {len(differ)} of {len(known)} files" if count else ""
     return (f"note: numerics differ{where}: A {numerics_label(a, **opts)}, B {numerics_label(b, **opts)}; "
             "values may differ at round-off")
@@ -858,10 +892,10 @@ def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, tolerances=None
     DiffError
         Bad input (one line); ``tolerances`` with two ``report.json`` files.
     """
-    return _diff_paths(a, b, rtol, atol, tol=tolerances)
+    return walk_paths(a, b, rtol, atol, tol=tolerances)
 
 
-def _diff_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | None = None,
+def walk_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | None = None,
                 metadata: bool = False, tol=None) -> dict:
     """:func:`diff_paths` with the hooks of :func:`_diff_trees` in every mode (``visit``
     sees the pair of decoded logs, summaries or report documents)."""
@@ -881,12 +915,12 @@ def _diff_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | No
 
     def seen(rel, kind, xa, xb, rows):
         if ka != "tree" or kind == "summary":  # a tree's logs carry their summary's numerics
-            numerics.append((rel, _numerics_of(kind, xa), _numerics_of(kind, xb)))
+            numerics.append((rel, numerics_of(kind, xa), numerics_of(kind, xb)))
         if visit is not None:
             visit(rel, kind, xa, xb, rows)
 
     if ka == "report":
-        ra, rb = _report(a), _report(b)
+        ra, rb = read_report(a), read_report(b)
         rows = compare_report_rows(ra["rows"], rb["rows"], rtol=rtol, atol=atol)
         seen(a.name, "report", ra, rb, rows)
         doc.update(rows=rows, equal=not any(r["changed"] for r in rows),
@@ -932,7 +966,7 @@ def _tolerance_summary(tol: Tolerances, rows: list[dict], a: Path, b: Path, mode
             "by_rule": list(by.values()), "report": report}
 
 
-def _fmt(x, spec=".3g") -> str:
+def fmt(x, spec=".3g") -> str:
     if x is None:
         return "-"
     if isinstance(x, float):
@@ -1005,8 +1039,8 @@ def _format_tolerances(tol: dict, n: int) -> list[str]:
 def _format_rows(doc: dict) -> str:
     if doc["mode"] == "report":
         header = ["row", "status A", "status B", "reproduced A", "reproduced B", "max abs", "max rel", "", "note"]
-        body = [[r["key"], _fmt(r["status_a"]), _fmt(r["status_b"]), _fmt(r["reproduced_a"], ".6g"),
-                 _fmt(r["reproduced_b"], ".6g"), _fmt(r["max_abs"]), _fmt(r["max_rel"]),
+        body = [[r["key"], fmt(r["status_a"]), fmt(r["status_b"]), fmt(r["reproduced_a"], ".6g"),
+                 fmt(r["reproduced_b"], ".6g"), fmt(r["max_abs"]), fmt(r["max_rel"]),
                  "DIFF" if r["changed"] else "ok", r["note"]] for r in doc["rows"]]
     else:
         header = ["file", "channel", "field", "n A", "n B", "max abs", "max rel", "first diverges", "", "note"]
@@ -1021,20 +1055,16 @@ def _format_rows(doc: dict) -> str:
             verdict = "ok" if r["equal"] else "DIFF"
             if r.get("absorbed"):  # equal within the rules named
                 verdict = "rule " + ",".join(str(u["rule"]) for u in r["tolerance_rules"] if u["absorbed"])
-            body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), _fmt(r["max_abs"]),
-                         _fmt(r["max_rel"]), first, verdict, r["note"]])
+            body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), fmt(r["max_abs"]),
+                         fmt(r["max_rel"]), first, verdict, r["note"]])
     return _table(header, body)
 
 
 def main(args, root=None) -> int:
     """``python -m replicate diff A B [--rtol R] [--atol A] [--tolerances FILE] [--json]
-    [--html OUT [--max-channels N]]``; exit 0/1/2. ``--html`` (:mod:`replicate.diff_html`,
-    which reads ``root``'s ``data/`` for the report rows of a tree without a current
-    ``report.json``) adds the page and changes nothing else."""
-    if getattr(args, "html", None):
-        from replicate.diff_html import main as html_main
-
-        return html_main(args, root)
+    ``; exit 0/1/2. With ``--html`` the command line runs :func:`replicate.diff_html.main`
+    instead (the page, which reads ``root``'s ``data/`` for the report rows of a tree without
+    a current ``report.json``; it changes nothing else)."""
     try:
         tol = load_tolerances(args.tolerances) if getattr(args, "tolerances", None) else None
         doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol, tolerances=tol)

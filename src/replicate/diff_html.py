@@ -25,7 +25,7 @@ otherwise (absent, older, or not a report) they are computed from the tree's sum
 :func:`replicate.report.collect` with ``root``'s ``data/`` (published.yaml, errata.yaml,
 claims.yaml), and the page says which. MCAP and summary pairs have no report rows.
 
-Each file is read once: :func:`replicate.diff._diff_paths` hands every decoded pair to this
+Each file is read once: :func:`replicate.diff.walk_paths` hands every decoded pair to this
 module's visitor, so the terminal table, ``--json`` and the figures come from one decode. The
 terminal output and exit code are those of ``diff`` without ``--html``. A file unreadable on
 one side (truncated, corrupt) is listed on the page with the reader's message, the rest of
@@ -45,6 +45,7 @@ import time
 from pathlib import Path
 
 from replicate import diff
+from replicate.report import kit
 from replicate.diff import DiffError
 
 __all__ = ["DEFAULT_MAX_CHANNELS", "MAX_FIELDS", "collect", "render", "write", "draw_channel",
@@ -195,7 +196,7 @@ def _png(fig) -> bytes:
 
 # --------------------------------------------------------------------------- one pass
 class _Visitor:
-    """Keeps, while :func:`replicate.diff._diff_paths` walks, what the page needs of each pair:
+    """Keeps, while :func:`replicate.diff.walk_paths` walks, what the page needs of each pair:
     the figures of changed MCAP channels (drawn at once, so no decoded log outlives its file),
     every summary pair (values and provenance), MCAP provenance and the report documents."""
 
@@ -236,7 +237,7 @@ class _Visitor:
                                  f"{min(na, nb)})")
                 lt = next((r for r in changed if r["field"] == "log_time"), None)
                 if lt is not None and lt["n_diverged"]:
-                    flags.append(f"log_time differs (max {diff._fmt(lt['max_abs'])} s)")
+                    flags.append(f"log_time differs (max {diff.fmt(lt['max_abs'])} s)")
             t0 = time.perf_counter()
             png = draw_channel(ch, ca, cb, fields, title=f"{rel} — {ch}")
             self.draw_seconds += time.perf_counter() - t0
@@ -261,7 +262,7 @@ def _log_provenance(log) -> dict:
     p = {k: load(v) for k, v in (log.metadata.get("provenance") or {}).items()}
     cfg = {k: load(v) for k, v in (log.metadata.get("config") or {}).items()}
     return {"git_commit": p.get("git_commit"), "git_dirty": p.get("git_dirty"), "lock_sha256": p.get("lock_sha256"),
-            "options": cfg.get("options", p.get("options")), "numerics": diff._numerics_of("mcap", log)}
+            "options": cfg.get("options", p.get("options")), "numerics": diff.numerics_of("mcap", log)}
 
 
 def _summary_provenance(s: dict) -> dict:
@@ -281,7 +282,7 @@ def _tree_report(tree: Path, root, papers: tuple) -> tuple[dict | None, str]:
     if rpath.is_file():
         if rpath.stat().st_mtime >= _newest_summary(tree):
             try:
-                return diff._report(rpath), "its report.json"
+                return diff.read_report(rpath), "its report.json"
             except DiffError as exc:
                 why = f"report.json unusable ({exc})"
         else:
@@ -325,35 +326,6 @@ def _report_sides(doc: dict, vis: _Visitor, root) -> dict | None:
             "source": {"A": sa, "B": sb}}
 
 
-def _row_changes(sides: dict, rtol: float, atol: float) -> dict:
-    """Report rows grouped as the page shows them, and claims whose verdict changed."""
-    rows_a, rows_b = sides["A"].get("rows", []), sides["B"].get("rows", [])
-    entries = diff.compare_report_rows(rows_a, rows_b, rtol=rtol, atol=atol)
-    ref = {diff._row_key(r): r for r in rows_a}
-    ref.update({diff._row_key(r): r for r in rows_b})
-    status, beyond, within = [], [], []
-    for e in entries:
-        e = dict(e, row=ref[e["key"]])
-        if e["status_a"] != e["status_b"]:
-            status.append(e)
-        elif e["changed"]:
-            (within if e.get("beyond_row_tolerance") is False else beyond).append(e)
-    moved = {e["key"]: e for e in status + beyond + within}
-    for group in (beyond, within):
-        group.sort(key=lambda e: (-(e["max_rel"] if e["max_rel"] is not None else math.inf), e["key"]))
-    ca = {f"{c['paper']}/{c['id']}": c for c in sides["A"].get("claims", [])}
-    cb = {f"{c['paper']}/{c['id']}": c for c in sides["B"].get("claims", [])}
-    claims = []
-    for key in sorted(set(ca) | set(cb)):
-        x, y = ca.get(key), cb.get(key)
-        if (x or {}).get("verdict") != (y or {}).get("verdict"):
-            c = y or x
-            ev = [moved[f"{c['paper']}/{r}"] for r in c.get("evidence", []) if f"{c['paper']}/{r}" in moved]
-            claims.append({"key": key, "claim": c, "verdict_a": x and x["verdict"], "verdict_b": y and y["verdict"],
-                           "why_a": (x or {}).get("why", ""), "why_b": (y or {}).get("why", ""), "evidence": ev})
-    return {"claims": claims, "status": status, "beyond": beyond, "within": within}
-
-
 # --------------------------------------------------------------------------- collect
 def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int = DEFAULT_MAX_CHANNELS,
             root=None, tolerances=None) -> dict:
@@ -390,9 +362,9 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     t0 = time.perf_counter()
     vis = _Visitor(max_channels)
     errors: list[dict] = []
-    doc = diff._diff_paths(a, b, rtol, atol, visit=vis, errors=errors, metadata=True, tol=tolerances)
+    doc = diff.walk_paths(a, b, rtol, atol, visit=vis, errors=errors, metadata=True, tol=tolerances)
     sides = _report_sides(doc, vis, root)
-    changes = _row_changes(sides, rtol, atol) if sides else {"claims": [], "status": [], "beyond": [], "within": []}
+    changes = diff.row_changes(sides, rtol, atol) if sides else {"claims": [], "status": [], "beyond": [], "within": []}
     if doc["mode"] == "report":
         ra, rb = vis.reports
         keys = ("git_commit", "git_dirty", "lock_sha256", "numerics")
@@ -423,21 +395,18 @@ def _section(P: list, anchor: str, title: str) -> None:
 
 
 def _status_cell(status):
-    from replicate.report import _Raw, _badge
 
-    return _badge(status) if status else _Raw("<td>absent</td>")
+    return kit.badge(status) if status else kit.Raw("<td>absent</td>")
 
 
 def _verdict_cell(v):
-    from replicate.report import _Raw, _verdict_badge
 
-    return _verdict_badge(v) if v else _Raw("<td>absent</td>")
+    return kit.verdict_badge(v) if v else kit.Raw("<td>absent</td>")
 
 
 def _fv(x) -> str:
-    from replicate.report import fmt_value
 
-    return fmt_value(x)
+    return kit.fmt_value(x)
 
 
 def _num(x) -> str:
@@ -445,20 +414,18 @@ def _num(x) -> str:
 
 
 def _row_table(entries: list[dict]) -> str:
-    from replicate.report import _html_table, _tol
 
     body = []
     for e in entries:
         r = e["row"]
         body.append([e["key"], r.get("quantity", ""), _fv(r.get("published")), _fv(e["reproduced_a"]),
-                     _fv(e["reproduced_b"]), _num(e["max_abs"]), _tol(r.get("tolerance") or {}), r.get("unit", ""),
+                     _fv(e["reproduced_b"]), _num(e["max_abs"]), kit.fmt_tol(r.get("tolerance") or {}), r.get("unit", ""),
                      _status_cell(e["status_a"]), _status_cell(e["status_b"])])
-    return _html_table(["row", "quantity", "published", "A", "B", "|B − A|", "tolerance", "unit", "status A",
+    return kit.html_table(["row", "quantity", "published", "A", "B", "|B − A|", "tolerance", "unit", "status A",
                         "status B"], body, num_cols=(2, 3, 4, 5, 6))
 
 
 def _summary_section(page: dict) -> list[str]:
-    from replicate.report import _e, _html_table
 
     doc = page["doc"]
     if doc["mode"] == "report":
@@ -487,39 +454,38 @@ def _summary_section(page: dict) -> list[str]:
                          else "absent", unit or "", _num(r["max_abs"]), _num(r["max_rel"]),
                          f"{r['n_diverged']} of {max(r['n_a'], r['n_b'])}" if r["n_diverged"] is not None else "—",
                          r["note"]])
-        P.append(f'<h3 id="summary-{_e(label)}">{_e(label)}</h3>')
-        P.append(_html_table(["value", "A", "B", "unit", "max |B − A|", "max rel", "elements differing", "note"],
+        P.append(f'<h3 id="summary-{kit.escape(label)}">{kit.escape(label)}</h3>')
+        P.append(kit.html_table(["value", "A", "B", "unit", "max |B − A|", "max rel", "elements differing", "note"],
                              body, num_cols=(1, 2, 4, 5)))
     if one_sided:
         P.append('<h3 id="one-sided">Files on one side only</h3>')
-        P.append(_html_table(["file", "present in"], [[r["file"], r["note"].replace("only in ", "")]
+        P.append(kit.html_table(["file", "present in"], [[r["file"], r["note"].replace("only in ", "")]
                                                       for r in one_sided]))
     return P
 
 
 def _series_section(page: dict) -> list[str]:
-    from replicate.report import _e
 
     P = []
     if not page["series"]:
         return ["<p>No MCAP log differs.</p>"]
     for s in page["series"]:
-        P.append(f'<h3 id="series-{_e(s["file"])}">{_e(s["file"])}</h3>')
+        P.append(f'<h3 id="series-{kit.escape(s["file"])}">{kit.escape(s["file"])}</h3>')
         for f in s["figures"]:
-            cap = [f"<code>{_e(s['file'])}</code>, channel <code>{_e(f['channel'])}</code>: A solid, B dashed, "
-                   f"B − A below; fields {_e(', '.join(f['fields']))}"]
+            cap = [f"<code>{kit.escape(s['file'])}</code>, channel <code>{kit.escape(f['channel'])}</code>: A solid, B dashed, "
+                   f"B − A below; fields {kit.escape(', '.join(f['fields']))}"]
             if f["more_fields"]:
-                cap.append(f"not drawn (more than {MAX_FIELDS} changed): {_e(', '.join(f['more_fields']))}")
+                cap.append(f"not drawn (more than {MAX_FIELDS} changed): {kit.escape(', '.join(f['more_fields']))}")
             if f["max_rel"] is not None:
                 cap.append(f"max relative difference {_num(f['max_rel'])}")
             if f["first_time_s"] is not None:
                 cap.append(f"first divergence at t = {f['first_time_s']:.6g} s")
-            cap += [f'<span class="flag">{_e(x)}</span>' for x in f["flags"]]
-            P.append(f'<figure><img alt="{_e(s["file"])} {_e(f["channel"])}" src="data:image/png;base64,{f["png"]}">'
+            cap += [f'<span class="flag">{kit.escape(x)}</span>' for x in f["flags"]]
+            P.append(f'<figure><img alt="{kit.escape(s["file"])} {kit.escape(f["channel"])}" src="data:image/png;base64,{f["png"]}">'
                      f"<figcaption>{'; '.join(cap)}.</figcaption></figure>")
         if s["not_drawn"]:
             P.append(f"<p>Also changed, not drawn (<code>--max-channels</code>): "
-                     f"{_e(', '.join(s['not_drawn']))}.</p>")
+                     f"{kit.escape(', '.join(s['not_drawn']))}.</p>")
     return P
 
 
@@ -529,10 +495,9 @@ def _short(x, n: int = 12) -> str:
 
 def _prov_section(page: dict) -> list[str]:
     from replicate.io.provenance import numerics_label
-    from replicate.report import _Raw, _e, _html_table
 
     note = page["doc"].get("numerics_note")
-    P = [f'<p class="flag" id="numerics-note">{_e(note)}</p>'] if note else []
+    P = [f'<p class="flag" id="numerics-note">{kit.escape(note)}</p>'] if note else []
     if not page["provenance"]:
         return P + ["<p>No provenance recorded on either side.</p>"]
     keys = (("git_commit", 12), ("git_dirty", 8), ("lock_sha256", 12), ("options", 400), ("numerics", 0))
@@ -542,37 +507,36 @@ def _prov_section(page: dict) -> list[str]:
         for k, n in keys:
             if k == "numerics":  # the kernel in a few words; changed when any part differs
                 na, nb = pa.get(k), pb.get(k)
-                same = diff._numerics_core(na) == diff._numerics_core(nb)
-                opts = {} if same else diff._label_options(na, nb)
+                same = diff.numerics_core(na) == diff.numerics_core(nb)
+                opts = {} if same else diff.label_options(na, nb)
                 x, y = numerics_label(na, **opts), numerics_label(nb, **opts)
             else:
                 x, y = _short(pa.get(k), n), _short(pb.get(k), n)
                 same = x == y
-            row.append(_Raw(f'<td class="code">{_e(x)}</td>' if same else
-                            f'<td class="code chg">A: {_e(x)}<br>B: {_e(y)}</td>'))
+            row.append(kit.Raw(f'<td class="code">{kit.escape(x)}</td>' if same else
+                            f'<td class="code chg">A: {kit.escape(x)}<br>B: {kit.escape(y)}</td>'))
         n_diff += any('class="code chg"' in c for c in row[1:])
         body.append(row)
     head = ["result" if page["doc"]["mode"] == "tree" else "file", "git commit", "dirty", "environment.lock sha256",
             "options", "numerics"]
-    return P + [f"<p>{n_diff} of {len(body)} differ between A and B (highlighted).</p>", _html_table(head, body)]
+    return P + [f"<p>{n_diff} of {len(body)} differ between A and B (highlighted).</p>", kit.html_table(head, body)]
 
 
 def render(page: dict) -> str:
     """The page (one self-contained HTML document) of :func:`collect`'s output."""
-    from replicate.report import CSS, _e, _html_table  # the report's look
 
     doc, ch, errors = page["doc"], page["changes"], page["errors"]
     verdict = diff.format_table(dict(doc, rows=[])).splitlines()[-1]
     title = f"replicate diff: {Path(doc['a']).name} vs {Path(doc['b']).name}"
     P = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
          '<meta name="viewport" content="width=device-width, initial-scale=1">',
-         f"<title>{_e(title)}</title>", f"<style>{CSS}{EXTRA_CSS}</style></head><body>",
+         f"<title>{kit.escape(title)}</title>", f"<style>{kit.CSS}{EXTRA_CSS}</style></head><body>",
          "<h1>Diff of two runs</h1>",
-         f"<p>A: <code>{_e(doc['a'])}</code><br>B: <code>{_e(doc['b'])}</code></p>"]
+         f"<p>A: <code>{kit.escape(doc['a'])}</code><br>B: <code>{kit.escape(doc['b'])}</code></p>"]
     tol = doc.get("tolerances")
     if tol is not None:  # where the declared tolerances come from, and what they let pass
-        P.append(f'<p class="src">Declared tolerances: <code>{_e(tol["file"])}</code> ({tol["n_rules"]} rules): '
-                 f'{tol["n_absorbed"]} of {doc["n_compared"]} fields within them; report.json {_e(tol["report"])}.</p>')
+        P.append(f'<p class="src">Declared tolerances: <code>{kit.escape(tol["file"])}</code> ({tol["n_rules"]} rules): '
+                 f'{tol["n_absorbed"]} of {doc["n_compared"]} fields within them; report.json {kit.escape(tol["report"])}.</p>')
     identical = doc["equal"] and not errors and not any(ch.values())
     if identical:
         P += [f'<p class="same">A and B are identical: {doc["n_compared"]} '
@@ -585,18 +549,18 @@ def render(page: dict) -> str:
               f"{len(ch['beyond'])} moved beyond their tolerance, {len(ch['within'])} within it",
               f"{sum(len(s['figures']) + len(s['not_drawn']) for s in page['series'])} changed channels in "
               f"{len(page['series'])} MCAP file{'s' if len(page['series']) != 1 else ''}"]
-    P += [f'<p class="headline">{_e(verdict)}</p>', '<ul class="headline">'
-          + "".join(f"<li>{_e(c)}</li>" for c in counts) + "</ul>",
+    P += [f'<p class="headline">{kit.escape(verdict)}</p>', '<ul class="headline">'
+          + "".join(f"<li>{kit.escape(c)}</li>" for c in counts) + "</ul>",
           "<nav>" + "".join(f'<a href="#{k}">{t}</a>' for k, t in (
               ("verdicts", "verdicts"), ("status", "status"), ("summary", "summary values"),
               ("series", "time series"), ("provenance", "provenance"))) + "</nav>"]
     for e in errors:
-        P.append(f'<div class="note">Unreadable on side {e["side"]}: <code>{_e(e["file"])}</code>: {_e(e["message"])}'
+        P.append(f'<div class="note">Unreadable on side {e["side"]}: <code>{kit.escape(e["file"])}</code>: {kit.escape(e["message"])}'
                  "</div>")
     src = page["report_source"]
     _section(P, "verdicts", "Verdict changes")
     if src:
-        P.append(f'<p class="src">Rows and verdicts of A: {_e(src["A"])}. Of B: {_e(src["B"])}.</p>')
+        P.append(f'<p class="src">Rows and verdicts of A: {kit.escape(src["A"])}. Of B: {kit.escape(src["B"])}.</p>')
     if ch["claims"]:
         body = []
         for c in ch["claims"]:
@@ -605,7 +569,7 @@ def render(page: dict) -> str:
                               != e["reproduced_b"] else "") for e in c["evidence"]) or "none moved"
             body.append([c["key"], c["claim"]["claim"], c["claim"].get("source", ""), _verdict_cell(c["verdict_a"]),
                          _verdict_cell(c["verdict_b"]), f"{c['why_b']}. Evidence that moved: {ev}"])
-        P.append(_html_table(["claim", "statement", "source", "verdict A", "verdict B", "why (B)"], body))
+        P.append(kit.html_table(["claim", "statement", "source", "verdict A", "verdict B", "why (B)"], body))
     else:
         P.append("<p>No claim changed verdict.</p>" if src else "<p>No claims: MCAP or summary inputs.</p>")
     _section(P, "status", "Status changes")

@@ -11,7 +11,8 @@ from dataclasses import dataclass, field
 
 from replicate.errors import InputError
 
-__all__ = ["Entry", "Figure", "PAPERS", "PSEUDO_PAPERS", "entries", "entry", "figures", "UnknownResult"]
+__all__ = ["Entry", "Figure", "PAPERS", "PSEUDO_PAPERS", "entries", "entry", "figures", "UnknownResult", "citation",
+           "report_sections"]
 
 PAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness", "synthesis")
 #: registry entries that are not papers (no printed numbers or claims of their own)
@@ -111,4 +112,26 @@ def figures(papers=PAPERS) -> list[tuple[str, Figure]]:
             if (e.paper, f.name) not in seen:
                 seen.add((e.paper, f.name))
                 out.append((e.paper, f))
+    return out
+
+
+def _package(paper: str):
+    if paper not in PAPERS:
+        raise UnknownResult(f"unknown paper {paper!r} (known: {', '.join(PAPERS)})")
+    return importlib.import_module(f"replicate.{paper}")
+
+
+def citation(paper: str) -> str:
+    """The paper package's declared ``CITATION`` (every registry paper has one; tested)."""
+    return _package(paper).CITATION
+
+
+def report_sections(paper: str) -> list:
+    """The report sections the paper declares (``REPORT_SECTIONS`` in its package: a tuple of
+    ``"module:function"``), as callables ``function(root) -> {"title", "line", "header",
+    "body", "failed", "num_cols"}``. The report calls them; it imports no paper itself."""
+    out = []
+    for spec in getattr(_package(paper), "REPORT_SECTIONS", ()):
+        mod, _, fn = str(spec).partition(":")
+        out.append(getattr(importlib.import_module(mod), fn))
     return out

@@ -92,17 +92,13 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
 def validate_verdict_files(data_dir) -> None:
     """``published.yaml``, ``claims.yaml`` and ``errata.yaml`` of one paper; a problem is a
     :class:`~replicate.params.ParameterError` naming file, entry and problem."""
-    from replicate.check import PublishedError, load_published
-    from replicate.claims import ClaimsError, load_claims
-    from replicate.report import ReportError, load_errata
+    from replicate import paperdata
+    from replicate.check import PublishedError
+    from replicate.claims import ClaimsError
 
-    data_dir = Path(data_dir)
     try:
-        pub = data_dir / "published.yaml"
-        ids = {e["id"] for e in load_published(pub)} if pub.is_file() else set()
-        load_claims(data_dir / "claims.yaml", ids)
-        load_errata(data_dir / "errata.yaml")
-    except (PublishedError, ClaimsError, ReportError) as exc:
+        paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
+    except (PublishedError, ClaimsError, paperdata.DataError) as exc:
         raise ParameterError(str(exc)) from None
 
 

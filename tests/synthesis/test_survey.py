@@ -99,27 +99,28 @@ def test_report_renders_survey(tmp_path):
 
 
 def test_report_without_survey(tmp_path):
-    from replicate.report import solver_survey_section
+    from replicate.synthesis.report_section import solver_survey
 
-    sec = solver_survey_section(tmp_path)
+    sec = solver_survey(tmp_path)
     assert "no solver survey recorded" in sec["line"].lower() and sec["body"] == []
 
 
 def test_failed_row_never_certified_in_table(tmp_path):
     """Even a file that says otherwise is refused: a failed row cannot be certified."""
-    from replicate.report import ReportError, solver_survey_section
+    from replicate.synthesis.report_section import solver_survey
+    from replicate.synthesis.survey import SurveyError
 
     p = _write(tmp_path, _survey_doc([_row("SCS", "failed", message="x", certified=True)]))
-    with pytest.raises(ReportError, match=r"solver_survey.json: key 'rows\[0\]\.certified': a failed row"):
-        solver_survey_section(tmp_path)
+    with pytest.raises(SurveyError, match=r"solver_survey.json: key 'rows\[0\]\.certified': a failed row"):
+        solver_survey(tmp_path)
     doc = _survey_doc([_row("SCS", "ok")])
     del doc["rows"][0]["iterations"]
     _write(tmp_path, doc)
-    with pytest.raises(ReportError, match=r"key 'rows\[0\]\.iterations': missing"):
-        solver_survey_section(tmp_path)
+    with pytest.raises(SurveyError, match=r"key 'rows\[0\]\.iterations': missing"):
+        solver_survey(tmp_path)
     p.write_text("{")
-    with pytest.raises(ReportError, match="not valid JSON"):
-        solver_survey_section(tmp_path)
+    with pytest.raises(SurveyError, match="not valid JSON"):
+        solver_survey(tmp_path)
 
 
 @pytest.mark.slow

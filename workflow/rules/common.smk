@@ -55,7 +55,7 @@ def report_targets():
     return ["results/report.json", "results/report.md", "results/report.html"] if REPORT else []
 
 
-REPORT = Path("src/replicate/report.py").is_file()
+REPORT = Path("src/replicate/report/__init__.py").is_file()  # the report package (replicate.report)
 
 
 # inputs of the replication report (workflow/rules/report.smk): the files its job loads

@@ -16,6 +16,9 @@ CITATION = (
     'start (a pseudo-paper of the registry: no publication).'
 )
 
+#: the report's section of this package (replicate.registry.report_sections)
+REPORT_SECTIONS = ("replicate.synthesis.report_section:solver_survey",)
+
 _F2011 = ("results/forbes2011/full_order/summary.json", "results/forbes2011/full_order/systems.json",
           "results/forbes2011/third_order/summary.json", "results/forbes2011/table2/summary.json",
           "data/forbes2011/parameters.yaml")

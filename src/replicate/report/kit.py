@@ -1,0 +1,182 @@
+"""The formatting kit every view of the project shares: numbers and tolerances as text,
+terminal columns, Markdown escaping and tables, and the HTML pieces (escaping, tables, status
+and verdict badges, the stylesheet). The report's views (:mod:`.terminal`, :mod:`.markdown`,
+:mod:`.html`) and the diff page (:mod:`replicate.diff_html`) use it, so they look alike."""
+from __future__ import annotations
+
+import html as _html
+import re
+from typing import Any
+
+__all__ = ["fmt_num", "fmt_value", "fmt_diff", "fmt_tol", "cmp_word", "cut", "columns", "Raw", "md_escape",
+           "md_line", "md_table", "VERDICT_MD", "BADGE_MD", "escape", "html_table", "badge", "verdict_badge",
+           "VERDICT_CLASS", "CSS", "ranges"]
+
+
+# --------------------------------------------------------------------------- numbers
+def fmt_num(x: float, digits: int = 6) -> str:
+    return f"{x:.{digits}g}"
+
+
+def fmt_value(x: Any, *, published: bool = False, missing: bool = False, digits: int = 6) -> str:
+    """Compact text for a published or reproduced value (null is infinite when printed)."""
+    if missing:
+        return "—"
+    if x is None:
+        return "∞ (null)" if published else "null"
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, (int, float)):
+        return fmt_num(x, digits)
+    if isinstance(x, list):
+        parts = [fmt_value(v, published=published, digits=min(digits, 4)) for v in x[:8]]
+        return "[" + ", ".join(parts) + (", …" if len(x) > 8 else "") + "]"
+    return str(x)
+
+
+def fmt_diff(x) -> str:
+    return "—" if x is None else f"{x:.2g}"
+
+
+def fmt_tol(t: dict) -> str:
+    """``{abs, rel}`` -> "±0.001 + 2 %" ("exact" when both are zero)."""
+    parts = []
+    if t.get("abs"):
+        parts.append(f"±{fmt_num(t['abs'], 3)}")
+    if t.get("rel"):
+        parts.append(f"{fmt_num(100 * t['rel'], 3)} %")
+    return " + ".join(parts) or "exact"
+
+
+def cmp_word(row: dict) -> str:
+    """"≤ " / "≥ " for a one-sided published row, "" otherwise."""
+    return {"le": "≤ ", "ge": "≥ "}.get(row.get("compare", "value"), "")
+
+
+def ranges(nums: list[int]) -> str:
+    """[1, 2, 3, 5] -> '#1-3, #5'."""
+    out, start, prev = [], None, None
+    for n in nums + [None]:
+        if start is not None and (n is None or n != prev + 1):
+            out.append(f"#{start}" if start == prev else f"#{start}–{prev}")
+            start = None
+        if n is not None and start is None:
+            start = n
+        prev = n
+    return ", ".join(out)
+
+
+# --------------------------------------------------------------------------- terminal
+def cut(s: str, width: int) -> str:
+    return s if len(s) <= width else s[:width - 1] + "…"
+
+
+def columns(header, body) -> list[str]:
+    """A plain-text table: the header, a rule, the rows, each column as wide as its widest cell."""
+    widths = [max([len(h)] + [len(b[i]) for b in body]) for i, h in enumerate(header)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(), "  ".join("-" * w for w in widths)]
+    return lines + ["  ".join(c.ljust(w) for c, w in zip(b, widths)).rstrip() for b in body]
+
+
+# --------------------------------------------------------------------------- Markdown
+class Raw(str):
+    """Pre-rendered text: a ``<td>...</td>`` cell in HTML, Markdown that is not escaped."""
+
+
+_MD_SPECIAL = re.compile(r"([\\`*_\[\]<>|])")
+
+
+def md_escape(s: Any) -> str:
+    """Plain text for a Markdown table cell or paragraph (emphasis and pipes escaped)."""
+    if isinstance(s, Raw):
+        return str(s)
+    return _MD_SPECIAL.sub(r"\\\1", " ".join(str(s).split()))
+
+
+def md_line(s: str) -> str:
+    """A paragraph of plain text that reads as itself in the raw file too: escaped like
+    :func:`md_escape`, but an underscore inside a word (``table4_nonincreasing``) is left
+    as it is (CommonMark never reads it as emphasis)."""
+    return re.sub(r"(?<=[A-Za-z0-9])\\_(?=[A-Za-z0-9])", "_", md_escape(s))
+
+
+def md_table(header, body) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(md_escape(c) for c in row) + " |" for row in body]
+    return out
+
+
+VERDICT_MD = {k: Raw(v) for k, v in {"reproduced": "✅ reproduced", "not reproduced": "❌ **not reproduced**",
+                                      "depends": "⚠️ depends", "untestable": "⬜ untestable"}.items()}
+BADGE_MD = {k: Raw(v) for k, v in {"reproduced": "✅ reproduced", "deviation": "⚠️ deviation",
+                                    "failed": "❌ **failed**", "missing": "⬜ **missing**"}.items()}
+
+
+# --------------------------------------------------------------------------- HTML
+CSS = """
+:root{--ok:#1a7f37;--dev:#9a6700;--bad:#cf222e;--miss:#57606a;--line:#d0d7de;--bg:#f6f8fa}
+*{box-sizing:border-box}
+body{font:15px/1.5 -apple-system,"Segoe UI",Helvetica,Arial,"DejaVu Sans",sans-serif;color:#1f2328;
+max-width:1200px;margin:0 auto;padding:24px 28px 64px;background:#fff}
+h1{font-size:28px;margin:0 0 8px}h2{font-size:22px;border-bottom:1px solid var(--line);padding-bottom:4px;margin-top:40px}
+h3{font-size:17px;margin-top:28px}h4{font-size:15px;margin:24px 0 8px}
+.cite{font-style:italic;color:#444}
+.scroll{overflow-x:auto;margin:8px 0 12px}
+table{border-collapse:collapse;font-size:13.5px;width:100%}
+th,td{border:1px solid var(--line);padding:4px 8px;text-align:left;vertical-align:top}
+th{background:var(--bg);font-weight:600;white-space:nowrap}
+td.num{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:12.5px;white-space:nowrap}
+td.num.wrap{white-space:normal;min-width:9em}
+tr.failed td{background:#ffebe9}tr.missing td{background:#f6f8fa}tr.deviation td{background:#fff8c5}
+.st{display:inline-block;padding:1px 8px;border-radius:10px;font-size:12px;font-weight:600;color:#fff;white-space:nowrap}
+.st.reproduced{background:var(--ok)}.st.deviation{background:var(--dev)}.st.failed{background:var(--bad)}
+.st.missing{background:var(--miss)}
+.counts{display:flex;gap:10px;flex-wrap:wrap;margin:10px 0}
+.counts span{padding:4px 12px;border-radius:6px;background:var(--bg);border:1px solid var(--line)}
+.note{border-left:4px solid var(--dev);background:#fff8c5;padding:6px 10px;margin:6px 0;font-size:14px}
+ul.expl{font-size:13.5px;margin:4px 0 12px;padding-left:20px}
+figure{margin:16px 0;padding:10px;border:1px solid var(--line);border-radius:6px;background:#fff}
+figure img{max-width:min(100%,900px);height:auto;display:block;margin:0 auto}
+figcaption{font-size:13.5px;color:#444;margin-top:6px}
+.prov td:first-child{white-space:nowrap;font-weight:600}
+nav a{margin-right:14px}
+ul.headline{font-size:16px;margin:12px 0;padding-left:22px}ul.headline li{margin:3px 0}
+p.headline{font-size:15.5px;font-weight:600;margin:6px 0}
+p.failure{color:var(--bad);font-size:16px;font-weight:700;margin:0 0 12px;overflow-wrap:anywhere}
+tr.v-not-reproduced td{background:#ffebe9}tr.v-depends td{background:#fff8c5}
+"""
+
+
+def escape(s: Any) -> str:
+    """HTML text of ``s`` (quotes escaped too)."""
+    return _html.escape(str(s), quote=True)
+
+
+def html_table(header, body, classes=None, num_cols=()) -> str:
+    """A scrollable table; a :class:`Raw` cell is put in as it is, ``num_cols`` are monospaced."""
+    h = "".join(f"<th>{escape(x)}</th>" for x in header)
+    head = f"<thead><tr>{h}</tr></thead>" if any(header) else ""
+    rows = []
+    for i, row in enumerate(body):
+        cls = f' class="{classes[i]}"' if classes else ""
+        cells = "".join(c if isinstance(c, Raw) else
+                        (f'<td class="num{" wrap" if len(c) > 18 else ""}">{escape(c)}</td>' if j in num_cols
+                         else f"<td>{escape(c)}</td>")
+                        for j, c in enumerate(row))
+        rows.append(f"<tr{cls}>{cells}</tr>")
+    return f'<div class="scroll"><table>{head}<tbody>{"".join(rows)}</tbody></table></div>'
+
+
+#: the badge colour class of each claim verdict
+VERDICT_CLASS = {"reproduced": "reproduced", "not reproduced": "failed", "depends": "deviation",
+                 "untestable": "missing"}
+
+
+def badge(status: str) -> Raw:
+    """A row status as a coloured badge cell."""
+    return Raw(f'<td><span class="st {status}">{status}</span></td>')
+
+
+def verdict_badge(v: str) -> Raw:
+    """A claim verdict as a coloured badge cell."""
+    return Raw(f'<td><span class="st {VERDICT_CLASS[v]}">{escape(v)}</span></td>')

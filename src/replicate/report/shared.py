@@ -1,0 +1,113 @@
+"""What the report's views share: the legend, the table headers and the cells they build
+from the report model (:mod:`.model`)."""
+from __future__ import annotations
+
+from replicate.report.kit import cmp_word, fmt_diff, fmt_tol, fmt_value, ranges
+from replicate.report.model import verdict_tally
+
+__all__ = ["LEGEND", "HEADLINE_HEADER", "CLAIM_HEADER", "ERRATA_HEADER", "CHOICES_HEADER", "ROW_HEADER", "prov_lines",
+           "row_cells", "headline_body", "claim_evidence", "notes_for", "sens_text", "measured_text", "errata_body",
+           "choices_body"]
+
+
+def prov_lines(prov: dict) -> list[tuple[str, str]]:
+    m = prov.get("machine", {})
+    pk = ", ".join(f"{k} {v}" for k, v in sorted(prov.get("packages", {}).items()))
+    return [("git commit", f"{prov.get('git_commit')}" + (" (dirty: uncommitted changes)" if prov.get("git_dirty")
+                                                            else " (clean)")),
+            ("environment.lock sha256", str(prov.get("lock_sha256"))),
+            ("date (UTC)", str(prov.get("date"))),
+            ("machine", f"{m.get('hostname')} ({m.get('system')} {m.get('release')}, {m.get('machine')}, "
+                        f"{m.get('cpus')} CPUs)"),
+            ("python", str(prov.get("python"))),
+            ("packages", pk)]
+
+
+def row_cells(i: int, r: dict) -> list[str]:
+    missing = r["status"] == "missing"
+    return [str(i), r["quantity"], r["source"], r["kind"], cmp_word(r) + str(r["printed"]),
+            fmt_value(r["reproduced"], missing=missing), r["unit"], fmt_tol(r["tolerance"]),
+            fmt_diff(r["abs_diff"]), fmt_diff(r["rel_diff"])]
+
+
+LEGEND = ("Only rows of kind prediction or experimental count as reproductions. A row is reproduced when "
+          "|reproduced − published| ≤ abs + rel·|published| (or its one-sided / boolean comparison); deviation "
+          "when outside that tolerance with a written explanation; failed when outside without one (or the "
+          "computation failed); missing when the result is not built yet. Calibrated numbers (fitted to), design "
+          "inputs (echoed) and checks that hold by construction are shown with their status but never counted as "
+          "reproductions; a failed row of any kind counts as failed and is named on the first line. "
+          "A claim is reproduced when every evidence row is; not reproduced when a deviation no documented choice "
+          "removes is among them; depends when it holds under some documented choices and not others.")
+HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "calibrated",
+                   "design input", "by construction", "claims"]
+CLAIM_HEADER = ["#", "claim", "source", "verdict", "evidence"]
+ERRATA_HEADER = ["id", "source", "printed", "right", "evidence"]
+CHOICES_HEADER = ["parameter", "value", "reason", "sensitivity", "measured"]
+
+
+def headline_body(doc) -> list[list[str]]:
+    out = []
+    for p, d in doc["papers"].items():
+        h = d["headline"]
+        out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:9]] + [verdict_tally(d["verdicts"])])
+    return out
+
+
+def claim_evidence(c: dict) -> str:
+    """The verdict's reason, then the evidence per choice (or the evidence rows)."""
+    parts = [c["why"]]
+    if c["choices"]:
+        parts += [f"{label}: {', '.join(ids)}" for label, ids in c["choices"].items()]
+        common = [x for x in c["evidence"] if not any(x in ids for ids in c["choices"].values())]
+        if common:
+            parts.append(f"every choice: {', '.join(common)}")
+    elif c["evidence"] and not c["why"].startswith("not reproduced"):
+        parts.append("rows: " + ", ".join(c["evidence"]))
+    if c["note"]:
+        parts.append(c["note"])
+    return " · ".join(p for p in parts if p)
+
+
+ROW_HEADER = ["#", "quantity", "source", "kind", "published", "reproduced", "unit", "tolerance", "abs diff",
+              "rel diff", "status"]
+
+
+def notes_for(rows) -> list[tuple[str, str, str]]:
+    """(row numbers, 'tolerance'|'deviation'|'note', text) for the rows' explanations;
+    identical texts are listed once with the numbers of the rows they apply to."""
+    groups: dict[tuple[str, str], list[int]] = {}
+    for i, r in enumerate(rows, 1):
+        groups.setdefault(("tolerance", " ".join(str(r["reason"]).split())), []).append(i)
+        if r["status"] != "reproduced" and str(r.get("deviation", "")).strip():
+            word = "deviation" if r["status"] == "deviation" else "note"
+            groups.setdefault((word, " ".join(str(r["deviation"]).split())), []).append(i)
+    order = {"deviation": 0, "note": 1, "tolerance": 2}
+    items = sorted(groups.items(), key=lambda kv: (order[kv[0][0]], kv[1][0]))
+    return [(ranges(nums), word, text) for (word, text), nums in items]
+
+
+def sens_text(s) -> str:
+    if s is None:
+        return "—"
+    if isinstance(s, dict):
+        return ", ".join(f"{k}: {v}" for k, v in s.items())
+    return " ".join(str(s).split())
+
+
+def measured_text(m, sensitivity=None) -> str:
+    if not m:
+        return "—" if sensitivity is None else "not measured yet"
+    return f"{m['result']}: {m['key']} = {fmt_value(m['value'])} {m['unit']}".strip()
+
+
+
+
+def errata_body(errata) -> list[list[str]]:
+    """Rows of the errata table."""
+    return [[e["id"], e["source"], e["printed"], e["right"], " ".join(str(e["evidence"]).split())] for e in errata]
+
+
+def choices_body(choices) -> list[list[str]]:
+    """Rows of the table of choices the paper left open."""
+    return [[ch["path"], f"{fmt_value(ch['value'])} {ch['unit']}".strip(), ch["reason"], sens_text(ch["sensitivity"]),
+             measured_text(ch["measured"], ch["sensitivity"])] for ch in choices]
