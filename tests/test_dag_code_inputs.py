@@ -108,7 +108,7 @@ def test_compute_path_is_what_cmd_compute_imports():
                         out.add(sub if dag._module_file(sub, ROOT) else node.module)
         return out
 
-    assert imports("cmd_compute", "_options") == set(dag.COMPUTE_PATH)
+    assert imports("cmd_compute") == set(dag.COMPUTE_PATH)
     entry = {f"src/{m.replace('.', '/')}.py" for m in imports("build_parser")}
     assert entry <= set(dag._ENTRY_FILES)  # the parser runs in every job
     assert imports("cmd_check") == set(dag.CHECK_PATH)

@@ -34,50 +34,6 @@ def _die(msg: str) -> int:
     return 2
 
 
-def _options(config_path: Path, paper: str, result: str, given: str | None = None) -> dict:
-    """The result's own options: ``given`` (a JSON object, what the DAG's rule holds: the
-    merged ``--configfile``/``--config`` options of this result) checked against the config
-    schema, else the ``options`` entry of ``config_path`` (checked the same way: only this
-    result's options, so the job loads only its own paper's package)."""
-    from replicate.config import validate_options
-    from replicate.params import ParameterError, load_yaml
-
-    if given is not None:
-        import json
-
-        try:
-            opts = json.loads(given)
-        except json.JSONDecodeError as exc:
-            raise ParameterError(f"--options: not JSON ({exc.msg} at character {exc.pos})") from None
-        return validate_options(opts, f"{paper}/{result}", "--options")
-    doc = load_yaml(config_path)
-    options = doc.get("options") if isinstance(doc, dict) else None
-    if options is not None and not isinstance(options, dict):
-        raise ParameterError(f"{config_path}: key 'options' must be a mapping, got {type(options).__name__}")
-    return validate_options((options or {}).get(f"{paper}/{result}", {}), f"{paper}/{result}", config_path)
-
-
-def _modules_loaded() -> list[str]:
-    """Project source files this process has loaded, relative to the project root
-    (``src/replicate/...py``), the entry point (``__main__``, ``cli``) and what its forked
-    workers loaded (:data:`replicate.runtime.parallel.WORKER_MODULES`) included: what a job's
-    rule inputs must contain (``provenance.modules_loaded``; tests/test_dag_code_inputs.py
-    compares it with the DAG's code inputs)."""
-    out = set()
-    src = (ROOT / "src").resolve()
-    files = [getattr(mod, "__file__", None) for name, mod in list(sys.modules.items())
-             if name in ("replicate", "__main__") or name.startswith("replicate.")]
-    workers = sys.modules.get("replicate.runtime.parallel")  # what forked workers loaded (forked_map)
-    files += list(getattr(workers, "WORKER_MODULES", {}).values())
-    for f in files:
-        if f:
-            try:
-                out.add("src/" + Path(f).resolve().relative_to(src).as_posix())
-            except ValueError:
-                continue
-    return sorted(out)
-
-
 def _read_data(paper: str, names) -> dict:
     data_dir = ROOT / "data" / paper
     return {name: (data_dir / name).read_text() for name in names if (data_dir / name).is_file()}
@@ -87,13 +43,14 @@ def cmd_compute(args) -> int:
     import json
 
     from replicate import registry
-    from replicate.runtime.result import ComputeError, Result
     from replicate.io.mcaplog import write_series
     from replicate.io.provenance import provenance
     from replicate.io.tables import jsonable, write_json
+    from replicate.runtime.job import modules_loaded, result_options
+    from replicate.runtime.result import ComputeError, Result
 
     entry = registry.entry(args.paper, args.result)
-    options = _options(Path(args.config), args.paper, args.result, args.options)
+    options = result_options(Path(args.config), args.paper, args.result, args.options)
     out = Path(args.out) if args.out else ROOT / "results" / args.paper / args.result
     out.mkdir(parents=True, exist_ok=True)
     data_dir = ROOT / "data" / args.paper
@@ -120,7 +77,7 @@ def cmd_compute(args) -> int:
     prov.update(res.provenance)
     prov["compute_seconds"] = round(elapsed, 3)
     prov["options"] = dict(options)
-    prov["modules_loaded"] = _modules_loaded()
+    prov["modules_loaded"] = modules_loaded(ROOT)
     names = {s.name for s in res.series}
     if res.status == "ok" and names != set(entry.logs):
         return _die(f"{args.paper}/{args.result}: compute produced logs {sorted(names)}, registry declares "

@@ -19,10 +19,11 @@ __all__ = ["SHARED_CODE", "COMPUTE_PATH", "CHECK_PATH", "FIGURE_PATH", "result_d
 _ENTRY_FILES = ("src/replicate/__init__.py", "src/replicate/__main__.py", "src/replicate/cli.py",
                 "src/replicate/project.py",  # ROOT
                 "src/replicate/vocabulary.py")  # the parser's choices (cli.build_parser)
-#: what ``cli.cmd_compute`` (with ``_options`` and ``_modules_loaded``) imports besides the
-#: result's module; tests/test_dag_code_inputs.py checks it against cli.py's source
-COMPUTE_PATH = ("replicate.registry", "replicate.config", "replicate.runtime.result", "replicate.io.mcaplog",
-                "replicate.io.provenance", "replicate.io.tables", "replicate.params")
+#: what ``cli.cmd_compute`` imports besides the result's module (its options and the record of
+#: loaded modules come from ``runtime.job``, whose closure adds config and params);
+#: tests/test_dag_code_inputs.py checks it against cli.py's source
+COMPUTE_PATH = ("replicate.registry", "replicate.runtime.job", "replicate.runtime.result", "replicate.io.mcaplog",
+                "replicate.io.provenance", "replicate.io.tables")
 #: what ``cli.cmd_check`` imports
 CHECK_PATH = ("replicate.check", "replicate.io.tables")
 #: what ``cli.cmd_figure`` imports besides the figure's module

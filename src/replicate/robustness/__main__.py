@@ -44,19 +44,19 @@ def main(argv=None) -> int:
           + (f" SLURM_JOB_ID={job}" if job else " (not under Slurm)"), file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     try:
-        from replicate.cli import _options
+        from replicate.runtime.job import result_options
 
         sweep = params.with_options(params.load(ROOT / "data" / "robustness"),
-                                    _options(Path(args.config), "robustness", "montecarlo", args.options))
+                                    result_options(Path(args.config), "robustness", "montecarlo", args.options))
         shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, Path(args.results))
     except (ParameterError, ComputeError) as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
     elapsed = time.perf_counter() - t0
-    from replicate.cli import _modules_loaded
+    from replicate.runtime.job import modules_loaded
 
     prov = dict(provenance(str(ROOT)), host=host, slurm_job_id=job, seconds=round(elapsed, 3),
-                modules_loaded=_modules_loaded())
+                modules_loaded=modules_loaded(ROOT))
     montecarlo.write_shard(args.out, shard, prov)
     print(f"[robustness/montecarlo] shard {args.index} of {args.count}: {len(shard['samples'])} samples x "
           f"{len(shard['controllers'])} controllers ({elapsed:.2f} s)", file=sys.stderr)
