@@ -164,7 +164,8 @@ def _result_module() -> str:
     while f is not None:
         mod = f.f_globals.get("__name__", "")
         here = f"{mod}.{f.f_code.co_name}"
-        if mod.startswith("replicate.") and not mod.startswith(("replicate.core.", "replicate.io.", "replicate.cli")):
+        if mod.startswith("replicate.") and not mod.startswith(("replicate.core.", "replicate.io.", "replicate.runtime.",
+                                                                 "replicate.cli")):
             outer = here
         elif caller is None and mod != __name__:
             caller = here
