@@ -1,4 +1,5 @@
-"""Shared fixtures: the repository root and the data directories."""
+"""Shared fixtures: the repository root and the data directories; the published-numbers harness
+(:mod:`replicate.testing`) as a plugin."""
 import os
 from pathlib import Path
 
@@ -6,6 +7,9 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):  # b
     os.environ.setdefault(_var, "1")
 
 import pytest  # noqa: E402
+
+#: the shared harness of every tests/<paper>/test_published.py (its fixtures paper_values, built_values)
+pytest_plugins = ["replicate.testing"]
 
 ROOT = Path(__file__).resolve().parents[1]
 #: the papers' texts: beside the checkout where CI runs (``../shared/papers/``), absent in a user's clone

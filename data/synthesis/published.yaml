@@ -1,6 +1,6 @@
 # Synthesis is not a paper: it reproduces no printed number. These rows test the goals of
-# issue 15 against the run (data/synthesis is read once the result is registered; until
-# then tests/synthesis/test_published.py checks them against the hand-run summary).
+# issue 15 against the run (the report checks them, and tests/synthesis/test_published.py
+# against the built summary).
 paper: synthesis
 entries:
   - id: certified

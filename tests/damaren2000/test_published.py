@@ -1,63 +1,22 @@
 """Every number of data/damaren2000/published.yaml against a fresh in-process computation,
-and every claim of claims.yaml: its verdict computed from those rows equals the recorded one.
+every claim of claims.yaml (its verdict computed from those rows equals the recorded one),
+and the numbers the rows' texts quote against the run.
 
-A number outside its tolerance with a written deviation is a strict xfail carrying that
-reason (visible with -ra in every test run); without one it fails.
+The per-row and per-claim tests are the shared harness's (replicate.testing: a number
+outside its tolerance with a written deviation is a strict xfail carrying that reason,
+visible with -ra; without one it fails); ``paper_values`` is every result computed
+in-process with workflow/config.yaml's options (the tracking runs over 5 periods).
 """
-from pathlib import Path
-
 import numpy as np
-import pytest
 
-from replicate.check import check_entry, load_published, pick
-from replicate.claims import load_claims, verdict
-from replicate.damaren2000.results import fig4, fig5, fig6, model as modal, table2
-from replicate.io.tables import jsonable
+from replicate.testing import Published
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "damaren2000"
-ENTRIES = load_published(DATA / "published.yaml")
+PUBLISHED = Published("damaren2000")
+DATA = PUBLISHED.data
+ENTRIES, CLAIMS = PUBLISHED.entries, PUBLISHED.claims
 
-
-@pytest.fixture(scope="module")
-def values():
-    t2 = jsonable(dict(table2.compute({}, DATA).values))
-    needs = {"table2": t2}
-    out = {"model": modal.compute({}, DATA).values, "table2": t2}
-    for name, mod in (("fig4", fig4), ("fig5", fig5), ("fig6", fig6)):
-        out[name] = mod.compute({"periods": 5}, DATA, needs).values
-    return {k: jsonable(dict(v)) for k, v in out.items()}
-
-
-def _pick(v, e):
-    return pick(v, e)  # one implementation: replicate.check (integer and mapping-key indices)
-
-
-def _param(e):
-    marks = [pytest.mark.xfail(strict=True, reason=f"known deviation: {' '.join(e['deviation'].split())[:200]}")] \
-        if str(e.get("deviation", "")).strip() else []
-    return pytest.param(e, marks=marks, id=e["id"])
-
-
-@pytest.mark.parametrize("e", [_param(e) for e in ENTRIES])
-def test_published_number(values, e):
-    row = check_entry(e, _pick(values[e["result"]], e))
-    assert row["status"] == "reproduced", (e["id"], row["reproduced"], e["value"], e["tolerance"])
-
-
-CLAIMS = load_claims(DATA / "claims.yaml", {e["id"] for e in ENTRIES})
-
-
-@pytest.fixture(scope="module")
-def statuses(values):
-    """Every row's status, computed in-process (a row outside tolerance with a written
-    deviation is 'deviation', as in the report)."""
-    return {e["id"]: check_entry(e, _pick(values[e["result"]], e))["status"] for e in ENTRIES}
-
-
-@pytest.mark.parametrize("claim", CLAIMS, ids=[c["id"] for c in CLAIMS])
-def test_claim_verdict(statuses, claim):
-    got, why = verdict(claim, statuses, {e["id"]: e["kind"] for e in ENTRIES})
-    assert got == claim["verdict"], (claim["id"], why)
+test_published_number = PUBLISHED.number_test()
+test_claim_verdict = PUBLISHED.claim_test()
 
 
 def test_claims_cover_the_central_statements():
@@ -68,10 +27,10 @@ def test_claims_cover_the_central_statements():
         assert need in ids
 
 
-def test_mu_cr_tolerance_is_the_residual_rule(values):
+def test_mu_cr_tolerance_is_the_residual_rule(paper_values):
     """published.yaml's mu_cr tolerance is the rule its reason states, applied to the fit
     as it is now: twice the post-fit residual sd, rounded up to 0.001."""
-    t2 = values["table2"]
+    t2 = paper_values["table2"]
     for e in ENTRIES:
         if e["result"] == "table2" and e["key"] == "mu_cr":
             assert e["tolerance"] == {"abs": t2["mu_cr_tolerance"], "rel": 0}, e["id"]
@@ -86,13 +45,9 @@ def _text(path, *keys):
     return " ".join(str(node).split())
 
 
-def _entry(eid):
-    return next(e for e in ENTRIES if e["id"] == eid)
-
-
-def test_damping_reason_numbers_are_the_run(values):
+def test_damping_reason_numbers_are_the_run(paper_values):
     """The numbers of parameters.yaml choices.modal_damping, from the run."""
-    t2 = values["table2"]
+    t2 = paper_values["table2"]
     text = _text(DATA / "parameters.yaml", "choices", "modal_damping", "reason")
     gap = [m - u for m, u in zip(t2["mu_cr_measured"][1:5], t2["mu_cr_undamped_delay1"][1:5])]
     assert f"by {min(gap):.3f} to {max(gap):.3f}" in text
@@ -102,16 +57,16 @@ def test_damping_reason_numbers_are_the_run(values):
     unstable = [i for i, x in enumerate(t2["undamped_radius_excess"]) if x > 0]
     assert len(unstable) == 9
     assert all(round(t2["undamped_unstable_hz"][i]) == 132 for i in unstable) and "132 Hz" in text
-    assert round(1 / (2 * values["model"]["Ts"])) == 141 and "141 Hz" in text
+    assert round(1 / (2 * paper_values["model"]["Ts"])) == 141 and "141 Hz" in text
     assert max(t2["undamped_radius_excess"]) < 1e-3 and "less than 1e-3" in text
     assert max(t2["zeta_removing_undamped_instability"]) < 2e-4 and "below 2e-4" in text
     assert max(t2["undamped_radius_excess_delay1"]) < 0
 
 
-def test_torque_loop_reason_numbers_are_the_run(values):
+def test_torque_loop_reason_numbers_are_the_run(paper_values):
     import math
 
-    m, t2 = values["model"], values["table2"]
+    m, t2 = paper_values["model"], paper_values["table2"]
     f1, f2 = m["natural_frequencies_hz"]
     nyq = 1 / (2 * m["Ts"])
     text = _text(DATA / "parameters.yaml", "choices", "torque_loop", "reason")
@@ -123,8 +78,8 @@ def test_torque_loop_reason_numbers_are_the_run(values):
     assert max(abs(a - b) for a, b in zip(t2["mu_cr_current_loop"], t2["mu_cr"])) < 1e-3
 
 
-def test_mu_cr_deviation_numbers_are_the_run(values):
-    t2 = values["table2"]
+def test_mu_cr_deviation_numbers_are_the_run(paper_values):
+    t2 = paper_values["table2"]
     z = t2["zeta_calibrated"] * 100
     for row, zm in ((6, "3.9"), (7, "0.47"), (9, "1.8")):
         text = _text(DATA / "published.yaml", "entries", f"table2_mu_cr_{row}", "deviation")
@@ -140,7 +95,7 @@ def test_mu_cr_deviation_numbers_are_the_run(values):
         assert all(v[row - 1] == "outside tolerance" for v in t2["status_by_choice"].values())
 
 
-def test_mu_cr_lower_deviation_numbers_are_the_run(values):
+def test_mu_cr_lower_deviation_numbers_are_the_run(paper_values):
     """Row 1's low-mu instability, as its deviation text states it."""
     from dataclasses import replace
 
@@ -148,7 +103,7 @@ def test_mu_cr_lower_deviation_numbers_are_the_run(values):
     from replicate.damaren2000.results import table2
     from replicate.damaren2000.params import load
 
-    t2 = values["table2"]
+    t2 = paper_values["table2"]
     text = _text(DATA / "published.yaml", "entries", "table2_mu_cr_lower_1", "deviation")
     iv = t2["stable_intervals"][0]
     assert len(iv) == 1 and f"[{iv[0][0]:.3f}, {iv[0][1]:.3f}]" in text
@@ -174,18 +129,18 @@ def test_mu_cr_lower_deviation_numbers_are_the_run(values):
         assert table2.mu_cr_lower(ivz, a.mu_star) > 0.6 and "above 0.6 for damping up to 20 %" in text
 
 
-def test_tracking_texts_are_the_run(values):
-    f4, f5 = values["fig4"], values["fig5"]
+def test_tracking_texts_are_the_run(paper_values):
+    f4, f5 = paper_values["fig4"], paper_values["fig5"]
     ev = _text(DATA / "errata.yaml", "sec5_s_mu_rate", "evidence")
     assert f"about {round(f4['tip_error_peak_pd_printed_s_deg'], -1):.0f} deg" in ev
     dev = _text(DATA / "published.yaml", "entries", "fig5_time_constant", "deviation")
     for key in ("adaptation_time_constant", "adaptation_time_constant_fit", "adaptation_time_constant_quasistatic"):
         assert f"({f5[key]:.2f} s)" in dev, key
-    gamma_063 = values["model"]["Gamma"] * f5["adaptation_time_constant_quasistatic"] / 0.63 * 1e3
+    gamma_063 = paper_values["model"]["Gamma"] * f5["adaptation_time_constant_quasistatic"] / 0.63 * 1e3
     assert f"Gamma ~ {gamma_063:.1f} g m^2 s^2" in dev
 
 
-def test_claim_notes_numbers_are_the_run(values):
-    share = values["fig5"]["friction_sensitivity"]["chosen"]["oscillation_share_without_friction"]
+def test_claim_notes_numbers_are_the_run(paper_values):
+    share = paper_values["fig5"]["friction_sensitivity"]["chosen"]["oscillation_share_without_friction"]
     note = _text(DATA / "claims.yaml", "claims", "a_hat_oscillation_friction", "note")
     assert f"{share * 100:.0f} % of the oscillation remains" in note

@@ -2,80 +2,52 @@
 the verdict of every claim of data/forbes2011/claims.yaml from those statuses, and the
 numbers the rows' texts quote against the run.
 
-A number outside its tolerance with a written deviation is a strict xfail carrying that
-reason (visible with -ra); without one it fails. Two-link rows and claims need the two-link
-designs (about 90 s): they are marked slow.
+The per-row and per-claim tests are the shared harness's (replicate.testing: a number
+outside its tolerance with a written deviation is a strict xfail carrying that reason,
+visible with -ra; without one it fails). Two-link rows and claims need the two-link
+designs (about 90 s): they read ``values2`` and are marked slow.
 """
-import re
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from replicate.check import check_entry, load_published, pick
-from replicate.claims import load_claims, verdict
 from replicate.io.tables import jsonable
+from replicate.testing import Published
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2011"
-ENTRIES = load_published(DATA / "published.yaml")
-BY_ID = {e["id"]: e for e in ENTRIES}
-CLAIMS = load_claims(DATA / "claims.yaml", set(BY_ID))
+PUBLISHED = Published("forbes2011")
+ENTRIES, BY_ID, CLAIMS = PUBLISHED.entries, PUBLISHED.by_id, PUBLISHED.claims
 TWOLINK_RESULTS = ("twolink_model", "twolink_decoupled", "table4", "twolink_full_order", "twolink_ordering",
                    "twolink_tracking")
 
 
 def _twolink(e) -> bool:
-    return e["result"] in TWOLINK_RESULTS
+    """A two-link row, or a claim with two-link evidence."""
+    if "result" in e:
+        return e["result"] in TWOLINK_RESULTS
+    return any(_twolink(BY_ID[x]) for x in PUBLISHED.evidence(e))
 
 
 @pytest.fixture(scope="module")
-def values(request):
-    """``{result: summary values}`` of the single-link results, plus the two-link ones when a
-    slow test asks for them."""
-    out = {k: jsonable(dict(r.values)) for k, r in request.getfixturevalue("single_results").items()}
-    return out
+def values(single_results):
+    """``{result: summary values}`` of the single-link results."""
+    return {k: jsonable(dict(r.values)) for k, r in single_results.items()}
 
 
 @pytest.fixture(scope="module")
 def values2(values, twolink_results):
+    """:func:`values` and the two-link results (slow tests only)."""
     return dict(values, **{k: jsonable(dict(r.values)) for k, r in twolink_results.items()})
 
 
-def _pick(v, e):
-    return pick(v, e)  # one implementation: replicate.check (integer and mapping-key indices)
+def _values(e) -> str:
+    return "values2" if _twolink(e) else "values"
 
 
-def _status(e, vals) -> str:
-    return check_entry(e, _pick(vals[e["result"]], e))["status"]
+def _slow(e) -> list:
+    return [pytest.mark.slow] if _twolink(e) else []
 
 
-def _param(e):
-    marks = [pytest.mark.slow] if _twolink(e) else []
-    if str(e.get("deviation", "")).strip():
-        marks.append(pytest.mark.xfail(strict=True, reason=f"known deviation: {' '.join(e['deviation'].split())[:200]}"))
-    return pytest.param(e, marks=marks, id=e["id"])
-
-
-@pytest.mark.parametrize("e", [_param(e) for e in ENTRIES])
-def test_published_number(request, e):
-    vals = request.getfixturevalue("values2" if _twolink(e) else "values")
-    row = check_entry(e, _pick(vals[e["result"]], e))
-    assert row["status"] == "reproduced", (e["id"], row["reproduced"], e["value"], e["tolerance"])
-
-
-def _claim_param(c):
-    two = any(_twolink(BY_ID[x]) for x in c.get("evidence", []))
-    return pytest.param(c, marks=[pytest.mark.slow] if two else [], id=c["id"])
-
-
-@pytest.mark.parametrize("c", [_claim_param(c) for c in CLAIMS])
-def test_claim_verdict(request, c):
-    """The verdict computed from the in-process statuses equals the one recorded in claims.yaml."""
-    two = any(_twolink(BY_ID[x]) for x in c.get("evidence", []))
-    vals = request.getfixturevalue("values2" if two else "values")
-    status = {x: _status(BY_ID[x], vals) for x in c.get("evidence", [])}
-    got, why = verdict(c, status, {x: BY_ID[x]["kind"] for x in c.get("evidence", [])})
-    assert got == c["verdict"], (c["id"], got, why)
+test_published_number = PUBLISHED.number_test(_values, _slow)
+test_claim_verdict = PUBLISHED.claim_test(_values, _slow)
 
 
 def test_claims_cover_the_issue():

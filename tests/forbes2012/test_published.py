@@ -1,54 +1,28 @@
 """Every number of data/forbes2012/published.yaml against a fresh in-process computation, the
 verdict of every claim of data/forbes2012/claims.yaml, and the numbers quoted in the texts.
 
-A number outside its tolerance with a written deviation is a strict xfail carrying that
-reason (visible with -ra); without one it fails. The verdict of each claim is computed
-from those in-process statuses and must equal the one recorded in claims.yaml. Every
-number a reason, deviation, claim note or erratum quotes as evidence is listed in
-``QUOTES`` with how the run computes it, and must appear in the text as the run prints it.
+The per-row and per-claim tests are the shared harness's (replicate.testing): a number
+outside its tolerance with a written deviation is a strict xfail carrying that reason
+(visible with -ra); without one it fails. The verdict of each claim is computed from those
+in-process statuses and must equal the one recorded in claims.yaml. Every number a reason,
+deviation, claim note or erratum quotes as evidence is listed in ``QUOTES`` with how the
+run computes it, and must appear in the text as the run prints it.
 """
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from replicate.check import check_entry, load_published, pick
-from replicate.claims import load_claims, verdict
 from replicate.params import load_yaml
+from replicate.testing import Published
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "forbes2012"
-ENTRIES = load_published(DATA / "published.yaml")
-BY_ID = {e["id"]: e for e in ENTRIES}
-CLAIMS = load_claims(DATA / "claims.yaml", set(BY_ID))
+PUBLISHED = Published("forbes2012")
+DATA = PUBLISHED.data
+ENTRIES, BY_ID, CLAIMS = PUBLISHED.entries, PUBLISHED.by_id, PUBLISHED.claims
 ERRATA = {e["id"]: e for e in load_yaml(DATA / "errata.yaml")}
 FIT = load_yaml(DATA / "weight_fit.yaml")  # written by replicate.forbes2012.weight_fit (its optimum: test_weight_fit)
 
-
-def _pick(v, e):
-    return pick(v, e)  # one implementation: replicate.check (integer and mapping-key indices)
-
-
-def _param(e):
-    marks = [pytest.mark.xfail(strict=True, reason=f"known deviation: {' '.join(e['deviation'].split())[:200]}")] \
-        if str(e.get("deviation", "")).strip() else []
-    return pytest.param(e, marks=marks, id=e["id"])
-
-
-@pytest.mark.parametrize("e", [_param(e) for e in ENTRIES])
-def test_published_number(values, e):
-    row = check_entry(e, _pick(values[e["result"]], e))
-    assert row["status"] == "reproduced", (e["id"], row["reproduced"], e["value"], e["tolerance"])
-
-
-@pytest.fixture(scope="module")
-def status(values):
-    return {e["id"]: check_entry(e, _pick(values[e["result"]], e))["status"] for e in ENTRIES}
-
-
-@pytest.mark.parametrize("claim", CLAIMS, ids=[c["id"] for c in CLAIMS])
-def test_claim_verdict_is_the_recorded_one(status, claim):
-    v, why = verdict(claim, status, {e["id"]: e["kind"] for e in ENTRIES})
-    assert v == claim["verdict"], f"{claim['id']}: computed {v!r} ({why}), recorded {claim['verdict']!r}"
+# the shared harness's tests (replicate.testing), on conftest.py's in-process values
+test_published_number = PUBLISHED.number_test("values")
+test_claim_verdict_is_the_recorded_one = PUBLISHED.claim_test("values")
 
 
 def test_claims_cover_the_papers_principal_claims():

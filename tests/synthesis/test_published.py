@@ -1,17 +1,14 @@
-"""data/synthesis/published.yaml loads and its rows hold on the hand-run summary."""
-import json
+"""data/synthesis/published.yaml loads and its rows hold on the built summary
+(results/synthesis/forbes2011_spr_h2, which reads the built Forbes 2011 designs): the shared
+harness's per-row tests (replicate.testing) on ``built_values``, skipped while it is not built."""
+from replicate.testing import Published
 
-import pytest
-
-from replicate.check import check_entry, load_published
+PUBLISHED = Published("synthesis")
 
 
-def test_published_rows(root):
-    entries = load_published(root / "data" / "synthesis" / "published.yaml")
-    assert {e["id"] for e in entries} >= {"certified", "nonincreasing", "cold_within_goal"}
-    p = root / "results" / "synthesis" / "forbes2011_spr_h2" / "summary.json"
-    if not p.is_file():
-        pytest.skip("results/synthesis/forbes2011_spr_h2 not built (python -m replicate.synthesis)")
-    v = json.loads(p.read_text())["values"]
-    for e in entries:
-        assert check_entry(e, v[e["key"]])["status"] == "reproduced", e["id"]
+def test_published_rows():
+    assert {e["id"] for e in PUBLISHED.entries} >= {"certified", "nonincreasing", "cold_within_goal"}
+    assert {e["result"] for e in PUBLISHED.entries} == {"forbes2011_spr_h2"}
+
+
+test_published_number = PUBLISHED.number_test("built_values")
