@@ -4,10 +4,13 @@ Fast tests render the templates into a small tree (the registry's paper list and
 only) and check the refusals (one line, exit 2, nothing written), the edits of the paper
 list and the config in each layout, and the roll-back of a failed move. The slow test
 creates a paper in a copy of the whole tree and runs what a user runs next there:
-``validate``, ``compute``, ``check``, ``figure``, ``snakemake -n`` and the generated tests.
+``validate``, ``snakemake`` (the ``needs`` example after the example it reads), ``compute``,
+``check``, ``figure`` (``systems.json`` written and valid) and the generated tests, the
+errata test failing for an erratum whose test is not written and passing once it is.
 """
 import argparse
 import ast
+import math
 import os
 import re
 import runpy
@@ -16,6 +19,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -67,12 +71,13 @@ def test_new_writes_the_skeleton_and_registers_the_paper(tmp_path, papers, where
     names = {p.as_posix() for p in written}
     for rel in ("src/replicate/demo2026/__init__.py", "src/replicate/demo2026/params.py",
                 "src/replicate/demo2026/model.py", "src/replicate/demo2026/results/__init__.py",
-                "src/replicate/demo2026/results/example.py",
+                "src/replicate/demo2026/results/example.py", "src/replicate/demo2026/results/example_settling.py",
                 "src/replicate/demo2026/figures/__init__.py", "src/replicate/demo2026/figures/example.py",
                 "data/demo2026/parameters.yaml", "data/demo2026/published.yaml", "data/demo2026/claims.yaml",
-                "tests/demo2026/test_published.py", "tests/demo2026/test_model.py", where, "workflow/config.yaml"):
+                "data/demo2026/errata.yaml", "tests/demo2026/test_published.py", "tests/demo2026/test_errata.py",
+                "tests/demo2026/test_model.py", where, "workflow/config.yaml"):
         assert rel in names and (root / rel).is_file(), rel
-    assert len(names) == len(written) == 14
+    assert len(names) == len(written) == 17
     for rel in names:
         text = (root / rel).read_text()
         assert not re.search(r"\{\{\w+\}\}", text), rel
@@ -220,16 +225,61 @@ def test_a_new_paper_passes_validate_compute_check_and_its_tests(tmp_path):
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "already" in r.stderr
     run("-m", "replicate", "validate")
     r = run("-m", "snakemake", "-n", "--cores", "1", "results/demo2026/example/check.json",
-            "figures/demo2026/example.png")
-    assert all(f"{rule}_demo2026_example" in r.stdout for rule in ("compute", "check", "figure")), r.stdout[-2000:]
+            "figures/demo2026/example.png", "results/demo2026/example_settling/check.json")
+    for job in ("compute_demo2026_example", "check_demo2026_example", "figure_demo2026_example",
+                "compute_demo2026_example_settling", "check_demo2026_example_settling"):
+        assert f"rule {job}:" in r.stdout, (job, r.stdout[-2000:])
+    # the needs example: the DAG computes example first, and example_settling from its summary
+    r = run("-m", "snakemake", "--cores", "1", "results/demo2026/example_settling/check.json")
+    log = r.stdout + r.stderr
+    done = re.search(r"Finished jobid: \d+ \(Rule: compute_demo2026_example\)", log)
+    assert done and done.end() < log.index("rule compute_demo2026_example_settling:"), log[-3000:]
+    settling = yaml.safe_load((tree / "results/demo2026/example_settling/summary.json").read_text())
+    check = yaml.safe_load((tree / "results/demo2026/example_settling/check.json").read_text())
+    assert [(row["id"], row["status"]) for row in check["rows"]] == [("example_settling_time", "reproduced")]
     run("-m", "replicate", "compute", "demo2026", "example")
     run("-m", "replicate", "check", "demo2026", "example")
     check = yaml.safe_load((tree / "results/demo2026/example/check.json").read_text())
     assert [(row["id"], row["status"]) for row in check["rows"]] == [("example_omega_n", "reproduced")]
     summary = yaml.safe_load((tree / "results/demo2026/example/summary.json").read_text())
     assert summary["status"] == "ok" and summary["units"]["omega_n"] == "rad/s"
-    assert abs(summary["values"]["omega_n"] - 20.0) < 1e-12  # sqrt(k/J) of the template's parameters
+    wn, zeta = summary["values"]["omega_n"], summary["values"]["zeta"]
+    assert abs(wn - 20.0) < 1e-12  # sqrt(k/J) of the template's parameters
+    assert settling["status"] == "ok" and abs(settling["values"]["settling_time"] - math.log(50) / (zeta * wn)) < 1e-12
+    # systems.json: valid against its schema, and the oscillator's poles are -zeta wn +- j wd
+    from replicate.io.systems import read_system, read_systems
+
+    systems = read_systems(tree / "results/demo2026/example/systems.json")
+    poles = np.linalg.eigvals(read_system(systems["oscillator"]).A)
+    assert np.allclose(sorted(poles.imag), [-wn * math.sqrt(1 - zeta ** 2), wn * math.sqrt(1 - zeta ** 2)])
+    assert np.allclose(poles.real, -zeta * wn) and systems["oscillator"]["parameters"]["zeta"] == zeta
     run("-m", "replicate", "figure", "demo2026", "example")
     assert (tree / "figures/demo2026/example.png").stat().st_size > 0
-    r = run("-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/demo2026")
-    assert " passed" in r.stdout and "failed" not in r.stdout and "error" not in r.stdout.lower()
+    r = run("-m", "pytest", "-q", "-rA", "-p", "no:cacheprovider", "tests/demo2026")
+    assert "failed" not in r.stdout and "error" not in r.stdout.lower(), r.stdout[-3000:]
+    for test in ("test_published.py::test_published_number[example_omega_n]",
+                 "test_published.py::test_published_number[example_settling_time]",
+                 "test_published.py::test_claim_verdict[example_frequency]",
+                 "test_published.py::test_every_result_has_a_published_number",
+                 "test_errata.py::test_every_erratum_names_a_test_here"):
+        assert f"PASSED tests/demo2026/{test}" in r.stdout, (test, r.stdout[-3000:])
+    # the errata test: errata.yaml's commented example without its test fails it; with the test, both pass
+    _uncomment(tree / "data/demo2026/errata.yaml", "# errata:\n", "errata: []\n")
+    run("-m", "replicate", "validate")
+    r = run("-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/demo2026/test_errata.py", ok=False)
+    assert "tests/demo2026/test_errata.py has no test function test_eq5_printed_natural_frequency" in r.stdout, \
+        r.stdout[-3000:]
+    _uncomment(tree / "tests/demo2026/test_errata.py", "# def test_eq5_printed_natural_frequency", None)
+    r = run("-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/demo2026/test_errata.py")
+    assert "2 passed" in r.stdout, r.stdout[-3000:]
+
+
+def _uncomment(path: Path, start: str, end) -> None:
+    """Uncomment the lines of ``path`` from the one starting with ``start`` to the line
+    ``end`` (dropped; ``None``: to the end of the file)."""
+    text = path.read_text()
+    i = text.index(start)
+    j = text.index(end, i) if end else len(text)
+    block = "".join(line[2:] if line.startswith("# ") else line.lstrip("#")
+                    for line in text[i:j].splitlines(keepends=True))
+    path.write_text(text[:i] + block + (text[j + len(end):] if end else ""))

@@ -4,11 +4,14 @@
 
 * ``src/replicate/<paper>/``: ``__init__.py`` (``CITATION``, ``RESULTS`` with their figures),
   ``params.py`` (frozen dataclasses loaded from ``parameters.yaml``), ``model.py`` (pure
-  dynamics), one example result ``results/example.py`` and its figure ``figures/example.py``;
-* ``data/<paper>/``: ``parameters.yaml``, ``published.yaml`` (one row checking the example),
-  ``claims.yaml``;
-* ``tests/<paper>/``: ``test_published.py`` (driven by ``published.yaml`` and ``claims.yaml``,
-  like Damaren's) and ``test_model.py``;
+  dynamics), an example result ``results/example.py`` (a log, and ``systems.json``) with its
+  figure ``figures/example.py``, and ``results/example_settling.py``, a result that reuses
+  the example's output (``needs``);
+* ``data/<paper>/``: ``parameters.yaml``, ``published.yaml`` (a row checking each example),
+  ``claims.yaml``, ``errata.yaml`` (none yet: one commented example);
+* ``tests/<paper>/``: ``test_published.py`` (the shared harness :mod:`replicate.testing`,
+  driven by ``published.yaml`` and ``claims.yaml``, as every paper's), ``test_errata.py``
+  (each erratum names its test) and ``test_model.py``;
 
 and registers the paper: its name goes into the registry's paper list (the ``PAPERS`` tuple
 of ``src/replicate/papers.py``, or of ``src/replicate/registry.py`` while the list lives
@@ -307,8 +310,8 @@ def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m replicate new", description=(
-        "Start a paper: its package (params, model, an example result and figure), its data files "
-        "(parameters, published numbers, claims) and a test, from templates; the paper is added to the "
+        "Start a paper: its package (params, model, example results and a figure), its data files "
+        "(parameters, published numbers, claims, errata) and tests, from templates; the paper is added to the "
         "registry and to workflow/config.yaml. The result passes 'replicate validate', compute, check and its "
         "tests at once; replace every TEMPLATE placeholder with the paper's own."))
     p.add_argument("paper", help="paper id <firstauthor><year>, lowercase letters and digits (e.g. smith2024)")
