@@ -43,8 +43,8 @@ from replicate.check import check_entry, load_published, pick
 from replicate.claims import load_claims, verdict
 from replicate.errors import InputError
 
-__all__ = ["Published", "HarnessError", "deviation_reason", "compute_values", "module_published", "paper_values",
-           "built_values"]
+__all__ = ["Published", "HarnessError", "deviation_reason", "compute_results", "compute_values", "module_published",
+           "paper_values", "built_values"]
 
 #: how much of a deviation's text the xfail reason carries (``pytest -ra`` prints one line a test)
 REASON_CHARS = 200
@@ -66,13 +66,15 @@ def _fixture_name(values, item: dict) -> str:
     return name
 
 
-def compute_values(paper: str, root, results: Iterable[str] | None = None) -> dict:
-    """``{result: values}`` of the registered results of ``paper`` (all, or those named),
+def compute_results(paper: str, root, results: Iterable[str] | None = None) -> dict:
+    """``{result: Result}`` of the registered results of ``paper`` (all, or those named),
     computed in-process in registry order with the options ``root/workflow/config.yaml``
-    gives each, as ``summary.json`` holds them (plain JSON types).
+    gives each; a result's ``needs`` are the earlier ones' values as ``summary.json`` holds
+    them (plain JSON types).
 
-    A result's ``needs`` must be among the results computed before it; a result whose
-    compute returns status ``failed`` fails the calling test (one line).
+    A result's ``needs`` must be among the results computed before it (one-line
+    :class:`HarnessError`); a result whose compute returns status ``failed`` fails the
+    calling test (one line).
     """
     from replicate import registry
     from replicate.config import load_config
@@ -81,21 +83,28 @@ def compute_values(paper: str, root, results: Iterable[str] | None = None) -> di
     root = Path(root)
     options = load_config(root / "workflow" / "config.yaml").get("options", {})
     want = None if results is None else set(results)
-    out: dict = {}
+    out, values = {}, {}
     for e in registry.entries((paper,)):
         if want is not None and e.result not in want:
             continue
         args = (dict(options.get(f"{paper}/{e.result}", {})), root / "data" / paper)
         if e.needs:
-            missing = [n for n in e.needs if n not in out]
+            missing = [n for n in e.needs if n not in values]
             if missing:
                 raise HarnessError(f"{paper}/{e.result}: needs {', '.join(missing)}, not computed before it")
-            args += ({name: out[name] for name in e.needs},)
+            args += ({name: values[name] for name in e.needs},)
         res = importlib.import_module(e.module).compute(*args)
         if res.status != "ok":
             pytest.fail(f"{paper}/{e.result}: compute returned status {res.status}: {res.message}", pytrace=False)
-        out[e.result] = jsonable(dict(res.values))
+        out[e.result], values[e.result] = res, jsonable(dict(res.values))
     return out
+
+
+def compute_values(paper: str, root, results: Iterable[str] | None = None) -> dict:
+    """``{result: values}`` of :func:`compute_results`, as ``summary.json`` holds them."""
+    from replicate.io.tables import jsonable
+
+    return {k: jsonable(dict(r.values)) for k, r in compute_results(paper, root, results).items()}
 
 
 class Published:

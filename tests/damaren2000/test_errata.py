@@ -1,7 +1,6 @@
 """Each erratum of data/damaren2000/errata.yaml: the printed form fails, the corrected one
 holds. errata.yaml names these functions in its ``test:`` fields."""
 import math
-import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -12,6 +11,7 @@ from numpy.testing import assert_allclose
 from replicate.damaren2000 import model, tracking
 from replicate.damaren2000.params import load
 from replicate.params import load_yaml
+from replicate.testing import Published
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "damaren2000"
 ZETA = 0.0115  # about the calibrated damping (table2: zeta_calibrated)
@@ -27,12 +27,8 @@ def a(P):
     return replace(P.apparatus, zeta=ZETA)
 
 
-def test_every_erratum_names_a_test_here():
-    text = Path(__file__).read_text()
-    for e in load_yaml(DATA / "errata.yaml"):
-        path, _, name = e["test"].partition("::")
-        assert path == "tests/damaren2000/test_errata.py", e["id"]
-        assert re.search(rf"^def {name}\(", text, flags=re.M), (e["id"], name)
+#: every erratum names a test function of this file, and it exists (the shared harness's check)
+test_every_erratum_names_a_test_here = Published("damaren2000").errata_test()
 
 
 def test_eq41_printed_adaptation_sign_diverges(P, a):

@@ -32,11 +32,9 @@ def design(P):
 @pytest.fixture(scope="session")
 def results():
     """Every registered result of the paper, computed once in-process: {name: Result}."""
-    from replicate.forbes2012.results import h2, hybrid_parameters, margins, model as modal, tracking
+    from replicate.testing import compute_results
 
-    return {name: mod.compute({}, DATA) for name, mod in (
-        ("model", modal), ("hybrid_parameters", hybrid_parameters), ("h2", h2), ("margins", margins),
-        ("tracking", tracking))}
+    return compute_results("forbes2012", DATA.parents[1])
 
 
 @pytest.fixture(scope="session")
