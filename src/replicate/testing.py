@@ -49,8 +49,9 @@ __all__ = ["Published", "HarnessError", "deviation_reason", "compute_results", "
 #: how much of a deviation's text the xfail reason carries (``pytest -ra`` prints one line a test)
 REASON_CHARS = 200
 
+
 class HarnessError(InputError):
-    """A test module the harness cannot serve (one line naming the module and the problem)."""
+    """A test module or values fixture the harness cannot serve (one line naming it and the problem)."""
 
 
 def deviation_reason(e: dict) -> str | None:
