@@ -69,22 +69,20 @@ def main():
 
     from replicate.forbes2011 import embedding
     from replicate.io.tables import write_json
-    from replicate.synthesis.results import forbes2011_spr_h2 as mod
+    from replicate.synthesis import design
     from replicate.synthesis.lmi import synthesize, synthesize_qn
     from replicate.synthesis.survey import SURVEY_FILE, load_survey, solver_survey
 
-    P, M = mod._model(ROOT / "data" / "forbes2011")
-    Jb, Kp, K = mod.lower_bound(M)
-    loop, _ = mod.make_loop(M, Kp)
-    v0 = mod.cold_start(loop, M, Kp, K)
-    ext = mod.nlp_designs(ROOT / "results" / "forbes2011")
+    P, M = design.load_model(ROOT / "data" / "forbes2011")
+    Jb, Kp, K = design.lower_bound(M)
+    loop, _ = design.make_loop(M, Kp)
+    v0 = design.cold_start(loop, M, Kp, K)
+    ext = design.nlp_designs(ROOT / "results" / "forbes2011")
     J_nlp = min(ext["nlp"].values())
     print(f"installed cvxpy solvers: {cp.installed_solvers()}")
     print(f"H2 bound {Jb:.6f}; best NLP design (forbes2011 results) {J_nlp:.6f}; cold start {loop.J2(v0):.6f}\n")
 
-    def fast_cert(v):
-        Ac = loop.unpack(v)[0]
-        return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
+    fast_cert = design.builtin_certificate(loop)
 
     sv = solver_survey(M, Kp, K, solvers=args.solvers, qn_iter=args.qn_iterations)
     print("| solver | status | final J2 | certified | gap to best NLP | gap to H2 bound | iterations | SDP statuses | "
@@ -124,7 +122,7 @@ def main():
             print(f"  the LMI route (CLARABEL) reaches it at iteration {reach} of {len(hist) - 1} "
                   f"(~{frac * dt:.2f} s of {dt:.2f} s, pro rata)")
     t0 = time.perf_counter()
-    vw = mod.warm_start(loop, ext["full_order_controller"], ext["full_order_Kp"])
+    vw = design.warm_start(loop, ext["full_order_controller"], ext["full_order_Kp"])
     mmw = synthesize(loop, vw, max_iter=2, certify=fast_cert)
     qnw = synthesize_qn(loop, mmw.v, max_iter=args.qn_iterations, certify=fast_cert)
     print(f"\nwarm start from forbes2011 full_order: {qnw.J2_history[0] if mmw.iterations == 0 else mmw.J2_history[0]:.6f}"

@@ -3,16 +3,16 @@ deliberately wrong controllers fail each."""
 import numpy as np
 import pytest
 
-from replicate.synthesis.results import forbes2011_spr_h2 as mod
+from replicate.synthesis import design
 from replicate.synthesis.crosscheck import crosscheck
 
 
 @pytest.fixture(scope="module")
 def setup(root):
-    P, M = mod._model(root / "data" / "forbes2011")
-    Jb, Kp, K = mod.lower_bound(M)
-    loop, _ = mod.make_loop(M, Kp)
-    return loop, mod.cold_start(loop, M, Kp, K)
+    P, M = design.load_model(root / "data" / "forbes2011")
+    Jb, Kp, K = design.lower_bound(M)
+    loop, _ = design.make_loop(M, Kp)
+    return loop, design.cold_start(loop, M, Kp, K)
 
 
 def test_certified_design_passes(setup):

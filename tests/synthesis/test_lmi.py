@@ -5,21 +5,22 @@ import numpy as np
 import pytest
 
 from replicate.runtime.result import ComputeError
+from replicate.synthesis import design
 from replicate.synthesis.results import forbes2011_spr_h2 as mod
 from replicate.synthesis.lmi import J2_and_gradient, lmi_residuals, synthesize, synthesize_qn
 
 
 @pytest.fixture(scope="module")
 def setup(root):
-    P, M = mod._model(root / "data" / "forbes2011")
-    Jb, Kp, K = mod.lower_bound(M)
-    loop, _ = mod.make_loop(M, Kp)
-    return M, loop, Jb, Kp, mod.cold_start(loop, M, Kp, K)
+    P, M = design.load_model(root / "data" / "forbes2011")
+    Jb, Kp, K = design.lower_bound(M)
+    loop, _ = design.make_loop(M, Kp)
+    return M, loop, Jb, Kp, design.cold_start(loop, M, Kp, K)
 
 
 def test_cold_start_is_certified_spr_and_above_bound(setup):
     M, loop, Jb, Kp, v0 = setup
-    c = mod.certify(loop, v0)
+    c = design.certify(loop, v0)
     assert c["certified"], c
     assert loop.J2(v0) > Jb
 
@@ -36,12 +37,12 @@ def test_modal_rescaling_keeps_J2(setup):
 
 def test_iterations_decrease_and_stay_certified(setup):
     M, loop, Jb, Kp, v0 = setup
-    res = synthesize(loop, v0, max_iter=2, certify=lambda v: mod.certify(loop, v)["certified"])
+    res = synthesize(loop, v0, max_iter=2, certify=lambda v: design.certify(loop, v)["certified"])
     h = res.J2_history
     assert all(b <= a for a, b in zip(h, h[1:]))
     assert h[-1] < h[0]
     assert h[-1] >= Jb
-    assert mod.certify(loop, res.v)["certified"]
+    assert design.certify(loop, res.v)["certified"]
     np.testing.assert_allclose(loop.J2(res.v), h[-1], rtol=1e-12)
 
 
@@ -54,7 +55,7 @@ def test_quasi_newton_steps_decrease_and_stay_spr(setup):
     assert Jb <= h[-1] < h[0]
     Ac = loop.unpack(res.v)[0]
     assert np.linalg.eigvalsh(Ac + Ac.T).max() < 0
-    assert mod.certify(loop, res.v)["certified"]
+    assert design.certify(loop, res.v)["certified"]
 
 
 def test_gradient_matches_finite_differences(setup):
@@ -72,7 +73,7 @@ def test_wrong_controller_fails_certification(setup):
     Ac, b, _, Kp0 = loop.unpack(v0)
     w_max = np.abs(np.linalg.eigvals(Ac)).max()
     bad = loop.pack(Ac + 1.5 * w_max * np.eye(Ac.shape[0]), b, Kp0)
-    c = mod.certify(loop, bad)
+    c = design.certify(loop, bad)
     assert not c["certified"]
     assert c["max_eig_Ac_sym"] > 0
 

@@ -3,14 +3,15 @@ import json
 
 import pytest
 
+from replicate.synthesis import design
 from replicate.synthesis.results import forbes2011_spr_h2 as mod
 from replicate.synthesis import survey
 
 
 @pytest.fixture(scope="module")
 def model(root):
-    P, M = mod._model(root / "data" / "forbes2011")
-    Jb, Kp, K = mod.lower_bound(M)
+    P, M = design.load_model(root / "data" / "forbes2011")
+    Jb, Kp, K = design.lower_bound(M)
     return M, Kp, K
 
 
@@ -40,13 +41,13 @@ def test_survey_rows_cheap(model):
 def test_uncertified_run_is_failed(model, monkeypatch):
     """A final design that fails re-verification makes the row failed, never certified."""
     M, Kp, K = model
-    real = mod.certify
+    real = design.certify
 
     def broken(loop, v, solver="CLARABEL"):
         c = real(loop, v, solver)
         return dict(c, certified=False, kyp_status="infeasible")
 
-    monkeypatch.setattr(mod, "certify", broken)
+    monkeypatch.setattr(design, "certify", broken)
     r = survey.solver_survey(M, Kp, K, solvers=["CLARABEL"], mm_iter=1, qn_iter=1)["rows"][0]
     assert r["status"] == "failed" and r["certified"] is False
     assert "re-verification" in r["message"] and "infeasible" in r["message"]

@@ -4,7 +4,7 @@ import pytest
 
 from replicate.runtime.result import ComputeError
 from replicate.synthesis import twolink
-from replicate.synthesis.results.forbes2011_spr_h2 import certify, modal_transform
+from replicate.synthesis.design import certify, modal_transform
 from replicate.synthesis.lmi import AffineLoop, synthesize_qn
 
 

@@ -39,7 +39,7 @@ import numpy as np
 
 from replicate.runtime.result import ComputeError
 
-__all__ = ["AffineLoop", "StepReport", "SynthesisResult", "synthesize", "synthesize_qn", "J2_and_gradient",
+__all__ = ["AffineLoop", "LMIStep", "StepReport", "SynthesisResult", "synthesize", "synthesize_qn", "J2_and_gradient",
            "lmi_residuals", "TAUS", "RESIDUAL_TOL"]
 
 #: Lyapunov margins tried per iteration (relative to ||B B^T||); the best candidate wins
@@ -191,7 +191,7 @@ def _transpose_map(E, r, c):
     return E.reshape(r, c, -1).transpose(1, 0, 2).reshape(r * c, -1)
 
 
-class _Step:
+class LMIStep:
     """One parametrized (DPP) LMI step: compiled once, data refreshed per iterate."""
 
     def __init__(self, loop: AffineLoop, dual: bool, solver: str, eps: float, *, congruence=True,
@@ -324,7 +324,7 @@ def synthesize(loop: AffineLoop, v0, *, max_iter=30, solver="CLARABEL", eps=1e-9
     J = loop.J2(v)
     if not np.isfinite(J):
         raise ComputeError("the start does not stabilize the closed loop")
-    steps = [_Step(loop, False, solver, eps), _Step(loop, True, solver, eps)]
+    steps = [LMIStep(loop, False, solver, eps), LMIStep(loop, True, solver, eps)]
     hist, reports, sdp = [J], [], 0.0
     it = 0
     for it in range(1, max_iter + 1):

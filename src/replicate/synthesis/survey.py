@@ -12,7 +12,7 @@ the solver used for every SDP:
   semidefinite cone fails at the first SDP with cvxpy's message; a run whose final design
   fails re-verification is ``failed`` too, never certified);
 * ``J2`` reached [1] and ``certified`` (the final design re-verified by
-  :func:`replicate.synthesis.results.forbes2011_spr_h2.certify`: ``Ac + Ac^T < 0``, an
+  :func:`replicate.synthesis.design.certify`: ``Ac + Ac^T < 0``, an
   independent KYP solve by :data:`VERIFIER`, a Hurwitz closed loop);
 * ``max_lmi_residual``: the largest relative LMI violation at the returned point of the
   SDPs whose solutions were used (status ``optimal``; :func:`replicate.synthesis.lmi.lmi_residuals`);
@@ -66,14 +66,14 @@ class SurveyError(InputError):
 
 def _scaling_probe(M, Kp, v0, solver) -> dict:
     """Status of the first SDP of the run at each rung of :data:`SCALINGS`."""
-    from replicate.synthesis.results.forbes2011_spr_h2 import make_loop
-    from replicate.synthesis.lmi import TAUS, AffineLoop, _Step
+    from replicate.synthesis.design import make_loop
+    from replicate.synthesis.lmi import TAUS, AffineLoop, LMIStep
 
     modal, _ = make_loop(M, Kp)
     raw = AffineLoop(M.plant(1.0), M.dA_dKp, M.dB1_dKp, M.dC1_dKp, M.n_states)
     out = {}
     for name, use_modal, congruence, equilibrate in SCALINGS:
-        step = _Step(modal if use_modal else raw, False, solver, 1e-9, congruence=congruence,
+        step = LMIStep(modal if use_modal else raw, False, solver, 1e-9, congruence=congruence,
                      equilibrate=equilibrate)
         _, status, res, _ = step.solve(v0, TAUS[0])
         out[name] = status
@@ -81,12 +81,10 @@ def _scaling_probe(M, Kp, v0, solver) -> dict:
 
 
 def _run_one(M, Kp, loop, v0, solver, mm_iter, qn_iter) -> tuple[dict, float]:
-    from replicate.synthesis.results.forbes2011_spr_h2 import certify
+    from replicate.synthesis.design import builtin_certificate, certify
     from replicate.synthesis.lmi import synthesize, synthesize_qn
 
-    def fast_cert(v):
-        Ac = loop.unpack(v)[0]
-        return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
+    fast_cert = builtin_certificate(loop)
 
     row = dict.fromkeys(ROW_KEYS)
     row.update(solver=solver, certified=False, message="")
@@ -149,7 +147,7 @@ def solver_survey(M, Kp, K_h2, *, solvers=None, mm_iter=2, qn_iter=250) -> dict:
     """
     import cvxpy as cp
 
-    from replicate.synthesis.results.forbes2011_spr_h2 import cold_start, make_loop
+    from replicate.synthesis.design import cold_start, make_loop
 
     solvers = list(cp.installed_solvers() if solvers is None else solvers)
     loop, _ = make_loop(M, Kp)

@@ -66,7 +66,7 @@ def cold_start(loop, S, Kp, K):
 def best_nlp(results_dir) -> dict:
     r = Path(results_dir)
     out = {}
-    from replicate.synthesis.results.forbes2011_spr_h2 import read_values
+    from replicate.synthesis.design import read_values
 
     for name, key in (("twolink_full_order", "J2"), ("twolink_decoupled", "J2"), ("table4", "J2_optimized")):
         J = read_values(r, name)[key]
@@ -76,20 +76,16 @@ def best_nlp(results_dir) -> dict:
 
 def run(f2011_data, f2011_results, *, solver="CLARABEL", mm_iter=2, qn_iter=250) -> dict:
     from replicate.forbes2011.twolink import evaluation
-    from replicate.synthesis.results.forbes2011_spr_h2 import certify
+    from replicate.synthesis.design import builtin_certificate, certify, modal_transform
     from replicate.synthesis.lmi import AffineLoop, synthesize, synthesize_qn
 
     S = evaluation.setup(Path(f2011_data))
     nlp = best_nlp(f2011_results)
     Jb, Kp, K = lower_bound(S)
-    from replicate.synthesis.results.forbes2011_spr_h2 import modal_transform
 
     A_ref = S.plant(Kp).A
     loop = AffineLoop.from_symmetric_kp(S.plant, Kp, A_ref.shape[0], modal_transform(A_ref))
-
-    def fast_cert(v):
-        Ac = loop.unpack(v)[0]
-        return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
+    fast_cert = builtin_certificate(loop)
 
     v0 = cold_start(loop, S, Kp, K)
     if not np.isfinite(loop.J2(v0)):

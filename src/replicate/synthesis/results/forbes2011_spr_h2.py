@@ -24,20 +24,20 @@ by an independent KYP solve (``certified``) and the cross-check tier
 (:mod:`replicate.synthesis.crosscheck`). An SDP that is not ``optimal`` or whose LMI
 residual exceeds :data:`replicate.synthesis.lmi.RESIDUAL_TOL` is never used (its status
 is counted in ``provenance.sdp_status_counts``); when every SDP of the first iteration
-fails the result is ``failed`` with the solver's message.
+fails the result is ``failed`` with the solver's message. The starts, the bound, the
+re-verification and the NLP designs are the library :mod:`replicate.synthesis.design`.
 """
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
-import numpy as np
-
 from replicate.runtime.result import ComputeError, Result, Values
-from replicate.io.systems import controller, read_systems
+from replicate.io.systems import controller
+from replicate.synthesis.design import (builtin_certificate, certify, cold_start, load_model, lower_bound,
+                                        make_loop, nlp_designs, warm_start)
 
-__all__ = ["compute", "make_loop", "cold_start", "warm_start", "certify", "nlp_designs", "GOAL_REL"]
+__all__ = ["compute", "GOAL_REL", "TWOLINK_UNITS"]
 
 #: the issue's goal: cold start within 0.5 % of the best NLP design (or better)
 GOAL_REL = 5e-3
@@ -47,127 +47,6 @@ TWOLINK_UNITS = {"twolink_J2_certified": "(null: option twolink off)", "twolink_
                  "twolink_J2_nlp_designs": "{forbes2011 result: J2 [-]}", "twolink_J2_lower_bound": "",
                  "twolink_J2_history": "(J2 per accepted iterate)", "twolink_iterations": "LMI steps",
                  "twolink_J2_cold_start": ""}
-
-
-def _model(f2011_data):
-    from replicate.forbes2011.model import Model
-    from replicate.forbes2011.params import load
-
-    P = load(Path(f2011_data))
-    return P, Model(P.link, P.disc, P.mu, P.weights)
-
-
-def modal_transform(A):
-    """Real modal coordinates of a plant whose poles are lightly damped pairs."""
-    w, V = np.linalg.eig(A)
-    idx = [i for i in range(w.size) if w[i].imag > 0]
-    if 2 * len(idx) != w.size:
-        raise ComputeError("plant has real open-loop poles: the modal rescaling expects lightly damped pairs")
-    return np.hstack([np.column_stack([V[:, i].real, V[:, i].imag]) for i in idx])
-
-
-def make_loop(M, Kp_ref):
-    """:class:`AffineLoop` of the full-order problem, plant in real modal coordinates of
-    ``A(Kp_ref)`` (a rescaling: J2 and the SPR set do not change)."""
-    from replicate.synthesis.lmi import AffineLoop
-
-    T = modal_transform(M.plant(Kp_ref).A)
-    return AffineLoop(M.plant(1.0), M.dA_dKp, M.dB1_dKp, M.dC1_dKp, M.n_states, T), T
-
-
-def lower_bound(M):
-    """Unconstrained H2 optimum over Kp: (J2, Kp, (Ac, Bc, Cc))."""
-    from scipy.optimize import minimize_scalar
-
-    from replicate.forbes2011.optimize import lqg_J2
-
-    res = minimize_scalar(lambda lk: lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
-                          method="bounded", options={"xatol": 1e-8})
-    Kp = float(np.exp(res.x))
-    J, K = lqg_J2(M, Kp)
-    return J, Kp, K
-
-
-def cold_start(loop, M, Kp, K_h2):
-    Ah, Bh, Ch = K_h2
-    n = loop.n
-    w_max = float(np.abs(np.linalg.eigvals(M.plant(Kp).A)).max())
-    om = np.logspace(0.0, np.log10(1.05 * w_max), n)
-    dc = float((Ch @ np.linalg.solve(-Ah, Bh)).item())
-    if dc <= 0:
-        raise ComputeError(f"LQG controller DC gain {dc:.3g} is not positive: no lag bank matches it")
-    return loop.pack(-np.diag(om), np.sqrt(om * dc / n), Kp)
-
-
-def warm_start(loop, ctrl, Kp):
-    """Design vector of a stored SPR controller (a ``systems.json`` entry ``{A, B, C, D}``,
-    D = 0) in KYP coordinates."""
-    from replicate.forbes2011.embedding import to_kyp_coordinates
-
-    A, b = to_kyp_coordinates(ctrl["A"], ctrl["B"], ctrl["C"])
-    return loop.pack(A, b, Kp)
-
-
-#: the built-in certificate Pc = I counts when max eig(Ac + Ac^T) is below minus this
-#: bound times n ||Ac + Ac^T||_2: eigvalsh is backward stable (error <~ n eps ||.||), x 64
-ROUNDOFF = 64 * np.finfo(float).eps
-
-
-def certify(loop, v, solver="CLARABEL") -> dict:
-    """Re-verify an iterate: the built-in certificate ``Pc = I`` (``Ac + Ac^T < 0`` beyond
-    its round-off bound :data:`ROUNDOFF`; ``Pc Bc = Cc^T`` holds by the parametrization), a
-    Hurwitz closed loop, ``Kp > 0``, and an independent KYP solve that must not contradict
-    it (:func:`replicate.core.passivity.kyp_check`: threshold relative to the margin that
-    ``Pc = I`` has in the solve's normalization, not an absolute 1e-9, which the warm
-    design's margin, ~2e-11 there, put on either side with the BLAS kernel; issue 23).
-
-    ``kyp_check`` is "confirmed" when the solve resolves the margin, "unresolved" when the
-    design's margin lies below the solver's resolution (the SDP is then consistent with the
-    certificate, and the proof is the built-in certificate, exact in numpy)."""
-    from replicate.core.passivity import kyp_check
-
-    Ac, Bc, Cc, Kp = loop.unpack(v)
-    S = Ac + Ac.T
-    built_in = float(np.linalg.eigvalsh(S).max())
-    bound = float(ROUNDOFF * Ac.shape[0] * np.linalg.norm(S, 2))
-    chk = kyp_check(Ac, Bc, Cc, np.eye(Ac.shape[0]), solver=solver)
-    A, _, _ = loop.matrices(v)
-    abscissa = float(np.linalg.eigvals(A).real.max())
-    kp_pos = bool(np.min(np.linalg.eigvalsh(np.atleast_2d(Kp))) > 0)
-    ok = bool(built_in < -bound and chk.verdict != "contradicted" and abscissa < 0 and kp_pos
-              and np.linalg.norm(Bc) > 0)
-    return {"certified": ok, "max_eig_Ac_sym": built_in, "roundoff_bound": bound, "kyp_check": chk.verdict,
-            "kyp_status": chk.status, "kyp_t": chk.t, "kyp_margin_design": chk.t_design,
-            "kyp_threshold": chk.threshold, "closed_loop_abscissa": abscissa}
-
-
-def read_values(results_dir, name) -> dict:
-    """``values`` of ``<results_dir>/<name>/summary.json`` (a forbes2011 result); a missing
-    or failed result is a :class:`ComputeError` naming it."""
-    p = Path(results_dir) / name / "summary.json"
-    if not p.is_file():
-        raise ComputeError(f"{p}: missing (build forbes2011/{name} first)")
-    s = json.loads(p.read_text())
-    if s["status"] != "ok":
-        raise ComputeError(f"forbes2011/{name} failed: {s.get('message', '')}")
-    return s["values"]
-
-
-def nlp_designs(results_dir) -> dict:
-    """J2 of every SPR design of the forbes2011 results (primary family) and the printed
-    Ritz designs evaluated under the same weights."""
-    r = Path(results_dir)
-
-    def read(name):
-        return read_values(r, name)
-
-    full, third, t2 = read("full_order"), read("third_order"), read("table2")
-    nlp = {"full_order": full["J2"], "third_order": third["J2"]}
-    nlp.update({f"ritz_n{n}": J for n, J in zip(t2["n"], t2["J2_optimized"])})
-    paper = {f"ritz_n{n}": J for n, J in zip(t2["n"], t2["J2_at_published"])}
-    systems = read_systems(r / "full_order" / "systems.json")
-    return {"nlp": nlp, "paper": paper, "full_order_controller": systems["controller"],
-            "full_order_Kp": full["Kp"]}
 
 
 def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
@@ -211,17 +90,13 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
     solver = options.get("solver", "CLARABEL")
     mm_iter = int(options.get("mm_iterations", 2))
     qn_iter = int(options.get("qn_iterations", 250))
-    P, M = _model(f2011_data)
+    P, M = load_model(f2011_data)
     ext = nlp_designs(f2011_results)
     t0 = time.perf_counter()
     Jb, Kp_b, K_h2 = lower_bound(M)
     loop, _ = make_loop(M, Kp_b)
 
-    def fast_cert(v):
-        # the explicit certificate Pc = I (Pc Bc = Cc^T holds by the parametrization):
-        # max eig(Ac + Ac^T) < 0, checked in numpy at every accepted iterate
-        Ac = loop.unpack(v)[0]
-        return bool(np.linalg.eigvalsh(Ac + Ac.T).max() < 0)
+    fast_cert = builtin_certificate(loop)
 
     def run(v0):
         mm = synthesize(loop, v0, max_iter=mm_iter, solver=solver, certify=fast_cert)
