@@ -14,10 +14,14 @@ Prints, measured in one run:
   5. (--calibrate) the 4-parameter Nelder-Mead search of the weight shape (scale,
      sigma_n/sigma_tau, q_v/q_p, r/q_p) against the five Table 4 rows (slow: minutes);
   6. (--weights) the orderings and the monotone decrease under other weight shapes, every
-     design re-optimized (slow: ~10 s per shape).
+     design re-optimized (slow: ~10 s per shape);
+  7. the arm's M and f_non per call: ``fast_dynamics.FastDynamics`` against the reference
+     ``model`` functions it reproduces (tests/forbes2011/twolink/test_twolink_fast_dynamics.py),
+     median of interleaved rounds, the ratio reference / fast per quantity (also alone:
+     ``--only dynamics``).
 
 Usage: python benchmarks/bench_forbes2011_twolink.py [--dag [--old REV [--overlay P1,P2]] [--repeat K]] [--calibrate] [--weights]
-       [--only weights|calibrate|dag]
+       [--only weights|calibrate|dag|dynamics]
        [--json out.json]
 """
 from __future__ import annotations
@@ -216,6 +220,46 @@ def bench_weights(S, shapes=((1.0, 1.0), (0.3, 1.0), (3.0, 1.0), (1.0, 0.3), (1.
     return out
 
 
+def bench_dynamics(arm, calls=2000, rounds=7):
+    """Per-call time [us] of the reference model functions and of FastDynamics for the same
+    quantity, on one random state, interleaved rounds (median), and the ratio reference / fast."""
+    import statistics
+
+    from replicate.forbes2011.twolink import model as mdl
+    from replicate.forbes2011.twolink.fast_dynamics import FastDynamics
+
+    rng = np.random.default_rng(0)
+    q, qd, tau = rng.normal(size=arm.nq) * 0.3, rng.normal(size=arm.nq), rng.normal(size=2)
+    x = np.concatenate([q, qd])
+    F = FastDynamics(arm)
+
+    def fast_qdd():
+        M, f, *_ = F.terms(x, 1.0)
+        f[:2] += tau
+        return np.linalg.solve(M, f)
+
+    pairs = {  # quantity: (reference, fast)
+        "M and f_non": (lambda: (mdl.mass_matrix(arm, q), mdl.f_non(arm, q, qd)), lambda: F.mass_and_fnon(q, qd)),
+        "M and f_non (link 2 by points)": (lambda: (mdl.mass_matrix(arm, q), mdl.f_non(arm, q, qd)),
+                                           lambda: F.mass_and_fnon_points(q, qd)),
+        "q'' (dynamics vs terms + solve)": (lambda: mdl.dynamics(arm, q, qd, tau), fast_qdd),
+        "tip and Jacobian": (lambda: (mdl.tip(arm, q), mdl.jacobians(arm, q)), lambda: F.tip_and_jacobian(q)),
+    }
+    out = {}
+    for name, (ref, fast) in pairs.items():
+        t_ref, t_fast = [], []
+        for _ in range(rounds):
+            for f, ts in ((ref, t_ref), (fast, t_fast)):
+                t = time.perf_counter()
+                for _ in range(calls):
+                    f()
+                ts.append((time.perf_counter() - t) / calls * 1e6)
+        r, f_ = statistics.median(t_ref), statistics.median(t_fast)
+        out[name] = {"reference_us": round(r, 2), "fast_us": round(f_, 2), "ratio": round(r / f_, 2)}
+        print(f"  {name:34s}: reference {r:7.1f} us, FastDynamics {f_:6.1f} us, ratio {r / f_:5.1f}", flush=True)
+    return out
+
+
 def replace_setup(S, W):
     import copy
 
@@ -229,7 +273,7 @@ def main():
     ap.add_argument("--dag", action="store_true")
     ap.add_argument("--calibrate", action="store_true")
     ap.add_argument("--weights", action="store_true", help="ordering under other weight shapes (minutes)")
-    ap.add_argument("--only", choices=("weights", "calibrate", "dag"), help="run only this section")
+    ap.add_argument("--only", choices=("weights", "calibrate", "dag", "dynamics"), help="run only this section")
     ap.add_argument("--old", metavar="REV", help="with --dag: also time git revision REV, alternating, for a ratio")
     ap.add_argument("--overlay", metavar="P1,P2", help="with --dag --old REV: the new side is REV plus these "
                     "working-tree files (a change timed against its base while others edit the tree)")
@@ -240,6 +284,9 @@ def main():
 
     S = setup(DATA) if args.only != "dag" else None  # the DAG section needs no setup here
     out = {}
+    if not args.only or args.only == "dynamics":
+        print("7. the arm per call: FastDynamics vs the reference model:")
+        out["dynamics"] = bench_dynamics(S.arm)
     if not args.only:
         print("1. integrator vs tolerance (one nonlinear slew, default horizon):")
         out["integrators"] = bench_integrators(S)

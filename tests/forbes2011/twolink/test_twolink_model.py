@@ -39,43 +39,6 @@ def test_fnon_is_lagrange(arm):
     assert_allclose(mdl.f_non(arm, q, qd), f, rtol=0, atol=1e-6 * np.abs(f).max())
 
 
-def test_fast_dynamics_matches_reference(arm):
-    F = mdl.FastDynamics(arm)
-    rng = np.random.default_rng(3)
-    for _ in range(3):
-        q, qd = rng.normal(size=arm.nq) * 0.3, rng.normal(size=arm.nq)
-        M0, f0 = mdl._mass_and_fnon(arm, q, qd)
-        for M, f in (F.mass_and_fnon(q, qd), F.mass_and_fnon_points(q, qd)):
-            assert_allclose(M, M0, rtol=0, atol=1e-11)
-            assert_allclose(f, f0, rtol=0, atol=1e-10)
-        r, J = F.tip_and_jacobian(q)
-        Jt, Je = mdl.jacobians(arm, q)
-        assert_allclose(r, mdl.tip(arm, q), rtol=0, atol=1e-14)
-        assert_allclose(J, np.hstack([Jt, Je]), rtol=0, atol=1e-13)
-
-
-
-@pytest.mark.parametrize("n_modes, slope", [((2, 2), True), ((2, 2), False), ((1, 1), True), ((3, 2), True)])
-def test_fast_terms_match_reference(TP, n_modes, slope):
-    """FastDynamics.terms (the tracking loop's arm) against the reference M, f_non, K, tip,
-    Jacobian and F_r, for other mode counts and without the slope coupling too."""
-    from dataclasses import replace
-
-    arm = replace(TP.arm(n_modes=n_modes), slope_coupling=slope)
-    F = mdl.FastDynamics(arm)
-    rng = np.random.default_rng(4)
-    for mu in (0.8, 1.0):
-        q, qd = rng.normal(size=arm.nq) * 0.3, rng.normal(size=arm.nq)
-        M, Fv, rho, r_F, Jt, rmd = F.terms(np.concatenate([q, qd]), mu)
-        M0, f0 = mdl._mass_and_fnon(arm, q, qd)
-        assert_allclose(M, M0, rtol=0, atol=1e-11)
-        assert_allclose(Fv, f0 - arm.K @ q, rtol=0, atol=1e-10 * max(1.0, np.abs(arm.K @ q).max()))
-        J_t, J_e = mdl.jacobians(arm, q)
-        assert_allclose(rho, mdl.tip(arm, q), rtol=0, atol=1e-14)
-        assert_allclose(r_F, mdl.forward_rigid(arm, q[:2]), rtol=0, atol=1e-14)
-        assert_allclose(np.reshape(Jt, (2, 2)), J_t, rtol=0, atol=1e-13)
-        assert_allclose(rmd, J_t @ qd[:2] + mu * J_e @ qd[2:], rtol=0, atol=1e-13)
-
 def test_tip_positions_sec6(TP, arm):
     q = np.zeros(arm.nq)
     assert_allclose(mdl.tip(arm, q), [1.0, 0.0], atol=1e-15)

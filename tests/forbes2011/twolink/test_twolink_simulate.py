@@ -22,7 +22,7 @@ def test_rigid_feedforward_is_model_inverse_dynamics(arm):
     q[:2] = th
     qd = np.zeros(arm.nq)
     qd[:2] = thd
-    M, f = mdl._mass_and_fnon(arm, q, qd)
+    M, f = mdl.mass_matrix(arm, q), mdl.f_non(arm, q, qd)
     assert_allclose(sm.feedforward(coef, th, thd, thdd), M[:2, :2] @ thdd - f[:2], rtol=1e-10)
 
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from replicate.core.lti import System
 from replicate.forbes2011.twolink import model as mdl
+from replicate.forbes2011.twolink.fast_dynamics import FastDynamics
 
 __all__ = ["quintic", "simulate", "closed_loop_rhs", "SimResult", "energy_drift", "rigid_coefficients",
            "feedforward"]
@@ -108,7 +109,7 @@ def closed_loop_rhs(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: floa
     CcAc = np.vstack([Cc, Ac])  # one product gives Cc x_c (the feedback) and Ac x_c
     (k00, k01), (k10, k11) = Kp.tolist()
 
-    terms = mdl.FastDynamics(arm).terms
+    terms = FastDynamics(arm).terms
     al, be, de = rigid_coefficients(arm)
     tha, thb = np.asarray(theta_a, dtype=float), np.asarray(theta_b, dtype=float)
     dth = thb - tha
@@ -192,7 +193,7 @@ def simulate(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: float, tb: 
     n = sol.t.size
     keys = ("tau", "tau_ff", "rho", "rho_dot", "rho_d", "rho_d_dot", "rho_mu", "theta_d")
     out = {k: np.zeros((n, 2)) for k in keys}
-    fast = mdl.FastDynamics(arm)
+    fast = FastDynamics(arm)
     for i in range(n):
         X = sol.y[:, i]
         _, _, tau, tau_ff, _, _, rho, rho_mu, _, rho_d, rho_d_dot, thd = parts(sol.t[i], X)
@@ -227,7 +228,7 @@ def energy_drift(arm, q0, qd0, horizon: float, *, method="LSODA", rtol=1e-6, ato
     from scipy.integrate import solve_ivp
 
     nq = arm.nq
-    fast = mdl.FastDynamics(arm)
+    fast = FastDynamics(arm)
     K = arm.K
 
     def rhs(t, X):
