@@ -8,10 +8,10 @@ messages; run the DAG first) and a small log written here (2 channels x 200 mess
   - ``old``: the reader read_log was before (kept here as the reference): mcap's pure-Python
     ``StreamReader`` breaking up every chunk, ``json.loads`` once per message, columns built
     key by key from the decoded messages;
-  - ``new``: ``read_log`` (chunks walked with ``struct``, one JSON pass per channel, columns
-    built in one pass over the messages).
-Both readers must return the same log, or the script fails. tests/io/test_mcaplog.py
-compares read_log with ``old_read_log`` on the logs it writes and on results/.
+  - ``new``: ``read_log``, i.e. the struct reader ``replicate.io.mcap_reader`` (chunks walked
+    with ``struct``, one JSON pass per channel, columns built in one pass over the messages).
+Both readers must return the same log, or the script fails. tests/io/test_mcap_reader.py
+compares read_log with ``old_read_log`` (exactly) on the logs it writes and on results/.
 
 ``write_series`` on a series shaped like table2's logs (10 topics x 2401 samples x 4 float
 fields, 24 010 messages) and the small one:
@@ -43,16 +43,17 @@ BIG = ROOT / "results" / "forbes2011" / "table2" / "responses_published.mcap"
 
 
 def old_read_log(path, metadata: bool = False):
-    """read_log before issue 12, the reference (tests/io/test_mcaplog.py holds read_log to it):
+    """read_log before issue 12, the reference (tests/io/test_mcap_reader.py holds read_log to it):
     mcap's StreamReader breaking up the chunks, every CRC checked, ``json.loads`` per message,
     columns key by key. Errors are not wrapped in ``LogError``."""
     from mcap.records import Attachment, Channel, DataEnd, Message, Metadata, Schema
     from mcap.stream_reader import StreamReader
 
-    from replicate.io.mcaplog import Log, _data_section_end
+    from replicate.io.mcap_reader import data_section_end
+    from replicate.io.mcaplog import Log
 
     data = Path(path).read_bytes()
-    data_end, crc_checked = _data_section_end(data)
+    data_end, crc_checked = data_section_end(data)
     raw, times, meta, att, channels, schema_ids = {}, {}, {}, {}, {}, set()
     reader = StreamReader(io.BytesIO(data if not crc_checked else data[:data_end]), validate_crcs=True,
                           record_size_limit=len(data))

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from replicate.runtime.result import Series
-from replicate.io import atomic, mcaplog
+from replicate.io import atomic, mcap_reader, mcaplog
 from replicate.io.atomic import atomic_write_bytes
 from replicate.io.mcaplog import read_log, write_series
 
@@ -83,7 +83,7 @@ def test_outputs_get_the_usual_permissions(tmp_path):
 
 def test_logs_carry_a_data_section_crc(tmp_path):
     write_series(tmp_path / "a.mcap", Series("a", np.arange(4.0), {"y": {"v": np.arange(4.0)}}), {"m": {"k": 1}}, {})
-    end, checked = mcaplog._data_section_end((tmp_path / "a.mcap").read_bytes())
+    end, checked = mcap_reader.data_section_end((tmp_path / "a.mcap").read_bytes())
     assert checked and end > 0
 
 

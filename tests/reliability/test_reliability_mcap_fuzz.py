@@ -58,11 +58,11 @@ def test_truncated_or_flipped_log_is_rejected_not_shortened(tmp_path, fuzz):
 
     from replicate.io.mcaplog import LogError, read_log
 
-    from replicate.io.mcaplog import _data_section_end
+    from replicate.io.mcap_reader import data_section_end
 
     seeds, _ = fuzz
     data = seeds[0].read_bytes()
-    end, crc_checked = _data_section_end(data)
+    end, crc_checked = data_section_end(data)
     assert crc_checked, "pipeline logs carry a data-section CRC"
     for cut in np.linspace(8, end - 1, 25).astype(int):
         p = tmp_path / f"cut{cut}.mcap"
