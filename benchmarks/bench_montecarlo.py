@@ -3,8 +3,11 @@
 Prints, in one run:
   1. per-sample cost [us] of each controller: the per-sample loop through the papers' models
      (``montecarlo.evaluate_reference``: today's path) and the batched path
-     (``montecarlo.evaluate``), in-process on one core; and the per-sample cost of the code
-     at ``--base`` (the sweep before batching, from an exported tree) for the controllers it has;
+     (``montecarlo.evaluate``; for Damaren 2000 the batched model of
+     ``adapters/damaren2000_batch.py`` against the adapter's per-sample path), in-process on
+     one core, and their ratio (alone: ``--only per-sample``); and the per-sample cost of the
+     code at ``--base`` (the sweep before batching, from an exported tree) for the controllers
+     it has;
   2. the H2 norm's accuracy on every H2 controller's nominal loop: the modal formula of
      the batched path, core.h2.h2_balanced and the unbalanced core.h2.h2_norm against the
      Gramian refined in extended precision (``batch.h2_refined``);
@@ -17,7 +20,7 @@ Prints, in one run:
      when Snakemake saw it finish (the status-polling delay), unless ``--no-slurm``.
 
 Usage: python benchmarks/bench_montecarlo.py [--sizes 20000 100000] [--no-slurm] [--base REV]
-       [--json FILE]
+       [--json FILE] [--only per-sample]
 Needs this checkout's results/ to hold every swept controller's systems.json (the full DAG
 has run). Starts workflow/scripts/local-slurm.sh when it is not running and stops it after.
 Load average before and after is printed: on the shared 2-core machine other work inflates
@@ -55,6 +58,8 @@ def per_sample(n_ref: int, n_batch: int) -> dict:
     base = params.load(ROOT / "data" / "robustness")
     out = {}
     for spec in base.controllers:
+        if spec.member_of:  # a near-optimal set's member: with_options selects it with its controller
+            continue
         sw = params.with_options(base, {"n_samples": n_batch, "controllers": [spec.name]})
         sp = mc.Sweeper(sw, ROOT / "data", ROOT / "results")
         mc.evaluate(sw, sp, np.arange(-1, 3))  # setup and fits outside the timing
@@ -244,6 +249,7 @@ def main(argv=None) -> int:
     ap.add_argument("--no-slurm", action="store_true")
     ap.add_argument("--base", default="6e14d0a~1", help="revision before batching (per-sample cost 'before')")
     ap.add_argument("--json", help="write the measurements here")
+    ap.add_argument("--only", choices=("per-sample",), help="run only section 1 (without --base)")
     args = ap.parse_args(argv)
     res = {"cpus": os.cpu_count(), "load_before": os.getloadavg()}
     print(f"load average before: {res['load_before']}")
@@ -252,32 +258,33 @@ def main(argv=None) -> int:
     try:
         print("1. per-sample cost, one core (loop: per-sample path through the papers' models; batched: stacks)")
         res["per_sample"] = per_sample(200, 4096)
-        if args.base:
-            res["per_sample_base"] = base_per_sample(args.base, 200, work)
-        print("2. H2 norm on the nominal loops, relative error against the refined Gramian")
-        res["h2_accuracy"] = h2_accuracy()
-        tree = Tree(work)
-        res["local"] = []
-        for n in args.sizes:
-            tree.configure(n, args.shards)
-            wall, _ = tree.run("default", [SUMMARY])
-            got = tree.summary()["provenance"]
-            assert got["n_samples"] == n and got["shards"] == args.shards, got  # the overlay reached the sweep
-            row = dict(N=n, K=args.shards, wall_s=wall, **tree.log_seconds())
-            res["local"].append(row)
-            print(f"3. local  N={n:6d} K={args.shards}: {wall:7.2f} s wall (shards {row['shards_s']} s, "
-                  f"aggregate {row['aggregate_s']} s)", flush=True)
-        if not args.no_slurm:
-            started = start_slurm()
-            n = max(args.sizes)
-            tree.configure(n, args.shards)
-            wall, out = tree.run("slurm", [SUMMARY])
-            w = waves(out)
-            res["slurm"] = dict(N=n, K=args.shards, wall_s=wall, jobs=w, **tree.log_seconds())
-            print(f"4. slurm  N={n:6d} K={args.shards}: {wall:7.2f} s wall (local {res['local'][-1]['wall_s']:.2f} s)")
-            for j in w:
-                print(f"     job {j['slurm_job']} {j['name']}: queued {j['queued_s']:.0f} s, ran {j['ran_s']:.0f} s, "
-                      f"seen finished {j['detected_after_end_s']} s after its end")
+        if args.only != "per-sample":
+            if args.base:
+                res["per_sample_base"] = base_per_sample(args.base, 200, work)
+            print("2. H2 norm on the nominal loops, relative error against the refined Gramian")
+            res["h2_accuracy"] = h2_accuracy()
+            tree = Tree(work)
+            res["local"] = []
+            for n in args.sizes:
+                tree.configure(n, args.shards)
+                wall, _ = tree.run("default", [SUMMARY])
+                got = tree.summary()["provenance"]
+                assert got["n_samples"] == n and got["shards"] == args.shards, got  # the overlay reached the sweep
+                row = dict(N=n, K=args.shards, wall_s=wall, **tree.log_seconds())
+                res["local"].append(row)
+                print(f"3. local  N={n:6d} K={args.shards}: {wall:7.2f} s wall (shards {row['shards_s']} s, "
+                      f"aggregate {row['aggregate_s']} s)", flush=True)
+            if not args.no_slurm:
+                started = start_slurm()
+                n = max(args.sizes)
+                tree.configure(n, args.shards)
+                wall, out = tree.run("slurm", [SUMMARY])
+                w = waves(out)
+                res["slurm"] = dict(N=n, K=args.shards, wall_s=wall, jobs=w, **tree.log_seconds())
+                print(f"4. slurm  N={n:6d} K={args.shards}: {wall:7.2f} s wall (local {res['local'][-1]['wall_s']:.2f} s)")
+                for j in w:
+                    print(f"     job {j['slurm_job']} {j['name']}: queued {j['queued_s']:.0f} s, ran {j['ran_s']:.0f} s, "
+                          f"seen finished {j['detected_after_end_s']} s after its end")
     finally:
         if started:
             subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, text=True)

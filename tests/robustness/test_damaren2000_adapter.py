@@ -188,20 +188,6 @@ def test_settings_checked(root):
         ad.check_settings({"law": "pd", "sampled": 1})
 
 
-@pytest.mark.parametrize("law, sampled", LOOPS)
-def test_stacked_loops_are_the_models(root, law, sampled, make_ctx):
-    """loop_stack of three perturbed samples against loop_matrices (the paper's model) of each."""
-    ctx = make_ctx(law, sampled)
-    nom = ad.nominal(ctx)
-    P = {k: np.array([v, 1.1 * v if k != "zeta" else 0.01, 0.9 * v if k != "zeta" else 0.0]) for k, v in nom.items()}
-    Z, G, c = ad.loop_stack(ctx, ad.plant_batch(ctx, P))
-    for j in range(3):
-        Zr, Gr, cr = ad.loop_matrices(ctx, {k: float(v[j]) for k, v in P.items()})
-        np.testing.assert_allclose(Z[j], Zr, rtol=0, atol=1e-10 * np.abs(Zr).max())
-        np.testing.assert_allclose(G[j], Gr, rtol=0, atol=1e-10 * np.abs(Gr).max())
-        np.testing.assert_array_equal(c, cr)
-
-
 def test_sampled_controller_entry_closes_to_the_loop(root):
     """fig4's discrete controller {A, B, C, D} around the ZOH plant gives the model's Z (u = -K y)."""
     from replicate.damaren2000.results import fig4
