@@ -101,13 +101,14 @@ def bench_energy(S):
 
 def bench_full_order(S):
     from replicate.forbes2011.twolink import controllers as dz
+    from replicate.forbes2011.twolink.gradients import full_order_partial_grad
     from replicate.core.j2opt import minimize_j2
 
     nx = S.lin["A"].shape[0]
     x0 = np.concatenate([np.zeros(2 * nx + 2), dz.chol2_inverse(np.diag([80.0, 120.0]))])
     bounds = [(-25.0, 25.0)] * (2 * nx + 2) + [(-12.0, 12.0), (-1e3, 1e3), (-12.0, 12.0)]
     out = {}
-    for label, pg in (("adjoint", dz.full_order_partial_grad(S.lin, S.W)), ("forward differences", None)):
+    for label, pg in (("adjoint", full_order_partial_grad(S.lin, S.W)), ("forward differences", None)):
         t = time.perf_counter()
         r = minimize_j2(dz.full_order_build(S.lin, S.W), x0, bounds=bounds, maxiter=300, partial_grad=pg)
         out[label] = {"seconds": round(time.perf_counter() - t, 3), "J2": r.J2, "nit": r.nit, "success": r.success,
@@ -161,7 +162,7 @@ def bench_calibrate(S, maxfev=150):
     """Nelder-Mead over (log scale, log sigma_n/sigma_tau, log q_v/q_p, log r/q_p)."""
     from scipy.optimize import minimize
 
-    from replicate.forbes2011.twolink import controllers as dz
+    from replicate.forbes2011.twolink.plant import Weights
     from replicate.forbes2011.results import table4
 
     pub = np.array([row["J2"] for row in S.P.table4])
@@ -177,7 +178,7 @@ def bench_calibrate(S, maxfev=150):
 
     def loss(p):
         s, n, v, r = np.exp(p)
-        J = rows(dz.Weights(s, s * n, 1.0, v, r))
+        J = rows(Weights(s, s * n, 1.0, v, r))
         res = np.log(J / pub)
         print("   ", np.round(p, 3).tolist(), np.round(J / pub - 1, 4).tolist(), flush=True)
         return float(res @ res)
@@ -194,11 +195,11 @@ def bench_weights(S, shapes=((1.0, 1.0), (0.3, 1.0), (3.0, 1.0), (1.0, 0.3), (1.
     design re-optimized (decoupled, warm-start Ritz chain n = 1..5, full order). J2 is exactly
     proportional to the common scale, so only the shape can change an ordering."""
     from replicate.forbes2011.results import twolink_decoupled, twolink_full_order, table4
-    from replicate.forbes2011.twolink import controllers as dz
+    from replicate.forbes2011.twolink.plant import Weights
 
     out = []
     for ratio_n, ratio_r in shapes:
-        W = dz.Weights(S.W.sigma_tau, S.W.sigma_tau * ratio_n, S.W.q_p, S.W.q_v, S.W.r * ratio_r)
+        W = Weights(S.W.sigma_tau, S.W.sigma_tau * ratio_n, S.W.q_p, S.W.q_v, S.W.r * ratio_r)
         S2 = replace_setup(S, W)
         t = time.perf_counter()
         pub = [table4.j2_at_published(S2.lin, W, row["a"], row["h"]) for row in S2.P.table4]

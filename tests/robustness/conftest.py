@@ -49,7 +49,7 @@ def write_designs(results: Path, data: Path) -> None:
     from replicate.damaren2000.results.fig4 import systems
     from replicate.forbes2011.model import Model
     from replicate.forbes2011.params import load as load_f
-    from replicate.forbes2011.twolink import controllers as tlc
+    from replicate.forbes2011.twolink import plant as tlp
     from replicate.forbes2011.twolink import model as tlm
     from replicate.forbes2011.twolink.params import load as load_t
     from replicate.forbes2012 import design as D
@@ -79,7 +79,7 @@ def write_designs(results: Path, data: Path) -> None:
 
     def lqg2(k):
         Kp = np.array([[2.0, -1.2], [-1.2, 1.3]]) * k
-        G = tlc.generalized_plant(lin, T.W(), Kp)
+        G = tlp.generalized_plant(lin, T.W(), Kp)
         return _design_group(G, Kp, *h2_optimal_controller(G))
 
     _write(results, "forbes2011/twolink_decoupled/systems.json", lqg2(1.0))

@@ -26,20 +26,23 @@ from replicate.core import j2opt
 from replicate.core.h2 import UnstableError, closed_loop, h2_norm_and_gradient
 from replicate.forbes2011.controllers import DesignError, marquez_damaren
 
-__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "pad", "embed", "optimize", "kyp_matrix", "embedded_J2"]
+__all__ = ["unpack", "pack", "objective", "to_kyp_coordinates", "pad", "embed", "optimize", "kyp_matrix", "embedded_J2",
+           "triangle_indices"]
 
 #: failure value of :func:`objective` (the single-link designs' value, design.PENALTY)
 PENALTY = 1e6
 
 
-def _idx(n):
+def triangle_indices(n):
+    """``(iu, il)``: the entries of ``U`` (strictly upper triangular) and ``L`` (lower
+    triangular) of order ``n`` in the design vector, in row-major order."""
     return np.triu_indices(n, 1), np.tril_indices(n)
 
 
 def unpack(x, n):
     """``(Ac, Bc, Cc, Kp)`` of the design vector ``x`` for order ``n``."""
     x = np.asarray(x, dtype=float)
-    iu, il = _idx(n)
+    iu, il = triangle_indices(n)
     nu, nl = len(iu[0]), len(il[0])
     if x.size != nu + nl + n + 1:
         raise DesignError(f"order-{n} SPR design needs {nu + nl + n + 1} variables, got {x.size}")
@@ -54,7 +57,7 @@ def unpack(x, n):
 def pack(Ac, b, Kp):
     """Inverse of :func:`unpack` for ``Ac`` with ``Ac + Ac^T < 0`` (KYP coordinates)."""
     n = Ac.shape[0]
-    iu, il = _idx(n)
+    iu, il = triangle_indices(n)
     S = 0.5 * (Ac - Ac.T)
     Q = -0.5 * (Ac + Ac.T)
     try:
@@ -84,7 +87,7 @@ def _j2(model, n, x):
     G_A = gA[N:, N:]
     G_B = gA[N:, :N] @ P.C2.T + gB[N:] @ P.D21.T
     G_C = -P.B2.T @ gA[:N, N:] - P.D12.T @ gC[:, N:]
-    iu, il = _idx(n)
+    iu, il = triangle_indices(n)
     Lm = np.zeros((n, n))
     nu = len(iu[0])
     Lm[il] = x[nu:nu + len(il[0])]

@@ -3,6 +3,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.forbes2011.twolink import controllers as dz
+from replicate.forbes2011.twolink.gradients import full_order_partial_grad, ritz_partial_grad
+from replicate.forbes2011.twolink.plant import Weights
 from replicate.core.j2opt import closed_loop_objective
 
 
@@ -60,7 +62,7 @@ def test_decoupled_numerator_typo():
     (lambda: dz.chol2_inverse(np.array([[1.0, 0.0], [0.0, -1.0]])), "positive definite"),
     (lambda: dz.sym_from_entries(1.0, 2.0, 1.0), "not positive definite"),
     (lambda: dz.ritz_spr_constraint(2, []), "empty"),
-    (lambda: dz.Weights(1.0, 1.0, 1.0, 1.0, -1.0), "'r' must be positive"),
+    (lambda: Weights(1.0, 1.0, 1.0, 1.0, -1.0), "'r' must be positive"),
 ])
 def test_invalid_designs_one_line(call, words):
     with pytest.raises(dz.DesignError) as exc:
@@ -107,7 +109,7 @@ def _central(obj, x, h=1e-4):
 def test_ritz_analytic_gradient(setup2):
     S, n = setup2, 3
     x = np.concatenate([[np.log(300.0)], [0.5, 0.2, 0.1], [0.1, 0.2], dz.chol2_inverse(np.array([[300.0, 20], [20, 500]]))])
-    obj = closed_loop_objective(dz.ritz_build(S.lin, S.W, n), partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
+    obj = closed_loop_objective(dz.ritz_build(S.lin, S.W, n), partial_grad=ritz_partial_grad(S.lin, S.W, n))
     g = obj.grad(x)
     # central differences of J (h = 1e-4) carry ~1e-4 relative truncation/rounding error
     assert_allclose(g, _central(closed_loop_objective(dz.ritz_build(S.lin, S.W, n)), x), rtol=0,
@@ -122,7 +124,7 @@ def test_full_order_analytic_gradient(setup2):
     nx = S.lin["A"].shape[0]
     x = np.concatenate([np.zeros(2 * nx + 2), dz.chol2_inverse(np.diag([80.0, 120.0]))])
     build = dz.full_order_build(S.lin, S.W)
-    g = closed_loop_objective(build, partial_grad=dz.full_order_partial_grad(S.lin, S.W)).grad(x)
+    g = closed_loop_objective(build, partial_grad=full_order_partial_grad(S.lin, S.W)).grad(x)
     gfd = _central(closed_loop_objective(build), x, h=1e-3)
     # J is evaluated through two Riccati/Lyapunov solves of a lightly damped loop: central
     # differences are good to ~1e-3 of the largest component

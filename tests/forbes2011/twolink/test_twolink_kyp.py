@@ -6,6 +6,7 @@ import pytest
 
 from replicate.forbes2011.twolink import controllers as dz
 from replicate.forbes2011.twolink import kyp
+from replicate.forbes2011.twolink.plant import j2
 
 # (a [1/s], h) of the re-optimized Table 4 designs n = 3, 5 (position-noise family), rounded:
 # inputs of the certificate, not checked results
@@ -67,7 +68,7 @@ def test_embedding_keeps_J2_and_gradient(setup2):
     nx = setup2.lin["A"].shape[0]
     Ac, Bc, Cc, Pc = kyp.ritz_mimo_kyp(a, h, Zs)
     x = kyp.embed(Ac, Bc, Cc, Pc, Kp, nx)
-    J_direct = dz.j2(setup2.plant(Kp), *dz.ritz_mimo(a, h, Zs))
+    J_direct = j2(setup2.plant(Kp), *dz.ritz_mimo(a, h, Zs))
     build = kyp.build(setup2.lin, setup2.W, nx)
     obj = closed_loop_objective(build, partial_grad=kyp.partial_grad(setup2.lin, setup2.W, nx))
     J, g = obj.value_and_grad(x)

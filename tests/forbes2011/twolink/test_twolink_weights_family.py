@@ -8,6 +8,7 @@ import pytest
 from replicate.runtime.result import ComputeError
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
+from replicate.forbes2011.twolink.gradients import ritz_fixed_partial_grad
 from replicate.core.j2opt import closed_loop_objective
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "forbes2011"
@@ -30,7 +31,7 @@ def test_kp_gradient_includes_the_noise_block(S):
     a, h = 105.4056, [122.2541, 49.1886, 72.1574]
     x = np.concatenate([dz.chol2_inverse(np.eye(2)), dz.chol2_inverse(np.diag([80.0, 120.0]))])
     o = closed_loop_objective(dz.ritz_fixed_build(S.lin, S.W, a, h),
-                              partial_grad=dz.ritz_fixed_partial_grad(S.lin, S.W, a, h))
+                              partial_grad=ritz_fixed_partial_grad(S.lin, S.W, a, h))
     _, g = o.value_and_grad(x)
     for k in range(3, 6):
         e = np.zeros(6)

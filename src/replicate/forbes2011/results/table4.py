@@ -25,6 +25,7 @@ from replicate.core.j2opt import InfeasibleStart, OptResult, minimize_j2
 from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
+from replicate.forbes2011.twolink.gradients import ritz_fixed_partial_grad, ritz_partial_grad
 
 __all__ = ["compute", "j2_at_published", "reoptimize", "INNER_STARTS"]
 
@@ -48,7 +49,7 @@ def j2_at_published(lin, W, a, h, extra_starts=()):
     for i, x0 in enumerate(starts):
         try:
             r = minimize_j2(dz.ritz_fixed_build(lin, W, a, h), x0, bounds=_BOUNDS6,
-                            partial_grad=dz.ritz_fixed_partial_grad(lin, W, a, h))
+                            partial_grad=ritz_fixed_partial_grad(lin, W, a, h))
         except (dz.DesignError, InfeasibleStart):
             continue
         if r.success:
@@ -108,7 +109,7 @@ def _solve(S, n, x0):
     not settle)."""
     try:
         r, grid, rounds = spr_exchange(dz.ritz_build(S.lin, S.W, n), x0, n, S.grid,
-                                       partial_grad=dz.ritz_partial_grad(S.lin, S.W, n))
+                                       partial_grad=ritz_partial_grad(S.lin, S.W, n))
     except (dz.DesignError, InfeasibleStart):
         return None
     return r if r.success and rounds >= 0 else None

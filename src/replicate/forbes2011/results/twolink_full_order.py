@@ -33,6 +33,7 @@ from replicate.runtime.parallel import forked_map
 from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import controllers as dz
+from replicate.forbes2011.twolink.gradients import full_order_partial_grad
 
 __all__ = ["compute", "optimize", "eq7_start", "lower_order_starts", "search"]
 
@@ -46,7 +47,7 @@ def optimize(S, maxiter=300):
     x0 = np.concatenate([np.zeros(nx), np.zeros(2), np.zeros(nx), Kp0])
     bounds = [(-25.0, 25.0)] * (2 * nx + 2) + [(-12.0, 12.0), (-1e3, 1e3), (-12.0, 12.0)]
     r = minimize_j2(dz.full_order_build(S.lin, S.W), x0, bounds=bounds, ftol=1e-10, maxiter=maxiter,
-                    partial_grad=dz.full_order_partial_grad(S.lin, S.W))
+                    partial_grad=full_order_partial_grad(S.lin, S.W))
     if not r.success:
         raise ComputeError(f"full-order SPR optimization did not converge: {r.message}")
     return r

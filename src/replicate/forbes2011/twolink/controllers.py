@@ -1,5 +1,5 @@
-"""The three MIMO SPR controller parameterizations of Forbes & Damaren 2011, Sec. 6, the
-generalized plant of eq. (4) for the linearized two-link arm, and their J2.
+"""The three MIMO SPR controller parameterizations of Forbes & Damaren 2011, Sec. 6: their
+realizations, and the unconstrained coordinates the optimizer searches over.
 
 * 6.1 diagonal-decoupled third-order controllers, eq. (8), with the Marquez-Damaren
   numerator parameterization (SPR iff the denominators are Hurwitz and
@@ -8,79 +8,27 @@ generalized plant of eq. (4) for the linearized two-link arm, and their J2.
 * 6.3 full-order ``Ac = A - B2 Kc``, ``Kc`` the LQR gain of (Q, R), ``Bc = Pc^-1 Kc^T`` with
   ``Pc Ac + Ac^T Pc = -Qc`` (eq. 7 and eqs. 1a-1b).
 
-Every controller acts as ``u = -G y`` on the plant pre-wrapped with the proportional loop
-``u = -Kp rho_mu + u_G`` (Sec. 4: "prewrapped with position-based proportional control").
-
-Weights (Sec. 4, assumptions 1-4; the paper never prints them): ``w = [w_1; w_2]`` with
-joint disturbance torques ``sigma_tau w_1`` and sensor noise ``sigma_n w_2`` on
-``y = rho_mu' + sigma_n w_2``; ``z = [q_p rho_tip; q_v rho_tip'; r u]`` (mu = 1, the actual
-tip, Sec. 4). Then ``D12^T C1 = 0`` and ``D21 B1^T = 0`` hold by construction.
+Each acts as ``u = -G y`` on the generalized plant of eq. (4)
+(:func:`replicate.forbes2011.twolink.plant.generalized_plant`, pre-wrapped with
+``u = -Kp rho_mu + u_G``); each ``*_build`` returns ``build(x) -> (GeneralizedPlant, Ac, Bc,
+Cc)``. The analytic gradients of J2 in these coordinates are
+:mod:`replicate.forbes2011.twolink.gradients`.
 """
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import numpy as np
 
 from replicate.core import h2
-from replicate.core.h2 import GeneralizedPlant, UnstableError, closed_loop
 from replicate.errors import DesignError  # an invalid design: a ComputeError (re-exported)
 from replicate.forbes2011.controllers import ritz
+from replicate.forbes2011.twolink.plant import generalized_plant
 
-__all__ = ["Weights", "generalized_plant", "kron", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
+__all__ = ["kron", "chol2", "chol2_inverse", "sym_from_entries", "ritz_siso", "ritz_mimo",
            "ritz_re", "ritz_re_basis", "third_order_numerator", "third_order_ss", "decoupled_ss",
-           "full_order_ss",
-           "j2", "DesignError", "kp_from_x", "z_from_x", "hurwitz_cubic", "spr_ks", "decoupled_params", "decoupled_build",
-           "decoupled_x_from", "ks_from_numerator", "ritz_params", "ritz_build", "ritz_fixed_build",
-           "ritz_spr_constraint", "spr_margin", "full_order_params", "full_order_build", "full_order_partial_grad",
-           "ritz_partial_grad", "ritz_fixed_partial_grad", "H_SCALE", "EPS_SPR", "DELTA_K2"]
-
-
-@dataclass(frozen=True)
-class Weights:
-    """Weights of eq. (4) (see module docstring).
-
-    sigma_tau : joint disturbance torque intensity [N m]
-    sigma_n : mu-tip rate sensor noise intensity [m/s]
-    q_p : tip position weight [1/m]; q_v : tip rate weight [s/m]; r : control weight [1/(N)]
-    sigma_p : noise on the mu-tip position the Kp loop measures [m] (0: channel absent; the
-        single-link primary family's Kp penalty, option 'weights_family: position_noise')
-    """
-
-    sigma_tau: float
-    sigma_n: float
-    q_p: float
-    q_v: float
-    r: float
-    sigma_p: float = 0.0
-
-    def __post_init__(self):
-        for k in ("sigma_tau", "sigma_n", "q_p", "q_v", "r"):
-            v = getattr(self, k)
-            if not (np.isfinite(v) and v > 0):
-                raise DesignError(f"weight '{k}' must be positive and finite, got {v}")
-        if not (np.isfinite(self.sigma_p) and self.sigma_p >= 0):
-            raise DesignError(f"weight 'sigma_p' must be non-negative and finite, got {self.sigma_p}")
-
-
-def generalized_plant(lin: dict, W: Weights, Kp) -> GeneralizedPlant:
-    """Generalized plant of eq. (4) for the linearized arm with the Kp loop closed.
-
-    ``A = A_lin - B2 Kp C_mu_pos``; ``B1 = [sigma_tau Bw, 0]``; ``B2 = B``;
-    ``C1 = [q_p C_tip_pos; q_v C_tip_rate; 0]``, ``D12 = [0; 0; r I]``;
-    ``C2 = C_mu_rate``, ``D21 = [0, sigma_n I]``.
-    """
-    Kp = np.asarray(Kp, dtype=float)
-    A = lin["A"] - lin["B"] @ Kp @ lin["C_mu_pos"]
-    nx = A.shape[0]
-    B1 = np.hstack([W.sigma_tau * lin["Bw"], np.zeros((nx, 2))])
-    D21 = np.hstack([np.zeros((2, 2)), W.sigma_n * np.eye(2)])
-    if W.sigma_p > 0:  # u_tot = -Kp (rho_mu + sigma_p w3) + u_G
-        B1 = np.hstack([B1, -W.sigma_p * lin["B"] @ Kp])
-        D21 = np.hstack([D21, np.zeros((2, 2))])
-    C1 = np.vstack([W.q_p * lin["C_tip_pos"], W.q_v * lin["C_tip_rate"], np.zeros((2, nx))])
-    D12 = np.vstack([np.zeros((4, 2)), W.r * np.eye(2)])
-    return GeneralizedPlant(A=A, B1=B1, B2=lin["B"], C1=C1, C2=lin["C_mu_rate"], D12=D12, D21=D21)
+           "full_order_ss", "DesignError", "kp_from_x", "z_from_x", "hurwitz_cubic", "spr_ks", "decoupled_params",
+           "decoupled_build", "decoupled_x_from", "ks_from_numerator", "ritz_params", "ritz_build", "ritz_fixed_build",
+           "ritz_spr_constraint", "spr_margin", "full_order_params", "full_order_build", "H_SCALE", "EPS_SPR",
+           "DELTA_K2"]
 
 
 def kron(A, B) -> np.ndarray:
@@ -214,17 +162,6 @@ def full_order_ss(A, B2, q_diag, r_diag, qc_diag) -> tuple:
     Pc = 0.5 * (Pc + Pc.T)
     Bc = np.linalg.solve(Pc, Kc.T)
     return Ac, Bc, Kc
-
-
-# ---------------------------------------------------------------- J2
-
-def j2(P: GeneralizedPlant, Ac, Bc, Cc) -> float:
-    """Closed-loop H2 norm ``J2 = sqrt(tr B_zw^T P B_zw)`` (Sec. 4); inf if unstable."""
-    cl = closed_loop(P, Ac, Bc, Cc)
-    try:
-        return h2.h2_balanced(cl.A, cl.B, cl.C)
-    except UnstableError:
-        return float("inf")
 
 
 # ---------------------------------------------------------------- optimization parameterizations
@@ -367,122 +304,3 @@ def full_order_build(lin, W):
         P = generalized_plant(lin, W, Kp)
         return (P,) + full_order_ss(P.A, P.B2, q, r, qc)
     return build
-
-
-def full_order_partial_grad(lin, W):
-    """Analytic dJ2/d(log diag Q, log diag R, log diag Qc) of the full-order parameterization by
-    adjoint Lyapunov equations through eqs. (1a)-(1b) and the LQR Riccati equation
-    (Kp's three entries are left to forward differences).
-
-    With the closed-loop gradients G_A, G_B, G_C (core.h2): G_Kc = -B2^T (G_A12 + G_A22)
-    - D12^T G_C2 and G_Bc = G_A21 C2^T + G_B2 D21^T; through Bc = Pc^-1 Kc^T:
-    G_Pc = -sym(Pc^-1 G_Bc Bc^T), G_Kc += G_Bc^T Pc^-1; through Pc Ac + Ac^T Pc = -Qc:
-    Ac L + L Ac^T = G_Pc, dJ/dQc = -L, G_Kc += 2 B2^T Pc L; through Kc = R^-1 B2^T X and the
-    Riccati equation: Ac M + M Ac^T = sym(B2 R^-1 G_Kc), dJ/dQ = -M,
-    dJ/dR = -R^-1 G_Kc Kc^T - Kc M Kc^T (diagonals).
-    """
-    from replicate.core.lti import lyap
-
-    nx = lin["A"].shape[0]
-
-    def pg(x, cl, gA, gB, gC):
-        q, r, qc, Kp = full_order_params(x, nx)
-        P = generalized_plant(lin, W, Kp)
-        B2 = P.B2
-        R = np.diag(r)
-        Kc, X = h2.lqr(P.A, B2, np.diag(q), R, method="schur")  # solved already by full_order_ss at this x
-        Ac = P.A - B2 @ Kc
-        Pc = lyap(Ac.T, -np.diag(qc))
-        Pc = 0.5 * (Pc + Pc.T)
-        Bc = np.linalg.solve(Pc, Kc.T)
-        n = nx
-        GA12, GA21, GA22 = gA[:n, n:], gA[n:, :n], gA[n:, n:]
-        GB2 = gB[n:, :]
-        GC2 = gC[:, n:]
-        G_Kc = -B2.T @ (GA12 + GA22) - P.D12.T @ GC2
-        G_Bc = GA21 @ P.C2.T + GB2 @ P.D21.T
-        Pci = np.linalg.inv(Pc)
-        G_Pc = -Pci @ G_Bc @ Bc.T
-        G_Pc = 0.5 * (G_Pc + G_Pc.T)
-        G_Kc = G_Kc + G_Bc.T @ Pci
-        Lam = lyap(Ac, G_Pc)
-        g_qc = -np.diag(Lam)
-        G_Kc = G_Kc + 2.0 * B2.T @ Pc @ Lam
-        GX = B2 @ np.linalg.solve(R, G_Kc)
-        GX = 0.5 * (GX + GX.T)
-        Mm = lyap(Ac, GX)
-        g_q = -np.diag(Mm)
-        g_r = np.diag(-np.linalg.solve(R, G_Kc @ Kc.T) - Kc @ Mm @ Kc.T)
-        # Kp enters A = A_lin - B2 Kp C_mu_pos: directly (closed-loop A11 and the controller's
-        # Ac = A - B2 Kc), through the Lyapunov equation of Pc and through the Riccati equation
-        G_A = gA[:n, :n] + GA22 - 2.0 * Pc @ Lam - 2.0 * X @ Mm
-        G_Kp = -B2.T @ G_A @ lin["C_mu_pos"].T
-        if W.sigma_p > 0:  # B1's position-noise block -sigma_p B2 Kp
-            G_Kp = G_Kp - W.sigma_p * B2.T @ gB[:n, 4:6]
-        g_kp = [np.sum(G_Kp * dK) for dK in _chol_dirs(kp_from_x, x[2 * nx + 2:2 * nx + 5])]
-        return np.arange(x.size), np.concatenate([q * g_q, r * g_r, qc * g_qc, g_kp])
-
-    return pg
-
-
-def _blocks(lin, W, Kp, gA, gB, gC):
-    """Gradients of J2 with respect to (Ac, Bc, Cc, Kp) from the closed-loop gradients."""
-    P = generalized_plant(lin, W, Kp)
-    nx = P.A.shape[0]
-    GA11, GA12, GA21, GA22 = gA[:nx, :nx], gA[:nx, nx:], gA[nx:, :nx], gA[nx:, nx:]
-    G_Ac = GA22
-    G_Bc = GA21 @ P.C2.T + gB[nx:, :] @ P.D21.T
-    G_Cc = -P.B2.T @ GA12 - P.D12.T @ gC[:, nx:]
-    G_Kp = -P.B2.T @ GA11 @ lin["C_mu_pos"].T
-    if W.sigma_p > 0:  # B1's position-noise block -sigma_p B2 Kp
-        G_Kp = G_Kp - W.sigma_p * P.B2.T @ gB[:nx, 4:6]
-    return G_Ac, G_Bc, G_Cc, G_Kp
-
-
-def _chol_dirs(f, x3, step=1e-7):
-    """Forward-difference derivatives of a 2x2 map (cheap: no closed loop involved)."""
-    S0 = f(x3)
-    out = []
-    for j in range(len(x3)):
-        xp = np.array(x3, dtype=float)
-        xp[j] += step
-        out.append((f(xp) - S0) / step)
-    return out
-
-
-def ritz_partial_grad(lin, W, n):
-    """Analytic dJ2/dx for :func:`ritz_build` (x = [log a, h/H_SCALE, Z (2), Kp (3)]):
-    Ac_g, Bc_g, Cc_g of eq. (6) and their derivatives with respect to ``[h_1..h_n, a]``
-    (:func:`replicate.forbes2011.controllers.ritz`), ``Ac = Ac_g (x) I_2``, ``Bc = Bc_g (x) Z``,
-    ``Cc = Cc_g (x) I_2``; A = A_lin - B2 Kp C_mu_pos."""
-    def pg(x, cl, gA, gB, gC):
-        a, h, Z, Kp = ritz_params(x, n)
-        G_Ac, G_Bc, G_Cc, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
-        I2 = np.eye(2)
-        c = ritz(a, h)
-        g = np.zeros(x.size)
-        g[0] = a * (np.sum(G_Ac * kron(c.dAc[n], I2)) + np.sum(G_Cc * kron(c.dCc[n], I2)))
-        for k in range(n):
-            g[1 + k] = H_SCALE * np.sum(G_Cc * kron(c.dCc[k], I2))
-        for j, dZ in enumerate(_chol_dirs(z_from_x, x[1 + n:3 + n])):
-            g[1 + n + j] = np.sum(G_Bc * kron(c.Bc, dZ))
-        for j, dK in enumerate(_chol_dirs(kp_from_x, x[3 + n:6 + n])):
-            g[3 + n + j] = np.sum(G_Kp * dK)
-        return np.arange(x.size), g
-    return pg
-
-
-def ritz_fixed_partial_grad(lin, W, a, h):
-    """Analytic dJ2/dx for :func:`ritz_fixed_build` (x = [Z (3), Kp (3)]): ``Bc = Bc_g (x) Z``."""
-    _, Bg, _ = ritz_siso(a, h)
-
-    def pg(x, cl, gA, gB, gC):
-        Kp = kp_from_x(x[3:6])
-        _, G_Bc, _, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
-        g = np.zeros(6)
-        for j, dZ in enumerate(_chol_dirs(lambda v: chol2(*v), x[:3])):
-            g[j] = np.sum(G_Bc * kron(Bg, dZ))
-        for j, dK in enumerate(_chol_dirs(kp_from_x, x[3:6])):
-            g[3 + j] = np.sum(G_Kp * dK)
-        return np.arange(6), g
-    return pg

@@ -9,7 +9,7 @@ import numpy as np
 from replicate.core.h2 import closed_loop, spectral_abscissa
 from replicate.runtime.parallel import default_workers, forked_map
 from replicate.runtime.result import ComputeError, Series
-from replicate.forbes2011.twolink import controllers as dz
+from replicate.forbes2011.twolink import plant as gplant
 from replicate.forbes2011.twolink import model as mdl
 from replicate.forbes2011.twolink.params import load
 
@@ -67,7 +67,7 @@ class Setup:
         self.slew_workers = self.workers if "workers" in options else len(PAYLOAD_SCALES)
 
     def plant(self, Kp):
-        return dz.generalized_plant(self.lin, self.W, Kp)
+        return gplant.generalized_plant(self.lin, self.W, Kp)
 
 
 def setup(data_dir, options=None) -> Setup:
@@ -138,7 +138,7 @@ def _track_one(args, sc):
     ch, mv = P.choices, P.manoeuvre
     arm = S.arm if sc == 1.0 else P.arm(payload_scale=sc)
     lin = S.lin if sc == 1.0 else mdl.linearize(arm, np.array(mv.theta_b), mv.mu)
-    Pg = dz.generalized_plant(lin, S.W, Kp)
+    Pg = gplant.generalized_plant(lin, S.W, Kp)
     cl = closed_loop(Pg, Ac, Bc, Cc)
     sim = simulate(arm, Kp, G, mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0, tb=ch.tb_minus_ta,
                    horizon=ch.horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol, n_out=ch.n_out, jac=cl.A)
@@ -147,7 +147,7 @@ def _track_one(args, sc):
     m = _metrics(sim, ch.tb_minus_ta)
     m["linear_spectral_abscissa"] = spectral_abscissa(cl.A)
     m["linear_stable"] = bool(m["linear_spectral_abscissa"] < 0)
-    m["J2_linear"] = dz.j2(Pg, Ac, Bc, Cc)
+    m["J2_linear"] = gplant.j2(Pg, Ac, Bc, Cc)
     m["nfev"] = sim.nfev
     return sc, sim, m
 

@@ -26,7 +26,7 @@ import numpy as np
 from numpy.polynomial import polynomial as Pl
 
 from replicate.core.lti import evalfr
-from replicate.forbes2011.embedding import _idx
+from replicate.forbes2011.embedding import triangle_indices
 from replicate.forbes2011.twolink.controllers import DesignError, kron, ritz_siso
 
 __all__ = ["spectral_kyp", "ritz_mimo_kyp", "embed", "unpack", "build", "partial_grad", "DELTA_REL", "COND_MIN"]
@@ -106,7 +106,7 @@ def unpack(x, n) -> tuple:
     from replicate.forbes2011.twolink.controllers import kp_from_x
 
     x = np.asarray(x, dtype=float)
-    iu, il = _idx(n)
+    iu, il = triangle_indices(n)
     nu, nl = len(iu[0]), len(il[0])
     if x.size != nu + nl + 2 * n + 3:
         raise DesignError(f"order-{n} MIMO SPR design needs {nu + nl + 2 * n + 3} variables, got {x.size}")
@@ -128,7 +128,7 @@ def embed(Ac, Bc, Cc, Pc, Kp, n, alpha=None) -> np.ndarray:
     if np.shape(Ac)[0] > n:  # this package's DesignError, before the shared padding raises its own
         raise DesignError(f"cannot embed an order-{np.shape(Ac)[0]} controller in order {n}")
     A, b = pad(*to_kyp_coordinates(Ac, Bc, Cc, Pc), n, alpha)
-    iu, il = _idx(n)
+    iu, il = triangle_indices(n)
     Q = -0.5 * (A + A.T)
     L = np.linalg.cholesky(0.5 * (Q + Q.T))
     return np.concatenate([(0.5 * (A - A.T))[iu], L[il], b.ravel(), chol2_inverse(Kp)])
@@ -137,7 +137,7 @@ def embed(Ac, Bc, Cc, Pc, Kp, n, alpha=None) -> np.ndarray:
 def build(lin, W, n):
     """``build(x) -> (GeneralizedPlant, Ac, Bc, Cc)`` of :func:`unpack`
     (:func:`replicate.core.j2opt.closed_loop_j2`)."""
-    from replicate.forbes2011.twolink.controllers import generalized_plant
+    from replicate.forbes2011.twolink.plant import generalized_plant
 
     def b_(x):
         Ac, Bc, Cc, Kp = unpack(x, n)
@@ -148,17 +148,18 @@ def build(lin, W, n):
 def partial_grad(lin, W, n):
     """Analytic dJ2/dx of :func:`build`: dJ/dU = (G_A - G_A^T)[iu], dJ/dL = (-(G_A + G_A^T) L)[il],
     dJ/db = G_B + G_C^T, Kp through its Cholesky factor."""
-    from replicate.forbes2011.twolink.controllers import _blocks, _chol_dirs, kp_from_x
+    from replicate.forbes2011.twolink.controllers import kp_from_x
+    from replicate.forbes2011.twolink.gradients import chol_dirs, gradient_blocks
 
-    iu, il = _idx(n)
+    iu, il = triangle_indices(n)
     nu, nl = len(iu[0]), len(il[0])
 
     def pg(x, cl, gA, gB, gC):
         Kp = kp_from_x(x[-3:])
-        G_Ac, G_Bc, G_Cc, G_Kp = _blocks(lin, W, Kp, gA, gB, gC)
+        G_Ac, G_Bc, G_Cc, G_Kp = gradient_blocks(lin, W, Kp, gA, gB, gC)
         L = np.zeros((n, n))
         L[il] = x[nu:nu + nl]
         g = np.concatenate([(G_Ac - G_Ac.T)[iu], (-(G_Ac + G_Ac.T) @ L)[il], (G_Bc + G_Cc.T).ravel(),
-                            [np.sum(G_Kp * dK) for dK in _chol_dirs(kp_from_x, x[-3:])]])
+                            [np.sum(G_Kp * dK) for dK in chol_dirs(kp_from_x, x[-3:])]])
         return np.arange(x.size), g
     return pg

@@ -93,7 +93,7 @@ class TwoLinkParams:
                          payload_scale=payload_scale)
 
     def W(self):
-        from replicate.forbes2011.twolink.controllers import Weights
+        from replicate.forbes2011.twolink.plant import Weights
 
         return Weights(**self.weights)
 

@@ -5,7 +5,7 @@ full-order SPR controller (Sec. 6.3), read from ``results/forbes2011/<design>/sy
 ``plant.parameters.Kp``; for ``table4`` the printed row ``n`` of ``designs``).
 
 Plant: the two-link arm linearized about theta_b (:func:`replicate.forbes2011.twolink.model.linearize`
-of the arm of Table 3, :func:`replicate.forbes2011.twolink.controllers.generalized_plant` with
+of the arm of Table 3, :func:`replicate.forbes2011.twolink.plant.generalized_plant` with
 the Kp loop closed: eq. (4)); perturbed: the link mass m_link [kg] and Young's modulus E
 [Pa] (both links alike, as Table 3 prints one value), the link-1 payload (motor 2) m_tip1
 [kg], J_tip1 [kg m^2] and the link-2 payload m_tip2 [kg], J_tip2 [kg m^2] (the paper's
@@ -88,11 +88,11 @@ def _load(data_dir: str):
 
 def _plant(P, Kp, plant: dict):
     """(generalized plant, linear model) of the arm with the sampled Table 3 values."""
-    from replicate.forbes2011.twolink import controllers, model
+    from replicate.forbes2011.twolink import model, plant
 
     Q = replace(P, table3=replace(P.table3, **{k: plant[k] for k in PARAMETERS}))
     lin = model.linearize(Q.arm(), np.array(P.manoeuvre.theta_b), P.manoeuvre.mu)
-    return controllers.generalized_plant(lin, P.W(), Kp), lin
+    return plant.generalized_plant(lin, P.W(), Kp), lin
 
 
 def setup(data_root, settings: dict, results_root=None) -> Context:
