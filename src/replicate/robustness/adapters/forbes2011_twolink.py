@@ -88,11 +88,12 @@ def _load(data_dir: str):
 
 def _plant(P, Kp, plant: dict):
     """(generalized plant, linear model) of the arm with the sampled Table 3 values."""
-    from replicate.forbes2011.twolink import model, plant
+    from replicate.forbes2011.twolink import model
+    from replicate.forbes2011.twolink.plant import generalized_plant
 
     Q = replace(P, table3=replace(P.table3, **{k: plant[k] for k in PARAMETERS}))
     lin = model.linearize(Q.arm(), np.array(P.manoeuvre.theta_b), P.manoeuvre.mu)
-    return plant.generalized_plant(lin, P.W(), Kp), lin
+    return generalized_plant(lin, P.W(), Kp), lin
 
 
 def setup(data_root, settings: dict, results_root=None) -> Context:
