@@ -32,8 +32,9 @@ OPTION_DEPENDENT = {
     "synthesis/forbes2011_spr_h2": {
         "src/replicate/synthesis/twolink.py", "src/replicate/synthesis/survey.py",
         "src/replicate/forbes2011/twolink/evaluation.py", "src/replicate/forbes2011/twolink/simulate.py",
-        "src/replicate/forbes2011/twolink/controllers.py", "src/replicate/forbes2011/twolink/model.py",
-        "src/replicate/forbes2011/twolink/params.py", "src/replicate/runtime/parallel.py",
+        "src/replicate/forbes2011/twolink/plant.py", "src/replicate/forbes2011/twolink/model.py",
+        "src/replicate/forbes2011/twolink/fast_dynamics.py", "src/replicate/forbes2011/twolink/params.py",
+        "src/replicate/runtime/parallel.py",
     },
 }
 
