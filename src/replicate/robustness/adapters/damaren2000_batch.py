@@ -21,7 +21,9 @@ hold is one matrix exponential per sample, and per sample the paper's
 :func:`~replicate.damaren2000.model.sampled_reference_input` close the loop; the costs
 integrate every loop of the stack at once (:mod:`replicate.robustness.adapters.damaren2000_maneuver`).
 tests/robustness/test_damaren2000_batch.py and tests/robustness/test_batched.py hold it to
-the reference; benchmarks/bench_montecarlo.py times the two side by side.
+the reference; benchmarks/bench_montecarlo.py times the two side by side. ``ctx`` is the
+adapter's :class:`~replicate.robustness.adapters.damaren2000.Context`, ``P`` one array per
+parameter of its ``PARAMETERS``.
 """
 from __future__ import annotations
 
