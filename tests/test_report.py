@@ -476,7 +476,9 @@ def test_erratum_test_reference_is_checked(tmp_path):
     _tree(tmp_path, errata=[ok])
     assert report.load_errata(tmp_path / "data" / PAPER / "errata.yaml")[0]["test"] == ok["test"]
     _tree(tmp_path, errata=[dict(ok, test="test_report.py")])
-    with pytest.raises(report.ReportError, match="is not 'tests/<file>.py::test_<name>'"):
+    from replicate.paperdata import DataError  # the verdict files' loader (replicate.paperdata)
+
+    with pytest.raises(DataError, match="is not 'tests/<file>.py::test_<name>'"):
         report.load_errata(tmp_path / "data" / PAPER / "errata.yaml")
     assert report.erratum_test_problem(ok["test"], ROOT) is None
     assert report.erratum_test_problem("tests/test_report.py::test_no_such_test", ROOT) == \
