@@ -155,16 +155,13 @@ def _rel(lohi) -> float | None:
     return float((hi - lo) / max(abs(lo), abs(hi), 1e-300))
 
 
-def _member_map(P, design, x, N):
+def _map_task(ctx, item):
+    """``(tip-mass factors, EI factors, J2 grid)`` of one member's robustness map."""
+    P, N = ctx
+    design, x = item
     Ac, Bc, Cc, Kp = controller_of(design, x, N)
     fm, fe, J, _ = evaluation.robustness_map(P, Kp, Ac, Bc, Cc)
     return fm, fe, J
-
-
-def _map_task(ctx, item):
-    P, N = ctx
-    design, x = item
-    return _member_map(P, design, x, N)[2]
 
 
 def compute(options, data_dir, needs):
@@ -231,10 +228,8 @@ def compute(options, data_dir, needs):
     # the robustness maps of every distinct member, in parallel
     map_items = [(d, x) for d in spec.designs for s, x in zip(members[d][0], members[d][1]) if s["in_band"]]
     maps = forked_map(_map_task, map_items, workers, (P, N))
-    R = P.robustness
-    fm = np.logspace(np.log10(R.map_tip_mass[0]), np.log10(R.map_tip_mass[1]), R.map_points)
-    fe = np.logspace(np.log10(R.map_EI[0]), np.log10(R.map_EI[1]), R.map_points)
-    it = iter(maps)
+    fm, fe = maps[0][0], maps[0][1]  # the grid of parameters.yaml robustness.map_* (every map's)
+    it = iter(J for _, _, J in maps)
     for d in spec.designs:
         slots, xs = members[d]
         inset = [x for s, x in zip(slots, xs) if s["in_band"]]
