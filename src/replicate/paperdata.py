@@ -13,6 +13,7 @@ entry has ``erratum: <id>``, whose id equals an erratum id, or that an erratum l
 """
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -97,10 +98,15 @@ class PaperData:
     def claims_path(self) -> Path:
         return self.data_dir / "claims.yaml"
 
+    @functools.cached_property
+    def errata_by_id(self) -> dict:
+        """``{erratum id: erratum}`` (built once per paper, not per row)."""
+        return {e["id"]: e for e in self.errata}
+
     def erratum_of(self, row_id: str) -> dict | None:
         """The erratum that explains published row ``row_id``, if any: the one its entry names
         (``erratum: <id>``), the one with its id, or one that lists it under ``entries``."""
-        by_id = {e["id"]: e for e in self.errata}
+        by_id = self.errata_by_id
         entry = self.pub_by_id.get(row_id, {})
         return (by_id.get(entry.get("erratum")) or by_id.get(row_id)
                 or next((e for e in reversed(self.errata) if row_id in e.get("entries", [])), None))

@@ -217,10 +217,11 @@ def compute(options, data_dir, needs):
         for k in range(1, spec.members + 1):
             x, J, ok, msg = runs[(d, k)]
             rel = (J - J_r) / J_r if np.isfinite(J) else float("inf")
-            inb = bool(np.isfinite(J) and abs(rel) <= spec.band and in_family(d, x))
+            valid = bool(np.isfinite(J) and in_family(d, x))  # a design of the family, with a J2
+            inb = valid and abs(rel) <= spec.band
             slots.append({"slot": k, "start": f"perturbed, seed ({spec.seed}, crc32({d}), {k})",
                           "J2": float(J) if np.isfinite(J) else None, "in_band": inb,
-                          "below_band": bool(np.isfinite(J) and rel < -spec.band and in_family(d, x)),
+                          "below_band": valid and rel < -spec.band,
                           "converged": ok, "message": msg,
                           "x": np.asarray(x, dtype=float).tolist()})
             xs.append(x if inb else x_r)  # out of band or failed: the slot repeats member 0
