@@ -83,7 +83,7 @@ def param_fuzz(work: Path, n: int) -> dict:
     from replicate import registry
 
     out = {}
-    for paper in registry.PAPERS:
+    for paper in registry.papers():
         if not (ROOT / "data" / paper / "parameters.yaml").is_file():
             continue
         try:

@@ -104,8 +104,8 @@ def test_every_paper_claims_file_is_valid_and_central_claims_first():
     from replicate.check import load_published
 
     root = Path(__file__).resolve().parents[1] / "data"
-    for paper in registry.PAPERS:
-        if paper in registry.PSEUDO_PAPERS:
+    for paper in registry.papers():
+        if paper in registry.pseudo_papers():
             continue
         ids = {e["id"] for e in load_published(root / paper / "published.yaml")}
         claims = load_claims(root / paper / "claims.yaml", ids)

@@ -215,3 +215,37 @@ def test_an_edit_reruns_exactly_the_results_that_load_it(tmp_path, module):
     expect = _downstream(_loaders().get(module, set()))
     assert jobs == expect, (module, "planned but not loaded:", sorted(jobs - expect),
                             "loaded but not planned:", sorted(expect - jobs))
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not BUILT, reason="no results with provenance.modules_loaded (run snakemake first)")
+def test_adding_a_paper_reruns_none_of_the_existing_results(tmp_path):
+    """Issue 26: on a copy of the built tree, ``python -m replicate new`` then ``snakemake -n``
+    plans only the new paper's jobs and the report: the registry discovers the package, and
+    ``new`` edits no existing source file (only workflow/config.yaml, not a code input)."""
+    import shutil
+
+    sys.path.insert(0, str(ROOT / "tests" / "reliability"))
+    from reliability_support import copy_tree, env
+
+    tree = copy_tree(tmp_path / "t")
+    shutil.copytree(RESULTS, tree / "results", copy_function=shutil.copy2)
+    e = env()
+    e["PYTHONPATH"] = str(tree / "src")
+
+    def dry_run():
+        r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2"], cwd=tree, capture_output=True,
+                           text=True, env=e, timeout=300)
+        assert r.returncode == 0, r.stderr[-2000:]
+        return _job_stats(r.stdout)
+
+    stale = {j for j in dry_run() if j.startswith("compute_")}
+    assert not stale, f"the built tree is stale (rebuild with snakemake first): {sorted(stale)}"
+    r = subprocess.run([sys.executable, "-m", "replicate", "new", "demo2026"], cwd=tree, capture_output=True,
+                       text=True, env=e, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    jobs = dry_run()
+    new = {j for j in jobs if "demo2026" in j}
+    assert new >= {"compute_demo2026_example", "compute_demo2026_example_settling", "check_demo2026_example",
+                   "check_demo2026_example_settling", "figure_demo2026_example"}, sorted(jobs)
+    assert jobs - new <= {"replication_report", "all"}, sorted(jobs - new)

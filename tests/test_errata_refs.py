@@ -8,7 +8,7 @@ from replicate import registry
 from replicate.paperdata import erratum_test_problem, load_errata
 
 ROOT = Path(__file__).resolve().parents[1]
-ERRATA = [(p, e) for p in registry.PAPERS for e in load_errata(ROOT / "data" / p / "errata.yaml")]
+ERRATA = [(p, e) for p in registry.papers() for e in load_errata(ROOT / "data" / p / "errata.yaml")]
 
 
 @pytest.mark.parametrize("paper, erratum", [pytest.param(p, e, id=f"{p}-{e['id']}") for p, e in ERRATA if "test" in e])

@@ -113,18 +113,16 @@ def test_import_closure_follows_relative_and_in_function_imports(tmp_path):
 
 
 def test_every_paper_declares_its_citation_and_the_config_lists_the_registry_papers():
-    """Issue 14: the citation is declared (CITATION), not parsed from a docstring; the config
-    schema's paper list is the registry's (filled in by the validator, not written twice)."""
-    import importlib
-
+    """Issue 14: the citation is declared (PAPER.citation), not parsed from a docstring; the
+    config schema's paper list is the registry's (filled in by the validator, not written twice)."""
     from replicate import registry
     from replicate.config import SCHEMA, validate_config
     from replicate.params import ParameterError, load_yaml
 
-    for p in registry.PAPERS:
-        c = importlib.import_module(f"replicate.{p}").CITATION
+    for p in registry.papers():
+        c = registry.citation(p)
         assert isinstance(c, str) and len(c) > 20 and "\n" not in c, p
     assert "enum" not in load_yaml(SCHEMA)["properties"]["papers"]["items"]
-    validate_config({"papers": list(registry.PAPERS)}, "cfg")
+    validate_config({"papers": list(registry.papers())}, "cfg")
     with pytest.raises(ParameterError, match="papers.0"):
         validate_config({"papers": ["nosuchpaper"]}, "cfg")

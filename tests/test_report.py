@@ -380,7 +380,7 @@ def test_headline_has_every_registry_paper(tree):
     doc = report.collect(tree)
     from replicate import registry
 
-    assert set(doc["headline"]) == {"all", *registry.PAPERS}
+    assert set(doc["headline"]) == {"all", *registry.papers()}
     assert "predictions" in doc["headline"]["robustness"]
 
 

@@ -1,8 +1,8 @@
 """``python -m replicate new PAPER`` (replicate.scaffold, issue 14 "A recipe for the fourth paper").
 
-Fast tests render the templates into a small tree (the registry's paper list and the config
-only) and check the refusals (one line, exit 2, nothing written), the edits of the paper
-list and the config in each layout, and the roll-back of a failed move. The slow test
+Fast tests render the templates into a small tree (a package declaring ``PAPER`` per paper,
+and the config) and check the refusals (one line, exit 2, nothing written), that the config
+is the one existing file edited (in each layout), and the roll-back of a failed move. The slow test
 creates a paper in a copy of the whole tree and runs what a user runs next there:
 ``validate``, ``snakemake`` (the ``needs`` example after the example it reads), ``compute``,
 ``check``, ``figure`` (``systems.json`` written and valid) and the generated tests, the
@@ -13,7 +13,6 @@ import ast
 import math
 import os
 import re
-import runpy
 import shutil
 import subprocess
 import sys
@@ -29,23 +28,27 @@ from replicate.scaffold import ScaffoldError, new_paper
 ROOT = Path(__file__).resolve().parents[1]
 PY = sys.executable
 
-#: the registry's paper list as it stands in registry.py today (one line) and as a file of its
-#: own with one paper a line (src/replicate/papers.py, the proposed home)
-ONE_LINE = ('"""registry"""\nPAPERS = ("damaren2000", "forbes2011", "forbes2012", "robustness", "synthesis")\n'
-            'PSEUDO_PAPERS = ("robustness", "synthesis")\n')
-ONE_A_LINE = ('"""papers"""\n\nPAPERS = (\n    "damaren2000",\n    "forbes2011",\n    "forbes2012",\n'
-              '    "robustness",\n    "synthesis",\n)\nPSEUDO_PAPERS = ("robustness", "synthesis")\n')
+#: the paper packages of the small tree: each declares PAPER (read as text, never imported)
+PACKAGES = {"damaren2000": False, "forbes2011": False, "forbes2012": False, "robustness": True, "synthesis": True}
 FLOW = "# what to build\npapers: [damaren2000, forbes2011, forbes2012, robustness, synthesis]\nexclude: []\n"
 BLOCK = ("papers:\n  - damaren2000\n  - forbes2011\n  # the third\n  - forbes2012\n  - robustness\n  - synthesis\n"
          "exclude: []\n")
 WANT = ["damaren2000", "forbes2011", "forbes2012", "demo2026", "robustness", "synthesis"]
 
 
-def _tree(tmp_path, papers=ONE_LINE, where="src/replicate/registry.py", config=FLOW) -> Path:
+def _tree(tmp_path, config=FLOW, packages=PACKAGES) -> Path:
+    """A small tree: a package per paper declaring ``PAPER`` (pseudo or not), the config, a
+    module and directories that a new paper's name must not collide with."""
     root = tmp_path / "tree"
-    for rel, text in ((where, papers), ("workflow/config.yaml", config)):
-        (root / rel).parent.mkdir(parents=True, exist_ok=True)
-        (root / rel).write_text(text)
+    for name, pseudo in packages.items():
+        init = root / "src/replicate" / name / "__init__.py"
+        init.parent.mkdir(parents=True)
+        init.write_text(f'"""{name}"""\nfrom replicate.registry import Paper\n\nPAPER = Paper(\n    name="{name}",\n'
+                        f'    citation="C",{"  pseudo=True," if pseudo else ""}\n    results=(),\n)\n')
+    (root / "src/replicate/core").mkdir()
+    (root / "src/replicate/core/__init__.py").write_text('"""no paper here"""\n')
+    (root / "workflow").mkdir()
+    (root / "workflow/config.yaml").write_text(config)
     (root / "src/replicate/check.py").write_text("")
     for d in ("data/damaren2000", "tests/core"):
         (root / d).mkdir(parents=True)
@@ -56,17 +59,24 @@ def _snapshot(root: Path) -> dict:
     return {p.relative_to(root).as_posix(): (p.read_bytes() if p.is_file() else None) for p in sorted(root.rglob("*"))}
 
 
-def _papers(root: Path, rel="src/replicate/registry.py") -> list:
-    return list(runpy.run_path(str(root / rel))["PAPERS"])
+def _citation(init: Path) -> str:
+    """The ``citation=`` of the ``PAPER = Paper(...)`` of ``init``, as a literal."""
+    tree = ast.parse(init.read_text())
+    call = next(n.value for n in tree.body if isinstance(n, ast.Assign) and n.targets[0].id == "PAPER")
+    return ast.literal_eval(next(k.value for k in call.keywords if k.arg == "citation"))
 
 
-@pytest.mark.parametrize("papers,where", [
-    (ONE_LINE, "src/replicate/registry.py"), (ONE_A_LINE, "src/replicate/papers.py"),
-    (ONE_A_LINE.replace("PAPERS = (", "PAPERS: tuple[str, ...] = ("), "src/replicate/papers.py"),
-], ids=["registry", "papers.py", "annotated"])
+def test_registered_papers_are_the_packages_that_declare_paper(tmp_path):
+    root = _tree(tmp_path)
+    assert scaffold.registered_papers(root) == (tuple(PACKAGES), ("robustness", "synthesis"))
+
+
 @pytest.mark.parametrize("config", [FLOW, BLOCK], ids=["flow", "block"])
-def test_new_writes_the_skeleton_and_registers_the_paper(tmp_path, papers, where, config):
-    root = _tree(tmp_path, papers, where, config)
+def test_new_writes_the_skeleton_and_edits_only_the_config(tmp_path, config):
+    """Issue 26: ``new`` adds files and edits ``workflow/config.yaml`` alone (not a code input):
+    no existing source file changes, so no existing result reruns."""
+    root = _tree(tmp_path, config)
+    before = _snapshot(root)
     written = new_paper("demo2026", root, citation='A. Author, "A \'quoted\' title", J. Things 1 (2026) 1-10.')
     names = {p.as_posix() for p in written}
     for rel in ("src/replicate/demo2026/__init__.py", "src/replicate/demo2026/params.py",
@@ -75,9 +85,12 @@ def test_new_writes_the_skeleton_and_registers_the_paper(tmp_path, papers, where
                 "src/replicate/demo2026/figures/__init__.py", "src/replicate/demo2026/figures/example.py",
                 "data/demo2026/parameters.yaml", "data/demo2026/published.yaml", "data/demo2026/claims.yaml",
                 "data/demo2026/errata.yaml", "tests/demo2026/test_published.py", "tests/demo2026/test_errata.py",
-                "tests/demo2026/test_model.py", where, "workflow/config.yaml"):
+                "tests/demo2026/test_model.py", "workflow/config.yaml"):
         assert rel in names and (root / rel).is_file(), rel
-    assert len(names) == len(written) == 17
+    assert len(names) == len(written) == 16
+    after = _snapshot(root)
+    changed = sorted(k for k in before if after.get(k) != before[k])
+    assert changed == ["workflow/config.yaml"]  # every other existing file is untouched
     for rel in names:
         text = (root / rel).read_text()
         assert not re.search(r"\{\{\w+\}\}", text), rel
@@ -85,15 +98,12 @@ def test_new_writes_the_skeleton_and_registers_the_paper(tmp_path, papers, where
             ast.parse(text, rel)
         else:
             yaml.safe_load(text)
-    assert _papers(root, where) == WANT
-    if where.endswith("papers.py"):  # one paper a line stays one paper a line
-        assert '    "forbes2012",\n    "demo2026",\n    "robustness",' in (root / where).read_text()
+    assert scaffold.registered_papers(root)[0] == tuple(sorted(WANT))  # discovered by its PAPER
     cfg = (root / "workflow/config.yaml").read_text()
     assert yaml.safe_load(cfg)["papers"] == WANT and "exclude: []" in cfg
     assert ("# what to build" in cfg) if config == FLOW else ("# the third" in cfg)
-    init = ast.parse((root / "src/replicate/demo2026/__init__.py").read_text())
-    cit = next(n for n in init.body if isinstance(n, ast.Assign) and n.targets[0].id == "CITATION")
-    assert ast.literal_eval(cit.value) == 'A. Author, "A \'quoted\' title", J. Things 1 (2026) 1-10.'
+    assert _citation(root / "src/replicate/demo2026/__init__.py") == \
+        'A. Author, "A \'quoted\' title", J. Things 1 (2026) 1-10.'
     assert not [p for p in root.iterdir() if p.name.startswith(".replicate-new")]  # no temporary left
 
 
@@ -102,17 +112,15 @@ def test_long_citation_is_wrapped_and_whitespace_normalized(tmp_path):
     text = "An Author and Another Author, \"" + "A rather long title " * 8 + "\",\n   Journal 3 (2026) 1-2."
     new_paper("demo2026", root, citation=text)
     src = (root / "src/replicate/demo2026/__init__.py").read_text()
-    init = ast.parse(src)
-    cit = next(n for n in init.body if isinstance(n, ast.Assign) and n.targets[0].id == "CITATION")
-    assert ast.literal_eval(cit.value) == " ".join(text.split())
-    assert max(len(line) for line in src.splitlines()) <= 110
+    assert _citation(root / "src/replicate/demo2026/__init__.py") == " ".join(text.split())
+    assert max(len(line) for line in src.splitlines()) <= 118
 
 
 @pytest.mark.parametrize("name,why", [
     ("Demo2026", "lowercase"), ("2026demo", "lowercase"), ("demo_2026", "lowercase"), ("demo-2026", "lowercase"),
     ("", "lowercase"), ("class", "lowercase"),
     ("damaren2000", "already has this paper"), ("synthesis", "already has this paper"),
-    ("check", "check.py already exists"), ("core", "tests/core already exists"),
+    ("check", "check.py already exists"), ("core", "src/replicate/core already exists"),
 ])
 def test_bad_names_are_refused_and_nothing_is_written(tmp_path, name, why):
     root = _tree(tmp_path)
@@ -133,14 +141,12 @@ def test_an_existing_data_directory_is_refused(tmp_path):
     assert _snapshot(root) == before
 
 
-@pytest.mark.parametrize("papers,config,match", [
-    ('PAPERS = tuple(["a"])\n', FLOW, "must be a tuple of string literals"),
-    ("X = 1\n", FLOW, "no PAPERS tuple"),
-    (ONE_LINE, "papers: damaren2000\n", "key 'papers' must be a list"),
-    (ONE_LINE, "papers: [damaren2000,\n  forbes2011]\n", "could not add 'demo2026'"),
+@pytest.mark.parametrize("config,match", [
+    ("papers: damaren2000\n", "key 'papers' must be a list"),
+    ("papers: [damaren2000,\n  forbes2011]\n", "could not add 'demo2026'"),
 ])
-def test_a_paper_list_it_cannot_edit_is_refused(tmp_path, papers, config, match):
-    root = _tree(tmp_path, papers, config=config)
+def test_a_config_it_cannot_edit_is_refused(tmp_path, config, match):
+    root = _tree(tmp_path, config=config)
     before = _snapshot(root)
     with pytest.raises(ScaffoldError, match=match):
         new_paper("demo2026", root)

@@ -316,11 +316,11 @@ def test_validators_are_compiled_once():
 def test_every_committed_parameter_file_matches_its_part():
     from replicate.io.schemas import parameter_files, validate_parameters
     from replicate.params import load_yaml
-    from replicate.registry import PAPERS
+    from replicate.registry import papers
 
     root = Path(__file__).resolve().parents[1]
     seen = []
-    for paper in PAPERS:
+    for paper in papers():
         for rel in parameter_files(paper):
             validate_parameters(load_yaml(root / "data" / rel), rel)
             seen.append(rel)

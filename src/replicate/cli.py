@@ -78,6 +78,13 @@ def cmd_compute(args) -> int:
     prov["compute_seconds"] = round(elapsed, 3)
     prov["options"] = dict(options)
     prov["modules_loaded"] = modules_loaded(ROOT)
+    if res.status == "ok":
+        extra, missing = entry.undeclared_keys(res.values)
+        if extra or missing:
+            what = (f"wrote summary key {extra[0]!r} it does not declare" if extra
+                    else f"did not write declared summary key {missing[0]!r}")
+            return _die(f"{args.paper}/{args.result}: compute {what} (declared: Entry.summary in "
+                        f"src/replicate/{args.paper}/__init__.py; {len(extra)} undeclared, {len(missing)} missing)")
     names = {s.name for s in res.series}
     if res.status == "ok" and names != set(entry.logs):
         return _die(f"{args.paper}/{args.result}: compute produced logs {sorted(names)}, registry declares "
@@ -180,7 +187,7 @@ def cmd_list(args) -> int:
     """Papers, results and figures, each marked built, missing or stale."""
     from replicate import dag, registry
 
-    papers = args.paper or list(registry.PAPERS)
+    papers = args.paper or list(registry.papers())
     for paper in papers:
         entries = registry.entries((paper,))
         print(f"{paper}")
@@ -194,9 +201,9 @@ def cmd_list(args) -> int:
 
 
 def registry_papers() -> tuple[str, ...]:
-    from replicate.registry import PAPERS
+    from replicate.registry import names  # a text scan: the parser imports no paper
 
-    return PAPERS
+    return names()
 
 
 def build_parser() -> argparse.ArgumentParser:

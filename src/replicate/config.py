@@ -19,35 +19,28 @@ SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.
 
 
 def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> dict:
-    """Check a config mapping against the schema; one-line error naming the key.
+    """Check a config mapping against the schema, and each result's options against the
+    options that result declares (:attr:`replicate.registry.Entry.options`); one-line error
+    naming the key.
 
     ``partial=True`` checks an overlay (a ``--configfile`` that extends the main config):
     every key it has must be valid, but required keys may be missing.
     """
-    import jsonschema
-
     from replicate import registry
 
     schema = load_yaml(schema_path)
-    # the papers a config may name are the registry's (one list: replicate.registry.PAPERS)
-    schema["properties"]["papers"]["items"]["enum"] = list(registry.PAPERS)
+    # the papers a config may name are the registry's (discovered: replicate.registry.papers)
+    schema["properties"]["papers"]["items"]["enum"] = list(registry.papers())
     if partial:
         schema = {k: v for k, v in schema.items() if k != "required"}
     if not isinstance(cfg, dict):
         raise ParameterError(f"{path}: top level must be a mapping, got {type(cfg).__name__}")
     _finite(cfg, path, "")
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.absolute_path))
-    if errors:
-        err = errors[0]
-        where = ".".join(str(p) for p in err.absolute_path) or "top level"
-        raise ParameterError(f"{path}: key '{where}': {err.message.splitlines()[0][:200]}")
-    for key in list(cfg.get("options", {})) + list(cfg.get("exclude", [])):
-        paper, _, result = key.partition("/")
-        try:
-            registry.entry(paper, result)
-        except registry.UnknownResult as exc:
-            raise ParameterError(f"{path}: key '{key}': {exc}") from None
+    _schema_errors(cfg, schema, path)
+    for key in list(cfg.get("exclude", [])):
+        _entry(key, path, "exclude")
+    for key, opts in cfg.get("options", {}).items():
+        _check_options(opts, _entry(key, path, f"options.{key}"), path)
     if not partial:  # an excluded result that a kept one reads would be a MissingInputException
         excluded = set(cfg.get("exclude", []))
         for e in registry.entries(cfg["papers"]):
@@ -69,12 +62,49 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
     return cfg
 
 
+def _schema_errors(doc, schema, path, prefix: str = "") -> None:
+    import jsonschema
+
+    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(doc), key=lambda e: list(e.absolute_path))
+    if errors:
+        err = errors[0]
+        where = ".".join([prefix] * bool(prefix) + [str(p) for p in err.absolute_path]) or "top level"
+        raise ParameterError(f"{path}: key '{where}': {err.message.splitlines()[0][:200]}")
+
+
+def _entry(key: str, path, where: str):
+    """The registry entry of ``"paper/result"`` ``key``; unknown: a one-line error at ``where``."""
+    from replicate import registry
+
+    paper, _, result = str(key).partition("/")
+    try:
+        return registry.entry(paper, result)
+    except registry.UnknownResult as exc:
+        raise ParameterError(f"{path}: key '{where}': {exc}") from None
+
+
+def _check_options(opts, e, path) -> None:
+    """``opts`` against the options result ``e`` declares: an option it does not declare is
+    refused, naming the result and what it takes."""
+    where = f"options.{e.key}"
+    if not isinstance(opts, dict):
+        raise ParameterError(f"{path}: key '{where}': options of {e.key} must be a mapping, got "
+                             f"{type(opts).__name__}")
+    for name in opts:
+        if name not in e.options:
+            takes = ", ".join(sorted(e.options)) or "no options"
+            raise ParameterError(f"{path}: key '{where}.{name}': {e.key} takes no option {name!r} (it takes: "
+                                 f"{takes})")
+    _schema_errors(opts, e.options_schema(), path, where)
+
+
 def validate_options(opts, key: str, path) -> dict:
-    """One result's options (``key`` = ``"paper/result"``) against the config schema, as the
-    DAG hands them to its job; returns them as a dict. Loads only that result's paper."""
+    """One result's options (``key`` = ``"paper/result"``) against the options it declares,
+    as the DAG hands them to its job; returns them as a dict. Loads only that result's paper."""
     if not isinstance(opts, dict):
         raise ParameterError(f"{path}: options of {key} must be a mapping, got {type(opts).__name__}")
-    validate_config({"options": {key: opts}}, path, partial=True)
+    _finite(opts, path, f"options.{key}")
+    _check_options(opts, _entry(key, path, f"options.{key}"), path)
     return dict(opts)
 
 
@@ -87,15 +117,21 @@ _COERCE = {"integer": int, "number": float,
 def coerce_overrides(overrides, cfg, schema_path=SCHEMA) -> None:
     """Snakemake's ``--config`` convention: ``--config 'options={"damaren2000/fig4":
     {"periods": 2}}'`` parses nested values with YAML's BaseLoader, so ``2`` arrives as the
-    string ``"2"``. Read each option value back as the type the config schema gives it
+    string ``"2"``. Read each option value back as the type its result declares for it
     (integer, number, boolean), in ``overrides`` and in the merged ``cfg`` (in place), so the
-    rules' params and the jobs see typed values. A string that does not parse is left as is
-    (the schema then names it)."""
+    rules' params and the jobs see typed values. A string that does not parse, or an option
+    of an unknown result, is left as is (the validation then names it)."""
+    from replicate import registry
+
     if not isinstance(overrides, dict) or not isinstance(overrides.get("options"), dict):
         return
-    props = load_yaml(schema_path)["properties"]["options"]["additionalProperties"]["properties"]
     for key, opts in overrides["options"].items():
         if not isinstance(opts, dict):
+            continue
+        paper, _, result = str(key).partition("/")
+        try:
+            props = registry.entry(paper, result).options
+        except registry.UnknownResult:
             continue
         for name, val in list(opts.items()):
             conv = _COERCE.get(props.get(name, {}).get("type"))

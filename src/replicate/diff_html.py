@@ -320,7 +320,7 @@ def _report_sides(doc: dict, vis: _Visitor, root) -> dict | None:
     from replicate import registry
 
     a, b = Path(doc["a"]), Path(doc["b"])
-    papers = tuple(p for p in registry.PAPERS if (a / p).is_dir() or (b / p).is_dir())
+    papers = tuple(p for p in registry.papers() if (a / p).is_dir() or (b / p).is_dir())
     (ra, sa), (rb, sb) = _tree_report(a, root, papers), _tree_report(b, root, papers)
     return {"A": ra or {"rows": [], "claims": []}, "B": rb or {"rows": [], "claims": []},
             "source": {"A": sa, "B": sb}}

@@ -2,7 +2,8 @@
 
 :func:`new_paper` writes, from ``src/replicate/templates/paper/``,
 
-* ``src/replicate/<paper>/``: ``__init__.py`` (``CITATION``, ``RESULTS`` with their figures),
+* ``src/replicate/<paper>/``: ``__init__.py`` (``PAPER``: citation, results with their
+  figures, options and summary keys),
   ``params.py`` (frozen dataclasses loaded from ``parameters.yaml``), ``model.py`` (pure
   dynamics), an example result ``results/example.py`` (a log, and ``systems.json``) with its
   figure ``figures/example.py``, and ``results/example_settling.py``, a result that reuses
@@ -13,15 +14,16 @@
   driven by ``published.yaml`` and ``claims.yaml``, as every paper's), ``test_errata.py``
   (each erratum names its test) and ``test_model.py``;
 
-and registers the paper: its name goes into the registry's paper list (the ``PAPERS`` tuple
-of ``src/replicate/papers.py``, or of ``src/replicate/registry.py`` while the list lives
-there) and into ``papers`` of ``workflow/config.yaml``, after the last paper that is not a
-pseudo-paper. The result passes ``replicate validate``, ``compute``, ``check`` and its tests
-at once; every number in it is a placeholder for the paper's own (marked ``TEMPLATE``).
+and adds the paper to ``papers`` of ``workflow/config.yaml`` (after the last paper that is
+not a pseudo-paper), the one existing file it edits: the registry discovers the package by
+its ``PAPER`` (:func:`replicate.registry.papers`), and ``workflow/config.yaml`` is not a code
+input, so no existing result reruns. The result passes ``replicate validate``, ``compute``,
+``check`` and its tests at once; every number in it is a placeholder for the paper's own
+(marked ``TEMPLATE``, which ``validate`` and the report flag until it is replaced).
 
 Bad input (a name that is not a lowercase ``<firstauthor><year>`` identifier, a paper the
-registry has, a directory or module already there, a paper list it cannot edit) is one
-line (:class:`ScaffoldError`, exit 2) and nothing is written: the files are rendered into a
+tree has, a directory or module already there, a config it cannot edit) is one line
+(:class:`ScaffoldError`, exit 2) and nothing is written: the files are rendered into a
 temporary directory under the root first and moved into place at the end, and a failure
 while moving puts everything back.
 """
@@ -48,8 +50,6 @@ TARGETS = {"package": "src/replicate/{paper}", "data": "data/{paper}", "tests": 
 #: a paper id: lowercase letters then digits or letters, as the config schema's "paper/result"
 #: keys allow (``^[a-z0-9]+/...``), e.g. ``smith2024``
 NAME_PATTERN = re.compile(r"[a-z][a-z0-9]*")
-#: files that may hold the registry's ``PAPERS`` tuple, in the order they are looked at
-PAPER_LISTS = ("src/replicate/papers.py", "src/replicate/registry.py")
 CONFIG = "workflow/config.yaml"
 _PLACEHOLDER = re.compile(r"\{\{(\w+)\}\}")
 
@@ -64,8 +64,8 @@ def check_name(name: str, root) -> None:
     Raises
     ------
     ScaffoldError
-        ``name`` is not ``[a-z][a-z0-9]*`` or is a Python keyword, the registry already has
-        it, or ``src/replicate/<name>`` (package or module), ``data/<name>`` or
+        ``name`` is not ``[a-z][a-z0-9]*`` or is a Python keyword, a package of the tree
+        already declares it, or ``src/replicate/<name>`` (package or module), ``data/<name>`` or
         ``tests/<name>`` exists.
     """
     root = Path(root)
@@ -74,81 +74,42 @@ def check_name(name: str, root) -> None:
                             f"starting with a letter (<firstauthor><year>, e.g. smith2024)")
     papers, _ = registered_papers(root)
     if name in papers:
-        raise ScaffoldError(f"paper name {name!r}: the registry already has this paper")
+        raise ScaffoldError(f"paper name {name!r}: the registry already has this paper "
+                            f"(src/replicate/{name}/__init__.py declares it)")
     for rel in (*(t.format(paper=name) for t in TARGETS.values()), f"src/replicate/{name}.py"):
         if (root / rel).exists():
             raise ScaffoldError(f"paper name {name!r}: {root / rel} already exists")
 
 
 def registered_papers(root) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """``(PAPERS, PSEUDO_PAPERS)`` of the tree at ``root``, read from its source (not imported:
-    ``root`` need not be the tree this module runs from)."""
-    path, tree = _paper_list(Path(root))
-    return _tuple(tree, "PAPERS", path)[0], _tuple(tree, "PSEUDO_PAPERS", path, required=False)[0]
+    """``(papers, pseudo-papers)`` of the tree at ``root``: the packages under
+    ``src/replicate/`` that declare ``PAPER`` (:func:`replicate.registry.scan`), read from
+    their source, not imported (``root`` need not be the tree this module runs from)."""
+    from replicate.registry import scan
+
+    pkg = Path(root) / "src" / "replicate"
+    found = scan(pkg) if pkg.is_dir() else ()
+    return found, tuple(n for n in found if _declares_pseudo(pkg / n / "__init__.py"))
 
 
-def _paper_list(root: Path):
-    for rel in PAPER_LISTS:
-        path = root / rel
-        if path.is_file():
-            tree = ast.parse(path.read_text(), str(path))
-            if _assignment(tree, "PAPERS") is not None:
-                return path, tree
-    raise ScaffoldError(f"{root}: no PAPERS tuple in {' or '.join(PAPER_LISTS)}")
-
-
-def _assignment(tree, name):
-    """The top-level ``name = ...`` (or ``name: type = ...``) of a module, else None."""
+def _declares_pseudo(init: Path) -> bool:
+    """Whether the ``PAPER = Paper(..., pseudo=True, ...)`` of ``init`` marks a pseudo-paper."""
+    try:
+        tree = ast.parse(init.read_text(), str(init))
+    except (OSError, SyntaxError):
+        return False
     for node in tree.body:
-        if isinstance(node, ast.Assign) and [getattr(t, "id", None) for t in node.targets] == [name]:
-            return node
-        if isinstance(node, ast.AnnAssign) and getattr(node.target, "id", None) == name and node.value is not None:
-            return node
-    return None
-
-
-def _tuple(tree, name, path, required=True):
-    """``(values, node)`` of a top-level ``name = ("a", "b", ...)``."""
-    node = _assignment(tree, name)
-    if node is None and not required:
-        return (), None
-    if node is None or not isinstance(node.value, ast.Tuple) or not all(
-            isinstance(e, ast.Constant) and isinstance(e.value, str) for e in node.value.elts):
-        raise ScaffoldError(f"{path}: key '{name}' must be a tuple of string literals to add a paper to it")
-    return tuple(e.value for e in node.value.elts), node.value
+        target = node.targets[0] if isinstance(node, ast.Assign) and len(node.targets) == 1 else getattr(
+            node, "target", None)
+        if getattr(target, "id", None) == "PAPER" and isinstance(getattr(node, "value", None), ast.Call):
+            return any(k.arg == "pseudo" and isinstance(k.value, ast.Constant) and k.value.value is True
+                       for k in node.value.keywords)
+    return False
 
 
 def _insert_at(papers, pseudo) -> int:
     """Where a new paper goes in a paper list: after the last one that is not a pseudo-paper."""
     return max((i + 1 for i, p in enumerate(papers) if p not in pseudo), default=0)
-
-
-def _add_to_paper_list(root: Path, name: str) -> tuple[Path, str]:
-    """``(path, new text)`` of the paper-list file with ``name`` inserted after the last
-    paper that is not a pseudo-paper (a line of its own when the tuple has one paper a line)."""
-    path, tree = _paper_list(root)
-    papers, node = _tuple(tree, "PAPERS", path)
-    pseudo = _tuple(tree, "PSEUDO_PAPERS", path, required=False)[0]
-    at = _insert_at(papers, pseudo)
-    if not papers:
-        raise ScaffoldError(f"{path}: key 'PAPERS' is empty; add the first paper to it by hand")
-    lines = path.read_text().splitlines(keepends=True)
-    if at:  # after the last paper
-        elt = node.elts[at - 1]
-        line = lines[elt.end_lineno - 1]
-        head, rest = line[:elt.end_col_offset], line[elt.end_col_offset:]
-        if line[:elt.col_offset].strip() == "" and rest.strip() in ("", ","):  # one paper a line
-            lines.insert(elt.end_lineno, f'{line[:elt.col_offset]}"{name}",\n')
-        else:
-            lines[elt.end_lineno - 1] = f'{head}, "{name}"{rest}'
-    else:  # only pseudo-papers so far: before the first
-        elt = node.elts[0]
-        line = lines[elt.lineno - 1]
-        lines[elt.lineno - 1] = f'{line[:elt.col_offset]}"{name}", {line[elt.col_offset:]}'
-    text = "".join(lines)
-    if _tuple(ast.parse(text), "PAPERS", path)[0] != papers[:at] + (name,) + papers[at:]:
-        raise ScaffoldError(f"{path}: key 'PAPERS': could not add {name!r} (unexpected layout); add it by hand")
-    return path, text
 
 
 def _add_to_config(root: Path, name: str, pseudo) -> tuple[Path, str] | None:
@@ -251,7 +212,8 @@ def _render_tree(dst: Path, fields: dict) -> list[Path]:
 
 
 def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
-    """Write the skeleton of paper ``name`` into the project tree at ``root`` and register it.
+    """Write the skeleton of paper ``name`` into the project tree at ``root`` and add it to
+    ``workflow/config.yaml`` (no existing source file is edited).
 
     Parameters
     ----------
@@ -260,7 +222,7 @@ def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
     root : path-like
         Project root (holds ``src/``, ``data/``, ``tests/``, ``workflow/config.yaml``).
     citation : str, optional
-        The full reference, declared as the package's ``CITATION`` (the report cites it).
+        The full reference, declared as the package's ``PAPER.citation`` (the report cites it).
         Default: a ``TEMPLATE`` placeholder to replace.
 
     Returns
@@ -271,12 +233,12 @@ def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
     Raises
     ------
     ScaffoldError
-        Bad name or a paper list it cannot edit (see :func:`check_name`); nothing is written.
+        Bad name or a config it cannot edit (see :func:`check_name`); nothing is written.
     """
     root = Path(root).resolve()
     check_name(name, root)
     fields = _fields(name, citation)
-    edits = [_add_to_paper_list(root, name)]
+    edits = []
     cfg = _add_to_config(root, name, registered_papers(root)[1])
     if cfg is not None:
         edits.append(cfg)
@@ -311,11 +273,11 @@ def new_paper(name: str, root, *, citation: str | None = None) -> list[Path]:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m replicate new", description=(
         "Start a paper: its package (params, model, example results and a figure), its data files "
-        "(parameters, published numbers, claims, errata) and tests, from templates; the paper is added to the "
-        "registry and to workflow/config.yaml. The result passes 'replicate validate', compute, check and its "
+        "(parameters, published numbers, claims, errata) and tests, from templates; the registry discovers the "
+        "package by its PAPER, and the paper is added to workflow/config.yaml (no other file is edited). The result passes 'replicate validate', compute, check and its "
         "tests at once; replace every TEMPLATE placeholder with the paper's own."))
     p.add_argument("paper", help="paper id <firstauthor><year>, lowercase letters and digits (e.g. smith2024)")
-    p.add_argument("--citation", help="the full reference, declared as CITATION (default: a placeholder)")
+    p.add_argument("--citation", help="the full reference, declared as PAPER.citation (default: a placeholder)")
     return p
 
 

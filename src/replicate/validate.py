@@ -11,11 +11,13 @@ from __future__ import annotations
 import importlib
 from pathlib import Path
 
+from replicate import registry
 from replicate.config import SCHEMA, coerce_overrides, load_config, validate_config, validate_options
 from replicate.params import ParameterError, load_yaml
 
 __all__ = ["load_config", "validate_config", "validate_options", "coerce_overrides", "validate_all",
-           "validate_params", "validate_verdict_files", "validate_workflow", "preflight", "SCHEMA"]
+           "validate_params", "validate_verdict_files", "validate_published_keys", "template_leftovers",
+           "warn_template_leftovers", "validate_workflow", "preflight", "SCHEMA"]
 
 
 def preflight(path="workflow/config.yaml") -> None:
@@ -69,8 +71,7 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
     from replicate.io.schemas import SchemaError, parameter_files, validate_parameters
 
     for paper in cfg["papers"]:
-        pkg = importlib.import_module(f"replicate.{paper}")
-        for name in getattr(pkg, "PARAMETER_MODULES", ("params",)):  # values, units, ranges (best messages)
+        for name in registry.paper(paper).parameter_modules:  # values, units, ranges (best messages)
             importlib.import_module(f"replicate.{paper}.{name}").validate(Path(root) / "data" / paper)
         for rel in parameter_files(paper):  # then the shape (workflow/schemas/parameters.schema.json)
             data_file = Path(root) / "data" / rel
@@ -79,7 +80,8 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
                     validate_parameters(load_yaml(data_file), rel, data_file)
                 except SchemaError as exc:
                     raise ParameterError(str(exc)) from None
-        validate_verdict_files(Path(root) / "data" / paper)
+        validate_published_keys(paper, validate_verdict_files(Path(root) / "data" / paper))
+    warn_template_leftovers(cfg["papers"], root)
     if key is not None:
         from replicate.io.atomic import atomic_write_bytes
 
@@ -89,17 +91,67 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
             pass  # a read-only tree validates every time
 
 
-def validate_verdict_files(data_dir) -> None:
-    """``published.yaml``, ``claims.yaml`` and ``errata.yaml`` of one paper; a problem is a
+def validate_verdict_files(data_dir):
+    """``published.yaml``, ``claims.yaml`` and ``errata.yaml`` of one paper, returned as its
+    :class:`~replicate.paperdata.PaperData`; a problem is a
     :class:`~replicate.params.ParameterError` naming file, entry and problem."""
     from replicate import paperdata
     from replicate.check import PublishedError
     from replicate.claims import ClaimsError
 
     try:
-        paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
+        return paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
     except (PublishedError, ClaimsError, paperdata.DataError) as exc:
         raise ParameterError(str(exc)) from None
+
+
+def validate_published_keys(paper: str, pdata) -> None:
+    """Every ``published.yaml`` row of ``paper`` names a result the paper declares and a
+    summary key that result declares (:attr:`replicate.registry.Entry.summary`; ``pdata``: its
+    :class:`~replicate.paperdata.PaperData`): a wrong
+    ``key:`` is a one-line error at DAG-build time, not a ``missing`` row after the run."""
+    import difflib
+
+    path = pdata.published_path
+    for row in pdata.published:
+        where = f"{path}: entry '{row['id']}'"
+        try:
+            e = registry.entry(paper, row["result"])
+        except registry.UnknownResult as exc:
+            raise ParameterError(f"{where}: key 'result': {exc}") from None
+        if not registry.key_declared(e, row["key"]):
+            near = difflib.get_close_matches(row["key"], [k for k in e.summary if "*" not in k], n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            raise ParameterError(f"{where}: key 'key': {row['key']!r} is not a summary key of {e.key}{hint}; "
+                                 f"its keys are declared in src/replicate/{paper}/__init__.py (Entry.summary)")
+
+
+def template_leftovers(paper: str, root) -> list[str]:
+    """Where paper ``paper`` still holds a ``TEMPLATE`` placeholder of ``python -m replicate
+    new``: ``"data/<paper>/<file> (N)"`` per data file and ``"citation"``. Shown as a warning
+    by ``validate`` and in the report; never an error (a new paper builds at once)."""
+    out = []
+    decl = registry.paper(paper)
+    if "TEMPLATE" in decl.citation:
+        out.append("citation")
+    data_dir = Path(root) / "data" / paper
+    for name in decl.data_files:
+        f = data_dir / name
+        if f.is_file() and f.suffix in (".yaml", ".yml", ".json"):
+            n = f.read_text(errors="replace").count("TEMPLATE")
+            if n:
+                out.append(f"data/{paper}/{name} ({n})")
+    return out
+
+
+def warn_template_leftovers(papers, root) -> None:
+    import sys
+
+    for paper in papers:
+        left = template_leftovers(paper, root)
+        if left:
+            sys.stderr.write(f"replicate: warning: {paper}: TEMPLATE placeholders left in {', '.join(left)} "
+                             f"(replace them with the paper's own)\n")
 
 
 def validate_all(config_path, root) -> dict:

@@ -82,10 +82,12 @@ FAILURES = {
 @pytest.fixture
 def forced_result(monkeypatch):
     """Register ``damaren2000/forced_failure`` (one MCAP log) whose compute runs ``which``."""
-    entry = registry.Entry(PAPER, RESULT, logs=("run",), data=())  # a module only in sys.modules
-    real = registry.entries
-    monkeypatch.setattr(registry, "entries",
-                        lambda papers=registry.PAPERS: real(papers) + ([entry] if PAPER in papers else []))
+    import dataclasses
+
+    entry = registry.Entry(PAPER, RESULT, logs=("run",), data=(), summary="x")  # a module only in sys.modules
+    real = registry.paper
+    with_entry = dataclasses.replace(real(PAPER), results=real(PAPER).results + (entry,))
+    monkeypatch.setattr(registry, "paper", lambda name: with_entry if name == PAPER else real(name))
     mod = types.ModuleType(entry.module)
     monkeypatch.setitem(sys.modules, entry.module, mod)
 

@@ -19,7 +19,7 @@ KNOWN: dict = {}  # paper -> reason, for a parameter loader with a known traceba
 
 def _papers():
     out = []
-    for paper in registry.PAPERS:
+    for paper in registry.papers():
         if not (rs.ROOT / "data" / paper / "parameters.yaml").is_file():
             continue
         try:

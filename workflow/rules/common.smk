@@ -66,9 +66,8 @@ CHECK_CODE = check_code()
 def report_inputs():
     checks = [f"{result_dir(e)}/check.json" for e in ENTRIES]
     figures = [f"figures/{p}/{f.name}.png" for p, f in FIGURES]
-    data = [str(p) for paper in registry.PAPERS
-            for name in ("published.yaml", "claims.yaml", "errata.yaml", "parameters.yaml")
+    # every paper's declared data files (replicate.registry.Paper.data_files) that exist,
+    # e.g. synthesis's solver table (benchmarks/bench_synthesis.py --write)
+    data = [str(p) for paper in registry.papers() for name in registry.paper(paper).data_files
             for p in [Path("data") / paper / name] if p.is_file()]
-    # the benchmark's solver table the report renders (benchmarks/bench_synthesis.py --write)
-    data += [p for p in ["data/synthesis/solver_survey.json"] if Path(p).is_file()]
     return {"checks": checks, "figures": figures, "data": data, "code": REPORT_CODE}

@@ -329,7 +329,7 @@ def load(data_dir) -> Params:
 def validate(data_dir) -> Params:
     """What the Snakefile calls at DAG-build time for the single-link ``parameters.yaml`` (the
     two-link ``twolink.yaml`` is :func:`replicate.forbes2011.twolink.params.validate`; both are
-    named in the package's ``PARAMETER_MODULES``, so a single-link job never loads the two-link
+    named in the package's ``PAPER.parameter_modules``, so a single-link job never loads the two-link
     code)."""
     try:
         params = load(data_dir)

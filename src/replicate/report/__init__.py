@@ -8,7 +8,7 @@ relative links) and :mod:`.html` (``results/report.html``, one self-contained fi
 it, with the shared formatting kit :mod:`.kit`. ``--json`` prints the document; ``--check``
 exits 1 when any row is ``failed`` (``deviation`` and ``missing`` do not gate); ``--build``
 writes the files. A paper adds a section of its own through a hook it declares
-(``REPORT_SECTIONS`` in its package, :func:`replicate.registry.report_sections`).
+(``PAPER.report_sections`` of its package, :func:`replicate.registry.report_sections`).
 """
 from __future__ import annotations
 

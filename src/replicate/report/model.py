@@ -145,11 +145,12 @@ def collect(root, papers=None) -> dict:
     """
     from replicate import check
     from replicate.claims import evaluate
+    from replicate.validate import template_leftovers
     from replicate.io.provenance import provenance
     from replicate.io.tables import read_summary
 
     root = Path(root)
-    papers = tuple(papers) if papers is not None else registry.PAPERS
+    papers = tuple(papers) if papers is not None else registry.papers()
     prov = dict(provenance(str(root)))
     prov["date"] = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
     prov["machine"] = machine()
@@ -206,12 +207,16 @@ def collect(root, papers=None) -> dict:
         paper_claims = evaluate(paper, list(pdata.claims), paper_rows)
         claim_docs += paper_claims
         notes: list[str] = []
-        if not paper_claims and paper not in registry.PSEUDO_PAPERS:
+        if not paper_claims and paper not in registry.pseudo_papers():
             notes.append(f"{rel(claims_path, root)} does not exist yet: none of this paper's claims is judged.")
         if not published_path.is_file():
             notes.append(f"{rel(published_path, root)} does not exist yet: none of this paper's published "
                          "numbers are listed.")
         notes += result_notes
+        left = template_leftovers(paper, root)
+        if left:
+            notes.append(f"TEMPLATE placeholders of 'python -m replicate new' are left in {', '.join(left)}: "
+                         "these rows and claims are the template's, not the paper's.")
         unref = [r for r in registered if not results_doc[r]["n_published"]]
         if unref:
             notes.append(f"registered result{'s' if len(unref) > 1 else ''} {', '.join(unref)}: no published "

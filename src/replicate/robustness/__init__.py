@@ -7,16 +7,33 @@ reports the probability of closed-loop stability and the distribution of the pap
 cost; it runs sharded (``workflow/rules/robustness.smk``), locally or on a cluster
 (``workflow/profiles/slurm``).
 """
-from replicate.registry import Entry, Figure
+from replicate.registry import Entry, Figure, Paper
 
-#: the publication this package replicates, as the report cites it (declared, not parsed from the docstring)
-CITATION = (
-    "Robustness Monte Carlo across the papers' controllers (a pseudo-paper of the registry: no "
-    'publication).'
+PAPER = Paper(
+    name="robustness",
+    citation=(
+        "Robustness Monte Carlo across the papers' controllers (a pseudo-paper of the registry: no "
+        'publication).'
+    ),
+    pseudo=True,
+    data_files=("published.yaml", "claims.yaml", "montecarlo.yaml"),
+    parameter_modules=("params",),
+    results=(
+        Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
+              options={
+                  "n_samples": {"type": "integer", "minimum": 1, "maximum": 1000000,
+                                "description": "plants sampled per controller"},
+                  "n_shards": {"type": "integer", "minimum": 1, "maximum": 10000,
+                               "description": "jobs the sweep is split into (results do not depend on it)"},
+                  "seed": {"type": "integer", "minimum": 0, "description": "numpy default_rng seed"},
+                  "controllers": {"type": "array", "minItems": 1, "uniqueItems": True, "items": {"type": "string"},
+                                  "description": "subset of montecarlo.yaml's controllers to sweep"},
+              },
+              figures=(Figure("montecarlo", ("montecarlo",),
+                              "Stability probability and cost distribution per controller over sampled plants"),),
+              # one family of keys per controller of data/robustness/montecarlo.yaml: <controller>_<statistic>
+              summary="""controllers *_alpha_max *_alpha_median *_alpha_min *_cost_max *_cost_median *_cost_p95
+                         *_design_spread *_n *_n_stable *_nominal_alpha *_nominal_cost *_nominal_stable
+                         *_p_stable *_p_stable_hi *_p_stable_lo"""),
+    ),
 )
-
-RESULTS = [
-    Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml",),
-          figures=(Figure("montecarlo", ("montecarlo",),
-                          "Stability probability and cost distribution per controller over sampled plants"),)),
-]

@@ -2,7 +2,7 @@
 ``benchmarks/bench_synthesis.py --write`` records in ``data/synthesis/solver_survey.json``
 (:data:`replicate.synthesis.survey.SURVEY_FILE`), as a benchmark table (not a DAG result;
 "no solver survey recorded" when the file is absent). Declared in the package's
-``REPORT_SECTIONS``; the report calls :func:`solver_survey` through the registry."""
+``PAPER.report_sections``; the report calls :func:`solver_survey` through the registry."""
 from __future__ import annotations
 
 from pathlib import Path

@@ -203,7 +203,7 @@ def load(data_dir) -> TwoLinkParams:
 
 
 def validate(data_dir) -> TwoLinkParams:
-    """What the DAG-build validation calls for ``twolink.yaml`` (``forbes2011.PARAMETER_MODULES``; one-line errors)."""
+    """What the DAG-build validation calls for ``twolink.yaml`` (``forbes2011.PAPER.parameter_modules``; one-line errors)."""
     try:
         return load(data_dir)
     except ParameterError as exc:
