@@ -38,9 +38,9 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
     _finite(cfg, path, "")
     _schema_errors(cfg, schema, path)
     for key in list(cfg.get("exclude", [])):
-        _entry(key, path, "exclude")
+        _entry(key, path)
     for key, opts in cfg.get("options", {}).items():
-        _check_options(opts, _entry(key, path, f"options.{key}"), path)
+        _check_options(opts, _entry(key, path), path)
     if not partial:  # an excluded result that a kept one reads would be a MissingInputException
         excluded = set(cfg.get("exclude", []))
         for e in registry.entries(cfg["papers"]):
@@ -72,15 +72,15 @@ def _schema_errors(doc, schema, path, prefix: str = "") -> None:
         raise ParameterError(f"{path}: key '{where}': {err.message.splitlines()[0][:200]}")
 
 
-def _entry(key: str, path, where: str):
-    """The registry entry of ``"paper/result"`` ``key``; unknown: a one-line error at ``where``."""
+def _entry(key: str, path):
+    """The registry entry of ``"paper/result"`` ``key``; unknown: a one-line error naming the key."""
     from replicate import registry
 
     paper, _, result = str(key).partition("/")
     try:
         return registry.entry(paper, result)
     except registry.UnknownResult as exc:
-        raise ParameterError(f"{path}: key '{where}': {exc}") from None
+        raise ParameterError(f"{path}: key '{key}': {exc}") from None
 
 
 def _check_options(opts, e, path) -> None:
@@ -104,7 +104,7 @@ def validate_options(opts, key: str, path) -> dict:
     if not isinstance(opts, dict):
         raise ParameterError(f"{path}: options of {key} must be a mapping, got {type(opts).__name__}")
     _finite(opts, path, f"options.{key}")
-    _check_options(opts, _entry(key, path, f"options.{key}"), path)
+    _check_options(opts, _entry(key, path), path)
     return dict(opts)
 
 

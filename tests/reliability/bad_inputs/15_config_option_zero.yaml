@@ -1,4 +1,4 @@
 # periods below its minimum
 target: workflow/config.yaml
-content: "papers: [damaren2000]\noptions:\n  damaren2000/model: {periods: 0}\n"
-expect: "key 'options.damaren2000/model.periods': 0 is less than the minimum of 2"
+content: "papers: [damaren2000]\noptions:\n  damaren2000/fig4: {periods: 0}\n"
+expect: "key 'options.damaren2000/fig4.periods': 0 is less than the minimum of 2"

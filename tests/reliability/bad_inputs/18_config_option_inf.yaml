@@ -1,4 +1,4 @@
 # infinite horizon
 target: workflow/config.yaml
-content: "papers: [damaren2000]\noptions:\n  damaren2000/model: {horizon: .inf}\n"
-expect: "key 'options.damaren2000/model.horizon': must be finite, got inf"
+content: "papers: [forbes2011]\noptions:\n  forbes2011/table4: {horizon: .inf}\n"
+expect: "key 'options.forbes2011/table4.horizon': must be finite, got inf"
