@@ -307,7 +307,7 @@ def test_report_targets_last_and_rule_inputs():
     rule = (ROOT / "workflow" / "rules" / "report.smk").read_text()
     assert "report_inputs()" in rule and "--build" in rule
     helper = (common + rule)[(common + rule).index("def report_inputs"):]
-    assert "check.json" in helper and "figures/{p}/{f.name}.png" in helper and "published.yaml" in helper
+    assert "check.json" in helper and "figures/{p}/{f.name}.png" in helper and ".data_files" in helper  # each paper's declared files
 
 
 @pytest.mark.slow

@@ -102,8 +102,8 @@ def _check_fit(fit, where) -> None:
     if not isinstance(fit, str) or not fit.strip():
         raise PublishedError(f"{where}: kind calibrated needs 'fit': the result that fitted it (e.g. damaren2000/table2)")
     paper, _, name = fit.partition("/")
-    if paper not in registry.papers() or not name:
-        raise PublishedError(f"{where}: fit {fit!r} is not '<paper>/<result>' (papers: {', '.join(registry.papers())})")
+    if paper not in registry.names() or not name:  # a text scan: a compute job loads no other paper
+        raise PublishedError(f"{where}: fit {fit!r} is not '<paper>/<result>' (papers: {', '.join(registry.names())})")
     if name in {e.result for e in registry.entries((paper,))}:
         return
     pkg = Path(__file__).resolve().parent / paper
