@@ -1,3 +1,16 @@
+# Tolerance rule (issue 27, item 9; docs/formats.md "Tolerances"). Every row names its rule in
+# `tolerance_rule`, and its `tolerance` is the one that rule gives (src/replicate/tolerance.py,
+# checked when this file is loaded and by tests/test_tolerances.py on every row):
+#   half-unit      a printed number tolerates half a unit of its last printed digit (`digits`,
+#                  or `printed` when it is a bare number); with compare le/ge, a printed bound
+#   approximately  the paper says "approximately": 5 % (rel 0.05)
+#   truncated      a value the paper truncated: one-sided (ge; le if negative), tolerance 0
+#   exact          a yes/no statement, a count, an index, an infinite (null) value: 0
+#   echo           a design input echoed from the project's own files: rel 1e-9 (round-off)
+# Any other tolerance is {reason: ...} naming one of the reasons of docs/formats.md, with its
+# fields: read from a figure (figure, resolution), calibrated fit residual (criterion,
+# residual), order of magnitude (why; rel 0.5), reading of words (words, threshold).
+# Free text in `reason` alone is not a reason.
 paper: damaren2000
 entries:
   - id: mu_star_nominal
@@ -10,6 +23,7 @@ entries:
     source: "Sec. 5 (mu* = M_nc/(M_nc + M_co) = 0.973)"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: passivity_limit_nominal
     result: model
@@ -22,6 +36,7 @@ entries:
     source: "Sec. 3, eq. (21) (G(s) is passive if and only if mu < mu*), with mu* = 0.973 of Sec. 5"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "eq. (21) is first-order perturbation theory; the exact limit of the model, computed from the modal residues without eq. (21), must equal the printed mu* to its three decimals (half a unit in the last digit)"
   - id: table2_mu_star_1
     result: table2
@@ -34,6 +49,7 @@ entries:
     source: "Table 2, row 1"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_2
     result: table2
@@ -46,6 +62,7 @@ entries:
     source: "Table 2, row 2"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_3
     result: table2
@@ -58,6 +75,7 @@ entries:
     source: "Table 2, row 3"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_4
     result: table2
@@ -70,6 +88,7 @@ entries:
     source: "Table 2, row 4"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_5
     result: table2
@@ -82,6 +101,7 @@ entries:
     source: "Table 2, row 5"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_6
     result: table2
@@ -94,6 +114,7 @@ entries:
     source: "Table 2, row 6"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_7
     result: table2
@@ -106,6 +127,7 @@ entries:
     source: "Table 2, row 7"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_8
     result: table2
@@ -118,6 +140,7 @@ entries:
     source: "Table 2, row 8"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_9
     result: table2
@@ -130,6 +153,7 @@ entries:
     source: "Table 2, row 9"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_star_10
     result: table2
@@ -142,6 +166,7 @@ entries:
     source: "Table 2, row 10"
     kind: prediction
     tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
   - id: table2_mu_cr_1
     result: table2
@@ -155,6 +180,7 @@ entries:
     kind: calibrated
     fit: damaren2000/table2
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_2
     result: table2
@@ -168,6 +194,7 @@ entries:
     kind: calibrated
     fit: damaren2000/table2
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_3
     result: table2
@@ -181,6 +208,7 @@ entries:
     kind: calibrated
     fit: damaren2000/table2
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_4
     result: table2
@@ -194,6 +222,7 @@ entries:
     kind: calibrated
     fit: damaren2000/table2
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_5
     result: table2
@@ -207,6 +236,7 @@ entries:
     kind: calibrated
     fit: damaren2000/table2
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
   - id: table2_mu_cr_6
     result: table2
@@ -219,6 +249,7 @@ entries:
     source: "Table 2, row 6"
     kind: experimental
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
     deviation: >-
       Predicted 0.516 against 0.563 measured. Row 6 is the only configuration with disk 2 in place (J2 = 1.908 g m^2). The model includes J2 exactly, and reproducing this row alone needs modal damping zeta = 3.9 % (zeta_row_match) against the 1.1 % fitted on rows 1-5: one damping ratio for all configurations is the model's limit here. Outside the tolerance under every a_hat / delay choice (status_by_choice). The paper calls this row its worst case for mu* too.
@@ -233,6 +264,7 @@ entries:
     source: "Table 2, row 7"
     kind: experimental
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
     deviation: >-
       Predicted 0.490 against 0.462 measured: this row alone needs zeta = 0.47 % (zeta_row_match), a lighter-damped configuration (J3 = 1.9 g m^2: higher first-mode frequency, different wire clamping) than the 1.1 % fitted on rows 1-5. Outside the tolerance under every a_hat / delay choice (status_by_choice).
@@ -247,6 +279,7 @@ entries:
     source: "Table 2, row 8"
     kind: experimental
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
   - id: table2_mu_cr_9
     result: table2
@@ -259,6 +292,7 @@ entries:
     source: "Table 2, row 9"
     kind: experimental
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
     deviation: >-
       Predicted 0.255 against 0.277 measured: this row alone needs zeta = 1.8 % (zeta_row_match), against the 1.1 % fitted on rows 1-5. With the plain PD linearization (a_hat = 0, zeta refitted to 1.8 %) the row is predicted 0.269, within the tolerance (status_changed_rows_by_choice: zero_delay0, zero_delay1).
@@ -273,6 +307,7 @@ entries:
     source: "Table 2, row 10"
     kind: experimental
     tolerance: {abs: 0.012, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
   - id: model_rigid_eig_re
     result: model
@@ -285,6 +320,7 @@ entries:
     source: "Sec. 5 (eigenvalues of the rigid mode at -15.7 +/- j10.4 rad/s when mu = mu*)"
     kind: prediction
     tolerance: {abs: 0.05, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to one decimal: half a unit in the last digit"
   - id: model_rigid_eig_im
     result: model
@@ -297,6 +333,7 @@ entries:
     source: "Sec. 5"
     kind: prediction
     tolerance: {abs: 0.05, rel: 0}
+    tolerance_rule: half-unit
     reason: "printed to one decimal: half a unit in the last digit"
   - id: model_omega1
     result: model
@@ -308,8 +345,10 @@ entries:
     unit: Hz
     source: "Sec. 5 (calculated natural frequencies omega_1 = 8.3 Hz and omega_2 = 113 Hz)"
     kind: prediction
-    tolerance: {abs: 0.083, rel: 0}
-    reason: "printed to two significant figures and 'validated experimentally to within 1 %': 1 % of 8.3 Hz"
+    tolerance: {abs: 0.05, rel: 0}
+    tolerance_rule: half-unit
+    reason: "printed 8.3 Hz: half a unit of the last printed digit (tolerance rule of this file's header). The paper's 'validated experimentally to within 1 %' (the 1 % used before) is the experiment's agreement with the model, not the printing of the model's number"
+    deviation: "Under the half-unit rule (issue 27, item 9) the model's first natural frequency does not round to the printed 8.3 Hz (it is within the 1 % to which the paper says the frequencies were validated experimentally, the tolerance used before; that 1 % is the experiment's agreement with the model, not the printing of the model's number). The same Table 1 model misses omega_2 too (model_omega2)."
   - id: model_omega2
     result: model
     key: natural_frequencies_hz
@@ -320,8 +359,9 @@ entries:
     unit: Hz
     source: "Sec. 5 (omega_2 = 113 Hz)"
     kind: prediction
-    tolerance: {abs: 1.13, rel: 0}
-    reason: "'validated experimentally to within 1 %': 1 % of 113 Hz"
+    tolerance: {abs: 0.5, rel: 0}
+    tolerance_rule: half-unit
+    reason: "printed 113 Hz: half a unit of the last printed digit (the 1 % used before is the paper's experimental validation, not the printing of the model's number)"
     deviation: >-
       Eq. (40) with the Table 1 values gives 132.2 Hz: the second mode is disk 2 (0.008 g m^2)
       between the two wires, omega_2^2 ~ (k1 + k2)/J2. 113 Hz needs J2 = 0.011 g m^2 (key
@@ -337,6 +377,7 @@ entries:
     source: "Sec. 5, Fig. 4 ('the tracking error is on the order of +/- 4 deg')"
     kind: experimental
     tolerance: {abs: 0, rel: 0.5}
+    tolerance_rule: {reason: order of magnitude, why: the paper says 'on the order of +/- 4 deg'}
     reason: "an experimental order of magnitude ('on the order of'): within 50 % of 4 deg (2 to 6 deg) counts"
   - id: fig4_ff_better
     result: fig4
@@ -349,6 +390,7 @@ entries:
     source: "Sec. 5, Fig. 4"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a qualitative claim, checked as a boolean with the threshold stated in the summary units"
   - id: fig4_adaptive_close
     result: fig4
@@ -361,6 +403,7 @@ entries:
     source: "Sec. 5, Fig. 4"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the paper compares adaptive with the fixed-parameter (feedforward) case, so that is the test: 'nearly as good' read, before the result was computed, as a peak tip error after the first period at most 1.5 times the feedforward peak (fig4: adaptive_over_ff, NEARLY_AS_GOOD)"
   - id: fig5_time_constant
     result: fig5
@@ -371,8 +414,10 @@ entries:
     unit: s
     source: "Sec. 5, after eq. (41)"
     kind: experimental
-    tolerance: {abs: 0, rel: 0.3}
-    reason: "experimental, and the paper does not say how it measured an 'average' time constant: 30 %"
+    tolerance: {abs: 0.005, rel: 0}
+    tolerance_rule: half-unit
+    digits: "0.63"
+    reason: "printed 0.63 s: half a unit of the last printed digit (the 30 % used before named no reason of the header's list; the paper does not say how it measured the 'average' time constant)"
     deviation: >-
       With the printed Gamma, Kd and trajectory every definition gives 0.2-0.3 s: first reach
       of 1 - 1/e (0.21 s), least-squares exponential (0.22 s), quasi-static Kd/(Gamma
@@ -388,6 +433,7 @@ entries:
     source: "Sec. 5, Fig. 5"
     kind: experimental
     tolerance: {abs: 0.05, rel: 0}
+    tolerance_rule: {reason: read from a figure, figure: Fig. 5, resolution: {abs: 0.05}}
     reason: "the paper shows a_hat oscillating about M_t; 5 % of M_t is the size of its oscillation in Fig. 5"
   - id: fig6_tip_within_12deg
     result: fig6
@@ -400,6 +446,8 @@ entries:
     source: "Sec. 5, Fig. 6"
     kind: experimental
     tolerance: {abs: 0.5, rel: 0}
+    tolerance_rule: half-unit
+    digits: "12"
     reason: "one-sided because the paper states a bound ('tracks rho_d to within 12 deg'), not a value: the steady peak must not exceed it; half a degree of reading accuracy on the printed bound"
   - id: fig6_rho_mu_smaller
     result: fig6
@@ -412,6 +460,7 @@ entries:
     source: "Sec. 5, Fig. 6"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a qualitative claim, checked as a boolean"
   - id: table2_conservative_measured
     result: table2
@@ -424,6 +473,7 @@ entries:
     source: "Sec. 5, discussion of Fig. 7"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the paper's statement is about the measured mu_cr: the computed mu* of eq. (21) against the mu_cr Table 2 prints, every row (row 1 is equality at three decimals, as printed)"
   - id: table2_conservative
     result: table2
@@ -436,6 +486,7 @@ entries:
     source: "Sec. 5, discussion of Fig. 7"
     kind: prediction
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr. zeta is fitted to the mu_cr values of rows 1-5, not to this inequality, and neither the sampling nor the fit guarantees it; it holds under every a_hat / delay choice (mu_star_le_mu_cr_by_choice)"
   - id: table2_mu_cr_lower_1
     result: table2
@@ -448,6 +499,7 @@ entries:
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the paper's statement for every row, tested in the row where the model disagrees (rows 2-10 are stable down to mu = 0 under the chosen configuration; tests/damaren2000/test_table2.py): the lower end must be null"
     deviation: >-
       Row 1 (J1 = 0.508 g m^2, the smallest collocated inertia) is stable only for mu in
@@ -468,6 +520,7 @@ entries:
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the statement under the alternative delay choice (parameters.yaml delay_samples)"
     deviation: "Unstable below 0.866 with one sample of delay: see table2_mu_cr_lower_1."
   - id: table2_mu_cr_lower_1_pd
@@ -481,6 +534,7 @@ entries:
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the statement under the alternative linearization (parameters.yaml a_hat_linearization)"
     deviation: "Unstable below 0.545 with a_hat = 0: see table2_mu_cr_lower_1."
   - id: table2_mu_cr_lower_1_pd_delay1
@@ -494,6 +548,7 @@ entries:
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the statement under both alternative choices"
     deviation: "Unstable below 0.821 with a_hat = 0 and one sample of delay: see table2_mu_cr_lower_1."
   - id: table2_disk2_worst_case
@@ -506,6 +561,7 @@ entries:
     source: "Sec. 5, Table 2 discussion"
     kind: prediction
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the paper's explanation of its worst row: the first-order theory (eq. 21) neglects delta M_re = [J2 0], so the row with disk 2 (row 6) must be where the exact limit (eqs. 9-10 with the full M) departs most from mu*; an index, no tolerance"
   - id: fig5_two_param_improves
     result: fig5
@@ -518,6 +574,7 @@ entries:
     source: "Sec. 5, after eq. (41), Fig. 5"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "'improves' read, before the result was computed, as a smaller rms departure of M_t_hat from M_t over the last period (bias and oscillation together), friction as chosen"
   - id: fig5_two_param_improves_nofriction
     result: fig5
@@ -530,6 +587,7 @@ entries:
     source: "Sec. 5, after eq. (41), Fig. 5"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the claim under the alternative friction choice b1 = b3 = 0 (parameters.yaml friction_b1)"
     deviation: >-
       Without friction there is nothing for the damping parameter D_t to absorb, and the
@@ -547,6 +605,7 @@ entries:
     source: "Sec. 5, after eq. (41), Fig. 5"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the claim under the alternative friction 5 b1, 5 b3"
   - id: fig5_two_param_tracking
     result: fig5
@@ -558,6 +617,7 @@ entries:
     source: "Sec. 5, after eq. (41)"
     kind: experimental
     tolerance: {abs: 0.25, rel: 0}
+    tolerance_rule: {reason: reading of words, words: little change, threshold: {abs: 0.25}}
     reason: "'little change' read, before the result was computed, as a peak tip error within 25 % of the one-parameter peak, either way"
   - id: fig5_friction_oscillation
     result: fig5
@@ -570,6 +630,7 @@ entries:
     source: "Sec. 5, Fig. 5"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the paper's attribution, tested in the model by removing the friction; 'on account of' read as: most of the oscillation goes with it (share left below one half, fig5 FRICTION_SHARE), decided before the result was computed"
   - id: fig5_friction_oscillation_5x
     result: fig5
@@ -582,6 +643,7 @@ entries:
     source: "Sec. 5, Fig. 5"
     kind: experimental
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the attribution under the alternative friction 5 b1, 5 b3"
   - id: used_J1
     result: model
@@ -592,7 +654,8 @@ entries:
     unit: "kg m^2"
     source: "Table 1"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_J2
     result: model
@@ -603,7 +666,8 @@ entries:
     unit: "kg m^2"
     source: "Table 1"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_J3
     result: model
@@ -614,7 +678,8 @@ entries:
     unit: "kg m^2"
     source: "Table 1"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_k1
     result: model
@@ -625,7 +690,8 @@ entries:
     unit: "N m/rad"
     source: "Table 1"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_k2
     result: model
@@ -636,7 +702,8 @@ entries:
     unit: "N m/rad"
     source: "Table 1"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_Kd
     result: model
@@ -647,7 +714,8 @@ entries:
     unit: "N m s/rad"
     source: "Sec. 5"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI (the printed units N m s/rad/s are an erratum, errata.yaml kd_units)"
   - id: used_Lambda
     result: model
@@ -658,7 +726,8 @@ entries:
     unit: "1/s"
     source: "Sec. 5"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_Ts
     result: model
@@ -669,7 +738,8 @@ entries:
     unit: "s"
     source: "Sec. 5"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"
   - id: used_Gamma
     result: model
@@ -680,5 +750,6 @@ entries:
     unit: "kg m^2 s^2"
     source: "Sec. 5"
     kind: design input
-    tolerance: {abs: 0, rel: 1.0e-12}
+    tolerance: {abs: 0, rel: 1.0e-09}
+    tolerance_rule: echo
     reason: "a design input echoed from the computation: shows the parameter file carries the printed value, converted to SI"

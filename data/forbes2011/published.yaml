@@ -1,4 +1,17 @@
 # Forbes & Damaren 2011: every number the paper prints, single link and two link.
+# Tolerance rule (issue 27, item 9; docs/formats.md "Tolerances"). Every row names its rule in
+# `tolerance_rule`, and its `tolerance` is the one that rule gives (src/replicate/tolerance.py,
+# checked when this file is loaded and by tests/test_tolerances.py on every row):
+#   half-unit      a printed number tolerates half a unit of its last printed digit (`digits`,
+#                  or `printed` when it is a bare number); with compare le/ge, a printed bound
+#   approximately  the paper says "approximately": 5 % (rel 0.05)
+#   truncated      a value the paper truncated: one-sided (ge; le if negative), tolerance 0
+#   exact          a yes/no statement, a count, an index, an infinite (null) value: 0
+#   echo           a design input echoed from the project's own files: rel 1e-9 (round-off)
+# Any other tolerance is {reason: ...} naming one of the reasons of docs/formats.md, with its
+# fields: read from a figure (figure, resolution), calibrated fit residual (criterion,
+# residual), order of magnitude (why; rel 0.5), reading of words (words, threshold).
+# Free text in `reason` alone is not a reason.
 paper: forbes2011
 entries:
 - id: plant_order
@@ -13,6 +26,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the discretization (2 elastic coordinates) is chosen to match
 - id: pr_mu08
   result: model
@@ -27,6 +41,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean
 - id: pr_mu1
   result: model
@@ -41,6 +56,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean
 - id: table2_J2_published_params_n1
   result: table2
@@ -56,6 +72,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
     at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n2
@@ -72,6 +89,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
     at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n3
@@ -88,6 +106,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
     at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n4
@@ -104,6 +123,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
     at the printed controllers, issue target 3 %
 - id: table2_J2_published_params_n5
@@ -120,6 +140,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: used to fit the unstated weights of every family (result calibration, values families); the primary family's J2
     at the printed controllers, issue target 3 %
 - id: table2_J2_optimized_n1
@@ -136,6 +157,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
     table2_J2_published_params_n1). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
     starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
@@ -157,6 +179,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
     step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
     KYP LMI) checks the implementation, not a prediction'
@@ -174,6 +197,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
     table2_J2_published_params_n2). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
     starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
@@ -192,6 +216,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
     step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
     KYP LMI) checks the implementation, not a prediction'
@@ -209,6 +234,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
     table2_J2_published_params_n3). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
     starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
@@ -227,6 +253,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
     step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
     KYP LMI) checks the implementation, not a prediction'
@@ -244,6 +271,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
     table2_J2_published_params_n4). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
     starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
@@ -262,6 +290,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
     step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
     KYP LMI) checks the implementation, not a prediction'
@@ -279,6 +308,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
     table2_J2_published_params_n5). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
     starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
@@ -297,6 +327,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 5.2 constraint (1 + w^2) Re g(j w) >= margin on the optimizer grid, with the exchange
     step adding every violation a dense sweep finds, makes the design SPR; the certificate (independent frequency grid and
     KYP LMI) checks the implementation, not a prediction'
@@ -310,12 +341,9 @@ entries:
   unit: N/m
   source: Table 2, row 1
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -329,12 +357,9 @@ entries:
   unit: 1/s
   source: Table 2, row 1
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -350,12 +375,9 @@ entries:
   unit: ''
   source: Table 2, row 1
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -369,12 +391,9 @@ entries:
   unit: N/m
   source: Table 2, row 2
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -388,12 +407,9 @@ entries:
   unit: 1/s
   source: Table 2, row 2
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -409,12 +425,10 @@ entries:
   unit: ''
   source: Table 2, row 2
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
+  deviation: "Under the half-unit rule (issue 27, item 9): the re-optimized h_1 of row 2 lies in a flat J2 landscape and is not pinned to the printed four decimals; the 1 + 5 % used before had no criterion fixed first. Calibrated: shown, not counted."
   fit: forbes2011/calibration
 - id: table2_h2_n2
   result: table2
@@ -428,12 +442,9 @@ entries:
   unit: ''
   source: Table 2, row 2
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -447,12 +458,9 @@ entries:
   unit: N/m
   source: Table 2, row 3
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -466,12 +474,9 @@ entries:
   unit: 1/s
   source: Table 2, row 3
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -487,12 +492,9 @@ entries:
   unit: ''
   source: Table 2, row 3
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -508,12 +510,9 @@ entries:
   unit: ''
   source: Table 2, row 3
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -529,12 +528,9 @@ entries:
   unit: ''
   source: Table 2, row 3
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -548,12 +544,9 @@ entries:
   unit: N/m
   source: Table 2, row 4
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -567,12 +560,9 @@ entries:
   unit: 1/s
   source: Table 2, row 4
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   fit: forbes2011/calibration
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
@@ -588,12 +578,9 @@ entries:
   unit: ''
   source: Table 2, row 4
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   fit: forbes2011/calibration
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
@@ -609,12 +596,9 @@ entries:
   unit: ''
   source: Table 2, row 4
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -630,12 +614,9 @@ entries:
   unit: ''
   source: Table 2, row 4
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   fit: forbes2011/calibration
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
@@ -651,12 +632,9 @@ entries:
   unit: ''
   source: Table 2, row 4
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -670,12 +648,9 @@ entries:
   unit: N/m
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -689,12 +664,9 @@ entries:
   unit: 1/s
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -710,12 +682,9 @@ entries:
   unit: ''
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -731,12 +700,9 @@ entries:
   unit: ''
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -752,12 +718,9 @@ entries:
   unit: ''
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -773,12 +736,9 @@ entries:
   unit: ''
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -794,12 +754,9 @@ entries:
   unit: ''
   source: Table 2, row 5
   kind: calibrated
-  tolerance:
-    abs: 1.0
-    rel: 0.05
-  reason: 'calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions
-    d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization;
-    the re-optimized value is compared with it, 5 % for a flat landscape (1 absolute for near-zero h)'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
   deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
     optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
   fit: forbes2011/calibration
@@ -813,10 +770,10 @@ entries:
   unit: dB
   source: Sec. 5.2
   kind: prediction
-  tolerance:
-    abs: 3.0
-    rel: 0
-  reason: '''approximately 10 dB'': +-3 dB'
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
+  deviation: "Under the 'approximately' rule (5 %, issue 27 item 9) the DC gain of the re-optimized n = 5 design is outside 'approximately 10 dB' (the +-3 dB used before had no named reason); the controller's DC gain is set by Kp and the unstated weights (parameters.yaml families)."
 - id: table2_rolloff_n5
   result: table2
   key: rolloff_frequency_optimized
@@ -827,11 +784,11 @@ entries:
   unit: rad/s
   source: Sec. 5.3.1 (Fig. 5)
   kind: prediction
-  tolerance:
-    abs: 200.0
-    rel: 0
-  reason: '''each controller rolls off after 100 rad/s'': the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency,
-    1e-2..1e6 rad/s, 100 points per decade) within 200 rad/s of 100 rad/s'
+  compare: ge
+  tolerance: {abs: 0.5, rel: 0}
+  tolerance_rule: half-unit
+  digits: "100"
+  reason: "'each controller rolls off after 100 rad/s' (Sec. 5.2: 'begins to roll off above 100 rad/s'): a printed bound, one-sided (ge), half a unit of its last digit; the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency, 1e-2..1e6 rad/s, 100 points per decade). The +-200 rad/s used before named no reason"
 - id: table2_fig6_settling
   result: table2
   key: settling_decreasing_published
@@ -845,6 +802,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'Fig. 6 (read from the figure as described in issue 12): the settling time of the printed controllers'' responses
     from [pi/4, 1] falls with n; strictly, n = 1..5'
 - id: table2_fig6_overshoot
@@ -860,6 +818,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'Fig. 6 (read from the figure as described in issue 12): the overshoot of the printed controllers'' responses from
     [pi/4, 1] falls with n; strictly, n = 1..5'
 - id: table2_monotone
@@ -875,6 +834,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: at every order n the order-(n-1) design padded with h_n = 0 (the same controller, its J2 carried
     over, never evaluated again) is a reference candidate of table2.optimized_evolution (core.decide.select), so J2_optimized
     is non-increasing exactly, on any machine; the strict decrease the paper prints is tested in ordering_ritz_strictly_decreasing'
@@ -891,6 +851,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'the printed sequence decreases at every order; can any start reach that? table2.ESCAPE: h_{n+1} = +-0.3 h_n with
     a x 0.8 or 1.25 from the order-n optimum (ritz_escape J2_escape, escape_lowers); a step below core.decide.J2_BAND = 1e-4 relative (the searches'' resolution) is no decrease'
   deviation: 'No escape start lowers any order''s J2 by more than J2_BAND = 1e-4 relative (ritz_escape escape_lowers): the stall is
@@ -909,6 +870,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'prediction under the primary weights fitted to Table 2 (2.8293 not used): two-sided 3 % as the other single-link
     J2. The start is the re-optimized Ritz n = 3 design, which eq. (5) contains, so our optimum may be lower than the printed
     one'
@@ -925,6 +887,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Marquez-Damaren inequalities of Sec. 5.1 (enforced by the optimizer) are necessary and sufficient
     for SPR; the certificate (frequency sweep and KYP LMI) checks the implementation'
 - id: third_order_dc
@@ -936,10 +899,10 @@ entries:
   unit: dB
   source: Sec. 5.2
   kind: prediction
-  tolerance:
-    abs: 3.0
-    rel: 0
-  reason: '''approximately 10 dB'': +-3 dB'
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
+  deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
 - id: third_order_rolloff
   result: third_order
   key: rolloff_frequency
@@ -949,11 +912,11 @@ entries:
   unit: rad/s
   source: Sec. 5.3.1 (Figs. 2, 5, 7)
   kind: prediction
-  tolerance:
-    abs: 200.0
-    rel: 0
-  reason: '''each controller rolls off after 100 rad/s'': the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency,
-    1e-2..1e6 rad/s, 100 points per decade) within 200 rad/s of 100 rad/s'
+  compare: ge
+  tolerance: {abs: 0.5, rel: 0}
+  tolerance_rule: half-unit
+  digits: "100"
+  reason: "'each controller rolls off after 100 rad/s' (Sec. 5.2: 'begins to roll off above 100 rad/s'): a printed bound, one-sided (ge), half a unit of its last digit; the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency, 1e-2..1e6 rad/s, 100 points per decade). The +-200 rad/s used before named no reason"
 - id: third_order_at_rest_7s
   result: third_order
   key: settling_time_nominal
@@ -963,10 +926,9 @@ entries:
   unit: s
   source: Sec. 5.1.1 (Fig. 3)
   kind: prediction
-  tolerance:
-    abs: 1.5
-    rel: 0
-  reason: '''approximately 7 s'': settling of the tip position into the 2 % band (analysis.response_metrics), +-1.5 s'
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 7 s': 5 % (this file's header); settling of the tip position into the 2 % band (analysis.response_metrics). The +-1.5 s used before named no reason"
   deviation: Our third-order design (J2 1 % below the printed one) settles into the 2 % band in 3.7 s; the paper does not
     define 'at rest', and its design is not printed (Sec. 5.1), so the printed response cannot be evaluated.
 - unit: ''
@@ -975,6 +937,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: third_order_tip_mass_stable
   result: third_order
   key: tip_mass_x1.5_stable
@@ -989,6 +952,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: third_order_tip_mass_overshoot
   result: third_order
   key: tip_mass_x1.5_overshoot_increases
@@ -1003,6 +967,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: third_order_tip_mass_settling
   result: third_order
   key: tip_mass_x1.5_settling_increases
@@ -1023,6 +988,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: prediction under the primary family (2.8049 not used in the fit); 3 %. The design is the best of the search over
     all full-order SPR controllers from the embedded lower-order designs and the eq. (7) optimum (full_order winning_start;
     the eq. (7) optimum alone is J2_eq7)
@@ -1039,6 +1005,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: in KYP coordinates Ac + Ac^T = -2 L L^T and Cc = Bc^T (embedding.py), the KYP equations (1a)-(1b)
     with Pc = I; the certificate (frequency sweep and KYP LMI) checks the implementation'
 - id: full_order_dc
@@ -1050,10 +1017,10 @@ entries:
   unit: dB
   source: Sec. 5.3.1
   kind: prediction
-  tolerance:
-    abs: 3.0
-    rel: 0
-  reason: '''approximately 10 dB'': +-3 dB'
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
+  deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
 - id: full_order_rolloff
   result: full_order
   key: rolloff_frequency
@@ -1063,11 +1030,11 @@ entries:
   unit: rad/s
   source: Sec. 5.3.1 (Fig. 7)
   kind: prediction
-  tolerance:
-    abs: 200.0
-    rel: 0
-  reason: '''each controller rolls off after 100 rad/s'': the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency,
-    1e-2..1e6 rad/s, 100 points per decade) within 200 rad/s of 100 rad/s'
+  compare: ge
+  tolerance: {abs: 0.5, rel: 0}
+  tolerance_rule: half-unit
+  digits: "100"
+  reason: "'each controller rolls off after 100 rad/s' (Sec. 5.2: 'begins to roll off above 100 rad/s'): a printed bound, one-sided (ge), half a unit of its last digit; the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency, 1e-2..1e6 rad/s, 100 points per decade). The +-200 rad/s used before named no reason"
 - id: h2_not_spr
   result: h2_optimal
   key: is_spr
@@ -1081,6 +1048,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean, under the primary weight family (torque + rate noise + position noise, chosen by the criterion of parameters.yaml
     'families'); under the tip-force family the H2 optimum is SPR (ws_h2_not_spr_tip_force, claim h2_not_spr)
 - id: h2_lower_bound
@@ -1096,6 +1064,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'by construction: at each Kp the unconstrained H2 (LQG) controller minimizes J2 over every stabilizing controller
     and Kp is searched too, so J2_h2 is at most J2 of the printed n = 5 controller under the same weights (table2_J2_published_params_n5,
     fitted to 2.7925 within 3 %). One-sided: the paper prints no H2 J2, only that it is the unconstrained optimum'
@@ -1105,6 +1074,7 @@ entries:
   tolerance: &id001
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: ws_h2_not_spr_position_noise
   result: weights_sensitivity
   key: h2_is_spr_position_noise
@@ -1117,6 +1087,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id001
+  tolerance_rule: exact
   id: ws_h2_not_spr_tip_force
   result: weights_sensitivity
   key: h2_is_spr_tip_force
@@ -1133,6 +1104,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: ws_h2_not_robust_position_noise
   result: weights_sensitivity
   key: h2_robust_position_noise
@@ -1147,6 +1119,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: ws_h2_not_robust_tip_force
   result: weights_sensitivity
   key: h2_robust_tip_force
@@ -1163,6 +1136,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: ws_spr_designs_robust
   result: weights_sensitivity
   key: spr_designs_always_stable
@@ -1184,6 +1158,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the printed row n is a start of the re-optimization (table2.optimized_evolution) and, when it
     meets the SPR constraint, a reference candidate itself (its J2 carried over), so the result is never above it, exactly;
     the paper prints nothing here'
@@ -1200,6 +1175,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the unconstrained H2 (LQG) controller minimizes J2 over every controller at its Kp (Kp searched),
     the SPR designs are a constrained subset'
 - id: ordering_ritz45_third
@@ -1215,6 +1191,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean
   deviation: 'Under the primary family the Ritz n = 4 optimum equals the n = 3 one (the padded start h_4 = 0 is stationary:
     table2 docstring) and stays above the third-order design (ordering J2_ritz, J2_third_order); n = 5 is below it.'
@@ -1231,6 +1208,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: strict '<'. 'full <= third' holds by construction (the full-order search starts from the embedded third-order design,
     row ordering_full_le_third); that the richer full-order set is strictly better is the claim, and is what this row tests
 - id: ordering_near_2_8
@@ -1246,6 +1224,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
 - unit: ''
   kind: prediction
@@ -1253,6 +1232,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: ordering_ritz_strictly_decreasing
   result: ordering
   key: ritz_strictly_decreasing
@@ -1275,9 +1255,8 @@ entries:
   unit: m
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_m
   result: model
@@ -1289,9 +1268,8 @@ entries:
   unit: kg
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_E
   result: model
@@ -1303,9 +1281,8 @@ entries:
   unit: Pa
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_I
   result: model
@@ -1317,9 +1294,8 @@ entries:
   unit: m^4
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_J_hub
   result: model
@@ -1331,9 +1307,8 @@ entries:
   unit: kg m^2
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_m_tip
   result: model
@@ -1345,9 +1320,8 @@ entries:
   unit: kg
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_h
   result: model
@@ -1359,9 +1333,8 @@ entries:
   unit: m
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_w
   result: model
@@ -1373,9 +1346,8 @@ entries:
   unit: m
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: table1_m_hub
   result: model
@@ -1387,9 +1359,8 @@ entries:
   unit: kg
   source: Table 1
   kind: design input
-  tolerance:
-    abs: 0
-    rel: 1.0e-12
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: input echoed from parameters.yaml (I also checked against h w^3/12 at load time)
 - id: twolink_table3_L
   result: twolink_model
@@ -1403,6 +1374,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_m_link
@@ -1417,6 +1389,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_E
@@ -1431,6 +1404,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_h
@@ -1445,6 +1419,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_w
@@ -1459,6 +1434,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_I
@@ -1473,6 +1449,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_m_tip1
@@ -1487,6 +1464,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_J_tip1
@@ -1501,6 +1479,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_m_tip2
@@ -1515,6 +1494,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_table3_J_tip2
@@ -1529,6 +1509,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check of data/forbes2011/twolink.yaml against the printed table
   compare: value
 - id: twolink_theta_b
@@ -1545,6 +1526,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check
   compare: value
 - id: twolink_I_consistent
@@ -1556,11 +1538,10 @@ entries:
   unit: m^4
   source: Table 3
   kind: calibrated
-  tolerance:
-    abs: 0
-    rel: 0.0001
-  reason: 'calibrated: w = 5 mm is the width that solves h w^3 / 12 = I for the printed I (twolink_model w_from_printed_I);
-    the same width is then tested against the printed link mass (twolink_m_consistent). Printed to five significant digits'
+  tolerance: {abs: 5.0e-15, rel: 0}
+  tolerance_rule: half-unit
+  digits: "5.2083e-10"
+  reason: "calibrated: w = 5 mm is the width that solves h w^3 / 12 = I for the printed I (twolink_model w_from_printed_I); the same width is then tested against the printed link mass (twolink_m_consistent). Printed 5.2083 x 10^-10: half a unit of the last printed digit"
   compare: value
   fit: forbes2011/twolink_model
 - id: twolink_I_from_printed_w
@@ -1572,10 +1553,10 @@ entries:
   unit: m^4
   source: Table 3
   kind: prediction
-  tolerance:
-    abs: 0
-    rel: 0.0001
-  reason: the printed formula with the printed width must give the printed I
+  tolerance: {abs: 5.0e-15, rel: 0}
+  tolerance_rule: half-unit
+  digits: "5.2083e-10"
+  reason: "the printed formula with the printed width must give the printed I, 5.2083 x 10^-10: half a unit of the last printed digit"
   deviation: 'Table 3 is inconsistent: h w^3/12 with w = 4 mm is 2.667e-10 m^4; w = 5 mm gives the printed I and, at rho =
     2700 kg/m^3, the printed link mass (errata forbes2011_twolink_table3_width). The model uses the printed I and m.'
   compare: value
@@ -1588,10 +1569,9 @@ entries:
   unit: kg
   source: Table 3
   kind: prediction
-  tolerance:
-    abs: 0
-    rel: 0.0001
-  reason: aluminium density (chosen, E = 70 GPa) reproduces the printed mass exactly with w = 5 mm
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "aluminium density (chosen, E = 70 GPa) reproduces the printed mass with w = 5 mm; printed 0.3375: half a unit of the last printed digit"
   compare: value
 - id: twolink_tip_a
   result: twolink_model
@@ -1604,10 +1584,10 @@ entries:
   unit: m
   source: Sec. 6
   kind: prediction
-  tolerance:
-    abs: 5.0e-05
-    rel: 0
-  reason: printed to four decimals (half a unit in the last digit)
+  tolerance: {abs: 0.5, rel: 0}
+  tolerance_rule: half-unit
+  digits: ['1', '0']
+  reason: "printed [1, 0]: half a unit of the last printed digit (the four decimals of the reason used before are tip_b's, not tip_a's)"
   compare: value
 - id: twolink_tip_b
   result: twolink_model
@@ -1623,6 +1603,8 @@ entries:
   tolerance:
     abs: 5.0e-05
     rel: 0
+  tolerance_rule: half-unit
+  digits: ['0.8365', '-0.4830']
   reason: printed to four decimals (half a unit in the last digit)
   compare: value
 - id: twolink_mu1_not_passive
@@ -1637,6 +1619,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: modal residues of the mu = 1 map are indefinite (ratio < -0.1)
   unit: ''
 - id: twolink_mu08_passive_kyp
@@ -1651,6 +1634,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
   deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k
     b_k^T must be symmetric PSD for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with
@@ -1668,6 +1652,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: prediction under the weights calibrated on Table 4 row 1 (3 % as for the single link)
   deviation: 'Not reproduced, cause unknown. Our SLSQP optimum of the same parameterization is J2 = 81.9, 68x below the printed
     5538.3361; reaching 5538 would need a far poorer design. Conventions (twolink_decoupled J2_conventions, twolink_ordering
@@ -1689,6 +1674,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'issue 12 hypothesis: the paper may print J2 squared here (5538.3361 = 74.42^2); 3 % as for every predicted J2'
   deviation: Our J2 squared is 21 % above the printed number (J2 81.9 against sqrt(5538.3361) = 74.4), and the J2-squared
     reading contradicts the printed ordering (twolink_decoupled_J2).
@@ -1701,13 +1687,9 @@ entries:
   unit: rad/s
   source: Sec. 6.1.1 (Fig. 9)
   kind: prediction
-  tolerance:
-    abs: 0
-    rel: 0.5
-  reason: '''approximately 4 rad/s'' (factor 1.5 either side, rel 0.5): the corner of the minimum Hermitian part of G(jw)
-    (where it falls to half its low-frequency value). The reading was fixed after both readings were computed: the Hermitian
-    part is largest at the bottom of the grid (decoupled_hermitian_peak_frequency = 1e-2 rad/s), so its peak cannot be what
-    the text means'
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 4 rad/s': 5 % (this file's header; the factor 1.5 used before named no reason): the corner of the minimum Hermitian part of G(jw) (where it falls to half its low-frequency value). The reading was fixed after both readings were computed: the Hermitian part is largest at the bottom of the grid (decoupled_hermitian_peak_frequency = 1e-2 rad/s), so its peak cannot be what the text means"
   deviation: The Hermitian part of our decoupled design falls to half at 1.8 rad/s, outside a factor 1.5 of 4 rad/s; our decoupled
     design is not the printed one (twolink_decoupled_J2).
 - id: twolink_decoupled_spr
@@ -1722,6 +1704,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Marquez-Damaren parameterization of each diagonal entry (Sec. 6.1) is SPR for every admissible
     parameter; the certificate (sweep and KYP LMI) checks the implementation'
   unit: ''
@@ -1737,6 +1720,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective
     returns a penalty otherwise), so a converged design is stable; the paper prints nothing here'
   unit: ''
@@ -1753,6 +1737,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.005
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/twolink.yaml weights.sigma_tau, residual: {rel: 0.005}}
   reason: 'the one weight scale (twolink.yaml weights.sigma_tau = sigma_n) is set so that this J2 matches (J2 is exactly proportional
     to the scale); result table4 computes it. 0.5 %: the best (Z, Kp) for the printed (a, h_1) is found by a multi-start search
     whose optimum moves by ~0.2 % with the starts'
@@ -1770,6 +1755,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
@@ -1787,6 +1773,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
@@ -1804,6 +1791,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
@@ -1821,6 +1809,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: 'prediction: printed a, h_n; the unprinted Z and Kp re-optimized (multi-start). 3 % as for the single link (issue
     12: the 5 % used before had no reason other than the result)'
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
@@ -1838,6 +1827,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the trend of Table 4, evaluated under our weights
   unit: ''
   deviation: 'J2 at the printed rows rises from row 2 to row 3 (table4 J2_at_published): the steady decrease of Table 4 is
@@ -1855,6 +1845,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
     and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
     exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
@@ -1872,6 +1863,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
     dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
     rad/s and by the KYP LMI, which checks the implementation'
@@ -1889,6 +1881,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
     and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
     exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
@@ -1906,6 +1899,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
     dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
     rad/s and by the KYP LMI, which checks the implementation'
@@ -1923,6 +1917,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
     and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
     exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
@@ -1940,6 +1935,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
     dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
     rad/s and by the KYP LMI, which checks the implementation'
@@ -1957,6 +1953,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
     and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
     exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
@@ -1974,6 +1971,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
     dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
     rad/s and by the KYP LMI, which checks the implementation'
@@ -1991,6 +1989,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the printed row (a, h_n, with its best Z and Kp, J2_at_published) is a start of table4.reoptimize
     and, when it meets the SPR margin, a reference candidate itself (its J2 carried over), so J2_optimized <= J2_at_published
     exactly; compared with the printed number this row counted it a second time (issue 12), so it now checks only the construction'
@@ -2008,6 +2007,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the Sec. 6.2 constraint Re g(j w) >= margin on the grid (exchange method: every violation of a
     dense sweep is added and the problem re-solved) and Z = L L^T > 0 make g(s) Z SPR; certified on a 200/decade sweep 1e-4..1e8
     rad/s and by the KYP LMI, which checks the implementation'
@@ -2025,6 +2025,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   compare: value
 - id: table4_h_n1
@@ -2040,6 +2041,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   unit: ''
   compare: value
@@ -2056,6 +2058,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   compare: value
 - id: table4_h_n2
@@ -2072,6 +2075,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   unit: ''
   compare: value
@@ -2088,6 +2092,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   compare: value
 - id: table4_h_n3
@@ -2105,6 +2110,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   unit: ''
   compare: value
@@ -2121,6 +2127,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   compare: value
 - id: table4_h_n4
@@ -2139,6 +2146,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   unit: ''
   compare: value
@@ -2155,6 +2163,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   compare: value
 - id: table4_h_n5
@@ -2174,6 +2183,7 @@ entries:
   tolerance:
     abs: 0
     rel: 1.0e-09
+  tolerance_rule: echo
   reason: transcription check (used for J2_at_published)
   unit: ''
   compare: value
@@ -2189,6 +2199,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: at every order n the best order-(n-1) design padded with h_n = 0 (the same controller, its J2
     carried over, never evaluated again) is a reference candidate of table4.reoptimize (core.decide.select), so J2_optimized
     is non-increasing exactly, on any machine; the strict decrease is tested in twolink_ritz_strictly_decreasing'
@@ -2204,6 +2215,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
   reason: prediction under the weights calibrated on Table 4 row 1 only; 3 % as for the single link
   unit: ''
   compare: value
@@ -2223,11 +2235,10 @@ entries:
   source: Sec. 6.3.1 (Fig. 13)
   kind: prediction
   compare: ge
-  tolerance:
-    abs: 0
-    rel: 0
-  reason: 'one-sided: the paper says only that the roll-off begins above 1e4 rad/s; sigma_max of G(jw) non-increasing above
-    the returned frequency (twolink_ordering rolloff_frequency)'
+  tolerance: {abs: 5000.0, rel: 0}
+  tolerance_rule: half-unit
+  digits: "1e4"
+  reason: "one-sided: the paper says only that the roll-off begins above 1e4 rad/s (a printed bound, half a unit of its printed digit '10^4'); sigma_max of G(jw) non-increasing above the reproduced frequency"
   deviation: 'Our full-order controller rolls off from 1.8e3 rad/s (the g(s) Z n = 5 design from 1.3e3 rad/s): later than
     the others, as printed, but not above 1e4 rad/s.'
 - id: twolink_full_order_rolls_off_last
@@ -2243,6 +2254,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean (roll-off frequencies of twolink_ordering rolloff_frequency)
 - id: twolink_full_order_spr
   result: twolink_full_order
@@ -2256,6 +2268,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the design is in KYP coordinates with the KYP matrix the identity (Ac + Ac^T = -2 L L^T, Bc
     = Cc^T; twolink/kyp.py), as the eq. (7) stage is by eqs. (1a)-(1b) with Qc > 0 (Sec. 6.3); the certificate (sweep and
     KYP LMI) checks the implementation'
@@ -2272,6 +2285,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the optimizer''s J2 (a Lyapunov solution) is finite only for a Hurwitz closed loop (the objective
     returns a penalty otherwise), so a converged design is stable; the paper prints nothing here'
   unit: ''
@@ -2287,6 +2301,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction (issue 12): the full-order search starts from the embedded best Table 4 order, so J2 <= the n =
     5 J2 whatever the weights (strictly below here: the search improves on the start); the paper''s parameterization alone
     is the prediction twolink_eq7_below_ritz5'
@@ -2303,6 +2318,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the printed ordering for the paper's own full-order parameterization (twolink_full_order J2_eq7, the SQP optimum
     from Q = R = Qc = I); J2 scales with the calibrated scale, so the ordering does not depend on it (under the torque + noise
     weights used before issue 12, without a Kp penalty, it did not hold)
@@ -2319,6 +2335,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the printed ordering
   deviation: 'Our decoupled optimum (J2 = 81.9) is below every g(s) Z design (140, 140, 112, 112, 96) and 18 % above our full-order
     design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
@@ -2335,6 +2352,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.5
+  tolerance_rule: {reason: order of magnitude, why: the paper says 'two orders of magnitude'}
   reason: '''two orders of magnitude'' read as a ratio within a factor 2 of 100 (rel 0.5: 50..150); the printed numbers give
     68 (errata two_orders_of_magnitude)'
   deviation: Our decoupled design is 1.18x our full-order J2, not about 100x (twolink_decoupled_J2).
@@ -2350,6 +2368,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the same key as table4_nonincreasing (table4.reoptimize keeps the best of starts that include
     the padded order-(n-1) design)'
   unit: ''
@@ -2359,6 +2378,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: twolink_ritz_strictly_decreasing
   result: twolink_ordering
   key: ritz_strictly_decreasing
@@ -2375,6 +2395,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   id: twolink_ritz_chain_strictly_decreasing
   result: twolink_ordering
   key: ritz_chain_strictly_decreasing
@@ -2397,6 +2418,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the conjunction of twolink_decoupled_spr, table4_spr_n1..5 and twolink_full_order_spr, each guaranteed
     by its parameterization or constraint'
   unit: ''
@@ -2412,6 +2434,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the robustness claim of the paper, on the nonlinear model
   unit: ''
 - id: ordering_full_le_third
@@ -2427,6 +2450,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: the embedded third-order design is a start of the full-order search (families.full_order_search),
     and L-BFGS-B returns a point no worse than its start'
 - id: full_order_le_third_every_family
@@ -2442,6 +2466,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction: as ordering_full_le_third, for every family of calibration'
 - id: calibration_primary_is_criterion
   result: calibration
@@ -2456,6 +2481,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'by construction of the choice: calibration.criterion_choice applies parameters.yaml ''families.criterion'' to the
     families'' summaries; the row checks that the declared primary is that choice'
 - id: calibration_primary_meets_criterion
@@ -2471,6 +2497,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: the qualitative statements (H2 optimum not SPR, SPR constraint active, finite gains) are computed, not fitted; only
     the 3 % J2 match is the fit's
 - id: family_full_below_third_rate_noise
@@ -2487,6 +2514,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: strict '<' ('<=' holds by construction of the full-order search)
   deviation: 'Not determined under this family (calibration full_below_third_by_family is null): without a Kp penalty every design runs
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
@@ -2506,6 +2534,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
@@ -2523,6 +2552,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean
   deviation: 'Not determined under this family (calibration ritz45_below_third_by_family is null): without a Kp penalty every design runs
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
@@ -2542,6 +2572,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
   deviation: 'Without a Kp penalty every design of this family runs to Kp of order 1e3-1e4 N/m and J2 falls well below 2.8
     (calibration families .. J2): the printed level holds only at the printed controllers.'
@@ -2559,6 +2590,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: strict '<' ('<=' holds by construction of the full-order search)
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
@@ -2574,6 +2606,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
@@ -2591,6 +2624,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
 - id: family_near_2_8_position_noise
@@ -2607,6 +2641,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
 - id: family_full_below_third_tip_force
   result: calibration
@@ -2622,6 +2657,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: strict '<' ('<=' holds by construction of the full-order search)
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
@@ -2637,6 +2673,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
@@ -2654,6 +2691,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: boolean
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
 - id: family_near_2_8_tip_force
@@ -2670,6 +2708,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
 - id: spread_table2_n5_map_stable
   result: design_spread
@@ -2685,6 +2724,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'
 - id: spread_third_order_map_stable
   result: design_spread
@@ -2700,6 +2740,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'
 - id: spread_full_order_map_stable
   result: design_spread
@@ -2715,4 +2756,5 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'

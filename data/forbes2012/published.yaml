@@ -1,4 +1,17 @@
 # Every number Forbes & Damaren 2012 print, with tolerance and reason (format: src/replicate/check.py).
+# Tolerance rule (issue 27, item 9; docs/formats.md "Tolerances"). Every row names its rule in
+# `tolerance_rule`, and its `tolerance` is the one that rule gives (src/replicate/tolerance.py,
+# checked when this file is loaded and by tests/test_tolerances.py on every row):
+#   half-unit      a printed number tolerates half a unit of its last printed digit (`digits`,
+#                  or `printed` when it is a bare number); with compare le/ge, a printed bound
+#   approximately  the paper says "approximately": 5 % (rel 0.05)
+#   truncated      a value the paper truncated: one-sided (ge; le if negative), tolerance 0
+#   exact          a yes/no statement, a count, an index, an infinite (null) value: 0
+#   echo           a design input echoed from the project's own files: rel 1e-9 (round-off)
+# Any other tolerance is {reason: ...} naming one of the reasons of docs/formats.md, with its
+# fields: read from a figure (figure, resolution), calibrated fit residual (criterion,
+# residual), order of magnitude (why; rel 0.5), reading of words (words, threshold).
+# Free text in `reason` alone is not a reason.
 paper: forbes2012
 entries:
 - id: first_mode_calibrated
@@ -15,6 +28,7 @@ entries:
   tolerance: &id001
     abs: 0.05
     rel: 0
+  tolerance_rule: half-unit
   reason: fit target of EI_factor / payload rotary inertia (parameters.yaml); half a unit of the last printed digit
 - id: second_mode_calibrated
   result: model
@@ -22,13 +36,14 @@ entries:
   index: 1
   quantity: second flexible natural frequency (calibrated model)
   value: 66.0
-  printed: '66.0'
+  printed: "approximately 66.0 rad/s"
   unit: rad/s
   source: Sec. V-C (Figs. 3-4 discussion)
   kind: calibrated
   fit: forbes2012/calibration
-  tolerance: *id001
-  reason: fit target (free modes 19.5 and 66.0 rad/s); half a unit of the last digit
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "fit target (free modes 19.5 and 66.0 rad/s); the paper gives 66.0 as 'approximately': 5 % (this file's header)"
 - id: first_mode_printed
   result: model
   key: natural_frequencies_printed
@@ -40,6 +55,7 @@ entries:
   source: Sec. V-A
   kind: prediction
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: half a unit of the last printed digit
   deviation: The printed link (210 x 1.27 x 76.2 mm steel, E = 200 GPa) with a 0.6 kg point payload and 6.4e-2 kg
     m^2 hub gives 43.7 rad/s (second mode 658 rad/s), 2.24 times the quoted value; the calibrated model needs EI
@@ -50,12 +66,13 @@ entries:
   index: 1
   quantity: first flexible resonance of g1* (Kp loop closed)
   value: 19.6
-  printed: '19.6'
+  printed: "approximately 19.6 rad/s"
   unit: rad/s
   source: Sec. V-C (modes excited at approximately 19.6 and 66.0 rad/s)
   kind: prediction
-  tolerance: *id001
-  reason: half a unit of the last digit; checks the Kp/hub-damping shift of the calibrated free modes
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 19.6' (Sec. V-C): 5 % (this file's header; the +-0.05 used before was the half-unit rule on words that say approximately); checks the Kp/hub-damping shift of the calibrated free modes"
   deviation: The calibrated model (free modes fitted to 19.5 rad/s) has its first resonance with the Kp loop closed
     at 19.06 rad/s (the torque-input Kp loop, errata E5, adds a 6.75 rad/s rigid resonance that couples with mode
     1); the paper reads 19.6 approximately off Fig. 3.
@@ -65,15 +82,14 @@ entries:
   index: 2
   quantity: second flexible resonance of g1* (Kp loop closed)
   value: 66.0
-  printed: '66.0'
+  printed: "approximately 66.0 rad/s"
   unit: rad/s
   source: Sec. V-C
   kind: calibrated
   fit: forbes2012/calibration
-  tolerance: *id001
-  reason: 'the printed 66.0 is the second target of calibration.fit_link (applied to the free mode, model
-    natural_frequencies[1]); the Kp loop moves that mode by less than this tolerance, so the agreement echoes the
-    fit and predicts nothing. Half a unit of the last digit'
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'approximately 66.0' (Sec. V-C): 5 % (this file's header); the printed 66.0 is the second target of calibration.fit_link"
 - id: g1star_pr
   result: model
   key: g1star_is_pr
@@ -87,6 +103,7 @@ entries:
   tolerance: &id002
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: a yes/no claim
   deviation: 'Premise fails on the beam model: the largest passive mu is 0.357 (mode 1) and 0.163 (mode 2) on the
     calibrated model (0.306 for mode 1 on the printed one), so at mu = 0.6 both flexible residues are negative and
@@ -103,6 +120,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: a yes/no claim; the same premise on the uncalibrated link, to show the link calibration is not what
     breaks it
   deviation: 'Without the link calibration the premise fails too: the mode-1 residue is negative above mu = 0.306
@@ -116,11 +134,9 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: prediction
-  tolerance: &id005
-    abs: 0.05
-    rel: 0
-  reason: 'printed as approximately 0.4: +/- half a unit of the first digit. [14] bounds mu from above; the model
-    value is the largest mu for which every modal residue of eq. (5) is nonnegative (the smallest per-mode limit)'
+  tolerance: &id005 {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "printed as approximately 0.4: 5 % (this file's header; the +/- half a unit of the first digit used before is the half-unit rule, not the one for 'approximately'). [14] bounds mu from above; the model value is the largest mu for which every modal residue of eq. (5) is nonnegative (the smallest per-mode limit)"
   deviation: 'On the calibrated model mode 2 binds at 0.163; mode 1 alone would allow 0.357, which is within the
     tolerance of 0.4, but g1* is not positive real above the smaller limit. The mu = 0.6 used is above both
     (errata E4).'
@@ -133,8 +149,9 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: prediction
-  tolerance: *id005
-  reason: as mu_estimate, on the uncalibrated link (printed geometry, handbook steel)
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "as mu_estimate (approximately: 5 %), on the uncalibrated link (printed geometry, handbook steel)"
   deviation: On the printed geometry mode 1 binds at 0.306 (mode 2 is passive for every mu); 0.4 is not within
     the tolerance and the mu = 0.6 used is above the limit (errata E4).
 - id: omega_c
@@ -142,16 +159,14 @@ entries:
   key: omega_c
   quantity: critical frequency where g1 stops being positive real
   value: 8.25
-  printed: '8.25'
+  printed: "approximately 8.25 rad/s"
   unit: rad/s
   source: Sec. V-B (from Fig. 3)
   kind: calibrated
   fit: forbes2012/calibration
-  tolerance:
-    abs: 0.005
-    rel: 0
-  reason: the hub damping (not printed) is fitted to it; half a unit of the last digit. The design uses the printed
-    value as a design input
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "'positive real up until approximately 8.25 rad/s' (Sec. V-B): 5 % (this file's header; the half unit used before ignored 'approximately'). The hub damping (not printed) is fitted to it; the design uses the printed value"
 - id: gamma1
   result: hybrid_parameters
   key: gamma1
@@ -165,6 +180,7 @@ entries:
   tolerance:
     abs: 0.0
     rel: 0.1
+  tolerance_rule: {reason: read from a figure, figure: Fig. 3, resolution: {rel: 0.1}}
   reason: 'an estimate read from a plot: 10 %. Calibrated: of the two input scalings, u = tau (errata E5) was chosen
     partly because it brings gamma1 near this number (u = tau / J_theta gives 0.066, hybrid_parameters
     gamma1_printed_input_scaling), and the hub damping is fitted to omega_c. It also depends on the unstated
@@ -178,9 +194,8 @@ entries:
   unit: ''
   source: Sec. V-C
   kind: design input
-  tolerance:
-    abs: 1.0e-12
-    rel: 0
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: D21
   result: h2
@@ -191,9 +206,8 @@ entries:
   unit: ''
   source: Sec. V-C
   kind: design input
-  tolerance:
-    abs: 1.0e-12
-    rel: 0
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: h2_controller_stable
   result: h2
@@ -206,6 +220,7 @@ entries:
   kind: by construction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no. Holds by construction: design.h2_controller raises (the result fails) when A* is not Hurwitz, and
     the weight fit (weight_fit.objective) scores a failed synthesis or design at its maximum, so a built result always
     has it'
@@ -222,6 +237,7 @@ entries:
   tolerance:
     abs: 0.05
     rel: 0
+  tolerance_rule: half-unit
   reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
     the last digit
   deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
@@ -241,6 +257,7 @@ entries:
   kind: calibrated
   fit: forbes2012/weight_fit
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
     the last digit
   deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
@@ -260,6 +277,7 @@ entries:
   kind: calibrated
   fit: forbes2012/weight_fit
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
     the last digit
   deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
@@ -281,6 +299,7 @@ entries:
   tolerance:
     abs: 0.5
     rel: 0
+  tolerance_rule: half-unit
   reason: fit target of the unprinted H2 weights (weight_fit, with the printed controller features); half a unit of
     the last digit
   deviation: 'B1, C1 are not printed; the three weights (sigma_d, q_p, q_v) are fitted (weight_fit) to the four H2
@@ -300,6 +319,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: yes/no; checked with closed-loop poles
 - id: hyb_g1_stable
   result: margins
@@ -312,6 +332,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no; checked with closed-loop poles, not with the hybrid theorem that predicts it (the design imposes
     gamma1 gamma2 < 1 against the printed gamma1 = 0.85, the model g1 has its own gamma1 and omega_c)'
 - id: hyb_spr
@@ -325,6 +346,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: yes/no; grid-free certificate (no Re g2 = 0 crossing, DC and high-frequency limits positive)
 - id: hyb_gain_constraint
   result: margins
@@ -337,6 +359,7 @@ entries:
   kind: by construction
   compare: le
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the GKYP SDP
     (design.hybrid_gkyp) imposes |g2| <= 1/gamma1 for every |w| >= omega_c as an LMI, and hybrid.claims fails the
     result unless the grid-free certificate holds'
@@ -351,6 +374,7 @@ entries:
   kind: by construction
   compare: ge
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'one-sided because the paper states the constraint as an inequality. Holds by construction: the GKYP SDP
     imposes Re g2 >= delta_min for every |w| <= omega_c as an LMI, and hybrid.claims fails the result unless the
     grid-free certificate holds'
@@ -365,6 +389,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no: the exact SDP''s status infeasible (or, were the solver not to certify it, infeasibility of the
     gridded SOCP without back-off, a relaxation of it)'
 - id: hyb_omega_o_30
@@ -378,6 +403,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no: closed-loop H2 cost (same weights, rate through f(s), plant g1): 628.1 with omega_o = 100 rad/s
     against 731.0 with omega_o = 30 rad/s'
 - id: hyb_g1star_gm
@@ -390,6 +416,7 @@ entries:
   source: Sec. V-C
   kind: prediction
   tolerance: *id002
+  tolerance_rule: exact
   reason: infinite (null) claimed
   deviation: 'On the model g1* is not positive real at mu = 0.6 (errata E4): near the first flexible mode Re g1* =
     -0.90 m/(N s), and the loop g1* g2 crosses -180 deg there, so the gain margin is finite: 2.57 dB (decrease) at
@@ -405,6 +432,7 @@ entries:
   source: Sec. V-C
   kind: prediction
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (the weights were fitted without the hybrid margins on g1*)
   deviation: '81.9 deg at 8.19 rad/s, 4.96 deg below the printed 86.9: within the 5 deg the weight fit aimed at, outside
     the printing tolerance. Over the weights whose objective is within 10 % of the optimum it ranges 79.4-87.5 deg
@@ -421,6 +449,7 @@ entries:
   tolerance:
     abs: 0.005
     rel: 0
+  tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction
   deviation: The gain crossover is at 8.19 rad/s against the printed 8.16; over the weights within 10 % of the fit's
     optimum 8.188-8.190 rad/s, so the 0.03 rad/s is the model's (plant, Kp loop, calibrated hub damping), not the
@@ -437,6 +466,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no: dense-grid phase crossovers of g1* g2 for every design of the sweep (margins weight_sweep). A
     sweep is evidence, not a proof, that no weight changes the outcome; the cause below is weight-free'
   deviation: 'Every one of the 9 weight sets gives a finite gain margin on g1* (the largest 14.83 dB): the cause is the plant, which no weight enters. g1*
@@ -454,6 +484,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no: frequency of the smallest |GM| of g1 g2 (dense grid) for every design of the sweep, against
     the mode-2 band of the controller-shape rows'
   deviation: Every one of the 9 weight sets puts the smallest gain margin of the hybrid loop on g1 below 36 rad/s, at or below the first mode, which is not
@@ -468,6 +499,7 @@ entries:
   source: Sec. V-C, Fig. 6
   kind: prediction
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
   deviation: 'The smallest gain margin of the hybrid loop on g1 is 8.92 dB at 18.1 rad/s, at the first flexible mode,
     which is not passive on the model at mu = 0.6 (errata E4); the printed 14.3 dB is at 66.0 rad/s, the second mode.
@@ -483,6 +515,7 @@ entries:
   source: Sec. V-C
   kind: prediction
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
   deviation: 'The smallest gain margin of the hybrid loop on g1 is 8.92 dB at 18.1 rad/s, at the first flexible mode,
     which is not passive on the model at mu = 0.6 (errata E4); the printed 14.3 dB is at 66.0 rad/s, the second mode.
@@ -498,6 +531,7 @@ entries:
   source: Sec. V-C
   kind: calibrated
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
   deviation: 'Fitted with the other controller features: 60.1 deg at 8.10 rad/s, 4.2 deg below the printed 64.3 (within
     the 5 deg the weight fit aimed at); the fit trades it against the H2 margins and the controller shape (weight_fit.yaml
@@ -513,6 +547,7 @@ entries:
   source: Sec. V-C
   kind: calibrated
   tolerance: *id001
+  tolerance_rule: half-unit
   reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
   fit: forbes2012/weight_fit
 - id: rms_e_hybrid
@@ -527,6 +562,7 @@ entries:
   tolerance: &id003
     abs: 0
     rel: 0.5
+  tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs a model with chosen test-bed effects: within 50 % is agreement in magnitude only'
   deviation: 'The model gives 12.1e-4 m, 2.2 times below the measurement: the test-bed effects are chosen (not measured)
     and the simulated friction is fully known to the feedforward except a 0.01 N m residual; the measured error
@@ -541,6 +577,7 @@ entries:
   source: Table I
   kind: experimental
   tolerance: *id003
+  tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
   deviation: 'The model gives 5.3e-3 m/s (4.2 times below): the simulated test bed (chosen noise, quantization,
     friction: parameters.yaml) lacks the unmodelled dynamics and rate noise of the real strain-gauge/encoder signals
@@ -555,6 +592,7 @@ entries:
   source: Table I
   kind: experimental
   tolerance: *id003
+  tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
   deviation: 'Table I is measured on the test bed, where the H2 loop worked; on the model with the derivative filter
     (filtered and test-bed plants) the H2 loop is unstable, as the paper itself says of g1 g2*, and the run diverges
@@ -569,6 +607,7 @@ entries:
   source: Table I
   kind: experimental
   tolerance: *id003
+  tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
   deviation: 'Table I is measured on the test bed, where the H2 loop worked; on the model with the derivative filter
     (filtered and test-bed plants) the H2 loop is unstable, as the paper itself says of g1 g2*, and the run diverges
@@ -585,6 +624,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.5
+  tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: the ordering (ratio > 1) is the honest check; 50 %
   deviation: 'Table I is measured on the test bed, where the H2 loop worked; on the model with the derivative filter
     (filtered and test-bed plants) the H2 loop is unstable, as the paper itself says of g1 g2*, and the run diverges
@@ -601,6 +641,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0.5
+  tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: the ordering is the honest check; 50 %
   deviation: 'Table I is measured on the test bed, where the H2 loop worked; on the model with the derivative filter
     (filtered and test-bed plants) the H2 loop is unstable, as the paper itself says of g1 g2*, and the run diverges
@@ -616,6 +657,7 @@ entries:
   kind: experimental
   compare: ge
   tolerance: *id002
+  tolerance_rule: exact
   reason: one-sided because the paper's claim is the ordering (hybrid outperforms H2), not the size of the ratio
   deviation: 'On the simulated test bed the H2 loop diverges (|e| > 10 m before 1 s), as the paper itself predicts
     for g1 g2*; the ratio is null: the ordering holds only in the sense that H2 fails, which is not what Table I
@@ -631,6 +673,7 @@ entries:
   kind: experimental
   compare: ge
   tolerance: *id002
+  tolerance_rule: exact
   reason: one-sided because the paper's claim is the ordering
   deviation: As hybrid_better_e_testbed; the H2 run diverges and the ratio is null.
 - id: hybrid_better_e_ideal
@@ -644,6 +687,7 @@ entries:
   kind: experimental
   compare: ge
   tolerance: *id002
+  tolerance_rule: exact
   reason: one-sided because the paper's claim is the ordering
   deviation: 'With the exact mu-tip rate both loops are stable and the order is reversed: H2 / hybrid = 0.91.'
 - id: hybrid_better_edot_ideal
@@ -657,6 +701,7 @@ entries:
   kind: experimental
   compare: ge
   tolerance: *id002
+  tolerance_rule: exact
   reason: one-sided because the paper's claim is the ordering
   deviation: 'With the exact mu-tip rate the order is reversed: H2 / hybrid = 0.77.'
 - id: phase_h2_dip
@@ -669,8 +714,10 @@ entries:
   source: Sec. V-C (Fig. 4 discussion)
   kind: calibrated
   compare: le
-  tolerance: *id002
-  reason: 'a bound: min phase over 10-30 rad/s must be <= -135; a fit target (weight_fit, one-sided)'
+  tolerance: {abs: 0.5, rel: 0}
+  tolerance_rule: half-unit
+  digits: "-135"
+  reason: "a printed bound: min phase over 10-30 rad/s must be <= -135 deg, half a unit of the printed digit; a fit target (weight_fit, one-sided)"
   deviation: 'A feature no weight of the family matches: at the fitted weights the lowest phase of g2* in 10-30 rad/s
     is -64.9 deg, and the lowest over the weight sweep (x 0.1 .. x 10 around them) is -72.4 deg, far from below -135
     deg.'
@@ -687,6 +734,7 @@ entries:
   tolerance:
     abs: 5.0
     rel: 0
+  tolerance_rule: {reason: read from a figure, figure: Fig. 4, resolution: {abs: 5.0}}
   reason: 'read off Fig. 4: 5 deg; a fit target (weight_fit)'
   deviation: 'Fitted: at the fitted weights the hybrid controller''s phase dips to -31.3 deg in 10-30 rad/s (printed
     -65 deg); it follows g2*''s own dip (-64.9 deg), which no weight of the family makes much deeper (row phase_h2_dip).'
@@ -705,6 +753,7 @@ entries:
   tolerance:
     abs: 0
     rel: 0
+  tolerance_rule: exact
   reason: 'one-sided because the paper states a roll-off, not its size; the bound (at most half the DC gain a decade above
     omega_c) is the weight fit''s reading of it, a fit target'
 - id: hyb_gain_below_h2
@@ -718,6 +767,7 @@ entries:
   kind: prediction
   compare: bool
   tolerance: *id002
+  tolerance_rule: exact
   reason: 'yes/no: dense grid 1e-3 to 1e5 rad/s and the limit w -> inf (margins hybrid_over_h2_gain_max)'
 - id: h2_peak_mode1
   result: margins
@@ -731,6 +781,7 @@ entries:
   tolerance: &id006
     abs: 0
     rel: 0.05
+  tolerance_rule: approximately
   reason: 'printed as approximately, read against the log-frequency axis of Fig. 4: 5 %. Model value: the largest
     local maximum of |g2*| in 10-36 rad/s'
   deviation: 'A feature no weight of the family matches: g2* peaks at 23.71 rad/s at the fitted weights, between 23.66
@@ -747,6 +798,7 @@ entries:
   source: Sec. V-C (Fig. 4 discussion)
   kind: calibrated
   tolerance: *id006
+  tolerance_rule: approximately
   reason: as h2_peak_mode1; largest local maximum of |g2*| in 36-130 rad/s; a fit target (weight_fit)
   deviation: g2* peaks at 70.55 rad/s, near the second zero pair of g1*, above the plant resonance (65.97 rad/s).
   fit: forbes2012/weight_fit
@@ -760,6 +812,7 @@ entries:
   source: Sec. V-C (Fig. 4 discussion)
   kind: calibrated
   tolerance: *id006
+  tolerance_rule: approximately
   reason: as h2_peak_mode1; largest local maximum of |g2| in 10-36 rad/s; a fit target (weight_fit)
   deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (23.74
     rad/s against 23.71).
@@ -774,6 +827,7 @@ entries:
   source: Sec. V-C (Fig. 4 discussion)
   kind: calibrated
   tolerance: *id006
+  tolerance_rule: approximately
   reason: as h2_peak_mode1; largest local maximum of |g2| in 36-130 rad/s; a fit target (weight_fit)
   deviation: The hybrid controller keeps A* of g2*, so its slight gain increase sits where that of g2* does (70.66
     rad/s).
@@ -787,9 +841,8 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: design input
-  tolerance: &id004
-    abs: 0
-    rel: 1.0e-12
+  tolerance: &id004 {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_Kp
   result: model
@@ -800,7 +853,8 @@ entries:
   unit: N/m
   source: Sec. V-A
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_omega_f
   result: model
@@ -811,7 +865,8 @@ entries:
   unit: rad/s
   source: Sec. V-A, eq. (6)
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_zeta_f
   result: model
@@ -822,7 +877,8 @@ entries:
   unit: ''
   source: Sec. V-A, eq. (6)
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_link_length
   result: model
@@ -833,7 +889,8 @@ entries:
   unit: m
   source: Sec. V-A
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_link_thickness
   result: model
@@ -844,7 +901,8 @@ entries:
   unit: m
   source: Sec. V-A
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_link_height
   result: model
@@ -855,7 +913,8 @@ entries:
   unit: m
   source: Sec. V-A
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_payload_mass
   result: model
@@ -866,7 +925,8 @@ entries:
   unit: kg
   source: Sec. V-A
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_hub_inertia
   result: model
@@ -877,7 +937,8 @@ entries:
   unit: kg m^2
   source: Sec. V-A
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_omega_o
   result: margins
@@ -888,7 +949,8 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_filter_order
   result: margins
@@ -899,7 +961,8 @@ entries:
   unit: ''
   source: Sec. V-C
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_omega_c
   result: hybrid_parameters
@@ -910,7 +973,8 @@ entries:
   unit: rad/s
   source: Sec. V-B
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_gamma1
   result: hybrid_parameters
@@ -921,7 +985,8 @@ entries:
   unit: m/(N s)
   source: Sec. V-B
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_theta_a
   result: tracking
@@ -932,7 +997,8 @@ entries:
   unit: rad
   source: Sec. V-D
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_theta_b
   result: tracking
@@ -943,7 +1009,8 @@ entries:
   unit: rad
   source: Sec. V-D
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_t_f
   result: tracking
@@ -954,7 +1021,8 @@ entries:
   unit: s
   source: Sec. V-D
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed
 - id: input_dwell
   result: tracking
@@ -965,5 +1033,6 @@ entries:
   unit: s
   source: Sec. V-D
   kind: design input
-  tolerance: *id004
+  tolerance: {abs: 0, rel: 1.0e-09}
+  tolerance_rule: echo
   reason: design input used as printed

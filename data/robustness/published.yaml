@@ -11,6 +11,19 @@
 #   "is not robust": at least 1 % of the sampled plants are unstable (P(stable) <= 0.99).
 # The distributions are those of montecarlo.yaml (each with its reason); the rows test the
 # controllers the papers' results designed (their systems.json).
+# Tolerance rule (issue 27, item 9; docs/formats.md "Tolerances"). Every row names its rule in
+# `tolerance_rule`, and its `tolerance` is the one that rule gives (src/replicate/tolerance.py,
+# checked when this file is loaded and by tests/test_tolerances.py on every row):
+#   half-unit      a printed number tolerates half a unit of its last printed digit (`digits`,
+#                  or `printed` when it is a bare number); with compare le/ge, a printed bound
+#   approximately  the paper says "approximately": 5 % (rel 0.05)
+#   truncated      a value the paper truncated: one-sided (ge; le if negative), tolerance 0
+#   exact          a yes/no statement, a count, an index, an infinite (null) value: 0
+#   echo           a design input echoed from the project's own files: rel 1e-9 (round-off)
+# Any other tolerance is {reason: ...} naming one of the reasons of docs/formats.md, with its
+# fields: read from a figure (figure, resolution), calibrated fit residual (criterion,
+# residual), order of magnitude (why; rel 0.5), reading of words (words, threshold).
+# Free text in `reason` alone is not a reason.
 paper: robustness
 entries:
   - id: damaren2000_pd_nominal_stable
@@ -24,6 +37,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane. Kind prediction: the passivity theorem predicts it, the poles are computed independently (robustness adapter); it re-tests the nominal stability claim of Damaren 2000, not a robustness claim"
   - id: damaren2000_adaptive_nominal_stable
     result: montecarlo
@@ -36,6 +50,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a yes/no claim: the computed closed-loop poles all lie in the open left half plane (as the PD row: a re-test of Damaren 2000's nominal claim)"
   - id: forbes2012_h2_nominal_unstable_filtered
     result: montecarlo
@@ -48,6 +63,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a yes/no claim about the closed-loop poles of the nominal model; the same claim as forbes2012 h2_g1_unstable (claim hybrid_stabilizes_g1), recomputed through the robustness adapter"
   - id: forbes2012_hybrid_nominal_stable_filtered
     result: montecarlo
@@ -60,6 +76,7 @@ entries:
     kind: prediction
     compare: bool
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "a yes/no claim about the closed-loop poles of the nominal model; the same claim as forbes2012 hyb_g1_stable (claim hybrid_stabilizes_g1), recomputed through the robustness adapter"
   - id: forbes2011_third_order_robust
     result: montecarlo
@@ -73,6 +90,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95; on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
   - id: forbes2011_ritz_n5_robust
     result: montecarlo
@@ -85,6 +103,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
   - id: forbes2011_full_order_robust
     result: montecarlo
@@ -98,6 +117,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95; on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
   - id: forbes2011_h2_not_robust
     result: montecarlo
@@ -110,6 +130,7 @@ entries:
     kind: prediction
     compare: le
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: not robust = at least 1 % of the sampled plants unstable"
   - id: forbes2011_twolink_decoupled_robust
     result: montecarlo
@@ -122,6 +143,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
   - id: forbes2011_twolink_ritz_n5_robust
     result: montecarlo
@@ -134,6 +156,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
   - id: forbes2011_twolink_full_order_robust
     result: montecarlo
@@ -146,6 +169,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
   - id: forbes2012_hybrid_robust_filtered
     result: montecarlo
@@ -158,6 +182,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
   - id: forbes2012_h2_not_robust_filtered
     result: montecarlo
@@ -170,6 +195,7 @@ entries:
     kind: prediction
     compare: le
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: not robust = at least 1 % of the sampled plants unstable"
   - id: forbes2012_hybrid_robust_ideal
     result: montecarlo
@@ -182,6 +208,7 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
     reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
     deviation: >-
       The premise fails on the model: g1* is not positive real at mu = 0.6 (forbes2012 claim

@@ -18,6 +18,9 @@
         fit: damaren2000/table2       # calibrated only: the result (or module) that fitted this number
         compare: value                # value (default) | bool | le | ge
         tolerance: {abs: 0.0005, rel: 0}
+        tolerance_rule: half-unit     # where the tolerance comes from (replicate.tolerance; docs/formats.md):
+                                      # half-unit | approximately | truncated | exact | echo | {reason: ...}
+        digits: "0.973"               # optional: the printed number(s) as a string, when printed is not bare
         reason: "printed to three decimals"
         deviation: "..."              # optional: the written explanation of a known deviation
 
@@ -80,6 +83,8 @@ def load_published(path) -> list[dict]:
         if not isinstance(tol, dict) or set(tol) - {"abs", "rel"} or not all(
                 isinstance(tol.get(k, 0), (int, float)) and tol.get(k, 0) >= 0 for k in ("abs", "rel")):
             raise PublishedError(f"{where}: tolerance must be {{abs: >=0, rel: >=0}}")
+        if "tolerance_rule" in e:  # the one tolerance rule (issue 27, item 9)
+            _check_tolerance_rule(e, where)
         if isinstance(e["value"], str):
             try:
                 float(e["value"])
@@ -92,6 +97,21 @@ def load_published(path) -> list[dict]:
             raise PublishedError(f"{where}: empty 'reason'")
     del yaml
     return doc["entries"]
+
+
+def _check_tolerance_rule(e: dict, where: str) -> None:
+    """``tolerance`` is the one ``tolerance_rule`` gives (:func:`replicate.tolerance.check_rule`)."""
+    from replicate.tolerance import RuleError, check_rule
+
+    digits = e.get("digits")
+    if digits is not None and not (isinstance(digits, str) or (
+            isinstance(digits, list) and digits and all(isinstance(d, str) for d in digits))):
+        raise PublishedError(f"{where}: digits must be the printed number as a string (a list of strings "
+                             f"for a list value), got {digits!r}")
+    try:
+        check_rule(e)
+    except RuleError as exc:
+        raise PublishedError(f"{where}: {exc}") from None
 
 
 def _check_fit(fit, where) -> None:
