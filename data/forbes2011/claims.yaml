@@ -15,7 +15,7 @@ claims:
       "torque + rate noise + tip force (fits the printed J2 closest; the tip force is not in the paper)":
         [ws_h2_not_spr_tip_force, ws_h2_not_robust_tip_force]
     note: "The weights B1, C1, D12, D21 are not printed. Under the primary family (the paper's channels, chosen by
-      the criterion written before the fit) the unconstrained H2 optimum is not SPR and is unstable over part of
+      the criterion of parameters.yaml, committed with the fits, not before them: criteria.yaml) the unconstrained H2 optimum is not SPR and is unstable over part of
       the tip-mass/EI map, as printed; under the tip-force family it is SPR and robust, and the paper's motivation
       for the constrained design is lost. The paper-literal family (torque + rate noise) has no Kp penalty and no
       finite optimum (calibration families)."

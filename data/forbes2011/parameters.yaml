@@ -65,7 +65,9 @@ choices:
 # of degree one in the sigmas and in (c, r): sigma_1 = 1 fixes the scale.
 families:
   criterion: >-
-    Written before the fit (issue 12). The primary family is the one that (1) uses only the
+    Not written before the fit (data/forbes2011/criteria.yaml, weight_family): the weights had
+    been fitted and their behaviour recorded (0dea067, 812f6e3) before this criterion was
+    committed, together with the fits of the three families (975be0d). The primary family is the one that (1) uses only the
     paper's disturbance and noise channels (torque, rate_noise, position_noise: the hub torque
     disturbance w1 and sensor noise on the measured signals; not tip_force), (2) matches the
     five printed Table 2 J2 within 3 % at the printed controllers, and keeps the paper's
@@ -75,9 +77,8 @@ families:
     (5) finite gains (every optimized Kp [N/m] and a [1/s], and the Kp of the unconstrained
     H2 optimum, an order of magnitude below the optimizers' bound 1e4, i.e. below 1e3).
     If several meet all five, the one with the smallest J2 error; if none, the one that gives
-    up the fewest, and the statement given up is a deviation. Points (1)-(4) were written before the fit; the
-    threshold of point (5) was fixed after exploratory fits had shown gains near the bound, so
-    it is not pre-registered. The choice does not depend on it: the criterion picks the same
+    up the fewest, and the statement given up is a deviation. None of the points is pre-registered;
+    the threshold of point (5) was, moreover, fixed after exploratory fits had shown gains near the bound. The choice does not depend on it: the criterion picks the same
     family at every threshold from 1e2 to 1e4 and with point (5) dropped (calibration
     'criterion_choice_by_gain_threshold', tested), because the torque + rate noise family also
     fails (4) and the tip-force family fails (1) and (3).

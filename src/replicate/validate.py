@@ -100,6 +100,8 @@ def validate_verdict_files(data_dir) -> None:
         paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
     except (PublishedError, ClaimsError, paperdata.DataError) as exc:
         raise ParameterError(str(exc)) from None
+    from replicate import criteria
+    criteria.check(Path(data_dir))  # criteria fixed first, against git log (docs/formats.md)
 
 
 def validate_all(config_path, root) -> dict:

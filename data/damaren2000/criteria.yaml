@@ -1,0 +1,13 @@
+# Criteria fixed first (issue 27, item 7; format and rule: src/replicate/criteria.py,
+# docs/formats.md "Criteria fixed first"). validate holds each record to git log.
+criteria:
+  - id: mu_cr_tolerance
+    where: data/damaren2000/published.yaml
+    decides: the tolerance of the Table 2 mu_cr rows (twice the residual standard deviation of the zeta fit)
+    committed_before:
+      criterion: "01e3cdf"
+      governs: [src/replicate/damaren2000/table2.py, src/replicate/damaren2000/results/table2.py]
+    process_deviation: >-
+      Not fixed first. The published rows say the rule was "decided before applying it", but
+      the zeta fit to rows 1-5 and its mu_cr predictions were committed first, in 2c6351d
+      (2026-12-14 17:11); the rule and its code were committed in 01e3cdf (2026-12-14 22:25).
