@@ -326,7 +326,7 @@ def test_every_committed_parameter_file_matches_its_part():
             seen.append(rel)
     # every YAML parameter file under data/ has a part (published, claims and errata have their own checks)
     on_disk = {p.relative_to(root / "data").as_posix() for p in (root / "data").glob("*/*.yaml")
-               if p.name not in ("published.yaml", "claims.yaml", "errata.yaml")}
+               if p.name not in ("published.yaml", "claims.yaml", "errata.yaml", "criteria.yaml")}
     assert on_disk == set(seen)
 
 

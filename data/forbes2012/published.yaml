@@ -72,7 +72,7 @@ entries:
   kind: prediction
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
-  reason: "'approximately 19.6' (Sec. V-C): 5 % (this file's header; the +-0.05 used before was the half-unit rule on words that say approximately); checks the Kp/hub-damping shift of the calibrated free modes. Under the +-0.05 this row was a deviation (the torque-input Kp loop, errata E5, adds a rigid resonance that couples with mode 1 and lowers it to 19.06 rad/s); within 5 % of the printed words it is reproduced"
+  reason: "'approximately 19.6' (Sec. V-C): 5 % (this file's header; the +-0.05 used before was the half-unit rule on words that say approximately); checks the Kp/hub-damping shift of the calibrated free modes. Under the +-0.05 this row was a deviation (the torque-input Kp loop, errata E5, adds a rigid resonance that couples with mode 1 and lowers it to 19.06 rad/s, with the 6.75 rad/s rigid resonance of that loop); within 5 % of the printed words it is reproduced"
 - id: loop_mode2
   result: model
   key: g1star_loop_frequencies

@@ -19,7 +19,7 @@ that adds or changes a path it governs: no commit reachable from the criterion's
 to ``git``: the commit exists, is in the history of HEAD and changes the ``where`` file; a
 criterion not fixed first must say so in ``process_deviation`` (with a date, YYYY-MM-DD),
 and one fixed first must not. Outside a git checkout (no ``git``, no ``.git``, or a shallow
-clone) only the file's shape is checked. The DAG build runs this through
+clone) only the file's shape, and a ``where`` under ``data/``, is checked. The DAG build runs this through
 :func:`replicate.validate.validate_params`, whose stamp skips it while ``data/`` and the
 code are unchanged, so a no-op ``snakemake -n`` runs no git.
 """
@@ -134,12 +134,14 @@ def check(data_dir) -> None:
     if not records:
         return
     root = data_dir.resolve().parent.parent
+    in_git = git_available(root)
     for c in records:
         where = f"{path}: criterion '{c['id']}'"
-        problem = _where_exists(root, c["where"])
-        if problem:
-            raise CriteriaError(f"{where}: {problem}")
-    if not git_available(root):
+        if in_git or c["where"].startswith("data/"):  # a tree copied without src/ still validates its data
+            problem = _where_exists(root, c["where"])
+            if problem:
+                raise CriteriaError(f"{where}: {problem}")
+    if not in_git:
         return
     for c in records:
         where = f"{path}: criterion '{c['id']}'"
