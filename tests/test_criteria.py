@@ -93,6 +93,18 @@ def test_unknown_commit_and_wrong_file(repo):
     del crit
 
 
+def test_validate_holds_the_records_to_git(repo):
+    """The DAG-build validation runs the check (a wrong record stops the build with one line)."""
+    from replicate.params import ParameterError
+    from replicate.validate import validate_verdict_files
+
+    _commit(repo, {"data/p/parameters.yaml": "rule: r\n"}, "criterion", "2026-01-01")
+    _write_records(repo, [_record("deadbeef")])
+    with pytest.raises(ParameterError, match="is not a commit of this repository") as exc:
+        validate_verdict_files(repo / "data" / "p")
+    assert "\n" not in str(exc.value)
+
+
 def test_outside_a_checkout_only_the_shape_is_checked(tmp_path):
     (tmp_path / "data" / "p").mkdir(parents=True)
     (tmp_path / "data" / "p" / "parameters.yaml").write_text("rule: r\n")

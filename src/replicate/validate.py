@@ -100,11 +100,13 @@ def validate_verdict_files(data_dir):
     from replicate.claims import ClaimsError
 
     try:
-        return paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
+        pdata = paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
     except (PublishedError, ClaimsError, paperdata.DataError) as exc:
         raise ParameterError(str(exc)) from None
     from replicate import criteria
+
     criteria.check(Path(data_dir))  # criteria fixed first, against git log (docs/formats.md)
+    return pdata
 
 
 def validate_published_keys(paper: str, pdata) -> None:
