@@ -138,7 +138,9 @@ claims:
       and the mu-tip rate ... is passive when 0 <= mu < 1"; "The true-tip rate is captured by mu = 1, which ...
       when combined with u does not represent a passive map"
     source: "Secs. 3.1, 3.2 (from ref. [20])"
-    evidence: [pr_mu08, pr_mu1, twolink_mu1_not_passive, twolink_mu08_passive_kyp]
+    evidence: [pr_mu08, pr_mu1, twolink_mu1_not_passive, twolink_mu08_passive_kyp, twolink_mu08_passive_residues]
     note: "Holds for the single link; for the discretized two-link arm with its finite payload the mu = 0.8
-      map is only nearly passive (no KYP certificate), closer to passive with a larger payload."
+      map is only nearly passive (a modal residue is indefinite, twolink_mu08_passive_residues), closer to
+      passive with a larger payload. The KYP solve on that map stops with a solver error, no certificate
+      either way (twolink_mu08_passive_kyp: unresolved, not counted)."
     verdict: not reproduced

@@ -1218,6 +1218,16 @@ entries:
   reason: boolean
   deviation: 'Under the primary family the Ritz n = 4 optimum equals the n = 3 one (the padded start h_4 = 0 is stationary:
     table2 docstring) and stays above the third-order design (ordering J2_ritz, J2_third_order); n = 5 is below it.'
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_ritz, index: 3}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: J2_ritz, index: 4, spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: ordering_full_third
   result: ordering
   key: full_order_below_third_order
@@ -1233,6 +1243,14 @@ entries:
     rel: 0
   reason: strict '<'. 'full <= third' holds by construction (the full-order search starts from the embedded third-order design,
     row ordering_full_le_third); that the richer full-order set is strictly better is the claim, and is what this row tests
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -1571,7 +1589,7 @@ entries:
   printed: 5.2083 x 10^-10
   unit: m^4
   source: Table 3
-  kind: prediction
+  kind: consistency
   tolerance:
     abs: 0
     rel: 0.0001
@@ -1587,7 +1605,7 @@ entries:
   printed: '0.3375'
   unit: kg
   source: Table 3
-  kind: prediction
+  kind: consistency
   tolerance:
     abs: 0
     rel: 0.0001
@@ -1652,10 +1670,30 @@ entries:
     abs: 0
     rel: 0
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
+  certificate: {key: passivity, index: ['0.8', kyp_status]}
   deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k
     b_k^T must be symmetric PSD for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with
     a 10x payload: passivity holds in the large-payload limit of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min,
     passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+  unit: ''
+- id: twolink_mu08_passive_residues
+  result: twolink_model
+  key: passivity_mu08_residue_ratio_min
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive: every modal residue R_k + R_k^T positive semidefinite (min / max eigenvalue
+    ratio >= 0)'
+  value: 0.0
+  printed: passive when 0 <= mu < 1
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: ge
+  tolerance:
+    abs: 0
+    rel: 0
+  reason: a PSD residue in every mode is necessary for a lossless PR map; the test that decides when the KYP solve of
+    twolink_mu08_passive_kyp stops without a certificate (a negative ratio shows the map is not passive)
+  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: the worst modal residue has
+    min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit of ref. [20];
+    value passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
 - id: twolink_decoupled_J2
   result: twolink_decoupled
@@ -2492,6 +2530,14 @@ entries:
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise", J2, full_order]}
+      b: {key: families, index: ["torque + rate noise", J2, third_order]}
 - id: family_ritz_strictly_decreasing_rate_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2528,6 +2574,16 @@ entries:
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise", J2, third_order]}
+    - a: {key: families, index: ["torque + rate noise", J2, table2, 4]}
+      b: {key: families, index: ["torque + rate noise", J2, third_order]}
 - id: family_near_2_8_rate_noise
   result: calibration
   key: near_2_8_by_family
@@ -2560,6 +2616,14 @@ entries:
     abs: 0
     rel: 0
   reason: strict '<' ('<=' holds by construction of the full-order search)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2593,6 +2657,16 @@ entries:
     rel: 0
   reason: boolean
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: family_near_2_8_position_noise
   result: calibration
   key: near_2_8_by_family
@@ -2623,6 +2697,14 @@ entries:
     abs: 0
     rel: 0
   reason: strict '<' ('<=' holds by construction of the full-order search)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + tip force", J2, full_order]}
+      b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2656,6 +2738,16 @@ entries:
     rel: 0
   reason: boolean
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+    - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 4]}
+      b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
 - id: family_near_2_8_tip_force
   result: calibration
   key: near_2_8_by_family

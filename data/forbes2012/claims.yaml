@@ -89,8 +89,9 @@ claims:
     note: '|g2| < |g2*| holds (the hybrid gain is at most 0.0093 of the H2 gain). The peak and phase features are fit
       targets of the H2 weights, and the fit cannot reach them: g2* peaks near the zeros of g1* (23.71 and 70.55 rad/s),
       not at its resonances, and its phase dips only to -64.9 deg (-72.4 deg at best over the weight sweep), not below
-      -135 deg; g2 dips to -31.3 deg, not -65 deg.'
-    verdict: not reproduced
+      -135 deg; g2 dips to -31.3 deg, not -65 deg. Calibrated rows never decide a verdict (docs/formats.md), so the
+      verdict rests on hyb_gain_below_h2 alone; the peak and phase words are tested by nothing the fit did not target.'
+    verdict: reproduced
   - id: dc_constraint_infeasible
     claim: "within the optimization formulation another constraint was added in which the DC gain of g2(s) had to
       be greater than or equal to the DC gain of g2*(s) ... It was found that this constraint severely conflicted

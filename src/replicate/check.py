@@ -14,32 +14,63 @@
         printed: "0.973"              # the digits exactly as printed
         unit: ""
         source: "Table 2, row 1"
-        kind: prediction              # prediction | experimental | calibrated | design input | by construction
+        kind: prediction              # one of vocabulary.KINDS (docs/formats.md, "Row kinds")
         fit: damaren2000/table2       # calibrated only: the result (or module) that fitted this number
         compare: value                # value (default) | bool | le | ge
         tolerance: {abs: 0.0005, rel: 0}
         reason: "printed to three decimals"
         deviation: "..."              # optional: the written explanation of a known deviation
+        proxy: true                   # optional, prediction/experimental only: a model quantity standing
+        why: "..."                    #   in for an experimental statement, and why (required with proxy)
+        certificate: {key: passivity, index: ["0.8", "kyp_status"]}   # optional: the solver status behind
+                                      #   the value (result: the row's own unless named)
+        resolution:                   # optional, compare: bool only: the row's boolean is "every a < b"
+          band: {rel: 1.0e-4, reason: "core.decide.J2_BAND, the searches' stated resolution"}
+          less:
+            - a: {result: ordering, key: J2_full_order,
+                  spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
+              b: {result: ordering, key: J2_third_order, spreads: [...]}
 
 A row's status is ``reproduced`` (|r - p| <= abs + rel |p|), ``deviation`` (outside the
 tolerance with a written explanation), ``failed`` (outside, unexplained, or the
-computation failed) or ``missing`` (the result has no summary yet). Checking never raises
-for a number outside its tolerance: that is a status (DESIGN.md, Contracts).
+computation failed), ``missing`` (the result, or one its ``resolution`` reads, has no
+summary yet) or ``unresolved`` (the run cannot decide; ``why`` says which of
+:data:`~replicate.vocabulary.UNRESOLVED_REASONS` and the numbers):
+
+- ``inconclusive``: the row's ``certificate`` names a solver status that certifies neither
+  way (:func:`inconclusive`: a solver error such as Clarabel's NumericalError, an
+  ``*_inaccurate`` status or an iteration limit), whatever the value it left behind;
+- ``below resolution``: a comparison of ``resolution`` whose sign the run does not determine
+  (:func:`order`): each side is the interval spanned by its value and every ``[lo, hi]`` its
+  ``spreads`` name (today the near-optimal design set of ``design_spread``; the calibration's
+  near-optimal set of issue 27 item 4 is added to the same list), and a < b holds when
+  hi(a) < lo(b) - band |lo(b)|, fails when lo(a) > hi(b) + band |hi(b)|, and is not decided
+  otherwise (a tie at either edge is not decided: the deterministic tie-break is "unresolved").
+  "Every a < b" fails on one comparison that fails, holds when all hold, and is not decided
+  otherwise. A decided sign that contradicts the summary's own boolean is ``failed``.
+
+Checking never raises for a number outside its tolerance: that is a status (DESIGN.md, Contracts).
 """
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 from typing import Any
 
-__all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "apply_errata", "STATUSES", "KINDS",
-           "PREDICTIVE"]
+__all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "apply_errata", "ref_results",
+           "inconclusive", "order", "STATUSES", "KINDS", "PREDICTIVE", "INCONCLUSIVE"]
 
 from replicate.errors import InputError
 from replicate.vocabulary import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (defined once, re-exported)
 
 COMPARES = ("value", "bool", "le", "ge")
 REQUIRED = ("id", "result", "key", "quantity", "value", "printed", "source", "kind", "tolerance", "reason")
+#: the leading words of a solver status that certifies neither way (cvxpy's names, and
+#: ``core.passivity``'s "solver error: ..." for a solver that stopped, e.g. Clarabel's NumericalError)
+INCONCLUSIVE = ("solver error", "solver_error", "optimal_inaccurate", "infeasible_inaccurate",
+                "unbounded_inaccurate", "user_limit")
+_REF_KEYS = {"result", "key", "index"}
 
 
 class PublishedError(InputError):
@@ -48,8 +79,6 @@ class PublishedError(InputError):
 
 def load_published(path) -> list[dict]:
     """Load and validate ``published.yaml``; returns its entries."""
-    import yaml
-
     from replicate.params import load_yaml
 
     path = Path(path)
@@ -90,8 +119,63 @@ def load_published(path) -> list[dict]:
                                      f"(e.g. 1.0e-3)")
         if not str(e["reason"]).strip():
             raise PublishedError(f"{where}: empty 'reason'")
-    del yaml
+        _check_proxy(e, where)
+        if "certificate" in e:
+            _check_ref(e["certificate"], f"{where}: certificate")
+        if "resolution" in e:
+            _check_resolution(e, where)
     return doc["entries"]
+
+
+def _check_proxy(e: dict, where: str) -> None:
+    """``proxy: true`` with a ``why``, on a prediction or experimental row; ``why`` only with it."""
+    if "proxy" not in e:
+        if "why" in e:
+            raise PublishedError(f"{where}: 'why' is the reason of 'proxy: true' (no proxy here)")
+        return
+    if e["proxy"] is not True:
+        raise PublishedError(f"{where}: proxy must be true (or absent), got {e['proxy']!r}")
+    if e["kind"] not in PREDICTIVE:
+        raise PublishedError(f"{where}: proxy is for kinds {' and '.join(PREDICTIVE)} (kind is {e['kind']!r})")
+    if not str(e.get("why", "")).strip():
+        raise PublishedError(f"{where}: proxy: true needs 'why' (which experimental statement the model quantity "
+                             "stands in for)")
+
+
+def _check_ref(ref, where: str, spreads: bool = False) -> None:
+    """A reference to a summary value: ``{result (optional: the row's), key, index (optional)}``
+    (``spreads``: a side of a resolution, which may add ``spreads: [reference, ...]``)."""
+    allowed = _REF_KEYS | ({"spreads"} if spreads else set())
+    if not isinstance(ref, dict) or not isinstance(ref.get("key"), str) or set(ref) - allowed:
+        raise PublishedError(f"{where}: must be a mapping {{{', '.join(sorted(allowed))}}} with a text 'key'")
+    if "result" in ref and not (isinstance(ref["result"], str) and ref["result"]):
+        raise PublishedError(f"{where}: result must be a result name")
+    if spreads and "spreads" in ref:
+        if not isinstance(ref["spreads"], list):
+            raise PublishedError(f"{where}: spreads must be a list of references to [lo, hi] values")
+        for j, sp in enumerate(ref["spreads"]):
+            _check_ref(sp, f"{where}.spreads[{j}]")
+
+
+def _check_resolution(e: dict, where: str) -> None:
+    res = e["resolution"]
+    where = f"{where}: resolution"
+    if e.get("compare", "value") != "bool" or not isinstance(e["value"], bool):
+        raise PublishedError(f"{where}: is for a boolean row (compare: bool) that states an ordering")
+    if not isinstance(res, dict) or set(res) - {"band", "less"}:
+        raise PublishedError(f"{where}: must be a mapping {{band, less}}")
+    band = res.get("band")
+    if not (isinstance(band, dict) and set(band) == {"rel", "reason"} and _num(band["rel"]) and band["rel"] >= 0
+            and str(band["reason"]).strip()):
+        raise PublishedError(f"{where}: band must be {{rel: >=0, reason: why this band}}")
+    less = res.get("less")
+    if not isinstance(less, list) or not less:
+        raise PublishedError(f"{where}: less must be a non-empty list of {{a, b}} (the row states every a < b)")
+    for j, cmp in enumerate(less):
+        if not isinstance(cmp, dict) or set(cmp) != {"a", "b"}:
+            raise PublishedError(f"{where}.less[{j}]: must be a mapping {{a, b}}")
+        for side in ("a", "b"):
+            _check_ref(cmp[side], f"{where}.less[{j}].{side}", spreads=True)
 
 
 def _check_fit(fit, where) -> None:
@@ -119,10 +203,11 @@ def pick(values: dict, e: dict, summary_path="values") -> Any:
     return _pick(values, e, summary_path)
 
 
-def _pick(values: dict, e: dict, summary_path) -> Any:
+def _pick(values: dict, e: dict, summary_path, who: str | None = None) -> Any:
     key = e["key"]
+    who = who or f"published entry '{e['id']}'"
     if key not in values:
-        raise PublishedError(f"{summary_path}: values has no key '{key}' (named by published entry '{e['id']}')")
+        raise PublishedError(f"{summary_path}: values has no key '{key}' (named by {who})")
     v = values[key]
     idx = e.get("index")
     if idx is None:
@@ -132,7 +217,7 @@ def _pick(values: dict, e: dict, summary_path) -> Any:
             v = v[j]
             continue
         if isinstance(j, bool) or not isinstance(j, int) or not isinstance(v, list) or not -len(v) <= j < len(v):
-            raise PublishedError(f"{summary_path}: values['{key}'] has no index {idx} (published entry '{e['id']}')")
+            raise PublishedError(f"{summary_path}: values['{key}'] has no index {idx} ({who})")
         v = v[j]
     return v
 
@@ -141,8 +226,108 @@ def _num(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
-def check_entry(e: dict, reproduced: Any) -> dict:
-    """Compare one published entry with its reproduced value; returns a report row."""
+def ref_results(e: dict) -> list[str]:
+    """The results whose summaries row ``e`` reads besides its own: those its ``certificate``
+    and ``resolution`` name (sorted; the check rule's inputs, :func:`replicate.dag.check_inputs`)."""
+    refs = [e["certificate"]] if "certificate" in e else []
+    for cmp in e.get("resolution", {}).get("less", []):
+        for side in (cmp["a"], cmp["b"]):
+            refs += [side] + list(side.get("spreads", []))
+    return sorted({r["result"] for r in refs if r.get("result", e["result"]) != e["result"]})
+
+
+def inconclusive(status) -> bool:
+    """A solver status that certifies neither way: its leading words (before ':' or '(') are
+    one of :data:`INCONCLUSIVE`. ``"optimal"``, ``"infeasible"`` and ``"not run: Re g(j w) < 0"``
+    (decided before the solver, by a frequency test) certify; ``"solver error: Clarabel
+    stopped with NumericalError"`` and ``"optimal_inaccurate"`` do not."""
+    return re.split(r"[:(]", str(status), maxsplit=1)[0].strip() in INCONCLUSIVE
+
+
+def order(a: tuple[float, float], b: tuple[float, float], band: float) -> bool | None:
+    """The sign of ``a < b`` for two quantities known only to intervals ``[lo, hi]``: True
+    when ``hi(a) < lo(b) - band |lo(b)|``, False when ``lo(a) > hi(b) + band |hi(b)|``, None
+    (not decided) otherwise, a tie at either edge included (module docstring)."""
+    (alo, ahi), (blo, bhi) = a, b
+    if ahi < blo - band * abs(blo):
+        return True
+    if alo > bhi + band * abs(bhi):
+        return False
+    return None
+
+
+def _interval(side: dict, row: dict, values: dict) -> tuple[float, float] | str:
+    """``(lo, hi)`` of one side of a resolution: the hull of its value and of every ``[lo, hi]``
+    its ``spreads`` name; the reason as text when a value is not a finite number."""
+    x = _ref_value(side, row, values)
+    if not (_num(x) and math.isfinite(x)):
+        return f"{_ref_name(side, row)} is {x!r}, not a number"
+    lo = hi = float(x)
+    for sp in side.get("spreads", []):
+        v = _ref_value(sp, row, values)
+        if not (isinstance(v, list) and len(v) == 2 and all(_num(t) and math.isfinite(t) for t in v) and v[0] <= v[1]):
+            return f"{_ref_name(sp, row)} is {v!r}, not a spread [lo, hi]"
+        lo, hi = min(lo, v[0]), max(hi, v[1])
+    return lo, hi
+
+
+def _ref_name(ref: dict, row: dict) -> str:
+    idx = ref.get("index")
+    steps = [] if idx is None else idx if isinstance(idx, list) else [idx]
+    return f"{ref.get('result', row['result'])}:{ref['key']}" + "".join(f"[{j!r}]" for j in steps)
+
+
+def _ref_value(ref: dict, row: dict, values: dict) -> Any:
+    result = ref.get("result", row["result"])
+    if result not in values:
+        raise PublishedError(f"published entry '{row['id']}': names result {result!r}, whose values were not given "
+                             f"to the check (it has {', '.join(sorted(values)) or 'none'})")
+    return _pick(values[result], ref, f"summary of {result}", who=f"published entry '{row['id']}'")
+
+
+def _resolve(e: dict, row: dict, values: dict) -> None:
+    """The row's ``certificate`` and ``resolution`` (module docstring): sets ``why``, and the
+    status ``unresolved`` (or ``failed`` on a decided sign the summary contradicts)."""
+    if "certificate" in e:
+        st = _ref_value(e["certificate"], row, values)
+        if inconclusive(st):
+            row.update(status="unresolved", why=f"inconclusive: {st} ({_ref_name(e['certificate'], row)})")
+            return
+        row["why"] = f"certified: {st}"
+    if "resolution" not in e:
+        return
+    band = float(e["resolution"]["band"]["rel"])
+    verdicts, parts = [], []
+    for cmp in e["resolution"]["less"]:
+        a, b = _interval(cmp["a"], row, values), _interval(cmp["b"], row, values)
+        names = f"{_ref_name(cmp['a'], row)} < {_ref_name(cmp['b'], row)}"
+        if isinstance(a, str) or isinstance(b, str):
+            row["why"] = f"resolution not applied: {a if isinstance(a, str) else b}"
+            return
+        sign = order(a, b, band)
+        verdicts.append(sign)
+        gap = (b[0] - a[1]) if sign is not False else (a[0] - b[1])
+        parts.append(f"{names}: [{a[0]:.7g}, {a[1]:.7g}] vs [{b[0]:.7g}, {b[1]:.7g}], "
+                     + ({True: "holds", False: "fails", None: "not decided"}[sign])
+                     + f" (gap {gap / abs(b[0]):.2g} relative, band {band:g})")
+    decided = False if False in verdicts else (True if all(v is True for v in verdicts) else None)
+    text = "; ".join(parts)
+    if decided is None:
+        row.update(status="unresolved", why=f"below resolution: {text}")
+        return
+    row["why"] = (row["why"] + "; " if row["why"] else "") + f"resolved: {text}"
+    rep = row["reproduced"]
+    if isinstance(rep, bool) and rep != decided:
+        row.update(status="failed", deviation=f"resolution decides {decided}, the summary says {rep}: {text}")
+
+
+def check_entry(e: dict, reproduced: Any, values: dict | None = None) -> dict:
+    """Compare one published entry with its reproduced value; returns a report row.
+
+    ``values`` (``{result: summary values}``, the row's own result and every one its
+    ``certificate`` and ``resolution`` name, :func:`ref_results`) is needed by a row with
+    either field, and only by one.
+    """
     p = e["value"]
     tol = {"abs": float(e["tolerance"].get("abs", 0.0)), "rel": float(e["tolerance"].get("rel", 0.0))}
     mode = e.get("compare", "value")
@@ -174,20 +359,29 @@ def check_entry(e: dict, reproduced: Any) -> dict:
         status = "deviation"
     else:
         status = "failed"
-    return {
+    row = {
         "id": e["id"], "result": e["result"], "quantity": e["quantity"], "source": e["source"],
         "kind": e["kind"], "fit": e.get("fit"), "published": p, "printed": str(e["printed"]), "reproduced": reproduced,
         "unit": e.get("unit", ""), "compare": mode, "tolerance": tol, "reason": e["reason"],
         "deviation": e.get("deviation", ""), "abs_diff": abs_diff, "rel_diff": rel_diff, "status": status,
+        "why": "", "proxy": " ".join(str(e["why"]).split()) if e.get("proxy") else None,
     }
+    if "certificate" in e or "resolution" in e:
+        if values is None:
+            raise PublishedError(f"published entry '{e['id']}': its certificate/resolution needs the summaries' values")
+        _resolve(e, row, values)
+    return row
 
 
 def check_result(paper: str, result: str, published_path, summary_path, entries=None) -> list[dict]:
     """Rows for every published entry of ``paper/result`` against its summary.
 
     A missing summary gives ``missing`` rows; a summary with ``status: failed`` gives
-    ``failed`` rows carrying its message. ``entries`` (already loaded from
-    ``published_path``) spares a caller that checks many results re-parsing the file.
+    ``failed`` rows carrying its message. The other results a row reads
+    (:func:`ref_results`) are the summaries beside this one
+    (``<summary_path>/../../<result>/summary.json``): one missing makes the row ``missing``,
+    one failed makes it ``failed``. ``entries`` (already loaded from ``published_path``)
+    spares a caller that checks many results re-parsing the file.
     """
     from replicate.io.tables import read_summary
 
@@ -197,18 +391,44 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
     ents = [e for e in entries if e["result"] == result]
     summary_path = Path(summary_path)
     summary = read_summary(summary_path) if summary_path.is_file() else None
+    others: dict[str, dict | None] = {}
     for e in ents:
         if summary is None:
-            row = check_entry(e, None)
+            row = check_entry(_plain(e), None)
             row.update(status="missing", reproduced=None, abs_diff=None, rel_diff=None)
         elif summary["status"] == "failed":
-            row = check_entry(e, None)
+            row = check_entry(_plain(e), None)
             row.update(status="failed", reproduced=None, deviation=f"computation failed: {summary.get('message', '')}")
         else:
-            row = check_entry(e, _pick(summary["values"], e, summary_path))
+            values = {result: summary["values"]}
+            absent, failed = [], []
+            for r in ref_results(e):
+                if r not in others:
+                    path = summary_path.parent.parent / r / "summary.json"
+                    others[r] = read_summary(path) if path.is_file() else None
+                if others[r] is None:
+                    absent.append(r)
+                elif others[r]["status"] == "failed":
+                    failed.append(f"{r}: {others[r].get('message', '')}")
+                else:
+                    values[r] = others[r]["values"]
+            reproduced = _pick(summary["values"], e, summary_path)
+            if absent or failed:
+                row = check_entry(_plain(e), reproduced)
+                if failed:
+                    row.update(status="failed", deviation=f"computation failed: {'; '.join(failed)}")
+                else:
+                    row.update(status="missing", deviation=f"needs {', '.join(absent)} (not built yet)")
+            else:
+                row = check_entry(e, reproduced, values)
         row["paper"] = paper
         rows.append(row)
     return rows
+
+
+def _plain(e: dict) -> dict:
+    """The entry without the fields that read other summaries (a row that cannot apply them)."""
+    return {k: v for k, v in e.items() if k not in ("certificate", "resolution")}
 
 
 def apply_errata(row: dict, erratum: dict | None) -> dict:

@@ -16,19 +16,28 @@ that test it::
         note: "..."                         # optional: what the verdict rests on
         verdict: reproduced                 # the verdict recorded when the claim was written
 
-The verdict is computed from the evidence rows' statuses (:func:`verdict`), never taken
-from the file; the recorded ``verdict`` is what a test compares the computed one with, so a
-change of verdict is noticed:
+The verdict is computed from the evidence rows' statuses and kinds (:func:`verdict`), never
+taken from the file; the recorded ``verdict`` is what a test compares the computed one with,
+so a change of verdict is noticed. The rules, in order (docs/formats.md, "Claim verdicts"):
 
-- ``reproduced``: every evidence row reproduced;
-- ``not reproduced``: an evidence row is a deviation (or failed) and no documented choice
-  removes it;
-- ``depends``: with ``choices``, the rows of some choices are all reproduced and those of
-  others are not (rows in ``evidence`` under no choice are common to every choice);
-- ``untestable``: no evidence (``untestable`` says why), an evidence row is missing (its
-  result is not built), or no evidence row is a ``prediction`` or ``experimental`` one
-  (a claim tested only by calibrated numbers, echoed inputs or checks that hold by
-  construction is not tested).
+1. no evidence: ``untestable`` (``untestable`` says why);
+2. an evidence row is ``missing`` (its result is not built): ``untestable``;
+3. only the rows of a counted kind (``prediction``, ``experimental``:
+   :data:`~replicate.vocabulary.PREDICTIVE`; a ``proxy`` row is a prediction) decide. The
+   other kinds (``calibrated``, ``design input``, ``by construction``, ``consistency``,
+   ``illustration``) are shown and never decide, whatever their status; without a counted
+   row the claim is ``untestable`` ("no prediction or experimental evidence");
+4. ``unresolved`` rows are dropped; a claim whose counted rows are all unresolved is
+   ``untestable`` with their reason ("below resolution", "inconclusive");
+5. on the rows left: ``reproduced`` when every one is; ``not reproduced`` when one is a
+   deviation (or failed) and no documented choice removes it; with ``choices``,
+   ``depends`` when the rows of some choices are all reproduced and those of others are not
+   (rows in ``evidence`` under no choice are common to every choice; a choice left with no
+   row is not judged, and the reason names it).
+
+The reason (``why``) names the rows shown and not counted, the unresolved rows dropped and
+every ``proxy`` row the verdict rests on (a model quantity standing in for an experimental
+statement).
 """
 from __future__ import annotations
 
@@ -37,7 +46,7 @@ from pathlib import Path
 __all__ = ["ClaimsError", "VERDICTS", "load_claims", "verdict", "evaluate"]
 
 from replicate.errors import InputError
-from replicate.vocabulary import VERDICTS  # noqa: E402  (defined once, re-exported)
+from replicate.vocabulary import PREDICTIVE, UNRESOLVED_REASONS, VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
 KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict")
 
@@ -110,8 +119,16 @@ def _all_reproduced(ids, status) -> bool:
     return all(status[x] == "reproduced" for x in ids)
 
 
-def verdict(claim: dict, status: dict, kinds: dict | None = None) -> tuple[str, str]:
-    """The verdict on one claim from its evidence rows' statuses; returns (verdict, why).
+def _unresolved_reason(ids, why: dict) -> str:
+    """"below resolution" / "inconclusive" (both, joined, in the order of
+    :data:`~replicate.vocabulary.UNRESOLVED_REASONS`) of unresolved rows, from their ``why``."""
+    found = [r for r in UNRESOLVED_REASONS if any(str(why.get(x, "")).startswith(r) for x in ids)]
+    return ", ".join(found) or UNRESOLVED_REASONS[0]
+
+
+def verdict(claim: dict, status: dict, kinds: dict | None = None, why: dict | None = None,
+            proxy: dict | None = None) -> tuple[str, str]:
+    """The verdict on one claim from its evidence rows; returns (verdict, why).
 
     Parameters
     ----------
@@ -120,46 +137,77 @@ def verdict(claim: dict, status: dict, kinds: dict | None = None) -> tuple[str, 
     status : dict
         ``{row id: status}`` of the paper's report rows.
     kinds : dict, optional
-        ``{row id: kind}``. A claim whose evidence holds no ``prediction`` or
-        ``experimental`` row (only numbers fitted to, echoed, or guaranteed by the method)
-        is ``untestable``: nothing predicts it.
+        ``{row id: kind}``; only the rows of a counted kind decide (module docstring, rule 3).
+        Without it every row counts (a caller that has no kinds).
+    why : dict, optional
+        ``{row id: why}`` of the rows (the reason an unresolved row gives, rule 4).
+    proxy : dict, optional
+        ``{row id: the proxy's why, or None}``: the verdict's reason notes every proxy row.
     """
-    from replicate.check import PREDICTIVE
-
     evidence = claim.get("evidence", [])
+    why, proxy = why or {}, proxy or {}
     if not evidence:
         return "untestable", " ".join(str(claim.get("untestable", "")).split())
     missing = [x for x in evidence if status.get(x, "missing") == "missing"]
     if missing:
         return "untestable", f"evidence not built yet: {', '.join(missing)}"
-    if kinds is not None and not any(kinds.get(x) in PREDICTIVE for x in evidence):
-        return "untestable", ("no evidence row is a prediction (only "
-                              + ", ".join(sorted({str(kinds.get(x)) for x in evidence})) + "): nothing predicts it")
+    counted = [x for x in evidence if kinds is None or kinds.get(x) in PREDICTIVE]
+    shown = [x for x in evidence if x not in counted]
+    notes = []
+    if shown:
+        by_kind = sorted({str(kinds.get(x)) for x in shown})
+        notes.append(f"shown, not counted ({', '.join(by_kind)}): {', '.join(shown)}")
+    if not counted:
+        return "untestable", ("no prediction or experimental evidence (only " + ", ".join(by_kind)
+                              + "): nothing predicts it")
+    dropped = [x for x in counted if status[x] == "unresolved"]
+    decided = [x for x in counted if x not in dropped]
+    if dropped:
+        notes.append(f"unresolved, dropped ({_unresolved_reason(dropped, why)}): {', '.join(dropped)}")
+    if not decided:
+        return "untestable", f"{_unresolved_reason(dropped, why)}: every counted evidence row is unresolved " \
+                             f"({', '.join(dropped)})"
+    proxies = [x for x in decided if proxy.get(x)]
+    if proxies:
+        notes.append("proxy (a model quantity standing in for an experimental statement): "
+                     + "; ".join(f"{x} ({proxy[x]})" for x in proxies))
+    v, reason = _decide(claim, decided, status)
+    return v, "; ".join([reason] + notes)
+
+
+def _decide(claim: dict, decided: list, status: dict) -> tuple[str, str]:
+    """Rule 5 of the module docstring, on the counted, decided rows only."""
     choices = claim.get("choices", {})
     if not choices:
-        bad = [x for x in evidence if status[x] != "reproduced"]
+        bad = [x for x in decided if status[x] != "reproduced"]
         if not bad:
-            return "reproduced", "every evidence row reproduced"
+            return "reproduced", "every counted evidence row reproduced"
         return "not reproduced", f"not reproduced: {', '.join(bad)}"
     under = {x for ids in choices.values() for x in ids}
-    common = [x for x in evidence if x not in under]
-    holds = {label: _all_reproduced(common + ids, status) for label, ids in choices.items()}
+    common = [x for x in decided if x not in under]
+    judged = {label: [x for x in ids if x in decided] for label, ids in choices.items()}
+    unjudged = [label for label, ids in judged.items() if not ids and not common]
+    holds = {label: _all_reproduced(common + ids, status) for label, ids in judged.items() if label not in unjudged}
     yes = [k for k, v in holds.items() if v]
     no = [k for k, v in holds.items() if not v]
+    tail = f" (no counted, decided row under {'; '.join(unjudged)})" if unjudged else ""
     if not no:
-        return "reproduced", "every evidence row reproduced under every choice"
+        return "reproduced", "every counted evidence row reproduced under every choice" + tail
     if not yes:
-        return "not reproduced", f"fails under every choice ({'; '.join(no)})"
-    return "depends", f"holds under {'; '.join(yes)}; not under {'; '.join(no)}"
+        return "not reproduced", f"fails under every choice ({'; '.join(no)})" + tail
+    return "depends", f"holds under {'; '.join(yes)}; not under {'; '.join(no)}" + tail
 
 
 def evaluate(paper: str, claims: list[dict], rows: list[dict]) -> list[dict]:
     """Report entries (``report.json`` ``claims``) for one paper's claims against its rows."""
-    status = {r["id"]: r["status"] for r in rows if r["paper"] == paper}
-    kinds = {r["id"]: r["kind"] for r in rows if r["paper"] == paper}
+    mine = [r for r in rows if r["paper"] == paper]
+    status = {r["id"]: r["status"] for r in mine}
+    kinds = {r["id"]: r["kind"] for r in mine}
+    whys = {r["id"]: r.get("why", "") for r in mine}
+    proxy = {r["id"]: r.get("proxy") for r in mine}
     out = []
     for c in claims:
-        v, why = verdict(c, status, kinds)
+        v, why = verdict(c, status, kinds, whys, proxy)
         note = " ".join(str(c.get("note", "")).split())
         out.append({"paper": paper, "id": c["id"], "claim": " ".join(str(c["claim"]).split()),
                     "source": str(c["source"]), "verdict": v, "why": why,

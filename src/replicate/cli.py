@@ -136,7 +136,9 @@ def cmd_check(args) -> int:
                         res_dir / "summary.json")
     out = Path(args.out) if args.out else res_dir / "check.json"
     write_json(out, {"paper": args.paper, "result": args.result, "rows": rows}, schema="check")
-    counts = {s: sum(r["status"] == s for r in rows) for s in ("reproduced", "deviation", "failed", "missing")}
+    from replicate.vocabulary import STATUSES
+
+    counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
     print(f"[{args.paper}/{args.result}] check: " + ", ".join(f"{v} {k}" for k, v in counts.items()),
           file=sys.stderr)
     return 0

@@ -12,7 +12,7 @@ from pathlib import Path
 from replicate.registry import Entry, Figure
 
 __all__ = ["SHARED_CODE", "COMPUTE_PATH", "CHECK_PATH", "FIGURE_PATH", "result_dir", "result_outputs", "result_code",
-           "import_closure", "closure_of", "check_code", "report_code", "result_data", "figure_inputs",
+           "import_closure", "closure_of", "check_code", "check_inputs", "report_code", "result_data", "figure_inputs",
            "figure_outputs", "state", "priorities", "save_scan_cache"]
 
 #: the entry point every job runs through (``python -m replicate ...``): loaded by every job
@@ -233,6 +233,31 @@ def figure_inputs(paper: str, fig: Figure, entries, root=".") -> list[str]:
 def check_code(root=".") -> list[str]:
     """The project files a check job loads (``python -m replicate check``)."""
     return sorted(set(_ENTRY_FILES) | closure_of(CHECK_PATH, root))
+
+
+def check_inputs(e: Entry, entries, root=".") -> list[str]:
+    """The summaries of the other results that ``e``'s published rows read (a ``certificate``
+    or ``resolution`` naming another result, :func:`replicate.check.ref_results`), among the
+    enabled ``entries`` (a result excluded by the config is not an input: its rows are
+    ``missing``)."""
+    from replicate.check import ref_results
+
+    enabled = {x.result for x in entries if x.paper == e.paper}
+    names = {r for p in _published(e.paper, str(root)) if p["result"] == e.result for r in ref_results(p)}
+    return [f"results/{e.paper}/{r}/summary.json" for r in sorted(names & enabled)]
+
+
+def _published(paper: str, root: str) -> tuple:
+    """The paper's published entries, loaded once per DAG build (``()`` without the file)."""
+    if (paper, root) not in _PUBLISHED:
+        from replicate.check import load_published
+
+        path = Path(root) / "data" / paper / "published.yaml"
+        _PUBLISHED[(paper, root)] = tuple(load_published(path)) if path.is_file() else ()
+    return _PUBLISHED[(paper, root)]
+
+
+_PUBLISHED: dict[tuple[str, str], tuple] = {}
 
 
 def report_code(root=".") -> list[str]:

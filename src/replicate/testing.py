@@ -3,7 +3,8 @@
 Each paper tests the same things against its data files: every row of
 ``data/<paper>/published.yaml`` is reproduced by the run (one test per row, named by the
 row's id; a row with a written ``deviation`` is a strict xfail carrying that reason, so it
-fails the day the row is reproduced), the verdict computed for every claim of
+fails the day the row is reproduced; a row the run cannot decide, status ``unresolved``, is
+an xfail carrying its ``why``), the verdict computed for every claim of
 ``claims.yaml`` from its evidence rows is the one recorded there (one test per claim), and
 every erratum of ``errata.yaml`` names the test that shows its printed form failing.
 :class:`Published` loads those files once and builds the tests; a paper's test file keeps
@@ -39,7 +40,7 @@ from typing import Any, Callable, Iterable
 
 import pytest
 
-from replicate.check import check_entry, load_published, pick
+from replicate.check import check_entry, load_published, pick, ref_results
 from replicate.claims import load_claims, verdict
 from replicate.errors import InputError
 
@@ -158,9 +159,15 @@ class Published:
                                f"fixture does not hold (it has {', '.join(values) or 'none'})")
         return pick(values[e["result"]], e)
 
+    def row(self, e: dict, values: dict) -> dict:
+        """The report row of ``e`` from ``values`` (``{result: summary values}``, which must hold
+        every result its ``certificate`` or ``resolution`` reads)."""
+        return check_entry(e, self.reproduced(e, values), values)
+
     def status(self, e: dict, values: dict) -> str:
-        """The row's status as the report gives it (``reproduced``, ``deviation``, ``failed``)."""
-        return check_entry(e, self.reproduced(e, values))["status"]
+        """The row's status as the report gives it (``reproduced``, ``deviation``, ``failed``,
+        ``unresolved``)."""
+        return self.row(e, values)["status"]
 
     def evidence(self, claim: dict) -> list[str]:
         """The row ids a claim's verdict reads: its evidence and the rows of its choices."""
@@ -170,9 +177,9 @@ class Published:
 
     def verdict(self, claim: dict, values: dict) -> tuple[str, str]:
         """``(verdict, why)`` of a claim from its evidence rows' statuses in ``values``."""
-        ids = self.evidence(claim)
-        status = {x: self.status(self.by_id[x], values) for x in ids}
-        return verdict(claim, status, {x: self.by_id[x]["kind"] for x in ids})
+        rows = {x: self.row(self.by_id[x], values) for x in self.evidence(claim)}
+        return verdict(claim, {x: r["status"] for x, r in rows.items()}, {x: r["kind"] for x, r in rows.items()},
+                       {x: r["why"] for x, r in rows.items()}, {x: r["proxy"] for x, r in rows.items()})
 
     # ------------------------------------------------------------------ the tests
     def number_test(self, values: str | Callable[[dict], str] = "paper_values",
@@ -189,8 +196,11 @@ class Published:
             strict xfail of a deviation is added to them.
         """
         def test_published_number(request, e):
-            """The row's reproduced value is within its tolerance of the printed one."""
-            row = check_entry(e, self.reproduced(e, request.getfixturevalue(_fixture_name(values, e))))
+            """The row's reproduced value is within its tolerance of the printed one (an
+            unresolved row, which the run cannot decide, is an xfail with its reason)."""
+            row = self.row(e, request.getfixturevalue(_fixture_name(values, e)))
+            if row["status"] == "unresolved":
+                pytest.xfail(f"unresolved: {row['why'][:REASON_CHARS]}")
             assert row["status"] == "reproduced", (e["id"], row["reproduced"], e["value"], e["tolerance"])
 
         params = [self.param(e, marks(e) if marks else ()) for e in self.entries]
@@ -247,12 +257,12 @@ class Published:
 
     def built(self, *results: str) -> dict:
         """``{result: values}`` of the built ``results/<paper>/<result>/summary.json`` (default:
-        every result the rows name); skips the calling test (one line) while one is not
+        every result the rows name, and those their resolutions read); skips the calling test (one line) while one is not
         built, fails it where one has status ``failed``."""
         from replicate.io.tables import read_summary
 
         out = {}
-        for r in results or dict.fromkeys(e["result"] for e in self.entries):
+        for r in results or dict.fromkeys(x for e in self.entries for x in [e["result"], *ref_results(e)]):
             path = self.root / "results" / self.paper / r / "summary.json"
             if not path.is_file():
                 pytest.skip(f"results/{self.paper}/{r} not built (run snakemake first)")

@@ -25,13 +25,17 @@ except ParameterError as exc:
 
 EXCLUDE = set(config.get("exclude", []))
 ENTRIES = [e for e in registry.entries(config["papers"]) if f"{e.paper}/{e.result}" not in EXCLUDE]
-from replicate.dag import check_code, figure_outputs, priorities, report_code, result_code, result_data, result_dir, result_outputs, save_scan_cache  # noqa: E402
+from replicate.dag import check_code, check_inputs, figure_outputs, priorities, report_code, result_code, result_data, result_dir, result_outputs, save_scan_cache  # noqa: E402
 
 PRIORITY = priorities(ENTRIES)
 
 
 def result_options(e):
     return json.dumps(config.get("options", {}).get(f"{e.paper}/{e.result}", {}), sort_keys=True)
+
+
+def check_reads(e):
+    return check_inputs(e, ENTRIES)
 
 
 def figure_inputs(paper, fig):

@@ -28,6 +28,7 @@ for e in ENTRIES:
             f"check_{e.paper}_{e.result}"
         input:
             summary=f"{result_dir(e)}/summary.json",
+            reads=check_reads(e),
             published=f"data/{e.paper}/published.yaml",
             code=CHECK_CODE,
         output:

@@ -109,12 +109,13 @@ def md_table(header, body) -> list[str]:
 VERDICT_MD = {k: Raw(v) for k, v in {"reproduced": "✅ reproduced", "not reproduced": "❌ **not reproduced**",
                                       "depends": "⚠️ depends", "untestable": "⬜ untestable"}.items()}
 BADGE_MD = {k: Raw(v) for k, v in {"reproduced": "✅ reproduced", "deviation": "⚠️ deviation",
-                                    "failed": "❌ **failed**", "missing": "⬜ **missing**"}.items()}
+                                    "failed": "❌ **failed**", "missing": "⬜ **missing**",
+                                    "unresolved": "❔ unresolved"}.items()}
 
 
 # --------------------------------------------------------------------------- HTML
 CSS = """
-:root{--ok:#1a7f37;--dev:#9a6700;--bad:#cf222e;--miss:#57606a;--line:#d0d7de;--bg:#f6f8fa}
+:root{--ok:#1a7f37;--dev:#9a6700;--bad:#cf222e;--miss:#57606a;--unres:#6639ba;--line:#d0d7de;--bg:#f6f8fa}
 *{box-sizing:border-box}
 body{font:15px/1.5 -apple-system,"Segoe UI",Helvetica,Arial,"DejaVu Sans",sans-serif;color:#1f2328;
 max-width:1200px;margin:0 auto;padding:24px 28px 64px;background:#fff}
@@ -128,9 +129,10 @@ th{background:var(--bg);font-weight:600;white-space:nowrap}
 td.num{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:12.5px;white-space:nowrap}
 td.num.wrap{white-space:normal;min-width:9em}
 tr.failed td{background:#ffebe9}tr.missing td{background:#f6f8fa}tr.deviation td{background:#fff8c5}
+tr.unresolved td{background:#fbefff}
 .st{display:inline-block;padding:1px 8px;border-radius:10px;font-size:12px;font-weight:600;color:#fff;white-space:nowrap}
 .st.reproduced{background:var(--ok)}.st.deviation{background:var(--dev)}.st.failed{background:var(--bad)}
-.st.missing{background:var(--miss)}
+.st.missing{background:var(--miss)}.st.unresolved{background:var(--unres)}
 .counts{display:flex;gap:10px;flex-wrap:wrap;margin:10px 0}
 .counts span{padding:4px 12px;border-radius:6px;background:var(--bg);border:1px solid var(--line)}
 .note{border-left:4px solid var(--dev);background:#fff8c5;padding:6px 10px;margin:6px 0;font-size:14px}

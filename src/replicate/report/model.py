@@ -246,14 +246,17 @@ def collect(root, papers=None) -> dict:
 
 def headline_counts(rows) -> dict:
     """What a reader may repeat: of the rows of kind ``prediction`` or ``experimental``, how
-    many are reproduced, deviations and missing; the failed rows of every kind; the other
-    kinds only counted.
+    many are reproduced, deviations, missing and unresolved; the failed rows of every kind;
+    the other kinds only counted.
 
     ``failed`` counts the failed rows whatever their kind and ``failed_by_kind`` splits them
     (``{kind: count}``, every kind of :data:`~replicate.vocabulary.KINDS`), so
-    ``predictions == reproduced + deviation + missing + failed_by_kind[prediction] +
-    failed_by_kind[experimental]``; a calibrated number, an echoed design input or a check
-    that holds by construction is never a reproduction, but its failure always counts.
+    ``predictions == reproduced + deviation + missing + unresolved + failed_by_kind[prediction]
+    + failed_by_kind[experimental]``; a calibrated number, an echoed design input, a check
+    that holds by construction, a consistency check or an illustration is never a
+    reproduction, but its failure always counts. ``unresolved`` rows (the run cannot decide)
+    are counted apart from the checks: :func:`headline_line` says "A of N" over the decided
+    ones (``predictions - unresolved``).
     """
     pred = [r for r in rows if r["kind"] in PREDICTIVE]
     failed = [r for r in rows if r["status"] == "failed"]
@@ -319,18 +322,25 @@ def display_name(paper: str) -> str:
 
 def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:
     """One sentence per paper: "Damaren 2000: A of N predictions reproduced, B deviations
-    (each explained); K numbers calibrated, M inputs echoed", with "; F rows failed (kinds)"
-    before the calibrated numbers when rows of any kind failed."""
-    s = (f"{name}: {h['reproduced']} of {h['predictions']} predictions reproduced, {h['deviation']} "
+    (each explained); U unresolved (the run cannot decide, not counted); K numbers
+    calibrated, M inputs echoed", with "; F rows failed (kinds)" before the calibrated numbers
+    when rows of any kind failed. N counts the decided predictions (``predictions -
+    unresolved``); the unresolved ones are named apart, and the kinds shown but not counted
+    (by construction, consistency, illustration) follow when there are any."""
+    n = h["predictions"] - h.get("unresolved", 0)
+    s = (f"{name}: {h['reproduced']} of {n} predictions reproduced, {h['deviation']} "
          f"deviation{'' if h['deviation'] == 1 else 's'} (each explained)")
     if h["missing"]:
         s += f", {h['missing']} missing"
+    if h.get("unresolved"):
+        s += f"; {h['unresolved']} unresolved (the run cannot decide; not counted)"
     if h["failed"]:  # every kind (headline_counts)
         s += f"; {h['failed']} row{'' if h['failed'] == 1 else 's'} failed ({kind_tally(h['failed_by_kind'])})"
     s += (f"; {h['calibrated']} number{'' if h['calibrated'] == 1 else 's'} calibrated, {h['design input']} "
           f"input{'' if h['design input'] == 1 else 's'} echoed")
-    if h["by construction"]:
-        s += f", {h['by construction']} by construction"
+    for k in ("by construction", "consistency", "illustration"):
+        if h.get(k):
+            s += f", {h[k]} {k}" if k == "by construction" else f", {h[k]} {k} row{'' if h[k] == 1 else 's'}"
     if verdicts and sum(verdicts.values()):
         s += f". Claims: {verdict_tally(verdicts)}"
     return s + "."

@@ -33,13 +33,18 @@ def row_cells(i: int, r: dict) -> list[str]:
 LEGEND = ("Only rows of kind prediction or experimental count as reproductions. A row is reproduced when "
           "|reproduced − published| ≤ abs + rel·|published| (or its one-sided / boolean comparison); deviation "
           "when outside that tolerance with a written explanation; failed when outside without one (or the "
-          "computation failed); missing when the result is not built yet. Calibrated numbers (fitted to), design "
-          "inputs (echoed) and checks that hold by construction are shown with their status but never counted as "
-          "reproductions; a failed row of any kind counts as failed and is named on the first line. "
-          "A claim is reproduced when every evidence row is; not reproduced when a deviation no documented choice "
-          "removes is among them; depends when it holds under some documented choices and not others.")
-HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "calibrated",
-                   "design input", "by construction", "claims"]
+          "computation failed); missing when the result is not built yet; unresolved when the run cannot decide "
+          "(a comparison inside the resolution of what it compares, or a solver that stopped without a "
+          "certificate): counted apart, never a reproduction or a deviation. Calibrated numbers (fitted to), design "
+          "inputs (echoed), checks that hold by construction, consistency checks (printed numbers against each "
+          "other, or our derivation against our model) and illustrations (a simulation that is not the paper's "
+          "experiment or prediction) are shown with their status but never counted and never decide a claim; a "
+          "failed row of any kind counts as failed and is named on the first line. "
+          "A claim is reproduced when every counted evidence row is; not reproduced when a deviation no documented "
+          "choice removes is among them; depends when it holds under some documented choices and not others; "
+          "untestable when no prediction or experimental row tests it, or every one is unresolved.")
+HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "unresolved", "calibrated",
+                   "design input", "by construction", "consistency", "illustration", "claims"]
 CLAIM_HEADER = ["#", "claim", "source", "verdict", "evidence"]
 ERRATA_HEADER = ["id", "source", "printed", "right", "evidence"]
 CHOICES_HEADER = ["parameter", "value", "reason", "sensitivity", "measured"]
@@ -49,7 +54,7 @@ def headline_body(doc) -> list[list[str]]:
     out = []
     for p, d in doc["papers"].items():
         h = d["headline"]
-        out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:9]] + [verdict_tally(d["verdicts"])])
+        out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:-1]] + [verdict_tally(d["verdicts"])])
     return out
 
 
@@ -73,15 +78,22 @@ ROW_HEADER = ["#", "quantity", "source", "kind", "published", "reproduced", "uni
 
 
 def notes_for(rows) -> list[tuple[str, str, str]]:
-    """(row numbers, 'tolerance'|'deviation'|'note', text) for the rows' explanations;
-    identical texts are listed once with the numbers of the rows they apply to."""
+    """(row numbers, 'unresolved'|'deviation'|'note'|'resolution'|'proxy'|'tolerance', text) for
+    the rows' explanations; identical texts are listed once with the numbers of the rows they
+    apply to. An unresolved row's ``why`` comes first (what the run cannot decide), a decided
+    row's ``why`` (the resolution or certificate it was decided on) after the deviations."""
     groups: dict[tuple[str, str], list[int]] = {}
     for i, r in enumerate(rows, 1):
         groups.setdefault(("tolerance", " ".join(str(r["reason"]).split())), []).append(i)
         if r["status"] != "reproduced" and str(r.get("deviation", "")).strip():
             word = "deviation" if r["status"] == "deviation" else "note"
             groups.setdefault((word, " ".join(str(r["deviation"]).split())), []).append(i)
-    order = {"deviation": 0, "note": 1, "tolerance": 2}
+        if str(r.get("why") or "").strip():
+            word = "unresolved" if r["status"] == "unresolved" else "resolution"
+            groups.setdefault((word, " ".join(str(r["why"]).split())), []).append(i)
+        if r.get("proxy"):
+            groups.setdefault(("proxy", " ".join(str(r["proxy"]).split())), []).append(i)
+    order = {"unresolved": 0, "deviation": 1, "note": 2, "resolution": 3, "proxy": 4, "tolerance": 5}
     items = sorted(groups.items(), key=lambda kv: (order[kv[0][0]], kv[1][0]))
     return [(ranges(nums), word, text) for (word, text), nums in items]
 
