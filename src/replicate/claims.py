@@ -171,17 +171,18 @@ def verdict(claim: dict, status: dict, kinds: dict | None = None, why: dict | No
     if proxies:
         notes.append("proxy (a model quantity standing in for an experimental statement): "
                      + "; ".join(f"{x} ({proxy[x]})" for x in proxies))
-    v, reason = _decide(claim, decided, status)
+    v, reason = _decide(claim, decided, status, "every evidence row" if decided == evidence else "every counted row")
     return v, "; ".join([reason] + notes)
 
 
-def _decide(claim: dict, decided: list, status: dict) -> tuple[str, str]:
-    """Rule 5 of the module docstring, on the counted, decided rows only."""
+def _decide(claim: dict, decided: list, status: dict, every: str) -> tuple[str, str]:
+    """Rule 5 of the module docstring, on the counted, decided rows only (``every``: how the
+    reason names them)."""
     choices = claim.get("choices", {})
     if not choices:
         bad = [x for x in decided if status[x] != "reproduced"]
         if not bad:
-            return "reproduced", "every counted evidence row reproduced"
+            return "reproduced", f"{every} reproduced"
         return "not reproduced", f"not reproduced: {', '.join(bad)}"
     under = {x for ids in choices.values() for x in ids}
     common = [x for x in decided if x not in under]
@@ -192,7 +193,7 @@ def _decide(claim: dict, decided: list, status: dict) -> tuple[str, str]:
     no = [k for k, v in holds.items() if not v]
     tail = f" (no counted, decided row under {'; '.join(unjudged)})" if unjudged else ""
     if not no:
-        return "reproduced", "every counted evidence row reproduced under every choice" + tail
+        return "reproduced", f"{every} reproduced under every choice" + tail
     if not yes:
         return "not reproduced", f"fails under every choice ({'; '.join(no)})" + tail
     return "depends", f"holds under {'; '.join(yes)}; not under {'; '.join(no)}" + tail

@@ -128,7 +128,7 @@ def cmd_figure(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from replicate.check import check_result
+    from replicate.check import STATUSES, check_result
     from replicate.io.tables import write_json
 
     res_dir = ROOT / "results" / args.paper / args.result
@@ -136,8 +136,6 @@ def cmd_check(args) -> int:
                         res_dir / "summary.json")
     out = Path(args.out) if args.out else res_dir / "check.json"
     write_json(out, {"paper": args.paper, "result": args.result, "rows": rows}, schema="check")
-    from replicate.vocabulary import STATUSES
-
     counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
     print(f"[{args.paper}/{args.result}] check: " + ", ".join(f"{v} {k}" for k, v in counts.items()),
           file=sys.stderr)
