@@ -119,3 +119,70 @@ def test_claim_with_only_unpredicted_evidence_is_untestable():
     assert v == "untestable" and "nothing predicts it" in why and "calibrated" in why
     assert verdict(_claim(), st, {"a": "calibrated", "b": "prediction"})[0] == "reproduced"
     assert verdict(_claim(), st, {"a": "design input", "b": "experimental"})[0] == "reproduced"
+
+
+# ------------------------------------------------------------------ kinds and unresolved rows (issue 27, items 3, 5)
+@pytest.mark.parametrize("shown", ["calibrated", "design input", "by construction", "consistency", "illustration"])
+def test_rows_that_are_shown_never_decide_a_verdict(shown):
+    """The case of Forbes 2012 controller_shape: one reproduced prediction and a missed fit
+    target. Before the rule the calibrated miss made the claim 'not reproduced'."""
+    st = {"a": "reproduced", "b": "deviation"}
+    v, why = verdict(_claim(), st, {"a": "prediction", "b": shown})
+    assert v == "reproduced"
+    assert why == f"every counted row reproduced; shown, not counted ({shown}): b"
+    assert verdict(_claim(), dict(st, a="deviation"), {"a": "prediction", "b": shown})[0] == "not reproduced"
+    # a failed shown row is counted by the headline (failure line), never by the verdict
+    assert verdict(_claim(), dict(st, b="failed"), {"a": "prediction", "b": shown})[0] == "reproduced"
+
+
+def test_claim_with_only_consistency_or_illustration_rows_is_untestable():
+    v, why = verdict(_claim(), {"a": "deviation", "b": "reproduced"}, {"a": "consistency", "b": "illustration"})
+    assert v == "untestable"
+    assert why == "no prediction or experimental evidence (only consistency, illustration): nothing predicts it"
+
+
+@pytest.mark.parametrize("reason", ["below resolution", "inconclusive"])
+def test_unresolved_rows_are_dropped_and_alone_make_the_claim_untestable(reason):
+    kinds = {"a": "prediction", "b": "prediction"}
+    why = {"a": "", "b": f"{reason}: the numbers"}
+    st = {"a": "reproduced", "b": "unresolved"}
+    v, text = verdict(_claim(), st, kinds, why)
+    assert v == "reproduced" and f"unresolved, dropped ({reason}): b" in text
+    # an unresolved row is neither a reproduction nor a deviation: a deviation elsewhere still counts
+    assert verdict(_claim(), dict(st, a="deviation"), kinds, why)[0] == "not reproduced"
+    v, text = verdict(_claim(), {"a": "unresolved", "b": "unresolved"}, kinds, dict(why, a=why["b"]))
+    assert v == "untestable" and text.startswith(f"{reason}: every counted evidence row is unresolved")
+
+
+def test_both_unresolved_reasons_are_named():
+    v, text = verdict(_claim(), {"a": "unresolved", "b": "unresolved"}, {"a": "prediction", "b": "prediction"},
+                      {"a": "inconclusive: solver error", "b": "below resolution: 4e-5"})
+    assert v == "untestable" and text.startswith("below resolution, inconclusive: ")
+
+
+def test_a_choice_left_with_only_unresolved_rows_is_not_judged():
+    c = _claim(evidence=["a", "b"], choices={"primary": ["a"], "other family": ["b"]})
+    kinds = {"a": "prediction", "b": "prediction"}
+    st = {"a": "reproduced", "b": "unresolved"}
+    v, why = verdict(c, st, kinds, {"b": "below resolution: inside the band"})
+    # without the rule the unresolved row would sink its choice and make the claim 'depends'
+    assert v == "reproduced"
+    assert "no counted, decided row under other family" in why
+    assert verdict(c, dict(st, a="deviation"), kinds, {"b": "below resolution: x"})[0] == "not reproduced"
+
+
+def test_the_reason_notes_every_proxy_row():
+    v, why = verdict(_claim(), {"a": "reproduced", "b": "reproduced"}, {"a": "prediction", "b": "experimental"},
+                     proxy={"a": "the closed-loop H2 cost stands in for the measured performance", "b": None})
+    assert v == "reproduced"
+    assert why == ("every evidence row reproduced; proxy (a model quantity standing in for an experimental "
+                   "statement): a (the closed-loop H2 cost stands in for the measured performance)")
+
+
+def test_evaluate_reads_why_and_proxy_from_the_rows():
+    rows = [{"paper": "p", "id": "a", "status": "unresolved", "kind": "prediction", "why": "inconclusive: e",
+             "proxy": None},
+            {"paper": "p", "id": "b", "status": "reproduced", "kind": "prediction", "why": "", "proxy": "stand-in"}]
+    [doc] = evaluate("p", [_claim()], rows)
+    assert doc["verdict"] == "reproduced"
+    assert "unresolved, dropped (inconclusive): a" in doc["why"] and "b (stand-in)" in doc["why"]

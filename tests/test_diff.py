@@ -473,3 +473,16 @@ def test_real_runs_same_numerics_no_note(damaren_model_runs, capsys):
     (mcap,) = (a / "damaren2000" / "model").glob("*.mcap")
     rc, out, _ = _run([mcap, b / "damaren2000" / "model" / mcap.name], capsys)
     assert rc == 0 and "note:" not in out
+
+
+@pytest.mark.parametrize("before, after", [("reproduced", "unresolved"), ("unresolved", "deviation")])
+def test_report_mode_shows_a_change_to_and_from_unresolved(tmp_path, capsys, before, after):
+    """The same reproduced value, a different status (a resolution that no longer decides, or
+    one that now does): a change, never within a tolerance."""
+    a = _report(tmp_path / "a.json", [_rrow(1, status=before, value=True)])
+    b = _report(tmp_path / "b.json", [_rrow(1, status=after, value=True)])
+    rc, out, _ = _run([a, b, "--json", "--atol", "1"], capsys)
+    assert rc == 1
+    (row,) = json.loads(out)["rows"]
+    assert row["changed"] and (row["status_a"], row["status_b"]) == (before, after)
+    assert f"status {before} -> {after}" in row["note"]

@@ -244,6 +244,28 @@ def test_report_mode_page(tmp_path, capsys):
     assert "A: reproduced" in html[html.index('id="provenance"'):]
 
 
+def test_report_mode_page_shows_a_row_turning_unresolved(tmp_path, capsys):
+    def rep(path, status, verdict, why):
+        row = {"paper": "forbes2011", "id": "ordering_ritz45_third", "result": "ordering", "quantity": "n = 4, 5 below",
+               "status": status, "reproduced": True, "published": True, "unit": "", "why": why,
+               "tolerance": {"abs": 0.0, "rel": 0.0}}
+        claim = {"paper": "forbes2011", "id": "ritz45", "claim": "richer is better", "source": "Sec. 5.2",
+                 "verdict": verdict, "why": why, "evidence": ["ordering_ritz45_third"]}
+        path.write_text(json.dumps({"rows": [row], "claims": [claim], "provenance": {"git_commit": status}}))
+        return path
+
+    a = rep(tmp_path / "a.json", "reproduced", "reproduced", "resolved: gap 3e-4")
+    b = rep(tmp_path / "b.json", "unresolved", "untestable", "below resolution: gap 4e-5")
+    out = tmp_path / "d.html"
+    assert _run([a, b, "--html", out], capsys)[0] == 1
+    html = out.read_text()
+    verdicts = html[html.index('id="verdicts"'):html.index('id="status"')]
+    assert "forbes2011/ritz45" in verdicts and "untestable" in verdicts
+    assert "forbes2011/ordering_ritz45_third: reproduced → unresolved" in verdicts
+    status = html[html.index('id="status"'):html.index('id="summary"')]
+    assert '<span class="st unresolved">unresolved</span>' in status and ".st.unresolved{" in html
+
+
 # ------------------------------------------------------------------ bad input
 def test_unreadable_log_listed_rest_written_exit_2(tmp_path, capsys):
     for side, scale in (("A", 1.0), ("B", 2.0)):

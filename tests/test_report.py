@@ -99,7 +99,7 @@ def test_one_row_per_published_entry_with_statuses(tree):
     assert {k: r["status"] for k, r in rows.items()} == {
         "ok": "reproduced", "dev": "deviation", "fail": "failed", "err": "deviation", "inf": "reproduced",
         "lst": "reproduced", "idx": "reproduced", "bool": "reproduced", "le": "reproduced", "ghost": "missing"}
-    assert doc["counts"] == {"reproduced": 6, "deviation": 2, "failed": 1, "missing": 1}
+    assert doc["counts"] == {"reproduced": 6, "deviation": 2, "failed": 1, "missing": 1, "unresolved": 0}
     assert doc["papers"][PAPER]["counts"] == doc["counts"]
     ok = rows["ok"]
     for k in ("paper", "result", "quantity", "source", "published", "reproduced", "unit", "tolerance", "reason",
@@ -363,14 +363,14 @@ def _kind_tree(root, claims=CLAIMS):
 def test_headline_counts_only_predictions(tmp_path):
     doc = report.collect(_kind_tree(tmp_path), (PAPER,))
     h = doc["headline"][PAPER]
-    assert h == {"predictions": 4, "reproduced": 2, "deviation": 1, "failed": 0, "missing": 1, "calibrated": 1,
-                 "design input": 2, "by construction": 1,
+    assert h == {"predictions": 4, "reproduced": 2, "deviation": 1, "failed": 0, "missing": 1, "unresolved": 0,
+                 "calibrated": 1, "design input": 2, "by construction": 1, "consistency": 0, "illustration": 0,
                  "failed_by_kind": {"prediction": 0, "experimental": 0, "calibrated": 0, "design input": 0,
-                                    "by construction": 0}}
+                                    "by construction": 0, "consistency": 0, "illustration": 0}}
     assert h["reproduced"] + h["deviation"] + h["failed"] + h["missing"] == h["predictions"]  # no row failed
     assert doc["headline"]["all"] == h
     # the gate still sees every row, whatever its kind
-    assert doc["counts"] == {"reproduced": 6, "deviation": 1, "failed": 0, "missing": 1}
+    assert doc["counts"] == {"reproduced": 6, "deviation": 1, "failed": 0, "missing": 1, "unresolved": 0}
     rows = _by_id(doc)
     assert rows["cal"]["fit"] == "damaren2000/table2" and rows["p_ok"]["fit"] is None
     report.validate(doc)
@@ -523,7 +523,7 @@ def test_failed_counts_every_kind(tmp_path):
     h = doc["headline"][PAPER]
     assert h["failed"] == 5
     assert h["failed_by_kind"] == {"prediction": 1, "experimental": 0, "calibrated": 1, "design input": 1,
-                                   "by construction": 2}
+                                   "by construction": 2, "consistency": 0, "illustration": 0}
     # the other keys keep their meaning: prediction and experimental rows by status, other kinds counted
     assert {k: h[k] for k in ("predictions", "reproduced", "deviation", "missing", "calibrated", "design input",
                               "by construction")} == {"predictions": 3, "reproduced": 1, "deviation": 0,
@@ -536,7 +536,7 @@ def test_failed_counts_every_kind(tmp_path):
     a = doc["headline"]["all"]
     assert a["failed"] == 6 == doc["counts"]["failed"] == sum(a["failed_by_kind"].values())
     assert a["failed_by_kind"] == {"prediction": 1, "experimental": 0, "calibrated": 1, "design input": 1,
-                                   "by construction": 3}
+                                   "by construction": 3, "consistency": 0, "illustration": 0}
     report.validate(json.loads(json.dumps(doc)))
     bad = json.loads(json.dumps(doc))
     bad["headline"]["all"]["failed_by_kind"]["reproduced"] = 1  # not a kind
@@ -680,3 +680,85 @@ def test_snakemake_run_ends_with_the_failure_line(tmp_path):
             rep.write_text(text)
         out = run()
         assert "FAILED" not in out and "Traceback" not in out
+
+
+# ------------------------------------------------------------------ unresolved rows and the new kinds (issue 27)
+UNRES_ENTRIES = KIND_ENTRIES + [
+    _entry("unres", "flag", True, compare="bool", certificate={"key": "solver"},
+           deviation="the KYP solve gives no certificate"),
+    _entry("cons", "a", 1.0, kind="consistency"),
+    _entry("illu", "b", 1.0, kind="illustration", deviation="our test bed, not the paper's"),
+]
+SOLVER_ERROR = "solver error: Clarabel stopped with NumericalError"
+
+
+def _unres_tree(root):
+    _tree(root, entries=UNRES_ENTRIES, values=dict(VALUES, solver=SOLVER_ERROR))
+    claims = CLAIMS + [{"id": "undecided", "claim": "the map is passive", "source": "Sec. 3",
+                        "evidence": ["unres", "cons", "illu"], "verdict": "untestable"}]
+    (root / "data" / PAPER / "claims.yaml").write_text(yaml.safe_dump({"paper": PAPER, "claims": claims},
+                                                                       sort_keys=False))
+    return root
+
+
+def test_unresolved_row_is_counted_apart_shown_in_every_view_and_passes_the_gate(tmp_path, capsys):
+    root = _unres_tree(tmp_path)
+    doc = report.build(root, root / "results", (PAPER,))  # validated against the schema
+    rows = _by_id(doc)
+    assert rows["unres"]["status"] == "unresolved" and rows["unres"]["why"].startswith(f"inconclusive: {SOLVER_ERROR}")
+    h = doc["headline"][PAPER]
+    assert (h["predictions"], h["unresolved"], h["consistency"], h["illustration"]) == (5, 1, 1, 1)
+    assert h["predictions"] == (h["reproduced"] + h["deviation"] + h["missing"] + h["unresolved"]
+                                + h["failed_by_kind"]["prediction"] + h["failed_by_kind"]["experimental"])
+    assert doc["counts"]["unresolved"] == 1
+    line = report.headline_lines(doc)[0]
+    assert line == ("Damaren 2000: 2 of 4 predictions reproduced, 1 deviation (each explained), 1 missing; "
+                    "1 unresolved (the run cannot decide; not counted); 1 number calibrated, 2 inputs echoed, "
+                    "1 by construction, 1 consistency row, 1 illustration row. Claims: 1 of 5 reproduced, "
+                    "1 not reproduced, 1 depends, 2 untestable.")
+    claim = next(c for c in doc["claims"] if c["id"] == "undecided")
+    assert claim["verdict"] == "untestable" and claim["why"].startswith("inconclusive: ")
+    md = (root / "results" / "report.md").read_text()
+    assert "❔ unresolved" in md and "**unresolved**: inconclusive: solver error" in md
+    html_text = (root / "results" / "report.html").read_text()
+    assert '<tr class="unresolved">' in html_text and '<span class="st unresolved">unresolved</span>' in html_text
+    assert ".st.unresolved{" in html_text
+    assert report.main(_args(status=["unresolved"]), root) == 0
+    out = capsys.readouterr().out
+    shown = next(ln for ln in out.splitlines() if "published numbers shown" in ln)
+    assert shown.startswith("1 of ") and shown.endswith(", 1 unresolved")
+    # an unresolved row passes the gate (it is not a failure)
+    assert report.main(_args(check=True), root) == 0
+
+
+def test_schema_holds_an_unresolved_row_to_its_reason(tmp_path):
+    doc = json.loads(json.dumps(report.collect(_unres_tree(tmp_path), (PAPER,))))
+    i = next(i for i, r in enumerate(doc["rows"]) if r["id"] == "unres")
+    report.validate(doc)
+    for bad_why in ("", "the solver stopped", "resolved: x"):
+        bad = json.loads(json.dumps(doc))
+        bad["rows"][i]["why"] = bad_why
+        with pytest.raises(report.ReportError, match=f"rows/{i}/why"):
+            report.validate(bad)
+    bad = json.loads(json.dumps(doc))
+    bad["rows"][i]["kind"] = "guess"
+    with pytest.raises(report.ReportError, match=f"rows/{i}/kind"):
+        report.validate(bad)
+    bad = json.loads(json.dumps(doc))
+    del bad["headline"][PAPER]["unresolved"]
+    with pytest.raises(report.ReportError, match="unresolved"):
+        report.validate(bad)
+
+
+def test_check_json_schema_takes_the_new_statuses_and_kinds(tmp_path):
+    from replicate.check import check_entry
+    from replicate.io.schemas import SchemaError
+
+    e = _entry("unres", "flag", True, compare="bool", certificate={"key": "solver"}, kind="prediction")
+    row = dict(check_entry(e, False, {"model": {"flag": False, "solver": SOLVER_ERROR}}), paper=PAPER)
+    write_json(tmp_path / "check.json", {"paper": PAPER, "result": "model", "rows": [row]})
+    row["why"] = "no reason"
+    with pytest.raises(SchemaError, match="rows.0.why"):
+        write_json(tmp_path / "b" / "check.json", {"paper": PAPER, "result": "model", "rows": [row]})
+    row = dict(check_entry(_entry("c", "a", 1.0, kind="illustration"), 1.0), paper=PAPER)
+    write_json(tmp_path / "c" / "check.json", {"paper": PAPER, "result": "model", "rows": [row]})
