@@ -6,7 +6,7 @@ verdict files (:mod:`replicate.paperdata`) and the results; :mod:`.terminal` (th
 table of ``python -m replicate report``), :mod:`.markdown` (``results/report.md``, figures as
 relative links) and :mod:`.html` (``results/report.html``, one self-contained file) render
 it, with the shared formatting kit :mod:`.kit`. ``--json`` prints the document; ``--check``
-exits 1 when any row is ``failed`` (``deviation`` and ``missing`` do not gate); ``--build``
+exits 1 when any row is ``failed`` (``deviation``, ``missing`` and ``unresolved`` do not gate); ``--build``
 writes the files. A paper adds a section of its own through a hook it declares
 (``REPORT_SECTIONS`` in its package, :func:`replicate.registry.report_sections`).
 """
