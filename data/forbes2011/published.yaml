@@ -1671,10 +1671,9 @@ entries:
     rel: 0
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
   certificate: {key: passivity, index: ['0.8', kyp_status]}
-  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k
-    b_k^T must be symmetric PSD for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with
-    a 10x payload: passivity holds in the large-payload limit of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min,
-    passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status), a certificate neither way: the row is unresolved,
+    and the modal residues decide instead (twolink_mu08_passive_residues: every modal residue R_k = c_k b_k^T must be
+    symmetric PSD for a lossless PR map, and the worst one is indefinite, so no KYP certificate can exist).'
   unit: ''
 - id: twolink_mu08_passive_residues
   result: twolink_model
