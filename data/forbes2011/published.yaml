@@ -2529,14 +2529,6 @@ entries:
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
-  resolution:
-    band:
-      rel: 1.0e-4
-      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
-        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
-    less:
-    - a: {key: families, index: ["torque + rate noise", J2, full_order]}
-      b: {key: families, index: ["torque + rate noise", J2, third_order]}
 - id: family_ritz_strictly_decreasing_rate_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2573,16 +2565,6 @@ entries:
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
-  resolution:
-    band:
-      rel: 1.0e-4
-      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
-        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
-    less:
-    - a: {key: families, index: ["torque + rate noise", J2, table2, 3]}
-      b: {key: families, index: ["torque + rate noise", J2, third_order]}
-    - a: {key: families, index: ["torque + rate noise", J2, table2, 4]}
-      b: {key: families, index: ["torque + rate noise", J2, third_order]}
 - id: family_near_2_8_rate_noise
   result: calibration
   key: near_2_8_by_family
