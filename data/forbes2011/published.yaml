@@ -1195,6 +1195,16 @@ entries:
   reason: boolean
   deviation: 'Under the primary family the Ritz n = 4 optimum equals the n = 3 one (the padded start h_4 = 0 is stationary:
     table2 docstring) and stays above the third-order design (ordering J2_ritz, J2_third_order); n = 5 is below it.'
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_ritz, index: 3}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: J2_ritz, index: 4, spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: ordering_full_third
   result: ordering
   key: full_order_below_third_order
@@ -1211,6 +1221,14 @@ entries:
   tolerance_rule: exact
   reason: strict '<'. 'full <= third' holds by construction (the full-order search starts from the embedded third-order design,
     row ordering_full_le_third); that the richer full-order set is strictly better is the claim, and is what this row tests
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -1552,7 +1570,7 @@ entries:
   printed: 5.2083 x 10^-10
   unit: m^4
   source: Table 3
-  kind: prediction
+  kind: consistency
   tolerance: {abs: 5.0e-15, rel: 0}
   tolerance_rule: half-unit
   digits: "5.2083e-10"
@@ -1568,7 +1586,7 @@ entries:
   printed: '0.3375'
   unit: kg
   source: Table 3
-  kind: prediction
+  kind: consistency
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
   reason: "aluminium density (chosen, E = 70 GPa) reproduces the printed mass with w = 5 mm; printed 0.3375: half a unit of the last printed digit"
@@ -1636,10 +1654,30 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
-  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: every modal residue R_k = c_k
-    b_k^T must be symmetric PSD for a lossless PR map, and the worst residue has min/max eigenvalue ratio -3.4e-3 (-3e-4 with
-    a 10x payload: passivity holds in the large-payload limit of ref. [20]), so no KYP certificate exists (values passivity_mu08_residue_ratio_min,
-    passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+  certificate: {key: passivity, index: ['0.8', kyp_status]}
+  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status), a certificate neither way: the row is unresolved,
+    and the modal residues decide instead (twolink_mu08_passive_residues: every modal residue R_k = c_k b_k^T must be
+    symmetric PSD for a lossless PR map, and the worst one is indefinite, so no KYP certificate can exist).'
+  unit: ''
+- id: twolink_mu08_passive_residues
+  result: twolink_model
+  key: passivity_mu08_residue_ratio_min
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive: every modal residue R_k + R_k^T positive semidefinite (min / max eigenvalue
+    ratio >= 0)'
+  value: 0.0
+  printed: passive when 0 <= mu < 1
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: ge
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: a PSD residue in every mode is necessary for a lossless PR map; the test that decides when the KYP solve of
+    twolink_mu08_passive_kyp stops without a certificate (a negative ratio shows the map is not passive)
+  deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: the worst modal residue has
+    min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit of ref. [20];
+    value passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
 - id: twolink_decoupled_J2
   result: twolink_decoupled
@@ -2592,6 +2630,14 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: strict '<' ('<=' holds by construction of the full-order search)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2627,6 +2673,16 @@ entries:
   tolerance_rule: exact
   reason: boolean
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
 - id: family_near_2_8_position_noise
   result: calibration
   key: near_2_8_by_family
@@ -2659,6 +2715,14 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: strict '<' ('<=' holds by construction of the full-order search)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + tip force", J2, full_order]}
+      b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2694,6 +2758,16 @@ entries:
   tolerance_rule: exact
   reason: boolean
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+    - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 4]}
+      b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
 - id: family_near_2_8_tip_force
   result: calibration
   key: near_2_8_by_family
