@@ -7,5 +7,7 @@ exclude: []
 options:
   damaren2000/fig4: {periods: 5}
   damaren2000/fig6: {periods: 5}
-  # N plants per controller, K shards (jobs), seed: data/robustness/montecarlo.yaml
-  robustness/montecarlo: {n_samples: 100, n_shards: 2, seed: 20001217}
+  # K shards (jobs), seed: data/robustness/montecarlo.yaml. No n_samples: the default N is the
+  # robustness criterion's (data/robustness/power.yaml, N = 248 from its power calculation);
+  # an n_samples here would override it (a cluster run), and the rows' power with it
+  robustness/montecarlo: {n_shards: 2, seed: 20001217}

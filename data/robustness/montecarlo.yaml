@@ -1,8 +1,8 @@
 # Robustness Monte Carlo (results/robustness/montecarlo/): for each controller, N sampled
 # plants, the largest real part of the closed-loop poles and the paper's cost.
 #
-# WHAT to sweep lives here (distributions and default sizes); workflow/config.yaml
-# options "robustness/montecarlo" {n_samples, n_shards, seed} override the defaults.
+# WHAT to sweep lives here (distributions, shards, seed; the default N is power.yaml's);
+# workflow/config.yaml options "robustness/montecarlo" {n_samples, n_shards, seed} override them.
 # Sample i of plant P uses the generator
 #   numpy.random.default_rng(SeedSequence(seed, spawn_key=(crc32(P), i, crc32(parameter))))
 # for each parameter: a seed per sample and parameter, never per shard, so the result is
@@ -14,13 +14,12 @@
 # parameters.yaml design_spread) is evaluated on the same N plants too, and the summary gives
 # <controller>_design_spread: {statistic: [lo, hi]} over the set (issue 24).
 sweep:
-  n_samples:
-    value: 100
-    reason: >-
-      Default DAG time budget (report + default Monte Carlo <= 10 s, DESIGN.md): 100 plants
-      per controller on linear models take well under a second per controller. The
-      stability probability then has a 95% interval of about +-0.1 at p = 0.5 (Wilson);
-      2000 and more is the cluster use case (workflow/profiles/README.md).
+  # n_samples: not here. The default N is the robustness criterion's, data/robustness/power.yaml
+  # criterion.n_samples (N = 248: exact binomial power of the one-sided tests at family-wise
+  # alpha 0.05, Bonferroni over the 10 rows, power 0.8), written and committed before any run
+  # at that N; the loader refuses an n_samples here so that there is one source. A run's own N
+  # (the cluster use case, 2000 and more: workflow/profiles/README.md) is the option
+  # robustness/montecarlo: n_samples.
   n_shards:
     value: 2
     reason: "One shard per core of the default 2-core machine."

@@ -2,13 +2,22 @@
 # is their stability claims for the nominal (unperturbed) plant, and their robustness
 # claims over the sampled plants (data/robustness/claims.yaml).
 #
-# Criterion of the robustness rows, read from the papers' wording. It was written down after a
-# development run (N = 300) had been looked at, not before any number was seen; the "H2 does not"
-# rows depend on the 1 % threshold (forbes2011_h2_optimal: 2 of 100 plants unstable at the default N):
-#   "stays stable over the sampled plants": the lower end of the 95% Wilson interval of
-#     P(stable) is at least 0.95 (at the default N = 100 every sampled plant must be stable;
-#     at N = 20000 a design may lose up to ~4.7 % of the plants);
-#   "is not robust": at least 1 % of the sampled plants are unstable (P(stable) <= 0.99).
+# Criterion of the robustness rows: data/robustness/power.yaml (issue 27, item 8), committed
+# (0736b32) before the code that reads it and before any run at its N (criteria.yaml record
+# robustness_power). Each of the 10 rows below that decides on P(stable) is a one-sided exact
+# binomial test, family-wise alpha 0.05 over the 10 (Bonferroni, 0.005 each):
+#   "stays stable over the sampled plants": the one-sided Clopper-Pearson lower bound
+#     <c>_p_stable_lower (confidence 0.995) is at least 0.95 (at the default N = 248: at least
+#     244 of the 248 plants stable); for a design with a near-optimal set, every member's;
+#   "is not robust": the one-sided Clopper-Pearson upper bound <c>_p_stable_upper (confidence
+#     0.995) is at most 0.99 (at N = 248: at most 240 stable, at least 8 unstable).
+# N = 248 is the criterion's power calculation (power 0.8 at P = 0.99 for the robust test and
+# at P = 0.95 for the not-robust one), recomputed and checked by validate
+# (replicate.robustness.power). The thresholds 0.95 and 0.99 are the reading of words of the
+# earlier criterion (robustness_rows), written after a development run (N = 300) had been seen:
+# a process deviation recorded in criteria.yaml. Before power.yaml, the rows used the two-sided
+# 95 % Wilson lower bound per row at N = 100 and the point estimate p_stable <= 0.99 for "not
+# robust" (no interval: the "H2 does not" half rested on 2 unstable plants of 100).
 # The distributions are those of montecarlo.yaml (each with its reason); the rows test the
 # controllers the papers' results designed (their systems.json).
 # Tolerance rule (issue 27, item 9; docs/formats.md "Tolerances"). Every row names its rule in
@@ -81,8 +90,8 @@ entries:
   - id: forbes2011_third_order_robust
     result: montecarlo
     key: forbes2011_third_order_design_spread
-    index: [p_stable_lo, 0]
-    quantity: "third-order SPR controller (Sec. 5.1), worst member of its near-optimal set: lower 95% bound of P(stable) over the sampled single-link plants"
+    index: [p_stable_lower, 0]
+    quantity: "third-order SPR controller (Sec. 5.1), worst member of its near-optimal set: one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled single-link plants"
     value: 0.95
     printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
     unit: ""
@@ -90,12 +99,12 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95; on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it); on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
   - id: forbes2011_ritz_n5_robust
     result: montecarlo
-    key: forbes2011_ritz_n5_p_stable_lo
-    quantity: "fifth-order Ritz SPR controller (Table 2): lower 95% bound of P(stable) over the sampled single-link plants"
+    key: forbes2011_ritz_n5_p_stable_lower
+    quantity: "fifth-order Ritz SPR controller (Table 2): one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled single-link plants"
     value: 0.95
     printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
     unit: ""
@@ -103,13 +112,13 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it)"
   - id: forbes2011_full_order_robust
     result: montecarlo
     key: forbes2011_full_order_design_spread
-    index: [p_stable_lo, 0]
-    quantity: "full-order SPR controller (Sec. 5.3), worst member of its near-optimal set: lower 95% bound of P(stable) over the sampled single-link plants"
+    index: [p_stable_lower, 0]
+    quantity: "full-order SPR controller (Sec. 5.3), worst member of its near-optimal set: one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled single-link plants"
     value: 0.95
     printed: "robust to modeling errors associated with, for example, the flexible manipulator mass distribution"
     unit: ""
@@ -117,12 +126,12 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95; on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it); on the worst member of the near-optimal set (data/forbes2011/parameters.yaml design_spread.claim_design: worst)"
   - id: forbes2011_h2_not_robust
     result: montecarlo
-    key: forbes2011_h2_optimal_p_stable
-    quantity: "unconstrained H2 (LQG) controller: P(stable) over the sampled single-link plants"
+    key: forbes2011_h2_optimal_p_stable_upper
+    quantity: "unconstrained H2 (LQG) controller: one-sided 99.5% Clopper-Pearson upper bound of P(stable) over the sampled single-link plants"
     value: 0.99
     printed: "a traditional H2 controller that is not SPR, and hence not robust to mass and stiffness perturbations"
     unit: ""
@@ -130,12 +139,12 @@ entries:
     kind: prediction
     compare: le
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: not robust = at least 1 % of the sampled plants unstable"
+    tolerance_rule: {reason: reading of words, words: "not robust", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'not robust' = the one-sided Clopper-Pearson upper bound at 1 - 0.05/10 is <= 0.99, at least 1 % of the plants unstable with 99.5 % confidence (the threshold is the value, read from the words; no tolerance beyond it)"
   - id: forbes2011_twolink_decoupled_robust
     result: montecarlo
-    key: forbes2011_twolink_decoupled_p_stable_lo
-    quantity: "two-link decoupled SPR controllers (Sec. 6.1): lower 95% bound of P(stable) over the sampled arms (linearized)"
+    key: forbes2011_twolink_decoupled_p_stable_lower
+    quantity: "two-link decoupled SPR controllers (Sec. 6.1): one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled arms (linearized)"
     value: 0.95
     printed: "the robust stability of nonlinear flexible robotic manipulators is assured via the passivity theorem when the controllers employed are SPR"
     unit: ""
@@ -143,12 +152,12 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it); on the arm linearized about theta_b (the nonlinear arm is not sampled)"
   - id: forbes2011_twolink_ritz_n5_robust
     result: montecarlo
-    key: forbes2011_twolink_ritz_n5_p_stable_lo
-    quantity: "two-link fifth-order Ritz SPR controller (Table 4): lower 95% bound of P(stable) over the sampled arms (linearized)"
+    key: forbes2011_twolink_ritz_n5_p_stable_lower
+    quantity: "two-link fifth-order Ritz SPR controller (Table 4): one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled arms (linearized)"
     value: 0.95
     printed: "the robust stability of nonlinear flexible robotic manipulators is assured via the passivity theorem when the controllers employed are SPR"
     unit: ""
@@ -156,12 +165,12 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it); on the arm linearized about theta_b (the nonlinear arm is not sampled)"
   - id: forbes2011_twolink_full_order_robust
     result: montecarlo
-    key: forbes2011_twolink_full_order_p_stable_lo
-    quantity: "two-link full-order SPR controller (Sec. 6.3): lower 95% bound of P(stable) over the sampled arms (linearized)"
+    key: forbes2011_twolink_full_order_p_stable_lower
+    quantity: "two-link full-order SPR controller (Sec. 6.3): one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled arms (linearized)"
     value: 0.95
     printed: "the robust stability of nonlinear flexible robotic manipulators is assured via the passivity theorem when the controllers employed are SPR"
     unit: ""
@@ -169,12 +178,12 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header; on the arm linearized about theta_b (the nonlinear arm is not sampled)"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it); on the arm linearized about theta_b (the nonlinear arm is not sampled)"
   - id: forbes2012_hybrid_robust_filtered
     result: montecarlo
-    key: forbes2012_hybrid_p_stable_lo
-    quantity: "hybrid controller g2 on g1 (derivative filter): lower 95% bound of P(stable) over the sampled links"
+    key: forbes2012_hybrid_p_stable_lower
+    quantity: "hybrid controller g2 on g1 (derivative filter): one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled links"
     value: 0.95
     printed: "the closed-loop system is stable (as we would expect)"
     unit: ""
@@ -182,12 +191,12 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it)"
   - id: forbes2012_h2_not_robust_filtered
     result: montecarlo
-    key: forbes2012_h2_p_stable
-    quantity: "H2 controller g2* on g1 (derivative filter): P(stable) over the sampled links"
+    key: forbes2012_h2_p_stable_upper
+    quantity: "H2 controller g2* on g1 (derivative filter): one-sided 99.5% Clopper-Pearson upper bound of P(stable) over the sampled links"
     value: 0.99
     printed: "when the H2 controller g2*(s) is used to control g1(s), the closed-loop is unstable"
     unit: ""
@@ -195,12 +204,12 @@ entries:
     kind: prediction
     compare: le
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: not robust = at least 1 % of the sampled plants unstable"
+    tolerance_rule: {reason: reading of words, words: "not robust", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'not robust' = the one-sided Clopper-Pearson upper bound at 1 - 0.05/10 is <= 0.99, at least 1 % of the plants unstable with 99.5 % confidence (the threshold is the value, read from the words; no tolerance beyond it)"
   - id: forbes2012_hybrid_robust_ideal
     result: montecarlo
-    key: forbes2012_hybrid_ideal_p_stable_lo
-    quantity: "hybrid controller g2 on g1* (ideal rate): lower 95% bound of P(stable) over the sampled links"
+    key: forbes2012_hybrid_ideal_p_stable_lower
+    quantity: "hybrid controller g2 on g1* (ideal rate): one-sided 99.5% Clopper-Pearson lower bound of P(stable) over the sampled links"
     value: 0.95
     printed: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust"
     unit: ""
@@ -208,8 +217,8 @@ entries:
     kind: prediction
     compare: ge
     tolerance: {abs: 0, rel: 0}
-    tolerance_rule: exact
-    reason: "the criterion in this file's header: stays stable = Wilson lower bound >= 0.95"
+    tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
+    reason: "data/robustness/power.yaml (fixed first): 'stays stable' = the one-sided Clopper-Pearson lower bound at 1 - 0.05/10 is >= 0.95 (the threshold is the value, read from the words; no tolerance beyond it)"
     deviation: >-
       The premise fails on the model: g1* is not positive real at mu = 0.6 (forbes2012 claim
       g1star_positive_real, errata E4), so the hybrid theorem does not cover the loop g2 / g1*

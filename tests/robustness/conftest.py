@@ -119,13 +119,15 @@ def all_controllers():
 
 @pytest.fixture()
 def spec_dir(tmp_path, root):
-    """A copy of data/robustness/montecarlo.yaml to edit, with the single link's parameters
+    """A copy of data/robustness/montecarlo.yaml to edit (and power.yaml, whose criterion gives
+    the default N), with the single link's parameters
     beside it (the near-optimal sets' sizes come from their design_spread)."""
     import shutil
 
     d = tmp_path / "robustness"
     d.mkdir()
     shutil.copy(root / "data" / "robustness" / "montecarlo.yaml", d / "montecarlo.yaml")
+    shutil.copy(root / "data" / "robustness" / "power.yaml", d / "power.yaml")  # the default N
     (tmp_path / "forbes2011").mkdir()
     shutil.copy(root / "data" / "forbes2011" / "parameters.yaml", tmp_path / "forbes2011" / "parameters.yaml")
     return d

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from replicate.runtime.result import ComputeError
-from replicate.robustness import params
+from replicate.robustness import params, power
 from replicate.robustness.results import montecarlo as mc
 
 
@@ -34,8 +34,8 @@ def test_identical_for_any_number_of_shards(sweep, tree):
     ref = _merged(sweep, tree, 1)
     for K in (2, 3, sweep.n_samples + 3):  # more shards than samples: some shards empty
         _same(_merged(sweep, tree, K), ref)  # bit-identical columns, not merely close
-    v1, _ = mc.summarize(sweep, ref)
-    v3, _ = mc.summarize(sweep, _merged(sweep, tree, 3))
+    v1, _ = mc.summarize(sweep, ref, 0.005)
+    v3, _ = mc.summarize(sweep, _merged(sweep, tree, 3), 0.005)
     assert v1.values == v3.values
 
 
@@ -104,6 +104,10 @@ def test_compute_merges_shard_files(sweep, tree, tmp_path, monkeypatch, all_cont
     for c in v["controllers"]:
         ch = s_l.channels[f"/{plant[c]}"]
         assert v[f"{c}_n"] == 7 and 0 <= v[f"{c}_p_stable_lo"] <= v[f"{c}_p_stable"] <= v[f"{c}_p_stable_hi"] <= 1
+        # the criterion's one-sided 99.5 % exact bounds (power.yaml): wider than the 95 % Wilson interval
+        crit = power.load(tree / "data" / "robustness")
+        assert v[f"{c}_p_stable_lower"] == power.lower(v[f"{c}_n_stable"], 7, crit.alpha) <= v[f"{c}_p_stable_lo"]
+        assert v[f"{c}_p_stable_upper"] == power.upper(v[f"{c}_n_stable"], 7, crit.alpha) >= v[f"{c}_p_stable_hi"]
         assert v[f"{c}_alpha_min"] <= v[f"{c}_alpha_median"] <= v[f"{c}_alpha_max"]
         stable = ch[f"{c}_stable"] == 1
         assert v[f"{c}_n_stable"] == int(stable.sum()) and np.array_equal(stable, ch[f"{c}_alpha"] < 0)

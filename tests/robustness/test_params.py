@@ -4,7 +4,7 @@ import pytest
 import yaml
 
 from replicate.params import ParameterError
-from replicate.robustness import params
+from replicate.robustness import params, power
 
 
 def _edit(d, fn):
@@ -16,7 +16,8 @@ def _edit(d, fn):
 
 def test_shipped_spec_loads(root):
     sw = params.validate(root / "data" / "robustness")
-    assert sw.n_samples == 100 and sw.n_shards == 2
+    # the default N is the criterion's (power.yaml), not montecarlo.yaml's
+    assert sw.n_samples == power.load(root / "data" / "robustness").n_samples == 248 and sw.n_shards == 2
     assert [c.name for c in sw.controllers][:2] == ["damaren2000_pd", "damaren2000_pd_sampled"]
     assert len(sw.controllers) >= 13 and {c.plant for c in sw.controllers} == {p.name for p in sw.plants}
     assert {d.name for d in sw.plant("damaren2000").parameters} == {"J1", "J2", "J3", "k1", "k2", "zeta"}
@@ -43,7 +44,8 @@ def test_fingerprint_ignores_shards_only(root):
     (lambda d: d["plants"]["forbes2011"]["parameters"]["E"].update(sigma=-0.05), "sigma' must be non-negative"),
     (lambda d: d["plants"]["forbes2012"]["parameters"].update(
         EA={"dist": "lognormal", "sigma": 0.1, "reason": "x"}), "adapter forbes2012 has no such parameter"),
-    (lambda d: d["sweep"].update(n_samples=0), "n_samples"),
+    (lambda d: d["sweep"].update(n_shards={"value": 0, "reason": "x"}), "n_shards"),
+    (lambda d: d["sweep"].update(n_samples={"value": 100, "reason": "x"}), "default N is the criterion's"),
     (lambda d: d.update(extra=1), "unknown key 'extra'"),
 ])
 def test_bad_spec_is_one_line_error(spec_dir, edit, match):

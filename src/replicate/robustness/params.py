@@ -2,6 +2,11 @@
 ``data/robustness/montecarlo.yaml`` into frozen dataclasses, and the per-result options
 (``robustness/montecarlo`` in ``workflow/config.yaml``) that override its defaults.
 
+The default N (``Sweep.n_samples``) is not in montecarlo.yaml: it is the ``n_samples`` of
+the robustness criterion, ``data/robustness/power.yaml`` (:mod:`replicate.robustness.power`),
+computed there from a power calculation written before the run; montecarlo.yaml refuses an
+``n_samples`` of its own, and an option ``n_samples`` (a cluster run) overrides it.
+
 A bad file stops with a one-line :class:`~replicate.params.ParameterError` naming file,
 key and problem (called by the Snakefile at DAG-build time through :func:`validate`).
 """
@@ -14,6 +19,7 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from replicate.params import ParameterError, check_keys, get, load_yaml
+from replicate.robustness import power
 
 __all__ = ["Distribution", "Plant", "ControllerSpec", "Sweep", "DISTRIBUTIONS", "load", "validate",
            "with_options", "FILE"]
@@ -129,8 +135,12 @@ def load(data_dir) -> Sweep:
         if key not in doc or not isinstance(doc[key], dict) or not doc[key]:
             raise ParameterError(f"{path}: key '{key}' must be a non-empty mapping")
     sw = doc["sweep"]
-    check_keys(sw, ("n_samples", "n_shards", "seed"), path, "sweep")
-    n = _positive_int(sw, "n_samples", path, "sweep", 1_000_000)
+    if "n_samples" in sw:
+        raise ParameterError(f"{path}: key 'sweep.n_samples': the default N is the criterion's "
+                             f"({Path(data_dir) / power.FILE} criterion.n_samples, from its power calculation); "
+                             f"a run's own N is the option robustness/montecarlo: n_samples")
+    check_keys(sw, ("n_shards", "seed"), path, "sweep")
+    n = power.load(data_dir).n_samples
     k = _positive_int(sw, "n_shards", path, "sweep", 10_000)
     seed = get(sw, "seed", f"{path}: sweep", kind=int, lo=0)
     plants = []

@@ -18,7 +18,10 @@ per-sample loop through the papers' models (adapters' ``evaluate``), kept to tes
 time the batched path against.
 
 Summary values, per controller ``<c>``: ``<c>_n``, ``<c>_n_stable``, ``<c>_p_stable``
-with its 95% Wilson interval ``<c>_p_stable_lo``/``_hi``; ``<c>_alpha_{min,median,max}``
+with its 95% Wilson interval ``<c>_p_stable_lo``/``_hi`` (a description of the data), and
+the one-sided exact (Clopper-Pearson) bounds the robustness rows decide on,
+``<c>_p_stable_lower``/``_upper``, each at confidence 1 - alpha/m of the criterion
+(data/robustness/power.yaml, :mod:`replicate.robustness.power`: 0.995); ``<c>_alpha_{min,median,max}``
 [1/s]; over the stable samples ``<c>_cost_{median,p95,max}`` (null if none is stable);
 the unperturbed plant's ``<c>_nominal_{alpha,cost,stable}``; and ``controllers`` (the
 sweep order). A controller with ``design_spread: true`` (a searched optimum in a flat
@@ -41,6 +44,7 @@ import numpy as np
 
 from replicate.params import ParameterError
 from replicate.robustness import params as rparams
+from replicate.robustness import power
 from replicate.robustness.adapters import adapter
 from replicate.robustness.sampling import draw, draws
 
@@ -223,12 +227,13 @@ def wilson(k: int, n: int) -> tuple[float, float]:
 
 
 #: the statistics a design spread reports (:func:`design_spread`)
-SPREAD_STATISTICS = ("p_stable", "p_stable_lo", "p_stable_hi", "alpha_min", "alpha_median", "alpha_max",
+SPREAD_STATISTICS = ("p_stable", "p_stable_lo", "p_stable_hi", "p_stable_lower", "p_stable_upper", "alpha_min", "alpha_median", "alpha_max",
                      "cost_median", "cost_p95", "cost_max", "nominal_cost")
 
 
-def _statistics(d: dict, n: int) -> dict:
-    """One controller's statistics from its merged columns (sample -1: the nominal plant)."""
+def _statistics(d: dict, n: int, alpha: float) -> dict:
+    """One controller's statistics from its merged columns (sample -1: the nominal plant);
+    ``alpha``: the level of each one-sided Clopper-Pearson bound (the criterion's alpha/m)."""
     alpha, cost = d["alpha"][1:], d["cost"][1:]
     stable = alpha < 0
     good = cost[stable & np.isfinite(cost)]
@@ -236,6 +241,7 @@ def _statistics(d: dict, n: int) -> dict:
     lo, hi = wilson(ns, n)
     nom_cost = d["cost"][0]
     return {"n_stable": ns, "p_stable": ns / n, "p_stable_lo": lo, "p_stable_hi": hi,
+            "p_stable_lower": power.lower(ns, n, alpha), "p_stable_upper": power.upper(ns, n, alpha),
             "alpha_min": float(alpha.min()), "alpha_median": float(np.median(alpha)), "alpha_max": float(alpha.max()),
             "cost_median": float(np.median(good)) if good.size else None,
             "cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
@@ -255,9 +261,10 @@ def design_spread(stats: list) -> dict:
     return out
 
 
-def summarize(sweep: rparams.Sweep, cols: dict):
+def summarize(sweep: rparams.Sweep, cols: dict, alpha: float):
     """Summary values, units and the ``samples`` Series from merged columns (no adapter is
-    set up here: the nominal plant is sample -1)."""
+    set up here: the nominal plant is sample -1); ``alpha``: the level of each one-sided
+    bound ``_p_stable_lower``/``_upper`` (:attr:`replicate.robustness.power.Criterion.alpha`)."""
     from replicate.runtime.result import Series, Values
 
     v = Values()
@@ -269,7 +276,7 @@ def summarize(sweep: rparams.Sweep, cols: dict):
         if plant.name in cols["plants"]:
             channels[f"/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
             field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
-    stats = {spec.name: _statistics(cols["controllers"][spec.name], n) for spec in sweep.controllers}
+    stats = {spec.name: _statistics(cols["controllers"][spec.name], n, alpha) for spec in sweep.controllers}
     for spec in sweep.controllers:
         if spec.member_of:
             continue
@@ -283,6 +290,8 @@ def summarize(sweep: rparams.Sweep, cols: dict):
         v.add(f"{p}_n", n, "samples")
         v.add(f"{p}_n_stable", st["n_stable"], "samples")
         v.update({f"{p}_{k}": st[k] for k in ("p_stable", "p_stable_lo", "p_stable_hi")}, "")
+        v.update({f"{p}_{k}": st[k] for k in ("p_stable_lower", "p_stable_upper")},
+                 f"one-sided Clopper-Pearson bound at confidence {1 - alpha:.6g} (data/robustness/power.yaml)")
         v.update({f"{p}_{k}": st[k] for k in ("alpha_min", "alpha_median", "alpha_max")}, "1/s")
         v.update({f"{p}_{k}": st[k] for k in ("cost_median", "cost_p95", "cost_max")}, over)
         v.add(f"{p}_nominal_alpha", st["nominal_alpha"], "1/s")
@@ -292,7 +301,8 @@ def summarize(sweep: rparams.Sweep, cols: dict):
         if members:
             v.add(f"{p}_design_spread", design_spread([stats[m] for m in members]),
                   f"{{statistic: [lo, hi] over the {len(members)} members of the near-optimal set (member 0: this "
-                  f"design; results/forbes2011/design_spread): p_stable, p_stable_lo, p_stable_hi [-], alpha_* "
+                  f"design; results/forbes2011/design_spread): p_stable, p_stable_lo, p_stable_hi, p_stable_lower, "
+                  f"p_stable_upper [-], alpha_* "
                   f"[1/s], cost_* and nominal_cost [{mod.COST} {cu}]; null: undefined for some member}}")
         channels[f"/{spec.plant}"].update({f"{p}_alpha": alpha, f"{p}_cost": cost, f"{p}_stable": stable.astype(float)})
         field_units.update({f"{p}_alpha": "1/s", f"{p}_cost": f"{mod.COST} [{cu}] (NaN/null if unstable)",
@@ -320,7 +330,8 @@ def compute(options: dict, data_dir: Path):
     Returns
     -------
     Result
-        Per controller the stability fraction with its Wilson interval, alpha [1/s] and
+        Per controller the stability fraction with its Wilson interval and the criterion's
+        one-sided bounds (``power.yaml``), alpha [1/s] and
         cost statistics, the nominal plant's values (module docstring); log ``samples``.
     """
     import time
@@ -341,8 +352,11 @@ def compute(options: dict, data_dir: Path):
         cols = merge(sweep, [run_shard(sweep, data_root, 0, 1, results_root=data_root.parent / "results")])
         how = {"shards": 0}
     sweep_seconds = time.perf_counter() - t0
-    values, series = summarize(sweep, cols)
-    prov = dict(how, labels={c.name: c.label for c in sweep.swept}, groups={c.name: c.plant for c in sweep.swept},
+    crit = power.load(data_dir)
+    values, series = summarize(sweep, cols, crit.alpha)
+    prov = dict(how, bound={"method": "one-sided Clopper-Pearson", "alpha_per_test": crit.alpha,
+                            "familywise_alpha": crit.familywise_alpha, "m": crit.m,
+                            "criterion_n_samples": crit.n_samples}, labels={c.name: c.label for c in sweep.swept}, groups={c.name: c.plant for c in sweep.swept},
                 fingerprint=sweep.fingerprint(),
                 n_samples=sweep.n_samples, seed=sweep.seed, evaluate_seconds=round(sweep_seconds, 3))
     return Result(values=values, series=(series,), provenance=prov)
