@@ -231,9 +231,9 @@ SPREAD_STATISTICS = ("p_stable", "p_stable_lo", "p_stable_hi", "p_stable_lower",
                      "cost_median", "cost_p95", "cost_max", "nominal_cost")
 
 
-def _statistics(d: dict, n: int, alpha: float) -> dict:
+def _statistics(d: dict, n: int, level: float) -> dict:
     """One controller's statistics from its merged columns (sample -1: the nominal plant);
-    ``alpha``: the level of each one-sided Clopper-Pearson bound (the criterion's alpha/m)."""
+    ``level``: the level of each one-sided Clopper-Pearson bound (the criterion's alpha/m)."""
     alpha, cost = d["alpha"][1:], d["cost"][1:]
     stable = alpha < 0
     good = cost[stable & np.isfinite(cost)]
@@ -241,7 +241,7 @@ def _statistics(d: dict, n: int, alpha: float) -> dict:
     lo, hi = wilson(ns, n)
     nom_cost = d["cost"][0]
     return {"n_stable": ns, "p_stable": ns / n, "p_stable_lo": lo, "p_stable_hi": hi,
-            "p_stable_lower": power.lower(ns, n, alpha), "p_stable_upper": power.upper(ns, n, alpha),
+            "p_stable_lower": power.lower(ns, n, level), "p_stable_upper": power.upper(ns, n, level),
             "alpha_min": float(alpha.min()), "alpha_median": float(np.median(alpha)), "alpha_max": float(alpha.max()),
             "cost_median": float(np.median(good)) if good.size else None,
             "cost_p95": float(np.quantile(good, 0.95)) if good.size else None,
