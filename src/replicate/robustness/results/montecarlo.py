@@ -261,9 +261,9 @@ def design_spread(stats: list) -> dict:
     return out
 
 
-def summarize(sweep: rparams.Sweep, cols: dict, alpha: float):
+def summarize(sweep: rparams.Sweep, cols: dict, level: float):
     """Summary values, units and the ``samples`` Series from merged columns (no adapter is
-    set up here: the nominal plant is sample -1); ``alpha``: the level of each one-sided
+    set up here: the nominal plant is sample -1); ``level``: the level of each one-sided
     bound ``_p_stable_lower``/``_upper`` (:attr:`replicate.robustness.power.Criterion.alpha`)."""
     from replicate.runtime.result import Series, Values
 
@@ -276,7 +276,7 @@ def summarize(sweep: rparams.Sweep, cols: dict, alpha: float):
         if plant.name in cols["plants"]:
             channels[f"/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
             field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
-    stats = {spec.name: _statistics(cols["controllers"][spec.name], n, alpha) for spec in sweep.controllers}
+    stats = {spec.name: _statistics(cols["controllers"][spec.name], n, level) for spec in sweep.controllers}
     for spec in sweep.controllers:
         if spec.member_of:
             continue
@@ -291,7 +291,7 @@ def summarize(sweep: rparams.Sweep, cols: dict, alpha: float):
         v.add(f"{p}_n_stable", st["n_stable"], "samples")
         v.update({f"{p}_{k}": st[k] for k in ("p_stable", "p_stable_lo", "p_stable_hi")}, "")
         v.update({f"{p}_{k}": st[k] for k in ("p_stable_lower", "p_stable_upper")},
-                 f"one-sided Clopper-Pearson bound at confidence {1 - alpha:.6g} (data/robustness/power.yaml)")
+                 f"one-sided Clopper-Pearson bound at confidence {1 - level:.6g} (data/robustness/power.yaml)")
         v.update({f"{p}_{k}": st[k] for k in ("alpha_min", "alpha_median", "alpha_max")}, "1/s")
         v.update({f"{p}_{k}": st[k] for k in ("cost_median", "cost_p95", "cost_max")}, over)
         v.add(f"{p}_nominal_alpha", st["nominal_alpha"], "1/s")
