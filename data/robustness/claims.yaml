@@ -1,6 +1,8 @@
 # The robustness claims of the papers, tested over the sampled plants of montecarlo.yaml
-# (format: src/replicate/claims.py). Each row's criterion is in published.yaml's header
-# (stays stable: Wilson lower bound of P(stable) >= 0.95; not robust: P(stable) <= 0.99).
+# (format: src/replicate/claims.py). Each row is decided by the criterion of power.yaml (fixed
+# first, criteria.yaml robustness_power): one-sided exact tests at family-wise alpha 0.05 over
+# the 10 rows (Bonferroni); stays stable: the 99.5 % Clopper-Pearson lower bound of P(stable)
+# >= 0.95; not robust: the 99.5 % upper bound <= 0.99; N = 248 from its power calculation.
 # The verdict is computed from the rows' statuses; the one recorded here is what
 # tests/robustness/test_published.py compares it with.
 paper: robustness
@@ -17,7 +19,10 @@ claims:
       Tested on the designs the Forbes 2011 results report (their systems.json) over link mass,
       stiffness, hub inertia and tip mass (single link) and link mass, stiffness and both
       payloads (two link, linearized about theta_b) drawn as in montecarlo.yaml; the two-link
-      rows test the linearized arm, not the nonlinear one the passivity theorem covers.
+      rows test the linearized arm, not the nonlinear one the passivity theorem covers. The
+      "H2 does not" half is a one-sided test that at least 1 % of the plants are unstable
+      (power.yaml): power at least 0.8 against a design that loses 5 % of the plants, less
+      against one that loses fewer.
     verdict: reproduced
   - id: hybrid_robust_h2_not_g1
     claim: "when the H2 controller g2*(s) is used to control g1(s), the closed-loop is unstable ... When g2(s)
