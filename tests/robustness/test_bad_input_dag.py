@@ -59,6 +59,12 @@ def test_clean_tree_plans_the_sweep(base):
                                                 lambda d: d["plants"]["damaren2000"]["parameters"].update(
                                                     J4={"dist": "lognormal", "sigma": 0.1, "reason": "x"})),
      "adapter damaren2000 has no such parameter"),
+    ("N not the power calculation's", lambda t: _edit_yaml(t / "data" / "robustness" / "power.yaml",
+                                                         lambda d: d["criterion"].update(n_samples=100)),
+     r"power\.yaml: key 'criterion\.n_samples' is 100, but the power calculation gives N = 248"),
+    ("N back in montecarlo.yaml", lambda t: _edit_yaml(t / "data" / "robustness" / "montecarlo.yaml",
+                                                     lambda d: d["sweep"].update(n_samples={"value": 100, "reason": "x"})),
+     r"montecarlo\.yaml: key 'sweep\.n_samples': the default N is the criterion's"),
     ("malformed systems.json", lambda t: (t / "results" / "forbes2012" / "margins" / "systems.json").write_text(
         (t / "results" / "forbes2012" / "margins" / "systems.json").read_text().replace("hybrid_controller", "hyb")),
      r"margins/systems\.json: key 'hybrid_controller' missing"),
