@@ -56,7 +56,7 @@ def test_evaluate_makes_report_entries():
     [doc] = evaluate("damaren2000", [_claim(verdict="reproduced", note="  two\n lines ")], rows)
     assert doc == {"paper": "damaren2000", "id": "c1", "claim": "the paper says so", "source": "Sec. 5",
                    "verdict": "reproduced", "why": "every evidence row reproduced", "recorded": "reproduced",
-                   "evidence": ["a", "b"], "choices": {}, "note": "two lines"}
+                   "evidence": ["a", "b"], "choices": {}, "note": "two lines", "because": []}
 
 
 def test_load_valid_file(tmp_path):

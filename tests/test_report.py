@@ -366,7 +366,10 @@ def test_headline_counts_only_predictions(tmp_path):
     assert h == {"predictions": 4, "reproduced": 2, "deviation": 1, "failed": 0, "missing": 1, "unresolved": 0,
                  "calibrated": 1, "design input": 2, "by construction": 1, "consistency": 0, "illustration": 0,
                  "failed_by_kind": {"prediction": 0, "experimental": 0, "calibrated": 0, "design input": 0,
-                                    "by construction": 0, "consistency": 0, "illustration": 0}}
+                                    "by construction": 0, "consistency": 0, "illustration": 0},
+                 "checks": 4, "checks_reproduced": 2, "checks_deviation": 1, "findings": 0,
+                 "findings_by_kind": {"paper inconsistency": 0, "unstated choice": 0, "model limitation": 0,
+                                      "method limitation": 0}}
     assert h["reproduced"] + h["deviation"] + h["failed"] + h["missing"] == h["predictions"]  # no row failed
     assert doc["headline"]["all"] == h
     # the gate still sees every row, whatever its kind
@@ -399,7 +402,7 @@ def test_claims_verdicts_in_report(tmp_path):
 def test_md_and_html_open_with_headline_then_claims_above_rows(tmp_path):
     root = _kind_tree(tmp_path)
     doc = report.build(root, root / "results", (PAPER,))
-    line = ("Damaren 2000: 2 of 4 predictions reproduced, 1 deviation (each explained), 1 missing; 1 number "
+    line = ("Damaren 2000: 2 of 4 independent checks reproduced; 1 deviation; 1 missing; 1 number "
             "calibrated, 2 inputs echoed, 1 by construction. Claims: 1 of 4 reproduced, 1 not reproduced, "
             "1 depends, 1 untestable.")
     assert report.headline_lines(doc)[0] == line
@@ -712,7 +715,7 @@ def test_unresolved_row_is_counted_apart_shown_in_every_view_and_passes_the_gate
                                 + h["failed_by_kind"]["prediction"] + h["failed_by_kind"]["experimental"])
     assert doc["counts"]["unresolved"] == 1
     line = report.headline_lines(doc)[0]
-    assert line == ("Damaren 2000: 2 of 4 predictions reproduced, 1 deviation (each explained), 1 missing; "
+    assert line == ("Damaren 2000: 2 of 4 independent checks reproduced; 1 deviation; 1 missing; "
                     "1 unresolved (the run cannot decide; not counted); 1 number calibrated, 2 inputs echoed, "
                     "1 by construction, 1 consistency row, 1 illustration row. Claims: 1 of 5 reproduced, "
                     "1 not reproduced, 1 depends, 2 untestable.")

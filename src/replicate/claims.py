@@ -15,6 +15,7 @@ that test it::
         untestable: "..."                   # instead of evidence: why nothing can test it
         note: "..."                         # optional: what the verdict rests on
         verdict: reproduced                 # the verdict recorded when the claim was written
+        because: [finding_id]               # not reproduced / depends: the findings (findings.yaml) it rests on
 
 The verdict is computed from the evidence rows' statuses and kinds (:func:`verdict`), never
 taken from the file; the recorded ``verdict`` is what a test compares the computed one with,
@@ -48,7 +49,7 @@ __all__ = ["ClaimsError", "VERDICTS", "load_claims", "verdict", "evaluate"]
 from replicate.errors import InputError
 from replicate.vocabulary import PREDICTIVE, UNRESOLVED_REASONS, VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
-KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict")
+KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict", "because")
 
 
 class ClaimsError(InputError):
@@ -101,6 +102,9 @@ def load_claims(path, row_ids=None) -> list[dict]:
             raise ClaimsError(f"{where}: 'choices' needs at least two choices to compare")
         if not evidence and not str(c.get("untestable", "")).strip():
             raise ClaimsError(f"{where}: no 'evidence'; say why nothing tests it under 'untestable'")
+        because = c.get("because", [])
+        if not isinstance(because, list) or not all(isinstance(x, str) for x in because):
+            raise ClaimsError(f"{where}: 'because' must be a list of finding ids (findings.yaml)")
         if evidence and "untestable" in c:
             raise ClaimsError(f"{where}: has both 'evidence' and 'untestable'")
         for label, ids in choices.items():
@@ -214,5 +218,5 @@ def evaluate(paper: str, claims: list[dict], rows: list[dict]) -> list[dict]:
                     "source": str(c["source"]), "verdict": v, "why": why,
                     "recorded": c.get("verdict"), "evidence": list(c.get("evidence", [])),
                     "choices": {k: list(v) for k, v in c.get("choices", {}).items()},
-                    "note": note})
+                    "note": note, "because": list(c.get("because", []))})
     return out

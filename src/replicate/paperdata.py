@@ -1,7 +1,9 @@
 """A paper's verdict files, loaded once and validated into one object (:class:`PaperData`):
 ``data/<paper>/published.yaml`` (:func:`replicate.check.load_published`), ``claims.yaml``
 (:func:`replicate.claims.load_claims`, every id it names a published row) and
-``errata.yaml`` (:func:`load_errata`). The checks (:mod:`replicate.check`), the claims
+``errata.yaml`` (:func:`load_errata`) and ``findings.yaml``
+(:func:`replicate.findings.load_findings`; rows name them by ``finding``, claims by
+``because``). The checks (:mod:`replicate.check`), the claims
 (:mod:`replicate.claims`), the report (:mod:`replicate.report`) and DAG-build validation
 (:mod:`replicate.validate`) all evaluate from it.
 
@@ -89,6 +91,7 @@ class PaperData:
     claims: tuple = ()
     errata: tuple = ()
     pub_by_id: dict = field(default_factory=dict)
+    findings: tuple = ()
 
     @property
     def published_path(self) -> Path:
@@ -97,6 +100,10 @@ class PaperData:
     @property
     def claims_path(self) -> Path:
         return self.data_dir / "claims.yaml"
+
+    @property
+    def findings_path(self) -> Path:
+        return self.data_dir / "findings.yaml"
 
     @functools.cached_property
     def errata_by_id(self) -> dict:
@@ -117,6 +124,7 @@ def load(data_dir, paper: str | None = None) -> PaperData:
     is empty. A published entry naming an erratum that ``errata.yaml`` lacks is a DataError."""
     from replicate.check import load_published
     from replicate.claims import load_claims
+    from replicate.findings import load_findings
 
     data_dir = Path(data_dir)
     pub_path = data_dir / "published.yaml"
@@ -129,4 +137,29 @@ def load(data_dir, paper: str | None = None) -> PaperData:
                             f"{data_dir / 'errata.yaml'}")
     pub_by_id = {p["id"]: p for p in published}
     claims = load_claims(data_dir / "claims.yaml", set(pub_by_id))
-    return PaperData(paper or data_dir.name, data_dir, tuple(published), tuple(claims), tuple(errata), pub_by_id)
+    findings = load_findings(data_dir / "findings.yaml", set(pub_by_id))
+    _check_references(pub_path, data_dir / "claims.yaml", published, pub_by_id, claims, {f["id"] for f in findings})
+    return PaperData(paper or data_dir.name, data_dir, tuple(published), tuple(claims), tuple(errata), pub_by_id,
+                     tuple(findings))
+
+
+def _check_references(pub_path, claims_path, published, pub_by_id, claims, finding_ids) -> None:
+    """The fields that tie rows and claims to findings and to each other: a row's ``finding``
+    and a claim's ``because`` name findings of findings.yaml; a row's ``same_as`` names another
+    row that is not itself a ``same_as`` (one check, counted once); ``group`` is a name."""
+    for p in published:
+        where = f"{pub_path}: entry '{p['id']}'"
+        if "finding" in p and p["finding"] not in finding_ids:
+            raise DataError(f"{where}: finding {p['finding']!r} is not an id of findings.yaml")
+        if "same_as" in p:
+            other = pub_by_id.get(p["same_as"])
+            if other is None or p["same_as"] == p["id"]:
+                raise DataError(f"{where}: same_as {p['same_as']!r} is not the id of another row")
+            if "same_as" in other:
+                raise DataError(f"{where}: same_as {p['same_as']!r} is itself a same_as row (name the row that counts)")
+        if "group" in p and not (isinstance(p["group"], str) and p["group"].strip()):
+            raise DataError(f"{where}: group must be a name shared by the rows of one set of printed numbers")
+    for c in claims:
+        for f in c.get("because", []):
+            if f not in finding_ids:
+                raise DataError(f"{claims_path}: claim '{c['id']}': because {f!r} is not an id of findings.yaml")

@@ -98,10 +98,11 @@ def validate_verdict_files(data_dir):
     from replicate import paperdata
     from replicate.check import PublishedError
     from replicate.claims import ClaimsError
+    from replicate.findings import FindingsError
 
     try:
         pdata = paperdata.load(Path(data_dir))  # the one loader check, claims and the report use
-    except (PublishedError, ClaimsError, paperdata.DataError) as exc:
+    except (PublishedError, ClaimsError, FindingsError, paperdata.DataError) as exc:
         raise ParameterError(str(exc)) from None
     from replicate import criteria
 

@@ -6,7 +6,7 @@ Constants only, no imports: every command's parser reads them, so a compute job 
 file and nothing of the check or report code.
 """
 
-__all__ = ["STATUSES", "KINDS", "PREDICTIVE", "SHOWN", "VERDICTS", "UNRESOLVED_REASONS"]
+__all__ = ["STATUSES", "KINDS", "PREDICTIVE", "SHOWN", "VERDICTS", "UNRESOLVED_REASONS", "FINDING_KINDS"]
 
 #: status of one published row in a check; ``unresolved``: the run cannot decide (a comparison
 #: inside the resolution of what it compares, or a solver that stopped without a certificate)
@@ -24,3 +24,5 @@ VERDICTS = ("reproduced", "not reproduced", "depends", "untestable")
 #: why a row is ``unresolved``: its ``why`` starts with one of these and ": "; a claim decided
 #: only by unresolved rows is ``untestable`` for the same reason
 UNRESOLVED_REASONS = ("below resolution", "inconclusive")
+#: kind of one finding (``data/<paper>/findings.yaml``): where its root cause lies
+FINDING_KINDS = ("paper inconsistency", "unstated choice", "model limitation", "method limitation")

@@ -8,9 +8,9 @@ from pathlib import Path
 from replicate.check import KINDS, PREDICTIVE, STATUSES
 from replicate.report.kit import CSS, badge, escape, html_table, verdict_badge
 from replicate.report.model import failure_line, headline_line, headline_lines
-from replicate.report.shared import (CHOICES_HEADER, CLAIM_HEADER, ERRATA_HEADER, HEADLINE_HEADER, LEGEND, ROW_HEADER,
-                                     choices_body, claim_evidence, errata_body, headline_body, notes_for, prov_lines,
-                                     row_cells)
+from replicate.report.shared import (CHOICES_HEADER, CLAIM_HEADER, ERRATA_HEADER, FINDING_HEADER, HEADLINE_HEADER,
+                                     LEGEND, ROW_HEADER, choices_body, claim_evidence, errata_body, findings_body,
+                                     headline_body, notes_for, prov_lines, row_cells)
 
 __all__ = ["render_html"]
 
@@ -38,6 +38,10 @@ def render_html(doc: dict, root) -> str:
               + "".join(f'<span><span class="st {s}">{s}</span> {h[s]}</span>' for s in STATUSES)
               + "".join(f"<span>{escape(k)}: {h[k]}</span>" for k in KINDS if k not in PREDICTIVE) + "</div>"]
         P += [f'<div class="note">Note: {escape(n)}</div>' for n in d["notes"]]
+        found = [f for f in doc.get("findings", []) if f["paper"] == paper]
+        if found:
+            P.append(f'<h3 id="{escape(paper)}-findings">Findings ({escape(paper)})</h3>')
+            P.append(html_table(FINDING_HEADER, findings_body(found)))
         claims = [c for c in doc["claims"] if c["paper"] == paper]
         if claims:
             P.append(f'<h3 id="{escape(paper)}-claims">Claims ({escape(paper)})</h3>')

@@ -7,9 +7,9 @@ from pathlib import Path
 
 from replicate.report.kit import BADGE_MD, VERDICT_MD, md_escape, md_line, md_table
 from replicate.report.model import failure_line, headline_line, headline_lines
-from replicate.report.shared import (CHOICES_HEADER, CLAIM_HEADER, ERRATA_HEADER, HEADLINE_HEADER, LEGEND, ROW_HEADER,
-                                     choices_body, claim_evidence, errata_body, headline_body, notes_for, prov_lines,
-                                     row_cells)
+from replicate.report.shared import (CHOICES_HEADER, CLAIM_HEADER, ERRATA_HEADER, FINDING_HEADER, HEADLINE_HEADER,
+                                     LEGEND, ROW_HEADER, choices_body, claim_evidence, errata_body, findings_body,
+                                     headline_body, notes_for, prov_lines, row_cells)
 
 __all__ = ["render_markdown"]
 
@@ -27,6 +27,10 @@ def render_markdown(doc: dict, out_dir, root) -> str:
               md_escape(headline_line(d["name"], d["headline"], d["verdicts"]))]
         for n in d["notes"]:
             L += ["", f"> Note: {md_escape(n)}"]
+        found = [f for f in doc.get("findings", []) if f["paper"] == paper]
+        if found:
+            L += ["", f"#### Findings ({paper})", ""]
+            L += md_table(FINDING_HEADER, findings_body(found))
         claims = [c for c in doc["claims"] if c["paper"] == paper]
         if claims:
             L += ["", f"#### Claims ({paper})", ""]

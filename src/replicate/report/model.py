@@ -35,10 +35,11 @@ import re
 import sys
 from pathlib import Path
 
-from replicate import paperdata, registry
+from replicate import findings, paperdata, registry
 from replicate.check import KINDS, PREDICTIVE, STATUSES
 from replicate.claims import VERDICTS
 from replicate.errors import InputError
+from replicate.vocabulary import FINDING_KINDS
 
 __all__ = ["ReportError", "SCHEMA", "collect", "validate", "headline_counts", "headline_line", "headline_lines",
            "failure_line", "announce_failures", "load_choices", "sections", "display_name", "kind_tally",
@@ -156,6 +157,7 @@ def collect(root, papers=None) -> dict:
     prov["machine"] = machine()
     rows: list[dict] = []
     claim_docs: list[dict] = []
+    finding_docs: list[dict] = []
     paper_docs: dict[str, dict] = {}
     for paper in papers:
         data_dir = root / "data" / paper
@@ -196,6 +198,8 @@ def collect(root, papers=None) -> dict:
                 continue
             for row in check.check_result(paper, result, published_path, summary, entries=published):
                 check.apply_errata(row, pdata.erratum_of(row["id"]))
+                entry = pdata.pub_by_id.get(row["id"], {})
+                row.update({k: entry.get(k) for k in ("finding", "same_as", "group")})
                 row["registered"] = info["registered"]
                 row["figures"] = [f["name"] for f in figs if result in f["results"]]
                 paper_rows.append(row)
@@ -206,6 +210,8 @@ def collect(root, papers=None) -> dict:
         claims_path = pdata.claims_path
         paper_claims = evaluate(paper, list(pdata.claims), paper_rows)
         claim_docs += paper_claims
+        paper_findings = findings.derive(paper, pdata.findings, paper_rows, paper_claims)
+        finding_docs += paper_findings
         notes: list[str] = []
         if not paper_claims and paper not in registry.pseudo_papers():
             notes.append(f"{rel(claims_path, root)} does not exist yet: none of this paper's claims is judged.")
@@ -236,23 +242,41 @@ def collect(root, papers=None) -> dict:
             notes.append(f"computed at another commit than this report's ({prov['git_commit'][:10]}): "
                          + ", ".join(stale) + ".")
         paper_docs[paper] = {"citation": registry.citation(paper), "name": display_name(paper), "counts": counts,
-                             "headline": headline_counts(paper_rows), "kinds": kinds,
+                             "headline": headline_counts(paper_rows, paper_findings), "kinds": kinds,
                              "verdicts": {v: sum(c["verdict"] == v for c in paper_claims) for v in VERDICTS},
                              "results": results_doc, "figures": figs, "errata": errata,
                              "choices": load_choices(data_dir / "parameters.yaml", res_dir), "notes": notes,
                              "sections": sections(paper, root)}
         rows += paper_rows
     counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
-    headline = {"all": headline_counts(rows)}
+    headline = {"all": headline_counts(rows, finding_docs)}
     headline.update({p: d["headline"] for p, d in paper_docs.items()})
-    return {"schema_version": 2, "provenance": prov, "headline": headline, "claims": claim_docs, "counts": counts,
-            "rows": rows, "papers": paper_docs}
+    return {"schema_version": 2, "provenance": prov, "headline": headline, "claims": claim_docs,
+            "findings": finding_docs, "counts": counts, "rows": rows, "papers": paper_docs}
 
 
-def headline_counts(rows) -> dict:
+def independent_checks(rows) -> list[list[dict]]:
+    """The independent checks among ``rows`` (docs/formats.md, "Each check counted once"): the
+    rows of a counted kind (``prediction``, ``experimental``) that are decided (not
+    ``unresolved``) and not the ``same_as`` of another row, one check per ``group`` (rows
+    derived from the same printed numbers, per paper) and one per ungrouped row. Each check is
+    the list of its rows, in report order."""
+    checks: dict[tuple, list[dict]] = {}
+    for r in rows:
+        if r["kind"] not in PREDICTIVE or r["status"] == "unresolved" or r.get("same_as"):
+            continue
+        key = (r["paper"], "group", r["group"]) if r.get("group") else (r["paper"], "row", r["id"])
+        checks.setdefault(key, []).append(r)
+    return list(checks.values())
+
+
+def headline_counts(rows, findings=()) -> dict:
     """What a reader may repeat: of the rows of kind ``prediction`` or ``experimental``, how
     many are reproduced, deviations, missing and unresolved; the failed rows of every kind;
-    the other kinds only counted.
+    the other kinds only counted; and ``checks`` (the independent checks,
+    :func:`independent_checks`), ``checks_reproduced`` (those whose every row is reproduced),
+    ``checks_deviation`` (those with a deviating or failed row), ``findings`` and
+    ``findings_by_kind`` (of ``findings``, the report's finding entries).
 
     ``failed`` counts the failed rows whatever their kind and ``failed_by_kind`` splits them
     (``{kind: count}``, every kind of :data:`~replicate.vocabulary.KINDS`), so
@@ -270,6 +294,12 @@ def headline_counts(rows) -> dict:
     out["failed"] = len(failed)
     out.update({k: sum(r["kind"] == k for r in rows) for k in KINDS if k not in PREDICTIVE})
     out["failed_by_kind"] = {k: sum(r["kind"] == k for r in failed) for k in KINDS}
+    checks = independent_checks(rows)
+    out["checks"] = len(checks)
+    out["checks_reproduced"] = sum(all(r["status"] == "reproduced" for r in c) for c in checks)
+    out["checks_deviation"] = sum(any(r["status"] in ("deviation", "failed") for r in c) for c in checks)
+    out["findings"] = len(findings)
+    out["findings_by_kind"] = {k: sum(f["kind"] == k for f in findings) for k in FINDING_KINDS}
     return out
 
 
@@ -325,18 +355,28 @@ def display_name(paper: str) -> str:
     return f"{m.group(1).capitalize()} {m.group(2)}" if m else paper.capitalize()
 
 
+def finding_tally(by_kind: dict) -> str:
+    """``{"paper inconsistency": 1, "model limitation": 2}`` -> "1 paper inconsistency, 2 model
+    limitations" (in the order of :data:`~replicate.vocabulary.FINDING_KINDS`)."""
+    return ", ".join(f"{n} {k if n == 1 else k + 's'}" for k in FINDING_KINDS if (n := by_kind.get(k, 0)))
+
+
 def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:
-    """One sentence per paper: "Damaren 2000: A of N predictions reproduced, B deviations
-    (each explained); U unresolved (the run cannot decide, not counted); K numbers
-    calibrated, M inputs echoed", with "; F rows failed (kinds)" before the calibrated numbers
-    when rows of any kind failed. N counts the decided predictions (``predictions -
-    unresolved``); the unresolved ones are named apart, and the kinds shown but not counted
-    (by construction, consistency, illustration) follow when there are any."""
-    n = h["predictions"] - h.get("unresolved", 0)
-    s = (f"{name}: {h['reproduced']} of {n} predictions reproduced, {h['deviation']} "
-         f"deviation{'' if h['deviation'] == 1 else 's'} (each explained)")
+    """One sentence per paper: "Damaren 2000: A of N independent checks reproduced; D
+    deviations from F findings (k paper inconsistencies, ...); U unresolved (the run cannot
+    decide; not counted); K numbers calibrated, M inputs echoed", with "; F rows failed
+    (kinds)" before the calibrated numbers when rows of any kind failed. N counts the
+    independent checks (:func:`independent_checks`: a ``group`` once, a ``same_as`` row not
+    at all, an unresolved row apart); the kinds shown but not counted (by construction,
+    consistency, illustration) follow when there are any."""
+    n, a, d = h["checks"], h["checks_reproduced"], h["checks_deviation"]
+    s = f"{name}: {a} of {n} independent check{'' if n == 1 else 's'} reproduced"
+    if d:
+        s += f"; {d} deviation{'' if d == 1 else 's'}"
+        if h["findings"]:
+            s += f" from {h['findings']} finding{'' if h['findings'] == 1 else 's'} ({finding_tally(h['findings_by_kind'])})"
     if h["missing"]:
-        s += f", {h['missing']} missing"
+        s += f"; {h['missing']} missing"
     if h.get("unresolved"):
         s += f"; {h['unresolved']} unresolved (the run cannot decide; not counted)"
     if h["failed"]:  # every kind (headline_counts)

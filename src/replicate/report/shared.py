@@ -5,9 +5,9 @@ from __future__ import annotations
 from replicate.report.kit import cmp_word, fmt_diff, fmt_tol, fmt_value, ranges
 from replicate.report.model import verdict_tally
 
-__all__ = ["LEGEND", "HEADLINE_HEADER", "CLAIM_HEADER", "ERRATA_HEADER", "CHOICES_HEADER", "ROW_HEADER", "prov_lines",
-           "row_cells", "headline_body", "claim_evidence", "notes_for", "sens_text", "measured_text", "errata_body",
-           "choices_body"]
+__all__ = ["LEGEND", "HEADLINE_HEADER", "CLAIM_HEADER", "FINDING_HEADER", "findings_body", "ERRATA_HEADER",
+           "CHOICES_HEADER", "ROW_HEADER", "prov_lines", "row_cells", "headline_body", "claim_evidence",
+           "notes_for", "sens_text", "measured_text", "errata_body", "choices_body"]
 
 
 def prov_lines(prov: dict) -> list[tuple[str, str]]:
@@ -46,6 +46,7 @@ LEGEND = ("Only rows of kind prediction or experimental count as reproductions. 
 HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "unresolved", "calibrated",
                    "design input", "by construction", "consistency", "illustration", "claims"]
 CLAIM_HEADER = ["#", "claim", "source", "verdict", "evidence"]
+FINDING_HEADER = ["finding", "kind", "claims it brings down", "rows", "shown by"]
 ERRATA_HEADER = ["id", "source", "printed", "right", "evidence"]
 CHOICES_HEADER = ["parameter", "value", "reason", "sensitivity", "measured"]
 
@@ -56,6 +57,14 @@ def headline_body(doc) -> list[list[str]]:
         h = d["headline"]
         out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:-1]] + [verdict_tally(d["verdicts"])])
     return out
+
+
+def findings_body(findings: list) -> list[list[str]]:
+    """One line per finding: the root cause, its kind, the claims and rows that name it and
+    the rows that show the cause itself."""
+    return [[f["finding"] + (f" ({f['note']})" if f.get("note") else ""), f["kind"],
+             ", ".join(f["claims"]) or "none", ", ".join(f["rows"]) or "none", ", ".join(f["evidence"])]
+            for f in findings]
 
 
 def claim_evidence(c: dict) -> str:
