@@ -56,7 +56,7 @@ def test_evaluate_makes_report_entries():
     [doc] = evaluate("damaren2000", [_claim(verdict="reproduced", note="  two\n lines ")], rows)
     assert doc == {"paper": "damaren2000", "id": "c1", "claim": "the paper says so", "source": "Sec. 5",
                    "verdict": "reproduced", "why": "every evidence row reproduced", "recorded": "reproduced",
-                   "evidence": ["a", "b"], "choices": {}, "note": "two lines", "because": []}
+                   "evidence": ["a", "b"], "choices": {}, "note": "two lines", "because": [], "readings": {}}
 
 
 def test_load_valid_file(tmp_path):
@@ -77,7 +77,7 @@ def test_load_valid_file(tmp_path):
     ([_claim(untestable="no data")], "has both 'evidence' and 'untestable'"),
     ([_claim(choices={"only": ["a"]})], "'choices' needs at least two choices"),
     ([_claim(choices={"x": ["a"], "y": ["c"]})], "choice 'y' names row 'c', which is not in 'evidence'"),
-    ([_claim(choices={"x": ["a"], "y": []})], "'choices' must map each choice to a non-empty list"),
+    ([_claim(choices={"x": ["a"], "y": []})], "choice 'y': no rows; only a reading may have none"),
     (["just text"], "claims[0] must be a mapping"),
 ])
 def test_bad_claims_one_line_naming_file_and_claim(tmp_path, claims, match):

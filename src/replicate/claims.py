@@ -44,12 +44,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["ClaimsError", "VERDICTS", "load_claims", "verdict", "evaluate"]
+__all__ = ["ClaimsError", "VERDICTS", "CHOICE_KEYS", "load_claims", "verdict", "evaluate", "reading_verdicts"]
 
 from replicate.errors import InputError
 from replicate.vocabulary import PREDICTIVE, UNRESOLVED_REASONS, VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
-KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict", "because")
+KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict", "because", "primary", "primary_why")
+#: the keys of one choice in its full form (``choices: {name: {rows, admissible, why, ...}}``)
+CHOICE_KEYS = ("rows", "admissible", "why", "reading", "untestable")
 
 
 class ClaimsError(InputError):
@@ -94,12 +96,9 @@ def load_claims(path, row_ids=None) -> list[dict]:
         evidence = c.get("evidence", [])
         if not isinstance(evidence, list) or not all(isinstance(x, str) for x in evidence):
             raise ClaimsError(f"{where}: 'evidence' must be a flat list of published row ids")
-        choices = c.get("choices", {})
-        if not isinstance(choices, dict) or not all(
-                isinstance(v, list) and v and all(isinstance(x, str) for x in v) for v in choices.values()):
-            raise ClaimsError(f"{where}: 'choices' must map each choice to a non-empty list of published row ids")
-        if len(choices) == 1:
-            raise ClaimsError(f"{where}: 'choices' needs at least two choices to compare")
+        choices, info = _choices(c.get("choices", {}), where)
+        c = dict(c, choices=choices, choice_info=info)
+        _check_readings(c, where)
         if not evidence and not str(c.get("untestable", "")).strip():
             raise ClaimsError(f"{where}: no 'evidence'; say why nothing tests it under 'untestable'")
         because = c.get("because", [])
@@ -117,6 +116,67 @@ def load_claims(path, row_ids=None) -> list[dict]:
                     raise ClaimsError(f"{where}: evidence row '{x}' is not an id of published.yaml")
         out.append(c)
     return out
+
+
+def _choices(raw, where: str) -> tuple[dict, dict]:
+    """``choices`` in either form, as ``({name: [row ids]}, {name: {admissible, why, reading,
+    untestable}})``. The short form ``name: [row ids]`` is an admissible choice; the full form
+    ``name: {rows, admissible, why}`` states whether the choice meets the paper's premises and
+    the written criterion for it (``admissible: false`` is shown and never flips a verdict),
+    and a reading of the claim's words is ``reading: true`` (``rows: []`` with ``untestable:
+    why`` when nothing computes it)."""
+    if not isinstance(raw, dict):
+        raise ClaimsError(f"{where}: 'choices' must map each choice to its rows")
+    rows, info = {}, {}
+    for name, v in raw.items():
+        w = f"{where}: choice {name!r}"
+        if isinstance(v, list):
+            v = {"rows": v, "admissible": True, "why": ""}
+        if not isinstance(v, dict):
+            raise ClaimsError(f"{w}: must be a list of row ids or a mapping {{rows, admissible, why}}")
+        unknown = sorted(set(v) - set(CHOICE_KEYS))
+        if unknown:
+            raise ClaimsError(f"{w}: unknown key '{unknown[0]}' (known: {', '.join(CHOICE_KEYS)})")
+        ids = v.get("rows")
+        if not isinstance(ids, list) or not all(isinstance(x, str) for x in ids):
+            raise ClaimsError(f"{w}: 'rows' must be a list of published row ids")
+        reading = v.get("reading", False)
+        if not isinstance(reading, bool):
+            raise ClaimsError(f"{w}: reading must be true or false")
+        untestable = " ".join(str(v.get("untestable", "")).split())
+        if not ids and not (reading and untestable):
+            raise ClaimsError(f"{w}: no rows; only a reading may have none, with 'untestable: why'")
+        if ids and untestable:
+            raise ClaimsError(f"{w}: has both rows and 'untestable'")
+        admissible = v.get("admissible", True)
+        if not isinstance(admissible, bool):
+            raise ClaimsError(f"{w}: admissible must be true or false")
+        why = " ".join(str(v.get("why", "")).split())
+        if not admissible and not why:
+            raise ClaimsError(f"{w}: an inadmissible choice says why (which premise or criterion it fails)")
+        rows[name] = list(ids)
+        info[name] = {"admissible": admissible, "why": why, "reading": reading, "untestable": untestable}
+    if len(rows) == 1:
+        raise ClaimsError(f"{where}: 'choices' needs at least two choices to compare")
+    return rows, info
+
+
+def _check_readings(c: dict, where: str) -> None:
+    """Several readings of a claim's words name the ``primary`` one (with ``primary_why``),
+    whose verdict is the claim's; ``primary`` without readings is an error."""
+    readings = [k for k, v in c["choice_info"].items() if v["reading"]]
+    if "primary" not in c:
+        if len(readings) > 1:
+            raise ClaimsError(f"{where}: {len(readings)} readings; name the 'primary' one (the one the paper most "
+                              f"plausibly meant) and why ('primary_why')")
+        if "primary_why" in c:
+            raise ClaimsError(f"{where}: 'primary_why' without 'primary'")
+        return
+    if c["primary"] not in readings:
+        raise ClaimsError(f"{where}: primary {c['primary']!r} is not one of its readings "
+                          f"({', '.join(readings) or 'none: mark choices reading: true'})")
+    if not " ".join(str(c.get("primary_why", "")).split()):
+        raise ClaimsError(f"{where}: primary needs 'primary_why' (why the paper most plausibly meant it)")
 
 
 def _all_reproduced(ids, status) -> bool:
@@ -182,7 +242,15 @@ def verdict(claim: dict, status: dict, kinds: dict | None = None, why: dict | No
 def _decide(claim: dict, decided: list, status: dict, every: str) -> tuple[str, str]:
     """Rule 5 of the module docstring, on the counted, decided rows only (``every``: how the
     reason names them)."""
-    choices = claim.get("choices", {})
+    info = claim.get("choice_info", {})
+    shown = [k for k in claim.get("choices", {}) if not info.get(k, {}).get("admissible", True)]
+    choices = {k: v for k, v in claim.get("choices", {}).items() if k not in shown}
+    if shown:  # inadmissible choices are shown and never flip the verdict: their own rows do not decide
+        theirs = {x for k in shown for x in claim["choices"][k]} - {x for v in choices.values() for x in v}
+        decided = [x for x in decided if x not in theirs]
+        v, reason = _decide(dict(claim, choices=choices, choice_info={}), decided, status, every)
+        return v, reason + "; inadmissible, shown, not judged: " + "; ".join(
+            f"{k} ({info[k]['why']})" for k in shown)
     if not choices:
         bad = [x for x in decided if status[x] != "reproduced"]
         if not bad:
@@ -212,11 +280,39 @@ def evaluate(paper: str, claims: list[dict], rows: list[dict]) -> list[dict]:
     proxy = {r["id"]: r.get("proxy") for r in mine}
     out = []
     for c in claims:
-        v, why = verdict(c, status, kinds, whys, proxy)
+        readings = reading_verdicts(c, status, kinds, whys, proxy)
+        if readings:
+            v, why = readings[c["primary"]]
+            why = f"under the primary reading '{c['primary']}' ({' '.join(str(c['primary_why']).split())}): {why}"
+        else:
+            v, why = verdict(c, status, kinds, whys, proxy)
         note = " ".join(str(c.get("note", "")).split())
         out.append({"paper": paper, "id": c["id"], "claim": " ".join(str(c["claim"]).split()),
                     "source": str(c["source"]), "verdict": v, "why": why,
                     "recorded": c.get("verdict"), "evidence": list(c.get("evidence", [])),
                     "choices": {k: list(v) for k, v in c.get("choices", {}).items()},
-                    "note": note, "because": list(c.get("because", []))})
+                    "note": note, "because": list(c.get("because", [])),
+                    "readings": {k: rv for k, (rv, _) in readings.items()}})
+    return out
+
+
+def reading_verdicts(claim: dict, status: dict, kinds=None, why=None, proxy=None) -> dict:
+    """``{reading: (verdict, why)}`` for a claim with readings (choices marked ``reading``):
+    each reading judged on its own rows and the rows common to all, the other choices as
+    usual; a reading with nothing to compute is ``untestable`` with its reason. ``{}`` for
+    a claim without a ``primary`` reading."""
+    if "primary" not in claim:
+        return {}
+    info = claim.get("choice_info", {})
+    readings = [k for k, v in info.items() if v["reading"]]
+    out = {}
+    for r in readings:
+        if info[r]["untestable"]:
+            out[r] = ("untestable", info[r]["untestable"])
+            continue
+        others = {x for k in readings if k != r for x in claim["choices"][k]} - set(claim["choices"][r])
+        sub = dict(claim, evidence=[x for x in claim["evidence"] if x not in others],
+                   choices={k: v for k, v in claim["choices"].items() if k not in readings},
+                   choice_info={k: v for k, v in info.items() if k not in readings})
+        out[r] = verdict(sub, status, kinds, why, proxy)
     return out

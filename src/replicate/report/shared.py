@@ -70,6 +70,8 @@ def findings_body(findings: list) -> list[list[str]]:
 def claim_evidence(c: dict) -> str:
     """The verdict's reason, then the evidence per choice (or the evidence rows)."""
     parts = [c["why"]]
+    if c.get("readings"):
+        parts.append("readings: " + "; ".join(f"{k}: {v}" for k, v in c["readings"].items()))
     if c["choices"]:
         parts += [f"{label}: {', '.join(ids)}" for label, ids in c["choices"].items()]
         common = [x for x in c["evidence"] if not any(x in ids for ids in c["choices"].values())]
