@@ -20,6 +20,7 @@ claims:
       for the constrained design is lost. The paper-literal family (torque + rate noise) has no Kp penalty and no
       finite optimum (calibration families)."
     verdict: depends
+    because: [weights_unprinted]
 
   - id: ritz_order_decreases
     claim: >-
@@ -34,6 +35,7 @@ claims:
       Starts off the padded point (h_{n+1} and a perturbed jointly, ritz_escape J2_escape) do not escape it either.
       Non-increasing holds only by construction (table2_monotone)."
     verdict: not reproduced
+    because: [ritz_stall]
 
   - id: full_order_beats_third_order
     claim: >-
@@ -64,6 +66,7 @@ claims:
       (family_ritz45_below_third_rate_noise), so that family is no admissible choice for this claim (it was the
       only one under which the claim held: verdict 'depends' until issue 23's perturbation test showed it flips)."
     verdict: not reproduced
+    because: [ritz_stall]
 
   - id: twolink_ordering
     claim: "The controller parameterization that led to the lowest value of the objective function was the
@@ -79,6 +82,7 @@ claims:
       decoupled J2 is far from ours (twolink_decoupled_J2, cause unknown). Under the torque + noise weights used
       before issue 12 (no Kp penalty) neither ordering held."
     verdict: not reproduced
+    because: [decoupled_J2_unexplained]
 
   - id: table4_decreases
     claim: "In Table 4, notice that the objective function steadily decreases from J2 = 166.2870 to 99.0982 as
@@ -94,6 +98,7 @@ claims:
       as in the single link). Under the torque + noise weights used before issue 12 the best over starts did
       decrease strictly."
     verdict: not reproduced
+    because: [ritz_stall, twolink_weights]
 
   - id: spr_designs_near_2_8
     claim: "The closed-loop H2-norm using the optimized SPR controllers was all very close, in the range of
@@ -111,6 +116,7 @@ claims:
       with finite gains; the third- and full-order J2 (not fitted) are predictions within 3 % under the primary.
       Without a Kp penalty the re-optimized designs fall far below 2.8."
     verdict: depends
+    because: [weights_unprinted]
 
   - id: tip_mass_robust
     claim: "In Fig. 3 we also show the system response when the tip mass has been increased 1.5 times ...
@@ -144,3 +150,4 @@ claims:
       passive with a larger payload. The KYP solve on that map stops with a solver error, no certificate
       either way (twolink_mu08_passive_kyp: unresolved, not counted)."
     verdict: not reproduced
+    because: [passivity_large_payload]

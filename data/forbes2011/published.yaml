@@ -774,6 +774,7 @@ entries:
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
   deviation: "Under the 'approximately' rule (5 %, issue 27 item 9) the DC gain of the re-optimized n = 5 design is outside 'approximately 10 dB' (the +-3 dB used before had no named reason); the controller's DC gain is set by Kp and the unstated weights (parameters.yaml families)."
+  finding: weights_unprinted
 - id: table2_rolloff_n5
   result: table2
   key: rolloff_frequency_optimized
@@ -857,6 +858,8 @@ entries:
   deviation: 'No escape start lowers any order''s J2 by more than J2_BAND = 1e-4 relative (ritz_escape escape_lowers): the stall is
     not a start artefact of the paper''s padded warm start alone, so the printed strict decrease is not reachable under the
     primary family.'
+  finding: ritz_stall
+  group: table2_J2_order
 - id: third_order_J2
   result: third_order
   key: J2
@@ -874,6 +877,7 @@ entries:
   reason: 'prediction under the primary weights fitted to Table 2 (2.8293 not used): two-sided 3 % as the other single-link
     J2. The start is the re-optimized Ritz n = 3 design, which eq. (5) contains, so our optimum may be lower than the printed
     one'
+  group: single_link_full_vs_third
 - id: third_order_spr
   result: third_order
   key: spr_certified
@@ -903,6 +907,7 @@ entries:
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
   deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
+  finding: weights_unprinted
 - id: third_order_rolloff
   result: third_order
   key: rolloff_frequency
@@ -931,6 +936,7 @@ entries:
   reason: "'approximately 7 s': 5 % (this file's header); settling of the tip position into the 2 % band (analysis.response_metrics). The +-1.5 s used before named no reason"
   deviation: Our third-order design (J2 1 % below the printed one) settles into the 2 % band in 3.7 s; the paper does not
     define 'at rest', and its design is not printed (Sec. 5.1), so the printed response cannot be evaluated.
+  finding: third_order_not_printed
 - unit: ''
   kind: prediction
   compare: bool
@@ -992,6 +998,7 @@ entries:
   reason: prediction under the primary family (2.8049 not used in the fit); 3 %. The design is the best of the search over
     all full-order SPR controllers from the embedded lower-order designs and the eq. (7) optimum (full_order winning_start;
     the eq. (7) optimum alone is J2_eq7)
+  group: single_link_full_vs_third
 - id: full_order_spr
   result: full_order
   key: spr_certified
@@ -1021,6 +1028,7 @@ entries:
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
   deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
+  finding: weights_unprinted
 - id: full_order_rolloff
   result: full_order
   key: rolloff_frequency
@@ -1083,6 +1091,7 @@ entries:
   printed: not SPR
   source: Sec. 4
   reason: the Sec. 4 statement under the position-noise family (the primary; weights_sensitivity)
+  same_as: h2_not_spr
 - unit: ''
   kind: prediction
   compare: bool
@@ -1098,6 +1107,7 @@ entries:
   reason: the Sec. 4 statement under the tip-force family (the family chosen before issue 12)
   deviation: Under the tip-force family the unconstrained H2 optimum is SPR (KYP certificate), so the paper's motivation for
     the constrained design is lost under it (claim h2_not_spr).
+  finding: weights_unprinted
 - unit: ''
   kind: prediction
   compare: bool
@@ -1130,6 +1140,7 @@ entries:
   reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
   deviation: Under the tip-force family the unconstrained H2 controller is SPR and stable in every cell of the tip-mass/EI
     map (weights_sensitivity h2_unstable_cells_tip_force = 0); see ws_h2_not_spr_tip_force.
+  finding: weights_unprinted
 - unit: ''
   kind: prediction
   compare: bool
@@ -1205,6 +1216,7 @@ entries:
       b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
     - a: {key: J2_ritz, index: 4, spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
       b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  finding: ritz_stall
 - id: ordering_full_third
   result: ordering
   key: full_order_below_third_order
@@ -1229,6 +1241,7 @@ entries:
     less:
     - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
       b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  group: single_link_full_vs_third
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -1263,6 +1276,8 @@ entries:
   deviation: 'Under the primary family the re-optimized J2 stalls at n = 2 and n = 4: no search lowers J2 beyond the band, so the order-(n-1) design is kept, J2(2) = J2(1) and J2(4) = J2(3) exactly (table2 no_improvement, ordering ritz_decrease_per_order).
     The stall is structural: at an order-n optimum the start that pads h_{n+1} = 0 is stationary (dJ/da = n h_n/(2a) dJ/dh_{n+1},
     table2 docstring and tests/forbes2011/test_ritz_stall.py).'
+  finding: ritz_stall
+  group: table2_J2_order
 - id: table1_L
   result: model
   key: table1
@@ -1679,6 +1694,7 @@ entries:
     min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit of ref. [20];
     value passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
+  finding: passivity_large_payload
 - id: twolink_decoupled_J2
   result: twolink_decoupled
   key: J2
@@ -1700,6 +1716,8 @@ entries:
     The ''early stop'' explanation given before has no support and is withdrawn.'
   unit: ''
   compare: value
+  finding: decoupled_J2_unexplained
+  group: decoupled_J2
 - id: twolink_decoupled_J2_squared
   result: twolink_decoupled
   key: J2_squared
@@ -1716,6 +1734,8 @@ entries:
   reason: 'issue 12 hypothesis: the paper may print J2 squared here (5538.3361 = 74.42^2); 3 % as for every predicted J2'
   deviation: Our J2 squared is 21 % above the printed number (J2 81.9 against sqrt(5538.3361) = 74.4), and the J2-squared
     reading contradicts the printed ordering (twolink_decoupled_J2).
+  finding: decoupled_J2_unexplained
+  group: decoupled_J2
 - id: twolink_decoupled_damping_4
   result: twolink_ordering
   key: decoupled_damping_corner
@@ -1730,6 +1750,7 @@ entries:
   reason: "'approximately 4 rad/s': 5 % (this file's header; the factor 1.5 used before named no reason): the corner of the minimum Hermitian part of G(jw) (where it falls to half its low-frequency value). The reading was fixed after both readings were computed: the Hermitian part is largest at the bottom of the grid (decoupled_hermitian_peak_frequency = 1e-2 rad/s), so its peak cannot be what the text means"
   deviation: The Hermitian part of our decoupled design falls to half at 1.8 rad/s, outside a factor 1.5 of 4 rad/s; our decoupled
     design is not the printed one (twolink_decoupled_J2).
+  finding: decoupled_J2_unexplained
 - id: twolink_decoupled_spr
   result: twolink_decoupled
   key: spr_certified
@@ -1799,6 +1820,8 @@ entries:
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
     finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
     calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
+  finding: twolink_weights
+  group: table4_J2
 - id: table4_J2_at_published_n3
   result: table4
   key: J2_at_published
@@ -1817,6 +1840,8 @@ entries:
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
     finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
     calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
+  finding: twolink_weights
+  group: table4_J2
 - id: table4_J2_at_published_n4
   result: table4
   key: J2_at_published
@@ -1835,6 +1860,8 @@ entries:
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
     finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
     calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
+  finding: twolink_weights
+  group: table4_J2
 - id: table4_J2_at_published_n5
   result: table4
   key: J2_at_published
@@ -1853,6 +1880,8 @@ entries:
   deviation: 'With Z and Kp unprinted, the best (Z, Kp) for a printed row is a search; under the position-noise weights (Kp
     finite, eigenvalues below 4 N/m) rows 2-5 come out more than 3 % above the printed J2 (row 3: 18 % above; row 1 is the
     calibration), and the printed rows'' trend is not kept (table4_at_published_decreasing).'
+  finding: twolink_weights
+  group: table4_J2
 - id: table4_at_published_decreasing
   result: table4
   key: J2_at_published_decreasing
@@ -1870,6 +1899,8 @@ entries:
   unit: ''
   deviation: 'J2 at the printed rows rises from row 2 to row 3 (table4 J2_at_published): the steady decrease of Table 4 is
     not kept at the printed (a, h_n) under the position-noise weights.'
+  finding: twolink_weights
+  group: table4_J2
 - id: table4_J2_optimized_n1
   result: table4
   key: J2_optimized_le_at_published
@@ -2263,6 +2294,7 @@ entries:
     moves its path), the decoupled design and Table 4 n = 5; the eq. (7) start wins. The printed design is a local optimum
     of the 29-variable eq. (7) problem, and with the weights calibrated on one Table 4 number the absolute level of another
     parameterization is a prediction.'
+  finding: twolink_weights
 - id: twolink_full_order_rolloff_1e4
   result: twolink_ordering
   key: full_order_rolloff_frequency
@@ -2279,6 +2311,7 @@ entries:
   reason: "one-sided: the paper says only that the roll-off begins above 1e4 rad/s (a printed bound, half a unit of its printed digit '10^4'); sigma_max of G(jw) non-increasing above the reproduced frequency"
   deviation: 'Our full-order controller rolls off from 1.8e3 rad/s (the g(s) Z n = 5 design from 1.3e3 rad/s): later than
     the others, as printed, but not above 1e4 rad/s.'
+  finding: twolink_weights
 - id: twolink_full_order_rolls_off_last
   result: twolink_ordering
   key: full_order_rolls_off_last
@@ -2378,6 +2411,8 @@ entries:
   deviation: 'Our decoupled optimum (J2 = 81.9) is below every g(s) Z design (140, 140, 112, 112, 96) and 18 % above our full-order
     design: the printed 5538 is not reproduced (see twolink_decoupled_J2).'
   unit: ''
+  finding: decoupled_J2_unexplained
+  group: decoupled_J2
 - id: twolink_two_orders_of_magnitude
   result: twolink_ordering
   key: decoupled_over_full_order
@@ -2394,6 +2429,8 @@ entries:
   reason: '''two orders of magnitude'' read as a ratio within a factor 2 of 100 (rel 0.5: 50..150); the printed numbers give
     68 (errata two_orders_of_magnitude)'
   deviation: Our decoupled design is 1.18x our full-order J2, not about 100x (twolink_decoupled_J2).
+  finding: decoupled_J2_unexplained
+  group: decoupled_J2
 - id: twolink_ritz_nonincreasing
   result: twolink_ordering
   key: ritz_nonincreasing
@@ -2410,6 +2447,7 @@ entries:
   reason: 'by construction: the same key as table4_nonincreasing (table4.reoptimize keeps the best of starts that include
     the padded order-(n-1) design)'
   unit: ''
+  same_as: table4_nonincreasing
 - unit: ''
   kind: prediction
   compare: bool
@@ -2427,6 +2465,8 @@ entries:
   reason: each step lowers J2 by more than J2_BAND = 1e-4 relative (twolink_ordering.STRICT = core.decide.J2_BAND, the searches' resolution)
   deviation: 'The best over starts stalls too: J2 139.6 at n = 1 and 2 and 111.6 at n = 3 and 4 (table4 J2_optimized): the
     padded start is stationary, and the printed row n as a start does not escape it under these weights.'
+  finding: ritz_stall
+  group: table4_J2
 - unit: ''
   kind: prediction
   compare: bool
@@ -2444,6 +2484,8 @@ entries:
   reason: each step lowers J2 by more than J2_BAND = 1e-4 relative (twolink_ordering.STRICT = core.decide.J2_BAND, the searches' resolution)
   deviation: 'The warm-start chain n -> n+1 (h_{n+1} = 1e-14) stalls at n = 2 and n = 4 (J2 111.6 at n = 3 and n = 4): the
     padded start is stationary, as in the single link.'
+  finding: ritz_stall
+  group: table4_J2
 - id: twolink_all_spr
   result: twolink_ordering
   key: all_spr_certified
@@ -2558,6 +2600,7 @@ entries:
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
+  finding: weights_unprinted
 - id: family_ritz_strictly_decreasing_rate_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2576,6 +2619,7 @@ entries:
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
+  finding: ritz_stall
 - id: family_ritz45_below_third_rate_noise
   result: calibration
   key: ritz45_below_third_by_family
@@ -2596,6 +2640,7 @@ entries:
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
+  finding: weights_unprinted
 - id: family_near_2_8_rate_noise
   result: calibration
   key: near_2_8_by_family
@@ -2614,6 +2659,7 @@ entries:
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
   deviation: 'Without a Kp penalty every design of this family runs to Kp of order 1e3-1e4 N/m and J2 falls well below 2.8
     (calibration families .. J2): the printed level holds only at the printed controllers.'
+  finding: weights_unprinted
 - id: family_full_below_third_position_noise
   result: calibration
   key: full_below_third_by_family
@@ -2638,6 +2684,7 @@ entries:
     less:
     - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
       b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  same_as: ordering_full_third
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2656,6 +2703,8 @@ entries:
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
+  finding: ritz_stall
+  same_as: ordering_ritz_strictly_decreasing
 - id: family_ritz45_below_third_position_noise
   result: calibration
   key: ritz45_below_third_by_family
@@ -2683,6 +2732,8 @@ entries:
       b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
     - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
       b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  finding: ritz_stall
+  same_as: ordering_ritz45_third
 - id: family_near_2_8_position_noise
   result: calibration
   key: near_2_8_by_family
@@ -2699,6 +2750,7 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+  same_as: ordering_near_2_8
 - id: family_full_below_third_tip_force
   result: calibration
   key: full_below_third_by_family
@@ -2741,6 +2793,7 @@ entries:
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
+  finding: ritz_stall
 - id: family_ritz45_below_third_tip_force
   result: calibration
   key: ritz45_below_third_by_family
@@ -2768,6 +2821,7 @@ entries:
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
     - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 4]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  finding: ritz_stall
 - id: family_near_2_8_tip_force
   result: calibration
   key: near_2_8_by_family
