@@ -22,7 +22,7 @@ findings:
       determined at all (the paper-literal torque + rate noise family has no Kp penalty, every
       design runs to the optimizers' Kp bound and J2 falls far below 2.8:
       family_*_rate_noise); (iii) the gains, hence the DC gain: our re-optimized designs have
-      Kp 3.6-4.1 N/m against the printed 2.2-3.5 and DC gains of 12.4-12.7 dB, outside
+      Kp 3.6-4.1 N/m against the printed 2.2-3.5 and DC gains of 12.5 dB (Ritz n = 5, third and full order), outside
       'approximately 10 dB' under the 5 % rule (the printed Table 2 controllers themselves give
       6.8-11.5 dB, table2 dc_gain_db_published, so the words are looser than the rule: that the
       weights alone explain the DC gains is not established). Issue 29 also names the tip-rate
