@@ -38,6 +38,7 @@ claims:
       a 500 Hz torque loop, and at any damping ratio tried: its collocated rate loop is
       unstable under sampling with the printed gains. Table 2 prints only mu_cr, so the paper
       may not have run row 1 at low mu.
+    because: [row1_low_mu_unstable]
     verdict: not reproduced
   - id: adaptive_nearly_as_good
     claim: "The tracking performance for a_hat(0) = 0 is also given in Fig. 4 and is nearly as good as the fixed parameter case."
@@ -83,6 +84,7 @@ claims:
       The friction is not printed. With friction in the plant the damping parameter absorbs
       it and the estimate improves; without friction there is nothing to absorb and it does
       not, so the claim rests on the friction the paper names.
+    because: [friction_unstated]
     verdict: depends
   - id: two_param_tracking_little_change
     claim: "The tracking error in Fig. 4 showed little change"
@@ -107,6 +109,7 @@ claims:
     source: "Sec. 5, after eq. (41)"
     evidence: [fig5_time_constant]
     note: "Every definition of an average time constant gives 0.2-0.3 s with the printed Gamma; 0.63 s needs about half of it."
+    because: [time_constant_undefined]
     verdict: not reproduced
   - id: fig6_tracking
     claim: "Notice that theta3 tracks rho_d to within 12 deg in the steady state ... The error rho~_mu is also shown in Fig. 6 and is considerably smaller."
@@ -123,4 +126,5 @@ claims:
     source: "Sec. 5, Table 1"
     evidence: [model_omega1, model_omega2]
     note: "Table 1 gives 132.2 Hz for the second mode; 113 Hz needs J2 = 0.011 g m^2 (errata.yaml omega2_table1)."
+    because: [omega1_input_rounding, omega2_table1]
     verdict: not reproduced

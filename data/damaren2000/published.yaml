@@ -48,6 +48,7 @@ entries:
     unit: ""
     source: "Table 2, row 1"
     kind: prediction
+    same_as: mu_star_nominal
     tolerance: {abs: 0.0005, rel: 0}
     tolerance_rule: half-unit
     reason: "printed to three decimals: half a unit in the last digit"
@@ -248,6 +249,7 @@ entries:
     unit: ""
     source: "Table 2, row 6"
     kind: experimental
+    finding: zeta_per_configuration
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -263,6 +265,7 @@ entries:
     unit: ""
     source: "Table 2, row 7"
     kind: experimental
+    finding: zeta_per_configuration
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -291,6 +294,7 @@ entries:
     unit: ""
     source: "Table 2, row 9"
     kind: experimental
+    finding: zeta_per_configuration
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -345,6 +349,7 @@ entries:
     unit: Hz
     source: "Sec. 5 (calculated natural frequencies omega_1 = 8.3 Hz and omega_2 = 113 Hz)"
     kind: prediction
+    finding: omega1_input_rounding
     tolerance: {abs: 0.05, rel: 0}
     tolerance_rule: half-unit
     reason: "printed 8.3 Hz: half a unit of the last printed digit (tolerance rule of this file's header). The paper's 'validated experimentally to within 1 %' (the 1 % used before) is the experiment's agreement with the model, not the printing of the model's number"
@@ -359,6 +364,7 @@ entries:
     unit: Hz
     source: "Sec. 5 (omega_2 = 113 Hz)"
     kind: prediction
+    finding: omega2_table1
     tolerance: {abs: 0.5, rel: 0}
     tolerance_rule: half-unit
     reason: "printed 113 Hz: half a unit of the last printed digit (the 1 % used before is the paper's experimental validation, not the printing of the model's number)"
@@ -414,6 +420,7 @@ entries:
     unit: s
     source: "Sec. 5, after eq. (41)"
     kind: experimental
+    finding: time_constant_undefined
     tolerance: {abs: 0.005, rel: 0}
     tolerance_rule: half-unit
     digits: "0.63"
@@ -498,6 +505,7 @@ entries:
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
+    finding: row1_low_mu_unstable
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the paper's statement for every row, tested in the row where the model disagrees (rows 2-10 are stable down to mu = 0 under the chosen configuration; tests/damaren2000/test_table2.py): the lower end must be null"
@@ -519,6 +527,7 @@ entries:
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
+    finding: row1_low_mu_unstable
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the statement under the alternative delay choice (parameters.yaml delay_samples)"
@@ -533,6 +542,7 @@ entries:
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
+    finding: row1_low_mu_unstable
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the statement under the alternative linearization (parameters.yaml a_hat_linearization)"
@@ -547,6 +557,7 @@ entries:
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
+    finding: row1_low_mu_unstable
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the statement under both alternative choices"
@@ -586,6 +597,7 @@ entries:
     unit: ""
     source: "Sec. 5, after eq. (41), Fig. 5"
     kind: experimental
+    finding: friction_unstated
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the claim under the alternative friction choice b1 = b3 = 0 (parameters.yaml friction_b1)"

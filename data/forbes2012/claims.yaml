@@ -27,6 +27,7 @@ claims:
       binding passive mu is 0.163 calibrated, 0.306 printed, both below the mu = 0.6 used; errata E4). It is
       the deviation that survives any weighting: because of it the hybrid loop on g1* has a finite gain margin
       and g1's smallest gain margin sits at mode 1."
+    because: [g1star_not_pr]
     verdict: not reproduced
   - id: hybrid_gm_infinite_g1star
     claim: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust;
@@ -38,6 +39,7 @@ claims:
       (the fitted H2 weights and the corners of x 0.1 .. x 10 around them) every hybrid design has
       a finite gain margin on g1* (largest 14.83 dB) and puts the smallest gain margin on g1 at or below mode 1, never
       at the printed 66.0 rad/s.
+    because: [g1star_not_pr]
     verdict: not reproduced
   - id: hybrid_margins_g1star
     claim: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust;
@@ -47,6 +49,7 @@ claims:
     note: 'The phase margin is a prediction (kept out of the weight fit) and lands 4.96 deg below the printed value:
       81.9 deg at 8.19 rad/s against 86.9 deg at 8.16 rad/s, outside the printing tolerance. The gain margin is finite
       (2.57 dB at 18.9 rad/s) because g1* is not positive real at mu = 0.6, which no weight changes (claim hybrid_gm_infinite_g1star).'
+    because: [g1star_not_pr, h2_weights_unstated, g1star_crossover_plant]
     verdict: not reproduced
   - id: hybrid_margins_g1
     claim: "The gain margin is 14.3 dB (66.0 rad/s) while the phase margin is 64.3 deg (8.1 rad/s). These margins
@@ -56,6 +59,7 @@ claims:
     note: 'The phase margin and crossover are fit targets of the H2 weights (calibrated): 60.1 deg at 8.10 rad/s. The
       gain margin is a prediction: 8.92 dB at the first mode (18.1 rad/s), not 14.3 dB at 66.0 rad/s, because mode 1
       is not passive on the model (errata E4) for every weight of the family.'
+    because: [g1star_not_pr]
     verdict: not reproduced
   - id: hybrid_outperforms_h2
     claim: "The rms error is shown in Table I; the hybrid control outperforms the traditional H2 controller ... The
@@ -69,6 +73,7 @@ claims:
       on the real test bed it worked: Table I cannot be re-enacted there. Where both loops are stable (ideal rate) the
       ordering is reversed (H2 / hybrid RMS 0.91 in position, 0.77 in rate): to satisfy gamma1 gamma2 < 1 the hybrid
       controller gives up most of the H2 controller''s low-frequency gain (DC gain 2.33 against 994 N s/m).'
+    because: [h2_unstable_on_g1_model, testbed_unmodelled]
     verdict: not reproduced
   - id: hybrid_spr
     claim: "by chance (that is to say, not by design on our part), the optimal hybrid controller is actually SPR
@@ -120,4 +125,5 @@ claims:
       "printed geometry, handbook steel": [mu_estimate_printed]
     note: "The binding (smallest per-mode) passivity limit is 0.163 (mode 2) on the calibrated link and 0.306
       (mode 1) on the printed one; only the calibrated mode-1 limit (0.357) would agree with 0.4."
+    because: [g1star_not_pr]
     verdict: not reproduced

@@ -54,6 +54,7 @@ entries:
   unit: rad/s
   source: Sec. V-A
   kind: prediction
+  finding: link_first_mode
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last printed digit
@@ -96,6 +97,7 @@ entries:
   unit: ''
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
   kind: prediction
+  finding: g1star_not_pr
   compare: bool
   tolerance: &id002
     abs: 0
@@ -115,6 +117,7 @@ entries:
   unit: ''
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
   kind: prediction
+  finding: g1star_not_pr
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -131,6 +134,7 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: prediction
+  finding: g1star_not_pr
   tolerance: &id005 {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "printed as approximately 0.4: 5 % (this file's header; the +/- half a unit of the first digit used before is the half-unit rule, not the one for 'approximately'). [14] bounds mu from above; the model value is the largest mu for which every modal residue of eq. (5) is nonnegative (the smallest per-mode limit)"
@@ -146,6 +150,7 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: prediction
+  finding: g1star_not_pr
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "as mu_estimate (approximately: 5 %), on the uncalibrated link (printed geometry, handbook steel)"
@@ -412,6 +417,8 @@ entries:
   unit: dB
   source: Sec. V-C
   kind: prediction
+  group: g1star_gm_infinite
+  finding: g1star_not_pr
   tolerance: *id002
   tolerance_rule: exact
   reason: infinite (null) claimed
@@ -428,6 +435,7 @@ entries:
   unit: deg
   source: Sec. V-C
   kind: prediction
+  finding: h2_weights_unstated
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (the weights were fitted without the hybrid margins on g1*)
@@ -443,6 +451,7 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: prediction
+  finding: g1star_crossover_plant
   tolerance:
     abs: 0.005
     rel: 0
@@ -461,6 +470,8 @@ entries:
   unit: ''
   source: Sec. V-C, Fig. 5
   kind: prediction
+  group: g1star_gm_infinite
+  finding: g1star_not_pr
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -479,6 +490,8 @@ entries:
   unit: ''
   source: Sec. V-C, Fig. 6
   kind: prediction
+  group: g1_gm_at_mode2
+  finding: g1star_not_pr
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -495,6 +508,7 @@ entries:
   unit: dB
   source: Sec. V-C, Fig. 6
   kind: prediction
+  finding: g1star_not_pr
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
@@ -511,6 +525,8 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: prediction
+  group: g1_gm_at_mode2
+  finding: g1star_not_pr
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
@@ -556,6 +572,8 @@ entries:
   unit: m
   source: Table I
   kind: experimental
+  group: table1_rms_e
+  finding: testbed_unmodelled
   tolerance: &id003
     abs: 0
     rel: 0.5
@@ -573,6 +591,8 @@ entries:
   unit: m/s
   source: Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: testbed_unmodelled
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -588,6 +608,8 @@ entries:
   unit: m
   source: Table I
   kind: experimental
+  group: table1_rms_e
+  finding: h2_unstable_on_g1_model
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -603,6 +625,8 @@ entries:
   unit: m/s
   source: Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: h2_unstable_on_g1_model
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -618,6 +642,8 @@ entries:
   unit: ''
   source: Table I (ratio of printed values)
   kind: experimental
+  group: table1_rms_e
+  finding: h2_unstable_on_g1_model
   tolerance:
     abs: 0
     rel: 0.5
@@ -635,6 +661,8 @@ entries:
   unit: ''
   source: Table I (ratio of printed values)
   kind: experimental
+  group: table1_rms_edot
+  finding: h2_unstable_on_g1_model
   tolerance:
     abs: 0
     rel: 0.5
@@ -652,6 +680,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_e
+  finding: h2_unstable_on_g1_model
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -668,6 +698,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: h2_unstable_on_g1_model
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -682,6 +714,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_e
+  finding: testbed_unmodelled
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -696,6 +730,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: testbed_unmodelled
   compare: ge
   tolerance: *id002
   tolerance_rule: exact

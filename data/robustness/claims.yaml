@@ -36,4 +36,5 @@ claims:
     note: >-
       Not over the sampled links: some destabilize g2 on g1*, whose positive realness (the premise)
       fails on the model at mu = 0.6, the deviation forbes2012's own claims record.
+    because: [g1star_not_pr]
     verdict: not reproduced

@@ -206,6 +206,7 @@ entries:
     unit: ""
     source: "Forbes 2012, Sec. V-C (premise: g1* positive real, Sec. V-B)"
     kind: prediction
+    finding: g1star_not_pr
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact

@@ -1,0 +1,70 @@
+# The root causes of Damaren 2000's deviations, each stated once (format: docs/formats.md
+# "Findings"; loader src/replicate/findings.py). Deviating prediction and experimental rows of
+# published.yaml name one of these (finding:), and not-reproduced or depends claims of
+# claims.yaml name those they rest on (because:). First cut (issue 27); the per-paper pass refines it.
+paper: damaren2000
+findings:
+  - id: row1_low_mu_unstable
+    finding: "In the sampled-data model the collocated rate loop of Table 2's row 1 (J1 = 0.508 g m^2, the smallest collocated inertia) is unstable at low mu with the printed Kd and Ts, under every documented choice."
+    kind: model limitation
+    evidence: [table2_mu_cr_lower_1]
+    note: >-
+      One phenomenon under four modelling choices (a_hat = M_t or 0, zero or one sample of
+      delay): the lower end of row 1's stable interval is 0.662, 0.866, 0.545 and 0.821
+      (table2 mu_cr_lower_by_choice), 0.708 with a 500 Hz torque loop, above 0.6 for damping
+      up to 20 %; rows 2-10 are stable down to mu = 0. The cause is not established: either
+      the apparatus had something our sampled loop lacks (its rate measurement or filtering,
+      its amplifier), or the experiment never ran row 1 at low mu (Table 2 prints only mu_cr,
+      and "stability was achieved for values of mu < mu_cr" may mean the values tried). It
+      is not counted a paper inconsistency because the instability rests on our model of
+      the implementation, which the paper does not print.
+  - id: omega2_table1
+    finding: "Table 1's inertias and stiffnesses give a second natural frequency of 132.2 Hz through eq. (40), not the calculated 113 Hz the paper prints for the same configuration."
+    kind: paper inconsistency
+    evidence: [model_omega2]
+    note: >-
+      errata.yaml omega2_table1. The paper calls 113 Hz "calculated", so its own model and
+      numbers must give it; they do not, even allowing for the rounding of every Table 1 entry
+      (half a unit of each printed digit moves omega_2 over 127-138 Hz; computed from eq. (40)
+      for this note, not yet a stored result). 113 Hz needs J2 = 0.011 g m^2
+      (model J2_for_printed_omega2), which leaves omega_1 and mu* unchanged at the printed digits.
+  - id: omega1_input_rounding
+    finding: "The half-unit tolerance on omega_1 ignores the rounding of Table 1's two-digit stiffnesses, which alone moves the model's omega_1 over 8.29-8.46 Hz, a range that contains the printed 8.3 Hz."
+    kind: method limitation
+    evidence: [model_omega1]
+    note: >-
+      The model gives 8.37 Hz, outside 8.3 +- 0.05. With each Table 1 entry moved by half a
+      unit of its last printed digit (k1 = 2.8 +- 0.05, k2 = 2.7 +- 0.05 N m/rad dominate) eq.
+      (40) gives 8.29-8.46 Hz (computed for this note, not yet a stored result), so the
+      paper's numbers can all hold; the paper may also have truncated 8.37 to 8.3. What would
+      change it: a tolerance that carries the inputs' rounding, or the truncated rule.
+  - id: zeta_per_configuration
+    finding: "The paper prints no damping ratio, and the single modal damping ratio fitted to Table 2's rows 1-5 (1.1 %) does not carry to rows 6, 7 and 9, which each need their own (3.9 %, 0.47 %, 1.8 %)."
+    kind: unstated choice
+    evidence: [table2_mu_cr_6, table2_mu_cr_7, table2_mu_cr_9]
+    note: >-
+      table2 zeta_row_match. That a per-row damping reproduces each row shows the boundary is
+      sensitive to the damping, not that damping is the physical cause: row 6 is the only row
+      with disk 2 (the paper's worst case for mu* too), rows 7 and 9 have J3 = 1.9 g m^2 (row
+      10, also J3 = 1.9, is reproduced), and row 9 is within the tolerance under a_hat = 0
+      (status_changed_rows_by_choice). Outside the tolerance under every a_hat / delay
+      choice for rows 6 and 7.
+  - id: time_constant_undefined
+    finding: "The paper does not say how its 'average time constant' of adaptation was measured, and none of the definitions tried gives its 0.63 s with the printed Gamma (they give 0.21-0.29 s)."
+    kind: unstated choice
+    evidence: [fig5_time_constant]
+    note: >-
+      First reach of 1 - 1/e 0.21 s, least-squares exponential 0.22 s, quasi-static
+      Kd/(Gamma <rho_d''^2>) 0.29 s; 0.63 s needs Gamma ~ 5.7 g m^2 s^2, about half the
+      printed value. The cause is not established: an untried definition, a misprinted
+      Gamma, or an apparatus effect our model lacks (Fig. 5 is measured) would each explain
+      it; the estimate does converge to M_t (fig5_a_hat_converges).
+  - id: friction_unstated
+    finding: "The friction b1, b3 is not printed, and the two-parameter regressor improves the M_t estimate only when the plant has friction for D_t to absorb."
+    kind: unstated choice
+    evidence: [fig5_two_param_improves_nofriction, fig5_two_param_improves]
+    note: >-
+      Reproduced with the chosen friction and at five times it, not with the friction off
+      (fig5 friction_sensitivity). The paper's own explanation of the claim names friction,
+      so the friction-off choice is against its premise (issue 27 item 6: an inadmissible
+      choice would not flip the verdict).
