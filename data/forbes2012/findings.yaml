@@ -53,7 +53,7 @@ findings:
       established; a sensitivity of the crossover to the hub damping within the omega_c
       tolerance would settle it.
   - id: h2_unstable_on_g1_model
-    finding: "On the plant-with-derivative-filter model g1 the H2 loop is unstable, as the paper's own analysis says, while on the test bed it ran, because, as the paper says (Sec. V-E), its model of g1 does not capture the test bed's dynamics."
+    finding: "The H2 loop is unstable on the model g1 (plant with derivative filter), as the paper's own analysis says, yet ran on the test bed, which the paper attributes to its g1 model not capturing the test bed's dynamics (Sec. V-E)."
     kind: model limitation
     evidence: [h2_g1_unstable, rms_e_h2]
     note: >-

@@ -563,6 +563,10 @@ entries:
   tolerance_rule: half-unit
   reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
   fit: forbes2012/weight_fit
+# Table I: 10 experimental rows from 4 printed numbers. Grouped per column of Table I (the
+# derived rows depend on both numbers of their column): group table1_rms_e = rms_e_hybrid,
+# rms_e_h2, their ratio rms_e_ratio and the orderings hybrid_better_e_{testbed,ideal}; group
+# table1_rms_edot the same for the rate error. Each group counts once (docs/formats.md).
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
