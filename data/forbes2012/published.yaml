@@ -54,6 +54,7 @@ entries:
   unit: rad/s
   source: Sec. V-A
   kind: prediction
+  finding: link_first_mode
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last printed digit
@@ -96,6 +97,7 @@ entries:
   unit: ''
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
   kind: prediction
+  finding: g1star_not_pr
   compare: bool
   tolerance: &id002
     abs: 0
@@ -115,6 +117,7 @@ entries:
   unit: ''
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
   kind: prediction
+  finding: g1star_not_pr
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -131,6 +134,7 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: prediction
+  finding: g1star_not_pr
   tolerance: &id005 {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "printed as approximately 0.4: 5 % (this file's header; the +/- half a unit of the first digit used before is the half-unit rule, not the one for 'approximately'). [14] bounds mu from above; the model value is the largest mu for which every modal residue of eq. (5) is nonnegative (the smallest per-mode limit)"
@@ -146,6 +150,7 @@ entries:
   unit: ''
   source: Sec. V-A
   kind: prediction
+  finding: g1star_not_pr
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "as mu_estimate (approximately: 5 %), on the uncalibrated link (printed geometry, handbook steel)"
@@ -412,6 +417,8 @@ entries:
   unit: dB
   source: Sec. V-C
   kind: prediction
+  group: g1star_gm_infinite
+  finding: g1star_not_pr
   tolerance: *id002
   tolerance_rule: exact
   reason: infinite (null) claimed
@@ -428,6 +435,7 @@ entries:
   unit: deg
   source: Sec. V-C
   kind: prediction
+  finding: h2_weights_unstated
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (the weights were fitted without the hybrid margins on g1*)
@@ -443,6 +451,7 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: prediction
+  finding: g1star_crossover_plant
   tolerance:
     abs: 0.005
     rel: 0
@@ -461,6 +470,8 @@ entries:
   unit: ''
   source: Sec. V-C, Fig. 5
   kind: prediction
+  group: g1star_gm_infinite
+  finding: g1star_not_pr
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -479,6 +490,8 @@ entries:
   unit: ''
   source: Sec. V-C, Fig. 6
   kind: prediction
+  group: g1_gm_at_mode2
+  finding: g1star_not_pr
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -495,6 +508,7 @@ entries:
   unit: dB
   source: Sec. V-C, Fig. 6
   kind: prediction
+  finding: g1star_not_pr
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
@@ -511,6 +525,8 @@ entries:
   unit: rad/s
   source: Sec. V-C
   kind: prediction
+  group: g1_gm_at_mode2
+  finding: g1star_not_pr
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
@@ -547,6 +563,10 @@ entries:
   tolerance_rule: half-unit
   reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
   fit: forbes2012/weight_fit
+# Table I: 10 experimental rows from 4 printed numbers. Grouped per column of Table I (the
+# derived rows depend on both numbers of their column): group table1_rms_e = rms_e_hybrid,
+# rms_e_h2, their ratio rms_e_ratio and the orderings hybrid_better_e_{testbed,ideal}; group
+# table1_rms_edot the same for the rate error. Each group counts once (docs/formats.md).
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
@@ -556,6 +576,8 @@ entries:
   unit: m
   source: Table I
   kind: experimental
+  group: table1_rms_e
+  finding: testbed_unmodelled
   tolerance: &id003
     abs: 0
     rel: 0.5
@@ -573,6 +595,8 @@ entries:
   unit: m/s
   source: Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: testbed_unmodelled
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -588,6 +612,8 @@ entries:
   unit: m
   source: Table I
   kind: experimental
+  group: table1_rms_e
+  finding: h2_unstable_on_g1_model
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -603,6 +629,8 @@ entries:
   unit: m/s
   source: Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: h2_unstable_on_g1_model
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -618,6 +646,8 @@ entries:
   unit: ''
   source: Table I (ratio of printed values)
   kind: experimental
+  group: table1_rms_e
+  finding: h2_unstable_on_g1_model
   tolerance:
     abs: 0
     rel: 0.5
@@ -635,6 +665,8 @@ entries:
   unit: ''
   source: Table I (ratio of printed values)
   kind: experimental
+  group: table1_rms_edot
+  finding: h2_unstable_on_g1_model
   tolerance:
     abs: 0
     rel: 0.5
@@ -652,6 +684,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_e
+  finding: h2_unstable_on_g1_model
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -668,6 +702,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: h2_unstable_on_g1_model
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -682,6 +718,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_e
+  finding: testbed_unmodelled
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -696,6 +734,8 @@ entries:
   unit: ''
   source: Sec. V-D, Table I
   kind: experimental
+  group: table1_rms_edot
+  finding: testbed_unmodelled
   compare: ge
   tolerance: *id002
   tolerance_rule: exact

@@ -215,6 +215,7 @@ entries:
     unit: ""
     source: "Forbes 2012, Sec. V-C (premise: g1* positive real, Sec. V-B)"
     kind: prediction
+    finding: g1star_not_pr
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
