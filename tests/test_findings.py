@@ -13,7 +13,7 @@ import yaml
 
 from replicate import paperdata
 from replicate.findings import FindingsError, derive, load_findings
-from replicate.report.model import headline_counts, headline_line, independent_checks
+from replicate.report.model import finding_tally, headline_counts, headline_line, independent_checks
 from replicate.vocabulary import PREDICTIVE
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -101,6 +101,12 @@ def test_references_to_findings_and_rows_are_checked(tmp_path, extra, because, m
     assert "\n" not in str(exc.value)
 
 
+def test_distinct_says_why(tmp_path):
+    d = _paper(tmp_path, {"r2": {"distinct": " "}})
+    with pytest.raises(paperdata.DataError, match="distinct must say why"):
+        paperdata.load(d, "p")
+
+
 def test_references_that_hold_load(tmp_path):
     d = _paper(tmp_path, {"r1": {"finding": "f1", "group": "table1"}, "r2": {"same_as": "r1"}}, ["f1"])
     pd = paperdata.load(d, "p")
@@ -120,6 +126,7 @@ def test_each_check_is_counted_once():
             _row("d", "deviation", finding="f")]
     checks = independent_checks(rows)
     assert [[r["id"] for r in c] for c in checks] == [["a"], ["t1", "t2"], ["d"]]
+    assert finding_tally({"paper inconsistency": 2, "unstated choice": 1}) == "2 paper inconsistencies, 1 unstated choice"
     findings = [{"kind": "model limitation"}]
     h = headline_counts(rows, findings)
     assert (h["checks"], h["checks_reproduced"], h["checks_deviation"]) == (3, 1, 2)
@@ -193,15 +200,19 @@ def test_no_unmarked_pair_of_rows_is_the_same_check():
     source strings say: one of them is ``same_as`` the other. Booleans, integers and text
     coincide by chance, so those pairs are marked by reading (:data:`NAMED_PAIRS`)."""
     doc = _doc()
+    pub = {(p, e["id"]): e for p in {r["paper"] for r in doc["rows"]}
+           for e in paperdata.load(ROOT / "data" / p, p).published}
     rows = [r for r in doc["rows"] if r["kind"] in PREDICTIVE and _real(r["reproduced"])]
     pairs = []
     for i, a in enumerate(rows):
         for b in rows[i + 1:]:
             if (a["paper"] == b["paper"] and a["printed"] == b["printed"]
                     and math.isclose(a["reproduced"], b["reproduced"], rel_tol=1e-12, abs_tol=1e-12)
-                    and a.get("same_as") != b["id"] and b.get("same_as") != a["id"]):
+                    and a.get("same_as") != b["id"] and b.get("same_as") != a["id"]
+                    and not (pub[(a["paper"], a["id"])].get("distinct") or pub[(b["paper"], b["id"])].get("distinct"))):
                 pairs.append(f"{a['paper']}: {a['id']} / {b['id']}")
-    assert not pairs, f"the same check counted twice (mark one same_as the other): {pairs}"
+    assert not pairs, (f"the same check counted twice (mark one same_as the other, or say why they differ: "
+                       f"distinct): {pairs}")
 
 
 @pytest.mark.parametrize("paper,keep,dup", NAMED_PAIRS)

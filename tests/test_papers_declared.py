@@ -67,7 +67,7 @@ def test_every_paper_declares_its_data_validators_sections_and_adapters():
             assert callable(importlib.import_module(f"replicate.{name}.{mod}").validate), (name, mod)
         assert all(callable(f) for f in registry.report_sections(name))
         if not p.pseudo:
-            for f in ("parameters.yaml", "published.yaml", "claims.yaml", "errata.yaml"):
+            for f in ("parameters.yaml", "published.yaml", "claims.yaml", "errata.yaml", "findings.yaml"):
                 assert f in p.data_files and (ROOT / "data" / name / f).is_file(), (name, f)
         seen += p.robustness
     assert sorted(seen) == sorted(adapters.NAMES)  # each adapter declared by its paper, once

@@ -84,10 +84,11 @@ def test_new_writes_the_skeleton_and_edits_only_the_config(tmp_path, config):
                 "src/replicate/demo2026/results/example.py", "src/replicate/demo2026/results/example_settling.py",
                 "src/replicate/demo2026/figures/__init__.py", "src/replicate/demo2026/figures/example.py",
                 "data/demo2026/parameters.yaml", "data/demo2026/published.yaml", "data/demo2026/claims.yaml",
-                "data/demo2026/errata.yaml", "tests/demo2026/test_published.py", "tests/demo2026/test_errata.py",
+                "data/demo2026/errata.yaml", "data/demo2026/findings.yaml", "tests/demo2026/test_published.py",
+                "tests/demo2026/test_errata.py",
                 "tests/demo2026/test_model.py", "workflow/config.yaml"):
         assert rel in names and (root / rel).is_file(), rel
-    assert len(names) == len(written) == 16
+    assert len(names) == len(written) == 17
     after = _snapshot(root)
     changed = sorted(k for k in before if after.get(k) != before[k])
     assert changed == ["workflow/config.yaml"]  # every other existing file is untouched

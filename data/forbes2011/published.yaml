@@ -1038,6 +1038,7 @@ entries:
   unit: rad/s
   source: Sec. 5.3.1 (Fig. 7)
   kind: prediction
+  distinct: "the roll-off is read on the 100-per-decade frequency grid, so two designs share its point 10^2.42 rad/s: third_order_rolloff is another design (J2 2.80033 against 2.79947)"
   compare: ge
   tolerance: {abs: 0.5, rel: 0}
   tolerance_rule: half-unit

@@ -97,6 +97,7 @@ entries:
     unit: ""
     source: "Forbes 2011, Secs. 1 and 5.1.1 (SPR controllers and the passivity theorem)"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
@@ -110,6 +111,7 @@ entries:
     unit: ""
     source: "Forbes 2011, Secs. 1 and 5.2"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
@@ -124,6 +126,7 @@ entries:
     unit: ""
     source: "Forbes 2011, Secs. 1 and 5.3"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
@@ -150,6 +153,7 @@ entries:
     unit: ""
     source: "Forbes 2011, Secs. 1 and 6"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
@@ -163,6 +167,7 @@ entries:
     unit: ""
     source: "Forbes 2011, Secs. 1 and 6.2"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
@@ -176,6 +181,7 @@ entries:
     unit: ""
     source: "Forbes 2011, Secs. 1 and 6.3"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}
@@ -189,6 +195,7 @@ entries:
     unit: ""
     source: "Forbes 2012, Sec. III (hybrid passivity/finite-gain theorem) and Sec. V-E"
     kind: prediction
+    distinct: "every sampled plant stable gives the same bound, a function of N alone: each row is another controller"
     compare: ge
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "stays stable over the sampled plants", threshold: {abs: 0}}

@@ -157,6 +157,8 @@ def _check_references(pub_path, claims_path, published, pub_by_id, claims, findi
                 raise DataError(f"{where}: same_as {p['same_as']!r} is not the id of another row")
             if "same_as" in other:
                 raise DataError(f"{where}: same_as {p['same_as']!r} is itself a same_as row (name the row that counts)")
+        if "distinct" in p and not (isinstance(p["distinct"], str) and p["distinct"].strip()):
+            raise DataError(f"{where}: distinct must say why an equal value of another row is a different check")
         if "group" in p and not (isinstance(p["group"], str) and p["group"].strip()):
             raise DataError(f"{where}: group must be a name shared by the rows of one set of printed numbers")
     for c in claims:

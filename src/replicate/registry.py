@@ -32,7 +32,7 @@ __all__ = ["Entry", "Figure", "Paper", "papers", "pseudo_papers", "paper", "entr
 #: a paper id (a subpackage of ``replicate``): lowercase letters, then letters or digits
 PAPER_NAME = re.compile(r"[a-z][a-z0-9]*")
 #: the verdict and parameter files of a paper under ``data/<paper>/`` (the default of :attr:`Paper.data_files`)
-DATA_FILES = ("parameters.yaml", "published.yaml", "claims.yaml", "errata.yaml")
+DATA_FILES = ("parameters.yaml", "published.yaml", "claims.yaml", "errata.yaml", "findings.yaml")
 #: the option every result with a worker pool takes (:func:`replicate.runtime.parallel.default_workers`)
 OPTION_WORKERS = {"workers": {"type": "integer", "minimum": 1, "maximum": 64,
                               "description": "forked worker processes (default min(2, cores); results do not "

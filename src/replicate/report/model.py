@@ -358,7 +358,10 @@ def display_name(paper: str) -> str:
 def finding_tally(by_kind: dict) -> str:
     """``{"paper inconsistency": 1, "model limitation": 2}`` -> "1 paper inconsistency, 2 model
     limitations" (in the order of :data:`~replicate.vocabulary.FINDING_KINDS`)."""
-    return ", ".join(f"{n} {k if n == 1 else k + 's'}" for k in FINDING_KINDS if (n := by_kind.get(k, 0)))
+    def plural(k):
+        return k[:-1] + "ies" if k.endswith("y") else k + "s"
+
+    return ", ".join(f"{n} {k if n == 1 else plural(k)}" for k in FINDING_KINDS if (n := by_kind.get(k, 0)))
 
 
 def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:

@@ -25,7 +25,7 @@ PAPER = Paper(
         'publication).'
     ),
     pseudo=True,
-    data_files=("published.yaml", "claims.yaml", "montecarlo.yaml", "power.yaml"),
+    data_files=("published.yaml", "claims.yaml", "findings.yaml", "montecarlo.yaml", "power.yaml"),
     parameter_modules=("params", "power"),
     results=(
         Entry("robustness", "montecarlo", logs=("samples",), data=("montecarlo.yaml", "power.yaml"),

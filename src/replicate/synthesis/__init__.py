@@ -21,7 +21,7 @@ PAPER = Paper(
         'start (a pseudo-paper of the registry: no publication).'
     ),
     pseudo=True,
-    data_files=("published.yaml", "claims.yaml", "solver_survey.json"),
+    data_files=("published.yaml", "claims.yaml", "findings.yaml", "solver_survey.json"),
     parameter_modules=(),
     #: the report's section of this package (replicate.registry.report_sections)
     report_sections=("replicate.synthesis.report_section:solver_survey",),
