@@ -20,7 +20,9 @@ hybrid phase margin on g1 (64.3 deg at 8.1 rad/s).
 Predicted (never in the objective): the hybrid margins on g1* (86.9 deg at 8.16 rad/s,
 infinite gain margin), the hybrid gain margin on g1 (14.3 dB at 66.0 rad/s), the tracking
 numbers of Table I, SPR, the DC-gain and omega_o claims.
-The criterion and the targets were written before the fit was run.
+The criterion and the targets were committed together with this fitting code (c58c3a6), before
+the fit's stored results (weight_fit.yaml, e4913b3); git cannot show that they preceded the code,
+so data/forbes2012/criteria.yaml records them as not fixed first (input_scaling).
 """
 from __future__ import annotations
 
