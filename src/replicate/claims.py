@@ -68,19 +68,12 @@ def load_claims(path, row_ids=None) -> list[dict]:
     row_ids : set of str, optional
         The ids of that paper's ``published.yaml`` entries; every id a claim names must be one.
     """
-    from replicate.params import load_yaml
+    from replicate.params import load_items
 
     path = Path(path)
-    if not path.is_file():
-        return []
-    doc = load_yaml(path)
-    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
-        raise ClaimsError(f"{path}: top level must be a mapping with a list 'claims'")
     seen: set[str] = set()
     out = []
-    for i, c in enumerate(doc["claims"]):
-        if not isinstance(c, dict):
-            raise ClaimsError(f"{path}: claims[{i}] must be a mapping")
+    for i, c in enumerate(load_items(path, "claims", ClaimsError)):
         where = f"{path}: claim '{c.get('id', i)}'"
         for k in REQUIRED:
             if not str(c.get(k, "")).strip():

@@ -31,7 +31,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
-from replicate.params import ParameterError, load_yaml
+from replicate.params import ParameterError, load_items, load_yaml
 
 __all__ = ["CriteriaError", "load", "check", "git_available", "fixed_first"]
 
@@ -47,16 +47,9 @@ class CriteriaError(ParameterError):
 def load(path) -> list[dict]:
     """The records of ``criteria.yaml`` (``[]`` when there is none), shape-checked."""
     path = Path(path)
-    if not path.is_file():
-        return []
-    doc = load_yaml(path)
-    items = doc.get("criteria") if isinstance(doc, dict) else None
-    if not isinstance(items, list):
-        raise CriteriaError(f"{path}: top level must be a mapping with a list 'criteria'")
+    items = load_items(path, "criteria", CriteriaError)
     seen = set()
     for i, c in enumerate(items):
-        if not isinstance(c, dict):
-            raise CriteriaError(f"{path}: criteria[{i}] must be a mapping")
         where = f"{path}: criterion '{c.get('id', i)}'"
         for k in ("id", "where", "decides", "committed_before"):
             if k not in c:

@@ -47,19 +47,12 @@ def load_findings(path, row_ids=None) -> list[dict]:
     row_ids : set of str, optional
         The ids of the paper's ``published.yaml`` rows; every evidence id must be one.
     """
-    from replicate.params import load_yaml
+    from replicate.params import load_items
 
     path = Path(path)
-    if not path.is_file():
-        return []
-    doc = load_yaml(path)
-    if not isinstance(doc, dict) or not isinstance(doc.get("findings"), list):
-        raise FindingsError(f"{path}: top level must be a mapping with a list 'findings'")
     seen: set[str] = set()
     out = []
-    for i, f in enumerate(doc["findings"]):
-        if not isinstance(f, dict):
-            raise FindingsError(f"{path}: findings[{i}] must be a mapping")
+    for i, f in enumerate(load_items(path, "findings", FindingsError)):
         where = f"{path}: finding '{f.get('id', i)}'"
         for k in REQUIRED:
             if k not in f or (isinstance(f[k], str) and not f[k].strip()):

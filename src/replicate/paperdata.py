@@ -54,19 +54,12 @@ def erratum_test_problem(ref: str, root) -> str | None:
 
 def load_errata(path) -> list[dict]:
     """``data/<paper>/errata.yaml`` (module docstring); ``[]`` when the file does not exist."""
-    from replicate.params import load_yaml
+    from replicate.params import load_items
 
     path = Path(path)
-    if not path.is_file():
-        return []
-    doc = load_yaml(path)
-    items = doc.get("errata") if isinstance(doc, dict) else doc
-    if not isinstance(items, list):
-        raise DataError(f"{path}: must be a list of errata (or a mapping with a list 'errata')")
+    items = load_items(path, "errata", DataError, bare_list=True)
     seen = set()
     for i, e in enumerate(items):
-        if not isinstance(e, dict):
-            raise DataError(f"{path}: errata[{i}] must be a mapping")
         for k in ERRATUM_KEYS:
             if k not in e or not str(e[k]).strip():
                 raise DataError(f"{path}: erratum '{e.get('id', i)}': missing '{k}'")

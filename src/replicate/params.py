@@ -17,7 +17,7 @@ from typing import Any
 
 from replicate.errors import InputError
 
-__all__ = ["ParameterError", "load_yaml", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT"]
+__all__ = ["ParameterError", "load_yaml", "load_items", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT"]
 
 #: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
@@ -80,6 +80,27 @@ def load_yaml(path) -> Any:
         where = f" at line {mark.line + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ParameterError(f"{path}: YAML syntax error{where}: {problem}") from None
+
+
+def load_items(path, key: str, error=None, *, bare_list: bool = False) -> list[dict]:
+    """The items of a file that is a list of mappings under ``key`` (``claims``, ``errata``,
+    ``findings``, ``criteria``): ``[]`` when the file does not exist; otherwise each item, in
+    order, after the checks every such file shares (one line, raised as ``error``, default
+    :class:`ParameterError`): the top level holds the list (``bare_list``: or is it), and each
+    item is a mapping."""
+    error = error or ParameterError
+    path = Path(path)
+    if not path.is_file():
+        return []
+    doc = load_yaml(path)
+    items = doc.get(key) if isinstance(doc, dict) else (doc if bare_list else None)
+    if not isinstance(items, list):
+        raise error(f"{path}: must be a list of {key} (or a mapping with a list '{key}')" if bare_list
+                    else f"{path}: top level must be a mapping with a list '{key}'")
+    for i, item in enumerate(items):
+        if not isinstance(item, dict):
+            raise error(f"{path}: {key}[{i}] must be a mapping")
+    return items
 
 
 def check_keys(doc: dict, allowed, path, where: str = "") -> None:
