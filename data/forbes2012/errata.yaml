@@ -21,7 +21,7 @@
   source: "Sec. II-A and V-B: g(s) / g1*(s) positive real for 0 <= mu < 1 with a large payload; mu = 0.6 used"
   printed: "clearly the ideal plant g1*(s) is positive real"
   right: "on a beam model of the printed apparatus the largest passive mu is 0.31 (printed, mode 1 binds) / 0.36 and 0.16 (calibrated, modes 1 and 2: mode 2 binds); at mu = 0.6 the modal residues are negative and g1* is not positive real"
-  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with neither binding limit (0.16 calibrated, 0.31 printed), only with the calibrated mode-1 limit 0.36 (published rows mu_estimate, mu_estimate_printed). Consequence: the hybrid loop on g1* is not guaranteed and is slightly unstable on the model (margins summary hybrid_g1star_stable)."
+  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with neither binding limit (0.16 calibrated, 0.31 printed), only with the calibrated mode-1 limit 0.36 (published rows mu_estimate, mu_estimate_printed). Consequence: the hybrid loop on g1* is not guaranteed: its gain margin is finite (margins summary hybrid_g1star_gm_db), though the loop is stable at the fitted weights (hybrid_g1star_stable)."
   test: tests/forbes2012/test_errata.py::test_e4_mu_0_6_is_not_passive
 - id: E5
   source: "Eq. (5) (u = tau / J_theta) vs Sec. V-B/V-C numbers (gamma1 = 0.85 m/(N s), hybrid crossover at 8.16 rad/s)"

@@ -107,7 +107,7 @@ entries:
   deviation: 'Premise fails on the beam model: the largest passive mu is 0.357 (mode 1) and 0.163 (mode 2) on the
     calibrated model (0.306 for mode 1 on the printed one), so at mu = 0.6 both flexible residues are negative and
     min Re g1* = -0.90 m/(N s) at 19.05 rad/s. Consequence: the hybrid controller (SPR) does not give an infinite
-    gain margin on g1*; that loop is even slightly unstable (margins result; errata E4).'
+    gain margin on g1*, though that loop is stable at the fitted weights (margins hybrid_g1star_stable; errata E4).'
 - id: g1star_pr_printed
   result: model
   key: g1star_is_pr_printed
