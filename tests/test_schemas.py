@@ -324,9 +324,10 @@ def test_every_committed_parameter_file_matches_its_part():
         for rel in parameter_files(paper):
             validate_parameters(load_yaml(root / "data" / rel), rel)
             seen.append(rel)
-    # every YAML parameter file under data/ has a part (published, claims and errata have their own checks)
+    # every YAML parameter file under data/ has a part (published, claims, errata, criteria and findings have
+    # their own checks)
     on_disk = {p.relative_to(root / "data").as_posix() for p in (root / "data").glob("*/*.yaml")
-               if p.name not in ("published.yaml", "claims.yaml", "errata.yaml", "criteria.yaml")}
+               if p.name not in ("published.yaml", "claims.yaml", "errata.yaml", "criteria.yaml", "findings.yaml")}
     assert on_disk == set(seen)
 
 
