@@ -95,3 +95,21 @@ table2_configurations:
     - [19.233, 0.008, 9.438]
     - [7.083, 0.008, 1.900]
     - [17.483, 0.008, 1.900]
+# The near-optimal set of the modal damping fit (issue 27, item 4). Written and committed on its
+# own, before the code that draws the set and before any of its points was evaluated. zeta is
+# fitted by least squares to the measured mu_cr of Table 2 rows 1-5 (table2.calibrate_zeta);
+# rows 6-10 are predictions. The set is every zeta whose sum of squared mu_cr residuals on rows
+# 1-5 is within 'tolerance' of the optimum's: for one parameter an interval. Its ends are found
+# by bisection in log zeta inside +-'domain_decades' of the optimum (an end that reaches the
+# domain's edge is reported as such, and the domain is not widened after the run); the members
+# are the optimum (member 0, carried over) and 'points' values evenly spaced in log zeta from one
+# end to the other, ends included. Each member's mu_cr for rows 6-10 is stored; a prediction row
+# shows spread: [lo, hi] over the set, and a claim is 'depends' on zeta only if one named member
+# reproduces all of that claim's prediction rows together.
+near_optimal:
+  tolerance: {value: 0.10, unit: "", reason: "relative: sum of squares <= (1 + 0.10) x the optimum's (issue 27's default)"}
+  sampler: {value: interval, unit: "", reason: "one parameter: the set is an interval; its ends by bisection, members evenly spaced in log zeta (no randomness, no seed needed)"}
+  domain_decades: {value: 1.0, unit: decade, reason: "zeta within +-1 decade of the optimum (0.1x to 10x): the fit's residuals grow by far more than 10 % well inside it, a guess fixed before the run"}
+  points: {value: 9, unit: "", reason: "9 members from end to end (ends included): a table2 sweep of the ten rows per member"}
+  seed: {value: 0, unit: "", reason: "unused by the interval sampler (kept so every paper's near_optimal has the same keys)"}
+  predictions_on: {value: 9, unit: "", reason: "every member"}

@@ -215,3 +215,26 @@ design_spread:
       controller, not about one member of a valley the paper's own search could land
       anywhere in. So it is tested on the worst member of the set: per cell of the map,
       per statistic of the Monte Carlo (the lower end of P(stable) and of its 95 % bound).
+# The near-optimal set of the weight calibration (issue 27, item 4). Written and committed on its
+# own, before the code that draws the set and before any of its points was evaluated. The result
+# 'calibration' fits five log weights of the primary family (sigma_2, sigma_3, c_p, c_v, r;
+# sigma_1 = 1) by least squares (relative J2 error at the five printed controllers plus 0.1 x the
+# stationarity conditions). The set is every point of a fixed sample whose sum of squared
+# residuals (the calibration's own) is within 'tolerance' of the optimum's, plus the optimum
+# (member 0, carried over from 'families', never re-evaluated into the set). The sample: scrambled
+# Sobol points uniform in the five log weights within +-'domain_decades' of the optimum, clipped
+# to the calibration's bounds [-7, 3]. Predictions (the re-optimized third-order, full-order and
+# Table 2 n = 5 designs' J2, and the orderings between them) need a design search per member, so
+# they are computed on member 0 and the first 'predictions_on' - 1 other members in Sobol order
+# (a Sobol prefix is itself balanced); all members' objectives are stored. A prediction row shows
+# spread: [lo, hi] over those members, an ordering is unresolved when its sign differs between
+# them, and a claim is 'depends' on the weights only if one named member reproduces all of that
+# claim's prediction rows together. If the set touches an edge of the domain, the spread is a
+# lower bound and the stored file says so; the domain is not widened after the run.
+near_optimal:
+  tolerance: {value: 0.10, unit: "", reason: "relative: sum of squares <= (1 + 0.10) x the optimum's (issue 27's default)"}
+  sampler: {value: sobol, unit: "", reason: "scrambled Sobol points (scipy.stats.qmc.Sobol, d = 5), uniform in log weights, reproducible from the seed"}
+  domain_decades: {value: 1.0, unit: decade, reason: "each log10 weight within +-1 decade of the optimum, clipped to the calibration's bounds: a guess fixed before the run"}
+  points: {value: 16384, unit: "", reason: "2^14 Sobol points: the objective is a J2 evaluation at five fixed controllers (milliseconds), so the sample costs well under a minute"}
+  seed: {value: 27, unit: "", reason: "any fixed integer (the issue's number): the set is a function of it"}
+  predictions_on: {value: 16, unit: "", reason: "the optimum and the first 15 other members in Sobol order: three design searches (~0.5 s each) per member"}

@@ -102,3 +102,21 @@ testbed:
   strain_noise: {value: 2.0e-4, unit: m, source: "choice: white strain-gauge noise on the tip deflection, std per sample (not printed)"}
   coulomb_friction: {value: 0.01, unit: N m, source: "choice: residual (uncompensated) gearbox Coulomb friction, Sec. V-D stiction"}
   seed: {value: 2012, unit: "", source: "choice: numpy default_rng seed of the sensor noise"}
+# The near-optimal set of the H2 weight fit (issue 27, item 4). Written and committed on its own,
+# before the code that draws the set and before any of its points was evaluated. The fit is flat
+# (weight_fit.yaml): weights other than the optimum fit the printed controller features almost as
+# well, and predict other margins. The set is every point of a fixed sample whose objective
+# (replicate.forbes2012.weight_fit.objective, the fit's own) is within 'tolerance' of the optimum's,
+# plus the optimum itself (member 0, carried over from 'h2', never re-evaluated into the set).
+# Each member's predictions (the hybrid margins on g1* and g1, the hybrid J ratio) are stored per
+# member; a prediction row then shows spread: [lo, hi] over the set, and a claim is 'depends' on the
+# weights only if one named member reproduces all of that claim's prediction rows together. If the
+# set touches an edge of the domain, the spread is a lower bound and the stored file says so; the
+# domain is not widened after the run.
+near_optimal:
+  tolerance: {value: 0.10, unit: "", reason: "relative: objective <= (1 + 0.10) x the optimum's (issue 27's default, as weight_fit.SPREAD_TOLERANCE)"}
+  sampler: {value: sobol, unit: "", reason: "scrambled Sobol points (scipy.stats.qmc.Sobol, d = 3), uniform in log weights: low discrepancy, reproducible from the seed"}
+  domain_decades: {value: 1.0, unit: decade, reason: "each of log10 sigma_d, log10 q_p, log10 q_v within +-1 decade of the optimum: wider than any weight change the fit's targets tolerate at 10 %, a guess fixed before the run"}
+  points: {value: 1024, unit: "", reason: "2^10 Sobol points (a power of two keeps the Sobol balance); ~0.4 s each (an H2 synthesis and a GKYP SDP), ~7 min by hand"}
+  seed: {value: 27, unit: "", reason: "any fixed integer (the issue's number): the set is a function of it"}
+  predictions_on: {value: 1024, unit: "", reason: "every member: the predictions come from the same evaluation as the objective"}

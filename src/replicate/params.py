@@ -17,7 +17,8 @@ from typing import Any
 
 from replicate.errors import InputError
 
-__all__ = ["ParameterError", "load_yaml", "load_items", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT"]
+__all__ = ["ParameterError", "load_yaml", "load_items", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT",
+           "NearOptimal", "near_optimal", "SAMPLERS"]
 
 #: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
@@ -181,3 +182,56 @@ def require_nonnegative(where: str, fields: dict, what: str = "") -> None:
     for k, v in fields.items():
         if not (_finite_number(v) and v >= 0):
             raise ParameterError(f"{where}: {what}'{k}' must be non-negative and finite, got {v!r}")
+
+
+#: samplers of a calibration's near-optimal set (issue 27, item 4; docs/formats.md "Calibration spread")
+SAMPLERS = ("sobol", "interval")
+
+
+class NearOptimal:
+    """``near_optimal`` of a parameters file: the registered sampler of a calibration's
+    near-optimal set (issue 27, item 4). ``tolerance`` (relative objective above the optimum),
+    ``sampler`` (:data:`SAMPLERS`), ``domain_decades`` (half-width per log10 coordinate around
+    the optimum), ``points``, ``seed``, ``predictions_on`` (members whose predictions are
+    computed: the optimum and the first ones in sample order)."""
+
+    __slots__ = ("tolerance", "sampler", "domain_decades", "points", "seed", "predictions_on")
+
+    def __init__(self, tolerance, sampler, domain_decades, points, seed, predictions_on):
+        self.tolerance, self.sampler, self.domain_decades = tolerance, sampler, domain_decades
+        self.points, self.seed, self.predictions_on = points, seed, predictions_on
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__slots__}
+
+    def __eq__(self, other):
+        return isinstance(other, NearOptimal) and self.as_dict() == other.as_dict()
+
+    def __repr__(self):
+        return f"NearOptimal({', '.join(f'{k}={v!r}' for k, v in self.as_dict().items())})"
+
+
+def near_optimal(doc: dict, path) -> NearOptimal:
+    """The ``near_optimal`` section of a parameters file ``doc`` (read from ``path``), validated:
+    a missing key, an unknown sampler, a tolerance outside (0, 1], a non-positive domain or
+    count, a Sobol count that is not a power of two, or ``predictions_on`` above ``points`` is a
+    one-line :class:`ParameterError`."""
+    if "near_optimal" not in doc:
+        raise ParameterError(f"{path}: missing required key 'near_optimal'")
+    sec = doc["near_optimal"]
+    keys = NearOptimal.__slots__
+    check_keys(sec, keys, path, "near_optimal")
+    where = f"{path}: near_optimal"
+    tol = get(sec, "tolerance", where, hi=1.0, positive=True)
+    sampler = get(sec, "sampler", where, kind=str)
+    if sampler not in SAMPLERS:
+        raise ParameterError(f"{where}: key 'sampler' must be one of {', '.join(SAMPLERS)}, got {sampler!r}")
+    decades = get(sec, "domain_decades", where, positive=True, unit="decade")
+    points = get(sec, "points", where, kind=int, positive=True)
+    if sampler == "sobol" and points & (points - 1):
+        raise ParameterError(f"{where}: key 'points' must be a power of two for the Sobol sampler, got {points}")
+    seed = get(sec, "seed", where, kind=int, lo=0)
+    on = get(sec, "predictions_on", where, kind=int, positive=True)
+    if on > points:
+        raise ParameterError(f"{where}: key 'predictions_on' ({on}) exceeds 'points' ({points})")
+    return NearOptimal(tol, sampler, decades, points, seed, on)

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
+from replicate.params import ParameterError, check_keys, get, load_yaml, near_optimal, require_nonnegative, require_positive
 
 __all__ = ["Apparatus", "ControlLaw", "Trajectory", "Choices", "Params", "load", "validate"]
 
@@ -121,7 +121,8 @@ def load(data_dir) -> Params:
     """Load and validate ``parameters.yaml`` from ``data_dir``."""
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
-    check_keys(doc, ("apparatus", "controller", "trajectory", "choices", "table2_configurations"), path)
+    check_keys(doc, ("apparatus", "controller", "trajectory", "choices", "table2_configurations", "near_optimal"), path)
+    near_optimal(doc, path)  # validated here; read by the code that draws the set
     a = _section(doc, "apparatus", path, ("J1", "J2", "J3", "k1", "k2"))
     c = _section(doc, "controller", path, ("Kd", "Lambda", "Ts", "Gamma", "encoder_counts"))
     t = _section(doc, "trajectory", path, ("amplitude", "T"))

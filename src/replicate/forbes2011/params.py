@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from replicate.params import ParameterError, check_keys, get, load_yaml, require_nonnegative, require_positive
+from replicate.params import ParameterError, check_keys, get, load_yaml, near_optimal, require_nonnegative, require_positive
 
 __all__ = ["Link", "Weights", "Discretization", "OptimizerOptions", "Robustness", "RitzDesign", "Family", "Params",
            "load", "validate", "BASES", "NORMALIZATIONS", "CHANNELS", "PAPER_CHANNELS"]
@@ -268,7 +268,8 @@ def load(data_dir) -> Params:
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
     check_keys(doc, ("link", "control", "choices", "families", "calibration", "optimizer", "robustness", "table2",
-                     "full_order_start", "design_spread"), path)
+                     "full_order_start", "design_spread", "near_optimal"), path)
+    near_optimal(doc, path)  # validated here; read by the code that draws the set
     lk = _sec(doc, "link", path, ("L", "m", "E", "h", "w", "I", "m_hub", "J_hub", "m_tip"))
     p = f"{path}: link"
     vals = {k: get(lk, k, p, positive=True) for k in ("L", "m", "E", "h", "w", "I", "J_hub")}

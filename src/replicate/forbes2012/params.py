@@ -12,7 +12,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from replicate.forbes2012.model import Beam
-from replicate.params import ParameterError, check_keys, get, load_yaml, require_positive
+from replicate.params import ParameterError, check_keys, get, load_yaml, near_optimal, require_positive
 
 __all__ = ["Link", "Loop", "Calibrated", "Hybrid", "H2Weights", "Trajectory", "Testbed", "Scaling", "SCALINGS",
            "Params", "load", "validate"]
@@ -252,7 +252,8 @@ def load(data_dir) -> Params:
     """Load and validate ``parameters.yaml`` from ``data_dir``."""
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
-    check_keys(doc, tuple(SECTIONS), path)
+    check_keys(doc, tuple(SECTIONS) + ("near_optimal",), path)
+    near_optimal(doc, path)  # validated here; read by the code that draws the set
     vals = {}
     for sec, keys in SECTIONS.items():
         if sec not in doc:
