@@ -1,0 +1,53 @@
+"""replicate.core.near_optimal: the samplers and the set of a calibration (issue 27, item 4)."""
+import numpy as np
+import pytest
+
+from replicate.core import near_optimal as N
+
+
+def test_sobol_points_are_a_seeded_box_around_the_optimum():
+    x = N.sobol_points([0.0, 2.0], 1.0, 256, seed=27)
+    assert x.shape == (256, 2)
+    assert np.allclose(x, N.sobol_points([0.0, 2.0], 1.0, 256, seed=27))  # reproducible from the seed
+    assert not np.allclose(x, N.sobol_points([0.0, 2.0], 1.0, 256, seed=28))
+    assert (x[:, 0] >= -1).all() and (x[:, 0] <= 1).all() and (x[:, 1] >= 1).all() and (x[:, 1] <= 3).all()
+    # low discrepancy: every quarter of each coordinate's range holds a quarter of the points
+    for j, c in enumerate((0.0, 2.0)):
+        counts = np.histogram(x[:, j], bins=4, range=(c - 1, c + 1))[0]
+        assert (counts == 64).all()
+    assert (N.sobol_points([0.0], 1.0, 64, 1, lo=-0.5, hi=0.25) >= -0.5).all()
+    with pytest.raises(ValueError, match="power of two"):
+        N.sobol_points([0.0], 1.0, 100, 1)
+
+
+def test_the_set_is_the_objective_within_tolerance_and_never_a_failed_point():
+    m = N.in_set([1.0, 1.05, 1.1, 1.2, np.nan, np.inf], 1.0, 0.10)
+    assert m.tolist() == [True, True, True, False, False, False]
+
+
+def test_interval_ends_are_where_the_objective_crosses_the_limit():
+    # J = 1 + (log10 x)^2: J <= 1.1 for |log10 x| <= sqrt(0.1)
+    J = lambda x: 1.0 + np.log10(x) ** 2  # noqa: E731
+    xs, touched = N.interval_members(J, 0.0, 1.0, 0.10, 1.0, 5)
+    assert touched == []
+    assert xs[0] == pytest.approx(-np.sqrt(0.1), abs=1e-5) and xs[-1] == pytest.approx(np.sqrt(0.1), abs=1e-5)
+    assert len(xs) == 5 and np.allclose(np.diff(xs), np.diff(xs)[0])
+    # a set wider than the domain ends at the domain's edge, and says so
+    xs, touched = N.interval_members(J, 0.0, 1.0, 0.10, 0.2, 3)
+    assert touched == ["lower", "upper"] and xs[0] == -0.2 and xs[-1] == 0.2
+
+
+def test_edges_name_the_coordinates_at_the_domain_edge():
+    assert N.edges([[0.0, 0.0], [0.5, 1.0]], [0.0, 0.0], 1.0, ["a", "b"]) == ["b"]
+    assert N.edges([[0.0, -0.5]], [0.0, 0.0], 1.0, ["a", "b"], lo=-0.5) == ["b"]
+
+
+def test_summary_derives_the_spread_and_refuses_ragged_members():
+    s = N.summary("c", ["a"], {"sampler": "sobol"}, 8, 1.0, [1.0, 1.05], [{"a": 1.0}, {"a": 2.0}], [None, 3], [],
+                  {"pm": [80.0, 86.0], "gm": [None, None]})
+    assert set(s) == set(N.SUMMARY_KEYS)
+    assert s["spread"] == {"pm": [80.0, 86.0], "gm": None}
+    with pytest.raises(ValueError, match="do not all have 2"):
+        N.summary("c", ["a"], {}, 8, 1.0, [1.0, 1.05], [{"a": 1.0}], [None, 3], [], {})
+    with pytest.raises(ValueError, match="member 0 is the optimum"):
+        N.summary("c", ["a"], {}, 8, 1.0, [1.0], [{"a": 1.0}], [0], [], {})
