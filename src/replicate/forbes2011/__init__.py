@@ -79,6 +79,9 @@ PAPER = Paper(
         Entry("forbes2011", "design_spread", systems=True, needs=("calibration",), options=OPTION_WORKERS,
               summary="""J2_below_band_any band claim_design designs determined full_order members report_note
                          stationarity_tol table2_n5 third_order"""),
+        Entry("forbes2011", "near_optimal", data=("parameters.yaml", "near_optimal.yaml"),
+              summary="""calibration coordinates edges member_objective member_sample member_weights members
+                         n_members objective_optimum points_evaluated sampler spread"""),
         Entry("forbes2011", "ordering", data=(), needs=_SINGLE,
               summary="""J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
                          full_order_below_third_order full_order_le_third_order h2_below_every_spr_design
