@@ -116,7 +116,7 @@ testbed:
 near_optimal:
   tolerance: {value: 0.10, unit: "", reason: "relative: objective <= (1 + 0.10) x the optimum's (issue 27's default, as weight_fit.SPREAD_TOLERANCE)"}
   sampler: {value: sobol, unit: "", reason: "scrambled Sobol points (scipy.stats.qmc.Sobol, d = 3), uniform in log weights: low discrepancy, reproducible from the seed"}
-  domain_decades: {value: 1.0, unit: decade, reason: "each of log10 sigma_d, log10 q_p, log10 q_v within +-1 decade of the optimum: wider than any weight change the fit's targets tolerate at 10 %, a guess fixed before the run"}
+  domain_decades: {value: 0.25, unit: decade, reason: "each of log10 sigma_d, log10 q_p, log10 q_v within +-0.25 decade of the optimum. Revised on 2026-12-24 after the first registered sample (fc7dfc5: +-1 decade, 1024 points; its file is commit 0ddb1b4) put 2 of 1024 points in the set: a set of about 0.2 % of that box's volume, too few members to show a spread. +-0.25 decade has 1/64 of the volume, so a set inside it fills about 13 % (~130 of 1024 points); if it reaches the new box's edge, edges says so. Decided on that count alone, before any prediction of either sample was read; recorded as a process deviation in criteria.yaml (near_optimal)"}
   points: {value: 1024, unit: "", reason: "2^10 Sobol points (a power of two keeps the Sobol balance); ~0.4 s each (an H2 synthesis and a GKYP SDP), ~7 min by hand"}
   seed: {value: 27, unit: "", reason: "any fixed integer (the issue's number): the set is a function of it"}
   predictions_on: {value: 1024, unit: "", reason: "every member: the predictions come from the same evaluation as the objective"}
