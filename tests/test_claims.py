@@ -56,7 +56,8 @@ def test_evaluate_makes_report_entries():
     [doc] = evaluate("damaren2000", [_claim(verdict="reproduced", note="  two\n lines ")], rows)
     assert doc == {"paper": "damaren2000", "id": "c1", "claim": "the paper says so", "source": "Sec. 5",
                    "verdict": "reproduced", "why": "every evidence row reproduced", "recorded": "reproduced",
-                   "evidence": ["a", "b"], "choices": {}, "note": "two lines", "because": [], "readings": {}}
+                   "evidence": ["a", "b"], "choices": {}, "note": "two lines", "because": [], "readings": {},
+                   "calibration_members": None, "member_choices": {}}
 
 
 def test_load_valid_file(tmp_path):

@@ -49,5 +49,11 @@ def test_summary_derives_the_spread_and_refuses_ragged_members():
     assert s["spread"] == {"pm": [80.0, 86.0], "gm": None}
     with pytest.raises(ValueError, match="do not all have 2"):
         N.summary("c", ["a"], {}, 8, 1.0, [1.0, 1.05], [{"a": 1.0}], [None, 3], [], {})
+    # predictions of the first members only (predictions_on), never padded with "not computed"
+    assert N.summary("c", ["a"], {}, 8, 1.0, [1.0, 1.05], [{"a": 1.0}, {"a": 2.0}], [None, 3], [],
+                     {"pm": [80.0]})["spread"] == {"pm": [80.0, 80.0]}
+    with pytest.raises(ValueError, match="lists of one length"):
+        N.summary("c", ["a"], {}, 8, 1.0, [1.0, 1.05], [{"a": 1.0}, {"a": 2.0}], [None, 3], [],
+                  {"pm": [80.0], "gm": [1.0, 2.0]})
     with pytest.raises(ValueError, match="member 0 is the optimum"):
         N.summary("c", ["a"], {}, 8, 1.0, [1.0], [{"a": 1.0}], [0], [], {})

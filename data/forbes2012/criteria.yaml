@@ -18,3 +18,21 @@ criteria:
     committed_before:
       criterion: "c58c3a6"
       governs: [data/forbes2012/weight_fit.yaml]
+  - id: near_optimal
+    where: data/forbes2012/parameters.yaml near_optimal
+    decides: the registered near-optimal set of the H2 weight fit (tolerance, sampler, points, seed), and so each prediction's calibration spread and the members a claim may name (issue 27, item 4)
+    committed_before:
+      criterion: "fc7dfc5"
+      governs: [src/replicate/forbes2012/near_optimal.py]
+  - id: near_optimal_domain
+    where: data/forbes2012/parameters.yaml near_optimal.domain_decades
+    decides: the domain of the near-optimal sample (+-0.25 decade), after the registered +-1 decade held 2 of 1024 points
+    committed_before:
+      criterion: "0ab7bc0"
+      governs: [data/forbes2012/near_optimal.yaml]
+    process_deviation: >-
+      Revised after a run. The first registered sample (fc7dfc5, +-1 decade) was drawn on
+      2026-12-24 and stored as drawn (0ddb1b4, 3 members: the optimum and 2 of 1024 points).
+      The domain was then narrowed to +-0.25 decade (0ab7bc0, 2026-12-24) on that count alone,
+      before any prediction of either sample was read, and the set redrawn (26 members). The
+      tolerance, sampler, points and seed are those fixed first.

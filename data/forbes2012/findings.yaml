@@ -35,15 +35,16 @@ findings:
       print the payload's inertia or the clamp's compliance, so it is not counted a paper
       inconsistency.
   - id: h2_weights_unstated
-    finding: "The H2 weights (B1, C1) are not printed, and the hybrid phase margin on g1* spans 79.4-87.5 deg over the weights within 10 % of the fit's optimum, so the fitted point's 81.9 deg against the printed 86.9 deg is decided by a value the paper omits."
+    finding: "The H2 weights (B1, C1) are not printed, and the hybrid phase margin on g1* spans 74-88 deg over the registered near-optimal set of the weight fit, so the fitted point's 81.9 deg against the printed 86.9 deg is decided by a value the paper omits."
     kind: unstated choice
     evidence: [hyb_g1star_pm]
     note: >-
-      weight_fit.yaml prediction_spread; the spread contains the printed 86.9 deg. Issue 27
-      item 4 (calibration spread) would name the near-optimal member that reproduces it; the
-      claim hybrid_margins_g1star would stay not reproduced on its other rows.
+      Result near_optimal (parameters.yaml near_optimal; 26 members of 1024 Sobol points within
+      10 % of the fit's objective). One member reproduces the printed 86.9 deg (the row's spread
+      note names it), but no member reproduces the claim's other rows (the crossover at 8.16
+      rad/s, the infinite gain margin), so hybrid_margins_g1star stays not reproduced.
   - id: g1star_crossover_plant
-    finding: "The hybrid loop on g1* crosses over at 8.19 rad/s against the printed 8.16 rad/s on every near-optimal weight (8.188-8.190 rad/s), so the 0.03 rad/s is set by the plant model, whose hub damping and input scaling the paper does not print."
+    finding: "The hybrid loop on g1* crosses over at 8.19 rad/s against the printed 8.16 rad/s on every near-optimal weight (8.188-8.191 rad/s), so the 0.03 rad/s is set by the plant model, whose hub damping and input scaling the paper does not print."
     kind: unstated choice
     evidence: [hyb_g1star_pm_freq]
     note: >-

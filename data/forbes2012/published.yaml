@@ -419,6 +419,7 @@ entries:
   kind: prediction
   group: g1star_gm_infinite
   finding: g1star_not_pr
+  spread: {result: near_optimal, key: members, index: hybrid_g1star_gm_db}
   tolerance: *id002
   tolerance_rule: exact
   reason: infinite (null) claimed
@@ -436,12 +437,14 @@ entries:
   source: Sec. V-C
   kind: prediction
   finding: h2_weights_unstated
+  spread: {result: near_optimal, key: members, index: hybrid_g1star_pm_deg}
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (the weights were fitted without the hybrid margins on g1*)
-  deviation: '81.9 deg at 8.19 rad/s, 4.96 deg below the printed 86.9: within the 5 deg the weight fit aimed at, outside
-    the printing tolerance. Over the weights whose objective is within 10 % of the optimum it ranges 79.4-87.5 deg
-    (weight_fit.yaml prediction_spread).'
+  deviation: '81.9 deg at 8.19 rad/s, 4.96 deg below the printed 86.9 at the fitted weights: within the 5 deg the weight
+    fit aimed at, outside the printing tolerance. Over the registered near-optimal set of the weight fit (result
+    near_optimal, parameters.yaml near_optimal) it ranges over about 74-88 deg, and one member reproduces 86.9 (the
+    spread note names it); the claim still fails for every member, on the gain margin and the crossover.'
 - id: hyb_g1star_pm_freq
   result: margins
   key: hybrid_g1star_pm_freq
@@ -452,14 +455,15 @@ entries:
   source: Sec. V-C
   kind: prediction
   finding: g1star_crossover_plant
+  spread: {result: near_optimal, key: members, index: hybrid_g1star_pm_freq}
   tolerance:
     abs: 0.005
     rel: 0
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction
-  deviation: The gain crossover is at 8.19 rad/s against the printed 8.16; over the weights within 10 % of the fit's
-    optimum 8.188-8.190 rad/s, so the 0.03 rad/s is the model's (plant, Kp loop, calibrated hub damping), not the
-    weights'.
+  deviation: The gain crossover is at 8.19 rad/s against the printed 8.16; over the registered near-optimal set of the
+    weight fit it stays within 8.188-8.191 rad/s (the spread note), so the 0.03 rad/s is the model's (plant, Kp loop,
+    calibrated hub damping), not the weights'.
 - id: hyb_g1star_gm_any_weight
   result: margins
   key: hybrid_g1star_gm_infinite_any_weight
@@ -509,6 +513,7 @@ entries:
   source: Sec. V-C, Fig. 6
   kind: prediction
   finding: g1star_not_pr
+  spread: {result: near_optimal, key: members, index: hybrid_g1_gm_db}
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)
@@ -527,6 +532,7 @@ entries:
   kind: prediction
   group: g1_gm_at_mode2
   finding: g1star_not_pr
+  spread: {result: near_optimal, key: members, index: hybrid_g1_gm_freq}
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last digit; a prediction (kept out of the weight fit)

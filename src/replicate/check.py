@@ -33,6 +33,11 @@
             - a: {result: ordering, key: J2_full_order,
                   spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
               b: {result: ordering, key: J2_third_order, spreads: [...]}
+                                      #   a side may add members: {result: near_optimal, key: members,
+                                      #   index: J2_full_order}: its value per near-optimal calibration
+        spread: {result: near_optimal, key: members, index: hybrid_g1star_pm_deg}
+                                      # optional, prediction/experimental only: the row's quantity per
+                                      #   member of its calibration's near-optimal set (member 0 first)
 
 A row's status is ``reproduced`` (|r - p| <= abs + rel |p|), ``deviation`` (outside the
 tolerance with a written explanation), ``failed`` (outside, unexplained, or the
@@ -50,7 +55,16 @@ summary yet) or ``unresolved`` (the run cannot decide; ``why`` says which of
   hi(a) < lo(b) - band |lo(b)|, fails when lo(a) > hi(b) + band |hi(b)|, and is not decided
   otherwise (a tie at either edge is not decided: the deterministic tie-break is "unresolved").
   "Every a < b" fails on one comparison that fails, holds when all hold, and is not decided
-  otherwise. A decided sign that contradicts the summary's own boolean is ``failed``.
+  otherwise. A decided sign that contradicts the summary's own boolean is ``failed``. A
+  comparison whose sides both name ``members`` (the quantities per member of a calibration's
+  near-optimal set, issue 27 item 4) is decided only when every member with both values
+  decides it the same way as the interval test (paired: member j's a against member j's b).
+
+A row with ``spread`` (issue 27 item 4; docs/formats.md "Calibration spread") keeps its status
+(the spread never changes a verdict by itself) and gains ``spread`` (``[lo, hi]`` over its own
+value and every member's), ``spread_members`` (how many members have a value) and
+``members_reproducing`` (the members whose value passes the row's tolerance), which a claim's
+calibration choice reads (:mod:`replicate.claims`).
 
 Checking never raises for a number outside its tolerance: that is a status (DESIGN.md, Contracts).
 """
@@ -129,7 +143,18 @@ def load_published(path) -> list[dict]:
             _check_ref(e["certificate"], f"{where}: certificate")
         if "resolution" in e:
             _check_resolution(e, where)
+        if "spread" in e:
+            _check_spread(e, where)
     return doc["entries"]
+
+
+def _check_spread(e: dict, where: str) -> None:
+    """``spread`` names the row's quantity per near-optimal calibration; a calibrated row is a
+    fit target (issue 27 item 4: the rule applies to prediction and experimental rows only)."""
+    if e["kind"] not in PREDICTIVE:
+        raise PublishedError(f"{where}: spread is for kinds {', '.join(PREDICTIVE)} only (kind is {e['kind']!r}: "
+                             f"a calibrated row is a fit target)")
+    _check_ref(e["spread"], f"{where}: spread")
 
 
 def _check_tolerance_rule(e: dict, where: str) -> None:
@@ -165,7 +190,7 @@ def _check_proxy(e: dict, where: str) -> None:
 def _check_ref(ref, where: str, spreads: bool = False) -> None:
     """A reference to a summary value: ``{result (optional: the row's), key, index (optional)}``
     (``spreads``: a side of a resolution, which may add ``spreads: [reference, ...]``)."""
-    allowed = _REF_KEYS | ({"spreads"} if spreads else set())
+    allowed = _REF_KEYS | ({"spreads", "members"} if spreads else set())
     if not isinstance(ref, dict) or not isinstance(ref.get("key"), str) or set(ref) - allowed:
         raise PublishedError(f"{where}: must be a mapping {{{', '.join(sorted(allowed))}}} with a text 'key'")
     if "result" in ref and not (isinstance(ref["result"], str) and ref["result"]):
@@ -175,6 +200,8 @@ def _check_ref(ref, where: str, spreads: bool = False) -> None:
             raise PublishedError(f"{where}: spreads must be a list of references to [lo, hi] values")
         for j, sp in enumerate(ref["spreads"]):
             _check_ref(sp, f"{where}.spreads[{j}]")
+    if spreads and "members" in ref:
+        _check_ref(ref["members"], f"{where}.members")
 
 
 def _check_resolution(e: dict, where: str) -> None:
@@ -250,9 +277,10 @@ def ref_results(e: dict) -> list[str]:
     """The results whose summaries row ``e`` reads besides its own: those its ``certificate``
     and ``resolution`` name (sorted; the check rule's inputs, :func:`replicate.dag.check_inputs`)."""
     refs = [e["certificate"]] if "certificate" in e else []
+    refs += [e["spread"]] if "spread" in e else []
     for cmp in e.get("resolution", {}).get("less", []):
         for side in (cmp["a"], cmp["b"]):
-            refs += [side] + list(side.get("spreads", []))
+            refs += [side] + list(side.get("spreads", [])) + ([side["members"]] if "members" in side else [])
     return sorted({r["result"] for r in refs if r.get("result", e["result"]) != e["result"]})
 
 
@@ -305,6 +333,44 @@ def _ref_value(ref: dict, row: dict, values: dict) -> Any:
     return _pick(values[result], ref, f"summary of {result}", who=f"published entry '{row['id']}'")
 
 
+def _paired(cmp: dict, row: dict, values: dict, band: float) -> tuple[list, str] | str:
+    """The sign of ``a < b`` per member of a calibration's near-optimal set (``members`` of both
+    sides, member j against member j; members without both values are skipped), and a note;
+    the reason as text when the lists are not per-member lists of one length."""
+    va, vb = _ref_value(cmp["a"]["members"], row, values), _ref_value(cmp["b"]["members"], row, values)
+    if not (isinstance(va, list) and isinstance(vb, list) and len(va) == len(vb)):
+        return f"members of {_ref_name(cmp['a']['members'], row)} and {_ref_name(cmp['b']['members'], row)} " \
+               f"are not two lists of one length"
+    both = [(x, y) for x, y in zip(va, vb) if _num(x) and _num(y) and math.isfinite(x) and math.isfinite(y)]
+    signs = [order((x, x), (y, y), band) for x, y in both]
+    n = {k: sum(t is k for t in signs) for k in (True, False, None)}
+    return signs, (f"over {len(both)} near-optimal calibrations: holds for {n[True]}, fails for {n[False]}, "
+                   f"not decided for {n[None]}")
+
+
+def _spread(e: dict, row: dict, values: dict) -> None:
+    """The row's calibration spread (module docstring): ``spread``, ``spread_members``,
+    ``members_reproducing`` and a one-line ``spread_note``; the status is left as it is."""
+    vals = _ref_value(e["spread"], row, values)
+    name = _ref_name(e["spread"], row)
+    if not isinstance(vals, list):
+        raise PublishedError(f"published entry '{row['id']}': spread {name} is {vals!r}, not a list per member")
+    plain = {k: v for k, v in e.items() if k not in ("certificate", "resolution", "spread")}
+    ok = [j for j, v in enumerate(vals) if check_entry(plain, v)["status"] == "reproduced"]
+    nums = [float(v) for v in vals if _num(v) and math.isfinite(v)]
+    own = row["reproduced"]
+    if _num(own) and math.isfinite(own):
+        nums.append(float(own))
+    has = [v for v in vals if v is not None]
+    row["spread"] = [min(nums), max(nums)] if nums else None
+    row["spread_members"] = len(has)
+    row["members_reproducing"] = ok
+    span = "no numeric value" if row["spread"] is None else f"[{row['spread'][0]:.6g}, {row['spread'][1]:.6g}]"
+    who = (f"member{'s' if len(ok) > 1 else ''} {', '.join(map(str, ok))} reproduce{'' if len(ok) > 1 else 's'} it"
+           if ok else "no member reproduces it")
+    row["spread_note"] = f"calibration spread over {len(vals)} near-optimal members ({name}): {span}; {who}"
+
+
 def _resolve(e: dict, row: dict, values: dict) -> None:
     """The row's ``certificate`` and ``resolution`` (module docstring): sets ``why``, and the
     status ``unresolved`` (or ``failed`` on a decided sign the summary contradicts)."""
@@ -325,11 +391,21 @@ def _resolve(e: dict, row: dict, values: dict) -> None:
             row["why"] = f"resolution not applied: {a if isinstance(a, str) else b}"
             return
         sign = order(a, b, band)
-        verdicts.append(sign)
         gap = (b[0] - a[1]) if sign is not False else (a[0] - b[1])
-        parts.append(f"{names}: [{a[0]:.7g}, {a[1]:.7g}] vs [{b[0]:.7g}, {b[1]:.7g}], "
-                     + ({True: "holds", False: "fails", None: "not decided"}[sign])
-                     + f" (gap {gap / abs(b[0]):.2g} relative, band {band:g})")
+        text = (f"{names}: [{a[0]:.7g}, {a[1]:.7g}] vs [{b[0]:.7g}, {b[1]:.7g}], "
+                + ({True: "holds", False: "fails", None: "not decided"}[sign])
+                + f" (gap {gap / abs(b[0]):.2g} relative, band {band:g})")
+        if "members" in cmp["a"] and "members" in cmp["b"]:
+            paired = _paired(cmp, row, values, band)
+            if isinstance(paired, str):
+                row["why"] = f"resolution not applied: {paired}"
+                return
+            signs, note = paired
+            if sign is not None and any(t != sign for t in signs):
+                sign = None
+            text += f"; {note}"
+        verdicts.append(sign)
+        parts.append(text)
     decided = False if False in verdicts else (True if all(v is True for v in verdicts) else None)
     text = "; ".join(parts)
     if decided is None:
@@ -386,10 +462,13 @@ def check_entry(e: dict, reproduced: Any, values: dict | None = None) -> dict:
         "deviation": e.get("deviation", ""), "abs_diff": abs_diff, "rel_diff": rel_diff, "status": status,
         "why": "", "proxy": " ".join(str(e["why"]).split()) if e.get("proxy") else None,
     }
-    if "certificate" in e or "resolution" in e:
+    if "certificate" in e or "resolution" in e or "spread" in e:
         if values is None:
-            raise PublishedError(f"published entry '{e['id']}': its certificate/resolution needs the summaries' values")
+            raise PublishedError(f"published entry '{e['id']}': its certificate/resolution/spread needs the summaries' "
+                                 f"values")
         _resolve(e, row, values)
+        if "spread" in e:
+            _spread(e, row, values)
     return row
 
 
@@ -448,7 +527,7 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
 
 def _plain(e: dict) -> dict:
     """The entry without the fields that read other summaries (a row that cannot apply them)."""
-    return {k: v for k, v in e.items() if k not in ("certificate", "resolution")}
+    return {k: v for k, v in e.items() if k not in ("certificate", "resolution", "spread")}
 
 
 def apply_errata(row: dict, erratum: dict | None) -> dict:

@@ -44,14 +44,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["ClaimsError", "VERDICTS", "CHOICE_KEYS", "load_claims", "verdict", "evaluate", "reading_verdicts"]
+__all__ = ["ClaimsError", "VERDICTS", "CHOICE_KEYS", "load_claims", "verdict", "evaluate", "reading_verdicts",
+           "calibration_members"]
 
 from replicate.errors import InputError
 from replicate.vocabulary import PREDICTIVE, UNRESOLVED_REASONS, VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
 KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict", "because", "primary", "primary_why")
 #: the keys of one choice in its full form (``choices: {name: {rows, admissible, why, ...}}``)
-CHOICE_KEYS = ("rows", "admissible", "why", "reading", "untestable")
+CHOICE_KEYS = ("rows", "admissible", "why", "reading", "untestable", "member")
 
 
 class ClaimsError(InputError):
@@ -89,8 +90,8 @@ def load_claims(path, row_ids=None) -> list[dict]:
         evidence = c.get("evidence", [])
         if not isinstance(evidence, list) or not all(isinstance(x, str) for x in evidence):
             raise ClaimsError(f"{where}: 'evidence' must be a flat list of published row ids")
-        choices, info = _choices(c.get("choices", {}), where)
-        c = dict(c, choices=choices, choice_info=info)
+        choices, info, members = _choices(c.get("choices", {}), where)
+        c = dict(c, choices=choices, choice_info=info, member_choices=members)
         _check_readings(c, where)
         if not evidence and not str(c.get("untestable", "")).strip():
             raise ClaimsError(f"{where}: no 'evidence'; say why nothing tests it under 'untestable'")
@@ -111,16 +112,17 @@ def load_claims(path, row_ids=None) -> list[dict]:
     return out
 
 
-def _choices(raw, where: str) -> tuple[dict, dict]:
+def _choices(raw, where: str) -> tuple[dict, dict, dict]:
     """``choices`` in either form, as ``({name: [row ids]}, {name: {admissible, why, reading,
-    untestable}})``. The short form ``name: [row ids]`` is an admissible choice; the full form
+    untestable}}, {name: {member, admissible, why}})``; the last are the named members of a
+    calibration's near-optimal set (``member: k``, judged on every counted row, :func:`verdict`). The short form ``name: [row ids]`` is an admissible choice; the full form
     ``name: {rows, admissible, why}`` states whether the choice meets the paper's premises and
     the written criterion for it (``admissible: false`` is shown and never flips a verdict),
     and a reading of the claim's words is ``reading: true`` (``rows: []`` with ``untestable:
     why`` when nothing computes it)."""
     if not isinstance(raw, dict):
         raise ClaimsError(f"{where}: 'choices' must map each choice to its rows")
-    rows, info = {}, {}
+    rows, info, members = {}, {}, {}
     for name, v in raw.items():
         w = f"{where}: choice {name!r}"
         if isinstance(v, list):
@@ -130,6 +132,15 @@ def _choices(raw, where: str) -> tuple[dict, dict]:
         unknown = sorted(set(v) - set(CHOICE_KEYS))
         if unknown:
             raise ClaimsError(f"{w}: unknown key '{unknown[0]}' (known: {', '.join(CHOICE_KEYS)})")
+        member = v.get("member")
+        if member is not None:
+            if isinstance(member, bool) or not isinstance(member, int) or member < 1:
+                raise ClaimsError(f"{w}: member must be the number (>= 1) of a near-optimal calibration "
+                                  f"(member 0 is the fitted optimum, the claim's own verdict)")
+            if "rows" in v or v.get("reading"):
+                raise ClaimsError(f"{w}: a calibration member is judged on every counted row of the claim: "
+                                  f"no 'rows', not a reading")
+            v = dict(v, rows=[])
         ids = v.get("rows")
         if not isinstance(ids, list) or not all(isinstance(x, str) for x in ids):
             raise ClaimsError(f"{w}: 'rows' must be a list of published row ids")
@@ -137,7 +148,7 @@ def _choices(raw, where: str) -> tuple[dict, dict]:
         if not isinstance(reading, bool):
             raise ClaimsError(f"{w}: reading must be true or false")
         untestable = " ".join(str(v.get("untestable", "")).split())
-        if not ids and not (reading and untestable):
+        if not ids and not (reading and untestable) and member is None:
             raise ClaimsError(f"{w}: no rows; only a reading may have none, with 'untestable: why'")
         if ids and untestable:
             raise ClaimsError(f"{w}: has both rows and 'untestable'")
@@ -147,11 +158,14 @@ def _choices(raw, where: str) -> tuple[dict, dict]:
         why = " ".join(str(v.get("why", "")).split())
         if not admissible and not why:
             raise ClaimsError(f"{w}: an inadmissible choice says why (which premise or criterion it fails)")
+        if member is not None:
+            members[name] = {"member": member, "admissible": admissible, "why": why}
+            continue
         rows[name] = list(ids)
         info[name] = {"admissible": admissible, "why": why, "reading": reading, "untestable": untestable}
     if len(rows) == 1:
         raise ClaimsError(f"{where}: 'choices' needs at least two choices to compare")
-    return rows, info
+    return rows, info, members
 
 
 def _check_readings(c: dict, where: str) -> None:
@@ -183,8 +197,24 @@ def _unresolved_reason(ids, why: dict) -> str:
     return ", ".join(found) or UNRESOLVED_REASONS[0]
 
 
+def _member_holds(k: int, rows, status: dict, members: dict) -> list:
+    """The rows that near-optimal calibration member ``k`` does not reproduce: a row with a
+    calibration spread through its ``members_reproducing``, any other row through its status
+    (it does not depend on the calibration)."""
+    return [x for x in rows if not (k in members[x] if x in members else status[x] == "reproduced")]
+
+
+def calibration_members(rows, status: dict, members: dict):
+    """The near-optimal calibration members (>= 1) that reproduce every one of ``rows``
+    together; None when none of the rows has a calibration spread."""
+    if not any(x in members for x in rows):
+        return None
+    cand = set().union(*(set(members[x]) for x in rows if x in members)) - {0}
+    return sorted(k for k in cand if not _member_holds(k, rows, status, members))
+
+
 def verdict(claim: dict, status: dict, kinds: dict | None = None, why: dict | None = None,
-            proxy: dict | None = None) -> tuple[str, str]:
+            proxy: dict | None = None, members: dict | None = None) -> tuple[str, str]:
     """The verdict on one claim from its evidence rows; returns (verdict, why).
 
     Parameters
@@ -200,6 +230,11 @@ def verdict(claim: dict, status: dict, kinds: dict | None = None, why: dict | No
         ``{row id: why}`` of the rows (the reason an unresolved row gives, rule 4).
     proxy : dict, optional
         ``{row id: the proxy's why, or None}``: the verdict's reason notes every proxy row.
+    members : dict, optional
+        ``{row id: members_reproducing}`` of the rows with a calibration spread
+        (:mod:`replicate.check`): a named member (``choices: {name: {member: k}}``) that
+        reproduces every counted, decided row makes a claim that fails at the fitted optimum
+        ``depends`` (issue 27 item 4); one that does not is shown and changes nothing.
     """
     evidence = claim.get("evidence", [])
     why, proxy = why or {}, proxy or {}
@@ -229,7 +264,31 @@ def verdict(claim: dict, status: dict, kinds: dict | None = None, why: dict | No
         notes.append("proxy (a model quantity standing in for an experimental statement): "
                      + "; ".join(f"{x} ({proxy[x]})" for x in proxies))
     v, reason = _decide(claim, decided, status, "every evidence row" if decided == evidence else "every counted row")
+    v, reason = _decide_members(claim, decided, status, members or {}, v, reason)
     return v, "; ".join([reason] + notes)
+
+
+def _decide_members(claim: dict, decided: list, status: dict, members: dict, v: str, reason: str) -> tuple[str, str]:
+    """The named near-optimal calibration members (module docstring of :func:`verdict`)."""
+    mc = claim.get("member_choices", {})
+    if not mc:
+        return v, reason
+    holds, shown = [], []
+    for name, m in mc.items():
+        bad = _member_holds(m["member"], decided, status, members)
+        if not m["admissible"]:
+            shown.append(f"{name} (inadmissible, shown, not judged: {m['why']})")
+        elif bad:
+            shown.append(f"{name} (member {m['member']} does not reproduce {', '.join(bad)})")
+        else:
+            holds.append(f"{name} (member {m['member']})")
+    tail = ("; calibration members shown: " + "; ".join(shown)) if shown else ""
+    if holds and v != "reproduced":
+        return "depends", (f"holds under the near-optimal calibration {'; '.join(holds)}; not under the fitted "
+                           f"optimum ({reason})" + tail)
+    if holds:
+        reason += "; also under the near-optimal calibration " + "; ".join(holds)
+    return v, reason + tail
 
 
 def _decide(claim: dict, decided: list, status: dict, every: str) -> tuple[str, str]:
@@ -271,25 +330,29 @@ def evaluate(paper: str, claims: list[dict], rows: list[dict]) -> list[dict]:
     kinds = {r["id"]: r["kind"] for r in mine}
     whys = {r["id"]: r.get("why", "") for r in mine}
     proxy = {r["id"]: r.get("proxy") for r in mine}
+    members = {r["id"]: list(r["members_reproducing"]) for r in mine if r.get("members_reproducing") is not None}
     out = []
     for c in claims:
-        readings = reading_verdicts(c, status, kinds, whys, proxy)
+        readings = reading_verdicts(c, status, kinds, whys, proxy, members)
         if readings:
             v, why = readings[c["primary"]]
             why = f"under the primary reading '{c['primary']}' ({' '.join(str(c['primary_why']).split())}): {why}"
         else:
-            v, why = verdict(c, status, kinds, whys, proxy)
+            v, why = verdict(c, status, kinds, whys, proxy, members)
+        counted = [x for x in c.get("evidence", []) if kinds.get(x) in PREDICTIVE and status.get(x) != "unresolved"]
         note = " ".join(str(c.get("note", "")).split())
         out.append({"paper": paper, "id": c["id"], "claim": " ".join(str(c["claim"]).split()),
                     "source": str(c["source"]), "verdict": v, "why": why,
                     "recorded": c.get("verdict"), "evidence": list(c.get("evidence", [])),
                     "choices": {k: list(v) for k, v in c.get("choices", {}).items()},
                     "note": note, "because": list(c.get("because", [])),
-                    "readings": {k: rv for k, (rv, _) in readings.items()}})
+                    "readings": {k: rv for k, (rv, _) in readings.items()},
+                    "calibration_members": calibration_members(counted, status, members),
+                    "member_choices": {k: m["member"] for k, m in c.get("member_choices", {}).items()}})
     return out
 
 
-def reading_verdicts(claim: dict, status: dict, kinds=None, why=None, proxy=None) -> dict:
+def reading_verdicts(claim: dict, status: dict, kinds=None, why=None, proxy=None, members=None) -> dict:
     """``{reading: (verdict, why)}`` for a claim with readings (choices marked ``reading``):
     each reading judged on its own rows and the rows common to all, the other choices as
     usual; a reading with nothing to compute is ``untestable`` with its reason. ``{}`` for
@@ -307,5 +370,5 @@ def reading_verdicts(claim: dict, status: dict, kinds=None, why=None, proxy=None
         sub = dict(claim, evidence=[x for x in claim["evidence"] if x not in others],
                    choices={k: v for k, v in claim["choices"].items() if k not in readings},
                    choice_info={k: v for k, v in info.items() if k not in readings})
-        out[r] = verdict(sub, status, kinds, why, proxy)
+        out[r] = verdict(sub, status, kinds, why, proxy, members)
     return out

@@ -19,6 +19,7 @@ DATA = PUBLISHED.data
 ENTRIES, BY_ID, CLAIMS = PUBLISHED.entries, PUBLISHED.by_id, PUBLISHED.claims
 ERRATA = {e["id"]: e for e in load_yaml(DATA / "errata.yaml")}
 FIT = load_yaml(DATA / "weight_fit.yaml")  # written by replicate.forbes2012.weight_fit (its optimum: test_weight_fit)
+NEAR = load_yaml(DATA / "near_optimal.yaml")  # written by replicate.forbes2012.near_optimal (issue 27, item 4)
 
 # the shared harness's tests (replicate.testing), on conftest.py's in-process values
 test_published_number = PUBLISHED.number_test("values")
@@ -134,10 +135,10 @@ def computed(values, P):
         "gm_z12": mg["margins_vs_modal_damping_fixed_controllers"][2][1],
         "hs_pm": mg["hybrid_g1star_pm_deg"], "hs_pm_short": 86.9 - mg["hybrid_g1star_pm_deg"],
         "hs_wgc_off": mg["hybrid_g1star_pm_freq"] - 8.16, "hg_pm_short": 64.3 - mg["hybrid_g1_pm_deg"],
-        "spread_pm_lo": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_deg"][0],
-        "spread_pm_hi": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_deg"][1],
-        "spread_wgc_lo": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_freq"][0],
-        "spread_wgc_hi": FIT["tau"]["prediction_spread"]["hybrid_g1star_pm_freq"][1],
+        "spread_pm_lo": NEAR["spread"]["hybrid_g1star_pm_deg"][0],
+        "spread_pm_hi": NEAR["spread"]["hybrid_g1star_pm_deg"][1],
+        "spread_wgc_lo": NEAR["spread"]["hybrid_g1star_pm_freq"][0],
+        "spread_wgc_hi": NEAR["spread"]["hybrid_g1star_pm_freq"][1],
         "mode2_100": mg["hybrid_mode2_damping"], "mode2_30": mg["hybrid_mode2_damping_omega_o_30"],
     }
     c.update(_e5(P))
@@ -170,9 +171,9 @@ QUOTES = [
                                     ("(8.19 rad/s)", "hs_wgc", "({:.2f} rad/s)")]),
     ("published", "hyb_g1star_pm", [("81.9 deg", "hs_pm", "{:.1f} deg"), ("at 8.19", "hs_wgc", "at {:.2f}"),
                                     ("4.96 deg", "hs_pm_short", "{:.2f} deg"),
-                                    ("79.4-", "spread_pm_lo", "{:.1f}-"), ("-87.5 deg", "spread_pm_hi", "-{:.1f} deg")]),
+                                    ("74-", "spread_pm_lo", "{:.0f}-"), ("-88 deg", "spread_pm_hi", "-{:.0f} deg")]),
     ("published", "hyb_g1star_pm_freq", [("at 8.19", "hs_wgc", "at {:.2f}"), ("8.188-", "spread_wgc_lo", "{:.3f}-"),
-                                         ("-8.190", "spread_wgc_hi", "-{:.3f}"), ("0.03 rad/s", "hs_wgc_off", "{:.2f} rad/s")]),
+                                         ("-8.191", "spread_wgc_hi", "-{:.3f}"), ("0.03 rad/s", "hs_wgc_off", "{:.2f} rad/s")]),
     *[("published", k, list(GM1)) for k in ("hyb_g1_gm", "hyb_g1_gm_freq")],
     ("published", "hyb_g1_pm", [("60.1 deg", "hg_pm", "{:.1f} deg"), ("at 8.10", "hg_wgc", "at {:.2f}"),
                                 ("4.2 deg below", "hg_pm_short", "{:.1f} deg below")]),

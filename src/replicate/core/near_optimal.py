@@ -105,12 +105,16 @@ def summary(calibration: str, coordinates, sampler: dict, points_evaluated: int,
 
     ``member_weights``: one ``{coordinate: value}`` per member (the calibrated values, not
     their logs); ``member_sample``: each member's index in the sample (None for member 0);
-    ``members``: ``{prediction: [value per member]}`` (None where a member's evaluation has no
-    such value, e.g. an infinite margin); ``spread`` is derived here, ``[lo, hi]`` per
-    prediction over the finite values (:func:`spread`)."""
+    ``members``: ``{prediction: [value per member]}`` for the first ``m <= n`` members (those
+    whose predictions were computed, ``predictions_on``; None where a member's evaluation has
+    no such value, e.g. an infinite margin, never for "not computed"); ``spread`` is derived
+    here, ``[lo, hi]`` per prediction over the finite values (:func:`spread`)."""
     n = len(member_objective)
-    if not (len(member_weights) == len(member_sample) == n) or any(len(v) != n for v in members.values()):
-        raise ValueError(f"near_optimal: {n} members, but the weights, samples and predictions do not all have {n}")
+    if not (len(member_weights) == len(member_sample) == n):
+        raise ValueError(f"near_optimal: {n} members, but the weights and samples do not all have {n}")
+    lengths = {len(v) for v in members.values()}
+    if len(lengths) > 1 or (lengths and not 1 <= lengths.pop() <= n):
+        raise ValueError(f"near_optimal: the predictions must be lists of one length, 1 to {n} (the first members)")
     if member_sample and member_sample[0] is not None:
         raise ValueError("near_optimal: member 0 is the optimum (carried over), not a sample point")
     return {"calibration": calibration, "coordinates": list(coordinates), "sampler": dict(sampler),
@@ -120,3 +124,16 @@ def summary(calibration: str, coordinates, sampler: dict, points_evaluated: int,
             "member_sample": [None if s is None else int(s) for s in member_sample],
             "edges": list(edges_), "members": {k: list(v) for k, v in members.items()},
             "spread": {k: spread(v) for k, v in members.items()}}
+
+
+def units(coordinates_unit: str, predictions_unit: str) -> dict:
+    """The units of the :data:`SUMMARY_KEYS` (``coordinates_unit``: what the weights are;
+    ``predictions_unit``: the units of the predictions, per prediction in words)."""
+    return {"calibration": "what is calibrated", "coordinates": "names of the calibrated parameters",
+            "sampler": "parameters.yaml near_optimal as registered", "points_evaluated": "",
+            "n_members": "", "objective_optimum": "the fit's objective at the optimum",
+            "member_objective": "the fit's objective per member (member 0: the optimum)",
+            "member_weights": coordinates_unit, "member_sample": "index in the sample (member 0: none)",
+            "edges": "coordinates where the set reaches the domain's edge",
+            "members": f"prediction per member, member 0 first ({predictions_unit})",
+            "spread": f"[lo, hi] per prediction ({predictions_unit})"}

@@ -75,6 +75,9 @@ PAPER = Paper(
                          hybrid_over_h2_gain_max hybrid_rolloff margin_grid_warnings
                          margins_vs_modal_damping_fixed_controllers max_pole_real_vs_modal_damping omega_o
                          primary_scaling weight_sweep weight_sweep_designs weight_sweep_sets"""),
+        Entry("forbes2012", "near_optimal", data=("parameters.yaml", "near_optimal.yaml"),
+              summary="""calibration coordinates edges member_objective member_sample member_weights members
+                         n_members objective_optimum points_evaluated sampler spread"""),
         Entry("forbes2012", "tracking",
               logs=tuple(f"{p}_{c}" for p in ("ideal", "filtered", "testbed") for c in ("hybrid", "h2")),
               figures=(Figure("fig7_8", ("tracking",), "Tip position, rate and errors (paper Figs. 7-8)"),),

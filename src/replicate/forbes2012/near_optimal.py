@@ -69,14 +69,13 @@ def draw(P, spec, progress=print) -> dict:
             kept.append((i, w, J, pred))
         if progress and (i + 1) % 64 == 0:
             progress(f"[forbes2012/near_optimal] {i + 1}/{len(pts)} points, {len(kept)} in the set", flush=True)
-    on = kept[: spec.predictions_on - 1]
-    members = [(None, w0, J0, pred0)] + on + [(i, w, J, {k: None for k in W.PREDICTIONS})
-                                              for i, w, J, _ in kept[spec.predictions_on - 1:]]
+    members = [(None, w0, J0, pred0)] + kept
+    predicted = members[: spec.predictions_on]  # every member here: the predictions come with the objective
     logs = np.log10([m[1] for m in members])
     return N.summary(CALIBRATION, COORDINATES, spec.as_dict(), len(pts), J0, [m[2] for m in members],
                      [dict(zip(COORDINATES, m[1])) for m in members], [m[0] for m in members],
                      N.edges(logs, c, spec.domain_decades, COORDINATES),
-                     {k: [m[3][k] for m in members] for k in W.PREDICTIONS})
+                     {k: [m[3][k] for m in predicted] for k in W.PREDICTIONS})
 
 
 def check_stored(doc: dict, P, spec, path) -> None:

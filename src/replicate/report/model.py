@@ -223,7 +223,8 @@ def collect(root, papers=None) -> dict:
         if left:
             notes.append(f"TEMPLATE placeholders of 'python -m replicate new' are left in {', '.join(left)}: "
                          "these rows and claims are the template's, not the paper's.")
-        unref = [r for r in registered if not results_doc[r]["n_published"]]
+        read = {x for p in published for x in check.ref_results(p)}  # read by a row's spread, resolution or certificate
+        unref = [r for r in registered if not results_doc[r]["n_published"] and r not in read]
         if unref:
             notes.append(f"registered result{'s' if len(unref) > 1 else ''} {', '.join(unref)}: no published "
                          "number refers to "

@@ -89,7 +89,7 @@ ROW_HEADER = ["#", "quantity", "source", "kind", "published", "reproduced", "uni
 
 
 def notes_for(rows) -> list[tuple[str, str, str]]:
-    """(row numbers, 'unresolved'|'deviation'|'note'|'resolution'|'proxy'|'tolerance', text) for
+    """(row numbers, 'unresolved'|'deviation'|'note'|'spread'|'resolution'|'proxy'|'tolerance', text) for
     the rows' explanations; identical texts are listed once with the numbers of the rows they
     apply to. An unresolved row's ``why`` comes first (what the run cannot decide), a decided
     row's ``why`` (the resolution or certificate it was decided on) after the deviations."""
@@ -104,7 +104,9 @@ def notes_for(rows) -> list[tuple[str, str, str]]:
             groups.setdefault((word, " ".join(str(r["why"]).split())), []).append(i)
         if r.get("proxy"):
             groups.setdefault(("proxy", " ".join(str(r["proxy"]).split())), []).append(i)
-    order = {"unresolved": 0, "deviation": 1, "note": 2, "resolution": 3, "proxy": 4, "tolerance": 5}
+        if r.get("spread_note"):
+            groups.setdefault(("spread", str(r["spread_note"])), []).append(i)
+    order = {"unresolved": 0, "deviation": 1, "note": 2, "spread": 3, "resolution": 4, "proxy": 5, "tolerance": 6}
     items = sorted(groups.items(), key=lambda kv: (order[kv[0][0]], kv[1][0]))
     return [(ranges(nums), word, text) for (word, text), nums in items]
 
