@@ -6,7 +6,9 @@ Not part of the DAG (an SDP inside every evaluation); run by hand::
 
 It writes ``data/forbes2012/weight_fit.yaml`` (per input scaling: the fitted weights, the
 objective, every target's residual and the spread of each prediction over the evaluated
-weights whose objective is within ``SPREAD_TOLERANCE`` of the optimum); the weights are then
+weights whose objective is within ``SPREAD_TOLERANCE`` of the optimum: the points the search
+happened to visit, kept as a record; the rows use the registered near-optimal set of
+:mod:`replicate.forbes2012.near_optimal` instead, issue 27 item 4); the weights are then
 copied by hand into ``parameters.yaml`` and ``tests/forbes2012/test_weight_fit.py`` checks
 that they are still a local optimum of :func:`objective`.
 
