@@ -36,6 +36,9 @@ OPTION_DEPENDENT = {
         "src/replicate/forbes2011/twolink/fast_dynamics.py", "src/replicate/forbes2011/twolink/params.py",
         "src/replicate/runtime/parallel.py",
     },
+    # it reuses table2's sweep and mu_cr_local; table2.compute and table2._status, never called
+    # here, import check (and through it tolerance) to read published.yaml
+    "damaren2000/near_optimal": {"src/replicate/check.py", "src/replicate/tolerance.py"},
 }
 
 

@@ -44,6 +44,9 @@ PAPER = Paper(
                          undamped_unstable_every_mu_rows undamped_unstable_hz unstable_intervals zeta_by_choice
                          zeta_calibrated zeta_calibration_rms zeta_calibration_rms_by_choice
                          zeta_removing_undamped_instability zeta_row_match"""),
+        Entry("damaren2000", "near_optimal", needs=("table2",),
+              summary="""calibration coordinates edges member_objective member_sample member_weights members
+                         n_members objective_optimum points_evaluated sampler spread"""),
         Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), systems=True,
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig4", ("fig4",), "Fig. 4: tracking errors, mu* = 0.973, mu = 0.96"),),
