@@ -12,9 +12,8 @@ re-fitted). Each member predicts mu_cr of every Table 2 row (``mu_cr_1`` .. ``mu
 1-based as printed) by the code path of ``table2``'s ``mu_cr`` (:func:`table2.sweep` with
 the stable intervals mapped), under the linearization and delay ``table2`` chose.
 
-The objective J is the one ``calibrate_zeta`` minimizes (:func:`objective`): the sum over
-rows 1-5 of (mu_cr computed by :func:`table2.mu_cr_local` - mu_cr measured)^2, 1e3 when a row
-has no mu_cr. J* is that same function evaluated at zeta*; it equals 5 x
+The objective J is the one ``calibrate_zeta`` minimizes (:func:`table2.calibration_cost`):
+the sum over rows 1-5 of (mu_cr computed - mu_cr measured)^2, 1e3 when a row has no mu_cr. J* is that same function evaluated at zeta*; it equals 5 x
 ``zeta_calibration_rms``^2 of ``table2`` (the fit's own value at its own optimum).
 """
 from __future__ import annotations
@@ -40,18 +39,8 @@ PROGRESS_AFTER = 2.0
 
 
 def objective(rows, c, mu_cr_measured, lin: str = "converged", delay: int = 0):
-    """zeta -> the sum of squares ``table2.calibrate_zeta`` minimizes (its ``cost``, the same
-    arithmetic): mu_cr of the calibration rows by :func:`table2.mu_cr_local`, 1e3 when one has
-    no mu_cr."""
-    cal = [rows[i] for i in table2.CALIBRATION_ROWS]
-    meas = np.array([mu_cr_measured[i] for i in table2.CALIBRATION_ROWS])
-
-    def cost(z):
-        got = [m for _, m in table2.sweep(cal, c, z, lin=lin, delay=delay, intervals=False)]
-        return float(np.sum((np.array([np.nan if g is None else g for g in got]) - meas) ** 2)) \
-            if None not in got else 1e3
-
-    return cost
+    """zeta -> the sum of squares ``table2.calibrate_zeta`` minimizes (:func:`table2.calibration_cost`)."""
+    return table2.calibration_cost(rows, c, mu_cr_measured, lin=lin, delay=delay)
 
 
 def predictions(rows, c, zeta: float, lin: str = "converged", delay: int = 0) -> list:

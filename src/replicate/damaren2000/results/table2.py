@@ -33,7 +33,8 @@ from replicate.runtime.result import Result
 from replicate.damaren2000 import model
 from replicate.damaren2000.params import Apparatus, ControlLaw, load
 
-__all__ = ["compute", "stable_intervals", "mu_cr", "mu_cr_lower", "calibrate_zeta", "tolerance_from_residuals",
+__all__ = ["compute", "stable_intervals", "mu_cr", "mu_cr_lower", "calibrate_zeta", "calibration_cost",
+           "tolerance_from_residuals",
            "undamped_knife_edge", "zeta_to_match", "mu_cr_local", "CALIBRATION_ROWS", "ZETA_SENSITIVITY",
            "CHOICES", "KNIFE_EDGE_MU", "CURRENT_LOOP_HZ"]
 
@@ -228,10 +229,10 @@ def zeta_to_match(a: Apparatus, c: ControlLaw, mu_cr_measured: float, lin="conve
     return float(brentq(g, lo, hi, xtol=1e-3))
 
 
-def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0):
-    """Least-squares modal damping ratio over ``CALIBRATION_ROWS`` (bounded scalar search)."""
-    from scipy.optimize import minimize_scalar
-
+def calibration_cost(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0):
+    """zeta -> the sum over ``CALIBRATION_ROWS`` of (mu_cr computed - mu_cr measured)^2, 1e3
+    when a row has no mu_cr: the objective of :func:`calibrate_zeta` (and of the result
+    ``near_optimal``, the near-optimal set of this fit)."""
     cal = [rows[i] for i in CALIBRATION_ROWS]
     meas = np.array([mu_cr_measured[i] for i in CALIBRATION_ROWS])
 
@@ -240,8 +241,17 @@ def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0
         return float(np.sum((np.array([np.nan if g is None else g for g in got]) - meas) ** 2)) \
             if None not in got else 1e3
 
+    return cost
+
+
+def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0):
+    """Least-squares modal damping ratio over ``CALIBRATION_ROWS`` (bounded scalar search of
+    :func:`calibration_cost`); returns (zeta, rms residual)."""
+    from scipy.optimize import minimize_scalar
+
+    cost = calibration_cost(rows, c, mu_cr_measured, lin=lin, delay=delay)
     res = minimize_scalar(cost, bounds=(0.001, 0.08), method="bounded", options={"xatol": 1e-5})
-    return float(res.x), float(np.sqrt(res.fun / len(cal)))
+    return float(res.x), float(np.sqrt(res.fun / len(CALIBRATION_ROWS)))
 
 
 def _status(e: dict, value) -> str:
