@@ -250,6 +250,7 @@ entries:
     source: "Table 2, row 6"
     kind: experimental
     finding: zeta_per_configuration
+    spread: {result: near_optimal, key: members, index: mu_cr_6}
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -266,6 +267,7 @@ entries:
     source: "Table 2, row 7"
     kind: experimental
     finding: zeta_per_configuration
+    spread: {result: near_optimal, key: members, index: mu_cr_7}
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -281,6 +283,7 @@ entries:
     unit: ""
     source: "Table 2, row 8"
     kind: experimental
+    spread: {result: near_optimal, key: members, index: mu_cr_8}
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -295,6 +298,7 @@ entries:
     source: "Table 2, row 9"
     kind: experimental
     finding: zeta_per_configuration
+    spread: {result: near_optimal, key: members, index: mu_cr_9}
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
@@ -310,6 +314,7 @@ entries:
     unit: ""
     source: "Table 2, row 10"
     kind: experimental
+    spread: {result: near_optimal, key: members, index: mu_cr_10}
     tolerance: {abs: 0.012, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
     reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"

@@ -76,7 +76,7 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["PublishedError", "load_published", "pick", "check_entry", "check_result", "apply_errata", "ref_results",
-           "inconclusive", "order", "STATUSES", "KINDS", "PREDICTIVE", "INCONCLUSIVE"]
+           "inconclusive", "order", "plain", "STATUSES", "KINDS", "PREDICTIVE", "INCONCLUSIVE"]
 
 from replicate.errors import InputError
 from replicate.vocabulary import KINDS, PREDICTIVE, STATUSES  # noqa: E402  (defined once, re-exported)
@@ -493,10 +493,10 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
     others: dict[str, dict | None] = {}
     for e in ents:
         if summary is None:
-            row = check_entry(_plain(e), None)
+            row = check_entry(plain(e), None)
             row.update(status="missing", reproduced=None, abs_diff=None, rel_diff=None)
         elif summary["status"] == "failed":
-            row = check_entry(_plain(e), None)
+            row = check_entry(plain(e), None)
             row.update(status="failed", reproduced=None, deviation=f"computation failed: {summary.get('message', '')}")
         else:
             values = {result: summary["values"]}
@@ -513,7 +513,7 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
                     values[r] = others[r]["values"]
             reproduced = _pick(summary["values"], e, summary_path)
             if absent or failed:
-                row = check_entry(_plain(e), reproduced)
+                row = check_entry(plain(e), reproduced)
                 if failed:
                     row.update(status="failed", deviation=f"computation failed: {'; '.join(failed)}")
                 else:
@@ -525,8 +525,10 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
     return rows
 
 
-def _plain(e: dict) -> dict:
-    """The entry without the fields that read other summaries (a row that cannot apply them)."""
+def plain(e: dict) -> dict:
+    """The entry without the fields that read other summaries (``certificate``, ``resolution``,
+    ``spread``): its value against its tolerance alone, for a caller that has no other summary
+    (a row that cannot apply them, or a result comparing one of its own numbers)."""
     return {k: v for k, v in e.items() if k not in ("certificate", "resolution", "spread")}
 
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from replicate.check import check_entry, load_published
+from replicate.check import check_entry, load_published, plain
 from replicate.damaren2000.results import table2
 from replicate.damaren2000.params import load
 
@@ -21,20 +21,20 @@ def published(damaren_data):
 def test_mu_star_all_rows(result, published):
     for e in published:
         if e["key"] == "mu_star":
-            assert check_entry(e, result.values["mu_star"][e["index"]])["status"] == "reproduced", e["id"]
+            assert check_entry(plain(e), result.values["mu_star"][e["index"]])["status"] == "reproduced", e["id"]
 
 
 def test_mu_cr_calibration_rows_within_tolerance(result, published):
     for e in published:
         if e["key"] == "mu_cr" and e["index"] in table2.CALIBRATION_ROWS:
-            assert check_entry(e, result.values["mu_cr"][e["index"]])["status"] == "reproduced", e["id"]
+            assert check_entry(plain(e), result.values["mu_cr"][e["index"]])["status"] == "reproduced", e["id"]
 
 
 def test_mu_cr_predictions_known_deviations_are_explained(result, published):
     """Every predicted row is either within tolerance or carries a written deviation."""
     for e in published:
         if e["key"] == "mu_cr" and e["index"] not in table2.CALIBRATION_ROWS:
-            row = check_entry(e, result.values["mu_cr"][e["index"]])
+            row = check_entry(plain(e), result.values["mu_cr"][e["index"]])
             assert row["status"] in ("reproduced", "deviation"), e["id"]
             if row["status"] == "deviation":
                 print(f"known deviation {e['id']}: {row['reproduced']:.3f} vs {e['value']}")

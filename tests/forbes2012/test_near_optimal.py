@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from replicate.core import near_optimal as N
-from replicate.forbes2012 import near_optimal as NO
+from replicate.forbes2012 import near_optimal as NO  # draw; check_stored and FILE are re-exported
 from replicate.forbes2012 import weight_fit as W
 from replicate.params import DATA_ROOT, load_yaml, near_optimal
 from replicate.runtime.result import ComputeError

@@ -257,9 +257,9 @@ def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0
 def _status(e: dict, value) -> str:
     """'reproduced' or 'outside tolerance' of one published mu_cr entry (its deviation text
     belongs to the chosen configuration, so it is not used here)."""
-    from replicate.check import check_entry
+    from replicate.check import check_entry, plain
 
-    return "reproduced" if check_entry({**e, "deviation": ""}, value)["status"] == "reproduced" \
+    return "reproduced" if check_entry({**plain(e), "deviation": ""}, value)["status"] == "reproduced" \
         else "outside tolerance"
 
 

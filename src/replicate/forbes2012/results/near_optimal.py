@@ -9,13 +9,43 @@ their named members (:mod:`replicate.claims`).
 """
 from __future__ import annotations
 
+import math
+
 from replicate.core import near_optimal as N
-from replicate.forbes2012 import near_optimal as NO
 from replicate.forbes2012.params import load
 from replicate.params import load_yaml, near_optimal
-from replicate.runtime.result import Result
+from replicate.runtime.result import ComputeError, Result
 
-__all__ = ["compute"]
+__all__ = ["compute", "check_stored", "weights", "COORDINATES", "CALIBRATION", "FILE", "COMMAND"]
+
+COORDINATES = ("sigma_d", "q_p", "q_v")
+CALIBRATION = "H2 weights (sigma_d, q_p, q_v) fitted to the printed controller features (weight_fit, u = tau)"
+FILE = "near_optimal.yaml"
+#: what draws the stored set (replicate.forbes2012.near_optimal; not run by the DAG)
+COMMAND = "PYTHONPATH=src .venv/bin/python -m replicate.forbes2012.near_optimal"
+
+
+def weights(P) -> list[float]:
+    """The fitted H2 weights of ``P`` (member 0), in :data:`COORDINATES` order."""
+    return [float(P.h2.sigma_d), float(P.h2.q_p), float(P.h2.q_v)]
+
+
+def check_stored(doc: dict, P, spec, path) -> None:
+    """Refuse a stored set that no longer matches the parameters: its sampler is not ``spec``,
+    or member 0's weights are not the fitted weights the results use (one line, naming the
+    command that redraws it)."""
+    from replicate.core.near_optimal import SUMMARY_KEYS
+
+    stale = f"{path} is stale ({{}}): rerun {COMMAND}"
+    if not isinstance(doc, dict) or set(doc) != set(SUMMARY_KEYS):
+        raise ComputeError(stale.format(f"its keys are not {', '.join(SUMMARY_KEYS)}"))
+    if doc["sampler"] != spec.as_dict():
+        raise ComputeError(stale.format(f"sampler {doc['sampler']} differs from parameters.yaml near_optimal "
+                                        f"{spec.as_dict()}"))
+    w0 = dict(zip(COORDINATES, weights(P)))
+    got = doc["member_weights"][0] if doc["member_weights"] else {}
+    if any(float(got.get(k, math.nan)) != v for k, v in w0.items()):  # carried over: equal, not close
+        raise ComputeError(stale.format(f"member 0 has weights {got}, parameters.yaml h2 has {w0}"))
 
 
 def compute(options, data_dir) -> Result:
@@ -30,9 +60,9 @@ def compute(options, data_dir) -> Result:
     """
     P = load(data_dir)
     spec = near_optimal(load_yaml(data_dir / "parameters.yaml"), data_dir / "parameters.yaml")
-    path = data_dir / NO.FILE
+    path = data_dir / FILE
     doc = load_yaml(path)
-    NO.check_stored(doc, P, spec, path)
+    check_stored(doc, P, spec, path)
     values = N.summary(doc["calibration"], doc["coordinates"], doc["sampler"], doc["points_evaluated"],
                        doc["objective_optimum"], doc["member_objective"], doc["member_weights"], doc["member_sample"],
                        doc["edges"], doc["members"])
