@@ -122,3 +122,26 @@ def test_a_claim_a_calibration_member_would_reproduce_names_it():
     rows = [r for r in doc["rows"] if r.get("spread_note")]
     assert rows, "no row carries a calibration spread"
     assert all(r["kind"] in ("prediction", "experimental") for r in rows)
+
+
+def test_a_row_is_decided_without_its_spread_when_the_set_is_not_built(tmp_path):
+    """The spread is shown beside the row's own comparison: a DAG that does not build the
+    near-optimal set (e.g. a subset of the results) still decides the row, and says what it
+    does not show; a failed set says so too."""
+    import json
+
+    from replicate.check import check_result
+
+    p = tmp_path / "published.yaml"
+    p.write_text(yaml.safe_dump({"paper": "p", "entries": [dict(ROW, result="r", key="pm_deg")]}))
+    res = tmp_path / "results" / "p"
+    (res / "r").mkdir(parents=True)
+    s = res / "r" / "summary.json"
+    s.write_text(json.dumps({"paper": "p", "result": "r", "status": "ok", "units": {}, "values": {"pm_deg": 86.92}}))
+    (row,) = check_result("p", "r", p, s)
+    assert row["status"] == "reproduced" and row["spread_note"] == "calibration spread not shown: near_optimal is not built"
+    (res / "near_optimal").mkdir()
+    (res / "near_optimal" / "summary.json").write_text(json.dumps(
+        {"paper": "p", "result": "near_optimal", "status": "failed", "message": "stale", "values": {}, "units": {}}))
+    (row,) = check_result("p", "r", p, s)
+    assert row["status"] == "reproduced" and row["spread_note"].endswith("near_optimal failed")

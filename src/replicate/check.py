@@ -512,12 +512,20 @@ def check_result(paper: str, result: str, published_path, summary_path, entries=
                 else:
                     values[r] = others[r]["values"]
             reproduced = _pick(summary["values"], e, summary_path)
-            if absent or failed:
+            # a spread is shown beside the row's own comparison: without its result the row is
+            # still decided, and says what it does not show
+            unbuilt = absent + [f.split(":", 1)[0] for f in failed]
+            bare = {k: v for k, v in e.items() if k != "spread"}
+            if "spread" in e and unbuilt == [e["spread"].get("result", result)] and unbuilt[0] not in ref_results(bare):
+                row = check_entry(bare, reproduced, values)
+                row["spread_note"] = f"calibration spread not shown: {unbuilt[0]} {'failed' if failed else 'is not built'}"
+            elif absent or failed:
                 row = check_entry(plain(e), reproduced)
                 if failed:
                     row.update(status="failed", deviation=f"computation failed: {'; '.join(failed)}")
                 else:
-                    row.update(status="missing", deviation=f"needs {', '.join(absent)} (not built yet)")
+                    row.update(status="missing", reproduced=None, abs_diff=None, rel_diff=None,
+                               deviation=f"needs {', '.join(absent)} (not built yet)")
             else:
                 row = check_entry(e, reproduced, values)
         row["paper"] = paper
