@@ -16,7 +16,7 @@ def test_every_calibrating_paper_registers_its_sampler(paper):
 
 
 @pytest.mark.parametrize("change, message", [
-    (("sampler", "latin"), "key 'sampler' must be one of sobol, interval"),
+    (("sampler", "latin"), "key 'sampler' must be one of sobol, sobol_local, interval"),
     (("points", 1000), "must be a power of two"),
     (("predictions_on", 4096), "exceeds 'points'"),
     (("tolerance", 0.0), "key 'tolerance' must be positive"),
@@ -34,3 +34,15 @@ def test_a_malformed_sampler_is_one_line(change, message):
 def test_a_missing_section_names_it():
     with pytest.raises(ParameterError, match="missing required key 'near_optimal'"):
         near_optimal({}, "p.yaml")
+
+
+def test_the_local_sampler_needs_its_axis_scale_and_only_it_has_one():
+    doc = copy.deepcopy(load_yaml(DATA_ROOT / "forbes2011" / "parameters.yaml"))
+    assert near_optimal(doc, "p.yaml").axis_scale == 2.0
+    del doc["near_optimal"]["axis_scale"]
+    with pytest.raises(ParameterError, match="sobol_local sampler needs 'axis_scale'"):
+        near_optimal(doc, "p.yaml")
+    doc = copy.deepcopy(load_yaml(DATA_ROOT / "forbes2012" / "parameters.yaml"))
+    doc["near_optimal"]["axis_scale"] = {"value": 2.0, "unit": "", "reason": "x"}
+    with pytest.raises(ParameterError, match="'axis_scale' is for the sobol_local sampler only"):
+        near_optimal(doc, "p.yaml")

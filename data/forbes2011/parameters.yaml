@@ -231,10 +231,30 @@ design_spread:
 # them, and a claim is 'depends' on the weights only if one named member reproduces all of that
 # claim's prediction rows together. If the set touches an edge of the domain, the spread is a
 # lower bound and the stored file says so; the domain is not widened after the run.
+# The sampler was revised once, after that first sample held no member (sampler.reason).
 near_optimal:
   tolerance: {value: 0.10, unit: "", reason: "relative: sum of squares <= (1 + 0.10) x the optimum's (issue 27's default)"}
-  sampler: {value: sobol, unit: "", reason: "scrambled Sobol points (scipy.stats.qmc.Sobol, d = 5), uniform in log weights, reproducible from the seed"}
-  domain_decades: {value: 1.0, unit: decade, reason: "each log10 weight within +-1 decade of the optimum, clipped to the calibration's bounds: a guess fixed before the run"}
+  sampler:
+    value: sobol_local
+    unit: ""
+    reason: >-
+      Revised on 2026-12-24 after the first registered sample (fc7dfc5: 'sobol', +-1 decade in
+      every log weight, 16384 points; its file is commit 92651f7) put no point in the set (the
+      smallest J/J* was 1.34): the objective is sharp in sigma_2, sigma_3 and c_p (half-widths
+      about 0.003 decade) and flat in c_v, so the set fills about 1e-7 of that box. The revised
+      sampler follows the fit's own curvature: scrambled Sobol points uniform in the box, in the
+      principal axes of the Gauss-Newton Hessian Jr^T Jr of the calibration's residuals at the
+      optimum, whose half-width along each axis is axis_scale x the semi-axis of the quadratic
+      model's set (sqrt(2 tolerance J* / lambda_i) in natural-log weights), capped at
+      domain_decades; points outside the calibration's bounds are clipped to them. The sampler
+      is defined by the objective's curvature alone. It was chosen after reading the first
+      sample's report, which gave, besides its count and objectives, the predictions at member 0
+      (the DAG's own values) and at two points outside the set (the best sample point, J/J* =
+      1.34, where the Ritz n = 4 design's J2 drops below the third order's, and member 0 with
+      c_v x 10); no prediction of the revised sample was seen. Recorded as a process deviation
+      in criteria.yaml (near_optimal_sampler).
+  domain_decades: {value: 1.0, unit: decade, reason: "the cap of each principal half-width (the flat c_v direction), as fixed first"}
+  axis_scale: {value: 2.0, unit: "", reason: "twice the quadratic model's semi-axes: the set's true extent may exceed the quadratic model's, and edges says when it reaches the box; a 5-D ellipsoid fills about 0.5 % of the box of twice its semi-axes, ~80 of 16384 points if the model holds"}
   points: {value: 16384, unit: "", reason: "2^14 Sobol points: the objective is a J2 evaluation at five fixed controllers (milliseconds), so the sample costs well under a minute"}
   seed: {value: 27, unit: "", reason: "any fixed integer (the issue's number): the set is a function of it"}
-  predictions_on: {value: 16, unit: "", reason: "the optimum and the first 15 other members in Sobol order: three design searches (~0.5 s each) per member"}
+  predictions_on: {value: 16, unit: "", reason: "the optimum and the first 15 other members in Sobol order: a design set (Ritz n = 1..5, third-order, full-order, H2; 3-7 s) per member"}

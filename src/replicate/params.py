@@ -185,24 +185,28 @@ def require_nonnegative(where: str, fields: dict, what: str = "") -> None:
 
 
 #: samplers of a calibration's near-optimal set (issue 27, item 4; docs/formats.md "Calibration spread")
-SAMPLERS = ("sobol", "interval")
+SAMPLERS = ("sobol", "sobol_local", "interval")
 
 
 class NearOptimal:
     """``near_optimal`` of a parameters file: the registered sampler of a calibration's
     near-optimal set (issue 27, item 4). ``tolerance`` (relative objective above the optimum),
     ``sampler`` (:data:`SAMPLERS`), ``domain_decades`` (half-width per log10 coordinate around
-    the optimum), ``points``, ``seed``, ``predictions_on`` (members whose predictions are
-    computed: the optimum and the first ones in sample order)."""
+    the optimum; for ``sobol_local`` the cap of each principal half-width), ``points``,
+    ``seed``, ``predictions_on`` (members whose predictions are computed: the optimum and the
+    first ones in sample order), ``axis_scale`` (``sobol_local`` only: each principal
+    half-width as a multiple of the Gauss-Newton ellipsoid's semi-axis)."""
 
-    __slots__ = ("tolerance", "sampler", "domain_decades", "points", "seed", "predictions_on")
+    __slots__ = ("tolerance", "sampler", "domain_decades", "points", "seed", "predictions_on", "axis_scale")
 
-    def __init__(self, tolerance, sampler, domain_decades, points, seed, predictions_on):
+    def __init__(self, tolerance, sampler, domain_decades, points, seed, predictions_on, axis_scale=None):
         self.tolerance, self.sampler, self.domain_decades = tolerance, sampler, domain_decades
         self.points, self.seed, self.predictions_on = points, seed, predictions_on
+        self.axis_scale = axis_scale
 
     def as_dict(self) -> dict:
-        return {k: getattr(self, k) for k in self.__slots__}
+        """The registered values (``axis_scale`` only for the ``sobol_local`` sampler)."""
+        return {k: getattr(self, k) for k in self.__slots__ if k != "axis_scale" or self.axis_scale is not None}
 
     def __eq__(self, other):
         return isinstance(other, NearOptimal) and self.as_dict() == other.as_dict()
@@ -221,6 +225,9 @@ def near_optimal(doc: dict, path) -> NearOptimal:
     sec = doc["near_optimal"]
     keys = NearOptimal.__slots__
     check_keys(sec, keys, path, "near_optimal")
+    for k in keys[:-1]:
+        if k not in sec:
+            raise ParameterError(f"{path}: missing required key 'near_optimal.{k}'")
     where = f"{path}: near_optimal"
     tol = get(sec, "tolerance", where, hi=1.0, positive=True)
     sampler = get(sec, "sampler", where, kind=str)
@@ -228,10 +235,17 @@ def near_optimal(doc: dict, path) -> NearOptimal:
         raise ParameterError(f"{where}: key 'sampler' must be one of {', '.join(SAMPLERS)}, got {sampler!r}")
     decades = get(sec, "domain_decades", where, positive=True, unit="decade")
     points = get(sec, "points", where, kind=int, positive=True)
-    if sampler == "sobol" and points & (points - 1):
+    if sampler.startswith("sobol") and points & (points - 1):
         raise ParameterError(f"{where}: key 'points' must be a power of two for the Sobol sampler, got {points}")
     seed = get(sec, "seed", where, kind=int, lo=0)
     on = get(sec, "predictions_on", where, kind=int, positive=True)
     if on > points:
         raise ParameterError(f"{where}: key 'predictions_on' ({on}) exceeds 'points' ({points})")
-    return NearOptimal(tol, sampler, decades, points, seed, on)
+    scale = None
+    if sampler == "sobol_local":
+        if "axis_scale" not in sec:
+            raise ParameterError(f"{where}: the sobol_local sampler needs 'axis_scale' (half-width per semi-axis)")
+        scale = get(sec, "axis_scale", where, positive=True)
+    elif "axis_scale" in sec:
+        raise ParameterError(f"{where}: key 'axis_scale' is for the sobol_local sampler only (sampler is {sampler!r})")
+    return NearOptimal(tol, sampler, decades, points, seed, on, scale)
