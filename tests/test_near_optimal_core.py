@@ -57,3 +57,20 @@ def test_summary_derives_the_spread_and_refuses_ragged_members():
                   {"pm": [80.0], "gm": [1.0, 2.0]})
     with pytest.raises(ValueError, match="member 0 is the optimum"):
         N.summary("c", ["a"], {}, 8, 1.0, [1.0], [{"a": 1.0}], [0], [], {})
+
+
+def test_the_local_box_follows_a_sharp_and_flat_valley():
+    # residuals r = [100 x0, 0.01 x1] in natural-log coordinates: sharp in x0, flat in x1
+    Jr = np.diag([100.0, 0.01])
+    J_opt = 0.5  # 0.5 |r*|^2 with some residual at the optimum
+    x, t, h, V = N.local_points([0.0, 0.0], Jr, J_opt, 0.10, 2.0, 1.0, 256, seed=27)
+    a0 = np.sqrt(2 * 0.10 * J_opt) / 100.0  # semi-axis of 0.5 (100 d)^2 <= 0.1 J*
+    assert h[np.argmax(np.abs(V[0]))] == pytest.approx(2 * a0)  # the sharp axis: twice the semi-axis
+    assert h[np.argmax(np.abs(V[1]))] == pytest.approx(np.log(10.0))  # the flat axis: capped at 1 decade
+    assert np.abs(x[:, 0]).max() <= 2 * a0 / np.log(10.0) + 1e-15 and np.abs(x[:, 1]).max() <= 1.0 + 1e-12
+    # about pi/16 of the points lie inside the quadratic model's ellipse (semi-axes h/2 in the sharp
+    # direction; the flat one is capped, so the whole flat extent is in) -- here the strip |d0| <= a0
+    inside = np.abs(t[:, np.argmax(np.abs(V[0]))]) <= a0
+    assert 0.4 < inside.mean() < 0.6
+    assert N.local_edges(t[inside], h, V, ["x0", "x1"]) == [f"axis {np.argmax(np.abs(V[1]))} (x1)"]
+    assert (V[np.abs(V).argmax(axis=0), range(2)] > 0).all()  # canonical sign of each axis

@@ -39,8 +39,8 @@ def inputs(P):
 
 
 def test_the_file_is_the_registered_sampler(doc, spec):
-    assert spec.as_dict() == {"tolerance": 0.10, "sampler": "sobol", "domain_decades": 1.0, "points": 16384,
-                              "seed": 27, "predictions_on": 16}
+    assert spec.as_dict() == {"tolerance": 0.10, "sampler": "sobol_local", "domain_decades": 1.0, "points": 16384,
+                              "seed": 27, "predictions_on": 16, "axis_scale": 2.0}
     assert doc["sampler"] == spec.as_dict()
     assert doc["points_evaluated"] == spec.points
     assert doc["coordinates"] == list(NO.COORDINATES)
@@ -77,36 +77,41 @@ def test_stored_objectives_are_the_calibrations(doc, inputs, P):
     assert math.isclose(J / doc["objective_optimum"], d["objective_ratio_min"], rel_tol=2 * RTOL)
 
 
-def test_members_are_the_sample_points_within_the_tolerance(doc, spec, P):
+def test_members_are_the_sample_points_within_the_tolerance(doc, spec, P, inputs):
     J0 = doc["objective_optimum"]
     assert doc["n_members"] == len(doc["member_objective"]) == len(doc["member_weights"]) == len(doc["member_sample"])
     assert all(j <= (1 + spec.tolerance) * J0 for j in doc["member_objective"])
     idx = doc["member_sample"][1:]
     assert idx == sorted(idx) and len(set(idx)) == len(idx)
-    # the points are the registered Sobol sample (regenerated: no objective evaluated)
+    # the points are the registered sample (regenerated: no objective evaluated). The local box's
+    # axes come from the fit's Jacobian, so another BLAS kernel may move them in the last digits
     c, lo, hi = NO.domain(P, spec)
-    x = N.sobol_points(c, spec.domain_decades, spec.points, spec.seed, lo, hi)
+    x = NO.sample(P, spec, inputs)[0]
     for m, i in enumerate(idx, start=1):
-        assert doc["member_weights"][m] == dict(zip(NO.COORDINATES, (10.0 ** x[i]).tolist()))
+        got = np.log10([doc["member_weights"][m][n] for n in NO.COORDINATES])
+        assert_allclose(got, x[i], rtol=0, atol=1e-9)
     d = doc[NO.DIAGNOSTICS]
     i = d["objective_ratio_min_sample"]
-    assert d["objective_ratio_min_weights"] == dict(zip(NO.COORDINATES, (10.0 ** x[i]).tolist()))
+    assert_allclose(np.log10([d["objective_ratio_min_weights"][n] for n in NO.COORDINATES]), x[i], rtol=0, atol=1e-9)
     # no sample point below the tolerance is left out: the best point is a member, or above it
     assert (i in idx) == (d["objective_ratio_min"] <= 1 + spec.tolerance)
     assert d["clipped_to_lower_bound"] == {n: int(np.sum(x[:, k] == lo)) for k, n in enumerate(NO.COORDINATES)}
 
 
-def test_edges_and_spread_follow_from_the_members(doc, spec, P):
+def test_edges_and_spread_follow_from_the_members(doc, spec, P, inputs):
     c, lo, hi = NO.domain(P, spec)
-    logs = [np.log10([w[n] for n in NO.COORDINATES]) for w in doc["member_weights"]]
-    assert doc["edges"] == N.edges(logs, c, spec.domain_decades, NO.COORDINATES, lo, hi)
+    logs = np.array([np.log10([w[n] for n in NO.COORDINATES]) for w in doc["member_weights"]])
+    _, t, h, V = NO.sample(P, spec, inputs)
+    t_members = t[doc["member_sample"][1:]]
+    bound = [f"{n} (bound)" for k, n in enumerate(NO.COORDINATES) if np.any(np.abs(logs[:, k] - lo) < 1e-12)
+             or np.any(np.abs(logs[:, k] - hi) < 1e-12)]
+    assert doc["edges"] == N.local_edges(t_members, h, V, NO.COORDINATES) + bound
     assert doc["spread"] == {k: N.spread(v) for k, v in doc["members"].items()}
     assert list(doc["members"]) == list(NO.PREDICTIONS)
     on = min(spec.predictions_on, doc["n_members"])
     for k, v in doc["members"].items():
-        assert len(v) == doc["n_members"]
-        assert all(x is None for x in v[on:]), k  # members beyond predictions_on: not predicted
-        assert v[0] is not None, k
+        assert len(v) == on, k  # the first predictions_on members only: never "not computed"
+        assert all(x is not None for x in v), k
 
 
 def test_member_0_predictions_are_the_calibrations(doc, P, inputs):

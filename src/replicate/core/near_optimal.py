@@ -8,6 +8,12 @@ calibration is then a set. Its members are drawn by a sampler registered before 
 - ``sobol``: ``points`` scrambled Sobol points (``scipy.stats.qmc.Sobol``, ``seed``) uniform
   in log10 theta within +-``domain_decades`` of the optimum (:func:`sobol_points`), clipped to
   the fit's own bounds;
+- ``sobol_local``: ``points`` scrambled Sobol points uniform in a box in the principal axes of
+  the fit's Gauss-Newton Hessian ``Jr^T Jr`` at the optimum (``Jr``: the Jacobian of the
+  residuals in natural-log parameters, objective ``0.5 |r|^2``), whose half-width along axis i
+  is ``axis_scale`` x the semi-axis ``sqrt(2 tolerance J* / lambda_i)`` of the quadratic
+  model's set, capped at ``domain_decades`` (:func:`local_points`): a sampler that follows a
+  valley sharp in some directions and flat in others;
 - ``interval`` (one parameter): the ends of {theta: J(theta) <= (1 + tolerance) J*} by
   bisection in log10 theta inside the domain, and ``points`` members evenly spaced in log10
   theta from end to end (:func:`interval_members`).
@@ -24,7 +30,8 @@ import math
 
 import numpy as np
 
-__all__ = ["sobol_points", "in_set", "interval_members", "edges", "spread", "summary", "SUMMARY_KEYS"]
+__all__ = ["sobol_points", "local_points", "local_edges", "in_set", "interval_members", "edges", "spread", "summary",
+           "SUMMARY_KEYS"]
 
 #: the summary keys of every paper's ``near_optimal`` result (docs/formats.md "Calibration spread")
 SUMMARY_KEYS = ("calibration", "coordinates", "sampler", "points_evaluated", "n_members", "objective_optimum",
@@ -44,6 +51,44 @@ def sobol_points(center_log10, decades: float, n: int, seed: int, lo=None, hi=No
     if lo is not None or hi is not None:
         x = np.clip(x, -np.inf if lo is None else lo, np.inf if hi is None else hi)
     return x
+
+
+def local_points(center_log10, jac_ln, J_opt: float, tolerance: float, axis_scale: float, cap_decades: float,
+                 n: int, seed: int, lo=None, hi=None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The ``sobol_local`` sampler (module docstring): ``(x, t, h, V)``. ``x``: ``(n, d)`` log10
+    points (clipped to ``[lo, hi]``, log10 bounds); ``t``: their principal coordinates (natural
+    log, before clipping); ``h``: the half-widths per principal axis; ``V``: the axes (columns,
+    in the coordinates' order, each with its largest entry positive: a canonical sign).
+    ``jac_ln``: ``(m, d)`` Jacobian of the residuals with respect to the natural-log parameters."""
+    from scipy.stats import qmc
+
+    c = np.asarray(center_log10, dtype=float)
+    Jr = np.asarray(jac_ln, dtype=float)
+    if n <= 0 or n & (n - 1):
+        raise ValueError(f"near_optimal: Sobol points must be a power of two, got {n}")
+    lam, V = np.linalg.eigh(Jr.T @ Jr)
+    V = V * np.where(V[np.abs(V).argmax(axis=0), range(V.shape[1])] < 0, -1.0, 1.0)
+    cap = cap_decades * math.log(10.0)
+    with np.errstate(divide="ignore"):
+        a = np.sqrt(2.0 * tolerance * J_opt / np.maximum(lam, 0.0))
+    h = np.minimum(axis_scale * a, cap)
+    u = qmc.Sobol(d=c.size, scramble=True, seed=seed).random_base2(m=int(round(math.log2(n))))
+    t = h * (2.0 * u - 1.0)
+    x = c + (t @ V.T) / math.log(10.0)
+    if lo is not None or hi is not None:
+        x = np.clip(x, -np.inf if lo is None else lo, np.inf if hi is None else hi)
+    return x, t, h, V
+
+
+def local_edges(t_members, h, V, names, rtol: float = 0.05) -> list[str]:
+    """The principal axes of a ``sobol_local`` box that some member reaches within ``rtol`` of
+    its half-width (the set may go on beyond it), each named by its dominant coordinate
+    (``"axis 2 (c_v)"``)."""
+    t = np.atleast_2d(np.asarray(t_members, dtype=float))
+    if t.size == 0:
+        return []
+    hit = (np.abs(t) >= (1.0 - rtol) * np.asarray(h)).any(axis=0)
+    return [f"axis {i} ({names[int(np.abs(V[:, i]).argmax())]})" for i in np.nonzero(hit)[0]]
 
 
 def in_set(J, J_opt: float, tolerance: float) -> np.ndarray:

@@ -17,9 +17,12 @@ Member 0 is the optimum, carried over: the primary family's weights of parameter
 ('families.sets'), the numbers every design result of the DAG uses (``calibration`` designs
 under ``f.weights``, :func:`replicate.forbes2011.families.design_set`); never a refit. The
 sample is parameters.yaml 'near_optimal' exactly (:func:`replicate.params.near_optimal`):
-scrambled Sobol points (:func:`replicate.core.near_optimal.sobol_points`) uniform in log10 of
-the five weights within +- ``domain_decades`` of member 0, clipped to the calibration's bounds
-(:data:`~replicate.forbes2011.results.calibration.BOUNDS`, natural log, converted to log10).
+scrambled Sobol points of the ``sobol_local`` sampler (:func:`replicate.core.near_optimal.local_points`:
+a box in the principal axes of the Gauss-Newton Hessian of the calibration's residuals at
+member 0, :func:`jacobian`), clipped to the calibration's bounds
+(:data:`~replicate.forbes2011.results.calibration.BOUNDS`, natural log, converted to log10);
+the first registered sampler, ``sobol`` (a +- ``domain_decades`` box in log10), is kept for the
+record (it held no member besides member 0).
 A point is a member when its objective is within ``tolerance`` of J*
 (:func:`~replicate.core.near_optimal.in_set`); members follow member 0 in sample order.
 
@@ -43,7 +46,7 @@ from replicate.forbes2011.results.near_optimal import (COMMAND, COORDINATES, FIL
                                                        member0)
 
 __all__ = ["COORDINATES", "PREDICTIONS", "FILE", "COMMAND", "STALE", "CALIBRATION", "fit_inputs", "log_weights",
-           "objective", "member0", "domain", "weights_of", "predictions", "draw", "dump", "main", "DIAGNOSTICS",
+           "objective", "jacobian", "member0", "sample", "domain", "weights_of", "predictions", "draw", "dump", "main", "DIAGNOSTICS",
            "NUMERICS", "sample_diagnostics", "numerics_label"]
 
 CALIBRATION = ("forbes2011/calibration: the five log weights of the primary family 'torque + rate noise + position "
@@ -81,6 +84,31 @@ def objective(w: dict, inputs) -> float:
     r = cal.residuals(log_weights(w), H, dH, J_pub, cal.LAMBDA)
     J = 0.5 * float(np.sum(r ** 2))
     return J if math.isfinite(J) else math.inf
+
+
+def jacobian(w: dict, inputs) -> np.ndarray:
+    """The Jacobian of :func:`~replicate.forbes2011.results.calibration.residuals` with respect
+    to the natural-log :data:`COORDINATES` at the weights ``w`` (the calibration's own
+    ``residuals_jac``, its columns in :data:`COORDINATES` order)."""
+    from replicate.forbes2011.results import calibration as cal
+
+    H, dH, J_pub = inputs
+    Jr = cal.residuals_jac(log_weights(w), H, dH, J_pub, cal.LAMBDA)
+    return Jr[:, [cal.NAMES.index(n) for n in COORDINATES]]
+
+
+def sample(P, spec, inputs):
+    """``(x, t, h, V)``: the registered sample in log10 weights (:func:`domain`'s bounds), and
+    for ``sobol_local`` its principal coordinates, half-widths and axes
+    (:func:`replicate.core.near_optimal.local_points`; None for ``sobol``)."""
+    from replicate.core import near_optimal as N
+
+    c, lo, hi = domain(P, spec)
+    if spec.sampler == "sobol":
+        return N.sobol_points(c, spec.domain_decades, spec.points, spec.seed, lo, hi), None, None, None
+    w0 = member0(P)
+    return N.local_points(c, jacobian(w0, inputs), objective(w0, inputs), spec.tolerance, spec.axis_scale,
+                          spec.domain_decades, spec.points, spec.seed, lo, hi)
 
 
 def domain(P, spec):
@@ -136,14 +164,18 @@ def draw(P, spec, *, workers: int = 1, log=print) -> dict:
     from replicate.core import near_optimal as N
     from replicate.runtime.parallel import forked_map
 
-    if spec.sampler != "sobol":
+    if spec.sampler not in ("sobol", "sobol_local"):
         raise ValueError(f"near_optimal: forbes2011 draws a Sobol sample, parameters.yaml says {spec.sampler!r}")
     t0 = time.perf_counter()
     inputs = fit_inputs(P)
     w0 = member0(P)
     J_opt = objective(w0, inputs)
     c, lo, hi = domain(P, spec)
-    x = N.sobol_points(c, spec.domain_decades, spec.points, spec.seed, lo, hi)
+    x, t, h, V = sample(P, spec, inputs)
+    if spec.sampler == "sobol_local":
+        log("principal half-widths [decade]: " + ", ".join(
+            f"{hk / math.log(10.0):.3g} ({COORDINATES[int(np.abs(V[:, k]).argmax())]})" for k, hk in enumerate(h)),
+            flush=True)
     pts = [dict(zip(COORDINATES, (10.0 ** xi).tolist())) for xi in x]
     J = np.array([objective(w, inputs) for w in pts])
     mask = N.in_set(J, J_opt, spec.tolerance)
@@ -155,13 +187,18 @@ def draw(P, spec, *, workers: int = 1, log=print) -> dict:
     objs = [J_opt] + [float(J[i]) for i in idx]
     samples = [None] + idx
     logs = [np.log10([w[n] for n in COORDINATES]) for w in weights]
-    touched = N.edges(logs, c, spec.domain_decades, COORDINATES, lo, hi)
+    if spec.sampler == "sobol":
+        touched = N.edges(logs, c, spec.domain_decades, COORDINATES, lo, hi)
+    else:  # an axis of the box the set reaches, and a bound a member sits on
+        touched = N.local_edges(t[idx], h, V, COORDINATES) + [
+            f"{n} (bound)" for k, n in enumerate(COORDINATES)
+            if any(abs(x_[k] - lo) < 1e-12 or abs(x_[k] - hi) < 1e-12 for x_ in logs)]
     log(f"set: {len(weights)} members (member 0 + {len(idx)} points); edges: {touched or 'none'}", flush=True)
     on = min(spec.predictions_on, len(weights))
     t1 = time.perf_counter()
     log(f"design sets of members 0..{on - 1} ({workers} worker{'s' if workers > 1 else ''}) ...", flush=True)
     runs = forked_map(_predict_task, weights[:on], workers, (P, inputs))
-    members = {k: [None] * len(weights) for k in PREDICTIONS}
+    members = {k: [None] * on for k in PREDICTIONS}  # the first `on` members only: never "not computed"
     for m, (pred, err, dt) in enumerate(runs):
         if pred is None:
             log(f"  member {m}: design failed ({err})", flush=True)

@@ -44,7 +44,7 @@ UNITS = {
     "member_weights": "{coordinate: weight} per member (sigma_2, sigma_3 relative to sigma_1 = 1; c_p, c_v, r) [-]",
     "member_sample": "Sobol sample index per member (null: member 0, carried over)",
     "edges": "coordinates where a member reaches the domain's edge or the calibration's bound (spread a lower bound)",
-    "members": "{prediction: value per member} (J2 [-]; h2_is_spr bool; null: not predicted)",
+    "members": "{prediction: value per member} of the first predictions_on members (J2 [-]; h2_is_spr bool)",
     "spread": "{prediction: [lo, hi] over the predicted members} (null: not a number)",
 }
 
