@@ -11,3 +11,9 @@ criteria:
       Not fixed first. The published rows say the rule was "decided before applying it", but
       the zeta fit to rows 1-5 and its mu_cr predictions were committed first, in 2c6351d
       (2026-12-14 17:11); the rule and its code were committed in 01e3cdf (2026-12-14 22:25).
+  - id: near_optimal
+    where: data/damaren2000/parameters.yaml near_optimal
+    decides: the registered near-optimal set of the modal-damping fit (tolerance, the interval sampler, domain, points), and so the calibration spread of Table 2 rows 6-10 (issue 27, item 4)
+    committed_before:
+      criterion: "fc7dfc5"
+      governs: [src/replicate/damaren2000/results/near_optimal.py]

@@ -22,3 +22,23 @@ criteria:
     committed_before:
       criterion: "1007822"
       governs: [src/replicate/forbes2011/results/design_spread.py]
+  - id: near_optimal
+    where: data/forbes2011/parameters.yaml near_optimal
+    decides: the registered near-optimal set of the weight calibration (tolerance, points, seed, predictions_on), and so each prediction's calibration spread, the member-by-member orderings and the members a claim may name (issue 27, item 4)
+    committed_before:
+      criterion: "fc7dfc5"
+      governs: [src/replicate/forbes2011/near_optimal.py]
+  - id: near_optimal_sampler
+    where: data/forbes2011/parameters.yaml near_optimal.sampler
+    decides: the sampler of the near-optimal set (sobol_local, axis_scale 2), after the registered +-1 decade box held no member
+    committed_before:
+      criterion: "9681da2"
+      governs: [data/forbes2011/near_optimal.yaml]
+    process_deviation: >-
+      Revised after a run. The first registered sample (fc7dfc5: sobol, +-1 decade, 16384
+      points) was drawn on 2026-12-24 and stored as drawn (92651f7): no point within 10 % of
+      J*. The sampler was then changed to sobol_local (9681da2, 2026-12-24), a box defined by
+      the fit's own curvature; what had been read before the change (the first sample's
+      objectives and three predictions: member 0, the best sample point and member 0 with
+      c_v x 10) is listed in parameters.yaml near_optimal.sampler. Tolerance, points, seed and
+      predictions_on are those fixed first.

@@ -1054,6 +1054,7 @@ entries:
   source: Sec. 4
   kind: prediction
   compare: bool
+  spread: {result: near_optimal, key: members, index: h2_is_spr}
   tolerance:
     abs: 0
     rel: 0
@@ -1213,10 +1214,10 @@ entries:
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: J2_ritz, index: 3}
-      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
-    - a: {key: J2_ritz, index: 4, spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
-      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: J2_ritz, index: 3, members: {result: near_optimal, key: members, index: J2_ritz_4}}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
+    - a: {key: J2_ritz, index: 4, spreads: [{result: design_spread, key: table2_n5, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_ritz_5}}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   finding: ritz_stall
 - id: ordering_full_third
   result: ordering
@@ -1240,8 +1241,8 @@ entries:
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
-      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   group: single_link_full_vs_third
 - id: ordering_near_2_8
   result: ordering
