@@ -267,15 +267,18 @@ def test_every_resolution_band_that_names_J2_BAND_is_J2_BAND(root):
 
 
 def test_forbes2011_orderings_read_design_spread_and_the_dag_makes_it_an_input(root):
-    """The ordering rows read design_spread's J2 spreads, and the check rule of ``ordering``
-    waits for design_spread's summary (a stale spread would decide otherwise)."""
+    """The ordering rows read design_spread's J2 spreads and the weight calibration's
+    near-optimal set (member by member), and the check rule of ``ordering`` waits for both
+    summaries (a stale spread would decide otherwise)."""
     from replicate import dag, registry
 
     by_id = {e["id"]: e for e in load_published(root / "data" / "forbes2011" / "published.yaml")}
     for rid in ("ordering_full_third", "ordering_ritz45_third"):
-        assert ref_results(by_id[rid]) == ["design_spread"], rid
+        assert ref_results(by_id[rid]) == ["design_spread", "near_optimal"], rid
     entries = registry.entries(("forbes2011",))
     ordering = next(e for e in entries if e.result == "ordering")
-    assert dag.check_inputs(ordering, entries, root) == ["results/forbes2011/design_spread/summary.json"]
-    assert dag.check_inputs(ordering, [e for e in entries if e.result != "design_spread"], root) == []
+    assert dag.check_inputs(ordering, entries, root) == ["results/forbes2011/design_spread/summary.json",
+                                                         "results/forbes2011/near_optimal/summary.json"]
+    assert dag.check_inputs(ordering, [e for e in entries if e.result not in ("design_spread", "near_optimal")],
+                            root) == []
     assert by_id["twolink_mu08_passive_kyp"]["certificate"] == {"key": "passivity", "index": ["0.8", "kyp_status"]}

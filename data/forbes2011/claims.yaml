@@ -48,7 +48,10 @@ claims:
       lower under the primary and the tip-force families. Under 'torque + rate noise' (no Kp penalty) the ordering
       is not determined (family_full_below_third_rate_noise: every design runs to the Kp bound, the searches are
       path-dependent and the difference is ~1e-5), so that row is not evidence. The eq. (7) parameterization
-      alone, from its stored start, ends higher (full_order J2_eq7)."
+      alone, from its stored start, ends higher (full_order J2_eq7). Over the registered near-optimal set of
+      the weight calibration (result near_optimal, the optimum and 15 members with designs) full < third holds
+      for 15 and lies inside the band for one, so the primary family's rows are unresolved (issue 27, item 3)
+      and the verdict rests on the tip-force family's row alone."
     verdict: reproduced
 
   - id: ritz45_beat_third_order
@@ -64,7 +67,10 @@ claims:
       tip-force families. Without a Kp penalty ('torque + rate noise') every design runs towards the Kp bound,
       the searches are path-dependent and n = 4, 5 and the third-order design differ by ~1e-5: not determined
       (family_ritz45_below_third_rate_noise), so that family is no admissible choice for this claim (it was the
-      only one under which the claim held: verdict 'depends' until issue 23's perturbation test showed it flips)."
+      only one under which the claim held: verdict 'depends' until issue 23's perturbation test showed it flips).
+      Over the registered near-optimal set of the weight calibration (result near_optimal, 16 designed members)
+      n = 4 is above the third order for 13 and inside the band for 3, so the primary family's rows are
+      unresolved (issue 27, item 3) and the verdict rests on the tip-force family's row."
     verdict: not reproduced
     because: [ritz_stall]
 

@@ -2684,8 +2684,8 @@ entries:
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}]}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   same_as: ordering_full_third
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
@@ -2730,10 +2730,10 @@ entries:
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3]}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}]}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3], members: {result: near_optimal, key: members, index: J2_ritz_4}}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_ritz_5}}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   finding: ritz_stall
   same_as: ordering_ritz45_third
 - id: family_near_2_8_position_noise

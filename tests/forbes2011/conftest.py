@@ -22,7 +22,7 @@ def M(P):
 
 
 SINGLE = ("model", "calibration", "table2", "third_order", "full_order", "h2_optimal", "ritz_escape", "ordering",
-          "weights_sensitivity", "design_spread")
+          "weights_sensitivity", "design_spread", "near_optimal")
 TWOLINK = ("twolink_model", "twolink_decoupled", "table4", "twolink_full_order", "twolink_ordering",
            "twolink_tracking")
 
