@@ -80,6 +80,20 @@ choices:
       5 deg half-sample lag of the zero-order hold the model does include. At the 132 Hz
       second mode it lags 15 deg, which acts only on the knife-edge that the damping removes.
     sensitivity: "table2: mu_cr_current_loop (a first-order 500 Hz torque loop, chosen zeta)"
+  agreement_quite_good:
+    value: 0.1
+    unit: ""
+    reason: >-
+      Criterion for Sec. 5's "The agreement is quite good despite the fact that mu* was
+      determined using first order perturbation theory" (claims.yaml agreement_quite_good),
+      written and committed on its own before the code that applies it. The agreement is
+      between mu* and the stability boundary mu_cr, row by row over Table 2; "quite good" is
+      read as |mu_cr - mu*| <= 0.1 in every row: a tenth of the range of mu ([0, 1]), the
+      scale of Fig. 7's axes. Absolute, not relative, because mu* -> 0 in rows 9-10 makes a
+      relative gap meaningless there. Table 2's printed numbers were known when this was
+      written (they are the paper); no value of the model was computed under it. Applied to
+      the printed pairs (a consistency row, shown) and to the sampled-data model's mu_cr
+      against its mu* in all ten rows (the prediction row that decides the claim).
 # Table 2: inertia configurations [g m^2] as printed (converted to SI in params.py).
 table2_configurations:
   source: "Table 2"
