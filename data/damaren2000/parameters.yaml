@@ -80,6 +80,28 @@ choices:
       5 deg half-sample lag of the zero-order hold the model does include. At the 132 Hz
       second mode it lags 15 deg, which acts only on the knife-edge that the damping removes.
     sensitivity: "table2: mu_cr_current_loop (a first-order 500 Hz torque loop, chosen zeta)"
+  friction_range:
+    value: [0.4e-3, 10.0e-3]
+    unit: N m s/rad
+    reason: >-
+      Criterion for every friction-dependent claim (issue 28, item 4), written and committed
+      on its own before the sweep that applies it. The friction b1 (drive, disk 1) and b3
+      (support, disk 3) is not printed and not measured in the paper. Physical reason for the
+      range: viscous bearing friction on the support disk whose coast-down time constant
+      J3/b3 lies between about 2 s and 50 s (b3 = 9.4e-3 to 3.7e-4 N m s/rad with J3 =
+      18.725 g m^2), rounded to one fifth to five times the chosen 2e-3: small against the
+      control's damping Kd = 0.605 N m s/rad (at most 1.7 % of it), so the PD design of Sec.
+      5, which ignores friction, stays the design, and large enough to be the "unmodeled
+      effect" the paper names. b1 and b3 move together, with one scale factor: the paper
+      names "drive and support joint friction" together and nothing separates them. Grid: 5
+      points evenly spaced in log10 from 0.2x to 5x the chosen value (0.2, 0.447, 1, 2.236, 5
+      times 2e-3), the chosen value and the earlier 5x sensitivity included. Friction off (b1
+      = b3 = 0) lies outside the range: the paper's premise has friction in the plant (a_hat
+      oscillates "on account of ... friction"; D_t is "an effective viscous damping
+      constant"), so it is shown as an inadmissible choice and never flips a verdict. Rule:
+      a friction-dependent claim is 'depends' on the friction only if its verdict differs
+      between grid points of the range; one that holds (or fails) at every grid point is
+      decided so.
   agreement_quite_good:
     value: 0.1
     unit: ""

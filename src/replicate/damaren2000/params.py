@@ -127,7 +127,8 @@ def load(data_dir) -> Params:
     c = _section(doc, "controller", path, ("Kd", "Lambda", "Ts", "Gamma", "encoder_counts"))
     t = _section(doc, "trajectory", path, ("amplitude", "T"))
     ch = _section(doc, "choices", path, ("delay_samples", "a_hat_linearization", "friction_b1", "friction_b3",
-                                         "modal_damping", "torque_loop", "agreement_quite_good"))
+                                         "modal_damping", "torque_loop", "agreement_quite_good",
+                                         "friction_range"))
     names = {id(a): "apparatus", id(c): "controller", id(t): "trajectory", id(ch): "choices"}
 
     def kw(sec, name, **k):
