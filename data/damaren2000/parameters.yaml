@@ -102,6 +102,20 @@ choices:
       a friction-dependent claim is 'depends' on the friction only if its verdict differs
       between grid points of the range; one that holds (or fails) at every grid point is
       decided so.
+  mu_cr_tolerance_rule:
+    value: leave-one-out
+    unit: ""
+    reason: >-
+      Criterion for the tolerance of the Table 2 mu_cr rows (issue 28, item 6), written and
+      committed on its own before the code that applies it. It replaces twice the in-sample
+      residual sd of the zeta fit, which the calibration rows set themselves (row 3's
+      residual dominated it, so row 3 passed by construction). Rule: for each calibration
+      row i of rows 1-5, zeta is refitted by the same least squares on the other four rows
+      and row i is predicted; the tolerance is twice the root mean square of these five
+      out-of-sample errors, rounded up to the printed 0.001. It measures how well a one-zeta
+      model fitted to four rows predicts a fifth it has not seen, which is what rows 6-10
+      are, and no row's tolerance is set by its own residual. The same tolerance applies to
+      all ten mu_cr rows (rows 1-5 stay calibrated: shown, not counted).
   agreement_quite_good:
     value: 0.1
     unit: ""

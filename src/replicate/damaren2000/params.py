@@ -128,7 +128,7 @@ def load(data_dir) -> Params:
     t = _section(doc, "trajectory", path, ("amplitude", "T"))
     ch = _section(doc, "choices", path, ("delay_samples", "a_hat_linearization", "friction_b1", "friction_b3",
                                          "modal_damping", "torque_loop", "agreement_quite_good",
-                                         "friction_range"))
+                                         "friction_range", "mu_cr_tolerance_rule"))
     names = {id(a): "apparatus", id(c): "controller", id(t): "trajectory", id(ch): "choices"}
 
     def kw(sec, name, **k):
