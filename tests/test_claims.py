@@ -57,7 +57,7 @@ def test_evaluate_makes_report_entries():
     assert doc == {"paper": "damaren2000", "id": "c1", "claim": "the paper says so", "source": "Sec. 5",
                    "verdict": "reproduced", "why": "every evidence row reproduced", "recorded": "reproduced",
                    "evidence": ["a", "b"], "choices": {}, "note": "two lines", "because": [], "readings": {},
-                   "calibration_members": None, "member_choices": {}}
+                   "calibration_members": None, "member_choices": {}, "summarizes": []}
 
 
 def test_load_valid_file(tmp_path):
@@ -187,3 +187,29 @@ def test_evaluate_reads_why_and_proxy_from_the_rows():
     [doc] = evaluate("p", [_claim()], rows)
     assert doc["verdict"] == "reproduced"
     assert "unresolved, dropped (inconclusive): a" in doc["why"] and "b (stand-in)" in doc["why"]
+
+
+
+def test_a_summary_claim_is_reproduced_only_if_every_named_claim_is(tmp_path):
+    """``summarizes`` (issue 28: "all theoretical predictions were validated"): the verdict is
+    derived from the named claims, the evidence shown is theirs, and load_claims refuses a
+    summary with evidence of its own or naming an unknown claim."""
+    from replicate.claims import ClaimsError, load_claims, summary_verdict
+
+    rows = [{"paper": "p", "id": i, "status": s, "kind": "prediction"}
+            for i, s in (("a", "reproduced"), ("b", "deviation"))]
+    c1, c2 = _claim(id="c1", evidence=["a"]), _claim(id="c2", evidence=["b"])
+    summ = {"id": "all", "claim": "all validated", "source": "Conclusions", "summarizes": ["c1", "c2"]}
+    docs = {d["id"]: d for d in evaluate("p", [summ, c1, c2], rows)}
+    assert docs["all"]["verdict"] == "not reproduced" and docs["all"]["evidence"] == ["a", "b"]
+    assert docs["all"]["summarizes"] == ["c1", "c2"] and "not reproduced: c2" in docs["all"]["why"]
+    assert summary_verdict(summ, {"c1": "reproduced", "c2": "reproduced"})[0] == "reproduced"
+    assert summary_verdict(summ, {"c1": "reproduced", "c2": "untestable"})[0] == "untestable"
+    assert summary_verdict(summ, {"c1": "depends", "c2": "untestable"})[0] == "depends"
+    for bad, match in (({"evidence": ["a"]}, "has no 'evidence' of its own"),
+                       ({"summarizes": ["c9"]}, "summarizes 'c9', which is not a claim"),
+                       ({"summarizes": []}, "non-empty list")):
+        f = tmp_path / "claims.yaml"
+        f.write_text(yaml.safe_dump({"paper": "p", "claims": [dict(summ, **bad), dict(c1, choices={}),]}))
+        with pytest.raises(ClaimsError, match=match):
+            load_claims(f)

@@ -45,12 +45,13 @@ from __future__ import annotations
 from pathlib import Path
 
 __all__ = ["ClaimsError", "VERDICTS", "CHOICE_KEYS", "load_claims", "verdict", "evaluate", "reading_verdicts",
-           "calibration_members"]
+           "calibration_members", "claim_verdict", "summary_verdict"]
 
 from replicate.errors import InputError
 from replicate.vocabulary import PREDICTIVE, UNRESOLVED_REASONS, VERDICTS  # noqa: E402  (defined once, re-exported)
 REQUIRED = ("id", "claim", "source")
-KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict", "because", "primary", "primary_why")
+KEYS = REQUIRED + ("evidence", "choices", "untestable", "note", "verdict", "because", "primary", "primary_why",
+                   "summarizes")
 #: the keys of one choice in its full form (``choices: {name: {rows, admissible, why, ...}}``)
 CHOICE_KEYS = ("rows", "admissible", "why", "reading", "untestable", "member")
 
@@ -88,12 +89,20 @@ def load_claims(path, row_ids=None) -> list[dict]:
         if "verdict" in c and c["verdict"] not in VERDICTS:
             raise ClaimsError(f"{where}: verdict {c['verdict']!r} not one of {', '.join(VERDICTS)}")
         evidence = c.get("evidence", [])
+        if "summarizes" in c:
+            ids = c["summarizes"]
+            if not isinstance(ids, list) or not ids or not all(isinstance(x, str) for x in ids):
+                raise ClaimsError(f"{where}: 'summarizes' must be a non-empty list of claim ids")
+            clash = [k for k in ("evidence", "choices", "untestable", "primary") if k in c]
+            if clash:
+                raise ClaimsError(f"{where}: a claim that summarizes others has no '{clash[0]}' of its own "
+                                  f"(its verdict is derived from the claims it names)")
         if not isinstance(evidence, list) or not all(isinstance(x, str) for x in evidence):
             raise ClaimsError(f"{where}: 'evidence' must be a flat list of published row ids")
         choices, info, members = _choices(c.get("choices", {}), where)
         c = dict(c, choices=choices, choice_info=info, member_choices=members)
         _check_readings(c, where)
-        if not evidence and not str(c.get("untestable", "")).strip():
+        if not evidence and not str(c.get("untestable", "")).strip() and "summarizes" not in c:
             raise ClaimsError(f"{where}: no 'evidence'; say why nothing tests it under 'untestable'")
         because = c.get("because", [])
         if not isinstance(because, list) or not all(isinstance(x, str) for x in because):
@@ -109,7 +118,43 @@ def load_claims(path, row_ids=None) -> list[dict]:
                 if x not in row_ids:
                     raise ClaimsError(f"{where}: evidence row '{x}' is not an id of published.yaml")
         out.append(c)
+    ids = {c["id"] for c in out}
+    for c in out:
+        for x in c.get("summarizes", []):
+            if x not in ids:
+                raise ClaimsError(f"{path}: claim '{c['id']}': summarizes '{x}', which is not a claim of this file")
+            if "summarizes" in next(d for d in out if d["id"] == x):
+                raise ClaimsError(f"{path}: claim '{c['id']}': summarizes '{x}', which itself summarizes others")
     return out
+
+
+def summary_verdict(claim: dict, verdicts: dict) -> tuple[str, str]:
+    """The verdict of a claim that ``summarizes`` others ("all theoretical predictions were
+    validated"), from their verdicts ``{claim id: verdict}``: ``reproduced`` only if every
+    one is; else ``not reproduced`` if one is, else ``depends`` if one does, else
+    ``untestable``."""
+    named = claim["summarizes"]
+    by = {v: [x for x in named if verdicts[x] == v] for v in VERDICTS}
+    for v in ("not reproduced", "depends", "untestable"):
+        if by[v]:
+            return v, (f"summarizes {len(named)} claims, {len(by['reproduced'])} reproduced; {v}: "
+                       + ", ".join(by[v]))
+    return "reproduced", f"summarizes {len(named)} claims, every one reproduced"
+
+
+def claim_verdict(claim: dict, status: dict, kinds=None, why=None, proxy=None, members=None,
+                  verdicts: dict | None = None) -> tuple[str, str, dict]:
+    """``(verdict, why, readings)`` of one claim: a claim that ``summarizes`` others from
+    ``verdicts`` (:func:`summary_verdict`), a claim with readings by its primary reading
+    (:func:`reading_verdicts`), any other by :func:`verdict`."""
+    if "summarizes" in claim:
+        return (*summary_verdict(claim, verdicts or {}), {})
+    readings = reading_verdicts(claim, status, kinds, why, proxy, members)
+    if readings:
+        v, w = readings[claim["primary"]]
+        return v, (f"under the primary reading '{claim['primary']}' "
+                   f"({' '.join(str(claim['primary_why']).split())}): {w}"), readings
+    return (*verdict(claim, status, kinds, why, proxy, members), {})
 
 
 def _choices(raw, where: str) -> tuple[dict, dict, dict]:
@@ -331,25 +376,25 @@ def evaluate(paper: str, claims: list[dict], rows: list[dict]) -> list[dict]:
     whys = {r["id"]: r.get("why", "") for r in mine}
     proxy = {r["id"]: r.get("proxy") for r in mine}
     members = {r["id"]: list(r["members_reproducing"]) for r in mine if r.get("members_reproducing") is not None}
-    out = []
-    for c in claims:
-        readings = reading_verdicts(c, status, kinds, whys, proxy, members)
-        if readings:
-            v, why = readings[c["primary"]]
-            why = f"under the primary reading '{c['primary']}' ({' '.join(str(c['primary_why']).split())}): {why}"
-        else:
-            v, why = verdict(c, status, kinds, whys, proxy, members)
-        counted = [x for x in c.get("evidence", []) if kinds.get(x) in PREDICTIVE and status.get(x) != "unresolved"]
+    out, verdicts = {}, {}
+    for c in sorted(claims, key=lambda c: "summarizes" in c):  # the summaries after what they name
+        v, why, readings = claim_verdict(c, status, kinds, whys, proxy, members, verdicts)
+        verdicts[c["id"]] = v
+        evidence = list(c.get("evidence", []))
+        if "summarizes" in c:  # the named claims' evidence, each row once
+            evidence = list(dict.fromkeys(x for k in c["summarizes"] for x in out[k]["evidence"]))
+        counted = [x for x in evidence if kinds.get(x) in PREDICTIVE and status.get(x) != "unresolved"]
         note = " ".join(str(c.get("note", "")).split())
-        out.append({"paper": paper, "id": c["id"], "claim": " ".join(str(c["claim"]).split()),
-                    "source": str(c["source"]), "verdict": v, "why": why,
-                    "recorded": c.get("verdict"), "evidence": list(c.get("evidence", [])),
-                    "choices": {k: list(v) for k, v in c.get("choices", {}).items()},
-                    "note": note, "because": list(c.get("because", [])),
-                    "readings": {k: rv for k, (rv, _) in readings.items()},
-                    "calibration_members": calibration_members(counted, status, members),
-                    "member_choices": {k: m["member"] for k, m in c.get("member_choices", {}).items()}})
-    return out
+        out[c["id"]] = {"paper": paper, "id": c["id"], "claim": " ".join(str(c["claim"]).split()),
+                        "source": str(c["source"]), "verdict": v, "why": why,
+                        "recorded": c.get("verdict"), "evidence": evidence,
+                        "choices": {k: list(v) for k, v in c.get("choices", {}).items()},
+                        "note": note, "because": list(c.get("because", [])),
+                        "readings": {k: rv for k, (rv, _) in readings.items()},
+                        "calibration_members": calibration_members(counted, status, members),
+                        "member_choices": {k: m["member"] for k, m in c.get("member_choices", {}).items()},
+                        "summarizes": list(c.get("summarizes", []))}
+    return [out[c["id"]] for c in claims]
 
 
 def reading_verdicts(claim: dict, status: dict, kinds=None, why=None, proxy=None, members=None) -> dict:

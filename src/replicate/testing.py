@@ -41,7 +41,7 @@ from typing import Any, Callable, Iterable
 import pytest
 
 from replicate.check import check_entry, load_published, pick, ref_results
-from replicate.claims import load_claims, verdict
+from replicate.claims import claim_verdict, load_claims, summary_verdict
 from replicate.errors import InputError
 
 __all__ = ["Published", "HarnessError", "deviation_reason", "compute_results", "compute_values", "module_published",
@@ -177,9 +177,12 @@ class Published:
 
     def verdict(self, claim: dict, values: dict) -> tuple[str, str]:
         """``(verdict, why)`` of a claim from its evidence rows' statuses in ``values``."""
+        if "summarizes" in claim:  # derived from the verdicts of the claims it names
+            named = {c["id"]: c for c in self.claims}
+            return summary_verdict(claim, {x: self.verdict(named[x], values)[0] for x in claim["summarizes"]})
         rows = {x: self.row(self.by_id[x], values) for x in self.evidence(claim)}
-        return verdict(claim, {x: r["status"] for x, r in rows.items()}, {x: r["kind"] for x, r in rows.items()},
-                       {x: r["why"] for x, r in rows.items()}, {x: r["proxy"] for x, r in rows.items()})
+        return claim_verdict(claim, {x: r["status"] for x, r in rows.items()}, {x: r["kind"] for x, r in rows.items()},
+                             {x: r["why"] for x, r in rows.items()}, {x: r["proxy"] for x, r in rows.items()})[:2]
 
     # ------------------------------------------------------------------ the tests
     def number_test(self, values: str | Callable[[dict], str] = "paper_values",
