@@ -3,7 +3,7 @@
 criteria:
   - id: mu_cr_tolerance
     where: data/damaren2000/published.yaml
-    decides: the tolerance of the Table 2 mu_cr rows (twice the residual standard deviation of the zeta fit)
+    decides: the tolerance of the Table 2 mu_cr rows until issue 28 (twice the in-sample residual standard deviation of the zeta fit; superseded by mu_cr_tolerance_loo, kept as the record)
     committed_before:
       criterion: "01e3cdf"
       governs: [src/replicate/damaren2000/table2.py, src/replicate/damaren2000/results/table2.py]
@@ -11,3 +11,15 @@ criteria:
       Not fixed first. The published rows say the rule was "decided before applying it", but
       the zeta fit to rows 1-5 and its mu_cr predictions were committed first, in 2c6351d
       (2026-12-14 17:11); the rule and its code were committed in 01e3cdf (2026-12-14 22:25).
+  - id: agreement_quite_good
+    where: data/damaren2000/parameters.yaml choices.agreement_quite_good
+    decides: the reading of "the agreement is quite good" (|mu_cr - mu*| <= 0.1 in every Table 2 row), and so the verdict of claim agreement_quite_good
+    committed_before:
+      criterion: "c1bccbe"
+      governs: [src/replicate/damaren2000/agreement.py]
+  - id: mu_cr_tolerance_loo
+    where: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule
+    decides: the tolerance of the Table 2 mu_cr rows (twice the rms leave-one-out error of the zeta fit on rows 1-5), replacing mu_cr_tolerance
+    committed_before:
+      criterion: "429ca70"
+      governs: [src/replicate/damaren2000/cross_validation.py]

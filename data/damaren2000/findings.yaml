@@ -4,20 +4,20 @@
 # claims.yaml name those they rest on (because:). First cut (issue 27); the per-paper pass refines it.
 paper: damaren2000
 findings:
-  - id: row1_low_mu_unstable
-    finding: "In the sampled-data model the collocated rate loop of Table 2's row 1 (J1 = 0.508 g m^2, the smallest collocated inertia) is unstable at low mu with the printed Kd and Ts, under every documented choice."
-    kind: model limitation
-    evidence: [table2_mu_cr_lower_1]
+  - id: low_mu_collocated_rate_loop
+    finding: "The printed gains and sample time cannot stabilize Table 2's row 1 at low mu: there the collocated sampled loop is a free J1 under zero-order hold with backward-difference rate feedback, stable only while (1 - mu) (Kd + a_hat Lambda) Ts / (2 J1) stays below Jury's threshold, which J1 = 0.508 g m^2 exceeds for mu below 0.66 (0.54 with a_hat = 0; with one sample of delay rows 2 and 7 too)."
+    kind: paper inconsistency
+    evidence: [table2_low_mu_closed_form_1, table2_low_mu_closed_form_2, table2_low_mu_closed_form_7]
     note: >-
-      One phenomenon under four modelling choices (a_hat = M_t or 0, zero or one sample of
-      delay): the lower end of row 1's stable interval is 0.662, 0.866, 0.545 and 0.821
-      (table2 mu_cr_lower_by_choice), 0.708 with a 500 Hz torque loop, above 0.6 for damping
-      up to 20 %; rows 2-10 are stable down to mu = 0. The cause is not established: either
-      the apparatus had something our sampled loop lacks (its rate measurement or filtering,
-      its amplifier), or the experiment never ran row 1 at low mu (Table 2 prints only mu_cr,
-      and "stability was achieved for values of mu < mu_cr" may mean the values tried). It
-      is not counted a paper inconsistency because the instability rests on our model of
-      the implementation, which the paper does not print.
+      The closed form (model.low_mu_lower_bound) uses only the printed Kd, Lambda, Ts, J1 and
+      M_t, the zero-order hold of the DSP and the "simple differencing" Sec. 5 states; it gives
+      the sampled model's lower end within 0.01 in every row under every a_hat / delay choice
+      (table2 mu_lower_closed_form_by_choice against mu_cr_lower_by_choice). So the literal
+      reading of "stability was achieved for values of mu < mu_cr" cannot hold for row 1 with
+      the printed numbers: a paper inconsistency, unless the apparatus filtered its rate
+      estimate (not printed) or the experiment never ran row 1 at low mu (the plausible reading,
+      which nothing printed can test). Before issue 28 this was a model limitation tested on
+      row 1 alone.
   - id: omega2_table1
     finding: "Table 1's inertias and stiffnesses give a second natural frequency of 132.2 Hz through eq. (40), not the calculated 113 Hz the paper prints for the same configuration."
     kind: paper inconsistency
@@ -68,3 +68,21 @@ findings:
       (fig5 friction_sensitivity). The paper's own explanation of the claim names friction,
       so the friction-off choice is against its premise (issue 27 item 6: an inadmissible
       choice would not flip the verdict).
+  - id: mode2_not_at_mu_star
+    finding: "Sec. 3's statements on all vibration modes at mu* hold for mode 1 only: in the exact eq. (40) model with Table 1, mode 2's output coefficient vanishes at mu = 1.027, not at mu* = 0.973, so mode 2 stays observable at mu* and stable under small rate feedback for mu* < mu < 1.027."
+    kind: paper inconsistency
+    evidence: [model_mode2_unobservable]
+    note: >-
+      Eq. (21) is first-order perturbation theory (M_nc >> M_co) and gives one mu* for every
+      mode; the exact residues of eqs. (9)-(10) give each mode its own limit (model
+      mu_passive_limits: 0.9734, 1.0266). tests/damaren2000/test_errata.py test_eq21_text_sign
+      holds mode 2 stable above mu* over the grid.
+  - id: minimum_phase_beyond_mu_star
+    finding: "In the eq. (40) model G(s) loses passivity at mu* but not minimum phase: its zeros stay on the imaginary axis (in the left half plane with damping) up to mu = 1, and the right-half-plane zero Sec. 3 expects above mu* appears only for mu > 1."
+    kind: paper inconsistency
+    evidence: [model_nonminimum_phase_above]
+    note: >-
+      For mu* < mu < 1 the zero pair of mode 1 moves above mode 1's frequency (interlacing of
+      poles and zeros, hence passivity, is lost) without leaving the imaginary axis (model
+      zeros_max_real_part; model.zeros_undamped, cross-checked against the transmission zeros
+      of the state-space model in tests/damaren2000/test_model.py).

@@ -180,9 +180,9 @@ entries:
     source: "Table 2, row 1"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of that fit (each of rows 1-5 predicted by zeta refitted on the other four), rounded up to the printed 0.001 (table2: mu_cr_loo_errors, mu_cr_tolerance; a test holds this tolerance to it). Before issue 28: twice the in-sample residual sd, 0.012, which this row and row 3 set themselves"
   - id: table2_mu_cr_2
     result: table2
     key: mu_cr
@@ -194,9 +194,9 @@ entries:
     source: "Table 2, row 2"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of that fit (each of rows 1-5 predicted by zeta refitted on the other four), rounded up to the printed 0.001 (table2: mu_cr_loo_errors, mu_cr_tolerance; a test holds this tolerance to it). Before issue 28: twice the in-sample residual sd, 0.012, which this row and row 3 set themselves"
   - id: table2_mu_cr_3
     result: table2
     key: mu_cr
@@ -208,9 +208,9 @@ entries:
     source: "Table 2, row 3"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of that fit (each of rows 1-5 predicted by zeta refitted on the other four), rounded up to the printed 0.001 (table2: mu_cr_loo_errors, mu_cr_tolerance; a test holds this tolerance to it). Before issue 28: twice the in-sample residual sd, 0.012, which this row and row 3 set themselves"
   - id: table2_mu_cr_4
     result: table2
     key: mu_cr
@@ -222,9 +222,9 @@ entries:
     source: "Table 2, row 4"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of that fit (each of rows 1-5 predicted by zeta refitted on the other four), rounded up to the printed 0.001 (table2: mu_cr_loo_errors, mu_cr_tolerance; a test holds this tolerance to it). Before issue 28: twice the in-sample residual sd, 0.012, which this row and row 3 set themselves"
   - id: table2_mu_cr_5
     result: table2
     key: mu_cr
@@ -236,9 +236,9 @@ entries:
     source: "Table 2, row 5"
     kind: calibrated
     fit: damaren2000/table2
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance rule (decided before applying it): twice the residual standard deviation of that fit, s = sqrt(sum r^2 / (5 - 1)) over the five calibration rows with one parameter fitted, rounded up to the printed 0.001 (table2: mu_cr_residual_sd, mu_cr_tolerance; a test holds this tolerance to it)"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary used (with rows 1-5) to fit the one unstated scalar, the modal damping ratio. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of that fit (each of rows 1-5 predicted by zeta refitted on the other four), rounded up to the printed 0.001 (table2: mu_cr_loo_errors, mu_cr_tolerance; a test holds this tolerance to it). Before issue 28: twice the in-sample residual sd, 0.012, which this row and row 3 set themselves"
   - id: table2_mu_cr_6
     result: table2
     key: mu_cr
@@ -250,9 +250,9 @@ entries:
     source: "Table 2, row 6"
     kind: experimental
     finding: zeta_per_configuration
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of the fit on rows 1-5, rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as a one-zeta model fitted to four rows predicts the fifth. Before issue 28: twice the in-sample residual sd, 0.012"
     deviation: >-
       Predicted 0.516 against 0.563 measured. Row 6 is the only configuration with disk 2 in place (J2 = 1.908 g m^2). The model includes J2 exactly, and reproducing this row alone needs modal damping zeta = 3.9 % (zeta_row_match) against the 1.1 % fitted on rows 1-5: one damping ratio for all configurations is the model's limit here. Outside the tolerance under every a_hat / delay choice (status_by_choice). The paper calls this row its worst case for mu* too.
   - id: table2_mu_cr_7
@@ -266,9 +266,9 @@ entries:
     source: "Table 2, row 7"
     kind: experimental
     finding: zeta_per_configuration
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of the fit on rows 1-5, rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as a one-zeta model fitted to four rows predicts the fifth. Before issue 28: twice the in-sample residual sd, 0.012"
     deviation: >-
       Predicted 0.490 against 0.462 measured: this row alone needs zeta = 0.47 % (zeta_row_match), a lighter-damped configuration (J3 = 1.9 g m^2: higher first-mode frequency, different wire clamping) than the 1.1 % fitted on rows 1-5. Outside the tolerance under every a_hat / delay choice (status_by_choice).
   - id: table2_mu_cr_8
@@ -281,9 +281,9 @@ entries:
     unit: ""
     source: "Table 2, row 8"
     kind: experimental
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of the fit on rows 1-5, rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as a one-zeta model fitted to four rows predicts the fifth. Before issue 28: twice the in-sample residual sd, 0.012"
   - id: table2_mu_cr_9
     result: table2
     key: mu_cr
@@ -295,9 +295,9 @@ entries:
     source: "Table 2, row 9"
     kind: experimental
     finding: zeta_per_configuration
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of the fit on rows 1-5, rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as a one-zeta model fitted to four rows predicts the fifth. Before issue 28: twice the in-sample residual sd, 0.012"
     deviation: >-
       Predicted 0.255 against 0.277 measured: this row alone needs zeta = 1.8 % (zeta_row_match), against the 1.1 % fitted on rows 1-5. With the plain PD linearization (a_hat = 0, zeta refitted to 1.8 %) the row is predicted 0.269, within the tolerance (status_changed_rows_by_choice: zero_delay0, zero_delay1).
   - id: table2_mu_cr_10
@@ -310,9 +310,92 @@ entries:
     unit: ""
     source: "Table 2, row 10"
     kind: experimental
-    tolerance: {abs: 0.012, rel: 0}
-    tolerance_rule: {reason: calibrated fit residual, criterion: src/replicate/damaren2000/results/table2.py mu_cr_tolerance, residual: {abs: 0.012}}
-    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance: the rule of the calibration rows, twice the post-fit residual standard deviation rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as the fitted rows scatter about the one-zeta model"
+    tolerance: {abs: 0.015, rel: 0}
+    tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
+    reason: "experimental boundary predicted by the sampled-data model with zeta fitted to rows 1-5 only. Tolerance (parameters.yaml choices.mu_cr_tolerance_rule, fixed first): twice the rms leave-one-out error of the fit on rows 1-5, rounded up to the printed 0.001 (table2: mu_cr_tolerance): a prediction counts if it is as close as a one-zeta model fitted to four rows predicts the fifth. Before issue 28: twice the in-sample residual sd, 0.012"
+  - id: model_mode2_unobservable
+    result: model
+    key: mu_passive_limits
+    index: 1
+    quantity: "mu at which mode 2 becomes unobservable in rho_mu (its residue c_2 b_2 of eqs. 9-10 vanishes), Table 1"
+    value: 0.973
+    printed: "When mu = mu*, the summation over the vibration modes vanishes (all vibration modes become unobservable)"
+    digits: "0.973"
+    unit: ""
+    source: "Sec. 3, after eq. (21), with mu* = 0.973 of Sec. 5"
+    kind: prediction
+    finding: mode2_not_at_mu_star
+    tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
+    reason: "'all vibration modes' at mu*: mode 2's residue must vanish at the printed mu* too (mode 1's is passivity_limit_nominal); half a unit of the printed 0.973"
+    deviation: >-
+      Mode 2's residue vanishes at mu = 1.027, not at mu* = 0.973: at mu* its output
+      coefficient c_2 is 5.2 % of its collocated value b_2, against 0.02 % for mode 1
+      (output_over_input_coefficient_at_mu_star), so mode 2 stays observable. Eq. (21) is first-order perturbation theory, one mu* for every mode;
+      the exact residues of eq. (40) give each mode its own.
+  - id: model_rate_feedback_stabilizes_below
+    result: model
+    key: small_rate_feedback_stabilizes_every_mode_below_mu_star
+    compare: bool
+    quantity: "small rate feedback u = -eps rho_mu' (eps = 1e-3) stabilizes both vibration modes at every mu < mu* (grid 0-1.2, step 0.01)"
+    value: true
+    printed: "All modes are stabilized when mu < mu*"
+    unit: ""
+    source: "Sec. 3, after eq. (21)"
+    kind: prediction
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "a yes/no statement over every mode and every mu below mu*, on the undamped eq. (40) model"
+  - id: model_rate_feedback_destabilizes_all_above
+    result: model
+    key: small_rate_feedback_destabilizes_every_mode_above_mu_star
+    compare: bool
+    quantity: "small rate feedback destabilizes both vibration modes at every mu > mu* (grid up to 1.2)"
+    value: true
+    printed: "all of them are destabilized when mu > mu*"
+    unit: ""
+    source: "Sec. 3, after eq. (21)"
+    kind: prediction
+    finding: mode2_not_at_mu_star
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "a yes/no statement over every mode and every mu above mu*, on the undamped eq. (40) model"
+    deviation: >-
+      Mode 1 is destabilized above mu*, but mode 2 stays stable for mu = 0.98 to 1.02 of the
+      grid (mode2_stable_above_mu_star_mu), up to its own limit 1.027: only mode 1's residue
+      changes sign at mu*.
+  - id: model_minimum_phase_below
+    result: model
+    key: minimum_phase_below_mu_star
+    compare: bool
+    quantity: "G(s) = rho_mu / f has no right-half-plane zero at every mu < mu* (undamped eq. 40, grid step 0.01)"
+    value: true
+    printed: "For mu < mu*, the I/O map is passive, hence minimum phase and causal inversion is possible"
+    unit: ""
+    source: "Sec. 3, end"
+    kind: prediction
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "a yes/no statement; zeros from the modal expansion (model.zeros_undamped), right half plane meaning real part above 1e-6 of the largest natural frequency"
+  - id: model_nonminimum_phase_above
+    result: model
+    key: nonminimum_phase_above_mu_star
+    compare: bool
+    quantity: "G(s) has a right-half-plane zero at every mu > mu* (grid to 1.2, mu = 1 skipped)"
+    value: true
+    printed: "For mu > mu*, one expects nonminimum phase behavior and causal inversion would be impossible"
+    unit: ""
+    source: "Sec. 3, end"
+    kind: prediction
+    finding: minimum_phase_beyond_mu_star
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "a yes/no statement ('one expects') over mu above mu*"
+    deviation: >-
+      For mu* < mu < 1 the zeros stay on the imaginary axis (undamped; in the left half plane
+      with the calibrated damping): G(s) loses passivity at mu* but stays minimum phase, the
+      zero pair of mode 1 moving above mode 1's frequency instead of leaving the axis. The
+      right-half-plane zero appears only for mu > 1, beyond the tip.
   - id: model_rigid_eig_re
     result: model
     key: rigid_eigenvalues
@@ -419,7 +502,7 @@ entries:
     printed: "0.63 s"
     unit: s
     source: "Sec. 5, after eq. (41)"
-    kind: experimental
+    kind: prediction
     finding: time_constant_undefined
     tolerance: {abs: 0.005, rel: 0}
     tolerance_rule: half-unit
@@ -478,10 +561,10 @@ entries:
     printed: "mu* <= mu_cr in all cases"
     unit: ""
     source: "Sec. 5, discussion of Fig. 7"
-    kind: experimental
+    kind: consistency
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
-    reason: "the paper's statement is about the measured mu_cr: the computed mu* of eq. (21) against the mu_cr Table 2 prints, every row (row 1 is equality at three decimals, as printed)"
+    reason: "consistency (issue 28: the printed table checked against itself; our mu* equals the printed one to its three decimals, so nothing of the model is tested here). The paper's statement is about the measured mu_cr: the computed mu* of eq. (21) against the mu_cr Table 2 prints, every row (row 1 is equality at three decimals, as printed)"
   - id: table2_conservative
     result: table2
     key: mu_star_le_mu_cr
@@ -495,73 +578,265 @@ entries:
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "a statement about all ten rows, checked as a boolean on the computed mu_cr. zeta is fitted to the mu_cr values of rows 1-5, not to this inequality, and neither the sampling nor the fit guarantees it; it holds under every a_hat / delay choice (mu_star_le_mu_cr_by_choice)"
-  - id: table2_mu_cr_lower_1
+  - id: table2_stable_below_mu_cr
     result: table2
-    key: mu_cr_lower
-    index: 0
-    quantity: "lower end of the stable mu interval containing mu*, row 1 (null: stable for every mu < mu_cr)"
-    value: null
+    key: stable_below_mu_cr_every_row_converged_delay0
+    compare: bool
+    quantity: "every Table 2 row stable for every mu in [0, mu_cr): a_hat = M_t, no delay (the chosen configuration)"
+    value: true
     printed: "In each case, stability was achieved for values of mu < mu_cr"
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
-    finding: row1_low_mu_unstable
+    group: stable_below_mu_cr_literal
+    finding: low_mu_collocated_rate_loop
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
-    reason: "the paper's statement for every row, tested in the row where the model disagrees (rows 2-10 are stable down to mu = 0 under the chosen configuration; tests/damaren2000/test_table2.py): the lower end must be null"
+    reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice converged_delay0 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
     deviation: >-
       Row 1 (J1 = 0.508 g m^2, the smallest collocated inertia) is stable only for mu in
       [0.662, 0.974]: below 0.662 the collocated rate loop is unstable, at about 98 Hz with
-      spectral radius 1.71 at mu = 0. No documented choice removes it: the lower end is 0.662,
-      0.866, 0.545, 0.821 for a_hat = M_t or 0 and zero or one sample of delay
-      (mu_cr_lower_by_choice), 0.708 with a 500 Hz torque loop (mu_cr_lower_current_loop), and
-      it stays above 0.6 for damping up to 20 %. Table 2 prints only mu_cr, so whether the
-      experiment ran row 1 at low mu is not known.
-  - id: table2_mu_cr_lower_1_delay1
+      spectral radius 1.71 at mu = 0; rows 2-10 are stable down to mu = 0. The closed form
+      (model.low_mu_lower_bound): at low mu the loop is a free J1 under zero-order hold with
+      backward-difference rate feedback, stable while (1 - mu) kv Ts / (2 J1) < (2 - r) / (2 +
+      r), r = kp Ts / kv; with kv = Kd + M_t Lambda = 0.822 N m s/rad row 1 has kv Ts / (2 J1)
+      = 2.86 against 0.971, so it is unstable below 0.661 (the sampled model: 0.662). It also
+      stays above 0.6 for damping up to 20 %, and is 0.708 with a 500 Hz torque loop
+      (mu_cr_lower_current_loop).
+  - id: table2_stable_below_mu_cr_delay1
     result: table2
-    key: mu_cr_lower_converged_delay1
-    index: 0
-    quantity: "row 1 lower end of the stable interval, one sample of delay (zeta refitted)"
-    value: null
+    key: stable_below_mu_cr_every_row_converged_delay1
+    compare: bool
+    quantity: "every Table 2 row stable for every mu in [0, mu_cr): a_hat = M_t, one sample of delay (zeta refitted)"
+    value: true
     printed: "In each case, stability was achieved for values of mu < mu_cr"
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
-    finding: row1_low_mu_unstable
+    group: stable_below_mu_cr_literal
+    finding: low_mu_collocated_rate_loop
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
-    reason: "the statement under the alternative delay choice (parameters.yaml delay_samples)"
-    deviation: "Unstable below 0.866 with one sample of delay: see table2_mu_cr_lower_1."
-  - id: table2_mu_cr_lower_1_pd
+    reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice converged_delay1 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
+    deviation: >-
+      With one sample of delay the threshold falls to 0.398 and three rows are unstable at
+      low mu: row 1 below 0.866, row 2 below 0.363, row 7 below 0.186 (closed form 0.861,
+      0.358, 0.181).
+  - id: table2_stable_below_mu_cr_pd
     result: table2
-    key: mu_cr_lower_zero_delay0
-    index: 0
-    quantity: "row 1 lower end of the stable interval, a_hat = 0 (plain PD; zeta refitted)"
-    value: null
+    key: stable_below_mu_cr_every_row_zero_delay0
+    compare: bool
+    quantity: "every Table 2 row stable for every mu in [0, mu_cr): a_hat = 0 (plain PD), no delay (zeta refitted)"
+    value: true
     printed: "In each case, stability was achieved for values of mu < mu_cr"
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
-    finding: row1_low_mu_unstable
+    group: stable_below_mu_cr_literal
+    finding: low_mu_collocated_rate_loop
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
-    reason: "the statement under the alternative linearization (parameters.yaml a_hat_linearization)"
-    deviation: "Unstable below 0.545 with a_hat = 0: see table2_mu_cr_lower_1."
-  - id: table2_mu_cr_lower_1_pd_delay1
+    reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice zero_delay0 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
+    deviation: >-
+      With a_hat = 0 the rate gain is Kd = 0.605 N m s/rad, kv Ts / (2 J1) = 2.11 in row 1
+      against 0.961: row 1 is unstable below 0.545 (closed form 0.544).
+  - id: table2_stable_below_mu_cr_pd_delay1
     result: table2
-    key: mu_cr_lower_zero_delay1
-    index: 0
-    quantity: "row 1 lower end of the stable interval, a_hat = 0 and one sample of delay (zeta refitted)"
-    value: null
+    key: stable_below_mu_cr_every_row_zero_delay1
+    compare: bool
+    quantity: "every Table 2 row stable for every mu in [0, mu_cr): a_hat = 0 and one sample of delay (zeta refitted)"
+    value: true
     printed: "In each case, stability was achieved for values of mu < mu_cr"
     unit: ""
     source: "Sec. 5, Table 2 discussion"
     kind: experimental
-    finding: row1_low_mu_unstable
+    group: stable_below_mu_cr_literal
+    finding: low_mu_collocated_rate_loop
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
-    reason: "the statement under both alternative choices"
-    deviation: "Unstable below 0.821 with a_hat = 0 and one sample of delay: see table2_mu_cr_lower_1."
+    reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice zero_delay1 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
+    deviation: >-
+      With a_hat = 0 and one sample of delay: row 1 below 0.821, row 2 below 0.126, row 7
+      below 0.125 (closed form 0.814, 0.118, 0.118).
+  - id: table2_low_mu_closed_form_1
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 0
+    compare: bool
+    quantity: "row 1: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_2
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 1
+    compare: bool
+    quantity: "row 2: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_3
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 2
+    compare: bool
+    quantity: "row 3: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_4
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 3
+    compare: bool
+    quantity: "row 4: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_5
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 4
+    compare: bool
+    quantity: "row 5: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_6
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 5
+    compare: bool
+    quantity: "row 6: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_7
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 6
+    compare: bool
+    quantity: "row 7: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_8
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 7
+    compare: bool
+    quantity: "row 8: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_9
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 8
+    compare: bool
+    quantity: "row 9: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_low_mu_closed_form_10
+    result: table2
+    key: low_mu_closed_form_agrees
+    index: 9
+    compare: bool
+    quantity: "row 10: the closed-form low-mu condition (model.low_mu_lower_bound) gives the sampled model's lower end of the stable interval, under every a_hat / delay choice"
+    value: true
+    printed: "In each case, stability was achieved for values of mu < mu_cr"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion (our derivation against our model)"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "our derivation checked against our model: a free J1 under zero-order hold with backward-difference rate feedback is stable while (1 - mu) kv Ts / (2 J1) < B_max, kv = Kd + a_hat Lambda; agreement means both null (stable down to 0) or within table2.LOW_MU_AGREEMENT = 0.05, fixed before either was computed"
+  - id: table2_mu_cr_1_uncalibrated
+    result: table2
+    key: mu_cr_undamped_delay1
+    index: 0
+    quantity: "mu_cr of row 1 (Table 1's inertias) by the sampled-data model without the calibrated damping (zeta = 0, one sample of delay)"
+    value: 0.973
+    printed: "0.973"
+    unit: ""
+    source: "Sec. 5 (The stability boundary was found to occur experimentally at mu_cr = 0.973 which is identical to the calculated value of mu*)"
+    kind: experimental
+    tolerance: {abs: 0.0005, rel: 0}
+    tolerance_rule: half-unit
+    reason: "the measured mu_cr of Table 1's configuration against the model's boundary with nothing fitted: zeta is calibrated on rows 1-5 (row 1 included), so table2_mu_cr_1 cannot test this row; undamped with zero delay the loop is knife-edge unstable at every mu (parameters.yaml modal_damping), so the uncalibrated boundary is the one with one sample of delay, the other delay the paper leaves open. Printed to three decimals: half a unit in the last digit"
+  - id: table2_agreement_printed
+    result: table2
+    key: agreement_quite_good_printed
+    compare: bool
+    quantity: "every Table 2 row: |printed mu_cr - printed mu*| <= 0.1 (parameters.yaml choices.agreement_quite_good)"
+    value: true
+    printed: "The agreement is quite good despite the fact that mu* was determined using first order perturbation theory"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: consistency
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the printed numbers checked against each other under the criterion fixed first (a threshold of a written criterion: exact)"
+  - id: table2_agreement_model
+    result: table2
+    key: agreement_quite_good_model
+    compare: bool
+    quantity: "every Table 2 row: |model mu_cr - mu*| <= 0.1, the sampled-data model in the chosen configuration (parameters.yaml choices.agreement_quite_good)"
+    value: true
+    printed: "The agreement is quite good despite the fact that mu* was determined using first order perturbation theory"
+    unit: ""
+    source: "Sec. 5, Table 2 discussion"
+    kind: prediction
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the model's boundary against the first-order mu* under the criterion fixed first (exact: a threshold of a written criterion). zeta is fitted to the mu_cr values of rows 1-5, not to this gap"
   - id: table2_disk2_worst_case
     result: table2
     key: passivity_gap_worst_row

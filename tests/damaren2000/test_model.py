@@ -79,3 +79,30 @@ def test_sampled_loop_matches_continuous_for_small_Ts(P):
     ev_d = np.log(np.linalg.eigvals(Z).astype(complex)) / 1e-5
     ev_c = np.linalg.eigvals(model.pd_closed_loop(a, mu, c.Kd, c.Lambda, damped=True))
     assert_allclose(np.max(ev_d.real), np.max(ev_c.real), atol=0.05)
+
+
+def test_zeros_undamped_are_the_transmission_zeros():
+    """model.zeros_undamped (modal expansion) against the generalized eigenvalues of the
+    state-space Rosenbrock pencil, below and above mu* and above 1."""
+    from pathlib import Path
+
+    import numpy as np
+    import scipy.linalg as sl
+
+    from replicate.damaren2000 import model
+    from replicate.damaren2000.params import load
+
+    a = load(Path(__file__).resolve().parents[2] / "data" / "damaren2000").apparatus
+    for mu in (0.3, 0.9, 0.99, 1.05):
+        A, B, C = model.state_space(a, mu, friction=False, modal=False)
+        R = np.block([[A, B], [C[:1], np.zeros((1, 1))]])
+        E = np.zeros((7, 7))
+        E[:6, :6] = np.eye(6)
+        ev = sl.eigvals(R, E)
+        def order(z):
+            return np.array(sorted(z, key=lambda x: (round(x.imag, 3), round(x.real, 3))))
+
+        ev = order(ev[np.isfinite(ev)])
+        got = order(model.zeros_undamped(a, mu))
+        np.testing.assert_allclose(got, ev, rtol=1e-6, atol=1e-6 * 830)
+    assert np.max(model.zeros_undamped(a, 0.99).real) < 1e-6 * 830 < np.max(model.zeros_undamped(a, 1.05).real)

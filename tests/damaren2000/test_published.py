@@ -27,13 +27,22 @@ def test_claims_cover_the_central_statements():
         assert need in ids
 
 
-def test_mu_cr_tolerance_is_the_residual_rule(paper_values):
-    """published.yaml's mu_cr tolerance is the rule its reason states, applied to the fit
-    as it is now: twice the post-fit residual sd, rounded up to 0.001."""
+def test_mu_cr_tolerance_is_the_leave_one_out_rule(paper_values):
+    """published.yaml's mu_cr tolerance is the rule fixed first (parameters.yaml
+    choices.mu_cr_tolerance_rule), applied to the fit as it is now: twice the rms
+    leave-one-out error of rows 1-5, rounded up to 0.001; not the in-sample residual rule."""
+    import math
+
     t2 = paper_values["table2"]
+    loo = t2["mu_cr_loo_errors"]
+    assert len(loo) == 5 and all(e is not None for e in loo)
+    rms = math.sqrt(sum(e * e for e in loo) / 5)
+    assert abs(rms - t2["mu_cr_loo_rms"]) < 1e-12
+    assert t2["mu_cr_tolerance"] == math.ceil(round(2 * rms / 1e-3, 6)) * 1e-3
     for e in ENTRIES:
         if e["result"] == "table2" and e["key"] == "mu_cr":
             assert e["tolerance"] == {"abs": t2["mu_cr_tolerance"], "rel": 0}, e["id"]
+            assert e["tolerance_rule"]["residual"] == {"abs": t2["mu_cr_tolerance"]}, e["id"]
 
 
 def _text(path, *keys):
@@ -95,8 +104,8 @@ def test_mu_cr_deviation_numbers_are_the_run(paper_values):
         assert all(v[row - 1] == "outside tolerance" for v in t2["status_by_choice"].values())
 
 
-def test_mu_cr_lower_deviation_numbers_are_the_run(paper_values):
-    """Row 1's low-mu instability, as its deviation text states it."""
+def test_low_mu_deviation_numbers_are_the_run(paper_values):
+    """The low-mu instability, as the texts of the table2_stable_below_mu_cr rows state it."""
     from dataclasses import replace
 
     from replicate.damaren2000 import model
@@ -104,29 +113,62 @@ def test_mu_cr_lower_deviation_numbers_are_the_run(paper_values):
     from replicate.damaren2000.params import load
 
     t2 = paper_values["table2"]
-    text = _text(DATA / "published.yaml", "entries", "table2_mu_cr_lower_1", "deviation")
+    P = load(DATA)
+    c = P.controller
+    low, cf, kv = t2["mu_cr_lower_by_choice"], t2["mu_lower_closed_form_by_choice"], t2["low_mu_rate_gain_by_choice"]
+    text = _text(DATA / "published.yaml", "entries", "table2_stable_below_mu_cr", "deviation")
     iv = t2["stable_intervals"][0]
     assert len(iv) == 1 and f"[{iv[0][0]:.3f}, {iv[0][1]:.3f}]" in text
-    lows = [t2["mu_cr_lower_by_choice"][k][0] for k in ("converged_delay0", "converged_delay1", "zero_delay0",
-                                                        "zero_delay1")]
-    assert ", ".join(f"{x:.3f}" for x in lows) in text
+    assert f"below {low['converged_delay0'][0]:.3f} the collocated" in text
+    assert f"(the sampled model: {low['converged_delay0'][0]:.3f})" in text
+    assert f"unstable below {cf['converged_delay0'][0]:.3f}" in text
+    assert f"kv = Kd + M_t Lambda = {kv['converged_delay0'][0]:.3f} N m s/rad" in text
+    r = c.Kd * c.Lambda * c.Ts / kv["converged_delay0"][0]
+    assert f"= {kv['converged_delay0'][0] * c.Ts / (2 * P.table2[0].J1):.2f} against " \
+           f"{model.inertia_loop_rate_limit(r, 0):.3f}" in text
     assert f"{t2['mu_cr_lower_current_loop'][0]:.3f} with a 500 Hz" in text
-    assert all(x is None for x in t2["mu_cr_lower"][1:])  # rows 2-10 stable down to 0 (the reason says so)
-    for eid, k in (("table2_mu_cr_lower_1_delay1", "converged_delay1"), ("table2_mu_cr_lower_1_pd", "zero_delay0"),
-                   ("table2_mu_cr_lower_1_pd_delay1", "zero_delay1")):
-        assert f"below {t2['mu_cr_lower_by_choice'][k][0]:.3f}" in _text(DATA / "published.yaml", "entries", eid,
-                                                                         "deviation")
-    P = load(DATA)
-    a, c = replace(P.table2[0], zeta=t2["zeta_calibrated"]), P.controller
+    assert t2["unstable_below_mu_cr_rows_by_choice"]["converged_delay0"] == [1] and "rows 2-10 are stable" in text
+    for k, eid in (("converged_delay1", "table2_stable_below_mu_cr_delay1"),
+                   ("zero_delay1", "table2_stable_below_mu_cr_pd_delay1")):
+        text = _text(DATA / "published.yaml", "entries", eid, "deviation")
+        assert t2["unstable_below_mu_cr_rows_by_choice"][k] == [1, 2, 7], k
+        for i in (0, 1, 6):
+            assert f"row {i + 1} below {low[k][i]:.3f}" in text, (k, i)
+        assert "(closed form " + ", ".join(f"{cf[k][i]:.3f}" for i in (0, 1, 6)) + ")" in text
+    text = _text(DATA / "published.yaml", "entries", "table2_stable_below_mu_cr_delay1", "deviation")
+    r = c.Kd * c.Lambda * c.Ts / kv["converged_delay1"][0]
+    assert f"threshold falls to {model.inertia_loop_rate_limit(r, 1):.3f}" in text
+    text = _text(DATA / "published.yaml", "entries", "table2_stable_below_mu_cr_pd", "deviation")
+    assert f"unstable below {low['zero_delay0'][0]:.3f} (closed form {cf['zero_delay0'][0]:.3f})" in text
+    r = c.Kd * c.Lambda * c.Ts / c.Kd
+    assert f"{c.Kd * c.Ts / (2 * P.table2[0].J1):.2f} in row 1 against {model.inertia_loop_rate_limit(r, 0):.3f}" in text
+    text = _text(DATA / "published.yaml", "entries", "table2_stable_below_mu_cr", "deviation")
+    a = replace(P.table2[0], zeta=t2["zeta_calibrated"])
     Ad, Bd, _ = model.discretize(a, 0.0, c.Ts, damped=True)
-    r = np.concatenate([model.output_rows(0.0)["rho_mu"], np.zeros(3)])
-    ev = np.linalg.eigvals(model.sampled_loop_matrix(Ad, Bd, r, c.Kd * c.Lambda, c.Kd + a.M_t * c.Lambda, c.Ts))
+    rr = np.concatenate([model.output_rows(0.0)["rho_mu"], np.zeros(3)])
+    ev = np.linalg.eigvals(model.sampled_loop_matrix(Ad, Bd, rr, c.Kd * c.Lambda, c.Kd + a.M_t * c.Lambda, c.Ts))
     k = int(np.argmax(np.abs(ev)))
     hz = abs(np.angle(ev[k])) / (2 * np.pi * c.Ts)
     assert f"about {hz:.0f} Hz with spectral radius {abs(ev[k]):.2f} at mu = 0" in text
     for zeta in (0.05, 0.2):  # "stays above 0.6 for damping up to 20 %"
         (ivz, _), = table2.sweep(P.table2[:1], c, zeta)
         assert table2.mu_cr_lower(ivz, a.mu_star) > 0.6 and "above 0.6 for damping up to 20 %" in text
+
+
+def test_sec3_and_agreement_texts_are_the_run(paper_values):
+    m, t2 = paper_values["model"], paper_values["table2"]
+    text = _text(DATA / "published.yaml", "entries", "model_mode2_unobservable", "deviation")
+    ratio = m["output_over_input_coefficient_at_mu_star"]
+    assert f"mu = {m['mu_passive_limits'][1]:.3f}, not at mu* = {m['mu_star']:.3f}" in text
+    assert f"{ratio[1] * 100:.1f} % of its collocated value b_2, against {ratio[0] * 100:.2f} % for mode 1" in text
+    text = _text(DATA / "published.yaml", "entries", "model_rate_feedback_destabilizes_all_above", "deviation")
+    stable2 = m["mode2_stable_above_mu_star_mu"]
+    assert f"mu = {stable2[0]:.2f} to {stable2[-1]:.2f}" in text and f"limit {m['mu_passive_limits'][1]:.3f}" in text
+    note = _text(DATA / "claims.yaml", "claims", "agreement_quite_good", "note")
+    gp, gm = t2["agreement_gap_printed"], t2["agreement_gap_model"]
+    assert f"largest gap {max(gp):.3f}, row {gp.index(max(gp)) + 1}" in note
+    assert f"largest gap {max(gm):.3f}, row {gm.index(max(gm)) + 1}" in note
+    assert t2["agreement_threshold"] == 0.1 and "<= 0.1 in every row" in note
 
 
 def test_tracking_texts_are_the_run(paper_values):

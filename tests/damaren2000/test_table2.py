@@ -111,3 +111,69 @@ def test_local_search_agrees_with_interval_map(damaren_data):
     local = table2.sweep(P.table2, P.controller, 0.0115, intervals=False)
     for (_, a), (_, b) in zip(full, local):
         assert a == pytest.approx(b, abs=2e-5)
+
+
+def test_inertia_loop_threshold_is_jury_closed_form():
+    """The zero-delay threshold (2 - r)/(2 + r) is where the cubic's roots cross the unit
+    circle; with one sample of delay and r -> 0 the threshold tends to sqrt(2) - 1."""
+    from replicate.damaren2000 import model
+
+    for r in (1e-3, 0.03, 0.2):
+        b = model.inertia_loop_rate_limit(r, 0)
+        inside = np.max(np.abs(np.roots(model.inertia_loop_polynomial(0.999 * b, r, 0))))
+        outside = np.max(np.abs(np.roots(model.inertia_loop_polynomial(1.001 * b, r, 0))))
+        assert inside < 1.0 < outside, r
+    assert model.inertia_loop_rate_limit(1e-6, 1) == pytest.approx(np.sqrt(2) - 1, abs=1e-4)
+    assert model.inertia_loop_rate_limit(0.03, 1) < np.sqrt(2) - 1
+
+
+def test_low_mu_closed_form_against_the_pure_inertia_loop():
+    """The closed form is exact for a free inertia: the sampled loop of a single disk (J1 on
+    no spring, sampled_loop_matrix on a 1-DOF ZOH model) changes stability at 1 - B_max / B0."""
+    from scipy.linalg import expm
+
+    from replicate.damaren2000 import model
+
+    J, kp, kv, Ts = 0.508e-3, 6.8365, 0.822, 0.003536
+    A, B = np.array([[0.0, 1.0], [0.0, 0.0]]), np.array([[0.0], [1.0 / J]])
+    E = expm(np.block([[A, B], [np.zeros((1, 3))]]) * Ts)
+    Ad, Bd = E[:2, :2], E[:2, 2:]
+    for delay in (0, 1):
+        lo = model.low_mu_lower_bound(J, kp, kv, Ts, delay)
+        for mu, stable in ((lo - 0.01, False), (lo + 0.01, True)):
+            Z = model.sampled_loop_matrix(Ad, Bd, np.array([1.0 - mu, 0.0]), kp, kv, Ts, delay)
+            assert (np.max(np.abs(np.linalg.eigvals(Z))) < 1.0) == stable, (delay, mu)
+    assert model.low_mu_lower_bound(10 * J, kp, kv, Ts, 0) is None
+
+
+def test_low_mu_closed_form_agrees_with_the_model(result):
+    """Per row and choice, the closed form and the sampled model's lower end agree (both null,
+    or within LOW_MU_AGREEMENT); a wrong threshold would break it."""
+    v = result.values
+    assert v["low_mu_closed_form_agrees"] == [True] * 10
+    for k in table2.CHOICES:
+        for cf, m in zip(v["mu_lower_closed_form_by_choice"][k], v["mu_cr_lower_by_choice"][k]):
+            assert (cf is None) == (m is None)
+            if cf is not None:
+                assert abs(cf - m) < 0.01
+    assert table2._lower_agrees(0.5, 0.56) is False and table2._lower_agrees(None, 0.1) is False
+
+
+def test_leave_one_out_rule():
+    from replicate.damaren2000 import cross_validation
+
+    errs = cross_validation.leave_one_out_errors([0, 1, 2], fit=lambda rows: sum(rows),
+                                                 predict=lambda i, p: p - i)
+    assert errs == [3 - 0, 2 - 1, 1 - 2]
+    rms, tol = cross_validation.tolerance([0.003, -0.003, 0.003, -0.003])
+    assert rms == pytest.approx(0.003) and tol == pytest.approx(0.006)
+    with pytest.raises(ValueError, match="no prediction"):
+        cross_validation.tolerance([0.001, None])
+
+
+def test_agreement_criterion():
+    from replicate.damaren2000 import agreement
+
+    assert agreement.quite_good([0.5, 0.2], [0.55, 0.29], 0.1)
+    assert not agreement.quite_good([0.5, 0.2], [0.55, 0.31], 0.1)
+    assert not agreement.quite_good([0.5], [None], 0.1)

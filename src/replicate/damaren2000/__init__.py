@@ -27,7 +27,11 @@ PAPER = Paper(
               summary="""Gamma J1 J2 J2_for_printed_omega2 J3 Kd Lambda M_t Ts k1 k2 mass_matrix
                          mass_matrix_min_eig modal_residues_at_mu_star mode_shapes mu_passive_limits mu_star
                          natural_frequencies natural_frequencies_hz rigid_eigenvalues
-                         rigid_eigenvalues_full_model"""),
+                         rigid_eigenvalues_full_model minimum_phase_below_mu_star mode2_stable_above_mu_star_mu
+                         nonminimum_phase_above_mu_star output_over_input_coefficient_at_mu_star sec3_mu_grid
+                         small_rate_feedback_destabilizes_every_mode_above_mu_star small_rate_feedback_real_parts
+                         small_rate_feedback_stabilizes_every_mode_below_mu_star
+                         small_rate_feedback_stable_modes_above_mu_star zeros_max_real_part"""),
         Entry("damaren2000", "table2", data=("parameters.yaml", "published.yaml"),
               figures=(Figure("fig7", ("table2",), "Fig. 7: stability diagram, mu_cr against mu*"),
                        Figure("table2_sensitivity", ("table2",),
@@ -43,7 +47,13 @@ PAPER = Paper(
                          status_changed_rows_by_choice undamped_radius_excess undamped_radius_excess_delay1
                          undamped_unstable_every_mu_rows undamped_unstable_hz unstable_intervals zeta_by_choice
                          zeta_calibrated zeta_calibration_rms zeta_calibration_rms_by_choice
-                         zeta_removing_undamped_instability zeta_row_match"""),
+                         zeta_removing_undamped_instability zeta_row_match agreement_gap_model agreement_gap_printed
+                         agreement_quite_good_model agreement_quite_good_printed agreement_threshold
+                         low_mu_closed_form_agrees low_mu_rate_gain_by_choice mu_cr_loo_errors mu_cr_loo_rms
+                         mu_cr_tolerance_in_sample mu_lower_closed_form_by_choice stable_below_mu_cr_by_choice
+                         stable_below_mu_cr_every_row_converged_delay0 stable_below_mu_cr_every_row_converged_delay1
+                         stable_below_mu_cr_every_row_zero_delay0 stable_below_mu_cr_every_row_zero_delay1
+                         unstable_below_mu_cr_rows_by_choice"""),
         Entry("damaren2000", "fig4", logs=("pd", "ff", "adaptive"), systems=True,
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig4", ("fig4",), "Fig. 4: tracking errors, mu* = 0.973, mu = 0.96"),),

@@ -18,6 +18,7 @@ __all__ = [
     "output_rows", "natural_frequencies", "modes", "modal_residues", "mu_passive_limits",
     "state_space", "pd_gains", "tracking_loop", "pd_closed_loop", "discretize", "sampled_loop_matrix",
     "sampled_reference_input", "sampled_tracking_loop", "sampled_pd_closed_loop",
+    "inertia_loop_polynomial", "inertia_loop_rate_limit", "low_mu_lower_bound", "zeros_undamped",
 ]
 
 C_r = np.array([1.0])
@@ -312,3 +313,70 @@ def sampled_pd_closed_loop(a: Apparatus, mu: float, Kd: float, Lambda: float, Ts
     :func:`sampled_tracking_loop`.
     """
     return sampled_tracking_loop(a, mu, Kd, Lambda, Ts, a_hat, delay, damped)[0]
+
+
+def inertia_loop_polynomial(B: float, r: float, delay: int = 0) -> np.ndarray:
+    """Characteristic polynomial (coefficients, highest power first) of a free inertia J under
+    zero-order hold at Ts with the sampled law of :func:`sampled_loop_matrix` on g theta:
+
+        z^(d+1) (z - 1)^2 + (z + 1) ((A + B) z - B) = 0,
+
+    with B = g kv Ts / (2 J), A = g kp Ts^2 / (2 J) = r B, r = kp Ts / kv and d = ``delay``
+    (from 1 + g z^-d P(z) C(z) = 0, P(z) = Ts^2 (z + 1) / (2 J (z - 1)^2), C(z) = kp + kv (z - 1) /
+    (Ts z)). It is the collocated loop at low mu: above the first mode disk 1 (J1) moves
+    against springs much softer than J1 w^2 at the loop's frequency, and theta3 hardly
+    moves, so rho_mu ~ (1 - mu) theta1 on a free J1 (g = 1 - mu)."""
+    A = r * B
+    p = np.zeros(delay + 4)
+    p[:3] = [1.0, -2.0, 1.0]  # z^(d+1) (z - 1)^2
+    p[-3:] += [A + B, A, -B]  # (z + 1) ((A + B) z - B)
+    return p
+
+
+def inertia_loop_rate_limit(r: float, delay: int = 0) -> float:
+    """The largest B = g kv Ts / (2 J) for which :func:`inertia_loop_polynomial` is stable.
+
+    With no delay it is the closed form of Jury's test on the cubic z^3 + (A + B - 2) z^2 +
+    (1 + A) z - B: P(1) = 2A > 0 always, |B| < 1, and 1 - B^2 > (1 - B)^2 + A (1 + B), i.e.
+    B < (2 - r) / (2 + r). With a delay the threshold is found by bisection on the roots (for
+    r -> 0 and one sample it is sqrt(2) - 1, from the cubic z^3 - z^2 + B z + B)."""
+    if delay == 0:
+        return (2.0 - r) / (2.0 + r)
+
+    def stable(B):
+        return float(np.max(np.abs(np.roots(inertia_loop_polynomial(B, r, delay))))) < 1.0
+
+    lo, hi = 1e-6, 1.0
+    if not stable(lo) or stable(hi):
+        raise ValueError(f"no stability threshold of B in ({lo}, {hi}) for r = {r}, delay = {delay}")
+    while hi - lo > 1e-10:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def low_mu_lower_bound(J1: float, kp: float, kv: float, Ts: float, delay: int = 0):
+    """The closed-form lower end of the stable mu interval of the collocated sampled loop:
+    with g = 1 - mu the loop on a free J1 (:func:`inertia_loop_polynomial`) is stable while
+    (1 - mu) B0 < B_max, B0 = kv Ts / (2 J1), B_max = :func:`inertia_loop_rate_limit`, so
+    mu_lower = 1 - B_max / B0; None when B0 <= B_max (stable down to mu = 0). kv is the rate
+    gain: Kd + a_hat Lambda (a_hat = M_t, converged) or Kd (a_hat = 0)."""
+    B0 = kv * Ts / (2.0 * J1)
+    Bmax = inertia_loop_rate_limit(kp * Ts / kv, delay)
+    return None if B0 <= Bmax else float(1.0 - Bmax / B0)
+
+
+def zeros_undamped(a: Apparatus, mu: float) -> np.ndarray:
+    """Transmission zeros [rad/s] of the undamped G(s) = rho_mu(s) / f(s) (eqs. 9-10, full M
+    of eq. 40), from its modal expansion G = r_0 / s^2 + sum_alpha c_alpha b_alpha / (s^2 +
+    omega_alpha^2): with lambda = s^2 the numerator r_0 (lambda + w1^2)(lambda + w2^2) +
+    r_1 lambda (lambda + w2^2) + r_2 lambda (lambda + w1^2) is a quadratic in lambda; a
+    negative real lambda gives a pair of imaginary zeros, a positive one a pair +-sqrt(lambda)
+    with one zero in the right half plane (non-minimum phase)."""
+    w, _ = modes(a)
+    r0 = 1.0 / a.M_t  # rigid mode q = [1, 0, 0] / sqrt(M_t): rho_mu and f both see 1 / sqrt(M_t)
+    r1, r2 = modal_residues(a, mu)
+    w1, w2 = w ** 2
+    quad = r0 * np.array([1.0, w1 + w2, w1 * w2]) + r1 * np.array([1.0, w2, 0.0]) + r2 * np.array([1.0, w1, 0.0])
+    lam = np.roots(quad).astype(complex)
+    return np.concatenate([np.sqrt(lam), -np.sqrt(lam)])

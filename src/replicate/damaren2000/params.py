@@ -86,7 +86,15 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class Choices:
+    """The open choices and the criteria fixed first (``parameters.yaml`` choices):
+    a_hat_linearization ('converged' | 'zero'); agreement_quite_good, the largest
+    |mu_cr - mu*| read as "quite good" [-]; friction_range, (lo, hi) of b1 = b3 [N m s/rad];
+    mu_cr_tolerance_rule ('leave-one-out')."""
+
     a_hat_linearization: str
+    agreement_quite_good: float = 0.1
+    friction_range: tuple = (0.4e-3, 10.0e-3)
+    mu_cr_tolerance_rule: str = "leave-one-out"
 
 
 @dataclass(frozen=True)
@@ -167,7 +175,19 @@ def load(data_dir) -> Params:
             raise ParameterError(f"{path}: key 'table2_configurations.rows[{i}]' must be three positive inertias "
                                  f"[g m^2], got {row!r}")
         table2.append(Apparatus(row[0] * G_M2, row[1] * G_M2, row[2] * G_M2, stiff["k1"], stiff["k2"]))
-    return Params(apparatus, controller, trajectory, Choices(lin), tuple(table2))
+    agree = get(ch, "agreement_quite_good", f"{path}: choices", positive=True, hi=1.0, unit="")
+    fr = ch.get("friction_range", {}).get("value") if isinstance(ch.get("friction_range"), dict) else None
+    if not (isinstance(fr, list) and len(fr) == 2 and all(isinstance(v, float) and math.isfinite(v) for v in fr)
+            and 0 < fr[0] < fr[1]):
+        raise ParameterError(f"{path}: key 'choices.friction_range' must be [lo, hi] with 0 < lo < hi [N m s/rad], "
+                             f"got {fr!r}")
+    if not fr[0] <= b1 <= fr[1] or b1 != b3:
+        raise ParameterError(f"{path}: choices friction_b1 = {b1}, friction_b3 = {b3} must be equal and inside "
+                             f"friction_range {fr} (b1 and b3 move together)")
+    rule = get(ch, "mu_cr_tolerance_rule", f"{path}: choices", kind=str)
+    if rule != "leave-one-out":
+        raise ParameterError(f"{path}: key 'choices.mu_cr_tolerance_rule' must be 'leave-one-out', got {rule!r}")
+    return Params(apparatus, controller, trajectory, Choices(lin, agree, tuple(fr), rule), tuple(table2))
 
 
 def validate(data_dir) -> Params:

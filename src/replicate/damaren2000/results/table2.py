@@ -30,12 +30,12 @@ import numpy as np
 
 from replicate.core.lti import spectral_abscissa
 from replicate.runtime.result import Result
-from replicate.damaren2000 import model
+from replicate.damaren2000 import agreement, cross_validation, model
 from replicate.damaren2000.params import Apparatus, ControlLaw, load
 
 __all__ = ["compute", "stable_intervals", "mu_cr", "mu_cr_lower", "calibrate_zeta", "tolerance_from_residuals",
            "undamped_knife_edge", "zeta_to_match", "mu_cr_local", "CALIBRATION_ROWS", "ZETA_SENSITIVITY",
-           "CHOICES", "KNIFE_EDGE_MU", "CURRENT_LOOP_HZ"]
+           "CHOICES", "KNIFE_EDGE_MU", "CURRENT_LOOP_HZ", "LOW_MU_AGREEMENT", "low_mu_closed_form"]
 
 #: rows (0-based) of Table 2 used to calibrate zeta: the nominal disk 3 (J3 = 18.725 g m^2)
 CALIBRATION_ROWS = (0, 1, 2, 3, 4)
@@ -49,6 +49,24 @@ CHOICES = {"converged_delay0": ("converged", 0), "converged_delay1": ("converged
 KNIFE_EDGE_MU = 0.95
 #: Sec. 5: "a high gain PI current loop which has a bandwidth of 500 Hz" (sensitivity only)
 CURRENT_LOOP_HZ = 500.0
+#: the closed-form low-mu lower end agrees with the sampled model's when both are null or
+#: they differ by at most this (fixed before either was computed: the closed form neglects the
+#: springs against J1 w^2 at the loop's frequency and the small motion of theta3)
+LOW_MU_AGREEMENT = 0.05
+
+
+def low_mu_closed_form(rows, c: ControlLaw, lin: str, delay: int) -> tuple[list, list]:
+    """(rate gain kv, closed-form lower end of the stable mu interval) per row for one
+    choice: kv = Kd + a_hat Lambda with a_hat = M_t ('converged') or 0 ('zero'), the lower
+    end from :func:`replicate.damaren2000.model.low_mu_lower_bound` (None: stable down to 0)."""
+    kv = [c.Kd + (a.M_t if lin == "converged" else 0.0) * c.Lambda for a in rows]
+    return kv, [model.low_mu_lower_bound(a.J1, c.Kd * c.Lambda, k, c.Ts, delay) for a, k in zip(rows, kv)]
+
+
+def _lower_agrees(cf, computed) -> bool:
+    if cf is None or computed is None:
+        return cf is None and computed is None
+    return abs(cf - computed) <= LOW_MU_AGREEMENT
 
 
 def _sampled_margin(a: Apparatus, c: ControlLaw, *, a_hat: float, delay: int = 0,
@@ -228,12 +246,13 @@ def zeta_to_match(a: Apparatus, c: ControlLaw, mu_cr_measured: float, lin="conve
     return float(brentq(g, lo, hi, xtol=1e-3))
 
 
-def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0):
-    """Least-squares modal damping ratio over ``CALIBRATION_ROWS`` (bounded scalar search)."""
+def calibrate_zeta(rows, c: ControlLaw, mu_cr_measured, lin="converged", delay=0, cal_rows=CALIBRATION_ROWS):
+    """Least-squares modal damping ratio over ``cal_rows`` (default ``CALIBRATION_ROWS``;
+    bounded scalar search)."""
     from scipy.optimize import minimize_scalar
 
-    cal = [rows[i] for i in CALIBRATION_ROWS]
-    meas = np.array([mu_cr_measured[i] for i in CALIBRATION_ROWS])
+    cal = [rows[i] for i in cal_rows]
+    meas = np.array([mu_cr_measured[i] for i in cal_rows])
 
     def cost(z):
         got = [m for _, m in sweep(cal, c, z, lin=lin, delay=delay, intervals=False)]
@@ -300,12 +319,23 @@ def compute(options, data_dir) -> Result:
     pred = [i for i in range(len(rows)) if i not in CALIBRATION_ROWS]
     pred_err = [abs(mu_cr_vals[i] - measured[i]) if mu_cr_vals[i] is not None else None for i in pred]
     resid = [mu_cr_vals[i] - measured[i] for i in CALIBRATION_ROWS]
-    resid_sd, tol = tolerance_from_residuals(resid)
+    resid_sd, tol_in_sample = tolerance_from_residuals(resid)
     knife = [undamped_knife_edge(a, c, a_hat=a.M_t if lin0 == "converged" else 0.0) for a in rows]
     mu_cr_by = {k: [m for _, m in res] for k, (_, _, res) in by_choice.items()}
     lower_by = {k: [mu_cr_lower(iv, a.mu_star) for (iv, _), a in zip(res, rows)]
                 for k, (_, _, res) in by_choice.items()}
     status_by = {k: [_status(entries[i], m) for i, m in enumerate(v)] for k, v in mu_cr_by.items()}
+    closed = {k: low_mu_closed_form(rows, c, lin, delay) for k, (lin, delay) in CHOICES.items()}
+    unstable_below = {k: [i + 1 for i, x in enumerate(v) if x is not None] for k, v in lower_by.items()}
+    loo = cross_validation.leave_one_out_errors(
+        CALIBRATION_ROWS, lambda cal: calibrate_zeta(rows, c, measured, lin=lin0, delay=delay0, cal_rows=cal)[0],
+        lambda i, z: (lambda m: None if m is None else m - measured[i])(
+            sweep([rows[i]], c, z, lin=lin0, delay=delay0, intervals=False)[0][1]))
+    loo_rms, loo_tol = cross_validation.tolerance(loo)
+    printed_star = {e["index"]: e["value"] for e in load_published(data_dir / "published.yaml")
+                    if e["result"] == "table2" and e["key"] == "mu_star"}
+    mu_star_printed = [printed_star.get(i) for i in range(len(rows))]
+    agree = P.choices.agreement_quite_good
     values = {
         "mu_star": [a.mu_star for a in rows],
         "mu_cr": mu_cr_vals,
@@ -345,7 +375,22 @@ def compute(options, data_dir) -> Result:
         "zeta_calibration_rms": rms,
         "mu_cr_calibration_residuals": resid,
         "mu_cr_residual_sd": resid_sd,
-        "mu_cr_tolerance": tol,
+        "mu_cr_tolerance_in_sample": tol_in_sample,
+        "mu_cr_loo_errors": loo,
+        "mu_cr_loo_rms": loo_rms,
+        "mu_cr_tolerance": loo_tol,
+        "stable_below_mu_cr_by_choice": {k: not v for k, v in unstable_below.items()},
+        "unstable_below_mu_cr_rows_by_choice": unstable_below,
+        **{f"stable_below_mu_cr_every_row_{k}": not v for k, v in unstable_below.items()},
+        "low_mu_rate_gain_by_choice": {k: kv for k, (kv, _) in closed.items()},
+        "mu_lower_closed_form_by_choice": {k: lo for k, (_, lo) in closed.items()},
+        "low_mu_closed_form_agrees": [all(_lower_agrees(closed[k][1][i], lower_by[k][i]) for k in CHOICES)
+                                      for i in range(len(rows))],
+        "agreement_threshold": agree,
+        "agreement_gap_printed": agreement.gaps(mu_star_printed, measured),
+        "agreement_quite_good_printed": agreement.quite_good(mu_star_printed, measured, agree),
+        "agreement_gap_model": agreement.gaps([a.mu_star for a in rows], mu_cr_vals),
+        "agreement_quite_good_model": agreement.quite_good([a.mu_star for a in rows], mu_cr_vals, agree),
         "calibration_rows": [i + 1 for i in CALIBRATION_ROWS],
         "prediction_rows": [i + 1 for i in pred],
         "prediction_abs_error": pred_err,
@@ -385,7 +430,25 @@ def compute(options, data_dir) -> Result:
         "zeta_calibrated": "", "zeta_calibration_rms": "",
         "mu_cr_calibration_residuals": "computed - measured, calibration rows",
         "mu_cr_residual_sd": "sqrt(sum r^2 / (5 - 1)): one parameter fitted to five rows",
-        "mu_cr_tolerance": "2 x residual sd rounded up to 0.001 (the rule of published.yaml)",
+        "mu_cr_tolerance_in_sample": "2 x residual sd rounded up to 0.001 (the rule before issue 28; a record)",
+        "mu_cr_loo_errors": "leave-one-out: row i predicted by zeta refitted on the other calibration rows, minus "
+                            "measured",
+        "mu_cr_loo_rms": "rms of mu_cr_loo_errors",
+        "mu_cr_tolerance": "2 x mu_cr_loo_rms rounded up to 0.001 (parameters.yaml choices.mu_cr_tolerance_rule)",
+        "stable_below_mu_cr_by_choice": "{label: every row stable for every mu in [0, mu_cr)}",
+        "unstable_below_mu_cr_rows_by_choice": "{label: [1-based rows with an unstable mu below the interval "
+                                               "containing mu*]}",
+        **{f"stable_below_mu_cr_every_row_{k}": f"= stable_below_mu_cr_by_choice['{k}']" for k in CHOICES},
+        "low_mu_rate_gain_by_choice": "{label: [kv = Kd + a_hat Lambda per row]} N m s/rad",
+        "mu_lower_closed_form_by_choice": "{label: [closed-form lower end per row]} (model.low_mu_lower_bound; "
+                                          "null: stable down to 0)",
+        "low_mu_closed_form_agrees": f"per row: closed form and sampled model both null, or within "
+                                     f"{LOW_MU_AGREEMENT}, under every choice",
+        "agreement_threshold": "|mu_cr - mu*| read as 'quite good' (parameters.yaml choices.agreement_quite_good)",
+        "agreement_gap_printed": "|printed mu_cr - printed mu*| per row",
+        "agreement_quite_good_printed": "every printed gap <= agreement_threshold",
+        "agreement_gap_model": "|model mu_cr - mu*| per row (chosen configuration)",
+        "agreement_quite_good_model": "every model gap <= agreement_threshold",
         "zeta_row_match": "zeta that reproduces each row alone (null: none in [0.001, 0.1])", "calibration_rows": "1-based",
         "prediction_rows": "1-based", "prediction_abs_error": "", "mu_star_le_mu_cr": "",
         "mu_star_le_mu_cr_measured": "computed mu*, to the printed three decimals, <= printed mu_cr in every row",
