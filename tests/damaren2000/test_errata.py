@@ -61,30 +61,49 @@ def test_omega2_inconsistent_with_table1(P):
 
 
 def test_eq21_text_sign(P):
-    """Small rate feedback u = -eps rho_mu' stabilizes every vibration mode for mu < mu*,
-    where Y_mu = 1 - mu/mu* is positive (the text prints Y_mu < 0), and destabilizes the
-    first one above the passivity limit."""
+    """Small rate feedback u = -eps rho_mu' over mu from 0 to 1.2 (step 0.01): mode 1 is stable
+    exactly where Y_mu = 1 - mu/mu* > 0 (the text prints Y_mu < 0 for mu < mu*, which holds at
+    no such mu), and mode 2, the text's "all of them", stays stable above mu* up to its own
+    limit (model mu_passive_limits[1] = 1.027)."""
+    from replicate.damaren2000.results.model import SEC3_MU, small_rate_feedback
+
     a = P.apparatus
-    eps = 1e-3
-    for mu, stable in ((0.5 * a.mu_star, True), (0.9 * a.mu_star, True), (1.0, False)):
+    lim1, lim2 = model.mu_passive_limits(a)
+    checked = 0
+    for mu in SEC3_MU:
+        if a.mu_star <= mu <= lim1:  # between mu* and the exact limit (0.9732-0.9734): no grid point
+            continue
         Y = 1 - mu / a.mu_star
-        ev = np.linalg.eigvals(model.pd_closed_loop(a, mu, eps, 0.0))
-        flex = ev[np.abs(ev.imag) > 1.0]  # the two vibration pairs
-        assert (np.max(flex.real) < 0) == stable, mu
-        assert (Y > 0) == stable  # so "(Y_mu < 0)" for mu < mu* is the misprint
-        assert not (Y < 0 and stable)
+        re1, re2 = small_rate_feedback(a, mu)
+        assert (re1 < 0) == (Y > 0), mu
+        if mu < a.mu_star:
+            assert not Y < 0  # the printed "(Y_mu < 0)" for mu < mu*
+        assert (re2 < 0) == (mu < lim2), mu
+        checked += 1
+    assert checked == len(SEC3_MU)
+    assert [m for m in SEC3_MU if a.mu_star < m < lim2] == [0.98, 0.99, 1.0, 1.01, 1.02]
 
 
-def test_eq35_a_tilde_definition(P):
-    """u - u_d = W a~ + u_bar (eqs. 32, 35) holds with a~ = a_hat - a; the printed
-    a~ = a~ - a has no solution for a = M_t != 0."""
-    a = P.apparatus.M_t
+def test_eq35_a_tilde_definition(P, a):
+    """Eqs. (32) and (35): u - u_d = W a~ + u_bar with a~ = a_hat - a, which the adaptive run
+    drives to zero on average. The printed definition a~ = a~ - a, applied as written to that
+    a~, shifts it by -a = -M_t at every sample: the identity then fails by W M_t and the
+    'error' settles at -M_t instead of 0."""
+    c, traj = P.controller, P.trajectory
+    run = tracking.simulate(a, c, traj, 0.96, "adaptive", 3)
+    M_t = a.M_t
+    a_hat = run.a_hat[:, 0]
+    right = a_hat - M_t
+    printed = right - M_t  # "a~ = a~ - a" applied to a~
+    last = run.t >= run.t[-1] - 2.0
+    assert abs(np.mean(right[last])) < 0.05 * M_t
+    assert abs(np.mean(printed[last]) + M_t) < 0.05 * M_t
     rng = np.random.default_rng(0)
-    W, a_hat, u_bar = rng.normal(size=3)
-    u, u_d = W * a_hat + u_bar, W * a
-    assert_allclose(u - u_d, W * (a_hat - a) + u_bar, rtol=1e-14)
-    printed_solutions = [x for x in (a_hat, a_hat - a, 0.0) if math.isclose(x, x - a)]
-    assert a != 0 and printed_solutions == []
+    W, u_bar = rng.normal(size=2)
+    for ah in a_hat[last][::50]:
+        u, u_d = W * ah + u_bar, W * M_t
+        assert math.isclose(u - u_d, W * (ah - M_t) + u_bar, rel_tol=1e-12, abs_tol=1e-15)
+        assert not math.isclose(u - u_d, W * (ah - M_t - M_t) + u_bar, rel_tol=1e-3)
 
 
 def test_eq39_gamma_hat(P):
