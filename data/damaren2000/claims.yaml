@@ -128,9 +128,10 @@ claims:
     source: "Sec. 5, Fig. 4"
     evidence: [fig4_adaptive_close]
     note: >-
-      Tested against the fixed-parameter feedforward, as the paper compares it; it holds with
-      the friction off, as chosen and at five times the chosen value (fig4:
-      adaptive_close_to_ff_by_friction).
+      Tested against the fixed-parameter feedforward, as the paper compares it; it holds at
+      every grid point of the friction range fixed first and with the friction off (fig4:
+      adaptive_close_to_ff_over_range, adaptive_close_to_ff_by_friction), so it does not
+      depend on the friction.
     verdict: reproduced
   - id: mu_cr_equals_mu_star_nominal
     claim: "The stability boundary was found to occur experimentally at mu_cr = 0.973 which is identical to the calculated value of mu*."
@@ -162,15 +163,26 @@ claims:
   - id: two_param_improves_estimate
     claim: "If this is modeled in the regressor by taking W = [v_r', v_r], a_hat = col{M_t, D_t} where D_t is interpreted as an effective viscous damping constant, the estimate M_t improves to that given in Fig. 5."
     source: "Sec. 5, after eq. (41), Fig. 5"
-    evidence: [fig5_two_param_improves, fig5_two_param_improves_nofriction, fig5_two_param_improves_friction5x]
+    evidence: [fig5_two_param_improves_friction_0_2x, fig5_two_param_improves_friction_0_447x, fig5_two_param_improves,
+               fig5_two_param_improves_friction_2_24x, fig5_two_param_improves_friction5x,
+               fig5_two_param_improves_nofriction]
     choices:
-      "friction b1 = b3 = 2e-3 N m s/rad (chosen)": [fig5_two_param_improves]
-      "friction off": [fig5_two_param_improves_nofriction]
-      "friction 5x": [fig5_two_param_improves_friction5x]
+      "friction 0.2x (b1 = b3 = 4.0e-4 N m s/rad)": [fig5_two_param_improves_friction_0_2x]
+      "friction 0.447x (8.9e-4)": [fig5_two_param_improves_friction_0_447x]
+      "friction as chosen (2e-3)": [fig5_two_param_improves]
+      "friction 2.24x (4.5e-3)": [fig5_two_param_improves_friction_2_24x]
+      "friction 5x (1e-2)": [fig5_two_param_improves_friction5x]
+      "friction off":
+        rows: [fig5_two_param_improves_nofriction]
+        admissible: false
+        why: "outside the friction range fixed first (parameters.yaml choices.friction_range): the paper's premise has friction in the plant for D_t to absorb"
     note: >-
-      The friction is not printed. With friction in the plant the damping parameter absorbs
-      it and the estimate improves; without friction there is nothing to absorb and it does
-      not, so the claim rests on the friction the paper names.
+      Over the friction range fixed first (b1 = b3 from 0.2 to 5 times the chosen value) the
+      estimate improves at every grid point but the lowest (fig5 two_param_improves_estimate_over_range,
+      friction_verdicts: flips), so the verdict depends on the unprinted friction; with the
+      friction off (inadmissible, shown) it does not improve either. Gamma_D, the second
+      adaptation gain, is not printed: at 0.1 and 10 times the chosen value the estimate still
+      improves (fig5 gamma_D_sensitivity).
     because: [friction_unstated]
     verdict: depends
   - id: two_param_tracking_little_change
@@ -181,16 +193,22 @@ claims:
   - id: a_hat_oscillation_friction
     claim: "Notice that it oscillates about the true value on account of unmodeled effects such as drive and support joint friction."
     source: "Sec. 5, Fig. 5"
-    evidence: [fig5_a_hat_converges, fig5_friction_oscillation, fig5_friction_oscillation_5x]
+    evidence: [fig5_a_hat_converges, fig5_friction_oscillation_0_2x, fig5_friction_oscillation_0_447x,
+               fig5_friction_oscillation, fig5_friction_oscillation_2_24x, fig5_friction_oscillation_5x]
     choices:
-      "friction b1 = b3 = 2e-3 N m s/rad (chosen)": [fig5_friction_oscillation]
-      "friction 5x": [fig5_friction_oscillation_5x]
+      "friction 0.2x (b1 = b3 = 4.0e-4 N m s/rad)": [fig5_friction_oscillation_0_2x]
+      "friction 0.447x (8.9e-4)": [fig5_friction_oscillation_0_447x]
+      "friction as chosen (2e-3)": [fig5_friction_oscillation]
+      "friction 2.24x (4.5e-3)": [fig5_friction_oscillation_2_24x]
+      "friction 5x (1e-2)": [fig5_friction_oscillation_5x]
     note: >-
-      Removing the friction removes most of the oscillation at either friction level, but
-      the friction is not printed: at the chosen value 40 % of the oscillation remains
-      without it (fig5: friction_sensitivity.chosen.oscillation_share_without_friction), so
-      a much smaller friction would not carry the attribution.
-    verdict: reproduced
+      a_hat oscillates about M_t at every friction of the range (the common row,
+      fig5_a_hat_converges). That friction carries the oscillation (removing it leaves less
+      than half) holds from the chosen value up and fails at 0.2x and 0.447x, inside the
+      range fixed first: at the chosen value 40 % of the oscillation remains without it (fig5:
+      friction_sensitivity.chosen.oscillation_share_without_friction).
+    because: [friction_unstated]
+    verdict: depends
   - id: adaptation_time_constant
     claim: "was implemented with Gamma = 12.4 g m^2 s^2, which yields an average time constant for the adaptation of 0.63 s."
     source: "Sec. 5, after eq. (41)"

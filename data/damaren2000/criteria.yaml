@@ -23,3 +23,9 @@ criteria:
     committed_before:
       criterion: "429ca70"
       governs: [src/replicate/damaren2000/cross_validation.py]
+  - id: friction_range
+    where: data/damaren2000/parameters.yaml choices.friction_range
+    decides: the admissible friction b1 = b3 of every friction-dependent claim (0.2 to 5 times 2e-3 N m s/rad, a 5-point log grid; friction off inadmissible) and when such a claim is 'depends'
+    committed_before:
+      criterion: "0861b00"
+      governs: [src/replicate/damaren2000/friction.py]

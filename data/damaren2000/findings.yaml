@@ -60,14 +60,14 @@ findings:
       Gamma, or an apparatus effect our model lacks (Fig. 5 is measured) would each explain
       it; the estimate does converge to M_t (fig5_a_hat_converges).
   - id: friction_unstated
-    finding: "The friction b1, b3 is not printed, and the two-parameter regressor improves the M_t estimate only when the plant has friction for D_t to absorb."
+    finding: "The friction b1 = b3 is not printed, and two of the paper's statements about it flip inside the range fixed first (0.2 to 5 times the chosen 2e-3 N m s/rad): the two-parameter estimate improves only from about 0.45 times the chosen value up, and friction carries most of a_hat's oscillation only from about the chosen value up."
     kind: unstated choice
-    evidence: [fig5_two_param_improves_nofriction, fig5_two_param_improves]
+    evidence: [fig5_two_param_improves_friction_0_2x, fig5_friction_oscillation_0_447x, fig5_friction_oscillation]
     note: >-
-      Reproduced with the chosen friction and at five times it, not with the friction off
-      (fig5 friction_sensitivity). The paper's own explanation of the claim names friction,
-      so the friction-off choice is against its premise (issue 27 item 6: an inadmissible
-      choice would not flip the verdict).
+      fig5 friction_sensitivity over parameters.yaml choices.friction_range (criteria.yaml
+      friction_range, fixed first). With the friction off (outside the range, inadmissible,
+      fig5_two_param_improves_nofriction, an illustration) neither holds. Every other tracking
+      claim holds, or fails, at every grid point (fig4, fig5 and fig6 *_over_range).
   - id: mode2_not_at_mu_star
     finding: "Sec. 3's statements on all vibration modes at mu* hold for mode 1 only: in the exact eq. (40) model with Table 1, mode 2's output coefficient vanishes at mu = 1.027, not at mu* = 0.973, so mode 2 stays observable at mu* and stable under small rate feedback for mu* < mu < 1.027."
     kind: paper inconsistency

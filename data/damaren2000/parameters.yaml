@@ -40,10 +40,9 @@ choices:
       The paper attributes the oscillation of a_hat (Fig. 5) to drive and support friction
       without a value. Small viscous friction on disk 1 (drive) and disk 3 (support) is
       included in the tracking simulations only (Figs. 4-6), not in the Table 2 boundary.
-      Its effect is reported off, as chosen and at five times the chosen value: tracking
-      peaks in fig4 friction_sensitivity, a_hat / M_t and the Fig. 5 claims in fig5
-      friction_sensitivity.
-    sensitivity: "fig5: friction_sensitivity (b1, b3 off, as chosen, 5x; tracking peaks in fig4 friction_sensitivity)"
+      Every tracking claim is computed over the range fixed first (friction_range: 0.2 to 5
+      times this value, b1 = b3, 5 grid points) and with the friction off, outside the range.
+    sensitivity: "fig5: friction_sensitivity, *_over_range, friction_verdicts; fig4 and fig6: *_over_range"
   friction_b3:
     value: 2.0e-3
     unit: N m s/rad
@@ -116,6 +115,16 @@ choices:
       model fitted to four rows predicts a fifth it has not seen, which is what rows 6-10
       are, and no row's tolerance is set by its own residual. The same tolerance applies to
       all ten mu_cr rows (rows 1-5 stay calibrated: shown, not counted).
+  Gamma_D:
+    value: 12.4e-3
+    unit: kg m^2
+    reason: >-
+      The adaptation gain of D_t_hat in the two-parameter law W = [v_r', v_r] (Sec. 5, after
+      eq. 41) is not printed. D_t_hat' = -Gamma_D v_r s_mu, so Gamma_D is in kg m^2 where Gamma
+      is in kg m^2 s^2. Chosen as the printed Gamma's number in SI (one gain for both
+      parameters, the simplest reading of "modeled in the regressor"), written before its
+      sensitivity was computed.
+    sensitivity: "fig5: gamma_D_sensitivity (0.1 and 10 times, chosen friction)"
   agreement_quite_good:
     value: 0.1
     unit: ""

@@ -512,19 +512,25 @@ entries:
       With the printed Gamma, Kd and trajectory every definition gives 0.2-0.3 s: first reach
       of 1 - 1/e (0.21 s), least-squares exponential (0.22 s), quasi-static Kd/(Gamma
       <rho_d''^2>) (0.29 s). 0.63 s would need Gamma ~ 5.7 g m^2 s^2, about half the printed
-      value. The estimate does converge to M_t (a_hat_final_over_Mt).
+      value. The estimate does converge to M_t (a_hat_final_over_Mt). The readings of the
+      adaptation gain give, in the closed form Kd / (Gamma_eff <rho_d''^2>)
+      (adaptation_time_constant_by_reading): Gamma as eq. (41) uses it 0.29 s; eq. (39) as
+      printed, (1 - mu) Gamma, 7.21 s; eq. (39) corrected, Gamma / (1 - mu), 0.012 s. None is
+      0.63 s, and the simulated value stays 0.19-0.21 s over the friction range
+      (adaptation_time_constant_over_range).
   - id: fig5_a_hat_converges
     result: fig5
-    key: a_hat_final_over_Mt
-    quantity: "a_hat oscillates about the true value M_t"
-    value: 1.0
+    key: a_hat_oscillates_about_M_t
+    compare: bool
+    quantity: "a_hat oscillates about the true value M_t: M_t lies inside the band a_hat spans over the last period"
+    value: true
     printed: "it oscillates about the true value"
     unit: ""
     source: "Sec. 5, Fig. 5"
     kind: experimental
-    tolerance: {abs: 0.05, rel: 0}
-    tolerance_rule: {reason: read from a figure, figure: Fig. 5, resolution: {abs: 0.05}}
-    reason: "the paper shows a_hat oscillating about M_t; 5 % of M_t is the size of its oscillation in Fig. 5"
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the literal meaning of 'oscillates about the true value', a yes/no statement: the true value is inside [min, max] of a_hat over the last period. Before issue 28: |mean a_hat / M_t - 1| <= 0.05 'read from Fig. 5', a resolution the text does not give (the figure is not in the text)"
   - id: fig6_tip_within_12deg
     result: fig6
     key: tip_error_peak_steady_deg
@@ -859,6 +865,7 @@ entries:
     unit: ""
     source: "Sec. 5, after eq. (41), Fig. 5"
     kind: experimental
+    group: two_param_improves_over_friction
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "'improves' read, before the result was computed, as a smaller rms departure of M_t_hat from M_t over the last period (bias and oscillation together), friction as chosen"
@@ -871,11 +878,10 @@ entries:
     printed: "the estimate M_t improves to that given in Fig. 5"
     unit: ""
     source: "Sec. 5, after eq. (41), Fig. 5"
-    kind: experimental
-    finding: friction_unstated
+    kind: illustration
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
-    reason: "the claim under the alternative friction choice b1 = b3 = 0 (parameters.yaml friction_b1)"
+    reason: "the claim with the friction off, outside the range fixed first (parameters.yaml choices.friction_range): not the paper's experiment, whose premise has friction in the plant, so an illustration (shown, not counted) and an inadmissible choice of the claim"
     deviation: >-
       Without friction there is nothing for the damping parameter D_t to absorb, and the
       two-parameter estimate is no better than the one-parameter one (fig5
@@ -885,12 +891,13 @@ entries:
     result: fig5
     key: two_param_improves_estimate_friction5x
     compare: bool
-    quantity: "the same with five times the chosen friction"
+    quantity: "the same with five times the chosen friction (the top of the range)"
     value: true
     printed: "the estimate M_t improves to that given in Fig. 5"
     unit: ""
     source: "Sec. 5, after eq. (41), Fig. 5"
     kind: experimental
+    group: two_param_improves_over_friction
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the claim under the alternative friction 5 b1, 5 b3"
@@ -916,6 +923,7 @@ entries:
     unit: ""
     source: "Sec. 5, Fig. 5"
     kind: experimental
+    group: a_hat_oscillation_over_friction
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the paper's attribution, tested in the model by removing the friction; 'on account of' read as: most of the oscillation goes with it (share left below one half, fig5 FRICTION_SHARE), decided before the result was computed"
@@ -929,9 +937,115 @@ entries:
     unit: ""
     source: "Sec. 5, Fig. 5"
     kind: experimental
+    group: a_hat_oscillation_over_friction
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the attribution under the alternative friction 5 b1, 5 b3"
+  - id: fig5_two_param_improves_friction_0_2x
+    result: fig5
+    key: two_param_improves_estimate_over_range
+    index: 0
+    compare: bool
+    quantity: "the same with b1 = b3 = 4.0e-4 N m s/rad (0.2x the chosen value, a grid point of the friction range)"
+    value: true
+    printed: "the estimate M_t improves to that given in Fig. 5"
+    unit: ""
+    source: "Sec. 5, after eq. (41), Fig. 5"
+    kind: experimental
+    group: two_param_improves_over_friction
+    finding: friction_unstated
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the claim at a grid point of the friction range fixed first (parameters.yaml choices.friction_range)"
+    deviation: >-
+      At the low end of the range the friction is too small for D_t to absorb more than the
+      estimate's own noise: the two-parameter estimate is no better than the one-parameter
+      one (fig5 friction_sensitivity['0.2x']), as with the friction off.
+  - id: fig5_two_param_improves_friction_0_447x
+    result: fig5
+    key: two_param_improves_estimate_over_range
+    index: 1
+    compare: bool
+    quantity: "the same with b1 = b3 = 8.9e-4 N m s/rad (0.447x the chosen value, a grid point of the friction range)"
+    value: true
+    printed: "the estimate M_t improves to that given in Fig. 5"
+    unit: ""
+    source: "Sec. 5, after eq. (41), Fig. 5"
+    kind: experimental
+    group: two_param_improves_over_friction
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the claim at a grid point of the friction range fixed first (parameters.yaml choices.friction_range)"
+  - id: fig5_two_param_improves_friction_2_24x
+    result: fig5
+    key: two_param_improves_estimate_over_range
+    index: 3
+    compare: bool
+    quantity: "the same with b1 = b3 = 4.5e-3 N m s/rad (2.24x the chosen value, a grid point of the friction range)"
+    value: true
+    printed: "the estimate M_t improves to that given in Fig. 5"
+    unit: ""
+    source: "Sec. 5, after eq. (41), Fig. 5"
+    kind: experimental
+    group: two_param_improves_over_friction
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the claim at a grid point of the friction range fixed first (parameters.yaml choices.friction_range)"
+  - id: fig5_friction_oscillation_0_2x
+    result: fig5
+    key: a_hat_oscillation_from_friction_over_range
+    index: 0
+    compare: bool
+    quantity: "a_hat oscillates on account of friction, at b1 = b3 = 4.0e-4 N m s/rad (0.2x the chosen value, a grid point of the friction range)"
+    value: true
+    printed: "it oscillates about the true value on account of unmodeled effects such as drive and support joint friction"
+    unit: ""
+    source: "Sec. 5, Fig. 5"
+    kind: experimental
+    group: a_hat_oscillation_over_friction
+    finding: friction_unstated
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the attribution at a grid point of the friction range fixed first (parameters.yaml choices.friction_range)"
+    deviation: >-
+      At 0.2 times the chosen friction removing it leaves 91 % of a_hat's oscillation
+      (fig5 friction_sensitivity['0.2x'].oscillation_share_without_friction): most of it is
+      then the sampling, quantization and trajectory, not friction.
+  - id: fig5_friction_oscillation_0_447x
+    result: fig5
+    key: a_hat_oscillation_from_friction_over_range
+    index: 1
+    compare: bool
+    quantity: "a_hat oscillates on account of friction, at b1 = b3 = 8.9e-4 N m s/rad (0.447x the chosen value, a grid point of the friction range)"
+    value: true
+    printed: "it oscillates about the true value on account of unmodeled effects such as drive and support joint friction"
+    unit: ""
+    source: "Sec. 5, Fig. 5"
+    kind: experimental
+    group: a_hat_oscillation_over_friction
+    finding: friction_unstated
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the attribution at a grid point of the friction range fixed first (parameters.yaml choices.friction_range)"
+    deviation: >-
+      At 0.447 times the chosen friction removing it leaves 76 % of the oscillation
+      (friction_sensitivity['0.447x']): friction carries most of it only from about the
+      chosen value up.
+  - id: fig5_friction_oscillation_2_24x
+    result: fig5
+    key: a_hat_oscillation_from_friction_over_range
+    index: 3
+    compare: bool
+    quantity: "a_hat oscillates on account of friction, at b1 = b3 = 4.5e-3 N m s/rad (2.24x the chosen value, a grid point of the friction range)"
+    value: true
+    printed: "it oscillates about the true value on account of unmodeled effects such as drive and support joint friction"
+    unit: ""
+    source: "Sec. 5, Fig. 5"
+    kind: experimental
+    group: a_hat_oscillation_over_friction
+    tolerance: {abs: 0, rel: 0}
+    tolerance_rule: exact
+    reason: "the attribution at a grid point of the friction range fixed first (parameters.yaml choices.friction_range)"
   - id: used_J1
     result: model
     key: J1

@@ -186,3 +186,32 @@ def test_claim_notes_numbers_are_the_run(paper_values):
     share = paper_values["fig5"]["friction_sensitivity"]["chosen"]["oscillation_share_without_friction"]
     note = _text(DATA / "claims.yaml", "claims", "a_hat_oscillation_friction", "note")
     assert f"{share * 100:.0f} % of the oscillation remains" in note
+
+
+def test_friction_and_time_constant_texts_are_the_run(paper_values):
+    """The friction sweep as the rows, claims and finding quote it, and the time-constant
+    readings; and the claims the texts call friction-independent hold at every grid point."""
+    f4, f5, f6 = paper_values["fig4"], paper_values["fig5"], paper_values["fig6"]
+    fs = f5["friction_sensitivity"]
+    assert f5["friction_grid_labels"] == ["0.2x", "0.447x", "chosen", "2.24x", "5x"]
+    assert f5["friction_verdicts"] == {"two_param_improves_estimate": "flips",
+                                       "a_hat_oscillation_from_friction": "flips", "a_hat_oscillates_about_M_t": "holds"}
+    assert f5["two_param_improves_estimate_over_range"] == [False, True, True, True, True]
+    assert f5["a_hat_oscillation_from_friction_over_range"] == [False, False, True, True, True]
+    for lab, eid in (("0.2x", "fig5_friction_oscillation_0_2x"), ("0.447x", "fig5_friction_oscillation_0_447x")):
+        text = _text(DATA / "published.yaml", "entries", eid, "deviation")
+        assert f"leaves {fs[lab]['oscillation_share_without_friction'] * 100:.0f} %" in text, lab
+    # friction-independent over the range: the other tracking claims hold at every grid point
+    assert all(f4["adaptive_close_to_ff_over_range"]) and all(f4["ff_improves_on_pd_over_range"])
+    assert all(2.0 <= x <= 6.0 for x in f4["tip_error_peak_pd_deg_over_range"])  # fig4_pd_peak's 2-6 deg
+    assert all(abs(x - 1) <= 0.25 for x in f5["tip_error_2param_over_1param_over_range"])
+    assert all(x <= 12.5 for x in f6["tip_error_peak_steady_deg_over_range"]) and all(f6["rho_mu_error_smaller_over_range"])
+    assert all(f5["a_hat_oscillates_about_M_t_over_range"])
+    assert all(g["two_param_improves_estimate"] for g in f5["gamma_D_sensitivity"].values())
+    tau = f5["adaptation_time_constant_over_range"]
+    dev = _text(DATA / "published.yaml", "entries", "fig5_time_constant", "deviation")
+    assert f"stays {min(tau):.2f}-{max(tau):.2f} s over the friction range" in dev
+    r = f5["adaptation_time_constant_by_reading"]
+    assert f"Gamma as eq. (41) uses it {r['Gamma as printed in eq. (41)']:.2f} s" in dev
+    assert f"(1 - mu) Gamma, {r['eq. (39) as printed: (1 - mu) Gamma']:.2f} s" in dev
+    assert f"Gamma / (1 - mu), {r['eq. (39) corrected: Gamma / (1 - mu)']:.3f} s" in dev

@@ -61,7 +61,8 @@ PAPER = Paper(
                          ff_improves_on_pd friction_sensitivity mu mu_star periods tip_error_peak_adaptive
                          tip_error_peak_ff tip_error_peak_pd tip_error_peak_pd_deg
                          tip_error_peak_pd_printed_s_deg tip_error_rms_adaptive tip_error_rms_ff
-                         tip_error_rms_pd zeta"""),
+                         tip_error_rms_pd zeta adaptive_close_to_ff_over_range ff_improves_on_pd_over_range
+                         friction_grid tip_error_peak_pd_deg_over_range"""),
         Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"),
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig5", ("fig5",), "Fig. 5: parameter estimates, mu* = 0.973, mu = 0.96"),),
@@ -73,11 +74,17 @@ PAPER = Paper(
                          tip_error_2param_over_1param tip_error_2param_over_1param_friction5x
                          tip_error_2param_over_1param_nofriction tip_error_peak_1param tip_error_peak_2param
                          two_param_improves_estimate two_param_improves_estimate_friction5x
-                         two_param_improves_estimate_nofriction"""),
+                         two_param_improves_estimate_nofriction Gamma_D a_hat_band_over_Mt
+                         a_hat_oscillates_about_M_t a_hat_oscillates_about_M_t_over_range
+                         a_hat_oscillation_from_friction_over_range adaptation_time_constant_by_reading
+                         adaptation_time_constant_over_range friction_grid friction_grid_labels friction_verdicts
+                         gamma_D_sensitivity tip_error_2param_over_1param_over_range
+                         two_param_improves_estimate_over_range"""),
         Entry("damaren2000", "fig6", logs=("adaptive",),
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),),
               summary="""a_hat_final_over_Mt mu mu_star rho_mu_error_peak rho_mu_error_smaller
-                         tip_error_peak_steady tip_error_peak_steady_deg zeta"""),
+                         tip_error_peak_steady tip_error_peak_steady_deg zeta friction_grid
+                         rho_mu_error_smaller_over_range tip_error_peak_steady_deg_over_range"""),
     ),
 )

@@ -89,12 +89,14 @@ class Choices:
     """The open choices and the criteria fixed first (``parameters.yaml`` choices):
     a_hat_linearization ('converged' | 'zero'); agreement_quite_good, the largest
     |mu_cr - mu*| read as "quite good" [-]; friction_range, (lo, hi) of b1 = b3 [N m s/rad];
-    mu_cr_tolerance_rule ('leave-one-out')."""
+    mu_cr_tolerance_rule ('leave-one-out'); Gamma_D, the adaptation gain of D_t_hat in the
+    two-parameter law [kg m^2] (not printed)."""
 
     a_hat_linearization: str
     agreement_quite_good: float = 0.1
     friction_range: tuple = (0.4e-3, 10.0e-3)
     mu_cr_tolerance_rule: str = "leave-one-out"
+    Gamma_D: float = 12.4e-3
 
 
 @dataclass(frozen=True)
@@ -136,7 +138,7 @@ def load(data_dir) -> Params:
     t = _section(doc, "trajectory", path, ("amplitude", "T"))
     ch = _section(doc, "choices", path, ("delay_samples", "a_hat_linearization", "friction_b1", "friction_b3",
                                          "modal_damping", "torque_loop", "agreement_quite_good",
-                                         "friction_range", "mu_cr_tolerance_rule"))
+                                         "friction_range", "mu_cr_tolerance_rule", "Gamma_D"))
     names = {id(a): "apparatus", id(c): "controller", id(t): "trajectory", id(ch): "choices"}
 
     def kw(sec, name, **k):
@@ -187,7 +189,8 @@ def load(data_dir) -> Params:
     rule = get(ch, "mu_cr_tolerance_rule", f"{path}: choices", kind=str)
     if rule != "leave-one-out":
         raise ParameterError(f"{path}: key 'choices.mu_cr_tolerance_rule' must be 'leave-one-out', got {rule!r}")
-    return Params(apparatus, controller, trajectory, Choices(lin, agree, tuple(fr), rule), tuple(table2))
+    gamma_d = get(ch, "Gamma_D", f"{path}: choices", positive=True, unit="kg m^2")
+    return Params(apparatus, controller, trajectory, Choices(lin, agree, tuple(fr), rule, gamma_d), tuple(table2))
 
 
 def validate(data_dir) -> Params:

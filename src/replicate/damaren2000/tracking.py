@@ -67,7 +67,8 @@ def simulate(a: Apparatus, c: ControlLaw, traj: Trajectory, mu: float, law: str,
     gamma_sign : float
         -1 is eqs. (37)/(39); +1 is eq. (41) as printed (an erratum; diverges).
     Gamma_D : float
-        Adaptation gain of D_t_hat for ``adaptive2`` [kg m^2 s] (default Gamma [per s]).
+        Adaptation gain of D_t_hat for ``adaptive2`` [kg m^2] (parameters.yaml choices.Gamma_D;
+        default: the number of Gamma).
     s_rate : {"error", "output"}
         Rate in the filtered error s_mu: "error" is s_mu = rho~_mu' + Lambda rho~_mu (eq. 39);
         "output" is Sec. 5 as printed, s_mu = rho_mu' + Lambda rho~_mu (an erratum for

@@ -5,7 +5,9 @@ periodic quintic at mu = 0.96 with the Table 1 inertias (Damaren 2000, Fig. 4).
 case" against the fixed-parameter (feedforward) case: the adaptive peak tip error after the
 first period is at most ``NEARLY_AS_GOOD`` times the feedforward one (criterion fixed from
 the wording before the result was computed). ``friction_sensitivity`` repeats the three
-laws with the unstated friction b1, b3 off and at five times the chosen value, and
+laws over the friction range fixed first (parameters.yaml choices.friction_range,
+:mod:`replicate.damaren2000.friction`; ``*_over_range`` in grid order) and with the friction
+off, outside it, and
 ``tip_error_peak_pd_printed_s_deg`` runs the PD law with s_mu built on rho_mu' as Sec. 5
 prints it (errata.yaml, sec5_s_mu_rate).
 
@@ -18,20 +20,16 @@ robustness Monte Carlo reads its Damaren 2000 controllers from it.
 """
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 
 from replicate.runtime.result import Result
-from replicate.damaren2000 import tracking
+from replicate.damaren2000 import friction, tracking
 
-__all__ = ["compute", "systems", "sampled_controller", "MU", "NEARLY_AS_GOOD", "FRICTION_SCALES", "SYSTEM_LAWS"]
+__all__ = ["compute", "systems", "sampled_controller", "MU", "NEARLY_AS_GOOD", "SYSTEM_LAWS"]
 
 MU = 0.96  # Fig. 4 caption
 #: "nearly as good as the fixed parameter case": adaptive peak <= 1.5 x feedforward peak
 NEARLY_AS_GOOD = 1.5
-#: friction b1, b3 (not printed) scaled by these factors for the sensitivity
-FRICTION_SCALES = {"off": 0.0, "chosen": 1.0, "5x": 5.0}
 LAWS = ("pd", "ff", "adaptive")
 #: the laws of systems.json: a_hat = 0 (PD) or the converged estimate M_t (adaptive), continuous or sampled
 SYSTEM_LAWS = ("pd", "pd_sampled", "adaptive", "adaptive_sampled")
@@ -129,17 +127,21 @@ def compute(options, data_dir, needs) -> Result:
     peak = {law: tracking.steady_peak(r, r.tip_error, period) for law, r in runs.items()}
     rms = {law: float(np.sqrt(np.mean(r.tip_error[r.t >= period] ** 2))) for law, r in runs.items()}
     fric = {}
-    for label, k in FRICTION_SCALES.items():
-        if k == 1.0:
+    points = {"off": 0.0, **friction.grid(*P.choices.friction_range, a.b1)}
+    for label, b in points.items():
+        if label == "chosen":
             pk = peak
         else:
-            af = replace(a, b1=k * a.b1, b3=k * a.b3)
+            af = friction.at(a, b)
             pk = {}
             for law in LAWS:
                 r = tracking.simulate(af, c, traj, MU, law, periods)
                 pk[law] = tracking.steady_peak(r, r.tip_error, period)
         fric[label] = {f"tip_error_peak_{law}_deg": float(np.degrees(pk[law])) for law in LAWS}
         fric[label]["adaptive_over_ff"] = pk["adaptive"] / pk["ff"]
+        fric[label]["ff_improves_on_pd"] = pk["ff"] < 0.5 * pk["pd"]
+        fric[label]["b"] = b
+    rng = [k for k in points if k != "off"]  # the range, in grid order
     printed_s = tracking.simulate(a, c, traj, MU, "pd", periods, s_rate="output")
     pk_printed_s = tracking.steady_peak(printed_s, printed_s.tip_error, period)
     values = {
@@ -157,6 +159,10 @@ def compute(options, data_dir, needs) -> Result:
         "adaptive_close_to_ff": peak["adaptive"] <= NEARLY_AS_GOOD * peak["ff"],
         "adaptive_close_to_ff_by_friction": {k: v["adaptive_over_ff"] <= NEARLY_AS_GOOD for k, v in fric.items()},
         "friction_sensitivity": fric,
+        "friction_grid": [points[g] for g in rng],
+        "adaptive_close_to_ff_over_range": [fric[g]["adaptive_over_ff"] <= NEARLY_AS_GOOD for g in rng],
+        "ff_improves_on_pd_over_range": [fric[g]["ff_improves_on_pd"] for g in rng],
+        "tip_error_peak_pd_deg_over_range": [fric[g]["tip_error_peak_pd_deg"] for g in rng],
         "tip_error_peak_pd_printed_s_deg": None if pk_printed_s is None else float(np.degrees(pk_printed_s)),
         "zeta": a.zeta,
         "b1": a.b1,
@@ -169,8 +175,11 @@ def compute(options, data_dir, needs) -> Result:
                   "ff_improves_on_pd": "FF peak < half the PD peak",
                   "adaptive_over_ff": "adaptive peak / FF peak, after the first period",
                   "adaptive_close_to_ff": f"adaptive peak <= {NEARLY_AS_GOOD} x FF peak",
-                  "adaptive_close_to_ff_by_friction": "{off | chosen | 5x: bool}",
-                  "friction_sensitivity": "{off | chosen | 5x: {peaks [deg], adaptive_over_ff}} b1, b3 scaled",
+                  "adaptive_close_to_ff_by_friction": "{off | <grid label>: bool}",
+                  "friction_sensitivity": "{off | <grid label>: {b, peaks [deg], adaptive_over_ff, ff_improves_on_pd}}",
+                  "friction_grid": "N m s/rad, b1 = b3 per grid point of parameters.yaml choices.friction_range",
+                  "adaptive_close_to_ff_over_range": "per grid point", "ff_improves_on_pd_over_range": "per grid point",
+                  "tip_error_peak_pd_deg_over_range": "deg, per grid point",
                   "tip_error_peak_pd_printed_s_deg": "deg, PD with s_mu = rho_mu' + Lambda rho~_mu as printed "
                                                      "(null: diverged)",
                   "periods": ""})
