@@ -23,7 +23,7 @@ PAPER = Paper(
     robustness=("damaren2000",),
     results=(
         Entry("damaren2000", "model", logs=("rigid_step",),
-              figures=(Figure("modes", ("model",), "Mode shapes (eq. 40, Table 1) and the PD step at mu = mu*"),),
+              figures=(Figure("modes", ("model",), "Mode shapes (eq. 40, Table 1) and the PD step at mu = mu*, undamped model"),),
               summary="""Gamma J1 J2 J2_for_printed_omega2 J3 Kd Lambda M_t Ts k1 k2 mass_matrix
                          mass_matrix_min_eig modal_residues_at_mu_star mode_shapes mu_passive_limits mu_star
                          natural_frequencies natural_frequencies_hz rigid_eigenvalues
@@ -84,7 +84,7 @@ PAPER = Paper(
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),),
               summary="""a_hat_final_over_Mt mu mu_star rho_mu_error_peak rho_mu_error_smaller
-                         tip_error_peak_steady tip_error_peak_steady_deg zeta friction_grid
+                         tip_error_peak_steady tip_error_peak_steady_deg zeta b1 b3 friction_grid
                          rho_mu_error_smaller_over_range tip_error_peak_steady_deg_over_range"""),
     ),
 )

@@ -23,5 +23,5 @@ def plot(results, png, pdf):
     ax.set_ylabel(r"$\theta_3 - \rho_d$ [deg]")
     ax.set_title(f"Tracking errors (mu* = {s['mu_star']:.3f}, mu = {s['mu']:.2f}); "
                  f"paper: PD error on the order of $\\pm$4 deg")
-    ax.legend(loc="upper right")
+    ax.legend(loc="upper right", title=f"friction b1 = b3 = {s['b1']:.1e} N m s/rad", title_fontsize=7)
     save(fig, png, pdf)

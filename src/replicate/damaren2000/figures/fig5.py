@@ -19,5 +19,6 @@ def plot(results, png, pdf):
     ax.set_ylabel(r"$\hat M_t / M_t$")
     ax.set_title(f"Parameter estimates; time constant {s['adaptation_time_constant']:.2f} s "
                  f"(fit {s['adaptation_time_constant_fit']:.2f} s; paper 0.63 s)")
-    ax.legend(loc="lower right")
+    b = s["friction_sensitivity"]["chosen"]["b"]
+    ax.legend(loc="lower right", title=f"friction b1 = b3 = {b:.1e} N m s/rad", title_fontsize=7)
     save(fig, png, pdf)

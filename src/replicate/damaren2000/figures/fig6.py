@@ -22,7 +22,8 @@ def plot(results, png, pdf):
     ax1.axhline(-12, color="k", lw=0.8, ls=":")
     ax1.set_ylabel("error [deg]")
     ax1.set_ylim(-20, 26)
-    ax1.legend(loc="upper right", ncol=3, fontsize=7)
+    ax1.legend(loc="upper right", ncol=3, fontsize=7, title=f"friction b1 = b3 = {s['b1']:.1e} N m s/rad",
+               title_fontsize=7)
     ax1.set_title(f"mu* = {s['mu_star']:.3f}, mu = {s['mu']:.2f}")
     ax2.plot(est["log_time"] * 1e-9, est["M_t_hat"] * 1e3)
     ax2.set_ylabel(r"$\hat a$ [g m$^2$]")

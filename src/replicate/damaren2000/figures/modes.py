@@ -1,4 +1,5 @@
-"""Mode shapes of the torsional apparatus and the rigid step of the mu* loop."""
+"""Mode shapes of the torsional apparatus and the rigid step of the mu* loop, both of the
+undamped model (no modal damping, no friction), as the titles say."""
 from __future__ import annotations
 
 import numpy as np
@@ -23,12 +24,12 @@ def plot(results, png, pdf):
     ax1.set_xticks([1, 2, 3], ["disk 1", "disk 2", "disk 3"])
     ax1.set_ylabel("normalized angle")
     ax1.legend()
-    ax1.set_title("Flexible modes (eq. 40, Table 1)")
+    ax1.set_title("Flexible modes (eq. 40, Table 1), undamped", fontsize=9)
     t = log.channels["outputs"]["log_time"] * 1e-9
     for k in ("rho_mu", "rho_nc", "rho_co"):
         ax2.plot(t, log.channels["outputs"][k], label=k)
     ax2.set_xlabel("time [s]")
     ax2.set_ylabel("angle [rad]")
-    ax2.set_title(f"PD step at mu = mu* = {s['mu_star']:.3f}")
+    ax2.set_title(f"PD step at mu = mu* = {s['mu_star']:.3f}, undamped, no friction", fontsize=9)
     ax2.legend()
     save(fig, png, pdf)

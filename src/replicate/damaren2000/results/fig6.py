@@ -57,12 +57,14 @@ def compute(options, data_dir, needs) -> Result:
         "rho_mu_error_smaller": rho is not None and tip is not None and rho < tip,
         "a_hat_final_over_Mt": final / a.M_t,
         "zeta": a.zeta,
+        "b1": a.b1,
+        "b3": a.b3,
         "friction_grid": list(grid.values()),
         "tip_error_peak_steady_deg_over_range": tips,
         "rho_mu_error_smaller_over_range": smaller,
     }
     units = {"mu": "", "mu_star": "", "tip_error_peak_steady": "rad", "tip_error_peak_steady_deg": "deg",
-             "rho_mu_error_peak": "rad", "rho_mu_error_smaller": "", "a_hat_final_over_Mt": "", "zeta": "",
+             "rho_mu_error_peak": "rad", "rho_mu_error_smaller": "", "a_hat_final_over_Mt": "", "zeta": "", "b1": "N m s/rad", "b3": "N m s/rad",
              "friction_grid": "N m s/rad, b1 = b3 per grid point of parameters.yaml choices.friction_range",
              "tip_error_peak_steady_deg_over_range": "deg, per grid point",
              "rho_mu_error_smaller_over_range": "per grid point"}
