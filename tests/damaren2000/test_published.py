@@ -215,3 +215,51 @@ def test_friction_and_time_constant_texts_are_the_run(paper_values):
     assert f"Gamma as eq. (41) uses it {r['Gamma as printed in eq. (41)']:.2f} s" in dev
     assert f"(1 - mu) Gamma, {r['eq. (39) as printed: (1 - mu) Gamma']:.2f} s" in dev
     assert f"Gamma / (1 - mu), {r['eq. (39) corrected: Gamma / (1 - mu)']:.3f} s" in dev
+
+
+def test_findings_and_notes_numbers_are_the_run(paper_values):
+    """The numbers findings.yaml and the claims' notes quote (issue 28 texts), from the run."""
+    m, t2, f5 = paper_values["model"], paper_values["table2"], paper_values["fig5"]
+    low = t2["mu_cr_lower_by_choice"]
+    text = _text(DATA / "findings.yaml", "findings", "low_mu_collocated_rate_loop", "finding")
+    assert f"for mu below {t2['mu_lower_closed_form_by_choice']['converged_delay0'][0]:.2f}" in text
+    assert f"({t2['mu_lower_closed_form_by_choice']['zero_delay0'][0]:.2f} with a_hat = 0" in text
+    assert t2["unstable_below_mu_cr_rows_by_choice"]["converged_delay1"] == [1, 2, 7] and "rows 2 and 7 too" in text
+    note = _text(DATA / "findings.yaml", "findings", "low_mu_collocated_rate_loop", "note")
+    gap = max(abs(a - b) for k in low for a, b in zip(t2["mu_lower_closed_form_by_choice"][k], low[k])
+              if a is not None)
+    assert gap < 0.01 and "within 0.01 in every row" in note
+    lim = m["mu_passive_limits"]
+    for where in (("findings.yaml", "findings", "mode2_not_at_mu_star", "finding"),
+                  ("claims.yaml", "claims", "all_modes_unobservable_at_mu_star", "note"),
+                  ("claims.yaml", "claims", "small_rate_feedback_all_modes", "note")):
+        assert f"{lim[1]:.3f}" in _text(DATA / where[0], *where[1:]), where
+    assert f"mu* = {m['mu_star']:.3f}" in _text(DATA / "findings.yaml", "findings", "mode2_not_at_mu_star", "finding")
+    note = _text(DATA / "findings.yaml", "findings", "mode2_not_at_mu_star", "note")
+    assert f"{lim[0]:.4f}, {lim[1]:.4f}" in note
+    assert f"limit of mode 1 ({t2['mu_cr_undamped_delay1'][0]:.4f})" in _text(DATA / "claims.yaml", "claims",
+                                                                    "mu_cr_equals_mu_star_nominal", "note")
+    # friction_unstated: the first grid point where each statement holds
+    labels, b = f5["friction_grid_labels"], f5["friction_grid"]
+    chosen = b[labels.index("chosen")]
+    first = {k: b[f5[f"{k}_over_range"].index(True)] / chosen
+             for k in ("two_param_improves_estimate", "a_hat_oscillation_from_friction")}
+    text = _text(DATA / "findings.yaml", "findings", "friction_unstated", "finding")
+    assert f"from about {round(first['two_param_improves_estimate'], 2):.2f} times" in text
+    assert first["a_hat_oscillation_from_friction"] == 1.0 and "only from about the chosen value up" in text
+
+
+def test_friction_range_reason_numbers():
+    """The numbers of parameters.yaml choices.friction_range's reason, from its inputs."""
+    from replicate.damaren2000.params import load
+
+    P = load(DATA)
+    a, c = P.apparatus, P.controller
+    lo, hi = P.choices.friction_range
+    text = _text(DATA / "parameters.yaml", "choices", "friction_range", "reason")
+    assert (lo, hi) == (0.2 * a.b1, 5 * a.b1) and a.b1 == a.b3
+    def e(x):  # "9.4e-3", as the text writes it
+        return f"{x:.1e}".replace("e-0", "e-")
+
+    assert f"b3 = {e(a.J3 / 2)} to {e(a.J3 / 50)} N m s/rad" in text
+    assert f"at most {hi / c.Kd * 100:.1f} % of it" in text
