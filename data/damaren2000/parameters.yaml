@@ -40,10 +40,9 @@ choices:
       The paper attributes the oscillation of a_hat (Fig. 5) to drive and support friction
       without a value. Small viscous friction on disk 1 (drive) and disk 3 (support) is
       included in the tracking simulations only (Figs. 4-6), not in the Table 2 boundary.
-      Its effect is reported off, as chosen and at five times the chosen value: tracking
-      peaks in fig4 friction_sensitivity, a_hat / M_t and the Fig. 5 claims in fig5
-      friction_sensitivity.
-    sensitivity: "fig5: friction_sensitivity (b1, b3 off, as chosen, 5x; tracking peaks in fig4 friction_sensitivity)"
+      Every tracking claim is computed over the range fixed first (friction_range: 0.2 to 5
+      times this value, b1 = b3, 5 grid points) and with the friction off, outside the range.
+    sensitivity: "fig5: friction_sensitivity, *_over_range, friction_verdicts; fig4 and fig6: *_over_range"
   friction_b3:
     value: 2.0e-3
     unit: N m s/rad
@@ -80,6 +79,66 @@ choices:
       5 deg half-sample lag of the zero-order hold the model does include. At the 132 Hz
       second mode it lags 15 deg, which acts only on the knife-edge that the damping removes.
     sensitivity: "table2: mu_cr_current_loop (a first-order 500 Hz torque loop, chosen zeta)"
+  friction_range:
+    value: [0.4e-3, 10.0e-3]
+    unit: N m s/rad
+    reason: >-
+      Criterion for every friction-dependent claim (issue 28, item 4), written and committed
+      on its own before the sweep that applies it. The friction b1 (drive, disk 1) and b3
+      (support, disk 3) is not printed and not measured in the paper. Physical reason for the
+      range: viscous bearing friction on the support disk whose coast-down time constant
+      J3/b3 lies between about 2 s and 50 s (b3 = 9.4e-3 to 3.7e-4 N m s/rad with J3 =
+      18.725 g m^2), rounded to one fifth to five times the chosen 2e-3: small against the
+      control's damping Kd = 0.605 N m s/rad (at most 1.7 % of it), so the PD design of Sec.
+      5, which ignores friction, stays the design, and large enough to be the "unmodeled
+      effect" the paper names. b1 and b3 move together, with one scale factor: the paper
+      names "drive and support joint friction" together and nothing separates them. Grid: 5
+      points evenly spaced in log10 from 0.2x to 5x the chosen value (0.2, 0.447, 1, 2.236, 5
+      times 2e-3), the chosen value and the earlier 5x sensitivity included. Friction off (b1
+      = b3 = 0) lies outside the range: the paper's premise has friction in the plant (a_hat
+      oscillates "on account of ... friction"; D_t is "an effective viscous damping
+      constant"), so it is shown as an inadmissible choice and never flips a verdict. Rule:
+      a friction-dependent claim is 'depends' on the friction only if its verdict differs
+      between grid points of the range; one that holds (or fails) at every grid point is
+      decided so.
+  mu_cr_tolerance_rule:
+    value: leave-one-out
+    unit: ""
+    reason: >-
+      Criterion for the tolerance of the Table 2 mu_cr rows (issue 28, item 6), written and
+      committed on its own before the code that applies it. It replaces twice the in-sample
+      residual sd of the zeta fit, which the calibration rows set themselves (row 3's
+      residual dominated it, so row 3 passed by construction). Rule: for each calibration
+      row i of rows 1-5, zeta is refitted by the same least squares on the other four rows
+      and row i is predicted; the tolerance is twice the root mean square of these five
+      out-of-sample errors, rounded up to the printed 0.001. It measures how well a one-zeta
+      model fitted to four rows predicts a fifth it has not seen, which is what rows 6-10
+      are, and no row's tolerance is set by its own residual. The same tolerance applies to
+      all ten mu_cr rows (rows 1-5 stay calibrated: shown, not counted).
+  Gamma_D:
+    value: 12.4e-3
+    unit: kg m^2
+    reason: >-
+      The adaptation gain of D_t_hat in the two-parameter law W = [v_r', v_r] (Sec. 5, after
+      eq. 41) is not printed. D_t_hat' = -Gamma_D v_r s_mu, so Gamma_D is in kg m^2 where Gamma
+      is in kg m^2 s^2. Chosen as the printed Gamma's number in SI (one gain for both
+      parameters, the simplest reading of "modeled in the regressor"), written before its
+      sensitivity was computed.
+    sensitivity: "fig5: gamma_D_sensitivity (0.1 and 10 times, chosen friction)"
+  agreement_quite_good:
+    value: 0.1
+    unit: ""
+    reason: >-
+      Criterion for Sec. 5's "The agreement is quite good despite the fact that mu* was
+      determined using first order perturbation theory" (claims.yaml agreement_quite_good),
+      written and committed on its own before the code that applies it. The agreement is
+      between mu* and the stability boundary mu_cr, row by row over Table 2; "quite good" is
+      read as |mu_cr - mu*| <= 0.1 in every row: a tenth of the range of mu ([0, 1]), the
+      scale of Fig. 7's axes. Absolute, not relative, because mu* -> 0 in rows 9-10 makes a
+      relative gap meaningless there. Table 2's printed numbers were known when this was
+      written (they are the paper); no value of the model was computed under it. Applied to
+      the printed pairs (a consistency row, shown) and to the sampled-data model's mu_cr
+      against its mu* in all ten rows (the prediction row that decides the claim).
 # Table 2: inertia configurations [g m^2] as printed (converted to SI in params.py).
 table2_configurations:
   source: "Table 2"

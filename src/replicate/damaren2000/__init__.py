@@ -23,11 +23,15 @@ PAPER = Paper(
     robustness=("damaren2000",),
     results=(
         Entry("damaren2000", "model", logs=("rigid_step",),
-              figures=(Figure("modes", ("model",), "Mode shapes (eq. 40, Table 1) and the PD step at mu = mu*"),),
+              figures=(Figure("modes", ("model",), "Mode shapes (eq. 40, Table 1) and the PD step at mu = mu*, undamped model"),),
               summary="""Gamma J1 J2 J2_for_printed_omega2 J3 Kd Lambda M_t Ts k1 k2 mass_matrix
                          mass_matrix_min_eig modal_residues_at_mu_star mode_shapes mu_passive_limits mu_star
                          natural_frequencies natural_frequencies_hz rigid_eigenvalues
-                         rigid_eigenvalues_full_model"""),
+                         rigid_eigenvalues_full_model minimum_phase_below_mu_star mode2_stable_above_mu_star_mu
+                         nonminimum_phase_above_mu_star output_over_input_coefficient_at_mu_star sec3_mu_grid
+                         small_rate_feedback_destabilizes_every_mode_above_mu_star small_rate_feedback_real_parts
+                         small_rate_feedback_stabilizes_every_mode_below_mu_star
+                         small_rate_feedback_stable_modes_above_mu_star zeros_max_real_part"""),
         Entry("damaren2000", "table2", data=("parameters.yaml", "published.yaml"),
               figures=(Figure("fig7", ("table2",), "Fig. 7: stability diagram, mu_cr against mu*"),
                        Figure("table2_sensitivity", ("table2",),
@@ -43,7 +47,13 @@ PAPER = Paper(
                          status_changed_rows_by_choice undamped_radius_excess undamped_radius_excess_delay1
                          undamped_unstable_every_mu_rows undamped_unstable_hz unstable_intervals zeta_by_choice
                          zeta_calibrated zeta_calibration_rms zeta_calibration_rms_by_choice
-                         zeta_removing_undamped_instability zeta_row_match"""),
+                         zeta_removing_undamped_instability zeta_row_match agreement_gap_model agreement_gap_printed
+                         agreement_quite_good_model agreement_quite_good_printed agreement_threshold
+                         low_mu_closed_form_agrees low_mu_rate_gain_by_choice mu_cr_loo_errors mu_cr_loo_rms
+                         mu_cr_tolerance_in_sample mu_lower_closed_form_by_choice stable_below_mu_cr_by_choice
+                         stable_below_mu_cr_every_row_converged_delay0 stable_below_mu_cr_every_row_converged_delay1
+                         stable_below_mu_cr_every_row_zero_delay0 stable_below_mu_cr_every_row_zero_delay1
+                         unstable_below_mu_cr_rows_by_choice"""),
         Entry("damaren2000", "near_optimal", needs=("table2",),
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
@@ -54,7 +64,8 @@ PAPER = Paper(
                          ff_improves_on_pd friction_sensitivity mu mu_star periods tip_error_peak_adaptive
                          tip_error_peak_ff tip_error_peak_pd tip_error_peak_pd_deg
                          tip_error_peak_pd_printed_s_deg tip_error_rms_adaptive tip_error_rms_ff
-                         tip_error_rms_pd zeta"""),
+                         tip_error_rms_pd zeta adaptive_close_to_ff_over_range ff_improves_on_pd_over_range
+                         friction_grid tip_error_peak_pd_deg_over_range"""),
         Entry("damaren2000", "fig5", logs=("adaptive", "adaptive2", "printed_sign"),
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig5", ("fig5",), "Fig. 5: parameter estimates, mu* = 0.973, mu = 0.96"),),
@@ -66,11 +77,17 @@ PAPER = Paper(
                          tip_error_2param_over_1param tip_error_2param_over_1param_friction5x
                          tip_error_2param_over_1param_nofriction tip_error_peak_1param tip_error_peak_2param
                          two_param_improves_estimate two_param_improves_estimate_friction5x
-                         two_param_improves_estimate_nofriction"""),
+                         two_param_improves_estimate_nofriction Gamma_D a_hat_band_over_Mt
+                         a_hat_oscillates_about_M_t a_hat_oscillates_about_M_t_over_range
+                         a_hat_oscillation_from_friction_over_range adaptation_time_constant_by_reading
+                         adaptation_time_constant_over_range friction_grid friction_grid_labels friction_verdicts
+                         gamma_D_sensitivity tip_error_2param_over_1param_over_range
+                         two_param_improves_estimate_over_range"""),
         Entry("damaren2000", "fig6", logs=("adaptive",),
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),),
               summary="""a_hat_final_over_Mt mu mu_star rho_mu_error_peak rho_mu_error_smaller
-                         tip_error_peak_steady tip_error_peak_steady_deg zeta"""),
+                         tip_error_peak_steady tip_error_peak_steady_deg zeta b1 b3 friction_grid
+                         rho_mu_error_smaller_over_range tip_error_peak_steady_deg_over_range"""),
     ),
 )

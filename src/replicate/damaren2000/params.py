@@ -86,7 +86,17 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class Choices:
+    """The open choices and the criteria fixed first (``parameters.yaml`` choices):
+    a_hat_linearization ('converged' | 'zero'); agreement_quite_good, the largest
+    |mu_cr - mu*| read as "quite good" [-]; friction_range, (lo, hi) of b1 = b3 [N m s/rad];
+    mu_cr_tolerance_rule ('leave-one-out'); Gamma_D, the adaptation gain of D_t_hat in the
+    two-parameter law [kg m^2] (not printed)."""
+
     a_hat_linearization: str
+    agreement_quite_good: float = 0.1
+    friction_range: tuple = (0.4e-3, 10.0e-3)
+    mu_cr_tolerance_rule: str = "leave-one-out"
+    Gamma_D: float = 12.4e-3
 
 
 @dataclass(frozen=True)
@@ -127,7 +137,8 @@ def load(data_dir) -> Params:
     c = _section(doc, "controller", path, ("Kd", "Lambda", "Ts", "Gamma", "encoder_counts"))
     t = _section(doc, "trajectory", path, ("amplitude", "T"))
     ch = _section(doc, "choices", path, ("delay_samples", "a_hat_linearization", "friction_b1", "friction_b3",
-                                         "modal_damping", "torque_loop"))
+                                         "modal_damping", "torque_loop", "agreement_quite_good",
+                                         "friction_range", "mu_cr_tolerance_rule", "Gamma_D"))
     names = {id(a): "apparatus", id(c): "controller", id(t): "trajectory", id(ch): "choices"}
 
     def kw(sec, name, **k):
@@ -166,7 +177,20 @@ def load(data_dir) -> Params:
             raise ParameterError(f"{path}: key 'table2_configurations.rows[{i}]' must be three positive inertias "
                                  f"[g m^2], got {row!r}")
         table2.append(Apparatus(row[0] * G_M2, row[1] * G_M2, row[2] * G_M2, stiff["k1"], stiff["k2"]))
-    return Params(apparatus, controller, trajectory, Choices(lin), tuple(table2))
+    agree = get(ch, "agreement_quite_good", f"{path}: choices", positive=True, hi=1.0, unit="")
+    fr = ch.get("friction_range", {}).get("value") if isinstance(ch.get("friction_range"), dict) else None
+    if not (isinstance(fr, list) and len(fr) == 2 and all(isinstance(v, float) and math.isfinite(v) for v in fr)
+            and 0 < fr[0] < fr[1]):
+        raise ParameterError(f"{path}: key 'choices.friction_range' must be [lo, hi] with 0 < lo < hi [N m s/rad], "
+                             f"got {fr!r}")
+    if not fr[0] <= b1 <= fr[1] or b1 != b3:
+        raise ParameterError(f"{path}: choices friction_b1 = {b1}, friction_b3 = {b3} must be equal and inside "
+                             f"friction_range {fr} (b1 and b3 move together)")
+    rule = get(ch, "mu_cr_tolerance_rule", f"{path}: choices", kind=str)
+    if rule != "leave-one-out":
+        raise ParameterError(f"{path}: key 'choices.mu_cr_tolerance_rule' must be 'leave-one-out', got {rule!r}")
+    gamma_d = get(ch, "Gamma_D", f"{path}: choices", positive=True, unit="kg m^2")
+    return Params(apparatus, controller, trajectory, Choices(lin, agree, tuple(fr), rule, gamma_d), tuple(table2))
 
 
 def validate(data_dir) -> Params:
