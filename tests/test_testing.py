@@ -138,6 +138,20 @@ def test_param_and_the_tests_keep_ids_and_strict_xfail(tmp_path):
         pub.status(pub.by_id["r1"], {"other": {}})
 
 
+def test_a_claim_with_readings_has_its_primary_readings_verdict(tmp_path):
+    """As claims.evaluate (the report): the primary reading decides, whatever the other reading gives."""
+    readings = {"id": "c3", "claim": "r1 or r2", "source": "Sec. 3", "evidence": ["r1", "r2"],
+                "choices": {"as printed": {"rows": ["r2"], "reading": True},
+                            "what-if": {"rows": ["r1"], "reading": True}},
+                "primary": "as printed", "primary_why": "the paper's own value", "verdict": "not reproduced"}
+    pub = Published("x", root=_tree(tmp_path, claims=CLAIMS + [readings]))
+    got, why = pub.verdict(pub.claims[2], {"res": RUN})
+    assert got == "not reproduced" and "r2" in why  # without the readings rule: 'depends'
+    primary = dict(readings, primary="what-if")
+    pub = Published("x", root=_tree(tmp_path / "b", claims=CLAIMS + [primary]))
+    assert pub.verdict(pub.claims[2], {"res": RUN})[0] == "reproduced"
+
+
 def test_errata_problems(tmp_path):
     root = _tree(tmp_path, errata=ERRATA + [{"id": "E2", "source": "s", "printed": "p", "right": "r",
                                               "evidence": "e"}])

@@ -23,44 +23,102 @@ claims:
     choices:
       "link calibrated to 19.5 and 66.0 rad/s (chosen)": [g1star_pr]
       "printed geometry, handbook steel": [g1star_pr_printed]
+      "mu = 0.6 as printed":
+        rows: [g1star_pr, g1star_pr_printed]
+        reading: true
+      "mu = 0.9 x the binding passive limit (what-if)":
+        rows: []
+        reading: true
+        untestable: "the what-if chooses mu below every per-mode passive limit, so g1* is positive real there by
+          construction (row g1star_pr_whatif): nothing predicts it"
+    primary: "mu = 0.6 as printed"
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+      the premise holds, to show which consequences of the mu cascade flip there"
     note: "No controller weight enters g1*: the premise fails on the plant itself, under both link models (the
-      binding passive mu is 0.163 calibrated, 0.306 printed, both below the mu = 0.6 used; errata E4). It is
-      the deviation that survives any weighting: because of it the hybrid loop on g1* has a finite gain margin
-      and g1's smallest gain margin sits at mode 1."
+      binding passive mu is 0.163 calibrated, 0.306 printed, both below the mu = 0.6 used; errata E4), and
+      [14]'s own mass-ratio bound on the printed inertias is 0.285 (finding g1star_not_pr, the mu cascade:
+      mu = 0.6, mu of about 0.4 from [14] and a positive real g1* cannot all hold). It is the deviation that
+      survives any weighting: because of it the hybrid loop on g1* has a finite gain margin and g1's smallest
+      gain margin sits at mode 1."
     because: [g1star_not_pr]
     verdict: not reproduced
   - id: hybrid_gm_infinite_g1star
     claim: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust;
       the gain margin is infinite"
     source: "Sec. V-C, Fig. 5 (premise: g1*(s) positive real, Sec. V-B)"
-    evidence: [g1star_pr, g1star_pr_printed, hyb_g1star_gm_any_weight, hyb_g1_gm_mode2_any_weight]
+    evidence: [g1star_pr, g1star_pr_printed, hyb_g1star_gm_any_weight, hyb_g1_gm_mode2_any_weight, hyb_g1star_gm_whatif]
+    choices:
+      "mu = 0.6 as printed":
+        rows: [g1star_pr, g1star_pr_printed, hyb_g1star_gm_any_weight, hyb_g1_gm_mode2_any_weight]
+        reading: true
+      "mu = 0.9 x the binding passive limit (what-if)":
+        rows: [hyb_g1star_gm_whatif]
+        reading: true
+    primary: "mu = 0.6 as printed"
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+      the premise holds, to show which consequences of the mu cascade flip there"
     note: The deviation that survives any weighting. The premise fails on the plant itself (g1* is not positive real
       at mu = 0.6 under either link model), and g1* depends on no controller weight; over the 9 weight sets of the sweep
       (the fitted H2 weights and the corners of x 0.1 .. x 10 around them) every hybrid design has
       a finite gain margin on g1* (largest 14.83 dB) and puts the smallest gain margin on g1 at or below mode 1, never
-      at the printed 66.0 rad/s.
+      at the printed 66.0 rad/s. Under the passive-mu what-if reading (mu = 0.147, 0.9 x the binding limit, where g1*
+      is positive real) the gain margin on g1* is infinite, as printed, so this consequence flips where the premise
+      holds.
     because: [g1star_not_pr]
     verdict: not reproduced
   - id: hybrid_margins_g1star
     claim: "When the hybrid controller g2(jw) is used to control g1*(jw), the system is significantly more robust;
       the gain margin is infinite, while the phase margin is 86.9 deg (at 8.16 rad/s)"
     source: "Sec. V-C, Fig. 5"
-    evidence: [hyb_g1star_gm, hyb_g1star_pm, hyb_g1star_pm_freq]
+    evidence: [hyb_g1star_gm, hyb_g1star_pm, hyb_g1star_pm_freq, hyb_g1star_gm_whatif, hyb_g1star_pm_whatif,
+               hyb_g1star_pm_freq_whatif]
+    choices:
+      "mu = 0.6 as printed":
+        rows: [hyb_g1star_gm, hyb_g1star_pm, hyb_g1star_pm_freq]
+        reading: true
+      "mu = 0.9 x the binding passive limit (what-if)":
+        rows: [hyb_g1star_gm_whatif, hyb_g1star_pm_whatif, hyb_g1star_pm_freq_whatif]
+        reading: true
+    primary: "mu = 0.6 as printed"
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+      the premise holds, to show which consequences of the mu cascade flip there"
     note: 'The phase margin is a prediction (kept out of the weight fit) and lands 4.96 deg below the printed value:
       81.9 deg at 8.19 rad/s against 86.9 deg at 8.16 rad/s, outside the printing tolerance. The gain margin is finite
-      (2.57 dB at 18.9 rad/s) because g1* is not positive real at mu = 0.6, which no weight changes (claim hybrid_gm_infinite_g1star).'
-    because: [g1star_not_pr, h2_weights_unstated, g1star_crossover_plant]
+      (2.57 dB at 18.9 rad/s) because g1* is not positive real at mu = 0.6, which no weight changes (claim hybrid_gm_infinite_g1star).
+      Under the passive-mu what-if reading the gain margin is infinite and the phase margin 85.5 deg at 7.57 rad/s,
+      with the weights fitted at mu = 0.6 held (finding whatif_weights_held).'
+    because: [g1star_not_pr, h2_weights_unstated, g1star_crossover_plant, whatif_weights_held]
     verdict: not reproduced
   - id: hybrid_margins_g1
     claim: "The gain margin is 14.3 dB (66.0 rad/s) while the phase margin is 64.3 deg (8.1 rad/s). These margins
       indicate the closed-loop system is quite robust"
     source: "Sec. V-C, Fig. 6"
-    evidence: [hyb_g1_gm, hyb_g1_gm_freq, hyb_g1_pm, hyb_g1_pm_freq]
+    evidence: [hyb_g1_gm, hyb_g1_gm_freq, hyb_g1_pm, hyb_g1_pm_freq, hyb_g1_gm_whatif, hyb_g1_gm_freq_whatif]
+    choices:
+      "mu = 0.6 as printed":
+        rows: [hyb_g1_gm, hyb_g1_gm_freq, hyb_g1_pm, hyb_g1_pm_freq]
+        reading: true
+      "mu = 0.9 x the binding passive limit (what-if)":
+        rows: [hyb_g1_gm_whatif, hyb_g1_gm_freq_whatif]
+        reading: true
+    primary: "mu = 0.6 as printed"
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+      the premise holds, to show which consequences of the mu cascade flip there"
     note: 'The phase margin and crossover are fit targets of the H2 weights (calibrated): 60.1 deg at 8.10 rad/s. The
       gain margin is a prediction: 8.92 dB at the first mode (18.1 rad/s), not 14.3 dB at 66.0 rad/s, because mode 1
-      is not passive on the model (errata E4) for every weight of the family.'
-    because: [g1star_not_pr]
+      is not passive on the model (errata E4) for every weight of the family. Under the passive-mu what-if reading the
+      smallest gain margin leaves mode 1 but sits at 28.38 dB at 32.3 rad/s, not at the second mode.'
+    because: [g1star_not_pr, whatif_weights_held]
     verdict: not reproduced
+  - id: h2_margins_g1star
+    claim: "When controlled by the H2 controller g2*(jw), the ideal system can tolerate a gain decrease of 5.1 dB
+      (at 25.0 rad/s) before instability, while the phase margin is 49.6 deg (at 131 rad/s)."
+    source: "Sec. V-C, Fig. 5"
+    evidence: [h2_gm, h2_gm_freq, h2_pm, h2_pm_freq]
+    note: 'Untestable, as intended: the four H2 margins on g1* are fit targets of the unprinted H2 weights (weight_fit),
+      so nothing predicts them. The miss is shown: the fit gives 7.81 dB (decrease) at 24.0 rad/s and 62.5 deg at
+      121 rad/s, against 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s.'
+    verdict: untestable
   - id: hybrid_outperforms_h2
     claim: "The rms error is shown in Table I; the hybrid control outperforms the traditional H2 controller ... The
       hybrid controller is a better rate controller."
@@ -69,12 +127,15 @@ claims:
     choices:
       "simulated test bed, rate through f(s) (chosen)": [hybrid_better_e_testbed, hybrid_better_edot_testbed]
       "ideal mu-tip rate (g1*)": [hybrid_better_e_ideal, hybrid_better_edot_ideal]
-    note: 'On the simulated test bed the H2 loop diverges, as the paper''s own analysis of g1 g2* says it should, while
-      on the real test bed it worked: Table I cannot be re-enacted there. Where both loops are stable (ideal rate) the
-      ordering is reversed (H2 / hybrid RMS 0.91 in position, 0.77 in rate): to satisfy gamma1 gamma2 < 1 the hybrid
-      controller gives up most of the H2 controller''s low-frequency gain (DC gain 2.33 against 994 N s/m).'
-    because: [h2_unstable_on_g1_model, testbed_unmodelled]
-    verdict: not reproduced
+    note: 'Untestable on the model: the H2 loop on g1 is unstable there, as the paper itself says of g1 g2* (row
+      h2_g1_unstable, a reproduced prediction), while on the real test bed it worked, so Table I cannot be
+      re-enacted on any model that, like the paper''s, makes g1 g2* unstable. Its rows are illustrations, shown and
+      not counted: on the simulated test bed the H2 run diverges; the ideal-rate runs (plant g1*, no derivative
+      filter, no sensor noise) are another experiment than the paper''s, without the filter and the noise the paper
+      credits for the hybrid''s advantage, and there the ordering is reversed (H2 / hybrid RMS 0.91 in position,
+      0.77 in rate): to satisfy gamma1 gamma2 < 1 the hybrid controller gives up most of the H2 controller''s
+      low-frequency gain (DC gain 2.33 against 994 N s/m).'
+    verdict: untestable
   - id: hybrid_spr
     claim: "by chance (that is to say, not by design on our part), the optimal hybrid controller is actually SPR
       over all frequencies, not just at low frequency"
@@ -84,19 +145,25 @@ claims:
       from the passive-band constraint plus a controller that keeps A* and rolls off.
     verdict: reproduced
   - id: controller_shape
-    claim: "The gain of the g2(s) is less than the gain of g2*(s) over all frequencies ... at approximately 19.6 and
-      66.0 rad/s the magnitude of the H2 controller increases. The hybrid controller also has a slight increase
-      in gain at these two frequencies. Similarly, at 19.6 rad/s the phase of g2*(s) dips below -135 deg, and
-      g2(s) attempts to mimic the phase response by dipping to -65 deg."
+    claim: "The gain of the g2(s) is less than the gain of g2*(s) over all frequencies. Because gamma1 gamma2 < 1
+      must be satisfied above omega_c, the gain of g2(s) is reduced over all frequencies (including DC)."
     source: "Sec. V-C, Fig. 4"
-    evidence: [hyb_gain_below_h2, h2_peak_mode1, h2_peak_mode2, hyb_peak_mode1, hyb_peak_mode2, phase_h2_dip,
-               phase_hybrid_dip]
-    note: '|g2| < |g2*| holds (the hybrid gain is at most 0.0093 of the H2 gain). The peak and phase features are fit
-      targets of the H2 weights, and the fit cannot reach them: g2* peaks near the zeros of g1* (23.71 and 70.55 rad/s),
-      not at its resonances, and its phase dips only to -64.9 deg (-72.4 deg at best over the weight sweep), not below
-      -135 deg; g2 dips to -31.3 deg, not -65 deg. Calibrated rows never decide a verdict (docs/formats.md), so the
-      verdict rests on hyb_gain_below_h2 alone; the peak and phase words are tested by nothing the fit did not target.'
+    evidence: [hyb_gain_below_h2]
+    note: 'Decided by a prediction alone: |g2| < |g2*| holds on a dense grid and as w -> inf (the hybrid gain is at
+      most 0.0093 of the H2 gain). The peak and phase words of the same paragraph are fit targets of the H2 weights
+      and are claim controller_features (untestable).'
     verdict: reproduced
+  - id: controller_features
+    claim: "at approximately 19.6 and 66.0 rad/s the magnitude of the H2 controller increases. The hybrid controller
+      also has a slight increase in gain at these two frequencies. Similarly, at 19.6 rad/s the phase of g2*(s) dips
+      below -135 deg, and g2(s) attempts to mimic the phase response by dipping to -65 deg."
+    source: "Sec. V-C, Fig. 4"
+    evidence: [h2_peak_mode1, h2_peak_mode2, hyb_peak_mode1, hyb_peak_mode2, phase_h2_dip, phase_hybrid_dip]
+    note: 'Untestable, as intended: every one of these features is a fit target of the unprinted H2 weights
+      (weight_fit), so nothing the fit did not target predicts them; the miss is shown: g2* peaks near the zeros of
+      g1* (23.71 and 70.55 rad/s), not at its resonances, and its phase dips only to -64.9 deg (-72.4 deg at best
+      over the weight sweep), not below -135 deg; g2 dips to -31.3 deg, not -65 deg.'
+    verdict: untestable
   - id: dc_constraint_infeasible
     claim: "within the optimization formulation another constraint was added in which the DC gain of g2(s) had to
       be greater than or equal to the DC gain of g2*(s) ... It was found that this constraint severely conflicted
@@ -111,19 +178,40 @@ claims:
     claim: "the resultant controller did not perform as well (omega_o = 30 rad/s instead of 100 rad/s)"
     source: "Sec. V-E"
     evidence: [hyb_omega_o_30]
-    note: 'On the fitted design the closed-loop H2 cost (rate through f(s), plant g1) is 628.1 with omega_o = 100 rad/s
-      and 731.0 with 30 rad/s: 30 rad/s performs worse, as printed. The paper''s reason (mode-2 suppression) is not
-      tested: the closed-loop mode-2 damping ratio barely differs (0.0094 and 0.0098).'
+    note: 'Reproduced on a proxy: the paper''s words are about the test bed''s performance; on the fitted design the
+      model''s closed-loop H2 cost (rate through f(s), plant g1) is 628.1 with omega_o = 100 rad/s and 731.0 with 30
+      rad/s, so 30 rad/s performs worse, as printed. The paper''s reason is claim omega_o_30_reason.'
     verdict: reproduced
+  - id: omega_o_30_reason
+    claim: "The reason is related to having the controller suppress the second vibration mode of the link ... when
+      the cutoff of w(s) is set to 30 rad/s ... the resultant hybrid controller essentially ignores the vibration
+      mode at 66.0 rad/s that should be suppressed, which was found to lead to a decrease in closed-loop
+      performance."
+    source: "Sec. V-E"
+    evidence: [hyb_omega_o_30_reason]
+    note: 'The closed-loop mode-2 damping ratio (hybrid controller on g1*) is 0.0094 with omega_o = 100 rad/s and
+      0.0098 with 30 rad/s: neither design acts on mode 2 beyond the structural damping, and the 30 rad/s one damps it
+      slightly more.'
+    because: [mode2_untouched]
+    verdict: not reproduced
   - id: mu_estimate
     claim: "Guided by the theoretical developments of [14] mu was found to be approximately 0.4. However, [14] only
       provides an estimate of mu; in practice mu = 0.6 is used"
     source: "Sec. V-A"
-    evidence: [mu_estimate, mu_estimate_printed]
+    evidence: [mu_estimate_mass_ratio, mu_estimate, mu_estimate_printed]
     choices:
-      "link calibrated to 19.5 and 66.0 rad/s (chosen)": [mu_estimate]
-      "printed geometry, handbook steel": [mu_estimate_printed]
-    note: "The binding (smallest per-mode) passivity limit is 0.163 (mode 2) on the calibrated link and 0.306
-      (mode 1) on the printed one; only the calibrated mode-1 limit (0.357) would agree with 0.4."
+      "[14]'s mass-ratio bound on the printed inertias":
+        rows: [mu_estimate_mass_ratio]
+        reading: true
+      "the exact passivity limit of the model":
+        rows: [mu_estimate, mu_estimate_printed]
+        reading: true
+    primary: "[14]'s mass-ratio bound on the printed inertias"
+    primary_why: "the sentence says mu was found guided by the theoretical developments of [14], whose result is the
+      bound mu* = M_nc / M_t (eqs. (21), (24) of [14]); the exact limit of a model is what that bound estimates"
+    note: "[14]'s mass-ratio bound on the printed inertias is 0.285 (0.310 with the link's rigid inertia counted
+      noncollocated, 0.274 on the calibrated link), not 0.4. The exact binding (smallest per-mode) passivity limit
+      is 0.163 (mode 2) on the calibrated link and 0.306 (mode 1) on the printed one; only the calibrated mode-1
+      limit (0.357) would agree with 0.4. Every one of them is below the mu = 0.6 used (finding g1star_not_pr)."
     because: [g1star_not_pr]
     verdict: not reproduced

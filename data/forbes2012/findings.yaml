@@ -5,22 +5,26 @@
 paper: forbes2012
 findings:
   - id: g1star_not_pr
-    finding: "On both our link models the largest passive mu (0.163 calibrated, 0.306 with the printed geometry) lies below the mu = 0.6 the paper uses, so g1* is not positive real there."
-    kind: model limitation
-    evidence: [g1star_pr, g1star_pr_printed, mu_estimate, mu_estimate_printed]
+    finding: "The paper's mu = 0.6, its mu of approximately 0.4 from [14] and its g1* that is clearly positive real cannot all hold on the printed inertias: [14]'s mass-ratio bound on them is 0.285 and the exact passive limit 0.306 (0.163 on the calibrated link), both below the 0.6 used, so g1* is not positive real there."
+    kind: paper inconsistency
+    evidence: [mu_estimate_mass_ratio, g1star_pr, g1star_pr_printed, mu_estimate, mu_estimate_printed]
     note: >-
-      errata.yaml E4. At mu = 0.6 the flexible residues are negative and min Re g1* = -0.90
-      m/(N s) at 19.05 rad/s (calibrated; -0.69 printed). No controller weight enters g1*, so
-      it survives every weighting: the hybrid gain margin on g1* is finite (2.57 dB; at most
-      14.83 dB over the 9 weight sets) and the smallest hybrid gain margin on g1 sits at mode 1
-      (8.92 dB at 18.1 rad/s), not at the printed 14.3 dB at 66.0 rad/s. The mu_estimate rows
-      compare the exact limit with the paper's "approximately 0.4", which the paper calls an
-      estimate of [14]; they deviate because the model's limit is low. Kind: the cause is not
-      established. The paper's Fig. 3 evidently showed a positive real g1* at mu = 0.6, and
-      the printed data (already inconsistent with 19.5 rad/s, finding link_first_mode) do not
-      fix the payload's geometry or the mode shapes that set the limit; a model the paper's
-      numbers allow might be passive at 0.6. Were every model consistent with the printed
-      numbers non-passive at 0.6, this would be a paper inconsistency.
+      The mu cascade (issue 30, item 1; errata E4), one root cause counted once. Sec. II-A and
+      [14] make the mu-tip map passive for mu below a mass ratio; the printed hub inertia
+      (6.4e-2 kg m^2) and 0.6 kg payload put that ratio at 0.285 ([14]'s eq. (24), row
+      mu_estimate_mass_ratio; 0.310 with the link's rigid inertia counted noncollocated), and
+      the exact limit of the beam model is 0.306 on the printed link and 0.163 on the
+      calibrated one (mode 2 binds): the "about 0.4" of [14] agrees with none of them, and the
+      mu = 0.6 used is above all of them, so g1* cannot be positive real at it whatever the
+      link's stiffness. Its consequences are the claims that name it (because):
+      g1star_positive_real, hybrid_gm_infinite_g1star, the gain-margin halves of
+      hybrid_margins_g1star (a finite 2.57 dB) and hybrid_margins_g1 (the smallest margin at
+      mode 1, 8.92 dB at 18.1 rad/s, not at 66.0 rad/s), and mu_estimate. No controller weight
+      enters g1*, so it survives every weighting. What would reconcile the printed numbers is
+      not printed: a hub inertia ten times smaller (a misprint reading, parameters.yaml
+      calibrated.solutions) makes mu = 0.6 passive, but only with a very different link
+      stiffness; the passive-mu what-if (result whatif, rows *_whatif) shows which
+      consequences flip where g1* is positive real.
   - id: link_first_mode
     finding: "The printed steel link (210 x 1.27 x 76.2 mm) with a 0.6 kg point payload and the 6.4e-2 kg m^2 hub has its first mode at 43.7 rad/s, and the printed 19.5 rad/s needs link and payload properties the paper does not give."
     kind: unstated choice
@@ -53,25 +57,23 @@ findings:
       gain crossover at all). Which omitted value moves the crossover by 0.4 % is not
       established; a sensitivity of the crossover to the hub damping within the omega_c
       tolerance would settle it.
-  - id: h2_unstable_on_g1_model
-    finding: "The H2 loop is unstable on the model g1 (plant with derivative filter), as the paper's own analysis says, yet ran on the test bed, which the paper attributes to its g1 model not capturing the test bed's dynamics (Sec. V-E)."
-    kind: model limitation
-    evidence: [h2_g1_unstable, rms_e_h2]
+  - id: mode2_untouched
+    finding: "On the model neither hybrid controller acts on the second mode (closed-loop mode-2 damping 0.0094 with omega_o = 100 rad/s, 0.0098 with 30 rad/s, against the chosen 1 % structural damping), so the paper's reason for 30 rad/s performing worse cannot show, and which unstated value would make it show is not established."
+    kind: unstated choice
+    evidence: [hyb_omega_o_30_reason]
     note: >-
-      The H2 tracking runs on the simulated test bed diverge (|e| > 10 m before 1 s), so both
-      H2 RMS errors of Table I, their ratios to the hybrid ones and the test-bed orderings are
-      null: Table I's H2 column cannot be re-enacted on any model that, like the paper's,
-      makes g1 g2* unstable (h2_g1_unstable, reproduced).
-  - id: testbed_unmodelled
-    finding: "Our simulated plants lack the test bed's unmodelled dynamics, stiction and sensor noise, which Table I's measured tracking errors include."
-    kind: model limitation
-    evidence: [rms_e_hybrid, rms_edot_hybrid]
+      The hybrid controller keeps about 1 % of the H2 controller's gain (hybrid_over_h2_gain_max,
+      claim controller_shape) to meet gamma1 gamma2 < 1, so its effect on a lightly damped mode
+      at 66 rad/s is small with either cutoff. The H2 weights and the modal damping, both
+      unstated, set how much gain there is to give up; neither has been varied for this row.
+  - id: whatif_weights_held
+    finding: "The passive-mu what-if reading holds the H2 weights fitted to the mu = 0.6 plant and refits only the hub damping, so the hybrid margins it predicts belong to a design tuned to another plant, and their misses are not a test of the paper's numbers."
+    kind: method limitation
+    evidence: [hyb_g1star_pm_whatif, hyb_g1_gm_whatif]
     note: >-
-      The hybrid RMS errors are 2.2 (position) and 4.2 (rate) times below Table I; the
-      test-bed effects of the simulation (noise, quantization, friction residual) are chosen,
-      not measured (parameters.yaml). With the exact mu-tip rate both loops are stable and the
-      ordering is reversed (H2 / hybrid 0.91 in position, 0.77 in rate): on a linear model
-      without those effects the H2 controller is near optimal, and the paper explains the
-      hybrid's advantage by its rejection of high-frequency unmodelled dynamics and noise
-      (Sec. V-D). That this is why the ordering reverses is the paper's explanation, not
-      established by our run.
+      Result whatif_passive_mu (mu = 0.9 x the binding passive limit, 0.147). What the reading
+      does decide is the cascade: g1* is positive real there, and the hybrid gain margin on g1*
+      becomes infinite as the paper says (row hyb_g1star_gm_whatif), and the smallest gain
+      margin on g1 leaves the first mode. The phase margin on g1* and the gain margin on g1 then
+      depend on weights that no fit at this mu has chosen; refitting the weights at the
+      what-if's mu would take a weight fit (minutes, by hand), outside the DAG's budget.

@@ -156,6 +156,20 @@ entries:
   reason: "as mu_estimate (approximately: 5 %), on the uncalibrated link (printed geometry, handbook steel)"
   deviation: On the printed geometry mode 1 binds at 0.306 (mode 2 is passive for every mu); 0.4 is not within
     the tolerance and the mu = 0.6 used is above the limit (errata E4).
+- id: mu_estimate_mass_ratio
+  result: model
+  key: mu_star_mass_ratio_printed
+  quantity: "mu bound of [14] (approximately 0.4): its mass-ratio formula mu* = min eig (M_nc, M_t), eq. (24) of [14], on the printed inertias"
+  value: 0.4
+  printed: approximately 0.4
+  unit: ''
+  source: Sec. V-A
+  kind: prediction
+  finding: g1star_not_pr
+  tolerance: {abs: 0, rel: 0.05}
+  tolerance_rule: approximately
+  reason: "printed as approximately 0.4: 5 %. The sentence says mu was found 'guided by the theoretical developments of [14]', whose result is this bound (core.noncollocation.mass_ratio_bound); M_nc and M_t are read off the mass matrix of eq. (1) (model.mass_ratio_masses: M_t = M_thetatheta / J_theta^2, M_nc = the payload's point mass), with the printed hub inertia, payload mass and link and no payload rotary inertia (not printed)"
+  deviation: "[14]'s bound on the printed inertias is 0.285 (0.310 with the link's rigid inertia counted noncollocated, the most favourable split; 0.274 on the calibrated link), not 0.4: with a 6.4e-2 kg m^2 hub the 0.6 kg payload is 0.6 of 2.10 kg referred to the tip, not a large payload. The mu = 0.6 used is above it by a factor of two."
 - id: omega_c
   result: hybrid_parameters
   key: omega_c
@@ -403,11 +417,28 @@ entries:
   unit: ''
   source: Sec. V-E
   kind: prediction
+  proxy: true
+  why: "the paper's 'did not perform as well' is the test bed's closed-loop performance, which the model cannot re-enact (Table I's rows are illustrations); the model's closed-loop H2 cost of the same weights, with the rate through f(s) on plant g1, stands in for it"
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
   reason: 'yes/no: closed-loop H2 cost (same weights, rate through f(s), plant g1): 628.1 with omega_o = 100 rad/s
     against 731.0 with omega_o = 30 rad/s'
+- id: hyb_omega_o_30_reason
+  result: margins
+  key: hybrid_omega_o_100_more_mode2_damping
+  quantity: "the paper's reason: with omega_o = 100 rad/s the hybrid controller suppresses the second mode (66.0 rad/s), with 30 rad/s it ignores it (closed-loop mode-2 damping, 100 above 30)"
+  value: true
+  printed: "The reason is related to having the controller suppress the second vibration mode of the link ... the resultant hybrid controller essentially ignores the vibration mode at 66.0 rad/s"
+  unit: ''
+  source: Sec. V-E
+  kind: prediction
+  finding: mode2_untouched
+  compare: bool
+  tolerance: *id002
+  tolerance_rule: exact
+  reason: "yes/no: the damping ratio of the closed-loop pole nearest 66.0 rad/s (hybrid controller on g1*) with omega_o = 100 rad/s against 30 rad/s"
+  deviation: "The closed-loop mode-2 damping is 0.0094 with omega_o = 100 rad/s and 0.0098 with 30 rad/s: both near the chosen 1 % structural damping, and the 30 rad/s design damps mode 2 slightly more, not less."
 - id: hyb_g1star_gm
   result: margins
   key: hybrid_g1star_gm_db
@@ -569,10 +600,98 @@ entries:
   tolerance_rule: half-unit
   reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
   fit: forbes2012/weight_fit
-# Table I: 10 experimental rows from 4 printed numbers. Grouped per column of Table I (the
-# derived rows depend on both numbers of their column): group table1_rms_e = rms_e_hybrid,
-# rms_e_h2, their ratio rms_e_ratio and the orderings hybrid_better_e_{testbed,ideal}; group
-# table1_rms_edot the same for the rate error. Each group counts once (docs/formats.md).
+# The passive-mu what-if reading (issue 30, item 2; result whatif_passive_mu): mu = 0.9 x the
+# binding passive limit of the calibrated model, hub damping refitted to omega_c = 8.25 rad/s, H2
+# weights held, H2 and hybrid controllers redesigned. Predictions under that documented reading:
+# do the consequences of the mu cascade (finding g1star_not_pr) flip where g1* is positive real?
+- id: g1star_pr_whatif
+  result: whatif_passive_mu
+  key: g1star_is_pr
+  quantity: g1* positive real under the what-if reading (mu = 0.9 x the binding passive limit)
+  value: true
+  printed: clearly the ideal plant g1*(s) is positive real
+  unit: ''
+  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  kind: by construction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: "yes/no. Holds by construction: the reading puts mu below every per-mode passive limit, so every modal residue of eq. (5) is positive and the Kp loop keeps g1* positive real; checked on the model result's grid"
+- id: hyb_g1star_gm_whatif
+  result: whatif_passive_mu
+  key: hybrid_g1star_gm_db
+  quantity: gain margin of the hybrid loop on g1*, under the what-if reading
+  value: null
+  printed: infinite
+  unit: dB
+  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  kind: prediction
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: infinite (null) claimed; dense grid (40001 points), as the margins result
+- id: hyb_g1star_pm_whatif
+  result: whatif_passive_mu
+  key: hybrid_g1star_pm_deg
+  quantity: phase margin of the hybrid loop on g1*, under the what-if reading
+  value: 86.9
+  printed: '86.9'
+  unit: deg
+  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  kind: prediction
+  finding: whatif_weights_held
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: half-unit
+  reason: half a unit of the last digit
+  deviation: "85.5 deg at 7.57 rad/s: closer to the printed 86.9 deg than at mu = 0.6 (81.9 deg), still outside the printing tolerance, with weights fitted to the mu = 0.6 plant and held."
+- id: hyb_g1star_pm_freq_whatif
+  result: whatif_passive_mu
+  key: hybrid_g1star_pm_freq
+  quantity: gain crossover of the hybrid loop on g1*, under the what-if reading
+  value: 8.16
+  printed: '8.16'
+  unit: rad/s
+  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  kind: prediction
+  finding: whatif_weights_held
+  tolerance: {abs: 0.005, rel: 0}
+  tolerance_rule: half-unit
+  reason: half a unit of the last digit
+  deviation: "The gain crossover moves to 7.57 rad/s (8.19 rad/s at mu = 0.6): the what-if changes the plant the held weights were fitted to."
+- id: hyb_g1_gm_whatif
+  result: whatif_passive_mu
+  key: hybrid_g1_gm_db
+  quantity: gain margin of the hybrid loop on g1, under the what-if reading
+  value: 14.3
+  printed: '14.3'
+  unit: dB
+  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  kind: prediction
+  finding: whatif_weights_held
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: half-unit
+  reason: half a unit of the last digit
+  deviation: "The smallest gain margin of the hybrid loop on g1 leaves mode 1 (8.92 dB at 18.1 rad/s at mu = 0.6) but goes to 28.38 dB at 32.3 rad/s, not to 14.3 dB at the second mode."
+- id: hyb_g1_gm_freq_whatif
+  result: whatif_passive_mu
+  key: hybrid_g1_gm_freq
+  quantity: phase crossover of the smallest gain margin of the hybrid loop on g1, under the what-if reading
+  value: 66.0
+  printed: '66.0'
+  unit: rad/s
+  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  kind: prediction
+  finding: whatif_weights_held
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: half-unit
+  reason: half a unit of the last digit
+  deviation: "At 32.3 rad/s, between the two flexible modes of g1* (19.81 and 66.00 rad/s at this mu), not at 66.0 rad/s."
+# Table I: 10 rows from 4 printed numbers, all of kind illustration (issue 30, item 6): shown,
+# not counted. Table I was measured on the test bed, where both loops ran; on the model the H2
+# loop on g1 is unstable, as the paper itself says of g1 g2* (row h2_g1_unstable, a reproduced
+# prediction), so the simulated test bed cannot re-enact it, and the ideal-rate runs (plant g1*,
+# no derivative filter, no noise) are another experiment than the paper's, without the filter
+# and the noise the paper credits for the hybrid's advantage. Claim hybrid_outperforms_h2 is
+# therefore untestable on the model.
 - id: rms_e_hybrid
   result: tracking
   key: rms_e_hybrid
@@ -581,9 +700,7 @@ entries:
   printed: 2.664 x 10^-3
   unit: m
   source: Table I
-  kind: experimental
-  group: table1_rms_e
-  finding: testbed_unmodelled
+  kind: illustration
   tolerance: &id003
     abs: 0
     rel: 0.5
@@ -600,9 +717,7 @@ entries:
   printed: 2.258 x 10^-2
   unit: m/s
   source: Table I
-  kind: experimental
-  group: table1_rms_edot
-  finding: testbed_unmodelled
+  kind: illustration
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -617,9 +732,7 @@ entries:
   printed: 13.058 x 10^-3
   unit: m
   source: Table I
-  kind: experimental
-  group: table1_rms_e
-  finding: h2_unstable_on_g1_model
+  kind: illustration
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -634,9 +747,7 @@ entries:
   printed: 10.7074 x 10^-2
   unit: m/s
   source: Table I
-  kind: experimental
-  group: table1_rms_edot
-  finding: h2_unstable_on_g1_model
+  kind: illustration
   tolerance: *id003
   tolerance_rule: {reason: order of magnitude, why: 'experiment against a model with chosen test-bed effects: magnitude only'}
   reason: 'experiment vs model: magnitude only'
@@ -651,9 +762,7 @@ entries:
   printed: 13.058/2.664 (Table I)
   unit: ''
   source: Table I (ratio of printed values)
-  kind: experimental
-  group: table1_rms_e
-  finding: h2_unstable_on_g1_model
+  kind: illustration
   tolerance:
     abs: 0
     rel: 0.5
@@ -670,9 +779,7 @@ entries:
   printed: 10.7074/2.258 (Table I)
   unit: ''
   source: Table I (ratio of printed values)
-  kind: experimental
-  group: table1_rms_edot
-  finding: h2_unstable_on_g1_model
+  kind: illustration
   tolerance:
     abs: 0
     rel: 0.5
@@ -689,9 +796,7 @@ entries:
   printed: the hybrid control outperforms the traditional H2 controller (13.058/2.664 > 1)
   unit: ''
   source: Sec. V-D, Table I
-  kind: experimental
-  group: table1_rms_e
-  finding: h2_unstable_on_g1_model
+  kind: illustration
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -707,9 +812,7 @@ entries:
   printed: the hybrid controller is a better rate controller (10.7074/2.258 > 1)
   unit: ''
   source: Sec. V-D, Table I
-  kind: experimental
-  group: table1_rms_edot
-  finding: h2_unstable_on_g1_model
+  kind: illustration
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -723,9 +826,7 @@ entries:
   printed: the hybrid control outperforms the traditional H2 controller (13.058/2.664 > 1)
   unit: ''
   source: Sec. V-D, Table I
-  kind: experimental
-  group: table1_rms_e
-  finding: testbed_unmodelled
+  kind: illustration
   compare: ge
   tolerance: *id002
   tolerance_rule: exact
@@ -739,9 +840,7 @@ entries:
   printed: the hybrid controller is a better rate controller (10.7074/2.258 > 1)
   unit: ''
   source: Sec. V-D, Table I
-  kind: experimental
-  group: table1_rms_edot
-  finding: testbed_unmodelled
+  kind: illustration
   compare: ge
   tolerance: *id002
   tolerance_rule: exact

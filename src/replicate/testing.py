@@ -41,7 +41,7 @@ from typing import Any, Callable, Iterable
 import pytest
 
 from replicate.check import check_entry, load_published, pick, ref_results
-from replicate.claims import load_claims, verdict
+from replicate.claims import load_claims, reading_verdicts, verdict
 from replicate.errors import InputError
 
 __all__ = ["Published", "HarnessError", "deviation_reason", "compute_results", "compute_values", "module_published",
@@ -178,8 +178,12 @@ class Published:
     def verdict(self, claim: dict, values: dict) -> tuple[str, str]:
         """``(verdict, why)`` of a claim from its evidence rows' statuses in ``values``."""
         rows = {x: self.row(self.by_id[x], values) for x in self.evidence(claim)}
-        return verdict(claim, {x: r["status"] for x, r in rows.items()}, {x: r["kind"] for x, r in rows.items()},
-                       {x: r["why"] for x, r in rows.items()}, {x: r["proxy"] for x, r in rows.items()})
+        args = ({x: r["status"] for x, r in rows.items()}, {x: r["kind"] for x, r in rows.items()},
+                {x: r["why"] for x, r in rows.items()}, {x: r["proxy"] for x, r in rows.items()})
+        readings = reading_verdicts(claim, *args)
+        if readings:  # a claim with readings has its primary reading's verdict (claims.evaluate)
+            return readings[claim["primary"]]
+        return verdict(claim, *args)
 
     # ------------------------------------------------------------------ the tests
     def number_test(self, values: str | Callable[[dict], str] = "paper_values",

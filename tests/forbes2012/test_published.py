@@ -18,6 +18,7 @@ PUBLISHED = Published("forbes2012")
 DATA = PUBLISHED.data
 ENTRIES, BY_ID, CLAIMS = PUBLISHED.entries, PUBLISHED.by_id, PUBLISHED.claims
 ERRATA = {e["id"]: e for e in load_yaml(DATA / "errata.yaml")}
+FINDINGS = {f["id"]: f for f in load_yaml(DATA / "findings.yaml")["findings"]}
 FIT = load_yaml(DATA / "weight_fit.yaml")  # written by replicate.forbes2012.weight_fit (its optimum: test_weight_fit)
 NEAR = load_yaml(DATA / "near_optimal.yaml")  # written by replicate.forbes2012.near_optimal (issue 27, item 4)
 
@@ -38,7 +39,8 @@ def test_kinds_reviewed():
     assert kinds["gamma1"] == "calibrated" and kinds["loop_mode2"] == "calibrated"
     assert kinds["h2_controller_stable"] == "by construction"
     assert all(kinds[k] == "calibrated" for k in ("h2_gm", "h2_gm_freq", "h2_pm", "h2_pm_freq", "omega_c"))
-    assert all(e["kind"] == "experimental" for e in ENTRIES if e["result"] == "tracking"
+    # Table I cannot be re-enacted on the model (issue 30, item 6): its rows are illustrations
+    assert all(e["kind"] == "illustration" for e in ENTRIES if e["result"] == "tracking"
                and not e["id"].startswith("input_"))
     for e in ENTRIES:
         if e.get("compare") in ("le", "ge"):
@@ -140,6 +142,13 @@ def computed(values, P):
         "spread_wgc_lo": NEAR["spread"]["hybrid_g1star_pm_freq"][0],
         "spread_wgc_hi": NEAR["spread"]["hybrid_g1star_pm_freq"][1],
         "mode2_100": mg["hybrid_mode2_damping"], "mode2_30": mg["hybrid_mode2_damping_omega_o_30"],
+        "mr_printed": m["mu_star_mass_ratio_printed"], "mr_link_nc": m["mu_star_mass_ratio_printed_link_noncollocated"],
+        "mr_cal": m["mu_star_mass_ratio"], "mr_Mt": m["mass_ratio_M_t_printed"],
+        "w_mu": values["whatif_passive_mu"]["mu"], "w_pm": values["whatif_passive_mu"]["hybrid_g1star_pm_deg"],
+        "w_wgc": values["whatif_passive_mu"]["hybrid_g1star_pm_freq"],
+        "w_gm1": values["whatif_passive_mu"]["hybrid_g1_gm_db"], "w_gm1_freq": values["whatif_passive_mu"]["hybrid_g1_gm_freq"],
+        "w_loop1": values["whatif_passive_mu"]["g1star_loop_frequencies"][1],
+        "w_loop2": values["whatif_passive_mu"]["g1star_loop_frequencies"][2],
     }
     c.update(_e5(P))
     return c
@@ -150,7 +159,7 @@ H2_MARGIN_TEXT = (("7.81 dB", "h2_gm", "{:.2f} dB"), ("24.0 rad/s", "h2_gm_freq"
                   ("19.06", "loop1", "{:.2f}"), ("from 6.24", "gm_z08", "from {:.2f}"), ("to 8.78", "gm_z12", "to {:.2f}"))
 GM1 = (("8.92 dB", "hg_gm", "{:.2f} dB"), ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s"))
 SWEEP = (("9 weight sets", "sweep_n", "{:d} weight sets"),)
-# (where, id, [(quoted text, computed key, format)]): `where` is published, claims or errata
+# (where, id, [(quoted text, computed key, format)]): `where` is published, claims, errata or findings
 QUOTES = [
     ("published", "first_mode_printed", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
                                          ("2.24", "w1_ratio", "{:.2f}"), ("0.257", "EI_factor", "{:.3f}"),
@@ -191,28 +200,47 @@ QUOTES = [
     ("published", "hyb_peak_mode2", [("70.66", "hyb_peak2", "{:.2f}")]),
     ("published", "hyb_g1star_gm_any_weight", [*SWEEP, ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
     ("published", "hyb_g1_gm_mode2_any_weight", list(SWEEP)),
+    ("published", "mu_estimate_mass_ratio", [("0.285", "mr_printed", "{:.3f}"), ("0.310", "mr_link_nc", "{:.3f}"),
+                                             ("0.274", "mr_cal", "{:.3f}"), ("2.10 kg", "mr_Mt", "{:.2f} kg")]),
+    ("published", "hyb_omega_o_30_reason", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
+    ("published", "hyb_g1star_pm_whatif", [("85.5 deg", "w_pm", "{:.1f} deg"), ("7.57 rad/s", "w_wgc", "{:.2f} rad/s"), ("(81.9 deg)", "hs_pm", "({:.1f} deg)")]),
+    ("published", "hyb_g1star_pm_freq_whatif", [("7.57 rad/s", "w_wgc", "{:.2f} rad/s"), ("(8.19", "hs_wgc", "({:.2f}")]),
+    ("published", "hyb_g1_gm_whatif", [("28.38 dB", "w_gm1", "{:.2f} dB"), ("32.3 rad/s", "w_gm1_freq", "{:.1f} rad/s"), *GM1]),
+    ("published", "hyb_g1_gm_freq_whatif", [("At 32.3 rad/s", "w_gm1_freq", "At {:.1f} rad/s"),
+                                            ("(19.81", "w_loop1", "({:.2f}"), ("and 66.00 rad/s", "w_loop2", "and {:.2f} rad/s")]),
+    ("findings", "whatif_weights_held", [("0.147", "w_mu", "{:.3f}")]),
     ("published", "hybrid_better_e_ideal", [("0.91", "ratio_e_ideal", "{:.2f}")]),
     ("published", "hybrid_better_edot_ideal", [("0.77", "ratio_edot_ideal", "{:.2f}")]),
     ("claims", "hybrid_stabilizes_g1", [("0.92", "g1g2", "{:.2f}"), ("8.25", "omega_c", "{:.2f}")]),
-    ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}")]),
+    ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
+                                        ("0.285", "mr_printed", "{:.3f}")]),
     ("claims", "hybrid_gm_infinite_g1star", [("9 weight sets", "sweep_n", "{:d} weight sets"),
-                                             ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
+                                             ("14.83 dB", "sweep_gm_max", "{:.2f} dB"), ("mu = 0.147", "w_mu", "mu = {:.3f}")]),
     ("claims", "hybrid_margins_g1star", [("4.96 deg", "hs_pm_short", "{:.2f} deg"), ("81.9 deg", "hs_pm", "{:.1f} deg"),
                                          ("at 8.19", "hs_wgc", "at {:.2f}"), ("2.57 dB", "hs_gm", "{:.2f} dB"),
-                                         ("18.9 rad/s", "hs_gm_freq", "{:.1f} rad/s")]),
+                                         ("18.9 rad/s", "hs_gm_freq", "{:.1f} rad/s"), ("85.5 deg", "w_pm", "{:.1f} deg"), ("7.57 rad/s", "w_wgc", "{:.2f} rad/s")]),
     ("claims", "hybrid_margins_g1", [("60.1 deg", "hg_pm", "{:.1f} deg"), ("8.10 rad/s", "hg_wgc", "{:.2f} rad/s"),
-                                     ("8.92 dB", "hg_gm", "{:.2f} dB"), ("(18.1 rad/s)", "hg_gm_freq", "({:.1f} rad/s)")]),
+                                     ("8.92 dB", "hg_gm", "{:.2f} dB"), ("(18.1 rad/s)", "hg_gm_freq", "({:.1f} rad/s)"),
+                                     ("28.38 dB", "w_gm1", "{:.2f} dB"), ("32.3 rad/s", "w_gm1_freq", "{:.1f} rad/s")]),
     ("claims", "hybrid_outperforms_h2", [("0.91", "ratio_e_ideal", "{:.2f}"), ("0.77", "ratio_edot_ideal", "{:.2f}"),
                                          ("2.33", "dc_hybrid", "{:.2f}"), ("994 N s/m", "dc_h2", "{:.0f} N s/m")]),
-    ("claims", "controller_shape", [("0.0093", "gain_ratio", "{:.4f}"), ("(23.71", "h2_peak1", "({:.2f}"),
+    ("claims", "controller_shape", [("0.0093", "gain_ratio", "{:.4f}")]),
+    ("claims", "controller_features", [("(23.71", "h2_peak1", "({:.2f}"),
                                     ("70.55 rad/s", "h2_peak2", "{:.2f} rad/s"), ("-64.9 deg", "h2_phase", "{:.1f} deg"),
                                     ("-72.4 deg", "h2_phase_sweep", "{:.1f} deg"),
                                     ("dips to -31.3 deg", "hyb_phase", "dips to -{:.1f} deg")]),
     ("claims", "dc_constraint_infeasible", [("994 N s/m", "dc_h2", "{:.0f} N s/m")]),
-    ("claims", "omega_o_30_worse", [("628.1", "cost100", "{:.1f}"), ("731.0", "cost30", "{:.1f}"),
-                                    ("(0.0094", "mode2_100", "({:.4f}"), ("and 0.0098)", "mode2_30", "and {:.4f})")]),
+    ("claims", "omega_o_30_worse", [("628.1", "cost100", "{:.1f}"), ("731.0", "cost30", "{:.1f}")]),
+    ("claims", "omega_o_30_reason", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
+    ("claims", "h2_margins_g1star", list(H2_MARGIN_TEXT[:4])),
     ("claims", "mu_estimate", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
-                               ("0.357", "lim1", "{:.3f}")]),
+                               ("0.357", "lim1", "{:.3f}"), ("0.285", "mr_printed", "{:.3f}"),
+                               ("0.310", "mr_link_nc", "{:.3f}"), ("0.274", "mr_cal", "{:.3f}")]),
+    ("findings", "g1star_not_pr", [("0.285", "mr_printed", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
+                                   ("0.163", "lim2", "{:.3f}"), ("0.310", "mr_link_nc", "{:.3f}"),
+                                   ("2.57 dB", "hs_gm", "{:.2f} dB"), ("8.92 dB", "hg_gm", "{:.2f} dB"),
+                                   ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s")]),
+    ("findings", "mode2_untouched", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
     ("errata", "E9", [("19.06 rad/s", "loop1", "{:.2f} rad/s")]),
     ("errata", "E1", [("2.36e+06", "J_int", "{:.2e}")]),  # J_printed: a bound (test_quoted_stability_statements)
     ("errata", "E3", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
@@ -234,6 +262,9 @@ def _text(where, id_):
         t = f"{e['reason']} {e.get('deviation', '')}"
     elif where == "claims":
         t = next(c for c in CLAIMS if c["id"] == id_).get("note", "")
+    elif where == "findings":
+        f = FINDINGS[id_]
+        t = f"{f['finding']} {f.get('note', '')}"
     else:
         e = ERRATA[id_]
         t = f"{e['right']} {e['evidence']}"

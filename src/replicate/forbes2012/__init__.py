@@ -25,11 +25,13 @@ PAPER = Paper(
                               "Frequency response of the ideal g1* and the filtered g1 (paper Fig. 3)"),),
               summary="""Kp M_thetatheta all_residues_nonnegative g1star_is_pr g1star_is_pr_printed
                          g1star_loop_frequencies g1star_min_re g1star_min_re_freq g1star_min_re_printed
-                         g1star_stable hub_inertia link_height link_length link_thickness modal_residues
+                         g1star_stable hub_inertia link_height link_length link_thickness mass_ratio_M_nc_printed
+                         mass_ratio_M_t_printed modal_residues
                          modal_residues_printed mu mu_passive_limit mu_passive_limit_binding
                          mu_passive_limit_binding_mode mu_passive_limit_binding_mode_printed
-                         mu_passive_limit_binding_printed mu_passive_limit_printed natural_frequencies
-                         natural_frequencies_printed omega_f payload_mass rigid_modified_mass zeta_f"""),
+                         mu_passive_limit_binding_printed mu_passive_limit_printed
+                         mu_star_mass_ratio mu_star_mass_ratio_printed mu_star_mass_ratio_printed_link_noncollocated
+                         natural_frequencies natural_frequencies_printed omega_f payload_mass rigid_modified_mass zeta_f"""),
         Entry("forbes2012", "hybrid_parameters",
               summary="""delta1_at_design_omega_c gamma1 gamma1_at_design_omega_c gamma1_check_grid
                          gamma1_design gamma1_freq gamma1_printed_input_scaling gamma1_range
@@ -71,13 +73,20 @@ PAPER = Paper(
                          hybrid_gain_below_h2_by_scaling hybrid_gamma1_gamma2 hybrid_gamma1_gamma2_by_scaling
                          hybrid_gamma2 hybrid_gamma2_gkyp hybrid_gamma_certified hybrid_is_spr
                          hybrid_is_spr_by_scaling hybrid_kappa2 hybrid_mode2_damping
-                         hybrid_mode2_damping_omega_o_30 hybrid_omega_o_30_worse hybrid_over_h2_gain_hf
+                         hybrid_mode2_damping_omega_o_30 hybrid_omega_o_100_more_mode2_damping hybrid_omega_o_30_worse hybrid_over_h2_gain_hf
                          hybrid_over_h2_gain_max hybrid_rolloff margin_grid_warnings
                          margins_vs_modal_damping_fixed_controllers max_pole_real_vs_modal_damping omega_o
                          primary_scaling weight_sweep weight_sweep_designs weight_sweep_sets"""),
         Entry("forbes2012", "near_optimal", data=("parameters.yaml", "near_optimal.yaml"),
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
+        Entry("forbes2012", "whatif_passive_mu",
+              summary="""g1star_is_pr g1star_loop_frequencies g1star_min_re gamma1 h2_g1_stable h2_g1star_stable
+                         hub_damping hybrid_J_relative hybrid_g1_gm_db hybrid_g1_gm_freq hybrid_g1_pm_deg
+                         hybrid_g1_pm_freq hybrid_g1_stable hybrid_g1star_gm_db hybrid_g1star_gm_freq
+                         hybrid_g1star_pm_deg hybrid_g1star_pm_freq hybrid_g1star_stable hybrid_gamma1_gamma2
+                         hybrid_is_spr mu mu_fraction mu_passive_limit_binding mu_passive_limit_binding_mode
+                         omega_c"""),
         Entry("forbes2012", "tracking",
               logs=tuple(f"{p}_{c}" for p in ("ideal", "filtered", "testbed") for c in ("hybrid", "h2")),
               figures=(Figure("fig7_8", ("tracking",), "Tip position, rate and errors (paper Figs. 7-8)"),),

@@ -181,6 +181,9 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
         "omega_o_30_worse": (None if cost(des30.C) is None or cost(des.C) is None
                              else bool(cost(des30.C) > cost(des.C))),
         "mode2_damping": mode2_damping(des.C), "mode2_damping_omega_o_30": mode2_damping(des30.C),
+        # Sec. V-E's reason for omega_o = 30 performing worse: with 100 rad/s the hybrid controller
+        # suppresses the second mode (66.0 rad/s), with 30 rad/s it ignores it
+        "omega_o_100_more_mode2_damping": bool(mode2_damping(des.C) > mode2_damping(des30.C)),
     }
     units = {"design_method": "gkyp: one SDP, generalized KYP lemma (exact, no grid)",
              "delta2_gkyp": f"N s/m (inf Re g2 on |w| <= omega_c by an analysis SDP, status {lmi_delta.status})",
@@ -193,5 +196,6 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
              "closed_loop_h2_norm": "- (w -> z, rate through f(s): plant g1)",
              "closed_loop_h2_norm_omega_o_30": "- (same, omega_o = 30 rad/s)",
              "closed_loop_h2_norm_h2": "- (same, H2 controller; null: unstable loop)", "omega_o_30_worse": "bool", "mode2_damping": "-",
-             "mode2_damping_omega_o_30": "-"}
+             "mode2_damping_omega_o_30": "-",
+             "omega_o_100_more_mode2_damping": "bool (closed-loop mode-2 damping, g1* loop: omega_o = 100 above 30 rad/s)"}
     return HybridClaims(values=values, units=units, certificate=cert, dc_status=dc_status)

@@ -24,8 +24,8 @@ import numpy as np
 from replicate.core import lti
 from replicate.core.lti import System
 
-__all__ = ["Beam", "fe_matrices", "modes", "modal_residues", "mu_passive_limits",
-           "plant", "filter_ss", "series", "freqresp", "natural_frequencies"]
+__all__ = ["Beam", "fe_matrices", "modes", "modal_residues", "mu_passive_limits", "mass_ratio_masses",
+           "plant", "filter_ss", "series", "freqresp", "natural_frequencies", "binding_limit", "pr_premise"]
 
 
 @dataclass(frozen=True)
@@ -168,6 +168,36 @@ def mu_passive_limits(beam: Beam, n: int = 2) -> list:
     return out
 
 
+def mass_ratio_masses(beam: Beam, link: str = "collocated") -> tuple:
+    """``(M_nc, M_t)`` [kg] of the mass-ratio bound of [14] (Damaren 2000, eqs. (17), (21)) for this link.
+
+    Read off the mass matrix of eq. (1) (:func:`fe_matrices`), referred to the tip through the
+    rigid Jacobian ``C_r = J_theta``:
+
+    * ``M_t = M_thetatheta / J_theta^2``: the rigid (theta-theta) block, ``M_rr = C_r^T M_t C_r``;
+    * ``M_nc``: the theta-theta entry of the payload's point-mass block
+      ``m_p [J_theta, J_e]^T [J_theta, J_e]``, over ``J_theta^2`` (the mass that moves with the
+      noncollocated output ``rho``: ``M_nc = m_p``), so ``M_co = M_t - M_nc`` holds the hub,
+      the link's rigid inertia ``rhoA L^3 / 3`` and the payload's rotary inertia ``J_p`` (which
+      turns with the tip slope, not with ``rho``).
+
+    ``link="noncollocated"`` counts the link's rigid inertia in ``M_nc`` too (the most
+    favourable split for a large bound, an upper estimate; the link's mass is distributed
+    between the two outputs).
+    """
+    from dataclasses import replace as _replace
+
+    M, _, Jt, _ = fe_matrices(beam)
+    M0, _, _, _ = fe_matrices(_replace(beam, m_p=0.0))
+    M_nc = (M[0, 0] - M0[0, 0]) / Jt**2
+    if link == "noncollocated":
+        Ml, _, _, _ = fe_matrices(_replace(beam, J_h=0.0, J_p=0.0))
+        M_nc = Ml[0, 0] / Jt**2
+    elif link != "collocated":
+        raise ValueError(f"mass_ratio_masses: link must be 'collocated' or 'noncollocated', got {link!r}")
+    return float(M_nc), float(M[0, 0] / Jt**2)
+
+
 def plant(beam: Beam, mu: float, Kp: float, zeta, n_modes: int = 2, hub_damping: float = 0.0,
           input_lever: float | None = None):
     """Modal state-space model of the manipulator with the proportional loop closed.
@@ -237,3 +267,19 @@ def freqresp(sys: System, omega) -> np.ndarray:
     (:func:`replicate.core.lti.freqresp`, modal sum when the eigenvectors are well
     conditioned, else a solve per frequency)."""
     return lti.freqresp(sys.A, sys.B, sys.C, sys.D, omega)[:, 0, 0]
+
+
+def pr_premise(sys, omega) -> dict:
+    """Minimum of Re g(jw) on ``omega`` and where; g is PR on the grid iff it is >= 0 (and stable)."""
+    g = freqresp(sys, omega)
+    k = int(np.argmin(g.real))
+    return {"min_re": float(g.real[k]), "omega_min_re": float(omega[k]),
+            "stable": bool(np.max(lti.poles(sys).real) < 0)}
+
+
+def binding_limit(limits) -> tuple:
+    """(smallest finite passive mu, its 1-based flexible mode) of :func:`mu_passive_limits`;
+    (None, None) when every mode is passive for every mu. The binding limit is the smallest:
+    above it at least one modal residue of eq. (5) is negative and g(s) is not positive real."""
+    finite = [(m, i + 1) for i, m in enumerate(limits) if m is not None]
+    return min(finite) if finite else (None, None)

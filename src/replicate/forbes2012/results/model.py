@@ -6,28 +6,14 @@ from __future__ import annotations
 import numpy as np
 
 from replicate.core.lti import poles
+from replicate.core.noncollocation import mass_ratio_bound
 from replicate.runtime.result import Result, system_dict
 from replicate.forbes2012 import model
+from replicate.forbes2012.model import binding_limit, pr_premise
 from replicate.forbes2012.design import plants
 from replicate.forbes2012.params import load
 
-__all__ = ["compute", "pr_premise", "binding_limit"]
-
-
-def pr_premise(sys, omega) -> dict:
-    """Minimum of Re g(jw) on ``omega`` and where; g is PR on the grid iff it is >= 0 (and stable)."""
-    g = model.freqresp(sys, omega)
-    k = int(np.argmin(g.real))
-    return {"min_re": float(g.real[k]), "omega_min_re": float(omega[k]),
-            "stable": bool(np.max(poles(sys).real) < 0)}
-
-
-def binding_limit(limits) -> tuple:
-    """(smallest finite passive mu, its 1-based flexible mode) of :func:`model.mu_passive_limits`;
-    (None, None) when every mode is passive for every mu. The binding limit is the smallest:
-    above it at least one modal residue of eq. (5) is negative and g(s) is not positive real."""
-    finite = [(m, i + 1) for i, m in enumerate(limits) if m is not None]
-    return min(finite) if finite else (None, None)
+__all__ = ["compute"]
 
 
 def compute(options, data_dir) -> Result:
@@ -67,7 +53,18 @@ def compute(options, data_dir) -> Result:
     poles_g1star = poles(pl.g1star)
     wn = np.sort(np.abs(poles_g1star[poles_g1star.imag > 0]))
     M, _, Jt, _ = model.fe_matrices(bc)
+    # the mass-ratio bound of [14] (Sec. V-A: "guided by the theoretical developments of [14] mu
+    # was found to be approximately 0.4"): M_nc and M_t off the mass matrix of eq. (1)
+    # (model.mass_ratio_masses), on the printed inertias (no J_p: not printed) and on the calibrated link
+    mnc_p, mt_p = model.mass_ratio_masses(bp)
+    mass_ratio = {
+        "mu_star_mass_ratio_printed": mass_ratio_bound(mnc_p, mt_p),
+        "mu_star_mass_ratio_printed_link_noncollocated": mass_ratio_bound(*model.mass_ratio_masses(bp, "noncollocated")),
+        "mu_star_mass_ratio": mass_ratio_bound(*model.mass_ratio_masses(bc)),
+        "mass_ratio_M_nc_printed": mnc_p, "mass_ratio_M_t_printed": mt_p,
+    }
     values = {
+        **mass_ratio,
         "natural_frequencies_printed": w_printed.tolist(),
         "natural_frequencies": w_cal.tolist(),
         "mu_passive_limit": lim_c,
@@ -92,6 +89,11 @@ def compute(options, data_dir) -> Result:
         "payload_mass": P.link.payload_mass, "hub_inertia": P.link.hub_inertia,
     }
     units = {
+        "mu_star_mass_ratio_printed": "- (mu* = min eig of M_nc vs M_t, eq. (24) of [14]; printed inertias, link inertia collocated)",
+        "mu_star_mass_ratio_printed_link_noncollocated": "- (the same with the link's rigid inertia counted in M_nc)",
+        "mu_star_mass_ratio": "- (calibrated link, payload rotary inertia in M_co)",
+        "mass_ratio_M_nc_printed": "kg (payload point mass: the theta-theta entry of its mass block over J_theta^2)",
+        "mass_ratio_M_t_printed": "kg (M_thetatheta / J_theta^2)",
         "natural_frequencies_printed": "rad/s (free hub, printed geometry, handbook steel)",
         "natural_frequencies": "rad/s (free hub, calibrated model used by every result)",
         "mu_passive_limit": "- (per flexible mode; null: passive for every mu)",
