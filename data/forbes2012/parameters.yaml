@@ -120,3 +120,26 @@ near_optimal:
   points: {value: 1024, unit: "", reason: "2^10 Sobol points (a power of two keeps the Sobol balance); ~0.4 s each (an H2 synthesis and a GKYP SDP), ~7 min by hand"}
   seed: {value: 27, unit: "", reason: "any fixed integer (the issue's number): the set is a function of it"}
   predictions_on: {value: 1024, unit: "", reason: "every member: the predictions come from the same evaluation as the objective"}
+# The solutions of the link calibration (issue 30, item 3). calibration.fit_link fits (EI_factor,
+# payload rotary inertia) so that the free modes are 19.5 and 66.0 rad/s; the fit is not unique.
+# Criterion, written and committed on its own before the code that searches
+# (src/replicate/forbes2012/link_solutions.py) and before any solution is stored here: every
+# solution in the box below is sought by a multi-start of fit_link's least squares (log frequency
+# residuals, log parameters, bounded by the box) from a starts x starts grid uniform in log10 over
+# the box; a start whose largest |log residual| ends <= residual is a solution, and two solutions
+# are one when both parameters agree to within same (relative). The search runs for each hub
+# inertia in hub_inertia: as printed, and the misprint reading ten times smaller. Each solution is
+# stored under solutions (by link_solutions.py --write, its modes and per-mode passive limits with
+# it) as a documented choice; the primary is the one every result uses (calibrated: EI_factor,
+# payload_rotary_inertia), by the rule in primary. (An exploratory multi-start with this box was run
+# before this criterion was written, on 2026-12-24; it found two solutions per hub inertia. The box,
+# the grid and the thresholds are those of that run, not changed after it.)
+link_solutions:
+  EI_factor_box: {value: [1.0e-3, 10.0], unit: "", reason: "three decades below and one above handbook steel: a clamp or a laminate can soften the link a lot, nothing stiffens it tenfold"}
+  payload_rotary_inertia_box: {value: [1.0e-6, 1.0], unit: kg m^2, reason: "from a point mass to 1 kg m^2, fifteen times the printed hub inertia"}
+  starts: {value: 9, unit: "", reason: "9 x 9 = 81 starts, uniform in log10 over the box"}
+  residual: {value: 1.0e-8, unit: "", reason: "a solution reproduces both frequencies to 1e-8 in log (fit_link's own exactness)"}
+  same: {value: 1.0e-5, unit: "", reason: "relative agreement of both parameters for two starts to be one solution"}
+  hub_inertia: {value: [6.4e-2, 6.4e-3], unit: kg m^2, reason: "as printed (Sec. V-A), and the misprint reading ten times smaller"}
+  primary: {value: "radius of gyration", unit: "", reason: "the primary is the solution with the printed hub inertia whose payload radius of gyration sqrt(J_p / m_p) is shorter than the link (a payload smaller than the link it sits on); if several, the one the results use"}
+  solutions: {value: [], unit: "", reason: "the solutions the search finds, written by python -m replicate.forbes2012.link_solutions --write (none before it has run)"}

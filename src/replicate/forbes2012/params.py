@@ -252,8 +252,9 @@ def load(data_dir) -> Params:
     """Load and validate ``parameters.yaml`` from ``data_dir``."""
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
-    check_keys(doc, tuple(SECTIONS) + ("near_optimal",), path)
+    check_keys(doc, tuple(SECTIONS) + ("near_optimal", "link_solutions"), path)
     near_optimal(doc, path)  # validated here; read by the code that draws the set
+    link_solutions(doc, path)  # validated here; read by replicate.forbes2012.link_solutions and the model result
     vals = {}
     for sec, keys in SECTIONS.items():
         if sec not in doc:
@@ -280,6 +281,46 @@ def load(data_dir) -> Params:
         raise ParameterError(f"{path}: loop: 'input_lever' {P.loop.input_lever} does not match the primary scaling "
                              f"'{P.scaling.primary}' (lever {lever})")
     return P
+
+
+LINK_SOLUTION_KEYS = ("EI_factor_box", "payload_rotary_inertia_box", "starts", "residual", "same", "hub_inertia",
+                      "primary", "solutions")
+SOLUTION_KEYS = ("name", "hub_inertia", "EI_factor", "payload_rotary_inertia", "primary", "natural_frequencies",
+                 "mu_passive_limit", "reason")
+
+
+def link_solutions(doc: dict, path) -> dict:
+    """The ``link_solutions`` section (the criterion of the link calibration's multi-start and
+    its stored solutions, issue 30 item 3), validated: ``{box, starts, residual, same,
+    hub_inertia, solutions}`` with ``box = {EI_factor: (lo, hi), payload_rotary_inertia: (lo, hi)}``
+    and ``solutions`` a list of dicts (``SOLUTION_KEYS``; empty before the search has run)."""
+    if "link_solutions" not in doc:
+        raise ParameterError(f"{path}: missing required key 'link_solutions'")
+    sec = doc["link_solutions"]
+    where = f"{path}: link_solutions"
+    check_keys(sec, LINK_SOLUTION_KEYS, path, "link_solutions")
+    box = {}
+    for k in ("EI_factor", "payload_rotary_inertia"):
+        v = sec.get(f"{k}_box", {}).get("value") if isinstance(sec.get(f"{k}_box"), dict) else None
+        if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, float) and x > 0 for x in v) and v[0] < v[1]):
+            raise ParameterError(f"{where}: key '{k}_box' must be [lo, hi] with 0 < lo < hi")
+        box[k] = (float(v[0]), float(v[1]))
+    hub = sec.get("hub_inertia", {}).get("value") if isinstance(sec.get("hub_inertia"), dict) else None
+    if not (isinstance(hub, list) and hub and all(isinstance(x, float) and x > 0 for x in hub)):
+        raise ParameterError(f"{where}: key 'hub_inertia' must be a list of positive inertias [kg m^2]")
+    sols = sec.get("solutions", {}).get("value") if isinstance(sec.get("solutions"), dict) else None
+    if not isinstance(sols, list):
+        raise ParameterError(f"{where}: key 'solutions' must be a list")
+    for i, s in enumerate(sols):
+        check_keys(s, SOLUTION_KEYS, path, f"link_solutions.solutions[{i}]")
+        missing = [k for k in SOLUTION_KEYS if k not in s]
+        if missing:
+            raise ParameterError(f"{where}: solutions[{i}] misses '{missing[0]}'")
+    if sols and sum(bool(s["primary"]) for s in sols) != 1:
+        raise ParameterError(f"{where}: exactly one solution is the primary")
+    return {"box": box, "starts": get(sec, "starts", where, kind=int, positive=True),
+            "residual": get(sec, "residual", where, positive=True), "same": get(sec, "same", where, positive=True),
+            "hub_inertia": [float(x) for x in hub], "solutions": [dict(s) for s in sols]}
 
 
 def validate(data_dir) -> Params:
