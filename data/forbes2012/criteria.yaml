@@ -36,3 +36,9 @@ criteria:
       The domain was then narrowed to +-0.25 decade (0ab7bc0, 2026-12-24) on that count alone,
       before any prediction of either sample was read, and the set redrawn (26 members). The
       tolerance, sampler, points and seed are those fixed first.
+  - id: link_solutions
+    where: data/forbes2012/parameters.yaml link_solutions
+    decides: every solution of the link calibration in a stated box (the multi-start's box, starts and thresholds, the hub inertias searched) and which one is the primary (issue 30, item 3)
+    committed_before:
+      criterion: "75d93e6"
+      governs: [src/replicate/forbes2012/link_solutions.py]

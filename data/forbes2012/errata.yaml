@@ -14,14 +14,14 @@
 - id: E3
   source: "Sec. V-A, link geometry vs first natural frequency"
   printed: "steel link 210.00 x 1.27 x 76.20 mm, payload 0.6 kg, hub 6.4e-2 kg m^2; first natural frequency 19.5 rad/s"
-  right: "these data give 43.7 rad/s (second mode 658 rad/s); 19.5 and 66.0 rad/s need about 0.26 EI and a payload rotary inertia of 3.75e-3 kg m^2, not printed"
-  evidence: "model summary natural_frequencies_printed; parameters.yaml calibrated section"
+  right: "these data give 43.7 rad/s (second mode 658 rad/s); 19.5 and 66.0 rad/s need link and payload properties that are not printed: about 0.26 EI and a payload rotary inertia of 3.75e-3 kg m^2 (the calibration every result uses), or 0.62 EI and 2.77e-2 kg m^2 (the fit's second solution in the searched box)"
+  evidence: "model summary natural_frequencies_printed and link_solutions; parameters.yaml calibrated and link_solutions sections"
   test: tests/forbes2012/test_errata.py::test_e3_printed_geometry_does_not_give_19_5
 - id: E4
   source: "Sec. II-A and V-B: g(s) / g1*(s) positive real for 0 <= mu < 1 with a large payload; mu = 0.6 used"
   printed: "clearly the ideal plant g1*(s) is positive real"
   right: "on a beam model of the printed apparatus the largest passive mu is 0.31 (printed, mode 1 binds) / 0.36 and 0.16 (calibrated, modes 1 and 2: mode 2 binds); at mu = 0.6 the modal residues are negative and g1* is not positive real"
-  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with neither binding limit (0.16 calibrated, 0.31 printed), only with the calibrated mode-1 limit 0.36 (published rows mu_estimate, mu_estimate_printed). Consequence: the hybrid loop on g1* is not guaranteed: its gain margin is finite (margins summary hybrid_g1star_gm_db), though the loop is stable at the fitted weights (hybrid_g1star_stable)."
+  evidence: "model summary mu_passive_limit, modal_residues, g1star_min_re = -0.90 m/(N s) at 19.05 rad/s; the mass-ratio estimate of [14] quoted in Sec. V-A (approximately 0.4) agrees with neither binding limit (0.16 calibrated, 0.31 printed), only with the calibrated mode-1 limit 0.36 (published rows mu_estimate, mu_estimate_printed), and [14]'s own formula on the printed inertias gives 0.285 (row mu_estimate_mass_ratio): mu = 0.6, mu of about 0.4 and a positive real g1* cannot all hold (finding g1star_not_pr). Consequence: the hybrid loop on g1* is not guaranteed: its gain margin is finite (margins summary hybrid_g1star_gm_db), though the loop is stable at the fitted weights (hybrid_g1star_stable)."
   test: tests/forbes2012/test_errata.py::test_e4_mu_0_6_is_not_passive
 - id: E5
   source: "Eq. (5) (u = tau / J_theta) vs Sec. V-B/V-C numbers (gamma1 = 0.85 m/(N s), hybrid crossover at 8.16 rad/s)"

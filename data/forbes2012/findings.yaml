@@ -21,17 +21,21 @@ findings:
       hybrid_margins_g1star (a finite 2.57 dB) and hybrid_margins_g1 (the smallest margin at
       mode 1, 8.92 dB at 18.1 rad/s, not at 66.0 rad/s), and mu_estimate. No controller weight
       enters g1*, so it survives every weighting. What would reconcile the printed numbers is
-      not printed: a hub inertia ten times smaller (a misprint reading, parameters.yaml
-      calibrated.solutions) makes mu = 0.6 passive, but only with a very different link
-      stiffness; the passive-mu what-if (result whatif, rows *_whatif) shows which
-      consequences flip where g1* is positive real.
+      not printed. The link fit has a second solution with the printed hub (EI x 0.6216, a
+      payload rotary inertia of 0.02773 kg m^2), which binds at 0.183; a hub inertia ten times
+      smaller (a misprint reading) makes mu = 0.6 passive (binding 0.744 or 0.725), but only
+      with a very different link stiffness (EI x 0.05663 or 0.3522): parameters.yaml
+      link_solutions, model summary link_solutions. The passive-mu what-if (result
+      whatif_passive_mu, rows *_whatif) shows which consequences flip where g1* is positive real.
   - id: link_first_mode
     finding: "The printed steel link (210 x 1.27 x 76.2 mm) with a 0.6 kg point payload and the 6.4e-2 kg m^2 hub has its first mode at 43.7 rad/s, and the printed 19.5 rad/s needs link and payload properties the paper does not give."
     kind: unstated choice
     evidence: [first_mode_printed]
     note: >-
       errata.yaml E3. The calibrated model fits EI x 0.257 and a payload rotary inertia of
-      3.75e-3 kg m^2 to 19.5 and 66.0 rad/s. With handbook steel EI, a payload rotary inertia
+      3.75e-3 kg m^2 to 19.5 and 66.0 rad/s; the same fit has a second solution in the searched box
+      (EI x 0.6216, 0.02773 kg m^2: a payload radius of gyration longer than the link), kept as a
+      documented choice (parameters.yaml link_solutions). With handbook steel EI, a payload rotary inertia
       alone would need about 0.07 kg m^2 for 19.5 rad/s (a radius of gyration of 0.34 m for 0.6
       kg, longer than the link) and cannot bring the second mode below about 76 rad/s
       (computed with replicate.forbes2012.model for this note, not yet a stored result): the

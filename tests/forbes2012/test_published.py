@@ -144,6 +144,9 @@ def computed(values, P):
         "mode2_100": mg["hybrid_mode2_damping"], "mode2_30": mg["hybrid_mode2_damping_omega_o_30"],
         "mr_printed": m["mu_star_mass_ratio_printed"], "mr_link_nc": m["mu_star_mass_ratio_printed_link_noncollocated"],
         "mr_cal": m["mu_star_mass_ratio"], "mr_Mt": m["mass_ratio_M_t_printed"],
+        **{f"sol{i}_{k}": s[k] for i, s in enumerate(m["link_solutions"])
+           for k in ("EI_factor", "payload_rotary_inertia", "mu_passive_limit_binding")},
+        "sol1_J_p_e2": m["link_solutions"][1]["payload_rotary_inertia"] * 1e2,
         "w_mu": values["whatif_passive_mu"]["mu"], "w_pm": values["whatif_passive_mu"]["hybrid_g1star_pm_deg"],
         "w_wgc": values["whatif_passive_mu"]["hybrid_g1star_pm_freq"],
         "w_gm1": values["whatif_passive_mu"]["hybrid_g1_gm_db"], "w_gm1_freq": values["whatif_passive_mu"]["hybrid_g1_gm_freq"],
@@ -239,12 +242,22 @@ QUOTES = [
     ("findings", "g1star_not_pr", [("0.285", "mr_printed", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
                                    ("0.163", "lim2", "{:.3f}"), ("0.310", "mr_link_nc", "{:.3f}"),
                                    ("2.57 dB", "hs_gm", "{:.2f} dB"), ("8.92 dB", "hg_gm", "{:.2f} dB"),
-                                   ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s")]),
+                                   ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s"),
+                                   ("EI x 0.6216", "sol1_EI_factor", "EI x {:.4f}"),
+                                   ("0.02773 kg m^2", "sol1_payload_rotary_inertia", "{:.5f} kg m^2"),
+                                   ("binds at 0.183", "sol1_mu_passive_limit_binding", "binds at {:.3f}"),
+                                   ("(binding 0.744", "sol2_mu_passive_limit_binding", "(binding {:.3f}"),
+                                   ("or 0.725)", "sol3_mu_passive_limit_binding", "or {:.3f})"),
+                                   ("(EI x 0.05663", "sol2_EI_factor", "(EI x {:.5f}"),
+                                   ("or 0.3522)", "sol3_EI_factor", "or {:.4f})")]),
+    ("findings", "link_first_mode", [("(EI x 0.6216", "sol1_EI_factor", "(EI x {:.4f}"),
+                                     ("0.02773 kg m^2", "sol1_payload_rotary_inertia", "{:.5f} kg m^2")]),
     ("findings", "mode2_untouched", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
     ("errata", "E9", [("19.06 rad/s", "loop1", "{:.2f} rad/s")]),
     ("errata", "E1", [("2.36e+06", "J_int", "{:.2e}")]),  # J_printed: a bound (test_quoted_stability_statements)
     ("errata", "E3", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
-                      ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3")]),
+                      ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3"),
+                      ("0.62 EI", "sol1_EI_factor", "{:.2f} EI"), ("2.77e-2", "sol1_J_p_e2", "{:.2f}e-2")]),
     ("errata", "E4", [("0.31 (printed", "lim_printed", "{:.2f} (printed"), ("0.36 and 0.16", "lim1", "{:.2f} and"),
                       ("0.16 (calibrated", "lim2", "{:.2f} (calibrated"), ("-0.90", "min_re", "{:.2f}"),
                       ("19.05", "min_re_freq", "{:.2f}"), ("mode-1 limit 0.36", "lim1", "mode-1 limit {:.2f}")]),
@@ -303,3 +316,67 @@ def test_quoted_stability_statements_are_the_runs(values):
     # orders of magnitude inside
     assert "|J| < 1e-12 of the 2.36e+06" in _text("errata", "E1")
     assert abs(mg["hybrid_J_printed_lyapunov"]) < 1e-12 * mg["hybrid_J_frequency_integral"]
+
+
+# ---------------------------------------------------------------------------------------------
+# every stability word in the texts, against the run (issue 30, item 8)
+
+STABILITY_WORD = r"\b(?:unstable|stable|diverges|diverged|diverge)\b"
+# (where, id) -> [(phrase holding the word, (result, summary key, the value the phrase states))]
+H2_UNSTABLE = ("the H2 loop is unstable", ("margins", "h2_g1_stable", False))
+H2_DIVERGES = ("the run diverges", ("tracking", "diverged_h2", True))
+HYB_G1STAR_STABLE = ("margins", "hybrid_g1star_stable", True)
+STABILITY_PHRASES = {
+    ("errata", "E4"): [("though the loop is stable at the fitted weights", HYB_G1STAR_STABLE)],
+    ("published", "g1star_pr"): [("though that loop is stable at the fitted weights", HYB_G1STAR_STABLE)],
+    ("published", "hyb_g1star_gm"): [("The loop is stable", HYB_G1STAR_STABLE)],
+    **{("published", k): [H2_UNSTABLE, H2_DIVERGES, ("the RMS is null (diverged)", H2_DIVERGES[1])] for k in ("rms_e_h2", "rms_edot_h2", "rms_e_ratio", "rms_edot_ratio")},
+    ("published", "hybrid_better_e_testbed"): [("the H2 loop diverges", H2_DIVERGES[1])],
+    ("published", "hybrid_better_edot_testbed"): [("the H2 run diverges", H2_DIVERGES[1])],
+    ("published", "hybrid_better_e_ideal"): [("both loops are stable", ("tracking", "diverged_h2_ideal", False)),
+                                             ("both loops are stable", ("tracking", "diverged_hybrid_ideal", False))],
+    ("claims", "hybrid_outperforms_h2"): [("the H2 loop on g1 is unstable", H2_UNSTABLE[1]),
+                                          ("makes g1 g2* unstable", H2_UNSTABLE[1]),
+                                          ("the H2 run diverges", H2_DIVERGES[1])],
+}
+
+
+def _all_texts():
+    """Every text of the verdict files that states a result in our words (not the paper's own words:
+    ``printed``, ``claim``, ``quantity``), as ``{(where, id): text}``."""
+    out = {("published", e["id"]): " ".join(f"{e.get('reason', '')} {e.get('deviation', '')}".split())
+           for e in ENTRIES}
+    out.update({("claims", c["id"]): " ".join(str(c.get("note", "")).split()) for c in CLAIMS})
+    out.update({("errata", k): " ".join(f"{e['right']} {e['evidence']}".split()) for k, e in ERRATA.items()})
+    out.update({("findings", k): " ".join(f"{f['finding']} {f.get('note', '')}".split()) for k, f in FINDINGS.items()})
+    return out
+
+
+def test_every_stability_word_is_mapped_to_the_run(values):
+    """Each 'stable' / 'unstable' / 'diverges' of errata, published, claims and findings texts sits in
+    a phrase of STABILITY_PHRASES, whose summary key the run must give the stated value."""
+    import re
+
+    unmapped, wrong = [], []
+    for where, text in _all_texts().items():
+        phrases = STABILITY_PHRASES.get(where, [])
+        spans = [(m.start(), m.end()) for p, _ in phrases for m in re.finditer(re.escape(p), text)]
+        for p, (result, key, stated) in phrases:
+            assert p in text, f"{where}: no longer says {p!r}: drop it from STABILITY_PHRASES"
+            if values[result][key] != stated:
+                wrong.append(f"{where}: {p!r} but {result} {key} = {values[result][key]!r}")
+        for m in re.finditer(STABILITY_WORD, text, flags=re.I):
+            if not any(a <= m.start() < b for a, b in spans):
+                unmapped.append(f"{where}: ...{text[max(0, m.start() - 50):m.end() + 20]}...")
+    assert not unmapped, "stability words not mapped to a summary key (add them to STABILITY_PHRASES):\n" + "\n".join(unmapped)
+    assert not wrong, "stability words the run contradicts:\n" + "\n".join(wrong)
+
+
+def test_the_stability_scan_catches_a_stale_word(values):
+    """The scan is not vacuous: E4 saying the loop is 'slightly unstable' would be caught, twice."""
+    import re
+
+    text = _all_texts()[("errata", "E4")].replace("though the loop is stable", "and the loop is slightly unstable")
+    spans = [(m.start(), m.end()) for p, _ in STABILITY_PHRASES[("errata", "E4")] for m in re.finditer(re.escape(p), text)]
+    assert not spans and re.search(STABILITY_WORD, text)
+    assert values["margins"]["hybrid_g1star_stable"] is True  # 'slightly unstable' would contradict the run

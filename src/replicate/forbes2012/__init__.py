@@ -25,7 +25,7 @@ PAPER = Paper(
                               "Frequency response of the ideal g1* and the filtered g1 (paper Fig. 3)"),),
               summary="""Kp M_thetatheta all_residues_nonnegative g1star_is_pr g1star_is_pr_printed
                          g1star_loop_frequencies g1star_min_re g1star_min_re_freq g1star_min_re_printed
-                         g1star_stable hub_inertia link_height link_length link_thickness mass_ratio_M_nc_printed
+                         g1star_stable hub_inertia link_height link_length link_solutions link_thickness mass_ratio_M_nc_printed
                          mass_ratio_M_t_printed modal_residues
                          modal_residues_printed mu mu_passive_limit mu_passive_limit_binding
                          mu_passive_limit_binding_mode mu_passive_limit_binding_mode_printed

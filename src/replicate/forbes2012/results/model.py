@@ -63,7 +63,21 @@ def compute(options, data_dir) -> Result:
         "mu_star_mass_ratio": mass_ratio_bound(*model.mass_ratio_masses(bc)),
         "mass_ratio_M_nc_printed": mnc_p, "mass_ratio_M_t_printed": mt_p,
     }
+    # every solution of the link calibration (parameters.yaml link_solutions, issue 30 item 3): its
+    # modes and passive limits recomputed here from the stored parameters
+    from replicate.forbes2012.link_solutions import describe, solution_beam, stored
+
+    sols = []
+    for sol in stored(data_dir)["solutions"]:
+        d = describe(P, sol["EI_factor"], sol["payload_rotary_inertia"], sol["hub_inertia"], n)
+        b = solution_beam(P, sol["EI_factor"], sol["payload_rotary_inertia"], sol["hub_inertia"])
+        lim = binding_limit(d["mu_passive_limit"])[0]
+        sols.append({"name": sol["name"], "primary": bool(sol["primary"]), "hub_inertia": sol["hub_inertia"],
+                     "EI_factor": sol["EI_factor"], "payload_rotary_inertia": sol["payload_rotary_inertia"], **d,
+                     "mu_passive_limit_binding": lim, "passive_at_mu": bool(lim is None or lim > mu),
+                     "mu_star_mass_ratio": mass_ratio_bound(*model.mass_ratio_masses(b))})
     values = {
+        "link_solutions": sols,
         **mass_ratio,
         "natural_frequencies_printed": w_printed.tolist(),
         "natural_frequencies": w_cal.tolist(),
@@ -89,6 +103,9 @@ def compute(options, data_dir) -> Result:
         "payload_mass": P.link.payload_mass, "hub_inertia": P.link.hub_inertia,
     }
     units = {
+        "link_solutions": ("per solution of the link calibration (parameters.yaml link_solutions): name, primary, hub "
+                           "inertia kg m^2, EI_factor -, payload rotary inertia kg m^2, free modes rad/s, per-mode passive "
+                           "mu (null: every mu), the binding one, whether g1* is passive at the mu used, [14]'s bound"),
         "mu_star_mass_ratio_printed": "- (mu* = min eig of M_nc vs M_t, eq. (24) of [14]; printed inertias, link inertia collocated)",
         "mu_star_mass_ratio_printed_link_noncollocated": "- (the same with the link's rigid inertia counted in M_nc)",
         "mu_star_mass_ratio": "- (calibrated link, payload rotary inertia in M_co)",
