@@ -15,6 +15,26 @@ claims:
       the printed controller features). The robustness pseudo-paper re-tests both on the nominal plant (forbes2012_h2_nominal_unstable_filtered,
       forbes2012_hybrid_nominal_stable_filtered).
     verdict: reproduced
+  - id: first_mode
+    claim: "The flexible link is made of steel, is 210.00 mm long, 1.27 mm thick, and 76.20 mm high. The payload mass
+      is 0.6 kg, while the hub inertia (including the gearbox) is 6.4e-2 kg m^2. The flexible links first natural
+      frequency is 19.5 rad/s."
+    source: "Sec. V-A"
+    evidence: [first_mode_printed, first_mode_calibrated]
+    note: 'The printed link with handbook steel, the 0.6 kg payload as a point mass and the printed hub give 43.7 rad/s,
+      not 19.5 (errata E3); the calibrated row is a fit target, shown. The link calibration that reaches 19.5 and 66.0
+      rad/s has two solutions in the searched box (parameters.yaml link_solutions), neither printed.'
+    because: [link_first_mode]
+    verdict: not reproduced
+  - id: g1_passive_below_omega_c
+    claim: "The system g1(s) is positive real up until approximately 8.25 rad/s. Above this frequency g1(s) has finite
+      gain, but does not behave passively."
+    source: "Sec. V-B, Fig. 3"
+    evidence: [omega_c, gamma1]
+    note: 'Untestable, as intended: omega_c is a fit target (the unprinted hub damping is fitted to it) and gamma1 is
+      calibrated (the input scaling was chosen partly to match it, errata E5), so nothing predicts them; on the fitted
+      model g1 loses positive realness at 8.25 rad/s and its gain beyond it is 0.78 m/(N s).'
+    verdict: untestable
   - id: g1star_positive_real
     claim: "clearly the ideal plant g1*(s) is positive real (i.e., has phase bounded by +/-90 deg)"
     source: "Sec. V-B, Fig. 3, with mu = 0.6 of Sec. V-A (Sec. II-A: positive real provided 0 <= mu < 1 while
@@ -119,6 +139,17 @@ claims:
       so nothing predicts them. The miss is shown: the fit gives 7.81 dB (decrease) at 24.0 rad/s and 62.5 deg at
       121 rad/s, against 5.1 dB at 25.0 rad/s and 49.6 deg at 131 rad/s.'
     verdict: untestable
+  - id: open_loops_similar
+    claim: "Notice that the overall shape of the two frequency responses is similar. Because the hybrid controller
+      g2(s) was designed to mimic the H2 controller g2*(s), it is logical that the open-loop frequency response
+      g1*(s)g2(s) mimics the open-loop frequency response of g1*(s)g2*(s)."
+    source: "Sec. V-C, Fig. 5"
+    untestable: "'overall shape ... similar' names no measure of shape and no threshold, and none was written before
+      the run; a threshold chosen now, with the responses seen, would decide the verdict after the fact"
+    note: 'What the run shows (figure fig5_6): the hybrid open loop g1* g2 lies far below g1* g2* at every frequency (the
+      hybrid gain is at most 0.0093 of the H2 gain, claim controller_shape), with the same resonance pattern, since g2
+      keeps the poles of g2*.'
+    verdict: untestable
   - id: hybrid_outperforms_h2
     claim: "The rms error is shown in Table I; the hybrid control outperforms the traditional H2 controller ... The
       hybrid controller is a better rate controller."
@@ -174,6 +205,20 @@ claims:
       it not to certify, the gridded SOCP without back-off, a relaxation of it, would have to be infeasible); with an
       H2 DC gain of 994 N s/m against a gain bound of 1/0.85 beyond omega_c it follows from the paper''s argument.'
     verdict: reproduced
+  - id: dc_tolerable_larger_omega_c
+    claim: "However, if omega_c were much larger (e.g., 100 or 1000 rad/s), then including |g2(j0)| >= |g2*(j0)| may
+      be tolerable because g2(s) would not have to roll-off as fast in the low frequency passive/positive real
+      frequency band."
+    source: "Sec. V-E"
+    evidence: [hyb_dc_tolerable_omega_c_100, hyb_dc_tolerable_omega_c_1000]
+    choices:
+      "omega_c = 100 rad/s": [hyb_dc_tolerable_omega_c_100]
+      "omega_c = 1000 rad/s": [hyb_dc_tolerable_omega_c_1000]
+    note: 'Tested with the design code (issue 30, item 8): the same GKYP design with the DC-gain constraint, omega_c
+      = 100 and 1000 rad/s, gamma1 = 0.85 and g2* held, is infeasible at both, each with a certificate; the H2
+      DC gain (994 N s/m) is 845 times the gain bound 1/gamma1.'
+    because: [dc_constraint_any_omega_c]
+    verdict: not reproduced
   - id: omega_o_30_worse
     claim: "the resultant controller did not perform as well (omega_o = 30 rad/s instead of 100 rad/s)"
     source: "Sec. V-E"

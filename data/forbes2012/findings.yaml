@@ -81,3 +81,13 @@ findings:
       margin on g1 leaves the first mode. The phase margin on g1* and the gain margin on g1 then
       depend on weights that no fit at this mu has chosen; refitting the weights at the
       what-if's mu would take a weight fit (minutes, by hand), outside the DAG's budget.
+  - id: dc_constraint_any_omega_c
+    finding: "On the model the DC-gain constraint stays infeasible with omega_c = 100 and 1000 rad/s (each certified, gamma1 = 0.85 and the H2 controller held), because the H2 controller's DC gain of 994 N s/m, set by weights the paper does not print, is 845 times the gain bound 1/gamma1, and whether other weights would make it tolerable is not established."
+    kind: unstated choice
+    evidence: [hyb_dc_tolerable_omega_c_100, hyb_dc_tolerable_omega_c_1000]
+    note: >-
+      Sec. V-E's remark is hedged ("may be tolerable") and names no other change than omega_c;
+      the reading holds gamma1 = 0.85 m/(N s) and g2* (which does not depend on omega_c). The
+      hybrid controller keeps A* and B* of g2*, so the only freedom is the row C: the remark's
+      argument (g2 would not have to roll off as fast) does not make a fixed-pole controller
+      reach 994 N s/m at DC and 1/0.85 N s/m beyond 100 rad/s.

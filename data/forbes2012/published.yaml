@@ -408,6 +408,38 @@ entries:
   tolerance_rule: exact
   reason: 'yes/no: the exact SDP''s status infeasible (or, were the solver not to certify it, infeasibility of the
     gridded SOCP without back-off, a relaxation of it)'
+- id: hyb_dc_tolerable_omega_c_100
+  result: margins
+  key: hybrid_dc_constraint_feasible_omega_c_100
+  quantity: "the DC-gain constraint |g2(0)| >= |g2*(0)| is feasible with omega_c = 100 rad/s (gamma1 = 0.85 m/(N s) and the H2 controller held)"
+  value: true
+  printed: "if omega_c were much larger (e.g., 100 or 1000 rad/s), then including |g2(j0)| >= |g2*(j0)| may be tolerable"
+  unit: ''
+  source: Sec. V-E
+  kind: prediction
+  finding: dc_constraint_any_omega_c
+  certificate: {key: hybrid_dc_constraint_status_omega_c_100}
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: "yes/no, read as feasibility of the same GKYP design with omega_c = 100 rad/s, the printed gamma1 and the same g2* (the remark names no other change): the exact SDP's status, or the gridded SOCP without back-off, a relaxation, when the SDP does not certify (hybrid_design.dc_feasibility)"
+  deviation: "Infeasible, with a certificate: with the H2 controller's DC gain of 994 N s/m the constraint conflicts with gamma1 gamma2 < 1 at omega_c = 100 rad/s too."
+- id: hyb_dc_tolerable_omega_c_1000
+  result: margins
+  key: hybrid_dc_constraint_feasible_omega_c_1000
+  quantity: "the DC-gain constraint |g2(0)| >= |g2*(0)| is feasible with omega_c = 1000 rad/s (gamma1 = 0.85 m/(N s) and the H2 controller held)"
+  value: true
+  printed: "if omega_c were much larger (e.g., 100 or 1000 rad/s), then including |g2(j0)| >= |g2*(j0)| may be tolerable"
+  unit: ''
+  source: Sec. V-E
+  kind: prediction
+  finding: dc_constraint_any_omega_c
+  certificate: {key: hybrid_dc_constraint_status_omega_c_1000}
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: "yes/no, read as feasibility of the same GKYP design with omega_c = 1000 rad/s, the printed gamma1 and the same g2* (the remark names no other change): the exact SDP's status, or the gridded SOCP without back-off, a relaxation, when the SDP does not certify (hybrid_design.dc_feasibility)"
+  deviation: "Infeasible, with a certificate: with the H2 controller's DC gain of 994 N s/m the constraint conflicts with gamma1 gamma2 < 1 at omega_c = 1000 rad/s too."
 - id: hyb_omega_o_30
   result: margins
   key: hybrid_omega_o_30_worse

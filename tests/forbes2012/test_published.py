@@ -29,8 +29,11 @@ test_claim_verdict_is_the_recorded_one = PUBLISHED.claim_test("values")
 
 def test_claims_cover_the_papers_principal_claims():
     ids = [c["id"] for c in CLAIMS]
-    assert ids[:2] == ["hybrid_stabilizes_g1", "g1star_positive_real"]
+    assert ids[0] == "hybrid_stabilizes_g1" and "g1star_positive_real" in ids
     assert {"hybrid_margins_g1star", "hybrid_margins_g1", "hybrid_outperforms_h2"} <= set(ids)
+    # the statements issue 30 found missing (item 8) and split off (item 7)
+    assert {"first_mode", "g1_passive_below_omega_c", "h2_margins_g1star", "dc_tolerable_larger_omega_c",
+            "open_loops_similar", "controller_features", "omega_o_30_reason"} <= set(ids)
 
 
 def test_kinds_reviewed():
@@ -146,6 +149,7 @@ def computed(values, P):
         "mr_cal": m["mu_star_mass_ratio"], "mr_Mt": m["mass_ratio_M_t_printed"],
         **{f"sol{i}_{k}": s[k] for i, s in enumerate(m["link_solutions"])
            for k in ("EI_factor", "payload_rotary_inertia", "mu_passive_limit_binding")},
+        "dc_ratio": mg["hybrid_dc_gain_h2"] * P.hybrid.gamma1,
         "sol1_J_p_e2": m["link_solutions"][1]["payload_rotary_inertia"] * 1e2,
         "w_mu": values["whatif_passive_mu"]["mu"], "w_pm": values["whatif_passive_mu"]["hybrid_g1star_pm_deg"],
         "w_wgc": values["whatif_passive_mu"]["hybrid_g1star_pm_freq"],
@@ -212,6 +216,13 @@ QUOTES = [
     ("published", "hyb_g1_gm_freq_whatif", [("At 32.3 rad/s", "w_gm1_freq", "At {:.1f} rad/s"),
                                             ("(19.81", "w_loop1", "({:.2f}"), ("and 66.00 rad/s", "w_loop2", "and {:.2f} rad/s")]),
     ("findings", "whatif_weights_held", [("0.147", "w_mu", "{:.3f}")]),
+    *[("published", f"hyb_dc_tolerable_omega_c_{w}", [("994 N s/m", "dc_h2", "{:.0f} N s/m")]) for w in (100, 1000)],
+    ("findings", "dc_constraint_any_omega_c", [("994 N s/m", "dc_h2", "{:.0f} N s/m"), ("845 times", "dc_ratio", "{:.0f} times")]),
+    ("claims", "first_mode", [("43.7 rad/s", "w1_printed", "{:.1f} rad/s")]),
+    ("claims", "g1_passive_below_omega_c", [("at 8.25 rad/s", "omega_c", "at {:.2f} rad/s"),
+                                           ("0.78 m/(N s)", "gamma1", "{:.2f} m/(N s)")]),
+    ("claims", "open_loops_similar", [("0.0093", "gain_ratio", "{:.4f}")]),
+    ("claims", "dc_tolerable_larger_omega_c", [("994 N s/m", "dc_h2", "{:.0f} N s/m"), ("845 times", "dc_ratio", "{:.0f} times")]),
     ("published", "hybrid_better_e_ideal", [("0.91", "ratio_e_ideal", "{:.2f}")]),
     ("published", "hybrid_better_edot_ideal", [("0.77", "ratio_edot_ideal", "{:.2f}")]),
     ("claims", "hybrid_stabilizes_g1", [("0.92", "g1g2", "{:.2f}"), ("8.25", "omega_c", "{:.2f}")]),

@@ -59,7 +59,9 @@ PAPER = Paper(
                          hybrid_controller_min_phase_deg hybrid_controller_min_phase_deg_by_scaling
                          hybrid_controller_peak_mode1_freq hybrid_controller_peak_mode1_freq_by_scaling
                          hybrid_controller_peak_mode2_freq hybrid_controller_peak_mode2_freq_by_scaling
-                         hybrid_dc_constraint_infeasible hybrid_dc_gain hybrid_dc_gain_h2 hybrid_delta2
+                         hybrid_dc_constraint_feasible_omega_c_100 hybrid_dc_constraint_feasible_omega_c_1000
+                         hybrid_dc_constraint_infeasible hybrid_dc_constraint_status_omega_c_100
+                         hybrid_dc_constraint_status_omega_c_1000 hybrid_dc_gain hybrid_dc_gain_h2 hybrid_delta2
                          hybrid_delta2_certified hybrid_delta2_gkyp hybrid_design_method hybrid_g1_gm_db
                          hybrid_g1_gm_db_by_scaling hybrid_g1_gm_direction hybrid_g1_gm_freq
                          hybrid_g1_gm_freq_by_scaling hybrid_g1_min_gm_at_mode2_any_weight hybrid_g1_pm_deg

@@ -106,6 +106,35 @@ def design_hybrid(P, pl=None, omega_o=None, dc_min=None, method=None) -> HybridS
     return HybridSynthesis(g2star=g2s, design=des, L=L, W=W)
 
 
+#: the larger omega_c [rad/s] of Sec. V-E's remark on the DC-gain constraint ("e.g., 100 or 1000 rad/s")
+DC_OMEGA_C = (100.0, 1000.0)
+
+
+def dc_feasibility(P, pl, syn: HybridSynthesis, omega_c: float, dc_min: float) -> tuple:
+    """Is the hybrid design with ``|g2(0)| >= dc_min`` [N s/m] feasible at ``omega_c`` [rad/s]?
+
+    Returns ``(True, "optimal")``, ``(False, "infeasible: ...")`` or, when neither is certified,
+    ``(None, "solver error: ...")``. Infeasibility needs a certificate, not a failed solve: an
+    'infeasible' status of the exact SDP, or else infeasibility of the gridded SOCP without
+    back-off, which is a relaxation of it (fewer constraints), so its infeasibility proves the
+    exact problem's (``P.hybrid`` gives gamma1 and the grid; ``syn`` the H2 controller and L)."""
+    h = P.hybrid
+    try:
+        design_hybrid(P, pl, dc_min=dc_min)
+        return True, "optimal"
+    except ComputeError as exc:
+        if "status 'infeasible'" in str(exc):
+            return False, f"infeasible: {exc}"
+        try:
+            D.hybrid_convex(syn.g2star, syn.L, omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=0.0,
+                            points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_min)
+        except ComputeError as exc2:
+            if "status 'infeasible'" in str(exc2):
+                return False, f"infeasible: exact SDP did not certify ({str(exc).split(' (')[0]}); gridded relaxation: {exc2}"
+            return None, f"solver error: SDP {exc}; relaxation {exc2}"
+        return None, f"solver error: SDP {exc}; its gridded relaxation is feasible"
+
+
 def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
     """Values, units and certificate of the hybrid design ``syn`` (:func:`design_hybrid` of
     ``P`` on the plants ``pl``) and the paper's side claims."""
@@ -120,27 +149,14 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
     J_printed = D.objective(des.C, g2s.C, D.objective_matrix_printed(g2s, W))
     # DC-gain constraint |g2(0)| >= |g2*(0)| (Sec. V-E)
     dc_star = abs(float(dcgain(g2s)[0, 0]))
-    # Infeasibility needs a certificate, not a failed solve: an 'infeasible' status of the exact
-    # SDP, or else infeasibility of the gridded SOCP without back-off, which is a relaxation of
-    # it (fewer constraints), so its infeasibility proves the exact problem's. A solve that
-    # fails for any other reason fails the result.
-    try:
-        design_hybrid(P, pl, dc_min=dc_star)
-        dc_infeasible, dc_status = False, "optimal"
-    except ComputeError as exc:
-        if "status 'infeasible'" in str(exc):
-            dc_infeasible, dc_status = True, str(exc)
-        else:
-            try:
-                D.hybrid_convex(g2s, L, h.omega_c, h.gamma1, delta_min=h.delta_min, gamma_margin=0.0,
-                                points=h.grid_points, wmax=h.grid_max, solver=h.solver, dc_min=dc_star)
-            except ComputeError as exc2:
-                if "status 'infeasible'" not in str(exc2):
-                    raise ComputeError(f"DC-gain constraint: SDP {exc}; relaxation {exc2}") from None
-                dc_infeasible = True
-                dc_status = f"exact SDP did not certify ({str(exc).split(' (')[0]}); gridded relaxation: {exc2}"
-            else:
-                raise ComputeError(f"DC-gain constraint: SDP {exc}; its gridded relaxation is feasible") from None
+    feasible, dc_status = dc_feasibility(P, pl, syn, h.omega_c, dc_star)
+    if feasible is None:  # the row needs a certificate either way
+        raise ComputeError(f"DC-gain constraint: {dc_status}")
+    dc_infeasible = not feasible
+    # Sec. V-E: "if omega_c were much larger (e.g., 100 or 1000 rad/s), then including |g2(j0)| >=
+    # |g2*(j0)| may be tolerable": the same design with omega_c = 100 and 1000 rad/s, gamma1 = 0.85
+    # and the H2 controller held (g2* does not depend on omega_c); the status certifies each
+    dc_large = {f"{w:g}": dc_feasibility(P.with_hybrid(omega_c=w), pl, syn, w, dc_star) for w in DC_OMEGA_C}
     # omega_o = 30 rad/s (Sec. V-E): closed-loop H2 cost of the same weights with the rate
     # measured through the derivative filter (plant g1, where the hybrid theorem guarantees
     # stability; on g1* the hybrid loop need not be stable because g1* is not PR at mu = 0.6)
@@ -175,6 +191,8 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
         "gamma1_gamma2": cert["gamma1_gamma2"], "delta2_certified": cert["delta2_certified"],
         "gamma_certified": cert["gamma_certified"], "hybrid_is_spr": cert["spr"],
         "dc_constraint_infeasible": dc_infeasible,
+        **{f"dc_constraint_feasible_omega_c_{k}": v[0] for k, v in dc_large.items()},
+        **{f"dc_constraint_status_omega_c_{k}": v[1] for k, v in dc_large.items()},
         "dc_gain": float(dcgain(g2)[0, 0]), "dc_gain_h2": dc_star,
         "closed_loop_h2_norm": cost(des.C), "closed_loop_h2_norm_omega_o_30": cost(des30.C),
         "closed_loop_h2_norm_h2": cost(g2s.C),
@@ -192,7 +210,11 @@ def claims(P, pl, syn: HybridSynthesis) -> HybridClaims:
              "J_frequency_integral": "same as J", "J_printed_lyapunov": "same as J (erratum E1)",
              "C": "N / state", "delta2": "N s/m", "kappa2": "N s/m", "gamma2": "N s/m", "gamma1_gamma2": "-",
              "delta2_certified": "bool", "gamma_certified": "bool", "hybrid_is_spr": "bool",
-             "dc_constraint_infeasible": "bool", "dc_gain": "N s/m", "dc_gain_h2": "N s/m",
+             "dc_constraint_infeasible": "bool",
+             **{f"dc_constraint_feasible_omega_c_{k}": f"bool (|g2(0)| >= |g2*(0)| with omega_c = {k} rad/s; null: "
+                f"not certified)" for k in dc_large},
+             **{f"dc_constraint_status_omega_c_{k}": "the certificate: optimal, infeasible: ..., or solver error: ..."
+                for k in dc_large}, "dc_gain": "N s/m", "dc_gain_h2": "N s/m",
              "closed_loop_h2_norm": "- (w -> z, rate through f(s): plant g1)",
              "closed_loop_h2_norm_omega_o_30": "- (same, omega_o = 30 rad/s)",
              "closed_loop_h2_norm_h2": "- (same, H2 controller; null: unstable loop)", "omega_o_30_worse": "bool", "mode2_damping": "-",
