@@ -179,3 +179,32 @@ def test_cli_reports_bad_omega_c_in_one_line(tmp_path, data_dir):
     assert r.returncode != 0
     last = r.stderr.strip().splitlines()[-1]
     assert "omega_c" in last and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("name", ["fig5_6", "fig7_8"])
+def test_figures_draw_what_the_paper_ran(name, monkeypatch, tmp_path):
+    """Issue 30 item 9: fig5_6 leaves out g1 g2* (the paper calls its open loop meaningless); fig7_8
+    marks where the H2 run diverges and labels the ideal-rate runs as another experiment."""
+    import importlib
+    from pathlib import Path
+
+    results = Path(__file__).resolve().parents[2] / "results" / "forbes2012"
+    if not (results / "tracking" / "summary.json").is_file() or not (results / "margins" / "systems.json").is_file():
+        pytest.skip("results not built (run snakemake first)")
+    mod = importlib.import_module(f"replicate.forbes2012.figures.{name}")
+    got = {}
+    monkeypatch.setattr(mod, "save", lambda fig, png, pdf: got.setdefault("fig", fig))
+    mod.plot(results, tmp_path / "x.png", tmp_path / "x.pdf")
+    ax = got["fig"].axes[0]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    if name == "fig5_6":
+        assert labels == ["g1* g2* (Fig. 5)", "g1* g2 (Fig. 5)", "g1 g2 (Fig. 6)"]
+        assert len(ax.get_lines()) == 3 + 1  # three loops and the 0 dB line
+    else:
+        assert any("diverged, stopped at" in x for x in labels)
+        assert all("not the paper's experiment" in x for x in labels if x.startswith("ideal"))
+        assert any(abs(line.get_xdata()[0] - line.get_xdata()[-1]) == 0 and line.get_color() == "r"
+                   for line in ax.get_lines())  # the vertical line where H2 is stopped
+    import matplotlib.pyplot as plt
+
+    plt.close(got["fig"])

@@ -1,5 +1,7 @@
-"""Figs. 5-6 of Forbes 2012: Bode and Nyquist plots of the open loops g1* g2*, g1* g2, g1 g2
-(and g1 g2*, whose closed loop is unstable)."""
+"""Figs. 5-6 of Forbes 2012: Bode and Nyquist plots of the open loops g1* g2*, g1* g2 (Fig. 5) and
+g1 g2 (Fig. 6). The loop g1 g2* is not drawn: its closed loop is unstable, and the paper calls
+plotting its open loop meaningless, "as is stating gain and phase margins" (Sec. V-C); the text
+panel states its stability only."""
 from __future__ import annotations
 
 import numpy as np
@@ -16,13 +18,12 @@ def plot(results, png, pdf):
     w = np.logspace(-1, 3.5, 2500)
     fig, axs = plt.subplots(2, 2, figsize=(10, 6))
     loops = (("g1star", "h2_controller", "g1* g2* (Fig. 5)"), ("g1star", "hybrid_controller", "g1* g2 (Fig. 5)"),
-             ("g1", "hybrid_controller", "g1 g2 (Fig. 6)"), ("g1", "h2_controller", "g1 g2* (unstable loop)"))
+             ("g1", "hybrid_controller", "g1 g2 (Fig. 6)"))
     for p, c, lab in loops:
         L = siso_response(S[p], w) * siso_response(S[c], w)
-        ls = ":" if c == "h2_controller" and p == "g1" else "-"
-        axs[0, 0].semilogx(w, 20 * np.log10(np.abs(L)), ls, label=lab)
-        axs[1, 0].semilogx(w, np.degrees(np.unwrap(np.angle(L))), ls, label=lab)
-        axs[0, 1].plot(L.real, L.imag, ls, label=lab)
+        axs[0, 0].semilogx(w, 20 * np.log10(np.abs(L)), "-", label=lab)
+        axs[1, 0].semilogx(w, np.degrees(np.unwrap(np.angle(L))), "-", label=lab)
+        axs[0, 1].plot(L.real, L.imag, "-", label=lab)
     axs[0, 0].axhline(0, color="k", lw=0.6)
     axs[1, 0].axhline(-180, color="k", lw=0.6)
     axs[0, 0].set_ylabel("|L| [dB]")
@@ -40,7 +41,8 @@ def plot(results, png, pdf):
     txt = [f"H2 on g1*: GM {f(v['h2_g1star_gm_db'], '.1f')} dB ({v['h2_g1star_gm_direction']}) at "
            f"{f(v['h2_g1star_gm_freq'], '.1f')} rad/s, PM {f(v['h2_g1star_pm_deg'], '.1f')} deg at "
            f"{f(v['h2_g1star_pm_freq'], '.0f')} rad/s  [paper 5.1 dB @ 25.0, 49.6 deg @ 131]",
-           f"H2 on g1: closed loop stable = {v['h2_g1_stable']}  [paper: unstable]",
+           f"H2 on g1: closed loop stable = {v['h2_g1_stable']}  [paper: unstable; open loop not drawn, "
+           f"'meaningless' (Sec. V-C)]",
            f"hybrid on g1*: GM {f(v['hybrid_g1star_gm_db'], '.1f')} dB, PM {f(v['hybrid_g1star_pm_deg'], '.1f')} deg "
            f"[paper inf, 86.9 deg @ 8.16]",
            f"hybrid on g1: GM {f(v['hybrid_g1_gm_db'], '.1f')} dB at {f(v['hybrid_g1_gm_freq'], '.1f')} rad/s, PM "

@@ -1,5 +1,8 @@
 """Figs. 7-8 of Forbes 2012: tip position and rate, and their errors, for the hybrid and
-H2 controllers on the test-bed model (and the ideal plant, where both are stable)."""
+H2 controllers on the simulated test bed, where the H2 run diverges (a vertical line marks
+where it is stopped), and with the ideal rate (plant g1*, no derivative filter, no sensor
+noise), where both are stable: another experiment than the paper's, labelled so. Both are
+illustrations (published.yaml Table I rows), not the paper's measurements."""
 from __future__ import annotations
 
 from replicate.figures_common import pyplot, save
@@ -20,8 +23,14 @@ def plot(results, png, pdf):
         name = run.split("_", 1)[1]
         kind = run.split("_", 1)[0]
         div = v[f"diverged_{name}" + ("" if kind == "testbed" else f"_{kind}")]
-        label = f"{run} (diverged at {t[-1]:.2f} s)" if div else run
+        label = (f"test bed {name} (diverged, stopped at {t[-1]:.2f} s)" if div else f"test bed {name}") \
+            if kind == "testbed" else f"ideal rate {name} (g1*: not the paper's experiment)"
         axs[0, 0].plot(t, tip["rho"], style, label=label)
+        if div:
+            for a in axs.flat:
+                a.axvline(t[-1], color="r", lw=0.8, ls=":")
+            axs[1, 1].annotate(f"{name} diverges ({t[-1]:.2f} s)", (t[-1], 0.08), fontsize=7, color="r",
+                               xytext=(3, 0), textcoords="offset points")
         axs[1, 0].plot(t, tip["rho_dot"], style, label=run)
         axs[0, 1].plot(err["log_time"] * 1e-9, err["e"], style, label=run)
         axs[1, 1].plot(err["log_time"] * 1e-9, err["e_dot"], style, label=run)
@@ -40,5 +49,6 @@ def plot(results, png, pdf):
     axs[1, 1].set_ylim(-0.1, 0.1)
     axs[0, 0].legend(fontsize=7)
     div = "diverged" if v["diverged_h2"] else "stable"
-    axs[0, 1].set_title(f"test bed: hybrid e_rms {v['rms_e_hybrid']:.2e} m; H2 {div}", fontsize=8)
+    axs[0, 1].set_title(f"simulated test bed: hybrid e_rms {v['rms_e_hybrid']:.2e} m; H2 {div}", fontsize=8)
+    axs[1, 1].set_title("dashed: ideal rate (another experiment)", fontsize=8)
     save(fig, png, pdf)
