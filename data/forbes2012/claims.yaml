@@ -52,7 +52,7 @@ claims:
         untestable: "the what-if chooses mu below every per-mode passive limit, so g1* is positive real there by
           construction (row g1star_pr_whatif): nothing predicts it"
     primary: "mu = 0.6 as printed"
-    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (margins whatif_*, replicate.forbes2012.whatif) is our reading of where
       the premise holds, to show which consequences of the mu cascade flip there"
     note: "No controller weight enters g1*: the premise fails on the plant itself, under both link models (the
       binding passive mu is 0.163 calibrated, 0.306 printed, both below the mu = 0.6 used; errata E4), and
@@ -75,7 +75,7 @@ claims:
         rows: [hyb_g1star_gm_whatif]
         reading: true
     primary: "mu = 0.6 as printed"
-    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (margins whatif_*, replicate.forbes2012.whatif) is our reading of where
       the premise holds, to show which consequences of the mu cascade flip there"
     note: The deviation that survives any weighting. The premise fails on the plant itself (g1* is not positive real
       at mu = 0.6 under either link model), and g1* depends on no controller weight; over the 9 weight sets of the sweep
@@ -100,7 +100,7 @@ claims:
         rows: [hyb_g1star_gm_whatif, hyb_g1star_pm_whatif, hyb_g1star_pm_freq_whatif]
         reading: true
     primary: "mu = 0.6 as printed"
-    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (margins whatif_*, replicate.forbes2012.whatif) is our reading of where
       the premise holds, to show which consequences of the mu cascade flip there"
     note: 'The phase margin is a prediction (kept out of the weight fit) and lands 4.96 deg below the printed value:
       81.9 deg at 8.19 rad/s against 86.9 deg at 8.16 rad/s, outside the printing tolerance. The gain margin is finite
@@ -122,7 +122,7 @@ claims:
         rows: [hyb_g1_gm_whatif, hyb_g1_gm_freq_whatif]
         reading: true
     primary: "mu = 0.6 as printed"
-    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (result whatif_passive_mu) is our reading of where
+    primary_why: "the paper uses mu = 0.6 (Sec. V-A); the what-if (margins whatif_*, replicate.forbes2012.whatif) is our reading of where
       the premise holds, to show which consequences of the mu cascade flip there"
     note: 'The phase margin and crossover are fit targets of the H2 weights (calibrated): 60.1 deg at 8.10 rad/s. The
       gain margin is a prediction: 8.92 dB at the first mode (18.1 rad/s), not 14.3 dB at 66.0 rad/s, because mode 1

@@ -25,8 +25,8 @@ findings:
       payload rotary inertia of 0.02773 kg m^2), which binds at 0.183; a hub inertia ten times
       smaller (a misprint reading) makes mu = 0.6 passive (binding 0.744 or 0.725), but only
       with a very different link stiffness (EI x 0.05663 or 0.3522): parameters.yaml
-      link_solutions, model summary link_solutions. The passive-mu what-if (result
-      whatif_passive_mu, rows *_whatif) shows which consequences flip where g1* is positive real.
+      link_solutions, model summary link_solutions. The passive-mu what-if (margins
+      whatif_*, rows *_whatif) shows which consequences flip where g1* is positive real.
   - id: link_first_mode
     finding: "The printed steel link (210 x 1.27 x 76.2 mm) with a 0.6 kg point payload and the 6.4e-2 kg m^2 hub has its first mode at 43.7 rad/s, and the printed 19.5 rad/s needs link and payload properties the paper does not give."
     kind: unstated choice
@@ -75,7 +75,7 @@ findings:
     kind: method limitation
     evidence: [hyb_g1star_pm_whatif, hyb_g1_gm_whatif]
     note: >-
-      Result whatif_passive_mu (mu = 0.9 x the binding passive limit, 0.147). What the reading
+      Margins keys whatif_* (replicate.forbes2012.whatif: mu = 0.9 x the binding passive limit, 0.147). What the reading
       does decide is the cascade: g1* is positive real there, and the hybrid gain margin on g1*
       becomes infinite as the paper says (row hyb_g1star_gm_whatif), and the smallest gain
       margin on g1 leaves the first mode. The phase margin on g1* and the gain margin on g1 then

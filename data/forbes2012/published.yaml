@@ -632,43 +632,43 @@ entries:
   tolerance_rule: half-unit
   reason: fit target of the H2 weights (weight_fit); half a unit of the last digit
   fit: forbes2012/weight_fit
-# The passive-mu what-if reading (issue 30, item 2; result whatif_passive_mu): mu = 0.9 x the
+# The passive-mu what-if reading (issue 30, item 2; margins keys whatif_*, replicate.forbes2012.whatif): mu = 0.9 x the
 # binding passive limit of the calibrated model, hub damping refitted to omega_c = 8.25 rad/s, H2
 # weights held, H2 and hybrid controllers redesigned. Predictions under that documented reading:
 # do the consequences of the mu cascade (finding g1star_not_pr) flip where g1* is positive real?
 - id: g1star_pr_whatif
-  result: whatif_passive_mu
-  key: g1star_is_pr
+  result: margins
+  key: whatif_g1star_is_pr
   quantity: g1* positive real under the what-if reading (mu = 0.9 x the binding passive limit)
   value: true
   printed: clearly the ideal plant g1*(s) is positive real
   unit: ''
-  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: by construction
   compare: bool
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: exact
   reason: "yes/no. Holds by construction: the reading puts mu below every per-mode passive limit, so every modal residue of eq. (5) is positive and the Kp loop keeps g1* positive real; checked on the model result's grid"
 - id: hyb_g1star_gm_whatif
-  result: whatif_passive_mu
-  key: hybrid_g1star_gm_db
+  result: margins
+  key: whatif_hybrid_g1star_gm_db
   quantity: gain margin of the hybrid loop on g1*, under the what-if reading
   value: null
   printed: infinite
   unit: dB
-  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: exact
   reason: infinite (null) claimed; dense grid (40001 points), as the margins result
 - id: hyb_g1star_pm_whatif
-  result: whatif_passive_mu
-  key: hybrid_g1star_pm_deg
+  result: margins
+  key: whatif_hybrid_g1star_pm_deg
   quantity: phase margin of the hybrid loop on g1*, under the what-if reading
   value: 86.9
   printed: '86.9'
   unit: deg
-  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
   tolerance: {abs: 0.05, rel: 0}
@@ -676,13 +676,13 @@ entries:
   reason: half a unit of the last digit
   deviation: "85.5 deg at 7.57 rad/s: closer to the printed 86.9 deg than at mu = 0.6 (81.9 deg), still outside the printing tolerance, with weights fitted to the mu = 0.6 plant and held."
 - id: hyb_g1star_pm_freq_whatif
-  result: whatif_passive_mu
-  key: hybrid_g1star_pm_freq
+  result: margins
+  key: whatif_hybrid_g1star_pm_freq
   quantity: gain crossover of the hybrid loop on g1*, under the what-if reading
   value: 8.16
   printed: '8.16'
   unit: rad/s
-  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
   tolerance: {abs: 0.005, rel: 0}
@@ -690,13 +690,13 @@ entries:
   reason: half a unit of the last digit
   deviation: "The gain crossover moves to 7.57 rad/s (8.19 rad/s at mu = 0.6): the what-if changes the plant the held weights were fitted to."
 - id: hyb_g1_gm_whatif
-  result: whatif_passive_mu
-  key: hybrid_g1_gm_db
+  result: margins
+  key: whatif_hybrid_g1_gm_db
   quantity: gain margin of the hybrid loop on g1, under the what-if reading
   value: 14.3
   printed: '14.3'
   unit: dB
-  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
   tolerance: {abs: 0.05, rel: 0}
@@ -704,13 +704,13 @@ entries:
   reason: half a unit of the last digit
   deviation: "The smallest gain margin of the hybrid loop on g1 leaves mode 1 (8.92 dB at 18.1 rad/s at mu = 0.6) but goes to 28.38 dB at 32.3 rad/s, not to 14.3 dB at the second mode."
 - id: hyb_g1_gm_freq_whatif
-  result: whatif_passive_mu
-  key: hybrid_g1_gm_freq
+  result: margins
+  key: whatif_hybrid_g1_gm_freq
   quantity: phase crossover of the smallest gain margin of the hybrid loop on g1, under the what-if reading
   value: 66.0
   printed: '66.0'
   unit: rad/s
-  source: "Sec. V-C, under the passive-mu what-if reading (result whatif_passive_mu; issue 30, item 2)"
+  source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
   tolerance: {abs: 0.05, rel: 0}

@@ -151,11 +151,11 @@ def computed(values, P):
            for k in ("EI_factor", "payload_rotary_inertia", "mu_passive_limit_binding")},
         "dc_ratio": mg["hybrid_dc_gain_h2"] * P.hybrid.gamma1,
         "sol1_J_p_e2": m["link_solutions"][1]["payload_rotary_inertia"] * 1e2,
-        "w_mu": values["whatif_passive_mu"]["mu"], "w_pm": values["whatif_passive_mu"]["hybrid_g1star_pm_deg"],
-        "w_wgc": values["whatif_passive_mu"]["hybrid_g1star_pm_freq"],
-        "w_gm1": values["whatif_passive_mu"]["hybrid_g1_gm_db"], "w_gm1_freq": values["whatif_passive_mu"]["hybrid_g1_gm_freq"],
-        "w_loop1": values["whatif_passive_mu"]["g1star_loop_frequencies"][1],
-        "w_loop2": values["whatif_passive_mu"]["g1star_loop_frequencies"][2],
+        "w_mu": mg["whatif_mu"], "w_pm": mg["whatif_hybrid_g1star_pm_deg"],
+        "w_wgc": mg["whatif_hybrid_g1star_pm_freq"],
+        "w_gm1": mg["whatif_hybrid_g1_gm_db"], "w_gm1_freq": mg["whatif_hybrid_g1_gm_freq"],
+        "w_loop1": mg["whatif_g1star_loop_frequencies"][1],
+        "w_loop2": mg["whatif_g1star_loop_frequencies"][2],
     }
     c.update(_e5(P))
     return c

@@ -19,13 +19,14 @@ def test_registry_entries():
     from replicate import registry
 
     names = [e.result for e in registry.entries(("forbes2012",))]
-    assert names == ["model", "hybrid_parameters", "h2", "margins", "near_optimal", "whatif_passive_mu", "tracking"]
+    assert names == ["model", "hybrid_parameters", "h2", "margins", "near_optimal", "tracking"]
 
 
 def test_whatif_is_the_documented_reading(values, P):
     """Issue 30 item 2: mu = 0.9 x the model's binding passive limit, the hub damping refitted to the
     printed omega_c, the H2 weights held; g1* is positive real there and the hybrid controller SPR."""
-    w, m = values["whatif_passive_mu"], values["model"]
+    w = {k[len("whatif_"):]: v for k, v in values["margins"].items() if k.startswith("whatif_")}
+    m = values["model"]
     assert w["mu_passive_limit_binding"] == m["mu_passive_limit_binding"] and w["mu_fraction"] == 0.9
     assert w["mu"] == pytest.approx(0.9 * m["mu_passive_limit_binding"], rel=1e-12)
     assert w["omega_c"] == pytest.approx(P.hybrid.omega_c, rel=1e-3)

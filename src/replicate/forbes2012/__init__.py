@@ -78,17 +78,20 @@ PAPER = Paper(
                          hybrid_mode2_damping_omega_o_30 hybrid_omega_o_100_more_mode2_damping hybrid_omega_o_30_worse hybrid_over_h2_gain_hf
                          hybrid_over_h2_gain_max hybrid_rolloff margin_grid_warnings
                          margins_vs_modal_damping_fixed_controllers max_pole_real_vs_modal_damping omega_o
-                         primary_scaling weight_sweep weight_sweep_designs weight_sweep_sets"""),
+                         primary_scaling weight_sweep weight_sweep_designs weight_sweep_sets
+                         whatif_g1star_is_pr whatif_g1star_loop_frequencies whatif_g1star_min_re
+                         whatif_gamma1 whatif_h2_g1_stable whatif_h2_g1star_stable
+                         whatif_hub_damping whatif_hybrid_J_relative whatif_hybrid_g1_gm_db
+                         whatif_hybrid_g1_gm_freq whatif_hybrid_g1_pm_deg whatif_hybrid_g1_pm_freq
+                         whatif_hybrid_g1_stable whatif_hybrid_g1star_gm_db
+                         whatif_hybrid_g1star_gm_freq whatif_hybrid_g1star_pm_deg
+                         whatif_hybrid_g1star_pm_freq whatif_hybrid_g1star_stable
+                         whatif_hybrid_gamma1_gamma2 whatif_hybrid_is_spr whatif_mu
+                         whatif_mu_fraction whatif_mu_passive_limit_binding
+                         whatif_mu_passive_limit_binding_mode whatif_omega_c whatif_reading"""),
         Entry("forbes2012", "near_optimal", data=("parameters.yaml", "near_optimal.yaml"),
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
-        Entry("forbes2012", "whatif_passive_mu",
-              summary="""g1star_is_pr g1star_loop_frequencies g1star_min_re gamma1 h2_g1_stable h2_g1star_stable
-                         hub_damping hybrid_J_relative hybrid_g1_gm_db hybrid_g1_gm_freq hybrid_g1_pm_deg
-                         hybrid_g1_pm_freq hybrid_g1_stable hybrid_g1star_gm_db hybrid_g1star_gm_freq
-                         hybrid_g1star_pm_deg hybrid_g1star_pm_freq hybrid_g1star_stable hybrid_gamma1_gamma2
-                         hybrid_is_spr mu mu_fraction mu_passive_limit_binding mu_passive_limit_binding_mode
-                         omega_c"""),
         Entry("forbes2012", "tracking",
               logs=tuple(f"{p}_{c}" for p in ("ideal", "filtered", "testbed") for c in ("hybrid", "h2")),
               figures=(Figure("fig7_8", ("tracking",), "Tip position, rate and errors (paper Figs. 7-8)"),),

@@ -280,6 +280,13 @@ def compute(options, data_dir) -> Result:
     wph = np.linspace(10.0, 30.0, 2001)
     values["h2_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2s, wph))).min())
     values["hybrid_controller_min_phase_deg"] = float(np.degrees(np.angle(freqresp(g2, wph))).min())
+    # the passive-mu what-if reading (issue 30, item 2; replicate.forbes2012.whatif): here, not a
+    # result of its own, so that it shares this job's cvxpy import (the DAG's time budget)
+    from replicate.forbes2012.whatif import reading_values
+
+    wv, wu = reading_values(P)
+    values.update({f"whatif_{k}": v for k, v in wv.items()})
+    units.update({f"whatif_{k}": f"{u} (passive-mu what-if reading)" for k, u in wu.items()})
     values["margin_grid_warnings"] = grid_notes
     units["margin_grid_warnings"] = ("every MarginGridWarning of the margin searches, 'loop: message' (a crossing "
                                      "outside the frequency grid, not in the margins reported)")

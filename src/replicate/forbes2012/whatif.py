@@ -1,4 +1,5 @@
-"""Result ``whatif_passive_mu``: the passive-mu what-if reading of Forbes 2012 (issue 30, item 2).
+"""The passive-mu what-if reading of Forbes 2012 (issue 30, item 2), computed inside the ``margins``
+result (keys ``whatif_*``: one cvxpy process instead of two keeps the DAG inside its budget).
 
 On the printed inertias g1* is not positive real at the mu = 0.6 the paper uses (finding
 g1star_not_pr, the mu cascade). This reading asks which of its consequences flip where the
@@ -8,7 +9,7 @@ refitted so that g1 stops being positive real at omega_c = 8.25 rad/s again (Sec
 of :func:`replicate.forbes2012.calibration.fit_hub_damping`), the H2 weights are held at their
 fitted values (parameters.yaml h2), and the H2 and hybrid controllers are redesigned (the same
 GKYP SDP, omega_c = 8.25 rad/s and gamma1 = 0.85 m/(N s) as printed). Its rows are predictions
-under that documented reading (claims.yaml: the readings "mu = 0.9 x the binding passive limit").
+under that documented reading (claims.yaml: the readings "mu = 0.9 x the binding passive limit"; published rows ``*_whatif``).
 """
 from __future__ import annotations
 
@@ -20,14 +21,12 @@ import numpy as np
 from replicate.core import hybrid as hy
 from replicate.core.lti import poles
 from replicate.core.margins import MarginGridWarning, margins_dense
-from replicate.runtime.result import Result
 from replicate.forbes2012 import design as D
 from replicate.forbes2012 import model
 from replicate.forbes2012.calibration import fit_hub_damping
 from replicate.forbes2012.hybrid_design import design_hybrid
-from replicate.forbes2012.params import load
 
-__all__ = ["compute", "MU_FRACTION", "whatif_params"]
+__all__ = ["reading_values", "MU_FRACTION", "whatif_params"]
 
 #: mu of the reading, as a fraction of the binding passive limit (strictly inside it, so every
 #: modal residue of eq. (5) is positive, not zero)
@@ -52,24 +51,22 @@ def _margins(p, c):
     return d, bool(np.max(D.closed_loop_poles(p, c).real) < 0)
 
 
-def compute(options, data_dir) -> Result:
-    """The what-if reading's plant, controllers and margins (module docstring).
+def reading_values(P) -> tuple:
+    """``(values, units)`` of the what-if reading (module docstring), keys without the ``whatif_``
+    prefix the margins result adds.
 
     Parameters
     ----------
-    options : dict
-        Unused (the result has no options).
-    data_dir : Path
-        ``data/forbes2012/``: ``parameters.yaml``.
+    P : Params
+        The Forbes 2012 parameters (:func:`replicate.forbes2012.params.load`).
 
     Returns
     -------
-    Result
+    tuple of dict
         mu of the reading [-], the refitted hub damping [N m s/rad], the model's omega_c
         [rad/s] and gamma1 [m/(N s)], the PR premise of g1*, and the margins [dB, deg] and
         crossovers [rad/s] of the hybrid loops on g1* and g1 and the stability of the four loops.
     """
-    P = load(data_dir)
     Pw, mu, lim, mode = whatif_params(P)
     pl = D.plants(Pw)
     prem = model.pr_premise(pl.g1star, PR_GRID)
@@ -107,7 +104,7 @@ def compute(options, data_dir) -> Result:
     for k in values:
         units.setdefault(k, "dB (|GM|; null: infinite)" if k.endswith("gm_db") else "deg (null: no gain crossover)"
                          if k.endswith("pm_deg") else "rad/s" if k.endswith("freq") else "bool")
-    return Result(values=values, units=units,
-                  provenance={"reading": f"mu = {MU_FRACTION} x binding passive limit, hub damping refitted to "
-                                         f"omega_c = {P.hybrid.omega_c} rad/s, H2 weights held, controllers redesigned",
-                              "solver": syn.design.solver, "status": syn.design.status})
+    units["reading"] = "the reading, in words"
+    values["reading"] = (f"mu = {MU_FRACTION} x binding passive limit, hub damping refitted to omega_c = "
+                         f"{P.hybrid.omega_c} rad/s, H2 weights held, controllers redesigned")
+    return values, units
