@@ -106,12 +106,16 @@ def _write(path: Path, sols: list) -> None:
     text = path.read_text()
     head, sep, tail = text.partition("\nlink_solutions:\n")
     lines = tail.split("\n")
-    k = next(i for i, line in enumerate(lines) if line.startswith("  solutions: "))
+    k = next(i for i, line in enumerate(lines) if line.startswith("  solutions:"))
+    end = next((i for i in range(k + 1, len(lines)) if not lines[i].startswith("    ")), len(lines))
+    del lines[k + 1:end]  # the block form written before, if any
     rows = ",\n      ".join(json.dumps(s) for s in sols)
     lines[k] = ("  solutions:\n    value: [\n      " + rows + "]\n    unit: ''\n    reason: \"every solution of the "
                 "search in the box (python -m replicate.forbes2012.link_solutions --write; "
                 "tests/forbes2012/test_link_solutions.py holds them to a fresh search)\"")
-    path.write_text(head + sep + "\n".join(lines))
+    from replicate.io.atomic import atomic_write_bytes
+
+    atomic_write_bytes(path, (head + sep + "\n".join(lines)).encode())
 
 
 if __name__ == "__main__":  # pragma: no cover - run by hand
