@@ -18,20 +18,12 @@ GKYP SDP).
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from replicate.forbes2012.near_optimal_stored import (CALIBRATION, COMMAND, COORDINATES, FILE, check_stored,
+                                                      fitted_weights as _weights)
+
 __all__ = ["COORDINATES", "CALIBRATION", "FILE", "draw", "check_stored"]
-
-COORDINATES = ("sigma_d", "q_p", "q_v")
-CALIBRATION = "H2 weights (sigma_d, q_p, q_v) fitted to the printed controller features (weight_fit, u = tau)"
-FILE = "near_optimal.yaml"
-COMMAND = "PYTHONPATH=src .venv/bin/python -m replicate.forbes2012.near_optimal"
-
-
-def _weights(P) -> list[float]:
-    return [float(P.h2.sigma_d), float(P.h2.q_p), float(P.h2.q_v)]
 
 
 def draw(P, spec, progress=print) -> dict:
@@ -76,25 +68,6 @@ def draw(P, spec, progress=print) -> dict:
                      [dict(zip(COORDINATES, m[1])) for m in members], [m[0] for m in members],
                      N.edges(logs, c, spec.domain_decades, COORDINATES),
                      {k: [m[3][k] for m in predicted] for k in W.PREDICTIONS})
-
-
-def check_stored(doc: dict, P, spec, path) -> None:
-    """Refuse a stored set that no longer matches the parameters: its sampler is not ``spec``,
-    or member 0's weights are not the fitted weights the results use (one line, naming the
-    command that redraws it)."""
-    from replicate.core.near_optimal import SUMMARY_KEYS
-    from replicate.runtime.result import ComputeError
-
-    stale = f"{path} is stale ({{}}): rerun {COMMAND}"
-    if not isinstance(doc, dict) or set(doc) != set(SUMMARY_KEYS):
-        raise ComputeError(stale.format(f"its keys are not {', '.join(SUMMARY_KEYS)}"))
-    if doc["sampler"] != spec.as_dict():
-        raise ComputeError(stale.format(f"sampler {doc['sampler']} differs from parameters.yaml near_optimal "
-                                        f"{spec.as_dict()}"))
-    w0 = dict(zip(COORDINATES, _weights(P)))
-    got = doc["member_weights"][0] if doc["member_weights"] else {}
-    if any(not math.isclose(float(got.get(k, math.nan)), v, rel_tol=0, abs_tol=0) for k, v in w0.items()):
-        raise ComputeError(stale.format(f"member 0 has weights {got}, parameters.yaml h2 has {w0}"))
 
 
 if __name__ == "__main__":  # pragma: no cover - run by hand

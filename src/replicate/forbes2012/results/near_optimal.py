@@ -1,6 +1,7 @@
 """Result ``near_optimal``: the near-optimal set of the H2 weight fit (issue 27, item 4).
 
-The set is drawn by hand (:mod:`replicate.forbes2012.near_optimal`, an H2 synthesis and a GKYP
+The set is drawn by hand (:mod:`replicate.forbes2012.near_optimal`; the check of the stored file:
+:mod:`replicate.forbes2012.near_optimal_stored`, an H2 synthesis and a GKYP
 SDP per point: minutes, outside the DAG's budget) into ``data/forbes2012/near_optimal.yaml``;
 this result reads it, refuses it when stale (its sampler is not parameters.yaml
 ``near_optimal``, or member 0 is not the fitted weights ``h2``) and publishes it, so the rows
@@ -10,7 +11,7 @@ their named members (:mod:`replicate.claims`).
 from __future__ import annotations
 
 from replicate.core import near_optimal as N
-from replicate.forbes2012 import near_optimal as NO
+from replicate.forbes2012 import near_optimal_stored as NO
 from replicate.forbes2012.params import load
 from replicate.params import load_yaml, near_optimal
 from replicate.runtime.result import Result
