@@ -120,3 +120,33 @@ near_optimal:
   points: {value: 1024, unit: "", reason: "2^10 Sobol points (a power of two keeps the Sobol balance); ~0.4 s each (an H2 synthesis and a GKYP SDP), ~7 min by hand"}
   seed: {value: 27, unit: "", reason: "any fixed integer (the issue's number): the set is a function of it"}
   predictions_on: {value: 1024, unit: "", reason: "every member: the predictions come from the same evaluation as the objective"}
+# The solutions of the link calibration (issue 30, item 3). calibration.fit_link fits (EI_factor,
+# payload rotary inertia) so that the free modes are 19.5 and 66.0 rad/s; the fit is not unique.
+# Criterion, written and committed on its own before the code that searches
+# (src/replicate/forbes2012/link_solutions.py) and before any solution is stored here: every
+# solution in the box below is sought by a multi-start of fit_link's least squares (log frequency
+# residuals, log parameters, bounded by the box) from a starts x starts grid uniform in log10 over
+# the box; a start whose largest |log residual| ends <= residual is a solution, and two solutions
+# are one when both parameters agree to within same (relative). The search runs for each hub
+# inertia in hub_inertia: as printed, and the misprint reading ten times smaller. Each solution is
+# stored under solutions (by link_solutions.py --write, its modes and per-mode passive limits with
+# it) as a documented choice; the primary is the one every result uses (calibrated: EI_factor,
+# payload_rotary_inertia), by the rule in primary. (An exploratory multi-start with this box was run
+# before this criterion was written, on 2026-12-24; it found two solutions per hub inertia. The box,
+# the grid and the thresholds are those of that run, not changed after it.)
+link_solutions:
+  EI_factor_box: {value: [1.0e-3, 10.0], unit: "", reason: "three decades below and one above handbook steel: a clamp or a laminate can soften the link a lot, nothing stiffens it tenfold"}
+  payload_rotary_inertia_box: {value: [1.0e-6, 1.0], unit: kg m^2, reason: "from a point mass to 1 kg m^2, fifteen times the printed hub inertia"}
+  starts: {value: 9, unit: "", reason: "9 x 9 = 81 starts, uniform in log10 over the box"}
+  residual: {value: 1.0e-8, unit: "", reason: "a solution reproduces both frequencies to 1e-8 in log (fit_link's own exactness)"}
+  same: {value: 1.0e-5, unit: "", reason: "relative agreement of both parameters for two starts to be one solution"}
+  hub_inertia: {value: [6.4e-2, 6.4e-3], unit: kg m^2, reason: "as printed (Sec. V-A), and the misprint reading ten times smaller"}
+  primary: {value: "radius of gyration", unit: "", reason: "the primary is the solution with the printed hub inertia whose payload radius of gyration sqrt(J_p / m_p) is shorter than the link (a payload smaller than the link it sits on); if several, the one the results use"}
+  solutions:
+    value: [
+      {"name": "EI x 0.2574, J_p = 0.003752 kg m^2, J_h = 0.064 kg m^2", "hub_inertia": 0.064, "EI_factor": 0.2573596351052264, "payload_rotary_inertia": 0.0037520273920384384, "primary": true, "natural_frequencies": [19.49999999363089, 66.00000000263428], "mu_passive_limit": [0.35727721534636236, 0.16333439145271575], "reason": "the primary (every result uses it): printed hub inertia; payload radius of gyration 0.079 m against the 0.21 m link; binding passive mu 0.163, below the mu = 0.6 used"},
+      {"name": "EI x 0.6216, J_p = 0.02773 kg m^2, J_h = 0.064 kg m^2", "hub_inertia": 0.064, "EI_factor": 0.6216118065756819, "payload_rotary_inertia": 0.027730145794003364, "primary": false, "natural_frequencies": [19.499999999364253, 65.99999999597749], "mu_passive_limit": [0.6778581497868555, 0.18264358407987316], "reason": "printed hub inertia; payload radius of gyration 0.215 m against the 0.21 m link; binding passive mu 0.183, below the mu = 0.6 used"},
+      {"name": "EI x 0.05663, J_p = 0.0006118 kg m^2, J_h = 0.0064 kg m^2", "hub_inertia": 0.0064, "EI_factor": 0.05662732475778099, "payload_rotary_inertia": 0.000611809812075176, "primary": false, "natural_frequencies": [19.49999997426801, 65.99999999997364], "mu_passive_limit": [0.8188312375051015, 0.7435090684489682], "reason": "misprint reading of the hub inertia (6.4e-03 kg m^2, printed 6.4e-02); payload radius of gyration 0.032 m against the 0.21 m link; binding passive mu 0.744, above the mu = 0.6 used"},
+      {"name": "EI x 0.3522, J_p = 0.09681 kg m^2, J_h = 0.0064 kg m^2", "hub_inertia": 0.0064, "EI_factor": 0.3522464982998, "payload_rotary_inertia": 0.09680773194501098, "primary": false, "natural_frequencies": [19.499999994758046, 65.99999999920203], "mu_passive_limit": [1.9931030539473127, 0.724643777162179], "reason": "misprint reading of the hub inertia (6.4e-03 kg m^2, printed 6.4e-02); payload radius of gyration 0.402 m against the 0.21 m link; binding passive mu 0.725, above the mu = 0.6 used"}]
+    unit: ''
+    reason: "every solution of the search in the box (python -m replicate.forbes2012.link_solutions --write; tests/forbes2012/test_link_solutions.py holds them to a fresh search)"

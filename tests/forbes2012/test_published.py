@@ -18,6 +18,7 @@ PUBLISHED = Published("forbes2012")
 DATA = PUBLISHED.data
 ENTRIES, BY_ID, CLAIMS = PUBLISHED.entries, PUBLISHED.by_id, PUBLISHED.claims
 ERRATA = {e["id"]: e for e in load_yaml(DATA / "errata.yaml")}
+FINDINGS = {f["id"]: f for f in load_yaml(DATA / "findings.yaml")["findings"]}
 FIT = load_yaml(DATA / "weight_fit.yaml")  # written by replicate.forbes2012.weight_fit (its optimum: test_weight_fit)
 NEAR = load_yaml(DATA / "near_optimal.yaml")  # written by replicate.forbes2012.near_optimal (issue 27, item 4)
 
@@ -28,8 +29,11 @@ test_claim_verdict_is_the_recorded_one = PUBLISHED.claim_test("values")
 
 def test_claims_cover_the_papers_principal_claims():
     ids = [c["id"] for c in CLAIMS]
-    assert ids[:2] == ["hybrid_stabilizes_g1", "g1star_positive_real"]
+    assert ids[0] == "hybrid_stabilizes_g1" and "g1star_positive_real" in ids
     assert {"hybrid_margins_g1star", "hybrid_margins_g1", "hybrid_outperforms_h2"} <= set(ids)
+    # the statements issue 30 found missing (item 8) and split off (item 7)
+    assert {"first_mode", "g1_passive_below_omega_c", "h2_margins_g1star", "dc_tolerable_larger_omega_c",
+            "open_loops_similar", "controller_features", "omega_o_30_reason"} <= set(ids)
 
 
 def test_kinds_reviewed():
@@ -38,7 +42,8 @@ def test_kinds_reviewed():
     assert kinds["gamma1"] == "calibrated" and kinds["loop_mode2"] == "calibrated"
     assert kinds["h2_controller_stable"] == "by construction"
     assert all(kinds[k] == "calibrated" for k in ("h2_gm", "h2_gm_freq", "h2_pm", "h2_pm_freq", "omega_c"))
-    assert all(e["kind"] == "experimental" for e in ENTRIES if e["result"] == "tracking"
+    # Table I cannot be re-enacted on the model (issue 30, item 6): its rows are illustrations
+    assert all(e["kind"] == "illustration" for e in ENTRIES if e["result"] == "tracking"
                and not e["id"].startswith("input_"))
     for e in ENTRIES:
         if e.get("compare") in ("le", "ge"):
@@ -140,6 +145,17 @@ def computed(values, P):
         "spread_wgc_lo": NEAR["spread"]["hybrid_g1star_pm_freq"][0],
         "spread_wgc_hi": NEAR["spread"]["hybrid_g1star_pm_freq"][1],
         "mode2_100": mg["hybrid_mode2_damping"], "mode2_30": mg["hybrid_mode2_damping_omega_o_30"],
+        "mr_printed": m["mu_star_mass_ratio_printed"], "mr_link_nc": m["mu_star_mass_ratio_printed_link_noncollocated"],
+        "mr_cal": m["mu_star_mass_ratio"], "mr_Mt": m["mass_ratio_M_t_printed"],
+        **{f"sol{i}_{k}": s[k] for i, s in enumerate(m["link_solutions"])
+           for k in ("EI_factor", "payload_rotary_inertia", "mu_passive_limit_binding")},
+        "dc_ratio": mg["hybrid_dc_gain_h2"] * P.hybrid.gamma1,
+        "sol1_J_p_e2": m["link_solutions"][1]["payload_rotary_inertia"] * 1e2,
+        "w_mu": mg["whatif_mu"], "w_pm": mg["whatif_hybrid_g1star_pm_deg"],
+        "w_wgc": mg["whatif_hybrid_g1star_pm_freq"],
+        "w_gm1": mg["whatif_hybrid_g1_gm_db"], "w_gm1_freq": mg["whatif_hybrid_g1_gm_freq"],
+        "w_loop1": mg["whatif_g1star_loop_frequencies"][1],
+        "w_loop2": mg["whatif_g1star_loop_frequencies"][2],
     }
     c.update(_e5(P))
     return c
@@ -150,7 +166,7 @@ H2_MARGIN_TEXT = (("7.81 dB", "h2_gm", "{:.2f} dB"), ("24.0 rad/s", "h2_gm_freq"
                   ("19.06", "loop1", "{:.2f}"), ("from 6.24", "gm_z08", "from {:.2f}"), ("to 8.78", "gm_z12", "to {:.2f}"))
 GM1 = (("8.92 dB", "hg_gm", "{:.2f} dB"), ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s"))
 SWEEP = (("9 weight sets", "sweep_n", "{:d} weight sets"),)
-# (where, id, [(quoted text, computed key, format)]): `where` is published, claims or errata
+# (where, id, [(quoted text, computed key, format)]): `where` is published, claims, errata or findings
 QUOTES = [
     ("published", "first_mode_printed", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
                                          ("2.24", "w1_ratio", "{:.2f}"), ("0.257", "EI_factor", "{:.3f}"),
@@ -191,32 +207,68 @@ QUOTES = [
     ("published", "hyb_peak_mode2", [("70.66", "hyb_peak2", "{:.2f}")]),
     ("published", "hyb_g1star_gm_any_weight", [*SWEEP, ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
     ("published", "hyb_g1_gm_mode2_any_weight", list(SWEEP)),
+    ("published", "mu_estimate_mass_ratio", [("0.285", "mr_printed", "{:.3f}"), ("0.310", "mr_link_nc", "{:.3f}"),
+                                             ("0.274", "mr_cal", "{:.3f}"), ("2.10 kg", "mr_Mt", "{:.2f} kg")]),
+    ("published", "hyb_omega_o_30_reason", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
+    ("published", "hyb_g1star_pm_whatif", [("85.5 deg", "w_pm", "{:.1f} deg"), ("7.57 rad/s", "w_wgc", "{:.2f} rad/s"), ("(81.9 deg)", "hs_pm", "({:.1f} deg)")]),
+    ("published", "hyb_g1star_pm_freq_whatif", [("7.57 rad/s", "w_wgc", "{:.2f} rad/s"), ("(8.19", "hs_wgc", "({:.2f}")]),
+    ("published", "hyb_g1_gm_whatif", [("28.38 dB", "w_gm1", "{:.2f} dB"), ("32.3 rad/s", "w_gm1_freq", "{:.1f} rad/s"), *GM1]),
+    ("published", "hyb_g1_gm_freq_whatif", [("At 32.3 rad/s", "w_gm1_freq", "At {:.1f} rad/s"),
+                                            ("(19.81", "w_loop1", "({:.2f}"), ("and 66.00 rad/s", "w_loop2", "and {:.2f} rad/s")]),
+    ("findings", "whatif_weights_held", [("0.147", "w_mu", "{:.3f}")]),
+    *[("published", f"hyb_dc_tolerable_omega_c_{w}", [("994 N s/m", "dc_h2", "{:.0f} N s/m")]) for w in (100, 1000)],
+    ("findings", "dc_constraint_any_omega_c", [("994 N s/m", "dc_h2", "{:.0f} N s/m"), ("845 times", "dc_ratio", "{:.0f} times")]),
+    ("claims", "first_mode", [("43.7 rad/s", "w1_printed", "{:.1f} rad/s")]),
+    ("claims", "g1_passive_below_omega_c", [("at 8.25 rad/s", "omega_c", "at {:.2f} rad/s"),
+                                           ("0.78 m/(N s)", "gamma1", "{:.2f} m/(N s)")]),
+    ("claims", "open_loops_similar", [("0.0093", "gain_ratio", "{:.4f}")]),
+    ("claims", "dc_tolerable_larger_omega_c", [("994 N s/m", "dc_h2", "{:.0f} N s/m"), ("845 times", "dc_ratio", "{:.0f} times")]),
     ("published", "hybrid_better_e_ideal", [("0.91", "ratio_e_ideal", "{:.2f}")]),
     ("published", "hybrid_better_edot_ideal", [("0.77", "ratio_edot_ideal", "{:.2f}")]),
     ("claims", "hybrid_stabilizes_g1", [("0.92", "g1g2", "{:.2f}"), ("8.25", "omega_c", "{:.2f}")]),
-    ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}")]),
+    ("claims", "g1star_positive_real", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
+                                        ("0.285", "mr_printed", "{:.3f}")]),
     ("claims", "hybrid_gm_infinite_g1star", [("9 weight sets", "sweep_n", "{:d} weight sets"),
-                                             ("14.83 dB", "sweep_gm_max", "{:.2f} dB")]),
+                                             ("14.83 dB", "sweep_gm_max", "{:.2f} dB"), ("mu = 0.147", "w_mu", "mu = {:.3f}")]),
     ("claims", "hybrid_margins_g1star", [("4.96 deg", "hs_pm_short", "{:.2f} deg"), ("81.9 deg", "hs_pm", "{:.1f} deg"),
                                          ("at 8.19", "hs_wgc", "at {:.2f}"), ("2.57 dB", "hs_gm", "{:.2f} dB"),
-                                         ("18.9 rad/s", "hs_gm_freq", "{:.1f} rad/s")]),
+                                         ("18.9 rad/s", "hs_gm_freq", "{:.1f} rad/s"), ("85.5 deg", "w_pm", "{:.1f} deg"), ("7.57 rad/s", "w_wgc", "{:.2f} rad/s")]),
     ("claims", "hybrid_margins_g1", [("60.1 deg", "hg_pm", "{:.1f} deg"), ("8.10 rad/s", "hg_wgc", "{:.2f} rad/s"),
-                                     ("8.92 dB", "hg_gm", "{:.2f} dB"), ("(18.1 rad/s)", "hg_gm_freq", "({:.1f} rad/s)")]),
+                                     ("8.92 dB", "hg_gm", "{:.2f} dB"), ("(18.1 rad/s)", "hg_gm_freq", "({:.1f} rad/s)"),
+                                     ("28.38 dB", "w_gm1", "{:.2f} dB"), ("32.3 rad/s", "w_gm1_freq", "{:.1f} rad/s")]),
     ("claims", "hybrid_outperforms_h2", [("0.91", "ratio_e_ideal", "{:.2f}"), ("0.77", "ratio_edot_ideal", "{:.2f}"),
                                          ("2.33", "dc_hybrid", "{:.2f}"), ("994 N s/m", "dc_h2", "{:.0f} N s/m")]),
-    ("claims", "controller_shape", [("0.0093", "gain_ratio", "{:.4f}"), ("(23.71", "h2_peak1", "({:.2f}"),
+    ("claims", "controller_shape", [("0.0093", "gain_ratio", "{:.4f}")]),
+    ("claims", "controller_features", [("(23.71", "h2_peak1", "({:.2f}"),
                                     ("70.55 rad/s", "h2_peak2", "{:.2f} rad/s"), ("-64.9 deg", "h2_phase", "{:.1f} deg"),
                                     ("-72.4 deg", "h2_phase_sweep", "{:.1f} deg"),
                                     ("dips to -31.3 deg", "hyb_phase", "dips to -{:.1f} deg")]),
     ("claims", "dc_constraint_infeasible", [("994 N s/m", "dc_h2", "{:.0f} N s/m")]),
-    ("claims", "omega_o_30_worse", [("628.1", "cost100", "{:.1f}"), ("731.0", "cost30", "{:.1f}"),
-                                    ("(0.0094", "mode2_100", "({:.4f}"), ("and 0.0098)", "mode2_30", "and {:.4f})")]),
+    ("claims", "omega_o_30_worse", [("628.1", "cost100", "{:.1f}"), ("731.0", "cost30", "{:.1f}")]),
+    ("claims", "omega_o_30_reason", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
+    ("claims", "h2_margins_g1star", list(H2_MARGIN_TEXT[:4])),
     ("claims", "mu_estimate", [("0.163", "lim2", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
-                               ("0.357", "lim1", "{:.3f}")]),
+                               ("0.357", "lim1", "{:.3f}"), ("0.285", "mr_printed", "{:.3f}"),
+                               ("0.310", "mr_link_nc", "{:.3f}"), ("0.274", "mr_cal", "{:.3f}")]),
+    ("findings", "g1star_not_pr", [("0.285", "mr_printed", "{:.3f}"), ("0.306", "lim_printed", "{:.3f}"),
+                                   ("0.163", "lim2", "{:.3f}"), ("0.310", "mr_link_nc", "{:.3f}"),
+                                   ("2.57 dB", "hs_gm", "{:.2f} dB"), ("8.92 dB", "hg_gm", "{:.2f} dB"),
+                                   ("18.1 rad/s", "hg_gm_freq", "{:.1f} rad/s"),
+                                   ("EI x 0.6216", "sol1_EI_factor", "EI x {:.4f}"),
+                                   ("0.02773 kg m^2", "sol1_payload_rotary_inertia", "{:.5f} kg m^2"),
+                                   ("binds at 0.183", "sol1_mu_passive_limit_binding", "binds at {:.3f}"),
+                                   ("(binding 0.744", "sol2_mu_passive_limit_binding", "(binding {:.3f}"),
+                                   ("or 0.725)", "sol3_mu_passive_limit_binding", "or {:.3f})"),
+                                   ("(EI x 0.05663", "sol2_EI_factor", "(EI x {:.5f}"),
+                                   ("or 0.3522)", "sol3_EI_factor", "or {:.4f})")]),
+    ("findings", "link_first_mode", [("(EI x 0.6216", "sol1_EI_factor", "(EI x {:.4f}"),
+                                     ("0.02773 kg m^2", "sol1_payload_rotary_inertia", "{:.5f} kg m^2")]),
+    ("findings", "mode2_untouched", [("0.0094", "mode2_100", "{:.4f}"), ("0.0098", "mode2_30", "{:.4f}")]),
     ("errata", "E9", [("19.06 rad/s", "loop1", "{:.2f} rad/s")]),
     ("errata", "E1", [("2.36e+06", "J_int", "{:.2e}")]),  # J_printed: a bound (test_quoted_stability_statements)
     ("errata", "E3", [("43.7", "w1_printed", "{:.1f}"), ("658", "w2_printed", "{:.0f}"),
-                      ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3")]),
+                      ("0.26 EI", "EI_factor", "{:.2f} EI"), ("3.75e-3", "J_p_e3", "{:.2f}e-3"),
+                      ("0.62 EI", "sol1_EI_factor", "{:.2f} EI"), ("2.77e-2", "sol1_J_p_e2", "{:.2f}e-2")]),
     ("errata", "E4", [("0.31 (printed", "lim_printed", "{:.2f} (printed"), ("0.36 and 0.16", "lim1", "{:.2f} and"),
                       ("0.16 (calibrated", "lim2", "{:.2f} (calibrated"), ("-0.90", "min_re", "{:.2f}"),
                       ("19.05", "min_re_freq", "{:.2f}"), ("mode-1 limit 0.36", "lim1", "mode-1 limit {:.2f}")]),
@@ -234,6 +286,9 @@ def _text(where, id_):
         t = f"{e['reason']} {e.get('deviation', '')}"
     elif where == "claims":
         t = next(c for c in CLAIMS if c["id"] == id_).get("note", "")
+    elif where == "findings":
+        f = FINDINGS[id_]
+        t = f"{f['finding']} {f.get('note', '')}"
     else:
         e = ERRATA[id_]
         t = f"{e['right']} {e['evidence']}"
@@ -272,3 +327,67 @@ def test_quoted_stability_statements_are_the_runs(values):
     # orders of magnitude inside
     assert "|J| < 1e-12 of the 2.36e+06" in _text("errata", "E1")
     assert abs(mg["hybrid_J_printed_lyapunov"]) < 1e-12 * mg["hybrid_J_frequency_integral"]
+
+
+# ---------------------------------------------------------------------------------------------
+# every stability word in the texts, against the run (issue 30, item 8)
+
+STABILITY_WORD = r"\b(?:unstable|stable|diverges|diverged|diverge)\b"
+# (where, id) -> [(phrase holding the word, (result, summary key, the value the phrase states))]
+H2_UNSTABLE = ("the H2 loop is unstable", ("margins", "h2_g1_stable", False))
+H2_DIVERGES = ("the run diverges", ("tracking", "diverged_h2", True))
+HYB_G1STAR_STABLE = ("margins", "hybrid_g1star_stable", True)
+STABILITY_PHRASES = {
+    ("errata", "E4"): [("though the loop is stable at the fitted weights", HYB_G1STAR_STABLE)],
+    ("published", "g1star_pr"): [("though that loop is stable at the fitted weights", HYB_G1STAR_STABLE)],
+    ("published", "hyb_g1star_gm"): [("The loop is stable", HYB_G1STAR_STABLE)],
+    **{("published", k): [H2_UNSTABLE, H2_DIVERGES, ("the RMS is null (diverged)", H2_DIVERGES[1])] for k in ("rms_e_h2", "rms_edot_h2", "rms_e_ratio", "rms_edot_ratio")},
+    ("published", "hybrid_better_e_testbed"): [("the H2 loop diverges", H2_DIVERGES[1])],
+    ("published", "hybrid_better_edot_testbed"): [("the H2 run diverges", H2_DIVERGES[1])],
+    ("published", "hybrid_better_e_ideal"): [("both loops are stable", ("tracking", "diverged_h2_ideal", False)),
+                                             ("both loops are stable", ("tracking", "diverged_hybrid_ideal", False))],
+    ("claims", "hybrid_outperforms_h2"): [("the H2 loop on g1 is unstable", H2_UNSTABLE[1]),
+                                          ("makes g1 g2* unstable", H2_UNSTABLE[1]),
+                                          ("the H2 run diverges", H2_DIVERGES[1])],
+}
+
+
+def _all_texts():
+    """Every text of the verdict files that states a result in our words (not the paper's own words:
+    ``printed``, ``claim``, ``quantity``), as ``{(where, id): text}``."""
+    out = {("published", e["id"]): " ".join(f"{e.get('reason', '')} {e.get('deviation', '')}".split())
+           for e in ENTRIES}
+    out.update({("claims", c["id"]): " ".join(str(c.get("note", "")).split()) for c in CLAIMS})
+    out.update({("errata", k): " ".join(f"{e['right']} {e['evidence']}".split()) for k, e in ERRATA.items()})
+    out.update({("findings", k): " ".join(f"{f['finding']} {f.get('note', '')}".split()) for k, f in FINDINGS.items()})
+    return out
+
+
+def test_every_stability_word_is_mapped_to_the_run(values):
+    """Each 'stable' / 'unstable' / 'diverges' of errata, published, claims and findings texts sits in
+    a phrase of STABILITY_PHRASES, whose summary key the run must give the stated value."""
+    import re
+
+    unmapped, wrong = [], []
+    for where, text in _all_texts().items():
+        phrases = STABILITY_PHRASES.get(where, [])
+        spans = [(m.start(), m.end()) for p, _ in phrases for m in re.finditer(re.escape(p), text)]
+        for p, (result, key, stated) in phrases:
+            assert p in text, f"{where}: no longer says {p!r}: drop it from STABILITY_PHRASES"
+            if values[result][key] != stated:
+                wrong.append(f"{where}: {p!r} but {result} {key} = {values[result][key]!r}")
+        for m in re.finditer(STABILITY_WORD, text, flags=re.I):
+            if not any(a <= m.start() < b for a, b in spans):
+                unmapped.append(f"{where}: ...{text[max(0, m.start() - 50):m.end() + 20]}...")
+    assert not unmapped, "stability words not mapped to a summary key (add them to STABILITY_PHRASES):\n" + "\n".join(unmapped)
+    assert not wrong, "stability words the run contradicts:\n" + "\n".join(wrong)
+
+
+def test_the_stability_scan_catches_a_stale_word(values):
+    """The scan is not vacuous: E4 saying the loop is 'slightly unstable' would be caught, twice."""
+    import re
+
+    text = _all_texts()[("errata", "E4")].replace("though the loop is stable", "and the loop is slightly unstable")
+    spans = [(m.start(), m.end()) for p, _ in STABILITY_PHRASES[("errata", "E4")] for m in re.finditer(re.escape(p), text)]
+    assert not spans and re.search(STABILITY_WORD, text)
+    assert values["margins"]["hybrid_g1star_stable"] is True  # 'slightly unstable' would contradict the run

@@ -25,11 +25,13 @@ PAPER = Paper(
                               "Frequency response of the ideal g1* and the filtered g1 (paper Fig. 3)"),),
               summary="""Kp M_thetatheta all_residues_nonnegative g1star_is_pr g1star_is_pr_printed
                          g1star_loop_frequencies g1star_min_re g1star_min_re_freq g1star_min_re_printed
-                         g1star_stable hub_inertia link_height link_length link_thickness modal_residues
+                         g1star_stable hub_inertia link_height link_length link_solutions link_thickness mass_ratio_M_nc_printed
+                         mass_ratio_M_t_printed modal_residues
                          modal_residues_printed mu mu_passive_limit mu_passive_limit_binding
                          mu_passive_limit_binding_mode mu_passive_limit_binding_mode_printed
-                         mu_passive_limit_binding_printed mu_passive_limit_printed natural_frequencies
-                         natural_frequencies_printed omega_f payload_mass rigid_modified_mass zeta_f"""),
+                         mu_passive_limit_binding_printed mu_passive_limit_printed
+                         mu_star_mass_ratio mu_star_mass_ratio_printed mu_star_mass_ratio_printed_link_noncollocated
+                         natural_frequencies natural_frequencies_printed omega_f payload_mass rigid_modified_mass zeta_f"""),
         Entry("forbes2012", "hybrid_parameters",
               summary="""delta1_at_design_omega_c gamma1 gamma1_at_design_omega_c gamma1_check_grid
                          gamma1_design gamma1_freq gamma1_printed_input_scaling gamma1_range
@@ -57,7 +59,9 @@ PAPER = Paper(
                          hybrid_controller_min_phase_deg hybrid_controller_min_phase_deg_by_scaling
                          hybrid_controller_peak_mode1_freq hybrid_controller_peak_mode1_freq_by_scaling
                          hybrid_controller_peak_mode2_freq hybrid_controller_peak_mode2_freq_by_scaling
-                         hybrid_dc_constraint_infeasible hybrid_dc_gain hybrid_dc_gain_h2 hybrid_delta2
+                         hybrid_dc_constraint_feasible_omega_c_100 hybrid_dc_constraint_feasible_omega_c_1000
+                         hybrid_dc_constraint_infeasible hybrid_dc_constraint_status_omega_c_100
+                         hybrid_dc_constraint_status_omega_c_1000 hybrid_dc_gain hybrid_dc_gain_h2 hybrid_delta2
                          hybrid_delta2_certified hybrid_delta2_gkyp hybrid_design_method hybrid_g1_gm_db
                          hybrid_g1_gm_db_by_scaling hybrid_g1_gm_direction hybrid_g1_gm_freq
                          hybrid_g1_gm_freq_by_scaling hybrid_g1_min_gm_at_mode2_any_weight hybrid_g1_pm_deg
@@ -71,10 +75,20 @@ PAPER = Paper(
                          hybrid_gain_below_h2_by_scaling hybrid_gamma1_gamma2 hybrid_gamma1_gamma2_by_scaling
                          hybrid_gamma2 hybrid_gamma2_gkyp hybrid_gamma_certified hybrid_is_spr
                          hybrid_is_spr_by_scaling hybrid_kappa2 hybrid_mode2_damping
-                         hybrid_mode2_damping_omega_o_30 hybrid_omega_o_30_worse hybrid_over_h2_gain_hf
+                         hybrid_mode2_damping_omega_o_30 hybrid_omega_o_100_more_mode2_damping hybrid_omega_o_30_worse hybrid_over_h2_gain_hf
                          hybrid_over_h2_gain_max hybrid_rolloff margin_grid_warnings
                          margins_vs_modal_damping_fixed_controllers max_pole_real_vs_modal_damping omega_o
-                         primary_scaling weight_sweep weight_sweep_designs weight_sweep_sets"""),
+                         primary_scaling weight_sweep weight_sweep_designs weight_sweep_sets
+                         whatif_g1star_is_pr whatif_g1star_loop_frequencies whatif_g1star_min_re
+                         whatif_gamma1 whatif_h2_g1_stable whatif_h2_g1star_stable
+                         whatif_hub_damping whatif_hybrid_J_relative whatif_hybrid_g1_gm_db
+                         whatif_hybrid_g1_gm_freq whatif_hybrid_g1_pm_deg whatif_hybrid_g1_pm_freq
+                         whatif_hybrid_g1_stable whatif_hybrid_g1star_gm_db
+                         whatif_hybrid_g1star_gm_freq whatif_hybrid_g1star_pm_deg
+                         whatif_hybrid_g1star_pm_freq whatif_hybrid_g1star_stable
+                         whatif_hybrid_gamma1_gamma2 whatif_hybrid_is_spr whatif_mu
+                         whatif_mu_fraction whatif_mu_passive_limit_binding
+                         whatif_mu_passive_limit_binding_mode whatif_omega_c whatif_reading"""),
         Entry("forbes2012", "near_optimal", data=("parameters.yaml", "near_optimal.yaml"),
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
