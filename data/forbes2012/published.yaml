@@ -334,6 +334,7 @@ entries:
   source: Sec. V-C
   kind: prediction
   compare: bool
+  spread: {result: near_optimal, key: members, index: h2_g1_stable}
   tolerance: *id002
   tolerance_rule: exact
   reason: yes/no; checked with closed-loop poles
@@ -347,6 +348,7 @@ entries:
   source: Sec. V-C
   kind: prediction
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_g1_stable}
   tolerance: *id002
   tolerance_rule: exact
   reason: 'yes/no; checked with closed-loop poles, not with the hybrid theorem that predicts it (the design imposes
@@ -361,6 +363,7 @@ entries:
   source: Sec. V-C
   kind: prediction
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_is_spr}
   tolerance: *id002
   tolerance_rule: exact
   reason: yes/no; grid-free certificate (no Re g2 = 0 crossing, DC and high-frequency limits positive)
@@ -404,6 +407,7 @@ entries:
   source: Sec. V-E
   kind: prediction
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_dc_constraint_infeasible}
   tolerance: *id002
   tolerance_rule: exact
   reason: 'yes/no: the exact SDP''s status infeasible (or, were the solver not to certify it, infeasibility of the
@@ -420,6 +424,7 @@ entries:
   finding: dc_constraint_any_omega_c
   certificate: {key: hybrid_dc_constraint_status_omega_c_100}
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_dc_constraint_feasible_omega_c_100}
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: exact
   reason: "yes/no, read as feasibility of the same GKYP design with omega_c = 100 rad/s, the printed gamma1 and the same g2* (the remark names no other change): the exact SDP's status, or the gridded SOCP without back-off, a relaxation, when the SDP does not certify (hybrid_design.dc_feasibility)"
@@ -436,6 +441,7 @@ entries:
   finding: dc_constraint_any_omega_c
   certificate: {key: hybrid_dc_constraint_status_omega_c_1000}
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_dc_constraint_feasible_omega_c_1000}
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: exact
   reason: "yes/no, read as feasibility of the same GKYP design with omega_c = 1000 rad/s, the printed gamma1 and the same g2* (the remark names no other change): the exact SDP's status, or the gridded SOCP without back-off, a relaxation, when the SDP does not certify (hybrid_design.dc_feasibility)"
@@ -452,6 +458,7 @@ entries:
   proxy: true
   why: "the paper's 'did not perform as well' is the test bed's closed-loop performance, which the model cannot re-enact (Table I's rows are illustrations); the model's closed-loop H2 cost of the same weights, with the rate through f(s) on plant g1, stands in for it"
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_omega_o_30_worse}
   tolerance: *id002
   tolerance_rule: exact
   reason: 'yes/no: closed-loop H2 cost (same weights, rate through f(s), plant g1): 628.1 with omega_o = 100 rad/s
@@ -467,6 +474,7 @@ entries:
   kind: prediction
   finding: mode2_untouched
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_omega_o_100_more_mode2_damping}
   tolerance: *id002
   tolerance_rule: exact
   reason: "yes/no: the damping ratio of the closed-loop pole nearest 66.0 rad/s (hybrid controller on g1*) with omega_o = 100 rad/s against 30 rad/s"
@@ -940,6 +948,7 @@ entries:
   source: Sec. V-C (Fig. 4 discussion)
   kind: prediction
   compare: bool
+  spread: {result: near_optimal, key: members, index: hybrid_gain_below_h2}
   tolerance: *id002
   tolerance_rule: exact
   reason: 'yes/no: dense grid 1e-3 to 1e5 rad/s and the limit w -> inf (margins hybrid_over_h2_gain_max)'

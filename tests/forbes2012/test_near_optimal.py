@@ -63,3 +63,15 @@ def test_a_stale_file_is_refused_in_one_line(P, change, match):
     with pytest.raises(ComputeError, match=match) as e:
         NO.check_stored(doc, P, SPEC, "near_optimal.yaml")
     assert "\n" not in str(e.value) and "rerun PYTHONPATH=src" in str(e.value)
+
+
+def test_a_members_design_booleans_re_evaluate_to_what_is_stored(P):
+    """The boolean rows that move with the weights (near_optimal.EXTRA), for one member other
+    than the optimum, from its own designs."""
+    from replicate.forbes2012 import design as D2
+
+    Ps = P.for_scaling(P.scaling.primary)
+    j = 2
+    w = [DOC["member_weights"][j][k] for k in NO.COORDINATES]
+    got = NO.member_predictions(Ps, D2.plants(Ps), w)
+    assert got == {k: DOC["members"][k][j] for k in NO.EXTRA}

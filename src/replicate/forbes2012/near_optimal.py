@@ -9,9 +9,11 @@ point of ``points`` scrambled Sobol points (``seed``) uniform in log10 (sigma_d,
 within +-``domain_decades`` of the fitted weights (``h2``) whose objective
 (:func:`replicate.forbes2012.weight_fit.objective`, the fit's own) is within ``tolerance`` of
 the optimum's, plus the optimum itself as member 0 (its weights carried over from ``h2``).
-Each member's predictions (``weight_fit.PREDICTIONS``: the hybrid margins on g1* and g1 and
-the hybrid J ratio; None where a margin is infinite) come from the same evaluation as its
-objective. The set is written to ``data/forbes2012/near_optimal.yaml``
+Each member's predictions are ``weight_fit.PREDICTIONS`` (the hybrid margins on g1* and g1 and
+the hybrid J ratio; None where a margin is infinite), from the same evaluation as its
+objective, and :data:`EXTRA` (the boolean rows of the margins result that move with the
+weights: stability on g1, SPR, the DC-gain constraint, omega_o = 30), from the member's own
+designs (:func:`member_predictions`). The set is written to ``data/forbes2012/near_optimal.yaml``
 (:func:`replicate.core.near_optimal.summary`); the result ``forbes2012/near_optimal`` reads
 it and refuses it when stale (:func:`replicate.forbes2012.results.near_optimal.check_stored`). ~0.4 s per point (an H2 synthesis and a
 GKYP SDP).
@@ -24,7 +26,45 @@ import numpy as np
 
 from replicate.forbes2012.results.near_optimal import CALIBRATION, COMMAND, COORDINATES, FILE, check_stored, weights
 
-__all__ = ["COORDINATES", "CALIBRATION", "FILE", "draw", "check_stored"]
+__all__ = ["COORDINATES", "CALIBRATION", "FILE", "EXTRA", "draw", "check_stored", "member_predictions"]
+
+#: the predictions of each member besides weight_fit.PREDICTIONS (which come with its objective):
+#: the margins result's boolean rows that move with the weights, from the member's own H2 and
+#: hybrid designs (hybrid_design.claims: the DC-gain constraint, omega_o = 30, the SPR
+#: certificate; the closed loops on g1; the gain comparison of Fig. 4)
+EXTRA = ("h2_g1_stable", "hybrid_g1_stable", "hybrid_is_spr", "hybrid_gain_below_h2",
+         "hybrid_dc_constraint_infeasible", "hybrid_dc_constraint_feasible_omega_c_100",
+         "hybrid_dc_constraint_feasible_omega_c_1000", "hybrid_omega_o_30_worse",
+         "hybrid_omega_o_100_more_mode2_damping")
+
+
+def member_predictions(Ps, pl, w) -> dict:
+    """:data:`EXTRA` under H2 weights ``w``: the member's designs, as the margins result makes
+    them for the fitted weights; None for what a failed design, or a side claim whose SDP
+    stopped without a certificate (``hybrid_design.claims``), leaves undecided."""
+    from dataclasses import replace
+
+    from replicate.forbes2012 import design as D
+    from replicate.forbes2012.hybrid_design import claims, design_hybrid
+    from replicate.forbes2012.results.margins import controller_shape
+    from replicate.runtime.result import ComputeError
+
+    Pw = replace(Ps, h2=replace(Ps.h2, sigma_d=w[0], q_p=w[1], q_v=w[2]))
+    out = {k: None for k in EXTRA}
+    try:
+        syn = design_hybrid(Pw, pl)
+    except (ComputeError, np.linalg.LinAlgError):
+        return out
+    g2s, g2 = syn.g2star, D.controller_ss(syn.g2star, syn.design.C)
+    out.update({"h2_g1_stable": bool(np.max(D.closed_loop_poles(pl.g1, g2s).real) < 0),
+                "hybrid_g1_stable": bool(np.max(D.closed_loop_poles(pl.g1, g2).real) < 0),
+                "hybrid_gain_below_h2": controller_shape(g2s, g2)["hybrid_gain_below_h2"]})
+    try:  # the side claims need more SDPs (an analysis SDP may stop without a certificate)
+        side = claims(Pw, pl, syn).values
+    except (ComputeError, np.linalg.LinAlgError):
+        return out
+    out.update({k: side[k if k in side else k.removeprefix("hybrid_")] for k in EXTRA if out[k] is None})
+    return out
 
 
 def draw(P, spec, progress=print) -> dict:
@@ -64,11 +104,15 @@ def draw(P, spec, progress=print) -> dict:
             progress(f"[forbes2012/near_optimal] {i + 1}/{len(pts)} points, {len(kept)} in the set", flush=True)
     members = [(None, w0, J0, pred0)] + kept
     predicted = members[: spec.predictions_on]  # every member here: the predictions come with the objective
+    for j, m in enumerate(predicted):  # and the designs' booleans
+        m[3].update(member_predictions(Ps, pl, m[1]))
+        if progress:
+            progress(f"[forbes2012/near_optimal] designs of member {j}/{len(predicted) - 1}", flush=True)
     logs = np.log10([m[1] for m in members])
     return N.summary(CALIBRATION, COORDINATES, spec.as_dict(), len(pts), J0, [m[2] for m in members],
                      [dict(zip(COORDINATES, m[1])) for m in members], [m[0] for m in members],
                      N.edges(logs, c, spec.domain_decades, COORDINATES),
-                     {k: [m[3][k] for m in predicted] for k in W.PREDICTIONS})
+                     {k: [m[3][k] for m in predicted] for k in W.PREDICTIONS + EXTRA})
 
 
 if __name__ == "__main__":  # pragma: no cover - run by hand
