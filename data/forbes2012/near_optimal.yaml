@@ -375,11 +375,11 @@ members:
   - true
   - true
   - true
-  - null
+  - undecided
   - true
   - true
   - true
-  - null
+  - undecided
   - true
   - true
   - true
@@ -429,11 +429,11 @@ members:
   - true
   - true
   - true
-  - null
+  - undecided
   - true
   - true
   - true
-  - null
+  - undecided
   - true
   - true
   - true
@@ -456,11 +456,11 @@ members:
   - false
   - false
   - false
-  - null
+  - undecided
   - false
   - false
   - false
-  - null
+  - undecided
   - false
   - false
   - false
@@ -483,11 +483,11 @@ members:
   - false
   - false
   - false
-  - null
+  - undecided
   - false
   - false
   - false
-  - null
+  - undecided
   - false
   - false
   - false
@@ -510,11 +510,11 @@ members:
   - true
   - true
   - true
-  - null
+  - undecided
   - true
   - true
   - true
-  - null
+  - undecided
   - true
   - true
   - true
@@ -537,25 +537,165 @@ members:
   - false
   - false
   - false
+  - undecided
+  - false
+  - false
+  - false
+  - undecided
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  - false
+  whatif_hybrid_g1star_gm_db:
   - null
-  - false
-  - false
-  - false
   - null
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
-  - false
+  - null
+  - 'undecided: hybrid GKYP SDP: solver CLARABEL returned status ''optimal_inaccurate''
+    (defaults: status ''optimal_inaccurate''; {''static_r'
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  - null
+  whatif_hybrid_g1star_pm_deg:
+  - 85.4830060596262
+  - 85.89484802074698
+  - 89.73004685207765
+  - 'undecided: hybrid GKYP SDP: solver CLARABEL returned status ''optimal_inaccurate''
+    (defaults: status ''optimal_inaccurate''; {''static_r'
+  - 87.40523655295867
+  - 91.66605502980715
+  - 82.73328310994042
+  - 80.10753638906253
+  - 86.75623827269392
+  - 82.83551822628513
+  - 88.75488264691617
+  - 78.57702023667952
+  - 83.37143132164694
+  - 80.84730824326333
+  - 91.60780371183536
+  - 86.843888647017
+  - 82.1059977426886
+  - 85.95838942591382
+  - 93.26349829348749
+  - 89.87740787575375
+  - 86.7674353257411
+  - 85.34478471188135
+  - 87.76972628112922
+  - 85.01341179454232
+  - 83.70088920104156
+  - 89.64198215412539
+  whatif_hybrid_g1star_pm_freq:
+  - 7.568296844542302
+  - 7.567466212963742
+  - 7.560684490015394
+  - 'undecided: hybrid GKYP SDP: solver CLARABEL returned status ''optimal_inaccurate''
+    (defaults: status ''optimal_inaccurate''; {''static_r'
+  - 7.564945663899317
+  - 7.556438573256077
+  - 7.572871683854701
+  - 7.577065085826475
+  - 7.5659065819858204
+  - 7.572651204966121
+  - 7.562522408991562
+  - 7.579336576108046
+  - 7.57175840820276
+  - 7.5757903256951415
+  - 7.556831613289417
+  - 7.565159160335666
+  - 7.573910391346683
+  - 7.567489328788817
+  - 7.553955085334832
+  - 7.560298993612328
+  - 7.565836927928936
+  - 7.5680935995246905
+  - 7.564158241668789
+  - 7.569092075693003
+  - 7.571262436314384
+  - 7.560867898926662
+  whatif_hybrid_g1_gm_db:
+  - 28.37631920325085
+  - 29.004670616186324
+  - 28.902273303427243
+  - 'undecided: hybrid GKYP SDP: solver CLARABEL returned status ''optimal_inaccurate''
+    (defaults: status ''optimal_inaccurate''; {''static_r'
+  - 28.93505891024908
+  - 29.891122727618303
+  - 27.7261523758007
+  - 27.13934639890109
+  - 29.178689749179224
+  - 28.34241896594774
+  - 28.916694464829952
+  - 27.29651339122856
+  - 27.56749618426399
+  - 26.704827052684816
+  - 29.826441008807862
+  - 29.496565711345596
+  - 27.727095614856772
+  - 28.6547758949516
+  - 29.829939872210435
+  - 28.723277309404853
+  - 29.19167849737321
+  - 29.20470437306672
+  - 28.415828530271185
+  - 28.349895144733214
+  - 27.801708216131512
+  - 29.376191072349776
+  whatif_hybrid_g1_gm_freq:
+  - 32.26870381921135
+  - 33.94126675251685
+  - 33.83805348642287
+  - 'undecided: hybrid GKYP SDP: solver CLARABEL returned status ''optimal_inaccurate''
+    (defaults: status ''optimal_inaccurate''; {''static_r'
+  - 33.802487900998266
+  - 37.54061192769128
+  - 30.783245894661018
+  - 29.603604720703334
+  - 34.519980847752684
+  - 32.12505217213497
+  - 33.813346715525384
+  - 29.859011826091763
+  - 30.488877282651057
+  - 28.890462591124056
+  - 37.15884969387115
+  - 35.691438105978946
+  - 30.75688814849449
+  - 32.97255656986919
+  - 37.22123266572823
+  - 33.3570689896987
+  - 34.596518446227165
+  - 34.55712819994522
+  - 32.47747361829171
+  - 32.206283475721165
+  - 30.95279418233189
+  - 35.2788175737586
 spread:
   hybrid_g1star_pm_deg:
   - 74.13180733109336
@@ -584,3 +724,16 @@ spread:
   hybrid_dc_constraint_feasible_omega_c_1000: null
   hybrid_omega_o_30_worse: null
   hybrid_omega_o_100_more_mode2_damping: null
+  whatif_hybrid_g1star_gm_db: null
+  whatif_hybrid_g1star_pm_deg:
+  - 78.57702023667952
+  - 93.26349829348749
+  whatif_hybrid_g1star_pm_freq:
+  - 7.553955085334832
+  - 7.579336576108046
+  whatif_hybrid_g1_gm_db:
+  - 26.704827052684816
+  - 29.891122727618303
+  whatif_hybrid_g1_gm_freq:
+  - 28.890462591124056
+  - 37.54061192769128

@@ -666,6 +666,7 @@ entries:
   unit: dB
   source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
+  spread: {result: near_optimal, key: members, index: whatif_hybrid_g1star_gm_db}
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: exact
   reason: infinite (null) claimed; dense grid (40001 points), as the margins result
@@ -679,6 +680,7 @@ entries:
   source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
+  spread: {result: near_optimal, key: members, index: whatif_hybrid_g1star_pm_deg}
   tolerance: {abs: 0.05, rel: 0}
   tolerance_rule: half-unit
   reason: half a unit of the last digit
@@ -693,6 +695,7 @@ entries:
   source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
+  spread: {result: near_optimal, key: members, index: whatif_hybrid_g1star_pm_freq}
   tolerance: {abs: 0.005, rel: 0}
   tolerance_rule: half-unit
   reason: half a unit of the last digit
@@ -707,6 +710,7 @@ entries:
   source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
+  spread: {result: near_optimal, key: members, index: whatif_hybrid_g1_gm_db}
   tolerance: {abs: 0.05, rel: 0}
   tolerance_rule: half-unit
   reason: half a unit of the last digit
@@ -721,6 +725,7 @@ entries:
   source: "Sec. V-C, under the passive-mu what-if reading (margins whatif_*; replicate.forbes2012.whatif; issue 30, item 2)"
   kind: prediction
   finding: whatif_weights_held
+  spread: {result: near_optimal, key: members, index: whatif_hybrid_g1_gm_freq}
   tolerance: {abs: 0.05, rel: 0}
   tolerance_rule: half-unit
   reason: half a unit of the last digit

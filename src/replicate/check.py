@@ -64,7 +64,9 @@ A row with ``spread`` (issue 27 item 4; docs/formats.md "Calibration spread") ke
 (the spread never changes a verdict by itself) and gains ``spread`` (``[lo, hi]`` over its own
 value and every member's), ``spread_members`` (how many members have a value) and
 ``members_reproducing`` (the members whose value passes the row's tolerance), which a claim's
-calibration choice reads (:mod:`replicate.claims`).
+calibration choice reads (:mod:`replicate.claims`). A member's value that is text (e.g.
+"undecided: ...", a solver that stopped without a certificate) is no value: never a number,
+a boolean or "infinite" (null).
 
 Checking never raises for a number outside its tolerance: that is a status (DESIGN.md, Contracts).
 """
@@ -361,7 +363,7 @@ def _spread(e: dict, row: dict, values: dict) -> None:
     own = row["reproduced"]
     if _num(own) and math.isfinite(own):
         nums.append(float(own))
-    has = [v for v in vals if v is not None]
+    has = [v for v in vals if not isinstance(v, str)]  # text: a member's computation could not decide it
     row["spread"] = [min(nums), max(nums)] if nums else None
     row["spread_members"] = len(has)
     row["members_reproducing"] = ok

@@ -12,8 +12,9 @@ the optimum's, plus the optimum itself as member 0 (its weights carried over fro
 Each member's predictions are ``weight_fit.PREDICTIONS`` (the hybrid margins on g1* and g1 and
 the hybrid J ratio; None where a margin is infinite), from the same evaluation as its
 objective, and :data:`EXTRA` (the boolean rows of the margins result that move with the
-weights: stability on g1, SPR, the DC-gain constraint, omega_o = 30), from the member's own
-designs (:func:`member_predictions`). The set is written to ``data/forbes2012/near_optimal.yaml``
+weights: stability on g1, SPR, the DC-gain constraint, omega_o = 30; the margins of the
+passive-mu what-if reading, whose weights are the member's), from the member's own designs
+(:func:`member_predictions`). The set is written to ``data/forbes2012/near_optimal.yaml``
 (:func:`replicate.core.near_optimal.summary`); the result ``forbes2012/near_optimal`` reads
 it and refuses it when stale (:func:`replicate.forbes2012.results.near_optimal.check_stored`). ~0.4 s per point (an H2 synthesis and a
 GKYP SDP).
@@ -26,8 +27,11 @@ import numpy as np
 
 from replicate.forbes2012.results.near_optimal import CALIBRATION, COMMAND, COORDINATES, FILE, check_stored, weights
 
-__all__ = ["COORDINATES", "CALIBRATION", "FILE", "EXTRA", "draw", "check_stored", "member_predictions"]
+__all__ = ["COORDINATES", "CALIBRATION", "FILE", "EXTRA", "UNDECIDED", "draw", "check_stored", "member_predictions"]
 
+#: the value of a member's prediction that its computation could not decide (a solver stopped
+#: without a certificate): text, so that no check reads it as a number, a boolean or "infinite"
+UNDECIDED = "undecided"
 #: the predictions of each member besides weight_fit.PREDICTIONS (which come with its objective):
 #: the margins result's boolean rows that move with the weights, from the member's own H2 and
 #: hybrid designs (hybrid_design.claims: the DC-gain constraint, omega_o = 30, the SPR
@@ -35,13 +39,15 @@ __all__ = ["COORDINATES", "CALIBRATION", "FILE", "EXTRA", "draw", "check_stored"
 EXTRA = ("h2_g1_stable", "hybrid_g1_stable", "hybrid_is_spr", "hybrid_gain_below_h2",
          "hybrid_dc_constraint_infeasible", "hybrid_dc_constraint_feasible_omega_c_100",
          "hybrid_dc_constraint_feasible_omega_c_1000", "hybrid_omega_o_30_worse",
-         "hybrid_omega_o_100_more_mode2_damping")
+         "hybrid_omega_o_100_more_mode2_damping", "whatif_hybrid_g1star_gm_db", "whatif_hybrid_g1star_pm_deg",
+         "whatif_hybrid_g1star_pm_freq", "whatif_hybrid_g1_gm_db", "whatif_hybrid_g1_gm_freq")
 
 
 def member_predictions(Ps, pl, w) -> dict:
     """:data:`EXTRA` under H2 weights ``w``: the member's designs, as the margins result makes
-    them for the fitted weights; None for what a failed design, or a side claim whose SDP
-    stopped without a certificate (``hybrid_design.claims``), leaves undecided."""
+    them for the fitted weights. A side claim or a what-if whose SDP stops without a certificate
+    leaves its values :data:`UNDECIDED` (text, with the solver's message for the what-if: None
+    is "infinite" for a gain margin, never "not computed"); a failed design raises."""
     from dataclasses import replace
 
     from replicate.forbes2012 import design as D
@@ -50,20 +56,25 @@ def member_predictions(Ps, pl, w) -> dict:
     from replicate.runtime.result import ComputeError
 
     Pw = replace(Ps, h2=replace(Ps.h2, sigma_d=w[0], q_p=w[1], q_v=w[2]))
-    out = {k: None for k in EXTRA}
-    try:
-        syn = design_hybrid(Pw, pl)
-    except (ComputeError, np.linalg.LinAlgError):
-        return out
+    out = {k: UNDECIDED for k in EXTRA}
+    syn = design_hybrid(Pw, pl)  # a member's design succeeded in its objective: a failure here stops the draw
     g2s, g2 = syn.g2star, D.controller_ss(syn.g2star, syn.design.C)
     out.update({"h2_g1_stable": bool(np.max(D.closed_loop_poles(pl.g1, g2s).real) < 0),
                 "hybrid_g1_stable": bool(np.max(D.closed_loop_poles(pl.g1, g2).real) < 0),
                 "hybrid_gain_below_h2": controller_shape(g2s, g2)["hybrid_gain_below_h2"]})
+    try:  # the passive-mu what-if reading under these weights (replicate.forbes2012.whatif)
+        from replicate.forbes2012.whatif import reading_values
+
+        wv, _ = reading_values(Pw)
+        out.update({k: wv[k.removeprefix("whatif_")] for k in EXTRA if k.startswith("whatif_")})
+    except (ComputeError, np.linalg.LinAlgError) as exc:  # e.g. its SDP stops 'optimal_inaccurate'
+        out.update({k: f"{UNDECIDED}: {str(exc).splitlines()[0][:120]}" for k in EXTRA if k.startswith("whatif_")})
     try:  # the side claims need more SDPs (an analysis SDP may stop without a certificate)
         side = claims(Pw, pl, syn).values
     except (ComputeError, np.linalg.LinAlgError):
         return out
-    out.update({k: side[k if k in side else k.removeprefix("hybrid_")] for k in EXTRA if out[k] is None})
+    out.update({k: side[k if k in side else k.removeprefix("hybrid_")] for k in EXTRA
+                if out[k] == UNDECIDED and not k.startswith("whatif_")})
     return out
 
 
