@@ -19,9 +19,9 @@ def test_a_row_shows_its_spread_and_the_members_that_reproduce_it():
     assert row["status"] == "deviation"  # the spread never changes the row's own status
     # None is a value ("infinite"); text is none (a member's computation that could not decide)
     assert row["spread"] == [79.4, 87.5] and row["members_reproducing"] == [2] and row["spread_members"] == 5
-    row = check_entry(dict(ROW, value=None), None, {"margins": {"pm_deg": None},
+    inf = check_entry(dict(ROW, value=None), None, {"margins": {"pm_deg": None},
                                                     "near_optimal": {"members": {"pm": [None, "undecided: x", 3.0]}}})
-    assert row["members_reproducing"] == [0] and row["spread_members"] == 2
+    assert inf["members_reproducing"] == [0] and inf["spread_members"] == 2
     assert "member 2 reproduces it" in row["spread_note"]
     row = check_entry(ROW, 81.9, {"margins": {"pm_deg": 81.9}, "near_optimal": {"members": {"pm": [81.9, 80.0]}}})
     assert row["members_reproducing"] == [] and "no member reproduces it" in row["spread_note"]
