@@ -74,3 +74,13 @@ def test_the_local_box_follows_a_sharp_and_flat_valley():
     assert 0.4 < inside.mean() < 0.6
     assert N.local_edges(t[inside], h, V, ["x0", "x1"]) == [f"axis {np.argmax(np.abs(V[1]))} (x1)"]
     assert (V[np.abs(V).argmax(axis=0), range(2)] > 0).all()  # canonical sign of each axis
+
+
+def test_a_stored_set_is_summarized_again_and_its_spread_derived():
+    s = N.summary("c", ["a"], {"sampler": "sobol"}, 8, 1.0, [1.0, 1.05], [{"a": 1.0}, {"a": 2.0}], [None, 3], [],
+                  {"pm": [80.0, 86.0]})
+    assert N.from_stored(s) == s
+    edited = dict(s, spread={"pm": [0.0, 100.0]})
+    assert N.from_stored(edited)["spread"] == {"pm": [80.0, 86.0]}
+    with pytest.raises(ValueError):
+        N.from_stored(dict(s, member_sample=[None]))

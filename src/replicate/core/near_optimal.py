@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 __all__ = ["sobol_points", "local_points", "local_edges", "in_set", "interval_members", "edges", "spread", "summary",
-           "SUMMARY_KEYS"]
+           "from_stored", "SUMMARY_KEYS"]
 
 #: the summary keys of every paper's ``near_optimal`` result (docs/formats.md "Calibration spread")
 SUMMARY_KEYS = ("calibration", "coordinates", "sampler", "points_evaluated", "n_members", "objective_optimum",
@@ -169,6 +169,16 @@ def summary(calibration: str, coordinates, sampler: dict, points_evaluated: int,
             "member_sample": [None if s is None else int(s) for s in member_sample],
             "edges": list(edges_), "members": {k: list(v) for k, v in members.items()},
             "spread": {k: spread(v) for k, v in members.items()}}
+
+
+def from_stored(doc: dict) -> dict:
+    """The values of a ``near_optimal`` result from a stored set (``data/<paper>/near_optimal.yaml``,
+    :func:`summary`'s document): the same checks of the members' lengths, and ``spread``
+    derived again from ``members`` rather than read (a hand-edited spread cannot pass).
+    Raises ValueError (or KeyError, TypeError) for a document that is not such a set."""
+    return summary(*(doc[k] for k in ("calibration", "coordinates", "sampler", "points_evaluated",
+                                      "objective_optimum", "member_objective", "member_weights", "member_sample",
+                                      "edges", "members")))
 
 
 def units(coordinates_unit: str, predictions_unit: str) -> dict:

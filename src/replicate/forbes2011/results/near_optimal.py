@@ -99,9 +99,7 @@ def compute(options, data_dir) -> Result:
             or not isinstance(w, list) or not w or w[0] != member0(P)):
         raise ComputeError(STALE)
     try:
-        vals = N.summary(doc["calibration"], doc["coordinates"], doc["sampler"], doc["points_evaluated"],
-                         doc["objective_optimum"], doc["member_objective"], w, doc["member_sample"], doc["edges"],
-                         doc["members"])
+        vals = N.from_stored(doc)
     except (ValueError, TypeError, AttributeError):
         raise ComputeError(STALE) from None
     if vals["n_members"] != doc["n_members"] or list(vals["members"]) != list(PREDICTIONS):

@@ -63,8 +63,9 @@ def compute(options, data_dir) -> Result:
     path = data_dir / FILE
     doc = load_yaml(path)
     check_stored(doc, P, spec, path)
-    values = N.summary(doc["calibration"], doc["coordinates"], doc["sampler"], doc["points_evaluated"],
-                       doc["objective_optimum"], doc["member_objective"], doc["member_weights"], doc["member_sample"],
-                       doc["edges"], doc["members"])
+    try:
+        values = N.from_stored(doc)
+    except (ValueError, TypeError, KeyError):
+        raise ComputeError(f"{path} is stale (its members are not one set): rerun {COMMAND}") from None
     return Result(values, units=N.units("sigma_d [-], q_p [1/m], q_v [s/m]",
                                         "margins in deg and dB, frequencies in rad/s, J ratio [-]"))
