@@ -429,9 +429,14 @@ def test_terminal_filters_and_width(tmp_path, capsys):
     assert report.main(_args(status=["deviation"]), root) == 0
     out = capsys.readouterr().out
     assert "1 of 9 published numbers shown" in out
-    assert report.main(_args(), root) == 0
+    assert report.main(_args(), root) == 0  # not a terminal (capsys): every cell in full, nothing cut
     out = capsys.readouterr().out
-    assert long not in out and max(len(s) for s in out.splitlines() if "wide" in s or "quantity wide" in s) < 200
+    assert long in out and "…" not in out
+    doc = report.collect(root)
+    for width in (60, 100, 200):  # on a terminal: every line fits, the long value wraps, whole
+        text = report.format_status_table(doc, width=width)
+        assert max(len(s) for s in text.splitlines()) <= width and long not in text and "…" not in text
+        assert all(tok in text for tok in long.split())
     assert report.main(_args(claims=True, status=["depends"]), root) == 0
     out = capsys.readouterr().out
     assert "1 of 4 claims shown" in out and "it depends" in out and "the bound" not in out

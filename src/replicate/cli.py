@@ -153,7 +153,7 @@ def cmd_validate(args) -> int:
     from replicate.validate import validate_all
 
     validate_all(Path(args.config), ROOT)
-    print("config and parameters are valid", file=sys.stderr)
+    print("config and parameters are valid")  # stdout: the answer; errors and warnings go to stderr
     return 0
 
 
@@ -183,20 +183,47 @@ def cmd_new(args) -> int:
     return main_new(args.argv, ROOT)
 
 
-def cmd_list(args) -> int:
-    """Papers, results and figures, each marked built, missing or stale."""
+def list_state(papers) -> dict:
+    """``{paper: {"results": [{result, state, path}], "figures": [{figure, state, path, caption}]}}``:
+    each result and figure of ``papers`` marked built, missing or stale by its rule's outputs
+    and inputs (:mod:`replicate.dag`, as the DAG judges them)."""
     from replicate import dag, registry
 
-    papers = args.paper or list(registry.papers())
+    out = {}
     for paper in papers:
         entries = registry.entries((paper,))
-        print(f"{paper}")
-        for e in entries:
-            st = dag.state(dag.result_outputs(e), dag.result_code(e, ROOT) + dag.result_data(e), ROOT)
-            print(f"  result  {e.result:<22} {st:<8} {dag.result_dir(e)}/")
-        for _, fig in registry.figures((paper,)):
-            st = dag.state(dag.figure_outputs(paper, fig), dag.figure_inputs(paper, fig, entries), ROOT)
-            print(f"  figure  {fig.name:<22} {st:<8} figures/{paper}/{fig.name}.png  ({fig.caption})")
+        results = [{"result": e.result, "path": f"{dag.result_dir(e)}/",
+                    "state": dag.state(dag.result_outputs(e), dag.result_code(e, ROOT) + dag.result_data(e), ROOT)}
+                   for e in entries]
+        figures = [{"figure": fig.name, "path": f"figures/{paper}/{fig.name}.png", "caption": fig.caption,
+                    "state": dag.state(dag.figure_outputs(paper, fig), dag.figure_inputs(paper, fig, entries), ROOT)}
+                   for _, fig in registry.figures((paper,))]
+        out[paper] = {"results": results, "figures": figures}
+    return out
+
+
+def cmd_list(args) -> int:
+    """Papers, results and figures, each marked built, missing or stale (``--json``: the same
+    as :func:`list_state`); on a terminal the lines fit its width."""
+    import json
+
+    from replicate import registry
+    from replicate.report.kit import fit_columns, output_width
+
+    state = list_state(args.paper or list(registry.papers()))
+    if args.json:
+        print(json.dumps({"papers": state}, indent=2))
+        return 0
+    width = output_width()
+    for paper, d in state.items():
+        print(paper)
+        body = ([["result", r["result"], r["state"], r["path"], ""] for r in d["results"]]
+                + [["figure", f["figure"], f["state"], f["path"], f"({f['caption']})"] for f in d["figures"]])
+        lines, _ = fit_columns(["type", "name", "state", "path", "caption"], body,
+                               None if width is None else width - 2, keep={"type", "name", "state", "path"},
+                               firm={"type", "name", "state", "path"}, floor={"caption": 16})
+        for line in lines[2:]:  # without the header and its rule: the paper's name heads its lines
+            print(f"  {line}".rstrip())
     return 0
 
 
@@ -206,9 +233,74 @@ def registry_papers() -> tuple[str, ...]:
     return names()
 
 
+#: the top-level help (``python -m replicate -h``): what the tool does, for its user
+USAGE = """\
+Reproduce the published numbers, figures and claims of three papers on passivity-based
+control of flexible manipulators (Damaren 2000; Forbes and Damaren 2011, 2012) and say,
+number by number and claim by claim, which are reproduced. Snakemake runs the whole
+pipeline (snakemake --cores 2); these commands report on its results, compute or check
+one result, and compare two runs.
+"""
+
+EXAMPLES = """\
+common commands:
+  python -m replicate report                        the headline, then every published number
+  python -m replicate report --claims               the papers' claims and their verdicts
+  python -m replicate report --paper forbes2012 --status deviation
+                                                    one paper's numbers that deviate, and why
+  python -m replicate report --why forbes2012/g1star_pr
+                                                    one row in full: values, tolerance, reason,
+                                                    its finding and the claims that cite it
+  python -m replicate report --json --paper forbes2012
+                                                    the same as JSON, for scripts (every listing
+                                                    command has --json and honours its filters)
+  python -m replicate list                          results and figures: built, missing or stale
+  python -m replicate validate                      check the config and the papers' data files
+  python -m replicate compute damaren2000 table2    compute one result without Snakemake
+  python -m replicate diff results/ other/results   compare two runs
+
+'python -m replicate COMMAND -h' gives a command's options. On a terminal, tables fit its
+width (COLUMNS); piped or redirected, every column is printed in full.
+
+exit codes: 0 success; 1 a failed check or a difference, where the command gates on it
+(report --check, diff); 2 bad input (one line on stderr naming the file and the key).
+"""
+
+
+def version_text() -> str:
+    """``replicate 0.1.0``, with the git commit of the checkout when there is one."""
+    import subprocess
+
+    from replicate import __version__
+
+    text = f"replicate {__version__}"
+    if (ROOT / ".git").exists():
+        try:
+            commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=ROOT, capture_output=True,
+                                    text=True, timeout=10).stdout.strip()
+        except (OSError, subprocess.SubprocessError):
+            commit = ""
+        if commit:
+            text += f" (git {commit})"
+    return text
+
+
+class _Version(argparse.Action):
+    """``--version``: the version text is worked out only when asked for (it runs git)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(version_text())
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m replicate", description=__doc__.split("\n\n")[0])
-    sub = p.add_subparsers(dest="cmd", required=True)
+    p = argparse.ArgumentParser(prog="python -m replicate", description=USAGE, epilog=EXAMPLES,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action=_Version, help="print the version (and the git commit of this checkout)")
+    sub = p.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
     default_cfg = str(ROOT / "workflow" / "config.yaml")
 
     c = sub.add_parser("compute", help="compute one result")
@@ -221,20 +313,22 @@ def build_parser() -> argparse.ArgumentParser:
                                                      "the merged --configfile/--config options); overrides --config")
     c.set_defaults(func=cmd_compute)
 
-    f = sub.add_parser("figure", help="draw one figure from saved results")
+    f = sub.add_parser("figure", help="draw one figure (PNG and PDF) from the saved results")
     f.add_argument("paper", help="paper id, e.g. damaren2000")
     f.add_argument("name", help="figure name of that paper, e.g. fig7 (see 'list')")
     f.add_argument("--results", help="results/<paper> directory to read (default results/<paper>)")
     f.add_argument("--out", help="output directory (default figures/<paper>)")
     f.set_defaults(func=cmd_figure)
 
-    k = sub.add_parser("check", help="compare a summary with published.yaml")
+    k = sub.add_parser("check", help="compare one result with the paper's published numbers "
+                                     "(data/<paper>/published.yaml)")
     k.add_argument("paper", help="paper id, e.g. damaren2000")
     k.add_argument("result", help="result id of that paper, e.g. table2")
     k.add_argument("--out", help="check file to write (default results/<paper>/<result>/check.json)")
     k.set_defaults(func=cmd_check)
 
-    v = sub.add_parser("validate", help="validate config, parameter, published and claims files")
+    v = sub.add_parser("validate", help="check the config and every paper's data files (parameters, published "
+                                        "numbers, claims, findings, errata), as Snakemake does before a run")
     v.add_argument("--config", default=default_cfg, help="config file to validate (default workflow/config.yaml)")
     v.set_defaults(func=cmd_validate)
 
@@ -254,12 +348,18 @@ def build_parser() -> argparse.ArgumentParser:
 
     from replicate.vocabulary import KINDS, STATUSES, VERDICTS
 
-    r = sub.add_parser("report", help="the replication report: headline, claims, every published number")
-    r.add_argument("--json", action="store_true", help="print the report document (as in report.json) as JSON")
+    r = sub.add_parser("report", help="what is reproduced: the headline per paper, then every published number "
+                                      "(or claim) with its status and why")
+    r.add_argument("--json", action="store_true", help="print the report document (as in report.json) as JSON, "
+                                                       "narrowed by --paper, --kind, --status and --claims")
     r.add_argument("--check", action="store_true", help="exit 1 if any row is 'failed'")
     r.add_argument("--build", action="store_true", help="(re)write results/report.{json,md,html}")
+    r.add_argument("--why", metavar="ROW", help="one row in full: status, values, tolerance and its reason, why it "
+                                                "is not reproduced, its finding and its claims (ROW: paper/row_id, "
+                                                "or a row id one paper alone uses; the 'id' column)")
     r.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
-                   help="show only this paper's rows or claims (repeatable)")
+                   help="show only this paper's headline, rows or claims (repeatable); a failed row of any "
+                        "paper is still named on the first line")
     r.add_argument("--kind", action="append", choices=KINDS, metavar="K",
                    help=f"show only rows of this kind (repeatable): {', '.join(KINDS)}")
     r.add_argument("--status", action="append", choices=STATUSES + VERDICTS[1:], metavar="S",
@@ -269,9 +369,10 @@ def build_parser() -> argparse.ArgumentParser:
                                                          "instead of the rows")
     r.set_defaults(func=cmd_report)
 
-    ls = sub.add_parser("list", help="papers, results and figures, each marked built, missing or stale")
+    ls = sub.add_parser("list", help="each paper's results and figures: built, missing or stale (needs a rerun)")
     ls.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
                     help="list only this paper (repeatable)")
+    ls.add_argument("--json", action="store_true", help="print the list as JSON: {papers: {P: {results, figures}}}")
     ls.set_defaults(func=cmd_list)
     n = sub.add_parser("new", add_help=False, prefix_chars="+",  # replicate.scaffold parses the rest (new -h)
                        help="start a paper: package skeleton, data files and a test, from templates")

@@ -5,7 +5,8 @@ validated against ``workflow/schemas/report.schema.json``) from the registry, ea
 verdict files (:mod:`replicate.paperdata`) and the results; :mod:`.terminal` (the status
 table of ``python -m replicate report``), :mod:`.markdown` (``results/report.md``, figures as
 relative links) and :mod:`.html` (``results/report.html``, one self-contained file) render
-it, with the shared formatting kit :mod:`.kit`. ``--json`` prints the document; ``--check``
+it, with the shared formatting kit :mod:`.kit`; :mod:`.query` selects what the filters and
+``--why`` ask for. ``--json`` prints the document (narrowed by the filters); ``--check``
 exits 1 when any row is ``failed`` (``deviation``, ``missing`` and ``unresolved`` do not gate); ``--build``
 writes the files. A paper adds a section of its own through a hook it declares
 (``PAPER.report_sections`` of its package, :func:`replicate.registry.report_sections`).
@@ -48,21 +49,33 @@ def build(root, out_dir=None, papers=None) -> dict:
 
 
 def main(args, root) -> int:
-    """``python -m replicate report [--build] [--json] [--check] [--paper P] [--kind K] [--status S] [--claims]``."""
+    """``python -m replicate report [--build] [--json] [--check] [--paper P] [--kind K] [--status S] [--claims]
+    [--why PAPER/ROW]``: the filters narrow the table and ``--json`` alike (:func:`.query.select`);
+    ``--why`` prints one row in full (:func:`.terminal.format_why`), an unknown row being one
+    line and exit 2. On a terminal the table fits its width (:func:`.kit.output_width`)."""
     from replicate.io.tables import jsonable
+    from replicate.report.kit import output_width
+    from replicate.report.query import find_row, row_detail, select
+    from replicate.report.terminal import format_why
 
+    filters = {"papers": getattr(args, "paper", None), "kinds": getattr(args, "kind", None),
+               "statuses": getattr(args, "status", None), "claims": getattr(args, "claims", False)}
     try:
         doc = build(root) if args.build else collect(root)
+        detail = row_detail(doc, find_row(doc, args.why)) if getattr(args, "why", None) else None
     except InputError as exc:  # ReportError, PublishedError, ClaimsError, DataError, SummaryError, ParameterError
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
-    if args.json:
-        print(json.dumps(jsonable(doc), indent=2, sort_keys=True, allow_nan=False))
+    if detail is not None and args.json:
+        print(json.dumps(jsonable(detail), indent=2, sort_keys=True, allow_nan=False))
+    elif detail is not None:
+        print(format_why(detail, output_width()))
+    elif args.json:
+        print(json.dumps(jsonable(select(doc, **filters)), indent=2, sort_keys=True, allow_nan=False))
     else:
-        print(format_status_table(doc, papers=getattr(args, "paper", None), kinds=getattr(args, "kind", None),
-                                  statuses=getattr(args, "status", None), claims=getattr(args, "claims", False)))
-        if args.build:
-            print(f"wrote {Path(root) / 'results'}/report.{{json,md,html}}", file=sys.stderr)
+        print(format_status_table(doc, **filters, width=output_width()))
+    if args.build:
+        print(f"wrote {Path(root) / 'results'}/report.{{json,md,html}}", file=sys.stderr)
     failure = failure_line(doc)
     if args.check and failure:
         print(f"replicate: report --check: {failure}", file=sys.stderr)

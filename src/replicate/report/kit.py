@@ -6,11 +6,12 @@ from __future__ import annotations
 
 import html as _html
 import re
+import textwrap
 from typing import Any
 
 __all__ = ["fmt_num", "fmt_value", "fmt_diff", "fmt_tol", "cmp_word", "cut", "columns", "Raw", "md_escape",
            "md_line", "md_table", "VERDICT_MD", "BADGE_MD", "escape", "html_table", "badge", "verdict_badge",
-           "VERDICT_CLASS", "CSS", "ranges"]
+           "VERDICT_CLASS", "CSS", "ranges", "fit_columns", "wrap_line", "output_width"]
 
 
 # --------------------------------------------------------------------------- numbers
@@ -76,6 +77,108 @@ def columns(header, body) -> list[str]:
     widths = [max([len(h)] + [len(b[i]) for b in body]) for i, h in enumerate(header)]
     lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(), "  ".join("-" * w for w in widths)]
     return lines + ["  ".join(c.ljust(w) for c, w in zip(b, widths)).rstrip() for b in body]
+
+
+def output_width(stream=None) -> int | None:
+    """The width to fit terminal output to: the terminal's columns (``COLUMNS`` when set, as
+    :func:`shutil.get_terminal_size` reads it) when ``stream`` (default stdout) is a terminal,
+    ``None`` when it is not (a pipe or a file: nothing is cut, wrapped or left out)."""
+    import shutil
+    import sys
+
+    stream = sys.stdout if stream is None else stream
+    try:
+        tty = stream.isatty()
+    except (AttributeError, ValueError):
+        tty = False
+    return shutil.get_terminal_size().columns if tty else None
+
+
+def wrap_line(line: str, width: int | None, indent: int = 2) -> list[str]:
+    """One line of text as lines of at most ``width`` characters, continuations indented by
+    ``indent`` (``[line]`` when ``width`` is ``None``: not a terminal)."""
+    if width is None or len(line) <= width:
+        return [line]
+    return textwrap.wrap(line, width, subsequent_indent=" " * indent, break_long_words=True,
+                         break_on_hyphens=False) or [""]
+
+
+def _shrink(w: dict, avail: int, lower) -> bool:
+    """Narrow the widest columns of ``w`` (``{index: width}``) first, none below ``lower(i)``,
+    until they sum to ``avail``; True when they fit."""
+    while sum(w.values()) > avail:
+        room = [i for i in w if w[i] > lower(i)]
+        if not room:
+            return False
+        widest = max(room, key=lambda i: (w[i], -i))
+        w[widest] -= 1
+    return True
+
+
+def fit_columns(header, body, width: int | None = None, *, keep=(), firm=(), drop=(), cap=None,
+                floor=None) -> tuple[list[str], list[str]]:
+    """A plain-text table that fits ``width`` columns; returns ``(lines, dropped)``.
+
+    ``width`` ``None`` (not a terminal): :func:`columns`, every column in full, nothing cut.
+    Otherwise each column is at most ``cap[name]`` wide (its widest cell when not capped) and a
+    cell longer than its column wraps onto more lines (nothing is cut). When the columns do not
+    fit they narrow, the widest first, down to ``floor[name]`` (default 12 for a text column,
+    8 for one named in ``keep``: statuses, numbers), all but those named in ``firm`` (ids,
+    statuses: they narrow last). When they still do not fit, the text
+    columns are left out in the order of ``drop`` (then from the right) and their names
+    returned in ``dropped``; once only ``keep`` columns are left, they narrow down to their
+    headers' width (``firm`` ones last). A ``keep`` column is never left out.
+    """
+    header = list(header)
+    if width is None:
+        return columns(header, body), []
+    cap, floor = dict(cap or {}), dict(floor or {})
+    n = len(header)
+    natural = [max([len(header[i])] + [len(b[i]) for b in body]) for i in range(n)]
+    text = [i for i in range(n) if header[i] not in keep]
+    queue = [header.index(x) for x in drop if x in header and header.index(x) in text]
+    queue += [i for i in reversed(text) if i not in queue]
+    groups = [set(range(n)) - {i for i in range(n) if header[i] in firm},
+              {i for i in range(n) if header[i] in firm}]
+
+    def soft(i):
+        default = 8 if header[i] in keep else 12
+        return min(natural[i], max(len(header[i]), floor.get(header[i], default)))
+
+    def narrow(w, avail, lower, upto=2) -> bool:  # one group after the other, each down to its lower bound
+        shrinkable: set = set()
+        for g in groups[:upto]:
+            shrinkable |= g
+            if _shrink(w, avail, lambda i: lower(i) if i in shrinkable else w[i]):
+                return True
+        return False
+
+    active = list(range(n))
+    while True:
+        w = {i: min(natural[i], max(len(header[i]), cap.get(header[i], natural[i]))) for i in active}
+        avail = width - 2 * (len(active) - 1)
+        if narrow(w, avail, soft, upto=1):  # an id narrows only once no text column is left
+            break
+        if queue:
+            active.remove(queue.pop(0))
+            continue
+        narrow(w, avail, lambda i: len(header[i]))  # only ids, statuses and numbers left
+        break
+
+    def cell_lines(s, i):
+        return (textwrap.wrap(s, w[i], break_long_words=True, break_on_hyphens=False) or [""]) if len(s) > w[i] \
+            else [s]
+
+    def render(cells):
+        parts = [cell_lines(c, i) for c, i in zip(cells, active)]
+        height = max(len(p) for p in parts)
+        return ["  ".join((p[k] if k < len(p) else "").ljust(w[i]) for p, i in zip(parts, active)).rstrip()
+                for k in range(height)]
+
+    lines = render([header[i] for i in active]) + ["  ".join("-" * w[i] for i in active)]
+    for b in body:
+        lines += render([b[i] for i in active])
+    return lines, [header[i] for i in range(n) if i not in active]
 
 
 # --------------------------------------------------------------------------- Markdown
