@@ -124,10 +124,10 @@ def fit_columns(header, body, width: int | None = None, *, keep=(), firm=(), dro
     cell longer than its column wraps onto more lines (nothing is cut). When the columns do not
     fit they narrow, the widest first, down to ``floor[name]`` (default 12 for a text column,
     8 for one named in ``keep``: statuses, numbers), all but those named in ``firm`` (ids,
-    statuses: they narrow last). When they still do not fit, the text
-    columns are left out in the order of ``drop`` (then from the right) and their names
-    returned in ``dropped``; once only ``keep`` columns are left, they narrow down to their
-    headers' width (``firm`` ones last). A ``keep`` column is never left out.
+    statuses: they narrow last). When they still do not fit, the text columns are left out in
+    the order of ``drop`` (then from the right), their names returned in ``dropped`` in that
+    order; once only ``keep`` columns are left, they narrow down to their headers' width
+    (``firm`` ones last). A ``keep`` column is never left out.
     """
     header = list(header)
     if width is None:
@@ -153,13 +153,14 @@ def fit_columns(header, body, width: int | None = None, *, keep=(), firm=(), dro
                 return True
         return False
 
-    active = list(range(n))
+    active, dropped = list(range(n)), []
     while True:
         w = {i: min(natural[i], max(len(header[i]), cap.get(header[i], natural[i]))) for i in active}
         avail = width - 2 * (len(active) - 1)
         if narrow(w, avail, soft, upto=1):  # an id narrows only once no text column is left
             break
         if queue:
+            dropped.append(header[queue[0]])
             active.remove(queue.pop(0))
             continue
         narrow(w, avail, lambda i: len(header[i]))  # only ids, statuses and numbers left
@@ -178,7 +179,7 @@ def fit_columns(header, body, width: int | None = None, *, keep=(), firm=(), dro
     lines = render([header[i] for i in active]) + ["  ".join("-" * w[i] for i in active)]
     for b in body:
         lines += render([b[i] for i in active])
-    return lines, [header[i] for i in range(n) if i not in active]
+    return lines, dropped
 
 
 # --------------------------------------------------------------------------- Markdown
