@@ -109,7 +109,7 @@ def test_report_json_without_filters_is_the_document(doc, capsys):
     report.validate(out)  # the document of report.json
 
 
-def test_list_json(tmp_path):
+def test_list_json():
     p = run("list", "--json", "--paper", "damaren2000", "--paper", "synthesis")
     assert p.returncode == 0, p.stderr
     out = json.loads(p.stdout)
