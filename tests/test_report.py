@@ -383,7 +383,7 @@ def test_headline_has_every_registry_paper(tree):
     doc = report.collect(tree)
     from replicate import registry
 
-    assert set(doc["headline"]) == {"all", *registry.papers()}
+    assert set(doc["headline"]) == {"all", "pseudo", *registry.papers()}
     assert "predictions" in doc["headline"]["robustness"]
 
 
@@ -536,10 +536,13 @@ def test_failed_counts_every_kind(tmp_path):
                                 + h["failed_by_kind"]["experimental"])
     syn = doc["headline"]["synthesis"]
     assert syn["failed"] == 1 and syn["failed_by_kind"]["by construction"] == 1 and syn["predictions"] == 0
-    a = doc["headline"]["all"]
-    assert a["failed"] == 6 == doc["counts"]["failed"] == sum(a["failed_by_kind"].values())
-    assert a["failed_by_kind"] == {"prediction": 1, "experimental": 0, "calibrated": 1, "design input": 1,
-                                   "by construction": 3, "consistency": 0, "illustration": 0}
+    # "all" is the papers (issue 32): the pseudo-paper's failure is counted under "pseudo", and
+    # the gate's counts and the failure line still see both
+    a, ps = doc["headline"]["all"], doc["headline"]["pseudo"]
+    assert a == h and ps == syn
+    assert a["failed"] == 5 == sum(a["failed_by_kind"].values()) and ps["failed"] == 1
+    assert a["failed"] + ps["failed"] == doc["counts"]["failed"]
+    assert report.failure_line(doc).startswith("FAILED: 6 rows") and "synthesis/certified" in report.failure_line(doc)
     report.validate(json.loads(json.dumps(doc)))
     bad = json.loads(json.dumps(doc))
     bad["headline"]["all"]["failed_by_kind"]["reproduced"] = 1  # not a kind
@@ -724,7 +727,7 @@ def test_unresolved_row_is_counted_apart_shown_in_every_view_and_passes_the_gate
     md = (root / "results" / "report.md").read_text()
     assert "❔ unresolved" in md and "**unresolved**: inconclusive: solver error" in md
     html_text = (root / "results" / "report.html").read_text()
-    assert '<tr class="unresolved">' in html_text and '<span class="st unresolved">unresolved</span>' in html_text
+    assert f'<tr class="unresolved" id="row-{PAPER}-unres">' in html_text and '<span class="st unresolved">unresolved</span>' in html_text
     assert ".st.unresolved{" in html_text
     assert report.main(_args(status=["unresolved"]), root) == 0
     out = capsys.readouterr().out

@@ -10,7 +10,7 @@ from typing import Any
 
 __all__ = ["fmt_num", "fmt_value", "fmt_diff", "fmt_tol", "cmp_word", "cut", "columns", "Raw", "md_escape",
            "md_line", "md_table", "VERDICT_MD", "BADGE_MD", "escape", "html_table", "badge", "verdict_badge",
-           "VERDICT_CLASS", "CSS", "ranges"]
+           "VERDICT_CLASS", "CSS", "ranges", "svg_bars"]
 
 
 # --------------------------------------------------------------------------- numbers
@@ -146,6 +146,19 @@ ul.headline{font-size:16px;margin:12px 0;padding-left:22px}ul.headline li{margin
 p.headline{font-size:15.5px;font-weight:600;margin:6px 0}
 p.failure{color:var(--bad);font-size:16px;font-weight:700;margin:0 0 12px;overflow-wrap:anywhere}
 tr.v-not-reproduced td{background:#ffebe9}tr.v-depends td{background:#fff8c5}
+tr:target td{background:#ddf4ff;box-shadow:inset 0 2px 0 #0969da,inset 0 -2px 0 #0969da}
+td.ids{overflow-wrap:anywhere}
+details.fold{margin:8px 0;border:1px solid var(--line);border-radius:6px;background:#fff}
+details.fold>summary{cursor:pointer;padding:6px 10px;background:var(--bg);border-radius:6px;font-size:14.5px}
+details.fold[open]>summary{border-bottom:1px solid var(--line);border-radius:6px 6px 0 0}
+details.fold>:not(summary){margin-left:10px;margin-right:10px}
+details.fold>summary .sum{color:#57606a}
+.charts{display:flex;flex-wrap:wrap;gap:12px 28px;margin:14px 0}
+.charts figure{margin:0;padding:8px 10px;flex:1 1 520px;max-width:580px}
+.charts svg{display:block;width:100%;height:auto;font-family:inherit}
+h5{font-size:14.5px;margin:20px 0 6px}
+table.claims td:nth-child(2){width:32%}table.claims td:nth-child(3){width:8em}
+table.findings td:first-child{width:58%}table.headline td:last-child{min-width:15em}
 """
 
 
@@ -154,19 +167,22 @@ def escape(s: Any) -> str:
     return _html.escape(str(s), quote=True)
 
 
-def html_table(header, body, classes=None, num_cols=()) -> str:
-    """A scrollable table; a :class:`Raw` cell is put in as it is, ``num_cols`` are monospaced."""
+def html_table(header, body, classes=None, num_cols=(), ids=None, table_class: str = "") -> str:
+    """A scrollable table; a :class:`Raw` cell is put in as it is, ``num_cols`` are monospaced,
+    ``ids`` (one per row, or ``None``) are the rows' element ids (link targets), ``table_class``
+    the table's class (its column widths in :data:`CSS`)."""
     h = "".join(f"<th>{escape(x)}</th>" for x in header)
     head = f"<thead><tr>{h}</tr></thead>" if any(header) else ""
     rows = []
     for i, row in enumerate(body):
-        cls = f' class="{classes[i]}"' if classes else ""
+        cls = (f' class="{classes[i]}"' if classes else "") + (f' id="{escape(ids[i])}"' if ids and ids[i] else "")
         cells = "".join(c if isinstance(c, Raw) else
                         (f'<td class="num{" wrap" if len(c) > 18 else ""}">{escape(c)}</td>' if j in num_cols
                          else f"<td>{escape(c)}</td>")
                         for j, c in enumerate(row))
         rows.append(f"<tr{cls}>{cells}</tr>")
-    return f'<div class="scroll"><table>{head}<tbody>{"".join(rows)}</tbody></table></div>'
+    tcls = f' class="{table_class}"' if table_class else ""
+    return f'<div class="scroll"><table{tcls}>{head}<tbody>{"".join(rows)}</tbody></table></div>'
 
 
 #: the badge colour class of each claim verdict
@@ -182,3 +198,57 @@ def badge(status: str) -> Raw:
 def verdict_badge(v: str) -> Raw:
     """A claim verdict as a coloured badge cell."""
     return Raw(f'<td><span class="st {VERDICT_CLASS[v]}">{escape(v)}</span></td>')
+
+
+def svg_bars(title: str, rows, series, *, gap_before=None, empty: str = "none") -> str:
+    """A horizontal stacked bar chart as inline SVG (the page stays self-contained).
+
+    ``rows``: ``[(label, href or None, {series name: count})]``, one bar each, drawn to one
+    scale (the longest bar fills the plot); ``series``: ``[(name, colour)]``, stacked in that
+    order and named in the legend with their totals; ``gap_before``: the index of a row that
+    starts a second group (drawn apart, its labels in italics); ``empty``: what a bar of
+    nothing says. Each segment shows its count when it is wide enough, and every segment
+    has a tooltip (``<title>``)."""
+    label_w, plot_w, bar_h, pitch, pad = 120, 400, 18, 26, 8
+    gap = 14 if gap_before is not None and 0 < gap_before < len(rows) else 0
+    width = label_w + plot_w + 50
+    legend, x, ly = [], 0, 24
+    for name, colour in series:  # the legend, with totals, wrapped to the width
+        text = f"{name} {sum(v.get(name, 0) for _, _, v in rows)}"
+        w = 16 + 7 * len(text)  # about 7 px a character at 12.5 px
+        if x and x + w > width:
+            x, ly = 0, ly + 18
+        legend.append(f'<rect x="{x}" y="{ly}" width="12" height="12" rx="2" fill="{colour}"/>'
+                      f'<text x="{x + 16}" y="{ly + 10}" font-size="12.5" fill="#1f2328">{escape(text)}</text>')
+        x += w + 18
+    legend_h = ly + 20
+    height = legend_h + pitch * len(rows) + gap + pad
+    most = max([sum(v.values()) for _, _, v in rows] + [1])
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {width} {height}" width="{width}" '
+           f'height="{height}" role="img" aria-label="{escape(title)}">', f"<title>{escape(title)}</title>",
+           f'<text x="0" y="14" font-size="14" font-weight="600" fill="#1f2328">{escape(title)}</text>'] + legend
+    y = legend_h
+    for i, (label, href, values) in enumerate(rows):
+        if i == gap_before:
+            y += gap
+        style = ' font-style="italic" fill="#57606a"' if gap and i >= gap_before else ' fill="#1f2328"'
+        lab = f'<text x="{label_w - 8}" y="{y + 13}" font-size="13" text-anchor="end"{style}>{escape(label)}</text>'
+        out.append(f'<a href="{escape(href)}">{lab}</a>' if href else lab)
+        total, xs = sum(values.values()), label_w
+        if not total:
+            out.append(f'<text x="{xs + 4}" y="{y + 13}" font-size="12.5" fill="#57606a">{escape(empty)}</text>')
+        for name, colour in series:
+            n = values.get(name, 0)
+            if not n:
+                continue
+            w = plot_w * n / most
+            out.append(f'<rect x="{xs:.1f}" y="{y}" width="{w:.1f}" height="{bar_h}" fill="{colour}">'
+                       f"<title>{escape(f'{label}: {n} {name}')}</title></rect>")
+            if w >= 7 * len(str(n)) + 6:
+                out.append(f'<text x="{xs + w / 2:.1f}" y="{y + 13}" font-size="12" text-anchor="middle" '
+                           f'fill="#fff" pointer-events="none">{n}</text>')
+            xs += w
+        if total:
+            out.append(f'<text x="{xs + 5:.1f}" y="{y + 13}" font-size="12.5" fill="#57606a">{total}</text>')
+        y += pitch
+    return "".join(out) + "</svg>"

@@ -42,7 +42,7 @@ from replicate.errors import InputError
 from replicate.vocabulary import FINDING_KINDS
 
 __all__ = ["ReportError", "SCHEMA", "collect", "validate", "headline_counts", "headline_line", "headline_lines",
-           "failure_line", "announce_failures", "load_choices", "sections", "display_name", "kind_tally",
+           "failure_line", "announce_failures", "load_choices", "sections", "split_papers", "display_name", "kind_tally",
            "verdict_tally", "machine", "rel"]
 
 SCHEMA = Path(__file__).resolve().parents[3] / "workflow" / "schemas" / "report.schema.json"
@@ -242,17 +242,24 @@ def collect(root, papers=None) -> dict:
         if stale:
             notes.append(f"computed at another commit than this report's ({prov['git_commit'][:10]}): "
                          + ", ".join(stale) + ".")
-        paper_docs[paper] = {"citation": registry.citation(paper), "name": display_name(paper), "counts": counts,
+        paper_docs[paper] = {"citation": registry.citation(paper), "name": display_name(paper),
+                             "pseudo": paper in registry.pseudo_papers(), "counts": counts,
                              "headline": headline_counts(paper_rows, paper_findings), "kinds": kinds,
                              "verdicts": {v: sum(c["verdict"] == v for c in paper_claims) for v in VERDICTS},
                              "results": results_doc, "figures": figs, "errata": errata,
                              "choices": load_choices(data_dir / "parameters.yaml", res_dir), "notes": notes,
                              "sections": sections(paper, root)}
         rows += paper_rows
-    counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
-    headline = {"all": headline_counts(rows, finding_docs)}
+    counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}  # every row: the gate
+    # "All papers" is the publications; the pseudo-papers (registry entries that are not
+    # publications) are counted apart, under "pseudo" (failure_line still names their failures)
+    pseudo = {p for p, d in paper_docs.items() if d["pseudo"]}
+    headline = {"all": headline_counts([r for r in rows if r["paper"] not in pseudo],
+                                       [f for f in finding_docs if f["paper"] not in pseudo]),
+                "pseudo": headline_counts([r for r in rows if r["paper"] in pseudo],
+                                          [f for f in finding_docs if f["paper"] in pseudo])}
     headline.update({p: d["headline"] for p, d in paper_docs.items()})
-    return {"schema_version": 2, "provenance": prov, "headline": headline, "claims": claim_docs,
+    return {"schema_version": 3, "provenance": prov, "headline": headline, "claims": claim_docs,
             "findings": finding_docs, "counts": counts, "rows": rows, "papers": paper_docs}
 
 
@@ -395,12 +402,29 @@ def headline_line(name: str, h: dict, verdicts: dict | None = None) -> str:
     return s + "."
 
 
-def headline_lines(doc: dict) -> list[str]:
-    """The headline of ``doc``: one line per paper, then all papers together."""
-    lines = [headline_line(d["name"], d["headline"], d["verdicts"]) for d in doc["papers"].values()]
-    if len(doc["papers"]) > 1:
-        allv = {v: sum(c["verdict"] == v for c in doc["claims"]) for v in VERDICTS}
+def split_papers(doc: dict) -> tuple[list[str], list[str]]:
+    """The papers of ``doc`` and its pseudo-papers (``papers[p]["pseudo"]``), each in report order."""
+    papers = doc.get("papers", {})
+    pseudo = [p for p, d in papers.items() if d.get("pseudo")]
+    return [p for p in papers if p not in pseudo], pseudo
+
+
+def headline_lines(doc: dict, pseudo: bool | None = None) -> list[str]:
+    """The headline of ``doc``: one line per paper, then "All papers" (the papers together,
+    when there are several; never the pseudo-papers), then one line per pseudo-paper.
+    ``pseudo=False``: the papers and "All papers" only; ``True``: the pseudo-papers' lines only."""
+    real, fake = split_papers(doc)
+
+    def line(p):
+        d = doc["papers"][p]
+        return headline_line(d["name"], d["headline"], d["verdicts"])
+
+    lines = [line(p) for p in real] if pseudo is not True else []
+    if pseudo is not True and len(real) > 1:
+        allv = {v: sum(c["verdict"] == v for c in doc["claims"] if c["paper"] in real) for v in VERDICTS}
         lines.append(headline_line("All papers", doc["headline"]["all"], allv))
+    if pseudo is not False:
+        lines += [line(p) for p in fake]
     return lines
 
 

@@ -2,12 +2,17 @@
 from the report model (:mod:`.model`)."""
 from __future__ import annotations
 
+import re
+
 from replicate.report.kit import cmp_word, fmt_diff, fmt_tol, fmt_value, ranges
-from replicate.report.model import verdict_tally
+from replicate.report.model import split_papers, verdict_tally
+from replicate.vocabulary import FINDING_KINDS
 
 __all__ = ["LEGEND", "HEADLINE_HEADER", "CLAIM_HEADER", "FINDING_HEADER", "findings_body", "ERRATA_HEADER",
            "CHOICES_HEADER", "ROW_HEADER", "prov_lines", "row_cells", "headline_body", "claim_evidence",
-           "notes_for", "sens_text", "measured_text", "errata_body", "choices_body"]
+           "notes_for", "sens_text", "measured_text", "errata_body", "choices_body", "row_anchor", "claim_anchor",
+           "finding_anchor", "claim_links", "finding_links", "split_links", "CHART_VERDICTS", "CHART_FINDINGS",
+           "chart_rows", "PSEUDO_TITLE", "PSEUDO_INTRO"]
 
 
 def prov_lines(prov: dict) -> list[tuple[str, str]]:
@@ -51,9 +56,11 @@ ERRATA_HEADER = ["id", "source", "printed", "right", "evidence"]
 CHOICES_HEADER = ["parameter", "value", "reason", "sensitivity", "measured"]
 
 
-def headline_body(doc) -> list[list[str]]:
+def headline_body(doc, papers=None) -> list[list[str]]:
+    """One line per paper (``papers``, default every paper of ``doc``) of the headline table."""
     out = []
-    for p, d in doc["papers"].items():
+    for p in (doc["papers"] if papers is None else papers):
+        d = doc["papers"][p]
         h = d["headline"]
         out.append([p] + [str(h[k]) for k in HEADLINE_HEADER[1:-1]] + [verdict_tally(d["verdicts"])])
     return out
@@ -136,3 +143,74 @@ def choices_body(choices) -> list[list[str]]:
     """Rows of the table of choices the paper left open."""
     return [[ch["path"], f"{fmt_value(ch['value'])} {ch['unit']}".strip(), ch["reason"], sens_text(ch["sensitivity"]),
              measured_text(ch["measured"], ch["sensitivity"])] for ch in choices]
+
+
+# --------------------------------------------------------------------------- links and anchors
+def row_anchor(paper: str, row_id: str) -> str:
+    """The element id of a row of the report (unique across papers): ``row-<paper>-<id>``."""
+    return f"row-{paper}-{row_id}"
+
+
+def claim_anchor(paper: str, claim_id: str) -> str:
+    return f"claim-{paper}-{claim_id}"
+
+
+def finding_anchor(paper: str, finding_id: str) -> str:
+    return f"finding-{paper}-{finding_id}"
+
+
+def claim_links(c: dict, row_ids) -> dict[str, str]:
+    """``{id: anchor}`` for the ids a claim's evidence cell names: its evidence rows (and the
+    rows of each choice) that are rows of the report (``row_ids``: ``{(paper, id)}``), and the
+    claims it summarizes."""
+    named = list(c["evidence"]) + [x for ids in c["choices"].values() for x in ids]
+    links = {x: claim_anchor(c["paper"], x) for x in c.get("summarizes") or ()}
+    links.update({x: row_anchor(c["paper"], x) for x in named if (c["paper"], x) in row_ids})
+    return links
+
+
+def finding_links(f: dict, row_ids) -> dict[str, str]:
+    """``{id: anchor}`` for a finding's rows, the rows that show it and the claims it brings down."""
+    links = {x: claim_anchor(f["paper"], x) for x in f["claims"]}
+    links.update({x: row_anchor(f["paper"], x) for x in list(f["rows"]) + list(f["evidence"])
+                  if (f["paper"], x) in row_ids})
+    return links
+
+
+_WORD = re.compile(r"[A-Za-z0-9_]+")
+
+
+def split_links(text: str, links: dict[str, str]) -> list[tuple[str, str | None]]:
+    """``text`` cut into ``(piece, anchor)``: each whole word that is a key of ``links`` is a
+    piece of its own with its anchor, the text between has anchor ``None``."""
+    out, at = [], 0
+    for m in _WORD.finditer(text):
+        if m.group(0) in links:
+            if m.start() > at:
+                out.append((text[at:m.start()], None))
+            out.append((m.group(0), links[m.group(0)]))
+            at = m.end()
+    if at < len(text):
+        out.append((text[at:], None))
+    return out
+
+
+# --------------------------------------------------------------------------- the verdict chart
+#: the chart's series: claim verdicts, coloured as their badges (kit.VERDICT_CLASS), and finding kinds
+CHART_VERDICTS = [("reproduced", "#1a7f37"), ("not reproduced", "#cf222e"), ("depends", "#9a6700"),
+                  ("untestable", "#8c959f")]
+CHART_FINDINGS = list(zip(FINDING_KINDS, ("#8250df", "#bf3989", "#0969da", "#1b7c83")))
+
+PSEUDO_TITLE = "Beyond the papers"
+PSEUDO_INTRO = ("Registry entries that are not publications, built on the papers' designs (the robustness "
+                "Monte Carlo, the SPR-H2 synthesis). They are counted here, apart: never in \"All papers\"; a "
+                "failed row of theirs is named on the first line all the same.")
+
+
+def chart_rows(doc) -> tuple[list[tuple[str, str, dict, dict]], int]:
+    """The verdict chart's bars: ``[(paper, name, verdict counts, finding counts by kind)]``,
+    the papers first, then the pseudo-papers, and the index of the first pseudo-paper."""
+    real, pseudo = split_papers(doc)
+    rows = [(p, doc["papers"][p]["name"], dict(doc["papers"][p]["verdicts"]),
+             dict(doc["papers"][p]["headline"].get("findings_by_kind", {}))) for p in real + pseudo]
+    return rows, len(real)
