@@ -17,6 +17,7 @@ import yaml
 
 from replicate import report
 from replicate.io.tables import write_json
+from replicate.report import kit, shared
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
@@ -768,3 +769,123 @@ def test_check_json_schema_takes_the_new_statuses_and_kinds(tmp_path):
         write_json(tmp_path / "b" / "check.json", {"paper": PAPER, "result": "model", "rows": [row]})
     row = dict(check_entry(_entry("c", "a", 1.0, kind="illustration"), 1.0), paper=PAPER)
     write_json(tmp_path / "c" / "check.json", {"paper": PAPER, "result": "model", "rows": [row]})
+
+
+# ------------------------------------------------------------------ a report a reader can scan (issue 32)
+def _ids_and_links(html_text):
+    ids = re.findall(r'\sid="([^"]+)"', html_text)
+    return ids, re.findall(r'href="#([^"]+)"', html_text)
+
+
+def test_pseudo_papers_have_their_own_section_outside_all_papers(tmp_path):
+    root = _fail_tree(tmp_path)
+    doc = report.build(root, root / "results", (PAPER, "forbes2012", "synthesis"))  # validated: schema 3
+    assert [p for p, d in doc["papers"].items() if d["pseudo"]] == ["synthesis"]
+    a, ps = doc["headline"]["all"], doc["headline"]["pseudo"]
+    assert a["failed"] == 5 and ps["failed"] == 1 and a["predictions"] + ps["predictions"] == sum(
+        doc["headline"][p]["predictions"] for p in doc["papers"])
+    lines = report.headline_lines(doc)
+    assert [line.split(":")[0] for line in lines] == ["Damaren 2000", "Forbes 2012", "All papers", "Synthesis"]
+    assert report.headline_lines(doc, pseudo=False) == lines[:3] and report.headline_lines(doc, pseudo=True) == lines[3:]
+    assert "; 5 rows failed (2 by construction, 1 prediction, 1 calibrated, 1 design input)" in lines[2]
+    # ... and the failure of the pseudo-paper still shows first, in every view
+    assert report.failure_line(doc) == FAIL_LINE
+    md = (root / "results" / "report.md").read_text()
+    html_text = (root / "results" / "report.html").read_text()
+    assert md.splitlines()[0] == FAIL_LINE
+    assert html_text.split("<body>", 1)[1].startswith(f'\n<p class="failure" role="alert">{FAIL_LINE}</p>')
+    # the section of the pseudo-papers comes after every paper, and "All papers" is above it
+    body = html_text.split("<body>", 1)[1]
+    at = body.index('<h2 id="pseudo-papers">')
+    assert body.index('<h2 id="forbes2012">') < at < body.index('<h3 id="synthesis">') < body.index('id="provenance"')
+    assert body.index("<li>All papers: ") < at and "<li>Synthesis: " in body[at:]
+    assert "<li>Synthesis: " not in body[:at]
+    assert md.index("## Beyond the papers") < md.index("### synthesis") and md.index("- All papers: ") < md.index(
+        "## Beyond the papers") < md.index("- Synthesis: ")
+
+
+def test_verdict_chart_at_the_top(tmp_path):
+    root = _kind_tree(tmp_path)
+    report.build(root, root / "results", (PAPER, "synthesis"))
+    html_text = (root / "results" / "report.html").read_text()
+    charts = html_text[html_text.index('<div class="charts" id="chart">'):]
+    assert html_text.index('id="chart"') < html_text.index(f'<h2 id="{PAPER}">')
+    assert charts.count("<svg") == 2 and "Claims by verdict" in charts and "Findings by kind" in charts
+    # one segment per verdict this paper has (central, choice, broken, nodata), its count as a tooltip
+    for v in ("reproduced", "not reproduced", "depends", "untestable"):
+        assert f"<title>Damaren 2000: 1 {v}</title>" in charts
+    assert f'href="#{PAPER}-claims"' in charts and "no claims" in charts  # synthesis has none: no link
+    assert 'href="#synthesis-claims"' not in charts
+    md = (root / "results" / "report.md").read_text()
+    assert f"| [Damaren 2000](#{PAPER}) | 1 | 1 | 1 | 1 | 0 | 0 | 0 | 0 |" in md
+    assert "| _[Synthesis](#synthesis)_ | 0 | 0 | 0 | 0 |" in md
+
+
+def test_svg_bars_scale_legend_and_empty_rows():
+    svg = kit.svg_bars("T", [("a", "#a", {"x": 3, "y": 1}), ("b", None, {})], [("x", "#111"), ("y", "#222")],
+                       gap_before=1, empty="nothing")
+    assert svg.startswith("<svg") and svg.endswith("</svg>")
+    assert re.search(r'<rect x="120\.0" y="\d+" width="300\.0"[^>]*fill="#111"><title>a: 3 x</title>', svg)
+    assert re.search(r'width="100\.0"[^>]*fill="#222"><title>a: 1 y</title>', svg)  # one scale: 4 fills 400 px
+    assert ">x 3</text>" in svg and ">y 1</text>" in svg and ">nothing</text>" in svg
+    assert '<a href="#a">' in svg and svg.count("<a ") == 1 and 'font-style="italic"' in svg
+
+
+def test_evidence_ids_link_to_their_rows_in_html_and_markdown(tmp_path):
+    root = _kind_tree(tmp_path)
+    doc = report.build(root, root / "results", (PAPER,))
+    html_text = (root / "results" / "report.html").read_text()
+    ids, links = _ids_and_links(html_text)
+    assert len(ids) == len(set(ids)), "element ids are unique"
+    assert set(links) <= set(ids), f"links without a target: {set(links) - set(ids)}"
+    assert {f"row-{PAPER}-{r['id']}" for r in doc["rows"]} <= set(ids)
+    assert {f"claim-{PAPER}-{c['id']}" for c in doc["claims"]} <= set(ids)
+    # the claim "choice" names its rows per choice: each is a link to the row
+    claim = html_text[html_text.index(f'id="claim-{PAPER}-choice"'):]
+    claim = claim[:claim.index("</tr>")]
+    assert f'<a class="ev" href="#row-{PAPER}-p_ok">p_ok</a>' in claim
+    assert f'<a class="ev" href="#row-{PAPER}-p_dev">p_dev</a>' in claim
+    md = (root / "results" / "report.md").read_text()
+    anchors = set(re.findall(r'<a id="([^"]+)" name="\1"></a>', md))
+    md_links = set(re.findall(r"\]\(#((?:row|claim|finding)-[^)]+)\)", md))
+    assert md_links and md_links <= anchors
+    assert f"[p\\_dev](#row-{PAPER}-p_dev)" in md
+
+
+def test_link_ids_are_whole_words_only():
+    links = {"p_ok": "row-p-p_ok"}
+    assert shared.split_links("rows: p_ok, p_ok2 and xp_ok; p_ok.", links) == [
+        ("rows: ", None), ("p_ok", "row-p-p_ok"), (", p_ok2 and xp_ok; ", None), ("p_ok", "row-p-p_ok"), (".", None)]
+
+
+def test_rows_fold_below_claims_and_findings_which_stay_open(tmp_path):
+    root = _kind_tree(tmp_path)
+    data = root / "data" / PAPER
+    (data / "findings.yaml").write_text(yaml.safe_dump({"paper": PAPER, "findings": [
+        {"id": "why_dev", "finding": "the printed value is a misprint", "kind": "paper inconsistency",
+         "evidence": ["p_dev"]}]}, sort_keys=False))
+    pub = yaml.safe_load((data / "published.yaml").read_text())
+    for e in pub["entries"]:
+        if e["id"] == "p_dev":
+            e["finding"] = "why_dev"
+    (data / "published.yaml").write_text(yaml.safe_dump(pub, sort_keys=False))
+    doc = report.build(root, root / "results", (PAPER,))
+    assert [f["id"] for f in doc["findings"]] == ["why_dev"]
+    html_text = (root / "results" / "report.html").read_text()
+    body = html_text.split(f'<h2 id="{PAPER}">', 1)[1]
+    claims, found = body.index(f'id="{PAPER}-claims"'), body.index(f'id="{PAPER}-findings"')
+    fold = body.index('<details class="fold" id="damaren2000-model">')
+    assert claims < found < fold  # claims first, then findings, then the folded rows
+    assert "<details" not in body[:fold]  # claims and findings are not folded
+    rows = body[fold:body.index("</details>", fold)]
+    assert rows.count('<tr class="') == len([r for r in doc["rows"] if r["result"] == "model"])
+    assert "<figure><img" in rows  # the result's figure folds with its rows
+    assert f'href="#row-{PAPER}-p_dev"' in body[found:fold]  # the finding's rows link too
+    assert 'id="damaren2000-errata"' in body and 'id="damaren2000-choices"' in body
+
+
+def test_a_failed_result_stays_open(tree):
+    report.build(tree, tree / "results", (PAPER,))
+    html_text = (tree / "results" / "report.html").read_text()
+    assert '<details class="fold" id="damaren2000-model" open>' in html_text  # the row "fail" failed
+    assert '<details class="fold" id="damaren2000-not_built_yet">' in html_text

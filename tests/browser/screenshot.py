@@ -49,7 +49,9 @@ window.addEventListener('load', function () {
   Array.prototype.forEach.call(document.querySelectorAll('h2[id], h3[id]'), function (h) {
     var claim = document.querySelector('tr[id^="claim-' + h.id + '-"]');
     if (claim && document.getElementById(h.id + '-claims')) {
-      papers[h.id] = {heading: top(h), firstClaim: top(claim)};
+      var f = document.getElementById(h.id + '-findings'), r = document.getElementById(h.id + '-results');
+      papers[h.id] = {heading: top(h), firstClaim: top(claim), findings: f ? top(f) : null,
+                      results: r ? top(r) : null};
     }
   });
   var ids = {}, duplicates = [];
