@@ -45,7 +45,8 @@ BIG = ROOT / "results" / "forbes2011" / "table2" / "responses_published.mcap"
 def old_read_log(path, metadata: bool = False):
     """read_log before issue 12, the reference (tests/io/test_mcap_reader.py holds read_log to it):
     mcap's StreamReader breaking up the chunks, every CRC checked, ``json.loads`` per message,
-    columns key by key. Errors are not wrapped in ``LogError``."""
+    columns key by key; ``log_time`` minus the epoch of a ``time`` metadata record's
+    ``time_epoch_ns`` (issue 32; 0 without one). Errors are not wrapped in ``LogError``."""
     from mcap.records import Attachment, Channel, DataEnd, Message, Metadata, Schema
     from mcap.stream_reader import StreamReader
 
@@ -54,7 +55,7 @@ def old_read_log(path, metadata: bool = False):
 
     data = Path(path).read_bytes()
     data_end, crc_checked = data_section_end(data)
-    raw, times, meta, att, channels, schema_ids = {}, {}, {}, {}, {}, set()
+    raw, times, meta, att, channels, schema_ids, epoch = {}, {}, {}, {}, {}, set(), 0
     reader = StreamReader(io.BytesIO(data if not crc_checked else data[:data_end]), validate_crcs=True,
                           record_size_limit=len(data))
     for rec in reader.records:
@@ -68,6 +69,8 @@ def old_read_log(path, metadata: bool = False):
             raw.setdefault(topic, []).append(json.loads(rec.data))
             times.setdefault(topic, []).append(rec.log_time)
         elif isinstance(rec, Metadata):
+            if rec.name == "time" and "time_epoch_ns" in rec.metadata:
+                epoch = int(rec.metadata["time_epoch_ns"])
             if metadata:
                 meta[rec.name] = dict(rec.metadata)
         elif isinstance(rec, Attachment):
@@ -78,7 +81,7 @@ def old_read_log(path, metadata: bool = False):
     cols = {}
     for topic, msgs in raw.items():
         keys = sorted(set().union(*[m.keys() for m in msgs])) if msgs else []
-        c = {"log_time": np.asarray(times[topic], dtype=np.int64)}
+        c = {"log_time": np.asarray([t - epoch for t in times[topic]], dtype=np.int64)}
         for k in keys:
             vals = [m.get(k) for m in msgs]
             try:
@@ -96,7 +99,7 @@ def small_series():
     from replicate.runtime.result import Series
 
     t = np.arange(200) * 1e-2
-    return Series("bench", t, {"plant": {"x": np.sin(t), "v": np.cos(t)}, "ctrl": {"u": -t, "w": np.c_[t, 2 * t]}},
+    return Series("bench", t, {"/plant": {"x": np.sin(t), "v": np.cos(t)}, "/ctrl": {"u": -t, "w": np.c_[t, 2 * t]}},
                   units={"x": "rad", "v": "rad/s", "u": "N m", "w": "m"}, solver={"method": "bench"})
 
 
@@ -108,9 +111,9 @@ def table2_series():
     rng = np.random.default_rng(0)
     t = np.arange(2401) * 5e-3
     decay = np.exp(-t / 3.0)
-    channels = {f"n{n}_{case}": {k: decay * np.cos((1 + n) * t + rng.random()) * 10.0 ** rng.integers(-3, 3)
+    channels = {f"/n{n}_{case}": {k: decay * np.cos((1 + n) * t + rng.random()) * 10.0 ** rng.integers(-3, 3)
                                  for k in ("rho", "rho_mu", "rhodot", "u")}
-                for n in range(1, 6) for case in ("nominal", "tip_mass_x1.5")}
+                for n in range(1, 6) for case in ("nominal", "tip_mass_x1p5")}
     return Series("responses", t, channels, units={"rho": "rad", "rho_mu": "rad", "rhodot": "rad/s", "u": "N m"},
                   solver={"method": "bench"})
 

@@ -30,11 +30,11 @@ def _series(name="run", n=101, *, bump=None, nan_at=None, length=None, extra_cha
     if nan_at is not None:
         x = x.copy()
         x[nan_at] = np.nan
-    ch = {"state": {"x": x, "v": np.cos(2 * np.pi * t)}}
+    ch = {"/state": {"x": x, "v": np.cos(2 * np.pi * t)}}
     if vector:
-        ch["state"]["q"] = np.column_stack([t, 2 * t])
+        ch["/state"]["q"] = np.column_stack([t, 2 * t])
     if extra_channel:
-        ch["control"] = {"u": -x}
+        ch["/control"] = {"u": -x}
     return Series(name, t, ch, units={"x": "rad", "v": "rad/s", "q": "rad", "u": "N m"}, solver={"method": "exact"})
 
 
@@ -110,9 +110,9 @@ def test_nan_handling(tmp_path):
 def test_vector_field_length_and_channel_mismatch(tmp_path):
     a = _write(tmp_path / "a.mcap", _series())
     s = _series()
-    q = np.array(s.channels["state"]["q"])
+    q = np.array(s.channels["/state"]["q"])
     q[60, 1] += 0.5
-    b = _write(tmp_path / "b.mcap", Series("run", s.t, {"state": dict(s.channels["state"], q=q)}))
+    b = _write(tmp_path / "b.mcap", Series("run", s.t, {"/state": dict(s.channels["/state"], q=q)}, units=s.units))
     (rq,) = _rows(diff.diff_paths(a, b), "q")
     assert rq["first_index"] == 60 and rq["n_diverged"] == 1
     np.testing.assert_allclose(rq["max_abs"], 0.5, rtol=1e-12, atol=0)
@@ -125,7 +125,7 @@ def test_vector_field_length_and_channel_mismatch(tmp_path):
 
     more = _write(tmp_path / "more.mcap", _series(extra_channel=True))
     doc = diff.diff_paths(a, more)
-    (u,) = [r for r in doc["rows"] if r["channel"] == "control"]
+    (u,) = [r for r in doc["rows"] if r["channel"] == "/control"]
     assert u["note"] == "only in B" and not doc["equal"]
 
 
@@ -341,7 +341,8 @@ def test_real_run_perturbed(damaren_model_runs, tmp_path, capsys):
     fields[name][k] += 1e-3
     t = log.channels[topic]["log_time"] * 1e-9
     others = {tp: {f: v for f, v in ch.items() if f != "log_time"} for tp, ch in log.channels.items() if tp != topic}
-    write_series(mcap, Series(mcap.stem, t, dict(others, **{topic: fields})), {})
+    units = dict.fromkeys((f for ch in log.channels.values() for f in ch), "1")  # the diff reads no units
+    write_series(mcap, Series(mcap.stem, t, dict(others, **{topic: fields}), units=units), {})
     rc, out, _ = _run([a, b], capsys)
     assert rc == 1
     doc = diff.diff_paths(a, b)

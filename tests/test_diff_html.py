@@ -29,8 +29,8 @@ SECTIONS = ["verdicts", "status", "summary", "series", "provenance"]
 
 def _series(n=101, *, scale=1.0, channels=("state",), length=None):
     t = np.linspace(0.0, 1.0, n if length is None else length)
-    chans = {c: {"x": scale ** (k + 1) * np.sin(2 * np.pi * t), "v": np.cos(2 * np.pi * t),
-                 "q": np.column_stack([t, 2 * t])} for k, c in enumerate(channels)}
+    chans = {f"/{c}": {"x": scale ** (k + 1) * np.sin(2 * np.pi * t), "v": np.cos(2 * np.pi * t),
+                       "q": np.column_stack([t, 2 * t])} for k, c in enumerate(channels)}
     return Series("run", t, chans, units={"x": "rad", "v": "rad/s", "q": "rad"}, solver={"method": "exact"})
 
 
@@ -94,7 +94,7 @@ def test_mcap_page_self_contained_sections_in_order(tmp_path, capsys):
     imgs = _images(html)
     assert len(imgs) == 3 and all(im.startswith(PNG) for im in imgs)
     # ranked by the largest difference: channel k has x scaled by 1.5^k, so c3 moved most
-    order = [html.index(f"channel <code>{c}</code>") for c in ("c3", "c2", "c1")]
+    order = [html.index(f"channel <code>/{c}</code>") for c in ("c3", "c2", "c1")]
     assert order == sorted(order)
     assert "A solid, B dashed" in html and "first divergence at t = " in html
 
@@ -105,8 +105,8 @@ def test_max_channels_caps_figures(tmp_path, capsys):
     out = tmp_path / "d.html"
     assert _run([a, b, "--html", out, "--max-channels", "1"], capsys)[0] == 1
     html = out.read_text()
-    assert len(_images(html)) == 1 and "channel <code>c3</code>" in html
-    assert "not drawn (<code>--max-channels</code>): c2, c1." in html
+    assert len(_images(html)) == 1 and "channel <code>/c3</code>" in html
+    assert "not drawn (<code>--max-channels</code>): /c2, /c1." in html
     assert _run([a, b, "--html", out, "--max-channels", "0"], capsys)[0] == 1
     assert _images(out.read_text()) == []
 

@@ -55,7 +55,7 @@ def _summary(path: Path, values: dict, status: str = "ok") -> None:
 def _log(path: Path, *, dx: float = 0.0, dt: float = 0.0) -> None:
     t = np.linspace(0.0, 1.0, 101) + dt
     x = np.sin(2 * np.pi * t) + dx * np.cos(3 * t)
-    write_series(path, Series("run", t, {"nominal": {"x": x, "v": np.cos(2 * np.pi * t)}},
+    write_series(path, Series("run", t, {"/nominal": {"x": x, "v": np.cos(2 * np.pi * t)}},
                               units={"x": "m", "v": "m/s"}, solver={"method": "exact"}),
                  {"provenance": {"git_commit": "x"}})
 
@@ -92,7 +92,7 @@ RULES = [
      "reason": "flat valley: the Ritz coefficients h of the test design move 1e-3 relative"},
     {"key": "paperx/resy/summary.json:values.Kp", "rtol": 1.0e-5, "atol": 0.0,
      "reason": "flat valley: Kp of the test design moves 1e-6 relative"},
-    {"key": "paperx/resy/run.mcap:nominal.x", "rtol": 0.0, "atol": 1.0e-4,
+    {"key": "paperx/resy/run.mcap:/nominal.x", "rtol": 0.0, "atol": 1.0e-4,
      "reason": "flat valley: the simulated x of the test design moves 1e-5"},
 ]
 
@@ -195,7 +195,7 @@ def test_status_verdict_count_text_fail_whatever_the_rules_say(tmp_path, trees, 
                 "count": ("paperx/resy/summary.json", "values", "iterations"),
                 "boolean": ("paperx/resy/summary.json", "values", "spr_active"),
                 "string": ("paperx/resy/summary.json", "values", "message"),
-                "log_time": ("paperx/resy/run.mcap", "nominal", "log_time")}[change]
+                "log_time": ("paperx/resy/run.mcap", "/nominal", "log_time")}[change]
     assert expected in bad
     if change == "row status":
         (row,) = [r for r in doc["rows"] if r["file"] == "report.json" and r["channel"] == "rows"]
@@ -287,7 +287,7 @@ def test_glob_syntax():
     assert not rx.match("forbes2011/table2/summary.json:values.h_optimized[3][0]")  # brackets are literal
     assert diff.glob_regex("a/?/s.json:values.k?").match("a/b/s.json:values.k1")
     assert not diff.glob_regex("a/?/s.json:values.k?").match("a/bc/s.json:values.k1")
-    assert diff.glob_regex("*:/n5_*.*").match("forbes2011/table2/responses_optimized.mcap:/n5_tip_mass_x1.5.u")
+    assert diff.glob_regex("*:/n5_*.*").match("forbes2011/table2/responses_optimized.mcap:/n5_tip_mass_x1p5.u")
 
 
 # ------------------------------------------------------------------ the committed file

@@ -61,6 +61,38 @@ def test_every_produced_summary_has_a_unit_for_every_value():
     assert not hasattr(schemas, "UNITS_INCOMPLETE")
 
 
+def _schema_units(data: bytes) -> dict:
+    """``{field: unit or None}`` of one MCAP channel schema; None: no usable ``unit`` keyword."""
+    props = json.loads(data)["properties"]
+    return {k: p.get("unit") if isinstance(p.get("unit"), str) and p["unit"].strip() not in ("", "-") else None
+            for k, p in props.items()}
+
+
+def test_every_field_of_every_built_log_has_a_unit():
+    """Issue 32: every field of every channel schema of every built MCAP log carries its unit in
+    the custom keyword ``unit`` ('1' for a dimensionless field); a field without one fails."""
+    from mcap.reader import make_reader
+
+    files = [p for p in sorted(RESULTS.rglob("*.mcap")) if not p.name.startswith(".")]
+    if not files:
+        pytest.skip("no results/ logs (results/ not built)")
+    missing, fields = [], 0
+    for path in files:
+        with open(path, "rb") as fh:
+            summary = make_reader(fh).get_summary()
+        for ch in summary.channels.values():
+            units = _schema_units(summary.schemas[ch.schema_id].data)
+            fields += len(units)
+            missing += [f"{path.relative_to(RESULTS)}:{ch.topic}.{k}" for k, u in units.items() if u is None]
+    assert fields and not missing, missing
+
+
+def test_the_unit_check_fails_a_field_without_a_unit():
+    assert _schema_units(b'{"properties": {"x": {"type": "number", "unit": "rad"}, "y": {"type": "number"}, '
+                         b'"z": {"type": "number", "unit": ""}, "w": {"type": "number", "unit": "-"}}}') == \
+        {"x": "rad", "y": None, "z": None, "w": None}
+
+
 # ---------------------------------------------------------------- units by construction
 
 

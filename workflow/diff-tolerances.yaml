@@ -13,7 +13,7 @@
 #                   forbes2011/table2/summary.json:values.h_optimized[2][0]
 #                   forbes2011/full_order/summary.json:values.starts.eq7.J2
 #   MCAP field      <topic>.<field>, the whole column (all samples)
-#                   forbes2011/table2/responses_optimized.mcap:n5_nominal.u
+#                   forbes2011/table2/responses_optimized.mcap:/n5_nominal.u
 #                   robustness/montecarlo/samples.mcap:/forbes2011.forbes2011_full_order_alpha
 # In a glob * matches any run of characters (/ . [ ] included), ? one character; the rest is literal.
 # The first rule whose key matches an element is its rule. An element is equal when
@@ -94,7 +94,7 @@ rules:
     undetermined: true
     reason: "J2 per iteration of the warm-started sequential-LMI run, and so the history's length (31 vs 21): the path; its end is compared by its own rules (the cold history keeps its measured rule)"
   # damaren2000/fig?
-  - key: "damaren2000/fig?/*.mcap:errors.tip_error"
+  - key: "damaren2000/fig?/*.mcap:/errors.tip_error"
     rtol: 0.0
     atol: 1.2e-11
     measured: {rel: 4.3e-7, abs: 1.1e-12}
@@ -1234,206 +1234,206 @@ rules:
     measured: {rel: 3.3e-9, abs: 2.6e-12}
     reason: "Round-off level: the control u of Table 2's printed designs. At most 2.6e-12 apart (peak |x| 5.7); atol = 10x."
   # forbes2011/table4
-  - key: "forbes2011/table4/tracking*.mcap:controller.x_c"
+  - key: "forbes2011/table4/tracking*.mcap:/controller.x_c"
     rtol: 0.0
     atol: 3.5e-6
     measured: {rel: 1.1, abs: 3.4e-7}
     reason: "Flat valley: the controller state x_c of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 3.4e-07 apart (peak |x| 0.00027); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:elastic.q_e?"
+  - key: "forbes2011/table4/tracking*.mcap:/elastic.q_e?"
     rtol: 0.0
     atol: 8.7e-7
     measured: {rel: 1.3, abs: 8.7e-8}
     reason: "Flat valley: the elastic coordinates q_e1, q_e2 of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 8.7e-08 apart (peak |x| 0.0071); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:elastic.q_e?_dot"
+  - key: "forbes2011/table4/tracking*.mcap:/elastic.q_e?_dot"
     rtol: 0.0
     atol: 0.00036
     measured: {rel: 0.76, abs: 3.6e-5}
     reason: "Flat valley: the elastic rates of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 3.6e-05 apart (peak |x| 0.085); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:joints.theta"
+  - key: "forbes2011/table4/tracking*.mcap:/joints.theta"
     rtol: 0.0
     atol: 4.8e-5
     measured: {rel: 1.9e-5, abs: 4.8e-6}
     reason: "Flat valley: the joint angles of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 4.8e-06 apart (peak |x| 0.52); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:joints.theta_dot"
+  - key: "forbes2011/table4/tracking*.mcap:/joints.theta_dot"
     rtol: 0.0
     atol: 0.0016
     measured: {rel: 1.2, abs: 0.00015}
     reason: "Flat valley: the joint rates of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 0.00015 apart (peak |x| 0.63); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:tip.rho_dot"
+  - key: "forbes2011/table4/tracking*.mcap:/tip.rho_dot"
     rtol: 0.0
     atol: 1.5e-5
     measured: {rel: 0.38, abs: 1.4e-6}
     reason: "Flat valley: the tip rates of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.4e-06 apart (peak |x| 0.62); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:tip.*"
+  - key: "forbes2011/table4/tracking*.mcap:/tip.*"
     rtol: 0.0
     atol: 7.7e-6
     measured: {rel: 0.00032, abs: 7.6e-7}
     reason: "Flat valley: the tip position, rho_mu and tracking error norm of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 7.6e-07 apart (peak |x| 1); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/table4/tracking*.mcap:torques.*"
+  - key: "forbes2011/table4/tracking*.mcap:/torques.*"
     rtol: 0.0
     atol: 0.00012
     measured: {rel: 0.5, abs: 1.2e-5}
     reason: "Flat valley: the torques tau, tau_fb of Table 4's n = 5 Ritz design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.2e-05 apart (peak |x| 5.4); atol = 10x (a pointwise rtol means nothing at zero crossings)."
   # forbes2011/twolink_decoupled
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:controller.x_c"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/controller.x_c"
     rtol: 0.0
     atol: 3.8e-8
     measured: {rel: 0.45, abs: 3.7e-9}
     reason: "Flat valley: the controller state x_c of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 3.7e-09 apart (peak |x| 9.1e-05); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:elastic.q_e?"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/elastic.q_e?"
     rtol: 0.0
     atol: 1.3e-7
     measured: {rel: 0.2, abs: 1.3e-8}
     reason: "Flat valley: the elastic coordinates q_e1, q_e2 of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.3e-08 apart (peak |x| 0.0071); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:elastic.q_e?_dot"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/elastic.q_e?_dot"
     rtol: 0.0
     atol: 0.00021
     measured: {rel: 0.84, abs: 2.1e-5}
     reason: "Flat valley: the elastic rates of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 2.1e-05 apart (peak |x| 0.086); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:joints.theta"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/joints.theta"
     rtol: 0.0
     atol: 6.8e-6
     measured: {rel: 2.1e-6, abs: 6.7e-7}
     reason: "Flat valley: the joint angles of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 6.7e-07 apart (peak |x| 0.53); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:joints.theta_dot"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/joints.theta_dot"
     rtol: 0.0
     atol: 0.00077
     measured: {rel: 0.19, abs: 7.7e-5}
     reason: "Flat valley: the joint rates of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 7.7e-05 apart (peak |x| 0.66); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:tip.rho_dot"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/tip.rho_dot"
     rtol: 0.0
     atol: 2.8e-6
     measured: {rel: 0.15, abs: 2.8e-7}
     reason: "Flat valley: the tip rates of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 2.8e-07 apart (peak |x| 0.62); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:tip.*"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/tip.*"
     rtol: 0.0
     atol: 1.7e-6
     measured: {rel: 0.00015, abs: 1.7e-7}
     reason: "Flat valley: the tip position, rho_mu and tracking error norm of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.7e-07 apart (peak |x| 1); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_decoupled/tracking*.mcap:torques.*"
+  - key: "forbes2011/twolink_decoupled/tracking*.mcap:/torques.*"
     rtol: 0.0
     atol: 1.7e-5
     measured: {rel: 0.12, abs: 1.7e-6}
     reason: "Flat valley: the torques tau, tau_fb of the decoupled two-link design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.7e-06 apart (peak |x| 5.3); atol = 10x (a pointwise rtol means nothing at zero crossings)."
   # forbes2011/twolink_full_order
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:controller.x_c"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/controller.x_c"
     rtol: 0.0
     atol: 0.0092
     measured: {rel: 2.0, abs: 0.00091}
     reason: "Flat valley: the controller state x_c of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 0.00091 apart (peak |x| 0.0057); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:elastic.q_e?"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/elastic.q_e?"
     rtol: 0.0
     atol: 1.2e-5
     measured: {rel: 1.5, abs: 1.2e-6}
     reason: "Flat valley: the elastic coordinates q_e1, q_e2 of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.2e-06 apart (peak |x| 0.0071); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:elastic.q_e?_dot"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/elastic.q_e?_dot"
     rtol: 0.0
     atol: 0.0038
     measured: {rel: 1.9, abs: 0.00037}
     reason: "Flat valley: the elastic rates of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 0.00037 apart (peak |x| 0.086); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:joints.theta"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/joints.theta"
     rtol: 0.0
     atol: 8.3e-5
     measured: {rel: 7.1e-5, abs: 8.3e-6}
     reason: "Flat valley: the joint angles of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 8.3e-06 apart (peak |x| 0.52); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:joints.theta_dot"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/joints.theta_dot"
     rtol: 0.0
     atol: 0.016
     measured: {rel: 1.0, abs: 0.0016}
     reason: "Flat valley: the joint rates of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 0.0016 apart (peak |x| 0.67); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:tip.rho_dot"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/tip.rho_dot"
     rtol: 0.0
     atol: 0.00015
     measured: {rel: 1.8, abs: 1.4e-5}
     reason: "Flat valley: the tip rates of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 1.4e-05 apart (peak |x| 0.62); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:tip.*"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/tip.*"
     rtol: 0.0
     atol: 4.6e-5
     measured: {rel: 0.0042, abs: 4.5e-6}
     reason: "Flat valley: the tip position, rho_mu and tracking error norm of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 4.5e-06 apart (peak |x| 1); atol = 10x (a pointwise rtol means nothing at zero crossings)."
-  - key: "forbes2011/twolink_full_order/tracking*.mcap:torques.*"
+  - key: "forbes2011/twolink_full_order/tracking*.mcap:/torques.*"
     rtol: 0.0
     atol: 0.00093
     measured: {rel: 1.3, abs: 9.3e-5}
     reason: "Flat valley: the torques tau, tau_fb of the two-link full-order design tracking (nominal, payload x 0.5, x 1.5), simulated with a design whose coordinates differ between the kernels. At most 9.3e-05 apart (peak |x| 5.3); atol = 10x (a pointwise rtol means nothing at zero crossings)."
   # forbes2011/twolink_model
-  - key: "forbes2011/twolink_model/energy.mcap:energy.E"
+  - key: "forbes2011/twolink_model/energy.mcap:/energy.E"
     rtol: 0.0
     atol: 0.00014
     measured: {rel: 5.5e-5, abs: 1.4e-5}
     reason: "Round-off level: the two-link model's energy along an uncontrolled integration. At most 1.4e-05 apart (peak |x| 0.25); atol = 10x."
-  - key: "forbes2011/twolink_model/energy.mcap:energy.E_rel_drift"
+  - key: "forbes2011/twolink_model/energy.mcap:/energy.E_rel_drift"
     rtol: 0.0
     atol: 0.00055
     measured: {rel: 2.0, abs: 5.5e-5}
     reason: "Round-off level: the two-link model's relative energy drift, itself an integration error (~1e-4) that depends on the steps the adaptive integrator takes. At most 5.5e-05 apart (peak |x| 7.2e-05); atol = 10x."
   # forbes2012/tracking
-  - key: "forbes2012/tracking/testbed_h2.mcap:control.theta"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/control.theta"
     rtol: 0.0
     atol: 0.013
     measured: {rel: 0.0021, abs: 0.0012}
     reason: "Round-off at a discontinuity: control.theta of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 0.0012 apart (peak |x| 2.2e+02); atol = 10x."
-  - key: "forbes2012/tracking/testbed_h2.mcap:control.u"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/control.u"
     rtol: 0.0
     atol: 1.4
     measured: {rel: 0.0008, abs: 0.13}
     reason: "Round-off at a discontinuity: control.u of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 0.13 apart (peak |x| 5.2e+04); atol = 10x."
-  - key: "forbes2012/tracking/testbed_h2.mcap:control.y1"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/control.y1"
     rtol: 0.0
     atol: 0.016
     measured: {rel: 0.0014, abs: 0.0015}
     reason: "Round-off at a discontinuity: control.y1 of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 0.0015 apart (peak |x| 3.3e+02); atol = 10x."
-  - key: "forbes2012/tracking/testbed_h2.mcap:error.e"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/error.e"
     rtol: 0.0
     atol: 0.00031
     measured: {rel: 0.0003, abs: 3.1e-5}
     reason: "Round-off at a discontinuity: error.e of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 3.1e-05 apart (peak |x| 9.8); atol = 10x."
-  - key: "forbes2012/tracking/testbed_h2.mcap:error.e_dot"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/error.e_dot"
     rtol: 0.0
     atol: 0.024
     measured: {rel: 0.00017, abs: 0.0023}
     reason: "Round-off at a discontinuity: error.e_dot of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 0.0023 apart (peak |x| 4.1e+02); atol = 10x."
-  - key: "forbes2012/tracking/testbed_h2.mcap:tip.rho"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/tip.rho"
     rtol: 0.0
     atol: 0.00031
     measured: {rel: 0.00038, abs: 3.1e-5}
     reason: "Round-off at a discontinuity: tip.rho of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 3.1e-05 apart (peak |x| 9.9); atol = 10x."
-  - key: "forbes2012/tracking/testbed_h2.mcap:tip.rho_dot"
+  - key: "forbes2012/tracking/testbed_h2.mcap:/tip.rho_dot"
     rtol: 0.0
     atol: 0.024
     measured: {rel: 0.0003, abs: 0.0023}
     reason: "Round-off at a discontinuity: tip.rho_dot of the Forbes 2012 testbed simulation with the H2 controller; the testbed's encoder quantization and Coulomb friction turn a round-off difference into a different quantization step. At most 0.0023 apart (peak |x| 4.1e+02); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:control.theta"
+  - key: "forbes2012/tracking/*.mcap:/control.theta"
     rtol: 0.0
     atol: 3.0e-8
     measured: {rel: 5.9e-6, abs: 2.9e-9}
     reason: "Round-off level: control.theta of the Forbes 2012 ideal, filtered and testbed (hybrid) simulations. At most 2.9e-09 apart (peak |x| 2.6e+02); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:control.u"
+  - key: "forbes2012/tracking/*.mcap:/control.u"
     rtol: 0.0
     atol: 1.8e-6
     measured: {rel: 2.1e-5, abs: 1.8e-7}
     reason: "Round-off level: control.u of the Forbes 2012 ideal, filtered and testbed (hybrid) simulations. At most 1.8e-07 apart (peak |x| 5.8e+04); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:control.y1"
+  - key: "forbes2012/tracking/*.mcap:/control.y1"
     rtol: 0.0
     atol: 4.0e-8
     measured: {rel: 3.5e-5, abs: 3.9e-9}
     reason: "Round-off level: control.y1 of the Forbes 2012 ideal, filtered and testbed (hybrid) simulations. At most 3.9e-09 apart (peak |x| 3.9e+02); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:error.e"
+  - key: "forbes2012/tracking/*.mcap:/error.e"
     rtol: 0.0
     atol: 1.8e-9
     measured: {rel: 2.6e-5, abs: 1.7e-10}
     reason: "Round-off level: error.e of the Forbes 2012 ideal, filtered and testbed (hybrid) simulations. At most 1.7e-10 apart (peak |x| 10); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:error.e_dot"
+  - key: "forbes2012/tracking/*.mcap:/error.e_dot"
     rtol: 0.0
     atol: 5.1e-8
     measured: {rel: 0.00026, abs: 5.1e-9}
     reason: "Round-off level: error.e_dot of the Forbes 2012 ideal, filtered and testbed (hybrid) simulations. At most 5.1e-09 apart (peak |x| 4.9e+02); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:tip.rho"
+  - key: "forbes2012/tracking/*.mcap:/tip.rho"
     rtol: 0.0
     atol: 1.8e-9
     measured: {rel: 4.6e-7, abs: 1.7e-10}
     reason: "Round-off level: tip.rho of the Forbes 2012 ideal, filtered and testbed (hybrid) simulations. At most 1.7e-10 apart (peak |x| 10); atol = 10x."
-  - key: "forbes2012/tracking/*.mcap:tip.rho_dot"
+  - key: "forbes2012/tracking/*.mcap:/tip.rho_dot"
     rtol: 0.0
     atol: 5.1e-8
     measured: {rel: 6.9e-5, abs: 5.1e-9}

@@ -39,7 +39,7 @@ three components of the file's path on side A (``<paper>/<result>/<name>`` in a 
 
 - a summary value, element by element: ``forbes2011/table2/summary.json:values.h_optimized[2][0]``
   (``[i]`` a list index, ``.name`` a mapping key: ``values.starts.eq7.J2``);
-- an MCAP field, the whole column: ``forbes2011/table2/responses_optimized.mcap:n5_nominal.u``
+- an MCAP field, the whole column: ``forbes2011/table2/responses_optimized.mcap:/n5_nominal.u``
   (``<topic>.<field>``, the topic verbatim, e.g. ``/forbes2011.forbes2011_full_order_alpha``).
 
 In a key glob ``*`` matches any run of characters (``/``, ``.``, ``[`` and ``]`` included) and

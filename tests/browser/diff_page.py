@@ -61,7 +61,7 @@ def _series(n: int, scale: float):
     from replicate.runtime.result import Series
 
     t = np.linspace(0.0, 2.0, n)
-    return Series("lengths", t, {"state": {"x": scale * np.sin(3 * t), "q": np.column_stack([t, scale * t ** 2])}},
+    return Series("lengths", t, {"/state": {"x": scale * np.sin(3 * t), "q": np.column_stack([t, scale * t ** 2])}},
                   units={"x": "rad", "q": "rad"}, solver={"method": "exact"})
 
 

@@ -75,7 +75,7 @@ def test_dc_gain_about_10_db(res):
 def test_series_and_systems(res):
     r = res["third_order"]
     (s,) = r.series
-    assert set(s.channels) == {"nominal", "tip_mass_x1.5"}
-    assert abs(s.channels["nominal"]["rho"][0] - np.pi / 4) < 1e-12
+    assert set(s.channels) == {"/nominal", "/tip_mass_x1p5"}
+    assert abs(s.channels["/nominal"]["rho"][0] - np.pi / 4) < 1e-12
     assert set(r.systems) == {"plant", "controller", "closed_loop"}
     assert len(res["table2"].systems["designs"]) == 5

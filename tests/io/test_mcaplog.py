@@ -1,4 +1,5 @@
-"""MCAP run logs: round trip, determinism, atomic writes, one-line errors."""
+"""MCAP run logs: round trip, determinism, atomic writes, one-line errors; the naming rule of
+topics, the time epoch and the units of the schemas (issue 32)."""
 import json
 
 import numpy as np
@@ -6,12 +7,13 @@ import pytest
 from numpy.testing import assert_allclose
 
 from replicate.runtime.result import Series
-from replicate.io.mcaplog import LIBRARY, LogError, read_log, to_ns, write_series
+from replicate.io.mcaplog import (LIBRARY, TIME_EPOCH_NS, LogError, TopicError, check_topic, read_log, to_ns,
+                                   topic_name, write_series)
 
 
 def _series(n=50):
     t = np.linspace(0, 1, n)
-    return Series("run", t, {"plant": {"x": np.sin(t), "v": np.cos(t)}, "ctrl": {"u": -t, "w": np.c_[t, 2 * t]}},
+    return Series("run", t, {"/plant": {"x": np.sin(t), "v": np.cos(t)}, "/ctrl": {"u": -t, "w": np.c_[t, 2 * t]}},
                   units={"x": "rad", "v": "rad/s", "u": "N m", "w": "m"}, solver={"method": "test"})
 
 
@@ -20,9 +22,9 @@ def test_round_trip(tmp_path):
     write_series(tmp_path / "a.mcap", s, {"provenance": {"git_commit": "abc"}, "parameters": {"k": 1.0}},
                  {"config.yaml": b"a: 1\n"})
     log = read_log(tmp_path / "a.mcap")
-    assert_allclose(log.field("plant", "x"), np.sin(s.t), rtol=0, atol=0)
-    assert_allclose(log.field("ctrl", "w"), np.c_[s.t, 2 * s.t], rtol=0, atol=0)
-    assert list(log.channels["plant"]["log_time"]) == [to_ns(t) for t in s.t]
+    assert_allclose(log.field("/plant", "x"), np.sin(s.t), rtol=0, atol=0)
+    assert_allclose(log.field("/ctrl", "w"), np.c_[s.t, 2 * s.t], rtol=0, atol=0)
+    assert list(log.channels["/plant"]["log_time"]) == [to_ns(t) for t in s.t]  # simulation time, as written
     assert json.loads(log.metadata["parameters"]["k"]) == 1.0
     assert log.metadata["provenance"]["git_commit"] == "abc"
     assert log.attachments["config.yaml"] == b"a: 1\n"
@@ -36,10 +38,12 @@ def test_schema_and_library(tmp_path):
         r = make_reader(fh)
         assert r.get_header().library == LIBRARY
         schemas = {s.name: s for s in r.get_summary().schemas.values()}
-    assert set(schemas) == {"plant", "ctrl"}
+    assert set(schemas) == {"/plant", "/ctrl"}
     assert all(s.encoding == "jsonschema" for s in schemas.values())
-    props = json.loads(schemas["plant"].data)["properties"]
-    assert props["x"]["description"] == "rad"
+    props = json.loads(schemas["/plant"].data)["properties"]
+    assert props["x"] == {"type": "number", "unit": "rad"}  # one type name: Foxglove reads no type lists
+    assert json.loads(schemas["/ctrl"].data)["properties"]["w"] == {"type": "array", "items": {"type": "number"},
+                                                                   "unit": "m"}
 
 
 def test_deterministic_bytes(tmp_path):
@@ -50,8 +54,9 @@ def test_deterministic_bytes(tmp_path):
 
 def test_non_finite_becomes_null(tmp_path):
     t = np.arange(3.0)
-    write_series(tmp_path / "a.mcap", Series("r", t, {"c": {"x": np.array([1.0, np.inf, np.nan])}}), {})
-    x = read_log(tmp_path / "a.mcap").field("c", "x")
+    write_series(tmp_path / "a.mcap", Series("r", t, {"/c": {"x": np.array([1.0, np.inf, np.nan])}}, units={"x": "m"}),
+                 {})
+    x = read_log(tmp_path / "a.mcap").field("/c", "x")
     assert x[0] == 1.0 and np.isnan(x[1]) and np.isnan(x[2])
 
 
@@ -98,29 +103,30 @@ def old_write_series(path, series, metadata, attachments=(), chunk_size=1 << 20)
 
     from mcap.writer import CompressionType, Writer
 
-    from replicate.io.mcaplog import LIBRARY, PROFILE, _clean, _schema, atomic_write_bytes
+    from replicate.io.mcaplog import (LIBRARY, PROFILE, TIME_EPOCH_NS, _clean, _metadata_records, _schema,
+                                      atomic_write_bytes)
 
     buf = io.BytesIO()
     writer = Writer(buf, compression=CompressionType.ZSTD, chunk_size=chunk_size, enable_data_crcs=True)
     writer.start(profile=PROFILE, library=LIBRARY)
-    t_ns = [to_ns(t) for t in np.asarray(series.t, dtype=float)]
+    # issue 32: the file layout of today (epoch, the time record, units); the messages as before
+    t_ns = [TIME_EPOCH_NS + to_ns(t) for t in np.asarray(series.t, dtype=float)]
     for topic in sorted(series.channels):
         fields = series.channels[topic]
         keys = sorted(fields)
-        sid = writer.register_schema(name=topic, encoding="jsonschema", data=_schema(topic, fields, series.units))
+        sid = writer.register_schema(name=topic, encoding="jsonschema",
+                                     data=_schema(topic, fields, series.units, series.descriptions))
         cid = writer.register_channel(topic=topic, message_encoding="json", schema_id=sid)
         cols = {k: np.asarray(fields[k]).tolist() for k in keys}
         for i, ns in enumerate(t_ns):
             msg = {k: _clean(cols[k][i]) for k in keys}
             writer.add_message(cid, log_time=ns, publish_time=ns, sequence=i,
                                data=json.dumps(msg, sort_keys=True, allow_nan=False).encode())
-    for name in sorted(metadata):
-        rec = metadata[name]
-        writer.add_metadata(name, {k: v if isinstance(v, str) else json.dumps(v, sort_keys=True, default=str)
-                                   for k, v in sorted(rec.items())})
+    for name, rec in _metadata_records(series, metadata).items():
+        writer.add_metadata(name, rec)
     for name in sorted(attachments):
-        writer.add_attachment(create_time=0, log_time=0, name=name, media_type="application/yaml",
-                              data=attachments[name])
+        writer.add_attachment(create_time=TIME_EPOCH_NS, log_time=TIME_EPOCH_NS, name=name,
+                              media_type="application/yaml", data=attachments[name])
     writer.finish()
     atomic_write_bytes(Path(path), buf.getvalue())
 
@@ -203,11 +209,13 @@ def _synthetic(n, topics=3, seed=0):
         x = rng.standard_normal((n, 4)) * 10.0 ** rng.integers(-5, 5, size=(n, 4))
         x[rng.random((n, 4)) < 0.01] = np.nan
         x[rng.random((n, 4)) < 0.005] = -np.inf
-        channels[f"topic{j}"] = {"rho": x[:, 0], "rhodot": x[:, 1], "u": x[:, 2], "w": x[:, 2:], "k": np.arange(n)}
+        channels[f"/topic{j}"] = {"rho": x[:, 0], "rhodot": x[:, 1], "u": x[:, 2], "w": x[:, 2:], "k": np.arange(n)}
     cols = _adversarial_columns(n)
-    channels["odd"] = {k: cols[k] for k in ("b", "obj", "i2d", "f2d_none", "ld", "f16")}
-    channels["empty"] = {}
-    return Series("syn", t, channels, units={"rho": "rad", "u": "N m"}, solver={"method": "syn"})
+    odd = ("b", "obj", "i2d", "f2d_none", "ld", "f16")
+    channels["/odd"] = {k: cols[k] for k in odd}
+    channels["/empty"] = {}
+    units = dict({"rho": "rad", "rhodot": "rad/s", "u": "N m", "w": "N m", "k": "1"}, **{k: "1" for k in odd})
+    return Series("syn", t, channels, units=units, solver={"method": "syn"}, descriptions={"k": "sample count"})
 
 
 def _chunk_count(path) -> int:
@@ -252,7 +260,7 @@ def test_same_bytes_as_old_writer_past_the_default_chunk_size(tmp_path):
 
 @pytest.mark.parametrize("bad", [np.array([1 + 2j, 3j]), np.array(["1.5", "x"]), np.array([{"a": 1}, None])])
 def test_unencodable_fields_fail_as_before(tmp_path, bad):
-    s = Series("bad", np.arange(2.0), {"c": {"x": bad}})
+    s = Series("bad", np.arange(2.0), {"/c": {"x": bad}}, units={"x": "1"})
     with pytest.raises((TypeError, ValueError)) as old:
         old_write_series(tmp_path / "old.mcap", s, {})
     with pytest.raises(type(old.value)):
@@ -263,7 +271,8 @@ def test_unencodable_fields_fail_as_before(tmp_path, bad):
 def _rebuilt_series(path):
     """The Series, metadata and attachments a log of write_series was written from, recovered
     from the log: JSON floats are exact reprs, null was non-finite, metadata values are the
-    strings stored, units are the schemas' descriptions and t is log_time (exact in [ns])."""
+    strings stored (the writer's own ``time`` record gives the time axis), units and
+    descriptions are the schemas' and t is read_log's log_time (exact in [ns])."""
     from pathlib import Path
 
     from mcap.reader import make_reader
@@ -271,13 +280,18 @@ def _rebuilt_series(path):
     log = read_log(path)
     with open(path, "rb") as fh:
         schemas = make_reader(fh).get_summary().schemas.values()
-    units = {k: p["description"] for s in schemas for k, p in json.loads(s.data)["properties"].items()}
+    props = {k: p for s in schemas for k, p in json.loads(s.data)["properties"].items()}
+    units = {k: p["unit"] for k, p in props.items()}
+    notes = {k: p["description"] for k, p in props.items() if "description" in p}
     channels, t = {}, np.zeros(0)
     for topic, cols in log.channels.items():
         cols = dict(cols)
         t = cols.pop("log_time") / 1e9
         channels[topic] = cols
-    return Series(Path(path).stem, t, channels, units=units), log.metadata, log.attachments
+    meta = dict(log.metadata)
+    axis = meta.pop("time")["time_axis"]
+    return (Series(Path(path).stem, t, channels, units=units, descriptions=notes, time_axis=axis), meta,
+            log.attachments)
 
 
 @pytest.mark.slow
@@ -290,5 +304,144 @@ def test_results_rewritten_byte_for_byte(root, tmp_path):
     for p in files:
         series, meta, att = _rebuilt_series(p)
         assert all(np.array_equal(c["log_time"], [to_ns(t) for t in series.t]) for c in read_log(p).channels.values())
+        assert _raw_times(p) == {(TIME_EPOCH_NS + to_ns(t),) * 2 for t in series.t}, p
         write_series(tmp_path / "a.mcap", series, meta, att)
         assert (tmp_path / "a.mcap").read_bytes() == p.read_bytes(), p
+
+
+# ------------------------------------------------------------------ issue 32: topics, time epoch, units
+def _raw_times(path) -> set:
+    """``{(log_time, publish_time)}`` of every message as stored in the file (mcap's own reader)."""
+    from mcap.reader import make_reader
+
+    with open(path, "rb") as fh:
+        return {(m.log_time, m.publish_time) for _, _, m in make_reader(fh).iter_messages()}
+
+
+@pytest.mark.parametrize("name, topic", [("n1_tip_mass_x1.5", "/n1_tip_mass_x1p5"), ("nominal", "/nominal"),
+                                         ("/forbes2011", "/forbes2011"), ("a.b.c", "/apbpc"), ("/x/y_2", "/x/y_2")])
+def test_topic_name_adds_the_slash_and_turns_dots_into_p(name, topic):
+    assert topic_name(name) == topic
+    assert check_topic(topic) == topic and topic_name(topic) == topic  # the rule is idempotent
+
+
+@pytest.mark.parametrize("bad", ["tip", "/tip.x", "/a b", "//a", "/a/", "/", "", "/a-b", "/Größe", 3])
+def test_check_topic_refuses_a_name_off_the_rule_in_one_line(bad):
+    with pytest.raises(TopicError, match="naming rule") as exc:
+        check_topic(bad)
+    assert "\n" not in str(exc.value)
+
+
+@pytest.mark.parametrize("name", ["a b", "x-1", "é"])
+def test_topic_name_refuses_what_the_rule_cannot_map(name):
+    with pytest.raises(TopicError, match="naming rule"):
+        topic_name(name)
+
+
+@pytest.mark.parametrize("channels, units, match", [
+    ({"plant": {"x": np.zeros(3)}}, {"x": "m"}, "topic 'plant' breaks the naming rule"),
+    ({"/tip_mass_x1.5": {"x": np.zeros(3)}}, {"x": "m"}, "topic '/tip_mass_x1.5' breaks"),
+    ({"/p": {"x": np.zeros(3)}}, {}, r"field /p.x has no unit"),
+    ({"/p": {"x": np.zeros(3)}}, {"x": ""}, r"field /p.x has no unit"),
+    ({"/p": {"x": np.zeros(3)}}, {"x": "-"}, r"field /p.x has no unit"),
+    ({"/p": {"a.b": np.zeros(3)}}, {"a.b": "m"}, "field /p.a.b: a field name is an identifier"),
+    ({"/p": {"log_time": np.zeros(3)}}, {"log_time": "s"}, "other than log_time"),
+])
+def test_writer_refuses_a_bad_topic_field_or_unit_and_writes_nothing(tmp_path, channels, units, match):
+    with pytest.raises(TopicError, match=match) as exc:
+        write_series(tmp_path / "a.mcap", Series("r", np.arange(3.0), channels, units=units), {})
+    assert "\n" not in str(exc.value) and not list(tmp_path.iterdir())
+
+
+def test_time_record_is_the_writers_own(tmp_path):
+    with pytest.raises(ValueError, match="'time' is the writer's own"):
+        write_series(tmp_path / "a.mcap", _series(), {"time": {"x": 1}})
+    assert not list(tmp_path.iterdir())
+
+
+def test_log_time_is_the_epoch_plus_simulation_time(tmp_path):
+    """In the file: log_time = publish_time = 2000-01-01T00:00:00Z + t, the record ``time`` says
+    so, attachments sit at the epoch; read_log returns t again."""
+    from mcap.reader import make_reader
+
+    s = _series(7)
+    write_series(tmp_path / "a.mcap", s, {"provenance": {"x": "1"}}, {"config.yaml": b"a: 1\n"})
+    assert TIME_EPOCH_NS == 946_684_800_000_000_000  # 2000-01-01T00:00:00Z (docs/formats.md)
+    assert _raw_times(tmp_path / "a.mcap") == {(TIME_EPOCH_NS + to_ns(t),) * 2 for t in s.t}
+    with open(tmp_path / "a.mcap", "rb") as fh:
+        r = make_reader(fh)
+        stats = r.get_summary().statistics
+        (att,) = list(r.iter_attachments())
+    assert stats.message_start_time == TIME_EPOCH_NS and stats.message_end_time == TIME_EPOCH_NS + to_ns(s.t[-1])
+    assert att.log_time == att.create_time == TIME_EPOCH_NS
+    log = read_log(tmp_path / "a.mcap")
+    assert log.metadata["time"] == {"time_epoch_ns": "946684800000000000", "time_axis": "simulation time [s]"}
+    assert list(log.channels["/ctrl"]["log_time"]) == [to_ns(t) for t in s.t]
+    assert list(read_log(tmp_path / "a.mcap", metadata=False).channels["/ctrl"]["log_time"]) == [to_ns(t) for t in s.t]
+    s2 = Series("s", np.arange(3.0), {"/p": {"x": np.zeros(3)}}, units={"x": "1"}, time_axis="sample index")
+    write_series(tmp_path / "b.mcap", s2, {})
+    assert read_log(tmp_path / "b.mcap").metadata["time"]["time_axis"] == "sample index"
+
+
+def _foreign_log(path, meta=None, times=(0, 10, 20)):
+    """A log written by mcap's Writer alone (an older log of ours, or another producer)."""
+    from mcap.writer import Writer
+
+    with open(path, "wb") as fh:
+        w = Writer(fh)
+        w.start(profile="", library="other")
+        cid = w.register_channel(topic="plain", message_encoding="json", schema_id=0)
+        for i, t in enumerate(times):
+            w.add_message(cid, log_time=t, publish_time=t, sequence=i, data=json.dumps({"x": i}).encode())
+        if meta is not None:
+            w.add_metadata("time", meta)
+        w.finish()
+    return path
+
+
+def test_a_log_without_the_time_record_has_epoch_zero(tmp_path):
+    log = read_log(_foreign_log(tmp_path / "old.mcap"))
+    assert log.channels["plain"]["log_time"].tolist() == [0, 10, 20] and log.metadata == {}
+    other = read_log(_foreign_log(tmp_path / "o.mcap", {"time_axis": "x"}, times=(5, 6, 7)))
+    assert other.channels["plain"]["log_time"].tolist() == [5, 6, 7]  # no time_epoch_ns: epoch 0
+    shifted = read_log(_foreign_log(tmp_path / "s.mcap", {"time_epoch_ns": "1000"}, times=(1000, 1010, 1500)))
+    assert shifted.channels["plain"]["log_time"].tolist() == [0, 10, 500]
+
+
+@pytest.mark.parametrize("bad", ["", "abc", "1.5e9", "-5", "99999999999999999999", " 12x"])
+def test_a_malformed_epoch_is_a_one_line_error(tmp_path, bad):
+    p = _foreign_log(tmp_path / "b.mcap", {"time_epoch_ns": bad})
+    for metadata in (True, False):
+        with pytest.raises(LogError, match="time_epoch_ns") as exc:
+            read_log(p, metadata=metadata)
+        assert "\n" not in str(exc.value) and str(p) in str(exc.value)
+
+
+def _built_logs(root):
+    files = [p for p in sorted((root / "results").rglob("*.mcap")) if not p.name.startswith(".")]
+    if not files:
+        pytest.skip("no results/ logs (run the DAG first)")
+    return files
+
+
+def test_every_built_log_follows_the_topic_rule_and_the_epoch(root):
+    """Every log under results/: topics obey the rule, fields are identifiers, the time record
+    states the epoch (and samples.mcap its sample-index axis), messages sit at epoch + t."""
+    import re
+
+    from mcap.reader import make_reader
+
+    for p in _built_logs(root):
+        with open(p, "rb") as fh:
+            r = make_reader(fh)
+            summary = r.get_summary()
+            meta = {m.name: dict(m.metadata) for m in r.iter_metadata()}
+        topics = [c.topic for c in summary.channels.values()]
+        assert all(check_topic(t) == t for t in topics), (p, topics)
+        for s in summary.schemas.values():
+            assert all(re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", k) for k in json.loads(s.data)["properties"]), p
+        assert meta["time"]["time_epoch_ns"] == str(TIME_EPOCH_NS), p
+        want = "sample index" if p.name == "samples.mcap" else "simulation time [s]"
+        assert meta["time"]["time_axis"] == want, p
+        if summary.statistics.message_count:
+            assert summary.statistics.message_start_time >= TIME_EPOCH_NS, p

@@ -358,8 +358,8 @@ def fuzz_seeds(workdir: Path) -> list[Path]:
     t = np.arange(n) * 1e-3
     x = rng.standard_normal((n, 3))
     x[::97, 1] = np.nan
-    big = Series("synthetic", t, {"state": {"x": x, "e": rng.standard_normal(n)},
-                                  "input": {"u": np.cumsum(rng.standard_normal(n))}},
+    big = Series("synthetic", t, {"/state": {"x": x, "e": rng.standard_normal(n)},
+                                  "/input": {"u": np.cumsum(rng.standard_normal(n))}},
                  units={"x": "rad", "e": "rad", "u": "N m"}, solver={"method": "none"})
     meta = {"provenance": {"git_commit": "0" * 40}, "parameters": {"J1": 1.0}}
     write_series(workdir / "synthetic.mcap", big, meta, {"config.yaml": b"papers: [x]\n"})

@@ -69,9 +69,10 @@ def test_stale_temporary_files_of_a_killed_run_are_removed(tmp_path):
     stale.write_bytes(b"\x89MCAP0\r\n half")
     other = tmp_path / ".ff.mcap.k1ll3d.tmp"  # another output's leftover is not touched by this write
     other.write_bytes(b"x")
-    write_series(tmp_path / "pd.mcap", Series("pd", np.arange(3.0), {"y": {"v": np.ones(3)}}), {}, {})
+    write_series(tmp_path / "pd.mcap", Series("pd", np.arange(3.0), {"/y": {"v": np.ones(3)}}, units={"v": "1"}), {},
+                 {})
     assert not stale.exists() and other.exists()
-    assert read_log(tmp_path / "pd.mcap").channels["y"]["v"].tolist() == [1.0, 1.0, 1.0]
+    assert read_log(tmp_path / "pd.mcap").channels["/y"]["v"].tolist() == [1.0, 1.0, 1.0]
 
 
 def test_outputs_get_the_usual_permissions(tmp_path):
@@ -82,7 +83,8 @@ def test_outputs_get_the_usual_permissions(tmp_path):
 
 
 def test_logs_carry_a_data_section_crc(tmp_path):
-    write_series(tmp_path / "a.mcap", Series("a", np.arange(4.0), {"y": {"v": np.arange(4.0)}}), {"m": {"k": 1}}, {})
+    write_series(tmp_path / "a.mcap", Series("a", np.arange(4.0), {"/y": {"v": np.arange(4.0)}}, units={"v": "1"}),
+                 {"m": {"k": 1}}, {})
     end, checked = mcap_reader.data_section_end((tmp_path / "a.mcap").read_bytes())
     assert checked and end > 0
 

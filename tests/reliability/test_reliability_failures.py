@@ -98,7 +98,7 @@ def forced_result(monkeypatch):
             x = np.asarray(fn(), dtype=float)  # a failure raises before any value exists
             t = np.arange(3.0)
             return Result(values={"x": float(np.ravel(x)[0])},
-                          series=(Series("run", t, {"out": {"x": t}}),))
+                          series=(Series("run", t, {"/out": {"x": t}}, units={"x": "s"}),))
 
         mod.compute = compute
         return entry

@@ -225,19 +225,19 @@ def setup(options, data_dir, needs, row: int | None = None) -> Setup:
 
 def series(name: str, run: Run, law: str, mu: float, Ts: float) -> Series:
     ch = {
-        "trajectory": {"rho_d": run.rho_d},
-        "plant": {"theta1": run.theta[:, 0], "theta2": run.theta[:, 1], "theta3": run.theta[:, 2]},
-        "measured": {"rho_mu": run.rho_mu},
-        "errors": {"tip_error": run.tip_error, "rho_mu_error": run.rho_mu_error},
-        "control": {"f": run.f},
+        "/trajectory": {"rho_d": run.rho_d},
+        "/plant": {"theta1": run.theta[:, 0], "theta2": run.theta[:, 1], "theta3": run.theta[:, 2]},
+        "/measured": {"rho_mu": run.rho_mu},
+        "/errors": {"tip_error": run.tip_error, "rho_mu_error": run.rho_mu_error},
+        "/control": {"f": run.f},
     }
     units = {"rho_d": "rad", "theta1": "rad", "theta2": "rad", "theta3": "rad", "rho_mu": "rad",
              "tip_error": "rad", "rho_mu_error": "rad", "f": "N m"}
     if law.startswith("adaptive"):
-        ch["estimates"] = {"M_t_hat": run.a_hat[:, 0]}
+        ch["/estimates"] = {"M_t_hat": run.a_hat[:, 0]}
         units["M_t_hat"] = "kg m^2"
         if run.a_hat.shape[1] > 1:
-            ch["estimates"]["D_t_hat"] = run.a_hat[:, 1]
+            ch["/estimates"]["D_t_hat"] = run.a_hat[:, 1]
             units["D_t_hat"] = "N m s/rad"
     return Series(name, run.t, ch, units, solver={
         "method": "exact ZOH discretization (matrix exponential) between samples", "Ts": Ts,

@@ -143,10 +143,13 @@ def robustness_map(Pm, Kp: float, Ac, Bc, Cc):
 
 
 def to_series(name: str, responses: dict) -> Series:
-    """One MCAP file: topic per design label, fields rho [m], rhodot [m/s], rho_mu [m], u [N]."""
+    """One MCAP file: topic per design label (``topic_name``: ``n5_tip_mass_x1.5`` ->
+    ``/n5_tip_mass_x1p5``), fields rho [m], rhodot [m/s], rho_mu [m], u [N]."""
+    from replicate.io.mcaplog import topic_name
+
     labels = list(responses)
     t = responses[labels[0]][0]
-    channels = {lab: {k: np.asarray(v) for k, v in responses[lab][1].items()} for lab in labels}
+    channels = {topic_name(lab): {k: np.asarray(v) for k, v in responses[lab][1].items()} for lab in labels}
     return Series(name, t, channels, units={"rho": "m", "rhodot": "m/s", "rho_mu": "m", "u": "N"},
                   solver={"method": "exact matrix exponential (free response)", "dt": float(t[1] - t[0])})
 

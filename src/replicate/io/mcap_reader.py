@@ -8,7 +8,10 @@ CRC before anything is decoded), Message records are unpacked with one ``struct`
 alone, chunks are decompressed and CRC-checked as mcap does; each channel's JSON payloads
 are decoded in one scan (``json.loads``' scanner from each payload's known offset, falling
 back to ``json.loads`` per message), and the columns are built in one pass over the
-messages.
+messages. ``log_time`` is returned relative to the epoch the file states in its metadata
+record ``time`` (key ``time_epoch_ns``, :data:`TIME_RECORD`, :data:`EPOCH_KEY`; the pipeline's
+logs are written at 2000-01-01T00:00:00Z plus simulation time, :mod:`replicate.io.mcaplog`);
+a file without that record has epoch 0 (older logs, other producers), and is read as before.
 
 Reference: mcap's pure-Python ``mcap.stream_reader.StreamReader`` (every record and CRC
 checked by mcap), ``json.loads`` once per message, and the column rules read_log always
@@ -31,7 +34,11 @@ import numpy as np
 
 from replicate.errors import InputError
 
-__all__ = ["LogError", "MAGIC", "data_section_end", "read"]
+__all__ = ["LogError", "MAGIC", "TIME_RECORD", "EPOCH_KEY", "data_section_end", "read"]
+
+#: The metadata record, and its key, that states the epoch of a log's ``log_time`` [ns since
+#: 1970-01-01T00:00:00Z, a decimal integer string]; ``read`` subtracts it from every log_time.
+TIME_RECORD, EPOCH_KEY = "time", "time_epoch_ns"
 
 
 class LogError(InputError):
@@ -87,8 +94,9 @@ def read(path, *, metadata: bool = True) -> tuple[dict, dict, dict]:
     recovered). Without that CRC, chunk CRCs are checked and the file must be complete
     through its footer. Message indexes are not read (messages are taken in file order).
 
-    ``channels[topic]`` is ``{"log_time": int64 array [ns], field: array, ...}``, in the order
-    of each topic's first message, fields sorted; a field is float (JSON null -> nan), else a
+    ``channels[topic]`` is ``{"log_time": int64 array [ns], field: array, ...}`` (``log_time``
+    minus the epoch of the metadata record ``time``, key ``time_epoch_ns``: 0 without one), in
+    the order of each topic's first message, fields sorted; a field is float (JSON null -> nan), else a
     2-D float array of equal-length lists, else object; ``metadata`` and ``attachments`` are
     empty unless ``metadata``.
 
@@ -123,7 +131,7 @@ def _read(path: Path, metadata: bool) -> tuple[dict, dict, dict]:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {msg[:160]})") from None
     try:
-        return _columns(raw, times, path), walk.meta, walk.att
+        return _columns(raw, times, path, walk.epoch), walk.meta, walk.att
     except (TypeError, ValueError, OverflowError) as exc:  # only for logs without a CRC: ours are verified
         raise LogError(f"{path}: messages do not form columns ({type(exc).__name__}: {str(exc)[:160]})") from None
 
@@ -143,7 +151,8 @@ class _Walk:
 
     ``topics[topic] = (log_times, payloads)`` (lists, in the order of each topic's first
     message, as a reader going message by message would build them); ``meta`` and ``att``
-    hold metadata records and attachments when ``metadata`` is true.
+    hold metadata records and attachments when ``metadata`` is true; ``epoch`` is the
+    ``time_epoch_ns`` of a ``time`` metadata record (read whether or not ``metadata``), else 0.
     """
 
     def __init__(self, path: Path, data: bytes, crc_checked: bool, metadata: bool):
@@ -154,6 +163,7 @@ class _Walk:
         self.topics: dict[str, tuple[list, list]] = {}
         self.meta: dict = {}
         self.att: dict = {}
+        self.epoch = 0
         from mcap import records as r
 
         #: the record types mcap's StreamReader parses (MessageIndex aside), by opcode
@@ -240,6 +250,8 @@ class _Walk:
             chunk = _chunk_data(rec)
             self.records(chunk, 0, len(chunk), f"chunk at byte {pos}", in_chunk=True)
         elif isinstance(rec, r.Metadata):
+            if rec.name == TIME_RECORD and EPOCH_KEY in rec.metadata:
+                self.epoch = _epoch(self.path, rec.metadata[EPOCH_KEY])
             if self.metadata:
                 self.meta[rec.name] = dict(rec.metadata)
         elif isinstance(rec, r.Attachment):
@@ -252,6 +264,18 @@ class _Walk:
             if crc != rec.data_section_crc:
                 raise ValueError(f"data section CRC mismatch (stored {rec.data_section_crc:#010x}, "
                                  f"computed {crc:#010x})")
+
+
+def _epoch(path: Path, text: str) -> int:
+    """``time_epoch_ns`` of a ``time`` metadata record: a decimal integer in [0, 2**63)."""
+    try:
+        epoch = int(text) if text.strip().isdigit() else None
+    except ValueError:
+        epoch = None
+    if epoch is None or epoch >= 2 ** 63:
+        raise LogError(f"{path}: metadata record {TIME_RECORD!r}: {EPOCH_KEY} = {text[:40]!r} is not an integer "
+                       "number of ns in [0, 2**63)")
+    return epoch
 
 
 class _Body(io.BytesIO):
@@ -345,13 +369,15 @@ def _column(vals: list) -> np.ndarray:
             return np.asarray(vals, dtype=object)
 
 
-def _columns(raw: dict, times: dict, path) -> dict:
-    """``{topic: {"log_time": int64 array, field: float (or object) array}}`` from decoded messages."""
+def _columns(raw: dict, times: dict, path, epoch: int = 0) -> dict:
+    """``{topic: {"log_time": int64 array, field: float (or object) array}}`` from decoded messages,
+    ``log_time`` minus ``epoch``."""
     channels = {}
     for topic, msgs in raw.items():
         if not set(map(type, msgs)) <= {dict}:
             raise LogError(f"{path}: channel {topic} has non-object JSON messages")
-        cols = {"log_time": np.asarray(times[topic], dtype=np.int64)}
+        log_time = np.asarray(times[topic], dtype=np.int64)
+        cols = {"log_time": log_time - epoch if epoch else log_time}
         keys = sorted(msgs[0]) if msgs else []
         try:  # every message with the same keys (ours): one pass over the messages for all fields
             if set(map(len, msgs)) != {len(keys)} or not keys:

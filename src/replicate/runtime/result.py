@@ -27,6 +27,7 @@ from typing import Any, Iterator, Mapping
 import numpy as np
 
 from replicate.errors import ComputeError  # noqa: F401  (re-exported: results raise it from here)
+from replicate.io.mcaplog import SIMULATION_TIME
 from replicate.io.systems import system
 
 __all__ = ["Series", "Values", "Result", "MissingUnitError", "ComputeError", "system_dict"]
@@ -43,14 +44,22 @@ class Series:
     name : str
         File stem: ``results/<paper>/<result>/<name>.mcap``.
     t : ndarray, shape (N,)
-        Simulation time [s], non-decreasing.
+        Simulation time [s], non-decreasing (or what ``time_axis`` says it is).
     channels : mapping
         ``{topic: {field: array}}``; each array has length N (scalars per sample) or
-        shape (N, k) (a small vector per sample).
+        shape (N, k) (a small vector per sample). Topic names obey the rule of the logs
+        (:func:`replicate.io.mcaplog.topic_name`: ``/`` first, no dots); field names are
+        identifiers.
     units : mapping
-        ``{field: unit}`` for the fields (SI).
+        ``{field: unit}`` for every field (SI; ``"1"`` for a dimensionless one): the writer
+        refuses a field without one, and stores it in the schema keyword ``unit``.
     solver : mapping
         Integrator or discretization and its tolerances (written to MCAP metadata).
+    descriptions : mapping
+        ``{field: text}``, optional: what a field is, where its unit does not say it (the
+        schema's ``description``).
+    time_axis : str
+        What ``t`` is, for the log's metadata record ``time`` (default: simulation time [s]).
     """
 
     name: str
@@ -58,6 +67,8 @@ class Series:
     channels: Mapping[str, Mapping[str, np.ndarray]]
     units: Mapping[str, str] = field(default_factory=dict)
     solver: Mapping[str, Any] = field(default_factory=dict)
+    descriptions: Mapping[str, str] = field(default_factory=dict)
+    time_axis: str = SIMULATION_TIME
 
     def __post_init__(self):
         t = np.asarray(self.t, dtype=float)

@@ -17,7 +17,7 @@ def plot(results, png, pdf):
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for law, label in LABELS.items():
         log = read_log(results / "fig4" / f"{law}.mcap", metadata=False)
-        e = log.channels["errors"]
+        e = log.channels["/errors"]
         ax.plot(e["log_time"] * 1e-9, np.degrees(e["tip_error"]), label=label)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(r"$\theta_3 - \rho_d$ [deg]")

@@ -12,7 +12,7 @@ def plot(results, png, pdf):
     s = read_summary(results / "fig5" / "summary.json")["values"]
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for name, label in (("adaptive", r"$W = \dot v_r$"), ("adaptive2", r"$W = [\dot v_r, v_r]$")):
-        e = read_log(results / "fig5" / f"{name}.mcap", metadata=False).channels["estimates"]
+        e = read_log(results / "fig5" / f"{name}.mcap", metadata=False).channels["/estimates"]
         ax.plot(e["log_time"] * 1e-9, e["M_t_hat"] / s["M_t"], label=label)
     ax.axhline(1.0, color="k", lw=0.8, ls="--", label="true $M_t$")
     ax.set_xlabel("time [s]")

@@ -13,7 +13,7 @@ def plot(results, png, pdf):
     plt = pyplot()
     s = read_summary(results / "fig6" / "summary.json")["values"]
     log = read_log(results / "fig6" / "adaptive.mcap", metadata=False)
-    e, est = log.channels["errors"], log.channels["estimates"]
+    e, est = log.channels["/errors"], log.channels["/estimates"]
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
     t = e["log_time"] * 1e-9
     ax1.plot(t, np.degrees(e["tip_error"]), label=r"$\theta_3 - \rho_d$")

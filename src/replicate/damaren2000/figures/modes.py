@@ -25,9 +25,9 @@ def plot(results, png, pdf):
     ax1.set_ylabel("normalized angle")
     ax1.legend()
     ax1.set_title("Flexible modes (eq. 40, Table 1), undamped", fontsize=9)
-    t = log.channels["outputs"]["log_time"] * 1e-9
+    t = log.channels["/outputs"]["log_time"] * 1e-9
     for k in ("rho_mu", "rho_nc", "rho_co"):
-        ax2.plot(t, log.channels["outputs"][k], label=k)
+        ax2.plot(t, log.channels["/outputs"][k], label=k)
     ax2.set_xlabel("time [s]")
     ax2.set_ylabel("angle [rad]")
     ax2.set_title(f"PD step at mu = mu* = {s['mu_star']:.3f}, undamped, no friction", fontsize=9)

@@ -77,7 +77,7 @@ def compute(options, data_dir) -> Result:
         X[k] = x
         x = x_eq + Phi @ (x - x_eq)
     y = X @ C.T
-    series = Series("rigid_step", t, {"outputs": {"rho_mu": y[:, 0], "rho_nc": y[:, 1], "rho_co": y[:, 2]}},
+    series = Series("rigid_step", t, {"/outputs": {"rho_mu": y[:, 0], "rho_nc": y[:, 1], "rho_co": y[:, 2]}},
                     units={"rho_mu": "rad", "rho_nc": "rad", "rho_co": "rad"},
                     solver={"method": "exact matrix exponential", "dt": dt})
     from dataclasses import replace

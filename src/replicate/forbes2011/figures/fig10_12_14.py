@@ -18,7 +18,7 @@ def plot(results, png, pdf):
     fig, ax = plt.subplots(3, 2, figsize=(8.0, 7.2), sharex=True)
     for k, (res, lab, c) in enumerate(DESIGNS):
         log = read_log(results / res / "tracking.mcap", metadata=False)
-        tip, tq, el = log.channels["tip"], log.channels["torques"], log.channels["elastic"]
+        tip, tq, el = log.channels["/tip"], log.channels["/torques"], log.channels["/elastic"]
         t = tip["log_time"] * 1e-9
         rho, rd = np.asarray(tip["rho"]), np.asarray(tip["rho_d"])
         v = np.asarray(tip["rho_dot"])

@@ -3,7 +3,7 @@ Damaren 2011), one column per design, nominal and tip mass x1.5."""
 from __future__ import annotations
 
 from replicate.figures_common import pyplot, save
-from replicate.io.mcaplog import read_log
+from replicate.io.mcaplog import read_log, topic_name
 
 __all__ = ["plot"]
 
@@ -24,7 +24,7 @@ def plot(results, png, pdf):
         log = read_log(f, metadata=False)
         for j, prefix in enumerate(prefixes):
             for tag, ls in (("nominal", "-"), ("tip_mass_x1.5", "--")):
-                ch = log.channels.get(f"{prefix}{tag}")
+                ch = log.channels.get(topic_name(f"{prefix}{tag}"))
                 if ch is None:
                     continue
                 t = ch["log_time"] * 1e-9

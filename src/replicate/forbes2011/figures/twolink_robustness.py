@@ -21,7 +21,7 @@ def plot(results, png, pdf):
     for a, (res, lab, _) in zip(ax, DESIGNS):
         for stem, rl, c in RUNS:
             log = read_log(results / res / f"{stem}.mcap", metadata=False)
-            tip = log.channels["tip"]
+            tip = log.channels["/tip"]
             t = tip["log_time"] * 1e-9
             a.semilogy(t, np.maximum(np.asarray(tip["error_norm"]), 1e-7), color=c, label=rl)
         a.set_title(lab, fontsize=9)

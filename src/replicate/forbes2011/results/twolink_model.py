@@ -139,8 +139,8 @@ def compute(options, data_dir) -> Result:
     horizon = 0.1
     t, E, nfev, ok = energy_drift(arm, q0, qd0, horizon, method=ch.method, rtol=ch.rtol, atol=ch.atol)
     drift = float((E.max() - E.min()) / E[0])
-    series = Series("energy", t, {"energy": {"E": E, "E_rel_drift": (E - E[0]) / E[0]}},
-                    units={"E": "J", "E_rel_drift": ""},
+    series = Series("energy", t, {"/energy": {"E": E, "E_rel_drift": (E - E[0]) / E[0]}},
+                    units={"E": "J", "E_rel_drift": "1"}, descriptions={"E_rel_drift": "(E - E(0)) / E(0)"},
                     solver={"method": ch.method, "rtol": ch.rtol, "atol": ch.atol, "nfev": nfev})
     p08, p1 = out_pass[f"{mv.mu:g}"], out_pass["1"]
     v = Values()

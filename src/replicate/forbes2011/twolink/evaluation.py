@@ -173,19 +173,22 @@ def track_all(S: Setup, Kp, Ac, Bc, Cc, stem: str = "tracking", scales=PAYLOAD_S
         name = stem if sc == 1.0 else f"{stem}_payload{int(round(sc * 100)):03d}"
         n1 = arm.n1
         channels = {
-            "joints": {"theta": sim.q[:, :2], "theta_d": sim.theta_d, "theta_dot": sim.qd[:, :2]},
-            "tip": {"rho": sim.rho, "rho_d": sim.rho_d, "rho_dot": sim.rho_dot, "rho_d_dot": sim.rho_d_dot,
+            "/joints": {"theta": sim.q[:, :2], "theta_d": sim.theta_d, "theta_dot": sim.qd[:, :2]},
+            "/tip": {"rho": sim.rho, "rho_d": sim.rho_d, "rho_dot": sim.rho_dot, "rho_d_dot": sim.rho_d_dot,
                     "rho_mu": sim.rho_mu, "error_norm": np.linalg.norm(sim.rho - sim.rho_d, axis=1)},
-            "elastic": {"q_e1": sim.q[:, 2:2 + n1], "q_e2": sim.q[:, 2 + n1:], "q_e1_dot": sim.qd[:, 2:2 + n1],
+            "/elastic": {"q_e1": sim.q[:, 2:2 + n1], "q_e2": sim.q[:, 2 + n1:], "q_e1_dot": sim.qd[:, 2:2 + n1],
                         "q_e2_dot": sim.qd[:, 2 + n1:]},
-            "torques": {"tau": sim.tau, "tau_ff": sim.tau_ff, "tau_fb": sim.tau - sim.tau_ff},
-            "controller": {"x_c": sim.xc},
+            "/torques": {"tau": sim.tau, "tau_ff": sim.tau_ff, "tau_fb": sim.tau - sim.tau_ff},
+            "/controller": {"x_c": sim.xc},
         }
         units = {"theta": "rad", "theta_d": "rad", "theta_dot": "rad/s", "rho": "m", "rho_d": "m", "rho_dot": "m/s",
-                 "rho_d_dot": "m/s", "rho_mu": "m", "error_norm": "m", "q_e1": "m (unit-mean-square basis)",
-                 "q_e2": "m (unit-mean-square basis)", "q_e1_dot": "m/s", "q_e2_dot": "m/s", "tau": "N m",
-                 "tau_ff": "N m", "tau_fb": "N m", "x_c": "controller state"}
-        series.append(Series(name, sim.t, channels, units,
+                 "rho_d_dot": "m/s", "rho_mu": "m", "error_norm": "m", "q_e1": "m", "q_e2": "m",
+                 "q_e1_dot": "m/s", "q_e2_dot": "m/s", "tau": "N m", "tau_ff": "N m", "tau_fb": "N m", "x_c": "a.u."}
+        notes = {"q_e1": "elastic coordinates of link 1, unit-mean-square mode basis",
+                 "q_e2": "elastic coordinates of link 2, unit-mean-square mode basis",
+                 "x_c": "state of the controller realization (Ac, Bc, Cc): arbitrary units (a.u.), fixed by the "
+                        "realization"}
+        series.append(Series(name, sim.t, channels, units, descriptions=notes,
                              solver={"method": ch.method, "rtol": ch.rtol, "atol": ch.atol,
                                      "jacobian": "linearized closed loop about theta_b", "nfev": sim.nfev,
                                      "payload_scale": sc, "horizon": ch.horizon, "tb_minus_ta": ch.tb_minus_ta}))

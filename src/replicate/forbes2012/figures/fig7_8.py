@@ -16,7 +16,7 @@ def plot(results, png, pdf):
     fig, axs = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
     for run, style in (("testbed_hybrid", "-"), ("testbed_h2", "-"), ("ideal_hybrid", "--"), ("ideal_h2", "--")):
         log = read_log(results / "tracking" / f"{run}.mcap", metadata=False)
-        tip, err = log.channels.get("tip"), log.channels.get("error")
+        tip, err = log.channels.get("/tip"), log.channels.get("/error")
         if tip is None:
             continue
         t = tip["log_time"] * 1e-9

@@ -225,9 +225,9 @@ def compute(options, data_dir) -> Result:
             values[f"rms_edot_{name}{suffix}"] = None if div else _rms(rec["e_dot"])
             values[f"diverged_{name}{suffix}"] = div
             values[f"t_end_{name}{suffix}"] = float(t[-1]) if t.size else 0.0
-            chans = {"tip": {k: rec[k] for k in ("rho", "rho_dot", "rho_d", "rho_d_dot")},
-                     "error": {"e": rec["e"], "e_dot": rec["e_dot"]},
-                     "control": {"u": rec["u"], "y1": rec["y1"], "theta": rec["theta"]}}
+            chans = {"/tip": {k: rec[k] for k in ("rho", "rho_dot", "rho_d", "rho_d_dot")},
+                     "/error": {"e": rec["e"], "e_dot": rec["e_dot"]},
+                     "/control": {"u": rec["u"], "y1": rec["y1"], "theta": rec["theta"]}}
             series.append(Series(f"{kind}_{name}", t, chans, units=units_f,
                                  solver={"method": "exact ZOH discretization, fixed step", "dt": P.testbed.sample_time,
                                          "plant": kind, "controller": name, "seed": P.testbed.seed}))

@@ -27,7 +27,9 @@ the unperturbed plant's ``<c>_nominal_{alpha,cost,stable}``; and ``controllers``
 sweep order). A controller with ``design_spread: true`` (a searched optimum in a flat
 valley, issue 24) also has ``<c>_design_spread``: ``{statistic: [lo, hi]}`` over the
 members of its near-optimal set (:data:`SPREAD_STATISTICS`; each member a controller
-``<c>__m<k>`` of the sweep, evaluated on the same plants, summarized only there). The ``samples`` log (``log_time`` = sample index in seconds) has one topic
+``<c>__m<k>`` of the sweep, evaluated on the same plants, summarized only there). The ``samples`` log (time axis: the sample index, metadata ``time.time_axis = sample index``:
+sample ``i`` at ``log_time`` = epoch + ``i`` s, so ``read_log``'s ``log_time`` / 1e9 is ``i``;
+docs/formats.md) has one topic
 ``/<plant>`` per plant, one message per sample with the sampled parameters ``plant_<q>``
 and, for every controller ``<c>`` of that plant, ``<c>_alpha``, ``<c>_cost`` (null when
 unstable) and ``<c>_stable`` (a topic per plant rather than per controller: a quarter of
@@ -50,8 +52,11 @@ from replicate.robustness.sampling import draw, draws
 
 __all__ = ["SHARDS_ENV", "CHUNK", "draw", "draws", "shard_samples", "Sweeper", "evaluate", "evaluate_reference",
            "run_shard", "write_shard", "read_shards", "merge", "summarize", "compute", "wilson", "design_spread",
-           "SPREAD_STATISTICS"]
+           "SPREAD_STATISTICS", "SAMPLE_INDEX"]
 
+#: The ``time_axis`` of the ``samples`` log (its metadata record ``time``): message ``i`` is
+#: sample ``i``, at ``log_time`` = epoch + ``i`` s.
+SAMPLE_INDEX = "sample index"
 #: Space-separated shard files for ``compute`` to merge (set by the aggregate rule).
 SHARDS_ENV = "REPLICATE_ROBUSTNESS_SHARDS"
 #: the largest stack of samples evaluated at once (memory: a two-link full-order stack of
@@ -265,17 +270,19 @@ def summarize(sweep: rparams.Sweep, cols: dict, level: float):
     """Summary values, units and the ``samples`` Series from merged columns (no adapter is
     set up here: the nominal plant is sample -1); ``level``: the level of each one-sided
     bound ``_p_stable_lower``/``_upper`` (:attr:`replicate.robustness.power.Criterion.alpha`)."""
+    from replicate.io.mcaplog import topic_name
     from replicate.runtime.result import Series, Values
 
     v = Values()
     v.add("controllers", [c.name for c in sweep.swept],
           "names of the swept controllers, in order")
     n = sweep.n_samples
-    channels, field_units = {}, {}
+    channels, field_units, notes = {}, {}, {}
     for plant in sweep.plants:
         if plant.name in cols["plants"]:
-            channels[f"/{plant.name}"] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
-            field_units.update({f"plant_{d.name}": d.unit for d in plant.parameters})
+            channels[topic_name(plant.name)] = {f"plant_{q}": a[1:] for q, a in cols["plants"][plant.name].items()}
+            # a pure number ("" in data/robustness/montecarlo.yaml) is "1" in a log's schema
+            field_units.update({f"plant_{d.name}": d.unit or "1" for d in plant.parameters})
     stats = {spec.name: _statistics(cols["controllers"][spec.name], n, level) for spec in sweep.controllers}
     for spec in sweep.controllers:
         if spec.member_of:
@@ -304,10 +311,13 @@ def summarize(sweep: rparams.Sweep, cols: dict, level: float):
                   f"design; results/forbes2011/design_spread): p_stable, p_stable_lo, p_stable_hi, p_stable_lower, "
                   f"p_stable_upper [-], alpha_* "
                   f"[1/s], cost_* and nominal_cost [{mod.COST} {cu}]; null: undefined for some member}}")
-        channels[f"/{spec.plant}"].update({f"{p}_alpha": alpha, f"{p}_cost": cost, f"{p}_stable": stable.astype(float)})
-        field_units.update({f"{p}_alpha": "1/s", f"{p}_cost": f"{mod.COST} [{cu}] (NaN/null if unstable)",
-                            f"{p}_stable": "1 if alpha < 0"})
-    series = Series("samples", np.arange(n, dtype=float), channels, units=field_units,
+        channels[topic_name(spec.plant)].update({f"{p}_alpha": alpha, f"{p}_cost": cost,
+                                                 f"{p}_stable": stable.astype(float)})
+        field_units.update({f"{p}_alpha": "1/s", f"{p}_cost": "1" if cu in ("", "-") else cu, f"{p}_stable": "1"})
+        notes.update({f"{p}_alpha": "spectral abscissa of the closed loop (stable: < 0)",
+                      f"{p}_cost": f"{mod.COST} [{cu}]; null if unstable", f"{p}_stable": "1 if alpha < 0, else 0"})
+    series = Series("samples", np.arange(n, dtype=float), channels, units=field_units, descriptions=notes,
+                    time_axis=SAMPLE_INDEX,
                     solver={"method": "eigenvalues of the stacked closed-loop matrices; costs per adapter docstring",
                             "seed": sweep.seed, "n_samples": n})
     return v, series
