@@ -27,7 +27,8 @@ the unperturbed plant's ``<c>_nominal_{alpha,cost,stable}``; and ``controllers``
 sweep order). A controller with ``design_spread: true`` (a searched optimum in a flat
 valley, issue 24) also has ``<c>_design_spread``: ``{statistic: [lo, hi]}`` over the
 members of its near-optimal set (:data:`SPREAD_STATISTICS`; each member a controller
-``<c>__m<k>`` of the sweep, evaluated on the same plants, summarized only there). The ``samples`` log (time axis: the sample index, metadata ``time.time_axis = sample index``:
+``<c>__m<k>`` of the sweep, evaluated on the same plants, summarized only there). The
+``samples`` log (time axis: the sample index, metadata ``time.time_axis = sample index``:
 sample ``i`` at ``log_time`` = epoch + ``i`` s, so ``read_log``'s ``log_time`` / 1e9 is ``i``;
 docs/formats.md) has one topic
 ``/<plant>`` per plant, one message per sample with the sampled parameters ``plant_<q>``
