@@ -50,7 +50,7 @@ def _run(argv, capsys):
 
 
 def _rows(doc, field):
-    return [r for r in doc["rows"] if r["field"] == field]
+    return [r for r in doc["fields"] if r["field"] == field]
 
 
 # ------------------------------------------------------------------ MCAP vs MCAP
@@ -62,7 +62,7 @@ def test_identical_logs_exit_0(tmp_path, capsys):
     assert "equal: 0 of" in out
     doc = diff.diff_paths(a, b)
     assert doc["mode"] == "mcap" and doc["equal"]
-    assert {r["field"] for r in doc["rows"]} == {"log_time", "x", "v", "q"}
+    assert {r["field"] for r in doc["fields"]} == {"log_time", "x", "v", "q"}
 
 
 def test_change_is_located_in_time(tmp_path, capsys):
@@ -78,7 +78,7 @@ def test_change_is_located_in_time(tmp_path, capsys):
     np.testing.assert_allclose(x["max_abs"], 1e-6, rtol=1e-6, atol=0)
     ref = abs(np.sin(2 * np.pi * 0.37)) + 1e-6
     np.testing.assert_allclose(x["max_rel"], 1e-6 / ref, rtol=1e-5, atol=0)
-    assert all(r["equal"] for r in doc["rows"] if r["field"] != "x")
+    assert all(r["equal"] for r in doc["fields"] if r["field"] != "x")
 
 
 def test_tolerances_and_symmetry(tmp_path, capsys):
@@ -88,8 +88,8 @@ def test_tolerances_and_symmetry(tmp_path, capsys):
     assert _run([a, b, "--rtol", "1e-5"], capsys)[0] == 0
     assert _run([a, b, "--atol", "5e-7"], capsys)[0] == 1
     ab, ba = diff.diff_paths(a, b), diff.diff_paths(b, a)
-    assert [(r["field"], r["max_abs"], r["first_index"]) for r in ab["rows"]] == \
-        [(r["field"], r["max_abs"], r["first_index"]) for r in ba["rows"]]
+    assert [(r["field"], r["max_abs"], r["first_index"]) for r in ab["fields"]] == \
+        [(r["field"], r["max_abs"], r["first_index"]) for r in ba["fields"]]
 
 
 def test_default_tolerance_flags_tiny_real_change(tmp_path):
@@ -125,7 +125,7 @@ def test_vector_field_length_and_channel_mismatch(tmp_path):
 
     more = _write(tmp_path / "more.mcap", _series(extra_channel=True))
     doc = diff.diff_paths(a, more)
-    (u,) = [r for r in doc["rows"] if r["channel"] == "control"]
+    (u,) = [r for r in doc["fields"] if r["channel"] == "control"]
     assert u["note"] == "only in B" and not doc["equal"]
 
 
@@ -224,7 +224,7 @@ def test_summary_values_compared_not_provenance(tmp_path):
     assert diff.diff_paths(a, b)["equal"]
     c = _summary(tmp_path / "c.json", dict(v, m=[[1.0, 2.5], [3.0, None]], flag=False))
     doc = diff.diff_paths(a, c)
-    bad = {r["field"] for r in doc["rows"] if not r["equal"]}
+    bad = {r["field"] for r in doc["fields"] if not r["equal"]}
     assert bad == {"m", "flag"}
     (m,) = _rows(doc, "m")
     np.testing.assert_allclose(m["max_abs"], 0.5, rtol=1e-12, atol=0)
@@ -244,17 +244,20 @@ def test_tree_mode_ignores_figures_reports_logs(tmp_path, capsys):
         (tmp_path / side / "logs").mkdir()
         (tmp_path / side / "logs" / "x.mcap").write_bytes(side.encode())  # ignored (not even read)
         write_json(r / "check.json", {"side": side}, schema=None)  # not a check file: the diff must skip it
-    rc, out, _ = _run([tmp_path / "A", tmp_path / "B"], capsys)
+    rc, out, _ = _run([tmp_path / "A", tmp_path / "B", "--fields"], capsys)
     assert rc == 0, out
-    assert "paper/res/run.mcap" in out and "paper/res/summary.json" in out and "report.json" not in out
+    assert "paper/res/run.mcap" in out and "paper/res/summary.json" in out
+    assert not any(ln.lstrip().startswith(("report.json", "logs", "paper/res/check.json")) for ln in out.splitlines())
+    assert {r["file"] for r in diff.diff_paths(tmp_path / "A", tmp_path / "B")["fields"]} == {
+        "paper/res/run.mcap", "paper/res/summary.json"}  # the report's rows are compared as rows, not fields
 
     _write(tmp_path / "B" / "paper" / "res" / "run.mcap", _series(bump=(90, 0.1)))
     _write(tmp_path / "B" / "paper" / "res" / "extra.mcap", _series())
     doc = diff.diff_paths(tmp_path / "A", tmp_path / "B")
     assert not doc["equal"]
-    (x,) = [r for r in doc["rows"] if r["file"] == "paper/res/run.mcap" and r["field"] == "x"]
+    (x,) = [r for r in doc["fields"] if r["file"] == "paper/res/run.mcap" and r["field"] == "x"]
     assert x["first_index"] == 90
-    (extra,) = [r for r in doc["rows"] if r["file"] == "paper/res/extra.mcap"]
+    (extra,) = [r for r in doc["fields"] if r["file"] == "paper/res/extra.mcap"]
     assert extra["note"] == "only in B"
 
 
@@ -315,7 +318,7 @@ def test_real_runs_identical(damaren_model_runs, capsys):
     assert rc == 0, out
     doc = diff.diff_paths(a, b)
     assert doc["mode"] == "tree" and doc["n_compared"] > 3
-    files = {r["file"] for r in doc["rows"]}
+    files = {r["file"] for r in doc["fields"]}
     assert "damaren2000/model/summary.json" in files
     assert any(f.endswith(".mcap") for f in files)
     mcaps = sorted((a / "damaren2000" / "model").glob("*.mcap"))
@@ -345,25 +348,53 @@ def test_real_run_perturbed(damaren_model_runs, tmp_path, capsys):
     rc, out, _ = _run([a, b], capsys)
     assert rc == 1
     doc = diff.diff_paths(a, b)
-    bad = {(r["file"].split("/")[-1], r["field"]) for r in doc["rows"] if not r["equal"]}
+    bad = {(r["file"].split("/")[-1], r["field"]) for r in doc["fields"] if not r["equal"]}
     assert bad == {("summary.json", "mu_star"), (mcap.name, name)}
-    (r,) = [r for r in doc["rows"] if r["field"] == name and r["file"].endswith(".mcap") and r["channel"] == topic]
+    (r,) = [r for r in doc["fields"] if r["field"] == name and r["file"].endswith(".mcap") and r["channel"] == topic]
     assert r["first_index"] == k
     np.testing.assert_allclose(r["first_time_s"], t[k], rtol=0, atol=1e-9)
     np.testing.assert_allclose(r["max_abs"], 1e-3, rtol=1e-6, atol=1e-12)
 
 
-def test_long_table_lists_only_differences(tmp_path, capsys):
+def test_fields_summarized_and_all_listed_with_fields(tmp_path, capsys):
     v = {f"k{i:02d}": float(i) for i in range(60)}
     a = _summary(tmp_path / "a.json", v)
     b = _summary(tmp_path / "b.json", dict(v, k07=7.5))
     rc, out, _ = _run([a, b], capsys)
     assert rc == 1
     lines = out.splitlines()
-    assert [ln for ln in lines if "DIFF" in ln and "DIFFERENT" not in ln][0].split()[2] == "k07"
-    assert "(60 equal rows not shown; --json lists every row)" in out  # 59 values + status
+    assert [ln.split()[2] for ln in lines if ln.rstrip().endswith("DIFF")] == ["k07"]
+    assert lines[0] == "fields that differ: 1 of 61 (--fields lists all 61)"  # 60 values + status
+    assert not any(f"k{i:02d}" in out for i in range(60) if i != 7)
+    rc, all_out, _ = _run([a, b, "--fields"], capsys)
+    assert rc == 1
+    listed = [ln.split()[2] for ln in all_out.splitlines() if ln.rstrip().endswith(("ok", "DIFF"))]
+    assert listed == ["status", *sorted(v)]  # every field, the equal ones too
+    assert all_out.splitlines()[-1] == lines[-1]
     rc, out, _ = _run([a, a], capsys)
     assert rc == 0 and "k07" not in out and "equal: 0 of 61" in out
+
+
+def test_fields_summary_fits_a_screen(tmp_path, capsys):
+    """Many results with many changed fields: a count per result (at most MAX_FIELD_GROUPS)
+    and the MAX_FIELD_ROWS largest changes, the largest first."""
+    for side, scale in (("A", 1.0), ("B", 1.5)):
+        for i in range(20):
+            _summary(tmp_path / side / "p" / f"r{i:02d}" / "summary.json",
+                     {f"k{j:02d}": (float(j) + 1) * (scale ** (i + 1) if j % 2 else 1.0) for j in range(30)})
+    rc, out, _ = _run([tmp_path / "A", tmp_path / "B"], capsys)
+    assert rc == 1
+    lines = out.splitlines()
+    assert len(lines) <= 45
+    assert "fields that differ: 300 of 620 (--fields lists all 620)" in lines
+    groups = [ln.split() for ln in lines if ln.startswith("  p/r") and len(ln.split()) == 3]
+    assert len(groups) == diff.MAX_FIELD_GROUPS and all(g[1:] == ["15", "31"] for g in groups)
+    assert "  (and 8 more results with fields that differ)" in lines
+    assert "  the largest changes (10 of 300):" in lines
+    top = [ln.split() for ln in lines if ln.rstrip().endswith("DIFF")]
+    assert len(top) == diff.MAX_FIELD_ROWS and {t[0] for t in top} == {"p/r19/summary.json"}  # scaled most
+    rc, out, _ = _run([tmp_path / "A", tmp_path / "B", "--fields"], capsys)
+    assert sum(ln.rstrip().endswith(("ok", "DIFF")) for ln in out.splitlines()) == 620
 
 
 def test_report_mode_row_tolerance(tmp_path):

@@ -141,7 +141,7 @@ def test_declared_fields_only_pass(trees, capsys):
     rc, out, _ = _run([a, b, "--tolerances", tol, "--json"], capsys)
     doc = json.loads(out)
     assert rc == 0 and doc["equal"]
-    rows = {(r["file"], r["field"]): r for r in doc["rows"]}
+    rows = {(r["file"], r["field"]): r for r in doc["fields"]}
     h = rows[("paperx/resy/summary.json", "h")]
     assert h["absorbed"] and h["tolerance_rules"] == [{"rule": 0, "key": RULES[0]["key"], "absorbed": 3}]
     x = rows[("paperx/resy/run.mcap", "x")]
@@ -161,7 +161,7 @@ def test_change_beyond_a_declared_tolerance_fails(tmp_path, trees, capsys):
         rc, out, _ = _run([b, a, "--tolerances", tol, "--json"], capsys)
         doc = json.loads(out)
         assert rc == 1
-        assert [r["field"] for r in doc["rows"] if not r["equal"]] == [name]
+        assert [r["field"] for r in doc["fields"] if not r["equal"]] == [name]
 
 
 def test_undeclared_field_fails(tmp_path, trees, capsys):
@@ -187,7 +187,7 @@ def test_status_verdict_count_text_fail_whatever_the_rules_say(tmp_path, trees, 
     rc, out, _ = _run([a, b, "--tolerances", blanket, "--json"], capsys)
     doc = json.loads(out)
     assert rc == 1, change
-    bad = {(r["file"], r["channel"], r["field"]) for r in doc["rows"] if not r["equal"]}
+    bad = {(r["file"], r["channel"], r["field"]) for r in doc["fields"] if not r["equal"]}
     expected = {"summary status": ("paperx/resy/summary.json", "summary", "status"),
                 "row status": ("report.json", "rows", "status"),
                 "claim verdict": ("report.json", "claims", "verdict"),
@@ -198,7 +198,7 @@ def test_status_verdict_count_text_fail_whatever_the_rules_say(tmp_path, trees, 
                 "log_time": ("paperx/resy/run.mcap", "nominal", "log_time")}[change]
     assert expected in bad
     if change == "row status":
-        (row,) = [r for r in doc["rows"] if r["file"] == "report.json" and r["channel"] == "rows"]
+        (row,) = [r for r in doc["fields"] if r["file"] == "report.json" and r["channel"] == "rows"]
         assert row["note"] == "paperx/j2: reproduced -> failed"
 
 
@@ -232,8 +232,8 @@ def test_html_page_names_the_tolerances_file(tmp_path, trees, capsys):
 def test_without_tolerances_nothing_changes(trees, capsys):
     a, b, _ = trees
     doc = diff.diff_paths(a, b)
-    assert "tolerances" not in doc and all("tolerance_rules" not in r for r in doc["rows"])
-    assert not any(r["file"] == "report.json" for r in doc["rows"])  # the report is compared only with the file
+    assert "tolerances" not in doc and all("tolerance_rules" not in r for r in doc["fields"])
+    assert not any(r["file"] == "report.json" for r in doc["fields"])  # the report is compared only with the file
     rc, out, _ = _run([a, b], capsys)
     assert rc == 1 and "declared" not in out
 
@@ -354,12 +354,12 @@ def test_kernel_builds_differ_only_in_what_the_file_declares_undetermined(capsys
     a, b = _kernel_trees()
     rc, out, err = _run([a, b, "--tolerances", COMMITTED, "--json"], capsys)
     doc = json.loads(out)
-    assert rc == 0, {(r["file"], r["field"]): r["note"] for r in doc["rows"] if not r["equal"]}
-    report = {r["channel"]: r for r in doc["rows"] if r["file"] == "report.json"}
+    assert rc == 0, {(r["file"], r["field"]): r["note"] for r in doc["fields"] if not r["equal"]}
+    report = {r["channel"]: r for r in doc["fields"] if r["file"] == "report.json"}
     assert report["rows"]["equal"] and report["claims"]["equal"] and report["rows"]["n_a"] > 0
     # the fields only the undetermined rules let pass are the ones issue 24 measured
     undetermined = {r.key for r in diff.load_tolerances(COMMITTED).rules if r.undetermined}
-    absorbed = {(r["file"], r["field"]) for r in doc["rows"]
+    absorbed = {(r["file"], r["field"]) for r in doc["fields"]
                 if any(t.get("key") in undetermined for t in r.get("tolerance_rules", []) if isinstance(t, dict))}
     assert absorbed <= set(UNDETERMINED), absorbed
 

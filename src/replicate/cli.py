@@ -332,16 +332,21 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--config", default=default_cfg, help="config file to validate (default workflow/config.yaml)")
     v.set_defaults(func=cmd_validate)
 
-    d = sub.add_parser("diff", help="compare two MCAP files, results trees or reports")
-    d.add_argument("a", help="first MCAP file, results tree or report.json")
+    d = sub.add_parser("diff", help="compare two runs, MCAP files, results trees or reports")
+    d.add_argument("a", help="first run directory (holding results/ and figures/: '.' or runs/NAME), results tree, "
+                             "MCAP file, summary.json or report.json")
     d.add_argument("b", help="second one, of the same type")
     d.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance on each value (default 1e-9)")
     d.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance on each value (default 1e-12)")
     d.add_argument("--tolerances", metavar="FILE", help="declared tolerances per field (e.g. "
                    "workflow/diff-tolerances.yaml); also compares the trees' report.json statuses and verdicts")
-    d.add_argument("--json", action="store_true", help="machine-readable output")
+    d.add_argument("--fields", action="store_true", help="list every field compared, not only a summary of "
+                                                         "those that differ")
+    d.add_argument("--json", action="store_true", help="machine-readable output (keys claims, rows, figures, "
+                                                       "fields, ...)")
     d.add_argument("--html", metavar="OUT", help="also write one self-contained HTML page of the diff to OUT "
-                                                 "(verdicts, rows, summary values, time-series overlays, provenance)")
+                                                 "(verdicts, rows, figures side by side with their pixel "
+                                                 "difference, summary values, time-series overlays, provenance)")
     d.add_argument("--max-channels", type=int, default=6, metavar="N",
                    help="--html: draw at most N changed channels per MCAP file, largest difference first (default 6)")
     d.set_defaults(func=cmd_diff)

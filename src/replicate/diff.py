@@ -57,6 +57,7 @@ Exit codes: 0 within tolerance, 1 a difference, 2 bad input (one line on stderr)
 from __future__ import annotations
 
 import functools
+import io
 import json
 import math
 import os
@@ -69,9 +70,10 @@ from typing import Any
 from replicate.errors import InputError
 
 __all__ = ["DiffError", "Rule", "Tolerances", "load_tolerances", "glob_regex", "diff_logs", "diff_summaries",
-           "diff_reports", "diff_trees", "diff_paths", "walk_paths", "compare_report_rows", "row_changes", "row_key",
-           "read_report", "numerics_of", "numerics_core", "label_options", "fmt", "numerics_note", "format_table",
-           "print_doc", "main"]
+           "diff_reports", "diff_trees", "diff_paths", "walk_paths", "compare_report_rows", "metrics", "row_key",
+           "read_report", "run_dirs", "tree_report", "report_sides", "png_size", "decode_png", "pixel_difference",
+           "compare_figures", "numerics_of", "numerics_core", "label_options", "fmt", "field_score", "numerics_note",
+           "verdict_line", "format_table", "print_doc", "main"]
 
 #: Directory names a tree walk never enters (outputs that are not results).
 IGNORED_DIRS = {"logs", "figures", ".snakemake", "__pycache__"}
@@ -607,37 +609,59 @@ def diff_reports(a, b, *, rtol: float = 1e-9, atol: float = 1e-12) -> list[dict]
     return compare_report_rows(read_report(Path(a))["rows"], read_report(Path(b))["rows"], rtol=rtol, atol=atol)
 
 
-def row_changes(sides: dict, rtol: float, atol: float) -> dict:
-    """The row and verdict changes between two sides' report rows and claims (``sides``:
-    ``{"A": {"rows", "claims"}, "B": ...}``): ``{"status": rows whose status changed,
-    "beyond": rows changed beyond their published tolerance, "within": changed within it
-    (each largest relative change first), "claims": claims whose verdict changed, with the
-    moved rows among their evidence}``. What ``diff --html`` shows first."""
+def metrics(sides: dict, rtol: float, atol: float) -> dict:
+    """What ``diff`` opens with, from two sides' report rows and claims (``sides``: ``{"A":
+    {"rows", "claims"}, "B": ...}``, as :func:`report_sides` gives them).
+
+    Returns
+    -------
+    dict
+        ``claims``: the claims whose verdict changed (``key``, ``paper``, ``id``, ``claim`` (the
+        statement), ``source``, ``verdict_a``, ``verdict_b``, ``why_a``, ``why_b`` and ``evidence``:
+        the rows among its evidence that moved, ``[{key, status_a, status_b, reproduced_a,
+        reproduced_b}]``); ``rows``: the rows that changed, those whose status changed first
+        (``change`` ``"status"``; a row on one side only is one), then those whose value moved
+        beyond their own published tolerance (``"beyond_tolerance"``), then within it
+        (``"within_tolerance"``), each group but the first largest relative change first. Each
+        row: the entry of :func:`compare_report_rows` plus ``change``, ``paper``, ``id``,
+        ``result``, ``unit``, ``published``, ``compare`` (``value``, or ``le``/``ge`` for a
+        one-sided row) and ``tolerance`` (the row's own, ``{abs, rel}``);
+        ``n_claims``, ``n_rows``: how many claims and rows either side has.
+    """
     rows_a, rows_b = sides["A"].get("rows", []), sides["B"].get("rows", [])
-    entries = compare_report_rows(rows_a, rows_b, rtol=rtol, atol=atol)
     ref = {row_key(r): r for r in rows_a}
     ref.update({row_key(r): r for r in rows_b})
-    status, beyond, within = [], [], []
-    for e in entries:
-        e = dict(e, row=ref[e["key"]])
+    groups: dict[str, list[dict]] = {"status": [], "beyond_tolerance": [], "within_tolerance": []}
+    for e in compare_report_rows(rows_a, rows_b, rtol=rtol, atol=atol):
         if e["status_a"] != e["status_b"]:
-            status.append(e)
-        elif e["changed"]:
-            (within if e.get("beyond_row_tolerance") is False else beyond).append(e)
-    moved = {e["key"]: e for e in status + beyond + within}
-    for group in (beyond, within):
-        group.sort(key=lambda e: (-(e["max_rel"] if e["max_rel"] is not None else math.inf), e["key"]))
+            change = "status"
+        elif not e["changed"]:
+            continue
+        else:
+            change = "within_tolerance" if e.get("beyond_row_tolerance") is False else "beyond_tolerance"
+        r = ref[e["key"]]
+        groups[change].append(dict(e, change=change, paper=r["paper"], id=r.get("id"), result=r.get("result"),
+                                   unit=r.get("unit", ""), published=r.get("published"), compare=r.get("compare", "value"),
+                                   tolerance=r.get("tolerance")))
+    for change in ("beyond_tolerance", "within_tolerance"):
+        groups[change].sort(key=lambda e: (-(e["max_rel"] if e["max_rel"] is not None else math.inf), e["key"]))
+    rows = [e for g in groups.values() for e in g]
+    moved = {e["key"]: e for e in rows}
     ca = {f"{c['paper']}/{c['id']}": c for c in sides["A"].get("claims", [])}
     cb = {f"{c['paper']}/{c['id']}": c for c in sides["B"].get("claims", [])}
     claims = []
     for key in sorted(set(ca) | set(cb)):
         x, y = ca.get(key), cb.get(key)
-        if (x or {}).get("verdict") != (y or {}).get("verdict"):
-            c = y or x
-            ev = [moved[f"{c['paper']}/{r}"] for r in c.get("evidence", []) if f"{c['paper']}/{r}" in moved]
-            claims.append({"key": key, "claim": c, "verdict_a": x and x["verdict"], "verdict_b": y and y["verdict"],
-                           "why_a": (x or {}).get("why", ""), "why_b": (y or {}).get("why", ""), "evidence": ev})
-    return {"claims": claims, "status": status, "beyond": beyond, "within": within}
+        if (x or {}).get("verdict") == (y or {}).get("verdict"):
+            continue
+        c = y or x
+        ev = [moved[k] for k in (f"{c['paper']}/{r}" for r in c.get("evidence", [])) if k in moved]
+        claims.append({"key": key, "paper": c["paper"], "id": c["id"], "claim": c.get("claim", ""),
+                       "source": c.get("source", ""), "verdict_a": x and x["verdict"], "verdict_b": y and y["verdict"],
+                       "why_a": (x or {}).get("why", ""), "why_b": (y or {}).get("why", ""),
+                       "evidence": [{k: e[k] for k in ("key", "status_a", "status_b", "reproduced_a", "reproduced_b")}
+                                    for e in ev]})
+    return {"claims": claims, "rows": rows, "n_claims": len(set(ca) | set(cb)), "n_rows": len(ref)}
 
 
 def compare_report_rows(rows_a: list[dict], rows_b: list[dict], *, rtol: float = 1e-9,
@@ -713,7 +737,7 @@ def _read_pair(read, a: Path, b: Path, rel: str, errors: list | None):
                 raise
             errors.append({"file": rel, "side": side, "message": str(exc)})
             out.append(None)
-    return None if None in out else tuple(out)
+    return None if any(x is None for x in out) else tuple(out)
 
 
 def _claims(doc: dict, path: Path) -> list[dict]:
@@ -785,6 +809,173 @@ def _diff_trees(a: Path, b: Path, rtol: float, atol: float, *, visit=None, error
             visit(rel, kind, *pair, file_rows)
         rows += file_rows
     return rows
+
+
+# --------------------------------------------------------------------------- runs: report rows and figures
+def run_dirs(path) -> tuple[Path, Path | None]:
+    """``(results tree, figures directory or None)`` of a directory given as A or B.
+
+    A run directory, one holding ``results/`` (the repository root, ``runs/NAME``), gives its
+    ``results/`` and ``figures/``; any other directory is a results tree, whose figures are its
+    parent's ``figures/``. The figures directory is None when it does not exist."""
+    p = Path(path)
+    if (p / "results").is_dir():
+        tree, figures = p / "results", p / "figures"
+    else:
+        tree, figures = p, Path(os.path.normpath(p / os.pardir)) / "figures"
+    return tree, (figures if figures.is_dir() else None)
+
+
+def _newest_summary(tree: Path) -> float:
+    return max((p.stat().st_mtime for p in tree.rglob("summary.json")), default=0.0)
+
+
+def _read_report_doc(path: Path) -> dict:
+    """:func:`read_report` with its ``claims`` checked too (paper, id and verdict each)."""
+    doc = read_report(path)
+    _claims(doc, path)
+    return doc
+
+
+def tree_report(tree: Path, root, papers: tuple) -> tuple[dict | None, str]:
+    """``(report document or None, where its rows come from)`` of one results tree.
+
+    Its ``report.json`` when that is at least as new as every ``summary.json`` of the tree;
+    otherwise (absent, older, or not a report) the rows and claims :func:`replicate.report.collect`
+    computes from the tree's summaries with ``root``'s ``data/`` (in a temporary directory, never
+    next to the tree), paper by paper: one paper's bad input leaves the others' rows. None
+    without ``root`` or without a paper of the registry."""
+    rpath = tree / REPORT
+    why = f"no {REPORT}"
+    if rpath.is_file():
+        if rpath.stat().st_mtime >= _newest_summary(tree):
+            try:
+                return _read_report_doc(rpath), f"its {REPORT}"
+            except DiffError as exc:
+                why = f"{REPORT} unusable ({exc})"
+        else:
+            why = f"{REPORT} older than its newest summary.json"
+    if root is None:
+        return None, f"{why}; rows not computed (no project data/ to check against)"
+    if not papers:
+        return None, f"{why}; no paper of the registry in either tree"
+    import tempfile
+
+    from replicate import report
+
+    doc: dict = {"rows": [], "claims": []}
+    failed = []
+    with tempfile.TemporaryDirectory(prefix="replicate-diff-") as tmp:
+        (Path(tmp) / "data").symlink_to(Path(root).resolve() / "data")
+        (Path(tmp) / "results").symlink_to(tree.resolve())
+        for paper in papers:
+            try:
+                d = report.collect(tmp, (paper,))
+            except InputError as exc:
+                failed.append(f"{paper}: rows could not be computed: {exc}")
+                continue
+            doc["rows"] += d["rows"]
+            doc["claims"] += d["claims"]
+    return doc, f"computed from its summaries and {Path(root) / 'data'} ({why})" + "".join(f"; {f}" for f in failed)
+
+
+def report_sides(a: Path, b: Path, root) -> dict:
+    """Both results trees' report rows and claims (:func:`tree_report`) and where they come
+    from: ``{"A": doc, "B": doc, "source": {"A": text, "B": text}}`` (a side without rows
+    gives empty ``rows`` and ``claims``)."""
+    from replicate import registry
+
+    papers = tuple(p for p in registry.papers() if (a / p).is_dir() or (b / p).is_dir())
+    (ra, sa), (rb, sb) = tree_report(a, root, papers), tree_report(b, root, papers)
+    return {"A": ra or {"rows": [], "claims": []}, "B": rb or {"rows": [], "claims": []},
+            "source": {"A": sa, "B": sb}}
+
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def png_size(data: bytes) -> list[int] | None:
+    """``[width, height]`` [px] of PNG bytes from their IHDR chunk (None: not a PNG)."""
+    if not data.startswith(PNG_SIGNATURE) or len(data) < 24 or data[12:16] != b"IHDR":
+        return None
+    return [int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")]
+
+
+def decode_png(data: bytes, name: str = "PNG"):
+    """The RGBA pixels of PNG bytes, a ``(height, width, 4)`` uint8 array; a file that does not
+    decode is a :class:`DiffError` naming ``name``."""
+    import numpy as np
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(io.BytesIO(data)) as im:
+            return np.asarray(im.convert("RGBA"))
+    except (UnidentifiedImageError, OSError, ValueError) as exc:
+        raise DiffError(f"{name}: not a readable PNG ({exc})") from None
+
+
+def pixel_difference(ia, ib):
+    """``(d, stats)`` of two decoded figures of one size: ``d`` the per-pixel difference, the
+    largest absolute difference over the RGBA channels (``(height, width)`` uint8), and
+    ``stats`` ``{pixels, pixels_differ, max_abs, box}`` (``box``: ``[x0, y0, x1, y1]``, the
+    smallest rectangle holding every differing pixel, inclusive; None when none differs)."""
+    import numpy as np
+
+    d = np.abs(ia.astype(np.int16) - ib.astype(np.int16)).max(axis=2).astype(np.uint8)
+    ys, xs = np.nonzero(d)
+    box = [int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())] if len(xs) else None
+    return d, {"pixels": int(d.size), "pixels_differ": int(len(xs)), "max_abs": int(d.max()) if d.size else 0,
+               "box": box}
+
+
+def _png_files(d: Path) -> dict[str, Path]:
+    """``{path relative to d: path}`` of the PNG files under ``d`` (hidden entries skipped)."""
+    rels = {p.relative_to(d).as_posix(): p for p in sorted(d.rglob("*.png"))}
+    return {rel: p for rel, p in rels.items() if not any(part.startswith(".") for part in rel.split("/"))}
+
+
+def compare_figures(fa: Path | None, fb: Path | None, *, visit=None,
+                    errors: list | None = None) -> tuple[list[dict], int, str | None]:
+    """The PNG figures of two figures directories whose bytes differ.
+
+    Returns ``(figures, n, note)``: one entry per figure whose bytes differ or that is on one
+    side only, ``{file, change ("differs", "only in A", "only in B"), bytes_a, bytes_b,
+    size_a, size_b ([width, height] px), pixels, pixels_differ, max_abs, box}`` (the pixel
+    fields from :func:`pixel_difference`, None when the sizes differ or one side is absent);
+    ``n`` the figures compared (both sides' union); ``note`` why no figure was compared (None
+    when they were). ``visit(rel, "figure", bytes A or None, bytes B or None, [entry])`` sees
+    each entry; ``errors`` collects a figure that does not decode (as :func:`_read_pair`).
+    """
+    if fa is None or fb is None:
+        missing = " and ".join(s for s, f in (("A", fa), ("B", fb)) if f is None)
+        return [], 0, f"not compared: no figures/ beside {missing} (a run directory holds results/ and figures/)"
+    if fa.resolve() == fb.resolve():
+        return [], 0, f"not compared: A and B share {fa}"
+    pa, pb = _png_files(fa), _png_files(fb)
+    out = []
+    for rel in sorted(set(pa) | set(pb)):
+        xa = pa[rel].read_bytes() if rel in pa else None
+        xb = pb[rel].read_bytes() if rel in pb else None
+        if xa == xb:
+            continue
+        entry = {"file": rel, "change": "differs" if xa is not None and xb is not None else
+                 f"only in {'A' if xb is None else 'B'}", "bytes_a": None if xa is None else len(xa),
+                 "bytes_b": None if xb is None else len(xb), "size_a": None if xa is None else png_size(xa),
+                 "size_b": None if xb is None else png_size(xb), "pixels": None, "pixels_differ": None,
+                 "max_abs": None, "box": None}
+        if entry["change"] == "differs" and entry["size_a"] == entry["size_b"]:
+            data = {pa[rel]: xa, pb[rel]: xb}
+            pair = _read_pair(lambda p: decode_png(data[p], str(p)), pa[rel], pb[rel], f"figures/{rel}", errors)
+            if pair is None:
+                continue
+            if pair[0].shape != pair[1].shape:  # an IHDR that lies
+                entry["size_a"], entry["size_b"] = ([int(x.shape[1]), int(x.shape[0])] for x in pair)
+            else:
+                entry.update(pixel_difference(*pair)[1])
+        out.append(entry)
+        if visit is not None:
+            visit(rel, "figure", xa, xb, [entry])
+    return out, len(set(pa) | set(pb)), None
 
 
 # --------------------------------------------------------------------------- numerics
@@ -863,42 +1054,54 @@ def _kind(p: Path) -> str:
     raise DiffError(f"{p}: not an MCAP file, results tree, summary.json or report.json")
 
 
-def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, tolerances=None) -> dict:
+def diff_paths(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, tolerances=None, root=None) -> dict:
     """Compare two paths of the same kind; returns the JSON document ``--json`` prints.
 
     Parameters
     ----------
     a, b : path-like
-        Two MCAP files, results trees, ``summary.json`` or ``report.json`` files.
+        Two run directories or results trees (:func:`run_dirs`), MCAP files, ``summary.json``
+        or ``report.json`` files.
     rtol, atol : float
         Tolerances [-], [unit of each value] of every field no rule decides.
     tolerances : path-like or Tolerances, optional
         A tolerances file (:func:`load_tolerances`). Its rules decide the numeric fields they
         match; in tree mode the row statuses and claim verdicts of both ``report.json`` are
-        compared too. Each row then carries ``tolerance_rules`` (``[{rule, key, absorbed}]``)
-        and ``absorbed`` (equal only thanks to a rule), and the document ``tolerances``:
-        ``file``, ``n_rules``, ``n_absorbed`` (fields within a declared tolerance), ``by_rule``
-        (``[{rule, key, rtol, atol, fields, elements}]``: absorbed fields and elements or
-        samples per rule) and ``report`` (what was compared of the reports).
+        compared too, and a report row whose value moved without changing status is listed but
+        no longer a difference (the declared tolerances decide the values). Each field then
+        carries ``tolerance_rules`` (``[{rule, key, absorbed}]``) and ``absorbed`` (equal only
+        thanks to a rule), and the document ``tolerances``: ``file``, ``n_rules``, ``n_absorbed``
+        (fields within a declared tolerance), ``by_rule`` (``[{rule, key, rtol, atol, fields,
+        elements}]``: absorbed fields and elements or samples per rule) and ``report`` (what was
+        compared of the reports).
+    root : path-like, optional
+        Project root whose ``data/`` checks a results tree without a current ``report.json``
+        (:func:`tree_report`; ``cli`` passes its ``ROOT``); without it such a tree has no rows.
 
     Returns
     -------
     dict
-        ``mode``, ``a``, ``b``, ``rtol``, ``atol``, ``rows``, ``equal``, ``n_compared``,
-        ``n_different``, ``numerics_note`` (and ``tolerances``).
+        ``claims`` (verdicts that changed), ``rows`` (report rows that changed) (both
+        :func:`metrics`), ``figures`` (:func:`compare_figures`), ``fields`` (every field
+        compared: one row per summary value or MCAP channel field), then ``mode``, ``a``,
+        ``b``, ``rtol``, ``atol``, ``equal``, ``n_compared``, ``n_different`` (fields; report
+        rows in report mode), ``n_claims``, ``n_rows``, ``n_figures``, ``figures_note``,
+        ``sides`` (tree and report modes: each side's ``results``, ``figures`` and ``report``,
+        where its rows come from), ``numerics_note`` (and ``tolerances``).
 
     Raises
     ------
     DiffError
         Bad input (one line); ``tolerances`` with two ``report.json`` files.
     """
-    return walk_paths(a, b, rtol, atol, tol=tolerances)
+    return walk_paths(a, b, rtol, atol, tol=tolerances, root=root)
 
 
 def walk_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | None = None,
-                metadata: bool = False, tol=None) -> dict:
+               metadata: bool = False, tol=None, root=None) -> dict:
     """:func:`diff_paths` with the hooks of :func:`_diff_trees` in every mode (``visit``
-    sees the pair of decoded logs, summaries or report documents)."""
+    sees the pair of decoded logs, summaries or report documents, and each figure entry of
+    :func:`compare_figures`)."""
     if not (rtol >= 0 and atol >= 0):
         raise DiffError(f"tolerances must be >= 0 (rtol={rtol}, atol={atol})")
     if tol is not None and not isinstance(tol, Tolerances):
@@ -910,7 +1113,8 @@ def walk_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | Non
     if ka == "report" and tol is not None:
         raise DiffError(f"--tolerances {tol.path}: two report.json files are compared by status and by each row's "
                         "published tolerance; declared tolerances apply to results trees, summaries and MCAP logs")
-    doc = {"mode": ka, "a": str(a), "b": str(b), "rtol": rtol, "atol": atol}
+    doc = {"mode": ka, "a": str(a), "b": str(b), "rtol": rtol, "atol": atol, "claims": [], "rows": [],
+           "figures": [], "fields": [], "n_claims": 0, "n_rows": 0, "n_figures": 0, "figures_note": None}
     numerics: list = []  # (file, numerics A, numerics B): the summaries' in a tree, else the inputs'
 
     def seen(rel, kind, xa, xb, rows):
@@ -920,15 +1124,22 @@ def walk_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | Non
             visit(rel, kind, xa, xb, rows)
 
     if ka == "report":
-        ra, rb = read_report(a), read_report(b)
-        rows = compare_report_rows(ra["rows"], rb["rows"], rtol=rtol, atol=atol)
-        seen(a.name, "report", ra, rb, rows)
-        doc.update(rows=rows, equal=not any(r["changed"] for r in rows),
-                   n_compared=len(rows), n_different=sum(r["changed"] for r in rows),
-                   numerics_note=numerics_note(numerics))
+        ra, rb = _read_report_doc(a), _read_report_doc(b)
+        m = metrics({"A": ra, "B": rb}, rtol, atol)
+        seen(a.name, "report", ra, rb, m["rows"])
+        doc.update(m, equal=not (m["rows"] or m["claims"]), n_compared=m["n_rows"], n_different=len(m["rows"]),
+                   sides={s: {"results": None, "figures": None, "report": str(p)} for s, p in (("A", a), ("B", b))},
+                   figures_note="not compared (report mode)", numerics_note=numerics_note(numerics))
         return doc
     if ka == "tree":
-        rows = _diff_trees(a, b, rtol, atol, visit=seen, errors=errors, metadata=metadata, tol=tol)
+        (ta, fa), (tb, fb) = run_dirs(a), run_dirs(b)
+        rows = _diff_trees(ta, tb, rtol, atol, visit=seen, errors=errors, metadata=metadata, tol=tol)
+        sides = report_sides(ta, tb, root)
+        doc.update(metrics(sides, rtol, atol))
+        figures, n_figures, note = compare_figures(fa, fb, visit=visit, errors=errors)
+        doc.update(figures=figures, n_figures=n_figures, figures_note=note,
+                   sides={s: {"results": str(t), "figures": None if f is None else str(f), "report": sides["source"][s]}
+                          for s, t, f in (("A", ta, fa), ("B", tb, fb))})
     else:
         # an MCAP pair is read with its metadata: the numerics are in its provenance record
         read = (lambda p: _read_log(p, True)) if ka == "mcap" else _summary
@@ -938,11 +1149,14 @@ def walk_paths(a, b, rtol: float, atol: float, *, visit=None, errors: list | Non
         rows = [] if pair is None else compare(*pair, a.name, rtol, atol, *extra)
         if pair is not None:
             seen(a.name, ka, *pair, rows)
-    doc.update(rows=rows, equal=all(r["equal"] for r in rows), n_compared=len(rows),
-               n_different=sum(not r["equal"] for r in rows),
+        doc["figures_note"] = f"not compared ({ka} mode)"
+    # with declared tolerances a report row's value is the fields' to judge; its status never is
+    moved = [r for r in doc["rows"] if tol is None or r["change"] == "status"]
+    doc.update(fields=rows, equal=all(r["equal"] for r in rows) and not (moved or doc["claims"] or doc["figures"]),
+               n_compared=len(rows), n_different=sum(not r["equal"] for r in rows),
                numerics_note=numerics_note(numerics, count=ka == "tree"))
     if tol is not None:
-        doc["tolerances"] = _tolerance_summary(tol, rows, a, b, ka)
+        doc["tolerances"] = _tolerance_summary(tol, rows, *((ta, tb) if ka == "tree" else (a, b)), ka)
     return doc
 
 
@@ -977,45 +1191,175 @@ def fmt(x, spec=".3g") -> str:
     return str(x)
 
 
-def _table(header: list[str], body: list[list[str]]) -> str:
+def _table(header: list[str], body: list[list[str]], indent: str = "") -> str:
     widths = [max(len(h), *(len(r[i]) for r in body)) if body else len(h) for i, h in enumerate(header)]
     lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)),
              "  ".join("-" * w for w in widths)]
     lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in body]
-    return "\n".join(line.rstrip() for line in lines)
+    return "\n".join((indent + line).rstrip() for line in lines)
 
 
-#: Above this many rows the table lists only the differing ones (``--json`` lists all).
-MAX_TABLE_ROWS = 50
+#: Results listed in the terminal's summary of the fields (those with the most differing fields)
+MAX_FIELD_GROUPS = 12
+#: Differing fields listed there, the largest relative change first (``--fields`` lists every field)
+MAX_FIELD_ROWS = 10
 
 
-def format_table(doc: dict) -> str:
-    """A readable table of :func:`diff_paths` output, then the numerics note (when the two
-    sides' numerics differ) and a one-line verdict.
+def field_score(r: dict) -> float:
+    """How much a field moved: its max relative difference; a change that has none (one side
+    only, other length or shape, text) ranks first."""
+    x = r.get("max_rel")
+    return math.inf if x is None or (r["n_a"] != r["n_b"]) else float(x)
 
-    Long comparisons (more than :data:`MAX_TABLE_ROWS` rows) list only the rows that
-    differ and say how many equal rows were left out.
-    """
-    key = "changed" if doc["mode"] == "report" else "equal"
-    rows = doc["rows"]
-    hidden = 0
-    if len(rows) > MAX_TABLE_ROWS:
-        keep = [r for r in rows if (r[key] if key == "changed" else not r[key])]
-        hidden = len(rows) - len(keep)
-        doc = dict(doc, rows=keep)
-    lines = [_format_rows(doc)] if doc["rows"] else []
-    if hidden:
-        lines.append(f"({hidden} equal rows not shown; --json lists every row)")
+
+def _plural(n: int, word: str, many: str | None = None) -> str:
+    return f"{n} {word if n == 1 else many or word + 's'}"
+
+
+def verdict_line(doc: dict) -> str:
+    """The diff's last line: equal or DIFFERENT, how many fields (report rows in report mode)
+    differ and, in tree mode, the claims, rows and figures that changed."""
+    tol = doc.get("tolerances")
+    line = (f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
+            f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
+            f"rtol={doc['rtol']:g}{' or their declared tolerance' if tol is not None else ''} ({doc['mode']} mode)")
+    if doc["mode"] == "tree":
+        status = sum(r["change"] == "status" for r in doc["rows"])
+        beyond = sum(r["change"] == "beyond_tolerance" for r in doc["rows"])
+        also = [x for n, x in ((len(doc["claims"]), _plural(len(doc["claims"]), "claim verdict")),
+                               (status, _plural(status, "row status", "row statuses")),
+                               (beyond, f"{_plural(beyond, 'row')} beyond tolerance"),
+                               (len(doc["figures"]), _plural(len(doc["figures"]), "figure"))) if n]
+        if also:
+            line += "; changed: " + ", ".join(also)
+    return line
+
+
+def format_table(doc: dict, all_fields: bool = False) -> str:
+    """The terminal output of :func:`diff_paths`, metrics first (as ``dvc metrics diff``): the
+    claims whose verdict changed, the rows whose status changed, the rows that moved beyond
+    their own tolerance (and how many within it), where the rows come from; then the figures
+    whose bytes differ; then the fields, summarized (how many differ per result, the
+    :data:`MAX_FIELD_ROWS` largest changes), or every one of them with ``all_fields``; then
+    the tolerances file's use, the numerics note (when the two sides' numerics differ) and
+    the one-line verdict (:func:`verdict_line`). MCAP and summary pairs have no report rows
+    and no figures: their output starts with the fields."""
+    lines: list[str] = []
+    if doc["mode"] in ("tree", "report"):
+        lines += _format_metrics(doc)
+    if doc["mode"] == "tree":
+        lines += _format_figures(doc)
+    if doc["mode"] != "report":
+        lines += _format_fields(doc, all_fields)
     tol = doc.get("tolerances")
     if tol is not None:
         lines += _format_tolerances(tol, doc["n_compared"])
     if doc.get("numerics_note"):
         lines.append(doc["numerics_note"])
-    lines.append(f"{'equal' if doc['equal'] else 'DIFFERENT'}: {doc['n_different']} of {doc['n_compared']} "
-                 f"{'rows' if doc['mode'] == 'report' else 'fields'} differ beyond atol={doc['atol']:g}, "
-                 f"rtol={doc['rtol']:g}{' or their declared tolerance' if tol is not None else ''} "
-                 f"({doc['mode']} mode)")
+    lines.append(verdict_line(doc))
     return "\n".join(lines)
+
+
+def _format_metrics(doc: dict) -> list[str]:
+    """The claims whose verdict changed, the rows whose status changed, the rows beyond and
+    within their tolerance, and (tree mode) where each side's rows come from."""
+    from replicate.report.kit import cmp_word, fmt_tol, fmt_value
+
+    def val(x):
+        return "-" if x is None else fmt_value(x)
+
+    def short(key: str) -> str:  # a row of the claim's own paper, by its id
+        return key.split("/", 1)[-1]
+
+    claims, rows = doc["claims"], doc["rows"]
+    lines = [f"claims whose verdict changed: {len(claims)} of {doc['n_claims']}"]
+    if claims:
+        body = [[c["key"], c["verdict_a"] or "absent", c["verdict_b"] or "absent",
+                 "; ".join(f"{short(e['key'])} {e['status_a'] or 'absent'} -> {e['status_b'] or 'absent'}"
+                           for e in c["evidence"]) or "none moved"] for c in claims]
+        lines.append(_table(["claim", "verdict A", "verdict B", "evidence rows that moved"], body, "  "))
+    status = [r for r in rows if r["change"] == "status"]
+    lines.append(f"rows whose status changed: {len(status)} of {doc['n_rows']}")
+    if status:
+        body = [[r["key"], r["status_a"] or "absent", r["status_b"] or "absent", val(r["reproduced_a"]),
+                 val(r["reproduced_b"]), r["unit"] or ""] for r in status]
+        lines.append(_table(["row", "status A", "status B", "value A", "value B", "unit"], body, "  "))
+    beyond = [r for r in rows if r["change"] == "beyond_tolerance"]
+    lines.append(f"rows that moved beyond their tolerance: {len(beyond)}")
+    if beyond:
+        body = [[r["key"], r["status_b"], val(r["reproduced_a"]), val(r["reproduced_b"]), fmt(r["max_abs"]),
+                 cmp_word(r) + val(r["published"]), fmt_tol(r["tolerance"]) if isinstance(r["tolerance"], dict)
+                 else "-", r["unit"] or ""] for r in beyond]
+        lines.append(_table(["row", "status", "before (A)", "after (B)", "max |B - A|", "published", "tolerance",
+                             "unit"], body, "  "))
+    within = sum(r["change"] == "within_tolerance" for r in rows)
+    if within:
+        lines.append(f"rows that moved within their tolerance: {within} (--json lists them: rows with change "
+                     "'within_tolerance')")
+    if doc["mode"] == "tree":
+        lines += [f"rows and verdicts of {s}: {doc['sides'][s]['report']}" for s in "AB"]
+    return lines
+
+
+def _format_figures(doc: dict) -> list[str]:
+    """The figures whose bytes differ (size and pixels that differ) or on one side only."""
+    if doc["figures_note"]:
+        return [f"figures: {doc['figures_note']}"]
+    figs = doc["figures"]
+    lines = [f"figures whose bytes differ: {len(figs)} of {doc['n_figures']} ({doc['sides']['A']['figures']} vs "
+             f"{doc['sides']['B']['figures']}; --html shows them side by side)"]
+    if figs:
+        def size(s):
+            return "-" if s is None else f"{s[0]}x{s[1]}"
+
+        body = []
+        for f in figs:
+            if f["change"] != "differs":
+                what = f["change"]
+            elif f["pixels_differ"] is None:
+                what = "sizes differ"
+            elif f["pixels_differ"]:
+                what = (f"{f['pixels_differ']} pixels ({100 * f['pixels_differ'] / f['pixels']:.2g} %), "
+                        f"max {f['max_abs']}/255")
+            else:
+                what = "same pixels, other bytes"
+            body.append([f["file"], size(f["size_a"]), size(f["size_b"]), what])
+        lines.append(_table(["figure", "size A", "size B", "pixels that differ"], body, "  "))
+    return lines
+
+
+def _result_of(r: dict, mode: str) -> str:
+    """The result a field belongs to: ``<paper>/<result>`` of its file in a tree, else the file."""
+    return str(Path(r["file"]).parent) if mode == "tree" and "/" in r["file"] else r["file"]
+
+
+def _format_fields(doc: dict, all_fields: bool) -> list[str]:
+    """The fields: with ``all_fields`` every one; otherwise how many differ per result (at most
+    :data:`MAX_FIELD_GROUPS` results) and the :data:`MAX_FIELD_ROWS` largest changes."""
+    rows = doc["fields"]
+    bad = [r for r in rows if not r["equal"]]
+    head = f"fields that differ: {len(bad)} of {len(rows)}"
+    if all_fields:
+        return [head + " (all listed)", _field_table(rows, "  ")] if rows else [head]
+    if not bad:
+        return [head + (" (--fields lists them)" if rows else "")]
+    lines = [head + f" (--fields lists all {len(rows)})"]
+    groups: dict[str, list[int]] = {}
+    for r in rows:
+        g = groups.setdefault(_result_of(r, doc["mode"]), [0, 0])
+        g[0] += not r["equal"]
+        g[1] += 1
+    differ = sorted(((k, n, m) for k, (n, m) in groups.items() if n), key=lambda g: (-g[1], g[0]))
+    if len(groups) > 1:
+        body = [[k, str(n), str(m)] for k, n, m in differ[:MAX_FIELD_GROUPS]]
+        lines.append(_table(["result", "differ", "of"], body, "  "))
+        if len(differ) > MAX_FIELD_GROUPS:
+            lines.append(f"  (and {len(differ) - MAX_FIELD_GROUPS} more results with fields that differ)")
+    top = sorted(bad, key=lambda r: (-field_score(r), r["file"], r["channel"], r["field"]))[:MAX_FIELD_ROWS]
+    lines.append(f"  the largest changes ({len(top)} of {len(bad)}):" if len(bad) > len(top) else
+                 "  the fields that differ:")
+    lines.append(_field_table(top, "  "))
+    return lines
 
 
 def _format_tolerances(tol: dict, n: int) -> list[str]:
@@ -1036,52 +1380,48 @@ def _format_tolerances(tol: dict, n: int) -> list[str]:
     return lines
 
 
-def _format_rows(doc: dict) -> str:
-    if doc["mode"] == "report":
-        header = ["row", "status A", "status B", "reproduced A", "reproduced B", "max abs", "max rel", "", "note"]
-        body = [[r["key"], fmt(r["status_a"]), fmt(r["status_b"]), fmt(r["reproduced_a"], ".6g"),
-                 fmt(r["reproduced_b"], ".6g"), fmt(r["max_abs"]), fmt(r["max_rel"]),
-                 "DIFF" if r["changed"] else "ok", r["note"]] for r in doc["rows"]]
-    else:
-        header = ["file", "channel", "field", "n A", "n B", "max abs", "max rel", "first diverges", "", "note"]
-        body = []
-        for r in doc["rows"]:
-            if r["first_time_s"] is not None:
-                first = f"t={r['first_time_s']:.9g} s (#{r['first_index']})"
-            elif r["first_index"] is not None:
-                first = f"#{r['first_index']}"
-            else:
-                first = "-"
-            verdict = "ok" if r["equal"] else "DIFF"
-            if r.get("absorbed"):  # equal within the rules named
-                verdict = "rule " + ",".join(str(u["rule"]) for u in r["tolerance_rules"] if u["absorbed"])
-            body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), fmt(r["max_abs"]),
-                         fmt(r["max_rel"]), first, verdict, r["note"]])
-    return _table(header, body)
+def _field_table(rows: list[dict], indent: str = "") -> str:
+    """The table of field rows: file, channel, field, lengths, differences, first divergence."""
+    header = ["file", "channel", "field", "n A", "n B", "max abs", "max rel", "first diverges", "", "note"]
+    body = []
+    for r in rows:
+        if r["first_time_s"] is not None:
+            first = f"t={r['first_time_s']:.9g} s (#{r['first_index']})"
+        elif r["first_index"] is not None:
+            first = f"#{r['first_index']}"
+        else:
+            first = "-"
+        verdict = "ok" if r["equal"] else "DIFF"
+        if r.get("absorbed"):  # equal within the rules named
+            verdict = "rule " + ",".join(str(u["rule"]) for u in r["tolerance_rules"] if u["absorbed"])
+        body.append([r["file"], r["channel"], r["field"], str(r["n_a"]), str(r["n_b"]), fmt(r["max_abs"]),
+                     fmt(r["max_rel"]), first, verdict, r["note"]])
+    return _table(header, body, indent)
 
 
 def main(args, root=None) -> int:
-    """``python -m replicate diff A B [--rtol R] [--atol A] [--tolerances FILE] [--json]
-    ``; exit 0/1/2. With ``--html`` the command line runs :func:`replicate.diff_html.main`
-    instead (the page, which reads ``root``'s ``data/`` for the report rows of a tree without
-    a current ``report.json``; it changes nothing else)."""
+    """``python -m replicate diff A B [--rtol R] [--atol A] [--tolerances FILE] [--fields] [--json]``;
+    exit 0/1/2. ``root``'s ``data/`` checks a tree without a current ``report.json``
+    (:func:`tree_report`). With ``--html`` the command line runs :func:`replicate.diff_html.main`
+    instead (the same output, plus the page)."""
     try:
         tol = load_tolerances(args.tolerances) if getattr(args, "tolerances", None) else None
-        doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol, tolerances=tol)
+        doc = diff_paths(args.a, args.b, rtol=args.rtol, atol=args.atol, tolerances=tol, root=root)
     except DiffError as exc:
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
-    return print_doc(doc, args.json)
+    return print_doc(doc, args.json, getattr(args, "fields", False))
 
 
-def print_doc(doc: dict, as_json: bool) -> int:
-    """Print :func:`diff_paths` output (the table, or ``--json``); returns the exit code (0 or 1)."""
+def print_doc(doc: dict, as_json: bool, all_fields: bool = False) -> int:
+    """Print :func:`diff_paths` output (the terminal's, every field with ``all_fields``, or
+    ``--json``: the whole document); returns the exit code (0 or 1)."""
     if as_json:
         from replicate.io.tables import jsonable
 
         print(json.dumps(jsonable(_json_safe(doc)), indent=2, sort_keys=True, allow_nan=False))
     else:
-        print(format_table(doc))
+        print(format_table(doc, all_fields))
     return 0 if doc["equal"] else 1
 
 

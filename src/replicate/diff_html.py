@@ -40,7 +40,6 @@ import io
 import json
 import math
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -64,13 +63,6 @@ WIDTH_IN, DPI = 10.0, 100
 
 
 # --------------------------------------------------------------------------- ranking
-def _score(r: dict) -> float:
-    """How much a diff row moved: its max relative difference; a change that has none (one
-    side only, other length or shape, text) ranks first."""
-    x = r.get("max_rel")
-    return math.inf if x is None or (r["n_a"] != r["n_b"]) else float(x)
-
-
 def _rank_channels(rows: list[dict]) -> list[tuple[str, list[dict]]]:
     """``[(channel, its differing rows most-changed first)]``, the most-changed channel first."""
     by: dict[str, list[dict]] = {}
@@ -78,8 +70,8 @@ def _rank_channels(rows: list[dict]) -> list[tuple[str, list[dict]]]:
         if not r["equal"]:
             by.setdefault(r["channel"], []).append(r)
     for v in by.values():
-        v.sort(key=lambda r: (-_score(r), r["field"]))
-    return sorted(by.items(), key=lambda kv: (-max(map(_score, kv[1])), kv[0]))
+        v.sort(key=lambda r: (-diff.field_score(r), r["field"]))
+    return sorted(by.items(), key=lambda kv: (-max(map(diff.field_score, kv[1])), kv[0]))
 
 
 # --------------------------------------------------------------------------- figures
@@ -184,11 +176,16 @@ def _png(fig) -> bytes:
     the page is about a third of the size of a full-colour one), without metadata."""
     import numpy as np
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from PIL import Image
 
     canvas = FigureCanvasAgg(fig)
     canvas.draw()
-    rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+    return _png_array(np.asarray(canvas.buffer_rgba())[..., :3])
+
+
+def _png_array(rgb) -> bytes:
+    """An RGB array ``(height, width, 3)`` uint8 as a palette PNG of :data:`PNG_COLORS` colours."""
+    from PIL import Image
+
     buf = io.BytesIO()
     Image.fromarray(rgb).quantize(colors=PNG_COLORS, method=Image.Quantize.FASTOCTREE).save(buf, format="PNG")
     return buf.getvalue()
@@ -206,6 +203,7 @@ class _Visitor:
         self.summaries: dict[str, tuple[dict, dict]] = {}
         self.log_prov: dict[str, tuple[dict, dict]] = {}
         self.reports: tuple[dict, dict] | None = None
+        self.plots: list[dict] = []
         self.draw_seconds = 0.0
 
     def __call__(self, rel: str, kind: str, xa, xb, rows: list[dict]) -> None:
@@ -217,6 +215,8 @@ class _Visitor:
             self.log_prov[rel] = (_log_provenance(xa), _log_provenance(xb))
             if not all(r["equal"] for r in rows):
                 self.series.append(self._figures(rel, xa, xb, rows))
+        elif kind == "figure":
+            self.plots.append(_plot_pair(rows[0], xa, xb))
 
     def _figures(self, rel: str, la, lb, rows: list[dict]) -> dict:
         ranked = _rank_channels(rows)
@@ -251,6 +251,49 @@ class _Visitor:
         return out
 
 
+def _plot_pair(entry: dict, xa: bytes | None, xb: bytes | None) -> dict:
+    """What the page shows of one figure whose bytes differ (:func:`replicate.diff.compare_figures`):
+    both PNGs as they are (base64) and, when their sizes agree, the view of the pixel difference
+    (:func:`difference_png`)."""
+    def b64(x):
+        return None if x is None else base64.b64encode(x).decode("ascii")
+
+    view = None
+    if entry["pixels_differ"]:
+        ia, ib = diff.decode_png(xa), diff.decode_png(xb)
+        view = b64(difference_png(ib, diff.pixel_difference(ia, ib)[0], entry["box"]))
+    return {"entry": entry, "a": b64(xa), "b": b64(xb), "difference": view}
+
+
+#: the colour of differing pixels and of the box around them in the difference view (RGB)
+DIFF_RGB, BOX_RGB = (214, 0, 0), (0, 90, 200)
+
+
+def difference_png(ib, d, box) -> bytes:
+    """The view of a pixel difference: figure B in faded grey, each pixel that differs from A
+    in red (at least a third opaque, fully where a channel differs by 255: one-level changes
+    show), and a blue box around them all.
+
+    ``ib`` is B's RGBA pixels ``(height, width, 4)`` uint8, ``d`` the per-pixel difference
+    ``(height, width)`` uint8 and ``box`` ``[x0, y0, x1, y1]`` or None (both from
+    :func:`replicate.diff.pixel_difference`)."""
+    import numpy as np
+
+    alpha = ib[..., 3:4].astype(float) / 255.0
+    rgb = ib[..., :3].astype(float) * alpha + 255.0 * (1.0 - alpha)  # over white
+    grey = 255.0 - 0.25 * (255.0 - rgb.mean(axis=2, keepdims=True))  # faded: a quarter of the contrast
+    strength = np.where(d > 0, 0.35 + 0.65 * d.astype(float) / 255.0, 0.0)[..., None]
+    out = grey * (1.0 - strength) + np.array(DIFF_RGB, dtype=float) * strength
+    out = out.round().astype(np.uint8)
+    if box is not None:
+        h, w = d.shape
+        x0, y0, x1, y1 = max(box[0] - 3, 0), max(box[1] - 3, 0), min(box[2] + 3, w - 1), min(box[3] + 3, h - 1)
+        for t in range(2):  # a two-pixel outline
+            out[y0:y1 + 1, [min(x0 + t, w - 1), max(x1 - t, 0)]] = BOX_RGB
+            out[[min(y0 + t, h - 1), max(y1 - t, 0)], x0:x1 + 1] = BOX_RGB
+    return _png_array(out)
+
+
 def _log_provenance(log) -> dict:
     """``{git_commit, git_dirty, lock_sha256, options, numerics}`` of an MCAP log's metadata records."""
     def load(x):
@@ -270,62 +313,6 @@ def _summary_provenance(s: dict) -> dict:
     return {k: p.get(k) for k in ("git_commit", "git_dirty", "lock_sha256", "options", "numerics")}
 
 
-# --------------------------------------------------------------------------- report rows
-def _newest_summary(tree: Path) -> float:
-    return max((p.stat().st_mtime for p in tree.rglob("summary.json")), default=0.0)
-
-
-def _tree_report(tree: Path, root, papers: tuple) -> tuple[dict | None, str]:
-    """``(report document or None, where its rows come from)`` for one results tree."""
-    rpath = tree / "report.json"
-    why = "no report.json"
-    if rpath.is_file():
-        if rpath.stat().st_mtime >= _newest_summary(tree):
-            try:
-                return diff.read_report(rpath), "its report.json"
-            except DiffError as exc:
-                why = f"report.json unusable ({exc})"
-        else:
-            why = "report.json older than its newest summary.json"
-    if root is None:
-        return None, f"{why}; rows not computed (no project data/ to check against)"
-    if not papers:
-        return None, f"{why}; no paper of the registry in either tree"
-    from replicate import report
-    from replicate.errors import InputError
-
-    doc: dict = {"rows": [], "claims": []}
-    failed = []
-    with tempfile.TemporaryDirectory(prefix="replicate-diff-") as tmp:  # never next to the inputs
-        (Path(tmp) / "data").symlink_to(Path(root).resolve() / "data")
-        (Path(tmp) / "results").symlink_to(tree.resolve())
-        for paper in papers:  # one paper's bad input leaves the others' rows
-            try:
-                d = report.collect(tmp, (paper,))
-            except InputError as exc:
-                failed.append(f"{paper}: rows could not be computed: {exc}")
-                continue
-            doc["rows"] += d["rows"]
-            doc["claims"] += d["claims"]
-    return doc, f"computed from its summaries and {Path(root) / 'data'} ({why})" + "".join(f"; {f}" for f in failed)
-
-
-def _report_sides(doc: dict, vis: _Visitor, root) -> dict | None:
-    """Both sides' report rows and claims, and where they come from; None for MCAP/summary pairs."""
-    if doc["mode"] == "report":
-        ra, rb = vis.reports
-        return {"A": ra, "B": rb, "source": {"A": "report.json", "B": "report.json"}}
-    if doc["mode"] != "tree":
-        return None
-    from replicate import registry
-
-    a, b = Path(doc["a"]), Path(doc["b"])
-    papers = tuple(p for p in registry.papers() if (a / p).is_dir() or (b / p).is_dir())
-    (ra, sa), (rb, sb) = _tree_report(a, root, papers), _tree_report(b, root, papers)
-    return {"A": ra or {"rows": [], "claims": []}, "B": rb or {"rows": [], "claims": []},
-            "source": {"A": sa, "B": sb}}
-
-
 # --------------------------------------------------------------------------- collect
 def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int = DEFAULT_MAX_CHANNELS,
             root=None, tolerances=None) -> dict:
@@ -334,7 +321,8 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     Parameters
     ----------
     a, b : path-like
-        Two results trees, MCAP files, summaries or reports (as :func:`replicate.diff.diff_paths`).
+        Two run directories, results trees, MCAP files, summaries or reports (as
+        :func:`replicate.diff.diff_paths`).
     rtol, atol : float
         The diff's tolerances (relative [-], absolute [unit of each value]).
     max_channels : int
@@ -350,9 +338,11 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     -------
     dict
         ``doc`` (what :func:`replicate.diff.diff_paths` returns: the terminal's table),
-        ``errors`` (unreadable files: ``{file, side, message}``), ``changes`` (claims and report
-        rows), ``report_source``, ``series`` (figures per changed MCAP file), ``summaries``,
-        ``provenance`` and ``seconds`` (``total``, ``draw``: time spent drawing figures).
+        ``errors`` (unreadable files: ``{file, side, message}``), ``changes`` (the document's
+        claims and its rows by change: ``status``, ``beyond``, ``within``), ``report_source``,
+        ``series`` (figures per changed MCAP file), ``plots`` (each figure whose bytes differ:
+        its entry, both PNGs and the difference view, base64), ``summaries``, ``provenance`` and
+        ``seconds`` (``total``, ``draw``: time spent drawing figures).
 
     Raises
     ------
@@ -362,9 +352,11 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     t0 = time.perf_counter()
     vis = _Visitor(max_channels)
     errors: list[dict] = []
-    doc = diff.walk_paths(a, b, rtol, atol, visit=vis, errors=errors, metadata=True, tol=tolerances)
-    sides = _report_sides(doc, vis, root)
-    changes = diff.row_changes(sides, rtol, atol) if sides else {"claims": [], "status": [], "beyond": [], "within": []}
+    doc = diff.walk_paths(a, b, rtol, atol, visit=vis, errors=errors, metadata=True, tol=tolerances, root=root)
+    changes = {"claims": doc["claims"]}
+    changes.update((k, [r for r in doc["rows"] if r["change"] == c]) for k, c in (
+        ("status", "status"), ("beyond", "beyond_tolerance"), ("within", "within_tolerance")))
+    sides = doc.get("sides") if doc["mode"] in ("tree", "report") else None
     if doc["mode"] == "report":
         ra, rb = vis.reports
         keys = ("git_commit", "git_dirty", "lock_sha256", "numerics")
@@ -375,8 +367,9 @@ def collect(a, b, *, rtol: float = 1e-9, atol: float = 1e-12, max_channels: int 
     else:
         prov = [(str(Path(rel).parent) if doc["mode"] == "tree" else rel, _summary_provenance(sa),
                  _summary_provenance(sb)) for rel, (sa, sb) in sorted(vis.summaries.items())]
-    return {"doc": doc, "errors": errors, "changes": changes, "report_source": sides and sides["source"],
-            "series": vis.series, "summaries": vis.summaries, "provenance": prov,
+    return {"doc": doc, "errors": errors, "changes": changes,
+            "report_source": sides and {s: sides[s]["report"] for s in "AB"}, "series": vis.series,
+            "plots": vis.plots, "summaries": vis.summaries, "provenance": prov,
             "seconds": {"total": time.perf_counter() - t0, "draw": vis.draw_seconds}}
 
 
@@ -387,6 +380,9 @@ td.chg{background:#fff8c5}
 .flag{color:#9a2a00;font-weight:600}
 td code,td.code{word-break:break-all;font-size:12.5px}
 p.src{font-size:13.5px;color:#444;margin:4px 0}
+.figpair{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:10px;align-items:start;margin-bottom:18px}
+.figpair figure{margin:0}
+.figpair p.src{align-self:center}
 """
 
 
@@ -417,9 +413,8 @@ def _row_table(entries: list[dict]) -> str:
 
     body = []
     for e in entries:
-        r = e["row"]
-        body.append([e["key"], r.get("quantity", ""), _fv(r.get("published")), _fv(e["reproduced_a"]),
-                     _fv(e["reproduced_b"]), _num(e["max_abs"]), kit.fmt_tol(r.get("tolerance") or {}), r.get("unit", ""),
+        body.append([e["key"], e.get("quantity", ""), _fv(e.get("published")), _fv(e["reproduced_a"]),
+                     _fv(e["reproduced_b"]), _num(e["max_abs"]), kit.fmt_tol(e.get("tolerance") or {}), e.get("unit", ""),
                      _status_cell(e["status_a"]), _status_cell(e["status_b"])])
     return kit.html_table(["row", "quantity", "published", "A", "B", "|B − A|", "tolerance", "unit", "status A",
                         "status B"], body, num_cols=(2, 3, 4, 5, 6))
@@ -430,9 +425,9 @@ def _summary_section(page: dict) -> list[str]:
     doc = page["doc"]
     if doc["mode"] == "report":
         return ["<p>No summaries: two report.json files are compared row by row (above).</p>"]
-    one_sided = [r for r in doc["rows"] if r["channel"] == "*" and r["field"] == "*"]
+    one_sided = [r for r in doc["fields"] if r["channel"] == "*" and r["field"] == "*"]
     groups: dict[str, list[dict]] = {}
-    for r in doc["rows"]:
+    for r in doc["fields"]:
         if not r["equal"] and r["file"] in page["summaries"]:
             groups.setdefault(r["file"], []).append(r)
     P = []
@@ -441,7 +436,7 @@ def _summary_section(page: dict) -> list[str]:
     for rel in sorted(groups):
         sa, sb = page["summaries"][rel]
         label = str(Path(rel).parent) if doc["mode"] == "tree" else rel
-        rows = sorted(groups[rel], key=lambda r: (-_score(r), r["field"]))
+        rows = sorted(groups[rel], key=lambda r: (-diff.field_score(r), r["field"]))
         body = []
         for r in rows:
             if r["channel"] == "summary":
@@ -489,6 +484,50 @@ def _series_section(page: dict) -> list[str]:
     return P
 
 
+def _plots_section(page: dict) -> list[str]:
+    """Each PNG figure whose bytes differ: A beside B, then the view of their pixel difference
+    and what differs; sizes that differ are flagged; figures on one side only are listed."""
+    doc = page["doc"]
+    if doc["figures_note"] is not None:
+        return [f"<p>Figures {kit.escape(doc['figures_note'])}.</p>"]
+    src = f"<code>{kit.escape(doc['sides']['A']['figures'])}</code> and <code>{kit.escape(doc['sides']['B']['figures'])}</code>"
+    if not doc["figures"]:
+        return [f"<p>Every one of the {doc['n_figures']} PNG figures of {src} is the same, byte for byte.</p>"]
+    P = [f"<p>{len(doc['figures'])} of the {doc['n_figures']} PNG figures of {src} differ.</p>"]
+    one_sided = []
+    for f in page["plots"]:
+        e = f["entry"]
+        name = kit.escape(e["file"])
+        if e["change"] != "differs":
+            one_sided.append([e["file"], e["change"].replace("only in ", ""),
+                              "×".join(map(str, e["size_a"] or e["size_b"] or [])) or "—"])
+            continue
+        size = "×".join(map(str, e["size_a"] or [])) or "?"
+        if e["pixels_differ"] is None:
+            what = (f'<span class="flag">sizes differ: A {kit.escape(size)}, B '
+                    f'{kit.escape("×".join(map(str, e["size_b"] or [])) or "?")} px (shown side by side, no '
+                    "difference view)</span>")
+        elif e["pixels_differ"]:
+            x0, y0, x1, y1 = e["box"]
+            what = (f"{e['pixels_differ']} of {e['pixels']} pixels differ ({100 * e['pixels_differ'] / e['pixels']:.2g} %), "
+                    f"by at most {e['max_abs']} of 255 in a channel, within x {x0}–{x1}, y {y0}–{y1} px "
+                    f"({size} px)")
+        else:
+            what = f"the same pixels ({size} px) in other bytes (PNG encoding or metadata)"
+        P.append(f'<h3 id="figure-{name}">{name}</h3><div class="figpair">'
+                 f'<figure><img alt="{name}, A" src="data:image/png;base64,{f["a"]}"><figcaption>A</figcaption></figure>'
+                 f'<figure><img alt="{name}, B" src="data:image/png;base64,{f["b"]}"><figcaption>B</figcaption></figure>')
+        if f["difference"] is not None:
+            P.append(f'<figure><img alt="{name}, pixels that differ" src="data:image/png;base64,{f["difference"]}">'
+                     "<figcaption>Pixels that differ: B faded, a pixel that differs from A in red (the more it "
+                     "differs the stronger), a blue box around them.</figcaption></figure>")
+        P.append(f'<p class="src">{what}.</p></div>')
+    if one_sided:
+        P.append('<h3 id="figures-one-sided">Figures on one side only</h3>')
+        P.append(kit.html_table(["figure", "present in", "size [px]"], one_sided))
+    return P
+
+
 def _short(x, n: int = 12) -> str:
     return "—" if x is None else (str(x)[:n] if isinstance(x, str) else json.dumps(x, sort_keys=True))
 
@@ -526,7 +565,7 @@ def render(page: dict) -> str:
     """The page (one self-contained HTML document) of :func:`collect`'s output."""
 
     doc, ch, errors = page["doc"], page["changes"], page["errors"]
-    verdict = diff.format_table(dict(doc, rows=[])).splitlines()[-1]
+    verdict = diff.verdict_line(doc)
     title = f"replicate diff: {Path(doc['a']).name} vs {Path(doc['b']).name}"
     P = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
          '<meta name="viewport" content="width=device-width, initial-scale=1">',
@@ -537,7 +576,7 @@ def render(page: dict) -> str:
     if tol is not None:  # where the declared tolerances come from, and what they let pass
         P.append(f'<p class="src">Declared tolerances: <code>{kit.escape(tol["file"])}</code> ({tol["n_rules"]} rules): '
                  f'{tol["n_absorbed"]} of {doc["n_compared"]} fields within them; report.json {kit.escape(tol["report"])}.</p>')
-    identical = doc["equal"] and not errors and not any(ch.values())
+    identical = doc["equal"] and not errors and not any(ch.values()) and not doc["figures"]
     if identical:
         P += [f'<p class="same">A and B are identical: {doc["n_compared"]} '
               f'{"rows" if doc["mode"] == "report" else "fields"} compared ({doc["mode"]} mode, atol={doc["atol"]:g}, '
@@ -547,12 +586,14 @@ def render(page: dict) -> str:
     counts = [f"{len(ch['claims'])} claim{'s' if len(ch['claims']) != 1 else ''} changed verdict",
               f"{len(ch['status'])} row{'s' if len(ch['status']) != 1 else ''} changed status",
               f"{len(ch['beyond'])} moved beyond their tolerance, {len(ch['within'])} within it",
+              f"{len(doc['figures'])} of {doc['n_figures']} figure{'s' if doc['n_figures'] != 1 else ''} differ"
+              if doc["figures_note"] is None else f"figures {doc['figures_note']}",
               f"{sum(len(s['figures']) + len(s['not_drawn']) for s in page['series'])} changed channels in "
               f"{len(page['series'])} MCAP file{'s' if len(page['series']) != 1 else ''}"]
     P += [f'<p class="headline">{kit.escape(verdict)}</p>', '<ul class="headline">'
           + "".join(f"<li>{kit.escape(c)}</li>" for c in counts) + "</ul>",
           "<nav>" + "".join(f'<a href="#{k}">{t}</a>' for k, t in (
-              ("verdicts", "verdicts"), ("status", "status"), ("summary", "summary values"),
+              ("verdicts", "verdicts"), ("status", "status"), ("figures", "figures"), ("summary", "summary values"),
               ("series", "time series"), ("provenance", "provenance"))) + "</nav>"]
     for e in errors:
         P.append(f'<div class="note">Unreadable on side {e["side"]}: <code>{kit.escape(e["file"])}</code>: {kit.escape(e["message"])}'
@@ -567,7 +608,7 @@ def render(page: dict) -> str:
             ev = "; ".join(f"{e['key']}: {e['status_a'] or 'absent'} → {e['status_b'] or 'absent'}"
                            + (f" ({_fv(e['reproduced_a'])} → {_fv(e['reproduced_b'])})" if e["reproduced_a"]
                               != e["reproduced_b"] else "") for e in c["evidence"]) or "none moved"
-            body.append([c["key"], c["claim"]["claim"], c["claim"].get("source", ""), _verdict_cell(c["verdict_a"]),
+            body.append([c["key"], c["claim"], c["source"], _verdict_cell(c["verdict_a"]),
                          _verdict_cell(c["verdict_b"]), f"{c['why_b']}. Evidence that moved: {ev}"])
         P.append(kit.html_table(["claim", "statement", "source", "verdict A", "verdict B", "why (B)"], body))
     else:
@@ -582,6 +623,8 @@ def render(page: dict) -> str:
         if src:
             P.append(f"<h3>{head}</h3>")
             P.append(_row_table(ch[key]) if ch[key] else f"<p>{none}</p>")
+    _section(P, "figures", "Figures that differ")
+    P += _plots_section(page)
     _section(P, "summary", "Summary values that differ")
     P += _summary_section(page)
     _section(P, "series", "Time series")
@@ -638,4 +681,4 @@ def main(args, root=None) -> int:
         more = f" and {len(page['errors']) - 1} more" if len(page["errors"]) > 1 else ""
         print(f"replicate: error: {e['message']}{more} (listed in {out}, with the rest of the diff)", file=sys.stderr)
         return 2
-    return diff.print_doc(page["doc"], args.json)
+    return diff.print_doc(page["doc"], args.json, getattr(args, "fields", False))
