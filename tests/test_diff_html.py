@@ -24,7 +24,7 @@ diff_page = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(diff_page)
 
 PNG = b"\x89PNG\r\n\x1a\n"
-SECTIONS = ["verdicts", "status", "summary", "series", "provenance"]
+SECTIONS = ["verdicts", "status", "figures", "summary", "series", "provenance"]
 
 
 def _series(n=101, *, scale=1.0, channels=("state",), length=None):
@@ -202,6 +202,27 @@ def test_rows_and_verdicts_computed_from_summaries(tmp_path):
     shutil.copytree(b, proj / "results")
     rows = {r["id"]: r["status"] for r in report.collect(proj, ("damaren2000",))["rows"]}
     assert {e["key"].split("/")[1]: e["status_b"] for e in ch["status"] + ch["beyond"] + ch["within"]} == rows
+
+
+def test_terminal_opens_with_the_computed_rows_as_the_page(tmp_path):
+    """Trees without report.json: the terminal's claims and rows are the page's, computed from
+    the summaries, and come first."""
+    root = _project(tmp_path / "proj")
+    a, b = tmp_path / "A", tmp_path / "B"
+    _model_summary(a, {"a": 1.0, "b": 1.0, "c": 2.0})
+    _model_summary(b, {"a": 1.5, "b": 1.005, "c": 3.0})
+    doc = diff.diff_paths(a, b, root=root)
+    assert doc == diff_html.collect(a, b, root=root)["doc"]
+    assert [(c["key"], c["verdict_a"], c["verdict_b"]) for c in doc["claims"]] == [
+        ("damaren2000/flips", "reproduced", "not reproduced")]
+    assert [(r["key"], r["change"]) for r in doc["rows"]] == [
+        ("damaren2000/ra", "status"), ("damaren2000/rc", "beyond_tolerance"), ("damaren2000/rb", "within_tolerance")]
+    lines = diff.format_table(doc).splitlines()
+    assert lines[0] == "claims whose verdict changed: 1 of 2"
+    assert lines.index("rows whose status changed: 1 of 3") < lines.index("rows that moved beyond their tolerance: 1")
+    assert doc["sides"]["A"]["report"].startswith("computed from its summaries and ")
+    assert f"rows and verdicts of A: {doc['sides']['A']['report']}" in lines
+    assert diff.diff_paths(a, b)["rows"] == []  # without a project's data/ no rows are computed
 
 
 def test_current_report_json_is_used_stale_one_is_not(tmp_path):

@@ -963,14 +963,14 @@ def compare_figures(fa: Path | None, fb: Path | None, *, visit=None,
                  "bytes_b": None if xb is None else len(xb), "size_a": None if xa is None else png_size(xa),
                  "size_b": None if xb is None else png_size(xb), "pixels": None, "pixels_differ": None,
                  "max_abs": None, "box": None}
-        if entry["change"] == "differs" and entry["size_a"] == entry["size_b"]:
+        sizes = (entry["size_a"], entry["size_b"])
+        if entry["change"] == "differs" and (sizes[0] == sizes[1] or None in sizes):  # no size: decode to say why
             data = {pa[rel]: xa, pb[rel]: xb}
             pair = _read_pair(lambda p: decode_png(data[p], str(p)), pa[rel], pb[rel], f"figures/{rel}", errors)
             if pair is None:
                 continue
-            if pair[0].shape != pair[1].shape:  # an IHDR that lies
-                entry["size_a"], entry["size_b"] = ([int(x.shape[1]), int(x.shape[0])] for x in pair)
-            else:
+            entry["size_a"], entry["size_b"] = ([int(x.shape[1]), int(x.shape[0])] for x in pair)
+            if pair[0].shape == pair[1].shape:
                 entry.update(pixel_difference(*pair)[1])
         out.append(entry)
         if visit is not None:
