@@ -65,3 +65,32 @@ def test_diff_page_script_passes(pair, tmp_path):
     out = tmp_path / "diff-screenshot.png"
     assert page.main([str(pair[0]), str(pair[1]), "--out", str(out)]) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plots_diff_reads_well_in_chromium(tmp_path):
+    """Two run directories whose Figure 4 differs in a few pixels (a box drawn into B's copy):
+    the figure section, A beside B and the view of the difference, fits the page and decodes."""
+    from PIL import Image, ImageDraw
+
+    from replicate.io.tables import write_json
+
+    src = HERE.parents[1] / "figures" / "damaren2000" / "fig4.png"
+    for side in "AB":
+        write_json(tmp_path / side / "results" / "p" / "r" / "summary.json",
+                   {"paper": "p", "result": "r", "status": "ok", "message": "", "values": {"k": 1.0},
+                    "units": {"k": ""}, "provenance": {}})
+        fig = tmp_path / side / "figures" / "damaren2000" / "fig4.png"
+        fig.parent.mkdir(parents=True)
+        shutil.copy(src, fig)
+    fig = tmp_path / "B" / "figures" / "damaren2000" / "fig4.png"
+    with Image.open(fig) as im:
+        im = im.convert("RGB")
+        ImageDraw.Draw(im).rectangle([200, 150, 260, 190], outline=(200, 0, 0), width=3)
+        im.save(fig)
+    html = tmp_path / "diff.html"
+    r = page.write_page(tmp_path / "A", tmp_path / "B", html)
+    assert r.returncode == 1, r.stderr
+    measured = shot.probe(html)
+    assert shot.check(measured, html.read_text()) == []
+    assert [im["alt"] for im in measured["images"]] == [
+        "damaren2000/fig4.png, A", "damaren2000/fig4.png, B", "damaren2000/fig4.png, pixels that differ"]
