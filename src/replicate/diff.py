@@ -1,13 +1,27 @@
-"""Compare two logged runs: MCAP files, results trees, summaries or reports.
+"""Compare two logged runs: run directories, MCAP files, results trees, summaries or reports.
 
-``python -m replicate diff A B`` decides the mode from its arguments:
+``python -m replicate diff A B`` opens, as ``dvc metrics diff`` does, with what changed in the
+report (:func:`metrics`): the claims whose verdict changed, the rows whose status changed, the
+rows whose value moved beyond their own published tolerance (before, after, tolerance), and
+how many moved within it. Then (tree mode) the PNG figures whose bytes differ
+(:func:`compare_figures`), then the raw fields of the comparison below, summarized: how many
+differ per result and the :data:`MAX_FIELD_ROWS` largest changes (``--fields``: every field).
+``--json`` prints the whole document (:func:`diff_paths`; keys ``claims``, ``rows``,
+``figures``, ``fields``, ...; docs/formats.md, "Diff"). The rows and claims of a tree are its
+``report.json`` when that is at least as new as its summaries, otherwise computed from them with
+the project's ``data/`` (:func:`tree_report`); two ``report.json`` give theirs.
 
+The mode follows from the arguments:
+
+- two run directories, each holding ``results/`` and ``figures/`` (the repository root, a
+  named run ``runs/NAME``): tree mode on their ``results/``, and their figures compared byte
+  by byte (:func:`run_dirs`); a results tree given directly has its parent's ``figures/``;
 - two MCAP files (any MCAP with JSON messages, not only this project's): every channel
   and field of the decoded messages, ``log_time`` included, sample by sample in log
   order; the first divergence is reported as its index and side A's log time [s];
 - two directories (results trees): every matching ``*.mcap`` and ``summary.json`` below
-  them (figures, reports, logs, check files, provenance and MCAP metadata are ignored); a
-  file present on one side only is a difference;
+  them are the fields (figures, reports, logs, check files, provenance and MCAP metadata are
+  not); a file present on one side only is a difference;
 - two ``summary.json`` files: ``status`` and every element of ``values``;
 - two ``report.json`` files: rows (keyed by paper and published id) whose status changed
   or whose reproduced value moved beyond the tolerance, plus rows added or removed.
@@ -15,12 +29,13 @@
 Two numbers ``a`` and ``b`` agree when ``|a - b| <= atol + rtol * max(|a|, |b|)`` (the
 symmetric form, so ``diff A B`` and ``diff B A`` agree); ``null``/NaN agrees only with
 ``null``/NaN. The defaults (``rtol = 1e-9``, ``atol = 1e-12``) flag any real change
-(DESIGN.md, Contracts). Bytes and metadata are never compared.
+(DESIGN.md, Contracts). The bytes and metadata of logs and summaries are never compared; a
+figure's bytes are (a figure is equal when its bytes are).
 
 ``--html OUT.html`` (:mod:`replicate.diff_html`) also writes one self-contained page of the
-same comparison (verdict and status changes, summary values, overlays of the changed time
-series, provenance), from the same single read of each file; the terminal output and the
-exit code do not change.
+same comparison (verdict and status changes, the changed figures beside each other with their
+pixel difference, summary values, overlays of the changed time series, provenance), from the
+same single read of each file; the terminal output and the exit code do not change.
 
 When the numerical environments of the two sides differ (``provenance.numerics`` of the
 summaries in tree and summary mode, of the logs' ``provenance`` metadata in MCAP mode, of the
@@ -52,7 +67,9 @@ fields were within a declared tolerance and by which rule (``--json``: each row'
 ``tolerance_rules`` and ``absorbed``, the document's ``tolerances``). Without ``--tolerances``
 the comparison is unchanged; two ``report.json`` files take no tolerances file.
 
-Exit codes: 0 within tolerance, 1 a difference, 2 bad input (one line on stderr).
+Exit codes: 0 within tolerance, 1 a difference (a field, a claim's verdict, a row, a figure;
+with ``--tolerances`` a row whose status stays is left to its fields), 2 bad input (one line on
+stderr).
 """
 from __future__ import annotations
 
@@ -641,8 +658,8 @@ def metrics(sides: dict, rtol: float, atol: float) -> dict:
             change = "within_tolerance" if e.get("beyond_row_tolerance") is False else "beyond_tolerance"
         r = ref[e["key"]]
         groups[change].append(dict(e, change=change, paper=r["paper"], id=r.get("id"), result=r.get("result"),
-                                   unit=r.get("unit", ""), published=r.get("published"), compare=r.get("compare", "value"),
-                                   tolerance=r.get("tolerance")))
+                                   unit=r.get("unit", ""), published=r.get("published"),
+                                   compare=r.get("compare", "value"), tolerance=r.get("tolerance")))
     for change in ("beyond_tolerance", "within_tolerance"):
         groups[change].sort(key=lambda e: (-(e["max_rel"] if e["max_rel"] is not None else math.inf), e["key"]))
     rows = [e for g in groups.values() for e in g]
@@ -871,8 +888,9 @@ def tree_report(tree: Path, root, papers: tuple) -> tuple[dict | None, str]:
         for paper in papers:
             try:
                 d = report.collect(tmp, (paper,))
-            except InputError as exc:
-                failed.append(f"{paper}: rows could not be computed: {exc}")
+            except InputError as exc:  # named by the tree's path, not the temporary one
+                failed.append(f"{paper}: rows could not be computed: "
+                              + str(exc).replace(str(Path(tmp) / "results"), str(tree)))
                 continue
             doc["rows"] += d["rows"]
             doc["claims"] += d["claims"]

@@ -1,4 +1,4 @@
-"""``python -m replicate diff A B --html OUT.html``: the diff as one page a person reads (issue 17).
+"""``python -m replicate diff A B --html OUT.html``: the diff as one page a person reads (issues 17, 32).
 
 One self-contained HTML file (inline CSS, figures as base64 PNG, no external reference),
 readable offline, with in this order:
@@ -8,25 +8,30 @@ readable offline, with in this order:
 2. **Status changes**: report rows whose status changed, then rows whose reproduced value
    moved by more than the row's own tolerance (``abs + rel |published|``), then rows that
    moved within it: value before and after, the difference and the tolerance;
-3. **Summary values that differ**, grouped by paper and result, largest relative change
+3. **Figures that differ** (two run directories, or results trees beside their ``figures/``):
+   each PNG whose bytes differ, A beside B, then the view of the pixel difference
+   (:func:`difference_png`: B faded, the differing pixels red, a box around them) and how many
+   pixels differ; figures of other sizes side by side and flagged; figures on one side only
+   listed (as ``dvc plots diff`` does);
+4. **Summary values that differ**, grouped by paper and result, largest relative change
    first; a file on one side only is listed as such;
-4. **Time series**: for each MCAP file whose decoded messages differ, one figure per changed
+5. **Time series**: for each MCAP file whose decoded messages differ, one figure per changed
    channel, at most ``--max-channels`` per file, largest relative difference first. Each
    figure overlays A (solid) and B (dashed) against ``log_time`` with ``B - A`` in a panel
    below; series of different lengths are drawn as they are and flagged;
-5. **Provenance of both sides**: git commit, dirty flag, environment.lock hash and the
+6. **Provenance of both sides**: git commit, dirty flag, environment.lock hash and the
    options each result ran with (``provenance.options`` of its summary).
 
 Two identical inputs give a page that says so in one line.
 
-Where rows and verdicts come from: two ``report.json`` files give theirs. A results tree gives
-its ``report.json`` when that is at least as new as every ``summary.json`` of the tree;
-otherwise (absent, older, or not a report) they are computed from the tree's summaries by
-:func:`replicate.report.collect` with ``root``'s ``data/`` (published.yaml, errata.yaml,
-claims.yaml), and the page says which. MCAP and summary pairs have no report rows.
+The claims, rows and figures are the diff's own (:func:`replicate.diff.diff_paths`: its
+``claims``, ``rows`` and ``figures``; the rows of a tree from its ``report.json`` or computed
+from its summaries with ``root``'s ``data/``, :func:`replicate.diff.tree_report`), and the
+page says where each side's rows come from. MCAP and summary pairs have no report rows.
 
-Each file is read once: :func:`replicate.diff.walk_paths` hands every decoded pair to this
-module's visitor, so the terminal table, ``--json`` and the figures come from one decode. The
+Each file is read once: :func:`replicate.diff.walk_paths` hands every decoded pair (and each
+changed figure's bytes) to this module's visitor, so the terminal table, ``--json`` and the
+figures come from one read. The
 terminal output and exit code are those of ``diff`` without ``--html``. A file unreadable on
 one side (truncated, corrupt) is listed on the page with the reader's message, the rest of
 the diff is written, and the exit code is 2 with that message as the one line on stderr.
@@ -413,9 +418,9 @@ def _row_table(entries: list[dict]) -> str:
 
     body = []
     for e in entries:
-        body.append([e["key"], e.get("quantity", ""), _fv(e.get("published")), _fv(e["reproduced_a"]),
-                     _fv(e["reproduced_b"]), _num(e["max_abs"]), kit.fmt_tol(e.get("tolerance") or {}), e.get("unit", ""),
-                     _status_cell(e["status_a"]), _status_cell(e["status_b"])])
+        body.append([e["key"], e.get("quantity", ""), kit.cmp_word(e) + _fv(e.get("published")), _fv(e["reproduced_a"]),
+                     _fv(e["reproduced_b"]), _num(e["max_abs"]), kit.fmt_tol(e.get("tolerance") or {}),
+                     e.get("unit", ""), _status_cell(e["status_a"]), _status_cell(e["status_b"])])
     return kit.html_table(["row", "quantity", "published", "A", "B", "|B − A|", "tolerance", "unit", "status A",
                         "status B"], body, num_cols=(2, 3, 4, 5, 6))
 
@@ -490,7 +495,7 @@ def _plots_section(page: dict) -> list[str]:
     doc = page["doc"]
     if doc["figures_note"] is not None:
         return [f"<p>Figures {kit.escape(doc['figures_note'])}.</p>"]
-    src = f"<code>{kit.escape(doc['sides']['A']['figures'])}</code> and <code>{kit.escape(doc['sides']['B']['figures'])}</code>"
+    src = " and ".join(f"<code>{kit.escape(doc['sides'][s]['figures'])}</code>" for s in "AB")
     if not doc["figures"]:
         return [f"<p>Every one of the {doc['n_figures']} PNG figures of {src} is the same, byte for byte.</p>"]
     P = [f"<p>{len(doc['figures'])} of the {doc['n_figures']} PNG figures of {src} differ.</p>"]
@@ -509,14 +514,14 @@ def _plots_section(page: dict) -> list[str]:
                     "difference view)</span>")
         elif e["pixels_differ"]:
             x0, y0, x1, y1 = e["box"]
-            what = (f"{e['pixels_differ']} of {e['pixels']} pixels differ ({100 * e['pixels_differ'] / e['pixels']:.2g} %), "
-                    f"by at most {e['max_abs']} of 255 in a channel, within x {x0}–{x1}, y {y0}–{y1} px "
-                    f"({size} px)")
+            share = 100 * e["pixels_differ"] / e["pixels"]
+            what = (f"{e['pixels_differ']} of {e['pixels']} pixels differ ({share:.2g} %), by at most {e['max_abs']} "
+                    f"of 255 in a channel, within x {x0}–{x1}, y {y0}–{y1} px ({size} px)")
         else:
             what = f"the same pixels ({size} px) in other bytes (PNG encoding or metadata)"
-        P.append(f'<h3 id="figure-{name}">{name}</h3><div class="figpair">'
-                 f'<figure><img alt="{name}, A" src="data:image/png;base64,{f["a"]}"><figcaption>A</figcaption></figure>'
-                 f'<figure><img alt="{name}, B" src="data:image/png;base64,{f["b"]}"><figcaption>B</figcaption></figure>')
+        P.append(f'<h3 id="figure-{name}">{name}</h3><div class="figpair">' + "".join(
+            f'<figure><img alt="{name}, {s}" src="data:image/png;base64,{f[s.lower()]}"><figcaption>{s}</figcaption>'
+            "</figure>" for s in "AB"))
         if f["difference"] is not None:
             P.append(f'<figure><img alt="{name}, pixels that differ" src="data:image/png;base64,{f["difference"]}">'
                      "<figcaption>Pixels that differ: B faded, a pixel that differs from A in red (the more it "
