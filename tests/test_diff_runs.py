@@ -87,8 +87,10 @@ def _run(argv, capsys):
     return rc, out, err
 
 
-def _images(html: str) -> list[bytes]:
-    return [base64.b64decode(m) for m in re.findall(r'src="data:image/png;base64,([^"]+)"', html)]
+def _figure_images(html: str, name: str) -> dict[str, bytes]:
+    """``{alt text after the figure's name: PNG bytes}`` of the page's images of figure ``name``."""
+    found = re.findall(rf'<img alt="{re.escape(name)}, ([^"]+)" src="data:image/png;base64,([^"]+)"', html)
+    return {alt: base64.b64decode(data) for alt, data in found}
 
 
 def _pixels(png: bytes) -> np.ndarray:
@@ -253,7 +255,9 @@ def test_page_shows_a_changed_png_beside_the_other_with_its_difference(runs, tmp
     assert heads == sorted(heads)
     figs = html[html.index('<h2 id="figures"'):html.index('<h2 id="summary"')]
     fig4 = figs[figs.index('id="figure-damaren2000/fig4.png"'):figs.index('id="figure-damaren2000/fig5.png"')]
-    png_a, png_b, view = _images(fig4)
+    images = _figure_images(figs, "damaren2000/fig4.png")
+    assert list(images) == ["A", "B", "pixels that differ"]
+    png_a, png_b, view = images.values()
     assert png_a == (a / "figures" / "damaren2000" / "fig4.png").read_bytes()
     assert png_b == (b / "figures" / "damaren2000" / "fig4.png").read_bytes()
     v = _pixels(view)
@@ -262,9 +266,11 @@ def test_page_shows_a_changed_png_beside_the_other_with_its_difference(runs, tmp
     assert red[BLOCK].all() and red.sum() == 6  # exactly the pixels that differ, however little
     assert tuple(v[0, 0]) == (255, 255, 255) and tuple(v[6, 10]) == tuple(v[6, 11])  # B faded elsewhere
     assert (v[6, 10] > 180).all()
-    assert "6 of 2400 pixels differ (0.25 %), by at most 245 of 255 in a channel, within x 20–22, y 10–11 px" in fig4
+    assert ("6 of 2400 pixels differ (0.25 %), by at most 245 of 255 in a channel, within x 20–22, y 10–11 px"
+            in fig4)
     fig5 = figs[figs.index('id="figure-damaren2000/fig5.png"'):]
-    assert len(_images(fig5)) == 2 and "sizes differ: A 60×40, B 80×40 px" in fig5  # side by side, flagged
+    assert list(_figure_images(figs, "damaren2000/fig5.png")) == ["A", "B"]  # side by side, no difference view
+    assert "sizes differ: A 60×40, B 80×40 px" in fig5
     assert re.search(r"<td>damaren2000/only_b.png</td><td>B</td>", figs)
     assert "same.png" not in figs
     counts = html[html.index('<ul class="headline">'):html.index("</ul>")]
