@@ -56,7 +56,7 @@ def _run_dir(root: Path, side: str) -> Path:
     write_json(res / "summary.json", {"paper": "damaren2000", "result": "model", "status": "ok", "message": "",
                                       "values": values, "units": {k: "" for k in values}, "provenance": {}})
     t = np.linspace(0.0, 1.0, 11)
-    write_series(res / "run.mcap", Series("run", t, {"state": {"x": np.sin(t) * (1.1 if b else 1.0)}},
+    write_series(res / "run.mcap", Series("run", t, {"/state": {"x": np.sin(t) * (1.1 if b else 1.0)}},
                                           units={"x": "rad"}, solver={"method": "exact"}), {})
     rows = [_row("r1", "failed" if b else "reproduced", 1.5 if b else 1.0),
             _row("r2", "deviation", 1.3 if b else 1.2, deviation="explained"),
@@ -177,7 +177,7 @@ def test_fields_lists_every_field(runs, capsys):
     assert rc == 1
     listed = {tuple(ln.split()[:3]) for ln in out.split("fields that differ")[1].splitlines()
               if ln.rstrip().endswith(("ok", "DIFF"))}
-    assert listed == {("damaren2000/model/run.mcap", "state", "log_time"), ("damaren2000/model/run.mcap", "state", "x"),
+    assert listed == {("damaren2000/model/run.mcap", "/state", "log_time"), ("damaren2000/model/run.mcap", "/state", "x"),
                       ("damaren2000/model/summary.json", "summary", "status"),
                       ("damaren2000/model/summary.json", "values", "J3"),
                       ("damaren2000/model/summary.json", "values", "mu_star"),
