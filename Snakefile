@@ -27,6 +27,10 @@ include: "workflow/rules/robustness.smk"
 save_scan_cache()  # the import scans of this build, for the next one (replicate.dag.SCAN_CACHE)
 
 
+onsuccess:
+    on_success()  # common.smk: the report's failure line; a named run's runs/NAME/run.json
+
+
 rule all:
     input:
         all_targets(),

@@ -3,9 +3,11 @@
 Subcommands
 -----------
 compute PAPER RESULT     run ``replicate.<paper>.<result>.compute`` and write its summary,
-                         MCAP logs and systems.json under ``results/<paper>/<result>/``
-figure PAPER NAME        draw ``figures/<paper>/<NAME>.{png,pdf}`` from saved results
-check PAPER RESULT       compare the summary with ``data/<paper>/published.yaml``
+                         MCAP logs and systems.json under ``runs/scratch/results/<paper>/<result>/``
+                         (``--into results``: the workspace's ``results/``; ``--into NAME``: ``runs/NAME/``)
+figure PAPER NAME        draw ``figures/<paper>/<NAME>.{png,pdf}`` from saved results (same ``--into``)
+check PAPER RESULT       compare the summary with ``data/<paper>/published.yaml`` (same ``--into``)
+runs                     the named runs under ``runs/``: commit, options, headline, date
 validate                 check the config and every parameter file (what the Snakefile does)
 diff A B                 compare two MCAP files, two results trees or two reports
 report                   the replication report (see :mod:`replicate.report`)
@@ -26,12 +28,18 @@ from pathlib import Path
 
 __all__ = ["main", "ROOT"]
 
-from replicate.project import ROOT  # noqa: E402  (re-exported: the project root)
+from replicate.project import ROOT, SCRATCH, WORKSPACE, run_root  # noqa: E402  (ROOT re-exported: the project root)
 
 
 def _die(msg: str) -> int:
     print(f"replicate: error: {msg}", file=sys.stderr)
     return 2
+
+
+def _run_dir(args) -> Path:
+    """The run ``--into`` names: the directory holding its ``results/`` and ``figures/``
+    (:func:`replicate.project.run_root`; ``runs/scratch`` by default, the root for ``results``)."""
+    return run_root(args.into, ROOT)
 
 
 def _read_data(paper: str, names) -> dict:
@@ -51,12 +59,18 @@ def cmd_compute(args) -> int:
 
     entry = registry.entry(args.paper, args.result)
     options = result_options(Path(args.config), args.paper, args.result, args.options)
-    out = Path(args.out) if args.out else ROOT / "results" / args.paper / args.result
+    results_root = _run_dir(args) / "results"
+    out = Path(args.out) if args.out else results_root / args.paper / args.result
     out.mkdir(parents=True, exist_ok=True)
     data_dir = ROOT / "data" / args.paper
     t0 = time.perf_counter()
     print(f"[{args.paper}/{args.result}] computing ...", file=sys.stderr, flush=True)
     module = importlib.import_module(entry.module)
+    # a result that reads other results' files (Entry.inputs, the robustness adapters) takes the
+    # run's results/ tree as the keyword results_root
+    import inspect
+
+    kw = {"results_root": results_root} if "results_root" in inspect.signature(module.compute).parameters else {}
     try:
         if entry.needs:
             from replicate.io.tables import read_summary
@@ -67,9 +81,9 @@ def cmd_compute(args) -> int:
                 if dep["status"] != "ok":
                     raise ComputeError(f"needed result {args.paper}/{name} failed: {dep.get('message', '')}")
                 needs[name] = dep["values"]
-            res: Result = module.compute(options, data_dir, needs)
+            res: Result = module.compute(options, data_dir, needs, **kw)
         else:
-            res = module.compute(options, data_dir)
+            res = module.compute(options, data_dir, **kw)
     except ComputeError as exc:  # bad input (InputError) propagates: exit 2, one line
         res = Result(values={}, status="failed", message=str(exc))
     elapsed = time.perf_counter() - t0
@@ -125,9 +139,10 @@ def cmd_figure(args) -> int:
     if args.name not in figs:
         return _die(f"unknown figure {args.paper}/{args.name} (known: {', '.join(sorted(figs))})")
     fig = figs[args.name]
-    out_dir = Path(args.out) if args.out else ROOT / "figures" / args.paper
+    run = _run_dir(args)
+    out_dir = Path(args.out) if args.out else run / "figures" / args.paper
     out_dir.mkdir(parents=True, exist_ok=True)
-    results = Path(args.results) if args.results else ROOT / "results" / args.paper
+    results = Path(args.results) if args.results else run / "results" / args.paper
     module = importlib.import_module(f"replicate.{args.paper}.figures.{fig.module}")
     module.plot(results, out_dir / f"{fig.name}.png", out_dir / f"{fig.name}.pdf")
     print(f"[{args.paper}] figure {fig.name} done", file=sys.stderr)
@@ -138,7 +153,7 @@ def cmd_check(args) -> int:
     from replicate.check import STATUSES, check_result
     from replicate.io.tables import write_json
 
-    res_dir = ROOT / "results" / args.paper / args.result
+    res_dir = _run_dir(args) / "results" / args.paper / args.result
     rows = check_result(args.paper, args.result, ROOT / "data" / args.paper / "published.yaml",
                         res_dir / "summary.json")
     out = Path(args.out) if args.out else res_dir / "check.json"
@@ -200,6 +215,13 @@ def cmd_list(args) -> int:
     return 0
 
 
+def cmd_runs(args) -> int:
+    """The named runs under ``runs/`` (:mod:`replicate.runs`)."""
+    from replicate.runs import main_runs
+
+    return main_runs(args, ROOT)
+
+
 def registry_papers() -> tuple[str, ...]:
     from replicate.registry import names  # a text scan: the parser imports no paper
 
@@ -216,7 +238,11 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("result", help="result id of that paper, e.g. table2 (see 'list')")
     c.add_argument("--config", default=default_cfg, help="config file with the result's options "
                                                           "(default workflow/config.yaml)")
-    c.add_argument("--out", help="output directory (default results/<paper>/<result>)")
+    into = dict(metavar="RUN", default=SCRATCH,
+                help=f"the run to read and write: a name under runs/ (default {SCRATCH}: runs/{SCRATCH}/, so the DAG's "
+                     f"files never go stale), or {WORKSPACE} for the workspace's results/ and figures/")
+    c.add_argument("--into", **into)
+    c.add_argument("--out", help="output directory (default <run>/results/<paper>/<result>, see --into)")
     c.add_argument("--options", metavar="JSON", help="the result's options as a JSON object (what the DAG passes: "
                                                      "the merged --configfile/--config options); overrides --config")
     c.set_defaults(func=cmd_compute)
@@ -224,14 +250,16 @@ def build_parser() -> argparse.ArgumentParser:
     f = sub.add_parser("figure", help="draw one figure from saved results")
     f.add_argument("paper", help="paper id, e.g. damaren2000")
     f.add_argument("name", help="figure name of that paper, e.g. fig7 (see 'list')")
-    f.add_argument("--results", help="results/<paper> directory to read (default results/<paper>)")
-    f.add_argument("--out", help="output directory (default figures/<paper>)")
+    f.add_argument("--into", **into)
+    f.add_argument("--results", help="results/<paper> directory to read (default <run>/results/<paper>, see --into)")
+    f.add_argument("--out", help="output directory (default <run>/figures/<paper>)")
     f.set_defaults(func=cmd_figure)
 
     k = sub.add_parser("check", help="compare a summary with published.yaml")
     k.add_argument("paper", help="paper id, e.g. damaren2000")
     k.add_argument("result", help="result id of that paper, e.g. table2")
-    k.add_argument("--out", help="check file to write (default results/<paper>/<result>/check.json)")
+    k.add_argument("--into", **into)
+    k.add_argument("--out", help="check file to write (default <run>/results/<paper>/<result>/check.json, see --into)")
     k.set_defaults(func=cmd_check)
 
     v = sub.add_parser("validate", help="validate config, parameter, published and claims files")
@@ -258,6 +286,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--json", action="store_true", help="print the report document (as in report.json) as JSON")
     r.add_argument("--check", action="store_true", help="exit 1 if any row is 'failed'")
     r.add_argument("--build", action="store_true", help="(re)write results/report.{json,md,html}")
+    r.add_argument("--into", metavar="RUN", default=WORKSPACE,
+                   help=f"the run to report on (and --build into): a name under runs/, or {WORKSPACE} (default: "
+                        f"the workspace)")
     r.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
                    help="show only this paper's rows or claims (repeatable)")
     r.add_argument("--kind", action="append", choices=KINDS, metavar="K",
@@ -273,6 +304,9 @@ def build_parser() -> argparse.ArgumentParser:
     ls.add_argument("--paper", action="append", choices=registry_papers(), metavar="P",
                     help="list only this paper (repeatable)")
     ls.set_defaults(func=cmd_list)
+    rn = sub.add_parser("runs", help="the named runs under runs/: commit, options that differ, headline, date")
+    rn.add_argument("--json", action="store_true", help="print the runs as a JSON list of objects")
+    rn.set_defaults(func=cmd_runs)
     n = sub.add_parser("new", add_help=False, prefix_chars="+",  # replicate.scaffold parses the rest (new -h)
                        help="start a paper: package skeleton, data files and a test, from templates")
     n.add_argument("argv", nargs="*", help="PAPER [--citation TEXT]")

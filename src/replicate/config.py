@@ -36,6 +36,12 @@ def validate_config(cfg, path, schema_path=SCHEMA, *, partial: bool = False) -> 
     if not isinstance(cfg, dict):
         raise ParameterError(f"{path}: top level must be a mapping, got {type(cfg).__name__}")
     _finite(cfg, path, "")
+    if cfg.get("run") is not None:  # before the schema: one line saying what a run name is
+        from replicate.project import run_name_problem
+
+        problem = run_name_problem(cfg["run"])
+        if problem:
+            raise ParameterError(f"{path}: key 'run': {problem}")
     _schema_errors(cfg, schema, path)
     for key in list(cfg.get("exclude", [])):
         _entry(key, path)

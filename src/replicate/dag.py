@@ -3,6 +3,10 @@
 One definition for ``workflow/rules/common.smk`` (the rules' ``input``/``output``) and for
 ``python -m replicate list`` (built / missing / stale), so the two never disagree. Imports
 nothing heavy: the Snakefile reads it at DAG-build time.
+
+Every function naming a result or figure file takes ``out``, the run's output prefix
+(:func:`replicate.project.run_prefix`): ``""`` for the workspace (``results/...``,
+``figures/...``), ``"runs/<name>/"`` for a named run. ``data/`` and ``src/`` are never prefixed.
 """
 from __future__ import annotations
 
@@ -36,15 +40,16 @@ def SHARED_CODE(root=".") -> list[str]:
     return sorted(set(_ENTRY_FILES) | closure_of(COMPUTE_PATH, root))
 
 
-def result_dir(e: Entry) -> str:
-    return f"results/{e.paper}/{e.result}"
+def result_dir(e: Entry, out: str = "") -> str:
+    return f"{out}results/{e.paper}/{e.result}"
 
 
-def result_outputs(e: Entry) -> list[str]:
-    out = [f"{result_dir(e)}/summary.json"] + [f"{result_dir(e)}/{name}.mcap" for name in e.logs]
+def result_outputs(e: Entry, out: str = "") -> list[str]:
+    d = result_dir(e, out)
+    files = [f"{d}/summary.json"] + [f"{d}/{name}.mcap" for name in e.logs]
     if e.systems:
-        out.append(f"{result_dir(e)}/systems.json")
-    return out
+        files.append(f"{d}/systems.json")
+    return files
 
 
 def result_code(e: Entry, root=".") -> list[str]:
@@ -212,19 +217,20 @@ def _mtime(p: Path) -> float:
         return -1.0
 
 
-def result_data(e: Entry) -> list[str]:
+def result_data(e: Entry, out: str = "") -> list[str]:
     """Data files, the summaries of the same paper's results it needs, and the files of
-    other papers it reads (``Entry.inputs``)."""
-    return [f"data/{e.paper}/{name}" for name in e.data] + [f"results/{e.paper}/{name}/summary.json"
-                                                            for name in e.needs] + list(e.inputs)
+    other papers it reads (``Entry.inputs``; those under ``results/`` are the run's)."""
+    return ([f"data/{e.paper}/{name}" for name in e.data] + [f"{out}results/{e.paper}/{name}/summary.json"
+                                                             for name in e.needs]
+            + [f"{out}{i}" if i.startswith("results/") else i for i in e.inputs])
 
 
-def figure_inputs(paper: str, fig: Figure, entries, root=".") -> list[str]:
+def figure_inputs(paper: str, fig: Figure, entries, root=".", out: str = "") -> list[str]:
     """The saved outputs of the results a figure draws, and the files its job loads: the
     entry point, :data:`FIGURE_PATH` and the import closure of its module (the shared style
     ``figures_common`` among them)."""
     by_name = {e.result: e for e in entries if e.paper == paper}
-    files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r])]
+    files = [f for r in fig.results if r in by_name for f in result_outputs(by_name[r], out)]
     code = set(_ENTRY_FILES) | closure_of(FIGURE_PATH + (f"replicate.{paper}.figures.{fig.module}",), root)
     precision = [FIGURE_PRECISION] if (Path(root) / FIGURE_PRECISION).is_file() else []
     return files + sorted(code) + precision
@@ -235,7 +241,7 @@ def check_code(root=".") -> list[str]:
     return sorted(set(_ENTRY_FILES) | closure_of(CHECK_PATH, root))
 
 
-def check_inputs(e: Entry, entries, root=".") -> list[str]:
+def check_inputs(e: Entry, entries, root=".", out: str = "") -> list[str]:
     """The summaries of the other results that ``e``'s published rows read (a ``certificate``
     or ``resolution`` naming another result, :func:`replicate.check.ref_results`), among the
     enabled ``entries`` (a result excluded by the config is not an input: its rows are
@@ -244,7 +250,7 @@ def check_inputs(e: Entry, entries, root=".") -> list[str]:
 
     enabled = {x.result for x in entries if x.paper == e.paper}
     names = {r for p in _published(e.paper, str(root)) if p["result"] == e.result for r in ref_results(p)}
-    return [f"results/{e.paper}/{r}/summary.json" for r in sorted(names & enabled)]
+    return [f"{out}results/{e.paper}/{r}/summary.json" for r in sorted(names & enabled)]
 
 
 def _published(paper: str, root: str) -> tuple:
@@ -269,10 +275,10 @@ def report_code(root=".") -> list[str]:
 FIGURE_PRECISION = "workflow/figure-precision.yaml"
 
 
-def figure_outputs(paper: str, fig: Figure) -> list[str]:
+def figure_outputs(paper: str, fig: Figure, out: str = "") -> list[str]:
     """The PNG, the PDF and the marks record of a figure (:func:`replicate.figures_common.save`
     rewrites them only when what the figure draws has changed)."""
-    return [f"figures/{paper}/{fig.name}.{ext}" for ext in ("png", "pdf", "marks.json.gz")]
+    return [f"{out}figures/{paper}/{fig.name}.{ext}" for ext in ("png", "pdf", "marks.json.gz")]
 
 
 def state(outputs, inputs, root=".") -> str:

@@ -1,4 +1,5 @@
-# One rule per figure: figures/<paper>/<name>.{png,pdf}, drawn only from saved results,
+# One rule per figure: figures/<paper>/<name>.{png,pdf} (under runs/NAME/ for a named run:
+# OUT, common.smk), drawn only from the run's saved results,
 # so editing a figure module reruns that figure and nothing else. The outputs are update():
 # Snakemake does not delete them before the job, because the job compares what it draws with
 # the marks record of the committed files and leaves files that draw the same within the
@@ -12,19 +13,20 @@ for paper, fig in FIGURES:
             figure_inputs(paper, fig),
         output:
             png=report(
-                update(f"figures/{paper}/{fig.name}.png"),
+                update(f"{OUT}figures/{paper}/{fig.name}.png"),
                 caption="../report/figure.rst",
                 category=paper,
                 labels={"figure": fig.name, "results": ", ".join(fig.results)},
             ),
-            pdf=update(f"figures/{paper}/{fig.name}.pdf"),
-            marks=update(f"figures/{paper}/{fig.name}.marks.json.gz"),
+            pdf=update(f"{OUT}figures/{paper}/{fig.name}.pdf"),
+            marks=update(f"{OUT}figures/{paper}/{fig.name}.marks.json.gz"),
         log:
-            f"results/logs/{paper}/figure_{fig.name}.log",
+            f"{OUT}results/logs/{paper}/figure_{fig.name}.log",
         params:
             py=PY,
             paper=paper,
             name=fig.name,
+            into=INTO,
             caption=fig.caption,
         shell:
-            "PYTHONPATH=src {params.py} -m replicate figure {params.paper} {params.name} > {log} 2>&1"
+            "PYTHONPATH=src {params.py} -m replicate figure {params.paper} {params.name} --into {params.into} > {log} 2>&1"

@@ -1,6 +1,6 @@
 # The robustness Monte Carlo (src/replicate/robustness), sharded: K robustness_shard jobs
 # (one per wildcard value, the unit of work a cluster schedules) and one aggregate that
-# merges them into results/robustness/montecarlo/{summary.json, samples.mcap} through
+# merges them into results/robustness/montecarlo/{summary.json, samples.mcap} (the run's: OUT) through
 # `python -m replicate compute`. The figure and check rules come from the registry
 # (figures.smk, results.smk); the registry's single-process compute rule for the same
 # outputs is shadowed by the ruleorder below. Shard files are named with K, so changing K
@@ -18,10 +18,10 @@ ROBUSTNESS = [e for e in ENTRIES if e.paper == "robustness" and e.result == "mon
 BLAS1 = "OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1"
 
 
-ROBUSTNESS_SHARDS = robustness_workflow.shard_files(config) if ROBUSTNESS else []
+ROBUSTNESS_SHARDS = robustness_workflow.shard_files(config, out=OUT) if ROBUSTNESS else []
 ROBUSTNESS_DATA = robustness_workflow.data_files() if ROBUSTNESS else []
 try:
-    ROBUSTNESS_RESULTS = robustness_workflow.result_files(config) if ROBUSTNESS else []
+    ROBUSTNESS_RESULTS = robustness_workflow.result_files(config, out=OUT) if ROBUSTNESS else []
 except ParameterError as exc:
     sys.stderr.write(f"replicate: error: {exc}\n")
     sys.exit(1)
@@ -32,38 +32,41 @@ if ROBUSTNESS:
         input:
             # the shard entry point (python -m replicate.robustness) and what it loads
             code=sorted(set(result_code(ROBUSTNESS[0])) | import_closure("replicate.robustness.__main__")),
-            data=result_data(ROBUSTNESS[0]) + ROBUSTNESS_DATA,
+            data=result_data(ROBUSTNESS[0], OUT) + ROBUSTNESS_DATA,
             designs=ROBUSTNESS_RESULTS,
         output:
-            "results/robustness/montecarlo/shards/{k}_of_{K}.json",
+            f"{OUT}results/robustness/montecarlo/shards/{{k}}_of_{{K}}.json",
         log:
-            "results/logs/robustness/montecarlo_shard_{k}_of_{K}.log",
+            f"{OUT}results/logs/robustness/montecarlo_shard_{{k}}_of_{{K}}.log",
         params:
             py=PY,
             blas=BLAS1,
             options=result_options(ROBUSTNESS[0]),
+            results=f"{OUT}results",
         wildcard_constraints:
             k=r"\d+",
             K=r"\d+",
         shell:
             "PYTHONPATH=src {params.blas} {params.py} -m replicate.robustness shard {wildcards.k} {wildcards.K}"
-            " --out {output} --options {params.options:q} > {log} 2>&1"
+            " --out {output} --results {params.results} --options {params.options:q} > {log} 2>&1"
 
     rule robustness_aggregate:
         input:
             shards=ROBUSTNESS_SHARDS,
             code=result_code(ROBUSTNESS[0]),
         output:
-            result_outputs(ROBUSTNESS[0]),
+            result_outputs(ROBUSTNESS[0], OUT),
         log:
-            "results/logs/robustness/montecarlo.log",
+            f"{OUT}results/logs/robustness/montecarlo.log",
         params:
             py=PY,
             blas=BLAS1,
             options=result_options(ROBUSTNESS[0]),
+            into=INTO,
         shell:
             "PYTHONPATH=src {params.blas} REPLICATE_ROBUSTNESS_SHARDS='{input.shards}'"
-            " {params.py} -m replicate compute robustness montecarlo --options {params.options:q} > {log} 2>&1"
+            " {params.py} -m replicate compute robustness montecarlo --into {params.into} --options {params.options:q}"
+            " > {log} 2>&1"
 
     ruleorder: robustness_aggregate > compute_robustness_montecarlo
 

@@ -13,6 +13,14 @@ properties:
     items:
       type: string
       description: "a paper the registry discovers (replicate.registry.papers; the validator fills the enum in)"
+  run:
+    description: >-
+      A named run (README "Runs"): everything it builds goes to runs/<run>/ (results, figures,
+      report, run.json) and the workspace's results/ and figures/ stay as they are. Unset or
+      null: the workspace is the run. 'scratch' (python -m replicate compute's) and 'results'
+      (the workspace) are reserved (replicate.project.run_name_problem).
+    type: [string, "null"]
+    pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"
   exclude:
     description: Results to leave out, as "paper/result".
     type: array

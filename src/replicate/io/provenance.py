@@ -13,7 +13,7 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["provenance", "numerics", "numerics_label", "PACKAGES", "OUTPUT_DIRS", "NUMERICS_ENV_PREFIXES"]
+__all__ = ["provenance", "git_state", "numerics", "numerics_label", "PACKAGES", "OUTPUT_DIRS", "NUMERICS_ENV_PREFIXES"]
 
 PACKAGES = ("numpy", "scipy", "control", "cvxpy", "clarabel", "mcap", "snakemake", "matplotlib")
 
@@ -42,6 +42,12 @@ def _git(root: str) -> tuple[str, bool]:
     except (OSError, subprocess.SubprocessError):
         return "unknown", False
     return commit, dirty
+
+
+def git_state(root) -> tuple[str, bool]:
+    """``(commit, dirty)`` of the tree at ``root``, as :func:`provenance` records them
+    (``git_commit``, ``git_dirty``), without the package versions and numerics."""
+    return _git(str(root))
 
 
 @functools.lru_cache(maxsize=None)

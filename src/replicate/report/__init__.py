@@ -30,15 +30,17 @@ __all__ = ["ReportError", "SCHEMA", "collect", "build", "validate", "render_mark
            "announce_failures", "load_errata", "erratum_test_problem", "load_choices", "fmt_value", "main"]
 
 
-def build(root, out_dir=None, papers=None) -> dict:
+def build(root, out_dir=None, papers=None, run=None) -> dict:
     """Collect, validate and write ``report.{json,md,html}`` into ``out_dir`` (default
-    ``<root>/results``); returns the document."""
+    ``<run>/results``); returns the document. ``run``: the run directory whose ``results/``
+    and ``figures/`` are reported (default ``root``, the workspace; ``root/runs/<name>``)."""
     from replicate.io.atomic import atomic_write_bytes
     from replicate.io.tables import write_json
 
     root = Path(root)
-    out_dir = Path(out_dir) if out_dir is not None else root / "results"
-    doc = collect(root, papers)
+    run = Path(run) if run is not None else root
+    out_dir = Path(out_dir) if out_dir is not None else run / "results"
+    doc = collect(root, papers, run=run)
     validate(doc)
     out_dir.mkdir(parents=True, exist_ok=True)
     write_json(out_dir / "report.json", doc)
@@ -48,11 +50,14 @@ def build(root, out_dir=None, papers=None) -> dict:
 
 
 def main(args, root) -> int:
-    """``python -m replicate report [--build] [--json] [--check] [--paper P] [--kind K] [--status S] [--claims]``."""
+    """``python -m replicate report [--build] [--json] [--check] [--paper P] [--kind K] [--status S] [--claims]
+    [--into RUN]``."""
     from replicate.io.tables import jsonable
+    from replicate.project import run_root
 
     try:
-        doc = build(root) if args.build else collect(root)
+        run = run_root(getattr(args, "into", None), root)  # the workspace, or runs/<name>
+        doc = build(root, run=run) if args.build else collect(root, run=run)
     except InputError as exc:  # ReportError, PublishedError, ClaimsError, DataError, SummaryError, ParameterError
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
@@ -62,7 +67,7 @@ def main(args, root) -> int:
         print(format_status_table(doc, papers=getattr(args, "paper", None), kinds=getattr(args, "kind", None),
                                   statuses=getattr(args, "status", None), claims=getattr(args, "claims", False)))
         if args.build:
-            print(f"wrote {Path(root) / 'results'}/report.{{json,md,html}}", file=sys.stderr)
+            print(f"wrote {run / 'results'}/report.{{json,md,html}}", file=sys.stderr)
     failure = failure_line(doc)
     if args.check and failure:
         print(f"replicate: report --check: {failure}", file=sys.stderr)

@@ -134,15 +134,18 @@ def sections(paper: str, root) -> list[dict]:
 
 
 # --------------------------------------------------------------------------- collect
-def collect(root, papers=None) -> dict:
+def collect(root, papers=None, run=None) -> dict:
     """Build the report document (what ``report.json`` holds) from the tree at ``root``.
 
     Parameters
     ----------
     root : path-like
-        Project root with ``data/``, ``results/`` and ``figures/``.
+        Project root with ``data/`` (and the workspace's ``results/`` and ``figures/``).
     papers : sequence of str, optional
         Papers to include (default: every paper of the registry).
+    run : path-like, optional
+        The run whose ``results/`` and ``figures/`` are read (default ``root``, the workspace;
+        a named run is ``root/runs/<name>``). Paths in the document are relative to ``root``.
     """
     from replicate import check
     from replicate.claims import evaluate
@@ -151,6 +154,7 @@ def collect(root, papers=None) -> dict:
     from replicate.io.tables import read_summary
 
     root = Path(root)
+    run = Path(run) if run is not None else root
     papers = tuple(papers) if papers is not None else registry.papers()
     prov = dict(provenance(str(root)))
     prov["date"] = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
@@ -161,7 +165,7 @@ def collect(root, papers=None) -> dict:
     paper_docs: dict[str, dict] = {}
     for paper in papers:
         data_dir = root / "data" / paper
-        res_dir = root / "results" / paper
+        res_dir = run / "results" / paper
         entries = registry.entries((paper,))
         registered = [e.result for e in entries]
         pdata = paperdata.load(data_dir, paper)  # published, claims, errata: loaded once, validated
@@ -171,7 +175,7 @@ def collect(root, papers=None) -> dict:
         # figures: beside the rows of the first result they draw
         figs = []
         for _, f in registry.figures((paper,)):
-            png = root / "figures" / paper / f"{f.name}.png"
+            png = run / "figures" / paper / f"{f.name}.png"
             section = next((r for r in f.results if r in result_order), f.results[0] if f.results else "")
             figs.append({"name": f.name, "caption": f.caption, "results": list(f.results), "section": section,
                          "png": rel(png, root), "pdf": rel(png.with_suffix(".pdf"), root),

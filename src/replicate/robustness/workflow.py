@@ -15,9 +15,11 @@ def sweep(config: dict, data_dir="data/robustness") -> params.Sweep:
                                dict(config.get("options", {}).get("robustness/montecarlo", {})))
 
 
-def result_files(config: dict, data_dir="data/robustness", results_dir="results") -> list[str]:
+def result_files(config: dict, data_dir="data/robustness", results_dir=None, out: str = "") -> list[str]:
     """``results/...`` files the swept controllers' adapters read (their ``needs``): the
-    systems.json of the results that designed them.
+    systems.json of the results that designed them. ``out``: the run's output prefix
+    (:func:`replicate.project.run_prefix`; the names returned are ``<out>results/...``);
+    ``results_dir``: where they are looked for (default ``<out>results``).
 
     A needed result this DAG builds (its paper in ``papers``, not excluded) must be declared
     with a systems.json in the registry; one it does not build must exist already (it is then
@@ -31,7 +33,8 @@ def result_files(config: dict, data_dir="data/robustness", results_dir="results"
 
     from replicate import registry
 
-    out = set()
+    results_dir = f"{out}results" if results_dir is None else results_dir
+    files = set()
     papers, exclude = set(config.get("papers", [])), set(config.get("exclude", []))
     for c in sweep(config, data_dir).controllers:
         mod = adapter(c.adapter)
@@ -41,12 +44,12 @@ def result_files(config: dict, data_dir="data/robustness", results_dir="results"
             built = paper in papers and f"{paper}/{result}" not in exclude
             if built and (not f.endswith("/systems.json") or not registry.entry(paper, result).systems):
                 raise params.ParameterError(
-                    f"robustness controller {c.name} needs results/{f}, which no result writes (registry entry "
+                    f"robustness controller {c.name} needs {out}results/{f}, which no result writes (registry entry "
                     f"{paper}/{result} declares no systems.json)")
             if not built and not path.is_file():
                 why = f"'{paper}' is not in papers" if paper not in papers else f"'{paper}/{result}' is excluded"
                 raise params.ParameterError(
-                    f"robustness controller {c.name} needs results/{f}, but {why} and the file does not exist: "
+                    f"robustness controller {c.name} needs {out}results/{f}, but {why} and the file does not exist: "
                     f"build it, or list the controllers to sweep in options robustness/montecarlo: controllers")
             if path.is_file():
                 try:
@@ -60,8 +63,8 @@ def result_files(config: dict, data_dir="data/robustness", results_dir="results"
                     msg = str(exc) if isinstance(exc, params.ParameterError) else f"malformed ({type(exc).__name__})"
                     raise params.ParameterError(f"{path}: {msg} (robustness controller {c.name}; rebuild "
                                                 f"{paper}/{result})") from None
-            out.add(f"results/{f}")
-    return sorted(out)
+            files.add(f"{out}results/{f}")
+    return sorted(files)
 
 
 def n_shards(config: dict, data_dir="data/robustness") -> int:
@@ -70,10 +73,11 @@ def n_shards(config: dict, data_dir="data/robustness") -> int:
     return int(opts.get("n_shards", params.load(data_dir).n_shards))
 
 
-def shard_files(config: dict, data_dir="data/robustness") -> list[str]:
-    """``results/robustness/montecarlo/shards/<k>_of_<K>.json`` for k < K."""
+def shard_files(config: dict, data_dir="data/robustness", out: str = "") -> list[str]:
+    """``<out>results/robustness/montecarlo/shards/<k>_of_<K>.json`` for k < K (``out``: the
+    run's output prefix, :func:`replicate.project.run_prefix`)."""
     K = n_shards(config, data_dir)
-    return [f"results/robustness/montecarlo/shards/{k}_of_{K}.json" for k in range(K)]
+    return [f"{out}results/robustness/montecarlo/shards/{k}_of_{K}.json" for k in range(K)]
 
 
 def data_files(data_dir="data/robustness") -> list[str]:

@@ -313,7 +313,7 @@ def summarize(sweep: rparams.Sweep, cols: dict, level: float):
     return v, series
 
 
-def compute(options: dict, data_dir: Path):
+def compute(options: dict, data_dir: Path, results_root=None):
     """The sweep: merge the shard files named by ``$REPLICATE_ROBUSTNESS_SHARDS`` (the
     aggregate rule), or run every sample here when it is unset.
 
@@ -325,7 +325,11 @@ def compute(options: dict, data_dir: Path):
         (:func:`replicate.robustness.params.with_options`).
     data_dir : Path
         ``data/robustness/``: ``montecarlo.yaml`` (controllers, parameter distributions);
-        the controllers' own papers' data and results are read from beside it.
+        the controllers' own papers' data are read from beside it.
+    results_root : Path, optional
+        The run's ``results/`` tree the controllers are read from when there are no shard
+        files (default: ``results/`` beside ``data/``; ``python -m replicate compute`` passes
+        its ``--into`` run's).
 
     Returns
     -------
@@ -349,7 +353,8 @@ def compute(options: dict, data_dir: Path):
                "slurm_job_ids": sorted({str(s.get("provenance", {}).get("slurm_job_id")) for s in shards
                                         if s.get("provenance", {}).get("slurm_job_id")})}
     else:
-        cols = merge(sweep, [run_shard(sweep, data_root, 0, 1, results_root=data_root.parent / "results")])
+        results_root = Path(results_root) if results_root is not None else data_root.parent / "results"
+        cols = merge(sweep, [run_shard(sweep, data_root, 0, 1, results_root=results_root)])
         how = {"shards": 0}
     sweep_seconds = time.perf_counter() - t0
     crit = power.load(data_dir)

@@ -49,7 +49,7 @@ TWOLINK_UNITS = {"twolink_J2_certified": "(null: option twolink off)", "twolink_
                  "twolink_J2_cold_start": ""}
 
 
-def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
+def compute(options, data_dir, f2011_data=None, f2011_results=None, results_root=None) -> Result:
     """The full-order SPR-constrained H2 problem by LMIs, cold and warm started
     (module docstring).
 
@@ -68,6 +68,9 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
     f2011_results : Path, optional
         ``results/forbes2011/``: ``full_order`` (summary, ``systems.json``: the warm start),
         ``third_order`` and ``table2`` summaries (the NLP designs compared with).
+    results_root : Path, optional
+        The run's ``results/`` tree (``python -m replicate compute`` passes its ``--into``
+        run's): ``f2011_results`` defaults to its ``forbes2011/``, else to the project's.
 
     Returns
     -------
@@ -86,7 +89,7 @@ def compute(options, data_dir, f2011_data=None, f2011_results=None) -> Result:
 
     root = Path(data_dir).resolve().parents[1]
     f2011_data = Path(f2011_data or root / "data" / "forbes2011")
-    f2011_results = Path(f2011_results or root / "results" / "forbes2011")
+    f2011_results = Path(f2011_results or Path(results_root or root / "results") / "forbes2011")
     solver = options.get("solver", "CLARABEL")
     mm_iter = int(options.get("mm_iterations", 2))
     qn_iter = int(options.get("qn_iterations", 250))
