@@ -1,10 +1,10 @@
 """README "Comparing runs", step by step, on a small change in a copy of the tree (issue 17, item 4).
 
-Keep a baseline (``cp -r results results-before``), change the Monte Carlo seed through
-``--configfile`` and J3 in a copy of ``data/damaren2000/parameters.yaml``, rebuild only what
-the change needs (two Snakemake targets), run ``replicate diff results-before results --html
-diff.html``: the page lists the claims whose verdict changed, the rows, the summary values and
-logs that moved, and both seeds. The copy's config sweeps four controllers on 20 plants (the
+The workspace is the baseline; change J3 in a copy of ``data/damaren2000/parameters.yaml``
+and build the variant, with the Monte Carlo seed changed through ``--configfile``, as the named
+run ``seed7`` (``--config run=seed7``; only the two Snakemake targets, under ``runs/seed7/``),
+run ``replicate diff results runs/seed7/results --html diff.html``: the page lists the claims
+whose verdict changed, the rows, the summary values and logs that moved, and both seeds. The copy's config sweeps four controllers on 20 plants (the
 ones its published rows name), so the test runs in a minute, not the default DAG's time.
 """
 from __future__ import annotations
@@ -29,6 +29,7 @@ _spec.loader.exec_module(diff_page)
 pytestmark = pytest.mark.slow
 
 TARGETS = ("results/damaren2000/model/summary.json", "results/robustness/montecarlo/summary.json")
+VARIANT = tuple(f"runs/seed7/{t}" for t in TARGETS)  # the same targets in the named run
 #: the controllers data/robustness/published.yaml names (the sweep reads damaren2000/fig4 and forbes2012/margins systems.json, which the targets build)
 CONTROLLERS = ["damaren2000_pd", "damaren2000_adaptive", "forbes2012_h2", "forbes2012_hybrid"]
 SEED_BEFORE, SEED_AFTER = 20001217, 7
@@ -42,7 +43,7 @@ def _section(html: str, sid: str, nxt: str | None) -> str:
 def _diff(tree: Path, *extra: str) -> subprocess.CompletedProcess:
     e = env()
     e["PYTHONPATH"] = str(tree / "src")
-    return subprocess.run([sys.executable, "-m", "replicate", "diff", "results-before", "results", *extra],
+    return subprocess.run([sys.executable, "-m", "replicate", "diff", "results", "runs/seed7/results", *extra],
                           cwd=tree, env=e, capture_output=True, text=True, timeout=600)
 
 
@@ -60,23 +61,24 @@ def test_readme_comparing_runs(tmp_path):
     r = run_snakemake(tree, *TARGETS)
     assert r.returncode == 0, r.stderr[-3000:]
 
-    # the README's steps
-    subprocess.run(["cp", "-r", "results", "results-before"], cwd=tree, check=True)
+    # the README's steps: the baseline is the workspace (built above), the variant the named run seed7
     (tree / "my-options.yaml").write_text(yaml.safe_dump({"options": {"robustness/montecarlo": {"seed": SEED_AFTER}}}))
     params = tree / "data" / "damaren2000" / "parameters.yaml"
     text = params.read_text()
     assert diff_page.J3_PUBLISHED in text
     params.write_text(text.replace(diff_page.J3_PUBLISHED, diff_page.J3_CHANGED, 1))
-    # only what the change needs: the two targets (first: --configfile takes every path after it)
-    r = run_snakemake(tree, *TARGETS, "--configfile", "workflow/config.yaml", "my-options.yaml")
+    # only the two targets (first: --configfile takes every path after it)
+    before = _listing(tree / "results")
+    r = run_snakemake(tree, *VARIANT, "--config", "run=seed7", "--configfile", "workflow/config.yaml", "my-options.yaml")
     assert r.returncode == 0, r.stderr[-3000:]
-    mc = [json.loads((tree / d / "robustness/montecarlo/summary.json").read_text()) for d in ("results-before", "results")]
+    assert _listing(tree / "results") == before  # the variant left the baseline as it was
+    mc = [json.loads((tree / d / "robustness/montecarlo/summary.json").read_text())
+          for d in ("results", "runs/seed7/results")]
     assert [s["provenance"]["options"]["seed"] for s in mc] == [SEED_BEFORE, SEED_AFTER]  # the overlay reached the job
-    before = _listing(tree / "results-before")
     p = _diff(tree, "--html", "diff.html")
     assert p.returncode == 1, p.stderr
     assert p.stdout == _diff(tree).stdout  # the terminal output is the diff's own
-    assert _listing(tree / "results-before") == before
+    assert _listing(tree / "results") == before
 
     html = (tree / "diff.html").read_text()
     verdicts = _section(html, "verdicts", "status")

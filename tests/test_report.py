@@ -643,11 +643,15 @@ def test_announce_failures_prints_the_line_and_tolerates_a_bad_report(tmp_path, 
 
 
 def test_snakemake_onsuccess_hook_announces_the_report():
-    """The hook in report.smk calls announce_failures on the report the rule writes."""
+    """The Snakefile's hook (common.smk's on_success) calls announce_failures on the report the
+    rule writes (the run's: OUT, README "Runs")."""
+    snakefile = (ROOT / "Snakefile").read_text()
+    assert "on_success()" in snakefile[snakefile.index("onsuccess:"):]
+    common = (ROOT / "workflow" / "rules" / "common.smk").read_text()
+    hook = common[common.index("def on_success"):]
+    assert 'announce_failures(f"{OUT}results/report.json")' in hook
     rule = (ROOT / "workflow" / "rules" / "report.smk").read_text()
-    hook = rule[rule.index("onsuccess:"):]
-    assert 'announce_failures("results/report.json")' in hook
-    assert 'json="results/report.json"' in rule
+    assert 'json=f"{OUT}results/report.json"' in rule
 
 
 @pytest.mark.slow

@@ -244,11 +244,11 @@ def test_a_new_paper_passes_validate_compute_check_and_its_tests(tmp_path):
     settling = yaml.safe_load((tree / "results/demo2026/example_settling/summary.json").read_text())
     check = yaml.safe_load((tree / "results/demo2026/example_settling/check.json").read_text())
     assert [(row["id"], row["status"]) for row in check["rows"]] == [("example_settling_time", "reproduced")]
-    run("-m", "replicate", "compute", "demo2026", "example")
+    run("-m", "replicate", "compute", "demo2026", "example")  # by hand: into runs/scratch/ (README "Runs")
     run("-m", "replicate", "check", "demo2026", "example")
-    check = yaml.safe_load((tree / "results/demo2026/example/check.json").read_text())
+    check = yaml.safe_load((tree / "runs/scratch/results/demo2026/example/check.json").read_text())
     assert [(row["id"], row["status"]) for row in check["rows"]] == [("example_omega_n", "reproduced")]
-    summary = yaml.safe_load((tree / "results/demo2026/example/summary.json").read_text())
+    summary = yaml.safe_load((tree / "runs/scratch/results/demo2026/example/summary.json").read_text())
     assert summary["status"] == "ok" and summary["units"]["omega_n"] == "rad/s"
     wn, zeta = summary["values"]["omega_n"], summary["values"]["zeta"]
     assert abs(wn - 20.0) < 1e-12  # sqrt(k/J) of the template's parameters
@@ -256,12 +256,13 @@ def test_a_new_paper_passes_validate_compute_check_and_its_tests(tmp_path):
     # systems.json: valid against its schema, and the oscillator's poles are -zeta wn +- j wd
     from replicate.io.systems import read_system, read_systems
 
-    systems = read_systems(tree / "results/demo2026/example/systems.json")
+    systems = read_systems(tree / "runs/scratch/results/demo2026/example/systems.json")
     poles = np.linalg.eigvals(read_system(systems["oscillator"]).A)
     assert np.allclose(sorted(poles.imag), [-wn * math.sqrt(1 - zeta ** 2), wn * math.sqrt(1 - zeta ** 2)])
     assert np.allclose(poles.real, -zeta * wn) and systems["oscillator"]["parameters"]["zeta"] == zeta
     run("-m", "replicate", "figure", "demo2026", "example")
-    assert (tree / "figures/demo2026/example.png").stat().st_size > 0
+    assert (tree / "runs/scratch/figures/demo2026/example.png").stat().st_size > 0
+    assert not (tree / "figures/demo2026/example.png").exists()  # the workspace's figures: the DAG's only
     r = run("-m", "pytest", "-q", "-rA", "-p", "no:cacheprovider", "tests/demo2026")
     assert "failed" not in r.stdout and "error" not in r.stdout.lower(), r.stdout[-3000:]
     for test in ("test_published.py::test_published_number[example_omega_n]",

@@ -28,7 +28,9 @@ from replicate.project import WORKSPACE, run_prefix  # noqa: E402
 # the run (README "Runs"): without `run`, the workspace (results/, figures/); with
 # `--config run=NAME`, everything under runs/NAME/ (its results/, figures/ and report, and
 # runs/NAME/run.json at the end). OUT prefixes every output path of every rule, once; each
-# job gets its run as `--into INTO` (it never re-reads the config). data/ and src/ are shared.
+# job gets its run as `--into INTO` in its shell command (it never re-reads the config; a run
+# name, spelled into the command rather than a param: as a param, `snakemake --lint` takes the
+# workspace's name `results` for a hard-coded path prefix). data/ and src/ are shared.
 RUN = config.get("run")
 OUT = run_prefix(RUN)
 INTO = RUN or WORKSPACE

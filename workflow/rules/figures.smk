@@ -26,7 +26,7 @@ for paper, fig in FIGURES:
             py=PY,
             paper=paper,
             name=fig.name,
-            into=INTO,
             caption=fig.caption,
         shell:
-            "PYTHONPATH=src {params.py} -m replicate figure {params.paper} {params.name} --into {params.into} > {log} 2>&1"
+            f"PYTHONPATH=src {{params.py}} -m replicate figure {{params.paper}} {{params.name}} --into {INTO}"
+            " > {log} 2>&1"

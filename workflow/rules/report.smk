@@ -22,6 +22,5 @@ if REPORT:
             f"{OUT}results/logs/report.log",
         params:
             py=PY,
-            into=INTO,
         shell:
-            "PYTHONPATH=src {params.py} -m replicate report --build --into {params.into} > {log} 2>&1"
+            f"PYTHONPATH=src {{params.py}} -m replicate report --build --into {INTO} > {{log}} 2>&1"

@@ -20,10 +20,9 @@ for e in ENTRIES:
             paper=e.paper,
             result=e.result,
             options=result_options(e),
-            into=INTO,
         shell:
-            "PYTHONPATH=src {params.py} -m replicate compute {params.paper} {params.result} --into {params.into}"
-            " --options {params.options:q}"
+            "PYTHONPATH=src {params.py} -m replicate compute {params.paper} {params.result}"
+            f" --into {INTO} --options {{params.options:q}}"
             " > {log} 2>&1"
 
     rule:
@@ -42,7 +41,6 @@ for e in ENTRIES:
             py=PY,
             paper=e.paper,
             result=e.result,
-            into=INTO,
         shell:
-            "PYTHONPATH=src {params.py} -m replicate check {params.paper} {params.result} --into {params.into}"
+            f"PYTHONPATH=src {{params.py}} -m replicate check {{params.paper}} {{params.result}} --into {INTO}"
             " > {log} 2>&1"

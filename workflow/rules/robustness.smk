@@ -42,13 +42,12 @@ if ROBUSTNESS:
             py=PY,
             blas=BLAS1,
             options=result_options(ROBUSTNESS[0]),
-            results=f"{OUT}results",
         wildcard_constraints:
             k=r"\d+",
             K=r"\d+",
         shell:
             "PYTHONPATH=src {params.blas} {params.py} -m replicate.robustness shard {wildcards.k} {wildcards.K}"
-            " --out {output} --results {params.results} --options {params.options:q} > {log} 2>&1"
+            f" --out {{output}} --into {INTO} --options {{params.options:q}} > {{log}} 2>&1"
 
     rule robustness_aggregate:
         input:
@@ -62,11 +61,10 @@ if ROBUSTNESS:
             py=PY,
             blas=BLAS1,
             options=result_options(ROBUSTNESS[0]),
-            into=INTO,
         shell:
             "PYTHONPATH=src {params.blas} REPLICATE_ROBUSTNESS_SHARDS='{input.shards}'"
-            " {params.py} -m replicate compute robustness montecarlo --into {params.into} --options {params.options:q}"
-            " > {log} 2>&1"
+            " {params.py} -m replicate compute robustness montecarlo"
+            f" --into {INTO} --options {{params.options:q}} > {{log}} 2>&1"
 
     ruleorder: robustness_aggregate > compute_robustness_montecarlo
 

@@ -1,4 +1,4 @@
-"""``python -m replicate.robustness shard K_INDEX K_COUNT --out FILE``: one shard of the
+"""``python -m replicate.robustness shard K_INDEX K_COUNT --out FILE [--into RUN]``: one shard of the
 Monte Carlo (the ``robustness_shard`` rule). The merge is ``python -m replicate compute
 robustness montecarlo`` with ``$REPLICATE_ROBUSTNESS_SHARDS`` naming the shard files.
 
@@ -18,7 +18,8 @@ __all__ = ["main"]
 
 
 def main(argv=None) -> int:
-    from replicate.project import ROOT
+    from replicate.errors import InputError
+    from replicate.project import ROOT, WORKSPACE, run_root
     from replicate.runtime.result import ComputeError
     from replicate.io.provenance import provenance
     from replicate.params import ParameterError
@@ -35,8 +36,10 @@ def main(argv=None) -> int:
                    help="config file with the options (default workflow/config.yaml)")
     s.add_argument("--options", metavar="JSON", help="robustness/montecarlo's options as a JSON object (what the "
                                                      "DAG passes); overrides --config")
-    s.add_argument("--results", default=str(ROOT / "results"),
-                   help="the results/ tree the controllers' systems.json are read from (default results/)")
+    s.add_argument("--into", metavar="RUN", default=WORKSPACE,
+                   help="the run whose results/ the controllers' systems.json are read from: a name under runs/, "
+                        f"or {WORKSPACE} (default: the workspace's results/)")
+    s.add_argument("--results", help="the results/ tree to read them from instead (overrides --into)")
     args = p.parse_args(argv)
     job = os.environ.get("SLURM_JOB_ID")
     host = socket.gethostname()
@@ -48,8 +51,9 @@ def main(argv=None) -> int:
 
         sweep = params.with_options(params.load(ROOT / "data" / "robustness"),
                                     result_options(Path(args.config), "robustness", "montecarlo", args.options))
-        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, Path(args.results))
-    except (ParameterError, ComputeError) as exc:
+        results = Path(args.results) if args.results else run_root(args.into, ROOT) / "results"
+        shard = montecarlo.run_shard(sweep, ROOT / "data", args.index, args.count, results)
+    except (InputError, ComputeError) as exc:  # ParameterError is an InputError
         print(f"replicate: error: {exc}", file=sys.stderr)
         return 2
     elapsed = time.perf_counter() - t0
