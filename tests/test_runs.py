@@ -217,10 +217,13 @@ def test_named_run_leaves_the_workspace_untouched(tmp_path):
     clean, results/ and figures/ byte for byte, the default DAG has nothing to do, runs/t1
     holds the variant's results, figures, report and run.json; compute by hand goes to
     runs/scratch and leaves list and snakemake -n of the workspace as they were."""
-    tree = copy_tree(tmp_path / "t")
-    _git(tree, "init", "-q")
-    _git(tree, "add", "-A")
-    _git(tree, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "tree")
+    # a git checkout of the working copy, shallow as CI's clone (criteria.yaml's commits are not in it)
+    src = copy_tree(tmp_path / "src")
+    _git(src, "init", "-q")
+    _git(src, "add", "-A")
+    _git(src, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "tree")
+    tree = tmp_path / "t"
+    _git(tmp_path, "clone", "-q", "--depth", "1", src.resolve().as_uri(), str(tree))
     only = "papers=[damaren2000]"
     r = run_snakemake(tree, "--config", only)
     assert r.returncode == 0, r.stderr[-3000:]
