@@ -200,6 +200,12 @@ def test_compute_and_check_write_into_scratch_or_the_named_run(tmp_path):
     p = _cli(tree, "check", "damaren2000", "model")
     assert p.returncode == 0, p.stderr
     assert (tree / "runs/scratch/results/damaren2000/model/check.json").is_file()
+    p = _cli(tree, "figure", "damaren2000", "modes")  # reads the same run's model
+    assert p.returncode == 0, p.stderr
+    assert (tree / "runs/scratch/figures/damaren2000/modes.png").is_file() and not (tree / "figures").exists()
+    p = _cli(tree, "compute", "damaren2000", "fig4")  # reads table2 of the same run: not there
+    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
+    assert "reads damaren2000/table2, not built in" in p.stderr and "runs/scratch/results/damaren2000/table2" in p.stderr
     p = _cli(tree, "compute", "damaren2000", "model", "--into", "results")
     assert p.returncode == 0 and (tree / "results/damaren2000/model/summary.json").is_file()
     p = _cli(tree, "compute", "damaren2000", "model", "--into", "a/b")

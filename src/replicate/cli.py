@@ -61,6 +61,10 @@ def cmd_compute(args) -> int:
     options = result_options(Path(args.config), args.paper, args.result, args.options)
     results_root = _run_dir(args) / "results"
     out = Path(args.out) if args.out else results_root / args.paper / args.result
+    for name in entry.needs:  # read from the same run (README "Runs")
+        if not (out.parent / name / "summary.json").is_file():
+            return _die(f"{args.paper}/{args.result} reads {args.paper}/{name}, not built in {out.parent / name}: "
+                        f"compute it there first, or work --into results")
     out.mkdir(parents=True, exist_ok=True)
     data_dir = ROOT / "data" / args.paper
     t0 = time.perf_counter()
