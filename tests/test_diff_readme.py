@@ -10,10 +10,6 @@ that moved, and both seeds. The copy's config sweeps four controllers on 20 plan
 its published rows name) and builds only what the diff reads (the two results, the Monte
 Carlo figure), so the test runs in a minute or two, not the default DAG's time.
 
-Named runs (``--config run=NAME``, README "Runs") are built by the DAG once the config schema
-knows ``run``; on a branch without them the variant is built in the workspace with the
-baseline moved aside and then moved to ``runs/seed7/``: the same layout, so the diff steps
-are the README's either way.
 """
 from __future__ import annotations
 
@@ -44,7 +40,6 @@ TARGETS = ("results/damaren2000/model/summary.json", "results/robustness/monteca
 CONTROLLERS = ["damaren2000_pd", "damaren2000_adaptive", "forbes2012_h2", "forbes2012_hybrid"]
 SEED_BEFORE, SEED_AFTER = 20001217, 7
 NAME = "seed7"
-NAMED_RUNS = "run" in yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())["properties"]
 
 
 def _section(html: str, sid: str, nxt: str | None) -> str:
@@ -67,20 +62,8 @@ def _variant(tree: Path) -> subprocess.CompletedProcess:
     """``snakemake --cores 2 --config run=seed7 --configfile workflow/config.yaml my-options.yaml``
     (the targets first: ``--configfile`` takes every path after it)."""
     overlay = ("--configfile", "workflow/config.yaml", "my-options.yaml")
-    if NAMED_RUNS:
-        return run_snakemake(tree, *(f"runs/{NAME}/{t}" for t in TARGETS), "--config", f"run={NAME}", *overlay,
-                             timeout=900)
-    aside = tree / "baseline-aside"
-    aside.mkdir()
-    for d in ("results", "figures"):
-        (tree / d).rename(aside / d)
-    r = run_snakemake(tree, *TARGETS, *overlay, timeout=900)
-    (tree / "runs" / NAME).mkdir(parents=True)
-    for d in ("results", "figures"):
-        (tree / d).rename(tree / "runs" / NAME / d)
-        (aside / d).rename(tree / d)
-    aside.rmdir()
-    return r
+    return run_snakemake(tree, *(f"runs/{NAME}/{t}" for t in TARGETS), "--config", f"run={NAME}", *overlay,
+                         timeout=900)
 
 
 def test_readme_comparing_runs(tmp_path):
