@@ -65,23 +65,32 @@ choices:
 # of degree one in the sigmas and in (c, r): sigma_1 = 1 fixes the scale.
 families:
   criterion: >-
-    Not written before the fit (data/forbes2011/criteria.yaml, weight_family): the weights had
-    been fitted and their behaviour recorded (0dea067, 812f6e3) before this criterion was
-    committed, together with the fits of the three families (975be0d). The primary family is the one that (1) uses only the
-    paper's disturbance and noise channels (torque, rate_noise, position_noise: the hub torque
-    disturbance w1 and sensor noise on the measured signals; not tip_force), (2) matches the
-    five printed Table 2 J2 within 3 % at the printed controllers, and keeps the paper's
-    testable qualitative statements: (3) the unconstrained H2 optimum is not SPR (Sec. 4),
-    (4) the SPR constraint is active at the optimum of at least one of the Table 2 n = 1..5
-    and third-order designs (the constrained design differs from the unconstrained one), and
-    (5) finite gains (every optimized Kp [N/m] and a [1/s], and the Kp of the unconstrained
-    H2 optimum, an order of magnitude below the optimizers' bound 1e4, i.e. below 1e3).
-    If several meet all five, the one with the smallest J2 error; if none, the one that gives
-    up the fewest, and the statement given up is a deviation. None of the points is pre-registered;
-    the threshold of point (5) was, moreover, fixed after exploratory fits had shown gains near the bound. The choice does not depend on it: the criterion picks the same
-    family at every threshold from 1e2 to 1e4 and with point (5) dropped (calibration
-    'criterion_choice_by_gain_threshold', tested), because the torque + rate noise family also
-    fails (4) and the tip-force family fails (1) and (3).
+    Rewritten on 2026-12-24 for issue 29 ("Forbes 2011, third pass"), committed on its own
+    before the code that evaluates it (src/replicate/forbes2011/bases.py) existed and before
+    any weight fit in the clamped-free basis was run. Known when it was written (issue 29's
+    measurements, all in the clamped-with-tip-mass basis): under the previous primary the J2
+    of the printed Table 2 controllers is not monotone in n (2.8228 at n = 3, 2.8293 at
+    n = 4), the H2 bound 2.7947 lies above the printed n = 5 value 2.7925, and c_v sits at
+    the fit's lower bound; the previous criterion (975be0d) was written after the fits. The
+    choice is a pair (basis, family): every weight family below in every assumed-mode basis
+    of choices.basis ('clamped_tip_mass', 'clamped_free'; the eigenfunction scaling,
+    choices.normalization, does not change J2). Each pair's weights are fitted as before
+    (calibration: least squares, bounds [-7, 3] on the log weights). A pair is admissible
+    when it meets every hard point: (0) it uses only the paper's disturbance and noise
+    channels (torque, rate_noise, position_noise; not tip_force); (1) the J2 of the printed
+    Table 2 controllers, at the printed parameters, decreases with n: each step n -> n + 1
+    lowers it by more than core.decide.J2_BAND (1e-4 relative); (2) the printed J2 lie above
+    the H2 bound: the J2 of the unconstrained H2 optimum (h2_optimal: LQG with Kp searched)
+    is at most each printed J2 plus its printed rounding (0.5e-4); (3) Sec. 4's tip position
+    and tip rate are both weighted, and no fitted log weight is within 1e-3 of a bound of
+    the fit (-7 or 3); (4) the gains are finite: the H2 optimum's Kp and every optimized Kp
+    [N/m] and a [1/s] of the pair's designs below families.FINITE = 1e3. The primary is the
+    admissible pair with the smallest largest relative J2 error at the printed controllers.
+    If no pair is admissible, the pair that gives up the fewest hard points, ties by the
+    same J2 error; each point it gives up is a deviation. The claims are tabulated over
+    every admissible pair (if none: over the pairs tied for fewest points given up). The
+    previous points "the H2 optimum is not SPR" and "the SPR constraint is active" are no
+    longer selected on: they are the paper's claims, tested under the primary.
   primary:
     value: torque + rate noise + position noise
     reason: >-
