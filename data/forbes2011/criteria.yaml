@@ -16,6 +16,12 @@ criteria:
       three families (families.py) and the choice it makes, so git cannot show that any part
       of it preceded the fits; the threshold of its point (5) was, by its own text, fixed
       after exploratory fits.
+  - id: weight_basis_family
+    where: data/forbes2011/parameters.yaml families.criterion
+    decides: the primary pair (assumed-mode basis, weight family) of the unstated H2 weights (issue 29's rewrite of weight_family)
+    committed_before:
+      criterion: "afc3d7d"
+      governs: [src/replicate/forbes2011/bases.py]
   - id: design_spread
     where: data/forbes2011/parameters.yaml design_spread
     decides: the near-optimal design set (members, start perturbation, J2 band, seed, claim design)

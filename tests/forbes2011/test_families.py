@@ -30,29 +30,85 @@ def test_family_summary_keys(cal, P):
 
 
 def test_primary_is_the_criterion_choice(cal):
-    """The primary meets all five points; the tip-force family gives up the paper's channels and
-    the non-SPR H2 optimum; the paper-literal family gives up finite gains."""
-    assert cal["criterion_choice"] == cal["primary"]
-    m = {k: f["meets_criterion"] for k, f in cal["families"].items()}
-    assert all(m[cal["primary"]].values())
-    tip = m["torque + rate noise + tip force"]
-    assert not tip["paper_channels"] and not tip["h2_optimum_not_spr"]
-    assert not m["torque + rate noise"]["finite_gains"]
+    """The criterion (parameters.yaml families.criterion, issue 29) over every pair (basis,
+    family): the primary is its choice; the choice is determined (points not evaluated cannot
+    change it); the primary gives up what the summary says and nothing else."""
+    c = cal["criterion_choice"]
+    assert c["basis"] == cal["basis"] and c["family"] == cal["primary"] and c["determined"]
+    hp = cal["primary_hard_points"]
+    assert sorted(k for k, v in hp.items() if not v) == sorted(c["given_up"])
+    assert cal["primary_meets_criterion"] == (not c["given_up"]) == c["admissible"]
+    table = cal["families_by_basis"]
+    assert set(table) == {"clamped_tip_mass", "clamped_free"}
+    for b, fams in table.items():
+        assert set(fams) == set(cal["families"]), b
+    # every pair of the model's basis is redesigned, and so is every pair that could tie
+    assert {f for b, f in cal["redesigned_pairs"] if b == cal["basis"]} == set(cal["families"])
+    for b, f in cal["admissible_pairs"]:
+        assert table[b][f]["redesigned"], (b, f)
+
+
+def test_hard_points_follow_their_definitions(cal):
+    """Each hard point recomputed from the pair's own numbers (bases.HARD_POINTS)."""
+    from replicate.core.decide import improves
+    from replicate.forbes2011 import bases
+    from replicate.forbes2011.params import PAPER_CHANNELS
+
+    J_pub = np.array(cal["J2_published"])
+    for b, fams in cal["families_by_basis"].items():
+        for name, e in fams.items():
+            hp = e["hard_points"]
+            assert set(hp) == set(bases.HARD_POINTS)
+            J = e["J2_at_published"]
+            assert hp["printed_J2_decreasing"] == all(improves(y, x) for x, y in zip(J, J[1:])), (b, name)
+            assert hp["printed_above_h2_bound"] == bool(np.all(J_pub + bases.PRINTED_ROUNDING >= e["h2_bound"]))
+            assert hp["paper_channels"] == all(c in PAPER_CHANNELS for c in e["channels"])
+            assert hp["weights_interior"] == (not e["weights_at_bound"])
+            if e["redesigned"]:
+                assert hp["finite_gains"] is not None
+
+
+def test_h2_bound_carried_into_the_designs(cal):
+    """In the model's basis the pair's H2 bound and the design set's H2 optimum are one
+    computation (bases.h2_bound), so they agree bitwise."""
+    for name, e in cal["families_by_basis"][cal["basis"]].items():
+        assert e["h2_bound"] == cal["families"][name]["designs"]["h2_J2"], name
+
+
+def test_choose_tie_breaks_and_fallback():
+    """bases.choose on a hand-made table: an admissible pair wins over a better-fitting
+    inadmissible one; with none admissible, the fewest points given up; then the J2 error; an
+    unevaluated point that could change the choice makes it undetermined."""
+    from replicate.forbes2011 import bases
+
+    def e(err, **hp):
+        pts = {k: True for k in bases.HARD_POINTS}
+        pts.update(hp)
+        return {"max_rel_err": err, "hard_points": pts}
+
+    t = {"b1": {"f1": e(0.01), "f2": e(0.001, paper_channels=False)}}
+    assert bases.choose(t)["family"] == "f1" and bases.choose(t)["admissible"]
+    t = {"b1": {"f1": e(0.01, weights_interior=False, printed_J2_decreasing=False),
+                "f2": e(0.02, paper_channels=False)}, "b2": {"f2": e(0.015, paper_channels=False)}}
+    c = bases.choose(t)
+    assert (c["basis"], c["family"], c["admissible"], c["given_up"]) == ("b2", "f2", False, ["paper_channels"])
+    assert bases.admissible_pairs(t) == [["b1", "f2"], ["b2", "f2"]]
+    t["b2"]["f2"]["hard_points"]["finite_gains"] = None  # unevaluated: b2 could give up one more
+    c = bases.choose(t)
+    assert (c["basis"], c["family"], c["determined"]) == ("b1", "f2", False)
+    assert c["if_unevaluated_met"] == {"basis": "b2", "family": "f2"}
 
 
 def test_choice_does_not_depend_on_the_gain_threshold(cal):
-    """Point (5)'s threshold (1e3) was set after exploratory fits (parameters.yaml says so):
-    the criterion picks the same family at every threshold from 1e2 up to dropping point (5),
-    and the primary's largest gain is below the lowest threshold tried."""
+    """Point (4)'s threshold (1e3) was set after exploratory fits (issue 12): the criterion
+    picks the same pair at every threshold from 1e2 up to dropping point (4), and the
+    primary's largest gain is below the lowest threshold tried."""
     from replicate.forbes2011.results.calibration import GAIN_THRESHOLDS
 
     by = cal["criterion_choice_by_gain_threshold"]
     assert set(by) == {f"{t:g}" for t in GAIN_THRESHOLDS} and "inf" in by
-    assert set(by.values()) == {cal["primary"]}
+    assert set(by.values()) == {f"{cal['basis']}: {cal['primary']}"}
     assert cal["max_gain_by_family"][cal["primary"]] < min(GAIN_THRESHOLDS)
-    # without point (5) the paper-literal family still fails (4), the tip-force one (1) and (3)
-    m = {k: f["meets_criterion"] for k, f in cal["families"].items()}
-    assert not m["torque + rate noise"]["spr_active"]
 
 
 def test_full_order_not_worse_than_any_embedded_design(cal):

@@ -27,13 +27,17 @@ PAPER = Paper(
                               "coordinates"),),
               summary="""clamped_free_basis clamped_frequencies convergence natural_frequencies plant_order
                          pr_at_mu08 pr_at_mu1 premise_mu08 premise_mu1 table1 total_inertia"""),
-        Entry("forbes2011", "calibration", options=OPTION_WORKERS,
-              summary="""J2_at_published J2_published channel_H2_squared criterion_choice
+        Entry("forbes2011", "calibration",
+              options={**OPTION_WORKERS, "redesign": {
+                  "enum": ["needed", "all"],
+                  "description": "designs of the pairs (basis, family) outside the model's basis: 'needed' (default: "
+                                 "the pairs the criterion could still choose or tabulate) or 'all'"}},
+              summary="""J2_at_published J2_published admissible_pairs basis basis_scaling channel_H2_squared criterion_choice
                          criterion_choice_by_gain_threshold every_family_matches_fit families family
-                         family_names finite_gains_by_family full_below_third_by_family
+                         family_names families_by_basis finite_gains_by_family full_below_third_by_family
                          full_order_le_third_order_by_family h2_optimum_spr_by_family lambda
                          max_abs_relative_residual max_gain_by_family max_rel_err_by_family near_2_8_by_family
-                         primary primary_is_criterion_choice primary_meets_criterion relative_residual
+                         primary primary_hard_points primary_is_criterion_choice primary_meets_criterion redesigned_pairs relative_residual
                          ritz45_below_third_by_family ritz_strictly_decreasing_by_family
                          sensitivity_dlnJ2_dlnweight spr_active_by_family stationarity_residual trend_preserved
                          weights_fitted weights_used weights_used_match_fit"""),

@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.forbes2011 import controllers, embedding
-from replicate.forbes2011 import evaluation, optimize as design
+from replicate.forbes2011 import optimize as design
 from replicate.forbes2011.optimize import md_spr_slack, ritz_spr_slack  # noqa: F401  (re-exported)
 from replicate.forbes2011.model import Model
 
@@ -117,8 +117,7 @@ def _third_order_not_worse(M, md, x0, r3):
 def main_part(P, W) -> dict:
     """The designs of :func:`design_set` other than eq. (7): Table 2 evolution, third order,
     H2 optimum, and the full-order searches from the embedded third-order and Ritz designs."""
-    from scipy.optimize import minimize_scalar
-
+    from replicate.forbes2011 import bases
     from replicate.forbes2011.results import table2, third_order
 
     Pw = replace(P, weights=W)
@@ -132,11 +131,8 @@ def main_part(P, W) -> dict:
     # a flat valley, and a limit of 400 stopped it on one BLAS kernel and not the other
     md = design.optimize_md(M, x0, ftol=P.optimizer.ftol, maxiter=5 * P.optimizer.maxiter)
     md = _third_order_not_worse(M, md, x0, r3)
-    res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
-                          method="bounded", options={"xatol": 1e-8})
-    Kh = float(np.exp(res.x))
-    Jh, (Ah, Bh, Ch) = design.lqg_J2(M, Kh)
-    h2_cert = evaluation.certify(Ah, Bh, Ch)
+    Jh, Kh, h2_spr, h2_mre = bases.h2_bound(P, W)
+    h2_cert = {"spr_certified": h2_spr, "min_re_g": h2_mre}
     starts = {}
     c3 = controllers.marquez_damaren(*md.x[:6])
     starts["third_order"] = (c3.Ac, c3.Bc, c3.Cc, md.x[6])

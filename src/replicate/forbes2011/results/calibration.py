@@ -182,94 +182,152 @@ def _weights_dict(lp):
     return {k: (0.0 if lp[i] <= OFF else v) for i, (k, v) in enumerate(w.items())}
 
 
-def meets(f: dict) -> dict:
-    """The five points of parameters.yaml 'families.criterion' for one family's summary."""
-    from replicate.forbes2011.params import PAPER_CHANNELS
-
-    return {"paper_channels": bool(all(c in PAPER_CHANNELS for c in f["channels"])),
-            "J2_within_3pct": bool(f["max_rel_err"] <= J2_TOL),
-            "h2_optimum_not_spr": not f["h2_optimum_spr"], "spr_active": bool(f["spr_active"]),
-            "finite_gains": bool(f["finite_gains"])}
-
-
-#: thresholds [N/m, 1/s] of point (5) ("finite gains") for its sensitivity (issue 12: the
+#: thresholds [N/m, 1/s] of hard point (4) ("finite gains") for its sensitivity (issue 12: the
 #: threshold 1e3 was set after exploratory fits, so the choice is shown not to depend on it)
 GAIN_THRESHOLDS = (1e2, 3e2, 1e3, 3e3, 1e4, float("inf"))
 
 
 def max_gain(designs: dict) -> float:
-    """Largest optimized Kp [N/m] or a [1/s] of a family's designs (point 5 of the criterion)."""
+    """Largest optimized Kp [N/m] or a [1/s] of a family's designs (hard point 4)."""
     g = designs["gains"]
     return float(max(list(g["ritz_Kp"]) + list(g["ritz_a"]) + [g["third_order_Kp"], g["full_order_Kp"], g["h2_Kp"]]))
 
 
-def choice_by_gain_threshold(fams: dict, thresholds=GAIN_THRESHOLDS) -> dict:
-    """:func:`criterion_choice` with point (5) read at each threshold (``"inf"``: point 5
-    dropped, every gain counts as finite)."""
+def choice_by_gain_threshold(table: dict, J_pub, thresholds=GAIN_THRESHOLDS) -> dict:
+    """:func:`replicate.forbes2011.bases.choose` with hard point (4) read at each threshold
+    (``"inf"``: point dropped, every gain counts as finite); pairs without designs keep theirs."""
+    from replicate.forbes2011 import bases
+
     out = {}
     for t in thresholds:
-        alt = {k: dict(f, meets_criterion=dict(f["meets_criterion"], finite_gains=bool(max_gain(f["designs"]) < t)))
-               for k, f in fams.items()}
-        out[f"{t:g}"] = criterion_choice(alt)
+        alt = {}
+        for b, fams in table.items():
+            alt[b] = {}
+            for k, e in fams.items():
+                e2 = dict(e)
+                if e.get("max_gain") is not None:
+                    e2["finite_gains"] = bool(e["max_gain"] < t)
+                e2["hard_points"] = bases.hard_points(e2, J_pub)
+                alt[b][k] = e2
+        c = bases.choose(alt)
+        out[f"{t:g}"] = f"{c['basis']}: {c['family']}"
     return out
 
 
-def criterion_choice(fams: dict) -> str:
-    """The family the criterion picks: all five points, else the fewest given up; ties by J2 error."""
-    return min(fams, key=lambda k: (-sum(fams[k]["meets_criterion"].values()), fams[k]["max_rel_err"]))
-
-
 def _task(ctx, task):
-    """One independent piece of the calibration: a family's :func:`families.main_part`
-    ('main'), its :func:`families.eq7_part` ('eq7') or its weight fit ('fit'); ``ctx`` is
-    ``(P, fit_inputs)``."""
-    from replicate.forbes2011 import families as fam_mod
+    """One independent piece of the calibration: a pair's :func:`families.main_part`
+    ('main'), its :func:`families.eq7_part` ('eq7') or, in the model's basis, a family's
+    weight fit ('fit'); ``task = (kind, basis, family)``, ``ctx = (P, fit_inputs, weights)``
+    with ``weights[(basis, family)]`` the weights a pair's designs use."""
+    from replicate.forbes2011 import bases, families as fam_mod
 
-    P, (H, S, J_pub) = ctx
-    kind, name = task
+    P, (H, S, J_pub), weights = ctx
+    kind, basis, name = task
     f = P.family(name)
+    Pb = bases.for_basis(P, basis)
     if kind == "main":
-        return fam_mod.main_part(P, f.weights)
+        return fam_mod.main_part(Pb, weights[(basis, name)])
     if kind == "eq7":
-        return fam_mod.eq7_part(P, f.weights)
+        return fam_mod.eq7_part(Pb, weights[(basis, name)])
     return fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
 
 
 #: order the tasks are handed to the workers (longest first, as measured on the default
-#: data: a family's 'main' 4-8 s, 'eq7' 2-5 s, 'fit' ~0.8 s); the numbers do not depend on it
+#: data: a family's 'main' 4-8 s, 'eq7' 2-5 s, 'fit' ~0.1 s); the numbers do not depend on it
 _ORDER = ("main", "eq7", "fit")
 
 
-def _parallel(P, fit_inputs, workers: int) -> dict:
-    """Every :func:`_task` of every family, in ``workers`` forked processes (option 'workers',
-    default 2; :func:`replicate.runtime.parallel.forked_map`) or serially; ``{(kind, family):
-    result}``. Each task is a pure function of ``P`` and the fit inputs, so the numbers do not
-    depend on ``workers`` or on the order (tested). Clarabel (the tasks' KYP LMIs,
+def _parallel(P, fit_inputs, workers: int, redesign=(), weights=None) -> dict:
+    """Every :func:`_task` (the model basis' families, and the ``redesign`` pairs ``(basis,
+    family)`` of other bases), in ``workers`` forked processes (option 'workers', default 2;
+    :func:`replicate.runtime.parallel.forked_map`) or serially; ``{(kind, basis, family):
+    result}``. Each task is a pure function of its inputs, so the numbers do not depend on
+    ``workers`` or on the order (tested). Clarabel (the tasks' KYP LMIs,
     :func:`replicate.core.passivity.kyp_lmi`) is imported here, before the fork: every worker
     inherits it instead of importing it on its first certificate."""
     import clarabel  # noqa: F401  (preloaded for the forked workers: see above)
 
     from replicate.runtime.parallel import forked_map
 
-    names = [f.name for f in P.families]
-    tasks = [(kind, n) for kind in _ORDER for n in reversed(names)]
-    return dict(zip(tasks, forked_map(_task, tasks, workers, (P, fit_inputs))))
+    b0 = P.disc.basis
+    pairs = [(b0, f.name) for f in reversed(P.families)] + list(redesign)
+    weights = dict(weights or {})
+    weights.update({(b0, f.name): f.weights for f in P.families})
+    tasks = [(kind, b, n) for kind in ("main", "eq7") for b, n in pairs] + [("fit", b0, n) for _, n in pairs[:len(P.families)]]
+    return dict(zip(tasks, forked_map(_task, tasks, workers, (P, fit_inputs, weights))))
 
 
-def _design_sets(P, workers: int, fit_inputs=None) -> dict:
-    """:func:`families.design_set` of every family (via :func:`_parallel`); with
-    ``fit_inputs`` also ``{family: fit_weights(...)}`` as second value."""
-    from replicate.forbes2011 import families as fam_mod
+def _design_sets(P, workers: int, fit_inputs=None, redesign=(), weights=None):
+    """:func:`families.design_set` of every family in the model's basis (via
+    :func:`_parallel`); with ``fit_inputs`` also ``{family: fit_weights(...)}`` and the
+    designs of the ``redesign`` pairs of other bases ``{(basis, family): design set}``."""
+    from replicate.forbes2011 import bases, families as fam_mod
 
-    if fit_inputs is None:
+    b0 = P.disc.basis
+    given = fit_inputs is not None
+    if not given:
         H, dH = channel_norms(P)
         fit_inputs = (H, _stationarity_rows(dH), np.array([d.J2 for d in P.table2]))
-        out = _parallel(P, fit_inputs, workers)
-        return {f.name: fam_mod.assemble(P, f.weights, out[("main", f.name)], out[("eq7", f.name)])
-                for f in P.families}
-    out = _parallel(P, fit_inputs, workers)
-    return ({f.name: fam_mod.assemble(P, f.weights, out[("main", f.name)], out[("eq7", f.name)]) for f in P.families},
-            {f.name: out[("fit", f.name)] for f in P.families})
+    out = _parallel(P, fit_inputs, workers, redesign, weights)
+    sets = {f.name: fam_mod.assemble(P, f.weights, out[("main", b0, f.name)], out[("eq7", b0, f.name)])
+            for f in P.families}
+    if not given:
+        return sets
+    other = {(b, n): fam_mod.assemble(bases.for_basis(P, b), weights[(b, n)], out[("main", b, n)], out[("eq7", b, n)])
+             for b, n in redesign}
+    return sets, {f.name: out[("fit", b0, f.name)] for f in P.families}, other
+
+
+def design_flags(designs: dict) -> dict:
+    """The claim-deciding flags of one design set (the same tests as result 'ordering',
+    which reads the primary's design results). Under weights whose gains run to the
+    optimizers' bound (finite_gains false: no Kp penalty, Kp -> 1e4 N/m) the optima are the
+    bound's and path-dependent (the Ritz n = 1 search from the printed row ends at J2 2.2935,
+    2.309 or 2.395 on three round-off paths of tests/reliability/test_roundoff.py), while the
+    orderings differ by ~1e-5: not determined there (None)."""
+    from replicate.forbes2011.results.ordering import STRICT
+
+    J = {"table2": designs["ritz_J2"], "third_order": designs["third_order_J2"],
+         "full_order": designs["full_order_J2"], "full_order_eq7": designs["full_order_eq7_J2"]}
+    fin = bool(designs["finite_gains"])
+
+    def determined(flag):
+        return bool(flag) if fin else None
+
+    eq7 = J["full_order_eq7"]
+    return {"h2_optimum_spr": bool(designs["h2_is_spr"]), "spr_active": bool(designs["spr_active"]),
+            "finite_gains": fin,
+            "full_order_le_third_order": bool(J["full_order"] <= J["third_order"]),
+            "full_below_third": determined(J["full_order"] < J["third_order"]),
+            "eq7_below_third": None if eq7 is None else determined(eq7 < J["third_order"]),
+            "ritz_strictly_decreasing": bool(all(b < a * (1 - STRICT) for a, b in zip(J["table2"], J["table2"][1:]))),
+            "ritz45_below_third": determined(max(J["table2"][3:5]) < J["third_order"]),
+            "near_2_8": bool(all(abs(j - 2.8) < 0.15 for j in J["table2"] + [J["third_order"], J["full_order"]]))}
+
+
+def _other_bases(P, J_pub):
+    """Fits and H2 bounds of every family in the bases other than the model's
+    (:func:`replicate.forbes2011.bases.cheap_part`): ``{basis: (H, {family: (fit, bound)})}``."""
+    from replicate.forbes2011 import bases
+    from replicate.forbes2011.params import BASES
+
+    out = {}
+    for b in BASES:
+        if b == P.disc.basis:
+            continue
+        Pb = bases.for_basis(P, b)
+        H, dH = channel_norms(Pb)
+        S = _stationarity_rows(dH)
+        per = {}
+        for f in P.families:
+            fit = fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
+            per[f.name] = (fit, bases.cheap_part(Pb, _fitted_weights(f, fit[0])))
+        out[b] = (H, per)
+    return out
+
+
+def _fitted_weights(family, lp):
+    return replace(family.weights, **{n: (0.0 if lp[i] <= OFF else float(np.exp(lp[i]))) for i, n in enumerate(NAMES)})
 
 
 def compute(options, data_dir) -> Result:
@@ -293,15 +351,42 @@ def compute(options, data_dir) -> Result:
         (J2 at the printed controllers, residuals, sensitivities) and the per-family flags
         the published rows read.
     """
-    from replicate.forbes2011.results.ordering import STRICT
+
+    from replicate.forbes2011 import bases
 
     P = load(data_dir)
+    b0 = P.disc.basis
     J_pub = np.array([d.J2 for d in P.table2])
     H, dH = channel_norms(P)
     S = _stationarity_rows(dH)
     Sm, k = S
+    # every pair's fit and H2 bound first (cheap: ~0.1 s a pair), then the designs the
+    # criterion needs: every family of the model's basis, and each pair of another basis that
+    # could still be chosen or tabulated (its point (4) read as met), or every pair
+    # (option redesign: all)
+    fits = {f.name: fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
+            for f in P.families}
+    cheap = {b0: (H, {f.name: (fits[f.name], bases.cheap_part(P, f.weights)) for f in P.families})}
+    cheap.update(_other_bases(P, J_pub))
+    W = {(b, f.name): (f.weights if b == b0 else _fitted_weights(f, cheap[b][1][f.name][0][0]))
+         for b in cheap for f in P.families}
+    prelim = {b: {f.name: bases.entry(f, W[(b, f.name)], cheap[b][1][f.name][0], cheap[b][0], J_pub,
+                                      cheap[b][1][f.name][1], None) for f in P.families} for b in cheap}
+    if options.get("redesign", "needed") == "all":
+        redesign = [(b, f.name) for b in cheap if b != b0 for f in P.families]
+    else:
+        fewest = min(bases.given_up(e, True) for fams_ in prelim.values() for e in fams_.values())
+        redesign = [(b, n) for b in prelim if b != b0 for n, e in prelim[b].items() if bases.given_up(e, True) == fewest]
+    designs, _, other_designs = _design_sets(P, int(options.get("workers", min(2, os.cpu_count() or 1))),
+                                             (H, S, J_pub), redesign, W)
+    table = {}
+    for b in cheap:
+        table[b] = {}
+        for f in P.families:
+            d = designs[f.name] if b == b0 else other_designs.get((b, f.name))
+            table[b][f.name] = bases.entry(f, W[(b, f.name)], cheap[b][1][f.name][0], cheap[b][0], J_pub,
+                                           cheap[b][1][f.name][1], d, None if d is None else design_flags(d))
     fams, costs_all = {}, {}
-    designs, fits = _design_sets(P, int(options.get("workers", min(2, os.cpu_count() or 1))), (H, S, J_pub))
     for f in P.families:
         lp, res, costs = fits[f.name]
         fitted = _weights_dict(lp)
@@ -311,6 +396,7 @@ def compute(options, data_dir) -> Result:
         rel = J_used / J_pub - 1.0
         stat = (Sm @ p_used) / (2 * (H @ p_used)[k])
         d = designs[f.name]
+        e = table[b0][f.name]
         entry = {"channels": list(f.channels), "weights": used, "weights_fitted": fitted,
                  "weights_match_fit": bool(all(abs(used[n] - fitted[n]) <= 1e-3 * max(abs(fitted[n]), 1e-12)
                                                for n in NAMES)),
@@ -320,17 +406,16 @@ def compute(options, data_dir) -> Result:
                  "stationarity_residual_max": float(np.max(np.abs(stat))),
                  "stationarity_residual": [stat[k == i].tolist() for i in range(len(J_pub))],
                  "finite_gains": d["finite_gains"], "fit_cost": float(0.5 * np.sum(res ** 2)),
-                 "designs": d,
+                 "designs": d, "hard_points": e["hard_points"],
                  "J2": {"table2": d["ritz_J2"], "third_order": d["third_order_J2"], "full_order": d["full_order_J2"],
                         "h2_optimal": d["h2_J2"]}}
-        entry["meets_criterion"] = meets(entry)
         fams[f.name] = entry
         costs_all[f.name] = sorted(costs)[:5]
     prim = fams[P.primary]
-    if prim["max_rel_err"] > J2_TOL:
+    choice = bases.choose(table)
+    if choice["family"] == P.primary and choice["basis"] == b0 and prim["max_rel_err"] > J2_TOL:
         raise ComputeError(f"primary family {P.primary!r} misses a printed J2 by {100 * prim['max_rel_err']:.2f} % "
                            f"(> 3 %)")
-    choice = criterion_choice(fams)
     # sensitivity d ln J2 / d ln weight at each printed controller (primary) = share of J2^2
     p_used = weight_vector(P.weights)
     sens = {}
@@ -346,16 +431,32 @@ def compute(options, data_dir) -> Result:
     fam_unit = "weight family (parameters.yaml primary)"
     v = Values()
     v.add("families", fams, "{family: {channels, weights, weights_fitted, fit residuals [-] and flags, "
-                            "meets_criterion (the five points), J2 {design: J2 [-]}, designs}}; designs: Ritz x = [h N/m, a 1/s, Kp N/m], third order "
-                            "x = [a, b, c, k1, k2, k3, Kp], full order x = embedding.unpack; gains Kp N/m, a 1/s")
+                            "hard_points (the criterion's, model basis), J2 {design: J2 [-]}, designs}}; designs: Ritz "
+                            "x = [h N/m, a 1/s, Kp N/m], third order x = [a, b, c, k1, k2, k3, Kp], full order "
+                            "x = embedding.unpack; gains Kp N/m, a 1/s")
+    v.add("families_by_basis", table,
+          "{basis: {family: {channels, weights_fitted, log_weights_fitted, weights_at_bound, J2_at_published [-], "
+          "relative_residual [-], max_rel_err [-], printed_J2_steps_decrease, h2_bound [-], h2_Kp [N/m], "
+          "h2_optimum_spr, printed_n5_above_h2_bound, printed_minus_h2_bound [-], redesigned, max_gain "
+          "[N/m or 1/s], finite_gains, hard_points, and where redesigned J2 {design: J2 [-]} and the "
+          "claim-deciding flags (design_flags)}}; bases: eigenfunctions scaled phi_i(L) = 1 (choices.normalization)")
+    v.add("basis_scaling", {b: P.disc.normalization for b in table},
+          "{basis: eigenfunction scaling (tip_unit: phi_i(L) = 1; J2 does not depend on it)}")
+    v.add("redesigned_pairs", [[b, n] for b, fams_ in table.items() for n, e in fams_.items() if e["redesigned"]],
+          "[[basis, family]] whose designs ran (every pair of the model's basis; others as option redesign says)")
     v.add("primary", P.primary, fam_unit)
-    v.add("criterion_choice", choice, "family the criterion picks (parameters.yaml families.criterion)")
-    v.add("primary_is_criterion_choice", bool(choice == P.primary), "bool")
+    v.add("basis", b0, "assumed-mode basis (parameters.yaml choices.basis)")
+    v.add("criterion_choice", choice, "{basis, family, determined, admissible, given_up: [hard points], "
+                                      "if_unevaluated_met} (parameters.yaml families.criterion)")
+    v.add("primary_is_criterion_choice", bool(choice["family"] == P.primary and choice["basis"] == b0), "bool")
+    v.add("admissible_pairs", bases.admissible_pairs(table),
+          "[[basis, family]] over which the claims are tabulated (admissible, or tied for fewest points given up)")
     v.add("max_gain_by_family", {n: max_gain(f["designs"]) for n, f in fams.items()},
           "{family: largest optimized Kp [N/m] or a [1/s]}")
-    v.add("criterion_choice_by_gain_threshold", choice_by_gain_threshold(fams),
-          "{threshold of criterion point (5) [N/m, 1/s] (inf: point dropped): family chosen}")
-    v.add("primary_meets_criterion", bool(all(prim["meets_criterion"].values())), "bool (all five points)")
+    v.add("criterion_choice_by_gain_threshold", choice_by_gain_threshold(table, J_pub),
+          "{threshold of hard point (4) [N/m, 1/s] (inf: point dropped): 'basis: family' chosen}")
+    v.add("primary_meets_criterion", bool(all(prim["hard_points"].values())), "bool (every hard point)")
+    v.add("primary_hard_points", prim["hard_points"], "{hard point: bool} of the primary (families.criterion)")
     v.add("family", P.primary, fam_unit)
     v.update({"weights_used": prim["weights"], "weights_fitted": prim["weights_fitted"]}, "")
     v.add("weights_used_match_fit", prim["weights_match_fit"],
@@ -377,36 +478,18 @@ def compute(options, data_dir) -> Result:
     v.add("family_names", names, "weight families, in the order of the *_by_family lists")
     v.add("max_rel_err_by_family", [fams[n]["max_rel_err"] for n in names],
           "per family: max |J2 / J2 printed - 1| over Table 2")
-    v.add("h2_optimum_spr_by_family", [fams[n]["h2_optimum_spr"] for n in names],
-          "bool per family (the unconstrained H2 optimum is SPR)")
-    v.add("spr_active_by_family", [fams[n]["spr_active"] for n in names],
-          "bool per family (the SPR margin binds at a Table 2 or third-order optimum, families.ACTIVE)")
-    v.add("finite_gains_by_family", [fams[n]["finite_gains"] for n in names],
-          "bool per family (every gain below families.FINITE)")
-    v.add("full_order_le_third_order_by_family", [bool(fams[n]["J2"]["full_order"] <= fams[n]["J2"]["third_order"])
-                                                  for n in names], "bool per family (J2 full order <= third order)")
-    # the paper's orderings under each family (the same tests as result 'ordering', which
-    # reads the primary's design results)
-    # under a family whose gains run to the optimizers' bound (finite_gains false: no Kp
-    # penalty, Kp -> 1e4 N/m) the optima are the bound's and path-dependent (the Ritz n = 1
-    # search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths
-    # of tests/reliability/test_roundoff.py), while these orderings differ by ~1e-5: not
-    # determined there (null)
-    def determined(n, flag):
-        return bool(flag) if fams[n]["finite_gains"] else None
-
-    v.add("full_below_third_by_family", [determined(n, fams[n]["J2"]["full_order"] < fams[n]["J2"]["third_order"])
-                                         for n in names],
-          "bool per family (J2 full order < third order; null: gains not finite, not determined)")
-    v.add("ritz_strictly_decreasing_by_family", [bool(all(b < a * (1 - STRICT) for a, b in
-                                                          zip(fams[n]["J2"]["table2"], fams[n]["J2"]["table2"][1:])))
-                                                 for n in names],
-          "bool per family (Ritz J2 strictly decreasing in n, ordering.STRICT)")
-    v.add("ritz45_below_third_by_family", [determined(n, max(fams[n]["J2"]["table2"][3:5]) < fams[n]["J2"]["third_order"])
-                                           for n in names],
-          "bool per family (J2 Ritz n = 4 and 5 < third order; null: gains not finite, not determined)")
-    v.add("near_2_8_by_family", [bool(all(abs(j - 2.8) < 0.15 for j in fams[n]["J2"]["table2"]
-                                          + [fams[n]["J2"]["third_order"], fams[n]["J2"]["full_order"]]))
-                                 for n in names], "bool per family (every SPR design's J2 within 0.15 of 2.8)")
+    flags = {n: table[b0][n] for n in names}
+    for key, unit in (("h2_optimum_spr", "bool per family (the unconstrained H2 optimum is SPR)"),
+                      ("spr_active", "bool per family (the SPR margin binds at a Table 2 or third-order optimum, "
+                                     "families.ACTIVE)"),
+                      ("finite_gains", "bool per family (every gain below families.FINITE)"),
+                      ("full_order_le_third_order", "bool per family (J2 full order <= third order)"),
+                      ("full_below_third", "bool per family (J2 full order < third order; null: gains not finite, "
+                                           "not determined)"),
+                      ("ritz_strictly_decreasing", "bool per family (Ritz J2 strictly decreasing in n, ordering.STRICT)"),
+                      ("ritz45_below_third", "bool per family (J2 Ritz n = 4 and 5 < third order; null: gains not "
+                                             "finite, not determined)"),
+                      ("near_2_8", "bool per family (every SPR design's J2 within 0.15 of 2.8)")):
+        v.add(f"{key}_by_family", [flags[n][key] for n in names], unit)
     return Result(v, provenance={"starts": P.calibration_starts, "seed": P.calibration_seed,
                                              "costs_sorted": costs_all, "solver": "scipy least_squares (trf)"})
