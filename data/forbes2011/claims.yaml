@@ -7,19 +7,19 @@ claims:
     claim: "the performance index we have chosen yields a traditional H2 controller that is not SPR, and hence
       not robust to mass and stiffness perturbations"
     source: "Sec. 4"
-    evidence: [h2_not_spr, ws_h2_not_spr_position_noise, ws_h2_not_robust_position_noise, ws_h2_not_spr_tip_force,
-               ws_h2_not_robust_tip_force]
+    evidence: [h2_not_spr, ws_h2_not_robust_tip_force, basis_cf_h2_not_spr, ws_h2_not_spr_position_noise,
+               ws_h2_not_robust_position_noise]
     choices:
-      "torque + rate noise + position noise (primary: the only family meeting the criterion of parameters.yaml)":
-        [h2_not_spr, ws_h2_not_spr_position_noise, ws_h2_not_robust_position_noise]
-      "torque + rate noise + tip force (fits the printed J2 closest; the tip force is not in the paper)":
-        [ws_h2_not_spr_tip_force, ws_h2_not_robust_tip_force]
-    note: "The weights B1, C1, D12, D21 are not printed. Under the primary family (the paper's channels, chosen by
-      the criterion of parameters.yaml, committed with the fits, not before them: criteria.yaml) the unconstrained H2 optimum is not SPR and is unstable over part of
-      the tip-mass/EI map, as printed; under the tip-force family it is SPR and robust, and the paper's motivation
-      for the constrained design is lost. The paper-literal family (torque + rate noise) has no Kp penalty and no
-      finite optimum (calibration families)."
-    verdict: depends
+      "clamped with tip mass, tip force (the primary pair: the criterion of parameters.yaml families.criterion)":
+        [h2_not_spr, ws_h2_not_robust_tip_force]
+      "clamped-free, tip force (the other pair tied for the fewest hard points given up)": [basis_cf_h2_not_spr]
+    note: "The weights B1, C1, D12, D21 are not printed. Under both admissible pairs of the criterion (the
+      tip-force family, the only one that keeps the printed Table 2 J2 decreasing in n, above the H2 bound, with
+      no weight at a bound of the fit; it gives up the paper's channels) the unconstrained H2 optimum is SPR and
+      stable over the whole tip-mass/EI map: the paper's motivation for the constrained design is lost. Under the
+      position-noise family (the paper's channels; inadmissible: it gives up three hard points) it is not SPR and
+      loses part of the map, as printed (ws_h2_not_spr_position_noise, shown, not counted)."
+    verdict: not reproduced
     because: [weights_unprinted]
 
   - id: ritz_order_decreases
@@ -28,9 +28,9 @@ claims:
       fifth order controller" (Table 2: J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925 for n = 1..5); "the
       controller gradually morphs from a simple low pass filter to a more complicated and better controller"
     source: "Sec. 5.2.1, Table 2"
-    evidence: [ordering_ritz_strictly_decreasing, table2_escape_strictly_decreasing, family_ritz_strictly_decreasing_rate_noise,
-               family_ritz_strictly_decreasing_position_noise, family_ritz_strictly_decreasing_tip_force]
-    note: "Re-optimized under every family the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
+    evidence: [ordering_ritz_strictly_decreasing, table2_escape_strictly_decreasing, basis_cf_ritz_strictly_decreasing,
+               family_ritz_strictly_decreasing_rate_noise, family_ritz_strictly_decreasing_position_noise]
+    note: "Re-optimized under every pair the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
       a stationary point of the order-(n+1) problem (dJ/da = n h_n/(2a) dJ/dh_{n+1}; structural, issue 12).
       Starts off the padded point (h_{n+1} and a perturbed jointly, ritz_escape J2_escape) do not escape it either.
       Non-increasing holds only by construction (table2_monotone)."
@@ -43,34 +43,24 @@ claims:
       minimizing the closed-loop H2-norm" (single link: full order J2 = 2.8049 against third order 2.8293)
     source: "Secs. 5.1.1, 5.3.1, 7"
     evidence: [ordering_full_third, family_full_below_third_position_noise, family_full_below_third_tip_force]
-    note: "The full-order search runs over every full-order SPR controller from the embedded lower-order designs
-      (and the eq. (7) optimum), so full <= third holds by construction (ordering_full_le_third); it is strictly
-      lower under the primary and the tip-force families. Under 'torque + rate noise' (no Kp penalty) the ordering
-      is not determined (family_full_below_third_rate_noise: every design runs to the Kp bound, the searches are
-      path-dependent and the difference is ~1e-5), so that row is not evidence. The eq. (7) parameterization
-      alone, from its stored start, ends higher (full_order J2_eq7). Over the registered near-optimal set of
-      the weight calibration (result near_optimal, the optimum and 15 members with designs) full < third holds
-      for 15 and lies inside the band for one, so the primary family's rows are unresolved (issue 27, item 3)
-      and the verdict rests on the tip-force family's row alone."
-    verdict: reproduced
+    note: "The search over every full-order SPR controller starts from the embedded lower-order designs (and the
+      eq. (7) optimum), so full <= third holds by construction (ordering_full_le_third), and the strict '<' it
+      gives is the containment's, not a test (ordering_full_third, by construction). The claim is about the
+      paper's parameterizations: the eq. (7) full-order design against the third order is the test."
+    verdict: untestable
 
   - id: ritz45_beat_third_order
     claim: "the variable controllers of order four and five yield objective function values that are reduced
       more than the controller of Section 5.1. Again, this indicates that having a richer controller
       parameterization is better"
     source: "Sec. 5.2.1"
-    evidence: [ordering_ritz45_third, family_ritz45_below_third_position_noise, family_ritz45_below_third_tip_force]
+    evidence: [ordering_ritz45_third, basis_cf_ritz45_below_third, family_ritz45_below_third_position_noise]
     choices:
-      "torque + rate noise + position noise (primary)": [ordering_ritz45_third, family_ritz45_below_third_position_noise]
-      "torque + rate noise + tip force": [family_ritz45_below_third_tip_force]
-    note: "n = 4 equals n = 3 (Ritz stall) and stays above the third-order design under the primary and the
-      tip-force families. Without a Kp penalty ('torque + rate noise') every design runs towards the Kp bound,
-      the searches are path-dependent and n = 4, 5 and the third-order design differ by ~1e-5: not determined
-      (family_ritz45_below_third_rate_noise), so that family is no admissible choice for this claim (it was the
-      only one under which the claim held: verdict 'depends' until issue 23's perturbation test showed it flips).
-      Over the registered near-optimal set of the weight calibration (result near_optimal, 16 designed members)
-      n = 4 is above the third order for 13 and inside the band for 3, so the primary family's rows are
-      unresolved (issue 27, item 3) and the verdict rests on the tip-force family's row."
+      "clamped with tip mass, tip force (the primary pair)": [ordering_ritz45_third]
+      "clamped-free, tip force": [basis_cf_ritz45_below_third]
+    note: "n = 4 equals n = 3 (Ritz stall) and stays above the third-order design under both admissible pairs and
+      every member of the near-optimal set; n = 5 is below it. Under the inadmissible families the same holds
+      (position noise) or is not determined (torque + rate noise: every design runs to the Kp bound)."
     verdict: not reproduced
     because: [ritz_stall]
 
@@ -111,18 +101,16 @@ claims:
       J2 = 2.8. This tells us that the three controller parameterizations are almost all equal with respect
       to finding the global optimum for an SPR controller"
     source: "Sec. 7"
-    evidence: [ordering_near_2_8, third_order_J2, full_order_J2, family_near_2_8_position_noise,
-               family_near_2_8_tip_force, family_near_2_8_rate_noise]
+    evidence: [ordering_near_2_8, third_order_J2, full_order_J2, basis_cf_near_2_8, family_near_2_8_position_noise,
+               family_near_2_8_rate_noise]
     choices:
-      "torque + rate noise + position noise (primary)": [ordering_near_2_8, third_order_J2, full_order_J2,
-                                                         family_near_2_8_position_noise]
-      "torque + rate noise + tip force": [family_near_2_8_tip_force]
-      "torque + rate noise (no Kp penalty, gains not finite)": [family_near_2_8_rate_noise]
+      "clamped with tip mass, tip force (the primary pair)": [ordering_near_2_8, third_order_J2, full_order_J2]
+      "clamped-free, tip force": [basis_cf_near_2_8]
     note: "The J2 level is set by the weights fitted to Table 2, so 'near 2.8' is close to guaranteed for a family
       with finite gains; the third- and full-order J2 (not fitted) are predictions within 3 % under the primary.
-      Without a Kp penalty the re-optimized designs fall far below 2.8."
-    verdict: depends
-    because: [weights_unprinted]
+      Under the inadmissible paper-literal family (no Kp penalty) the re-optimized designs fall far below 2.8
+      (family_near_2_8_rate_noise, shown, not counted)."
+    verdict: reproduced
 
   - id: tip_mass_robust
     claim: "In Fig. 3 we also show the system response when the tip mass has been increased 1.5 times ...

@@ -92,10 +92,16 @@ families:
     previous points "the H2 optimum is not SPR" and "the SPR constraint is active" are no
     longer selected on: they are the paper's claims, tested under the primary.
   primary:
-    value: torque + rate noise + position noise
+    value: torque + rate noise + tip force
     reason: >-
-      the only family meeting all five points of the criterion (calibration values
-      'families' .. 'meets_criterion'; a test checks that the primary is the criterion's choice)
+      The criterion's choice (calibration 'criterion_choice', in the basis of choices.basis; a
+      test checks it): no pair (basis, family) meets every hard point. The position-noise family
+      (the primary before issue 29) gives up three in both bases: the printed J2 do not
+      decrease with n at the printed parameters, its H2 bound lies above the printed n = 5 J2,
+      and c_v sits at the fit's lower bound. The tip-force family gives up only point (0), the
+      tip force not being one of the paper's channels, in both bases; the clamped-with-tip-mass
+      basis fits the printed J2 best (0.25 % against 0.28 %). Point (0) given up is a deviation
+      (findings.yaml weights_need_tip_force).
   sets:
     torque + rate noise:
       channels: [torque, rate_noise]

@@ -152,19 +152,14 @@ entries:
   printed: '2.9226'
   unit: ''
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n1). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
-  deviation: 'Under the primary weight family the re-optimized n = 1 design lies more than 3 % below the printed J2 (a flat
-    valley: the printed row is not the optimum of the fitted J2; calibration stationarity). Under the tip-force family it
-    is within 3 % (calibration families .. J2 .. table2).'
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_1}
 - id: table2_spr_n1
   result: table2
   key: spr_certified
@@ -192,16 +187,14 @@ entries:
   printed: '2.8656'
   unit: ''
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n2). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_2}
 - id: table2_spr_n2
   result: table2
   key: spr_certified
@@ -229,16 +222,14 @@ entries:
   printed: '2.8497'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n3). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_3}
 - id: table2_spr_n3
   result: table2
   key: spr_certified
@@ -266,16 +257,14 @@ entries:
   printed: '2.8043'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n4). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_4}
 - id: table2_spr_n4
   result: table2
   key: spr_certified
@@ -303,16 +292,14 @@ entries:
   printed: '2.7925'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n5). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_5}
 - id: table2_spr_n5
   result: table2
   key: spr_certified
@@ -340,13 +327,13 @@ entries:
   printed: '2.1565'
   unit: N/m
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_1}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n1
   result: table2
   key: a_optimized
@@ -356,13 +343,13 @@ entries:
   printed: '67.5816'
   unit: 1/s
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_1}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n1
   result: table2
   key: h_optimized
@@ -374,13 +361,13 @@ entries:
   printed: '147.0903'
   unit: ''
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_1}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n2
   result: table2
   key: Kp_optimized
@@ -390,13 +377,13 @@ entries:
   printed: '3.0366'
   unit: N/m
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n2
   result: table2
   key: a_optimized
@@ -406,13 +393,13 @@ entries:
   printed: '51.5546'
   unit: 1/s
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n2
   result: table2
   key: h_optimized
@@ -424,12 +411,13 @@ entries:
   printed: '154.7238'
   unit: ''
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: "Under the half-unit rule (issue 27, item 9): the re-optimized h_1 of row 2 lies in a flat J2 landscape and is not pinned to the printed four decimals; the 1 + 5 % used before had no criterion fixed first. Calibrated: shown, not counted."
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n2
   result: table2
   key: h_optimized
@@ -441,13 +429,13 @@ entries:
   printed: '-6.8859'
   unit: ''
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n3
   result: table2
   key: Kp_optimized
@@ -457,13 +445,13 @@ entries:
   printed: '3.1642'
   unit: N/m
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n3
   result: table2
   key: a_optimized
@@ -473,13 +461,13 @@ entries:
   printed: '57.5076'
   unit: 1/s
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n3
   result: table2
   key: h_optimized
@@ -491,13 +479,13 @@ entries:
   printed: '157.9529'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n3
   result: table2
   key: h_optimized
@@ -509,13 +497,13 @@ entries:
   printed: '5.6230'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h3_n3
   result: table2
   key: h_optimized
@@ -527,13 +515,13 @@ entries:
   printed: '36.9750'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_3 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h3_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n4
   result: table2
   key: Kp_optimized
@@ -543,13 +531,13 @@ entries:
   printed: '3.5218'
   unit: N/m
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n4
   result: table2
   key: a_optimized
@@ -559,13 +547,13 @@ entries:
   printed: '33.1138'
   unit: 1/s
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  fit: forbes2011/calibration
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n4
   result: table2
   key: h_optimized
@@ -577,13 +565,13 @@ entries:
   printed: '124.4998'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  fit: forbes2011/calibration
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n4
   result: table2
   key: h_optimized
@@ -595,13 +583,13 @@ entries:
   printed: '69.1437'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h3_n4
   result: table2
   key: h_optimized
@@ -613,13 +601,13 @@ entries:
   printed: '64.4481'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  fit: forbes2011/calibration
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: "prediction under the calibration: the re-optimized design's h_3 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h3_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h4_n4
   result: table2
   key: h_optimized
@@ -631,13 +619,13 @@ entries:
   printed: '-5.0075'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_4 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h4_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n5
   result: table2
   key: Kp_optimized
@@ -647,13 +635,13 @@ entries:
   printed: '3.4857'
   unit: N/m
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n5
   result: table2
   key: a_optimized
@@ -663,13 +651,13 @@ entries:
   printed: '42.2523'
   unit: 1/s
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n5
   result: table2
   key: h_optimized
@@ -681,13 +669,13 @@ entries:
   printed: '122.7959'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n5
   result: table2
   key: h_optimized
@@ -699,13 +687,13 @@ entries:
   printed: '48.5093'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h3_n5
   result: table2
   key: h_optimized
@@ -717,13 +705,13 @@ entries:
   printed: '53.7782'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_3 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h3_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h4_n5
   result: table2
   key: h_optimized
@@ -735,13 +723,13 @@ entries:
   printed: '16.5547'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_4 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h4_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h5_n5
   result: table2
   key: h_optimized
@@ -753,13 +741,13 @@ entries:
   printed: '47.2096'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_5 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h5_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_dc_gain_n5
   result: table2
   key: dc_gain_db_optimized
@@ -906,8 +894,6 @@ entries:
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
-  deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
-  finding: weights_unprinted
 - id: third_order_rolloff
   result: third_order
   key: rolloff_frequency
@@ -922,6 +908,8 @@ entries:
   tolerance_rule: half-unit
   digits: "100"
   reason: "'each controller rolls off after 100 rad/s' (Sec. 5.2: 'begins to roll off above 100 rad/s'): a printed bound, one-sided (ge), half a unit of its last digit; the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency, 1e-2..1e6 rad/s, 100 points per decade). The +-200 rad/s used before named no reason"
+  deviation: 'Under the primary pair the third-order design''s |g(jw)| is non-increasing from 54 rad/s, below the printed ''after 100 rad/s'' (third_order rolloff_frequency); the roll-off depends on the unprinted weights.'
+  finding: weights_unprinted
 - id: third_order_at_rest_7s
   result: third_order
   key: settling_time_nominal
@@ -1059,27 +1047,24 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: boolean, under the primary weight family (torque + rate noise + position noise, chosen by the criterion of parameters.yaml
-    'families'); under the tip-force family the H2 optimum is SPR (ws_h2_not_spr_tip_force, claim h2_not_spr)
+  reason: 'boolean, under the primary pair (clamped-with-tip-mass basis, torque + rate noise + tip force; calibration criterion_choice); the admissible pairs are tabulated in claim h2_not_spr'
+  deviation: 'Under the primary pair the unconstrained H2 optimum is SPR (KYP certificate), and so it is for every member of the near-optimal set and under the clamped-free basis: the paper''s motivation for the constrained design is lost under the weights that fit Table 2 (claim h2_not_spr).'
+  finding: weights_unprinted
 - id: h2_lower_bound
   result: h2_optimal
   key: J2
-  quantity: unconstrained H2 optimum at most the best printed SPR J2 (+3 % calibration level)
+  quantity: 'unconstrained H2 optimum (the bound no controller beats) at most the printed n = 5 J2'
   value: 2.7925
-  printed: 2.7925 (best SPR, Table 2)
+  printed: '2.7925'
   unit: ''
   source: Sec. 4 / Table 2
-  kind: by construction
+  kind: consistency
   compare: le
-  tolerance:
-    abs: 0
-    rel: 0.03
-  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'by construction: at each Kp the unconstrained H2 (LQG) controller minimizes J2 over every stabilizing controller
-    and Kp is searched too, so J2_h2 is at most J2 of the printed n = 5 controller under the same weights (table2_J2_published_params_n5,
-    fitted to 2.7925 within 3 %). One-sided: the paper prints no H2 J2, only that it is the unconstrained optimum'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: 'consistency of the printed numbers with the calibrated J2: the H2 (LQG) optimum with Kp searched minimizes J2 over every stabilizing controller, so no printed SPR design can lie below it; compared with the printed n = 5 value as a printed bound (half a unit of its last digit), no calibration slack (issue 29, item 5)'
 - unit: ''
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance: &id001
     abs: 0
@@ -1092,8 +1077,7 @@ entries:
   value: false
   printed: not SPR
   source: Sec. 4
-  reason: the Sec. 4 statement under the position-noise family (the primary; weights_sensitivity)
-  same_as: h2_not_spr
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); the Sec. 4 statement under the position-noise family (weights_sensitivity)'
 - unit: ''
   kind: prediction
   compare: bool
@@ -1106,12 +1090,13 @@ entries:
   value: false
   printed: not SPR
   source: Sec. 4
-  reason: the Sec. 4 statement under the tip-force family (the family chosen before issue 12)
+  reason: 'the Sec. 4 statement under the tip-force family (the primary, weights_sensitivity): the same as h2_not_spr'
   deviation: Under the tip-force family the unconstrained H2 optimum is SPR (KYP certificate), so the paper's motivation for
     the constrained design is lost under it (claim h2_not_spr).
   finding: weights_unprinted
+  same_as: h2_not_spr
 - unit: ''
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
@@ -1124,7 +1109,7 @@ entries:
   value: false
   printed: not robust to mass and stiffness perturbations
   source: Sec. 4
-  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); not robust" read as: unstable in at least one cell of the tip-mass x EI map'
 - unit: ''
   kind: prediction
   compare: bool
@@ -1135,11 +1120,11 @@ entries:
   id: ws_h2_not_robust_tip_force
   result: weights_sensitivity
   key: h2_robust_tip_force
-  quantity: unconstrained H2 controller stable on the whole tip-mass/EI map, tip-force (chosen) weight set
+  quantity: 'unconstrained H2 controller stable on the whole tip-mass/EI map, tip-force (primary) weight set'
   value: false
   printed: not robust to mass and stiffness perturbations
   source: Sec. 4
-  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
+  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map; the tip-force family is the primary'
   deviation: Under the tip-force family the unconstrained H2 controller is SPR and stable in every cell of the tip-mass/EI
     map (weights_sensitivity h2_unstable_cells_tip_force = 0); see ws_h2_not_spr_tip_force.
   finding: weights_unprinted
@@ -1227,14 +1212,13 @@ entries:
   printed: 2.8049 < 2.8293
   unit: ''
   source: Secs. 5.1.1, 5.3.1
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: strict '<'. 'full <= third' holds by construction (the full-order search starts from the embedded third-order design,
-    row ordering_full_le_third); that the richer full-order set is strictly better is the claim, and is what this row tests
+  reason: 'by construction: the search over every full-order SPR controller (KYP coordinates) starts from the embedded third-order design, a reference whose J2 is carried over, so full <= third holds exactly (ordering_full_le_third), and a strictly richer family''s optimum lies strictly below the smaller one''s unless that optimum is stationary in the richer family: the strict ''<'' is what the containment gives, not a test of the paper''s claim. The paper''s own full-order parameterization, eq. (7), is tested against the third order independently'
   resolution:
     band:
       rel: 1.0e-4
@@ -1634,13 +1618,13 @@ entries:
   printed: '[0.8365, -0.4830]^T m'
   unit: m
   source: Sec. 6
-  kind: prediction
+  kind: consistency
   tolerance:
     abs: 5.0e-05
     rel: 0
   tolerance_rule: half-unit
   digits: ['0.8365', '-0.4830']
-  reason: printed to four decimals (half a unit in the last digit)
+  reason: 'consistency of the printed numbers: the tip position at theta_b from the printed link lengths (Table 3) and joint angles, printed to four decimals (half a unit in the last digit)'
   compare: value
 - id: twolink_mu1_not_passive
   result: twolink_model
@@ -2553,7 +2537,7 @@ entries:
 - id: calibration_primary_is_criterion
   result: calibration
   key: primary_is_criterion_choice
-  quantity: the primary family is the one the written criterion picks
+  quantity: 'the primary pair (choices.basis, families.primary) is the one the written criterion picks'
   value: true
   printed: 'true'
   unit: ''
@@ -2564,24 +2548,24 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: 'by construction of the choice: calibration.criterion_choice applies parameters.yaml ''families.criterion'' to the
-    families'' summaries; the row checks that the declared primary is that choice'
+  reason: 'by construction of the choice: forbes2011.bases.choose applies parameters.yaml ''families.criterion'' to every pair''s summary (calibration families_by_basis); the row checks that the declared basis and primary family are that choice'
 - id: calibration_primary_meets_criterion
   result: calibration
   key: primary_meets_criterion
-  quantity: the primary family meets all five points of the criterion
+  quantity: 'the primary pair meets every hard point of the criterion (paper''s channels only; printed J2 decreasing in n at the printed parameters; printed J2 above the H2 bound; tip position and rate weighted, no weight at a bound of the fit; finite gains)'
   value: true
   printed: 'true'
   unit: ''
-  source: Secs. 4, 5 (issue 12 criterion)
-  kind: prediction
+  source: 'Secs. 4, 5 (parameters.yaml families.criterion, issue 29)'
+  kind: consistency
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: the qualitative statements (H2 optimum not SPR, SPR constraint active, finite gains) are computed, not fitted; only
-    the 3 % J2 match is the fit's
+  reason: 'a consistency check of the paper''s printed Table 2 against its own Sec. 4 setup under the families and bases we fit: selection, not a prediction (the criterion picks the primary). The primary is the pair giving up the fewest hard points'
+  deviation: 'No pair (basis, family) meets every hard point (calibration families_by_basis): the paper-channel families give up three or four (the printed J2 are not decreasing at the printed parameters, c_v or r sits at the fit''s bound, and under the position-noise family the H2 bound lies above the printed n = 5 J2); the tip-force family gives up only the paper''s channels, in both bases, and is the primary (calibration criterion_choice).'
+  finding: weights_unprinted
 - id: family_full_below_third_rate_noise
   result: calibration
   key: full_below_third_by_family
@@ -2591,18 +2575,17 @@ entries:
   printed: 'true'
   unit: ''
   source: Secs. 5.1.1, 5.3.1, 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: strict '<' ('<=' holds by construction of the full-order search)
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); strict ''<'' (''<='' holds by construction of the full-order search)'
   deviation: 'Not determined under this family (calibration full_below_third_by_family is null): without a Kp penalty every design runs
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
-  finding: weights_unprinted
 - id: family_ritz_strictly_decreasing_rate_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2612,16 +2595,15 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1, Table 2
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); a step that lowers J2 by less than ordering.STRICT (relative) is no decrease'
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
-  finding: ritz_stall
 - id: family_ritz45_below_third_rate_noise
   result: calibration
   key: ritz45_below_third_by_family
@@ -2631,18 +2613,17 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: boolean
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); boolean'
   deviation: 'Not determined under this family (calibration ritz45_below_third_by_family is null): without a Kp penalty every design runs
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
-  finding: weights_unprinted
 - id: family_near_2_8_rate_noise
   result: calibration
   key: near_2_8_by_family
@@ -2652,16 +2633,15 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); in the range of 2.8'''' read as |J2 - 2.8| < 0.15'
   deviation: 'Without a Kp penalty every design of this family runs to Kp of order 1e3-1e4 N/m and J2 falls well below 2.8
     (calibration families .. J2): the printed level holds only at the printed controllers.'
-  finding: weights_unprinted
 - id: family_full_below_third_position_noise
   result: calibration
   key: full_below_third_by_family
@@ -2671,22 +2651,21 @@ entries:
   printed: 'true'
   unit: ''
   source: Secs. 5.1.1, 5.3.1, 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: strict '<' ('<=' holds by construction of the full-order search)
-  resolution:
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); strict ''<'' (''<='' holds by construction of the full-order search)'
+  resolution: 
     band:
       rel: 1.0e-4
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
-  same_as: ordering_full_third
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order]}
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2696,17 +2675,15 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1, Table 2
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); a step that lowers J2 by less than ordering.STRICT (relative) is no decrease'
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
-  finding: ritz_stall
-  same_as: ordering_ritz_strictly_decreasing
 - id: family_ritz45_below_third_position_noise
   result: calibration
   key: ritz45_below_third_by_family
@@ -2716,26 +2693,24 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: boolean
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); boolean'
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
-  resolution:
+  resolution: 
     band:
       rel: 1.0e-4
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3], members: {result: near_optimal, key: members, index: J2_ritz_4}}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_ritz_5}}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
-  finding: ritz_stall
-  same_as: ordering_ritz45_third
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order]}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order]}
 - id: family_near_2_8_position_noise
   result: calibration
   key: near_2_8_by_family
@@ -2745,14 +2720,13 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
-  same_as: ordering_near_2_8
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); in the range of 2.8'''' read as |J2 - 2.8| < 0.15'
 - id: family_full_below_third_tip_force
   result: calibration
   key: full_below_third_by_family
@@ -2762,7 +2736,7 @@ entries:
   printed: 'true'
   unit: ''
   source: Secs. 5.1.1, 5.3.1, 7
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
@@ -2777,6 +2751,7 @@ entries:
     less:
     - a: {key: families, index: ["torque + rate noise + tip force", J2, full_order]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  same_as: ordering_full_third
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2795,7 +2770,7 @@ entries:
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
-  finding: ritz_stall
+  same_as: ordering_ritz_strictly_decreasing
 - id: family_ritz45_below_third_tip_force
   result: calibration
   key: ritz45_below_third_by_family
@@ -2823,7 +2798,7 @@ entries:
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
     - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 4]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
-  finding: ritz_stall
+  same_as: ordering_ritz45_third
 - id: family_near_2_8_tip_force
   result: calibration
   key: near_2_8_by_family
@@ -2840,6 +2815,79 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+  same_as: ordering_near_2_8
+- id: basis_cf_h2_not_spr
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", h2_optimum_spr]
+  quantity: 'unconstrained H2 controller is SPR (clamped-free basis, tip-force family)'
+  value: false
+  printed: 'not SPR'
+  unit: ''
+  source: 'Sec. 4'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): boolean (the same statement as h2_not_spr)'
+  deviation: 'Under the clamped-free pair too the unconstrained H2 optimum is SPR (calibration families_by_basis).'
+  finding: weights_unprinted
+- id: basis_cf_ritz45_below_third
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", ritz45_below_third]
+  quantity: 'Ritz n = 4 and 5 below the third-order design (clamped-free basis, tip-force family)'
+  value: true
+  printed: 'reduced more than the controller of Section 5.1'
+  unit: ''
+  source: 'Sec. 5.2.1'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): boolean (the same statement as ordering_ritz45_third)'
+  deviation: 'The Ritz n = 4 optimum equals the n = 3 one (Ritz stall) and stays above the third-order design in the clamped-free basis too.'
+  finding: ritz_stall
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, table2, 3]}
+      b: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, third_order]}
+    - a: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, table2, 4]}
+      b: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, third_order]}
+- id: basis_cf_ritz_strictly_decreasing
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", ritz_strictly_decreasing]
+  quantity: 'Ritz J2 strictly decreasing in n = 1..5 (clamped-free basis, tip-force family)'
+  value: true
+  printed: 'J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925'
+  unit: ''
+  source: 'Sec. 5.2.1, Table 2'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): a step that lowers J2 by less than ordering.STRICT (relative) is no decrease'
+  deviation: 'The order evolution stalls at n = 2 and n = 4 in the clamped-free basis as in the model basis (the padded start is stationary).'
+  finding: ritz_stall
+- id: basis_cf_near_2_8
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", near_2_8]
+  quantity: 'every SPR design |J2 - 2.8| < 0.15 (clamped-free basis, tip-force family)'
+  value: true
+  printed: 'in the range of J2 = 2.8'
+  unit: ''
+  source: 'Sec. 7'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): ''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
 - id: spread_table2_n5_map_stable
   result: design_spread
   key: table2_n5

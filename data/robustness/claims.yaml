@@ -22,8 +22,11 @@ claims:
       rows test the linearized arm, not the nonlinear one the passivity theorem covers. The
       "H2 does not" half is a one-sided test that at least 1 % of the plants are unstable
       (power.yaml): power at least 0.8 against a design that loses 5 % of the plants, less
-      against one that loses fewer.
-    verdict: reproduced
+      against one that loses fewer. Under the Forbes 2011 primary weights of issue 29 (the tip-force
+      family) the H2 optimum is itself SPR and stays stable over every sampled plant, so the "H2 does
+      not" half fails; the SPR half holds.
+    verdict: not reproduced
+    because: [forbes2011_h2_spr_under_primary]
   - id: hybrid_robust_h2_not_g1
     claim: "when the H2 controller g2*(s) is used to control g1(s), the closed-loop is unstable ... When g2(s)
       is used to control g1(s) the closed-loop system is stable (as we would expect)"

@@ -144,6 +144,8 @@ entries:
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: {reason: reading of words, words: "not robust", threshold: {abs: 0}}
     reason: "data/robustness/power.yaml (fixed first): 'not robust' = the one-sided Clopper-Pearson upper bound at 1 - 0.05/10 is <= 0.99, at least 1 % of the plants unstable with 99.5 % confidence (the threshold is the value, read from the words; no tolerance beyond it)"
+    deviation: "Under the Forbes 2011 primary weights the H2 optimum is SPR (forbes2011 h2_not_spr) and every sampled plant stays stable with it: the upper bound is 1."
+    finding: forbes2011_h2_spr_under_primary
   - id: forbes2011_twolink_decoupled_robust
     result: montecarlo
     key: forbes2011_twolink_decoupled_p_stable_lower

@@ -7,7 +7,7 @@ It writes ``data/forbes2011/near_optimal.yaml``; the result ``forbes2011/near_op
 (:mod:`replicate.forbes2011.results.near_optimal`) reads it back and refuses it when stale.
 
 The calibration (result ``calibration``) fits five log weights of the primary family
-(sigma_2, sigma_3, c_p, c_v, r; sigma_1 = 1) by ``scipy.optimize.least_squares`` of
+(sigma_2, sigma_4, c_p, c_v, r; sigma_1 = 1) by ``scipy.optimize.least_squares`` of
 :func:`replicate.forbes2011.results.calibration.residuals`. The objective here is that fit's
 own: its cost, ``0.5 x sum of squared residuals`` (``least_squares``' ``cost`` and the
 calibration's ``fit_cost``), for the optimum and for every point alike, so the set's
@@ -49,8 +49,8 @@ __all__ = ["COORDINATES", "PREDICTIONS", "FILE", "COMMAND", "STALE", "CALIBRATIO
            "objective", "jacobian", "member0", "sample", "domain", "weights_of", "predictions", "draw", "dump", "main", "DIAGNOSTICS",
            "NUMERICS", "sample_diagnostics", "numerics_label"]
 
-CALIBRATION = ("forbes2011/calibration: the five log weights of the primary family 'torque + rate noise + position "
-               "noise' (sigma_1 = 1; parameters.yaml families.sets); objective 0.5 x the sum of squared "
+CALIBRATION = ("forbes2011/calibration: the five log weights of the primary family 'torque + rate noise + tip "
+               "force' (sigma_1 = 1; parameters.yaml families.sets); objective 0.5 x the sum of squared "
                "calibration.residuals (relative J2 error at the five printed Table 2 controllers and 0.1 x the "
                "stationarity conditions), the cost least_squares minimizes; domain: log10 weights within "
                "+- domain_decades of member 0, clipped to calibration.BOUNDS (natural log) in log10")
@@ -68,7 +68,7 @@ def fit_inputs(P):
 
 def log_weights(w: dict) -> np.ndarray:
     """The calibration's 6 natural-log weights (:data:`calibration.NAMES`) of ``{coordinate: value}``;
-    sigma_4 (tip force, not a channel of the family) at ``calibration.OFF``."""
+    a weight that is not a coordinate (a channel the family does not have) at ``calibration.OFF``."""
     from replicate.forbes2011.results import calibration as cal
 
     return np.array([math.log(w[n]) if n in w else cal.OFF for n in cal.NAMES])
@@ -123,11 +123,11 @@ def domain(P, spec):
 
 def weights_of(P, w: dict):
     """The :class:`~replicate.forbes2011.params.Weights` of a member ``{coordinate: value}``
-    (sigma_1 = 1, sigma_4 = 0: the primary family's channels)."""
+    (the coordinates, and the primary family's fixed weights, results.near_optimal.FIXED)."""
     from replicate.forbes2011.params import Weights
+    from replicate.forbes2011.results.near_optimal import FIXED
 
-    return Weights(sigma_1=1.0, sigma_2=w["sigma_2"], c_p=w["c_p"], c_v=w["c_v"], r=w["r"], sigma_3=w["sigma_3"],
-                   sigma_4=0.0)
+    return Weights(**FIXED, **w)
 
 
 def predictions(P, w: dict, inputs) -> dict:
@@ -146,6 +146,9 @@ def predictions(P, w: dict, inputs) -> dict:
     out.update({"J2_third_order": float(d["third_order_J2"]), "J2_full_order": float(d["full_order_J2"]),
                 "J2_h2": float(d["h2_J2"]), "h2_is_spr": bool(d["h2_is_spr"])})
     out.update({f"J2_at_published_{k + 1}": float(j) for k, j in enumerate(at_pub)})
+    for k, x in enumerate(d["ritz_x"]):  # x = [h_1..h_n, a, Kp] (the table2 result's order)
+        out.update({f"Kp_ritz_{k + 1}": float(x[-1]), f"a_ritz_{k + 1}": float(x[-2])})
+        out.update({f"h{i + 1}_ritz_{k + 1}": float(h) for i, h in enumerate(x[:-2])})
     return out
 
 

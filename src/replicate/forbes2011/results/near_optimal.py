@@ -20,14 +20,19 @@ from replicate.forbes2011.params import load
 from replicate.params import ParameterError, load_yaml, near_optimal
 from replicate.runtime.result import ComputeError, Result, Values
 
-__all__ = ["compute", "stored", "member0", "COORDINATES", "PREDICTIONS", "FILE", "COMMAND", "STALE", "UNITS"]
+__all__ = ["compute", "stored", "member0", "COORDINATES", "FIXED", "PREDICTIONS", "FILE", "COMMAND", "STALE", "UNITS"]
 
-#: the fitted weights of the primary family, in the order of the set's coordinates
-COORDINATES = ("sigma_2", "sigma_3", "c_p", "c_v", "r")
+#: the fitted weights of the primary family (torque + rate noise + tip force: sigma_1 = 1 fixes
+#: the scale, sigma_3 = 0), in the order of the set's coordinates
+COORDINATES = ("sigma_2", "sigma_4", "c_p", "c_v", "r")
+#: the primary family's weights not calibrated: {name: value}
+FIXED = {"sigma_1": 1.0, "sigma_3": 0.0}
 #: the predictions computed per member (``J2_at_published_k``: the calibrated J2 at the printed
 #: Table 2 controller n = k; the others: the DAG's designs under the member's weights)
 PREDICTIONS = (tuple(f"J2_ritz_{n}" for n in range(1, 6)) + ("J2_third_order", "J2_full_order", "J2_h2", "h2_is_spr")
-               + tuple(f"J2_at_published_{n}" for n in range(1, 6)))
+               + tuple(f"J2_at_published_{n}" for n in range(1, 6))
+               + tuple(f"{x}_ritz_{n}" for n in range(1, 6) for x in ("Kp", "a"))
+               + tuple(f"h{i}_ritz_{n}" for n in range(1, 6) for i in range(1, n + 1)))
 #: the stored file, under data/forbes2011/
 FILE = "near_optimal.yaml"
 COMMAND = "python -m replicate.forbes2011.near_optimal"
@@ -41,10 +46,11 @@ UNITS = {
     "n_members": "members of the set, member 0 (the optimum) included",
     "objective_optimum": "J* = 0.5 x sum of squared calibration.residuals at member 0 [-]",
     "member_objective": "objective per member [-], member 0 first",
-    "member_weights": "{coordinate: weight} per member (sigma_2, sigma_3 relative to sigma_1 = 1; c_p, c_v, r) [-]",
+    "member_weights": "{coordinate: weight} per member (sigma_2, sigma_4 relative to sigma_1 = 1; c_p, c_v, r) [-]",
     "member_sample": "Sobol sample index per member (null: member 0, carried over)",
     "edges": "coordinates where a member reaches the domain's edge or the calibration's bound (spread a lower bound)",
-    "members": "{prediction: value per member} of the first predictions_on members (J2 [-]; h2_is_spr bool)",
+    "members": "{prediction: value per member} of the first predictions_on members (J2 [-]; h2_is_spr bool; the "
+               "re-optimized Table 2 designs' Kp_ritz_n [N/m], a_ritz_n [1/s], h<i>_ritz_n [-])",
     "spread": "{prediction: [lo, hi] over the predicted members} (null: not a number)",
 }
 
@@ -54,9 +60,9 @@ def member0(P) -> dict:
     (parameters.yaml 'families.sets', ``P.weights``), the numbers the DAG's designs use
     (``calibration`` designs every family under its ``f.weights``)."""
     W = P.family(P.primary).weights
-    if W != P.weights or W.sigma_1 != 1.0 or W.sigma_4 != 0.0:
-        raise ComputeError(f"near_optimal: the primary family's weights {W} are not P.weights with sigma_1 = 1, "
-                           "sigma_4 = 0")
+    if W != P.weights or any(getattr(W, n) != v for n, v in FIXED.items()):
+        raise ComputeError(f"near_optimal: the primary family's weights {W} are not P.weights with "
+                           + ", ".join(f"{n} = {v:g}" for n, v in FIXED.items()))
     return {n: float(getattr(W, n)) for n in COORDINATES}
 
 
