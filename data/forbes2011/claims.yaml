@@ -7,8 +7,7 @@ claims:
     claim: "the performance index we have chosen yields a traditional H2 controller that is not SPR, and hence
       not robust to mass and stiffness perturbations"
     source: "Sec. 4"
-    evidence: [h2_not_spr, ws_h2_not_robust_tip_force, basis_cf_h2_not_spr, ws_h2_not_spr_position_noise,
-               ws_h2_not_robust_position_noise]
+    evidence: [h2_not_spr, ws_h2_not_robust_tip_force, basis_cf_h2_not_spr]
     choices:
       "clamped with tip mass, tip force (the primary pair: the criterion of parameters.yaml families.criterion)":
         [h2_not_spr, ws_h2_not_robust_tip_force]
@@ -28,8 +27,7 @@ claims:
       fifth order controller" (Table 2: J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925 for n = 1..5); "the
       controller gradually morphs from a simple low pass filter to a more complicated and better controller"
     source: "Sec. 5.2.1, Table 2"
-    evidence: [ordering_ritz_strictly_decreasing, table2_escape_strictly_decreasing, basis_cf_ritz_strictly_decreasing,
-               family_ritz_strictly_decreasing_rate_noise, family_ritz_strictly_decreasing_position_noise]
+    evidence: [ordering_ritz_strictly_decreasing, table2_escape_strictly_decreasing, basis_cf_ritz_strictly_decreasing]
     note: "Re-optimized under every pair the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
       a stationary point of the order-(n+1) problem (dJ/da = n h_n/(2a) dJ/dh_{n+1}; structural, issue 12).
       Starts off the padded point (h_{n+1} and a perturbed jointly, ritz_escape J2_escape) do not escape it either.
@@ -54,7 +52,7 @@ claims:
       more than the controller of Section 5.1. Again, this indicates that having a richer controller
       parameterization is better"
     source: "Sec. 5.2.1"
-    evidence: [ordering_ritz45_third, basis_cf_ritz45_below_third, family_ritz45_below_third_position_noise]
+    evidence: [ordering_ritz45_third, basis_cf_ritz45_below_third]
     choices:
       "clamped with tip mass, tip force (the primary pair)": [ordering_ritz45_third]
       "clamped-free, tip force": [basis_cf_ritz45_below_third]
@@ -70,8 +68,8 @@ claims:
       diagonal-decoupled controller, and J2 = 99.0982 for the variable-order controller"
     source: "Sec. 7"
     evidence: [twolink_eq7_below_ritz5, twolink_decoupled_worst]
-    note: "Under the two-link weights (identity-shaped torque, rate noise and Kp-loop position noise as the single-link
-      primary family, one scale fitted to Table 4 row 1) the full-order optimum is below the g(s) Z designs, as
+    note: "Under the two-link weights (identity-shaped torque, rate noise and Kp-loop position noise as the single-link position-noise family,
+      one scale fitted to Table 4 row 1) the full-order optimum is below the g(s) Z designs, as
       printed (the eq. (7) optimum by search, the evidence; the search over every full-order SPR controller by
       construction, twolink_full_below_ritz5), but our
       decoupled optimum is below every g(s) Z design and only 18 % above the full order; the printed
@@ -101,8 +99,7 @@ claims:
       J2 = 2.8. This tells us that the three controller parameterizations are almost all equal with respect
       to finding the global optimum for an SPR controller"
     source: "Sec. 7"
-    evidence: [ordering_near_2_8, third_order_J2, full_order_J2, basis_cf_near_2_8, family_near_2_8_position_noise,
-               family_near_2_8_rate_noise]
+    evidence: [ordering_near_2_8, third_order_J2, full_order_J2, basis_cf_near_2_8]
     choices:
       "clamped with tip mass, tip force (the primary pair)": [ordering_near_2_8, third_order_J2, full_order_J2]
       "clamped-free, tip force": [basis_cf_near_2_8]
@@ -145,3 +142,43 @@ claims:
       either way (twolink_mu08_passive_kyp: unresolved, not counted)."
     verdict: not reproduced
     because: [passivity_large_payload]
+
+  - id: weak_spr_unlikely
+    claim: "it is highly unlikely that the optimal values of the design variables would render the transfer
+      function weak SPR"
+    source: "Sec. 5.2"
+    evidence: [weak_spr_unlikely, basis_cf_weak_spr_unlikely]
+    choices:
+      "clamped with tip mass, tip force (the primary pair)": [weak_spr_unlikely]
+      "clamped-free, tip force": [basis_cf_weak_spr_unlikely]
+    note: "Our SPR constraint is weighted, (1 + w^2) Re g(jw) >= margin, so no design of ours can be weak SPR; what
+      can be tested is whether the optimum sits on the constraint. Under both admissible pairs it does not (the
+      unconstrained H2 optimum is SPR there, claim h2_not_spr), so the optima are strictly SPR with margin, as the
+      paper expects. Under the inadmissible position-noise family the margin binds (calibration spr_active_by_family)."
+    verdict: reproduced
+
+  - id: optimal_spr_not_observer_based
+    claim: "the evidence put forth in this paper suggests that an optimal SPR controller does not have to be
+      observer-based"
+    source: "Sec. 7 (and Sec. 1: it does not mean that optimal SPR controllers must be observer-based)"
+    evidence: [ordering_not_observer_based]
+    note: "Under the primary pair the unconstrained H2 controller, which is observer-based, is itself SPR and is the
+      SPR optimum (the full-order search ends on its J2); the best controller that is not observer-based, the
+      Ritz n = 5 design, stays 0.3 % above it. Read loosely ('very close'), claim spr_designs_near_2_8 holds."
+    verdict: not reproduced
+    because: [weights_unprinted]
+
+  - id: printed_table2_optima
+    claim: "Table 2: the optimal variable-order controllers (Kp, a, h_n and J2 for n = 1..5)"
+    source: "Sec. 5.2.1, Table 2"
+    evidence: [table2_J2_optimized_n1, table2_J2_optimized_n2, table2_J2_optimized_n3, table2_J2_optimized_n4,
+               table2_J2_optimized_n5, table2_Kp_n1, table2_a_n1, table2_h1_n1, table2_Kp_n2, table2_a_n2,
+               table2_h1_n2, table2_h2_n2, table2_Kp_n3, table2_a_n3, table2_h1_n3, table2_h2_n3, table2_h3_n3,
+               table2_Kp_n4, table2_a_n4, table2_h1_n4, table2_h2_n4, table2_h3_n4, table2_h4_n4, table2_Kp_n5,
+               table2_a_n5, table2_h1_n5, table2_h2_n5, table2_h3_n5, table2_h4_n5, table2_h5_n5]
+    note: "Predictions under the calibration (only J2 at the printed controllers was fitted): re-optimized, the J2
+      are within 3 % of the printed optima, but the designs are not the printed ones (Kp, a and h differ far beyond
+      their printed digits, for every member of the near-optimal set): the printed rows are not optima of the
+      fitted J2 (calibration stationarity_residual)."
+    verdict: not reproduced
+    because: [weights_unprinted]

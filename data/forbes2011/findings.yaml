@@ -5,30 +5,29 @@
 paper: forbes2011
 findings:
   - id: weights_unprinted
-    finding: "The paper does not print its H2 weights B1, C1, D12, D21, the weight family we fit decides the designs' gains and whether the H2 optimum is SPR, and the primary family cannot be the paper's, since the printed n = 5 J2 (2.7925) lies below its H2 lower bound (2.7947)."
+    finding: "The paper prints neither its H2 weights B1, C1, D12, D21 nor its modal basis, and no pair (basis, weight family) we fit meets every hard point of the criterion: on the paper's channels the printed Table 2 J2 do not decrease with n at the printed parameters and a weight sits at the fit's bound, and the pair that fits (the tip-force family) adds a channel the paper does not have and makes the unconstrained H2 optimum SPR."
     kind: unstated choice
-    evidence: [h2_lower_bound, table2_J2_published_params_n3, table2_J2_published_params_n4, ws_h2_not_spr_tip_force]
+    evidence: [calibration_primary_meets_criterion, h2_not_spr, basis_cf_h2_not_spr, third_order_rolloff]
     note: >-
-      Sec. 4 names the channels but not the weights; the calibration fits three families to the
-      printed Table 2 J2 at the printed controllers. Under the primary (torque + rate noise +
-      position noise) the printed J2 is not monotone in n at the printed controllers (2.8228 at
-      n = 3, 2.8293 at n = 4: calibration trend_preserved false) and its H2 bound 2.7947 lies
-      above the printed n = 5 value 2.7925, which no controller can beat (h2_lower_bound hides it
-      behind its 3 % slack; issue 29 makes it a consistency row): these weights cannot be the
-      paper's. The family decides: (i) whether the unconstrained H2 optimum is SPR and robust
-      (not under the primary, SPR and stable on the whole tip-mass/EI map under the tip-force
-      family, which fits Table 2 closest but adds a channel the paper does not name:
-      ws_h2_not_spr_tip_force, ws_h2_not_robust_tip_force); (ii) whether the orderings are
-      determined at all (the paper-literal torque + rate noise family has no Kp penalty, every
-      design runs to the optimizers' Kp bound and J2 falls far below 2.8:
-      family_*_rate_noise); (iii) the gains, hence the DC gain: our re-optimized designs have
-      Kp 3.6-4.1 N/m against the printed 2.2-3.5 and DC gains of 12.5 dB (Ritz n = 5, third and full order), outside
-      'approximately 10 dB' under the 5 % rule (the printed Table 2 controllers themselves give
-      6.8-11.5 dB, table2 dc_gain_db_published, so the words are looser than the rule: that the
-      weights alone explain the DC gains is not established). Issue 29 also names the tip-rate
-      weight at the fit's lower bound and the undocumented modal basis (clamped with tip mass or
-      clamped-free, eigenfunction scaling), which changes J2 by an order of magnitude under the
-      same weights: both are further unstated choices of the same J2, to be tabulated there.
+      Issue 29's criterion (parameters.yaml families.criterion, committed in afc3d7d before the
+      clamped-free fits) is applied to every family in two bases, clamped with the tip mass and
+      clamped-free, both scaled phi_i(L) = 1 (calibration families_by_basis). The position-noise
+      family (the primary before issue 29) gives up three hard points in both bases: J2 at the
+      printed controllers 2.9228, 2.8349, 2.8228, 2.8293, 2.8225 (not decreasing), its H2 bound
+      2.7947 above the printed n = 5 value 2.7925 (which no controller can beat), and c_v at the
+      fit's lower bound. The paper-literal family (torque + rate noise) puts r at the bound, has
+      no Kp penalty and runs to the Kp bound. The tip-force family gives up only the paper's
+      channels: its fit is 0.25 % at the printed controllers, decreasing in n (2.9199, 2.8727,
+      2.8434, 2.8045, 2.7942), above its H2 bound 2.7635, with every weight inside the fit's box
+      and finite gains; the clamped-free basis gives the same within 0.03 %, so the basis is not
+      what decides. It is the primary. Under it (and under every member of its near-optimal set,
+      and in the clamped-free basis) the unconstrained H2 optimum is SPR, so the SPR constraint
+      is never active, the best full-order SPR design is the H2 optimum itself (J2 2.7635), and
+      the H2 controller is robust: the paper's Sec. 4 statement fails where its Table 2 fits,
+      and holds only where Table 2 does not (shown, not counted: ws_h2_not_spr_position_noise).
+      The weights also set the re-optimized designs' gains, roll-off (third order from 54
+      rad/s, printed after 100 rad/s) and DC gains. What we cannot establish: whether other
+      weights (a family we did not fit, or state weights) reconcile Table 2 with Sec. 4.
   - id: ritz_stall
     finding: "Under every weight set we fitted, on the single link and on the two-link arm, the order-(n+1) Ritz search finds nothing below the order-n optimum at n = 2 and n = 4 (the padded start h_{n+1} = 0 is stationary and no escape start lowers J2 beyond the 1e-4 band), so J2 does not decrease strictly in n as Tables 2 and 4 print."
     kind: unstated choice
@@ -36,16 +35,16 @@ findings:
     note: >-
       Established: at an order-n optimum the start that pads h_{n+1} = 0 is stationary
       (dJ/da = n h_n/(2a) dJ/dh_{n+1}; table2 docstring, tests/forbes2011/test_ritz_stall.py), so
-      J2(2) = J2(1) and J2(4) = J2(3) exactly (single link, primary: 2.8256, 2.8256, 2.8010,
-      2.8010, 2.8002; two link: 139.6, 139.6, 111.6, 111.6, 96.5); joint escape starts lower J2
+      J2(2) = J2(1) and J2(4) = J2(3) exactly (single link, primary: 2.8390, 2.8390, 2.7915,
+      2.7915, 2.7722; two link: 139.6, 139.6, 111.6, 111.6, 96.5); joint escape starts lower J2
       by less than J2_BAND (ritz_escape; escape_lowers flips between CPUs, issue 29 re-measures
       it); n = 4 therefore stays above the third-order design (ordering_ritz45_third). It holds
-      under all three single-link families and the two-link weights. Not established: why the
+      under all three single-link families, in both bases, and under the two-link weights. Not established: why the
       paper's J2 decreased. Under every fitted family the printed higher-order controllers are
-      worse than our lower-order optima (primary: printed n = 4 at 2.8293 against our n = 3 at
-      2.8010; tip force: printed n = 2 at 2.8727 against our n = 1 at 2.8390), and the printed
-      rows are not stationary points of any fitted J2 (calibration stationarity_residual up to
-      0.17), so under the J2 we have the printed decrease is not in J2 itself: the kind is the
+      worse than our lower-order optima (primary, tip force: printed n = 2 at 2.8727 against our
+      n = 1 at 2.8390; position noise: printed n = 4 at 2.8293 against our n = 3 at 2.8010), and
+      the printed rows are not stationary points of any fitted J2 (calibration
+      stationarity_residual up to 0.15 under the primary), so under the J2 we have the printed decrease is not in J2 itself: the kind is the
       unprinted weights (and search starts) the paper's decrease must have depended on. Were a
       J2 found under which the printed rows are optima and the search still stalled, this would
       be a method limitation.
@@ -93,9 +92,9 @@ findings:
       structural damping or another discretization make the printed arm passive, this would
       become a model limitation.
   - id: third_order_not_printed
-    finding: "The paper neither prints its third-order design nor defines 'at rest', so its 'comes to rest after approximately 7 s' cannot be evaluated, and our design settles into the 2 % band in 3.7 s."
+    finding: "The paper neither prints its third-order design nor defines 'at rest', so its 'comes to rest after approximately 7 s' cannot be evaluated, and our design settles into the 2 % band in 5.1 s."
     kind: unstated choice
     evidence: [third_order_at_rest_7s]
     note: >-
-      Our third-order design has J2 2.8003, 1 % below the printed 2.8293 (third_order_J2,
+      Our third-order design has J2 2.7745, 2 % below the printed 2.8293 (third_order_J2,
       reproduced); the settling time depends on the band and on the design, neither printed.

@@ -922,7 +922,7 @@ entries:
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "'approximately 7 s': 5 % (this file's header); settling of the tip position into the 2 % band (analysis.response_metrics). The +-1.5 s used before named no reason"
-  deviation: Our third-order design (J2 1 % below the printed one) settles into the 2 % band in 3.7 s; the paper does not
+  deviation: Our third-order design (J2 2 % below the printed one) settles into the 2 % band in 5.1 s; the paper does not
     define 'at rest', and its design is not printed (Sec. 5.1), so the printed response cannot be evaluated.
   finding: third_order_not_printed
 - unit: ''
@@ -1015,7 +1015,7 @@ entries:
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
-  deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
+  deviation: 'Under the primary pair the best full-order SPR design is the unconstrained H2 optimum itself (SPR there), whose DC gain is 4.9 dB, outside ''approximately 10 dB'' under the 5 % rule (issue 27, item 9); the DC gain depends on the unprinted weights.'
   finding: weights_unprinted
 - id: full_order_rolloff
   result: full_order
@@ -1026,7 +1026,6 @@ entries:
   unit: rad/s
   source: Sec. 5.3.1 (Fig. 7)
   kind: prediction
-  distinct: "the roll-off is read on the 100-per-decade frequency grid, so two designs share its point 10^2.42 rad/s: third_order_rolloff is another design (J2 2.80033 against 2.79947)"
   compare: ge
   tolerance: {abs: 0.5, rel: 0}
   tolerance_rule: half-unit
@@ -1243,6 +1242,49 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+- id: ordering_not_observer_based
+  result: ordering
+  key: not_observer_based_reaches_optimum
+  quantity: 'a design that is not observer-based (Ritz n = 1..5 or third order) reaches the lowest SPR J2 within the searches'' resolution'
+  value: true
+  printed: 'the evidence put forth in this paper suggests that an optimal SPR controller does not have to be observer-based'
+  unit: ''
+  source: Sec. 7
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: '''optimal'' read as the lowest J2 over the SPR designs (the full-order search, which contains the observer-based controllers), within core.decide.J2_BAND (the searches'' resolution); the looser ''very close, in the range of 2.8'' is claim spr_designs_near_2_8'
+  deviation: 'Under the primary pair the best SPR design is the unconstrained H2 (LQG, observer-based) controller itself, SPR there (ordering full_order_is_h2_optimum), and the best design that is not observer-based (Ritz n = 5) stays 0.3 % above it, beyond the band (ordering best_not_observer_based_J2).'
+  finding: weights_unprinted
+- id: weak_spr_unlikely
+  result: calibration
+  key: families
+  index: ["torque + rate noise + tip force", spr_active]
+  quantity: 'the SPR margin binds at an optimized Ritz or third-order design (where only the constraint holds Re g away from zero, as weak SPR could arise)'
+  value: false
+  printed: 'it is highly unlikely that the optimal values of the design variables would render the transfer function weak SPR'
+  unit: ''
+  source: Sec. 5.2
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'our constraint (1 + w^2) Re g(jw) >= margin excludes weak SPR by construction (parameters.yaml optimizer.spr_margin), so the testable part is whether the optimum sits on it: a design whose SPR slack is above families.ACTIVE would be the optimum of the paper''s unweighted grid condition too, and it is strictly SPR with margin. Under the primary pair'
+- id: basis_cf_weak_spr_unlikely
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", spr_active]
+  quantity: 'the SPR margin binds at an optimized Ritz or third-order design (clamped-free basis, tip-force family)'
+  value: false
+  printed: 'highly unlikely ... weak SPR'
+  unit: ''
+  source: Sec. 5.2
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'as weak_spr_unlikely, under the other admissible pair of the criterion (clamped-free basis, tip-force family)'
 - unit: ''
   kind: prediction
   compare: bool

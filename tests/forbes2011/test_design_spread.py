@@ -90,9 +90,11 @@ def test_report_note_is_computed(res):
 
 def test_members_are_stationary_or_held_by_the_spr_constraint(res, M, P):
     """The unconstrained full-order search ends below the stated gradient tolerance (band /
-    sigma) in every member; the constrained searches end on their SPR constraint (Table 2:
-    the grid condition within 1e-4 of its margin; Sec. 5.1: the k2 condition's relative
-    slack within 1e-4), which is what holds their gradient away from zero."""
+    sigma) in every member; a member of a constrained search is stationary too or ends on its
+    SPR constraint (Table 2: the grid condition within 1e-4 of its margin; Sec. 5.1: the k2
+    condition's relative slack within 1e-4), which is what holds its gradient away from zero
+    (under the primary weights of issue 29 the constraint is not active: every member is
+    stationary)."""
     from replicate.forbes2011 import optimize
     from replicate.forbes2011.results import table2
 
@@ -107,6 +109,7 @@ def test_members_are_stationary_or_held_by_the_spr_constraint(res, M, P):
             assert not e["constrained"] and e["stationary"] and max(e["relative_gradient"]) <= tol
         elif d == "table2_n5":  # on the optimizer's grid, to SLSQP's feasibility tolerance
             om = table2.optimizer_grid(P)
-            assert all(-1e-5 <= optimize.ritz_spr_slack(x, P.optimizer.spr_margin, om) <= 1e-4 for x in xs)
+            assert all(g <= tol or -1e-5 <= optimize.ritz_spr_slack(x, P.optimizer.spr_margin, om) <= 1e-4
+                       for x, g in zip(xs, e["relative_gradient"]))
         else:
-            assert all(-1e-9 <= optimize.md_spr_slack(x) <= 1e-4 for x in xs)
+            assert all(g <= tol or -1e-9 <= optimize.md_spr_slack(x) <= 1e-4 for x, g in zip(xs, e["relative_gradient"]))

@@ -102,13 +102,16 @@ def test_choose_tie_breaks_and_fallback():
 def test_choice_does_not_depend_on_the_gain_threshold(cal):
     """Point (4)'s threshold (1e3) was set after exploratory fits (issue 12): the criterion
     picks the same pair at every threshold from 1e2 up to dropping point (4), and the
-    primary's largest gain is below the lowest threshold tried."""
+    primary's largest gain is below the criterion's threshold (at the lowest one tried, 1e2,
+    the primary gives up point (4) too and is still the choice)."""
     from replicate.forbes2011.results.calibration import GAIN_THRESHOLDS
 
     by = cal["criterion_choice_by_gain_threshold"]
     assert set(by) == {f"{t:g}" for t in GAIN_THRESHOLDS} and "inf" in by
     assert set(by.values()) == {f"{cal['basis']}: {cal['primary']}"}
-    assert cal["max_gain_by_family"][cal["primary"]] < min(GAIN_THRESHOLDS)
+    from replicate.forbes2011.families import FINITE
+
+    assert cal["max_gain_by_family"][cal["primary"]] < FINITE
 
 
 def test_full_order_not_worse_than_any_embedded_design(cal):
@@ -180,7 +183,7 @@ def _broken(tmp_path, edit):
 @pytest.mark.parametrize("edit, msg", [
     (lambda s: s.replace("channels: [torque, rate_noise, tip_force]", "channels: [torque, rate_noise, wind]"),
      "'wind', not a channel of the model"),
-    (lambda s: s.replace("value: torque + rate noise + position noise", "value: nothing"),
+    (lambda s: s.replace("value: torque + rate noise + tip force", "value: nothing"),
      "key 'primary' names 'nothing'"),
     (lambda s: s.replace("sigma_2: 0.40521", "sigma_2: -0.40521"), "sigma_2"),
     (lambda s: s.replace("sigma_2: 0.40521", "sigma_2: .nan"), "sigma_2"),

@@ -102,9 +102,14 @@ def test_single_link_texts_quote_the_run(values):
     assert d[0] == 0 and d[2] == 0 and d[1] > STRICT and d[3] > STRICT
     # ordering_ritz45_third: n = 4 above the third-order design, n = 5 below
     assert ritz[3] > o["J2_third_order"] > ritz[4]
-    # table2_J2_optimized_n1: > 3 % below the printed J2 under the primary, within 3 % under tip force
-    assert ritz[0] / 2.9226 < 0.97
-    assert abs(cal["families"]["torque + rate noise + tip force"]["J2"]["table2"][0] / 2.9226 - 1) < 0.03
+    # weights_unprinted (findings.yaml): the primary's re-optimized n = 1 within 3 % of the printed J2,
+    # its H2 bound and fit residual as quoted
+    assert abs(ritz[0] / 2.9226 - 1) < 0.03
+    fams = cal["families_by_basis"]
+    tip = fams["clamped_tip_mass"]["torque + rate noise + tip force"]
+    assert f"{tip['h2_bound']:.4f}" == "2.7635" and f"{100 * tip['max_rel_err']:.2f}" == "0.25"
+    pos = fams["clamped_tip_mass"]["torque + rate noise + position noise"]
+    assert f"{pos['h2_bound']:.4f}" == "2.7947" and pos["weights_at_bound"] == ["c_v"]
     _quotes("ws_h2_not_robust_tip_force", "h2_unstable_cells_tip_force = {}", ws["h2_unstable_cells_tip_force"])
     # third_order_at_rest_7s
     t3 = values["third_order"]

@@ -87,7 +87,7 @@ PAPER = Paper(
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
         Entry("forbes2011", "ordering", data=(), needs=_SINGLE,
-              summary="""J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
+              summary="""best_not_observer_based_J2 full_order_is_h2_optimum not_observer_based_reaches_optimum J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
                          full_order_below_third_order full_order_le_third_order h2_below_every_spr_design
                          ritz_decrease_per_order ritz_n4_n5_below_third_order ritz_strictly_decreasing
                          spread_of_spr_designs"""),

@@ -56,6 +56,17 @@ def compute(options, data_dir, needs) -> Result:
     v.add("full_order_le_third_order", bool(fo["J2"] <= t3["J2"]),
           "bool (J2 full order <= third order, exactly: the embedded third-order design is a reference of the "
           "full-order search's selection, families._best_of)")
+    # Sec. 7: "the evidence put forth in this paper suggests that an optimal SPR controller does
+    # not have to be observer-based": a design that is not observer-based (the Ritz and third-order
+    # controllers, of order below the plant's) reaches the lowest SPR J2 (the full-order search,
+    # which contains the observer-based ones) within the searches' resolution
+    best_low = min(ritz + [t3["J2"]])
+    v.add("best_not_observer_based_J2", float(best_low), "(lowest J2 of the Ritz and third-order designs)")
+    v.add("not_observer_based_reaches_optimum", bool(best_low <= fo["J2"] * (1 + J2_BAND)),
+          "bool (lowest Ritz or third-order J2 within core.decide.J2_BAND of the full-order J2)")
+    v.add("full_order_is_h2_optimum", bool(abs(fo["J2"] - h2["J2"]) <= J2_BAND * h2["J2"]),
+          "bool (the best full-order SPR design's J2 within core.decide.J2_BAND of the unconstrained H2 optimum: "
+          "the observer-based LQG controller is itself SPR-optimal)")
     # Sec. 7: "all very close, in the range of J2 = 2.8"
     v.add("spread_of_spr_designs", float(max(spr) - min(spr)), "")
     v.add("all_spr_designs_near_2_8", bool(all(abs(j - 2.8) < 0.15 for j in spr)),
