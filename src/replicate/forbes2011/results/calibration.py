@@ -14,16 +14,18 @@ Fit: least squares over the log weights of a family (some weights fixed to zero)
 [-7, 3] of (i) the relative error of J2 at the five printed controllers and (ii),
 weighted by ``lam``, the stationarity conditions d ln J2 / d ln theta = 0 of the printed
 optima in every design variable (h_n, a, Kp of each row; the printed controllers have
-Re g(jw) > 0 everywhere with margin, so no SPR constraint is active at them). The primary
-family is chosen by the criterion written in parameters.yaml ('families.criterion')
-before the fit; the summary says which families meet it ('criterion_choice'). The fitted
-numbers are a calibration, not a prediction.
+Re g(jw) > 0 everywhere with margin, so no SPR constraint is active at them). Every family
+is also fitted in the other assumed-mode basis (``families_by_basis``), and the primary
+pair (basis, family) is the one the criterion of parameters.yaml ('families.criterion',
+committed on its own in afc3d7d, issue 29) picks by its hard points
+(:mod:`replicate.forbes2011.bases`; 'criterion_choice'). The fitted numbers are a
+calibration, not a prediction.
 
-Cost: the designs dominate. Each family's designs are two independent tasks
-(:func:`families.main_part`, :func:`families.eq7_part`) and its fit a third; the nine tasks
-run longest first in two forked workers (:func:`_parallel`), so both cores stay busy until
-the end (one family per worker left one core idle while the other finished, and the fits
-ran serially after them).
+Cost: the designs dominate. Each pair's designs are two independent tasks
+(:func:`families.main_part`, :func:`families.eq7_part`); the fits (~0.1 s each) and the H2
+bounds run first, serially, and decide which pairs of the other basis need designs (those the
+criterion could still choose or tabulate; option ``redesign: all`` for every pair); the design
+tasks then run longest first in two forked workers (:func:`_parallel`).
 """
 from __future__ import annotations
 
@@ -61,7 +63,8 @@ def fixed_of(channels) -> tuple:
 #: the families searched before issue 12 (weights_sensitivity); kept for the default argument
 FAMILIES = {"torque + rate noise": (4, 5), "torque + rate noise + position noise": (5,),
             "torque + rate noise + tip force": (4,)}
-FAMILY = "torque + rate noise + position noise"
+#: the primary family (parameters.yaml families.primary; issue 29's criterion)
+FAMILY = "torque + rate noise + tip force"
 _NW = 4  # w channels: torque, rate noise, position noise, tip force
 
 
