@@ -42,17 +42,33 @@ claims:
       "showing (through numerical studies) that richer controller parameterizations are more effective at
       minimizing the closed-loop H2-norm" (single link: full order J2 = 2.8049 against third order 2.8293)
     source: "Secs. 5.1.1, 5.3.1, 7"
-    evidence: [ordering_full_third, family_full_below_third_position_noise, family_full_below_third_tip_force]
-    note: "The full-order search runs over every full-order SPR controller from the embedded lower-order designs
-      (and the eq. (7) optimum), so full <= third holds by construction (ordering_full_le_third); it is strictly
-      lower under the primary and the tip-force families. Under 'torque + rate noise' (no Kp penalty) the ordering
-      is not determined (family_full_below_third_rate_noise: every design runs to the Kp bound, the searches are
-      path-dependent and the difference is ~1e-5), so that row is not evidence. The eq. (7) parameterization
-      alone, from its stored start, ends higher (full_order J2_eq7). Over the registered near-optimal set of
-      the weight calibration (result near_optimal, the optimum and 15 members with designs) full < third holds
-      for 15 and lies inside the band for one, so the primary family's rows are unresolved (issue 27, item 3)
-      and the verdict rests on the tip-force family's row alone."
-    verdict: reproduced
+    evidence: [ordering_eq7_third, family_eq7_below_third_position_noise, family_eq7_below_third_tip_force,
+               ordering_full_third, family_full_below_third_position_noise, family_full_below_third_tip_force]
+    choices:
+      "the paper's eq. (7) parameterization":
+        rows: [ordering_eq7_third, family_eq7_below_third_position_noise, family_eq7_below_third_tip_force]
+        reading: true
+      "every full-order SPR controller (the project's search in KYP coordinates, from the embedded lower-order designs)":
+        rows: [ordering_full_third, family_full_below_third_position_noise, family_full_below_third_tip_force]
+        reading: true
+    primary: "the paper's eq. (7) parameterization"
+    primary_why: >-
+      Sec. 5.3 optimizes eq. (7) ("Design variables: x = [diag{Q} r diag{Qc} Kp]") and prints J2 = 2.8049 for it; the
+      "richer parameterization" of Sec. 7 is that state-space parameterization against eq. (5)'s. The set of every
+      full-order SPR controller contains the third-order design, so for it "<=" holds by construction
+      (ordering_full_le_third) and only the strict "<" is tested
+    note: "Under the primary reading the paper's own parameterization loses in every family with finite gains: the eq.
+      (7) optimum (the better of full_order_start and the family's own best start of the same seeded 40-start study,
+      full_order J2_eq7_best_by_family) is 2.8048 against the third order's 2.8003 (primary family) and 2.8050 against
+      2.7745 (tip force), 16 and 110 times the band; under 'torque + rate noise' (no Kp penalty, not determined) 2.2972
+      against 2.2936. The eq. (7) J2 itself reproduces the printed 2.8049 (full_order_eq7_J2); it is our third-order
+      design, 1 % below the printed 2.8293, that reverses the printed order. Under the other reading (the project's
+      search over every full-order SPR controller, started from the eq. (7) optimum, the third-order and Ritz designs)
+      full < third holds under the tip-force family; under the primary family it holds at the fitted optimum and for 15
+      of 16 near-optimal calibrations and lies inside the band for one, so those rows are unresolved (issue 27, item 3):
+      that reading is reproduced on the tip-force row alone (readings in report.json)."
+    verdict: not reproduced
+    because: [eq7_above_third_order]
 
   - id: ritz45_beat_third_order
     claim: "the variable controllers of order four and five yield objective function values that are reduced

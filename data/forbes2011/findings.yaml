@@ -92,6 +92,22 @@ findings:
       and its printed premise cannot both hold in the paper's (undamped) model class; should
       structural damping or another discretization make the printed arm passive, this would
       become a model limitation.
+  - id: eq7_above_third_order
+    finding: "Under every weight family we fitted with finite gains, the optimum of the paper's own full-order parameterization, eq. (7), lies above our third-order design, so the printed full-order advantage (2.8049 < 2.8293) holds only for our search over every full-order SPR controller, which contains the third-order design."
+    kind: unstated choice
+    evidence: [ordering_eq7_third, family_eq7_below_third_tip_force, full_order_eq7_J2, third_order_J2]
+    note: >-
+      eq. (7) from the better of two stored starts (full_order_start, the best of a seeded
+      40-start study under the tip-force weights, and the same study's best under the primary's
+      own weights, parameters.yaml full_order_eq7_starts): J2 2.8048 against the third order's
+      2.8003 (primary), 2.8050 against 2.7745 (tip force); from full_order_start alone the
+      primary's eq. (7) optimum is 2.8437. The eq. (7) side reproduces the printed 2.8049
+      (full_order_eq7_J2); the third-order side is what moves: ours (started from our Ritz n = 3
+      design, which eq. (5) contains) is 1 % below the printed 2.8293, within the 3 % of
+      third_order_J2 but enough to reverse a 0.9 % printed gap. Neither the paper's weights nor
+      its third-order start are printed: that is the kind. Not established: whether some eq. (7)
+      point beyond our 40 seeded starts beats the third order (the landscape has many local
+      minima), or whether the paper's third-order search ended above its parameterization's optimum.
   - id: third_order_not_printed
     finding: "The paper neither prints its third-order design nor defines 'at rest', so its 'comes to rest after approximately 7 s' cannot be evaluated, and our design settles into the 2 % band in 3.7 s."
     kind: unstated choice

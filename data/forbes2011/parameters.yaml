@@ -161,6 +161,24 @@ full_order_start:
   value: [4.493, -0.975, -5.015, 5.122, 1.468, -4.599, -7.095, 0.659, -3.079, 2.318, 2.164, -3.679, 4.074, 1.03]
   unit: "log of [Q diag, r, Qc diag, Kp N/m]"
   reason: "best of the 40-start multistart study under the tip-force weights (see the comment above)"
+# Further starts of the eq. (7) design alone, per family (issue 29, item 3). The start above
+# was chosen under the tip-force weights; from it the eq. (7) optimum under the primary family
+# ends at J2 2.8437, while the same seeded 40-start study run under the primary's own weights
+# (replicate.forbes2011.results.full_order.multistart(P, M) with M under that family, seed 1;
+# benchmarks/bench_forbes2011.py --multistart runs it under the primary) finds 2.8048. Each
+# entry is that study's best start under the family named, rounded to 3 decimals. Result
+# full_order runs eq. (7) from it and reports, per family, the better of the two eq. (7)
+# optima (J2_eq7_best_by_family; core.decide.select, the stored start above first). They are
+# not starts of the search over every full-order SPR controller (calibration's designs are
+# unchanged). No entry for 'torque + rate noise' (no Kp penalty: the eq. (7) search runs to
+# the Kp bound and does not converge, as every design of that family) nor for the tip-force
+# family (its best start is the one above).
+full_order_eq7_starts:
+  value:
+    "torque + rate noise + position noise": [2.513, 2.678, 3.663, -2.745, 1.52, 3.635, -0.894, 5.058, 5.039, -3.024,
+                                             -0.236, 0.564, 4.917, 1.03]
+  unit: "log of [Q diag, r, Qc diag, Kp N/m], per weight family"
+  reason: "best of the seeded 40-start multistart study under each family's own weights (see the comment above)"
 # The design spread (issue 24, item 2). Written and committed before any of these searches
 # was run, so nothing below was chosen by looking at their result. Every searched optimum
 # here sits in a flat valley: the kernel matrix (benchmarks/bench_kernels.py) finds equal J2

@@ -999,6 +999,24 @@ entries:
     all full-order SPR controllers from the embedded lower-order designs and the eq. (7) optimum (full_order winning_start;
     the eq. (7) optimum alone is J2_eq7)
   group: single_link_full_vs_third
+- id: full_order_eq7_J2
+  result: full_order
+  key: J2_eq7_best
+  quantity: J2, full-order SPR controller of the paper's eq. (7) parameterization (diag Q, r, diag Qc, Kp)
+  value: 2.8049
+  printed: '2.8049'
+  unit: ''
+  source: Sec. 5.3.1
+  kind: prediction
+  tolerance:
+    abs: 0
+    rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
+  reason: prediction under the primary family (2.8049 not used in the fit); 3 % as full_order_J2. The design the paper
+    optimizes, eq. (7) alone (Kc by LQR from diag Q and r, Bc from the KYP equations (1a)-(1b) with diag Qc), as its own row
+    beside the search over every full-order SPR controller (full_order_J2); the better eq. (7) optimum of the stored starts
+    (full_order J2_eq7_best_by_family, eq7_best_start_by_family; from full_order_start alone it is J2_eq7, 2.8437)
+  group: single_link_eq7_vs_third
 - id: full_order_spr
   result: full_order
   key: spr_certified
@@ -1244,6 +1262,38 @@ entries:
     - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
       b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   group: single_link_full_vs_third
+- id: ordering_eq7_third
+  result: ordering
+  key: eq7_below_third_order
+  quantity: full-order J2 of the paper's eq. (7) parameterization below third-order J2
+  value: true
+  printed: 2.8049 < 2.8293
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<', for the parameterization the paper optimizes (eq. (7); ordering J2_eq7 = full_order J2_eq7_best).
+    eq. (7) does not contain the third-order design, so unlike ordering_full_third nothing holds by construction. The
+    eq. (7) side has no near-optimal members (the hand-drawn set, data/forbes2011/near_optimal.yaml, stores no eq. (7)
+    design) and no design spread, so the row is decided on the band and the third order's design spread
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  deviation: 'The paper''s own parameterization loses: the eq. (7) optimum (J2 2.8048 under the primary family, the better
+    of two stored starts; 2.8437 from full_order_start alone) lies above the third-order design (2.8003), by 16 times the
+    band. The printed ordering holds only for the search over every full-order SPR controller (ordering_full_third),
+    which starts from the embedded third-order design.'
+  finding: eq7_above_third_order
+  group: single_link_eq7_vs_third
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -2777,6 +2827,61 @@ entries:
     less:
     - a: {key: families, index: ["torque + rate noise + tip force", J2, full_order]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+- id: family_eq7_below_third_position_noise
+  result: full_order
+  key: eq7_below_third_by_family
+  index: "torque + rate noise + position noise"
+  quantity: eq. (7) full-order J2 < third order J2 (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<' for the paper's parameterization (full_order J2_eq7_best_by_family against calibration's third-order
+    J2 of the family); nothing holds by construction (eq. (7) does not contain the third-order design)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + position noise"}
+      b: {result: calibration, key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  deviation: 'The eq. (7) optimum (2.8048) lies above the third-order design (2.8003) under the primary family, as ordering_eq7_third.'
+  finding: eq7_above_third_order
+  same_as: ordering_eq7_third
+- id: family_eq7_below_third_tip_force
+  result: full_order
+  key: eq7_below_third_by_family
+  index: "torque + rate noise + tip force"
+  quantity: eq. (7) full-order J2 < third order J2 (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<' for the paper's parameterization (full_order J2_eq7_best_by_family against calibration's third-order
+    J2 of the family); nothing holds by construction (eq. (7) does not contain the third-order design). The band alone (no design spread under this family, as family_full_below_third_tip_force)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + tip force"}
+      b: {result: calibration, key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  deviation: 'Under the tip-force family, which fits Table 2 closest, the eq. (7) optimum (2.8050) lies above the third-order design (2.7745), by 110 times the band.'
+  finding: eq7_above_third_order
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
   key: ritz_strictly_decreasing_by_family

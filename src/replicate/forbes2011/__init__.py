@@ -60,8 +60,9 @@ PAPER = Paper(
                          spr_slack tip_mass_x1.5 tip_mass_x1.5_overshoot_increases
                          tip_mass_x1.5_settling_increases tip_mass_x1.5_stable"""),
         Entry("forbes2011", "full_order", logs=("responses",), systems=True, needs=("calibration",),
-              summary="""J2 J2_by_family J2_eq7 J2_eq7_by_family Kp closed_loop_poles controller_order converged
-                         dc_gain_db eq7_converged eq7_x family hurwitz kyp_feasible kyp_solver kyp_status
+              summary="""J2 J2_by_family J2_eq7 J2_eq7_best J2_eq7_best_by_family J2_eq7_by_family Kp
+                         closed_loop_poles controller_order converged dc_gain_db eq7_below_third_by_family
+                         eq7_best_converged_by_family eq7_best_start_by_family eq7_converged eq7_x family hurwitz kyp_feasible kyp_solver kyp_status
                          le_every_ritz_every_family le_third_order_every_family lim_w2_re_g min_re_g nominal
                          omega_min_re_g robustness_map rolloff_frequency settling_time_nominal slowest_pole
                          spr_certified spr_frequency starts tip_mass_x1.5 tip_mass_x1.5_overshoot_increases
@@ -83,8 +84,8 @@ PAPER = Paper(
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
         Entry("forbes2011", "ordering", data=(), needs=_SINGLE,
-              summary="""J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
-                         full_order_below_third_order full_order_le_third_order h2_below_every_spr_design
+              summary="""J2_eq7 J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
+                         eq7_below_third_order full_order_below_third_order full_order_le_third_order h2_below_every_spr_design
                          ritz_decrease_per_order ritz_n4_n5_below_third_order ritz_strictly_decreasing
                          spread_of_spr_designs"""),
         Entry("forbes2011", "weights_sensitivity", needs=("calibration",),

@@ -171,6 +171,7 @@ class Params:
     families: tuple = ()  # Family, in file order
     primary: str = ""  # name of the primary family (its weights are ``weights``)
     design_spread: DesignSpread = None
+    full_order_eq7_starts: dict = None  # {family: [log q, log r, log qc, log Kp]}: further eq. (7) starts
 
     def family(self, name: str) -> Family:
         """The family called ``name``."""
@@ -203,6 +204,26 @@ def _start(doc, path):
                                                and math.isfinite(x) and abs(x) <= 12 for x in v)):
         raise ParameterError(f"{path}: key 'full_order_start' must be a list of finite log values in [-12, 12]")
     return tuple(float(x) for x in v)
+
+
+def _eq7_starts(doc, path, families, n) -> dict:
+    """``full_order_eq7_starts``: {family of 'families.sets': start of ``n`` finite log values in [-12, 12]}."""
+    node = doc.get("full_order_eq7_starts")
+    v = node.get("value") if isinstance(node, dict) else node
+    names = [f.name for f in families]
+    if not isinstance(v, dict):
+        raise ParameterError(f"{path}: key 'full_order_eq7_starts' must map weight families to starts, got {v!r}")
+    out = {}
+    for name, x in v.items():
+        if name not in names:
+            raise ParameterError(f"{path}: key 'full_order_eq7_starts' names {name!r}, not a family of 'families.sets'")
+        if not (isinstance(x, list) and len(x) == n and all(
+                isinstance(y, (int, float)) and not isinstance(y, bool) and math.isfinite(y) and abs(y) <= 12
+                for y in x)):
+            raise ParameterError(f"{path}: key 'full_order_eq7_starts.{name}' must be {n} finite log values in "
+                                 "[-12, 12] (as full_order_start)")
+        out[str(name)] = tuple(float(y) for y in x)
+    return out
 
 
 def _design_spread(doc, path) -> DesignSpread:
@@ -268,7 +289,7 @@ def load(data_dir) -> Params:
     path = Path(data_dir) / "parameters.yaml"
     doc = load_yaml(path)
     check_keys(doc, ("link", "control", "choices", "families", "calibration", "optimizer", "robustness", "table2",
-                     "full_order_start", "design_spread", "near_optimal"), path)
+                     "full_order_start", "full_order_eq7_starts", "design_spread", "near_optimal"), path)
     near_optimal(doc, path)  # validated here; read by the code that draws the set
     lk = _sec(doc, "link", path, ("L", "m", "E", "h", "w", "I", "m_hub", "J_hub", "m_tip"))
     p = f"{path}: link"
@@ -324,7 +345,8 @@ def load(data_dir) -> Params:
                   get(cal, "starts", f"{path}: calibration", kind=int, lo=1, hi=10000),
                   get(cal, "seed", f"{path}: calibration", kind=int, lo=0), opt, rob, tuple(table2),
                   {"h": vals["h"], "w": vals["w"], "m_hub": get(lk, "m_hub", p, nonnegative=True)},
-                  _start(doc, path), families, primary, _design_spread(doc, path))
+                  _start(doc, path), families, primary, _design_spread(doc, path),
+                  _eq7_starts(doc, path, families, len(_start(doc, path))))
 
 
 def validate(data_dir) -> Params:

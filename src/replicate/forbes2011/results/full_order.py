@@ -11,7 +11,19 @@ in [-6, 6] and [-4, 6], log r in [-8, 0], Kp = 2.8, seed 1; ``benchmarks/bench_f
 which contains eq. (7) and every lower-order SPR controller padded to the plant order),
 started from the eq. (7) optimum, the third-order design and each Ritz design: J2 <= the
 third-order and every Ritz J2 by construction (``winning_start`` says which start won).
-The design reported is (ii)."""
+The design reported is (ii).
+
+The paper's own parameterization, eq. (7), is also reported on its own, per family
+(issue 29, item 3): ``J2_eq7_best_by_family`` is the better of the eq. (7) optimum from
+'full_order_start' (``J2_eq7_by_family``, run in ``calibration``) and, for a family with an
+entry in parameters.yaml 'full_order_eq7_starts' (the best start of the same seeded 40-start
+study under that family's own weights), the eq. (7) optimum from it, run here; the winner is
+:func:`replicate.core.decide.select`'s (the 'full_order_start' optimum first, so within
+:data:`~replicate.core.decide.J2_BAND` it wins). ``eq7_below_third_by_family`` compares it with
+the family's third-order design: the printed 2.8049 < 2.8293 for the paper's parameterization
+(Secs. 5.1.1, 5.3.1), null under a family without finite gains (not determined, as
+calibration ``full_below_third_by_family``). Unlike (ii), eq. (7) does not contain the
+third-order design, so this ordering is not guaranteed by construction."""
 from __future__ import annotations
 
 import numpy as np
@@ -22,7 +34,7 @@ from replicate.forbes2011.evaluation import design_result
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
-__all__ = ["compute", "start"]
+__all__ = ["compute", "start", "eq7_best"]
 
 
 def start(P, M) -> np.ndarray:
@@ -42,6 +54,34 @@ def multistart(P, M, n=40, seed=1):
         x0 = np.concatenate([rng.uniform(-6, 6, N), [rng.uniform(-8, 0)], rng.uniform(-4, 6, N), [np.log(2.8)]])
         out.append((optimize.optimize_full(M, x0).J2, x0))
     return sorted(out, key=lambda t: t[0])
+
+
+def eq7_best(P, cal: dict) -> dict:
+    """Per family of ``cal`` (calibration ``families``): ``{"J2", "start", "converged"}`` of the
+    better eq. (7) optimum (module docstring): the one from 'full_order_start' (calibration's)
+    and, where parameters.yaml 'full_order_eq7_starts' has the family, the one from that start."""
+    from replicate.core.decide import Candidate, select
+
+    out = {}
+    for name, f in cal.items():
+        d = f["designs"]
+        cands = [Candidate("full_order_start", float(d["full_order_eq7_J2"]), bool(d["full_order_eq7_converged"]))]
+        x0 = (P.full_order_eq7_starts or {}).get(name)
+        if x0 is not None:
+            M = Model(P.link, P.disc, P.mu, P.family(name).weights)
+            r = optimize.optimize_full(M, start_of(x0, M), ftol=P.optimizer.ftol, maxiter=P.optimizer.maxiter)
+            cands.append(Candidate("full_order_eq7_starts", float(r.J2), bool(r.success)))
+        win = select(cands)
+        out[name] = {"J2": win.J2, "start": win.label, "converged": win.payload}
+    return out
+
+
+def start_of(x0, M) -> np.ndarray:
+    """A stored eq. (7) start as an array, checked against the plant's size."""
+    x0 = np.asarray(x0, dtype=float)
+    if x0.size != 2 * M.n_states + 2:
+        raise ComputeError(f"an eq. (7) start has {x0.size} entries, the plant needs {2 * M.n_states + 2}")
+    return x0
 
 
 def compute(options, data_dir, needs):
@@ -88,6 +128,17 @@ def compute(options, data_dir, needs):
     extra.add("J2_by_family", table2.by_family(needs, "full_order"), "{weight family: J2 [-]}")
     extra.add("J2_eq7_by_family", {k: f["designs"]["full_order_eq7_J2"] for k, f in cal.items()},
               "{weight family: J2 [-] of the eq. (7) design}")
+    best = eq7_best(P, cal)
+    extra.add("J2_eq7_best_by_family", {k: b["J2"] for k, b in best.items()},
+              "{weight family: J2 [-] of the better eq. (7) optimum (docstring)}")
+    extra.add("eq7_best_start_by_family", {k: b["start"] for k, b in best.items()},
+              "{weight family: parameters.yaml key of the start it came from}")
+    extra.add("eq7_best_converged_by_family", {k: b["converged"] for k, b in best.items()},
+              "{weight family: bool (L-BFGS-B of that eq. (7) design converged)}")
+    extra.add("J2_eq7_best", best[P.primary]["J2"], "[-] (J2_eq7_best_by_family of the primary family)")
+    extra.add("eq7_below_third_by_family",
+              {k: (bool(best[k]["J2"] < J3[k]) if f["finite_gains"] else None) for k, f in cal.items()},
+              "{weight family: bool (J2 eq. (7) best < third order; null: gains not finite, not determined)}")
     extra.add("winning_start_by_family", {k: f["designs"]["full_order_winning_start"] for k, f in cal.items()},
               "{weight family: label of the winning start}")
     extra.add("le_third_order_every_family", bool(all(Jf[k] <= J3[k] * (1 + 1e-12) for k in cal)),

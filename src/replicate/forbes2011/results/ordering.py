@@ -25,7 +25,7 @@ def compute(options, data_dir, needs) -> Result:
         Unused (nothing is read from ``data/forbes2011/``).
     needs : dict
         ``values`` of ``table2`` (``J2_optimized``), ``third_order``, ``full_order`` and
-        ``h2_optimal`` (``J2``).
+        ``h2_optimal`` (``J2``; ``full_order`` also ``J2_eq7_best``).
 
     Returns
     -------
@@ -53,6 +53,11 @@ def compute(options, data_dir, needs) -> Result:
     # printed J2: full order 2.8049 < third order 2.8293. "<=" holds by construction (the
     # full-order search starts from the embedded third-order design); "<" is the claim
     v.add("full_order_below_third_order", bool(fo["J2"] < t3["J2"]), "bool (J2 full order < third order)")
+    # the same printed ordering for the paper's own parameterization, eq. (7) (full_order
+    # J2_eq7_best: the better eq. (7) optimum of the primary family). eq. (7) does not contain
+    # the third-order design, so nothing guarantees "<=" here (issue 29, item 3)
+    v.add("J2_eq7", fo["J2_eq7_best"], "[-] (full_order J2_eq7_best)")
+    v.add("eq7_below_third_order", bool(fo["J2_eq7_best"] < t3["J2"]), "bool (J2 eq. (7) < third order)")
     v.add("full_order_le_third_order", bool(fo["J2"] <= t3["J2"]),
           "bool (J2 full order <= third order, exactly: the embedded third-order design is a reference of the "
           "full-order search's selection, families._best_of)")
