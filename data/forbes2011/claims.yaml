@@ -162,14 +162,55 @@ claims:
 
   - id: passivity_premise
     claim: >-
-      "for manipulators carrying large payloads the modified input-output mapping between u = J_theta^-T tau
-      and the mu-tip rate ... is passive when 0 <= mu < 1"; "The true-tip rate is captured by mu = 1, which ...
-      when combined with u does not represent a passive map"
-    source: "Secs. 3.1, 3.2 (from ref. [20])"
-    evidence: [pr_mu08, pr_mu1, twolink_mu1_not_passive, twolink_mu08_passive_kyp, twolink_mu08_passive_residues]
-    note: "Holds for the single link; for the discretized two-link arm with its finite payload the mu = 0.8
-      map is only nearly passive (a modal residue is indefinite, twolink_mu08_passive_residues), closer to
-      passive with a larger payload. The KYP solve on that map stops with a solver error, no certificate
-      either way (twolink_mu08_passive_kyp: unresolved, not counted)."
+      "The input-output map between u = J_theta^-1 tau_1 and y = rho_mu' is passive for large payloads. The numerical
+      simulations presented in future sections will use mu = 0.8, again ensuring a passive map between u and y. When
+      mu = 1, the output is the true-tip rate, but the map between u and rho'_{mu=1} is not passive (that is, the
+      transfer function is not PR)"
+    source: "Sec. 3.2 (single link)"
+    evidence: [pr_mu08, pr_mu1]
+    note: "The single link with Table 1's tip mass: u -> rho_mu' is PR at mu = 0.8 and not at mu = 1 (model pr_at_mu08,
+      pr_at_mu1). The two-link statements of Sec. 3.1 are the claims twolink_passivity_mu08 (the printed arm) and
+      twolink_passivity_large_payload (ref. [20]'s limit; issue 29 split them off this claim)."
+    verdict: reproduced
+
+  - id: twolink_passivity_mu08
+    claim: >-
+      "The true-tip rate is captured by mu = 1, which as previously mentioned, when combined with u does not represent
+      a passive map. ... The numerical simulation to be presented in future sections will use mu = 0.8, thus ensuring
+      that the mapping u -> rho_mu' is passive"
+    source: "Sec. 3.1 (two link, Table 3's payload)"
+    evidence: [twolink_mu1_not_passive, twolink_mu08_passive_kyp, twolink_mu08_passive_residues]
+    note: "In the linearized two-link model every elastic residue of u -> rho_mu' is rank one, R_k = c_k b_k^T
+      (twolink.residues (R4); twolink_residue_rank_one, consistency), so PR needs c_k parallel to b_k with a positive
+      coefficient ((R5)). With Table 3's payload the worst mode is misaligned by 0.116 rad (residue ratio -tan^2(theta/2)
+      = -3.4e-3): the mu = 0.8 map is nearly, not exactly, passive (twolink_mu08_passive_residues). mu = 1 is not
+      passive, as printed. The KYP LMI on the mu = 0.8 map stopped with a solver error (Clarabel NumericalError): that row
+      is unresolved (inconclusive) and evidence neither way. The SPR designs still stabilize the nonlinear arm
+      (spr_control_two_link)."
     verdict: not reproduced
     because: [passivity_large_payload]
+
+  - id: twolink_passivity_large_payload
+    claim: >-
+      "In Damaren [20] it was shown that for manipulators carrying large payloads the modified input-output mapping
+      between u = J_theta^-T tau and the mu-tip rate, rho_mu' = J_theta theta' + mu J_e q_e' = mu rho'_{mu=1} + (1 - mu)
+      J_theta theta' (2), is passive when 0 <= mu < 1"
+    source: "Sec. 3.1 (from ref. [20])"
+    evidence: [twolink_mu08_misalignment_decreases, twolink_mu08_passive_limit, twolink_mu08_misalignment_decreases_mass_only,
+               twolink_mu08_passive_limit_mass_only]
+    choices:
+      "payload mass and rotary inertia grow together (a heavier body of the same shape)":
+        [twolink_mu08_misalignment_decreases, twolink_mu08_passive_limit]
+      "payload mass alone grows (rotary inertia as Table 3)":
+        [twolink_mu08_misalignment_decreases_mass_only, twolink_mu08_passive_limit_mass_only]
+    note: "Tested on our two-link model as a limit (ref. [20] itself is not at hand): the link-2 payload x1, x10, x100,
+      x1000 with 1, 2, 3 modes per link (twolink_model residue_sweep). The derivation (twolink.residues (R1)-(R10); its
+      rank-one identity, rates and limit checked against the model by the consistency rows twolink_residue_rank_one,
+      twolink_residue_rates_mass_and_inertia, twolink_residue_rates_mass_only, twolink_residue_limit_pencil) says passive iff every
+      misalignment theta_k between c_k and b_k is zero, which no finite payload gives. With the mass alone every theta_k
+      falls as 1/s (c_k -> (1 - mu) b_k, every mode tends to one of the arm with its tip pinned): passive in the limit, as
+      stated. With mass and inertia together the worst misalignment falls too but tends to theta* = 0.0102, 0.0284,
+      0.0351 rad (1, 2, 3 modes per link): the payload's rotation is an elastic mode the two joints do not hold, and the
+      map is passive neither at a finite payload nor in the limit. 'Large payload' does not say which grows."
+    verdict: depends
+    because: [payload_rotation_mode]

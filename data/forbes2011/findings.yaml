@@ -77,21 +77,36 @@ findings:
       1.55 (twolink_ordering convention_ratio_spread). The paper calls its design 'a local
       optimum'; an early stop of the paper's search was suggested before and has no support.
   - id: passivity_large_payload
-    finding: "The mu-tip passivity of Sec. 3.1 is ref. [20]'s large-payload result, and with the printed finite two-link payload the mu = 0.8 map is not passive (the worst modal residue is indefinite), only nearly so."
+    finding: "The mu-tip passivity of Sec. 3.1 is ref. [20]'s large-payload result, and with the printed finite two-link payload the mu = 0.8 map is not passive: its elastic residues are rank one, c_k b_k^T, passivity needs every c_k parallel to b_k, and the worst mode is misaligned by 0.116 rad (residue ratio -3.4e-3), so the map is only nearly passive."
     kind: paper inconsistency
-    evidence: [twolink_mu08_passive_residues]
+    evidence: [twolink_mu08_passive_residues, twolink_residue_rank_one]
     note: >-
-      Worst residue min/max eigenvalue ratio -3.4e-3 with the Table 3 payload, -3e-4 with 10x
-      the payload (passivity_mu08_residue_ratio_min_payload_x10): passive in the large-payload
-      limit only. In an undamped modal model each residue R_k = c_k b_k^T is rank one, so it is
-      symmetric positive semidefinite only if c_k is parallel to b_k, which no finite payload
-      gives for 0 < mu < 1 (issue 29's reading; its derivation on rows, a payload sweep and the
-      modes per link are issue 29 item 4). The KYP solve on this map stops with NumericalError
-      (twolink_mu08_passive_kyp, unresolved). The single-link premise holds (pr_mu08, pr_mu1),
-      and the SPR designs still stabilize the nonlinear arm. Kind: the paper's printed payload
-      and its printed premise cannot both hold in the paper's (undamped) model class; should
+      Derived in twolink.residues (R1)-(R7): R_k = c_k b_k^T with b_k = J_theta phi_theta,k
+      and c_k = (1 - mu) b_k + mu t_k (t_k the true tip's modal motion), so the misalignment is
+      the tip's modal motion across b_k; lambda_min of the symmetric part is -|b||c|
+      sin^2(theta/2) < 0 for every theta != 0. No finite payload makes every theta_k zero
+      (twolink_model residue_sweep: x10 gives a worst ratio -3e-4). The KYP solve on this map
+      stops with NumericalError (twolink_mu08_passive_kyp, unresolved: no evidence either way).
+      The single-link premise holds (pr_mu08, pr_mu1), and the SPR designs still stabilize the
+      nonlinear arm. Kind: the paper's printed payload and its printed "thus ensuring that the
+      mapping is passive" cannot both hold in the paper's (undamped) model class; should
       structural damping or another discretization make the printed arm passive, this would
-      become a model limitation.
+      become a model limitation. Whether the limit itself holds is payload_rotation_mode.
+  - id: payload_rotation_mode
+    finding: "When the two-link payload's mass and rotary inertia grow together, one elastic mode is the payload rotating on the arm's elasticity, and its misalignment between c_k and b_k tends to a nonzero limit (0.010-0.035 rad for 1-3 modes per link), so ref. [20]'s large-payload passivity holds in our model only when the payload's mass alone grows."
+    kind: unstated choice
+    evidence: [twolink_mu08_passive_limit, twolink_mu08_passive_limit_mass_only, twolink_residue_limit_pencil]
+    note: >-
+      Derived in twolink.residues (R8)-(R10) and checked on the sweep (consistency rows
+      twolink_residue_rates_*, twolink_residue_limit_pencil): with the mass alone every mode
+      tends to a mode of the arm with its tip pinned and theta_k = O(1/s); with the mass and
+      inertia, three constraints (the payload's two translations and its rotation) and two
+      joints leave one mode of frequency O(s^-1/2) whose shape tends to the closed form (R9),
+      theta* = 0.0102, 0.0284, 0.0351 rad for 1, 2, 3 modes per link (it does not shrink with
+      the discretization), and lambda_min / rigid residue stays near -0.009. "Large payload"
+      leaves open which of the two grows: that is the kind. Not established: ref. [20]'s own
+      model of the payload (not at hand), e.g. whether its output included the payload's
+      rotation or its arm had as many joints as the payload has planar coordinates.
   - id: eq7_above_third_order
     finding: "Under every weight family we fitted with finite gains, the optimum of the paper's own full-order parameterization, eq. (7), lies above our third-order design, so the printed full-order advantage (2.8049 < 2.8293) holds only for our search over every full-order SPR controller, which contains the third-order design."
     kind: unstated choice

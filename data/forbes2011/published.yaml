@@ -1710,7 +1710,7 @@ entries:
 - id: twolink_mu08_passive_kyp
   result: twolink_model
   key: passivity_mu08_kyp_pr
-  quantity: 'u -> mu-tip rate (mu = 0.8) passive: KYP (PR) certificate'
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive: the non-strict KYP LMI (PR) solved on the Kp-wrapped plant'
   value: true
   printed: passive when 0 <= mu < 1
   source: Sec. 3.1 (from ref. [20])
@@ -1722,9 +1722,10 @@ entries:
   tolerance_rule: exact
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
   certificate: {key: passivity, index: ['0.8', kyp_status]}
-  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status), a certificate neither way: the row is unresolved,
-    and the modal residues decide instead (twolink_mu08_passive_residues: every modal residue R_k = c_k b_k^T must be
-    symmetric PSD for a lossless PR map, and the worst one is indefinite, so no KYP certificate can exist).'
+  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status: Clarabel NumericalError), which proves nothing
+    either way: the row is unresolved (inconclusive) and is evidence for no claim. The modal residues decide instead
+    (twolink_mu08_passive_residues: every elastic residue R_k = c_k b_k^T must be symmetric PSD for a lossless PR map,
+    twolink.residues (R5), and the worst one is indefinite, so no feasible KYP solution exists).'
   unit: ''
 - id: twolink_mu08_passive_residues
   result: twolink_model
@@ -1740,13 +1741,168 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a PSD residue in every mode is necessary for a lossless PR map; the test that decides when the KYP solve of
-    twolink_mu08_passive_kyp stops without a certificate (a negative ratio shows the map is not passive)
+  reason: a symmetric PSD residue in every mode is necessary and sufficient for this lossless map to be PR (twolink.residues
+    (R5)); the test that decides while the KYP solve of twolink_mu08_passive_kyp stops with a solver error and decides
+    nothing (a negative ratio shows the map is not passive)
   deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: the worst modal residue has
-    min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit of ref. [20];
-    value passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+    min/max eigenvalue ratio -3.4e-3 (= -tan^2(theta/2), theta = 0.116 rad between c_k and b_k; -3e-4 with the payload
+    x10, passivity_mu08_residue_ratio_min_payload_x10; the payload sweep is twolink_model residue_sweep). The SPR designs
+    still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
   finding: passivity_large_payload
+- id: twolink_residue_rank_one
+  result: twolink_model
+  key: residue_rank_one_identity
+  quantity: 'every elastic modal residue of u -> rho_mu'' is R_k = c_k b_k^T (rank one) and the eigenvalues of its symmetric
+    part are (b_k . c_k -+ |b_k| |c_k|)/2, over the payload sweep (x1 to x1000, mass and inertia or mass alone) and 1 to 3
+    modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1, eq. (2) (our derivation, twolink.residues (R4), (R6), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: c_k b_k^T from the modal problem against 2 x the residues at j omega_k
+    of the state-space model''s eigendecomposition (and the pole frequencies), relative error <= twolink_model.IDENTITY_TOL
+    = 1e-6 (round-off amplified by close poles, 3e-8 measured; a wrong structure differs at O(1))'
+- id: twolink_residue_rates_mass_and_inertia
+  result: twolink_model
+  key: residue_rate_consistent
+  index: mass_and_inertia
+  quantity: 'payload mass and inertia x100 -> x1000: every mode''s misalignment approaches its limit as 1/s and lambda_min(S_k)
+    as 1/s (the payload-rotation mode) or 1/s^2 (every other mode), 1 to 3 modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R8)-(R10), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: the measured ratios x100/x1000 (residue_rate_ratio,
+    residue_lambda_rate_ratio) within twolink_model.RATE_FACTOR = 2 of the predicted 10 or 100; the limit of the
+    payload-rotation mode is (R9)''s theta*'
+- id: twolink_residue_rates_mass_only
+  result: twolink_model
+  key: residue_rate_consistent
+  index: mass_only
+  quantity: 'payload mass alone x100 -> x1000: every mode''s misalignment falls as 1/s and lambda_min(S_k) as 1/s^2, 1 to 3
+    modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R8), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: as twolink_residue_rates_mass_and_inertia, every mode predicted 10
+    (misalignment) and 100 (lambda_min)'
+- id: twolink_residue_limit_pencil
+  result: twolink_model
+  key: residue_pencil_limit_consistent
+  quantity: 'the large-payload limit of the payload-rotation mode in closed form ((R9): theta* = 0.0102, 0.0284, 0.0351 rad
+    for 1, 2, 3 modes per link) equals the model''s limit extrapolated from x100 and x1000, and (R9) has no such mode when the
+    mass alone grows'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R9), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: relative difference <= 1e-3 (the O(1/s^2) remainder of the
+    extrapolation theta_lim = (s2 w(s2) - s1 w(s1))/(s2 - s1); 4e-5 measured)'
+- id: twolink_mu08_misalignment_decreases
+  result: twolink_model
+  key: residue_worst_theta_decreases
+  index: mass_and_inertia
+  quantity: 'u -> mu-tip rate (mu = 0.8): the worst misalignment max_k |theta_k| between c_k and b_k decreases at every step of
+    the link-2 payload (mass and inertia) x1, x10, x100, x1000, for 1, 2 and 3 modes per link'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'ref. [20]''s statement implies the violation of (R5) shrinks as the payload grows; a step counts when it lowers the
+    angle by more than twolink_model.ANGLE_BAND = 1e-6 relative (core.decide.improves; eigenvector round-off ~1e-12, the
+    smallest step 4 %)'
+- id: twolink_mu08_passive_limit
+  result: twolink_model
+  key: residue_limit_passive
+  index: mass_and_inertia
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive in the large-payload limit, payload mass and inertia scaled together: every
+    misalignment tends to 0 (extrapolated limit |theta| <= 1e-2 x the x1 worst, 1 to 3 modes per link)'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'passive iff every theta_k = 0 (twolink.residues (R5), (R6)); the limit is the model''s, extrapolated from x100 and
+    x1000 by the O(1/s) law (R10) (residue_limit_theta_extrapolated) and checked against the closed form (R9)
+    (twolink_residue_limit_pencil); twolink_model.LIMIT_BAND = 1e-2 lies 25x from either outcome (mass alone: <= 5e-6 rad,
+    3e-4 of the x1 worst; mass and inertia: 0.010-0.035 rad, 0.25-0.6 of it)'
+  deviation: 'Not passive even in the limit: one elastic mode is the payload rotating on the arm''s elasticity (the two joints
+    position the payload''s two translations, not its rotation), and its misalignment tends to theta* = 0.0102, 0.0284,
+    0.0351 rad (1, 2, 3 modes per link; (R9)), not to 0, while its lambda_min(S_k) tends to 0 from below only as 1/s, as the
+    rigid residue does (lambda_min / rigid residue stays at -0.009, residue_sweep lambda_min_over_rigid).'
+  finding: payload_rotation_mode
+- id: twolink_mu08_misalignment_decreases_mass_only
+  result: twolink_model
+  key: residue_worst_theta_decreases
+  index: mass_only
+  quantity: 'u -> mu-tip rate (mu = 0.8): the worst misalignment decreases at every step of the link-2 payload mass alone x1,
+    x10, x100, x1000 (rotary inertia as Table 3), for 1, 2 and 3 modes per link'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: as twolink_mu08_misalignment_decreases, with the payload mass alone scaled
+- id: twolink_mu08_passive_limit_mass_only
+  result: twolink_model
+  key: residue_limit_passive
+  index: mass_only
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive in the large-payload limit, payload mass alone scaled: every misalignment tends
+    to 0 (extrapolated limit |theta| <= 1e-2 x the x1 worst, 1 to 3 modes per link)'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'as twolink_mu08_passive_limit, with the payload mass alone scaled ((R8): every mode tends to a mode of the arm with
+    its tip pinned, theta_k = O(1/s))'
 - id: twolink_decoupled_J2
   result: twolink_decoupled
   key: J2

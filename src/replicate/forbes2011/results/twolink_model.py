@@ -10,17 +10,49 @@ checked against itself and against the paper's premises.
   (R_k = c_k b_k^T must be symmetric PSD for a lossless PR map), the minimum Hermitian part
   of G(j omega) + G^H(j omega) normalized by |G|, and the KYP LMI (non-strict, PR) on the
   Kp-wrapped plant.
+* The rank-one residue structure and ref. [20]'s large-payload statement (issue 29, item 4;
+  the derivation, equations (R1)-(R10), is :mod:`replicate.forbes2011.twolink.residues`):
+  per elastic mode the misalignment theta_k between c_k and b_k and the eigenvalues of the
+  symmetric part of R_k, over the link-2 payload x1, x10, x100, x1000 (mass and inertia
+  together, and mass alone) and 1, 2, 3 modes per link; each checked against the
+  derivation's prediction (rank one, (R6), the O(1/s) rates of (R8), (R10), the limit (R9)).
 * Energy drift of the unforced, undamped nonlinear model (integrator check).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from replicate.runtime.result import Result, Series, Values
+from replicate.runtime.result import ComputeError, Result, Series, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import model as mdl
 
-__all__ = ["compute", "residue_asymmetry", "modes"]
+__all__ = ["compute", "residue_asymmetry", "modes", "payload_sweep", "PAYLOAD_SCALES", "SWEEP_MODES", "SCALINGS",
+           "IDENTITY_TOL", "ANGLE_BAND", "RATE_FACTOR", "LIMIT_BAND"]
+
+#: link-2 payload multipliers of the sweep (Table 3's payload x1 to x1000)
+PAYLOAD_SCALES = (1.0, 10.0, 100.0, 1000.0)
+#: elastic coordinates per link of the sweep
+SWEEP_MODES = (1, 2, 3)
+#: what the multiplier scales: the payload's mass and rotary inertia together (a heavier body
+#: of the same shape: Arm payload_scale, as the robustness runs), or its mass alone
+SCALINGS = ("mass_and_inertia", "mass_only")
+#: relative error allowed in the rank-one identity (R4) and the closed form (R6): round-off of
+#: the eigendecomposition of A, amplified by close poles (374 and 378 rad/s with the mass
+#: alone x1000 and one mode per link: 3e-8 measured; <= 1e-11 at Table 3's payload). A wrong
+#: structure differs at O(1): c_k c_k^T, or b_k b_k^T, against c_k b_k^T differ by |c_k - b_k|
+IDENTITY_TOL = 1e-6
+#: a relative change of a misalignment smaller than this is not a decrease (eigenvector
+#: round-off is ~1e-12 relative; the sweep's smallest step is 4 %)
+ANGLE_BAND = 1e-6
+#: the laws (R8), (R10) predict, between x100 and x1000, (theta - theta_lim) falling by 10
+#: (O(1/s)) and lambda_min(S_k) by 10 for the payload mode of (R10) (O(1/s)) and by 100 for
+#: every other mode (O(1/s^2)), up to O(1/s); a measured ratio within a factor RATE_FACTOR of
+#: the prediction agrees (a factor 2 separates 1/s from 1/sqrt(s), 3.2, and from 1/s^2, 100)
+RATE_FACTOR = 2.0
+#: an extrapolated limit |theta| below LIMIT_BAND x the x1 worst misalignment counts as zero:
+#: near the geometric middle of the two outcomes (mass alone: <= 3e-4 of it, the O(1/s^2)
+#: remainder of the extrapolation; mass and inertia: 0.25-0.6 of it), 25x from either
+LIMIT_BAND = 1e-2
 
 
 def modes(lin):
@@ -45,6 +77,107 @@ def residue_asymmetry(lin, mu):
         ev = np.linalg.eigvalsh(np.outer(c, b) + np.outer(b, c))
         ratios.append(float(ev[0] / ev[1]) if ev[1] > 0 else -np.inf)
     return w, np.array(ratios)
+
+
+def _arm_scaled(P, n: int, scale: float, scaling: str):
+    """The arm with n modes per link and its link-2 payload scaled (``SCALINGS``)."""
+    from dataclasses import replace
+
+    if scaling == "mass_and_inertia":
+        return P.arm(n_modes=(n, n), payload_scale=scale)
+    base = P.arm(n_modes=(n, n))
+    return replace(base, m_tip2=base.m_tip2 * scale)
+
+
+def payload_sweep(P, theta_b, mu: float) -> dict:
+    """The residues of u -> rho_mu' over ``SCALINGS`` x ``SWEEP_MODES`` x ``PAYLOAD_SCALES``
+    and the derivation's predictions checked on them (module docstring; equations of
+    :mod:`replicate.forbes2011.twolink.residues`). Plain numbers, lists and dicts."""
+    from replicate.core.decide import improves
+    from replicate.forbes2011.twolink import residues as rs
+
+    theta_b = np.asarray(theta_b, dtype=float)
+    table, worst, id_err = {}, {}, 0.0
+    modal = {}
+    for sc in SCALINGS:
+        table[sc], worst[sc], modal[sc] = {}, {}, {}
+        for n in SWEEP_MODES:
+            rows, wn = {}, []
+            for s in PAYLOAD_SCALES:
+                lin = mdl.linearize(_arm_scaled(P, n, s, sc), theta_b, mu)
+                r = rs.modal_residues(lin, mu)
+                om, R = rs.state_space_residues(lin, mu)
+                if om.size != r["omega"].size:
+                    raise ComputeError(f"twolink_model: {om.size} elastic poles of A against {r['omega'].size} "
+                                       f"elastic modes ({sc}, {n} modes per link, payload x{s:g})")
+                for k in range(om.size):
+                    ref = np.outer(r["c"][:, k], r["b"][:, k])
+                    id_err = max(id_err, float(np.abs(R[k] - ref).max() / np.abs(ref).max()),
+                                 float(abs(om[k] - r["omega"][k]) / r["omega"][k]))
+                scl = np.maximum(np.abs(r["lambda_max"]), np.abs(r["lambda_min"]))
+                id_err = max(id_err, float(np.max(np.abs(r["lambda_min"] - r["lambda_min_closed"]) / scl)),
+                             float(np.max(np.abs(r["lambda_max"] - r["lambda_max_closed"]) / scl)))
+                rows[f"{s:g}"] = {"omega": r["omega"].tolist(), "theta": r["theta"].tolist(),
+                                  "lambda_min": r["lambda_min"].tolist(), "lambda_max": r["lambda_max"].tolist(),
+                                  "ratio": (r["lambda_min"] / r["lambda_max"]).tolist(),
+                                  "lambda_min_over_rigid": (r["lambda_min"] / r["rigid_lambda_max"]).tolist()}
+                modal[sc][(n, s)] = r
+                wn.append(float(np.max(np.abs(r["theta"]))))
+            table[sc][str(n)] = rows
+            worst[sc][str(n)] = wn
+    # the limit pencil (R9) per modes per link (mass and inertia), and its absence (mass alone)
+    pencil = {}
+    for n in SWEEP_MODES:
+        arm = P.arm(n_modes=(n, n))
+        q0 = np.zeros(arm.nq)
+        q0[:2] = theta_b
+        T = mdl.payload_jacobian(arm, q0)
+        Jt, Je = mdl.jacobians(arm, q0)
+        pencil[str(n)] = {sc: rs.limit_payload_mode(arm.K, T, arm.m_tip2, arm.J_tip2 if sc == "mass_and_inertia"
+                                                    else 0.0, Jt, Je, mu) for sc in SCALINGS}
+    # per mode, the O(1/s) rate between x100 and x1000 (sorted by frequency; the payload mode
+    # of (R10) is the elastic mode whose omega^2 s approaches lambda*: the lowest one)
+    s1, s2 = PAYLOAD_SCALES[-2], PAYLOAD_SCALES[-1]
+    rates, lrates, rate_ok, extrap = {}, {}, {}, {}
+    step = s2 / s1
+
+    def agrees(x, predicted):
+        return predicted / RATE_FACTOR <= x <= predicted * RATE_FACTOR
+
+    for sc in SCALINGS:
+        rates[sc], lrates[sc], extrap[sc] = {}, {}, {}
+        ok = True
+        for n in SWEEP_MODES:
+            a, b = modal[sc][(n, s1)], modal[sc][(n, s2)]
+            pen = pencil[str(n)][sc]
+            lim = np.zeros(a["theta"].size)
+            lam_pred = np.full(a["theta"].size, step ** 2)
+            if pen["count"] == 1:
+                lim[0] = pen["theta_star"]
+                lam_pred[0] = step
+            rr = ((a["theta"] - lim) / (b["theta"] - lim)).tolist()
+            lr = (a["lambda_min"] / b["lambda_min"]).tolist()
+            rates[sc][str(n)] = rr
+            lrates[sc][str(n)] = lr
+            ok = ok and all(agrees(x, step) for x in rr) and all(agrees(x, p) for x, p in zip(lr, lam_pred))
+            # Richardson on the worst misalignment (theta = theta_lim + A/s): the model's limit
+            w1, w2 = worst[sc][str(n)][-2], worst[sc][str(n)][-1]
+            extrap[sc][str(n)] = float((s2 * w2 - s1 * w1) / (s2 - s1))
+        rate_ok[sc] = bool(ok)
+    decreasing = {sc: bool(all(improves(b, a, band=ANGLE_BAND) for n in SWEEP_MODES
+                               for a, b in zip(worst[sc][str(n)], worst[sc][str(n)][1:]))) for sc in SCALINGS}
+    limit_passive = {sc: bool(all(abs(extrap[sc][str(n)]) <= LIMIT_BAND * worst[sc][str(n)][0] for n in SWEEP_MODES))
+                     for sc in SCALINGS}
+    # the pencil's theta* against the model's extrapolated limit: equal up to the O(1/s^2)
+    # remainder of the extrapolation (<= 1e-3 relative at x100, x1000)
+    pencil_err = max(abs(extrap["mass_and_inertia"][str(n)] - abs(pencil[str(n)]["mass_and_inertia"]["theta_star"]))
+                     / abs(pencil[str(n)]["mass_and_inertia"]["theta_star"]) for n in SWEEP_MODES)
+    return {"table": table, "worst_theta": worst, "identity_max_error": id_err,
+            "rank_one_identity": bool(id_err <= IDENTITY_TOL), "pencil": pencil, "rate_ratio": rates, "lambda_rate_ratio": lrates,
+            "rate_consistent": rate_ok, "limit_theta_extrapolated": extrap, "worst_theta_decreases": decreasing,
+            "limit_passive": limit_passive, "pencil_limit_error": float(pencil_err),
+            "pencil_limit_consistent": bool(pencil_err <= 1e-3
+                                            and all(pencil[str(n)]["mass_only"]["count"] == 0 for n in SWEEP_MODES))}
 
 
 def _hermitian_sweep(lin, Kp, mu_rate_C, omega):
@@ -183,6 +316,42 @@ def compute(options, data_dir) -> Result:
     v.add("passivity_mu08_residue_ratio_min_payload_x10", float(np.min(residue_asymmetry(
         mdl.linearize(P.arm(payload_scale=10.0), np.array(mv.theta_b), mv.mu), mv.mu)[1])),
           ratio[:-1] + ", link-2 payload x10)")
+    sw = payload_sweep(P, mv.theta_b, mv.mu)
+    v.add("residue_sweep", sw["table"],
+          "{scaling: {modes per link: {payload multiplier: {omega [rad/s], theta [rad] (signed angle from b_k to c_k), "
+          "lambda_min, lambda_max [1/kg] (eigenvalues of (R_k + R_k^T)/2; u in N, rho_mu' in m/s), "
+          "ratio (lambda_min / lambda_max) [-], lambda_min_over_rigid (lambda_min / the rigid residue's largest "
+          "eigenvalue) [-]} per elastic mode, lowest first}}} (mu = 0.8; twolink.residues)")
+    v.add("residue_worst_theta", sw["worst_theta"],
+          "rad: {scaling: {modes per link: max_k |theta_k| per payload multiplier x1, x10, x100, x1000}}")
+    v.add("residue_identity_max_error", sw["identity_max_error"],
+          "(max relative error of R_k = c_k b_k^T against 2 x the residues of A's eigendecomposition, of the pole "
+          "frequencies, and of the closed form (R6), over the sweep)")
+    v.add("residue_rank_one_identity", sw["rank_one_identity"], "bool (residue_identity_max_error <= IDENTITY_TOL)")
+    v.add("residue_limit_pencil", sw["pencil"],
+          "{modes per link: {scaling: {lambda_star [rad^2/s^2 x multiplier], theta_star [rad], count}}} ((R9); "
+          "count 0: no payload-rotation mode)")
+    v.add("residue_rate_ratio", sw["rate_ratio"],
+          "{scaling: {modes per link: (theta(x100) - theta_lim) / (theta(x1000) - theta_lim) per elastic mode}} "
+          "(theta_lim: theta_star for the payload mode, else 0; (R8), (R10) predict 10)")
+    v.add("residue_lambda_rate_ratio", sw["lambda_rate_ratio"],
+          "{scaling: {modes per link: lambda_min(x100) / lambda_min(x1000) per elastic mode}} ((R10) predicts 10 "
+          "for the payload mode, (R8) 100 for every other)")
+    v.add("residue_rate_consistent", sw["rate_consistent"],
+          "{scaling: bool (every residue_rate_ratio and residue_lambda_rate_ratio within RATE_FACTOR of the "
+          "prediction)}")
+    v.add("residue_limit_theta_extrapolated", sw["limit_theta_extrapolated"],
+          "rad: {scaling: {modes per link: (s2 w(s2) - s1 w(s1)) / (s2 - s1) of the worst misalignment at x100, x1000}}")
+    v.add("residue_worst_theta_decreases", sw["worst_theta_decreases"],
+          "{scaling: bool (the worst misalignment decreases at every step x1 -> x1000, every modes per link; "
+          "core.decide.improves, ANGLE_BAND)}")
+    v.add("residue_limit_passive", sw["limit_passive"],
+          "{scaling: bool (the extrapolated limit misalignment is zero, |theta| <= LIMIT_BAND x the x1 worst, for "
+          "every modes per link)}")
+    v.add("residue_pencil_limit_error", sw["pencil_limit_error"],
+          "(max relative difference of residue_limit_theta_extrapolated and |theta_star| of (R9), mass and inertia)")
+    v.add("residue_pencil_limit_consistent", sw["pencil_limit_consistent"],
+          "bool (residue_pencil_limit_error <= 1e-3, and (R9) has no payload mode when the mass alone is scaled)")
     v.add("energy_relative_drift", drift, "(max - min)/E0 over the horizon")
     v.add("energy_drift_horizon", horizon, "s")
     prov = {"kyp_solver": "CLARABEL", "energy_nfev": nfev, "energy_ok": ok}

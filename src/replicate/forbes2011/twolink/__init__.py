@@ -34,7 +34,11 @@ TWOLINK_RESULTS = (
                      mu1_not_passive natural_frequencies_by_modes natural_frequencies_free passivity
                      passivity_mu08_hermitian_min passivity_mu08_kyp_pr passivity_mu08_residue_ratio_min
                      passivity_mu08_residue_ratio_min_payload_x10 passivity_mu1_hermitian_min
-                     passivity_mu1_kyp_pr passivity_mu1_residue_ratio_min table3_consistent_as_printed
+                     passivity_mu1_kyp_pr passivity_mu1_residue_ratio_min residue_identity_max_error
+                     residue_lambda_rate_ratio residue_limit_passive residue_limit_pencil
+                     residue_limit_theta_extrapolated residue_pencil_limit_consistent residue_pencil_limit_error
+                     residue_rank_one_identity residue_rate_consistent residue_rate_ratio residue_sweep
+                     residue_worst_theta residue_worst_theta_decreases table3_consistent_as_printed
                      table3_consistent_w_5mm tip_theta_a tip_theta_b w_from_printed_I"""),
     Entry("forbes2011", "twolink_decoupled", logs=_TRACK, data=("twolink.yaml",), systems=True,
           options=SETUP_OPTIONS,

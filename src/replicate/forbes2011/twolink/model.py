@@ -27,7 +27,7 @@ import numpy as np
 
 __all__ = ["Arm", "cantilever_betas", "basis", "build_arm", "mass_matrix", "f_non", "stiffness",
            "dynamics", "kinetic_energy", "potential_energy", "tip", "forward_rigid", "jacobians",
-           "linearize"]
+           "payload_jacobian", "linearize"]
 
 _S = np.array([[0.0, -1.0], [1.0, 0.0]])
 
@@ -276,6 +276,14 @@ def jacobians(arm: Arm, q):
     _, _, J, _, _, _, _ = _points(arm, np.asarray(q, dtype=float))
     Jt = J[-1]
     return Jt[:, :2].copy(), Jt[:, 2:].copy()
+
+
+def payload_jacobian(arm: Arm, q) -> np.ndarray:
+    """``T`` (3 x nq): the link-2 payload's translation rates (rows 1-2, the tip Jacobian
+    ``[J_theta, J_e]``) and its rotation rate (row 3) per q', so that the payload's kinetic
+    energy is ``1/2 q'^T T^T diag(m_tip2, m_tip2, J_tip2) T q'`` (the terms of :func:`mass_matrix`)."""
+    _, _, J, _, _, rg, _ = _points(arm, np.asarray(q, dtype=float))
+    return np.vstack([J[-1], rg[-1][None, :]])
 
 
 def linearize(arm: Arm, theta_b, mu: float):
