@@ -47,6 +47,14 @@ DECISIONS = (
     ("forbes2011/ritz_escape", "strictly_decreasing_with_escape"),
     ("forbes2011/ordering", "ritz_strictly_decreasing"),
     ("forbes2011/ordering", "full_order_le_third_order"),  # exact, by the embedded reference
+    ("forbes2011/full_order", "eq7_best_start_by_family"),  # the better eq. (7) start (core.decide.select)
+    ("forbes2011/full_order", "eq7_below_third_by_family"),  # issue 29 item 3 (rows: resolution, J2_BAND)
+    ("forbes2011/ordering", "eq7_below_third_order"),
+    ("forbes2011/twolink_model", "residue_rank_one_identity"),  # issue 29 item 4: IDENTITY_TOL
+    ("forbes2011/twolink_model", "residue_worst_theta_decreases"),  # ANGLE_BAND (core.decide.improves)
+    ("forbes2011/twolink_model", "residue_rate_consistent"),  # RATE_FACTOR
+    ("forbes2011/twolink_model", "residue_limit_passive"),  # LIMIT_BAND
+    ("forbes2011/twolink_model", "residue_pencil_limit_consistent"),
     ("forbes2011/table4", "optimized_start"),              # the winner of each order, incl. the padded start
     ("forbes2011/table4", "J2_optimized_nonincreasing"),
     ("forbes2011/table4", "J2_optimized_chain_nonincreasing"),
