@@ -16,8 +16,10 @@ Prints, measured in one run:
     change timed against its base while others edit the rest of the tree); --dag-only skips
     the optimizer comparison.
 
-  - with --multistart: the seeded 40-start study behind parameters.yaml 'full_order_start'
-    (replicate.forbes2011.results.full_order.multistart), its best J2 values and time.
+  - with --multistart: the seeded 40-start study (replicate.forbes2011.results.full_order.multistart)
+    under the primary family's weights, behind parameters.yaml 'full_order_eq7_starts' for that
+    family ('full_order_start' is the same study's best under the tip-force weights), its best
+    J2 values and time.
 
 Usage: python benchmarks/bench_forbes2011.py [--no-dag | --dag-only [--old REV [--overlay P1,P2]] [--repeat K]]
        [--multistart]
