@@ -59,7 +59,7 @@ claims:
       (ordering_full_le_third) and only the strict "<" is tested
     note: "Under the primary reading the paper's own parameterization loses in every family with finite gains: the eq.
       (7) optimum (the better of full_order_start and the family's own best start of the same seeded 40-start study,
-      full_order J2_eq7_best_by_family) is 2.8048 against the third order's 2.8003 (primary family) and 2.8050 against
+      full_order J2_eq7_best_by_family) is 2.8048 against the third order's 2.8003 (primary family) and 2.805 against
       2.7745 (tip force), 16 and 110 times the band; under 'torque + rate noise' (no Kp penalty, not determined) 2.2972
       against 2.2936. The eq. (7) J2 itself reproduces the printed 2.8049 (full_order_eq7_J2); it is our third-order
       design, 1 % below the printed 2.8293, that reverses the printed order. Under the other reading (the project's
@@ -193,8 +193,8 @@ claims:
   - id: twolink_passivity_large_payload
     claim: >-
       "In Damaren [20] it was shown that for manipulators carrying large payloads the modified input-output mapping
-      between u = J_theta^-T tau and the mu-tip rate, rho_mu' = J_theta theta' + mu J_e q_e' = mu rho'_{mu=1} + (1 - mu)
-      J_theta theta' (2), is passive when 0 <= mu < 1"
+      between u = J_theta^-T tau and the mu-tip rate, rho_mu' = J_theta(theta, q_e) theta' + mu J_e(theta, q_e) q_e' =
+      mu rho'_{mu=1} + (1 - mu) J_theta(theta, q_e) theta' (2), is passive when 0 <= mu < 1"
     source: "Sec. 3.1 (from ref. [20])"
     evidence: [twolink_mu08_misalignment_decreases, twolink_mu08_passive_limit, twolink_mu08_misalignment_decreases_mass_only,
                twolink_mu08_passive_limit_mass_only]

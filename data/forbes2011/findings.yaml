@@ -115,7 +115,7 @@ findings:
       eq. (7) from the better of two stored starts (full_order_start, the best of a seeded
       40-start study under the tip-force weights, and the same study's best under the primary's
       own weights, parameters.yaml full_order_eq7_starts): J2 2.8048 against the third order's
-      2.8003 (primary), 2.8050 against 2.7745 (tip force); from full_order_start alone the
+      2.8003 (primary), 2.805 against 2.7745 (tip force; 2.804 under the SkylakeX kernel); from full_order_start alone the
       primary's eq. (7) optimum is 2.8437. The eq. (7) side reproduces the printed 2.8049
       (full_order_eq7_J2); the third-order side is what moves: ours (started from our Ritz n = 3
       design, which eq. (5) contains) is 1 % below the printed 2.8293, within the 3 % of

@@ -3036,7 +3036,9 @@ entries:
     less:
     - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + tip force"}
       b: {result: calibration, key: families, index: ["torque + rate noise + tip force", J2, third_order]}
-  deviation: 'Under the tip-force family, which fits Table 2 closest, the eq. (7) optimum (2.8050) lies above the third-order design (2.7745), by 110 times the band.'
+  deviation: 'Under the tip-force family, which fits Table 2 closest, the eq. (7) optimum (2.805; 2.804 under the SkylakeX
+    BLAS kernel, where the eq. (7) search from full_order_start ends elsewhere in its flat valley) lies above the
+    third-order design (2.7745), by about 110 times the band.'
   finding: eq7_above_third_order
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
