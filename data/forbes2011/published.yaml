@@ -987,6 +987,21 @@ entries:
     all full-order SPR controllers from the embedded lower-order designs and the eq. (7) optimum (full_order winning_start;
     the eq. (7) optimum alone is J2_eq7)
   group: single_link_full_vs_third
+- id: full_order_eq7_J2
+  result: full_order
+  key: J2_eq7_best
+  quantity: J2, full-order SPR controller of the paper's eq. (7) parameterization (diag Q, r, diag Qc, Kp)
+  value: 2.8049
+  printed: '2.8049'
+  unit: ''
+  source: Sec. 5.3.1
+  kind: prediction
+  tolerance:
+    abs: 0
+    rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
+  reason: 'prediction under the primary pair (2.8049 not used in the fit); 3 % as full_order_J2. The design the paper optimizes, eq. (7) alone (Kc by LQR from diag Q and r, Bc from the KYP equations (1a)-(1b) with diag Qc), as its own row beside the search over every full-order SPR controller (full_order_J2); the better eq. (7) optimum of the stored starts (full_order J2_eq7_best_by_family, eq7_best_start_by_family)'
+  group: single_link_eq7_vs_third
 - id: full_order_spr
   result: full_order
   key: spr_certified
@@ -1227,6 +1242,35 @@ entries:
     - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
       b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   group: single_link_full_vs_third
+- id: ordering_eq7_third
+  result: ordering
+  key: eq7_below_third_order
+  quantity: full-order J2 of the paper's eq. (7) parameterization below third-order J2
+  value: true
+  printed: 2.8049 < 2.8293
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<', for the parameterization the paper optimizes (eq. (7); ordering J2_eq7 = full_order J2_eq7_best).
+    eq. (7) does not contain the third-order design, so unlike ordering_full_third nothing holds by construction. The
+    eq. (7) side has no near-optimal members (the hand-drawn set, data/forbes2011/near_optimal.yaml, stores no eq. (7)
+    design) and no design spread, so the row is decided on the band and the third order's design spread
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  deviation: 'The paper''s own parameterization loses: under the primary pair the eq. (7) optimum (J2 2.805; 2.804 under the SkylakeX BLAS kernel, where the eq. (7) search ends elsewhere in its flat valley) lies above the third-order design (2.7745), by about 110 times the band. The printed ordering holds only for the search over every full-order SPR controller (ordering_full_third, by construction), which starts from the embedded third-order design.'
+  finding: eq7_above_third_order
+  group: single_link_eq7_vs_third
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -1686,7 +1730,7 @@ entries:
 - id: twolink_mu08_passive_kyp
   result: twolink_model
   key: passivity_mu08_kyp_pr
-  quantity: 'u -> mu-tip rate (mu = 0.8) passive: KYP (PR) certificate'
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive: the non-strict KYP LMI (PR) solved on the Kp-wrapped plant'
   value: true
   printed: passive when 0 <= mu < 1
   source: Sec. 3.1 (from ref. [20])
@@ -1698,9 +1742,10 @@ entries:
   tolerance_rule: exact
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
   certificate: {key: passivity, index: ['0.8', kyp_status]}
-  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status), a certificate neither way: the row is unresolved,
-    and the modal residues decide instead (twolink_mu08_passive_residues: every modal residue R_k = c_k b_k^T must be
-    symmetric PSD for a lossless PR map, and the worst one is indefinite, so no KYP certificate can exist).'
+  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status: Clarabel NumericalError), which proves nothing
+    either way: the row is unresolved (inconclusive) and is evidence for no claim. The modal residues decide instead
+    (twolink_mu08_passive_residues: every elastic residue R_k = c_k b_k^T must be symmetric PSD for a lossless PR map,
+    twolink.residues (R5), and the worst one is indefinite, so no feasible KYP solution exists).'
   unit: ''
 - id: twolink_mu08_passive_residues
   result: twolink_model
@@ -1716,13 +1761,168 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a PSD residue in every mode is necessary for a lossless PR map; the test that decides when the KYP solve of
-    twolink_mu08_passive_kyp stops without a certificate (a negative ratio shows the map is not passive)
+  reason: a symmetric PSD residue in every mode is necessary and sufficient for this lossless map to be PR (twolink.residues
+    (R5)); the test that decides while the KYP solve of twolink_mu08_passive_kyp stops with a solver error and decides
+    nothing (a negative ratio shows the map is not passive)
   deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: the worst modal residue has
-    min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit of ref. [20];
-    value passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+    min/max eigenvalue ratio -3.4e-3 (= -tan^2(theta/2), theta = 0.116 rad between c_k and b_k; -3e-4 with the payload
+    x10, passivity_mu08_residue_ratio_min_payload_x10; the payload sweep is twolink_model residue_sweep). The SPR designs
+    still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
   finding: passivity_large_payload
+- id: twolink_residue_rank_one
+  result: twolink_model
+  key: residue_rank_one_identity
+  quantity: 'every elastic modal residue of u -> rho_mu'' is R_k = c_k b_k^T (rank one) and the eigenvalues of its symmetric
+    part are (b_k . c_k -+ |b_k| |c_k|)/2, over the payload sweep (x1 to x1000, mass and inertia or mass alone) and 1 to 3
+    modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1, eq. (2) (our derivation, twolink.residues (R4), (R6), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: c_k b_k^T from the modal problem against 2 x the residues at j omega_k
+    of the state-space model''s eigendecomposition (and the pole frequencies), relative error <= twolink_model.IDENTITY_TOL
+    = 1e-6 (round-off amplified by close poles, 3e-8 measured; a wrong structure differs at O(1))'
+- id: twolink_residue_rates_mass_and_inertia
+  result: twolink_model
+  key: residue_rate_consistent
+  index: mass_and_inertia
+  quantity: 'payload mass and inertia x100 -> x1000: every mode''s misalignment approaches its limit as 1/s and lambda_min(S_k)
+    as 1/s (the payload-rotation mode) or 1/s^2 (every other mode), 1 to 3 modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R8)-(R10), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: the measured ratios x100/x1000 (residue_rate_ratio,
+    residue_lambda_rate_ratio) within twolink_model.RATE_FACTOR = 2 of the predicted 10 or 100; the limit of the
+    payload-rotation mode is (R9)''s theta*'
+- id: twolink_residue_rates_mass_only
+  result: twolink_model
+  key: residue_rate_consistent
+  index: mass_only
+  quantity: 'payload mass alone x100 -> x1000: every mode''s misalignment falls as 1/s and lambda_min(S_k) as 1/s^2, 1 to 3
+    modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R8), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: as twolink_residue_rates_mass_and_inertia, every mode predicted 10
+    (misalignment) and 100 (lambda_min)'
+- id: twolink_residue_limit_pencil
+  result: twolink_model
+  key: residue_pencil_limit_consistent
+  quantity: 'the large-payload limit of the payload-rotation mode in closed form ((R9): theta* = 0.0102, 0.0284, 0.0351 rad
+    for 1, 2, 3 modes per link) equals the model''s limit extrapolated from x100 and x1000, and (R9) has no such mode when the
+    mass alone grows'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R9), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: relative difference <= 1e-3 (the O(1/s^2) remainder of the
+    extrapolation theta_lim = (s2 w(s2) - s1 w(s1))/(s2 - s1); 4e-5 measured)'
+- id: twolink_mu08_misalignment_decreases
+  result: twolink_model
+  key: residue_worst_theta_decreases
+  index: mass_and_inertia
+  quantity: 'u -> mu-tip rate (mu = 0.8): the worst misalignment max_k |theta_k| between c_k and b_k decreases at every step of
+    the link-2 payload (mass and inertia) x1, x10, x100, x1000, for 1, 2 and 3 modes per link'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'ref. [20]''s statement implies the violation of (R5) shrinks as the payload grows; a step counts when it lowers the
+    angle by more than twolink_model.ANGLE_BAND = 1e-6 relative (core.decide.improves; eigenvector round-off ~1e-12, the
+    smallest step 4 %)'
+- id: twolink_mu08_passive_limit
+  result: twolink_model
+  key: residue_limit_passive
+  index: mass_and_inertia
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive in the large-payload limit, payload mass and inertia scaled together: every
+    misalignment tends to 0 (extrapolated limit |theta| <= 1e-2 x the x1 worst, 1 to 3 modes per link)'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'passive iff every theta_k = 0 (twolink.residues (R5), (R6)); the limit is the model''s, extrapolated from x100 and
+    x1000 by the O(1/s) law (R10) (residue_limit_theta_extrapolated) and checked against the closed form (R9)
+    (twolink_residue_limit_pencil); twolink_model.LIMIT_BAND = 1e-2 lies 25x from either outcome (mass alone: <= 5e-6 rad,
+    3e-4 of the x1 worst; mass and inertia: 0.010-0.035 rad, 0.25-0.6 of it)'
+  deviation: 'Not passive even in the limit: one elastic mode is the payload rotating on the arm''s elasticity (the two joints
+    position the payload''s two translations, not its rotation), and its misalignment tends to theta* = 0.0102, 0.0284,
+    0.0351 rad (1, 2, 3 modes per link; (R9)), not to 0, while its lambda_min(S_k) tends to 0 from below only as 1/s, as the
+    rigid residue does (lambda_min / rigid residue stays at -0.009, residue_sweep lambda_min_over_rigid).'
+  finding: payload_rotation_mode
+- id: twolink_mu08_misalignment_decreases_mass_only
+  result: twolink_model
+  key: residue_worst_theta_decreases
+  index: mass_only
+  quantity: 'u -> mu-tip rate (mu = 0.8): the worst misalignment decreases at every step of the link-2 payload mass alone x1,
+    x10, x100, x1000 (rotary inertia as Table 3), for 1, 2 and 3 modes per link'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: as twolink_mu08_misalignment_decreases, with the payload mass alone scaled
+- id: twolink_mu08_passive_limit_mass_only
+  result: twolink_model
+  key: residue_limit_passive
+  index: mass_only
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive in the large-payload limit, payload mass alone scaled: every misalignment tends
+    to 0 (extrapolated limit |theta| <= 1e-2 x the x1 worst, 1 to 3 modes per link)'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'as twolink_mu08_passive_limit, with the payload mass alone scaled ((R8): every mode tends to a mode of the arm with
+    its tip pinned, theta_k = O(1/s))'
 - id: twolink_decoupled_J2
   result: twolink_decoupled
   key: J2
@@ -2794,6 +2994,61 @@ entries:
     - a: {key: families, index: ["torque + rate noise + tip force", J2, full_order]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
   same_as: ordering_full_third
+- id: family_eq7_below_third_position_noise
+  result: full_order
+  key: eq7_below_third_by_family
+  index: "torque + rate noise + position noise"
+  quantity: eq. (7) full-order J2 < third order J2 (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: illustration
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); strict ''<'' for the paper''s parameterization (full_order J2_eq7_best_by_family against calibration''s third-order J2 of the family); nothing holds by construction (eq. (7) does not contain the third-order design)'
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + position noise"}
+      b: {result: calibration, key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  deviation: 'The eq. (7) optimum (2.8048) lies above the third-order design (2.8003) under the position-noise family too.'
+- id: family_eq7_below_third_tip_force
+  result: full_order
+  key: eq7_below_third_by_family
+  index: "torque + rate noise + tip force"
+  quantity: eq. (7) full-order J2 < third order J2 (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<' for the paper's parameterization (full_order J2_eq7_best_by_family against calibration's third-order
+    J2 of the family); nothing holds by construction (eq. (7) does not contain the third-order design). The band alone (no design spread under this family, as family_full_below_third_tip_force)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + tip force"}
+      b: {result: calibration, key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  deviation: 'Under the tip-force family, which fits Table 2 closest, the eq. (7) optimum (2.805; 2.804 under the SkylakeX
+    BLAS kernel, where the eq. (7) search from full_order_start ends elsewhere in its flat valley) lies above the
+    third-order design (2.7745), by about 110 times the band.'
+  finding: eq7_above_third_order
+  same_as: ordering_eq7_third
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
   key: ritz_strictly_decreasing_by_family
