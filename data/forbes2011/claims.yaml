@@ -157,3 +157,54 @@ claims:
       either way (twolink_mu08_passive_kyp: unresolved, not counted)."
     verdict: not reproduced
     because: [passivity_large_payload]
+
+  # Issue 29, item 7: the time-response claims (rows at the end of published.yaml, their readings fixed
+  # before the quantities were computed). Verdicts recorded after the first build.
+  - id: ritz_time_response_improves
+    claim: >-
+      "The controller is "better" in that, when looking at the system response in Fig. 6, there is less
+      overshoot and the settling time decreases as the controller order increases and is optimized"
+    source: "Sec. 5.2.1 (Fig. 6)"
+    evidence: [table2_fig6_settling, table2_fig6_overshoot]
+    note: "The time-response half of the Ritz statement (the J2 half is ritz_order_decreases). Fig. 6 shows the
+      printed Table 2 controllers, so the rows are their responses from [pi/4, 1] (table2 settling_published,
+      overshoot_published); the re-optimized designs stall (n = 4 is the n = 3 design) and are drawn beside them
+      in fig3_6_8."
+    verdict: untestable
+
+  - id: n45_almost_identical
+    claim: "The system response as controlled by the n = 4 and n = 5 order controllers is almost identical"
+    source: "Sec. 5.2.1 (Fig. 6)"
+    evidence: [table2_n45_tip_identical, table2_n45_rate_identical, table2_n45_settling_close]
+    choices:
+      "the response curves of Fig. 6 coincide":
+        rows: [table2_n45_tip_identical, table2_n45_rate_identical]
+        reading: true
+      "the settling times agree":
+        rows: [table2_n45_settling_close]
+        reading: true
+    primary: "the response curves of Fig. 6 coincide"
+    primary_why: "the paper reads it off Fig. 6, which shows the tip position and rate curves; it prints no settling time"
+    verdict: untestable
+
+  - id: twolink_decoupled_residual_vibration
+    claim: >-
+      "The system response is satisfactory, although there is a residual vibration in the x direction of the
+      manipulator (as shown in the velocity plot of Fig. 10), which is undesirable" (decoupled design); the
+      full-order design: "There is only a moderate amount of overshoot at the end of the manipulator maneuver,
+      with no residual vibration"
+    source: "Secs. 6.1.1, 6.3.1 (Figs. 10, 14)"
+    evidence: [twolink_decoupled_residual_x_vibration]
+    verdict: untestable
+
+  - id: twolink_ritz_full_same_time
+    claim: "However, the performance of the variable-order and full-order SPR controller is essentially the same"
+    source: "Sec. 6.3.1 (Figs. 12, 14)"
+    evidence: [twolink_ritz_full_same_time]
+    verdict: untestable
+
+  - id: twolink_full_beats_decoupled_time
+    claim: "The full-order SPR controller outperforms the diagonal-decoupled SPR controller significantly"
+    source: "Sec. 6.3.1 (Figs. 10, 14)"
+    evidence: [twolink_full_beats_decoupled_time]
+    verdict: untestable

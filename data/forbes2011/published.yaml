@@ -2888,3 +2888,83 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'
+# Issue 29, item 7: time-response claims. Each threshold below is a reading of the paper's words,
+# committed in this form before the code that computes its quantity existed (criteria.yaml
+# time_response_readings: the commit that added these rows, then src/replicate/forbes2011/time_response.py).
+- id: table2_n45_tip_identical
+  result: table2
+  key: tip_difference_published
+  index: 3
+  quantity: "max over the run of |rho_4(t) - rho_5(t)| / |rho(0)|: nominal tip positions of the printed n = 4 and n = 5 controllers from [rho(0), rho'(0)] = [pi/4, 1]"
+  value: 0.0
+  printed: "The system response as controlled by the n=4 and n=5 order controllers is almost identical"
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.05}}
+  reason: "'almost identical' read as: the two printed controllers' nominal tip-position responses (responses_published, the curves of Fig. 6) differ by at most 5 % of the initial tip position rho(0) = pi/4 at every sample of the run (0..12 s). 5 %: at Fig. 6's scale, where the curves span rho(0), two curves closer than 5 % of the plotted range read as one line. The threshold was fixed before the difference was computed; the printed designs' settling times (table2 settling_published) had been quoted in issue 29 and are the other reading (table2_n45_settling_close)"
+- id: table2_n45_rate_identical
+  result: table2
+  key: tip_rate_difference_published
+  index: 3
+  quantity: "max over the run of |rho'_4(t) - rho'_5(t)| / |rho'(0)|: nominal tip rates of the printed n = 4 and n = 5 controllers from [pi/4, 1]"
+  value: 0.0
+  printed: "The system response as controlled by the n=4 and n=5 order controllers is almost identical"
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.05}}
+  reason: "the same reading as table2_n45_tip_identical for the tip rate, the other curve of Fig. 6: at most 5 % of the initial tip rate rho'(0) = 1 m/s at every sample of the run. Fixed before the difference was computed"
+- id: table2_n45_settling_close
+  result: table2
+  key: settling_ratio_published
+  index: 3
+  quantity: "2 % settling time of the printed n = 5 controller over that of n = 4 (nominal, from [pi/4, 1])"
+  value: 1.0
+  printed: "The system response as controlled by the n=4 and n=5 order controllers is almost identical"
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  tolerance: {abs: 0.1, rel: 0}
+  tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.1}}
+  reason: "the second reading of 'almost identical' (issue 29's): the settling times (2 % band, evaluation.response_metrics) agree within 10 %, either way. Not blind: issue 29 quoted the printed designs' settling times before this row was written"
+- id: twolink_decoupled_residual_x_vibration
+  result: twolink_tracking
+  key: decoupled_over_full_order_residual_rate_x
+  quantity: "RMS of the tip x rate after the slew (t from t_b to the horizon, where the desired rate is zero), decoupled design over full-order design; nominal payload, feedforward + feedback (Figs. 10, 14)"
+  value: 2.0
+  printed: "there is a residual vibration in the x direction of the manipulator (as shown in the velocity plot of Fig. 10), which is undesirable (Sec. 6.1.1); full order: with no residual vibration (Sec. 6.3.1)"
+  unit: ''
+  source: Secs. 6.1.1, 6.3.1 (Figs. 10, 14)
+  kind: prediction
+  compare: ge
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: {reason: reading of words, words: residual vibration (decoupled) against no residual vibration (full order), threshold: {abs: 0}}
+  reason: "the decoupled design's residual x vibration against the full order's none, read as: the RMS tip x rate once the slew has ended is at least twice the full order's (the threshold is the value 2, one-sided). Fixed before the residual rates were computed; the tracking errors of the three designs (twolink_tracking) had been printed once while reading the code"
+- id: twolink_ritz_full_same_time
+  result: twolink_tracking
+  key: ritz_n5_over_full_order_rms_error
+  quantity: "RMS tip tracking error |rho - rho_d| over the run, Ritz n = 5 design over full-order design; nominal payload, feedforward + feedback (Figs. 12, 14)"
+  value: 1.0
+  printed: "However, the performance of the variable-order and full-order SPR controller is essentially the same"
+  unit: ''
+  source: Sec. 6.3.1 (Figs. 12, 14)
+  kind: prediction
+  tolerance: {abs: 0.1, rel: 0}
+  tolerance_rule: {reason: reading of words, words: essentially the same, threshold: {abs: 0.1}}
+  reason: "'essentially the same' performance read as RMS tip tracking errors within 10 % of each other, either way. The threshold was fixed before this ratio was computed; the full order's RMS error (twolink_tracking full_order_tracking_rms_error) had been printed once while reading the code"
+- id: twolink_full_beats_decoupled_time
+  result: twolink_tracking
+  key: decoupled_over_full_order_rms_error
+  quantity: "RMS tip tracking error |rho - rho_d| over the run, decoupled design over full-order design; nominal payload, feedforward + feedback (Figs. 10, 14)"
+  value: 1.25
+  printed: "The full-order SPR controller outperforms the diagonal-decoupled SPR controller significantly"
+  unit: ''
+  source: Sec. 6.3.1 (Figs. 10, 14)
+  kind: prediction
+  compare: ge
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: {reason: reading of words, words: outperforms significantly, threshold: {abs: 0}}
+  reason: "'outperforms ... significantly' read as the decoupled design's RMS tip tracking error at least 25 % above the full order's (the threshold is the value 1.25, one-sided). Not blind: both RMS errors (twolink_tracking decoupled_tracking_rms_error, full_order_tracking_rms_error) had been printed once while reading the code, before this row was written"
