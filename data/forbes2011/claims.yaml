@@ -159,7 +159,7 @@ claims:
     because: [passivity_large_payload]
 
   # Issue 29, item 7: the time-response claims (rows at the end of published.yaml, their readings fixed
-  # before the quantities were computed). Verdicts recorded after the first build.
+  # before the quantities were computed: criteria.yaml time_response_readings).
   - id: ritz_time_response_improves
     claim: >-
       "The controller is "better" in that, when looking at the system response in Fig. 6, there is less
@@ -170,7 +170,7 @@ claims:
       printed Table 2 controllers, so the rows are their responses from [pi/4, 1] (table2 settling_published,
       overshoot_published); the re-optimized designs stall (n = 4 is the n = 3 design) and are drawn beside them
       in fig3_6_8."
-    verdict: untestable
+    verdict: reproduced
 
   - id: n45_almost_identical
     claim: "The system response as controlled by the n = 4 and n = 5 order controllers is almost identical"
@@ -185,7 +185,10 @@ claims:
         reading: true
     primary: "the response curves of Fig. 6 coincide"
     primary_why: "the paper reads it off Fig. 6, which shows the tip position and rate curves; it prints no settling time"
-    verdict: untestable
+    note: "The curves hold: the printed n = 4 and n = 5 responses differ by at most 0.7 % of rho(0) in tip position and
+      2.6 % of rho'(0) in tip rate. The settling times do not (2.73 s against 4.05 s, finding
+      settling_band_sensitive): the first undershoot leaves the 2 % band for n = 4 and not for n = 5."
+    verdict: reproduced
 
   - id: twolink_decoupled_residual_vibration
     claim: >-
@@ -195,16 +198,24 @@ claims:
       with no residual vibration"
     source: "Secs. 6.1.1, 6.3.1 (Figs. 10, 14)"
     evidence: [twolink_decoupled_residual_x_vibration]
-    verdict: untestable
+    note: "With feedforward and feedback, as in Figs. 10 and 14: after the slew the decoupled design's tip x rate
+      (RMS) is 2.64 times the full order's. Without feedforward (twolink_tracking feedback_only_*, fig10_12_14) no
+      design settles within 10 s."
+    verdict: reproduced
 
   - id: twolink_ritz_full_same_time
     claim: "However, the performance of the variable-order and full-order SPR controller is essentially the same"
     source: "Sec. 6.3.1 (Figs. 12, 14)"
     evidence: [twolink_ritz_full_same_time]
-    verdict: untestable
+    note: "The RMS tip tracking error of the Ritz n = 5 design is 1.05 times the full order's (nominal payload,
+      feedforward and feedback)."
+    verdict: reproduced
 
   - id: twolink_full_beats_decoupled_time
     claim: "The full-order SPR controller outperforms the diagonal-decoupled SPR controller significantly"
     source: "Sec. 6.3.1 (Figs. 10, 14)"
     evidence: [twolink_full_beats_decoupled_time]
-    verdict: untestable
+    note: "Our decoupled design is not the printed one (J2 81.9 against 5538.3361): its RMS tip tracking error is 0.752
+      times the full order's, so it tracks better, not worse."
+    verdict: not reproduced
+    because: [decoupled_J2_unexplained]

@@ -42,3 +42,9 @@ criteria:
       objectives and three predictions: member 0, the best sample point and member 0 with
       c_v x 10) is listed in parameters.yaml near_optimal.sampler. Tolerance, points, seed and
       predictions_on are those fixed first.
+  - id: time_response_readings
+    where: data/forbes2011/published.yaml
+    decides: the thresholds of issue 29's time-response rows (table2_n45_tip_identical, table2_n45_rate_identical, table2_n45_settling_close, twolink_decoupled_residual_x_vibration, twolink_ritz_full_same_time, twolink_full_beats_decoupled_time), readings of the paper's words ('almost identical', 'residual vibration', 'essentially the same', 'outperforms significantly'), and the primary reading of claims.yaml n45_almost_identical
+    committed_before:
+      criterion: "7cd1638"
+      governs: [src/replicate/forbes2011/time_response.py]

@@ -99,3 +99,13 @@ findings:
     note: >-
       Our third-order design has J2 2.8003, 1 % below the printed 2.8293 (third_order_J2,
       reproduced); the settling time depends on the band and on the design, neither printed.
+  - id: settling_band_sensitive
+    finding: "A 2 % settling time tells apart responses whose curves almost coincide: the printed n = 4 and n = 5 responses differ by at most 0.7 % of rho(0) and 2.6 % of rho'(0), yet they settle into the 2 % band at 4.05 s and 2.73 s."
+    kind: method limitation
+    evidence: [table2_n45_tip_identical, table2_n45_settling_close]
+    note: >-
+      Issue 29 read "almost identical" by the settling times; the claim's primary reading is the
+      curves of Fig. 6 (table2_n45_tip_identical, table2_n45_rate_identical), which hold. The
+      settling time is the last exit from a band, and the first undershoot of the tip position
+      leaves the band for n = 4 and stays just inside it for n = 5 (responses_published), so the
+      statistic moves by that whole undershoot: it, not the responses, separates the two designs.

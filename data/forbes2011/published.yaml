@@ -2930,6 +2930,8 @@ entries:
   tolerance: {abs: 0.1, rel: 0}
   tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.1}}
   reason: "the second reading of 'almost identical' (issue 29's): the settling times (2 % band, evaluation.response_metrics) agree within 10 %, either way. Not blind: issue 29 quoted the printed designs' settling times before this row was written"
+  deviation: "the printed n = 5 design settles at 0.675 times the n = 4 design's settling time (2.73 s against 4.05 s, table2 settling_published), outside 10 %; its responses differ by at most 0.7 % of rho(0) (table2_n45_tip_identical), so the band statistic, not the curves, separates them"
+  finding: settling_band_sensitive
 - id: twolink_decoupled_residual_x_vibration
   result: twolink_tracking
   key: decoupled_over_full_order_residual_rate_x
@@ -2968,3 +2970,5 @@ entries:
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: {reason: reading of words, words: outperforms significantly, threshold: {abs: 0}}
   reason: "'outperforms ... significantly' read as the decoupled design's RMS tip tracking error at least 25 % above the full order's (the threshold is the value 1.25, one-sided). Not blind: both RMS errors (twolink_tracking decoupled_tracking_rms_error, full_order_tracking_rms_error) had been printed once while reading the code, before this row was written"
+  deviation: "our decoupled design tracks the slew with a smaller RMS tip error than our full order (0.752 times it): our decoupled optimum (J2 81.9) is not the printed one (5538.3361) and is nearly as good as the full order in J2 too, so the printed design's poor time response cannot be tested on it"
+  finding: decoupled_J2_unexplained

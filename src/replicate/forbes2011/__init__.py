@@ -51,7 +51,8 @@ PAPER = Paper(
                          flatness h_optimized n no_improvement optimized optimized_not_worse_than_published
                          optimized_start overshoot_decreasing_published overshoot_published published
                          robustness_map_n5 rolloff_frequency_optimized settling_decreasing_published
-                         settling_published spr_certified spr_certified_published"""),
+                         settling_published settling_ratio_published spr_certified spr_certified_published
+                         tip_difference_published tip_rate_difference_published"""),
         Entry("forbes2011", "third_order", logs=("responses",), systems=True, needs=("calibration",),
               summary="""J2 J2_by_family J2_start Kp a b c closed_loop_poles controller_order converged
                          dc_gain_db family hurwitz k1 k2 k3 kyp_feasible kyp_solver kyp_status lim_w2_re_g

@@ -25,7 +25,7 @@ from replicate.core.passivity import default_grid
 from replicate.runtime.result import ComputeError, Result, Values
 from replicate.forbes2011.evaluation import EVALUATION_UNIT, ROBUSTNESS_MAP_UNIT
 from replicate.forbes2011 import controllers
-from replicate.forbes2011 import evaluation, optimize
+from replicate.forbes2011 import evaluation, optimize, time_response
 from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
@@ -268,6 +268,17 @@ def compute(options, data_dir, needs) -> Result:
     out.add("settling_decreasing_published", bool(all(a is not None and b is not None and b < a
                                                     for a, b in zip(pub_ts, pub_ts[1:]))),
           "bool (settling time of the printed designs strictly decreasing in n)")
+    # Sec. 5.2.1: "the n = 4 and n = 5 ... almost identical" (rows table2_n45_*): consecutive
+    # printed orders' nominal responses, apart relative to the initial condition [rho(0), rho'(0)]
+    nom = [pub_resp[f"n{r.n}_nominal"][1] for r in P.table2]
+    out.add("tip_difference_published", time_response.consecutive_differences([y["rho"] for y in nom], abs(P.rho0)),
+            "per n = 1..4: max over the run of |rho_n - rho_{n+1}| / |rho(0)| (printed designs, nominal) [-]")
+    out.add("tip_rate_difference_published",
+            time_response.consecutive_differences([y["rhodot"] for y in nom], abs(P.rhodot0)),
+            "per n = 1..4: max over the run of |rho'_n - rho'_{n+1}| / |rho'(0)| (printed designs, nominal) [-]")
+    out.add("settling_ratio_published", time_response.consecutive_ratios(pub_ts),
+            "per n = 1..4: settling time of n + 1 over that of n (printed designs, nominal, 2 % band; null: one "
+            "not settled) [-]")
     out.add("rolloff_frequency_optimized", [evaluation.rolloff_frequency(*(lambda c: (c.Ac, c.Bc, c.Cc))(
         controllers.ritz(d.x[-2], d.x[:-2]))) for d in opt], "rad/s")
     out.add("published", pub_vals, "per n: " + EVALUATION_UNIT)

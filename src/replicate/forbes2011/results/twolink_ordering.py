@@ -1,6 +1,6 @@
-"""Results ``twolink_ordering`` and ``twolink_tracking``: the comparisons Forbes & Damaren
-2011 state for the two-link designs (Secs. 6.2, 6.3, 7) and the tracking summary of the
-three designs, from the saved summaries of ``twolink_decoupled``, ``table4`` and
+"""Result ``twolink_ordering``: the comparisons Forbes & Damaren 2011 state for the two-link
+designs (Secs. 6.2, 6.3, 7), and the units of the design results' tracking keys (read by
+``twolink_tracking``), from the saved summaries of ``twolink_decoupled``, ``table4`` and
 ``twolink_full_order`` (no recomputation).
 
 Printed ordering (Sec. 7): full order 80.9141 < g(s) Z n = 5 99.0982 < ... < n = 1 166.2870
@@ -13,7 +13,7 @@ from __future__ import annotations
 from replicate.core.decide import J2_BAND
 from replicate.runtime.result import Result, Values
 
-__all__ = ["compute", "compute_tracking", "STRICT"]
+__all__ = ["compute", "tracking_unit", "TRACKING_UNITS", "STRICT"]
 
 #: relative decrease of J2 below which a step n -> n+1 counts as "no decrease": the band of
 #: core.decide (the searches' resolution; an order that lowers J2 by less is the padded
@@ -147,43 +147,15 @@ def conventions(dec, t4, fo) -> Values:
 TRACKING_UNITS = (("error", "m"), ("elastic", "m"),
                   ("settling_time", "s (null: not inside the 1 mm band at the horizon)"),
                   ("peak_torque", "N m (joint 1, joint 2)"), ("J2_linear", ""),
+                  ("residual_rate", "m/s (x, y): RMS of the tip rate from t_b to the horizon"),
                   ("linear_stable", "bool (linearized closed loop Hurwitz)"),
                   ("stable_all_payloads", "bool (payload x1, x1.5, x0.5: linearized closed loop Hurwitz and the "
                                           "nonlinear tip error at the horizon below its peak)"))
 
 
-def _tracking_unit(key: str) -> str:
+def tracking_unit(key: str) -> str:
+    """The unit of a design result's tracking summary key (by its ending, :data:`TRACKING_UNITS`)."""
     for end, unit in TRACKING_UNITS:
         if key.endswith(end):
             return unit
     raise KeyError(f"no unit for the tracking key {key!r} (add its ending to TRACKING_UNITS)")
-
-
-def compute_tracking(options, data_dir, needs) -> Result:
-    """Tracking summary (peak, RMS, final error, settling) of the three designs, nominal and
-    link-2 payload x1.5 / x0.5; the MCAP logs stay with the design results.
-
-    Parameters
-    ----------
-    options : dict
-        Unused (the result has no options).
-    data_dir : Path
-        Unused.
-    needs : dict
-        ``values`` of ``twolink_decoupled``, ``table4`` and ``twolink_full_order``: their
-        ``tracking*`` keys, renamed ``<design>_tracking*`` (design: decoupled, ritz_n5, full_order).
-
-    Returns
-    -------
-    Result
-        The tracking metrics of the three designs and ``all_stable_all_payloads``.
-    """
-    names = {"twolink_decoupled": "decoupled", "table4": "ritz_n5", "twolink_full_order": "full_order"}
-    v = Values()
-    for res, tag in names.items():
-        for k, x in needs[res].items():
-            if k.startswith("tracking"):
-                v.add(f"{tag}_{k}", x, _tracking_unit(k))
-    v.add("all_stable_all_payloads", bool(all(needs[r]["tracking_stable_all_payloads"] for r in names)),
-          "bool (every design's tracking_stable_all_payloads)")
-    return Result(v)

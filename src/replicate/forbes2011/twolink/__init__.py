@@ -48,8 +48,9 @@ TWOLINK_RESULTS = (
                    Figure("fig9_11_13", _DESIGNS,
                           "Max singular value and minimum Hermitian part of the three MIMO SPR controllers "
                           "(Figs. 9, 11, 13)"),
-                   Figure("fig10_12_14", _DESIGNS,
-                          "Nonlinear slew theta_a -> theta_b under the three designs (Figs. 10, 12, 14)"),
+                   Figure("fig10_12_14", _DESIGNS + ("twolink_tracking",),
+                          "Nonlinear slew theta_a -> theta_b under the three designs (Figs. 10, 12, 14), with "
+                          "feedforward and feedback as printed and with feedback only"),
                    Figure("twolink_robustness", _DESIGNS,
                           "Tip tracking error with the link-2 payload x0.5, x1, x1.5 (nonlinear model)")),
           summary="""J2_at_published J2_at_published_decreasing J2_at_published_over_printed J2_optimized
@@ -74,6 +75,11 @@ TWOLINK_RESULTS = (
                      printed_decoupled_over_full_order printed_ordering_holds ritz_chain_nonincreasing
                      ritz_chain_strictly_decreasing ritz_nonincreasing ritz_strictly_decreasing
                      rolloff_frequency"""),
-    Entry("forbes2011", "twolink_tracking", data=(), needs=_DESIGNS,
-          summary="""all_stable_all_payloads decoupled_tracking_* full_order_tracking_* ritz_n5_tracking_*"""),
+    Entry("forbes2011", "twolink_tracking", logs=("feedback_only",), data=("twolink.yaml",), needs=_DESIGNS,
+          inputs=tuple(f"results/forbes2011/{d}/systems.json" for d in _DESIGNS), options=OPTION_WORKERS,
+          summary="""all_stable_all_payloads decoupled_over_full_order_residual_rate_x
+                     decoupled_over_full_order_rms_error decoupled_feedback_only_* decoupled_tracking_*
+                     feedback_only_all_settled feedback_only_band feedback_only_horizon full_order_feedback_only_*
+                     full_order_tracking_* ritz_n5_feedback_only_* ritz_n5_over_full_order_rms_error
+                     ritz_n5_tracking_*"""),
 )

@@ -9,6 +9,7 @@ import numpy as np
 from replicate.core.h2 import closed_loop, spectral_abscissa
 from replicate.runtime.parallel import default_workers, forked_map
 from replicate.runtime.result import ComputeError, Series
+from replicate.forbes2011 import time_response
 from replicate.forbes2011.twolink import plant as gplant
 from replicate.forbes2011.twolink import model as mdl
 from replicate.forbes2011.twolink.params import load
@@ -126,7 +127,9 @@ def _metrics(sim, t_slew_end) -> dict:
             "final_error": float(e[-1]), "peak_error_after_slew": float(e[late].max()) if late.any() else None,
             "settling_time": settle if out_band.size == 0 or out_band[-1] < e.size - 1 else None,
             "peak_torque": np.abs(sim.tau).max(axis=0).tolist(),
-            "peak_elastic": float(np.abs(sim.q[:, 2:]).max())}
+            "peak_elastic": float(np.abs(sim.q[:, 2:]).max()),
+            # residual motion once the slew has ended (rho_d' = 0 there): Secs. 6.1.1-6.3.1
+            "residual_rate": time_response.rms_after(sim.t, sim.rho_dot, t_slew_end)}
 
 
 def _track_one(args, sc):
@@ -214,7 +217,7 @@ def flatten_tracking(metrics: dict) -> dict:
     for sc, m in metrics.items():
         tag = "" if sc == "1" else f"_payload_x{sc}"
         for k in ("peak_error", "rms_error", "final_error", "settling_time", "peak_torque", "linear_stable",
-                  "J2_linear", "peak_elastic"):
+                  "J2_linear", "peak_elastic", "residual_rate"):
             out[f"tracking{tag}_{k}"] = m[k]
     out["tracking_stable_all_payloads"] = bool(all(m["linear_stable"] and m["final_error"] <= m["peak_error"]
                                                    for m in metrics.values()))
@@ -224,7 +227,7 @@ def flatten_tracking(metrics: dict) -> dict:
 TRACKING_UNITS = {"peak_error": "m", "rms_error": "m", "final_error": "m",
                   "settling_time": "s (last exit from the 1 mm band; null: not settled within the horizon)",
                   "peak_torque": "N m (joint 1, joint 2)", "linear_stable": "", "J2_linear": "",
-                  "peak_elastic": "m"}
+                  "peak_elastic": "m", "residual_rate": "m/s (x, y): RMS of the tip rate from t_b to the horizon"}
 
 
 def tracking_units(metrics: dict) -> dict:

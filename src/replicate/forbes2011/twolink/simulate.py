@@ -87,7 +87,7 @@ def feedforward(coef, thd, thd_dot, thd_ddot):
 
 
 def closed_loop_rhs(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: float, tb: float,
-                    feedback: bool = True):
+                    feedback: bool = True, feedforward: bool = True):
     """The closed loop of the module docstring as ``(rhs, parts)``.
 
     ``rhs(t, X)`` is X' for the state ``X = [q, q', x_c]``: ``q'' = M^-1 (f_non - K q + B_hat
@@ -149,9 +149,10 @@ def closed_loop_rhs(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: floa
             e0, e1 = rm[0] - r_d[0], rm[1] - r_d[1]
             u0 = k00 * e0 + k01 * e1 + float(CAx[0])
             u1 = k10 * e0 + k11 * e1 + float(CAx[1])
-            tau = (tff[0] - (J00 * u0 + J10 * u1), tff[1] - (J01 * u0 + J11 * u1))
+            f0, f1 = tff if feedforward else (0.0, 0.0)
+            tau = (f0 - (J00 * u0 + J10 * u1), f1 - (J01 * u0 + J11 * u1))
         else:
-            tau = tff
+            tau = tff if feedforward else (0.0, 0.0)
         F[0] += tau[0]
         F[1] += tau[1]
         y = (rmd[0] - v_d[0], rmd[1] - v_d[1])
@@ -169,7 +170,7 @@ def closed_loop_rhs(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: floa
 
 def simulate(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: float, tb: float, horizon: float,
              method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8, n_out: int = 601,
-             feedback: bool = True, jac=None) -> SimResult:
+             feedback: bool = True, feedforward: bool = True, jac=None) -> SimResult:
     """Integrate the closed loop (:func:`closed_loop_rhs`) from rest at theta_a (q_e = 0,
     x_c = 0) over [0, horizon] [s]; ``jac``: a constant Jacobian for the implicit methods."""
     from scipy.integrate import solve_ivp
@@ -177,7 +178,7 @@ def simulate(arm, Kp, G: System, *, mu: float, theta_a, theta_b, ta: float, tb: 
     nq, nc = arm.nq, G.n_states
     n2q = 2 * nq
     rhs, parts = closed_loop_rhs(arm, Kp, G, mu=mu, theta_a=theta_a, theta_b=theta_b, ta=ta, tb=tb,
-                                 feedback=feedback)
+                                 feedback=feedback, feedforward=feedforward)
     X0 = np.zeros(2 * nq + nc)
     X0[:2] = theta_a
     t_eval = np.linspace(0.0, horizon, n_out)
