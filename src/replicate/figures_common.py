@@ -10,8 +10,9 @@ import io
 import re
 from pathlib import Path
 
-__all__ = ["COLOR_TOL", "PRECISION_FILE", "VALLEY", "SPREAD", "PX_TOL", "compare_marks", "load_precision", "marks", "marks_path", "pyplot",
-           "read_marks", "save", "siso_response"]
+__all__ = ["COLOR_TOL", "PRECISION_FILE", "VALLEY", "SPREAD", "PX_TOL", "OVERLAP_FRACTION", "compare_marks",
+           "load_precision", "marks", "marks_path", "overlap_groups", "overlap_label", "pyplot", "read_marks", "save",
+           "siso_response"]
 
 STYLE = {
     "figure.dpi": 100,
@@ -408,3 +409,57 @@ def siso_response(sysd: dict, w):
 
     A, B, C, D = (np.array(sysd[k], dtype=float) for k in "ABCD")
     return freqresp(A, B, C, D, w)[:, 0, 0]
+
+
+#: two curves overlap when, in every panel they are drawn in, they differ by less than this
+#: fraction of the panel's plotted range (the span of every curve drawn there): at the figures'
+#: panel heights (~2 in) 1 % is ~1.4 pt, about one line width, so the two read as one line
+OVERLAP_FRACTION = 0.01
+
+
+def overlap_groups(curves, frac: float = OVERLAP_FRACTION, ranges=None) -> list[list[int]]:
+    """Groups of curves that overlap (:data:`OVERLAP_FRACTION`), a decision on computed numbers
+    with a stated band and a deterministic tie-break: in the given order, each curve joins the
+    first earlier group whose first member it overlaps, else starts its own.
+
+    Parameters
+    ----------
+    curves : sequence
+        One entry per curve: a sequence of arrays, one per panel (the same grid per panel).
+    frac : float
+        The band [-]: overlap when ``max |y_i - y_j| < frac * range`` in every panel.
+    ranges : sequence of float, optional
+        The plotted range of each panel (default: max - min of the finite values of all curves).
+
+    Returns
+    -------
+    list of list of int
+        Indices of ``curves``, each group in order, groups ordered by their first member.
+    """
+    import numpy as np
+
+    ys = [[np.asarray(p, dtype=float) for p in c] for c in curves]
+    if not ys:
+        return []
+    if ranges is None:
+        ranges = []
+        for k in range(len(ys[0])):
+            v = np.concatenate([c[k][np.isfinite(c[k])] for c in ys])
+            ranges.append(float(v.max() - v.min()) if v.size else 0.0)
+    groups: list[list[int]] = []
+    for i, c in enumerate(ys):
+        for g in groups:
+            ref = ys[g[0]]
+            if all(np.max(np.abs(a - b)) < frac * r if r > 0 else np.array_equal(a, b)
+                   for a, b, r in zip(c, ref, ranges)):
+                g.append(i)
+                break
+        else:
+            groups.append([i])
+    return groups
+
+
+def overlap_label(names, prefix: str = "") -> str:
+    """Legend text of one :func:`overlap_groups` group: ``"n = 1, 2 (overlap)"``, or the name alone."""
+    names = [str(n) for n in names]
+    return prefix + ", ".join(names) + (" (overlap)" if len(names) > 1 else "")

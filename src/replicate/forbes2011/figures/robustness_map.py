@@ -31,14 +31,30 @@ def _grid(rows, pick):
     return np.array([[np.nan if (x := pick(c)) is None else x for c in row] for row in rows], dtype=float)
 
 
+#: ticks of the multiplier axes (the map spans parameters.yaml robustness.map_tip_mass, map_EI)
+TICKS = (0.25, 0.5, 1.0, 2.0, 4.0)
+
+
 def _log_axes(ax):
-    from matplotlib.ticker import NullFormatter
+    from matplotlib.ticker import FixedLocator, NullFormatter, NullLocator
 
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.yaxis.set_minor_formatter(NullFormatter())
+    for a in (ax.xaxis, ax.yaxis):
+        a.set_major_locator(FixedLocator(TICKS))
+        a.set_major_formatter("{x:g}")
+        a.set_minor_locator(NullLocator())
+        a.set_minor_formatter(NullFormatter())
     ax.plot([1.0], [1.0], "w+", ms=10)
+
+
+def _pooled_norm(maps):
+    """One colour scale for a row of J2 maps (shared by their one colour bar): from the lowest finite J2 of the row to the 95th
+    percentile of all its finite cells (a few cells near instability would wash the rest out)."""
+    from matplotlib.colors import Normalize
+
+    v = np.concatenate([J[np.isfinite(J)] for J in maps]) if maps else np.zeros(0)
+    return Normalize(vmin=float(v.min()), vmax=float(np.percentile(v, 95))) if v.size else Normalize(0, 1)
 
 
 def plot(results, png, pdf):
@@ -46,7 +62,9 @@ def plot(results, png, pdf):
     sp_path = results / "design_spread" / "summary.json"
     spread = read_summary(sp_path)["values"] if sp_path.is_file() else {}
     worst = spread.get("claim_design", "worst") == "worst"
-    fig, axes = plt.subplots(2, 4, figsize=(13, 6.4), sharey=True, height_ratios=(1, 1))
+    fig, axes = plt.subplots(2, 4, figsize=(13, 6.8), sharey=True, height_ratios=(1, 1), layout="constrained")
+    # first pass: every panel's J2 map, so the top row shares one colour scale
+    panels = []
     for k, (res, key, title, sd) in enumerate(ITEMS):
         ax, axw = axes[0, k], axes[1, k]
         p = results / res / "summary.json"
@@ -67,14 +85,18 @@ def plot(results, png, pdf):
             if worst:
                 J = hi
                 title += f"\nworst of {n} near-optimal designs"
-        im = ax.pcolormesh(fe, fm, J, shading="nearest", vmin=np.nanmin(J) if np.isfinite(J).any() else 0,
-                           vmax=np.nanpercentile(J, 95) if np.isfinite(J).any() else 1)
+        panels.append((k, title, fm, fe, J, cells, sd, lo if cells is not None else None,
+                       hi if cells is not None else None))
+    norm = _pooled_norm([J for *_, J, _c, _s, _l, _h in panels])
+    im = imw = None
+    for k, title, fm, fe, J, cells, sd, lo, hi in panels:
+        ax, axw = axes[0, k], axes[1, k]
+        im = ax.pcolormesh(fe, fm, J, shading="nearest", norm=norm)
         _log_axes(ax)
-        ax.set_title(f"{title}\nunstable: {int(np.sum(~np.isfinite(J)))}/{J.size}", fontsize=8)
+        ax.set_title(f"{title}\nunstable (white): {int(np.sum(~np.isfinite(J)))}/{J.size}", fontsize=8)
         # the off-nominal costs of a searched optimum, one member of a flat valley, and the
         # colour scale they set (workflow/figure-precision.yaml)
         ax.set_gid(VALLEY)
-        fig.colorbar(im, ax=ax).ax.set_gid(VALLEY)
         if cells is None:
             axw.text(0.5, 0.5, "a unique optimum:\nno near-optimal set" if sd is None else "no design spread",
                      ha="center", va="center", transform=axw.transAxes, fontsize=8, color="0.35")
@@ -88,10 +110,19 @@ def plot(results, png, pdf):
                              norm=LogNorm(vmin=b, vmax=SPREAD_TOP_PCT))
         _log_axes(axw)
         axw.set_title(f"J2 spread over the set [%]\nlargest: {np.nanmax(width):.2g} %", fontsize=8)
-        axw.set_xlabel("EI multiplier")
         # the range over a few members of a flat valley: a sample statistic (figure-precision.yaml)
         axw.set_gid(SPREAD)
-        fig.colorbar(imw, ax=axw).ax.set_gid(SPREAD)
+    # one colour scale per row, one colour bar each
+    if im is not None:
+        cb = fig.colorbar(im, ax=axes[0, :].tolist(), shrink=0.9, pad=0.01, extend="max")
+        cb.set_label("closed-loop J2 [-]")
+        cb.ax.set_gid(VALLEY)
+    if imw is not None:
+        cb = fig.colorbar(imw, ax=axes[1, :].tolist(), shrink=0.9, pad=0.01, extend="both")
+        cb.set_label("J2 spread over the set [%]")
+        cb.ax.set_gid(SPREAD)
+    for ax in axes[1]:
+        ax.set_xlabel("EI multiplier")
     axes[0, 0].set_ylabel("tip mass multiplier")
     axes[1, 0].set_ylabel("tip mass multiplier")
     if spread:
@@ -100,5 +131,5 @@ def plot(results, png, pdf):
                  f"(hi - lo) / lo of J2 over the set, per cell, on a fixed scale from the band to "
                  f"{SPREAD_TOP_PCT:g} %.", ha="center", va="bottom", fontsize=7.5,
                  color="0.3")
-    fig.tight_layout(rect=(0, 0.03, 1, 1))
+        fig.get_layout_engine().set(rect=(0, 0.035, 1, 0.965))  # room for the note
     save(fig, png, pdf)

@@ -17,15 +17,15 @@ RUNS = (("tracking", "payload x1", "k"), ("tracking_payload150", "payload x1.5",
 
 def plot(results, png, pdf):
     plt = pyplot()
-    fig, ax = plt.subplots(1, 3, figsize=(9.0, 3.0), sharey=True)
-    for a, (res, lab, _) in zip(ax, DESIGNS):
+    fig, ax = plt.subplots(1, 3, figsize=(9.0, 3.2), sharey=True)
+    for a, (res, lab, *_) in zip(ax, DESIGNS):
         for stem, rl, c in RUNS:
             log = read_log(results / res / f"{stem}.mcap", metadata=False)
             tip = log.channels["tip"]
             t = tip["log_time"] * 1e-9
             a.semilogy(t, np.maximum(np.asarray(tip["error_norm"]), 1e-7), color=c, label=rl)
         a.set_title(lab, fontsize=9)
-        a.set_xlabel("time [s]")
-    ax[0].set_ylabel("|rho - rho_d| [m]")
+        a.set_xlabel("time t [s]")
+    ax[0].set_ylabel("tip error |rho - rho_d| [m]")
     ax[0].legend(fontsize=7)
     save(fig, png, pdf)
