@@ -29,7 +29,7 @@ claims:
     note: >-
       The first sign is a misprint (errata.yaml eq21_text_sign). Below mu* both modes are
       stabilized; above it mode 1 is destabilized but mode 2 stays stable up to its own limit
-      1.027 (model mode2_stable_above_mu_star_mu).
+      1.027 (model mu_passive_limits; sampled above mu* in mode2_stable_above_mu_star_mu).
     because: [mode2_not_at_mu_star]
     verdict: not reproduced
   - id: minimum_phase_below_mu_star

@@ -41,7 +41,7 @@ errata:
   - id: two_orders_of_magnitude
     source: "Sec. 7 ('the diagonal-decoupled controller could only minimize the closed-loop H2-norm to a value two orders of magnitude greater than both the variable-order and full-order controller')"
     printed: "two orders of magnitude greater"
-    right: "a factor 56 (vs. the variable-order 99.0982) and 68 (vs. the full-order 80.9141) by the printed numbers, 1.7-1.8 orders; our designs give 1.16x (twolink_ordering decoupled_over_full_order)"
+    right: "a factor 56 (vs. the variable-order 99.0982) and 68 (vs. the full-order 80.9141) by the printed numbers, 1.7-1.8 orders; our designs give 1.18x (twolink_ordering decoupled_over_full_order)"
     evidence: "Arithmetic on the printed J2 (5538.3361 / 99.0982 = 55.9, 5538.3361 / 80.9141 = 68.4); the measured ratio of our designs is row twolink_two_orders_of_magnitude."
     test: tests/forbes2011/test_errata.py::test_two_orders_of_magnitude
 # Methodological remarks on the paper (not errors of the printed text).
