@@ -34,11 +34,14 @@ OPTION_DEPENDENT = {
         "src/replicate/forbes2011/twolink/evaluation.py", "src/replicate/forbes2011/twolink/simulate.py",
         "src/replicate/forbes2011/twolink/plant.py", "src/replicate/forbes2011/twolink/model.py",
         "src/replicate/forbes2011/twolink/fast_dynamics.py", "src/replicate/forbes2011/twolink/params.py",
-        "src/replicate/runtime/parallel.py",
+        "src/replicate/runtime/parallel.py", "src/replicate/forbes2011/time_response.py",
     },
     # it reuses table2's sweep and mu_cr_local; table2.compute and table2._status, never called
     # here, import check (and through it tolerance) to read published.yaml
     "damaren2000/near_optimal": {"src/replicate/check.py", "src/replicate/tolerance.py"},
+    # the feedback-only slews read twolink.yaml's arm and integrator only: TwoLinkParams.W() (the
+    # weights, a function-local import of twolink.plant and through it core.h2) is never called
+    "forbes2011/twolink_tracking": {"src/replicate/forbes2011/twolink/plant.py", "src/replicate/core/h2.py"},
 }
 
 

@@ -199,7 +199,7 @@ claims:
     source: "Secs. 6.1.1, 6.3.1 (Figs. 10, 14)"
     evidence: [twolink_decoupled_residual_x_vibration]
     note: "With feedforward and feedback, as in Figs. 10 and 14: after the slew the decoupled design's tip x rate
-      (RMS) is 2.64 times the full order's. Without feedforward (twolink_tracking feedback_only_*, fig10_12_14) no
+      (RMS) is 2.6 times the full order's. Without feedforward (twolink_tracking feedback_only_*, fig10_12_14) no
       design settles within 10 s."
     verdict: reproduced
 
@@ -215,7 +215,7 @@ claims:
     claim: "The full-order SPR controller outperforms the diagonal-decoupled SPR controller significantly"
     source: "Sec. 6.3.1 (Figs. 10, 14)"
     evidence: [twolink_full_beats_decoupled_time]
-    note: "Our decoupled design is not the printed one (J2 81.9 against 5538.3361): its RMS tip tracking error is 0.752
+    note: "Our decoupled design is not the printed one (J2 81.9 against 5538.3361): its RMS tip tracking error is 0.75
       times the full order's, so it tracks better, not worse."
     verdict: not reproduced
     because: [decoupled_J2_unexplained]

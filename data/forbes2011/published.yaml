@@ -2970,5 +2970,5 @@ entries:
   tolerance: {abs: 0, rel: 0}
   tolerance_rule: {reason: reading of words, words: outperforms significantly, threshold: {abs: 0}}
   reason: "'outperforms ... significantly' read as the decoupled design's RMS tip tracking error at least 25 % above the full order's (the threshold is the value 1.25, one-sided). Not blind: both RMS errors (twolink_tracking decoupled_tracking_rms_error, full_order_tracking_rms_error) had been printed once while reading the code, before this row was written"
-  deviation: "our decoupled design tracks the slew with a smaller RMS tip error than our full order (0.752 times it): our decoupled optimum (J2 81.9) is not the printed one (5538.3361) and is nearly as good as the full order in J2 too, so the printed design's poor time response cannot be tested on it"
+  deviation: "our decoupled design tracks the slew with a smaller RMS tip error than our full order (0.75 times it): our decoupled optimum (J2 81.9) is not the printed one (5538.3361) and is nearly as good as the full order in J2 too, so the printed design's poor time response cannot be tested on it"
   finding: decoupled_J2_unexplained

@@ -24,7 +24,7 @@ import numpy as np
 from replicate.errors import InputError
 from replicate.io.schemas import SummaryError
 from replicate.io.systems import read_systems
-from replicate.runtime.parallel import forked_map
+from replicate.runtime.parallel import default_workers, forked_map
 from replicate.runtime.result import ComputeError, Result, Series, Values
 from replicate.forbes2011 import time_response
 from replicate.forbes2011.results.twolink_ordering import tracking_unit
@@ -70,10 +70,10 @@ def _feedback_only(args, design):
     from replicate.core.lti import System
     from replicate.forbes2011.twolink.simulate import simulate
 
-    S, ctrl = args
+    P, arm, ctrl = args
     Kp, Ac, Bc, Cc, Acl = ctrl[design]
-    ch, mv = S.P.choices, S.P.manoeuvre
-    sim = simulate(S.arm, Kp, System(Ac, Bc, Cc), mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0,
+    ch, mv = P.choices, P.manoeuvre
+    sim = simulate(arm, Kp, System(Ac, Bc, Cc), mu=mv.mu, theta_a=mv.theta_a, theta_b=mv.theta_b, ta=0.0,
                    tb=ch.tb_minus_ta, horizon=FEEDBACK_ONLY_HORIZON, method=ch.method, rtol=ch.rtol, atol=ch.atol,
                    n_out=FEEDBACK_ONLY_SAMPLES, feedforward=False, jac=Acl)
     if not sim.success:
@@ -105,7 +105,7 @@ def compute(options, data_dir, needs) -> Result:
         The tracking metrics of the three designs, ``all_stable_all_payloads``, the time-response
         ratios, and per design ``<design>_feedback_only_*``; logs ``feedback_only``.
     """
-    from replicate.forbes2011.twolink.evaluation import setup
+    from replicate.forbes2011.twolink.params import load
 
     v = Values()
     for res, tag in DESIGNS.items():
@@ -124,11 +124,15 @@ def compute(options, data_dir, needs) -> Result:
           "RMS tip tracking error, decoupled over full order, nominal [-]")
 
     # --- the feedback-only slews ---
-    S = setup(data_dir, {k: options[k] for k in ("workers",) if k in options})
+    P = load(data_dir)
+    arm = P.arm()
     results = Path(data_dir).resolve().parents[1] / "results" / "forbes2011"
     ctrl = {tag: _controller(results, res) for res, tag in DESIGNS.items()}
-    workers = S.workers if "workers" in options else len(DESIGNS)
-    runs = dict(forked_map(_feedback_only, list(ctrl), workers, (S, ctrl)))
+    try:  # one forked worker per design unless option 'workers' says otherwise
+        workers = default_workers(options) if "workers" in options else len(DESIGNS)
+    except ValueError as exc:
+        raise ComputeError(str(exc)) from None
+    runs = dict(forked_map(_feedback_only, list(ctrl), workers, (P, arm, ctrl)))
     first = runs["decoupled"]
     travel = float(np.linalg.norm(first.rho_d[-1] - first.rho_d[0]))
     band = FEEDBACK_ONLY_BAND * travel
@@ -138,7 +142,7 @@ def compute(options, data_dir, needs) -> Result:
     settled = []
     channels, units = {}, {"rho": "m", "rho_d": "m", "rho_dot": "m/s", "error_norm": "m", "tau": "N m",
                            "q_e1": "m (unit-mean-square basis)", "q_e2": "m (unit-mean-square basis)"}
-    n1 = S.arm.n1
+    n1 = arm.n1
     for tag, sim in runs.items():
         e = np.linalg.norm(sim.rho - sim.rho_d, axis=1)
         ts = settling_time(sim.t, e, band)
@@ -155,7 +159,7 @@ def compute(options, data_dir, needs) -> Result:
                          "tau": sim.tau, "q_e1": sim.q[:, 2:2 + n1], "q_e2": sim.q[:, 2 + n1:]}
     v.add("feedback_only_all_settled", bool(all(settled)),
           "bool (every design's feedback-only tip error inside the 2 % band at the horizon)")
-    ch = S.P.choices
+    ch = P.choices
     series = Series("feedback_only", first.t, channels, units,
                     solver={"method": ch.method, "rtol": ch.rtol, "atol": ch.atol, "feedforward": False,
                             "jacobian": "linearized closed loop about theta_b", "horizon": FEEDBACK_ONLY_HORIZON,
