@@ -24,8 +24,7 @@ claims:
   - id: ritz_order_decreases
     claim: >-
       "The optimization was first started with a controller of order one ... and the order was increased to a
-      fifth order controller" (Table 2: J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925 for n = 1..5); "the
-      controller gradually morphs from a simple low pass filter to a more complicated and better controller"
+      fifth order controller" (Table 2: J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925 for n = 1..5)
     source: "Sec. 5.2.1, Table 2"
     evidence: [ordering_ritz_strictly_decreasing, table2_escape_strictly_decreasing, basis_cf_ritz_strictly_decreasing]
     note: "Re-optimized under every pair the sequence stalls at some n: the warm start that pads h_{n+1} = 0 is
@@ -228,3 +227,65 @@ claims:
       map is passive neither at a finite payload nor in the limit. 'Large payload' does not say which grows."
     verdict: depends
     because: [payload_rotation_mode]
+
+  # Issue 29, item 7: the time-response claims (rows at the end of published.yaml, their readings fixed
+  # before the quantities were computed: criteria.yaml time_response_readings).
+  - id: ritz_time_response_improves
+    claim: >-
+      "The controller is "better" in that, when looking at the system response in Fig. 6, there is less
+      overshoot and the settling time decreases as the controller order increases and is optimized"
+    source: "Sec. 5.2.1 (Fig. 6)"
+    evidence: [table2_fig6_settling, table2_fig6_overshoot]
+    note: "The time-response half of the Ritz statement (the J2 half is ritz_order_decreases). Fig. 6 shows the
+      printed Table 2 controllers, so the rows are their responses from [pi/4, 1] (table2 settling_published,
+      overshoot_published); the re-optimized designs stall (n = 4 is the n = 3 design) and are drawn beside them
+      in fig3_6_8."
+    verdict: reproduced
+
+  - id: n45_almost_identical
+    claim: "The system response as controlled by the n = 4 and n = 5 order controllers is almost identical"
+    source: "Sec. 5.2.1 (Fig. 6)"
+    evidence: [table2_n45_tip_identical, table2_n45_rate_identical, table2_n45_settling_close]
+    choices:
+      "the response curves of Fig. 6 coincide":
+        rows: [table2_n45_tip_identical, table2_n45_rate_identical]
+        reading: true
+      "the settling times agree":
+        rows: [table2_n45_settling_close]
+        reading: true
+    primary: "the response curves of Fig. 6 coincide"
+    primary_why: "the paper reads it off Fig. 6, which shows the tip position and rate curves; it prints no settling time"
+    note: "The curves hold: the printed n = 4 and n = 5 responses differ by at most 0.7 % of rho(0) in tip position and
+      2.6 % of rho'(0) in tip rate. The settling times do not (2.73 s against 4.05 s, finding
+      settling_band_sensitive): the first undershoot leaves the 2 % band for n = 4 and not for n = 5."
+    verdict: reproduced
+
+  - id: twolink_decoupled_residual_vibration
+    claim: >-
+      "The system response is satisfactory, although there is a residual vibration in the x direction of the
+      manipulator (as shown in the velocity plot of Fig. 10), which is undesirable" (decoupled design); the
+      full-order design: "There is only a moderate amount of overshoot at the end of the manipulator maneuver,
+      with no residual vibration"
+    source: "Secs. 6.1.1, 6.3.1 (Figs. 10, 14)"
+    evidence: [twolink_decoupled_residual_x_vibration]
+    note: "With feedforward and feedback, as in Figs. 10 and 14: after the slew the decoupled design's tip x rate
+      (RMS) is 2.6 times the full order's. Without feedforward (twolink_tracking feedback_only_*, fig10_12_14) no
+      design settles within 10 s."
+    verdict: reproduced
+
+  - id: twolink_ritz_full_same_time
+    claim: "However, the performance of the variable-order and full-order SPR controller is essentially the same"
+    source: "Sec. 6.3.1 (Figs. 12, 14)"
+    evidence: [twolink_ritz_full_same_time]
+    note: "The RMS tip tracking error of the Ritz n = 5 design is 1.05 times the full order's (nominal payload,
+      feedforward and feedback)."
+    verdict: reproduced
+
+  - id: twolink_full_beats_decoupled_time
+    claim: "The full-order SPR controller outperforms the diagonal-decoupled SPR controller significantly"
+    source: "Sec. 6.3.1 (Figs. 10, 14)"
+    evidence: [twolink_full_beats_decoupled_time]
+    note: "Our decoupled design is not the printed one (J2 81.9 against 5538.3361): its RMS tip tracking error is 0.75
+      times the full order's, so it tracks better, not worse."
+    verdict: not reproduced
+    because: [decoupled_J2_unexplained]
