@@ -7,6 +7,8 @@ third-order (Fig. 3), full-order (Fig. 8) and unconstrained H2 designs, nominal 
 with the tip mass x1.5 (dotted)."""
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 from replicate.figures_common import overlap_groups, overlap_label, pyplot, save
@@ -20,7 +22,7 @@ RITZ = (("table2/responses_published.mcap", "-", 1.4, "Ritz n = 1..5, printed Ta
 #: (log, column title, colour)
 OTHERS = (("third_order/responses.mcap", "third order (Sec. 5.1, Fig. 3)\nre-optimized", "C5"),
           ("full_order/responses.mcap", "full order (Sec. 5.3, Fig. 8)\nre-optimized", "C6"),
-          ("h2_optimal/responses.mcap", "unconstrained H2\n(not SPR)", "C7"))
+          ("h2_optimal/responses.mcap", "unconstrained H2\n({spr})", "C7"))
 ORDERS = (1, 2, 3, 4, 5)
 
 
@@ -54,6 +56,10 @@ def plot(results, png, pdf):
         axes[0, col].legend(fontsize=7)
     for col, (path, title, color) in enumerate(OTHERS, start=len(RITZ)):
         f = results / path
+        if "{spr}" in title:  # the H2 optimum's certificate, as computed (h2_optimal is_spr)
+            summ = f.parent / "summary.json"
+            spr = json.loads(summ.read_text())["values"].get("is_spr") if summ.is_file() else None
+            title = title.format(spr={True: "SPR", False: "not SPR", None: "SPR not known"}[spr])
         axes[0, col].set_title(title, fontsize=8.5)
         if not f.is_file():
             continue
