@@ -182,12 +182,13 @@ def test_each_finding_in_the_report_brings_down_what_names_it():
 #: the pairs that are one check and whose values (booleans) coincide by chance in other rows
 #: too, so that only reading finds them (issue 27): (paper, the row that counts, its same_as)
 NAMED_PAIRS = [("damaren2000", "mu_star_nominal", "table2_mu_star_1"),
-               ("forbes2011", "h2_not_spr", "ws_h2_not_spr_position_noise"),
+               ("forbes2011", "h2_not_spr", "ws_h2_not_spr_tip_force"),
                ("forbes2011", "table4_nonincreasing", "twolink_ritz_nonincreasing"),
-               ("forbes2011", "ordering_full_third", "family_full_below_third_position_noise"),
-               ("forbes2011", "ordering_ritz_strictly_decreasing", "family_ritz_strictly_decreasing_position_noise"),
-               ("forbes2011", "ordering_ritz45_third", "family_ritz45_below_third_position_noise"),
-               ("forbes2011", "ordering_near_2_8", "family_near_2_8_position_noise")]
+               ("forbes2011", "ordering_full_third", "family_full_below_third_tip_force"),
+               ("forbes2011", "ordering_ritz_strictly_decreasing", "family_ritz_strictly_decreasing_tip_force"),
+               ("forbes2011", "ordering_ritz45_third", "family_ritz45_below_third_tip_force"),
+               ("forbes2011", "ordering_near_2_8", "family_near_2_8_tip_force"),
+               ("forbes2011", "ordering_eq7_third", "family_eq7_below_third_tip_force")]
 
 
 def _real(v) -> bool:

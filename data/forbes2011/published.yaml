@@ -3068,6 +3068,7 @@ entries:
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
   same_as: ordering_ritz_strictly_decreasing
+  finding: ritz_stall
 - id: family_ritz45_below_third_tip_force
   result: calibration
   key: ritz45_below_third_by_family
@@ -3096,6 +3097,7 @@ entries:
     - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 4]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
   same_as: ordering_ritz45_third
+  finding: ritz_stall
 - id: family_near_2_8_tip_force
   result: calibration
   key: near_2_8_by_family

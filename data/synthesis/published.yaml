@@ -56,6 +56,7 @@ entries:
     tolerance_rule: exact
     reason: "the cold start uses no NLP design and no printed parameter (the LQG optimum's Kp and a lag bank built from the plant's frequencies); the comparison is with the best SPR design of the forbes2011 results under the primary weights"
     deviation: "Under the Forbes 2011 primary weights of issue 29 (the tip-force family) the best NLP design is the full-order one, at the H2 optimum itself (the H2 optimum is SPR there), and the cold start ends 0.56 % above it (forbes2011_spr_h2 cold_gap_to_best_nlp_rel): just outside the 0.5 % goal; the warm start reaches it (warm_le_best_nlp)."
+    finding: forbes2011_optimum_is_h2
   - id: crosscheck_passed
     result: forbes2011_spr_h2
     key: crosscheck_passed
