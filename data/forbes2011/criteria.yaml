@@ -16,6 +16,12 @@ criteria:
       three families (families.py) and the choice it makes, so git cannot show that any part
       of it preceded the fits; the threshold of its point (5) was, by its own text, fixed
       after exploratory fits.
+  - id: weight_basis_family
+    where: data/forbes2011/parameters.yaml families.criterion
+    decides: the primary pair (assumed-mode basis, weight family) of the unstated H2 weights (issue 29's rewrite of weight_family)
+    committed_before:
+      criterion: "afc3d7d"
+      governs: [src/replicate/forbes2011/bases.py]
   - id: design_spread
     where: data/forbes2011/parameters.yaml design_spread
     decides: the near-optimal design set (members, start perturbation, J2 band, seed, claim design)
@@ -42,3 +48,9 @@ criteria:
       objectives and three predictions: member 0, the best sample point and member 0 with
       c_v x 10) is listed in parameters.yaml near_optimal.sampler. Tolerance, points, seed and
       predictions_on are those fixed first.
+  - id: time_response_readings
+    where: data/forbes2011/published.yaml
+    decides: the thresholds of issue 29's time-response rows (table2_n45_tip_identical, table2_n45_rate_identical, table2_n45_settling_close, twolink_decoupled_residual_x_vibration, twolink_ritz_full_same_time, twolink_full_beats_decoupled_time), readings of the paper's words ('almost identical', 'residual vibration', 'essentially the same', 'outperforms significantly'), and the primary reading of claims.yaml n45_almost_identical
+    committed_before:
+      criterion: "7cd1638"
+      governs: [src/replicate/forbes2011/time_response.py]

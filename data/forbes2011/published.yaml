@@ -152,19 +152,14 @@ entries:
   printed: '2.9226'
   unit: ''
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n1). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
-  deviation: 'Under the primary weight family the re-optimized n = 1 design lies more than 3 % below the printed J2 (a flat
-    valley: the printed row is not the optimum of the fitted J2; calibration stationarity). Under the tip-force family it
-    is within 3 % (calibration families .. J2 .. table2).'
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_1}
 - id: table2_spr_n1
   result: table2
   key: spr_certified
@@ -192,16 +187,14 @@ entries:
   printed: '2.8656'
   unit: ''
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n2). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_2}
 - id: table2_spr_n2
   result: table2
   key: spr_certified
@@ -229,16 +222,14 @@ entries:
   printed: '2.8497'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n3). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_3}
 - id: table2_spr_n3
   result: table2
   key: spr_certified
@@ -266,16 +257,14 @@ entries:
   printed: '2.8043'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n4). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_4}
 - id: table2_spr_n4
   result: table2
   key: spr_certified
@@ -303,16 +292,14 @@ entries:
   printed: '2.7925'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   compare: value
   tolerance:
     abs: 0
     rel: 0.03
   tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'calibrated: Table 2 prints one J2 per row, and the weights were fitted to it (J2 of the printed controller, row
-    table2_J2_published_params_n5). The re-optimized J2 can only lie below that fitted value (the printed row is one of the
-    starts), so agreement within 3 % measures how flat J2 is around the printed design, not a prediction of the printed number'
-  fit: forbes2011/calibration
+  reason: 'prediction under the calibration: only J2 at the printed controllers was fitted (rows table2_J2_published_params_n*); the re-optimized design is the optimum of that J2 (result table2, searched from the printed row and the padded order-(n-1) design), an output of the weights, never fitted. Tolerance: the calibration''s fit residual (3 %, the level the calibration refuses a primary above), since the predicted optimum cannot be compared more finely than the J2 it optimizes'
+  spread: {result: near_optimal, key: members, index: J2_ritz_5}
 - id: table2_spr_n5
   result: table2
   key: spr_certified
@@ -340,13 +327,13 @@ entries:
   printed: '2.1565'
   unit: N/m
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_1}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n1
   result: table2
   key: a_optimized
@@ -356,13 +343,13 @@ entries:
   printed: '67.5816'
   unit: 1/s
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_1}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n1
   result: table2
   key: h_optimized
@@ -374,13 +361,13 @@ entries:
   printed: '147.0903'
   unit: ''
   source: Table 2, row 1
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_1}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n2
   result: table2
   key: Kp_optimized
@@ -390,13 +377,13 @@ entries:
   printed: '3.0366'
   unit: N/m
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n2
   result: table2
   key: a_optimized
@@ -406,13 +393,13 @@ entries:
   printed: '51.5546'
   unit: 1/s
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n2
   result: table2
   key: h_optimized
@@ -424,12 +411,13 @@ entries:
   printed: '154.7238'
   unit: ''
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: "Under the half-unit rule (issue 27, item 9): the re-optimized h_1 of row 2 lies in a flat J2 landscape and is not pinned to the printed four decimals; the 1 + 5 % used before had no criterion fixed first. Calibrated: shown, not counted."
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n2
   result: table2
   key: h_optimized
@@ -441,13 +429,13 @@ entries:
   printed: '-6.8859'
   unit: ''
   source: Table 2, row 2
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_2}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n3
   result: table2
   key: Kp_optimized
@@ -457,13 +445,13 @@ entries:
   printed: '3.1642'
   unit: N/m
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n3
   result: table2
   key: a_optimized
@@ -473,13 +461,13 @@ entries:
   printed: '57.5076'
   unit: 1/s
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n3
   result: table2
   key: h_optimized
@@ -491,13 +479,13 @@ entries:
   printed: '157.9529'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n3
   result: table2
   key: h_optimized
@@ -509,13 +497,13 @@ entries:
   printed: '5.6230'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h3_n3
   result: table2
   key: h_optimized
@@ -527,13 +515,13 @@ entries:
   printed: '36.9750'
   unit: ''
   source: Table 2, row 3
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_3 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h3_ritz_3}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n4
   result: table2
   key: Kp_optimized
@@ -543,13 +531,13 @@ entries:
   printed: '3.5218'
   unit: N/m
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n4
   result: table2
   key: a_optimized
@@ -559,13 +547,13 @@ entries:
   printed: '33.1138'
   unit: 1/s
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  fit: forbes2011/calibration
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n4
   result: table2
   key: h_optimized
@@ -577,13 +565,13 @@ entries:
   printed: '124.4998'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  fit: forbes2011/calibration
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n4
   result: table2
   key: h_optimized
@@ -595,13 +583,13 @@ entries:
   printed: '69.1437'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h3_n4
   result: table2
   key: h_optimized
@@ -613,13 +601,13 @@ entries:
   printed: '64.4481'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  fit: forbes2011/calibration
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
+  reason: "prediction under the calibration: the re-optimized design's h_3 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h3_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h4_n4
   result: table2
   key: h_optimized
@@ -631,13 +619,13 @@ entries:
   printed: '-5.0075'
   unit: ''
   source: Table 2, row 4
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_4 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h4_ritz_4}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_Kp_n5
   result: table2
   key: Kp_optimized
@@ -647,13 +635,13 @@ entries:
   printed: '3.4857'
   unit: N/m
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's Kp [N/m] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: Kp_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_a_n5
   result: table2
   key: a_optimized
@@ -663,13 +651,13 @@ entries:
   printed: '42.2523'
   unit: 1/s
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's a [1/s] is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: a_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h1_n5
   result: table2
   key: h_optimized
@@ -681,13 +669,13 @@ entries:
   printed: '122.7959'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_1 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h1_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h2_n5
   result: table2
   key: h_optimized
@@ -699,13 +687,13 @@ entries:
   printed: '48.5093'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_2 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h2_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h3_n5
   result: table2
   key: h_optimized
@@ -717,13 +705,13 @@ entries:
   printed: '53.7782'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_3 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h3_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h4_n5
   result: table2
   key: h_optimized
@@ -735,13 +723,13 @@ entries:
   printed: '16.5547'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_4 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h4_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_h5_n5
   result: table2
   key: h_optimized
@@ -753,13 +741,13 @@ entries:
   printed: '47.2096'
   unit: ''
   source: Table 2, row 5
-  kind: calibrated
+  kind: prediction
   tolerance: {abs: 5.0e-05, rel: 0}
   tolerance_rule: half-unit
-  reason: "calibrated: the printed design (h_n, a, Kp of each row) entered the weight fit through the stationarity conditions d ln J2 / d ln theta = 0 at the printed parameters (calibration, lambda = 0.1), and it is a start of the re-optimization; the re-optimized value is compared with the printed four decimals: half a unit of the last digit (the 5 % used before, 'for a flat landscape', had no criterion fixed first)"
-  deviation: 'J2 is flat in the design variables (see calibration stationarity and the order-evolution figure): the re-optimized
-    optimum under the primary weight family lies elsewhere; the printed parameters are evaluated in J2_at_published'
-  fit: forbes2011/calibration
+  reason: "prediction under the calibration: the re-optimized design's h_5 is an output of the design under the fitted weights (only J2 at the printed controllers was fitted; the printed design also entered the fit through its stationarity conditions, lambda = 0.1, which the calibration's residual at the printed rows shows it does not meet). Compared with the printed four decimals: half a unit of the last digit"
+  spread: {result: near_optimal, key: members, index: h5_ritz_5}
+  deviation: 'The printed Table 2 rows are not optima of the fitted J2 (calibration stationarity_residual), and J2 is flat in the design variables (the order-evolution figure), so the re-optimized design lies elsewhere under the primary pair and under every member of the near-optimal set (the spread); the printed parameters are evaluated in J2_at_published.'
+  finding: weights_unprinted
 - id: table2_dc_gain_n5
   result: table2
   key: dc_gain_db_optimized
@@ -906,8 +894,6 @@ entries:
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
-  deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
-  finding: weights_unprinted
 - id: third_order_rolloff
   result: third_order
   key: rolloff_frequency
@@ -922,6 +908,8 @@ entries:
   tolerance_rule: half-unit
   digits: "100"
   reason: "'each controller rolls off after 100 rad/s' (Sec. 5.2: 'begins to roll off above 100 rad/s'): a printed bound, one-sided (ge), half a unit of its last digit; the frequency above which |g(jw)| is non-increasing (analysis.rolloff_frequency, 1e-2..1e6 rad/s, 100 points per decade). The +-200 rad/s used before named no reason"
+  deviation: 'Under the primary pair the third-order design''s |g(jw)| is non-increasing from 54 rad/s, below the printed ''after 100 rad/s'' (third_order rolloff_frequency); the roll-off depends on the unprinted weights.'
+  finding: weights_unprinted
 - id: third_order_at_rest_7s
   result: third_order
   key: settling_time_nominal
@@ -934,7 +922,7 @@ entries:
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "'approximately 7 s': 5 % (this file's header); settling of the tip position into the 2 % band (analysis.response_metrics). The +-1.5 s used before named no reason"
-  deviation: Our third-order design (J2 1 % below the printed one) settles into the 2 % band in 3.7 s; the paper does not
+  deviation: Our third-order design (J2 2 % below the printed one) settles into the 2 % band in 5.1 s; the paper does not
     define 'at rest', and its design is not printed (Sec. 5.1), so the printed response cannot be evaluated.
   finding: third_order_not_printed
 - unit: ''
@@ -999,6 +987,21 @@ entries:
     all full-order SPR controllers from the embedded lower-order designs and the eq. (7) optimum (full_order winning_start;
     the eq. (7) optimum alone is J2_eq7)
   group: single_link_full_vs_third
+- id: full_order_eq7_J2
+  result: full_order
+  key: J2_eq7_best
+  quantity: J2, full-order SPR controller of the paper's eq. (7) parameterization (diag Q, r, diag Qc, Kp)
+  value: 2.8049
+  printed: '2.8049'
+  unit: ''
+  source: Sec. 5.3.1
+  kind: prediction
+  tolerance:
+    abs: 0
+    rel: 0.03
+  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
+  reason: 'prediction under the primary pair (2.8049 not used in the fit); 3 % as full_order_J2. The design the paper optimizes, eq. (7) alone (Kc by LQR from diag Q and r, Bc from the KYP equations (1a)-(1b) with diag Qc), as its own row beside the search over every full-order SPR controller (full_order_J2); the better eq. (7) optimum of the stored starts (full_order J2_eq7_best_by_family, eq7_best_start_by_family)'
+  group: single_link_eq7_vs_third
 - id: full_order_spr
   result: full_order
   key: spr_certified
@@ -1027,7 +1030,7 @@ entries:
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "'approximately 10 dB': 5 % (this file's header; the +-3 dB used before named no reason)"
-  deviation: "As table2_dc_gain_n5: outside 'approximately 10 dB' under the 5 % rule (issue 27, item 9); the +-3 dB used before had no named reason."
+  deviation: 'Under the primary pair the best full-order SPR design is the unconstrained H2 optimum itself (SPR there), whose DC gain is 4.9 dB, outside ''approximately 10 dB'' under the 5 % rule (issue 27, item 9); the DC gain depends on the unprinted weights.'
   finding: weights_unprinted
 - id: full_order_rolloff
   result: full_order
@@ -1038,7 +1041,6 @@ entries:
   unit: rad/s
   source: Sec. 5.3.1 (Fig. 7)
   kind: prediction
-  distinct: "the roll-off is read on the 100-per-decade frequency grid, so two designs share its point 10^2.42 rad/s: third_order_rolloff is another design (J2 2.80033 against 2.79947)"
   compare: ge
   tolerance: {abs: 0.5, rel: 0}
   tolerance_rule: half-unit
@@ -1059,27 +1061,24 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: boolean, under the primary weight family (torque + rate noise + position noise, chosen by the criterion of parameters.yaml
-    'families'); under the tip-force family the H2 optimum is SPR (ws_h2_not_spr_tip_force, claim h2_not_spr)
+  reason: 'boolean, under the primary pair (clamped-with-tip-mass basis, torque + rate noise + tip force; calibration criterion_choice); the admissible pairs are tabulated in claim h2_not_spr'
+  deviation: 'Under the primary pair the unconstrained H2 optimum is SPR (KYP certificate), and so it is for every member of the near-optimal set and under the clamped-free basis: the paper''s motivation for the constrained design is lost under the weights that fit Table 2 (claim h2_not_spr).'
+  finding: weights_unprinted
 - id: h2_lower_bound
   result: h2_optimal
   key: J2
-  quantity: unconstrained H2 optimum at most the best printed SPR J2 (+3 % calibration level)
+  quantity: 'unconstrained H2 optimum (the bound no controller beats) at most the printed n = 5 J2'
   value: 2.7925
-  printed: 2.7925 (best SPR, Table 2)
+  printed: '2.7925'
   unit: ''
   source: Sec. 4 / Table 2
-  kind: by construction
+  kind: consistency
   compare: le
-  tolerance:
-    abs: 0
-    rel: 0.03
-  tolerance_rule: {reason: calibrated fit residual, criterion: data/forbes2011/parameters.yaml families.criterion, residual: {rel: 0.03}}
-  reason: 'by construction: at each Kp the unconstrained H2 (LQG) controller minimizes J2 over every stabilizing controller
-    and Kp is searched too, so J2_h2 is at most J2 of the printed n = 5 controller under the same weights (table2_J2_published_params_n5,
-    fitted to 2.7925 within 3 %). One-sided: the paper prints no H2 J2, only that it is the unconstrained optimum'
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: 'consistency of the printed numbers with the calibrated J2: the H2 (LQG) optimum with Kp searched minimizes J2 over every stabilizing controller, so no printed SPR design can lie below it; compared with the printed n = 5 value as a printed bound (half a unit of its last digit), no calibration slack (issue 29, item 5)'
 - unit: ''
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance: &id001
     abs: 0
@@ -1092,8 +1091,7 @@ entries:
   value: false
   printed: not SPR
   source: Sec. 4
-  reason: the Sec. 4 statement under the position-noise family (the primary; weights_sensitivity)
-  same_as: h2_not_spr
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); the Sec. 4 statement under the position-noise family (weights_sensitivity)'
 - unit: ''
   kind: prediction
   compare: bool
@@ -1106,12 +1104,13 @@ entries:
   value: false
   printed: not SPR
   source: Sec. 4
-  reason: the Sec. 4 statement under the tip-force family (the family chosen before issue 12)
+  reason: 'the Sec. 4 statement under the tip-force family (the primary, weights_sensitivity): the same as h2_not_spr'
   deviation: Under the tip-force family the unconstrained H2 optimum is SPR (KYP certificate), so the paper's motivation for
     the constrained design is lost under it (claim h2_not_spr).
   finding: weights_unprinted
+  same_as: h2_not_spr
 - unit: ''
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
@@ -1124,7 +1123,7 @@ entries:
   value: false
   printed: not robust to mass and stiffness perturbations
   source: Sec. 4
-  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); not robust" read as: unstable in at least one cell of the tip-mass x EI map'
 - unit: ''
   kind: prediction
   compare: bool
@@ -1135,11 +1134,11 @@ entries:
   id: ws_h2_not_robust_tip_force
   result: weights_sensitivity
   key: h2_robust_tip_force
-  quantity: unconstrained H2 controller stable on the whole tip-mass/EI map, tip-force (chosen) weight set
+  quantity: 'unconstrained H2 controller stable on the whole tip-mass/EI map, tip-force (primary) weight set'
   value: false
   printed: not robust to mass and stiffness perturbations
   source: Sec. 4
-  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map'
+  reason: '"not robust" read as: unstable in at least one cell of the tip-mass x EI map; the tip-force family is the primary'
   deviation: Under the tip-force family the unconstrained H2 controller is SPR and stable in every cell of the tip-mass/EI
     map (weights_sensitivity h2_unstable_cells_tip_force = 0); see ws_h2_not_spr_tip_force.
   finding: weights_unprinted
@@ -1227,14 +1226,13 @@ entries:
   printed: 2.8049 < 2.8293
   unit: ''
   source: Secs. 5.1.1, 5.3.1
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: strict '<'. 'full <= third' holds by construction (the full-order search starts from the embedded third-order design,
-    row ordering_full_le_third); that the richer full-order set is strictly better is the claim, and is what this row tests
+  reason: 'by construction: the search over every full-order SPR controller (KYP coordinates) starts from the embedded third-order design, a reference whose J2 is carried over, so full <= third holds exactly (ordering_full_le_third), and a strictly richer family''s optimum lies strictly below the smaller one''s unless that optimum is stationary in the richer family: the strict ''<'' is what the containment gives, not a test of the paper''s claim. The paper''s own full-order parameterization, eq. (7), is tested against the third order independently'
   resolution:
     band:
       rel: 1.0e-4
@@ -1244,6 +1242,35 @@ entries:
     - a: {key: J2_full_order, spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
       b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
   group: single_link_full_vs_third
+- id: ordering_eq7_third
+  result: ordering
+  key: eq7_below_third_order
+  quantity: full-order J2 of the paper's eq. (7) parameterization below third-order J2
+  value: true
+  printed: 2.8049 < 2.8293
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<', for the parameterization the paper optimizes (eq. (7); ordering J2_eq7 = full_order J2_eq7_best).
+    eq. (7) does not contain the third-order design, so unlike ordering_full_third nothing holds by construction. The
+    eq. (7) side has no near-optimal members (the hand-drawn set, data/forbes2011/near_optimal.yaml, stores no eq. (7)
+    design) and no design spread, so the row is decided on the band and the third order's design spread
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7}
+      b: {key: J2_third_order, spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  deviation: 'The paper''s own parameterization loses: under the primary pair the eq. (7) optimum (J2 2.805; 2.804 under the SkylakeX BLAS kernel, where the eq. (7) search ends elsewhere in its flat valley) lies above the third-order design (2.7745), by about 110 times the band. The printed ordering holds only for the search over every full-order SPR controller (ordering_full_third, by construction), which starts from the embedded third-order design.'
+  finding: eq7_above_third_order
+  group: single_link_eq7_vs_third
 - id: ordering_near_2_8
   result: ordering
   key: all_spr_designs_near_2_8
@@ -1259,6 +1286,49 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+- id: ordering_not_observer_based
+  result: ordering
+  key: not_observer_based_reaches_optimum
+  quantity: 'a design that is not observer-based (Ritz n = 1..5 or third order) reaches the lowest SPR J2 within the searches'' resolution'
+  value: true
+  printed: 'the evidence put forth in this paper suggests that an optimal SPR controller does not have to be observer-based'
+  unit: ''
+  source: Sec. 7
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: '''optimal'' read as the lowest J2 over the SPR designs (the full-order search, which contains the observer-based controllers), within core.decide.J2_BAND (the searches'' resolution); the looser ''very close, in the range of 2.8'' is claim spr_designs_near_2_8'
+  deviation: 'Under the primary pair the best SPR design is the unconstrained H2 (LQG, observer-based) controller itself, SPR there (ordering full_order_is_h2_optimum), and the best design that is not observer-based (Ritz n = 5) stays 0.3 % above it, beyond the band (ordering best_not_observer_based_J2).'
+  finding: weights_unprinted
+- id: weak_spr_unlikely
+  result: calibration
+  key: families
+  index: ["torque + rate noise + tip force", spr_active]
+  quantity: 'the SPR margin binds at an optimized Ritz or third-order design (where only the constraint holds Re g away from zero, as weak SPR could arise)'
+  value: false
+  printed: 'it is highly unlikely that the optimal values of the design variables would render the transfer function weak SPR'
+  unit: ''
+  source: Sec. 5.2
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'our constraint (1 + w^2) Re g(jw) >= margin excludes weak SPR by construction (parameters.yaml optimizer.spr_margin), so the testable part is whether the optimum sits on it: a design whose SPR slack is above families.ACTIVE would be the optimum of the paper''s unweighted grid condition too, and it is strictly SPR with margin. Under the primary pair'
+- id: basis_cf_weak_spr_unlikely
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", spr_active]
+  quantity: 'the SPR margin binds at an optimized Ritz or third-order design (clamped-free basis, tip-force family)'
+  value: false
+  printed: 'highly unlikely ... weak SPR'
+  unit: ''
+  source: Sec. 5.2
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'as weak_spr_unlikely, under the other admissible pair of the criterion (clamped-free basis, tip-force family)'
 - unit: ''
   kind: prediction
   compare: bool
@@ -1634,13 +1704,13 @@ entries:
   printed: '[0.8365, -0.4830]^T m'
   unit: m
   source: Sec. 6
-  kind: prediction
+  kind: consistency
   tolerance:
     abs: 5.0e-05
     rel: 0
   tolerance_rule: half-unit
   digits: ['0.8365', '-0.4830']
-  reason: printed to four decimals (half a unit in the last digit)
+  reason: 'consistency of the printed numbers: the tip position at theta_b from the printed link lengths (Table 3) and joint angles, printed to four decimals (half a unit in the last digit)'
   compare: value
 - id: twolink_mu1_not_passive
   result: twolink_model
@@ -1660,7 +1730,7 @@ entries:
 - id: twolink_mu08_passive_kyp
   result: twolink_model
   key: passivity_mu08_kyp_pr
-  quantity: 'u -> mu-tip rate (mu = 0.8) passive: KYP (PR) certificate'
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive: the non-strict KYP LMI (PR) solved on the Kp-wrapped plant'
   value: true
   printed: passive when 0 <= mu < 1
   source: Sec. 3.1 (from ref. [20])
@@ -1672,9 +1742,10 @@ entries:
   tolerance_rule: exact
   reason: the paper states the mu-tip map is passive for mu < 1 (large payloads)
   certificate: {key: passivity, index: ['0.8', kyp_status]}
-  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status), a certificate neither way: the row is unresolved,
-    and the modal residues decide instead (twolink_mu08_passive_residues: every modal residue R_k = c_k b_k^T must be
-    symmetric PSD for a lossless PR map, and the worst one is indefinite, so no KYP certificate can exist).'
+  deviation: 'The KYP LMI on this map stops with a solver error (kyp_status: Clarabel NumericalError), which proves nothing
+    either way: the row is unresolved (inconclusive) and is evidence for no claim. The modal residues decide instead
+    (twolink_mu08_passive_residues: every elastic residue R_k = c_k b_k^T must be symmetric PSD for a lossless PR map,
+    twolink.residues (R5), and the worst one is indefinite, so no feasible KYP solution exists).'
   unit: ''
 - id: twolink_mu08_passive_residues
   result: twolink_model
@@ -1690,13 +1761,168 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a PSD residue in every mode is necessary for a lossless PR map; the test that decides when the KYP solve of
-    twolink_mu08_passive_kyp stops without a certificate (a negative ratio shows the map is not passive)
+  reason: a symmetric PSD residue in every mode is necessary and sufficient for this lossless map to be PR (twolink.residues
+    (R5)); the test that decides while the KYP solve of twolink_mu08_passive_kyp stops with a solver error and decides
+    nothing (a negative ratio shows the map is not passive)
   deviation: 'For the finite-payload discretized arm the mu = 0.8 map is only nearly passive: the worst modal residue has
-    min/max eigenvalue ratio -3.4e-3 (-3e-4 with a 10x payload: passivity holds in the large-payload limit of ref. [20];
-    value passivity_mu08_residue_ratio_min_payload_x10). The SPR designs still stabilize the nonlinear arm (twolink_tracking).'
+    min/max eigenvalue ratio -3.4e-3 (= -tan^2(theta/2), theta = 0.116 rad between c_k and b_k; -3e-4 with the payload
+    x10, passivity_mu08_residue_ratio_min_payload_x10; the payload sweep is twolink_model residue_sweep). The SPR designs
+    still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
   finding: passivity_large_payload
+- id: twolink_residue_rank_one
+  result: twolink_model
+  key: residue_rank_one_identity
+  quantity: 'every elastic modal residue of u -> rho_mu'' is R_k = c_k b_k^T (rank one) and the eigenvalues of its symmetric
+    part are (b_k . c_k -+ |b_k| |c_k|)/2, over the payload sweep (x1 to x1000, mass and inertia or mass alone) and 1 to 3
+    modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1, eq. (2) (our derivation, twolink.residues (R4), (R6), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: c_k b_k^T from the modal problem against 2 x the residues at j omega_k
+    of the state-space model''s eigendecomposition (and the pole frequencies), relative error <= twolink_model.IDENTITY_TOL
+    = 1e-6 (round-off amplified by close poles, 3e-8 measured; a wrong structure differs at O(1))'
+- id: twolink_residue_rates_mass_and_inertia
+  result: twolink_model
+  key: residue_rate_consistent
+  index: mass_and_inertia
+  quantity: 'payload mass and inertia x100 -> x1000: every mode''s misalignment approaches its limit as 1/s and lambda_min(S_k)
+    as 1/s (the payload-rotation mode) or 1/s^2 (every other mode), 1 to 3 modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R8)-(R10), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: the measured ratios x100/x1000 (residue_rate_ratio,
+    residue_lambda_rate_ratio) within twolink_model.RATE_FACTOR = 2 of the predicted 10 or 100; the limit of the
+    payload-rotation mode is (R9)''s theta*'
+- id: twolink_residue_rates_mass_only
+  result: twolink_model
+  key: residue_rate_consistent
+  index: mass_only
+  quantity: 'payload mass alone x100 -> x1000: every mode''s misalignment falls as 1/s and lambda_min(S_k) as 1/s^2, 1 to 3
+    modes per link'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R8), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: as twolink_residue_rates_mass_and_inertia, every mode predicted 10
+    (misalignment) and 100 (lambda_min)'
+- id: twolink_residue_limit_pencil
+  result: twolink_model
+  key: residue_pencil_limit_consistent
+  quantity: 'the large-payload limit of the payload-rotation mode in closed form ((R9): theta* = 0.0102, 0.0284, 0.0351 rad
+    for 1, 2, 3 modes per link) equals the model''s limit extrapolated from x100 and x1000, and (R9) has no such mode when the
+    mass alone grows'
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Sec. 3.1 (our derivation, twolink.residues (R9), against our model)
+  kind: consistency
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'our derivation checked against our model: relative difference <= 1e-3 (the O(1/s^2) remainder of the
+    extrapolation theta_lim = (s2 w(s2) - s1 w(s1))/(s2 - s1); 4e-5 measured)'
+- id: twolink_mu08_misalignment_decreases
+  result: twolink_model
+  key: residue_worst_theta_decreases
+  index: mass_and_inertia
+  quantity: 'u -> mu-tip rate (mu = 0.8): the worst misalignment max_k |theta_k| between c_k and b_k decreases at every step of
+    the link-2 payload (mass and inertia) x1, x10, x100, x1000, for 1, 2 and 3 modes per link'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'ref. [20]''s statement implies the violation of (R5) shrinks as the payload grows; a step counts when it lowers the
+    angle by more than twolink_model.ANGLE_BAND = 1e-6 relative (core.decide.improves; eigenvector round-off ~1e-12, the
+    smallest step 4 %)'
+- id: twolink_mu08_passive_limit
+  result: twolink_model
+  key: residue_limit_passive
+  index: mass_and_inertia
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive in the large-payload limit, payload mass and inertia scaled together: every
+    misalignment tends to 0 (extrapolated limit |theta| <= 1e-2 x the x1 worst, 1 to 3 modes per link)'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'passive iff every theta_k = 0 (twolink.residues (R5), (R6)); the limit is the model''s, extrapolated from x100 and
+    x1000 by the O(1/s) law (R10) (residue_limit_theta_extrapolated) and checked against the closed form (R9)
+    (twolink_residue_limit_pencil); twolink_model.LIMIT_BAND = 1e-2 lies 25x from either outcome (mass alone: <= 5e-6 rad,
+    3e-4 of the x1 worst; mass and inertia: 0.010-0.035 rad, 0.25-0.6 of it)'
+  deviation: 'Not passive even in the limit: one elastic mode is the payload rotating on the arm''s elasticity (the two joints
+    position the payload''s two translations, not its rotation), and its misalignment tends to theta* = 0.0102, 0.0284,
+    0.0351 rad (1, 2, 3 modes per link; (R9)), not to 0, while its lambda_min(S_k) tends to 0 from below only as 1/s, as the
+    rigid residue does (lambda_min / rigid residue stays at -0.009, residue_sweep lambda_min_over_rigid).'
+  finding: payload_rotation_mode
+- id: twolink_mu08_misalignment_decreases_mass_only
+  result: twolink_model
+  key: residue_worst_theta_decreases
+  index: mass_only
+  quantity: 'u -> mu-tip rate (mu = 0.8): the worst misalignment decreases at every step of the link-2 payload mass alone x1,
+    x10, x100, x1000 (rotary inertia as Table 3), for 1, 2 and 3 modes per link'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: as twolink_mu08_misalignment_decreases, with the payload mass alone scaled
+- id: twolink_mu08_passive_limit_mass_only
+  result: twolink_model
+  key: residue_limit_passive
+  index: mass_only
+  quantity: 'u -> mu-tip rate (mu = 0.8) passive in the large-payload limit, payload mass alone scaled: every misalignment tends
+    to 0 (extrapolated limit |theta| <= 1e-2 x the x1 worst, 1 to 3 modes per link)'
+  value: true
+  printed: for manipulators carrying large payloads ... is passive when 0 <= mu < 1
+  unit: ''
+  source: Sec. 3.1 (from ref. [20])
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'as twolink_mu08_passive_limit, with the payload mass alone scaled ((R8): every mode tends to a mode of the arm with
+    its tip pinned, theta_k = O(1/s))'
 - id: twolink_decoupled_J2
   result: twolink_decoupled
   key: J2
@@ -2553,7 +2779,7 @@ entries:
 - id: calibration_primary_is_criterion
   result: calibration
   key: primary_is_criterion_choice
-  quantity: the primary family is the one the written criterion picks
+  quantity: 'the primary pair (choices.basis, families.primary) is the one the written criterion picks'
   value: true
   printed: 'true'
   unit: ''
@@ -2564,24 +2790,24 @@ entries:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: 'by construction of the choice: calibration.criterion_choice applies parameters.yaml ''families.criterion'' to the
-    families'' summaries; the row checks that the declared primary is that choice'
+  reason: 'by construction of the choice: forbes2011.bases.choose applies parameters.yaml ''families.criterion'' to every pair''s summary (calibration families_by_basis); the row checks that the declared basis and primary family are that choice'
 - id: calibration_primary_meets_criterion
   result: calibration
   key: primary_meets_criterion
-  quantity: the primary family meets all five points of the criterion
+  quantity: 'the primary pair meets every hard point of the criterion (paper''s channels only; printed J2 decreasing in n at the printed parameters; printed J2 above the H2 bound; tip position and rate weighted, no weight at a bound of the fit; finite gains)'
   value: true
   printed: 'true'
   unit: ''
-  source: Secs. 4, 5 (issue 12 criterion)
-  kind: prediction
+  source: 'Secs. 4, 5 (parameters.yaml families.criterion, issue 29)'
+  kind: consistency
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: the qualitative statements (H2 optimum not SPR, SPR constraint active, finite gains) are computed, not fitted; only
-    the 3 % J2 match is the fit's
+  reason: 'a consistency check of the paper''s printed Table 2 against its own Sec. 4 setup under the families and bases we fit: selection, not a prediction (the criterion picks the primary). The primary is the pair giving up the fewest hard points'
+  deviation: 'No pair (basis, family) meets every hard point (calibration families_by_basis): the paper-channel families give up three or four (the printed J2 are not decreasing at the printed parameters, c_v or r sits at the fit''s bound, and under the position-noise family the H2 bound lies above the printed n = 5 J2); the tip-force family gives up only the paper''s channels, in both bases, and is the primary (calibration criterion_choice).'
+  finding: weights_unprinted
 - id: family_full_below_third_rate_noise
   result: calibration
   key: full_below_third_by_family
@@ -2591,18 +2817,17 @@ entries:
   printed: 'true'
   unit: ''
   source: Secs. 5.1.1, 5.3.1, 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: strict '<' ('<=' holds by construction of the full-order search)
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); strict ''<'' (''<='' holds by construction of the full-order search)'
   deviation: 'Not determined under this family (calibration full_below_third_by_family is null): without a Kp penalty every design runs
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
-  finding: weights_unprinted
 - id: family_ritz_strictly_decreasing_rate_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2612,16 +2837,15 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1, Table 2
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); a step that lowers J2 by less than ordering.STRICT (relative) is no decrease'
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
-  finding: ritz_stall
 - id: family_ritz45_below_third_rate_noise
   result: calibration
   key: ritz45_below_third_by_family
@@ -2631,18 +2855,17 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: boolean
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); boolean'
   deviation: 'Not determined under this family (calibration ritz45_below_third_by_family is null): without a Kp penalty every design runs
     to the optimizers'' bound Kp = 1e4 N/m (finite_gains_by_family false), where the searches end on different local optima
     (the Ritz n = 1 search from the printed row ends at J2 2.2935, 2.309 or 2.395 on three round-off paths of
     tests/reliability/test_roundoff.py), while this ordering is a difference of ~1e-5 relative: inside the resolution.'
-  finding: weights_unprinted
 - id: family_near_2_8_rate_noise
   result: calibration
   key: near_2_8_by_family
@@ -2652,16 +2875,15 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); in the range of 2.8'''' read as |J2 - 2.8| < 0.15'
   deviation: 'Without a Kp penalty every design of this family runs to Kp of order 1e3-1e4 N/m and J2 falls well below 2.8
     (calibration families .. J2): the printed level holds only at the printed controllers.'
-  finding: weights_unprinted
 - id: family_full_below_third_position_noise
   result: calibration
   key: full_below_third_by_family
@@ -2671,22 +2893,21 @@ entries:
   printed: 'true'
   unit: ''
   source: Secs. 5.1.1, 5.3.1, 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: strict '<' ('<=' holds by construction of the full-order search)
-  resolution:
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); strict ''<'' (''<='' holds by construction of the full-order search)'
+  resolution: 
     band:
       rel: 1.0e-4
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order], spreads: [{result: design_spread, key: full_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_full_order}}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
-  same_as: ordering_full_third
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, full_order]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order]}
 - id: family_ritz_strictly_decreasing_position_noise
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2696,17 +2917,15 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1, Table 2
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); a step that lowers J2 by less than ordering.STRICT (relative) is no decrease'
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
-  finding: ritz_stall
-  same_as: ordering_ritz_strictly_decreasing
 - id: family_ritz45_below_third_position_noise
   result: calibration
   key: ritz45_below_third_by_family
@@ -2716,26 +2935,24 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 5.2.1
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: boolean
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); boolean'
   deviation: The Ritz n = 4 optimum equals the n = 3 one under this family (Ritz stall) and stays above the third-order design.
-  resolution:
+  resolution: 
     band:
       rel: 1.0e-4
       reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
         largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
     less:
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3], members: {result: near_optimal, key: members, index: J2_ritz_4}}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
-    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4], spreads: [{result: design_spread, key: table2_n5, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_ritz_5}}
-      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}], members: {result: near_optimal, key: members, index: J2_third_order}}
-  finding: ritz_stall
-  same_as: ordering_ritz45_third
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 3]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order]}
+    - a: {key: families, index: ["torque + rate noise + position noise", J2, table2, 4]}
+      b: {key: families, index: ["torque + rate noise + position noise", J2, third_order]}
 - id: family_near_2_8_position_noise
   result: calibration
   key: near_2_8_by_family
@@ -2745,14 +2962,13 @@ entries:
   printed: 'true'
   unit: ''
   source: Sec. 7
-  kind: prediction
+  kind: illustration
   compare: bool
   tolerance:
     abs: 0
     rel: 0
   tolerance_rule: exact
-  reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
-  same_as: ordering_near_2_8
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); in the range of 2.8'''' read as |J2 - 2.8| < 0.15'
 - id: family_full_below_third_tip_force
   result: calibration
   key: full_below_third_by_family
@@ -2762,7 +2978,7 @@ entries:
   printed: 'true'
   unit: ''
   source: Secs. 5.1.1, 5.3.1, 7
-  kind: prediction
+  kind: by construction
   compare: bool
   tolerance:
     abs: 0
@@ -2777,6 +2993,62 @@ entries:
     less:
     - a: {key: families, index: ["torque + rate noise + tip force", J2, full_order]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  same_as: ordering_full_third
+- id: family_eq7_below_third_position_noise
+  result: full_order
+  key: eq7_below_third_by_family
+  index: "torque + rate noise + position noise"
+  quantity: eq. (7) full-order J2 < third order J2 (torque + rate noise + position noise)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: illustration
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: 'shown, not counted: under an inadmissible pair (calibration families_by_basis: this family gives up three or more of the criterion''s hard points in both bases); strict ''<'' for the paper''s parameterization (full_order J2_eq7_best_by_family against calibration''s third-order J2 of the family); nothing holds by construction (eq. (7) does not contain the third-order design)'
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + position noise"}
+      b: {result: calibration, key: families, index: ["torque + rate noise + position noise", J2, third_order], spreads: [{result: design_spread, key: third_order, index: J2_spread}]}
+  deviation: 'The eq. (7) optimum (2.8048) lies above the third-order design (2.8003) under the position-noise family too.'
+- id: family_eq7_below_third_tip_force
+  result: full_order
+  key: eq7_below_third_by_family
+  index: "torque + rate noise + tip force"
+  quantity: eq. (7) full-order J2 < third order J2 (torque + rate noise + tip force)
+  value: true
+  printed: 'true'
+  unit: ''
+  source: Secs. 5.1.1, 5.3.1, 7
+  kind: prediction
+  compare: bool
+  tolerance:
+    abs: 0
+    rel: 0
+  tolerance_rule: exact
+  reason: strict '<' for the paper's parameterization (full_order J2_eq7_best_by_family against calibration's third-order
+    J2 of the family); nothing holds by construction (eq. (7) does not contain the third-order design). The band alone (no design spread under this family, as family_full_below_third_tip_force)
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: J2_eq7_best_by_family, index: "torque + rate noise + tip force"}
+      b: {result: calibration, key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  deviation: 'Under the tip-force family, which fits Table 2 closest, the eq. (7) optimum (2.805; 2.804 under the SkylakeX
+    BLAS kernel, where the eq. (7) search from full_order_start ends elsewhere in its flat valley) lies above the
+    third-order design (2.7745), by about 110 times the band.'
+  finding: eq7_above_third_order
+  same_as: ordering_eq7_third
 - id: family_ritz_strictly_decreasing_tip_force
   result: calibration
   key: ritz_strictly_decreasing_by_family
@@ -2795,6 +3067,7 @@ entries:
   reason: a step that lowers J2 by less than ordering.STRICT (relative) is no decrease
   deviation: 'The padded start h_{n+1} = 0 is stationary (Ritz stall, table2 docstring): the order evolution stalls at some
     n under this family (calibration families .. J2 .. table2).'
+  same_as: ordering_ritz_strictly_decreasing
   finding: ritz_stall
 - id: family_ritz45_below_third_tip_force
   result: calibration
@@ -2823,6 +3096,7 @@ entries:
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
     - a: {key: families, index: ["torque + rate noise + tip force", J2, table2, 4]}
       b: {key: families, index: ["torque + rate noise + tip force", J2, third_order]}
+  same_as: ordering_ritz45_third
   finding: ritz_stall
 - id: family_near_2_8_tip_force
   result: calibration
@@ -2840,6 +3114,79 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: '''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
+  same_as: ordering_near_2_8
+- id: basis_cf_h2_not_spr
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", h2_optimum_spr]
+  quantity: 'unconstrained H2 controller is SPR (clamped-free basis, tip-force family)'
+  value: false
+  printed: 'not SPR'
+  unit: ''
+  source: 'Sec. 4'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): boolean (the same statement as h2_not_spr)'
+  deviation: 'Under the clamped-free pair too the unconstrained H2 optimum is SPR (calibration families_by_basis).'
+  finding: weights_unprinted
+- id: basis_cf_ritz45_below_third
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", ritz45_below_third]
+  quantity: 'Ritz n = 4 and 5 below the third-order design (clamped-free basis, tip-force family)'
+  value: true
+  printed: 'reduced more than the controller of Section 5.1'
+  unit: ''
+  source: 'Sec. 5.2.1'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): boolean (the same statement as ordering_ritz45_third)'
+  deviation: 'The Ritz n = 4 optimum equals the n = 3 one (Ritz stall) and stays above the third-order design in the clamped-free basis too.'
+  finding: ritz_stall
+  resolution:
+    band:
+      rel: 1.0e-4
+      reason: core.decide.J2_BAND, the stated resolution of the J2 searches (SLSQP and L-BFGS-B in flat valleys, 5x the
+        largest J2 spread measured between BLAS kernels); tests/test_check.py holds it equal to J2_BAND
+    less:
+    - a: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, table2, 3]}
+      b: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, third_order]}
+    - a: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, table2, 4]}
+      b: {key: families_by_basis, index: [clamped_free, "torque + rate noise + tip force", J2, third_order]}
+- id: basis_cf_ritz_strictly_decreasing
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", ritz_strictly_decreasing]
+  quantity: 'Ritz J2 strictly decreasing in n = 1..5 (clamped-free basis, tip-force family)'
+  value: true
+  printed: 'J2 = 2.9226, 2.8656, 2.8497, 2.8043, 2.7925'
+  unit: ''
+  source: 'Sec. 5.2.1, Table 2'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): a step that lowers J2 by less than ordering.STRICT (relative) is no decrease'
+  deviation: 'The order evolution stalls at n = 2 and n = 4 in the clamped-free basis as in the model basis (the padded start is stationary).'
+  finding: ritz_stall
+- id: basis_cf_near_2_8
+  result: calibration
+  key: families_by_basis
+  index: [clamped_free, "torque + rate noise + tip force", near_2_8]
+  quantity: 'every SPR design |J2 - 2.8| < 0.15 (clamped-free basis, tip-force family)'
+  value: true
+  printed: 'in the range of J2 = 2.8'
+  unit: ''
+  source: 'Sec. 7'
+  kind: prediction
+  compare: bool
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: exact
+  reason: 'under the other admissible pair of the criterion (clamped-free basis, tip-force family, its weights fitted in that basis; calibration admissible_pairs): ''in the range of 2.8'' read as |J2 - 2.8| < 0.15'
 - id: spread_table2_n5_map_stable
   result: design_spread
   key: table2_n5
@@ -2888,3 +3235,87 @@ entries:
     rel: 0
   tolerance_rule: exact
   reason: 'the robustness claim tested on the worst member of the set (parameters.yaml design_spread.claim_design: worst), on the map of ws_spr_designs_robust: no cell unstable for any member'
+# Issue 29, item 7: time-response claims. Each threshold below is a reading of the paper's words,
+# committed in this form before the code that computes its quantity existed (criteria.yaml
+# time_response_readings: the commit that added these rows, then src/replicate/forbes2011/time_response.py).
+- id: table2_n45_tip_identical
+  result: table2
+  key: tip_difference_published
+  index: 3
+  quantity: "max over the run of |rho_4(t) - rho_5(t)| / |rho(0)|: nominal tip positions of the printed n = 4 and n = 5 controllers from [rho(0), rho'(0)] = [pi/4, 1]"
+  value: 0.0
+  printed: "The system response as controlled by the n=4 and n=5 order controllers is almost identical"
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.05}}
+  reason: "'almost identical' read as: the two printed controllers' nominal tip-position responses (responses_published, the curves of Fig. 6) differ by at most 5 % of the initial tip position rho(0) = pi/4 at every sample of the run (0..12 s). 5 %: at Fig. 6's scale, where the curves span rho(0), two curves closer than 5 % of the plotted range read as one line. The threshold was fixed before the difference was computed; the printed designs' settling times (table2 settling_published) had been quoted in issue 29 and are the other reading (table2_n45_settling_close)"
+- id: table2_n45_rate_identical
+  result: table2
+  key: tip_rate_difference_published
+  index: 3
+  quantity: "max over the run of |rho'_4(t) - rho'_5(t)| / |rho'(0)|: nominal tip rates of the printed n = 4 and n = 5 controllers from [pi/4, 1]"
+  value: 0.0
+  printed: "The system response as controlled by the n=4 and n=5 order controllers is almost identical"
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  tolerance: {abs: 0.05, rel: 0}
+  tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.05}}
+  reason: "the same reading as table2_n45_tip_identical for the tip rate, the other curve of Fig. 6: at most 5 % of the initial tip rate rho'(0) = 1 m/s at every sample of the run. Fixed before the difference was computed"
+- id: table2_n45_settling_close
+  result: table2
+  key: settling_ratio_published
+  index: 3
+  quantity: "2 % settling time of the printed n = 5 controller over that of n = 4 (nominal, from [pi/4, 1])"
+  value: 1.0
+  printed: "The system response as controlled by the n=4 and n=5 order controllers is almost identical"
+  unit: ''
+  source: Sec. 5.2.1 (Fig. 6)
+  kind: prediction
+  tolerance: {abs: 0.1, rel: 0}
+  tolerance_rule: {reason: reading of words, words: almost identical, threshold: {abs: 0.1}}
+  reason: "the second reading of 'almost identical' (issue 29's): the settling times (2 % band, evaluation.response_metrics) agree within 10 %, either way. Not blind: issue 29 quoted the printed designs' settling times before this row was written"
+  deviation: "the printed n = 5 design settles at 0.675 times the n = 4 design's settling time (2.73 s against 4.05 s, table2 settling_published), outside 10 %; its responses differ by at most 0.7 % of rho(0) (table2_n45_tip_identical), so the band statistic, not the curves, separates them"
+  finding: settling_band_sensitive
+- id: twolink_decoupled_residual_x_vibration
+  result: twolink_tracking
+  key: decoupled_over_full_order_residual_rate_x
+  quantity: "RMS of the tip x rate after the slew (t from t_b to the horizon, where the desired rate is zero), decoupled design over full-order design; nominal payload, feedforward + feedback (Figs. 10, 14)"
+  value: 2.0
+  printed: "there is a residual vibration in the x direction of the manipulator (as shown in the velocity plot of Fig. 10), which is undesirable (Sec. 6.1.1); full order: with no residual vibration (Sec. 6.3.1)"
+  unit: ''
+  source: Secs. 6.1.1, 6.3.1 (Figs. 10, 14)
+  kind: prediction
+  compare: ge
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: {reason: reading of words, words: residual vibration (decoupled) against no residual vibration (full order), threshold: {abs: 0}}
+  reason: "the decoupled design's residual x vibration against the full order's none, read as: the RMS tip x rate once the slew has ended is at least twice the full order's (the threshold is the value 2, one-sided). Fixed before the residual rates were computed; the tracking errors of the three designs (twolink_tracking) had been printed once while reading the code"
+- id: twolink_ritz_full_same_time
+  result: twolink_tracking
+  key: ritz_n5_over_full_order_rms_error
+  quantity: "RMS tip tracking error |rho - rho_d| over the run, Ritz n = 5 design over full-order design; nominal payload, feedforward + feedback (Figs. 12, 14)"
+  value: 1.0
+  printed: "However, the performance of the variable-order and full-order SPR controller is essentially the same"
+  unit: ''
+  source: Sec. 6.3.1 (Figs. 12, 14)
+  kind: prediction
+  tolerance: {abs: 0.1, rel: 0}
+  tolerance_rule: {reason: reading of words, words: essentially the same, threshold: {abs: 0.1}}
+  reason: "'essentially the same' performance read as RMS tip tracking errors within 10 % of each other, either way. The threshold was fixed before this ratio was computed; the full order's RMS error (twolink_tracking full_order_tracking_rms_error) had been printed once while reading the code"
+- id: twolink_full_beats_decoupled_time
+  result: twolink_tracking
+  key: decoupled_over_full_order_rms_error
+  quantity: "RMS tip tracking error |rho - rho_d| over the run, decoupled design over full-order design; nominal payload, feedforward + feedback (Figs. 10, 14)"
+  value: 1.25
+  printed: "The full-order SPR controller outperforms the diagonal-decoupled SPR controller significantly"
+  unit: ''
+  source: Sec. 6.3.1 (Figs. 10, 14)
+  kind: prediction
+  compare: ge
+  tolerance: {abs: 0, rel: 0}
+  tolerance_rule: {reason: reading of words, words: outperforms significantly, threshold: {abs: 0}}
+  reason: "'outperforms ... significantly' read as the decoupled design's RMS tip tracking error at least 25 % above the full order's (the threshold is the value 1.25, one-sided). Not blind: both RMS errors (twolink_tracking decoupled_tracking_rms_error, full_order_tracking_rms_error) had been printed once while reading the code, before this row was written"
+  deviation: "our decoupled design tracks the slew with a smaller RMS tip error than our full order (0.75 times it): our decoupled optimum (J2 81.9) is not the printed one (5538.3361) and is nearly as good as the full order in J2 too, so the printed design's poor time response cannot be tested on it"
+  finding: decoupled_J2_unexplained

@@ -27,13 +27,17 @@ PAPER = Paper(
                               "coordinates"),),
               summary="""clamped_free_basis clamped_frequencies convergence natural_frequencies plant_order
                          pr_at_mu08 pr_at_mu1 premise_mu08 premise_mu1 table1 total_inertia"""),
-        Entry("forbes2011", "calibration", options=OPTION_WORKERS,
-              summary="""J2_at_published J2_published channel_H2_squared criterion_choice
+        Entry("forbes2011", "calibration",
+              options={**OPTION_WORKERS, "redesign": {
+                  "enum": ["needed", "all"],
+                  "description": "designs of the pairs (basis, family) outside the model's basis: 'needed' (default: "
+                                 "the pairs the criterion could still choose or tabulate) or 'all'"}},
+              summary="""J2_at_published J2_published admissible_pairs basis basis_scaling channel_H2_squared criterion_choice
                          criterion_choice_by_gain_threshold every_family_matches_fit families family
-                         family_names finite_gains_by_family full_below_third_by_family
+                         family_names families_by_basis finite_gains_by_family full_below_third_by_family
                          full_order_le_third_order_by_family h2_optimum_spr_by_family lambda
                          max_abs_relative_residual max_gain_by_family max_rel_err_by_family near_2_8_by_family
-                         primary primary_is_criterion_choice primary_meets_criterion relative_residual
+                         primary primary_hard_points primary_is_criterion_choice primary_meets_criterion redesigned_pairs relative_residual
                          ritz45_below_third_by_family ritz_strictly_decreasing_by_family
                          sensitivity_dlnJ2_dlnweight spr_active_by_family stationarity_residual trend_preserved
                          weights_fitted weights_used weights_used_match_fit"""),
@@ -51,7 +55,8 @@ PAPER = Paper(
                          flatness h_optimized n no_improvement optimized optimized_not_worse_than_published
                          optimized_start overshoot_decreasing_published overshoot_published published
                          robustness_map_n5 rolloff_frequency_optimized settling_decreasing_published
-                         settling_published spr_certified spr_certified_published"""),
+                         settling_published settling_ratio_published spr_certified spr_certified_published
+                         tip_difference_published tip_rate_difference_published"""),
         Entry("forbes2011", "third_order", logs=("responses",), systems=True, needs=("calibration",),
               summary="""J2 J2_by_family J2_start Kp a b c closed_loop_poles controller_order converged
                          dc_gain_db family hurwitz k1 k2 k3 kyp_feasible kyp_solver kyp_status lim_w2_re_g
@@ -60,8 +65,9 @@ PAPER = Paper(
                          spr_slack tip_mass_x1.5 tip_mass_x1.5_overshoot_increases
                          tip_mass_x1.5_settling_increases tip_mass_x1.5_stable"""),
         Entry("forbes2011", "full_order", logs=("responses",), systems=True, needs=("calibration",),
-              summary="""J2 J2_by_family J2_eq7 J2_eq7_by_family Kp closed_loop_poles controller_order converged
-                         dc_gain_db eq7_converged eq7_x family hurwitz kyp_feasible kyp_solver kyp_status
+              summary="""J2 J2_by_family J2_eq7 J2_eq7_best J2_eq7_best_by_family J2_eq7_by_family Kp
+                         closed_loop_poles controller_order converged dc_gain_db eq7_below_third_by_family
+                         eq7_best_converged_by_family eq7_best_start_by_family eq7_converged eq7_x family hurwitz kyp_feasible kyp_solver kyp_status
                          le_every_ritz_every_family le_third_order_every_family lim_w2_re_g min_re_g nominal
                          omega_min_re_g robustness_map rolloff_frequency settling_time_nominal slowest_pole
                          spr_certified spr_frequency starts tip_mass_x1.5 tip_mass_x1.5_overshoot_increases
@@ -83,8 +89,9 @@ PAPER = Paper(
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
         Entry("forbes2011", "ordering", data=(), needs=_SINGLE,
-              summary="""J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
-                         full_order_below_third_order full_order_le_third_order h2_below_every_spr_design
+              summary="""best_not_observer_based_J2 full_order_is_h2_optimum not_observer_based_reaches_optimum
+                         J2_eq7 J2_full_order J2_h2_optimal J2_ritz J2_third_order all_spr_designs_near_2_8
+                         eq7_below_third_order full_order_below_third_order full_order_le_third_order h2_below_every_spr_design
                          ritz_decrease_per_order ritz_n4_n5_below_third_order ritz_strictly_decreasing
                          spread_of_spr_designs"""),
         Entry("forbes2011", "weights_sensitivity", needs=("calibration",),

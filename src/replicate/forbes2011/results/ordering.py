@@ -25,7 +25,7 @@ def compute(options, data_dir, needs) -> Result:
         Unused (nothing is read from ``data/forbes2011/``).
     needs : dict
         ``values`` of ``table2`` (``J2_optimized``), ``third_order``, ``full_order`` and
-        ``h2_optimal`` (``J2``).
+        ``h2_optimal`` (``J2``; ``full_order`` also ``J2_eq7_best``).
 
     Returns
     -------
@@ -53,9 +53,25 @@ def compute(options, data_dir, needs) -> Result:
     # printed J2: full order 2.8049 < third order 2.8293. "<=" holds by construction (the
     # full-order search starts from the embedded third-order design); "<" is the claim
     v.add("full_order_below_third_order", bool(fo["J2"] < t3["J2"]), "bool (J2 full order < third order)")
+    # the same printed ordering for the paper's own parameterization, eq. (7) (full_order
+    # J2_eq7_best: the better eq. (7) optimum of the primary family). eq. (7) does not contain
+    # the third-order design, so nothing guarantees "<=" here (issue 29, item 3)
+    v.add("J2_eq7", fo["J2_eq7_best"], "[-] (full_order J2_eq7_best)")
+    v.add("eq7_below_third_order", bool(fo["J2_eq7_best"] < t3["J2"]), "bool (J2 eq. (7) < third order)")
     v.add("full_order_le_third_order", bool(fo["J2"] <= t3["J2"]),
           "bool (J2 full order <= third order, exactly: the embedded third-order design is a reference of the "
           "full-order search's selection, families._best_of)")
+    # Sec. 7: "the evidence put forth in this paper suggests that an optimal SPR controller does
+    # not have to be observer-based": a design that is not observer-based (the Ritz and third-order
+    # controllers, of order below the plant's) reaches the lowest SPR J2 (the full-order search,
+    # which contains the observer-based ones) within the searches' resolution
+    best_low = min(ritz + [t3["J2"]])
+    v.add("best_not_observer_based_J2", float(best_low), "(lowest J2 of the Ritz and third-order designs)")
+    v.add("not_observer_based_reaches_optimum", bool(best_low <= fo["J2"] * (1 + J2_BAND)),
+          "bool (lowest Ritz or third-order J2 within core.decide.J2_BAND of the full-order J2)")
+    v.add("full_order_is_h2_optimum", bool(abs(fo["J2"] - h2["J2"]) <= J2_BAND * h2["J2"]),
+          "bool (the best full-order SPR design's J2 within core.decide.J2_BAND of the unconstrained H2 optimum: "
+          "the observer-based LQG controller is itself SPR-optimal)")
     # Sec. 7: "all very close, in the range of J2 = 2.8"
     v.add("spread_of_spr_designs", float(max(spr) - min(spr)), "")
     v.add("all_spr_designs_near_2_8", bool(all(abs(j - 2.8) < 0.15 for j in spr)),
