@@ -1,20 +1,20 @@
 # Damaren 2000, three-disk torsional apparatus (Educational Control Products model 205).
 # Every value in SI units; "source" says where the paper prints it (in its units).
 apparatus:
-  J1: {value: 0.508e-3, unit: kg m^2, source: "Table 1 (0.508 g m^2)"}
-  J2: {value: 0.008e-3, unit: kg m^2, source: "Table 1 (0.008 g m^2)"}
-  J3: {value: 18.725e-3, unit: kg m^2, source: "Table 1 (18.725 g m^2)"}
-  k1: {value: 2.8, unit: N m/rad, source: "Table 1"}
-  k2: {value: 2.7, unit: N m/rad, source: "Table 1"}
+  J1: {value: 0.508e-3, unit: kg m^2, printed: "0.508", printed_unit: g m^2, source: "Table 1 (0.508 g m^2)"}
+  J2: {value: 0.008e-3, unit: kg m^2, printed: "0.008", printed_unit: g m^2, source: "Table 1 (0.008 g m^2)"}
+  J3: {value: 18.725e-3, unit: kg m^2, printed: "18.725", printed_unit: g m^2, source: "Table 1 (18.725 g m^2)"}
+  k1: {value: 2.8, unit: N m/rad, printed: "2.8", printed_unit: N m/rad, source: "Table 1"}
+  k2: {value: 2.7, unit: N m/rad, printed: "2.7", printed_unit: N m/rad, source: "Table 1"}
 controller:
-  Kd: {value: 0.605, unit: N m s/rad, source: "Sec. 5 prints K_d = 0.605 N m s/rad/s; a gain from s_mu [rad/s] to torque [N m] is in N m s/rad (errata.yaml: kd_units)"}
-  Lambda: {value: 11.3, unit: 1/s, source: "Sec. 5 (Lambda = 11.3 s^-1)"}
-  Ts: {value: 0.003536, unit: s, source: "Sec. 5 (sampling period)"}
-  Gamma: {value: 12.4e-3, unit: kg m^2 s^2, source: "Sec. 5 (Gamma = 12.4 g m^2 s^2)"}
-  encoder_counts: {value: 16000, unit: counts/rev, source: "Sec. 5 (4000 x 4 counts per revolution)"}
+  Kd: {value: 0.605, unit: N m s/rad, printed: "0.605", printed_unit: N m s/rad/s, source: "Sec. 5 prints K_d = 0.605 N m s/rad/s; a gain from s_mu [rad/s] to torque [N m] is in N m s/rad (errata.yaml: kd_units)"}
+  Lambda: {value: 11.3, unit: 1/s, printed: "11.3", printed_unit: s^-1, source: "Sec. 5 (Lambda = 11.3 s^-1)"}
+  Ts: {value: 0.003536, unit: s, printed: "0.003536", printed_unit: s, source: "Sec. 5 (sampling period)"}
+  Gamma: {value: 12.4e-3, unit: kg m^2 s^2, printed: "12.4", printed_unit: g m^2 s^2, source: "Sec. 5 (Gamma = 12.4 g m^2 s^2)"}
+  encoder_counts: {value: 16000, unit: counts/rev, printed: "4000x4", printed_unit: counts/rev, source: "Sec. 5 (4000 x 4 counts per revolution)"}
 trajectory:
-  amplitude: {value: 3.141592653589793, unit: rad, source: "Sec. 5 (0 -> 180 deg)"}
-  T: {value: 1.0, unit: s, source: "Sec. 5 (T = 1 s each way, period 2 s)"}
+  amplitude: {value: 3.141592653589793, unit: rad, printed: "180", printed_unit: deg, source: "Sec. 5 (0 -> 180 deg)"}
+  T: {value: 1.0, unit: s, printed: "1", printed_unit: s, source: "Sec. 5 (T = 1 s each way, period 2 s)"}
 # Choices the paper leaves open. Each has its reason; the sensitivity is computed by the
 # result named in "sensitivity" and reported there.
 choices:
@@ -139,10 +139,23 @@ choices:
       written (they are the paper); no value of the model was computed under it. Applied to
       the printed pairs (a consistency row, shown) and to the sampled-data model's mu_cr
       against its mu* in all ten rows (the prediction row that decides the claim).
-# Table 2: inertia configurations [g m^2] as printed (converted to SI in params.py).
+# Table 2: inertia configurations [g m^2] as printed (converted to SI in params.py); "printed": the
+# digits as Table 2 prints them (1.900 keeps its zeros), printed_unit their unit (issue 31, item 1).
 table2_configurations:
   source: "Table 2"
   unit: g m^2
+  printed_unit: g m^2
+  printed:
+    - ["0.508", "0.008", "18.725"]
+    - ["2.408", "0.008", "18.725"]
+    - ["6.233", "0.008", "18.725"]
+    - ["9.083", "0.008", "18.725"]
+    - ["14.283", "0.008", "18.725"]
+    - ["19.233", "1.908", "18.725"]
+    - ["2.408", "0.008", "1.900"]
+    - ["19.233", "0.008", "9.438"]
+    - ["7.083", "0.008", "1.900"]
+    - ["17.483", "0.008", "1.900"]
   rows:
     - [0.508, 0.008, 18.725]
     - [2.408, 0.008, 18.725]

@@ -1,19 +1,19 @@
 # Forbes & Damaren 2011, single-link flexible manipulator (Sec. 3.2, Sec. 5, Table 1).
 # SI units throughout; "source" says where the paper prints it.
 link:
-  L: {value: 1.0, unit: m, source: "Table 1"}
-  m: {value: 1.0, unit: kg, source: "Table 1 (link mass; uniform, rho = m/L)"}
-  E: {value: 70.0e+9, unit: Pa, source: "Table 1"}
-  h: {value: 0.075, unit: m, source: "Table 1 (75 mm)"}
-  w: {value: 0.002, unit: m, source: "Table 1 (2 mm)"}
-  I: {value: 5.0e-11, unit: m^4, source: "Table 1 (I = h w^3/12 = 5e-11 m^4)"}
-  m_hub: {value: 1.0, unit: kg, source: "Table 1 (sits on the joint axis: no effect on the planar rotation)"}
-  J_hub: {value: 3.125e-4, unit: kg m^2, source: "Table 1"}
-  m_tip: {value: 1.5, unit: kg, source: "Table 1 (point mass, no rotary inertia printed)"}
+  L: {value: 1.0, unit: m, printed: "1", printed_unit: m, source: "Table 1"}
+  m: {value: 1.0, unit: kg, printed: "1", printed_unit: kg, source: "Table 1 (link mass; uniform, rho = m/L)"}
+  E: {value: 70.0e+9, unit: Pa, printed: "70e9", printed_unit: Pa, source: "Table 1"}
+  h: {value: 0.075, unit: m, printed: "75", printed_unit: mm, source: "Table 1 (75 mm)"}
+  w: {value: 0.002, unit: m, printed: "2", printed_unit: mm, source: "Table 1 (2 mm)"}
+  I: {value: 5.0e-11, unit: m^4, printed: "5e-11", printed_unit: m^4, source: "Table 1 (I = h w^3/12 = 5e-11 m^4)"}
+  m_hub: {value: 1.0, unit: kg, printed: "1", printed_unit: kg, source: "Table 1 (sits on the joint axis: no effect on the planar rotation)"}
+  J_hub: {value: 3.125e-4, unit: kg m^2, printed: "3.125e-4", printed_unit: kg m^2, source: "Table 1"}
+  m_tip: {value: 1.5, unit: kg, printed: "1.5", printed_unit: kg, source: "Table 1 (point mass, no rotary inertia printed)"}
 control:
-  mu: {value: 0.8, unit: "", source: "Sec. 3.2 (mu = 0.8)"}
-  rho0: {value: 0.7853981633974483, unit: m, source: "Sec. 5 (rho_{mu=1}(0) = pi/4 m)"}
-  rhodot0: {value: 1.0, unit: m/s, source: "Sec. 5 (rho_dot_{mu=1}(0) = 1 m/s)"}
+  mu: {value: 0.8, unit: "", printed: "0.8", printed_unit: "", source: "Sec. 3.2 (mu = 0.8)"}
+  rho0: {value: 0.7853981633974483, unit: m, printed: "pi/4", printed_unit: m, source: "Sec. 5 (rho_{mu=1}(0) = pi/4 m)"}
+  rhodot0: {value: 1.0, unit: m/s, printed: "1", printed_unit: m/s, source: "Sec. 5 (rho_dot_{mu=1}(0) = 1 m/s)"}
 # Choices the paper leaves open, each with its reason.
 choices:
   basis:
@@ -135,7 +135,7 @@ optimizer:
 robustness:
   # Perturbed plants (tip mass x1.5, the map) keep the nominal assumed modes and change only
   # the physical values in M and K; the controller and Kp are those of the nominal design.
-  tip_mass_factor: {value: 1.5, unit: "", source: "Sec. 5.1 (tip mass increased 1.5 times)"}
+  tip_mass_factor: {value: 1.5, unit: "", printed: "1.5", printed_unit: "", source: "Sec. 5.1 (tip mass increased 1.5 times)"}
   map_tip_mass: {value: [0.25, 4.0], unit: "", reason: "tip-mass multipliers of the robustness map (log-spaced)"}
   map_EI: {value: [0.25, 4.0], unit: "", reason: "stiffness (EI) multipliers of the robustness map (log-spaced)"}
   map_points: {value: 15, unit: "", reason: "15 x 15 grid: the map runs in ~0.5 s per design"}

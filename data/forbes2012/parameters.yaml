@@ -3,19 +3,19 @@
 # textbook material constant; "choice" = the paper leaves it open, the reason is given;
 # "calibrated" = fitted (the fit, its targets and its code are named).
 link:
-  length: {value: 0.210, unit: m, source: "Sec. V-A: 210.00 mm long"}
-  thickness: {value: 1.27e-3, unit: m, source: "Sec. V-A: 1.27 mm thick"}
-  height: {value: 76.20e-3, unit: m, source: "Sec. V-A: 76.20 mm high"}
+  length: {value: 0.210, unit: m, printed: "210.00", printed_unit: mm, source: "Sec. V-A: 210.00 mm long"}
+  thickness: {value: 1.27e-3, unit: m, printed: "1.27", printed_unit: mm, source: "Sec. V-A: 1.27 mm thick"}
+  height: {value: 76.20e-3, unit: m, printed: "76.20", printed_unit: mm, source: "Sec. V-A: 76.20 mm high"}
   youngs_modulus: {value: 2.0e+11, unit: Pa, source: "handbook: carbon steel E = 200 GPa (the paper says 'steel' only)"}
   density: {value: 7850.0, unit: kg/m^3, source: "handbook: carbon steel 7850 kg/m^3"}
-  payload_mass: {value: 0.6, unit: kg, source: "Sec. V-A: payload mass 0.6 kg"}
-  hub_inertia: {value: 6.4e-2, unit: kg m^2, source: "Sec. V-A: hub inertia (including the gearbox) 6.4e-2 kg m^2"}
+  payload_mass: {value: 0.6, unit: kg, printed: "0.6", printed_unit: kg, source: "Sec. V-A: payload mass 0.6 kg"}
+  hub_inertia: {value: 6.4e-2, unit: kg m^2, printed: "6.4e-2", printed_unit: kg m^2, source: "Sec. V-A: hub inertia (including the gearbox) 6.4e-2 kg m^2"}
   n_elements: {value: 12, unit: "", source: "choice: Hermite cubic beam elements; 12 give the first two modes to < 1e-6 relative (tests)"}
 loop:
-  mu: {value: 0.6, unit: "", source: "Sec. V-A: mu = 0.6 is used"}
-  Kp: {value: 20.0, unit: N/m, source: "Sec. V-A: K_p = 20 N/m"}
-  omega_f: {value: 45.0, unit: rad/s, source: "Sec. V-A, eq. (6): omega_f = 45 rad/s"}
-  zeta_f: {value: 1.15, unit: "", source: "Sec. V-A, eq. (6): zeta_f = 1.15"}
+  mu: {value: 0.6, unit: "", printed: "0.6", printed_unit: "", source: "Sec. V-A: mu = 0.6 is used"}
+  Kp: {value: 20.0, unit: N/m, printed: "20", printed_unit: N/m, source: "Sec. V-A: K_p = 20 N/m"}
+  omega_f: {value: 45.0, unit: rad/s, printed: "45", printed_unit: rad/s, source: "Sec. V-A, eq. (6): omega_f = 45 rad/s"}
+  zeta_f: {value: 1.15, unit: "", printed: "1.15", printed_unit: "", source: "Sec. V-A, eq. (6): zeta_f = 1.15"}
   n_modes: {value: 2, unit: "", source: "choice: N_e = 2 flexible modes in eq. (5); Figs. 3-4 show two modes (19.6, 66.0 rad/s)"}
   # tau = input_lever * u. Eq. (5) defines u = tau / J_theta (input_lever = J_theta = 0.21 m);
   # with that scaling the printed inertias give |g1| ~ 0.066 m/(N s) beyond omega_c, 13 times
@@ -41,25 +41,25 @@ calibrated:
   modal_damping: {value: 0.01, unit: "", source: "choice: 1 % modal damping (not printed); not fitted: its spread is reported instead (hybrid_parameters sensitivity 0.005-0.02; margins margins_vs_modal_damping_fixed_controllers 0.8-1.2 % with the controllers held fixed, max_pole_real_vs_modal_damping 0.5-5 % redesigned)"}
   hub_damping: {value: 0.122950015, unit: N m s/rad, source: "calibrated: omega_c of g1 fitted to 8.25 rad/s (Sec. V-B, Fig. 3)"}
 hybrid:
-  omega_c: {value: 8.25, unit: rad/s, source: "Sec. V-B: omega_c chosen to be 8.25 rad/s (design input)"}
-  gamma1: {value: 0.85, unit: m/(N s), source: "Sec. V-B: gamma_1 chosen to be 0.85 m/(N s) (design input)"}
+  omega_c: {value: 8.25, unit: rad/s, printed: "8.25", printed_unit: rad/s, source: "Sec. V-B: omega_c chosen to be 8.25 rad/s (design input)"}
+  gamma1: {value: 0.85, unit: m/(N s), printed: "0.85", printed_unit: m/(N s), source: "Sec. V-B: gamma_1 chosen to be 0.85 m/(N s) (design input)"}
   # The design (design_method gkyp) imposes both band constraints exactly, as LMIs of the
   # generalized KYP lemma (replicate.core.gkyp; one SDP in cvxpy): no grid, no back-off.
   # gamma_margin, grid_points and grid_max belong to the gridded SOCP, which benchmarks/bench_forbes2012.py
   # runs for comparison and hybrid.claims uses only as a relaxation (an infeasibility certificate).
   delta_min: {value: 1.0e-3, unit: N s/m, source: "choice: delta_2 > 0 enforced as Re g2 >= 1e-3 on |w| <= omega_c (a strict inequality needs a floor); active only if the optimum would touch 0"}
   gamma_margin: {value: 0.02, unit: "", source: "choice (SOCP only): gamma_1 gamma_2 <= 1 - 0.02 on the grid (benchmark: without it the grid solution violates the true constraint between grid points, and with the fitted weights it does even with it); the GKYP design needs none"}
-  omega_o: {value: 100.0, unit: rad/s, source: "Sec. V-C: fourth-order Butterworth w(s), omega_o = 100 rad/s"}
+  omega_o: {value: 100.0, unit: rad/s, printed: "100", printed_unit: rad/s, source: "Sec. V-C: fourth-order Butterworth w(s), omega_o = 100 rad/s"}
   filter_order: {value: 4, unit: "", source: "Sec. V-C: fourth-order lowpass Butterworth"}
-  omega_o_alternative: {value: 30.0, unit: rad/s, source: "Sec. V-E: omega_o = 30 rad/s 'did not perform as well'"}
+  omega_o_alternative: {value: 30.0, unit: rad/s, printed: "30", printed_unit: rad/s, source: "Sec. V-E: omega_o = 30 rad/s 'did not perform as well'"}
   grid_points: {value: 600, unit: "", source: "choice (SOCP only): log grid points per band for the gridded convex program"}
   grid_max: {value: 1.0e+4, unit: rad/s, source: "choice (SOCP only): top of the finite-gain band grid"}
   solver: {value: CLARABEL, unit: "", source: "choice: interior-point conic solver shipped with cvxpy 1.9 (SDP and SOCP)"}
   design_method: {value: gkyp, unit: "", source: "choice: the generalized KYP lemma (Iwasaki and Hara 2005; the paper's ref. [21] and closing remarks ask for an LMI formulation) makes the hybrid design one exact SDP, linear in C because A*, B* are fixed"}
   lmi_eps: {value: 1.0e-9, unit: "", source: "choice: both LMIs imposed as <= -1e-9 I in the SDP's normalized units (frequency / omega_c, gain / (1/gamma1)), so rounding cannot turn <= into a violated strict inequality; the grid-free certificate checks the result"}
 h2:
-  D12: {value: 0.1, unit: "", source: "Sec. V-C: D12^T D12 = 1e-2"}
-  D21: {value: 0.01, unit: "", source: "Sec. V-C: D21 D21^T = 1e-4"}
+  D12: {value: 0.1, unit: "", printed: "1e-2", printed_unit: "", printed_power: 2, source: "Sec. V-C: D12^T D12 = 1e-2"}
+  D21: {value: 0.01, unit: "", printed: "1e-4", printed_unit: "", printed_power: 2, source: "Sec. V-C: D21 D21^T = 1e-4"}
   # B1 = [sigma_d B2, 0] (a force disturbance at the input, unit-intensity sensor noise
   # through D21 = [0, 0.01]); C1 = [q_p C_rho_mu; q_v C_rho_mu_dot; 0], D12 = [0; 0; 0.1].
   # Not printed: fitted by replicate.forbes2012.weight_fit (run by hand, outside the DAG; Nelder-Mead
@@ -91,10 +91,10 @@ scaling:
   other_q_p: {value: 2233.89622, unit: 1/m, source: "calibrated: weight_fit (u = tau / J_theta)"}
   other_q_v: {value: 6.07558126, unit: s/m, source: "calibrated: weight_fit (u = tau / J_theta)"}
 trajectory:
-  theta_a: {value: -0.7853981633974483, unit: rad, source: "Sec. V-D: theta_a = -pi/4"}
-  theta_b: {value: 0.7853981633974483, unit: rad, source: "Sec. V-D: theta_b = pi/4"}
-  t_f: {value: 2.0, unit: s, source: "Sec. V-D: t_f = 2 s"}
-  dwell: {value: 2.0, unit: s, source: "Sec. V-D: 2 s dwell between maneuvers"}
+  theta_a: {value: -0.7853981633974483, unit: rad, printed: "-pi/4", printed_unit: rad, source: "Sec. V-D: theta_a = -pi/4"}
+  theta_b: {value: 0.7853981633974483, unit: rad, printed: "pi/4", printed_unit: rad, source: "Sec. V-D: theta_b = pi/4"}
+  t_f: {value: 2.0, unit: s, printed: "2", printed_unit: s, source: "Sec. V-D: t_f = 2 s"}
+  dwell: {value: 2.0, unit: s, printed: "2", printed_unit: s, source: "Sec. V-D: 2 s dwell between maneuvers"}
 testbed:
   # The paper names these effects (Sec. V-D, E) but gives no numbers: all are choices.
   sample_time: {value: 1.0e-3, unit: s, source: "choice: 1 kHz, the usual Quanser real-time rate (not printed)"}

@@ -18,7 +18,8 @@ from typing import Any
 from replicate.errors import InputError
 
 __all__ = ["ParameterError", "load_yaml", "load_items", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT",
-           "NearOptimal", "near_optimal", "SAMPLERS"]
+           "NearOptimal", "near_optimal", "SAMPLERS", "PRINTED_UNITS", "parse_printed", "check_printed",
+           "printed_of", "resolve_path"]
 
 #: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
@@ -249,3 +250,165 @@ def near_optimal(doc: dict, path) -> NearOptimal:
     elif "axis_scale" in sec:
         raise ParameterError(f"{where}: key 'axis_scale' is for the sobol_local sampler only (sampler is {sampler!r})")
     return NearOptimal(tol, sampler, decades, points, seed, on, scale)
+
+
+#: the units a paper prints a parameter in (``printed_unit``): ``{printed unit: (SI unit, factor)}``,
+#: SI value = factor x printed number (issue 31, item 1). "N m s/rad/s" is Damaren 2000's K_d as
+#: printed: the number is the SI value in N m s/rad (errata.yaml kd_units).
+PRINTED_UNITS = {
+    "": ("", 1.0), "kg": ("kg", 1.0), "g": ("kg", 1e-3), "m": ("m", 1.0), "mm": ("m", 1e-3), "s": ("s", 1.0),
+    "s^-1": ("1/s", 1.0), "1/s": ("1/s", 1.0), "rad": ("rad", 1.0), "deg": ("rad", math.pi / 180.0),
+    "rad/s": ("rad/s", 1.0), "Hz": ("rad/s", 2.0 * math.pi), "kg m^2": ("kg m^2", 1.0), "g m^2": ("kg m^2", 1e-3),
+    "g m^2 s^2": ("kg m^2 s^2", 1e-3), "N m/rad": ("N m/rad", 1.0), "N m s/rad": ("N m s/rad", 1.0),
+    "N m s/rad/s": ("N m s/rad", 1.0), "N/m": ("N/m", 1.0), "m/(N s)": ("m/(N s)", 1.0), "Pa": ("Pa", 1.0),
+    "GPa": ("Pa", 1e9), "m^4": ("m^4", 1.0), "counts/rev": ("counts/rev", 1.0), "m/s": ("m/s", 1.0),
+}
+
+#: a printed number: decimal digits with an optional exponent ("0.508", "6.4e-2", "70e9"), an
+#: optional factor of pi ("pi/4", "-pi/4", "2pi"), or a product of two numbers ("4000x4")
+_PRINTED = __import__("re").compile(
+    r"^(?P<sign>[+-]?)(?:(?P<num>\d+\.?\d*(?:e[+-]?\d+)?)(?:x(?P<times>\d+))?)?(?P<pi>pi)?(?:/(?P<div>\d+))?$")
+
+
+def parse_printed(text) -> float | None:
+    """The number a ``printed`` string states (module :data:`_PRINTED`), or None when it is not
+    one."""
+    if not isinstance(text, str):
+        return None
+    m = _PRINTED.match(text.strip())
+    if m is None or not (m["num"] or m["pi"]):
+        return None
+    v = float(m["num"]) if m["num"] else 1.0
+    if m["times"]:
+        v *= float(m["times"])
+    if m["pi"]:
+        v *= math.pi
+    if m["div"]:
+        if float(m["div"]) == 0:
+            return None
+        v /= float(m["div"])
+    return -v if m["sign"] == "-" else v
+
+
+def _printed_leaves(printed, value, where):
+    """Pairs (printed string, SI number) of a node's ``printed`` and ``value`` (nested lists in step)."""
+    if isinstance(printed, list):
+        if not isinstance(value, list) or len(value) != len(printed):
+            raise ParameterError(f"{where}: 'printed' has {len(printed)} entries, the value "
+                                 f"{'is not a list' if not isinstance(value, list) else f'has {len(value)}'}")
+        out = []
+        for i, (p, v) in enumerate(zip(printed, value)):
+            out += _printed_leaves(p, v, f"{where}[{i}]")
+        return out
+    return [(printed, value, where)]
+
+
+def check_printed(doc, path) -> int:
+    """Every ``printed:`` of a parameters file against its SI value (issue 31, item 1): a node
+    ``{value (or rows), unit, printed, printed_unit[, printed_power]}`` holds when the printed
+    string parses as a number (:func:`parse_printed`), ``printed_unit`` is one of
+    :data:`PRINTED_UNITS` whose SI unit is the node's ``unit``, and factor x number^power equals
+    the value to 1e-9 relative. Returns the count of printed numbers; a problem is one line
+    (:class:`ParameterError`) naming file, key and the two numbers."""
+    count = 0
+
+    def walk(node, where):
+        nonlocal count
+        if not isinstance(node, dict):
+            return
+        if "printed" in node or "printed_unit" in node:
+            count += _check_node(node, where, path)
+        for k, v in node.items():
+            if isinstance(v, dict):
+                walk(v, f"{where}.{k}" if where else str(k))
+
+    walk(doc, "")
+    return count
+
+
+def _check_node(node, where, path) -> int:
+    w = f"{path}: key '{where}'"
+    if "printed" not in node or "printed_unit" not in node:
+        raise ParameterError(f"{w}: 'printed' and 'printed_unit' go together (one is missing)")
+    pu = node["printed_unit"]
+    if pu not in PRINTED_UNITS:
+        raise ParameterError(f"{w}: printed_unit {pu!r} is not a known printed unit (known: "
+                             f"{', '.join(repr(u) for u in PRINTED_UNITS)})")
+    si, factor = PRINTED_UNITS[pu]
+    unit = node.get("unit", "")
+    if unit == pu:  # a value kept in the printed unit (Damaren 2000's Table 2 rows, g m^2)
+        si, factor = unit, 1.0
+    if si != unit:
+        raise ParameterError(f"{w}: printed_unit {pu!r} is in {si!r}, the value's unit is {unit!r}")
+    power = node.get("printed_power", 1)
+    if isinstance(power, bool) or not isinstance(power, (int, float)) or power == 0:
+        raise ParameterError(f"{w}: printed_power must be a non-zero number, got {power!r}")
+    value = node["value"] if "value" in node else node.get("rows")
+    leaves = _printed_leaves(node["printed"], value, w)
+    for text, v, lw in leaves:
+        num = parse_printed(text)
+        if num is None:
+            raise ParameterError(f"{lw}: printed {text!r} is not a number as printed (digits, e.g. '0.508', "
+                                 f"'6.4e-2', 'pi/4', '4000x4')")
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ParameterError(f"{lw}: printed {text!r} needs a numeric value, got {v!r}")
+        # the value is factor x printed; with printed_power p the paper prints value^p (in its unit)
+        si_value = factor * num if power == 1 else (factor * num) ** (1.0 / power)
+        if not math.isclose(si_value, float(v), rel_tol=1e-9, abs_tol=0.0):
+            raise ParameterError(f"{lw}: printed {text!r} {pu} is {si_value:.10g} {si}, not the value {v!r}")
+    return len(leaves)
+
+
+def resolve_path(doc, dotted: str, where=""):
+    """The node a dotted path names in a parameters document (``apparatus.J2``,
+    ``table2_configurations.rows.5.1``): ``(quantity node, index path into its value)``. A
+    step through a ``{value: ...}`` or ``{rows: ...}`` node continues into the value. A bad
+    path is a one-line :class:`ParameterError`."""
+    parts = [p for p in str(dotted).split(".")]
+    node, i = doc, 0
+    while i < len(parts):
+        p = parts[i]
+        if isinstance(node, dict) and p in node and isinstance(node[p], dict):
+            node = node[p]
+            i += 1
+            if "value" in node and not isinstance(node["value"], dict):
+                break
+            if i < len(parts) and parts[i] == "rows" and "rows" in node:
+                break
+            continue
+        raise ParameterError(f"{where or 'parameters'}: dotted path {dotted!r} names no parameter "
+                             f"(no key {p!r} at {'.'.join(parts[:i]) or 'the top level'})")
+    if not (isinstance(node, dict) and ("value" in node or "rows" in node)):
+        raise ParameterError(f"{where or 'parameters'}: dotted path {dotted!r} names a section, not a parameter")
+    rest = parts[i:]
+    if rest and rest[0] == "rows":
+        rest = rest[1:]
+    value = node["value"] if "value" in node else node["rows"]
+    idx = []
+    for r in rest:
+        if not (r.isdigit() and isinstance(value, list) and int(r) < len(value)):
+            raise ParameterError(f"{where or 'parameters'}: dotted path {dotted!r}: no index {r!r} in "
+                                 f"{'a list of ' + str(len(value)) if isinstance(value, list) else 'a scalar'}")
+        value = value[int(r)]
+        idx.append(int(r))
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError(f"{where or 'parameters'}: dotted path {dotted!r} names {value!r}, not a number")
+    return node, tuple(idx)
+
+
+def printed_of(doc, dotted: str, where="") -> dict:
+    """What a dotted path's parameter is and how the paper prints it: ``{value (SI), unit,
+    printed (string or None), printed_unit, factor (SI per printed unit), power}`` (printed None:
+    a value the paper does not print, e.g. a handbook constant or a choice)."""
+    node, idx = resolve_path(doc, dotted, where)
+    value = node["value"] if "value" in node else node["rows"]
+    printed = node.get("printed")
+    for j in idx:
+        value = value[j]
+        printed = printed[j] if isinstance(printed, list) else None  # a list value needs a list of printed
+    pu = node.get("printed_unit")
+    si, factor = PRINTED_UNITS.get(pu, (node.get("unit", ""), 1.0)) if pu is not None else (node.get("unit", ""), 1.0)
+    if pu is not None and node.get("unit", "") == pu:
+        si, factor = pu, 1.0
+    return {"value": float(value), "unit": node.get("unit", si), "printed": printed if isinstance(printed, str) else None,
+            "printed_unit": pu, "factor": factor, "power": node.get("printed_power", 1)}

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from replicate import registry
 from replicate.config import SCHEMA, coerce_overrides, load_config, validate_config, validate_options
-from replicate.params import ParameterError, load_yaml
+from replicate.params import ParameterError, check_printed, load_yaml
 
 __all__ = ["load_config", "validate_config", "validate_options", "coerce_overrides", "validate_all",
            "validate_params", "validate_verdict_files", "validate_published_keys", "template_leftovers",
@@ -76,10 +76,12 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
         for rel in parameter_files(paper):  # then the shape (workflow/schemas/parameters.schema.json)
             data_file = Path(root) / "data" / rel
             if data_file.is_file():
+                doc = load_yaml(data_file)
                 try:
-                    validate_parameters(load_yaml(data_file), rel, data_file)
+                    validate_parameters(doc, rel, data_file)
                 except SchemaError as exc:
                     raise ParameterError(str(exc)) from None
+                check_printed(doc, data_file)  # printed digits against the SI values (issue 31, item 1)
         validate_published_keys(paper, validate_verdict_files(Path(root) / "data" / paper))
     warn_template_leftovers(cfg["papers"], root)
     if key is not None:

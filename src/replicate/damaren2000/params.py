@@ -164,7 +164,7 @@ def load(data_dir) -> Params:
     if loop != "ideal":  # the only torque loop the model implements
         raise ParameterError(f"{path}: key 'choices.torque_loop' must be 'ideal' (f is the commanded torque), "
                              f"got {loop!r}")
-    rows_doc = _section(doc, "table2_configurations", path, ("source", "unit", "rows"))
+    rows_doc = _section(doc, "table2_configurations", path, ("source", "unit", "rows", "printed", "printed_unit"))
     if rows_doc.get("unit") != "g m^2":  # rows are converted from g m^2 below
         raise ParameterError(f"{path}: key 'table2_configurations.unit' must be 'g m^2', got {rows_doc.get('unit')!r}")
     rows = rows_doc.get("rows")
