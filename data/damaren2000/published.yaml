@@ -250,6 +250,7 @@ entries:
     source: "Table 2, row 6"
     kind: experimental
     finding: zeta_per_configuration
+    counterfactual: {parameters: [table2_configurations.rows.5.0, table2_configurations.rows.5.1, table2_configurations.rows.5.2, apparatus.k1, apparatus.k2], pairs: [[table2_configurations.rows.5.0, table2_configurations.rows.5.2]]}
     spread: {result: near_optimal, key: members, index: mu_cr_6}
     tolerance: {abs: 0.015, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
@@ -267,6 +268,7 @@ entries:
     source: "Table 2, row 7"
     kind: experimental
     finding: zeta_per_configuration
+    counterfactual: {parameters: [table2_configurations.rows.6.0, table2_configurations.rows.6.1, table2_configurations.rows.6.2, apparatus.k1, apparatus.k2], pairs: [[table2_configurations.rows.6.0, table2_configurations.rows.6.2]]}
     spread: {result: near_optimal, key: members, index: mu_cr_7}
     tolerance: {abs: 0.015, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
@@ -298,6 +300,7 @@ entries:
     source: "Table 2, row 9"
     kind: experimental
     finding: zeta_per_configuration
+    counterfactual: {parameters: [table2_configurations.rows.8.0, table2_configurations.rows.8.1, table2_configurations.rows.8.2, apparatus.k1, apparatus.k2], pairs: [[table2_configurations.rows.8.0, table2_configurations.rows.8.2]]}
     spread: {result: near_optimal, key: members, index: mu_cr_9}
     tolerance: {abs: 0.015, rel: 0}
     tolerance_rule: {reason: calibrated fit residual, criterion: data/damaren2000/parameters.yaml choices.mu_cr_tolerance_rule, residual: {abs: 0.015}}
@@ -330,6 +333,7 @@ entries:
     source: "Sec. 3, after eq. (21), with mu* = 0.973 of Sec. 5"
     kind: prediction
     finding: mode2_not_at_mu_star
+    counterfactual: {parameters: [apparatus.J1, apparatus.J2, apparatus.J3, apparatus.k1, apparatus.k2]}
     tolerance: {abs: 0.0005, rel: 0}
     tolerance_rule: half-unit
     reason: "'all vibration modes' at mu*: mode 2's residue must vanish at the printed mu* too (mode 1's is passivity_limit_nominal); half a unit of the printed 0.973"
@@ -362,6 +366,9 @@ entries:
     source: "Sec. 3, after eq. (21)"
     kind: prediction
     finding: mode2_not_at_mu_star
+    counterfactual:
+      parameters: [apparatus.J1, apparatus.J2, apparatus.J3, apparatus.k1, apparatus.k2]
+      residual: {key: mode2_limit_minus_mu_star, compare: le, value: 0.0, why: "mode 2 is destabilized just above mu* only if its own passive limit is not above mu*"}
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "a yes/no statement over every mode and every mu above mu*, on the undamped eq. (40) model"
@@ -393,6 +400,9 @@ entries:
     source: "Sec. 3, end"
     kind: prediction
     finding: minimum_phase_beyond_mu_star
+    counterfactual:
+      parameters: [apparatus.J1, apparatus.J2, apparatus.J3, apparatus.k1, apparatus.k2]
+      residual: {key: nonminimum_phase_margin, compare: ge, value: 0.0, why: "the largest real part of G's zeros at mu* + 0.01 above the model result's threshold 1e-6 w_max"}
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "a yes/no statement ('one expects') over mu above mu*"
@@ -453,6 +463,7 @@ entries:
     source: "Sec. 5 (omega_2 = 113 Hz)"
     kind: prediction
     finding: omega2_table1
+    counterfactual: {parameters: [apparatus.J1, apparatus.J2, apparatus.J3, apparatus.k1, apparatus.k2]}
     tolerance: {abs: 0.5, rel: 0}
     tolerance_rule: half-unit
     reason: "printed 113 Hz: half a unit of the last printed digit (the 1 % used before is the paper's experimental validation, not the printing of the model's number)"
@@ -509,6 +520,12 @@ entries:
     source: "Sec. 5, after eq. (41)"
     kind: prediction
     finding: time_constant_undefined
+    counterfactual:
+      parameters: [controller.Gamma, controller.Kd, trajectory.T, trajectory.amplitude]
+      residual:
+        - {key: adaptation_time_constant_by_reading, index: "Gamma as printed in eq. (41)", reading: "Gamma as eq. (41) uses it", why: "the quasi-static time constant Kd / (Gamma <rho_d''^2>) of fig5 stands in for the simulated one (0.29 s against 0.21 s as printed)"}
+        - {key: adaptation_time_constant_by_reading, index: "eq. (39) as printed: (1 - mu) Gamma", reading: "eq. (39) as printed, (1 - mu) Gamma"}
+        - {key: adaptation_time_constant_by_reading, index: "eq. (39) corrected: Gamma / (1 - mu)", reading: "eq. (39) corrected, Gamma / (1 - mu)"}
     tolerance: {abs: 0.005, rel: 0}
     tolerance_rule: half-unit
     digits: "0.63"
@@ -601,6 +618,9 @@ entries:
     kind: experimental
     group: stable_below_mu_cr_literal
     finding: low_mu_collocated_rate_loop
+    counterfactual:
+      parameters: [controller.Kd, controller.Lambda, controller.Ts, table2_configurations.rows.0.0]
+      residual: {key: low_mu_rate_excess_by_choice, index: converged_delay0, compare: le, value: 0.0, why: "max over the rows of B0 / B_max - 1 (model.low_mu_lower_bound's closed form, a consistency row of the sampled model): every row stable down to mu = 0 when <= 0"}
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice converged_delay0 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
@@ -626,6 +646,9 @@ entries:
     kind: experimental
     group: stable_below_mu_cr_literal
     finding: low_mu_collocated_rate_loop
+    counterfactual:
+      parameters: [controller.Kd, controller.Lambda, controller.Ts, table2_configurations.rows.0.0]
+      residual: {key: low_mu_rate_excess_by_choice, index: converged_delay1, compare: le, value: 0.0, why: "max over the rows of B0 / B_max - 1 (model.low_mu_lower_bound's closed form, a consistency row of the sampled model): every row stable down to mu = 0 when <= 0"}
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice converged_delay1 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
@@ -645,6 +668,9 @@ entries:
     kind: experimental
     group: stable_below_mu_cr_literal
     finding: low_mu_collocated_rate_loop
+    counterfactual:
+      parameters: [controller.Kd, controller.Lambda, controller.Ts, table2_configurations.rows.0.0]
+      residual: {key: low_mu_rate_excess_by_choice, index: zero_delay0, compare: le, value: 0.0, why: "max over the rows of B0 / B_max - 1 (model.low_mu_lower_bound's closed form, a consistency row of the sampled model): every row stable down to mu = 0 when <= 0"}
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice zero_delay0 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"
@@ -663,6 +689,9 @@ entries:
     kind: experimental
     group: stable_below_mu_cr_literal
     finding: low_mu_collocated_rate_loop
+    counterfactual:
+      parameters: [controller.Kd, controller.Lambda, controller.Ts, table2_configurations.rows.0.0]
+      residual: {key: low_mu_rate_excess_by_choice, index: zero_delay1, compare: le, value: 0.0, why: "max over the rows of B0 / B_max - 1 (model.low_mu_lower_bound's closed form, a consistency row of the sampled model): every row stable down to mu = 0 when <= 0"}
     tolerance: {abs: 0, rel: 0}
     tolerance_rule: exact
     reason: "the literal reading of the statement (every mu below mu_cr, every row), under the choice zero_delay1 of parameters.yaml (delay_samples, a_hat_linearization); one statement under four choices, so one group"

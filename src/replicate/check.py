@@ -147,7 +147,60 @@ def load_published(path) -> list[dict]:
             _check_resolution(e, where)
         if "spread" in e:
             _check_spread(e, where)
+        if "counterfactual" in e:
+            _check_counterfactual(e, where)
     return doc["entries"]
+
+
+#: the fields of a row's ``counterfactual`` declaration (issue 31) and of each of its residuals
+COUNTERFACTUAL_KEYS = ("parameters", "residual", "evaluator", "expensive", "pairs", "why")
+RESIDUAL_KEYS = ("result", "key", "index", "compare", "value", "tolerance", "reading", "why")
+
+
+def _check_counterfactual(e: dict, where: str) -> None:
+    """``counterfactual: {parameters: [dotted paths], residual?, evaluator?, expensive?, why?}``:
+    the shape (the paths are resolved against parameters.yaml by ``replicate.validate``). A
+    boolean row, or one without a numeric value, must name its continuous ``residual``."""
+    d = e["counterfactual"]
+    w = f"{where}: counterfactual"
+    if not isinstance(d, dict):
+        raise PublishedError(f"{w} must be a mapping {{parameters: [dotted paths], ...}}")
+    extra = sorted(set(d) - set(COUNTERFACTUAL_KEYS))
+    if extra:
+        raise PublishedError(f"{w}: unknown key '{extra[0]}' (allowed: {', '.join(COUNTERFACTUAL_KEYS)})")
+    ps = d.get("parameters")
+    if not (isinstance(ps, list) and ps and all(isinstance(p, str) and re.fullmatch(r"[A-Za-z_]\w*(\.\w+)+", p)
+                                               for p in ps)):
+        raise PublishedError(f"{w}: parameters must be a non-empty list of dotted paths (e.g. apparatus.J2), "
+                             f"got {ps!r}")
+    if len(set(ps)) != len(ps):
+        raise PublishedError(f"{w}: parameters name {sorted(p for p in ps if ps.count(p) > 1)[0]!r} twice")
+    pairs = d.get("pairs", [])
+    if not (isinstance(pairs, list) and all(isinstance(x, list) and len(x) == 2 and x[0] != x[1]
+                                            and all(y in ps for y in x) for x in pairs)):
+        raise PublishedError(f"{w}: pairs must be a list of two different paths of its parameters, got {pairs!r}")
+    if "expensive" in d and not isinstance(d["expensive"], bool):
+        raise PublishedError(f"{w}: expensive must be true or false")
+    res = d.get("residual")
+    numeric = isinstance(e["value"], (int, float)) and not isinstance(e["value"], bool)
+    if res is None:
+        if e.get("compare", "value") == "bool" or not numeric:
+            raise PublishedError(f"{w}: a {e.get('compare', 'value')} row needs 'residual' (the continuous quantity "
+                                 f"that decides it: {{key, index, compare, value}})")
+        return
+    for r in (res if isinstance(res, list) else [res]):
+        if not isinstance(r, dict) or not isinstance(r.get("key"), str):
+            raise PublishedError(f"{w}: residual must be a mapping with a summary 'key' (or a list of them)")
+        extra = sorted(set(r) - set(RESIDUAL_KEYS))
+        if extra:
+            raise PublishedError(f"{w}: residual has unknown key '{extra[0]}' (allowed: {', '.join(RESIDUAL_KEYS)})")
+        if r.get("compare", "value") not in ("value", "le", "ge"):
+            raise PublishedError(f"{w}: residual compare must be value, le or ge, got {r.get('compare')!r}")
+        v = r.get("value", e["value"])
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise PublishedError(f"{w}: residual {r['key']!r} needs a numeric 'value' (its target or threshold)")
+        if isinstance(res, list) and not isinstance(r.get("reading"), str):
+            raise PublishedError(f"{w}: each of several residuals names its 'reading'")
 
 
 def _check_spread(e: dict, where: str) -> None:

@@ -27,7 +27,8 @@ from replicate.errors import InputError
 
 __all__ = ["Entry", "Figure", "Paper", "papers", "pseudo_papers", "paper", "entries", "entry", "figures",
            "UnknownResult", "DeclarationError", "citation", "report_sections", "OPTION_WORKERS", "key_declared",
-           "declares_paper", "scan", "names", "PAPER_NAME", "DATA_FILES"]
+           "declares_paper", "scan", "names", "PAPER_NAME", "DATA_FILES", "COUNTERFACTUAL_OPTIONS",
+           "COUNTERFACTUAL_SUMMARY"]
 
 #: a paper id (a subpackage of ``replicate``): lowercase letters, then letters or digits
 PAPER_NAME = re.compile(r"[a-z][a-z0-9]*")
@@ -37,6 +38,16 @@ DATA_FILES = ("parameters.yaml", "published.yaml", "claims.yaml", "errata.yaml",
 OPTION_WORKERS = {"workers": {"type": "integer", "minimum": 1, "maximum": 64,
                               "description": "forked worker processes (default min(2, cores); results do not "
                                              "depend on it)"}}
+
+#: the options of a paper's ``counterfactual`` result (issue 31; :mod:`replicate.runtime.counterfactual`)
+COUNTERFACTUAL_OPTIONS = {
+    "expensive": {"type": "boolean", "description": "also search the rows declared 'expensive: true' (a design or a "
+                                                    "simulation per evaluation: seconds to minutes each)"},
+    "pairs": {"type": "boolean", "description": "search pairs of inputs for a row that no single input brings within "
+                                                "its tolerance (default true)"},
+}
+#: the summary keys of a paper's ``counterfactual`` result
+COUNTERFACTUAL_SUMMARY = ("what_would_agree", "findings", "evaluations", "searched_rows", "scope")
 
 
 class UnknownResult(InputError, KeyError):
@@ -96,6 +107,12 @@ class Entry:
         The options ``compute`` reads (``options: {"<paper>/<result>": {...}}`` of the config),
         as JSON Schema properties: ``{name: schema}``. Any other option is refused, naming the
         result (:func:`replicate.config.validate_options`).
+    counterfactual : str
+        ``"module:function"``: a factory ``(data_dir, needs) -> evaluate(overrides)`` whose
+        ``evaluate(overrides: dict[str, float]) -> dict[key, value]`` computes this result's summary
+        keys cheaply with printed inputs replaced (dotted paths of ``parameters.yaml``; a key of
+        another result of the paper as ``"<result>/<key>"``), for the counterfactual engine
+        (issue 31, :mod:`replicate.runtime.counterfactual`). Empty: the result has none.
     summary : tuple of str
         The keys of ``summary.json``'s ``values`` the result writes. A name with ``*`` is a
         pattern (``fnmatch``) for a family of keys generated from data (one per controller of
@@ -114,8 +131,11 @@ class Entry:
     inputs: tuple[str, ...] = ()
     options: dict = field(default_factory=dict, hash=False, compare=False)
     summary: tuple[str, ...] = ()
+    counterfactual: str = ""
 
     def __post_init__(self):
+        if self.counterfactual and not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", self.counterfactual):
+            raise DeclarationError(f"{self.key}: counterfactual must be 'module:function', got {self.counterfactual!r}")
         if isinstance(self.summary, str):  # declared as one whitespace-separated string of keys
             object.__setattr__(self, "summary", tuple(self.summary.split()))
 

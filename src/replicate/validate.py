@@ -131,6 +131,32 @@ def validate_published_keys(paper: str, pdata) -> None:
             hint = f" (did you mean {near[0]!r}?)" if near else ""
             raise ParameterError(f"{where}: key 'key': {row['key']!r} is not a summary key of {e.key}{hint}; "
                                  f"its keys are declared in src/replicate/{paper}/__init__.py (Entry.summary)")
+        if "counterfactual" in row:
+            validate_counterfactual(paper, row, where, path)
+
+
+def validate_counterfactual(paper: str, row: dict, where: str, published_path) -> None:
+    """A row's ``counterfactual`` declaration (issue 31) against the paper: every dotted path
+    names a number of ``data/<paper>/parameters.yaml`` and the evaluating result declares an
+    evaluation (``Entry.counterfactual``); one line otherwise."""
+    from replicate.params import resolve_path
+
+    decl = row["counterfactual"]
+    evaluator = decl.get("evaluator", row["result"])
+    try:
+        e = registry.entry(paper, evaluator)
+    except registry.UnknownResult as exc:
+        raise ParameterError(f"{where}: counterfactual evaluator: {exc}") from None
+    if not e.counterfactual:
+        raise ParameterError(f"{where}: counterfactual: result {e.key} declares no evaluation "
+                             f"(Entry(counterfactual='module:function') in src/replicate/{paper}/__init__.py)")
+    params_file = Path(published_path).parent / "parameters.yaml"
+    doc = load_yaml(params_file)
+    for dotted in decl["parameters"]:
+        try:
+            resolve_path(doc, dotted, str(params_file))
+        except ParameterError as exc:
+            raise ParameterError(f"{where}: counterfactual parameters: {exc}") from None
 
 
 def template_leftovers(paper: str, root) -> list[str]:

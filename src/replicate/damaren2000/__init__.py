@@ -5,7 +5,7 @@ Three-disk torsional apparatus (one rigid degree of freedom, two vibration modes
 mass matrix of eq. (40), mu* of eq. (21), the Table 2 stability boundary mu_cr, and the
 PD / feedforward / adaptive tracking of Figs. 4-6 with the stability diagram of Fig. 7.
 """
-from replicate.registry import Entry, Figure, Paper
+from replicate.registry import COUNTERFACTUAL_OPTIONS, COUNTERFACTUAL_SUMMARY, Entry, Figure, Paper
 
 _TRACKING = ("parameters.yaml",)
 _NEEDS = ("table2",)  # the tracking runs use the modal damping calibrated on Table 2
@@ -31,7 +31,8 @@ PAPER = Paper(
                          nonminimum_phase_above_mu_star output_over_input_coefficient_at_mu_star sec3_mu_grid
                          small_rate_feedback_destabilizes_every_mode_above_mu_star small_rate_feedback_real_parts
                          small_rate_feedback_stabilizes_every_mode_below_mu_star
-                         small_rate_feedback_stable_modes_above_mu_star zeros_max_real_part"""),
+                         small_rate_feedback_stable_modes_above_mu_star zeros_max_real_part""",
+              counterfactual="replicate.damaren2000.counterfactual:model_result"),
         Entry("damaren2000", "table2", data=("parameters.yaml", "published.yaml"),
               figures=(Figure("fig7", ("table2",), "Fig. 7: stability diagram, mu_cr against mu*"),
                        Figure("table2_sensitivity", ("table2",),
@@ -53,7 +54,8 @@ PAPER = Paper(
                          mu_cr_tolerance_in_sample mu_lower_closed_form_by_choice stable_below_mu_cr_by_choice
                          stable_below_mu_cr_every_row_converged_delay0 stable_below_mu_cr_every_row_converged_delay1
                          stable_below_mu_cr_every_row_zero_delay0 stable_below_mu_cr_every_row_zero_delay1
-                         unstable_below_mu_cr_rows_by_choice"""),
+                         unstable_below_mu_cr_rows_by_choice""",
+              counterfactual="replicate.damaren2000.counterfactual:table2"),
         Entry("damaren2000", "near_optimal", needs=("table2",),
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
@@ -82,12 +84,17 @@ PAPER = Paper(
                          a_hat_oscillation_from_friction_over_range adaptation_time_constant_by_reading
                          adaptation_time_constant_over_range friction_grid friction_grid_labels friction_verdicts
                          gamma_D_sensitivity tip_error_2param_over_1param_over_range
-                         two_param_improves_estimate_over_range"""),
+                         two_param_improves_estimate_over_range""",
+              counterfactual="replicate.damaren2000.counterfactual:fig5"),
         Entry("damaren2000", "fig6", logs=("adaptive",),
               data=_TRACKING, needs=_NEEDS, options=_PERIODS,
               figures=(Figure("fig6", ("fig6",), "Fig. 6: tracking errors and estimate, mu* = 0.567, mu = 0.55"),),
               summary="""a_hat_final_over_Mt mu mu_star rho_mu_error_peak rho_mu_error_smaller
                          tip_error_peak_steady tip_error_peak_steady_deg zeta b1 b3 friction_grid
                          rho_mu_error_smaller_over_range tip_error_peak_steady_deg_over_range"""),
+        Entry("damaren2000", "counterfactual", data=("parameters.yaml", "published.yaml", "findings.yaml"),
+              needs=("model", "table2", "fig5"), options=COUNTERFACTUAL_OPTIONS, summary=COUNTERFACTUAL_SUMMARY,
+              figures=(Figure("counterfactual", ("counterfactual",),
+                              "The nearest consistent paper: the change each finding's rows need, per printed input"),)),
     ),
 )
