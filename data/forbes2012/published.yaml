@@ -55,6 +55,7 @@ entries:
   source: Sec. V-A
   kind: prediction
   finding: link_first_mode
+  counterfactual: {parameters: [link.youngs_modulus, link.thickness, link.payload_mass, link.length, link.hub_inertia, link.height]}
   tolerance: *id001
   tolerance_rule: half-unit
   reason: half a unit of the last printed digit
@@ -98,6 +99,9 @@ entries:
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
   kind: prediction
   finding: g1star_not_pr
+  counterfactual:
+    parameters: [link.hub_inertia, loop.mu, link.payload_mass]
+    residual: {key: min_flexible_residue, compare: ge, value: 0.0, why: "the smallest flexible modal residue c_alpha b_alpha of eq. (5) at mu: g1* of the modal model is positive real only when every one is >= 0"}
   compare: bool
   tolerance: &id002
     abs: 0
@@ -118,6 +122,9 @@ entries:
   source: Sec. V-B, Fig. 3; Sec. II-A (passive for 0 <= mu < 1 with a large payload)
   kind: prediction
   finding: g1star_not_pr
+  counterfactual:
+    parameters: [link.hub_inertia, loop.mu, link.payload_mass]
+    residual: {key: min_flexible_residue_printed, compare: ge, value: 0.0, why: "as g1star_pr, on the printed link"}
   compare: bool
   tolerance: *id002
   tolerance_rule: exact
@@ -135,6 +142,7 @@ entries:
   source: Sec. V-A
   kind: prediction
   finding: g1star_not_pr
+  counterfactual: {parameters: [link.hub_inertia, loop.mu, link.payload_mass]}
   tolerance: &id005 {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "printed as approximately 0.4: 5 % (this file's header; the +/- half a unit of the first digit used before is the half-unit rule, not the one for 'approximately'). [14] bounds mu from above; the model value is the largest mu for which every modal residue of eq. (5) is nonnegative (the smallest per-mode limit)"
@@ -151,6 +159,7 @@ entries:
   source: Sec. V-A
   kind: prediction
   finding: g1star_not_pr
+  counterfactual: {parameters: [link.hub_inertia, loop.mu, link.payload_mass]}
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "as mu_estimate (approximately: 5 %), on the uncalibrated link (printed geometry, handbook steel)"
@@ -166,6 +175,7 @@ entries:
   source: Sec. V-A
   kind: prediction
   finding: g1star_not_pr
+  counterfactual: {parameters: [link.hub_inertia, loop.mu, link.payload_mass]}
   tolerance: {abs: 0, rel: 0.05}
   tolerance_rule: approximately
   reason: "printed as approximately 0.4: 5 %. The sentence says mu was found 'guided by the theoretical developments of [14]', whose result is this bound (core.noncollocation.mass_ratio_bound); M_nc and M_t are read off the mass matrix of eq. (1) (model.mass_ratio_masses: M_t = M_thetatheta / J_theta^2, M_nc = the payload's point mass), with the printed hub inertia, payload mass and link and no payload rotary inertia (not printed)"

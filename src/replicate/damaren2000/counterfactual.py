@@ -18,8 +18,9 @@ from replicate.damaren2000 import model
 from replicate.damaren2000.params import G_M2, Params, load
 from replicate.damaren2000.results.fig5 import MU as FIG5_MU, readings_time_constant
 from replicate.damaren2000.results.table2 import CHOICES, sweep
+from replicate.runtime.counterfactual import LazyList, LazyValues
 
-__all__ = ["apply", "model_result", "table2", "fig5", "ROW_PATHS", "RowList", "LazyDict", "low_mu_excess", "rate_limit"]
+__all__ = ["apply", "model_result", "table2", "fig5", "ROW_PATHS", "low_mu_excess", "rate_limit"]
 
 #: the dotted paths an override may name, and where each goes
 _APPARATUS = {f"apparatus.{n}": n for n in ("J1", "J2", "J3", "k1", "k2")}
@@ -27,55 +28,6 @@ _CONTROLLER = {f"controller.{n}": n for n in ("Kd", "Lambda", "Ts", "Gamma")}
 _TRAJECTORY = {f"trajectory.{n}": n for n in ("amplitude", "T")}
 #: Table 2's printed inertias: table2_configurations.rows.<row>.<0|1|2> [g m^2]
 ROW_PATHS = "table2_configurations.rows"
-
-
-def _safe(compute, k):
-    """``compute(k)``, or None (no value) where the model has none (e.g. no stability threshold)."""
-    try:
-        return compute(k)
-    except (ValueError, ArithmeticError, np.linalg.LinAlgError):
-        return None
-
-
-class RowList(list):
-    """A list whose element i is computed when first read (``compute(i)``): the engine reads the
-    row it searches at every step and every row only once per candidate (``also_moves``)."""
-
-    def __init__(self, n: int, compute):
-        super().__init__([None] * n)
-        self._compute, self._done = compute, set()
-
-    def __getitem__(self, i):
-        if isinstance(i, slice):
-            return [self[j] for j in range(*i.indices(len(self)))]
-        j = i % len(self)
-        if j not in self._done:
-            super().__setitem__(j, _safe(self._compute, j))
-            self._done.add(j)
-        return super().__getitem__(j)
-
-    def __iter__(self):
-        return (self[j] for j in range(len(self)))
-
-
-class LazyDict(dict):
-    """A mapping whose value for a key is computed when first read (``compute(key)``)."""
-
-    def __init__(self, keys, compute):
-        super().__init__({k: None for k in keys})
-        self._compute, self._done = compute, set()
-
-    def __getitem__(self, k):
-        if k not in self._done and k in self:
-            super().__setitem__(k, _safe(self._compute, k))
-            self._done.add(k)
-        return super().__getitem__(k)
-
-    def items(self):
-        return ((k, self[k]) for k in self)
-
-    def values(self):
-        return (self[k] for k in self)
 
 
 @functools.lru_cache(maxsize=65536)
@@ -170,8 +122,8 @@ def table2(data_dir, needs):
     def evaluate(overrides):
         P = apply(P0, overrides)
         c = P.controller
-        mu_cr = RowList(len(P.table2), lambda i: row_mu_cr(P.table2[i], c))
-        excess = LazyDict(CHOICES, lambda label: low_mu_excess(P.table2, c, *CHOICES[label]))
+        mu_cr = LazyList(len(P.table2), lambda i: row_mu_cr(P.table2[i], c))
+        excess = LazyValues(CHOICES, lambda label: low_mu_excess(P.table2, c, *CHOICES[label]))
         return {"mu_cr": mu_cr, "mu_star": [a.mu_star for a in P.table2], "low_mu_rate_excess_by_choice": excess}
 
     return evaluate

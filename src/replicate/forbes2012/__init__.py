@@ -9,7 +9,7 @@ Sec. V-B, the H2 controller and the hybrid passivity/finite-gain controller of S
 benchmarks/bench_forbes2012.py), the margins of
 Figs. 5-6 and the tracking runs of Figs. 7-8 / Table I.
 """
-from replicate.registry import Entry, Figure, Paper
+from replicate.registry import COUNTERFACTUAL_OPTIONS, COUNTERFACTUAL_SUMMARY, Entry, Figure, Paper
 
 PAPER = Paper(
     name="forbes2012",
@@ -31,7 +31,8 @@ PAPER = Paper(
                          mu_passive_limit_binding_mode mu_passive_limit_binding_mode_printed
                          mu_passive_limit_binding_printed mu_passive_limit_printed
                          mu_star_mass_ratio mu_star_mass_ratio_printed mu_star_mass_ratio_printed_link_noncollocated
-                         natural_frequencies natural_frequencies_printed omega_f payload_mass rigid_modified_mass zeta_f"""),
+                         natural_frequencies natural_frequencies_printed omega_f payload_mass rigid_modified_mass zeta_f""",
+              counterfactual="replicate.forbes2012.counterfactual:model_result"),
         Entry("forbes2012", "hybrid_parameters",
               summary="""delta1_at_design_omega_c gamma1 gamma1_at_design_omega_c gamma1_check_grid
                          gamma1_design gamma1_freq gamma1_printed_input_scaling gamma1_range
@@ -113,5 +114,9 @@ PAPER = Paper(
                          rms_edot_ratio_h2_hybrid_ideal_by_scaling t_end_h2 t_end_h2_filtered t_end_h2_ideal
                          t_end_hybrid t_end_hybrid_filtered t_end_hybrid_ideal t_f testbed_sensitivity_hybrid
                          theta_a theta_b"""),
+        Entry("forbes2012", "counterfactual", data=("parameters.yaml", "published.yaml", "findings.yaml"),
+              needs=("model",), options=COUNTERFACTUAL_OPTIONS, summary=COUNTERFACTUAL_SUMMARY,
+              figures=(Figure("counterfactual", ("counterfactual",),
+                              "The nearest consistent paper: the change each finding's rows need, per printed input"),)),
     ),
 )

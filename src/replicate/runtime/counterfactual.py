@@ -39,7 +39,8 @@ from replicate.check import check_entry, pick, plain
 from replicate.errors import InputError
 
 __all__ = ["DECADES", "GRID_POINTS", "SCOPE", "PATTERNS", "Target", "Parameter", "typo_variants", "output_patterns",
-           "targets_of", "search_row", "analyse", "best_sentence", "CounterfactualError"]
+           "targets_of", "search_row", "analyse", "best_sentence", "CounterfactualError", "LazyList", "LazyValues",
+           "compute_paper"]
 
 #: the half-width of the search range in decades of the printed value (issue 31, item 5)
 DECADES = 2.0
@@ -132,6 +133,67 @@ def typo_variants(printed: str, printed_unit: str | None = "") -> list[tuple[str
         add("squared vs unsquared", f"sqrt({printed})", math.sqrt(x))
     order = {k: i for i, k in enumerate(PATTERNS)}
     return sorted(out, key=lambda t: order[t[0]])
+
+
+# --------------------------------------------------------------------------- lazy evaluation results
+
+def _safe(compute, k):
+    """``compute(k)``, or None (no value) where the model has none (a threshold that does not exist)."""
+    import numpy as np
+
+    try:
+        return compute(k)
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError):
+        return None
+
+
+class LazyList(list):
+    """A list whose element i is computed when first read (``compute(i)``): an evaluation may
+    return one, so that the engine, which reads the row it searches at every step and every row
+    once per candidate (``also_moves``), computes only what it reads. A failing element is None."""
+
+    def __init__(self, n: int, compute):
+        super().__init__([None] * n)
+        self._compute, self._done = compute, set()
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        j = i % len(self)
+        if j not in self._done:
+            super().__setitem__(j, _safe(self._compute, j))
+            self._done.add(j)
+        return super().__getitem__(j)
+
+    def __iter__(self):
+        return (self[j] for j in range(len(self)))
+
+
+class LazyValues(dict):
+    """A mapping whose value for a key is computed when first read: ``LazyValues(keys, compute)``
+    calls ``compute(key)``; ``LazyValues({key: thunk})`` calls ``thunk()``. A failing value is None."""
+
+    def __init__(self, keys, compute=None):
+        if compute is None:
+            thunks = dict(keys)
+            compute = lambda k: thunks[k]()  # noqa: E731
+        super().__init__({k: None for k in keys})
+        self._compute, self._done = compute, set()
+
+    def __getitem__(self, k):
+        if k not in self._done and k in self:
+            super().__setitem__(k, _safe(self._compute, k))
+            self._done.add(k)
+        return super().__getitem__(k)
+
+    def get(self, k, default=None):
+        return self[k] if k in self else default
+
+    def items(self):
+        return ((k, self[k]) for k in self)
+
+    def values(self):
+        return (self[k] for k in self)
 
 
 # ------------------------------------------------------------------------------------ declarations
@@ -245,7 +307,7 @@ class _Evaluations:
         if key not in self.cache:
             self.count += 1
             try:
-                self.cache[key] = dict(self.evaluators[result](dict(overrides)))
+                self.cache[key] = self.evaluators[result](dict(overrides))
             except (ArithmeticError, ValueError, InputError, RuntimeError, OverflowError) as exc:  # a value outside the model's domain
                 self.cache[key] = {"__error__": f"{type(exc).__name__}: {exc}"}
         return self.cache[key]
@@ -310,24 +372,30 @@ def _single(row: _Row, p: Parameter) -> dict:
     return {"status": "no value in range"}
 
 
-def _pattern(row: _Row, p: Parameter, s_needed: float | None) -> dict | None:
-    """The typographic pattern of ``p``'s printed digits whose value brings the row within its
-    tolerance (evaluated; nearest to the needed value first), or None."""
+def _patterns(row: _Row, p: Parameter, s_needed: float | None) -> list[dict]:
+    """The typographic patterns of ``p``'s printed digits whose value brings the row within its
+    tolerance, each evaluated: the :data:`PATTERN_EVALUATIONS` nearest to the needed value and
+    every pattern that scales the number (the decimal point, a unit slip, 2 pi, a factor, a
+    square), in :data:`PATTERNS` order."""
     if p.printed is None or s_needed is None:
-        return None
+        return []
     cands = []
     for kind, text, num in typo_variants(p.printed, p.printed_unit):
         v = p.from_printed(num)
-        if not (v > 0) == (p.value > 0) or v == 0:
+        if v == 0 or (v > 0) != (p.value > 0):
             continue
         s = math.log10(v / p.value)
         if abs(s) <= DECADES + 1e-9:
             cands.append((abs(s - s_needed), kind, text, v))
-    cands.sort(key=lambda c: c[0])
-    for _, kind, text, v in cands[:PATTERN_EVALUATIONS]:
+    near = sorted(cands, key=lambda c: c[0])[:PATTERN_EVALUATIONS]
+    scaled = [c for c in cands if c[1] in PATTERNS[4:] and c not in near]
+    out = []
+    for _, kind, text, v in near + scaled:
         if row.t.within(_num(row.value({p.path: v}))):
-            return {"kind": kind, "printed": p.printed, "meant": text, "value": v}
-    return None
+            shown = text if kind in PATTERNS[:4] else f"{v / p.factor if p.power == 1 else (v ** p.power) / p.factor:.4g}"
+            out.append({"kind": kind, "printed": p.printed, "meant": shown, "how": text, "value": v})
+    order = {k: i for i, k in enumerate(PATTERNS)}
+    return sorted(out, key=lambda m: (abs(math.log10(m["value"] / p.value)), order[m["kind"]]))
 
 
 def output_patterns(row: dict, reproduced) -> dict | None:
@@ -381,23 +449,29 @@ def _also_moves(ev: _Evaluations, evaluator: str, overrides: dict, rows: list[di
 
 def _candidate(row: _Row, p: Parameter, found: dict, rows, statuses, row_id) -> dict:
     s = found.get("s")
-    pattern = _pattern(row, p, s) if found["status"] == "agrees" else None
+    patterns = _patterns(row, p, s) if found["status"] == "agrees" else []
+    pattern = patterns[0] if patterns else None
     needed = p.value * 10.0 ** s if s is not None else None
     at = pattern["value"] if pattern else needed
     moves = _also_moves(row.ev, row.res, {p.path: at}, rows, statuses, row_id) if at is not None else []
     broken = [m["row"] for m in moves if m["was"] == "reproduced" and m["status"] != "reproduced"]
     return {"parameter": p.path, "printed": p.printed, "printed_unit": p.printed_unit, "value": p.value,
             "needed": needed, "rel_change": (needed / p.value - 1.0) if needed is not None else None,
-            "log10_change": s, "pattern": pattern, "status": found["status"],
+            "log10_change": s, "pattern": pattern, "patterns": patterns, "status": found["status"],
             "plausible": found["status"] in ("agrees", "agrees as printed") and not broken,
             "breaks": broken, "also_moves": moves, "reading": row.t.reading,
             **({"edge": found["edge"], "side": found["side"]} if found["status"] == "outside the range" else {})}
 
 
 def _rank(c: dict):
+    """Plausible first, then matching a pattern, then the smallest |log change| (of the pattern's
+    value when one matches: the correction it proposes), then the parameter's name."""
     agrees = c["status"] in ("agrees", "agrees as printed")
+    change = c.get("log10_change")
+    if c["pattern"] is not None and c.get("value"):
+        change = math.log10(abs(c["pattern"]["value"] / c["value"]))
     return (not agrees, not c["plausible"], c["pattern"] is None,
-            abs(c["log10_change"]) if c.get("log10_change") is not None else math.inf, c["parameter"])
+            abs(change) if change is not None else math.inf, c["parameter"])
 
 
 def _pair(row: _Row, p: Parameter, q: Parameter, rows, statuses, row_id, rounds: int = 3) -> dict:
@@ -453,6 +527,7 @@ def search_row(row: dict, params: list[Parameter], evaluators: dict[str, Callabl
                 outputs.append({"parameter": f"output:{row['id']}", "printed": pat["printed"], "printed_unit": row.get("unit", ""),
                                 "value": row["value"], "needed": rr.value({}), "rel_change": rr.value({}) / row["value"] - 1.0,
                                 "log10_change": math.log10(abs(rr.value({}) / row["value"])), "pattern": pat,
+                                "patterns": [pat],
                                 "status": "agrees", "plausible": True, "breaks": [], "also_moves": [],
                                 "reading": None})
     cands = sorted(cands + outputs, key=_rank)
@@ -487,8 +562,10 @@ def best_sentence(entry: dict) -> str:
     def single(c):
         unit = f" {c['printed_unit']}" if c.get("printed_unit") else ""
         shown = f"printed {c['printed']}{unit} ({_fmt(c['value'])})" if c["printed"] else f"{_fmt(c['value'])} (not printed)"
-        pat = f"; pattern: {c['pattern']['kind']} ({c['pattern']['printed']} -> {c['pattern']['meant']})" \
-            if c["pattern"] else ""
+        pats = c.get("patterns") or ([c["pattern"]] if c["pattern"] else [])
+        pat = ("; pattern" + ("s" if len(pats) > 1 else "") + ": " + ", ".join(
+            f"{m['kind']} ({m['printed']} -> {m['meant']})" for m in pats[:3])
+            + (f" and {len(pats) - 3} more" if len(pats) > 3 else "")) if pats else ""
         moves = c["also_moves"]
         broken = f", breaks {', '.join(c['breaks'])}" if c["breaks"] else ""
         also = (f"; also moves {len(moves)} row{'s' if len(moves) != 1 else ''}{broken}" if moves else "; moves no other row")
