@@ -211,6 +211,7 @@ def collect(root, papers=None) -> dict:
         paper_claims = evaluate(paper, list(pdata.claims), paper_rows)
         claim_docs += paper_claims
         paper_findings = findings.derive(paper, pdata.findings, paper_rows, paper_claims)
+        attach_counterfactual(paper_findings, res_dir / "counterfactual" / "summary.json")
         finding_docs += paper_findings
         notes: list[str] = []
         if not paper_claims and paper not in registry.pseudo_papers():
@@ -254,6 +255,20 @@ def collect(root, papers=None) -> dict:
     headline.update({p: d["headline"] for p, d in paper_docs.items()})
     return {"schema_version": 2, "provenance": prov, "headline": headline, "claims": claim_docs,
             "findings": finding_docs, "counts": counts, "rows": rows, "papers": paper_docs}
+
+
+def attach_counterfactual(paper_findings: list, summary_path) -> None:
+    """Each finding's ``what_would_agree`` (its candidates, ranked: issue 31) and
+    ``counterfactual`` (one sentence per searched row) from the paper's ``counterfactual``
+    result; both None when the result is not built (or failed), or the finding is out of scope."""
+    from replicate.io.tables import read_summary
+
+    summary = read_summary(summary_path) if Path(summary_path).is_file() else None
+    values = summary["values"] if summary and summary.get("status") == "ok" else {}
+    for f in paper_findings:
+        f["what_would_agree"] = values.get("what_would_agree", {}).get(f["id"])
+        detail = values.get("findings", {}).get(f["id"])
+        f["counterfactual"] = detail["sentence"] if detail else None
 
 
 def independent_checks(rows) -> list[list[dict]]:

@@ -46,7 +46,7 @@ LEGEND = ("Only rows of kind prediction or experimental count as reproductions. 
 HEADLINE_HEADER = ["paper", "predictions", "reproduced", "deviation", "failed", "missing", "unresolved", "calibrated",
                    "design input", "by construction", "consistency", "illustration", "claims"]
 CLAIM_HEADER = ["#", "claim", "source", "verdict", "evidence"]
-FINDING_HEADER = ["finding", "kind", "claims it brings down", "rows", "shown by"]
+FINDING_HEADER = ["finding", "kind", "claims it brings down", "rows", "shown by", "what would agree"]
 ERRATA_HEADER = ["id", "source", "printed", "right", "evidence"]
 CHOICES_HEADER = ["parameter", "value", "reason", "sensitivity", "measured"]
 
@@ -63,7 +63,9 @@ def findings_body(findings: list) -> list[list[str]]:
     """One line per finding: the root cause, its kind, the claims and rows that name it and
     the rows that show the cause itself."""
     return [[f["finding"] + (f" ({f['note']})" if f.get("note") else ""), f["kind"],
-             ", ".join(f["claims"]) or "none", ", ".join(f["rows"]) or "none", ", ".join(f["evidence"])]
+             ", ".join(f["claims"]) or "none", ", ".join(f["rows"]) or "none", ", ".join(f["evidence"]),
+             f.get("counterfactual") or ("not searched (a limitation, not a printed value)"
+                                         if f["kind"] in ("model limitation", "method limitation") else "not built")]
             for f in findings]
 
 

@@ -96,7 +96,8 @@ def typo_variants(printed: str, printed_unit: str | None = "") -> list[tuple[str
     printed unit)``. Digit patterns act on the mantissa's digits; the others multiply (the
     decimal point moved: 10^k, |k| <= 3; a unit slip g/kg: 10^+-3 for a unit with grams;
     Hz vs rad/s: 2 pi for a frequency; degrees vs radians for an angle; a factor 2 or pi;
-    squared vs unsquared). Duplicates keep the first pattern (:data:`PATTERNS` order)."""
+    squared vs unsquared). A value two patterns give keeps the first: the digit patterns, then
+    the unit's own slip, then the decimal point; the list is in :data:`PATTERNS` order."""
     from replicate.params import parse_printed
 
     x = parse_printed(printed)
@@ -117,13 +118,14 @@ def typo_variants(printed: str, printed_unit: str | None = "") -> list[tuple[str
         for kind, text in _digit_variants(printed):
             add(kind, text, parse_printed(text))
     unit = printed_unit or ""
-    mult = [("decimal point moved", 10.0 ** k, f"x 1e{k}") for k in (-3, -2, -1, 1, 2, 3)]
-    if "g" in unit.split() or unit.startswith("g ") or unit in ("g", "kg") or " g" in unit or unit.startswith("kg"):
+    mult = []  # a unit's own slip first: it names a factor 1e3 better than a moved decimal point
+    if any(tok in ("g", "kg") for tok in unit.split()):
         mult += [("unit slip g/kg", 1e-3, "g read as kg"), ("unit slip g/kg", 1e3, "kg read as g")]
     if unit in ("Hz", "rad/s", "1/s", "s^-1"):
         mult += [("Hz vs rad/s (2 pi)", 2 * math.pi, "x 2 pi"), ("Hz vs rad/s (2 pi)", 1 / (2 * math.pi), "/ 2 pi")]
     if unit in ("deg", "rad"):
         mult += [("deg vs rad", math.pi / 180, "x pi/180"), ("deg vs rad", 180 / math.pi, "x 180/pi")]
+    mult += [("decimal point moved", 10.0 ** k, f"x 1e{k}") for k in (-3, -2, -1, 1, 2, 3)]
     mult += [("factor 2", 2.0, "x 2"), ("factor 2", 0.5, "/ 2"), ("factor pi", math.pi, "x pi"),
              ("factor pi", 1 / math.pi, "/ pi")]
     for kind, f, text in mult:
@@ -386,16 +388,29 @@ def _patterns(row: _Row, p: Parameter, s_needed: float | None) -> list[dict]:
             continue
         s = math.log10(v / p.value)
         if abs(s) <= DECADES + 1e-9:
-            cands.append((abs(s - s_needed), kind, text, v))
+            cands.append((abs(s - s_needed), kind, text, v, num))
     near = sorted(cands, key=lambda c: c[0])[:PATTERN_EVALUATIONS]
     scaled = [c for c in cands if c[1] in PATTERNS[4:] and c not in near]
     out = []
-    for _, kind, text, v in near + scaled:
+    for _, kind, text, v, num in near + scaled:
         if row.t.within(_num(row.value({p.path: v}))):
-            shown = text if kind in PATTERNS[:4] else f"{v / p.factor if p.power == 1 else (v ** p.power) / p.factor:.4g}"
+            shown = text if kind in PATTERNS[:4] else f"{num:.4g}"
             out.append({"kind": kind, "printed": p.printed, "meant": shown, "how": text, "value": v})
     order = {k: i for i, k in enumerate(PATTERNS)}
     return sorted(out, key=lambda m: (abs(math.log10(m["value"] / p.value)), order[m["kind"]]))
+
+
+def _far_patterns(row: _Row, p: Parameter) -> list[dict]:
+    """The scaling patterns (a power of ten, a unit slip, 2 pi, degrees, a factor, a square) of a
+    parameter whose residual has no root in the range, each evaluated: the ones that agree."""
+    out = []
+    for kind, text, num in typo_variants(p.printed, p.printed_unit):
+        if kind not in PATTERNS[4:]:
+            continue
+        v = p.from_printed(num)
+        if v != 0 and (v > 0) == (p.value > 0) and row.t.within(_num(row.value({p.path: v}))):
+            out.append({"kind": kind, "printed": p.printed, "meant": f"{num:.4g}", "how": text, "value": v})
+    return sorted(out, key=lambda m: abs(math.log10(m["value"] / p.value)))
 
 
 def output_patterns(row: dict, reproduced) -> dict | None:
@@ -450,6 +465,13 @@ def _also_moves(ev: _Evaluations, evaluator: str, overrides: dict, rows: list[di
 def _candidate(row: _Row, p: Parameter, found: dict, rows, statuses, row_id) -> dict:
     s = found.get("s")
     patterns = _patterns(row, p, s) if found["status"] == "agrees" else []
+    if found["status"] in ("outside the range", "no value in range") and p.printed is not None:
+        # a slip of more than the root search's range (g read as kg: 3 decades) shows only by its pattern
+        far = [m for m in _far_patterns(row, p)]
+        if far:
+            patterns = far
+            s = math.log10(far[0]["value"] / p.value)
+            found = {"status": "agrees", "s": s, "by_pattern": True}
     pattern = patterns[0] if patterns else None
     needed = p.value * 10.0 ** s if s is not None else None
     at = pattern["value"] if pattern else needed
@@ -459,19 +481,22 @@ def _candidate(row: _Row, p: Parameter, found: dict, rows, statuses, row_id) -> 
             "needed": needed, "rel_change": (needed / p.value - 1.0) if needed is not None else None,
             "log10_change": s, "pattern": pattern, "patterns": patterns, "status": found["status"],
             "plausible": found["status"] in ("agrees", "agrees as printed") and not broken,
+            "found_by_pattern": bool(found.get("by_pattern")),
             "breaks": broken, "also_moves": moves, "reading": row.t.reading,
             **({"edge": found["edge"], "side": found["side"]} if found["status"] == "outside the range" else {})}
 
 
 def _rank(c: dict):
     """Plausible first, then matching a pattern, then the smallest |log change| (of the pattern's
-    value when one matches: the correction it proposes), then the parameter's name."""
+    value when one matches: the correction it proposes), then an input before a printed output
+    (the same typo read on either side), then the parameter's name."""
     agrees = c["status"] in ("agrees", "agrees as printed")
     change = c.get("log10_change")
     if c["pattern"] is not None and c.get("value"):
         change = math.log10(abs(c["pattern"]["value"] / c["value"]))
     return (not agrees, not c["plausible"], c["pattern"] is None,
-            abs(change) if change is not None else math.inf, c["parameter"])
+            round(abs(change), 9) if change is not None else math.inf, c["parameter"].startswith("output:"),
+            c["parameter"])
 
 
 def _pair(row: _Row, p: Parameter, q: Parameter, rows, statuses, row_id, rounds: int = 3) -> dict:
