@@ -536,6 +536,11 @@ entries:
   source: Sec. V-C
   kind: prediction
   finding: g1star_crossover_plant
+  counterfactual:
+    parameters: [hybrid.omega_c, calibrated.hub_damping, hybrid.gamma1]
+    expensive: true
+    pairs: []
+    why: "a hybrid design (H2 synthesis and GKYP SDP) per evaluation: about a second; the omega_c row (hybrid_parameters) is re-evaluated with it"
   spread: {result: near_optimal, key: members, index: hybrid_g1star_pm_freq}
   tolerance:
     abs: 0.005

@@ -89,7 +89,8 @@ PAPER = Paper(
                          whatif_hybrid_g1star_pm_freq whatif_hybrid_g1star_stable
                          whatif_hybrid_gamma1_gamma2 whatif_hybrid_is_spr whatif_mu
                          whatif_mu_fraction whatif_mu_passive_limit_binding
-                         whatif_mu_passive_limit_binding_mode whatif_omega_c whatif_reading"""),
+                         whatif_mu_passive_limit_binding_mode whatif_omega_c whatif_reading""",
+              counterfactual="replicate.forbes2012.counterfactual:margins"),
         Entry("forbes2012", "near_optimal", data=("parameters.yaml", "near_optimal.yaml"),
               summary="""calibration coordinates edges member_objective member_sample member_weights members
                          n_members objective_optimum points_evaluated sampler spread"""),
@@ -115,7 +116,7 @@ PAPER = Paper(
                          t_end_hybrid t_end_hybrid_filtered t_end_hybrid_ideal t_f testbed_sensitivity_hybrid
                          theta_a theta_b"""),
         Entry("forbes2012", "counterfactual", data=("parameters.yaml", "published.yaml", "findings.yaml"),
-              needs=("model",), options=COUNTERFACTUAL_OPTIONS, summary=COUNTERFACTUAL_SUMMARY,
+              needs=("model", "hybrid_parameters", "margins"), options=COUNTERFACTUAL_OPTIONS, summary=COUNTERFACTUAL_SUMMARY,
               figures=(Figure("counterfactual", ("counterfactual",),
                               "The nearest consistent paper: the change each finding's rows need, per printed input"),)),
     ),

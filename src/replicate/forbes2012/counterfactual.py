@@ -24,7 +24,7 @@ from replicate.forbes2012.model import binding_limit
 from replicate.forbes2012.params import Params, load
 from replicate.runtime.counterfactual import LazyValues
 
-__all__ = ["apply", "model_result"]
+__all__ = ["apply", "model_result", "margins"]
 
 _LINK = ("length", "thickness", "height", "youngs_modulus", "density", "payload_mass", "hub_inertia")
 _LOOP = ("mu", "Kp")
@@ -32,15 +32,16 @@ _LOOP = ("mu", "Kp")
 
 def apply(P: Params, overrides: dict) -> Params:
     """``P`` with ``overrides`` (``link.<name>``, ``loop.<name>``, ``calibrated.<name>``) replaced."""
-    sec = {"link": {}, "loop": {}, "calibrated": {}}
+    sec = {"link": {}, "loop": {}, "calibrated": {}, "hybrid": {}}
     for path, v in overrides.items():
         head, _, name = path.partition(".")
         if head not in sec or (head == "link" and name not in _LINK) or (head == "loop" and name not in _LOOP) \
-                or (head == "calibrated" and name not in ("EI_factor", "payload_rotary_inertia")):
+                or (head == "calibrated" and name not in ("EI_factor", "payload_rotary_inertia", "hub_damping")) \
+                or (head == "hybrid" and name not in ("omega_c", "gamma1")):
             raise ValueError(f"no override for {path!r} in forbes2012")
         sec[head][name] = float(v)
     return replace(P, link=replace(P.link, **sec["link"]), loop=replace(P.loop, **sec["loop"]),
-                   calibrated=replace(P.calibrated, **sec["calibrated"]))
+                   calibrated=replace(P.calibrated, **sec["calibrated"]), hybrid=replace(P.hybrid, **sec["hybrid"]))
 
 
 def model_result(data_dir, needs):
@@ -84,5 +85,55 @@ def model_result(data_dir, needs):
             "min_flexible_residue_printed": lambda: float(np.min(model.modal_residues(bp, mu)[1:1 + n])),
             "EI_factor": lambda: calibrated().calibrated.EI_factor,
             "payload_rotary_inertia": lambda: calibrated().calibrated.payload_rotary_inertia})
+
+    return evaluate
+
+
+def margins(data_dir, needs):
+    """The ``margins`` result's hybrid loops (an H2 synthesis and the GKYP SDP of
+    ``hybrid_design.design_hybrid`` per evaluation, then the dense margins of the result's grid:
+    about a second each, so its rows are declared ``expensive``): the margins and crossovers of
+    the hybrid loop on g1* and g1, and ``hybrid_parameters/omega_c`` (where g1 stops being
+    positive real, :func:`replicate.core.hybrid.passivity_loss_frequency` on the model result's
+    grid) so that a candidate shows whether the calibrated omega_c row still holds."""
+    import warnings
+
+    from replicate.core import hybrid as hy
+    from replicate.core.margins import MarginGridWarning, margins_dense
+    from replicate.forbes2012 import design as D
+    from replicate.forbes2012.hybrid_design import design_hybrid
+
+    P0 = load(data_dir)
+    grid, pr_grid = np.logspace(-2, 4, 40001), np.logspace(-2, 4, 20001)
+
+    def evaluate(overrides):
+        P = apply(P0, overrides)
+        memo = {}
+
+        def design():
+            if "d" not in memo:
+                pl = D.plants(P)
+                syn = design_hybrid(P, pl)
+                out = {}
+                for name, plant in (("g1star", pl.g1star), ("g1", pl.g1)):
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore", MarginGridWarning)
+                        d = margins_dense(lambda w: model.freqresp(plant, w) * model.freqresp(syn.g2, w), grid)
+                    out[name] = d
+                memo["d"] = out
+            return memo["d"]
+
+        def omega_c():
+            pl = D.plants(P)
+            return hy.passivity_loss_frequency(pl.g1.A, pl.g1.B, pl.g1.C, pl.g1.D, pr_grid)
+
+        keys = {}
+        for name in ("g1star", "g1"):
+            keys[f"hybrid_{name}_pm_deg"] = lambda n=name: design()[n]["pm_deg"]
+            keys[f"hybrid_{name}_pm_freq"] = lambda n=name: design()[n]["pm_freq"]
+            keys[f"hybrid_{name}_gm_db"] = lambda n=name: None if design()[n]["gm_db"] is None else abs(design()[n]["gm_db"])
+            keys[f"hybrid_{name}_gm_freq"] = lambda n=name: design()[n]["gm_freq"]
+        keys["hybrid_parameters/omega_c"] = omega_c
+        return LazyValues(keys)
 
     return evaluate

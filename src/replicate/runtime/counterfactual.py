@@ -623,7 +623,12 @@ def analyse(findings: list[dict], rows: list[dict], statuses: dict, evaluators: 
             continue
         entries, skipped = [], []
         for row in rows:
-            if row.get("finding") != f["id"] or statuses.get(row["id"]) != "deviation":
+            if row.get("finding") != f["id"]:
+                continue
+            if row["id"] not in statuses:
+                skipped.append({"row": row["id"], "why": f"result {row['result']} not read by the counterfactual result"})
+                continue
+            if statuses[row["id"]] != "deviation":
                 continue
             decl = row.get("counterfactual")
             if not decl:
