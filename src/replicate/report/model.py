@@ -211,7 +211,8 @@ def collect(root, papers=None) -> dict:
         paper_claims = evaluate(paper, list(pdata.claims), paper_rows)
         claim_docs += paper_claims
         paper_findings = findings.derive(paper, pdata.findings, paper_rows, paper_claims)
-        attach_counterfactual(paper_findings, res_dir / "counterfactual" / "summary.json")
+        attach_counterfactual(paper_findings, res_dir / "counterfactual" / "summary.json",
+                              declared="counterfactual" in registered)
         finding_docs += paper_findings
         notes: list[str] = []
         if not paper_claims and paper not in registry.pseudo_papers():
@@ -257,10 +258,11 @@ def collect(root, papers=None) -> dict:
             "findings": finding_docs, "counts": counts, "rows": rows, "papers": paper_docs}
 
 
-def attach_counterfactual(paper_findings: list, summary_path) -> None:
+def attach_counterfactual(paper_findings: list, summary_path, declared: bool = True) -> None:
     """Each finding's ``what_would_agree`` (its candidates, ranked: issue 31) and
     ``counterfactual`` (one sentence per searched row) from the paper's ``counterfactual``
-    result; both None when the result is not built (or failed), or the finding is out of scope."""
+    result; both None when the result is not built (or failed), or the finding is out of scope
+    (``counterfactual`` says so when the paper declares no such result)."""
     from replicate.io.tables import read_summary
 
     summary = read_summary(summary_path) if Path(summary_path).is_file() else None
@@ -268,7 +270,8 @@ def attach_counterfactual(paper_findings: list, summary_path) -> None:
     for f in paper_findings:
         f["what_would_agree"] = values.get("what_would_agree", {}).get(f["id"])
         detail = values.get("findings", {}).get(f["id"])
-        f["counterfactual"] = detail["sentence"] if detail else None
+        f["counterfactual"] = detail["sentence"] if detail else (
+            None if declared else "not searched: the paper declares no counterfactual candidates")
 
 
 def independent_checks(rows) -> list[list[dict]]:
