@@ -453,13 +453,32 @@ def _also_moves(ev: _Evaluations, evaluator: str, overrides: dict, rows: list[di
         a = _value_of(after_all, evaluator, r["result"], r["key"], r.get("index"))
         if a is None and b is None:
             continue
-        if a == b or (isinstance(a, float) and isinstance(b, float) and math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-15)):
-            continue
         ok = check_entry({**plain(r), "deviation": ""}, a)["status"] == "reproduced"
+        ok_before = check_entry({**plain(r), "deviation": ""}, b)["status"] == "reproduced"
+        if ok == ok_before and not _moved(r, b, a):
+            continue
         out.append({"row": r["id"], "before": b, "after": a, "status": "reproduced" if ok else "deviation",
-                    "was": statuses.get(r["id"], "reproduced" if check_entry({**plain(r), "deviation": ""}, b)[
-                        "status"] == "reproduced" else "deviation")})
+                    "was": statuses.get(r["id"], "reproduced" if ok_before else "deviation")})
     return out
+
+
+#: a row "moves" when its value changes by more than this fraction of its tolerance band (or,
+#: for a band of 0, by more than MOVE_REL relative): round-off of a refit (1e-9) is no move
+MOVE_FRACTION = 0.01
+MOVE_REL = 1e-6
+
+
+def _moved(r: dict, b, a) -> bool:
+    """Whether row ``r``'s value moves from ``b`` to ``a`` (numbers: beyond :data:`MOVE_FRACTION`
+    of its band; lists element by element; anything else: when it differs)."""
+    if isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+        return any(_moved(r, x, y) for x, y in zip(b, a))
+    if isinstance(a, bool) or isinstance(b, bool) or not (isinstance(a, (int, float)) and isinstance(b, (int, float))):
+        return a != b
+    tol = r.get("tolerance", {})
+    p = r.get("value") if isinstance(r.get("value"), (int, float)) and not isinstance(r.get("value"), bool) else 0.0
+    band = float(tol.get("abs", 0)) + float(tol.get("rel", 0)) * abs(p)
+    return abs(a - b) > (MOVE_FRACTION * band if band > 0 else MOVE_REL * max(abs(a), abs(b)))
 
 
 def _candidate(row: _Row, p: Parameter, found: dict, rows, statuses, row_id) -> dict:
