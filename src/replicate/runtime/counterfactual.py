@@ -364,7 +364,7 @@ def _single(row: _Row, p: Parameter) -> dict:
         if t.compare in ("le", "ge"):  # just past the edge, into the band
             step = 1e-4 if s >= 0 else -1e-4
             s = s + step if not t.within(_num(row.value({p.path: p.value * 10.0 ** s}))) else s
-        return {"status": "agrees", "s": s}
+        return {"status": "agrees", "s": s, "grid": grid, "h": hs, "bracket": (grid[i], grid[j])}
     # no sign change: outside the range when the distance to the band falls monotonically to an edge
     d = [t.distance(_num(row.value({p.path: p.value * 10.0 ** s}))) for s in grid]
     for side, seq in (("above", d[i0:]), ("below", d[i0::-1])):
@@ -374,11 +374,34 @@ def _single(row: _Row, p: Parameter) -> dict:
     return {"status": "no value in range"}
 
 
-def _patterns(row: _Row, p: Parameter, s_needed: float | None) -> list[dict]:
+def _promising(row: _Row, found: dict, s: float) -> bool:
+    """Whether a value at log10 change ``s`` may agree, from the grid the root search evaluated:
+    inside the root's bracket, or where the residual interpolated between grid points is in the
+    band (two-sided: within 4 bands; one-sided: on the passing side)."""
+    lo, hi = found["bracket"]
+    if lo <= s <= hi:
+        return True
+    grid, hs = found["grid"], found["h"]
+    k = max(0, min(len(grid) - 2, int((s - grid[0]) // (grid[1] - grid[0]))))
+    a, b = hs[k], hs[k + 1]
+    if math.isnan(a) or math.isnan(b):
+        return True
+    h = a + (b - a) * (s - grid[k]) / (grid[k + 1] - grid[k])
+    t = row.t
+    if t.compare == "le":
+        return h <= 0
+    if t.compare == "ge":
+        return h >= 0
+    return abs(h) <= 4 * max(t.bound, 1e-300)
+
+
+def _patterns(row: _Row, p: Parameter, found: dict) -> list[dict]:
     """The typographic patterns of ``p``'s printed digits whose value brings the row within its
-    tolerance, each evaluated: the :data:`PATTERN_EVALUATIONS` nearest to the needed value and
-    every pattern that scales the number (the decimal point, a unit slip, 2 pi, a factor, a
-    square), in :data:`PATTERNS` order."""
+    tolerance, each evaluated: of those the grid of the root search makes promising
+    (:func:`_promising`), the :data:`PATTERN_EVALUATIONS` nearest to the needed value and every
+    pattern that scales the number (the decimal point, a unit slip, 2 pi, a factor, a square);
+    sorted by the size of the change, then in :data:`PATTERNS` order."""
+    s_needed = found.get("s")
     if p.printed is None or s_needed is None:
         return []
     cands = []
@@ -387,7 +410,7 @@ def _patterns(row: _Row, p: Parameter, s_needed: float | None) -> list[dict]:
         if v == 0 or (v > 0) != (p.value > 0):
             continue
         s = math.log10(v / p.value)
-        if abs(s) <= DECADES + 1e-9:
+        if abs(s) <= DECADES + 1e-9 and ("grid" not in found or _promising(row, found, s)):
             cands.append((abs(s - s_needed), kind, text, v, num))
     near = sorted(cands, key=lambda c: c[0])[:PATTERN_EVALUATIONS]
     scaled = [c for c in cands if c[1] in PATTERNS[4:] and c not in near]
@@ -483,7 +506,7 @@ def _moved(r: dict, b, a) -> bool:
 
 def _candidate(row: _Row, p: Parameter, found: dict, rows, statuses, row_id) -> dict:
     s = found.get("s")
-    patterns = _patterns(row, p, s) if found["status"] == "agrees" else []
+    patterns = _patterns(row, p, found) if found["status"] == "agrees" else []
     if found["status"] in ("outside the range", "no value in range") and p.printed is not None:
         # a slip of more than the root search's range (g read as kg: 3 decades) shows only by its pattern
         far = [m for m in _far_patterns(row, p)]
