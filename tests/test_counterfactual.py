@@ -175,3 +175,74 @@ def test_declared_paths_resolve_in_the_papers():
         with pytest.raises(ParameterError, match="no_such"):
             validate_counterfactual(paper, bad, "x", path)
     assert n >= 10
+
+
+def _paper_rows(paper, result):
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    return root / "data" / paper, [r for r in load_published(root / "data" / paper / "published.yaml")
+                                   if r["kind"] != "design input"]
+
+
+def _parameter_of(data_dir):
+    from replicate.params import load_yaml
+
+    doc = load_yaml(data_dir / "parameters.yaml")
+
+    def parameter(path):
+        p = printed_of(doc, path)
+        return Parameter(path, p["value"], p["printed"], p["printed_unit"], p["factor"], p["power"])
+
+    return parameter
+
+
+def test_forbes2012_finds_the_hub_inertia_reading():
+    """The Forbes 2012 pass documents a hub inertia ten times smaller (6.4e-3, a misprint
+    reading, parameters.yaml link_solutions) that makes mu = 0.6 passive: the engine finds it as
+    a moved decimal point of the printed 6.4e-2, plausible (no reproduced row breaks)."""
+    from replicate.forbes2012.counterfactual import model_result
+
+    data_dir, rows = _paper_rows("forbes2012", "model")
+    res = analyse([{"id": "g1star_not_pr", "kind": "paper inconsistency"}], rows, {"g1star_pr": "deviation"},
+                  {"model": model_result(data_dir, {})}, _parameter_of(data_dir))
+    (entry,) = res["findings"]["g1star_not_pr"]["rows"]
+    hub = next(c for c in entry["candidates"] if c["parameter"] == "link.hub_inertia")
+    reading = [m for m in hub["patterns"] if m["kind"] == "decimal point moved" and math.isclose(m["value"], 6.4e-3)]
+    assert reading and hub["plausible"] and hub["status"] == "agrees"
+
+
+def test_damaren2000_omega2_needs_the_models_J2():
+    """The J2 the engine needs for 113 Hz is the one the model result finds by its own root
+    search (J2_for_printed_omega2), to the search's resolution."""
+    from replicate.damaren2000.counterfactual import model_result
+    from replicate.damaren2000.results import model as model_res
+
+    data_dir, rows = _paper_rows("damaren2000", "model")
+    res = analyse([{"id": "omega2_table1", "kind": "paper inconsistency"}], rows, {"model_omega2": "deviation"},
+                  {"model": model_result(data_dir, {})}, _parameter_of(data_dir), pairs=False)
+    j2 = next(c for c in res["findings"]["omega2_table1"]["rows"][0]["candidates"] if c["parameter"] == "apparatus.J2")
+    assert math.isclose(j2["needed"], model_res.compute({}, data_dir).values["J2_for_printed_omega2"], rel_tol=1e-4)
+
+
+def test_evaluations_agree_with_the_results():
+    """Each evaluation at the printed values gives the numbers its result computes."""
+    from replicate.damaren2000 import counterfactual as d
+    from replicate.damaren2000.results import model as dm
+    from replicate.forbes2012 import counterfactual as f
+    from replicate.forbes2012.results import model as fm
+
+    for paper, ev, res in (("damaren2000", d.model_result, dm), ("forbes2012", f.model_result, fm)):
+        data_dir, _ = _paper_rows(paper, "model")
+        want = res.compute({}, data_dir).values
+        got = ev(data_dir, {})({})
+        import numpy as np
+
+        for k in got:
+            if k in want:
+                a, b = got[k], want[k]
+                if isinstance(a, list) and None in np.ravel(np.array(a, dtype=object)):
+                    assert a == b, (paper, k)
+                else:
+                    np.testing.assert_allclose(np.array(a, dtype=float), np.array(b, dtype=float), rtol=1e-9,
+                                               atol=1e-12, err_msg=f"{paper} {k}")
