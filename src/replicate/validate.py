@@ -13,7 +13,7 @@ from pathlib import Path
 
 from replicate import registry
 from replicate.config import SCHEMA, coerce_overrides, load_config, validate_config, validate_options
-from replicate.params import ParameterError, load_yaml
+from replicate.params import ParameterError, check_printed, load_yaml
 
 __all__ = ["load_config", "validate_config", "validate_options", "coerce_overrides", "validate_all",
            "validate_params", "validate_verdict_files", "validate_published_keys", "template_leftovers",
@@ -76,10 +76,12 @@ def validate_params(cfg, root, *, stamp: bool = False) -> None:
         for rel in parameter_files(paper):  # then the shape (workflow/schemas/parameters.schema.json)
             data_file = Path(root) / "data" / rel
             if data_file.is_file():
+                doc = load_yaml(data_file)
                 try:
-                    validate_parameters(load_yaml(data_file), rel, data_file)
+                    validate_parameters(doc, rel, data_file)
                 except SchemaError as exc:
                     raise ParameterError(str(exc)) from None
+                check_printed(doc, data_file)  # printed digits against the SI values (issue 31, item 1)
         validate_published_keys(paper, validate_verdict_files(Path(root) / "data" / paper))
     warn_template_leftovers(cfg["papers"], root)
     if key is not None:
@@ -129,6 +131,32 @@ def validate_published_keys(paper: str, pdata) -> None:
             hint = f" (did you mean {near[0]!r}?)" if near else ""
             raise ParameterError(f"{where}: key 'key': {row['key']!r} is not a summary key of {e.key}{hint}; "
                                  f"its keys are declared in src/replicate/{paper}/__init__.py (Entry.summary)")
+        if "counterfactual" in row:
+            validate_counterfactual(paper, row, where, path)
+
+
+def validate_counterfactual(paper: str, row: dict, where: str, published_path) -> None:
+    """A row's ``counterfactual`` declaration (issue 31) against the paper: every dotted path
+    names a number of ``data/<paper>/parameters.yaml`` and the evaluating result declares an
+    evaluation (``Entry.counterfactual``); one line otherwise."""
+    from replicate.params import resolve_path
+
+    decl = row["counterfactual"]
+    evaluator = decl.get("evaluator", row["result"])
+    try:
+        e = registry.entry(paper, evaluator)
+    except registry.UnknownResult as exc:
+        raise ParameterError(f"{where}: counterfactual evaluator: {exc}") from None
+    if not e.counterfactual:
+        raise ParameterError(f"{where}: counterfactual: result {e.key} declares no evaluation "
+                             f"(Entry(counterfactual='module:function') in src/replicate/{paper}/__init__.py)")
+    params_file = Path(published_path).parent / "parameters.yaml"
+    doc = load_yaml(params_file)
+    for dotted in decl["parameters"]:
+        try:
+            resolve_path(doc, dotted, str(params_file))
+        except ParameterError as exc:
+            raise ParameterError(f"{where}: counterfactual parameters: {exc}") from None
 
 
 def template_leftovers(paper: str, root) -> list[str]:
