@@ -57,16 +57,10 @@ def for_basis(P, basis: str):
 def h2_bound(P, W):
     """The unconstrained H2 optimum under weights ``W``: LQG with Kp searched on [1e-2, 1e3]
     N/m, as :func:`replicate.forbes2011.families.main_part` does; ``(J2, Kp, is_spr, min Re g)``."""
-    from scipy.optimize import minimize_scalar
-
     from replicate.forbes2011 import evaluation, optimize as design
     from replicate.forbes2011.model import Model
 
-    M = Model(P.link, P.disc, P.mu, W)
-    res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
-                          method="bounded", options={"xatol": 1e-8})
-    Kh = float(np.exp(res.x))
-    Jh, (Ah, Bh, Ch) = design.lqg_J2(M, Kh)
+    Jh, Kh, (Ah, Bh, Ch), _ = design.lqg_optimum(Model(P.link, P.disc, P.mu, W))
     cert = evaluation.certify(Ah, Bh, Ch)
     return float(Jh), Kh, bool(cert["spr_certified"]), float(cert["min_re_g"])
 

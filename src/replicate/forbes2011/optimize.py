@@ -29,7 +29,7 @@ from replicate.core.j2opt import Infeasible, OptResult, infeasible_on
 from replicate.forbes2011.controllers import (Controller, DesignError, full_order, marquez_damaren, md_feasible,
                                               ritz, ritz_freq)
 
-__all__ = ["lqg_J2", "ritz_spr_slack", "md_spr_slack", "OptResult", "j2", "j2_and_gradient", "ritz_objective",
+__all__ = ["lqg_J2", "lqg_optimum", "ritz_spr_slack", "md_spr_slack", "OptResult", "j2", "j2_and_gradient", "ritz_objective",
            "md_objective", "full_objective", "optimize_ritz", "optimize_md", "optimize_full", "order_evolution",
            "PENALTY"]
 
@@ -298,3 +298,21 @@ def md_spr_slack(x, rel_margin=1e-2) -> float:
     q = 1 - rel_margin
     s = 2 * np.sqrt(max(k1 * k3, 0.0))
     return float(min((q * a * b - c) / (a * b), (k2 + q * s) / max(abs(k2) + s, 1e-300)))
+
+
+#: the bounds [N/m] of the Kp search of the unconstrained H2 optimum
+LQG_KP_BOUNDS = (1e-2, 1e3)
+
+
+def lqg_optimum(M):
+    """The unconstrained H2 optimum with Kp searched too (Sec. 4; the lower bound of every SPR
+    design under ``M``'s weights): bounded scalar search of :func:`lqg_J2` over log Kp in
+    :data:`LQG_KP_BOUNDS`; ``(J2, Kp, (Ac, Bc, Cc), scipy result)``."""
+    from scipy.optimize import minimize_scalar
+
+    res = minimize_scalar(lambda lk: lqg_J2(M, np.exp(lk))[0], bounds=tuple(np.log(LQG_KP_BOUNDS)),
+                          method="bounded", options={"xatol": 1e-8})
+    Kp = float(np.exp(res.x))
+    J, ctrl = lqg_J2(M, Kp)
+    return float(J), Kp, ctrl, res
+

@@ -5,8 +5,6 @@ LQG controller is minimized over Kp (bounded scalar search), so J2 is the lower 
 every SPR design with the same weights."""
 from __future__ import annotations
 
-import numpy as np
-
 from replicate.runtime.result import Values
 from replicate.forbes2011.optimize import lqg_J2  # noqa: F401  (re-exported; defined with the other J2 maps)
 from replicate.forbes2011.evaluation import design_result
@@ -39,14 +37,11 @@ def compute(options, data_dir, needs):
     """
     from replicate.forbes2011.results import table2
 
-    from scipy.optimize import minimize_scalar
+    from replicate.forbes2011.optimize import lqg_optimum
 
     P = load(data_dir)
     M = Model(P.link, P.disc, P.mu, P.weights)
-    res = minimize_scalar(lambda lk: lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)), method="bounded",
-                          options={"xatol": 1e-8})
-    Kp = float(np.exp(res.x))
-    J, (Ac, Bc, Cc) = lqg_J2(M, Kp)
+    J, Kp, (Ac, Bc, Cc), res = lqg_optimum(M)
     extra = Values()
     extra.add("converged", bool(res.success), "bool (minimize_scalar over log Kp converged)")
     extra.add("J2_by_family", table2.by_family(needs, "h2_optimal"), "{weight family: J2 [-]}")

@@ -48,7 +48,6 @@ def compute(options, data_dir, needs) -> Result:
         Per family (``sets``): the H2 controller (J2, Kp, SPR certificate, robustness map)
         and the Table 2 n = 5 design (J2, certificate, unstable cells); flat per-family flags.
     """
-    from scipy.optimize import minimize_scalar
 
     P = load(data_dir)
     # families with finite gains ("torque + rate noise" has no Kp penalty: every design runs
@@ -60,10 +59,7 @@ def compute(options, data_dir, needs) -> Result:
         W = replace(P.weights, **s["weights"])
         Pw = replace(P, weights=W)
         M = Model(P.link, P.disc, P.mu, W)
-        res = minimize_scalar(lambda lk: design.lqg_J2(M, np.exp(lk))[0], bounds=(np.log(1e-2), np.log(1e3)),
-                              method="bounded", options={"xatol": 1e-8})
-        Kp = float(np.exp(res.x))
-        Jh, (Ac, Bc, Cc) = design.lqg_J2(M, Kp)
+        Jh, Kp, (Ac, Bc, Cc), _ = design.lqg_optimum(M)
         cert = evaluation.certify(Ac, Bc, Cc)
         fm, fe, Jm, sa = evaluation.robustness_map(Pw, Kp, Ac, Bc, Cc)
         x5 = np.asarray(s["designs"]["ritz_x"][-1], dtype=float)  # Table 2 n = 5 re-optimized (calibration)
