@@ -70,7 +70,7 @@ def test_hard_points_follow_their_definitions(cal):
 
 def test_h2_bound_carried_into_the_designs(cal):
     """In the model's basis the pair's H2 bound and the design set's H2 optimum are one
-    computation (bases.h2_bound), so they agree bitwise."""
+    computation (families.h2_bound), so they agree bitwise."""
     for name, e in cal["families_by_basis"][cal["basis"]].items():
         assert e["h2_bound"] == cal["families"][name]["designs"]["h2_J2"], name
 

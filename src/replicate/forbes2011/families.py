@@ -16,11 +16,12 @@ from dataclasses import replace
 import numpy as np
 
 from replicate.forbes2011 import controllers, embedding
-from replicate.forbes2011 import optimize as design
+from replicate.forbes2011 import evaluation, optimize as design
 from replicate.forbes2011.optimize import md_spr_slack, ritz_spr_slack  # noqa: F401  (re-exported)
 from replicate.forbes2011.model import Model
 
-__all__ = ["design_set", "main_part", "eq7_part", "assemble", "search_one", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search"]
+__all__ = ["design_set", "main_part", "eq7_part", "assemble", "search_one", "ritz_spr_slack", "md_spr_slack", "ACTIVE", "BOUND", "FINITE", "full_order_search",
+           "h2_bound"]
 
 #: the SPR margin binds when its slack is at most this (issue 12)
 ACTIVE = 1e-6
@@ -72,6 +73,14 @@ def full_order_search(P, M, starts: dict):
     return _best_of({label: search_one(P, M, st) for label, st in starts.items()})
 
 
+def h2_bound(P, W):
+    """The unconstrained H2 optimum under weights ``W``: LQG with Kp searched on [1e-2, 1e3]
+    N/m, as :func:`main_part` uses it; ``(J2, Kp, is_spr, min Re g)``."""
+    Jh, Kh, (Ah, Bh, Ch), _ = design.lqg_optimum(Model(P.link, P.disc, P.mu, W))
+    cert = evaluation.certify(Ah, Bh, Ch)
+    return float(Jh), Kh, bool(cert["spr_certified"]), float(cert["min_re_g"])
+
+
 def eq7_part(P, W) -> dict:
     """The eq. (7) design of Sec. 5.3 from the stored start and the full-order search from it
     (independent of the other designs of :func:`design_set`, so it can run in parallel)."""
@@ -117,7 +126,6 @@ def _third_order_not_worse(M, md, x0, r3):
 def main_part(P, W) -> dict:
     """The designs of :func:`design_set` other than eq. (7): Table 2 evolution, third order,
     H2 optimum, and the full-order searches from the embedded third-order and Ritz designs."""
-    from replicate.forbes2011 import bases
     from replicate.forbes2011.results import table2, third_order
 
     Pw = replace(P, weights=W)
@@ -131,7 +139,7 @@ def main_part(P, W) -> dict:
     # a flat valley, and a limit of 400 stopped it on one BLAS kernel and not the other
     md = design.optimize_md(M, x0, ftol=P.optimizer.ftol, maxiter=5 * P.optimizer.maxiter)
     md = _third_order_not_worse(M, md, x0, r3)
-    Jh, Kh, h2_spr, h2_mre = bases.h2_bound(P, W)
+    Jh, Kh, h2_spr, h2_mre = h2_bound(P, W)
     h2_cert = {"spr_certified": h2_spr, "min_re_g": h2_mre}
     starts = {}
     c3 = controllers.marquez_damaren(*md.x[:6])

@@ -41,7 +41,7 @@ from replicate.forbes2011.model import Model
 from replicate.forbes2011.params import load
 
 __all__ = ["compute", "channel_norms", "fit_weights", "residuals", "residuals_jac", "LAMBDA", "NAMES",
-           "FAMILY", "FAMILIES"]
+           "FAMILY", "FAMILIES", "cheap_part", "pair_entry", "design_flags"]
 
 LAMBDA = 0.1
 #: log weights fitted, in this order
@@ -308,9 +308,60 @@ def design_flags(designs: dict) -> dict:
             "near_2_8": bool(all(abs(j - 2.8) < 0.15 for j in J["table2"] + [J["third_order"], J["full_order"]]))}
 
 
+def cheap_part(P, W) -> dict:
+    """What a pair costs without its designs: the H2 bound under the pair's weights ``W``."""
+    from replicate.forbes2011.families import h2_bound
+
+    Jh, Kh, spr, mre = h2_bound(P, W)
+    return {"h2_J2": Jh, "h2_Kp": Kh, "h2_is_spr": spr, "h2_min_re_g": mre}
+
+
+def pair_entry(family, W, fit, H, J_pub, bound: dict, designs: dict | None, by_design: dict | None = None) -> dict:
+    """One pair's row of ``families_by_basis``: its weights ``W`` (the fit's, or in the model's
+    basis the parameters.yaml values, equal to the fit within 1e-3), J2 at the printed
+    controllers under them, the H2 bound, the hard points, and (``designs``) the claim-deciding
+    flags ``by_design``. The bound of point (3) is read on the fit itself (``fit``)."""
+    from replicate.core.decide import improves
+    from replicate.forbes2011.bases import BOUND_TOL, PRINTED_ROUNDING, hard_points
+
+    lp, res, _ = fit
+    J = np.sqrt(H @ weight_vector(W))
+    rel = J / J_pub - 1.0
+    free = [i for i in range(len(NAMES)) if i not in fixed_of(family.channels)]
+    at_bound = [NAMES[i] for i in free if lp[i] - BOUNDS[0] < BOUND_TOL or BOUNDS[1] - lp[i] < BOUND_TOL]
+    out = {"channels": list(family.channels), "weights_fitted": _weights_dict(lp),
+           "log_weights_fitted": [None if x <= OFF else float(x) for x in lp],
+           "weights_at_bound": at_bound, "fit_cost": float(0.5 * np.sum(res ** 2)),
+           "J2_at_published": J.tolist(), "relative_residual": rel.tolist(),
+           "max_rel_err": float(np.max(np.abs(rel))),
+           "printed_J2_steps_decrease": [bool(improves(b, a)) for a, b in zip(J, J[1:])],
+           "h2_bound": bound["h2_J2"], "h2_Kp": bound["h2_Kp"], "h2_optimum_spr": bound["h2_is_spr"],
+           "h2_min_re_g": bound["h2_min_re_g"],
+           "printed_n5_above_h2_bound": bool(J_pub[-1] + PRINTED_ROUNDING >= bound["h2_J2"]),
+           "printed_minus_h2_bound": (J_pub - bound["h2_J2"]).tolist(),
+           "redesigned": designs is not None}
+    if designs is not None:
+        out["max_gain"] = max_gain(designs)
+        out["finite_gains"] = bool(designs["finite_gains"])
+        out["spr_active"] = bool(designs["spr_active"])
+        out["J2"] = {"table2": designs["ritz_J2"], "third_order": designs["third_order_J2"],
+                     "full_order": designs["full_order_J2"], "full_order_eq7": designs["full_order_eq7_J2"],
+                     "h2_optimal": designs["h2_J2"]}
+        if by_design:
+            out.update(by_design)
+    else:
+        from replicate.forbes2011.families import FINITE
+
+        # point (4) on the H2 optimum alone cannot make it true; it can make it false
+        out["max_gain"] = None
+        out["finite_gains"] = None if bound["h2_Kp"] < 0.99 * FINITE else False
+    out["hard_points"] = hard_points(out, J_pub)
+    return out
+
+
 def _other_bases(P, J_pub):
     """Fits and H2 bounds of every family in the bases other than the model's
-    (:func:`replicate.forbes2011.bases.cheap_part`): ``{basis: (H, {family: (fit, bound)})}``."""
+    (:func:`cheap_part`): ``{basis: (H, {family: (fit, bound)})}``."""
     from replicate.forbes2011 import bases
     from replicate.forbes2011.params import BASES
 
@@ -324,7 +375,7 @@ def _other_bases(P, J_pub):
         per = {}
         for f in P.families:
             fit = fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
-            per[f.name] = (fit, bases.cheap_part(Pb, _fitted_weights(f, fit[0])))
+            per[f.name] = (fit, cheap_part(Pb, _fitted_weights(f, fit[0])))
         out[b] = (H, per)
     return out
 
@@ -369,11 +420,11 @@ def compute(options, data_dir) -> Result:
     # (option redesign: all)
     fits = {f.name: fit_weights(H, S, J_pub, P.calibration_starts, P.calibration_seed, LAMBDA, fixed_of(f.channels))
             for f in P.families}
-    cheap = {b0: (H, {f.name: (fits[f.name], bases.cheap_part(P, f.weights)) for f in P.families})}
+    cheap = {b0: (H, {f.name: (fits[f.name], cheap_part(P, f.weights)) for f in P.families})}
     cheap.update(_other_bases(P, J_pub))
     W = {(b, f.name): (f.weights if b == b0 else _fitted_weights(f, cheap[b][1][f.name][0][0]))
          for b in cheap for f in P.families}
-    prelim = {b: {f.name: bases.entry(f, W[(b, f.name)], cheap[b][1][f.name][0], cheap[b][0], J_pub,
+    prelim = {b: {f.name: pair_entry(f, W[(b, f.name)], cheap[b][1][f.name][0], cheap[b][0], J_pub,
                                       cheap[b][1][f.name][1], None) for f in P.families} for b in cheap}
     if options.get("redesign", "needed") == "all":
         redesign = [(b, f.name) for b in cheap if b != b0 for f in P.families]
@@ -387,7 +438,7 @@ def compute(options, data_dir) -> Result:
         table[b] = {}
         for f in P.families:
             d = designs[f.name] if b == b0 else other_designs.get((b, f.name))
-            table[b][f.name] = bases.entry(f, W[(b, f.name)], cheap[b][1][f.name][0], cheap[b][0], J_pub,
+            table[b][f.name] = pair_entry(f, W[(b, f.name)], cheap[b][1][f.name][0], cheap[b][0], J_pub,
                                            cheap[b][1][f.name][1], d, None if d is None else design_flags(d))
     fams, costs_all = {}, {}
     for f in P.families:
