@@ -75,6 +75,17 @@ findings:
       design below the printed full order); the other two-link designs follow J2 within a factor
       1.55 (twolink_ordering convention_ratio_spread). The paper calls its design 'a local
       optimum'; an early stop of the paper's search was suggested before and has no support.
+  - id: table3_width
+    finding: "Table 3 prints the link base width as 4 mm, and with it neither the printed I = h w^3/12 = 5.2083e-10 m^4 (4 mm gives 2.667e-10) nor the printed link mass 0.3375 kg (rho L h w = 0.27 kg for aluminium) follows, while w = 5 mm gives both."
+    kind: paper inconsistency
+    evidence: [twolink_I_from_printed_w, twolink_m_from_printed_w, twolink_I_consistent, twolink_m_consistent]
+    note: >-
+      errata table3_second_moment. The model uses the printed I and m (the width enters neither),
+      so the slip moves no model number. The counterfactual result (issue 31) asks which single
+      printed value of Table 3 makes both rows agree: the width's one digit 4 -> 5 does, for the
+      second moment and the mass together; the height or the length would have to change by a
+      factor (97.7 mm, or 62.5 mm and 0.625 m) that no typographic pattern gives, and the
+      printed I and m are no typo of the numbers 4 mm gives.
   - id: passivity_large_payload
     finding: "The mu-tip passivity of Sec. 3.1 is ref. [20]'s large-payload result, and with the printed finite two-link payload the mu = 0.8 map is not passive: its elastic residues are rank one, c_k b_k^T, passivity needs every c_k parallel to b_k, and the worst mode is misaligned by 0.116 rad (residue ratio -3.4e-3), so the map is only nearly passive."
     kind: paper inconsistency

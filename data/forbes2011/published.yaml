@@ -1665,6 +1665,25 @@ entries:
   deviation: 'Table 3 is inconsistent: h w^3/12 with w = 4 mm is 2.667e-10 m^4; w = 5 mm gives the printed I and, at rho =
     2700 kg/m^3, the printed link mass (errata forbes2011_twolink_table3_width). The model uses the printed I and m.'
   compare: value
+  finding: table3_width
+  counterfactual: {parameters: [twolink.table3.w, twolink.table3.h]}
+- id: twolink_m_from_printed_w
+  result: twolink_model
+  key: m_from_printed_w
+  quantity: link mass rho L h w with the printed w = 4 mm, rho = 2700 kg/m^3
+  value: 0.3375
+  printed: '0.3375'
+  unit: kg
+  source: Table 3
+  kind: consistency
+  tolerance: {abs: 5.0e-05, rel: 0}
+  tolerance_rule: half-unit
+  reason: "the printed link mass from the printed cross-section and length, at the density chosen for E = 70 GPa (aluminium, twolink.yaml choices.density); printed 0.3375: half a unit of the last printed digit"
+  deviation: 'rho L h w with w = 4 mm is 0.27 kg, not the printed 0.3375 kg; w = 5 mm gives it (twolink_m_consistent), and the
+    printed I (twolink_I_consistent). The model uses the printed m.'
+  compare: value
+  finding: table3_width
+  counterfactual: {parameters: [twolink.table3.w, twolink.table3.h, twolink.table3.L, twolink.choices.density]}
 - id: twolink_m_consistent
   result: twolink_model
   key: m_from_w_5mm
@@ -1770,6 +1789,10 @@ entries:
     still stabilize the nonlinear arm (twolink_tracking).'
   unit: ''
   finding: passivity_large_payload
+  counterfactual:
+    parameters: [twolink.table3.m_tip2, twolink.table3.J_tip2, twolink.table3.m_tip1, twolink.table3.J_tip1, twolink.manoeuvre.mu]
+    pairs: []
+    why: "the ratio is continuous (-tan^2(theta/2) of the worst mode): which printed payload or mu makes every residue PSD. No pairs: two inputs pushed together to the edges of the range bring the ratio to ~1e-12, the scale of the eigenvector round-off, where a sign is no answer"
 - id: twolink_residue_rank_one
   result: twolink_model
   key: residue_rank_one_identity
@@ -1946,6 +1969,11 @@ entries:
   compare: value
   finding: decoupled_J2_unexplained
   group: decoupled_J2
+  counterfactual:
+    parameters: [twolink.table3.m_tip2, twolink.table3.J_tip2, twolink.table3.I]
+    expensive: true
+    outputs: scaling
+    why: "a decoupled SLSQP design per evaluation (0.4 s); the printed output's scaling patterns (a power of ten, 2 pi, a factor, J2 squared) need only the design at the printed inputs and are tried by default"
 - id: twolink_decoupled_J2_squared
   result: twolink_decoupled
   key: J2_squared
@@ -1964,6 +1992,11 @@ entries:
     reading contradicts the printed ordering (twolink_decoupled_J2).
   finding: decoupled_J2_unexplained
   group: decoupled_J2
+  counterfactual:
+    parameters: [twolink.table3.m_tip2, twolink.table3.J_tip2, twolink.table3.I]
+    expensive: true
+    outputs: scaling
+    why: "a decoupled SLSQP design per evaluation (0.4 s); the printed output's scaling patterns (a power of ten, 2 pi, a factor, J2 squared) need only the design at the printed inputs and are tried by default"
 - id: twolink_decoupled_damping_4
   result: twolink_ordering
   key: decoupled_damping_corner
@@ -1979,6 +2012,11 @@ entries:
   deviation: The Hermitian part of our decoupled design falls to half at 1.8 rad/s, outside a factor 1.5 of 4 rad/s; our decoupled
     design is not the printed one (twolink_decoupled_J2).
   finding: decoupled_J2_unexplained
+  counterfactual:
+    parameters: [twolink.table3.m_tip2, twolink.table3.J_tip2, twolink.table3.I]
+    evaluator: twolink_decoupled
+    expensive: true
+    why: "a decoupled SLSQP design per evaluation (0.4 s), its damping corner read as twolink_ordering reads it; the printed 'approximately 4' has no digits to try output patterns on"
 - id: twolink_decoupled_spr
   result: twolink_decoupled
   key: spr_certified

@@ -2,20 +2,20 @@
 # Published values carry their source; every value the paper leaves open is under
 # `choices` with the reason for the choice. SI units throughout.
 table3:
-  L:        {value: 0.5,       unit: m,      source: "Table 3, L1 = L2 = 0.5 m"}
-  m_link:   {value: 0.3375,    unit: kg,     source: "Table 3, m1 = m2 = 0.3375 kg"}
-  E:        {value: 70.0e+9,   unit: Pa,     source: "Table 3, E1 = E2 = 70e9 Pa"}
-  h:        {value: 0.050,     unit: m,      source: "Table 3, link height 50 mm"}
-  w:        {value: 0.004,     unit: m,      source: "Table 3, link base width 4 mm (inconsistent with I and m: errata forbes2011_twolink_table3_width)"}
-  I:        {value: 5.2083e-10, unit: m^4,   source: "Table 3, I1 = I2 = hw^3/12 = 5.2083e-10 m^4"}
-  m_tip1:   {value: 0.5,       unit: kg,     source: "Table 3, link 1 payload mass (motor 2)"}
-  J_tip1:   {value: 5.0e-4,    unit: kg m^2, source: "Table 3, link 1 payload inertia"}
-  m_tip2:   {value: 2.5,       unit: kg,     source: "Table 3, link 2 payload mass"}
-  J_tip2:   {value: 2.5e-3,    unit: kg m^2, source: "Table 3, link 2 payload inertia"}
+  L:        {value: 0.5,       unit: m,      printed: "0.5", printed_unit: m, source: "Table 3, L1 = L2 = 0.5 m"}
+  m_link:   {value: 0.3375,    unit: kg,     printed: "0.3375", printed_unit: kg, source: "Table 3, m1 = m2 = 0.3375 kg"}
+  E:        {value: 70.0e+9,   unit: Pa,     printed: "70e9", printed_unit: Pa, source: "Table 3, E1 = E2 = 70e9 Pa"}
+  h:        {value: 0.050,     unit: m,      printed: "50", printed_unit: mm, source: "Table 3, link height 50 mm"}
+  w:        {value: 0.004,     unit: m,      printed: "4", printed_unit: mm, source: "Table 3, link base width 4 mm (inconsistent with I and m: errata forbes2011_twolink_table3_width)"}
+  I:        {value: 5.2083e-10, unit: m^4,   printed: "5.2083e-10", printed_unit: m^4, source: "Table 3, I1 = I2 = hw^3/12 = 5.2083e-10 m^4"}
+  m_tip1:   {value: 0.5,       unit: kg,     printed: "0.5", printed_unit: kg, source: "Table 3, link 1 payload mass (motor 2)"}
+  J_tip1:   {value: 5.0e-4,    unit: kg m^2, printed: "5e-4", printed_unit: kg m^2, source: "Table 3, link 1 payload inertia"}
+  m_tip2:   {value: 2.5,       unit: kg,     printed: "2.5", printed_unit: kg, source: "Table 3, link 2 payload mass"}
+  J_tip2:   {value: 2.5e-3,    unit: kg m^2, printed: "2.5e-3", printed_unit: kg m^2, source: "Table 3, link 2 payload inertia"}
 manoeuvre:
   theta_a_deg: {value: [0.0, 0.0],     unit: deg, source: "Sec. 6, theta_a = [0, 0] deg"}
   theta_b_deg: {value: [-15.0, -30.0], unit: deg, source: "Sec. 6, theta_b = [-15, -30] deg (also the linearization point)"}
-  mu:          {value: 0.8,            unit: "",  source: "Sec. 3.1, mu = 0.8"}
+  mu:          {value: 0.8,            unit: "",  printed: "0.8", printed_unit: "", source: "Sec. 3.1, mu = 0.8"}
 choices:
   density:
     value: 2700.0

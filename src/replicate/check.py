@@ -153,7 +153,7 @@ def load_published(path) -> list[dict]:
 
 
 #: the fields of a row's ``counterfactual`` declaration (issue 31) and of each of its residuals
-COUNTERFACTUAL_KEYS = ("parameters", "residual", "evaluator", "expensive", "pairs", "why")
+COUNTERFACTUAL_KEYS = ("parameters", "residual", "evaluator", "expensive", "pairs", "outputs", "why")
 RESIDUAL_KEYS = ("result", "key", "index", "compare", "value", "tolerance", "reading", "why")
 
 
@@ -181,6 +181,9 @@ def _check_counterfactual(e: dict, where: str) -> None:
         raise PublishedError(f"{w}: pairs must be a list of two different paths of its parameters, got {pairs!r}")
     if "expensive" in d and not isinstance(d["expensive"], bool):
         raise PublishedError(f"{w}: expensive must be true or false")
+    if "outputs" in d and d["outputs"] not in ("all", "scaling"):
+        raise PublishedError(f"{w}: outputs must be 'all' or 'scaling' (the patterns tried on the printed output), "
+                             f"got {d['outputs']!r}")
     res = d.get("residual")
     numeric = isinstance(e["value"], (int, float)) and not isinstance(e["value"], bool)
     if res is None:

@@ -19,7 +19,7 @@ from replicate.errors import InputError
 
 __all__ = ["ParameterError", "load_yaml", "load_items", "get", "check_keys", "require_positive", "require_nonnegative", "DATA_ROOT",
            "NearOptimal", "near_optimal", "SAMPLERS", "PRINTED_UNITS", "parse_printed", "check_printed",
-           "printed_of", "resolve_path"]
+           "printed_of", "resolve_path", "paper_path"]
 
 #: data/ next to src/ (cli may point elsewhere with REPLICATE_DATA)
 DATA_ROOT = Path(__file__).resolve().parents[2] / "data"
@@ -412,3 +412,26 @@ def printed_of(doc, dotted: str, where="") -> dict:
         si, factor = pu, 1.0
     return {"value": float(value), "unit": node.get("unit", si), "printed": printed if isinstance(printed, str) else None,
             "printed_unit": pu, "factor": factor, "power": node.get("printed_power", 1)}
+
+
+def paper_path(data_dir, dotted: str, docs: dict | None = None):
+    """Where a dotted path of a paper's counterfactual declarations lives: ``(document, path
+    in it, file)``. A path names ``data/<paper>/parameters.yaml`` (``apparatus.J2``), or, when
+    its first step is no top-level key of parameters.yaml and ``data/<paper>/<step>.yaml``
+    exists, that parameter file (Forbes 2011's ``twolink.table3.w``: ``table3.w`` of
+    ``twolink.yaml``). ``docs`` caches the parsed files by name. A path that names neither is
+    one :class:`ParameterError` line (from :func:`resolve_path` on parameters.yaml)."""
+    data_dir = Path(data_dir)
+    docs = {} if docs is None else docs
+
+    def doc_of(name):
+        if name not in docs:
+            docs[name] = load_yaml(data_dir / name)
+        return docs[name]
+
+    main = doc_of("parameters.yaml")
+    head, _, rest = str(dotted).partition(".")
+    if rest and not (isinstance(main, dict) and head in main) and (data_dir / f"{head}.yaml").is_file() \
+            and f"{head}.yaml" not in ("published.yaml", "claims.yaml", "findings.yaml", "errata.yaml"):
+        return doc_of(f"{head}.yaml"), rest, data_dir / f"{head}.yaml"
+    return main, str(dotted), data_dir / "parameters.yaml"

@@ -139,7 +139,7 @@ def validate_counterfactual(paper: str, row: dict, where: str, published_path) -
     """A row's ``counterfactual`` declaration (issue 31) against the paper: every dotted path
     names a number of ``data/<paper>/parameters.yaml`` and the evaluating result declares an
     evaluation (``Entry.counterfactual``); one line otherwise."""
-    from replicate.params import resolve_path
+    from replicate.params import paper_path, resolve_path
 
     decl = row["counterfactual"]
     evaluator = decl.get("evaluator", row["result"])
@@ -150,11 +150,11 @@ def validate_counterfactual(paper: str, row: dict, where: str, published_path) -
     if not e.counterfactual:
         raise ParameterError(f"{where}: counterfactual: result {e.key} declares no evaluation "
                              f"(Entry(counterfactual='module:function') in src/replicate/{paper}/__init__.py)")
-    params_file = Path(published_path).parent / "parameters.yaml"
-    doc = load_yaml(params_file)
+    docs = {}
     for dotted in decl["parameters"]:
         try:
-            resolve_path(doc, dotted, str(params_file))
+            doc, inner, params_file = paper_path(Path(published_path).parent, dotted, docs)
+            resolve_path(doc, inner, str(params_file))
         except ParameterError as exc:
             raise ParameterError(f"{where}: counterfactual parameters: {exc}") from None
 

@@ -8,7 +8,7 @@ and unconstrained H2 designs, with responses and robustness maps. Two-link resul
 (Sec. 6) live in :mod:`replicate.forbes2011.twolink` and are part of ``PAPER.results``.
 """
 from replicate.forbes2011.twolink import TWOLINK_RESULTS
-from replicate.registry import OPTION_WORKERS, Entry, Figure, Paper
+from replicate.registry import COUNTERFACTUAL_OPTIONS, COUNTERFACTUAL_SUMMARY, OPTION_WORKERS, Entry, Figure, Paper
 
 _SINGLE = ("table2", "third_order", "full_order", "h2_optimal")
 
@@ -105,5 +105,10 @@ PAPER = Paper(
                          ritz5_robust_position_noise ritz5_robust_tip_force sets spr_designs_always_stable
                          trend_preserved_position_noise trend_preserved_tip_force"""),
         *TWOLINK_RESULTS,
+        Entry("forbes2011", "counterfactual", data=("parameters.yaml", "twolink.yaml", "published.yaml", "findings.yaml"),
+              needs=("twolink_model", "twolink_decoupled", "twolink_ordering"), options=COUNTERFACTUAL_OPTIONS,
+              summary=COUNTERFACTUAL_SUMMARY,
+              figures=(Figure("counterfactual", ("counterfactual",),
+                              "The nearest consistent paper: the change each finding's rows need, per printed input"),)),
     ),
 )

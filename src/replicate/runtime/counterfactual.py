@@ -39,6 +39,7 @@ from replicate.check import check_entry, pick, plain
 from replicate.errors import InputError
 
 __all__ = ["DECADES", "GRID_POINTS", "SCOPE", "PATTERNS", "Target", "Parameter", "typo_variants", "output_patterns",
+           "output_nearest",
            "targets_of", "search_row", "analyse", "best_sentence", "CounterfactualError", "LazyList", "LazyValues",
            "compute_paper"]
 
@@ -436,12 +437,16 @@ def _far_patterns(row: _Row, p: Parameter) -> list[dict]:
     return sorted(out, key=lambda m: abs(math.log10(m["value"] / p.value)))
 
 
-def output_patterns(row: dict, reproduced) -> dict | None:
-    """A typographic pattern of the row's printed output that the computed value matches (the
-    paper's number a typo of the model's): ``{kind, printed, meant, value}`` or None. Only for a
-    row whose tolerance is its printing (half-unit or truncated): a measured or approximate number
-    has a tolerance wide enough for a digit pattern to match by chance."""
-    if row.get("tolerance_rule") not in ("half-unit", "truncated"):
+def _output_variants(row: dict, reproduced):
+    """``(digits, [(kind, text, meant value, bound)])``: the typographic variants of the row's
+    printed output tried against the computed value, with the tolerance band of each, or None.
+    Which patterns: the row's declaration ``outputs`` (``all``; ``scaling``: the decimal point, a
+    unit slip, 2 pi, degrees, a factor 2 or pi, a square, sparse enough not to match a wide band
+    by chance), else all of them for a row whose tolerance is its printing (half-unit or
+    truncated) and none otherwise: a measured or approximate number has a tolerance wide enough
+    for a digit pattern to match by chance."""
+    declared = (row.get("counterfactual") or {}).get("outputs")
+    if declared is None and row.get("tolerance_rule") not in ("half-unit", "truncated"):
         return None  # a number the paper computed and printed to its digits: a typo is a question there
     digits = row.get("digits") or row.get("printed")
     p = row.get("value")
@@ -456,12 +461,45 @@ def output_patterns(row: dict, reproduced) -> dict | None:
     scale = p / num  # the row's SI unit against the printed one
     tol = row["tolerance"]
     unit = {"Hz": "Hz", "rad/s": "rad/s", "deg": "deg", "rad": "rad"}.get(row.get("unit", ""), "")
+    out = []
     for kind, text, v in typo_variants(digits.replace(" ", ""), unit):
+        if declared == "scaling" and kind not in PATTERNS[4:]:
+            continue
         meant = v * scale
-        bound = float(tol.get("abs", 0)) * abs(meant / p) + float(tol.get("rel", 0)) * abs(meant)
+        out.append((kind, text, meant, float(tol.get("abs", 0)) * abs(meant / p) + float(tol.get("rel", 0)) * abs(meant)))
+    return digits, out
+
+
+def output_patterns(row: dict, reproduced) -> dict | None:
+    """A typographic pattern of the row's printed output that the computed value matches (the
+    paper's number a typo of the model's): ``{kind, printed, meant, value}`` or None (which
+    patterns are tried: :func:`_output_variants`)."""
+    found = _output_variants(row, reproduced)
+    if found is None:
+        return None
+    digits, variants = found
+    for kind, text, meant, bound in variants:
         if abs(reproduced - meant) <= bound:
             return {"kind": kind, "printed": digits, "meant": text, "value": meant}
     return None
+
+
+def output_nearest(row: dict, reproduced) -> dict | None:
+    """For a row that declares ``outputs``: the tried pattern of its printed output nearest to
+    the computed value (smallest |log ratio|), whether or not it matches: ``{kind, printed,
+    meant, value, computed, ratio (computed / meant), matches}``; None when none was tried."""
+    if (row.get("counterfactual") or {}).get("outputs") is None:
+        return None
+    found = _output_variants(row, reproduced)
+    if found is None:
+        return None
+    digits, variants = found
+    same = [v for v in variants if v[2] != 0 and (v[2] > 0) == (reproduced > 0)]
+    if not same:
+        return None
+    kind, text, meant, bound = min(same, key=lambda v: abs(math.log(reproduced / v[2])))
+    return {"kind": kind, "printed": digits, "meant": text, "value": meant, "computed": reproduced,
+            "ratio": reproduced / meant, "matches": abs(reproduced - meant) <= bound}
 
 
 def _also_moves(ev: _Evaluations, evaluator: str, overrides: dict, rows: list[dict], statuses: dict,
@@ -583,12 +621,13 @@ def search_row(row: dict, params: list[Parameter], evaluators: dict[str, Callabl
                                   f"{evaluator!r} (declare Entry(counterfactual=...) in the paper's PAPER)")
     ev = ev or _Evaluations(evaluators, {})
     own = [r for r in rows if r["result"] == evaluator or f"{r['result']}/{r['key']}" in ev(evaluator, {})]
-    cands, best_pair, outputs = [], None, []
+    cands, best_pair, outputs, nearest = [], None, [], None
     for t in targets_of(row):
         rr = _Row(t, evaluator, ev)
         for p in params:
             cands.append(_candidate(rr, p, _single(rr, p), own, statuses, row["id"]))
         if t.own:
+            nearest = output_nearest(row, rr.value({}))
             pat = output_patterns(row, rr.value({}))
             if pat:
                 outputs.append({"parameter": f"output:{row['id']}", "printed": pat["printed"], "printed_unit": row.get("unit", ""),
@@ -610,7 +649,10 @@ def search_row(row: dict, params: list[Parameter], evaluators: dict[str, Callabl
         if found:
             best_pair = min(found, key=lambda b: (not b["agrees"], not b["plausible"], b["distance"],
                                                   math.hypot(*[math.log10(1 + x) for x in b["rel_change"]])))
-    return {"row": row["id"], "candidates": cands, "best_pair": best_pair}
+    out = {"row": row["id"], "candidates": cands, "best_pair": best_pair}
+    if nearest is not None:
+        out["output_nearest"] = nearest
+    return out
 
 
 def _fmt(x) -> str:
@@ -622,7 +664,16 @@ def best_sentence(entry: dict) -> str:
     what else moves), or "no single printed value; best pair ..."."""
     cands = entry["candidates"]
     best = cands[0] if cands else None
+    near = entry.get("output_nearest")
+    out_tail = ""
+    if near is not None and not near["matches"]:
+        out_tail = (f"; printed output {near['printed']} is no typographic pattern of the computed {_fmt(near['computed'])}"
+                    f" (nearest: {near['kind']}, {near['meant']} = {_fmt(near['value'])}, computed x{near['ratio']:.3g})")
+    skipped = entry.get("inputs_not_searched")
+    skip_tail = f"; inputs not searched ({skipped['why']}: {', '.join(skipped['parameters'])})" if skipped else ""
     if best is None:
+        if out_tail or skip_tail:
+            return f"{entry['row']}: no single printed value{out_tail}{skip_tail}."
         return f"{entry['row']}: no candidate declared."
     if best["status"] == "agrees as printed":
         return f"{entry['row']}: agrees as printed (no change needed)."
@@ -640,7 +691,7 @@ def best_sentence(entry: dict) -> str:
 
     reading = f" [{best['reading']}]" if best.get("reading") else ""
     if best["status"] == "agrees" and best["plausible"]:
-        return f"{entry['row']}{reading}: {single(best)}."
+        return f"{entry['row']}{reading}: {single(best)}{skip_tail}."
     bp = entry.get("best_pair")
     out = [c for c in cands if c["status"] == "outside the range"]
     tail = f"; outside the range: {', '.join(c['parameter'] for c in out)}" if out else ""
@@ -649,8 +700,8 @@ def best_sentence(entry: dict) -> str:
         pair = " and ".join(f"{a} {_fmt(b)} ({c:+.1%})" for a, b, c in zip(bp["parameters"], bp["needed"], bp["rel_change"]))
         state = ("agrees" + ("" if bp["plausible"] else f", breaks {', '.join(bp['breaks'])}")) if bp["agrees"] \
             else f"nearest, {_fmt(bp['distance'])} from the band"
-        return f"{entry['row']}{reading}: no single printed value{near}; best pair {pair} ({state}){tail}."
-    return f"{entry['row']}{reading}: no single printed value{near}{tail}."
+        return f"{entry['row']}{reading}: no single printed value{near}; best pair {pair} ({state}){tail}{out_tail}{skip_tail}."
+    return f"{entry['row']}{reading}: no single printed value{near}{tail}{out_tail}{skip_tail}."
 
 
 def analyse(findings: list[dict], rows: list[dict], statuses: dict, evaluators: dict[str, Callable],
@@ -676,11 +727,17 @@ def analyse(findings: list[dict], rows: list[dict], statuses: dict, evaluators: 
             if not decl:
                 skipped.append({"row": row["id"], "why": "no candidates declared"})
                 continue
-            if decl.get("expensive") and not expensive:
+            lazy = decl.get("expensive") and not expensive
+            if lazy and "outputs" not in decl:
                 skipped.append({"row": row["id"], "why": "expensive (config option expensive: true)"})
                 continue
-            params = [parameters(path) for path in decl["parameters"]]
-            entry = search_row(row, params, evaluators, rows, statuses, ev, pairs=pairs)
+            # an expensive row that declares ``outputs`` still has its printed output tried: that
+            # needs only its value at the printed inputs (no search over the inputs)
+            params = [] if lazy else [parameters(path) for path in decl["parameters"]]
+            entry = search_row(row, params, evaluators, rows, statuses, ev, pairs=pairs and not lazy)
+            if lazy:
+                entry["inputs_not_searched"] = {"why": "expensive, config option expensive: true",
+                                                "parameters": list(decl["parameters"])}
             entry["sentence"] = best_sentence(entry)
             entries.append(entry)
         ranked = sorted((c for e in entries for c in e["candidates"]), key=_rank)
@@ -734,17 +791,17 @@ def compute_paper(paper: str, options: dict, data_dir, needs: dict):
     from pathlib import Path
 
     from replicate.check import load_published
-    from replicate.params import load_items, load_yaml, printed_of
+    from replicate.params import load_items, paper_path, printed_of
     from replicate.runtime.result import Result
 
     data_dir = Path(data_dir)
     rows = load_published(data_dir / "published.yaml")
     findings = load_items(data_dir / "findings.yaml", "findings")
-    doc = load_yaml(data_dir / "parameters.yaml")
-    where = str(data_dir / "parameters.yaml")
+    docs = {}
 
     def parameter(path):
-        p = printed_of(doc, path, where)
+        doc, inner, where = paper_path(data_dir, path, docs)
+        p = printed_of(doc, inner, str(where))
         return Parameter(path, p["value"], p["printed"], p["printed_unit"], p["factor"], p["power"])
 
     t0 = time.perf_counter()

@@ -26,7 +26,7 @@ from replicate.runtime.result import ComputeError, Result, Series, Values
 from replicate.forbes2011.twolink import evaluation
 from replicate.forbes2011.twolink import model as mdl
 
-__all__ = ["compute", "residue_asymmetry", "modes", "payload_sweep", "PAYLOAD_SCALES", "SWEEP_MODES", "SCALINGS",
+__all__ = ["compute", "table3_consistency", "residue_asymmetry", "modes", "payload_sweep", "PAYLOAD_SCALES", "SWEEP_MODES", "SCALINGS",
            "IDENTITY_TOL", "ANGLE_BAND", "RATE_FACTOR", "LIMIT_BAND"]
 
 #: link-2 payload multipliers of the sweep (Table 3's payload x1 to x1000)
@@ -53,6 +53,19 @@ RATE_FACTOR = 2.0
 #: near the geometric middle of the two outcomes (mass alone: <= 3e-4 of it, the O(1/s^2)
 #: remainder of the extrapolation; mass and inertia: 0.25-0.6 of it), 25x from either
 LIMIT_BAND = 1e-2
+
+
+def table3_consistency(t3, density: float) -> dict:
+    """Table 3 against itself: I = h w^3 / 12 and m = rho L h w (rho: ``choices.density``)
+    with the printed width and with w = 5 mm, and the width the printed I needs (summary keys)."""
+    w5 = 0.005
+    I_w4, m_w4 = t3.h * t3.w**3 / 12.0, density * t3.L * t3.h * t3.w
+    I_w5, m_w5 = t3.h * w5**3 / 12.0, density * t3.L * t3.h * w5
+    return {"I_printed": t3.I, "I_from_printed_w": I_w4, "I_from_w_5mm": I_w5,
+            "w_from_printed_I": (12.0 * t3.I / t3.h) ** (1.0 / 3.0),
+            "m_link_printed": t3.m_link, "m_from_printed_w": m_w4, "m_from_w_5mm": m_w5,
+            "table3_consistent_as_printed": bool(abs(I_w4 - t3.I) / t3.I < 1e-3 and abs(m_w4 - t3.m_link) / t3.m_link < 1e-3),
+            "table3_consistent_w_5mm": bool(abs(I_w5 - t3.I) / t3.I < 1e-3 and abs(m_w5 - t3.m_link) / t3.m_link < 1e-3)}
 
 
 def modes(lin):
@@ -221,12 +234,7 @@ def compute(options, data_dir) -> Result:
     P, arm, lin = S.P, S.arm, S.lin
     t3, ch, mv = P.table3, P.choices, P.manoeuvre
     # --- Table 3 consistency ---
-    I_w4 = t3.h * t3.w**3 / 12.0
-    m_w4 = ch.density * t3.L * t3.h * t3.w
-    w5 = 0.005
-    I_w5 = t3.h * w5**3 / 12.0
-    m_w5 = ch.density * t3.L * t3.h * w5
-    w_from_I = (12.0 * t3.I / t3.h) ** (1.0 / 3.0)
+    c3 = table3_consistency(t3, ch.density)
     # --- kinematics ---
     q = np.zeros(arm.nq)
     q[:2] = mv.theta_a
@@ -277,14 +285,12 @@ def compute(options, data_dir) -> Result:
                     solver={"method": ch.method, "rtol": ch.rtol, "atol": ch.atol, "nfev": nfev})
     p08, p1 = out_pass[f"{mv.mu:g}"], out_pass["1"]
     v = Values()
-    v.update({"I_printed": t3.I, "I_from_printed_w": I_w4, "I_from_w_5mm": I_w5}, "m^4")
-    v.add("w_from_printed_I", w_from_I, "m")
-    v.update({"m_link_printed": t3.m_link, "m_from_printed_w": m_w4, "m_from_w_5mm": m_w5}, "kg")
-    v.add("table3_consistent_as_printed",
-          bool(abs(I_w4 - t3.I) / t3.I < 1e-3 and abs(m_w4 - t3.m_link) / t3.m_link < 1e-3),
+    v.update({k: c3[k] for k in ("I_printed", "I_from_printed_w", "I_from_w_5mm")}, "m^4")
+    v.add("w_from_printed_I", c3["w_from_printed_I"], "m")
+    v.update({k: c3[k] for k in ("m_link_printed", "m_from_printed_w", "m_from_w_5mm")}, "kg")
+    v.add("table3_consistent_as_printed", c3["table3_consistent_as_printed"],
           "bool (I = h w^3 / 12 and m = rho L h w within 0.1 % at the printed w)")
-    v.add("table3_consistent_w_5mm", bool(abs(I_w5 - t3.I) / t3.I < 1e-3 and abs(m_w5 - t3.m_link) / t3.m_link < 1e-3),
-          "bool (the same with w = 5 mm)")
+    v.add("table3_consistent_w_5mm", c3["table3_consistent_w_5mm"], "bool (the same with w = 5 mm)")
     v.add("EI", t3.EI, "N m^2")
     for k, unit in (("L", "m"), ("m_link", "kg"), ("E", "Pa"), ("h", "m"), ("w", "m"), ("I", "m^4"), ("m_tip1", "kg"),
                     ("J_tip1", "kg m^2"), ("m_tip2", "kg"), ("J_tip2", "kg m^2")):

@@ -13,7 +13,7 @@ from __future__ import annotations
 from replicate.core.decide import J2_BAND
 from replicate.runtime.result import Result, Values
 
-__all__ = ["compute", "tracking_unit", "TRACKING_UNITS", "STRICT"]
+__all__ = ["compute", "damping_corner", "tracking_unit", "TRACKING_UNITS", "STRICT"]
 
 #: relative decrease of J2 below which a step n -> n+1 counts as "no decrease": the band of
 #: core.decide (the searches' resolution; an order that lowers J2 by less is the padded
@@ -88,6 +88,16 @@ def _rolloff(f) -> float:
     return float(f["omega"][up[-1] + 1]) if up.size else float(f["omega"][0])
 
 
+def damping_corner(f) -> float:
+    """The corner of a design's minimum Hermitian part (frequency data ``f`` of
+    ``evaluation.frequency_data``): where it first falls below half its value at the bottom of
+    the grid [rad/s]."""
+    import numpy as np
+
+    h = np.asarray(f["min_hermitian"])
+    return float(f["omega"][int(np.argmax(h < 0.5 * h[0]))])
+
+
 def frequency_features(dec, t4, fo) -> Values:
     """Sec. 6.1.1: the decoupled controller "adds damping at approximately 4 rad/s", read as the
     corner of its minimum Hermitian part (the frequency where it falls to half its value at the
@@ -98,7 +108,7 @@ def frequency_features(dec, t4, fo) -> Values:
 
     f = dec["frequency"]
     h = np.asarray(f["min_hermitian"])
-    corner = float(f["omega"][int(np.argmax(h < 0.5 * h[0]))])
+    corner = damping_corner(f)
     f5 = t4["frequency"][str(len(t4["J2_optimized"]))]
     r = {"decoupled": _rolloff(dec["frequency"]), "ritz_n5": _rolloff(f5), "full_order": _rolloff(fo["frequency"])}
     v = Values()

@@ -39,12 +39,14 @@ TWOLINK_RESULTS = (
                      residue_limit_theta_extrapolated residue_pencil_limit_consistent residue_pencil_limit_error
                      residue_rank_one_identity residue_rate_consistent residue_rate_ratio residue_sweep
                      residue_worst_theta residue_worst_theta_decreases table3_consistent_as_printed
-                     table3_consistent_w_5mm tip_theta_a tip_theta_b w_from_printed_I"""),
+                     table3_consistent_w_5mm tip_theta_a tip_theta_b w_from_printed_I""",
+          counterfactual="replicate.forbes2011.counterfactual:twolink_model"),
     Entry("forbes2011", "twolink_decoupled", logs=_TRACK, data=("twolink.yaml",), systems=True,
           options=SETUP_OPTIONS,
           summary="""J2 J2_conventions J2_printed J2_squared Kp channel_parameters closed_loop_stable frequency
                      high_frequency_limit kyp_status min_hermitian_part numerators printed_over_conventions
-                     spr_certified sqrt_printed tracking_*"""),
+                     spr_certified sqrt_printed tracking_*""",
+          counterfactual="replicate.forbes2011.counterfactual:twolink_decoupled"),
     Entry("forbes2011", "table4", logs=_TRACK, data=("twolink.yaml",), systems=True, options=SETUP_OPTIONS,
           figures=(Figure("table4_order", ("table4", "twolink_decoupled", "twolink_full_order"),
                           "J2 of the two-link designs: Table 4 printed, at the printed (a, h_n), re-optimized; "
