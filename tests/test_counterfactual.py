@@ -149,6 +149,7 @@ def test_declaration_shape_validated(tmp_path):
     for decl, msg in (("counterfactual: {parameters: k}", "non-empty list of dotted paths"),
                       ("counterfactual: {parameters: [plant.k], extra: 1}", "unknown key 'extra'"),
                       ("counterfactual: {parameters: [plant.k], pairs: [[plant.k, plant.m]]}", "pairs must be"),
+                      ("counterfactual: {parameters: [plant.k], outputs: digits}", "outputs must be"),
                       ("compare: bool, counterfactual: {parameters: [plant.k]}", "needs 'residual'")):
         f.write_text(base % decl)
         with pytest.raises(PublishedError, match=msg) as e:
@@ -165,7 +166,7 @@ def test_declared_paths_resolve_in_the_papers():
 
     root = Path(__file__).resolve().parents[1]
     n = 0
-    for paper in ("damaren2000", "forbes2012"):
+    for paper in ("damaren2000", "forbes2012", "forbes2011"):
         path = root / "data" / paper / "published.yaml"
         declared = [r for r in load_published(path) if "counterfactual" in r]
         for r in declared:
@@ -186,12 +187,13 @@ def _paper_rows(paper, result):
 
 
 def _parameter_of(data_dir):
-    from replicate.params import load_yaml
+    from replicate.params import paper_path
 
-    doc = load_yaml(data_dir / "parameters.yaml")
+    docs = {}
 
     def parameter(path):
-        p = printed_of(doc, path)
+        doc, inner, _ = paper_path(data_dir, path, docs)
+        p = printed_of(doc, inner)
         return Parameter(path, p["value"], p["printed"], p["printed_unit"], p["factor"], p["power"])
 
     return parameter

@@ -137,7 +137,8 @@ def validate_published_keys(paper: str, pdata) -> None:
 
 def validate_counterfactual(paper: str, row: dict, where: str, published_path) -> None:
     """A row's ``counterfactual`` declaration (issue 31) against the paper: every dotted path
-    names a number of ``data/<paper>/parameters.yaml`` and the evaluating result declares an
+    names a number of ``data/<paper>/parameters.yaml`` (or of another parameter file of the paper,
+    ``params.paper_path``) and the evaluating result declares an
     evaluation (``Entry.counterfactual``); one line otherwise."""
     from replicate.params import paper_path, resolve_path
 

@@ -11,10 +11,20 @@ from replicate.io.tables import read_summary
 __all__ = ["plot_counterfactual"]
 
 
+#: the column of a row's printed output that no pattern it declares (``outputs``) matches
+OUTPUT_COLUMN = "printed output (nearest pattern)"
+
+
 def _cells(values: dict):
     rows, cols, cells = [], [], {}
     for fid, f in values["findings"].items():
         for r in f["rows"]:
+            near = r.get("output_nearest")
+            if near is not None and not near["matches"]:
+                label = f"{fid}: {r['row']}"
+                rows.append(label) if label not in rows else None
+                cols.append(OUTPUT_COLUMN) if OUTPUT_COLUMN not in cols else None
+                cells[(label, OUTPUT_COLUMN)] = {"status": "output", **near}
             for c in r["candidates"]:
                 label = f"{fid}: {r['row']}" + (f" [{c['reading']}]" if c.get("reading") else "")
                 if label not in rows:
@@ -44,6 +54,9 @@ def plot_counterfactual(results, png, pdf, paper: str):
             ax.text(j, i, "<<" if c.get("side") == "below" else ">>", ha="center", va="center", fontsize=6, color="0.3")
         elif c["status"] == "no value in range":
             ax.text(j, i, "-", ha="center", va="center", fontsize=7, color="0.5")
+        elif c["status"] == "output":  # no pattern of the printed output: the nearest and how far
+            ax.text(j, i, f"none; {c['meant']}\ncomputed x{c['ratio']:.3g}", ha="center", va="center", fontsize=5,
+                    color="0.3")
         else:
             txt = f"{c['rel_change']:+.0%}" if abs(c["rel_change"]) < 10 else f"x{1 + c['rel_change']:.3g}"
             ax.text(j, i, txt, ha="center", va="center", fontsize=5.5, color="k" if c["plausible"] else "0.45")
@@ -57,7 +70,8 @@ def plot_counterfactual(results, png, pdf, paper: str):
     cb.set_label("log10(needed / printed)", fontsize=7)
     cb.ax.tick_params(labelsize=6)
     ax.set_title(f"{paper}: what would agree (boxed: a typographic pattern; struck: breaks a reproduced row; "
-                 f">> / <<: outside +-2 decades; -: no value in range)", fontsize=7)
+                 f">> / <<: outside +-2 decades; -: no value in range"
+                 + ("; none: no pattern of the printed output" if OUTPUT_COLUMN in cols else "") + ")", fontsize=7)
     if not rows:
         ax.text(0.5, 0.5, "no finding row searched", transform=ax.transAxes, ha="center")
     save(fig, png, pdf)
