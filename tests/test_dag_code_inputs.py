@@ -42,6 +42,13 @@ OPTION_DEPENDENT = {
     # the feedback-only slews read twolink.yaml's arm and integrator only: TwoLinkParams.W() (the
     # weights, a function-local import of twolink.plant and through it core.h2) is never called
     "forbes2011/twolink_tracking": {"src/replicate/forbes2011/twolink/plant.py", "src/replicate/core/h2.py"},
+    # the counterfactual evaluations call twolink_model's table3_consistency and residue_asymmetry
+    # and twolink_decoupled's optimize (the latter only with option expensive: true): the results'
+    # function-local imports (KYP certificate, residue sweep, slews) are never called there
+    "forbes2011/counterfactual": {"src/replicate/core/hybrid.py", "src/replicate/core/passivity.py",
+                                  "src/replicate/forbes2011/twolink/fast_dynamics.py",
+                                  "src/replicate/forbes2011/twolink/residues.py",
+                                  "src/replicate/forbes2011/twolink/simulate.py"},
 }
 
 
