@@ -15,7 +15,9 @@ def test_entries_unique():
 @pytest.mark.parametrize("e", registry.entries(), ids=lambda e: f"{e.paper}/{e.result}")
 def test_entry_has_compute(e):
     mod = importlib.import_module(e.module)
-    params = list(inspect.signature(mod.compute).parameters)
+    # results_root: the run's results/ tree, a keyword a result reading other results by path may
+    # take (cli.cmd_compute passes it when declared; issue 32's named runs)
+    params = [p for p in inspect.signature(mod.compute).parameters if p != "results_root"]
     assert params[:2] == ["options", "data_dir"]
     assert (len(params) == 3) == bool(e.needs)
     for name in e.needs:
