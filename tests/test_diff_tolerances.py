@@ -5,8 +5,9 @@ tolerance, a changed status or verdict, a count, a string or a boolean fails wha
 say; a malformed tolerances file is one line on stderr (exit 2). The committed file validates
 against its schema, no rule covers a whole result, and where the two OpenBLAS-kernel builds it
 was measured on exist (``REPLICATE_KERNEL_TREES="A:B"``, default
-``/tmp/k4/env/results:/tmp/k4/unset/results``) every rule's ``measured`` spread and tolerance is
-recomputed from them.
+``/tmp/k4new/env/results:/tmp/k4new/unset/results``, the builds of commit 94f07e1) every rule's
+``measured`` spread and tolerance is recomputed from them (workflow/scripts/remeasure_tolerances.py
+rewrites them with this module's own functions).
 """
 from __future__ import annotations
 
@@ -28,7 +29,7 @@ from replicate.io.tables import write_json
 ROOT = Path(__file__).resolve().parents[1]
 COMMITTED = ROOT / "workflow" / "diff-tolerances.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "diff-tolerances.schema.json"
-KERNEL_TREES = os.environ.get("REPLICATE_KERNEL_TREES", "/tmp/k4/env/results:/tmp/k4/unset/results")
+KERNEL_TREES = os.environ.get("REPLICATE_KERNEL_TREES", "/tmp/k4new/env/results:/tmp/k4new/unset/results")
 
 #: the default --rtol / --atol of ``replicate diff``
 RTOL, ATOL = 1e-9, 1e-12
@@ -335,6 +336,13 @@ UNDETERMINED = {
     ("forbes2011/twolink_full_order/summary.json", "starts"): "iterations of the three full-order searches",
     ("synthesis/forbes2011_spr_h2/summary.json", "iterations_warm"): "the warm-started search's iteration count",
     ("synthesis/forbes2011_spr_h2/summary.json", "J2_history_warm"): "its J2 history, one entry per iteration",
+    # since commit 94f07e1 (issue 29's primary family) the cold-start run's path differs between kernels too
+    ("synthesis/forbes2011_spr_h2/summary.json", "iterations"): "the cold-start search's iteration count",
+    ("synthesis/forbes2011_spr_h2/summary.json", "J2_history"): "its J2 history, one entry per iteration",
+    # issue 29, item 6: the feedback-only slews' adaptive-integrator right-hand-side calls
+    ("forbes2011/twolink_tracking/summary.json", "decoupled_feedback_only_nfev"): "integrator calls (its steps)",
+    ("forbes2011/twolink_tracking/summary.json", "full_order_feedback_only_nfev"): "integrator calls (its steps)",
+    ("forbes2011/twolink_tracking/summary.json", "ritz_n5_feedback_only_nfev"): "integrator calls (its steps)",
     ("forbes2011/design_spread/summary.json", "table2_n5"): "the ends of the Ritz n = 5 set's searches (slots)",
     ("forbes2011/design_spread/summary.json", "third_order"): "the ends of the third-order set's searches (slots)",
     ("forbes2011/design_spread/summary.json", "full_order"): "the ends of the full-order set's searches (slots)",
