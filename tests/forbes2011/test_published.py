@@ -159,7 +159,7 @@ def test_twolink_texts_quote_the_run(values2):
     _quotes("twolink_two_orders_of_magnitude", "is {:.2f}x our", o["decoupled_over_full_order"])
     m = values2["twolink_model"]
     _quotes("twolink_mu08_passive_residues", "ratio {} (", _sci(m["passivity_mu08_residue_ratio_min"], 1))
-    _quotes("twolink_mu08_passive_residues", "({} with a 10x", _sci(m["passivity_mu08_residue_ratio_min_payload_x10"], 0))
+    _quotes("twolink_mu08_passive_residues", "; {} with the payload x10", _sci(m["passivity_mu08_residue_ratio_min_payload_x10"], 0))
     r = t4["J2_at_published_over_printed"]
     _quotes("table4_J2_at_published_n3", "row 3: {:.0f} % above", 100 * (r[2] - 1))
     assert min(r[k] - 1 for k in (1, 2, 3, 4)) > 0.03 and abs(r[0] - 1) < 0.01
