@@ -97,6 +97,11 @@ def test_choose_tie_breaks_and_fallback():
     c = bases.choose(t)
     assert (c["basis"], c["family"], c["determined"]) == ("b1", "f2", False)
     assert c["if_unevaluated_met"] == {"basis": "b2", "family": "f2"}
+    # errors within ERR_BAND tie: the first pair in table order wins, not the last digit
+    t = {"b1": {"f1": e(0.0100 + 0.5 * bases.ERR_BAND)}, "b2": {"f1": e(0.0100)}}
+    assert (bases.choose(t)["basis"], bases.choose(t)["family"]) == ("b1", "f1")
+    t["b1"]["f1"]["max_rel_err"] = 0.0100 + 2 * bases.ERR_BAND
+    assert bases.choose(t)["basis"] == "b2"
 
 
 def test_choice_does_not_depend_on_the_gain_threshold(cal):

@@ -39,13 +39,16 @@ from dataclasses import replace
 
 import numpy as np
 
-__all__ = ["PRINTED_ROUNDING", "BOUND_TOL", "HARD_POINTS", "for_basis", "hard_points", "choose", "admissible_pairs",
+__all__ = ["PRINTED_ROUNDING", "BOUND_TOL", "ERR_BAND", "HARD_POINTS", "for_basis", "hard_points", "choose", "admissible_pairs",
            "given_up"]
 
 #: half a unit in the last printed digit of the Table 2 J2 (four decimals)
 PRINTED_ROUNDING = 0.5e-4
 #: a fitted log weight closer than this to a bound of the fit [-7, 3] is "at the bound"
 BOUND_TOL = 1e-3
+#: two pairs' largest relative J2 errors closer than this tie (round-off moves them by ~1e-8 between
+#: BLAS kernels; the tie goes to the first pair in table order: the model's basis, then file order)
+ERR_BAND = 1e-4
 HARD_POINTS = ("paper_channels", "printed_J2_decreasing", "printed_above_h2_bound", "weights_interior",
                "finite_gains")
 
@@ -67,19 +70,23 @@ def hard_points(e: dict, J_pub) -> dict:
 
 
 def given_up(e: dict, unknown_as: bool) -> int:
+    """How many hard points pair ``e`` gives up, a point not evaluated (None) read as ``unknown_as``."""
     return sum(1 for v in e["hard_points"].values() if not (unknown_as if v is None else v))
 
 
 def choose(table: dict) -> dict:
     """The criterion's choice over ``{basis: {family: entry}}``: the admissible pair with the
     smallest ``max_rel_err``; if none, the pair giving up the fewest hard points (ties by the
-    same error); ties of both by basis then family order of the table. A point not evaluated
-    (None) is read both ways: ``determined`` says whether the choice is the same."""
+    same error). Errors within :data:`ERR_BAND` of the smallest tie, and a tie goes to the first
+    pair in table order (basis, then family). A point not evaluated (None) is read both ways:
+    ``determined`` says whether the choice is the same."""
     pairs = [(b, f) for b, fams in table.items() for f in fams]
 
     def pick(unknown_as):
-        return min(pairs, key=lambda bf: (given_up(table[bf[0]][bf[1]], unknown_as),
-                                          table[bf[0]][bf[1]]["max_rel_err"], pairs.index(bf)))
+        n = {bf: given_up(table[bf[0]][bf[1]], unknown_as) for bf in pairs}
+        fewest = [bf for bf in pairs if n[bf] == min(n.values())]
+        low = min(table[b][f]["max_rel_err"] for b, f in fewest)
+        return next(bf for bf in fewest if table[bf[0]][bf[1]]["max_rel_err"] <= low + ERR_BAND)
 
     hi, lo = pick(True), pick(False)
     b, f = lo
