@@ -200,7 +200,10 @@ def check(measured: dict, html_text: str) -> list[str]:
     if folded.get("rowsUnfolded"):
         problems.append(f"{folded['rowsUnfolded']} of {folded['rows']} rows are not folded in a <details>")
     jump = measured.get("jump")
-    if jump and not (jump["found"] and jump["opened"] and 0 <= jump["top"] < jump["viewport"]):
+    # the row's top after the jump, in px of the viewport: Chromium scrolls by whole pixels and lays
+    # out in fractions of one, so a row scrolled to the top can sit up to 1 px above it (-0.27 px
+    # measured on the report of c3c0852): within that pixel the row is shown
+    if jump and not (jump["found"] and jump["opened"] and -1 < jump["top"] < jump["viewport"]):
         problems.append(f"the evidence link {jump['href']} does not open and show its row ({jump})")
     external = re.findall(r'(?:src|href)="(?!data:|#)([^"]+)"', html_text)
     if external:

@@ -167,7 +167,7 @@ def test_report_can_be_scanned_in_chromium(tmp_path):
     # an evidence link into a closed fold opens it and brings its row into view
     jump = measured["jump"]
     assert jump["href"].startswith("#row-damaren2000-") and jump["found"] and jump["opened"]
-    assert 0 <= jump["top"] < jump["viewport"] and jump["scrollY"] > 0
+    assert -1 < jump["top"] < jump["viewport"] and jump["scrollY"] > 0  # within the pixel screenshot.check allows
     # the pseudo-paper is outside "All papers", in its own section below the papers
     assert set(folded["papers"]) == {"damaren2000"}  # synthesis has no claims
     assert measured["openHeight"] > measured["scrollHeight"]  # the folds hold something
