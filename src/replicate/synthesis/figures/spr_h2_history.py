@@ -14,6 +14,7 @@ __all__ = ["plot"]
 
 
 def plot(results_dir: Path, png, pdf) -> None:
+    from replicate.core.decide import J2_BAND
     from replicate.figures_common import VALLEY, pyplot, save
     from replicate.io.tables import read_summary
 
@@ -25,7 +26,11 @@ def plot(results_dir: Path, png, pdf) -> None:
     # the iterations of a path through a flat valley: their number is not determined, their
     # start and end are (workflow/figure-precision.yaml); the x range is fixed by the decade
     top = 10.0 ** np.ceil(np.log10(max(hc.size, hw.size, 1) + 1))
-    for a, f in ((ax, lambda h: h), (ax2, lambda h: (h - lo) / lo)):
+    # the excess over the bound, drawn down to core.decide.J2_BAND: a design within the band of the
+    # bound is at it (the searches' resolution; below it the log scale would draw round-off, which
+    # differs between BLAS kernels by orders of magnitude when the bound itself is SPR-feasible)
+    floor = J2_BAND
+    for a, f in ((ax, lambda h: h), (ax2, lambda h: np.maximum((np.asarray(h) - lo) / lo, floor))):
         a.set_gid(VALLEY)
         a.set_xlim(1, top)
         a.plot(np.arange(1, hc.size + 1), f(hc), "-", marker="o", ms=2.5, color="C0",
@@ -44,6 +49,9 @@ def plot(results_dir: Path, png, pdf) -> None:
     ax.set_ylim(lo - 0.005, max(hc[0], max(v["J2_paper_designs"].values())) + 0.005)
     ax.legend(fontsize=7, loc="upper right")
     ax2.set_yscale("log")
+    ax2.axhline(floor, color="k", lw=1.2, label=f"within J2_BAND = {floor:g} of the bound (drawn at it)")
+    ax2.set_ylim(bottom=0.5 * floor)
+    ax2.legend(fontsize=7, loc="upper right")
     ax2.set_ylabel("(J2 - H2 bound) / H2 bound")
     fig.tight_layout()
     save(fig, png, pdf)
