@@ -30,8 +30,10 @@ __all__ = ["J3_PUBLISHED", "J3_CHANGED", "make_pair", "write_page", "main"]
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-#: the parameter line edited in the copy of data/damaren2000/parameters.yaml (J3 [kg m^2])
-J3_PUBLISHED, J3_CHANGED = "J3: {value: 18.725e-3,", "J3: {value: 19.5e-3,"
+#: the parameter line edited in the copy of data/damaren2000/parameters.yaml (J3 [kg m^2]): the
+#: value and its printed digits together (validate checks that printed: gives the value)
+J3_PUBLISHED = 'J3: {value: 18.725e-3, unit: kg m^2, printed: "18.725",'
+J3_CHANGED = 'J3: {value: 19.5e-3, unit: kg m^2, printed: "19.5",'
 
 
 def _shot():

@@ -19,7 +19,7 @@ def test_registry_entries():
     from replicate import registry
 
     names = [e.result for e in registry.entries(("forbes2012",))]
-    assert names == ["model", "hybrid_parameters", "h2", "margins", "near_optimal", "tracking"]
+    assert names == ["model", "hybrid_parameters", "h2", "margins", "near_optimal", "tracking", "counterfactual"]
 
 
 def test_whatif_is_the_documented_reading(values, P):

@@ -2,6 +2,6 @@
 # accepts it; parameters.schema.json does not)
 target: data/damaren2000/parameters.yaml
 edit:
-  - old: '  k1: {value: 2.8, unit: N m/rad, source: "Table 1"}'
-    new: '  k1: {value: 2.8, unit: N m/rad}'
+  - old: '  k1: {value: 2.8, unit: N m/rad, printed: "2.8", printed_unit: N m/rad, source: "Table 1"}'
+    new: '  k1: {value: 2.8, unit: N m/rad, printed: "2.8", printed_unit: N m/rad}'
 expect: "does not match parameters.schema.json at 'apparatus.k1': a parameter needs 'source'"
