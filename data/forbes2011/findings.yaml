@@ -37,8 +37,8 @@ findings:
       (dJ/da = n h_n/(2a) dJ/dh_{n+1}; table2 docstring, tests/forbes2011/test_ritz_stall.py), so
       J2(2) = J2(1) and J2(4) = J2(3) exactly (single link, primary: 2.8390, 2.8390, 2.7915,
       2.7915, 2.7722; two link: 139.6, 139.6, 111.6, 111.6, 96.5); joint escape starts lower J2
-      by less than J2_BAND (ritz_escape; escape_lowers flips between CPUs, issue 29 re-measures
-      it); n = 4 therefore stays above the third-order design (ordering_ritz45_third). It holds
+      by less than J2_BAND (ritz_escape escape_lowers: false at every order under the primary,
+      the same under both BLAS kernels, re-measured for issue 29 on two kernel builds); n = 4 therefore stays above the third-order design (ordering_ritz45_third). It holds
       under all three single-link families, in both bases, and under the two-link weights. Not established: why the
       paper's J2 decreased. Under every fitted family the printed higher-order controllers are
       worse than our lower-order optima (primary, tip force: printed n = 2 at 2.8727 against our
