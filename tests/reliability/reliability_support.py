@@ -117,8 +117,10 @@ def validate_in_process(root: Path) -> str | None:
 
 # ------------------------------------------------------------------ trees and DAG runs
 EXCLUDE = {".venv", ".snakemake", ".git", ".pytest_cache", "__pycache__", ".ci"}
-#: excluded at the top of the tree only (``src/replicate/<paper>/results/`` is source code)
-EXCLUDE_TOP = {"results"}
+#: excluded at the top of the tree only (``src/replicate/<paper>/results/`` is source code); a
+#: fresh clone has no ``runs/`` either (named runs are outputs: a user's ``runs/seed7`` would
+#: otherwise be the README test's variant, already built)
+EXCLUDE_TOP = {"results", "runs"}
 
 
 def copy_tree(dst: Path, src: Path = ROOT, keep_figures: bool = True) -> Path:
