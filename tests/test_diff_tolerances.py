@@ -372,16 +372,11 @@ def test_kernel_builds_differ_only_in_what_the_file_declares_undetermined(capsys
     assert absorbed <= set(UNDETERMINED), absorbed
 
 
-def _measure(a: Path, b: Path, tol: diff.Tolerances) -> dict:
-    """``{rule index: [max rel, max abs]}`` over the elements (samples) beyond --rtol/--atol that each rule decides."""
-    got: dict = {r.index: [0.0, 0.0] for r in tol.rules}
-
-    def add(key, d, s):
-        rule = tol.match(key)
-        if rule is not None:
-            g = got[rule.index]
-            g[0], g[1] = max(g[0], d / s if s else math.inf), max(g[1], d)
-
+def _pairs(a: Path, b: Path):
+    """Every element both trees have that a rule can decide, as ``(key, x, y)``: a numeric,
+    non-integer summary element (``x``, ``y`` scalars) or an MCAP column other than ``log_time``
+    with one shape on both sides (arrays). ``_measure`` and workflow/scripts/remeasure_tolerances.py
+    walk the trees through it."""
     for rel, kind in sorted(diff._tree_files(a).items()):
         if not (b / rel).is_file():
             continue
@@ -395,9 +390,7 @@ def _measure(a: Path, b: Path, tol: diff.Tolerances) -> dict:
                     x, y = fa[el], fb[el]
                     if not (diff._num(x) and diff._num(y)) or (isinstance(x, int) and isinstance(y, int)):
                         continue
-                    d, s = abs(x - y), max(abs(x), abs(y))
-                    if d > ATOL + RTOL * s:
-                        add(f"{rel}:{diff._element_path(k, el)}", d, s)
+                    yield f"{rel}:{diff._element_path(k, el)}", x, y
         else:
             la, lb = diff._read_log(a / rel), diff._read_log(b / rel)
             for topic in la.channels.keys() & lb.channels.keys():
@@ -406,17 +399,30 @@ def _measure(a: Path, b: Path, tol: diff.Tolerances) -> dict:
                     x, y = ca[f], cb[f]
                     if x.dtype == object or y.dtype == object or x.shape != y.shape:
                         continue
-                    both = np.isnan(x) & np.isnan(y)
-                    x, y = np.where(both, 0.0, x), np.where(both, 0.0, y)
-                    d, s = np.abs(x - y), np.maximum(np.abs(x), np.abs(y))
-                    beyond = d > ATOL + RTOL * s
-                    if beyond.any():
-                        i = np.argmax(np.where(beyond, d, -1.0))
-                        rule = tol.match(f"{rel}:{topic}.{f}")
-                        if rule is not None:
-                            g = got[rule.index]
-                            g[0] = max(g[0], float((d[beyond] / s[beyond]).max()))
-                            g[1] = max(g[1], float(d.flat[i]))
+                    yield f"{rel}:{topic}.{f}", x, y
+
+
+def _measure(a: Path, b: Path, tol: diff.Tolerances) -> dict:
+    """``{rule index: [max rel, max abs]}`` over the elements (samples) beyond --rtol/--atol that each rule decides."""
+    got: dict = {r.index: [0.0, 0.0] for r in tol.rules}
+    for key, x, y in _pairs(a, b):
+        rule = tol.match(key)
+        if rule is None:
+            continue
+        g = got[rule.index]
+        if not isinstance(x, np.ndarray):  # a summary element
+            d, s = abs(x - y), max(abs(x), abs(y))
+            if d > ATOL + RTOL * s:
+                g[0], g[1] = max(g[0], d / s if s else math.inf), max(g[1], d)
+            continue
+        both = np.isnan(x) & np.isnan(y)
+        x, y = np.where(both, 0.0, x), np.where(both, 0.0, y)
+        d, s = np.abs(x - y), np.maximum(np.abs(x), np.abs(y))
+        beyond = d > ATOL + RTOL * s
+        if beyond.any():
+            i = np.argmax(np.where(beyond, d, -1.0))
+            g[0] = max(g[0], float((d[beyond] / s[beyond]).max()))
+            g[1] = max(g[1], float(d.flat[i]))
     return got
 
 

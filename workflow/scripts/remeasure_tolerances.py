@@ -47,32 +47,14 @@ def yaml_num(x: float) -> str:
     return s if "." in s else s + ".0"
 
 
-def _elements(a: Path, b: Path, diff):
-    """Yield (key, values on both sides as one array) for every numeric non-integer summary element and
-    every MCAP column present on both sides (the elements ``_measure`` walks)."""
-    for rel, kind in sorted(diff._tree_files(a).items()):
-        if not (b / rel).is_file():
-            continue
-        if kind == "summary":
-            sa, sb = diff._summary(a / rel), diff._summary(b / rel)
-            for k in sorted(set(sa["values"]) & set(sb["values"])):
-                fa, fb = {}, {}
-                diff._flatten(sa["values"][k], "", fa)
-                diff._flatten(sb["values"][k], "", fb)
-                for el in fa.keys() & fb.keys():
-                    x, y = fa[el], fb[el]
-                    if not (diff._num(x) and diff._num(y)) or (isinstance(x, int) and isinstance(y, int)):
-                        continue
-                    yield f"{rel}:{diff._element_path(k, el)}", np.array([x, y], dtype=float)
+def _elements(a: Path, b: Path, t):
+    """Yield (key, values on both sides as one array) for every element the test's ``_pairs`` walks
+    (the elements ``_measure`` measures), ``t`` the test module."""
+    for key, x, y in t._pairs(a, b):
+        if isinstance(x, np.ndarray):
+            yield key, np.concatenate([np.ravel(x), np.ravel(y)]).astype(float)
         else:
-            la, lb = diff._read_log(a / rel), diff._read_log(b / rel)
-            for topic in la.channels.keys() & lb.channels.keys():
-                ca, cb = la.channels[topic], lb.channels[topic]
-                for f in (ca.keys() & cb.keys()) - {"log_time"}:
-                    x, y = ca[f], cb[f]
-                    if x.dtype == object or y.dtype == object or x.shape != y.shape:
-                        continue
-                    yield f"{rel}:{topic}.{f}", np.concatenate([np.ravel(x), np.ravel(y)]).astype(float)
+            yield key, np.array([x, y], dtype=float)
 
 
 def _blocks(lines: list[str]) -> list[tuple[int, int]]:
@@ -137,7 +119,7 @@ def main(argv=None) -> int:
     # per rule: the element keys it decides and the peak |x| of its elements
     decided: dict[int, list[str]] = {r.index: [] for r in tol.rules}
     peak: dict[int, float] = {r.index: 0.0 for r in tol.rules}
-    for key, vals in _elements(args.a, args.b, diff):
+    for key, vals in _elements(args.a, args.b, t):
         rule = tol.match(key)
         if rule is not None:
             decided[rule.index].append(key)
